@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(whirl VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Headless visual reports of AMB rotor dynamics with auxiliary-bearing contact")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WHIRL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WHIRL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+
+# Our own code compiles without warnings; third-party headers are included as SYSTEM by their targets.
+add_library(whirl_warnings INTERFACE)
+target_compile_options(whirl_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# Where the binary looks for templates when not told (--templates) and not installed.
+set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_subdirectory(src)
+
+if(WHIRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

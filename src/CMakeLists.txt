@@ -1,0 +1,17 @@
+# One static library per pipeline stage; data flows model → integrate → analysis → figure → render → report.
+add_subdirectory(model)
+add_subdirectory(integrate)
+add_subdirectory(analysis)
+add_subdirectory(figure)
+add_subdirectory(render)
+
+# whirl::core is the simulation and analysis stack; whirl::render the figure layer and its back ends.
+add_library(whirl_core INTERFACE)
+target_link_libraries(whirl_core INTERFACE whirl_model whirl_integrate whirl_analysis)
+add_library(whirl::core ALIAS whirl_core)
+
+add_library(whirl_render_stack INTERFACE)
+target_link_libraries(whirl_render_stack INTERFACE whirl_figure whirl_render)
+add_library(whirl::render ALIAS whirl_render_stack)
+
+add_subdirectory(cli)

@@ -1,0 +1,92 @@
+// Dormand–Prince 5(4) explicit Runge–Kutta stepper with its 4th-order continuous extension (Hairer,
+// Nørsett & Wanner, "Solving ODEs I", dopri5). The stepper only takes steps and interpolates inside the
+// last one; the driver decides step sizes, events and what is recorded.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace whirl {
+
+template <class System>
+class Dopri5 {
+ public:
+  using Vector = typename System::Vector;
+  using Mode = typename System::Mode;
+  static constexpr int order = 5;
+  static constexpr bool adaptive = true;
+  static constexpr int stages_per_step = 6;  // first-same-as-last: k7 of one step is k1 of the next
+
+  // Start a step at (t, y) on branch `mode`; the derivative there is computed unless reused.
+  void begin(const System& system, double t, const Vector& y, Mode mode) {
+    t0_ = t;
+    y0_ = y;
+    k1_ = system.derivative(t, y, mode);
+  }
+
+  // Try a step of size h (h may be negative) on the branch `mode`. Fills the proposal y1() and returns the
+  // scaled error norm (≤ 1 means within tolerance). Does not move the start point.
+  double attempt(const System& system, double h, Mode mode, double rtol, double atol) {
+    static constexpr double a21 = 1.0 / 5.0;
+    static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+    static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+    static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                            a54 = -212.0 / 729.0;
+    static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                            a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+    static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
+                            b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
+    static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                            e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    h_ = h;
+    const double t = t0_;
+    k2_ = system.derivative(t + h / 5.0, y0_ + h * (a21 * k1_), mode);
+    k3_ = system.derivative(t + 3.0 * h / 10.0, y0_ + h * (a31 * k1_ + a32 * k2_), mode);
+    k4_ = system.derivative(t + 4.0 * h / 5.0, y0_ + h * (a41 * k1_ + a42 * k2_ + a43 * k3_), mode);
+    k5_ = system.derivative(t + 8.0 * h / 9.0, y0_ + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_),
+                            mode);
+    k6_ = system.derivative(t + h,
+                            y0_ + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_), mode);
+    y1_ = y0_ + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+    k7_ = system.derivative(t + h, y1_, mode);
+    if (rtol <= 0.0) return 0.0;  // fixed-step use
+    const Vector error = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
+    const Vector scale = atol + rtol * y0_.cwiseAbs().cwiseMax(y1_.cwiseAbs()).array();
+    return std::sqrt((error.array() / scale.array()).square().mean());
+  }
+
+  const Vector& y1() const { return y1_; }
+  double h() const { return h_; }
+  double t0() const { return t0_; }
+
+  // Prepare the continuous extension of the last attempted step.
+  void prepare_dense() {
+    static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                            d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                            d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    r2_ = y1_ - y0_;
+    r3_ = h_ * k1_ - r2_;
+    r4_ = r2_ - h_ * k7_ - r3_;
+    r5_ = h_ * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+  }
+  // y(t0 + θh), θ ∈ [0, 1], after prepare_dense().
+  Vector dense(double theta) const {
+    const double eta = 1.0 - theta;
+    return y0_ + theta * (r2_ + eta * (r3_ + theta * (r4_ + eta * r5_)));
+  }
+
+  // Accept the last attempt: its end becomes the next start (FSAL: k7 is the next k1).
+  void accept() {
+    t0_ += h_;
+    y0_ = y1_;
+    k1_ = k7_;
+  }
+
+ private:
+  double t0_ = 0.0, h_ = 0.0;
+  Vector y0_, y1_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
+  Vector r2_, r3_, r4_, r5_;
+};
+
+}  // namespace whirl

@@ -1,0 +1,254 @@
+// Drives a stepper through a hybrid (piecewise-smooth) system: adapts or fixes the step, hits requested
+// times exactly, and locates every guard crossing (contact onset/release, coil clip points, pole face) on
+// the step's dense output, then ends the step exactly there and switches branch. Within a step the right-
+// hand side is one smooth branch, so the stepper keeps its order through the non-smooth force.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "integrate/solver.hpp"
+
+namespace whirl {
+
+// An observer that records nothing.
+struct NoObserver {
+  template <class Stepper, class Mode>
+  void on_step(const Stepper&, double, double, Mode) {}
+};
+
+// The same system with its branch read off the state at every evaluation, as an integrator that ignores the
+// non-smoothness sees it. Only for measuring what locating events buys (SolverSettings::locate_events).
+template <class System>
+struct PhysicalBranches : System {
+  using System::System;
+  typename System::Vector derivative(double t, const typename System::Vector& y, typename System::Mode) const {
+    return System::derivative(t, y, System::mode_at(t, y));
+  }
+};
+
+template <class System, class Stepper>
+class HybridIntegrator {
+ public:
+  using Vector = typename System::Vector;
+  using Mode = typename System::Mode;
+  using Guards = typename System::Guards;
+
+  // `period` sets the step scale: fixed steps are period/steps_per_period, aligned to t0.
+  HybridIntegrator(const System& system, double t0, const Vector& y0, const SolverSettings& settings,
+                   double period)
+      : system_(system), settings_(settings), t_(t0), grid_origin_(t0), y_(y0) {
+    fixed_step_ = period / settings.steps_per_period;
+    max_step_ = Stepper::adaptive ? settings.max_step_periods * period : fixed_step_;
+    h_ = fixed_step_;
+    if (!y0.allFinite()) {
+      outcome_ = Outcome::diverged;
+      end_tau_ = t0;
+      return;
+    }
+    mode_ = system_.mode_at(t0, y0);
+    for (int j = 0; j < System::guard_count; ++j)
+      if (System::is_terminal(j) && !((mode_ >> j) & 1u)) {
+        outcome_ = Outcome::struck_stator;
+        end_tau_ = t0;
+        return;
+      }
+    stepper_.begin(system_, t_, y_, mode_);
+    ++stats_.rhs_evaluations;
+  }
+
+  double t() const { return t_; }
+  const Vector& y() const { return y_; }
+  Mode mode() const { return mode_; }
+  Outcome outcome() const { return outcome_; }
+  double end_tau() const { return end_tau_; }  // τ of the strike or divergence
+  const IntegrationStats& stats() const { return stats_; }
+
+  // Integrate to exactly t_end. Returns Outcome::running when t_end was reached.
+  template <class Observer>
+  Outcome advance_to(double t_end, Observer& observer) {
+    while (outcome_ == Outcome::running && t_ < t_end) {
+      bool lands_on_end = false;
+      double h = step_toward(t_end, lands_on_end);
+      const double error = attempt(h);
+      if (!stepper_.y1().allFinite() || !(error <= 1.0)) {
+        if (Stepper::adaptive && h > min_step()) {
+          if (!std::isfinite(error) || !stepper_.y1().allFinite()) h_ = h / 8.0;
+          else h_ = h * std::max(0.2, 0.9 * std::pow(error, -0.2));
+          ++stats_.rejected;
+          continue;
+        }
+        if (!stepper_.y1().allFinite()) {
+          finish(Outcome::diverged, t_);
+          break;
+        }
+      }
+      stepper_.prepare_dense();
+      int guard = -1;
+      double theta = first_crossing(guard);
+      if (guard >= 0) {
+        land_on_root(guard, theta, h);
+        lands_on_end = false;
+      }
+      const double t_start = t_;
+      const double t_stop = lands_on_end ? t_end : t_ + stepper_.h();
+      observer.on_step(stepper_, t_start, t_stop, mode_);
+      ++stats_.steps;
+      stepper_.accept();
+      y_ = stepper_.y1();
+      t_ = t_stop;
+      if (Stepper::adaptive && guard < 0 && !lands_on_end)
+        h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -0.2) : 5.0));
+      if (guard >= 0) {
+        ++stats_.events;
+        mode_ ^= (1u << guard);
+        if (System::is_terminal(guard)) {
+          finish(Outcome::struck_stator, t_);
+          break;
+        }
+        stepper_.begin(system_, t_, y_, mode_);  // the new branch has a different derivative
+        ++stats_.rhs_evaluations;
+      } else if (lands_on_end) {
+        stepper_.begin(system_, t_, y_, mode_);  // restart exactly at t_end, where t_ was set exactly
+        ++stats_.rhs_evaluations;
+      }
+    }
+    return outcome_;
+  }
+
+  Outcome advance_to(double t_end) {
+    NoObserver none;
+    return advance_to(t_end, none);
+  }
+
+ private:
+  static constexpr double guard_zero = 1e-14;  // |g| below this counts as on the surface, not across it
+
+  double min_step() const { return 1e-13 * std::max(1.0, std::abs(t_)); }
+
+  double attempt(double h) {
+    stats_.rhs_evaluations += Stepper::stages_per_step;
+    return stepper_.attempt(system_, h, mode_, Stepper::adaptive ? settings_.rtol : 0.0, settings_.atol);
+  }
+
+  // The next step's size: adaptive h_, or up to the next fixed-grid point; never past t_end.
+  double step_toward(double t_end, bool& lands_on_end) {
+    double target;
+    if (Stepper::adaptive) {
+      target = t_ + h_;
+    } else {
+      const double index = std::floor((t_ - grid_origin_) / fixed_step_ + 1e-7) + 1.0;
+      target = grid_origin_ + index * fixed_step_;
+    }
+    // Snap to t_end rather than leave a sliver step after it.
+    if (target >= t_end - 1e-9 * std::max(fixed_step_, 1e-300) || target >= t_end) {
+      lands_on_end = true;
+      return t_end - t_;
+    }
+    lands_on_end = false;
+    return target - t_;
+  }
+
+  bool crossed(int j, double g) const {
+    const bool positive_side = (mode_ >> j) & 1u;
+    return positive_side ? g < -guard_zero : g > guard_zero;
+  }
+
+  // Earliest guard crossing inside the last attempted step, found on the dense output. Returns θ and the
+  // guard index (or guard = −1 when the step crosses nothing).
+  double first_crossing(int& guard) {
+    guard = -1;
+    // Interior samples catch a contact that starts and ends within one step (a graze).
+    static constexpr std::array<double, 4> samples{0.25, 0.5, 0.75, 1.0};
+    Guards g;
+    double theta_prev = 0.0;
+    for (double theta : samples) {
+      const double tau = t_ + theta * stepper_.h();
+      system_.guards(tau, theta == 1.0 ? stepper_.y1() : stepper_.dense(theta), g);
+      double best = 2.0;
+      for (int j = 0; j < System::guard_count; ++j) {
+        if (!settings_.locate_events && !System::is_terminal(j)) continue;
+        if (!crossed(j, g[j])) continue;
+        const double root = find_root(j, theta_prev, theta);
+        if (root < best) {
+          best = root;
+          guard = j;
+        }
+      }
+      if (guard >= 0) return best;
+      theta_prev = theta;
+    }
+    return 1.0;
+  }
+
+  double guard_at(int j, double theta) const {
+    Guards g;
+    system_.guards(t_ + theta * stepper_.h(), stepper_.dense(theta), g);
+    return g[j];
+  }
+
+  // Root of guard j on the dense output between θa (not crossed) and θb (crossed): Illinois regula falsi.
+  double find_root(int j, double a, double b) const {
+    double ga = guard_at(j, a), gb = guard_at(j, b);
+    const double tol = 1e-15 / std::max(std::abs(stepper_.h()), 1e-300);
+    int side = 0;
+    for (int iteration = 0; iteration < 100 && b - a > tol; ++iteration) {
+      double m = (ga != gb) ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+      if (!(m > a && m < b)) m = 0.5 * (a + b);
+      const double gm = guard_at(j, m);
+      if (!crossed(j, gm)) {
+        a = m;
+        ga = gm;
+        if (side == -1) gb *= 0.5;
+        side = -1;
+      } else {
+        b = m;
+        gb = gm;
+        if (side == 1) ga *= 0.5;
+        side = 1;
+      }
+    }
+    return b;  // the first point known to be across
+  }
+
+  // Redo the step so that it ends on the root of guard j: step to the interpolant's root, then correct with
+  // Newton on the true end state (slope from the dense output). The target is a hair across the surface
+  // (2·guard_zero) so that the new branch starts on its own side and the switch is never seen twice.
+  void land_on_root(int j, double theta, double h) {
+    const double lo = std::max(0.0, theta - 1e-6), hi = std::min(1.0, theta + 1e-6);
+    const double slope = (guard_at(j, hi) - guard_at(j, lo)) / ((hi - lo) * h);
+    const double target = ((mode_ >> j) & 1u) ? -2.0 * guard_zero : 2.0 * guard_zero;
+    double h_event = theta * h;
+    attempt(h_event);
+    for (int polish = 0; polish < 4 && slope != 0.0 && std::isfinite(slope); ++polish) {
+      Guards g;
+      system_.guards(t_ + h_event, stepper_.y1(), g);
+      const double correction = (target - g[j]) / slope;
+      if (std::abs(correction) <= 1e-14 * std::max(1.0, std::abs(h)) && crossed(j, g[j])) break;
+      h_event += correction;
+      attempt(h_event);
+      ++stats_.event_polish_steps;
+    }
+    stepper_.prepare_dense();
+  }
+
+  void finish(Outcome outcome, double tau) {
+    outcome_ = outcome;
+    end_tau_ = tau;
+  }
+
+  const System& system_;
+  SolverSettings settings_;
+  Stepper stepper_;
+  double t_, grid_origin_;
+  Vector y_;
+  Mode mode_ = 0;
+  double h_ = 0.0, fixed_step_ = 0.0, max_step_ = 0.0;
+  Outcome outcome_ = Outcome::running;
+  double end_tau_ = std::numeric_limits<double>::quiet_NaN();
+  IntegrationStats stats_;
+};
+
+}  // namespace whirl

@@ -1,0 +1,72 @@
+// Observers of a hybrid integration: each sees every accepted step (its interval, branch and dense output)
+// and records one thing. The stepper and the driver know nothing about what is recorded.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "model/rotor_system.hpp"
+#include "model/state.hpp"
+
+namespace whirl {
+
+// Samples the state at τ = τ0 + j·Δτ (j = 0 … count−1) from the dense output: the time series that
+// spectra and orbit plots use. Samples land exactly on their times, not on step ends.
+class TimeSeriesRecorder {
+ public:
+  TimeSeriesRecorder(double tau0, double dtau, int count) : tau0_(tau0), dtau_(dtau), count_(count) {
+    tau_.reserve(count);
+    states_.reserve(count);
+  }
+  template <class Stepper>
+  void on_step(const Stepper& stepper, double t0, double t1, RotorSystem::Mode) {
+    while (next_ < count_) {
+      const double tau = tau0_ + next_ * dtau_;
+      if (tau > t1 + 1e-12 * std::max(1.0, std::abs(t1))) break;
+      const double theta = std::clamp((tau - t0) / (t1 - t0), 0.0, 1.0);
+      tau_.push_back(tau);
+      states_.push_back(stepper.dense(theta).template head<4>());
+      ++next_;
+    }
+  }
+  const std::vector<double>& tau() const { return tau_; }
+  const std::vector<State>& states() const { return states_; }
+
+ private:
+  double tau0_, dtau_;
+  int count_, next_ = 0;
+  std::vector<double> tau_;
+  std::vector<State> states_;
+};
+
+// Time in contact (exact: the contact branch is constant between located events) and the largest radius.
+class ContactStatistics {
+ public:
+  template <class Stepper>
+  void on_step(const Stepper& stepper, double t0, double t1, RotorSystem::Mode mode) {
+    total_ += t1 - t0;
+    if (RotorSystem::in_contact(mode)) in_contact_ += t1 - t0;
+    for (double theta : {0.25, 0.5, 0.75, 1.0}) {
+      const auto y = stepper.dense(theta);
+      max_radius_ = std::max(max_radius_, std::hypot(y[0], y[1]));
+    }
+  }
+  double contact_fraction() const { return total_ > 0.0 ? in_contact_ / total_ : 0.0; }
+  double max_radius() const { return max_radius_; }
+
+ private:
+  double total_ = 0.0, in_contact_ = 0.0, max_radius_ = 0.0;
+};
+
+// Fan one step out to several observers.
+template <class... Observers>
+struct ObserverSet {
+  std::tuple<Observers&...> observers;
+  explicit ObserverSet(Observers&... o) : observers(o...) {}
+  template <class Stepper, class Mode>
+  void on_step(const Stepper& stepper, double t0, double t1, Mode mode) {
+    std::apply([&](auto&... o) { (o.on_step(stepper, t0, t1, mode), ...); }, observers);
+  }
+};
+
+}  // namespace whirl

@@ -1,0 +1,58 @@
+// Classical fixed-step Runge–Kutta 4 with a cubic Hermite continuous extension. It is the baseline the
+// benchmarks compare against (and what the reference implementation in shared/reference used).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace whirl {
+
+template <class System>
+class Rk4 {
+ public:
+  using Vector = typename System::Vector;
+  using Mode = typename System::Mode;
+  static constexpr int order = 4;
+  static constexpr bool adaptive = false;
+  static constexpr int stages_per_step = 4;
+
+  void begin(const System& system, double t, const Vector& y, Mode mode) {
+    t0_ = t;
+    y0_ = y;
+    k1_ = system.derivative(t, y, mode);
+  }
+
+  double attempt(const System& system, double h, Mode mode, double, double) {
+    h_ = h;
+    const Vector k2 = system.derivative(t0_ + h / 2.0, y0_ + (h / 2.0) * k1_, mode);
+    const Vector k3 = system.derivative(t0_ + h / 2.0, y0_ + (h / 2.0) * k2, mode);
+    const Vector k4 = system.derivative(t0_ + h, y0_ + h * k3, mode);
+    y1_ = y0_ + (h / 6.0) * (k1_ + 2.0 * k2 + 2.0 * k3 + k4);
+    // The end-point derivative is needed by the Hermite interpolant and is the next step's k1.
+    f1_ = system.derivative(t0_ + h, y1_, mode);
+    return 0.0;
+  }
+
+  const Vector& y1() const { return y1_; }
+  double h() const { return h_; }
+  double t0() const { return t0_; }
+
+  void prepare_dense() {}
+  Vector dense(double theta) const {
+    const double t2 = theta * theta, t3 = t2 * theta;
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2,
+                 h11 = t3 - t2;
+    return h00 * y0_ + (h10 * h_) * k1_ + h01 * y1_ + (h11 * h_) * f1_;
+  }
+
+  void accept() {
+    t0_ += h_;
+    y0_ = y1_;
+    k1_ = f1_;
+  }
+
+ private:
+  double t0_ = 0.0, h_ = 0.0;
+  Vector y0_, y1_, k1_, f1_;
+};
+
+}  // namespace whirl

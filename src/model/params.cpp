@@ -1,0 +1,70 @@
+#include "model/params.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace whirl {
+
+namespace {
+
+std::string describe(const std::string& key, double value, const std::string& requirement) {
+  std::ostringstream out;
+  out.precision(17);
+  out << key << " must be " << requirement << " (got " << value << ")";
+  return out.str();
+}
+
+void require_finite(const char* key, double value) {
+  if (!std::isfinite(value)) throw ParameterError(key, value, "finite");
+}
+
+void require_non_negative(const char* key, double value) {
+  require_finite(key, value);
+  if (value < 0.0) throw ParameterError(key, value, "≥ 0");
+}
+
+}  // namespace
+
+ParameterError::ParameterError(std::string key, double value, const std::string& requirement)
+    : std::invalid_argument(describe(key, value, requirement)), key_(std::move(key)), value_(value) {}
+
+void validate(const RotorParams& rotor) {
+  require_non_negative("model.U", rotor.U);
+  require_non_negative("model.Kc", rotor.Kc);
+  require_non_negative("model.mu", rotor.mu);
+  require_finite("model.clearance", rotor.clearance);
+  // The auxiliary bearing must sit inside the magnet gap, or contact can never happen before the pole face.
+  if (rotor.clearance <= 0.0 || rotor.clearance >= 1.0)
+    throw ParameterError("model.clearance", rotor.clearance, "in (0, 1)");
+  require_non_negative("model.alpha", rotor.alpha);
+  require_non_negative("model.W", rotor.W);
+  if (rotor.saturation.enabled) {
+    require_finite("model.saturation.i_max", rotor.saturation.i_max);
+    // Below the bias current (1) even the centred rotor's coils would be clipped.
+    if (rotor.saturation.i_max <= 1.0)
+      throw ParameterError("model.saturation.i_max", rotor.saturation.i_max, "> 1 (the bias current)");
+  }
+}
+
+void validate(const RotorParams& rotor, const ControllerGains& gains) {
+  validate(rotor);
+  const double static_limit = 1.0 + rotor.alpha / 2.0;
+  const std::string limit_text = "> 1 + alpha/2 = " + std::to_string(static_limit) +
+                                 " (otherwise the centred rotor is statically unstable)";
+  require_non_negative("controller.d", gains.d);
+  if (gains.kind == ControllerKind::pd) {
+    require_finite("controller.p", gains.p);
+    if (gains.p <= static_limit) throw ParameterError("controller.p", gains.p, limit_text);
+  } else {
+    require_finite("controller.P1", gains.P1);
+    require_finite("controller.P2", gains.P2);
+    if (gains.P1 <= static_limit) throw ParameterError("controller.P1", gains.P1, limit_text);
+    // P2 may be negative (a half-period phase shift), but the gain must stay positive all period.
+    if (gains.P1 - std::abs(gains.P2) <= 0.0)
+      throw ParameterError("controller.P2", gains.P2, "smaller in magnitude than P1 (Kp(τ) must stay > 0)");
+  }
+}
+
+const char* to_string(ControllerKind kind) { return kind == ControllerKind::pd ? "pd" : "tvs"; }
+
+}  // namespace whirl

@@ -1,0 +1,57 @@
+// The rotor model as a hybrid system for the integrators: a smooth right-hand side per branch, and the
+// guard functions whose zeros are the branch switches (contact onset/release, coil clip points) and the
+// terminal event (rotor on the pole face). A branch is a bit mask: bit j set ⇔ guard j > 0.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "model/forces.hpp"
+#include "model/params.hpp"
+#include "model/rhs.hpp"
+#include "model/state.hpp"
+
+namespace whirl {
+
+// |x| or |y| at which the rotor is taken to have struck the stator (DESIGN §1).
+inline constexpr double pole_face_limit = 0.98;
+
+class RotorSystem {
+ public:
+  static constexpr int dim = 4;
+  using Vector = State;
+  using Mode = std::uint32_t;
+
+  // Guard layout: 0 contact (ε), 1–8 coil k low (a_k) and high (i_max − a_k), 9–12 pole faces.
+  static constexpr int guard_count = 13;
+  static constexpr int contact_guard = 0;
+  static constexpr int first_pole_guard = 9;
+  using Guards = std::array<double, guard_count>;
+
+  RotorSystem(const RotorParams& rotor, const ControllerGains& gains, double Omega)
+      : rotor_(rotor), gains_(gains), Omega_(Omega) {}
+
+  const RotorParams& rotor() const { return rotor_; }
+  const ControllerGains& gains() const { return gains_; }
+  double Omega() const { return Omega_; }
+
+  Vector derivative(double tau, const Vector& s, Mode mode) const {
+    return whirl::derivative(rotor_, gains_, Omega_, tau, s, force_mode(mode));
+  }
+  Eigen::Matrix4d jacobian(double tau, const Vector& s, Mode mode) const {
+    return whirl::jacobian(rotor_, gains_, Omega_, tau, s, force_mode(mode));
+  }
+
+  void guards(double tau, const Vector& s, Guards& g) const;
+  Mode mode_at(double tau, const Vector& s) const;
+  static bool is_terminal(int guard) { return guard >= first_pole_guard; }
+  static bool in_contact(Mode mode) { return (mode >> contact_guard) & 1u; }
+  ForceMode force_mode(Mode mode) const;
+
+ private:
+  RotorParams rotor_;
+  ControllerGains gains_;
+  double Omega_;
+};
+
+}  // namespace whirl

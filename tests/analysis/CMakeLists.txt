@@ -1,0 +1,3 @@
+whirl_test(analysis_tests
+  SOURCES spectrum_test.cpp mathieu_test.cpp
+  LIBS whirl::core)

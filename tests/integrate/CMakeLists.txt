@@ -1,0 +1,3 @@
+whirl_test(integrate_tests
+  SOURCES dopri5_test.cpp hybrid_integrator_test.cpp stroboscope_test.cpp flow_test.cpp
+  LIBS whirl_integrate)

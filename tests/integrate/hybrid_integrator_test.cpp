@@ -1,0 +1,114 @@
+#include "integrate/hybrid_integrator.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "integrate/dopri5.hpp"
+#include "integrate/rk4.hpp"
+#include "model/rotor_system.hpp"
+
+namespace whirl {
+namespace {
+
+// Records, for every accepted step, its end time, its branch and the penetration at its end.
+struct StepLog {
+  const RotorParams& rotor;
+  std::vector<double> t1, epsilon;
+  std::vector<RotorSystem::Mode> mode;
+  template <class Stepper>
+  void on_step(const Stepper& stepper, double, double t_end, RotorSystem::Mode m) {
+    t1.push_back(t_end);
+    mode.push_back(m);
+    epsilon.push_back(penetration(rotor, stepper.dense(1.0)));
+  }
+};
+
+// Counts steps whose branch disagrees with the sign of ε at the step's midpoint.
+struct MidpointCheck {
+  const RotorParams& rotor;
+  int mismatches = 0, steps = 0;
+  template <class Stepper>
+  void on_step(const Stepper& stepper, double, double, RotorSystem::Mode m) {
+    ++steps;
+    if ((penetration(rotor, stepper.dense(0.5)) > 0) != RotorSystem::in_contact(m)) ++mismatches;
+  }
+};
+
+// PD with the paper's parameters at Ω = 0.475, on its period-5 attractor (a golden section point):
+// intermittent contact with the auxiliary bearing.
+template <class Stepper>
+void expect_events_on_the_surface(const SolverSettings& settings) {
+  RotorParams rotor;
+  ControllerGains pd;
+  const double Omega = 0.475, period = 2 * std::numbers::pi / Omega;
+  const RotorSystem system(rotor, pd, Omega);
+  const State on_attractor(0.435967550, -0.187428016, 0.181810204, 0.304242349);
+  HybridIntegrator<RotorSystem, Stepper> integrator(system, 0.0, on_attractor, settings, period);
+  StepLog log{rotor, {}, {}, {}};
+  ASSERT_EQ(integrator.advance_to(40 * period, log), Outcome::running);
+  int switches = 0;
+  for (size_t i = 0; i + 1 < log.mode.size(); ++i) {
+    const bool before = RotorSystem::in_contact(log.mode[i]);
+    const bool after = RotorSystem::in_contact(log.mode[i + 1]);
+    if (before == after) continue;
+    ++switches;
+    // The step before a switch ends on ε = 0: |ε| ≤ |ε'| · 1e-12 with |ε'| < 1.
+    EXPECT_LT(std::abs(log.epsilon[i]), 1e-12) << "switch at τ = " << log.t1[i];
+  }
+  EXPECT_GT(switches, 4);
+  EXPECT_EQ(switches, integrator.stats().events);
+  EXPECT_DOUBLE_EQ(integrator.t(), 40 * period);  // the requested time is hit exactly
+}
+
+TEST(HybridIntegrator, LocatesContactOnsetAndReleaseAdaptive) {
+  expect_events_on_the_surface<Dopri5<RotorSystem>>(SolverSettings{});
+}
+
+TEST(HybridIntegrator, LocatesContactOnsetAndReleaseFixedStep) {
+  SolverSettings settings;
+  settings.method = Method::rk4;
+  expect_events_on_the_surface<Rk4<RotorSystem>>(settings);
+}
+
+TEST(HybridIntegrator, StepsOnTheBranchItStartedOn) {
+  // Within a step the contact branch never changes: every step's branch matches the sign of ε at its
+  // midpoint (up to the located surface).
+  RotorParams rotor;
+  ControllerGains pd;
+  const double Omega = 0.45, period = 2 * std::numbers::pi / Omega;
+  const RotorSystem system(rotor, pd, Omega);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(), SolverSettings{},
+                                                                 period);
+  MidpointCheck check{rotor};
+  integrator.advance_to(30 * period, check);
+  EXPECT_GT(check.steps, 100);
+  EXPECT_EQ(check.mismatches, 0);
+}
+
+TEST(HybridIntegrator, ClassifiesStrikesAndNonFiniteStarts) {
+  RotorParams rotor;
+  ControllerGains pd;
+  const RotorSystem system(rotor, pd, 0.5);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> on_face(system, 0.0, State(0.99, 0, 0, 0),
+                                                              SolverSettings{}, 12.0);
+  EXPECT_EQ(on_face.outcome(), Outcome::struck_stator);
+  EXPECT_EQ(on_face.end_tau(), 0.0);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> nan_start(system, 0.0, State(NAN, 0, 0, 0),
+                                                                SolverSettings{}, 12.0);
+  EXPECT_EQ(nan_start.outcome(), Outcome::diverged);
+  EXPECT_EQ(nan_start.advance_to(10.0), Outcome::diverged);
+  // Thrown outward fast: the pole-face guard ends the run on |x| = 0.98, no NaN ever appears.
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> thrown(system, 0.0, State(0.0, 0.0, 3.0, 0.0),
+                                                             SolverSettings{}, 12.0);
+  EXPECT_EQ(thrown.advance_to(50.0), Outcome::struck_stator);
+  EXPECT_NEAR(thrown.y()[0], pole_face_limit, 1e-12);
+  EXPECT_TRUE(thrown.y().allFinite());
+  EXPECT_GT(thrown.end_tau(), 0.0);
+  EXPECT_LT(thrown.end_tau(), 50.0);
+}
+
+}  // namespace
+}  // namespace whirl
