@@ -1,4 +1,9 @@
 add_library(whirl_analysis STATIC
+  shooting.cpp
+  lyapunov.cpp
+  classify.cpp
+  sweep.cpp
+  onset.cpp
   spectrum.cpp
   mathieu.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

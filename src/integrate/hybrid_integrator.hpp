@@ -57,6 +57,7 @@ class HybridIntegrator {
       }
     stepper_.begin(system_, t_, y_, mode_);
     ++stats_.rhs_evaluations;
+    system_.guards(t_, y_, guards_start_);
   }
 
   double t() const { return t_; }
@@ -99,6 +100,8 @@ class HybridIntegrator {
       stepper_.accept();
       y_ = stepper_.y1();
       t_ = t_stop;
+      if (guard >= 0) system_.guards(t_, y_, guards_start_);  // the step was redone: its end moved
+      else guards_start_ = guards_end_;
       if (Stepper::adaptive && guard < 0 && !lands_on_end)
         h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -0.2) : 5.0));
       if (guard >= 0) {
@@ -157,30 +160,37 @@ class HybridIntegrator {
   }
 
   // Earliest guard crossing inside the last attempted step, found on the dense output. Returns θ and the
-  // guard index (or guard = −1 when the step crosses nothing).
+  // guard index (or guard = −1 when the step crosses nothing). The end of the step is checked first; the
+  // inside only when the system says the step came within reach of a surface (a graze).
   double first_crossing(int& guard) {
     guard = -1;
-    // Interior samples catch a contact that starts and ends within one step (a graze).
-    static constexpr std::array<double, 4> samples{0.25, 0.5, 0.75, 1.0};
-    Guards g;
-    double theta_prev = 0.0;
-    for (double theta : samples) {
-      const double tau = t_ + theta * stepper_.h();
-      system_.guards(tau, theta == 1.0 ? stepper_.y1() : stepper_.dense(theta), g);
-      double best = 2.0;
-      for (int j = 0; j < System::guard_count; ++j) {
-        if (!settings_.locate_events && !System::is_terminal(j)) continue;
-        if (!crossed(j, g[j])) continue;
-        const double root = find_root(j, theta_prev, theta);
-        if (root < best) {
-          best = root;
-          guard = j;
-        }
+    system_.guards(t_ + stepper_.h(), stepper_.y1(), guards_end_);
+    if (!crossing_in(0.0, 1.0, guards_end_, guard, root_) &&
+        System::may_graze(guards_start_, guards_end_, y_, stepper_.y1(), stepper_.h())) {
+      Guards g;
+      double theta_prev = 0.0;
+      for (double theta : {0.25, 0.5, 0.75}) {
+        system_.guards(t_ + theta * stepper_.h(), stepper_.dense(theta), g);
+        if (crossing_in(theta_prev, theta, g, guard, root_)) break;
+        theta_prev = theta;
       }
-      if (guard >= 0) return best;
-      theta_prev = theta;
     }
-    return 1.0;
+    return guard >= 0 ? root_ : 1.0;
+  }
+
+  // The earliest root in (a, b] among the guards whose value g at θ = b is across their surface.
+  bool crossing_in(double a, double b, const Guards& g, int& guard, double& root) const {
+    root = 2.0;
+    for (int j = 0; j < System::guard_count; ++j) {
+      if (!settings_.locate_events && !System::is_terminal(j)) continue;
+      if (!crossed(j, g[j])) continue;
+      const double r = find_root(j, a, b);
+      if (r < root) {
+        root = r;
+        guard = j;
+      }
+    }
+    return guard >= 0;
   }
 
   double guard_at(int j, double theta) const {
@@ -249,6 +259,8 @@ class HybridIntegrator {
   Outcome outcome_ = Outcome::running;
   double end_tau_ = std::numeric_limits<double>::quiet_NaN();
   IntegrationStats stats_;
+  Guards guards_start_{}, guards_end_{};  // at the current point and at the end of the attempted step
+  double root_ = 1.0;
 };
 
 }  // namespace whirl

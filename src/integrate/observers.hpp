@@ -48,7 +48,7 @@ class ContactStatistics {
     if (RotorSystem::in_contact(mode)) in_contact_ += t1 - t0;
     for (double theta : {0.25, 0.5, 0.75, 1.0}) {
       const auto y = stepper.dense(theta);
-      max_radius_ = std::max(max_radius_, std::hypot(y[0], y[1]));
+      max_radius_ = std::max(max_radius_, std::sqrt(y[0] * y[0] + y[1] * y[1]));
     }
   }
   double contact_fraction() const { return total_ > 0.0 ? in_contact_ / total_ : 0.0; }

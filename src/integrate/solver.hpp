@@ -10,8 +10,8 @@ enum class Method { dopri5, rk4 };
 
 struct SolverSettings {
   Method method = Method::dopri5;  // adaptive Dormand–Prince 5(4), or the fixed-step RK4 baseline
-  double rtol = 1e-10;             // adaptive: relative tolerance per step
-  double atol = 1e-12;             // adaptive: absolute tolerance per step
+  double rtol = 1e-9;              // adaptive: relative tolerance per step (section points to ~1e-8)
+  double atol = 1e-11;             // adaptive: absolute tolerance per step
   int steps_per_period = 800;      // fixed step: 2π/(Ω N); adaptive: the first trial step
   double max_step_periods = 0.25;  // adaptive: no step longer than this many forcing periods
   bool locate_events = true;       // off only to show what is lost (convergence test, benchmarks)

@@ -38,6 +38,9 @@ class VariationalSystem {
   void guards(double tau, const Vector& y, Guards& g) const { rotor_.guards(tau, y.head<4>(), g); }
   Mode mode_at(double tau, const Vector& y) const { return rotor_.mode_at(tau, y.head<4>()); }
   static bool is_terminal(int guard) { return RotorSystem::is_terminal(guard); }
+  static bool may_graze(const Guards& g0, const Guards& g1, const Vector& y0, const Vector& y1, double h) {
+    return RotorSystem::may_graze(g0, g1, y0.head<4>(), y1.head<4>(), h);
+  }
 
  private:
   const RotorSystem& rotor_;

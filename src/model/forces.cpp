@@ -33,12 +33,15 @@ double magnet(double current, double gap) {
 
 double proportional_gain(const ControllerGains& gains, double Omega, double tau) {
   if (gains.kind == ControllerKind::pd) return gains.p;
-  return gains.P1 + gains.P2 * std::cos(Omega * tau);
+  return proportional_gain_at(gains, std::cos(Omega * tau));
+}
+
+ControlCurrents control_currents(const ControllerGains& gains, double Kp, const State& s) {
+  return {Kp, -(Kp * s[0] + gains.d * s[2]), -(Kp * s[1] + gains.d * s[3])};
 }
 
 ControlCurrents control_currents(const ControllerGains& gains, double Omega, double tau, const State& s) {
-  const double Kp = proportional_gain(gains, Omega, tau);
-  return {Kp, -(Kp * s[0] + gains.d * s[2]), -(Kp * s[1] + gains.d * s[3])};
+  return control_currents(gains, proportional_gain(gains, Omega, tau), s);
 }
 
 std::array<double, 4> coil_currents(const ControlCurrents& c) {
@@ -103,7 +106,7 @@ Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, cons
 Vec2 contact_force(const RotorParams& rotor, const State& s, bool engaged) {
   if (!engaged) return Vec2::Zero();
   const double x = s[0], y = s[1];
-  const double r = std::hypot(x, y);
+  const double r = std::sqrt(x * x + y * y);
   // Kc ε / r (−x + μy, −y − μx): −Fn r̂ − Ft t̂ with r̂ = (x, y)/r, t̂ = (−y, x)/r.
   const double scale = rotor.Kc * (r - rotor.clearance) / r;
   return {scale * (-x + rotor.mu * y), scale * (-y - rotor.mu * x)};
@@ -116,7 +119,7 @@ Vec2 contact_force(const RotorParams& rotor, const State& s) {
 Eigen::Matrix2d contact_force_jacobian(const RotorParams& rotor, const State& s, bool engaged) {
   if (!engaged) return Eigen::Matrix2d::Zero();
   const double x = s[0], y = s[1];
-  const double r = std::hypot(x, y);
+  const double r = std::sqrt(x * x + y * y);
   const double f = rotor.Kc * (1.0 - rotor.clearance / r);
   const double df = rotor.Kc * rotor.clearance / (r * r * r);  // d f / d x = df·x
   const double mu = rotor.mu;

@@ -23,8 +23,11 @@ struct ForceMode {
   std::array<CoilClip, 4> coil{CoilClip::none, CoilClip::none, CoilClip::none, CoilClip::none};
 };
 
-// Kp(τ): p for PD, P1 + P2 cos Ωτ for TVS.
+// Kp(τ): p for PD, P1 + P2 cos Ωτ for TVS; the second form takes cos Ωτ when the caller has it.
 double proportional_gain(const ControllerGains& gains, double Omega, double tau);
+inline double proportional_gain_at(const ControllerGains& gains, double cos_phase) {
+  return gains.kind == ControllerKind::pd ? gains.p : gains.P1 + gains.P2 * cos_phase;
+}
 
 struct ControlCurrents {
   double Kp;   // proportional gain at this τ
@@ -32,6 +35,7 @@ struct ControlCurrents {
   double i_y;  // −(Kp y + d y')
 };
 ControlCurrents control_currents(const ControllerGains& gains, double Omega, double tau, const State& s);
+ControlCurrents control_currents(const ControllerGains& gains, double Kp, const State& s);
 
 // The four coil currents 1 − i_x, 1 + i_x, 1 − i_y, 1 + i_y before any clipping.
 std::array<double, 4> coil_currents(const ControlCurrents& currents);

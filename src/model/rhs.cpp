@@ -6,16 +6,18 @@ namespace whirl {
 
 State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau,
                  const State& s, const ForceMode& mode) {
-  const ControlCurrents currents = control_currents(gains, Omega, tau, s);
+  // One phase for the imbalance and the TVS gain: cos and sin of the same argument fuse into one sincos.
+  const double phase = Omega * tau;
+  const double cos_phase = std::cos(phase), sin_phase = std::sin(phase);
+  const ControlCurrents currents = control_currents(gains, proportional_gain_at(gains, cos_phase), s);
   const Vec2 magnet = magnet_force(rotor, currents, s, mode);
   const Vec2 contact = contact_force(rotor, s, mode.contact);
   const double imbalance = rotor.U * Omega * Omega;
-  const double phase = Omega * tau;
   State ds;
   ds[0] = s[2];
   ds[1] = s[3];
-  ds[2] = magnet[0] + contact[0] + imbalance * std::cos(phase);
-  ds[3] = magnet[1] + contact[1] + imbalance * std::sin(phase) - rotor.W;
+  ds[2] = magnet[0] + contact[0] + imbalance * cos_phase;
+  ds[3] = magnet[1] + contact[1] + imbalance * sin_phase - rotor.W;
   return ds;
 }
 

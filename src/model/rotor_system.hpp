@@ -3,7 +3,9 @@
 // terminal event (rotor on the pole face). A branch is a bit mask: bit j set ⇔ guard j > 0.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "model/forces.hpp"
@@ -45,6 +47,12 @@ class RotorSystem {
   void guards(double tau, const Vector& s, Guards& g) const;
   Mode mode_at(double tau, const Vector& s) const;
   static bool is_terminal(int guard) { return guard >= first_pole_guard; }
+  // A step that starts and ends out of contact (or in it) may still have crossed ε = 0 twice (a graze)
+  // if it ends within reach of the surface: then the integrator samples inside the step.
+  static bool may_graze(const Guards& g0, const Guards& g1, const Vector& y0, const Vector& y1, double h) {
+    const double reach = std::abs(h) * (std::sqrt(y0[2] * y0[2] + y0[3] * y0[3]) + std::sqrt(y1[2] * y1[2] + y1[3] * y1[3]));
+    return std::min(std::abs(g0[contact_guard]), std::abs(g1[contact_guard])) < reach;
+  }
   static bool in_contact(Mode mode) { return (mode >> contact_guard) & 1u; }
   ForceMode force_mode(Mode mode) const;
 

@@ -1,3 +1,9 @@
 whirl_test(analysis_tests
-  SOURCES spectrum_test.cpp mathieu_test.cpp
+  SOURCES
+    classify_test.cpp
+    lyapunov_test.cpp
+    sweep_test.cpp
+    onset_test.cpp
+    spectrum_test.cpp
+    mathieu_test.cpp
   LIBS whirl::core)

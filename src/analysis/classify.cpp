@@ -1,0 +1,148 @@
+#include "analysis/classify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace whirl {
+
+std::string ResponseClass::label() const {
+  switch (kind) {
+    case ResponseKind::periodic: return "period-" + std::to_string(period);
+    case ResponseKind::quasi_periodic: return "quasi-periodic";
+    case ResponseKind::chaotic: return "chaotic";
+    case ResponseKind::struck_stator: return "struck-stator";
+    case ResponseKind::diverged: return "diverged";
+  }
+  return "?";
+}
+
+ResponseClass parse_response_class(const std::string& label) {
+  if (label == "synchronous") return {ResponseKind::periodic, 1};
+  if (label == "quasi-periodic") return {ResponseKind::quasi_periodic, 0};
+  if (label == "chaotic") return {ResponseKind::chaotic, 0};
+  if (label == "struck-stator") return {ResponseKind::struck_stator, 0};
+  if (label == "diverged") return {ResponseKind::diverged, 0};
+  if (label.rfind("period-", 0) == 0) {
+    std::size_t used = 0;
+    const int n = std::stoi(label.substr(7), &used);
+    if (n >= 1 && used == label.size() - 7) return {ResponseKind::periodic, n};
+  }
+  throw std::invalid_argument("unknown response class '" + label + "'");
+}
+
+int candidate_period(const std::vector<State>& points, double tol, int max_period) {
+  const int size = static_cast<int>(points.size());
+  for (int n = 1; n <= max_period && 2 * n <= size; ++n) {
+    bool repeats = true;
+    for (int k = 0; k + n < size && repeats; ++k)
+      repeats = (points[k + n] - points[k]).cwiseAbs().maxCoeff() < tol;
+    if (repeats) return n;
+  }
+  return 0;
+}
+
+namespace {
+
+double orbit_size(const std::vector<State>& points) {
+  double size = 0.0;
+  for (const State& p : points) size = std::max(size, p.head<2>().norm());
+  return std::max(size, 1e-3);
+}
+
+// Distance from a point to the nearest point of an orbit.
+double distance_to(const std::vector<State>& orbit, const State& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const State& q : orbit) best = std::min(best, (p - q).cwiseAbs().maxCoeff());
+  return best;
+}
+
+// The recorded points converge on the orbit: already on it, or their distance shrinks from the first half
+// to the second half of the record.
+bool approaches(const std::vector<State>& points, const std::vector<State>& orbit, double ratio) {
+  const std::size_t half = points.size() / 2;
+  double early = 0.0, late = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    double& worst = k < half ? early : late;
+    worst = std::max(worst, distance_to(orbit, points[k]));
+  }
+  if (late < 1e-7) return true;
+  return half > 0 && late < ratio * early;
+}
+
+std::string describe_multiplier(const PeriodicOrbit& orbit) {
+  std::ostringstream out;
+  out.precision(6);
+  const auto& m = orbit.multipliers.front();
+  out << "|multiplier| " << orbit.max_multiplier << " (" << m.real() << (m.imag() < 0 ? " - " : " + ")
+      << std::abs(m.imag()) << "i)";
+  return out.str();
+}
+
+}  // namespace
+
+Classification classify(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
+                        const ClassifySettings& settings) {
+  Classification result;
+  if (run.outcome == Outcome::struck_stator || run.outcome == Outcome::diverged) {
+    result.response = {run.outcome == Outcome::struck_stator ? ResponseKind::struck_stator : ResponseKind::diverged, 0};
+    std::ostringstream out;
+    out << (run.outcome == Outcome::struck_stator ? "reached |x| or |y| = 0.98" : "state became non-finite")
+        << " at τ = " << run.end_tau;
+    result.evidence = out.str();
+    return result;
+  }
+  const std::vector<State>& points = run.section;
+  if (points.empty()) throw std::invalid_argument("classify: a running orbit needs section points");
+  const double scale = orbit_size(points);
+  result.candidate_period = candidate_period(points, settings.candidate_tol * scale, settings.max_period);
+
+  // Period 1 is always tried first, from the mean of the last two points: when the multipliers are near
+  // −1 the transient flips sign every period and the mean sits much closer to the fixed point (DESIGN §2).
+  // Then the strict candidate, then a loose one (an orbit whose transient has not yet died out).
+  std::vector<int> trials{1};
+  const int loose = candidate_period(points, settings.loose_candidate_tol * scale, settings.max_period);
+  for (int n : {result.candidate_period, loose, run.settled_period})
+    if (n > 1 && std::find(trials.begin(), trials.end(), n) == trials.end()) trials.push_back(n);
+  const double tau_last = run.section_tau.back();
+  for (int n : trials) {
+    State guess = points.back();
+    if (n == 1 && points.size() >= 2) guess = 0.5 * (points.back() + points[points.size() - 2]);
+    PeriodicOrbit orbit = shoot_periodic_orbit(system, tau_last, guess, n, solver, settings.shooting);
+    result.stats += orbit.stats;
+    if (orbit.converged && orbit.minimal_period < n) {
+      // The n-fold orbit is really shorter: shoot its own period for its own multipliers.
+      orbit = shoot_periodic_orbit(system, tau_last, orbit.points[0], orbit.minimal_period, solver, settings.shooting);
+      result.stats += orbit.stats;
+    }
+    if (orbit.stable() && approaches(points, orbit.points, settings.approach_ratio)) {
+      result.response = {ResponseKind::periodic, orbit.minimal_period};
+      result.evidence = "Newton-refined period-" + std::to_string(orbit.minimal_period) + " orbit (residual " +
+                        std::to_string(orbit.residual) + "), stable: " + describe_multiplier(orbit);
+      if (result.candidate_period != orbit.minimal_period)
+        result.evidence += "; the section points alone suggested " +
+                           (result.candidate_period ? "period-" + std::to_string(result.candidate_period)
+                                                    : std::string("no period"));
+      result.orbit = std::move(orbit);
+      return result;
+    }
+    if (n == trials.back()) result.orbit = std::move(orbit);  // kept for its multipliers if unstable
+  }
+
+  // No attracting periodic orbit: the largest Lyapunov exponent decides.
+  const LyapunovEstimate lyapunov = largest_lyapunov(system, tau_last, points.back(), solver, settings.lyapunov);
+  result.stats += lyapunov.stats;
+  result.lyapunov = lyapunov.per_tau;
+  const bool chaotic = lyapunov.per_period > settings.chaos_threshold;
+  result.response = {chaotic ? ResponseKind::chaotic : ResponseKind::quasi_periodic, 0};
+  std::ostringstream out;
+  out.precision(4);
+  out << "no stable period-n orbit (n ≤ " << settings.max_period << ") near the section points; largest "
+      << "Lyapunov exponent " << lyapunov.per_period << " per period over " << lyapunov.periods << " periods"
+      << (chaotic ? " > " : " ≤ ") << settings.chaos_threshold;
+  result.evidence = out.str();
+  return result;
+}
+
+}  // namespace whirl

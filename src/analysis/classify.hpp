@@ -1,0 +1,54 @@
+// What kind of response a settled run is (DESIGN §2): period-n confirmed by Newton shooting, quasi-periodic
+// or chaotic decided by the largest Lyapunov exponent, or the core's struck-stator / diverged outcomes.
+#pragma once
+
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "analysis/lyapunov.hpp"
+#include "analysis/shooting.hpp"
+#include "integrate/stroboscope.hpp"
+
+namespace whirl {
+
+enum class ResponseKind { periodic, quasi_periodic, chaotic, struck_stator, diverged };
+
+struct ResponseClass {
+  ResponseKind kind = ResponseKind::periodic;
+  int period = 0;  // n for period-n, else 0
+  std::string label() const;  // "period-3", "quasi-periodic", "chaotic", "struck-stator", "diverged"
+  bool synchronous() const { return kind == ResponseKind::periodic && period == 1; }
+  bool operator==(const ResponseClass&) const = default;
+};
+
+// Parse a label back ("synchronous" is period-1); throws std::invalid_argument for anything else.
+ResponseClass parse_response_class(const std::string& label);
+
+struct ClassifySettings {
+  double candidate_tol = 1e-4;   // a period-n candidate: |P_{k+n} − P_k|∞ < candidate_tol · (orbit size)
+  double loose_candidate_tol = 1e-2;  // a second, looser guess for orbits still settling
+  int max_period = 16;
+  double approach_ratio = 0.999; // a stable orbit is the attractor if the points' distance to it shrinks
+  double chaos_threshold = 0.01; // largest exponent per forcing period above which motion is chaotic
+  ShootingSettings shooting;
+  LyapunovSettings lyapunov;
+};
+
+struct Classification {                           // filled by analysis/classify.cpp
+  ResponseClass response;
+  int candidate_period = 0;                       // what the section points alone suggested (0: none)
+  PeriodicOrbit orbit;                            // the confirmed orbit (converged only for period-n)
+  double lyapunov = std::numeric_limits<double>::quiet_NaN();  // per unit τ; NaN when not computed
+  std::string evidence;                           // one sentence: why this class
+  IntegrationStats stats;                         // the cost of shooting and Lyapunov runs
+};
+
+// Smallest n ≤ max_period with |P_{k+n} − P_k|∞ < tol for all k, or 0 (the plain clustering test).
+int candidate_period(const std::vector<State>& points, double tol, int max_period = 16);
+
+Classification classify(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
+                        const ClassifySettings& settings = {});
+
+}  // namespace whirl

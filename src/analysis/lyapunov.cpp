@@ -1,0 +1,25 @@
+#include "analysis/lyapunov.hpp"
+
+#include <cmath>
+
+#include "integrate/flow.hpp"
+
+namespace whirl {
+
+LyapunovEstimate largest_lyapunov(const RotorSystem& system, double tau0, const State& start,
+                                  const SolverSettings& solver, const LyapunovSettings& settings) {
+  const double period = forcing_period(system.Omega());
+  IntegrationStats stats;
+  auto advance = [&](int k, const State& from, State& to) {
+    const FlowResult step = flow(system, tau0 + k * period, from, period, solver, false);
+    stats += step.stats;
+    to = step.end;
+    return step.outcome == Outcome::running;
+  };
+  // A fixed, generic direction: deterministic, with a component along every state coordinate.
+  LyapunovEstimate estimate = benettin(advance, start, State(0.5, -0.3, 0.7, 0.4), period, settings);
+  estimate.stats = stats;
+  return estimate;
+}
+
+}  // namespace whirl

@@ -1,0 +1,62 @@
+#include "analysis/onset.hpp"
+
+namespace whirl {
+
+Onset onset_on_grid(const ChainResult& chain) {
+  Onset onset;
+  const auto& speeds = chain.speeds;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    if (speeds[i].classification.response.synchronous()) continue;
+    onset.found = true;
+    onset.first_grid = speeds[i].Omega;
+    onset.refined = speeds[i].Omega;
+    onset.last_synchronous = i > 0 ? speeds[i - 1].Omega : speeds[i].Omega;
+    onset.after = speeds[i].classification.response;
+    return onset;
+  }
+  if (!speeds.empty()) onset.last_synchronous = speeds.back().Omega;
+  return onset;
+}
+
+double bisect_onset(double synchronous_omega, double unsynchronous_omega, double tol,
+                    const std::function<bool(double)>& synchronous, int* steps) {
+  double lo = synchronous_omega, hi = unsynchronous_omega;
+  int count = 0;
+  while (hi - lo > tol) {
+    const double mid = 0.5 * (lo + hi);
+    (synchronous(mid) ? lo : hi) = mid;
+    ++count;
+  }
+  if (steps) *steps = count;
+  return hi;
+}
+
+Onset find_onset(const RotorParams& rotor, const ChainResult& chain, const SweepSettings& settings, double tol) {
+  Onset onset = onset_on_grid(chain);
+  if (!onset.found || onset.first_grid == onset.last_synchronous) return onset;
+  const auto& speeds = chain.speeds;
+  std::size_t upper = 0;
+  while (speeds[upper].Omega != onset.first_grid) ++upper;
+  const SpeedResult& from = chain.spec.direction == Direction::up ? speeds[upper - 1] : speeds[upper];
+  const State start = settings.start == ChainStart::continuation ? from.final_state : settings.simulation.initial_state;
+  auto synchronous = [&](double Omega) {
+    return analyse_speed(rotor, chain.spec.gains, Omega, start, settings).classification.response.synchronous();
+  };
+  onset.refined = bisect_onset(onset.last_synchronous, onset.first_grid, tol, synchronous, &onset.bisection_steps);
+  return onset;
+}
+
+std::vector<RegimeInterval> regime_intervals(const ChainResult& chain) {
+  std::vector<RegimeInterval> intervals;
+  for (const SpeedResult& s : chain.speeds) {
+    const ResponseClass& response = s.classification.response;
+    if (!intervals.empty() && intervals.back().response == response) {
+      intervals.back().to = s.Omega;
+      continue;
+    }
+    intervals.push_back({s.Omega, s.Omega, response});
+  }
+  return intervals;
+}
+
+}  // namespace whirl

@@ -1,0 +1,70 @@
+// Bifurcation sweeps over the speed ratio Ω (DESIGN §2, §7): a pure function from a list of continuation
+// chains (controller × direction × speeds) to their results. A chain is sequential along Ω — each speed
+// starts from the previous attractor — so chains, not speeds, are what run in parallel; the results
+// therefore do not depend on the thread count.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/classify.hpp"
+#include "integrate/stroboscope.hpp"
+#include "model/params.hpp"
+
+namespace whirl {
+
+enum class Direction { up, down };
+const char* to_string(Direction d);
+
+// Where each speed of a chain starts: from the previous speed's attractor (restarting from the initial
+// state after a strike, DESIGN §1), or from the initial state at every speed.
+enum class ChainStart { continuation, initial_state };
+
+struct ChainSpec {
+  std::string controller;       // the study's controller name
+  ControllerGains gains;
+  Direction direction = Direction::up;
+  std::vector<double> omegas;   // ascending; a down chain walks them from the top
+};
+
+struct SweepSettings {
+  SimulationSettings simulation;  // initial state, transient cap, settle test, section points, solver
+  ClassifySettings classify;
+  ChainStart start = ChainStart::continuation;
+  bool keep_series = false;       // keep each speed's time series (memory: only for small sweeps)
+};
+
+struct SpeedResult {                 // filled by analysis/sweep.cpp, one per speed
+  double Omega = 0.0;
+  Classification classification;     // class, Newton orbit and multipliers, Lyapunov exponent, evidence
+  std::vector<State> section;        // recorded section points (empty when the rotor struck the stator)
+  std::vector<double> series_tau;    // time series, if SweepSettings::keep_series
+  std::vector<State> series;
+  double max_radius = 0.0;
+  double contact_fraction = 0.0;
+  int transient_periods = 0;
+  bool settled = false;
+  double end_tau = 0.0;              // τ of a strike or divergence (NaN otherwise)
+  State final_state = State::Zero(); // where the next speed of a continuation starts
+  IntegrationStats stats;            // integration + classification cost
+};
+
+// One speed: run from `initial`, classify, and report.
+SpeedResult analyse_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                          const State& initial, const SweepSettings& settings);
+
+struct ChainResult {                  // filled by analysis/sweep.cpp
+  ChainSpec spec;
+  std::vector<SpeedResult> speeds;    // in ascending Ω whatever the direction
+  double seconds = 0.0;               // wall time of this chain
+};
+
+// (speeds done, speeds total); called from worker threads, serialised by the sweep.
+using SweepProgress = std::function<void(int done, int total)>;
+
+std::vector<ChainResult> run_sweeps(const RotorParams& rotor, const std::vector<ChainSpec>& chains,
+                                    const SweepSettings& settings, int threads,
+                                    const SweepProgress& progress = {});
+
+}  // namespace whirl

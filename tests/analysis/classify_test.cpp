@@ -1,0 +1,102 @@
+#include "analysis/classify.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "analysis/sweep.hpp"
+#include "golden.hpp"
+
+namespace whirl {
+namespace {
+
+SweepSettings paper_settings(int transient_cap) {
+  SweepSettings settings;
+  settings.simulation.transient_periods = transient_cap;
+  settings.simulation.section_points = 128;
+  return settings;
+}
+
+TEST(Classify, GoldenCasesAgreeInClassMultiplierAndSectionPoints) {
+  int checked = 0;
+  for (const golden::Case& c : golden::cases()) {
+    const SpeedResult r = analyse_speed(RotorParams{}, golden::gains(c.controller), c.Omega, State::Zero(),
+                                        paper_settings(1000));
+    const std::string where = c.controller + " Ω = " + std::to_string(c.Omega);
+    EXPECT_EQ(r.classification.response.label(), c.cls) << where << ": " << r.classification.evidence;
+    if (c.cls == "struck-stator") continue;
+    // The reference's multipliers come from a finite-difference monodromy: agree to 1e-5.
+    EXPECT_NEAR(r.classification.orbit.max_multiplier, c.max_multiplier, 1e-5) << where;
+    EXPECT_LT(golden::cyclic_distance(r.classification.orbit.points, golden::points(c.controller, c.Omega)), 1e-6)
+        << where;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
+// DESIGN §2's pitfall: at Ω = 0.42 the period-1 orbit's multipliers are ≈ −0.998 ± 0.006i, so after 1,000
+// periods the transient still flips sign every period and a clustering test reports period-2.
+TEST(Classify, EscapesThePeriodTwoTrapAtOmega042) {
+  const double Omega = 0.42;
+  SimulationSettings simulation;
+  simulation.transient_periods = 1000;
+  simulation.section_points = 128;
+  const OrbitRun run = run_orbit(RotorParams{}, ControllerGains{}, Omega, simulation);
+  ASSERT_FALSE(run.settled) << "the transient must still be unsettled after 1,000 periods";
+  // The trap: a plain clustering classifier at 1e-3 of the orbit size sees period-2.
+  EXPECT_EQ(candidate_period(run.section, 1e-3 * 0.5), 2);
+  // The classifier's Newton shooting finds the stable period-1 orbit instead.
+  const Classification c = classify(RotorSystem(RotorParams{}, ControllerGains{}, Omega), run, simulation.solver);
+  EXPECT_EQ(c.response.label(), "period-1") << c.evidence;
+  ASSERT_FALSE(c.orbit.multipliers.empty());
+  EXPECT_NEAR(c.orbit.multipliers.front().real(), -0.998, 1e-3);
+  EXPECT_NEAR(std::abs(c.orbit.multipliers.front().imag()), 0.006, 1e-3);
+  EXPECT_LT(golden::cyclic_distance(c.orbit.points, golden::points("pd", Omega)), 1e-6);
+}
+
+TEST(Classify, PeriodOneNearTheBifurcationIsNotOverClassified) {
+  // Ω = 0.41 and 0.42 sit on the rub branch just below the Neimark–Sacker point (DESIGN §8).
+  for (double Omega : {0.41, 0.415, 0.42}) {
+    const SpeedResult r = analyse_speed(RotorParams{}, ControllerGains{}, Omega, State::Zero(), paper_settings(600));
+    EXPECT_EQ(r.classification.response.label(), "period-1") << "Ω = " << Omega << ": " << r.classification.evidence;
+  }
+}
+
+TEST(Classify, QuasiPeriodicAboveTheNeimarkSackerPointHasAZeroExponent) {
+  const SpeedResult r = analyse_speed(RotorParams{}, ControllerGains{}, 0.44, State::Zero(), paper_settings(1000));
+  EXPECT_EQ(r.classification.response.label(), "quasi-periodic") << r.classification.evidence;
+  EXPECT_LT(std::abs(r.classification.lyapunov * 2 * M_PI / 0.44), 0.01);
+}
+
+TEST(Classify, StableUnderHalvingTheTolerances) {
+  for (double Omega : {0.42, 0.44, 0.475, 0.55}) {
+    SweepSettings coarse = paper_settings(1000), fine = paper_settings(1000);
+    fine.classify.candidate_tol /= 2;
+    fine.classify.loose_candidate_tol /= 2;
+    fine.simulation.settle_tol /= 2;
+    fine.simulation.solver.rtol /= 2;
+    fine.simulation.solver.atol /= 2;
+    const auto a = analyse_speed(RotorParams{}, ControllerGains{}, Omega, State::Zero(), coarse);
+    const auto b = analyse_speed(RotorParams{}, ControllerGains{}, Omega, State::Zero(), fine);
+    EXPECT_EQ(a.classification.response, b.classification.response) << "Ω = " << Omega;
+  }
+}
+
+TEST(Classify, CandidatePeriodIsTheSmallestRepeat) {
+  std::vector<State> points;
+  for (int k = 0; k < 40; ++k) points.push_back(State(k % 3 == 0 ? 1.0 : 0.2 * (k % 3), 0, 0, 0));
+  EXPECT_EQ(candidate_period(points, 1e-9), 3);
+  points[20][0] += 1e-6;
+  EXPECT_EQ(candidate_period(points, 1e-9), 0);
+  EXPECT_EQ(candidate_period(points, 1e-5), 3);
+}
+
+TEST(ResponseClass, LabelsRoundTrip) {
+  for (const char* label : {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged"})
+    EXPECT_EQ(parse_response_class(label).label(), label);
+  EXPECT_TRUE(parse_response_class("synchronous").synchronous());
+  EXPECT_THROW(parse_response_class("period-x"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace whirl
