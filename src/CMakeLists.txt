@@ -14,4 +14,5 @@ add_library(whirl_render_stack INTERFACE)
 target_link_libraries(whirl_render_stack INTERFACE whirl_figure whirl_render)
 add_library(whirl::render ALIAS whirl_render_stack)
 
+add_subdirectory(report)
 add_subdirectory(cli)

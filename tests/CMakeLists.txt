@@ -17,6 +17,7 @@ add_subdirectory(integrate)
 add_subdirectory(analysis)
 add_subdirectory(figure)
 add_subdirectory(render)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 if(WHIRL_BUILD_BENCHMARKS)

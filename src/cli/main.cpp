@@ -1,0 +1,52 @@
+// whirl: rotor studies to figures and reports (DESIGN §4). Exit status: 0 done, 2 bad input, 1 failure.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "report/study.hpp"
+
+int main(int argc, char** argv) {
+  using namespace whirl::cli;
+  CLI::App app{"whirl — headless visual reports of rotors in magnetic bearings with auxiliary-bearing contact"};
+  app.set_version_flag("--version", std::string("whirl ") + WHIRL_VERSION);
+  app.require_subcommand(1);
+
+  OrbitOptions orbit;
+  CLI::App* orbit_cmd = app.add_subcommand("orbit", "Simulate one speed: section points, class, multipliers, peaks");
+  orbit_cmd->add_option("study", orbit.study, "Study file (TOML)")->required();
+  orbit_cmd->add_option("--controller", orbit.controller, "Controller of the study (pd, tvs, …)")->required();
+  orbit_cmd->add_option("--omega", orbit.omega, "Speed ratio Ω = ω/ω_n")->required();
+  orbit_cmd->add_option("--format", orbit.format, "json (DESIGN §4 object) or csv (time series)")
+      ->check(CLI::IsMember({"json", "csv"}));
+  orbit_cmd->add_option("--set", orbit.overrides, "Override a study key: KEY=VALUE (TOML value)");
+
+  SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Bifurcation sweep over Ω for one controller");
+  sweep_cmd->add_option("study", sweep.study, "Study file (TOML)")->required();
+  sweep_cmd->add_option("--controller", sweep.controller, "Controller of the study")->required();
+  sweep_cmd->add_option("--omega", sweep.omega, "FROM:TO:COUNT (default: the study's [sweep])");
+  sweep_cmd->add_option("--direction", sweep.direction, "up, down or both (default: the study's)");
+  sweep_cmd->add_option("--format", sweep.format, "csv (omega,direction,class,period,x,y) or json")
+      ->check(CLI::IsMember({"json", "csv"}));
+  sweep_cmd->add_option("--jobs", sweep.jobs, "Worker threads (0: all cores)");
+  sweep_cmd->add_option("--set", sweep.overrides, "Override a study key: KEY=VALUE (TOML value)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
+  }
+  try {
+    if (*orbit_cmd) return run_orbit_command(orbit);
+    if (*sweep_cmd) return run_sweep_command(sweep);
+  } catch (const whirl::StudyError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "whirl: " << e.what() << '\n';
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,34 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "cli/commands.hpp"
+
+namespace whirl::cli {
+
+namespace {
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) != 0), start_(now()) {}
+
+ProgressLine::~ProgressLine() {
+  if (enabled_ && last_print_ >= 0.0) std::fputc('\n', stderr);
+}
+
+void ProgressLine::update(int done, int total) {
+  if (!enabled_) return;
+  const double t = now();
+  if (done < total && t - last_print_ < 0.2) return;  // a few refreshes a second
+  last_print_ = t;
+  const double elapsed = t - start_;
+  const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+  const double eta = rate > 0.0 ? (total - done) / rate : 0.0;
+  std::fprintf(stderr, "\r%s: %d/%d speeds, %.1f/s, ETA %.0f s   ", label_.c_str(), done, total, rate, eta);
+  std::fflush(stderr);
+}
+
+}  // namespace whirl::cli

@@ -1,0 +1,115 @@
+// whirl sweep STUDY.toml --controller NAME [--omega FROM:TO:COUNT] [--direction up|down|both]
+//             [--format csv|json] [--jobs N] [--set KEY=VALUE]...
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "analysis/onset.hpp"
+#include "analysis/sweep.hpp"
+#include "cli/commands.hpp"
+#include "report/results_json.hpp"
+#include "report/run_settings.hpp"
+#include "report/study.hpp"
+
+namespace whirl::cli {
+
+namespace {
+
+// "FROM:TO:COUNT" → count speeds, or an error message naming the option.
+bool parse_omega_range(const std::string& text, SweepSpec& sweep, std::string& error) {
+  std::stringstream in(text);
+  std::string from, to, count;
+  if (!std::getline(in, from, ':') || !std::getline(in, to, ':') || !std::getline(in, count) ) {
+    error = "--omega must be FROM:TO:COUNT (got " + text + ")";
+    return false;
+  }
+  try {
+    std::size_t used_from = 0, used_to = 0, used_count = 0;
+    sweep.from = std::stod(from, &used_from);
+    sweep.to = std::stod(to, &used_to);
+    sweep.count = std::stoi(count, &used_count);
+    if (used_from != from.size() || used_to != to.size() || used_count != count.size()) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    error = "--omega must be FROM:TO:COUNT with numbers (got " + text + ")";
+    return false;
+  }
+  if (!(sweep.from > 0.0 && sweep.to > sweep.from && std::isfinite(sweep.to))) {
+    error = "--omega needs 0 < FROM < TO (got " + text + ")";
+    return false;
+  }
+  if (sweep.count < 2) {
+    error = "--omega COUNT must be ≥ 2 (got " + count + ")";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_sweep_command(const SweepOptions& options) {
+  const Study study = load_study(options.study, options.overrides);
+  const ControllerSpec* controller = study.find_controller(options.controller);
+  if (!controller) {
+    std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
+    return 2;
+  }
+  SweepSpec sweep = study.sweep;
+  std::string error;
+  if (!options.omega.empty() && !parse_omega_range(options.omega, sweep, error)) {
+    std::cerr << error << '\n';
+    return 2;
+  }
+  std::vector<std::string> directions = sweep.directions;
+  if (options.direction == "both") directions = {"up", "down"};
+  else if (options.direction == "up" || options.direction == "down") directions = {options.direction};
+  else if (!options.direction.empty()) {
+    std::cerr << "--direction must be up, down or both (got " << options.direction << ")\n";
+    return 2;
+  }
+  if (options.jobs < 0) {
+    std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
+    return 2;
+  }
+  const int jobs = options.jobs > 0 ? options.jobs : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+
+  const SweepSettings settings = sweep_settings(study, sweep.section_points);
+  const auto chains = chains_for(*controller, directions, sweep.omegas());
+  ProgressLine progress("sweep " + controller->name);
+  const auto results = run_sweeps(study.rotor, chains, settings, jobs, [&](int d, int t) { progress.update(d, t); });
+
+  if (options.format == "csv") {
+    std::cout << "omega,direction,class,period,x,y\n";
+    std::cout.precision(10);
+    for (const ChainResult& chain : results) {
+      for (const SpeedResult& s : chain.speeds) {
+        const ResponseClass& r = s.classification.response;
+        const std::string head = [&] {
+          std::ostringstream out;
+          out.precision(10);
+          out << s.Omega << ',' << to_string(chain.spec.direction) << ',' << r.label() << ','
+              << (r.kind == ResponseKind::periodic ? std::to_string(r.period) : std::string());
+          return out.str();
+        }();
+        if (s.section.empty()) std::cout << head << ",,\n";  // struck the stator: no section points
+        for (const State& p : s.section) std::cout << head << ',' << p[0] << ',' << p[1] << '\n';
+      }
+    }
+    return 0;
+  }
+  nlohmann::json out = {{"controller", controller->name}, {"chains", nlohmann::json::array()}};
+  for (const ChainResult& chain : results) {
+    const Onset onset = find_onset(study.rotor, chain, settings, sweep.onset_tol);
+    nlohmann::json speeds = nlohmann::json::array();
+    for (const SpeedResult& s : chain.speeds) speeds.push_back(speed_json(s));
+    out["chains"].push_back({{"direction", to_string(chain.spec.direction)},
+                             {"onset", onset_json(onset)},
+                             {"intervals", intervals_json(regime_intervals(chain))},
+                             {"seconds", chain.seconds},
+                             {"speeds", speeds}});
+  }
+  std::cout << out.dump(2) << '\n';
+  return 0;
+}
+
+}  // namespace whirl::cli

@@ -1,0 +1,30 @@
+// Analysis results as JSON (DESIGN §4): the `whirl orbit` object and the per-speed rows of a sweep.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/classify.hpp"
+#include "analysis/onset.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/sweep.hpp"
+
+namespace whirl {
+
+nlohmann::json to_json(const State& s);                       // [x, y, x', y']
+nlohmann::json multipliers_json(const PeriodicOrbit& orbit);  // [[re, im], …], largest modulus first
+nlohmann::json stats_json(const IntegrationStats& stats);
+nlohmann::json peaks_json(const std::vector<Peak>& peaks);    // [{frequency, power_db, label}, …]
+
+// The `whirl orbit --format json` object, for one speed with its time series and peaks.
+nlohmann::json orbit_json(const std::string& controller, const SpeedResult& speed, const std::vector<Peak>& peaks);
+
+// One speed of a sweep: class, period, section points, multipliers, exponent, contact metrics.
+nlohmann::json speed_json(const SpeedResult& speed);
+
+nlohmann::json onset_json(const Onset& onset);                       // null when not found
+nlohmann::json intervals_json(const std::vector<RegimeInterval>& intervals);
+
+// A number that may be NaN (not computed): JSON null then.
+nlohmann::json number_or_null(double value);
+
+}  // namespace whirl

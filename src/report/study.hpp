@@ -1,0 +1,130 @@
+// A study: everything a report needs to know, read from a TOML file (reports/*.toml) plus `--set`
+// overrides, validated once (DESIGN §4, STYLE §5) and plain data afterwards. This is the only part of
+// whirl that reads TOML; a bad value is reported as `file:line:column: key must be … (got …)`.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "integrate/stroboscope.hpp"
+#include "model/params.hpp"
+
+namespace whirl {
+
+// Bad user input in a study file or an override. what() is `where: message`, where `where` is
+// `path:line:column` (or just `path`, or `--set KEY=VALUE` for an override).
+class StudyError : public std::runtime_error {
+ public:
+  StudyError(std::string where, std::string key, const std::string& message);
+  const std::string& where() const { return where_; }
+  const std::string& key() const { return key_; }  // the study key at fault ("sweep.count"), or empty
+
+ private:
+  std::string where_;
+  std::string key_;
+};
+
+struct ControllerSpec {
+  std::string name;        // the table name: [controller.NAME], lowercase letters, digits, '-'
+  std::string label;       // display name, default NAME upper-cased
+  ControllerGains gains;   // validated with the study's rotor
+  bool calibrated = true;  // the gains are ours, not the paper's (DESIGN §1, §8)
+};
+
+// After a struck-stator speed a continuation sweep restarts from the initial state (DESIGN §1);
+// from_rest starts every speed from the initial state.
+enum class Restart { continue_from_previous, from_rest };
+
+struct SweepSpec {
+  double from = 0.1;
+  double to = 2.0;
+  int count = 200;
+  std::vector<std::string> directions{"up"};  // "up" and/or "down", distinct, file order
+  int section_points = 256;                   // per sweep speed (default: simulation.section_points)
+  double onset_tol = 1e-4;                    // bisection tolerance on Ω
+
+  // The count speeds from..to, evenly spaced, ascending; the ends are exactly from and to.
+  std::vector<double> omegas() const;
+};
+
+struct DetailSpec {
+  std::vector<double> speeds{0.55};  // distinct, > 0, file order; may be empty
+  int spectrum_periods = 128;        // forcing periods in each spectrum
+};
+
+// Every figure kind a study may ask for ([figures] include), in report order.
+inline constexpr std::array<std::string_view, 11> figure_kinds{"bifurcation-x", "bifurcation-y", "orbit",   "spectrum",
+                                                               "full-spectrum", "poincare",      "cascade", "contact",
+                                                               "mathieu",       "multipliers",   "regimes"};
+
+struct FigureSpec {
+  std::string preset = "screen";  // "screen" | "journal-column" | "journal-page"
+  int dpi = 200;                  // 50 … 1200
+  std::string font = "DejaVu Sans";
+  std::vector<std::string> formats{"png", "svg"};                              // of "png", "svg", "pdf"; distinct
+  std::vector<std::string> include{figure_kinds.begin(), figure_kinds.end()};  // of figure_kinds
+  int cascade_speeds = 60;                                                     // spectra in a cascade
+
+  bool wants(std::string_view kind) const;
+  bool wants_format(std::string_view format) const;
+};
+
+struct StabilitySpec {
+  double mathieu_P2_max = 0.15;  // the Mathieu chart's P2 axis runs 0 … this
+  int mathieu_omega_count = 160;
+  int mathieu_P2_count = 60;
+  bool floquet = true;  // Floquet multipliers of refined orbits
+};
+
+// One regime the paper states, e.g. PD period-2 for 0.42 < Ω < 0.46 (Fig. 3).
+struct PaperInterval {
+  std::string controller;  // a controller name of the study
+  double from = 0.0;
+  double to = 0.0;
+  std::string cls;     // "period-n", "quasi-periodic", "chaotic", "struck-stator"; "synchronous" → "period-1"
+  int period = 0;      // n for "period-n", else 0
+  std::string source;  // where the paper says it ("Fig. 3"), may be empty
+};
+
+struct PaperClaims {
+  std::map<std::string, double> onset;   // controller name → claimed onset speed
+  std::optional<double> delay;           // claimed onset delay (TVS − PD)
+  std::vector<PaperInterval> intervals;  // file order
+};
+
+struct Study {
+  std::filesystem::path path;  // as given to load_study
+  std::string name;            // [report] name, default the file stem: output goes to reports/<name>/
+  std::string title;           // default: name
+  std::string description;
+  std::string text;                    // the study file verbatim
+  std::vector<std::string> overrides;  // the applied `KEY=VALUE` overrides, in order
+
+  RotorParams rotor;
+  std::vector<ControllerSpec> controllers;  // at least one, file order (override-created ones last)
+  SimulationSettings simulation;            // solver: rtol = tolerance, atol = tolerance / 100
+  Restart restart = Restart::continue_from_previous;
+  SweepSpec sweep;
+  DetailSpec detail;
+  FigureSpec figures;
+  StabilitySpec stability;
+  PaperClaims paper;
+  int jobs = 0;  // worker threads, 0 = all cores
+
+  const ControllerSpec* find_controller(std::string_view name) const;  // nullptr when absent
+};
+
+// Read, override, validate. Throws StudyError for any bad input (missing or malformed file, unknown key,
+// wrong type, out-of-range or physically invalid value, bad override). Each override is
+// `dotted.key=VALUE` with VALUE a TOML value (a bare word is taken as a string).
+Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+const char* to_string(Restart restart);
+
+}  // namespace whirl

@@ -1,0 +1,3 @@
+whirl_test(report_tests
+  SOURCES study_test.cpp
+  LIBS whirl_study)

@@ -1,0 +1,415 @@
+#include "report/study.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace whirl {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path reports_dir = fs::path(WHIRL_SOURCE_DIR) / "reports";
+
+// The smallest valid study: one controller, every other key at its default.
+const std::string minimal = R"([controller.pd]
+kind = "pd"
+p = 1.255
+d = 0.045
+)";
+
+// Writes small study files into a fresh temporary folder.
+class StudyFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("whirl-study-test-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& text, const std::string& name = "x.toml") {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  // The message load_study throws for this text, with the file path replaced by "FILE".
+  std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    const fs::path path = write(text);
+    try {
+      load_study(path, overrides);
+    } catch (const StudyError& e) {
+      std::string message = e.what();
+      const std::string p = path.string();
+      if (message.starts_with(p)) message = "FILE" + message.substr(p.size());
+      return message;
+    }
+    return "no error";
+  }
+
+  fs::path dir_;
+};
+
+TEST(StudyFiles, PaperStudyHasTheCalibratedParametersAndTheClaims) {
+  const Study s = load_study(reports_dir / "paper.toml");
+  EXPECT_EQ(s.name, "paper");
+  EXPECT_DOUBLE_EQ(s.rotor.U, 0.2);
+  EXPECT_DOUBLE_EQ(s.rotor.Kc, 0.2);
+  EXPECT_DOUBLE_EQ(s.rotor.mu, 0.3);
+  EXPECT_DOUBLE_EQ(s.rotor.clearance, 0.5);
+  EXPECT_DOUBLE_EQ(s.rotor.alpha, 0.15);
+  EXPECT_DOUBLE_EQ(s.rotor.W, 0.0);
+  EXPECT_FALSE(s.rotor.saturation.enabled);
+
+  ASSERT_EQ(s.controllers.size(), 3u);
+  EXPECT_EQ(s.controllers[0].name, "pd");  // file order, not alphabetical
+  EXPECT_EQ(s.controllers[1].name, "tvs");
+  EXPECT_EQ(s.controllers[2].name, "pd-mean");
+  EXPECT_EQ(s.controllers[2].label, "PD-mean");
+  const ControllerSpec* pd = s.find_controller("pd");
+  ASSERT_NE(pd, nullptr);
+  EXPECT_EQ(pd->gains.kind, ControllerKind::pd);
+  EXPECT_DOUBLE_EQ(pd->gains.p, 1.255);
+  EXPECT_DOUBLE_EQ(pd->gains.d, 0.045);
+  EXPECT_TRUE(pd->calibrated);
+  const ControllerSpec* tvs = s.find_controller("tvs");
+  ASSERT_NE(tvs, nullptr);
+  EXPECT_EQ(tvs->gains.kind, ControllerKind::tvs);
+  EXPECT_DOUBLE_EQ(tvs->gains.P1, 1.80);
+  EXPECT_DOUBLE_EQ(tvs->gains.P2, 0.05);
+  EXPECT_DOUBLE_EQ(tvs->gains.d, 0.045);
+  EXPECT_DOUBLE_EQ(s.find_controller("pd-mean")->gains.p, 1.80);
+  EXPECT_EQ(s.find_controller("lqr"), nullptr);
+
+  EXPECT_EQ(s.simulation.initial_state, State::Zero());
+  EXPECT_EQ(s.simulation.transient_periods, 1000);
+  EXPECT_DOUBLE_EQ(s.simulation.settle_tol, 1e-9);
+  EXPECT_EQ(s.simulation.section_points, 256);
+  EXPECT_DOUBLE_EQ(s.simulation.solver.rtol, 1e-10);
+  EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-12);
+  EXPECT_EQ(s.simulation.solver.method, Method::dopri5);
+
+  EXPECT_DOUBLE_EQ(s.sweep.from, 0.1);
+  EXPECT_DOUBLE_EQ(s.sweep.to, 2.0);
+  EXPECT_EQ(s.sweep.count, 1000);
+  EXPECT_EQ(s.sweep.directions, (std::vector<std::string>{"up", "down"}));
+  EXPECT_EQ(s.sweep.section_points, 128);
+  EXPECT_EQ(s.detail.speeds, (std::vector<double>{0.55, 0.44, 0.475}));
+  EXPECT_EQ(s.figures.include.size(), figure_kinds.size());
+
+  EXPECT_DOUBLE_EQ(s.paper.onset.at("pd"), 0.42);
+  EXPECT_DOUBLE_EQ(s.paper.onset.at("tvs"), 0.70);
+  ASSERT_TRUE(s.paper.delay.has_value());
+  EXPECT_DOUBLE_EQ(*s.paper.delay, 0.28);
+  ASSERT_EQ(s.paper.intervals.size(), 6u);
+  EXPECT_EQ(s.paper.intervals[0].cls, "period-1");  // "synchronous"
+  EXPECT_EQ(s.paper.intervals[1].cls, "period-2");
+  EXPECT_DOUBLE_EQ(s.paper.intervals[2].from, 0.46);  // the paper's printed 0.41, corrected
+  EXPECT_EQ(s.paper.intervals[2].period, 5);
+  EXPECT_EQ(s.paper.intervals[5].controller, "tvs");
+  EXPECT_EQ(s.paper.intervals[5].cls, "period-3");
+  EXPECT_DOUBLE_EQ(s.paper.intervals[5].to, 2.0);
+  EXPECT_NE(s.text.find("[controller.pd-mean]"), std::string::npos);  // verbatim
+}
+
+TEST(StudyFiles, QuickStudyIsThePaperStudyAtCoarseResolution) {
+  const Study paper = load_study(reports_dir / "paper.toml");
+  const Study quick = load_study(reports_dir / "quick.toml");
+  EXPECT_EQ(quick.name, "quick");
+  EXPECT_DOUBLE_EQ(quick.rotor.alpha, paper.rotor.alpha);
+  EXPECT_DOUBLE_EQ(quick.rotor.Kc, paper.rotor.Kc);
+  ASSERT_EQ(quick.controllers.size(), paper.controllers.size());
+  for (std::size_t i = 0; i < quick.controllers.size(); ++i) {
+    EXPECT_EQ(quick.controllers[i].name, paper.controllers[i].name);
+    EXPECT_DOUBLE_EQ(quick.controllers[i].gains.mean_gain(), paper.controllers[i].gains.mean_gain());
+  }
+  EXPECT_EQ(quick.paper.intervals.size(), paper.paper.intervals.size());
+  EXPECT_EQ(quick.sweep.count, 60);
+  EXPECT_EQ(quick.sweep.directions, std::vector<std::string>{"up"});
+  EXPECT_EQ(quick.simulation.transient_periods, 300);
+  EXPECT_EQ(quick.sweep.section_points, 32);
+  EXPECT_EQ(quick.detail.speeds, std::vector<double>{0.55});
+  EXPECT_LT(quick.stability.mathieu_omega_count * quick.stability.mathieu_P2_count,
+            paper.stability.mathieu_omega_count * paper.stability.mathieu_P2_count);
+}
+
+TEST_F(StudyFile, MinimalStudyTakesEveryDefault) {
+  const Study s = load_study(write(minimal, "tiny.toml"));
+  EXPECT_EQ(s.name, "tiny");
+  EXPECT_EQ(s.title, "tiny");
+  EXPECT_EQ(s.text, minimal);
+  ASSERT_EQ(s.controllers.size(), 1u);
+  EXPECT_EQ(s.controllers[0].label, "PD");
+  EXPECT_TRUE(s.controllers[0].calibrated);
+  EXPECT_DOUBLE_EQ(s.rotor.U, 0.2);
+  EXPECT_DOUBLE_EQ(s.rotor.saturation.i_max, 3.0);
+  EXPECT_EQ(s.simulation.transient_periods, 1000);
+  EXPECT_EQ(s.simulation.samples_per_period, 64);
+  EXPECT_EQ(s.simulation.solver.steps_per_period, 800);
+  EXPECT_EQ(s.restart, Restart::continue_from_previous);
+  EXPECT_EQ(s.sweep.section_points, s.simulation.section_points);
+  EXPECT_DOUBLE_EQ(s.sweep.onset_tol, 1e-4);
+  EXPECT_EQ(s.detail.speeds, std::vector<double>{0.55});
+  EXPECT_EQ(s.detail.spectrum_periods, 128);
+  EXPECT_EQ(s.figures.preset, "screen");
+  EXPECT_EQ(s.figures.dpi, 200);
+  EXPECT_EQ(s.figures.formats, (std::vector<std::string>{"png", "svg"}));
+  EXPECT_TRUE(s.figures.wants("regimes"));
+  EXPECT_FALSE(s.figures.wants("teapot"));
+  EXPECT_EQ(s.stability.mathieu_omega_count, 160);
+  EXPECT_EQ(s.stability.mathieu_P2_count, 60);
+  EXPECT_TRUE(s.paper.onset.empty());
+  EXPECT_FALSE(s.paper.delay.has_value());
+  EXPECT_EQ(s.jobs, 0);
+}
+
+TEST_F(StudyFile, TablesAndKeysReadIntoTheirFields) {
+  const Study s = load_study(write(minimal + R"(
+[model]
+U = 1
+[model.saturation]
+enabled = true
+i_max = 2.5
+[simulation]
+initial_state = [0.1, -0.2, 0, 0.5]
+method = "rk4"
+restart = "rest"
+tolerance = 1e-6
+[sweep]
+from = 0.2
+to = 1
+count = 5
+directions = ["down", "up"]
+[figures]
+formats = ["pdf"]
+include = ["orbit"]
+[stability]
+mathieu_grid = [20, 10]
+floquet = false
+)"));
+  EXPECT_DOUBLE_EQ(s.rotor.U, 1.0);  // an integer where a float is expected
+  EXPECT_TRUE(s.rotor.saturation.enabled);
+  EXPECT_DOUBLE_EQ(s.rotor.saturation.i_max, 2.5);
+  EXPECT_EQ(s.simulation.initial_state, State(0.1, -0.2, 0.0, 0.5));
+  EXPECT_EQ(s.simulation.solver.method, Method::rk4);
+  EXPECT_EQ(s.restart, Restart::from_rest);
+  EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-8);
+  EXPECT_EQ(s.sweep.omegas(), (std::vector<double>{0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
+  EXPECT_EQ(s.sweep.directions, (std::vector<std::string>{"down", "up"}));
+  EXPECT_TRUE(s.figures.wants_format("pdf"));
+  EXPECT_FALSE(s.figures.wants("cascade"));
+  EXPECT_EQ(s.stability.mathieu_omega_count, 20);
+  EXPECT_EQ(s.stability.mathieu_P2_count, 10);
+  EXPECT_FALSE(s.stability.floquet);
+}
+
+TEST_F(StudyFile, ControllersKeepFileOrder) {
+  const Study s = load_study(write(R"([controller.zeta]
+kind = "tvs"
+P1 = 1.8
+P2 = -0.05
+d = 0.045
+calibrated = false
+[controller.alpha]
+kind = "pd"
+p = 1.3
+d = 0
+label = "Plain PD"
+)"));
+  ASSERT_EQ(s.controllers.size(), 2u);
+  EXPECT_EQ(s.controllers[0].name, "zeta");
+  EXPECT_EQ(s.controllers[0].label, "ZETA");
+  EXPECT_FALSE(s.controllers[0].calibrated);
+  EXPECT_EQ(s.controllers[1].label, "Plain PD");
+}
+
+TEST_F(StudyFile, OutOfRangeValueNamesFileLineAndColumn) {
+  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 0\n"), "FILE:6:9: sweep.count must be ≥ 2 (got 0)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\ntolerance = 0.01\n"),
+            "FILE:6:13: simulation.tolerance must be in (0, 0.001] (got 0.01)");
+  EXPECT_EQ(error_of(minimal + "[figures]\ndpi = 20\n"), "FILE:6:7: figures.dpi must be in [50, 1200] (got 20)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\nsettle_tol = -1e-9\n"),
+            "FILE:6:14: simulation.settle_tol must be > 0 (got -1e-09)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\nsamples_per_period = 4\n"),
+            "FILE:6:22: simulation.samples_per_period must be ≥ 8 (got 4)");
+  EXPECT_EQ(error_of(minimal + "[model]\nU = nan\n"), "FILE:6:5: model.U must be finite (got nan)");
+}
+
+TEST_F(StudyFile, ArrayElementsAreReportedAtTheirOwnColumn) {
+  EXPECT_EQ(error_of(minimal + "[simulation]\ninitial_state = [0, 1.5, 0, 0]\n"),
+            "FILE:6:21: simulation.initial_state[1] must be in (-1, 1) (got 1.5)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\ninitial_state = [0, 0]\n"),
+            "FILE:6:17: simulation.initial_state must be an array of 4 numbers [x, y, x', y'] (got [0, 0])");
+  EXPECT_EQ(error_of(minimal + "[figures]\nformats = [\"png\", \"jpg\"]\n"),
+            "FILE:6:19: figures.formats[1] must be one of \"png\", \"svg\", \"pdf\" (got \"jpg\")");
+  EXPECT_EQ(error_of(minimal + "[sweep]\ndirections = [\"up\", \"up\"]\n"),
+            "FILE:6:21: sweep.directions[1] must be distinct from the items before it (got \"up\")");
+  EXPECT_EQ(error_of(minimal + "[detail]\nspeeds = [0.55, 0]\n"), "FILE:6:17: detail.speeds[1] must be > 0 (got 0)");
+}
+
+TEST_F(StudyFile, UnknownKeysAreErrorsWherever) {
+  EXPECT_EQ(error_of(minimal + "[model]\nUu = 0.2\n"), "FILE:6:1: unknown key model.Uu (did you mean model.U?)");
+  EXPECT_EQ(error_of(minimal + "[simulaton]\nsection_points = 3\n"),
+            "FILE:5:2: unknown key simulaton (did you mean simulation?)");
+  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 4\nspeed_range = [0, 1]\n"),
+            "FILE:7:1: unknown key sweep.speed_range ([sweep] takes from, to, count, directions, section_points, "
+            "onset_tol)");
+  EXPECT_EQ(error_of("[controller.pd]\nkind = \"pd\"\np = 1.3\nd = 0.1\ngain = 2\n"),
+            "FILE:5:1: unknown key controller.pd.gain ([controller.pd] takes kind, label, calibrated, p, d, P1, P2)");
+  // The first unknown key in the file is the one reported.
+  EXPECT_EQ(error_of("zzz = 1\naaa = 2\n" + minimal),
+            "FILE:1:1: unknown key zzz (a study takes title, description, "
+            "report, model, controller, simulation, sweep, detail, figures, "
+            "stability, paper)");
+}
+
+TEST_F(StudyFile, WrongTypesAreErrors) {
+  EXPECT_EQ(error_of(minimal + "[model]\nKc = \"0.2\"\n"), "FILE:6:6: model.Kc must be a number (got \"0.2\")");
+  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 20.0\n"), "FILE:6:9: sweep.count must be an integer (got 20.0)");
+  EXPECT_EQ(error_of(minimal + "[stability]\nfloquet = 1\n"),
+            "FILE:6:11: stability.floquet must be true or false (got 1)");
+  EXPECT_EQ(error_of("model = 3\n" + minimal), "FILE:1:9: model must be a table (got 3)");
+  EXPECT_EQ(error_of(minimal + "[model]\nU = 1979-05-27\n"), "FILE:6:5: model.U must be a number (got 1979-05-27)");
+  EXPECT_EQ(error_of("title = 3\n" + minimal), "FILE:1:9: title must be a string (got 3)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\nmethod = \"rk45\"\n"),
+            "FILE:6:10: simulation.method must be one of \"dopri5\", \"rk4\" (got \"rk45\")");
+}
+
+TEST_F(StudyFile, CrossKeyChecksPointAtTheKeyGiven) {
+  EXPECT_EQ(error_of(minimal + "[sweep]\nfrom = 1.0\nto = 0.5\n"),
+            "FILE:7:6: sweep.to must be > sweep.from = 1 (got 0.5)");
+  EXPECT_EQ(error_of(minimal + "[sweep]\nfrom = 2.5\n"), "FILE:6:8: sweep.from must be < sweep.to = 2 (got 2.5)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\ntransient_periods = 10\nmin_transient_periods = 20\n"),
+            "FILE:7:25: simulation.min_transient_periods must be ≤ simulation.transient_periods = 10 (got 20)");
+}
+
+TEST_F(StudyFile, MalformedTomlReportsTheParserPosition) {
+  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = [1,\n"),
+            "FILE:6:13: Error while parsing array: encountered end-of-file");
+  EXPECT_EQ(error_of(minimal + minimal),
+            "FILE:5:1: Error while parsing table header: cannot redefine existing "
+            "table 'controller.pd'");
+}
+
+TEST_F(StudyFile, MissingFileIsAnError) {
+  const fs::path path = dir_ / "absent.toml";
+  try {
+    load_study(path);
+    FAIL() << "no error";
+  } catch (const StudyError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": cannot read study file (no such file)");
+  }
+}
+
+TEST_F(StudyFile, ControllerTablesAreChecked) {
+  EXPECT_EQ(error_of("title = \"none\"\n"), "FILE: a study needs at least one [controller.NAME] table (got none)");
+  EXPECT_EQ(error_of("[controller.pd]\nkind = \"lqr\"\n"),
+            "FILE:2:8: controller.pd.kind must be one of \"pd\", \"tvs\" (got \"lqr\")");
+  EXPECT_EQ(error_of("[controller.pd]\np = 1.3\n"), "FILE:1:1: controller.pd.kind must be set (\"pd\" or \"tvs\")");
+  EXPECT_EQ(error_of("[controller.pd]\nkind = \"pd\"\np = 1.3\nP1 = 1.8\nd = 0.1\n"),
+            "FILE:4:6: controller.pd.P1 does not belong to this controller (a \"pd\" controller takes p and d)");
+  EXPECT_EQ(error_of("[controller.tvs]\nkind = \"tvs\"\nP1 = 1.8\nd = 0.1\n"),
+            "FILE:1:1: controller.tvs.P2 must be set (a \"tvs\" controller takes P1, P2 and d)");
+  EXPECT_EQ(error_of("[controller.PD]\nkind = \"pd\"\np = 1.3\nd = 0.1\n"),
+            "FILE:1:13: controller name \"PD\" must be lowercase letters, digits and '-', starting with a letter, "
+            "and not \"compare\"");
+  EXPECT_EQ(error_of(minimal + "[controller.other]\nkind = \"pd\"\np = 1.3\nd = 0.1\nlabel = \"PD\"\n"),
+            "FILE:9:9: controller.other.label must differ from controller.pd's label (got \"PD\")");
+}
+
+TEST_F(StudyFile, PhysicallyInvalidParametersAreReportedAtTheirLine) {
+  EXPECT_EQ(error_of("[controller.pd]\nkind = \"pd\"\np = 1.0\nd = 0.045\n"),
+            "FILE:3:5: controller.pd.p must be > 1 + alpha/2 = 1.075000 (otherwise the centred rotor is statically "
+            "unstable) (got 1.0)");
+  EXPECT_EQ(error_of("[controller.t]\nkind = \"tvs\"\nP1 = 1.8\nP2 = 2\nd = 0.045\n"),
+            "FILE:4:6: controller.t.P2 must be smaller in magnitude than P1 (Kp(τ) must stay > 0) (got 2)");
+  EXPECT_EQ(error_of(minimal + "[model]\nclearance = 1.5\n"), "FILE:6:13: model.clearance must be in (0, 1) (got 1.5)");
+  EXPECT_EQ(error_of(minimal + "[model.saturation]\nenabled = true\ni_max = 0.5\n"),
+            "FILE:7:9: model.saturation.i_max must be > 1 (the bias current) (got 0.5)");
+}
+
+TEST_F(StudyFile, PaperClaimsMustNameControllersAndClasses) {
+  EXPECT_EQ(error_of(minimal + "[paper]\nonset = { pd = 0.42, tvs = 0.7 }\n"),
+            "FILE:6:22: paper.onset.tvs must name a controller of the study (pd) (got \"tvs\")");
+  EXPECT_EQ(
+      error_of(minimal + "[[paper.intervals]]\ncontroller = \"tvs\"\nfrom = 0.1\nto = 0.7\nclass = \"period-1\"\n"),
+      "FILE:6:14: paper.intervals[0].controller must be a controller of the study (pd) (got \"tvs\")");
+  EXPECT_EQ(
+      error_of(minimal + "[[paper.intervals]]\ncontroller = \"pd\"\nfrom = 0.1\nto = 0.7\nclass = \"period-0\"\n"),
+      "FILE:9:9: paper.intervals[0].class must be one of \"period-n\" (n ≥ 1), \"synchronous\", "
+      "\"quasi-periodic\", \"chaotic\", \"struck-stator\" (got \"period-0\")");
+  EXPECT_EQ(error_of(minimal + "[[paper.intervals]]\ncontroller = \"pd\"\nfrom = 0.5\nto = 0.4\nclass = \"chaotic\"\n"),
+            "FILE:8:6: paper.intervals[0].to must be > 0.5 (got 0.4)");
+  EXPECT_EQ(error_of(minimal + "[[paper.intervals]]\ncontroller = \"pd\"\nfrom = 0.5\nclass = \"chaotic\"\n"),
+            "FILE:5:1: paper.intervals[0].to must be set (an interval needs controller, from, to and class)");
+}
+
+TEST_F(StudyFile, OverridesApplyBeforeValidation) {
+  const fs::path path =
+      write(minimal + "[controller.tvs]\nkind = \"tvs\"\nP1 = 1.8\nP2 = 0.05\nd = 0.045\n[sweep]\nfrom = 0.2\n");
+  const std::vector<std::string> overrides{"model.U=0.25",           "simulation.initial_state=[0.1,0,0,0]",
+                                           "controller.tvs.P2=0.08", "figures.formats=[\"png\"]",
+                                           "sweep.count=20",         "figures.preset=journal-page"};
+  const Study s = load_study(path, overrides);
+  EXPECT_DOUBLE_EQ(s.rotor.U, 0.25);
+  EXPECT_EQ(s.simulation.initial_state, State(0.1, 0.0, 0.0, 0.0));  // [simulation] absent from the file
+  EXPECT_DOUBLE_EQ(s.find_controller("tvs")->gains.P2, 0.08);
+  EXPECT_EQ(s.figures.formats, std::vector<std::string>{"png"});
+  EXPECT_EQ(s.sweep.count, 20);  // [sweep] present, count absent
+  EXPECT_DOUBLE_EQ(s.sweep.from, 0.2);
+  EXPECT_EQ(s.figures.preset, "journal-page");  // a bare word is a string
+  EXPECT_EQ(s.overrides, overrides);
+  EXPECT_EQ(s.text.find("0.25"), std::string::npos);  // the verbatim text is the file's
+}
+
+TEST_F(StudyFile, BadOverridesNameTheOverride) {
+  EXPECT_EQ(error_of(minimal, {"model.U=abc"}), "--set model.U=abc: model.U must be a number (got \"abc\")");
+  EXPECT_EQ(error_of(minimal, {"sweep.count=1"}), "--set sweep.count=1: sweep.count must be ≥ 2 (got 1)");
+  EXPECT_EQ(error_of(minimal, {"model.Uu=1"}), "--set model.Uu=1: unknown key model.Uu (did you mean model.U?)");
+  EXPECT_EQ(error_of(minimal, {"modle.U=1"}), "--set modle.U=1: unknown key modle (did you mean model?)");
+  EXPECT_EQ(error_of(minimal, {"controller.pd.p=1.0"}),
+            "--set controller.pd.p=1.0: controller.pd.p must be > 1 + alpha/2 = 1.075000 (otherwise the centred "
+            "rotor is statically unstable) (got 1.0)");
+  EXPECT_EQ(error_of(minimal, {"model.U"}), "--set model.U: an override must read KEY=VALUE (e.g. model.U=0.25)");
+  EXPECT_EQ(error_of(minimal, {"model..U=1"}),
+            "--set model..U=1: KEY must be a dotted study key such as model.U (got \"model..U\")");
+  EXPECT_EQ(error_of(minimal, {"simulation.initial_state=[0,"}),
+            "--set simulation.initial_state=[0,: simulation.initial_state must be a TOML value (got [0,: Error while "
+            "parsing array: encountered end-of-file)");
+  EXPECT_EQ(error_of(minimal + "[model]\nU = 0.2\n", {"model.U.x=1"}),
+            "--set model.U.x=1: model.U must be a table to set model.U.x (got 0.2)");
+  // An override is checked even when a file error would come later.
+  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 5\n", {"sweep.count=0"}),
+            "--set sweep.count=0: sweep.count must be ≥ 2 (got 0)");
+}
+
+TEST_F(StudyFile, StudyErrorCarriesWhereAndKey) {
+  try {
+    load_study(write(minimal + "[sweep]\ncount = 0\n"));
+    FAIL() << "no error";
+  } catch (const StudyError& e) {
+    EXPECT_EQ(e.key(), "sweep.count");
+    EXPECT_TRUE(e.where().ends_with("x.toml:6:9"));
+  }
+}
+
+TEST(SweepSpec, OmegasRunExactlyFromTheFirstToTheLastSpeed) {
+  SweepSpec s;
+  s.from = 0.1;
+  s.to = 2.0;
+  s.count = 1000;
+  const std::vector<double> w = s.omegas();
+  ASSERT_EQ(w.size(), 1000u);
+  EXPECT_EQ(w.front(), 0.1);
+  EXPECT_EQ(w.back(), 2.0);
+  for (std::size_t i = 1; i < w.size(); ++i) EXPECT_GT(w[i], w[i - 1]);
+  EXPECT_NEAR(w[1] - w[0], 1.9 / 999, 1e-15);
+}
+
+}  // namespace
+}  // namespace whirl
