@@ -58,17 +58,25 @@ double distance_to(const std::vector<State>& orbit, const State& p) {
   return best;
 }
 
-// The recorded points converge on the orbit: already on it, or their distance shrinks from the first half
-// to the second half of the record.
-bool approaches(const std::vector<State>& points, const std::vector<State>& orbit, double ratio) {
-  const std::size_t half = points.size() / 2;
-  double early = 0.0, late = 0.0;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    double& worst = k < half ? early : late;
-    worst = std::max(worst, distance_to(orbit, points[k]));
+// The recorded points converge on the stable orbit: they are already on it, or their deviations from it
+// obey the orbit's own linearised map (e_{k+n} ≈ M e_k, M the n-fold monodromy), so they lie in its basin
+// and decay at its multipliers. A shrink test alone is fragile when a complex pair sits near the unit
+// circle: the deviation then beats slowly and can grow for a while within the record.
+bool approaches(const std::vector<State>& points, const PeriodicOrbit& orbit) {
+  const int count = static_cast<int>(points.size());
+  const int n = orbit.period;
+  double worst = 0.0;
+  for (const State& p : points) worst = std::max(worst, distance_to(orbit.points, p));
+  if (worst < 1e-7) return true;
+  // The last record is at the orbit's phase 0 (the orbit was shot from its time); so is every n-th before.
+  int pairs = 0;
+  for (int i = count - 1; i - n >= 0 && pairs < 8; i -= n, ++pairs) {
+    const State before = points[i - n] - orbit.points.front();
+    const State after = points[i] - orbit.points.front();
+    const State predicted = orbit.monodromy * before;
+    if ((after - predicted).cwiseAbs().maxCoeff() > 0.1 * before.cwiseAbs().maxCoeff() + 1e-9) return false;
   }
-  if (late < 1e-7) return true;
-  return half > 0 && late < ratio * early;
+  return pairs > 0;
 }
 
 std::string describe_multiplier(const PeriodicOrbit& orbit) {
@@ -116,10 +124,13 @@ Classification classify(const RotorSystem& system, const OrbitRun& run, const So
       orbit = shoot_periodic_orbit(system, tau_last, orbit.points[0], orbit.minimal_period, solver, settings.shooting);
       result.stats += orbit.stats;
     }
-    if (orbit.stable() && approaches(points, orbit.points, settings.approach_ratio)) {
+    if (orbit.stable() && approaches(points, orbit)) {
       result.response = {ResponseKind::periodic, orbit.minimal_period};
-      result.evidence = "Newton-refined period-" + std::to_string(orbit.minimal_period) + " orbit (residual " +
-                        std::to_string(orbit.residual) + "), stable: " + describe_multiplier(orbit);
+      std::ostringstream evidence;
+      evidence.precision(2);
+      evidence << "Newton-refined period-" << orbit.minimal_period << " orbit (residual " << std::scientific
+               << orbit.residual << " after " << orbit.iterations << " iterations), stable: ";
+      result.evidence = evidence.str() + describe_multiplier(orbit);
       if (result.candidate_period != orbit.minimal_period)
         result.evidence += "; the section points alone suggested " +
                            (result.candidate_period ? "period-" + std::to_string(result.candidate_period)

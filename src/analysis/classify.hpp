@@ -30,7 +30,6 @@ struct ClassifySettings {
   double candidate_tol = 1e-4;   // a period-n candidate: |P_{k+n} − P_k|∞ < candidate_tol · (orbit size)
   double loose_candidate_tol = 1e-2;  // a second, looser guess for orbits still settling
   int max_period = 16;
-  double approach_ratio = 0.999; // a stable orbit is the attractor if the points' distance to it shrinks
   double chaos_threshold = 0.01; // largest exponent per forcing period above which motion is chaotic
   ShootingSettings shooting;
   LyapunovSettings lyapunov;
