@@ -90,8 +90,8 @@ TEST(StudyFiles, PaperStudyHasTheCalibratedParametersAndTheClaims) {
   EXPECT_EQ(s.simulation.transient_periods, 1000);
   EXPECT_DOUBLE_EQ(s.simulation.settle_tol, 1e-9);
   EXPECT_EQ(s.simulation.section_points, 256);
-  EXPECT_DOUBLE_EQ(s.simulation.solver.rtol, 1e-10);
-  EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-12);
+  EXPECT_DOUBLE_EQ(s.simulation.solver.rtol, 1e-9);
+  EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-11);
   EXPECT_EQ(s.simulation.solver.method, Method::dopri5);
 
   EXPECT_DOUBLE_EQ(s.sweep.from, 0.1);

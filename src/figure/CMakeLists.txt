@@ -1,0 +1,17 @@
+# whirl_figure: plain-data figure descriptions (Figure, Scene3D) and their builders. No Cairo, no GL.
+add_library(whirl_figure STATIC
+  figure.cpp
+  palette.cpp
+  ticks.cpp
+  markup.cpp
+  naming.cpp
+  figure_csv.cpp
+  bifurcation_figure.cpp
+  orbit_figures.cpp
+  spectrum_figures.cpp
+  sweep_figures.cpp
+  mathieu_figure.cpp
+  camera.cpp
+  cascade_scene.cpp)
+target_include_directories(whirl_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(whirl_figure PUBLIC Eigen3::Eigen PRIVATE whirl_warnings)

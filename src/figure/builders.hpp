@@ -1,0 +1,137 @@
+// One builder per figure kind: plain input structs (filled by the report from analysis results) in,
+// a Figure out. Class labels are strings ("period-1", "period-5", "quasi-periodic", "chaotic",
+// "struck-stator", "diverged"); controllers are named ("pd", "tvs", "pd-mean") and coloured by name.
+// An empty title asks the builder for its default title; "-" asks for none (journal figures).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figure/figure.hpp"
+
+namespace whirl {
+
+// --- bifurcation diagram (paper figs. 3, 7) -------------------------------------------------------
+struct BifurcationBranch {        // e.g. an unstable period-1 branch from continuation
+  std::vector<double> omega, value;
+  std::string label = "unstable period-1";
+};
+struct BifurcationInput {
+  std::string controller;
+  std::string coordinate = "x";   // "x" or "y": which section coordinate is plotted
+  std::vector<double> omega;      // one entry per section point
+  std::vector<double> value;      // the point's x (or y); NaN for speeds without points (struck-stator)
+  std::vector<std::string> response_class;  // one per point
+  std::optional<double> onset;    // drawn as a dashed vertical line
+  std::optional<Extent> zoom;     // Ω range to show; unset: all
+  std::vector<BifurcationBranch> unstable;  // dashed overlays
+  std::string title;
+};
+Figure bifurcation_figure(const BifurcationInput& in, Preset preset = Preset::screen);
+// Several controllers stacked on one speed axis (compare-bifurcation-x).
+Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, Preset preset = Preset::screen);
+
+// --- whirl orbit (figs. 4, 8) ----------------------------------------------------------------------
+struct OrbitInput {
+  std::string controller;
+  double omega = 0;
+  std::vector<double> x, y;       // trajectory after the transient
+  double clearance = 0.5;         // auxiliary bearing clearance c (units of g0)
+  double pole_face = 1.0;         // the magnet pole face (|r| = 1); ≤ 0 hides it
+  std::vector<double> section_x, section_y;  // optional Poincaré points drawn on the orbit
+  std::string response_class;     // shown in the default title
+  std::string title;
+};
+Figure orbit_figure(const OrbitInput& in, Preset preset = Preset::screen);
+
+// --- power spectrum (figs. 5, 9) and full spectrum ---------------------------------------------------
+struct SpectrumPeak {
+  double frequency = 0;  // ω/ω_n (signed for a full spectrum: < 0 backward whirl)
+  double power_db = 0;
+  std::string label;     // "Ω", "2Ω/5", …
+};
+struct SpectrumInput {
+  std::string controller;
+  double omega = 0;
+  std::vector<double> frequency, power_db;  // one-sided, or signed for the full spectrum
+  std::vector<SpectrumPeak> peaks;          // labelled
+  std::optional<double> max_frequency;      // |ω/ω_n| shown; unset: 5Ω capped by the data
+  double dynamic_range_db = 100;            // the plot's floor is this far below the highest point
+  std::string title;
+};
+Figure spectrum_figure(const SpectrumInput& in, Preset preset = Preset::screen);
+Figure full_spectrum_figure(const SpectrumInput& in, Preset preset = Preset::screen);
+
+// --- Poincaré map (fig. 6) ---------------------------------------------------------------------------
+struct PoincareInput {
+  std::string controller;
+  double omega = 0;
+  std::vector<double> x, y;  // section points: (x, y), or (x, x′) when velocity_plane
+  bool velocity_plane = false;
+  std::optional<double> clearance;  // drawn in the x–y plane
+  std::string response_class;
+  std::string title;
+};
+Figure poincare_figure(const PoincareInput& in, Preset preset = Preset::screen);
+
+// --- regime strip: one band per controller against Ω --------------------------------------------------
+struct RegimeInterval {
+  double from = 0, to = 0;
+  std::string response_class;
+};
+struct RegimeRow {
+  std::string controller;
+  std::vector<RegimeInterval> intervals;
+  std::optional<double> onset;
+};
+struct RegimeStripInput {
+  std::vector<RegimeRow> rows;  // top to bottom
+  std::optional<Extent> omega_range;
+  std::string title;
+};
+Figure regime_strip_figure(const RegimeStripInput& in, Preset preset = Preset::screen);
+
+// --- contact metrics against Ω -----------------------------------------------------------------------
+struct ContactCurve {
+  std::string controller;
+  std::vector<double> omega, max_radius, contact_fraction;  // NaN breaks the line (struck-stator)
+};
+struct ContactInput {
+  std::vector<ContactCurve> curves;
+  double clearance = 0.5;
+  std::string title;
+};
+Figure contact_figure(const ContactInput& in, Preset preset = Preset::screen);
+
+// --- Mathieu stability chart over Ω × P2 --------------------------------------------------------------
+struct MathieuInput {
+  std::string controller;
+  std::vector<double> omega;            // nx grid speeds, increasing
+  std::vector<double> p2;               // ny grid modulation depths, increasing
+  std::vector<double> max_multiplier;   // ny × nx, row-major by P2: largest |Floquet multiplier|
+  std::vector<bool> unstable;           // optional ny × nx; else unstable where max_multiplier > 1
+  std::optional<double> study_p2;       // the study's P2, drawn as a line
+  std::string title;
+};
+Figure mathieu_figure(const MathieuInput& in, Preset preset = Preset::screen);
+
+// --- largest Floquet multiplier against Ω ------------------------------------------------------------
+struct MultiplierCurve {
+  std::string controller;
+  std::vector<double> omega, max_modulus;  // NaN breaks the line
+};
+struct MultipliersInput {
+  std::vector<MultiplierCurve> curves;
+  std::string title;
+};
+Figure multipliers_figure(const MultipliersInput& in, Preset preset = Preset::screen);
+
+// Shared by builders: "PD", "TVS", "PD (mean gain)" etc. for titles and legends.
+std::string controller_display_name(const std::string& controller);
+// The title to use: the input's, none for "-", else the default.
+std::string resolve_title(const std::string& given, const std::string& fallback);
+// Canonical order of response classes for legends (period-1, period-2, …, quasi-periodic, chaotic, …).
+int class_rank(const std::string& response_class);
+
+}  // namespace whirl

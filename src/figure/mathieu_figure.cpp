@@ -1,0 +1,65 @@
+// Mathieu (contact-free, linearised) stability chart over Ω × P2: unstable tongues shaded.
+#include <algorithm>
+#include <cmath>
+
+#include "figure/builders.hpp"
+#include "figure/naming.hpp"
+
+namespace whirl {
+namespace {
+
+// Cell edges half-way between grid values, extended by half a step at the ends.
+std::vector<double> cell_edges(const std::vector<double>& v) {
+  std::vector<double> e(v.size() + 1);
+  if (v.empty()) return {};
+  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
+  for (std::size_t i = 1; i < v.size(); ++i) e[i] = 0.5 * (v[i - 1] + v[i]);
+  e.front() = v.front() - (e[1] - v.front());
+  e.back() = v.back() + (v.back() - e[v.size() - 1]);
+  return e;
+}
+
+}  // namespace
+
+Figure mathieu_figure(const MathieuInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.title = resolve_title(in.title, controller_display_name(in.controller) +
+                                          ": Mathieu stability chart (contact-free, linearised)");
+  Axes ax;
+  ax.x = make_axis("Ω", "omega");
+  ax.y = make_axis("P_2", "P2");
+  ax.legend.position = LegendPosition::above;
+  std::size_t nx = in.omega.size(), ny = in.p2.size();
+  auto xe = cell_edges(in.omega), ye = cell_edges(in.p2);
+  RectSeries tongues{.label = "unstable (max |μ_F| > 1)", .rects = {}};
+  const Colour shade = rgb_hex(0xB8B8B8);
+  for (std::size_t j = 0; j < ny; ++j) {
+    // Merge runs of unstable cells along Ω into one rectangle: fewer shapes, no seams.
+    std::size_t i = 0;
+    while (i < nx) {
+      auto unstable = [&](std::size_t k) {
+        std::size_t idx = j * nx + k;
+        if (idx < in.unstable.size()) return static_cast<bool>(in.unstable[idx]);
+        return idx < in.max_multiplier.size() && in.max_multiplier[idx] > 1.0;
+      };
+      if (!unstable(i)) {
+        ++i;
+        continue;
+      }
+      std::size_t start = i;
+      while (i < nx && unstable(i)) ++i;
+      tongues.rects.push_back({xe[start], xe[i], ye[j], ye[j + 1], shade});
+    }
+  }
+  ax.series.push_back(std::move(tongues));
+  if (in.study_p2)
+    ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_p2,
+                                   .colour = controller_colour(in.controller), .width_scale = 1.3,
+                                   .style = LineStyle::solid, .tag = "study P_2 = " + format_omega(*in.study_p2)});
+  if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();
+  if (!ye.empty()) ax.y.min = std::max(0.0, ye.front()), ax.y.max = ye.back();
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+}  // namespace whirl

@@ -1,0 +1,145 @@
+#include "render/pdf_document.hpp"
+
+#include <cairo-pdf.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "render/painter.hpp"
+#include "render/text.hpp"
+
+namespace whirl {
+namespace {
+
+struct ByteReader {
+  const std::string& bytes;
+  std::size_t pos = 0;
+};
+
+cairo_status_t read_bytes(void* closure, unsigned char* data, unsigned int length) {
+  auto* r = static_cast<ByteReader*>(closure);
+  if (r->pos + length > r->bytes.size()) return CAIRO_STATUS_READ_ERROR;
+  std::copy_n(r->bytes.data() + r->pos, length, reinterpret_cast<char*>(data));
+  r->pos += length;
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+PdfDocument::PdfDocument(const std::filesystem::path& path, const RenderOptions& options)
+    : path_(path), options_(options) {
+  surface_ = cairo_pdf_surface_create(path.string().c_str(), 595.276, 841.89);
+  cr_ = cairo_create(surface_);
+  if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cannot create " + path.string());
+}
+
+PdfDocument::~PdfDocument() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void PdfDocument::begin_page(double width_pt, double height_pt) {
+  if (!surface_) throw std::logic_error("PdfDocument: page added after close()");
+  cairo_pdf_surface_set_size(surface_, width_pt, height_pt);
+}
+
+void PdfDocument::add_page(const Figure& fig) {
+  begin_page(fig.width_pt, fig.height_pt);
+  cairo_save(cr_);
+  TextEngine text(cr_, fig.style.font_family, false);
+  paint_figure(cr_, fig, text, {options_.raster_dpi / 72.0, options_.raster_threshold});
+  cairo_restore(cr_);
+  cairo_show_page(cr_);
+  ++pages_;
+}
+
+void PdfDocument::add_title_page(const TitlePage& page) {
+  begin_page(page.width_pt, page.height_pt);
+  cairo_save(cr_);
+  cairo_set_source_rgb(cr_, 1, 1, 1);
+  cairo_paint(cr_);
+  TextEngine text(cr_, page.font_family, false);
+  const double margin = 64, fs = 10;
+  double y = margin + 20;
+  text.draw(page.title, margin, y, 20, Anchor::bottom_left, palette::black);
+  y += 24;
+  if (!page.subtitle.empty()) {
+    text.draw(page.subtitle, margin, y, 12, Anchor::bottom_left, palette::dark_grey);
+    y += 22;
+  }
+  for (const auto& line : page.lines) {
+    text.draw(line, margin, y, fs, Anchor::bottom_left, palette::black);
+    y += 1.45 * fs;
+  }
+  if (!page.table.empty()) {
+    y += 14;
+    std::size_t cols = 0;
+    for (const auto& row : page.table) cols = std::max(cols, row.size());
+    std::vector<double> widths(cols, 0);
+    for (const auto& row : page.table)
+      for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], text.measure(row[c], fs).width);
+    double row_h = 1.6 * fs, gap = 1.6 * fs;
+    double total = 0;
+    for (double w : widths) total += w + gap;
+    for (std::size_t r = 0; r < page.table.size(); ++r) {
+      double x = margin;
+      for (std::size_t c = 0; c < page.table[r].size(); ++c) {
+        text.draw(page.table[r][c], x, y, fs, Anchor::bottom_left, palette::black);
+        x += widths[c] + gap;
+      }
+      if (r == 0 || r + 1 == page.table.size()) {  // booktabs-style rules: under the header, under the last row
+        cairo_set_source_rgb(cr_, 0, 0, 0);
+        cairo_set_line_width(cr_, r == 0 ? 0.5 : 0.8);
+        cairo_move_to(cr_, margin, y + 0.45 * fs);
+        cairo_line_to(cr_, margin + total - gap, y + 0.45 * fs);
+        cairo_stroke(cr_);
+      }
+      if (r == 0) {  // top rule
+        cairo_set_line_width(cr_, 0.8);
+        cairo_move_to(cr_, margin, y - 1.1 * fs);
+        cairo_line_to(cr_, margin + total - gap, y - 1.1 * fs);
+        cairo_stroke(cr_);
+      }
+      y += row_h;
+      if (y > page.height_pt - margin) break;  // one page only; the report keeps title tables short
+    }
+  }
+  cairo_restore(cr_);
+  cairo_show_page(cr_);
+  ++pages_;
+}
+
+void PdfDocument::add_png_page(const std::string& png_bytes, double width_pt, double height_pt) {
+  ByteReader reader{png_bytes};
+  cairo_surface_t* image = cairo_image_surface_create_from_png_stream(read_bytes, &reader);
+  if (cairo_surface_status(image) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(image);
+    throw std::runtime_error("PdfDocument: not a PNG image");
+  }
+  begin_page(width_pt, height_pt);
+  cairo_save(cr_);
+  double sx = width_pt / cairo_image_surface_get_width(image), sy = height_pt / cairo_image_surface_get_height(image);
+  cairo_scale(cr_, sx, sy);
+  cairo_set_source_surface(cr_, image, 0, 0);
+  cairo_paint(cr_);
+  cairo_restore(cr_);
+  cairo_surface_destroy(image);
+  cairo_show_page(cr_);
+  ++pages_;
+}
+
+void PdfDocument::close() {
+  if (!surface_) return;
+  cairo_destroy(cr_);
+  cairo_surface_finish(surface_);
+  cairo_status_t status = cairo_surface_status(surface_);
+  cairo_surface_destroy(surface_);
+  surface_ = nullptr, cr_ = nullptr;
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error("cannot write " + path_.string() + ": " + cairo_status_to_string(status));
+}
+
+}  // namespace whirl

@@ -1,0 +1,111 @@
+// A 3D figure as PNG: the renderer's RGBA image under Cairo-drawn ticks, labels and title.
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "figure/camera.hpp"
+#include "render/cairo_renderer.hpp"
+#include "render/renderer3d.hpp"
+#include "render/text.hpp"
+
+namespace whirl {
+namespace {
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+Vec3 along(const Scene3D& s, int axis, double box_coordinate) {
+  Vec3 p = s.axes[static_cast<std::size_t>(axis)].edge;
+  (axis == 0 ? p.x : axis == 1 ? p.y : p.z) = box_coordinate;
+  return p;
+}
+
+double box_size(const Scene3D& s, int axis) { return axis == 0 ? s.size.x : axis == 1 ? s.size.y : s.size.z; }
+
+// Ticks, tick labels and the axis label of one axis, placed outward from the box's projected centre.
+void draw_axis(cairo_t* cr, TextEngine& text, const Scene3D& s, int axis) {
+  const Axis3D& a = s.axes[static_cast<std::size_t>(axis)];
+  const double W = s.width_pt, H = s.height_pt, fs = s.style.font_size;
+  auto p0 = project(s.camera, along(s, axis, 0), W, H);
+  auto p1 = project(s.camera, along(s, axis, box_size(s, axis)), W, H);
+  auto centre = project(s.camera, {s.size.x / 2, s.size.y / 2, s.size.z / 2}, W, H);
+  if (!p0 || !p1 || !centre) return;
+  double ex = p1->x - p0->x, ey = p1->y - p0->y, len = std::hypot(ex, ey);
+  if (len < 1e-6) return;
+  double nx = -ey / len, ny = ex / len;  // normal to the projected edge, pointing away from the box
+  double mx = 0.5 * (p0->x + p1->x), my = 0.5 * (p0->y + p1->y);
+  if (nx * (mx - centre->x) + ny * (my - centre->y) < 0) nx = -nx, ny = -ny;
+  Anchor anchor = std::fabs(nx) > std::fabs(ny) ? (nx > 0 ? Anchor::centre_left : Anchor::centre_right)
+                                                : (ny > 0 ? Anchor::top_centre : Anchor::bottom_centre);
+  const double tick = s.style.tick_length, gap = 0.35 * fs;
+  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+  cairo_set_line_width(cr, s.style.axis_width);
+  double widest = 0;
+  for (const auto& t : a.ticks) {
+    auto p = project(s.camera, along(s, axis, to_box(a, box_size(s, axis), t.value)), W, H);
+    if (!p) continue;
+    cairo_move_to(cr, p->x, p->y);
+    cairo_line_to(cr, p->x + nx * tick, p->y + ny * tick);
+    cairo_stroke(cr);
+    text.draw(t.label, p->x + nx * (tick + gap), p->y + ny * (tick + gap), 0.92 * fs, anchor, palette::black);
+    widest = std::max(widest, std::fabs(nx) > std::fabs(ny) ? text.measure(t.label, 0.92 * fs).width : 0.73 * fs);
+  }
+  double off = tick + gap + widest + 1.1 * fs;
+  text.draw(a.label, mx + nx * off, my + ny * off, fs, Anchor::centre, palette::black);
+}
+
+}  // namespace
+
+ScenePng render_scene_png(const Scene3D& scene, Renderer3D& renderer, double dpi) {
+  double scale = dpi / 72.0;
+  int w = std::max(1, static_cast<int>(std::lround(scene.width_pt * scale)));
+  int h = std::max(1, static_cast<int>(std::lround(scene.height_pt * scale)));
+  Render3DResult r = renderer.render(scene, w, h);
+  if (!r.ok()) return {"", r.reason};
+  if (r.image.width != w || r.image.height != h) return {"", renderer.name() + ": image of the wrong size"};
+
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < h; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = &r.image.pixels[(static_cast<std::size_t>(y) * w + x) * 4];
+      std::uint32_t a = p[3];
+      auto pm = [a](std::uint32_t c) { return c * a / 255; };  // Cairo wants premultiplied ARGB
+      row[x] = (a << 24) | (pm(p[0]) << 16) | (pm(p[1]) << 8) | pm(p[2]);
+    }
+  }
+  cairo_surface_mark_dirty(surface);
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, scale, scale);
+  TextEngine text(cr, scene.style.font_family, false);
+  for (int axis = 0; axis < 3; ++axis) draw_axis(cr, text, scene, axis);
+  if (!scene.title.empty())
+    text.draw(scene.title, scene.width_pt / 2, 0.45 * scene.style.font_size + 0.82 * scene.style.font_size * 1.12,
+              scene.style.font_size * 1.12, Anchor::bottom_centre, palette::black);
+  cairo_destroy(cr);
+  std::string png;
+  cairo_status_t status = cairo_surface_write_to_png_stream(surface, append_to_string, &png);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS) return {"", std::string("PNG encoding: ") + cairo_status_to_string(status)};
+  return {std::move(png), ""};
+}
+
+std::string save_scene_png(const Scene3D& scene, Renderer3D& renderer, const std::string& path, double dpi) {
+  ScenePng out = render_scene_png(scene, renderer, dpi);
+  if (!out.ok()) return out.reason;
+  try {
+    write_file(path, out.png);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace whirl

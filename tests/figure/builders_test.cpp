@@ -1,0 +1,201 @@
+#include "figure/builders.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace whirl {
+namespace {
+
+template <class T>
+std::vector<const T*> all_of(const Axes& ax) {
+  std::vector<const T*> out;
+  for (const auto& s : ax.series)
+    if (auto* p = std::get_if<T>(&s)) out.push_back(p);
+  return out;
+}
+
+BifurcationInput small_bifurcation() {
+  BifurcationInput in;
+  in.controller = "pd";
+  in.onset = 0.42;
+  for (double w : {0.30, 0.35, 0.40}) in.omega.push_back(w), in.value.push_back(0.2), in.response_class.push_back("period-1");
+  for (int k = 0; k < 5; ++k) in.omega.push_back(0.475), in.value.push_back(0.1 * k), in.response_class.push_back("period-5");
+  in.omega.push_back(0.55), in.value.push_back(NAN), in.response_class.push_back("struck-stator");
+  return in;
+}
+
+TEST(FigureBuilders, BifurcationHasOneLayerPerClassInCanonicalOrder) {
+  Figure f = bifurcation_figure(small_bifurcation());
+  ASSERT_EQ(f.axes.size(), 1u);
+  auto layers = all_of<ScatterSeries>(f.axes[0]);
+  ASSERT_EQ(layers.size(), 2u);
+  EXPECT_EQ(layers[0]->label, "period-1");
+  EXPECT_EQ(layers[0]->x.size(), 3u);
+  EXPECT_EQ(layers[1]->label, "period-5");
+  EXPECT_EQ(layers[1]->colour, class_colour("period-5"));
+  auto markers = all_of<MarkerLine>(f.axes[0]);
+  ASSERT_EQ(markers.size(), 1u);
+  EXPECT_DOUBLE_EQ(markers[0]->value, 0.42);
+  EXPECT_TRUE(markers[0]->vertical);
+  auto rugs = all_of<RectSeries>(f.axes[0]);  // the struck speed, which has no section points
+  ASSERT_EQ(rugs.size(), 1u);
+  EXPECT_EQ(rugs[0]->label, "struck-stator");
+  EXPECT_EQ(f.axes[0].x.label, "Ω");
+}
+
+TEST(FigureBuilders, BifurcationZoomKeepsOnlyTheRangeAndDrawsUnstableBranchDashed) {
+  auto in = small_bifurcation();
+  in.zoom = Extent{0.44, 0.5};
+  in.unstable.push_back({{0.42, 0.5}, {0.2, 0.3}, "unstable period-1"});
+  Figure f = bifurcation_figure(in);
+  EXPECT_DOUBLE_EQ(*f.axes[0].x.min, 0.44);
+  auto layers = all_of<ScatterSeries>(f.axes[0]);
+  ASSERT_EQ(layers.size(), 1u);
+  EXPECT_EQ(layers[0]->label, "period-5");
+  EXPECT_TRUE(all_of<MarkerLine>(f.axes[0]).empty());  // the onset is outside the zoom
+  auto lines = all_of<LineSeries>(f.axes[0]);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0]->style, LineStyle::dashed);
+}
+
+TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {
+  auto a = small_bifurcation(), b = small_bifurcation();
+  b.controller = "tvs";
+  b.omega.push_back(0.8), b.value.push_back(0.1), b.response_class.push_back("period-1");
+  Figure f = comparison_bifurcation_figure({a, b});
+  ASSERT_EQ(f.axes.size(), 2u);
+  EXPECT_EQ(f.rows, 2);
+  EXPECT_DOUBLE_EQ(*f.axes[0].x.min, *f.axes[1].x.min);
+  EXPECT_DOUBLE_EQ(*f.axes[0].x.max, 0.8);
+  EXPECT_FALSE(f.axes[0].x.tick_labels);
+  EXPECT_TRUE(f.axes[1].x.tick_labels);
+}
+
+TEST(FigureBuilders, OrbitIsEqualAspectWithClearanceAndPoleFace) {
+  OrbitInput in{.controller = "pd", .omega = 0.55, .x = {0.52, 0, -0.52}, .y = {0, 0.52, 0}, .clearance = 0.5};
+  Figure f = orbit_figure(in);
+  const Axes& ax = f.axes[0];
+  EXPECT_TRUE(ax.aspect_equal);
+  auto circles = all_of<CircleSeries>(ax);
+  ASSERT_EQ(circles.size(), 2u);
+  EXPECT_DOUBLE_EQ(circles[0]->r, 1.0);
+  EXPECT_DOUBLE_EQ(circles[1]->r, 0.5);
+  EXPECT_EQ(circles[1]->style, LineStyle::dashed);
+  EXPECT_DOUBLE_EQ(*ax.x.min, -*ax.x.max);
+  EXPECT_DOUBLE_EQ(*ax.x.max, *ax.y.max);
+  EXPECT_GE(*ax.x.max, 1.0);
+  EXPECT_NE(f.title.find("0.55"), std::string::npos);
+}
+
+TEST(FigureBuilders, SpectrumLabelsEveryPeakAboveItAndLeavesHeadRoom) {
+  SpectrumInput in{.controller = "pd", .omega = 0.55};
+  for (int i = 0; i <= 300; ++i) in.frequency.push_back(3.0 * i / 300), in.power_db.push_back(-80);
+  in.peaks = {{0.55, -5, "Ω"}, {0.11, -30, "Ω/5"}, {0.22, -32, "2Ω/5"}, {0.66, -40, "6Ω/5"}};
+  Figure f = spectrum_figure(in);
+  auto texts = all_of<TextAnnotation>(f.axes[0]);
+  ASSERT_EQ(texts.size(), 4u);
+  for (const auto* t : texts) {
+    double peak = 0;
+    for (const auto& p : in.peaks)
+      if (p.label == t->text) peak = p.power_db;
+    EXPECT_GT(t->y, peak);
+    EXPECT_LT(t->y, *f.axes[0].y.max);
+  }
+  EXPECT_LE(*f.axes[0].x.max, 5 * 0.55 + 1e-12);
+  EXPECT_EQ(f.axes[0].x.label, "ω/ω_n");
+}
+
+TEST(FigureBuilders, FullSpectrumIsSymmetricAboutZero) {
+  SpectrumInput in{.controller = "tvs", .omega = 0.55};
+  for (int i = -100; i <= 100; ++i) in.frequency.push_back(i * 0.03), in.power_db.push_back(-60);
+  in.peaks = {{0.55, -3, "Ω"}, {-0.55, -40, "−Ω"}};
+  Figure f = full_spectrum_figure(in);
+  EXPECT_DOUBLE_EQ(*f.axes[0].x.min, -*f.axes[0].x.max);
+  bool zero_line = false;
+  for (const auto* m : all_of<MarkerLine>(f.axes[0])) zero_line |= m->vertical && m->value == 0;
+  EXPECT_TRUE(zero_line);
+}
+
+TEST(FigureBuilders, PoincareVelocityPlaneIsNotEqualAspect) {
+  PoincareInput in{.controller = "pd", .omega = 0.44, .x = {0.1, 0.2}, .y = {0.3, 0.4}, .velocity_plane = true};
+  Figure f = poincare_figure(in);
+  EXPECT_FALSE(f.axes[0].aspect_equal);
+  EXPECT_EQ(f.axes[0].y.label, "x′");
+}
+
+TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
+  RegimeStripInput in;
+  in.rows.push_back({"pd", {{0.2, 0.42, "period-1"}, {0.42, 0.5, "quasi-periodic"}}, 0.42});
+  in.rows.push_back({"tvs", {{0.2, 0.7, "period-1"}}, 0.7});
+  Figure f = regime_strip_figure(in);
+  ASSERT_EQ(f.axes[0].y.ticks.size(), 2u);
+  EXPECT_EQ(f.axes[0].y.ticks[0].label, "PD");
+  EXPECT_GT(f.axes[0].y.ticks[0].value, f.axes[0].y.ticks[1].value);  // first row on top
+  auto bands = all_of<RectSeries>(f.axes[0]);
+  ASSERT_EQ(bands.size(), 2u);
+  EXPECT_EQ(bands[0]->rects.size(), 2u);  // period-1 in both rows
+  EXPECT_EQ(bands[0]->rects[0].colour, class_colour("period-1"));
+}
+
+TEST(FigureBuilders, ContactHasRadiusAndFractionPanels) {
+  ContactInput in{.curves = {{"pd", {0.3, 0.4}, {0.2, 0.51}, {0, 0.4}}}, .clearance = 0.5};
+  Figure f = contact_figure(in);
+  ASSERT_EQ(f.axes.size(), 2u);
+  auto m = all_of<MarkerLine>(f.axes[0]);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_DOUBLE_EQ(m[0]->value, 0.5);
+  EXPECT_DOUBLE_EQ(*f.axes[1].y.max, 1.05);
+}
+
+TEST(FigureBuilders, MathieuShadesUnstableCellsMergedAlongOmega) {
+  MathieuInput in{.controller = "tvs", .omega = {1.0, 1.1, 1.2, 1.3}, .p2 = {0.0, 0.1}};
+  in.max_multiplier = {0.9, 0.9, 0.9, 0.9, 0.9, 1.2, 1.3, 0.9};
+  in.study_p2 = 0.05;
+  Figure f = mathieu_figure(in);
+  auto cells = all_of<RectSeries>(f.axes[0]);
+  ASSERT_EQ(cells.size(), 1u);
+  ASSERT_EQ(cells[0]->rects.size(), 1u);
+  EXPECT_NEAR(cells[0]->rects[0].x0, 1.05, 1e-12);
+  EXPECT_NEAR(cells[0]->rects[0].x1, 1.25, 1e-12);
+  EXPECT_NEAR(cells[0]->rects[0].y0, 0.05, 1e-12);
+  auto line = all_of<MarkerLine>(f.axes[0]);
+  ASSERT_EQ(line.size(), 1u);
+  EXPECT_FALSE(line[0]->vertical);
+  EXPECT_DOUBLE_EQ(line[0]->value, 0.05);
+}
+
+TEST(FigureBuilders, MultipliersDrawTheUnitLine) {
+  MultipliersInput in{.curves = {{"pd", {0.3, 0.4}, {0.5, 1.2}}}};
+  Figure f = multipliers_figure(in);
+  auto m = all_of<MarkerLine>(f.axes[0]);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_DOUBLE_EQ(m[0]->value, 1.0);
+  EXPECT_GT(*f.axes[0].y.max, 1.2);
+}
+
+TEST(FigurePresets, SetSizeFontAndLinesTogether) {
+  Figure col = make_figure(Preset::journal_column);
+  EXPECT_DOUBLE_EQ(col.width_pt, 252);
+  EXPECT_DOUBLE_EQ(col.style.font_size, 8);
+  EXPECT_DOUBLE_EQ(col.style.axis_width, 0.5);
+  Figure page = make_figure(Preset::journal_page);
+  EXPECT_NEAR(page.width_pt, 7.16 * 72, 1e-9);
+  EXPECT_EQ(preset_from_name("journal-page"), Preset::journal_page);
+  EXPECT_FALSE(preset_from_name("poster"));
+  EXPECT_EQ(resolve_title("-", "default"), "");
+  EXPECT_EQ(resolve_title("", "default"), "default");
+}
+
+TEST(FigureLimits, DataExtentPaddedWhenUnset) {
+  Axes ax;
+  ax.series.push_back(LineSeries{.label = "", .x = {0, 10}, .y = {1, NAN}});
+  Extent e = resolved_limits(ax, true);
+  EXPECT_NEAR(e.lo, -0.4, 1e-12);
+  EXPECT_NEAR(e.hi, 10.4, 1e-12);
+  ax.x.min = 2;
+  EXPECT_DOUBLE_EQ(resolved_limits(ax, true).lo, 2);
+}
+
+}  // namespace
+}  // namespace whirl

@@ -1,0 +1,63 @@
+#include "figure/palette.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <tuple>
+
+#include "figure/builders.hpp"
+
+namespace whirl {
+namespace {
+
+auto key(const Colour& c) { return std::tuple{c.r, c.g, c.b}; }
+
+TEST(Palette, ControllersKeepTheirColoursEverywhere) {
+  EXPECT_EQ(controller_colour("pd"), controller_colour(std::size_t{0}));
+  EXPECT_EQ(controller_colour("tvs"), controller_colour(std::size_t{1}));
+  EXPECT_EQ(controller_colour("pd-mean"), controller_colour(std::size_t{2}));
+  EXPECT_EQ(controller_colour("custom"), controller_colour("custom"));
+  EXPECT_EQ(controller_colour(std::size_t{6}), controller_colour(std::size_t{0}));
+  std::set<std::tuple<double, double, double>> first_six;
+  for (std::size_t i = 0; i < 6; ++i) first_six.insert(key(controller_colour(i)));
+  EXPECT_EQ(first_six.size(), 6u);
+}
+
+TEST(Palette, ControllerColourIsTheSameInEveryBuilder) {
+  OrbitInput orbit{.controller = "tvs", .omega = 0.55, .x = {0.1, 0.2}, .y = {0.0, 0.1}};
+  Figure f = orbit_figure(orbit);
+  const LineSeries* line = nullptr;
+  for (const auto& s : f.axes[0].series)
+    if (auto* l = std::get_if<LineSeries>(&s)) line = l;
+  ASSERT_NE(line, nullptr);
+  EXPECT_EQ(line->colour, controller_colour("tvs"));
+  MultipliersInput m{.curves = {{.controller = "tvs", .omega = {0.5, 0.6}, .max_modulus = {0.5, 0.6}}}};
+  EXPECT_EQ(std::get<LineSeries>(multipliers_figure(m).axes[0].series[0]).colour, controller_colour("tvs"));
+}
+
+TEST(Palette, ResponseClassesHaveFixedDistinctColours) {
+  std::set<std::tuple<double, double, double>> seen;
+  for (std::string c : {"period-1", "period-2", "period-3", "period-4", "period-5", "period-6", "quasi-periodic",
+                        "chaotic", "struck-stator", "diverged"})
+    seen.insert(key(class_colour(c)));
+  EXPECT_EQ(seen.size(), 10u);
+  EXPECT_EQ(class_colour("period-1"), palette::blue);
+  EXPECT_EQ(class_colour("period-5"), palette::orange);
+  EXPECT_EQ(class_colour("period-16"), class_colour("period-7"));
+  EXPECT_EQ(class_colour("nonsense"), palette::dark_grey);
+  EXPECT_EQ(class_colour("period-x"), palette::dark_grey);
+}
+
+TEST(Palette, SequentialMapRunsDarkToLight) {
+  auto luminance = [](Colour c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; };
+  double previous = -1;
+  for (double t = 0; t <= 1.0001; t += 0.125) {
+    double l = luminance(sequential_colour(t));
+    EXPECT_GT(l, previous);
+    previous = l;
+  }
+}
+
+}  // namespace
+}  // namespace whirl

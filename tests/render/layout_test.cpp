@@ -1,0 +1,68 @@
+#include "render/layout.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "figure/builders.hpp"
+
+namespace whirl {
+namespace {
+
+void expect_no_overlaps(const Figure& f, const std::string& what) {
+  FigureLayout L = layout_figure(f);
+  for (const auto& ax : L.axes) {
+    for (const auto* boxes : {&ax.xtick_boxes, &ax.ytick_boxes})
+      for (std::size_t i = 1; i < boxes->size(); ++i)
+        EXPECT_FALSE((*boxes)[i - 1].intersects((*boxes)[i])) << what << ": tick labels " << i - 1 << " and " << i;
+    for (const auto& b : ax.xtick_boxes) {
+      EXPECT_GE(b.x, 0) << what;
+      EXPECT_LE(b.x + b.w, f.width_pt) << what << ": x tick label clipped";
+      EXPECT_LE(b.y + b.h, f.height_pt) << what;
+    }
+    for (const auto& b : ax.ytick_boxes) EXPECT_GE(b.x, 0) << what << ": y tick label clipped";
+  }
+}
+
+BifurcationInput wide_range() {
+  BifurcationInput in{.controller = "pd"};
+  for (int i = 0; i <= 100; ++i) in.omega.push_back(0.2 + 0.016 * i), in.value.push_back(-0.55 + 0.011 * i), in.response_class.push_back("period-1");
+  return in;
+}
+
+TEST(TickLayout, MeasuredLabelsNeverOverlapInAnyPreset) {
+  for (Preset p : {Preset::screen, Preset::journal_column, Preset::journal_page}) {
+    expect_no_overlaps(bifurcation_figure(wide_range(), p), "bifurcation");
+    SpectrumInput s{.controller = "pd", .omega = 0.55, .frequency = {0, 1, 2, 3}, .power_db = {-123.4, -50, -3, -80}};
+    expect_no_overlaps(spectrum_figure(s, p), "spectrum");
+    MathieuInput m{.controller = "tvs", .omega = {0.2, 2.2}, .p2 = {0, 0.3}, .max_multiplier = {0.5, 0.5, 0.5, 0.5}};
+    expect_no_overlaps(mathieu_figure(m, p), "mathieu");
+  }
+}
+
+TEST(TickLayout, NarrowFigureStillHasNonOverlappingLabels) {
+  Figure f = bifurcation_figure(wide_range());
+  f.width_pt = 90, f.height_pt = 80;
+  f.axes[0].x.min = 12345.678, f.axes[0].x.max = 12399.9;
+  expect_no_overlaps(f, "narrow");
+}
+
+TEST(TickLayout, StackedPanelsShareTheirLeftEdge) {
+  auto a = wide_range(), b = wide_range();
+  for (double& v : b.value) v *= 1000;  // wider y tick labels
+  FigureLayout L = layout_figure(comparison_bifurcation_figure({a, b}));
+  ASSERT_EQ(L.axes.size(), 2u);
+  EXPECT_DOUBLE_EQ(L.axes[0].plot.x, L.axes[1].plot.x);
+  EXPECT_DOUBLE_EQ(L.axes[0].plot.w, L.axes[1].plot.w);
+  EXPECT_LT(L.axes[0].plot.y + L.axes[0].plot.h, L.axes[1].plot.y);
+}
+
+TEST(TickLayout, EqualAspectMakesUnitsEqualOnBothAxes) {
+  OrbitInput in{.controller = "pd", .omega = 0.5, .x = {0.5, -0.5}, .y = {0, 0}};
+  FigureLayout layout = layout_figure(orbit_figure(in));
+  const AxesLayout& L = layout.axes[0];
+  EXPECT_NEAR(L.px(1) - L.px(0), L.py(0) - L.py(1), 1e-9);
+}
+
+}  // namespace
+}  // namespace whirl
