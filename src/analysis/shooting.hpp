@@ -1,11 +1,23 @@
 // Newton shooting on the n-fold stroboscopic map: refines a candidate period-n orbit to machine-level
-// residual and yields its Floquet multipliers (eigenvalues of the n-period monodromy matrix) and its true
-// minimal period. DESIGN §2: every period-n candidate is confirmed this way.
+// residual and yields its Floquet multipliers (eigenvalues of the n-period monodromy matrix, integrated as
+// variational equations alongside the state) and its true minimal period. DESIGN §2: every period-n
+// candidate is confirmed this way. The shooting is generic over any periodically forced System with the
+// hybrid-integrator interface plus `jacobian(t, y, mode)`, so that oscillators with known answers test the
+// very code the rotor runs through.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "integrate/dopri5.hpp"
+#include "integrate/hybrid_integrator.hpp"
+#include "integrate/rk4.hpp"
 #include "integrate/solver.hpp"
 #include "model/rotor_system.hpp"
 
@@ -17,26 +29,172 @@ struct ShootingSettings {
   double max_step = 0.2;        // largest Newton update (∞-norm), a guard against wild first steps
 };
 
-struct PeriodicOrbit {                        // filled by analysis/shooting.cpp
+template <int N>
+struct BasicPeriodicOrbit {                   // filled by shoot_orbit (analysis/shooting.hpp)
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
   bool converged = false;
-  int iterations = 0;
+  int iterations = 0;                         // Newton updates taken before the accepted residual
   double residual = 0.0;                      // |Φ_n(P) − P|∞ of the last iterate
   int period = 0;                             // n the map was shot with
   int minimal_period = 0;                     // smallest d | n with P_d = P_0 (to 1e-8)
-  std::vector<State> points;                  // the n section points, in time order from τ0
-  Eigen::Matrix4d monodromy = Eigen::Matrix4d::Identity();  // ∂Φ_n/∂P at the refined orbit
-  std::vector<std::complex<double>> multipliers;            // its eigenvalues, largest modulus first
+  std::vector<Vector> points;                 // the n section points, in time order from τ0
+  Matrix monodromy = Matrix::Identity();      // ∂Φ_n/∂P at the refined orbit
+  std::vector<std::complex<double>> multipliers;  // its eigenvalues, largest modulus first
   double max_multiplier = 0.0;                // largest |multiplier|
   bool stable() const { return converged && max_multiplier < 1.0; }
   Outcome outcome = Outcome::running;         // struck-stator / diverged while shooting
   IntegrationStats stats;
 };
 
-// Shoot the n-fold section map starting at τ0 (a section time) from the guess P.
-PeriodicOrbit shoot_periodic_orbit(const RotorSystem& system, double tau0, const State& guess, int n,
-                                   const SolverSettings& solver, const ShootingSettings& settings = {});
+using PeriodicOrbit = BasicPeriodicOrbit<4>;
 
 // Eigenvalues sorted by decreasing modulus (ties by real part, then imaginary) — a deterministic order.
+template <int N>
+std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix<double, N, N>& M) {
+  Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(M, false);
+  std::vector<std::complex<double>> values(solver.eigenvalues().data(), solver.eigenvalues().data() + N);
+  std::sort(values.begin(), values.end(), [](const auto& a, const auto& b) {
+    const double ma = std::abs(a), mb = std::abs(b);
+    if (ma != mb) return ma > mb;
+    if (a.real() != b.real()) return a.real() > b.real();
+    return a.imag() > b.imag();
+  });
+  return values;
+}
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix4d& M);
+
+// Any System extended by its variational equations: y = (s, vec Φ), s' = f(t, s), Φ' = J(t, s) Φ. The
+// same guards switch the branch of both parts; Φ needs no jump at an event when f is continuous there.
+template <class System>
+class Variational {
+ public:
+  static constexpr int n = System::dim;
+  static constexpr int dim = n + n * n;
+  using Vector = Eigen::Matrix<double, dim, 1>;
+  using Mode = typename System::Mode;
+  using Guards = typename System::Guards;
+  using Base = typename System::Vector;
+  using Matrix = Eigen::Matrix<double, n, n>;
+  static constexpr int guard_count = System::guard_count;
+
+  explicit Variational(const System& system) : system_(system) {}
+
+  static Vector pack(const Base& s, const Matrix& Phi) {
+    Vector y;
+    y.template head<n>() = s;
+    y.template tail<n * n>() = Eigen::Map<const Eigen::Matrix<double, n * n, 1>>(Phi.data());
+    return y;
+  }
+  static Base state(const Vector& y) { return y.template head<n>(); }
+  static Matrix matrix(const Vector& y) { return Eigen::Map<const Matrix>(y.template tail<n * n>().data()); }
+
+  Vector derivative(double t, const Vector& y, Mode mode) const {
+    const Base s = y.template head<n>();
+    return pack(system_.derivative(t, s, mode), system_.jacobian(t, s, mode) * matrix(y));
+  }
+  void guards(double t, const Vector& y, Guards& g) const { system_.guards(t, y.template head<n>(), g); }
+  Mode mode_at(double t, const Vector& y) const { return system_.mode_at(t, y.template head<n>()); }
+  static bool is_terminal(int guard) { return System::is_terminal(guard); }
+  static bool may_graze(const Guards& g0, const Guards& g1, const Vector& y0, const Vector& y1, double h) {
+    return System::may_graze(g0, g1, y0.template head<n>(), y1.template head<n>(), h);
+  }
+
+ private:
+  const System& system_;
+};
+
+// One forcing period of the flow from (t0, s) with its Jacobian ∂end/∂s.
+template <class System>
+struct PeriodStep {
+  typename System::Vector end;
+  Eigen::Matrix<double, System::dim, System::dim> jacobian;
+  Outcome outcome = Outcome::running;
+};
+
+template <class System>
+PeriodStep<System> flow_with_jacobian(const System& system, double t0, const typename System::Vector& s,
+                                      double duration, const SolverSettings& solver, double period,
+                                      IntegrationStats& stats) {
+  using V = Variational<System>;
+  const V variational(system);
+  const typename V::Vector y0 = V::pack(s, V::Matrix::Identity());
+  PeriodStep<System> step;
+  auto run = [&](auto&& integrator) {
+    step.outcome = integrator.advance_to(t0 + duration);
+    stats += integrator.stats();
+    step.end = V::state(integrator.y());
+    step.jacobian = V::matrix(integrator.y());
+  };
+  if (solver.method == Method::dopri5) run(HybridIntegrator<V, Dopri5<V>>(variational, t0, y0, solver, period));
+  else run(HybridIntegrator<V, Rk4<V>>(variational, t0, y0, solver, period));
+  return step;
+}
+
+// Shoot the n-fold section map of a System forced with `period`, starting at t0 (a section time) from the
+// guess P: Newton on Φ_n(P) − P with the chained per-period variational Jacobians.
+template <class System>
+BasicPeriodicOrbit<System::dim> shoot_orbit(const System& system, double t0, double period,
+                                            const typename System::Vector& guess, int n,
+                                            const SolverSettings& solver, const ShootingSettings& settings = {}) {
+  constexpr int N = System::dim;
+  using Orbit = BasicPeriodicOrbit<N>;
+  using Vector = typename Orbit::Vector;
+  using Matrix = typename Orbit::Matrix;
+  Orbit orbit;
+  orbit.period = n;
+  Vector P = guess;
+  std::vector<Vector> points;
+  Matrix monodromy = Matrix::Identity();
+  for (int iteration = 0; iteration <= settings.max_iterations; ++iteration) {
+    points.clear();
+    monodromy = Matrix::Identity();
+    Vector s = P;
+    for (int k = 0; k < n; ++k) {
+      points.push_back(s);
+      const PeriodStep<System> step = flow_with_jacobian(system, t0 + k * period, s, period, solver, period, orbit.stats);
+      if (step.outcome != Outcome::running) {
+        orbit.outcome = step.outcome;
+        orbit.iterations = iteration;
+        return orbit;
+      }
+      monodromy = step.jacobian * monodromy;
+      s = step.end;
+    }
+    const Vector residual = s - P;
+    orbit.residual = residual.cwiseAbs().maxCoeff();
+    orbit.iterations = iteration;
+    if (orbit.residual < settings.residual_tol) {
+      orbit.converged = true;
+      break;
+    }
+    if (iteration == settings.max_iterations || !std::isfinite(orbit.residual)) break;
+    Vector update = (monodromy - Matrix::Identity()).fullPivLu().solve(-residual);
+    const double size = update.cwiseAbs().maxCoeff();
+    if (!std::isfinite(size)) break;
+    if (size > settings.max_step) update *= settings.max_step / size;
+    P += update;
+  }
+  orbit.points = points;
+  orbit.monodromy = monodromy;
+  orbit.multipliers = sorted_eigenvalues<N>(monodromy);
+  orbit.max_multiplier = std::abs(orbit.multipliers.front());
+  orbit.minimal_period = n;
+  if (orbit.converged) {
+    const double scale = 1.0 + P.cwiseAbs().maxCoeff();
+    for (int d = 1; d < n; ++d) {
+      if (n % d != 0) continue;
+      if ((orbit.points[d] - orbit.points[0]).cwiseAbs().maxCoeff() < 1e-8 * scale) {
+        orbit.minimal_period = d;
+        break;
+      }
+    }
+  }
+  return orbit;
+}
+
+// The rotor's n-fold section map (forcing period 2π/Ω), from τ0.
+PeriodicOrbit shoot_periodic_orbit(const RotorSystem& system, double tau0, const State& guess, int n,
+                                   const SolverSettings& solver, const ShootingSettings& settings = {});
 
 }  // namespace whirl

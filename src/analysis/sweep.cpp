@@ -1,11 +1,10 @@
 #include "analysis/sweep.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <limits>
 #include <mutex>
-#include <thread>
 
+#include "analysis/parallel.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {
@@ -79,18 +78,9 @@ std::vector<ChainResult> run_sweeps(const RotorParams& rotor, const std::vector<
     std::lock_guard<std::mutex> lock(progress_mutex);
     progress(++done, total);
   };
-  // Workers take whole chains in order; each result lands in its own slot, so the output is the same
-  // whichever worker ran it.
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    for (std::size_t i = next++; i < chains.size(); i = next++)
-      results[i] = run_chain(rotor, chains[i], settings, speed_done);
-  };
-  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(chains.size())));
-  std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  // Whole chains are the tasks; each result lands in its own slot, whichever worker ran it.
+  parallel_for(static_cast<int>(chains.size()), threads,
+               [&](int i) { results[i] = run_chain(rotor, chains[i], settings, speed_done); });
   return results;
 }
 

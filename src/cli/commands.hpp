@@ -24,7 +24,17 @@ struct SweepOptions {
   std::vector<std::string> overrides;
 };
 
+struct ReportCommandOptions {
+  std::string study;
+  std::string out;        // empty: reports/<name>/ beside the study
+  std::string templates;  // empty: installed or source-tree templates
+  int jobs = 0;
+  bool no_cache = false;
+  std::vector<std::string> overrides;
+};
+
 int run_orbit_command(const OrbitOptions& options);
+int run_report_command(const ReportCommandOptions& options);
 int run_sweep_command(const SweepOptions& options);
 
 // A terminal progress line on stderr: speeds done / total, rate, ETA. Silent when stderr is not a tty.
@@ -32,13 +42,14 @@ class ProgressLine {
  public:
   explicit ProgressLine(std::string label);
   ~ProgressLine();
-  void update(int done, int total);
+  void update(int done, int total, const std::string& stage = "");
 
  private:
   std::string label_;
   bool enabled_;
   double start_;
   double last_print_ = -1.0;
+  std::string stage_;
 };
 
 }  // namespace whirl::cli

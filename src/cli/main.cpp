@@ -32,6 +32,15 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs, "Worker threads (0: all cores)");
   sweep_cmd->add_option("--set", sweep.overrides, "Override a study key: KEY=VALUE (TOML value)");
 
+  ReportCommandOptions report;
+  CLI::App* report_cmd = app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
+  report_cmd->add_option("study", report.study, "Study file (TOML)")->required();
+  report_cmd->add_option("--out", report.out, "Output folder (default: reports/<name>/ beside the study)");
+  report_cmd->add_option("--jobs", report.jobs, "Worker threads (0: the study's, else all cores)");
+  report_cmd->add_flag("--no-cache", report.no_cache, "Recompute every result instead of reusing the cache");
+  report_cmd->add_option("--templates", report.templates, "Template folder (default: installed or source tree)");
+  report_cmd->add_option("--set", report.overrides, "Override a study key: KEY=VALUE (TOML value)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,6 +50,7 @@ int main(int argc, char** argv) {
   try {
     if (*orbit_cmd) return run_orbit_command(orbit);
     if (*sweep_cmd) return run_sweep_command(sweep);
+    if (*report_cmd) return run_report_command(report);
   } catch (const whirl::StudyError& e) {
     std::cerr << e.what() << '\n';
     return 2;

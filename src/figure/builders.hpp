@@ -76,13 +76,13 @@ struct PoincareInput {
 Figure poincare_figure(const PoincareInput& in, Preset preset = Preset::screen);
 
 // --- regime strip: one band per controller against Ω --------------------------------------------------
-struct RegimeInterval {
+struct RegimeBand {
   double from = 0, to = 0;
   std::string response_class;
 };
 struct RegimeRow {
   std::string controller;
-  std::vector<RegimeInterval> intervals;
+  std::vector<RegimeBand> intervals;
   std::optional<double> onset;
 };
 struct RegimeStripInput {

@@ -7,8 +7,29 @@ target_link_libraries(whirl_study PUBLIC whirl_integrate whirl_model PRIVATE tom
 # The report stage: from a study to runs, JSON, figures and documents.
 add_library(whirl_report STATIC
   run_settings.cpp
-  results_json.cpp)
+  results_json.cpp
+  cache.cpp
+  runs.cpp
+  comparison.cpp
+  report_figures.cpp
+  summary.cpp
+  handout.cpp
+  data_uri.cpp
+  page_context.cpp
+  provenance.cpp
+  html.cpp
+  report.cpp)
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
 target_link_libraries(whirl_report PUBLIC whirl_study whirl::core whirl::render nlohmann_json::nlohmann_json
                       PRIVATE whirl_warnings)
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE WHIRL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT WHIRL_GIT_COMMIT)
+  set(WHIRL_GIT_COMMIT unknown)
+endif()
+target_compile_definitions(whirl_report PRIVATE
+  WHIRL_VERSION="${PROJECT_VERSION}"
+  WHIRL_GIT_COMMIT="${WHIRL_GIT_COMMIT}"
+  WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_library(whirl::report ALIAS whirl_report)

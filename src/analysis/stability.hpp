@@ -1,0 +1,116 @@
+// Where a periodic orbit loses (or regains) stability and how: along a branch of Newton-shot orbits, each
+// place where the largest |Floquet multiplier| crosses 1 is bracketed, bisected in the parameter by
+// re-shooting, and typed from the multipliers that cross — period doubling (a real one through −1),
+// Neimark–Sacker (a complex pair; its angle is the rotation of the new torus), fold (a real one through +1).
+// The stability pass runs this for one controller: from a sweep chain's last stable synchronous speed below
+// the onset, continue the period-1 branch past the onset and locate its bifurcations.
+#pragma once
+
+#include <cmath>
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/continuation.hpp"
+#include "analysis/sweep.hpp"
+
+namespace whirl {
+
+struct Bifurcation {                   // filled by analysis/stability.cpp
+  double Omega = 0.0;                  // the crossing (the bifurcation parameter, whatever it is)
+  std::string type;                    // "period-doubling" | "neimark-sacker" | "fold"
+  std::complex<double> multiplier;     // the crossing multiplier at Omega (Im ≥ 0 of a pair)
+  double angle = 0.0;                  // arg of the crossing multiplier: for NS the rotation per period
+  std::string note;                    // direction (loss/gain of stability), strong resonance, bracket
+  double bracket = 0.0;                // width of the final bisection bracket
+  int bisection_steps = 0;
+};
+
+// One side of a crossing: a converged orbit at a parameter value.
+template <class Point>
+struct FloquetSample {
+  double parameter = 0.0;
+  Point point;
+  std::vector<std::complex<double>> multipliers;  // largest modulus first
+  double max_multiplier() const { return std::abs(multipliers.front()); }
+};
+
+struct CrossingSettings {
+  double tol = 1e-5;        // bisect until the bracket is narrower than this
+  double imag_tol = 1e-9;   // |Im μ| below this (relative to |μ|) counts as a real multiplier
+};
+
+// Type the crossing from a bracket [a, b] (parameters in either order, max |μ| on opposite sides of 1).
+// `steps` and the bracket width go into the result.
+Bifurcation type_crossing(double a, const std::vector<std::complex<double>>& at_a, double b,
+                          const std::vector<std::complex<double>>& at_b, bool losing_stability,
+                          const CrossingSettings& settings = {});
+
+// Bisect a bracket whose ends straddle |μ|max = 1. `shoot(parameter, guess)` returns the orbit at the
+// parameter as std::optional<FloquetSample<Point>>; the guess interpolates the bracket's orbits linearly.
+// A midpoint that does not converge ends the bisection early (the bracket says how far it got).
+template <class Point, class Shoot>
+Bifurcation locate_crossing(FloquetSample<Point> a, FloquetSample<Point> b, Shoot&& shoot,
+                            const CrossingSettings& settings = {}) {
+  const bool losing = a.max_multiplier() < 1.0;  // walking from a to b loses stability
+  int steps = 0;
+  while (std::abs(b.parameter - a.parameter) > settings.tol) {
+    const double mid = 0.5 * (a.parameter + b.parameter);
+    const double t = (mid - a.parameter) / (b.parameter - a.parameter);
+    const Point guess = a.point + t * (b.point - a.point);
+    std::optional<FloquetSample<Point>> m = shoot(mid, guess);
+    if (!m) break;
+    ++steps;
+    ((m->max_multiplier() < 1.0) == (a.max_multiplier() < 1.0) ? a : b) = std::move(*m);
+  }
+  Bifurcation result = type_crossing(a.parameter, a.multipliers, b.parameter, b.multipliers, losing, settings);
+  result.bisection_steps = steps;
+  return result;
+}
+
+// Every crossing of |μ|max = 1 between consecutive samples of a branch, located and typed.
+template <class Point, class Shoot>
+std::vector<Bifurcation> locate_bifurcations(const std::vector<FloquetSample<Point>>& branch, Shoot&& shoot,
+                                             const CrossingSettings& settings = {}) {
+  std::vector<Bifurcation> found;
+  for (std::size_t i = 1; i < branch.size(); ++i)
+    if ((branch[i - 1].max_multiplier() < 1.0) != (branch[i].max_multiplier() < 1.0))
+      found.push_back(locate_crossing(branch[i - 1], branch[i], shoot, settings));
+  return found;
+}
+
+// The rotor's period-1 branch (from continue_period_one) as samples, and its bifurcations in Ω.
+std::vector<Bifurcation> branch_bifurcations(const RotorParams& rotor, const ControllerGains& gains,
+                                             const PeriodOneBranch& branch, const ContinuationSettings& continuation,
+                                             const CrossingSettings& crossing, IntegrationStats& stats);
+
+// The same along a sweep chain's per-speed multipliers: consecutive speeds whose confirmed period-1 orbits
+// lie on opposite sides of |μ| = 1 (rare in a sweep, which records attractors, but cheap to check).
+std::vector<Bifurcation> chain_bifurcations(const RotorParams& rotor, const ChainResult& chain,
+                                            const ContinuationSettings& continuation,
+                                            const CrossingSettings& crossing, IntegrationStats& stats);
+
+struct StabilitySettings {
+  ContinuationSettings continuation;
+  CrossingSettings crossing;
+  double beyond_onset = 0.1;   // continue to the sweep's first unsynchronous speed + this (or the range end)
+  double fold_tol = 0.05;      // a branch that stops unconverged with a real multiplier this close to +1
+                               // ends at a fold (natural continuation cannot turn round it)
+};
+
+struct StabilityPass {                 // filled by analysis/stability.cpp, one per controller chain
+  bool ran = false;                    // false: no stable synchronous speed to start from
+  double start_Omega = 0.0;            // the chain speed the branch was continued from
+  double end_Omega = 0.0;              // the requested end of the continuation
+  PeriodOneBranch branch;              // the period-1 branch, stable and unstable parts
+  std::vector<Bifurcation> bifurcations;  // along the branch, in branch order (a fold at its end last)
+  IntegrationStats stats;              // continuation + bisection cost
+  double seconds = 0.0;                // wall time
+};
+
+// The whole pass for one controller, from an ascending-Ω chain (up or down sweep).
+StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& gains, const ChainResult& chain,
+                             const StabilitySettings& settings = {});
+
+}  // namespace whirl

@@ -1,0 +1,36 @@
+// whirl report STUDY.toml [--out DIR] [--jobs N] [--no-cache] [--templates DIR] [--set KEY=VALUE]...
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "report/report.hpp"
+#include "report/study.hpp"
+
+namespace whirl::cli {
+
+int run_report_command(const ReportCommandOptions& options) {
+  if (options.jobs < 0) {
+    std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
+    return 2;
+  }
+  const Study study = load_study(options.study, options.overrides);
+  ReportOptions report;
+  if (!options.out.empty()) report.out = options.out;
+  if (!options.templates.empty()) report.templates = options.templates;
+  report.jobs = options.jobs;
+  report.use_cache = !options.no_cache;
+  std::string current_stage;
+  ProgressLine progress("report");
+  report.progress = [&](const std::string& stage, int done, int total) { progress.update(done, total, stage); };
+  try {
+    const ReportOutcome outcome = write_report(study, report);
+    std::cerr << "whirl report: " << study.name << " in " << outcome.seconds << " s on " << outcome.threads
+              << " threads (" << outcome.cache_hits << " cached results reused)\n";
+    std::cout << (outcome.directory / "index.html").string() << '\n';
+  } catch (const ReportInputError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace whirl::cli

@@ -1,0 +1,154 @@
+#include "report/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace whirl {
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+std::string signed_fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%+.*f", decimals, value);
+  return text;
+}
+
+namespace {
+
+std::optional<double> refined_onset(const Onset* onset) {
+  if (!onset || !onset->found) return std::nullopt;
+  return onset->refined;
+}
+
+// The chain a claim is judged on: the up sweep (the paper's diagrams are upward sweeps), else the first.
+const ChainResult* judged_chain(const ControllerResults& r) {
+  if (const ChainResult* up = r.chain(Direction::up)) return up;
+  return r.chains.empty() ? nullptr : &r.chains.front();
+}
+
+ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
+  ClaimVerdict v;
+  v.claim = claim;
+  v.label = r.spec.label;
+  const ChainResult* chain = judged_chain(r);
+  std::map<std::string, int> counts;
+  int matching = 0;
+  if (chain) {
+    for (const SpeedResult& s : chain->speeds) {
+      if (s.Omega < claim.from || s.Omega > claim.to) continue;
+      ++v.speeds;
+      const std::string label = s.classification.response.label();
+      ++counts[label];
+      if (label == claim.cls) ++matching;
+    }
+  }
+  v.fraction = v.speeds > 0 ? static_cast<double>(matching) / v.speeds : 0.0;
+  v.verdict = v.speeds == 0 ? "not found" : v.fraction >= 0.8 ? "reproduced" : v.fraction >= 0.2 ? "partly reproduced" : "not found";
+  std::vector<std::pair<int, std::string>> ranked;
+  for (const auto& [label, n] : counts) ranked.push_back({-n, label});
+  std::sort(ranked.begin(), ranked.end());
+  for (std::size_t i = 0; i < ranked.size() && i < 3; ++i) {
+    if (!v.found.empty()) v.found += ", ";
+    v.found += ranked[i].second + " " + fixed(100.0 * -ranked[i].first / v.speeds, 0) + "%";
+  }
+  if (v.speeds == 0) v.found = "no sweep speed in this range";
+  return v;
+}
+
+std::string range_text(const PaperInterval& c) { return fixed(c.from, 2) + " < Ω < " + fixed(c.to, 2); }
+
+}  // namespace
+
+Comparison compare_with_paper(const Study& study, const StudyResults& results) {
+  Comparison cmp;
+  std::map<std::string, const ControllerResults*> by_name;
+  for (const ControllerResults& r : results.controllers) {
+    by_name[r.spec.name] = &r;
+    OnsetComparison o;
+    o.controller = r.spec.name;
+    o.label = r.spec.label;
+    o.up = refined_onset(r.onset(Direction::up));
+    o.down = refined_onset(r.onset(Direction::down));
+    const Onset* first = r.onset(Direction::up) ? r.onset(Direction::up) : (r.onsets.empty() ? nullptr : &r.onsets[0]);
+    if (first && first->found) o.class_after = first->after.label();
+    if (auto it = study.paper.onset.find(r.spec.name); it != study.paper.onset.end()) o.paper = it->second;
+    const std::optional<double> ours = o.up ? o.up : o.down;
+    if (ours && o.paper) o.difference = *ours - *o.paper;
+    cmp.onsets.push_back(o);
+    std::string sentence = r.spec.label + ": ";
+    if (ours) {
+      sentence += "the response stops being synchronous at Ω = " + fixed(*ours, 4) + " (" +
+                  (o.up ? "upward" : "downward") + " sweep, refined to " + fixed(study.sweep.onset_tol, 4) +
+                  "), becoming " + o.class_after;
+      if (o.paper) sentence += "; the paper states " + fixed(*o.paper, 2) + " (difference " + signed_fixed(*o.difference, 4) + ")";
+    } else {
+      sentence += "synchronous over the whole sweep " + fixed(study.sweep.from, 2) + "–" + fixed(study.sweep.to, 2);
+      if (o.paper) sentence += ", whereas the paper states an onset at " + fixed(*o.paper, 2);
+    }
+    cmp.sentences.push_back(sentence + ".");
+  }
+
+  // The delay is measured between the first PD and the first TVS controller that the paper gives onsets for.
+  const OnsetComparison* pd = nullptr;
+  const OnsetComparison* tvs = nullptr;
+  for (const OnsetComparison& o : cmp.onsets) {
+    const ControllerResults* r = by_name[o.controller];
+    if (!study.paper.onset.count(o.controller)) continue;
+    if (!pd && r->spec.gains.kind == ControllerKind::pd) pd = &o;
+    if (!tvs && r->spec.gains.kind == ControllerKind::tvs) tvs = &o;
+  }
+  cmp.paper_delay = study.paper.delay;
+  if (pd && tvs) {
+    cmp.baseline = pd->controller;
+    cmp.modulated = tvs->controller;
+    const auto a = pd->up ? pd->up : pd->down;
+    const auto b = tvs->up ? tvs->up : tvs->down;
+    if (a && b) {
+      cmp.delay = *b - *a;
+      std::string sentence = "Onset delay " + tvs->label + " − " + pd->label + ": " + fixed(*cmp.delay, 3);
+      if (cmp.paper_delay) {
+        cmp.delay_difference = *cmp.delay - *cmp.paper_delay;
+        sentence += " against the paper's " + fixed(*cmp.paper_delay, 2) + " (difference " + signed_fixed(*cmp.delay_difference, 3) + ")";
+      }
+      cmp.sentences.push_back(sentence + ".");
+      // The control case: a PD controller whose gain equals the TVS mean gain P1.
+      const ControllerResults* modulated = by_name[tvs->controller];
+      for (const OnsetComparison& o : cmp.onsets) {
+        const ControllerResults* r = by_name[o.controller];
+        if (r->spec.gains.kind != ControllerKind::pd || r->spec.gains.p != modulated->spec.gains.P1) continue;
+        if (r->spec.gains.d != modulated->spec.gains.d) continue;
+        const auto m = o.up ? o.up : o.down;
+        if (!m || std::abs(*cmp.delay) < 1e-12) break;
+        DelaySplit split{o.controller, *m, (*m - *a) / *cmp.delay, ""};
+        const double share = 100.0 * split.share_mean_gain;
+        std::string s = o.label + " (PD at the TVS mean gain p = P1 = " + fixed(r->spec.gains.p, 3) +
+                        ") loses synchrony at Ω = " + fixed(*m, 4) + ": the higher mean gain alone accounts for " +
+                        fixed(share, 0) + "% of the delay, ";
+        if (share <= 100.0) s += "and the modulation P2 cos Ωτ adds the remaining " + fixed(100.0 - share, 0) + "%.";
+        else s += "so the modulation P2 cos Ωτ takes back " + fixed(share - 100.0, 0) + "% (it lowers the onset).";
+        split.sentence = s;
+        cmp.split = split;
+        cmp.sentences.push_back(s);
+        break;
+      }
+    }
+  }
+
+  for (const PaperInterval& claim : study.paper.intervals) {
+    auto it = by_name.find(claim.controller);
+    if (it == by_name.end()) continue;
+    ClaimVerdict v = judge(claim, *it->second);
+    cmp.sentences.push_back("Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label + " " +
+                            claim.cls + " for " + range_text(claim) + " — " + v.verdict + " (our upward sweep: " + v.found + ").");
+    cmp.claims.push_back(std::move(v));
+  }
+  return cmp;
+}
+
+}  // namespace whirl

@@ -1,0 +1,55 @@
+// The honest comparison with the paper (DESIGN §5, §8): our onsets and delay next to the paper's, each of
+// the paper's stated regimes judged against our sweep, and the split of the onset delay into what the
+// higher mean gain explains (the pd-mean control case) and what the modulation adds. Everything here is
+// computed from the run; nothing states a result that the run did not produce.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/runs.hpp"
+#include "report/study.hpp"
+
+namespace whirl {
+
+struct OnsetComparison {
+  std::string controller, label;
+  std::optional<double> up, down;   // our refined onsets (none: synchronous over the whole sweep)
+  std::optional<double> paper;      // the paper's claim, if any
+  std::optional<double> difference; // ours (up, else down) − paper
+  std::string class_after;          // what the response becomes at the onset
+};
+
+struct ClaimVerdict {
+  PaperInterval claim;
+  std::string label;                // the controller's display label
+  std::string verdict;              // "reproduced" | "partly reproduced" | "not found"
+  double fraction = 0.0;            // share of our grid speeds in the claimed range with the claimed class
+  int speeds = 0;                   // grid speeds inside the claimed range
+  std::string found;                // what we found there instead, e.g. "quasi-periodic 92%, period-5 4%"
+};
+
+struct DelaySplit {                 // from the control case: PD with p = the TVS mean gain P1
+  std::string mean_gain_controller;
+  double mean_gain_onset = 0.0;
+  double share_mean_gain = 0.0;     // (onset_pd-mean − onset_pd) / (onset_tvs − onset_pd)
+  std::string sentence;             // the split in words (also among Comparison::sentences)
+};
+
+struct Comparison {                 // filled by report/comparison.cpp
+  std::vector<OnsetComparison> onsets;  // one per controller, study order
+  std::string baseline, modulated;      // the PD and TVS controllers the delay is measured between
+  std::optional<double> delay, paper_delay, delay_difference;
+  std::optional<DelaySplit> split;
+  std::vector<ClaimVerdict> claims;     // one per paper interval
+  std::vector<std::string> sentences;   // the summary's verdicts, in words
+};
+
+Comparison compare_with_paper(const Study& study, const StudyResults& results);
+
+// "0.4250", "+0.0050": fixed decimals for tables.
+std::string fixed(double value, int decimals);
+std::string signed_fixed(double value, int decimals);
+
+}  // namespace whirl

@@ -1,0 +1,172 @@
+#include "report/page_context.hpp"
+
+#include <cmath>
+
+#include "figure/naming.hpp"
+#include "report/data_uri.hpp"
+#include "report/summary.hpp"
+
+namespace whirl {
+
+namespace {
+
+std::string size_text(std::size_t bytes) {
+  if (bytes < 1024) return std::to_string(bytes) + " B";
+  if (bytes < 1024 * 1024) return fixed(bytes / 1024.0, 0) + " kB";
+  return fixed(bytes / (1024.0 * 1024.0), 1) + " MB";
+}
+
+std::string count_text(long long n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+nlohmann::json figure_entry(const ReportFigure& f) {
+  return {{"id", f.id},
+          {"caption", f.caption},
+          {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
+          {"svg", f.svg},
+          {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", f.png) : ""},
+          {"csv_href", f.csv.empty() ? "" : data_uri("text/csv", f.csv)},
+          {"csv_name", f.csv.empty() ? "" : f.id + ".csv"},
+          {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
+}
+
+std::string gains_text(const ControllerSpec& c) {
+  if (c.gains.kind == ControllerKind::pd) return "p = " + format_omega(c.gains.p) + ", d = " + format_omega(c.gains.d);
+  return "P1 = " + format_omega(c.gains.P1) + ", P2 = " + format_omega(c.gains.P2) + ", d = " + format_omega(c.gains.d);
+}
+
+std::string ranges_text(const std::vector<OmegaRange>& ranges) {
+  if (ranges.empty()) return "none";
+  std::string out;
+  for (const OmegaRange& r : ranges) out += (out.empty() ? "" : ", ") + fixed(r.lo, 4) + "–" + fixed(r.hi, 4);
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json page_context(const Study& study, const StudyResults& results, const Comparison& cmp,
+                            const FigureSet& figures, const Provenance& provenance, const std::string& summary_text) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const OnsetComparison& o : cmp.onsets)
+    rows.push_back({{"label", o.label}, {"name", o.controller},
+                    {"onset_up", o.up ? fixed(*o.up, 4) : "none"}, {"onset_down", o.down ? fixed(*o.down, 4) : "—"},
+                    {"paper_onset", o.paper ? fixed(*o.paper, 2) : "—"},
+                    {"difference", o.difference ? signed_fixed(*o.difference, 4) : "—"},
+                    {"class_after", o.class_after.empty() ? "—" : o.class_after}});
+  nlohmann::json delay = nullptr;
+  if (cmp.delay)
+    delay = {{"ours", fixed(*cmp.delay, 4)}, {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
+             {"difference", cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"}};
+  nlohmann::json mean_gain = nullptr;
+  if (cmp.split) mean_gain = cmp.split->sentence;
+
+  nlohmann::json claims = nlohmann::json::array();
+  for (const ClaimVerdict& v : cmp.claims) {
+    const std::string cls = v.claim.cls == "period-1" ? "synchronous (period-1)" : v.claim.cls;
+    claims.push_back({{"controller", v.label},
+                      {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
+                      {"source", v.claim.source},
+                      {"verdict", v.verdict},
+                      {"verdict_class", v.verdict == "reproduced" ? "reproduced" : v.verdict == "partly reproduced" ? "partial" : "not-found"},
+                      {"found", v.found + " of " + std::to_string(v.speeds) + " speeds"}});
+  }
+
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers) {
+    nlohmann::json figs = nlohmann::json::array();
+    for (const ReportFigure& f : figures.figures)
+      if (f.section == r.spec.name && !f.omega) figs.push_back(figure_entry(f));
+    nlohmann::json details = nlohmann::json::array();
+    for (const DetailResult& d : r.details) {
+      nlohmann::json dfigs = nlohmann::json::array();
+      for (const ReportFigure& f : figures.figures)
+        if (f.section == r.spec.name && f.omega && *f.omega == d.speed.Omega) dfigs.push_back(figure_entry(f));
+      details.push_back({{"omega", format_omega(d.speed.Omega)}, {"class", d.speed.classification.response.label()},
+                         {"evidence", d.speed.classification.evidence}, {"figures", dfigs}});
+    }
+    std::string onset_text;
+    for (std::size_t i = 0; i < r.chains.size(); ++i) {
+      const Onset& o = r.onsets[i];
+      onset_text += std::string(onset_text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) + "ward sweep: " +
+                    (o.found ? "synchronous up to Ω = " + fixed(o.last_synchronous, 4) + ", onset refined to " +
+                                   fixed(o.refined, 4) + " (" + o.after.label() + " beyond)."
+                             : "synchronous over the whole sweep.");
+    }
+    nlohmann::json mathieu = nullptr;
+    if (!r.mathieu.points.empty())
+      mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
+                 {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
+                 {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
+    controllers.push_back({{"name", r.spec.name}, {"label", r.spec.label},
+                           {"kind", r.spec.gains.kind == ControllerKind::pd ? "PD" : "TVS"},
+                           {"gains", gains_text(r.spec)}, {"calibrated", r.spec.calibrated},
+                           {"onset_text", onset_text}, {"figures", figs}, {"details", details},
+                           {"mathieu", mathieu}, {"bifurcations", nlohmann::json::array()}});
+  }
+
+  nlohmann::json comparison_figures = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures)
+    if (f.section == "compare") comparison_figures.push_back(figure_entry(f));
+  nlohmann::json intervals = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains)
+      for (const RegimeInterval& iv : regime_intervals(chain))
+        intervals.push_back({{"controller", r.spec.label}, {"direction", to_string(chain.spec.direction)},
+                             {"from", fixed(iv.from, 4)}, {"to", fixed(iv.to, 4)}, {"class", iv.response.label()}});
+
+  nlohmann::json missing = nlohmann::json::array();
+  for (const MissingFigure& m : figures.missing) missing.push_back({{"figure", m.file}, {"reason", m.reason}});
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const ParameterRow& p : parameter_rows(study))
+    parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
+
+  const SimulationSettings& sim = study.simulation;
+  nlohmann::json solver = nlohmann::json::array({
+      {{"name", "integrator"}, {"value", std::string(to_string(sim.solver.method)) +
+                                             (sim.solver.method == Method::dopri5 ? " (adaptive Dormand–Prince 5(4), dense output)" : " (fixed step)")}},
+      {{"name", "tolerance"}, {"value", "rtol " + fixed(sim.solver.rtol * 1e12, 0) + "e-12, atol " + fixed(sim.solver.atol * 1e14, 0) + "e-14"}},
+      {{"name", "contact events"}, {"value", "located on the dense output (ε = 0), step ended there, branch switched"}},
+      {{"name", "transient"}, {"value", "until section points repeat to " + fixed(sim.settle_tol * 1e12, 0) + "e-12 (period ≤ 16) or " + std::to_string(sim.transient_periods) + " periods"}},
+      {{"name", "section points per sweep speed"}, {"value", std::to_string(study.sweep.section_points)}},
+      {{"name", "classification"}, {"value", "period-n confirmed by Newton shooting on the n-fold map; otherwise Benettin largest Lyapunov exponent (chaotic above 0.01 per period)"}},
+      {{"name", "sweep"}, {"value", std::to_string(study.sweep.count) + " speeds " + fixed(study.sweep.from, 3) + "–" + fixed(study.sweep.to, 3) + ", restart " + to_string(study.restart)}},
+      {{"name", "onset refinement"}, {"value", "bisection to " + fixed(study.sweep.onset_tol, 5)}}});
+  nlohmann::json events = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains) {
+      IntegrationStats total;
+      for (const SpeedResult& s : chain.speeds) total += s.stats;
+      events.push_back({{"controller", r.spec.label}, {"direction", to_string(chain.spec.direction)},
+                        {"speeds", std::to_string(chain.speeds.size())}, {"steps", count_text(total.steps)},
+                        {"rhs", count_text(total.rhs_evaluations)}, {"events", count_text(total.events)},
+                        {"seconds", fixed(chain.seconds, 2)}});
+    }
+  nlohmann::json prov = nlohmann::json::array({
+      {{"name", "whirl version"}, {"value", provenance.version}},
+      {{"name", "git commit"}, {"value", provenance.commit}},
+      {{"name", "date (UTC)"}, {"value", provenance.date}},
+      {{"name", "machine"}, {"value", provenance.machine}},
+      {{"name", "threads"}, {"value", std::to_string(provenance.threads)}},
+      {{"name", "cache hits"}, {"value", std::to_string(results.cache_hits)}}});
+  for (const auto& [stage, s] : provenance.seconds) prov.push_back({{"name", "wall time: " + stage}, {"value", fixed(s, 2) + " s"}});
+  nlohmann::json downloads = nlohmann::json::array({
+      {{"name", "summary.json"}, {"href", data_uri("application/json", summary_text)}, {"size", size_text(summary_text.size())}},
+      {{"name", study.path.filename().string()}, {"href", data_uri("application/toml", study.text)}, {"size", size_text(study.text.size())}}});
+  nlohmann::json summary_sentences = cmp.sentences;
+  return {{"title", study.title}, {"description", study.description}, {"study_name", study.name},
+          {"generated", provenance.date},
+          {"summary", {{"rows", rows}, {"delay", delay}, {"sentences", summary_sentences}, {"mean_gain", mean_gain}}},
+          {"claims", claims}, {"controllers", controllers},
+          {"comparison", {{"figures", comparison_figures}, {"intervals", intervals}}},
+          {"missing_3d", missing}, {"notes", figures.notes}, {"parameters", parameters}, {"solver", solver},
+          {"events", events}, {"study_text", study.text}, {"overrides", study.overrides}, {"provenance", prov},
+          {"downloads", downloads}};
+}
+
+}  // namespace whirl

@@ -1,0 +1,44 @@
+// whirl report: from a study to DIR/index.html, handout.pdf, summary.json, figures/ and data/ (DESIGN §4,
+// §5). Output is assembled in a temporary folder beside DIR and renamed into place only when complete, so
+// a failed or interrupted run leaves the previous report untouched.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "report/study.hpp"
+
+namespace whirl {
+
+// Bad input found while preparing the output (unwritable --out, missing templates): exit status 2.
+class ReportInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ReportOptions {
+  std::optional<std::filesystem::path> out;        // default: reports/<name>/ beside the study file
+  int jobs = 0;                                    // 0: the study's [report] jobs, else all cores
+  bool use_cache = true;                           // --no-cache: recompute everything
+  std::optional<std::filesystem::path> templates;  // --templates DIR
+  bool render_3d = true;                           // false: the null 3D renderer (tests)
+  std::function<void(const std::string& stage, int done, int total)> progress;
+};
+
+struct ReportOutcome {
+  std::filesystem::path directory;  // where the report now is
+  double seconds = 0.0;
+  int threads = 1;
+  int cache_hits = 0;
+};
+
+ReportOutcome write_report(const Study& study, const ReportOptions& options);
+
+// Where templates are found: --templates, else next to an installed binary (../share/whirl/templates),
+// else the source tree. Throws ReportInputError when none has report.html.mustache.
+std::filesystem::path find_templates(const std::optional<std::filesystem::path>& given);
+
+}  // namespace whirl

@@ -1,0 +1,358 @@
+#include "report/report_figures.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "figure/builders.hpp"
+#include "figure/figure_csv.hpp"
+#include "figure/naming.hpp"
+#include "figure/scene3d.hpp"
+#include "render/cairo_renderer.hpp"
+
+namespace whirl {
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+std::string parameters_text(const Study& study) {
+  const RotorParams& r = study.rotor;
+  return "U = " + format_omega(r.U) + ", Kc = " + format_omega(r.Kc) + ", μ = " + format_omega(r.mu) +
+         ", W = " + format_omega(r.W) + ", c = " + format_omega(r.clearance) + ", α = " + format_omega(r.alpha);
+}
+
+std::string gains_text(const ControllerSpec& c) {
+  if (c.gains.kind == ControllerKind::pd) return "p = " + format_omega(c.gains.p) + ", d = " + format_omega(c.gains.d);
+  return "P1 = " + format_omega(c.gains.P1) + ", P2 = " + format_omega(c.gains.P2) + ", d = " + format_omega(c.gains.d);
+}
+
+const ChainResult* main_chain(const ControllerResults& r) {
+  if (const ChainResult* up = r.chain(Direction::up)) return up;
+  return r.chains.empty() ? nullptr : &r.chains.front();
+}
+
+BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult& chain, const Onset* onset,
+                                   const std::string& coordinate) {
+  BifurcationInput in;
+  in.controller = r.spec.name;
+  in.coordinate = coordinate;
+  const int index = coordinate == "x" ? 0 : 1;
+  for (const SpeedResult& s : chain.speeds) {
+    const std::string label = s.classification.response.label();
+    if (s.section.empty()) {
+      in.omega.push_back(s.Omega);
+      in.value.push_back(nan_value);
+      in.response_class.push_back(label);
+    }
+    for (const State& p : s.section) {
+      in.omega.push_back(s.Omega);
+      in.value.push_back(p[index]);
+      in.response_class.push_back(label);
+    }
+  }
+  if (onset && onset->found) in.onset = onset->refined;
+  return in;
+}
+
+std::vector<RegimeBand> bands_of(const ChainResult& chain) {
+  std::vector<RegimeBand> bands;
+  const auto& speeds = chain.speeds;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    // Each speed owns the half-way interval to its neighbours, so bands tile the swept range.
+    const double lo = i == 0 ? speeds[i].Omega : 0.5 * (speeds[i - 1].Omega + speeds[i].Omega);
+    const double hi = i + 1 == speeds.size() ? speeds[i].Omega : 0.5 * (speeds[i].Omega + speeds[i + 1].Omega);
+    const std::string label = speeds[i].classification.response.label();
+    if (!bands.empty() && bands.back().response_class == label) bands.back().to = hi;
+    else bands.push_back({lo, hi, label});
+  }
+  return bands;
+}
+
+class FigureWriter {
+ public:
+  FigureWriter(const Study& study, const std::filesystem::path& out) : study_(study), out_(out) {
+    std::filesystem::create_directories(out / "figures");
+    std::filesystem::create_directories(out / "data");
+    preset_ = preset_from_name(study.figures.preset).value_or(Preset::screen);
+    options_.dpi = study.figures.dpi;
+  }
+  Preset preset() const { return preset_; }
+
+  // Render a 2D figure in the requested formats, keep its SVG for the page and its series as CSV.
+  void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
+           std::string caption, bool handout) {
+    fig.style.font_family = study_.figures.font;
+    ReportFigure f;
+    f.id = std::move(id);
+    f.section = std::move(section);
+    f.omega = omega;
+    f.caption = std::move(caption);
+    f.svg = render_svg(fig, options_);
+    f.csv = figure_csv(fig);
+    if (study_.figures.wants_format("svg")) write_file(out_ / "figures" / (f.id + ".svg"), f.svg);
+    if (study_.figures.wants_format("png")) write_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));
+    if (study_.figures.wants_format("pdf")) write_file(out_ / "figures" / (f.id + ".pdf"), render_pdf(fig, options_));
+    write_file(out_ / "data" / (f.id + ".csv"), f.csv);
+    f.figure = std::move(fig);
+    f.handout = handout;
+    set.figures.push_back(std::move(f));
+  }
+
+  void add_scene(FigureSet& set, const Scene3D& scene, Renderer3D& renderer, std::string id, std::string section,
+                 std::optional<double> omega, std::string caption, bool handout) {
+    const ScenePng png = render_scene_png(scene, renderer, study_.figures.dpi);
+    if (!png.ok()) {
+      set.missing.push_back({id + ".png", png.reason});
+      return;
+    }
+    ReportFigure f;
+    f.id = std::move(id);
+    f.section = std::move(section);
+    f.omega = omega;
+    f.caption = std::move(caption);
+    f.png = png.png;
+    write_file(out_ / "figures" / (f.id + ".png"), f.png);
+    f.handout = handout;
+    set.figures.push_back(std::move(f));
+  }
+
+ private:
+  const Study& study_;
+  std::filesystem::path out_;
+  Preset preset_ = Preset::screen;
+  RenderOptions options_;
+};
+
+void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, Renderer3D& renderer,
+                        FigureSet& set) {
+  const std::string& name = r.spec.name;
+  const std::string params = parameters_text(study) + "; " + r.spec.label + " " + gains_text(r.spec);
+  const ChainResult* chain = main_chain(r);
+  const Onset* onset = chain ? r.onset(chain->spec.direction) : nullptr;
+  const std::string direction = chain ? std::string(to_string(chain->spec.direction)) : "";
+  const std::string sweep_text = chain ? std::to_string(chain->speeds.size()) + " speeds, " + direction +
+                                             "ward continuation sweep" : "";
+  for (const std::string coordinate : {"x", "y"}) {
+    const std::string kind = "bifurcation-" + coordinate;
+    if (!chain || !study.figures.wants(kind)) continue;
+    const BifurcationInput in = bifurcation_input(r, *chain, onset, coordinate);
+    writer.add(set, bifurcation_figure(in, writer.preset()), name + "-" + kind, name, std::nullopt,
+               r.spec.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
+                   sweep_text + ", " + std::to_string(study.sweep.section_points) +
+                   " section points per speed after the transient), coloured by response class" +
+                   (onset && onset->found ? "; dashed line: onset of non-synchronous response at Ω = " +
+                                                fixed(onset->refined, 4)
+                                          : std::string()) + ". " + params + ".",
+               coordinate == "x");
+  }
+  if (chain && study.figures.wants("multipliers")) {
+    MultipliersInput in;
+    MultiplierCurve curve;
+    curve.controller = name;
+    for (const SpeedResult& s : chain->speeds) {
+      curve.omega.push_back(s.Omega);
+      const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
+      curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
+    }
+    in.curves.push_back(curve);
+    writer.add(set, multipliers_figure(in, writer.preset()), name + "-multipliers", name, std::nullopt,
+               r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
+                   direction + "ward sweep (gaps: no stable periodic orbit). " + params + ".",
+               false);
+  }
+  if (r.chart && study.figures.wants("mathieu")) {
+    MathieuInput in;
+    in.controller = name;
+    in.omega = r.chart->Omega;
+    in.p2 = r.chart->P2;
+    in.max_multiplier = r.chart->max_abs;
+    in.study_p2 = r.spec.gains.P2;
+    writer.add(set, mathieu_figure(in, writer.preset()), name + "-mathieu", name, std::nullopt,
+               r.spec.label + ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
+                   format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) + ", α = " +
+                   format_omega(study.rotor.alpha) + "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " +
+                   format_omega(r.spec.gains.P2) + ".",
+               true);
+  }
+  for (const DetailResult& d : r.details) {
+    const double Omega = d.speed.Omega;
+    const std::string at = format_omega(Omega);
+    const std::string cls = d.speed.classification.response.label();
+    if (d.speed.series.empty()) {
+      set.notes.push_back(r.spec.label + " at Ω = " + at + ": " + cls + " (" + d.speed.classification.evidence +
+                          "); no steady orbit, spectrum or Poincaré map to draw.");
+      continue;
+    }
+    const std::string when = r.spec.label + " at Ω = " + at + " (" + cls + "), after " +
+                             std::to_string(d.speed.transient_periods) + " transient periods from the initial state; " +
+                             params + ".";
+    if (study.figures.wants("orbit")) {
+      OrbitInput in;
+      in.controller = name;
+      in.omega = Omega;
+      in.clearance = study.rotor.clearance;
+      in.response_class = cls;
+      const std::size_t keep = std::min<std::size_t>(d.speed.series.size(), 64u * study.simulation.samples_per_period);
+      for (std::size_t i = d.speed.series.size() - keep; i < d.speed.series.size(); ++i) {
+        in.x.push_back(d.speed.series[i][0]);
+        in.y.push_back(d.speed.series[i][1]);
+      }
+      for (const State& p : d.speed.section) {
+        in.section_x.push_back(p[0]);
+        in.section_y.push_back(p[1]);
+      }
+      writer.add(set, orbit_figure(in, writer.preset()), name + "-orbit-" + at, name, Omega, "Whirl orbit y against x over the last " + std::to_string(keep / study.simulation.samples_per_period) +
+                 " forcing periods, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dots: section points. " + when,
+                 Omega == study.detail.speeds.front());
+    }
+    if (d.spectrum && study.figures.wants("spectrum")) {
+      SpectrumInput in;
+      in.controller = name;
+      in.omega = Omega;
+      in.frequency = d.spectrum->frequency;
+      in.power_db = d.spectrum->power_db;
+      for (const Peak& p : d.peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
+      writer.add(set, spectrum_figure(in, writer.preset()), name + "-spectrum-" + at, name, Omega,
+                 "Power spectrum of x(τ) (Hann window, " + std::to_string(d.spectrum->periods) +
+                 " forcing periods, one-sided power in dB of the mean square) against ω/ω_n; peaks labelled as multiples of Ω. " + when,
+                 Omega == study.detail.speeds.front());
+    }
+    if (d.full && study.figures.wants("full-spectrum")) {
+      SpectrumInput in;
+      in.controller = name;
+      in.omega = Omega;
+      in.frequency = d.full->frequency;
+      in.power_db = d.full->power_db;
+      for (const Peak& p : d.full_peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
+      writer.add(set, full_spectrum_figure(in, writer.preset()), name + "-full-spectrum-" + at, name, Omega,
+                 "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + when, false);
+    }
+    if (study.figures.wants("poincare")) {
+      PoincareInput in;
+      in.controller = name;
+      in.omega = Omega;
+      in.clearance = study.rotor.clearance;
+      in.response_class = cls;
+      for (const State& p : d.speed.section) {
+        in.x.push_back(p[0]);
+        in.y.push_back(p[1]);
+      }
+      writer.add(set, poincare_figure(in, writer.preset()), name + "-poincare-" + at, name, Omega,
+                 "Poincaré map: " + std::to_string(d.speed.section.size()) + " stroboscopic section points (x, y) at τ_k = 2πk/Ω. " + when,
+                 false);
+    }
+  }
+  if (!r.cascade.empty() && study.figures.wants("cascade")) {
+    CascadeInput in;
+    in.controller = name;
+    for (const CascadeSpectrum& c : r.cascade)
+      if (c.spectrum) in.slices.push_back({c.Omega, c.spectrum->frequency, c.spectrum->power_db});
+    in.max_frequency = 2.5 * study.sweep.to;
+    if (in.slices.size() >= 2)
+      writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, name + "-cascade", name, std::nullopt,
+                       r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
+                           std::to_string(in.slices.size()) + " speeds continued from the upward sweep; struck speeds omitted); the line marks ω = Ω. " + params + ".",
+                       true);
+  }
+  for (const DetailResult& d : r.details) {
+    if (d.speed.series.empty() || !study.figures.wants("orbit")) continue;
+    Orbit3DInput in;
+    in.controller = name;
+    in.omega = d.speed.Omega;
+    in.clearance = study.rotor.clearance;
+    const std::size_t keep = std::min<std::size_t>(d.speed.series.size(), 12u * study.simulation.samples_per_period);
+    for (std::size_t i = d.speed.series.size() - keep; i < d.speed.series.size(); ++i) {
+      in.tau.push_back(d.speed.series_tau[i]);
+      in.x.push_back(d.speed.series[i][0]);
+      in.y.push_back(d.speed.series[i][1]);
+    }
+    writer.add_scene(set, orbit_3d_scene(in, writer.preset()), renderer,
+                     name + "-orbit-3d-" + format_omega(d.speed.Omega), name, d.speed.Omega,
+                     r.spec.label + ": the whirl orbit unrolled along τ over the last " +
+                         std::to_string(keep / study.simulation.samples_per_period) + " forcing periods at Ω = " +
+                         format_omega(d.speed.Omega) + ". " + params + ".",
+                     false);
+    break;  // one 3D orbit per controller: the first detail speed with a steady orbit
+  }
+}
+
+void comparison_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  const std::string params = parameters_text(study);
+  if (study.figures.wants("bifurcation-x")) {
+    std::vector<BifurcationInput> ins;
+    for (const ControllerResults& r : results.controllers)
+      if (const ChainResult* chain = main_chain(r)) ins.push_back(bifurcation_input(r, *chain, r.onset(chain->spec.direction), "x"));
+    if (ins.size() >= 2)
+      writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), "compare-bifurcation-x", "compare", std::nullopt,
+                 "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, onsets dashed). " + params + ".",
+                 true);
+  }
+  if (study.figures.wants("regimes")) {
+    RegimeStripInput in;
+    for (const ControllerResults& r : results.controllers)
+      for (std::size_t i = 0; i < r.chains.size(); ++i) {
+        RegimeRow row;
+        row.controller = r.spec.name;
+        row.intervals = bands_of(r.chains[i]);
+        if (r.onsets[i].found) row.onset = r.onsets[i].refined;
+        in.rows.push_back(row);
+      }
+    in.omega_range = Extent{study.sweep.from, study.sweep.to};
+    writer.add(set, regime_strip_figure(in, writer.preset()), "compare-regimes", "compare", std::nullopt,
+               "Response class against Ω for every controller and sweep direction (rows in study order: " +
+                   std::string(study.sweep.directions.size() > 1 ? "up then down" : study.sweep.directions.front()) +
+                   " per controller), onsets marked. " + params + ".",
+               true);
+  }
+  if (study.figures.wants("contact")) {
+    ContactInput in;
+    in.clearance = study.rotor.clearance;
+    for (const ControllerResults& r : results.controllers) {
+      const ChainResult* chain = main_chain(r);
+      if (!chain) continue;
+      ContactCurve curve;
+      curve.controller = r.spec.name;
+      for (const SpeedResult& s : chain->speeds) {
+        const bool struck = s.section.empty();
+        curve.omega.push_back(s.Omega);
+        curve.max_radius.push_back(struck ? nan_value : s.max_radius);
+        curve.contact_fraction.push_back(struck ? nan_value : s.contact_fraction);
+      }
+      in.curves.push_back(curve);
+    }
+    writer.add(set, contact_figure(in, writer.preset()), "compare-contact", "compare", std::nullopt,
+               "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor struck the stator. " + params + ".",
+               true);
+  }
+  if (study.figures.wants("multipliers")) {
+    MultipliersInput in;
+    for (const ControllerResults& r : results.controllers) {
+      const ChainResult* chain = main_chain(r);
+      if (!chain) continue;
+      MultiplierCurve curve;
+      curve.controller = r.spec.name;
+      for (const SpeedResult& s : chain->speeds) {
+        curve.omega.push_back(s.Omega);
+        const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
+        curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
+      }
+      in.curves.push_back(curve);
+    }
+    writer.add(set, multipliers_figure(in, writer.preset()), "compare-multipliers", "compare", std::nullopt,
+               "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward sweeps). " + params + ".",
+               false);
+  }
+}
+
+}  // namespace
+
+FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
+                       Renderer3D& renderer3d) {
+  FigureSet set;
+  FigureWriter writer(study, out);
+  for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, renderer3d, set);
+  comparison_figures(study, results, writer, set);
+  return set;
+}
+
+}  // namespace whirl

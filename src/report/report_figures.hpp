@@ -1,0 +1,47 @@
+// The report's figures: analysis results into the figure layer's inputs, built, rendered and written as
+// DESIGN §4 names them (figures/<controller>-<kind>[-<Ω>].<ext>, figures/compare-<kind>.<ext>), with the
+// series each plots as data/<id>.csv. Also what the HTML page and the handout embed.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figure/figure.hpp"
+#include "render/renderer3d.hpp"
+#include "report/comparison.hpp"
+#include "report/runs.hpp"
+#include "report/study.hpp"
+
+namespace whirl {
+
+struct ReportFigure {                 // filled by report/report_figures.cpp
+  std::string id;                     // file stem: "pd-bifurcation-x", "tvs-orbit-0.55", "compare-regimes"
+  std::string section;                // a controller name, or "compare"
+  std::optional<double> omega;        // the detail speed, if any
+  std::string caption;                // what is plotted, at which parameters
+  std::string svg;                    // inline markup for the page (2D figures)
+  std::string png;                    // PNG bytes (3D figures; also 2D when PNG is a requested format)
+  std::string csv;                    // the plotted series
+  std::optional<Figure> figure;       // the 2D description (for the handout's vector pages)
+  bool handout = false;               // a key figure: one handout page
+};
+
+struct MissingFigure {
+  std::string file;                   // e.g. "pd-cascade.png"
+  std::string reason;                 // why it could not be drawn (no OSMesa context, …)
+};
+
+struct FigureSet {
+  std::vector<ReportFigure> figures;  // report order
+  std::vector<MissingFigure> missing;
+  std::vector<std::string> notes;     // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
+};
+
+// Build and render every figure the study asks for; writes figure files into out/figures and CSVs into
+// out/data (both created). Throws std::runtime_error if a file cannot be written.
+FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
+                       Renderer3D& renderer3d);
+
+}  // namespace whirl

@@ -1,0 +1,213 @@
+#include "report/runs.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+#include "analysis/parallel.hpp"
+#include "report/run_settings.hpp"
+
+namespace whirl {
+
+const ChainResult* ControllerResults::chain(Direction d) const {
+  for (const ChainResult& c : chains)
+    if (c.spec.direction == d) return &c;
+  return nullptr;
+}
+
+const Onset* ControllerResults::onset(Direction d) const {
+  for (std::size_t i = 0; i < chains.size(); ++i)
+    if (chains[i].spec.direction == d) return &onsets[i];
+  return nullptr;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// x (and y) of the last `periods` whole periods of a time series sampled `per_period` times a period.
+bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x, std::vector<double>& y) {
+  const int available = static_cast<int>(speed.series.size()) / per_period;
+  periods = std::min(periods, available);
+  if (periods < 2) return false;
+  const std::size_t first = speed.series.size() - static_cast<std::size_t>(periods) * per_period;
+  x.clear();
+  y.clear();
+  for (std::size_t i = first; i < speed.series.size(); ++i) {
+    x.push_back(speed.series[i][0]);
+    y.push_back(speed.series[i][1]);
+  }
+  return true;
+}
+
+PeakOptions peak_options(const Study& study, const ControllerSpec& c) {
+  PeakOptions options;
+  const double k = linear_stiffness(study.rotor, c.gains.mean_gain());
+  if (k > 0.0) options.natural_frequency = std::sqrt(k);
+  return options;
+}
+
+// A speed with its time series, from the cache or computed (and then stored).
+SpeedResult cached_speed(const ResultCache& cache, const Study& study, const ControllerSpec& c, double Omega,
+                         const State& start, const SweepSettings& settings, const char* purpose) {
+  const std::string key = ResultCache::key_of(
+      {{"purpose", purpose}, {"inputs", inputs_json(study.rotor, c.gains, settings)}, {"omega", Omega},
+       {"start", {start[0], start[1], start[2], start[3]}}});
+  if (auto hit = cache.load(key)) return speed_from_cache(*hit);
+  SpeedResult speed = analyse_speed(study.rotor, c.gains, Omega, start, settings);
+  cache.store(key, speed_to_cache(speed));
+  return speed;
+}
+
+class Progress {
+ public:
+  Progress(const RunOptions& options, std::string stage, int total)
+      : options_(options), stage_(std::move(stage)), total_(total) {}
+  void step() {
+    if (!options_.progress) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    options_.progress(stage_, ++done_, total_);
+  }
+
+ private:
+  const RunOptions& options_;
+  std::string stage_;
+  int total_, done_ = 0;
+  std::mutex mutex_;
+};
+
+void run_sweep_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
+                     std::vector<ControllerResults>& results, std::map<std::string, double>& seconds) {
+  const SweepSettings settings = sweep_settings(study, study.sweep.section_points);
+  const std::vector<double> omegas = study.sweep.omegas();
+  struct Slot { std::size_t controller, chain; std::string key; };
+  std::vector<ChainSpec> missing;
+  std::vector<Slot> slots;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    ControllerResults& r = results[i];
+    for (const ChainSpec& spec : chains_for(r.spec, study.sweep.directions, omegas)) {
+      const std::string key = ResultCache::key_of({{"purpose", "chain"},
+                                                   {"inputs", inputs_json(study.rotor, spec.gains, settings)},
+                                                   {"direction", to_string(spec.direction)},
+                                                   {"omegas", spec.omegas},
+                                                   {"onset_tol", study.sweep.onset_tol}});
+      r.chains.emplace_back();
+      r.onsets.emplace_back();
+      if (auto hit = cache.load(key)) {
+        r.chains.back() = chain_from_cache(*hit, spec, r.onsets.back());
+        continue;
+      }
+      missing.push_back(spec);
+      slots.push_back({i, r.chains.size() - 1, key});
+    }
+  }
+  auto start = Clock::now();
+  int total = 0;
+  for (const ChainSpec& c : missing) total += static_cast<int>(c.omegas.size());
+  Progress sweep_progress(options, "sweeps", total);
+  const std::vector<ChainResult> computed =
+      run_sweeps(study.rotor, missing, settings, options.threads, [&](int, int) { sweep_progress.step(); });
+  seconds["sweeps"] = since(start);
+  start = Clock::now();
+  Progress onset_progress(options, "onsets", static_cast<int>(computed.size()));
+  parallel_for(static_cast<int>(computed.size()), options.threads, [&](int k) {
+    const Slot& slot = slots[k];
+    ControllerResults& r = results[slot.controller];
+    r.chains[slot.chain] = computed[k];
+    r.onsets[slot.chain] = find_onset(study.rotor, computed[k], settings, study.sweep.onset_tol);
+    cache.store(slot.key, chain_to_cache(computed[k], r.onsets[slot.chain]));
+    onset_progress.step();
+  });
+  seconds["onsets"] = since(start);
+}
+
+void run_detail_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
+                      std::vector<ControllerResults>& results) {
+  SweepSettings settings = sweep_settings(study, std::max(study.simulation.section_points, study.detail.spectrum_periods));
+  settings.keep_series = true;
+  const int speeds = static_cast<int>(study.detail.speeds.size());
+  for (ControllerResults& r : results) r.details.resize(speeds);
+  Progress progress(options, "details", speeds * static_cast<int>(results.size()));
+  parallel_for(speeds * static_cast<int>(results.size()), options.threads, [&](int task) {
+    ControllerResults& r = results[task / speeds];
+    const double Omega = study.detail.speeds[task % speeds];
+    DetailResult& d = r.details[task % speeds];
+    d.speed = cached_speed(cache, study, r.spec, Omega, study.simulation.initial_state, settings, "detail");
+    std::vector<double> x, y;
+    if (last_periods(d.speed, study.simulation.samples_per_period, study.detail.spectrum_periods, x, y)) {
+      const int periods = static_cast<int>(x.size()) / study.simulation.samples_per_period;
+      d.spectrum = power_spectrum(x, Omega, periods);
+      d.full = full_spectrum(x, y, Omega, periods);
+      d.peaks = find_peaks(*d.spectrum, peak_options(study, r.spec));
+      d.full_peaks = find_peaks(*d.full, peak_options(study, r.spec));
+    }
+    progress.step();
+  });
+}
+
+// Cascade spectra at evenly spread sweep speeds, each continued from the up sweep's attractor just below.
+void run_cascade_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
+                       std::vector<ControllerResults>& results) {
+  if (!study.figures.wants("cascade")) return;
+  constexpr int cascade_periods = 64;
+  SweepSettings settings = sweep_settings(study, cascade_periods);
+  settings.keep_series = true;
+  const std::vector<double> omegas = study.sweep.omegas();
+  const int slices = std::min<int>(study.figures.cascade_speeds, static_cast<int>(omegas.size()));
+  std::vector<int> grid;
+  for (int k = 0; k < slices; ++k)
+    grid.push_back(static_cast<int>(std::lround(k * (omegas.size() - 1.0) / std::max(1, slices - 1))));
+  for (ControllerResults& r : results) r.cascade.resize(slices);
+  Progress progress(options, "cascade", slices * static_cast<int>(results.size()));
+  parallel_for(slices * static_cast<int>(results.size()), options.threads, [&](int task) {
+    ControllerResults& r = results[task / slices];
+    const int index = grid[task % slices];
+    const ChainResult* chain = r.chain(Direction::up);
+    if (!chain && !r.chains.empty()) chain = &r.chains.front();
+    const State start = (chain && index > 0) ? chain->speeds[index - 1].final_state : study.simulation.initial_state;
+    const SpeedResult speed = cached_speed(cache, study, r.spec, omegas[index], start, settings, "cascade");
+    CascadeSpectrum& slice = r.cascade[task % slices];
+    slice.Omega = omegas[index];
+    std::vector<double> x, y;
+    if (last_periods(speed, study.simulation.samples_per_period, cascade_periods, x, y))
+      slice.spectrum = power_spectrum(x, slice.Omega, static_cast<int>(x.size()) / study.simulation.samples_per_period);
+    progress.step();
+  });
+}
+
+void run_mathieu_stage(const Study& study, const RunOptions& options, std::vector<ControllerResults>& results) {
+  const std::vector<double> omegas = study.sweep.omegas();
+  for (ControllerResults& r : results) {
+    r.mathieu = mathieu_sweep(study.rotor, r.spec.gains, omegas);
+    if (r.spec.gains.kind != ControllerKind::tvs || !study.figures.wants("mathieu")) continue;
+    std::vector<double> chart_omega, chart_P2;
+    const int nO = study.stability.mathieu_omega_count, nP = study.stability.mathieu_P2_count;
+    for (int i = 0; i < nO; ++i) chart_omega.push_back(study.sweep.from + (study.sweep.to - study.sweep.from) * i / (nO - 1.0));
+    for (int j = 0; j < nP; ++j) chart_P2.push_back(study.stability.mathieu_P2_max * j / (nP - 1.0));
+    r.chart = stability_chart(study.rotor, r.spec.gains, chart_omega, chart_P2, options.threads);
+  }
+}
+
+}  // namespace
+
+StudyResults run_study(const Study& study, const RunOptions& options) {
+  StudyResults results;
+  results.threads = options.threads;
+  const ResultCache cache(options.cache_directory);
+  for (const ControllerSpec& c : study.controllers) results.controllers.push_back(ControllerResults{c, {}, {}, {}, {}, {}, {}});
+  run_sweep_stage(study, options, cache, results.controllers, results.seconds);
+  auto start = Clock::now();
+  run_detail_stage(study, options, cache, results.controllers);
+  results.seconds["details"] = since(start);
+  start = Clock::now();
+  run_cascade_stage(study, options, cache, results.controllers);
+  results.seconds["cascade"] = since(start);
+  start = Clock::now();
+  run_mathieu_stage(study, options, results.controllers);
+  results.seconds["mathieu"] = since(start);
+  results.cache_hits = cache.hits();
+  return results;
+}
+
+}  // namespace whirl

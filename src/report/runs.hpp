@@ -1,0 +1,60 @@
+// The computing stage of a report: every sweep, onset, detail speed, cascade and stability check a study
+// asks for, run in parallel where the pieces are independent, reusing cached results.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/mathieu.hpp"
+#include "analysis/onset.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/sweep.hpp"
+#include "report/cache.hpp"
+#include "report/study.hpp"
+
+namespace whirl {
+
+struct DetailResult {                // filled by report/runs.cpp: one controller at one detail speed
+  SpeedResult speed;                 // from simulation.initial_state, with its time series
+  std::optional<Spectrum> spectrum;  // of x, over detail.spectrum_periods periods (none if it struck)
+  std::optional<Spectrum> full;      // of x + i·y
+  std::vector<Peak> peaks, full_peaks;
+};
+
+struct CascadeSpectrum {             // one spectrum of the cascade plot
+  double Omega = 0.0;
+  std::optional<Spectrum> spectrum;  // none when the rotor struck the stator at this speed
+};
+
+struct ControllerResults {           // filled by report/runs.cpp, one per study controller
+  ControllerSpec spec;
+  std::vector<ChainResult> chains;   // one per sweep direction, in the study's order
+  std::vector<Onset> onsets;         // one per chain
+  std::vector<DetailResult> details; // one per detail speed
+  std::vector<CascadeSpectrum> cascade;  // ascending Ω
+  MathieuSweep mathieu;              // at every sweep speed (contact-free, linearised)
+  std::optional<StabilityChart> chart;  // Ω × P2 tongues, TVS controllers only
+  const ChainResult* chain(Direction d) const;
+  const Onset* onset(Direction d) const;
+};
+
+struct StudyResults {                           // filled by report/runs.cpp
+  std::vector<ControllerResults> controllers;   // in the study's order
+  std::map<std::string, double> seconds;        // wall time per stage
+  int threads = 1;
+  int cache_hits = 0;
+};
+
+struct RunOptions {
+  int threads = 1;
+  std::optional<std::filesystem::path> cache_directory;  // none: --no-cache
+  // Called as work completes: (stage, done, total). May be called from worker threads, serialised.
+  std::function<void(const std::string& stage, int done, int total)> progress;
+};
+
+StudyResults run_study(const Study& study, const RunOptions& options);
+
+}  // namespace whirl

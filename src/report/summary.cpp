@@ -1,0 +1,127 @@
+#include "report/summary.hpp"
+
+#include "figure/naming.hpp"
+#include "report/results_json.hpp"
+
+namespace whirl {
+
+std::vector<ParameterRow> parameter_rows(const Study& study) {
+  const RotorParams& r = study.rotor;
+  // The paper states U, Kc, μ, W and c; α and the gains are never given (DESIGN §1, §8).
+  std::vector<ParameterRow> rows{
+      {"U", "model.U", format_omega(r.U), "paper"},
+      {"Kc", "model.Kc", format_omega(r.Kc), "paper"},
+      {"μ", "model.mu", format_omega(r.mu), "paper"},
+      {"W", "model.W", format_omega(r.W), "paper"},
+      {"c", "model.clearance", format_omega(r.clearance), "paper"},
+      {"α", "model.alpha", format_omega(r.alpha), "calibrated (ours)"},
+      {"saturation", "model.saturation", r.saturation.enabled ? "i_max = " + format_omega(r.saturation.i_max) : "off",
+       r.saturation.enabled ? "study option" : "paper (none)"},
+  };
+  for (const ControllerSpec& c : study.controllers) {
+    const std::string source = c.calibrated ? "calibrated (ours)" : "paper";
+    const std::string prefix = "controller." + c.name + ".";
+    if (c.gains.kind == ControllerKind::pd) {
+      rows.push_back({c.label + " p", prefix + "p", format_omega(c.gains.p), source});
+    } else {
+      rows.push_back({c.label + " P1", prefix + "P1", format_omega(c.gains.P1), source});
+      rows.push_back({c.label + " P2", prefix + "P2", format_omega(c.gains.P2), source});
+    }
+    rows.push_back({c.label + " d", prefix + "d", format_omega(c.gains.d), source});
+  }
+  return rows;
+}
+
+nlohmann::json summary_json(const Study& study, const StudyResults& results, const Comparison& comparison,
+                            const FigureSet& figures, const Provenance& provenance, int handout_pages) {
+  nlohmann::json controllers = nlohmann::json::object();
+  for (const ControllerResults& r : results.controllers) {
+    nlohmann::json onset = nlohmann::json::object();
+    nlohmann::json by_direction = nlohmann::json::object();
+    nlohmann::json intervals = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.chains.size(); ++i) {
+      const std::string d = to_string(r.chains[i].spec.direction);
+      onset[d] = r.onsets[i].found ? nlohmann::json(r.onsets[i].refined) : nlohmann::json();
+      by_direction[d] = intervals_json(regime_intervals(r.chains[i]));
+      if (i == 0 || r.chains[i].spec.direction == Direction::up) intervals = by_direction[d];
+    }
+    for (const char* d : {"up", "down"})
+      if (!onset.contains(d)) onset[d] = nullptr;
+    nlohmann::json unstable = nlohmann::json::array();
+    for (const OmegaRange& u : r.mathieu.unstable_ranges) unstable.push_back({{"from", u.lo}, {"to", u.hi}});
+    controllers[r.spec.name] = {
+        {"kind", to_string(r.spec.gains.kind)},
+        {"label", r.spec.label},
+        {"gains", r.spec.gains.kind == ControllerKind::pd
+                      ? nlohmann::json{{"p", r.spec.gains.p}, {"d", r.spec.gains.d}}
+                      : nlohmann::json{{"P1", r.spec.gains.P1}, {"P2", r.spec.gains.P2}, {"d", r.spec.gains.d}}},
+        {"calibrated", r.spec.calibrated},
+        {"onset", onset},
+        {"onset_grid", [&] {
+           nlohmann::json g = nlohmann::json::object();
+           for (std::size_t i = 0; i < r.chains.size(); ++i)
+             g[to_string(r.chains[i].spec.direction)] = onset_json(r.onsets[i]);
+           return g;
+         }()},
+        {"intervals", intervals},
+        {"intervals_by_direction", by_direction},
+        {"mathieu", {{"stable", r.mathieu.stable}, {"max_multiplier", r.mathieu.max_multiplier},
+                     {"omega_at_max", r.mathieu.Omega_at_max}, {"unstable_ranges", unstable}}},
+        {"details", [&] {
+           nlohmann::json list = nlohmann::json::array();
+           for (const DetailResult& d : r.details)
+             list.push_back({{"omega", d.speed.Omega}, {"class", d.speed.classification.response.label()},
+                             {"evidence", d.speed.classification.evidence},
+                             {"peaks", peaks_json(d.peaks)}});
+           return list;
+         }()}};
+  }
+  nlohmann::json paper = nlohmann::json::object();
+  nlohmann::json differences = nlohmann::json::object();
+  nlohmann::json paper_onsets = nlohmann::json::object();
+  for (const auto& [name, value] : study.paper.onset) paper_onsets[name] = value;
+  paper["onset"] = paper_onsets;
+  paper["delay"] = study.paper.delay ? nlohmann::json(*study.paper.delay) : nlohmann::json();
+  nlohmann::json onset_differences = nlohmann::json::object();
+  for (const OnsetComparison& o : comparison.onsets)
+    if (o.difference) onset_differences[o.controller] = *o.difference;
+  differences["onset"] = onset_differences;
+  differences["delay"] = comparison.delay_difference ? nlohmann::json(*comparison.delay_difference) : nlohmann::json();
+  nlohmann::json claims = nlohmann::json::array();
+  for (const ClaimVerdict& v : comparison.claims)
+    claims.push_back({{"controller", v.claim.controller}, {"from", v.claim.from}, {"to", v.claim.to},
+                      {"class", v.claim.cls}, {"source", v.claim.source}, {"verdict", v.verdict},
+                      {"fraction", v.fraction}, {"speeds", v.speeds}, {"found", v.found}});
+  nlohmann::json split = nullptr;
+  if (comparison.split)
+    split = {{"controller", comparison.split->mean_gain_controller}, {"onset", comparison.split->mean_gain_onset},
+             {"share_mean_gain", comparison.split->share_mean_gain},
+             {"share_modulation", 1.0 - comparison.split->share_mean_gain}};
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const ParameterRow& p : parameter_rows(study))
+    parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
+  nlohmann::json figure_list = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures) figure_list.push_back(f.id);
+  nlohmann::json missing = nlohmann::json::array();
+  for (const MissingFigure& m : figures.missing) missing.push_back({{"file", m.file}, {"reason", m.reason}});
+  nlohmann::json seconds = nlohmann::json::object();
+  for (const auto& [stage, s] : provenance.seconds) seconds[stage] = s;
+  return {{"study", {{"name", study.name}, {"title", study.title}, {"file", study.path.filename().string()},
+                     {"overrides", study.overrides}}},
+          {"controllers", controllers},
+          {"comparison", {{"baseline", comparison.baseline}, {"modulated", comparison.modulated},
+                          {"delay", comparison.delay ? nlohmann::json(*comparison.delay) : nlohmann::json()},
+                          {"paper", paper}, {"differences", differences}, {"claims", claims},
+                          {"mean_gain_split", split}, {"sentences", comparison.sentences}}},
+          {"parameters", parameters},
+          {"sweep", {{"from", study.sweep.from}, {"to", study.sweep.to}, {"count", study.sweep.count},
+                     {"directions", study.sweep.directions}, {"section_points", study.sweep.section_points},
+                     {"onset_tol", study.sweep.onset_tol}}},
+          {"figures", figure_list},
+          {"missing_figures", missing},
+          {"handout_pages", handout_pages},
+          {"provenance", {{"version", provenance.version}, {"commit", provenance.commit}, {"date", provenance.date},
+                          {"machine", provenance.machine}, {"threads", provenance.threads}, {"seconds", seconds}}}};
+}
+
+}  // namespace whirl
