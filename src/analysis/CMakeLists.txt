@@ -4,6 +4,8 @@ add_library(whirl_analysis STATIC
   classify.cpp
   sweep.cpp
   onset.cpp
+  continuation.cpp
+  stability.cpp
   spectrum.cpp
   mathieu.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -109,7 +109,9 @@ struct StabilityPass {                 // filled by analysis/stability.cpp, one 
   double seconds = 0.0;                // wall time
 };
 
-// The whole pass for one controller, from an ascending-Ω chain (up or down sweep).
+// The whole pass for one controller, from an ascending-Ω chain (up or down sweep): continue from the last
+// stable synchronous speed below the grid onset to min(onset + beyond_onset, range end). The chain's orbit
+// points lie on its section, so settings.continuation.section_phase must be the sweep's section_phase.
 StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& gains, const ChainResult& chain,
                              const StabilitySettings& settings = {});
 

@@ -57,6 +57,18 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
     if (!v.found.empty()) v.found += ", ";
     v.found += ranked[i].second + " " + fixed(100.0 * -ranked[i].first / v.speeds, 0) + "%";
   }
+  // The claimed class may be there at a few speeds without ranking among the commonest.
+  if (matching > 0 && std::none_of(ranked.begin(), ranked.begin() + std::min<std::size_t>(3, ranked.size()),
+                                   [&](const auto& r) { return r.second == claim.cls; })) {
+    double first = 0.0;
+    for (const SpeedResult& s : chain->speeds)
+      if (s.Omega >= claim.from && s.Omega <= claim.to && s.classification.response.label() == claim.cls) {
+        first = s.Omega;
+        break;
+      }
+    v.found += "; " + claim.cls + " at " + std::to_string(matching) + " speed" + (matching > 1 ? "s" : "") +
+               " from Ω = " + fixed(first, 4);
+  }
   if (v.speeds == 0) v.found = "no sweep speed in this range";
   return v;
 }
@@ -127,11 +139,14 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
         if (!m || std::abs(*cmp.delay) < 1e-12) break;
         DelaySplit split{o.controller, *m, (*m - *a) / *cmp.delay, ""};
         const double share = 100.0 * split.share_mean_gain;
+        const double modulation = *b - *m;  // what the modulation moves the onset, at the same mean gain
         std::string s = o.label + " (PD at the TVS mean gain p = P1 = " + fixed(r->spec.gains.p, 3) +
                         ") loses synchrony at Ω = " + fixed(*m, 4) + ": the higher mean gain alone accounts for " +
-                        fixed(share, 0) + "% of the delay, ";
-        if (share <= 100.0) s += "and the modulation P2 cos Ωτ adds the remaining " + fixed(100.0 - share, 0) + "%.";
-        else s += "so the modulation P2 cos Ωτ takes back " + fixed(share - 100.0, 0) + "% (it lowers the onset).";
+                        fixed(share, 1) + "% of the delay; the modulation P2 cos Ωτ " +
+                        (std::abs(modulation) < study.sweep.onset_tol
+                             ? "changes the onset by less than the bisection tolerance (" + signed_fixed(modulation, 4) + ")."
+                             : std::string(modulation > 0 ? "delays the onset by a further " : "advances the onset by ") +
+                                   fixed(std::abs(modulation), 4) + " (" + signed_fixed(100.0 - share, 1) + "% of the delay).");
         split.sentence = s;
         cmp.split = split;
         cmp.sentences.push_back(s);

@@ -158,6 +158,12 @@ std::string scope_svg(const std::string& svg, const std::string& prefix, const s
     }
   }
   if (starts_at(out, 0, "<svg") && out.size() > 4 && std::isspace(static_cast<unsigned char>(out[4]))) {
+    // Inline SVG in HTML needs no namespace declarations (the HTML parser supplies them), and dropping
+    // them keeps the page free of anything that even looks like an external URL.
+    for (const char* declaration : {" xmlns=\"http://www.w3.org/2000/svg\"", " xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
+      const std::size_t at = out.find(declaration);
+      if (at != std::string::npos && at < out.find('>')) out.erase(at, std::string(declaration).size());
+    }
     const std::size_t root_end = out.find('>');
     if (out.substr(0, root_end).find("aria-label") == std::string::npos) {
       std::string attrs = " role=\"img\"";

@@ -64,7 +64,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     delay = {{"ours", fixed(*cmp.delay, 4)}, {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
              {"difference", cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"}};
   nlohmann::json mean_gain = nullptr;
-  if (cmp.split) mean_gain = cmp.split->sentence;
+  // The split sentence is already among the summary sentences; the template's separate slot stays empty.
 
   nlohmann::json claims = nlohmann::json::array();
   for (const ClaimVerdict& v : cmp.claims) {
@@ -104,10 +104,22 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                  {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
                  {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
     controllers.push_back({{"name", r.spec.name}, {"label", r.spec.label},
-                           {"kind", r.spec.gains.kind == ControllerKind::pd ? "PD" : "TVS"},
+                           {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative"
+                                                                            : "time-varying stiffness"},
                            {"gains", gains_text(r.spec)}, {"calibrated", r.spec.calibrated},
                            {"onset_text", onset_text}, {"figures", figs}, {"details", details},
-                           {"mathieu", mathieu}, {"bifurcations", nlohmann::json::array()}});
+                           {"mathieu", mathieu}, {"bifurcations", [&] {
+                             nlohmann::json list = nlohmann::json::array();
+                             if (r.stability)
+                               for (const Bifurcation& b : r.stability->bifurcations)
+                                 list.push_back({{"omega", fixed(b.Omega, 4)},
+                                                 {"type", b.type == "neimark-sacker" ? "Neimark–Sacker"
+                                                          : b.type == "period-doubling" ? "period doubling" : b.type},
+                                                 {"note", b.note + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
+                                                              (b.multiplier.imag() < 0 ? " − " : " + ") +
+                                                              fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
+                             return list;
+                           }()}});
   }
 
   nlohmann::json comparison_figures = nlohmann::json::array();

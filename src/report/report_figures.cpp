@@ -51,7 +51,48 @@ BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult
     }
   }
   if (onset && onset->found) in.onset = onset->refined;
+  // The continued period-1 branch where it is unstable: dashed, one segment per unstable run.
+  if (r.stability && r.stability->ran) {
+    BifurcationBranch segment;
+    for (const BranchPoint& p : r.stability->branch.points) {
+      if (!p.stable) {
+        segment.omega.push_back(p.Omega);
+        segment.value.push_back(p.point[index]);
+      } else if (!segment.omega.empty()) {
+        in.unstable.push_back(segment);
+        segment = BifurcationBranch{};
+      }
+    }
+    if (!segment.omega.empty()) in.unstable.push_back(segment);
+  }
   return in;
+}
+
+std::string bifurcation_type_name(const std::string& type) {
+  if (type == "neimark-sacker") return "Neimark–Sacker";
+  if (type == "period-doubling") return "period doubling";
+  return type;
+}
+
+// Label each located bifurcation on the diagram at the branch point nearest to it.
+void label_bifurcations(Figure& fig, const ControllerResults& r, const std::string& coordinate) {
+  if (!r.stability || fig.axes.empty()) return;
+  const int index = coordinate == "x" ? 0 : 1;
+  for (const Bifurcation& b : r.stability->bifurcations) {
+    const BranchPoint* nearest = nullptr;
+    for (const BranchPoint& p : r.stability->branch.points)
+      if (!nearest || std::abs(p.Omega - b.Omega) < std::abs(nearest->Omega - b.Omega)) nearest = &p;
+    if (!nearest) continue;
+    TextAnnotation label;
+    label.text = bifurcation_type_name(b.type) + " " + fixed(b.Omega, 4);
+    label.x = b.Omega;
+    label.y = nearest->point[index];
+    label.dx_pt = 6;
+    label.dy_pt = -12;
+    label.anchor = Anchor::top_left;
+    label.size_scale = 0.85;
+    fig.axes.front().series.push_back(label);
+  }
 }
 
 std::vector<RegimeBand> bands_of(const ChainResult& chain) {
@@ -136,13 +177,17 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     const std::string kind = "bifurcation-" + coordinate;
     if (!chain || !study.figures.wants(kind)) continue;
     const BifurcationInput in = bifurcation_input(r, *chain, onset, coordinate);
-    writer.add(set, bifurcation_figure(in, writer.preset()), name + "-" + kind, name, std::nullopt,
+    Figure fig = bifurcation_figure(in, writer.preset());
+    label_bifurcations(fig, r, coordinate);
+    writer.add(set, std::move(fig), name + "-" + kind, name, std::nullopt,
                r.spec.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
                    sweep_text + ", " + std::to_string(study.sweep.section_points) +
                    " section points per speed after the transient), coloured by response class" +
                    (onset && onset->found ? "; dashed line: onset of non-synchronous response at Ω = " +
                                                 fixed(onset->refined, 4)
-                                          : std::string()) + ". " + params + ".",
+                                          : std::string()) +
+                   (r.stability && r.stability->ran ? "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable" : "") +
+                   ". " + params + ".",
                coordinate == "x");
   }
   if (chain && study.figures.wants("multipliers")) {
@@ -155,9 +200,22 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
     }
     in.curves.push_back(curve);
+    // The continued period-1 branch carries the modulus on through 1 where the sweep has no stable orbit.
+    const bool branch = r.stability && r.stability->ran && !r.stability->branch.points.empty();
+    if (branch) {
+      MultiplierCurve continued;
+      continued.controller = name;
+      for (const BranchPoint& p : r.stability->branch.points) {
+        continued.omega.push_back(p.Omega);
+        continued.max_modulus.push_back(p.max_multiplier);
+      }
+      in.curves.push_back(continued);
+    }
     writer.add(set, multipliers_figure(in, writer.preset()), name + "-multipliers", name, std::nullopt,
                r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
-                   direction + "ward sweep (gaps: no stable periodic orbit). " + params + ".",
+                   direction + "ward sweep (gaps: no stable periodic orbit)" +
+                   (branch ? "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the bifurcation" : "") +
+                   ". " + params + ".",
                false);
   }
   if (r.chart && study.figures.wants("mathieu")) {

@@ -189,13 +189,31 @@ void run_mathieu_stage(const Study& study, const RunOptions& options, std::vecto
   }
 }
 
+// Continue each controller's period-1 orbit past its onset and type the bifurcation (main chain: up).
+void run_stability_stage(const Study& study, const RunOptions& options, std::vector<ControllerResults>& results) {
+  if (!study.stability.floquet) return;
+  StabilitySettings settings;
+  settings.continuation.section_phase = study.simulation.section_phase;
+  settings.continuation.solver = study.simulation.solver;
+  settings.crossing.tol = study.sweep.onset_tol;
+  parallel_for(static_cast<int>(results.size()), options.threads, [&](int i) {
+    ControllerResults& r = results[i];
+    const ChainResult* chain = r.chain(Direction::up);
+    if (!chain && !r.chains.empty()) chain = &r.chains.front();
+    if (chain) r.stability = stability_pass(study.rotor, r.spec.gains, *chain, settings);
+  });
+}
+
 }  // namespace
 
 StudyResults run_study(const Study& study, const RunOptions& options) {
   StudyResults results;
   results.threads = options.threads;
   const ResultCache cache(options.cache_directory);
-  for (const ControllerSpec& c : study.controllers) results.controllers.push_back(ControllerResults{c, {}, {}, {}, {}, {}, {}});
+  for (const ControllerSpec& c : study.controllers) {
+    results.controllers.emplace_back();
+    results.controllers.back().spec = c;
+  }
   run_sweep_stage(study, options, cache, results.controllers, results.seconds);
   auto start = Clock::now();
   run_detail_stage(study, options, cache, results.controllers);
@@ -206,6 +224,9 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
   start = Clock::now();
   run_mathieu_stage(study, options, results.controllers);
   results.seconds["mathieu"] = since(start);
+  start = Clock::now();
+  run_stability_stage(study, options, results.controllers);
+  results.seconds["stability"] = since(start);
   results.cache_hits = cache.hits();
   return results;
 }

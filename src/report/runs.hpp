@@ -11,6 +11,7 @@
 #include "analysis/mathieu.hpp"
 #include "analysis/onset.hpp"
 #include "analysis/spectrum.hpp"
+#include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
 #include "report/cache.hpp"
 #include "report/study.hpp"
@@ -37,6 +38,7 @@ struct ControllerResults {           // filled by report/runs.cpp, one per study
   std::vector<CascadeSpectrum> cascade;  // ascending Ω
   MathieuSweep mathieu;              // at every sweep speed (contact-free, linearised)
   std::optional<StabilityChart> chart;  // Ω × P2 tongues, TVS controllers only
+  std::optional<StabilityPass> stability;  // period-1 branch continued past the onset, bifurcation types
   const ChainResult* chain(Direction d) const;
   const Onset* onset(Direction d) const;
 };

@@ -67,6 +67,20 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
         {"intervals_by_direction", by_direction},
         {"mathieu", {{"stable", r.mathieu.stable}, {"max_multiplier", r.mathieu.max_multiplier},
                      {"omega_at_max", r.mathieu.Omega_at_max}, {"unstable_ranges", unstable}}},
+        {"bifurcations", [&] {
+           nlohmann::json list = nlohmann::json::array();
+           if (r.stability)
+             for (const Bifurcation& b : r.stability->bifurcations)
+               list.push_back({{"omega", b.Omega}, {"type", b.type}, {"multiplier", {b.multiplier.real(), b.multiplier.imag()}},
+                               {"angle", b.angle}, {"note", b.note}, {"bracket", b.bracket}});
+           return list;
+         }()},
+        {"stability", r.stability && r.stability->ran
+                          ? nlohmann::json{{"from", r.stability->start_Omega}, {"to", r.stability->end_Omega},
+                                           {"branch_points", r.stability->branch.points.size()},
+                                           {"branch_stop", to_string(r.stability->branch.stop)},
+                                           {"branch_stop_omega", r.stability->branch.stop_Omega}}
+                          : nlohmann::json()},
         {"details", [&] {
            nlohmann::json list = nlohmann::json::array();
            for (const DetailResult& d : r.details)

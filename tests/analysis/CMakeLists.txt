@@ -4,6 +4,9 @@ whirl_test(analysis_tests
     lyapunov_test.cpp
     sweep_test.cpp
     onset_test.cpp
+    shooting_test.cpp
+    stability_test.cpp
+    continuation_test.cpp
     spectrum_test.cpp
     mathieu_test.cpp
   LIBS whirl::core)

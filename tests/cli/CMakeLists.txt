@@ -1,0 +1,5 @@
+whirl_test(cli_tests
+  SOURCES report_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
+add_dependencies(cli_tests whirl)

@@ -1,3 +1,7 @@
 whirl_test(report_tests
   SOURCES study_test.cpp
   LIBS whirl_study)
+
+whirl_test(html_tests
+  SOURCES html_test.cpp
+  LIBS whirl_report)

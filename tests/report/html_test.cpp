@@ -91,6 +91,7 @@ json sample_context() {
        {{"figures", {figure("compare-bifurcation-x", true)}},
         {"intervals", {{{"controller", "PD"}, {"direction", "up"}, {"from", "0.100"}, {"to", "0.423"}, {"class", "period-1"}}}}}},
       {"missing_3d", json::array()},
+      {"notes", {"PD at Ω = 0.60: struck-stator; no steady orbit to draw."}},
       {"parameters",
        {{{"symbol", "U"}, {"key", "model.U"}, {"value", "0.2"}, {"source", "paper"}},
         {{"symbol", "p"}, {"key", "controller.pd.p"}, {"value", "1.255"}, {"source", "calibrated (ours)"}}}},
@@ -147,6 +148,7 @@ TEST(RenderReportHtml, ShowsTitleSummaryRowsAndEverySection) {
     EXPECT_NE(html.find(std::string("href=\"#") + anchor + "\""), std::string::npos) << "contents link to " << anchor;
   }
   EXPECT_EQ(html.find("id=\"missing-3d\""), std::string::npos) << "no notice when every 3D figure was drawn";
+  EXPECT_NE(html.find("<li>PD at Ω = 0.60: struck-stator; no steady orbit to draw.</li>"), std::string::npos);
   EXPECT_NE(html.find("<style>"), std::string::npos);
   EXPECT_NE(html.find(".badge-reproduced"), std::string::npos) << "report.css is inlined";
   EXPECT_EQ(html.find("<script"), std::string::npos);

@@ -1,0 +1,198 @@
+// End to end: the whirl binary on reports/quick.toml, as a user and CI run it.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Invocation {
+  int status;
+  std::string out, err;
+  double seconds;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Invocation whirl(const std::string& arguments) {
+  const fs::path dir = fs::temp_directory_path() / ("whirl-cli-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string command = std::string(WHIRL_BINARY) + " " + arguments + " >" + (dir / "out").string() + " 2>" +
+                              (dir / "err").string();
+  const int raw = std::system(command.c_str());
+  Invocation run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out"), slurp(dir / "err"),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  return run;
+}
+
+const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
+
+class ReportRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("whirl-report-" + std::to_string(getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    first_ = new Invocation(whirl("report " + quick + " --out " + (root_ / "quick").string()));
+    first_summary_ = slurp(root_ / "quick" / "summary.json");
+    second_ = new Invocation(whirl("report " + quick + " --out " + (root_ / "quick").string()));
+  }
+  static void TearDownTestSuite() {
+    delete first_;
+    delete second_;
+    fs::remove_all(root_);
+  }
+  static fs::path root_;
+  static Invocation* first_;
+  static Invocation* second_;
+  static std::string first_summary_;
+};
+fs::path ReportRun::root_;
+Invocation* ReportRun::first_ = nullptr;
+Invocation* ReportRun::second_ = nullptr;
+std::string ReportRun::first_summary_;
+
+TEST_F(ReportRun, WritesEveryOutputAndPrintsWhereItIs) {
+  ASSERT_EQ(first_->status, 0) << first_->err;
+  const fs::path dir = root_ / "quick";
+  EXPECT_NE(first_->out.find((dir / "index.html").string()), std::string::npos);
+  for (const char* f : {"index.html", "handout.pdf", "summary.json", "figures/pd-bifurcation-x.svg",
+                        "figures/tvs-bifurcation-x.png", "figures/compare-regimes.svg", "figures/tvs-orbit-0.55.svg",
+                        "data/pd-bifurcation-x.csv", "data/compare-contact.csv"})
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  // Nothing of the staging folder is left beside the report (only the report and the result cache).
+  for (const auto& entry : fs::directory_iterator(root_)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "quick" || name == ".whirl-cache") << entry.path();
+  }
+}
+
+TEST_F(ReportRun, PageIsSelfContained) {
+  ASSERT_EQ(first_->status, 0);
+  const std::string html = slurp(root_ / "quick" / "index.html");
+  EXPECT_EQ(html.find("http:"), std::string::npos);
+  EXPECT_EQ(html.find("https:"), std::string::npos);
+  EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*["']//)")));
+  const std::regex img(R"(<img[^>]*\ssrc\s*=\s*["']([^"']*)["'])");
+  int images = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it, ++images)
+    EXPECT_EQ((*it)[1].str().rfind("data:", 0), 0u) << (*it)[1].str().substr(0, 60);
+  EXPECT_GT(images, 0);  // the 3D figures are raster
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+}
+
+TEST_F(ReportRun, SummaryOnsetsAreNumbersInRangeAndPdfHasItsPages) {
+  ASSERT_EQ(first_->status, 0);
+  const auto summary = nlohmann::json::parse(first_summary_);
+  const double from = summary["sweep"]["from"], to = summary["sweep"]["to"];
+  for (const char* c : {"pd", "tvs", "pd-mean"}) {
+    const auto& onset = summary["controllers"][c]["onset"]["up"];
+    ASSERT_TRUE(onset.is_number()) << c;
+    EXPECT_GT(onset.get<double>(), from);
+    EXPECT_LT(onset.get<double>(), to);
+  }
+  EXPECT_TRUE(summary["comparison"]["delay"].is_number());
+  const int pages = summary["handout_pages"];
+  EXPECT_GT(pages, 1);
+  const std::string pdf = slurp(root_ / "quick" / "handout.pdf");
+  int found = 0;
+  for (std::size_t at = pdf.find("/Type /Page"); at != std::string::npos; at = pdf.find("/Type /Page", at + 1))
+    if (pdf.compare(at, 12, "/Type /Pages") != 0) ++found;
+  EXPECT_EQ(found, pages);
+}
+
+TEST_F(ReportRun, SecondRunReusesTheCacheAndGivesTheSameSummary) {
+  ASSERT_EQ(first_->status, 0);
+  ASSERT_EQ(second_->status, 0) << second_->err;
+  EXPECT_LT(second_->seconds, first_->seconds);
+  auto a = nlohmann::json::parse(first_summary_);
+  auto b = nlohmann::json::parse(slurp(root_ / "quick" / "summary.json"));
+  for (auto* s : {&a, &b}) {
+    (*s)["provenance"].erase("date");
+    (*s)["provenance"].erase("seconds");
+  }
+  EXPECT_EQ(a.dump(), b.dump());
+}
+
+TEST(ReportInput, BadInputExitsTwoAndLeavesNoOutput) {
+  const fs::path root = fs::temp_directory_path() / ("whirl-bad-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string out = " --out " + (root / "r").string();
+  std::ofstream(root / "malformed.toml") << "[model\nU = 0.2\n";
+  std::ofstream(root / "unknown.toml") << "[model]\nUU = 0.2\n[controller.pd]\nkind = \"pd\"\np = 1.3\nd = 0.05\n";
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {"report " + (root / "missing.toml").string() + out, "cannot read study file"},
+      {"report " + (root / "malformed.toml").string() + out, "malformed.toml:1"},
+      {"report " + (root / "unknown.toml").string() + out, "unknown.toml:2:1"},
+      {"report " + quick + " --set sweep.count=0" + out, "sweep.count must be"},
+      {"report " + quick + " --set model.nonsense=1" + out, "model.nonsense"},
+      {"report " + quick + " --out /proc/whirl-cannot-write", "--out /proc/whirl-cannot-write"},
+      {"orbit " + quick + " --controller nope --omega 0.5", "nope"},
+      {"sweep " + quick + " --controller pd --omega 0.5:0.4:3", "--omega"},
+  };
+  for (const auto& c : cases) {
+    const Invocation run = whirl(c.arguments);
+    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
+  }
+  EXPECT_FALSE(fs::exists(root / "r"));
+  for (const auto& entry : fs::directory_iterator(root))
+    EXPECT_TRUE(entry.path().extension() == ".toml") << "left behind: " << entry.path();
+  fs::remove_all(root);
+}
+
+TEST(ReportInput, FailedRunLeavesThePreviousReportUntouched) {
+  const fs::path root = fs::temp_directory_path() / ("whirl-keep-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "r");
+  std::ofstream(root / "r" / "index.html") << "previous report";
+  const Invocation run = whirl("report " + quick + " --templates " + (root / "none").string() + " --out " + (root / "r").string());
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_EQ(slurp(root / "r" / "index.html"), "previous report");
+  fs::remove_all(root);
+}
+
+TEST(OrbitCommand, PrintsTheDesignObject) {
+  const Invocation run = whirl("orbit " + quick + " --controller pd --omega 0.35");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  for (const char* key : {"controller", "omega", "class", "period", "poincare", "multipliers", "lyapunov", "max_radius",
+                          "contact_fraction", "struck_tau", "transient_periods", "peaks"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["class"], "period-1");
+  EXPECT_EQ(j["peaks"][0]["label"], "Ω");
+  EXPECT_NEAR(j["peaks"][0]["frequency"].get<double>(), 0.35, 1e-6);
+}
+
+TEST(SweepCommand, CsvHasOneRowPerSectionPoint) {
+  const Invocation run = whirl("sweep " + quick + " --controller tvs --omega 0.3:0.6:3 --direction up --set sweep.section_points=4");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::istringstream lines(run.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "omega,direction,class,period,x,y");
+  int rows = 0;
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, 12);
+}
+
+}  // namespace
