@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -88,11 +87,16 @@ TEST_F(ReportRun, PageIsSelfContained) {
   const std::string html = slurp(root_ / "quick" / "index.html");
   EXPECT_EQ(html.find("http:"), std::string::npos);
   EXPECT_EQ(html.find("https:"), std::string::npos);
-  EXPECT_FALSE(std::regex_search(html, std::regex(R"((src|href)\s*=\s*["']//)")));
-  const std::regex img(R"(<img[^>]*\ssrc\s*=\s*["']([^"']*)["'])");
+  // Plain scans: libstdc++'s std::regex recurses per character and overflows the stack on a 4 MB page.
+  for (const char* attribute : {"src=\"//", "href=\"//", "src='//", "href='//", "url(//"})
+    EXPECT_EQ(html.find(attribute), std::string::npos) << attribute;
   int images = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it, ++images)
-    EXPECT_EQ((*it)[1].str().rfind("data:", 0), 0u) << (*it)[1].str().substr(0, 60);
+  for (std::size_t at = html.find("<img"); at != std::string::npos; at = html.find("<img", at + 4), ++images) {
+    const std::size_t end = html.find('>', at);
+    const std::size_t src = html.find("src=\"", at);
+    ASSERT_LT(src, end) << "an <img> without src";
+    EXPECT_EQ(html.compare(src + 5, 5, "data:"), 0) << html.substr(src, 60);
+  }
   EXPECT_GT(images, 0);  // the 3D figures are raster
   EXPECT_NE(html.find("<svg"), std::string::npos);
 }
