@@ -33,6 +33,11 @@ set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(src)
 
+# Installed: the binary, its templates (found at ../share/whirl/templates) and the example studies.
+include(GNUInstallDirs)
+install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/templates)
+install(FILES reports/paper.toml reports/quick.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/studies)
+
 if(WHIRL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
