@@ -155,6 +155,33 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
     }
   }
 
+  // Why the onset happens: the type of the bifurcation the continued period-1 orbit goes through.
+  for (const ControllerResults& r : results.controllers) {
+    if (!r.stability || r.stability->bifurcations.empty()) continue;
+    const Bifurcation& b = r.stability->bifurcations.front();
+    const std::string type = b.type == "neimark-sacker" ? "a Neimark–Sacker bifurcation"
+                             : b.type == "period-doubling" ? "a period-doubling bifurcation" : "a fold";
+    cmp.sentences.push_back(r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + b.note.substr(0, b.note.find(';')) +
+                            " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " +
+                            fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " ± ") +
+                            fixed(std::abs(b.multiplier.imag()), 4) + "i).");
+  }
+  // The paper's claim that the TVS gains keep the linearised contact-free system (a Mathieu equation) stable.
+  for (const ControllerResults& r : results.controllers) {
+    if (r.spec.gains.kind != ControllerKind::tvs || r.mathieu.points.empty()) continue;
+    std::string s = r.spec.label + " Mathieu check (linearised, contact-free): ";
+    if (r.mathieu.stable) {
+      s += "stable at every sweep speed, largest |multiplier| " + fixed(r.mathieu.max_multiplier, 4) + " at Ω = " +
+           fixed(r.mathieu.Omega_at_max, 3) + " — the paper's stability claim holds for these gains.";
+    } else {
+      s += "unstable over ";
+      for (std::size_t i = 0; i < r.mathieu.unstable_ranges.size(); ++i)
+        s += (i ? ", " : "") + fixed(r.mathieu.unstable_ranges[i].lo, 4) + "–" + fixed(r.mathieu.unstable_ranges[i].hi, 4);
+      s += " — the paper's stability claim fails there for these gains.";
+    }
+    cmp.sentences.push_back(s);
+  }
+
   for (const PaperInterval& claim : study.paper.intervals) {
     auto it = by_name.find(claim.controller);
     if (it == by_name.end()) continue;
