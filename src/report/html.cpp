@@ -182,7 +182,9 @@ void prepare_figures(json& figures, int& number) {
     const auto svg = fig.find("svg");
     if (svg != fig.end() && svg->is_string() && !svg->get_ref<const std::string&>().empty()) {
       const std::string alt = fig.value("alt", std::string{});
-      *svg = scope_svg(svg->get_ref<const std::string&>(), "f" + std::to_string(number) + "-", alt);
+      std::string prefix("f");  // built by append: GCC 12's -Wrestrict misfires on "f" + string
+      prefix.append(std::to_string(number)).append("-");
+      *svg = scope_svg(svg->get_ref<const std::string&>(), prefix, alt);
     }
   }
 }

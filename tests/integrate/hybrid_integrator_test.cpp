@@ -112,3 +112,48 @@ TEST(HybridIntegrator, ClassifiesStrikesAndNonFiniteStarts) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// Records each step's end time, branch and guard values.
+struct ClipLog {
+  const RotorSystem& system;
+  std::vector<double> t1;
+  std::vector<RotorSystem::Mode> mode;
+  std::vector<RotorSystem::Guards> guards;
+  template <class Stepper>
+  void on_step(const Stepper& stepper, double, double t_end, RotorSystem::Mode m) {
+    t1.push_back(t_end);
+    mode.push_back(m);
+    guards.emplace_back();
+    system.guards(t_end, stepper.dense(1.0), guards.back());
+  }
+};
+
+// With amplifier saturation, coil currents that reach 0 or i_max switch branch at located events: the
+// step before each switch ends with that coil current on its clip point.
+TEST(HybridIntegrator, LocatesAmplifierClipPoints) {
+  RotorParams rotor;
+  rotor.saturation = {true, 1.4};  // at Ω = 0.35 the coils clip every period (whirl orbit … --set)
+  ControllerGains pd;
+  const double Omega = 0.35, period = 2 * std::numbers::pi / Omega;
+  const RotorSystem system(rotor, pd, Omega);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(),
+                                                                 SolverSettings{}, period);
+  ClipLog log{system, {}, {}, {}};
+  ASSERT_EQ(integrator.advance_to(20 * period, log), Outcome::running);
+  int clip_switches = 0;
+  for (std::size_t i = 0; i + 1 < log.mode.size(); ++i) {
+    const auto changed = log.mode[i] ^ log.mode[i + 1];
+    for (int j = 1; j < RotorSystem::first_pole_guard; ++j) {
+      if (!((changed >> j) & 1u)) continue;
+      ++clip_switches;
+      EXPECT_LT(std::abs(log.guards[i][j]), 1e-10) << "coil guard " << j << " at τ = " << log.t1[i];
+    }
+  }
+  EXPECT_GT(clip_switches, 4);
+}
+
+}  // namespace
+}  // namespace whirl

@@ -5,3 +5,7 @@ whirl_test(report_tests
 whirl_test(html_tests
   SOURCES html_test.cpp
   LIBS whirl_report)
+
+whirl_test(report_run_tests
+  SOURCES report_test.cpp
+  LIBS whirl_report)
