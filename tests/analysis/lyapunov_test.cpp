@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "duffing.hpp"
+
 #include "analysis/sweep.hpp"
 #include "integrate/dopri5.hpp"
 #include "integrate/hybrid_integrator.hpp"
@@ -13,23 +15,7 @@
 namespace whirl {
 namespace {
 
-// The forced Duffing oscillator x'' + δx' − x + x³ = γ cos ωt as a (guard-free) hybrid system, so that it
-// runs through the same integrator and the same Benettin estimator as the rotor.
-struct Duffing {
-  static constexpr int dim = 2;
-  using Vector = Eigen::Vector2d;
-  using Mode = std::uint32_t;
-  static constexpr int guard_count = 0;
-  using Guards = std::array<double, 0>;
-  double delta, gamma, omega;
-  Vector derivative(double t, const Vector& y, Mode) const {
-    return {y[1], -delta * y[1] + y[0] - y[0] * y[0] * y[0] + gamma * std::cos(omega * t)};
-  }
-  void guards(double, const Vector&, Guards&) const {}
-  Mode mode_at(double, const Vector&) const { return 0; }
-  static bool is_terminal(int) { return false; }
-  static bool may_graze(const Guards&, const Guards&, const Vector&, const Vector&, double) { return false; }
-};
+using test::Duffing;
 
 LyapunovEstimate duffing_exponent(double gamma) {
   const Duffing system{0.3, gamma, 1.2};

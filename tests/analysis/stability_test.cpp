@@ -6,31 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "duffing.hpp"
+
 namespace whirl {
 namespace {
 
-// The double-well forced Duffing oscillator x'' + δx' − x + x³ = γ cos ωt (Guckenheimer & Holmes §2.2,
-// δ = 0.3, ω = 1.2) with its Jacobian, for the generic shooting and crossing locator.
-struct Duffing {
-  static constexpr int dim = 2;
-  using Vector = Eigen::Vector2d;
-  using Mode = std::uint32_t;
-  static constexpr int guard_count = 0;
-  using Guards = std::array<double, 0>;
-  double delta, gamma, omega;
-  Vector derivative(double t, const Vector& y, Mode) const {
-    return {y[1], -delta * y[1] + y[0] - y[0] * y[0] * y[0] + gamma * std::cos(omega * t)};
-  }
-  Eigen::Matrix2d jacobian(double, const Vector& y, Mode) const {
-    Eigen::Matrix2d J;
-    J << 0.0, 1.0, 1.0 - 3.0 * y[0] * y[0], -delta;
-    return J;
-  }
-  void guards(double, const Vector&, Guards&) const {}
-  Mode mode_at(double, const Vector&) const { return 0; }
-  static bool is_terminal(int) { return false; }
-  static bool may_graze(const Guards&, const Guards&, const Vector&, const Vector&, double) { return false; }
-};
+using test::Duffing;
 
 constexpr double duffing_delta = 0.3, duffing_omega = 1.2;
 
