@@ -155,6 +155,31 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
     }
   }
 
+  // The detail speeds, as the paper reads its orbit and spectrum figures: the class and how many spectral
+  // lines stand within 20 dB of the strongest.
+  for (std::size_t k = 0; k < study.detail.speeds.size(); ++k) {
+    std::string s = "At Ω = " + fixed(study.detail.speeds[k], 3) + ": ";
+    for (std::size_t i = 0; i < results.controllers.size(); ++i) {
+      const ControllerResults& r = results.controllers[i];
+      if (k >= r.details.size()) continue;
+      const DetailResult& d = r.details[k];
+      s += (i ? "; " : "") + r.spec.label + " " + d.speed.classification.response.label();
+      if (d.speed.classification.response.kind == ResponseKind::struck_stator) {
+        s += " (τ = " + fixed(d.speed.end_tau, 1) + ")";
+      } else if (!d.peaks.empty()) {
+        int strong = 0;
+        std::string lines;
+        for (const Peak& p : d.peaks)
+          if (p.power_db > d.peaks.front().power_db - 20.0) {
+            ++strong;
+            lines += (lines.empty() ? "" : ", ") + p.label;
+          }
+        s += " with " + std::to_string(strong) + " spectral line" + (strong > 1 ? "s" : "") + " within 20 dB of the strongest (" + lines + ")";
+      }
+    }
+    cmp.sentences.push_back(s + ".");
+  }
+
   // Why the onset happens: the type of the bifurcation the continued period-1 orbit goes through.
   for (const ControllerResults& r : results.controllers) {
     if (!r.stability || r.stability->bifurcations.empty()) continue;
