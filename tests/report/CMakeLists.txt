@@ -7,5 +7,5 @@ whirl_test(html_tests
   LIBS whirl_report)
 
 whirl_test(report_run_tests
-  SOURCES report_test.cpp
+  SOURCES report_test.cpp cache_test.cpp
   LIBS whirl_report)
