@@ -3,6 +3,7 @@
 #include <cairo-pdf.h>
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 #include "render/painter.hpp"
@@ -56,23 +57,43 @@ void PdfDocument::add_page(const Figure& fig) {
   ++pages_;
 }
 
+namespace {
+
+// Greedy word wrap to `width` points with the engine's own metrics.
+std::vector<std::string> wrap_words(TextEngine& text, const std::string& paragraph, double size, double width) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  std::istringstream words(paragraph);
+  while (words >> word) {
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text.measure(candidate, size).width > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
 void PdfDocument::add_title_page(const TitlePage& page) {
   begin_page(page.width_pt, page.height_pt);
   cairo_save(cr_);
   cairo_set_source_rgb(cr_, 1, 1, 1);
   cairo_paint(cr_);
   TextEngine text(cr_, page.font_family, false);
-  const double margin = 64, fs = 10;
+  const double margin = 64, fs = 10, width = page.width_pt - 2 * margin;
   double y = margin + 20;
-  text.draw(page.title, margin, y, 20, Anchor::bottom_left, palette::black);
-  y += 24;
+  for (const std::string& line : wrap_words(text, page.title, 20, width)) {
+    text.draw(line, margin, y, 20, Anchor::bottom_left, palette::black);
+    y += 24;
+  }
   if (!page.subtitle.empty()) {
     text.draw(page.subtitle, margin, y, 12, Anchor::bottom_left, palette::dark_grey);
     y += 22;
-  }
-  for (const auto& line : page.lines) {
-    text.draw(line, margin, y, fs, Anchor::bottom_left, palette::black);
-    y += 1.45 * fs;
   }
   if (!page.table.empty()) {
     y += 14;
@@ -104,8 +125,27 @@ void PdfDocument::add_title_page(const TitlePage& page) {
         cairo_stroke(cr_);
       }
       y += row_h;
-      if (y > page.height_pt - margin) break;  // one page only; the report keeps title tables short
     }
+    y += 14;
+  }
+  // The paragraphs, bulleted and wrapped; they run on to further pages when they do not fit.
+  const double indent = 12;
+  for (const auto& paragraph : page.lines) {
+    const auto lines = wrap_words(text, paragraph, fs, width - indent);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (y > page.height_pt - margin) {
+        cairo_restore(cr_);
+        cairo_show_page(cr_);
+        ++pages_;
+        begin_page(page.width_pt, page.height_pt);
+        cairo_save(cr_);
+        y = margin + 20;
+      }
+      if (i == 0) text.draw("•", margin, y, fs, Anchor::bottom_left, palette::black);
+      text.draw(lines[i], margin + indent, y, fs, Anchor::bottom_left, palette::black);
+      y += 1.4 * fs;
+    }
+    y += 0.4 * fs;
   }
   cairo_restore(cr_);
   cairo_show_page(cr_);

@@ -25,7 +25,15 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   for (const ReportFigure& f : figures.figures) {
     if (!f.handout) continue;
     if (f.figure) doc.add_page(*f.figure);
-    else if (!f.png.empty()) doc.add_png_page(f.png, 480, 360);
+    else if (!f.png.empty() && f.png.size() > 24) {
+      // Keep the image's aspect: width and height are big-endian in the PNG's IHDR (bytes 16–23).
+      auto be32 = [&](std::size_t at) {
+        return (static_cast<unsigned char>(f.png[at]) << 24) | (static_cast<unsigned char>(f.png[at + 1]) << 16) |
+               (static_cast<unsigned char>(f.png[at + 2]) << 8) | static_cast<unsigned char>(f.png[at + 3]);
+      };
+      const double w = be32(16), h = be32(20);
+      doc.add_png_page(f.png, 480, w > 0 ? 480 * h / w : 360);
+    }
   }
   doc.close();
   return doc.page_count();
