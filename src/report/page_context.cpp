@@ -25,14 +25,19 @@ std::string count_text(long long n) {
   return out;
 }
 
+// Larger series stay beside the page (data/<id>.csv) instead of inflating it.
+constexpr std::size_t max_embedded_csv = 256 << 10;
+
 nlohmann::json figure_entry(const ReportFigure& f) {
+  const bool embed = !f.csv.empty() && f.csv.size() <= max_embedded_csv;
   return {{"id", f.id},
           {"caption", f.caption},
           {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
           {"svg", f.svg},
           {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", f.png) : ""},
-          {"csv_href", f.csv.empty() ? "" : data_uri("text/csv", f.csv)},
-          {"csv_name", f.csv.empty() ? "" : f.id + ".csv"},
+          {"csv_href", embed ? data_uri("text/csv", f.csv) : ""},
+          {"csv_name", embed ? f.id + ".csv" : ""},
+          {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
           {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
 }
 

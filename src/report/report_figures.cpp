@@ -1,6 +1,8 @@
 #include "report/report_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 
 #include "figure/builders.hpp"
@@ -44,9 +46,15 @@ BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult
       in.value.push_back(nan_value);
       in.response_class.push_back(label);
     }
+    // A settled period-n response repeats its n points: plot (and export) each distinct point once, where
+    // distinct means more than 1e-6 apart — far below a pixel, far above the settle tolerance.
+    std::vector<double> plotted;
     for (const State& p : s.section) {
+      const double v = p[index];
+      if (std::any_of(plotted.begin(), plotted.end(), [&](double q) { return std::abs(q - v) < 1e-6; })) continue;
+      plotted.push_back(v);
       in.omega.push_back(s.Omega);
-      in.value.push_back(p[index]);
+      in.value.push_back(v);
       in.response_class.push_back(label);
     }
   }
@@ -404,10 +412,29 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 
 }  // namespace
 
+// Every section point of every sweep, in `whirl sweep --format csv` form: data/<controller>-sweep-<dir>.csv.
+void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains) {
+      std::ofstream csv(out / "data" / (r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv"));
+      csv.precision(10);
+      csv << "omega,direction,class,period,x,y\n";
+      for (const SpeedResult& s : chain.speeds) {
+        const ResponseClass& c = s.classification.response;
+        const std::string head = format_omega(s.Omega) + "," + to_string(chain.spec.direction) + "," + c.label() + "," +
+                                 (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
+        if (s.section.empty()) csv << head << ",,\n";
+        for (const State& p : s.section) csv << head << ',' << p[0] << ',' << p[1] << '\n';
+      }
+      if (!csv) throw std::runtime_error("cannot write the sweep table of " + r.spec.name);
+    }
+}
+
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d) {
   FigureSet set;
   FigureWriter writer(study, out);
+  write_sweep_tables(results, out);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, renderer3d, set);
   comparison_figures(study, results, writer, set);
   return set;
