@@ -26,17 +26,11 @@ std::optional<double> refined_onset(const Onset* onset) {
   return onset->refined;
 }
 
-// The chain a claim is judged on: the up sweep (the paper's diagrams are upward sweeps), else the first.
-const ChainResult* judged_chain(const ControllerResults& r) {
-  if (const ChainResult* up = r.chain(Direction::up)) return up;
-  return r.chains.empty() ? nullptr : &r.chains.front();
-}
-
 ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
   ClaimVerdict v;
   v.claim = claim;
   v.label = r.spec.label;
-  const ChainResult* chain = judged_chain(r);
+  const ChainResult* chain = r.main_chain();  // the paper's diagrams are upward sweeps
   std::map<std::string, int> counts;
   int matching = 0;
   if (chain) {

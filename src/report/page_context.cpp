@@ -41,11 +41,6 @@ nlohmann::json figure_entry(const ReportFigure& f) {
           {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
 }
 
-std::string gains_text(const ControllerSpec& c) {
-  if (c.gains.kind == ControllerKind::pd) return "p = " + format_omega(c.gains.p) + ", d = " + format_omega(c.gains.d);
-  return "P1 = " + format_omega(c.gains.P1) + ", P2 = " + format_omega(c.gains.P2) + ", d = " + format_omega(c.gains.d);
-}
-
 std::string ranges_text(const std::vector<OmegaRange>& ranges) {
   if (ranges.empty()) return "none";
   std::string out;

@@ -23,16 +23,6 @@ std::string parameters_text(const Study& study) {
          ", W = " + format_omega(r.W) + ", c = " + format_omega(r.clearance) + ", α = " + format_omega(r.alpha);
 }
 
-std::string gains_text(const ControllerSpec& c) {
-  if (c.gains.kind == ControllerKind::pd) return "p = " + format_omega(c.gains.p) + ", d = " + format_omega(c.gains.d);
-  return "P1 = " + format_omega(c.gains.P1) + ", P2 = " + format_omega(c.gains.P2) + ", d = " + format_omega(c.gains.d);
-}
-
-const ChainResult* main_chain(const ControllerResults& r) {
-  if (const ChainResult* up = r.chain(Direction::up)) return up;
-  return r.chains.empty() ? nullptr : &r.chains.front();
-}
-
 BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult& chain, const Onset* onset,
                                    const std::string& coordinate) {
   BifurcationInput in;
@@ -176,7 +166,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
                         FigureSet& set) {
   const std::string& name = r.spec.name;
   const std::string params = parameters_text(study) + "; " + r.spec.label + " " + gains_text(r.spec);
-  const ChainResult* chain = main_chain(r);
+  const ChainResult* chain = r.main_chain();
   const Onset* onset = chain ? r.onset(chain->spec.direction) : nullptr;
   const std::string direction = chain ? std::string(to_string(chain->spec.direction)) : "";
   const std::string sweep_text = chain ? std::to_string(chain->speeds.size()) + " speeds, " + direction +
@@ -347,7 +337,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
   if (study.figures.wants("bifurcation-x")) {
     std::vector<BifurcationInput> ins;
     for (const ControllerResults& r : results.controllers)
-      if (const ChainResult* chain = main_chain(r)) ins.push_back(bifurcation_input(r, *chain, r.onset(chain->spec.direction), "x"));
+      if (const ChainResult* chain = r.main_chain()) ins.push_back(bifurcation_input(r, *chain, r.onset(chain->spec.direction), "x"));
     if (ins.size() >= 2)
       writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), "compare-bifurcation-x", "compare", std::nullopt,
                  "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, onsets dashed). " + params + ".",
@@ -374,7 +364,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
     ContactInput in;
     in.clearance = study.rotor.clearance;
     for (const ControllerResults& r : results.controllers) {
-      const ChainResult* chain = main_chain(r);
+      const ChainResult* chain = r.main_chain();
       if (!chain) continue;
       ContactCurve curve;
       curve.controller = r.spec.name;
@@ -393,7 +383,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
   if (study.figures.wants("multipliers")) {
     MultipliersInput in;
     for (const ControllerResults& r : results.controllers) {
-      const ChainResult* chain = main_chain(r);
+      const ChainResult* chain = r.main_chain();
       if (!chain) continue;
       MultiplierCurve curve;
       curve.controller = r.spec.name;

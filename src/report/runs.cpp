@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "analysis/parallel.hpp"
+#include "figure/naming.hpp"
 #include "report/run_settings.hpp"
 
 namespace whirl {
@@ -13,6 +14,16 @@ const ChainResult* ControllerResults::chain(Direction d) const {
   for (const ChainResult& c : chains)
     if (c.spec.direction == d) return &c;
   return nullptr;
+}
+
+const ChainResult* ControllerResults::main_chain() const {
+  if (const ChainResult* up = chain(Direction::up)) return up;
+  return chains.empty() ? nullptr : &chains.front();
+}
+
+std::string gains_text(const ControllerSpec& c) {
+  if (c.gains.kind == ControllerKind::pd) return "p = " + format_omega(c.gains.p) + ", d = " + format_omega(c.gains.d);
+  return "P1 = " + format_omega(c.gains.P1) + ", P2 = " + format_omega(c.gains.P2) + ", d = " + format_omega(c.gains.d);
 }
 
 const Onset* ControllerResults::onset(Direction d) const {
@@ -163,8 +174,7 @@ void run_cascade_stage(const Study& study, const RunOptions& options, const Resu
   parallel_for(slices * static_cast<int>(results.size()), options.threads, [&](int task) {
     ControllerResults& r = results[task / slices];
     const int index = grid[task % slices];
-    const ChainResult* chain = r.chain(Direction::up);
-    if (!chain && !r.chains.empty()) chain = &r.chains.front();
+    const ChainResult* chain = r.main_chain();
     const State start = (chain && index > 0) ? chain->speeds[index - 1].final_state : study.simulation.initial_state;
     const SpeedResult speed = cached_speed(cache, study, r.spec, omegas[index], start, settings, "cascade");
     CascadeSpectrum& slice = r.cascade[task % slices];
@@ -198,9 +208,7 @@ void run_stability_stage(const Study& study, const RunOptions& options, std::vec
   settings.crossing.tol = study.sweep.onset_tol;
   parallel_for(static_cast<int>(results.size()), options.threads, [&](int i) {
     ControllerResults& r = results[i];
-    const ChainResult* chain = r.chain(Direction::up);
-    if (!chain && !r.chains.empty()) chain = &r.chains.front();
-    if (chain) r.stability = stability_pass(study.rotor, r.spec.gains, *chain, settings);
+    if (const ChainResult* chain = r.main_chain()) r.stability = stability_pass(study.rotor, r.spec.gains, *chain, settings);
   });
 }
 

@@ -40,6 +40,8 @@ struct ControllerResults {           // filled by report/runs.cpp, one per study
   std::optional<StabilityChart> chart;  // Ω × P2 tongues, TVS controllers only
   std::optional<StabilityPass> stability;  // period-1 branch continued past the onset, bifurcation types
   const ChainResult* chain(Direction d) const;
+  // The chain figures, claims and the stability pass use: the upward sweep (the paper's), else the first.
+  const ChainResult* main_chain() const;
   const Onset* onset(Direction d) const;
 };
 
@@ -58,5 +60,8 @@ struct RunOptions {
 };
 
 StudyResults run_study(const Study& study, const RunOptions& options);
+
+// "p = 1.255, d = 0.045" or "P1 = 1.8, P2 = 0.05, d = 0.045": a controller's gains for captions and tables.
+std::string gains_text(const ControllerSpec& controller);
 
 }  // namespace whirl
