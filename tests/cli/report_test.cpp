@@ -200,3 +200,24 @@ TEST(SweepCommand, CsvHasOneRowPerSectionPoint) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReportDeterminism, SameSummaryForOneAndTwoThreads) {
+  const fs::path root = fs::temp_directory_path() / ("whirl-threads-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  const std::string study = quick + " --no-cache --set sweep.count=24";
+  ASSERT_EQ(whirl("report " + study + " --jobs 1 --out " + (root / "one").string()).status, 0);
+  ASSERT_EQ(whirl("report " + study + " --jobs 2 --out " + (root / "two").string()).status, 0);
+  auto one = nlohmann::json::parse(slurp(root / "one" / "summary.json"));
+  auto two = nlohmann::json::parse(slurp(root / "two" / "summary.json"));
+  EXPECT_EQ(one["provenance"]["threads"], 1);
+  EXPECT_EQ(two["provenance"]["threads"], 2);
+  for (auto* s : {&one, &two})
+    for (const char* k : {"date", "seconds", "threads"}) (*s)["provenance"].erase(k);
+  EXPECT_EQ(one.dump(), two.dump());
+  EXPECT_EQ(slurp(root / "one" / "data" / "pd-sweep-up.csv"), slurp(root / "two" / "data" / "pd-sweep-up.csv"));
+  fs::remove_all(root);
+}
+
+}  // namespace
