@@ -121,6 +121,11 @@ class FigureWriter {
   void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
            std::string caption, bool handout) {
     fig.style.font_family = study_.figures.font;
+    // A study's own size applies to single-panel figures; stacked comparisons keep their proportions.
+    if (study_.figures.width_pt > 0 && fig.rows * fig.cols == 1) {
+      fig.width_pt = study_.figures.width_pt;
+      fig.height_pt = study_.figures.height_pt;
+    }
     ReportFigure f;
     f.id = std::move(id);
     f.section = std::move(section);

@@ -573,8 +573,14 @@ void read_detail(const Section& top, Study& study) {
 
 void read_figures(const Section& top, Study& study) {
   const Section s = top.sub("figures");
-  s.allow({"preset", "dpi", "font", "formats", "include", "cascade_speeds"});
+  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds"});
   FigureSpec& f = study.figures;
+  const std::string size = "an array of 2 integers [width, height] in points";
+  if (const toml::array* a = s.array("size", size)) {
+    if (a->size() != 2) s.fail_value(s.node("size"), s.key("size"), size);
+    f.width_pt = s.to_integer(a->get(0), s.key("size") + "[0]", 100, 2000);
+    f.height_pt = s.to_integer(a->get(1), s.key("size") + "[1]", 80, 2000);
+  }
   f.preset = s.choice("preset", f.preset, {"screen", "journal-column", "journal-page"});
   f.dpi = s.integer("dpi", f.dpi, 50, 1200);
   f.font = s.string("font", f.font, true);

@@ -65,6 +65,7 @@ inline constexpr std::array<std::string_view, 11> figure_kinds{"bifurcation-x", 
 
 struct FigureSpec {
   std::string preset = "screen";  // "screen" | "journal-column" | "journal-page"
+  int width_pt = 0, height_pt = 0;  // size = [w, h] in points: overrides the preset's size (0: the preset's)
   int dpi = 200;                  // 50 … 1200
   std::string font = "DejaVu Sans";
   std::vector<std::string> formats{"png", "svg"};                              // of "png", "svg", "pdf"; distinct

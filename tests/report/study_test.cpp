@@ -413,3 +413,22 @@ TEST(SweepSpec, OmegasRunExactlyFromTheFirstToTheLastSpeed) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+TEST(StudyFigures, SizeOverridesThePresetAndIsChecked) {
+  const Study s = load_study(std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml", {"figures.size=[400, 300]"});
+  EXPECT_EQ(s.figures.width_pt, 400);
+  EXPECT_EQ(s.figures.height_pt, 300);
+  EXPECT_EQ(load_study(std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml").figures.width_pt, 0);
+  try {
+    load_study(std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml", {"figures.size=[400, 10]"});
+    FAIL() << "a 10 pt high figure must be rejected";
+  } catch (const StudyError& e) {
+    EXPECT_NE(std::string(e.what()).find("figures.size[1]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace whirl
