@@ -306,13 +306,16 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   if (!r.cascade.empty() && study.figures.wants("cascade")) {
     CascadeInput in;
     in.controller = name;
+    // A speed where the rotor struck the stator has no spectrum: an empty slice sits on the floor, so the
+    // surface drops there instead of bridging the gap between its neighbours.
     for (const CascadeSpectrum& c : r.cascade)
-      if (c.spectrum) in.slices.push_back({c.Omega, c.spectrum->frequency, c.spectrum->power_db});
+      in.slices.push_back(c.spectrum ? CascadeSlice{c.Omega, c.spectrum->frequency, c.spectrum->power_db}
+                                     : CascadeSlice{c.Omega, {}, {}});
     in.max_frequency = 2.5 * study.sweep.to;
     if (in.slices.size() >= 2)
       writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, name + "-cascade", name, std::nullopt,
                        r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
-                           std::to_string(in.slices.size()) + " speeds continued from the upward sweep; struck speeds omitted); the line marks ω = Ω. " + params + ".",
+                           std::to_string(in.slices.size()) + " speeds continued from the upward sweep; speeds where the rotor struck the stator lie flat on the floor); the line marks ω = Ω. " + params + ".",
                        true);
   }
   for (const DetailResult& d : r.details) {
