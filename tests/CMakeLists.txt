@@ -6,9 +6,7 @@ function(whirl_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main whirl_warnings)
-  target_compile_definitions(${name} PRIVATE
-    WHIRL_SOURCE_DIR="${WHIRL_SOURCE_DIR}"
-    WHIRL_SHARED_DIR="${WHIRL_SOURCE_DIR}/../shared")
+  target_compile_definitions(${name} PRIVATE WHIRL_SOURCE_DIR="${WHIRL_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

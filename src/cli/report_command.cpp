@@ -18,7 +18,6 @@ int run_report_command(const ReportCommandOptions& options) {
   if (!options.templates.empty()) report.templates = options.templates;
   report.jobs = options.jobs;
   report.use_cache = !options.no_cache;
-  std::string current_stage;
   ProgressLine progress("report");
   report.progress = [&](const std::string& stage, int done, int total) { progress.update(done, total, stage); };
   try {
