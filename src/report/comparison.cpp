@@ -92,6 +92,8 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
       sentence += "the response stops being synchronous at Ω = " + fixed(*ours, 4) + " (" +
                   (o.up ? "upward" : "downward") + " sweep, refined to " + fixed(study.sweep.onset_tol, 4) +
                   "), becoming " + o.class_after;
+      if (o.up && o.down && std::abs(*o.up - *o.down) > study.sweep.onset_tol)
+        sentence += "; the downward sweep keeps the period-1 response only up to " + fixed(*o.down, 4) + " (hysteresis)";
       if (o.paper) sentence += "; the paper states " + fixed(*o.paper, 2) + " (difference " + signed_fixed(*o.difference, 4) + ")";
     } else {
       sentence += "synchronous over the whole sweep " + fixed(study.sweep.from, 2) + "–" + fixed(study.sweep.to, 2);
