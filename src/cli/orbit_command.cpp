@@ -1,4 +1,5 @@
 // whirl orbit STUDY.toml --controller NAME --omega W [--format json|csv] [--set KEY=VALUE]...
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -13,17 +14,12 @@ namespace whirl::cli {
 
 namespace {
 
+// The spectral peaks of x over every recorded period, labelled as the report labels them.
 std::vector<Peak> response_peaks(const Study& study, const ControllerSpec& controller, const SpeedResult& speed) {
-  if (speed.series.empty() || study.simulation.samples_per_period <= 0) return {};
-  std::vector<double> x;
-  x.reserve(speed.series.size());
-  for (const State& s : speed.series) x.push_back(s[0]);
-  const int periods = static_cast<int>(speed.series.size()) / study.simulation.samples_per_period;
-  x.resize(static_cast<std::size_t>(periods) * study.simulation.samples_per_period);
-  const Spectrum spectrum = power_spectrum(x, speed.Omega, periods);
-  PeakOptions options;
-  options.natural_frequency = std::sqrt(linear_stiffness(study.rotor, controller.gains.mean_gain()));
-  return find_peaks(spectrum, options);
+  std::vector<double> x, y;
+  const int per_period = study.simulation.samples_per_period;
+  if (!last_periods(speed, per_period, static_cast<int>(speed.series.size()) / std::max(per_period, 1), x, y)) return {};
+  return find_peaks(power_spectrum(x, speed.Omega, static_cast<int>(x.size()) / per_period), peak_options(study, controller));
 }
 
 }  // namespace

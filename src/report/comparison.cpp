@@ -19,6 +19,12 @@ std::string signed_fixed(double value, int decimals) {
   return text;
 }
 
+std::string bifurcation_type_name(const std::string& type) {
+  if (type == "neimark-sacker") return "Neimark–Sacker";
+  if (type == "period-doubling") return "period doubling";
+  return type;
+}
+
 namespace {
 
 std::optional<double> refined_onset(const Onset* onset) {
@@ -180,8 +186,7 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
   for (const ControllerResults& r : results.controllers) {
     if (!r.stability || r.stability->bifurcations.empty()) continue;
     const Bifurcation& b = r.stability->bifurcations.front();
-    const std::string type = b.type == "neimark-sacker" ? "a Neimark–Sacker bifurcation"
-                             : b.type == "period-doubling" ? "a period-doubling bifurcation" : "a fold";
+    const std::string type = b.type == "fold" ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
     cmp.sentences.push_back(r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + b.note.substr(0, b.note.find(';')) +
                             " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " +
                             fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " ± ") +

@@ -113,8 +113,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                              if (r.stability)
                                for (const Bifurcation& b : r.stability->bifurcations)
                                  list.push_back({{"omega", fixed(b.Omega, 4)},
-                                                 {"type", b.type == "neimark-sacker" ? "Neimark–Sacker"
-                                                          : b.type == "period-doubling" ? "period doubling" : b.type},
+                                                 {"type", bifurcation_type_name(b.type)},
                                                  {"note", b.note + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
                                                               (b.multiplier.imag() < 0 ? " − " : " + ") +
                                                               fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});

@@ -66,12 +66,6 @@ BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult
   return in;
 }
 
-std::string bifurcation_type_name(const std::string& type) {
-  if (type == "neimark-sacker") return "Neimark–Sacker";
-  if (type == "period-doubling") return "period doubling";
-  return type;
-}
-
 // Label each located bifurcation on the diagram at the branch point nearest to it.
 void label_bifurcations(Figure& fig, const ControllerResults& r, const std::string& coordinate) {
   if (!r.stability || fig.axes.empty()) return;

@@ -1,5 +1,7 @@
 #include "report/run_settings.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace whirl {
@@ -23,6 +25,29 @@ std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::v
   std::vector<ChainSpec> chains;
   for (const std::string& d : directions) chains.push_back({controller.name, controller.gains, parse_direction(d), omegas});
   return chains;
+}
+
+// x (and y) of the last `periods` whole periods of a time series sampled `per_period` times a period.
+bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x, std::vector<double>& y) {
+  if (per_period <= 0) return false;
+  const int available = static_cast<int>(speed.series.size()) / per_period;
+  periods = std::min(periods, available);
+  if (periods < 2) return false;
+  const std::size_t first = speed.series.size() - static_cast<std::size_t>(periods) * per_period;
+  x.clear();
+  y.clear();
+  for (std::size_t i = first; i < speed.series.size(); ++i) {
+    x.push_back(speed.series[i][0]);
+    y.push_back(speed.series[i][1]);
+  }
+  return true;
+}
+
+PeakOptions peak_options(const Study& study, const ControllerSpec& c) {
+  PeakOptions options;
+  const double k = linear_stiffness(study.rotor, c.gains.mean_gain());
+  if (k > 0.0) options.natural_frequency = std::sqrt(k);
+  return options;
 }
 
 }  // namespace whirl

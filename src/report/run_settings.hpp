@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/spectrum.hpp"
 #include "analysis/sweep.hpp"
 #include "report/study.hpp"
 
@@ -17,6 +18,14 @@ SweepSettings sweep_settings(const Study& study, int section_points);
 std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<std::string>& directions,
                                   const std::vector<double>& omegas);
 
-Direction parse_direction(const std::string& text);  // "up" | "down"; throws std::invalid_argument
+Direction parse_direction(const std::string& text);
+
+// x and y of the last `periods` whole forcing periods of a speed's time series (`per_period` samples each);
+// false when fewer than 2 periods were recorded (the rotor struck the stator, or no series was kept).
+bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x,
+                  std::vector<double>& y);
+
+// Peak labelling for a controller: multiples of Ω, and its contact-free natural frequency √(Kp − 1 − α/2).
+PeakOptions peak_options(const Study& study, const ControllerSpec& controller);  // "up" | "down"; throws std::invalid_argument
 
 }  // namespace whirl

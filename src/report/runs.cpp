@@ -37,28 +37,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// x (and y) of the last `periods` whole periods of a time series sampled `per_period` times a period.
-bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x, std::vector<double>& y) {
-  const int available = static_cast<int>(speed.series.size()) / per_period;
-  periods = std::min(periods, available);
-  if (periods < 2) return false;
-  const std::size_t first = speed.series.size() - static_cast<std::size_t>(periods) * per_period;
-  x.clear();
-  y.clear();
-  for (std::size_t i = first; i < speed.series.size(); ++i) {
-    x.push_back(speed.series[i][0]);
-    y.push_back(speed.series[i][1]);
-  }
-  return true;
-}
-
-PeakOptions peak_options(const Study& study, const ControllerSpec& c) {
-  PeakOptions options;
-  const double k = linear_stiffness(study.rotor, c.gains.mean_gain());
-  if (k > 0.0) options.natural_frequency = std::sqrt(k);
-  return options;
-}
-
 // A speed with its time series, from the cache or computed (and then stored).
 SpeedResult cached_speed(const ResultCache& cache, const Study& study, const ControllerSpec& c, double Omega,
                          const State& start, const SweepSettings& settings, const char* purpose) {

@@ -34,7 +34,8 @@ TEST(Sweep, SectionPointsAreBitwiseIdenticalForOneAndTwoThreads) {
       EXPECT_EQ(a.classification.response, b.classification.response);
       ASSERT_EQ(a.section.size(), b.section.size());
       for (std::size_t k = 0; k < a.section.size(); ++k) EXPECT_TRUE((a.section[k].array() == b.section[k].array()).all());
-      EXPECT_EQ(a.classification.lyapunov == b.classification.lyapunov || (std::isnan(a.classification.lyapunov) && std::isnan(b.classification.lyapunov)), true);
+      const double la = a.classification.lyapunov, lb = b.classification.lyapunov;
+      EXPECT_TRUE(la == lb || (std::isnan(la) && std::isnan(lb))) << "Ω = " << a.Omega;
     }
   }
 }
