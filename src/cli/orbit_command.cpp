@@ -19,7 +19,7 @@ std::vector<Peak> response_peaks(const Study& study, const ControllerSpec& contr
   std::vector<double> x, y;
   const int per_period = study.simulation.samples_per_period;
   if (!last_periods(speed, per_period, static_cast<int>(speed.series.size()) / std::max(per_period, 1), x, y)) return {};
-  return find_peaks(power_spectrum(x, speed.Omega, static_cast<int>(x.size()) / per_period), peak_options(study, controller));
+  return find_peaks(power_spectrum(x, speed.Omega, static_cast<int>(x.size()) / per_period), peak_options(study, controller, speed.classification.response));
 }
 
 }  // namespace

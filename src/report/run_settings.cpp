@@ -43,8 +43,9 @@ bool last_periods(const SpeedResult& speed, int per_period, int periods, std::ve
   return true;
 }
 
-PeakOptions peak_options(const Study& study, const ControllerSpec& c) {
+PeakOptions peak_options(const Study& study, const ControllerSpec& c, const ResponseClass& response) {
   PeakOptions options;
+  options.max_denominator = response.kind == ResponseKind::periodic ? std::max(1, response.period) : 1;
   const double k = linear_stiffness(study.rotor, c.gains.mean_gain());
   if (k > 0.0) options.natural_frequency = std::sqrt(k);
   return options;

@@ -18,14 +18,16 @@ SweepSettings sweep_settings(const Study& study, int section_points);
 std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<std::string>& directions,
                                   const std::vector<double>& omegas);
 
-Direction parse_direction(const std::string& text);
+Direction parse_direction(const std::string& text);  // "up" | "down"; throws std::invalid_argument
 
 // x and y of the last `periods` whole forcing periods of a speed's time series (`per_period` samples each);
 // false when fewer than 2 periods were recorded (the rotor struck the stator, or no series was kept).
 bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x,
                   std::vector<double>& y);
 
-// Peak labelling for a controller: multiples of Ω, and its contact-free natural frequency √(Kp − 1 − α/2).
-PeakOptions peak_options(const Study& study, const ControllerSpec& controller);  // "up" | "down"; throws std::invalid_argument
+// Peak labelling for a controller's response: rational multiples n·Ω/m only where the response can have them
+// (m ≤ its period for a confirmed period-n orbit; m = 1, the harmonics, otherwise — a quasi-periodic line
+// near 19Ω/13 is not a subharmonic), and the contact-free natural frequency √(Kp − 1 − α/2).
+PeakOptions peak_options(const Study& study, const ControllerSpec& controller, const ResponseClass& response);
 
 }  // namespace whirl

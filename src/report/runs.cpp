@@ -128,8 +128,9 @@ void run_detail_stage(const Study& study, const RunOptions& options, const Resul
       const int periods = static_cast<int>(x.size()) / study.simulation.samples_per_period;
       d.spectrum = power_spectrum(x, Omega, periods);
       d.full = full_spectrum(x, y, Omega, periods);
-      d.peaks = find_peaks(*d.spectrum, peak_options(study, r.spec));
-      d.full_peaks = find_peaks(*d.full, peak_options(study, r.spec));
+      const PeakOptions labels = peak_options(study, r.spec, d.speed.classification.response);
+      d.peaks = find_peaks(*d.spectrum, labels);
+      d.full_peaks = find_peaks(*d.full, labels);
     }
     progress.step();
   });
