@@ -12,6 +12,7 @@ add_library(whirl_figure STATIC
   sweep_figures.cpp
   mathieu_figure.cpp
   camera.cpp
-  cascade_scene.cpp)
+  cascade_scene.cpp
+  strike_figures.cpp)
 target_include_directories(whirl_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_figure PUBLIC Eigen3::Eigen PRIVATE whirl_warnings)

@@ -1,6 +1,7 @@
 #include "figure/figure_csv.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 #include "figure/markup.hpp"
@@ -74,23 +75,54 @@ std::vector<SeriesTable> figure_tables(const Figure& fig) {
   return tables;
 }
 
-std::string figure_csv(const Figure& fig) {
-  std::string xk = "x", yk = "y";
-  if (!fig.axes.empty()) xk = key_of(fig.axes[0].x, "x"), yk = key_of(fig.axes[0].y, "y");
-  std::string out = "panel,series," + xk + "," + yk + "," + xk + "_end," + yk + "_end\n";
-  auto row = [&](const SeriesTable& t, double x, double y, double xe, double ye) {
-    out += csv_field(t.panel) + "," + csv_field(t.series) + "," + number(x) + "," + number(y) + "," +
-           number(xe) + "," + number(ye) + "\n";
-  };
-  const double none = std::nan("");
-  for (const auto& t : figure_tables(fig)) {
+std::string column_name(const std::string& key) {
+  // Lengths are in units of the air gap g0, frequencies of ω_n, time τ = ω_n t: say so in the name.
+  static const std::vector<std::pair<std::string, std::string>> units{
+      {"x", "x_over_g0"}, {"y", "y_over_g0"}, {"xdot", "xdot_over_g0_omega_n"}, {"r", "r_over_g0"},
+      {"max_radius", "max_radius_over_g0"}, {"frequency", "frequency_over_omega_n"},
+      {"max_multiplier", "max_multiplier_modulus"}};
+  for (const auto& [k, name] : units)
+    if (k == key) return name;
+  return key;
+}
+
+std::string figure_csv(const Figure& fig, const std::vector<std::string>& comments) {
+  std::string out;
+  if (!fig.title.empty()) out += "# " + markup_plain(fig.title) + "\n";
+  for (const std::string& c : comments) out += "# " + c + "\n";
+  out += "# omega is the speed ratio Ω = ω/ω_n; lengths are in units of the air gap g0; tau = ω_n t\n";
+  std::vector<SeriesTable> data;
+  for (SeriesTable& t : figure_tables(fig)) {
+    const bool marker = t.columns.size() == 1;
+    const bool geometry = t.columns.size() == 3 && t.columns[2] == "radius";
+    const bool rects = t.columns.size() == 4;
+    if (marker) {  // an onset line or a threshold: a parameter of the plot, not a data row
+      out += "# " + t.series + ": " + column_name(t.columns[0]) + " = " + number(t.rows.front()[0]) + "\n";
+      continue;
+    }
+    if (geometry || rects) continue;  // circles and filled cells are drawing, not data
+    data.push_back(std::move(t));
+  }
+  std::vector<std::string> columns;
+  bool panels = false;
+  for (const SeriesTable& t : data) {
+    panels = panels || t.panel != data.front().panel;
+    for (const std::string& c : t.columns)
+      if (std::find(columns.begin(), columns.end(), column_name(c)) == columns.end()) columns.push_back(column_name(c));
+  }
+  out += panels ? "panel,series" : "series";
+  for (const std::string& c : columns) out += "," + c;
+  out += "\n";
+  for (const SeriesTable& t : data) {
+    std::vector<std::size_t> where;
+    for (const std::string& c : t.columns)
+      where.push_back(static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column_name(c)) - columns.begin()));
     for (const auto& r : t.rows) {
-      if (t.columns.size() == 2) row(t, r[0], r[1], none, none);
-      else if (t.columns.size() == 3 && t.columns[2] == "radius") row(t, r[0], r[1], r[2], none);
-      else if (t.columns.size() == 3) row(t, r[0], r[1], none, r[2]);
-      else if (t.columns.size() == 4) row(t, r[0], r[2], r[1], r[3]);
-      else if (t.columns.size() == 1 && t.columns[0] == xk) row(t, r[0], none, none, none);
-      else if (t.columns.size() == 1) row(t, none, r[0], none, none);
+      std::vector<std::string> cells(columns.size());
+      for (std::size_t k = 0; k < r.size(); ++k) cells[where[k]] = number(r[k]);
+      out += panels ? csv_field(t.panel) + "," + csv_field(t.series) : csv_field(t.series);
+      for (const std::string& c : cells) out += "," + c;
+      out += "\n";
     }
   }
   return out;

@@ -19,8 +19,13 @@ struct SeriesTable {
 
 std::vector<SeriesTable> figure_tables(const Figure& fig);
 
-// All series in one long-format CSV: panel,series,<x key>,<y key>,<x key>_end,<y key>_end (the _end columns
-// hold band tops, rectangle corners and circle radii; empty otherwise). Values with 17 significant digits.
-std::string figure_csv(const Figure& fig);
+// The data series in one tidy CSV a user can load: a leading `#` block (the title, the caller's comment
+// lines — parameters —, marker lines such as onsets), then one header row `[panel,]series,<columns>` with
+// units in the column names (x_over_g0, frequency_over_omega_n, …) and one row per point. Plot geometry
+// (clearance circles, filled cells) is not data and is left out. Values with 17 significant digits.
+std::string figure_csv(const Figure& fig, const std::vector<std::string>& comments = {});
+
+// An axis key as a CSV column name with its unit: "x" → "x_over_g0", "frequency" → "frequency_over_omega_n".
+std::string column_name(const std::string& key);
 
 }  // namespace whirl

@@ -3,6 +3,7 @@
 #include <cairo-pdf.h>
 
 #include <algorithm>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,9 +28,10 @@ cairo_status_t read_bytes(void* closure, unsigned char* data, unsigned int lengt
 
 }  // namespace
 
-PdfDocument::PdfDocument(const std::filesystem::path& path, const RenderOptions& options)
-    : path_(path), options_(options) {
-  surface_ = cairo_pdf_surface_create(path.string().c_str(), 595.276, 841.89);
+PdfDocument::PdfDocument(const std::filesystem::path& path, const RenderOptions& options, double page_width_pt,
+                         double page_height_pt)
+    : path_(path), page_w_(page_width_pt), page_h_(page_height_pt), options_(options) {
+  surface_ = cairo_pdf_surface_create(path.string().c_str(), page_w_, page_h_);
   cr_ = cairo_create(surface_);
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot create " + path.string());
@@ -45,6 +47,7 @@ PdfDocument::~PdfDocument() {
 void PdfDocument::begin_page(double width_pt, double height_pt) {
   if (!surface_) throw std::logic_error("PdfDocument: page added after close()");
   cairo_pdf_surface_set_size(surface_, width_pt, height_pt);
+  current_w_ = width_pt, current_h_ = height_pt;
 }
 
 void PdfDocument::add_page(const Figure& fig) {
@@ -54,6 +57,7 @@ void PdfDocument::add_page(const Figure& fig) {
   paint_figure(cr_, fig, text, {options_.raster_dpi / 72.0, options_.raster_threshold});
   cairo_restore(cr_);
   cairo_show_page(cr_);
+  records_.push_back({current_w_, current_h_, ""});
   ++pages_;
 }
 
@@ -136,6 +140,7 @@ void PdfDocument::add_title_page(const TitlePage& page) {
       if (y > page.height_pt - margin) {
         cairo_restore(cr_);
         cairo_show_page(cr_);
+        records_.push_back({current_w_, current_h_, ""});
         ++pages_;
         begin_page(page.width_pt, page.height_pt);
         cairo_save(cr_);
@@ -149,6 +154,7 @@ void PdfDocument::add_title_page(const TitlePage& page) {
   }
   cairo_restore(cr_);
   cairo_show_page(cr_);
+  records_.push_back({current_w_, current_h_, ""});
   ++pages_;
 }
 
@@ -168,7 +174,226 @@ void PdfDocument::add_png_page(const std::string& png_bytes, double width_pt, do
   cairo_restore(cr_);
   cairo_surface_destroy(image);
   cairo_show_page(cr_);
+  records_.push_back({current_w_, current_h_, ""});
   ++pages_;
+}
+
+namespace {
+
+constexpr double sheet_margin = 50;
+constexpr double footer_size = 7.5;
+
+void set_colour(cairo_t* cr, const Colour& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+
+void rounded_box(cairo_t* cr, double x, double y, double w, double h, double r) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x + w - r, y + r, r, -std::numbers::pi / 2, 0);
+  cairo_arc(cr, x + w - r, y + h - r, r, 0, std::numbers::pi / 2);
+  cairo_arc(cr, x + r, y + h - r, r, std::numbers::pi / 2, std::numbers::pi);
+  cairo_arc(cr, x + r, y + r, r, std::numbers::pi, 1.5 * std::numbers::pi);
+  cairo_close_path(cr);
+}
+
+// A badge whose top-left corner is at (x, top); returns its width.
+double draw_badge(cairo_t* cr, TextEngine& text, const Badge& b, double x, double top, double size) {
+  const double w = text.measure(b.text, size).width + size;
+  const double h = 1.45 * size;
+  rounded_box(cr, x, top, w, h, h / 2);
+  set_colour(cr, b.fill);
+  cairo_fill_preserve(cr);
+  set_colour(cr, b.ink);
+  cairo_set_line_width(cr, 0.5);
+  cairo_stroke(cr);
+  text.draw(b.text, x + size / 2, top + 1.08 * size, size, Anchor::bottom_left, b.ink);
+  return w;
+}
+
+}  // namespace
+
+void PdfDocument::finish_page() {
+  cairo_save(cr_);
+  TextEngine text(cr_, "DejaVu Sans", false);
+  const double y = page_h_ - sheet_margin / 2;
+  cairo_set_source_rgb(cr_, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr_, 0.4);
+  cairo_move_to(cr_, sheet_margin, y - footer_size - 3);
+  cairo_line_to(cr_, page_w_ - sheet_margin, y - footer_size - 3);
+  cairo_stroke(cr_);
+  text.draw(footer_, sheet_margin, y, footer_size, Anchor::bottom_left, palette::dark_grey);
+  const std::string label = "page " + std::to_string(pages_ + 1);
+  text.draw(label, page_w_ - sheet_margin, y, footer_size, Anchor::bottom_right, palette::dark_grey);
+  cairo_restore(cr_);
+  cairo_show_page(cr_);
+  records_.push_back({current_w_, current_h_, label});
+  ++pages_;
+}
+
+void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
+  begin_page(page_w_, page_h_);
+  TextEngine text(cr_, sheet.font_family, false);
+  const double left = sheet_margin, width = page_w_ - 2 * sheet_margin;
+  const double bottom = page_h_ - sheet_margin - 2 * footer_size;
+  double y = sheet_margin;
+  auto room = [&](double needed) {  // a new page when the next piece does not fit
+    if (y + needed <= bottom) return;
+    finish_page();
+    begin_page(page_w_, page_h_);
+    y = sheet_margin;
+  };
+  for (const std::string& line : wrap_words(text, sheet.title, 17, width)) {
+    y += 20;
+    text.draw(line, left, y, 17, Anchor::bottom_left, palette::black);
+  }
+  y += 4;
+  for (const std::string& fact : sheet.facts) {
+    y += 11;
+    text.draw(fact, left, y, 8.5, Anchor::bottom_left, palette::dark_grey);
+  }
+  if (!sheet.notice.empty()) {
+    const auto lines = wrap_words(text, sheet.notice, 9, width - 16);
+    const double h = 12.0 * lines.size() + 10;
+    y += 10;
+    cairo_rectangle(cr_, left, y, width, h);
+    cairo_set_source_rgb(cr_, 1.0, 0.953, 0.839);
+    cairo_fill_preserve(cr_);
+    cairo_set_source_rgb(cr_, 0.878, 0.722, 0.361);
+    cairo_set_line_width(cr_, 0.8);
+    cairo_stroke(cr_);
+    double ty = y + 4;
+    for (const std::string& l : lines) {
+      ty += 12;
+      text.draw(l, left + 8, ty, 9, Anchor::bottom_left, rgb_hex(0x6b4a00));
+    }
+    y += h;
+  }
+  for (const SheetBlock& block : sheet.blocks) {
+    const double fs = block.text_size, lh = 1.35 * fs;
+    room(40);
+    y += 20;
+    text.draw(block.heading, left, y, 11.5, Anchor::bottom_left, palette::black);
+    y += 4;
+    cairo_set_source_rgb(cr_, 0, 0, 0);
+    cairo_set_line_width(cr_, 0.6);
+    cairo_move_to(cr_, left, y);
+    cairo_line_to(cr_, left + width, y);
+    cairo_stroke(cr_);
+    y += 4;
+    for (std::size_t i = 0; i < block.items.size(); ++i) {
+      const SheetItem& item = block.items[i];
+      const std::string lead = block.numbered ? std::to_string(i + 1) + "." : "";
+      const double indent = block.numbered ? 14 : 0;
+      double badge_w = 0;
+      if (item.badge) badge_w = text.measure(item.badge->text, 0.8 * fs).width + 0.8 * fs + 5;
+      // The first line runs beside the badge, the rest under it.
+      std::vector<std::string> lines;
+      {
+        std::string rest = item.text;
+        const auto first = wrap_words(text, rest, fs, width - indent - badge_w);
+        if (!first.empty()) {
+          lines.push_back(first.front());
+          std::string remaining = rest.substr(std::min(rest.size(), first.front().size()));
+          for (const std::string& l : wrap_words(text, remaining, fs, width - indent)) lines.push_back(l);
+        }
+      }
+      room(lh * lines.size() + 4);
+      y += 4;
+      for (std::size_t k = 0; k < lines.size(); ++k) {
+        y += lh;
+        double x = left + indent;
+        if (k == 0) {
+          if (!lead.empty()) text.draw(lead, left, y, fs, Anchor::bottom_left, palette::black);
+          if (item.badge) x += draw_badge(cr_, text, *item.badge, x, y - 1.1 * fs, 0.8 * fs) + 5;
+        }
+        text.draw(lines[k], x, y, fs, Anchor::bottom_left, palette::black);
+      }
+    }
+    if (block.table) {
+      const SheetTable& t = *block.table;
+      std::vector<double> col_w(t.widths.size()), col_x(t.widths.size());
+      double x = left;
+      for (std::size_t c = 0; c < t.widths.size(); ++c) {
+        col_x[c] = x;
+        col_w[c] = t.widths[c] * width;
+        x += col_w[c];
+      }
+      for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        std::vector<std::vector<std::string>> cells;
+        std::size_t lines = 1;
+        for (std::size_t c = 0; c < t.rows[r].size() && c < col_w.size(); ++c) {
+          cells.push_back(static_cast<int>(c) == t.badge_column && r > 0 ? std::vector<std::string>{""}
+                                                                          : wrap_words(text, t.rows[r][c], fs, col_w[c] - 6));
+          lines = std::max(lines, cells.back().size());
+        }
+        room(lh * lines + 6);
+        const double top = y;
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+          if (static_cast<int>(c) == t.badge_column && r > 0 && r - 1 < t.badges.size()) {
+            draw_badge(cr_, text, t.badges[r - 1], col_x[c], top + 3, 0.8 * fs);
+            continue;
+          }
+          double ly = top;
+          for (const std::string& l : cells[c]) {
+            ly += lh;
+            text.draw(l, col_x[c], ly, fs, Anchor::bottom_left, r == 0 ? palette::dark_grey : palette::black);
+          }
+        }
+        y = top + lh * lines + 4;
+        cairo_set_source_rgb(cr_, r == 0 ? 0.0 : 0.85, r == 0 ? 0.0 : 0.85, r == 0 ? 0.0 : 0.85);
+        cairo_set_line_width(cr_, r == 0 ? 0.6 : 0.4);
+        cairo_move_to(cr_, left, y);
+        cairo_line_to(cr_, left + width, y);
+        cairo_stroke(cr_);
+      }
+    }
+  }
+  finish_page();
+}
+
+void PdfDocument::add_figures_page(const std::vector<FigureSlot>& slots) {
+  begin_page(page_w_, page_h_);
+  cairo_save(cr_);
+  cairo_set_source_rgb(cr_, 1, 1, 1);
+  cairo_paint(cr_);
+  TextEngine text(cr_, "DejaVu Sans", false);
+  const double left = sheet_margin, width = page_w_ - 2 * sheet_margin;
+  const double top = sheet_margin * 0.8, bottom = page_h_ - sheet_margin - 2 * footer_size;
+  const double slot_h = (bottom - top) / std::max<std::size_t>(1, slots.size());
+  const double fs = 8, lh = 1.3 * fs;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    const FigureSlot& slot = slots[i];
+    const double y0 = top + i * slot_h;
+    const auto caption = wrap_words(text, "Figure " + slot.number + ". " + slot.caption, fs, width);
+    const double caption_h = lh * caption.size() + 6;
+    const double fw = slot.figure ? slot.figure->width_pt : slot.png_width;
+    const double fh = slot.figure ? slot.figure->height_pt : slot.png_height;
+    if (fw <= 0 || fh <= 0) continue;
+    const double scale = std::min(width / fw, (slot_h - caption_h - 10) / fh);
+    const double x0 = left + (width - fw * scale) / 2;
+    cairo_save(cr_);
+    cairo_translate(cr_, x0, y0);
+    cairo_scale(cr_, scale, scale);
+    if (slot.figure) {
+      TextEngine figure_text(cr_, slot.figure->style.font_family, false);
+      paint_figure(cr_, *slot.figure, figure_text, {options_.raster_dpi / 72.0 / scale, options_.raster_threshold});
+    } else {
+      ByteReader reader{slot.png};
+      cairo_surface_t* image = cairo_image_surface_create_from_png_stream(read_bytes, &reader);
+      if (cairo_surface_status(image) == CAIRO_STATUS_SUCCESS) {
+        cairo_scale(cr_, fw / cairo_image_surface_get_width(image), fh / cairo_image_surface_get_height(image));
+        cairo_set_source_surface(cr_, image, 0, 0);
+        cairo_paint(cr_);
+      }
+      cairo_surface_destroy(image);
+    }
+    cairo_restore(cr_);
+    double y = y0 + fh * scale + 4;
+    for (const std::string& l : caption) {
+      y += lh;
+      text.draw(l, left, y, fs, Anchor::bottom_left, l.starts_with("Figure ") && &l == &caption.front() ? palette::black : palette::dark_grey);
+    }
+  }
+  cairo_restore(cr_);
+  finish_page();
 }
 
 void PdfDocument::close() {

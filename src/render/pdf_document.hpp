@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,56 @@ struct TitlePage {
   std::string font_family = "DejaVu Sans";
 };
 
+// A design-review front sheet: title and facts, then headed blocks — badged sentences (the findings) and
+// tables whose cells wrap (a badge column coloured by its word) — running onto further pages as needed.
+struct Badge {
+  std::string text;   // "reproduced", "not found", …
+  Colour fill, ink;
+};
+struct SheetItem {
+  std::optional<Badge> badge;
+  std::string text;
+};
+struct SheetTable {
+  std::vector<std::vector<std::string>> rows;  // first row is the header
+  std::vector<double> widths;                  // column shares of the text width (sum 1)
+  int badge_column = -1;                       // cells of this column drawn as badges
+  std::vector<Badge> badges;                   // one per body row, for badge_column
+};
+struct SheetBlock {
+  std::string heading;
+  std::vector<SheetItem> items;                // numbered when `numbered`
+  bool numbered = false;
+  std::optional<SheetTable> table;
+  double text_size = 9.5;
+};
+struct FrontSheet {
+  std::string title;
+  std::vector<std::string> facts;              // small lines under the title: study, commit, date
+  std::string notice;                          // a boxed caveat, may be empty
+  std::vector<SheetBlock> blocks;
+  std::string font_family = "DejaVu Sans";
+};
+
+// One figure on a figure page: vector (figure) or raster (png with its pixel size), with its caption.
+struct FigureSlot {
+  const Figure* figure = nullptr;
+  std::string png;
+  double png_width = 0, png_height = 0;
+  std::string number;   // "R3"
+  std::string caption;
+};
+
 class PdfDocument {
  public:
-  explicit PdfDocument(const std::filesystem::path& path, const RenderOptions& options = {});
+  explicit PdfDocument(const std::filesystem::path& path, const RenderOptions& options = {},
+                       double page_width_pt = 595.276, double page_height_pt = 841.89);
+  // Pages added with add_front_sheet and add_figures_page carry this footer on the left and
+  // "page n" on the right.
+  void set_footer(std::string footer) { footer_ = std::move(footer); }
+  void add_front_sheet(const FrontSheet& sheet);
+  // One or two figures stacked on a page of the document's size, each scaled to fit with its caption below.
+  void add_figures_page(const std::vector<FigureSlot>& slots);
   ~PdfDocument();  // closes if still open (errors are then swallowed; call close() to see them)
   PdfDocument(const PdfDocument&) = delete;
   PdfDocument& operator=(const PdfDocument&) = delete;
@@ -41,10 +89,18 @@ class PdfDocument {
   // Finishes the file; throws std::runtime_error if it could not be written.
   void close();
   int page_count() const { return pages_; }
+  // What each page carries, in order: its size and the page label drawn in its footer ("" when none).
+  struct PageRecord { double width_pt, height_pt; std::string label; };
+  const std::vector<PageRecord>& pages() const { return records_; }
 
  private:
   void begin_page(double width_pt, double height_pt);
+  void finish_page();  // footer, show page, count it
   std::filesystem::path path_;
+  double page_w_ = 595.276, page_h_ = 841.89;
+  std::string footer_;
+  double current_w_ = 0, current_h_ = 0;
+  std::vector<PageRecord> records_;
   RenderOptions options_;
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;

@@ -9,7 +9,11 @@ add_library(whirl_report STATIC
   run_settings.cpp
   results_json.cpp
   cache.cpp
+  strike_trace.cpp
   runs.cpp
+  envelope.cpp
+  paper_figures.cpp
+  findings.cpp
   comparison.cpp
   report_figures.cpp
   summary.cpp

@@ -88,7 +88,19 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
     o.up = refined_onset(r.onset(Direction::up));
     o.down = refined_onset(r.onset(Direction::down));
     const Onset* first = r.onset(Direction::up) ? r.onset(Direction::up) : (r.onsets.empty() ? nullptr : &r.onsets[0]);
-    if (first && first->found) o.class_after = first->after.label();
+    if (first && first->found) {
+      o.class_after = first->after.label();
+      if (const ChainResult* chain = r.main_chain()) {
+        // What follows the onset along the sweep: the next two regimes with their ranges, not one grid point.
+        int shown = 0;
+        for (const RegimeInterval& iv : regime_intervals(*chain)) {
+          if (iv.to < first->first_grid) continue;
+          if (iv.response.synchronous() || shown == 2) break;
+          o.beyond += (shown++ ? ", then " : "") + iv.response.label() + " " +
+                      (iv.from == iv.to ? "at " + fixed(iv.from, 3) : fixed(iv.from, 3) + "–" + fixed(iv.to, 3));
+        }
+      }
+    }
     if (auto it = study.paper.onset.find(r.spec.name); it != study.paper.onset.end()) o.paper = it->second;
     const std::optional<double> ours = o.up ? o.up : o.down;
     if (ours && o.paper) o.difference = *ours - *o.paper;
@@ -216,6 +228,10 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
                             claim.cls + " for " + range_text(claim) + " — " + v.verdict + " (our upward sweep: " + v.found + ").");
     cmp.claims.push_back(std::move(v));
   }
+  for (const ControllerResults& r : results.controllers)
+    cmp.envelope.push_back(controller_envelope(r.spec.name, r.spec.label, r.chains));
+  cmp.paper_figures = answer_paper_figures(study, results, cmp.claims);
+  cmp.findings = word_findings(gather_facts(study, cmp));
   return cmp;
 }
 

@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "report/envelope.hpp"
+#include "report/findings.hpp"
+#include "report/paper_figures.hpp"
 #include "report/runs.hpp"
 #include "report/study.hpp"
 
@@ -19,6 +22,7 @@ struct OnsetComparison {
   std::optional<double> paper;      // the paper's claim, if any
   std::optional<double> difference; // ours (up, else down) − paper
   std::string class_after;          // what the response becomes at the onset
+  std::string beyond;               // the regimes that follow the onset, with their speed ranges
 };
 
 struct ClaimVerdict {
@@ -44,6 +48,9 @@ struct Comparison {                 // filled by report/comparison.cpp
   std::optional<DelaySplit> split;
   std::vector<ClaimVerdict> claims;     // one per paper interval
   std::vector<std::string> sentences;   // the summary's verdicts, in words
+  std::vector<ControllerEnvelope> envelope;        // one per controller, study order
+  std::vector<PaperFigureAnswer> paper_figures;    // one per [[paper.figures]] entry
+  std::vector<Finding> findings;                   // ranked, at most six
 };
 
 Comparison compare_with_paper(const Study& study, const StudyResults& results);

@@ -1,41 +1,201 @@
 #include "report/handout.hpp"
 
+#include <algorithm>
+
+#include "figure/naming.hpp"
 #include "render/pdf_document.hpp"
+#include "report/summary.hpp"
 
 namespace whirl {
 
+namespace {
+
+SheetBlock block(std::string heading, double text_size, bool numbered = false) {
+  SheetBlock b;
+  b.heading = std::move(heading);
+  b.text_size = text_size;
+  b.numbered = numbered;
+  return b;
+}
+
+Badge badge_for(const std::string& word) {
+  if (word == "reproduced") return {word, rgb_hex(0xe3f2e6), rgb_hex(0x17542a)};
+  if (word == "partly reproduced") return {word, rgb_hex(0xfff3d6), rgb_hex(0x6b4a00)};
+  if (word == "beyond the paper" || word == "shown") return {word, rgb_hex(0xe8eef8), rgb_hex(0x1f3f70)};
+  return {word, rgb_hex(0xfbe4e2), rgb_hex(0x8a1f17)};
+}
+
+std::string bands_text(const std::vector<SpeedBand>& bands) {
+  if (bands.empty()) return "—";
+  std::string out;
+  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + fixed(b.from, 2) + "–" + fixed(b.to, 2);
+  return out;
+}
+
+// Pairs of figures per page; a tall figure (a stacked comparison) takes a page alone.
+std::vector<std::vector<const ReportFigure*>> paginate(const std::vector<const ReportFigure*>& figures) {
+  auto tall = [](const ReportFigure* f) { return f->figure && f->figure->height_pt > 0.9 * f->figure->width_pt; };
+  std::vector<std::vector<const ReportFigure*>> pages;
+  for (const ReportFigure* f : figures) {
+    if (!pages.empty() && pages.back().size() == 1 && !tall(pages.back().front()) && !tall(f)) pages.back().push_back(f);
+    else pages.push_back({f});
+  }
+  return pages;
+}
+
+FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
+                       const std::vector<std::string>& left_out) {
+  FrontSheet sheet;
+  sheet.font_family = study.figures.font;
+  sheet.title = study.title;
+  sheet.facts = {"whirl design-review handout · study " + study.name + " (" + study.path.filename().string() + ")",
+                 "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
+                 "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
+  sheet.notice = study.notice;
+
+  SheetBlock findings = block("Findings, ranked", 9.5, true);
+  for (const Finding& f : cmp.findings) findings.items.push_back({badge_for(to_string(f.status)), f.sentence});
+  if (!findings.items.empty()) sheet.blocks.push_back(findings);
+
+  SheetBlock envelope = block("Operating envelope (grid speeds Ω)", 8);
+  SheetTable t;
+  t.rows.push_back({"controller", "sweep", "synchronous", "non-synchronous", "struck-stator"});
+  t.widths = {0.12, 0.08, 0.30, 0.25, 0.25};
+  for (const ControllerEnvelope& e : cmp.envelope) {
+    for (const DirectionEnvelope& d : e.directions)
+      t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous), bands_text(d.struck)});
+    for (const HysteresisBand& h : e.hysteresis)
+      t.rows.push_back({e.label, "hysteresis", fixed(h.from, 2) + "–" + fixed(h.to, 2), "up: " + std::string(to_string(h.up)),
+                        "down: " + std::string(to_string(h.down))});
+  }
+  envelope.table = t;
+  if (!cmp.envelope.empty()) sheet.blocks.push_back(envelope);
+
+  auto label_of = [&](const std::string& name) {
+    const ControllerSpec* c = study.find_controller(name);
+    return c ? c->label : name;
+  };
+  SheetBlock onsets = block("Onsets of non-synchronous response", 8);
+  SheetTable o;
+  o.rows.push_back({"controller", "gains", "onset up", "onset down", "paper", "difference"});
+  o.widths = {0.12, 0.38, 0.12, 0.13, 0.10, 0.15};
+  for (const OnsetComparison& c : cmp.onsets) {
+    const ControllerSpec* spec = study.find_controller(c.controller);
+    o.rows.push_back({c.label, spec ? gains_text(*spec) + (spec->calibrated ? " (calibrated, ours)" : " (paper)") : "",
+                      c.up ? fixed(*c.up, 4) : "none", c.down ? fixed(*c.down, 4) : "—", c.paper ? fixed(*c.paper, 2) : "—",
+                      c.difference ? signed_fixed(*c.difference, 4) : "—"});
+  }
+  if (cmp.delay)
+    o.rows.push_back({"delay", label_of(cmp.modulated) + " − " + label_of(cmp.baseline), fixed(*cmp.delay, 4), "",
+                      cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—",
+                      cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"});
+  onsets.table = o;
+  sheet.blocks.push_back(onsets);
+
+  if (!cmp.claims.empty()) {
+    SheetBlock claims = block("The paper's claims", 8);
+    SheetTable c;
+    c.rows.push_back({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"});
+    c.widths = {0.12, 0.30, 0.20, 0.38};
+    c.badge_column = 2;
+    for (const ClaimVerdict& v : cmp.claims) {
+      const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
+      c.rows.push_back({v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict, v.found});
+      c.badges.push_back(badge_for(v.verdict));
+    }
+    claims.table = c;
+    sheet.blocks.push_back(claims);
+  }
+  if (!cmp.paper_figures.empty()) {
+    SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
+    SheetTable f;
+    f.rows.push_back({"paper", "shows", "verdict", "what we found"});
+    f.widths = {0.10, 0.32, 0.20, 0.38};
+    f.badge_column = 2;
+    for (const PaperFigureAnswer& a : cmp.paper_figures) {
+      f.rows.push_back({"Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found});
+      f.badges.push_back(badge_for(a.verdict));
+    }
+    figs.table = f;
+    sheet.blocks.push_back(figs);
+  }
+  if (!left_out.empty()) {
+    std::string ids;
+    for (const std::string& id : left_out) ids += (ids.empty() ? "" : ", ") + id;
+    SheetBlock omitted = block("Not in this handout", 8);
+    omitted.items.push_back({std::nullopt, "To stay within " + std::to_string(study.handout.max_pages) +
+                                               " pages these figures are only in index.html: " + ids + "."});
+    sheet.blocks.push_back(omitted);
+  }
+  return sheet;
+}
+
+}  // namespace
+
+std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison, const FigureSet& figures) {
+  // Detail figures the paper's figures ask about: (controller, speed) pairs.
+  std::vector<std::pair<std::string, double>> asked;
+  for (const PaperFigureAnswer& a : comparison.paper_figures)
+    if (a.figure.omega) asked.push_back({a.figure.controller, *a.figure.omega});
+  auto wanted = [&](const ReportFigure& f) {
+    if (!f.handout) return false;
+    if (!f.omega || study.paper.figures.empty()) return true;
+    return std::find(asked.begin(), asked.end(), std::make_pair(f.section, *f.omega)) != asked.end();
+  };
+  std::vector<const ReportFigure*> out;
+  for (const bool compare : {true, false})
+    for (const ReportFigure& f : figures.figures)
+      if ((f.section == "compare") == compare && wanted(f) &&
+          std::none_of(out.begin(), out.end(), [&](const ReportFigure* g) { return g->id == f.id; }))
+        out.push_back(&f);
+  // In the page's numbering order (R1, R2, …): the comparison figures carry the lowest numbers.
+  auto number_of = [](const ReportFigure* f) { return f->number.size() > 1 ? std::stoi(f->number.substr(1)) : 0; };
+  std::stable_sort(out.begin(), out.end(), [&](const ReportFigure* a, const ReportFigure* b) { return number_of(a) < number_of(b); });
+  return out;
+}
+
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
-                  const FigureSet& figures, const std::string& date) {
+                  const FigureSet& figures, const std::string& date, const std::string& commit,
+                  std::vector<PdfDocument::PageRecord>* pages_out) {
   RenderOptions options;
   options.dpi = study.figures.dpi;
-  PdfDocument doc(path, options);
-  TitlePage title;
-  title.title = study.title;
-  title.subtitle = "whirl design-review handout · study " + study.name + " · " + date;
-  title.font_family = study.figures.font;
-  title.lines = comparison.sentences;
-  title.table.push_back({"controller", "onset (up)", "onset (down)", "paper", "difference"});
-  for (const OnsetComparison& o : comparison.onsets)
-    title.table.push_back({o.label, o.up ? fixed(*o.up, 4) : "none", o.down ? fixed(*o.down, 4) : "none",
-                           o.paper ? fixed(*o.paper, 2) : "—", o.difference ? signed_fixed(*o.difference, 4) : "—"});
-  if (comparison.delay)
-    title.table.push_back({"delay", fixed(*comparison.delay, 4), "", comparison.paper_delay ? fixed(*comparison.paper_delay, 2) : "—",
-                           comparison.delay_difference ? signed_fixed(*comparison.delay_difference, 4) : "—"});
-  doc.add_title_page(title);
-  for (const ReportFigure& f : figures.figures) {
-    if (!f.handout) continue;
-    if (f.figure) doc.add_page(*f.figure);
-    else if (!f.png.empty() && f.png.size() > 24) {
-      // Keep the image's aspect: width and height are big-endian in the PNG's IHDR (bytes 16–23).
-      auto be32 = [&](std::size_t at) {
-        return (static_cast<unsigned char>(f.png[at]) << 24) | (static_cast<unsigned char>(f.png[at + 1]) << 16) |
-               (static_cast<unsigned char>(f.png[at + 2]) << 8) | static_cast<unsigned char>(f.png[at + 3]);
-      };
-      const double w = be32(16), h = be32(20);
-      doc.add_png_page(f.png, 480, w > 0 ? 480 * h / w : 360);
+  PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
+  doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " + date);
+  // The front sheet is planned for at most two pages; the figure pages get the rest of the budget.
+  auto pages = paginate(handout_figures(study, comparison, figures));
+  const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - 2));
+  std::vector<std::string> left_out;
+  while (pages.size() > budget) {
+    for (const ReportFigure* f : pages.back()) left_out.insert(left_out.begin(), f->number + " " + f->id);
+    pages.pop_back();
+  }
+  doc.add_front_sheet(front_sheet(study, comparison, date, commit, left_out));
+  for (const auto& page : pages) {
+    std::vector<FigureSlot> slots;
+    for (const ReportFigure* f : page) {
+      FigureSlot slot;
+      slot.number = f->number;
+      slot.caption = f->caption + " [" + f->id + "]";
+      if (f->figure) {
+        slot.figure = &*f->figure;
+      } else if (f->png.size() > 24) {
+        // The image's pixel size is big-endian in the PNG's IHDR (bytes 16–23).
+        auto be32 = [&](std::size_t at) {
+          return (static_cast<unsigned char>(f->png[at]) << 24) | (static_cast<unsigned char>(f->png[at + 1]) << 16) |
+                 (static_cast<unsigned char>(f->png[at + 2]) << 8) | static_cast<unsigned char>(f->png[at + 3]);
+        };
+        slot.png = f->png;
+        slot.png_width = be32(16);
+        slot.png_height = be32(20);
+      } else {
+        continue;
+      }
+      slots.push_back(std::move(slot));
     }
+    if (!slots.empty()) doc.add_figures_page(slots);
   }
   doc.close();
+  if (pages_out) *pages_out = doc.pages();
   return doc.page_count();
 }
 

@@ -1,17 +1,30 @@
-// handout.pdf: a design-review handout drawn with Cairo's PDF surface — a title page with the summary
-// table and verdicts, then one page per key figure (vector pages, fonts embedded; 3D figures as images).
+// handout.pdf: a design-review handout drawn with Cairo's PDF surface, every page the study's paper size
+// (A4 unless [report] handout_paper = "letter") and numbered. A front sheet — title, study, commit, date;
+// the ranked findings; the operating envelope; the paper's claims and figures with their verdicts; the
+// gains, marked as calibrated — then the key figures, comparison first, each once, numbered as on the
+// page (R1, R2, …) and captioned, two to a page, within [report] handout_pages.
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
+#include "render/pdf_document.hpp"
 #include "report/comparison.hpp"
 #include "report/report_figures.hpp"
 #include "report/study.hpp"
 
 namespace whirl {
 
+// The figures the handout shows, in order: the comparison figures marked for it, then the others marked
+// for it — detail figures only at the speeds and for the controllers the paper's figures show, when the
+// study lists them. Each id once.
+std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison, const FigureSet& figures);
+
 // Writes the handout; returns its page count. Throws std::runtime_error if it cannot be written.
+// `pages`, when given, receives each page's size and footer label.
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
-                  const FigureSet& figures, const std::string& date);
+                  const FigureSet& figures, const std::string& date, const std::string& commit = "",
+                  std::vector<PdfDocument::PageRecord>* pages = nullptr);
 
 }  // namespace whirl

@@ -178,7 +178,8 @@ void prepare_figures(json& figures, int& number) {
   if (!figures.is_array()) return;
   for (auto& fig : figures) {
     if (!fig.is_object()) continue;
-    fig["number"] = ++number;
+    ++number;  // scopes the SVG's ids; the shown number is the report's ("R3") when the context gives one
+    if (!fig.contains("number")) fig["number"] = number;
     const auto svg = fig.find("svg");
     if (svg != fig.end() && svg->is_string() && !svg->get_ref<const std::string&>().empty()) {
       const std::string alt = fig.value("alt", std::string{});
@@ -209,6 +210,9 @@ json prepare_context(const json& context, std::string css) {
   const auto ensure = [](json& object, const char* key, json value) {
     if (object.is_object() && !object.contains(key)) object[key] = std::move(value);
   };
+  // The page shows the comparison before the controllers: number in that order.
+  if (auto comparison = ctx.find("comparison"); comparison != ctx.end() && comparison->is_object())
+    if (auto f = comparison->find("figures"); f != comparison->end()) prepare_figures(*f, number);
   if (auto controllers = ctx.find("controllers"); controllers != ctx.end() && controllers->is_array()) {
     for (auto& c : *controllers) {
       if (!c.is_object()) continue;
@@ -228,8 +232,6 @@ json prepare_context(const json& context, std::string css) {
   if (auto comparison = ctx.find("comparison"); comparison != ctx.end() && comparison->is_object()) {
     for (const char* key : {"figures", "intervals"}) ensure(*comparison, key, json::array());
   }
-  if (auto comparison = ctx.find("comparison"); comparison != ctx.end() && comparison->is_object())
-    if (auto f = comparison->find("figures"); f != comparison->end()) prepare_figures(*f, number);
   if (!ctx.contains("any_mathieu")) ctx["any_mathieu"] = any_mathieu;
   if (!ctx.contains("any_bifurcations")) ctx["any_bifurcations"] = any_bifurcations;
 

@@ -1,10 +1,13 @@
 #include "report/page_context.hpp"
 
+#include <charconv>
 #include <cmath>
 
 #include "figure/naming.hpp"
 #include "report/data_uri.hpp"
 #include "report/summary.hpp"
+
+#include <algorithm>
 
 namespace whirl {
 
@@ -31,6 +34,7 @@ constexpr std::size_t max_embedded_csv = 256 << 10;
 nlohmann::json figure_entry(const ReportFigure& f) {
   const bool embed = !f.csv.empty() && f.csv.size() <= max_embedded_csv;
   return {{"id", f.id},
+          {"number", f.number},
           {"caption", f.caption},
           {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
           {"svg", f.svg},
@@ -39,6 +43,48 @@ nlohmann::json figure_entry(const ReportFigure& f) {
           {"csv_name", embed ? f.id + ".csv" : ""},
           {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
           {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
+}
+
+// Shortest round-trip text with a plain exponent: 1e-9, not 1000e-12 or 1e-09.
+std::string tolerance_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string text(buf, r.ptr);
+  const std::size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  std::string mantissa = text.substr(0, e), exponent = text.substr(e + 1);
+  const bool negative = !exponent.empty() && exponent[0] == '-';
+  if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+')) exponent.erase(0, 1);
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  return mantissa + "e" + (negative ? "-" : "") + exponent;
+}
+
+const char* status_class(FindingStatus s) {
+  switch (s) {
+    case FindingStatus::reproduced: return "reproduced";
+    case FindingStatus::partly: return "partial";
+    case FindingStatus::differs: return "not-found";
+    case FindingStatus::beyond_paper: break;
+  }
+  return "beyond";
+}
+
+std::string verdict_class(const std::string& verdict) {
+  return verdict == "reproduced" ? "reproduced" : verdict == "partly reproduced" ? "partial" : verdict == "shown" ? "beyond" : "not-found";
+}
+
+std::string bands_text(const std::vector<SpeedBand>& bands) {
+  if (bands.empty()) return "—";
+  std::string out;
+  for (const SpeedBand& b : bands)
+    out += (out.empty() ? "" : ", ") + (b.from == b.to ? fixed(b.from, 3) : fixed(b.from, 3) + "–" + fixed(b.to, 3));
+  return out;
+}
+
+const ReportFigure* find_figure(const FigureSet& figures, const std::string& id) {
+  for (const ReportFigure& f : figures.figures)
+    if (f.id == id) return &f;
+  return nullptr;
 }
 
 std::string ranges_text(const std::vector<OmegaRange>& ranges) {
@@ -58,7 +104,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                     {"onset_up", o.up ? fixed(*o.up, 4) : "none"}, {"onset_down", o.down ? fixed(*o.down, 4) : "—"},
                     {"paper_onset", o.paper ? fixed(*o.paper, 2) : "—"},
                     {"difference", o.difference ? signed_fixed(*o.difference, 4) : "—"},
-                    {"class_after", o.class_after.empty() ? "—" : o.class_after}});
+                    {"class_after", o.beyond.empty() ? (o.class_after.empty() ? "—" : o.class_after) : o.beyond}});
   nlohmann::json delay = nullptr;
   if (cmp.delay)
     delay = {{"ours", fixed(*cmp.delay, 4)}, {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
@@ -77,6 +123,36 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                       {"found", v.found + " of " + std::to_string(v.speeds) + " speeds"}});
   }
 
+  nlohmann::json findings = nlohmann::json::array();
+  for (std::size_t i = 0; i < cmp.findings.size(); ++i) {
+    const Finding& f = cmp.findings[i];
+    findings.push_back({{"rank", i + 1}, {"id", f.id}, {"status", to_string(f.status)},
+                        {"status_class", status_class(f.status)}, {"sentence", f.sentence}});
+  }
+  nlohmann::json envelope = nlohmann::json::array();
+  nlohmann::json hysteresis = nlohmann::json::array();
+  for (const ControllerEnvelope& e : cmp.envelope) {
+    for (const DirectionEnvelope& d : e.directions)
+      envelope.push_back({{"controller", e.label}, {"name", e.controller}, {"direction", to_string(d.direction)},
+                          {"synchronous", bands_text(d.synchronous)}, {"non_synchronous", bands_text(d.non_synchronous)},
+                          {"struck", bands_text(d.struck)}, {"struck_width", fixed(d.width(Regime::struck), 2)}});
+    for (const HysteresisBand& h : e.hysteresis)
+      hysteresis.push_back({{"controller", e.label},
+                            {"band", h.from == h.to ? fixed(h.from, 3) : fixed(h.from, 3) + "–" + fixed(h.to, 3)},
+                            {"up", to_string(h.up)}, {"down", to_string(h.down)}});
+  }
+  nlohmann::json paper_figures = nlohmann::json::array();
+  for (const PaperFigureAnswer& a : cmp.paper_figures) {
+    nlohmann::json ours = nlohmann::json::array();
+    for (const std::string& id : a.figure_ids)
+      if (const ReportFigure* f = find_figure(figures, id)) ours.push_back({{"id", id}, {"number", f->number}});
+    paper_figures.push_back({{"number", a.figure.number}, {"caption", a.figure.caption}, {"controller", a.label},
+                             {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
+                             {"paper_class", a.figure.cls.empty() ? "—" : a.figure.cls},
+                             {"verdict", a.verdict}, {"verdict_class", verdict_class(a.verdict)}, {"found", a.found},
+                             {"reason", a.reason}, {"ours", ours}});
+  }
+
   nlohmann::json controllers = nlohmann::json::array();
   for (const ControllerResults& r : results.controllers) {
     nlohmann::json figs = nlohmann::json::array();
@@ -87,7 +163,11 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       nlohmann::json dfigs = nlohmann::json::array();
       for (const ReportFigure& f : figures.figures)
         if (f.section == r.spec.name && f.omega && *f.omega == d.speed.Omega) dfigs.push_back(figure_entry(f));
+      std::string reason;
+      for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
+        if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
       details.push_back({{"omega", format_omega(d.speed.Omega)}, {"class", d.speed.classification.response.label()},
+                         {"reason", reason}, {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
                          {"evidence", d.speed.classification.evidence}, {"figures", dfigs}});
     }
     std::string onset_text;
@@ -141,9 +221,9 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   nlohmann::json solver = nlohmann::json::array({
       {{"name", "integrator"}, {"value", std::string(to_string(sim.solver.method)) +
                                              (sim.solver.method == Method::dopri5 ? " (adaptive Dormand–Prince 5(4), dense output)" : " (fixed step)")}},
-      {{"name", "tolerance"}, {"value", "rtol " + fixed(sim.solver.rtol * 1e12, 0) + "e-12, atol " + fixed(sim.solver.atol * 1e14, 0) + "e-14"}},
+      {{"name", "tolerance"}, {"value", "rtol " + tolerance_text(sim.solver.rtol) + ", atol " + tolerance_text(sim.solver.atol)}},
       {{"name", "contact events"}, {"value", "located on the dense output (ε = 0), step ended there, branch switched"}},
-      {{"name", "transient"}, {"value", "until section points repeat to " + fixed(sim.settle_tol * 1e12, 0) + "e-12 (period ≤ 16) or " + std::to_string(sim.transient_periods) + " periods"}},
+      {{"name", "transient"}, {"value", "until section points repeat to " + tolerance_text(sim.settle_tol) + " (period ≤ 16) or " + std::to_string(sim.transient_periods) + " periods"}},
       {{"name", "section points per sweep speed"}, {"value", std::to_string(study.sweep.section_points)}},
       {{"name", "classification"}, {"value", "period-n confirmed by Newton shooting on the n-fold map; otherwise Benettin largest Lyapunov exponent (chaotic above 0.01 per period)"}},
       {{"name", "sweep"}, {"value", std::to_string(study.sweep.count) + " speeds " + fixed(study.sweep.from, 3) + "–" + fixed(study.sweep.to, 3) + ", restart " + to_string(study.restart)}},
@@ -165,12 +245,51 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       {{"name", "machine"}, {"value", provenance.machine}},
       {{"name", "threads"}, {"value", std::to_string(provenance.threads)}},
       {{"name", "cache hits"}, {"value", std::to_string(results.cache_hits)}}});
-  for (const auto& [stage, s] : provenance.seconds) prov.push_back({{"name", "wall time: " + stage}, {"value", fixed(s, 2) + " s"}});
+  // Say which stages ran and which were read back from the cache: "sweeps 0.00 s" alone reads as a bug.
+  for (const auto& [stage, s] : provenance.seconds) {
+    std::string value = fixed(s, 2) + " s";
+    if (auto c = results.cached.find(stage); c != results.cached.end()) {
+      const auto [hits, total] = c->second;
+      value += hits == 0       ? ", computed"
+               : hits == total ? ", all " + std::to_string(total) + " from the cache"
+                               : ", " + std::to_string(hits) + " of " + std::to_string(total) + " from the cache, the rest computed";
+    } else if (stage == "onsets" && results.cached.count("sweeps") && results.cached.at("sweeps").first > 0) {
+      value += ", cached with their sweeps";
+    }
+    prov.push_back({{"name", "wall time: " + stage}, {"value", value}});
+  }
   nlohmann::json downloads = nlohmann::json::array({
-      {{"name", "summary.json"}, {"href", data_uri("application/json", summary_text)}, {"size", size_text(summary_text.size())}},
-      {{"name", study.path.filename().string()}, {"href", data_uri("application/toml", study.text)}, {"size", size_text(study.text.size())}}});
+      {{"name", "summary.json"}, {"href", data_uri("application/json", summary_text)}, {"download", "summary.json"},
+       {"size", size_text(summary_text.size())}, {"what", "every number of this report"}, {"beside", false}},
+      {{"name", study.path.filename().string()}, {"href", data_uri("application/toml", study.text)},
+       {"download", study.path.filename().string()}, {"size", size_text(study.text.size())}, {"what", "the study file"},
+       {"beside", false}}});
+  // Every data file: embedded when small, else linked beside the page (and the link says so).
+  auto data_file = [&](const std::string& name, const std::string& text, const std::string& what) {
+    const bool embed = text.size() <= max_embedded_csv;
+    downloads.push_back({{"name", "data/" + name}, {"href", embed ? data_uri("text/csv", text) : "data/" + name},
+                         {"download", embed ? name : ""}, {"size", size_text(text.size())}, {"what", what},
+                         {"beside", !embed}});
+  };
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains)
+      data_file(r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv", sweep_table_csv(chain),
+                r.spec.label + " " + to_string(chain.spec.direction) + "ward sweep: every section point");
+  for (const ReportFigure& f : figures.figures)
+    if (!f.csv.empty()) data_file(f.id + ".csv", f.csv, "the data of Figure " + f.number);
+  nlohmann::json figure_list = nlohmann::json::array();
+  for (const char* section : {"compare", ""})
+    for (const ReportFigure& f : figures.figures) {
+      if ((section[0] != 0) != (f.section == "compare")) continue;
+      figure_list.push_back({{"id", f.id}, {"number", f.number}});
+    }
+  std::sort(figure_list.begin(), figure_list.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return std::stoi(a["number"].get<std::string>().substr(1)) < std::stoi(b["number"].get<std::string>().substr(1));
+  });
   nlohmann::json summary_sentences = cmp.sentences;
   return {{"title", study.title}, {"description", study.description}, {"study_name", study.name},
+          {"notice", study.notice}, {"findings", findings}, {"envelope", envelope}, {"hysteresis", hysteresis},
+          {"paper_figures", paper_figures}, {"figure_list", figure_list},
           {"generated", provenance.date},
           {"summary", {{"rows", rows}, {"delay", delay}, {"sentences", summary_sentences}, {"mean_gain", mean_gain}}},
           {"claims", claims}, {"controllers", controllers},

@@ -140,7 +140,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds["figures"] = since(start);
 
   start = Clock::now();
-  const int pages = write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date);
+  const int pages = write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
   provenance.seconds["handout"] = since(start);
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = since(started);

@@ -4,16 +4,22 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "figure/builders.hpp"
 #include "figure/figure_csv.hpp"
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
+#include "figure/strike_figures.hpp"
 #include "render/cairo_renderer.hpp"
 
 namespace whirl {
 
 namespace {
+
+std::string name_at(const std::string& controller, const std::string& kind, double omega) {
+  return controller + "-" + kind + "-" + format_omega(omega);
+}
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
@@ -113,7 +119,7 @@ class FigureWriter {
 
   // Render a 2D figure in the requested formats, keep its SVG for the page and its series as CSV.
   void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
-           std::string caption, bool handout) {
+           std::string caption, bool handout, std::optional<std::string> csv = std::nullopt) {
     fig.style.font_family = study_.figures.font;
     // A study's own size applies to single-panel figures; stacked comparisons keep their proportions.
     if (study_.figures.width_pt > 0 && fig.rows * fig.cols == 1) {
@@ -126,7 +132,7 @@ class FigureWriter {
     f.omega = omega;
     f.caption = std::move(caption);
     f.svg = render_svg(fig, options_);
-    f.csv = figure_csv(fig);
+    f.csv = csv ? *csv : figure_csv(fig, {"figure " + f.id + ": " + f.caption});
     if (study_.figures.wants_format("svg")) write_file(out_ / "figures" / (f.id + ".svg"), f.svg);
     if (study_.figures.wants_format("png")) write_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));
     if (study_.figures.wants_format("pdf")) write_file(out_ / "figures" / (f.id + ".pdf"), render_pdf(fig, options_));
@@ -161,6 +167,42 @@ class FigureWriter {
   RenderOptions options_;
 };
 
+// The paper's detail speed where our rotor strikes the stator: how it gets there, from the initial state.
+void strike_figures(const Study& study, const ControllerResults& r, const DetailResult& d, const std::string& params,
+                    FigureWriter& writer, FigureSet& set) {
+  const StrikeTrace& trace = *d.strike;
+  StrikeInput in;
+  in.controller = r.spec.name;
+  in.omega = d.speed.Omega;
+  in.clearance = study.rotor.clearance;
+  in.strike_tau = trace.strike_tau;
+  in.tau = trace.tau;
+  for (const State& s : trace.states) {
+    in.x.push_back(s[0]);
+    in.y.push_back(s[1]);
+  }
+  const std::string at = format_omega(d.speed.Omega);
+  const std::string from = trace.periods_skipped > 0
+                               ? "over the last forcing periods before the strike (" + std::to_string(trace.periods_skipped) + " earlier periods not drawn)"
+                               : "from the initial state at τ = 0";
+  const std::string when = r.spec.label + " at Ω = " + at + ", started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the rotor on the pole face) at τ = " +
+                           fixed(trace.strike_tau, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " + params + ".";
+  const bool key = d.speed.Omega == study.detail.speeds.front();
+  writer.add(set, strike_orbit_figure(in, writer.preset()), name_at(r.spec.name, "orbit", d.speed.Omega), r.spec.name, d.speed.Omega,
+             "Whirl orbit y against x " + from + " up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: the last sample before the strike. " + when,
+             key);
+  writer.add(set, strike_radius_figure(in, writer.preset()), name_at(r.spec.name, "radius", d.speed.Omega), r.spec.name, d.speed.Omega,
+             "Orbit radius r(τ) and max(|x|, |y|) " + from + " against the clearance c and the strike level 0.98; dashed vertical: the strike time. " + when,
+             key);
+}
+
+// The cascades look alike: the handout shows one, of the first TVS controller (else the first controller).
+std::string handout_cascade(const Study& study) {
+  for (const ControllerSpec& c : study.controllers)
+    if (c.gains.kind == ControllerKind::tvs) return c.name;
+  return study.controllers.empty() ? "" : study.controllers.front().name;
+}
+
 void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, Renderer3D& renderer,
                         FigureSet& set) {
   const std::string& name = r.spec.name;
@@ -185,7 +227,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
                                           : std::string()) +
                    (r.stability && r.stability->ran ? "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable" : "") +
                    ". " + params + ".",
-               coordinate == "x");
+               false);  // the handout shows the comparison diagram instead
   }
   if (chain && study.figures.wants("multipliers")) {
     MultipliersInput in;
@@ -235,7 +277,9 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     const std::string cls = d.speed.classification.response.label();
     if (d.speed.series.empty()) {
       set.notes.push_back(r.spec.label + " at Ω = " + at + ": " + cls + " (" + d.speed.classification.evidence +
-                          "); no steady orbit, spectrum or Poincaré map to draw.");
+                          "); no steady orbit, spectrum or Poincaré map to draw" +
+                          (d.strike ? ": the orbit up to the strike and r(τ) show what happens instead." : "."));
+      if (d.strike && study.figures.wants("orbit")) strike_figures(study, r, d, params, writer, set);
       continue;
     }
     const std::string when = r.spec.label + " at Ω = " + at + " (" + cls + "), after " +
@@ -310,7 +354,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, name + "-cascade", name, std::nullopt,
                        r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
                            std::to_string(in.slices.size()) + " speeds continued from the upward sweep; speeds where the rotor struck the stator lie flat on the floor); the line marks ω = Ω. " + params + ".",
-                       true);
+                       name == handout_cascade(study));
   }
   for (const DetailResult& d : r.details) {
     if (d.speed.series.empty() || !study.figures.wants("orbit")) continue;
@@ -356,11 +400,20 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
         in.rows.push_back(row);
       }
     in.omega_range = Extent{study.sweep.from, study.sweep.to};
+    // The strip's data are its intervals, not the drawn rows: one row per regime run of each sweep.
+    std::string csv = "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
+                      "# Each grid speed owns the half-way interval to its neighbours. " + params + ".\n"
+                      "controller,direction,omega_from,omega_to,class\n";
+    for (const ControllerResults& r : results.controllers)
+      for (const ChainResult& chain : r.chains)
+        for (const RegimeBand& b : bands_of(chain))
+          csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," + format_omega(b.to) + "," +
+                 b.response_class + "\n";
     writer.add(set, regime_strip_figure(in, writer.preset()), "compare-regimes", "compare", std::nullopt,
                "Response class against Ω for every controller and sweep direction (rows in study order: " +
                    std::string(study.sweep.directions.size() > 1 ? "up then down" : study.sweep.directions.front()) +
                    " per controller), onsets marked. " + params + ".",
-               true);
+               true, csv);
   }
   if (study.figures.wants("contact")) {
     ContactInput in;
@@ -404,22 +457,26 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 
 }  // namespace
 
-// Every section point of every sweep, in `whirl sweep --format csv` form: data/<controller>-sweep-<dir>.csv.
+// Every section point of one sweep, in `whirl sweep --format csv` form.
+std::string sweep_table_csv(const ChainResult& chain) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "omega,direction,class,period,x,y\n";
+  for (const SpeedResult& s : chain.speeds) {
+    const ResponseClass& c = s.classification.response;
+    const std::string head = format_omega(s.Omega) + "," + to_string(chain.spec.direction) + "," + c.label() + "," +
+                             (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
+    if (s.section.empty()) csv << head << ",,\n";
+    for (const State& p : s.section) csv << head << ',' << p[0] << ',' << p[1] << '\n';
+  }
+  return csv.str();
+}
+
+// data/<controller>-sweep-<dir>.csv for every sweep.
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
   for (const ControllerResults& r : results.controllers)
-    for (const ChainResult& chain : r.chains) {
-      std::ofstream csv(out / "data" / (r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv"));
-      csv.precision(10);
-      csv << "omega,direction,class,period,x,y\n";
-      for (const SpeedResult& s : chain.speeds) {
-        const ResponseClass& c = s.classification.response;
-        const std::string head = format_omega(s.Omega) + "," + to_string(chain.spec.direction) + "," + c.label() + "," +
-                                 (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
-        if (s.section.empty()) csv << head << ",,\n";
-        for (const State& p : s.section) csv << head << ',' << p[0] << ',' << p[1] << '\n';
-      }
-      if (!csv) throw std::runtime_error("cannot write the sweep table of " + r.spec.name);
-    }
+    for (const ChainResult& chain : r.chains)
+      write_file(out / "data" / (r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv"), sweep_table_csv(chain));
 }
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
@@ -429,7 +486,23 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   write_sweep_tables(results, out);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, renderer3d, set);
   comparison_figures(study, results, writer, set);
+  number_figures(set, study);
   return set;
+}
+
+void number_figures(FigureSet& set, const Study& study) {
+  int next = 0;
+  auto give = [&](auto&& belongs) {
+    for (ReportFigure& f : set.figures)
+      if (f.number.empty() && belongs(f)) f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
+  };
+  give([](const ReportFigure& f) { return f.section == "compare"; });
+  for (const ControllerSpec& c : study.controllers) {
+    give([&](const ReportFigure& f) { return f.section == c.name && !f.omega; });
+    for (double omega : study.detail.speeds)
+      give([&](const ReportFigure& f) { return f.section == c.name && f.omega && *f.omega == omega; });
+  }
+  give([](const ReportFigure&) { return true; });
 }
 
 }  // namespace whirl

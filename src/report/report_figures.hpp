@@ -25,7 +25,8 @@ struct ReportFigure {                 // filled by report/report_figures.cpp
   std::string png;                    // PNG bytes (3D figures; also 2D when PNG is a requested format)
   std::string csv;                    // the plotted series
   std::optional<Figure> figure;       // the 2D description (for the handout's vector pages)
-  bool handout = false;               // a key figure: one handout page
+  bool handout = false;               // a key figure: a candidate for the handout
+  std::string number;                 // "R1", "R2", …: in page order, never to be confused with the paper's
 };
 
 struct MissingFigure {
@@ -41,6 +42,13 @@ struct FigureSet {
 
 // Build and render every figure the study asks for; writes figure files into out/figures and CSVs into
 // out/data (both created). Throws std::runtime_error if a file cannot be written.
+// Every section point of one sweep, in `whirl sweep --format csv` form (data/<controller>-sweep-<dir>.csv).
+std::string sweep_table_csv(const ChainResult& chain);
+
+// Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then each
+// controller's sweep figures and its detail speeds in study order.
+void number_figures(FigureSet& set, const Study& study);
+
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d);
 

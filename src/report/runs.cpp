@@ -132,6 +132,8 @@ void run_detail_stage(const Study& study, const RunOptions& options, const Resul
       d.peaks = find_peaks(*d.spectrum, labels);
       d.full_peaks = find_peaks(*d.full, labels);
     }
+    if (d.speed.section.empty())
+      d.strike = trace_to_strike(study.rotor, r.spec.gains, Omega, settings.simulation, d.speed.end_tau);
     progress.step();
   });
 }
@@ -201,13 +203,24 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
     results.controllers.emplace_back();
     results.controllers.back().spec = c;
   }
+  int hits = 0;
   run_sweep_stage(study, options, cache, results.controllers, results.seconds);
+  int chains = 0;
+  for (const ControllerResults& r : results.controllers) chains += static_cast<int>(r.chains.size());
+  results.cached["sweeps"] = {cache.hits() - hits, chains};
+  hits = cache.hits();
   auto start = Clock::now();
   run_detail_stage(study, options, cache, results.controllers);
   results.seconds["details"] = since(start);
+  results.cached["details"] = {cache.hits() - hits,
+                               static_cast<int>(study.detail.speeds.size() * results.controllers.size())};
+  hits = cache.hits();
   start = Clock::now();
   run_cascade_stage(study, options, cache, results.controllers);
   results.seconds["cascade"] = since(start);
+  int slices = 0;
+  for (const ControllerResults& r : results.controllers) slices += static_cast<int>(r.cascade.size());
+  if (slices > 0) results.cached["cascade"] = {cache.hits() - hits, slices};
   start = Clock::now();
   run_mathieu_stage(study, options, results.controllers);
   results.seconds["mathieu"] = since(start);

@@ -14,6 +14,7 @@
 #include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
 #include "report/cache.hpp"
+#include "report/strike_trace.hpp"
 #include "report/study.hpp"
 
 namespace whirl {
@@ -23,6 +24,7 @@ struct DetailResult {                // filled by report/runs.cpp: one controlle
   std::optional<Spectrum> spectrum;  // of x, over detail.spectrum_periods periods (none if it struck)
   std::optional<Spectrum> full;      // of x + i·y
   std::vector<Peak> peaks, full_peaks;
+  std::optional<StrikeTrace> strike; // the path up to the strike, when the rotor struck the stator here
 };
 
 struct CascadeSpectrum {             // one spectrum of the cascade plot
@@ -50,6 +52,9 @@ struct StudyResults {                           // filled by report/runs.cpp
   std::map<std::string, double> seconds;        // wall time per stage
   int threads = 1;
   int cache_hits = 0;
+  // Per stage: how many of its results came from the cache, of how many ("sweeps": chains, "details",
+  // "cascade": speeds); stages without cached results are absent.
+  std::map<std::string, std::pair<int, int>> cached;
 };
 
 struct RunOptions {

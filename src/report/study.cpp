@@ -557,7 +557,7 @@ void read_sweep(const Section& top, Study& study) {
 
 void read_detail(const Section& top, Study& study) {
   const Section s = top.sub("detail");
-  s.allow({"speeds", "spectrum_periods"});
+  s.allow({"speeds", "reasons", "spectrum_periods"});
   if (const toml::array* a = s.array("speeds", "an array of speeds Ω > 0")) {
     study.detail.speeds.clear();
     for (std::size_t i = 0; i < a->size(); ++i) {
@@ -567,6 +567,14 @@ void read_detail(const Section& top, Study& study) {
         s.fail_value(a->get(i), key, "distinct from the speeds before it");
       study.detail.speeds.push_back(omega);
     }
+  }
+  if (const toml::array* a = s.array("reasons", "an array of strings, one per detail speed")) {
+    if (a->size() != study.detail.speeds.size())
+      s.fail_value(s.node("reasons"), s.key("reasons"),
+                   "an array of " + std::to_string(study.detail.speeds.size()) + " strings, one per detail.speeds entry");
+    study.detail.reasons.clear();
+    for (std::size_t i = 0; i < a->size(); ++i)
+      study.detail.reasons.push_back(s.to_string(a->get(i), s.key("reasons") + "[" + std::to_string(i) + "]", false));
   }
   study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods, 8);
 }
@@ -623,9 +631,55 @@ bool parse_class(std::string_view text, PaperInterval& out) {
   return false;
 }
 
+void read_paper_figures(const Section& s, Study& study, const std::string& known) {
+  const toml::array* figures = s.array("figures", "an array of tables ([[paper.figures]])");
+  if (!figures) return;
+  for (std::size_t i = 0; i < figures->size(); ++i) {
+    const toml::node* n = figures->get(i);
+    const std::string key = s.key("figures") + "[" + std::to_string(i) + "]";
+    if (!n->is_table()) s.fail_value(n, key, "a table");
+    const Section t(s.file(), n->as_table(), n, key);
+    t.allow({"number", "shows", "controller", "omega", "class", "caption"});
+    const std::string why = "a paper figure needs number, shows and controller";
+    PaperFigure figure;
+    if (!t.has("number")) t.fail_missing("number", why);
+    figure.number = t.to_string(t.node("number"), t.key("number"), true);
+    for (const PaperFigure& before : study.paper.figures)
+      if (before.number == figure.number) t.fail_value(t.node("number"), t.key("number"), "distinct from the figures before it");
+    if (!t.has("shows")) t.fail_missing("shows", why);
+    const std::string shows = t.to_choice(t.node("shows"), t.key("shows"), {"bifurcation", "orbit", "spectrum", "poincare"});
+    figure.shows = shows == "orbit"      ? PaperFigureShows::orbit
+                   : shows == "spectrum" ? PaperFigureShows::spectrum
+                   : shows == "poincare" ? PaperFigureShows::poincare
+                                         : PaperFigureShows::bifurcation;
+    if (!t.has("controller")) t.fail_missing("controller", why);
+    figure.controller = t.to_string(t.node("controller"), t.key("controller"), true);
+    if (!study.find_controller(figure.controller)) t.fail_value(t.node("controller"), t.key("controller"), known);
+    if (figure.shows != PaperFigureShows::bifurcation) {
+      if (!t.has("omega")) t.fail_missing("omega", "an " + shows + " figure is at one speed, one of detail.speeds");
+      const double omega = t.to_number(t.node("omega"), t.key("omega"), above(0.0));
+      if (std::find(study.detail.speeds.begin(), study.detail.speeds.end(), omega) == study.detail.speeds.end())
+        t.fail_value(t.node("omega"), t.key("omega"), "one of detail.speeds");
+      figure.omega = omega;
+    } else if (t.has("omega")) {
+      t.fail(t.node("omega"), t.key("omega"), t.key("omega") + " does not belong to a bifurcation figure (it spans the sweep)");
+    }
+    if (const toml::node* cls = t.node("class")) {
+      PaperInterval parsed;
+      if (!cls->is_string() || !parse_class(cls->as_string()->get(), parsed))
+        t.fail_value(cls, t.key("class"),
+                     "one of \"period-n\" (n ≥ 1), \"synchronous\", \"quasi-periodic\", \"chaotic\", \"struck-stator\"");
+      figure.cls = parsed.cls;
+      figure.period = parsed.period;
+    }
+    figure.caption = t.string("caption", "");
+    study.paper.figures.push_back(std::move(figure));
+  }
+}
+
 void read_paper(const Section& top, Study& study) {
   const Section s = top.sub("paper");
-  s.allow({"onset", "delay", "intervals"});
+  s.allow({"onset", "delay", "intervals", "figures"});
   std::vector<std::string> names;
   for (const auto& c : study.controllers) names.push_back(c.name);
   const std::string known = "a controller of the study (" + join(names, ", ") + ")";
@@ -639,6 +693,7 @@ void read_paper(const Section& top, Study& study) {
       study.paper.onset[std::string(k.str())] = onset.to_number(&v, key, above(0.0));
     }
   if (s.has("delay")) study.paper.delay = s.number("delay", 0.0);
+  read_paper_figures(s, study, known);
   const toml::array* intervals = s.array("intervals", "an array of tables ([[paper.intervals]])");
   if (!intervals) return;
   for (std::size_t i = 0; i < intervals->size(); ++i) {
@@ -693,6 +748,16 @@ const ControllerSpec* Study::find_controller(std::string_view name) const {
   return nullptr;
 }
 
+const char* to_string(PaperFigureShows shows) {
+  switch (shows) {
+    case PaperFigureShows::orbit: return "orbit";
+    case PaperFigureShows::spectrum: return "spectrum";
+    case PaperFigureShows::poincare: return "poincare";
+    case PaperFigureShows::bifurcation: break;
+  }
+  return "bifurcation";
+}
+
 const char* to_string(Restart restart) { return restart == Restart::from_rest ? "rest" : "continue"; }
 
 Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
@@ -714,7 +779,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
              "stability", "paper"});
   const Section report = top.sub("report");
-  report.allow({"name", "jobs"});
+  report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
   if (const toml::node* n = report.node("name")) {
     study.name = report.to_string(n, report.key("name"), true);
@@ -722,6 +787,9 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
       report.fail_value(n, report.key("name"), "a folder name of letters, digits, '-', '_' and '.'");
   }
   study.jobs = report.integer("jobs", 0, 0);
+  study.notice = report.string("notice", "");
+  study.handout.paper = report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
+  study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, 2, 200);
   study.title = top.string("title", study.name);
   study.description = top.string("description", "");
 

@@ -55,6 +55,7 @@ struct SweepSpec {
 
 struct DetailSpec {
   std::vector<double> speeds{0.55};  // distinct, > 0, file order; may be empty
+  std::vector<std::string> reasons;  // why each speed is shown ("PD's only period-5 window"): empty or one per speed
   int spectrum_periods = 128;        // forcing periods in each spectrum
 };
 
@@ -93,10 +94,34 @@ struct PaperInterval {
   std::string source;  // where the paper says it ("Fig. 3"), may be empty
 };
 
+// One of the paper's figures ([[paper.figures]]), so the report can answer it with its own.
+enum class PaperFigureShows { bifurcation, orbit, spectrum, poincare };
+const char* to_string(PaperFigureShows shows);
+
+struct PaperFigure {
+  std::string number;        // the paper's numbering: "3a", "4", …
+  PaperFigureShows shows = PaperFigureShows::bifurcation;
+  std::string controller;    // a controller name of the study
+  std::optional<double> omega;  // the speed of an orbit, spectrum or Poincaré figure: one of detail.speeds
+  std::string cls;           // what the paper reads off it ("period-5", "period-1"), may be empty
+  int period = 0;            // n for "period-n", else 0
+  std::string caption;       // what the paper's figure shows, in a few words
+};
+
 struct PaperClaims {
   std::map<std::string, double> onset;   // controller name → claimed onset speed
   std::optional<double> delay;           // claimed onset delay (TVS − PD)
   std::vector<PaperInterval> intervals;  // file order
+  std::vector<PaperFigure> figures;      // file order
+};
+
+enum class PaperSize { a4, letter };
+
+struct HandoutSpec {
+  PaperSize paper = PaperSize::a4;  // [report] handout_paper = "a4" | "letter"
+  int max_pages = 8;                // [report] handout_pages: figures that do not fit are left out (and listed)
+  double width_pt() const { return paper == PaperSize::a4 ? 595.276 : 612.0; }
+  double height_pt() const { return paper == PaperSize::a4 ? 841.89 : 792.0; }
 };
 
 struct Study {
@@ -104,6 +129,7 @@ struct Study {
   std::string name;            // [report] name, default the file stem: output goes to reports/<name>/
   std::string title;           // default: name
   std::string description;
+  std::string notice;          // [report] notice: a caveat every reader must see first (a banner), may be empty
   std::string text;                    // the study file verbatim
   std::vector<std::string> overrides;  // the applied `KEY=VALUE` overrides, in order
 
@@ -116,6 +142,7 @@ struct Study {
   FigureSpec figures;
   StabilitySpec stability;
   PaperClaims paper;
+  HandoutSpec handout;
   int jobs = 0;  // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view name) const;  // nullptr when absent

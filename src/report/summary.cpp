@@ -118,15 +118,51 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
   for (const ReportFigure& f : figures.figures) figure_list.push_back(f.id);
   nlohmann::json missing = nlohmann::json::array();
   for (const MissingFigure& m : figures.missing) missing.push_back({{"file", m.file}, {"reason", m.reason}});
+  nlohmann::json findings = nlohmann::json::array();
+  for (const Finding& f : comparison.findings)
+    findings.push_back({{"id", f.id}, {"status", to_string(f.status)}, {"sentence", f.sentence}, {"numbers", f.numbers}});
+  nlohmann::json envelope = nlohmann::json::object();
+  for (const ControllerEnvelope& e : comparison.envelope) {
+    nlohmann::json by_direction = nlohmann::json::object();
+    for (const DirectionEnvelope& d : e.directions) {
+      nlohmann::json regimes = nlohmann::json::object();
+      for (Regime regime : {Regime::synchronous, Regime::non_synchronous, Regime::struck}) {
+        nlohmann::json bands = nlohmann::json::array();
+        for (const SpeedBand& b : d.bands(regime)) bands.push_back({{"from", b.from}, {"to", b.to}, {"speeds", b.speeds}});
+        regimes[to_string(regime)] = bands;
+      }
+      by_direction[to_string(d.direction)] = regimes;
+    }
+    nlohmann::json hysteresis = nlohmann::json::array();
+    for (const HysteresisBand& h : e.hysteresis)
+      hysteresis.push_back({{"from", h.from}, {"to", h.to}, {"up", to_string(h.up)}, {"down", to_string(h.down)}});
+    envelope[e.controller] = {{"directions", by_direction}, {"hysteresis", hysteresis}};
+  }
+  nlohmann::json paper_figures = nlohmann::json::array();
+  for (const PaperFigureAnswer& a : comparison.paper_figures) {
+    nlohmann::json ids = nlohmann::json::array();
+    for (const std::string& id : a.figure_ids)
+      for (const ReportFigure& f : figures.figures)
+        if (f.id == id) ids.push_back(id);
+    paper_figures.push_back({{"number", a.figure.number}, {"shows", to_string(a.figure.shows)},
+                             {"controller", a.figure.controller},
+                             {"omega", a.figure.omega ? nlohmann::json(*a.figure.omega) : nlohmann::json()},
+                             {"paper_class", a.figure.cls}, {"our_class", a.our_class}, {"verdict", a.verdict},
+                             {"found", a.found}, {"figures", ids},
+                             {"strike_tau", a.strike_tau ? nlohmann::json(*a.strike_tau) : nlohmann::json()}});
+  }
   nlohmann::json seconds = nlohmann::json::object();
   for (const auto& [stage, s] : provenance.seconds) seconds[stage] = s;
-  return {{"study", {{"name", study.name}, {"title", study.title}, {"file", study.path.filename().string()},
+  return {{"findings", findings},
+          {"study", {{"name", study.name}, {"title", study.title}, {"file", study.path.filename().string()},
                      {"overrides", study.overrides}}},
           {"controllers", controllers},
           {"comparison", {{"baseline", comparison.baseline}, {"modulated", comparison.modulated},
                           {"delay", comparison.delay ? nlohmann::json(*comparison.delay) : nlohmann::json()},
                           {"paper", paper}, {"differences", differences}, {"claims", claims},
                           {"mean_gain_split", split}, {"sentences", comparison.sentences}}},
+          {"envelope", envelope},
+          {"paper_figures", paper_figures},
           {"parameters", parameters},
           {"sweep", {{"from", study.sweep.from}, {"to", study.sweep.to}, {"count", study.sweep.count},
                      {"directions", study.sweep.directions}, {"section_points", study.sweep.section_points},

@@ -18,14 +18,41 @@ TEST(FigureCsv, TablesNameColumnsFromAxisKeys) {
   EXPECT_DOUBLE_EQ(tables[0].rows[1][0], 0.4);
 }
 
-TEST(FigureCsv, LongFormatHasOneRowPerPointWithExactValues) {
+// The lines that are not `#` comments: the header, then the data rows.
+std::vector<std::string> data_lines(const std::string& csv) {
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while (at < csv.size()) {
+    const std::size_t end = csv.find('\n', at);
+    const std::string line = csv.substr(at, end - at);
+    if (!line.starts_with("#")) lines.push_back(line);
+    at = end == std::string::npos ? csv.size() : end + 1;
+  }
+  return lines;
+}
+
+TEST(FigureCsv, TidyTableHasOneHeaderWithUnitsAndParametersInComments) {
   BifurcationInput in{.controller = "pd", .omega = {0.3, 0.4}, .value = {0.1, 0.2},
                       .response_class = {"period-1", "quasi-periodic"}, .onset = 0.35};
-  std::string csv = figure_csv(bifurcation_figure(in));
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "panel,series,omega,x,omega_end,x_end");
-  EXPECT_NE(csv.find("panel-1,period-1,0.29999999999999999,0.10000000000000001,,"), std::string::npos);
-  EXPECT_NE(csv.find("quasi-periodic,0.40000000000000002,0.20000000000000001"), std::string::npos);
-  EXPECT_NE(csv.find("onset 0.35,0.34999999999999998,,,"), std::string::npos);
+  const std::string csv = figure_csv(bifurcation_figure(in), {"U = 0.2, Kc = 0.2"});
+  EXPECT_TRUE(csv.starts_with("# "));
+  EXPECT_NE(csv.find("# U = 0.2, Kc = 0.2\n"), std::string::npos);
+  // The onset is a parameter of the plot: in the comment block, not a data row.
+  EXPECT_NE(csv.find("# onset 0.35: omega = 0.34999999999999998\n"), std::string::npos);
+  const auto lines = data_lines(csv);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "series,omega,x_over_g0");
+  EXPECT_EQ(lines[1], "period-1,0.29999999999999999,0.10000000000000001");
+  EXPECT_EQ(lines[2], "quasi-periodic,0.40000000000000002,0.20000000000000001");
+}
+
+TEST(FigureCsv, PlotGeometryIsNotData) {
+  OrbitInput in{.controller = "pd", .omega = 0.55, .x = {0.1, 0.2}, .y = {0.0, 0.1}};
+  const auto lines = data_lines(figure_csv(orbit_figure(in)));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0], "series,x_over_g0,y_over_g0");
+  EXPECT_EQ(lines.size(), 3u);  // two orbit points; no clearance or pole-face circle rows
+  for (const auto& l : lines) EXPECT_EQ(l.find("radius"), std::string::npos);
 }
 
 TEST(FigureCsv, AnnotationsAreNotData) {

@@ -9,3 +9,11 @@ whirl_test(html_tests
 whirl_test(report_run_tests
   SOURCES report_test.cpp cache_test.cpp
   LIBS whirl_report)
+
+whirl_test(findings_tests
+  SOURCES envelope_test.cpp findings_test.cpp
+  LIBS whirl_report)
+
+whirl_test(handout_tests
+  SOURCES handout_test.cpp strike_trace_test.cpp
+  LIBS whirl_report)

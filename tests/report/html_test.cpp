@@ -163,8 +163,9 @@ TEST(RenderReportHtml, NumbersFiguresInDocumentOrder) {
     EXPECT_EQ(std::stoi((*it)[1]), expected);
     order.push_back((*it)[2]);
   }
-  EXPECT_EQ(order, (std::vector<std::string>{"pd-bifurcation-x", "pd-cascade", "pd-orbit-0.55", "tvs-mathieu",
-                                             "compare-bifurcation-x"}));
+  // The comparison comes first on the page, then each controller.
+  EXPECT_EQ(order, (std::vector<std::string>{"compare-bifurcation-x", "pd-bifurcation-x", "pd-cascade", "pd-orbit-0.55",
+                                             "tvs-mathieu"}));
 }
 
 TEST(RenderReportHtml, InlinesSvgRawWithItsIdsScopedPerFigure) {
@@ -175,7 +176,7 @@ TEST(RenderReportHtml, InlinesSvgRawWithItsIdsScopedPerFigure) {
   EXPECT_NE(html.find("<clipPath id=\"f1-clip1\">"), std::string::npos);
   EXPECT_NE(html.find("clip-path=\"url(#f1-clip1)\""), std::string::npos);
   EXPECT_NE(html.find("xlink:href=\"#f1-clip1\""), std::string::npos);
-  EXPECT_NE(html.find("<clipPath id=\"f3-clip1\">"), std::string::npos);
+  EXPECT_NE(html.find("<clipPath id=\"f4-clip1\">"), std::string::npos);
   EXPECT_NE(html.find("<svg role=\"img\" aria-label=\"diagram pd-bifurcation-x\""), std::string::npos);
   EXPECT_NE(html.find(std::string("<img class=\"figure-media\" src=\"") + kPngDataUri + "\" alt=\"diagram pd-cascade\">"),
             std::string::npos);

@@ -1,0 +1,79 @@
+#include "figure/strike_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "figure/builders.hpp"
+#include "figure/naming.hpp"
+
+namespace whirl {
+namespace {
+
+std::string strike_suffix(const StrikeInput& in) {
+  return "Ω = " + format_omega(in.omega) + ", struck-stator at τ = " + format_omega(std::round(in.strike_tau * 10) / 10);
+}
+
+}  // namespace
+
+Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.height_pt = fig.width_pt * (preset == Preset::journal_page ? 0.6 : 0.8);
+  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": orbit up to the strike, " + strike_suffix(in));
+  Axes ax;
+  ax.x = make_axis("x", "x");
+  ax.y = make_axis("y", "y");
+  ax.aspect_equal = true;
+  ax.legend.position = LegendPosition::upper_right;
+  ax.series.push_back(CircleSeries{.label = "pole face", .r = in.pole_face, .colour = palette::dark_grey,
+                                   .width_scale = 0.8, .style = LineStyle::solid, .fill = std::nullopt});
+  ax.series.push_back(CircleSeries{.label = "clearance c = " + format_omega(in.clearance), .r = in.clearance,
+                                   .colour = palette::black, .width_scale = 0.8, .style = LineStyle::dashed,
+                                   .fill = std::nullopt});
+  ax.series.push_back(LineSeries{.label = "orbit from the initial state", .x = in.x, .y = in.y,
+                                 .colour = controller_colour(in.controller), .width_scale = 0.9,
+                                 .style = LineStyle::solid});
+  if (!in.x.empty()) {
+    ax.series.push_back(ScatterSeries{.label = "last point before the strike", .x = {in.x.back()}, .y = {in.y.back()},
+                                      .colour = palette::black, .size_scale = 3.0, .shape = MarkerShape::disc});
+  }
+  const double extent = 1.08 * std::max(in.pole_face, in.clearance);
+  ax.x.min = -extent, ax.x.max = extent, ax.y.min = -extent, ax.y.max = extent;
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.height_pt = fig.width_pt * 0.55;
+  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": radius against time, " + strike_suffix(in));
+  Axes ax;
+  ax.x = make_axis("τ", "tau");
+  ax.y = make_axis("r, max(|x|, |y|)", "r");
+  ax.legend.position = LegendPosition::upper_left;
+  std::vector<double> r(in.x.size()), m(in.x.size());
+  for (std::size_t i = 0; i < in.x.size(); ++i) {
+    r[i] = std::hypot(in.x[i], in.y[i]);
+    m[i] = std::max(std::abs(in.x[i]), std::abs(in.y[i]));
+  }
+  ax.series.push_back(MarkerLine{.label = "clearance c = " + format_omega(in.clearance), .vertical = false,
+                                 .value = in.clearance, .colour = palette::black, .width_scale = 0.8,
+                                 .style = LineStyle::dashed, .tag = ""});
+  ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + format_omega(in.strike_level), .vertical = false,
+                                 .value = in.strike_level, .colour = palette::dark_grey, .width_scale = 0.8,
+                                 .style = LineStyle::dotted, .tag = ""});
+  ax.series.push_back(LineSeries{.label = "r = √(x² + y²)", .x = in.tau, .y = r, .colour = controller_colour(in.controller),
+                                 .width_scale = 1.0, .style = LineStyle::solid});
+  ax.series.push_back(LineSeries{.label = "max(|x|, |y|)", .x = in.tau, .y = m, .colour = palette::grey,
+                                 .width_scale = 0.7, .style = LineStyle::solid});
+  ax.series.push_back(MarkerLine{.label = "", .vertical = true, .value = in.strike_tau, .colour = palette::black,
+                                 .width_scale = 0.8, .style = LineStyle::dashed,
+                                 .tag = "strike τ = " + format_omega(std::round(in.strike_tau * 10) / 10)});
+  ax.x.min = 0.0;
+  ax.x.max = std::max(in.strike_tau, in.tau.empty() ? 1.0 : in.tau.back()) * 1.16;  // room for the strike tag
+  ax.y.min = 0.0;
+  ax.y.max = 1.08 * std::max(in.pole_face, in.strike_level);
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+}  // namespace whirl

@@ -1,0 +1,334 @@
+#include "report/findings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "report/comparison.hpp"
+#include "report/study.hpp"
+
+namespace whirl {
+
+const char* to_string(FindingStatus status) {
+  switch (status) {
+    case FindingStatus::reproduced: return "reproduced";
+    case FindingStatus::partly: return "partly reproduced";
+    case FindingStatus::differs: return "not reproduced";
+    case FindingStatus::beyond_paper: break;
+  }
+  return "beyond the paper";
+}
+
+namespace {
+
+const OnsetComparison* onset_of(const Comparison& c, const std::string& name) {
+  for (const OnsetComparison& o : c.onsets)
+    if (o.controller == name) return &o;
+  return nullptr;
+}
+
+std::optional<double> ours(const OnsetComparison& o) { return o.up ? o.up : o.down; }
+
+std::string band_text(double from, double to) { return fixed(from, 2) + "–" + fixed(to, 2); }
+
+std::string join_labels(const std::vector<std::string>& labels) {
+  std::string out;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == labels.size() ? " and " : ", ") + labels[i];
+  return out;
+}
+
+// "the paper's Figs 4–6, 8–9": runs of consecutive figure numbers joined by a dash.
+std::string figures_text(const std::vector<std::string>& numbers) {
+  if (numbers.empty()) return "";
+  auto as_int = [](const std::string& s) {
+    int n = 0;
+    for (char c : s) {
+      if (c < '0' || c > '9') return -1;
+      n = 10 * n + (c - '0');
+    }
+    return s.empty() ? -1 : n;
+  };
+  std::string out = numbers.size() == 1 ? "the paper's Fig. " : "the paper's Figs ";
+  for (std::size_t i = 0; i < numbers.size();) {
+    std::size_t j = i;
+    while (j + 1 < numbers.size() && as_int(numbers[j]) >= 0 && as_int(numbers[j + 1]) == as_int(numbers[j]) + 1) ++j;
+    out += (i ? ", " : "") + numbers[i] + (j > i ? "–" + numbers[j] : std::string());
+    i = j + 1;
+  }
+  return out;
+}
+
+std::optional<StrikeFact> strike_fact(const Comparison& c) {
+  if (c.envelope.empty()) return std::nullopt;
+  StrikeFact fact;
+  // The paper's diagrams are upward sweeps: judge that direction where it was swept.
+  const bool any_up = std::any_of(c.envelope.begin(), c.envelope.end(),
+                                  [](const ControllerEnvelope& e) { return e.direction(Direction::up) != nullptr; });
+  fact.direction = any_up ? Direction::up : Direction::down;
+  for (const ControllerEnvelope& e : c.envelope) {
+    const DirectionEnvelope* d = e.direction(fact.direction);
+    if (!d) continue;
+    const SpeedBand* widest = d->widest(Regime::struck);
+    if (!widest) {
+      fact.never_struck.push_back(e.label);
+      continue;
+    }
+    fact.entries.push_back({e.label, *widest, widest->speeds * d->grid_step, static_cast<int>(d->struck.size())});
+  }
+  std::stable_sort(fact.entries.begin(), fact.entries.end(),
+                   [](const StrikeFact::Entry& a, const StrikeFact::Entry& b) { return a.width > b.width; });
+  return fact;
+}
+
+std::optional<HysteresisFact> hysteresis_fact(const Comparison& c) {
+  std::optional<HysteresisFact> best;
+  int with = 0;
+  for (const ControllerEnvelope& e : c.envelope) {
+    if (!e.direction(Direction::up) || !e.direction(Direction::down)) continue;
+    if (!e.hysteresis.empty()) ++with;
+    for (const HysteresisBand& b : e.hysteresis)
+      if (!best || b.to - b.from > best->band.to - best->band.from) best = HysteresisFact{e.label, b, 0};
+  }
+  const bool both = std::any_of(c.envelope.begin(), c.envelope.end(), [](const ControllerEnvelope& e) {
+    return e.direction(Direction::up) && e.direction(Direction::down);
+  });
+  if (!both) return std::nullopt;
+  if (!best) best = HysteresisFact{};
+  best->controllers = with;
+  return best;
+}
+
+std::optional<DetailFact> detail_fact(const Comparison& c) {
+  // The paper's detail speed: the speed of its first detail figure.
+  std::optional<DetailFact> fact;
+  for (const PaperFigureAnswer& a : c.paper_figures) {
+    if (!a.figure.omega) continue;
+    if (!fact) {
+      fact = DetailFact{};
+      fact->omega = *a.figure.omega;
+    }
+    if (*a.figure.omega != fact->omega) continue;
+    fact->paper_figures.push_back(a.figure.number);
+    if (a.figure.cls.empty()) continue;
+    const bool seen = std::any_of(fact->entries.begin(), fact->entries.end(),
+                                  [&](const DetailFact::Entry& e) { return e.label == a.label; });
+    if (!seen) fact->entries.push_back({a.label, a.figure.cls, a.our_class, a.strike_tau});
+  }
+  if (fact && fact->entries.empty()) return std::nullopt;
+  return fact;
+}
+
+}  // namespace
+
+FindingFacts gather_facts(const Study& study, const Comparison& c) {
+  FindingFacts facts;
+  const OnsetComparison* pd = onset_of(c, c.baseline);
+  const OnsetComparison* tvs = onset_of(c, c.modulated);
+  if (pd && tvs && c.delay && ours(*pd) && ours(*tvs)) {
+    DelayFact d;
+    d.baseline = pd->label;
+    d.modulated = tvs->label;
+    d.baseline_onset = *ours(*pd);
+    d.modulated_onset = *ours(*tvs);
+    d.delay = *c.delay;
+    d.paper_baseline = pd->paper;
+    d.paper_modulated = tvs->paper;
+    d.paper_delay = c.paper_delay;
+    // The paper quotes two decimals; our onsets carry the bisection tolerance on each end.
+    d.tolerance = 0.01 + 2.0 * study.sweep.onset_tol;
+    facts.delay = d;
+  }
+  if (c.split && pd && tvs && ours(*tvs)) {
+    const OnsetComparison* m = onset_of(c, c.split->mean_gain_controller);
+    const ControllerSpec* spec = study.find_controller(c.split->mean_gain_controller);
+    if (m && spec)
+      facts.mean_gain = MeanGainFact{m->label, spec->gains.p, c.split->mean_gain_onset, c.split->share_mean_gain,
+                                     *ours(*tvs) - c.split->mean_gain_onset};
+  }
+  facts.strike = strike_fact(c);
+  facts.detail = detail_fact(c);
+  if (!c.claims.empty()) {
+    ClaimTally t;
+    for (const ClaimVerdict& v : c.claims)
+      (v.verdict == "reproduced" ? t.reproduced : v.verdict == "partly reproduced" ? t.partly : t.not_found)++;
+    facts.claims = t;
+  }
+  facts.hysteresis = hysteresis_fact(c);
+  return facts;
+}
+
+namespace {
+
+Finding delay_finding(const DelayFact& d) {
+  Finding f;
+  f.id = "onset-delay";
+  f.sentence = d.modulated + " keeps the response synchronous up to Ω = " + fixed(d.modulated_onset, 3) + ", " +
+               d.baseline + " only up to " + fixed(d.baseline_onset, 3) + ": an onset delay of " + fixed(d.delay, 3);
+  f.numbers = {{"baseline_onset", d.baseline_onset}, {"modulated_onset", d.modulated_onset}, {"delay", d.delay}};
+  if (d.paper_delay) {
+    const double diff = d.delay - *d.paper_delay;
+    f.status = std::abs(diff) <= d.tolerance       ? FindingStatus::reproduced
+               : std::abs(diff) <= 3 * d.tolerance ? FindingStatus::partly
+                                                   : FindingStatus::differs;
+    f.sentence += " against the paper's " + fixed(*d.paper_delay, 2);
+    if (d.paper_baseline && d.paper_modulated)
+      f.sentence += " (" + fixed(*d.paper_baseline, 2) + " to " + fixed(*d.paper_modulated, 2) + ")";
+    f.numbers["paper_delay"] = *d.paper_delay;
+    f.numbers["difference"] = diff;
+    f.numbers["tolerance"] = d.tolerance;
+  } else {
+    f.status = FindingStatus::beyond_paper;
+  }
+  f.sentence += ".";
+  return f;
+}
+
+Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>& d) {
+  Finding f;
+  f.id = "mean-gain";
+  f.status = FindingStatus::beyond_paper;  // the paper changes mean gain and modulation together
+  const std::string baseline = d ? d->baseline : std::string("PD");
+  const std::string modulated = d ? d->modulated : std::string("TVS");
+  const double share = 100.0 * m.share;
+  f.sentence = "The higher mean gain alone explains " + fixed(share, 0) + "% of the delay: " + m.label + " (" + baseline +
+               " at the " + modulated + " mean gain p = P1 = " + fixed(m.mean_gain, 2) + ") stays synchronous up to Ω = " +
+               fixed(m.onset, 3) + "; the modulation P2 cos Ωτ " +
+               (std::abs(m.modulation_shift) < 5e-4 ? std::string("adds almost nothing (") + signed_fixed(m.modulation_shift, 4) + ")."
+                                                   : std::string(m.modulation_shift > 0 ? "adds " : "takes away ") +
+                                                         fixed(std::abs(m.modulation_shift), 3) + ".");
+  f.numbers = {{"share_mean_gain", m.share}, {"mean_gain_onset", m.onset}, {"modulation_shift", m.modulation_shift},
+               {"mean_gain", m.mean_gain}};
+  return f;
+}
+
+Finding strike_finding(const StrikeFact& s) {
+  Finding f;
+  f.id = "strike-band";
+  f.status = FindingStatus::beyond_paper;  // the paper never says where the rotor strikes the stator
+  const std::string sweep = std::string("In the ") + (s.direction == Direction::up ? "upward" : "downward") + " sweep ";
+  nlohmann::json bands = nlohmann::json::array();
+  for (const StrikeFact::Entry& e : s.entries)
+    bands.push_back({{"controller", e.label}, {"from", e.band.from}, {"to", e.band.to}, {"width", e.width}, {"bands", e.bands}});
+  f.numbers = {{"direction", to_string(s.direction)}, {"bands", bands}};
+  if (s.entries.empty()) {
+    f.sentence = sweep + "no controller strikes the stator.";
+    return f;
+  }
+  // Controllers whose widest bands coincide are named together.
+  std::vector<std::pair<std::vector<std::string>, const StrikeFact::Entry*>> groups;
+  for (const StrikeFact::Entry& e : s.entries) {
+    auto same = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
+      return std::abs(g.second->band.from - e.band.from) < 1e-9 && std::abs(g.second->band.to - e.band.to) < 1e-9;
+    });
+    if (same != groups.end()) same->first.push_back(e.label);
+    else groups.push_back({{e.label}, &e});
+  }
+  const auto& first = groups.front();
+  f.sentence = sweep + join_labels(first.first) + (first.first.size() > 1 ? " strike" : " strikes") +
+               " the stator over Ω ≈ " + band_text(first.second->band.from, first.second->band.to);
+  if (groups.size() > 1) {
+    const auto& last = groups.back();
+    const double ratio = last.second->width > 0 ? first.second->width / last.second->width : 0.0;
+    f.sentence += std::string(", a band ") + (ratio >= 1.05 ? fixed(ratio, 1) + " times as wide as " : "as wide as ") +
+                  join_labels(last.first) + "'s " + band_text(last.second->band.from, last.second->band.to);
+    f.numbers["width_ratio"] = ratio;
+    for (std::size_t i = 1; i + 1 < groups.size(); ++i)
+      f.sentence += "; " + join_labels(groups[i].first) + " over " + band_text(groups[i].second->band.from, groups[i].second->band.to);
+  } else if (!s.never_struck.empty()) {
+    f.sentence += ", while " + join_labels(s.never_struck) + (s.never_struck.size() > 1 ? " never strike" : " never strikes");
+  }
+  int more = 0;
+  for (const StrikeFact::Entry& e : s.entries) more += e.bands - 1;
+  if (more > 0) f.sentence += " (widest bands; " + std::to_string(more) + " narrower struck band" + (more > 1 ? "s" : "") + " elsewhere)";
+  f.sentence += ".";
+  return f;
+}
+
+Finding detail_finding(const DetailFact& d) {
+  Finding f;
+  f.id = "detail-speed";
+  std::vector<std::string> agree, disagree;
+  nlohmann::json entries = nlohmann::json::array();
+  for (const DetailFact::Entry& e : d.entries) {
+    const bool same = e.expected == e.ours;
+    entries.push_back({{"controller", e.label}, {"paper", e.expected}, {"ours", e.ours},
+                       {"strike_tau", e.strike_tau ? nlohmann::json(*e.strike_tau) : nlohmann::json()}});
+    if (same) {
+      agree.push_back(e.label);
+      continue;
+    }
+    std::string what = e.label + (e.strike_tau ? " strikes the stator at τ = " + fixed(*e.strike_tau, 1) : " is " + e.ours) +
+                       " where the paper shows " + (e.expected == "period-1" ? std::string("a synchronous response") : "a " + e.expected + " response");
+    disagree.push_back(what);
+  }
+  f.status = disagree.empty() ? FindingStatus::reproduced : agree.empty() ? FindingStatus::differs : FindingStatus::partly;
+  f.sentence = "At the paper's detail speed Ω = " + fixed(d.omega, 2);
+  const std::string figs = figures_text(d.paper_figures);
+  if (!figs.empty()) f.sentence += " (" + figs + ")";
+  f.sentence += ", ";
+  if (!agree.empty()) {
+    f.sentence += join_labels(agree) + (agree.size() > 1 ? " respond" : " responds") + " as the paper shows";
+    if (!disagree.empty()) f.sentence += ", but ";
+  }
+  f.sentence += join_labels(disagree) + ".";
+  f.numbers = {{"omega", d.omega}, {"controllers", entries}};
+  return f;
+}
+
+Finding claims_finding(const ClaimTally& t) {
+  Finding f;
+  f.id = "claims";
+  const int total = t.reproduced + t.partly + t.not_found;
+  f.status = t.reproduced == total ? FindingStatus::reproduced
+             : t.reproduced + t.partly == 0 ? FindingStatus::differs
+                                            : FindingStatus::partly;
+  f.sentence = "Of the paper's " + std::to_string(total) + " stated regimes, " + std::to_string(t.reproduced) +
+               " reproduced, " + std::to_string(t.partly) + " partly, " + std::to_string(t.not_found) +
+               " not found in our upward sweeps (the claims table says which).";
+  f.numbers = {{"reproduced", t.reproduced}, {"partly", t.partly}, {"not_found", t.not_found}, {"total", total}};
+  return f;
+}
+
+Finding hysteresis_finding(const HysteresisFact& h) {
+  Finding f;
+  f.id = "hysteresis";
+  f.status = FindingStatus::beyond_paper;
+  if (h.controllers == 0) {
+    f.sentence = "Sweeping up and down gives the same regimes at every speed: no hysteresis.";
+    f.numbers = {{"controllers", 0}};
+    return f;
+  }
+  f.sentence = "The regime depends on the sweep direction: " + h.label + " over Ω ≈ " + band_text(h.band.from, h.band.to) +
+               " is " + to_string(h.band.up) + " sweeping up and " + to_string(h.band.down) + " sweeping down" +
+               (h.controllers > 1 ? " (the widest of " + std::to_string(h.controllers) + " controllers with hysteresis)" : std::string()) + ".";
+  f.numbers = {{"controller", h.label}, {"from", h.band.from}, {"to", h.band.to}, {"up", to_string(h.band.up)},
+               {"down", to_string(h.band.down)}, {"controllers", h.controllers}};
+  return f;
+}
+
+}  // namespace
+
+std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings) {
+  std::vector<Finding> in_order;  // kind order: the review's reading order when nothing contradicts the paper
+  if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
+  if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
+  if (facts.strike) in_order.push_back(strike_finding(*facts.strike));
+  if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
+  if (facts.claims) in_order.push_back(claims_finding(*facts.claims));
+  if (facts.hysteresis) in_order.push_back(hysteresis_finding(*facts.hysteresis));
+  std::vector<Finding> ranked;
+  auto take = [&](auto&& which) {
+    for (Finding& f : in_order)
+      if (!f.id.empty() && which(f)) {
+        ranked.push_back(std::move(f));
+        f.id.clear();
+      }
+  };
+  take([](const Finding& f) { return f.id == "onset-delay"; });
+  take([](const Finding& f) { return f.status == FindingStatus::differs; });
+  take([](const Finding&) { return true; });
+  if (ranked.size() > max_findings) ranked.resize(max_findings);
+  return ranked;
+}
+
+}  // namespace whirl

@@ -1,0 +1,90 @@
+// The findings a report opens with: at most six, ranked, each one sentence with a status, every number
+// computed from the run. First the facts as data (gather_facts), then the words, in one place
+// (word_findings), so a test can feed known facts and read the sentences and the ranking.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report/envelope.hpp"
+
+namespace whirl {
+
+struct Comparison;
+struct Study;
+
+enum class FindingStatus { reproduced, partly, differs, beyond_paper };
+const char* to_string(FindingStatus status);  // "reproduced", "partly reproduced", "not reproduced", "beyond the paper"
+
+struct Finding {
+  std::string id;             // stable: "onset-delay", "mean-gain", "strike-band", "detail-speed", "claims", "hysteresis"
+  FindingStatus status = FindingStatus::beyond_paper;
+  std::string sentence;
+  nlohmann::json numbers;     // the numbers in the sentence, by name
+};
+
+struct DelayFact {            // TVS against PD onsets
+  std::string baseline, modulated;          // display labels
+  double baseline_onset = 0.0, modulated_onset = 0.0, delay = 0.0;
+  std::optional<double> paper_baseline, paper_modulated, paper_delay;
+  double tolerance = 0.01;                  // agreement with the paper's two-decimal delay
+};
+
+struct MeanGainFact {         // the pd-mean control case
+  std::string label;          // "PD-mean"
+  double mean_gain = 0.0;     // p = P1
+  double onset = 0.0;
+  double share = 0.0;         // of the delay the mean gain alone explains (1 = all)
+  double modulation_shift = 0.0;  // onset_tvs − onset_pd-mean
+};
+
+struct StrikeFact {           // the widest struck-stator band of each controller that strikes, one direction
+  struct Entry {
+    std::string label;
+    SpeedBand band;
+    double width = 0.0;       // of the widest band (grid speeds × step)
+    int bands = 0;            // struck bands in all
+  };
+  Direction direction = Direction::up;
+  std::vector<Entry> entries; // widest first
+  std::vector<std::string> never_struck;  // labels of controllers with no struck speed
+};
+
+struct HysteresisFact {       // the widest band where up and down sweeps differ, over all controllers
+  std::string label;
+  HysteresisBand band;
+  int controllers = 0;        // controllers with any hysteresis
+};
+
+struct ClaimTally { int reproduced = 0, partly = 0, not_found = 0; };
+
+struct DetailFact {           // the paper's detail speed, per controller it shows there
+  struct Entry {
+    std::string label, expected, ours;
+    std::optional<double> strike_tau;
+  };
+  double omega = 0.0;
+  std::vector<std::string> paper_figures;  // the paper's figure numbers at this speed
+  std::vector<Entry> entries;
+};
+
+struct FindingFacts {         // filled by gather_facts; any may be absent for a study that lacks it
+  std::optional<DelayFact> delay;
+  std::optional<MeanGainFact> mean_gain;
+  std::optional<StrikeFact> strike;
+  std::optional<DetailFact> detail;
+  std::optional<ClaimTally> claims;
+  std::optional<HysteresisFact> hysteresis;
+};
+
+FindingFacts gather_facts(const Study& study, const Comparison& comparison);
+
+// Ranked: the headline (the onset delay) first; then whatever contradicts the paper, because a review
+// must see disagreements before agreements; then the mean-gain split, the strike band, the detail speed,
+// the claims and the hysteresis, in that order. At most max_findings.
+std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings = 6);
+
+}  // namespace whirl

@@ -1,0 +1,104 @@
+#include "report/paper_figures.hpp"
+
+#include <algorithm>
+
+#include "figure/naming.hpp"
+#include "report/comparison.hpp"
+
+namespace whirl {
+
+std::string detail_figure_id(const std::string& controller, const std::string& kind, double omega) {
+  return controller + "-" + kind + "-" + format_omega(omega);
+}
+
+namespace {
+
+const DetailResult* detail_at(const ControllerResults& r, double omega) {
+  for (const DetailResult& d : r.details)
+    if (d.speed.Omega == omega) return &d;
+  return nullptr;
+}
+
+std::string reason_at(const Study& study, double omega) {
+  for (std::size_t i = 0; i < study.detail.speeds.size() && i < study.detail.reasons.size(); ++i)
+    if (study.detail.speeds[i] == omega) return study.detail.reasons[i];
+  return "";
+}
+
+void answer_bifurcation(PaperFigureAnswer& a, const std::vector<ClaimVerdict>& claims) {
+  const std::string& c = a.figure.controller;
+  a.figure_ids = {c + "-bifurcation-x", c + "-bifurcation-y", "compare-regimes"};
+  int total = 0, reproduced = 0, partly = 0;
+  for (const ClaimVerdict& v : claims) {
+    if (v.claim.controller != c) continue;
+    ++total;
+    if (v.verdict == "reproduced") ++reproduced;
+    if (v.verdict == "partly reproduced") ++partly;
+  }
+  if (total == 0) {
+    a.verdict = "shown";
+    a.found = "the study states no regime of this figure";
+    return;
+  }
+  a.verdict = reproduced == total ? "reproduced" : reproduced + partly > 0 ? "partly reproduced" : "not found";
+  a.found = std::to_string(reproduced) + " of the " + std::to_string(total) + " regimes the paper reads off it reproduced" +
+            (partly ? ", " + std::to_string(partly) + " partly" : std::string());
+}
+
+void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerResults& r) {
+  const double omega = *a.figure.omega;
+  const std::string& c = a.figure.controller;
+  a.reason = reason_at(study, omega);
+  const DetailResult* d = detail_at(r, omega);
+  if (!d) {
+    a.verdict = "not found";
+    a.found = "no detail run at this speed";
+    return;
+  }
+  a.our_class = d->speed.classification.response.label();
+  const bool struck = d->speed.section.empty();
+  if (struck) {
+    a.strike_tau = d->speed.end_tau;
+    // No steady orbit: the orbit up to the strike and r(τ) answer every detail figure.
+    a.figure_ids = {detail_figure_id(c, "orbit", omega), detail_figure_id(c, "radius", omega)};
+    a.found = a.our_class + " at τ = " + fixed(d->speed.end_tau, 1) + ": no steady orbit, spectrum or Poincaré map; "
+              "the orbit up to the strike and r(τ) instead";
+  } else {
+    switch (a.figure.shows) {
+      case PaperFigureShows::orbit: a.figure_ids = {detail_figure_id(c, "orbit", omega), detail_figure_id(c, "orbit-3d", omega)}; break;
+      case PaperFigureShows::spectrum: a.figure_ids = {detail_figure_id(c, "spectrum", omega), detail_figure_id(c, "full-spectrum", omega)}; break;
+      case PaperFigureShows::poincare: a.figure_ids = {detail_figure_id(c, "poincare", omega)}; break;
+      case PaperFigureShows::bifurcation: break;
+    }
+    a.found = a.our_class;
+    if (!d->peaks.empty()) {
+      int strong = 0;
+      for (const Peak& p : d->peaks)
+        if (p.power_db > d->peaks.front().power_db - 20.0) ++strong;
+      a.found += ", " + std::to_string(strong) + " spectral line" + (strong == 1 ? "" : "s") + " within 20 dB of the strongest";
+    }
+  }
+  if (a.figure.cls.empty()) a.verdict = "shown";
+  else a.verdict = a.our_class == a.figure.cls ? "reproduced" : "not found";
+}
+
+}  // namespace
+
+std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const StudyResults& results,
+                                                    const std::vector<ClaimVerdict>& claims) {
+  std::vector<PaperFigureAnswer> out;
+  for (const PaperFigure& f : study.paper.figures) {
+    const auto r = std::find_if(results.controllers.begin(), results.controllers.end(),
+                                [&](const ControllerResults& c) { return c.spec.name == f.controller; });
+    if (r == results.controllers.end()) continue;
+    PaperFigureAnswer a;
+    a.figure = f;
+    a.label = r->spec.label;
+    if (f.shows == PaperFigureShows::bifurcation) answer_bifurcation(a, claims);
+    else answer_detail(a, study, *r);
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+}  // namespace whirl

@@ -1,0 +1,34 @@
+// The paper's figures answered by ours: for each [[paper.figures]] entry, which of our figures show the same
+// thing, and whether what we see there is what the paper reads off its figure. Where the paper's case is a
+// struck rotor in our run (no steady orbit), the answer is the path to the strike.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/runs.hpp"
+#include "report/study.hpp"
+
+namespace whirl {
+
+struct ClaimVerdict;
+
+struct PaperFigureAnswer {              // filled by report/paper_figures.cpp, one per paper figure
+  PaperFigure figure;
+  std::string label;                    // the controller's display label
+  std::string verdict;                  // "reproduced" | "partly reproduced" | "not found" | "shown" (no class claimed)
+  std::string found;                    // what our run shows there, in words
+  std::string our_class;                // our class at the figure's speed (empty for a bifurcation figure)
+  std::optional<double> strike_tau;     // when our rotor strikes the stator at the figure's speed
+  std::vector<std::string> figure_ids;  // our figures that answer it, in showing order (some may be absent)
+  std::string reason;                   // the study's reason for this detail speed, if given
+};
+
+std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const StudyResults& results,
+                                                    const std::vector<ClaimVerdict>& claims);
+
+// The report's figure ids for a controller's figures at a detail speed, as report_figures.cpp names them.
+std::string detail_figure_id(const std::string& controller, const std::string& kind, double omega);
+
+}  // namespace whirl

@@ -1,0 +1,70 @@
+#include "report/envelope.hpp"
+
+#include <gtest/gtest.h>
+
+namespace whirl {
+namespace {
+
+ResponseClass periodic(int n) { return {ResponseKind::periodic, n}; }
+const ResponseClass struck{ResponseKind::struck_stator, 0};
+const ResponseClass quasi{ResponseKind::quasi_periodic, 0};
+
+// A chain on the grid 0.1, 0.2, … with the given classes.
+ChainResult chain(Direction d, const std::vector<ResponseClass>& classes) {
+  ChainResult c;
+  c.spec.direction = d;
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    SpeedResult s;
+    s.Omega = 0.1 * (i + 1);
+    s.classification.response = classes[i];
+    c.speeds.push_back(s);
+  }
+  return c;
+}
+
+TEST(Envelope, BandsFollowTheGridRunsOfEachRegime) {
+  // 0.1–0.3 synchronous, 0.4 period-2 and 0.5 quasi-periodic (one non-synchronous band), 0.6–0.8 struck, 0.9 synchronous.
+  const auto e = direction_envelope(chain(Direction::up, {periodic(1), periodic(1), periodic(1), periodic(2), quasi,
+                                                          struck, struck, struck, periodic(1)}));
+  ASSERT_EQ(e.synchronous.size(), 2u);
+  EXPECT_DOUBLE_EQ(e.synchronous[0].from, 0.1);
+  EXPECT_DOUBLE_EQ(e.synchronous[0].to, 0.30000000000000004);
+  EXPECT_EQ(e.synchronous[1].speeds, 1);
+  ASSERT_EQ(e.non_synchronous.size(), 1u);
+  EXPECT_EQ(e.non_synchronous[0].speeds, 2);
+  ASSERT_EQ(e.struck.size(), 1u);
+  EXPECT_DOUBLE_EQ(e.struck[0].from, 0.6000000000000001);
+  EXPECT_DOUBLE_EQ(e.struck[0].to, 0.8);
+  // Each grid speed owns one grid step: three struck speeds are 0.3 wide, not 0.2.
+  EXPECT_NEAR(e.width(Regime::struck), 0.3, 1e-12);
+  EXPECT_EQ(e.widest(Regime::synchronous)->speeds, 3);
+  EXPECT_EQ(e.widest(Regime::struck)->speeds, 3);
+}
+
+TEST(Envelope, DivergedCountsAsStruckAndAbsentRegimesHaveNoWidest) {
+  const auto e = direction_envelope(chain(Direction::up, {periodic(1), {ResponseKind::diverged, 0}}));
+  EXPECT_EQ(e.struck.size(), 1u);
+  EXPECT_EQ(e.widest(Regime::non_synchronous), nullptr);
+  EXPECT_EQ(e.width(Regime::non_synchronous), 0.0);
+}
+
+TEST(Envelope, HysteresisIsWhereUpAndDownSweepsDiffer) {
+  const ChainResult up = chain(Direction::up, {periodic(1), struck, struck, quasi, periodic(1)});
+  const ChainResult down = chain(Direction::down, {periodic(1), periodic(1), struck, periodic(1), periodic(1)});
+  const auto bands = hysteresis_bands(up, down);
+  ASSERT_EQ(bands.size(), 2u);
+  EXPECT_DOUBLE_EQ(bands[0].from, 0.2);
+  EXPECT_DOUBLE_EQ(bands[0].to, 0.2);
+  EXPECT_EQ(bands[0].up, Regime::struck);
+  EXPECT_EQ(bands[0].down, Regime::synchronous);
+  EXPECT_DOUBLE_EQ(bands[1].from, 0.4);
+  EXPECT_EQ(bands[1].up, Regime::non_synchronous);
+  const auto e = controller_envelope("pd", "PD", {up, down});
+  EXPECT_EQ(e.directions.size(), 2u);
+  EXPECT_NE(e.direction(Direction::down), nullptr);
+  EXPECT_EQ(e.hysteresis.size(), 2u);
+  EXPECT_TRUE(controller_envelope("pd", "PD", {up}).hysteresis.empty()) << "one direction: nothing to compare";
+}
+
+}  // namespace
+}  // namespace whirl
