@@ -1,24 +1,18 @@
 // Bifurcation diagrams: section points against Ω, one scatter layer per response class.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <map>
 
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
+#include "figure/ticks.hpp"
 
 namespace whirl {
 
-std::string controller_display_name(const std::string& controller) {
-  if (controller == "pd-mean") return "PD (mean gain)";
-  std::string s = controller;
-  if (s.size() <= 4) std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
-  return s;
-}
-
-std::string resolve_title(const std::string& given, const std::string& fallback) {
+std::string resolve_title(const std::string& given, const std::string& fallback, Preset preset) {
   if (given == "-") return "";
-  return given.empty() ? fallback : given;
+  if (!given.empty()) return given;
+  return is_journal(preset) ? "" : fallback;
 }
 
 int class_rank(const std::string& c) {
@@ -46,90 +40,201 @@ double grid_step(std::vector<double> omega) {
   return step > 0 ? step : 0.01;
 }
 
-Axes bifurcation_axes(const BifurcationInput& in) {
+bool inside(const std::optional<Extent>& window, double omega) {
+  return !window || (omega >= window->lo && omega <= window->hi);
+}
+
+// The range of the plotted values (section points and unstable branches) inside the window.
+Extent value_range(const BifurcationInput& in, const std::optional<Extent>& window) {
+  double lo = INFINITY, hi = -INFINITY;
+  const std::size_t n = std::min({in.omega.size(), in.value.size(), in.response_class.size()});
+  for (std::size_t i = 0; i < n; ++i)
+    if (inside(window, in.omega[i]) && std::isfinite(in.value[i])) lo = std::min(lo, in.value[i]), hi = std::max(hi, in.value[i]);
+  for (const auto& branch : in.unstable)
+    for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
+      if (inside(window, branch.omega[i]) && std::isfinite(branch.value[i]))
+        lo = std::min(lo, branch.value[i]), hi = std::max(hi, branch.value[i]);
+  if (!(hi >= lo)) lo = -0.5, hi = 0.5;
+  return {lo, hi};
+}
+
+struct PanelGeometry {
+  double plot_height_pt = 200;  // estimated, for the label band's height in data units
+  double font_size = 10;
+};
+
+// One tag above the data: text starting at omega, on one of the label band's rows.
+struct Tag {
+  double omega;
+  std::string text;
+};
+
+// The onset and located bifurcations as one list of tags: a bifurcation within 1 % of the range from the
+// onset shares its tag, so the onset is labelled once.
+std::vector<Tag> tags_of(const BifurcationInput& in, Extent range) {
+  std::vector<Tag> tags;
+  const double near = 0.01 * (range.hi - range.lo);
+  bool onset_tagged = false;
+  for (const auto& b : in.bifurcations) {
+    if (b.omega < range.lo || b.omega > range.hi) continue;
+    if (in.onset && !onset_tagged && std::fabs(b.omega - *in.onset) <= near) {
+      tags.push_back({*in.onset, b.name + " onset " + format_omega(std::round(*in.onset * 1000) / 1000)});
+      onset_tagged = true;
+    } else {
+      tags.push_back({b.omega, b.name + " " + format_omega(std::round(b.omega * 1000) / 1000)});
+    }
+  }
+  if (in.onset && !onset_tagged && *in.onset >= range.lo && *in.onset <= range.hi)
+    tags.push_back({*in.onset, "onset " + format_omega(std::round(*in.onset * 1000) / 1000)});
+  std::sort(tags.begin(), tags.end(), [](const Tag& a, const Tag& b) { return a.omega < b.omega; });
+  return tags;
+}
+
+Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& window, Extent values,
+                      const PanelGeometry& geometry, double plot_width_pt) {
   Axes ax;
-  ax.x = make_axis("Ω", "omega");
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
   bool is_y = in.coordinate == "y";
-  ax.y = make_axis(is_y ? "y" : "x", is_y ? "y" : "x");
+  ax.y = make_axis(is_y ? "y/g₀" : "x/g₀", is_y ? "y" : "x");
   ax.legend.position = LegendPosition::above;
+  ax.legend.reversed = true;
 
   std::map<std::pair<int, std::string>, ScatterSeries> layers;
-  std::vector<double> no_points;  // speeds of struck or diverged runs without section points
-  double lo = INFINITY, hi = -INFINITY;
   std::size_t n = std::min({in.omega.size(), in.value.size(), in.response_class.size()});
+  double wlo = INFINITY, whi = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
+    if (!inside(window, in.omega[i])) continue;
+    wlo = std::min(wlo, in.omega[i]), whi = std::max(whi, in.omega[i]);
+    if (!std::isfinite(in.value[i])) continue;
     const std::string& c = in.response_class[i];
-    if (in.zoom && (in.omega[i] < in.zoom->lo || in.omega[i] > in.zoom->hi)) continue;
-    if (!std::isfinite(in.value[i])) {
-      no_points.push_back(in.omega[i]);
-      continue;
-    }
     auto& layer = layers[{class_rank(c), c}];
     layer.x.push_back(in.omega[i]);
     layer.y.push_back(in.value[i]);
-    lo = std::min(lo, in.value[i]), hi = std::max(hi, in.value[i]);
   }
+  const Extent range = window ? *window : Extent{wlo, whi > wlo ? whi : wlo + 1};
   std::size_t total = 0;
   for (auto& [key, layer] : layers) total += layer.x.size();
   double size = total > 50000 ? 0.7 : total > 5000 ? 0.9 : 1.2;
-  for (auto& [key, layer] : layers) {
-    layer.label = key.second;
-    layer.colour = class_colour(key.second);
+  // Drawn in reverse rank: a period-5 window lies on top of the quasi-periodic cloud around it.
+  for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
+    ScatterSeries& layer = it->second;
+    layer.label = it->first.second;
+    layer.colour = class_colour(it->first.second);
     layer.size_scale = size;
     layer.shape = total > 5000 ? MarkerShape::square : MarkerShape::disc;
     ax.series.push_back(std::move(layer));
   }
   for (const auto& branch : in.unstable) {
-    LineSeries line{.label = branch.label, .x = branch.omega, .y = branch.value, .colour = palette::dark_grey,
-                    .width_scale = 0.9, .style = LineStyle::dashed};
-    for (double v : branch.value)
-      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    LineSeries line{.label = "", .x = {}, .y = {}, .colour = palette::dark_grey, .width_scale = 0.9,
+                    .style = LineStyle::dashed};
+    for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
+      if (inside(window, branch.omega[i])) line.x.push_back(branch.omega[i]), line.y.push_back(branch.value[i]);
+    if (line.x.empty()) continue;
+    line.label = branch.label;
     ax.series.push_back(std::move(line));
   }
-  if (!(hi >= lo)) lo = -0.5, hi = 0.5;
-  double pad = 0.06 * std::max(hi - lo, 1e-3);
-  ax.y.min = lo - pad, ax.y.max = hi + pad;
+  // One legend entry for the dashed branch however many segments it has.
+  bool branch_listed = false;
+  for (auto& s : ax.series)
+    if (auto* l = std::get_if<LineSeries>(&s)) {
+      if (branch_listed) l->label.clear();
+      branch_listed = true;
+    }
+
+  // The label band: rows of tags above the data, staggered where neighbours would touch.
+  const std::vector<Tag> tags = tags_of(in, range);
+  const double tag_fs = 0.85 * geometry.font_size;
+  std::vector<int> row_of(tags.size(), 0);
+  std::vector<double> row_end;  // right end of the last tag on each row, in points from the plot's left
+  for (std::size_t t = 0; t < tags.size(); ++t) {
+    const double x0 = (tags[t].omega - range.lo) / (range.hi - range.lo) * plot_width_pt + 2;
+    const double x1 = x0 + estimate_text_width(tags[t].text, tag_fs) + 4;
+    std::size_t r = 0;
+    while (r < row_end.size() && row_end[r] > x0) ++r;
+    if (r == row_end.size()) row_end.push_back(x1);
+    else row_end[r] = x1;
+    row_of[t] = static_cast<int>(r);
+  }
+  const double rows = static_cast<double>(row_end.size());
+  const double pad = 0.06 * std::max(values.hi - values.lo, 1e-3);
+  const double data_lo = values.lo - pad, data_hi = values.hi + pad;
+  // The band takes k of the plot height: solve band = k (data span + band).
+  const double k = std::min(0.45, rows * 1.35 * tag_fs / std::max(geometry.plot_height_pt, 40.0));
+  const double band = k / (1 - k) * (data_hi - data_lo);
+  ax.y.min = data_lo, ax.y.max = data_hi + band;
+  for (std::size_t t = 0; t < tags.size(); ++t) {
+    const double y = data_hi + band * (rows - row_of[t] - 0.5) / std::max(rows, 1.0);
+    ax.series.push_back(TextAnnotation{.text = tags[t].text, .x = tags[t].omega, .y = y, .dx_pt = 2, .dy_pt = 0,
+                                       .anchor = Anchor::centre_left, .colour = palette::black,
+                                       .size_scale = 0.85});
+  }
+  if (in.onset && inside(window, *in.onset))
+    ax.series.push_back(MarkerLine{.label = "onset", .vertical = true, .value = *in.onset, .colour = palette::black,
+                                   .width_scale = 1.0, .style = LineStyle::dotted, .tag = ""});
+  for (const auto& b : in.bifurcations)
+    if (inside(window, b.omega) && !(in.onset && std::fabs(b.omega - *in.onset) <= 0.01 * (range.hi - range.lo)))
+      ax.series.push_back(MarkerLine{.label = "", .vertical = true, .value = b.omega, .colour = palette::grey,
+                                     .width_scale = 0.6, .style = LineStyle::dotted, .tag = ""});
 
   // Runs that struck the stator (or diverged) leave no section points: mark them as a rug along the bottom.
-  if (!no_points.empty()) {
-    double step = grid_step(in.omega);
-    std::map<std::string, RectSeries> rugs;
-    double y0 = *ax.y.min, y1 = *ax.y.min + 0.035 * (*ax.y.max - *ax.y.min);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (std::isfinite(in.value[i])) continue;
-      if (in.zoom && (in.omega[i] < in.zoom->lo || in.omega[i] > in.zoom->hi)) continue;
-      auto& rug = rugs[in.response_class[i]];
-      rug.label = in.response_class[i];
-      Colour col = class_colour(in.response_class[i]);
-      if (!rug.rects.empty() && std::fabs(rug.rects.back().x1 - (in.omega[i] - 0.5 * step)) < 1e-9) {
-        rug.rects.back().x1 = in.omega[i] + 0.5 * step;
-      } else if (rug.rects.empty() || in.omega[i] + 0.5 * step > rug.rects.back().x1 + 1e-9) {
-        rug.rects.push_back({in.omega[i] - 0.5 * step, in.omega[i] + 0.5 * step, y0, y1, col});
-      }
+  const double step = grid_step(in.omega);
+  std::map<std::string, RectSeries> rugs;
+  const double y0 = *ax.y.min, y1 = *ax.y.min + 0.035 * (*ax.y.max - *ax.y.min);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::isfinite(in.value[i]) || !inside(window, in.omega[i])) continue;
+    auto& rug = rugs[in.response_class[i]];
+    rug.label = in.response_class[i];
+    Colour col = class_colour(in.response_class[i]);
+    if (!rug.rects.empty() && std::fabs(rug.rects.back().x1 - (in.omega[i] - 0.5 * step)) < 1e-9) {
+      rug.rects.back().x1 = in.omega[i] + 0.5 * step;
+    } else if (rug.rects.empty() || in.omega[i] + 0.5 * step > rug.rects.back().x1 + 1e-9) {
+      rug.rects.push_back({in.omega[i] - 0.5 * step, in.omega[i] + 0.5 * step, y0, y1, col});
     }
-    for (auto& [name, rug] : rugs) ax.series.push_back(std::move(rug));
   }
-
-  if (in.zoom) ax.x.min = in.zoom->lo, ax.x.max = in.zoom->hi;
-  if (in.onset && (!in.zoom || (*in.onset >= in.zoom->lo && *in.onset <= in.zoom->hi))) {
-    ax.series.push_back(MarkerLine{.label = "",
-                                   .vertical = true,
-                                   .value = *in.onset,
-                                   .colour = palette::dark_grey,
-                                   .width_scale = 0.8,
-                                   .style = LineStyle::dashed,
-                                   .tag = "onset " + format_omega(std::round(*in.onset * 1000) / 1000)});
-  }
+  // Listed after the periodic layers (the legend is read in reverse): rugs go first.
+  std::vector<Series> ordered;
+  for (auto& [name, rug] : rugs) ordered.push_back(std::move(rug));
+  for (auto& s : ax.series) ordered.push_back(std::move(s));
+  ax.series = std::move(ordered);
+  if (window) ax.x.min = window->lo, ax.x.max = window->hi;
   return ax;
 }
 
+PanelGeometry geometry_of(const Figure& fig, int rows) {
+  const double title = fig.title.empty() ? 0.3 : 1.9 * 1.12;
+  const double cell = (fig.height_pt - title * fig.style.font_size) / std::max(rows, 1);
+  return {cell - 6.5 * fig.style.font_size, fig.style.font_size};
+}
+
+double plot_width(const Figure& fig) { return fig.width_pt / std::max(fig.cols, 1) - 5.5 * fig.style.font_size; }
+
+std::string panel_letter(std::size_t i) { return std::string("(") + static_cast<char>('a' + i % 26) + ")"; }
+
 }  // namespace
 
-Figure bifurcation_figure(const BifurcationInput& in, Preset preset) {
-  Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": bifurcation diagram (" +
-                                          (in.coordinate == "y" ? "y" : "x") + " at the section)");
-  fig.axes.push_back(bifurcation_axes(in));
+Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::vector<Extent>& windows) {
+  Figure fig;
+  fig.rows = 1 + static_cast<int>(windows.size());
+  apply_preset(fig, preset);
+  if (fig.rows > 1) fig.height_pt *= 0.75;
+  fig.title = resolve_title(in.title, in.controller.label + ": bifurcation diagram (" +
+                                          (in.coordinate == "y" ? "y" : "x") + " at the section)", preset);
+  const PanelGeometry geometry = geometry_of(fig, fig.rows);
+  Axes full = bifurcation_axes(in, in.zoom, value_range(in, in.zoom), geometry, plot_width(fig));
+  if (!windows.empty()) {
+    full.title = panel_letter(0);
+    RectSeries shade{.label = "", .rects = {}};
+    for (const Extent& w : windows)
+      shade.rects.push_back({w.lo, w.hi, *full.y.min, *full.y.max, rgb_hex(0xEEEEEE)});
+    full.series.insert(full.series.begin(), std::move(shade));
+  }
+  fig.axes.push_back(std::move(full));
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    Axes zoom = bifurcation_axes(in, windows[i], value_range(in, windows[i]), geometry, plot_width(fig));
+    zoom.title = panel_letter(i + 1) + " " + format_omega(windows[i].lo) + " ≤ Ω ≤ " + format_omega(windows[i].hi);
+    zoom.legend.position = LegendPosition::none;  // the classes are listed once, on panel (a)
+    fig.axes.push_back(std::move(zoom));
+  }
   return fig;
 }
 
@@ -138,17 +243,62 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
   fig.rows = std::max<int>(1, static_cast<int>(ins.size()));
   apply_preset(fig, preset);
   if (fig.rows > 1) fig.height_pt *= 0.7;  // stacked panels need less height each
-  fig.title = resolve_title(ins.empty() ? "" : ins.front().title, "Bifurcation diagrams on one speed axis");
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& in : ins)
+  fig.title = resolve_title(ins.empty() ? "" : ins.front().title, "Bifurcation diagrams on one speed axis", preset);
+  // Shared axes: one speed range and one value range for every panel.
+  double lo = INFINITY, hi = -INFINITY, vlo = INFINITY, vhi = -INFINITY;
+  for (const auto& in : ins) {
     for (double w : in.omega) lo = std::min(lo, w), hi = std::max(hi, w);
-  for (std::size_t i = 0; i < ins.size(); ++i) {
-    Axes ax = bifurcation_axes(ins[i]);
-    ax.title = controller_display_name(ins[i].controller);
-    if (!ins[i].zoom && hi > lo) ax.x.min = lo, ax.x.max = hi;
-    if (i + 1 < ins.size()) ax.x.tick_labels = false, ax.x.label.clear();
-    fig.axes.push_back(std::move(ax));
+    const Extent v = value_range(in, in.zoom);
+    vlo = std::min(vlo, v.lo), vhi = std::max(vhi, v.hi);
   }
+  const std::optional<Extent> common = hi > lo ? std::optional<Extent>(Extent{lo, hi}) : std::nullopt;
+  const PanelGeometry geometry = geometry_of(fig, fig.rows);
+  // The label band's height depends on the tags; the tallest band sets everyone's y range.
+  std::vector<Axes> panels;
+  double ymax = -INFINITY;
+  for (const auto& in : ins) {
+    panels.push_back(bifurcation_axes(in, in.zoom ? in.zoom : common, {vlo, vhi}, geometry, plot_width(fig)));
+    ymax = std::max(ymax, *panels.back().y.max);
+  }
+  std::map<std::pair<int, std::string>, const ScatterSeries*> classes;
+  for (const auto& ax : panels)
+    for (const auto& s : ax.series)
+      if (const auto* sc = std::get_if<ScatterSeries>(&s)) classes.emplace(std::pair{class_rank(sc->label), sc->label}, sc);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    Axes& ax = panels[i];
+    ax.y.max = ymax;
+    ax.title = panel_letter(i) + " " + ins[i].controller.label;
+    if (i + 1 < ins.size()) ax.x.tick_labels = false, ax.x.label.clear();
+    if (i > 0) ax.legend.position = LegendPosition::none;
+  }
+  // One legend, on the top panel, listing every class of every panel: classes the top panel lacks get an
+  // empty layer of their own (drawn as nothing).
+  if (!panels.empty()) {
+    std::vector<Series> missing;
+    for (auto it = classes.rbegin(); it != classes.rend(); ++it) {
+      bool present = false;
+      for (const auto& s : panels[0].series)
+        if (const auto* sc = std::get_if<ScatterSeries>(&s); sc && sc->label == it->first.second) present = true;
+      if (!present)
+        missing.push_back(ScatterSeries{.label = it->first.second, .x = {}, .y = {}, .colour = it->second->colour,
+                                        .size_scale = it->second->size_scale, .shape = it->second->shape});
+    }
+    // Keep the reversed-legend order: insert each at its rank position among the scatter layers.
+    for (auto& m : missing) {
+      const int rank = class_rank(std::get<ScatterSeries>(m).label);
+      auto& series = panels[0].series;
+      std::size_t pos = 0, after_last = 0;
+      for (; pos < series.size(); ++pos) {
+        const auto* sc = std::get_if<ScatterSeries>(&series[pos]);
+        if (!sc) continue;
+        if (class_rank(sc->label) < rank) break;
+        after_last = pos + 1;
+      }
+      if (pos == series.size()) pos = after_last;
+      series.insert(series.begin() + static_cast<std::ptrdiff_t>(pos), std::move(m));
+    }
+  }
+  for (auto& ax : panels) fig.axes.push_back(std::move(ax));
   return fig;
 }
 

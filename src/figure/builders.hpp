@@ -1,7 +1,8 @@
 // One builder per figure kind: plain input structs (filled by the report from analysis results) in,
 // a Figure out. Class labels are strings ("period-1", "period-5", "quasi-periodic", "chaotic",
-// "struck-stator", "diverged"); controllers are named ("pd", "tvs", "pd-mean") and coloured by name.
-// An empty title asks the builder for its default title; "-" asks for none (journal figures).
+// "struck-stator", "diverged"); a controller comes as its ControllerLook (the study's label, colour, dash
+// and marker by study order). An empty title asks the builder for its default title — none under a
+// journal preset, whose caption carries it; "-" asks for none.
 #pragma once
 
 #include <optional>
@@ -17,8 +18,12 @@ struct BifurcationBranch {        // e.g. an unstable period-1 branch from conti
   std::vector<double> omega, value;
   std::string label = "unstable period-1";
 };
+struct BifurcationMark {          // a located bifurcation of the continued branch
+  double omega = 0;
+  std::string name;               // "Neimark–Sacker", "period-doubling", …
+};
 struct BifurcationInput {
-  std::string controller;
+  ControllerLook controller;
   std::string coordinate = "x";   // "x" or "y": which section coordinate is plotted
   std::vector<double> omega;      // one entry per section point
   std::vector<double> value;      // the point's x (or y); NaN for speeds without points (struck-stator)
@@ -26,15 +31,21 @@ struct BifurcationInput {
   std::optional<double> onset;    // drawn as a dashed vertical line
   std::optional<Extent> zoom;     // Ω range to show; unset: all
   std::vector<BifurcationBranch> unstable;  // dashed overlays
+  std::vector<BifurcationMark> bifurcations;  // tagged above the data, merged with the onset tag when close
   std::string title;
 };
-Figure bifurcation_figure(const BifurcationInput& in, Preset preset = Preset::screen);
-// Several controllers stacked on one speed axis (compare-bifurcation-x).
+// Periodic windows are drawn over the quasi-periodic and chaotic clouds; the legend still reads period-1
+// first. Labels sit in a band above the data, never on it. Each zoom window adds a panel below the full
+// range ((a) full, (b) first window, …), and the full panel shades the windows.
+Figure bifurcation_figure(const BifurcationInput& in, Preset preset = Preset::screen,
+                          const std::vector<Extent>& windows = {});
+// Several controllers stacked as panels (a), (b), … on one speed axis with one y range and one legend
+// (compare-bifurcation-x).
 Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, Preset preset = Preset::screen);
 
 // --- whirl orbit (figs. 4, 8) ----------------------------------------------------------------------
 struct OrbitInput {
-  std::string controller;
+  ControllerLook controller;
   double omega = 0;
   std::vector<double> x, y;       // trajectory after the transient
   double clearance = 0.5;         // auxiliary bearing clearance c (units of g0)
@@ -52,7 +63,7 @@ struct SpectrumPeak {
   std::string label;     // "Ω", "2Ω/5", …
 };
 struct SpectrumInput {
-  std::string controller;
+  ControllerLook controller;
   double omega = 0;
   std::vector<double> frequency, power_db;  // one-sided, or signed for the full spectrum
   std::vector<SpectrumPeak> peaks;          // labelled
@@ -64,11 +75,12 @@ Figure spectrum_figure(const SpectrumInput& in, Preset preset = Preset::screen);
 Figure full_spectrum_figure(const SpectrumInput& in, Preset preset = Preset::screen);
 
 // --- Poincaré map (fig. 6) ---------------------------------------------------------------------------
+enum class PoincarePlane { x_y, x_xdot, both };  // both: (x, y) and (x, x′) side by side
 struct PoincareInput {
-  std::string controller;
+  ControllerLook controller;
   double omega = 0;
-  std::vector<double> x, y;  // section points: (x, y), or (x, x′) when velocity_plane
-  bool velocity_plane = false;
+  std::vector<double> x, y, xdot;  // section points; xdot = dx/dτ, needed for the x–x′ plane
+  PoincarePlane plane = PoincarePlane::x_y;
   std::optional<double> clearance;  // drawn in the x–y plane
   std::string response_class;
   std::string title;
@@ -81,12 +93,15 @@ struct RegimeBand {
   std::string response_class;
 };
 struct RegimeRow {
-  std::string controller;
+  ControllerLook controller;
+  std::string direction;  // "up" or "down": the row reads "PD ↑" / "PD ↓"; empty: just the label
   std::vector<RegimeBand> intervals;
   std::optional<double> onset;
 };
 struct RegimeStripInput {
   std::vector<RegimeRow> rows;  // top to bottom
+  // The paper's stated intervals, per row (same order; may be shorter): drawn as a bar over the row's band.
+  std::vector<std::vector<RegimeBand>> paper;
   std::optional<Extent> omega_range;
   std::string title;
 };
@@ -94,7 +109,7 @@ Figure regime_strip_figure(const RegimeStripInput& in, Preset preset = Preset::s
 
 // --- contact metrics against Ω -----------------------------------------------------------------------
 struct ContactCurve {
-  std::string controller;
+  ControllerLook controller;
   std::vector<double> omega, max_radius, contact_fraction;  // NaN breaks the line (struck-stator)
 };
 struct ContactInput {
@@ -106,7 +121,7 @@ Figure contact_figure(const ContactInput& in, Preset preset = Preset::screen);
 
 // --- Mathieu stability chart over Ω × P2 --------------------------------------------------------------
 struct MathieuInput {
-  std::string controller;
+  ControllerLook controller;
   std::vector<double> omega;            // nx grid speeds, increasing
   std::vector<double> p2;               // ny grid modulation depths, increasing
   std::vector<double> max_multiplier;   // ny × nx, row-major by P2: largest |Floquet multiplier|
@@ -118,7 +133,8 @@ Figure mathieu_figure(const MathieuInput& in, Preset preset = Preset::screen);
 
 // --- largest Floquet multiplier against Ω ------------------------------------------------------------
 struct MultiplierCurve {
-  std::string controller;
+  ControllerLook controller;
+  bool continued = false;  // the Newton-continued period-1 branch (drawn dotted), not the swept orbits
   std::vector<double> omega, max_modulus;  // NaN breaks the line
 };
 struct MultipliersInput {
@@ -127,10 +143,8 @@ struct MultipliersInput {
 };
 Figure multipliers_figure(const MultipliersInput& in, Preset preset = Preset::screen);
 
-// Shared by builders: "PD", "TVS", "PD (mean gain)" etc. for titles and legends.
-std::string controller_display_name(const std::string& controller);
-// The title to use: the input's, none for "-", else the default.
-std::string resolve_title(const std::string& given, const std::string& fallback);
+// The title to use: the input's, none for "-", else the default — which journal presets leave out.
+std::string resolve_title(const std::string& given, const std::string& fallback, Preset preset);
 // Canonical order of response classes for legends (period-1, period-2, …, quasi-periodic, chaotic, …).
 int class_rank(const std::string& response_class);
 

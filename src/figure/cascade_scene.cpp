@@ -61,7 +61,7 @@ Scene3D base_scene(Preset preset) {
 
 Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
   Scene3D s = base_scene(preset);
-  s.title = resolve_title(in.title, controller_display_name(in.controller) + ": cascade of spectra of x");
+  s.title = resolve_title(in.title, in.controller.label + ": cascade of spectra of x", preset);
   s.size = {1.6, 1.2, 0.55};
   double fmax = 0, top = -INFINITY;
   for (const auto& sl : in.slices)
@@ -141,8 +141,8 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
 
 Scene3D orbit_3d_scene(const Orbit3DInput& in, Preset preset) {
   Scene3D s = base_scene(preset);
-  s.title = resolve_title(in.title, controller_display_name(in.controller) + ": whirl orbit along τ, Ω = " +
-                                        format_omega(in.omega));
+  s.title = resolve_title(in.title, in.controller.label + ": whirl orbit along τ, Ω = " +
+                                        format_omega(in.omega), preset);
   s.size = {2.0, 0.8, 0.8};
   double extent = in.clearance;
   for (std::size_t i = 0; i < in.x.size() && i < in.y.size(); ++i)
@@ -168,7 +168,7 @@ Scene3D orbit_3d_scene(const Orbit3DInput& in, Preset preset) {
     s.lines.push_back(std::move(circle));
   }
   Polyline3D shadow{.points = {}, .colour = rgb_hex(0xBBBBBB), .width_pt = 0.6 * s.style.line_width, .on_top = false};
-  Polyline3D path{.points = {}, .colour = controller_colour(in.controller), .width_pt = 1.1 * s.style.line_width,
+  Polyline3D path{.points = {}, .colour = in.controller.colour, .width_pt = 1.1 * s.style.line_width,
                   .on_top = false};
   for (std::size_t i = 0; i < in.tau.size() && i < in.x.size() && i < in.y.size(); ++i) {
     if (!std::isfinite(in.x[i]) || !std::isfinite(in.y[i])) continue;

@@ -24,6 +24,13 @@ void apply_preset(Figure& fig, Preset preset) {
   }
 }
 
+ControllerLook controller_look(std::size_t index, std::string label) {
+  static constexpr LineStyle lines[] = {LineStyle::solid, LineStyle::dashed, LineStyle::dotted, LineStyle::dash_dot};
+  static constexpr MarkerShape markers[] = {MarkerShape::disc, MarkerShape::square, MarkerShape::triangle,
+                                            MarkerShape::diamond};
+  return {std::move(label), controller_colour(index), lines[index % 4], markers[index % 4]};
+}
+
 Figure make_figure(Preset preset) {
   Figure fig;
   apply_preset(fig, preset);

@@ -11,14 +11,26 @@
 
 namespace whirl {
 
-enum class LineStyle { solid, dashed, dotted };
-enum class MarkerShape { square, disc };
+enum class LineStyle { solid, dashed, dotted, dash_dot };
+enum class MarkerShape { square, disc, triangle, diamond };
 enum class AxisScale { linear, log };
 // Where a text's reference point sits on the text box.
 enum class Anchor {
   bottom_centre, top_centre, centre_left, centre_right, centre, bottom_left, bottom_right, top_left, top_right
 };
 enum class LegendPosition { none, upper_right, upper_left, lower_right, lower_left, above };
+
+// How one controller looks in every figure: the study's label, and by its place in the study a colour plus
+// a second channel (dash and marker), so that figures survive grey-scale printing and colour-blind readers.
+struct ControllerLook {
+  std::string label = "PD";  // the study's [controller.NAME] label: every title and legend says this
+  Colour colour = palette::blue;
+  LineStyle line = LineStyle::solid;
+  MarkerShape marker = MarkerShape::disc;
+};
+// The look of the index-th controller of a study (study order): colours cycle after six, dashes and
+// markers after four, so neighbours in the study differ in both channels.
+ControllerLook controller_look(std::size_t index, std::string label);
 
 // Widths and sizes of series are multiples of the figure's Style, so a preset restyles a built figure.
 struct LineSeries {
@@ -112,6 +124,7 @@ inline Axis make_axis(std::string label, std::string key, bool tick_labels = tru
 
 struct Legend {
   LegendPosition position = LegendPosition::none;
+  bool reversed = false;  // list entries last series first (layers drawn in reverse of reading order)
 };
 
 struct Axes {
@@ -134,9 +147,13 @@ struct Style {
 
 enum class Preset { screen, journal_column, journal_page };
 
+// Journal presets leave titles to the caption, keep legends off the data and rasterise at ≥ 300 dpi.
+constexpr bool is_journal(Preset preset) { return preset != Preset::screen; }
+constexpr double journal_min_dpi = 300;
+
 struct Figure {
   double width_pt = 480, height_pt = 320;
-  std::string title;  // markup
+  std::string title;  // markup; empty for journal presets (the caption carries it)
   Style style;
   int rows = 1, cols = 1;   // panel grid; axes in row-major order
   std::vector<Axes> axes;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 
 namespace whirl {
 
@@ -21,8 +22,15 @@ std::string_view kind_name(FigureKind kind) {
     case FigureKind::multipliers: return "multipliers";
     case FigureKind::regimes: return "regimes";
     case FigureKind::orbit_3d: return "orbit-3d";
+    case FigureKind::waterfall: return "waterfall";
   }
   return "figure";
+}
+
+std::vector<FigureKind> all_figure_kinds() {
+  std::vector<FigureKind> kinds;
+  for (int k = 0; k <= static_cast<int>(FigureKind::waterfall); ++k) kinds.push_back(static_cast<FigureKind>(k));
+  return kinds;
 }
 
 std::string format_omega(double omega) {
@@ -36,8 +44,7 @@ std::string format_omega(double omega) {
   return s;
 }
 
-std::string figure_filename(std::string_view controller, FigureKind kind, std::optional<double> omega,
-                            std::string_view ext) {
+std::string figure_stem(std::string_view controller, FigureKind kind, std::optional<double> omega) {
   std::string name(controller);
   name += '-';
   name += kind_name(kind);
@@ -45,9 +52,18 @@ std::string figure_filename(std::string_view controller, FigureKind kind, std::o
     name += '-';
     name += format_omega(*omega);
   }
-  name += '.';
-  name += ext;
   return name;
+}
+
+std::string compare_stem(FigureKind kind) { return "compare-" + std::string(kind_name(kind)); }
+
+std::string sweep_table_stem(std::string_view controller, std::string_view direction) {
+  return std::string(controller) + "-sweep-" + std::string(direction);
+}
+
+std::string figure_filename(std::string_view controller, FigureKind kind, std::optional<double> omega,
+                            std::string_view ext) {
+  return figure_stem(controller, kind, omega) + "." + std::string(ext);
 }
 
 std::string compare_filename(std::string_view kind, std::string_view ext) {
@@ -55,5 +71,23 @@ std::string compare_filename(std::string_view kind, std::string_view ext) {
 }
 
 std::string compare_filename(FigureKind kind, std::string_view ext) { return compare_filename(kind_name(kind), ext); }
+
+std::optional<NameCollision> figure_name_collision(const std::vector<std::string>& controllers) {
+  // Comparing the stems without Ω is enough: Ω (> 0) is a number without '-', and no kind ends in a
+  // number, so two names agree with their Ω suffixes exactly when their stems agree.
+  std::map<std::string, std::string> owner;  // stem → controller
+  std::vector<std::string> names = controllers;
+  names.insert(names.begin(), "compare");
+  for (const std::string& c : names) {
+    std::vector<std::string> stems;
+    for (FigureKind k : all_figure_kinds()) stems.push_back(c + "-" + std::string(kind_name(k)));
+    if (c != "compare") stems.push_back(sweep_table_stem(c, "up")), stems.push_back(sweep_table_stem(c, "down"));
+    for (const std::string& stem : stems) {
+      auto [it, fresh] = owner.emplace(stem, c);
+      if (!fresh && it->second != c) return NameCollision{it->second, c, stem};
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace whirl

@@ -1,9 +1,11 @@
-// Figure file names as DESIGN §4 fixes them: <controller>-<kind>[-<Ω>].<ext> and compare-<kind>.<ext>.
+// Figure file names (docs/interfaces.md): <controller>-<kind>[-<Ω>].<ext> and compare-<kind>.<ext>. Every
+// figure id, file and HTML anchor is built here, so that one check (figure_name_collision) covers them all.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace whirl {
 
@@ -12,7 +14,11 @@ enum class FigureKind {
   multipliers,
   regimes,   // regime strip (a comparison figure: compare-regimes)
   orbit_3d,  // the whirl orbit unrolled along τ (3D)
+  waterfall, // the full-spectrum cascade as a 2D colour map (vector formats)
 };
+
+// Every kind, in declaration order.
+std::vector<FigureKind> all_figure_kinds();
 
 std::string_view kind_name(FigureKind kind);  // "bifurcation-x", "full-spectrum", "orbit-3d", …
 
@@ -25,5 +31,20 @@ std::string figure_filename(std::string_view controller, FigureKind kind, std::o
                             std::string_view ext);
 std::string compare_filename(std::string_view kind, std::string_view ext);
 std::string compare_filename(FigureKind kind, std::string_view ext);
+// The same without the extension: the figure's id (HTML anchor, data/<id>.csv).
+std::string figure_stem(std::string_view controller, FigureKind kind, std::optional<double> omega = std::nullopt);
+std::string compare_stem(FigureKind kind);
+// The sweep table data/<controller>-sweep-<direction>.csv without the extension.
+std::string sweep_table_stem(std::string_view controller, std::string_view direction);
+
+// Two controller names whose figure or data names coincide: "pd" with full-spectrum and "pd-full" with
+// spectrum both give "pd-full-spectrum-<Ω>". The comparison prefix "compare" and the sweep tables
+// (<controller>-sweep-up/down) count as names too.
+struct NameCollision {
+  std::string first, second;  // controller names in the given order ("compare" for comparison figures)
+  std::string stem;           // the name both produce, e.g. "pd-full-spectrum"
+};
+// The first collision among these controller names, or nullopt when every name is unambiguous.
+std::optional<NameCollision> figure_name_collision(const std::vector<std::string>& controllers);
 
 }  // namespace whirl

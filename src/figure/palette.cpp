@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
 
 namespace whirl {
@@ -20,16 +19,6 @@ constexpr std::array<Colour, 5> period_n = {palette::sky_blue, palette::bluish_g
 }  // namespace
 
 Colour controller_colour(std::size_t index) { return controller_cycle[index % controller_cycle.size()]; }
-
-Colour controller_colour(std::string_view name) {
-  if (name == "pd") return controller_colour(std::size_t{0});
-  if (name == "tvs") return controller_colour(std::size_t{1});
-  if (name == "pd-mean") return controller_colour(std::size_t{2});
-  // FNV-1a: stable across runs and platforms, unlike std::hash.
-  std::uint32_t h = 2166136261u;
-  for (char c : name) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
-  return controller_colour(std::size_t{3} + h % 3);
-}
 
 Colour class_colour(std::string_view response_class) {
   if (response_class == "quasi-periodic") return palette::reddish_purple;

@@ -32,10 +32,9 @@ inline constexpr Colour light_grey = rgb_hex(0xDDDDDD);
 inline constexpr Colour white = rgb_hex(0xFFFFFF);
 }  // namespace palette
 
-// The colour of the index-th controller of a study (study order), cycling after six.
+// The colour of the index-th controller of a study (study order), cycling after six. By order, not by
+// name: a study's own controllers get the same distinct colours as the paper's.
 Colour controller_colour(std::size_t index);
-// Known names keep fixed colours (pd, tvs, pd-mean are 0, 1, 2); others hash to a stable palette entry.
-Colour controller_colour(std::string_view name);
 
 // Fixed colours per response class: "period-1", "period-n" (by n), "quasi-periodic", "chaotic",
 // "struck-stator", "diverged"; anything else is grey.

@@ -69,7 +69,7 @@ struct CascadeSlice {
   std::vector<double> frequency, power_db;
 };
 struct CascadeInput {
-  std::string controller;
+  ControllerLook controller;
   std::vector<CascadeSlice> slices;        // increasing Ω
   std::optional<double> max_frequency;     // ω/ω_n shown; unset: the data's
   double dynamic_range_db = 80;            // floor below the highest point
@@ -80,7 +80,7 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset = Preset::screen);
 
 // The whirl orbit unrolled along τ: x = τ, y = x, z = y, with the clearance circle at both ends.
 struct Orbit3DInput {
-  std::string controller;
+  ControllerLook controller;
   double omega = 0;
   std::vector<double> tau, x, y;
   double clearance = 0.5;

@@ -15,7 +15,7 @@ struct Window {
 
 // Adds the spectrum line, the peak markers and their labels, staggered upward where neighbours collide.
 void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size, double width_pt, double height_pt) {
-  LineSeries line{.label = "", .x = {}, .y = {}, .colour = controller_colour(in.controller), .width_scale = 0.9,
+  LineSeries line{.label = "", .x = {}, .y = {}, .colour = in.controller.colour, .width_scale = 0.9,
                   .style = LineStyle::solid};
   double top = -INFINITY;
   std::size_t n = std::min(in.frequency.size(), in.power_db.size());
@@ -99,6 +99,8 @@ double default_max_frequency(const SpectrumInput& in) {
   for (double f : in.frequency) data_max = std::max(data_max, std::fabs(f));
   if (in.max_frequency) return *in.max_frequency;
   double want = in.omega > 0 ? 5 * in.omega : data_max;
+  // Wide enough for the last labelled peak and its label.
+  for (const auto& p : in.peaks) want = std::max(want, 1.08 * std::fabs(p.frequency));
   return data_max > 0 ? std::min(want, data_max) : want;
 }
 
@@ -106,11 +108,11 @@ double default_max_frequency(const SpectrumInput& in) {
 
 Figure spectrum_figure(const SpectrumInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": power spectrum of x, Ω = " +
-                                          format_omega(in.omega));
+  fig.title = resolve_title(in.title, in.controller.label + ": power spectrum of x, Ω = " +
+                                          format_omega(in.omega), preset);
   Axes ax;
   ax.x = make_axis("ω/ω_n", "frequency");
-  ax.y = make_axis("power (dB)", "power_db");
+  ax.y = make_axis("power (dB re g₀²)", "power_db");
   add_spectrum(ax, in, {0, default_max_frequency(in)}, fig.style.font_size, plot_width(fig), plot_height(fig));
   fig.axes.push_back(std::move(ax));
   return fig;
@@ -118,11 +120,11 @@ Figure spectrum_figure(const SpectrumInput& in, Preset preset) {
 
 Figure full_spectrum_figure(const SpectrumInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": full spectrum of x + iy, Ω = " +
-                                          format_omega(in.omega));
+  fig.title = resolve_title(in.title, in.controller.label + ": full spectrum of x + iy, Ω = " +
+                                          format_omega(in.omega), preset);
   Axes ax;
-  ax.x = make_axis("ω/ω_n   (backward < 0 < forward)", "frequency");
-  ax.y = make_axis("power (dB)", "power_db");
+  ax.x = make_axis("ω/ω_n   (backward whirl < 0 < forward whirl)", "frequency");
+  ax.y = make_axis("power (dB re g₀²)", "power_db");
   double fmax = default_max_frequency(in);
   add_spectrum(ax, in, {-fmax, fmax}, fig.style.font_size, plot_width(fig), plot_height(fig));
   ax.series.insert(ax.series.begin(), MarkerLine{.label = "", .vertical = true, .value = 0,

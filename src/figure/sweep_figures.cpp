@@ -8,40 +8,93 @@
 
 namespace whirl {
 
+namespace {
+
+std::string row_name(const RegimeRow& row) {
+  if (row.direction == "up") return row.controller.label + " ↑";
+  if (row.direction == "down") return row.controller.label + " ↓";
+  return row.controller.label;
+}
+
+}  // namespace
+
 Figure regime_strip_figure(const RegimeStripInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   double rows = static_cast<double>(std::max<std::size_t>(1, in.rows.size()));
   fig.height_pt = std::min(1.5 * fig.height_pt, 0.11 * fig.width_pt * rows + 7 * fig.style.font_size);
-  fig.title = resolve_title(in.title, "Response regimes against speed");
+  fig.title = resolve_title(in.title, "Response regimes against speed", preset);
   Axes ax;
-  ax.x = make_axis("Ω", "omega");
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
   ax.y = make_axis("", "row");
   ax.legend.position = LegendPosition::above;
-  std::map<std::pair<int, std::string>, RectSeries> by_class;
   double lo = INFINITY, hi = -INFINITY;
+  for (const auto& row : in.rows)
+    for (const auto& iv : row.intervals) lo = std::min(lo, iv.from), hi = std::max(hi, iv.to);
+  if (in.omega_range) lo = in.omega_range->lo, hi = in.omega_range->hi;
+  if (!(hi > lo)) lo = 0, hi = 1;
+  // A regime seen at a single speed still shows: no band is drawn narrower than this.
+  const double min_width = 0.008 * (hi - lo);
+  auto widened = [&](double from, double to) {
+    if (to - from >= min_width) return std::pair{from, to};
+    const double mid = 0.5 * (from + to);
+    return std::pair{mid - 0.5 * min_width, mid + 0.5 * min_width};
+  };
+  const bool any_paper = std::any_of(in.paper.begin(), in.paper.end(), [](const auto& p) { return !p.empty(); });
+  const double band_top = any_paper ? 0.18 : 0.3;  // room above the band for the paper's bar
+  std::map<std::pair<int, std::string>, RectSeries> by_class;
   for (std::size_t r = 0; r < in.rows.size(); ++r) {
     double centre = rows - 1 - static_cast<double>(r);  // first row on top
-    ax.y.ticks.push_back({centre, controller_display_name(in.rows[r].controller)});
+    ax.y.ticks.push_back({centre, row_name(in.rows[r])});
     for (const auto& iv : in.rows[r].intervals) {
+      if (iv.to < lo || iv.from > hi) continue;  // not drawn, so not in the legend either
       auto& s = by_class[{class_rank(iv.response_class), iv.response_class}];
       s.label = iv.response_class;
-      s.rects.push_back({iv.from, iv.to, centre - 0.3, centre + 0.3, class_colour(iv.response_class)});
-      lo = std::min(lo, iv.from), hi = std::max(hi, iv.to);
+      auto [from, to] = widened(iv.from, iv.to);
+      s.rects.push_back({from, to, centre - 0.3, centre + band_top, class_colour(iv.response_class)});
     }
   }
   for (auto& [key, s] : by_class) ax.series.push_back(std::move(s));
+  // The paper's intervals: a black-edged bar in the class colour just above the band.
+  RectSeries edges{.label = "", .rects = {}}, fills{.label = "", .rects = {}};
+  std::map<std::pair<int, std::string>, RectSeries> by_class_paper;
+  for (std::size_t r = 0; r < std::min(in.paper.size(), in.rows.size()); ++r) {
+    double centre = rows - 1 - static_cast<double>(r);
+    for (const auto& iv : in.paper[r]) {
+      if (iv.to < lo || iv.from > hi) continue;
+      auto [from, to] = widened(iv.from, iv.to);
+      const double pad = 0.0015 * (hi - lo);
+      edges.rects.push_back({from - pad, to + pad, centre + band_top + 0.03, centre + 0.42, palette::dark_grey});
+      fills.rects.push_back({from, to, centre + band_top + 0.055, centre + 0.395, class_colour(iv.response_class)});
+      // A class only the paper states still gets its legend entry (a rectangle of no area keeps the colour).
+      auto& listed = by_class_paper[{class_rank(iv.response_class), iv.response_class}];
+      listed.label = iv.response_class;
+      if (listed.rects.empty()) listed.rects.push_back({lo, lo, centre, centre, class_colour(iv.response_class)});
+    }
+  }
+  for (auto& [key, s] : by_class_paper) {
+    const bool drawn = std::any_of(ax.series.begin(), ax.series.end(), [&](const Series& any) {
+      const auto* r = std::get_if<RectSeries>(&any);
+      return r && r->label == key.second;
+    });
+    if (!drawn) ax.series.push_back(std::move(s));
+  }
+  if (!edges.rects.empty()) {
+    ax.series.push_back(std::move(edges));
+    ax.series.push_back(std::move(fills));
+    // The legend key: a thick grey line reads as the thin bar drawn above a band.
+    ax.series.push_back(LineSeries{.label = "paper's intervals (thin bar above)", .x = {}, .y = {},
+                                   .colour = palette::dark_grey, .width_scale = 3.0, .style = LineStyle::solid});
+  }
+  bool onset_listed = false;
   for (std::size_t r = 0; r < in.rows.size(); ++r) {
     if (!in.rows[r].onset) continue;
     double centre = rows - 1 - static_cast<double>(r), w = *in.rows[r].onset;
-    ax.series.push_back(LineSeries{.label = "", .x = {w, w}, .y = {centre - 0.38, centre + 0.38},
+    ax.series.push_back(LineSeries{.label = onset_listed ? "" : "onset", .x = {w, w}, .y = {centre - 0.38, centre + band_top + 0.08},
                                    .colour = palette::black, .width_scale = 1.6, .style = LineStyle::solid});
-    ax.series.push_back(TextAnnotation{.text = "onset " + format_omega(std::round(w * 1000) / 1000), .x = w,
-                                       .y = centre + 0.3, .dx_pt = 2, .dy_pt = 1.5, .anchor = Anchor::bottom_left,
-                                       .colour = palette::black, .size_scale = 0.85});
+    onset_listed = true;
   }
-  if (in.omega_range) lo = in.omega_range->lo, hi = in.omega_range->hi;
-  if (hi > lo) ax.x.min = lo, ax.x.max = hi;
-  ax.y.min = -0.6, ax.y.max = rows - 0.4 + 0.25;
+  ax.x.min = lo, ax.x.max = hi;
+  ax.y.min = -0.6, ax.y.max = rows - 0.4 + 0.1;
   fig.axes.push_back(std::move(ax));
   return fig;
 }
@@ -51,28 +104,27 @@ Figure contact_figure(const ContactInput& in, Preset preset) {
   fig.rows = 2;
   apply_preset(fig, preset);
   fig.height_pt *= 0.72;
-  fig.title = resolve_title(in.title, "Contact with the auxiliary bearing against speed");
+  fig.title = resolve_title(in.title, "Contact with the auxiliary bearing against speed", preset);
   Axes radius, fraction;
   radius.x = make_axis("", "omega", false);
-  radius.y = make_axis("max r", "max_radius");
+  radius.y = make_axis("max r/g₀", "max_radius");
   radius.y.min = 0;
-  radius.legend.position = LegendPosition::upper_left;
-  fraction.x = make_axis("Ω", "omega");
+  radius.legend.position = LegendPosition::above;
+  fraction.x = make_axis("Ω = ω/ω_n", "omega");
   fraction.y = make_axis("contact fraction", "contact_fraction");
   fraction.y.min = 0, fraction.y.max = 1.05;
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& c : in.curves) {
-    Colour col = controller_colour(c.controller);
-    std::string name = controller_display_name(c.controller);
-    radius.series.push_back(LineSeries{.label = name, .x = c.omega, .y = c.max_radius, .colour = col,
-                                       .width_scale = 1.0, .style = LineStyle::solid});
-    fraction.series.push_back(LineSeries{.label = name, .x = c.omega, .y = c.contact_fraction, .colour = col,
-                                         .width_scale = 1.0, .style = LineStyle::solid});
+    const ControllerLook& look = c.controller;
+    radius.series.push_back(LineSeries{.label = look.label, .x = c.omega, .y = c.max_radius, .colour = look.colour,
+                                       .width_scale = 1.0, .style = look.line});
+    fraction.series.push_back(LineSeries{.label = "", .x = c.omega, .y = c.contact_fraction, .colour = look.colour,
+                                         .width_scale = 1.0, .style = look.line});
     for (double w : c.omega) lo = std::min(lo, w), hi = std::max(hi, w);
   }
   radius.series.push_back(MarkerLine{.label = "", .vertical = false, .value = in.clearance,
                                      .colour = palette::dark_grey, .width_scale = 0.8,
-                                     .style = LineStyle::dashed, .tag = "c = " + format_omega(in.clearance)});
+                                     .style = LineStyle::dashed, .tag = "c/g₀ = " + format_omega(in.clearance)});
   if (hi > lo) radius.x.min = fraction.x.min = lo, radius.x.max = fraction.x.max = hi;
   fig.axes.push_back(std::move(radius));
   fig.axes.push_back(std::move(fraction));
@@ -81,17 +133,19 @@ Figure contact_figure(const ContactInput& in, Preset preset) {
 
 Figure multipliers_figure(const MultipliersInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, "Largest Floquet multiplier of the period-1 orbit");
+  fig.title = resolve_title(in.title, "Largest Floquet multiplier of the period-1 orbit", preset);
   Axes ax;
-  ax.x = make_axis("Ω", "omega");
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
   ax.y = make_axis("max |μ_F|", "max_multiplier");
-  ax.legend.position = LegendPosition::upper_left;
+  ax.legend.position = LegendPosition::above;
   ax.y.min = 0;
   double top = 1.0;
   for (const auto& c : in.curves) {
-    ax.series.push_back(LineSeries{.label = controller_display_name(c.controller), .x = c.omega,
-                                   .y = c.max_modulus, .colour = controller_colour(c.controller),
-                                   .width_scale = 1.0, .style = LineStyle::solid});
+    const ControllerLook& look = c.controller;
+    ax.series.push_back(LineSeries{.label = look.label + (c.continued ? ", continued period-1 branch" : ""),
+                                   .x = c.omega, .y = c.max_modulus, .colour = look.colour,
+                                   .width_scale = c.continued ? 0.8 : 1.0,
+                                   .style = c.continued ? LineStyle::dotted : look.line});
     for (double m : c.max_modulus)
       if (std::isfinite(m)) top = std::max(top, m);
   }

@@ -6,6 +6,7 @@ add_library(whirl_render STATIC
   painter.cpp
   svg_text.cpp
   cairo_renderer.cpp
+  png_resolution.cpp
   pdf_document.cpp
   null_renderer.cpp
   osmesa_renderer.cpp

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "render/painter.hpp"
+#include "render/png_resolution.hpp"
 #include "render/svg_text.hpp"
 #include "render/text.hpp"
 
@@ -51,7 +52,7 @@ std::string render_png(const Figure& fig, const RenderOptions& options) {
   cairo_status_t status = cairo_surface_write_to_png_stream(surface, append_to_string, &png);
   cairo_surface_destroy(surface);
   check(status, "PNG encoding");
-  return png;
+  return with_png_resolution(std::move(png), options.dpi);
 }
 
 std::string render_svg(const Figure& fig, const RenderOptions& options) {

@@ -28,7 +28,14 @@ Stamp make_stamp(double d, MarkerShape shape, double ox, double oy) {
         for (int si = 0; si < 4; ++si) {
           double x = (i - st.radius) + (si + 0.5) / 4 - 0.5 - ox;
           double y = (j - st.radius) + (sj + 0.5) / 4 - 0.5 - oy;
-          bool inside = shape == MarkerShape::disc ? x * x + y * y <= r * r : std::fabs(x) <= r && std::fabs(y) <= r;
+          bool inside = false;
+          switch (shape) {
+            case MarkerShape::disc: inside = x * x + y * y <= r * r; break;
+            case MarkerShape::square: inside = std::fabs(x) <= r && std::fabs(y) <= r; break;
+            case MarkerShape::diamond: inside = std::fabs(x) + std::fabs(y) <= 1.3 * r; break;
+            case MarkerShape::triangle:  // apex up (image y grows downward)
+              inside = y <= r && y >= -r && std::fabs(x) <= 0.58 * (y + r); break;
+          }
           hits += inside;
         }
       st.coverage[static_cast<std::size_t>(j * n + i)] = static_cast<std::uint8_t>(std::min(255, hits * 16));

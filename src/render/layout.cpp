@@ -65,6 +65,7 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
     std::string label = series_label(ax.series[i]);
     if (!label.empty() && ax.legend.position != LegendPosition::none) out.legend.push_back({i, label});
   }
+  if (ax.legend.reversed) std::reverse(out.legend.begin(), out.legend.end());
   double digit_h = 0.73 * m.tick_fs;
   double top = 0.7 * m.fs;
   if (!ax.title.empty()) top += 1.5 * m.title_fs;
@@ -72,6 +73,7 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
                   (ax.x.label.empty() ? 0 : m.pad * 1.6 + 1.05 * m.label_fs) + 0.45 * m.fs;
   // Pass 1 with an estimated left margin; pass 2 with the measured one (legend rows depend on the width).
   double left = left_override > 0 ? left_override : 3.5 * m.fs;
+  double legend_left = cell.x + left;
   double right = 0.9 * m.fs;
   for (int pass = 0; pass < 2; ++pass) {
     double width = cell.w - left - right;
@@ -84,6 +86,7 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
     out.legend_top = cell.y + top;
     double height = cell.h - top - legend_h - bottom;
     out.plot = {cell.x + left, cell.y + top + legend_h, width, std::max(10.0, height)};
+    legend_left = out.plot.x;  // before an equal aspect narrows the plot: the legend rows were flowed for it
 
     auto height_of = [&](const std::string&) { return digit_h; };
     if (!ax.y.ticks.empty()) out.yticks = ax.y.ticks;
@@ -119,6 +122,34 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
       right = std::max(0.9 * m.fs, need);
     }
     if (right_override > 0) right = right_override;
+  }
+  // Legend boxes, as the painter draws them.
+  out.legend_boxes.clear();
+  if (!out.legend.empty()) {
+    const double kw = key_width_em * m.fs, gap = 0.4 * m.fs, row_h = 1.35 * m.fs;
+    if (ax.legend.position == LegendPosition::above) {
+      double y = out.legend_top + 0.55 * m.fs;
+      for (const auto& row : out.legend_rows) {
+        double x = legend_left;
+        for (std::size_t idx : row) {
+          const double w = kw + gap + text.measure(out.legend[idx].label, m.tick_fs).width;
+          out.legend_boxes.push_back({x, y - 0.5 * m.fs, w, m.fs});
+          x += w + 1.2 * m.fs;
+        }
+        y += row_h;
+      }
+    } else {
+      double tw = 0;
+      for (const auto& e : out.legend) tw = std::max(tw, text.measure(e.label, m.tick_fs).width);
+      const double bw = 0.5 * m.fs + kw + gap + tw + 0.6 * m.fs;
+      const double bh = static_cast<double>(out.legend.size()) * row_h + 0.35 * m.fs;
+      const double inset = 0.5 * m.fs;
+      const LegendPosition p = ax.legend.position;
+      const bool right = p == LegendPosition::upper_right || p == LegendPosition::lower_right;
+      const bool upper = p == LegendPosition::upper_right || p == LegendPosition::upper_left;
+      out.legend_boxes.push_back({right ? out.plot.x + out.plot.w - inset - bw : out.plot.x + inset,
+                                  upper ? out.plot.y + inset : out.plot.y + out.plot.h - inset - bh, bw, bh});
+    }
   }
   // Boxes of the tick labels, as the painter draws them.
   out.xtick_boxes.clear();

@@ -28,6 +28,8 @@ struct AxesLayout {
   std::vector<LegendEntry> legend;
   std::vector<std::vector<std::size_t>> legend_rows;  // "above" legends: entries per row
   double legend_top = 0;                               // y of the first legend row ("above")
+  // Where the legend is drawn: one box per entry ("above"), or the one framed box (inside positions).
+  std::vector<Box> legend_boxes;
 
   // Data to points.
   double px(double v) const;

@@ -19,6 +19,10 @@ void set_line(cairo_t* cr, double width, LineStyle style) {
     double d[] = {3.6 * std::max(0.6, width), 2.2 * std::max(0.6, width)};
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     cairo_set_dash(cr, d, 2, 0);
+  } else if (style == LineStyle::dash_dot) {
+    double d[] = {4.0 * std::max(0.6, width), 1.6 * std::max(0.6, width), 0.01, 1.6 * std::max(0.6, width)};
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_dash(cr, d, 4, 0);
   } else if (style == LineStyle::dotted) {
     double d[] = {0.01, 2.0 * std::max(0.6, width)};
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -56,17 +60,30 @@ struct Painter {
     }
   }
 
+  // One marker's path centred at (x, y), r its half-size in points.
+  void marker_path(MarkerShape shape, double x, double y, double r) {
+    switch (shape) {
+      case MarkerShape::disc:
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi);
+        break;
+      case MarkerShape::square: cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r); break;
+      case MarkerShape::diamond:
+        cairo_move_to(cr, x, y - 1.3 * r), cairo_line_to(cr, x + 1.3 * r, y), cairo_line_to(cr, x, y + 1.3 * r);
+        cairo_line_to(cr, x - 1.3 * r, y), cairo_close_path(cr);
+        break;
+      case MarkerShape::triangle:
+        cairo_move_to(cr, x, y - 1.2 * r), cairo_line_to(cr, x + 1.15 * r, y + 0.9 * r);
+        cairo_line_to(cr, x - 1.15 * r, y + 0.9 * r), cairo_close_path(cr);
+        break;
+    }
+  }
+
   void scatter_vector(const AxesLayout& L, const ScatterSeries& s) {
     double r = 0.5 * fig.style.marker_size * s.size_scale;
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
       if (!usable(L, s.x[i], s.y[i])) continue;
-      double x = L.px(s.x[i]), y = L.py(s.y[i]);
-      if (s.shape == MarkerShape::disc) {
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi);
-      } else {
-        cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
-      }
+      marker_path(s.shape, L.px(s.x[i]), L.py(s.y[i]), r);
     }
     set_colour(cr, s.colour);
     cairo_fill(cr);
@@ -168,9 +185,7 @@ struct Painter {
             set_line(cr, fig.style.line_width * std::max(1.0, s.width_scale), s.style);
             cairo_stroke(cr);
           } else if constexpr (std::is_same_v<T, ScatterSeries>) {
-            double r = 0.22 * m.fs;
-            cairo_new_sub_path(cr);
-            cairo_arc(cr, x + w / 2, y, r, 0, 2 * std::numbers::pi);
+            marker_path(s.shape, x + w / 2, y, 0.22 * m.fs);
             set_colour(cr, s.colour.with_alpha(1));
             cairo_fill(cr);
           } else if constexpr (std::is_same_v<T, RectSeries> || std::is_same_v<T, BandSeries>) {
@@ -194,29 +209,20 @@ struct Painter {
     if (L.legend.empty()) return;
     double kw = key_width_em() * m.fs, gap = 0.4 * m.fs, row_h = 1.35 * m.fs;
     if (ax.legend.position == LegendPosition::above) {
-      double y = L.legend_top + 0.55 * m.fs;
-      for (const auto& row : L.legend_rows) {
-        double x = L.plot.x;
+      std::size_t box = 0;
+      for (const auto& row : L.legend_rows)
         for (std::size_t idx : row) {
           const auto& e = L.legend[idx];
-          legend_key(ax.series[e.series], x, y);
-          text.draw(e.label, x + kw + gap, y, m.tick_fs, Anchor::centre_left, palette::black);
-          x += kw + gap + text.measure(e.label, m.tick_fs).width + 1.2 * m.fs;
+          const Box& b = L.legend_boxes[box++];
+          const double y = b.y + 0.5 * b.h;
+          legend_key(ax.series[e.series], b.x, y);
+          text.draw(e.label, b.x + kw + gap, y, m.tick_fs, Anchor::centre_left, palette::black);
         }
-        y += row_h;
-      }
       return;
     }
-    double tw = 0;
-    for (const auto& e : L.legend) tw = std::max(tw, text.measure(e.label, m.tick_fs).width);
-    double bw = 0.5 * m.fs + kw + gap + tw + 0.6 * m.fs;
-    double bh = static_cast<double>(L.legend.size()) * row_h + 0.35 * m.fs;
-    double inset = 0.5 * m.fs;
-    bool right = ax.legend.position == LegendPosition::upper_right || ax.legend.position == LegendPosition::lower_right;
-    bool upper = ax.legend.position == LegendPosition::upper_right || ax.legend.position == LegendPosition::upper_left;
-    double bx = right ? L.plot.x + L.plot.w - inset - bw : L.plot.x + inset;
-    double by = upper ? L.plot.y + inset : L.plot.y + L.plot.h - inset - bh;
-    cairo_rectangle(cr, bx, by, bw, bh);
+    const Box& box = L.legend_boxes.front();
+    const double bx = box.x, by = box.y;
+    cairo_rectangle(cr, box.x, box.y, box.w, box.h);
     set_colour(cr, palette::white.with_alpha(0.88));
     cairo_fill_preserve(cr);
     set_colour(cr, palette::light_grey);

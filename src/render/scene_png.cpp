@@ -7,6 +7,7 @@
 
 #include "figure/camera.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/png_resolution.hpp"
 #include "render/renderer3d.hpp"
 #include "render/text.hpp"
 
@@ -94,7 +95,7 @@ ScenePng render_scene_png(const Scene3D& scene, Renderer3D& renderer, double dpi
   cairo_status_t status = cairo_surface_write_to_png_stream(surface, append_to_string, &png);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS) return {"", std::string("PNG encoding: ") + cairo_status_to_string(status)};
-  return {std::move(png), ""};
+  return {with_png_resolution(std::move(png), dpi), ""};
 }
 
 std::string save_scene_png(const Scene3D& scene, Renderer3D& renderer, const std::string& path, double dpi) {

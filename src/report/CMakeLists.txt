@@ -2,7 +2,8 @@
 add_library(whirl_study STATIC
   study.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(whirl_study PUBLIC whirl_integrate whirl_model PRIVATE tomlplusplus::tomlplusplus whirl_warnings)
+target_link_libraries(whirl_study PUBLIC whirl_integrate whirl_model PRIVATE whirl_figure tomlplusplus::tomlplusplus
+                      whirl_warnings)
 
 # The report stage: from a study to runs, JSON, figures and documents.
 add_library(whirl_report STATIC

@@ -23,10 +23,35 @@ std::string parameters_text(const Study& study) {
          ", W = " + format_omega(r.W) + ", c = " + format_omega(r.clearance) + ", α = " + format_omega(r.alpha);
 }
 
-BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult& chain, const Onset* onset,
-                                   const std::string& coordinate) {
+// The located bifurcations of the continued branch, tagged on the diagram above the data.
+std::vector<BifurcationMark> bifurcation_marks(const ControllerResults& r) {
+  std::vector<BifurcationMark> marks;
+  if (r.stability)
+    for (const Bifurcation& b : r.stability->bifurcations) marks.push_back({b.Omega, bifurcation_type_name(b.type)});
+  return marks;
+}
+
+// A controller's label, colour, dash and marker, by its place in the study.
+ControllerLook look_of(const Study& study, const ControllerSpec& spec) {
+  for (std::size_t i = 0; i < study.controllers.size(); ++i)
+    if (study.controllers[i].name == spec.name) return controller_look(i, spec.label);
+  return controller_look(study.controllers.size(), spec.label);
+}
+
+// The paper's stated intervals for one controller, as regime bands.
+std::vector<RegimeBand> paper_bands(const Study& study, const std::string& controller) {
+  std::vector<RegimeBand> bands;
+  for (const PaperInterval& p : study.paper.intervals)
+    if (p.controller == controller)
+      bands.push_back({p.from, p.to, p.cls == "period-n" ? "period-" + std::to_string(p.period) : p.cls});
+  return bands;
+}
+
+BifurcationInput bifurcation_input(const Study& study, const ControllerResults& r, const ChainResult& chain,
+                                   const Onset* onset, const std::string& coordinate) {
   BifurcationInput in;
-  in.controller = r.spec.name;
+  in.controller = look_of(study, r.spec);
+  in.bifurcations = bifurcation_marks(r);
   in.coordinate = coordinate;
   const int index = coordinate == "x" ? 0 : 1;
   for (const SpeedResult& s : chain.speeds) {
@@ -66,27 +91,6 @@ BifurcationInput bifurcation_input(const ControllerResults& r, const ChainResult
   return in;
 }
 
-// Label each located bifurcation on the diagram at the branch point nearest to it.
-void label_bifurcations(Figure& fig, const ControllerResults& r, const std::string& coordinate) {
-  if (!r.stability || fig.axes.empty()) return;
-  const int index = coordinate == "x" ? 0 : 1;
-  for (const Bifurcation& b : r.stability->bifurcations) {
-    const BranchPoint* nearest = nullptr;
-    for (const BranchPoint& p : r.stability->branch.points)
-      if (!nearest || std::abs(p.Omega - b.Omega) < std::abs(nearest->Omega - b.Omega)) nearest = &p;
-    if (!nearest) continue;
-    TextAnnotation label;
-    label.text = bifurcation_type_name(b.type) + " " + fixed(b.Omega, 4);
-    label.x = b.Omega;
-    label.y = nearest->point[index];
-    label.dx_pt = 6;
-    label.dy_pt = -12;
-    label.anchor = Anchor::top_left;
-    label.size_scale = 0.85;
-    fig.axes.front().series.push_back(label);
-  }
-}
-
 std::vector<RegimeBand> bands_of(const ChainResult& chain) {
   std::vector<RegimeBand> bands;
   const auto& speeds = chain.speeds;
@@ -107,7 +111,8 @@ class FigureWriter {
     std::filesystem::create_directories(out / "figures");
     std::filesystem::create_directories(out / "data");
     preset_ = preset_from_name(study.figures.preset).value_or(Preset::screen);
-    options_.dpi = study.figures.dpi;
+    // Journals ask for rasters of at least 300 dpi; a study's finer resolution is kept.
+    options_.dpi = is_journal(preset_) ? std::max<double>(study.figures.dpi, journal_min_dpi) : study.figures.dpi;
   }
   Preset preset() const { return preset_; }
 
@@ -138,7 +143,7 @@ class FigureWriter {
 
   void add_scene(FigureSet& set, const Scene3D& scene, Renderer3D& renderer, std::string id, std::string section,
                  std::optional<double> omega, std::string caption, bool handout) {
-    const ScenePng png = render_scene_png(scene, renderer, study_.figures.dpi);
+    const ScenePng png = render_scene_png(scene, renderer, options_.dpi);
     if (!png.ok()) {
       set.missing.push_back({id + ".png", png.reason});
       return;
@@ -173,10 +178,13 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   for (const std::string coordinate : {"x", "y"}) {
     const std::string kind = "bifurcation-" + coordinate;
     if (!chain || !study.figures.wants(kind)) continue;
-    const BifurcationInput in = bifurcation_input(r, *chain, onset, coordinate);
-    Figure fig = bifurcation_figure(in, writer.preset());
-    label_bifurcations(fig, r, coordinate);
-    writer.add(set, std::move(fig), name + "-" + kind, name, std::nullopt,
+    const BifurcationInput in = bifurcation_input(study, r, *chain, onset, coordinate);
+    std::vector<Extent> windows;
+    for (const auto& w : study.figures.windows) windows.push_back({w[0], w[1]});
+    Figure fig = bifurcation_figure(in, writer.preset(), windows);
+    writer.add(set, std::move(fig),
+               figure_stem(name, coordinate == "x" ? FigureKind::bifurcation_x : FigureKind::bifurcation_y), name,
+               std::nullopt,
                r.spec.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
                    sweep_text + ", " + std::to_string(study.sweep.section_points) +
                    " section points per speed after the transient), coloured by response class" +
@@ -190,7 +198,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   if (chain && study.figures.wants("multipliers")) {
     MultipliersInput in;
     MultiplierCurve curve;
-    curve.controller = name;
+    curve.controller = look_of(study, r.spec);
     for (const SpeedResult& s : chain->speeds) {
       curve.omega.push_back(s.Omega);
       const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
@@ -201,14 +209,15 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     const bool branch = r.stability && r.stability->ran && !r.stability->branch.points.empty();
     if (branch) {
       MultiplierCurve continued;
-      continued.controller = name;
+      continued.controller = look_of(study, r.spec);
+      continued.continued = true;
       for (const BranchPoint& p : r.stability->branch.points) {
         continued.omega.push_back(p.Omega);
         continued.max_modulus.push_back(p.max_multiplier);
       }
       in.curves.push_back(continued);
     }
-    writer.add(set, multipliers_figure(in, writer.preset()), name + "-multipliers", name, std::nullopt,
+    writer.add(set, multipliers_figure(in, writer.preset()), figure_stem(name, FigureKind::multipliers), name, std::nullopt,
                r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
                    direction + "ward sweep (gaps: no stable periodic orbit)" +
                    (branch ? "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the bifurcation" : "") +
@@ -217,12 +226,12 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   }
   if (r.chart && study.figures.wants("mathieu")) {
     MathieuInput in;
-    in.controller = name;
+    in.controller = look_of(study, r.spec);
     in.omega = r.chart->Omega;
     in.p2 = r.chart->P2;
     in.max_multiplier = r.chart->max_abs;
     in.study_p2 = r.spec.gains.P2;
-    writer.add(set, mathieu_figure(in, writer.preset()), name + "-mathieu", name, std::nullopt,
+    writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(name, FigureKind::mathieu), name, std::nullopt,
                r.spec.label + ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
                    format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) + ", α = " +
                    format_omega(study.rotor.alpha) + "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " +
@@ -243,7 +252,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
                              params + ".";
     if (study.figures.wants("orbit")) {
       OrbitInput in;
-      in.controller = name;
+      in.controller = look_of(study, r.spec);
       in.omega = Omega;
       in.clearance = study.rotor.clearance;
       in.response_class = cls;
@@ -256,50 +265,58 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
         in.section_x.push_back(p[0]);
         in.section_y.push_back(p[1]);
       }
-      writer.add(set, orbit_figure(in, writer.preset()), name + "-orbit-" + at, name, Omega, "Whirl orbit y against x over the last " + std::to_string(keep / study.simulation.samples_per_period) +
+      writer.add(set, orbit_figure(in, writer.preset()), figure_stem(name, FigureKind::orbit, Omega), name, Omega, "Whirl orbit y against x over the last " + std::to_string(keep / study.simulation.samples_per_period) +
                  " forcing periods, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dots: section points. " + when,
                  Omega == study.detail.speeds.front());
     }
     if (d.spectrum && study.figures.wants("spectrum")) {
       SpectrumInput in;
-      in.controller = name;
+      in.controller = look_of(study, r.spec);
       in.omega = Omega;
       in.frequency = d.spectrum->frequency;
       in.power_db = d.spectrum->power_db;
       for (const Peak& p : d.peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
-      writer.add(set, spectrum_figure(in, writer.preset()), name + "-spectrum-" + at, name, Omega,
+      writer.add(set, spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::spectrum, Omega), name, Omega,
                  "Power spectrum of x(τ) (Hann window, " + std::to_string(d.spectrum->periods) +
                  " forcing periods, one-sided power in dB of the mean square) against ω/ω_n; peaks labelled as multiples of Ω. " + when,
                  Omega == study.detail.speeds.front());
     }
     if (d.full && study.figures.wants("full-spectrum")) {
       SpectrumInput in;
-      in.controller = name;
+      in.controller = look_of(study, r.spec);
       in.omega = Omega;
       in.frequency = d.full->frequency;
       in.power_db = d.full->power_db;
       for (const Peak& p : d.full_peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
-      writer.add(set, full_spectrum_figure(in, writer.preset()), name + "-full-spectrum-" + at, name, Omega,
+      writer.add(set, full_spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::full_spectrum, Omega), name,
+                 Omega,
                  "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + when, false);
     }
     if (study.figures.wants("poincare")) {
       PoincareInput in;
-      in.controller = name;
+      in.controller = look_of(study, r.spec);
       in.omega = Omega;
       in.clearance = study.rotor.clearance;
       in.response_class = cls;
+      in.plane = study.figures.poincare_plane == "x-xdot" ? PoincarePlane::x_xdot
+                 : study.figures.poincare_plane == "both"  ? PoincarePlane::both
+                                                           : PoincarePlane::x_y;
       for (const State& p : d.speed.section) {
         in.x.push_back(p[0]);
         in.y.push_back(p[1]);
+        in.xdot.push_back(p[2]);
       }
-      writer.add(set, poincare_figure(in, writer.preset()), name + "-poincare-" + at, name, Omega,
-                 "Poincaré map: " + std::to_string(d.speed.section.size()) + " stroboscopic section points (x, y) at τ_k = 2πk/Ω. " + when,
+      const std::string plane = in.plane == PoincarePlane::x_y     ? "(x, y)"
+                                : in.plane == PoincarePlane::x_xdot ? "(x, x′), x′ = dx/dτ"
+                                                                    : "(a) (x, y) and (b) (x, x′), x′ = dx/dτ";
+      writer.add(set, poincare_figure(in, writer.preset()), figure_stem(name, FigureKind::poincare, Omega), name, Omega,
+                 "Poincaré map: " + std::to_string(d.speed.section.size()) + " stroboscopic section points " + plane + " at τ_k = 2πk/Ω. " + when,
                  false);
     }
   }
   if (!r.cascade.empty() && study.figures.wants("cascade")) {
     CascadeInput in;
-    in.controller = name;
+    in.controller = look_of(study, r.spec);
     // A speed where the rotor struck the stator has no spectrum: an empty slice sits on the floor, so the
     // surface drops there instead of bridging the gap between its neighbours.
     for (const CascadeSpectrum& c : r.cascade)
@@ -307,7 +324,8 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
                                      : CascadeSlice{c.Omega, {}, {}});
     in.max_frequency = 2.5 * study.sweep.to;
     if (in.slices.size() >= 2)
-      writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, name + "-cascade", name, std::nullopt,
+      writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, figure_stem(name, FigureKind::cascade), name,
+                       std::nullopt,
                        r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
                            std::to_string(in.slices.size()) + " speeds continued from the upward sweep; speeds where the rotor struck the stator lie flat on the floor); the line marks ω = Ω. " + params + ".",
                        true);
@@ -315,7 +333,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   for (const DetailResult& d : r.details) {
     if (d.speed.series.empty() || !study.figures.wants("orbit")) continue;
     Orbit3DInput in;
-    in.controller = name;
+    in.controller = look_of(study, r.spec);
     in.omega = d.speed.Omega;
     in.clearance = study.rotor.clearance;
     const std::size_t keep = std::min<std::size_t>(d.speed.series.size(), 12u * study.simulation.samples_per_period);
@@ -325,7 +343,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       in.y.push_back(d.speed.series[i][1]);
     }
     writer.add_scene(set, orbit_3d_scene(in, writer.preset()), renderer,
-                     name + "-orbit-3d-" + format_omega(d.speed.Omega), name, d.speed.Omega,
+                     figure_stem(name, FigureKind::orbit_3d, d.speed.Omega), name, d.speed.Omega,
                      r.spec.label + ": the whirl orbit unrolled along τ over the last " +
                          std::to_string(keep / study.simulation.samples_per_period) + " forcing periods at Ω = " +
                          format_omega(d.speed.Omega) + ". " + params + ".",
@@ -339,9 +357,10 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
   if (study.figures.wants("bifurcation-x")) {
     std::vector<BifurcationInput> ins;
     for (const ControllerResults& r : results.controllers)
-      if (const ChainResult* chain = r.main_chain()) ins.push_back(bifurcation_input(r, *chain, r.onset(chain->spec.direction), "x"));
+      if (const ChainResult* chain = r.main_chain())
+        ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), "x"));
     if (ins.size() >= 2)
-      writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), "compare-bifurcation-x", "compare", std::nullopt,
+      writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x), "compare", std::nullopt,
                  "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, onsets dashed). " + params + ".",
                  true);
   }
@@ -350,16 +369,21 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
     for (const ControllerResults& r : results.controllers)
       for (std::size_t i = 0; i < r.chains.size(); ++i) {
         RegimeRow row;
-        row.controller = r.spec.name;
+        row.controller = look_of(study, r.spec);
+        row.direction = to_string(r.chains[i].spec.direction);
         row.intervals = bands_of(r.chains[i]);
         if (r.onsets[i].found) row.onset = r.onsets[i].refined;
         in.rows.push_back(row);
+        in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
       }
     in.omega_range = Extent{study.sweep.from, study.sweep.to};
-    writer.add(set, regime_strip_figure(in, writer.preset()), "compare-regimes", "compare", std::nullopt,
+    writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
                "Response class against Ω for every controller and sweep direction (rows in study order: " +
                    std::string(study.sweep.directions.size() > 1 ? "up then down" : study.sweep.directions.front()) +
-                   " per controller), onsets marked. " + params + ".",
+                   " per controller, ↑ upward, ↓ downward sweep), onsets marked" +
+                   (study.paper.intervals.empty() ? std::string()
+                                                  : "; the bar above a band: the paper's stated intervals") +
+                   ". " + params + ".",
                true);
   }
   if (study.figures.wants("contact")) {
@@ -369,7 +393,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       const ChainResult* chain = r.main_chain();
       if (!chain) continue;
       ContactCurve curve;
-      curve.controller = r.spec.name;
+      curve.controller = look_of(study, r.spec);
       for (const SpeedResult& s : chain->speeds) {
         const bool struck = s.section.empty();
         curve.omega.push_back(s.Omega);
@@ -378,7 +402,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       }
       in.curves.push_back(curve);
     }
-    writer.add(set, contact_figure(in, writer.preset()), "compare-contact", "compare", std::nullopt,
+    writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
                "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor struck the stator. " + params + ".",
                true);
   }
@@ -388,7 +412,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       const ChainResult* chain = r.main_chain();
       if (!chain) continue;
       MultiplierCurve curve;
-      curve.controller = r.spec.name;
+      curve.controller = look_of(study, r.spec);
       for (const SpeedResult& s : chain->speeds) {
         curve.omega.push_back(s.Omega);
         const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
@@ -396,7 +420,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       }
       in.curves.push_back(curve);
     }
-    writer.add(set, multipliers_figure(in, writer.preset()), "compare-multipliers", "compare", std::nullopt,
+    writer.add(set, multipliers_figure(in, writer.preset()), compare_stem(FigureKind::multipliers), "compare", std::nullopt,
                "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward sweeps). " + params + ".",
                false);
   }
@@ -408,7 +432,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains) {
-      std::ofstream csv(out / "data" / (r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv"));
+      std::ofstream csv(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"));
       csv.precision(10);
       csv << "omega,direction,class,period,x,y\n";
       for (const SpeedResult& s : chain.speeds) {

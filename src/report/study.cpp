@@ -11,6 +11,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "figure/naming.hpp"
+
 namespace whirl {
 
 StudyError::StudyError(std::string where, std::string key, const std::string& message)
@@ -499,6 +501,18 @@ void read_controllers(const Section& top, Study& study) {
       }
     study.controllers.push_back(std::move(spec));
   }
+  // Figure and data files are named <controller>-<kind>[-<Ω>]: refuse names that would make two coincide.
+  std::vector<std::string> names;
+  for (const ControllerSpec& c : study.controllers) names.push_back(c.name);
+  if (const auto clash = figure_name_collision(names)) {
+    const std::string key = "controller." + clash->second;
+    const toml::node* at = find_path(*top.table(), key);
+    top.fail(at, key,
+             "controller name " + quote(clash->second) + " must not make figure names ambiguous: it and " +
+                 (clash->first == "compare" ? std::string("the comparison figures")
+                                            : "controller " + quote(clash->first)) +
+                 " would both write " + quote(clash->stem + "[-Ω].*") + "; rename one of them");
+  }
 }
 
 void read_simulation(const Section& top, Study& study) {
@@ -573,7 +587,7 @@ void read_detail(const Section& top, Study& study) {
 
 void read_figures(const Section& top, Study& study) {
   const Section s = top.sub("figures");
-  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds"});
+  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds", "windows", "poincare_plane"});
   FigureSpec& f = study.figures;
   const std::string size = "an array of 2 integers [width, height] in points";
   if (const toml::array* a = s.array("size", size)) {
@@ -587,6 +601,21 @@ void read_figures(const Section& top, Study& study) {
   f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
   f.include = s.choices("include", f.include, {figure_kinds.begin(), figure_kinds.end()}, false);
   f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2);
+  f.poincare_plane = s.choice("poincare_plane", f.poincare_plane, {"x-y", "x-xdot", "both"});
+  const std::string window = "an array of windows [[from, to], …] inside the sweep";
+  if (const toml::array* a = s.array("windows", window)) {
+    const Range in_sweep{study.sweep.from, study.sweep.to, false, false};
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string key = s.key("windows") + "[" + std::to_string(i) + "]";
+      const toml::array* w = a->get(i)->as_array();
+      if (!w || w->size() != 2)
+        s.fail_value(a->get(i), key, "an array [from, to] of two speeds (Ω_from < Ω_to)");
+      const double from = s.to_number(w->get(0), key + "[0]", in_sweep);
+      const double to = s.to_number(w->get(1), key + "[1]", in_sweep);
+      if (!(to > from)) s.fail_value(w->get(1), key + "[1]", "> " + key + "[0] = " + format_number(from));
+      f.windows.push_back({from, to});
+    }
+  }
 }
 
 void read_stability(const Section& top, Study& study) {

@@ -71,6 +71,9 @@ struct FigureSpec {
   std::vector<std::string> formats{"png", "svg"};                              // of "png", "svg", "pdf"; distinct
   std::vector<std::string> include{figure_kinds.begin(), figure_kinds.end()};  // of figure_kinds
   int cascade_speeds = 60;                                                     // spectra in a cascade
+  // Zoom windows [Ω_from, Ω_to] inside the sweep: each adds a panel to every bifurcation diagram.
+  std::vector<std::array<double, 2>> windows;
+  std::string poincare_plane = "x-y";  // "x-y", "x-xdot" (x against dx/dτ) or "both" (two panels)
 
   bool wants(std::string_view kind) const;
   bool wants_format(std::string_view format) const;

@@ -10,7 +10,7 @@ namespace {
 
 whirl::Figure dense_bifurcation() {
   whirl::BifurcationInput in;
-  in.controller = "pd";
+  in.controller = whirl::controller_look(0, "PD");
   in.omega.reserve(256'000), in.value.reserve(256'000), in.response_class.reserve(256'000);
   for (int i = 0; i < 1000; ++i) {
     double w = 0.2 + 1.6 * i / 999.0;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 namespace whirl {
 namespace {
@@ -17,7 +19,7 @@ std::vector<const T*> all_of(const Axes& ax) {
 
 BifurcationInput small_bifurcation() {
   BifurcationInput in;
-  in.controller = "pd";
+  in.controller = controller_look(0, "PD");
   in.onset = 0.42;
   for (double w : {0.30, 0.35, 0.40}) in.omega.push_back(w), in.value.push_back(0.2), in.response_class.push_back("period-1");
   for (int k = 0; k < 5; ++k) in.omega.push_back(0.475), in.value.push_back(0.1 * k), in.response_class.push_back("period-5");
@@ -25,15 +27,17 @@ BifurcationInput small_bifurcation() {
   return in;
 }
 
-TEST(FigureBuilders, BifurcationHasOneLayerPerClassInCanonicalOrder) {
+TEST(FigureBuilders, BifurcationDrawsPeriodicWindowsOnTopAndListsThemInCanonicalOrder) {
   Figure f = bifurcation_figure(small_bifurcation());
   ASSERT_EQ(f.axes.size(), 1u);
   auto layers = all_of<ScatterSeries>(f.axes[0]);
   ASSERT_EQ(layers.size(), 2u);
-  EXPECT_EQ(layers[0]->label, "period-1");
-  EXPECT_EQ(layers[0]->x.size(), 3u);
-  EXPECT_EQ(layers[1]->label, "period-5");
-  EXPECT_EQ(layers[1]->colour, class_colour("period-5"));
+  // Drawn period-5 first, period-1 last (higher-period windows never hide under clouds); the legend reverses.
+  EXPECT_EQ(layers[1]->label, "period-1");
+  EXPECT_EQ(layers[1]->x.size(), 3u);
+  EXPECT_EQ(layers[0]->label, "period-5");
+  EXPECT_EQ(layers[0]->colour, class_colour("period-5"));
+  EXPECT_TRUE(f.axes[0].legend.reversed);
   auto markers = all_of<MarkerLine>(f.axes[0]);
   ASSERT_EQ(markers.size(), 1u);
   EXPECT_DOUBLE_EQ(markers[0]->value, 0.42);
@@ -41,7 +45,38 @@ TEST(FigureBuilders, BifurcationHasOneLayerPerClassInCanonicalOrder) {
   auto rugs = all_of<RectSeries>(f.axes[0]);  // the struck speed, which has no section points
   ASSERT_EQ(rugs.size(), 1u);
   EXPECT_EQ(rugs[0]->label, "struck-stator");
-  EXPECT_EQ(f.axes[0].x.label, "Ω");
+  EXPECT_EQ(f.axes[0].x.label, "Ω = ω/ω_n");
+  EXPECT_EQ(f.axes[0].y.label, "x/g₀");
+}
+
+TEST(FigureBuilders, BifurcationLabelsSitAboveTheDataAndTheOnsetIsLabelledOnce) {
+  auto in = small_bifurcation();
+  in.bifurcations.push_back({0.4203, "Neimark–Sacker"});  // at the onset: one shared tag
+  in.bifurcations.push_back({0.5, "period-doubling"});
+  Figure f = bifurcation_figure(in);
+  auto tags = all_of<TextAnnotation>(f.axes[0]);
+  ASSERT_EQ(tags.size(), 2u);
+  int onset_tags = 0;
+  for (const auto* t : tags) {
+    onset_tags += t->text.find("onset") != std::string::npos;
+    EXPECT_GT(t->y, 0.4 + 1e-9) << t->text;  // above every data value (max 0.4)
+    EXPECT_LT(t->y, *f.axes[0].y.max) << t->text;
+  }
+  EXPECT_EQ(onset_tags, 1);
+  EXPECT_EQ(tags[0]->text, "Neimark–Sacker onset 0.42");
+}
+
+TEST(FigureBuilders, ZoomWindowsAddPanelsWithTheirOwnValueRange) {
+  auto in = small_bifurcation();
+  Figure f = bifurcation_figure(in, Preset::journal_column, {{0.44, 0.5}});
+  ASSERT_EQ(f.axes.size(), 2u);
+  EXPECT_EQ(f.rows, 2);
+  EXPECT_DOUBLE_EQ(*f.axes[1].x.min, 0.44);
+  EXPECT_DOUBLE_EQ(*f.axes[1].x.max, 0.5);
+  EXPECT_EQ(f.axes[0].title, "(a)");
+  EXPECT_EQ(f.axes[1].title.substr(0, 3), "(b)");
+  EXPECT_EQ(f.axes[1].legend.position, LegendPosition::none);  // one legend per figure
+  EXPECT_TRUE(f.title.empty());                                 // journal: the caption carries it
 }
 
 TEST(FigureBuilders, BifurcationZoomKeepsOnlyTheRangeAndDrawsUnstableBranchDashed) {
@@ -61,19 +96,31 @@ TEST(FigureBuilders, BifurcationZoomKeepsOnlyTheRangeAndDrawsUnstableBranchDashe
 
 TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {
   auto a = small_bifurcation(), b = small_bifurcation();
-  b.controller = "tvs";
+  b.controller = controller_look(1, "TVS");
   b.omega.push_back(0.8), b.value.push_back(0.1), b.response_class.push_back("period-1");
+  b.value[0] = 0.9;  // a larger excursion in the second panel only
+  b.response_class[3] = "quasi-periodic";  // a class the top panel lacks
   Figure f = comparison_bifurcation_figure({a, b});
   ASSERT_EQ(f.axes.size(), 2u);
   EXPECT_EQ(f.rows, 2);
   EXPECT_DOUBLE_EQ(*f.axes[0].x.min, *f.axes[1].x.min);
   EXPECT_DOUBLE_EQ(*f.axes[0].x.max, 0.8);
+  EXPECT_DOUBLE_EQ(*f.axes[0].y.min, *f.axes[1].y.min);  // shared value axis
+  EXPECT_DOUBLE_EQ(*f.axes[0].y.max, *f.axes[1].y.max);
+  EXPECT_GT(*f.axes[0].y.max, 0.9);
   EXPECT_FALSE(f.axes[0].x.tick_labels);
   EXPECT_TRUE(f.axes[1].x.tick_labels);
+  EXPECT_EQ(f.axes[0].title, "(a) PD");
+  EXPECT_EQ(f.axes[1].title, "(b) TVS");
+  // One legend, on top, listing every class of both panels once.
+  EXPECT_EQ(f.axes[1].legend.position, LegendPosition::none);
+  std::set<std::string> listed;
+  for (const auto* l : all_of<ScatterSeries>(f.axes[0])) EXPECT_TRUE(listed.insert(l->label).second) << l->label;
+  EXPECT_EQ(listed, (std::set<std::string>{"period-1", "period-5", "quasi-periodic"}));
 }
 
 TEST(FigureBuilders, OrbitIsEqualAspectWithClearanceAndPoleFace) {
-  OrbitInput in{.controller = "pd", .omega = 0.55, .x = {0.52, 0, -0.52}, .y = {0, 0.52, 0}, .clearance = 0.5};
+  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .x = {0.52, 0, -0.52}, .y = {0, 0.52, 0}, .clearance = 0.5};
   Figure f = orbit_figure(in);
   const Axes& ax = f.axes[0];
   EXPECT_TRUE(ax.aspect_equal);
@@ -89,7 +136,7 @@ TEST(FigureBuilders, OrbitIsEqualAspectWithClearanceAndPoleFace) {
 }
 
 TEST(FigureBuilders, SpectrumLabelsEveryPeakAboveItAndLeavesHeadRoom) {
-  SpectrumInput in{.controller = "pd", .omega = 0.55};
+  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.55};
   for (int i = 0; i <= 300; ++i) in.frequency.push_back(3.0 * i / 300), in.power_db.push_back(-80);
   in.peaks = {{0.55, -5, "Ω"}, {0.11, -30, "Ω/5"}, {0.22, -32, "2Ω/5"}, {0.66, -40, "6Ω/5"}};
   Figure f = spectrum_figure(in);
@@ -106,8 +153,17 @@ TEST(FigureBuilders, SpectrumLabelsEveryPeakAboveItAndLeavesHeadRoom) {
   EXPECT_EQ(f.axes[0].x.label, "ω/ω_n");
 }
 
+TEST(FigureBuilders, SpectrumAxisReachesPastItsLastLabelledPeak) {
+  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.475};
+  for (int i = 0; i <= 600; ++i) in.frequency.push_back(4.0 * i / 600), in.power_db.push_back(-80);
+  in.peaks = {{0.475, -5, "Ω"}, {2.565, -50, "27Ω/5"}};  // beyond 5Ω = 2.375
+  Figure f = spectrum_figure(in);
+  EXPECT_GT(*f.axes[0].x.max, 2.565 * 1.05);
+  EXPECT_EQ(all_of<TextAnnotation>(f.axes[0]).size(), 2u);
+}
+
 TEST(FigureBuilders, FullSpectrumIsSymmetricAboutZero) {
-  SpectrumInput in{.controller = "tvs", .omega = 0.55};
+  SpectrumInput in{.controller = controller_look(1, "TVS"), .omega = 0.55};
   for (int i = -100; i <= 100; ++i) in.frequency.push_back(i * 0.03), in.power_db.push_back(-60);
   in.peaks = {{0.55, -3, "Ω"}, {-0.55, -40, "−Ω"}};
   Figure f = full_spectrum_figure(in);
@@ -118,19 +174,30 @@ TEST(FigureBuilders, FullSpectrumIsSymmetricAboutZero) {
 }
 
 TEST(FigureBuilders, PoincareVelocityPlaneIsNotEqualAspect) {
-  PoincareInput in{.controller = "pd", .omega = 0.44, .x = {0.1, 0.2}, .y = {0.3, 0.4}, .velocity_plane = true};
+  PoincareInput in{.controller = controller_look(0, "PD"), .omega = 0.44, .x = {0.1, 0.2}, .y = {0.3, 0.4},
+                   .xdot = {-0.5, 0.7}, .plane = PoincarePlane::x_xdot};
   Figure f = poincare_figure(in);
+  ASSERT_EQ(f.axes.size(), 1u);
   EXPECT_FALSE(f.axes[0].aspect_equal);
-  EXPECT_EQ(f.axes[0].y.label, "x′");
+  EXPECT_EQ(f.axes[0].y.label.rfind("x′/g₀", 0), 0u);
+  EXPECT_DOUBLE_EQ(std::get<ScatterSeries>(f.axes[0].series.back()).y[1], 0.7);
+  in.plane = PoincarePlane::both;
+  in.clearance = 0.5;
+  Figure both = poincare_figure(in);
+  ASSERT_EQ(both.axes.size(), 2u);
+  EXPECT_EQ(both.cols, 2);
+  EXPECT_TRUE(both.axes[0].aspect_equal);
+  EXPECT_DOUBLE_EQ(both.width_pt, make_figure(Preset::screen).width_pt);
 }
 
 TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
   RegimeStripInput in;
-  in.rows.push_back({"pd", {{0.2, 0.42, "period-1"}, {0.42, 0.5, "quasi-periodic"}}, 0.42});
-  in.rows.push_back({"tvs", {{0.2, 0.7, "period-1"}}, 0.7});
+  in.rows.push_back({controller_look(0, "PD"), "up", {{0.2, 0.42, "period-1"}, {0.42, 0.5, "quasi-periodic"}}, 0.42});
+  in.rows.push_back({controller_look(1, "TVS"), "down", {{0.2, 0.7, "period-1"}}, 0.7});
   Figure f = regime_strip_figure(in);
   ASSERT_EQ(f.axes[0].y.ticks.size(), 2u);
-  EXPECT_EQ(f.axes[0].y.ticks[0].label, "PD");
+  EXPECT_EQ(f.axes[0].y.ticks[0].label, "PD ↑");
+  EXPECT_EQ(f.axes[0].y.ticks[1].label, "TVS ↓");
   EXPECT_GT(f.axes[0].y.ticks[0].value, f.axes[0].y.ticks[1].value);  // first row on top
   auto bands = all_of<RectSeries>(f.axes[0]);
   ASSERT_EQ(bands.size(), 2u);
@@ -138,18 +205,62 @@ TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
   EXPECT_EQ(bands[0]->rects[0].colour, class_colour("period-1"));
 }
 
+TEST(FigureBuilders, RegimeStripKeepsSingleSpeedRegimesVisibleAndDrawsThePaperIntervals) {
+  RegimeStripInput in;
+  in.rows.push_back({controller_look(0, "PD"), "up",
+                     {{0.2, 0.4745, "period-1"}, {0.4745, 0.4750, "period-5"}, {0.475, 1.0, "chaotic"},
+                      {1.5, 1.8, "diverged"}},
+                     std::nullopt});
+  in.paper = {{{0.42, 0.46, "period-2"}}};
+  in.omega_range = Extent{0.2, 1.0};
+  Figure f = regime_strip_figure(in);
+  std::set<std::string> legend;
+  double p5_width = 0;
+  bool paper_bar = false;
+  for (const auto* r : all_of<RectSeries>(f.axes[0])) {
+    if (!r->label.empty()) legend.insert(r->label);
+    if (r->label == "period-5") p5_width = r->rects[0].x1 - r->rects[0].x0;
+    for (const auto& rect : r->rects) paper_bar |= rect.colour == class_colour("period-2") && rect.x0 == 0.42;
+  }
+  EXPECT_GE(p5_width, 0.008 * 0.8 - 1e-12);        // widened from 0.0005 to stay visible
+  EXPECT_FALSE(legend.count("diverged"));           // outside the range: not drawn, not listed
+  EXPECT_TRUE(legend.count("period-5"));
+  EXPECT_TRUE(paper_bar);
+}
+
+TEST(FigureBuilders, JournalPresetsDrawNoTitleAndKeepLegendsOffThePlot) {
+  OrbitInput orbit{.controller = controller_look(0, "PD"), .omega = 0.475, .x = {0.4, 0, -0.4}, .y = {0, 0.4, 0}};
+  for (Preset p : {Preset::journal_column, Preset::journal_page}) {
+    Figure f = orbit_figure(orbit, p);
+    EXPECT_TRUE(f.title.empty());
+    EXPECT_EQ(f.axes[0].legend.position, LegendPosition::above);
+  }
+  EXPECT_FALSE(orbit_figure(orbit, Preset::screen).title.empty());
+  orbit.title = "given";
+  EXPECT_EQ(orbit_figure(orbit, Preset::journal_column).title, "given");
+}
+
 TEST(FigureBuilders, ContactHasRadiusAndFractionPanels) {
-  ContactInput in{.curves = {{"pd", {0.3, 0.4}, {0.2, 0.51}, {0, 0.4}}}, .clearance = 0.5};
+  ContactInput in{.curves = {{controller_look(0, "PD"), {0.3, 0.4}, {0.2, 0.51}, {0, 0.4}},
+                             {controller_look(1, "my TVS"), {0.3, 0.4}, {0.2, 0.3}, {0, 0.1}}},
+                  .clearance = 0.5};
   Figure f = contact_figure(in);
   ASSERT_EQ(f.axes.size(), 2u);
   auto m = all_of<MarkerLine>(f.axes[0]);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_DOUBLE_EQ(m[0]->value, 0.5);
   EXPECT_DOUBLE_EQ(*f.axes[1].y.max, 1.05);
+  EXPECT_EQ(f.axes[0].y.label, "max r/g₀");
+  // Each controller once in the legend, with its own dash; the lower panel repeats no entries.
+  auto lines = all_of<LineSeries>(f.axes[0]);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1]->label, "my TVS");
+  EXPECT_NE(lines[0]->style, lines[1]->style);
+  for (const auto* l : all_of<LineSeries>(f.axes[1])) EXPECT_TRUE(l->label.empty());
 }
 
 TEST(FigureBuilders, MathieuShadesUnstableCellsMergedAlongOmega) {
-  MathieuInput in{.controller = "tvs", .omega = {1.0, 1.1, 1.2, 1.3}, .p2 = {0.0, 0.1}};
+  MathieuInput in{.controller = controller_look(1, "TVS"), .omega = {1.0, 1.1, 1.2, 1.3}, .p2 = {0.0, 0.1}};
   in.max_multiplier = {0.9, 0.9, 0.9, 0.9, 0.9, 1.2, 1.3, 0.9};
   in.study_p2 = 0.05;
   Figure f = mathieu_figure(in);
@@ -166,12 +277,18 @@ TEST(FigureBuilders, MathieuShadesUnstableCellsMergedAlongOmega) {
 }
 
 TEST(FigureBuilders, MultipliersDrawTheUnitLine) {
-  MultipliersInput in{.curves = {{"pd", {0.3, 0.4}, {0.5, 1.2}}}};
+  MultipliersInput in{.curves = {{controller_look(0, "PD"), false, {0.3, 0.4}, {0.5, 1.2}},
+                                 {controller_look(0, "PD"), true, {0.3, 0.4}, {0.5, 1.3}}}};
   Figure f = multipliers_figure(in);
   auto m = all_of<MarkerLine>(f.axes[0]);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_DOUBLE_EQ(m[0]->value, 1.0);
-  EXPECT_GT(*f.axes[0].y.max, 1.2);
+  EXPECT_GT(*f.axes[0].y.max, 1.3);
+  // The swept orbits and the continued branch of one controller are two legend entries, not "PD, PD".
+  auto lines = all_of<LineSeries>(f.axes[0]);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[0]->label, lines[1]->label);
+  EXPECT_EQ(lines[1]->style, LineStyle::dotted);
 }
 
 TEST(FigurePresets, SetSizeFontAndLinesTogether) {
@@ -183,8 +300,10 @@ TEST(FigurePresets, SetSizeFontAndLinesTogether) {
   EXPECT_NEAR(page.width_pt, 7.16 * 72, 1e-9);
   EXPECT_EQ(preset_from_name("journal-page"), Preset::journal_page);
   EXPECT_FALSE(preset_from_name("poster"));
-  EXPECT_EQ(resolve_title("-", "default"), "");
-  EXPECT_EQ(resolve_title("", "default"), "default");
+  EXPECT_EQ(resolve_title("-", "default", Preset::screen), "");
+  EXPECT_EQ(resolve_title("", "default", Preset::screen), "default");
+  EXPECT_EQ(resolve_title("", "default", Preset::journal_column), "");
+  EXPECT_EQ(resolve_title("given", "default", Preset::journal_page), "given");
 }
 
 TEST(FigureLimits, DataExtentPaddedWhenUnset) {

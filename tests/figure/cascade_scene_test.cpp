@@ -9,7 +9,7 @@ namespace whirl {
 namespace {
 
 CascadeInput synthetic_cascade() {
-  CascadeInput in{.controller = "pd"};
+  CascadeInput in{.controller = controller_look(0, "PD")};
   for (int j = 0; j <= 20; ++j) {
     CascadeSlice s{.omega = 0.2 + 0.05 * j};
     for (int i = 0; i <= 200; ++i) {
@@ -52,12 +52,12 @@ TEST(CascadeScene, CameraProjectsTargetToTheImageCentre) {
 }
 
 TEST(CascadeScene, OrbitUnrolledAlongTauWithClearanceCircles) {
-  Orbit3DInput in{.controller = "pd", .omega = 0.55};
+  Orbit3DInput in{.controller = controller_look(0, "PD"), .omega = 0.55};
   for (int i = 0; i < 100; ++i) in.tau.push_back(i * 0.1), in.x.push_back(0.5 * std::cos(i * 0.055)), in.y.push_back(0.5 * std::sin(i * 0.055));
   Scene3D s = orbit_3d_scene(in);
   EXPECT_EQ(s.axes[0].label, "τ");
   EXPECT_EQ(s.lines.back().points.size(), 100u);
-  EXPECT_EQ(s.lines.back().colour, controller_colour("pd"));
+  EXPECT_EQ(s.lines.back().colour, controller_look(0, "PD").colour);
   EXPECT_NEAR(s.lines.back().points.back().x, s.size.x, 1e-12);
 }
 

@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
+#include <set>
+#include <string>
+#include <vector>
+
 namespace whirl {
 namespace {
 
@@ -31,6 +37,62 @@ TEST(FigureNaming, EveryKindHasItsDesignName) {
   EXPECT_EQ(kind_name(FigureKind::contact), "contact");
   EXPECT_EQ(kind_name(FigureKind::mathieu), "mathieu");
   EXPECT_EQ(kind_name(FigureKind::multipliers), "multipliers");
+}
+
+TEST(FigureNaming, StemIsTheFileNameWithoutExtension) {
+  EXPECT_EQ(figure_stem("tvs", FigureKind::orbit_3d, 0.55), "tvs-orbit-3d-0.55");
+  EXPECT_EQ(figure_stem("pd", FigureKind::bifurcation_x), "pd-bifurcation-x");
+  EXPECT_EQ(compare_stem(FigureKind::regimes), "compare-regimes");
+  for (FigureKind k : all_figure_kinds())
+    EXPECT_EQ(figure_stem("pd", k, 0.3) + ".svg", figure_filename("pd", k, 0.3, "svg")) << kind_name(k);
+}
+
+TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
+  // figure_name_collision compares stems without Ω; that is exact only if no kind ends in a number.
+  std::set<std::string_view> seen;
+  for (FigureKind k : all_figure_kinds()) {
+    const std::string_view name = kind_name(k);
+    EXPECT_TRUE(seen.insert(name).second) << name;
+    const std::string_view last = name.substr(name.rfind('-') == std::string_view::npos ? 0 : name.rfind('-') + 1);
+    EXPECT_FALSE(std::all_of(last.begin(), last.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+        << name;
+  }
+  EXPECT_EQ(all_figure_kinds().size(), 13u);
+}
+
+TEST(FigureNaming, PdAndPdFullCollideOnTheFullSpectrum) {
+  const auto clash = figure_name_collision({"pd", "pd-full"});
+  ASSERT_TRUE(clash);
+  EXPECT_EQ(clash->first, "pd");
+  EXPECT_EQ(clash->second, "pd-full");
+  EXPECT_EQ(clash->stem, "pd-full-spectrum");
+  // Both really produce that file name.
+  EXPECT_EQ(figure_filename("pd", FigureKind::full_spectrum, 0.3, "png"),
+            figure_filename("pd-full", FigureKind::spectrum, 0.3, "png"));
+}
+
+TEST(FigureNaming, ComparisonPrefixCountsAsAName) {
+  const auto clash = figure_name_collision({"pd", "compare-full"});
+  ASSERT_TRUE(clash);
+  EXPECT_EQ(clash->first, "compare");
+  EXPECT_EQ(clash->stem, "compare-full-spectrum");
+}
+
+TEST(FigureNaming, OrdinaryControllerNamesAreUnambiguous) {
+  EXPECT_FALSE(figure_name_collision({"pd", "tvs", "pd-mean"}));
+  EXPECT_FALSE(figure_name_collision({"pd-full"}));         // alone it collides with nothing
+  EXPECT_FALSE(figure_name_collision({"pd", "pd-orbit"}));  // "orbit-3d" minus "orbit-" is no kind
+  // Brute force over short names: whenever the check passes, every stem of every name is distinct.
+  const std::vector<std::string> names = {"a", "a-full", "a-bifurcation", "a-orbit", "a-sweep", "b", "a-b", "full"};
+  for (const auto& n1 : names)
+    for (const auto& n2 : names) {
+      if (n1 == n2) continue;
+      std::set<std::string> stems;
+      bool distinct = true;
+      for (const auto& n : {n1, n2})
+        for (FigureKind k : all_figure_kinds()) distinct &= stems.insert(figure_stem(n, k, 0.5)).second;
+      EXPECT_EQ(!figure_name_collision({n1, n2}), distinct) << n1 << " + " << n2;
+    }
 }
 
 }  // namespace

@@ -13,27 +13,41 @@ namespace {
 
 auto key(const Colour& c) { return std::tuple{c.r, c.g, c.b}; }
 
-TEST(Palette, ControllersKeepTheirColoursEverywhere) {
-  EXPECT_EQ(controller_colour("pd"), controller_colour(std::size_t{0}));
-  EXPECT_EQ(controller_colour("tvs"), controller_colour(std::size_t{1}));
-  EXPECT_EQ(controller_colour("pd-mean"), controller_colour(std::size_t{2}));
-  EXPECT_EQ(controller_colour("custom"), controller_colour("custom"));
+TEST(Palette, ControllersAreColouredByStudyOrderNotByName) {
+  EXPECT_EQ(controller_look(0, "anything").colour, controller_colour(std::size_t{0}));
+  EXPECT_EQ(controller_look(2, "PD (mean gain)").colour, controller_colour(std::size_t{2}));
   EXPECT_EQ(controller_colour(std::size_t{6}), controller_colour(std::size_t{0}));
   std::set<std::tuple<double, double, double>> first_six;
   for (std::size_t i = 0; i < 6; ++i) first_six.insert(key(controller_colour(i)));
   EXPECT_EQ(first_six.size(), 6u);
+  EXPECT_EQ(controller_look(1, "my TVS").label, "my TVS");
 }
 
-TEST(Palette, ControllerColourIsTheSameInEveryBuilder) {
-  OrbitInput orbit{.controller = "tvs", .omega = 0.55, .x = {0.1, 0.2}, .y = {0.0, 0.1}};
+TEST(Palette, NeighbouringControllersDifferInDashAndMarkerToo) {
+  // The second channel survives grey-scale printing: the first four controllers differ in both.
+  std::set<LineStyle> lines;
+  std::set<MarkerShape> markers;
+  for (std::size_t i = 0; i < 4; ++i) lines.insert(controller_look(i, "c").line), markers.insert(controller_look(i, "c").marker);
+  EXPECT_EQ(lines.size(), 4u);
+  EXPECT_EQ(markers.size(), 4u);
+  EXPECT_EQ(controller_look(0, "c").line, LineStyle::solid);
+}
+
+TEST(Palette, ControllerLookIsTheSameInEveryBuilder) {
+  const ControllerLook tvs = controller_look(1, "TVS");
+  OrbitInput orbit{.controller = tvs, .omega = 0.55, .x = {0.1, 0.2}, .y = {0.0, 0.1}};
   Figure f = orbit_figure(orbit);
   const LineSeries* line = nullptr;
   for (const auto& s : f.axes[0].series)
     if (auto* l = std::get_if<LineSeries>(&s)) line = l;
   ASSERT_NE(line, nullptr);
-  EXPECT_EQ(line->colour, controller_colour("tvs"));
-  MultipliersInput m{.curves = {{.controller = "tvs", .omega = {0.5, 0.6}, .max_modulus = {0.5, 0.6}}}};
-  EXPECT_EQ(std::get<LineSeries>(multipliers_figure(m).axes[0].series[0]).colour, controller_colour("tvs"));
+  EXPECT_EQ(line->colour, tvs.colour);
+  MultipliersInput m{.curves = {{.controller = tvs, .omega = {0.5, 0.6}, .max_modulus = {0.5, 0.6}}}};
+  const Figure mf = multipliers_figure(m);
+  const auto& curve = std::get<LineSeries>(mf.axes[0].series[0]);
+  EXPECT_EQ(curve.colour, tvs.colour);
+  EXPECT_EQ(curve.style, tvs.line);
+  EXPECT_EQ(curve.label, "TVS");
 }
 
 TEST(Palette, ResponseClassesHaveFixedDistinctColours) {

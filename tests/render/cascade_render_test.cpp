@@ -14,7 +14,7 @@ using test::DecodedPng;
 
 // Spectra whose highest point in every slice sits at ω = Ω, with a weaker sub-harmonic at Ω/3.
 CascadeInput synchronous_cascade() {
-  CascadeInput in{.controller = "pd"};
+  CascadeInput in{.controller = controller_look(0, "PD")};
   for (int j = 0; j <= 24; ++j) {
     CascadeSlice s{.omega = 0.3 + 0.05 * j};
     for (int i = 0; i <= 300; ++i) {
@@ -95,7 +95,7 @@ TEST(CascadeRender, NullRendererReportsWhyInsteadOfThrowing) {
 
 TEST(CascadeRender, OrbitAlongTauRenders) {
   auto gl = make_osmesa_renderer();
-  Orbit3DInput in{.controller = "pd", .omega = 0.55};
+  Orbit3DInput in{.controller = controller_look(0, "PD"), .omega = 0.55};
   for (int i = 0; i < 500; ++i) in.tau.push_back(i * 0.05), in.x.push_back(0.5 * std::cos(0.55 * i * 0.05)), in.y.push_back(0.5 * std::sin(0.55 * i * 0.05));
   ScenePng out = render_scene_png(orbit_3d_scene(in), *gl, 72);
   ASSERT_TRUE(out.ok()) << out.reason;

@@ -25,7 +25,7 @@ void expect_no_overlaps(const Figure& f, const std::string& what) {
 }
 
 BifurcationInput wide_range() {
-  BifurcationInput in{.controller = "pd"};
+  BifurcationInput in{.controller = controller_look(0, "PD")};
   for (int i = 0; i <= 100; ++i) in.omega.push_back(0.2 + 0.016 * i), in.value.push_back(-0.55 + 0.011 * i), in.response_class.push_back("period-1");
   return in;
 }
@@ -33,9 +33,9 @@ BifurcationInput wide_range() {
 TEST(TickLayout, MeasuredLabelsNeverOverlapInAnyPreset) {
   for (Preset p : {Preset::screen, Preset::journal_column, Preset::journal_page}) {
     expect_no_overlaps(bifurcation_figure(wide_range(), p), "bifurcation");
-    SpectrumInput s{.controller = "pd", .omega = 0.55, .frequency = {0, 1, 2, 3}, .power_db = {-123.4, -50, -3, -80}};
+    SpectrumInput s{.controller = controller_look(0, "PD"), .omega = 0.55, .frequency = {0, 1, 2, 3}, .power_db = {-123.4, -50, -3, -80}};
     expect_no_overlaps(spectrum_figure(s, p), "spectrum");
-    MathieuInput m{.controller = "tvs", .omega = {0.2, 2.2}, .p2 = {0, 0.3}, .max_multiplier = {0.5, 0.5, 0.5, 0.5}};
+    MathieuInput m{.controller = controller_look(1, "TVS"), .omega = {0.2, 2.2}, .p2 = {0, 0.3}, .max_multiplier = {0.5, 0.5, 0.5, 0.5}};
     expect_no_overlaps(mathieu_figure(m, p), "mathieu");
   }
 }
@@ -58,10 +58,58 @@ TEST(TickLayout, StackedPanelsShareTheirLeftEdge) {
 }
 
 TEST(TickLayout, EqualAspectMakesUnitsEqualOnBothAxes) {
-  OrbitInput in{.controller = "pd", .omega = 0.5, .x = {0.5, -0.5}, .y = {0, 0}};
+  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.5, .x = {0.5, -0.5}, .y = {0, 0}};
   FigureLayout layout = layout_figure(orbit_figure(in));
   const AxesLayout& L = layout.axes[0];
   EXPECT_NEAR(L.px(1) - L.px(0), L.py(0) - L.py(1), 1e-9);
+}
+
+}  // namespace
+}  // namespace whirl
+
+#include "sample_figures.hpp"
+
+namespace whirl {
+namespace {
+
+// The legend must never cover data: every legend box lies outside every plot box of its figure.
+TEST(Layout, LegendsNeverOverlapThePlotInAnyPreset) {
+  for (Preset preset : {Preset::screen, Preset::journal_column, Preset::journal_page})
+    for (const auto& [kind, fig] : test::every_2d_figure(preset)) {
+      const FigureLayout L = layout_figure(fig);
+      for (std::size_t a = 0; a < L.axes.size(); ++a)
+        for (const Box& legend : L.axes[a].legend_boxes) {
+          EXPECT_GE(legend.x, 0) << kind;
+          EXPECT_LE(legend.x + legend.w, fig.width_pt + 0.01) << kind << ": legend clipped";
+          for (const auto& other : L.axes) EXPECT_FALSE(legend.intersects(other.plot)) << kind << " panel " << a;
+        }
+    }
+}
+
+TEST(Layout, AboveLegendBoxesAreMeasuredPerEntry) {
+  Figure contact;
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_column))
+    if (kind == "contact") contact = fig;  // two controllers → two entries
+  const FigureLayout L = layout_figure(contact);
+  ASSERT_EQ(L.axes[0].legend_boxes.size(), 2u);
+  EXPECT_FALSE(L.axes[0].legend_boxes[0].intersects(L.axes[0].legend_boxes[1]));
+  EXPECT_TRUE(L.axes[1].legend_boxes.empty());  // the lower panel repeats no legend
+}
+
+TEST(Layout, JournalFiguresHaveTheJournalWidthExactly) {
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_column)) EXPECT_DOUBLE_EQ(fig.width_pt, 252) << kind;
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_page)) EXPECT_NEAR(fig.width_pt, 515.52, 1e-9) << kind;
+}
+
+}  // namespace
+}  // namespace whirl
+
+namespace whirl {
+namespace {
+
+TEST(Layout, EveryKindKeepsItsTickLabelsInsideTheFigure) {
+  for (Preset preset : {Preset::screen, Preset::journal_column, Preset::journal_page})
+    for (const auto& [kind, fig] : test::every_2d_figure(preset)) expect_no_overlaps(fig, kind);
 }
 
 }  // namespace

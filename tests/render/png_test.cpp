@@ -64,7 +64,7 @@ TEST(RenderPng, KnownLineLandsOnTheExpectedPixels) {
 }
 
 TEST(RenderPng, ClearanceCircleHasTheRightRadiusInPixels) {
-  OrbitInput in{.controller = "pd", .omega = 0.55, .clearance = 0.5, .pole_face = 0, .title = "-"};
+  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .clearance = 0.5, .pole_face = 0, .title = "-"};
   Figure f = orbit_figure(in);
   std::get<LineSeries>(f.axes[0].series.back()).x.clear();  // only the circle
   std::get<CircleSeries>(f.axes[0].series[0]).style = LineStyle::solid;
@@ -99,7 +99,7 @@ TEST(RenderPng, DenseScatterIsRasterisedWhereThePointsAre) {
 }
 
 TEST(RenderPng, SameFigureSameBytes) {
-  OrbitInput in{.controller = "pd", .omega = 0.55, .x = {0.5, 0, -0.5, 0, 0.5}, .y = {0, 0.5, 0, -0.5, 0}};
+  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .x = {0.5, 0, -0.5, 0, 0.5}, .y = {0, 0.5, 0, -0.5, 0}};
   EXPECT_EQ(render_png(orbit_figure(in)), render_png(orbit_figure(in)));
 }
 

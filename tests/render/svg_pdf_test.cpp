@@ -11,6 +11,7 @@
 #include "figure/builders.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/pdf_document.hpp"
+#include "sample_figures.hpp"
 
 namespace whirl {
 namespace {
@@ -33,7 +34,7 @@ std::string read_all(const fs::path& p) {
 }
 
 Figure spectrum_with_labels() {
-  SpectrumInput in{.controller = "pd", .omega = 0.55};
+  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.55};
   for (int i = 0; i <= 300; ++i) in.frequency.push_back(3.0 * i / 300), in.power_db.push_back(-80);
   in.peaks = {{0.55, -5, "Ω"}, {0.22, -30, "2Ω/5"}};
   return spectrum_figure(in);
@@ -51,7 +52,7 @@ TEST(RenderSvg, CarriesLabelsAsText) {
   EXPECT_NE(svg.find("<text"), std::string::npos);
   EXPECT_NE(svg.find(">Ω<"), std::string::npos);
   EXPECT_NE(svg.find(">2Ω/5<"), std::string::npos);
-  EXPECT_NE(svg.find(">power (dB)<"), std::string::npos);
+  EXPECT_NE(svg.find(">power (dB re g₀²)<"), std::string::npos);
   EXPECT_NE(svg.find("font-family=\"DejaVu Sans"), std::string::npos);
   // ω/ω_n: the subscript is its own smaller tspan.
   std::smatch m;
@@ -61,7 +62,7 @@ TEST(RenderSvg, CarriesLabelsAsText) {
 }
 
 TEST(RenderSvg, DenseLayersAreEmbeddedImages) {
-  BifurcationInput in{.controller = "pd"};
+  BifurcationInput in{.controller = controller_look(0, "PD")};
   for (int i = 0; i < 20000; ++i)
     in.omega.push_back(0.2 + (i % 200) * 0.005), in.value.push_back(std::sin(i)), in.response_class.push_back("chaotic");
   std::string svg = render_svg(bifurcation_figure(in));
@@ -107,6 +108,51 @@ TEST(RenderPdf, SingleFigureToMemory) {
 TEST(RenderFiles, UnknownExtensionIsAnError) {
   EXPECT_THROW(save_figure(spectrum_with_labels(), scratch("x.gif")), std::runtime_error);
   EXPECT_THROW(save_figure(spectrum_with_labels(), "/nonexistent-dir/x.png"), std::runtime_error);
+}
+
+// The MediaBox of a single-page PDF: [0 0 w h] in points.
+std::pair<double, double> media_box(const std::string& pdf) {
+  std::smatch m;
+  if (!std::regex_search(pdf, m, std::regex(R"(/MediaBox\s*\[\s*0\s+0\s+([0-9.]+)\s+([0-9.]+)\s*\])"))) return {0, 0};
+  return {std::stod(m[1]), std::stod(m[2])};
+}
+
+TEST(RenderJournal, PdfPageIsThePresetWidthExactly) {
+  for (const auto& [preset, width] : {std::pair{Preset::journal_column, 252.0}, std::pair{Preset::journal_page, 515.52}})
+    for (const auto& [kind, fig] : test::every_2d_figure(preset)) {
+      const auto [w, h] = media_box(render_pdf(fig));
+      EXPECT_NEAR(w, width, 0.01) << kind;
+      EXPECT_NEAR(h, fig.height_pt, 0.01) << kind;
+    }
+}
+
+TEST(RenderJournal, PdfEmbedsItsFonts) {
+  const std::string pdf = render_pdf(test::every_2d_figure(Preset::journal_column)[0].second);
+  EXPECT_NE(pdf.find("/FontFile"), std::string::npos) << "no embedded font program";
+  if (!have("pdffonts")) return;
+  const fs::path p = scratch("fonts.pdf");
+  write_file(p, pdf);
+  // pdffonts lists "emb" yes/no per font: every one must be embedded.
+  EXPECT_EQ(std::system(("pdffonts " + p.string() + " | tail -n +3 | awk '{ if ($(NF-4) != \"yes\") bad = 1 } END { exit bad }'").c_str()), 0);
+}
+
+TEST(RenderJournal, CustomControllerLabelAppearsInTheSvgText) {
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::screen, "Lee-gain PD")) {
+    if (kind == "mathieu") continue;  // drawn for the second controller
+    const std::string svg = render_svg(fig);
+    EXPECT_NE(svg.find("Lee-gain PD"), std::string::npos) << kind;
+  }
+  // Journal figures have no titles, but legends and panel labels still name the controller.
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_column, "Lee-gain PD")) {
+    if (kind == "compare-bifurcation-x" || kind == "contact" || kind == "multipliers" || kind == "regimes") {
+      EXPECT_NE(render_svg(fig).find("Lee-gain PD"), std::string::npos) << kind;
+    }
+  }
+}
+
+TEST(RenderJournal, JournalFiguresHaveNoTitle) {
+  for (Preset preset : {Preset::journal_column, Preset::journal_page})
+    for (const auto& [kind, fig] : test::every_2d_figure(preset)) EXPECT_TRUE(fig.title.empty()) << kind;
 }
 
 }  // namespace

@@ -322,6 +322,20 @@ TEST_F(StudyFile, ControllerTablesAreChecked) {
             "FILE:9:9: controller.other.label must differ from controller.pd's label (got \"PD\")");
 }
 
+TEST_F(StudyFile, ControllerNamesThatMakeFigureNamesCollideAreRejected) {
+  // "pd" + full-spectrum and "pd-full" + spectrum would both write pd-full-spectrum-<Ω>.*
+  EXPECT_EQ(error_of(minimal + "[controller.pd-full]\nkind = \"pd\"\np = 1.3\nd = 0.1\n"),
+            "FILE:5:1: controller name \"pd-full\" must not make figure names ambiguous: it and controller \"pd\" "
+            "would both write \"pd-full-spectrum[-Ω].*\"; rename one of them");
+  EXPECT_EQ(error_of(minimal + "[controller.compare-full]\nkind = \"pd\"\np = 1.3\nd = 0.1\n"),
+            "FILE:5:1: controller name \"compare-full\" must not make figure names ambiguous: it and the comparison "
+            "figures would both write \"compare-full-spectrum[-Ω].*\"; rename one of them");
+  // The same through an override, which creates the controller.
+  EXPECT_NE(error_of(minimal, {"controller.pd-full={kind=\"pd\", p=1.3, d=0.1}"}).find("controller name \"pd-full\""),
+            std::string::npos);
+  EXPECT_EQ(error_of(minimal + "[controller.pd-fast]\nkind = \"pd\"\np = 1.3\nd = 0.1\n"), "no error");
+}
+
 TEST_F(StudyFile, PhysicallyInvalidParametersAreReportedAtTheirLine) {
   EXPECT_EQ(error_of("[controller.pd]\nkind = \"pd\"\np = 1.0\nd = 0.045\n"),
             "FILE:3:5: controller.pd.p must be > 1 + alpha/2 = 1.075000 (otherwise the centred rotor is statically "
