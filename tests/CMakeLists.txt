@@ -17,6 +17,7 @@ add_subdirectory(figure)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(cli)
+add_subdirectory(docs)
 
 if(WHIRL_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -7,6 +7,7 @@ target_link_libraries(whirl_study PUBLIC whirl_integrate whirl_model PRIVATE tom
 # The report stage: from a study to runs, JSON, figures and documents.
 add_library(whirl_report STATIC
   run_settings.cpp
+  method.cpp
   results_json.cpp
   cache.cpp
   runs.cpp

@@ -4,6 +4,7 @@
 
 #include "figure/naming.hpp"
 #include "report/data_uri.hpp"
+#include "report/method.hpp"
 #include "report/summary.hpp"
 
 namespace whirl {
@@ -137,17 +138,10 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   for (const ParameterRow& p : parameter_rows(study))
     parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
 
-  const SimulationSettings& sim = study.simulation;
-  nlohmann::json solver = nlohmann::json::array({
-      {{"name", "integrator"}, {"value", std::string(to_string(sim.solver.method)) +
-                                             (sim.solver.method == Method::dopri5 ? " (adaptive Dormand–Prince 5(4), dense output)" : " (fixed step)")}},
-      {{"name", "tolerance"}, {"value", "rtol " + fixed(sim.solver.rtol * 1e12, 0) + "e-12, atol " + fixed(sim.solver.atol * 1e14, 0) + "e-14"}},
-      {{"name", "contact events"}, {"value", "located on the dense output (ε = 0), step ended there, branch switched"}},
-      {{"name", "transient"}, {"value", "until section points repeat to " + fixed(sim.settle_tol * 1e12, 0) + "e-12 (period ≤ 16) or " + std::to_string(sim.transient_periods) + " periods"}},
-      {{"name", "section points per sweep speed"}, {"value", std::to_string(study.sweep.section_points)}},
-      {{"name", "classification"}, {"value", "period-n confirmed by Newton shooting on the n-fold map; otherwise Benettin largest Lyapunov exponent (chaotic above 0.01 per period)"}},
-      {{"name", "sweep"}, {"value", std::to_string(study.sweep.count) + " speeds " + fixed(study.sweep.from, 3) + "–" + fixed(study.sweep.to, 3) + ", restart " + to_string(study.restart)}},
-      {{"name", "onset refinement"}, {"value", "bisection to " + fixed(study.sweep.onset_tol, 5)}}});
+  // The Method section: the same facts docs/numerics.md tabulates (tests/report/method_test.cpp).
+  nlohmann::json solver = nlohmann::json::array();
+  for (const MethodFact& f : method_facts(study))
+    solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
   nlohmann::json events = nlohmann::json::array();
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains) {

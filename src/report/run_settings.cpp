@@ -14,6 +14,18 @@ SweepSettings sweep_settings(const Study& study, int section_points) {
   return settings;
 }
 
+int detail_section_points(const Study& study) {
+  return std::max(study.simulation.section_points, study.detail.spectrum_periods);
+}
+
+StabilitySettings stability_settings(const Study& study) {
+  StabilitySettings settings;
+  settings.continuation.section_phase = study.simulation.section_phase;
+  settings.continuation.solver = study.simulation.solver;
+  settings.crossing.tol = study.sweep.onset_tol;
+  return settings;
+}
+
 Direction parse_direction(const std::string& text) {
   if (text == "up") return Direction::up;
   if (text == "down") return Direction::down;

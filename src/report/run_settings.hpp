@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis/spectrum.hpp"
+#include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
 #include "report/study.hpp"
 
@@ -13,6 +14,15 @@ namespace whirl {
 // Settings for one speed or a sweep: the study's simulation, its restart rule, and `section_points`
 // section points per speed.
 SweepSettings sweep_settings(const Study& study, int section_points);
+
+// Section points at a detail speed: the study's section_points, or more when the spectrum needs more periods.
+int detail_section_points(const Study& study);
+
+// Forcing periods of each cascade spectrum.
+inline constexpr int cascade_periods = 64;
+
+// The stability pass: the study's solver and section phase, multiplier crossings bisected to onset_tol.
+StabilitySettings stability_settings(const Study& study);
 
 // One chain per requested direction for a controller, over `omegas` (ascending).
 std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<std::string>& directions,

@@ -113,7 +113,7 @@ void run_sweep_stage(const Study& study, const RunOptions& options, const Result
 
 void run_detail_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
                       std::vector<ControllerResults>& results) {
-  SweepSettings settings = sweep_settings(study, std::max(study.simulation.section_points, study.detail.spectrum_periods));
+  SweepSettings settings = sweep_settings(study, detail_section_points(study));
   settings.keep_series = true;
   const int speeds = static_cast<int>(study.detail.speeds.size());
   for (ControllerResults& r : results) r.details.resize(speeds);
@@ -140,7 +140,6 @@ void run_detail_stage(const Study& study, const RunOptions& options, const Resul
 void run_cascade_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
                        std::vector<ControllerResults>& results) {
   if (!study.figures.wants("cascade")) return;
-  constexpr int cascade_periods = 64;
   SweepSettings settings = sweep_settings(study, cascade_periods);
   settings.keep_series = true;
   const std::vector<double> omegas = study.sweep.omegas();
@@ -181,10 +180,7 @@ void run_mathieu_stage(const Study& study, const RunOptions& options, std::vecto
 // Continue each controller's period-1 orbit past its onset and type the bifurcation (main chain: up).
 void run_stability_stage(const Study& study, const RunOptions& options, std::vector<ControllerResults>& results) {
   if (!study.stability.floquet) return;
-  StabilitySettings settings;
-  settings.continuation.section_phase = study.simulation.section_phase;
-  settings.continuation.solver = study.simulation.solver;
-  settings.crossing.tol = study.sweep.onset_tol;
+  const StabilitySettings settings = stability_settings(study);
   parallel_for(static_cast<int>(results.size()), options.threads, [&](int i) {
     ControllerResults& r = results[i];
     if (const ChainResult* chain = r.main_chain()) r.stability = stability_pass(study.rotor, r.spec.gains, *chain, settings);

@@ -9,3 +9,7 @@ whirl_test(html_tests
 whirl_test(report_run_tests
   SOURCES report_test.cpp cache_test.cpp
   LIBS whirl_report)
+
+whirl_test(method_tests
+  SOURCES method_test.cpp
+  LIBS whirl_report)

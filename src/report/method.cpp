@@ -1,0 +1,152 @@
+#include "report/method.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "figure/naming.hpp"
+#include "model/rotor_system.hpp"
+#include "report/run_settings.hpp"
+
+namespace whirl {
+
+std::string tolerance_text(double value) {
+  // 12 significant digits hide binary noise (1e-9 / 100 prints as 1e-11); small values read as mantissa·1eN.
+  char buffer[64];
+  if (value == 0.0 || !std::isfinite(value)) return value == 0.0 ? "0" : std::to_string(value);
+  int exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
+  if (exponent >= -3) {
+    std::snprintf(buffer, sizeof buffer, "%.12g", value);
+    return buffer;
+  }
+  std::snprintf(buffer, sizeof buffer, "%.11g", value / std::pow(10.0, exponent));
+  std::string mantissa(buffer);
+  if (mantissa == "10" || mantissa == "-10") {  // rounding carried into the next decade
+    mantissa = mantissa == "10" ? "1" : "-1";
+    ++exponent;
+  }
+  return mantissa + "e" + std::to_string(exponent);
+}
+
+namespace {
+
+// "[0, 0, 0, 0]". (Built by append: GCC 12's -Wrestrict misfires on `"[" + string`.)
+std::string state_text(const State& s) {
+  std::string text("[");
+  for (int i = 0; i < 4; ++i) text.append(i ? ", " : "").append(tolerance_text(s[i]));
+  return text.append("]");
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
+}
+
+bool has_tvs(const Study& study) {
+  for (const ControllerSpec& c : study.controllers)
+    if (c.gains.kind == ControllerKind::tvs) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<MethodFact> method_facts(const Study& study) {
+  const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
+  const SimulationSettings& sim = sweep.simulation;
+  const SolverSettings& solver = sim.solver;
+  const ClassifySettings& classify = sweep.classify;
+  const StabilitySettings stability = stability_settings(study);
+  const ContinuationSettings& continuation = stability.continuation;
+  const PeakOptions peaks;
+  std::vector<MethodFact> facts;
+  auto add = [&](std::string id, std::string stage, std::string setting, std::string value) {
+    facts.push_back({std::move(id), std::move(stage), std::move(setting), std::move(value)});
+  };
+
+  // Integration
+  if (solver.method == Method::dopri5) {
+    add("integrator", "integration", "stepper", "dopri5: adaptive Dormand–Prince 5(4) with 4th-order dense output");
+    add("tolerance", "integration", "step tolerance (simulation.tolerance)",
+        "relative " + tolerance_text(solver.rtol) + ", absolute " + tolerance_text(solver.atol));
+    add("max_step", "integration", "longest step", tolerance_text(solver.max_step_periods) + " forcing periods");
+  } else {
+    add("integrator", "integration", "stepper",
+        "rk4: fixed-step Runge–Kutta 4, " + std::to_string(solver.steps_per_period) + " steps per forcing period");
+  }
+  std::vector<std::string> events{"contact onset and release"};
+  if (study.rotor.saturation.enabled) events.push_back("coil clip points");
+  events.push_back("pole faces");
+  add("events", "integration", "located events",
+      join(events, ", ") + (solver.locate_events ? ": roots on the dense output, the step ends there" : ": not located"));
+  add("strike", "integration", "struck-stator when", "x or y reaches ±" + tolerance_text(pole_face_limit));
+
+  // Section and transient
+  add("start", "section", "every run starts", "at τ = 0 from " + state_text(sim.initial_state) + " (simulation.initial_state)");
+  add("section", "section", "section times",
+      "τ_k = (2πk + φ)/Ω with φ = " + tolerance_text(sim.section_phase) + ", landed on exactly");
+  add("settle_tol", "section", "transient ends when the section points repeat to",
+      tolerance_text(sim.settle_tol) + " (∞-norm, period n ≤ 16, two repetitions)");
+  add("transient_periods", "section", "transient length",
+      "at least " + std::to_string(sim.min_transient_periods) + ", at most " + std::to_string(sim.transient_periods) +
+          " forcing periods");
+  add("section_points", "section", "recorded section points",
+      std::to_string(sim.section_points) + " per sweep speed, " + std::to_string(detail_section_points(study)) +
+          " per detail speed");
+
+  // Classification
+  add("candidate_tol", "classification", "period-n candidates repeat to",
+      tolerance_text(classify.candidate_tol) + " × orbit size (loose: " + tolerance_text(classify.loose_candidate_tol) +
+          "), n ≤ " + std::to_string(classify.max_period));
+  add("newton", "classification", "Newton shooting on the n-fold map",
+      "residual below " + tolerance_text(classify.shooting.residual_tol) + " (∞-norm) within " +
+          std::to_string(classify.shooting.max_iterations) + " updates, each at most " +
+          tolerance_text(classify.shooting.max_step));
+  add("accepted", "classification", "a period-n orbit is accepted when",
+      "its largest Floquet multiplier modulus is below 1 and the section points approach it");
+  add("lyapunov", "classification", "otherwise: largest Lyapunov exponent (Benettin)",
+      std::to_string(classify.lyapunov.periods) + " periods after " + std::to_string(classify.lyapunov.discard_periods) +
+          " discarded, separation " + tolerance_text(classify.lyapunov.separation));
+  add("chaos_threshold", "classification", "chaotic above", tolerance_text(classify.chaos_threshold) + " per forcing period");
+
+  // Sweep and onset
+  add("sweep", "sweep", "speeds",
+      std::to_string(study.sweep.count) + " from Ω = " + format_omega(study.sweep.from) + " to " +
+          format_omega(study.sweep.to) + ", directions " + join(study.sweep.directions, ", "));
+  add("restart", "sweep", "each speed starts",
+      sweep.start == ChainStart::continuation
+          ? std::string("from the previous speed's attractor (the initial state after a strike)")
+          : std::string("from the initial state"));
+  add("onset_tol", "sweep", "onset", "first non-synchronous grid speed, bisected to " +
+                                         tolerance_text(study.sweep.onset_tol) + " in Ω");
+
+  // Stability
+  if (study.stability.floquet) {
+    add("continuation", "stability", "period-1 branch continued",
+        "from the last stable synchronous speed to the grid onset + " + tolerance_text(stability.beyond_onset) +
+            ", step in Ω " + tolerance_text(continuation.initial_step) + " (" + tolerance_text(continuation.min_step) +
+            " to " + tolerance_text(continuation.max_step) + ")");
+    add("crossing", "stability", "multiplier crossings",
+        "bisected to " + tolerance_text(stability.crossing.tol) + " in Ω; a fold when the branch stops within " +
+            tolerance_text(stability.fold_tol) + " of +1");
+  } else {
+    add("continuation", "stability", "period-1 branch continued", "not computed (stability.floquet = false)");
+  }
+  add("mathieu", "stability", "Mathieu check",
+      "contact-free linearisation at every sweep speed, Gauss–Legendre order 8");
+  if (has_tvs(study) && study.figures.wants("mathieu"))
+    add("mathieu_chart", "stability", "Mathieu chart (TVS)",
+        std::to_string(study.stability.mathieu_omega_count) + " × " + std::to_string(study.stability.mathieu_P2_count) +
+            " grid in Ω × P2, P2 from 0 to " + tolerance_text(study.stability.mathieu_P2_max));
+
+  // Spectra
+  add("spectrum", "spectrum", "spectra",
+      "Hann window, " + std::to_string(study.detail.spectrum_periods) + " forcing periods at the detail speeds" +
+          (study.figures.wants("cascade") ? ", " + std::to_string(cascade_periods) + " in the cascade" : std::string()) +
+          ", " + std::to_string(sim.samples_per_period) + " samples per period");
+  add("peaks", "spectrum", "labelled peaks",
+      "the " + std::to_string(peaks.max_peaks) + " strongest within " + tolerance_text(peaks.floor_db) +
+          " dB of the largest");
+  return facts;
+}
+
+}  // namespace whirl

@@ -1,0 +1,8 @@
+# Documentation checks: the repository documents itself, and summary.json matches its published schema.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Docs.SummaryJsonValidatesAgainstTheSchema
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/summary_schema_test.py $<TARGET_FILE:whirl>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Docs.SummaryJsonValidatesAgainstTheSchema PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
