@@ -33,10 +33,12 @@ set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(src)
 
-# Installed: the binary, its templates (found at ../share/whirl/templates) and the example studies.
+# Installed: the binary, its templates (found at ../share/whirl/templates), the example studies and the
+# man page.
 include(GNUInstallDirs)
 install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/templates)
 install(FILES reports/paper.toml reports/quick.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/studies)
+install(FILES docs/whirl.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 if(WHIRL_BUILD_TESTS)
   enable_testing()
