@@ -18,7 +18,7 @@ std::string strike_suffix(const StrikeInput& in) {
 Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   fig.height_pt = fig.width_pt * (preset == Preset::journal_page ? 0.6 : 0.8);
-  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": orbit up to the strike, " + strike_suffix(in));
+  fig.title = resolve_title(in.title, in.controller.label + ": orbit up to the strike, " + strike_suffix(in), preset);
   Axes ax;
   ax.x = make_axis("x", "x");
   ax.y = make_axis("y", "y");
@@ -30,7 +30,7 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
                                    .colour = palette::black, .width_scale = 0.8, .style = LineStyle::dashed,
                                    .fill = std::nullopt});
   ax.series.push_back(LineSeries{.label = "orbit from the initial state", .x = in.x, .y = in.y,
-                                 .colour = controller_colour(in.controller), .width_scale = 0.9,
+                                 .colour = in.controller.colour, .width_scale = 0.9,
                                  .style = LineStyle::solid});
   if (!in.x.empty()) {
     ax.series.push_back(ScatterSeries{.label = "last point before the strike", .x = {in.x.back()}, .y = {in.y.back()},
@@ -45,7 +45,7 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
 Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   fig.height_pt = fig.width_pt * 0.55;
-  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": radius against time, " + strike_suffix(in));
+  fig.title = resolve_title(in.title, in.controller.label + ": radius against time, " + strike_suffix(in), preset);
   Axes ax;
   ax.x = make_axis("τ", "tau");
   ax.y = make_axis("r, max(|x|, |y|)", "r");
@@ -61,7 +61,7 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
   ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + format_omega(in.strike_level), .vertical = false,
                                  .value = in.strike_level, .colour = palette::dark_grey, .width_scale = 0.8,
                                  .style = LineStyle::dotted, .tag = ""});
-  ax.series.push_back(LineSeries{.label = "r = √(x² + y²)", .x = in.tau, .y = r, .colour = controller_colour(in.controller),
+  ax.series.push_back(LineSeries{.label = "r = √(x² + y²)", .x = in.tau, .y = r, .colour = in.controller.colour,
                                  .width_scale = 1.0, .style = LineStyle::solid});
   ax.series.push_back(LineSeries{.label = "max(|x|, |y|)", .x = in.tau, .y = m, .colour = palette::grey,
                                  .width_scale = 0.7, .style = LineStyle::solid});

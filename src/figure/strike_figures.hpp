@@ -11,7 +11,7 @@
 namespace whirl {
 
 struct StrikeInput {
-  std::string controller;
+  ControllerLook controller;
   double omega = 0.0;
   double clearance = 0.5;
   double pole_face = 1.0;          // the magnet pole face |r| = 1

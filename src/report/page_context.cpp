@@ -1,10 +1,10 @@
 #include "report/page_context.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "figure/naming.hpp"
 #include "report/data_uri.hpp"
+#include "report/method.hpp"
 #include "report/summary.hpp"
 
 #include <algorithm>
@@ -43,20 +43,6 @@ nlohmann::json figure_entry(const ReportFigure& f) {
           {"csv_name", embed ? f.id + ".csv" : ""},
           {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
           {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
-}
-
-// Shortest round-trip text with a plain exponent: 1e-9, not 1000e-12 or 1e-09.
-std::string tolerance_text(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  std::string text(buf, r.ptr);
-  const std::size_t e = text.find('e');
-  if (e == std::string::npos) return text;
-  std::string mantissa = text.substr(0, e), exponent = text.substr(e + 1);
-  const bool negative = !exponent.empty() && exponent[0] == '-';
-  if (!exponent.empty() && (exponent[0] == '-' || exponent[0] == '+')) exponent.erase(0, 1);
-  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
-  return mantissa + "e" + (negative ? "-" : "") + exponent;
 }
 
 const char* status_class(FindingStatus s) {
@@ -217,17 +203,10 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   for (const ParameterRow& p : parameter_rows(study))
     parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
 
-  const SimulationSettings& sim = study.simulation;
-  nlohmann::json solver = nlohmann::json::array({
-      {{"name", "integrator"}, {"value", std::string(to_string(sim.solver.method)) +
-                                             (sim.solver.method == Method::dopri5 ? " (adaptive Dormand–Prince 5(4), dense output)" : " (fixed step)")}},
-      {{"name", "tolerance"}, {"value", "rtol " + tolerance_text(sim.solver.rtol) + ", atol " + tolerance_text(sim.solver.atol)}},
-      {{"name", "contact events"}, {"value", "located on the dense output (ε = 0), step ended there, branch switched"}},
-      {{"name", "transient"}, {"value", "until section points repeat to " + tolerance_text(sim.settle_tol) + " (period ≤ 16) or " + std::to_string(sim.transient_periods) + " periods"}},
-      {{"name", "section points per sweep speed"}, {"value", std::to_string(study.sweep.section_points)}},
-      {{"name", "classification"}, {"value", "period-n confirmed by Newton shooting on the n-fold map; otherwise Benettin largest Lyapunov exponent (chaotic above 0.01 per period)"}},
-      {{"name", "sweep"}, {"value", std::to_string(study.sweep.count) + " speeds " + fixed(study.sweep.from, 3) + "–" + fixed(study.sweep.to, 3) + ", restart " + to_string(study.restart)}},
-      {{"name", "onset refinement"}, {"value", "bisection to " + fixed(study.sweep.onset_tol, 5)}}});
+  // The Method section: the same facts docs/numerics.md tabulates (tests/report/method_test.cpp).
+  nlohmann::json solver = nlohmann::json::array();
+  for (const MethodFact& f : method_facts(study))
+    solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
   nlohmann::json events = nlohmann::json::array();
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains) {
@@ -273,7 +252,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   };
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
-      data_file(r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv", sweep_table_csv(chain),
+      data_file(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv", sweep_table_csv(chain),
                 r.spec.label + " " + to_string(chain.spec.direction) + "ward sweep: every section point");
   for (const ReportFigure& f : figures.figures)
     if (!f.csv.empty()) data_file(f.id + ".csv", f.csv, "the data of Figure " + f.number);

@@ -1,5 +1,7 @@
 #include "figure/figure_csv.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "figure/builders.hpp"
@@ -8,7 +10,7 @@ namespace whirl {
 namespace {
 
 TEST(FigureCsv, TablesNameColumnsFromAxisKeys) {
-  BifurcationInput in{.controller = "pd", .omega = {0.3, 0.4}, .value = {0.1, 0.2},
+  BifurcationInput in{.controller = controller_look(0, "PD"), .omega = {0.3, 0.4}, .value = {0.1, 0.2},
                       .response_class = {"period-1", "period-1"}};
   auto tables = figure_tables(bifurcation_figure(in));
   ASSERT_EQ(tables.size(), 1u);
@@ -32,22 +34,24 @@ std::vector<std::string> data_lines(const std::string& csv) {
 }
 
 TEST(FigureCsv, TidyTableHasOneHeaderWithUnitsAndParametersInComments) {
-  BifurcationInput in{.controller = "pd", .omega = {0.3, 0.4}, .value = {0.1, 0.2},
+  BifurcationInput in{.controller = controller_look(0, "PD"), .omega = {0.3, 0.4}, .value = {0.1, 0.2},
                       .response_class = {"period-1", "quasi-periodic"}, .onset = 0.35};
   const std::string csv = figure_csv(bifurcation_figure(in), {"U = 0.2, Kc = 0.2"});
   EXPECT_TRUE(csv.starts_with("# "));
   EXPECT_NE(csv.find("# U = 0.2, Kc = 0.2\n"), std::string::npos);
   // The onset is a parameter of the plot: in the comment block, not a data row.
-  EXPECT_NE(csv.find("# onset 0.35: omega = 0.34999999999999998\n"), std::string::npos);
+  EXPECT_NE(csv.find("# onset: omega = 0.34999999999999998\n"), std::string::npos);
   const auto lines = data_lines(csv);
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], "series,omega,x_over_g0");
-  EXPECT_EQ(lines[1], "period-1,0.29999999999999999,0.10000000000000001");
-  EXPECT_EQ(lines[2], "quasi-periodic,0.40000000000000002,0.20000000000000001");
+  // One row per point, in the figure's drawing order (periodic windows are drawn over the clouds).
+  const std::vector<std::string> rows(lines.begin() + 1, lines.end());
+  EXPECT_NE(std::find(rows.begin(), rows.end(), "period-1,0.29999999999999999,0.10000000000000001"), rows.end());
+  EXPECT_NE(std::find(rows.begin(), rows.end(), "quasi-periodic,0.40000000000000002,0.20000000000000001"), rows.end());
 }
 
 TEST(FigureCsv, PlotGeometryIsNotData) {
-  OrbitInput in{.controller = "pd", .omega = 0.55, .x = {0.1, 0.2}, .y = {0.0, 0.1}};
+  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .x = {0.1, 0.2}, .y = {0.0, 0.1}};
   const auto lines = data_lines(figure_csv(orbit_figure(in)));
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0], "series,x_over_g0,y_over_g0");
@@ -56,7 +60,7 @@ TEST(FigureCsv, PlotGeometryIsNotData) {
 }
 
 TEST(FigureCsv, AnnotationsAreNotData) {
-  SpectrumInput in{.controller = "pd", .omega = 0.55, .frequency = {0.5, 0.55}, .power_db = {-50, -3},
+  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .frequency = {0.5, 0.55}, .power_db = {-50, -3},
                    .peaks = {{0.55, -3, "Ω"}}};
   for (const auto& t : figure_tables(spectrum_figure(in))) EXPECT_NE(t.series, "Ω");
 }

@@ -17,3 +17,7 @@ whirl_test(findings_tests
 whirl_test(handout_tests
   SOURCES handout_test.cpp strike_trace_test.cpp
   LIBS whirl_report)
+
+whirl_test(method_tests
+  SOURCES method_test.cpp
+  LIBS whirl_report)
