@@ -1,6 +1,8 @@
-// The subcommands of DESIGN §4. Each returns the process exit status: 0 done, 2 bad input, 1 failure.
+// The subcommands. Each returns the process exit status: 0 done, 1 failure, 2 bad input, 3 `report --check`
+// found a failed check, 4 `diff` found drift beyond tolerance.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,9 +32,18 @@ struct ReportCommandOptions {
   std::string templates;  // empty: installed or source-tree templates
   int jobs = 0;
   bool no_cache = false;
+  bool check = false;     // --check: exit 3 when the overall status is fail
   std::vector<std::string> overrides;
 };
 
+struct DiffOptions {
+  std::string old_report, new_report;  // report folders or summary.json files
+  std::string format = "md";           // md | json
+  std::optional<double> tolerance;     // unset: the study's paper.onset_tolerance (NEW's, else OLD's), else 0.01
+  std::string out;                     // empty: no files, only standard output
+};
+
+int run_diff_command(const DiffOptions& options);
 int run_orbit_command(const OrbitOptions& options);
 int run_report_command(const ReportCommandOptions& options);
 int run_sweep_command(const SweepOptions& options);

@@ -1,4 +1,5 @@
-// whirl: rotor studies to figures and reports (DESIGN §4). Exit status: 0 done, 2 bad input, 1 failure.
+// whirl: rotor studies to figures and reports. Exit status: 0 done, 1 failure, 2 bad input, 3 `report --check`
+// found a failed check, 4 `diff` found drift beyond tolerance.
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -40,6 +41,27 @@ int main(int argc, char** argv) {
   report_cmd->add_flag("--no-cache", report.no_cache, "Recompute every result instead of reusing the cache");
   report_cmd->add_option("--templates", report.templates, "Template folder (default: installed or source tree)");
   report_cmd->add_option("--set", report.overrides, "Override a study key: KEY=VALUE (TOML value)");
+  report_cmd->add_flag("--check", report.check,
+                       "Exit 3 when a check against the study's claims fails (paper onsets beyond "
+                       "paper.onset_tolerance, the delay beyond paper.delay_tolerance, a stated regime not "
+                       "reproduced); the report is written either way. Without --check the exit status ignores them");
+
+  DiffOptions diff;
+  CLI::App* diff_cmd = app.add_subcommand(
+      "diff",
+      "Compare two reports: onsets, delay, claim verdicts, and (from data/*-sweep-*.csv) class changes and "
+      "section-point drift. Exit 0 when within --tolerance, 4 when an onset, the delay or a periodic response's "
+      "section points moved beyond it, 2 when OLD or NEW cannot be read");
+  diff_cmd->add_option("old", diff.old_report, "OLD: a report folder or its summary.json")->required();
+  diff_cmd->add_option("new", diff.new_report, "NEW: a report folder or its summary.json")->required();
+  diff_cmd->add_option("--format", diff.format, "md (Markdown, for a CI step summary) or json")
+      ->check(CLI::IsMember({"md", "json"}));
+  diff_cmd->add_option("--tolerance", diff.tolerance,
+                       "Largest drift that passes, in Ω for onsets and the delay and in units of the magnet gap for "
+                       "section points (default: NEW's paper.onset_tolerance, else 0.01)");
+  diff_cmd->add_option("--out", diff.out,
+                       "Also write DIR/diff.md, DIR/diff.json and DIR/<controller>-diff-bifurcation-x.{svg,png} "
+                       "(old grey, new in colour)");
 
   try {
     app.parse(argc, argv);
@@ -51,6 +73,7 @@ int main(int argc, char** argv) {
     if (*orbit_cmd) return run_orbit_command(orbit);
     if (*sweep_cmd) return run_sweep_command(sweep);
     if (*report_cmd) return run_report_command(report);
+    if (*diff_cmd) return run_diff_command(diff);
   } catch (const whirl::StudyError& e) {
     std::cerr << e.what() << '\n';
     return 2;

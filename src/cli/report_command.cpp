@@ -1,4 +1,4 @@
-// whirl report STUDY.toml [--out DIR] [--jobs N] [--no-cache] [--templates DIR] [--set KEY=VALUE]...
+// whirl report STUDY.toml [--out DIR] [--jobs N] [--no-cache] [--templates DIR] [--check] [--set KEY=VALUE]...
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -25,6 +25,13 @@ int run_report_command(const ReportCommandOptions& options) {
     std::cerr << "whirl report: " << study.name << " in " << outcome.seconds << " s on " << outcome.threads
               << " threads (" << outcome.cache_hits << " cached results reused)\n";
     std::cout << (outcome.directory / "index.html").string() << '\n';
+    if (options.check && outcome.status == "fail") {
+      std::cerr << "whirl report --check: " << outcome.failed_checks.size() << " check"
+                << (outcome.failed_checks.size() == 1 ? "" : "s") << " failed (see "
+                << (outcome.directory / "summary.md").string() << "):\n";
+      for (const std::string& f : outcome.failed_checks) std::cerr << "  " << f << '\n';
+      return 3;
+    }
   } catch (const ReportInputError& e) {
     std::cerr << e.what() << '\n';
     return 2;

@@ -7,6 +7,7 @@ add_library(whirl_figure STATIC
   naming.cpp
   figure_csv.cpp
   bifurcation_figure.cpp
+  diff_figure.cpp
   orbit_figures.cpp
   spectrum_figures.cpp
   sweep_figures.cpp

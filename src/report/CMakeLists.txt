@@ -12,7 +12,11 @@ add_library(whirl_report STATIC
   runs.cpp
   comparison.cpp
   report_figures.cpp
+  status.cpp
   summary.cpp
+  summary_markdown.cpp
+  junit.cpp
+  report_diff.cpp
   handout.cpp
   data_uri.cpp
   page_context.cpp

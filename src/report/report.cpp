@@ -11,11 +11,13 @@
 #include "report/comparison.hpp"
 #include "report/handout.hpp"
 #include "report/html.hpp"
+#include "report/junit.hpp"
 #include "report/page_context.hpp"
 #include "report/provenance.hpp"
 #include "report/report_figures.hpp"
 #include "report/runs.hpp"
 #include "report/summary.hpp"
+#include "report/summary_markdown.hpp"
 
 #ifndef WHIRL_SOURCE_DIR
 #define WHIRL_SOURCE_DIR "."
@@ -144,8 +146,11 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds["handout"] = since(start);
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = since(started);
-  const std::string summary = summary_json(study, results, comparison, figures, provenance, pages).dump(2) + "\n";
+  const nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
+  const std::string summary = summary_object.dump(2) + "\n";
   write_text(staging.path() / "summary.json", summary);
+  write_text(staging.path() / "summary.md", summary_markdown(summary_object));
+  write_text(staging.path() / "junit.xml", junit_xml(summary_object));
   write_text(staging.path() / "study.toml", study.text);
   const std::string html = render_report_html(page_context(study, results, comparison, figures, provenance, summary), templates);
   write_text(staging.path() / "index.html", html);
@@ -156,6 +161,9 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   outcome.seconds = since(started);
   outcome.threads = threads;
   outcome.cache_hits = results.cache_hits;
+  outcome.status = summary_object["status"]["overall"].get<std::string>();
+  for (const nlohmann::json& c : summary_object["status"]["checks"])
+    if (c["status"] == "fail") outcome.failed_checks.push_back(c["name"].get<std::string>() + ": " + c["detail"].get<std::string>());
   return outcome;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "report/study.hpp"
 
@@ -33,6 +34,8 @@ struct ReportOutcome {
   double seconds = 0.0;
   int threads = 1;
   int cache_hits = 0;
+  std::string status;                     // summary.json's overall status: "pass", "fail" or "not-compared"
+  std::vector<std::string> failed_checks;  // "name: detail" of each failed check, for `report --check`
 };
 
 ReportOutcome write_report(const Study& study, const ReportOptions& options);

@@ -625,7 +625,9 @@ bool parse_class(std::string_view text, PaperInterval& out) {
 
 void read_paper(const Section& top, Study& study) {
   const Section s = top.sub("paper");
-  s.allow({"onset", "delay", "intervals"});
+  s.allow({"onset", "delay", "intervals", "onset_tolerance", "delay_tolerance"});
+  study.paper.onset_tolerance = s.number("onset_tolerance", study.paper.onset_tolerance, above(0.0));
+  study.paper.delay_tolerance = s.number("delay_tolerance", 2.0 * study.paper.onset_tolerance, above(0.0));
   std::vector<std::string> names;
   for (const auto& c : study.controllers) names.push_back(c.name);
   const std::string known = "a controller of the study (" + join(names, ", ") + ")";

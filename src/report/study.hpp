@@ -97,6 +97,8 @@ struct PaperClaims {
   std::map<std::string, double> onset;   // controller name → claimed onset speed
   std::optional<double> delay;           // claimed onset delay (TVS − PD)
   std::vector<PaperInterval> intervals;  // file order
+  double onset_tolerance = 0.01;         // |ours − paper| an onset check passes within (report --check)
+  double delay_tolerance = 0.02;         // the same for the delay; default twice onset_tolerance
 };
 
 struct Study {

@@ -2,6 +2,7 @@
 
 #include "figure/naming.hpp"
 #include "report/results_json.hpp"
+#include "report/status.hpp"
 
 namespace whirl {
 
@@ -101,11 +102,16 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
     if (o.difference) onset_differences[o.controller] = *o.difference;
   differences["onset"] = onset_differences;
   differences["delay"] = comparison.delay_difference ? nlohmann::json(*comparison.delay_difference) : nlohmann::json();
+  const StatusReport status = assess_claims(study, comparison);
   nlohmann::json claims = nlohmann::json::array();
-  for (const ClaimVerdict& v : comparison.claims)
+  for (const ClaimVerdict& v : comparison.claims) {
+    std::string claim_status = to_string(CheckStatus::not_compared);
+    for (const Check& c : status.checks)
+      if (c.id == regime_check_id(v.claim)) claim_status = to_string(c.status);
     claims.push_back({{"controller", v.claim.controller}, {"from", v.claim.from}, {"to", v.claim.to},
                       {"class", v.claim.cls}, {"source", v.claim.source}, {"verdict", v.verdict},
-                      {"fraction", v.fraction}, {"speeds", v.speeds}, {"found", v.found}});
+                      {"fraction", v.fraction}, {"speeds", v.speeds}, {"found", v.found}, {"status", claim_status}});
+  }
   nlohmann::json split = nullptr;
   if (comparison.split)
     split = {{"controller", comparison.split->mean_gain_controller}, {"onset", comparison.split->mean_gain_onset},
@@ -120,7 +126,9 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
   for (const MissingFigure& m : figures.missing) missing.push_back({{"file", m.file}, {"reason", m.reason}});
   nlohmann::json seconds = nlohmann::json::object();
   for (const auto& [stage, s] : provenance.seconds) seconds[stage] = s;
-  return {{"study", {{"name", study.name}, {"title", study.title}, {"file", study.path.filename().string()},
+  return {{"schema_version", summary_schema_version},
+          {"status", status_json(status)},
+          {"study", {{"name", study.name}, {"title", study.title}, {"file", study.path.filename().string()},
                      {"overrides", study.overrides}}},
           {"controllers", controllers},
           {"comparison", {{"baseline", comparison.baseline}, {"modulated", comparison.modulated},

@@ -9,3 +9,7 @@ whirl_test(html_tests
 whirl_test(report_run_tests
   SOURCES report_test.cpp cache_test.cpp
   LIBS whirl_report)
+
+whirl_test(report_ci_tests
+  SOURCES status_test.cpp summary_markdown_test.cpp junit_test.cpp report_diff_test.cpp
+  LIBS whirl_report)

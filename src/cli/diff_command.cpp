@@ -1,0 +1,85 @@
+// whirl diff OLD NEW [--format md|json] [--tolerance T] [--out DIR]
+#include <cmath>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "figure/diff_figure.hpp"
+#include "render/cairo_renderer.hpp"
+#include "report/report_diff.hpp"
+
+namespace whirl::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const SweepTable* overlay_sweep(const ReportSide& side, const std::string& controller) {
+  const SweepTable* found = nullptr;
+  for (const SweepTable& t : side.sweeps)
+    if (t.controller == controller && (!found || t.direction == "up")) found = &t;
+  return found;
+}
+
+OverlayLayer layer_of(const ReportSide& side, const SweepTable& table) {
+  OverlayLayer layer;
+  for (const SweepSpeed& s : table.speeds)
+    for (const auto& p : s.points) {
+      layer.omega.push_back(s.omega);
+      layer.value.push_back(p[0]);
+      layer.response_class.push_back(s.response_class);
+    }
+  const nlohmann::json& onset = side.summary["controllers"][table.controller]["onset"];
+  if (onset.contains(table.direction) && onset[table.direction].is_number()) layer.onset = onset[table.direction].get<double>();
+  return layer;
+}
+
+// DIR/diff.md, DIR/diff.json and one overlay per controller that both sides have sweep tables for.
+void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide& old_side, const ReportSide& new_side) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw std::runtime_error("--out " + dir.string() + ": cannot create (" + error.message() + ")");
+  write_file(dir / "diff.md", diff_markdown(diff));
+  write_file(dir / "diff.json", diff_json(diff).dump(2) + "\n");
+  for (const SweepTable& t : new_side.sweeps) {
+    if (t.direction != overlay_sweep(new_side, t.controller)->direction) continue;
+    const SweepTable* old_table = overlay_sweep(old_side, t.controller);
+    if (!old_table) continue;
+    BifurcationOverlayInput in;
+    in.controller = t.controller;
+    in.old_name = "old";
+    in.new_name = "new";
+    in.old_layer = layer_of(old_side, *old_table);
+    in.new_layer = layer_of(new_side, t);
+    const Figure fig = bifurcation_overlay_figure(in);
+    const std::string stem = t.controller + "-diff-bifurcation-x";
+    write_file(dir / (stem + ".svg"), render_svg(fig));
+    write_file(dir / (stem + ".png"), render_png(fig, 150));
+  }
+}
+
+}  // namespace
+
+int run_diff_command(const DiffOptions& options) {
+  if (options.tolerance && !(std::isfinite(*options.tolerance) && *options.tolerance > 0.0)) {
+    std::cerr << "--tolerance must be a finite number > 0 (got " << *options.tolerance << ")\n";
+    return 2;
+  }
+  ReportSide old_side, new_side;
+  try {
+    old_side = load_report_side(options.old_report);
+    new_side = load_report_side(options.new_report);
+  } catch (const DiffInputError& e) {
+    std::cerr << "whirl diff: " << e.what() << '\n';
+    return 2;
+  }
+  const double tolerance = options.tolerance ? *options.tolerance : default_tolerance(old_side, new_side);
+  const ReportDiff diff = diff_reports(old_side, new_side, tolerance);
+  if (!options.out.empty()) write_outputs(options.out, diff, old_side, new_side);
+  if (options.format == "json")
+    std::cout << diff_json(diff).dump(2) << '\n';
+  else
+    std::cout << diff_markdown(diff);
+  return diff.beyond_tolerance() ? 4 : 0;
+}
+
+}  // namespace whirl::cli

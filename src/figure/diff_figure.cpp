@@ -1,0 +1,65 @@
+#include "figure/diff_figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "figure/builders.hpp"
+#include "figure/naming.hpp"
+
+namespace whirl {
+
+Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": bifurcation diagram, old (grey) and new");
+  Axes ax;
+  ax.x = make_axis("Ω", "omega");
+  ax.y = make_axis("x", "x");
+  ax.legend.position = LegendPosition::above;
+  double lo = INFINITY, hi = -INFINITY;
+
+  ScatterSeries old_points{.label = in.old_name, .x = {}, .y = {}, .colour = palette::grey.with_alpha(0.8),
+                           .size_scale = 2.8, .shape = MarkerShape::disc};
+  const OverlayLayer& o = in.old_layer;
+  for (std::size_t i = 0; i < std::min(o.omega.size(), o.value.size()); ++i) {
+    if (!std::isfinite(o.value[i])) continue;
+    old_points.x.push_back(o.omega[i]);
+    old_points.y.push_back(o.value[i]);
+    lo = std::min(lo, o.value[i]), hi = std::max(hi, o.value[i]);
+  }
+  ax.series.push_back(std::move(old_points));
+
+  // The new side is drawn smaller on top: an unchanged point is a coloured dot in a grey ring, a moved one
+  // leaves its grey disc bare.
+  std::map<std::pair<int, std::string>, ScatterSeries> layers;
+  const OverlayLayer& n = in.new_layer;
+  const std::size_t count = std::min({n.omega.size(), n.value.size(), n.response_class.size()});
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!std::isfinite(n.value[i])) continue;
+    ScatterSeries& layer = layers[{class_rank(n.response_class[i]), n.response_class[i]}];
+    layer.x.push_back(n.omega[i]);
+    layer.y.push_back(n.value[i]);
+    lo = std::min(lo, n.value[i]), hi = std::max(hi, n.value[i]);
+  }
+  for (auto& [key, layer] : layers) {
+    layer.label = in.new_name + ": " + key.second;
+    layer.colour = class_colour(key.second);
+    layer.size_scale = 1.5;
+    ax.series.push_back(std::move(layer));
+  }
+  if (!(hi >= lo)) lo = -0.5, hi = 0.5;
+  const double pad = 0.06 * std::max(hi - lo, 1e-3);
+  ax.y.min = lo - pad, ax.y.max = hi + pad;
+  if (o.onset)
+    ax.series.push_back(MarkerLine{.label = "old onset " + format_omega(std::round(*o.onset * 1000) / 1000),
+                                   .vertical = true, .value = *o.onset, .colour = palette::grey,
+                                   .width_scale = 1.2, .style = LineStyle::dotted, .tag = ""});
+  if (n.onset)
+    ax.series.push_back(MarkerLine{.label = "new onset " + format_omega(std::round(*n.onset * 1000) / 1000),
+                                   .vertical = true, .value = *n.onset, .colour = palette::black,
+                                   .width_scale = 0.8, .style = LineStyle::dashed, .tag = ""});
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+}  // namespace whirl

@@ -1,0 +1,109 @@
+#include "report/status.hpp"
+
+#include <cmath>
+
+namespace whirl {
+
+const char* to_string(CheckStatus status) {
+  switch (status) {
+    case CheckStatus::pass: return "pass";
+    case CheckStatus::fail: return "fail";
+    case CheckStatus::not_compared: return "not-compared";
+  }
+  return "not-compared";
+}
+
+int StatusReport::count(CheckStatus status) const {
+  int n = 0;
+  for (const Check& c : checks) n += c.status == status;
+  return n;
+}
+
+std::string regime_check_id(const PaperInterval& claim) {
+  return "regime." + claim.controller + "." + claim.cls + "." + fixed(claim.from, 3) + "-" + fixed(claim.to, 3);
+}
+
+namespace {
+
+// Ours against the paper's within a tolerance; no value of ours (nothing happened in the sweep) fails.
+Check within_tolerance(std::string id, std::string kind, std::string name, std::optional<double> ours, double paper,
+                       double tolerance, const std::string& missing) {
+  Check c;
+  c.id = std::move(id);
+  c.kind = std::move(kind);
+  c.name = std::move(name);
+  c.ours = ours;
+  c.paper = paper;
+  c.tolerance = tolerance;
+  if (!ours) {
+    c.status = CheckStatus::fail;
+    c.detail = missing + "; the paper states " + fixed(paper, 4) + ", tolerance " + fixed(tolerance, 4);
+    return c;
+  }
+  c.difference = *ours - paper;
+  // A hair of slack: a difference printed as the tolerance must not fail on its last binary digit.
+  c.status = std::abs(*c.difference) <= tolerance * (1.0 + 1e-9) ? CheckStatus::pass : CheckStatus::fail;
+  c.detail = "ours " + fixed(*ours, 4) + ", paper " + fixed(paper, 4) + ", difference " + signed_fixed(*c.difference, 4) +
+             (c.status == CheckStatus::pass ? " within" : " beyond") + " the tolerance " + fixed(tolerance, 4);
+  return c;
+}
+
+}  // namespace
+
+StatusReport assess_claims(const Study& study, const Comparison& comparison) {
+  StatusReport report;
+  report.onset_tolerance = study.paper.onset_tolerance;
+  report.delay_tolerance = study.paper.delay_tolerance;
+  for (const OnsetComparison& o : comparison.onsets) {
+    if (!o.paper) continue;
+    const std::optional<double> ours = o.up ? o.up : o.down;
+    report.checks.push_back(within_tolerance(
+        "onset." + o.controller, "onset",
+        o.label + " onset within " + fixed(report.onset_tolerance, 4) + " of the paper's " + fixed(*o.paper, 2), ours,
+        *o.paper, report.onset_tolerance, "ours: synchronous over the whole sweep"));
+  }
+  if (comparison.paper_delay) {
+    report.checks.push_back(within_tolerance(
+        "delay", "delay",
+        "onset delay within " + fixed(report.delay_tolerance, 4) + " of the paper's " + fixed(*comparison.paper_delay, 2),
+        comparison.delay, *comparison.paper_delay, report.delay_tolerance,
+        comparison.baseline.empty() ? "ours: no PD and TVS controller with paper onsets to measure it between"
+                                    : "ours: not measurable (" + comparison.baseline + " or " + comparison.modulated +
+                                          " has no onset)"));
+  }
+  for (const ClaimVerdict& v : comparison.claims) {
+    Check c;
+    c.id = regime_check_id(v.claim);
+    c.kind = "regime";
+    c.name = v.label + " " + v.claim.cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2) +
+             (v.claim.source.empty() ? "" : " (" + v.claim.source + ")");
+    c.status = v.speeds == 0 ? CheckStatus::not_compared
+               : v.verdict == "reproduced" ? CheckStatus::pass
+                                           : CheckStatus::fail;
+    c.detail = v.verdict + ": " + fixed(100.0 * v.fraction, 0) + "% of " + std::to_string(v.speeds) +
+               " sweep speeds in the range are " + v.claim.cls + " (found: " + v.found + ")";
+    if (v.speeds == 0) c.detail = "not compared: " + v.found;
+    report.checks.push_back(std::move(c));
+  }
+  report.overall = report.count(CheckStatus::fail) > 0   ? CheckStatus::fail
+                   : report.count(CheckStatus::pass) > 0 ? CheckStatus::pass
+                                                         : CheckStatus::not_compared;
+  return report;
+}
+
+nlohmann::json status_json(const StatusReport& report) {
+  const auto number = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  nlohmann::json checks = nlohmann::json::array();
+  for (const Check& c : report.checks)
+    checks.push_back({{"id", c.id}, {"kind", c.kind}, {"name", c.name}, {"status", to_string(c.status)},
+                      {"ours", number(c.ours)}, {"paper", number(c.paper)}, {"difference", number(c.difference)},
+                      {"tolerance", number(c.tolerance)}, {"detail", c.detail}});
+  return {{"overall", to_string(report.overall)},
+          {"onset_tolerance", report.onset_tolerance},
+          {"delay_tolerance", report.delay_tolerance},
+          {"counts", {{"pass", report.count(CheckStatus::pass)}, {"fail", report.count(CheckStatus::fail)},
+                      {"not-compared", report.count(CheckStatus::not_compared)}}},
+          {"checks", checks}};
+}
+
+}  // namespace whirl

@@ -1,0 +1,48 @@
+// Whether a report holds up against the claims its study states: one check per paper onset (against
+// paper.onset_tolerance), one for the onset delay (paper.delay_tolerance) and one per stated regime
+// (reproduced or not). `whirl report --check` exits 3 when the overall status is fail; summary.json,
+// summary.md and junit.xml carry every check with its numbers.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report/comparison.hpp"
+#include "report/study.hpp"
+
+namespace whirl {
+
+// The version of summary.json's layout; raised when a key changes meaning or moves (not when one is added).
+inline constexpr int summary_schema_version = 1;
+
+enum class CheckStatus { pass, fail, not_compared };
+const char* to_string(CheckStatus status);  // "pass", "fail", "not-compared"
+
+struct Check {                    // filled by assess_claims(), one per claim the study states
+  std::string id;                 // stable across runs: "onset.pd", "delay", "regime.pd.period-2.0.42-0.46"
+  std::string kind;               // "onset" | "delay" | "regime"
+  std::string name;               // for people: "PD onset within 0.01 of the paper's 0.42"
+  CheckStatus status = CheckStatus::not_compared;
+  std::optional<double> ours, paper, difference, tolerance;  // onset and delay checks
+  std::string detail;             // the numbers in words, e.g. "ours 0.4410, paper 0.42, difference +0.0210"
+};
+
+struct StatusReport {             // filled by assess_claims()
+  CheckStatus overall = CheckStatus::not_compared;  // fail if any check fails, else pass if any passes
+  double onset_tolerance = 0.0, delay_tolerance = 0.0;
+  std::vector<Check> checks;      // onsets (study order), delay, regimes (file order)
+  int count(CheckStatus status) const;
+};
+
+StatusReport assess_claims(const Study& study, const Comparison& comparison);
+
+// summary.json's "status": {"overall", "onset_tolerance", "delay_tolerance", "counts", "checks": [...]}.
+nlohmann::json status_json(const StatusReport& report);
+
+// The id a regime claim's check carries (also used by `whirl diff` to pair claims of two reports).
+std::string regime_check_id(const PaperInterval& claim);
+
+}  // namespace whirl

@@ -1,0 +1,127 @@
+#include "report/status.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace whirl {
+namespace {
+
+Study study_with_tolerances(double onset, double delay) {
+  Study s;
+  s.paper.onset_tolerance = onset;
+  s.paper.delay_tolerance = delay;
+  return s;
+}
+
+OnsetComparison onset(const std::string& name, std::optional<double> ours, std::optional<double> paper) {
+  OnsetComparison o;
+  o.controller = name;
+  o.label = name;
+  o.up = ours;
+  o.paper = paper;
+  return o;
+}
+
+ClaimVerdict verdict(const std::string& verdict, double fraction, int speeds) {
+  ClaimVerdict v;
+  v.claim.controller = "pd";
+  v.claim.from = 0.42;
+  v.claim.to = 0.46;
+  v.claim.cls = "period-2";
+  v.label = "PD";
+  v.verdict = verdict;
+  v.fraction = fraction;
+  v.speeds = speeds;
+  v.found = "quasi-periodic 100%";
+  return v;
+}
+
+const Check* find(const StatusReport& r, const std::string& id) {
+  for (const Check& c : r.checks)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+TEST(Status, OnsetPassesWithinTheToleranceAndFailsBeyondIt) {
+  Comparison cmp;
+  cmp.onsets = {onset("pd", 0.4290, 0.42), onset("tvs", 0.7110, 0.70), onset("pd-mean", 0.69, std::nullopt)};
+  const StatusReport r = assess_claims(study_with_tolerances(0.01, 0.02), cmp);
+  ASSERT_EQ(r.checks.size(), 2u);  // pd-mean has no paper onset: nothing to hold it to
+  EXPECT_EQ(find(r, "onset.pd")->status, CheckStatus::pass);
+  EXPECT_NEAR(*find(r, "onset.pd")->difference, 0.009, 1e-12);
+  EXPECT_EQ(find(r, "onset.tvs")->status, CheckStatus::fail);
+  EXPECT_NE(find(r, "onset.tvs")->detail.find("+0.0110"), std::string::npos) << find(r, "onset.tvs")->detail;
+  EXPECT_EQ(r.overall, CheckStatus::fail);
+}
+
+TEST(Status, DifferenceEqualToTheToleranceStillPasses) {
+  Comparison cmp;
+  cmp.onsets = {onset("pd", 0.43, 0.42)};  // 0.43 − 0.42 is 0.01000000000000001 in binary
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::pass);
+}
+
+TEST(Status, MissingOnsetOrDelayFailsAgainstAClaimedOne) {
+  Comparison cmp;
+  cmp.onsets = {onset("pd", std::nullopt, 0.42)};
+  cmp.paper_delay = 0.28;
+  cmp.baseline = "pd";
+  cmp.modulated = "tvs";
+  const StatusReport r = assess_claims(study_with_tolerances(0.01, 0.02), cmp);
+  EXPECT_EQ(find(r, "onset.pd")->status, CheckStatus::fail);
+  EXPECT_NE(find(r, "onset.pd")->detail.find("synchronous over the whole sweep"), std::string::npos);
+  EXPECT_EQ(find(r, "delay")->status, CheckStatus::fail);
+  EXPECT_FALSE(find(r, "delay")->ours.has_value());
+}
+
+TEST(Status, DelayUsesItsOwnTolerance) {
+  Comparison cmp;
+  cmp.delay = 0.295;
+  cmp.paper_delay = 0.28;
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::pass);
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.01), cmp).overall, CheckStatus::fail);
+}
+
+TEST(Status, RegimeClaimPassesOnlyWhenReproducedAndIsNotComparedWithoutSpeeds) {
+  Comparison cmp;
+  cmp.claims = {verdict("reproduced", 0.9, 10)};
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::pass);
+  cmp.claims = {verdict("partly reproduced", 0.5, 10)};
+  const StatusReport partly = assess_claims(study_with_tolerances(0.01, 0.02), cmp);
+  EXPECT_EQ(partly.overall, CheckStatus::fail);
+  EXPECT_EQ(partly.checks[0].id, "regime.pd.period-2.0.420-0.460");
+  EXPECT_NE(partly.checks[0].detail.find("50% of 10"), std::string::npos) << partly.checks[0].detail;
+  cmp.claims = {verdict("not found", 0.0, 0)};
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::not_compared);
+}
+
+TEST(Status, NothingToCompareIsNotCompared) {
+  const StatusReport r = assess_claims(study_with_tolerances(0.01, 0.02), Comparison{});
+  EXPECT_TRUE(r.checks.empty());
+  EXPECT_EQ(r.overall, CheckStatus::not_compared);
+  const nlohmann::json j = status_json(r);
+  EXPECT_EQ(j["overall"], "not-compared");
+  EXPECT_EQ(j["counts"]["fail"], 0);
+}
+
+TEST(Status, StudyStatesTheTolerancesAndDelayDefaultsToTwiceTheOnsetOne) {
+  const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
+  const Study defaults = load_study(quick);
+  EXPECT_DOUBLE_EQ(defaults.paper.onset_tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(defaults.paper.delay_tolerance, 0.02);
+  const Study set = load_study(quick, {"paper.onset_tolerance=0.005"});
+  EXPECT_DOUBLE_EQ(set.paper.delay_tolerance, 0.01);
+  EXPECT_DOUBLE_EQ(load_study(quick, {"paper.delay_tolerance=0.05"}).paper.delay_tolerance, 0.05);
+  try {
+    load_study(quick, {"paper.onset_tolerance=0"});
+    FAIL() << "a zero tolerance must be rejected";
+  } catch (const StudyError& e) {
+    EXPECT_NE(std::string(e.what()).find("paper.onset_tolerance must be > 0 (got 0)"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace whirl
