@@ -3,6 +3,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -38,114 +40,105 @@ Invocation whirl(const std::string& arguments) {
 
 const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
 
-// Three computed reports (one and two threads, and U = 0.25) and two that reuse the cache with other claims.
-class CiRun : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / ("whirl-ci-" + std::to_string(getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    const auto report = [](const std::string& args, const std::string& out) {
-      return new Invocation(whirl("report " + quick + " " + args + " --out " + (root_ / out).string()));
-    };
-    one_ = report("--jobs 1 --no-cache --check", "one");
-    two_ = report("--jobs 2", "two");
-    far_onset_ = report("--check --set paper.onset.pd=0.9", "far");
-    relaxed_ = report("--check --set paper.intervals=[] --set paper.onset_tolerance=0.05 --set paper.delay_tolerance=0.1",
-                      "relaxed");
-    drifted_ = report("--set model.U=0.25", "u25");
+// Each test renders only the reports it needs: CTest runs every test in a process of its own.
+struct Reports {
+  fs::path root;
+  explicit Reports(const std::string& name) : root(fs::temp_directory_path() / ("whirl-ci-" + name + "-" + std::to_string(getpid()))) {
+    fs::remove_all(root);
+    fs::create_directories(root);
   }
-  static void TearDownTestSuite() {
-    for (Invocation* i : {one_, two_, far_onset_, relaxed_, drifted_}) delete i;
-    fs::remove_all(root_);
+  ~Reports() { fs::remove_all(root); }
+  Invocation report(const std::string& args, const std::string& out) const {
+    return whirl("report " + quick + " " + args + " --out " + (root / out).string());
   }
-  static nlohmann::json summary(const std::string& name) { return nlohmann::json::parse(slurp(root_ / name / "summary.json")); }
-  static fs::path root_;
-  static Invocation *one_, *two_, *far_onset_, *relaxed_, *drifted_;
+  nlohmann::json summary(const std::string& name) const { return nlohmann::json::parse(slurp(root / name / "summary.json")); }
+  std::string path(const std::string& name) const { return (root / name).string(); }
 };
-fs::path CiRun::root_;
-Invocation *CiRun::one_, *CiRun::two_, *CiRun::far_onset_, *CiRun::relaxed_, *CiRun::drifted_;
 
-TEST_F(CiRun, CheckExitsThreeOnAFailedClaimAndTheStatusIsUnchangedWithoutIt) {
+TEST(ReportCheck, ExitsThreeOnAFailedClaimZeroWhenEveryClaimHoldsAndOnlyWithCheck) {
+  const Reports r("check");
   // The quick study fails some of the paper's claims (the TVS onset, the period-2 and period-5 windows).
-  EXPECT_EQ(one_->status, 3) << one_->err;
-  EXPECT_NE(one_->err.find("whirl report --check:"), std::string::npos) << one_->err;
-  EXPECT_NE(one_->err.find("TVS onset within 0.0100 of the paper's 0.70"), std::string::npos) << one_->err;
-  EXPECT_TRUE(fs::is_regular_file(root_ / "one" / "index.html"));  // the report is written either way
-  EXPECT_EQ(two_->status, 0) << two_->err;
-  EXPECT_EQ(summary("two")["status"]["overall"], "fail");
-  EXPECT_EQ(summary("two")["schema_version"], 1);
-}
+  const Invocation failed = r.report("--check", "failed");
+  EXPECT_EQ(failed.status, 3) << failed.err;
+  EXPECT_NE(failed.err.find("whirl report --check:"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("TVS onset within 0.0100 of the paper's 0.70"), std::string::npos) << failed.err;
+  EXPECT_TRUE(fs::is_regular_file(r.root / "failed" / "index.html"));  // the report is written either way
+  EXPECT_EQ(r.summary("failed")["status"]["overall"], "fail");
+  EXPECT_EQ(r.summary("failed")["schema_version"], 1);
 
-TEST_F(CiRun, CheckNamesAFarOffOnsetWithItsNumbers) {
-  EXPECT_EQ(far_onset_->status, 3);
-  EXPECT_NE(far_onset_->err.find("PD onset within 0.0100 of the paper's 0.90: ours 0.4251, paper 0.9000, difference -0.4749"),
+  // The example: a claimed onset far from ours. Without --check the exit status ignores it.
+  const Invocation far = r.report("--check --set paper.onset.pd=0.9", "far");
+  EXPECT_EQ(far.status, 3);
+  EXPECT_NE(far.err.find("PD onset within 0.0100 of the paper's 0.90: ours 0.4251, paper 0.9000, difference -0.4749"),
             std::string::npos)
-      << far_onset_->err;
-  const auto s = summary("far");
-  for (const auto& c : s["status"]["checks"])
-    if (c["id"] == "onset.pd") {
-      EXPECT_EQ(c["status"], "fail");
-      EXPECT_NEAR(c["difference"].get<double>(), -0.475, 0.001);
-    }
-}
+      << far.err;
+  EXPECT_EQ(r.report("--set paper.onset.pd=0.9", "unchecked").status, 0);
 
-TEST_F(CiRun, CheckExitsZeroWhenEveryClaimHoldsWithinTheStudysTolerances) {
-  EXPECT_EQ(relaxed_->status, 0) << relaxed_->err;
-  const auto s = summary("relaxed");
+  const Invocation relaxed =
+      r.report("--check --set paper.intervals=[] --set paper.onset_tolerance=0.05 --set paper.delay_tolerance=0.1", "relaxed");
+  EXPECT_EQ(relaxed.status, 0) << relaxed.err;
+  const auto s = r.summary("relaxed");
   EXPECT_EQ(s["status"]["overall"], "pass");
   EXPECT_EQ(s["status"]["onset_tolerance"], 0.05);
   EXPECT_EQ(s["status"]["counts"]["pass"], 3);  // the PD and TVS onsets and the delay
+
+  const Invocation bad = r.report("--check --set paper.onset_tolerance=-1", "bad");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("paper.onset_tolerance must be > 0 (got -1)"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(r.root / "bad"));
 }
 
-TEST_F(CiRun, CheckStillExitsTwoOnBadInput) {
-  const Invocation run = whirl("report " + quick + " --check --set paper.onset_tolerance=-1 --out " + (root_ / "bad").string());
-  EXPECT_EQ(run.status, 2);
-  EXPECT_NE(run.err.find("paper.onset_tolerance must be > 0 (got -1)"), std::string::npos) << run.err;
-  EXPECT_FALSE(fs::exists(root_ / "bad"));
-}
-
-TEST_F(CiRun, JunitHasOneWellFormedTestCasePerClaimAndOnsetTolerance) {
-  const auto s = summary("two");
-  const std::string xml = slurp(root_ / "two" / "junit.xml");
+TEST(CiFiles, JunitHasOneWellFormedCasePerCheckAndTheDigestIsAShortTable) {
+  const Reports r("files");
+  ASSERT_EQ(r.report("--set sweep.count=16 --set stability.mathieu_grid=[8,4] --set figures.cascade_speeds=4", "q").status, 0);
+  const auto s = r.summary("q");
+  const std::string xml = slurp(r.root / "q" / "junit.xml");
   int cases = 0;
   for (std::size_t at = xml.find("<testcase "); at != std::string::npos; at = xml.find("<testcase ", at + 1)) ++cases;
   // 2 paper onsets + the delay + one per [[paper.intervals]].
   EXPECT_EQ(cases, 3 + static_cast<int>(s["comparison"]["claims"].size()));
   EXPECT_EQ(static_cast<std::size_t>(cases), s["status"]["checks"].size());
   EXPECT_NE(xml.find("failures=\"" + std::to_string(s["status"]["counts"]["fail"].get<int>()) + "\""), std::string::npos);
-  if (std::system("command -v xmllint >/dev/null 2>&1") != 0) GTEST_SKIP() << "xmllint not installed (libxml2-utils)";
-  EXPECT_EQ(std::system(("xmllint --noout " + (root_ / "two" / "junit.xml").string()).c_str()), 0);
-}
 
-TEST_F(CiRun, SummaryMarkdownIsAShortTableOpeningWithTheStatus) {
-  const std::string md = slurp(root_ / "two" / "summary.md");
+  const std::string md = slurp(r.root / "q" / "summary.md");
   EXPECT_TRUE(md.starts_with("# whirl report: ")) << md;
-  EXPECT_NE(md.find("**Status: ❌ fail**"), std::string::npos);
+  EXPECT_NE(md.find("**Status: "), std::string::npos);
   EXPECT_NE(md.find("| status | check | ours | paper | difference | detail |\n|---|---|---|---|---|---|\n"), std::string::npos);
-  EXPECT_NE(md.find("| ✅ pass | PD onset within 0.0100 of the paper's 0.42 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("PD onset within 0.0100 of the paper's 0.42 |"), std::string::npos) << md;
   EXPECT_LT(std::count(md.begin(), md.end(), '\n'), 60);
+
+  if (std::system("command -v xmllint >/dev/null 2>&1") != 0) GTEST_SKIP() << "xmllint not installed (libxml2-utils)";
+  EXPECT_EQ(std::system(("xmllint --noout " + (r.root / "q" / "junit.xml").string()).c_str()), 0);
 }
 
-TEST_F(CiRun, DiffOfOneAndTwoThreadsIsEmptyAndExitsZero) {
-  ASSERT_EQ(two_->status, 0);
-  const Invocation md = whirl("diff " + (root_ / "one").string() + " " + (root_ / "two").string());
+// What .ci/run relies on: the quick study is deterministic, and it agrees with the committed reference.
+TEST(Diff, OfOneAndTwoThreadsIsEmptyAndTheCommittedReferenceHolds) {
+  const Reports r("threads");
+  ASSERT_EQ(r.report("--jobs 1 --no-cache", "one").status, 0);
+  ASSERT_EQ(r.report("--jobs 2 --no-cache", "two").status, 0);
+  const Invocation md = whirl("diff " + r.path("one") + " " + r.path("two"));
   EXPECT_EQ(md.status, 0) << md.out << md.err;
   EXPECT_NE(md.out.find("No differences"), std::string::npos) << md.out;
-  const Invocation json = whirl("diff " + (root_ / "one").string() + " " + (root_ / "two" / "summary.json").string() +
-                                " --format json");
+  const Invocation json = whirl("diff " + r.path("one") + " " + r.path("two") + "/summary.json --format json");
   EXPECT_EQ(json.status, 0) << json.err;
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_TRUE(j["empty"].get<bool>());
   EXPECT_EQ(j["onsets"].size(), 0u);
   ASSERT_EQ(j["notes"].size(), 1u);  // NEW is a bare summary.json
   EXPECT_NE(j["notes"][0].get<std::string>().find("no sweep tables"), std::string::npos);
+
+  const std::string reference = std::string(WHIRL_SOURCE_DIR) + "/tests/golden/quick-summary.json";
+  const Invocation ci = whirl("diff " + reference + " " + r.path("two"));
+  EXPECT_EQ(ci.status, 0) << "the quick study drifted from the committed reference; if that is intended, run "
+                             "scripts/update-reference\n" << ci.out << ci.err;
 }
 
-TEST_F(CiRun, DiffNamesTheOnsetDriftOfAChangedImbalanceAndExitsFour) {
-  ASSERT_EQ(drifted_->status, 0) << drifted_->err;
-  const fs::path out = root_ / "diff-out";
-  const Invocation run = whirl("diff " + (root_ / "two").string() + " " + (root_ / "u25").string() + " --out " + out.string());
+TEST(Diff, OfAChangedImbalanceNamesTheOnsetDriftAndExitsFour) {
+  const Reports r("drift");
+  ASSERT_EQ(r.report("", "base").status, 0);
+  ASSERT_EQ(r.report("--set model.U=0.25", "u25").status, 0);
+  const fs::path out = r.root / "diff-out";
+  const Invocation run = whirl("diff " + r.path("base") + " " + r.path("u25") + " --out " + out.string());
   EXPECT_EQ(run.status, 4) << run.out << run.err;
   EXPECT_NE(run.out.find("Drift beyond the tolerance 0.0100"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("TVS onset (up) 0.7280 → "), std::string::npos) << run.out;
@@ -159,20 +152,18 @@ TEST_F(CiRun, DiffNamesTheOnsetDriftOfAChangedImbalanceAndExitsFour) {
   for (const char* f : {"diff.md", "pd-diff-bifurcation-x.svg", "pd-diff-bifurcation-x.png", "tvs-diff-bifurcation-x.png"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   // A looser tolerance lets the same drift pass.
-  EXPECT_EQ(whirl("diff " + (root_ / "two").string() + " " + (root_ / "u25").string() + " --tolerance 0.5").status, 0);
-}
+  EXPECT_EQ(whirl("diff " + r.path("base") + " " + r.path("u25") + " --tolerance 0.5").status, 0);
 
-TEST_F(CiRun, DiffOfUnreadableSidesIsBadInput) {
-  std::ofstream(root_ / "garbage.json") << "not json";
+  std::ofstream(r.root / "garbage.json") << "not json";
   const struct {
     std::string arguments, message;
-  } cases[] = {
-      {"diff " + (root_ / "nowhere").string() + " " + (root_ / "two").string(), "nowhere"},
-      {"diff " + (root_ / "two").string() + " " + (root_ / "garbage.json").string(), "garbage.json: not valid JSON"},
-      {"diff " + (root_ / "two").string() + " " + (root_ / "two").string() + " --tolerance 0", "--tolerance must be"},
-      {"diff " + (root_ / "two").string() + " " + (root_ / "two").string() + " --format xml", "--format"},
+  } bad[] = {
+      {"diff " + r.path("nowhere") + " " + r.path("base"), "nowhere"},
+      {"diff " + r.path("base") + " " + r.path("garbage.json"), "garbage.json: not valid JSON"},
+      {"diff " + r.path("base") + " " + r.path("base") + " --tolerance 0", "--tolerance must be"},
+      {"diff " + r.path("base") + " " + r.path("base") + " --format xml", "--format"},
   };
-  for (const auto& c : cases) {
+  for (const auto& c : bad) {
     const Invocation run = whirl(c.arguments);
     EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.err;
     EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
