@@ -45,7 +45,8 @@ void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide
     const SweepTable* old_table = overlay_sweep(old_side, t.controller);
     if (!old_table) continue;
     BifurcationOverlayInput in;
-    in.controller = t.controller;
+    const nlohmann::json& c = new_side.summary["controllers"][t.controller];
+    in.label = c.contains("label") && c["label"].is_string() ? c["label"].get<std::string>() : t.controller;
     in.old_name = "old";
     in.new_name = "new";
     in.old_layer = layer_of(old_side, *old_table);

@@ -11,7 +11,7 @@ namespace whirl {
 
 Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, controller_display_name(in.controller) + ": bifurcation diagram, old (grey) and new");
+  fig.title = resolve_title(in.title, in.label + ": bifurcation diagram, old (grey) and new", preset);
   Axes ax;
   ax.x = make_axis("Ω", "omega");
   ax.y = make_axis("x", "x");

@@ -18,10 +18,10 @@ struct OverlayLayer {                         // one side's section points, as a
 };
 
 struct BifurcationOverlayInput {
-  std::string controller;
+  std::string label;                          // the controller as the study labels it ("PD")
   std::string old_name = "old", new_name = "new";  // legend texts
   OverlayLayer old_layer, new_layer;
-  std::string title;                          // empty: the default title; "-": none
+  std::string title;                          // empty: the default title (none for journal presets); "-": none
 };
 
 Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset preset = Preset::screen);
