@@ -56,6 +56,8 @@ def main():
             lambda s: s["controllers"][first]["intervals"][0].__setitem__("class", "period-two")),
         "unknown claim verdict": broken(lambda s: s["comparison"]["claims"][0].__setitem__("verdict", "maybe")),
         "provenance.threads zero": broken(lambda s: s["provenance"].__setitem__("threads", 0)),
+        "an unknown overall status": broken(lambda s: s["status"].__setitem__("overall", "ok")),
+        "schema_version missing": broken(lambda s: s.pop("schema_version")),
     }
     for name, bad in mutations.items():
         if validator.is_valid(bad):
