@@ -134,8 +134,8 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
     d.paper_baseline = pd->paper;
     d.paper_modulated = tvs->paper;
     d.paper_delay = c.paper_delay;
-    // The paper quotes two decimals; our onsets carry the bisection tolerance on each end.
-    d.tolerance = 0.01 + 2.0 * study.sweep.onset_tol;
+    // The study's tolerance for the delay check (paper.delay_tolerance), as report --check uses it.
+    d.tolerance = study.paper.delay_tolerance;
     facts.delay = d;
   }
   if (c.split && pd && tvs && ours(*tvs)) {
