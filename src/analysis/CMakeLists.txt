@@ -5,6 +5,7 @@ add_library(whirl_analysis STATIC
   sweep.cpp
   onset.cpp
   continuation.cpp
+  speed_continuation.cpp
   stability.cpp
   spectrum.cpp
   mathieu.cpp)

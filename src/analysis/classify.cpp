@@ -58,10 +58,20 @@ double distance_to(const std::vector<State>& orbit, const State& p) {
   return best;
 }
 
-// The recorded points converge on the stable orbit: they are already on it, or their deviations from it
-// obey the orbit's own linearised map (e_{k+n} ≈ M e_k, M the n-fold monodromy), so they lie in its basin
-// and decay at its multipliers. A shrink test alone is fragile when a complex pair sits near the unit
-// circle: the deviation then beats slowly and can grow for a while within the record.
+std::string describe_multiplier(const PeriodicOrbit& orbit) {
+  std::ostringstream out;
+  out.precision(6);
+  const auto& m = orbit.multipliers.front();
+  out << "|multiplier| " << orbit.max_multiplier << " (" << m.real() << (m.imag() < 0 ? " - " : " + ")
+      << std::abs(m.imag()) << "i)";
+  return out.str();
+}
+
+}  // namespace
+
+// Deviations obey e_{k+n} ≈ M e_k (M the n-fold monodromy), so they decay at the orbit's multipliers. A
+// shrink test alone is fragile when a complex pair sits near the unit circle: the deviation then beats
+// slowly and can grow for a while within the record.
 bool approaches(const std::vector<State>& points, const PeriodicOrbit& orbit) {
   const int count = static_cast<int>(points.size());
   const int n = orbit.period;
@@ -79,27 +89,24 @@ bool approaches(const std::vector<State>& points, const PeriodicOrbit& orbit) {
   return pairs > 0;
 }
 
-std::string describe_multiplier(const PeriodicOrbit& orbit) {
-  std::ostringstream out;
-  out.precision(6);
-  const auto& m = orbit.multipliers.front();
-  out << "|multiplier| " << orbit.max_multiplier << " (" << m.real() << (m.imag() < 0 ? " - " : " + ")
-      << std::abs(m.imag()) << "i)";
-  return out.str();
-}
-
-}  // namespace
-
 Classification classify(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
                         const ClassifySettings& settings) {
   Classification result;
+  if (!classify_periodic(system, run, solver, settings, result))
+    classify_by_lyapunov(system, run.section_tau.back(), run.section.back(), solver, settings, result);
+  return result;
+}
+
+bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
+                       const ClassifySettings& settings, Classification& result) {
+  result = Classification{};
   if (run.outcome == Outcome::struck_stator || run.outcome == Outcome::diverged) {
     result.response = {run.outcome == Outcome::struck_stator ? ResponseKind::struck_stator : ResponseKind::diverged, 0};
     std::ostringstream out;
     out << (run.outcome == Outcome::struck_stator ? "reached |x| or |y| = 0.98" : "state became non-finite")
         << " at τ = " << run.end_tau;
     result.evidence = out.str();
-    return result;
+    return true;
   }
   const std::vector<State>& points = run.section;
   if (points.empty()) throw std::invalid_argument("classify: a running orbit needs section points");
@@ -136,13 +143,18 @@ Classification classify(const RotorSystem& system, const OrbitRun& run, const So
                            (result.candidate_period ? "period-" + std::to_string(result.candidate_period)
                                                     : std::string("no period"));
       result.orbit = std::move(orbit);
-      return result;
+      return true;
     }
     if (n == trials.back()) result.orbit = std::move(orbit);  // kept for its multipliers if unstable
   }
+  return false;
+}
 
+IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, const State& start,
+                                      const SolverSettings& solver, const ClassifySettings& settings,
+                                      Classification& result) {
   // No attracting periodic orbit: the largest Lyapunov exponent decides.
-  const LyapunovEstimate lyapunov = largest_lyapunov(system, tau_last, points.back(), solver, settings.lyapunov);
+  const LyapunovEstimate lyapunov = largest_lyapunov(system, tau, start, solver, settings.lyapunov);
   result.stats += lyapunov.stats;
   result.lyapunov = lyapunov.per_tau;
   const bool chaotic = lyapunov.per_period > settings.chaos_threshold;
@@ -153,7 +165,7 @@ Classification classify(const RotorSystem& system, const OrbitRun& run, const So
       << "Lyapunov exponent " << lyapunov.per_period << " per period over " << lyapunov.periods << " periods"
       << (chaotic ? " > " : " ≤ ") << settings.chaos_threshold;
   result.evidence = out.str();
-  return result;
+  return lyapunov.stats;
 }
 
 }  // namespace whirl

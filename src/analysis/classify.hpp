@@ -50,4 +50,19 @@ int candidate_period(const std::vector<State>& points, double tol, int max_perio
 Classification classify(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
                         const ClassifySettings& settings = {});
 
+// classify() in its two parts, so that a sweep can hand the second to a worker while its chain goes on:
+// the Newton-confirmed periodic trials (and struck-stator / diverged), which return true when they decide
+// the class; and, when they do not, the Lyapunov exponent that tells quasi-periodic from chaotic, computed
+// from the run's last section point. classify() is classify_periodic() then classify_by_lyapunov().
+bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
+                       const ClassifySettings& settings, Classification& result);
+// Returns the integration it cost (also added to result.stats).
+IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, const State& start,
+                                      const SolverSettings& solver, const ClassifySettings& settings,
+                                      Classification& result);
+
+// The recorded points converge on the stable orbit `orbit` (shot from the time of the last point): they are
+// on it already, or their deviations from it obey its own linearised n-fold map, so they lie in its basin.
+bool approaches(const std::vector<State>& points, const PeriodicOrbit& orbit);
+
 }  // namespace whirl

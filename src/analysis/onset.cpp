@@ -39,8 +39,20 @@ Onset find_onset(const RotorParams& rotor, const ChainResult& chain, const Sweep
   while (speeds[upper].Omega != onset.first_grid) ++upper;
   const SpeedResult& from = chain.spec.direction == Direction::up ? speeds[upper - 1] : speeds[upper];
   const State start = settings.start == ChainStart::continuation ? from.final_state : settings.simulation.initial_state;
+  // The chain's own continuation: the midpoints continue the orbit the chain came from, when it had one.
+  std::vector<PeriodicAnchor> anchors;
+  if (settings.start == ChainStart::continuation) {
+    const std::size_t from_index = chain.spec.direction == Direction::up ? upper - 1 : upper;
+    const std::size_t before_index = chain.spec.direction == Direction::up ? from_index - 1 : from_index + 1;
+    if (const auto last = anchor_of(from)) {
+      if (before_index < speeds.size())
+        if (const auto before = anchor_of(speeds[before_index])) anchors.push_back(*before);
+      anchors.push_back(*last);
+    }
+  }
   auto synchronous = [&](double Omega) {
-    return analyse_speed(rotor, chain.spec.gains, Omega, start, settings).classification.response.synchronous();
+    return analyse_speed(rotor, chain.spec.gains, Omega, start, settings, anchors)
+        .classification.response.synchronous();
   };
   onset.refined = bisect_onset(onset.last_synchronous, onset.first_grid, tol, synchronous, &onset.bisection_steps);
   return onset;

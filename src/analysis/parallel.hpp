@@ -1,16 +1,20 @@
-// Run independent tasks 0 … count−1 on up to `threads` workers. Each task writes only its own result slot,
-// so what is computed never depends on the thread count or on which worker ran a task.
+// Run independent tasks on up to `threads` workers. Each task writes only its own result slot, so what is
+// computed never depends on the thread count or on which worker ran a task.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace whirl {
 
+// Tasks 0 … count−1.
 template <class Task>
 void parallel_for(int count, int threads, Task&& task) {
   std::atomic<int> next{0};
@@ -33,5 +37,57 @@ void parallel_for(int count, int threads, Task&& task) {
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 }
+
+// A queue of tasks that may submit further tasks (a sweep chain hands the work that does not feed its next
+// speed to whichever worker is free). run() works on the queue with `threads` workers, the caller among
+// them, until it is empty and no task is running; it rethrows the first task's exception.
+class WorkQueue {
+ public:
+  void submit(std::function<void()> task) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      tasks_.push_back(std::move(task));
+    }
+    ready_.notify_one();
+  }
+
+  void run(int threads) {
+    std::vector<std::thread> pool;
+    for (int w = 1; w < std::max(1, threads); ++w) pool.emplace_back([this] { work(); });
+    work();
+    for (auto& t : pool) t.join();
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+ private:
+  void work() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      ready_.wait(lock, [this] { return !tasks_.empty() || running_ == 0; });
+      if (tasks_.empty()) break;  // nothing queued and nothing running that could queue more
+      std::function<void()> task = std::move(tasks_.front());
+      tasks_.pop_front();
+      ++running_;
+      lock.unlock();
+      try {
+        task();
+      } catch (...) {
+        std::lock_guard<std::mutex> failure_lock(failure_mutex_);
+        if (!failure_) failure_ = std::current_exception();
+      }
+      lock.lock();
+      --running_;
+      if (running_ == 0 && tasks_.empty()) ready_.notify_all();
+    }
+    ready_.notify_all();
+  }
+
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::function<void()>> tasks_;
+  int running_ = 0;
+  std::mutex failure_mutex_;
+  std::exception_ptr failure_;
+};
 
 }  // namespace whirl

@@ -1,10 +1,12 @@
 // Bifurcation sweeps over the speed ratio Ω (DESIGN §2, §7): a pure function from a list of continuation
 // chains (controller × direction × speeds) to their results. A chain is sequential along Ω — each speed
-// starts from the previous attractor — so chains, not speeds, are what run in parallel; the results
-// therefore do not depend on the thread count.
+// starts from the previous attractor — but only that attractor is: the Lyapunov exponents that classify
+// the non-periodic speeds run on the worker pool while the chain goes on. Every task writes its own slot
+// from its own inputs, so the results do not depend on the thread count.
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,19 @@ struct SweepSettings {
   ClassifySettings classify;
   ChainStart start = ChainStart::continuation;
   bool keep_series = false;       // keep each speed's time series (memory: only for small sweeps)
+  // Continuation where the attractor is periodic (analysis/speed_continuation.hpp): accept the Newton-
+  // corrected secant prediction without a transient when it is stable and the previous attractor lies in
+  // its basin. Off: every speed is simulated (what the shortcut is tested against).
+  bool continue_periodic = true;
+  int continuation_pairs = 4;     // the basin check records n·(pairs + 1) periods from the previous state
+};
+
+// A confirmed stable period-n orbit of a chain: its section point at τ ≡ 0 (mod 2π/Ω), from which the next
+// speed starts. A chain keeps the last two, when consecutive, for the secant prediction.
+struct PeriodicAnchor {
+  double Omega = 0.0;
+  State point = State::Zero();
+  int period = 1;
 };
 
 struct SpeedResult {                 // filled by analysis/sweep.cpp, one per speed
@@ -50,9 +65,14 @@ struct SpeedResult {                 // filled by analysis/sweep.cpp, one per sp
   IntegrationStats stats;            // integration + classification cost
 };
 
-// One speed: run from `initial`, classify, and report.
+// One speed: run from `initial`, classify, and report. With anchors (the chain's last confirmed periodic
+// speeds, `initial` being the newest one's point) the continued orbit is tried first.
 SpeedResult analyse_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega,
-                          const State& initial, const SweepSettings& settings);
+                          const State& initial, const SweepSettings& settings,
+                          const std::vector<PeriodicAnchor>& anchors = {});
+
+// The anchor a speed hands on, if its response is a confirmed stable periodic orbit.
+std::optional<PeriodicAnchor> anchor_of(const SpeedResult& speed);
 
 struct ChainResult {                  // filled by analysis/sweep.cpp
   ChainSpec spec;

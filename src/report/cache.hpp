@@ -17,7 +17,7 @@
 namespace whirl {
 
 // Bump when a change to the numerics changes results for the same inputs.
-inline constexpr int numerics_revision = 1;
+inline constexpr int numerics_revision = 2;
 
 class ResultCache {
  public:

@@ -7,6 +7,7 @@ whirl_test(analysis_tests
     shooting_test.cpp
     stability_test.cpp
     continuation_test.cpp
+    speed_continuation_test.cpp
     spectrum_test.cpp
     mathieu_test.cpp
   LIBS whirl::core)

@@ -1,4 +1,7 @@
 find_package(benchmark REQUIRED)
+# Boost.odeint (Debian libboost-dev, header only) is the peer baseline in sweep_bench; benchmark-only and
+# optional: without it sweep_bench still builds and skips the peer.
+find_package(Boost 1.71 QUIET)
 
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)
@@ -8,3 +11,9 @@ target_link_libraries(render_bench PRIVATE whirl::render benchmark::benchmark wh
 
 add_executable(sweep_bench sweep_bench.cpp)
 target_link_libraries(sweep_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)
+if(Boost_FOUND)
+  target_link_libraries(sweep_bench PRIVATE Boost::headers)
+  target_compile_definitions(sweep_bench PRIVATE WHIRL_HAVE_ODEINT=1)
+else()
+  message(STATUS "Boost not found: sweep_bench runs without the Boost.odeint peer baseline")
+endif()
