@@ -22,12 +22,18 @@ const SweepTable* overlay_sweep(const ReportSide& side, const std::string& contr
 
 OverlayLayer layer_of(const ReportSide& side, const SweepTable& table) {
   OverlayLayer layer;
-  for (const SweepSpeed& s : table.speeds)
+  for (const SweepSpeed& s : table.speeds) {
+    if (s.points.empty()) {
+      layer.omega.push_back(s.omega);
+      layer.value.push_back(std::nan(""));
+      layer.response_class.push_back(s.response_class);
+    }
     for (const auto& p : s.points) {
       layer.omega.push_back(s.omega);
       layer.value.push_back(p[0]);
       layer.response_class.push_back(s.response_class);
     }
+  }
   const nlohmann::json& onset = side.summary["controllers"][table.controller]["onset"];
   if (onset.contains(table.direction) && onset[table.direction].is_number()) layer.onset = onset[table.direction].get<double>();
   return layer;

@@ -50,6 +50,24 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
   if (!(hi >= lo)) lo = -0.5, hi = 0.5;
   const double pad = 0.06 * std::max(hi - lo, 1e-3);
   ax.y.min = lo - pad, ax.y.max = hi + pad;
+
+  // New speeds without section points (struck the stator) as a rug along the bottom, one sweep step wide.
+  std::vector<double> speeds(n.omega.begin(), n.omega.begin() + static_cast<std::ptrdiff_t>(count));
+  std::sort(speeds.begin(), speeds.end());
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+  double step = 0.0;
+  for (std::size_t i = 1; i < speeds.size(); ++i)
+    if (const double d = speeds[i] - speeds[i - 1]; d > 1e-12 && (step == 0.0 || d < step)) step = d;
+  if (step == 0.0) step = 0.01;
+  std::map<std::string, RectSeries> rugs;
+  const double y0 = *ax.y.min, y1 = *ax.y.min + 0.035 * (*ax.y.max - *ax.y.min);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (std::isfinite(n.value[i])) continue;
+    RectSeries& rug = rugs[n.response_class[i]];
+    rug.label = in.new_name + ": " + n.response_class[i] + " (no section points)";
+    rug.rects.push_back({n.omega[i] - 0.5 * step, n.omega[i] + 0.5 * step, y0, y1, class_colour(n.response_class[i])});
+  }
+  for (auto& [name, rug] : rugs) ax.series.push_back(std::move(rug));
   if (o.onset)
     ax.series.push_back(MarkerLine{.label = "old onset " + format_omega(std::round(*o.onset * 1000) / 1000),
                                    .vertical = true, .value = *o.onset, .colour = palette::grey,

@@ -3,3 +3,7 @@ whirl_test(figure_tests
           cascade_scene_test.cpp
   LIBS whirl_figure)
 target_compile_options(figure_tests PRIVATE -Wno-missing-field-initializers)  # C++20 designated initializers leave defaulted members out on purpose
+
+whirl_test(diff_figure_tests
+  SOURCES diff_figure_test.cpp
+  LIBS whirl_figure)
