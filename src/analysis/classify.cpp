@@ -107,7 +107,7 @@ Classification classify(const RotorSystem& system, const OrbitRun& run, const So
   result.candidate_period = candidate_period(points, settings.candidate_tol * scale, settings.max_period);
 
   // Period 1 is always tried first, from the mean of the last two points: when the multipliers are near
-  // −1 the transient flips sign every period and the mean sits much closer to the fixed point (DESIGN §2).
+  // −1 the transient flips sign every period and the mean sits much closer to the fixed point (docs/numerics.md).
   // Then the strict candidate, then a loose one (an orbit whose transient has not yet died out).
   std::vector<int> trials{1};
   const int loose = candidate_period(points, settings.loose_candidate_tol * scale, settings.max_period);

@@ -1,4 +1,4 @@
-// What kind of response a settled run is (DESIGN §2): period-n confirmed by Newton shooting, quasi-periodic
+// What kind of response a settled run is (docs/numerics.md): period-n confirmed by Newton shooting, quasi-periodic
 // or chaotic decided by the largest Lyapunov exponent, or the core's struck-stator / diverged outcomes.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Floquet stability of the contact-free system linearised about the bearing centre (DESIGN §1, §8): the
+// Floquet stability of the contact-free system linearised about the bearing centre (docs/model.md, docs/calibration.md): the
 // paper chose the TVS gains so that this Mathieu-type system is stable. With Kp(τ) = P1 + P2 cos Ωτ (PD:
 // Kp = p) the linearisation is x'' + d x' + (Kp(τ) − 1 − α/2) x = 0 and the same in y; the 4×4 monodromy
 // is computed in full anyway, so a coupling term added to the model later is not silently dropped.
@@ -23,7 +23,7 @@
 namespace whirl {
 
 // A(τ) of the linearisation s' = A(τ)·s about the centre, s = (x, y, x', y'), derived from the magnet forces
-// of DESIGN §1 (imbalance and gravity are forcing, not part of the homogeneous system; contact is
+// of docs/model.md (imbalance and gravity are forcing, not part of the homogeneous system; contact is
 // inactive at the centre).
 Eigen::Matrix4d linearised_matrix(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau);
 

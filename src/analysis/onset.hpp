@@ -1,4 +1,4 @@
-// Where the response stops being synchronous (DESIGN §2): the onset of bifurcation on the sweep grid,
+// Where the response stops being synchronous (docs/numerics.md): the onset of bifurcation on the sweep grid,
 // refined by bisection; and the regime intervals (Ω ranges of one class) the report tabulates.
 #pragma once
 

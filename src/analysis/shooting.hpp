@@ -1,6 +1,6 @@
 // Newton shooting on the n-fold stroboscopic map: refines a candidate period-n orbit to machine-level
 // residual and yields its Floquet multipliers (eigenvalues of the n-period monodromy matrix, integrated as
-// variational equations alongside the state) and its true minimal period. DESIGN §2: every period-n
+// variational equations alongside the state) and its true minimal period. docs/numerics.md: every period-n
 // candidate is confirmed this way. The shooting is generic over any periodically forced System with the
 // hybrid-integrator interface plus `jacobian(t, y, mode)`, so that oscillators with known answers test the
 // very code the rotor runs through.

@@ -1,4 +1,4 @@
-// Power spectra of a rotor's response (DESIGN §2): one-sided spectra of x or y, and the full spectrum of
+// Power spectra of a rotor's response (docs/numerics.md): one-sided spectra of x or y, and the full spectrum of
 // z = x + i·y that separates forward whirl (ω > 0) from backward whirl (ω < 0), plus labelled peaks.
 //
 // Input: samples at τ_j = τ0 + j·Δτ over an integer number of forcing periods, Δτ = 2π/(Ω·N), N samples

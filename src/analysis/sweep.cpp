@@ -35,7 +35,7 @@ SpeedResult analyse_speed(const RotorParams& rotor, const ControllerGains& gains
                              ? orbit.points.front()
                              : run.section.back();
   } else {
-    result.final_state = settings.simulation.initial_state;  // restart after a strike (DESIGN §1)
+    result.final_state = settings.simulation.initial_state;  // restart after a strike (docs/model.md)
   }
   result.section = std::move(run.section);
   result.series_tau = std::move(run.series_tau);

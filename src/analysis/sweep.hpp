@@ -1,4 +1,4 @@
-// Bifurcation sweeps over the speed ratio Ω (DESIGN §2, §7): a pure function from a list of continuation
+// Bifurcation sweeps over the speed ratio Ω (docs/numerics.md, docs/architecture.md): a pure function from a list of continuation
 // chains (controller × direction × speeds) to their results. A chain is sequential along Ω — each speed
 // starts from the previous attractor — so chains, not speeds, are what run in parallel; the results
 // therefore do not depend on the thread count.
@@ -18,7 +18,7 @@ enum class Direction { up, down };
 const char* to_string(Direction d);
 
 // Where each speed of a chain starts: from the previous speed's attractor (restarting from the initial
-// state after a strike, DESIGN §1), or from the initial state at every speed.
+// state after a strike, docs/model.md), or from the initial state at every speed.
 enum class ChainStart { continuation, initial_state };
 
 struct ChainSpec {

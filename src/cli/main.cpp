@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/help_text.hpp"
 #include "report/study.hpp"
 
 int main(int argc, char** argv) {
@@ -15,32 +16,32 @@ int main(int argc, char** argv) {
 
   OrbitOptions orbit;
   CLI::App* orbit_cmd = app.add_subcommand("orbit", "Simulate one speed: section points, class, multipliers, peaks");
-  orbit_cmd->add_option("study", orbit.study, "Study file (TOML)")->required();
-  orbit_cmd->add_option("--controller", orbit.controller, "Controller of the study (pd, tvs, …)")->required();
-  orbit_cmd->add_option("--omega", orbit.omega, "Speed ratio Ω = ω/ω_n")->required();
-  orbit_cmd->add_option("--format", orbit.format, "json (DESIGN §4 object) or csv (time series)")
+  orbit_cmd->add_option("study", orbit.study, help::study_option)->required();
+  orbit_cmd->add_option("--controller", orbit.controller, help::controller_option)->required();
+  orbit_cmd->add_option("--omega", orbit.omega, "Speed ratio Ω = ω/ω_n, finite and > 0")->required();
+  orbit_cmd->add_option("--format", orbit.format, help::orbit_format_option)
       ->check(CLI::IsMember({"json", "csv"}));
-  orbit_cmd->add_option("--set", orbit.overrides, "Override a study key: KEY=VALUE (TOML value)");
+  orbit_cmd->add_option("--set", orbit.overrides, help::set_option);
 
   SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand("sweep", "Bifurcation sweep over Ω for one controller");
-  sweep_cmd->add_option("study", sweep.study, "Study file (TOML)")->required();
-  sweep_cmd->add_option("--controller", sweep.controller, "Controller of the study")->required();
-  sweep_cmd->add_option("--omega", sweep.omega, "FROM:TO:COUNT (default: the study's [sweep])");
-  sweep_cmd->add_option("--direction", sweep.direction, "up, down or both (default: the study's)");
-  sweep_cmd->add_option("--format", sweep.format, "csv (omega,direction,class,period,x,y) or json")
+  sweep_cmd->add_option("study", sweep.study, help::study_option)->required();
+  sweep_cmd->add_option("--controller", sweep.controller, help::controller_option)->required();
+  sweep_cmd->add_option("--omega", sweep.omega, help::omega_range_option);
+  sweep_cmd->add_option("--direction", sweep.direction, help::direction_option);
+  sweep_cmd->add_option("--format", sweep.format, help::sweep_format_option)
       ->check(CLI::IsMember({"json", "csv"}));
-  sweep_cmd->add_option("--jobs", sweep.jobs, "Worker threads (0: all cores)");
-  sweep_cmd->add_option("--set", sweep.overrides, "Override a study key: KEY=VALUE (TOML value)");
+  sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option);
+  sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
 
   ReportCommandOptions report;
   CLI::App* report_cmd = app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
-  report_cmd->add_option("study", report.study, "Study file (TOML)")->required();
-  report_cmd->add_option("--out", report.out, "Output folder (default: reports/<name>/ beside the study)");
-  report_cmd->add_option("--jobs", report.jobs, "Worker threads (0: the study's, else all cores)");
+  report_cmd->add_option("study", report.study, help::study_option)->required();
+  report_cmd->add_option("--out", report.out, help::out_option);
+  report_cmd->add_option("--jobs", report.jobs, help::jobs_option);
   report_cmd->add_flag("--no-cache", report.no_cache, "Recompute every result instead of reusing the cache");
-  report_cmd->add_option("--templates", report.templates, "Template folder (default: installed or source tree)");
-  report_cmd->add_option("--set", report.overrides, "Override a study key: KEY=VALUE (TOML value)");
+  report_cmd->add_option("--templates", report.templates, help::templates_option);
+  report_cmd->add_option("--set", report.overrides, help::set_option);
   report_cmd->add_flag("--check", report.check,
                        "Exit 3 when a check against the study's claims fails (paper onsets beyond "
                        "paper.onset_tolerance, the delay beyond paper.delay_tolerance, a stated regime not "
@@ -62,6 +63,12 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("--out", diff.out,
                        "Also write DIR/diff.md, DIR/diff.json and DIR/<controller>-diff-bifurcation-x.{svg,png} "
                        "(old grey, new in colour)");
+
+  app.footer(help::top);
+  orbit_cmd->footer(help::orbit);
+  sweep_cmd->footer(help::sweep);
+  report_cmd->footer(help::report);
+  diff_cmd->footer(help::diff);
 
   try {
     app.parse(argc, argv);

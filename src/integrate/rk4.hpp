@@ -1,5 +1,5 @@
 // Classical fixed-step Runge–Kutta 4 with a cubic Hermite continuous extension. It is the baseline the
-// benchmarks compare against (and what the reference implementation in shared/reference used).
+// benchmarks compare against (and what the independent reference implementation behind tests/golden used).
 #pragma once
 
 #include <Eigen/Core>

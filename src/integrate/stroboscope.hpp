@@ -1,4 +1,4 @@
-// The stroboscopic Poincaré section of DESIGN §2: integrate from the initial state, end the transient
+// The stroboscopic Poincaré section of docs/numerics.md: integrate from the initial state, end the transient
 // when the section points have settled (or at the cap), then record section points at τ_k = (2πk + φ)/Ω
 // exactly, with the time series and contact statistics of the recorded periods.
 #pragma once
@@ -12,7 +12,7 @@
 namespace whirl {
 
 struct SimulationSettings {
-  State initial_state = State::Zero();  // at τ = 0 (DESIGN §2)
+  State initial_state = State::Zero();  // at τ = 0 (docs/numerics.md)
   double section_phase = 0.0;           // φ: the section is at Ωτ ≡ φ (mod 2π)
   int transient_periods = 1000;         // cap on the transient, in forcing periods
   int min_transient_periods = 0;        // never end the transient before this many periods

@@ -1,4 +1,4 @@
-// The forces of DESIGN §1, each a separate testable function: control currents, magnet forces with
+// The forces of docs/model.md, each a separate testable function: control currents, magnet forces with
 // geometric coupling (and optional amplifier saturation), and the auxiliary-bearing contact force.
 #pragma once
 

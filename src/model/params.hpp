@@ -1,4 +1,4 @@
-// What a study says about the rotor and its controller, in the paper's nondimensional form (DESIGN §1).
+// What a study says about the rotor and its controller, in the paper's nondimensional form (docs/model.md).
 // Built once by the study loader, validated, and shared read-only by every integrator and analysis.
 #pragma once
 
@@ -37,7 +37,7 @@ struct ControllerGains {
   double mean_gain() const { return kind == ControllerKind::pd ? p : P1; }
 };
 
-// Nondimensional stiffness left after the magnets' negative stiffness: k = Kp − 1 − α/2 (linearised, DESIGN §1).
+// Nondimensional stiffness left after the magnets' negative stiffness: k = Kp − 1 − α/2 (linearised, docs/model.md).
 inline double linear_stiffness(const RotorParams& rotor, double Kp) { return Kp - 1.0 - rotor.alpha / 2.0; }
 
 // A parameter that makes no physical sense; the message names the parameter and its value.

@@ -1,4 +1,4 @@
-// The paper's equations of motion (DESIGN §1), written once and used by every integrator and analysis.
+// The paper's equations of motion (docs/model.md), written once and used by every integrator and analysis.
 #pragma once
 
 #include <Eigen/Core>

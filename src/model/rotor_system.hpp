@@ -15,7 +15,7 @@
 
 namespace whirl {
 
-// |x| or |y| at which the rotor is taken to have struck the stator (DESIGN §1).
+// |x| or |y| at which the rotor is taken to have struck the stator (docs/model.md).
 inline constexpr double pole_face_limit = 0.98;
 
 class RotorSystem {

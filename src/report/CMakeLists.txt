@@ -1,4 +1,4 @@
-# The study loader: the only code in whirl that reads TOML (DESIGN §4, STYLE §5).
+# The study loader: the only code in whirl that reads TOML (docs/interfaces.md).
 add_library(whirl_study STATIC
   study.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)

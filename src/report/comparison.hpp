@@ -1,4 +1,4 @@
-// The honest comparison with the paper (DESIGN §5, §8): our onsets and delay next to the paper's, each of
+// The honest comparison with the paper (docs/calibration.md): our onsets and delay next to the paper's, each of
 // the paper's stated regimes judged against our sweep, and the split of the onset delay into what the
 // higher mean gain explains (the pd-mean control case) and what the modulation adds. Everything here is
 // computed from the run; nothing states a result that the run did not produce.

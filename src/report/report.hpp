@@ -1,4 +1,4 @@
-// whirl report: from a study to DIR/index.html, handout.pdf, summary.json, figures/ and data/ (DESIGN §4,
+// whirl report: from a study to DIR/index.html, handout.pdf, summary.json, figures/ and data/ (docs/interfaces.md,
 // §5). Output is assembled in a temporary folder beside DIR and renamed into place only when complete, so
 // a failed or interrupted run leaves the previous report untouched.
 #pragma once

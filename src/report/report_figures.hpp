@@ -1,5 +1,5 @@
 // The report's figures: analysis results into the figure layer's inputs, built, rendered and written as
-// DESIGN §4 names them (figures/<controller>-<kind>[-<Ω>].<ext>, figures/compare-<kind>.<ext>), with the
+// docs/interfaces.md names them (figures/<controller>-<kind>[-<Ω>].<ext>, figures/compare-<kind>.<ext>), with the
 // series each plots as data/<id>.csv. Also what the HTML page and the handout embed.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Analysis results as JSON (DESIGN §4): the `whirl orbit` object and the per-speed rows of a sweep.
+// Analysis results as JSON (docs/interfaces.md): the `whirl orbit` object and the per-speed rows of a sweep.
 #pragma once
 
 #include <nlohmann/json.hpp>

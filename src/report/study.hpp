@@ -1,5 +1,5 @@
 // A study: everything a report needs to know, read from a TOML file (reports/*.toml) plus `--set`
-// overrides, validated once (DESIGN §4, STYLE §5) and plain data afterwards. This is the only part of
+// overrides, validated once (docs/interfaces.md) and plain data afterwards. This is the only part of
 // whirl that reads TOML; a bad value is reported as `file:line:column: key must be … (got …)`.
 #pragma once
 
@@ -34,10 +34,10 @@ struct ControllerSpec {
   std::string name;        // the table name: [controller.NAME], lowercase letters, digits, '-'
   std::string label;       // display name, default NAME upper-cased
   ControllerGains gains;   // validated with the study's rotor
-  bool calibrated = true;  // the gains are ours, not the paper's (DESIGN §1, §8)
+  bool calibrated = true;  // the gains are ours, not the paper's (docs/model.md, docs/calibration.md)
 };
 
-// After a struck-stator speed a continuation sweep restarts from the initial state (DESIGN §1);
+// After a struck-stator speed a continuation sweep restarts from the initial state (docs/model.md);
 // from_rest starts every speed from the initial state.
 enum class Restart { continue_from_previous, from_rest };
 

@@ -8,7 +8,7 @@ namespace whirl {
 
 std::vector<ParameterRow> parameter_rows(const Study& study) {
   const RotorParams& r = study.rotor;
-  // The paper states U, Kc, μ, W and c; α and the gains are never given (DESIGN §1, §8).
+  // The paper states U, Kc, μ, W and c; α and the gains are never given (docs/model.md, docs/calibration.md).
   std::vector<ParameterRow> rows{
       {"U", "model.U", format_omega(r.U), "paper"},
       {"Kc", "model.Kc", format_omega(r.Kc), "paper"},

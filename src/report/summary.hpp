@@ -1,4 +1,4 @@
-// summary.json (DESIGN §4): onsets per controller and direction, regime intervals, the Mathieu check,
+// summary.json (docs/interfaces.md): onsets per controller and direction, regime intervals, the Mathieu check,
 // the paper's claims with our differences and verdicts, parameters and provenance. Apart from the
 // provenance's date and seconds, the same study gives the same bytes.
 #pragma once

@@ -34,7 +34,7 @@ TEST(Classify, GoldenCasesAgreeInClassMultiplierAndSectionPoints) {
   EXPECT_EQ(checked, 6);
 }
 
-// DESIGN §2's pitfall: at Ω = 0.42 the period-1 orbit's multipliers are ≈ −0.998 ± 0.006i, so after 1,000
+// docs/numerics.md's pitfall: at Ω = 0.42 the period-1 orbit's multipliers are ≈ −0.998 ± 0.006i, so after 1,000
 // periods the transient still flips sign every period and a clustering test reports period-2.
 TEST(Classify, EscapesThePeriodTwoTrapAtOmega042) {
   const double Omega = 0.42;
@@ -55,7 +55,7 @@ TEST(Classify, EscapesThePeriodTwoTrapAtOmega042) {
 }
 
 TEST(Classify, PeriodOneNearTheBifurcationIsNotOverClassified) {
-  // Ω = 0.41 and 0.42 sit on the rub branch just below the Neimark–Sacker point (DESIGN §8).
+  // Ω = 0.41 and 0.42 sit on the rub branch just below the Neimark–Sacker point (docs/calibration.md).
   for (double Omega : {0.41, 0.415, 0.42}) {
     const SpeedResult r = analyse_speed(RotorParams{}, ControllerGains{}, Omega, State::Zero(), paper_settings(600));
     EXPECT_EQ(r.classification.response.label(), "period-1") << "Ω = " << Omega << ": " << r.classification.evidence;

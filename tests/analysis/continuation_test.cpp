@@ -66,7 +66,7 @@ TEST(Continuation, WalksDownTheSameBranch) {
 
 TEST(Continuation, StopsWhereTheShootingTrajectoriesStrikeTheStator) {
   // TVS: past its Neimark–Sacker point the synchronous orbit grows until it reaches the pole face near
-  // Ω ≈ 0.736 (DESIGN §8: strikes from 0.74).
+  // Ω ≈ 0.736 (docs/calibration.md: strikes from 0.74).
   const PeriodOneBranch branch =
       continue_period_one(RotorParams{}, tvs_gains(), 0.70, State(0.4, -0.1, 0.0, 0.1), 0.80);
   EXPECT_EQ(branch.stop, BranchStop::struck_stator);

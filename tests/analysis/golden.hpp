@@ -1,5 +1,5 @@
-// The golden cases of shared/reference (copied to tests/golden): an independent implementation's classes,
-// multipliers and section points for DESIGN §8's parameters.
+// The golden cases of tests/golden: an independent implementation's classes,
+// multipliers and section points for docs/calibration.md's parameters.
 #pragma once
 
 #include <fstream>

@@ -39,7 +39,7 @@ ControllerGains pd(double p, double d) {
   return g;
 }
 
-// DESIGN §1's magnet forces written out again, independently of the code under test.
+// docs/model.md's magnet forces written out again, independently of the code under test.
 Eigen::Vector2d design_magnet_force(const RotorParams& rotor, const ControllerGains& g, double Omega, double tau,
                                     const Eigen::Vector4d& s) {
   const double Kp = g.kind == ControllerKind::pd ? g.p : g.P1 + g.P2 * std::cos(Omega * tau);

@@ -56,7 +56,7 @@ TEST(Onset, RegimeIntervalsMergeRunsOfOneClass) {
 }
 
 TEST(Onset, PdOnsetWithThePaperParametersLiesAtTheNeimarkSackerPoint) {
-  // DESIGN §8: PD is synchronous up to Ω ≈ 0.42 and loses the period-1 orbit near 0.425.
+  // docs/calibration.md: PD is synchronous up to Ω ≈ 0.42 and loses the period-1 orbit near 0.425.
   std::vector<double> omegas{0.40, 0.41, 0.42, 0.43, 0.44};
   SweepSettings settings;
   settings.simulation.transient_periods = 600;

@@ -146,7 +146,7 @@ TEST(Shooting, VariationalMultipliersMatchFiniteDifferencesOnTheAnnularRubPeriod
   EXPECT_LT(c.matrix_difference, 1e-6);
   EXPECT_LT(c.multiplier_difference, 1e-6);
   EXPECT_NEAR(c.orbit.max_multiplier, 0.997859, 2e-6);
-  // The 1:2 resonance neighbourhood of DESIGN §2: a complex pair just inside the circle near −1.
+  // The 1:2 resonance neighbourhood of docs/numerics.md: a complex pair just inside the circle near −1.
   EXPECT_NEAR(c.orbit.multipliers[0].real(), -0.998, 2e-3);
   EXPECT_GT(std::abs(c.orbit.multipliers[0].imag()), 1e-4);
   EXPECT_LT((c.orbit.points.front() - golden::points("pd", 0.42).front()).cwiseAbs().maxCoeff(), 1e-6);

@@ -155,7 +155,7 @@ ChainResult chain_with_onset(const ControllerGains& gains, const std::vector<dou
 }
 
 TEST(Stability, PdPeriodOneLosesStabilityByNeimarkSackerNextToTheOneToTwoResonance) {
-  // DESIGN §8: the PD synchronous orbit loses stability at Ω ≈ 0.425 by Neimark–Sacker near μ = −1.
+  // docs/calibration.md: the PD synchronous orbit loses stability at Ω ≈ 0.425 by Neimark–Sacker near μ = −1.
   const ChainResult chain =
       chain_with_onset(ControllerGains{}, {0.38, 0.39, 0.40}, State(0.45, -0.1, 0.0, 0.1), {0.43, 0.44, 0.45});
   const StabilityPass pass = stability_pass(RotorParams{}, ControllerGains{}, chain);
@@ -176,7 +176,7 @@ TEST(Stability, PdPeriodOneLosesStabilityByNeimarkSackerNextToTheOneToTwoResonan
 }
 
 TEST(Stability, TvsPeriodOneLosesStabilityNearTheSweepOnset) {
-  // DESIGN §8: TVS is synchronous up to Ω ≈ 0.69–0.72 and quasi-periodic at 0.73.
+  // docs/calibration.md: TVS is synchronous up to Ω ≈ 0.69–0.72 and quasi-periodic at 0.73.
   const ChainResult chain = chain_with_onset(tvs_gains(), {0.68, 0.70}, State(0.35, -0.1, 0.0, 0.1), {0.73, 0.74});
   const StabilityPass pass = stability_pass(RotorParams{}, tvs_gains(), chain);
   ASSERT_TRUE(pass.ran);

@@ -9,3 +9,9 @@ whirl_test(cli_ci_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_ci_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
 add_dependencies(cli_ci_tests whirl)
+
+whirl_test(cli_help_tests
+  SOURCES main_test.cpp
+  LIBS)
+target_compile_definitions(cli_help_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>" WHIRL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(cli_help_tests whirl)

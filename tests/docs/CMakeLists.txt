@@ -1,4 +1,8 @@
 # Documentation checks: the repository documents itself, and summary.json matches its published schema.
+add_test(NAME Docs.NoReferencesOutsideTheRepository
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/references_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Docs.NoReferencesOutsideTheRepository PROPERTIES SKIP_RETURN_CODE 77)
+
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME Docs.SummaryJsonValidatesAgainstTheSchema

@@ -14,7 +14,7 @@
 namespace whirl {
 namespace {
 
-// Steady radius of the linearised rotor, DESIGN §1: UΩ²/√((k − Ω²)² + (dΩ)²), k = p − 1 − α/2.
+// Steady radius of the linearised rotor, docs/model.md: UΩ²/√((k − Ω²)² + (dΩ)²), k = p − 1 − α/2.
 double linear_radius(const RotorParams& rotor, const ControllerGains& pd, double Omega) {
   const double k = linear_stiffness(rotor, pd.p);
   return rotor.U * Omega * Omega / std::hypot(k - Omega * Omega, pd.d * Omega);
@@ -129,7 +129,7 @@ TEST(Stroboscope, SettleTestEndsThePeriodOneTransientEarly) {
   EXPECT_EQ(run.section.size(), 8u);
   EXPECT_EQ(run.series.size(), 8u * settings.samples_per_period);
   EXPECT_DOUBLE_EQ(run.section_tau[0], section_time(0.35, 0.0, run.transient_periods + 1));
-  EXPECT_EQ(run.contact_fraction, 0.0);  // PD at 0.35 is contact-free (DESIGN §8)
+  EXPECT_EQ(run.contact_fraction, 0.0);  // PD at 0.35 is contact-free (docs/calibration.md)
   EXPECT_LT(run.max_radius, rotor.clearance);
 }
 
@@ -141,7 +141,7 @@ TEST(Stroboscope, RepeatingPeriodFindsTheSmallestPeriod) {
   EXPECT_EQ(repeating_period(points, 1e-12), 0);
 }
 
-// Golden cases from an independent implementation (shared/reference, copied to tests/golden).
+// Golden cases from an independent implementation (tests/golden).
 struct GoldenPoint {
   std::string controller;
   double Omega;

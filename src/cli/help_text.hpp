@@ -1,0 +1,81 @@
+// The text `whirl --help` and each subcommand's help end with: what the output is, the exit status, and one
+// example. It stands alone (a user with only the binary can act on it); docs/interfaces.md and docs/whirl.1
+// say the same at length.
+#pragma once
+
+namespace whirl::cli::help {
+
+// Option descriptions shared by several subcommands.
+inline constexpr const char* study_option = "Study file (TOML): model, controllers, numerics, sweep, paper claims";
+inline constexpr const char* controller_option =
+    "Controller NAME: a [controller.NAME] table of the study (pd, tvs, pd-mean)";
+inline constexpr const char* jobs_option =
+    "Worker threads (0: the study's [report] jobs, else all cores); results do not depend on it";
+inline constexpr const char* set_option =
+    "Override a study key before validation, repeatable: KEY=VALUE with VALUE a TOML value (model.U=0.25)";
+inline constexpr const char* out_option =
+    "Output folder (default: reports/<name>/ beside the study; name: [report] name, else the file stem)";
+inline constexpr const char* templates_option =
+    "Folder holding report.html.mustache (default: the installed templates, else the source tree's)";
+inline constexpr const char* omega_range_option =
+    "FROM:TO:COUNT: COUNT ≥ 2 evenly spaced speeds, both ends included (default: the study's [sweep])";
+inline constexpr const char* direction_option =
+    "up, down or both: the continuation direction(s) (default: the study's sweep.directions)";
+inline constexpr const char* sweep_format_option =
+    "csv (default: one row per section point) or json (speeds, onsets, intervals); see below";
+inline constexpr const char* orbit_format_option =
+    "json (default: one object, see below) or csv (the time series tau,x,y,vx,vy)";
+
+inline constexpr const char* top =
+    "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
+    "figures, an HTML report, a PDF handout and data. All quantities are nondimensional: lengths in units\n"
+    "of the magnet air gap, time τ = ω_n t, speeds as the ratio Ω = ω/ω_n.\n"
+    "Run `whirl COMMAND --help` for a command's options, formats and an example.\n"
+    "\n"
+    "Exit status: 0 done; 1 failure (I/O or internal; names the path and the reason); 2 bad input\n"
+    "(file:line:column, key and value, before any computation); 3 `report --check` found a failed\n"
+    "check against the paper's claims; 4 `diff` found drift beyond its tolerance.\n"
+    "\n"
+    "Example:\n"
+    "  whirl report reports/quick.toml --out /tmp/quick";
+
+inline constexpr const char* report =
+    "Writes DIR/index.html (self-contained page), handout.pdf, summary.json (results for scripts),\n"
+    "study.toml, figures/<controller>-<kind>[-<Ω>].<png|svg|pdf> and data/*.csv (every figure's data;\n"
+    "data/<controller>-sweep-<direction>.csv as `whirl sweep --format csv`). Prints the path of\n"
+    "index.html. Results are cached in .whirl-cache/ beside DIR; a failed run leaves the previous\n"
+    "report untouched. Also summary.md (a Markdown digest) and junit.xml (one test case per check).\n"
+    "With --check the exit status is 3 when a check against the paper's claims fails.\n"
+    "\n"
+    "Example:\n"
+    "  whirl report reports/paper.toml --out /tmp/paper --jobs 4 --set figures.formats=[\"png\"]";
+
+inline constexpr const char* sweep =
+    "Each speed starts from the previous speed's attractor (from the initial state after a strike).\n"
+    "csv: header omega,direction,class,period,x,y and one row per section point (a struck speed: one row\n"
+    "with empty x, y). json: {controller, chains: [{direction, onset, intervals, seconds, speeds}]}.\n"
+    "Classes: period-n (period-1 = synchronous), quasi-periodic, chaotic, struck-stator, diverged.\n"
+    "\n"
+    "Example:\n"
+    "  whirl sweep reports/paper.toml --controller pd --omega 0.40:0.50:21 --direction both";
+
+inline constexpr const char* orbit =
+    "json: one object with controller, omega, class, period, evidence, poincare (section points\n"
+    "[x, y, x', y']), orbit (the Newton-refined period-n points), multipliers (Floquet, [re, im], largest\n"
+    "first), lyapunov, max_radius, contact_fraction, struck_tau, transient_periods, settled, peaks\n"
+    "({frequency, power_db, label}) and stats. csv: the time series tau,x,y,vx,vy of the recorded periods.\n"
+    "\n"
+    "Example:\n"
+    "  whirl orbit reports/paper.toml --controller pd --omega 0.475";
+
+inline constexpr const char* diff =
+    "Compares the onsets (per controller and direction), the onset delay and the claim verdicts of the\n"
+    "two summary.json files and, from data/<controller>-sweep-<direction>.csv, the speeds whose class\n"
+    "changed and the largest section-point drift among speeds of equal class. Prints Markdown (md) or\n"
+    "JSON. Exit status: 0 within --tolerance; 4 when an onset, the delay or a periodic response's section\n"
+    "points moved beyond it; 2 when OLD or NEW cannot be read or is not a whirl report.\n"
+    "\n"
+    "Example:\n"
+    "  whirl diff tests/golden/quick-summary.json reports/quick --out reports/quick-diff";
+
+}  // namespace whirl::cli::help
