@@ -57,7 +57,7 @@ SpeedDraft simulate_speed(const RotorParams& rotor, const ControllerGains& gains
     // A confirmed orbit is the attractor itself, the best start for the next speed.
     result.final_state = (!draft.needs_lyapunov && orbit.converged) ? orbit.points.front() : run.section.back();
   } else {
-    result.final_state = settings.simulation.initial_state;  // restart after a strike (DESIGN §1)
+    result.final_state = settings.simulation.initial_state;  // restart after a strike (docs/model.md)
   }
   result.section = std::move(run.section);
   result.series_tau = std::move(run.series_tau);
