@@ -9,6 +9,7 @@
 #include "report/results_json.hpp"
 #include "report/run_settings.hpp"
 #include "report/study.hpp"
+#include "report/work_estimate.hpp"
 
 namespace whirl::cli {
 
@@ -31,10 +32,11 @@ int run_orbit_command(const OrbitOptions& options) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
     return 2;
   }
-  if (!(std::isfinite(options.omega) && options.omega > 0.0)) {
-    std::cerr << "--omega must be a finite speed ratio > 0 (got " << options.omega << ")\n";
+  if (!(std::isfinite(options.omega) && options.omega >= 1e-3 && options.omega <= 1e3)) {
+    std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << options.omega << ")\n";
     return 2;
   }
+  refuse_unbounded(estimate_orbit(study, options.omega), study, 1);
   SweepSettings settings = sweep_settings(study, study.simulation.section_points);
   settings.keep_series = options.format == "csv" || study.simulation.samples_per_period > 0;
   const SpeedResult speed = analyse_speed(study.rotor, controller->gains, options.omega,

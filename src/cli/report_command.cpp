@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "report/html.hpp"
 #include "report/report.hpp"
 #include "report/study.hpp"
 
@@ -22,10 +23,17 @@ int run_report_command(const ReportCommandOptions& options) {
   report.progress = [&](const std::string& stage, int done, int total) { progress.update(done, total, stage); };
   try {
     const ReportOutcome outcome = write_report(study, report);
+    if (outcome.cache_discarded > 0)
+      std::cerr << "whirl: warning: discarded " << outcome.cache_discarded
+                << " result-cache entries that failed their check and recomputed them (first: "
+                << outcome.cache_discard_reason << ")\n";
     std::cerr << "whirl report: " << study.name << " in " << outcome.seconds << " s on " << outcome.threads
               << " threads (" << outcome.cache_hits << " cached results reused)\n";
     std::cout << (outcome.directory / "index.html").string() << '\n';
   } catch (const ReportInputError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const TemplateError& e) {
     std::cerr << e.what() << '\n';
     return 2;
   }

@@ -1,5 +1,6 @@
 // whirl sweep STUDY.toml --controller NAME [--omega FROM:TO:COUNT] [--direction up|down|both]
 //             [--format csv|json] [--jobs N] [--set KEY=VALUE]...
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "report/results_json.hpp"
 #include "report/run_settings.hpp"
 #include "report/study.hpp"
+#include "report/work_estimate.hpp"
 
 namespace whirl::cli {
 
@@ -28,18 +30,19 @@ bool parse_omega_range(const std::string& text, SweepSpec& sweep, std::string& e
     std::size_t used_from = 0, used_to = 0, used_count = 0;
     sweep.from = std::stod(from, &used_from);
     sweep.to = std::stod(to, &used_to);
-    sweep.count = std::stoi(count, &used_count);
+    const long long n = std::stoll(count, &used_count);
+    sweep.count = static_cast<int>(std::clamp<long long>(n, -1, 100001));  // beyond the range: refused below
     if (used_from != from.size() || used_to != to.size() || used_count != count.size()) throw std::invalid_argument("");
   } catch (const std::exception&) {
     error = "--omega must be FROM:TO:COUNT with numbers (got " + text + ")";
     return false;
   }
-  if (!(sweep.from > 0.0 && sweep.to > sweep.from && std::isfinite(sweep.to))) {
-    error = "--omega needs 0 < FROM < TO (got " + text + ")";
+  if (!(sweep.from >= 1e-3 && sweep.to > sweep.from && sweep.to <= 1e3)) {
+    error = "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " + text + ")";
     return false;
   }
-  if (sweep.count < 2) {
-    error = "--omega COUNT must be ≥ 2 (got " + count + ")";
+  if (sweep.count < 2 || sweep.count > 100000) {
+    error = "--omega COUNT must be in [2, 100000] (got " + count + ")";
     return false;
   }
   return true;
@@ -73,6 +76,7 @@ int run_sweep_command(const SweepOptions& options) {
   }
   const int jobs = options.jobs > 0 ? options.jobs : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
 
+  refuse_unbounded(estimate_sweep(study, sweep.omegas(), static_cast<int>(directions.size())), study, jobs);
   const SweepSettings settings = sweep_settings(study, sweep.section_points);
   const auto chains = chains_for(*controller, directions, sweep.omegas());
   ProgressLine progress("sweep " + controller->name);

@@ -1,5 +1,6 @@
 #include "integrate/stroboscope.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -46,6 +47,12 @@ OrbitRun run(const System& system, const SimulationSettings& settings) {
     result.outcome = integrator.outcome();
     result.end_tau = integrator.end_tau();
     result.stats = integrator.stats();
+    // A strike ends the run at the first time the rotor reaches the pole face: no radius before it was
+    // larger, whether or not recording had begun.
+    if (result.outcome == Outcome::struck_stator) {
+      const State& y = integrator.y();
+      result.max_radius = std::max(result.max_radius, std::sqrt(y[0] * y[0] + y[1] * y[1]));
+    }
     return result;
   };
   if (integrator.outcome() != Outcome::running) return stopped();

@@ -5,6 +5,7 @@ add_library(whirl_render STATIC
   dense_layer.cpp
   painter.cpp
   svg_text.cpp
+  output_file.cpp
   cairo_renderer.cpp
   pdf_document.cpp
   null_renderer.cpp

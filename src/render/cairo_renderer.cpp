@@ -5,9 +5,9 @@
 #include <cairo.h>
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
+#include "render/output_file.hpp"
 #include "render/painter.hpp"
 #include "render/svg_text.hpp"
 #include "render/text.hpp"
@@ -85,12 +85,7 @@ std::string render_pdf(const Figure& fig, const RenderOptions& options) {
   return pdf;
 }
 
-void write_file(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
+void write_file(const std::filesystem::path& path, const std::string& bytes) { write_output_file(path, bytes); }
 
 void save_figure(const Figure& fig, const std::filesystem::path& path, const RenderOptions& options) {
   std::string ext = path.extension().string();

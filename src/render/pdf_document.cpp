@@ -27,9 +27,22 @@ cairo_status_t read_bytes(void* closure, unsigned char* data, unsigned int lengt
 
 }  // namespace
 
+// Cairo streams the document into the checked output file; the first failure is kept for close().
+cairo_status_t PdfDocument::write_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  auto* doc = static_cast<PdfDocument*>(closure);
+  if (doc->write_error_) return CAIRO_STATUS_WRITE_ERROR;
+  try {
+    doc->file_->append(std::string_view(reinterpret_cast<const char*>(data), length));
+  } catch (const OutputError& e) {
+    doc->write_error_ = e;
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+  return CAIRO_STATUS_SUCCESS;
+}
+
 PdfDocument::PdfDocument(const std::filesystem::path& path, const RenderOptions& options)
-    : path_(path), options_(options) {
-  surface_ = cairo_pdf_surface_create(path.string().c_str(), 595.276, 841.89);
+    : path_(path), options_(options), file_(std::make_unique<OutputFile>(path)) {
+  surface_ = cairo_pdf_surface_create_for_stream(&PdfDocument::write_bytes, this, 595.276, 841.89);
   cr_ = cairo_create(surface_);
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot create " + path.string());
@@ -178,8 +191,10 @@ void PdfDocument::close() {
   cairo_status_t status = cairo_surface_status(surface_);
   cairo_surface_destroy(surface_);
   surface_ = nullptr, cr_ = nullptr;
+  if (write_error_) throw *write_error_;
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot write " + path_.string() + ": " + cairo_status_to_string(status));
+  file_->close();
 }
 
 }  // namespace whirl

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 
 #include "figure/figure.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 
 namespace whirl {
 
@@ -44,8 +47,11 @@ class PdfDocument {
 
  private:
   void begin_page(double width_pt, double height_pt);
+  static cairo_status_t write_bytes(void* closure, const unsigned char* data, unsigned int length);
   std::filesystem::path path_;
   RenderOptions options_;
+  std::unique_ptr<OutputFile> file_;  // every byte Cairo writes goes through the checked output file
+  std::optional<OutputError> write_error_;  // the first failed write, thrown by close()
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
   int pages_ = 0;

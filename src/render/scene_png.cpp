@@ -100,11 +100,7 @@ ScenePng render_scene_png(const Scene3D& scene, Renderer3D& renderer, double dpi
 std::string save_scene_png(const Scene3D& scene, Renderer3D& renderer, const std::string& path, double dpi) {
   ScenePng out = render_scene_png(scene, renderer, dpi);
   if (!out.ok()) return out.reason;
-  try {
-    write_file(path, out.png);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
+  write_file(path, out.png);  // a failed write is an I/O failure (OutputError), not a missing figure
   return "";
 }
 

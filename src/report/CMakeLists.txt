@@ -18,6 +18,7 @@ add_library(whirl_report STATIC
   page_context.cpp
   provenance.cpp
   html.cpp
+  work_estimate.cpp
   report.cpp)
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -17,8 +19,13 @@
 namespace whirl {
 
 // Bump when a change to the numerics changes results for the same inputs.
-inline constexpr int numerics_revision = 1;
+inline constexpr int numerics_revision = 2;  // 2: struck-stator speeds report their radius at the strike
 
+// Never trust a byte read back: every entry (KEY.cbor) carries its own key and a checksum of its payload,
+// both verified on read. An entry that is missing, truncated, corrupted, filed under another key or of the
+// wrong shape is discarded (deleted) and its result recomputed; the count and first reason are kept for one
+// warning line. Entries are written to KEY.cbor.tmp-PID-N and renamed into place; temporaries left by dead
+// processes are removed when the cache is opened.
 class ResultCache {
  public:
   // No directory: a cache that never hits and stores nothing (--no-cache).
@@ -27,15 +34,41 @@ class ResultCache {
   // The key of a set of inputs: FNV-1a (64 bit) of their canonical JSON text with the revision added.
   static std::string key_of(const nlohmann::json& inputs);
 
+  // The verified payload of the entry `key`, or nothing (absent, or discarded because it failed a check).
   std::optional<nlohmann::json> load(const std::string& key) const;
+  // The entry decoded by `decode` (which throws nlohmann::json::exception on a wrong shape); an entry that
+  // does not decode is discarded like one that fails its checksum.
+  template <class Decode>
+  auto load_as(const std::string& key, Decode&& decode) const -> std::optional<decltype(decode(nlohmann::json()))> {
+    std::optional<nlohmann::json> value = load(key);
+    if (!value) return std::nullopt;
+    try {
+      auto decoded = decode(*value);
+      ++hits_;
+      return decoded;
+    } catch (const std::exception& e) {  // nlohmann::json::exception, or a number that does not parse
+      discard(key, std::string("wrong shape (") + e.what() + ")");
+      return std::nullopt;
+    }
+  }
   void store(const std::string& key, const nlohmann::json& value) const;  // atomic; failures ignored
   bool enabled() const { return directory_.has_value(); }
   int hits() const { return hits_; }
+  int discarded() const { return discarded_; }
+  std::string first_discard_reason() const;  // "KEY.cbor: checksum mismatch", or empty
 
  private:
+  void discard(const std::string& key, const std::string& reason) const;
   std::optional<std::filesystem::path> directory_;
   mutable std::atomic<int> hits_{0};
+  mutable std::atomic<int> discarded_{0};
+  mutable std::atomic<int> stores_{0};
+  mutable std::mutex reason_mutex_;
+  mutable std::string first_reason_;
 };
+
+// FNV-1a, 64 bit: the cache's key hash and payload checksum (corruption, not adversaries).
+std::uint64_t fnv1a64(const std::uint8_t* bytes, std::size_t size);
 
 // Everything that determines a speed's result, as cache-key JSON.
 nlohmann::json inputs_json(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings);

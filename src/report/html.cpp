@@ -25,10 +25,10 @@ constexpr const char* kPartialKeyPrefix = "partials/";
 
 std::string read_text(const fs::path& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read the " + what);
+  if (!in) throw TemplateError(path.string() + ": cannot read the " + what);
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path.string() + ": cannot read the " + what);
+  if (in.bad()) throw TemplateError(path.string() + ": cannot read the " + what);
   return ss.str();
 }
 
@@ -49,10 +49,27 @@ struct TemplateFile {
   std::string text;
 };
 
+// kainjow takes "{{title</p> … {{x}}" as one long tag and renders a broken page: a tag (other than a
+// comment) must close on its own line, before the next "{{".
+void check_tags_close(const TemplateFile& t) {
+  if (t.text.find("{{=") != std::string::npos) return;  // custom delimiters: leave it to the parser
+  for (std::size_t open = t.text.find("{{"); open != std::string::npos;) {
+    const std::size_t close = t.text.find("}}", open + 2);
+    const bool comment = t.text.compare(open + 2, 1, "!") == 0;
+    const std::size_t next_open = t.text.find("{{", open + 2);
+    const std::size_t newline = t.text.find('\n', open);
+    if (close == std::string::npos || (next_open != std::string::npos && next_open < close) ||
+        (!comment && newline != std::string::npos && newline < close))
+      throw TemplateError(located_error(t.path, t.text, "unclosed tag \"" + t.text.substr(open, std::min<std::size_t>(20, t.text.find_first_of("\n", open) - open)) + "\" (no }} after it) at " + std::to_string(open)));
+    open = t.text.find("{{", close + 2);
+  }
+}
+
 TemplateFile load_template(const fs::path& path) {
   TemplateFile t{path, read_text(path, "template")};
+  check_tags_close(t);
   const mustache::mustache parsed{t.text};
-  if (!parsed.is_valid()) throw std::runtime_error(located_error(path, t.text, parsed.error_message()));
+  if (!parsed.is_valid()) throw TemplateError(located_error(path, t.text, parsed.error_message()));
   return t;
 }
 
@@ -70,11 +87,12 @@ void check_partial_references(const TemplateFile& t, const std::map<std::string,
     if (end == std::string::npos) continue;  // the parser has already rejected it
     const std::string name = trim(t.text.substr(pos + 3, end - pos - 3));
     if (partials.count(name) != 0) continue;
-    std::string expected = name.rfind(kPartialKeyPrefix, 0) == 0
-                               ? (template_dir / kPartialsDir / (name.substr(9) + ".mustache")).string()
-                               : "a name of the form partials/<stem>";
-    throw std::runtime_error(located_error(t.path, t.text, "includes the partial \"" + name + "\", but there is no " +
-                                                               expected + " at " + std::to_string(pos)));
+    const std::string problem =
+        name.rfind(kPartialKeyPrefix, 0) == 0
+            ? "there is no " + (template_dir / kPartialsDir / (name.substr(9) + ".mustache")).string()
+            : "a partial named partials/<stem> is expected (the file partials/<stem>.mustache)";
+    throw TemplateError(located_error(t.path, t.text, "includes the partial \"" + name + "\", but " + problem + " at " +
+                                                          std::to_string(pos)));
   }
 }
 
@@ -273,6 +291,14 @@ struct Reference {
 };
 
 }  // namespace
+
+void check_templates(const std::filesystem::path& template_dir) {
+  const TemplateFile main = load_template(template_dir / kMainTemplate);
+  const std::map<std::string, TemplateFile> partials = load_partials(template_dir);
+  check_partial_references(main, partials, template_dir);
+  for (const auto& [name, partial] : partials) check_partial_references(partial, partials, template_dir);
+  read_text(template_dir / kStylesheet, "stylesheet");
+}
 
 std::string render_report_html(const nlohmann::json& context, const std::filesystem::path& template_dir) {
   const TemplateFile main = load_template(template_dir / kMainTemplate);

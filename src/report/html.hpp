@@ -33,6 +33,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,19 @@
 
 namespace whirl {
 
+// A template that is missing, unreadable or malformed: bad input (exit status 2); what() begins with
+// file:line:column where there is one.
+class TemplateError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Loads and checks every template (main, partials, stylesheet) without rendering, so that a broken
+// template is reported before any computation. Throws TemplateError.
+void check_templates(const std::filesystem::path& template_dir);
+
 // Renders template_dir/report.html.mustache with every template_dir/partials/*.mustache and
-// template_dir/report.css. Throws std::runtime_error naming the file for a missing or unreadable file, a
+// template_dir/report.css. Throws TemplateError naming the file for a missing or unreadable file, a
 // malformed template (e.g. an unclosed section), or a partial that a template includes but that does not
 // exist. The output depends only on the context and the template files (no time, no environment).
 std::string render_report_html(const nlohmann::json& context, const std::filesystem::path& template_dir);

@@ -13,11 +13,17 @@
 
 namespace whirl {
 
-// Bad input found while preparing the output (unwritable --out, missing templates): exit status 2.
+// Bad input found while preparing the output, before any computation (an --out that is not whirl's to
+// replace, an unwritable folder, missing templates): exit status 2.
 class ReportInputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The file that marks a folder as a whirl report, written last; whirl replaces only folders that have it
+// (or empty ones). It holds {"schema_version", "study"}.
+inline constexpr const char* report_marker = ".whirl-report";
+inline constexpr int report_schema_version = 1;
 
 struct ReportOptions {
   std::optional<std::filesystem::path> out;        // default: reports/<name>/ beside the study file
@@ -33,6 +39,8 @@ struct ReportOutcome {
   double seconds = 0.0;
   int threads = 1;
   int cache_hits = 0;
+  int cache_discarded = 0;           // cache entries that failed their check and were recomputed
+  std::string cache_discard_reason;  // the first of them and why
 };
 
 ReportOutcome write_report(const Study& study, const ReportOptions& options);

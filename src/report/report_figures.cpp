@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <limits>
 
 #include "figure/builders.hpp"
@@ -10,6 +10,7 @@
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 
 namespace whirl {
 
@@ -408,7 +409,7 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains) {
-      std::ofstream csv(out / "data" / (r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv"));
+      std::ostringstream csv;
       csv.precision(10);
       csv << "omega,direction,class,period,x,y\n";
       for (const SpeedResult& s : chain.speeds) {
@@ -418,7 +419,7 @@ void write_sweep_tables(const StudyResults& results, const std::filesystem::path
         if (s.section.empty()) csv << head << ",,\n";
         for (const State& p : s.section) csv << head << ',' << p[0] << ',' << p[1] << '\n';
       }
-      if (!csv) throw std::runtime_error("cannot write the sweep table of " + r.spec.name);
+      write_output_file(out / "data" / (r.spec.name + "-sweep-" + to_string(chain.spec.direction) + ".csv"), csv.str());
     }
 }
 

@@ -43,7 +43,7 @@ SpeedResult cached_speed(const ResultCache& cache, const Study& study, const Con
   const std::string key = ResultCache::key_of(
       {{"purpose", purpose}, {"inputs", inputs_json(study.rotor, c.gains, settings)}, {"omega", Omega},
        {"start", {start[0], start[1], start[2], start[3]}}});
-  if (auto hit = cache.load(key)) return speed_from_cache(*hit);
+  if (auto hit = cache.load_as(key, speed_from_cache)) return std::move(*hit);
   SpeedResult speed = analyse_speed(study.rotor, c.gains, Omega, start, settings);
   cache.store(key, speed_to_cache(speed));
   return speed;
@@ -83,8 +83,10 @@ void run_sweep_stage(const Study& study, const RunOptions& options, const Result
                                                    {"onset_tol", study.sweep.onset_tol}});
       r.chains.emplace_back();
       r.onsets.emplace_back();
-      if (auto hit = cache.load(key)) {
-        r.chains.back() = chain_from_cache(*hit, spec, r.onsets.back());
+      Onset onset;
+      if (auto hit = cache.load_as(key, [&](const nlohmann::json& j) { return chain_from_cache(j, spec, onset); })) {
+        r.chains.back() = std::move(*hit);
+        r.onsets.back() = onset;
         continue;
       }
       missing.push_back(spec);
@@ -215,6 +217,8 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
   run_stability_stage(study, options, results.controllers);
   results.seconds["stability"] = since(start);
   results.cache_hits = cache.hits();
+  results.cache_discarded = cache.discarded();
+  results.cache_discard_reason = cache.first_discard_reason();
   return results;
 }
 

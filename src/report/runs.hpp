@@ -50,6 +50,8 @@ struct StudyResults {                           // filled by report/runs.cpp
   std::map<std::string, double> seconds;        // wall time per stage
   int threads = 1;
   int cache_hits = 0;
+  int cache_discarded = 0;          // entries that failed their check and were recomputed
+  std::string cache_discard_reason;  // the first such entry and why
 };
 
 struct RunOptions {

@@ -19,6 +19,13 @@ StudyError::StudyError(std::string where, std::string key, const std::string& me
 namespace {
 
 constexpr std::string_view override_prefix = "--set ";
+// Stated maxima of the counts: far beyond any useful study, well short of what exhausts memory or time.
+constexpr int max_periods = 1000000;       // transient periods
+constexpr int max_points = 100000;         // section points per speed
+constexpr int max_sweep_speeds = 100000;   // sweep.count
+constexpr std::size_t max_controller_name = 64;
+
+void check_toml_shape(const std::string& text, const std::string& file);
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Shortest text that reads back as the same double ("0.001", "1e-10", "2").
@@ -129,6 +136,9 @@ struct Range {
   }
 };
 const Range any_real{};
+// Speed ratios Ω a run can resolve: below 1e-3 a forcing period spans thousands of natural periods, above 1e3
+// the rotor barely responds; either way the integrator's work per period explodes.
+const Range speed_range{1e-3, 1e3, false, false};
 Range above(double lo) { return {lo, inf, true, false}; }
 Range at_least(double lo) { return {lo, inf, false, false}; }
 
@@ -380,6 +390,7 @@ void apply_override(toml::table& root, const std::string& text) {
     throw StudyError(origin, key, "KEY must be a dotted study key such as model.U (got " + quote(key) + ")");
   if (value.empty()) throw StudyError(origin, key, key + " must be given a TOML value (got nothing)");
 
+  check_toml_shape("x = " + value, origin);
   toml::table doc;
   try {
     doc = toml::parse("x = " + value, std::string_view(origin));
@@ -454,6 +465,11 @@ void read_controllers(const Section& top, Study& study) {
   for (const auto& [k, v] : *all.table()) {
     const std::string name(k.str());
     const std::string key = "controller." + name;
+    if (name.size() > max_controller_name)
+      throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key,
+                       "controller name " + quote(name.substr(0, 20) + "…") + " is " + std::to_string(name.size()) +
+                           " characters long; at most " + std::to_string(max_controller_name) +
+                           " (it names figure files)");
     if (!is_controller_name(name) || name == "compare")
       throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key,
                        "controller name " + quote(name) +
@@ -517,8 +533,8 @@ void read_simulation(const Section& top, Study& study) {
     }
   }
   sim.section_phase = s.number("section_phase", sim.section_phase);
-  sim.transient_periods = s.integer("transient_periods", sim.transient_periods, 1);
-  sim.min_transient_periods = s.integer("min_transient_periods", sim.min_transient_periods, 0);
+  sim.transient_periods = s.integer("transient_periods", sim.transient_periods, 1, max_periods);
+  sim.min_transient_periods = s.integer("min_transient_periods", sim.min_transient_periods, 0, max_periods);
   if (sim.min_transient_periods > sim.transient_periods) {
     const bool cap_given = s.has("transient_periods") && !s.has("min_transient_periods");
     const std::string key = s.key(cap_given ? "transient_periods" : "min_transient_periods");
@@ -528,13 +544,14 @@ void read_simulation(const Section& top, Study& study) {
     s.fail_value(s.node(cap_given ? "transient_periods" : "min_transient_periods"), key, requirement);
   }
   sim.settle_tol = s.number("settle_tol", sim.settle_tol, above(0.0));
-  sim.section_points = s.integer("section_points", sim.section_points, 1);
-  sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, 8);
-  const double tolerance = s.number("tolerance", sim.solver.rtol, Range{0.0, 1e-3, true, false});
+  sim.section_points = s.integer("section_points", sim.section_points, 1, max_points);
+  sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, 8, 4096);
+  // Below 1e-13 the error target is under double rounding of the state: the step size collapses.
+  const double tolerance = s.number("tolerance", sim.solver.rtol, Range{1e-13, 1e-3, false, false});
   sim.solver.rtol = tolerance;
   sim.solver.atol = tolerance / 100.0;
   sim.solver.method = s.choice("method", "dopri5", {"dopri5", "rk4"}) == "rk4" ? Method::rk4 : Method::dopri5;
-  sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period, 16);
+  sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period, 16, 1000000);
   study.restart = s.choice("restart", "continue", {"continue", "rest"}) == "rest" ? Restart::from_rest
                                                                                   : Restart::continue_from_previous;
 }
@@ -543,15 +560,15 @@ void read_sweep(const Section& top, Study& study) {
   const Section s = top.sub("sweep");
   s.allow({"from", "to", "count", "directions", "section_points", "onset_tol"});
   SweepSpec& sw = study.sweep;
-  sw.from = s.number("from", sw.from, above(0.0));
-  sw.to = s.number("to", sw.to);
+  sw.from = s.number("from", sw.from, speed_range);
+  sw.to = s.number("to", sw.to, speed_range);
   if (!(sw.to > sw.from)) {
     if (s.has("to")) s.fail_value(s.node("to"), s.key("to"), "> sweep.from = " + format_number(sw.from));
     s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + format_number(sw.to));
   }
-  sw.count = s.integer("count", sw.count, 2);
+  sw.count = s.integer("count", sw.count, 2, max_sweep_speeds);
   sw.directions = s.choices("directions", sw.directions, {"up", "down"}, true);
-  sw.section_points = s.integer("section_points", study.simulation.section_points, 1);
+  sw.section_points = s.integer("section_points", study.simulation.section_points, 1, max_points);
   sw.onset_tol = s.number("onset_tol", sw.onset_tol, above(0.0));
 }
 
@@ -562,13 +579,34 @@ void read_detail(const Section& top, Study& study) {
     study.detail.speeds.clear();
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = s.key("speeds") + "[" + std::to_string(i) + "]";
-      const double omega = s.to_number(a->get(i), key, above(0.0));
+      const double omega = s.to_number(a->get(i), key, speed_range);
       if (std::find(study.detail.speeds.begin(), study.detail.speeds.end(), omega) != study.detail.speeds.end())
         s.fail_value(a->get(i), key, "distinct from the speeds before it");
       study.detail.speeds.push_back(omega);
     }
   }
-  study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods, 8);
+  study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods, 8, 65536);
+}
+
+// Raster figures must fit Cairo's image surfaces (32767 pixels a side) and memory: checked before any
+// computation, not discovered when the first PNG is encoded. The comparison figure stacks one panel row
+// per controller.
+void check_pixel_size(const Section& s, const Study& study) {
+  const FigureSpec& f = study.figures;
+  const double preset_w = f.preset == "screen" ? 480 : f.preset == "journal-column" ? 3.5 * 72 : 7.16 * 72;
+  const double preset_h = f.preset == "screen" ? 320 : f.preset == "journal-column" ? 2.5 * 72 : 3.0 * 72;
+  const double rows = std::max<double>(2, static_cast<double>(study.controllers.size()));
+  const double scale = f.dpi / 72.0;
+  const double w = std::ceil((f.width_pt > 0 ? f.width_pt : preset_w) * scale);
+  const double h = std::ceil((f.height_pt > 0 ? f.height_pt : preset_h) * rows * scale);
+  constexpr double max_side = 32767, max_pixels = 1e8;
+  if (w <= max_side && h <= max_side && w * h <= max_pixels) return;
+  const toml::node* at = s.has("dpi") ? s.node("dpi") : s.node("size");
+  const std::string key = s.has("dpi") ? s.key("dpi") : s.key("size");
+  s.fail(at, key,
+         "figures.dpi = " + std::to_string(f.dpi) + " at this size makes raster figures of up to " + format_number(w) +
+             " × " + format_number(h) + " pixels; at most " + format_number(max_side) + " pixels a side and " +
+             format_number(max_pixels) + " pixels in all (lower figures.dpi or figures.size)");
 }
 
 void read_figures(const Section& top, Study& study) {
@@ -586,7 +624,8 @@ void read_figures(const Section& top, Study& study) {
   f.font = s.string("font", f.font, true);
   f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
   f.include = s.choices("include", f.include, {figure_kinds.begin(), figure_kinds.end()}, false);
-  f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2);
+  f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2, 1000);
+  check_pixel_size(s, study);
 }
 
 void read_stability(const Section& top, Study& study) {
@@ -597,8 +636,8 @@ void read_stability(const Section& top, Study& study) {
   const std::string grid = "an array of 2 integers [nOmega, nP2]";
   if (const toml::array* a = s.array("mathieu_grid", grid)) {
     if (a->size() != 2) s.fail_value(s.node("mathieu_grid"), s.key("mathieu_grid"), grid);
-    st.mathieu_omega_count = s.to_integer(a->get(0), s.key("mathieu_grid") + "[0]", 2);
-    st.mathieu_P2_count = s.to_integer(a->get(1), s.key("mathieu_grid") + "[1]", 2);
+    st.mathieu_omega_count = s.to_integer(a->get(0), s.key("mathieu_grid") + "[0]", 2, 2000);
+    st.mathieu_P2_count = s.to_integer(a->get(1), s.key("mathieu_grid") + "[1]", 2, 2000);
   }
   st.floquet = s.boolean("floquet", st.floquet);
 }
@@ -664,10 +703,70 @@ void read_paper(const Section& top, Study& study) {
   }
 }
 
+// A plain folder name whirl may create: not ".", "..", the cache's name or hidden, at most 100 characters.
 bool is_report_name(std::string_view s) {
-  return !s.empty() && s != "." && s != ".." && std::all_of(s.begin(), s.end(), [](char c) {
+  return !s.empty() && s.size() <= 100 && s.front() != '.' && std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
   });
+}
+constexpr const char* report_name_rule =
+    "a folder name of at most 100 letters, digits, '-', '_' and '.', not starting with '.' (so not \".\", \"..\" or "
+    "\".whirl-cache\")";
+
+}  // namespace
+
+namespace {
+
+// toml++ parses nested tables and arrays recursively: a hostile file (a 50,000-level header, an array
+// nested 50,000 deep) overflows the stack. Lines, nesting and size are bounded before it parses.
+void check_toml_shape(const std::string& text, const std::string& file) {
+  constexpr std::size_t max_bytes = 4 << 20, max_line = 4096;
+  constexpr int max_depth = 32, max_key_parts = 32;
+  if (text.size() > max_bytes)
+    throw StudyError(file, "", "the study file is " + std::to_string(text.size()) + " bytes; at most " +
+                                   std::to_string(max_bytes) + " (a study is a few kilobytes)");
+  std::size_t line = 1, line_start = 0;
+  int depth = 0, key_parts = 1;
+  bool at_key = true;    // before the first '=' of a line (or in a [header])
+  char quote_char = 0;   // inside a string: its quote
+  bool multiline = false;
+  const auto fail = [&](std::size_t at, const std::string& message) {
+    throw StudyError(file + ":" + std::to_string(line) + ":" + std::to_string(at - line_start + 1), "", message);
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      if (i - line_start > max_line) fail(line_start, "line " + std::to_string(line) + " is longer than " + std::to_string(max_line) + " characters");
+      ++line;
+      line_start = i + 1;
+      if (!quote_char && depth == 0) at_key = true, key_parts = 1;
+      continue;
+    }
+    if (quote_char) {
+      if (c == '\\' && quote_char == '"') ++i;
+      else if (c == quote_char && (!multiline || text.compare(i, 3, std::string(3, quote_char)) == 0)) {
+        if (multiline) i += 2;
+        quote_char = 0;
+      }
+      continue;
+    }
+    if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      multiline = text.compare(i, 3, std::string(3, c)) == 0;
+      if (multiline) i += 2;
+      quote_char = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) fail(i, "tables or arrays nest deeper than " + std::to_string(max_depth) + " levels");
+    } else if (c == ']' || c == '}') {
+      depth = std::max(0, depth - 1);
+    } else if (c == '=' && depth == 0) {
+      at_key = false;
+    } else if (c == '.' && at_key) {
+      if (++key_parts > max_key_parts) fail(i, "a key has more than " + std::to_string(max_key_parts) + " dotted parts");
+    }
+  }
+  if (text.size() - line_start > max_line) fail(line_start, "line " + std::to_string(line) + " is longer than " + std::to_string(max_line) + " characters");
 }
 
 }  // namespace
@@ -701,6 +800,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   study.text = read_file(path);
   const std::string file = path.string();
 
+  check_toml_shape(study.text, file);
   toml::table root;
   try {
     root = toml::parse(study.text, std::string_view(file));
@@ -718,10 +818,13 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   study.name = path.stem().string();
   if (const toml::node* n = report.node("name")) {
     study.name = report.to_string(n, report.key("name"), true);
-    if (!is_report_name(study.name))
-      report.fail_value(n, report.key("name"), "a folder name of letters, digits, '-', '_' and '.'");
+    if (!is_report_name(study.name)) report.fail_value(n, report.key("name"), report_name_rule);
+  } else if (!is_report_name(study.name)) {
+    throw StudyError(file, "report.name",
+                     "report.name defaults to the file's stem " + quote(study.name) + ", which must be " +
+                         report_name_rule + "; set [report] name");
   }
-  study.jobs = report.integer("jobs", 0, 0);
+  study.jobs = report.integer("jobs", 0, 0, 1024);
   study.title = top.string("title", study.name);
   study.description = top.string("description", "");
 

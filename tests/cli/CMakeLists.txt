@@ -3,3 +3,10 @@ whirl_test(cli_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
 add_dependencies(cli_tests whirl)
+
+# Hostile and careless input against the built binary (tiny studies, seconds).
+whirl_test(hostile_tests
+  SOURCES hostile_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(hostile_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
+add_dependencies(hostile_tests whirl)

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -47,9 +49,9 @@ TEST(ResultCache, RoundTripsASpeedExactly) {
   const fs::path dir = fs::temp_directory_path() / ("whirl-cache-test-" + std::to_string(getpid()));
   const ResultCache cache(dir);
   cache.store("k", speed_to_cache(speed));
-  const auto loaded = cache.load("k");
+  const auto loaded = cache.load_as("k", speed_from_cache);
   ASSERT_TRUE(loaded.has_value());
-  const SpeedResult back = speed_from_cache(*loaded);
+  const SpeedResult& back = *loaded;
   EXPECT_EQ(back.classification.response, speed.classification.response);
   ASSERT_EQ(back.section.size(), speed.section.size());
   for (std::size_t k = 0; k < speed.section.size(); ++k) EXPECT_TRUE((back.section[k].array() == speed.section[k].array()).all());
@@ -59,6 +61,59 @@ TEST(ResultCache, RoundTripsASpeedExactly) {
   EXPECT_EQ(back.final_state, speed.final_state);
   EXPECT_EQ(cache.hits(), 1);
   EXPECT_FALSE(ResultCache(std::nullopt).load("k").has_value());  // --no-cache never hits
+  fs::remove_all(dir);
+}
+
+// Every way an entry can lie is caught on read: the entry is discarded (deleted) and counted, never served.
+TEST(ResultCache, DiscardsFlippedSwappedTruncatedAndMisshapenEntries) {
+  const fs::path dir = fs::temp_directory_path() / ("whirl-cache-lies-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const ResultCache cache(dir);
+  const nlohmann::json value = {{"x", 0.25}, {"list", {1.5, 2.5, 3.5}}};
+  const auto entry = [&](const std::string& key) { return dir / (key + ".cbor"); };
+  const auto bytes_of = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const auto put = [](const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; };
+  for (const char* key : {"a", "b", "c", "d"}) cache.store(key, value);
+  ASSERT_EQ(cache.load("a"), value);
+
+  std::string flipped = bytes_of(entry("a"));
+  // The envelope's keys are sorted (checksum, key, payload): the last byte is the payload's, of 3.5.
+  flipped.back() = static_cast<char>(flipped.back() ^ 0x01);
+  ASSERT_NE(flipped, bytes_of(entry("a")));
+  put(entry("a"), flipped);
+  EXPECT_FALSE(cache.load("a").has_value());
+  EXPECT_FALSE(fs::exists(entry("a")));  // discarded: the next store recomputes it
+
+  fs::rename(entry("b"), entry("swap"));  // b's bytes filed under c's name and the other way round
+  fs::rename(entry("c"), entry("b"));
+  fs::rename(entry("swap"), entry("c"));
+  EXPECT_FALSE(cache.load("b").has_value());
+  EXPECT_FALSE(cache.load("c").has_value());
+
+  put(entry("d"), bytes_of(entry("d")).substr(0, 10));
+  EXPECT_FALSE(cache.load("d").has_value());
+
+  cache.store("e", nlohmann::json(5));  // a well-formed entry the decoder cannot read
+  EXPECT_FALSE(cache.load_as("e", speed_from_cache).has_value());
+  EXPECT_EQ(cache.discarded(), 5);
+  EXPECT_EQ(cache.hits(), 0);
+  EXPECT_NE(cache.first_discard_reason().find("checksum"), std::string::npos) << cache.first_discard_reason();
+  fs::remove_all(dir);
+}
+
+TEST(ResultCache, RemovesTemporariesOfDeadWritersOnly) {
+  const fs::path dir = fs::temp_directory_path() / ("whirl-cache-tmp-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path dead = dir / "k.cbor.tmp-99999999-1", live = dir / ("k.cbor.tmp-" + std::to_string(getpid()) + "-1");
+  std::ofstream(dead) << "x";
+  std::ofstream(live) << "x";
+  const ResultCache cache(dir);
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
   fs::remove_all(dir);
 }
 

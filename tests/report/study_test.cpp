@@ -229,14 +229,14 @@ label = "Plain PD"
 }
 
 TEST_F(StudyFile, OutOfRangeValueNamesFileLineAndColumn) {
-  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 0\n"), "FILE:6:9: sweep.count must be ≥ 2 (got 0)");
+  EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 0\n"), "FILE:6:9: sweep.count must be in [2, 100000] (got 0)");
   EXPECT_EQ(error_of(minimal + "[simulation]\ntolerance = 0.01\n"),
-            "FILE:6:13: simulation.tolerance must be in (0, 0.001] (got 0.01)");
+            "FILE:6:13: simulation.tolerance must be in [1e-13, 0.001] (got 0.01)");
   EXPECT_EQ(error_of(minimal + "[figures]\ndpi = 20\n"), "FILE:6:7: figures.dpi must be in [50, 1200] (got 20)");
   EXPECT_EQ(error_of(minimal + "[simulation]\nsettle_tol = -1e-9\n"),
             "FILE:6:14: simulation.settle_tol must be > 0 (got -1e-09)");
   EXPECT_EQ(error_of(minimal + "[simulation]\nsamples_per_period = 4\n"),
-            "FILE:6:22: simulation.samples_per_period must be ≥ 8 (got 4)");
+            "FILE:6:22: simulation.samples_per_period must be in [8, 4096] (got 4)");
   EXPECT_EQ(error_of(minimal + "[model]\nU = nan\n"), "FILE:6:5: model.U must be finite (got nan)");
 }
 
@@ -249,7 +249,7 @@ TEST_F(StudyFile, ArrayElementsAreReportedAtTheirOwnColumn) {
             "FILE:6:19: figures.formats[1] must be one of \"png\", \"svg\", \"pdf\" (got \"jpg\")");
   EXPECT_EQ(error_of(minimal + "[sweep]\ndirections = [\"up\", \"up\"]\n"),
             "FILE:6:21: sweep.directions[1] must be distinct from the items before it (got \"up\")");
-  EXPECT_EQ(error_of(minimal + "[detail]\nspeeds = [0.55, 0]\n"), "FILE:6:17: detail.speeds[1] must be > 0 (got 0)");
+  EXPECT_EQ(error_of(minimal + "[detail]\nspeeds = [0.55, 0]\n"), "FILE:6:17: detail.speeds[1] must be in [0.001, 1000] (got 0)");
 }
 
 TEST_F(StudyFile, UnknownKeysAreErrorsWherever) {
@@ -369,7 +369,7 @@ TEST_F(StudyFile, OverridesApplyBeforeValidation) {
 
 TEST_F(StudyFile, BadOverridesNameTheOverride) {
   EXPECT_EQ(error_of(minimal, {"model.U=abc"}), "--set model.U=abc: model.U must be a number (got \"abc\")");
-  EXPECT_EQ(error_of(minimal, {"sweep.count=1"}), "--set sweep.count=1: sweep.count must be ≥ 2 (got 1)");
+  EXPECT_EQ(error_of(minimal, {"sweep.count=1"}), "--set sweep.count=1: sweep.count must be in [2, 100000] (got 1)");
   EXPECT_EQ(error_of(minimal, {"model.Uu=1"}), "--set model.Uu=1: unknown key model.Uu (did you mean model.U?)");
   EXPECT_EQ(error_of(minimal, {"modle.U=1"}), "--set modle.U=1: unknown key modle (did you mean model?)");
   EXPECT_EQ(error_of(minimal, {"controller.pd.p=1.0"}),
@@ -385,7 +385,7 @@ TEST_F(StudyFile, BadOverridesNameTheOverride) {
             "--set model.U.x=1: model.U must be a table to set model.U.x (got 0.2)");
   // An override is checked even when a file error would come later.
   EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 5\n", {"sweep.count=0"}),
-            "--set sweep.count=0: sweep.count must be ≥ 2 (got 0)");
+            "--set sweep.count=0: sweep.count must be in [2, 100000] (got 0)");
 }
 
 TEST_F(StudyFile, StudyErrorCarriesWhereAndKey) {

@@ -1,0 +1,475 @@
+// Hostile and careless input, driven through the built whirl binary on a tiny study (about a second a
+// run): whirl never loses a user's files, never serves a wrong cached result, never hangs or runs
+// unbounded on valid input, and refuses bad input with exit 2 before any computation.
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <csignal>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Invocation {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spill(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+// The binary under test: WHIRL_TEST_BINARY (e.g. an older build, to see these tests fail), else this build's.
+std::string binary() {
+  const char* given = std::getenv("WHIRL_TEST_BINARY");
+  return given ? given : WHIRL_BINARY;
+}
+
+// Runs `whirl ARGUMENTS` in `cwd` with `environment` (e.g. "WHIRL_X=1 ") before it. A whirl killed by a
+// signal has status 128 + signal (as `timeout` reports it).
+Invocation whirl(const std::string& arguments, const fs::path& cwd = fs::temp_directory_path(),
+                 const std::string& environment = "") {
+  const fs::path capture = fs::temp_directory_path() / ("whirl-hostile-io-" + std::to_string(getpid()));
+  // A tiny run that has not finished in a minute hangs: `timeout` ends it with status 124.
+  const std::string command = "cd '" + cwd.string() + "' && " + environment + "timeout 60 " + binary() + " " +
+                              arguments + " >" + capture.string() + ".out 2>" + capture.string() + ".err";
+  const int raw = std::system(command.c_str());
+  Invocation run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(capture.string() + ".out"),
+                 slurp(capture.string() + ".err")};
+  fs::remove(capture.string() + ".out");
+  fs::remove(capture.string() + ".err");
+  return run;
+}
+
+// A study small enough to report in about a second: one controller, three sweep speeds, two figures.
+const std::string tiny_study = R"([report]
+name = "tiny"
+
+[controller.pd]
+kind = "pd"
+p = 1.255
+d = 0.045
+
+[simulation]
+transient_periods = 40
+section_points = 8
+samples_per_period = 32
+tolerance = 1e-6
+
+[sweep]
+from = 0.3
+to = 0.5
+count = 3
+section_points = 8
+onset_tol = 0.05
+
+[detail]
+speeds = [0.4]
+spectrum_periods = 16
+
+[figures]
+dpi = 50
+formats = ["svg"]
+include = ["bifurcation-x", "orbit"]
+
+[stability]
+mathieu_grid = [4, 4]
+floquet = false
+)";
+
+// A fresh folder per test with the tiny study in root/s/tiny.toml.
+class Hostile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("whirl-hostile-" + std::to_string(getpid()) + "-" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "s");
+    study_ = root_ / "s" / "tiny.toml";
+    spill(study_, tiny_study);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+  // `whirl report STUDY --out OUT EXTRA`
+  Invocation report(const fs::path& out, const std::string& extra = "", const std::string& environment = "") {
+    return whirl("report " + study_.string() + " --out " + out.string() + " " + extra, root_, environment);
+  }
+  // A study file beside the tiny one with `replace` substituted for `find` (or appended when find is empty).
+  fs::path variant(const std::string& name, const std::string& find, const std::string& replace) {
+    std::string text = tiny_study;
+    if (find.empty())
+      text += replace;
+    else
+      text.replace(text.find(find), find.size(), replace);
+    const fs::path p = root_ / "s" / name;
+    spill(p, text);
+    return p;
+  }
+  static bool complete_report(const fs::path& dir) {
+    return fs::is_regular_file(dir / ".whirl-report") && fs::is_regular_file(dir / "index.html") &&
+           fs::is_regular_file(dir / "summary.json") && fs::is_regular_file(dir / "handout.pdf") &&
+           slurp(dir / "index.html").find("</html>") != std::string::npos;
+  }
+  fs::path root_;
+  fs::path study_;
+};
+
+// No computation was started: nothing was cached and no staging folder is left.
+void expect_nothing_computed(const fs::path& parent) {
+  EXPECT_FALSE(fs::exists(parent / ".whirl-cache")) << "computation started before the --out check";
+}
+
+// ---- 1. --out never deletes or replaces what whirl did not write ----
+
+TEST_F(Hostile, OutOntoTheStudyFolderIsRefusedAndLosesNothing) {
+  spill(root_ / "s" / "notes.txt", "my notes");
+  fs::create_directories(root_ / "s" / "sub");
+  spill(root_ / "s" / "sub" / "keep.txt", "keep");
+  const Invocation run = report(root_ / "s");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("--out"), std::string::npos) << run.err;
+  EXPECT_EQ(slurp(root_ / "s" / "notes.txt"), "my notes");
+  EXPECT_EQ(slurp(root_ / "s" / "sub" / "keep.txt"), "keep");
+  EXPECT_TRUE(fs::is_regular_file(study_));
+  expect_nothing_computed(root_);
+}
+
+TEST_F(Hostile, OutOntoAUserFolderIsRefused) {
+  fs::create_directories(root_ / "mine");
+  spill(root_ / "mine" / "notes.txt", "my notes");
+  const Invocation run = report(root_ / "mine");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("not a whirl report"), std::string::npos) << run.err;
+  EXPECT_EQ(slurp(root_ / "mine" / "notes.txt"), "my notes");
+  expect_nothing_computed(root_);
+}
+
+TEST_F(Hostile, OutOntoAFileIsRefused) {
+  spill(root_ / "file.txt", "a file");
+  const Invocation run = report(root_ / "file.txt");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_EQ(slurp(root_ / "file.txt"), "a file");
+  expect_nothing_computed(root_);
+}
+
+TEST_F(Hostile, OutOntoRootDotDotDotParentOrCacheIsRefused) {
+  fs::create_directories(root_ / "s" / ".whirl-cache");
+  for (const std::string& out : {std::string("/"), std::string("."), std::string(".."), root_.string(),
+                                (root_ / "s" / ".whirl-cache").string(), (root_ / "s" / ".").string()}) {
+    const Invocation run = whirl("report " + study_.string() + " --out " + out, root_ / "s");
+    EXPECT_EQ(run.status, 2) << out << "\n" << run.err;
+    EXPECT_NE(run.err.find("--out"), std::string::npos) << out << "\n" << run.err;
+  }
+  EXPECT_TRUE(fs::is_regular_file(study_));
+  EXPECT_TRUE(fs::is_empty(root_ / "s" / ".whirl-cache"));
+}
+
+TEST_F(Hostile, AnEmptyFolderAndItsOwnReportMayBeReplacedAndTheMarkerIsWrittenLast) {
+  fs::create_directories(root_ / "empty");
+  const Invocation first = report(root_ / "empty");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_TRUE(complete_report(root_ / "empty"));
+  const auto marker = nlohmann::json::parse(slurp(root_ / "empty" / ".whirl-report"));
+  EXPECT_TRUE(marker.contains("schema_version"));
+  const Invocation second = report(root_ / "empty");
+  EXPECT_EQ(second.status, 0) << second.err;
+  EXPECT_TRUE(complete_report(root_ / "empty"));
+}
+
+TEST_F(Hostile, ReportNamesThatAreNotPlainFolderNamesAreValidationErrors) {
+  const std::string long_name(101, 'a');
+  for (const std::string& name : {std::string(".whirl-cache"), std::string("."), std::string(".."), long_name}) {
+    const fs::path p = variant("named.toml", "name = \"tiny\"", "name = \"" + name + "\"");
+    const Invocation run = whirl("report " + p.string(), root_);
+    EXPECT_EQ(run.status, 2) << name << "\n" << run.err;
+    EXPECT_NE(run.err.find("report.name"), std::string::npos) << name << "\n" << run.err;
+    EXPECT_NE(run.err.find("named.toml:2:"), std::string::npos) << name << "\n" << run.err;
+    EXPECT_EQ(run.err.find("--out"), std::string::npos) << "blames --out: " << run.err;
+  }
+  // Without [report] name, the stem of "..toml" is "." and must be refused too.
+  std::string text = tiny_study;
+  text.erase(0, text.find("[controller.pd]"));
+  spill(root_ / "s" / "..toml", text);
+  const Invocation run = whirl("report " + (root_ / "s" / "..toml").string(), root_);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("report.name"), std::string::npos) << run.err;
+  EXPECT_TRUE(fs::is_regular_file(root_ / "s" / "..toml"));
+}
+
+// ---- 2. the cache never lies ----
+
+std::vector<fs::path> cache_entries(const fs::path& cache) {
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(cache))
+    if (e.path().extension() == ".cbor") entries.push_back(e.path());
+  std::sort(entries.begin(), entries.end());
+  return entries;
+}
+
+std::string stable_summary(const fs::path& report) {
+  auto j = nlohmann::json::parse(slurp(report / "summary.json"));
+  j.erase("provenance");
+  return j.dump();
+}
+
+int lines_containing(const std::string& text, const std::string& what) {
+  int n = 0;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) n += line.find(what) != std::string::npos;
+  return n;
+}
+
+TEST_F(Hostile, CorruptedSwappedTruncatedOrMisshapenCacheEntriesAreRecomputed) {
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  const std::string truth = stable_summary(root_ / "r");
+  const fs::path cache = root_ / ".whirl-cache";
+  std::vector<fs::path> entries = cache_entries(cache);
+  ASSERT_GE(entries.size(), 2u);
+
+  // A one-byte flip in the middle of every entry (inside the payload's numbers).
+  for (const fs::path& e : entries) {
+    std::string bytes = slurp(e);
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x01);
+    spill(e, bytes);
+  }
+  Invocation run = report(root_ / "r");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(stable_summary(root_ / "r"), truth);
+  EXPECT_EQ(lines_containing(run.err, "discarded"), 1) << run.err;
+  EXPECT_NE(run.err.find("recomputed"), std::string::npos) << run.err;
+
+  // The recomputed entries are good again: the next run reuses them silently.
+  run = report(root_ / "r");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(lines_containing(run.err, "discarded"), 0) << run.err;
+  EXPECT_EQ(stable_summary(root_ / "r"), truth);
+
+  // Two entries swapped.
+  entries = cache_entries(cache);
+  fs::rename(entries[0], cache / "swap");
+  fs::rename(entries[1], entries[0]);
+  fs::rename(cache / "swap", entries[1]);
+  run = report(root_ / "r");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(stable_summary(root_ / "r"), truth);
+  EXPECT_EQ(lines_containing(run.err, "discarded"), 1) << run.err;
+
+  // Truncated, and valid CBOR of the wrong shape.
+  entries = cache_entries(cache);
+  spill(entries[0], slurp(entries[0]).substr(0, 40));
+  const std::vector<std::uint8_t> wrong = nlohmann::json::to_cbor(nlohmann::json{{"payload", 5}});
+  spill(entries[1], std::string(wrong.begin(), wrong.end()));
+  run = report(root_ / "r");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(stable_summary(root_ / "r"), truth);
+  EXPECT_EQ(lines_containing(run.err, "discarded"), 1) << run.err;
+}
+
+TEST_F(Hostile, StrayCacheTemporariesOfDeadProcessesAreRemoved) {
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  const fs::path cache = root_ / ".whirl-cache";
+  // A PID above pid_max is never alive.
+  const fs::path dead = cache / "0123456789abcdef.cbor.tmp-99999999-1";
+  const fs::path live = cache / ("0123456789abcdef.cbor.tmp-" + std::to_string(getpid()) + "-1");
+  spill(dead, "half an entry");
+  spill(live, "being written");
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+}
+
+// ---- 4. a kill at any moment leaves the old or the new report complete ----
+
+// WHIRL_TEST_KILL_AT=<step> makes whirl SIGKILL itself at that step of publishing.
+TEST_F(Hostile, AKillAtAnyPublishingStepLeavesACompleteReportAndTheNextRunCleansUp) {
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  for (const std::string& environment : {std::string(), std::string("WHIRL_TEST_NO_RENAME_EXCHANGE=1 ")}) {
+    const bool fallback = !environment.empty();  // two renames instead of one atomic exchange
+    for (const char* step : {"staged", fallback ? "between-renames" : "set-aside", "exchanged", "published"}) {
+      const Invocation killed = report(root_ / "r", "--set title=\\\"new\\\"",
+                                       environment + "WHIRL_TEST_KILL_AT=" + step + " ");
+      EXPECT_EQ(killed.status, 128 + SIGKILL) << environment << step << " did not stop the run: " << killed.err;
+      // Only between the two renames of the fallback is the target missing; the next run restores it.
+      if (fallback && std::string(step) == "between-renames") {
+        EXPECT_FALSE(fs::exists(root_ / "r"));
+      } else {
+        EXPECT_TRUE(complete_report(root_ / "r")) << environment << step;
+      }
+      const Invocation next = report(root_ / "r");
+      ASSERT_EQ(next.status, 0) << environment << step << "\n" << next.err;
+      EXPECT_TRUE(complete_report(root_ / "r")) << environment << step;
+      for (const auto& e : fs::directory_iterator(root_)) {
+        const std::string name = e.path().filename().string();
+        EXPECT_TRUE(name == "r" || name == ".whirl-cache" || name == "s") << environment << step << ": left " << name;
+      }
+    }
+  }
+}
+
+TEST_F(Hostile, StaleStagingFoldersOfDeadProcessesAreRemovedAndLiveOnesKept) {
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  for (const char* stale : {".r.tmp-99999999", ".r.old-99999998"}) fs::create_directories(root_ / stale);
+  const fs::path live = root_ / (".r.tmp-" + std::to_string(getpid()));
+  fs::create_directories(live);
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  EXPECT_FALSE(fs::exists(root_ / ".r.tmp-99999999"));
+  EXPECT_FALSE(fs::exists(root_ / ".r.old-99999998"));
+  EXPECT_TRUE(fs::exists(live));
+}
+
+// ---- 3. a failed write is exit 1 naming the path and the OS reason; the previous report stays ----
+
+TEST_F(Hostile, DiskFullIsExitOneNamingThePathAndTheReportStays) {
+  // A tmpfs with room for one report but not for a second copy beside it (the staging folder).
+  const fs::path disk = root_ / "disk";
+  fs::create_directories(disk);
+  if (mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=400k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (needs root): " << std::strerror(errno);
+  struct Unmount {
+    fs::path p;
+    ~Unmount() { umount2(p.c_str(), MNT_DETACH); }
+  } unmount{disk};
+  const Invocation first = report(disk / "r", "--no-cache");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const std::string before = slurp(disk / "r" / "index.html");
+  const Invocation second = report(disk / "r", "--no-cache --set title=\\\"second\\\"");
+  EXPECT_EQ(second.status, 1) << second.err;
+  EXPECT_NE(second.err.find("No space left on device"), std::string::npos) << second.err;
+  EXPECT_NE(second.err.find(disk.string()), std::string::npos) << second.err;
+  EXPECT_EQ(slurp(disk / "r" / "index.html"), before);
+  EXPECT_TRUE(complete_report(disk / "r"));
+  for (const auto& e : fs::directory_iterator(disk)) EXPECT_EQ(e.path().filename(), "r") << "left " << e.path();
+}
+
+// ---- 5. valid-looking input that would never end or eat the machine ----
+
+TEST_F(Hostile, PhysicalFloorsAndCeilingsAreValidationErrors) {
+  const struct {
+    std::string set, message;
+  } cases[] = {
+      {"simulation.tolerance=1e-300", "simulation.tolerance must be in [1e-13, 0.001]"},
+      {"sweep.count=1000000000", "sweep.count must be in [2, "},
+      {"sweep.count=10000000000", "sweep.count must be in [2, "},
+      {"simulation.transient_periods=2147483647", "simulation.transient_periods must be in [1, "},
+      {"sweep.from=1e-9", "sweep.from must be in [0.001, 1000]"},
+      {"detail.speeds=[1e-9]", "detail.speeds[0] must be in [0.001, 1000]"},
+  };
+  for (const auto& c : cases) {
+    const Invocation run = report(root_ / "r", "--set " + c.set);
+    EXPECT_EQ(run.status, 2) << c.set << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.set << "\n" << run.err;
+  }
+  const Invocation orbit = whirl("orbit " + study_.string() + " --controller pd --omega 1e-9", root_);
+  EXPECT_EQ(orbit.status, 2) << orbit.err;
+  EXPECT_NE(orbit.err.find("--omega must be in [0.001, 1000]"), std::string::npos) << orbit.err;
+  expect_nothing_computed(root_);
+}
+
+TEST_F(Hostile, ARunThatCannotFinishIsRefusedWithItsEstimate) {
+  const Invocation run = report(root_ / "r", "--set sweep.count=100000 --set simulation.transient_periods=1000000");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("estimate"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("forcing periods"), std::string::npos) << run.err;
+  expect_nothing_computed(root_);
+  const Invocation sweep =
+      whirl("sweep " + study_.string() + " --controller pd --omega 0.001:0.002:100000 --set simulation.transient_periods=1000000", root_);
+  EXPECT_EQ(sweep.status, 2) << sweep.err;
+  EXPECT_NE(sweep.err.find("estimate"), std::string::npos) << sweep.err;
+}
+
+// ---- 6. crashes and late failures on input ----
+
+TEST_F(Hostile, DeeplyNestedOrOverlongTomlIsRefusedBeforeParsing) {
+  std::string header = "[a";
+  for (int i = 0; i < 50000; ++i) header += ".a";
+  spill(root_ / "s" / "deep.toml", header + "]\n");
+  Invocation run = whirl("report " + (root_ / "s" / "deep.toml").string(), root_);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("deep.toml:1"), std::string::npos) << run.err;
+
+  std::string nested = "x = ";
+  for (int i = 0; i < 50000; ++i) nested += "[\n";
+  spill(root_ / "s" / "nested.toml", nested);
+  run = whirl("report " + (root_ / "s" / "nested.toml").string(), root_);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("nested.toml:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("nest"), std::string::npos) << run.err;
+}
+
+TEST_F(Hostile, ImpossiblePixelSizesAndOverlongNamesAreRefusedUpFront) {
+  Invocation run = report(root_ / "r", "--set figures.dpi=1200 --set figures.size=[2000,2000] --set 'figures.formats=[\"png\"]'");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("pixels"), std::string::npos) << run.err;
+  expect_nothing_computed(root_);
+
+  const std::string name(300, 'c');
+  const fs::path p = variant("longname.toml", "[controller.pd]", "[controller." + name + "]");
+  run = whirl("report " + p.string() + " --out " + (root_ / "r").string(), root_);
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("longname.toml:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("characters"), std::string::npos) << run.err;
+  expect_nothing_computed(root_);
+}
+
+TEST_F(Hostile, BrokenTemplatesAreExitTwoWithFileAndLineBeforeComputing) {
+  const fs::path templates = root_ / "templates";
+  fs::copy(fs::path(WHIRL_SOURCE_DIR) / "templates", templates, fs::copy_options::recursive);
+  const fs::path main = templates / "report.html.mustache";
+  const std::string good = slurp(main);
+  const struct {
+    std::string broken, message;
+  } cases[] = {
+      {"\n\n<p>{{title</p>\n", "report.html.mustache:"},          // an unclosed tag
+      {"\n\n{{#nothing}}\n", "report.html.mustache:"},            // an unclosed section
+      {"\n\n{{> missing}}\n", "a partial named partials/<stem>"},  // a partial that is not there
+  };
+  for (const auto& c : cases) {
+    spill(main, c.broken + good);
+    const Invocation run = report(root_ / "r", "--templates " + templates.string());
+    EXPECT_EQ(run.status, 2) << c.broken << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.broken << "\n" << run.err;
+    EXPECT_NE(run.err.find(":3:"), std::string::npos) << c.broken << "\n" << run.err;
+    EXPECT_FALSE(fs::exists(root_ / "r"));
+    expect_nothing_computed(root_);
+  }
+}
+
+// ---- 8. smaller ----
+
+TEST_F(Hostile, AStruckStatorResultReportsTheLargestRadiusBeforeTheStrike) {
+  // A large imbalance throws this rotor onto the pole face.
+  const Invocation run = whirl("orbit " + study_.string() + " --controller pd --omega 1.0 --set model.U=0.9", root_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  ASSERT_EQ(j["class"], "struck-stator") << run.out;
+  // A strike is |x| or |y| ≥ 0.98 (the pole face): the radius then is at least 0.98, and at most √2 of it.
+  EXPECT_GE(j["max_radius"].get<double>(), 0.98);
+  EXPECT_LT(j["max_radius"].get<double>(), 1.5);
+}
+
+}  // namespace
