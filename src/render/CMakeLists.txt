@@ -7,6 +7,7 @@ add_library(whirl_render STATIC
   svg_text.cpp
   output_file.cpp
   cairo_renderer.cpp
+  png_resolution.cpp
   pdf_document.cpp
   null_renderer.cpp
   osmesa_renderer.cpp
