@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "report/study.hpp"
 
@@ -41,6 +42,8 @@ struct ReportOutcome {
   int cache_hits = 0;
   int cache_discarded = 0;           // cache entries that failed their check and were recomputed
   std::string cache_discard_reason;  // the first of them and why
+  std::string status;                     // summary.json's overall status: "pass", "fail" or "not-compared"
+  std::vector<std::string> failed_checks;  // "name: detail" of each failed check, for `report --check`
 };
 
 ReportOutcome write_report(const Study& study, const ReportOptions& options);

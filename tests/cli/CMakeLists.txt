@@ -10,3 +10,9 @@ whirl_test(hostile_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(hostile_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
 add_dependencies(hostile_tests whirl)
+
+whirl_test(cli_ci_tests
+  SOURCES diff_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_ci_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
+add_dependencies(cli_ci_tests whirl)

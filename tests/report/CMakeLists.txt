@@ -13,3 +13,7 @@ whirl_test(report_run_tests
 whirl_test(method_tests
   SOURCES method_test.cpp
   LIBS whirl_report)
+
+whirl_test(report_ci_tests
+  SOURCES status_test.cpp summary_markdown_test.cpp junit_test.cpp report_diff_test.cpp
+  LIBS whirl_report)
