@@ -48,7 +48,7 @@ inline constexpr const char* report =
     "With --check the exit status is 3 when a check against the paper's claims fails.\n"
     "\n"
     "Example:\n"
-    "  whirl report reports/paper.toml --out /tmp/paper --jobs 4 --set figures.formats=[\"png\"]";
+    "  whirl report reports/paper.toml --out /tmp/paper --jobs 4 --set 'figures.formats=[\"png\"]'";
 
 inline constexpr const char* sweep =
     "Each speed starts from the previous speed's attractor (from the initial state after a strike).\n"
