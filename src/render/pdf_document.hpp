@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 
 #include "figure/figure.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 
 namespace whirl {
 
@@ -96,12 +98,15 @@ class PdfDocument {
  private:
   void begin_page(double width_pt, double height_pt);
   void finish_page();  // footer, show page, count it
+  static cairo_status_t write_bytes(void* closure, const unsigned char* data, unsigned int length);
   std::filesystem::path path_;
   double page_w_ = 595.276, page_h_ = 841.89;
   std::string footer_;
   double current_w_ = 0, current_h_ = 0;
   std::vector<PageRecord> records_;
   RenderOptions options_;
+  std::unique_ptr<OutputFile> file_;  // every byte Cairo writes goes through the checked output file
+  std::optional<OutputError> write_error_;  // the first failed write, thrown by close()
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
   int pages_ = 0;

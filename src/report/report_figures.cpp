@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "figure/scene3d.hpp"
 #include "figure/strike_figures.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 
 namespace whirl {
 
@@ -500,7 +500,7 @@ std::string sweep_table_csv(const ChainResult& chain) {
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
-      write_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"), sweep_table_csv(chain));
+      write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"), sweep_table_csv(chain));
 }
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,

@@ -55,6 +55,8 @@ struct StudyResults {                           // filled by report/runs.cpp
   // Per stage: how many of its results came from the cache, of how many ("sweeps": chains, "details",
   // "cascade": speeds); stages without cached results are absent.
   std::map<std::string, std::pair<int, int>> cached;
+  int cache_discarded = 0;          // entries that failed their check and were recomputed
+  std::string cache_discard_reason;  // the first such entry and why
 };
 
 struct RunOptions {
