@@ -9,6 +9,7 @@ add_library(whirl_figure STATIC
   bifurcation_figure.cpp
   orbit_figures.cpp
   spectrum_figures.cpp
+  waterfall_figure.cpp
   sweep_figures.cpp
   mathieu_figure.cpp
   camera.cpp

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "figure/figure.hpp"
+#include "figure/scene3d.hpp"  // CascadeSlice
 
 namespace whirl {
 
@@ -73,6 +74,18 @@ struct SpectrumInput {
 };
 Figure spectrum_figure(const SpectrumInput& in, Preset preset = Preset::screen);
 Figure full_spectrum_figure(const SpectrumInput& in, Preset preset = Preset::screen);
+
+// --- full-spectrum waterfall: Ω × signed ω/ω_n colour map (vector companion of the 3D cascade) --------
+struct WaterfallInput {
+  ControllerLook controller;
+  std::vector<CascadeSlice> slices;        // increasing Ω; signed frequencies; no points: struck stator
+  std::optional<double> max_frequency;      // |ω/ω_n| shown; unset: trimmed to the content
+  double dynamic_range_db = 80;             // the lowest colour level is this far below the highest point
+  int levels = 8;                           // colour levels, each a legend entry
+  std::size_t bins = 240;                   // frequency cells over [−max, max]
+  std::string title;
+};
+Figure waterfall_figure(const WaterfallInput& in, Preset preset = Preset::screen);
 
 // --- Poincaré map (fig. 6) ---------------------------------------------------------------------------
 enum class PoincarePlane { x_y, x_xdot, both };  // both: (x, y) and (x, x′) side by side

@@ -69,10 +69,22 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
       fmax = std::max(fmax, sl.frequency[i]);
       if (std::isfinite(sl.power_db[i])) top = std::max(top, sl.power_db[i]);
     }
-  if (in.max_frequency) fmax = *in.max_frequency;
-  if (!(fmax > 0)) fmax = 1;
   if (!std::isfinite(top)) top = 0;
   double floor = top - in.dynamic_range_db;
+  if (in.max_frequency) {
+    fmax = *in.max_frequency;
+  } else if (fmax > 0) {
+    // Trim the empty floor: end just past the last frequency with content, and past the largest Ω.
+    const double content_level = floor + 0.35 * in.dynamic_range_db;
+    double content = 0;
+    for (const auto& sl : in.slices) {
+      content = std::max(content, sl.omega);
+      for (std::size_t i = 0; i < sl.frequency.size() && i < sl.power_db.size(); ++i)
+        if (std::isfinite(sl.power_db[i]) && sl.power_db[i] >= content_level) content = std::max(content, sl.frequency[i]);
+    }
+    if (content > 0) fmax = std::min(fmax, 1.12 * content);
+  }
+  if (!(fmax > 0)) fmax = 1;
   double wlo = in.slices.empty() ? 0 : in.slices.front().omega, whi = in.slices.empty() ? 1 : in.slices.back().omega;
   if (!(whi > wlo)) whi = wlo + 1;
 
@@ -99,7 +111,10 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
   s.axes[0] = {.label = "ω/ω_n", .min = 0, .max = fmax, .ticks = nice_ticks(0, fmax, 6), .edge = {0, 0, 0}};
   s.axes[1] = {.label = "Ω", .min = wlo, .max = whi, .ticks = nice_ticks(wlo, whi, 6), .edge = {s.size.x, 0, 0}};
   s.axes[2] = {.label = "dB", .min = floor, .max = top, .ticks = nice_ticks(floor, top, 5), .edge = {0, 0, 0}};
+  s.colour_bar = {.shown = true, .label = "dB re g₀²", .min = floor, .max = top, .ticks = nice_ticks(floor, top, 5)};
   add_box_grid(s);
+  std::vector<bool> struck(in.slices.size());
+  for (std::size_t j = 0; j < in.slices.size(); ++j) struck[j] = in.slices[j].frequency.empty();
 
   auto bx = [&](std::size_t b) { return static_cast<double>(b) / static_cast<double>(bins - 1) * s.size.x; };
   auto by = [&](std::size_t j) { return to_box(s.axes[1], s.size.y, in.slices[j].omega); };
@@ -108,7 +123,8 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
   for (std::size_t j = 0; j < in.slices.size(); ++j)
     for (std::size_t b = 0; b < bins; ++b) {
       mesh.vertices.push_back({bx(b), by(j), bz(grid[j][b])});
-      mesh.colours.push_back(sequential_colour((grid[j][b] - floor) / (top - floor)));
+      mesh.colours.push_back(struck[j] ? class_colour("struck-stator")
+                                       : sequential_colour((grid[j][b] - floor) / (top - floor)));
     }
   for (std::size_t j = 0; j + 1 < in.slices.size(); ++j)
     for (std::size_t b = 0; b + 1 < bins; ++b) {
@@ -124,6 +140,16 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
     for (std::size_t b = 0; b < bins; ++b) p.points.push_back({bx(b), by(j), bz(grid[j][b]) + 0.002});
     s.lines.push_back(std::move(p));
   }
+  // Struck speeds: a thick black line across the floor, so a gap never reads as a quiet spectrum.
+  bool any_struck = false;
+  for (std::size_t j = 0; j < in.slices.size(); ++j) {
+    if (!struck[j]) continue;
+    any_struck = true;
+    s.lines.push_back(Polyline3D{.points = {{0, by(j), 0.003}, {s.size.x, by(j), 0.003}},
+                                 .colour = class_colour("struck-stator"), .width_pt = 1.8 * s.style.line_width,
+                                 .on_top = false});
+  }
+  if (any_struck) s.note = "black strips on the floor: the rotor struck the stator (no spectrum)";
   Polyline3D sync{.points = {}, .colour = palette::vermillion, .width_pt = 1.6 * s.style.line_width, .on_top = false};
   for (std::size_t j = 0; j < in.slices.size(); ++j) {
     double w = in.slices[j].omega;

@@ -49,6 +49,14 @@ struct Axis3D {
   Vec3 edge;
 };
 
+// A vertical colour bar beside a 3D scene: the sequential map from min (bottom) to max (top).
+struct ColourBar {
+  bool shown = false;
+  std::string label;  // markup, e.g. "dB re g₀²"
+  double min = 0, max = 1;
+  std::vector<Tick> ticks;
+};
+
 struct Scene3D {
   double width_pt = 480, height_pt = 360;
   std::string title;
@@ -61,6 +69,8 @@ struct Scene3D {
   std::vector<Mesh3D> meshes;
   std::vector<Polyline3D> lines;
   std::array<Axis3D, 3> axes;  // x, y, z
+  ColourBar colour_bar;
+  std::string note;  // a line under the scene (what a mark means), markup
 };
 
 // Cascade (waterfall): one spectrum per speed, stacked along Ω, height = dB.
@@ -70,12 +80,15 @@ struct CascadeSlice {
 };
 struct CascadeInput {
   ControllerLook controller;
-  std::vector<CascadeSlice> slices;        // increasing Ω
-  std::optional<double> max_frequency;     // ω/ω_n shown; unset: the data's
+  std::vector<CascadeSlice> slices;        // increasing Ω; a slice without points: the rotor struck the stator
+  std::optional<double> max_frequency;     // ω/ω_n shown; unset: trimmed to the content (see cascade_scene)
   double dynamic_range_db = 80;            // floor below the highest point
   std::string title;
 };
-// Box: x = ω/ω_n, y = Ω, z = dB. The synchronous line ω = Ω runs across the surface.
+// Box: x = ω/ω_n, y = Ω, z = dB. The synchronous line ω = Ω runs across the surface, struck speeds are
+// black strips on the floor (not low amplitude), and a colour bar gives the dB scale. Without a set
+// max_frequency the ω axis ends just past the highest frequency that rises 35 % of the dynamic range
+// above the floor (and past the largest Ω).
 Scene3D cascade_scene(const CascadeInput& in, Preset preset = Preset::screen);
 
 // The whirl orbit unrolled along τ: x = τ, y = x, z = y, with the clearance circle at both ends.

@@ -59,6 +59,39 @@ void draw_axis(cairo_t* cr, TextEngine& text, const Scene3D& s, int axis) {
   text.draw(a.label, mx + nx * off, my + ny * off, fs, Anchor::centre, palette::black);
 }
 
+// The colour bar at the right edge: a stack of thin bands of the sequential map, ticks and labels right of it.
+void draw_colour_bar(cairo_t* cr, TextEngine& text, const Scene3D& s) {
+  const ColourBar& bar = s.colour_bar;
+  if (!bar.shown || !(bar.max > bar.min)) return;
+  const double W = s.width_pt, H = s.height_pt, fs = s.style.font_size;
+  const double widest = [&] {
+    double w = 0;
+    for (const auto& t : bar.ticks) w = std::max(w, text.measure(t.label, 0.92 * fs).width);
+    return w;
+  }();
+  const double bw = 0.7 * fs, x0 = W - widest - bw - 1.2 * fs, y0 = 0.22 * H, y1 = 0.78 * H;
+  constexpr int steps = 64;
+  for (int k = 0; k < steps; ++k) {
+    const Colour c = sequential_colour((k + 0.5) / steps);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    const double top = y1 - (k + 1.0) / steps * (y1 - y0);
+    cairo_rectangle(cr, x0, top, bw, (y1 - y0) / steps + 0.05);  // overlap: no seams between bands
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+  cairo_set_line_width(cr, s.style.axis_width);
+  cairo_rectangle(cr, x0, y0, bw, y1 - y0);
+  cairo_stroke(cr);
+  for (const auto& t : bar.ticks) {
+    const double y = y1 - (t.value - bar.min) / (bar.max - bar.min) * (y1 - y0);
+    cairo_move_to(cr, x0 + bw, y);
+    cairo_line_to(cr, x0 + bw + s.style.tick_length, y);
+    cairo_stroke(cr);
+    text.draw(t.label, x0 + bw + s.style.tick_length + 0.3 * fs, y, 0.92 * fs, Anchor::centre_left, palette::black);
+  }
+  text.draw(bar.label, x0 + bw / 2, y0 - 0.5 * fs, 0.92 * fs, Anchor::bottom_centre, palette::black);
+}
+
 }  // namespace
 
 ScenePng render_scene_png(const Scene3D& scene, Renderer3D& renderer, double dpi) {
@@ -87,6 +120,10 @@ ScenePng render_scene_png(const Scene3D& scene, Renderer3D& renderer, double dpi
   cairo_scale(cr, scale, scale);
   TextEngine text(cr, scene.style.font_family, false);
   for (int axis = 0; axis < 3; ++axis) draw_axis(cr, text, scene, axis);
+  draw_colour_bar(cr, text, scene);
+  if (!scene.note.empty())
+    text.draw(scene.note, 0.5 * scene.style.font_size, scene.height_pt - 0.4 * scene.style.font_size,
+              0.85 * scene.style.font_size, Anchor::bottom_left, palette::dark_grey);
   if (!scene.title.empty())
     text.draw(scene.title, scene.width_pt / 2, 0.45 * scene.style.font_size + 0.82 * scene.style.font_size * 1.12,
               scene.style.font_size * 1.12, Anchor::bottom_centre, palette::black);

@@ -322,13 +322,26 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     for (const CascadeSpectrum& c : r.cascade)
       in.slices.push_back(c.spectrum ? CascadeSlice{c.Omega, c.spectrum->frequency, c.spectrum->power_db}
                                      : CascadeSlice{c.Omega, {}, {}});
-    in.max_frequency = 2.5 * study.sweep.to;
     if (in.slices.size() >= 2)
       writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, figure_stem(name, FigureKind::cascade), name,
                        std::nullopt,
                        r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
-                           std::to_string(in.slices.size()) + " speeds continued from the upward sweep; speeds where the rotor struck the stator lie flat on the floor); the line marks ω = Ω. " + params + ".",
+                           std::to_string(in.slices.size()) + " speeds continued from the upward sweep; speeds where the rotor struck the stator are black strips on the floor); the red line marks ω = Ω; the frequency axis ends past the highest content. " + params + ".",
                        true);
+  }
+  if (!r.cascade.empty() && study.figures.wants("waterfall")) {
+    WaterfallInput in;
+    in.controller = look_of(study, r.spec);
+    for (const CascadeSpectrum& c : r.cascade)
+      in.slices.push_back(c.full ? CascadeSlice{c.Omega, c.full->frequency, c.full->power_db} : CascadeSlice{c.Omega, {}, {}});
+    if (in.slices.size() >= 2)
+      writer.add(set, waterfall_figure(in, writer.preset()), figure_stem(name, FigureKind::waterfall), name, std::nullopt,
+                 r.spec.label + ": full spectra of x + i·y against Ω (" + std::to_string(in.slices.size()) +
+                     " speeds continued from the upward sweep), power in " + std::to_string(in.levels) +
+                     " levels of " + format_omega(in.dynamic_range_db / in.levels) +
+                     " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck "
+                     "the stator. The vector companion of the 3D cascade. " + params + ".",
+                 false);
   }
   for (const DetailResult& d : r.details) {
     if (d.speed.series.empty() || !study.figures.wants("orbit")) continue;
@@ -453,6 +466,22 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   write_sweep_tables(results, out);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, renderer3d, set);
   comparison_figures(study, results, writer, set);
+  // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
+  std::vector<std::string> raster_only;
+  for (const ReportFigure& f : set.figures)
+    if (!f.figure && !f.png.empty()) raster_only.push_back(f.id);
+  for (const MissingFigure& m : set.missing)  // not drawn at all: the reason is listed with it, PNG or not
+    if (m.file.ends_with(".png")) raster_only.push_back(m.file.substr(0, m.file.size() - 4));
+  std::vector<std::string> vector_formats;
+  for (const char* format : {"svg", "pdf"})
+    if (study.figures.wants_format(format)) vector_formats.push_back(format);
+  if (!raster_only.empty() && !vector_formats.empty()) {
+    std::string ids;
+    for (const std::string& id : raster_only) ids += (ids.empty() ? "" : ", ") + id;
+    set.notes.push_back("3D figures (" + ids + ") are OSMesa rasters: PNG only, not " +
+                        (vector_formats.size() == 2 ? std::string("SVG or PDF") : vector_formats.front() == "svg" ? "SVG" : "PDF") +
+                        (study.figures.wants("waterfall") ? "; each cascade's vector companion is <controller>-waterfall." : "."));
+  }
   return set;
 }
 

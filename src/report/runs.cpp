@@ -139,7 +139,7 @@ void run_detail_stage(const Study& study, const RunOptions& options, const Resul
 // Cascade spectra at evenly spread sweep speeds, each continued from the up sweep's attractor just below.
 void run_cascade_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
                        std::vector<ControllerResults>& results) {
-  if (!study.figures.wants("cascade")) return;
+  if (!study.figures.wants("cascade") && !study.figures.wants("waterfall")) return;
   SweepSettings settings = sweep_settings(study, cascade_periods);
   settings.keep_series = true;
   const std::vector<double> omegas = study.sweep.omegas();
@@ -158,8 +158,11 @@ void run_cascade_stage(const Study& study, const RunOptions& options, const Resu
     CascadeSpectrum& slice = r.cascade[task % slices];
     slice.Omega = omegas[index];
     std::vector<double> x, y;
-    if (last_periods(speed, study.simulation.samples_per_period, cascade_periods, x, y))
-      slice.spectrum = power_spectrum(x, slice.Omega, static_cast<int>(x.size()) / study.simulation.samples_per_period);
+    if (last_periods(speed, study.simulation.samples_per_period, cascade_periods, x, y)) {
+      const int periods = static_cast<int>(x.size()) / study.simulation.samples_per_period;
+      slice.spectrum = power_spectrum(x, slice.Omega, periods);
+      slice.full = full_spectrum(x, y, slice.Omega, periods);
+    }
     progress.step();
   });
 }

@@ -28,6 +28,7 @@ struct DetailResult {                // filled by report/runs.cpp: one controlle
 struct CascadeSpectrum {             // one spectrum of the cascade plot
   double Omega = 0.0;
   std::optional<Spectrum> spectrum;  // none when the rotor struck the stator at this speed
+  std::optional<Spectrum> full;      // of x + i·y (the waterfall figure), none when struck
 };
 
 struct ControllerResults {           // filled by report/runs.cpp, one per study controller

@@ -59,9 +59,9 @@ struct DetailSpec {
 };
 
 // Every figure kind a study may ask for ([figures] include), in report order.
-inline constexpr std::array<std::string_view, 11> figure_kinds{"bifurcation-x", "bifurcation-y", "orbit",   "spectrum",
-                                                               "full-spectrum", "poincare",      "cascade", "contact",
-                                                               "mathieu",       "multipliers",   "regimes"};
+inline constexpr std::array<std::string_view, 12> figure_kinds{
+    "bifurcation-x", "bifurcation-y", "orbit",   "spectrum",    "full-spectrum", "poincare",
+    "cascade",       "waterfall",     "contact", "mathieu",     "multipliers",   "regimes"};
 
 struct FigureSpec {
   std::string preset = "screen";  // "screen" | "journal-column" | "journal-page"

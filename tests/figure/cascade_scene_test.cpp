@@ -33,12 +33,37 @@ TEST(CascadeScene, SurfaceHasOneRowPerSpeedAndTheSynchronousLineFollowsOmega) {
   ASSERT_EQ(sync->points.size(), 21u);
   for (std::size_t j = 0; j < 21; ++j) {
     double omega = 0.2 + 0.05 * j;
-    EXPECT_NEAR(sync->points[j].x, omega / 3.0 * s.size.x, 0.01);
+    EXPECT_NEAR(sync->points[j].x, omega / s.axes[0].max * s.size.x, 0.01);
     EXPECT_NEAR(sync->points[j].y, to_box(s.axes[1], s.size.y, omega), 1e-12);
     EXPECT_GT(sync->points[j].z, 0.95 * s.size.z);  // the synchronous peak is the top of each slice
   }
   EXPECT_EQ(s.axes[0].label, "ω/ω_n");
   EXPECT_EQ(s.axes[1].label, "Ω");
+}
+
+TEST(CascadeScene, FrequencyAxisIsTrimmedToTheContentAndHasAColourBar) {
+  // Content reaches Ω = 1.2 (the synchronous peak); the spectra run to 3: the axis must not.
+  Scene3D s = cascade_scene(synthetic_cascade());
+  EXPECT_GT(s.axes[0].max, 1.2);
+  EXPECT_LT(s.axes[0].max, 1.5);
+  EXPECT_TRUE(s.colour_bar.shown);
+  EXPECT_DOUBLE_EQ(s.colour_bar.max, s.axes[2].max);
+  EXPECT_DOUBLE_EQ(s.colour_bar.min, s.axes[2].min);
+}
+
+TEST(CascadeScene, StruckSpeedsAreBlackStripsNotLowAmplitude) {
+  CascadeInput in = synthetic_cascade();
+  in.slices[5].frequency.clear(), in.slices[5].power_db.clear();
+  Scene3D s = cascade_scene(in);
+  const std::size_t bins = s.meshes[0].vertices.size() / in.slices.size();
+  EXPECT_EQ(s.meshes[0].colours[5 * bins + 3], class_colour("struck-stator"));
+  EXPECT_NE(s.meshes[0].colours[4 * bins + 3], class_colour("struck-stator"));
+  bool strip = false;
+  for (const auto& l : s.lines)
+    strip |= l.colour == class_colour("struck-stator") && l.points.size() == 2 &&
+             std::fabs(l.points[0].y - to_box(s.axes[1], s.size.y, in.slices[5].omega)) < 1e-12;
+  EXPECT_TRUE(strip);
+  EXPECT_FALSE(s.note.empty());
 }
 
 TEST(CascadeScene, CameraProjectsTargetToTheImageCentre) {

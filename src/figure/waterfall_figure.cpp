@@ -1,0 +1,125 @@
+// The full-spectrum waterfall as a 2D colour map: Ω across, signed ω/ω_n up (forward whirl above zero,
+// backward below), power in a few colour levels — the vector companion of the 3D cascade.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "figure/builders.hpp"
+#include "figure/naming.hpp"
+#include "figure/ticks.hpp"
+
+namespace whirl {
+namespace {
+
+// Cell edges half-way between neighbouring speeds; the outer cells as wide as their neighbours.
+std::vector<double> speed_edges(const std::vector<CascadeSlice>& slices) {
+  std::vector<double> e;
+  const std::size_t n = slices.size();
+  if (n == 0) return e;
+  if (n == 1) return {slices[0].omega - 0.01, slices[0].omega + 0.01};
+  e.push_back(slices[0].omega - 0.5 * (slices[1].omega - slices[0].omega));
+  for (std::size_t j = 1; j < n; ++j) e.push_back(0.5 * (slices[j - 1].omega + slices[j].omega));
+  e.push_back(slices[n - 1].omega + 0.5 * (slices[n - 1].omega - slices[n - 2].omega));
+  return e;
+}
+
+}  // namespace
+
+Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.title = resolve_title(in.title, in.controller.label + ": full-spectrum waterfall of x + iy", preset);
+  Axes ax;
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
+  ax.y = make_axis("ω/ω_n  (backward < 0 < forward)", "frequency");
+  ax.legend.position = LegendPosition::above;
+
+  double top = -INFINITY, fdata = 0;
+  for (const auto& sl : in.slices)
+    for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i)
+      if (std::isfinite(sl.power_db[i])) top = std::max(top, sl.power_db[i]), fdata = std::max(fdata, std::fabs(sl.frequency[i]));
+  if (!std::isfinite(top)) top = 0;
+  const double floor = top - in.dynamic_range_db;
+  // Trim to the content, as the cascade does: past the last frequency 35 % of the range above the floor.
+  double fmax = in.max_frequency.value_or(0);
+  if (!in.max_frequency) {
+    for (const auto& sl : in.slices) {
+      fmax = std::max(fmax, sl.omega);
+      for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i)
+        if (sl.power_db[i] >= floor + 0.35 * in.dynamic_range_db) fmax = std::max(fmax, std::fabs(sl.frequency[i]));
+    }
+    fmax = std::min(1.12 * fmax, fdata > 0 ? fdata : 1.12 * fmax);
+  }
+  if (!(fmax > 0)) fmax = 1;
+
+  // Levels: level k covers [floor + k·step, floor + (k+1)·step); one legend entry each, top level first.
+  const int levels = std::max(2, in.levels);
+  const double step = in.dynamic_range_db / levels;
+  auto level_of = [&](double db) { return std::clamp(static_cast<int>(std::floor((db - floor) / step)), 0, levels - 1); };
+  auto colour_of = [&](int k) { return sequential_colour((k + 0.5) / levels); };
+  const std::size_t bins = std::clamp<std::size_t>(in.bins, 8, 600);
+  const double bin_h = 2 * fmax / static_cast<double>(bins);
+  const std::vector<double> edges = speed_edges(in.slices);
+
+  std::vector<RectSeries> by_level(static_cast<std::size_t>(levels));
+  RectSeries struck{.label = "", .rects = {}};
+  std::vector<LineSeries> hatches;
+  for (std::size_t j = 0; j < in.slices.size(); ++j) {
+    const auto& sl = in.slices[j];
+    const double x0 = edges[j], x1 = edges[j + 1];
+    if (sl.frequency.empty()) {
+      struck.rects.push_back({x0, x1, -fmax, fmax, palette::light_grey});
+      // Hatched, so a struck speed is told from a quiet one in grey scale too.
+      for (int h = 0; h <= 8; ++h) {
+        const double y = -fmax + 2 * fmax * h / 8.0;
+        hatches.push_back(LineSeries{.label = "", .x = {x0, x1}, .y = {y, y + 0.25 * fmax}, .colour = palette::dark_grey,
+                                     .width_scale = 0.4, .style = LineStyle::solid});
+      }
+      continue;
+    }
+    std::vector<double> pooled(bins, -INFINITY);  // max-pooled: narrow peaks survive
+    for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i) {
+      const double f = sl.frequency[i];
+      if (f < -fmax || f > fmax || !std::isfinite(sl.power_db[i])) continue;
+      const auto b = std::min(bins - 1, static_cast<std::size_t>((f + fmax) / bin_h));
+      pooled[b] = std::max(pooled[b], sl.power_db[i]);
+    }
+    // Runs of one level along ω are one rectangle: far fewer shapes in the PDF and SVG.
+    for (std::size_t b = 0; b < bins;) {
+      const int k = level_of(std::isfinite(pooled[b]) ? pooled[b] : floor);
+      std::size_t e = b + 1;
+      while (e < bins && level_of(std::isfinite(pooled[e]) ? pooled[e] : floor) == k) ++e;
+      by_level[static_cast<std::size_t>(k)].rects.push_back(
+          {x0, x1, -fmax + static_cast<double>(b) * bin_h, -fmax + static_cast<double>(e) * bin_h, colour_of(k)});
+      b = e;
+    }
+  }
+  // Drawn lowest level first; the legend (reversed) then reads from the loudest level down.
+  for (int k = 0; k < levels; ++k) {
+    RectSeries& s = by_level[static_cast<std::size_t>(k)];
+    const double lo = floor + k * step;
+    s.label = k + 1 == levels ? "≥ " + format_tick(lo, 0) + " dB" : format_tick(lo, 0) + " … " + format_tick(lo + step, 0) + " dB";
+    if (s.rects.empty()) s.rects.push_back({edges.empty() ? 0 : edges[0], edges.empty() ? 0 : edges[0], 0, 0, colour_of(k)});
+    ax.series.push_back(std::move(s));
+  }
+  ax.legend.reversed = true;
+  if (!struck.rects.empty()) {
+    ax.series.insert(ax.series.begin(), RectSeries{.label = "struck stator (no spectrum)", .rects = struck.rects});
+    for (auto& h : hatches) ax.series.push_back(std::move(h));
+  }
+  // ω = ±Ω: the synchronous forward whirl and its backward mirror.
+  LineSeries forward{.label = "ω = ±Ω", .x = {}, .y = {}, .colour = palette::white, .width_scale = 0.8,
+                     .style = LineStyle::dashed};
+  LineSeries backward{.label = "", .x = {}, .y = {}, .colour = palette::white, .width_scale = 0.8,
+                      .style = LineStyle::dashed};
+  for (const auto& sl : in.slices) forward.x.push_back(sl.omega), forward.y.push_back(sl.omega);
+  for (const auto& sl : in.slices) backward.x.push_back(sl.omega), backward.y.push_back(-sl.omega);
+  forward.colour = palette::black, backward.colour = palette::black;
+  ax.series.push_back(std::move(backward));
+  ax.series.push_back(std::move(forward));
+  if (!edges.empty()) ax.x.min = edges.front(), ax.x.max = edges.back();
+  ax.y.min = -fmax, ax.y.max = fmax;
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+}  // namespace whirl
