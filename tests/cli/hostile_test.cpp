@@ -20,21 +20,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "run_whirl.hpp"
+
 namespace fs = std::filesystem;
+using whirl_test::Invocation;
+using whirl_test::slurp;
 
 namespace {
-
-struct Invocation {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void spill(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -51,16 +43,9 @@ std::string binary() {
 // signal has status 128 + signal (as `timeout` reports it).
 Invocation whirl(const std::string& arguments, const fs::path& cwd = fs::temp_directory_path(),
                  const std::string& environment = "") {
-  const fs::path capture = fs::temp_directory_path() / ("whirl-hostile-io-" + std::to_string(getpid()));
   // A tiny run that has not finished in a minute hangs: `timeout` ends it with status 124.
-  const std::string command = "cd '" + cwd.string() + "' && " + environment + "timeout 60 " + binary() + " " +
-                              arguments + " >" + capture.string() + ".out 2>" + capture.string() + ".err";
-  const int raw = std::system(command.c_str());
-  Invocation run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(capture.string() + ".out"),
-                 slurp(capture.string() + ".err")};
-  fs::remove(capture.string() + ".out");
-  fs::remove(capture.string() + ".err");
-  return run;
+  return whirl_test::run_captured("cd '" + cwd.string() + "' && " + environment + "timeout 60 " + binary() + " " + arguments,
+                                  "whirl-hostile-io");
 }
 
 // A study small enough to report in about a second: one controller, three sweep speeds, two figures.

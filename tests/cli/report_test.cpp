@@ -11,33 +11,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "run_whirl.hpp"
+
 namespace fs = std::filesystem;
+using whirl_test::Invocation;
+using whirl_test::slurp;
 
 namespace {
 
-struct Invocation {
-  int status;
-  std::string out, err;
-  double seconds;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Invocation whirl(const std::string& arguments) {
-  const fs::path dir = fs::temp_directory_path() / ("whirl-cli-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const auto start = std::chrono::steady_clock::now();
-  const std::string command = std::string(WHIRL_BINARY) + " " + arguments + " >" + (dir / "out").string() + " 2>" +
-                              (dir / "err").string();
-  const int raw = std::system(command.c_str());
-  Invocation run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(dir / "out"), slurp(dir / "err"),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
-  return run;
+  return whirl_test::run_captured(std::string(WHIRL_BINARY) + " " + arguments, "whirl-cli");
 }
 
 const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
