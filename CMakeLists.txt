@@ -23,6 +23,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+# MPI is optional: found → `mpirun -np N whirl map …` deals map chains over ranks; else threads only.
+find_package(MPI COMPONENTS CXX QUIET)
+option(WHIRL_WITH_MPI "Run map chains on MPI ranks under mpirun (needs Open MPI)" ${MPI_CXX_FOUND})
+if(WHIRL_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "WHIRL_WITH_MPI is on but no MPI (libopenmpi-dev) was found")
+endif()
+message(STATUS "whirl: MPI map ranks ${WHIRL_WITH_MPI}")
 
 # Our own code compiles without warnings; third-party headers are included as SYSTEM by their targets.
 add_library(whirl_warnings INTERFACE)

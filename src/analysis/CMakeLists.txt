@@ -8,7 +8,8 @@ add_library(whirl_analysis STATIC
   speed_continuation.cpp
   stability.cpp
   spectrum.cpp
-  mathieu.cpp)
+  mathieu.cpp
+  param_map.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_analysis PUBLIC whirl_integrate whirl_model PkgConfig::FFTW3 Threads::Threads
                       PRIVATE whirl_warnings)

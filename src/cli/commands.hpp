@@ -26,6 +26,18 @@ struct SweepOptions {
   std::vector<std::string> overrides;
 };
 
+struct MapOptions {
+  std::string study;
+  std::string controller;
+  std::string param;      // KEY=FROM:TO:COUNT
+  std::string omega;      // FROM:TO:COUNT, empty: the study's [sweep]
+  std::string direction;  // up | down | both, empty: the study's directions
+  std::string format = "csv";
+  std::string out;        // empty: no files, only standard output
+  int jobs = 0;
+  std::vector<std::string> overrides;
+};
+
 struct ReportCommandOptions {
   std::string study;
   std::string out;        // empty: reports/<name>/ beside the study
@@ -44,6 +56,7 @@ struct DiffOptions {
 };
 
 int run_diff_command(const DiffOptions& options);
+int run_map_command(const MapOptions& options);
 int run_orbit_command(const OrbitOptions& options);
 int run_report_command(const ReportCommandOptions& options);
 int run_sweep_command(const SweepOptions& options);

@@ -26,6 +26,14 @@ inline constexpr const char* sweep_format_option =
 inline constexpr const char* orbit_format_option =
     "json (default: one object, see below) or csv (the time series tau,x,y,vx,vy)";
 
+inline constexpr const char* param_option =
+    "KEY=FROM:TO:COUNT: the numeric study key to map (model.U, controller.NAME.p|d|P1|P2, simulation.…)\n"
+    "over COUNT ≥ 2 evenly spaced values, both ends included; each value is validated like --set";
+inline constexpr const char* map_format_option =
+    "csv (default: param,omega,direction,class,period,max_radius) or json (onset curves); see below";
+inline constexpr const char* map_out_option =
+    "Also write DIR/<controller>-map-<key>.{png,svg,csv,json}: the regime map with onset curve(s)";
+
 inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
     "figures, an HTML report, a PDF handout and data. All quantities are nondimensional: lengths in units\n"
@@ -77,5 +85,16 @@ inline constexpr const char* diff =
     "\n"
     "Example:\n"
     "  whirl diff tests/golden/quick-summary.json reports/quick --out reports/quick-diff";
+
+inline constexpr const char* map =
+    "For each value of KEY: the continuation chain(s) in Ω, the class at every speed, the onset bisected\n"
+    "to sweep.onset_tol and the struck-stator bands. csv: param,omega,direction,class,period,max_radius,\n"
+    "one row per speed. json: {controller, key, values, omegas, directions, onset: {DIR: [{value, onset}]},\n"
+    "struck: {DIR: [{value, bands}]}, slope}. A gain key must belong to --controller. Under\n"
+    "`mpirun -np N` the chains are dealt over the ranks (threads inside each); rank 0 prints and writes,\n"
+    "bitwise the same numbers as one process.\n"
+    "\n"
+    "Example:\n"
+    "  whirl map reports/quick.toml --controller tvs --param controller.tvs.P2=0:0.1:6 --omega 0.5:0.9:9";
 
 }  // namespace whirl::cli::help

@@ -6,10 +6,17 @@
 
 #include "cli/commands.hpp"
 #include "cli/help_text.hpp"
+#include "report/map_ranks.hpp"
 #include "report/study.hpp"
 
 int main(int argc, char** argv) {
   using namespace whirl::cli;
+  // Under mpirun: every rank parses and validates alike; only rank 0 speaks (and writes).
+  whirl::start_ranks(argc, argv);
+  struct RanksGuard {
+    ~RanksGuard() { whirl::finish_ranks(); }
+  } ranks_guard;
+  if (whirl::rank_index() != 0) std::cerr.rdbuf(nullptr);
   CLI::App app{"whirl — headless visual reports of rotors in magnetic bearings with auxiliary-bearing contact"};
   app.set_version_flag("--version", std::string("whirl ") + WHIRL_VERSION);
   app.require_subcommand(1);
@@ -33,6 +40,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"json", "csv"}));
   sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option);
   sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
+
+  MapOptions map;
+  CLI::App* map_cmd = app.add_subcommand("map", "Two-parameter map: the sweep over Ω repeated over a study key");
+  map_cmd->add_option("study", map.study, help::study_option)->required();
+  map_cmd->add_option("--controller", map.controller, help::controller_option)->required();
+  map_cmd->add_option("--param", map.param, help::param_option)->required();
+  map_cmd->add_option("--omega", map.omega, help::omega_range_option);
+  map_cmd->add_option("--direction", map.direction, help::direction_option);
+  map_cmd->add_option("--format", map.format, help::map_format_option)->check(CLI::IsMember({"json", "csv"}));
+  map_cmd->add_option("--jobs", map.jobs, help::jobs_option);
+  map_cmd->add_option("--out", map.out, help::map_out_option);
+  map_cmd->add_option("--set", map.overrides, help::set_option);
 
   ReportCommandOptions report;
   CLI::App* report_cmd = app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
@@ -69,6 +88,7 @@ int main(int argc, char** argv) {
   sweep_cmd->footer(help::sweep);
   report_cmd->footer(help::report);
   diff_cmd->footer(help::diff);
+  map_cmd->footer(help::map);
 
   try {
     app.parse(argc, argv);
@@ -76,11 +96,14 @@ int main(int argc, char** argv) {
     const int status = app.exit(e);
     return status == 0 ? 0 : 2;
   }
+  // Only map chains are dealt over ranks; the other commands run once, on rank 0.
+  if (whirl::rank_index() != 0 && !*map_cmd && !*report_cmd) return 0;
   try {
     if (*orbit_cmd) return run_orbit_command(orbit);
     if (*sweep_cmd) return run_sweep_command(sweep);
     if (*report_cmd) return run_report_command(report);
     if (*diff_cmd) return run_diff_command(diff);
+    if (*map_cmd) return run_map_command(map);
   } catch (const whirl::StudyError& e) {
     std::cerr << e.what() << '\n';
     return 2;

@@ -15,6 +15,7 @@ add_library(whirl_figure STATIC
   mathieu_figure.cpp
   camera.cpp
   cascade_scene.cpp
-  strike_figures.cpp)
+  strike_figures.cpp
+  map_figures.cpp)
 target_include_directories(whirl_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_figure PUBLIC Eigen3::Eigen PRIVATE whirl_warnings)

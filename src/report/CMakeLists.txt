@@ -29,6 +29,8 @@ add_library(whirl_report STATIC
   provenance.cpp
   html.cpp
   work_estimate.cpp
+  map_study.cpp
+  map_output.cpp
   report.cpp)
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
@@ -43,4 +45,12 @@ target_compile_definitions(whirl_report PRIVATE
   WHIRL_VERSION="${PROJECT_VERSION}"
   WHIRL_GIT_COMMIT="${WHIRL_GIT_COMMIT}"
   WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Map chains over MPI ranks when Open MPI is found (WHIRL_WITH_MPI), else on threads only.
+if(WHIRL_WITH_MPI)
+  target_sources(whirl_report PRIVATE map_ranks_mpi.cpp)
+  target_link_libraries(whirl_report PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(whirl_report PUBLIC WHIRL_WITH_MPI=1)
+else()
+  target_sources(whirl_report PRIVATE map_ranks_local.cpp)
+endif()
 add_library(whirl::report ALIAS whirl_report)

@@ -789,6 +789,31 @@ void read_paper(const Section& top, Study& study) {
   }
 }
 
+// [[map]] tables: their fields as strings; report/map_study.cpp checks them against the study.
+void read_maps(const Section& top, Study& study) {
+  const toml::array* maps = top.array("map", "an array of tables ([[map]])");
+  if (!maps) return;
+  for (std::size_t i = 0; i < maps->size(); ++i) {
+    const toml::node* n = maps->get(i);
+    const std::string key = "map[" + std::to_string(i) + "]";
+    if (!n->is_table()) top.fail_value(n, key, "a table");
+    const Section t(top.file(), n->as_table(), n, key);
+    t.allow({"controller", "param", "omega", "direction"});
+    const std::string why = "a map needs controller and param = \"KEY=FROM:TO:COUNT\"";
+    MapRequest map;
+    if (!t.has("controller")) t.fail_missing("controller", why);
+    map.controller = t.to_string(t.node("controller"), t.key("controller"), true);
+    if (!study.find_controller(map.controller)) t.fail_value(t.node("controller"), t.key("controller"), "a controller of the study");
+    if (!t.has("param")) t.fail_missing("param", why);
+    map.param = t.to_string(t.node("param"), t.key("param"), true);
+    map.omega = t.string("omega", "");
+    map.direction = t.choice("direction", "", {"up", "down", "both"});
+    const toml::node* at = sourced(t.node("param"));
+    map.where = at ? where(at->source(), top.file()) : top.file();
+    study.maps.push_back(std::move(map));
+  }
+}
+
 // A plain folder name whirl may create: not ".", "..", the cache's name or hidden, at most 100 characters.
 bool is_report_name(std::string_view s) {
   return !s.empty() && s.size() <= 100 && s.front() != '.' && std::all_of(s.begin(), s.end(), [](char c) {
@@ -908,7 +933,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
 
   const Section top(file, &root, &root, "");
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
-             "stability", "paper"});
+             "stability", "paper", "map"});
   const Section report = top.sub("report");
   report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
@@ -935,6 +960,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   read_figures(top, study);
   read_stability(top, study);
   read_paper(top, study);
+  read_maps(top, study);
   return study;
 }
 

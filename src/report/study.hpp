@@ -120,6 +120,16 @@ struct PaperClaims {
   double delay_tolerance = 0.02;         // the same for the delay; default twice onset_tolerance
 };
 
+// A two-parameter map ([[map]], the fields of `whirl map`): the sweep over Ω repeated for each value of a
+// numeric study key. Validated against the study by report/map_study.cpp.
+struct MapRequest {
+  std::string controller;  // a controller of the study
+  std::string param;       // "KEY=FROM:TO:COUNT"
+  std::string omega;       // "FROM:TO:COUNT", empty: the study's [sweep]
+  std::string direction;   // "up", "down" or "both", empty: the study's sweep.directions
+  std::string where;       // file:line:column of the [[map]] (or the command line), for errors
+};
+
 enum class PaperSize { a4, letter };
 
 struct HandoutSpec {
@@ -148,6 +158,7 @@ struct Study {
   StabilitySpec stability;
   PaperClaims paper;
   HandoutSpec handout;
+  std::vector<MapRequest> maps;  // [[map]], file order
   int jobs = 0;  // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view name) const;  // nullptr when absent

@@ -10,4 +10,5 @@ whirl_test(analysis_tests
     speed_continuation_test.cpp
     spectrum_test.cpp
     mathieu_test.cpp
+    param_map_test.cpp
   LIBS whirl::core)

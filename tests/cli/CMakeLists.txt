@@ -22,3 +22,9 @@ whirl_test(cli_help_tests
   LIBS)
 target_compile_definitions(cli_help_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>" WHIRL_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(cli_help_tests whirl)
+
+whirl_test(map_command_tests
+  SOURCES map_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(map_command_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
+add_dependencies(map_command_tests whirl)

@@ -25,3 +25,7 @@ whirl_test(method_tests
 whirl_test(report_ci_tests
   SOURCES status_test.cpp summary_markdown_test.cpp junit_test.cpp report_diff_test.cpp
   LIBS whirl_report)
+
+whirl_test(map_tests
+  SOURCES map_study_test.cpp map_output_test.cpp
+  LIBS whirl_report)

@@ -1,0 +1,105 @@
+// whirl map STUDY.toml --controller NAME --param KEY=FROM:TO:COUNT [--omega FROM:TO:COUNT]
+//           [--direction up|down|both] [--format csv|json] [--jobs N] [--out DIR] [--set KEY=VALUE]...
+// (also under mpirun -np N: chains dealt over the ranks, rank 0 prints and writes)
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "analysis/param_map.hpp"
+#include "cli/commands.hpp"
+#include "figure/map_figures.hpp"
+#include "figure/palette.hpp"
+#include "render/cairo_renderer.hpp"
+#include "report/map_output.hpp"
+#include "report/map_ranks.hpp"
+#include "report/map_study.hpp"
+#include "report/study.hpp"
+#include "report/work_estimate.hpp"
+
+namespace whirl::cli {
+
+namespace {
+
+std::size_t controller_index(const Study& study, const std::string& name) {
+  for (std::size_t i = 0; i < study.controllers.size(); ++i)
+    if (study.controllers[i].name == name) return i;
+  return 0;
+}
+
+// The study's own value of the mapped key, for the figure's reference line.
+std::optional<double> study_value(const Study& study, const MapSpec& spec) {
+  const std::string name = map_param_name(spec.key);
+  const ControllerSpec* c = study.find_controller(spec.controller);
+  if (spec.key.starts_with("controller.") && c) {
+    if (name == "p") return c->gains.p;
+    if (name == "P1") return c->gains.P1;
+    if (name == "P2") return c->gains.P2;
+    if (name == "d") return c->gains.d;
+  }
+  if (spec.key == "model.U") return study.rotor.U;
+  if (spec.key == "model.Kc") return study.rotor.Kc;
+  if (spec.key == "model.mu") return study.rotor.mu;
+  if (spec.key == "model.alpha") return study.rotor.alpha;
+  if (spec.key == "model.clearance") return study.rotor.clearance;
+  return std::nullopt;
+}
+
+// DIR must be a folder or not exist yet; only whirl's own file names are written into it.
+void write_map_files(const std::filesystem::path& dir, const Study& study, const MapResult& map) {
+  std::filesystem::create_directories(dir);
+  const std::string stem = map.spec.controller + "-map-" + map_param_name(map.spec.key);
+  const ControllerLook look = controller_look(controller_index(study, map.spec.controller),
+                                              study.find_controller(map.spec.controller)->label);
+  const Figure figure = regime_map_figure(regime_map_input(map, look));
+  RenderOptions options;
+  options.dpi = study.figures.dpi;
+  for (const std::string& format : study.figures.formats) save_figure(figure, dir / (stem + "." + format), options);
+  write_file(dir / (stem + ".csv"), map_csv(map));
+  write_file(dir / (stem + ".json"), map_json(map).dump(2) + "\n");
+}
+
+}  // namespace
+
+int run_map_command(const MapOptions& options) {
+  const Study study = load_study(options.study, options.overrides);
+  if (options.jobs < 0) {
+    std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
+    return 2;
+  }
+  const MapRequest request{options.controller, options.param, options.omega, options.direction, options.study};
+  MapResult map;
+  map.spec = build_map(study, request);  // StudyError: exit 2 before any computation
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  if (!options.out.empty() && std::filesystem::exists(options.out) && !std::filesystem::is_directory(options.out)) {
+    std::cerr << "--out " << options.out << " is a file, not a folder\n";
+    return 2;
+  }
+  // The worst case of the whole map, on every rank's cores together.
+  WorkEstimate estimate = estimate_sweep(study, map.spec.omegas, static_cast<int>(map.spec.directions.size()));
+  estimate.periods *= static_cast<double>(map.spec.rows.size());
+  estimate.work *= static_cast<double>(map.spec.rows.size());
+  estimate.core_seconds *= static_cast<double>(map.spec.rows.size());
+  refuse_unbounded(estimate, study, jobs * rank_count());
+
+  const bool writer = rank_index() == 0;
+  std::optional<ProgressLine> progress;
+  if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.key + " (chains)");
+  map.chains = run_map_on_ranks(map.spec, jobs, [&](int done, int total) {
+    if (progress) progress->update(done, total);
+  });
+  if (!writer) return 0;
+  progress.reset();
+  if (study.find_controller(map.spec.controller)->gains.kind == ControllerKind::tvs)
+    map.mathieu_unstable = map_mathieu_unstable(map.spec, jobs);
+  map.natural_frequency = map_natural_frequency(map.spec);
+  map.study_value = study_value(study, map.spec);
+  if (!options.out.empty()) write_map_files(options.out, study, map);
+  if (options.format == "json")
+    std::cout << map_json(map).dump(2) << '\n';
+  else
+    std::cout << map_csv(map);
+  return 0;
+}
+
+}  // namespace whirl::cli

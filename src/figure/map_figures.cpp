@@ -1,0 +1,92 @@
+// The regime map over Ω × parameter: cells by class (runs along Ω merged), onset curves, Mathieu region.
+#include "figure/map_figures.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "figure/builders.hpp"
+#include "figure/naming.hpp"
+
+namespace whirl {
+namespace {
+
+// Cell edges half-way between grid values, extended by half a step at the ends.
+std::vector<double> edges_of(const std::vector<double>& v) {
+  if (v.empty()) return {};
+  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
+  std::vector<double> e(v.size() + 1);
+  for (std::size_t i = 1; i < v.size(); ++i) e[i] = 0.5 * (v[i - 1] + v[i]);
+  e.front() = v.front() - (e[1] - v.front());
+  e.back() = v.back() + (v.back() - e[v.size() - 1]);
+  return e;
+}
+
+}  // namespace
+
+Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.title = resolve_title(in.title, in.controller.label + ": regimes over Ω × " + in.param_label +
+                                          (in.direction.empty() ? "" : " (" + in.direction + " sweeps)"), preset);
+  Axes ax;
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
+  ax.y = make_axis(in.param_label, in.param_key);
+  ax.legend.position = LegendPosition::above;
+  const std::size_t nx = in.omega.size(), ny = in.values.size();
+  const std::vector<double> xe = edges_of(in.omega), ye = edges_of(in.values);
+
+  // One series per class, in the canonical legend order; equal neighbours along Ω merge into one rectangle.
+  std::map<std::pair<int, std::string>, RectSeries> by_class;
+  for (std::size_t j = 0; j < ny; ++j) {
+    std::size_t i = 0;
+    while (i < nx) {
+      const std::string& cls = in.response_class[j * nx + i];
+      const std::size_t start = i;
+      while (i < nx && in.response_class[j * nx + i] == cls) ++i;
+      RectSeries& series = by_class[{class_rank(cls), cls}];
+      series.label = cls == "struck-stator" ? "struck the stator" : cls;
+      series.rects.push_back({xe[start], xe[i], ye[j], ye[j + 1], class_colour(cls)});
+    }
+  }
+  for (auto& [rank, series] : by_class) ax.series.push_back(std::move(series));
+
+  if (!in.mathieu_unstable.empty()) {
+    RectSeries tongues{.label = "Mathieu-unstable (contact-free)", .rects = {}};
+    const Colour shade = palette::yellow.with_alpha(0.5);
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx;) {
+        if (!in.mathieu_unstable[j * nx + i]) {
+          ++i;
+          continue;
+        }
+        const std::size_t start = i;
+        while (i < nx && in.mathieu_unstable[j * nx + i]) ++i;
+        tongues.rects.push_back({xe[start], xe[i], ye[j], ye[j + 1], shade});
+      }
+    if (!tongues.rects.empty()) ax.series.push_back(std::move(tongues));
+  }
+
+  if (!in.natural_frequency.empty()) {
+    LineSeries natural{.label = "√(gain − 1 − α/2)", .x = in.natural_frequency, .y = in.values,
+                       .colour = palette::dark_grey, .width_scale = 1.2, .style = LineStyle::dotted};
+    ax.series.push_back(std::move(natural));
+  }
+  for (const MapOnsetCurve& curve : in.onsets) {
+    // A white casing under the black line keeps it readable over any class colour.
+    const bool up = curve.direction != "down";
+    ax.series.push_back(LineSeries{.label = "", .x = curve.onset, .y = curve.value, .colour = palette::white,
+                                   .width_scale = 3.2, .style = LineStyle::solid});
+    ax.series.push_back(LineSeries{.label = std::string("onset, ") + (up ? "up" : "down") + " sweep",
+                                   .x = curve.onset, .y = curve.value, .colour = palette::black,
+                                   .width_scale = 1.6, .style = up ? LineStyle::solid : LineStyle::dashed});
+  }
+  if (in.study_value)
+    ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_value,
+                                   .colour = in.controller.colour, .width_scale = 1.3, .style = LineStyle::dashed,
+                                   .tag = "study " + in.param_label + " = " + format_omega(*in.study_value)});
+  if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();
+  if (!ye.empty()) ax.y.min = ye.front(), ax.y.max = ye.back();
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+}  // namespace whirl

@@ -1,0 +1,34 @@
+// Where map chains run: on this process's threads, or — when whirl was built with MPI and started under
+// mpirun — dealt over the MPI ranks (chain i to rank i mod N, threads inside each rank), gathered on rank 0
+// as the exact bytes of each chain (analysis/param_map.hpp), so the result is bitwise what one process
+// with one thread computes. Without MPI (or outside mpirun) there is one rank.
+#pragma once
+
+#include <vector>
+
+#include "analysis/param_map.hpp"
+
+namespace whirl {
+
+// Starts MPI when the process was launched by mpirun (its environment says so); otherwise nothing.
+// finish_ranks() ends it; both are called once, from main.
+void start_ranks(int& argc, char**& argv);
+void finish_ranks();
+
+int rank_index();  // 0 … rank_count() − 1
+int rank_count();
+bool mpi_available();  // built with MPI
+
+// Every chain of `spec` on all ranks. Rank 0 returns them all in MapSpec order; the other ranks return an
+// empty list once their chains are sent. Every rank must call it with the same spec. `progress` counts the
+// chains this rank has done, scaled to the whole map.
+std::vector<MapChain> run_map_on_ranks(const MapSpec& spec, int threads, const MapProgress& progress = {});
+// The chains `indices` of `spec` (rank 0's list counts: it is sent to the others first, so ranks that see
+// a different cache still agree), returned on rank 0 in the order of its list.
+std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::size_t> indices, int threads,
+                                          const MapProgress& progress = {});
+
+// The chains rank `rank` of `ranks` computes: rank, rank + ranks, …
+std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks);
+
+}  // namespace whirl

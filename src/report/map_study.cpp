@@ -1,0 +1,158 @@
+#include "report/map_study.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "report/run_settings.hpp"
+
+namespace whirl {
+
+namespace {
+
+// The keys a map may vary: every number that changes a chain's result.
+constexpr std::string_view model_keys[] = {"U", "Kc", "mu", "clearance", "alpha", "W"};
+constexpr std::string_view gain_keys[] = {"p", "d", "P1", "P2"};
+constexpr std::string_view simulation_keys[] = {"section_phase", "transient_periods", "min_transient_periods",
+                                                "settle_tol", "tolerance", "steps_per_period"};
+constexpr const char* key_rule =
+    "a numeric model, controller or simulation key: model.U, model.Kc, model.mu, model.clearance, model.alpha, "
+    "model.W, model.saturation.i_max, controller.NAME.p|d|P1|P2, simulation.section_phase|transient_periods|"
+    "min_transient_periods|settle_tol|tolerance|steps_per_period";
+
+template <std::size_t N>
+bool one_of(std::string_view s, const std::string_view (&options)[N]) {
+  return std::find(std::begin(options), std::end(options), s) != std::end(options);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, separator)) parts.push_back(part);
+  if (!text.empty() && text.back() == separator) parts.push_back("");
+  return parts;
+}
+
+// Shortest text that reads back as the same double; integral values as TOML integers, so that integer keys
+// (simulation.transient_periods) take them.
+std::string value_text(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
+
+// Refuses a key no map can vary, naming it; `controller` is the map's controller.
+void check_key(const std::string& key, const std::string& controller, const std::string& where) {
+  const std::vector<std::string> parts = split(key, '.');
+  const auto refuse = [&](const std::string& why) { throw StudyError(where, key, why); };
+  if (parts.size() == 2 && parts[0] == "model" && one_of(parts[1], model_keys)) return;
+  if (parts.size() == 3 && parts[0] == "model" && parts[1] == "saturation" && parts[2] == "i_max") return;
+  if (parts.size() == 2 && parts[0] == "simulation" && one_of(parts[1], simulation_keys)) return;
+  if (parts.size() == 3 && parts[0] == "controller") {
+    if (parts[1] != controller)
+      refuse("--param " + key + " is a key of controller " + parts[1] + ", not of the mapped controller " + controller +
+             " (use controller." + controller + "." + parts[2] + ")");
+    if (one_of(parts[2], gain_keys)) return;
+  }
+  refuse("--param KEY must be " + std::string(key_rule) + " (got " + key + ")");
+}
+
+}  // namespace
+
+std::vector<double> GridRange::values() const {
+  std::vector<double> out(static_cast<std::size_t>(std::max(count, 0)));
+  for (int i = 0; i < count; ++i) out[static_cast<std::size_t>(i)] = i == count - 1 ? to : from + (to - from) * i / (count - 1);
+  return out;
+}
+
+GridRange parse_grid_range(const std::string& text, const std::string& where, const std::string& option,
+                           int max_count) {
+  const std::vector<std::string> parts = split(text, ':');
+  const auto refuse = [&](const std::string& why) {
+    throw StudyError(where, option, option + " must be FROM:TO:COUNT" + why + " (got " + text + ")");
+  };
+  if (parts.size() != 3) refuse("");
+  GridRange range;
+  try {
+    std::size_t used_from = 0, used_to = 0, used_count = 0;
+    range.from = std::stod(parts[0], &used_from);
+    range.to = std::stod(parts[1], &used_to);
+    const long long n = std::stoll(parts[2], &used_count);
+    range.count = static_cast<int>(std::clamp<long long>(n, -1, 1LL << 30));
+    if (used_from != parts[0].size() || used_to != parts[1].size() || used_count != parts[2].size())
+      throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    refuse(" with numbers");
+  }
+  if (!std::isfinite(range.from) || !std::isfinite(range.to) || !(range.to > range.from)) refuse(" with FROM < TO, finite");
+  if (range.count < 2 || range.count > max_count) refuse(" with COUNT in [2, " + std::to_string(max_count) + "]");
+  return range;
+}
+
+std::string map_param_name(const std::string& key) {
+  const std::size_t dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+MapSpec build_map(const Study& study, const MapRequest& request) {
+  const std::string& where = request.where.empty() ? study.path.string() : request.where;
+  const ControllerSpec* controller = study.find_controller(request.controller);
+  if (!controller)
+    throw StudyError(where, "controller", "--controller " + request.controller + " is not a controller of the study");
+  const std::size_t eq = request.param.find('=');
+  if (eq == std::string::npos)
+    throw StudyError(where, "param", "--param must read KEY=FROM:TO:COUNT (got " + request.param + ")");
+  MapSpec spec;
+  spec.controller = controller->name;
+  spec.key = request.param.substr(0, eq);
+  check_key(spec.key, spec.controller, where);
+  const GridRange values = parse_grid_range(request.param.substr(eq + 1), where, "--param " + spec.key, 10000);
+
+  SweepSpec sweep = study.sweep;
+  if (!request.omega.empty()) {
+    const GridRange omega = parse_grid_range(request.omega, where, "--omega", 100000);
+    if (!(omega.from >= 1e-3 && omega.to <= 1e3))
+      throw StudyError(where, "omega", "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " +
+                                           request.omega + ")");
+    sweep.from = omega.from, sweep.to = omega.to, sweep.count = omega.count;
+  }
+  spec.omegas = sweep.omegas();
+  std::vector<std::string> directions = sweep.directions;
+  if (request.direction == "both") directions = {"up", "down"};
+  else if (request.direction == "up" || request.direction == "down") directions = {request.direction};
+  else if (!request.direction.empty())
+    throw StudyError(where, "direction", "--direction must be up, down or both (got " + request.direction + ")");
+  for (const std::string& d : directions) spec.directions.push_back(parse_direction(d));
+  spec.onset_tol = study.sweep.onset_tol;
+
+  // Each value as an override on top of the study's own: validated exactly as `--set KEY=VALUE` is.
+  for (const double v : values.values()) {
+    std::vector<std::string> overrides = study.overrides;
+    overrides.push_back(spec.key + "=" + value_text(v));
+    Study row_study;
+    try {
+      row_study = load_study(study.path, overrides);
+    } catch (const StudyError& e) {
+      throw StudyError(where, spec.key, "map over " + spec.key + " at " + value_text(v) + ": " + e.what());
+    }
+    const ControllerSpec* row_controller = row_study.find_controller(spec.controller);
+    spec.rows.push_back({v, row_study.rotor, row_controller->gains, sweep_settings(row_study, sweep.section_points)});
+  }
+  return spec;
+}
+
+std::vector<double> map_natural_frequency(const MapSpec& spec) {
+  const std::string name = map_param_name(spec.key);
+  if (name != "p" && name != "P1" && name != "alpha") return {};
+  std::vector<double> out;
+  for (const MapRow& row : spec.rows) {
+    const double k = row.gains.mean_gain() - 1.0 - row.rotor.alpha / 2.0;
+    out.push_back(k > 0 ? std::sqrt(k) : std::nan(""));
+  }
+  return out;
+}
+
+}  // namespace whirl

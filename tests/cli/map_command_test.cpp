@@ -1,0 +1,112 @@
+// `whirl map` end to end on the built binary: a map row is `whirl sweep --set` of its value, bad keys are
+// refused with exit status 2, and the numbers are bitwise the same on 1 and 2 threads and 2 MPI ranks.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+#include "run_whirl.hpp"
+
+namespace {
+
+const std::string binary = WHIRL_BINARY;
+const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
+// Few speeds across the TVS onset, few P2 values: seconds.
+const std::string small_map = " --controller tvs --param controller.tvs.P2=0:0.1:3 --omega 0.6:0.8:5";
+
+whirl_test::Invocation whirl(const std::string& args) {
+  return whirl_test::run_captured(binary + " " + args, "whirl-map-test");
+}
+
+TEST(MapCommand, ARowEqualsTheSweepWithItsValueSet) {
+  const auto map = whirl("map " + quick + small_map + " --format json --direction both");
+  ASSERT_EQ(map.status, 0) << map.err;
+  const nlohmann::json m = nlohmann::json::parse(map.out);
+  const auto csv = whirl("map " + quick + small_map + " --direction both");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  const auto sweep = whirl("sweep " + quick + " --controller tvs --set controller.tvs.P2=0.05 --omega 0.6:0.8:5 --direction both --format json");
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const nlohmann::json s = nlohmann::json::parse(sweep.out);
+  ASSERT_EQ(s["chains"].size(), 2u);
+  for (const nlohmann::json& chain : s["chains"]) {
+    const std::string direction = chain["direction"];
+    // The onset of row P2 = 0.05 in the map is the sweep's.
+    EXPECT_EQ(m["onset"][direction][1]["value"].get<double>(), 0.05);
+    EXPECT_EQ(m["onset"][direction][1]["onset"], chain["onset"]) << direction;
+    // Every speed: class, period and max_radius, to the printed digits of the CSV.
+    for (const nlohmann::json& speed : chain["speeds"]) {
+      std::ostringstream row;
+      row.precision(10);
+      row << "\n0.05," << speed["omega"].get<double>() << ',' << direction << ',' << speed["class"].get<std::string>() << ','
+          << (speed["period"].is_null() ? std::string() : std::to_string(speed["period"].get<int>())) << ','
+          << speed["max_radius"].get<double>() << '\n';
+      EXPECT_NE(csv.out.find(row.str()), std::string::npos) << "missing map row:" << row.str();
+    }
+  }
+  // Header and one row per (value, direction, speed).
+  EXPECT_EQ(csv.out.rfind("param,omega,direction,class,period,max_radius\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 1 + 3 * 2 * 5);
+}
+
+TEST(MapCommand, RefusesAKeyOfAnotherControllerWithStatusTwo) {
+  const auto r = whirl("map " + quick + " --controller pd --param controller.tvs.P2=0:0.1:3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("controller.tvs.P2 is a key of controller tvs"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(MapCommand, RefusesNonNumericKeysAndBadValuesWithStatusTwo) {
+  for (const std::string param : {"controller.tvs.label=0:1:3", "figures.preset=0:1:3", "report.name=1:2:3",
+                                  "controller.tvs.P1=0.5:2:3", "controller.tvs.P2=0:0.1:1", "model.nothing=0:1:3"}) {
+    const auto r = whirl("map " + quick + " --controller tvs --param " + param);
+    EXPECT_EQ(r.status, 2) << param << ": " << r.err;
+    EXPECT_NE(r.err.find("quick.toml"), std::string::npos) << r.err;
+  }
+}
+
+TEST(MapCommand, OutputIsBitwiseTheSameOnOneAndTwoThreads) {
+  const auto one = whirl("map " + quick + small_map + " --jobs 1 --format json");
+  const auto two = whirl("map " + quick + small_map + " --jobs 2 --format json");
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+  const auto csv1 = whirl("map " + quick + small_map + " --jobs 1");
+  const auto csv2 = whirl("map " + quick + small_map + " --jobs 2");
+  EXPECT_EQ(csv1.out, csv2.out);
+}
+
+TEST(MapCommand, OutputIsBitwiseTheSameOnTwoMpiRanks) {
+  if (whirl_test::run_captured("command -v mpirun", "whirl-map-mpirun").status != 0) GTEST_SKIP() << "no mpirun";
+  const auto one = whirl("map " + quick + small_map + " --jobs 1");
+  // As root Open MPI needs --allow-run-as-root; 2 ranks on 2 cores may need --oversubscribe.
+  const auto ranks = whirl_test::run_captured(
+      "mpirun --allow-run-as-root --oversubscribe -np 2 " + binary + " map " + quick + small_map + " --jobs 1",
+      "whirl-map-mpi");
+  ASSERT_EQ(ranks.status, 0) << ranks.err;
+  EXPECT_EQ(ranks.out, one.out);  // rank 0 prints once, the same bytes
+}
+
+TEST(MapCommand, ShowsProgressWithAnEtaOnATerminal) {
+  // script(1) gives the command a terminal; without one the progress line stays silent.
+  if (whirl_test::run_captured("command -v script", "whirl-map-script").status != 0) GTEST_SKIP() << "no script(1)";
+  const auto tty = whirl_test::run_captured("script -qec '" + binary + " map " + quick + small_map +
+                                                " --jobs 1 >/dev/null' /dev/null",
+                                            "whirl-map-tty");
+  EXPECT_EQ(tty.status, 0) << tty.err;
+  EXPECT_NE(tty.out.find("ETA"), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find("3/3"), std::string::npos) << tty.out;
+  const auto piped = whirl("map " + quick + small_map + " --jobs 1");
+  EXPECT_EQ(piped.err.find("ETA"), std::string::npos);
+}
+
+TEST(MapCommand, WritesTheRegimeMapFigureAndData) {
+  const std::string dir = std::filesystem::temp_directory_path() / ("whirl-map-out-" + std::to_string(getpid()));
+  const auto r = whirl("map " + quick + small_map + " --out " + dir + " --set 'figures.formats=[\"png\"]'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"tvs-map-P2.png", "tvs-map-P2.csv", "tvs-map-P2.json"})
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / name)) << name;
+  EXPECT_EQ(whirl_test::slurp(std::filesystem::path(dir) / "tvs-map-P2.csv"), r.out);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

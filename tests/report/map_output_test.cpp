@@ -1,0 +1,77 @@
+#include "report/map_output.hpp"
+
+#include <gtest/gtest.h>
+
+namespace whirl {
+namespace {
+
+// A synthetic map: onset = base + slope·value on every row, one direction.
+MapResult linear_map(const std::string& key, std::vector<double> values, double base, double slope) {
+  MapResult map;
+  map.spec.controller = "tvs";
+  map.spec.key = key;
+  map.spec.directions = {Direction::up};
+  map.spec.omegas = {0.5, 0.6};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    map.spec.rows.push_back({values[i], {}, {}, {}});
+    MapChain c;
+    c.index = i;
+    c.value = values[i];
+    c.speeds = {{0.5, {ResponseKind::periodic, 1}, 0.25}, {0.6, {ResponseKind::struck_stator, 0}, 1.0}};
+    c.onset.found = true;
+    c.onset.refined = base + slope * values[i];
+    c.struck = {{0.6, 0.6}};
+    map.chains.push_back(c);
+  }
+  return map;
+}
+
+TEST(MapOutput, CsvHasOneRowPerSpeedWithTheDocumentedColumns) {
+  const MapResult map = linear_map("controller.tvs.P2", {0.0, 0.05}, 0.7, 0.0);
+  EXPECT_EQ(map_csv(map),
+            "param,omega,direction,class,period,max_radius\n"
+            "0,0.5,up,period-1,1,0.25\n0,0.6,up,struck-stator,,1\n"
+            "0.05,0.5,up,period-1,1,0.25\n0.05,0.6,up,struck-stator,,1\n");
+}
+
+TEST(MapOutput, JsonCarriesTheOnsetCurveAndStruckBandsPerDirection) {
+  const nlohmann::json j = map_json(linear_map("controller.tvs.P2", {0.0, 0.1}, 0.7, 0.5));
+  EXPECT_EQ(j["key"], "controller.tvs.P2");
+  ASSERT_EQ(j["onset"]["up"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["onset"]["up"][1]["onset"]["omega"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(j["struck"]["up"][0]["bands"][0][0].get<double>(), 0.6);
+  EXPECT_NEAR(j["slope"]["up"]["slope"].get<double>(), 0.5, 1e-12);
+}
+
+TEST(MapOutput, AttributionSaysMeanGainWhenOnlyTheMeanGainMovesTheOnset) {
+  const MapResult mean = linear_map("controller.tvs.P1", {1.3, 1.5, 1.8}, 0.1, 0.5);
+  const MapResult flat = linear_map("controller.tvs.P2", {0.0, 0.05, 0.1}, 0.7, 0.01);
+  const auto a = attribute_onset(mean, flat, 0.545, 0.05);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->verdict, "mean gain");
+  EXPECT_NEAR(a->mean_shift, 0.2725, 1e-12);
+  EXPECT_NEAR(a->modulation_shift, 0.0005, 1e-12);
+  EXPECT_NE(a->sentence.find("follows the mean gain"), std::string::npos) << a->sentence;
+}
+
+TEST(MapOutput, AttributionSaysModulationOrBothFromTheShifts) {
+  const MapResult weak_mean = linear_map("controller.tvs.P1", {1.3, 1.8}, 0.6, 0.001);
+  const MapResult strong = linear_map("controller.tvs.P2", {0.0, 0.1}, 0.7, 3.0);
+  EXPECT_EQ(attribute_onset(weak_mean, strong, 0.5, 0.05)->verdict, "modulation");
+  const MapResult mean = linear_map("controller.tvs.P1", {1.3, 1.8}, 0.1, 0.3);
+  EXPECT_EQ(attribute_onset(mean, strong, 0.5, 0.05)->verdict, "both");
+  const MapResult one_row = linear_map("controller.tvs.P1", {1.3}, 0.1, 0.3);
+  EXPECT_FALSE(attribute_onset(one_row, strong, 0.5, 0.05));
+}
+
+TEST(MapOutput, RegimeMapInputHoldsRowsTimesSpeedsCells) {
+  const RegimeMapInput in = regime_map_input(linear_map("model.U", {0.1, 0.2, 0.3}, 0.7, 0.0), {});
+  EXPECT_EQ(in.response_class.size(), 6u);
+  EXPECT_EQ(in.response_class[1], "struck-stator");
+  EXPECT_EQ(in.param_label, "U");
+  ASSERT_EQ(in.onsets.size(), 1u);
+  EXPECT_EQ(in.onsets[0].onset.size(), 3u);
+}
+
+}  // namespace
+}  // namespace whirl
