@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <type_traits>
 
 #include "render/output_file.hpp"
+#include "report/cache_fields.hpp"
 
 namespace whirl {
 
@@ -172,21 +174,30 @@ IntegrationStats stats_of(const nlohmann::json& j) {
 
 }  // namespace
 
-nlohmann::json inputs_json(const RotorParams& r, const ControllerGains& g, const SweepSettings& s) {
-  const SimulationSettings& sim = s.simulation;
-  const SolverSettings& sol = sim.solver;
-  const ClassifySettings& c = s.classify;
-  return {{"rotor", {r.U, r.Kc, r.mu, r.clearance, r.alpha, r.W, r.saturation.enabled, r.saturation.i_max}},
-          {"gains", {static_cast<int>(g.kind), g.p, g.P1, g.P2, g.d}},
-          {"simulation", {state_json(sim.initial_state), sim.section_phase, sim.transient_periods,
-                          sim.min_transient_periods, sim.settle_tol, sim.section_points,
-                          s.keep_series ? sim.samples_per_period : 0}},
-          {"solver", {static_cast<int>(sol.method), sol.rtol, sol.atol, sol.steps_per_period, sol.max_step_periods,
-                      sol.locate_events}},
-          {"classify", {c.candidate_tol, c.loose_candidate_tol, c.max_period, c.chaos_threshold,
-                        c.shooting.residual_tol, c.shooting.max_iterations, c.shooting.max_step,
-                        c.lyapunov.periods, c.lyapunov.discard_periods, c.lyapunov.separation}},
-          {"start", static_cast<int>(s.start)}};
+namespace {
+
+// A field as key JSON: a visited struct as an object of its fields by name, recursively; a state as its four
+// components; an enum as its number; a number or flag as itself.
+template <class T>
+nlohmann::json key_json(const T& value) {
+  if constexpr (visited_struct<const T>) {
+    nlohmann::json object = nlohmann::json::object();
+    for_each_field(value, [&](const char* name, const auto& field) { object[name] = key_json(field); });
+    return object;
+  } else if constexpr (std::is_same_v<T, State>) {
+    return state_json(value);
+  } else if constexpr (std::is_enum_v<T>) {
+    return static_cast<int>(value);
+  } else {
+    static_assert(std::is_arithmetic_v<T>, "a cache-key field must be a number, flag, enum, state or visited struct");
+    return value;
+  }
+}
+
+}  // namespace
+
+nlohmann::json inputs_json(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings) {
+  return {{"rotor", key_json(rotor)}, {"gains", key_json(gains)}, {"settings", key_json(settings)}};
 }
 
 nlohmann::json speed_to_cache(const SpeedResult& s) {

@@ -91,6 +91,61 @@ TEST(Classify, CandidatePeriodIsTheSmallestRepeat) {
   EXPECT_EQ(candidate_period(points, 1e-5), 3);
 }
 
+// A record sitting exactly on a period-1 orbit: the strongest evidence a section can give that the orbit is
+// the attractor. Only the orbit's multipliers can tell that it is not (the record would leave it later).
+OrbitRun record_on(const State& point, double Omega, int count) {
+  OrbitRun run;
+  run.Omega = Omega;
+  for (int k = 0; k < count; ++k) {
+    run.section.push_back(point);
+    run.section_tau.push_back(2 * M_PI * (1000 + k) / Omega);
+  }
+  run.transient_periods = 1000;
+  run.settled = true;
+  run.settled_period = 1;
+  return run;
+}
+
+TEST(Classify, RejectsAnUnstableOrbitEvenWhenTheRecordSitsOnIt) {
+  // Past the Neimark–Sacker point (0.42497, docs/calibration.md) the period-1 orbit lives on, unstable.
+  const SolverSettings solver;
+  const State near = golden::points("pd", 0.42).front();
+  for (const double Omega : {0.42, 0.44}) {
+    const RotorSystem system(RotorParams{}, ControllerGains{}, Omega);
+    const double tau0 = 2 * M_PI * 1063 / Omega;  // the record's last section time, 1000 + 64 − 1 periods
+    const PeriodicOrbit orbit = shoot_periodic_orbit(system, tau0, near, 1, solver);
+    ASSERT_TRUE(orbit.converged) << "Ω = " << Omega;
+    const OrbitRun run = record_on(orbit.points.front(), Omega, 64);
+    ASSERT_TRUE(approaches(run.section, orbit)) << "the record is on the orbit: only stability can decide";
+    Classification c;
+    const bool decided = classify_periodic(system, run, solver, ClassifySettings{}, c);
+    if (Omega == 0.42) {
+      ASSERT_LT(orbit.max_multiplier, 1.0);
+      EXPECT_TRUE(decided);
+      EXPECT_EQ(c.response.label(), "period-1") << c.evidence;
+    } else {
+      ASSERT_GT(orbit.max_multiplier, 1.0) << "the orbit at 0.44 must be the unstable continuation";
+      EXPECT_FALSE(decided) << "an unstable orbit was accepted: " << c.evidence;
+      EXPECT_FALSE(c.response.synchronous());
+    }
+  }
+}
+
+TEST(Classify, StruckAndDivergedRunsAreClassifiedWithoutShooting) {
+  const RotorSystem system(RotorParams{}, ControllerGains{}, 0.55);
+  OrbitRun run;
+  run.outcome = Outcome::struck_stator;
+  run.end_tau = 25.6;
+  Classification c;
+  EXPECT_TRUE(classify_periodic(system, run, SolverSettings{}, ClassifySettings{}, c));
+  EXPECT_EQ(c.response.label(), "struck-stator");
+  EXPECT_NE(c.evidence.find("τ = 25.6"), std::string::npos) << c.evidence;
+  EXPECT_EQ(c.stats.steps, 0);
+  run.outcome = Outcome::diverged;
+  EXPECT_TRUE(classify_periodic(system, run, SolverSettings{}, ClassifySettings{}, c));
+  EXPECT_EQ(c.response.label(), "diverged");
+}
+
 TEST(ResponseClass, LabelsRoundTrip) {
   for (const char* label : {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged"})
     EXPECT_EQ(parse_response_class(label).label(), label);

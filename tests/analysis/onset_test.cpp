@@ -1,5 +1,7 @@
 #include "analysis/onset.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace whirl {
@@ -68,6 +70,62 @@ TEST(Onset, PdOnsetWithThePaperParametersLiesAtTheNeimarkSackerPoint) {
   EXPECT_DOUBLE_EQ(onset.first_grid, 0.43);
   EXPECT_GT(onset.refined, 0.42);
   EXPECT_LE(onset.refined, 0.43);
+}
+
+TEST(Onset, BisectionKeepsTheBracketInvariantAtEveryKnownOnset) {
+  // For any onset inside the bracket: the answer is the first speed seen unsynchronous, at most tol above it.
+  for (const double known : {0.42001, 0.42314, 0.425, 0.42999}) {
+    for (const double tol : {1e-3, 1e-4, 1e-6}) {
+      int steps = 0;
+      const double onset = bisect_onset(0.42, 0.43, tol, [&](double Omega) { return Omega < known; }, &steps);
+      EXPECT_GE(onset, known) << known << " " << tol;
+      EXPECT_LE(onset - known, tol) << known << " " << tol;
+      EXPECT_EQ(steps, static_cast<int>(std::ceil(std::log2(0.01 / tol) - 1e-12))) << tol;
+    }
+  }
+  int steps = -1;
+  EXPECT_DOUBLE_EQ(bisect_onset(0.42, 0.4205, 1e-3, [](double) { return true; }, &steps), 0.4205);
+  EXPECT_EQ(steps, 0) << "a bracket already narrower than tol is not bisected";
+}
+
+TEST(Onset, ASweepThatStartsUnsynchronousHasItsOnsetAtTheFirstSpeedAndNoBisection) {
+  const ResponseClass p1{ResponseKind::periodic, 1}, qp{ResponseKind::quasi_periodic, 0};
+  ChainResult chain = chain_of({{0.40, qp}, {0.41, p1}, {0.42, qp}});
+  // No model call is made: find_onset would need real section points to bisect this chain.
+  const Onset onset = find_onset(RotorParams{}, chain, SweepSettings{}, 1e-4);
+  EXPECT_TRUE(onset.found);
+  EXPECT_DOUBLE_EQ(onset.first_grid, 0.40);
+  EXPECT_DOUBLE_EQ(onset.last_synchronous, 0.40);
+  EXPECT_DOUBLE_EQ(onset.refined, 0.40);
+  EXPECT_EQ(onset.bisection_steps, 0);
+  const Onset none = onset_on_grid(chain_of({{0.1, p1}, {0.2, p1}}));
+  EXPECT_FALSE(none.found);
+  EXPECT_DOUBLE_EQ(none.last_synchronous, 0.2);
+  // A downward chain is stored in ascending Ω too: its onset is still the first unsynchronous speed from below.
+  chain = chain_of({{0.40, p1}, {0.41, p1}, {0.42, qp}});
+  chain.spec.direction = Direction::down;
+  EXPECT_DOUBLE_EQ(onset_on_grid(chain).first_grid, 0.42);
+}
+
+TEST(Onset, PdOnsetIsBisectedToTheNeimarkSackerPointWithinTheTolerance) {
+  // docs/calibration.md: the PD period-1 orbit loses stability by a Neimark–Sacker bifurcation at 0.42497.
+  // The bracket is the grid cell [0.42, 0.43]: 4 halvings reach 1e-3 (0.01 / 2^4 < 1e-3 ≤ 0.01 / 2^3), and
+  // the answer is the first speed seen unsynchronous, at most the tolerance above the bifurcation — not the
+  // grid speed 0.43, and not a bracket from any other grid cell.
+  const double neimark_sacker = 0.42497, tol = 1e-3;
+  SweepSettings settings;
+  settings.simulation.transient_periods = 600;
+  settings.simulation.section_points = 64;
+  settings.classify.lyapunov.periods = 60;
+  const std::vector<double> omegas{0.41, 0.42, 0.43, 0.44};
+  const auto chains = run_sweeps(RotorParams{}, {{"pd", ControllerGains{}, Direction::up, omegas}}, settings, 1);
+  const Onset onset = find_onset(RotorParams{}, chains[0], settings, tol);
+  ASSERT_TRUE(onset.found);
+  EXPECT_DOUBLE_EQ(onset.last_synchronous, 0.42);
+  EXPECT_DOUBLE_EQ(onset.first_grid, 0.43);
+  EXPECT_EQ(onset.bisection_steps, 4);
+  EXPECT_GE(onset.refined, neimark_sacker - 1e-4);
+  EXPECT_LE(onset.refined, neimark_sacker + tol);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ whirl_test(report_run_tests
   LIBS whirl_report)
 
 whirl_test(findings_tests
-  SOURCES envelope_test.cpp findings_test.cpp
+  SOURCES envelope_test.cpp findings_test.cpp comparison_test.cpp summary_test.cpp
   LIBS whirl_report)
 
 whirl_test(handout_tests
@@ -24,4 +24,8 @@ whirl_test(method_tests
 
 whirl_test(report_ci_tests
   SOURCES status_test.cpp summary_markdown_test.cpp junit_test.cpp report_diff_test.cpp
+  LIBS whirl_report)
+
+whirl_test(report_figures_tests
+  SOURCES report_figures_test.cpp
   LIBS whirl_report)

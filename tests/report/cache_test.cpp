@@ -1,10 +1,14 @@
 #include "report/cache.hpp"
+#include "report/cache_fields.hpp"
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <set>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +43,91 @@ TEST(ResultCache, EveryInputThatChangesResultsChangesTheKey) {
   other_start.simulation.initial_state[2] = 1e-12;
   EXPECT_NE(base, key_for(rotor, gains, other_start, 0.5));
   EXPECT_NE(base, key_for(rotor, gains, settings, std::nextafter(0.5, 1.0)));
+}
+
+// Every leaf field below `value` (a state counts as its four components), depth first in declaration order,
+// handed to on_leaf(path, field) as a mutable reference.
+template <class T, class OnLeaf>
+void visit_leaves(T& value, const std::string& path, OnLeaf& on_leaf) {
+  if constexpr (visited_struct<T>) {
+    for_each_field(value, [&](const char* name, auto& field) { visit_leaves(field, path + "." + name, on_leaf); });
+  } else if constexpr (std::is_same_v<T, State>) {
+    for (int i = 0; i < 4; ++i) on_leaf(path + "[" + std::to_string(i) + "]", value[i]);
+  } else {
+    on_leaf(path, value);
+  }
+}
+
+// The smallest change of a leaf: the next double, the other flag, the next integer or enumerator.
+template <class T>
+void nudge(T& v) {
+  if constexpr (std::is_same_v<T, bool>) v = !v;
+  else if constexpr (std::is_enum_v<T>) v = static_cast<T>(static_cast<int>(v) + 1);
+  else if constexpr (std::is_floating_point_v<T>) v = std::nextafter(v, std::numeric_limits<T>::infinity());
+  else v += 1;
+}
+
+struct KeyInputs {
+  RotorParams rotor;
+  ControllerGains gains;
+  SweepSettings settings;
+  std::string key() const { return key_for(rotor, gains, settings, 0.5); }
+};
+
+// Nudge leaf number `target` of the inputs (counting across rotor, gains and settings); returns its path and
+// counts the leaves in `leaves`.
+std::string nudge_leaf(KeyInputs& in, int target, int& leaves) {
+  std::string hit;
+  leaves = 0;
+  auto on_leaf = [&](const std::string& path, auto& field) {
+    if (leaves++ == target) {
+      nudge(field);
+      hit = path;
+    }
+  };
+  visit_leaves(in.rotor, "rotor", on_leaf);
+  visit_leaves(in.gains, "gains", on_leaf);
+  visit_leaves(in.settings, "settings", on_leaf);
+  return hit;
+}
+
+TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
+  const KeyInputs base;
+  const std::string base_key = base.key();
+  int leaves = 0;
+  KeyInputs probe;
+  nudge_leaf(probe, -1, leaves);
+  // 8 rotor (6 + saturation's 2), 5 gains, 30 settings: simulation 16 (a 4-component initial state, 6 numbers,
+  // the solver's 6), classify 10 (4, shooting 3, Lyapunov 3), and start, keep_series, continue_periodic,
+  // continuation_pairs. A struct that gains a field fails to compile in cache_fields.hpp until it is visited.
+  ASSERT_EQ(leaves, 43);
+  std::set<std::string> keys{base_key}, paths;
+  for (int target = 0; target < leaves; ++target) {
+    KeyInputs in;
+    int count = 0;
+    const std::string path = nudge_leaf(in, target, count);
+    paths.insert(path);
+    const std::string key = in.key();
+    EXPECT_NE(key, base_key) << path << " does not enter the cache key";
+    EXPECT_TRUE(keys.insert(key).second) << path << " collides with another field's key";
+  }
+  EXPECT_EQ(paths.size(), 43u) << "every leaf has its own name";
+  EXPECT_TRUE(paths.count("settings.continue_periodic")) << "the periodic-continuation shortcut changes results";
+  EXPECT_TRUE(paths.count("settings.simulation.solver.locate_events"));
+  EXPECT_TRUE(paths.count("rotor.saturation.i_max"));
+  EXPECT_EQ(base_key, KeyInputs{}.key()) << "the same inputs give the same key";
+}
+
+TEST(ResultCache, FieldCountSeesEveryMemberOfAnAggregate) {
+  struct Three {
+    int a;
+    double b;
+    State c;
+  };
+  static_assert(field_count<Three> == 3);
+  static_assert(field_count<Saturation> == 2);
+  static_assert(field_count<SweepSettings> == 6);
+  SUCCEED();
 }
 
 TEST(ResultCache, RoundTripsASpeedExactly) {

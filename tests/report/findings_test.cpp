@@ -1,6 +1,11 @@
 #include "report/findings.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
+
+#include "report/comparison.hpp"
+#include "report/study.hpp"
 
 namespace whirl {
 namespace {
@@ -72,6 +77,124 @@ TEST(Findings, DelayStatusFollowsTheDistanceFromThePaper) {
   EXPECT_EQ(word_findings(f)[0].status, FindingStatus::partly);
   f.delay->paper_delay.reset();
   EXPECT_EQ(word_findings(f)[0].status, FindingStatus::beyond_paper);
+}
+
+TEST(Findings, DelayStatusBoundariesAreOneAndThreeTolerancesInclusive) {
+  FindingFacts f;
+  // Binary-exact numbers, so that |delay − paper| equals the tolerance (or three of them) exactly.
+  f.delay = DelayFact{"PD", "TVS", 0.25, 0.5, 0.25, std::nullopt, std::nullopt, 0.375, 0.125};
+  f.delay->delay = 0.5;  // 0.125 off: one tolerance
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::reproduced);
+  f.delay->delay = 0.75;  // 0.375 off: three tolerances
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::partly);
+  f.delay->delay = 0.0;  // 0.375 below: the distance counts, not its sign
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::partly);
+  f.delay->delay = 0.875;
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::differs);
+  EXPECT_DOUBLE_EQ(word_findings(f)[0].numbers["difference"].get<double>(), 0.5);
+}
+
+TEST(Findings, DelaySentenceNamesTheModulatedControllerFirstWithBothOnsets) {
+  FindingFacts f;
+  f.delay = DelayFact{"PD", "TVS", 0.425, 0.7051, 0.2801, 0.42, 0.70, 0.28, 0.02};
+  const Finding d = word_findings(f)[0];
+  EXPECT_EQ(d.sentence, "TVS keeps the response synchronous up to Ω = 0.705, PD only up to 0.425: an onset delay of 0.280 "
+                        "against the paper's 0.28 (0.42 to 0.70).");
+  EXPECT_DOUBLE_EQ(d.numbers["baseline_onset"].get<double>(), 0.425);
+  EXPECT_DOUBLE_EQ(d.numbers["modulated_onset"].get<double>(), 0.7051);
+}
+
+TEST(Findings, ModulationShiftIsWordedBySignAndSize) {
+  FindingFacts f;
+  f.mean_gain = MeanGainFact{"PD-mean", 1.8, 0.70, 0.75, 0.02};
+  EXPECT_NE(word_findings(f)[0].sentence.find("explains 75% of the delay"), std::string::npos) << word_findings(f)[0].sentence;
+  EXPECT_NE(word_findings(f)[0].sentence.find("the modulation P2 cos Ωτ adds 0.020."), std::string::npos) << word_findings(f)[0].sentence;
+  f.mean_gain->modulation_shift = -0.02;
+  EXPECT_NE(word_findings(f)[0].sentence.find("takes away 0.020."), std::string::npos) << word_findings(f)[0].sentence;
+  f.mean_gain->modulation_shift = 0.0004;
+  EXPECT_NE(word_findings(f)[0].sentence.find("adds almost nothing (+0.0004)."), std::string::npos) << word_findings(f)[0].sentence;
+}
+
+TEST(Findings, StrikeFactTakesTheWidestBandOfEachControllerAndRanksControllersByWidth) {
+  Comparison c;
+  const auto chain_of = [](const std::vector<ResponseKind>& kinds) {
+    ChainResult chain;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      SpeedResult s;
+      s.Omega = 0.1 * (i + 1);
+      s.classification.response = {kinds[i], kinds[i] == ResponseKind::periodic ? 1 : 0};
+      chain.speeds.push_back(s);
+    }
+    return chain;
+  };
+  const ResponseKind p = ResponseKind::periodic, st = ResponseKind::struck_stator;
+  c.envelope = {controller_envelope("pd", "PD", {chain_of({p, st, p, st, st, st, p})}),   // widest 0.4–0.6, 2 bands
+                controller_envelope("tvs", "TVS", {chain_of({p, p, p, p, p, p, p})}),     // never strikes
+                controller_envelope("m", "PD-mean", {chain_of({st, st, st, st, p, p, p})})};  // 0.1–0.4
+  const FindingFacts facts = gather_facts(Study{}, c);
+  ASSERT_TRUE(facts.strike.has_value());
+  ASSERT_EQ(facts.strike->entries.size(), 2u);
+  EXPECT_EQ(facts.strike->entries[0].label, "PD-mean");
+  EXPECT_NEAR(facts.strike->entries[0].width, 0.4, 1e-12);
+  EXPECT_EQ(facts.strike->entries[1].label, "PD");
+  EXPECT_DOUBLE_EQ(facts.strike->entries[1].band.from, 0.4);
+  EXPECT_NEAR(facts.strike->entries[1].width, 0.3, 1e-12);
+  EXPECT_EQ(facts.strike->entries[1].bands, 2);
+  EXPECT_EQ(facts.strike->never_struck, std::vector<std::string>{"TVS"});
+  const auto findings = word_findings(facts);
+  const auto strike = std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.id == "strike-band"; });
+  ASSERT_NE(strike, findings.end());
+  EXPECT_NE(strike->sentence.find("PD-mean strikes the stator over Ω ≈ 0.10–0.40, a band 1.3 times as wide as PD's 0.40–0.60"),
+            std::string::npos)
+      << strike->sentence;
+  EXPECT_NE(strike->sentence.find("(widest bands; 1 narrower struck band elsewhere)"), std::string::npos) << strike->sentence;
+}
+
+TEST(Findings, HysteresisFactIsTheWidestBandOverAllControllers) {
+  Comparison c;
+  const auto chain_of = [](Direction d, const std::vector<ResponseKind>& kinds) {
+    ChainResult chain;
+    chain.spec.direction = d;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      SpeedResult s;
+      s.Omega = 0.1 * (i + 1);
+      s.classification.response = {kinds[i], kinds[i] == ResponseKind::periodic ? 1 : 0};
+      chain.speeds.push_back(s);
+    }
+    return chain;
+  };
+  const ResponseKind p = ResponseKind::periodic, q = ResponseKind::quasi_periodic;
+  c.envelope = {controller_envelope("pd", "PD", {chain_of(Direction::up, {p, q, p, p}), chain_of(Direction::down, {p, p, p, p})}),
+                controller_envelope("tvs", "TVS", {chain_of(Direction::up, {p, q, q, q}), chain_of(Direction::down, {p, p, p, q})})};
+  const FindingFacts facts = gather_facts(Study{}, c);
+  ASSERT_TRUE(facts.hysteresis.has_value());
+  EXPECT_EQ(facts.hysteresis->label, "TVS");
+  EXPECT_DOUBLE_EQ(facts.hysteresis->band.from, 0.2);
+  EXPECT_DOUBLE_EQ(facts.hysteresis->band.to, 0.30000000000000004);
+  EXPECT_EQ(facts.hysteresis->controllers, 2);
+  EXPECT_EQ(facts.hysteresis->band.up, Regime::non_synchronous);
+  EXPECT_EQ(facts.hysteresis->band.down, Regime::synchronous);
+}
+
+TEST(Findings, ClaimsTallyCountsEachVerdictAndItsStatusFollowsTheWorst) {
+  Comparison c;
+  for (const char* v : {"reproduced", "partly reproduced", "not found", "not found", "reproduced"}) {
+    ClaimVerdict verdict;
+    verdict.verdict = v;
+    c.claims.push_back(verdict);
+  }
+  const FindingFacts facts = gather_facts(Study{}, c);
+  ASSERT_TRUE(facts.claims.has_value());
+  EXPECT_EQ(facts.claims->reproduced, 2);
+  EXPECT_EQ(facts.claims->partly, 1);
+  EXPECT_EQ(facts.claims->not_found, 2);
+  FindingFacts all;
+  all.claims = ClaimTally{3, 0, 0};
+  EXPECT_EQ(word_findings(all)[0].status, FindingStatus::reproduced);
+  all.claims = ClaimTally{0, 1, 2};
+  EXPECT_EQ(word_findings(all)[0].status, FindingStatus::partly);
+  all.claims = ClaimTally{0, 0, 2};
+  EXPECT_EQ(word_findings(all)[0].status, FindingStatus::differs);
 }
 
 }  // namespace
