@@ -11,7 +11,7 @@ whirl_test(report_run_tests
   LIBS whirl_report)
 
 whirl_test(findings_tests
-  SOURCES envelope_test.cpp findings_test.cpp
+  SOURCES envelope_test.cpp findings_test.cpp comparison_test.cpp summary_test.cpp
   LIBS whirl_report)
 
 whirl_test(handout_tests
@@ -28,4 +28,8 @@ whirl_test(report_ci_tests
 
 whirl_test(map_tests
   SOURCES map_study_test.cpp map_output_test.cpp
+  LIBS whirl_report)
+
+whirl_test(report_figures_tests
+  SOURCES report_figures_test.cpp
   LIBS whirl_report)
