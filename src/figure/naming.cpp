@@ -23,13 +23,14 @@ std::string_view kind_name(FigureKind kind) {
     case FigureKind::regimes: return "regimes";
     case FigureKind::orbit_3d: return "orbit-3d";
     case FigureKind::waterfall: return "waterfall";
+    case FigureKind::radius: return "radius";
   }
   return "figure";
 }
 
 std::vector<FigureKind> all_figure_kinds() {
   std::vector<FigureKind> kinds;
-  for (int k = 0; k <= static_cast<int>(FigureKind::waterfall); ++k) kinds.push_back(static_cast<FigureKind>(k));
+  for (int k = 0; k <= static_cast<int>(FigureKind::radius); ++k) kinds.push_back(static_cast<FigureKind>(k));
   return kinds;
 }
 

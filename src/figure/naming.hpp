@@ -15,6 +15,7 @@ enum class FigureKind {
   regimes,   // regime strip (a comparison figure: compare-regimes)
   orbit_3d,  // the whirl orbit unrolled along τ (3D)
   waterfall, // the full-spectrum cascade as a 2D colour map (vector formats)
+  radius,    // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
 };
 
 // Every kind, in declaration order.

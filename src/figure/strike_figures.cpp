@@ -20,13 +20,13 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
   fig.height_pt = fig.width_pt * (preset == Preset::journal_page ? 0.6 : 0.8);
   fig.title = resolve_title(in.title, in.controller.label + ": orbit up to the strike, " + strike_suffix(in), preset);
   Axes ax;
-  ax.x = make_axis("x", "x");
-  ax.y = make_axis("y", "y");
+  ax.x = make_axis("x/g₀", "x");
+  ax.y = make_axis("y/g₀", "y");
   ax.aspect_equal = true;
-  ax.legend.position = LegendPosition::upper_right;
+  ax.legend.position = LegendPosition::above;  // the orbit fills the disc: a legend inside would cover it
   ax.series.push_back(CircleSeries{.label = "pole face", .r = in.pole_face, .colour = palette::dark_grey,
                                    .width_scale = 0.8, .style = LineStyle::solid, .fill = std::nullopt});
-  ax.series.push_back(CircleSeries{.label = "clearance c = " + format_omega(in.clearance), .r = in.clearance,
+  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance), .r = in.clearance,
                                    .colour = palette::black, .width_scale = 0.8, .style = LineStyle::dashed,
                                    .fill = std::nullopt});
   ax.series.push_back(LineSeries{.label = "orbit from the initial state", .x = in.x, .y = in.y,
@@ -48,14 +48,14 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
   fig.title = resolve_title(in.title, in.controller.label + ": radius against time, " + strike_suffix(in), preset);
   Axes ax;
   ax.x = make_axis("τ", "tau");
-  ax.y = make_axis("r, max(|x|, |y|)", "r");
-  ax.legend.position = LegendPosition::upper_left;
+  ax.y = make_axis("r/g₀, max(|x|, |y|)/g₀", "r");
+  ax.legend.position = LegendPosition::above;  // the curves rise through every corner of the plot
   std::vector<double> r(in.x.size()), m(in.x.size());
   for (std::size_t i = 0; i < in.x.size(); ++i) {
     r[i] = std::hypot(in.x[i], in.y[i]);
     m[i] = std::max(std::abs(in.x[i]), std::abs(in.y[i]));
   }
-  ax.series.push_back(MarkerLine{.label = "clearance c = " + format_omega(in.clearance), .vertical = false,
+  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + format_omega(in.clearance), .vertical = false,
                                  .value = in.clearance, .colour = palette::black, .width_scale = 0.8,
                                  .style = LineStyle::dashed, .tag = ""});
   ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + format_omega(in.strike_level), .vertical = false,
@@ -69,7 +69,8 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
                                  .width_scale = 0.8, .style = LineStyle::dashed,
                                  .tag = "strike τ = " + format_omega(std::round(in.strike_tau * 10) / 10)});
   ax.x.min = 0.0;
-  ax.x.max = std::max(in.strike_tau, in.tau.empty() ? 1.0 : in.tau.back()) * 1.16;  // room for the strike tag
+  // The strike tag is drawn left of the line (Anchor via MarkerLine's tag side) so it never meets the frame.
+  ax.x.max = std::max(in.strike_tau, in.tau.empty() ? 1.0 : in.tau.back()) * 1.05;
   ax.y.min = 0.0;
   ax.y.max = 1.08 * std::max(in.pole_face, in.strike_level);
   fig.axes.push_back(std::move(ax));

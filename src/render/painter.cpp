@@ -160,10 +160,12 @@ struct Painter {
   // Tags of marker lines and text annotations: drawn after the data, not clipped to the plot.
   void overlay(const AxesLayout& L, const Series& any) {
     if (const auto* s = std::get_if<MarkerLine>(&any); s && !s->tag.empty()) {
-      if (s->vertical)
-        text.draw(s->tag, L.px(s->value) + 0.3 * m.fs, L.plot.y + 0.35 * m.fs, 0.85 * m.fs, Anchor::top_left,
-                  palette::dark_grey);
-      else
+      if (s->vertical) {
+        // A line in the right half is tagged on its left, so the tag never runs into the frame.
+        const bool left = L.px(s->value) > L.plot.x + 0.5 * L.plot.w;
+        text.draw(s->tag, L.px(s->value) + (left ? -0.3 : 0.3) * m.fs, L.plot.y + 0.35 * m.fs, 0.85 * m.fs,
+                  left ? Anchor::top_right : Anchor::top_left, palette::dark_grey);
+      } else
         text.draw(s->tag, L.plot.x + L.plot.w - 0.35 * m.fs, L.py(s->value) - 0.3 * m.fs, 0.85 * m.fs,
                   Anchor::bottom_right, palette::dark_grey);
     } else if (const auto* t = std::get_if<TextAnnotation>(&any)) {

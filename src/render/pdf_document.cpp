@@ -251,11 +251,12 @@ void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
   const double left = sheet_margin, width = page_w_ - 2 * sheet_margin;
   const double bottom = page_h_ - sheet_margin - 2 * footer_size;
   double y = sheet_margin;
-  auto room = [&](double needed) {  // a new page when the next piece does not fit
-    if (y + needed <= bottom) return;
+  auto room = [&](double needed) {  // a new page when the next piece does not fit; true if it began one
+    if (y + needed <= bottom) return false;
     finish_page();
     begin_page(page_w_, page_h_);
     y = sheet_margin;
+    return true;
   };
   for (const std::string& line : wrap_words(text, sheet.title, 17, width)) {
     y += 20;
@@ -285,7 +286,7 @@ void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
   }
   for (const SheetBlock& block : sheet.blocks) {
     const double fs = block.text_size, lh = 1.35 * fs;
-    room(40);
+    room(30 + 3 * lh + 12);  // a heading stays with its first lines (a table's header and first row)
     y += 20;
     text.draw(block.heading, left, y, 11.5, Anchor::bottom_left, palette::black);
     y += 4;
@@ -333,15 +334,17 @@ void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
         col_w[c] = t.widths[c] * width;
         x += col_w[c];
       }
-      for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      auto cells_of = [&](std::size_t r, std::size_t& lines) {
         std::vector<std::vector<std::string>> cells;
-        std::size_t lines = 1;
+        lines = 1;
         for (std::size_t c = 0; c < t.rows[r].size() && c < col_w.size(); ++c) {
           cells.push_back(static_cast<int>(c) == t.badge_column && r > 0 ? std::vector<std::string>{""}
                                                                           : wrap_words(text, t.rows[r][c], fs, col_w[c] - 6));
           lines = std::max(lines, cells.back().size());
         }
-        room(lh * lines + 6);
+        return cells;
+      };
+      auto draw_row = [&](std::size_t r, const std::vector<std::vector<std::string>>& cells, std::size_t lines) {
         const double top = y;
         for (std::size_t c = 0; c < cells.size(); ++c) {
           if (static_cast<int>(c) == t.badge_column && r > 0 && r - 1 < t.badges.size()) {
@@ -360,6 +363,16 @@ void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
         cairo_move_to(cr_, left, y);
         cairo_line_to(cr_, left + width, y);
         cairo_stroke(cr_);
+      };
+      for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        std::size_t lines = 1;
+        const auto cells = cells_of(r, lines);
+        if (room(lh * lines + 6) && r > 0) {  // a table continued on a new page repeats its header row
+          std::size_t header_lines = 1;
+          const auto header = cells_of(0, header_lines);
+          draw_row(0, header, header_lines);
+        }
+        draw_row(r, cells, lines);
       }
     }
   }
@@ -374,12 +387,25 @@ void PdfDocument::add_figures_page(const std::vector<FigureSlot>& slots) {
   TextEngine text(cr_, "DejaVu Sans", false);
   const double left = sheet_margin, width = page_w_ - 2 * sheet_margin;
   const double top = sheet_margin * 0.8, bottom = page_h_ - sheet_margin - 2 * footer_size;
-  const double slot_h = (bottom - top) / std::max<std::size_t>(1, slots.size());
   const double fs = 8, lh = 1.3 * fs;
+  // Each slot gets a share of the page in proportion to its height at the full text width (figure and
+  // caption), so a short figure beside a tall one is not shrunk to half the page.
+  std::vector<std::vector<std::string>> captions;
+  std::vector<double> natural;
+  for (const FigureSlot& slot : slots) {
+    captions.push_back(wrap_words(text, "Figure " + slot.number + ". " + slot.caption, fs, width));
+    const double fw = slot.figure ? slot.figure->width_pt : slot.png_width;
+    const double fh = slot.figure ? slot.figure->height_pt : slot.png_height;
+    natural.push_back((fw > 0 && fh > 0 ? fh * width / fw : 0.0) + lh * captions.back().size() + 16);
+  }
+  double total = 0;
+  for (double n : natural) total += n;
+  const double shrink = total > bottom - top ? (bottom - top) / total : 1.0;
+  double y0 = top;
   for (std::size_t i = 0; i < slots.size(); ++i) {
     const FigureSlot& slot = slots[i];
-    const double y0 = top + i * slot_h;
-    const auto caption = wrap_words(text, "Figure " + slot.number + ". " + slot.caption, fs, width);
+    const double slot_h = natural[i] * shrink;
+    const auto& caption = captions[i];
     const double caption_h = lh * caption.size() + 6;
     const double fw = slot.figure ? slot.figure->width_pt : slot.png_width;
     const double fh = slot.figure ? slot.figure->height_pt : slot.png_height;
@@ -408,6 +434,7 @@ void PdfDocument::add_figures_page(const std::vector<FigureSlot>& slots) {
       y += lh;
       text.draw(l, left, y, fs, Anchor::bottom_left, l.starts_with("Figure ") && &l == &caption.front() ? palette::black : palette::dark_grey);
     }
+    y0 += slot_h;
   }
   cairo_restore(cr_);
   finish_page();

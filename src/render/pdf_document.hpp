@@ -78,7 +78,8 @@ class PdfDocument {
   // "page n" on the right.
   void set_footer(std::string footer) { footer_ = std::move(footer); }
   void add_front_sheet(const FrontSheet& sheet);
-  // One or two figures stacked on a page of the document's size, each scaled to fit with its caption below.
+  // Figures stacked on a page of the document's size, each with its caption below; each takes a share of
+  // the page in proportion to its height at the text width, all shrunk alike if they do not fit.
   void add_figures_page(const std::vector<FigureSlot>& slots);
   ~PdfDocument();  // closes if still open (errors are then swallowed; call close() to see them)
   PdfDocument(const PdfDocument&) = delete;

@@ -25,23 +25,26 @@ Badge badge_for(const std::string& word) {
   return {word, rgb_hex(0xfbe4e2), rgb_hex(0x8a1f17)};
 }
 
+// "0.61–0.68", or "0.73" for a band of one grid speed.
+std::string span_text(double from, double to) {
+  return fixed(from, 2) == fixed(to, 2) ? fixed(from, 2) : fixed(from, 2) + "–" + fixed(to, 2);
+}
+
 std::string bands_text(const std::vector<SpeedBand>& bands) {
   if (bands.empty()) return "—";
   std::string out;
-  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + fixed(b.from, 2) + "–" + fixed(b.to, 2);
+  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + span_text(b.from, b.to);
   return out;
 }
 
-// Pairs of figures per page; a tall figure (a stacked comparison) takes a page alone.
-std::vector<std::vector<const ReportFigure*>> paginate(const std::vector<const ReportFigure*>& figures) {
-  auto tall = [](const ReportFigure* f) { return f->figure && f->figure->height_pt > 0.9 * f->figure->width_pt; };
-  std::vector<std::vector<const ReportFigure*>> pages;
-  for (const ReportFigure* f : figures) {
-    if (!pages.empty() && pages.back().size() == 1 && !tall(pages.back().front()) && !tall(f)) pages.back().push_back(f);
-    else pages.push_back({f});
-  }
-  return pages;
+// All of one controller's hysteresis bands in one cell: "0.61–0.68 synchronous ↑, struck-stator ↓; …".
+std::string hysteresis_text(const std::vector<HysteresisBand>& bands) {
+  std::string out;
+  for (const HysteresisBand& h : bands)
+    out += (out.empty() ? "" : "; ") + span_text(h.from, h.to) + " " + to_string(h.up) + " ↑, " + to_string(h.down) + " ↓";
+  return out;
 }
+
 
 FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
                        const std::vector<std::string>& left_out) {
@@ -64,12 +67,17 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
   for (const ControllerEnvelope& e : cmp.envelope) {
     for (const DirectionEnvelope& d : e.directions)
       t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous), bands_text(d.struck)});
-    for (const HysteresisBand& h : e.hysteresis)
-      t.rows.push_back({e.label, "hysteresis", fixed(h.from, 2) + "–" + fixed(h.to, 2), "up: " + std::string(to_string(h.up)),
-                        "down: " + std::string(to_string(h.down))});
   }
   envelope.table = t;
   if (!cmp.envelope.empty()) sheet.blocks.push_back(envelope);
+  SheetBlock hysteresis = block("Hysteresis: speeds where the upward (↑) and downward (↓) sweeps differ", 8);
+  SheetTable h;
+  h.rows.push_back({"controller", "Ω band: regime ↑, regime ↓"});
+  h.widths = {0.12, 0.88};
+  for (const ControllerEnvelope& e : cmp.envelope)
+    if (!e.hysteresis.empty()) h.rows.push_back({e.label, hysteresis_text(e.hysteresis)});
+  hysteresis.table = h;
+  if (h.rows.size() > 1) sheet.blocks.push_back(hysteresis);
 
   auto label_of = [&](const std::string& name) {
     const ControllerSpec* c = study.find_controller(name);
@@ -154,6 +162,30 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
   return out;
 }
 
+std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
+                                                            double page_w, double page_h) {
+  const double margin = 56.0, text_w = page_w - 2 * margin, text_h = page_h - 2 * margin - 20;
+  auto height = [&](const ReportFigure* f) {
+    double aspect = 0.7;
+    if (f->figure && f->figure->width_pt > 0) aspect = f->figure->height_pt / f->figure->width_pt;
+    const double caption_lines = 1.0 + static_cast<double>(f->caption.size() + f->id.size()) / 130.0;
+    return aspect * text_w + 10.4 * caption_lines + 16;
+  };
+  std::vector<std::vector<const ReportFigure*>> pages;
+  double used = 0;
+  for (const ReportFigure* f : figures) {
+    const double h = height(f);
+    if (!pages.empty() && pages.back().size() < 3 && used + h <= text_h * 1.2) {
+      pages.back().push_back(f);
+      used += h;
+    } else {
+      pages.push_back({f});
+      used = h;
+    }
+  }
+  return pages;
+}
+
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
                   const FigureSet& figures, const std::string& date, const std::string& commit,
                   std::vector<PdfDocument::PageRecord>* pages_out) {
@@ -162,7 +194,7 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
   doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " + date);
   // The front sheet is planned for at most two pages; the figure pages get the rest of the budget.
-  auto pages = paginate(handout_figures(study, comparison, figures));
+  auto pages = handout_pages(handout_figures(study, comparison, figures), study.handout.width_pt(), study.handout.height_pt());
   const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - 2));
   std::vector<std::string> left_out;
   while (pages.size() > budget) {

@@ -21,6 +21,11 @@ namespace whirl {
 // study lists them. Each id once.
 std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison, const FigureSet& figures);
 
+// The figures split into pages in order: as many per page (at most three) as fit at the text width with
+// their captions, shrunk by at most a sixth to share a page; a figure taller than the page is alone.
+std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
+                                                            double page_width_pt, double page_height_pt);
+
 // Writes the handout; returns its page count. Throws std::runtime_error if it cannot be written.
 // `pages`, when given, receives each page's size and footer label.
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,

@@ -7,8 +7,8 @@
 
 namespace whirl {
 
-std::string detail_figure_id(const std::string& controller, const std::string& kind, double omega) {
-  return controller + "-" + kind + "-" + format_omega(omega);
+std::string detail_figure_id(const std::string& controller, FigureKind kind, double omega) {
+  return figure_stem(controller, kind, omega);
 }
 
 namespace {
@@ -27,7 +27,8 @@ std::string reason_at(const Study& study, double omega) {
 
 void answer_bifurcation(PaperFigureAnswer& a, const std::vector<ClaimVerdict>& claims) {
   const std::string& c = a.figure.controller;
-  a.figure_ids = {c + "-bifurcation-x", c + "-bifurcation-y", "compare-regimes"};
+  a.figure_ids = {figure_stem(c, FigureKind::bifurcation_x), figure_stem(c, FigureKind::bifurcation_y),
+                  compare_stem(FigureKind::regimes)};
   int total = 0, reproduced = 0, partly = 0;
   for (const ClaimVerdict& v : claims) {
     if (v.claim.controller != c) continue;
@@ -60,14 +61,14 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
   if (struck) {
     a.strike_tau = d->speed.end_tau;
     // No steady orbit: the orbit up to the strike and r(τ) answer every detail figure.
-    a.figure_ids = {detail_figure_id(c, "orbit", omega), detail_figure_id(c, "radius", omega)};
+    a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega), detail_figure_id(c, FigureKind::radius, omega)};
     a.found = a.our_class + " at τ = " + fixed(d->speed.end_tau, 1) + ": no steady orbit, spectrum or Poincaré map; "
               "the orbit up to the strike and r(τ) instead";
   } else {
     switch (a.figure.shows) {
-      case PaperFigureShows::orbit: a.figure_ids = {detail_figure_id(c, "orbit", omega), detail_figure_id(c, "orbit-3d", omega)}; break;
-      case PaperFigureShows::spectrum: a.figure_ids = {detail_figure_id(c, "spectrum", omega), detail_figure_id(c, "full-spectrum", omega)}; break;
-      case PaperFigureShows::poincare: a.figure_ids = {detail_figure_id(c, "poincare", omega)}; break;
+      case PaperFigureShows::orbit: a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega), detail_figure_id(c, FigureKind::orbit_3d, omega)}; break;
+      case PaperFigureShows::spectrum: a.figure_ids = {detail_figure_id(c, FigureKind::spectrum, omega), detail_figure_id(c, FigureKind::full_spectrum, omega)}; break;
+      case PaperFigureShows::poincare: a.figure_ids = {detail_figure_id(c, FigureKind::poincare, omega)}; break;
       case PaperFigureShows::bifurcation: break;
     }
     a.found = a.our_class;

@@ -3,6 +3,8 @@
 // struck rotor in our run (no steady orbit), the answer is the path to the strike.
 #pragma once
 
+#include "figure/naming.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,6 @@ std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const St
                                                     const std::vector<ClaimVerdict>& claims);
 
 // The report's figure ids for a controller's figures at a detail speed, as report_figures.cpp names them.
-std::string detail_figure_id(const std::string& controller, const std::string& kind, double omega);
+std::string detail_figure_id(const std::string& controller, FigureKind kind, double omega);
 
 }  // namespace whirl

@@ -17,10 +17,6 @@ namespace whirl {
 
 namespace {
 
-std::string name_at(const std::string& controller, const std::string& kind, double omega) {
-  return controller + "-" + kind + "-" + format_omega(omega);
-}
-
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
 std::string parameters_text(const Study& study) {
@@ -196,7 +192,7 @@ void strike_figures(const Study& study, const ControllerResults& r, const Detail
   writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::orbit, d.speed.Omega), r.spec.name, d.speed.Omega,
              "Whirl orbit y against x " + from + " up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: the last sample before the strike. " + when,
              key);
-  writer.add(set, strike_radius_figure(in, writer.preset()), name_at(r.spec.name, "radius", d.speed.Omega), r.spec.name, d.speed.Omega,
+  writer.add(set, strike_radius_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::radius, d.speed.Omega), r.spec.name, d.speed.Omega,
              "Orbit radius r(τ) and max(|x|, |y|) " + from + " against the clearance c and the strike level 0.98; dashed vertical: the strike time. " + when,
              key);
 }

@@ -37,6 +37,7 @@ TEST(FigureNaming, EveryKindHasItsDesignName) {
   EXPECT_EQ(kind_name(FigureKind::contact), "contact");
   EXPECT_EQ(kind_name(FigureKind::mathieu), "mathieu");
   EXPECT_EQ(kind_name(FigureKind::multipliers), "multipliers");
+  EXPECT_EQ(kind_name(FigureKind::radius), "radius");
 }
 
 TEST(FigureNaming, StemIsTheFileNameWithoutExtension) {
@@ -57,7 +58,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
     EXPECT_FALSE(std::all_of(last.begin(), last.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
         << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 13u);
+  EXPECT_EQ(all_figure_kinds().size(), 14u);
 }
 
 TEST(FigureNaming, PdAndPdFullCollideOnTheFullSpectrum) {

@@ -179,5 +179,31 @@ TEST_F(QuickStudy, HandoutPagesAreOneSizeNumberedAndWithinTheLimit) {
   for (const auto& p : pages) EXPECT_NEAR(p.height_pt, 792.0, 1e-9);
 }
 
+TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
+  auto figure_of = [](const std::string& id, double aspect) {
+    ReportFigure f;
+    f.id = id;
+    f.caption = "A caption of about one line.";
+    f.figure = make_figure();
+    f.figure->height_pt = f.figure->width_pt * aspect;
+    return f;
+  };
+  const std::vector<ReportFigure> figures{figure_of("a", 0.45), figure_of("b", 0.45), figure_of("c", 1.6),
+                                          figure_of("d", 0.6), figure_of("e", 0.6), figure_of("f", 0.45),
+                                          figure_of("g", 0.45)};
+  std::vector<const ReportFigure*> in;
+  for (const ReportFigure& f : figures) in.push_back(&f);
+  const auto pages = handout_pages(in, 595.276, 841.89);
+  std::vector<std::vector<std::string>> ids;
+  for (const auto& page : pages) {
+    ids.emplace_back();
+    for (const ReportFigure* f : page) ids.back().push_back(f->id);
+  }
+  // a+b fit (2 × ≈ 250 pt of ≈ 715 pt), c is taller than a page's share and stands alone, then d+e and
+  // f+g in order; never more than three on a page.
+  const std::vector<std::vector<std::string>> expected{{"a", "b"}, {"c"}, {"d", "e"}, {"f", "g"}};
+  EXPECT_EQ(ids, expected);
+}
+
 }  // namespace
 }  // namespace whirl

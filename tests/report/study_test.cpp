@@ -1,5 +1,7 @@
 #include "report/study.hpp"
 
+#include "figure/naming.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -441,6 +443,15 @@ TEST(StudyFigures, SizeOverridesThePresetAndIsChecked) {
     FAIL() << "a 10 pt high figure must be rejected";
   } catch (const StudyError& e) {
     EXPECT_NE(std::string(e.what()).find("figures.size[1]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StudyFigures, EveryKindAStudyMayIncludeIsAFigureKind) {
+  // [figures] include names must be the kinds the figure layer names files by, or ids drift apart.
+  for (std::string_view name : figure_kinds) {
+    bool known = false;
+    for (FigureKind k : all_figure_kinds()) known = known || kind_name(k) == name;
+    EXPECT_TRUE(known) << name;
   }
 }
 
