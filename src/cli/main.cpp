@@ -98,18 +98,23 @@ int main(int argc, char** argv) {
   }
   // Only map chains are dealt over ranks; the other commands run once, on rank 0.
   if (whirl::rank_index() != 0 && !*map_cmd && !*report_cmd) return 0;
-  try {
-    if (*orbit_cmd) return run_orbit_command(orbit);
-    if (*sweep_cmd) return run_sweep_command(sweep);
-    if (*report_cmd) return run_report_command(report);
-    if (*diff_cmd) return run_diff_command(diff);
-    if (*map_cmd) return run_map_command(map);
-  } catch (const whirl::StudyError& e) {
-    std::cerr << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "whirl: " << e.what() << '\n';
+  const int status = [&]() -> int {
+    try {
+      if (*orbit_cmd) return run_orbit_command(orbit);
+      if (*sweep_cmd) return run_sweep_command(sweep);
+      if (*report_cmd) return run_report_command(report);
+      if (*diff_cmd) return run_diff_command(diff);
+      if (*map_cmd) return run_map_command(map);
+    } catch (const whirl::StudyError& e) {
+      std::cerr << e.what() << '\n';
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "whirl: " << e.what() << '\n';
+      return 1;
+    }
     return 1;
-  }
-  return 1;
+  }();
+  // Rank 0 failed (bad --out, I/O) while other ranks may wait for map chains: end them too.
+  if (status == 1 || status == 2) whirl::abort_ranks(status);
+  return status;
 }

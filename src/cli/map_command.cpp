@@ -12,6 +12,7 @@
 #include "render/cairo_renderer.hpp"
 #include "report/map_output.hpp"
 #include "report/map_ranks.hpp"
+#include "report/map_stage.hpp"
 #include "report/map_study.hpp"
 #include "report/study.hpp"
 #include "report/work_estimate.hpp"
@@ -24,24 +25,6 @@ std::size_t controller_index(const Study& study, const std::string& name) {
   for (std::size_t i = 0; i < study.controllers.size(); ++i)
     if (study.controllers[i].name == name) return i;
   return 0;
-}
-
-// The study's own value of the mapped key, for the figure's reference line.
-std::optional<double> study_value(const Study& study, const MapSpec& spec) {
-  const std::string name = map_param_name(spec.key);
-  const ControllerSpec* c = study.find_controller(spec.controller);
-  if (spec.key.starts_with("controller.") && c) {
-    if (name == "p") return c->gains.p;
-    if (name == "P1") return c->gains.P1;
-    if (name == "P2") return c->gains.P2;
-    if (name == "d") return c->gains.d;
-  }
-  if (spec.key == "model.U") return study.rotor.U;
-  if (spec.key == "model.Kc") return study.rotor.Kc;
-  if (spec.key == "model.mu") return study.rotor.mu;
-  if (spec.key == "model.alpha") return study.rotor.alpha;
-  if (spec.key == "model.clearance") return study.rotor.clearance;
-  return std::nullopt;
 }
 
 // DIR must be a folder or not exist yet; only whirl's own file names are written into it.
@@ -93,7 +76,7 @@ int run_map_command(const MapOptions& options) {
   if (study.find_controller(map.spec.controller)->gains.kind == ControllerKind::tvs)
     map.mathieu_unstable = map_mathieu_unstable(map.spec, jobs);
   map.natural_frequency = map_natural_frequency(map.spec);
-  map.study_value = study_value(study, map.spec);
+  map.study_value = study_value_of(study, map.spec);
   if (!options.out.empty()) write_map_files(options.out, study, map);
   if (options.format == "json")
     std::cout << map_json(map).dump(2) << '\n';

@@ -2,7 +2,11 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include <thread>
+
 #include "report/html.hpp"
+#include "report/map_ranks.hpp"
+#include "report/map_stage.hpp"
 #include "report/report.hpp"
 #include "report/study.hpp"
 
@@ -14,6 +18,14 @@ int run_report_command(const ReportCommandOptions& options) {
     return 2;
   }
   const Study study = load_study(options.study, options.overrides);
+  const std::vector<MapSpec> maps = study_maps(study);  // every [[map]] validated before anything runs
+  if (rank_index() != 0) {  // under mpirun: help rank 0 with the maps' chains, then stop
+    const int threads = options.jobs > 0 ? options.jobs
+                        : study.jobs > 0 ? study.jobs
+                                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    run_map_worker(maps, threads);
+    return 0;
+  }
   ReportOptions report;
   if (!options.out.empty()) report.out = options.out;
   if (!options.templates.empty()) report.templates = options.templates;

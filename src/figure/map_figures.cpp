@@ -67,7 +67,7 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
 
   if (!in.natural_frequency.empty()) {
     LineSeries natural{.label = "√(gain − 1 − α/2)", .x = in.natural_frequency, .y = in.values,
-                       .colour = palette::dark_grey, .width_scale = 1.2, .style = LineStyle::dotted};
+                       .colour = palette::sky_blue, .width_scale = 1.8, .style = LineStyle::dash_dot};
     ax.series.push_back(std::move(natural));
   }
   for (const MapOnsetCurve& curve : in.onsets) {

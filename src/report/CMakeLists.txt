@@ -31,6 +31,7 @@ add_library(whirl_report STATIC
   work_estimate.cpp
   map_study.cpp
   map_output.cpp
+  map_stage.cpp
   report.cpp)
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -250,6 +250,9 @@ json prepare_context(const json& context, std::string css) {
   if (auto comparison = ctx.find("comparison"); comparison != ctx.end() && comparison->is_object()) {
     for (const char* key : {"figures", "intervals"}) ensure(*comparison, key, json::array());
   }
+  // The maps section follows the controllers (docs/maps.md).
+  if (auto maps = ctx.find("maps"); maps != ctx.end() && maps->is_object())
+    if (auto f = maps->find("figures"); f != maps->end()) prepare_figures(*f, number);
   if (!ctx.contains("any_mathieu")) ctx["any_mathieu"] = any_mathieu;
   if (!ctx.contains("any_bifurcations")) ctx["any_bifurcations"] = any_bifurcations;
 

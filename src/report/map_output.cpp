@@ -110,15 +110,17 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   const double mean_share = total > 0 ? std::abs(a.mean_shift) / total : 0.0;
   a.verdict = mean_share >= 0.8 ? "mean gain" : mean_share <= 0.2 ? "modulation" : "both";
   std::ostringstream s;
+  s.setf(std::ios::fixed);
   s.precision(3);
+  const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
   s << "The onset follows " << (a.verdict == "both" ? "both the mean gain and the modulation" : "the " + a.verdict)
-    << ": across the maps it moves by " << a.mean_slope << " per unit of mean gain (" << mean.rows
-    << " rows, " << param_label(mean_map.spec.key) << " " << format_omega(mean.value_from) << "–"
-    << format_omega(mean.value_to) << ") and by " << a.modulation_slope << " per unit of P_2 (" << modulation.rows
+    << ": across the maps it moves by " << shown(a.mean_slope) << " per unit of mean gain (" << mean.rows
+    << " rows, " << map_param_name(mean_map.spec.key) << " " << format_omega(mean.value_from) << "–"
+    << format_omega(mean.value_to) << ") and by " << shown(a.modulation_slope) << " per unit of P2 (" << modulation.rows
     << " rows, " << format_omega(modulation.value_from) << "–" << format_omega(modulation.value_to)
     << "), so the step in mean gain from PD to TVS (" << format_omega(mean_step) << ") shifts it by "
-    << a.mean_shift << " and the modulation (P_2 = " << format_omega(modulation_step) << ") by "
-    << a.modulation_shift << " (" << std::lround(100 * mean_share) << " % of the combined shift from the mean gain).";
+    << shown(a.mean_shift) << " and the modulation (P2 = " << format_omega(modulation_step) << ") by "
+    << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share) << " % of the combined shift from the mean gain).";
   a.sentence = s.str();
   return a;
 }

@@ -15,6 +15,10 @@ namespace whirl {
 void start_ranks(int& argc, char**& argv);
 void finish_ranks();
 
+// Under mpirun with more than one rank: end every rank with `status` (rank 0 failed while the others may
+// be waiting for chains). Otherwise nothing.
+void abort_ranks(int status);
+
 int rank_index();  // 0 … rank_count() − 1
 int rank_count();
 bool mpi_available();  // built with MPI

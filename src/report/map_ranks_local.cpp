@@ -5,6 +5,7 @@ namespace whirl {
 
 void start_ranks(int&, char**&) {}
 void finish_ranks() {}
+void abort_ranks(int) {}
 int rank_index() { return 0; }
 int rank_count() { return 1; }
 bool mpi_available() { return false; }

@@ -41,6 +41,10 @@ void finish_ranks() {
 
 bool mpi_available() { return true; }
 
+void abort_ranks(int status) {
+  if (started && rank_count() > 1) MPI_Abort(MPI_COMM_WORLD, status);
+}
+
 int rank_index() {
   if (!started) return 0;
   int rank = 0;

@@ -4,6 +4,7 @@
 
 #include "figure/naming.hpp"
 #include "report/data_uri.hpp"
+#include "report/map_stage.hpp"
 #include "report/method.hpp"
 #include "report/summary.hpp"
 
@@ -197,6 +198,25 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
         intervals.push_back({{"controller", r.spec.label}, {"direction", to_string(chain.spec.direction)},
                              {"from", fixed(iv.from, 4)}, {"to", fixed(iv.to, 4)}, {"class", iv.response.label()}});
 
+  // Maps (docs/maps.md): their figures, and what moves the onset, computed from them.
+  nlohmann::json map_figures = nlohmann::json::array(), map_rows = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures)
+    if (f.section == "maps") map_figures.push_back(figure_entry(f));
+  for (const MapResult& map : results.maps)
+    for (Direction d : map.spec.directions) {
+      const OnsetSlope fit = onset_slope(map.chains, d);
+      int found = 0;
+      for (const MapChain& c : map.chains) found += c.direction == d && c.onset.found ? 1 : 0;
+      map_rows.push_back({{"controller", study.find_controller(map.spec.controller)->label}, {"key", map.spec.key},
+                          {"direction", to_string(d)},
+                          {"range", format_omega(map.spec.rows.front().value) + "–" + format_omega(map.spec.rows.back().value)},
+                          {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},
+                          {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
+    }
+  const auto attribution = attribute_from_maps(study, results.maps);
+  nlohmann::json maps = {{"has_maps", !results.maps.empty()}, {"figures", map_figures}, {"rows", map_rows},
+                         {"attribution", attribution ? attribution->result.sentence : ""}};
+
   nlohmann::json missing = nlohmann::json::array();
   for (const MissingFigure& m : figures.missing) missing.push_back({{"figure", m.file}, {"reason", m.reason}});
   nlohmann::json parameters = nlohmann::json::array();
@@ -272,7 +292,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
           {"generated", provenance.date},
           {"summary", {{"rows", rows}, {"delay", delay}, {"sentences", summary_sentences}, {"mean_gain", mean_gain}}},
           {"claims", claims}, {"controllers", controllers},
-          {"comparison", {{"figures", comparison_figures}, {"intervals", intervals}}},
+          {"comparison", {{"figures", comparison_figures}, {"intervals", intervals}}}, {"maps", maps},
           {"missing_3d", missing}, {"notes", figures.notes}, {"parameters", parameters}, {"solver", solver},
           {"events", events}, {"study_text", study.text}, {"overrides", study.overrides}, {"provenance", prov},
           {"downloads", downloads}};

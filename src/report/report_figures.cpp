@@ -7,11 +7,14 @@
 
 #include "figure/builders.hpp"
 #include "figure/figure_csv.hpp"
+#include "figure/map_figures.hpp"
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
 #include "figure/strike_figures.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "report/map_output.hpp"
+#include "report/map_study.hpp"
 
 namespace whirl {
 
@@ -512,6 +515,22 @@ void write_sweep_tables(const StudyResults& results, const std::filesystem::path
       write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"), sweep_table_csv(chain));
 }
 
+namespace {
+
+std::string map_caption(const MapResult& map, const ControllerSpec& c) {
+  const MapSpec& s = map.spec;
+  std::string text = c.label + ": the response class over Ω × " + s.key + " (" + std::to_string(s.rows.size()) +
+                     " values " + format_omega(s.rows.front().value) + "–" + format_omega(s.rows.back().value) + ", " +
+                     std::to_string(s.omegas.size()) + " speeds each, one continuation chain per value and direction); "
+                     "black: the rotor struck the stator; lines: the onset of non-synchronous whirl, bisected to " +
+                     format_omega(s.onset_tol) + " (solid up, dashed down)";
+  if (!map.natural_frequency.empty()) text += "; dotted: the contact-free natural frequency √(gain − 1 − α/2)";
+  if (!map.mathieu_unstable.empty()) text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  return text + ". " + gains_text(c) + ".";
+}
+
+}  // namespace
+
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d) {
   FigureSet set;
@@ -519,6 +538,12 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   write_sweep_tables(results, out);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, renderer3d, set);
   comparison_figures(study, results, writer, set);
+  for (const MapResult& map : results.maps) {  // docs/maps.md
+    const ControllerSpec& c = *study.find_controller(map.spec.controller);
+    writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
+               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map, c), false,
+               map_csv(map));
+  }
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
   std::vector<std::string> raster_only;
   for (const ReportFigure& f : set.figures)

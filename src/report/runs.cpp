@@ -6,6 +6,7 @@
 
 #include "analysis/parallel.hpp"
 #include "figure/naming.hpp"
+#include "report/map_stage.hpp"
 #include "report/run_settings.hpp"
 
 namespace whirl {
@@ -205,6 +206,17 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
     results.controllers.back().spec = c;
   }
   int hits = 0;
+  // Maps first: under mpirun the other ranks wait for their share of the chains, not for the whole report.
+  if (!study.maps.empty()) {
+    const auto maps_started = Clock::now();
+    MapStageCount count;
+    results.maps = run_map_stage(study, study_maps(study), options.threads, cache, count, [&](int done, int total) {
+      if (options.progress) options.progress("maps", done, total);
+    });
+    results.seconds["maps"] = since(maps_started);
+    results.cached["maps"] = {count.cached, count.total};
+    hits = cache.hits();
+  }
   run_sweep_stage(study, options, cache, results.controllers, results.seconds);
   int chains = 0;
   for (const ControllerResults& r : results.controllers) chains += static_cast<int>(r.chains.size());

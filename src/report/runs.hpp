@@ -14,6 +14,7 @@
 #include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
 #include "report/cache.hpp"
+#include "report/map_output.hpp"
 #include "report/strike_trace.hpp"
 #include "report/study.hpp"
 
@@ -50,6 +51,7 @@ struct ControllerResults {           // filled by report/runs.cpp, one per study
 
 struct StudyResults {                           // filled by report/runs.cpp
   std::vector<ControllerResults> controllers;   // in the study's order
+  std::vector<MapResult> maps;                  // the study's [[map]]s, in its order (report/map_stage.cpp)
   std::map<std::string, double> seconds;        // wall time per stage
   int threads = 1;
   int cache_hits = 0;

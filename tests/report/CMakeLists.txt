@@ -27,7 +27,7 @@ whirl_test(report_ci_tests
   LIBS whirl_report)
 
 whirl_test(map_tests
-  SOURCES map_study_test.cpp map_output_test.cpp
+  SOURCES map_study_test.cpp map_output_test.cpp map_stage_test.cpp
   LIBS whirl_report)
 
 whirl_test(report_figures_tests

@@ -1,0 +1,127 @@
+#include "report/map_stage.hpp"
+
+#include <cmath>
+
+#include "report/map_ranks.hpp"
+#include "report/map_study.hpp"
+
+namespace whirl {
+
+namespace {
+
+std::string chain_key(const MapSpec& spec, std::size_t index) {
+  const MapRow& row = spec.rows[spec.row_of(index)];
+  return ResultCache::key_of({{"purpose", "map-chain"},
+                              {"inputs", inputs_json(row.rotor, row.gains, row.settings)},
+                              {"direction", to_string(spec.direction_of(index))},
+                              {"omegas", spec.omegas},
+                              {"onset_tol", spec.onset_tol}});
+}
+
+MapChain map_chain_from_cache(const nlohmann::json& j) {
+  const auto& binary = j.at("chain").get_binary();
+  return decode_map_chain(std::string(binary.begin(), binary.end()));
+}
+
+nlohmann::json map_chain_to_cache(const MapChain& chain) {
+  const std::string bytes = encode_map_chain(chain);
+  return {{"chain", nlohmann::json::binary(std::vector<std::uint8_t>(bytes.begin(), bytes.end()))}};
+}
+
+}  // namespace
+
+std::vector<MapSpec> study_maps(const Study& study) {
+  std::vector<MapSpec> maps;
+  for (const MapRequest& request : study.maps) maps.push_back(build_map(study, request));
+  return maps;
+}
+
+std::optional<double> study_value_of(const Study& study, const MapSpec& spec) {
+  const std::string name = map_param_name(spec.key);
+  const ControllerSpec* c = study.find_controller(spec.controller);
+  if (spec.key.starts_with("controller.") && c) {
+    if (name == "p") return c->gains.p;
+    if (name == "P1") return c->gains.P1;
+    if (name == "P2") return c->gains.P2;
+    if (name == "d") return c->gains.d;
+  }
+  if (spec.key == "model.U") return study.rotor.U;
+  if (spec.key == "model.Kc") return study.rotor.Kc;
+  if (spec.key == "model.mu") return study.rotor.mu;
+  if (spec.key == "model.alpha") return study.rotor.alpha;
+  if (spec.key == "model.clearance") return study.rotor.clearance;
+  if (spec.key == "model.W") return study.rotor.W;
+  return std::nullopt;
+}
+
+std::vector<MapResult> run_map_stage(const Study& study, const std::vector<MapSpec>& maps, int threads,
+                                     const ResultCache& cache, MapStageCount& count,
+                                     const std::function<void(int, int)>& progress) {
+  std::vector<MapResult> results(maps.size());
+  int total = 0, done = 0;
+  for (const MapSpec& spec : maps) total += static_cast<int>(spec.chain_count());
+  count.total = total;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const MapSpec& spec = maps[m];
+    MapResult& result = results[m];
+    result.spec = spec;
+    result.chains.resize(spec.chain_count());
+    std::vector<std::size_t> missing;
+    for (std::size_t i = 0; i < spec.chain_count(); ++i) {
+      if (auto hit = cache.load_as(chain_key(spec, i), map_chain_from_cache)) {
+        hit->index = i;  // an entry is the chain's inputs, wherever it sits in a map
+        hit->value = spec.rows[spec.row_of(i)].value;
+        result.chains[i] = std::move(*hit);
+        ++count.cached;
+      } else {
+        missing.push_back(i);
+      }
+    }
+    done += static_cast<int>(spec.chain_count() - missing.size());
+    const int before = done;
+    // Every map goes through the ranks, even with nothing missing: all ranks make the same calls.
+    std::vector<MapChain> computed = run_chains_on_ranks(spec, missing, threads, [&](int d, int) {
+      if (progress) progress(before + d, total);
+    });
+    done += static_cast<int>(missing.size());
+    for (MapChain& c : computed) {
+      cache.store(chain_key(spec, c.index), map_chain_to_cache(c));
+      const std::size_t i = c.index;
+      result.chains[i] = std::move(c);
+    }
+    if (study.find_controller(spec.controller)->gains.kind == ControllerKind::tvs)
+      result.mathieu_unstable = map_mathieu_unstable(spec, threads);
+    result.natural_frequency = map_natural_frequency(spec);
+    result.study_value = study_value_of(study, spec);
+    if (progress) progress(done, total);
+  }
+  return results;
+}
+
+void run_map_worker(const std::vector<MapSpec>& maps, int threads) {
+  for (const MapSpec& spec : maps) run_chains_on_ranks(spec, {}, threads);
+}
+
+std::optional<MapAttribution> attribute_from_maps(const Study& study, const std::vector<MapResult>& maps) {
+  // The baseline: the study's PD controller with the lowest p (the paper's PD, not the pd-mean control).
+  const ControllerSpec* pd = nullptr;
+  for (const ControllerSpec& c : study.controllers)
+    if (c.gains.kind == ControllerKind::pd && (!pd || c.gains.p < pd->gains.p)) pd = &c;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const ControllerSpec* tvs = study.find_controller(maps[m].spec.controller);
+    if (!tvs || tvs->gains.kind != ControllerKind::tvs || map_param_name(maps[m].spec.key) != "P2" || !pd) continue;
+    std::optional<std::size_t> mean;
+    for (std::size_t k = 0; k < maps.size(); ++k)
+      if (maps[k].spec.controller == tvs->name && map_param_name(maps[k].spec.key) == "P1") mean = k;
+    if (!mean)
+      for (std::size_t k = 0; k < maps.size(); ++k)
+        if (maps[k].spec.controller == pd->name && map_param_name(maps[k].spec.key) == "p") mean = k;
+    if (!mean) continue;
+    const auto result = attribute_onset(maps[*mean], maps[m], tvs->gains.P1 - pd->gains.p, tvs->gains.P2);
+    if (!result) continue;
+    return MapAttribution{*mean, m, *result};
+  }
+  return std::nullopt;
+}
+
+}  // namespace whirl
