@@ -126,11 +126,12 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   }
   for (const auto& branch : in.unstable) {
     LineSeries line{.label = "", .x = {}, .y = {}, .colour = palette::dark_grey, .width_scale = 0.9,
-                    .style = LineStyle::dashed};
+                    .style = LineStyle::dashed, .data_label = "", .in_data = true};
     for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
       if (inside(window, branch.omega[i])) line.x.push_back(branch.omega[i]), line.y.push_back(branch.value[i]);
     if (line.x.empty()) continue;
     line.label = branch.label;
+    line.data_label = branch.label;  // kept when a later segment's legend entry is dropped
     ax.series.push_back(std::move(line));
   }
   // One legend entry for the dashed branch however many segments it has.
@@ -281,7 +282,7 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
         if (const auto* sc = std::get_if<ScatterSeries>(&s); sc && sc->label == it->first.second) present = true;
       if (!present)
         missing.push_back(ScatterSeries{.label = it->first.second, .x = {}, .y = {}, .colour = it->second->colour,
-                                        .size_scale = it->second->size_scale, .shape = it->second->shape});
+                                        .size_scale = it->second->size_scale, .shape = it->second->shape, .data_label = "", .in_data = true});
     }
     // Keep the reversed-legend order: insert each at its rank position among the scatter layers.
     for (auto& m : missing) {

@@ -19,7 +19,7 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
   double lo = INFINITY, hi = -INFINITY;
 
   ScatterSeries old_points{.label = in.old_name, .x = {}, .y = {}, .colour = palette::grey.with_alpha(0.8),
-                           .size_scale = 2.8, .shape = MarkerShape::disc};
+                           .size_scale = 2.8, .shape = MarkerShape::disc, .data_label = "", .in_data = true};
   const OverlayLayer& o = in.old_layer;
   for (std::size_t i = 0; i < std::min(o.omega.size(), o.value.size()); ++i) {
     if (!std::isfinite(o.value[i])) continue;

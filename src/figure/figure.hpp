@@ -39,6 +39,8 @@ struct LineSeries {
   Colour colour = palette::black;
   double width_scale = 1.0;
   LineStyle style = LineStyle::solid;
+  std::string data_label;  // its name in the figure's data file when it has no legend label
+  bool in_data = true;     // false: drawing only (a leader, a hatch), left out of the data file
 };
 
 // Thousands to millions of points; renderers rasterise large ones (see RenderOptions::raster_threshold).
@@ -48,6 +50,8 @@ struct ScatterSeries {
   Colour colour = palette::black;
   double size_scale = 1.0;
   MarkerShape shape = MarkerShape::disc;
+  std::string data_label;  // its name in the figure's data file when it has no legend label
+  bool in_data = true;
 };
 
 // The area between y_low and y_high over x.

@@ -43,7 +43,8 @@ std::vector<SeriesTable> figure_tables(const Figure& fig) {
           [&](const auto& s) {
             using T = std::decay_t<decltype(s)>;
             if constexpr (std::is_same_v<T, LineSeries> || std::is_same_v<T, ScatterSeries>) {
-              t.series = name(s.label, std::is_same_v<T, LineSeries> ? "line" : "scatter");
+              if (!s.in_data) return false;
+              t.series = name(s.label.empty() ? s.data_label : s.label, std::is_same_v<T, LineSeries> ? "line" : "scatter");
               t.columns = {xk, yk};
               for (std::size_t k = 0; k < std::min(s.x.size(), s.y.size()); ++k) t.rows.push_back({s.x[k], s.y[k]});
             } else if constexpr (std::is_same_v<T, BandSeries>) {

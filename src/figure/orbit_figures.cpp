@@ -43,11 +43,11 @@ Figure orbit_figure(const OrbitInput& in, Preset preset) {
                                    .fill = std::nullopt});
   ax.series.push_back(LineSeries{.label = "orbit", .x = in.x, .y = in.y,
                                  .colour = in.controller.colour, .width_scale = 0.9,
-                                 .style = LineStyle::solid});
+                                 .style = LineStyle::solid, .data_label = "", .in_data = true});
   if (!in.section_x.empty())
     ax.series.push_back(ScatterSeries{.label = "section points", .x = in.section_x, .y = in.section_y,
                                       .colour = palette::black, .size_scale = 2.2,
-                                      .shape = MarkerShape::disc});
+                                      .shape = MarkerShape::disc, .data_label = "", .in_data = true});
   double extent = std::max({max_abs(in.x, in.y), in.clearance, in.pole_face > 0 ? in.pole_face : 0.0});
   extent *= 1.08;
   ax.x.min = -extent, ax.x.max = extent, ax.y.min = -extent, ax.y.max = extent;
@@ -74,7 +74,7 @@ Axes poincare_axes(const PoincareInput& in, bool velocity_plane) {
   }
   ax.series.push_back(ScatterSeries{.label = circle ? "section points" : "", .x = in.x, .y = ys,
                                     .colour = in.controller.colour, .size_scale = size,
-                                    .shape = MarkerShape::disc});
+                                    .shape = MarkerShape::disc, .data_label = "", .in_data = true});
   // Both planes share the x range, centred like the orbit: a period-1 point then sits where it is, instead
   // of in the middle of a range of 1e-9 with ten-digit ticks.
   double extent = std::max(max_abs(in.x, in.y), in.clearance.value_or(0.0)) * 1.1;

@@ -16,7 +16,7 @@ struct Window {
 // Adds the spectrum line, the peak markers and their labels, staggered upward where neighbours collide.
 void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size, double width_pt, double height_pt) {
   LineSeries line{.label = "", .x = {}, .y = {}, .colour = in.controller.colour, .width_scale = 0.9,
-                  .style = LineStyle::solid};
+                  .style = LineStyle::solid, .data_label = "spectrum (clamped at the plot floor)", .in_data = true};
   double top = -INFINITY;
   std::size_t n = std::min(in.frequency.size(), in.power_db.size());
   for (std::size_t i = 0; i < n; ++i) {
@@ -47,7 +47,7 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
   std::vector<TextAnnotation> labels;
   std::vector<LineSeries> leaders;
   ScatterSeries dots{.label = "", .x = {}, .y = {}, .colour = palette::black, .size_scale = 1.8,
-                     .shape = MarkerShape::disc};
+                     .shape = MarkerShape::disc, .data_label = "labelled peaks", .in_data = true};
   const double text_h = 0.9 * 0.73 * font_size;
   double label_top = top;
   for (int pass = 0; pass < 2; ++pass) {
@@ -77,7 +77,8 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
       if (y0 - py > 1.5 * text_h + 3)
         leaders.push_back(LineSeries{.label = "", .x = {p.frequency, p.frequency},
                                      .y = {p.power_db + 2 / pt_per_db, label_db - 1.5 / pt_per_db},
-                                     .colour = palette::grey, .width_scale = 0.5, .style = LineStyle::solid});
+                                     .colour = palette::grey, .width_scale = 0.5, .style = LineStyle::solid,
+                                     .data_label = "", .in_data = false});
       label_top = std::max(label_top, floor + (y0 + text_h + 4) / pt_per_db);
     }
     y_hi = std::max(top + 0.05 * span0, label_top);

@@ -31,10 +31,10 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
                                    .fill = std::nullopt});
   ax.series.push_back(LineSeries{.label = "orbit from the initial state", .x = in.x, .y = in.y,
                                  .colour = in.controller.colour, .width_scale = 0.9,
-                                 .style = LineStyle::solid});
+                                 .style = LineStyle::solid, .data_label = "", .in_data = true});
   if (!in.x.empty()) {
     ax.series.push_back(ScatterSeries{.label = "last point before the strike", .x = {in.x.back()}, .y = {in.y.back()},
-                                      .colour = palette::black, .size_scale = 3.0, .shape = MarkerShape::disc});
+                                      .colour = palette::black, .size_scale = 3.0, .shape = MarkerShape::disc, .data_label = "", .in_data = true});
   }
   const double extent = 1.08 * std::max(in.pole_face, in.clearance);
   ax.x.min = -extent, ax.x.max = extent, ax.y.min = -extent, ax.y.max = extent;
@@ -62,9 +62,9 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
                                  .value = in.strike_level, .colour = palette::dark_grey, .width_scale = 0.8,
                                  .style = LineStyle::dotted, .tag = ""});
   ax.series.push_back(LineSeries{.label = "r = √(x² + y²)", .x = in.tau, .y = r, .colour = in.controller.colour,
-                                 .width_scale = 1.0, .style = LineStyle::solid});
+                                 .width_scale = 1.0, .style = LineStyle::solid, .data_label = "", .in_data = true});
   ax.series.push_back(LineSeries{.label = "max(|x|, |y|)", .x = in.tau, .y = m, .colour = palette::grey,
-                                 .width_scale = 0.7, .style = LineStyle::solid});
+                                 .width_scale = 0.7, .style = LineStyle::solid, .data_label = "", .in_data = true});
   ax.series.push_back(MarkerLine{.label = "", .vertical = true, .value = in.strike_tau, .colour = palette::black,
                                  .width_scale = 0.8, .style = LineStyle::dashed,
                                  .tag = "strike τ = " + format_omega(std::round(in.strike_tau * 10) / 10)});

@@ -72,7 +72,7 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
       for (int h = 0; h <= 8; ++h) {
         const double y = -fmax + 2 * fmax * h / 8.0;
         hatches.push_back(LineSeries{.label = "", .x = {x0, x1}, .y = {y, y + 0.25 * fmax}, .colour = palette::dark_grey,
-                                     .width_scale = 0.4, .style = LineStyle::solid});
+                                     .width_scale = 0.4, .style = LineStyle::solid, .data_label = "", .in_data = false});
       }
       continue;
     }
@@ -108,9 +108,9 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   }
   // ω = ±Ω: the synchronous forward whirl and its backward mirror.
   LineSeries forward{.label = "ω = ±Ω", .x = {}, .y = {}, .colour = palette::white, .width_scale = 0.8,
-                     .style = LineStyle::dashed};
+                     .style = LineStyle::dashed, .data_label = "", .in_data = false};
   LineSeries backward{.label = "", .x = {}, .y = {}, .colour = palette::white, .width_scale = 0.8,
-                      .style = LineStyle::dashed};
+                      .style = LineStyle::dashed, .data_label = "", .in_data = false};
   for (const auto& sl : in.slices) forward.x.push_back(sl.omega), forward.y.push_back(sl.omega);
   for (const auto& sl : in.slices) backward.x.push_back(sl.omega), backward.y.push_back(-sl.omega);
   forward.colour = palette::black, backward.colour = palette::black;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +19,45 @@ namespace whirl {
 namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+std::string csv_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// The chart's data are its grid, not the shaded cells: one row per (Ω, P2) with the largest multiplier.
+std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {
+  std::string csv = "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; P2 the modulation depth of the stiffness\n";
+  if (in.study_p2) csv += "# study P2 = " + csv_number(*in.study_p2) + "\n";
+  csv += "omega,P2,max_multiplier_modulus,unstable\n";
+  const std::size_t nx = in.omega.size();
+  for (std::size_t j = 0; j < in.p2.size(); ++j)
+    for (std::size_t i = 0; i < nx && j * nx + i < in.max_multiplier.size(); ++i) {
+      const double m = in.max_multiplier[j * nx + i];
+      const bool unstable = j * nx + i < in.unstable.size() ? in.unstable[j * nx + i] : m > 1.0;
+      csv += csv_number(in.omega[i]) + "," + csv_number(in.p2[j]) + "," + csv_number(m) + "," + (unstable ? "1" : "0") + "\n";
+    }
+  return csv;
+}
+
+// The waterfall's data are the spectra it colours, inside its frequency window; a struck speed has one row
+// with empty frequency and power.
+std::string waterfall_csv(const WaterfallInput& in, double max_frequency, const std::string& caption) {
+  std::string csv = "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; frequency in units of ω_n, signed "
+                    "(forward whirl > 0); power in dB re g0²; rows only for |frequency| <= " + csv_number(max_frequency) +
+                    " (the plotted window)\nomega,frequency_over_omega_n,power_db\n";
+  for (const CascadeSlice& s : in.slices) {
+    if (s.frequency.empty()) {
+      csv += csv_number(s.omega) + ",,\n";
+      continue;
+    }
+    for (std::size_t k = 0; k < std::min(s.frequency.size(), s.power_db.size()); ++k)
+      if (std::fabs(s.frequency[k]) <= max_frequency && std::isfinite(s.power_db[k]))
+        csv += csv_number(s.omega) + "," + csv_number(s.frequency[k]) + "," + csv_number(s.power_db[k]) + "\n";
+  }
+  return csv;
+}
 
 std::string parameters_text(const Study& study) {
   const RotorParams& r = study.rotor;
@@ -269,12 +309,13 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     in.p2 = r.chart->P2;
     in.max_multiplier = r.chart->max_abs;
     in.study_p2 = r.spec.gains.P2;
+    const std::string caption =
+        r.spec.label + ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
+        format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) + ", α = " +
+        format_omega(study.rotor.alpha) + "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " +
+        format_omega(r.spec.gains.P2) + ".";
     writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(name, FigureKind::mathieu), name, std::nullopt,
-               r.spec.label + ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
-                   format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) + ", α = " +
-                   format_omega(study.rotor.alpha) + "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " +
-                   format_omega(r.spec.gains.P2) + ".",
-               true);
+               caption, true, mathieu_csv(in, caption));
   }
   for (const DetailResult& d : r.details) {
     const double Omega = d.speed.Omega;
@@ -374,14 +415,19 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     in.controller = look_of(study, r.spec);
     for (const CascadeSpectrum& c : r.cascade)
       in.slices.push_back(c.full ? CascadeSlice{c.Omega, c.full->frequency, c.full->power_db} : CascadeSlice{c.Omega, {}, {}});
-    if (in.slices.size() >= 2)
-      writer.add(set, waterfall_figure(in, writer.preset()), figure_stem(name, FigureKind::waterfall), name, std::nullopt,
-                 r.spec.label + ": full spectra of x + i·y against Ω (" + std::to_string(in.slices.size()) +
-                     " speeds continued from the upward sweep), power in " + std::to_string(in.levels) +
-                     " levels of " + format_omega(in.dynamic_range_db / in.levels) +
-                     " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck "
-                     "the stator. The vector companion of the 3D cascade. " + params + ".",
-                 false);
+    if (in.slices.size() >= 2) {
+      const std::string caption =
+          r.spec.label + ": full spectra of x + i·y against Ω (" + std::to_string(in.slices.size()) +
+          " speeds continued from the upward sweep), power in " + std::to_string(in.levels) + " levels of " +
+          format_omega(in.dynamic_range_db / in.levels) +
+          " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck "
+          "the stator. The vector companion of the 3D cascade. " + params + ".";
+      Figure fig = waterfall_figure(in, writer.preset());
+      const double shown = fig.axes.front().y.max.value_or(INFINITY);
+      std::string csv = waterfall_csv(in, shown, caption);
+      writer.add(set, std::move(fig), figure_stem(name, FigureKind::waterfall), name, std::nullopt, caption, false,
+                 std::move(csv));
+    }
   }
   for (const DetailResult& d : r.details) {
     if (d.speed.series.empty() || !study.figures.wants("orbit")) continue;

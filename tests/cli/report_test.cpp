@@ -65,6 +65,29 @@ TEST_F(ReportRun, WritesEveryOutputAndPrintsWhereItIs) {
   }
 }
 
+TEST_F(ReportRun, EveryDataFileHasAHeaderAndRowsOfData) {
+  ASSERT_EQ(first_->status, 0);
+  // A figure whose colours are its data (the Mathieu chart, the waterfall) exports the data, not only
+  // its reference lines; no file is a header without rows, and no series is a nameless drawing.
+  for (const auto& entry : fs::directory_iterator(root_ / "quick" / "data")) {
+    std::istringstream in(slurp(entry.path()));
+    std::string line, header;
+    int rows = 0;
+    while (std::getline(in, line)) {
+      if (line.starts_with("#")) continue;
+      if (header.empty()) header = line;
+      else ++rows;
+      EXPECT_FALSE(line.starts_with("line-") || line.starts_with("scatter-")) << entry.path() << ": " << line;
+    }
+    EXPECT_NE(header.find(','), std::string::npos) << entry.path() << ": " << header;
+    EXPECT_GT(rows, 0) << entry.path();
+  }
+  std::istringstream mathieu(slurp(root_ / "quick" / "data" / "tvs-mathieu.csv"));
+  std::string line;
+  while (std::getline(mathieu, line) && line.starts_with("#")) {}
+  EXPECT_EQ(line, "omega,P2,max_multiplier_modulus,unstable");
+}
+
 TEST_F(ReportRun, PageIsSelfContained) {
   ASSERT_EQ(first_->status, 0);
   const std::string html = slurp(root_ / "quick" / "index.html");

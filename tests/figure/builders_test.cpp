@@ -308,7 +308,7 @@ TEST(FigurePresets, SetSizeFontAndLinesTogether) {
 
 TEST(FigureLimits, DataExtentPaddedWhenUnset) {
   Axes ax;
-  ax.series.push_back(LineSeries{.label = "", .x = {0, 10}, .y = {1, NAN}});
+  ax.series.push_back(LineSeries{.label = "", .x = {0, 10}, .y = {1, NAN}, .data_label = "", .in_data = true});
   Extent e = resolved_limits(ax, true);
   EXPECT_NEAR(e.lo, -0.4, 1e-12);
   EXPECT_NEAR(e.hi, 10.4, 1e-12);

@@ -65,5 +65,24 @@ TEST(FigureCsv, AnnotationsAreNotData) {
   for (const auto& t : figure_tables(spectrum_figure(in))) EXPECT_NE(t.series, "Ω");
 }
 
+TEST(FigureCsv, UnlabelledSeriesKeepTheirDataNameAndDrawingOnlyLinesAreLeftOut) {
+  // A spectrum whose peak label is raised far above it gets a leader line: drawing, not data.
+  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .frequency = {0.5, 0.55, 0.56, 1.1},
+                   .power_db = {-60, -3, -4, -5}, .peaks = {{0.55, -3, "Ω"}, {0.56, -4, "1.02Ω"}, {1.1, -5, "2Ω"}}};
+  const Figure fig = spectrum_figure(in);
+  std::size_t leaders = 0;
+  for (const Series& s : fig.axes[0].series)
+    if (const auto* l = std::get_if<LineSeries>(&s); l && !l->in_data) ++leaders;
+  EXPECT_GE(leaders, 1u) << "the crowded labels need at least one leader";
+  const auto tables = figure_tables(fig);
+  for (const auto& t : tables) EXPECT_FALSE(t.series.starts_with("line-")) << t.series;
+  const auto spectrum = std::find_if(tables.begin(), tables.end(), [](const SeriesTable& t) { return t.series.starts_with("spectrum"); });
+  ASSERT_NE(spectrum, tables.end());
+  EXPECT_EQ(spectrum->rows.size(), 4u);
+  const auto peaks = std::find_if(tables.begin(), tables.end(), [](const SeriesTable& t) { return t.series == "labelled peaks"; });
+  ASSERT_NE(peaks, tables.end());
+  EXPECT_EQ(peaks->rows.size(), 3u);
+}
+
 }  // namespace
 }  // namespace whirl

@@ -48,8 +48,8 @@ TEST(RenderPng, BackgroundIsWhiteAndTheFrameIsBlack) {
 TEST(RenderPng, KnownLineLandsOnTheExpectedPixels) {
   Figure f = plain_figure();
   f.style.line_width = 2;
-  f.axes[0].series.push_back(LineSeries{.label = "", .x = {0, 10}, .y = {5, 5}, .colour = palette::vermillion});
-  f.axes[0].series.push_back(LineSeries{.label = "", .x = {2.5, 2.5}, .y = {0, 10}, .colour = palette::blue});
+  f.axes[0].series.push_back(LineSeries{.label = "", .x = {0, 10}, .y = {5, 5}, .colour = palette::vermillion, .data_label = "", .in_data = true});
+  f.axes[0].series.push_back(LineSeries{.label = "", .x = {2.5, 2.5}, .y = {0, 10}, .colour = palette::blue, .data_label = "", .in_data = true});
   const double dpi = 144, s = dpi / 72;
   DecodedPng png(render_png(f, dpi));
   FigureLayout layout = layout_figure(f);
@@ -88,7 +88,7 @@ TEST(RenderPng, ClearanceCircleHasTheRightRadiusInPixels) {
 
 TEST(RenderPng, DenseScatterIsRasterisedWhereThePointsAre) {
   Figure f = plain_figure();
-  ScatterSeries s{.label = "", .colour = palette::blue};
+  ScatterSeries s{.label = "", .colour = palette::blue, .data_label = "", .in_data = true};
   for (int i = 0; i < 20000; ++i) s.x.push_back(2 + 2.0 * (i % 100) / 100), s.y.push_back(2 + 2.0 * (i / 100) / 200);
   f.axes[0].series.push_back(s);
   DecodedPng png(render_png(f, 144));
