@@ -128,5 +128,26 @@ TEST(Onset, PdOnsetIsBisectedToTheNeimarkSackerPointWithinTheTolerance) {
   EXPECT_LE(onset.refined, neimark_sacker + tol);
 }
 
+TEST(Onset, UpwardBisectionStartsFromTheSynchronousOrbitBelowTheOnset) {
+  // docs/calibration.md: TVS keeps its period-1 orbit up to the Neimark–Sacker point 0.72777 sweeping up, while
+  // a quasi-periodic response coexists with it down to 0.690. Midpoints started from the attractor above the
+  // grid cell (the wrong side for an upward sweep) would find that coexisting response and bisect to the cell's
+  // lower end; started from the synchronous orbit below, they find the bifurcation.
+  const double neimark_sacker = 0.72777, tol = 1e-3;
+  SweepSettings settings;
+  settings.simulation.transient_periods = 600;
+  settings.simulation.section_points = 64;
+  settings.classify.lyapunov.periods = 60;
+  ControllerGains tvs;
+  tvs.kind = ControllerKind::tvs;
+  const auto chains = run_sweeps(RotorParams{}, {{"tvs", tvs, Direction::up, {0.50, 0.60, 0.66, 0.70, 0.72, 0.73}}}, settings, 1);
+  const Onset onset = find_onset(RotorParams{}, chains[0], settings, tol);
+  ASSERT_TRUE(onset.found);
+  ASSERT_DOUBLE_EQ(onset.first_grid, 0.73);
+  EXPECT_EQ(onset.bisection_steps, 4);
+  EXPECT_GE(onset.refined, neimark_sacker - 1e-4);
+  EXPECT_LE(onset.refined, neimark_sacker + tol);
+}
+
 }  // namespace
 }  // namespace whirl

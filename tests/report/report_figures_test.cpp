@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -279,6 +280,87 @@ TEST(ReportFigures, RegimeStripTilesTheSweepWithHalfWayBandsAndMarksTheRefinedOn
     if (const auto* l = std::get_if<LineSeries>(&series); l && l->x.size() == 2 && l->x[0] == 0.4321 && l->x[1] == 0.4321)
       onset_line = true;
   EXPECT_TRUE(onset_line) << "the PD row's onset mark at the refined 0.4321";
+}
+
+TEST(ReportFigures, StrikeFiguresPlotThePathToTheStrikeAndItsRadius) {
+  Synthetic s = synthetic();
+  DetailResult& d = s.results.controllers[0].details[0];
+  d.speed = speed(0.55, "struck-stator", {}, 0.0);
+  d.speed.end_tau = 12.5;
+  StrikeTrace trace;
+  for (int i = 0; i < 6; ++i) {
+    trace.tau.push_back(2.0 * i);
+    trace.states.push_back(State(0.1 * i, -0.15 * i, 9.0, 9.0));
+  }
+  trace.strike_tau = 12.5;
+  d.strike = trace;
+  d.spectrum.reset();
+  d.full.reset();
+  const Made m = make(s);
+  const Axes& orbit = m.figure("pd-orbit-0.55").axes[0];
+  const LineSeries* path = line_labelled(orbit, "orbit from the initial state");
+  ASSERT_NE(path, nullptr);
+  ASSERT_EQ(path->x.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(path->x[i], 0.1 * i);
+    EXPECT_DOUBLE_EQ(path->y[i], -0.15 * i);
+  }
+  EXPECT_EQ(scatter_points(orbit), (Points{{0.5, -0.75}})) << "the last sample before the strike";
+  const Axes& radius = m.figure("pd-radius-0.55").axes[0];
+  const LineSeries* r = line_labelled(radius, "r = √(x² + y²)");
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->x.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(r->x[i], 2.0 * i);
+    EXPECT_NEAR(r->y[i], std::hypot(0.1 * i, 0.15 * i), 1e-15);
+  }
+  EXPECT_EQ(marker_values(radius), std::vector<double>{12.5}) << "the strike time";
+}
+
+TEST(ReportFigures, MathieuChartShadesTheUnstableCellAtItsOmegaAndP2) {
+  Synthetic s = synthetic();
+  ControllerResults& tvs = s.results.controllers[1];
+  tvs.spec.gains.P2 = 0.05;
+  StabilityChart chart;
+  chart.Omega = {0.4, 0.5, 0.6};
+  chart.P2 = {0.0, 0.05, 0.1};
+  chart.max_abs = {0.9, 0.9, 0.9,  //
+                   0.9, 0.9, 0.9,  //
+                   0.9, 0.9, 1.2};  // unstable only at P2 = 0.1, Ω = 0.6
+  tvs.chart = chart;
+  const Made m = make(s);
+  const Axes& ax = m.figure("tvs-mathieu").axes[0];
+  std::vector<Rect> shaded;
+  for (const Series& series : ax.series)
+    if (const auto* r = std::get_if<RectSeries>(&series)) shaded.insert(shaded.end(), r->rects.begin(), r->rects.end());
+  ASSERT_EQ(shaded.size(), 1u);
+  EXPECT_LT(shaded[0].x0, 0.6);
+  EXPECT_GT(shaded[0].x1, 0.6);
+  EXPECT_GT(shaded[0].x0, 0.5) << "the cell of Ω = 0.6 only";
+  EXPECT_LT(shaded[0].y0, 0.1);
+  EXPECT_GE(shaded[0].y1, 0.1);
+  EXPECT_GT(shaded[0].y0, 0.05) << "the cell of P2 = 0.1 only";
+  bool study_line = false;
+  for (const Series& series : ax.series)
+    if (const auto* l = std::get_if<MarkerLine>(&series); l && !l->vertical && l->value == 0.05) study_line = true;
+  EXPECT_TRUE(study_line) << "the study's P2 drawn as a line";
+}
+
+TEST(ReportFigures, WaterfallIsDrawnFromTheFullSpectraWithTheirBackwardWhirl) {
+  Synthetic s = synthetic();
+  for (ControllerResults& r : s.results.controllers) {
+    r.cascade.clear();
+    for (double Omega : {0.40, 0.45, 0.50}) {
+      DetailResult d = detail_for(0.0);
+      r.cascade.push_back({Omega, d.spectrum, d.full});
+    }
+  }
+  const Made m = make(s);
+  double lowest = 0.0;
+  for (const Series& series : m.figure("pd-waterfall").axes[0].series)
+    if (const auto* r = std::get_if<RectSeries>(&series))
+      for (const Rect& rect : r->rects) lowest = std::min(lowest, rect.y0);
+  EXPECT_LT(lowest, -0.5) << "cells below ω = 0: the backward whirl only the full spectrum has";
 }
 
 }  // namespace

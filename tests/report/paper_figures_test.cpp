@@ -1,0 +1,89 @@
+#include "report/paper_figures.hpp"
+
+#include <gtest/gtest.h>
+
+#include "report/comparison.hpp"
+#include "synthetic_study.hpp"
+
+namespace whirl {
+namespace {
+
+PaperFigure figure(const std::string& number, PaperFigureShows shows, const std::string& controller,
+                   std::optional<double> omega, const std::string& cls) {
+  PaperFigure f;
+  f.number = number;
+  f.shows = shows;
+  f.controller = controller;
+  f.omega = omega;
+  f.cls = cls;
+  return f;
+}
+
+ClaimVerdict verdict(const std::string& controller, const std::string& v) {
+  ClaimVerdict c;
+  c.claim.controller = controller;
+  c.verdict = v;
+  return c;
+}
+
+DetailResult detail(double Omega, const std::string& cls, bool struck) {
+  DetailResult d;
+  d.speed.Omega = Omega;
+  d.speed.classification.response = parse_response_class(cls);
+  if (!struck) d.speed.section = {State::Zero()};
+  d.speed.end_tau = struck ? 25.61 : 0.0;
+  // Three lines within 20 dB of the strongest (−10 dB), one 25 dB below it.
+  d.peaks = {{0.55, -10.0, "Ω"}, {0.11, -15.0, "Ω/5"}, {0.22, -29.9, "2Ω/5"}, {1.1, -35.0, "2Ω"}};
+  return d;
+}
+
+TEST(PaperFigures, ABifurcationFigureIsAnsweredByTheClaimsReadOffIt) {
+  synthetic::Synthetic s = synthetic::synthetic();
+  s.study.paper.figures = {figure("3a", PaperFigureShows::bifurcation, "pd", std::nullopt, "")};
+  const auto answer = [&](std::vector<ClaimVerdict> claims) { return answer_paper_figures(s.study, s.results, claims).at(0); };
+  EXPECT_EQ(answer({verdict("pd", "reproduced"), verdict("pd", "reproduced"), verdict("tvs", "not found")}).verdict, "reproduced");
+  const PaperFigureAnswer partly = answer({verdict("pd", "reproduced"), verdict("pd", "not found")});
+  EXPECT_EQ(partly.verdict, "partly reproduced");
+  EXPECT_EQ(partly.found, "1 of the 2 regimes the paper reads off it reproduced");
+  EXPECT_EQ(answer({verdict("pd", "partly reproduced"), verdict("pd", "not found")}).verdict, "partly reproduced");
+  EXPECT_EQ(answer({verdict("pd", "not found")}).verdict, "not found");
+  EXPECT_EQ(answer({verdict("tvs", "reproduced")}).verdict, "shown") << "no claim of this controller";
+  EXPECT_EQ(answer({}).figure_ids, (std::vector<std::string>{"pd-bifurcation-x", "pd-bifurcation-y", "compare-regimes"}));
+}
+
+TEST(PaperFigures, ADetailFigureIsJudgedByOurClassAtItsSpeed) {
+  synthetic::Synthetic s = synthetic::synthetic();
+  s.study.detail.speeds = {0.55, 0.6};
+  s.study.detail.reasons = {"PD's only period-5 window", "beyond the strike band"};
+  s.results.controllers[1].details = {detail(0.55, "period-5", false), detail(0.6, "struck-stator", true)};
+  s.study.paper.figures = {figure("4", PaperFigureShows::orbit, "pd", 0.55, "period-5"),
+                           figure("5", PaperFigureShows::spectrum, "pd", 0.55, "period-1"),
+                           figure("6", PaperFigureShows::poincare, "pd", 0.55, ""),
+                           figure("8", PaperFigureShows::orbit, "pd", 0.6, "period-1"),
+                           figure("9", PaperFigureShows::orbit, "pd", 0.7, "period-1"),
+                           figure("10", PaperFigureShows::orbit, "nobody", 0.55, "period-1")};
+  const auto answers = answer_paper_figures(s.study, s.results, {});
+  ASSERT_EQ(answers.size(), 5u) << "a figure of a controller the study does not have is skipped";
+  EXPECT_EQ(answers[0].verdict, "reproduced");
+  EXPECT_EQ(answers[0].our_class, "period-5");
+  EXPECT_EQ(answers[0].found, "period-5, 3 spectral lines within 20 dB of the strongest");
+  EXPECT_EQ(answers[0].figure_ids, (std::vector<std::string>{"pd-orbit-0.55", "pd-orbit-3d-0.55"}));
+  EXPECT_EQ(answers[0].reason, "PD's only period-5 window");
+  EXPECT_EQ(answers[0].label, "PD");
+  EXPECT_EQ(answers[1].verdict, "not found");
+  EXPECT_EQ(answers[1].figure_ids, (std::vector<std::string>{"pd-spectrum-0.55", "pd-full-spectrum-0.55"}));
+  EXPECT_EQ(answers[2].verdict, "shown") << "the paper claims no class for it";
+  EXPECT_EQ(answers[2].figure_ids, std::vector<std::string>{"pd-poincare-0.55"});
+  const PaperFigureAnswer& struck = answers[3];
+  EXPECT_EQ(struck.verdict, "not found");
+  ASSERT_TRUE(struck.strike_tau.has_value());
+  EXPECT_DOUBLE_EQ(*struck.strike_tau, 25.61);
+  EXPECT_EQ(struck.figure_ids, (std::vector<std::string>{"pd-orbit-0.6", "pd-radius-0.6"}));
+  EXPECT_EQ(struck.found.substr(0, 26), "struck-stator at τ = 25.6");
+  EXPECT_EQ(struck.reason, "beyond the strike band");
+  EXPECT_EQ(answers[4].verdict, "not found");
+  EXPECT_EQ(answers[4].found, "no detail run at this speed");
+}
+
+}  // namespace
+}  // namespace whirl
