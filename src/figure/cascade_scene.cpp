@@ -177,9 +177,9 @@ Scene3D orbit_3d_scene(const Orbit3DInput& in, Preset preset) {
   double t0 = in.tau.empty() ? 0 : in.tau.front(), t1 = in.tau.empty() ? 1 : in.tau.back();
   if (!(t1 > t0)) t1 = t0 + 1;
   s.axes[0] = {.label = "τ", .min = t0, .max = t1, .ticks = nice_ticks(t0, t1, 6), .edge = {0, 0, 0}};
-  s.axes[1] = {.label = "x", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5),
+  s.axes[1] = {.label = "x/g₀", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5),
                .edge = {s.size.x, 0, 0}};
-  s.axes[2] = {.label = "y", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5),
+  s.axes[2] = {.label = "y/g₀", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5),
                .edge = {0, 0, 0}};
   add_box_grid(s);
   auto point = [&](double t, double x, double y) {

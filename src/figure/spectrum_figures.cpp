@@ -72,7 +72,9 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
       boxes.push_back({cx - half, cx + half, y0, y0 + text_h});
       dots.x.push_back(p.frequency), dots.y.push_back(p.power_db);
       double label_db = floor + y0 / pt_per_db;
-      labels.push_back(TextAnnotation{.text = p.label, .x = p.frequency, .y = label_db, .dx_pt = 0, .dy_pt = 0,
+      // A typeset minus, not a hyphen, for backward-whirl multiples ("−7Ω/5").
+      const std::string text = p.label.starts_with("-") ? "−" + p.label.substr(1) : p.label;
+      labels.push_back(TextAnnotation{.text = text, .x = p.frequency, .y = label_db, .dx_pt = 0, .dy_pt = 0,
                                       .anchor = Anchor::bottom_centre, .colour = palette::black, .size_scale = 0.9});
       if (y0 - py > 1.5 * text_h + 3)
         leaders.push_back(LineSeries{.label = "", .x = {p.frequency, p.frequency},

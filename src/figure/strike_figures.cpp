@@ -72,7 +72,7 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
   // The strike tag is drawn left of the line (Anchor via MarkerLine's tag side) so it never meets the frame.
   ax.x.max = std::max(in.strike_tau, in.tau.empty() ? 1.0 : in.tau.back()) * 1.05;
   ax.y.min = 0.0;
-  ax.y.max = 1.08 * std::max(in.pole_face, in.strike_level);
+  ax.y.max = 1.2 * std::max(in.pole_face, in.strike_level);  // room for the strike tag above the 0.98 line
   fig.axes.push_back(std::move(ax));
   return fig;
 }

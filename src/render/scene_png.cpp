@@ -55,8 +55,13 @@ void draw_axis(cairo_t* cr, TextEngine& text, const Scene3D& s, int axis) {
     text.draw(t.label, p->x + nx * (tick + gap), p->y + ny * (tick + gap), 0.92 * fs, anchor, palette::black);
     widest = std::max(widest, std::fabs(nx) > std::fabs(ny) ? text.measure(t.label, 0.92 * fs).width : 0.73 * fs);
   }
-  double off = tick + gap + widest + 1.1 * fs;
-  text.draw(a.label, mx + nx * off, my + ny * off, fs, Anchor::centre, palette::black);
+  // The label's centre sits half its own extent (along the normal) beyond the tick labels, so a long label
+  // ("y/g₀") never runs back over them, and stays inside the figure.
+  const auto size = text.measure(a.label, fs);
+  const double off = tick + gap + widest + 0.5 * fs + 0.5 * (std::fabs(nx) * size.width + std::fabs(ny) * 0.73 * fs);
+  const double cx = std::clamp(mx + nx * off, 0.5 * size.width + 1, W - 0.5 * size.width - 1);
+  const double cy = std::clamp(my + ny * off, 0.5 * fs + 1, H - 0.5 * fs - 1);
+  text.draw(a.label, cx, cy, fs, Anchor::centre, palette::black);
 }
 
 // The colour bar at the right edge: a stack of thin bands of the sequential map, ticks and labels right of it.
