@@ -146,17 +146,25 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   const std::vector<Tag> tags = tags_of(in, range);
   const double tag_fs = 0.85 * geometry.font_size;
   std::vector<int> row_of(tags.size(), 0);
-  std::vector<double> row_end;  // right end of the last tag on each row, in points from the plot's left
+  std::vector<bool> on_left(tags.size(), false);  // a tag that would run past the plot's right edge goes left of its line
+  std::vector<std::vector<std::pair<double, double>>> row_spans;  // the tags' extents on each row, in points
   for (std::size_t t = 0; t < tags.size(); ++t) {
-    const double x0 = (tags[t].omega - range.lo) / (range.hi - range.lo) * plot_width_pt + 2;
-    const double x1 = x0 + estimate_text_width(tags[t].text, tag_fs) + 4;
+    const double at = (tags[t].omega - range.lo) / (range.hi - range.lo) * plot_width_pt;
+    const double width = estimate_text_width(tags[t].text, tag_fs) + 4;
+    on_left[t] = at + 2 + width > plot_width_pt && at - 2 - width >= 0;
+    const double x0 = on_left[t] ? at - 2 - width : at + 2, x1 = x0 + width;
     std::size_t r = 0;
-    while (r < row_end.size() && row_end[r] > x0) ++r;
-    if (r == row_end.size()) row_end.push_back(x1);
-    else row_end[r] = x1;
+    auto free = [&](std::size_t row) {
+      for (const auto& [a, b] : row_spans[row])
+        if (x0 < b && x1 > a) return false;
+      return true;
+    };
+    while (r < row_spans.size() && !free(r)) ++r;
+    if (r == row_spans.size()) row_spans.emplace_back();
+    row_spans[r].push_back({x0, x1});
     row_of[t] = static_cast<int>(r);
   }
-  const double rows = static_cast<double>(row_end.size());
+  const double rows = static_cast<double>(row_spans.size());
   const double pad = 0.06 * std::max(values.hi - values.lo, 1e-3);
   const double data_lo = values.lo - pad, data_hi = values.hi + pad;
   // The band takes k of the plot height: solve band = k (data span + band).
@@ -165,9 +173,10 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   ax.y.min = data_lo, ax.y.max = data_hi + band;
   for (std::size_t t = 0; t < tags.size(); ++t) {
     const double y = data_hi + band * (rows - row_of[t] - 0.5) / std::max(rows, 1.0);
-    ax.series.push_back(TextAnnotation{.text = tags[t].text, .x = tags[t].omega, .y = y, .dx_pt = 2, .dy_pt = 0,
-                                       .anchor = Anchor::centre_left, .colour = palette::black,
-                                       .size_scale = 0.85});
+    ax.series.push_back(TextAnnotation{.text = tags[t].text, .x = tags[t].omega, .y = y,
+                                       .dx_pt = on_left[t] ? -2.0 : 2.0, .dy_pt = 0,
+                                       .anchor = on_left[t] ? Anchor::centre_right : Anchor::centre_left,
+                                       .colour = palette::black, .size_scale = 0.85});
   }
   if (in.onset && inside(window, *in.onset))
     ax.series.push_back(MarkerLine{.label = "onset", .vertical = true, .value = *in.onset, .colour = palette::black,

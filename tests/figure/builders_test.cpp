@@ -66,6 +66,23 @@ TEST(FigureBuilders, BifurcationLabelsSitAboveTheDataAndTheOnsetIsLabelledOnce) 
   EXPECT_EQ(tags[0]->text, "Neimark–Sacker onset 0.42");
 }
 
+TEST(FigureBuilders, ABifurcationTagNearTheRightEdgeGoesLeftOfItsLine) {
+  // The onset at 0.728 in a 0.38–0.8 window: a tag to the right of the line would run off the plot.
+  auto in = small_bifurcation();
+  in.onset = 0.49;
+  in.bifurcations.push_back({0.49, "Neimark–Sacker"});
+  Figure f = bifurcation_figure(in, Preset::journal_column, {{0.3, 0.5}});
+  auto tags = all_of<TextAnnotation>(f.axes[1]);
+  ASSERT_EQ(tags.size(), 1u);
+  EXPECT_EQ(tags[0]->anchor, Anchor::centre_right);
+  EXPECT_LT(tags[0]->dx_pt, 0);
+  in.onset = 0.32;  // near the left edge: the tag stays right of its line
+  in.bifurcations = {{0.32, "Neimark–Sacker"}};
+  auto left = all_of<TextAnnotation>(bifurcation_figure(in, Preset::journal_column).axes[0]);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0]->anchor, Anchor::centre_left);
+}
+
 TEST(FigureBuilders, ZoomWindowsAddPanelsWithTheirOwnValueRange) {
   auto in = small_bifurcation();
   Figure f = bifurcation_figure(in, Preset::journal_column, {{0.44, 0.5}});
