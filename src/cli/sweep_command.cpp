@@ -9,6 +9,7 @@
 #include "analysis/onset.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
+#include "report/report_figures.hpp"
 #include "report/results_json.hpp"
 #include "report/run_settings.hpp"
 #include "report/study.hpp"
@@ -83,22 +84,8 @@ int run_sweep_command(const SweepOptions& options) {
   const auto results = run_sweeps(study.rotor, chains, settings, jobs, [&](int d, int t) { progress.update(d, t); });
 
   if (options.format == "csv") {
-    std::cout << "omega,direction,class,period,x,y\n";
-    std::cout.precision(10);
-    for (const ChainResult& chain : results) {
-      for (const SpeedResult& s : chain.speeds) {
-        const ResponseClass& r = s.classification.response;
-        const std::string head = [&] {
-          std::ostringstream out;
-          out.precision(10);
-          out << s.Omega << ',' << to_string(chain.spec.direction) << ',' << r.label() << ','
-              << (r.kind == ResponseKind::periodic ? std::to_string(r.period) : std::string());
-          return out.str();
-        }();
-        if (s.section.empty()) std::cout << head << ",,\n";  // struck the stator: no section points
-        for (const State& p : s.section) std::cout << head << ',' << p[0] << ',' << p[1] << '\n';
-      }
-    }
+    // The same table as the report's data/<controller>-sweep-<direction>.csv, one header for all chains.
+    for (std::size_t i = 0; i < results.size(); ++i) std::cout << sweep_table_csv(results[i], i == 0);
     return 0;
   }
   nlohmann::json out = {{"controller", controller->name}, {"chains", nlohmann::json::array()}};

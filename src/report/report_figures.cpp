@@ -537,16 +537,18 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 }  // namespace
 
 // Every section point of one sweep, in `whirl sweep --format csv` form.
-std::string sweep_table_csv(const ChainResult& chain) {
+std::string sweep_table_csv(const ChainResult& chain, bool header) {
   std::ostringstream csv;
-  csv.precision(10);
-  csv << "omega,direction,class,period,x,y\n";
+  csv.precision(10);  // Ω and the section points alike: 10 significant digits
+  if (header) csv << "omega,direction,class,period,x,y\n";
   for (const SpeedResult& s : chain.speeds) {
     const ResponseClass& c = s.classification.response;
-    const std::string head = format_omega(s.Omega) + "," + to_string(chain.spec.direction) + "," + c.label() + "," +
-                             (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
-    if (s.section.empty()) csv << head << ",,\n";
-    for (const State& p : s.section) csv << head << ',' << p[0] << ',' << p[1] << '\n';
+    std::ostringstream head;
+    head.precision(10);
+    head << s.Omega << ',' << to_string(chain.spec.direction) << ',' << c.label() << ','
+         << (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
+    if (s.section.empty()) csv << head.str() << ",,\n";  // struck the stator: no section points
+    for (const State& p : s.section) csv << head.str() << ',' << p[0] << ',' << p[1] << '\n';
   }
   return csv.str();
 }

@@ -40,15 +40,16 @@ struct FigureSet {
   std::vector<std::string> notes;     // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
 };
 
-// Build and render every figure the study asks for; writes figure files into out/figures and CSVs into
-// out/data (both created). Throws std::runtime_error if a file cannot be written.
-// Every section point of one sweep, in `whirl sweep --format csv` form (data/<controller>-sweep-<dir>.csv).
-std::string sweep_table_csv(const ChainResult& chain);
+// Every section point of one sweep (data/<controller>-sweep-<dir>.csv); `whirl sweep --format csv` prints
+// the same rows, so the two never disagree. Ω and the points with 10 significant digits.
+std::string sweep_table_csv(const ChainResult& chain, bool header = true);
 
 // Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then each
 // controller's sweep figures and its detail speeds in study order.
 void number_figures(FigureSet& set, const Study& study);
 
+// Build and render every figure the study asks for; writes figure files into out/figures and CSVs into
+// out/data (both created). Throws std::runtime_error if a file cannot be written.
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d);
 

@@ -88,6 +88,14 @@ TEST_F(ReportRun, EveryDataFileHasAHeaderAndRowsOfData) {
   EXPECT_EQ(line, "omega,P2,max_multiplier_modulus,unstable");
 }
 
+TEST_F(ReportRun, TheSweepCommandPrintsTheReportsSweepTable) {
+  // One writer for both: `whirl sweep --format csv` and data/<controller>-sweep-up.csv agree byte for byte.
+  ASSERT_EQ(first_->status, 0);
+  const Invocation sweep = whirl("sweep " + quick + " --controller tvs --direction up --format csv");
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  EXPECT_EQ(sweep.out, slurp(root_ / "quick" / "data" / "tvs-sweep-up.csv"));
+}
+
 TEST_F(ReportRun, PageIsSelfContained) {
   ASSERT_EQ(first_->status, 0);
   const std::string html = slurp(root_ / "quick" / "index.html");
