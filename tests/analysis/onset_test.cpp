@@ -128,11 +128,10 @@ TEST(Onset, PdOnsetIsBisectedToTheNeimarkSackerPointWithinTheTolerance) {
   EXPECT_LE(onset.refined, neimark_sacker + tol);
 }
 
-TEST(Onset, UpwardBisectionStartsFromTheSynchronousOrbitBelowTheOnset) {
-  // docs/calibration.md: TVS keeps its period-1 orbit up to the Neimark–Sacker point 0.72777 sweeping up, while
-  // a quasi-periodic response coexists with it down to 0.690. Midpoints started from the attractor above the
-  // grid cell (the wrong side for an upward sweep) would find that coexisting response and bisect to the cell's
-  // lower end; started from the synchronous orbit below, they find the bifurcation.
+TEST(Onset, TvsOnsetIsBisectedToItsNeimarkSackerPointWithinTheTolerance) {
+  // docs/calibration.md: TVS keeps its period-1 orbit up to the Neimark–Sacker point 0.72777 sweeping up. The
+  // chain reaches the cell [0.72, 0.73] by continuation from 0.50 (started from rest at 0.71 it lands on a
+  // coexisting quasi-periodic response instead); 4 halvings reach 1e-3 from that cell.
   const double neimark_sacker = 0.72777, tol = 1e-3;
   SweepSettings settings;
   settings.simulation.transient_periods = 600;
