@@ -81,10 +81,15 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
                                    .width_scale = 1.6, .style = up ? LineStyle::solid : LineStyle::dashed,
                                    .data_label = std::string("onset_") + (up ? "up" : "down"), .in_data = true});
   }
-  if (in.study_value)
+  if (in.study_value) {
+    ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_value, .colour = palette::white,
+                                   .width_scale = 3.0, .style = LineStyle::solid, .tag = ""});  // casing
     ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_value,
-                                   .colour = in.controller.colour, .width_scale = 1.3, .style = LineStyle::dashed,
+                                   // black on white-dashed cells: the controller's colour vanishes over its own
+                                   // period-1 cells
+                                   .colour = palette::black, .width_scale = 1.3, .style = LineStyle::dash_dot,
                                    .tag = "study " + in.param_label + " = " + format_omega(*in.study_value)});
+  }
   if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();
   if (!ye.empty()) ax.y.min = ye.front(), ax.y.max = ye.back();
   fig.axes.push_back(std::move(ax));
