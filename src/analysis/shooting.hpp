@@ -15,9 +15,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "integrate/dopri5.hpp"
-#include "integrate/hybrid_integrator.hpp"
-#include "integrate/rk4.hpp"
+#include "integrate/flow.hpp"
 #include "integrate/solver.hpp"
 #include "model/rotor_system.hpp"
 
@@ -64,73 +62,6 @@ std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix<double,
 }
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix4d& M);
 
-// Any System extended by its variational equations: y = (s, vec Φ), s' = f(t, s), Φ' = J(t, s) Φ. The
-// same guards switch the branch of both parts; Φ needs no jump at an event when f is continuous there.
-template <class System>
-class Variational {
- public:
-  static constexpr int n = System::dim;
-  static constexpr int dim = n + n * n;
-  using Vector = Eigen::Matrix<double, dim, 1>;
-  using Mode = typename System::Mode;
-  using Guards = typename System::Guards;
-  using Base = typename System::Vector;
-  using Matrix = Eigen::Matrix<double, n, n>;
-  static constexpr int guard_count = System::guard_count;
-
-  explicit Variational(const System& system) : system_(system) {}
-
-  static Vector pack(const Base& s, const Matrix& Phi) {
-    Vector y;
-    y.template head<n>() = s;
-    y.template tail<n * n>() = Eigen::Map<const Eigen::Matrix<double, n * n, 1>>(Phi.data());
-    return y;
-  }
-  static Base state(const Vector& y) { return y.template head<n>(); }
-  static Matrix matrix(const Vector& y) { return Eigen::Map<const Matrix>(y.template tail<n * n>().data()); }
-
-  Vector derivative(double t, const Vector& y, Mode mode) const {
-    const Base s = y.template head<n>();
-    return pack(system_.derivative(t, s, mode), system_.jacobian(t, s, mode) * matrix(y));
-  }
-  void guards(double t, const Vector& y, Guards& g) const { system_.guards(t, y.template head<n>(), g); }
-  Mode mode_at(double t, const Vector& y) const { return system_.mode_at(t, y.template head<n>()); }
-  static bool is_terminal(int guard) { return System::is_terminal(guard); }
-  static bool may_graze(const Guards& g0, const Guards& g1, const Vector& y0, const Vector& y1, double h) {
-    return System::may_graze(g0, g1, y0.template head<n>(), y1.template head<n>(), h);
-  }
-
- private:
-  const System& system_;
-};
-
-// One forcing period of the flow from (t0, s) with its Jacobian ∂end/∂s.
-template <class System>
-struct PeriodStep {
-  typename System::Vector end;
-  Eigen::Matrix<double, System::dim, System::dim> jacobian;
-  Outcome outcome = Outcome::running;
-};
-
-template <class System>
-PeriodStep<System> flow_with_jacobian(const System& system, double t0, const typename System::Vector& s,
-                                      double duration, const SolverSettings& solver, double period,
-                                      IntegrationStats& stats) {
-  using V = Variational<System>;
-  const V variational(system);
-  const typename V::Vector y0 = V::pack(s, V::Matrix::Identity());
-  PeriodStep<System> step;
-  auto run = [&](auto&& integrator) {
-    step.outcome = integrator.advance_to(t0 + duration);
-    stats += integrator.stats();
-    step.end = V::state(integrator.y());
-    step.jacobian = V::matrix(integrator.y());
-  };
-  if (solver.method == Method::dopri5) run(HybridIntegrator<V, Dopri5<V>>(variational, t0, y0, solver, period));
-  else run(HybridIntegrator<V, Rk4<V>>(variational, t0, y0, solver, period));
-  return step;
-}
-
 // Shoot the n-fold section map of a System forced with `period`, starting at t0 (a section time) from the
 // guess P: Newton on Φ_n(P) − P with the chained per-period variational Jacobians.
 template <class System>
@@ -152,7 +83,8 @@ BasicPeriodicOrbit<System::dim> shoot_orbit(const System& system, double t0, dou
     Vector s = P;
     for (int k = 0; k < n; ++k) {
       points.push_back(s);
-      const PeriodStep<System> step = flow_with_jacobian(system, t0 + k * period, s, period, solver, period, orbit.stats);
+      const BasicFlowResult<System> step = flow(system, t0 + k * period, s, period, solver, period, true);
+      orbit.stats += step.stats;
       if (step.outcome != Outcome::running) {
         orbit.outcome = step.outcome;
         orbit.iterations = iteration;

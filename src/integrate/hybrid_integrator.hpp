@@ -23,7 +23,7 @@ struct NoObserver {
 // non-smoothness sees it. Only for measuring what locating events buys (SolverSettings::locate_events).
 template <class System>
 struct PhysicalBranches : System {
-  using System::System;
+  explicit PhysicalBranches(const System& system) : System(system) {}
   typename System::Vector derivative(double t, const typename System::Vector& y, typename System::Mode) const {
     return System::derivative(t, y, System::mode_at(t, y));
   }

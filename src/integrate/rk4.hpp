@@ -52,7 +52,8 @@ class Rk4 {
 
  private:
   double t0_ = 0.0, h_ = 0.0;
-  Vector y0_, y1_, k1_, f1_;
+  // Zeroed so that an integrator that never began (a non-finite start) holds no indeterminate values.
+  Vector y0_ = Vector::Zero(), y1_ = Vector::Zero(), k1_ = Vector::Zero(), f1_ = Vector::Zero();
 };
 
 }  // namespace whirl

@@ -5,10 +5,8 @@
 #include <limits>
 #include <numbers>
 
-#include "integrate/dopri5.hpp"
-#include "integrate/hybrid_integrator.hpp"
+#include "integrate/flow.hpp"
 #include "integrate/observers.hpp"
-#include "integrate/rk4.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {
@@ -33,16 +31,13 @@ int repeating_period(const std::vector<State>& recent, double tol, int max_perio
 
 namespace {
 
-template <class System, template <class> class Stepper>
-OrbitRun run(const System& system, const SimulationSettings& settings) {
-  const double Omega = system.Omega();
+template <class Integrator>
+OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& settings) {
   const double phase = settings.section_phase;
   OrbitRun result;
   result.Omega = Omega;
   result.end_tau = std::numeric_limits<double>::quiet_NaN();
 
-  HybridIntegrator<System, Stepper<System>> integrator(system, 0.0, settings.initial_state,
-                                                                 settings.solver, 2.0 * std::numbers::pi / Omega);
   auto stopped = [&]() {
     result.outcome = integrator.outcome();
     result.end_tau = integrator.end_tau();
@@ -107,14 +102,9 @@ OrbitRun run(const System& system, const SimulationSettings& settings) {
 
 OrbitRun run_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
                    const SimulationSettings& settings) {
-  const bool dopri5 = settings.solver.method == Method::dopri5;
-  if (!settings.solver.locate_events) {
-    const PhysicalBranches<RotorSystem> system(rotor, gains, Omega);
-    return dopri5 ? run<PhysicalBranches<RotorSystem>, Dopri5>(system, settings)
-                  : run<PhysicalBranches<RotorSystem>, Rk4>(system, settings);
-  }
   const RotorSystem system(rotor, gains, Omega);
-  return dopri5 ? run<RotorSystem, Dopri5>(system, settings) : run<RotorSystem, Rk4>(system, settings);
+  return with_integrator(system, 0.0, settings.initial_state, settings.solver, forcing_period(Omega),
+                         [&](auto& integrator) { return run(integrator, Omega, settings); });
 }
 
 }  // namespace whirl

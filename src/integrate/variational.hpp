@@ -1,49 +1,49 @@
-// The rotor system extended by its variational equations: y = (s, vec Φ), s' = f(τ, s), Φ' = J(τ, s) Φ.
-// The contact force is continuous across ε = 0, so Φ needs no jump at located events: the same guards
-// switch the branch of both parts.
+// Any hybrid System extended by its variational equations: y = (s, vec Φ), s' = f(t, s), Φ' = J(t, s) Φ.
+// The same guards switch the branch of both parts; Φ needs no jump at a located event because the rotor's
+// forces are continuous there (only their derivatives jump). Shooting, Floquet multipliers and the flow's
+// Jacobian all integrate this one system.
 #pragma once
 
 #include <Eigen/Core>
 
-#include "model/rotor_system.hpp"
-
 namespace whirl {
 
-class VariationalSystem {
+template <class System>
+class Variational {
  public:
-  static constexpr int dim = 20;
-  using Vector = Eigen::Matrix<double, 20, 1>;
-  using Mode = RotorSystem::Mode;
-  using Guards = RotorSystem::Guards;
-  static constexpr int guard_count = RotorSystem::guard_count;
+  static constexpr int n = System::dim;
+  static constexpr int dim = n + n * n;
+  using Vector = Eigen::Matrix<double, dim, 1>;
+  using Mode = typename System::Mode;
+  using Guards = typename System::Guards;
+  using Base = typename System::Vector;
+  using Matrix = Eigen::Matrix<double, n, n>;
+  static constexpr int guard_count = System::guard_count;
 
-  explicit VariationalSystem(const RotorSystem& rotor) : rotor_(rotor) {}
+  explicit Variational(const System& system) : system_(system) {}
 
-  static Vector pack(const State& s, const Eigen::Matrix4d& Phi) {
+  static Vector pack(const Base& s, const Matrix& Phi) {
     Vector y;
-    y.head<4>() = s;
-    y.tail<16>() = Eigen::Map<const Eigen::Matrix<double, 16, 1>>(Phi.data());
+    y.template head<n>() = s;
+    y.template tail<n * n>() = Eigen::Map<const Eigen::Matrix<double, n * n, 1>>(Phi.data());
     return y;
   }
-  static State state(const Vector& y) { return y.head<4>(); }
-  static Eigen::Matrix4d matrix(const Vector& y) {
-    return Eigen::Map<const Eigen::Matrix4d>(y.tail<16>().data());
-  }
+  static Base state(const Vector& y) { return y.template head<n>(); }
+  static Matrix matrix(const Vector& y) { return Eigen::Map<const Matrix>(y.template tail<n * n>().data()); }
 
-  Vector derivative(double tau, const Vector& y, Mode mode) const {
-    const State s = y.head<4>();
-    const Eigen::Matrix4d Phi = matrix(y);
-    return pack(rotor_.derivative(tau, s, mode), rotor_.jacobian(tau, s, mode) * Phi);
+  Vector derivative(double t, const Vector& y, Mode mode) const {
+    const Base s = y.template head<n>();
+    return pack(system_.derivative(t, s, mode), system_.jacobian(t, s, mode) * matrix(y));
   }
-  void guards(double tau, const Vector& y, Guards& g) const { rotor_.guards(tau, y.head<4>(), g); }
-  Mode mode_at(double tau, const Vector& y) const { return rotor_.mode_at(tau, y.head<4>()); }
-  static bool is_terminal(int guard) { return RotorSystem::is_terminal(guard); }
+  void guards(double t, const Vector& y, Guards& g) const { system_.guards(t, y.template head<n>(), g); }
+  Mode mode_at(double t, const Vector& y) const { return system_.mode_at(t, y.template head<n>()); }
+  static bool is_terminal(int guard) { return System::is_terminal(guard); }
   static bool may_graze(const Guards& g0, const Guards& g1, const Vector& y0, const Vector& y1, double h) {
-    return RotorSystem::may_graze(g0, g1, y0.head<4>(), y1.head<4>(), h);
+    return System::may_graze(g0, g1, y0.template head<n>(), y1.template head<n>(), h);
   }
 
  private:
-  const RotorSystem& rotor_;
+  const System& system_;
 };
 
 }  // namespace whirl
