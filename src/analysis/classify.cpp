@@ -14,6 +14,7 @@ std::string ResponseClass::label() const {
     case ResponseKind::chaotic: return "chaotic";
     case ResponseKind::struck_stator: return "struck-stator";
     case ResponseKind::diverged: return "diverged";
+    case ResponseKind::unresolved: return "unresolved";
   }
   return "?";
 }
@@ -24,6 +25,7 @@ ResponseClass parse_response_class(const std::string& label) {
   if (label == "chaotic") return {ResponseKind::chaotic, 0};
   if (label == "struck-stator") return {ResponseKind::struck_stator, 0};
   if (label == "diverged") return {ResponseKind::diverged, 0};
+  if (label == "unresolved") return {ResponseKind::unresolved, 0};
   if (label.rfind("period-", 0) == 0) {
     std::size_t used = 0;
     const int n = std::stoi(label.substr(7), &used);
@@ -89,11 +91,24 @@ bool approaches(const std::vector<State>& points, const PeriodicOrbit& orbit) {
   return pairs > 0;
 }
 
+std::string unresolved_evidence(Outcome outcome, double tau, std::int64_t budget, const std::string& during) {
+  std::ostringstream out;
+  out.precision(6);
+  if (outcome == Outcome::step_budget_exhausted) out << "step budget of " << budget << " steps exhausted";
+  else out << "step size underflow";
+  out << " at τ = " << tau;
+  if (!during.empty()) out << " " << during;
+  return out.str();
+}
+
 Classification classify(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
                         const ClassifySettings& settings) {
   Classification result;
-  if (!classify_periodic(system, run, solver, settings, result))
-    classify_by_lyapunov(system, run.section_tau.back(), run.section.back(), solver, settings, result);
+  if (!classify_periodic(system, run, solver, settings, result)) {
+    IntegrationStats spent = run.stats;
+    spent += result.stats;
+    classify_by_lyapunov(system, run.section_tau.back(), run.section.back(), solver, settings, result, spent);
+  }
   return result;
 }
 
@@ -106,6 +121,11 @@ bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const Sol
     out << (run.outcome == Outcome::struck_stator ? "reached |x| or |y| = 0.98" : "state became non-finite")
         << " at τ = " << run.end_tau;
     result.evidence = out.str();
+    return true;
+  }
+  if (unresolved(run.outcome)) {
+    result.response = {ResponseKind::unresolved, 0};
+    result.evidence = unresolved_evidence(run.outcome, run.end_tau, solver.step_budget, "");
     return true;
   }
   const std::vector<State>& points = run.section;
@@ -121,15 +141,31 @@ bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const Sol
   for (int n : {result.candidate_period, loose, run.settled_period})
     if (n > 1 && std::find(trials.begin(), trials.end(), n) == trials.end()) trials.push_back(n);
   const double tau_last = run.section_tau.back();
+  // Each shooting gets what the speed has left of its step budget.
+  auto budget_left = [&]() {
+    IntegrationStats spent = run.stats;
+    spent += result.stats;
+    return with_budget_left(solver, spent);
+  };
+  auto ran_out = [&](const PeriodicOrbit& orbit, int n) {
+    if (!unresolved(orbit.outcome)) return false;
+    result.response = {ResponseKind::unresolved, 0};
+    result.evidence = unresolved_evidence(orbit.outcome, orbit.end_tau, solver.step_budget,
+                                          "while shooting a period-" + std::to_string(n) + " orbit");
+    return true;
+  };
   for (int n : trials) {
     State guess = points.back();
     if (n == 1 && points.size() >= 2) guess = 0.5 * (points.back() + points[points.size() - 2]);
-    PeriodicOrbit orbit = shoot_periodic_orbit(system, tau_last, guess, n, solver, settings.shooting);
+    PeriodicOrbit orbit = shoot_periodic_orbit(system, tau_last, guess, n, budget_left(), settings.shooting);
     result.stats += orbit.stats;
+    if (ran_out(orbit, n)) return true;
     if (orbit.converged && orbit.minimal_period < n) {
       // The n-fold orbit is really shorter: shoot its own period for its own multipliers.
-      orbit = shoot_periodic_orbit(system, tau_last, orbit.points[0], orbit.minimal_period, solver, settings.shooting);
+      orbit = shoot_periodic_orbit(system, tau_last, orbit.points[0], orbit.minimal_period, budget_left(),
+                                   settings.shooting);
       result.stats += orbit.stats;
+      if (ran_out(orbit, orbit.period)) return true;
     }
     if (orbit.stable() && approaches(points, orbit)) {
       result.response = {ResponseKind::periodic, orbit.minimal_period};
@@ -152,10 +188,17 @@ bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const Sol
 
 IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, const State& start,
                                       const SolverSettings& solver, const ClassifySettings& settings,
-                                      Classification& result) {
+                                      Classification& result, const IntegrationStats& spent) {
   // No attracting periodic orbit: the largest Lyapunov exponent decides.
-  const LyapunovEstimate lyapunov = largest_lyapunov(system, tau, start, solver, settings.lyapunov);
+  const LyapunovEstimate lyapunov =
+      largest_lyapunov(system, tau, start, with_budget_left(solver, spent), settings.lyapunov);
   result.stats += lyapunov.stats;
+  if (unresolved(lyapunov.outcome)) {
+    result.response = {ResponseKind::unresolved, 0};
+    result.evidence = unresolved_evidence(lyapunov.outcome, lyapunov.end_tau, solver.step_budget,
+                                          "during the Lyapunov estimate");
+    return lyapunov.stats;
+  }
   result.lyapunov = lyapunov.per_tau;
   const bool chaotic = lyapunov.per_period > settings.chaos_threshold;
   result.response = {chaotic ? ResponseKind::chaotic : ResponseKind::quasi_periodic, 0};

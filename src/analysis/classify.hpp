@@ -13,12 +13,14 @@
 
 namespace whirl {
 
-enum class ResponseKind { periodic, quasi_periodic, chaotic, struck_stator, diverged };
+// `unresolved`: the integrator could not finish this speed within its step budget (or its step size fell to
+// the rounding floor). A result with its reason, never an onset; the chain goes on from the initial state.
+enum class ResponseKind { periodic, quasi_periodic, chaotic, struck_stator, diverged, unresolved };
 
 struct ResponseClass {
   ResponseKind kind = ResponseKind::periodic;
   int period = 0;  // n for period-n, else 0
-  std::string label() const;  // "period-3", "quasi-periodic", "chaotic", "struck-stator", "diverged"
+  std::string label() const;  // "period-3", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"
   bool synchronous() const { return kind == ResponseKind::periodic && period == 1; }
   bool operator==(const ResponseClass&) const = default;
 };
@@ -47,6 +49,7 @@ struct Classification {                           // filled by analysis/classify
 // Smallest n ≤ max_period with |P_{k+n} − P_k|∞ < tol for all k, or 0 (the plain clustering test).
 int candidate_period(const std::vector<State>& points, double tol, int max_period = 16);
 
+// `solver.step_budget` is the budget of the whole speed: the run's own steps (run.stats) count against it.
 Classification classify(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
                         const ClassifySettings& settings = {});
 
@@ -56,10 +59,15 @@ Classification classify(const RotorSystem& system, const OrbitRun& run, const So
 // from the run's last section point. classify() is classify_periodic() then classify_by_lyapunov().
 bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const SolverSettings& solver,
                        const ClassifySettings& settings, Classification& result);
-// Returns the integration it cost (also added to result.stats).
+// Returns the integration it cost (also added to result.stats); `spent`: what the speed already took of
+// solver.step_budget.
 IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, const State& start,
                                       const SolverSettings& solver, const ClassifySettings& settings,
-                                      Classification& result);
+                                      Classification& result, const IntegrationStats& spent);
+
+// Why a trajectory stopped unresolved, as evidence: "step budget of N steps exhausted at τ = …" or
+// "step size underflow at τ = …", with where it happened (`during`: e.g. "while shooting period-2").
+std::string unresolved_evidence(Outcome outcome, double tau, std::int64_t budget, const std::string& during);
 
 // The recorded points converge on the stable orbit `orbit` (shot from the time of the last point): they are
 // on it already, or their deviations from it obey its own linearised n-fold map, so they lie in its basin.

@@ -19,7 +19,9 @@ struct LyapunovSettings {
 struct LyapunovEstimate {     // filled by analysis/lyapunov.cpp
   double per_tau = 0.0;       // largest exponent per unit nondimensional time τ
   double per_period = 0.0;    // the same per forcing period 2π/Ω (the map's exponent)
-  int periods = 0;            // periods actually averaged (fewer if a trajectory struck the stator)
+  int periods = 0;            // periods actually averaged (fewer if a trajectory stopped)
+  Outcome outcome = Outcome::running;  // how a trajectory that stopped early ended (rotor version only)
+  double end_tau = 0.0;                // and where
   IntegrationStats stats;
 };
 

@@ -41,7 +41,8 @@ struct BasicPeriodicOrbit {                   // filled by shoot_orbit (analysis
   std::vector<std::complex<double>> multipliers;  // its eigenvalues, largest modulus first
   double max_multiplier = 0.0;                // largest |multiplier|
   bool stable() const { return converged && max_multiplier < 1.0; }
-  Outcome outcome = Outcome::running;         // struck-stator / diverged while shooting
+  Outcome outcome = Outcome::running;         // struck-stator / diverged / unresolved while shooting
+  double end_tau = 0.0;                       // where that trajectory stopped (when outcome is not running)
   IntegrationStats stats;
 };
 
@@ -83,10 +84,12 @@ BasicPeriodicOrbit<System::dim> shoot_orbit(const System& system, double t0, dou
     Vector s = P;
     for (int k = 0; k < n; ++k) {
       points.push_back(s);
-      const BasicFlowResult<System> step = flow(system, t0 + k * period, s, period, solver, period, true);
+      const BasicFlowResult<System> step =
+          flow(system, t0 + k * period, s, period, with_budget_left(solver, orbit.stats), period, true);
       orbit.stats += step.stats;
       if (step.outcome != Outcome::running) {
         orbit.outcome = step.outcome;
+        orbit.end_tau = step.end_tau;
         orbit.iterations = iteration;
         return orbit;
       }

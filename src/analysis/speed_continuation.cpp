@@ -44,12 +44,20 @@ std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, con
   const RotorSystem system(rotor, gains, Omega);
   const SolverSettings& solver = simulation.solver;
   const ShootingSettings& shooting = settings.classify.shooting;
+  // Every integration here spends the speed's step budget; an attempt that runs out is simply not accepted.
+  auto budgeted = [&]() {
+    SimulationSettings left = simulation;
+    left.solver = with_budget_left(solver, spent);
+    return left;
+  };
 
   const State guess = predict_orbit_point(anchors, Omega);
-  PeriodicOrbit orbit = shoot_periodic_orbit(system, 0.0, guess, anchors.back().period, solver, shooting);
+  PeriodicOrbit orbit =
+      shoot_periodic_orbit(system, 0.0, guess, anchors.back().period, with_budget_left(solver, spent), shooting);
   spent += orbit.stats;
   if (orbit.converged && orbit.minimal_period < orbit.period) {
-    orbit = shoot_periodic_orbit(system, 0.0, orbit.points.front(), orbit.minimal_period, solver, shooting);
+    orbit = shoot_periodic_orbit(system, 0.0, orbit.points.front(), orbit.minimal_period,
+                                 with_budget_left(solver, spent), shooting);
     spent += orbit.stats;
   }
   if (!orbit.stable()) return std::nullopt;
@@ -58,7 +66,7 @@ std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, con
   // Basin: the simulation would start from `previous`; its first periods must already be converging on
   // this orbit at its own multipliers. The record ends at a multiple of n, on the orbit's first point.
   const int approach_periods = n * (settings.continuation_pairs + 1);
-  const OrbitRun approach = record(rotor, gains, Omega, previous, approach_periods, 0, simulation);
+  const OrbitRun approach = record(rotor, gains, Omega, previous, approach_periods, 0, budgeted());
   spent += approach.stats;
   if (approach.outcome != Outcome::running || static_cast<int>(approach.section.size()) != approach_periods ||
       !approaches(approach.section, orbit))
@@ -68,7 +76,7 @@ std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, con
   // series is kept (spectra need it).
   const int recorded = settings.keep_series ? simulation.section_points : n;
   const OrbitRun cycle = record(rotor, gains, Omega, orbit.points.front(), recorded,
-                                settings.keep_series ? simulation.samples_per_period : 0, simulation);
+                                settings.keep_series ? simulation.samples_per_period : 0, budgeted());
   spent += cycle.stats;
   if (cycle.outcome != Outcome::running) return std::nullopt;
 

@@ -33,13 +33,16 @@ SpeedDraft simulate_speed(const RotorParams& rotor, const ControllerGains& gains
                           const State& initial, const SweepSettings& settings, const IntegrationStats& spent) {
   SimulationSettings simulation = settings.simulation;
   simulation.initial_state = initial;
+  simulation.solver = with_budget_left(settings.simulation.solver, spent);
   if (!settings.keep_series) simulation.samples_per_period = 0;
   OrbitRun run = run_orbit(rotor, gains, Omega, simulation);
+  run.stats += spent;  // the speed's whole cost so far, which its classification's budget counts
   const RotorSystem system(rotor, gains, Omega);
   SpeedDraft draft;
   SpeedResult& result = draft.result;
   result.Omega = Omega;
-  draft.needs_lyapunov = !classify_periodic(system, run, simulation.solver, settings.classify, result.classification);
+  draft.needs_lyapunov =
+      !classify_periodic(system, run, settings.simulation.solver, settings.classify, result.classification);
   if (draft.needs_lyapunov) {
     draft.lyapunov_tau = run.section_tau.back();
     draft.lyapunov_start = run.section.back();
@@ -49,15 +52,15 @@ SpeedDraft simulate_speed(const RotorParams& rotor, const ControllerGains& gains
   result.transient_periods = run.transient_periods;
   result.settled = run.settled;
   result.end_tau = run.end_tau;
-  result.stats = spent;  // a continuation attempt that was not accepted
-  result.stats += run.stats;
+  result.stats = run.stats;  // including a continuation attempt that was not accepted
   result.stats += result.classification.stats;
-  if (run.outcome == Outcome::running && !run.section.empty()) {
+  const bool resolved = result.classification.response.kind != ResponseKind::unresolved;
+  if (run.outcome == Outcome::running && !run.section.empty() && resolved) {
     const PeriodicOrbit& orbit = result.classification.orbit;
     // A confirmed orbit is the attractor itself, the best start for the next speed.
     result.final_state = (!draft.needs_lyapunov && orbit.converged) ? orbit.points.front() : run.section.back();
   } else {
-    result.final_state = settings.simulation.initial_state;  // restart after a strike (docs/model.md)
+    result.final_state = settings.simulation.initial_state;  // restart after a strike or an unresolved speed
   }
   result.section = std::move(run.section);
   result.series_tau = std::move(run.series_tau);
@@ -79,7 +82,8 @@ void finish_speed(const RotorParams& rotor, const ControllerGains& gains, const 
   if (!draft.needs_lyapunov) return;
   const RotorSystem system(rotor, gains, result.Omega);
   result.stats += classify_by_lyapunov(system, draft.lyapunov_tau, draft.lyapunov_start,
-                                       settings.simulation.solver, settings.classify, result.classification);
+                                       settings.simulation.solver, settings.classify, result.classification,
+                                       result.stats);
 }
 
 // Walk a chain's speeds in its direction. Only the state handed to the next speed is serial; each speed's

@@ -54,7 +54,7 @@ inline constexpr const char* sweep =
     "Each speed starts from the previous speed's attractor (from the initial state after a strike).\n"
     "csv: header omega,direction,class,period,x,y and one row per section point (a struck speed: one row\n"
     "with empty x, y). json: {controller, chains: [{direction, onset, intervals, seconds, speeds}]}.\n"
-    "Classes: period-n (period-1 = synchronous), quasi-periodic, chaotic, struck-stator, diverged.\n"
+    "Classes: period-n (period-1 = synchronous), quasi-periodic, chaotic, struck-stator, diverged, unresolved.\n"
     "\n"
     "Example:\n"
     "  whirl sweep reports/paper.toml --controller pd --omega 0.40:0.50:21 --direction both";

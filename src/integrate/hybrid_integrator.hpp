@@ -64,13 +64,17 @@ class HybridIntegrator {
   const Vector& y() const { return y_; }
   Mode mode() const { return mode_; }
   Outcome outcome() const { return outcome_; }
-  double end_tau() const { return end_tau_; }  // τ of the strike or divergence
+  double end_tau() const { return end_tau_; }  // τ of the strike, divergence or unresolved stop
   const IntegrationStats& stats() const { return stats_; }
 
   // Integrate to exactly t_end. Returns Outcome::running when t_end was reached.
   template <class Observer>
   Outcome advance_to(double t_end, Observer& observer) {
     while (outcome_ == Outcome::running && t_ < t_end) {
+      if (stats_.attempts() >= settings_.step_budget) {
+        finish(Outcome::step_budget_exhausted, t_);
+        break;
+      }
       bool lands_on_end = false;
       double h = step_toward(t_end, lands_on_end);
       const double error = attempt(h);
@@ -83,6 +87,10 @@ class HybridIntegrator {
         }
         if (!stepper_.y1().allFinite()) {
           finish(Outcome::diverged, t_);
+          break;
+        }
+        if (Stepper::adaptive) {  // the error is still too large at the smallest step τ can resolve
+          finish(Outcome::step_size_underflow, t_);
           break;
         }
       }

@@ -1,12 +1,18 @@
 // Solver settings and the statistics a run reports about itself.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
 namespace whirl {
 
 enum class Method { dopri5, rk4 };
+
+// Steps (accepted + rejected) one speed may take, shooting and Lyapunov runs included. About 30× the most
+// any speed of reports/paper.toml takes (328,118: PD at Ω = 0.4366, quasi-periodic, in both sweeps), so
+// that only a stiff or degenerate speed reaches it, and then becomes a result (unresolved), not a hang.
+inline constexpr std::int64_t default_step_budget = 10'000'000;
 
 struct SolverSettings {
   Method method = Method::dopri5;  // adaptive Dormand–Prince 5(4), or the fixed-step RK4 baseline
@@ -15,6 +21,9 @@ struct SolverSettings {
   int steps_per_period = 800;      // fixed step: 2π/(Ω N); adaptive: the first trial step
   double max_step_periods = 0.25;  // adaptive: no step longer than this many forcing periods
   bool locate_events = true;       // off only to show what is lost (convergence test, benchmarks)
+  // Steps (accepted + rejected) this call may take. Every entry point (run_orbit, flow, shooting,
+  // Lyapunov) spends it over all its integrations and hands each what is left (with_budget_left).
+  std::int64_t step_budget = default_step_budget;
 };
 
 // Filled by the hybrid integrator, accumulated over a run.
@@ -24,6 +33,7 @@ struct IntegrationStats {
   std::int64_t rhs_evaluations = 0;   // right-hand-side calls (a variational call counts once)
   std::int64_t events = 0;            // located branch switches: contact onset/release, coil clip points
   std::int64_t event_polish_steps = 0;  // extra steps spent landing exactly on event roots
+  std::int64_t attempts() const { return steps + rejected; }  // what the step budget counts
   IntegrationStats& operator+=(const IntegrationStats& o) {
     steps += o.steps;
     rejected += o.rejected;
@@ -34,14 +44,26 @@ struct IntegrationStats {
   }
 };
 
-// How a trajectory ended. Striking the stator and diverging are results, not errors.
-enum class Outcome { running, struck_stator, diverged };
+// How a trajectory ended. Striking the stator and diverging are results, not errors; so is a trajectory the
+// integrator could not resolve (its step budget ran out, or its step size fell to the rounding floor).
+enum class Outcome { running, struck_stator, diverged, step_budget_exhausted, step_size_underflow };
+
+inline bool unresolved(Outcome o) { return o == Outcome::step_budget_exhausted || o == Outcome::step_size_underflow; }
+
+// The same settings with the budget left after `spent` (0 when none is: the next integration stops at once).
+inline SolverSettings with_budget_left(const SolverSettings& settings, const IntegrationStats& spent) {
+  SolverSettings left = settings;
+  left.step_budget = std::max<std::int64_t>(0, settings.step_budget - spent.attempts());
+  return left;
+}
 
 inline const char* to_string(Outcome o) {
   switch (o) {
     case Outcome::running: return "running";
     case Outcome::struck_stator: return "struck-stator";
     case Outcome::diverged: return "diverged";
+    case Outcome::step_budget_exhausted: return "step-budget-exhausted";
+    case Outcome::step_size_underflow: return "step-size-underflow";
   }
   return "?";
 }

@@ -38,15 +38,17 @@ OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& set
   result.Omega = Omega;
   result.end_tau = std::numeric_limits<double>::quiet_NaN();
 
+  // The transient's largest radius matters only when the run ends in a strike: the pole faces are the
+  // square |x|, |y| = 0.98, so the rotor may have swung wider (towards a corner) before it struck.
+  ContactStatistics transient_contact;
   auto stopped = [&]() {
     result.outcome = integrator.outcome();
     result.end_tau = integrator.end_tau();
     result.stats = integrator.stats();
-    // A strike ends the run at the first time the rotor reaches the pole face: no radius before it was
-    // larger, whether or not recording had begun.
     if (result.outcome == Outcome::struck_stator) {
       const State& y = integrator.y();
-      result.max_radius = std::max(result.max_radius, std::sqrt(y[0] * y[0] + y[1] * y[1]));
+      result.max_radius = std::max({result.max_radius, transient_contact.max_radius(),
+                                    std::sqrt(y[0] * y[0] + y[1] * y[1])});
     }
     return result;
   };
@@ -59,7 +61,7 @@ OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& set
   recent.reserve(history_size + 1);
   long k = first;
   for (; k < first + settings.transient_periods; ++k) {
-    if (integrator.advance_to(section_time(Omega, phase, k)) != Outcome::running) {
+    if (integrator.advance_to(section_time(Omega, phase, k), transient_contact) != Outcome::running) {
       result.transient_periods = static_cast<int>(k - first);
       return stopped();
     }

@@ -19,7 +19,7 @@
 namespace whirl {
 
 // Bump when a change to the numerics changes results for the same inputs.
-inline constexpr int numerics_revision = 3;  // 3: struck-stator speeds report their radius at the strike
+inline constexpr int numerics_revision = 4;  // 4: a step budget per speed (unresolved), strikes report the whole run's radius
 
 // Never trust a byte read back: every entry (KEY.cbor) carries its own key and a checksum of its payload,
 // both verified on read. An entry that is missing, truncated, corrupted, filed under another key or of the

@@ -69,13 +69,14 @@ void for_each_field(S& g, Visit&& visit) {
 template <class S, class Visit>
   requires std::is_same_v<std::remove_const_t<S>, SolverSettings>
 void for_each_field(S& s, Visit&& visit) {
-  static_assert(field_count<SolverSettings> == 6, "a new SolverSettings field must be visited (and so keyed) here");
+  static_assert(field_count<SolverSettings> == 7, "a new SolverSettings field must be visited (and so keyed) here");
   visit("method", s.method);
   visit("rtol", s.rtol);
   visit("atol", s.atol);
   visit("steps_per_period", s.steps_per_period);
   visit("max_step_periods", s.max_step_periods);
   visit("locate_events", s.locate_events);
+  visit("step_budget", s.step_budget);
 }
 
 template <class S, class Visit>

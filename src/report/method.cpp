@@ -79,6 +79,8 @@ std::vector<MethodFact> method_facts(const Study& study) {
   add("events", "integration", "located events",
       join(events, ", ") + (solver.locate_events ? ": roots on the dense output, the step ends there" : ": not located"));
   add("strike", "integration", "struck-stator when", "x or y reaches ±" + tolerance_text(pole_face_limit));
+  add("step_budget", "integration", "step budget per speed (simulation.step_budget)",
+      std::to_string(solver.step_budget) + " steps, shooting and Lyapunov runs included; past it the speed is unresolved");
 
   // Section and transient
   add("start", "section", "every run starts", "at τ = 0 from " + state_text(sim.initial_state) + " (simulation.initial_state)");

@@ -534,7 +534,8 @@ void read_controllers(const Section& top, Study& study) {
 void read_simulation(const Section& top, Study& study) {
   const Section s = top.sub("simulation");
   s.allow({"initial_state", "section_phase", "transient_periods", "min_transient_periods", "settle_tol",
-           "section_points", "samples_per_period", "tolerance", "method", "steps_per_period", "restart"});
+           "section_points", "samples_per_period", "tolerance", "method", "steps_per_period", "step_budget",
+           "restart"});
   SimulationSettings& sim = study.simulation;
   if (const toml::array* a = s.array("initial_state", "an array of 4 numbers [x, y, x', y']")) {
     if (a->size() != 4)
@@ -566,6 +567,7 @@ void read_simulation(const Section& top, Study& study) {
   sim.solver.atol = tolerance / 100.0;
   sim.solver.method = s.choice("method", "dopri5", {"dopri5", "rk4"}) == "rk4" ? Method::rk4 : Method::dopri5;
   sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period, 16, 1000000);
+  sim.solver.step_budget = s.integer("step_budget", static_cast<int>(sim.solver.step_budget), 1, 2000000000);
   study.restart = s.choice("restart", "continue", {"continue", "rest"}) == "rest" ? Restart::from_rest
                                                                                   : Restart::continue_from_previous;
 }

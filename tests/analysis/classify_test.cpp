@@ -24,6 +24,8 @@ TEST(Classify, GoldenCasesAgreeInClassMultiplierAndSectionPoints) {
                                         paper_settings(1000));
     const std::string where = c.controller + " Ω = " + std::to_string(c.Omega);
     EXPECT_EQ(r.classification.response.label(), c.cls) << where << ": " << r.classification.evidence;
+    // The default step budget (simulation.step_budget) leaves more than 20× headroom on every golden case.
+    EXPECT_LT(r.stats.attempts(), default_step_budget / 20) << where;
     if (c.cls == "struck-stator") continue;
     // The reference's multipliers come from a finite-difference monodromy: agree to 1e-5.
     EXPECT_NEAR(r.classification.orbit.max_multiplier, c.max_multiplier, 1e-5) << where;
@@ -147,7 +149,7 @@ TEST(Classify, StruckAndDivergedRunsAreClassifiedWithoutShooting) {
 }
 
 TEST(ResponseClass, LabelsRoundTrip) {
-  for (const char* label : {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged"})
+  for (const char* label : {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"})
     EXPECT_EQ(parse_response_class(label).label(), label);
   EXPECT_TRUE(parse_response_class("synchronous").synchronous());
   EXPECT_THROW(parse_response_class("period-x"), std::invalid_argument);

@@ -47,6 +47,19 @@ TEST(Onset, GridOnsetIsTheFirstUnsynchronousSpeed) {
   EXPECT_FALSE(onset_on_grid(chain_of({{0.1, p1}, {0.2, p1}})).found);
 }
 
+TEST(Onset, AnUnresolvedSpeedIsNeitherTheOnsetNorItsLowerBracket) {
+  const ResponseClass p1{ResponseKind::periodic, 1}, qp{ResponseKind::quasi_periodic, 0};
+  const ResponseClass unresolved{ResponseKind::unresolved, 0};
+  Onset onset = onset_on_grid(chain_of({{0.40, p1}, {0.41, unresolved}, {0.42, p1}, {0.43, qp}}));
+  EXPECT_TRUE(onset.found);
+  EXPECT_DOUBLE_EQ(onset.last_synchronous, 0.42);
+  EXPECT_DOUBLE_EQ(onset.first_grid, 0.43);
+  onset = onset_on_grid(chain_of({{0.40, p1}, {0.41, unresolved}, {0.42, qp}}));
+  EXPECT_DOUBLE_EQ(onset.last_synchronous, 0.40);
+  EXPECT_DOUBLE_EQ(onset.first_grid, 0.42);
+  EXPECT_FALSE(onset_on_grid(chain_of({{0.40, p1}, {0.41, unresolved}, {0.42, unresolved}})).found);
+}
+
 TEST(Onset, RegimeIntervalsMergeRunsOfOneClass) {
   const ResponseClass p1{ResponseKind::periodic, 1}, st{ResponseKind::struck_stator, 0};
   const auto intervals = regime_intervals(chain_of({{0.1, p1}, {0.2, p1}, {0.3, st}, {0.4, st}, {0.5, p1}}));

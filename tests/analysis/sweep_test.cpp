@@ -51,6 +51,61 @@ TEST(Sweep, ResultsAreInAscendingOmegaWhateverTheDirection) {
   EXPECT_TRUE(results[1].speeds.front().classification.response.synchronous());
 }
 
+// A speed that exhausts its step budget is a result with its reason, whichever integration ran out: the
+// simulation itself, the Newton shooting, or the Lyapunov estimate.
+TEST(Sweep, ATinyStepBudgetMakesASpeedUnresolvedWithItsReason) {
+  SweepSettings settings = small_settings();
+  settings.simulation.solver.step_budget = 50;
+  const State start(0.01, 0.0, 0.0, 0.0);
+  settings.simulation.initial_state = start;
+  const SpeedResult speed = analyse_speed(RotorParams{}, ControllerGains{}, 0.45, start, settings);
+  EXPECT_EQ(speed.classification.response.label(), "unresolved");
+  EXPECT_FALSE(speed.classification.response.synchronous());
+  EXPECT_NE(speed.classification.evidence.find("step budget of 50 steps exhausted at τ = "), std::string::npos)
+      << speed.classification.evidence;
+  EXPECT_EQ(speed.stats.attempts(), 50);
+  EXPECT_TRUE((speed.final_state.array() == start.array()).all()) << "the chain goes on from the initial state";
+
+  // Enough for the run, not for its classification: the shooting, then the Lyapunov estimate, runs out.
+  const RotorSystem system(RotorParams{}, ControllerGains{}, 0.44);
+  const OrbitRun run = run_orbit(RotorParams{}, ControllerGains{}, 0.44, small_settings().simulation);
+  ASSERT_EQ(run.outcome, Outcome::running);
+  SolverSettings tight_budget;
+  tight_budget.step_budget = run.stats.attempts() + 10;
+  const Classification shot = classify(system, run, tight_budget, settings.classify);
+  EXPECT_EQ(shot.response.kind, ResponseKind::unresolved);
+  EXPECT_NE(shot.evidence.find("exhausted at τ = "), std::string::npos) << shot.evidence;
+  EXPECT_NE(shot.evidence.find("while shooting a period-1 orbit"), std::string::npos) << shot.evidence;
+  EXPECT_LE(shot.stats.attempts(), 10);
+  Classification estimated;
+  IntegrationStats spent;
+  spent.steps = tight_budget.step_budget - 10;
+  classify_by_lyapunov(system, run.section_tau.back(), run.section.back(), tight_budget, settings.classify,
+                       estimated, spent);
+  EXPECT_EQ(estimated.response.kind, ResponseKind::unresolved);
+  EXPECT_NE(estimated.evidence.find("during the Lyapunov estimate"), std::string::npos) << estimated.evidence;
+  EXPECT_EQ(estimated.stats.attempts(), 10);
+}
+
+// After an unresolved speed a continuation chain restarts from the initial state, like after a strike.
+TEST(Sweep, AChainGoesOnFromTheInitialStateAfterAnUnresolvedSpeed) {
+  SweepSettings settings = small_settings();
+  const std::vector<double> omegas{0.30, 0.31, 0.45};
+  const SpeedResult quiet = analyse_speed(RotorParams{}, ControllerGains{}, 0.45, State::Zero(), settings);
+  const SpeedResult calm = analyse_speed(RotorParams{}, ControllerGains{}, 0.31, State::Zero(), settings);
+  ASSERT_LT(2 * calm.stats.attempts(), quiet.stats.attempts()) << "Ω = 0.45 must cost more than Ω = 0.31";
+  settings.simulation.solver.step_budget = (calm.stats.attempts() + quiet.stats.attempts()) / 2;
+  const auto chains = run_sweeps(RotorParams{}, {{"pd", ControllerGains{}, Direction::down, omegas}}, settings, 1);
+  const auto& speeds = chains.front().speeds;
+  EXPECT_EQ(speeds[2].classification.response.kind, ResponseKind::unresolved) << speeds[2].classification.evidence;
+  // Ω = 0.31 comes next in the downward chain and starts from rest: the very result analysed from rest.
+  EXPECT_EQ(speeds[1].classification.response, calm.classification.response);
+  ASSERT_EQ(speeds[1].section.size(), calm.section.size());
+  for (std::size_t k = 0; k < calm.section.size(); ++k)
+    EXPECT_TRUE((speeds[1].section[k].array() == calm.section[k].array()).all());
+  EXPECT_TRUE(speeds[0].classification.response.synchronous());
+}
+
 TEST(Sweep, ProgressCountsEverySpeed) {
   int last = 0, total = 0;
   run_sweeps(RotorParams{}, small_chains(), small_settings(), 2, [&](int done, int all) {

@@ -446,6 +446,24 @@ TEST_F(Hostile, BrokenTemplatesAreExitTwoWithFileAndLineBeforeComputing) {
 
 // ---- 8. smaller ----
 
+// A speed the integrator cannot finish within its step budget is a classified result, quickly, with the
+// reason; orbit and sweep exit 0 and print the class.
+TEST_F(Hostile, AnExhaustedStepBudgetIsAnUnresolvedResultNotAHang) {
+  const Invocation orbit = whirl("orbit " + study_.string() + " --controller pd --omega 0.45 --set simulation.step_budget=50", root_);
+  ASSERT_EQ(orbit.status, 0) << orbit.err;
+  const auto j = nlohmann::json::parse(orbit.out);
+  EXPECT_EQ(j["class"], "unresolved") << orbit.out;
+  EXPECT_NE(j["evidence"].get<std::string>().find("step budget of 50 steps exhausted at τ = "), std::string::npos)
+      << j["evidence"];
+  EXPECT_LE(j["stats"]["steps"].get<long>() + j["stats"]["rejected"].get<long>(), 50);
+  const Invocation sweep = whirl("sweep " + study_.string() + " --controller pd --format csv --set simulation.step_budget=50", root_);
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  EXPECT_NE(sweep.out.find(",up,unresolved,,"), std::string::npos) << sweep.out;
+  const Invocation refused = whirl("orbit " + study_.string() + " --controller pd --omega 0.45 --set simulation.step_budget=0", root_);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("simulation.step_budget"), std::string::npos) << refused.err;
+}
+
 TEST_F(Hostile, AStruckStatorResultReportsTheLargestRadiusBeforeTheStrike) {
   // A large imbalance throws this rotor onto the pole face.
   const Invocation run = whirl("orbit " + study_.string() + " --controller pd --omega 1.0 --set model.U=0.9", root_);

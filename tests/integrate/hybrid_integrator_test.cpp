@@ -155,5 +155,27 @@ TEST(HybridIntegrator, LocatesAmplifierClipPoints) {
   EXPECT_GT(clip_switches, 4);
 }
 
+// A step budget ends the integration cleanly where it ran out: no exception, no hang, a finite state and
+// exactly the budgeted number of attempts.
+TEST(HybridIntegrator, StopsCleanlyWhenItsStepBudgetRunsOut) {
+  const double Omega = 0.45, period = 2 * std::numbers::pi / Omega;
+  const RotorSystem system(RotorParams{}, ControllerGains{}, Omega);
+  SolverSettings settings;
+  settings.step_budget = 25;
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(), settings, period);
+  EXPECT_EQ(integrator.advance_to(100 * period), Outcome::step_budget_exhausted);
+  EXPECT_EQ(integrator.stats().attempts(), 25);
+  EXPECT_LT(integrator.t(), 100 * period);
+  EXPECT_EQ(integrator.end_tau(), integrator.t());
+  EXPECT_TRUE(integrator.y().allFinite());
+  // Asking again does not move it on.
+  EXPECT_EQ(integrator.advance_to(200 * period), Outcome::step_budget_exhausted);
+  EXPECT_EQ(integrator.stats().attempts(), 25);
+  settings.step_budget = 0;
+  HybridIntegrator<RotorSystem, Rk4<RotorSystem>> none(system, 0.0, State::Zero(), settings, period);
+  EXPECT_EQ(none.advance_to(period), Outcome::step_budget_exhausted);
+  EXPECT_EQ(none.t(), 0.0);
+}
+
 }  // namespace
 }  // namespace whirl
