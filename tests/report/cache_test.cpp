@@ -97,10 +97,10 @@ TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
   int leaves = 0;
   KeyInputs probe;
   nudge_leaf(probe, -1, leaves);
-  // 8 rotor (6 + saturation's 2), 5 gains, 30 settings: simulation 16 (a 4-component initial state, 6 numbers,
-  // the solver's 6), classify 10 (4, shooting 3, Lyapunov 3), and start, keep_series, continue_periodic,
+  // 8 rotor (6 + saturation's 2), 5 gains, 31 settings: simulation 17 (a 4-component initial state, 6 numbers,
+  // the solver's 7), classify 10 (4, shooting 3, Lyapunov 3), and start, keep_series, continue_periodic,
   // continuation_pairs. A struct that gains a field fails to compile in cache_fields.hpp until it is visited.
-  ASSERT_EQ(leaves, 43);
+  ASSERT_EQ(leaves, 44);
   std::set<std::string> keys{base_key}, paths;
   for (int target = 0; target < leaves; ++target) {
     KeyInputs in;
@@ -111,7 +111,8 @@ TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
     EXPECT_NE(key, base_key) << path << " does not enter the cache key";
     EXPECT_TRUE(keys.insert(key).second) << path << " collides with another field's key";
   }
-  EXPECT_EQ(paths.size(), 43u) << "every leaf has its own name";
+  EXPECT_EQ(paths.size(), 44u) << "every leaf has its own name";
+  EXPECT_TRUE(paths.count("settings.simulation.solver.step_budget")) << "a smaller budget can make a speed unresolved";
   EXPECT_TRUE(paths.count("settings.continue_periodic")) << "the periodic-continuation shortcut changes results";
   EXPECT_TRUE(paths.count("settings.simulation.solver.locate_events"));
   EXPECT_TRUE(paths.count("rotor.saturation.i_max"));
