@@ -105,7 +105,7 @@ class Reader {
   }
   ResponseClass response() {
     const std::int64_t kind = i64(), period = i64();
-    if (kind < 0 || kind > static_cast<std::int64_t>(ResponseKind::diverged) || period < 0 || period > 1000)
+    if (kind < 0 || kind > static_cast<std::int64_t>(ResponseKind::unresolved) || period < 0 || period > 1000)
       throw std::runtime_error("map chain: bad response class");
     return {static_cast<ResponseKind>(kind), static_cast<int>(period)};
   }
