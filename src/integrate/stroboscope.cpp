@@ -5,10 +5,8 @@
 #include <limits>
 #include <numbers>
 
-#include "integrate/dopri5.hpp"
-#include "integrate/hybrid_integrator.hpp"
+#include "integrate/flow.hpp"
 #include "integrate/observers.hpp"
-#include "integrate/rk4.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {
@@ -33,25 +31,24 @@ int repeating_period(const std::vector<State>& recent, double tol, int max_perio
 
 namespace {
 
-template <class System, template <class> class Stepper>
-OrbitRun run(const System& system, const SimulationSettings& settings) {
-  const double Omega = system.Omega();
+template <class Integrator>
+OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& settings) {
   const double phase = settings.section_phase;
   OrbitRun result;
   result.Omega = Omega;
   result.end_tau = std::numeric_limits<double>::quiet_NaN();
 
-  HybridIntegrator<System, Stepper<System>> integrator(system, 0.0, settings.initial_state,
-                                                                 settings.solver, 2.0 * std::numbers::pi / Omega);
+  // The transient's largest radius matters only when the run ends in a strike: the pole faces are the
+  // square |x|, |y| = 0.98, so the rotor may have swung wider (towards a corner) before it struck.
+  ContactStatistics transient_contact;
   auto stopped = [&]() {
     result.outcome = integrator.outcome();
     result.end_tau = integrator.end_tau();
     result.stats = integrator.stats();
-    // A strike ends the run at the first time the rotor reaches the pole face: no radius before it was
-    // larger, whether or not recording had begun.
     if (result.outcome == Outcome::struck_stator) {
       const State& y = integrator.y();
-      result.max_radius = std::max(result.max_radius, std::sqrt(y[0] * y[0] + y[1] * y[1]));
+      result.max_radius = std::max({result.max_radius, transient_contact.max_radius(),
+                                    std::sqrt(y[0] * y[0] + y[1] * y[1])});
     }
     return result;
   };
@@ -64,7 +61,7 @@ OrbitRun run(const System& system, const SimulationSettings& settings) {
   recent.reserve(history_size + 1);
   long k = first;
   for (; k < first + settings.transient_periods; ++k) {
-    if (integrator.advance_to(section_time(Omega, phase, k)) != Outcome::running) {
+    if (integrator.advance_to(section_time(Omega, phase, k), transient_contact) != Outcome::running) {
       result.transient_periods = static_cast<int>(k - first);
       return stopped();
     }
@@ -107,14 +104,9 @@ OrbitRun run(const System& system, const SimulationSettings& settings) {
 
 OrbitRun run_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
                    const SimulationSettings& settings) {
-  const bool dopri5 = settings.solver.method == Method::dopri5;
-  if (!settings.solver.locate_events) {
-    const PhysicalBranches<RotorSystem> system(rotor, gains, Omega);
-    return dopri5 ? run<PhysicalBranches<RotorSystem>, Dopri5>(system, settings)
-                  : run<PhysicalBranches<RotorSystem>, Rk4>(system, settings);
-  }
   const RotorSystem system(rotor, gains, Omega);
-  return dopri5 ? run<RotorSystem, Dopri5>(system, settings) : run<RotorSystem, Rk4>(system, settings);
+  return with_integrator(system, 0.0, settings.initial_state, settings.solver, forcing_period(Omega),
+                         [&](auto& integrator) { return run(integrator, Omega, settings); });
 }
 
 }  // namespace whirl
