@@ -104,4 +104,14 @@ Extent resolved_limits(const Axes& axes, bool along_x) {
   return e;
 }
 
+std::vector<double> cell_edges(const std::vector<double>& v) {
+  if (v.empty()) return {};
+  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
+  std::vector<double> e(v.size() + 1);
+  for (std::size_t i = 1; i < v.size(); ++i) e[i] = 0.5 * (v[i - 1] + v[i]);
+  e.front() = v.front() - (e[1] - v.front());
+  e.back() = v.back() + (v.back() - e[v.size() - 1]);
+  return e;
+}
+
 }  // namespace whirl

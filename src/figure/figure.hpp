@@ -176,6 +176,10 @@ struct Extent {
 };
 std::optional<Extent> data_extent(const Axes& axes, bool along_x);
 
+// Edges of the cells centred on increasing grid values: half-way between neighbours, the outer cells
+// mirrored (a single value gets a cell of width 1). For charts coloured cell by cell (Mathieu, maps).
+std::vector<double> cell_edges(const std::vector<double>& centres);
+
 // The limits a renderer uses: the set ones, else the data extent padded by 4 % (log: in decades).
 Extent resolved_limits(const Axes& axes, bool along_x);
 

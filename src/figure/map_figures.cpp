@@ -8,20 +8,6 @@
 #include "figure/naming.hpp"
 
 namespace whirl {
-namespace {
-
-// Cell edges half-way between grid values, extended by half a step at the ends.
-std::vector<double> edges_of(const std::vector<double>& v) {
-  if (v.empty()) return {};
-  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
-  std::vector<double> e(v.size() + 1);
-  for (std::size_t i = 1; i < v.size(); ++i) e[i] = 0.5 * (v[i - 1] + v[i]);
-  e.front() = v.front() - (e[1] - v.front());
-  e.back() = v.back() + (v.back() - e[v.size() - 1]);
-  return e;
-}
-
-}  // namespace
 
 Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   Figure fig = make_figure(preset);
@@ -32,7 +18,7 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   ax.y = make_axis(in.param_label, in.param_key);
   ax.legend.position = LegendPosition::above;
   const std::size_t nx = in.omega.size(), ny = in.values.size();
-  const std::vector<double> xe = edges_of(in.omega), ye = edges_of(in.values);
+  const std::vector<double> xe = cell_edges(in.omega), ye = cell_edges(in.values);
 
   // One series per class, in the canonical legend order; equal neighbours along Ω merge into one rectangle.
   std::map<std::pair<int, std::string>, RectSeries> by_class;

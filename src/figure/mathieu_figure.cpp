@@ -6,20 +6,6 @@
 #include "figure/naming.hpp"
 
 namespace whirl {
-namespace {
-
-// Cell edges half-way between grid values, extended by half a step at the ends.
-std::vector<double> cell_edges(const std::vector<double>& v) {
-  std::vector<double> e(v.size() + 1);
-  if (v.empty()) return {};
-  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
-  for (std::size_t i = 1; i < v.size(); ++i) e[i] = 0.5 * (v[i - 1] + v[i]);
-  e.front() = v.front() - (e[1] - v.front());
-  e.back() = v.back() + (v.back() - e[v.size() - 1]);
-  return e;
-}
-
-}  // namespace
 
 Figure mathieu_figure(const MathieuInput& in, Preset preset) {
   Figure fig = make_figure(preset);
