@@ -25,6 +25,19 @@ Badge badge_for(const std::string& word) {
   return {word, rgb_hex(0xfbe4e2), rgb_hex(0x8a1f17)};
 }
 
+// A table whose third column is a verdict drawn as a badge (the claims, the paper's figures).
+SheetTable verdict_table(std::vector<std::string> header, std::vector<double> widths) {
+  SheetTable t;
+  t.rows.push_back(std::move(header));
+  t.widths = std::move(widths);
+  t.badge_column = 2;
+  return t;
+}
+void add_verdict_row(SheetTable& t, std::vector<std::string> cells) {
+  t.badges.push_back(badge_for(cells[2]));
+  t.rows.push_back(std::move(cells));
+}
+
 // "0.61–0.68", or "0.73" for a band of one grid speed.
 std::string span_text(double from, double to) {
   return fixed(from, 2) == fixed(to, 2) ? fixed(from, 2) : fixed(from, 2) + "–" + fixed(to, 2);
@@ -102,28 +115,20 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
 
   if (!cmp.claims.empty()) {
     SheetBlock claims = block("The paper's claims", 8);
-    SheetTable c;
-    c.rows.push_back({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"});
-    c.widths = {0.12, 0.30, 0.20, 0.38};
-    c.badge_column = 2;
+    SheetTable c = verdict_table({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"},
+                                 {0.12, 0.30, 0.20, 0.38});
     for (const ClaimVerdict& v : cmp.claims) {
       const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
-      c.rows.push_back({v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict, v.found});
-      c.badges.push_back(badge_for(v.verdict));
+      add_verdict_row(c, {v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict, v.found});
     }
     claims.table = c;
     sheet.blocks.push_back(claims);
   }
   if (!cmp.paper_figures.empty()) {
     SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
-    SheetTable f;
-    f.rows.push_back({"paper", "shows", "verdict", "what we found"});
-    f.widths = {0.10, 0.32, 0.20, 0.38};
-    f.badge_column = 2;
-    for (const PaperFigureAnswer& a : cmp.paper_figures) {
-      f.rows.push_back({"Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found});
-      f.badges.push_back(badge_for(a.verdict));
-    }
+    SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
+    for (const PaperFigureAnswer& a : cmp.paper_figures)
+      add_verdict_row(f, {"Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found});
     figs.table = f;
     sheet.blocks.push_back(figs);
   }
