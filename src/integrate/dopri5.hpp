@@ -3,13 +3,16 @@
 // last one; the driver decides step sizes, events and what is recorded.
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include <Eigen/Core>
 
+#include "integrate/hybrid_system.hpp"
+
 namespace whirl {
 
-template <class System>
+template <OdeSystem System>
 class Dopri5 {
  public:
   using Vector = typename System::Vector;
@@ -17,6 +20,7 @@ class Dopri5 {
   static constexpr int order = 5;
   static constexpr bool adaptive = true;
   static constexpr int stages_per_step = 6;  // first-same-as-last: k7 of one step is k1 of the next
+  static constexpr double error_exponent = 0.2;  // step control: h ∝ error^(−1/5)
 
   // Start a step at (t, y) on branch `mode`; the derivative there is computed unless reused.
   void begin(const System& system, double t, const Vector& y, Mode mode) {
@@ -39,17 +43,16 @@ class Dopri5 {
                             b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
     static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
                             e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    static constexpr std::array<double, 5> nodes{1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0};
     h_ = h;
-    const double t = t0_;
-    k2_ = system.derivative(t + h / 5.0, y0_ + h * (a21 * k1_), mode);
-    k3_ = system.derivative(t + 3.0 * h / 10.0, y0_ + h * (a31 * k1_ + a32 * k2_), mode);
-    k4_ = system.derivative(t + 4.0 * h / 5.0, y0_ + h * (a41 * k1_ + a42 * k2_ + a43 * k3_), mode);
-    k5_ = system.derivative(t + 8.0 * h / 9.0, y0_ + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_),
-                            mode);
-    k6_ = system.derivative(t + h,
-                            y0_ + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_), mode);
+    const auto t = stage_times(system, t0_, h, nodes);  // stages 6 and 7 both sit at the step's end
+    k2_ = system.derivative(t[0], y0_ + h * (a21 * k1_), mode);
+    k3_ = system.derivative(t[1], y0_ + h * (a31 * k1_ + a32 * k2_), mode);
+    k4_ = system.derivative(t[2], y0_ + h * (a41 * k1_ + a42 * k2_ + a43 * k3_), mode);
+    k5_ = system.derivative(t[3], y0_ + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_), mode);
+    k6_ = system.derivative(t[4], y0_ + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_), mode);
     y1_ = y0_ + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
-    k7_ = system.derivative(t + h, y1_, mode);
+    k7_ = system.derivative(t[4], y1_, mode);
     if (rtol <= 0.0) return 0.0;  // fixed-step use
     const Vector error = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
     const Vector scale = atol + rtol * y0_.cwiseAbs().cwiseMax(y1_.cwiseAbs()).array();

@@ -1,5 +1,5 @@
 // The one entry point for integrating a hybrid system: `with_integrator` is the only place where the
-// stepper (Dopri5 or RK4) and the branch policy (located events, or the physical branch at every
+// stepper (Dopri5, DOP853 or RK4) and the branch policy (located events, or the physical branch at every
 // evaluation when SolverSettings::locate_events is off) are chosen; `flow` is the flow map over a time span,
 // optionally with its Jacobian (the monodromy matrix when the span is n forcing periods), for Newton
 // shooting, Floquet multipliers and Lyapunov estimates. run_orbit drives the same integrator.
@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "integrate/dop853.hpp"
 #include "integrate/dopri5.hpp"
 #include "integrate/hybrid_integrator.hpp"
 #include "integrate/rk4.hpp"
@@ -20,13 +21,17 @@ namespace whirl {
 
 // Build the integrator the settings ask for, on `system` from (t0, y0), and hand it to `run`, which
 // drives it and returns the result. `period` sets the step scale (see HybridIntegrator).
-template <class System, class Run>
+template <HybridSystem System, class Run>
 decltype(auto) with_integrator(const System& system, double t0, const typename System::Vector& y0,
                                const SolverSettings& settings, double period, Run&& run) {
   auto drive = [&](const auto& integrated) -> decltype(auto) {
     using Integrated = std::decay_t<decltype(integrated)>;
     if (settings.method == Method::dopri5) {
       HybridIntegrator<Integrated, Dopri5<Integrated>> integrator(integrated, t0, y0, settings, period);
+      return run(integrator);
+    }
+    if (settings.method == Method::dop853) {
+      HybridIntegrator<Integrated, Dop853<Integrated>> integrator(integrated, t0, y0, settings, period);
       return run(integrator);
     }
     HybridIntegrator<Integrated, Rk4<Integrated>> integrator(integrated, t0, y0, settings, period);
@@ -36,7 +41,7 @@ decltype(auto) with_integrator(const System& system, double t0, const typename S
   return drive(system);
 }
 
-template <class System>
+template <HybridSystem System>
 struct BasicFlowResult {                         // filled by flow() (integrate/flow.hpp)
   using Vector = typename System::Vector;
   using Matrix = Eigen::Matrix<double, System::dim, System::dim>;
@@ -50,7 +55,7 @@ struct BasicFlowResult {                         // filled by flow() (integrate/
 using FlowResult = BasicFlowResult<RotorSystem>;
 
 // The flow of any hybrid System over [t0, t0 + duration], with its variational Jacobian if asked.
-template <class System>
+template <DifferentiableHybridSystem System>
 BasicFlowResult<System> flow(const System& system, double t0, const typename System::Vector& start,
                              double duration, const SolverSettings& settings, double period, bool with_jacobian) {
   BasicFlowResult<System> result;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "integrate/hybrid_system.hpp"
 #include "integrate/solver.hpp"
 
 namespace whirl {
@@ -21,15 +22,16 @@ struct NoObserver {
 
 // The same system with its branch read off the state at every evaluation, as an integrator that ignores the
 // non-smoothness sees it. Only for measuring what locating events buys (SolverSettings::locate_events).
-template <class System>
+template <HybridSystem System>
 struct PhysicalBranches : System {
   explicit PhysicalBranches(const System& system) : System(system) {}
-  typename System::Vector derivative(double t, const typename System::Vector& y, typename System::Mode) const {
-    return System::derivative(t, y, System::mode_at(t, y));
+  template <class Time>
+  typename System::Vector derivative(const Time& t, const typename System::Vector& y, typename System::Mode) const {
+    return System::derivative(t, y, System::mode_at(tau_of(t), y));
   }
 };
 
-template <class System, class Stepper>
+template <HybridSystem System, class Stepper>
 class HybridIntegrator {
  public:
   using Vector = typename System::Vector;
@@ -50,7 +52,7 @@ class HybridIntegrator {
     }
     mode_ = system_.mode_at(t0, y0);
     for (int j = 0; j < System::guard_count; ++j)
-      if (System::is_terminal(j) && !((mode_ >> j) & 1u)) {
+      if (System::is_terminal(j) && !positive_side(mode_, j)) {
         outcome_ = Outcome::struck_stator;
         end_tau_ = t0;
         return;
@@ -65,7 +67,12 @@ class HybridIntegrator {
   Mode mode() const { return mode_; }
   Outcome outcome() const { return outcome_; }
   double end_tau() const { return end_tau_; }  // τ of the strike, divergence or unresolved stop
-  const IntegrationStats& stats() const { return stats_; }
+  // What the run has cost so far, dense-output stages of the stepper included.
+  IntegrationStats stats() const {
+    IntegrationStats stats = stats_;
+    if constexpr (requires { stepper_.dense_evaluations(); }) stats.rhs_evaluations += stepper_.dense_evaluations();
+    return stats;
+  }
 
   // Integrate to exactly t_end. Returns Outcome::running when t_end was reached.
   template <class Observer>
@@ -81,7 +88,7 @@ class HybridIntegrator {
       if (!stepper_.y1().allFinite() || !(error <= 1.0)) {
         if (Stepper::adaptive && h > min_step()) {
           if (!std::isfinite(error) || !stepper_.y1().allFinite()) h_ = h / 8.0;
-          else h_ = h * std::max(0.2, 0.9 * std::pow(error, -0.2));
+          else h_ = h * std::max(0.2, 0.9 * std::pow(error, -Stepper::error_exponent));
           ++stats_.rejected;
           continue;
         }
@@ -111,10 +118,10 @@ class HybridIntegrator {
       if (guard >= 0) system_.guards(t_, y_, guards_start_);  // the step was redone: its end moved
       else guards_start_ = guards_end_;
       if (Stepper::adaptive && guard < 0 && !lands_on_end)
-        h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -0.2) : 5.0));
+        h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -Stepper::error_exponent) : 5.0));
       if (guard >= 0) {
         ++stats_.events;
-        mode_ ^= (1u << guard);
+        mode_ = crossed_mode(mode_, guard);
         if (System::is_terminal(guard)) {
           finish(Outcome::struck_stator, t_);
           break;
@@ -163,8 +170,7 @@ class HybridIntegrator {
   }
 
   bool crossed(int j, double g) const {
-    const bool positive_side = (mode_ >> j) & 1u;
-    return positive_side ? g < -guard_zero : g > guard_zero;
+    return positive_side(mode_, j) ? g < -guard_zero : g > guard_zero;
   }
 
   // Earliest guard crossing inside the last attempted step, found on the dense output. Returns θ and the
@@ -189,6 +195,9 @@ class HybridIntegrator {
   // The earliest root in (a, b] among the guards whose value g at θ = b is across their surface.
   bool crossing_in(double a, double b, const Guards& g, int& guard, double& root) const {
     root = 2.0;
+    bool any = false;  // most steps cross nothing: one pass without branches finds that out
+    for (int j = 0; j < System::guard_count; ++j) any |= crossed(j, g[j]);
+    if (!any) return false;
     for (int j = 0; j < System::guard_count; ++j) {
       if (!settings_.locate_events && !System::is_terminal(j)) continue;
       if (!crossed(j, g[j])) continue;
@@ -237,7 +246,7 @@ class HybridIntegrator {
   void land_on_root(int j, double theta, double h) {
     const double lo = std::max(0.0, theta - 1e-6), hi = std::min(1.0, theta + 1e-6);
     const double slope = (guard_at(j, hi) - guard_at(j, lo)) / ((hi - lo) * h);
-    const double target = ((mode_ >> j) & 1u) ? -2.0 * guard_zero : 2.0 * guard_zero;
+    const double target = positive_side(mode_, j) ? -2.0 * guard_zero : 2.0 * guard_zero;
     double h_event = theta * h;
     attempt(h_event);
     for (int polish = 0; polish < 4 && slope != 0.0 && std::isfinite(slope); ++polish) {

@@ -2,11 +2,15 @@
 // benchmarks compare against (and what the independent reference implementation behind tests/golden used).
 #pragma once
 
+#include <array>
+
 #include <Eigen/Core>
+
+#include "integrate/hybrid_system.hpp"
 
 namespace whirl {
 
-template <class System>
+template <OdeSystem System>
 class Rk4 {
  public:
   using Vector = typename System::Vector;
@@ -14,6 +18,7 @@ class Rk4 {
   static constexpr int order = 4;
   static constexpr bool adaptive = false;
   static constexpr int stages_per_step = 4;
+  static constexpr double error_exponent = 0.2;  // unused: fixed steps
 
   void begin(const System& system, double t, const Vector& y, Mode mode) {
     t0_ = t;
@@ -22,13 +27,15 @@ class Rk4 {
   }
 
   double attempt(const System& system, double h, Mode mode, double, double) {
+    static constexpr std::array<double, 2> nodes{0.5, 1.0};
     h_ = h;
-    const Vector k2 = system.derivative(t0_ + h / 2.0, y0_ + (h / 2.0) * k1_, mode);
-    const Vector k3 = system.derivative(t0_ + h / 2.0, y0_ + (h / 2.0) * k2, mode);
-    const Vector k4 = system.derivative(t0_ + h, y0_ + h * k3, mode);
+    const auto t = stage_times(system, t0_, h, nodes);
+    const Vector k2 = system.derivative(t[0], y0_ + (h / 2.0) * k1_, mode);
+    const Vector k3 = system.derivative(t[0], y0_ + (h / 2.0) * k2, mode);
+    const Vector k4 = system.derivative(t[1], y0_ + h * k3, mode);
     y1_ = y0_ + (h / 6.0) * (k1_ + 2.0 * k2 + 2.0 * k3 + k4);
     // The end-point derivative is needed by the Hermite interpolant and is the next step's k1.
-    f1_ = system.derivative(t0_ + h, y1_, mode);
+    f1_ = system.derivative(t[1], y1_, mode);
     return 0.0;
   }
 

@@ -7,7 +7,7 @@
 
 namespace whirl {
 
-enum class Method { dopri5, rk4 };
+enum class Method { dopri5, dop853, rk4 };
 
 // Steps (accepted + rejected) one speed may take, shooting and Lyapunov runs included. About 30× the most
 // any speed of reports/paper.toml takes (328,118: PD at Ω = 0.4366, quasi-periodic, in both sweeps), so
@@ -15,7 +15,7 @@ enum class Method { dopri5, rk4 };
 inline constexpr std::int64_t default_step_budget = 10'000'000;
 
 struct SolverSettings {
-  Method method = Method::dopri5;  // adaptive Dormand–Prince 5(4), or the fixed-step RK4 baseline
+  Method method = Method::dopri5;  // adaptive Dormand–Prince 5(4) or 8(5,3), or the fixed-step RK4 baseline
   double rtol = 1e-9;              // adaptive: relative tolerance per step (section points to ~1e-8)
   double atol = 1e-11;             // adaptive: absolute tolerance per step
   int steps_per_period = 800;      // fixed step: 2π/(Ω N); adaptive: the first trial step
@@ -68,6 +68,13 @@ inline const char* to_string(Outcome o) {
   return "?";
 }
 
-inline const char* to_string(Method m) { return m == Method::dopri5 ? "dopri5" : "rk4"; }
+inline const char* to_string(Method m) {
+  switch (m) {
+    case Method::dopri5: return "dopri5";
+    case Method::dop853: return "dop853";
+    case Method::rk4: return "rk4";
+  }
+  return "?";
+}
 
 }  // namespace whirl

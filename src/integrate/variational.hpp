@@ -4,11 +4,16 @@
 // Jacobian all integrate this one system.
 #pragma once
 
+#include <array>
+#include <cstddef>
+
 #include <Eigen/Core>
+
+#include "integrate/hybrid_system.hpp"
 
 namespace whirl {
 
-template <class System>
+template <DifferentiableHybridSystem System>
 class Variational {
  public:
   static constexpr int n = System::dim;
@@ -31,7 +36,13 @@ class Variational {
   static Base state(const Vector& y) { return y.template head<n>(); }
   static Matrix matrix(const Vector& y) { return Eigen::Map<const Matrix>(y.template tail<n * n>().data()); }
 
-  Vector derivative(double t, const Vector& y, Mode mode) const {
+  // Stage times are the underlying system's (its forcing phase serves both parts).
+  template <std::size_t N>
+  auto stage_times(double t0, double h, const std::array<double, N>& nodes) const {
+    return whirl::stage_times(system_, t0, h, nodes);
+  }
+  template <class Time>
+  Vector derivative(const Time& t, const Vector& y, Mode mode) const {
     const Base s = y.template head<n>();
     return pack(system_.derivative(t, s, mode), system_.jacobian(t, s, mode) * matrix(y));
   }

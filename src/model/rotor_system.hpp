@@ -1,14 +1,18 @@
 // The rotor model as a hybrid system for the integrators: a smooth right-hand side per branch, and the
 // guard functions whose zeros are the branch switches (contact onset/release, coil clip points) and the
-// terminal event (rotor on the pole face). A branch is a bit mask: bit j set ⇔ guard j > 0.
+// terminal event (rotor on the pole face). A branch is a bit mask: bit j set ⇔ guard j > 0 (mode_bits.hpp);
+// it satisfies the integrators' HybridSystem contract (integrate/hybrid_system.hpp).
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "model/forces.hpp"
+#include "model/forcing.hpp"
+#include "model/mode_bits.hpp"
 #include "model/params.hpp"
 #include "model/rhs.hpp"
 #include "model/state.hpp"
@@ -27,7 +31,10 @@ class RotorSystem {
   // Guard layout: 0 contact (ε), 1–8 coil k low (a_k) and high (i_max − a_k), 9–12 pole faces.
   static constexpr int guard_count = 13;
   static constexpr int contact_guard = 0;
-  static constexpr int first_pole_guard = 9;
+  static constexpr int coil_low_guard(int coil) { return 1 + 2 * coil; }   // a_k: the coil clips at 0
+  static constexpr int coil_high_guard(int coil) { return 2 + 2 * coil; }  // i_max − a_k: it clips at i_max
+  static constexpr int first_pole_guard = 9;                                // x = 0.98, −0.98, y = 0.98, −0.98
+  static constexpr int pole_guard(int face) { return first_pole_guard + face; }
   using Guards = std::array<double, guard_count>;
 
   RotorSystem(const RotorParams& rotor, const ControllerGains& gains, double Omega)
@@ -43,6 +50,17 @@ class RotorSystem {
   Eigen::Matrix4d jacobian(double tau, const Vector& s, Mode mode) const {
     return whirl::jacobian(rotor_, gains_, Omega_, tau, s, force_mode(mode));
   }
+  // A stepper's stages come as forcing phases: one sincos per step instead of one per stage.
+  template <std::size_t N>
+  std::array<ForcingPhase, N> stage_times(double t0, double h, const std::array<double, N>& nodes) const {
+    return stage_phases(Omega_, t0, h, nodes);
+  }
+  Vector derivative(const ForcingPhase& phase, const Vector& s, Mode mode) const {
+    return whirl::derivative(rotor_, gains_, Omega_, phase, s, force_mode(mode));
+  }
+  Eigen::Matrix4d jacobian(const ForcingPhase& phase, const Vector& s, Mode mode) const {
+    return whirl::jacobian(rotor_, gains_, phase, s, force_mode(mode));
+  }
 
   void guards(double tau, const Vector& s, Guards& g) const;
   Mode mode_at(double tau, const Vector& s) const;
@@ -53,7 +71,7 @@ class RotorSystem {
     const double reach = std::abs(h) * (std::sqrt(y0[2] * y0[2] + y0[3] * y0[3]) + std::sqrt(y1[2] * y1[2] + y1[3] * y1[3]));
     return std::min(std::abs(g0[contact_guard]), std::abs(g1[contact_guard])) < reach;
   }
-  static bool in_contact(Mode mode) { return (mode >> contact_guard) & 1u; }
+  static bool in_contact(Mode mode) { return positive_side(mode, contact_guard); }
   ForceMode force_mode(Mode mode) const;
 
  private:

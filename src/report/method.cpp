@@ -64,8 +64,10 @@ std::vector<MethodFact> method_facts(const Study& study) {
   };
 
   // Integration
-  if (solver.method == Method::dopri5) {
-    add("integrator", "integration", "stepper", "dopri5: adaptive Dormand–Prince 5(4) with 4th-order dense output");
+  if (solver.method != Method::rk4) {
+    add("integrator", "integration", "stepper",
+        solver.method == Method::dopri5 ? "dopri5: adaptive Dormand–Prince 5(4) with 4th-order dense output"
+                                        : "dop853: adaptive Dormand–Prince 8(5,3) with 7th-order dense output");
     add("tolerance", "integration", "step tolerance (simulation.tolerance)",
         "relative " + tolerance_text(solver.rtol) + ", absolute " + tolerance_text(solver.atol));
     add("max_step", "integration", "longest step", tolerance_text(solver.max_step_periods) + " forcing periods");

@@ -565,7 +565,8 @@ void read_simulation(const Section& top, Study& study) {
   const double tolerance = s.number("tolerance", sim.solver.rtol, Range{1e-13, 1e-3, false, false});
   sim.solver.rtol = tolerance;
   sim.solver.atol = tolerance / 100.0;
-  sim.solver.method = s.choice("method", "dopri5", {"dopri5", "rk4"}) == "rk4" ? Method::rk4 : Method::dopri5;
+  const std::string method = s.choice("method", to_string(sim.solver.method), {"dopri5", "dop853", "rk4"});
+  sim.solver.method = method == "rk4" ? Method::rk4 : method == "dop853" ? Method::dop853 : Method::dopri5;
   sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period, 16, 1000000);
   sim.solver.step_budget = s.integer("step_budget", static_cast<int>(sim.solver.step_budget), 1, 2000000000);
   study.restart = s.choice("restart", "continue", {"continue", "rest"}) == "rest" ? Restart::from_rest

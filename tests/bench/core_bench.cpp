@@ -1,11 +1,18 @@
-// Simulation-core benchmarks (issue: the simulation core; the analysis issue's sweep target):
+// Simulation-core benchmarks (issue: the simulation core; the sweep engine's cheaper step):
 // the cost of one right-hand side, steps and evaluations per forcing period, and wall time per speed for
 // PD at Ω = 0.35 (contact-free) and Ω = 0.45 (intermittent contact), transient + 256 section points,
-// for the adaptive Dormand–Prince driver and the fixed-step RK4 baseline (800 steps per period, 1,000
-// transient + 200 section periods, located contact events).
+// for the adaptive Dormand–Prince pairs (5(4) and 8(5,3)) and the fixed-step RK4 baseline (800 steps per
+// period, 1,000 transient + 200 section periods, located contact events). Each speed run also reports
+// the stepper's overhead: its time per step over (stages per step × the bare right-hand side), the bare
+// cost measured in the same benchmark on the same system (the issue's target: ≤ 1.5).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include "analysis/sweep.hpp"
+#include "integrate/dop853.hpp"
+#include "integrate/dopri5.hpp"
+#include "integrate/rk4.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/rhs.hpp"
 #include "model/rotor_system.hpp"
@@ -39,6 +46,34 @@ void BM_Jacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_Jacobian);
 
+// Nanoseconds per RotorSystem::derivative at Ω (PD, a rubbing state, τ advancing): the bare right-hand side,
+// forcing sin/cos included, as a caller outside an integrator pays it.
+double bare_rhs_nanoseconds(double Omega) {
+  const RotorSystem system(RotorParams{}, ControllerGains{}, Omega);
+  const State s(0.45, -0.2, 0.1, 0.2);
+  const auto mode = system.mode_at(0.0, s);
+  constexpr int evaluations = 2'000'000;
+  State sum = State::Zero();
+  double tau = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < evaluations; ++i) {
+    sum += system.derivative(tau, s, mode);
+    tau += 1e-3;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  benchmark::DoNotOptimize(sum);
+  return seconds * 1e9 / evaluations;
+}
+
+int stages_per_step(Method method) {
+  switch (method) {
+    case Method::dopri5: return Dopri5<RotorSystem>::stages_per_step;
+    case Method::dop853: return Dop853<RotorSystem>::stages_per_step;
+    case Method::rk4: return Rk4<RotorSystem>::stages_per_step;
+  }
+  return 0;
+}
+
 // One speed as the paper's sweep runs it: transient from rest, then 256 section points.
 void run_speed(benchmark::State& state, double Omega, Method method) {
   const RotorParams rotor;
@@ -53,24 +88,40 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
     settings.section_points = 200;
   }
   OrbitRun run;
+  double seconds = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     run = run_orbit(rotor, pd, Omega, settings);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(run.section.data());
   }
   const double periods = run.transient_periods + static_cast<double>(run.section.size());
+  const double ns_per_step = seconds * 1e9 / static_cast<double>(state.iterations()) / run.stats.steps;
+  const double bare = bare_rhs_nanoseconds(Omega);
   state.counters["periods"] = periods;
   state.counters["steps_per_period"] = run.stats.steps / periods;
   state.counters["rhs_per_period"] = run.stats.rhs_evaluations / periods;
   state.counters["events"] = static_cast<double>(run.stats.events);
   state.counters["rhs_total"] = static_cast<double>(run.stats.rhs_evaluations);
+  state.counters["ns_per_step"] = ns_per_step;
+  state.counters["bare_rhs_ns"] = bare;
+  // Time per step over the stages it needs at the bare cost; and per evaluation actually made (rejected
+  // steps, event landings and dense-output stages included).
+  state.counters["overhead"] = ns_per_step / (stages_per_step(method) * bare);
+  state.counters["overhead_per_rhs"] =
+      seconds * 1e9 / static_cast<double>(state.iterations()) / run.stats.rhs_evaluations / bare;
 }
 
 void BM_Speed_Dopri5_Omega035(benchmark::State& s) { run_speed(s, 0.35, Method::dopri5); }
 void BM_Speed_Dopri5_Omega045(benchmark::State& s) { run_speed(s, 0.45, Method::dopri5); }
+void BM_Speed_Dop853_Omega035(benchmark::State& s) { run_speed(s, 0.35, Method::dop853); }
+void BM_Speed_Dop853_Omega045(benchmark::State& s) { run_speed(s, 0.45, Method::dop853); }
 void BM_Speed_Rk4Baseline_Omega035(benchmark::State& s) { run_speed(s, 0.35, Method::rk4); }
 void BM_Speed_Rk4Baseline_Omega045(benchmark::State& s) { run_speed(s, 0.45, Method::rk4); }
 BENCHMARK(BM_Speed_Dopri5_Omega035)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Dopri5_Omega045)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Speed_Dop853_Omega035)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Speed_Dop853_Omega045)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Rk4Baseline_Omega035)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Rk4Baseline_Omega045)->Unit(benchmark::kMillisecond);
 

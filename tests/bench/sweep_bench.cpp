@@ -50,10 +50,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Arguments: threads, and the stepper (0: dopri5, 1: dop853), both at the study's tolerance 1e-9.
 void BM_PaperSweepsBothControllers(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
+  const Method method = state.range(1) == 1 ? Method::dop853 : Method::dopri5;
   SweepSettings settings;
   settings.simulation.section_points = 128;
+  settings.simulation.solver.method = method;
   const std::vector<ChainSpec> chains{{"pd", ControllerGains{}, Direction::up, paper_speeds()},
                                       {"tvs", tvs_gains, Direction::up, paper_speeds()}};
   std::vector<ChainResult> results;
@@ -64,21 +67,31 @@ void BM_PaperSweepsBothControllers(benchmark::State& state) {
     seconds = seconds_since(start);
   }
   IntegrationStats total;
-  double transient = 0.0;
+  double transient = 0.0, periods = 0.0;  // integrated forcing periods of the runs (not shooting's)
   for (const ChainResult& c : results)
     for (const SpeedResult& s : c.speeds) {
       total += s.stats;
       transient += s.transient_periods;
+      periods += s.transient_periods + static_cast<double>(s.section.size());
     }
   state.counters["rhs_evaluations"] = static_cast<double>(total.rhs_evaluations);
   state.counters["steps"] = static_cast<double>(total.steps);
   state.counters["events"] = static_cast<double>(total.events);
   state.counters["mean_transient_periods"] = transient / 2000.0;
+  state.counters["rhs_per_period"] = static_cast<double>(total.rhs_evaluations) / periods;
   state.counters["pd_seconds"] = results[0].seconds;
   state.counters["tvs_seconds"] = results[1].seconds;
-  seconds_for_both_sweeps()["whirl, " + std::to_string(threads) + " thread(s)"] = seconds;
+  seconds_for_both_sweeps()[std::string("whirl ") + to_string(method) + ", " + std::to_string(threads) + " thread(s)"] =
+      seconds;
 }
-BENCHMARK(BM_PaperSweepsBothControllers)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_PaperSweepsBothControllers)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 #ifdef WHIRL_HAVE_ODEINT
 // The user's script: the physical right-hand side (branch read off the state), no events.

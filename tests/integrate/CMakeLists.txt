@@ -1,3 +1,4 @@
 whirl_test(integrate_tests
-  SOURCES dopri5_test.cpp hybrid_integrator_test.cpp stroboscope_test.cpp flow_test.cpp
+  SOURCES dopri5_test.cpp dop853_test.cpp hybrid_system_test.cpp hybrid_integrator_test.cpp stroboscope_test.cpp
+          flow_test.cpp
   LIBS whirl_integrate)

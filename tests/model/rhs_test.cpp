@@ -45,8 +45,8 @@ TEST(RotorSystem, GuardsSignalContactAndPoleFace) {
   system.guards(0.0, State(0.6, 0.0, 0, 0), g);
   EXPECT_NEAR(g[RotorSystem::contact_guard], 0.1, 1e-15);
   system.guards(0.0, State(0.0, -0.99, 0, 0), g);
-  EXPECT_LT(g[RotorSystem::first_pole_guard + 3], 0.0);
-  EXPECT_FALSE((system.mode_at(0.0, State(0.0, -0.99, 0, 0)) >> (RotorSystem::first_pole_guard + 3)) & 1u);
+  EXPECT_LT(g[RotorSystem::pole_guard(3)], 0.0);
+  EXPECT_FALSE(positive_side(system.mode_at(0.0, State(0.0, -0.99, 0, 0)), RotorSystem::pole_guard(3)));
 }
 
 }  // namespace

@@ -279,7 +279,8 @@ TEST_F(StudyFile, WrongTypesAreErrors) {
   EXPECT_EQ(error_of(minimal + "[model]\nU = 1979-05-27\n"), "FILE:6:5: model.U must be a number (got 1979-05-27)");
   EXPECT_EQ(error_of("title = 3\n" + minimal), "FILE:1:9: title must be a string (got 3)");
   EXPECT_EQ(error_of(minimal + "[simulation]\nmethod = \"rk45\"\n"),
-            "FILE:6:10: simulation.method must be one of \"dopri5\", \"rk4\" (got \"rk45\")");
+            "FILE:6:10: simulation.method must be one of \"dopri5\", \"dop853\", \"rk4\" (got \"rk45\")");
+  EXPECT_EQ(load_study(write(minimal + "[simulation]\nmethod = \"dop853\"\n")).simulation.solver.method, Method::dop853);
 }
 
 TEST_F(StudyFile, CrossKeyChecksPointAtTheKeyGiven) {

@@ -1,0 +1,84 @@
+// The forcing's phase Ωτ, shared by the imbalance (cos, sin) and the TVS gain (cos), as a point in time that
+// carries its cosine and sine. An integrator step asks for all its stage times at once (stage_phases):
+// one library sincos at the step's start, and each stage rotated from it by its offset Ω c h — an angle
+// of at most a quarter turn, whose sine and cosine a short series gives to rounding without any range
+// reduction. Results agree with a per-stage std::sin/std::cos to a few ulps.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+
+namespace whirl {
+
+struct ForcingPhase {
+  double tau;  // the time
+  double cos;  // cos Ωτ
+  double sin;  // sin Ωτ
+};
+
+inline double tau_of(const ForcingPhase& phase) { return phase.tau; }
+
+// cos Ωτ and sin Ωτ by the library, for a single time.
+inline ForcingPhase forcing_phase(double Omega, double tau) {
+  const double angle = Omega * tau;
+  return {tau, std::cos(angle), std::sin(angle)};
+}
+
+// sin x and cos x for |x| ≤ π/2 by their Taylor series, `terms` terms each (sin to x^(2·terms+1), cos to
+// x^(2·terms)), Horner in x². series_terms(|x|) terms keep the truncation below 2^-55 relative, so the
+// result is within about one ulp of the correctly rounded value; a step's stages share one count.
+inline constexpr int max_series_terms = 11;
+// Largest |x| for which m terms suffice: (2^-55 (2m + 2)!)^(1/(2m + 2)), rounded down.
+inline constexpr double series_limits[max_series_terms] = {1.606e-4, 5.209e-3, 3.207e-2, 0.1000, 0.2206, 0.3970,
+                                                           0.6276, 0.9084, 1.2344, 1.6005, 2.0021};
+inline int series_terms(double abs_x) {
+  int m = 1;
+  while (m < max_series_terms && !(abs_x <= series_limits[m - 1])) ++m;
+  return m;
+}
+
+inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x) {
+  // 1/(2j+1)! and 1/(2j)! for j = 11 … 1, highest first.
+  static constexpr double sin_terms[max_series_terms] = {
+      3.868170170630684e-23, 1.9572941063391263e-20, 8.22063524662433e-18, 2.8114572543455206e-15,
+      7.647163731819816e-13, 1.6059043836821613e-10, 2.505210838544172e-08, 2.7557319223985893e-06,
+      0.0001984126984126984, 0.008333333333333333, 0.16666666666666666};
+  static constexpr double cos_terms[max_series_terms] = {
+      8.896791392450574e-22, 4.110317623312165e-19, 1.5619206968586225e-16, 4.779477332387385e-14,
+      1.1470745597729725e-11, 2.08767569878681e-09, 2.755731922398589e-07, 2.48015873015873e-05,
+      0.001388888888888889, 0.041666666666666664, 0.5};
+  const double z = -x * x;
+  const int first = max_series_terms - terms;
+  double s = sin_terms[first], c = cos_terms[first];
+  for (int j = first + 1; j < max_series_terms; ++j) {
+    s = s * z + sin_terms[j];
+    c = c * z + cos_terms[j];
+  }
+  sin_x = x + x * (z * s);
+  cos_x = 1.0 + z * c;
+}
+
+// Largest |Ω h| (Ω times a step) for which stage_phases rotates rather than calls the library per stage.
+inline constexpr double max_rotated_angle = std::numbers::pi / 2.0;
+
+// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step.
+template <std::size_t N>
+std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
+  std::array<ForcingPhase, N> phases;
+  if (!(std::abs(Omega * h) <= max_rotated_angle)) {
+    for (std::size_t i = 0; i < N; ++i) phases[i] = forcing_phase(Omega, t0 + nodes[i] * h);
+    return phases;
+  }
+  const ForcingPhase start = forcing_phase(Omega, t0);
+  const int terms = series_terms(std::abs(Omega * h));  // the nodes lie in [0, 1]
+  for (std::size_t i = 0; i < N; ++i) {
+    double s, c;
+    small_angle_sincos(Omega * (nodes[i] * h), terms, s, c);
+    phases[i] = {t0 + nodes[i] * h, start.cos * c - start.sin * s, start.sin * c + start.cos * s};
+  }
+  return phases;
+}
+
+}  // namespace whirl
