@@ -8,7 +8,9 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -88,6 +90,68 @@ class WorkQueue {
   int running_ = 0;
   std::mutex failure_mutex_;
   std::exception_ptr failure_;
+};
+
+// A task on a WorkQueue whose submitter needs its result: whichever comes first runs it — a free worker, or
+// the submitter in wait() — so a wait never deadlocks and costs nothing on one thread. The submitter does
+// other work between submit and wait (a sweep chain shoots its next speed while a worker confirms this one).
+template <class Result>
+class Pending {
+ public:
+  Pending(WorkQueue& queue, std::function<Result()> task) : state_(std::make_shared<Shared>()) {
+    state_->task = std::move(task);
+    queue.submit([state = state_] { run(*state); });
+  }
+  Pending(const Pending&) = delete;
+  Pending& operator=(const Pending&) = delete;
+  // Not waited for (the submitter threw): a task no worker has started never runs; one that has is awaited,
+  // since it refers to the submitter's data.
+  ~Pending() {
+    if (state_->claimed.exchange(true)) finished();
+  }
+
+  Result wait() {
+    run(*state_);
+    finished();
+    if (state_->failure) std::rethrow_exception(state_->failure);
+    return std::move(*state_->result);
+  }
+
+ private:
+  struct Shared {
+    std::function<Result()> task;
+    std::atomic<bool> claimed{false};
+    std::mutex mutex;
+    std::condition_variable done_signal;
+    bool done = false;
+    std::optional<Result> result;
+    std::exception_ptr failure;
+  };
+
+  static void run(Shared& shared) {
+    if (shared.claimed.exchange(true)) return;
+    std::optional<Result> result;
+    std::exception_ptr failure;
+    try {
+      result.emplace(shared.task());
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(shared.mutex);
+      shared.result = std::move(result);
+      shared.failure = failure;
+      shared.done = true;
+    }
+    shared.done_signal.notify_all();
+  }
+
+  void finished() {
+    std::unique_lock<std::mutex> lock(state_->mutex);
+    state_->done_signal.wait(lock, [this] { return state_->done; });
+  }
+
+  std::shared_ptr<Shared> state_;
 };
 
 }  // namespace whirl

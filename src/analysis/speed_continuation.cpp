@@ -34,33 +34,44 @@ OrbitRun record(const RotorParams& rotor, const ControllerGains& gains, double O
 
 }  // namespace
 
-std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, const ControllerGains& gains,
-                                                   double Omega, const State& previous,
-                                                   const std::vector<PeriodicAnchor>& anchors,
-                                                   const SweepSettings& settings, IntegrationStats& spent) {
+ContinuedShot shoot_continued_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                                    const std::vector<PeriodicAnchor>& anchors, const SweepSettings& settings) {
+  ContinuedShot shot;
   const SimulationSettings& simulation = settings.simulation;
   // Anchors are section points at τ ≡ 0 that the chain restarts from at τ = 0: only a zero phase lines up.
-  if (anchors.empty() || simulation.section_phase != 0.0 || simulation.section_points < 1) return std::nullopt;
+  if (anchors.empty() || simulation.section_phase != 0.0 || simulation.section_points < 1) return shot;
   const RotorSystem system(rotor, gains, Omega);
   const SolverSettings& solver = simulation.solver;
   const ShootingSettings& shooting = settings.classify.shooting;
   // Every integration here spends the speed's step budget; an attempt that runs out is simply not accepted.
+  const State guess = predict_orbit_point(anchors, Omega);
+  shot.orbit = shoot_periodic_orbit(system, 0.0, guess, anchors.back().period, solver, shooting);
+  shot.spent += shot.orbit.stats;
+  if (shot.orbit.converged && shot.orbit.minimal_period < shot.orbit.period) {
+    shot.orbit = shoot_periodic_orbit(system, 0.0, shot.orbit.points.front(), shot.orbit.minimal_period,
+                                      with_budget_left(solver, shot.spent), shooting);
+    shot.spent += shot.orbit.stats;
+  }
+  shot.usable = shot.orbit.stable();
+  return shot;
+}
+
+PeriodicAnchor anchor_of(double Omega, const ContinuedShot& shot) {
+  return PeriodicAnchor{Omega, shot.orbit.points.front(), shot.orbit.minimal_period};
+}
+
+std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, const ControllerGains& gains,
+                                                   double Omega, const State& previous, double previous_Omega,
+                                                   const ContinuedShot& shot, const SweepSettings& settings,
+                                                   IntegrationStats& spent) {
+  if (!shot.usable) return std::nullopt;
+  const SimulationSettings& simulation = settings.simulation;
   auto budgeted = [&]() {
     SimulationSettings left = simulation;
-    left.solver = with_budget_left(solver, spent);
+    left.solver = with_budget_left(simulation.solver, spent);
     return left;
   };
-
-  const State guess = predict_orbit_point(anchors, Omega);
-  PeriodicOrbit orbit =
-      shoot_periodic_orbit(system, 0.0, guess, anchors.back().period, with_budget_left(solver, spent), shooting);
-  spent += orbit.stats;
-  if (orbit.converged && orbit.minimal_period < orbit.period) {
-    orbit = shoot_periodic_orbit(system, 0.0, orbit.points.front(), orbit.minimal_period,
-                                 with_budget_left(solver, spent), shooting);
-    spent += orbit.stats;
-  }
-  if (!orbit.stable()) return std::nullopt;
+  const PeriodicOrbit& orbit = shot.orbit;
   const int n = orbit.minimal_period;
 
   // Basin: the simulation would start from `previous`; its first periods must already be converging on
@@ -86,14 +97,14 @@ std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, con
   c.response = {ResponseKind::periodic, n};
   c.candidate_period = n;
   std::ostringstream evidence;
-  evidence << "continued from Ω = " << std::setprecision(6) << anchors.back().Omega
+  evidence << "continued from Ω = " << std::setprecision(6) << previous_Omega
            << ": Newton-refined period-" << n << " orbit (residual " << std::scientific << std::setprecision(2)
            << orbit.residual << " after " << orbit.iterations << " iterations), stable: |multiplier| "
            << std::defaultfloat << std::setprecision(6) << orbit.max_multiplier << "; the previous attractor approaches it over "
            << approach_periods << " periods";
   c.evidence = evidence.str();
   c.stats = orbit.stats;
-  c.orbit = std::move(orbit);
+  c.orbit = orbit;
   // Section k (from τ_1 on) of a run started on the orbit's first point is the orbit's point k mod n.
   result.section.reserve(simulation.section_points);
   for (int k = 1; k <= simulation.section_points; ++k) result.section.push_back(c.orbit.points[k % n]);
@@ -106,6 +117,19 @@ std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, con
   result.end_tau = std::numeric_limits<double>::quiet_NaN();
   result.final_state = c.orbit.points.front();
   result.stats = spent;
+  return result;
+}
+
+std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, const ControllerGains& gains,
+                                                   double Omega, const State& previous,
+                                                   const std::vector<PeriodicAnchor>& anchors,
+                                                   const SweepSettings& settings, IntegrationStats& spent) {
+  if (anchors.empty()) return std::nullopt;
+  const ContinuedShot shot = shoot_continued_orbit(rotor, gains, Omega, anchors, settings);
+  IntegrationStats total = spent;
+  total += shot.spent;
+  auto result = confirm_continued_orbit(rotor, gains, Omega, previous, anchors.back().Omega, shot, settings, total);
+  spent = total;
   return result;
 }
 

@@ -86,28 +86,63 @@ void finish_speed(const RotorParams& rotor, const ControllerGains& gains, const 
                                        result.stats);
 }
 
-// Walk a chain's speeds in its direction. Only the state handed to the next speed is serial; each speed's
-// Lyapunov exponent goes to the queue, and writes only that speed's slot.
+std::vector<PeriodicAnchor> with_anchor(std::vector<PeriodicAnchor> anchors, const PeriodicAnchor& newest) {
+  anchors.push_back(newest);
+  if (anchors.size() > 2) anchors.erase(anchors.begin());
+  return anchors;
+}
+
+// A speed's shot taken before the previous speed was confirmed, on the assumption that it would be.
+struct Speculation {
+  int step = -1;
+  ContinuedShot shot;
+};
+
+// Walk a chain's speeds in its direction. Only the state handed to the next speed is serial. A continued
+// speed is confirmed (basin check, cycle) on the queue while the chain shoots the next speed from it; the
+// shot is kept only if the confirmation accepts, so every speed gets exactly the inputs the serial chain
+// would give it. Each non-periodic speed's Lyapunov exponent goes to the queue and writes only its slot.
 void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainResult& chain, WorkQueue& queue,
                const std::function<void()>& speed_done) {
   const auto started = std::chrono::steady_clock::now();
   const ChainSpec& spec = chain.spec;
   const int count = static_cast<int>(spec.omegas.size());
   const bool continuing = settings.start == ChainStart::continuation;
+  auto omega_at = [&](int step) { return spec.omegas[spec.direction == Direction::up ? step : count - 1 - step]; };
   State state = settings.simulation.initial_state;
   std::vector<PeriodicAnchor> anchors;
+  Speculation ahead;
   for (int step = 0; step < count; ++step) {
     const int index = spec.direction == Direction::up ? step : count - 1 - step;
+    const double Omega = omega_at(step);
     const State start = continuing ? state : settings.simulation.initial_state;
-    SpeedDraft draft = draft_speed(rotor, spec.gains, spec.omegas[index], start, settings,
-                                   continuing ? anchors : std::vector<PeriodicAnchor>{});
-    state = draft.result.final_state;
-    if (const auto anchor = anchor_of(draft.result)) {
-      anchors.push_back(*anchor);
-      if (anchors.size() > 2) anchors.erase(anchors.begin());
+    SpeedDraft draft;
+    if (continuing && settings.continue_periodic && !anchors.empty()) {
+      ContinuedShot shot = ahead.step == step ? std::move(ahead.shot)
+                                              : shoot_continued_orbit(rotor, spec.gains, Omega, anchors, settings);
+      ahead = Speculation{};
+      const double previous_Omega = anchors.back().Omega;
+      Pending<std::pair<std::optional<SpeedResult>, IntegrationStats>> confirmation(queue, [&, Omega]() {
+        IntegrationStats spent = shot.spent;
+        auto result = confirm_continued_orbit(rotor, spec.gains, Omega, start, previous_Omega, shot, settings, spent);
+        return std::make_pair(std::move(result), spent);
+      });
+      if (shot.usable && step + 1 < count)
+        ahead = Speculation{step + 1, shoot_continued_orbit(rotor, spec.gains, omega_at(step + 1),
+                                                            with_anchor(anchors, anchor_of(Omega, shot)), settings)};
+      auto [confirmed, spent] = confirmation.wait();
+      if (confirmed) {
+        draft.result = std::move(*confirmed);
+      } else {
+        ahead = Speculation{};
+        draft = simulate_speed(rotor, spec.gains, Omega, start, settings, spent);
+      }
     } else {
-      anchors.clear();
+      draft = simulate_speed(rotor, spec.gains, Omega, start, settings, IntegrationStats{});
     }
+    state = draft.result.final_state;
+    if (const auto anchor = anchor_of(draft.result)) anchors = with_anchor(std::move(anchors), *anchor);
+    else anchors.clear();
     SpeedResult& slot = chain.speeds[index];
     slot = std::move(draft.result);
     if (!draft.needs_lyapunov) {

@@ -1,8 +1,10 @@
 // Bifurcation sweeps over the speed ratio Ω (docs/numerics.md, docs/architecture.md): a pure function from a list of continuation
 // chains (controller × direction × speeds) to their results. A chain is sequential along Ω — each speed
-// starts from the previous attractor — but only that attractor is: the Lyapunov exponents that classify
-// the non-periodic speeds run on the worker pool while the chain goes on. Every task writes its own slot
-// from its own inputs, so the results do not depend on the thread count.
+// starts from the previous attractor — but only that attractor is: the confirmation of a continued orbit
+// (basin check, its cycle) runs on the worker pool while the chain already shoots the next speed from it,
+// and so do the Lyapunov exponents that classify the non-periodic speeds. Every task writes its own slot
+// from its own inputs, and a speculative shot is kept only when the serial chain would have taken it, so
+// the results do not depend on the thread count.
 #pragma once
 
 #include <functional>

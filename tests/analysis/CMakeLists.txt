@@ -11,4 +11,5 @@ whirl_test(analysis_tests
     spectrum_test.cpp
     mathieu_test.cpp
     param_map_test.cpp
+    parallel_test.cpp
   LIBS whirl::core)

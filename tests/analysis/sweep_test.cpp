@@ -106,6 +106,46 @@ TEST(Sweep, AChainGoesOnFromTheInitialStateAfterAnUnresolvedSpeed) {
   EXPECT_TRUE(speeds[0].classification.response.synchronous());
 }
 
+bool same(const State& a, const State& b) { return (a.array() == b.array()).all(); }
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+// One chain alone — so its confirmations and speculative shots are what the other workers take — through
+// contact-free and rub period-1 (continued), the Neimark–Sacker onset (a continued orbit refused) and
+// quasi-periodic speeds: every field bitwise the same on 1, 2 and 4 threads.
+TEST(Sweep, OneChainIsBitwiseIdenticalOnOneTwoAndFourThreads) {
+  std::vector<double> omegas;
+  for (int i = 0; i < 16; ++i) omegas.push_back(0.30 + 0.011 * i);
+  const std::vector<ChainSpec> chain{{"pd", ControllerGains{}, Direction::up, omegas}};
+  const SweepSettings settings = small_settings();
+  const ChainResult one = run_sweeps(RotorParams{}, chain, settings, 1).front();
+  int continued = 0, quasi_periodic = 0;
+  for (const SpeedResult& s : one.speeds) {
+    continued += s.classification.evidence.rfind("continued", 0) == 0;
+    quasi_periodic += s.classification.response.kind == ResponseKind::quasi_periodic;
+  }
+  ASSERT_GE(continued, 6) << "the chain must exercise the continued path";
+  ASSERT_GE(quasi_periodic, 2) << "and the simulated one past the onset";
+  for (const int threads : {2, 4}) {
+    const ChainResult other = run_sweeps(RotorParams{}, chain, settings, threads).front();
+    ASSERT_EQ(one.speeds.size(), other.speeds.size());
+    for (std::size_t i = 0; i < one.speeds.size(); ++i) {
+      const SpeedResult& a = one.speeds[i];
+      const SpeedResult& b = other.speeds[i];
+      SCOPED_TRACE("Ω = " + std::to_string(a.Omega) + ", " + std::to_string(threads) + " threads");
+      EXPECT_EQ(a.classification.response, b.classification.response);
+      EXPECT_EQ(a.classification.evidence, b.classification.evidence);
+      EXPECT_TRUE(same(a.classification.lyapunov, b.classification.lyapunov));
+      EXPECT_TRUE(same(a.final_state, b.final_state));
+      EXPECT_TRUE(same(a.max_radius, b.max_radius));
+      EXPECT_TRUE(same(a.contact_fraction, b.contact_fraction));
+      EXPECT_EQ(a.transient_periods, b.transient_periods);
+      EXPECT_EQ(a.stats.rhs_evaluations, b.stats.rhs_evaluations);
+      ASSERT_EQ(a.section.size(), b.section.size());
+      for (std::size_t k = 0; k < a.section.size(); ++k) EXPECT_TRUE(same(a.section[k], b.section[k]));
+    }
+  }
+}
+
 TEST(Sweep, ProgressCountsEverySpeed) {
   int last = 0, total = 0;
   run_sweeps(RotorParams{}, small_chains(), small_settings(), 2, [&](int done, int all) {
