@@ -29,14 +29,21 @@ struct SpeedDraft {
   State lyapunov_start = State::Zero();
 };
 
-SpeedDraft simulate_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega,
-                          const State& initial, const SweepSettings& settings, const IntegrationStats& spent) {
+// The simulation of a speed from `initial`; `spent`: what a refused continuation already took of its budget.
+OrbitRun simulate_run(const RotorParams& rotor, const ControllerGains& gains, double Omega, const State& initial,
+                      const SweepSettings& settings, const IntegrationStats& spent) {
   SimulationSettings simulation = settings.simulation;
   simulation.initial_state = initial;
   simulation.solver = with_budget_left(settings.simulation.solver, spent);
   if (!settings.keep_series) simulation.samples_per_period = 0;
   OrbitRun run = run_orbit(rotor, gains, Omega, simulation);
   run.stats += spent;  // the speed's whole cost so far, which its classification's budget counts
+  return run;
+}
+
+// The simulated run classified, as far as the chain needs it (the Lyapunov exponent may still be due).
+SpeedDraft classify_run(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                        const SweepSettings& settings, OrbitRun run) {
   const RotorSystem system(rotor, gains, Omega);
   SpeedDraft draft;
   SpeedResult& result = draft.result;
@@ -74,7 +81,7 @@ SpeedDraft draft_speed(const RotorParams& rotor, const ControllerGains& gains, d
   if (settings.continue_periodic && !anchors.empty())
     if (auto continued = continue_periodic_speed(rotor, gains, Omega, initial, anchors, settings, spent))
       return SpeedDraft{std::move(*continued)};
-  return simulate_speed(rotor, gains, Omega, initial, settings, spent);
+  return classify_run(rotor, gains, Omega, settings, simulate_run(rotor, gains, Omega, initial, settings, spent));
 }
 
 void finish_speed(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings,
@@ -92,10 +99,16 @@ std::vector<PeriodicAnchor> with_anchor(std::vector<PeriodicAnchor> anchors, con
   return anchors;
 }
 
-// A speed's shot taken before the previous speed was confirmed, on the assumption that it would be.
+// A speed's work done before the previous speed was decided, on the assumption of how it would be: the
+// continued shot from a continued orbit not yet confirmed, or the simulation from the last section point of
+// a simulated run whose periodic trials are still going on.
 struct Speculation {
   int step = -1;
   ContinuedShot shot;
+};
+struct SpeculativeRun {
+  int step = -1;
+  OrbitRun run;
 };
 
 // Walk a chain's speeds in its direction. Only the state handed to the next speed is serial. A continued
@@ -112,6 +125,28 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
   State state = settings.simulation.initial_state;
   std::vector<PeriodicAnchor> anchors;
   Speculation ahead;
+  SpeculativeRun ahead_run;
+  // A simulated speed. When its run did not settle (quasi-periodic or chaotic, most likely) the periodic
+  // trials go to the queue while the chain simulates the next speed from the run's last section point —
+  // its start if no trial finds a stable orbit, which the trials then confirm.
+  auto simulate = [&](int step, double Omega, const State& start, const IntegrationStats& spent) {
+    OrbitRun run = ahead_run.step == step ? std::move(ahead_run.run)
+                                          : simulate_run(rotor, spec.gains, Omega, start, settings, spent);
+    ahead_run = SpeculativeRun{};
+    const bool speculate = continuing && step + 1 < count && run.outcome == Outcome::running && !run.settled &&
+                           !run.section.empty();
+    if (!speculate) return classify_run(rotor, spec.gains, Omega, settings, std::move(run));
+    const State next_start = run.section.back();
+    Pending<SpeedDraft> classified(queue, [&rotor, &settings, &spec, Omega, run = std::move(run)]() {
+      return classify_run(rotor, spec.gains, Omega, settings, run);
+    });
+    OrbitRun next = simulate_run(rotor, spec.gains, omega_at(step + 1), next_start, settings, IntegrationStats{});
+    SpeedDraft draft = classified.wait();
+    // The serial chain would start the next speed from here, with no anchors, and nothing spent.
+    if (!anchor_of(draft.result) && (draft.result.final_state.array() == next_start.array()).all())
+      ahead_run = SpeculativeRun{step + 1, std::move(next)};
+    return draft;
+  };
   for (int step = 0; step < count; ++step) {
     const int index = spec.direction == Direction::up ? step : count - 1 - step;
     const double Omega = omega_at(step);
@@ -135,10 +170,10 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
         draft.result = std::move(*confirmed);
       } else {
         ahead = Speculation{};
-        draft = simulate_speed(rotor, spec.gains, Omega, start, settings, spent);
+        draft = simulate(step, Omega, start, spent);
       }
     } else {
-      draft = simulate_speed(rotor, spec.gains, Omega, start, settings, IntegrationStats{});
+      draft = simulate(step, Omega, start, IntegrationStats{});
     }
     state = draft.result.final_state;
     if (const auto anchor = anchor_of(draft.result)) anchors = with_anchor(std::move(anchors), *anchor);
