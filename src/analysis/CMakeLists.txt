@@ -9,7 +9,8 @@ add_library(whirl_analysis STATIC
   stability.cpp
   spectrum.cpp
   mathieu.cpp
-  param_map.cpp)
+  param_map.cpp
+  arclength.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_analysis PUBLIC whirl_integrate whirl_model PkgConfig::FFTW3 Threads::Threads
                       PRIVATE whirl_warnings)

@@ -12,4 +12,5 @@ whirl_test(analysis_tests
     mathieu_test.cpp
     param_map_test.cpp
     parallel_test.cpp
+    arclength_test.cpp
   LIBS whirl::core)
