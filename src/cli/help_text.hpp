@@ -32,7 +32,8 @@ inline constexpr const char* param_option =
 inline constexpr const char* map_format_option =
     "csv (default: param,omega,direction,class,period,max_radius) or json (onset curves); see below";
 inline constexpr const char* map_out_option =
-    "Also write DIR/<controller>-map-<key>.{png,svg,csv,json}: the regime map with onset curve(s)";
+    "Also write DIR/<controller>-map-<key>.{png,svg,csv,json}: the regime map with onset curve(s).\n"
+    "DIR is new, empty or one whirl wrote (.whirl-report); it is replaced whole, never written into";
 
 inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"

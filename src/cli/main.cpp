@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/help_text.hpp"
 #include "report/map_ranks.hpp"
+#include "report/publish.hpp"
 #include "report/study.hpp"
 
 int main(int argc, char** argv) {
@@ -106,6 +107,9 @@ int main(int argc, char** argv) {
       if (*diff_cmd) return run_diff_command(diff);
       if (*map_cmd) return run_map_command(map);
     } catch (const whirl::StudyError& e) {
+      std::cerr << e.what() << '\n';
+      return 2;
+    } catch (const whirl::ReportInputError& e) {  // an --out whirl must not replace, an unwritable folder
       std::cerr << e.what() << '\n';
       return 2;
     } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 // (also under mpirun -np N: chains dealt over the ranks, rank 0 prints and writes)
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "analysis/param_map.hpp"
@@ -14,6 +15,7 @@
 #include "report/map_ranks.hpp"
 #include "report/map_stage.hpp"
 #include "report/map_study.hpp"
+#include "report/publish.hpp"
 #include "report/study.hpp"
 #include "report/work_estimate.hpp"
 
@@ -27,9 +29,8 @@ std::size_t controller_index(const Study& study, const std::string& name) {
   return 0;
 }
 
-// DIR must be a folder or not exist yet; only whirl's own file names are written into it.
+// The map's files into the staging folder `dir`, the marker last (it then publishes as one folder).
 void write_map_files(const std::filesystem::path& dir, const Study& study, const MapResult& map) {
-  std::filesystem::create_directories(dir);
   const std::string stem = map.spec.controller + "-map-" + map_param_name(map.spec.key);
   const ControllerLook look = controller_look(controller_index(study, map.spec.controller),
                                               study.find_controller(map.spec.controller)->label);
@@ -39,6 +40,7 @@ void write_map_files(const std::filesystem::path& dir, const Study& study, const
   for (const std::string& format : study.figures.formats) save_figure(figure, dir / (stem + "." + format), options);
   write_file(dir / (stem + ".csv"), map_csv(map));
   write_file(dir / (stem + ".json"), map_json(map).dump(2) + "\n");
+  write_file(dir / report_marker, report_marker_text(study.name));
 }
 
 }  // namespace
@@ -54,10 +56,6 @@ int run_map_command(const MapOptions& options) {
   map.spec = build_map(study, request);  // StudyError: exit 2 before any computation
   const int jobs = options.jobs > 0 ? options.jobs
                                     : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
-  if (!options.out.empty() && std::filesystem::exists(options.out) && !std::filesystem::is_directory(options.out)) {
-    std::cerr << "--out " << options.out << " is a file, not a folder\n";
-    return 2;
-  }
   // The worst case of the whole map, on every rank's cores together.
   WorkEstimate estimate = estimate_sweep(study, map.spec.omegas, static_cast<int>(map.spec.directions.size()));
   estimate.periods *= static_cast<double>(map.spec.rows.size());
@@ -66,6 +64,21 @@ int run_map_command(const MapOptions& options) {
   refuse_unbounded(estimate, study, jobs * rank_count());
 
   const bool writer = rank_index() == 0;
+  // --out is whirl's own folder, replaced as a whole like a report's (report/publish.hpp): refused before
+  // any computation when it is not whirl's to replace; staged beside it and moved into place when complete.
+  std::filesystem::path target;
+  std::optional<StagingDirectory> staging;
+  if (!options.out.empty()) {
+    target = resolve_output_folder(options.out);
+    const std::string origin = "--out " + options.out;
+    const std::filesystem::path cache = target.parent_path() / ".whirl-cache";
+    check_output_folder(target, study.path, cache, origin);
+    if (writer) {
+      recover_interrupted_publish(target);
+      check_output_folder(target, study.path, cache, origin);
+      staging.emplace(target, origin);
+    }
+  }
   std::optional<ProgressLine> progress;
   if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.key + " (chains)");
   map.chains = run_map_on_ranks(map.spec, jobs, [&](int done, int total) {
@@ -77,7 +90,10 @@ int run_map_command(const MapOptions& options) {
     map.mathieu_unstable = map_mathieu_unstable(map.spec, jobs);
   map.natural_frequency = map_natural_frequency(map.spec);
   map.study_value = study_value_of(study, map.spec);
-  if (!options.out.empty()) write_map_files(options.out, study, map);
+  if (staging) {
+    write_map_files(staging->path(), study, map);
+    staging->publish(target);
+  }
   if (options.format == "json")
     std::cout << map_json(map).dump(2) << '\n';
   else

@@ -32,6 +32,7 @@ add_library(whirl_report STATIC
   map_study.cpp
   map_output.cpp
   map_stage.cpp
+  publish.cpp
   report.cpp)
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

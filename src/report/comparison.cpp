@@ -231,6 +231,7 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
   for (const ControllerResults& r : results.controllers)
     cmp.envelope.push_back(controller_envelope(r.spec.name, r.spec.label, r.chains));
   cmp.paper_figures = answer_paper_figures(study, results, cmp.claims);
+  cmp.map_attribution = attribute_from_maps(study, results.maps);
   cmp.findings = word_findings(gather_facts(study, cmp));
   return cmp;
 }

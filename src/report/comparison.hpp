@@ -10,6 +10,7 @@
 
 #include "report/envelope.hpp"
 #include "report/findings.hpp"
+#include "report/map_stage.hpp"
 #include "report/paper_figures.hpp"
 #include "report/runs.hpp"
 #include "report/study.hpp"
@@ -50,6 +51,7 @@ struct Comparison {                 // filled by report/comparison.cpp
   std::vector<std::string> sentences;   // the summary's verdicts, in words
   std::vector<ControllerEnvelope> envelope;        // one per controller, study order
   std::vector<PaperFigureAnswer> paper_figures;    // one per [[paper.figures]] entry
+  std::optional<MapAttribution> map_attribution;   // what moves the onset, from the study's [[map]]s
   std::vector<Finding> findings;                   // ranked, at most six
 };
 

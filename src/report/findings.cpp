@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "report/comparison.hpp"
+#include "report/map_study.hpp"
 #include "report/study.hpp"
 
 namespace whirl {
@@ -145,6 +146,12 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
       facts.mean_gain = MeanGainFact{m->label, spec->gains.p, c.split->mean_gain_onset, c.split->share_mean_gain,
                                      *ours(*tvs) - c.split->mean_gain_onset};
   }
+  if (c.map_attribution) {
+    const OnsetAttribution& a = c.map_attribution->result;
+    facts.maps = MapFact{map_param_name(a.mean_key), a.mean_slope,    a.modulation_slope,  a.mean_step,
+                         a.modulation_step,          a.mean_shift,    a.modulation_shift,  a.mean_share,
+                         a.mean_fit.rows,            a.modulation_fit.rows, a.verdict};
+  }
   facts.strike = strike_fact(c);
   facts.detail = detail_fact(c);
   if (!c.claims.empty()) {
@@ -180,6 +187,25 @@ Finding delay_finding(const DelayFact& d) {
     f.status = FindingStatus::beyond_paper;
   }
   f.sentence += ".";
+  return f;
+}
+
+Finding map_finding(const MapFact& m) {
+  Finding f;
+  f.id = "onset-maps";
+  f.status = FindingStatus::beyond_paper;  // the paper maps neither gain
+  const auto per_unit = [](double slope) { return signed_fixed(std::abs(slope) < 5e-4 ? 0.0 : slope, 3); };
+  const auto shift = [](double v) { return signed_fixed(std::abs(v) < 5e-4 ? 0.0 : v, 3); };
+  const std::string follows = m.verdict == "both" ? "both the mean gain and the modulation" : "the " + m.verdict;
+  const std::string mean = m.mean_name == "P1" ? "P1" : "PD's p";
+  f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) + " per unit of " +
+               mean + " (" + std::to_string(m.mean_rows) + " map rows) and " + per_unit(m.modulation_slope) +
+               " per unit of P2 (" + std::to_string(m.modulation_rows) + " rows), so the mean-gain step from PD to TVS (" +
+               format_omega(m.mean_step) + ") shifts it by " + shift(m.mean_shift) + " and the modulation (P2 = " +
+               format_omega(m.modulation_step) + ") by " + shift(m.modulation_shift) + ".";
+  f.numbers = {{"mean_slope", m.mean_slope},     {"modulation_slope", m.modulation_slope}, {"mean_shift", m.mean_shift},
+               {"modulation_shift", m.modulation_shift}, {"mean_share", m.mean_share},       {"verdict", m.verdict},
+               {"mean_key", m.mean_name}};
   return f;
 }
 
@@ -312,6 +338,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   std::vector<Finding> in_order;  // kind order: the review's reading order when nothing contradicts the paper
   if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
   if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
+  if (facts.maps) in_order.push_back(map_finding(*facts.maps));
   if (facts.strike) in_order.push_back(strike_finding(*facts.strike));
   if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
   if (facts.claims) in_order.push_back(claims_finding(*facts.claims));

@@ -20,7 +20,7 @@ enum class FindingStatus { reproduced, partly, differs, beyond_paper };
 const char* to_string(FindingStatus status);  // "reproduced", "partly reproduced", "not reproduced", "beyond the paper"
 
 struct Finding {
-  std::string id;             // stable: "onset-delay", "mean-gain", "strike-band", "detail-speed", "claims", "hysteresis"
+  std::string id;             // stable: "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed", "claims", "hysteresis"
   FindingStatus status = FindingStatus::beyond_paper;
   std::string sentence;
   nlohmann::json numbers;     // the numbers in the sentence, by name
@@ -71,9 +71,20 @@ struct DetailFact {           // the paper's detail speed, per controller it sho
   std::vector<Entry> entries;
 };
 
+struct MapFact {              // what moves the onset, from a map over the mean gain and one over P2
+  std::string mean_name;      // the mean-gain key's last part: "P1" (TVS) or "p" (PD)
+  double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset per unit of mean gain, of P2
+  double mean_step = 0.0, modulation_step = 0.0;    // PD's p → TVS's P1, and P2
+  double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
+  double mean_share = 0.0;    // of the combined shift, from the mean gain
+  int mean_rows = 0, modulation_rows = 0;           // map rows with an onset, used by the fits
+  std::string verdict;        // "mean gain", "modulation" or "both" (report/map_output.hpp)
+};
+
 struct FindingFacts {         // filled by gather_facts; any may be absent for a study that lacks it
   std::optional<DelayFact> delay;
   std::optional<MeanGainFact> mean_gain;
+  std::optional<MapFact> maps;
   std::optional<StrikeFact> strike;
   std::optional<DetailFact> detail;
   std::optional<ClaimTally> claims;
@@ -83,8 +94,8 @@ struct FindingFacts {         // filled by gather_facts; any may be absent for a
 FindingFacts gather_facts(const Study& study, const Comparison& comparison);
 
 // Ranked: the headline (the onset delay) first; then whatever contradicts the paper, because a review
-// must see disagreements before agreements; then the mean-gain split, the strike band, the detail speed,
-// the claims and the hysteresis, in that order. At most max_findings.
+// must see disagreements before agreements; then the mean-gain split, what the maps say moves the onset,
+// the strike band, the detail speed, the claims and the hysteresis, in that order. At most max_findings.
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings = 6);
 
 }  // namespace whirl

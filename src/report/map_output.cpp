@@ -102,12 +102,18 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   if (mean.rows < 2 || modulation.rows < 2 || !std::isfinite(mean.slope) || !std::isfinite(modulation.slope))
     return std::nullopt;
   OnsetAttribution a;
+  a.mean_key = mean_map.spec.key;
+  a.mean_fit = mean;
+  a.modulation_fit = modulation;
+  a.mean_step = mean_step;
+  a.modulation_step = modulation_step;
   a.mean_slope = mean.slope;
   a.modulation_slope = modulation.slope;
   a.mean_shift = mean.slope * mean_step;
   a.modulation_shift = modulation.slope * modulation_step;
   const double total = std::abs(a.mean_shift) + std::abs(a.modulation_shift);
   const double mean_share = total > 0 ? std::abs(a.mean_shift) / total : 0.0;
+  a.mean_share = mean_share;
   a.verdict = mean_share >= 0.8 ? "mean gain" : mean_share <= 0.2 ? "modulation" : "both";
   std::ostringstream s;
   s.setf(std::ios::fixed);

@@ -37,8 +37,12 @@ std::string param_label(const std::string& key);
 // controller family: the onset shift each buys over the step from PD's p to the TVS gains (mean_step =
 // P1 − p, modulation_step = P2). Both shifts are slopes × steps from the maps' least-squares fits.
 struct OnsetAttribution {
+  std::string mean_key;                             // the mean-gain map's key: "controller.tvs.P1" (or PD's p)
   double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset/dP1, dΩ_onset/dP2
+  double mean_step = 0.0, modulation_step = 0.0;    // P1 − p, P2
   double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
+  double mean_share = 0.0;                          // |mean shift| / (|mean shift| + |modulation shift|)
+  OnsetSlope mean_fit, modulation_fit;              // rows and value ranges the slopes come from
   std::string verdict;                              // "mean gain", "modulation" or "both"
   std::string sentence;                             // for the report
 };

@@ -213,7 +213,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                           {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},
                           {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
     }
-  const auto attribution = attribute_from_maps(study, results.maps);
+  const auto& attribution = cmp.map_attribution;
   nlohmann::json maps = {{"has_maps", !results.maps.empty()}, {"figures", map_figures}, {"rows", map_rows},
                          {"attribution", attribution ? attribution->result.sentence : ""}};
 

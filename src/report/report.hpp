@@ -10,21 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "report/publish.hpp"
 #include "report/study.hpp"
 
 namespace whirl {
-
-// Bad input found while preparing the output, before any computation (an --out that is not whirl's to
-// replace, an unwritable folder, missing templates): exit status 2.
-class ReportInputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The file that marks a folder as a whirl report, written last; whirl replaces only folders that have it
-// (or empty ones). It holds {"schema_version", "study"}.
-inline constexpr const char* report_marker = ".whirl-report";
-inline constexpr int report_schema_version = 1;
 
 struct ReportOptions {
   std::optional<std::filesystem::path> out;        // default: reports/<name>/ beside the study file

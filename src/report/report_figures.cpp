@@ -589,7 +589,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
-               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map, c), false,
+               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map, c), true,
                map_csv(map));
   }
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
@@ -619,6 +619,7 @@ void number_figures(FigureSet& set, const Study& study) {
       if (f.number.empty() && belongs(f)) f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
   };
   give([](const ReportFigure& f) { return f.section == "compare"; });
+  give([](const ReportFigure& f) { return f.section == "maps"; });  // they answer the comparison's question
   for (const ControllerSpec& c : study.controllers) {
     give([&](const ReportFigure& f) { return f.section == c.name && !f.omega; });
     for (double omega : study.detail.speeds)

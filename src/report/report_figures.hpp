@@ -44,8 +44,8 @@ struct FigureSet {
 // the same rows, so the two never disagree. Ω and the points with 10 significant digits.
 std::string sweep_table_csv(const ChainResult& chain, bool header = true);
 
-// Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then each
-// controller's sweep figures and its detail speeds in study order.
+// Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then the maps,
+// then each controller's sweep figures and its detail speeds in study order.
 void number_figures(FigureSet& set, const Study& study);
 
 // Build and render every figure the study asks for; writes figure files into out/figures and CSVs into

@@ -1,6 +1,9 @@
 #include "report/summary.hpp"
 
+#include <algorithm>
+
 #include "figure/naming.hpp"
+#include "report/map_study.hpp"
 #include "report/results_json.hpp"
 #include "report/status.hpp"
 
@@ -157,6 +160,32 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
                              {"found", a.found}, {"figures", ids},
                              {"strike_tau", a.strike_tau ? nlohmann::json(*a.strike_tau) : nlohmann::json()}});
   }
+  // The study's [[map]]s (docs/maps.md): each as `whirl map --format json` prints it, with its figure's id,
+  // and what moves the onset, computed from them.
+  nlohmann::json maps = nlohmann::json::array();
+  for (const MapResult& m : results.maps) {
+    nlohmann::json entry = map_json(m);
+    const std::string id = m.spec.controller + "-map-" + map_param_name(m.spec.key);
+    const bool drawn = std::any_of(figures.figures.begin(), figures.figures.end(), [&](const ReportFigure& f) { return f.id == id; });
+    entry["figure"] = drawn ? nlohmann::json(id) : nlohmann::json();
+    entry["study_value"] = m.study_value ? nlohmann::json(*m.study_value) : nlohmann::json();
+    maps.push_back(entry);
+  }
+  nlohmann::json attribution = nullptr;
+  if (comparison.map_attribution) {
+    const MapAttribution& a = *comparison.map_attribution;
+    attribution = {{"mean_map", a.mean_map},
+                   {"modulation_map", a.modulation_map},
+                   {"verdict", a.result.verdict},
+                   {"mean_slope", a.result.mean_slope},
+                   {"modulation_slope", a.result.modulation_slope},
+                   {"mean_step", a.result.mean_step},
+                   {"modulation_step", a.result.modulation_step},
+                   {"mean_shift", a.result.mean_shift},
+                   {"modulation_shift", a.result.modulation_shift},
+                   {"mean_share", a.result.mean_share},
+                   {"sentence", a.result.sentence}};
+  }
   nlohmann::json seconds = nlohmann::json::object();
   for (const auto& [stage, s] : provenance.seconds) seconds[stage] = s;
   return {{"findings", findings},
@@ -171,6 +200,8 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
                           {"mean_gain_split", split}, {"sentences", comparison.sentences}}},
           {"envelope", envelope},
           {"paper_figures", paper_figures},
+          {"maps", maps},
+          {"onset_attribution", attribution},
           {"parameters", parameters},
           {"sweep", {{"from", study.sweep.from}, {"to", study.sweep.to}, {"count", study.sweep.count},
                      {"directions", study.sweep.directions}, {"section_points", study.sweep.section_points},

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "run_whirl.hpp"
@@ -13,6 +15,8 @@ const std::string binary = WHIRL_BINARY;
 const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
 // Few speeds across the TVS onset, few P2 values: seconds.
 const std::string small_map = " --controller tvs --param controller.tvs.P2=0:0.1:3 --omega 0.6:0.8:5";
+
+void write_text(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 whirl_test::Invocation whirl(const std::string& args) {
   return whirl_test::run_captured(binary + " " + args, "whirl-map-test");
@@ -107,6 +111,67 @@ TEST(MapCommand, WritesTheRegimeMapFigureAndData) {
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / name)) << name;
   EXPECT_EQ(whirl_test::slurp(std::filesystem::path(dir) / "tvs-map-P2.csv"), r.out);
   std::filesystem::remove_all(dir);
+}
+
+// `whirl report` under mpirun: the other ranks compute map chains for rank 0, which writes the report. The
+// results are the same bytes as one process: summary.json apart from its provenance, and every data file.
+TEST(MapCommand, AReportUnderMpirunIsTheSameAsOneProcess) {
+  namespace fs = std::filesystem;
+  if (whirl_test::run_captured("command -v mpirun", "whirl-report-mpirun").status != 0) GTEST_SKIP() << "no mpirun";
+  const fs::path base = fs::temp_directory_path() / ("whirl-report-mpi-" + std::to_string(getpid()));
+  fs::create_directories(base);
+  const std::string args = " report " + quick + " --no-cache --jobs 1 --set 'figures.formats=[\"png\"]' --out ";
+  const auto one = whirl_test::run_captured(binary + args + (base / "one").string(), "whirl-report-one");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const auto ranks = whirl_test::run_captured(
+      "mpirun --allow-run-as-root --oversubscribe -np 2 " + binary + args + (base / "ranks").string(), "whirl-report-mpi");
+  ASSERT_EQ(ranks.status, 0) << ranks.err;
+  auto results_of = [](const fs::path& dir) {
+    nlohmann::json s = nlohmann::json::parse(whirl_test::slurp(dir / "summary.json"));
+    s.erase("provenance");  // date, machine, threads and stage times differ by design
+    return s;
+  };
+  const nlohmann::json a = results_of(base / "one"), b = results_of(base / "ranks");
+  EXPECT_FALSE(a["maps"].empty());  // the quick study has maps: the ranks had work to share
+  EXPECT_EQ(a, b);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(base / "one" / "data")) {
+    ++files;
+    EXPECT_EQ(whirl_test::slurp(entry.path()), whirl_test::slurp(base / "ranks" / "data" / entry.path().filename()))
+        << entry.path().filename();
+  }
+  EXPECT_GT(files, 0);
+  fs::remove_all(base);
+}
+
+// --out is whirl's own folder (report/publish.hpp): a user's folder is refused before any computation and
+// left as it was; whirl's previous map folder is replaced as a whole, nothing of the old run left in it.
+TEST(MapCommand, OutReplacesOnlyAFolderWhirlWrote) {
+  namespace fs = std::filesystem;
+  const fs::path user = fs::temp_directory_path() / ("whirl-map-user-" + std::to_string(getpid()));
+  fs::create_directories(user);
+  write_text(user / "tvs-map-P2.csv", "a user's own file\n");
+  const auto refused = whirl("map " + quick + small_map + " --out " + user.string());
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find(user.string()), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find(".whirl-report"), std::string::npos) << refused.err;
+  EXPECT_EQ(refused.out, "");  // refused before computing: no map printed
+  EXPECT_EQ(whirl_test::slurp(user / "tvs-map-P2.csv"), "a user's own file\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(user), fs::directory_iterator()), 1);
+  fs::remove_all(user);
+
+  const fs::path out = fs::temp_directory_path() / ("whirl-map-mine-" + std::to_string(getpid()));
+  const std::string png = " --set 'figures.formats=[\"png\"]'";
+  ASSERT_EQ(whirl("map " + quick + small_map + " --out " + out.string() + png).status, 0);
+  EXPECT_TRUE(fs::exists(out / ".whirl-report"));
+  write_text(out / "stale.txt", "left by hand in whirl's folder\n");
+  const auto again = whirl("map " + quick + small_map + " --out " + out.string() + png);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));  // the folder was replaced, not written into
+  EXPECT_TRUE(fs::exists(out / "tvs-map-P2.png"));
+  for (const auto& entry : fs::directory_iterator(out.parent_path()))  // no staging folder left beside it
+    EXPECT_EQ(entry.path().filename().string().find(".whirl-map-mine-"), std::string::npos) << entry.path();
+  fs::remove_all(out);
 }
 
 }  // namespace

@@ -58,14 +58,23 @@ def main():
         "provenance.threads zero": broken(lambda s: s["provenance"].__setitem__("threads", 0)),
         "an unknown overall status": broken(lambda s: s["status"].__setitem__("overall", "ok")),
         "schema_version missing": broken(lambda s: s.pop("schema_version")),
+        "an unknown finding id": broken(lambda s: s["findings"][0].__setitem__("id", "misc")),
+        "seven findings": broken(lambda s: s.__setitem__("findings", s["findings"] + [s["findings"][0]] * 6)),
+        "a map without its key": broken(lambda s: s["maps"][0].pop("key")),
+        "a map onset as a string": broken(
+            lambda s: s["maps"][0]["onset"][s["maps"][0]["directions"][0]][0].__setitem__("onset", "0.7")),
+        "maps removed": broken(lambda s: s.pop("maps")),
+        "an unknown attribution verdict": broken(
+            lambda s: s.__setitem__("onset_attribution", dict(s["onset_attribution"] or {}, verdict="gain"))),
     }
     for name, bad in mutations.items():
         if validator.is_valid(bad):
             failures.append("the schema accepts a summary with " + name)
-    # Keys the schema does not name are allowed (newer versions add keys) but reported, to be documented.
+    # Readers must ignore keys they do not know (newer versions add keys), but whirl documents every key it
+    # writes: a top-level key the schema does not name fails here until it is described.
     extra = sorted(set(summary) - set(schema["properties"]))
     if extra:
-        print("note: top-level keys not described in docs/summary.schema.json:", ", ".join(extra))
+        failures.append("top-level keys not described in docs/summary.schema.json: " + ", ".join(extra))
 
     for f in failures:
         print("FAIL:", f)
