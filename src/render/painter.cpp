@@ -157,17 +157,33 @@ struct Painter {
         any);
   }
 
+  // A marker line's tag on a translucent white backdrop, so it reads over dark data (black struck cells,
+  // dense scatter) as well as over white.
+  void marker_tag(const std::string& tag, double x, double y, Anchor anchor) {
+    const double size = 0.85 * m.fs;
+    const TextMetrics t = text.measure(tag, size);
+    const bool right = anchor == Anchor::top_right || anchor == Anchor::bottom_right;
+    const bool top = anchor == Anchor::top_left || anchor == Anchor::top_right;
+    const double pad = 0.2 * size;
+    const double left = right ? x - t.width : x, baseline = top ? y + t.height : y;
+    cairo_save(cr);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.8);
+    cairo_rectangle(cr, left - pad, baseline - t.height - pad, t.width + 2 * pad, t.height + 2 * pad + 0.25 * size);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    text.draw(tag, x, y, size, anchor, palette::dark_grey);
+  }
+
   // Tags of marker lines and text annotations: drawn after the data, not clipped to the plot.
   void overlay(const AxesLayout& L, const Series& any) {
     if (const auto* s = std::get_if<MarkerLine>(&any); s && !s->tag.empty()) {
       if (s->vertical) {
         // A line in the right half is tagged on its left, so the tag never runs into the frame.
         const bool left = L.px(s->value) > L.plot.x + 0.5 * L.plot.w;
-        text.draw(s->tag, L.px(s->value) + (left ? -0.3 : 0.3) * m.fs, L.plot.y + 0.35 * m.fs, 0.85 * m.fs,
-                  left ? Anchor::top_right : Anchor::top_left, palette::dark_grey);
+        marker_tag(s->tag, L.px(s->value) + (left ? -0.3 : 0.3) * m.fs, L.plot.y + 0.35 * m.fs,
+                   left ? Anchor::top_right : Anchor::top_left);
       } else
-        text.draw(s->tag, L.plot.x + L.plot.w - 0.35 * m.fs, L.py(s->value) - 0.3 * m.fs, 0.85 * m.fs,
-                  Anchor::bottom_right, palette::dark_grey);
+        marker_tag(s->tag, L.plot.x + L.plot.w - 0.35 * m.fs, L.py(s->value) - 0.3 * m.fs, Anchor::bottom_right);
     } else if (const auto* t = std::get_if<TextAnnotation>(&any)) {
       if (!usable(L, t->x, t->y)) return;
       text.draw(t->text, L.px(t->x) + t->dx_pt, L.py(t->y) - t->dy_pt, m.fs * t->size_scale, t->anchor, t->colour);

@@ -191,6 +191,33 @@ std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<co
   return pages;
 }
 
+std::vector<std::vector<const ReportFigure*>> fit_handout(std::vector<const ReportFigure*> figures,
+                                                          const std::vector<int>& priority, std::size_t max_pages,
+                                                          double page_w, double page_h,
+                                                          std::vector<const ReportFigure*>& left_out) {
+  std::vector<int> rank = priority;
+  rank.resize(figures.size(), 2);
+  auto pages = handout_pages(figures, page_w, page_h);
+  std::vector<std::pair<std::size_t, const ReportFigure*>> dropped;  // (original place, figure)
+  std::vector<std::size_t> place(figures.size());
+  for (std::size_t i = 0; i < place.size(); ++i) place[i] = i;
+  while (pages.size() > max_pages && !figures.empty()) {
+    // The last figure of the lowest priority present.
+    std::size_t victim = figures.size() - 1;
+    for (std::size_t i = figures.size(); i-- > 0;)
+      if (rank[i] > rank[victim]) victim = i;
+    dropped.emplace_back(place[victim], figures[victim]);
+    figures.erase(figures.begin() + static_cast<std::ptrdiff_t>(victim));
+    rank.erase(rank.begin() + static_cast<std::ptrdiff_t>(victim));
+    place.erase(place.begin() + static_cast<std::ptrdiff_t>(victim));
+    pages = handout_pages(figures, page_w, page_h);
+  }
+  std::sort(dropped.begin(), dropped.end());
+  left_out.clear();
+  for (const auto& d : dropped) left_out.push_back(d.second);
+  return pages;
+}
+
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
                   const FigureSet& figures, const std::string& date, const std::string& commit,
                   std::vector<PdfDocument::PageRecord>* pages_out) {
@@ -198,14 +225,21 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   options.dpi = study.figures.dpi;
   PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
   doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " + date);
-  // The front sheet is planned for at most two pages; the figure pages get the rest of the budget.
-  auto pages = handout_pages(handout_figures(study, comparison, figures), study.handout.width_pt(), study.handout.height_pt());
+  // The front sheet is planned for at most two pages; the figure pages get the rest of the budget. Over
+  // budget, the figures that answer neither the comparison nor the paper's figures go first, then the maps.
+  const std::vector<const ReportFigure*> shown = handout_figures(study, comparison, figures);
+  std::vector<std::string> asked;
+  for (const PaperFigureAnswer& a : comparison.paper_figures) asked.insert(asked.end(), a.figure_ids.begin(), a.figure_ids.end());
+  std::vector<int> priority;
+  for (const ReportFigure* f : shown)
+    priority.push_back(f->section == "compare" || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
+                       : f->section == "maps"                                                               ? 1
+                                                                                                            : 2);
   const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - 2));
+  std::vector<const ReportFigure*> dropped;
+  const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
   std::vector<std::string> left_out;
-  while (pages.size() > budget) {
-    for (const ReportFigure* f : pages.back()) left_out.insert(left_out.begin(), f->number + " " + f->id);
-    pages.pop_back();
-  }
+  for (const ReportFigure* f : dropped) left_out.push_back(f->number + " " + f->id);
   doc.add_front_sheet(front_sheet(study, comparison, date, commit, left_out));
   for (const auto& page : pages) {
     std::vector<FigureSlot> slots;

@@ -26,6 +26,14 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
 std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
                                                             double page_width_pt, double page_height_pt);
 
+// What the handout keeps when its figures need more than `max_pages` pages: figures leave lowest priority
+// first (priority: 0 the comparison and the figures that answer the paper's, 1 the maps, 2 the rest), the
+// last of a priority first; the rest keep their order. `left_out` receives the figures dropped, in order.
+std::vector<std::vector<const ReportFigure*>> fit_handout(std::vector<const ReportFigure*> figures,
+                                                          const std::vector<int>& priority, std::size_t max_pages,
+                                                          double page_width_pt, double page_height_pt,
+                                                          std::vector<const ReportFigure*>& left_out);
+
 // Writes the handout; returns its page count. Throws std::runtime_error if it cannot be written.
 // `pages`, when given, receives each page's size and footer label.
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,

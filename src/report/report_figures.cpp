@@ -572,8 +572,10 @@ std::string map_caption(const MapResult& map, const ControllerSpec& c) {
                      std::to_string(s.omegas.size()) + " speeds each, one continuation chain per value and direction); "
                      "black: the rotor struck the stator; lines: the onset of non-synchronous whirl, bisected to " +
                      format_omega(s.onset_tol) + " (solid up, dashed down)";
-  if (!map.natural_frequency.empty()) text += "; dotted: the contact-free natural frequency √(gain − 1 − α/2)";
-  if (!map.mathieu_unstable.empty()) text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  if (!map.natural_frequency.empty()) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
+  const bool any_unstable = std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
+  if (any_unstable) text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  else if (!map.mathieu_unstable.empty()) text += "; no cell is Mathieu-unstable (contact-free, linearised)";
   return text + ". " + gains_text(c) + ".";
 }
 

@@ -205,5 +205,37 @@ TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
   EXPECT_EQ(ids, expected);
 }
 
+TEST(HandoutPages, OverBudgetTheLowestPriorityFiguresLeaveFirst) {
+  auto figure_of = [](const std::string& id, double aspect) {
+    ReportFigure f;
+    f.id = id;
+    f.caption = "A caption of about one line.";
+    f.figure = make_figure();
+    f.figure->height_pt = f.figure->width_pt * aspect;
+    return f;
+  };
+  // Each 1.6-tall figure fills a page: six figures, six pages, a budget of four.
+  std::vector<ReportFigure> figures;
+  for (const char* id : {"compare", "asked", "other-1", "map", "other-2", "asked-2"}) figures.push_back(figure_of(id, 1.6));
+  std::vector<const ReportFigure*> in;
+  for (const ReportFigure& f : figures) in.push_back(&f);
+  const std::vector<int> priority{0, 0, 2, 1, 2, 0};
+  std::vector<const ReportFigure*> left_out;
+  const auto pages = fit_handout(in, priority, 4, 595.276, 841.89, left_out);
+  std::vector<std::string> kept, dropped;
+  for (const auto& page : pages)
+    for (const ReportFigure* f : page) kept.push_back(f->id);
+  for (const ReportFigure* f : left_out) dropped.push_back(f->id);
+  EXPECT_EQ(kept, (std::vector<std::string>{"compare", "asked", "map", "asked-2"}));
+  EXPECT_EQ(dropped, (std::vector<std::string>{"other-1", "other-2"}));  // in the page's order
+  // One page fewer: the map goes next, before anything the paper asks about.
+  fit_handout(in, priority, 3, 595.276, 841.89, left_out);
+  ASSERT_EQ(left_out.size(), 3u);
+  EXPECT_EQ(left_out[1]->id, "map");
+  // Within budget nothing leaves.
+  EXPECT_EQ(fit_handout(in, priority, 6, 595.276, 841.89, left_out).size(), 6u);
+  EXPECT_TRUE(left_out.empty());
+}
+
 }  // namespace
 }  // namespace whirl
