@@ -191,7 +191,8 @@ void BM_BaselineRk4FixedStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineRk4FixedStep)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
-// whirl's best time against each baseline, all measured in this run.
+// whirl's best time against each baseline, all measured in this run; then each whirl configuration's
+// speed-up over the two baselines (the default stepper is dopri5).
 void print_speedups() {
   const auto& seconds = seconds_for_both_sweeps();
   double best = 0.0;
@@ -203,6 +204,14 @@ void print_speedups() {
               best_name.c_str(), best);
   for (const auto& [name, s] : seconds)
     std::printf("  %-48s %8.2f s   whirl is %6.1fx faster\n", name.c_str(), s, s / best);
+  std::printf("\nSpeed-up of each whirl configuration over the baselines:\n");
+  for (const auto& [name, s] : seconds) {
+    if (name.rfind("whirl", 0) != 0) continue;
+    std::printf("  %-32s", name.c_str());
+    for (const auto& [baseline, b] : seconds)
+      if (baseline.rfind("whirl", 0) != 0) std::printf("   %6.1fx over %s", b / s, baseline.substr(0, baseline.find(':')).c_str());
+    std::printf("\n");
+  }
 }
 
 }  // namespace
