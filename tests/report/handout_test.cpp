@@ -179,15 +179,17 @@ TEST_F(QuickStudy, HandoutPagesAreOneSizeNumberedAndWithinTheLimit) {
   for (const auto& p : pages) EXPECT_NEAR(p.height_pt, 792.0, 1e-9);
 }
 
+// A figure of the given height/width ratio with a one-line caption, for the page-packing tests.
+ReportFigure figure_of(const std::string& id, double aspect) {
+  ReportFigure f;
+  f.id = id;
+  f.caption = "A caption of about one line.";
+  f.figure = make_figure();
+  f.figure->height_pt = f.figure->width_pt * aspect;
+  return f;
+}
+
 TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
-  auto figure_of = [](const std::string& id, double aspect) {
-    ReportFigure f;
-    f.id = id;
-    f.caption = "A caption of about one line.";
-    f.figure = make_figure();
-    f.figure->height_pt = f.figure->width_pt * aspect;
-    return f;
-  };
   const std::vector<ReportFigure> figures{figure_of("a", 0.45), figure_of("b", 0.45), figure_of("c", 1.6),
                                           figure_of("d", 0.6), figure_of("e", 0.6), figure_of("f", 0.45),
                                           figure_of("g", 0.45)};
@@ -206,14 +208,6 @@ TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
 }
 
 TEST(HandoutPages, OverBudgetTheLowestPriorityFiguresLeaveFirst) {
-  auto figure_of = [](const std::string& id, double aspect) {
-    ReportFigure f;
-    f.id = id;
-    f.caption = "A caption of about one line.";
-    f.figure = make_figure();
-    f.figure->height_pt = f.figure->width_pt * aspect;
-    return f;
-  };
   // Each 1.6-tall figure fills a page: six figures, six pages, a budget of four.
   std::vector<ReportFigure> figures;
   for (const char* id : {"compare", "asked", "other-1", "map", "other-2", "asked-2"}) figures.push_back(figure_of(id, 1.6));
