@@ -33,7 +33,7 @@ message(STATUS "whirl: MPI map ranks ${WHIRL_WITH_MPI}")
 
 # Our own code compiles without warnings; third-party headers are included as SYSTEM by their targets.
 add_library(whirl_warnings INTERFACE)
-target_compile_options(whirl_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(whirl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wmissing-declarations)
 
 # Where the binary looks for templates when not told (--templates) and not installed.
 set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

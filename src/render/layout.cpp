@@ -145,10 +145,10 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
       const double bh = static_cast<double>(out.legend.size()) * row_h + 0.35 * m.fs;
       const double inset = 0.5 * m.fs;
       const LegendPosition p = ax.legend.position;
-      const bool right = p == LegendPosition::upper_right || p == LegendPosition::lower_right;
-      const bool upper = p == LegendPosition::upper_right || p == LegendPosition::upper_left;
-      out.legend_boxes.push_back({right ? out.plot.x + out.plot.w - inset - bw : out.plot.x + inset,
-                                  upper ? out.plot.y + inset : out.plot.y + out.plot.h - inset - bh, bw, bh});
+      const bool at_right = p == LegendPosition::upper_right || p == LegendPosition::lower_right;
+      const bool at_top = p == LegendPosition::upper_right || p == LegendPosition::upper_left;
+      out.legend_boxes.push_back({at_right ? out.plot.x + out.plot.w - inset - bw : out.plot.x + inset,
+                                  at_top ? out.plot.y + inset : out.plot.y + out.plot.h - inset - bh, bw, bh});
     }
   }
   // Boxes of the tick labels, as the painter draws them.

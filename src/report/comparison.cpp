@@ -59,7 +59,7 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
   }
   // The claimed class may be there at a few speeds without ranking among the commonest.
   if (matching > 0 && std::none_of(ranked.begin(), ranked.begin() + std::min<std::size_t>(3, ranked.size()),
-                                   [&](const auto& r) { return r.second == claim.cls; })) {
+                                   [&](const auto& entry) { return entry.second == claim.cls; })) {
     double first = 0.0;
     for (const SpeedResult& s : chain->speeds)
       if (s.Omega >= claim.from && s.Omega <= claim.to && s.classification.response.label() == claim.cls) {

@@ -556,14 +556,14 @@ std::string sweep_table_csv(const ChainResult& chain, bool header) {
   return csv.str();
 }
 
+namespace {
+
 // data/<controller>-sweep-<dir>.csv for every sweep.
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
       write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"), sweep_table_csv(chain));
 }
-
-namespace {
 
 std::string map_caption(const MapResult& map, const ControllerSpec& c) {
   const MapSpec& s = map.spec;

@@ -899,9 +899,9 @@ bool FigureSpec::wants_format(std::string_view format) const {
   return std::find(formats.begin(), formats.end(), format) != formats.end();
 }
 
-const ControllerSpec* Study::find_controller(std::string_view name) const {
+const ControllerSpec* Study::find_controller(std::string_view wanted) const {
   for (const ControllerSpec& c : controllers)
-    if (c.name == name) return &c;
+    if (c.name == wanted) return &c;
   return nullptr;
 }
 

@@ -161,7 +161,7 @@ struct Study {
   std::vector<MapRequest> maps;  // [[map]], file order
   int jobs = 0;  // worker threads, 0 = all cores
 
-  const ControllerSpec* find_controller(std::string_view name) const;  // nullptr when absent
+  const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };
 
 // Read, override, validate. Throws StudyError for any bad input (missing or malformed file, unknown key,
