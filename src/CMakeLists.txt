@@ -1,4 +1,5 @@
-# One static library per pipeline stage; data flows model → integrate → analysis → figure → render → report.
+# One static library per pipeline stage; data flows model → integrate → analysis → figure → render → report;
+# the study (src/study) is read once and configures the stages.
 add_subdirectory(model)
 add_subdirectory(integrate)
 add_subdirectory(analysis)
@@ -14,5 +15,6 @@ add_library(whirl_render_stack INTERFACE)
 target_link_libraries(whirl_render_stack INTERFACE whirl_figure whirl_render)
 add_library(whirl::render ALIAS whirl_render_stack)
 
+add_subdirectory(study)
 add_subdirectory(report)
 add_subdirectory(cli)

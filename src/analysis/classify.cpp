@@ -1,6 +1,7 @@
 #include "analysis/classify.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -26,10 +27,12 @@ ResponseClass parse_response_class(const std::string& label) {
   if (label == "struck-stator") return {ResponseKind::struck_stator, 0};
   if (label == "diverged") return {ResponseKind::diverged, 0};
   if (label == "unresolved") return {ResponseKind::unresolved, 0};
-  if (label.rfind("period-", 0) == 0) {
-    std::size_t used = 0;
-    const int n = std::stoi(label.substr(7), &used);
-    if (n >= 1 && used == label.size() - 7) return {ResponseKind::periodic, n};
+  if (label.starts_with("period-")) {  // n ≥ 1 in plain digits: not "period-03", "period-+3" or "period- 3"
+    const std::string_view digits = std::string_view(label).substr(7);
+    int n = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+    if (ec == std::errc() && end == digits.data() + digits.size() && n >= 1 && digits[0] != '0')
+      return {ResponseKind::periodic, n};
   }
   throw std::invalid_argument("unknown response class '" + label + "'");
 }

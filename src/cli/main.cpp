@@ -7,7 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/help_text.hpp"
 #include "report/map_ranks.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 int main(int argc, char** argv) {
   using namespace whirl::cli;

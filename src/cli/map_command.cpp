@@ -14,7 +14,7 @@
 #include "report/map_ranks.hpp"
 #include "report/map_stage.hpp"
 #include "report/map_study.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 #include "report/work_estimate.hpp"
 
 namespace whirl::cli {

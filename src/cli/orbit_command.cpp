@@ -7,8 +7,8 @@
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
 #include "report/results_json.hpp"
-#include "report/run_settings.hpp"
-#include "report/study.hpp"
+#include "study/run_settings.hpp"
+#include "study/study.hpp"
 #include "report/work_estimate.hpp"
 
 namespace whirl::cli {

@@ -8,7 +8,7 @@
 #include "report/map_ranks.hpp"
 #include "report/map_stage.hpp"
 #include "report/report.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl::cli {
 

@@ -11,8 +11,8 @@
 #include "cli/commands.hpp"
 #include "report/report_figures.hpp"
 #include "report/results_json.hpp"
-#include "report/run_settings.hpp"
-#include "report/study.hpp"
+#include "study/run_settings.hpp"
+#include "study/study.hpp"
 #include "report/work_estimate.hpp"
 
 namespace whirl::cli {

@@ -1,13 +1,5 @@
-# The study loader: the only code in whirl that reads TOML (docs/interfaces.md).
-add_library(whirl_study STATIC
-  study.cpp)
-target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(whirl_study PUBLIC whirl_integrate whirl_model PRIVATE whirl_figure tomlplusplus::tomlplusplus
-                      whirl_warnings)
-
 # The report stage: from a study to runs, JSON, figures and documents.
 add_library(whirl_report STATIC
-  run_settings.cpp
   method.cpp
   results_json.cpp
   cache.cpp

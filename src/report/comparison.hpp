@@ -12,7 +12,7 @@
 #include "report/findings.hpp"
 #include "report/paper_figures.hpp"
 #include "report/runs.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

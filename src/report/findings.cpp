@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "report/comparison.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -12,7 +12,7 @@
 #include "render/pdf_document.hpp"
 #include "report/comparison.hpp"
 #include "report/report_figures.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

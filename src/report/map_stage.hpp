@@ -11,7 +11,7 @@
 
 #include "report/cache.hpp"
 #include "report/map_output.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

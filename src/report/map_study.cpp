@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "report/run_settings.hpp"
+#include "study/run_settings.hpp"
 
 namespace whirl {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "analysis/param_map.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

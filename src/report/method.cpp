@@ -5,7 +5,7 @@
 
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
-#include "report/run_settings.hpp"
+#include "study/run_settings.hpp"
 
 namespace whirl {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "report/runs.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

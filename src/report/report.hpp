@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -12,7 +12,7 @@
 #include "render/renderer3d.hpp"
 #include "report/comparison.hpp"
 #include "report/runs.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -7,7 +7,7 @@
 #include "analysis/parallel.hpp"
 #include "figure/naming.hpp"
 #include "report/map_stage.hpp"
-#include "report/run_settings.hpp"
+#include "study/run_settings.hpp"
 
 namespace whirl {
 

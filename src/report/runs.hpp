@@ -16,7 +16,7 @@
 #include "report/cache.hpp"
 #include "report/map_output.hpp"
 #include "report/strike_trace.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/comparison.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

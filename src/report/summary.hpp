@@ -9,7 +9,7 @@
 #include "report/provenance.hpp"
 #include "report/report_figures.hpp"
 #include "report/runs.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

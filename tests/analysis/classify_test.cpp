@@ -153,6 +153,9 @@ TEST(ResponseClass, LabelsRoundTrip) {
     EXPECT_EQ(parse_response_class(label).label(), label);
   EXPECT_TRUE(parse_response_class("synchronous").synchronous());
   EXPECT_THROW(parse_response_class("period-x"), std::invalid_argument);
+  // Only the labels label() writes: n ≥ 1 in plain digits (the study's paper classes are read with this).
+  for (const char* bad : {"period-", "period-0", "period-03", "period-+3", "period- 3", "period-3x", "period-99999999999"})
+    EXPECT_THROW(parse_response_class(bad), std::invalid_argument) << bad;
 }
 
 }  // namespace

@@ -1,7 +1,3 @@
-whirl_test(report_tests
-  SOURCES study_test.cpp
-  LIBS whirl_study)
-
 whirl_test(html_tests
   SOURCES html_test.cpp
   LIBS whirl_report)

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "report/comparison.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 namespace {

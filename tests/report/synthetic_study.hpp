@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "report/runs.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl::synthetic {
 

@@ -1,4 +1,4 @@
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 #include "figure/naming.hpp"
 
@@ -153,7 +153,7 @@ TEST_F(StudyFile, MinimalStudyTakesEveryDefault) {
   EXPECT_EQ(s.simulation.transient_periods, 1000);
   EXPECT_EQ(s.simulation.samples_per_period, 64);
   EXPECT_EQ(s.simulation.solver.steps_per_period, 800);
-  EXPECT_EQ(s.restart, Restart::continue_from_previous);
+  EXPECT_EQ(s.restart, ChainStart::continuation);
   EXPECT_EQ(s.sweep.section_points, s.simulation.section_points);
   EXPECT_DOUBLE_EQ(s.sweep.onset_tol, 1e-4);
   EXPECT_EQ(s.detail.speeds, std::vector<double>{0.55});
@@ -199,7 +199,7 @@ floquet = false
   EXPECT_DOUBLE_EQ(s.rotor.saturation.i_max, 2.5);
   EXPECT_EQ(s.simulation.initial_state, State(0.1, -0.2, 0.0, 0.5));
   EXPECT_EQ(s.simulation.solver.method, Method::rk4);
-  EXPECT_EQ(s.restart, Restart::from_rest);
+  EXPECT_EQ(s.restart, ChainStart::initial_state);
   EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-8);
   EXPECT_EQ(s.sweep.omegas(), (std::vector<double>{0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
   EXPECT_EQ(s.sweep.directions, (std::vector<std::string>{"down", "up"}));

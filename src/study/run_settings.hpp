@@ -7,7 +7,7 @@
 #include "analysis/spectrum.hpp"
 #include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -1,4 +1,4 @@
-#include "report/run_settings.hpp"
+#include "study/run_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ SweepSettings sweep_settings(const Study& study, int section_points) {
   SweepSettings settings;
   settings.simulation = study.simulation;
   settings.simulation.section_points = section_points;
-  settings.start = study.restart == Restart::from_rest ? ChainStart::initial_state : ChainStart::continuation;
+  settings.start = study.restart;
   return settings;
 }
 

@@ -1,34 +1,22 @@
 // A study: everything a report needs to know, read from a TOML file (reports/*.toml) plus `--set`
-// overrides, validated once (docs/interfaces.md) and plain data afterwards. This is the only part of
-// whirl that reads TOML; a bad value is reported as `file:line:column: key must be … (got …)`.
+// overrides, validated once (docs/interfaces.md) and plain data afterwards. The study layer (src/study) is
+// the only part of whirl that reads TOML; a bad value is reported as `file:line:column: key must be … (got …)`.
 #pragma once
 
 #include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "analysis/sweep.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
+#include "study/study_error.hpp"
 
 namespace whirl {
-
-// Bad user input in a study file or an override. what() is `where: message`, where `where` is
-// `path:line:column` (or just `path`, or `--set KEY=VALUE` for an override).
-class StudyError : public std::runtime_error {
- public:
-  StudyError(std::string where, std::string key, const std::string& message);
-  const std::string& where() const { return where_; }
-  const std::string& key() const { return key_; }  // the study key at fault ("sweep.count"), or empty
-
- private:
-  std::string where_;
-  std::string key_;
-};
 
 struct ControllerSpec {
   std::string name;        // the table name: [controller.NAME], lowercase letters, digits, '-'
@@ -36,10 +24,6 @@ struct ControllerSpec {
   ControllerGains gains;   // validated with the study's rotor
   bool calibrated = true;  // the gains are ours, not the paper's (docs/model.md, docs/calibration.md)
 };
-
-// After a struck-stator speed a continuation sweep restarts from the initial state (docs/model.md);
-// from_rest starts every speed from the initial state.
-enum class Restart { continue_from_previous, from_rest };
 
 struct SweepSpec {
   double from = 0.1;
@@ -151,7 +135,7 @@ struct Study {
   RotorParams rotor;
   std::vector<ControllerSpec> controllers;  // at least one, file order (override-created ones last)
   SimulationSettings simulation;            // solver: rtol = tolerance, atol = tolerance / 100
-  Restart restart = Restart::continue_from_previous;
+  ChainStart restart = ChainStart::continuation;  // simulation.restart: "continue" or "rest" (initial_state)
   SweepSpec sweep;
   DetailSpec detail;
   FigureSpec figures;
@@ -168,7 +152,5 @@ struct Study {
 // wrong type, out-of-range or physically invalid value, bad override). Each override is
 // `dotted.key=VALUE` with VALUE a TOML value (a bare word is taken as a string).
 Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
-
-const char* to_string(Restart restart);
 
 }  // namespace whirl

@@ -1,0 +1,524 @@
+#include "study/study.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "analysis/classify.hpp"
+#include "figure/naming.hpp"
+#include "study/overrides.hpp"
+#include "study/toml_reader.hpp"
+
+namespace whirl {
+
+namespace {
+
+using namespace toml_reader;
+
+// Stated maxima of the counts: far beyond any useful study, well short of what exhausts memory or time.
+constexpr int max_periods = 1000000;       // transient periods
+constexpr int max_points = 100000;         // section points per speed
+constexpr int max_sweep_speeds = 100000;   // sweep.count
+constexpr std::size_t max_controller_name = 64;
+
+// Speed ratios Ω a run can resolve: below 1e-3 a forcing period spans thousands of natural periods, above 1e3
+// the rotor barely responds; either way the integrator's work per period explodes.
+const Range speed_range{1e-3, 1e3, false, false};
+
+// validate() names keys as model.X / controller.X; point at the study key and its value.
+[[noreturn]] void report_parameter_error(const Section& top, const ParameterError& e, const std::string& controller,
+                                         const toml::node* fallback) {
+  std::string key = e.key();
+  const std::string generic = "controller.";
+  if (key.starts_with(generic)) key = "controller." + controller + "." + key.substr(generic.size());
+  const std::string what = e.what();
+  const std::string prefix = e.key() + " must be ";
+  const std::size_t got = what.rfind(" (got ");
+  const std::string requirement = what.starts_with(prefix) && got != std::string::npos && got > prefix.size()
+                                      ? what.substr(prefix.size(), got - prefix.size())
+                                      : what;
+  const toml::node* n = find_path(*top.table(), key);
+  top.fail(n ? n : fallback, key,
+           key + " must be " + requirement + " (got " + (n ? format_node(*n) : format_number(e.value())) + ")");
+}
+
+bool is_controller_name(std::string_view s) {
+  if (s.empty() || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-'; });
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::string name = path.string();
+  if (!std::filesystem::exists(path, ec)) throw StudyError(name, "", "cannot read study file (no such file)");
+  if (std::filesystem::is_directory(path, ec)) throw StudyError(name, "", "cannot read study file (it is a directory)");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw StudyError(name, "", "cannot read study file");
+  return text.str();
+}
+
+void read_model(const Section& top, Study& study) {
+  const Section m = top.sub("model");
+  m.allow({"U", "Kc", "mu", "clearance", "alpha", "W", "saturation"});
+  RotorParams& r = study.rotor;
+  const RotorParams defaults;
+  r.U = m.number("U", defaults.U);
+  r.Kc = m.number("Kc", defaults.Kc);
+  r.mu = m.number("mu", defaults.mu);
+  r.clearance = m.number("clearance", defaults.clearance);
+  r.alpha = m.number("alpha", defaults.alpha);
+  r.W = m.number("W", defaults.W);
+  const Section s = m.sub("saturation");
+  s.allow({"enabled", "i_max"});
+  r.saturation.enabled = s.boolean("enabled", defaults.saturation.enabled);
+  r.saturation.i_max = s.number("i_max", defaults.saturation.i_max);
+  try {
+    validate(r);
+  } catch (const ParameterError& e) {
+    report_parameter_error(top, e, "", m.table() ? static_cast<const toml::node*>(m.table()) : nullptr);
+  }
+}
+
+void read_controllers(const Section& top, Study& study) {
+  const Section all = top.sub("controller");
+  if (!all.table() || all.table()->empty())
+    throw StudyError(all.table() ? where(all.table()->source(), all.file()) : all.file(), "controller",
+                     "a study needs at least one [controller.NAME] table (got none)");
+  std::vector<std::pair<std::tuple<int, unsigned, unsigned>, ControllerSpec>> found;
+  for (const auto& [k, v] : *all.table()) {
+    const std::string name(k.str());
+    const std::string key = "controller." + name;
+    if (name.size() > max_controller_name)
+      throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key,
+                       "controller name " + quote(name.substr(0, 20) + "…") + " is " + std::to_string(name.size()) +
+                           " characters long; at most " + std::to_string(max_controller_name) +
+                           " (it names figure files)");
+    if (!is_controller_name(name) || name == "compare")
+      throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key,
+                       "controller name " + quote(name) +
+                           " must be lowercase letters, digits and '-', starting with a letter, and not \"compare\"");
+    if (!v.is_table()) all.fail_value(&v, key, "a table");
+    const Section c(all.file(), v.as_table(), &v, key);
+    c.allow({"kind", "label", "calibrated", "p", "d", "P1", "P2"});
+    if (!c.has("kind")) c.fail_missing("kind", "\"pd\" or \"tvs\"");
+    ControllerSpec spec;
+    spec.name = name;
+    const bool pd = c.to_choice(c.node("kind"), c.key("kind"), {"pd", "tvs"}) == "pd";
+    const std::vector<std::string_view> own =
+        pd ? std::vector<std::string_view>{"p", "d"} : std::vector<std::string_view>{"P1", "P2", "d"};
+    const std::string takes = pd ? "a \"pd\" controller takes p and d" : "a \"tvs\" controller takes P1, P2 and d";
+    for (std::string_view gain : {"p", "P1", "P2"})
+      if (c.has(gain) && std::find(own.begin(), own.end(), gain) == own.end())
+        c.fail(c.node(gain), c.key(gain), c.key(gain) + " does not belong to this controller (" + takes + ")");
+    spec.gains.kind = pd ? ControllerKind::pd : ControllerKind::tvs;
+    if (pd) {
+      spec.gains.p = c.required_number("p", takes);
+    } else {
+      spec.gains.P1 = c.required_number("P1", takes);
+      spec.gains.P2 = c.required_number("P2", takes);
+    }
+    spec.gains.d = c.required_number("d", takes);
+    spec.label = c.string("label", upper(name), true);
+    spec.calibrated = c.boolean("calibrated", true);
+    try {
+      validate(study.rotor, spec.gains);
+    } catch (const ParameterError& e) {
+      report_parameter_error(top, e, name, &v);
+    }
+    found.emplace_back(order_of(sourced(&v) ? sourced(&v)->source() : v.source()), std::move(spec));
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [order, spec] : found) {
+    for (const ControllerSpec& before : study.controllers)
+      if (before.label == spec.label) {
+        const std::string key = "controller." + spec.name + ".label";
+        const toml::node* at = find_path(*top.table(), key);
+        top.fail(at ? at : find_path(*top.table(), "controller." + spec.name), key,
+                 key + " must differ from controller." + before.name + "'s label (got " + quote(spec.label) + ")");
+      }
+    study.controllers.push_back(std::move(spec));
+  }
+  // Figure and data files are named <controller>-<kind>[-<Ω>]: refuse names that would make two coincide.
+  std::vector<std::string> names;
+  for (const ControllerSpec& c : study.controllers) names.push_back(c.name);
+  if (const auto clash = figure_name_collision(names)) {
+    const std::string key = "controller." + clash->second;
+    const toml::node* at = find_path(*top.table(), key);
+    top.fail(at, key,
+             "controller name " + quote(clash->second) + " must not make figure names ambiguous: it and " +
+                 (clash->first == "compare" ? std::string("the comparison figures")
+                                            : "controller " + quote(clash->first)) +
+                 " would both write " + quote(clash->stem + "[-Ω].*") + "; rename one of them");
+  }
+}
+
+void read_simulation(const Section& top, Study& study) {
+  const Section s = top.sub("simulation");
+  s.allow({"initial_state", "section_phase", "transient_periods", "min_transient_periods", "settle_tol",
+           "section_points", "samples_per_period", "tolerance", "method", "steps_per_period", "step_budget",
+           "restart"});
+  SimulationSettings& sim = study.simulation;
+  if (const toml::array* a = s.array("initial_state", "an array of 4 numbers [x, y, x', y']")) {
+    if (a->size() != 4)
+      s.fail_value(s.node("initial_state"), s.key("initial_state"), "an array of 4 numbers [x, y, x', y']");
+    for (std::size_t i = 0; i < 4; ++i) {
+      // x and y must start inside the magnet gap (|x|, |y| < 1).
+      const Range range = i < 2 ? Range{-1.0, 1.0, true, true} : any_real;
+      sim.initial_state[static_cast<Eigen::Index>(i)] =
+          s.to_number(a->get(i), s.key("initial_state") + "[" + std::to_string(i) + "]", range);
+    }
+  }
+  sim.section_phase = s.number("section_phase", sim.section_phase);
+  sim.transient_periods = s.integer("transient_periods", sim.transient_periods, 1, max_periods);
+  sim.min_transient_periods = s.integer("min_transient_periods", sim.min_transient_periods, 0, max_periods);
+  if (sim.min_transient_periods > sim.transient_periods) {
+    const bool cap_given = s.has("transient_periods") && !s.has("min_transient_periods");
+    const std::string key = s.key(cap_given ? "transient_periods" : "min_transient_periods");
+    const std::string requirement =
+        cap_given ? "≥ simulation.min_transient_periods = " + std::to_string(sim.min_transient_periods)
+                  : "≤ simulation.transient_periods = " + std::to_string(sim.transient_periods);
+    s.fail_value(s.node(cap_given ? "transient_periods" : "min_transient_periods"), key, requirement);
+  }
+  sim.settle_tol = s.number("settle_tol", sim.settle_tol, above(0.0));
+  sim.section_points = s.integer("section_points", sim.section_points, 1, max_points);
+  sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, 8, 4096);
+  // Below 1e-13 the error target is under double rounding of the state: the step size collapses.
+  const double tolerance = s.number("tolerance", sim.solver.rtol, Range{1e-13, 1e-3, false, false});
+  sim.solver.rtol = tolerance;
+  sim.solver.atol = tolerance / 100.0;
+  sim.solver.method = s.choice("method", "dopri5", {"dopri5", "rk4"}) == "rk4" ? Method::rk4 : Method::dopri5;
+  sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period, 16, 1000000);
+  sim.solver.step_budget = s.integer("step_budget", static_cast<int>(sim.solver.step_budget), 1, 2000000000);
+  study.restart = s.choice("restart", "continue", {"continue", "rest"}) == "rest" ? ChainStart::initial_state
+                                                                                  : ChainStart::continuation;
+}
+
+void read_sweep(const Section& top, Study& study) {
+  const Section s = top.sub("sweep");
+  s.allow({"from", "to", "count", "directions", "section_points", "onset_tol"});
+  SweepSpec& sw = study.sweep;
+  sw.from = s.number("from", sw.from, speed_range);
+  sw.to = s.number("to", sw.to, speed_range);
+  if (!(sw.to > sw.from)) {
+    if (s.has("to")) s.fail_value(s.node("to"), s.key("to"), "> sweep.from = " + format_number(sw.from));
+    s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + format_number(sw.to));
+  }
+  sw.count = s.integer("count", sw.count, 2, max_sweep_speeds);
+  sw.directions = s.choices("directions", sw.directions, {"up", "down"}, true);
+  sw.section_points = s.integer("section_points", study.simulation.section_points, 1, max_points);
+  sw.onset_tol = s.number("onset_tol", sw.onset_tol, above(0.0));
+}
+
+void read_detail(const Section& top, Study& study) {
+  const Section s = top.sub("detail");
+  s.allow({"speeds", "reasons", "spectrum_periods"});
+  if (const toml::array* a = s.array("speeds", "an array of speeds Ω > 0")) {
+    study.detail.speeds.clear();
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string key = s.key("speeds") + "[" + std::to_string(i) + "]";
+      const double omega = s.to_number(a->get(i), key, speed_range);
+      if (std::find(study.detail.speeds.begin(), study.detail.speeds.end(), omega) != study.detail.speeds.end())
+        s.fail_value(a->get(i), key, "distinct from the speeds before it");
+      study.detail.speeds.push_back(omega);
+    }
+  }
+  if (const toml::array* a = s.array("reasons", "an array of strings, one per detail speed")) {
+    if (a->size() != study.detail.speeds.size())
+      s.fail_value(s.node("reasons"), s.key("reasons"),
+                   "an array of " + std::to_string(study.detail.speeds.size()) + " strings, one per detail.speeds entry");
+    study.detail.reasons.clear();
+    for (std::size_t i = 0; i < a->size(); ++i)
+      study.detail.reasons.push_back(s.to_string(a->get(i), s.key("reasons") + "[" + std::to_string(i) + "]", false));
+  }
+  study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods, 8, 65536);
+}
+
+// Raster figures must fit Cairo's image surfaces (32767 pixels a side) and memory: checked before any
+// computation, not discovered when the first PNG is encoded. The comparison figure stacks one panel row
+// per controller.
+void check_pixel_size(const Section& s, const Study& study) {
+  const FigureSpec& f = study.figures;
+  const double preset_w = f.preset == "screen" ? 480 : f.preset == "journal-column" ? 3.5 * 72 : 7.16 * 72;
+  const double preset_h = f.preset == "screen" ? 320 : f.preset == "journal-column" ? 2.5 * 72 : 3.0 * 72;
+  const double rows = std::max<double>(2, static_cast<double>(study.controllers.size()));
+  const double scale = f.dpi / 72.0;
+  const double w = std::ceil((f.width_pt > 0 ? f.width_pt : preset_w) * scale);
+  const double h = std::ceil((f.height_pt > 0 ? f.height_pt : preset_h) * rows * scale);
+  constexpr double max_side = 32767, max_pixels = 1e8;
+  if (w <= max_side && h <= max_side && w * h <= max_pixels) return;
+  const toml::node* at = s.has("dpi") ? s.node("dpi") : s.node("size");
+  const std::string key = s.has("dpi") ? s.key("dpi") : s.key("size");
+  s.fail(at, key,
+         "figures.dpi = " + std::to_string(f.dpi) + " at this size makes raster figures of up to " + format_number(w) +
+             " × " + format_number(h) + " pixels; at most " + format_number(max_side) + " pixels a side and " +
+             format_number(max_pixels) + " pixels in all (lower figures.dpi or figures.size)");
+}
+
+void read_figures(const Section& top, Study& study) {
+  const Section s = top.sub("figures");
+  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds", "windows", "poincare_plane"});
+  FigureSpec& f = study.figures;
+  const std::string size = "an array of 2 integers [width, height] in points";
+  if (const toml::array* a = s.array("size", size)) {
+    if (a->size() != 2) s.fail_value(s.node("size"), s.key("size"), size);
+    f.width_pt = s.to_integer(a->get(0), s.key("size") + "[0]", 100, 2000);
+    f.height_pt = s.to_integer(a->get(1), s.key("size") + "[1]", 80, 2000);
+  }
+  f.preset = s.choice("preset", f.preset, {"screen", "journal-column", "journal-page"});
+  f.dpi = s.integer("dpi", f.dpi, 50, 1200);
+  f.font = s.string("font", f.font, true);
+  f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
+  f.include = s.choices("include", f.include, {figure_kinds.begin(), figure_kinds.end()}, false);
+  f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2, 1000);
+  f.poincare_plane = s.choice("poincare_plane", f.poincare_plane, {"x-y", "x-xdot", "both"});
+  const std::string window = "an array of windows [[from, to], …] inside the sweep";
+  if (const toml::array* a = s.array("windows", window)) {
+    const Range in_sweep{study.sweep.from, study.sweep.to, false, false};
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string key = s.key("windows") + "[" + std::to_string(i) + "]";
+      const toml::array* w = a->get(i)->as_array();
+      if (!w || w->size() != 2)
+        s.fail_value(a->get(i), key, "an array [from, to] of two speeds (Ω_from < Ω_to)");
+      const double from = s.to_number(w->get(0), key + "[0]", in_sweep);
+      const double to = s.to_number(w->get(1), key + "[1]", in_sweep);
+      if (!(to > from)) s.fail_value(w->get(1), key + "[1]", "> " + key + "[0] = " + format_number(from));
+      f.windows.push_back({from, to});
+    }
+  }
+  check_pixel_size(s, study);
+}
+
+void read_stability(const Section& top, Study& study) {
+  const Section s = top.sub("stability");
+  s.allow({"mathieu_P2_max", "mathieu_grid", "floquet"});
+  StabilitySpec& st = study.stability;
+  st.mathieu_P2_max = s.number("mathieu_P2_max", st.mathieu_P2_max, above(0.0));
+  const std::string grid = "an array of 2 integers [nOmega, nP2]";
+  if (const toml::array* a = s.array("mathieu_grid", grid)) {
+    if (a->size() != 2) s.fail_value(s.node("mathieu_grid"), s.key("mathieu_grid"), grid);
+    st.mathieu_omega_count = s.to_integer(a->get(0), s.key("mathieu_grid") + "[0]", 2, 2000);
+    st.mathieu_P2_count = s.to_integer(a->get(1), s.key("mathieu_grid") + "[1]", 2, 2000);
+  }
+  st.floquet = s.boolean("floquet", st.floquet);
+}
+
+// "period-n" (n ≥ 1) and the named classes; "synchronous" is period-1.
+// The classes a paper states: "period-n" (n ≥ 1, "synchronous" is period-1) and the named classes.
+std::optional<ResponseClass> paper_class(const toml::node* n) {
+  if (!n->is_string()) return std::nullopt;
+  ResponseClass c;
+  try {
+    c = parse_response_class(n->as_string()->get());
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+  if (c.kind == ResponseKind::diverged || c.kind == ResponseKind::unresolved) return std::nullopt;
+  return c;
+}
+
+// The class of a [[paper.intervals]] or [[paper.figures]] entry, into cls and period.
+void read_paper_class(const Section& t, std::string& cls, int& period) {
+  const toml::node* n = t.node("class");
+  const std::optional<ResponseClass> c = paper_class(n);
+  if (!c)
+    t.fail_value(n, t.key("class"),
+                 "one of \"period-n\" (n ≥ 1), \"synchronous\", \"quasi-periodic\", \"chaotic\", \"struck-stator\"");
+  cls = c->label();
+  period = c->kind == ResponseKind::periodic ? c->period : 0;
+}
+
+// The `controller` key of a [[paper.*]] or [[map]] entry: required, and one of the study's.
+std::string read_controller_name(const Section& t, const Study& study, const std::string& why,
+                                 const std::string& requirement) {
+  std::string name = t.required_string("controller", why);
+  if (!study.find_controller(name)) t.fail_value(t.node("controller"), t.key("controller"), requirement);
+  return name;
+}
+
+PaperFigure read_paper_figure(const Section& t, const Study& study, const std::string& known) {
+  t.allow({"number", "shows", "controller", "omega", "class", "caption"});
+  const std::string why = "a paper figure needs number, shows and controller";
+  PaperFigure figure;
+  figure.number = t.required_string("number", why);
+  for (const PaperFigure& before : study.paper.figures)
+    if (before.number == figure.number) t.fail_value(t.node("number"), t.key("number"), "distinct from the figures before it");
+  if (!t.has("shows")) t.fail_missing("shows", why);
+  const std::string shows = t.to_choice(t.node("shows"), t.key("shows"), {"bifurcation", "orbit", "spectrum", "poincare"});
+  figure.shows = shows == "orbit"      ? PaperFigureShows::orbit
+                 : shows == "spectrum" ? PaperFigureShows::spectrum
+                 : shows == "poincare" ? PaperFigureShows::poincare
+                                       : PaperFigureShows::bifurcation;
+  figure.controller = read_controller_name(t, study, why, known);
+  if (figure.shows != PaperFigureShows::bifurcation) {
+    if (!t.has("omega")) t.fail_missing("omega", "an " + shows + " figure is at one speed, one of detail.speeds");
+    const double omega = t.to_number(t.node("omega"), t.key("omega"), above(0.0));
+    if (std::find(study.detail.speeds.begin(), study.detail.speeds.end(), omega) == study.detail.speeds.end())
+      t.fail_value(t.node("omega"), t.key("omega"), "one of detail.speeds");
+    figure.omega = omega;
+  } else if (t.has("omega")) {
+    t.fail(t.node("omega"), t.key("omega"), t.key("omega") + " does not belong to a bifurcation figure (it spans the sweep)");
+  }
+  if (t.has("class")) read_paper_class(t, figure.cls, figure.period);
+  figure.caption = t.string("caption", "");
+  return figure;
+}
+
+PaperInterval read_paper_interval(const Section& t, const Study& study, const std::string& known) {
+  t.allow({"controller", "from", "to", "class", "source"});
+  const std::string why = "an interval needs controller, from, to and class";
+  PaperInterval interval;
+  interval.controller = read_controller_name(t, study, why, known);
+  interval.from = t.required_number("from", why, at_least(0.0));
+  interval.to = t.required_number("to", why, above(interval.from));
+  if (!t.has("class")) t.fail_missing("class", why);
+  read_paper_class(t, interval.cls, interval.period);
+  interval.source = t.string("source", "");
+  return interval;
+}
+
+void read_paper(const Section& top, Study& study) {
+  const Section s = top.sub("paper");
+  s.allow({"onset", "delay", "intervals", "figures", "onset_tolerance", "delay_tolerance"});
+  study.paper.onset_tolerance = s.number("onset_tolerance", study.paper.onset_tolerance, above(0.0));
+  study.paper.delay_tolerance = s.number("delay_tolerance", 2.0 * study.paper.onset_tolerance, above(0.0));
+  std::vector<std::string> names;
+  for (const auto& c : study.controllers) names.push_back(c.name);
+  const std::string known = "a controller of the study (" + join(names, ", ") + ")";
+  const Section onset = s.sub("onset");
+  if (onset.table())
+    for (const auto& [k, v] : *onset.table()) {
+      const std::string key = onset.key(k.str());
+      if (!study.find_controller(k.str()))
+        throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), s.file()), key,
+                         key + " must name " + known + " (got " + quote(k.str()) + ")");
+      study.paper.onset[std::string(k.str())] = onset.to_number(&v, key, above(0.0));
+    }
+  if (s.has("delay")) study.paper.delay = s.number("delay", 0.0);
+  s.for_each_table("figures", "an array of tables ([[paper.figures]])",
+                   [&](const Section& t) { study.paper.figures.push_back(read_paper_figure(t, study, known)); });
+  s.for_each_table("intervals", "an array of tables ([[paper.intervals]])",
+                   [&](const Section& t) { study.paper.intervals.push_back(read_paper_interval(t, study, known)); });
+}
+
+// [[map]] tables: their fields as strings; report/map_study.cpp checks them against the study.
+void read_maps(const Section& top, Study& study) {
+  top.for_each_table("map", "an array of tables ([[map]])", [&](const Section& t) {
+    t.allow({"controller", "param", "omega", "direction"});
+    const std::string why = "a map needs controller and param = \"KEY=FROM:TO:COUNT\"";
+    MapRequest map;
+    map.controller = read_controller_name(t, study, why, "a controller of the study");
+    map.param = t.required_string("param", why);
+    map.omega = t.string("omega", "");
+    map.direction = t.choice("direction", "", {"up", "down", "both"});
+    const toml::node* at = sourced(t.node("param"));
+    map.where = at ? where(at->source(), top.file()) : top.file();
+    study.maps.push_back(std::move(map));
+  });
+}
+
+
+// A plain folder name whirl may create: not ".", "..", the cache's name or hidden, at most 100 characters.
+bool is_report_name(std::string_view s) {
+  return !s.empty() && s.size() <= 100 && s.front() != '.' && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+}
+constexpr const char* report_name_rule =
+    "a folder name of at most 100 letters, digits, '-', '_' and '.', not starting with '.' (so not \".\", \"..\" or "
+    "\".whirl-cache\")";
+
+}  // namespace
+
+std::vector<double> SweepSpec::omegas() const {
+  std::vector<double> out(static_cast<std::size_t>(std::max(count, 0)));
+  for (int i = 0; i < count; ++i)
+    out[static_cast<std::size_t>(i)] = i == count - 1 ? to : from + (to - from) * i / (count - 1);
+  return out;
+}
+
+bool FigureSpec::wants(std::string_view kind) const {
+  return std::find(include.begin(), include.end(), kind) != include.end();
+}
+
+bool FigureSpec::wants_format(std::string_view format) const {
+  return std::find(formats.begin(), formats.end(), format) != formats.end();
+}
+
+const ControllerSpec* Study::find_controller(std::string_view wanted) const {
+  for (const ControllerSpec& c : controllers)
+    if (c.name == wanted) return &c;
+  return nullptr;
+}
+
+const char* to_string(PaperFigureShows shows) {
+  switch (shows) {
+    case PaperFigureShows::orbit: return "orbit";
+    case PaperFigureShows::spectrum: return "spectrum";
+    case PaperFigureShows::poincare: return "poincare";
+    case PaperFigureShows::bifurcation: break;
+  }
+  return "bifurcation";
+}
+
+Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  Study study;
+  study.path = path;
+  study.text = read_file(path);
+  const std::string file = path.string();
+
+  check_toml_shape(study.text, file);
+  toml::table root;
+  try {
+    root = toml::parse(study.text, std::string_view(file));
+  } catch (const toml::parse_error& e) {
+    throw StudyError(where(e.source(), file), "", std::string(e.description()));
+  }
+  for (const std::string& o : overrides) apply_override(root, o);
+  study.overrides = overrides;
+
+  const Section top(file, &root, &root, "");
+  top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
+             "stability", "paper", "map"});
+  const Section report = top.sub("report");
+  report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
+  study.name = path.stem().string();
+  if (const toml::node* n = report.node("name")) {
+    study.name = report.to_string(n, report.key("name"), true);
+    if (!is_report_name(study.name)) report.fail_value(n, report.key("name"), report_name_rule);
+  } else if (!is_report_name(study.name)) {
+    throw StudyError(file, "report.name",
+                     "report.name defaults to the file's stem " + quote(study.name) + ", which must be " +
+                         report_name_rule + "; set [report] name");
+  }
+  study.jobs = report.integer("jobs", 0, 0, 1024);
+  study.notice = report.string("notice", "");
+  study.handout.paper = report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
+  study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, 2, 200);
+  study.title = top.string("title", study.name);
+  study.description = top.string("description", "");
+
+  read_model(top, study);
+  read_controllers(top, study);
+  read_simulation(top, study);
+  read_sweep(top, study);
+  read_detail(top, study);
+  read_figures(top, study);
+  read_stability(top, study);
+  read_paper(top, study);
+  read_maps(top, study);
+  return study;
+}
+
+}  // namespace whirl
