@@ -151,9 +151,9 @@ TEST(Diff, OfAChangedImbalanceNamesTheOnsetDriftAndExitsFour) {
       {"diff " + r.path("base") + " " + r.path("base") + " --format xml", "--format"},
   };
   for (const auto& c : bad) {
-    const Invocation run = whirl(c.arguments);
-    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.err;
-    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
+    const Invocation refused = whirl(c.arguments);
+    EXPECT_EQ(refused.status, 2) << c.arguments << "\n" << refused.err;
+    EXPECT_NE(refused.err.find(c.message), std::string::npos) << c.arguments << "\n" << refused.err;
   }
 }
 
