@@ -572,8 +572,10 @@ std::string map_caption(const MapResult& map, const ControllerSpec& c) {
                      std::to_string(s.omegas.size()) + " speeds each, one continuation chain per value and direction); "
                      "black: the rotor struck the stator; lines: the onset of non-synchronous whirl, bisected to " +
                      format_omega(s.onset_tol) + " (solid up, dashed down)";
-  if (!map.natural_frequency.empty()) text += "; dotted: the contact-free natural frequency √(gain − 1 − α/2)";
-  if (!map.mathieu_unstable.empty()) text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  if (!map.natural_frequency.empty()) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
+  const bool any_unstable = std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
+  if (any_unstable) text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  else if (!map.mathieu_unstable.empty()) text += "; no cell is Mathieu-unstable (contact-free, linearised)";
   return text + ". " + gains_text(c) + ".";
 }
 
@@ -589,7 +591,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
-               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map, c), false,
+               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map, c), true,
                map_csv(map));
   }
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
@@ -619,6 +621,7 @@ void number_figures(FigureSet& set, const Study& study) {
       if (f.number.empty() && belongs(f)) f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
   };
   give([](const ReportFigure& f) { return f.section == "compare"; });
+  give([](const ReportFigure& f) { return f.section == "maps"; });  // they answer the comparison's question
   for (const ControllerSpec& c : study.controllers) {
     give([&](const ReportFigure& f) { return f.section == c.name && !f.omega; });
     for (double omega : study.detail.speeds)
