@@ -16,8 +16,8 @@
 #include "report/map_stage.hpp"
 #include "report/map_study.hpp"
 #include "report/publish.hpp"
-#include "report/study.hpp"
 #include "report/work_estimate.hpp"
+#include "study/study.hpp"
 
 namespace whirl::cli {
 

@@ -13,7 +13,7 @@
 #include "report/map_stage.hpp"
 #include "report/paper_figures.hpp"
 #include "report/runs.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -5,7 +5,7 @@
 
 #include "report/comparison.hpp"
 #include "report/map_study.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "report/publish.hpp"
-#include "report/study.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 
