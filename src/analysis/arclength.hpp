@@ -25,49 +25,49 @@
 namespace whirl {
 
 struct ArclengthSettings {
-  double initial_step = 0.01;    // arclength in (x, p)
-  double min_step = 1e-6;        // give up (step-too-small) below this
+  double initial_step = 0.01;  // arclength in (x, p)
+  double min_step = 1e-6;      // give up (step-too-small) below this
   double max_step = 0.05;
   int max_points = 2000;
-  int max_iterations = 8;        // corrector updates per point
-  int easy_iterations = 3;       // converged in at most this many: grow the step by 1.5
-  double residual_tol = 1e-10;   // |F|∞ at convergence
-  double parameter_delta = 1e-5; // central difference for ∂F/∂p
-  double locate_tol = 1e-4;      // folds and period doublings bisected along the arc to this
-  double switch_step = 0.01;     // first arclength step onto a doubled branch
+  int max_iterations = 8;         // corrector updates per point
+  int easy_iterations = 3;        // converged in at most this many: grow the step by 1.5
+  double residual_tol = 1e-10;    // |F|∞ at convergence
+  double parameter_delta = 1e-5;  // central difference for ∂F/∂p
+  double locate_tol = 1e-4;       // folds and period doublings bisected along the arc to this
+  double switch_step = 0.01;      // first arclength step onto a doubled branch
 };
 
 template <int N>
-struct ArcPoint {                                  // filled by continue_arclength (analysis/arclength.hpp)
+struct ArcPoint {  // filled by continue_arclength (analysis/arclength.hpp)
   using Vector = Eigen::Matrix<double, N, 1>;
-  double p = 0.0;                                  // the parameter (Ω for the rotor)
-  Vector x = Vector::Zero();                       // the orbit's section point at t = 0
-  std::vector<std::complex<double>> multipliers;   // of the n-fold map, largest modulus first
+  double p = 0.0;                                 // the parameter (Ω for the rotor)
+  Vector x = Vector::Zero();                      // the orbit's section point at t = 0
+  std::vector<std::complex<double>> multipliers;  // of the n-fold map, largest modulus first
   double max_multiplier = 0.0;
   bool stable = false;
-  double tangent_p = 0.0;                          // p-component of the unit tangent (0 at a fold)
-  int iterations = 0;                              // corrector updates
+  double tangent_p = 0.0;  // p-component of the unit tangent (0 at a fold)
+  int iterations = 0;      // corrector updates
 };
 
 template <int N>
-struct ArcEvent {                                  // a fold or period doubling found between two points
+struct ArcEvent {  // a fold or period doubling found between two points
   using Vector = Eigen::Matrix<double, N, 1>;
-  std::string type;                                // "fold" or "period-doubling"
+  std::string type;  // "fold" or "period-doubling"
   double p = 0.0;
   Vector x = Vector::Zero();
-  std::complex<double> multiplier;                 // the one nearest +1 (fold) or −1 (period doubling)
-  Vector direction = Vector::Zero();               // period doubling: the eigenvector v₋₁ (unit ∞-norm)
-  double bracket = 0.0;                            // length of the final arc bracket
+  std::complex<double> multiplier;    // the one nearest +1 (fold) or −1 (period doubling)
+  Vector direction = Vector::Zero();  // period doubling: the eigenvector v₋₁ (unit ∞-norm)
+  double bracket = 0.0;               // length of the final arc bracket
 };
 
 enum class ArcStop { reached_end, step_too_small, max_points };
 const char* to_string(ArcStop stop);
 
 template <int N>
-struct ArcBranch {                                 // filled by continue_arclength
-  int period = 1;                                  // n of the n-fold map
-  std::vector<ArcPoint<N>> points;                 // in the order walked
-  std::vector<ArcEvent<N>> events;                 // in the order found
+struct ArcBranch {                  // filled by continue_arclength
+  int period = 1;                   // n of the n-fold map
+  std::vector<ArcPoint<N>> points;  // in the order walked
+  std::vector<ArcEvent<N>> events;  // in the order found
   ArcStop stop = ArcStop::reached_end;
   IntegrationStats stats;
 };
@@ -204,9 +204,8 @@ ArcPoint<N> make_point(const Corrected<N>& c, const Augmented<N>& t) {
 
 template <int N>
 std::complex<double> nearest_multiplier(const std::vector<std::complex<double>>& values, double target) {
-  return *std::min_element(values.begin(), values.end(), [&](const auto& a, const auto& b) {
-    return std::abs(a - target) < std::abs(b - target);
-  });
+  return *std::min_element(values.begin(), values.end(),
+                           [&](const auto& a, const auto& b) { return std::abs(a - target) < std::abs(b - target); });
 }
 
 // Follow the branch from a first corrected point with tangent orientation `orient` until p leaves
@@ -238,9 +237,7 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
     const bool doubling = det_plus(current.map) * det_plus(next.map) < 0.0;
     for (const bool is_fold : {true, false}) {
       if (is_fold ? !fold : !doubling) continue;
-      auto indicator = [&](const Corrected<N>& c) {
-        return is_fold ? tangent(c.map, t)[N] : det_plus(c.map);
-      };
+      auto indicator = [&](const Corrected<N>& c) { return is_fold ? tangent(c.map, t)[N] : det_plus(c.map); };
       const double sign_lo = indicator(current) > 0.0 ? 1.0 : -1.0;
       double lo = 0.0, hi = h;
       Corrected<N> at = next;
@@ -287,9 +284,8 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
 // the System at p, `period(p)` its forcing period; the section is at t ≡ 0.
 template <class Make, class Period>
 auto continue_arclength(const Make& make, const Period& period, double p0,
-                        const typename std::decay_t<decltype(make(0.0))>::Vector& x0, int n, bool upward,
-                        double p_min, double p_max, const SolverSettings& solver,
-                        const ArclengthSettings& settings = {}) {
+                        const typename std::decay_t<decltype(make(0.0))>::Vector& x0, int n, bool upward, double p_min,
+                        double p_max, const SolverSettings& solver, const ArclengthSettings& settings = {}) {
   using namespace arclength_detail;
   using Map = NFoldMap<Make, Period>;
   constexpr int N = Map::dim;
@@ -314,8 +310,8 @@ auto continue_arclength(const Make& make, const Period& period, double p0,
 // At a period doubling of an n-branch: follow the 2n-fold map's branch that leaves the orbit along
 // `side`·v₋₁ (side = ±1), from the corrected point one switch_step away.
 template <class Make, class Period, int N>
-ArcBranch<N> switch_to_doubled(const Make& make, const Period& period, const ArcEvent<N>& doubling, int n,
-                               double side, double p_min, double p_max, const SolverSettings& solver,
+ArcBranch<N> switch_to_doubled(const Make& make, const Period& period, const ArcEvent<N>& doubling, int n, double side,
+                               double p_min, double p_max, const SolverSettings& solver,
                                const ArclengthSettings& settings = {}) {
   using namespace arclength_detail;
   using Map = NFoldMap<Make, Period>;

@@ -41,8 +41,7 @@ int candidate_period(const std::vector<State>& points, double tol, int max_perio
   const int size = static_cast<int>(points.size());
   for (int n = 1; n <= max_period && 2 * n <= size; ++n) {
     bool repeats = true;
-    for (int k = 0; k + n < size && repeats; ++k)
-      repeats = (points[k + n] - points[k]).cwiseAbs().maxCoeff() < tol;
+    for (int k = 0; k + n < size && repeats; ++k) repeats = (points[k + n] - points[k]).cwiseAbs().maxCoeff() < tol;
     if (repeats) return n;
   }
   return 0;
@@ -97,8 +96,10 @@ bool approaches(const std::vector<State>& points, const PeriodicOrbit& orbit) {
 std::string unresolved_evidence(Outcome outcome, double tau, std::int64_t budget, const std::string& during) {
   std::ostringstream out;
   out.precision(6);
-  if (outcome == Outcome::step_budget_exhausted) out << "step budget of " << budget << " steps exhausted";
-  else out << "step size underflow";
+  if (outcome == Outcome::step_budget_exhausted)
+    out << "step budget of " << budget << " steps exhausted";
+  else
+    out << "step size underflow";
   out << " at τ = " << tau;
   if (!during.empty()) out << " " << during;
   return out.str();
@@ -178,9 +179,9 @@ bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const Sol
                << orbit.residual << " after " << orbit.iterations << " iterations), stable: ";
       result.evidence = evidence.str() + describe_multiplier(orbit);
       if (result.candidate_period != orbit.minimal_period)
-        result.evidence += "; the section points alone suggested " +
-                           (result.candidate_period ? "period-" + std::to_string(result.candidate_period)
-                                                    : std::string("no period"));
+        result.evidence +=
+            "; the section points alone suggested " +
+            (result.candidate_period ? "period-" + std::to_string(result.candidate_period) : std::string("no period"));
       result.orbit = std::move(orbit);
       return true;
     }
@@ -198,8 +199,8 @@ IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, con
   result.stats += lyapunov.stats;
   if (unresolved(lyapunov.outcome)) {
     result.response = {ResponseKind::unresolved, 0};
-    result.evidence = unresolved_evidence(lyapunov.outcome, lyapunov.end_tau, solver.step_budget,
-                                          "during the Lyapunov estimate");
+    result.evidence =
+        unresolved_evidence(lyapunov.outcome, lyapunov.end_tau, solver.step_budget, "during the Lyapunov estimate");
     return lyapunov.stats;
   }
   result.lyapunov = lyapunov.per_tau;

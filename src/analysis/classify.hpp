@@ -19,7 +19,7 @@ enum class ResponseKind { periodic, quasi_periodic, chaotic, struck_stator, dive
 
 struct ResponseClass {
   ResponseKind kind = ResponseKind::periodic;
-  int period = 0;  // n for period-n, else 0
+  int period = 0;             // n for period-n, else 0
   std::string label() const;  // "period-3", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"
   bool synchronous() const { return kind == ResponseKind::periodic && period == 1; }
   bool operator==(const ResponseClass&) const = default;
@@ -29,21 +29,21 @@ struct ResponseClass {
 ResponseClass parse_response_class(const std::string& label);
 
 struct ClassifySettings {
-  double candidate_tol = 1e-4;   // a period-n candidate: |P_{k+n} − P_k|∞ < candidate_tol · (orbit size)
+  double candidate_tol = 1e-4;        // a period-n candidate: |P_{k+n} − P_k|∞ < candidate_tol · (orbit size)
   double loose_candidate_tol = 1e-2;  // a second, looser guess for orbits still settling
   int max_period = 16;
-  double chaos_threshold = 0.01; // largest exponent per forcing period above which motion is chaotic
+  double chaos_threshold = 0.01;  // largest exponent per forcing period above which motion is chaotic
   ShootingSettings shooting;
   LyapunovSettings lyapunov;
 };
 
-struct Classification {                           // filled by analysis/classify.cpp
+struct Classification {  // filled by analysis/classify.cpp
   ResponseClass response;
-  int candidate_period = 0;                       // what the section points alone suggested (0: none)
-  PeriodicOrbit orbit;                            // the confirmed orbit (converged only for period-n)
+  int candidate_period = 0;                                    // what the section points alone suggested (0: none)
+  PeriodicOrbit orbit;                                         // the confirmed orbit (converged only for period-n)
   double lyapunov = std::numeric_limits<double>::quiet_NaN();  // per unit τ; NaN when not computed
-  std::string evidence;                           // one sentence: why this class
-  IntegrationStats stats;                         // the cost of shooting and Lyapunov runs
+  std::string evidence;                                        // one sentence: why this class
+  IntegrationStats stats;                                      // the cost of shooting and Lyapunov runs
 };
 
 // Smallest n ≤ max_period with |P_{k+n} − P_k|∞ < tol for all k, or 0 (the plain clustering test).

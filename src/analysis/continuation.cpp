@@ -17,8 +17,8 @@ const char* to_string(BranchStop stop) {
   return "?";
 }
 
-BranchShot shoot_branch_point(const RotorParams& rotor, const ControllerGains& gains, double Omega,
-                              const State& guess, const ContinuationSettings& settings, IntegrationStats& stats) {
+BranchShot shoot_branch_point(const RotorParams& rotor, const ControllerGains& gains, double Omega, const State& guess,
+                              const ContinuationSettings& settings, IntegrationStats& stats) {
   const RotorSystem system(rotor, gains, Omega);
   const double tau0 = settings.section_phase / Omega;
   const PeriodicOrbit orbit = shoot_periodic_orbit(system, tau0, guess, 1, settings.solver, settings.shooting);
@@ -37,8 +37,7 @@ BranchShot shoot_branch_point(const RotorParams& rotor, const ControllerGains& g
 }
 
 PeriodOneBranch continue_period_one(const RotorParams& rotor, const ControllerGains& gains, double Omega_start,
-                                    const State& start_point, double Omega_end,
-                                    const ContinuationSettings& settings) {
+                                    const State& start_point, double Omega_end, const ContinuationSettings& settings) {
   PeriodOneBranch branch;
   const double direction = Omega_end >= Omega_start ? 1.0 : -1.0;
   BranchShot first = shoot_branch_point(rotor, gains, Omega_start, start_point, settings, branch.stats);
@@ -79,8 +78,10 @@ PeriodOneBranch continue_period_one(const RotorParams& rotor, const ControllerGa
       continue;
     }
     branch.points.push_back(shot.point);
-    if (shot.point.iterations <= settings.easy_iterations) step = std::min(settings.max_step, 1.5 * step);
-    else if (shot.point.iterations >= settings.hard_iterations) step = std::max(settings.min_step, 0.6 * step);
+    if (shot.point.iterations <= settings.easy_iterations)
+      step = std::min(settings.max_step, 1.5 * step);
+    else if (shot.point.iterations >= settings.hard_iterations)
+      step = std::max(settings.min_step, 0.6 * step);
   }
   branch.stop = BranchStop::reached_end;
   branch.stop_Omega = Omega_end;

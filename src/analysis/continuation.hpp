@@ -28,23 +28,23 @@ struct ContinuationSettings {
   ShootingSettings shooting;
 };
 
-struct BranchPoint {                               // filled by analysis/continuation.cpp, one per speed
+struct BranchPoint {  // filled by analysis/continuation.cpp, one per speed
   double Omega = 0.0;
-  State point = State::Zero();                     // the period-1 section point at τ = φ/Ω
-  std::vector<std::complex<double>> multipliers;   // Floquet multipliers, largest modulus first
-  double max_multiplier = 0.0;                     // largest |multiplier|
-  bool stable = false;                             // max_multiplier < 1
-  int iterations = 0;                              // Newton updates this speed took
+  State point = State::Zero();                    // the period-1 section point at τ = φ/Ω
+  std::vector<std::complex<double>> multipliers;  // Floquet multipliers, largest modulus first
+  double max_multiplier = 0.0;                    // largest |multiplier|
+  bool stable = false;                            // max_multiplier < 1
+  int iterations = 0;                             // Newton updates this speed took
 };
 
 enum class BranchStop { reached_end, not_converged, struck_stator, diverged };
 const char* to_string(BranchStop stop);
 
-struct PeriodOneBranch {                           // filled by analysis/continuation.cpp
-  std::vector<BranchPoint> points;                 // in the order walked (Ω_start first)
+struct PeriodOneBranch {            // filled by analysis/continuation.cpp
+  std::vector<BranchPoint> points;  // in the order walked (Ω_start first)
   BranchStop stop = BranchStop::reached_end;
-  double stop_Omega = 0.0;                         // the speed that could not be reached (= Ω_end if reached)
-  IntegrationStats stats;                          // cost of every shooting, accepted or not
+  double stop_Omega = 0.0;  // the speed that could not be reached (= Ω_end if reached)
+  IntegrationStats stats;   // cost of every shooting, accepted or not
 };
 
 // Shoot the period-1 orbit at one speed from a guess. `outcome` tells a strike from a Newton failure.
@@ -53,8 +53,8 @@ struct BranchShot {
   Outcome outcome = Outcome::running;
   BranchPoint point;
 };
-BranchShot shoot_branch_point(const RotorParams& rotor, const ControllerGains& gains, double Omega,
-                              const State& guess, const ContinuationSettings& settings, IntegrationStats& stats);
+BranchShot shoot_branch_point(const RotorParams& rotor, const ControllerGains& gains, double Omega, const State& guess,
+                              const ContinuationSettings& settings, IntegrationStats& stats);
 
 // Continue the period-1 orbit from (Ω_start, start_point) — a point on the orbit at the section phase — to
 // Ω_end (above or below Ω_start). Stops at Ω_end, when Newton fails at the smallest step, or when every

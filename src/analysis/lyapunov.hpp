@@ -11,15 +11,15 @@
 namespace whirl {
 
 struct LyapunovSettings {
-  int periods = 200;          // forcing periods averaged over
-  int discard_periods = 10;   // let the separation align with the leading direction first
-  double separation = 1e-8;   // renormalised separation (∞-norm of the state)
+  int periods = 200;         // forcing periods averaged over
+  int discard_periods = 10;  // let the separation align with the leading direction first
+  double separation = 1e-8;  // renormalised separation (∞-norm of the state)
 };
 
-struct LyapunovEstimate {     // filled by analysis/lyapunov.cpp
-  double per_tau = 0.0;       // largest exponent per unit nondimensional time τ
-  double per_period = 0.0;    // the same per forcing period 2π/Ω (the map's exponent)
-  int periods = 0;            // periods actually averaged (fewer if a trajectory stopped)
+struct LyapunovEstimate {              // filled by analysis/lyapunov.cpp
+  double per_tau = 0.0;                // largest exponent per unit nondimensional time τ
+  double per_period = 0.0;             // the same per forcing period 2π/Ω (the map's exponent)
+  int periods = 0;                     // periods actually averaged (fewer if a trajectory stopped)
   Outcome outcome = Outcome::running;  // how a trajectory that stopped early ended (rotor version only)
   double end_tau = 0.0;                // and where
   IntegrationStats stats;

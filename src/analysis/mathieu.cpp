@@ -65,7 +65,7 @@ PairAtCentre pair_at_centre(const RotorParams& rotor) {
   const bool clipped = rotor.saturation.enabled && rotor.saturation.i_max < 1.0;
   const double coil = clipped ? rotor.saturation.i_max : 1.0;
   const double F1 = 0.25 * coil * coil, F2 = F1;
-  const double dF1_du = -2.0 * F1, dF2_du = 2.0 * F2;                  // d/du of (1 ± u)^−2 at u = 0
+  const double dF1_du = -2.0 * F1, dF2_du = 2.0 * F2;  // d/du of (1 ± u)^−2 at u = 0
   const double dF1_di = clipped ? 0.0 : -0.5 * coil, dF2_di = clipped ? 0.0 : 0.5 * coil;
   return {dF2_du - dF1_du, dF2_di - dF1_di, F1 + F2, dF1_du + dF2_du, dF1_di + dF2_di};
 }
@@ -119,7 +119,8 @@ ControllerGains modulated(const ControllerGains& gains, double P2) {
 }
 
 // The stability boundary between a stable and an unstable Ω, to near machine precision.
-double bisect_Omega(const RotorParams& rotor, const ControllerGains& gains, double stable_Omega, double unstable_Omega) {
+double bisect_Omega(const RotorParams& rotor, const ControllerGains& gains, double stable_Omega,
+                    double unstable_Omega) {
   for (int iteration = 0; iteration < 60 && std::abs(unstable_Omega - stable_Omega) > 1e-12 * unstable_Omega;
        ++iteration) {
     const double middle = 0.5 * (stable_Omega + unstable_Omega);
@@ -177,8 +178,7 @@ Eigen::Matrix4d monodromy_matrix(const RotorParams& rotor, const ControllerGains
   // PD is autonomous: every step has the same map, so one solve serves the whole period.
   const bool autonomous = gains.kind == ControllerKind::pd || gains.P2 == 0.0;
   const Eigen::Matrix4d constant_map = autonomous ? step_map(rotor, gains, Omega, 0.0, h) : Eigen::Matrix4d::Identity();
-  for (int n = 0; n < steps; ++n)
-    Phi = (autonomous ? constant_map : step_map(rotor, gains, Omega, n * h, h)) * Phi;
+  for (int n = 0; n < steps; ++n) Phi = (autonomous ? constant_map : step_map(rotor, gains, Omega, n * h, h)) * Phi;
   return Phi;
 }
 
@@ -209,7 +209,8 @@ MathieuSweep mathieu_sweep(const RotorParams& rotor, const ControllerGains& gain
     const bool opens = k == 0 || sweep.points[order[k - 1]].stable;
     const bool closes = k + 1 == order.size() || sweep.points[order[k + 1]].stable;
     if (opens) {
-      const double lo = k == 0 ? point.Omega : bisect_Omega(rotor, gains, sweep.points[order[k - 1]].Omega, point.Omega);
+      const double lo =
+          k == 0 ? point.Omega : bisect_Omega(rotor, gains, sweep.points[order[k - 1]].Omega, point.Omega);
       sweep.unstable_ranges.push_back({lo, point.Omega});
     }
     if (closes && k + 1 < order.size())

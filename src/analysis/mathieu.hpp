@@ -1,7 +1,7 @@
-// Floquet stability of the contact-free system linearised about the bearing centre (docs/model.md, docs/calibration.md): the
-// paper chose the TVS gains so that this Mathieu-type system is stable. With Kp(τ) = P1 + P2 cos Ωτ (PD:
-// Kp = p) the linearisation is x'' + d x' + (Kp(τ) − 1 − α/2) x = 0 and the same in y; the 4×4 monodromy
-// is computed in full anyway, so a coupling term added to the model later is not silently dropped.
+// Floquet stability of the contact-free system linearised about the bearing centre (docs/model.md,
+// docs/calibration.md): the paper chose the TVS gains so that this Mathieu-type system is stable. With Kp(τ) = P1 + P2
+// cos Ωτ (PD: Kp = p) the linearisation is x'' + d x' + (Kp(τ) − 1 − α/2) x = 0 and the same in y; the 4×4 monodromy is
+// computed in full anyway, so a coupling term added to the model later is not silently dropped.
 //
 // Accuracy: the fundamental matrix is integrated with the 4-stage Gauss–Legendre method (order 8), with
 // steps chosen so that |ν·h| ≤ 0.4 for the fastest rate ν of the system (30–300 steps per period over
@@ -33,7 +33,7 @@ int monodromy_steps(const RotorParams& rotor, const ControllerGains& gains, doub
 // Φ(T) for Φ' = A(τ)Φ, Φ(0) = I, T = 2π/Ω, by `steps` Gauss–Legendre steps (0: monodromy_steps).
 Eigen::Matrix4d monodromy_matrix(const RotorParams& rotor, const ControllerGains& gains, double Omega, int steps = 0);
 
-struct MathieuResult {                              // filled by mathieu_check, one forcing speed
+struct MathieuResult {  // filled by mathieu_check, one forcing speed
   double Omega = 0.0;
   Eigen::Matrix4d monodromy;                        // Φ(2π/Ω)
   std::array<std::complex<double>, 4> multipliers;  // eigenvalues of the monodromy, largest modulus first
@@ -48,22 +48,22 @@ struct OmegaRange {
   double lo, hi;
 };
 
-struct MathieuSweep {                               // filled by mathieu_sweep; summary.json's "mathieu"
-  std::vector<MathieuResult> points;                // one per requested Ω, in the order given
-  std::vector<OmegaRange> unstable_ranges;          // merged, ascending; ends refined by bisection between
-                                                    // grid neighbours (an end at the grid's edge stays there)
-  bool stable = true;                               // no point unstable
-  double max_multiplier = 0.0;                      // largest max_abs over the points
-  double Omega_at_max = 0.0;                        // where it occurs
+struct MathieuSweep {                       // filled by mathieu_sweep; summary.json's "mathieu"
+  std::vector<MathieuResult> points;        // one per requested Ω, in the order given
+  std::vector<OmegaRange> unstable_ranges;  // merged, ascending; ends refined by bisection between
+                                            // grid neighbours (an end at the grid's edge stays there)
+  bool stable = true;                       // no point unstable
+  double max_multiplier = 0.0;              // largest max_abs over the points
+  double Omega_at_max = 0.0;                // where it occurs
 };
 
 // Ω values need not be sorted; unstable_ranges are built on their ascending order.
 MathieuSweep mathieu_sweep(const RotorParams& rotor, const ControllerGains& gains, const std::vector<double>& Omegas);
 
-struct StabilityChart {                             // filled by stability_chart, shaded by the figure layer
-  std::vector<double> Omega;                        // column axis
-  std::vector<double> P2;                           // row axis
-  std::vector<double> max_abs;                      // row-major: max_abs[row·Omega.size() + col] at (P2[row], Omega[col])
+struct StabilityChart {         // filled by stability_chart, shaded by the figure layer
+  std::vector<double> Omega;    // column axis
+  std::vector<double> P2;       // row axis
+  std::vector<double> max_abs;  // row-major: max_abs[row·Omega.size() + col] at (P2[row], Omega[col])
   double at(std::size_t row, std::size_t col) const { return max_abs[row * Omega.size() + col]; }
 };
 

@@ -21,8 +21,10 @@ Onset onset_on_grid(const ChainResult& chain) {
     onset.after = response;
     return onset;
   }
-  if (last_synchronous) onset.last_synchronous = last_synchronous->Omega;
-  else if (!speeds.empty()) onset.last_synchronous = speeds.back().Omega;
+  if (last_synchronous)
+    onset.last_synchronous = last_synchronous->Omega;
+  else if (!speeds.empty())
+    onset.last_synchronous = speeds.back().Omega;
   return onset;
 }
 

@@ -10,12 +10,12 @@
 
 namespace whirl {
 
-struct Onset {                      // filled by analysis/onset.cpp
-  bool found = false;               // false: synchronous over the whole grid
-  double last_synchronous = 0.0;    // highest grid speed of the low-Ω synchronous range
-  double first_grid = 0.0;          // the grid speed just above it: the first non-synchronous one
-  double refined = 0.0;             // the bisected onset (= first_grid when the grid starts unsynchronous)
-  ResponseClass after;              // the class found at first_grid
+struct Onset {                    // filled by analysis/onset.cpp
+  bool found = false;             // false: synchronous over the whole grid
+  double last_synchronous = 0.0;  // highest grid speed of the low-Ω synchronous range
+  double first_grid = 0.0;        // the grid speed just above it: the first non-synchronous one
+  double refined = 0.0;           // the bisected onset (= first_grid when the grid starts unsynchronous)
+  ResponseClass after;            // the class found at first_grid
   int bisection_steps = 0;
 };
 
@@ -32,7 +32,7 @@ double bisect_onset(double synchronous_omega, double unsynchronous_omega, double
 Onset find_onset(const RotorParams& rotor, const ChainResult& chain, const SweepSettings& settings, double tol);
 
 struct RegimeInterval {
-  double from = 0.0, to = 0.0;      // first and last grid speeds of the run
+  double from = 0.0, to = 0.0;  // first and last grid speeds of the run
   ResponseClass response;
 };
 std::vector<RegimeInterval> regime_intervals(const ChainResult& chain);

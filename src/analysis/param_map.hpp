@@ -16,19 +16,19 @@
 
 namespace whirl {
 
-struct MapRow {                 // one value of the mapped parameter, with the model it makes
+struct MapRow {  // one value of the mapped parameter, with the model it makes
   double value = 0.0;
   RotorParams rotor;
   ControllerGains gains;
-  SweepSettings settings;       // a simulation key changes these per row
+  SweepSettings settings;  // a simulation key changes these per row
 };
 
-struct MapSpec {                // what a map computes; immutable once built (report/map_study.cpp)
-  std::string controller;       // the study's controller name
-  std::string key;              // the mapped study key, e.g. "controller.tvs.P2"
-  std::vector<MapRow> rows;     // ascending value
+struct MapSpec {             // what a map computes; immutable once built (report/map_study.cpp)
+  std::string controller;    // the study's controller name
+  std::string key;           // the mapped study key, e.g. "controller.tvs.P2"
+  std::vector<MapRow> rows;  // ascending value
   std::vector<Direction> directions;
-  std::vector<double> omegas;   // ascending
+  std::vector<double> omegas;  // ascending
   double onset_tol = 1e-4;
 
   std::size_t chain_count() const { return rows.size() * directions.size(); }
@@ -37,20 +37,20 @@ struct MapSpec {                // what a map computes; immutable once built (re
   Direction direction_of(std::size_t index) const { return directions[index % directions.size()]; }
 };
 
-struct MapSpeed {               // one speed of a map chain
+struct MapSpeed {  // one speed of a map chain
   double Omega = 0.0;
   ResponseClass response;
-  double max_radius = 0.0;      // largest |r| over the recorded periods (at the strike for struck-stator)
+  double max_radius = 0.0;  // largest |r| over the recorded periods (at the strike for struck-stator)
 };
 
-struct MapChain {               // filled by run_map_chain (or decode_map_chain), one per (value, direction)
-  std::size_t index = 0;        // in MapSpec order
+struct MapChain {         // filled by run_map_chain (or decode_map_chain), one per (value, direction)
+  std::size_t index = 0;  // in MapSpec order
   double value = 0.0;
   Direction direction = Direction::up;
-  std::vector<MapSpeed> speeds; // ascending Ω whatever the direction
-  Onset onset;                  // bisected to MapSpec::onset_tol
+  std::vector<MapSpeed> speeds;    // ascending Ω whatever the direction
+  Onset onset;                     // bisected to MapSpec::onset_tol
   std::vector<OmegaRange> struck;  // runs of struck-stator grid speeds [first, last], ascending
-  double seconds = 0.0;         // wall time (not part of the result's identity: encode leaves it out)
+  double seconds = 0.0;            // wall time (not part of the result's identity: encode leaves it out)
 };
 
 // The chain `index` of a map, computed on one thread (its Lyapunov exponents included).

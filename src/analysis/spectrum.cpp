@@ -258,7 +258,8 @@ std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& option
   }
   if (peaks.size() > static_cast<std::size_t>(std::max(options.max_peaks, 0)))
     peaks.resize(static_cast<std::size_t>(std::max(options.max_peaks, 0)));
-  for (Peak& peak : peaks) peak.label = frequency_label(peak.frequency, spectrum.Omega, spectrum.bin_width / 2.0, options);
+  for (Peak& peak : peaks)
+    peak.label = frequency_label(peak.frequency, spectrum.Omega, spectrum.bin_width / 2.0, options);
   return peaks;
 }
 

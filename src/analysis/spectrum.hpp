@@ -26,16 +26,16 @@
 
 namespace whirl {
 
-struct Spectrum {                   // filled by power_spectrum / full_spectrum
-  std::vector<double> frequency;    // ω/ω_n of each bin, ascending: k·Ω/periods (full: negative k first)
-  std::vector<double> power;        // mean-square power per bin (normalisation above), ≥ 0
-  std::vector<double> power_db;     // 10·log10(power), floored at min_power_db
-  double bin_width = 0.0;           // Ω/periods
-  double Omega = 0.0;               // forcing speed ratio the series was sampled against
-  int periods = 0;                  // forcing periods in the series
-  double mean_x = 0.0;              // removed before the transform (x, or the signal for one-sided)
-  double mean_y = 0.0;              // removed before the transform (full spectrum only)
-  bool full = false;                // true: spectrum of x + i·y over negative and positive frequencies
+struct Spectrum {                 // filled by power_spectrum / full_spectrum
+  std::vector<double> frequency;  // ω/ω_n of each bin, ascending: k·Ω/periods (full: negative k first)
+  std::vector<double> power;      // mean-square power per bin (normalisation above), ≥ 0
+  std::vector<double> power_db;   // 10·log10(power), floored at min_power_db
+  double bin_width = 0.0;         // Ω/periods
+  double Omega = 0.0;             // forcing speed ratio the series was sampled against
+  int periods = 0;                // forcing periods in the series
+  double mean_x = 0.0;            // removed before the transform (x, or the signal for one-sided)
+  double mean_y = 0.0;            // removed before the transform (full spectrum only)
+  bool full = false;              // true: spectrum of x + i·y over negative and positive frequencies
 };
 
 // Powers of exactly zero (or below 1e-30) show as this, so a figure's autoscale is never −∞.
@@ -51,17 +51,17 @@ Spectrum full_spectrum(std::span<const double> x, std::span<const double> y, dou
 Spectrum full_spectrum(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& y,
                        double Omega, int periods);
 
-struct Peak {                       // filled by find_peaks
-  double frequency;                 // ω/ω_n, refined between bins by a parabola through the dB values
-  double power_db;                  // refined peak power
-  std::string label;                // "Ω", "2Ω", "Ω/5", "3Ω/2", "-Ω" (backward), "ω0", or the ratio "0.532"
+struct Peak {         // filled by find_peaks
+  double frequency;   // ω/ω_n, refined between bins by a parabola through the dB values
+  double power_db;    // refined peak power
+  std::string label;  // "Ω", "2Ω", "Ω/5", "3Ω/2", "-Ω" (backward), "ω0", or the ratio "0.532"
 };
 
 struct PeakOptions {
-  int max_peaks = 12;               // the strongest this many, reported in descending power
-  double floor_db = 60.0;           // ignore maxima more than this below the largest
-  int max_denominator = 16;         // label n·Ω/m for m ≤ this …
-  int max_numerator_per_den = 8;    // … and n ≤ this·m (up to 8Ω)
+  int max_peaks = 12;                       // the strongest this many, reported in descending power
+  double floor_db = 60.0;                   // ignore maxima more than this below the largest
+  int max_denominator = 16;                 // label n·Ω/m for m ≤ this …
+  int max_numerator_per_den = 8;            // … and n ≤ this·m (up to 8Ω)
   std::optional<double> natural_frequency;  // contact-free √(k), labelled "ω0" when no multiple of Ω matches
 };
 

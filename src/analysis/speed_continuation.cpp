@@ -21,8 +21,8 @@ State predict_orbit_point(const std::vector<PeriodicAnchor>& anchors, double Ome
 namespace {
 
 // A run from `start` at τ = 0 over `periods` forcing periods with no transient: section points from τ_1 on.
-OrbitRun record(const RotorParams& rotor, const ControllerGains& gains, double Omega, const State& start,
-                int periods, int samples_per_period, const SimulationSettings& simulation) {
+OrbitRun record(const RotorParams& rotor, const ControllerGains& gains, double Omega, const State& start, int periods,
+                int samples_per_period, const SimulationSettings& simulation) {
   SimulationSettings settings = simulation;
   settings.initial_state = start;
   settings.transient_periods = 0;
@@ -60,8 +60,8 @@ PeriodicAnchor anchor_of(double Omega, const ContinuedShot& shot) {
   return PeriodicAnchor{Omega, shot.orbit.points.front(), shot.orbit.minimal_period};
 }
 
-std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, const ControllerGains& gains,
-                                                   double Omega, const State& previous, double previous_Omega,
+std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                                                   const State& previous, double previous_Omega,
                                                    const ContinuedShot& shot, const SweepSettings& settings,
                                                    IntegrationStats& spent) {
   if (!shot.usable) return std::nullopt;
@@ -97,11 +97,10 @@ std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, con
   c.response = {ResponseKind::periodic, n};
   c.candidate_period = n;
   std::ostringstream evidence;
-  evidence << "continued from Ω = " << std::setprecision(6) << previous_Omega
-           << ": Newton-refined period-" << n << " orbit (residual " << std::scientific << std::setprecision(2)
-           << orbit.residual << " after " << orbit.iterations << " iterations), stable: |multiplier| "
-           << std::defaultfloat << std::setprecision(6) << orbit.max_multiplier << "; the previous attractor approaches it over "
-           << approach_periods << " periods";
+  evidence << "continued from Ω = " << std::setprecision(6) << previous_Omega << ": Newton-refined period-" << n
+           << " orbit (residual " << std::scientific << std::setprecision(2) << orbit.residual << " after "
+           << orbit.iterations << " iterations), stable: |multiplier| " << std::defaultfloat << std::setprecision(6)
+           << orbit.max_multiplier << "; the previous attractor approaches it over " << approach_periods << " periods";
   c.evidence = evidence.str();
   c.stats = orbit.stats;
   c.orbit = orbit;
@@ -120,9 +119,8 @@ std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, con
   return result;
 }
 
-std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, const ControllerGains& gains,
-                                                   double Omega, const State& previous,
-                                                   const std::vector<PeriodicAnchor>& anchors,
+std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                                                   const State& previous, const std::vector<PeriodicAnchor>& anchors,
                                                    const SweepSettings& settings, IntegrationStats& spent) {
   if (anchors.empty()) return std::nullopt;
   const ContinuedShot shot = shoot_continued_orbit(rotor, gains, Omega, anchors, settings);

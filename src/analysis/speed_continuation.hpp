@@ -23,9 +23,9 @@ State predict_orbit_point(const std::vector<PeriodicAnchor>& anchors, double Ome
 // whether the speed is accepted. continue_periodic_speed() is shoot_continued_orbit() then
 // confirm_continued_orbit().
 struct ContinuedShot {
-  bool usable = false;        // converged, stable, and at a section phase the chain can restart from
-  PeriodicOrbit orbit;        // shot with its minimal period
-  IntegrationStats spent;     // the shooting's integration
+  bool usable = false;     // converged, stable, and at a section phase the chain can restart from
+  PeriodicOrbit orbit;     // shot with its minimal period
+  IntegrationStats spent;  // the shooting's integration
 };
 ContinuedShot shoot_continued_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
                                     const std::vector<PeriodicAnchor>& anchors, const SweepSettings& settings);
@@ -34,17 +34,16 @@ ContinuedShot shoot_continued_orbit(const RotorParams& rotor, const ControllerGa
 PeriodicAnchor anchor_of(double Omega, const ContinuedShot& shot);
 
 // `spent` holds the shot's integration on entry; what the confirmation spends is added to it.
-std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, const ControllerGains& gains,
-                                                   double Omega, const State& previous, double previous_Omega,
+std::optional<SpeedResult> confirm_continued_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                                                   const State& previous, double previous_Omega,
                                                    const ContinuedShot& shot, const SweepSettings& settings,
                                                    IntegrationStats& spent);
 
 // Try to settle speed Ω of a chain from its anchors. `previous` is the state the simulation would start
 // from (the last attractor's section point, at τ = 0). Returns the speed when accepted, else nothing; the
 // integration spent either way is added to `spent`.
-std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, const ControllerGains& gains,
-                                                   double Omega, const State& previous,
-                                                   const std::vector<PeriodicAnchor>& anchors,
+std::optional<SpeedResult> continue_periodic_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                                                   const State& previous, const std::vector<PeriodicAnchor>& anchors,
                                                    const SweepSettings& settings, IntegrationStats& spent);
 
 }  // namespace whirl

@@ -56,7 +56,10 @@ Bifurcation type_crossing(double a, const std::vector<std::complex<double>>& at_
     note << "; rotation number " << result.angle / (2.0 * std::numbers::pi);
     if (const int q = strong_resonance(result.angle, 0.1))
       note << "; near the 1:" << q << " strong resonance (multiplier ≈ "
-           << (q == 2 ? "−1" : q == 3 ? "e^{±2πi/3}" : "±i") << ")";
+           << (q == 2   ? "−1"
+               : q == 3 ? "e^{±2πi/3}"
+                        : "±i")
+           << ")";
   } else if (std::abs(mu_s.imag()) > settings.imag_tol * std::abs(mu_s)) {
     note << "; a complex pair met on the real axis just before crossing";
   }
@@ -78,8 +81,8 @@ std::vector<Bifurcation> branch_bifurcations(const RotorParams& rotor, const Con
 }
 
 std::vector<Bifurcation> chain_bifurcations(const RotorParams& rotor, const ChainResult& chain,
-                                            const ContinuationSettings& continuation,
-                                            const CrossingSettings& crossing, IntegrationStats& stats) {
+                                            const ContinuationSettings& continuation, const CrossingSettings& crossing,
+                                            IntegrationStats& stats) {
   std::vector<Bifurcation> found;
   auto period_one = [](const SpeedResult& s) {
     const PeriodicOrbit& o = s.classification.orbit;
@@ -96,8 +99,7 @@ std::vector<Bifurcation> chain_bifurcations(const RotorParams& rotor, const Chai
     const PeriodicOrbit &oa = a.classification.orbit, &ob = b.classification.orbit;
     if ((oa.max_multiplier < 1.0) == (ob.max_multiplier < 1.0)) continue;
     found.push_back(locate_crossing(FloquetSample<State>{a.Omega, oa.points.front(), oa.multipliers},
-                                    FloquetSample<State>{b.Omega, ob.points.front(), ob.multipliers}, shoot,
-                                    crossing));
+                                    FloquetSample<State>{b.Omega, ob.points.front(), ob.multipliers}, shoot, crossing));
   }
   return found;
 }

@@ -17,13 +17,13 @@
 
 namespace whirl {
 
-struct Bifurcation {                   // filled by analysis/stability.cpp
-  double Omega = 0.0;                  // the crossing (the bifurcation parameter, whatever it is)
-  std::string type;                    // "period-doubling" | "neimark-sacker" | "fold"
-  std::complex<double> multiplier;     // the crossing multiplier at Omega (Im ≥ 0 of a pair)
-  double angle = 0.0;                  // arg of the crossing multiplier: for NS the rotation per period
-  std::string note;                    // direction (loss/gain of stability), strong resonance, bracket
-  double bracket = 0.0;                // width of the final bisection bracket
+struct Bifurcation {                // filled by analysis/stability.cpp
+  double Omega = 0.0;               // the crossing (the bifurcation parameter, whatever it is)
+  std::string type;                 // "period-doubling" | "neimark-sacker" | "fold"
+  std::complex<double> multiplier;  // the crossing multiplier at Omega (Im ≥ 0 of a pair)
+  double angle = 0.0;               // arg of the crossing multiplier: for NS the rotation per period
+  std::string note;                 // direction (loss/gain of stability), strong resonance, bracket
+  double bracket = 0.0;             // width of the final bisection bracket
   int bisection_steps = 0;
 };
 
@@ -37,8 +37,8 @@ struct FloquetSample {
 };
 
 struct CrossingSettings {
-  double tol = 1e-5;        // bisect until the bracket is narrower than this
-  double imag_tol = 1e-9;   // |Im μ| below this (relative to |μ|) counts as a real multiplier
+  double tol = 1e-5;       // bisect until the bracket is narrower than this
+  double imag_tol = 1e-9;  // |Im μ| below this (relative to |μ|) counts as a real multiplier
 };
 
 // Type the crossing from a bracket [a, b] (parameters in either order, max |μ| on opposite sides of 1).
@@ -88,25 +88,25 @@ std::vector<Bifurcation> branch_bifurcations(const RotorParams& rotor, const Con
 // The same along a sweep chain's per-speed multipliers: consecutive speeds whose confirmed period-1 orbits
 // lie on opposite sides of |μ| = 1 (rare in a sweep, which records attractors, but cheap to check).
 std::vector<Bifurcation> chain_bifurcations(const RotorParams& rotor, const ChainResult& chain,
-                                            const ContinuationSettings& continuation,
-                                            const CrossingSettings& crossing, IntegrationStats& stats);
+                                            const ContinuationSettings& continuation, const CrossingSettings& crossing,
+                                            IntegrationStats& stats);
 
 struct StabilitySettings {
   ContinuationSettings continuation;
   CrossingSettings crossing;
-  double beyond_onset = 0.1;   // continue to the sweep's first unsynchronous speed + this (or the range end)
-  double fold_tol = 0.05;      // a branch that stops unconverged with a real multiplier this close to +1
-                               // ends at a fold (natural continuation cannot turn round it)
+  double beyond_onset = 0.1;  // continue to the sweep's first unsynchronous speed + this (or the range end)
+  double fold_tol = 0.05;     // a branch that stops unconverged with a real multiplier this close to +1
+                              // ends at a fold (natural continuation cannot turn round it)
 };
 
-struct StabilityPass {                 // filled by analysis/stability.cpp, one per controller chain
-  bool ran = false;                    // false: no stable synchronous speed to start from
-  double start_Omega = 0.0;            // the chain speed the branch was continued from
-  double end_Omega = 0.0;              // the requested end of the continuation
-  PeriodOneBranch branch;              // the period-1 branch, stable and unstable parts
+struct StabilityPass {                    // filled by analysis/stability.cpp, one per controller chain
+  bool ran = false;                       // false: no stable synchronous speed to start from
+  double start_Omega = 0.0;               // the chain speed the branch was continued from
+  double end_Omega = 0.0;                 // the requested end of the continuation
+  PeriodOneBranch branch;                 // the period-1 branch, stable and unstable parts
   std::vector<Bifurcation> bifurcations;  // along the branch, in branch order (a fold at its end last)
-  IntegrationStats stats;              // continuation + bisection cost
-  double seconds = 0.0;                // wall time
+  IntegrationStats stats;                 // continuation + bisection cost
+  double seconds = 0.0;                   // wall time
 };
 
 // The whole pass for one controller, from an ascending-Ω chain (up or down sweep): continue from the last

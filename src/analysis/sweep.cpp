@@ -88,9 +88,8 @@ void finish_speed(const RotorParams& rotor, const ControllerGains& gains, const 
                   const SpeedDraft& draft, SpeedResult& result) {
   if (!draft.needs_lyapunov) return;
   const RotorSystem system(rotor, gains, result.Omega);
-  result.stats += classify_by_lyapunov(system, draft.lyapunov_tau, draft.lyapunov_start,
-                                       settings.simulation.solver, settings.classify, result.classification,
-                                       result.stats);
+  result.stats += classify_by_lyapunov(system, draft.lyapunov_tau, draft.lyapunov_start, settings.simulation.solver,
+                                       settings.classify, result.classification, result.stats);
 }
 
 std::vector<PeriodicAnchor> with_anchor(std::vector<PeriodicAnchor> anchors, const PeriodicAnchor& newest) {
@@ -133,8 +132,8 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
     OrbitRun run = ahead_run.step == step ? std::move(ahead_run.run)
                                           : simulate_run(rotor, spec.gains, Omega, start, settings, spent);
     ahead_run = SpeculativeRun{};
-    const bool speculate = continuing && step + 1 < count && run.outcome == Outcome::running && !run.settled &&
-                           !run.section.empty();
+    const bool speculate =
+        continuing && step + 1 < count && run.outcome == Outcome::running && !run.settled && !run.section.empty();
     if (!speculate) return classify_run(rotor, spec.gains, Omega, settings, std::move(run));
     const State next_start = run.section.back();
     Pending<SpeedDraft> classified(queue, [&rotor, &settings, &spec, Omega, run = std::move(run)]() {
@@ -176,8 +175,10 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
       draft = simulate(step, Omega, start, IntegrationStats{});
     }
     state = draft.result.final_state;
-    if (const auto anchor = anchor_of(draft.result)) anchors = with_anchor(std::move(anchors), *anchor);
-    else anchors.clear();
+    if (const auto anchor = anchor_of(draft.result))
+      anchors = with_anchor(std::move(anchors), *anchor);
+    else
+      anchors.clear();
     SpeedResult& slot = chain.speeds[index];
     slot = std::move(draft.result);
     if (!draft.needs_lyapunov) {
@@ -195,9 +196,8 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
 
 }  // namespace
 
-SpeedResult analyse_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega,
-                          const State& initial, const SweepSettings& settings,
-                          const std::vector<PeriodicAnchor>& anchors) {
+SpeedResult analyse_speed(const RotorParams& rotor, const ControllerGains& gains, double Omega, const State& initial,
+                          const SweepSettings& settings, const std::vector<PeriodicAnchor>& anchors) {
   SpeedDraft draft = draft_speed(rotor, gains, Omega, initial, settings, anchors);
   SpeedResult result = std::move(draft.result);
   finish_speed(rotor, gains, settings, draft, result);

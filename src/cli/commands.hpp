@@ -33,7 +33,7 @@ struct MapOptions {
   std::string omega;      // FROM:TO:COUNT, empty: the study's [sweep]
   std::string direction;  // up | down | both, empty: the study's directions
   std::string format = "csv";
-  std::string out;        // empty: no files, only standard output
+  std::string out;  // empty: no files, only standard output
   int jobs = 0;
   std::vector<std::string> overrides;
 };
@@ -44,7 +44,7 @@ struct ReportCommandOptions {
   std::string templates;  // empty: installed or source-tree templates
   int jobs = 0;
   bool no_cache = false;
-  bool check = false;     // --check: exit 3 when the overall status is fail
+  bool check = false;  // --check: exit 3 when the overall status is fail
   std::vector<std::string> overrides;
 };
 

@@ -35,12 +35,14 @@ OverlayLayer layer_of(const ReportSide& side, const SweepTable& table) {
     }
   }
   const nlohmann::json& onset = side.summary["controllers"][table.controller]["onset"];
-  if (onset.contains(table.direction) && onset[table.direction].is_number()) layer.onset = onset[table.direction].get<double>();
+  if (onset.contains(table.direction) && onset[table.direction].is_number())
+    layer.onset = onset[table.direction].get<double>();
   return layer;
 }
 
 // DIR/diff.md, DIR/diff.json and one overlay per controller that both sides have sweep tables for.
-void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide& old_side, const ReportSide& new_side) {
+void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide& old_side,
+                   const ReportSide& new_side) {
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw std::runtime_error("--out " + dir.string() + ": cannot create (" + error.message() + ")");

@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
   orbit_cmd->add_option("study", orbit.study, help::study_option)->required();
   orbit_cmd->add_option("--controller", orbit.controller, help::controller_option)->required();
   orbit_cmd->add_option("--omega", orbit.omega, "Speed ratio Ω = ω/ω_n, finite and > 0")->required();
-  orbit_cmd->add_option("--format", orbit.format, help::orbit_format_option)
-      ->check(CLI::IsMember({"json", "csv"}));
+  orbit_cmd->add_option("--format", orbit.format, help::orbit_format_option)->check(CLI::IsMember({"json", "csv"}));
   orbit_cmd->add_option("--set", orbit.overrides, help::set_option);
 
   SweepOptions sweep;
@@ -37,8 +36,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--controller", sweep.controller, help::controller_option)->required();
   sweep_cmd->add_option("--omega", sweep.omega, help::omega_range_option);
   sweep_cmd->add_option("--direction", sweep.direction, help::direction_option);
-  sweep_cmd->add_option("--format", sweep.format, help::sweep_format_option)
-      ->check(CLI::IsMember({"json", "csv"}));
+  sweep_cmd->add_option("--format", sweep.format, help::sweep_format_option)->check(CLI::IsMember({"json", "csv"}));
   sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option);
   sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
 
@@ -55,7 +53,8 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--set", map.overrides, help::set_option);
 
   ReportCommandOptions report;
-  CLI::App* report_cmd = app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
   report_cmd->add_option("study", report.study, help::study_option)->required();
   report_cmd->add_option("--out", report.out, help::out_option);
   report_cmd->add_option("--jobs", report.jobs, help::jobs_option);

@@ -32,8 +32,8 @@ std::size_t controller_index(const Study& study, const std::string& name) {
 // The map's files into the staging folder `dir`, the marker last (it then publishes as one folder).
 void write_map_files(const std::filesystem::path& dir, const Study& study, const MapResult& map) {
   const std::string stem = map.spec.controller + "-map-" + map_param_name(map.spec.key);
-  const ControllerLook look = controller_look(controller_index(study, map.spec.controller),
-                                              study.find_controller(map.spec.controller)->label);
+  const ControllerLook look =
+      controller_look(controller_index(study, map.spec.controller), study.find_controller(map.spec.controller)->label);
   const Figure figure = regime_map_figure(regime_map_input(map, look));
   RenderOptions options;
   options.dpi = study.figures.dpi;
@@ -54,8 +54,9 @@ int run_map_command(const MapOptions& options) {
   const MapRequest request{options.controller, options.param, options.omega, options.direction, options.study};
   MapResult map;
   map.spec = build_map(study, request);  // StudyError: exit 2 before any computation
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
   // The worst case of the whole map, on every rank's cores together.
   WorkEstimate estimate = estimate_sweep(study, map.spec.omegas, static_cast<int>(map.spec.directions.size()));
   estimate.periods *= static_cast<double>(map.spec.rows.size());

@@ -7,9 +7,9 @@
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
 #include "report/results_json.hpp"
+#include "report/work_estimate.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
-#include "report/work_estimate.hpp"
 
 namespace whirl::cli {
 
@@ -19,8 +19,10 @@ namespace {
 std::vector<Peak> response_peaks(const Study& study, const ControllerSpec& controller, const SpeedResult& speed) {
   std::vector<double> x, y;
   const int per_period = study.simulation.samples_per_period;
-  if (!last_periods(speed, per_period, static_cast<int>(speed.series.size()) / std::max(per_period, 1), x, y)) return {};
-  return find_peaks(power_spectrum(x, speed.Omega, static_cast<int>(x.size()) / per_period), peak_options(study, controller, speed.classification.response));
+  if (!last_periods(speed, per_period, static_cast<int>(speed.series.size()) / std::max(per_period, 1), x, y))
+    return {};
+  return find_peaks(power_spectrum(x, speed.Omega, static_cast<int>(x.size()) / per_period),
+                    peak_options(study, controller, speed.classification.response));
 }
 
 }  // namespace
@@ -39,8 +41,8 @@ int run_orbit_command(const OrbitOptions& options) {
   refuse_unbounded(estimate_orbit(study, options.omega), study, 1);
   SweepSettings settings = sweep_settings(study, study.simulation.section_points);
   settings.keep_series = options.format == "csv" || study.simulation.samples_per_period > 0;
-  const SpeedResult speed = analyse_speed(study.rotor, controller->gains, options.omega,
-                                          study.simulation.initial_state, settings);
+  const SpeedResult speed =
+      analyse_speed(study.rotor, controller->gains, options.omega, study.simulation.initial_state, settings);
   if (options.format == "csv") {
     std::cout << "tau,x,y,vx,vy\n";
     std::cout.precision(10);

@@ -8,12 +8,11 @@
 namespace whirl::cli {
 
 namespace {
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
-ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) != 0), start_(now()) {}
+ProgressLine::ProgressLine(std::string label)
+    : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) != 0), start_(now()) {}
 
 ProgressLine::~ProgressLine() {
   if (enabled_ && last_print_ >= 0.0) std::fputc('\n', stderr);

@@ -1,8 +1,8 @@
 // whirl report STUDY.toml [--out DIR] [--jobs N] [--no-cache] [--templates DIR] [--check] [--set KEY=VALUE]...
 #include <iostream>
 
-#include "cli/commands.hpp"
 #include <thread>
+#include "cli/commands.hpp"
 
 #include "report/html.hpp"
 #include "report/map_ranks.hpp"
@@ -19,7 +19,7 @@ int run_report_command(const ReportCommandOptions& options) {
   }
   const Study study = load_study(options.study, options.overrides);
   const std::vector<MapSpec> maps = study_maps(study);  // every [[map]] validated before anything runs
-  if (rank_index() != 0) {  // under mpirun: help rank 0 with the maps' chains, then stop
+  if (rank_index() != 0) {                              // under mpirun: help rank 0 with the maps' chains, then stop
     const int threads = options.jobs > 0 ? options.jobs
                         : study.jobs > 0 ? study.jobs
                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

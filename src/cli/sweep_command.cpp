@@ -11,9 +11,9 @@
 #include "cli/commands.hpp"
 #include "report/report_figures.hpp"
 #include "report/results_json.hpp"
+#include "report/work_estimate.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
-#include "report/work_estimate.hpp"
 
 namespace whirl::cli {
 
@@ -23,7 +23,7 @@ namespace {
 bool parse_omega_range(const std::string& text, SweepSpec& sweep, std::string& error) {
   std::stringstream in(text);
   std::string from, to, count;
-  if (!std::getline(in, from, ':') || !std::getline(in, to, ':') || !std::getline(in, count) ) {
+  if (!std::getline(in, from, ':') || !std::getline(in, to, ':') || !std::getline(in, count)) {
     error = "--omega must be FROM:TO:COUNT (got " + text + ")";
     return false;
   }
@@ -65,8 +65,10 @@ int run_sweep_command(const SweepOptions& options) {
     return 2;
   }
   std::vector<std::string> directions = sweep.directions;
-  if (options.direction == "both") directions = {"up", "down"};
-  else if (options.direction == "up" || options.direction == "down") directions = {options.direction};
+  if (options.direction == "both")
+    directions = {"up", "down"};
+  else if (options.direction == "up" || options.direction == "down")
+    directions = {options.direction};
   else if (!options.direction.empty()) {
     std::cerr << "--direction must be up, down or both (got " << options.direction << ")\n";
     return 2;
@@ -75,7 +77,9 @@ int run_sweep_command(const SweepOptions& options) {
     std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
     return 2;
   }
-  const int jobs = options.jobs > 0 ? options.jobs : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : (study.jobs > 0 ? study.jobs : static_cast<int>(std::thread::hardware_concurrency()));
 
   refuse_unbounded(estimate_sweep(study, sweep.omegas(), static_cast<int>(directions.size())), study, jobs);
   const SweepSettings settings = sweep_settings(study, sweep.section_points);

@@ -49,7 +49,8 @@ Extent value_range(const BifurcationInput& in, const std::optional<Extent>& wind
   double lo = INFINITY, hi = -INFINITY;
   const std::size_t n = std::min({in.omega.size(), in.value.size(), in.response_class.size()});
   for (std::size_t i = 0; i < n; ++i)
-    if (inside(window, in.omega[i]) && std::isfinite(in.value[i])) lo = std::min(lo, in.value[i]), hi = std::max(hi, in.value[i]);
+    if (inside(window, in.omega[i]) && std::isfinite(in.value[i]))
+      lo = std::min(lo, in.value[i]), hi = std::max(hi, in.value[i]);
   for (const auto& branch : in.unstable)
     for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
       if (inside(window, branch.omega[i]) && std::isfinite(branch.value[i]))
@@ -125,8 +126,14 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
     ax.series.push_back(std::move(layer));
   }
   for (const auto& branch : in.unstable) {
-    LineSeries line{.label = "", .x = {}, .y = {}, .colour = palette::dark_grey, .width_scale = 0.9,
-                    .style = LineStyle::dashed, .data_label = "", .in_data = true};
+    LineSeries line{.label = "",
+                    .x = {},
+                    .y = {},
+                    .colour = palette::dark_grey,
+                    .width_scale = 0.9,
+                    .style = LineStyle::dashed,
+                    .data_label = "",
+                    .in_data = true};
     for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
       if (inside(window, branch.omega[i])) line.x.push_back(branch.omega[i]), line.y.push_back(branch.value[i]);
     if (line.x.empty()) continue;
@@ -146,7 +153,8 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   const std::vector<Tag> tags = tags_of(in, range);
   const double tag_fs = 0.85 * geometry.font_size;
   std::vector<int> row_of(tags.size(), 0);
-  std::vector<bool> on_left(tags.size(), false);  // a tag that would run past the plot's right edge goes left of its line
+  std::vector<bool> on_left(tags.size(),
+                            false);  // a tag that would run past the plot's right edge goes left of its line
   std::vector<std::vector<std::pair<double, double>>> row_spans;  // the tags' extents on each row, in points
   for (std::size_t t = 0; t < tags.size(); ++t) {
     const double at = (tags[t].omega - range.lo) / (range.hi - range.lo) * plot_width_pt;
@@ -173,18 +181,32 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   ax.y.min = data_lo, ax.y.max = data_hi + band;
   for (std::size_t t = 0; t < tags.size(); ++t) {
     const double y = data_hi + band * (rows - row_of[t] - 0.5) / std::max(rows, 1.0);
-    ax.series.push_back(TextAnnotation{.text = tags[t].text, .x = tags[t].omega, .y = y,
-                                       .dx_pt = on_left[t] ? -2.0 : 2.0, .dy_pt = 0,
+    ax.series.push_back(TextAnnotation{.text = tags[t].text,
+                                       .x = tags[t].omega,
+                                       .y = y,
+                                       .dx_pt = on_left[t] ? -2.0 : 2.0,
+                                       .dy_pt = 0,
                                        .anchor = on_left[t] ? Anchor::centre_right : Anchor::centre_left,
-                                       .colour = palette::black, .size_scale = 0.85});
+                                       .colour = palette::black,
+                                       .size_scale = 0.85});
   }
   if (in.onset && inside(window, *in.onset))
-    ax.series.push_back(MarkerLine{.label = "onset", .vertical = true, .value = *in.onset, .colour = palette::black,
-                                   .width_scale = 1.0, .style = LineStyle::dotted, .tag = ""});
+    ax.series.push_back(MarkerLine{.label = "onset",
+                                   .vertical = true,
+                                   .value = *in.onset,
+                                   .colour = palette::black,
+                                   .width_scale = 1.0,
+                                   .style = LineStyle::dotted,
+                                   .tag = ""});
   for (const auto& b : in.bifurcations)
     if (inside(window, b.omega) && !(in.onset && std::fabs(b.omega - *in.onset) <= 0.01 * (range.hi - range.lo)))
-      ax.series.push_back(MarkerLine{.label = "", .vertical = true, .value = b.omega, .colour = palette::grey,
-                                     .width_scale = 0.6, .style = LineStyle::dotted, .tag = ""});
+      ax.series.push_back(MarkerLine{.label = "",
+                                     .vertical = true,
+                                     .value = b.omega,
+                                     .colour = palette::grey,
+                                     .width_scale = 0.6,
+                                     .style = LineStyle::dotted,
+                                     .tag = ""});
 
   // Runs that struck the stator (or diverged) leave no section points: mark them as a rug along the bottom.
   const double step = grid_step(in.omega);
@@ -227,15 +249,16 @@ Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::
   fig.rows = 1 + static_cast<int>(windows.size());
   apply_preset(fig, preset);
   if (fig.rows > 1) fig.height_pt *= 0.75;
-  fig.title = resolve_title(in.title, in.controller.label + ": bifurcation diagram (" +
-                                          (in.coordinate == "y" ? "y" : "x") + " at the section)", preset);
+  fig.title = resolve_title(
+      in.title,
+      in.controller.label + ": bifurcation diagram (" + (in.coordinate == "y" ? "y" : "x") + " at the section)",
+      preset);
   const PanelGeometry geometry = geometry_of(fig, fig.rows);
   Axes full = bifurcation_axes(in, in.zoom, value_range(in, in.zoom), geometry, plot_width(fig));
   if (!windows.empty()) {
     full.title = panel_letter(0);
     RectSeries shade{.label = "", .rects = {}};
-    for (const Extent& w : windows)
-      shade.rects.push_back({w.lo, w.hi, *full.y.min, *full.y.max, rgb_hex(0xEEEEEE)});
+    for (const Extent& w : windows) shade.rects.push_back({w.lo, w.hi, *full.y.min, *full.y.max, rgb_hex(0xEEEEEE)});
     full.series.insert(full.series.begin(), std::move(shade));
   }
   fig.axes.push_back(std::move(full));
@@ -273,7 +296,8 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
   std::map<std::pair<int, std::string>, const ScatterSeries*> classes;
   for (const auto& ax : panels)
     for (const auto& s : ax.series)
-      if (const auto* sc = std::get_if<ScatterSeries>(&s)) classes.emplace(std::pair{class_rank(sc->label), sc->label}, sc);
+      if (const auto* sc = std::get_if<ScatterSeries>(&s))
+        classes.emplace(std::pair{class_rank(sc->label), sc->label}, sc);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     Axes& ax = panels[i];
     ax.y.max = ymax;
@@ -290,8 +314,14 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
       for (const auto& s : panels[0].series)
         if (const auto* sc = std::get_if<ScatterSeries>(&s); sc && sc->label == it->first.second) present = true;
       if (!present)
-        missing.push_back(ScatterSeries{.label = it->first.second, .x = {}, .y = {}, .colour = it->second->colour,
-                                        .size_scale = it->second->size_scale, .shape = it->second->shape, .data_label = "", .in_data = true});
+        missing.push_back(ScatterSeries{.label = it->first.second,
+                                        .x = {},
+                                        .y = {},
+                                        .colour = it->second->colour,
+                                        .size_scale = it->second->size_scale,
+                                        .shape = it->second->shape,
+                                        .data_label = "",
+                                        .in_data = true});
     }
     // Keep the reversed-legend order: insert each at its rank position among the scatter layers.
     for (auto& m : missing) {

@@ -15,23 +15,23 @@
 namespace whirl {
 
 // --- bifurcation diagram (paper figs. 3, 7) -------------------------------------------------------
-struct BifurcationBranch {        // e.g. an unstable period-1 branch from continuation
+struct BifurcationBranch {  // e.g. an unstable period-1 branch from continuation
   std::vector<double> omega, value;
   std::string label = "unstable period-1";
 };
-struct BifurcationMark {          // a located bifurcation of the continued branch
+struct BifurcationMark {  // a located bifurcation of the continued branch
   double omega = 0;
-  std::string name;               // "Neimark–Sacker", "period-doubling", …
+  std::string name;  // "Neimark–Sacker", "period-doubling", …
 };
 struct BifurcationInput {
   ControllerLook controller;
-  std::string coordinate = "x";   // "x" or "y": which section coordinate is plotted
-  std::vector<double> omega;      // one entry per section point
-  std::vector<double> value;      // the point's x (or y); NaN for speeds without points (struck-stator)
-  std::vector<std::string> response_class;  // one per point
-  std::optional<double> onset;    // drawn as a dashed vertical line
-  std::optional<Extent> zoom;     // Ω range to show; unset: all
-  std::vector<BifurcationBranch> unstable;  // dashed overlays
+  std::string coordinate = "x";               // "x" or "y": which section coordinate is plotted
+  std::vector<double> omega;                  // one entry per section point
+  std::vector<double> value;                  // the point's x (or y); NaN for speeds without points (struck-stator)
+  std::vector<std::string> response_class;    // one per point
+  std::optional<double> onset;                // drawn as a dashed vertical line
+  std::optional<Extent> zoom;                 // Ω range to show; unset: all
+  std::vector<BifurcationBranch> unstable;    // dashed overlays
   std::vector<BifurcationMark> bifurcations;  // tagged above the data, merged with the onset tag when close
   std::string title;
 };
@@ -48,11 +48,11 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
 struct OrbitInput {
   ControllerLook controller;
   double omega = 0;
-  std::vector<double> x, y;       // trajectory after the transient
-  double clearance = 0.5;         // auxiliary bearing clearance c (units of g0)
-  double pole_face = 1.0;         // the magnet pole face (|r| = 1); ≤ 0 hides it
+  std::vector<double> x, y;                  // trajectory after the transient
+  double clearance = 0.5;                    // auxiliary bearing clearance c (units of g0)
+  double pole_face = 1.0;                    // the magnet pole face (|r| = 1); ≤ 0 hides it
   std::vector<double> section_x, section_y;  // optional Poincaré points drawn on the orbit
-  std::string response_class;     // shown in the default title
+  std::string response_class;                // shown in the default title
   std::string title;
 };
 Figure orbit_figure(const OrbitInput& in, Preset preset = Preset::screen);
@@ -61,7 +61,7 @@ Figure orbit_figure(const OrbitInput& in, Preset preset = Preset::screen);
 struct SpectrumPeak {
   double frequency = 0;  // ω/ω_n (signed for a full spectrum: < 0 backward whirl)
   double power_db = 0;
-  std::string label;     // "Ω", "2Ω/5", …
+  std::string label;  // "Ω", "2Ω/5", …
 };
 struct SpectrumInput {
   ControllerLook controller;
@@ -78,11 +78,11 @@ Figure full_spectrum_figure(const SpectrumInput& in, Preset preset = Preset::scr
 // --- full-spectrum waterfall: Ω × signed ω/ω_n colour map (vector companion of the 3D cascade) --------
 struct WaterfallInput {
   ControllerLook controller;
-  std::vector<CascadeSlice> slices;        // increasing Ω; signed frequencies; no points: struck stator
-  std::optional<double> max_frequency;      // |ω/ω_n| shown; unset: trimmed to the content
-  double dynamic_range_db = 80;             // the lowest colour level is this far below the highest point
-  int levels = 8;                           // colour levels, each a legend entry
-  std::size_t bins = 240;                   // frequency cells over [−max, max]
+  std::vector<CascadeSlice> slices;     // increasing Ω; signed frequencies; no points: struck stator
+  std::optional<double> max_frequency;  // |ω/ω_n| shown; unset: trimmed to the content
+  double dynamic_range_db = 80;         // the lowest colour level is this far below the highest point
+  int levels = 8;                       // colour levels, each a legend entry
+  std::size_t bins = 240;               // frequency cells over [−max, max]
   std::string title;
 };
 Figure waterfall_figure(const WaterfallInput& in, Preset preset = Preset::screen);
@@ -135,11 +135,11 @@ Figure contact_figure(const ContactInput& in, Preset preset = Preset::screen);
 // --- Mathieu stability chart over Ω × P2 --------------------------------------------------------------
 struct MathieuInput {
   ControllerLook controller;
-  std::vector<double> omega;            // nx grid speeds, increasing
-  std::vector<double> p2;               // ny grid modulation depths, increasing
-  std::vector<double> max_multiplier;   // ny × nx, row-major by P2: largest |Floquet multiplier|
-  std::vector<bool> unstable;           // optional ny × nx; else unstable where max_multiplier > 1
-  std::optional<double> study_p2;       // the study's P2, drawn as a line
+  std::vector<double> omega;           // nx grid speeds, increasing
+  std::vector<double> p2;              // ny grid modulation depths, increasing
+  std::vector<double> max_multiplier;  // ny × nx, row-major by P2: largest |Floquet multiplier|
+  std::vector<bool> unstable;          // optional ny × nx; else unstable where max_multiplier > 1
+  std::optional<double> study_p2;      // the study's P2, drawn as a line
   std::string title;
 };
 Figure mathieu_figure(const MathieuInput& in, Preset preset = Preset::screen);
@@ -147,7 +147,7 @@ Figure mathieu_figure(const MathieuInput& in, Preset preset = Preset::screen);
 // --- largest Floquet multiplier against Ω ------------------------------------------------------------
 struct MultiplierCurve {
   ControllerLook controller;
-  bool continued = false;  // the Newton-continued period-1 branch (drawn dotted), not the swept orbits
+  bool continued = false;                  // the Newton-continued period-1 branch (drawn dotted), not the swept orbits
   std::vector<double> omega, max_modulus;  // NaN breaks the line
 };
 struct MultipliersInput {

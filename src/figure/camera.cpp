@@ -36,8 +36,8 @@ Eigen::Matrix4d projection_matrix(const Camera& c, double aspect) {
 }
 
 std::optional<Projected> project(const Camera& camera, const Vec3& p, double width, double height) {
-  Eigen::Vector4d clip = projection_matrix(camera, width / height) * view_matrix(camera) *
-                         Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+  Eigen::Vector4d clip =
+      projection_matrix(camera, width / height) * view_matrix(camera) * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
   if (clip.w() <= 1e-12) return std::nullopt;
   Eigen::Vector3d ndc = clip.head<3>() / clip.w();
   return Projected{(ndc.x() + 1) * 0.5 * width, (1 - ndc.y()) * 0.5 * height, ndc.z()};

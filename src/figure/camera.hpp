@@ -10,7 +10,7 @@
 
 namespace whirl {
 
-Eigen::Matrix4d view_matrix(const Camera& camera);                  // gluLookAt
+Eigen::Matrix4d view_matrix(const Camera& camera);                       // gluLookAt
 Eigen::Matrix4d projection_matrix(const Camera& camera, double aspect);  // gluPerspective
 
 struct Projected {

@@ -80,7 +80,8 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
     for (const auto& sl : in.slices) {
       content = std::max(content, sl.omega);
       for (std::size_t i = 0; i < sl.frequency.size() && i < sl.power_db.size(); ++i)
-        if (std::isfinite(sl.power_db[i]) && sl.power_db[i] >= content_level) content = std::max(content, sl.frequency[i]);
+        if (std::isfinite(sl.power_db[i]) && sl.power_db[i] >= content_level)
+          content = std::max(content, sl.frequency[i]);
     }
     if (content > 0) fmax = std::min(fmax, 1.12 * content);
   }
@@ -146,7 +147,8 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
     if (!struck[j]) continue;
     any_struck = true;
     s.lines.push_back(Polyline3D{.points = {{0, by(j), 0.003}, {s.size.x, by(j), 0.003}},
-                                 .colour = class_colour("struck-stator"), .width_pt = 1.8 * s.style.line_width,
+                                 .colour = class_colour("struck-stator"),
+                                 .width_pt = 1.8 * s.style.line_width,
                                  .on_top = false});
   }
   if (any_struck) s.note = "black strips on the floor: the rotor struck the stator (no spectrum)";
@@ -167,20 +169,24 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
 
 Scene3D orbit_3d_scene(const Orbit3DInput& in, Preset preset) {
   Scene3D s = base_scene(preset);
-  s.title = resolve_title(in.title, in.controller.label + ": whirl orbit along τ, Ω = " +
-                                        format_omega(in.omega), preset);
+  s.title =
+      resolve_title(in.title, in.controller.label + ": whirl orbit along τ, Ω = " + format_omega(in.omega), preset);
   s.size = {2.0, 0.8, 0.8};
   double extent = in.clearance;
   for (std::size_t i = 0; i < in.x.size() && i < in.y.size(); ++i)
-    if (std::isfinite(in.x[i]) && std::isfinite(in.y[i])) extent = std::max({extent, std::fabs(in.x[i]), std::fabs(in.y[i])});
+    if (std::isfinite(in.x[i]) && std::isfinite(in.y[i]))
+      extent = std::max({extent, std::fabs(in.x[i]), std::fabs(in.y[i])});
   extent *= 1.1;
   double t0 = in.tau.empty() ? 0 : in.tau.front(), t1 = in.tau.empty() ? 1 : in.tau.back();
   if (!(t1 > t0)) t1 = t0 + 1;
   s.axes[0] = {.label = "τ", .min = t0, .max = t1, .ticks = nice_ticks(t0, t1, 6), .edge = {0, 0, 0}};
-  s.axes[1] = {.label = "x/g₀", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5),
+  s.axes[1] = {.label = "x/g₀",
+               .min = -extent,
+               .max = extent,
+               .ticks = nice_ticks(-extent, extent, 5),
                .edge = {s.size.x, 0, 0}};
-  s.axes[2] = {.label = "y/g₀", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5),
-               .edge = {0, 0, 0}};
+  s.axes[2] = {
+      .label = "y/g₀", .min = -extent, .max = extent, .ticks = nice_ticks(-extent, extent, 5), .edge = {0, 0, 0}};
   add_box_grid(s);
   auto point = [&](double t, double x, double y) {
     return Vec3{to_box(s.axes[0], s.size.x, t), to_box(s.axes[1], s.size.y, x), to_box(s.axes[2], s.size.z, y)};
@@ -194,8 +200,7 @@ Scene3D orbit_3d_scene(const Orbit3DInput& in, Preset preset) {
     s.lines.push_back(std::move(circle));
   }
   Polyline3D shadow{.points = {}, .colour = rgb_hex(0xBBBBBB), .width_pt = 0.6 * s.style.line_width, .on_top = false};
-  Polyline3D path{.points = {}, .colour = in.controller.colour, .width_pt = 1.1 * s.style.line_width,
-                  .on_top = false};
+  Polyline3D path{.points = {}, .colour = in.controller.colour, .width_pt = 1.1 * s.style.line_width, .on_top = false};
   for (std::size_t i = 0; i < in.tau.size() && i < in.x.size() && i < in.y.size(); ++i) {
     if (!std::isfinite(in.x[i]) || !std::isfinite(in.y[i])) continue;
     path.points.push_back(point(in.tau[i], in.x[i], in.y[i]));

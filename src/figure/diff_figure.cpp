@@ -18,8 +18,14 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
   ax.legend.position = LegendPosition::above;
   double lo = INFINITY, hi = -INFINITY;
 
-  ScatterSeries old_points{.label = in.old_name, .x = {}, .y = {}, .colour = palette::grey.with_alpha(0.8),
-                           .size_scale = 2.8, .shape = MarkerShape::disc, .data_label = "", .in_data = true};
+  ScatterSeries old_points{.label = in.old_name,
+                           .x = {},
+                           .y = {},
+                           .colour = palette::grey.with_alpha(0.8),
+                           .size_scale = 2.8,
+                           .shape = MarkerShape::disc,
+                           .data_label = "",
+                           .in_data = true};
   const OverlayLayer& o = in.old_layer;
   for (std::size_t i = 0; i < std::min(o.omega.size(), o.value.size()); ++i) {
     if (!std::isfinite(o.value[i])) continue;
@@ -70,12 +76,20 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
   for (auto& [name, rug] : rugs) ax.series.push_back(std::move(rug));
   if (o.onset)
     ax.series.push_back(MarkerLine{.label = "old onset " + format_omega(std::round(*o.onset * 1000) / 1000),
-                                   .vertical = true, .value = *o.onset, .colour = palette::grey,
-                                   .width_scale = 1.2, .style = LineStyle::dotted, .tag = ""});
+                                   .vertical = true,
+                                   .value = *o.onset,
+                                   .colour = palette::grey,
+                                   .width_scale = 1.2,
+                                   .style = LineStyle::dotted,
+                                   .tag = ""});
   if (n.onset)
     ax.series.push_back(MarkerLine{.label = "new onset " + format_omega(std::round(*n.onset * 1000) / 1000),
-                                   .vertical = true, .value = *n.onset, .colour = palette::black,
-                                   .width_scale = 0.8, .style = LineStyle::dashed, .tag = ""});
+                                   .vertical = true,
+                                   .value = *n.onset,
+                                   .colour = palette::black,
+                                   .width_scale = 0.8,
+                                   .style = LineStyle::dashed,
+                                   .tag = ""});
   fig.axes.push_back(std::move(ax));
   return fig;
 }

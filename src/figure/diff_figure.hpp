@@ -11,18 +11,18 @@
 
 namespace whirl {
 
-struct OverlayLayer {                         // one side's section points, as a bifurcation diagram's
-  std::vector<double> omega, value;           // one entry per section point (value: x at the section);
-                                              // NaN: a speed without points (struck the stator)
-  std::vector<std::string> response_class;    // one per point
+struct OverlayLayer {                       // one side's section points, as a bifurcation diagram's
+  std::vector<double> omega, value;         // one entry per section point (value: x at the section);
+                                            // NaN: a speed without points (struck the stator)
+  std::vector<std::string> response_class;  // one per point
   std::optional<double> onset;
 };
 
 struct BifurcationOverlayInput {
-  std::string label;                          // the controller as the study labels it ("PD")
+  std::string label;                               // the controller as the study labels it ("PD")
   std::string old_name = "old", new_name = "new";  // legend texts
   OverlayLayer old_layer, new_layer;
-  std::string title;                          // empty: the default title (none for journal presets); "-": none
+  std::string title;  // empty: the default title (none for journal presets); "-": none
 };
 
 Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset preset = Preset::screen);

@@ -70,8 +70,10 @@ std::optional<Extent> data_extent(const Axes& axes, bool along_x) {
           if constexpr (std::is_same_v<T, LineSeries> || std::is_same_v<T, ScatterSeries>) {
             acc.add(along_x ? s.x : s.y);
           } else if constexpr (std::is_same_v<T, BandSeries>) {
-            if (along_x) acc.add(s.x);
-            else acc.add(s.y_low), acc.add(s.y_high);
+            if (along_x)
+              acc.add(s.x);
+            else
+              acc.add(s.y_low), acc.add(s.y_high);
           } else if constexpr (std::is_same_v<T, RectSeries>) {
             for (const auto& r : s.rects) {
               acc.add(along_x ? r.x0 : r.y0);

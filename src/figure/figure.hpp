@@ -16,7 +16,15 @@ enum class MarkerShape { square, disc, triangle, diamond };
 enum class AxisScale { linear, log };
 // Where a text's reference point sits on the text box.
 enum class Anchor {
-  bottom_centre, top_centre, centre_left, centre_right, centre, bottom_left, bottom_right, top_left, top_right
+  bottom_centre,
+  top_centre,
+  centre_left,
+  centre_right,
+  centre,
+  bottom_left,
+  bottom_right,
+  top_left,
+  top_right
 };
 enum class LegendPosition { none, upper_right, upper_left, lower_right, lower_left, above };
 
@@ -102,8 +110,8 @@ struct TextAnnotation {
   double size_scale = 1.0;
 };
 
-using Series = std::variant<LineSeries, ScatterSeries, BandSeries, RectSeries, CircleSeries, MarkerLine,
-                            TextAnnotation>;
+using Series =
+    std::variant<LineSeries, ScatterSeries, BandSeries, RectSeries, CircleSeries, MarkerLine, TextAnnotation>;
 
 struct Tick {
   double value;
@@ -111,8 +119,8 @@ struct Tick {
 };
 
 struct Axis {
-  std::string label;     // markup, e.g. "Ω", "ω/ω_n", "x′"
-  std::string key;       // CSV column name, e.g. "omega"
+  std::string label;  // markup, e.g. "Ω", "ω/ω_n", "x′"
+  std::string key;    // CSV column name, e.g. "omega"
   AxisScale scale = AxisScale::linear;
   std::optional<double> min, max;  // unset: from the data
   std::vector<Tick> ticks;         // empty: nice ticks chosen by the renderer for the axis length
@@ -142,11 +150,11 @@ struct Axes {
 // Sizes in points; a preset sets them together.
 struct Style {
   std::string font_family = "DejaVu Sans";
-  double font_size = 10;      // tick labels and legend; axis labels the same, titles 1.15×
-  double line_width = 1.0;    // data lines
-  double axis_width = 0.8;    // frame and ticks
+  double font_size = 10;    // tick labels and legend; axis labels the same, titles 1.15×
+  double line_width = 1.0;  // data lines
+  double axis_width = 0.8;  // frame and ticks
   double tick_length = 3.5;
-  double marker_size = 1.6;   // scatter marker diameter
+  double marker_size = 1.6;  // scatter marker diameter
 };
 
 enum class Preset { screen, journal_column, journal_page };
@@ -159,7 +167,7 @@ struct Figure {
   double width_pt = 480, height_pt = 320;
   std::string title;  // markup; empty for journal presets (the caption carries it)
   Style style;
-  int rows = 1, cols = 1;   // panel grid; axes in row-major order
+  int rows = 1, cols = 1;  // panel grid; axes in row-major order
   std::vector<Axes> axes;
 };
 

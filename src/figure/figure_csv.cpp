@@ -1,7 +1,7 @@
 #include "figure/figure_csv.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "figure/markup.hpp"
@@ -44,7 +44,8 @@ std::vector<SeriesTable> figure_tables(const Figure& fig) {
             using T = std::decay_t<decltype(s)>;
             if constexpr (std::is_same_v<T, LineSeries> || std::is_same_v<T, ScatterSeries>) {
               if (!s.in_data) return false;
-              t.series = name(s.label.empty() ? s.data_label : s.label, std::is_same_v<T, LineSeries> ? "line" : "scatter");
+              t.series =
+                  name(s.label.empty() ? s.data_label : s.label, std::is_same_v<T, LineSeries> ? "line" : "scatter");
               t.columns = {xk, yk};
               for (std::size_t k = 0; k < std::min(s.x.size(), s.y.size()); ++k) t.rows.push_back({s.x[k], s.y[k]});
             } else if constexpr (std::is_same_v<T, BandSeries>) {
@@ -78,10 +79,13 @@ std::vector<SeriesTable> figure_tables(const Figure& fig) {
 
 std::string column_name(const std::string& key) {
   // Lengths are in units of the air gap g0, frequencies of ω_n, time τ = ω_n t: say so in the name.
-  static const std::vector<std::pair<std::string, std::string>> units{
-      {"x", "x_over_g0"}, {"y", "y_over_g0"}, {"xdot", "xdot_over_g0_omega_n"}, {"r", "r_over_g0"},
-      {"max_radius", "max_radius_over_g0"}, {"frequency", "frequency_over_omega_n"},
-      {"max_multiplier", "max_multiplier_modulus"}};
+  static const std::vector<std::pair<std::string, std::string>> units{{"x", "x_over_g0"},
+                                                                      {"y", "y_over_g0"},
+                                                                      {"xdot", "xdot_over_g0_omega_n"},
+                                                                      {"r", "r_over_g0"},
+                                                                      {"max_radius", "max_radius_over_g0"},
+                                                                      {"frequency", "frequency_over_omega_n"},
+                                                                      {"max_multiplier", "max_multiplier_modulus"}};
   for (const auto& [k, name] : units)
     if (k == key) return name;
   return key;
@@ -117,7 +121,8 @@ std::string figure_csv(const Figure& fig, const std::vector<std::string>& commen
   for (const SeriesTable& t : data) {
     std::vector<std::size_t> where;
     for (const std::string& c : t.columns)
-      where.push_back(static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column_name(c)) - columns.begin()));
+      where.push_back(
+          static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column_name(c)) - columns.begin()));
     for (const auto& r : t.rows) {
       std::vector<std::string> cells(columns.size());
       for (std::size_t k = 0; k < r.size(); ++k) cells[where[k]] = number(r[k]);

@@ -11,8 +11,10 @@ namespace whirl {
 
 Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, in.controller.label + ": regimes over Ω × " + in.param_label +
-                                          (in.direction.empty() ? "" : " (" + in.direction + " sweeps)"), preset);
+  fig.title = resolve_title(in.title,
+                            in.controller.label + ": regimes over Ω × " + in.param_label +
+                                (in.direction.empty() ? "" : " (" + in.direction + " sweeps)"),
+                            preset);
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
   ax.y = make_axis(in.param_label, in.param_key);
@@ -52,28 +54,52 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   }
 
   if (!in.natural_frequency.empty()) {
-    LineSeries natural{.label = "√(gain − 1 − α/2)", .x = in.natural_frequency, .y = in.values,
-                       .colour = palette::sky_blue, .width_scale = 1.8, .style = LineStyle::dash_dot,
-                       .data_label = "natural_frequency", .in_data = true};
+    LineSeries natural{.label = "√(gain − 1 − α/2)",
+                       .x = in.natural_frequency,
+                       .y = in.values,
+                       .colour = palette::sky_blue,
+                       .width_scale = 1.8,
+                       .style = LineStyle::dash_dot,
+                       .data_label = "natural_frequency",
+                       .in_data = true};
     ax.series.push_back(std::move(natural));
   }
   for (const MapOnsetCurve& curve : in.onsets) {
     // A white casing under the black line keeps it readable over any class colour.
     const bool up = curve.direction != "down";
-    ax.series.push_back(LineSeries{.label = "", .x = curve.onset, .y = curve.value, .colour = palette::white,
-                                   .width_scale = 3.2, .style = LineStyle::solid, .data_label = "", .in_data = false});
+    ax.series.push_back(LineSeries{.label = "",
+                                   .x = curve.onset,
+                                   .y = curve.value,
+                                   .colour = palette::white,
+                                   .width_scale = 3.2,
+                                   .style = LineStyle::solid,
+                                   .data_label = "",
+                                   .in_data = false});
     ax.series.push_back(LineSeries{.label = std::string("onset, ") + (up ? "up" : "down") + " sweep",
-                                   .x = curve.onset, .y = curve.value, .colour = palette::black,
-                                   .width_scale = 1.6, .style = up ? LineStyle::solid : LineStyle::dashed,
-                                   .data_label = std::string("onset_") + (up ? "up" : "down"), .in_data = true});
+                                   .x = curve.onset,
+                                   .y = curve.value,
+                                   .colour = palette::black,
+                                   .width_scale = 1.6,
+                                   .style = up ? LineStyle::solid : LineStyle::dashed,
+                                   .data_label = std::string("onset_") + (up ? "up" : "down"),
+                                   .in_data = true});
   }
   if (in.study_value) {
-    ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_value, .colour = palette::white,
-                                   .width_scale = 3.0, .style = LineStyle::solid, .tag = ""});  // casing
-    ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_value,
+    ax.series.push_back(MarkerLine{.label = "",
+                                   .vertical = false,
+                                   .value = *in.study_value,
+                                   .colour = palette::white,
+                                   .width_scale = 3.0,
+                                   .style = LineStyle::solid,
+                                   .tag = ""});  // casing
+    ax.series.push_back(MarkerLine{.label = "",
+                                   .vertical = false,
+                                   .value = *in.study_value,
                                    // black on white-dashed cells: the controller's colour vanishes over its own
                                    // period-1 cells
-                                   .colour = palette::black, .width_scale = 1.3, .style = LineStyle::dash_dot,
+                                   .colour = palette::black,
+                                   .width_scale = 1.3,
+                                   .style = LineStyle::dash_dot,
                                    .tag = "study " + in.param_label + " = " + format_omega(*in.study_value)});
   }
   if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();

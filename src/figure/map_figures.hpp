@@ -12,22 +12,22 @@
 namespace whirl {
 
 struct MapOnsetCurve {
-  std::string direction;            // "up" or "down"
-  std::vector<double> value, onset; // one per row; onset NaN where the row stays synchronous
+  std::string direction;             // "up" or "down"
+  std::vector<double> value, onset;  // one per row; onset NaN where the row stays synchronous
 };
 
 struct RegimeMapInput {
   ControllerLook controller;
-  std::string param_label;                 // axis label (markup): "P_2", "p", "U"
-  std::string param_key;                   // CSV column: the study key
-  std::vector<double> values;              // rows, ascending
-  std::vector<double> omega;               // columns, ascending
-  std::vector<std::string> response_class; // rows × omega, row-major: one direction's classes
-  std::string direction;                   // which direction the cells show
-  std::vector<MapOnsetCurve> onsets;       // drawn over the cells
-  std::vector<bool> mathieu_unstable;      // optional rows × omega: shaded hatch-grey over the cells
-  std::vector<double> natural_frequency;   // optional, one per row: √(gain − 1 − α/2), a dotted line
-  std::optional<double> study_value;       // the study's own value, a horizontal tag
+  std::string param_label;                  // axis label (markup): "P_2", "p", "U"
+  std::string param_key;                    // CSV column: the study key
+  std::vector<double> values;               // rows, ascending
+  std::vector<double> omega;                // columns, ascending
+  std::vector<std::string> response_class;  // rows × omega, row-major: one direction's classes
+  std::string direction;                    // which direction the cells show
+  std::vector<MapOnsetCurve> onsets;        // drawn over the cells
+  std::vector<bool> mathieu_unstable;       // optional rows × omega: shaded hatch-grey over the cells
+  std::vector<double> natural_frequency;    // optional, one per row: √(gain − 1 − α/2), a dotted line
+  std::optional<double> study_value;        // the study's own value, a horizontal tag
   std::string title;
 };
 Figure regime_map_figure(const RegimeMapInput& in, Preset preset = Preset::screen);

@@ -9,8 +9,8 @@ namespace whirl {
 
 Figure mathieu_figure(const MathieuInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, in.controller.label +
-                                          ": Mathieu stability chart (contact-free, linearised)", preset);
+  fig.title =
+      resolve_title(in.title, in.controller.label + ": Mathieu stability chart (contact-free, linearised)", preset);
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
   ax.y = make_axis("P_2", "P2");
@@ -39,9 +39,13 @@ Figure mathieu_figure(const MathieuInput& in, Preset preset) {
   }
   ax.series.push_back(std::move(tongues));
   if (in.study_p2)
-    ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = *in.study_p2,
-                                   .colour = in.controller.colour, .width_scale = 1.3,
-                                   .style = LineStyle::solid, .tag = "study P_2 = " + format_omega(*in.study_p2)});
+    ax.series.push_back(MarkerLine{.label = "",
+                                   .vertical = false,
+                                   .value = *in.study_p2,
+                                   .colour = in.controller.colour,
+                                   .width_scale = 1.3,
+                                   .style = LineStyle::solid,
+                                   .tag = "study P_2 = " + format_omega(*in.study_p2)});
   if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();
   if (!ye.empty()) ax.y.min = std::max(0.0, ye.front()), ax.y.max = ye.back();
   fig.axes.push_back(std::move(ax));

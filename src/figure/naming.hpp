@@ -10,12 +10,20 @@
 namespace whirl {
 
 enum class FigureKind {
-  bifurcation_x, bifurcation_y, orbit, spectrum, full_spectrum, poincare, cascade, contact, mathieu,
+  bifurcation_x,
+  bifurcation_y,
+  orbit,
+  spectrum,
+  full_spectrum,
+  poincare,
+  cascade,
+  contact,
+  mathieu,
   multipliers,
-  regimes,   // regime strip (a comparison figure: compare-regimes)
-  orbit_3d,  // the whirl orbit unrolled along τ (3D)
-  waterfall, // the full-spectrum cascade as a 2D colour map (vector formats)
-  radius,    // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  regimes,    // regime strip (a comparison figure: compare-regimes)
+  orbit_3d,   // the whirl orbit unrolled along τ (3D)
+  waterfall,  // the full-spectrum cascade as a 2D colour map (vector formats)
+  radius,     // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
 };
 
 // Every kind, in declaration order.

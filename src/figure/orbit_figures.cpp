@@ -27,27 +27,43 @@ double max_abs(const std::vector<double>& a, const std::vector<double>& b) {
 Figure orbit_figure(const OrbitInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   fig.height_pt = fig.width_pt * (preset == Preset::journal_page ? 0.6 : 0.8);
-  fig.title = resolve_title(in.title, in.controller.label + ": whirl orbit, " +
-                                          speed_suffix(in.omega, in.response_class), preset);
+  fig.title = resolve_title(
+      in.title, in.controller.label + ": whirl orbit, " + speed_suffix(in.omega, in.response_class), preset);
   Axes ax;
   ax.x = make_axis("x/g₀", "x");
   ax.y = make_axis("y/g₀", "y");
   ax.aspect_equal = true;
   ax.legend.position = LegendPosition::above;
   if (in.pole_face > 0)
-    ax.series.push_back(CircleSeries{.label = "pole face", .r = in.pole_face, .colour = palette::dark_grey,
-                                     .width_scale = 0.8, .style = LineStyle::solid,
+    ax.series.push_back(CircleSeries{.label = "pole face",
+                                     .r = in.pole_face,
+                                     .colour = palette::dark_grey,
+                                     .width_scale = 0.8,
+                                     .style = LineStyle::solid,
                                      .fill = std::nullopt});
-  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance), .r = in.clearance,
-                                   .colour = palette::black, .width_scale = 0.8, .style = LineStyle::dashed,
+  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance),
+                                   .r = in.clearance,
+                                   .colour = palette::black,
+                                   .width_scale = 0.8,
+                                   .style = LineStyle::dashed,
                                    .fill = std::nullopt});
-  ax.series.push_back(LineSeries{.label = "orbit", .x = in.x, .y = in.y,
-                                 .colour = in.controller.colour, .width_scale = 0.9,
-                                 .style = LineStyle::solid, .data_label = "", .in_data = true});
+  ax.series.push_back(LineSeries{.label = "orbit",
+                                 .x = in.x,
+                                 .y = in.y,
+                                 .colour = in.controller.colour,
+                                 .width_scale = 0.9,
+                                 .style = LineStyle::solid,
+                                 .data_label = "",
+                                 .in_data = true});
   if (!in.section_x.empty())
-    ax.series.push_back(ScatterSeries{.label = "section points", .x = in.section_x, .y = in.section_y,
-                                      .colour = palette::black, .size_scale = 2.2,
-                                      .shape = MarkerShape::disc, .data_label = "", .in_data = true});
+    ax.series.push_back(ScatterSeries{.label = "section points",
+                                      .x = in.section_x,
+                                      .y = in.section_y,
+                                      .colour = palette::black,
+                                      .size_scale = 2.2,
+                                      .shape = MarkerShape::disc,
+                                      .data_label = "",
+                                      .in_data = true});
   double extent = std::max({max_abs(in.x, in.y), in.clearance, in.pole_face > 0 ? in.pole_face : 0.0});
   extent *= 1.08;
   ax.x.min = -extent, ax.x.max = extent, ax.y.min = -extent, ax.y.max = extent;
@@ -69,12 +85,20 @@ Axes poincare_axes(const PoincareInput& in, bool velocity_plane) {
   if (circle) {
     ax.legend.position = LegendPosition::above;
     ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(*in.clearance),
-                                     .r = *in.clearance, .colour = palette::grey, .width_scale = 0.8,
-                                     .style = LineStyle::dashed, .fill = std::nullopt});
+                                     .r = *in.clearance,
+                                     .colour = palette::grey,
+                                     .width_scale = 0.8,
+                                     .style = LineStyle::dashed,
+                                     .fill = std::nullopt});
   }
-  ax.series.push_back(ScatterSeries{.label = circle ? "section points" : "", .x = in.x, .y = ys,
-                                    .colour = in.controller.colour, .size_scale = size,
-                                    .shape = MarkerShape::disc, .data_label = "", .in_data = true});
+  ax.series.push_back(ScatterSeries{.label = circle ? "section points" : "",
+                                    .x = in.x,
+                                    .y = ys,
+                                    .colour = in.controller.colour,
+                                    .size_scale = size,
+                                    .shape = MarkerShape::disc,
+                                    .data_label = "",
+                                    .in_data = true});
   // Both planes share the x range, centred like the orbit: a period-1 point then sits where it is, instead
   // of in the middle of a range of 1e-9 with ten-digit ticks.
   double extent = std::max(max_abs(in.x, in.y), in.clearance.value_or(0.0)) * 1.1;
@@ -98,8 +122,8 @@ Figure poincare_figure(const PoincareInput& in, Preset preset) {
   apply_preset(fig, preset);
   fig.width_pt = make_figure(preset).width_pt;  // two panels share the preset's width
   fig.height_pt = fig.width_pt * (fig.cols == 2 ? 0.5 : preset == Preset::journal_page ? 0.6 : 0.8);
-  fig.title = resolve_title(in.title, in.controller.label + ": Poincaré map, " +
-                                          speed_suffix(in.omega, in.response_class), preset);
+  fig.title = resolve_title(
+      in.title, in.controller.label + ": Poincaré map, " + speed_suffix(in.omega, in.response_class), preset);
   if (in.plane != PoincarePlane::x_xdot) fig.axes.push_back(poincare_axes(in, false));
   if (in.plane != PoincarePlane::x_y) fig.axes.push_back(poincare_axes(in, true));
   if (fig.cols == 2) fig.axes[0].title = "(a)", fig.axes[1].title = "(b)";

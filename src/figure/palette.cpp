@@ -8,9 +8,8 @@
 namespace whirl {
 namespace {
 
-constexpr std::array<Colour, 6> controller_cycle = {palette::blue,           palette::vermillion,
-                                                    palette::bluish_green,   palette::reddish_purple,
-                                                    palette::orange,         palette::sky_blue};
+constexpr std::array<Colour, 6> controller_cycle = {palette::blue,           palette::vermillion, palette::bluish_green,
+                                                    palette::reddish_purple, palette::orange,     palette::sky_blue};
 
 // Period-n colours for n = 2..6; n > 6 reuses the last (such long periods are rare and read as "long").
 constexpr std::array<Colour, 5> period_n = {palette::sky_blue, palette::bluish_green, rgb_hex(0x999933),

@@ -80,9 +80,9 @@ struct CascadeSlice {
 };
 struct CascadeInput {
   ControllerLook controller;
-  std::vector<CascadeSlice> slices;        // increasing Ω; a slice without points: the rotor struck the stator
-  std::optional<double> max_frequency;     // ω/ω_n shown; unset: trimmed to the content (see cascade_scene)
-  double dynamic_range_db = 80;            // floor below the highest point
+  std::vector<CascadeSlice> slices;     // increasing Ω; a slice without points: the rotor struck the stator
+  std::optional<double> max_frequency;  // ω/ω_n shown; unset: trimmed to the content (see cascade_scene)
+  double dynamic_range_db = 80;         // floor below the highest point
   std::string title;
 };
 // Box: x = ω/ω_n, y = Ω, z = dB. The synchronous line ω = Ω runs across the surface, struck speeds are

@@ -15,8 +15,14 @@ struct Window {
 
 // Adds the spectrum line, the peak markers and their labels, staggered upward where neighbours collide.
 void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size, double width_pt, double height_pt) {
-  LineSeries line{.label = "", .x = {}, .y = {}, .colour = in.controller.colour, .width_scale = 0.9,
-                  .style = LineStyle::solid, .data_label = "spectrum (clamped at the plot floor)", .in_data = true};
+  LineSeries line{.label = "",
+                  .x = {},
+                  .y = {},
+                  .colour = in.controller.colour,
+                  .width_scale = 0.9,
+                  .style = LineStyle::solid,
+                  .data_label = "spectrum (clamped at the plot floor)",
+                  .in_data = true};
   double top = -INFINITY;
   std::size_t n = std::min(in.frequency.size(), in.power_db.size());
   for (std::size_t i = 0; i < n; ++i) {
@@ -46,8 +52,14 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
   std::vector<Placed> boxes;
   std::vector<TextAnnotation> labels;
   std::vector<LineSeries> leaders;
-  ScatterSeries dots{.label = "", .x = {}, .y = {}, .colour = palette::black, .size_scale = 1.8,
-                     .shape = MarkerShape::disc, .data_label = "labelled peaks", .in_data = true};
+  ScatterSeries dots{.label = "",
+                     .x = {},
+                     .y = {},
+                     .colour = palette::black,
+                     .size_scale = 1.8,
+                     .shape = MarkerShape::disc,
+                     .data_label = "labelled peaks",
+                     .in_data = true};
   const double text_h = 0.9 * 0.73 * font_size;
   double label_top = top;
   for (int pass = 0; pass < 2; ++pass) {
@@ -74,13 +86,23 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
       double label_db = floor + y0 / pt_per_db;
       // A typeset minus, not a hyphen, for backward-whirl multiples ("−7Ω/5").
       const std::string text = p.label.starts_with("-") ? "−" + p.label.substr(1) : p.label;
-      labels.push_back(TextAnnotation{.text = text, .x = p.frequency, .y = label_db, .dx_pt = 0, .dy_pt = 0,
-                                      .anchor = Anchor::bottom_centre, .colour = palette::black, .size_scale = 0.9});
+      labels.push_back(TextAnnotation{.text = text,
+                                      .x = p.frequency,
+                                      .y = label_db,
+                                      .dx_pt = 0,
+                                      .dy_pt = 0,
+                                      .anchor = Anchor::bottom_centre,
+                                      .colour = palette::black,
+                                      .size_scale = 0.9});
       if (y0 - py > 1.5 * text_h + 3)
-        leaders.push_back(LineSeries{.label = "", .x = {p.frequency, p.frequency},
+        leaders.push_back(LineSeries{.label = "",
+                                     .x = {p.frequency, p.frequency},
                                      .y = {p.power_db + 2 / pt_per_db, label_db - 1.5 / pt_per_db},
-                                     .colour = palette::grey, .width_scale = 0.5, .style = LineStyle::solid,
-                                     .data_label = "", .in_data = false});
+                                     .colour = palette::grey,
+                                     .width_scale = 0.5,
+                                     .style = LineStyle::solid,
+                                     .data_label = "",
+                                     .in_data = false});
       label_top = std::max(label_top, floor + (y0 + text_h + 4) / pt_per_db);
     }
     y_hi = std::max(top + 0.05 * span0, label_top);
@@ -111,8 +133,8 @@ double default_max_frequency(const SpectrumInput& in) {
 
 Figure spectrum_figure(const SpectrumInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, in.controller.label + ": power spectrum of x, Ω = " +
-                                          format_omega(in.omega), preset);
+  fig.title =
+      resolve_title(in.title, in.controller.label + ": power spectrum of x, Ω = " + format_omega(in.omega), preset);
   Axes ax;
   ax.x = make_axis("ω/ω_n", "frequency");
   ax.y = make_axis("power (dB re g₀²)", "power_db");
@@ -123,22 +145,36 @@ Figure spectrum_figure(const SpectrumInput& in, Preset preset) {
 
 Figure full_spectrum_figure(const SpectrumInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title = resolve_title(in.title, in.controller.label + ": full spectrum of x + iy, Ω = " +
-                                          format_omega(in.omega), preset);
+  fig.title =
+      resolve_title(in.title, in.controller.label + ": full spectrum of x + iy, Ω = " + format_omega(in.omega), preset);
   Axes ax;
   ax.x = make_axis("ω/ω_n   (backward whirl < 0 < forward whirl)", "frequency");
   ax.y = make_axis("power (dB re g₀²)", "power_db");
   double fmax = default_max_frequency(in);
   add_spectrum(ax, in, {-fmax, fmax}, fig.style.font_size, plot_width(fig), plot_height(fig));
-  ax.series.insert(ax.series.begin(), MarkerLine{.label = "", .vertical = true, .value = 0,
-                                                  .colour = palette::grey, .width_scale = 0.6,
-                                                  .style = LineStyle::solid, .tag = ""});
+  ax.series.insert(ax.series.begin(), MarkerLine{.label = "",
+                                                 .vertical = true,
+                                                 .value = 0,
+                                                 .colour = palette::grey,
+                                                 .width_scale = 0.6,
+                                                 .style = LineStyle::solid,
+                                                 .tag = ""});
   double y_top = *ax.y.max;
-  ax.series.push_back(TextAnnotation{.text = "backward whirl", .x = -fmax, .y = y_top, .dx_pt = 4, .dy_pt = -4,
-                                     .anchor = Anchor::top_left, .colour = palette::dark_grey,
+  ax.series.push_back(TextAnnotation{.text = "backward whirl",
+                                     .x = -fmax,
+                                     .y = y_top,
+                                     .dx_pt = 4,
+                                     .dy_pt = -4,
+                                     .anchor = Anchor::top_left,
+                                     .colour = palette::dark_grey,
                                      .size_scale = 0.9});
-  ax.series.push_back(TextAnnotation{.text = "forward whirl", .x = fmax, .y = y_top, .dx_pt = -4, .dy_pt = -4,
-                                     .anchor = Anchor::top_right, .colour = palette::dark_grey,
+  ax.series.push_back(TextAnnotation{.text = "forward whirl",
+                                     .x = fmax,
+                                     .y = y_top,
+                                     .dx_pt = -4,
+                                     .dy_pt = -4,
+                                     .anchor = Anchor::top_right,
+                                     .colour = palette::dark_grey,
                                      .size_scale = 0.9});
   fig.axes.push_back(std::move(ax));
   return fig;

@@ -10,7 +10,8 @@ namespace whirl {
 namespace {
 
 std::string strike_suffix(const StrikeInput& in) {
-  return "Ω = " + format_omega(in.omega) + ", struck-stator at τ = " + format_omega(std::round(in.strike_tau * 10) / 10);
+  return "Ω = " + format_omega(in.omega) +
+         ", struck-stator at τ = " + format_omega(std::round(in.strike_tau * 10) / 10);
 }
 
 }  // namespace
@@ -24,17 +25,35 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
   ax.y = make_axis("y/g₀", "y");
   ax.aspect_equal = true;
   ax.legend.position = LegendPosition::above;  // the orbit fills the disc: a legend inside would cover it
-  ax.series.push_back(CircleSeries{.label = "pole face", .r = in.pole_face, .colour = palette::dark_grey,
-                                   .width_scale = 0.8, .style = LineStyle::solid, .fill = std::nullopt});
-  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance), .r = in.clearance,
-                                   .colour = palette::black, .width_scale = 0.8, .style = LineStyle::dashed,
+  ax.series.push_back(CircleSeries{.label = "pole face",
+                                   .r = in.pole_face,
+                                   .colour = palette::dark_grey,
+                                   .width_scale = 0.8,
+                                   .style = LineStyle::solid,
                                    .fill = std::nullopt});
-  ax.series.push_back(LineSeries{.label = "orbit from the initial state", .x = in.x, .y = in.y,
-                                 .colour = in.controller.colour, .width_scale = 0.9,
-                                 .style = LineStyle::solid, .data_label = "", .in_data = true});
+  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance),
+                                   .r = in.clearance,
+                                   .colour = palette::black,
+                                   .width_scale = 0.8,
+                                   .style = LineStyle::dashed,
+                                   .fill = std::nullopt});
+  ax.series.push_back(LineSeries{.label = "orbit from the initial state",
+                                 .x = in.x,
+                                 .y = in.y,
+                                 .colour = in.controller.colour,
+                                 .width_scale = 0.9,
+                                 .style = LineStyle::solid,
+                                 .data_label = "",
+                                 .in_data = true});
   if (!in.x.empty()) {
-    ax.series.push_back(ScatterSeries{.label = "last point before the strike", .x = {in.x.back()}, .y = {in.y.back()},
-                                      .colour = palette::black, .size_scale = 3.0, .shape = MarkerShape::disc, .data_label = "", .in_data = true});
+    ax.series.push_back(ScatterSeries{.label = "last point before the strike",
+                                      .x = {in.x.back()},
+                                      .y = {in.y.back()},
+                                      .colour = palette::black,
+                                      .size_scale = 3.0,
+                                      .shape = MarkerShape::disc,
+                                      .data_label = "",
+                                      .in_data = true});
   }
   const double extent = 1.08 * std::max(in.pole_face, in.clearance);
   ax.x.min = -extent, ax.x.max = extent, ax.y.min = -extent, ax.y.max = extent;
@@ -55,18 +74,42 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
     r[i] = std::hypot(in.x[i], in.y[i]);
     m[i] = std::max(std::abs(in.x[i]), std::abs(in.y[i]));
   }
-  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + format_omega(in.clearance), .vertical = false,
-                                 .value = in.clearance, .colour = palette::black, .width_scale = 0.8,
-                                 .style = LineStyle::dashed, .tag = ""});
-  ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + format_omega(in.strike_level), .vertical = false,
-                                 .value = in.strike_level, .colour = palette::dark_grey, .width_scale = 0.8,
-                                 .style = LineStyle::dotted, .tag = ""});
-  ax.series.push_back(LineSeries{.label = "r = √(x² + y²)", .x = in.tau, .y = r, .colour = in.controller.colour,
-                                 .width_scale = 1.0, .style = LineStyle::solid, .data_label = "", .in_data = true});
-  ax.series.push_back(LineSeries{.label = "max(|x|, |y|)", .x = in.tau, .y = m, .colour = palette::grey,
-                                 .width_scale = 0.7, .style = LineStyle::solid, .data_label = "", .in_data = true});
-  ax.series.push_back(MarkerLine{.label = "", .vertical = true, .value = in.strike_tau, .colour = palette::black,
-                                 .width_scale = 0.8, .style = LineStyle::dashed,
+  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + format_omega(in.clearance),
+                                 .vertical = false,
+                                 .value = in.clearance,
+                                 .colour = palette::black,
+                                 .width_scale = 0.8,
+                                 .style = LineStyle::dashed,
+                                 .tag = ""});
+  ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + format_omega(in.strike_level),
+                                 .vertical = false,
+                                 .value = in.strike_level,
+                                 .colour = palette::dark_grey,
+                                 .width_scale = 0.8,
+                                 .style = LineStyle::dotted,
+                                 .tag = ""});
+  ax.series.push_back(LineSeries{.label = "r = √(x² + y²)",
+                                 .x = in.tau,
+                                 .y = r,
+                                 .colour = in.controller.colour,
+                                 .width_scale = 1.0,
+                                 .style = LineStyle::solid,
+                                 .data_label = "",
+                                 .in_data = true});
+  ax.series.push_back(LineSeries{.label = "max(|x|, |y|)",
+                                 .x = in.tau,
+                                 .y = m,
+                                 .colour = palette::grey,
+                                 .width_scale = 0.7,
+                                 .style = LineStyle::solid,
+                                 .data_label = "",
+                                 .in_data = true});
+  ax.series.push_back(MarkerLine{.label = "",
+                                 .vertical = true,
+                                 .value = in.strike_tau,
+                                 .colour = palette::black,
+                                 .width_scale = 0.8,
+                                 .style = LineStyle::dashed,
                                  .tag = "strike τ = " + format_omega(std::round(in.strike_tau * 10) / 10)});
   ax.x.min = 0.0;
   // The strike tag is drawn left of the line (Anchor via MarkerLine's tag side) so it never meets the frame.

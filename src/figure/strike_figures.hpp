@@ -14,11 +14,11 @@ struct StrikeInput {
   ControllerLook controller;
   double omega = 0.0;
   double clearance = 0.5;
-  double pole_face = 1.0;          // the magnet pole face |r| = 1
-  double strike_level = 0.98;      // the strike test: |x| or |y| reaches this
-  double strike_tau = 0.0;         // τ at which the run met the strike test
-  std::vector<double> tau, x, y;   // the trajectory from the initial state up to the strike
-  std::string title;               // empty: default; "-": none
+  double pole_face = 1.0;         // the magnet pole face |r| = 1
+  double strike_level = 0.98;     // the strike test: |x| or |y| reaches this
+  double strike_tau = 0.0;        // τ at which the run met the strike test
+  std::vector<double> tau, x, y;  // the trajectory from the initial state up to the strike
+  std::string title;              // empty: default; "-": none
 };
 
 // y against x from the initial state to the strike; the last point marked.

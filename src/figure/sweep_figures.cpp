@@ -82,15 +82,27 @@ Figure regime_strip_figure(const RegimeStripInput& in, Preset preset) {
     ax.series.push_back(std::move(edges));
     ax.series.push_back(std::move(fills));
     // The legend key: a thick grey line reads as the thin bar drawn above a band.
-    ax.series.push_back(LineSeries{.label = "paper's intervals (thin bar above)", .x = {}, .y = {},
-                                   .colour = palette::dark_grey, .width_scale = 3.0, .style = LineStyle::solid, .data_label = "", .in_data = true});
+    ax.series.push_back(LineSeries{.label = "paper's intervals (thin bar above)",
+                                   .x = {},
+                                   .y = {},
+                                   .colour = palette::dark_grey,
+                                   .width_scale = 3.0,
+                                   .style = LineStyle::solid,
+                                   .data_label = "",
+                                   .in_data = true});
   }
   bool onset_listed = false;
   for (std::size_t r = 0; r < in.rows.size(); ++r) {
     if (!in.rows[r].onset) continue;
     double centre = rows - 1 - static_cast<double>(r), w = *in.rows[r].onset;
-    ax.series.push_back(LineSeries{.label = onset_listed ? "" : "onset", .x = {w, w}, .y = {centre - 0.38, centre + band_top + 0.08},
-                                   .colour = palette::black, .width_scale = 1.6, .style = LineStyle::solid, .data_label = "", .in_data = true});
+    ax.series.push_back(LineSeries{.label = onset_listed ? "" : "onset",
+                                   .x = {w, w},
+                                   .y = {centre - 0.38, centre + band_top + 0.08},
+                                   .colour = palette::black,
+                                   .width_scale = 1.6,
+                                   .style = LineStyle::solid,
+                                   .data_label = "",
+                                   .in_data = true});
     onset_listed = true;
   }
   ax.x.min = lo, ax.x.max = hi;
@@ -116,15 +128,31 @@ Figure contact_figure(const ContactInput& in, Preset preset) {
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& c : in.curves) {
     const ControllerLook& look = c.controller;
-    radius.series.push_back(LineSeries{.label = look.label, .x = c.omega, .y = c.max_radius, .colour = look.colour,
-                                       .width_scale = 1.0, .style = look.line, .data_label = "", .in_data = true});
-    fraction.series.push_back(LineSeries{.label = "", .x = c.omega, .y = c.contact_fraction, .colour = look.colour,
-                                         .width_scale = 1.0, .style = look.line, .data_label = look.label, .in_data = true});
+    radius.series.push_back(LineSeries{.label = look.label,
+                                       .x = c.omega,
+                                       .y = c.max_radius,
+                                       .colour = look.colour,
+                                       .width_scale = 1.0,
+                                       .style = look.line,
+                                       .data_label = "",
+                                       .in_data = true});
+    fraction.series.push_back(LineSeries{.label = "",
+                                         .x = c.omega,
+                                         .y = c.contact_fraction,
+                                         .colour = look.colour,
+                                         .width_scale = 1.0,
+                                         .style = look.line,
+                                         .data_label = look.label,
+                                         .in_data = true});
     for (double w : c.omega) lo = std::min(lo, w), hi = std::max(hi, w);
   }
-  radius.series.push_back(MarkerLine{.label = "", .vertical = false, .value = in.clearance,
-                                     .colour = palette::dark_grey, .width_scale = 0.8,
-                                     .style = LineStyle::dashed, .tag = "c/g₀ = " + format_omega(in.clearance)});
+  radius.series.push_back(MarkerLine{.label = "",
+                                     .vertical = false,
+                                     .value = in.clearance,
+                                     .colour = palette::dark_grey,
+                                     .width_scale = 0.8,
+                                     .style = LineStyle::dashed,
+                                     .tag = "c/g₀ = " + format_omega(in.clearance)});
   if (hi > lo) radius.x.min = fraction.x.min = lo, radius.x.max = fraction.x.max = hi;
   fig.axes.push_back(std::move(radius));
   fig.axes.push_back(std::move(fraction));
@@ -143,15 +171,24 @@ Figure multipliers_figure(const MultipliersInput& in, Preset preset) {
   for (const auto& c : in.curves) {
     const ControllerLook& look = c.controller;
     ax.series.push_back(LineSeries{.label = look.label + (c.continued ? ", continued period-1 branch" : ""),
-                                   .x = c.omega, .y = c.max_modulus, .colour = look.colour,
+                                   .x = c.omega,
+                                   .y = c.max_modulus,
+                                   .colour = look.colour,
                                    .width_scale = c.continued ? 0.8 : 1.0,
-                                   .style = c.continued ? LineStyle::dotted : look.line, .data_label = "", .in_data = true});
+                                   .style = c.continued ? LineStyle::dotted : look.line,
+                                   .data_label = "",
+                                   .in_data = true});
     for (double m : c.max_modulus)
       if (std::isfinite(m)) top = std::max(top, m);
   }
   ax.y.max = std::min(top, 10.0) * 1.12;
-  ax.series.push_back(MarkerLine{.label = "", .vertical = false, .value = 1.0, .colour = palette::dark_grey,
-                                 .width_scale = 0.8, .style = LineStyle::dashed, .tag = "|μ_F| = 1"});
+  ax.series.push_back(MarkerLine{.label = "",
+                                 .vertical = false,
+                                 .value = 1.0,
+                                 .colour = palette::dark_grey,
+                                 .width_scale = 0.8,
+                                 .style = LineStyle::dashed,
+                                 .tag = "|μ_F| = 1"});
   fig.axes.push_back(std::move(ax));
   return fig;
 }

@@ -95,8 +95,8 @@ double position(double v, double lo, double hi, AxisScale scale, double length) 
 
 }  // namespace
 
-bool tick_labels_overlap(const std::vector<Tick>& ticks, double lo, double hi, AxisScale scale,
-                         double axis_length_pt, const LabelExtent& extent, double min_gap_pt) {
+bool tick_labels_overlap(const std::vector<Tick>& ticks, double lo, double hi, AxisScale scale, double axis_length_pt,
+                         const LabelExtent& extent, double min_gap_pt) {
   for (std::size_t i = 1; i < ticks.size(); ++i) {
     double a = position(ticks[i - 1].value, lo, hi, scale, axis_length_pt);
     double b = position(ticks[i].value, lo, hi, scale, axis_length_pt);
@@ -106,8 +106,8 @@ bool tick_labels_overlap(const std::vector<Tick>& ticks, double lo, double hi, A
   return false;
 }
 
-std::vector<Tick> fit_ticks(double lo, double hi, AxisScale scale, double axis_length_pt,
-                            const LabelExtent& extent, double min_gap_pt) {
+std::vector<Tick> fit_ticks(double lo, double hi, AxisScale scale, double axis_length_pt, const LabelExtent& extent,
+                            double min_gap_pt) {
   if (!(hi > lo)) return nice_ticks(lo, hi, 2);
   std::vector<Tick> best;
   for (int max_ticks = 11; max_ticks >= 2; --max_ticks) {

@@ -34,11 +34,11 @@ using LabelExtent = std::function<double(const std::string& label)>;
 
 // The densest nice ticks whose labels, placed along an axis of axis_length_pt, keep min_gap_pt between
 // neighbours. Positions map [lo, hi] linearly (log: in log10) onto [0, axis_length_pt].
-std::vector<Tick> fit_ticks(double lo, double hi, AxisScale scale, double axis_length_pt,
-                            const LabelExtent& extent, double min_gap_pt);
+std::vector<Tick> fit_ticks(double lo, double hi, AxisScale scale, double axis_length_pt, const LabelExtent& extent,
+                            double min_gap_pt);
 
 // True when two neighbouring labels centred at their tick positions come closer than min_gap_pt.
-bool tick_labels_overlap(const std::vector<Tick>& ticks, double lo, double hi, AxisScale scale,
-                         double axis_length_pt, const LabelExtent& extent, double min_gap_pt);
+bool tick_labels_overlap(const std::vector<Tick>& ticks, double lo, double hi, AxisScale scale, double axis_length_pt,
+                         const LabelExtent& extent, double min_gap_pt);
 
 }  // namespace whirl

@@ -36,7 +36,8 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   double top = -INFINITY, fdata = 0;
   for (const auto& sl : in.slices)
     for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i)
-      if (std::isfinite(sl.power_db[i])) top = std::max(top, sl.power_db[i]), fdata = std::max(fdata, std::fabs(sl.frequency[i]));
+      if (std::isfinite(sl.power_db[i]))
+        top = std::max(top, sl.power_db[i]), fdata = std::max(fdata, std::fabs(sl.frequency[i]));
   if (!std::isfinite(top)) top = 0;
   const double floor = top - in.dynamic_range_db;
   // Trim to the content, as the cascade does: past the last frequency 35 % of the range above the floor.
@@ -54,7 +55,9 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   // Levels: level k covers [floor + k·step, floor + (k+1)·step); one legend entry each, top level first.
   const int levels = std::max(2, in.levels);
   const double step = in.dynamic_range_db / levels;
-  auto level_of = [&](double db) { return std::clamp(static_cast<int>(std::floor((db - floor) / step)), 0, levels - 1); };
+  auto level_of = [&](double db) {
+    return std::clamp(static_cast<int>(std::floor((db - floor) / step)), 0, levels - 1);
+  };
   auto colour_of = [&](int k) { return sequential_colour((k + 0.5) / levels); };
   const std::size_t bins = std::clamp<std::size_t>(in.bins, 8, 600);
   const double bin_h = 2 * fmax / static_cast<double>(bins);
@@ -71,8 +74,14 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
       // Hatched, so a struck speed is told from a quiet one in grey scale too.
       for (int h = 0; h <= 8; ++h) {
         const double y = -fmax + 2 * fmax * h / 8.0;
-        hatches.push_back(LineSeries{.label = "", .x = {x0, x1}, .y = {y, y + 0.25 * fmax}, .colour = palette::dark_grey,
-                                     .width_scale = 0.4, .style = LineStyle::solid, .data_label = "", .in_data = false});
+        hatches.push_back(LineSeries{.label = "",
+                                     .x = {x0, x1},
+                                     .y = {y, y + 0.25 * fmax},
+                                     .colour = palette::dark_grey,
+                                     .width_scale = 0.4,
+                                     .style = LineStyle::solid,
+                                     .data_label = "",
+                                     .in_data = false});
       }
       continue;
     }
@@ -97,8 +106,10 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   for (int k = 0; k < levels; ++k) {
     RectSeries& s = by_level[static_cast<std::size_t>(k)];
     const double lo = floor + k * step;
-    s.label = k + 1 == levels ? "≥ " + format_tick(lo, 0) + " dB" : format_tick(lo, 0) + " … " + format_tick(lo + step, 0) + " dB";
-    if (s.rects.empty()) s.rects.push_back({edges.empty() ? 0 : edges[0], edges.empty() ? 0 : edges[0], 0, 0, colour_of(k)});
+    s.label = k + 1 == levels ? "≥ " + format_tick(lo, 0) + " dB"
+                              : format_tick(lo, 0) + " … " + format_tick(lo + step, 0) + " dB";
+    if (s.rects.empty())
+      s.rects.push_back({edges.empty() ? 0 : edges[0], edges.empty() ? 0 : edges[0], 0, 0, colour_of(k)});
     ax.series.push_back(std::move(s));
   }
   ax.legend.reversed = true;
@@ -107,10 +118,22 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
     for (auto& h : hatches) ax.series.push_back(std::move(h));
   }
   // ω = ±Ω: the synchronous forward whirl and its backward mirror.
-  LineSeries forward{.label = "ω = ±Ω", .x = {}, .y = {}, .colour = palette::white, .width_scale = 0.8,
-                     .style = LineStyle::dashed, .data_label = "", .in_data = false};
-  LineSeries backward{.label = "", .x = {}, .y = {}, .colour = palette::white, .width_scale = 0.8,
-                      .style = LineStyle::dashed, .data_label = "", .in_data = false};
+  LineSeries forward{.label = "ω = ±Ω",
+                     .x = {},
+                     .y = {},
+                     .colour = palette::white,
+                     .width_scale = 0.8,
+                     .style = LineStyle::dashed,
+                     .data_label = "",
+                     .in_data = false};
+  LineSeries backward{.label = "",
+                      .x = {},
+                      .y = {},
+                      .colour = palette::white,
+                      .width_scale = 0.8,
+                      .style = LineStyle::dashed,
+                      .data_label = "",
+                      .in_data = false};
   for (const auto& sl : in.slices) forward.x.push_back(sl.omega), forward.y.push_back(sl.omega);
   for (const auto& sl : in.slices) backward.x.push_back(sl.omega), backward.y.push_back(-sl.omega);
   forward.colour = palette::black, backward.colour = palette::black;

@@ -20,9 +20,10 @@ namespace whirl {
 struct Dop853Tableau {
   static constexpr double c2 = 0.526001519587677318785587544488e-01, c3 = 0.789002279381515978178381316732e-01,
                           c4 = 0.118350341907227396726757197510e+00, c5 = 0.281649658092772603273242802490e+00,
-                          c6 = 0.333333333333333333333333333333e+00, c7 = 0.25, c8 = 0.307692307692307692307692307692e+00,
-                          c9 = 0.651282051282051282051282051282e+00, c10 = 0.6, c11 = 0.857142857142857142857142857142e+00,
-                          c14 = 0.1, c15 = 0.2, c16 = 0.777777777777777777777777777778e+00;
+                          c6 = 0.333333333333333333333333333333e+00, c7 = 0.25,
+                          c8 = 0.307692307692307692307692307692e+00, c9 = 0.651282051282051282051282051282e+00,
+                          c10 = 0.6, c11 = 0.857142857142857142857142857142e+00, c14 = 0.1, c15 = 0.2,
+                          c16 = 0.777777777777777777777777777778e+00;
 
   static constexpr double a21 = 5.26001519587677318785587544488e-2;
   static constexpr double a31 = 1.97250569845378994544595329183e-2, a32 = 5.91751709536136983633785987549e-2;
@@ -98,7 +99,8 @@ struct Dop853Tableau {
       {-0.25693933462703749003312586129e+02, -0.15418974869023643374053993627e+03, -0.23152937917604549567536039109e+03,
        0.35763911791061412378285349910e+03, 0.93405324183624310003907691704e+02, -0.37458323136451633156875139351e+02,
        0.10409964950896230045147246184e+03, 0.29840293426660503123344363579e+02, -0.43533456590011143754432175058e+02,
-       0.96324553959188282948394950600e+02, -0.39177261675615439165231486172e+02, -0.14972683625798562581422125276e+03}};
+       0.96324553959188282948394950600e+02, -0.39177261675615439165231486172e+02,
+       -0.14972683625798562581422125276e+03}};
 };
 
 template <OdeSystem System>
@@ -108,8 +110,8 @@ class Dop853 {
   using Mode = typename System::Mode;
   static constexpr int order = 8;
   static constexpr bool adaptive = true;
-  static constexpr int stages_per_step = 12;   // stages 2–12 and f at the end (the next step's stage 1)
-  static constexpr int dense_stages = 3;       // stages 14–16, once per step whose inside is asked for
+  static constexpr int stages_per_step = 12;           // stages 2–12 and f at the end (the next step's stage 1)
+  static constexpr int dense_stages = 3;               // stages 14–16, once per step whose inside is asked for
   static constexpr double error_exponent = 1.0 / 8.0;  // the blended estimate behaves like h^8
 
   void begin(const System& system, double t, const Vector& y, Mode mode) {
@@ -126,7 +128,7 @@ class Dop853 {
     mode_ = mode;
     h_ = h;
     dense_ready_ = false;
-    static constexpr std::array<double, 11> nodes{T::c2, T::c3, T::c4, T::c5, T::c6, T::c7,
+    static constexpr std::array<double, 11> nodes{T::c2, T::c3, T::c4,  T::c5,  T::c6, T::c7,
                                                   T::c8, T::c9, T::c10, T::c11, 1.0};
     const auto t = stage_times(system, t0_, h, nodes);  // stage i + 2 at t[i]; stages 12 and 13 at t[10]
     const Vector* k = k_;
@@ -138,19 +140,15 @@ class Dop853 {
     f(5, y0_ + h * (T::a61 * k[0] + T::a64 * k[3] + T::a65 * k[4]));
     f(6, y0_ + h * (T::a71 * k[0] + T::a74 * k[3] + T::a75 * k[4] + T::a76 * k[5]));
     f(7, y0_ + h * (T::a81 * k[0] + T::a84 * k[3] + T::a85 * k[4] + T::a86 * k[5] + T::a87 * k[6]));
-    f(8,
-      y0_ + h * (T::a91 * k[0] + T::a94 * k[3] + T::a95 * k[4] + T::a96 * k[5] + T::a97 * k[6] + T::a98 * k[7]));
-    f(9,
-      y0_ + h * (T::a101 * k[0] + T::a104 * k[3] + T::a105 * k[4] + T::a106 * k[5] + T::a107 * k[6] +
-                 T::a108 * k[7] + T::a109 * k[8]));
-    f(10,
-      y0_ + h * (T::a111 * k[0] + T::a114 * k[3] + T::a115 * k[4] + T::a116 * k[5] + T::a117 * k[6] +
-                 T::a118 * k[7] + T::a119 * k[8] + T::a1110 * k[9]));
-    f(11,
-      y0_ + h * (T::a121 * k[0] + T::a124 * k[3] + T::a125 * k[4] + T::a126 * k[5] + T::a127 * k[6] +
-                 T::a128 * k[7] + T::a129 * k[8] + T::a1210 * k[9] + T::a1211 * k[10]));
-    const Vector slope = T::b1 * k[0] + T::b6 * k[5] + T::b7 * k[6] + T::b8 * k[7] + T::b9 * k[8] +
-                         T::b10 * k[9] + T::b11 * k[10] + T::b12 * k[11];
+    f(8, y0_ + h * (T::a91 * k[0] + T::a94 * k[3] + T::a95 * k[4] + T::a96 * k[5] + T::a97 * k[6] + T::a98 * k[7]));
+    f(9, y0_ + h * (T::a101 * k[0] + T::a104 * k[3] + T::a105 * k[4] + T::a106 * k[5] + T::a107 * k[6] +
+                    T::a108 * k[7] + T::a109 * k[8]));
+    f(10, y0_ + h * (T::a111 * k[0] + T::a114 * k[3] + T::a115 * k[4] + T::a116 * k[5] + T::a117 * k[6] +
+                     T::a118 * k[7] + T::a119 * k[8] + T::a1110 * k[9]));
+    f(11, y0_ + h * (T::a121 * k[0] + T::a124 * k[3] + T::a125 * k[4] + T::a126 * k[5] + T::a127 * k[6] +
+                     T::a128 * k[7] + T::a129 * k[8] + T::a1210 * k[9] + T::a1211 * k[10]));
+    const Vector slope = T::b1 * k[0] + T::b6 * k[5] + T::b7 * k[6] + T::b8 * k[7] + T::b9 * k[8] + T::b10 * k[9] +
+                         T::b11 * k[10] + T::b12 * k[11];
     y1_ = y0_ + h * slope;
     k_[12] = system.derivative(t[10], y1_, mode);
     if (rtol <= 0.0) return 0.0;  // fixed-step use
@@ -197,21 +195,21 @@ class Dop853 {
     const Vector* k = k_;
     const double h = h_;
     const auto t = stage_times(*system_, t0_, h, nodes);
-    const Vector k14 = system_->derivative(
-        t[0],
-        y0_ + h * (T::a141 * k[0] + T::a147 * k[6] + T::a148 * k[7] + T::a149 * k[8] + T::a1410 * k[9] +
-                   T::a1411 * k[10] + T::a1412 * k[11] + T::a1413 * k[12]),
-        mode_);
-    const Vector k15 = system_->derivative(
-        t[1],
-        y0_ + h * (T::a151 * k[0] + T::a156 * k[5] + T::a157 * k[6] + T::a158 * k[7] + T::a1511 * k[10] +
-                   T::a1512 * k[11] + T::a1513 * k[12] + T::a1514 * k14),
-        mode_);
-    const Vector k16 = system_->derivative(
-        t[2],
-        y0_ + h * (T::a161 * k[0] + T::a166 * k[5] + T::a167 * k[6] + T::a168 * k[7] + T::a169 * k[8] +
-                   T::a1613 * k[12] + T::a1614 * k14 + T::a1615 * k15),
-        mode_);
+    const Vector k14 =
+        system_->derivative(t[0],
+                            y0_ + h * (T::a141 * k[0] + T::a147 * k[6] + T::a148 * k[7] + T::a149 * k[8] +
+                                       T::a1410 * k[9] + T::a1411 * k[10] + T::a1412 * k[11] + T::a1413 * k[12]),
+                            mode_);
+    const Vector k15 =
+        system_->derivative(t[1],
+                            y0_ + h * (T::a151 * k[0] + T::a156 * k[5] + T::a157 * k[6] + T::a158 * k[7] +
+                                       T::a1511 * k[10] + T::a1512 * k[11] + T::a1513 * k[12] + T::a1514 * k14),
+                            mode_);
+    const Vector k16 =
+        system_->derivative(t[2],
+                            y0_ + h * (T::a161 * k[0] + T::a166 * k[5] + T::a167 * k[6] + T::a168 * k[7] +
+                                       T::a169 * k[8] + T::a1613 * k[12] + T::a1614 * k14 + T::a1615 * k15),
+                            mode_);
     dense_evaluations_ += dense_stages;
     const Vector difference = y1_ - y0_;
     const Vector spline = h * k[0] - difference;
@@ -221,9 +219,8 @@ class Dop853 {
     r_[3] = difference - h * k[12] - spline;
     for (int row = 0; row < 4; ++row) {
       const double* dr = T::d[row];
-      r_[4 + row] = h * (dr[0] * k[0] + dr[1] * k[5] + dr[2] * k[6] + dr[3] * k[7] + dr[4] * k[8] +
-                         dr[5] * k[9] + dr[6] * k[10] + dr[7] * k[11] + dr[8] * k[12] + dr[9] * k14 +
-                         dr[10] * k15 + dr[11] * k16);
+      r_[4 + row] = h * (dr[0] * k[0] + dr[1] * k[5] + dr[2] * k[6] + dr[3] * k[7] + dr[4] * k[8] + dr[5] * k[9] +
+                         dr[6] * k[10] + dr[7] * k[11] + dr[8] * k[12] + dr[9] * k14 + dr[10] * k15 + dr[11] * k16);
     }
     dense_ready_ = true;
   }

@@ -19,7 +19,7 @@ class Dopri5 {
   using Mode = typename System::Mode;
   static constexpr int order = 5;
   static constexpr bool adaptive = true;
-  static constexpr int stages_per_step = 6;  // first-same-as-last: k7 of one step is k1 of the next
+  static constexpr int stages_per_step = 6;      // first-same-as-last: k7 of one step is k1 of the next
   static constexpr double error_exponent = 0.2;  // step control: h ∝ error^(−1/5)
 
   // Start a step at (t, y) on branch `mode`; the derivative there is computed unless reused.
@@ -37,12 +37,12 @@ class Dopri5 {
     static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
     static constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
                             a54 = -212.0 / 729.0;
-    static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
-                            a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
-    static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
-                            b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
-    static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
-                            e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+    static constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0, a64 = 49.0 / 176.0,
+                            a65 = -5103.0 / 18656.0;
+    static constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0, b5 = -2187.0 / 6784.0,
+                            b6 = 11.0 / 84.0;
+    static constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0, e5 = -17253.0 / 339200.0,
+                            e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
     static constexpr std::array<double, 5> nodes{1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0};
     h_ = h;
     const auto t = stage_times(system, t0_, h, nodes);  // stages 6 and 7 both sit at the step's end

@@ -42,13 +42,13 @@ decltype(auto) with_integrator(const System& system, double t0, const typename S
 }
 
 template <HybridSystem System>
-struct BasicFlowResult {                         // filled by flow() (integrate/flow.hpp)
+struct BasicFlowResult {  // filled by flow() (integrate/flow.hpp)
   using Vector = typename System::Vector;
   using Matrix = Eigen::Matrix<double, System::dim, System::dim>;
-  Vector end;                                    // state at t0 + duration (or where the trajectory stopped)
-  Matrix jacobian = Matrix::Identity();          // ∂end/∂start when requested, else the identity
+  Vector end;                            // state at t0 + duration (or where the trajectory stopped)
+  Matrix jacobian = Matrix::Identity();  // ∂end/∂start when requested, else the identity
   Outcome outcome = Outcome::running;
-  double end_tau = 0.0;                          // t0 + duration unless the trajectory stopped earlier
+  double end_tau = 0.0;  // t0 + duration unless the trajectory stopped earlier
   IntegrationStats stats;
 };
 
@@ -56,8 +56,8 @@ using FlowResult = BasicFlowResult<RotorSystem>;
 
 // The flow of any hybrid System over [t0, t0 + duration], with its variational Jacobian if asked.
 template <DifferentiableHybridSystem System>
-BasicFlowResult<System> flow(const System& system, double t0, const typename System::Vector& start,
-                             double duration, const SolverSettings& settings, double period, bool with_jacobian) {
+BasicFlowResult<System> flow(const System& system, double t0, const typename System::Vector& start, double duration,
+                             const SolverSettings& settings, double period, bool with_jacobian) {
   BasicFlowResult<System> result;
   auto finish = [&](const auto& integrator) {
     result.outcome = integrator.outcome();

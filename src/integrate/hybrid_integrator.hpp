@@ -39,8 +39,7 @@ class HybridIntegrator {
   using Guards = typename System::Guards;
 
   // `period` sets the step scale: fixed steps are period/steps_per_period, aligned to t0.
-  HybridIntegrator(const System& system, double t0, const Vector& y0, const SolverSettings& settings,
-                   double period)
+  HybridIntegrator(const System& system, double t0, const Vector& y0, const SolverSettings& settings, double period)
       : system_(system), settings_(settings), t_(t0), grid_origin_(t0), y_(y0) {
     fixed_step_ = period / settings.steps_per_period;
     max_step_ = Stepper::adaptive ? settings.max_step_periods * period : fixed_step_;
@@ -87,8 +86,10 @@ class HybridIntegrator {
       const double error = attempt(h);
       if (!stepper_.y1().allFinite() || !(error <= 1.0)) {
         if (Stepper::adaptive && h > min_step()) {
-          if (!std::isfinite(error) || !stepper_.y1().allFinite()) h_ = h / 8.0;
-          else h_ = h * std::max(0.2, 0.9 * std::pow(error, -Stepper::error_exponent));
+          if (!std::isfinite(error) || !stepper_.y1().allFinite())
+            h_ = h / 8.0;
+          else
+            h_ = h * std::max(0.2, 0.9 * std::pow(error, -Stepper::error_exponent));
           ++stats_.rejected;
           continue;
         }
@@ -115,10 +116,13 @@ class HybridIntegrator {
       stepper_.accept();
       y_ = stepper_.y1();
       t_ = t_stop;
-      if (guard >= 0) system_.guards(t_, y_, guards_start_);  // the step was redone: its end moved
-      else guards_start_ = guards_end_;
+      if (guard >= 0)
+        system_.guards(t_, y_, guards_start_);  // the step was redone: its end moved
+      else
+        guards_start_ = guards_end_;
       if (Stepper::adaptive && guard < 0 && !lands_on_end)
-        h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -Stepper::error_exponent) : 5.0));
+        h_ =
+            std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -Stepper::error_exponent) : 5.0));
       if (guard >= 0) {
         ++stats_.events;
         mode_ = crossed_mode(mode_, guard);
@@ -169,9 +173,7 @@ class HybridIntegrator {
     return target - t_;
   }
 
-  bool crossed(int j, double g) const {
-    return positive_side(mode_, j) ? g < -guard_zero : g > guard_zero;
-  }
+  bool crossed(int j, double g) const { return positive_side(mode_, j) ? g < -guard_zero : g > guard_zero; }
 
   // Earliest guard crossing inside the last attempted step, found on the dense output. Returns θ and the
   // guard index (or guard = −1 when the step crosses nothing). The end of the step is checked first; the

@@ -2,9 +2,9 @@
 //
 // A system has a smooth right-hand side per branch (mode) and guard functions whose zeros are the branch
 // switches. The mode is a bit mask over the guards: bit j is set exactly when guard j is on its positive
-// side, so crossing guard j flips bit j (model/mode_bits.hpp names these operations). A terminal guard ends the trajectory when crossed (the rotor on
-// the pole face). Steppers need only the right-hand side (OdeSystem); the hybrid integrator, the
-// variational extension and the analyses need the whole contract (HybridSystem).
+// side, so crossing guard j flips bit j (model/mode_bits.hpp names these operations). A terminal guard ends the
+// trajectory when crossed (the rotor on the pole face). Steppers need only the right-hand side (OdeSystem); the hybrid
+// integrator, the variational extension and the analyses need the whole contract (HybridSystem).
 #pragma once
 
 #include <array>
@@ -25,26 +25,25 @@ concept OdeSystem = requires(const S& system, double t, const typename S::Vector
 };
 
 template <class S>
-concept HybridSystem =
-    OdeSystem<S> && requires(const S& system, double t, const typename S::Vector& y, typename S::Guards& g,
-                             const typename S::Guards& g0, int guard) {
-      requires std::unsigned_integral<typename S::Mode>;  // one bit per guard
-      { S::dim } -> std::convertible_to<int>;
-      { S::guard_count } -> std::convertible_to<int>;
-      typename S::Guards;                       // an array of guard_count values
-      system.guards(t, y, g);                   // g_j(t, y) for every guard
-      { system.mode_at(t, y) } -> std::same_as<typename S::Mode>;  // the branch the state itself selects
-      { S::is_terminal(guard) } -> std::same_as<bool>;              // crossing it ends the trajectory
-      // Whether a step from y0 to (y, over h) that crossed no guard at its ends may have grazed one inside.
-      { S::may_graze(g0, g0, y, y, t) } -> std::same_as<bool>;
-    };
+concept HybridSystem = OdeSystem<S> && requires(const S& system, double t, const typename S::Vector& y,
+                                                typename S::Guards& g, const typename S::Guards& g0, int guard) {
+  requires std::unsigned_integral<typename S::Mode>;  // one bit per guard
+  { S::dim } -> std::convertible_to<int>;
+  { S::guard_count } -> std::convertible_to<int>;
+  typename S::Guards;                                          // an array of guard_count values
+  system.guards(t, y, g);                                      // g_j(t, y) for every guard
+  { system.mode_at(t, y) } -> std::same_as<typename S::Mode>;  // the branch the state itself selects
+  { S::is_terminal(guard) } -> std::same_as<bool>;             // crossing it ends the trajectory
+  // Whether a step from y0 to (y, over h) that crossed no guard at its ends may have grazed one inside.
+  { S::may_graze(g0, g0, y, y, t) } -> std::same_as<bool>;
+};
 
 // A hybrid system with the Jacobian ∂f/∂y of each branch, for the variational equations.
 template <class S>
-concept DifferentiableHybridSystem =
-    HybridSystem<S> && requires(const S& system, double t, const typename S::Vector& y, typename S::Mode mode) {
-      system.jacobian(t, y, mode);
-    };
+concept DifferentiableHybridSystem = HybridSystem<S> &&
+    requires(const S& system, double t, const typename S::Vector& y, typename S::Mode mode) {
+  system.jacobian(t, y, mode);
+};
 
 // The time itself, for systems whose stage times are plain doubles (a system with richer stage times
 // provides its own tau_of).

@@ -46,8 +46,7 @@ class Rk4 {
   void prepare_dense() {}
   Vector dense(double theta) const {
     const double t2 = theta * theta, t3 = t2 * theta;
-    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2,
-                 h11 = t3 - t2;
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
     return h00 * y0_ + (h10 * h_) * k1_ + h01 * y1_ + (h11 * h_) * f1_;
   }
 

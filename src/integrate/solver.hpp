@@ -28,10 +28,10 @@ struct SolverSettings {
 
 // Filled by the hybrid integrator, accumulated over a run.
 struct IntegrationStats {
-  std::int64_t steps = 0;             // accepted steps, including the short ones that end on events
-  std::int64_t rejected = 0;          // adaptive steps retried with a smaller h
-  std::int64_t rhs_evaluations = 0;   // right-hand-side calls (a variational call counts once)
-  std::int64_t events = 0;            // located branch switches: contact onset/release, coil clip points
+  std::int64_t steps = 0;               // accepted steps, including the short ones that end on events
+  std::int64_t rejected = 0;            // adaptive steps retried with a smaller h
+  std::int64_t rhs_evaluations = 0;     // right-hand-side calls (a variational call counts once)
+  std::int64_t events = 0;              // located branch switches: contact onset/release, coil clip points
   std::int64_t event_polish_steps = 0;  // extra steps spent landing exactly on event roots
   std::int64_t attempts() const { return steps + rejected; }  // what the step budget counts
   IntegrationStats& operator+=(const IntegrationStats& o) {

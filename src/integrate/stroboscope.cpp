@@ -47,8 +47,8 @@ OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& set
     result.stats = integrator.stats();
     if (result.outcome == Outcome::struck_stator) {
       const State& y = integrator.y();
-      result.max_radius = std::max({result.max_radius, transient_contact.max_radius(),
-                                    std::sqrt(y[0] * y[0] + y[1] * y[1])});
+      result.max_radius =
+          std::max({result.max_radius, transient_contact.max_radius(), std::sqrt(y[0] * y[0] + y[1] * y[1])});
     }
     return result;
   };

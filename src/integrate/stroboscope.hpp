@@ -22,19 +22,19 @@ struct SimulationSettings {
   SolverSettings solver;
 };
 
-struct OrbitRun {                       // filled by integrate/stroboscope.cpp
+struct OrbitRun {  // filled by integrate/stroboscope.cpp
   double Omega = 0.0;
-  std::vector<State> section;           // after the transient, one per forcing period, in time order
-  std::vector<double> section_tau;      // their times τ_k
-  int transient_periods = 0;            // periods integrated before recording began
-  bool settled = false;                 // the settle test ended the transient (false: the cap did)
-  int settled_period = 0;               // the n with which the settle test passed (0 when capped)
-  Outcome outcome = Outcome::running;   // struck-stator, diverged or unresolved (budget, underflow) end it early
-  double end_tau = 0.0;                 // τ where the run stopped early (NaN when running)
-  std::vector<double> series_tau;       // time series over the recorded periods, samples_per_period each
+  std::vector<State> section;          // after the transient, one per forcing period, in time order
+  std::vector<double> section_tau;     // their times τ_k
+  int transient_periods = 0;           // periods integrated before recording began
+  bool settled = false;                // the settle test ended the transient (false: the cap did)
+  int settled_period = 0;              // the n with which the settle test passed (0 when capped)
+  Outcome outcome = Outcome::running;  // struck-stator, diverged or unresolved (budget, underflow) end it early
+  double end_tau = 0.0;                // τ where the run stopped early (NaN when running)
+  std::vector<double> series_tau;      // time series over the recorded periods, samples_per_period each
   std::vector<State> series;
-  double max_radius = 0.0;              // over the recorded periods; after a strike, over the whole run to it
-  double contact_fraction = 0.0;        // fraction of recorded time with ε > 0
+  double max_radius = 0.0;        // over the recorded periods; after a strike, over the whole run to it
+  double contact_fraction = 0.0;  // fraction of recorded time with ε > 0
   IntegrationStats stats;
 };
 

@@ -56,8 +56,7 @@ ForceMode force_mode_at(const RotorParams& rotor, const ControlCurrents& current
   return mode;
 }
 
-Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents, const State& s,
-                  const ForceMode& mode) {
+Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents, const State& s, const ForceMode& mode) {
   const auto raw = coil_currents(currents);
   std::array<double, 4> a;
   for (int k = 0; k < 4; ++k) a[k] = clipped(raw[k], mode.coil[k], rotor.saturation.i_max);
@@ -74,7 +73,9 @@ Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, cons
   const double x = s[0], y = s[1];
   // Per coil: value F = ¼(a/g)², and dF/d(position) and dF/d(velocity) along its own axis.
   // a1 = 1 + Kp q + d q' (da = (Kp, d)), gap 1 + q; a2 = 1 − Kp q − d q' (da = (−Kp, −d)), gap 1 − q.
-  struct CoilDerivative { double F, dq, dv; };
+  struct CoilDerivative {
+    double F, dq, dv;
+  };
   auto coil = [&](int k, double q) -> CoilDerivative {
     const double sign = (k % 2 == 0) ? 1.0 : -1.0;  // x1/y1: +, x2/y2: −
     const double a = clipped(raw[k], mode.coil[k], rotor.saturation.i_max);

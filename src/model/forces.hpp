@@ -44,8 +44,7 @@ std::array<double, 4> coil_currents(const ControlCurrents& currents);
 ForceMode force_mode_at(const RotorParams& rotor, const ControlCurrents& currents, const State& s);
 
 // Net magnet force (Fx, Fy) with geometric coupling, coil currents clipped according to `mode`.
-Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents, const State& s,
-                  const ForceMode& mode);
+Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents, const State& s, const ForceMode& mode);
 
 // d(Fx, Fy)/d(x, y, x', y') of magnet_force at fixed τ (Kp held), for the variational equations.
 Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, const ControllerGains& gains,

@@ -32,7 +32,7 @@ inline ForcingPhase forcing_phase(double Omega, double tau) {
 inline constexpr int max_series_terms = 11;
 // Largest |x| for which m terms suffice: (2^-55 (2m + 2)!)^(1/(2m + 2)), rounded down.
 inline constexpr double series_limits[max_series_terms] = {1.606e-4, 5.209e-3, 3.207e-2, 0.1000, 0.2206, 0.3970,
-                                                           0.6276, 0.9084, 1.2344, 1.6005, 2.0021};
+                                                           0.6276,   0.9084,   1.2344,   1.6005, 2.0021};
 inline int series_terms(double abs_x) {
   int m = 1;
   while (m < max_series_terms && !(abs_x <= series_limits[m - 1])) ++m;
@@ -42,13 +42,20 @@ inline int series_terms(double abs_x) {
 inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x) {
   // 1/(2j+1)! and 1/(2j)! for j = 11 … 1, highest first.
   static constexpr double sin_terms[max_series_terms] = {
-      3.868170170630684e-23, 1.9572941063391263e-20, 8.22063524662433e-18, 2.8114572543455206e-15,
+      3.868170170630684e-23, 1.9572941063391263e-20, 8.22063524662433e-18,  2.8114572543455206e-15,
       7.647163731819816e-13, 1.6059043836821613e-10, 2.505210838544172e-08, 2.7557319223985893e-06,
-      0.0001984126984126984, 0.008333333333333333, 0.16666666666666666};
-  static constexpr double cos_terms[max_series_terms] = {
-      8.896791392450574e-22, 4.110317623312165e-19, 1.5619206968586225e-16, 4.779477332387385e-14,
-      1.1470745597729725e-11, 2.08767569878681e-09, 2.755731922398589e-07, 2.48015873015873e-05,
-      0.001388888888888889, 0.041666666666666664, 0.5};
+      0.0001984126984126984, 0.008333333333333333,   0.16666666666666666};
+  static constexpr double cos_terms[max_series_terms] = {8.896791392450574e-22,
+                                                         4.110317623312165e-19,
+                                                         1.5619206968586225e-16,
+                                                         4.779477332387385e-14,
+                                                         1.1470745597729725e-11,
+                                                         2.08767569878681e-09,
+                                                         2.755731922398589e-07,
+                                                         2.48015873015873e-05,
+                                                         0.001388888888888889,
+                                                         0.041666666666666664,
+                                                         0.5};
   const double z = -x * x;
   const int first = max_series_terms - terms;
   double s = sin_terms[first], c = cos_terms[first];

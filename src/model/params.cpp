@@ -49,8 +49,8 @@ void validate(const RotorParams& rotor) {
 void validate(const RotorParams& rotor, const ControllerGains& gains) {
   validate(rotor);
   const double static_limit = 1.0 + rotor.alpha / 2.0;
-  const std::string limit_text = "> 1 + alpha/2 = " + std::to_string(static_limit) +
-                                 " (otherwise the centred rotor is statically unstable)";
+  const std::string limit_text =
+      "> 1 + alpha/2 = " + std::to_string(static_limit) + " (otherwise the centred rotor is statically unstable)";
   require_non_negative("controller.d", gains.d);
   if (gains.kind == ControllerKind::pd) {
     require_finite("controller.p", gains.p);

@@ -14,12 +14,12 @@ struct Saturation {
 };
 
 struct RotorParams {
-  double U = 0.2;           // imbalance eccentricity / g0
-  double Kc = 0.2;          // auxiliary-bearing contact stiffness k / (m ω_n²)
-  double mu = 0.3;          // Coulomb friction coefficient of the auxiliary bearing
-  double clearance = 0.5;   // c, auxiliary-bearing radial clearance / g0
-  double alpha = 0.15;      // α, geometric coupling between the x and y magnet pairs
-  double W = 0.0;           // gravity g / (g0 ω_n²), acts along −y
+  double U = 0.2;          // imbalance eccentricity / g0
+  double Kc = 0.2;         // auxiliary-bearing contact stiffness k / (m ω_n²)
+  double mu = 0.3;         // Coulomb friction coefficient of the auxiliary bearing
+  double clearance = 0.5;  // c, auxiliary-bearing radial clearance / g0
+  double alpha = 0.15;     // α, geometric coupling between the x and y magnet pairs
+  double W = 0.0;          // gravity g / (g0 ω_n²), acts along −y
   Saturation saturation;
 };
 

@@ -4,8 +4,8 @@
 
 namespace whirl {
 
-State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau,
-                 const State& s, const ForceMode& mode) {
+State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau, const State& s,
+                 const ForceMode& mode) {
   // One phase for the imbalance and the TVS gain: cos and sin of the same argument fuse into one sincos.
   return derivative(rotor, gains, Omega, forcing_phase(Omega, tau), s, mode);
 }
@@ -25,8 +25,7 @@ State derivative(const RotorParams& rotor, const ControllerGains& gains, double 
   return ds;
 }
 
-State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau,
-                 const State& s) {
+State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau, const State& s) {
   const ForceMode mode = force_mode_at(rotor, control_currents(gains, Omega, tau, s), s);
   return derivative(rotor, gains, Omega, tau, s, mode);
 }

@@ -33,7 +33,7 @@ class RotorSystem {
   static constexpr int contact_guard = 0;
   static constexpr int coil_low_guard(int coil) { return 1 + 2 * coil; }   // a_k: the coil clips at 0
   static constexpr int coil_high_guard(int coil) { return 2 + 2 * coil; }  // i_max − a_k: it clips at i_max
-  static constexpr int first_pole_guard = 9;                                // x = 0.98, −0.98, y = 0.98, −0.98
+  static constexpr int first_pole_guard = 9;                               // x = 0.98, −0.98, y = 0.98, −0.98
   static constexpr int pole_guard(int face) { return first_pole_guard + face; }
   using Guards = std::array<double, guard_count>;
 
@@ -68,7 +68,8 @@ class RotorSystem {
   // A step that starts and ends out of contact (or in it) may still have crossed ε = 0 twice (a graze)
   // if it ends within reach of the surface: then the integrator samples inside the step.
   static bool may_graze(const Guards& g0, const Guards& g1, const Vector& y0, const Vector& y1, double h) {
-    const double reach = std::abs(h) * (std::sqrt(y0[2] * y0[2] + y0[3] * y0[3]) + std::sqrt(y1[2] * y1[2] + y1[3] * y1[3]));
+    const double reach =
+        std::abs(h) * (std::sqrt(y0[2] * y0[2] + y0[3] * y0[3]) + std::sqrt(y1[2] * y1[2] + y1[3] * y1[3]));
     return std::min(std::abs(g0[contact_guard]), std::abs(g1[contact_guard])) < reach;
   }
   static bool in_contact(Mode mode) { return positive_side(mode, contact_guard); }

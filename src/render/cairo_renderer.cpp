@@ -26,9 +26,7 @@ void check(cairo_status_t status, const char* what) {
     throw std::runtime_error(std::string(what) + ": " + cairo_status_to_string(status));
 }
 
-PaintOptions paint_options(double px_per_pt, const RenderOptions& o) {
-  return {px_per_pt, o.raster_threshold};
-}
+PaintOptions paint_options(double px_per_pt, const RenderOptions& o) { return {px_per_pt, o.raster_threshold}; }
 
 }  // namespace
 
@@ -90,10 +88,14 @@ void write_file(const std::filesystem::path& path, const std::string& bytes) { w
 
 void save_figure(const Figure& fig, const std::filesystem::path& path, const RenderOptions& options) {
   std::string ext = path.extension().string();
-  if (ext == ".png") write_file(path, render_png(fig, options));
-  else if (ext == ".svg") write_file(path, render_svg(fig, options));
-  else if (ext == ".pdf") write_file(path, render_pdf(fig, options));
-  else throw std::runtime_error("unknown figure format '" + ext + "' for " + path.string() + " (png, svg, pdf)");
+  if (ext == ".png")
+    write_file(path, render_png(fig, options));
+  else if (ext == ".svg")
+    write_file(path, render_svg(fig, options));
+  else if (ext == ".pdf")
+    write_file(path, render_pdf(fig, options));
+  else
+    throw std::runtime_error("unknown figure format '" + ext + "' for " + path.string() + " (png, svg, pdf)");
 }
 
 }  // namespace whirl

@@ -16,8 +16,8 @@
 namespace whirl {
 
 struct RenderOptions {
-  double dpi = 200;                    // PNG resolution, also written into the PNG (pHYs)
-  double raster_dpi = 300;             // resolution of rasterised dense layers inside SVG and PDF
+  double dpi = 200;                     // PNG resolution, also written into the PNG (pHYs)
+  double raster_dpi = 300;              // resolution of rasterised dense layers inside SVG and PDF
   std::size_t raster_threshold = 4000;  // scatter series with more points are rasterised
 };
 

@@ -11,7 +11,7 @@ namespace {
 // Coverage (0..255) of a marker of diameter d px whose centre sits at sub-pixel offset (ox, oy) ∈ {0, ½}
 // from a pixel centre, sampled 4×4 per pixel.
 struct Stamp {
-  int radius;  // pixels either side of the centre pixel
+  int radius;                          // pixels either side of the centre pixel
   std::vector<std::uint8_t> coverage;  // (2 radius + 1)²
 };
 
@@ -34,7 +34,8 @@ Stamp make_stamp(double d, MarkerShape shape, double ox, double oy) {
             case MarkerShape::square: inside = std::fabs(x) <= r && std::fabs(y) <= r; break;
             case MarkerShape::diamond: inside = std::fabs(x) + std::fabs(y) <= 1.3 * r; break;
             case MarkerShape::triangle:  // apex up (image y grows downward)
-              inside = y <= r && y >= -r && std::fabs(x) <= 0.58 * (y + r); break;
+              inside = y <= r && y >= -r && std::fabs(x) <= 0.58 * (y + r);
+              break;
           }
           hits += inside;
         }

@@ -8,8 +8,12 @@
 namespace whirl {
 
 Metrics::Metrics(const Style& s)
-    : fs(s.font_size), tick_fs(s.font_size * 0.92), label_fs(s.font_size), title_fs(s.font_size * 1.12),
-      pad(s.font_size * 0.35), tick(s.tick_length) {}
+    : fs(s.font_size),
+      tick_fs(s.font_size * 0.92),
+      label_fs(s.font_size),
+      title_fs(s.font_size * 1.12),
+      pad(s.font_size * 0.35),
+      tick(s.tick_length) {}
 
 namespace {
 
@@ -54,8 +58,8 @@ std::vector<std::vector<std::size_t>> flow_rows(const std::vector<LegendEntry>& 
   return rows;
 }
 
-void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, AxesLayout& out,
-                 double left_override, double right_override) {
+void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, AxesLayout& out, double left_override,
+                 double right_override) {
   Metrics m(fig.style);
   out.xscale = ax.x.scale, out.yscale = ax.y.scale;
   out.xlim = resolved_limits(ax, true);
@@ -89,13 +93,15 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
     legend_left = out.plot.x;  // before an equal aspect narrows the plot: the legend rows were flowed for it
 
     auto height_of = [&](const std::string&) { return digit_h; };
-    if (!ax.y.ticks.empty()) out.yticks = ax.y.ticks;
-    else out.yticks = fit_ticks(out.ylim.lo, out.ylim.hi, ax.y.scale, out.plot.h, height_of, 1.6 * m.fs);
+    if (!ax.y.ticks.empty())
+      out.yticks = ax.y.ticks;
+    else
+      out.yticks = fit_ticks(out.ylim.lo, out.ylim.hi, ax.y.scale, out.plot.h, height_of, 1.6 * m.fs);
     double ylabel_w = 0;
     if (ax.y.tick_labels)
       for (const auto& t : out.yticks) ylabel_w = std::max(ylabel_w, text.measure(t.label, m.tick_fs).width);
-    double need_left = m.tick + m.pad + ylabel_w + (ax.y.label.empty() ? 0 : m.pad * 1.6 + 1.0 * m.label_fs) +
-                       0.35 * m.fs;
+    double need_left =
+        m.tick + m.pad + ylabel_w + (ax.y.label.empty() ? 0 : m.pad * 1.6 + 1.0 * m.label_fs) + 0.35 * m.fs;
     if (left_override <= 0) left = need_left;
 
     // Equal aspect: shrink the plot box along the longer side, centred.
@@ -109,16 +115,21 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, TextEngine& text, 
         double w = out.plot.w * ux / uy;
         out.plot.x += 0.5 * (out.plot.w - w), out.plot.w = w;
       }
-      if (!ax.y.ticks.empty()) out.yticks = ax.y.ticks;
-      else out.yticks = fit_ticks(out.ylim.lo, out.ylim.hi, ax.y.scale, out.plot.h, height_of, 1.6 * m.fs);
+      if (!ax.y.ticks.empty())
+        out.yticks = ax.y.ticks;
+      else
+        out.yticks = fit_ticks(out.ylim.lo, out.ylim.hi, ax.y.scale, out.plot.h, height_of, 1.6 * m.fs);
     }
     auto width_of = [&](const std::string& s) { return text.measure(s, m.tick_fs).width; };
-    if (!ax.x.ticks.empty()) out.xticks = ax.x.ticks;
-    else out.xticks = fit_ticks(out.xlim.lo, out.xlim.hi, ax.x.scale, out.plot.w, width_of, 1.1 * m.fs);
+    if (!ax.x.ticks.empty())
+      out.xticks = ax.x.ticks;
+    else
+      out.xticks = fit_ticks(out.xlim.lo, out.xlim.hi, ax.x.scale, out.plot.w, width_of, 1.1 * m.fs);
     // A last tick label at the right edge must not be clipped by the figure.
     if (ax.x.tick_labels && !out.xticks.empty()) {
       double plot_right = out.plot.x + out.plot.w;
-      double need = 0.5 * width_of(out.xticks.back().label) + 0.25 * m.fs - (plot_right - out.px(out.xticks.back().value));
+      double need =
+          0.5 * width_of(out.xticks.back().label) + 0.25 * m.fs - (plot_right - out.px(out.xticks.back().value));
       right = std::max(0.9 * m.fs, need);
     }
     if (right_override > 0) right = right_override;
@@ -180,7 +191,8 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text) {
     int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
     return Box{c * cw, title_h + r * ch, cw, ch};
   };
-  for (std::size_t i = 0; i < fig.axes.size(); ++i) layout_axes(fig, fig.axes[i], cell_of(i), text, layout.axes[i], 0, 0);
+  for (std::size_t i = 0; i < fig.axes.size(); ++i)
+    layout_axes(fig, fig.axes[i], cell_of(i), text, layout.axes[i], 0, 0);
   // Panels in one column share their left edge (stacked diagrams on one speed axis line up).
   if (rows > 1) {
     for (int c = 0; c < cols; ++c) {

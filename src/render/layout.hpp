@@ -27,7 +27,7 @@ struct AxesLayout {
   std::vector<Box> xtick_boxes, ytick_boxes;  // label boxes, same order as the ticks
   std::vector<LegendEntry> legend;
   std::vector<std::vector<std::size_t>> legend_rows;  // "above" legends: entries per row
-  double legend_top = 0;                               // y of the first legend row ("above")
+  double legend_top = 0;                              // y of the first legend row ("above")
   // Where the legend is drawn: one box per entry ("above"), or the one framed box (inside positions).
   std::vector<Box> legend_boxes;
 

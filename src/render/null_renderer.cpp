@@ -7,9 +7,7 @@ namespace {
 class NullRenderer final : public Renderer3D {
  public:
   std::string name() const override { return "null"; }
-  Render3DResult render(const Scene3D&, int, int) override {
-    return {{}, "3D rendering unavailable (null renderer)"};
-  }
+  Render3DResult render(const Scene3D&, int, int) override { return {{}, "3D rendering unavailable (null renderer)"}; }
 };
 
 }  // namespace

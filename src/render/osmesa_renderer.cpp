@@ -37,13 +37,15 @@ std::vector<Colour> shade(const Scene3D& s, const Mesh3D& m) {
     double k = s.ambient;
     if (len > 0)
       for (const auto& l : s.lights) {
-        double ll = std::sqrt(l.direction.x * l.direction.x + l.direction.y * l.direction.y + l.direction.z * l.direction.z);
+        double ll =
+            std::sqrt(l.direction.x * l.direction.x + l.direction.y * l.direction.y + l.direction.z * l.direction.z);
         if (ll == 0) continue;
         double d = (n[i].x * l.direction.x + n[i].y * l.direction.y + n[i].z * l.direction.z) / (len * ll);
         k += l.intensity * std::fabs(d);
       }
     k = std::min(k, 1.15);
-    out[i].r = std::min(1.0, out[i].r * k), out[i].g = std::min(1.0, out[i].g * k), out[i].b = std::min(1.0, out[i].b * k);
+    out[i].r = std::min(1.0, out[i].r * k), out[i].g = std::min(1.0, out[i].g * k),
+    out[i].b = std::min(1.0, out[i].b * k);
   }
   return out;
 }
@@ -55,7 +57,8 @@ class OsmesaRenderer final : public Renderer3D {
   Render3DResult render(const Scene3D& s, int width_px, int height_px) override {
     if (width_px <= 0 || height_px <= 0) return {{}, "OSMesa: empty image requested"};
     const int W = width_px * supersample, H = height_px * supersample;
-    if (W > 16384 || H > 16384) return {{}, "OSMesa: image too large (" + std::to_string(W) + "×" + std::to_string(H) + ")"};
+    if (W > 16384 || H > 16384)
+      return {{}, "OSMesa: image too large (" + std::to_string(W) + "×" + std::to_string(H) + ")"};
     std::lock_guard lock(gl_mutex);
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!ctx) return {{}, "OSMesa: cannot create an off-screen GL context"};

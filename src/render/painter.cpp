@@ -54,8 +54,10 @@ struct Painter {
         pen = false;  // NaN breaks the line
         continue;
       }
-      if (pen) cairo_line_to(cr, L.px(x[i]), L.py(y[i]));
-      else cairo_move_to(cr, L.px(x[i]), L.py(y[i]));
+      if (pen)
+        cairo_line_to(cr, L.px(x[i]), L.py(y[i]));
+      else
+        cairo_move_to(cr, L.px(x[i]), L.py(y[i]));
       pen = true;
     }
   }
@@ -104,8 +106,10 @@ struct Painter {
           } else if constexpr (std::is_same_v<T, BandSeries>) {
             std::size_t n = std::min({s.x.size(), s.y_low.size(), s.y_high.size()});
             for (std::size_t i = 0; i < n; ++i) {
-              if (i == 0) cairo_move_to(cr, L.px(s.x[i]), L.py(s.y_high[i]));
-              else cairo_line_to(cr, L.px(s.x[i]), L.py(s.y_high[i]));
+              if (i == 0)
+                cairo_move_to(cr, L.px(s.x[i]), L.py(s.y_high[i]));
+              else
+                cairo_line_to(cr, L.px(s.x[i]), L.py(s.y_high[i]));
             }
             for (std::size_t i = n; i-- > 0;) cairo_line_to(cr, L.px(s.x[i]), L.py(s.y_low[i]));
             cairo_close_path(cr);

@@ -338,8 +338,9 @@ void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
         std::vector<std::vector<std::string>> cells;
         lines = 1;
         for (std::size_t c = 0; c < t.rows[r].size() && c < col_w.size(); ++c) {
-          cells.push_back(static_cast<int>(c) == t.badge_column && r > 0 ? std::vector<std::string>{""}
-                                                                          : wrap_words(text, t.rows[r][c], fs, col_w[c] - 6));
+          cells.push_back(static_cast<int>(c) == t.badge_column && r > 0
+                              ? std::vector<std::string>{""}
+                              : wrap_words(text, t.rows[r][c], fs, col_w[c] - 6));
           lines = std::max(lines, cells.back().size());
         }
         return cells;
@@ -432,7 +433,8 @@ void PdfDocument::add_figures_page(const std::vector<FigureSlot>& slots) {
     double y = y0 + fh * scale + 4;
     for (const std::string& l : caption) {
       y += lh;
-      text.draw(l, left, y, fs, Anchor::bottom_left, l.starts_with("Figure ") && &l == &caption.front() ? palette::black : palette::dark_grey);
+      text.draw(l, left, y, fs, Anchor::bottom_left,
+                l.starts_with("Figure ") && &l == &caption.front() ? palette::black : palette::dark_grey);
     }
     y0 += slot_h;
   }

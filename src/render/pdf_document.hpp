@@ -33,7 +33,7 @@ struct TitlePage {
 // A design-review front sheet: title and facts, then headed blocks — badged sentences (the findings) and
 // tables whose cells wrap (a badge column coloured by its word) — running onto further pages as needed.
 struct Badge {
-  std::string text;   // "reproduced", "not found", …
+  std::string text;  // "reproduced", "not found", …
   Colour fill, ink;
 };
 struct SheetItem {
@@ -48,15 +48,15 @@ struct SheetTable {
 };
 struct SheetBlock {
   std::string heading;
-  std::vector<SheetItem> items;                // numbered when `numbered`
+  std::vector<SheetItem> items;  // numbered when `numbered`
   bool numbered = false;
   std::optional<SheetTable> table;
   double text_size = 9.5;
 };
 struct FrontSheet {
   std::string title;
-  std::vector<std::string> facts;              // small lines under the title: study, commit, date
-  std::string notice;                          // a boxed caveat, may be empty
+  std::vector<std::string> facts;  // small lines under the title: study, commit, date
+  std::string notice;              // a boxed caveat, may be empty
   std::vector<SheetBlock> blocks;
   std::string font_family = "DejaVu Sans";
 };
@@ -66,7 +66,7 @@ struct FigureSlot {
   const Figure* figure = nullptr;
   std::string png;
   double png_width = 0, png_height = 0;
-  std::string number;   // "R3"
+  std::string number;  // "R3"
   std::string caption;
 };
 
@@ -93,7 +93,10 @@ class PdfDocument {
   void close();
   int page_count() const { return pages_; }
   // What each page carries, in order: its size and the page label drawn in its footer ("" when none).
-  struct PageRecord { double width_pt, height_pt; std::string label; };
+  struct PageRecord {
+    double width_pt, height_pt;
+    std::string label;
+  };
   const std::vector<PageRecord>& pages() const { return records_; }
 
  private:
@@ -106,7 +109,7 @@ class PdfDocument {
   double current_w_ = 0, current_h_ = 0;
   std::vector<PageRecord> records_;
   RenderOptions options_;
-  std::unique_ptr<OutputFile> file_;  // every byte Cairo writes goes through the checked output file
+  std::unique_ptr<OutputFile> file_;        // every byte Cairo writes goes through the checked output file
   std::optional<OutputError> write_error_;  // the first failed write, thrown by close()
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;

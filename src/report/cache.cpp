@@ -126,7 +126,8 @@ void ResultCache::store(const std::string& key, const nlohmann::json& value) con
                                    {"checksum", hex(fnv1a64(payload.data(), payload.size()))},
                                    {"payload", nlohmann::json::binary(payload)}};
   const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(envelope);
-  const auto temporary = *directory_ / (key + ".cbor.tmp-" + std::to_string(getpid()) + "-" + std::to_string(++stores_));
+  const auto temporary =
+      *directory_ / (key + ".cbor.tmp-" + std::to_string(getpid()) + "-" + std::to_string(++stores_));
   try {
     write_output_file(temporary, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   } catch (const OutputError&) {
@@ -142,7 +143,9 @@ void ResultCache::store(const std::string& key, const nlohmann::json& value) con
 namespace {
 
 nlohmann::json state_json(const State& s) { return {s[0], s[1], s[2], s[3]}; }
-State state_of(const nlohmann::json& j) { return State(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(), j.at(3).get<double>()); }
+State state_of(const nlohmann::json& j) {
+  return State(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(), j.at(3).get<double>());
+}
 
 nlohmann::json states_json(const std::vector<State>& states) {
   nlohmann::json list = nlohmann::json::array();
@@ -210,10 +213,15 @@ nlohmann::json speed_to_cache(const SpeedResult& s) {
           {"candidate", c.candidate_period},
           {"evidence", c.evidence},
           {"lyapunov", real_json(c.lyapunov)},
-          {"orbit", {{"converged", c.orbit.converged}, {"period", c.orbit.period}, {"minimal", c.orbit.minimal_period},
-                     {"residual", c.orbit.residual}, {"iterations", c.orbit.iterations},
-                     {"points", states_json(c.orbit.points)}, {"multipliers", multipliers},
-                     {"max", c.orbit.max_multiplier}}},
+          {"orbit",
+           {{"converged", c.orbit.converged},
+            {"period", c.orbit.period},
+            {"minimal", c.orbit.minimal_period},
+            {"residual", c.orbit.residual},
+            {"iterations", c.orbit.iterations},
+            {"points", states_json(c.orbit.points)},
+            {"multipliers", multipliers},
+            {"max", c.orbit.max_multiplier}}},
           {"class_stats", stats_cache(c.stats)},
           {"section", states_json(s.section)},
           {"series_tau", s.series_tau},
@@ -242,7 +250,8 @@ SpeedResult speed_from_cache(const nlohmann::json& j) {
   c.orbit.residual = o.at("residual");
   c.orbit.iterations = o.at("iterations");
   c.orbit.points = states_of(o.at("points"));
-  for (const auto& m : o.at("multipliers")) c.orbit.multipliers.emplace_back(m.at(0).get<double>(), m.at(1).get<double>());
+  for (const auto& m : o.at("multipliers"))
+    c.orbit.multipliers.emplace_back(m.at(0).get<double>(), m.at(1).get<double>());
   c.orbit.max_multiplier = o.at("max");
   c.stats = stats_of(j.at("class_stats"));
   s.section = states_of(j.at("section"));
@@ -263,8 +272,9 @@ nlohmann::json chain_to_cache(const ChainResult& chain, const Onset& onset) {
   for (const SpeedResult& s : chain.speeds) speeds.push_back(speed_to_cache(s));
   return {{"speeds", speeds},
           {"seconds", chain.seconds},
-          {"onset", {onset.found, onset.last_synchronous, onset.first_grid, onset.refined,
-                     static_cast<int>(onset.after.kind), onset.after.period, onset.bisection_steps}}};
+          {"onset",
+           {onset.found, onset.last_synchronous, onset.first_grid, onset.refined, static_cast<int>(onset.after.kind),
+            onset.after.period, onset.bisection_steps}}};
 }
 
 ChainResult chain_from_cache(const nlohmann::json& j, const ChainSpec& spec, Onset& onset) {

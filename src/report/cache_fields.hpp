@@ -22,8 +22,10 @@ struct AnyField {
 
 template <class T, class... Fields>
 constexpr std::size_t count_fields() {
-  if constexpr (requires { T{Fields{}..., AnyField{}}; }) return count_fields<T, Fields..., AnyField>();
-  else return sizeof...(Fields);
+  if constexpr (requires { T{Fields{}..., AnyField{}}; })
+    return count_fields<T, Fields..., AnyField>();
+  else
+    return sizeof...(Fields);
 }
 
 }  // namespace cache_fields_detail
@@ -35,7 +37,7 @@ inline constexpr std::size_t field_count = cache_fields_detail::count_fields<T>(
 // `Visit` is called as visit(name, field) with field a (const) reference to the member; a nested struct is
 // handed over whole, to be visited with its own for_each_field. `S` is the struct, const or not.
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, Saturation>
+requires std::is_same_v<std::remove_const_t<S>, Saturation>
 void for_each_field(S& s, Visit&& visit) {
   static_assert(field_count<Saturation> == 2, "a new Saturation field must be visited (and so keyed) here");
   visit("enabled", s.enabled);
@@ -43,7 +45,7 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, RotorParams>
+requires std::is_same_v<std::remove_const_t<S>, RotorParams>
 void for_each_field(S& r, Visit&& visit) {
   static_assert(field_count<RotorParams> == 7, "a new RotorParams field must be visited (and so keyed) here");
   visit("U", r.U);
@@ -56,7 +58,7 @@ void for_each_field(S& r, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, ControllerGains>
+requires std::is_same_v<std::remove_const_t<S>, ControllerGains>
 void for_each_field(S& g, Visit&& visit) {
   static_assert(field_count<ControllerGains> == 5, "a new ControllerGains field must be visited (and so keyed) here");
   visit("kind", g.kind);
@@ -67,7 +69,7 @@ void for_each_field(S& g, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, SolverSettings>
+requires std::is_same_v<std::remove_const_t<S>, SolverSettings>
 void for_each_field(S& s, Visit&& visit) {
   static_assert(field_count<SolverSettings> == 7, "a new SolverSettings field must be visited (and so keyed) here");
   visit("method", s.method);
@@ -80,9 +82,10 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, SimulationSettings>
+requires std::is_same_v<std::remove_const_t<S>, SimulationSettings>
 void for_each_field(S& s, Visit&& visit) {
-  static_assert(field_count<SimulationSettings> == 8, "a new SimulationSettings field must be visited (and so keyed) here");
+  static_assert(field_count<SimulationSettings> == 8,
+                "a new SimulationSettings field must be visited (and so keyed) here");
   visit("initial_state", s.initial_state);
   visit("section_phase", s.section_phase);
   visit("transient_periods", s.transient_periods);
@@ -94,7 +97,7 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, ShootingSettings>
+requires std::is_same_v<std::remove_const_t<S>, ShootingSettings>
 void for_each_field(S& s, Visit&& visit) {
   static_assert(field_count<ShootingSettings> == 3, "a new ShootingSettings field must be visited (and so keyed) here");
   visit("residual_tol", s.residual_tol);
@@ -103,7 +106,7 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, LyapunovSettings>
+requires std::is_same_v<std::remove_const_t<S>, LyapunovSettings>
 void for_each_field(S& s, Visit&& visit) {
   static_assert(field_count<LyapunovSettings> == 3, "a new LyapunovSettings field must be visited (and so keyed) here");
   visit("periods", s.periods);
@@ -112,7 +115,7 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, ClassifySettings>
+requires std::is_same_v<std::remove_const_t<S>, ClassifySettings>
 void for_each_field(S& s, Visit&& visit) {
   static_assert(field_count<ClassifySettings> == 6, "a new ClassifySettings field must be visited (and so keyed) here");
   visit("candidate_tol", s.candidate_tol);
@@ -124,7 +127,7 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 template <class S, class Visit>
-  requires std::is_same_v<std::remove_const_t<S>, SweepSettings>
+requires std::is_same_v<std::remove_const_t<S>, SweepSettings>
 void for_each_field(S& s, Visit&& visit) {
   static_assert(field_count<SweepSettings> == 6, "a new SweepSettings field must be visited (and so keyed) here");
   visit("simulation", s.simulation);
@@ -137,6 +140,8 @@ void for_each_field(S& s, Visit&& visit) {
 
 // A struct that has a for_each_field visitor (the recursion's test for "visit my fields too").
 template <class T>
-concept visited_struct = requires(T& t) { for_each_field(t, [](const char*, auto&) {}); };
+concept visited_struct = requires(T& t) {
+  for_each_field(t, [](const char*, auto&) {});
+};
 
 }  // namespace whirl

@@ -49,7 +49,10 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
     }
   }
   v.fraction = v.speeds > 0 ? static_cast<double>(matching) / v.speeds : 0.0;
-  v.verdict = v.speeds == 0 ? "not found" : v.fraction >= 0.8 ? "reproduced" : v.fraction >= 0.2 ? "partly reproduced" : "not found";
+  v.verdict = v.speeds == 0       ? "not found"
+              : v.fraction >= 0.8 ? "reproduced"
+              : v.fraction >= 0.2 ? "partly reproduced"
+                                  : "not found";
   std::vector<std::pair<int, std::string>> ranked;
   for (const auto& [label, n] : counts) ranked.push_back({-n, label});
   std::sort(ranked.begin(), ranked.end());
@@ -111,8 +114,10 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
                   (o.up ? "upward" : "downward") + " sweep, refined to " + fixed(study.sweep.onset_tol, 4) +
                   "), becoming " + o.class_after;
       if (o.up && o.down && std::abs(*o.up - *o.down) > study.sweep.onset_tol)
-        sentence += "; the downward sweep keeps the period-1 response only up to " + fixed(*o.down, 4) + " (hysteresis)";
-      if (o.paper) sentence += "; the paper states " + fixed(*o.paper, 2) + " (difference " + signed_fixed(*o.difference, 4) + ")";
+        sentence +=
+            "; the downward sweep keeps the period-1 response only up to " + fixed(*o.down, 4) + " (hysteresis)";
+      if (o.paper)
+        sentence += "; the paper states " + fixed(*o.paper, 2) + " (difference " + signed_fixed(*o.difference, 4) + ")";
     } else {
       sentence += "synchronous over the whole sweep " + fixed(study.sweep.from, 2) + "–" + fixed(study.sweep.to, 2);
       if (o.paper) sentence += ", whereas the paper states an onset at " + fixed(*o.paper, 2);
@@ -140,7 +145,8 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
       std::string sentence = "Onset delay " + tvs->label + " − " + pd->label + ": " + fixed(*cmp.delay, 3);
       if (cmp.paper_delay) {
         cmp.delay_difference = *cmp.delay - *cmp.paper_delay;
-        sentence += " against the paper's " + fixed(*cmp.paper_delay, 2) + " (difference " + signed_fixed(*cmp.delay_difference, 3) + ")";
+        sentence += " against the paper's " + fixed(*cmp.paper_delay, 2) + " (difference " +
+                    signed_fixed(*cmp.delay_difference, 3) + ")";
       }
       cmp.sentences.push_back(sentence + ".");
       // The control case: a PD controller whose gain equals the TVS mean gain P1.
@@ -154,13 +160,14 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
         DelaySplit split{o.controller, *m, (*m - *a) / *cmp.delay, ""};
         const double share = 100.0 * split.share_mean_gain;
         const double modulation = *b - *m;  // what the modulation moves the onset, at the same mean gain
-        std::string s = o.label + " (PD at the TVS mean gain p = P1 = " + fixed(r->spec.gains.p, 3) +
-                        ") loses synchrony at Ω = " + fixed(*m, 4) + ": the higher mean gain alone accounts for " +
-                        fixed(share, 1) + "% of the delay; the modulation P2 cos Ωτ " +
-                        (std::abs(modulation) < study.sweep.onset_tol
-                             ? "changes the onset by less than the bisection tolerance (" + signed_fixed(modulation, 4) + ")."
-                             : std::string(modulation > 0 ? "delays the onset by a further " : "advances the onset by ") +
-                                   fixed(std::abs(modulation), 4) + " (" + signed_fixed(100.0 - share, 1) + "% of the delay).");
+        std::string s =
+            o.label + " (PD at the TVS mean gain p = P1 = " + fixed(r->spec.gains.p, 3) +
+            ") loses synchrony at Ω = " + fixed(*m, 4) + ": the higher mean gain alone accounts for " +
+            fixed(share, 1) + "% of the delay; the modulation P2 cos Ωτ " +
+            (std::abs(modulation) < study.sweep.onset_tol
+                 ? "changes the onset by less than the bisection tolerance (" + signed_fixed(modulation, 4) + ")."
+                 : std::string(modulation > 0 ? "delays the onset by a further " : "advances the onset by ") +
+                       fixed(std::abs(modulation), 4) + " (" + signed_fixed(100.0 - share, 1) + "% of the delay).");
         split.sentence = s;
         cmp.split = split;
         cmp.sentences.push_back(s);
@@ -188,7 +195,8 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
             ++strong;
             lines += (lines.empty() ? "" : ", ") + p.label;
           }
-        s += " with " + std::to_string(strong) + " spectral line" + (strong > 1 ? "s" : "") + " within 20 dB of the strongest (" + lines + ")";
+        s += " with " + std::to_string(strong) + " spectral line" + (strong > 1 ? "s" : "") +
+             " within 20 dB of the strongest (" + lines + ")";
       }
     }
     cmp.sentences.push_back(s + ".");
@@ -199,22 +207,23 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
     if (!r.stability || r.stability->bifurcations.empty()) continue;
     const Bifurcation& b = r.stability->bifurcations.front();
     const std::string type = b.type == "fold" ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
-    cmp.sentences.push_back(r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + b.note.substr(0, b.note.find(';')) +
-                            " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " +
-                            fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " ± ") +
-                            fixed(std::abs(b.multiplier.imag()), 4) + "i).");
+    cmp.sentences.push_back(
+        r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + b.note.substr(0, b.note.find(';')) +
+        " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
+        (b.multiplier.imag() < 0 ? " − " : " ± ") + fixed(std::abs(b.multiplier.imag()), 4) + "i).");
   }
   // The paper's claim that the TVS gains keep the linearised contact-free system (a Mathieu equation) stable.
   for (const ControllerResults& r : results.controllers) {
     if (r.spec.gains.kind != ControllerKind::tvs || r.mathieu.points.empty()) continue;
     std::string s = r.spec.label + " Mathieu check (linearised, contact-free): ";
     if (r.mathieu.stable) {
-      s += "stable at every sweep speed, largest |multiplier| " + fixed(r.mathieu.max_multiplier, 4) + " at Ω = " +
-           fixed(r.mathieu.Omega_at_max, 3) + " — the paper's stability claim holds for these gains.";
+      s += "stable at every sweep speed, largest |multiplier| " + fixed(r.mathieu.max_multiplier, 4) +
+           " at Ω = " + fixed(r.mathieu.Omega_at_max, 3) + " — the paper's stability claim holds for these gains.";
     } else {
       s += "unstable over ";
       for (std::size_t i = 0; i < r.mathieu.unstable_ranges.size(); ++i)
-        s += (i ? ", " : "") + fixed(r.mathieu.unstable_ranges[i].lo, 4) + "–" + fixed(r.mathieu.unstable_ranges[i].hi, 4);
+        s += (i ? ", " : "") + fixed(r.mathieu.unstable_ranges[i].lo, 4) + "–" +
+             fixed(r.mathieu.unstable_ranges[i].hi, 4);
       s += " — the paper's stability claim fails there for these gains.";
     }
     cmp.sentences.push_back(s);
@@ -224,8 +233,9 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
     auto it = by_name.find(claim.controller);
     if (it == by_name.end()) continue;
     ClaimVerdict v = judge(claim, *it->second);
-    cmp.sentences.push_back("Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label + " " +
-                            claim.cls + " for " + range_text(claim) + " — " + v.verdict + " (our upward sweep: " + v.found + ").");
+    cmp.sentences.push_back("Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label +
+                            " " + claim.cls + " for " + range_text(claim) + " — " + v.verdict +
+                            " (our upward sweep: " + v.found + ").");
     cmp.claims.push_back(std::move(v));
   }
   for (const ControllerResults& r : results.controllers)

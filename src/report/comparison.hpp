@@ -19,40 +19,40 @@ namespace whirl {
 
 struct OnsetComparison {
   std::string controller, label;
-  std::optional<double> up, down;   // our refined onsets (none: synchronous over the whole sweep)
-  std::optional<double> paper;      // the paper's claim, if any
-  std::optional<double> difference; // ours (up, else down) − paper
-  std::string class_after;          // what the response becomes at the onset
-  std::string beyond;               // the regimes that follow the onset, with their speed ranges
+  std::optional<double> up, down;    // our refined onsets (none: synchronous over the whole sweep)
+  std::optional<double> paper;       // the paper's claim, if any
+  std::optional<double> difference;  // ours (up, else down) − paper
+  std::string class_after;           // what the response becomes at the onset
+  std::string beyond;                // the regimes that follow the onset, with their speed ranges
 };
 
 struct ClaimVerdict {
   PaperInterval claim;
-  std::string label;                // the controller's display label
-  std::string verdict;              // "reproduced" | "partly reproduced" | "not found"
-  double fraction = 0.0;            // share of our grid speeds in the claimed range with the claimed class
-  int speeds = 0;                   // grid speeds inside the claimed range
-  std::string found;                // what we found there instead, e.g. "quasi-periodic 92%, period-5 4%"
+  std::string label;      // the controller's display label
+  std::string verdict;    // "reproduced" | "partly reproduced" | "not found"
+  double fraction = 0.0;  // share of our grid speeds in the claimed range with the claimed class
+  int speeds = 0;         // grid speeds inside the claimed range
+  std::string found;      // what we found there instead, e.g. "quasi-periodic 92%, period-5 4%"
 };
 
-struct DelaySplit {                 // from the control case: PD with p = the TVS mean gain P1
+struct DelaySplit {  // from the control case: PD with p = the TVS mean gain P1
   std::string mean_gain_controller;
   double mean_gain_onset = 0.0;
-  double share_mean_gain = 0.0;     // (onset_pd-mean − onset_pd) / (onset_tvs − onset_pd)
-  std::string sentence;             // the split in words (also among Comparison::sentences)
+  double share_mean_gain = 0.0;  // (onset_pd-mean − onset_pd) / (onset_tvs − onset_pd)
+  std::string sentence;          // the split in words (also among Comparison::sentences)
 };
 
-struct Comparison {                 // filled by report/comparison.cpp
+struct Comparison {                     // filled by report/comparison.cpp
   std::vector<OnsetComparison> onsets;  // one per controller, study order
   std::string baseline, modulated;      // the PD and TVS controllers the delay is measured between
   std::optional<double> delay, paper_delay, delay_difference;
   std::optional<DelaySplit> split;
-  std::vector<ClaimVerdict> claims;     // one per paper interval
-  std::vector<std::string> sentences;   // the summary's verdicts, in words
-  std::vector<ControllerEnvelope> envelope;        // one per controller, study order
-  std::vector<PaperFigureAnswer> paper_figures;    // one per [[paper.figures]] entry
-  std::optional<MapAttribution> map_attribution;   // what moves the onset, from the study's [[map]]s
-  std::vector<Finding> findings;                   // ranked, at most six
+  std::vector<ClaimVerdict> claims;               // one per paper interval
+  std::vector<std::string> sentences;             // the summary's verdicts, in words
+  std::vector<ControllerEnvelope> envelope;       // one per controller, study order
+  std::vector<PaperFigureAnswer> paper_figures;   // one per [[paper.figures]] entry
+  std::optional<MapAttribution> map_attribution;  // what moves the onset, from the study's [[map]]s
+  std::vector<Finding> findings;                  // ranked, at most six
 };
 
 Comparison compare_with_paper(const Study& study, const StudyResults& results);

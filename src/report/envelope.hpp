@@ -21,9 +21,9 @@ struct SpeedBand {              // a run of consecutive grid speeds in one regim
   int speeds = 0;               // grid speeds in the run
 };
 
-struct DirectionEnvelope {      // filled by report/envelope.cpp, one per sweep direction
+struct DirectionEnvelope {  // filled by report/envelope.cpp, one per sweep direction
   Direction direction = Direction::up;
-  double grid_step = 0.0;       // spacing of the sweep grid (0 for a single speed)
+  double grid_step = 0.0;                                       // spacing of the sweep grid (0 for a single speed)
   std::vector<SpeedBand> synchronous, non_synchronous, struck;  // ascending Ω
   const std::vector<SpeedBand>& bands(Regime regime) const;
   // Total width of a regime's bands: each grid speed owns one grid step, so a single speed counts.
@@ -31,12 +31,12 @@ struct DirectionEnvelope {      // filled by report/envelope.cpp, one per sweep 
   const SpeedBand* widest(Regime regime) const;  // nullptr when the regime does not occur
 };
 
-struct HysteresisBand {         // consecutive grid speeds where the up and down sweeps differ in regime
+struct HysteresisBand {  // consecutive grid speeds where the up and down sweeps differ in regime
   double from = 0.0, to = 0.0;
   Regime up = Regime::synchronous, down = Regime::synchronous;
 };
 
-struct ControllerEnvelope {     // filled by report/envelope.cpp, one per controller
+struct ControllerEnvelope {  // filled by report/envelope.cpp, one per controller
   std::string controller, label;
   std::vector<DirectionEnvelope> directions;  // in the study's sweep order
   std::vector<HysteresisBand> hysteresis;     // empty unless both directions were swept

@@ -148,9 +148,17 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
   }
   if (c.map_attribution) {
     const OnsetAttribution& a = c.map_attribution->result;
-    facts.maps = MapFact{map_param_name(a.mean_key), a.mean_slope,    a.modulation_slope,  a.mean_step,
-                         a.modulation_step,          a.mean_shift,    a.modulation_shift,  a.mean_share,
-                         a.mean_fit.rows,            a.modulation_fit.rows, a.verdict};
+    facts.maps = MapFact{map_param_name(a.mean_key),
+                         a.mean_slope,
+                         a.modulation_slope,
+                         a.mean_step,
+                         a.modulation_step,
+                         a.mean_shift,
+                         a.modulation_shift,
+                         a.mean_share,
+                         a.mean_fit.rows,
+                         a.modulation_fit.rows,
+                         a.verdict};
   }
   facts.strike = strike_fact(c);
   facts.detail = detail_fact(c);
@@ -198,13 +206,15 @@ Finding map_finding(const MapFact& m) {
   const auto shift = [](double v) { return signed_fixed(std::abs(v) < 5e-4 ? 0.0 : v, 3); };
   const std::string follows = m.verdict == "both" ? "both the mean gain and the modulation" : "the " + m.verdict;
   const std::string mean = m.mean_name == "P1" ? "P1" : "PD's p";
-  f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) + " per unit of " +
-               mean + " (" + std::to_string(m.mean_rows) + " map rows) and " + per_unit(m.modulation_slope) +
-               " per unit of P2 (" + std::to_string(m.modulation_rows) + " rows), so the mean-gain step from PD to TVS (" +
-               format_omega(m.mean_step) + ") shifts it by " + shift(m.mean_shift) + " and the modulation (P2 = " +
-               format_omega(m.modulation_step) + ") by " + shift(m.modulation_shift) + ".";
-  f.numbers = {{"mean_slope", m.mean_slope},     {"modulation_slope", m.modulation_slope}, {"mean_shift", m.mean_shift},
-               {"modulation_shift", m.modulation_shift}, {"mean_share", m.mean_share},       {"verdict", m.verdict},
+  f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) +
+               " per unit of " + mean + " (" + std::to_string(m.mean_rows) + " map rows) and " +
+               per_unit(m.modulation_slope) + " per unit of P2 (" + std::to_string(m.modulation_rows) +
+               " rows), so the mean-gain step from PD to TVS (" + format_omega(m.mean_step) + ") shifts it by " +
+               shift(m.mean_shift) + " and the modulation (P2 = " + format_omega(m.modulation_step) + ") by " +
+               shift(m.modulation_shift) + ".";
+  f.numbers = {{"mean_slope", m.mean_slope}, {"modulation_slope", m.modulation_slope},
+               {"mean_shift", m.mean_shift}, {"modulation_shift", m.modulation_shift},
+               {"mean_share", m.mean_share}, {"verdict", m.verdict},
                {"mean_key", m.mean_name}};
   return f;
 }
@@ -216,13 +226,16 @@ Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>&
   const std::string baseline = d ? d->baseline : std::string("PD");
   const std::string modulated = d ? d->modulated : std::string("TVS");
   const double share = 100.0 * m.share;
-  f.sentence = "The higher mean gain alone explains " + fixed(share, 0) + "% of the delay: " + m.label + " (" + baseline +
-               " at the " + modulated + " mean gain p = P1 = " + fixed(m.mean_gain, 2) + ") stays synchronous up to Ω = " +
-               fixed(m.onset, 3) + "; the modulation P2 cos Ωτ " +
-               (std::abs(m.modulation_shift) < 5e-4 ? std::string("adds almost nothing (") + signed_fixed(m.modulation_shift, 4) + ")."
-                                                   : std::string(m.modulation_shift > 0 ? "adds " : "takes away ") +
-                                                         fixed(std::abs(m.modulation_shift), 3) + ".");
-  f.numbers = {{"share_mean_gain", m.share}, {"mean_gain_onset", m.onset}, {"modulation_shift", m.modulation_shift},
+  f.sentence = "The higher mean gain alone explains " + fixed(share, 0) + "% of the delay: " + m.label + " (" +
+               baseline + " at the " + modulated + " mean gain p = P1 = " + fixed(m.mean_gain, 2) +
+               ") stays synchronous up to Ω = " + fixed(m.onset, 3) + "; the modulation P2 cos Ωτ " +
+               (std::abs(m.modulation_shift) < 5e-4
+                    ? std::string("adds almost nothing (") + signed_fixed(m.modulation_shift, 4) + ")."
+                    : std::string(m.modulation_shift > 0 ? "adds " : "takes away ") +
+                          fixed(std::abs(m.modulation_shift), 3) + ".");
+  f.numbers = {{"share_mean_gain", m.share},
+               {"mean_gain_onset", m.onset},
+               {"modulation_shift", m.modulation_shift},
                {"mean_gain", m.mean_gain}};
   return f;
 }
@@ -234,7 +247,8 @@ Finding strike_finding(const StrikeFact& s) {
   const std::string sweep = std::string("In the ") + (s.direction == Direction::up ? "upward" : "downward") + " sweep ";
   nlohmann::json bands = nlohmann::json::array();
   for (const StrikeFact::Entry& e : s.entries)
-    bands.push_back({{"controller", e.label}, {"from", e.band.from}, {"to", e.band.to}, {"width", e.width}, {"bands", e.bands}});
+    bands.push_back(
+        {{"controller", e.label}, {"from", e.band.from}, {"to", e.band.to}, {"width", e.width}, {"bands", e.bands}});
   f.numbers = {{"direction", to_string(s.direction)}, {"bands", bands}};
   if (s.entries.empty()) {
     f.sentence = sweep + "no controller strikes the stator.";
@@ -246,8 +260,10 @@ Finding strike_finding(const StrikeFact& s) {
     auto same = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
       return std::abs(g.second->band.from - e.band.from) < 1e-9 && std::abs(g.second->band.to - e.band.to) < 1e-9;
     });
-    if (same != groups.end()) same->first.push_back(e.label);
-    else groups.push_back({{e.label}, &e});
+    if (same != groups.end())
+      same->first.push_back(e.label);
+    else
+      groups.push_back({{e.label}, &e});
   }
   const auto& first = groups.front();
   f.sentence = sweep + join_labels(first.first) + (first.first.size() > 1 ? " strike" : " strikes") +
@@ -259,13 +275,17 @@ Finding strike_finding(const StrikeFact& s) {
                   join_labels(last.first) + "'s " + band_text(last.second->band.from, last.second->band.to);
     f.numbers["width_ratio"] = ratio;
     for (std::size_t i = 1; i + 1 < groups.size(); ++i)
-      f.sentence += "; " + join_labels(groups[i].first) + " over " + band_text(groups[i].second->band.from, groups[i].second->band.to);
+      f.sentence += "; " + join_labels(groups[i].first) + " over " +
+                    band_text(groups[i].second->band.from, groups[i].second->band.to);
   } else if (!s.never_struck.empty()) {
-    f.sentence += ", while " + join_labels(s.never_struck) + (s.never_struck.size() > 1 ? " never strike" : " never strikes");
+    f.sentence +=
+        ", while " + join_labels(s.never_struck) + (s.never_struck.size() > 1 ? " never strike" : " never strikes");
   }
   int more = 0;
   for (const StrikeFact::Entry& e : s.entries) more += e.bands - 1;
-  if (more > 0) f.sentence += " (widest bands; " + std::to_string(more) + " narrower struck band" + (more > 1 ? "s" : "") + " elsewhere)";
+  if (more > 0)
+    f.sentence +=
+        " (widest bands; " + std::to_string(more) + " narrower struck band" + (more > 1 ? "s" : "") + " elsewhere)";
   f.sentence += ".";
   return f;
 }
@@ -277,17 +297,23 @@ Finding detail_finding(const DetailFact& d) {
   nlohmann::json entries = nlohmann::json::array();
   for (const DetailFact::Entry& e : d.entries) {
     const bool same = e.expected == e.ours;
-    entries.push_back({{"controller", e.label}, {"paper", e.expected}, {"ours", e.ours},
+    entries.push_back({{"controller", e.label},
+                       {"paper", e.expected},
+                       {"ours", e.ours},
                        {"strike_tau", e.strike_tau ? nlohmann::json(*e.strike_tau) : nlohmann::json()}});
     if (same) {
       agree.push_back(e.label);
       continue;
     }
-    std::string what = e.label + (e.strike_tau ? " strikes the stator at τ = " + fixed(*e.strike_tau, 1) : " is " + e.ours) +
-                       " where the paper shows " + (e.expected == "period-1" ? std::string("a synchronous response") : "a " + e.expected + " response");
+    std::string what =
+        e.label + (e.strike_tau ? " strikes the stator at τ = " + fixed(*e.strike_tau, 1) : " is " + e.ours) +
+        " where the paper shows " +
+        (e.expected == "period-1" ? std::string("a synchronous response") : "a " + e.expected + " response");
     disagree.push_back(what);
   }
-  f.status = disagree.empty() ? FindingStatus::reproduced : agree.empty() ? FindingStatus::differs : FindingStatus::partly;
+  f.status = disagree.empty() ? FindingStatus::reproduced
+             : agree.empty()  ? FindingStatus::differs
+                              : FindingStatus::partly;
   f.sentence = "At the paper's detail speed Ω = " + fixed(d.omega, 2);
   const std::string figs = figures_text(d.paper_figures);
   if (!figs.empty()) f.sentence += " (" + figs + ")";
@@ -305,7 +331,7 @@ Finding claims_finding(const ClaimTally& t) {
   Finding f;
   f.id = "claims";
   const int total = t.reproduced + t.partly + t.not_found;
-  f.status = t.reproduced == total ? FindingStatus::reproduced
+  f.status = t.reproduced == total          ? FindingStatus::reproduced
              : t.reproduced + t.partly == 0 ? FindingStatus::differs
                                             : FindingStatus::partly;
   f.sentence = "Of the paper's " + std::to_string(total) + " stated regimes, " + std::to_string(t.reproduced) +
@@ -324,11 +350,15 @@ Finding hysteresis_finding(const HysteresisFact& h) {
     f.numbers = {{"controllers", 0}};
     return f;
   }
-  f.sentence = "The regime depends on the sweep direction: " + h.label + " over Ω ≈ " + band_text(h.band.from, h.band.to) +
-               " is " + to_string(h.band.up) + " sweeping up and " + to_string(h.band.down) + " sweeping down" +
-               (h.controllers > 1 ? " (the widest of " + std::to_string(h.controllers) + " controllers with hysteresis)" : std::string()) + ".";
-  f.numbers = {{"controller", h.label}, {"from", h.band.from}, {"to", h.band.to}, {"up", to_string(h.band.up)},
-               {"down", to_string(h.band.down)}, {"controllers", h.controllers}};
+  f.sentence = "The regime depends on the sweep direction: " + h.label + " over Ω ≈ " +
+               band_text(h.band.from, h.band.to) + " is " + to_string(h.band.up) + " sweeping up and " +
+               to_string(h.band.down) + " sweeping down" +
+               (h.controllers > 1 ? " (the widest of " + std::to_string(h.controllers) + " controllers with hysteresis)"
+                                  : std::string()) +
+               ".";
+  f.numbers = {
+      {"controller", h.label},          {"from", h.band.from},         {"to", h.band.to}, {"up", to_string(h.band.up)},
+      {"down", to_string(h.band.down)}, {"controllers", h.controllers}};
   return f;
 }
 

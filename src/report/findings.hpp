@@ -20,48 +20,51 @@ enum class FindingStatus { reproduced, partly, differs, beyond_paper };
 const char* to_string(FindingStatus status);  // "reproduced", "partly reproduced", "not reproduced", "beyond the paper"
 
 struct Finding {
-  std::string id;             // stable: "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed", "claims", "hysteresis"
+  std::string
+      id;  // stable: "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed", "claims", "hysteresis"
   FindingStatus status = FindingStatus::beyond_paper;
   std::string sentence;
-  nlohmann::json numbers;     // the numbers in the sentence, by name
+  nlohmann::json numbers;  // the numbers in the sentence, by name
 };
 
-struct DelayFact {            // TVS against PD onsets
-  std::string baseline, modulated;          // display labels
+struct DelayFact {                  // TVS against PD onsets
+  std::string baseline, modulated;  // display labels
   double baseline_onset = 0.0, modulated_onset = 0.0, delay = 0.0;
   std::optional<double> paper_baseline, paper_modulated, paper_delay;
-  double tolerance = 0.01;                  // agreement with the paper's two-decimal delay
+  double tolerance = 0.01;  // agreement with the paper's two-decimal delay
 };
 
-struct MeanGainFact {         // the pd-mean control case
-  std::string label;          // "PD-mean"
-  double mean_gain = 0.0;     // p = P1
+struct MeanGainFact {      // the pd-mean control case
+  std::string label;       // "PD-mean"
+  double mean_gain = 0.0;  // p = P1
   double onset = 0.0;
-  double share = 0.0;         // of the delay the mean gain alone explains (1 = all)
+  double share = 0.0;             // of the delay the mean gain alone explains (1 = all)
   double modulation_shift = 0.0;  // onset_tvs − onset_pd-mean
 };
 
-struct StrikeFact {           // the widest struck-stator band of each controller that strikes, one direction
+struct StrikeFact {  // the widest struck-stator band of each controller that strikes, one direction
   struct Entry {
     std::string label;
     SpeedBand band;
-    double width = 0.0;       // of the widest band (grid speeds × step)
-    int bands = 0;            // struck bands in all
+    double width = 0.0;  // of the widest band (grid speeds × step)
+    int bands = 0;       // struck bands in all
   };
   Direction direction = Direction::up;
-  std::vector<Entry> entries; // widest first
+  std::vector<Entry> entries;             // widest first
   std::vector<std::string> never_struck;  // labels of controllers with no struck speed
 };
 
-struct HysteresisFact {       // the widest band where up and down sweeps differ, over all controllers
+struct HysteresisFact {  // the widest band where up and down sweeps differ, over all controllers
   std::string label;
   HysteresisBand band;
-  int controllers = 0;        // controllers with any hysteresis
+  int controllers = 0;  // controllers with any hysteresis
 };
 
-struct ClaimTally { int reproduced = 0, partly = 0, not_found = 0; };
+struct ClaimTally {
+  int reproduced = 0, partly = 0, not_found = 0;
+};
 
-struct DetailFact {           // the paper's detail speed, per controller it shows there
+struct DetailFact {  // the paper's detail speed, per controller it shows there
   struct Entry {
     std::string label, expected, ours;
     std::optional<double> strike_tau;
@@ -71,17 +74,17 @@ struct DetailFact {           // the paper's detail speed, per controller it sho
   std::vector<Entry> entries;
 };
 
-struct MapFact {              // what moves the onset, from a map over the mean gain and one over P2
-  std::string mean_name;      // the mean-gain key's last part: "P1" (TVS) or "p" (PD)
+struct MapFact {          // what moves the onset, from a map over the mean gain and one over P2
+  std::string mean_name;  // the mean-gain key's last part: "P1" (TVS) or "p" (PD)
   double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset per unit of mean gain, of P2
   double mean_step = 0.0, modulation_step = 0.0;    // PD's p → TVS's P1, and P2
   double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
-  double mean_share = 0.0;    // of the combined shift, from the mean gain
+  double mean_share = 0.0;                          // of the combined shift, from the mean gain
   int mean_rows = 0, modulation_rows = 0;           // map rows with an onset, used by the fits
-  std::string verdict;        // "mean gain", "modulation" or "both" (report/map_output.hpp)
+  std::string verdict;                              // "mean gain", "modulation" or "both" (report/map_output.hpp)
 };
 
-struct FindingFacts {         // filled by gather_facts; any may be absent for a study that lacks it
+struct FindingFacts {  // filled by gather_facts; any may be absent for a study that lacks it
   std::optional<DelayFact> delay;
   std::optional<MeanGainFact> mean_gain;
   std::optional<MapFact> maps;

@@ -54,19 +54,20 @@ std::string bands_text(const std::vector<SpeedBand>& bands) {
 std::string hysteresis_text(const std::vector<HysteresisBand>& bands) {
   std::string out;
   for (const HysteresisBand& h : bands)
-    out += (out.empty() ? "" : "; ") + span_text(h.from, h.to) + " " + to_string(h.up) + " ↑, " + to_string(h.down) + " ↓";
+    out +=
+        (out.empty() ? "" : "; ") + span_text(h.from, h.to) + " " + to_string(h.up) + " ↑, " + to_string(h.down) + " ↓";
   return out;
 }
-
 
 FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
                        const std::vector<std::string>& left_out) {
   FrontSheet sheet;
   sheet.font_family = study.figures.font;
   sheet.title = study.title;
-  sheet.facts = {"whirl design-review handout · study " + study.name + " (" + study.path.filename().string() + ")",
-                 "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
-                 "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
+  sheet.facts = {
+      "whirl design-review handout · study " + study.name + " (" + study.path.filename().string() + ")",
+      "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
+      "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
 
   SheetBlock findings = block("Findings, ranked", 9.5, true);
@@ -79,7 +80,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
   t.widths = {0.12, 0.08, 0.30, 0.25, 0.25};
   for (const ControllerEnvelope& e : cmp.envelope) {
     for (const DirectionEnvelope& d : e.directions)
-      t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous), bands_text(d.struck)});
+      t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous),
+                        bands_text(d.struck)});
   }
   envelope.table = t;
   if (!cmp.envelope.empty()) sheet.blocks.push_back(envelope);
@@ -103,8 +105,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
   for (const OnsetComparison& c : cmp.onsets) {
     const ControllerSpec* spec = study.find_controller(c.controller);
     o.rows.push_back({c.label, spec ? gains_text(*spec) + (spec->calibrated ? " (calibrated, ours)" : " (paper)") : "",
-                      c.up ? fixed(*c.up, 4) : "none", c.down ? fixed(*c.down, 4) : "—", c.paper ? fixed(*c.paper, 2) : "—",
-                      c.difference ? signed_fixed(*c.difference, 4) : "—"});
+                      c.up ? fixed(*c.up, 4) : "none", c.down ? fixed(*c.down, 4) : "—",
+                      c.paper ? fixed(*c.paper, 2) : "—", c.difference ? signed_fixed(*c.difference, 4) : "—"});
   }
   if (cmp.delay)
     o.rows.push_back({"delay", label_of(cmp.modulated) + " − " + label_of(cmp.baseline), fixed(*cmp.delay, 4), "",
@@ -119,7 +121,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
                                  {0.12, 0.30, 0.20, 0.38});
     for (const ClaimVerdict& v : cmp.claims) {
       const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
-      add_verdict_row(c, {v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict, v.found});
+      add_verdict_row(
+          c, {v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict, v.found});
     }
     claims.table = c;
     sheet.blocks.push_back(claims);
@@ -145,7 +148,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
 
 }  // namespace
 
-std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison, const FigureSet& figures) {
+std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison,
+                                                 const FigureSet& figures) {
   // Detail figures the paper's figures ask about: (controller, speed) pairs.
   std::vector<std::pair<std::string, double>> asked;
   for (const PaperFigureAnswer& a : comparison.paper_figures)
@@ -163,7 +167,8 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
         out.push_back(&f);
   // In the page's numbering order (R1, R2, …): the comparison figures carry the lowest numbers.
   auto number_of = [](const ReportFigure* f) { return f->number.size() > 1 ? std::stoi(f->number.substr(1)) : 0; };
-  std::stable_sort(out.begin(), out.end(), [&](const ReportFigure* a, const ReportFigure* b) { return number_of(a) < number_of(b); });
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const ReportFigure* a, const ReportFigure* b) { return number_of(a) < number_of(b); });
   return out;
 }
 
@@ -224,17 +229,19 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   RenderOptions options;
   options.dpi = study.figures.dpi;
   PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
-  doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " + date);
+  doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " +
+                 date);
   // The front sheet is planned for at most two pages; the figure pages get the rest of the budget. Over
   // budget, the figures that answer neither the comparison nor the paper's figures go first, then the maps.
   const std::vector<const ReportFigure*> shown = handout_figures(study, comparison, figures);
   std::vector<std::string> asked;
-  for (const PaperFigureAnswer& a : comparison.paper_figures) asked.insert(asked.end(), a.figure_ids.begin(), a.figure_ids.end());
+  for (const PaperFigureAnswer& a : comparison.paper_figures)
+    asked.insert(asked.end(), a.figure_ids.begin(), a.figure_ids.end());
   std::vector<int> priority;
   for (const ReportFigure* f : shown)
     priority.push_back(f->section == "compare" || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
-                       : f->section == "maps"                                                               ? 1
-                                                                                                            : 2);
+                       : f->section == "maps"                                                                 ? 1
+                                                                                                              : 2);
   const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - 2));
   std::vector<const ReportFigure*> dropped;
   const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);

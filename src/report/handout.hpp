@@ -19,7 +19,8 @@ namespace whirl {
 // The figures the handout shows, in order: the comparison figures marked for it, then the others marked
 // for it — detail figures only at the speeds and for the controllers the paper's figures show, when the
 // study lists them. Each id once.
-std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison, const FigureSet& figures);
+std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison,
+                                                 const FigureSet& figures);
 
 // The figures split into pages in order: as many per page (at most three) as fit at the text width with
 // their captions, shrunk by at most a sixth to share a page; a figure taller than the page is alone.

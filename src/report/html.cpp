@@ -60,7 +60,10 @@ void check_tags_close(const TemplateFile& t) {
     const std::size_t newline = t.text.find('\n', open);
     if (close == std::string::npos || (next_open != std::string::npos && next_open < close) ||
         (!comment && newline != std::string::npos && newline < close))
-      throw TemplateError(located_error(t.path, t.text, "unclosed tag \"" + t.text.substr(open, std::min<std::size_t>(20, t.text.find_first_of("\n", open) - open)) + "\" (no }} after it) at " + std::to_string(open)));
+      throw TemplateError(located_error(
+          t.path, t.text,
+          "unclosed tag \"" + t.text.substr(open, std::min<std::size_t>(20, t.text.find_first_of("\n", open) - open)) +
+              "\" (no }} after it) at " + std::to_string(open)));
     open = t.text.find("{{", close + 2);
   }
 }
@@ -91,8 +94,8 @@ void check_partial_references(const TemplateFile& t, const std::map<std::string,
         name.rfind(kPartialKeyPrefix, 0) == 0
             ? "there is no " + (template_dir / kPartialsDir / (name.substr(9) + ".mustache")).string()
             : "a partial named partials/<stem> is expected (the file partials/<stem>.mustache)";
-    throw TemplateError(located_error(t.path, t.text, "includes the partial \"" + name + "\", but " + problem + " at " +
-                                                          std::to_string(pos)));
+    throw TemplateError(located_error(
+        t.path, t.text, "includes the partial \"" + name + "\", but " + problem + " at " + std::to_string(pos)));
   }
 }
 
@@ -140,12 +143,10 @@ mustache::data to_data(const json& j, const std::string& where) {
       if (s.empty()) return mustache::data{false};
       return mustache::data{s};
     }
-    case json::value_t::boolean:
-      return mustache::data{j.get<bool>()};
+    case json::value_t::boolean: return mustache::data{j.get<bool>()};
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float:
-      return mustache::data{format_number(j)};
+    case json::value_t::number_float: return mustache::data{format_number(j)};
     default:  // null, discarded, binary
       return mustache::data{false};
   }
@@ -178,7 +179,8 @@ std::string scope_svg(const std::string& svg, const std::string& prefix, const s
   if (starts_at(out, 0, "<svg") && out.size() > 4 && std::isspace(static_cast<unsigned char>(out[4]))) {
     // Inline SVG in HTML needs no namespace declarations (the HTML parser supplies them), and dropping
     // them keeps the page free of anything that even looks like an external URL.
-    for (const char* declaration : {" xmlns=\"http://www.w3.org/2000/svg\"", " xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
+    for (const char* declaration :
+         {" xmlns=\"http://www.w3.org/2000/svg\"", " xmlns:xlink=\"http://www.w3.org/1999/xlink\""}) {
       const std::size_t at = out.find(declaration);
       if (at != std::string::npos && at < out.find('>')) out.erase(at, std::string(declaration).size());
     }
@@ -272,9 +274,7 @@ bool is_external(const std::string& value_lower) {
   return starts_at(url_lower, 0, "http:") || starts_at(url_lower, 0, "https:") || starts_at(url_lower, 0, "//");
 }
 
-bool is_name_char(char ch) {
-  return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
-}
+bool is_name_char(char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_'; }
 
 // The value that starts at `pos` (after `=` or `(`): quoted, or up to whitespace/'>' (or ')' in CSS).
 std::pair<std::size_t, std::size_t> value_span(const std::string& s, std::size_t pos, bool css) {

@@ -33,11 +33,10 @@ std::string text_of(const nlohmann::json& j, const char* key, const std::string&
 
 std::string junit_xml(const nlohmann::json& summary) {
   const nlohmann::json none = nlohmann::json::array();
-  const nlohmann::json& checks =
-      summary.contains("status") && summary["status"].is_object() && summary["status"].contains("checks") &&
-              summary["status"]["checks"].is_array()
-          ? summary["status"]["checks"]
-          : none;
+  const nlohmann::json& checks = summary.contains("status") && summary["status"].is_object() &&
+                                         summary["status"].contains("checks") && summary["status"]["checks"].is_array()
+                                     ? summary["status"]["checks"]
+                                     : none;
   const std::string study = summary.contains("study") ? text_of(summary["study"], "name", "study") : "study";
   int failures = 0, skipped = 0;
   std::string cases;
@@ -48,8 +47,8 @@ std::string junit_xml(const nlohmann::json& summary) {
              junit_escape(text_of(c, "name", text_of(c, "id"))) + "\" time=\"0\">\n";
     if (status == "fail") {
       ++failures;
-      cases += "      <failure type=\"" + junit_escape(kind) + "\" message=\"" + junit_escape(text_of(c, "detail")) + "\">" +
-               junit_escape(text_of(c, "id") + ": " + text_of(c, "detail")) + "</failure>\n";
+      cases += "      <failure type=\"" + junit_escape(kind) + "\" message=\"" + junit_escape(text_of(c, "detail")) +
+               "\">" + junit_escape(text_of(c, "id") + ": " + text_of(c, "detail")) + "</failure>\n";
     } else if (status != "pass") {
       ++skipped;
       cases += "      <skipped message=\"" + junit_escape(text_of(c, "detail", "not compared")) + "\"/>\n";
@@ -60,11 +59,11 @@ std::string junit_xml(const nlohmann::json& summary) {
   }
   const std::string counts = "tests=\"" + std::to_string(checks.size()) + "\" failures=\"" + std::to_string(failures) +
                              "\" errors=\"0\" skipped=\"" + std::to_string(skipped) + "\"";
-  const std::string timestamp =
-      summary.contains("provenance") ? text_of(summary["provenance"], "date") : std::string();
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"whirl\" " + counts + ">\n  <testsuite name=\"" +
-         junit_escape("whirl." + study) + "\" " + counts + (timestamp.empty() ? "" : " timestamp=\"" + junit_escape(timestamp) + "\"") +
-         ">\n" + cases + "  </testsuite>\n</testsuites>\n";
+  const std::string timestamp = summary.contains("provenance") ? text_of(summary["provenance"], "date") : std::string();
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"whirl\" " + counts +
+         ">\n  <testsuite name=\"" + junit_escape("whirl." + study) + "\" " + counts +
+         (timestamp.empty() ? "" : " timestamp=\"" + junit_escape(timestamp) + "\"") + ">\n" + cases +
+         "  </testsuite>\n</testsuites>\n";
 }
 
 }  // namespace whirl

@@ -51,9 +51,8 @@ nlohmann::json map_json(const MapResult& map) {
     for (const OmegaRange& b : c.struck) bands.push_back({b.lo, b.hi});
     struck[to_string(c.direction)].push_back({{"value", c.value}, {"bands", bands}});
   }
-  nlohmann::json out = {{"controller", spec.controller}, {"key", spec.key},     {"values", values},
-                        {"omegas", spec.omegas},         {"directions", directions}, {"onset", onset},
-                        {"struck", struck},              {"slope", slope}};
+  nlohmann::json out = {{"controller", spec.controller}, {"key", spec.key}, {"values", values}, {"omegas", spec.omegas},
+                        {"directions", directions},      {"onset", onset},  {"struck", struck}, {"slope", slope}};
   if (!map.natural_frequency.empty()) {
     nlohmann::json natural = nlohmann::json::array();
     for (double w : map.natural_frequency) natural.push_back(number_or_null(w));
@@ -120,13 +119,14 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   s.precision(3);
   const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
   s << "The onset follows " << (a.verdict == "both" ? "both the mean gain and the modulation" : "the " + a.verdict)
-    << ": across the maps it moves by " << shown(a.mean_slope) << " per unit of mean gain (" << mean.rows
-    << " rows, " << map_param_name(mean_map.spec.key) << " " << format_omega(mean.value_from) << "–"
-    << format_omega(mean.value_to) << ") and by " << shown(a.modulation_slope) << " per unit of P2 (" << modulation.rows
-    << " rows, " << format_omega(modulation.value_from) << "–" << format_omega(modulation.value_to)
+    << ": across the maps it moves by " << shown(a.mean_slope) << " per unit of mean gain (" << mean.rows << " rows, "
+    << map_param_name(mean_map.spec.key) << " " << format_omega(mean.value_from) << "–" << format_omega(mean.value_to)
+    << ") and by " << shown(a.modulation_slope) << " per unit of P2 (" << modulation.rows << " rows, "
+    << format_omega(modulation.value_from) << "–" << format_omega(modulation.value_to)
     << "), so the step in mean gain from PD to TVS (" << format_omega(mean_step) << ") shifts it by "
     << shown(a.mean_shift) << " and the modulation (P2 = " << format_omega(modulation_step) << ") by "
-    << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share) << " % of the combined shift from the mean gain).";
+    << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
+    << " % of the combined shift from the mean gain).";
   a.sentence = s.str();
   return a;
 }

@@ -14,12 +14,12 @@
 
 namespace whirl {
 
-struct MapResult {                  // filled by the map stage (cli/map_command.cpp, report/runs.cpp)
+struct MapResult {  // filled by the map stage (cli/map_command.cpp, report/runs.cpp)
   MapSpec spec;
-  std::vector<MapChain> chains;     // MapSpec order: row-major, directions inside
-  std::vector<bool> mathieu_unstable;  // rows × omegas for a TVS controller, else empty
+  std::vector<MapChain> chains;           // MapSpec order: row-major, directions inside
+  std::vector<bool> mathieu_unstable;     // rows × omegas for a TVS controller, else empty
   std::vector<double> natural_frequency;  // per row for a stiffness key, else empty
-  std::optional<double> study_value;  // the study's own value of the key, when it has one
+  std::optional<double> study_value;      // the study's own value of the key, when it has one
 };
 
 // Every speed of every chain, in chain order: the `whirl map --format csv` text (header included).

@@ -12,7 +12,8 @@ bool mpi_available() { return false; }
 
 std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks) {
   std::vector<std::size_t> out;
-  for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks)) out.push_back(i);
+  for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks))
+    out.push_back(i);
   return out;
 }
 

@@ -61,7 +61,8 @@ int rank_count() {
 
 std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks) {
   std::vector<std::size_t> out;
-  for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks)) out.push_back(i);
+  for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks))
+    out.push_back(i);
   return out;
 }
 
@@ -80,7 +81,8 @@ std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::
   check(MPI_Bcast(&count, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "sending the chain count");
   std::vector<unsigned long long> list(indices.begin(), indices.end());
   list.resize(count);
-  check(MPI_Bcast(list.data(), static_cast<int>(count), MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "sending the chains");
+  check(MPI_Bcast(list.data(), static_cast<int>(count), MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD),
+        "sending the chains");
   indices.assign(list.begin(), list.end());
   for (std::size_t i : indices)
     if (i >= spec.chain_count()) throw std::runtime_error("MPI: chain index beyond the map");
@@ -110,8 +112,7 @@ std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::
     for (int r = 0; r < ranks; ++r) offsets[r] = static_cast<int>(at), at += sizes[r];
     all.resize(static_cast<std::size_t>(at));
   }
-  check(MPI_Gatherv(blob.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0,
-                    MPI_COMM_WORLD),
+  check(MPI_Gatherv(blob.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD),
         "gathering chains");
   if (rank != 0) return {};
   std::vector<std::optional<MapChain>> by_index(spec.chain_count());

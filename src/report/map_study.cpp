@@ -15,7 +15,7 @@ namespace {
 constexpr std::string_view model_keys[] = {"U", "Kc", "mu", "clearance", "alpha", "W"};
 constexpr std::string_view gain_keys[] = {"p", "d", "P1", "P2"};
 constexpr std::string_view simulation_keys[] = {"section_phase", "transient_periods", "min_transient_periods",
-                                                "settle_tol", "tolerance", "steps_per_period"};
+                                                "settle_tol",    "tolerance",         "steps_per_period"};
 constexpr const char* key_rule =
     "a numeric model, controller or simulation key: model.U, model.Kc, model.mu, model.clearance, model.alpha, "
     "model.W, model.saturation.i_max, controller.NAME.p|d|P1|P2, simulation.section_phase|transient_periods|"
@@ -64,7 +64,8 @@ void check_key(const std::string& key, const std::string& controller, const std:
 
 std::vector<double> GridRange::values() const {
   std::vector<double> out(static_cast<std::size_t>(std::max(count, 0)));
-  for (int i = 0; i < count; ++i) out[static_cast<std::size_t>(i)] = i == count - 1 ? to : from + (to - from) * i / (count - 1);
+  for (int i = 0; i < count; ++i)
+    out[static_cast<std::size_t>(i)] = i == count - 1 ? to : from + (to - from) * i / (count - 1);
   return out;
 }
 
@@ -87,7 +88,8 @@ GridRange parse_grid_range(const std::string& text, const std::string& where, co
   } catch (const std::exception&) {
     refuse(" with numbers");
   }
-  if (!std::isfinite(range.from) || !std::isfinite(range.to) || !(range.to > range.from)) refuse(" with FROM < TO, finite");
+  if (!std::isfinite(range.from) || !std::isfinite(range.to) || !(range.to > range.from))
+    refuse(" with FROM < TO, finite");
   if (range.count < 2 || range.count > max_count) refuse(" with COUNT in [2, " + std::to_string(max_count) + "]");
   return range;
 }
@@ -115,14 +117,17 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
   if (!request.omega.empty()) {
     const GridRange omega = parse_grid_range(request.omega, where, "--omega", 100000);
     if (!(omega.from >= 1e-3 && omega.to <= 1e3))
-      throw StudyError(where, "omega", "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " +
-                                           request.omega + ")");
+      throw StudyError(
+          where, "omega",
+          "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " + request.omega + ")");
     sweep.from = omega.from, sweep.to = omega.to, sweep.count = omega.count;
   }
   spec.omegas = sweep.omegas();
   std::vector<std::string> directions = sweep.directions;
-  if (request.direction == "both") directions = {"up", "down"};
-  else if (request.direction == "up" || request.direction == "down") directions = {request.direction};
+  if (request.direction == "both")
+    directions = {"up", "down"};
+  else if (request.direction == "up" || request.direction == "down")
+    directions = {request.direction};
   else if (!request.direction.empty())
     throw StudyError(where, "direction", "--direction must be up, down or both (got " + request.direction + ")");
   for (const std::string& d : directions) spec.directions.push_back(parse_direction(d));

@@ -79,13 +79,16 @@ std::vector<MethodFact> method_facts(const Study& study) {
   if (study.rotor.saturation.enabled) events.push_back("coil clip points");
   events.push_back("pole faces");
   add("events", "integration", "located events",
-      join(events, ", ") + (solver.locate_events ? ": roots on the dense output, the step ends there" : ": not located"));
+      join(events, ", ") +
+          (solver.locate_events ? ": roots on the dense output, the step ends there" : ": not located"));
   add("strike", "integration", "struck-stator when", "x or y reaches ±" + tolerance_text(pole_face_limit));
   add("step_budget", "integration", "step budget per speed (simulation.step_budget)",
-      std::to_string(solver.step_budget) + " steps, shooting and Lyapunov runs included; past it the speed is unresolved");
+      std::to_string(solver.step_budget) +
+          " steps, shooting and Lyapunov runs included; past it the speed is unresolved");
 
   // Section and transient
-  add("start", "section", "every run starts", "at τ = 0 from " + state_text(sim.initial_state) + " (simulation.initial_state)");
+  add("start", "section", "every run starts",
+      "at τ = 0 from " + state_text(sim.initial_state) + " (simulation.initial_state)");
   add("section", "section", "section times",
       "τ_k = (2πk + φ)/Ω with φ = " + tolerance_text(sim.section_phase) + ", landed on exactly");
   add("settle_tol", "section", "transient ends when the section points repeat to",
@@ -108,9 +111,11 @@ std::vector<MethodFact> method_facts(const Study& study) {
   add("accepted", "classification", "a period-n orbit is accepted when",
       "its largest Floquet multiplier modulus is below 1 and the section points approach it");
   add("lyapunov", "classification", "otherwise: largest Lyapunov exponent (Benettin)",
-      std::to_string(classify.lyapunov.periods) + " periods after " + std::to_string(classify.lyapunov.discard_periods) +
-          " discarded, separation " + tolerance_text(classify.lyapunov.separation));
-  add("chaos_threshold", "classification", "chaotic above", tolerance_text(classify.chaos_threshold) + " per forcing period");
+      std::to_string(classify.lyapunov.periods) + " periods after " +
+          std::to_string(classify.lyapunov.discard_periods) + " discarded, separation " +
+          tolerance_text(classify.lyapunov.separation));
+  add("chaos_threshold", "classification", "chaotic above",
+      tolerance_text(classify.chaos_threshold) + " per forcing period");
 
   // Sweep and onset
   add("sweep", "sweep", "speeds",
@@ -120,8 +125,8 @@ std::vector<MethodFact> method_facts(const Study& study) {
       sweep.start == ChainStart::continuation
           ? std::string("from the previous speed's attractor (the initial state after a strike)")
           : std::string("from the initial state"));
-  add("onset_tol", "sweep", "onset", "first non-synchronous grid speed, bisected to " +
-                                         tolerance_text(study.sweep.onset_tol) + " in Ω");
+  add("onset_tol", "sweep", "onset",
+      "first non-synchronous grid speed, bisected to " + tolerance_text(study.sweep.onset_tol) + " in Ω");
 
   // Stability
   if (study.stability.floquet) {
@@ -145,7 +150,8 @@ std::vector<MethodFact> method_facts(const Study& study) {
   // Spectra
   add("spectrum", "spectrum", "spectra",
       "Hann window, " + std::to_string(study.detail.spectrum_periods) + " forcing periods at the detail speeds" +
-          (study.figures.wants("cascade") ? ", " + std::to_string(cascade_periods) + " in the cascade" : std::string()) +
+          (study.figures.wants("cascade") ? ", " + std::to_string(cascade_periods) + " in the cascade"
+                                          : std::string()) +
           ", " + std::to_string(sim.samples_per_period) + " samples per period");
   add("peaks", "spectrum", "labelled peaks",
       "the " + std::to_string(peaks.max_peaks) + " strongest within " + tolerance_text(peaks.floor_db) +

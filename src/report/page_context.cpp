@@ -34,16 +34,17 @@ constexpr std::size_t max_embedded_csv = 256 << 10;
 
 nlohmann::json figure_entry(const ReportFigure& f) {
   const bool embed = !f.csv.empty() && f.csv.size() <= max_embedded_csv;
-  return {{"id", f.id},
-          {"number", f.number},
-          {"caption", f.caption},
-          {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
-          {"svg", f.svg},
-          {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", f.png) : ""},
-          {"csv_href", embed ? data_uri("text/csv", f.csv) : ""},
-          {"csv_name", embed ? f.id + ".csv" : ""},
-          {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
-          {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
+  return {
+      {"id", f.id},
+      {"number", f.number},
+      {"caption", f.caption},
+      {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
+      {"svg", f.svg},
+      {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", f.png) : ""},
+      {"csv_href", embed ? data_uri("text/csv", f.csv) : ""},
+      {"csv_name", embed ? f.id + ".csv" : ""},
+      {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
+      {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
 }
 
 const char* status_class(FindingStatus s) {
@@ -57,7 +58,10 @@ const char* status_class(FindingStatus s) {
 }
 
 std::string verdict_class(const std::string& verdict) {
-  return verdict == "reproduced" ? "reproduced" : verdict == "partly reproduced" ? "partial" : verdict == "shown" ? "beyond" : "not-found";
+  return verdict == "reproduced"          ? "reproduced"
+         : verdict == "partly reproduced" ? "partial"
+         : verdict == "shown"             ? "beyond"
+                                          : "not-found";
 }
 
 std::string bands_text(const std::vector<SpeedBand>& bands) {
@@ -87,14 +91,17 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                             const FigureSet& figures, const Provenance& provenance, const std::string& summary_text) {
   nlohmann::json rows = nlohmann::json::array();
   for (const OnsetComparison& o : cmp.onsets)
-    rows.push_back({{"label", o.label}, {"name", o.controller},
-                    {"onset_up", o.up ? fixed(*o.up, 4) : "none"}, {"onset_down", o.down ? fixed(*o.down, 4) : "—"},
+    rows.push_back({{"label", o.label},
+                    {"name", o.controller},
+                    {"onset_up", o.up ? fixed(*o.up, 4) : "none"},
+                    {"onset_down", o.down ? fixed(*o.down, 4) : "—"},
                     {"paper_onset", o.paper ? fixed(*o.paper, 2) : "—"},
                     {"difference", o.difference ? signed_fixed(*o.difference, 4) : "—"},
                     {"class_after", o.beyond.empty() ? (o.class_after.empty() ? "—" : o.class_after) : o.beyond}});
   nlohmann::json delay = nullptr;
   if (cmp.delay)
-    delay = {{"ours", fixed(*cmp.delay, 4)}, {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
+    delay = {{"ours", fixed(*cmp.delay, 4)},
+             {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
              {"difference", cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"}};
   nlohmann::json mean_gain = nullptr;
   // The split sentence is already among the summary sentences; the template's separate slot stays empty.
@@ -106,38 +113,53 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                       {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
                       {"source", v.claim.source},
                       {"verdict", v.verdict},
-                      {"verdict_class", v.verdict == "reproduced" ? "reproduced" : v.verdict == "partly reproduced" ? "partial" : "not-found"},
+                      {"verdict_class", v.verdict == "reproduced"          ? "reproduced"
+                                        : v.verdict == "partly reproduced" ? "partial"
+                                                                           : "not-found"},
                       {"found", v.found + " of " + std::to_string(v.speeds) + " speeds"}});
   }
 
   nlohmann::json findings = nlohmann::json::array();
   for (std::size_t i = 0; i < cmp.findings.size(); ++i) {
     const Finding& f = cmp.findings[i];
-    findings.push_back({{"rank", i + 1}, {"id", f.id}, {"status", to_string(f.status)},
-                        {"status_class", status_class(f.status)}, {"sentence", f.sentence}});
+    findings.push_back({{"rank", i + 1},
+                        {"id", f.id},
+                        {"status", to_string(f.status)},
+                        {"status_class", status_class(f.status)},
+                        {"sentence", f.sentence}});
   }
   nlohmann::json envelope = nlohmann::json::array();
   nlohmann::json hysteresis = nlohmann::json::array();
   for (const ControllerEnvelope& e : cmp.envelope) {
     for (const DirectionEnvelope& d : e.directions)
-      envelope.push_back({{"controller", e.label}, {"name", e.controller}, {"direction", to_string(d.direction)},
-                          {"synchronous", bands_text(d.synchronous)}, {"non_synchronous", bands_text(d.non_synchronous)},
-                          {"struck", bands_text(d.struck)}, {"struck_width", fixed(d.width(Regime::struck), 2)}});
+      envelope.push_back({{"controller", e.label},
+                          {"name", e.controller},
+                          {"direction", to_string(d.direction)},
+                          {"synchronous", bands_text(d.synchronous)},
+                          {"non_synchronous", bands_text(d.non_synchronous)},
+                          {"struck", bands_text(d.struck)},
+                          {"struck_width", fixed(d.width(Regime::struck), 2)}});
     for (const HysteresisBand& h : e.hysteresis)
       hysteresis.push_back({{"controller", e.label},
                             {"band", h.from == h.to ? fixed(h.from, 3) : fixed(h.from, 3) + "–" + fixed(h.to, 3)},
-                            {"up", to_string(h.up)}, {"down", to_string(h.down)}});
+                            {"up", to_string(h.up)},
+                            {"down", to_string(h.down)}});
   }
   nlohmann::json paper_figures = nlohmann::json::array();
   for (const PaperFigureAnswer& a : cmp.paper_figures) {
     nlohmann::json ours = nlohmann::json::array();
     for (const std::string& id : a.figure_ids)
       if (const ReportFigure* f = find_figure(figures, id)) ours.push_back({{"id", id}, {"number", f->number}});
-    paper_figures.push_back({{"number", a.figure.number}, {"caption", a.figure.caption}, {"controller", a.label},
+    paper_figures.push_back({{"number", a.figure.number},
+                             {"caption", a.figure.caption},
+                             {"controller", a.label},
                              {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
                              {"paper_class", a.figure.cls.empty() ? "—" : a.figure.cls},
-                             {"verdict", a.verdict}, {"verdict_class", verdict_class(a.verdict)}, {"found", a.found},
-                             {"reason", a.reason}, {"ours", ours}});
+                             {"verdict", a.verdict},
+                             {"verdict_class", verdict_class(a.verdict)},
+                             {"found", a.found},
+                             {"reason", a.reason},
+                             {"ours", ours}});
   }
 
   nlohmann::json controllers = nlohmann::json::array();
@@ -153,14 +175,18 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       std::string reason;
       for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
         if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
-      details.push_back({{"omega", format_omega(d.speed.Omega)}, {"class", d.speed.classification.response.label()},
-                         {"reason", reason}, {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
-                         {"evidence", d.speed.classification.evidence}, {"figures", dfigs}});
+      details.push_back({{"omega", format_omega(d.speed.Omega)},
+                         {"class", d.speed.classification.response.label()},
+                         {"reason", reason},
+                         {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
+                         {"evidence", d.speed.classification.evidence},
+                         {"figures", dfigs}});
     }
     std::string onset_text;
     for (std::size_t i = 0; i < r.chains.size(); ++i) {
       const Onset& o = r.onsets[i];
-      onset_text += std::string(onset_text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) + "ward sweep: " +
+      onset_text += std::string(onset_text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) +
+                    "ward sweep: " +
                     (o.found ? "synchronous up to Ω = " + fixed(o.last_synchronous, 4) + ", onset refined to " +
                                    fixed(o.refined, 4) + " (" + o.after.label() + " beyond)."
                              : "synchronous over the whole sweep.");
@@ -170,22 +196,27 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
                  {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
                  {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
-    controllers.push_back({{"name", r.spec.name}, {"label", r.spec.label},
-                           {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative"
-                                                                            : "time-varying stiffness"},
-                           {"gains", gains_text(r.spec)}, {"calibrated", r.spec.calibrated},
-                           {"onset_text", onset_text}, {"figures", figs}, {"details", details},
-                           {"mathieu", mathieu}, {"bifurcations", [&] {
-                             nlohmann::json list = nlohmann::json::array();
-                             if (r.stability)
-                               for (const Bifurcation& b : r.stability->bifurcations)
-                                 list.push_back({{"omega", fixed(b.Omega, 4)},
-                                                 {"type", bifurcation_type_name(b.type)},
-                                                 {"note", b.note + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
-                                                              (b.multiplier.imag() < 0 ? " − " : " + ") +
-                                                              fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
-                             return list;
-                           }()}});
+    controllers.push_back(
+        {{"name", r.spec.name},
+         {"label", r.spec.label},
+         {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
+         {"gains", gains_text(r.spec)},
+         {"calibrated", r.spec.calibrated},
+         {"onset_text", onset_text},
+         {"figures", figs},
+         {"details", details},
+         {"mathieu", mathieu},
+         {"bifurcations", [&] {
+            nlohmann::json list = nlohmann::json::array();
+            if (r.stability)
+              for (const Bifurcation& b : r.stability->bifurcations)
+                list.push_back({{"omega", fixed(b.Omega, 4)},
+                                {"type", bifurcation_type_name(b.type)},
+                                {"note", b.note + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
+                                             (b.multiplier.imag() < 0 ? " − " : " + ") +
+                                             fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
+            return list;
+          }()}});
   }
 
   nlohmann::json comparison_figures = nlohmann::json::array();
@@ -195,8 +226,11 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
       for (const RegimeInterval& iv : regime_intervals(chain))
-        intervals.push_back({{"controller", r.spec.label}, {"direction", to_string(chain.spec.direction)},
-                             {"from", fixed(iv.from, 4)}, {"to", fixed(iv.to, 4)}, {"class", iv.response.label()}});
+        intervals.push_back({{"controller", r.spec.label},
+                             {"direction", to_string(chain.spec.direction)},
+                             {"from", fixed(iv.from, 4)},
+                             {"to", fixed(iv.to, 4)},
+                             {"class", iv.response.label()}});
 
   // Maps (docs/maps.md): their figures, and what moves the onset, computed from them.
   nlohmann::json map_figures = nlohmann::json::array(), map_rows = nlohmann::json::array();
@@ -207,14 +241,18 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       const OnsetSlope fit = onset_slope(map.chains, d);
       int found = 0;
       for (const MapChain& c : map.chains) found += c.direction == d && c.onset.found ? 1 : 0;
-      map_rows.push_back({{"controller", study.find_controller(map.spec.controller)->label}, {"key", map.spec.key},
-                          {"direction", to_string(d)},
-                          {"range", format_omega(map.spec.rows.front().value) + "–" + format_omega(map.spec.rows.back().value)},
-                          {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},
-                          {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
+      map_rows.push_back(
+          {{"controller", study.find_controller(map.spec.controller)->label},
+           {"key", map.spec.key},
+           {"direction", to_string(d)},
+           {"range", format_omega(map.spec.rows.front().value) + "–" + format_omega(map.spec.rows.back().value)},
+           {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},
+           {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
     }
   const auto& attribution = cmp.map_attribution;
-  nlohmann::json maps = {{"has_maps", !results.maps.empty()}, {"figures", map_figures}, {"rows", map_rows},
+  nlohmann::json maps = {{"has_maps", !results.maps.empty()},
+                         {"figures", map_figures},
+                         {"rows", map_rows},
                          {"attribution", attribution ? attribution->result.sentence : ""}};
 
   nlohmann::json missing = nlohmann::json::array();
@@ -232,18 +270,21 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     for (const ChainResult& chain : r.chains) {
       IntegrationStats total;
       for (const SpeedResult& s : chain.speeds) total += s.stats;
-      events.push_back({{"controller", r.spec.label}, {"direction", to_string(chain.spec.direction)},
-                        {"speeds", std::to_string(chain.speeds.size())}, {"steps", count_text(total.steps)},
-                        {"rhs", count_text(total.rhs_evaluations)}, {"events", count_text(total.events)},
+      events.push_back({{"controller", r.spec.label},
+                        {"direction", to_string(chain.spec.direction)},
+                        {"speeds", std::to_string(chain.speeds.size())},
+                        {"steps", count_text(total.steps)},
+                        {"rhs", count_text(total.rhs_evaluations)},
+                        {"events", count_text(total.events)},
                         {"seconds", fixed(chain.seconds, 2)}});
     }
-  nlohmann::json prov = nlohmann::json::array({
-      {{"name", "whirl version"}, {"value", provenance.version}},
-      {{"name", "git commit"}, {"value", provenance.commit}},
-      {{"name", "date (UTC)"}, {"value", provenance.date}},
-      {{"name", "machine"}, {"value", provenance.machine}},
-      {{"name", "threads"}, {"value", std::to_string(provenance.threads)}},
-      {{"name", "cache hits"}, {"value", std::to_string(results.cache_hits)}}});
+  nlohmann::json prov =
+      nlohmann::json::array({{{"name", "whirl version"}, {"value", provenance.version}},
+                             {{"name", "git commit"}, {"value", provenance.commit}},
+                             {{"name", "date (UTC)"}, {"value", provenance.date}},
+                             {{"name", "machine"}, {"value", provenance.machine}},
+                             {{"name", "threads"}, {"value", std::to_string(provenance.threads)}},
+                             {{"name", "cache hits"}, {"value", std::to_string(results.cache_hits)}}});
   // Say which stages ran and which were read back from the cache: "sweeps 0.00 s" alone reads as a bug.
   for (const auto& [stage, s] : provenance.seconds) {
     std::string value = fixed(s, 2) + " s";
@@ -251,23 +292,33 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       const auto [hits, total] = c->second;
       value += hits == 0       ? ", computed"
                : hits == total ? ", all " + std::to_string(total) + " from the cache"
-                               : ", " + std::to_string(hits) + " of " + std::to_string(total) + " from the cache, the rest computed";
+                               : ", " + std::to_string(hits) + " of " + std::to_string(total) +
+                                     " from the cache, the rest computed";
     } else if (stage == "onsets" && results.cached.count("sweeps") && results.cached.at("sweeps").first > 0) {
       value += ", cached with their sweeps";
     }
     prov.push_back({{"name", "wall time: " + stage}, {"value", value}});
   }
-  nlohmann::json downloads = nlohmann::json::array({
-      {{"name", "summary.json"}, {"href", data_uri("application/json", summary_text)}, {"download", "summary.json"},
-       {"size", size_text(summary_text.size())}, {"what", "every number of this report"}, {"beside", false}},
-      {{"name", study.path.filename().string()}, {"href", data_uri("application/toml", study.text)},
-       {"download", study.path.filename().string()}, {"size", size_text(study.text.size())}, {"what", "the study file"},
-       {"beside", false}}});
+  nlohmann::json downloads = nlohmann::json::array({{{"name", "summary.json"},
+                                                     {"href", data_uri("application/json", summary_text)},
+                                                     {"download", "summary.json"},
+                                                     {"size", size_text(summary_text.size())},
+                                                     {"what", "every number of this report"},
+                                                     {"beside", false}},
+                                                    {{"name", study.path.filename().string()},
+                                                     {"href", data_uri("application/toml", study.text)},
+                                                     {"download", study.path.filename().string()},
+                                                     {"size", size_text(study.text.size())},
+                                                     {"what", "the study file"},
+                                                     {"beside", false}}});
   // Every data file: embedded when small, else linked beside the page (and the link says so).
   auto data_file = [&](const std::string& name, const std::string& text, const std::string& what) {
     const bool embed = text.size() <= max_embedded_csv;
-    downloads.push_back({{"name", "data/" + name}, {"href", embed ? data_uri("text/csv", text) : "data/" + name},
-                         {"download", embed ? name : ""}, {"size", size_text(text.size())}, {"what", what},
+    downloads.push_back({{"name", "data/" + name},
+                         {"href", embed ? data_uri("text/csv", text) : "data/" + name},
+                         {"download", embed ? name : ""},
+                         {"size", size_text(text.size())},
+                         {"what", what},
                          {"beside", !embed}});
   };
   for (const ControllerResults& r : results.controllers)
@@ -286,15 +337,29 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     return std::stoi(a["number"].get<std::string>().substr(1)) < std::stoi(b["number"].get<std::string>().substr(1));
   });
   nlohmann::json summary_sentences = cmp.sentences;
-  return {{"title", study.title}, {"description", study.description}, {"study_name", study.name},
-          {"notice", study.notice}, {"findings", findings}, {"envelope", envelope}, {"hysteresis", hysteresis},
-          {"paper_figures", paper_figures}, {"figure_list", figure_list},
+  return {{"title", study.title},
+          {"description", study.description},
+          {"study_name", study.name},
+          {"notice", study.notice},
+          {"findings", findings},
+          {"envelope", envelope},
+          {"hysteresis", hysteresis},
+          {"paper_figures", paper_figures},
+          {"figure_list", figure_list},
           {"generated", provenance.date},
           {"summary", {{"rows", rows}, {"delay", delay}, {"sentences", summary_sentences}, {"mean_gain", mean_gain}}},
-          {"claims", claims}, {"controllers", controllers},
-          {"comparison", {{"figures", comparison_figures}, {"intervals", intervals}}}, {"maps", maps},
-          {"missing_3d", missing}, {"notes", figures.notes}, {"parameters", parameters}, {"solver", solver},
-          {"events", events}, {"study_text", study.text}, {"overrides", study.overrides}, {"provenance", prov},
+          {"claims", claims},
+          {"controllers", controllers},
+          {"comparison", {{"figures", comparison_figures}, {"intervals", intervals}}},
+          {"maps", maps},
+          {"missing_3d", missing},
+          {"notes", figures.notes},
+          {"parameters", parameters},
+          {"solver", solver},
+          {"events", events},
+          {"study_text", study.text},
+          {"overrides", study.overrides},
+          {"provenance", prov},
           {"downloads", downloads}};
 }
 

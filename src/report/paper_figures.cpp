@@ -42,7 +42,8 @@ void answer_bifurcation(PaperFigureAnswer& a, const std::vector<ClaimVerdict>& c
     return;
   }
   a.verdict = reproduced == total ? "reproduced" : reproduced + partly > 0 ? "partly reproduced" : "not found";
-  a.found = std::to_string(reproduced) + " of the " + std::to_string(total) + " regimes the paper reads off it reproduced" +
+  a.found = std::to_string(reproduced) + " of the " + std::to_string(total) +
+            " regimes the paper reads off it reproduced" +
             (partly ? ", " + std::to_string(partly) + " partly" : std::string());
 }
 
@@ -62,12 +63,19 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
     a.strike_tau = d->speed.end_tau;
     // No steady orbit: the orbit up to the strike and r(τ) answer every detail figure.
     a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega), detail_figure_id(c, FigureKind::radius, omega)};
-    a.found = a.our_class + " at τ = " + fixed(d->speed.end_tau, 1) + ": no steady orbit, spectrum or Poincaré map; "
+    a.found = a.our_class + " at τ = " + fixed(d->speed.end_tau, 1) +
+              ": no steady orbit, spectrum or Poincaré map; "
               "the orbit up to the strike and r(τ) instead";
   } else {
     switch (a.figure.shows) {
-      case PaperFigureShows::orbit: a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega), detail_figure_id(c, FigureKind::orbit_3d, omega)}; break;
-      case PaperFigureShows::spectrum: a.figure_ids = {detail_figure_id(c, FigureKind::spectrum, omega), detail_figure_id(c, FigureKind::full_spectrum, omega)}; break;
+      case PaperFigureShows::orbit:
+        a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega),
+                        detail_figure_id(c, FigureKind::orbit_3d, omega)};
+        break;
+      case PaperFigureShows::spectrum:
+        a.figure_ids = {detail_figure_id(c, FigureKind::spectrum, omega),
+                        detail_figure_id(c, FigureKind::full_spectrum, omega)};
+        break;
       case PaperFigureShows::poincare: a.figure_ids = {detail_figure_id(c, FigureKind::poincare, omega)}; break;
       case PaperFigureShows::bifurcation: break;
     }
@@ -76,11 +84,14 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
       int strong = 0;
       for (const Peak& p : d->peaks)
         if (p.power_db > d->peaks.front().power_db - 20.0) ++strong;
-      a.found += ", " + std::to_string(strong) + " spectral line" + (strong == 1 ? "" : "s") + " within 20 dB of the strongest";
+      a.found += ", " + std::to_string(strong) + " spectral line" + (strong == 1 ? "" : "s") +
+                 " within 20 dB of the strongest";
     }
   }
-  if (a.figure.cls.empty()) a.verdict = "shown";
-  else a.verdict = a.our_class == a.figure.cls ? "reproduced" : "not found";
+  if (a.figure.cls.empty())
+    a.verdict = "shown";
+  else
+    a.verdict = a.our_class == a.figure.cls ? "reproduced" : "not found";
 }
 
 }  // namespace
@@ -95,8 +106,10 @@ std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const St
     PaperFigureAnswer a;
     a.figure = f;
     a.label = r->spec.label;
-    if (f.shows == PaperFigureShows::bifurcation) answer_bifurcation(a, claims);
-    else answer_detail(a, study, *r);
+    if (f.shows == PaperFigureShows::bifurcation)
+      answer_bifurcation(a, claims);
+    else
+      answer_detail(a, study, *r);
     out.push_back(std::move(a));
   }
   return out;

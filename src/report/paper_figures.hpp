@@ -16,7 +16,7 @@ namespace whirl {
 
 struct ClaimVerdict;
 
-struct PaperFigureAnswer {              // filled by report/paper_figures.cpp, one per paper figure
+struct PaperFigureAnswer {  // filled by report/paper_figures.cpp, one per paper figure
   PaperFigure figure;
   std::string label;                    // the controller's display label
   std::string verdict;                  // "reproduced" | "partly reproduced" | "not found" | "shown" (no class claimed)

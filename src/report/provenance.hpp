@@ -7,10 +7,10 @@
 namespace whirl {
 
 struct Provenance {
-  std::string version;              // whirl's version
-  std::string commit;               // git commit of the source tree, or "unknown"
-  std::string date;                 // UTC, ISO 8601
-  std::string machine;              // host name, architecture, cores
+  std::string version;  // whirl's version
+  std::string commit;   // git commit of the source tree, or "unknown"
+  std::string date;     // UTC, ISO 8601
+  std::string machine;  // host name, architecture, cores
   int threads = 1;
   std::map<std::string, double> seconds;  // wall time per stage
 };

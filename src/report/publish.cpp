@@ -86,7 +86,8 @@ fs::path resolve_output_folder(const fs::path& given) {
   return target;
 }
 
-void check_output_folder(const fs::path& target, const fs::path& study_path, const fs::path& cache, const std::string& origin) {
+void check_output_folder(const fs::path& target, const fs::path& study_path, const fs::path& cache,
+                         const std::string& origin) {
   std::error_code error;
   const fs::path real = fs::weakly_canonical(target, error);
   const fs::path study_dir = fs::weakly_canonical(fs::absolute(study_path).parent_path(), error);
@@ -96,13 +97,16 @@ void check_output_folder(const fs::path& target, const fs::path& study_path, con
     throw ReportInputError(origin + ": refusing to replace " + real.string() + ", which holds the study " +
                            study_path.string() + " (choose a new folder, e.g. " + (real / "report").string() + ")");
   if (is_within(cwd, real))
-    throw ReportInputError(origin + ": refusing to replace " + real.string() + ", the current folder or a parent of it");
-  const bool in_a_cache = std::any_of(real.begin(), real.end(), [](const fs::path& part) { return part == ".whirl-cache"; });
+    throw ReportInputError(origin + ": refusing to replace " + real.string() +
+                           ", the current folder or a parent of it");
+  const bool in_a_cache =
+      std::any_of(real.begin(), real.end(), [](const fs::path& part) { return part == ".whirl-cache"; });
   if (in_a_cache || real == fs::weakly_canonical(cache, error))
     throw ReportInputError(origin + ": refusing to write a report into the result cache " + real.string());
   if (!fs::exists(real, error)) return;
   if (!fs::is_directory(real, error))
-    throw ReportInputError(origin + ": " + real.string() + " is a file, not a report folder; whirl will not replace it");
+    throw ReportInputError(origin + ": " + real.string() +
+                           " is a file, not a report folder; whirl will not replace it");
   if (!is_report_folder(real) && !fs::is_empty(real, error))
     throw ReportInputError(origin + ": " + real.string() + " is not a whirl report folder (no " + report_marker +
                            "); whirl replaces only folders it wrote. Choose a new or empty folder.");
@@ -174,7 +178,8 @@ void StagingDirectory::publish(const fs::path& target) {
   if (had_old) {
     fs::remove_all(old, error);
     fs::rename(target, old, error);
-    if (error) throw std::runtime_error("cannot move the previous folder " + target.string() + " aside: " + error.message());
+    if (error)
+      throw std::runtime_error("cannot move the previous folder " + target.string() + " aside: " + error.message());
     test_kill_point("between-renames");
   }
   fs::rename(path_, target, error);

@@ -49,7 +49,8 @@ void write_text(const fs::path& path, const std::string& text) { write_output_fi
 
 fs::path find_templates(const std::optional<fs::path>& given) {
   if (given) {
-    if (!has_templates(*given)) throw ReportInputError("--templates " + given->string() + ": no report.html.mustache there");
+    if (!has_templates(*given))
+      throw ReportInputError("--templates " + given->string() + ": no report.html.mustache there");
     return *given;
   }
   const fs::path installed = executable_directory() / ".." / "share" / "whirl" / "templates";
@@ -63,8 +64,8 @@ fs::path find_templates(const std::optional<fs::path>& given) {
 ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   const auto started = Clock::now();
   const fs::path target = resolve_output_folder(options.out ? *options.out : study.path.parent_path() / study.name);
-  const std::string origin = options.out ? "--out " + options.out->string()
-                                         : "the report folder " + target.string() + " (from report.name)";
+  const std::string origin =
+      options.out ? "--out " + options.out->string() : "the report folder " + target.string() + " (from report.name)";
   const fs::path cache = target.parent_path() / ".whirl-cache";
   check_output_folder(target, study.path, cache, origin);
   const fs::path templates = find_templates(options.templates);
@@ -91,7 +92,8 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds["figures"] = since(start);
 
   start = Clock::now();
-  const int pages = write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
+  const int pages =
+      write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
   provenance.seconds["handout"] = since(start);
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = since(started);
@@ -101,7 +103,8 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   write_text(staging.path() / "summary.md", summary_markdown(summary_object));
   write_text(staging.path() / "junit.xml", junit_xml(summary_object));
   write_text(staging.path() / "study.toml", study.text);
-  const std::string html = render_report_html(page_context(study, results, comparison, figures, provenance, summary), templates);
+  const std::string html =
+      render_report_html(page_context(study, results, comparison, figures, provenance, summary), templates);
   write_text(staging.path() / "index.html", html);
   // The marker goes last: a folder that has it is a complete report.
   write_text(staging.path() / report_marker, report_marker_text(study.name));
@@ -116,7 +119,8 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   outcome.cache_discard_reason = results.cache_discard_reason;
   outcome.status = summary_object["status"]["overall"].get<std::string>();
   for (const nlohmann::json& c : summary_object["status"]["checks"])
-    if (c["status"] == "fail") outcome.failed_checks.push_back(c["name"].get<std::string>() + ": " + c["detail"].get<std::string>());
+    if (c["status"] == "fail")
+      outcome.failed_checks.push_back(c["name"].get<std::string>() + ": " + c["detail"].get<std::string>());
   return outcome;
 }
 

@@ -29,9 +29,9 @@ struct ReportOutcome {
   double seconds = 0.0;
   int threads = 1;
   int cache_hits = 0;
-  int cache_discarded = 0;           // cache entries that failed their check and were recomputed
-  std::string cache_discard_reason;  // the first of them and why
-  std::string status;                     // summary.json's overall status: "pass", "fail" or "not-compared"
+  int cache_discarded = 0;                 // cache entries that failed their check and were recomputed
+  std::string cache_discard_reason;        // the first of them and why
+  std::string status;                      // summary.json's overall status: "pass", "fail" or "not-compared"
   std::vector<std::string> failed_checks;  // "name: detail" of each failed check, for `report --check`
 };
 

@@ -134,7 +134,8 @@ void compare_sweeps(const SweepTable& old_table, const SweepTable& new_table, do
         ++open->speeds;
       } else {
         close();
-        open = ClassChange{old_table.controller, old_table.direction, n.omega, n.omega, 1, o.response_class, n.response_class};
+        open = ClassChange{old_table.controller, old_table.direction, n.omega, n.omega, 1,
+                           o.response_class,     n.response_class};
       }
       continue;
     }
@@ -143,8 +144,13 @@ void compare_sweeps(const SweepTable& old_table, const SweepTable& new_table, do
     const double d = hausdorff(o.points, n.points);
     std::optional<PointDrift>& worst = is_periodic(n.response_class) ? periodic : other;
     if (d > 0.0 && (!worst || d > worst->distance))
-      worst = PointDrift{old_table.controller, old_table.direction, n.response_class, n.omega, d,
-                         is_periodic(n.response_class), is_periodic(n.response_class) && d > tolerance};
+      worst = PointDrift{old_table.controller,
+                         old_table.direction,
+                         n.response_class,
+                         n.omega,
+                         d,
+                         is_periodic(n.response_class),
+                         is_periodic(n.response_class) && d > tolerance};
   }
   close();
   for (const auto& w : {periodic, other})
@@ -168,7 +174,8 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
     if (line.empty()) continue;
     const std::vector<std::string> f = split(line, ',');
     const std::string where = name + ":" + std::to_string(number) + ": ";
-    if (f.size() != 6) throw DiffInputError(where + "expected 6 fields (" + sweep_header + "), got " + std::to_string(f.size()));
+    if (f.size() != 6)
+      throw DiffInputError(where + "expected 6 fields (" + sweep_header + "), got " + std::to_string(f.size()));
     const std::optional<double> omega = parse_number(f[0]);
     if (!omega || *omega <= 0.0) throw DiffInputError(where + "omega must be a number > 0 (got " + f[0] + ")");
     if (f[2].empty()) throw DiffInputError(where + "class is empty");
@@ -195,8 +202,9 @@ ReportSide load_report_side(const fs::path& path) {
   const bool folder = fs::is_directory(path, error);
   if (folder) summary_path = path / "summary.json";
   if (!fs::is_regular_file(summary_path, error))
-    throw DiffInputError(summary_path.string() + ": " +
-                         (fs::exists(path, error) ? "not found (a report folder has summary.json)" : "no such file or folder"));
+    throw DiffInputError(
+        summary_path.string() + ": " +
+        (fs::exists(path, error) ? "not found (a report folder has summary.json)" : "no such file or folder"));
   const std::string text = read_text(summary_path);
   try {
     side.summary = nlohmann::json::parse(text);
@@ -266,13 +274,15 @@ ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, 
   const std::optional<double> old_delay = number_at(old_side.summary, {"comparison", "delay"});
   const std::optional<double> new_delay = number_at(new_side.summary, {"comparison", "delay"});
   if (old_delay != new_delay)
-    diff.delay = DelayDrift{old_delay, new_delay, !old_delay || !new_delay || std::abs(*new_delay - *old_delay) > tolerance};
+    diff.delay =
+        DelayDrift{old_delay, new_delay, !old_delay || !new_delay || std::abs(*new_delay - *old_delay) > tolerance};
 
   const auto old_claims = claims_by_id(old_side.summary);
   for (const auto& [id, c] : claims_by_id(new_side.summary)) {
     const auto it = old_claims.find(id);
     const std::string name = string_at(c, "controller") + " " + string_at(c, "class") + " for " +
-                             fixed(number_at(c, {"from"}).value_or(0), 2) + " < Ω < " + fixed(number_at(c, {"to"}).value_or(0), 2);
+                             fixed(number_at(c, {"from"}).value_or(0), 2) + " < Ω < " +
+                             fixed(number_at(c, {"to"}).value_or(0), 2);
     if (it == old_claims.end()) {
       diff.notes.push_back("claim " + name + " is only in NEW");
       continue;
@@ -299,7 +309,8 @@ std::string diff_markdown(const ReportDiff& d) {
     md += "**❌ Drift beyond the tolerance " + tol + ":**";
     for (const OnsetDrift& o : d.onsets)
       if (o.beyond)
-        md += " " + o.label + " onset (" + o.direction + ") " + onset_text(o.old_onset) + " → " + onset_text(o.new_onset) +
+        md += " " + o.label + " onset (" + o.direction + ") " + onset_text(o.old_onset) + " → " +
+              onset_text(o.new_onset) +
               (o.old_onset && o.new_onset ? " (" + signed_fixed(*o.new_onset - *o.old_onset, 4) + ")" : "") + ";";
     if (d.delay && d.delay->beyond)
       md += " onset delay " + onset_text(d.delay->old_delay) + " → " + onset_text(d.delay->new_delay) + ";";
@@ -311,8 +322,9 @@ std::string diff_markdown(const ReportDiff& d) {
     md += "\n";
   } else if (d.empty()) {
     md += "**✅ No differences** (tolerance " + tol + "): the same onsets, delay, verdicts" +
-          (d.compared_speeds > 0 ? ", classes and section points at " + std::to_string(d.compared_speeds) + " compared speeds"
-                                 : std::string()) +
+          (d.compared_speeds > 0
+               ? ", classes and section points at " + std::to_string(d.compared_speeds) + " compared speeds"
+               : std::string()) +
           ".\n";
   } else {
     md += "**✅ Within the tolerance " + tol + "**, with the differences below.\n";
@@ -327,8 +339,9 @@ std::string diff_markdown(const ReportDiff& d) {
   }
   if (d.delay)
     md += "\n### Onset delay\n\n" + onset_text(d.delay->old_delay) + " → " + onset_text(d.delay->new_delay) +
-          (d.delay->old_delay && d.delay->new_delay ? " (" + signed_fixed(*d.delay->new_delay - *d.delay->old_delay, 4) + ")"
-                                                    : std::string()) +
+          (d.delay->old_delay && d.delay->new_delay
+               ? " (" + signed_fixed(*d.delay->new_delay - *d.delay->old_delay, 4) + ")"
+               : std::string()) +
           (d.delay->beyond ? ", ❌ beyond " : ", within ") + tol + ".\n";
   if (!d.verdicts.empty()) {
     md += "\n### Claims whose verdict changed\n\n| claim | old | new |\n|---|---|---|\n";
@@ -336,15 +349,18 @@ std::string diff_markdown(const ReportDiff& d) {
       md += "| " + markdown_cell(v.name) + " | " + v.old_verdict + " | " + v.new_verdict + " |\n";
   }
   if (!d.classes.empty()) {
-    md += "\n### Speeds whose class changed\n\n| controller | direction | Ω | speeds | old | new |\n|---|---|---|---|---|---|\n";
+    md +=
+        "\n### Speeds whose class changed\n\n| controller | direction | Ω | speeds | old | new "
+        "|\n|---|---|---|---|---|---|\n";
     for (const ClassChange& c : d.classes)
       md += "| " + c.controller + " | " + c.direction + " | " +
-            (c.speeds > 1 ? fixed(c.from, 4) + "–" + fixed(c.to, 4) : fixed(c.from, 4)) + " | " + std::to_string(c.speeds) +
-            " | " + c.old_class + " | " + c.new_class + " |\n";
+            (c.speeds > 1 ? fixed(c.from, 4) + "–" + fixed(c.to, 4) : fixed(c.from, 4)) + " | " +
+            std::to_string(c.speeds) + " | " + c.old_class + " | " + c.new_class + " |\n";
   }
   if (!d.points.empty()) {
-    md += "\n### Largest section-point drift among speeds of equal class\n\n"
-          "| controller | direction | Ω | class | drift | |\n|---|---|---|---|---|---|\n";
+    md +=
+        "\n### Largest section-point drift among speeds of equal class\n\n"
+        "| controller | direction | Ω | class | drift | |\n|---|---|---|---|---|---|\n";
     for (const PointDrift& p : d.points)
       md += "| " + p.controller + " | " + p.direction + " | " + fixed(p.omega, 4) + " | " + p.response_class + " | " +
             fixed(p.distance, 6) + " | " +
@@ -364,29 +380,51 @@ nlohmann::json diff_json(const ReportDiff& d) {
   nlohmann::json onsets = nlohmann::json::array(), verdicts = nlohmann::json::array(),
                  classes = nlohmann::json::array(), points = nlohmann::json::array();
   for (const OnsetDrift& o : d.onsets)
-    onsets.push_back({{"controller", o.controller}, {"direction", o.direction}, {"old", number(o.old_onset)},
-                      {"new", number(o.new_onset)},
-                      {"drift", o.old_onset && o.new_onset ? nlohmann::json(*o.new_onset - *o.old_onset) : nlohmann::json()},
-                      {"beyond_tolerance", o.beyond}});
+    onsets.push_back(
+        {{"controller", o.controller},
+         {"direction", o.direction},
+         {"old", number(o.old_onset)},
+         {"new", number(o.new_onset)},
+         {"drift", o.old_onset && o.new_onset ? nlohmann::json(*o.new_onset - *o.old_onset) : nlohmann::json()},
+         {"beyond_tolerance", o.beyond}});
   for (const VerdictChange& v : d.verdicts)
     verdicts.push_back({{"id", v.id}, {"claim", v.name}, {"old", v.old_verdict}, {"new", v.new_verdict}});
   for (const ClassChange& c : d.classes)
-    classes.push_back({{"controller", c.controller}, {"direction", c.direction}, {"from", c.from}, {"to", c.to},
-                       {"speeds", c.speeds}, {"old", c.old_class}, {"new", c.new_class}});
+    classes.push_back({{"controller", c.controller},
+                       {"direction", c.direction},
+                       {"from", c.from},
+                       {"to", c.to},
+                       {"speeds", c.speeds},
+                       {"old", c.old_class},
+                       {"new", c.new_class}});
   for (const PointDrift& p : d.points)
-    points.push_back({{"controller", p.controller}, {"direction", p.direction}, {"omega", p.omega},
-                      {"class", p.response_class}, {"distance", p.distance}, {"periodic", p.periodic},
+    points.push_back({{"controller", p.controller},
+                      {"direction", p.direction},
+                      {"omega", p.omega},
+                      {"class", p.response_class},
+                      {"distance", p.distance},
+                      {"periodic", p.periodic},
                       {"beyond_tolerance", p.beyond}});
   nlohmann::json delay = nullptr;
   if (d.delay)
-    delay = {{"old", number(d.delay->old_delay)}, {"new", number(d.delay->new_delay)},
-             {"drift", d.delay->old_delay && d.delay->new_delay ? nlohmann::json(*d.delay->new_delay - *d.delay->old_delay)
-                                                                : nlohmann::json()},
-             {"beyond_tolerance", d.delay->beyond}};
-  return {{"old", d.old_name}, {"new", d.new_name}, {"tolerance", d.tolerance},
-          {"beyond_tolerance", d.beyond_tolerance()}, {"empty", d.empty()}, {"onsets", onsets}, {"delay", delay},
-          {"verdicts", verdicts}, {"classes", classes}, {"section_points", points},
-          {"compared_speeds", d.compared_speeds}, {"notes", d.notes}};
+    delay = {
+        {"old", number(d.delay->old_delay)},
+        {"new", number(d.delay->new_delay)},
+        {"drift", d.delay->old_delay && d.delay->new_delay ? nlohmann::json(*d.delay->new_delay - *d.delay->old_delay)
+                                                           : nlohmann::json()},
+        {"beyond_tolerance", d.delay->beyond}};
+  return {{"old", d.old_name},
+          {"new", d.new_name},
+          {"tolerance", d.tolerance},
+          {"beyond_tolerance", d.beyond_tolerance()},
+          {"empty", d.empty()},
+          {"onsets", onsets},
+          {"delay", delay},
+          {"verdicts", verdicts},
+          {"classes", classes},
+          {"section_points", points},
+          {"compared_speeds", d.compared_speeds},
+          {"notes", d.notes}};
 }
 
 }  // namespace whirl

@@ -24,21 +24,21 @@ class DiffInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct SweepSpeed {                        // one speed of a sweep table, its section points in file order
+struct SweepSpeed {  // one speed of a sweep table, its section points in file order
   double omega = 0.0;
-  std::string response_class;              // "period-1", "quasi-periodic", "struck-stator", …
+  std::string response_class;                 // "period-1", "quasi-periodic", "struck-stator", …
   std::vector<std::array<double, 2>> points;  // (x, y); none for a speed that struck the stator
 };
 
-struct SweepTable {                        // read from data/<controller>-sweep-<direction>.csv
+struct SweepTable {  // read from data/<controller>-sweep-<direction>.csv
   std::string controller, direction;
-  std::vector<SweepSpeed> speeds;          // file order (an upward sweep ascends, a downward one descends)
+  std::vector<SweepSpeed> speeds;  // file order (an upward sweep ascends, a downward one descends)
 };
 
-struct ReportSide {                        // filled by load_report_side
-  std::filesystem::path path;              // as given on the command line
-  nlohmann::json summary;                  // summary.json, checked to be a whirl summary
-  bool has_sweeps = false;                 // false: a bare summary.json, or a folder without data/
+struct ReportSide {            // filled by load_report_side
+  std::filesystem::path path;  // as given on the command line
+  nlohmann::json summary;      // summary.json, checked to be a whirl summary
+  bool has_sweeps = false;     // false: a bare summary.json, or a folder without data/
   std::vector<SweepTable> sweeps;
 };
 
@@ -59,38 +59,38 @@ struct DelayDrift {
   bool beyond = false;
 };
 
-struct VerdictChange {                     // a paper claim judged differently
+struct VerdictChange {  // a paper claim judged differently
   std::string id, name, old_verdict, new_verdict;
 };
 
-struct ClassChange {                       // consecutive compared speeds with the same change of class
+struct ClassChange {  // consecutive compared speeds with the same change of class
   std::string controller, direction;
   double from = 0.0, to = 0.0;
   int speeds = 0;
   std::string old_class, new_class;
 };
 
-struct PointDrift {                        // the largest section-point drift of one sweep, equal classes only
+struct PointDrift {  // the largest section-point drift of one sweep, equal classes only
   std::string controller, direction, response_class;
   double omega = 0.0;
-  double distance = 0.0;                   // Hausdorff distance between the two speeds' (x, y) point sets
-  bool periodic = false;                   // only a periodic response has points that must not move
+  double distance = 0.0;  // Hausdorff distance between the two speeds' (x, y) point sets
+  bool periodic = false;  // only a periodic response has points that must not move
   bool beyond = false;
 };
 
-struct ReportDiff {                        // filled by diff_reports
+struct ReportDiff {  // filled by diff_reports
   std::string old_name, new_name;
   double tolerance = 0.0;
-  std::vector<OnsetDrift> onsets;          // only the onsets that differ
-  std::optional<DelayDrift> delay;         // set when the delay differs
+  std::vector<OnsetDrift> onsets;   // only the onsets that differ
+  std::optional<DelayDrift> delay;  // set when the delay differs
   std::vector<VerdictChange> verdicts;
   std::vector<ClassChange> classes;
-  std::vector<PointDrift> points;          // per sweep of both sides, when the points moved at all
-  int compared_speeds = 0;                 // speeds present in the sweep tables of both sides
-  std::vector<std::string> notes;          // what could not be compared, and why
+  std::vector<PointDrift> points;  // per sweep of both sides, when the points moved at all
+  int compared_speeds = 0;         // speeds present in the sweep tables of both sides
+  std::vector<std::string> notes;  // what could not be compared, and why
 
   bool beyond_tolerance() const;
-  bool empty() const;                      // nothing differs (notes aside)
+  bool empty() const;  // nothing differs (notes aside)
 };
 
 ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, double tolerance);

@@ -31,7 +31,8 @@ std::string csv_number(double v) {
 
 // The chart's data are its grid, not the shaded cells: one row per (Ω, P2) with the largest multiplier.
 std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {
-  std::string csv = "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; P2 the modulation depth of the stiffness\n";
+  std::string csv =
+      "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; P2 the modulation depth of the stiffness\n";
   if (in.study_p2) csv += "# study P2 = " + csv_number(*in.study_p2) + "\n";
   csv += "omega,P2,max_multiplier_modulus,unstable\n";
   const std::size_t nx = in.omega.size();
@@ -39,7 +40,8 @@ std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {
     for (std::size_t i = 0; i < nx && j * nx + i < in.max_multiplier.size(); ++i) {
       const double m = in.max_multiplier[j * nx + i];
       const bool unstable = j * nx + i < in.unstable.size() ? in.unstable[j * nx + i] : m > 1.0;
-      csv += csv_number(in.omega[i]) + "," + csv_number(in.p2[j]) + "," + csv_number(m) + "," + (unstable ? "1" : "0") + "\n";
+      csv += csv_number(in.omega[i]) + "," + csv_number(in.p2[j]) + "," + csv_number(m) + "," + (unstable ? "1" : "0") +
+             "\n";
     }
   return csv;
 }
@@ -47,9 +49,10 @@ std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {
 // The waterfall's data are the spectra it colours, inside its frequency window; a struck speed has one row
 // with empty frequency and power.
 std::string waterfall_csv(const WaterfallInput& in, double max_frequency, const std::string& caption) {
-  std::string csv = "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; frequency in units of ω_n, signed "
-                    "(forward whirl > 0); power in dB re g0²; rows only for |frequency| <= " + csv_number(max_frequency) +
-                    " (the plotted window)\nomega,frequency_over_omega_n,power_db\n";
+  std::string csv = "# " + caption +
+                    "\n# omega is the speed ratio Ω = ω/ω_n; frequency in units of ω_n, signed "
+                    "(forward whirl > 0); power in dB re g0²; rows only for |frequency| <= " +
+                    csv_number(max_frequency) + " (the plotted window)\nomega,frequency_over_omega_n,power_db\n";
   for (const CascadeSlice& s : in.slices) {
     if (s.frequency.empty()) {
       csv += csv_number(s.omega) + ",,\n";
@@ -144,8 +147,10 @@ std::vector<RegimeBand> bands_of(const ChainResult& chain) {
     const double lo = i == 0 ? speeds[i].Omega : 0.5 * (speeds[i - 1].Omega + speeds[i].Omega);
     const double hi = i + 1 == speeds.size() ? speeds[i].Omega : 0.5 * (speeds[i].Omega + speeds[i + 1].Omega);
     const std::string label = speeds[i].classification.response.label();
-    if (!bands.empty() && bands.back().response_class == label) bands.back().to = hi;
-    else bands.push_back({lo, hi, label});
+    if (!bands.empty() && bands.back().response_class == label)
+      bands.back().to = hi;
+    else
+      bands.push_back({lo, hi, label});
   }
   return bands;
 }
@@ -227,16 +232,26 @@ void strike_figures(const Study& study, const ControllerResults& r, const Detail
   }
   const std::string at = format_omega(d.speed.Omega);
   const std::string from = trace.periods_skipped > 0
-                               ? "over the last forcing periods before the strike (" + std::to_string(trace.periods_skipped) + " earlier periods not drawn)"
+                               ? "over the last forcing periods before the strike (" +
+                                     std::to_string(trace.periods_skipped) + " earlier periods not drawn)"
                                : "from the initial state at τ = 0";
-  const std::string when = r.spec.label + " at Ω = " + at + ", started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the rotor on the pole face) at τ = " +
-                           fixed(trace.strike_tau, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " + params + ".";
+  const std::string when = r.spec.label + " at Ω = " + at +
+                           ", started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the "
+                           "rotor on the pole face) at τ = " +
+                           fixed(trace.strike_tau, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " +
+                           params + ".";
   const bool key = d.speed.Omega == study.detail.speeds.front();
-  writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::orbit, d.speed.Omega), r.spec.name, d.speed.Omega,
-             "Whirl orbit y against x " + from + " up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: the last sample before the strike. " + when,
+  writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::orbit, d.speed.Omega),
+             r.spec.name, d.speed.Omega,
+             "Whirl orbit y against x " + from +
+                 " up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: "
+                 "the last sample before the strike. " +
+                 when,
              key);
-  writer.add(set, strike_radius_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::radius, d.speed.Omega), r.spec.name, d.speed.Omega,
-             "Orbit radius r(τ) and max(|x|, |y|) " + from + " against the clearance c and the strike level 0.98; dashed vertical: the strike time. " + when,
+  writer.add(set, strike_radius_figure(in, writer.preset()),
+             figure_stem(r.spec.name, FigureKind::radius, d.speed.Omega), r.spec.name, d.speed.Omega,
+             "Orbit radius r(τ) and max(|x|, |y|) " + from +
+                 " against the clearance c and the strike level 0.98; dashed vertical: the strike time. " + when,
              key);
 }
 
@@ -254,8 +269,8 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   const ChainResult* chain = r.main_chain();
   const Onset* onset = chain ? r.onset(chain->spec.direction) : nullptr;
   const std::string direction = chain ? std::string(to_string(chain->spec.direction)) : "";
-  const std::string sweep_text = chain ? std::to_string(chain->speeds.size()) + " speeds, " + direction +
-                                             "ward continuation sweep" : "";
+  const std::string sweep_text =
+      chain ? std::to_string(chain->speeds.size()) + " speeds, " + direction + "ward continuation sweep" : "";
   for (const std::string coordinate : {"x", "y"}) {
     const std::string kind = "bifurcation-" + coordinate;
     if (!chain || !study.figures.wants(kind)) continue;
@@ -266,13 +281,15 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     writer.add(set, std::move(fig),
                figure_stem(name, coordinate == "x" ? FigureKind::bifurcation_x : FigureKind::bifurcation_y), name,
                std::nullopt,
-               r.spec.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
-                   sweep_text + ", " + std::to_string(study.sweep.section_points) +
+               r.spec.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" + sweep_text +
+                   ", " + std::to_string(study.sweep.section_points) +
                    " section points per speed after the transient), coloured by response class" +
-                   (onset && onset->found ? "; dashed line: onset of non-synchronous response at Ω = " +
-                                                fixed(onset->refined, 4)
-                                          : std::string()) +
-                   (r.stability && r.stability->ran ? "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable" : "") +
+                   (onset && onset->found
+                        ? "; dashed line: onset of non-synchronous response at Ω = " + fixed(onset->refined, 4)
+                        : std::string()) +
+                   (r.stability && r.stability->ran
+                        ? "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable"
+                        : "") +
                    ". " + params + ".",
                false);  // the handout shows the comparison diagram instead
   }
@@ -282,7 +299,8 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     curve.controller = look_of(study, r.spec);
     for (const SpeedResult& s : chain->speeds) {
       curve.omega.push_back(s.Omega);
-      const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
+      const bool periodic =
+          s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
       curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
     }
     in.curves.push_back(curve);
@@ -298,12 +316,15 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       }
       in.curves.push_back(continued);
     }
-    writer.add(set, multipliers_figure(in, writer.preset()), figure_stem(name, FigureKind::multipliers), name, std::nullopt,
-               r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
-                   direction + "ward sweep (gaps: no stable periodic orbit)" +
-                   (branch ? "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the bifurcation" : "") +
-                   ". " + params + ".",
-               false);
+    writer.add(
+        set, multipliers_figure(in, writer.preset()), figure_stem(name, FigureKind::multipliers), name, std::nullopt,
+        r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
+            direction + "ward sweep (gaps: no stable periodic orbit)" +
+            (branch ? "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the "
+                      "bifurcation"
+                    : "") +
+            ". " + params + ".",
+        false);
   }
   if (r.chart && study.figures.wants("mathieu")) {
     MathieuInput in;
@@ -313,10 +334,11 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     in.max_multiplier = r.chart->max_abs;
     in.study_p2 = r.spec.gains.P2;
     const std::string caption =
-        r.spec.label + ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
-        format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) + ", α = " +
-        format_omega(study.rotor.alpha) + "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " +
-        format_omega(r.spec.gains.P2) + ".";
+        r.spec.label +
+        ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
+        format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) +
+        ", α = " + format_omega(study.rotor.alpha) +
+        "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " + format_omega(r.spec.gains.P2) + ".";
     writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(name, FigureKind::mathieu), name, std::nullopt,
                caption, true, mathieu_csv(in, caption));
   }
@@ -349,8 +371,11 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
         in.section_x.push_back(p[0]);
         in.section_y.push_back(p[1]);
       }
-      writer.add(set, orbit_figure(in, writer.preset()), figure_stem(name, FigureKind::orbit, Omega), name, Omega, "Whirl orbit y against x over the last " + std::to_string(keep / study.simulation.samples_per_period) +
-                 " forcing periods, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dots: section points. " + when,
+      writer.add(set, orbit_figure(in, writer.preset()), figure_stem(name, FigureKind::orbit, Omega), name, Omega,
+                 "Whirl orbit y against x over the last " + std::to_string(keep / study.simulation.samples_per_period) +
+                     " forcing periods, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; "
+                     "dots: section points. " +
+                     when,
                  Omega == study.detail.speeds.front());
     }
     if (d.spectrum && study.figures.wants("spectrum")) {
@@ -362,7 +387,9 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       for (const Peak& p : d.peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
       writer.add(set, spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::spectrum, Omega), name, Omega,
                  "Power spectrum of x(τ) (Hann window, " + std::to_string(d.spectrum->periods) +
-                 " forcing periods, one-sided power in dB of the mean square) against ω/ω_n; peaks labelled as multiples of Ω. " + when,
+                     " forcing periods, one-sided power in dB of the mean square) against ω/ω_n; peaks labelled as "
+                     "multiples of Ω. " +
+                     when,
                  Omega == study.detail.speeds.front());
     }
     if (d.full && study.figures.wants("full-spectrum")) {
@@ -372,9 +399,10 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       in.frequency = d.full->frequency;
       in.power_db = d.full->power_db;
       for (const Peak& p : d.full_peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
-      writer.add(set, full_spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::full_spectrum, Omega), name,
-                 Omega,
-                 "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + when, false);
+      writer.add(set, full_spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::full_spectrum, Omega),
+                 name, Omega,
+                 "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + when,
+                 false);
     }
     if (study.figures.wants("poincare")) {
       PoincareInput in;
@@ -383,18 +411,19 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       in.clearance = study.rotor.clearance;
       in.response_class = cls;
       in.plane = study.figures.poincare_plane == "x-xdot" ? PoincarePlane::x_xdot
-                 : study.figures.poincare_plane == "both"  ? PoincarePlane::both
-                                                           : PoincarePlane::x_y;
+                 : study.figures.poincare_plane == "both" ? PoincarePlane::both
+                                                          : PoincarePlane::x_y;
       for (const State& p : d.speed.section) {
         in.x.push_back(p[0]);
         in.y.push_back(p[1]);
         in.xdot.push_back(p[2]);
       }
-      const std::string plane = in.plane == PoincarePlane::x_y     ? "(x, y)"
+      const std::string plane = in.plane == PoincarePlane::x_y      ? "(x, y)"
                                 : in.plane == PoincarePlane::x_xdot ? "(x, x′), x′ = dx/dτ"
                                                                     : "(a) (x, y) and (b) (x, x′), x′ = dx/dτ";
       writer.add(set, poincare_figure(in, writer.preset()), figure_stem(name, FigureKind::poincare, Omega), name, Omega,
-                 "Poincaré map: " + std::to_string(d.speed.section.size()) + " stroboscopic section points " + plane + " at τ_k = 2πk/Ω. " + when,
+                 "Poincaré map: " + std::to_string(d.speed.section.size()) + " stroboscopic section points " + plane +
+                     " at τ_k = 2πk/Ω. " + when,
                  false);
     }
   }
@@ -407,24 +436,29 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       in.slices.push_back(c.spectrum ? CascadeSlice{c.Omega, c.spectrum->frequency, c.spectrum->power_db}
                                      : CascadeSlice{c.Omega, {}, {}});
     if (in.slices.size() >= 2)
-      writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, figure_stem(name, FigureKind::cascade), name,
-                       std::nullopt,
-                       r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
-                           std::to_string(in.slices.size()) + " speeds continued from the upward sweep; speeds where the rotor struck the stator are black strips on the floor); the red line marks ω = Ω; the frequency axis ends past the highest content. " + params + ".",
-                       name == handout_cascade(study));
+      writer.add_scene(
+          set, cascade_scene(in, writer.preset()), renderer, figure_stem(name, FigureKind::cascade), name, std::nullopt,
+          r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
+              std::to_string(in.slices.size()) +
+              " speeds continued from the upward sweep; speeds where the rotor struck the stator are black strips on "
+              "the floor); the red line marks ω = Ω; the frequency axis ends past the highest content. " +
+              params + ".",
+          name == handout_cascade(study));
   }
   if (!r.cascade.empty() && study.figures.wants("waterfall")) {
     WaterfallInput in;
     in.controller = look_of(study, r.spec);
     for (const CascadeSpectrum& c : r.cascade)
-      in.slices.push_back(c.full ? CascadeSlice{c.Omega, c.full->frequency, c.full->power_db} : CascadeSlice{c.Omega, {}, {}});
+      in.slices.push_back(c.full ? CascadeSlice{c.Omega, c.full->frequency, c.full->power_db}
+                                 : CascadeSlice{c.Omega, {}, {}});
     if (in.slices.size() >= 2) {
       const std::string caption =
           r.spec.label + ": full spectra of x + i·y against Ω (" + std::to_string(in.slices.size()) +
           " speeds continued from the upward sweep), power in " + std::to_string(in.levels) + " levels of " +
           format_omega(in.dynamic_range_db / in.levels) +
           " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck "
-          "the stator. The vector companion of the 3D cascade. " + params + ".";
+          "the stator. The vector companion of the 3D cascade. " +
+          params + ".";
       Figure fig = waterfall_figure(in, writer.preset());
       const double shown = fig.axes.front().y.max.value_or(INFINITY);
       std::string csv = waterfall_csv(in, shown, caption);
@@ -447,8 +481,8 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     writer.add_scene(set, orbit_3d_scene(in, writer.preset()), renderer,
                      figure_stem(name, FigureKind::orbit_3d, d.speed.Omega), name, d.speed.Omega,
                      r.spec.label + ": the whirl orbit unrolled along τ over the last " +
-                         std::to_string(keep / study.simulation.samples_per_period) + " forcing periods at Ω = " +
-                         format_omega(d.speed.Omega) + ". " + params + ".",
+                         std::to_string(keep / study.simulation.samples_per_period) +
+                         " forcing periods at Ω = " + format_omega(d.speed.Omega) + ". " + params + ".",
                      false);
     break;  // one 3D orbit per controller: the first detail speed with a steady orbit
   }
@@ -462,8 +496,11 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       if (const ChainResult* chain = r.main_chain())
         ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), "x"));
     if (ins.size() >= 2)
-      writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x), "compare", std::nullopt,
-                 "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, onsets dashed). " + params + ".",
+      writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x),
+                 "compare", std::nullopt,
+                 "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, "
+                 "onsets dashed). " +
+                     params + ".",
                  true);
   }
   if (study.figures.wants("regimes")) {
@@ -480,22 +517,25 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       }
     in.omega_range = Extent{study.sweep.from, study.sweep.to};
     // The strip's data are its intervals, not the drawn rows: one row per regime run of each sweep.
-    std::string csv = "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
-                      "# Each grid speed owns the half-way interval to its neighbours. " + params + ".\n"
-                      "controller,direction,omega_from,omega_to,class\n";
+    std::string csv =
+        "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
+        "# Each grid speed owns the half-way interval to its neighbours. " +
+        params +
+        ".\n"
+        "controller,direction,omega_from,omega_to,class\n";
     for (const ControllerResults& r : results.controllers)
       for (const ChainResult& chain : r.chains)
         for (const RegimeBand& b : bands_of(chain))
-          csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," + format_omega(b.to) + "," +
-                 b.response_class + "\n";
-    writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
-               "Response class against Ω for every controller and sweep direction (rows in study order: " +
-                   std::string(study.sweep.directions.size() > 1 ? "up then down" : study.sweep.directions.front()) +
-                   " per controller, ↑ upward, ↓ downward sweep), onsets marked" +
-                   (study.paper.intervals.empty() ? std::string()
-                                                  : "; the bar above a band: the paper's stated intervals") +
-                   ". " + params + ".",
-               true, csv);
+          csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," +
+                 format_omega(b.to) + "," + b.response_class + "\n";
+    writer.add(
+        set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
+        "Response class against Ω for every controller and sweep direction (rows in study order: " +
+            std::string(study.sweep.directions.size() > 1 ? "up then down" : study.sweep.directions.front()) +
+            " per controller, ↑ upward, ↓ downward sweep), onsets marked" +
+            (study.paper.intervals.empty() ? std::string() : "; the bar above a band: the paper's stated intervals") +
+            ". " + params + ".",
+        true, csv);
   }
   if (study.figures.wants("contact")) {
     ContactInput in;
@@ -514,7 +554,10 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       in.curves.push_back(curve);
     }
     writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
-               "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor struck the stator. " + params + ".",
+               "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the "
+               "clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor "
+               "struck the stator. " +
+                   params + ".",
                true);
   }
   if (study.figures.wants("multipliers")) {
@@ -526,14 +569,17 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
       curve.controller = look_of(study, r.spec);
       for (const SpeedResult& s : chain->speeds) {
         curve.omega.push_back(s.Omega);
-        const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
+        const bool periodic =
+            s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
         curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
       }
       in.curves.push_back(curve);
     }
-    writer.add(set, multipliers_figure(in, writer.preset()), compare_stem(FigureKind::multipliers), "compare", std::nullopt,
-               "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward sweeps). " + params + ".",
-               false);
+    writer.add(
+        set, multipliers_figure(in, writer.preset()), compare_stem(FigureKind::multipliers), "compare", std::nullopt,
+        "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward sweeps). " +
+            params + ".",
+        false);
   }
 }
 
@@ -562,20 +608,25 @@ namespace {
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
-      write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"), sweep_table_csv(chain));
+      write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"),
+                        sweep_table_csv(chain));
 }
 
 std::string map_caption(const MapResult& map, const ControllerSpec& c) {
   const MapSpec& s = map.spec;
   std::string text = c.label + ": the response class over Ω × " + s.key + " (" + std::to_string(s.rows.size()) +
                      " values " + format_omega(s.rows.front().value) + "–" + format_omega(s.rows.back().value) + ", " +
-                     std::to_string(s.omegas.size()) + " speeds each, one continuation chain per value and direction); "
+                     std::to_string(s.omegas.size()) +
+                     " speeds each, one continuation chain per value and direction); "
                      "black: the rotor struck the stator; lines: the onset of non-synchronous whirl, bisected to " +
                      format_omega(s.onset_tol) + " (solid up, dashed down)";
   if (!map.natural_frequency.empty()) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
-  const bool any_unstable = std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
-  if (any_unstable) text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
-  else if (!map.mathieu_unstable.empty()) text += "; no cell is Mathieu-unstable (contact-free, linearised)";
+  const bool any_unstable =
+      std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
+  if (any_unstable)
+    text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  else if (!map.mathieu_unstable.empty())
+    text += "; no cell is Mathieu-unstable (contact-free, linearised)";
   return text + ". " + gains_text(c) + ".";
 }
 
@@ -606,9 +657,12 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   if (!raster_only.empty() && !vector_formats.empty()) {
     std::string ids;
     for (const std::string& id : raster_only) ids += (ids.empty() ? "" : ", ") + id;
-    set.notes.push_back("3D figures (" + ids + ") are OSMesa rasters: PNG only, not " +
-                        (vector_formats.size() == 2 ? std::string("SVG or PDF") : vector_formats.front() == "svg" ? "SVG" : "PDF") +
-                        (study.figures.wants("waterfall") ? "; each cascade's vector companion is <controller>-waterfall." : "."));
+    set.notes.push_back(
+        "3D figures (" + ids + ") are OSMesa rasters: PNG only, not " +
+        (vector_formats.size() == 2        ? std::string("SVG or PDF")
+         : vector_formats.front() == "svg" ? "SVG"
+                                           : "PDF") +
+        (study.figures.wants("waterfall") ? "; each cascade's vector companion is <controller>-waterfall." : "."));
   }
   number_figures(set, study);
   return set;
@@ -618,7 +672,8 @@ void number_figures(FigureSet& set, const Study& study) {
   int next = 0;
   auto give = [&](auto&& belongs) {
     for (ReportFigure& f : set.figures)
-      if (f.number.empty() && belongs(f)) f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
+      if (f.number.empty() && belongs(f))
+        f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
   };
   give([](const ReportFigure& f) { return f.section == "compare"; });
   give([](const ReportFigure& f) { return f.section == "maps"; });  // they answer the comparison's question

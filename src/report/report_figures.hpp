@@ -16,28 +16,28 @@
 
 namespace whirl {
 
-struct ReportFigure {                 // filled by report/report_figures.cpp
-  std::string id;                     // file stem: "pd-bifurcation-x", "tvs-orbit-0.55", "compare-regimes"
-  std::string section;                // a controller name, or "compare"
-  std::optional<double> omega;        // the detail speed, if any
-  std::string caption;                // what is plotted, at which parameters
-  std::string svg;                    // inline markup for the page (2D figures)
-  std::string png;                    // PNG bytes (3D figures; also 2D when PNG is a requested format)
-  std::string csv;                    // the plotted series
-  std::optional<Figure> figure;       // the 2D description (for the handout's vector pages)
-  bool handout = false;               // a key figure: a candidate for the handout
-  std::string number;                 // "R1", "R2", …: in page order, never to be confused with the paper's
+struct ReportFigure {            // filled by report/report_figures.cpp
+  std::string id;                // file stem: "pd-bifurcation-x", "tvs-orbit-0.55", "compare-regimes"
+  std::string section;           // a controller name, or "compare"
+  std::optional<double> omega;   // the detail speed, if any
+  std::string caption;           // what is plotted, at which parameters
+  std::string svg;               // inline markup for the page (2D figures)
+  std::string png;               // PNG bytes (3D figures; also 2D when PNG is a requested format)
+  std::string csv;               // the plotted series
+  std::optional<Figure> figure;  // the 2D description (for the handout's vector pages)
+  bool handout = false;          // a key figure: a candidate for the handout
+  std::string number;            // "R1", "R2", …: in page order, never to be confused with the paper's
 };
 
 struct MissingFigure {
-  std::string file;                   // e.g. "pd-cascade.png"
-  std::string reason;                 // why it could not be drawn (no OSMesa context, …)
+  std::string file;    // e.g. "pd-cascade.png"
+  std::string reason;  // why it could not be drawn (no OSMesa context, …)
 };
 
 struct FigureSet {
   std::vector<ReportFigure> figures;  // report order
   std::vector<MissingFigure> missing;
-  std::vector<std::string> notes;     // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
+  std::vector<std::string> notes;  // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
 };
 
 // Every section point of one sweep (data/<controller>-sweep-<dir>.csv); `whirl sweep --format csv` prints

@@ -16,13 +16,17 @@ nlohmann::json multipliers_json(const PeriodicOrbit& orbit) {
 }
 
 nlohmann::json stats_json(const IntegrationStats& s) {
-  return {{"steps", s.steps}, {"rejected", s.rejected}, {"rhs_evaluations", s.rhs_evaluations},
-          {"events", s.events}, {"event_polish_steps", s.event_polish_steps}};
+  return {{"steps", s.steps},
+          {"rejected", s.rejected},
+          {"rhs_evaluations", s.rhs_evaluations},
+          {"events", s.events},
+          {"event_polish_steps", s.event_polish_steps}};
 }
 
 nlohmann::json peaks_json(const std::vector<Peak>& peaks) {
   nlohmann::json list = nlohmann::json::array();
-  for (const Peak& p : peaks) list.push_back({{"frequency", p.frequency}, {"power_db", p.power_db}, {"label", p.label}});
+  for (const Peak& p : peaks)
+    list.push_back({{"frequency", p.frequency}, {"power_db", p.power_db}, {"label", p.label}});
   return list;
 }
 
@@ -62,13 +66,17 @@ nlohmann::json orbit_json(const std::string& controller, const SpeedResult& spee
 
 nlohmann::json onset_json(const Onset& onset) {
   if (!onset.found) return nullptr;
-  return {{"omega", onset.refined}, {"grid", onset.first_grid}, {"last_synchronous", onset.last_synchronous},
-          {"class_after", onset.after.label()}, {"bisection_steps", onset.bisection_steps}};
+  return {{"omega", onset.refined},
+          {"grid", onset.first_grid},
+          {"last_synchronous", onset.last_synchronous},
+          {"class_after", onset.after.label()},
+          {"bisection_steps", onset.bisection_steps}};
 }
 
 nlohmann::json intervals_json(const std::vector<RegimeInterval>& intervals) {
   nlohmann::json list = nlohmann::json::array();
-  for (const RegimeInterval& r : intervals) list.push_back({{"from", r.from}, {"to", r.to}, {"class", r.response.label()}});
+  for (const RegimeInterval& r : intervals)
+    list.push_back({{"from", r.from}, {"to", r.to}, {"class", r.response.label()}});
   return list;
 }
 

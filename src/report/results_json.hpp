@@ -13,7 +13,7 @@ namespace whirl {
 nlohmann::json to_json(const State& s);                       // [x, y, x', y']
 nlohmann::json multipliers_json(const PeriodicOrbit& orbit);  // [[re, im], …], largest modulus first
 nlohmann::json stats_json(const IntegrationStats& stats);
-nlohmann::json peaks_json(const std::vector<Peak>& peaks);    // [{frequency, power_db, label}, …]
+nlohmann::json peaks_json(const std::vector<Peak>& peaks);  // [{frequency, power_db, label}, …]
 
 // The `whirl orbit --format json` object, for one speed with its time series and peaks.
 nlohmann::json orbit_json(const std::string& controller, const SpeedResult& speed, const std::vector<Peak>& peaks);
@@ -21,7 +21,7 @@ nlohmann::json orbit_json(const std::string& controller, const SpeedResult& spee
 // One speed of a sweep: class, period, section points, multipliers, exponent, contact metrics.
 nlohmann::json speed_json(const SpeedResult& speed);
 
-nlohmann::json onset_json(const Onset& onset);                       // null when not found
+nlohmann::json onset_json(const Onset& onset);  // null when not found
 nlohmann::json intervals_json(const std::vector<RegimeInterval>& intervals);
 
 // A number that may be NaN (not computed): JSON null then.

@@ -41,9 +41,10 @@ double since(Clock::time_point start) { return std::chrono::duration<double>(Clo
 // A speed with its time series, from the cache or computed (and then stored).
 SpeedResult cached_speed(const ResultCache& cache, const Study& study, const ControllerSpec& c, double Omega,
                          const State& start, const SweepSettings& settings, const char* purpose) {
-  const std::string key = ResultCache::key_of(
-      {{"purpose", purpose}, {"inputs", inputs_json(study.rotor, c.gains, settings)}, {"omega", Omega},
-       {"start", {start[0], start[1], start[2], start[3]}}});
+  const std::string key = ResultCache::key_of({{"purpose", purpose},
+                                               {"inputs", inputs_json(study.rotor, c.gains, settings)},
+                                               {"omega", Omega},
+                                               {"start", {start[0], start[1], start[2], start[3]}}});
   if (auto hit = cache.load_as(key, speed_from_cache)) return std::move(*hit);
   SpeedResult speed = analyse_speed(study.rotor, c.gains, Omega, start, settings);
   cache.store(key, speed_to_cache(speed));
@@ -71,7 +72,10 @@ void run_sweep_stage(const Study& study, const RunOptions& options, const Result
                      std::vector<ControllerResults>& results, std::map<std::string, double>& seconds) {
   const SweepSettings settings = sweep_settings(study, study.sweep.section_points);
   const std::vector<double> omegas = study.sweep.omegas();
-  struct Slot { std::size_t controller, chain; std::string key; };
+  struct Slot {
+    std::size_t controller, chain;
+    std::string key;
+  };
   std::vector<ChainSpec> missing;
   std::vector<Slot> slots;
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -179,7 +183,8 @@ void run_mathieu_stage(const Study& study, const RunOptions& options, std::vecto
     if (r.spec.gains.kind != ControllerKind::tvs || !study.figures.wants("mathieu")) continue;
     std::vector<double> chart_omega, chart_P2;
     const int nO = study.stability.mathieu_omega_count, nP = study.stability.mathieu_P2_count;
-    for (int i = 0; i < nO; ++i) chart_omega.push_back(study.sweep.from + (study.sweep.to - study.sweep.from) * i / (nO - 1.0));
+    for (int i = 0; i < nO; ++i)
+      chart_omega.push_back(study.sweep.from + (study.sweep.to - study.sweep.from) * i / (nO - 1.0));
     for (int j = 0; j < nP; ++j) chart_P2.push_back(study.stability.mathieu_P2_max * j / (nP - 1.0));
     r.chart = stability_chart(study.rotor, r.spec.gains, chart_omega, chart_P2, options.threads);
   }
@@ -191,7 +196,8 @@ void run_stability_stage(const Study& study, const RunOptions& options, std::vec
   const StabilitySettings settings = stability_settings(study);
   parallel_for(static_cast<int>(results.size()), options.threads, [&](int i) {
     ControllerResults& r = results[i];
-    if (const ChainResult* chain = r.main_chain()) r.stability = stability_pass(study.rotor, r.spec.gains, *chain, settings);
+    if (const ChainResult* chain = r.main_chain())
+      r.stability = stability_pass(study.rotor, r.spec.gains, *chain, settings);
   });
 }
 

@@ -25,23 +25,23 @@ struct DetailResult {                // filled by report/runs.cpp: one controlle
   std::optional<Spectrum> spectrum;  // of x, over detail.spectrum_periods periods (none if it struck)
   std::optional<Spectrum> full;      // of x + i·y
   std::vector<Peak> peaks, full_peaks;
-  std::optional<StrikeTrace> strike; // the path up to the strike, when the rotor struck the stator here
+  std::optional<StrikeTrace> strike;  // the path up to the strike, when the rotor struck the stator here
 };
 
-struct CascadeSpectrum {             // one spectrum of the cascade plot
+struct CascadeSpectrum {  // one spectrum of the cascade plot
   double Omega = 0.0;
   std::optional<Spectrum> spectrum;  // none when the rotor struck the stator at this speed
   std::optional<Spectrum> full;      // of x + i·y (the waterfall figure), none when struck
 };
 
-struct ControllerResults {           // filled by report/runs.cpp, one per study controller
+struct ControllerResults {  // filled by report/runs.cpp, one per study controller
   ControllerSpec spec;
-  std::vector<ChainResult> chains;   // one per sweep direction, in the study's order
-  std::vector<Onset> onsets;         // one per chain
-  std::vector<DetailResult> details; // one per detail speed
-  std::vector<CascadeSpectrum> cascade;  // ascending Ω
-  MathieuSweep mathieu;              // at every sweep speed (contact-free, linearised)
-  std::optional<StabilityChart> chart;  // Ω × P2 tongues, TVS controllers only
+  std::vector<ChainResult> chains;         // one per sweep direction, in the study's order
+  std::vector<Onset> onsets;               // one per chain
+  std::vector<DetailResult> details;       // one per detail speed
+  std::vector<CascadeSpectrum> cascade;    // ascending Ω
+  MathieuSweep mathieu;                    // at every sweep speed (contact-free, linearised)
+  std::optional<StabilityChart> chart;     // Ω × P2 tongues, TVS controllers only
   std::optional<StabilityPass> stability;  // period-1 branch continued past the onset, bifurcation types
   const ChainResult* chain(Direction d) const;
   // The chain figures, claims and the stability pass use: the upward sweep (the paper's), else the first.
@@ -49,16 +49,16 @@ struct ControllerResults {           // filled by report/runs.cpp, one per study
   const Onset* onset(Direction d) const;
 };
 
-struct StudyResults {                           // filled by report/runs.cpp
-  std::vector<ControllerResults> controllers;   // in the study's order
-  std::vector<MapResult> maps;                  // the study's [[map]]s, in its order (report/map_stage.cpp)
-  std::map<std::string, double> seconds;        // wall time per stage
+struct StudyResults {                          // filled by report/runs.cpp
+  std::vector<ControllerResults> controllers;  // in the study's order
+  std::vector<MapResult> maps;                 // the study's [[map]]s, in its order (report/map_stage.cpp)
+  std::map<std::string, double> seconds;       // wall time per stage
   int threads = 1;
   int cache_hits = 0;
   // Per stage: how many of its results came from the cache, of how many ("sweeps": chains, "details",
   // "cascade": speeds); stages without cached results are absent.
   std::map<std::string, std::pair<int, int>> cached;
-  int cache_discarded = 0;          // entries that failed their check and were recomputed
+  int cache_discarded = 0;           // entries that failed their check and were recomputed
   std::string cache_discard_reason;  // the first such entry and why
 };
 

@@ -43,8 +43,9 @@ Check within_tolerance(std::string id, std::string kind, std::string name, std::
   c.difference = *ours - paper;
   // A hair of slack: a difference printed as the tolerance must not fail on its last binary digit.
   c.status = std::abs(*c.difference) <= tolerance * (1.0 + 1e-9) ? CheckStatus::pass : CheckStatus::fail;
-  c.detail = "ours " + fixed(*ours, 4) + ", paper " + fixed(paper, 4) + ", difference " + signed_fixed(*c.difference, 4) +
-             (c.status == CheckStatus::pass ? " within" : " beyond") + " the tolerance " + fixed(tolerance, 4);
+  c.detail = "ours " + fixed(*ours, 4) + ", paper " + fixed(paper, 4) + ", difference " +
+             signed_fixed(*c.difference, 4) + (c.status == CheckStatus::pass ? " within" : " beyond") +
+             " the tolerance " + fixed(tolerance, 4);
   return c;
 }
 
@@ -65,11 +66,12 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
   if (comparison.paper_delay) {
     report.checks.push_back(within_tolerance(
         "delay", "delay",
-        "onset delay within " + fixed(report.delay_tolerance, 4) + " of the paper's " + fixed(*comparison.paper_delay, 2),
+        "onset delay within " + fixed(report.delay_tolerance, 4) + " of the paper's " +
+            fixed(*comparison.paper_delay, 2),
         comparison.delay, *comparison.paper_delay, report.delay_tolerance,
-        comparison.baseline.empty() ? "ours: no PD and TVS controller with paper onsets to measure it between"
-                                    : "ours: not measurable (" + comparison.baseline + " or " + comparison.modulated +
-                                          " has no onset)"));
+        comparison.baseline.empty()
+            ? "ours: no PD and TVS controller with paper onsets to measure it between"
+            : "ours: not measurable (" + comparison.baseline + " or " + comparison.modulated + " has no onset)"));
   }
   for (const ClaimVerdict& v : comparison.claims) {
     Check c;
@@ -77,7 +79,7 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
     c.kind = "regime";
     c.name = v.label + " " + v.claim.cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2) +
              (v.claim.source.empty() ? "" : " (" + v.claim.source + ")");
-    c.status = v.speeds == 0 ? CheckStatus::not_compared
+    c.status = v.speeds == 0               ? CheckStatus::not_compared
                : v.verdict == "reproduced" ? CheckStatus::pass
                                            : CheckStatus::fail;
     c.detail = v.verdict + ": " + fixed(100.0 * v.fraction, 0) + "% of " + std::to_string(v.speeds) +
@@ -95,14 +97,22 @@ nlohmann::json status_json(const StatusReport& report) {
   const auto number = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   nlohmann::json checks = nlohmann::json::array();
   for (const Check& c : report.checks)
-    checks.push_back({{"id", c.id}, {"kind", c.kind}, {"name", c.name}, {"status", to_string(c.status)},
-                      {"ours", number(c.ours)}, {"paper", number(c.paper)}, {"difference", number(c.difference)},
-                      {"tolerance", number(c.tolerance)}, {"detail", c.detail}});
+    checks.push_back({{"id", c.id},
+                      {"kind", c.kind},
+                      {"name", c.name},
+                      {"status", to_string(c.status)},
+                      {"ours", number(c.ours)},
+                      {"paper", number(c.paper)},
+                      {"difference", number(c.difference)},
+                      {"tolerance", number(c.tolerance)},
+                      {"detail", c.detail}});
   return {{"overall", to_string(report.overall)},
           {"onset_tolerance", report.onset_tolerance},
           {"delay_tolerance", report.delay_tolerance},
-          {"counts", {{"pass", report.count(CheckStatus::pass)}, {"fail", report.count(CheckStatus::fail)},
-                      {"not-compared", report.count(CheckStatus::not_compared)}}},
+          {"counts",
+           {{"pass", report.count(CheckStatus::pass)},
+            {"fail", report.count(CheckStatus::fail)},
+            {"not-compared", report.count(CheckStatus::not_compared)}}},
           {"checks", checks}};
 }
 

@@ -21,19 +21,19 @@ inline constexpr int summary_schema_version = 1;
 enum class CheckStatus { pass, fail, not_compared };
 const char* to_string(CheckStatus status);  // "pass", "fail", "not-compared"
 
-struct Check {                    // filled by assess_claims(), one per claim the study states
-  std::string id;                 // stable across runs: "onset.pd", "delay", "regime.pd.period-2.0.42-0.46"
-  std::string kind;               // "onset" | "delay" | "regime"
-  std::string name;               // for people: "PD onset within 0.01 of the paper's 0.42"
+struct Check {       // filled by assess_claims(), one per claim the study states
+  std::string id;    // stable across runs: "onset.pd", "delay", "regime.pd.period-2.0.42-0.46"
+  std::string kind;  // "onset" | "delay" | "regime"
+  std::string name;  // for people: "PD onset within 0.01 of the paper's 0.42"
   CheckStatus status = CheckStatus::not_compared;
   std::optional<double> ours, paper, difference, tolerance;  // onset and delay checks
-  std::string detail;             // the numbers in words, e.g. "ours 0.4410, paper 0.42, difference +0.0210"
+  std::string detail;  // the numbers in words, e.g. "ours 0.4410, paper 0.42, difference +0.0210"
 };
 
-struct StatusReport {             // filled by assess_claims()
+struct StatusReport {                               // filled by assess_claims()
   CheckStatus overall = CheckStatus::not_compared;  // fail if any check fails, else pass if any passes
   double onset_tolerance = 0.0, delay_tolerance = 0.0;
-  std::vector<Check> checks;      // onsets (study order), delay, regimes (file order)
+  std::vector<Check> checks;  // onsets (study order), delay, regimes (file order)
   int count(CheckStatus status) const;
 };
 

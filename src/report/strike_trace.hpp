@@ -11,18 +11,18 @@
 
 namespace whirl {
 
-struct StrikeTrace {                // filled by report/strike_trace.cpp
-  std::vector<double> tau;          // samples from τ0 up to the last sample before the strike
+struct StrikeTrace {        // filled by report/strike_trace.cpp
+  std::vector<double> tau;  // samples from τ0 up to the last sample before the strike
   std::vector<State> states;
-  double strike_tau = 0.0;          // where the run met the strike test (|x| or |y| ≥ 0.98) or diverged
-  int periods_skipped = 0;          // forcing periods before τ0 that are not recorded (a late strike)
+  double strike_tau = 0.0;  // where the run met the strike test (|x| or |y| ≥ 0.98) or diverged
+  int periods_skipped = 0;  // forcing periods before τ0 that are not recorded (a late strike)
 };
 
 // Rerun `settings.initial_state` at Ω with `samples` samples per forcing period, recording at most the last
 // `max_periods` periods before the strike. None when this run does not strike (it then disagrees with the
 // run that did: a broken invariant the caller reports).
 std::optional<StrikeTrace> trace_to_strike(const RotorParams& rotor, const ControllerGains& gains, double Omega,
-                                           const SimulationSettings& settings, double strike_tau,
-                                           int samples = 256, int max_periods = 40);
+                                           const SimulationSettings& settings, double strike_tau, int samples = 256,
+                                           int max_periods = 40);
 
 }  // namespace whirl

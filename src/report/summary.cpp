@@ -111,13 +111,21 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
     std::string claim_status = to_string(CheckStatus::not_compared);
     for (const Check& c : status.checks)
       if (c.id == regime_check_id(v.claim)) claim_status = to_string(c.status);
-    claims.push_back({{"controller", v.claim.controller}, {"from", v.claim.from}, {"to", v.claim.to},
-                      {"class", v.claim.cls}, {"source", v.claim.source}, {"verdict", v.verdict},
-                      {"fraction", v.fraction}, {"speeds", v.speeds}, {"found", v.found}, {"status", claim_status}});
+    claims.push_back({{"controller", v.claim.controller},
+                      {"from", v.claim.from},
+                      {"to", v.claim.to},
+                      {"class", v.claim.cls},
+                      {"source", v.claim.source},
+                      {"verdict", v.verdict},
+                      {"fraction", v.fraction},
+                      {"speeds", v.speeds},
+                      {"found", v.found},
+                      {"status", claim_status}});
   }
   nlohmann::json split = nullptr;
   if (comparison.split)
-    split = {{"controller", comparison.split->mean_gain_controller}, {"onset", comparison.split->mean_gain_onset},
+    split = {{"controller", comparison.split->mean_gain_controller},
+             {"onset", comparison.split->mean_gain_onset},
              {"share_mean_gain", comparison.split->share_mean_gain},
              {"share_modulation", 1.0 - comparison.split->share_mean_gain}};
   nlohmann::json parameters = nlohmann::json::array();
@@ -129,7 +137,8 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
   for (const MissingFigure& m : figures.missing) missing.push_back({{"file", m.file}, {"reason", m.reason}});
   nlohmann::json findings = nlohmann::json::array();
   for (const Finding& f : comparison.findings)
-    findings.push_back({{"id", f.id}, {"status", to_string(f.status)}, {"sentence", f.sentence}, {"numbers", f.numbers}});
+    findings.push_back(
+        {{"id", f.id}, {"status", to_string(f.status)}, {"sentence", f.sentence}, {"numbers", f.numbers}});
   nlohmann::json envelope = nlohmann::json::object();
   for (const ControllerEnvelope& e : comparison.envelope) {
     nlohmann::json by_direction = nlohmann::json::object();
@@ -137,7 +146,8 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
       nlohmann::json regimes = nlohmann::json::object();
       for (Regime regime : {Regime::synchronous, Regime::non_synchronous, Regime::struck}) {
         nlohmann::json bands = nlohmann::json::array();
-        for (const SpeedBand& b : d.bands(regime)) bands.push_back({{"from", b.from}, {"to", b.to}, {"speeds", b.speeds}});
+        for (const SpeedBand& b : d.bands(regime))
+          bands.push_back({{"from", b.from}, {"to", b.to}, {"speeds", b.speeds}});
         regimes[to_string(regime)] = bands;
       }
       by_direction[to_string(d.direction)] = regimes;
@@ -153,11 +163,15 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
     for (const std::string& id : a.figure_ids)
       for (const ReportFigure& f : figures.figures)
         if (f.id == id) ids.push_back(id);
-    paper_figures.push_back({{"number", a.figure.number}, {"shows", to_string(a.figure.shows)},
+    paper_figures.push_back({{"number", a.figure.number},
+                             {"shows", to_string(a.figure.shows)},
                              {"controller", a.figure.controller},
                              {"omega", a.figure.omega ? nlohmann::json(*a.figure.omega) : nlohmann::json()},
-                             {"paper_class", a.figure.cls}, {"our_class", a.our_class}, {"verdict", a.verdict},
-                             {"found", a.found}, {"figures", ids},
+                             {"paper_class", a.figure.cls},
+                             {"our_class", a.our_class},
+                             {"verdict", a.verdict},
+                             {"found", a.found},
+                             {"figures", ids},
                              {"strike_tau", a.strike_tau ? nlohmann::json(*a.strike_tau) : nlohmann::json()}});
   }
   // The study's [[map]]s (docs/maps.md): each as `whirl map --format json` prints it, with its figure's id,
@@ -166,7 +180,8 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
   for (const MapResult& m : results.maps) {
     nlohmann::json entry = map_json(m);
     const std::string id = m.spec.controller + "-map-" + map_param_name(m.spec.key);
-    const bool drawn = std::any_of(figures.figures.begin(), figures.figures.end(), [&](const ReportFigure& f) { return f.id == id; });
+    const bool drawn =
+        std::any_of(figures.figures.begin(), figures.figures.end(), [&](const ReportFigure& f) { return f.id == id; });
     entry["figure"] = drawn ? nlohmann::json(id) : nlohmann::json();
     entry["study_value"] = m.study_value ? nlohmann::json(*m.study_value) : nlohmann::json();
     maps.push_back(entry);
@@ -191,26 +206,43 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
   return {{"findings", findings},
           {"schema_version", summary_schema_version},
           {"status", status_json(status)},
-          {"study", {{"name", study.name}, {"title", study.title}, {"file", study.path.filename().string()},
-                     {"overrides", study.overrides}}},
+          {"study",
+           {{"name", study.name},
+            {"title", study.title},
+            {"file", study.path.filename().string()},
+            {"overrides", study.overrides}}},
           {"controllers", controllers},
-          {"comparison", {{"baseline", comparison.baseline}, {"modulated", comparison.modulated},
-                          {"delay", comparison.delay ? nlohmann::json(*comparison.delay) : nlohmann::json()},
-                          {"paper", paper}, {"differences", differences}, {"claims", claims},
-                          {"mean_gain_split", split}, {"sentences", comparison.sentences}}},
+          {"comparison",
+           {{"baseline", comparison.baseline},
+            {"modulated", comparison.modulated},
+            {"delay", comparison.delay ? nlohmann::json(*comparison.delay) : nlohmann::json()},
+            {"paper", paper},
+            {"differences", differences},
+            {"claims", claims},
+            {"mean_gain_split", split},
+            {"sentences", comparison.sentences}}},
           {"envelope", envelope},
           {"paper_figures", paper_figures},
           {"maps", maps},
           {"onset_attribution", attribution},
           {"parameters", parameters},
-          {"sweep", {{"from", study.sweep.from}, {"to", study.sweep.to}, {"count", study.sweep.count},
-                     {"directions", study.sweep.directions}, {"section_points", study.sweep.section_points},
-                     {"onset_tol", study.sweep.onset_tol}}},
+          {"sweep",
+           {{"from", study.sweep.from},
+            {"to", study.sweep.to},
+            {"count", study.sweep.count},
+            {"directions", study.sweep.directions},
+            {"section_points", study.sweep.section_points},
+            {"onset_tol", study.sweep.onset_tol}}},
           {"figures", figure_list},
           {"missing_figures", missing},
           {"handout_pages", handout_pages},
-          {"provenance", {{"version", provenance.version}, {"commit", provenance.commit}, {"date", provenance.date},
-                          {"machine", provenance.machine}, {"threads", provenance.threads}, {"seconds", seconds}}}};
+          {"provenance",
+           {{"version", provenance.version},
+            {"commit", provenance.commit},
+            {"date", provenance.date},
+            {"machine", provenance.machine},
+            {"threads", provenance.threads},
+            {"seconds", seconds}}}};
 }
 
 }  // namespace whirl

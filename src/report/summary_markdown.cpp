@@ -31,9 +31,12 @@ std::string status_badge(const std::string& status) {
 std::string markdown_cell(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n' || c == '\r')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -41,9 +44,11 @@ std::string markdown_cell(const std::string& text) {
 std::string summary_markdown(const nlohmann::json& summary) {
   const nlohmann::json empty = nlohmann::json::object();
   const nlohmann::json& study = summary.contains("study") ? summary["study"] : empty;
-  const nlohmann::json& status = summary.contains("status") && summary["status"].is_object() ? summary["status"] : empty;
+  const nlohmann::json& status =
+      summary.contains("status") && summary["status"].is_object() ? summary["status"] : empty;
   const std::string overall = text_of(status, "overall", "not-compared");
-  std::string md = "# whirl report: " + markdown_cell(text_of(study, "title", text_of(study, "name", "study"))) + "\n\n";
+  std::string md =
+      "# whirl report: " + markdown_cell(text_of(study, "title", text_of(study, "name", "study"))) + "\n\n";
 
   const nlohmann::json& counts = status.contains("counts") ? status["counts"] : empty;
   md += "**Status: " + status_badge(overall) + "** — " + std::to_string(counts.value("pass", 0)) + " passed, " +
@@ -53,7 +58,8 @@ std::string summary_markdown(const nlohmann::json& summary) {
         markdown_cell(text_of(study, "file", "?")) + "`";
   if (study.contains("overrides") && study["overrides"].is_array() && !study["overrides"].empty()) {
     md += " with";
-    for (const auto& o : study["overrides"]) md += " `--set " + markdown_cell(o.is_string() ? o.get<std::string>() : o.dump()) + "`";
+    for (const auto& o : study["overrides"])
+      md += " `--set " + markdown_cell(o.is_string() ? o.get<std::string>() : o.dump()) + "`";
   }
   md += ".\n";
 
@@ -70,11 +76,13 @@ std::string summary_markdown(const nlohmann::json& summary) {
   }
 
   if (status.contains("checks") && status["checks"].is_array() && !status["checks"].empty()) {
-    md += "\n## Checks against the paper\n\n| status | check | ours | paper | difference | detail |\n|---|---|---|---|---|---|\n";
+    md +=
+        "\n## Checks against the paper\n\n| status | check | ours | paper | difference | detail "
+        "|\n|---|---|---|---|---|---|\n";
     for (const nlohmann::json& c : status["checks"]) {
       const bool numeric = c.value("kind", "") != "regime";
-      md += "| " + status_badge(text_of(c, "status")) + " | " + markdown_cell(text_of(c, "name", text_of(c, "id"))) + " | " +
-            (numeric ? number_text(c.value("ours", nlohmann::json()), 4) : "—") + " | " +
+      md += "| " + status_badge(text_of(c, "status")) + " | " + markdown_cell(text_of(c, "name", text_of(c, "id"))) +
+            " | " + (numeric ? number_text(c.value("ours", nlohmann::json()), 4) : "—") + " | " +
             (numeric ? number_text(c.value("paper", nlohmann::json()), 2) : "—") + " | " +
             (numeric ? number_text(c.value("difference", nlohmann::json()), 4, true) : "—") + " | " +
             markdown_cell(text_of(c, "detail")) + " |\n";
@@ -85,8 +93,9 @@ std::string summary_markdown(const nlohmann::json& summary) {
     md += "\n## Onsets of non-synchronous response\n\n| controller | up | down |\n|---|---|---|\n";
     for (const auto& [name, c] : summary["controllers"].items()) {
       const nlohmann::json& onset = c.contains("onset") ? c["onset"] : empty;
-      md += "| " + markdown_cell(text_of(c, "label", name)) + " | " + number_text(onset.value("up", nlohmann::json()), 4) +
-            " | " + number_text(onset.value("down", nlohmann::json()), 4) + " |\n";
+      md += "| " + markdown_cell(text_of(c, "label", name)) + " | " +
+            number_text(onset.value("up", nlohmann::json()), 4) + " | " +
+            number_text(onset.value("down", nlohmann::json()), 4) + " |\n";
     }
     if (summary.contains("comparison") && summary["comparison"].contains("delay"))
       md += "\nOnset delay: " + number_text(summary["comparison"]["delay"], 4) + ".\n";

@@ -31,7 +31,8 @@ void add_bisection(WorkEstimate& e, const Study& study, const std::vector<double
   const double spacing = (omegas.back() - omegas.front()) / static_cast<double>(omegas.size() - 1);
   const double steps = std::max(0.0, std::ceil(std::log2(spacing / study.sweep.onset_tol)));
   for (int c = 0; c < chains; ++c)
-    for (int i = 0; i < static_cast<int>(steps); ++i) add_speed(e, study, omegas.front(), study.sweep.section_points, false);
+    for (int i = 0; i < static_cast<int>(steps); ++i)
+      add_speed(e, study, omegas.front(), study.sweep.section_points, false);
 }
 
 double physical_memory() {
@@ -41,19 +42,27 @@ double physical_memory() {
 
 std::string human(double v, const char* unit) {
   char out[64];
-  if (v >= 1e12) std::snprintf(out, sizeof out, "%.3g T%s", v / 1e12, unit);
-  else if (v >= 1e9) std::snprintf(out, sizeof out, "%.3g G%s", v / 1e9, unit);
-  else if (v >= 1e6) std::snprintf(out, sizeof out, "%.3g M%s", v / 1e6, unit);
-  else std::snprintf(out, sizeof out, "%.3g %s", v, unit);
+  if (v >= 1e12)
+    std::snprintf(out, sizeof out, "%.3g T%s", v / 1e12, unit);
+  else if (v >= 1e9)
+    std::snprintf(out, sizeof out, "%.3g G%s", v / 1e9, unit);
+  else if (v >= 1e6)
+    std::snprintf(out, sizeof out, "%.3g M%s", v / 1e6, unit);
+  else
+    std::snprintf(out, sizeof out, "%.3g %s", v, unit);
   return out;
 }
 
 std::string duration(double seconds) {
   char out[64];
-  if (seconds >= 86400 * 365) std::snprintf(out, sizeof out, "%.3g years", seconds / (86400 * 365));
-  else if (seconds >= 86400) std::snprintf(out, sizeof out, "%.3g days", seconds / 86400);
-  else if (seconds >= 3600) std::snprintf(out, sizeof out, "%.3g hours", seconds / 3600);
-  else std::snprintf(out, sizeof out, "%.3g s", seconds);
+  if (seconds >= 86400 * 365)
+    std::snprintf(out, sizeof out, "%.3g years", seconds / (86400 * 365));
+  else if (seconds >= 86400)
+    std::snprintf(out, sizeof out, "%.3g days", seconds / 86400);
+  else if (seconds >= 3600)
+    std::snprintf(out, sizeof out, "%.3g hours", seconds / 3600);
+  else
+    std::snprintf(out, sizeof out, "%.3g s", seconds);
   return out;
 }
 
@@ -100,9 +109,9 @@ void refuse_unbounded(const WorkEstimate& e, const Study& study, int threads) {
                      what + "; whirl refuses runs over " + duration(max_wall_seconds) +
                          " (fewer sweep speeds, section points or transient periods, or a looser tolerance)");
   if (memory > 0 && e.bytes > memory / 2)
-    throw StudyError(study.path.string(), "",
-                     what + "; more than half of this machine's " + human(memory, "B") +
-                         " (fewer sweep speeds or section points)");
+    throw StudyError(
+        study.path.string(), "",
+        what + "; more than half of this machine's " + human(memory, "B") + " (fewer sweep speeds or section points)");
 }
 
 }  // namespace whirl

@@ -83,5 +83,4 @@ void apply_override(toml::table& root, const std::string& text) {
   doc.get("x")->visit([&](auto& node) { table->insert_or_assign(parts.back(), std::move(node)); });
 }
 
-
 }  // namespace whirl

@@ -35,12 +35,14 @@ Direction parse_direction(const std::string& text) {
 std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<std::string>& directions,
                                   const std::vector<double>& omegas) {
   std::vector<ChainSpec> chains;
-  for (const std::string& d : directions) chains.push_back({controller.name, controller.gains, parse_direction(d), omegas});
+  for (const std::string& d : directions)
+    chains.push_back({controller.name, controller.gains, parse_direction(d), omegas});
   return chains;
 }
 
 // x (and y) of the last `periods` whole periods of a time series sampled `per_period` times a period.
-bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x, std::vector<double>& y) {
+bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x,
+                  std::vector<double>& y) {
   if (per_period <= 0) return false;
   const int available = static_cast<int>(speed.series.size()) / per_period;
   periods = std::min(periods, available);

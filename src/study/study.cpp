@@ -20,9 +20,9 @@ namespace {
 using namespace toml_reader;
 
 // Stated maxima of the counts: far beyond any useful study, well short of what exhausts memory or time.
-constexpr int max_periods = 1000000;       // transient periods
-constexpr int max_points = 100000;         // section points per speed
-constexpr int max_sweep_speeds = 100000;   // sweep.count
+constexpr int max_periods = 1000000;      // transient periods
+constexpr int max_points = 100000;        // section points per speed
+constexpr int max_sweep_speeds = 100000;  // sweep.count
 constexpr std::size_t max_controller_name = 64;
 
 // Speed ratios Ω a run can resolve: below 1e-3 a forcing period spans thousands of natural periods, above 1e3
@@ -156,11 +156,11 @@ void read_controllers(const Section& top, Study& study) {
   if (const auto clash = figure_name_collision(names)) {
     const std::string key = "controller." + clash->second;
     const toml::node* at = find_path(*top.table(), key);
-    top.fail(at, key,
-             "controller name " + quote(clash->second) + " must not make figure names ambiguous: it and " +
-                 (clash->first == "compare" ? std::string("the comparison figures")
-                                            : "controller " + quote(clash->first)) +
-                 " would both write " + quote(clash->stem + "[-Ω].*") + "; rename one of them");
+    top.fail(
+        at, key,
+        "controller name " + quote(clash->second) + " must not make figure names ambiguous: it and " +
+            (clash->first == "compare" ? std::string("the comparison figures") : "controller " + quote(clash->first)) +
+            " would both write " + quote(clash->stem + "[-Ω].*") + "; rename one of them");
   }
 }
 
@@ -237,8 +237,9 @@ void read_detail(const Section& top, Study& study) {
   }
   if (const toml::array* a = s.array("reasons", "an array of strings, one per detail speed")) {
     if (a->size() != study.detail.speeds.size())
-      s.fail_value(s.node("reasons"), s.key("reasons"),
-                   "an array of " + std::to_string(study.detail.speeds.size()) + " strings, one per detail.speeds entry");
+      s.fail_value(
+          s.node("reasons"), s.key("reasons"),
+          "an array of " + std::to_string(study.detail.speeds.size()) + " strings, one per detail.speeds entry");
     study.detail.reasons.clear();
     for (std::size_t i = 0; i < a->size(); ++i)
       study.detail.reasons.push_back(s.to_string(a->get(i), s.key("reasons") + "[" + std::to_string(i) + "]", false));
@@ -290,8 +291,7 @@ void read_figures(const Section& top, Study& study) {
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = s.key("windows") + "[" + std::to_string(i) + "]";
       const toml::array* w = a->get(i)->as_array();
-      if (!w || w->size() != 2)
-        s.fail_value(a->get(i), key, "an array [from, to] of two speeds (Ω_from < Ω_to)");
+      if (!w || w->size() != 2) s.fail_value(a->get(i), key, "an array [from, to] of two speeds (Ω_from < Ω_to)");
       const double from = s.to_number(w->get(0), key + "[0]", in_sweep);
       const double to = s.to_number(w->get(1), key + "[1]", in_sweep);
       if (!(to > from)) s.fail_value(w->get(1), key + "[1]", "> " + key + "[0] = " + format_number(from));
@@ -354,9 +354,11 @@ PaperFigure read_paper_figure(const Section& t, const Study& study, const std::s
   PaperFigure figure;
   figure.number = t.required_string("number", why);
   for (const PaperFigure& before : study.paper.figures)
-    if (before.number == figure.number) t.fail_value(t.node("number"), t.key("number"), "distinct from the figures before it");
+    if (before.number == figure.number)
+      t.fail_value(t.node("number"), t.key("number"), "distinct from the figures before it");
   if (!t.has("shows")) t.fail_missing("shows", why);
-  const std::string shows = t.to_choice(t.node("shows"), t.key("shows"), {"bifurcation", "orbit", "spectrum", "poincare"});
+  const std::string shows =
+      t.to_choice(t.node("shows"), t.key("shows"), {"bifurcation", "orbit", "spectrum", "poincare"});
   figure.shows = shows == "orbit"      ? PaperFigureShows::orbit
                  : shows == "spectrum" ? PaperFigureShows::spectrum
                  : shows == "poincare" ? PaperFigureShows::poincare
@@ -369,7 +371,8 @@ PaperFigure read_paper_figure(const Section& t, const Study& study, const std::s
       t.fail_value(t.node("omega"), t.key("omega"), "one of detail.speeds");
     figure.omega = omega;
   } else if (t.has("omega")) {
-    t.fail(t.node("omega"), t.key("omega"), t.key("omega") + " does not belong to a bifurcation figure (it spans the sweep)");
+    t.fail(t.node("omega"), t.key("omega"),
+           t.key("omega") + " does not belong to a bifurcation figure (it spans the sweep)");
   }
   if (t.has("class")) read_paper_class(t, figure.cls, figure.period);
   figure.caption = t.string("caption", "");
@@ -428,7 +431,6 @@ void read_maps(const Section& top, Study& study) {
     study.maps.push_back(std::move(map));
   });
 }
-
 
 // A plain folder name whirl may create: not ".", "..", the cache's name or hidden, at most 100 characters.
 bool is_report_name(std::string_view s) {
@@ -505,7 +507,8 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   }
   study.jobs = report.integer("jobs", 0, 0, 1024);
   study.notice = report.string("notice", "");
-  study.handout.paper = report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
+  study.handout.paper =
+      report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
   study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, 2, 200);
   study.title = top.string("title", study.name);
   study.description = top.string("description", "");

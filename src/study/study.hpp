@@ -45,13 +45,13 @@ struct DetailSpec {
 
 // Every figure kind a study may ask for ([figures] include), in report order.
 inline constexpr std::array<std::string_view, 12> figure_kinds{
-    "bifurcation-x", "bifurcation-y", "orbit",   "spectrum",    "full-spectrum", "poincare",
-    "cascade",       "waterfall",     "contact", "mathieu",     "multipliers",   "regimes"};
+    "bifurcation-x", "bifurcation-y", "orbit",   "spectrum", "full-spectrum", "poincare",
+    "cascade",       "waterfall",     "contact", "mathieu",  "multipliers",   "regimes"};
 
 struct FigureSpec {
-  std::string preset = "screen";  // "screen" | "journal-column" | "journal-page"
+  std::string preset = "screen";    // "screen" | "journal-column" | "journal-page"
   int width_pt = 0, height_pt = 0;  // size = [w, h] in points: overrides the preset's size (0: the preset's)
-  int dpi = 200;                  // 50 … 1200
+  int dpi = 200;                    // 50 … 1200
   std::string font = "DejaVu Sans";
   std::vector<std::string> formats{"png", "svg"};                              // of "png", "svg", "pdf"; distinct
   std::vector<std::string> include{figure_kinds.begin(), figure_kinds.end()};  // of figure_kinds
@@ -86,13 +86,13 @@ enum class PaperFigureShows { bifurcation, orbit, spectrum, poincare };
 const char* to_string(PaperFigureShows shows);
 
 struct PaperFigure {
-  std::string number;        // the paper's numbering: "3a", "4", …
+  std::string number;  // the paper's numbering: "3a", "4", …
   PaperFigureShows shows = PaperFigureShows::bifurcation;
-  std::string controller;    // a controller name of the study
+  std::string controller;       // a controller name of the study
   std::optional<double> omega;  // the speed of an orbit, spectrum or Poincaré figure: one of detail.speeds
-  std::string cls;           // what the paper reads off it ("period-5", "period-1"), may be empty
-  int period = 0;            // n for "period-n", else 0
-  std::string caption;       // what the paper's figure shows, in a few words
+  std::string cls;              // what the paper reads off it ("period-5", "period-1"), may be empty
+  int period = 0;               // n for "period-n", else 0
+  std::string caption;          // what the paper's figure shows, in a few words
 };
 
 struct PaperClaims {
@@ -128,13 +128,13 @@ struct Study {
   std::string name;            // [report] name, default the file stem: output goes to reports/<name>/
   std::string title;           // default: name
   std::string description;
-  std::string notice;          // [report] notice: a caveat every reader must see first (a banner), may be empty
+  std::string notice;                  // [report] notice: a caveat every reader must see first (a banner), may be empty
   std::string text;                    // the study file verbatim
   std::vector<std::string> overrides;  // the applied `KEY=VALUE` overrides, in order
 
   RotorParams rotor;
-  std::vector<ControllerSpec> controllers;  // at least one, file order (override-created ones last)
-  SimulationSettings simulation;            // solver: rtol = tolerance, atol = tolerance / 100
+  std::vector<ControllerSpec> controllers;        // at least one, file order (override-created ones last)
+  SimulationSettings simulation;                  // solver: rtol = tolerance, atol = tolerance / 100
   ChainStart restart = ChainStart::continuation;  // simulation.restart: "continue" or "rest" (initial_state)
   SweepSpec sweep;
   DetailSpec detail;
@@ -143,7 +143,7 @@ struct Study {
   PaperClaims paper;
   HandoutSpec handout;
   std::vector<MapRequest> maps;  // [[map]], file order
-  int jobs = 0;  // worker threads, 0 = all cores
+  int jobs = 0;                  // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };

@@ -107,7 +107,6 @@ const toml::node* sourced(const toml::node* n) {
   return nullptr;
 }
 
-
 std::string where(const toml::source_region& r, const std::string& file) {
   if (!has_position(r)) return file;
   if (from_override(r)) return *r.path;
@@ -140,20 +139,19 @@ const toml::node* find_path(const toml::table& root, const std::string& dotted) 
   return nullptr;
 }
 
-
-
 // toml++ parses nested tables and arrays recursively: a hostile file (a 50,000-level header, an array
 // nested 50,000 deep) overflows the stack. Lines, nesting and size are bounded before it parses.
 void check_toml_shape(const std::string& text, const std::string& file) {
   constexpr std::size_t max_bytes = 4 << 20, max_line = 4096;
   constexpr int max_depth = 32, max_key_parts = 32;
   if (text.size() > max_bytes)
-    throw StudyError(file, "", "the study file is " + std::to_string(text.size()) + " bytes; at most " +
-                                   std::to_string(max_bytes) + " (a study is a few kilobytes)");
+    throw StudyError(file, "",
+                     "the study file is " + std::to_string(text.size()) + " bytes; at most " +
+                         std::to_string(max_bytes) + " (a study is a few kilobytes)");
   std::size_t line = 1, line_start = 0;
   int depth = 0, key_parts = 1;
-  bool at_key = true;    // before the first '=' of a line (or in a [header])
-  char quote_char = 0;   // inside a string: its quote
+  bool at_key = true;   // before the first '=' of a line (or in a [header])
+  char quote_char = 0;  // inside a string: its quote
   bool multiline = false;
   const auto fail = [&](std::size_t at, const std::string& message) {
     throw StudyError(file + ":" + std::to_string(line) + ":" + std::to_string(at - line_start + 1), "", message);
@@ -161,14 +159,17 @@ void check_toml_shape(const std::string& text, const std::string& file) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (c == '\n') {
-      if (i - line_start > max_line) fail(line_start, "line " + std::to_string(line) + " is longer than " + std::to_string(max_line) + " characters");
+      if (i - line_start > max_line)
+        fail(line_start,
+             "line " + std::to_string(line) + " is longer than " + std::to_string(max_line) + " characters");
       ++line;
       line_start = i + 1;
       if (!quote_char && depth == 0) at_key = true, key_parts = 1;
       continue;
     }
     if (quote_char) {
-      if (c == '\\' && quote_char == '"') ++i;
+      if (c == '\\' && quote_char == '"')
+        ++i;
       else if (c == quote_char && (!multiline || text.compare(i, 3, std::string(3, quote_char)) == 0)) {
         if (multiline) i += 2;
         quote_char = 0;
@@ -188,12 +189,13 @@ void check_toml_shape(const std::string& text, const std::string& file) {
     } else if (c == '=' && depth == 0) {
       at_key = false;
     } else if (c == '.' && at_key) {
-      if (++key_parts > max_key_parts) fail(i, "a key has more than " + std::to_string(max_key_parts) + " dotted parts");
+      if (++key_parts > max_key_parts)
+        fail(i, "a key has more than " + std::to_string(max_key_parts) + " dotted parts");
     }
   }
-  if (text.size() - line_start > max_line) fail(line_start, "line " + std::to_string(line) + " is longer than " + std::to_string(max_line) + " characters");
+  if (text.size() - line_start > max_line)
+    fail(line_start, "line " + std::to_string(line) + " is longer than " + std::to_string(max_line) + " characters");
 }
-
 
 std::string Section::key(std::string_view k) const {
   return prefix_.empty() ? std::string(k) : prefix_ + "." + std::string(k);
@@ -316,7 +318,8 @@ std::string Section::to_string(const toml::node* n, const std::string& key, bool
   return s;
 }
 
-std::string Section::choice(std::string_view k, std::string fallback, const std::vector<std::string_view>& options) const {
+std::string Section::choice(std::string_view k, std::string fallback,
+                            const std::vector<std::string_view>& options) const {
   const toml::node* n = node(k);
   return n ? to_choice(n, key(k), options) : fallback;
 }

@@ -103,7 +103,8 @@ class Section {
   std::string to_string(const toml::node* n, const std::string& key, bool non_empty) const;
 
   std::string choice(std::string_view k, std::string fallback, const std::vector<std::string_view>& options) const;
-  std::string to_choice(const toml::node* n, const std::string& key, const std::vector<std::string_view>& options) const;
+  std::string to_choice(const toml::node* n, const std::string& key,
+                        const std::vector<std::string_view>& options) const;
 
   const toml::array* array(std::string_view k, const std::string& requirement) const;
   // A list of distinct strings, each from `options`.

@@ -43,7 +43,8 @@ double brute_force_amplitude(double omega, Eigen::Vector2d y, int periods) {
   const int steps = 200;
   const double h = 2.0 * std::numbers::pi / omega / steps;
   auto f = [&](double t, const Eigen::Vector2d& s) {
-    return Eigen::Vector2d(s[1], -hd_delta * s[1] - s[0] - hd_beta * s[0] * s[0] * s[0] + hd_gamma * std::cos(omega * t));
+    return Eigen::Vector2d(s[1],
+                           -hd_delta * s[1] - s[0] - hd_beta * s[0] * s[0] * s[0] + hd_gamma * std::cos(omega * t));
   };
   double amplitude = 0.0;
   for (int k = 0; k < periods; ++k) {
@@ -83,7 +84,8 @@ TEST(Arclength, FollowsTheHardeningDuffingSCurveThroughBothFolds) {
   EXPECT_NEAR(lower.multiplier.real(), 1.0, 2e-3);
   // Stable, then unstable on the middle branch between the folds, then stable again.
   int changes = 0;
-  for (std::size_t i = 1; i < branch.points.size(); ++i) changes += branch.points[i].stable != branch.points[i - 1].stable;
+  for (std::size_t i = 1; i < branch.points.size(); ++i)
+    changes += branch.points[i].stable != branch.points[i - 1].stable;
   EXPECT_EQ(changes, 2);
   EXPECT_TRUE(branch.points.front().stable);
   EXPECT_TRUE(branch.points.back().stable);
@@ -112,8 +114,8 @@ TEST(Arclength, LocatesTheDuffingPeriodDoublingAndSwitchesOntoTheDoubledBranch) 
   settings.locate_tol = 1e-6;
   settings.max_step = 0.01;
   const SolverSettings solver = tight_solver();
-  const ArcBranch<2> single = continue_arclength(make, period, 0.20, Eigen::Vector2d(1.0, 0.0), 1, true, 0.15, 0.28,
-                                                 solver, settings);
+  const ArcBranch<2> single =
+      continue_arclength(make, period, 0.20, Eigen::Vector2d(1.0, 0.0), 1, true, 0.15, 0.28, solver, settings);
   ASSERT_EQ(single.events.size(), 1u);
   const ArcEvent<2>& doubling = single.events.front();
   EXPECT_EQ(doubling.type, "period-doubling");

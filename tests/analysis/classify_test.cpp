@@ -20,8 +20,8 @@ SweepSettings paper_settings(int transient_cap) {
 TEST(Classify, GoldenCasesAgreeInClassMultiplierAndSectionPoints) {
   int checked = 0;
   for (const golden::Case& c : golden::cases()) {
-    const SpeedResult r = analyse_speed(RotorParams{}, golden::gains(c.controller), c.Omega, State::Zero(),
-                                        paper_settings(1000));
+    const SpeedResult r =
+        analyse_speed(RotorParams{}, golden::gains(c.controller), c.Omega, State::Zero(), paper_settings(1000));
     const std::string where = c.controller + " Ω = " + std::to_string(c.Omega);
     EXPECT_EQ(r.classification.response.label(), c.cls) << where << ": " << r.classification.evidence;
     // The default step budget (simulation.step_budget) leaves more than 20× headroom on every golden case.
@@ -149,12 +149,14 @@ TEST(Classify, StruckAndDivergedRunsAreClassifiedWithoutShooting) {
 }
 
 TEST(ResponseClass, LabelsRoundTrip) {
-  for (const char* label : {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"})
+  for (const char* label :
+       {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"})
     EXPECT_EQ(parse_response_class(label).label(), label);
   EXPECT_TRUE(parse_response_class("synchronous").synchronous());
   EXPECT_THROW(parse_response_class("period-x"), std::invalid_argument);
   // Only the labels label() writes: n ≥ 1 in plain digits (the study's paper classes are read with this).
-  for (const char* bad : {"period-", "period-0", "period-03", "period-+3", "period- 3", "period-3x", "period-99999999999"})
+  for (const char* bad :
+       {"period-", "period-0", "period-03", "period-+3", "period- 3", "period-3x", "period-99999999999"})
     EXPECT_THROW(parse_response_class(bad), std::invalid_argument) << bad;
 }
 

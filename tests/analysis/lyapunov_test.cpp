@@ -56,8 +56,8 @@ TEST(Lyapunov, SettledPeriodOneRotorGivesTheLogOfItsLargestMultiplier) {
   const RotorSystem system(RotorParams{}, ControllerGains{}, 0.35);
   LyapunovSettings lyapunov;
   lyapunov.periods = 100;
-  const LyapunovEstimate e = largest_lyapunov(system, 0.0, r.classification.orbit.points.front(),
-                                              settings.simulation.solver, lyapunov);
+  const LyapunovEstimate e =
+      largest_lyapunov(system, 0.0, r.classification.orbit.points.front(), settings.simulation.solver, lyapunov);
   EXPECT_LT(e.per_tau, 0.0);
   EXPECT_NEAR(e.per_period, std::log(r.classification.orbit.max_multiplier), 0.02);
 }

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <string>
 #include <numbers>
+#include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 namespace whirl {
 namespace {
@@ -68,7 +68,9 @@ TEST(Mathieu, LinearisationMatchesFiniteDifferencesOfTheDesignForces) {
       expected(2, j) = column[0];
       expected(3, j) = column[1];
     }
-    EXPECT_LT((A - expected).cwiseAbs().maxCoeff(), 1e-8) << "tau = " << tau << "\nA =\n" << A << "\nFD =\n" << expected;
+    EXPECT_LT((A - expected).cwiseAbs().maxCoeff(), 1e-8) << "tau = " << tau << "\nA =\n"
+                                                          << A << "\nFD =\n"
+                                                          << expected;
     // The stiffness the rest of whirl uses: k = Kp − 1 − α/2.
     const double Kp = g.P1 + g.P2 * std::cos(Omega * tau);
     EXPECT_NEAR(A(2, 0), -linear_stiffness(rotor, Kp), 1e-15);
@@ -91,7 +93,9 @@ TEST(Mathieu, LinearisationMatchesFiniteDifferencesOfTheDesignForces) {
 }
 
 TEST(Mathieu, PdMultipliersEqualExponentialsOfTheAnalyticEigenvalues) {
-  struct Case { double p, d, alpha, Omega; };
+  struct Case {
+    double p, d, alpha, Omega;
+  };
   // Underdamped (the study's PD and pd-mean), overdamped, and an unstable one (p < 1 + α/2).
   for (const Case c : {Case{1.255, 0.045, 0.15, 0.1}, Case{1.80, 0.045, 0.15, 0.55}, Case{1.3, 1.5, 0.1, 1.7},
                        Case{1.02, 0.045, 0.15, 2.0}}) {
@@ -191,10 +195,11 @@ TEST(Mathieu, UndampedPrincipalTongueMatchesSeriesAndHillDeterminant) {
     EXPECT_NEAR(upper, hill_edge(epsilon, true), 1e-10);
     RecordProperty("edges_eps_" + scientific(epsilon),
                    "lower " + scientific(lower) + " upper " + scientific(upper) + "; vs Hill " +
-                       scientific(lower - hill_edge(epsilon, false)) + ", " + scientific(upper - hill_edge(epsilon, true)) +
-                       "; vs 1st order " + scientific(lower - (0.25 - epsilon / 2)) + ", " +
-                       scientific(upper - (0.25 + epsilon / 2)) + "; vs 2nd order " +
-                       scientific(lower - (0.25 - epsilon / 2 - e2 / 8)) + ", " + scientific(upper - (0.25 + epsilon / 2 - e2 / 8)));
+                       scientific(lower - hill_edge(epsilon, false)) + ", " +
+                       scientific(upper - hill_edge(epsilon, true)) + "; vs 1st order " +
+                       scientific(lower - (0.25 - epsilon / 2)) + ", " + scientific(upper - (0.25 + epsilon / 2)) +
+                       "; vs 2nd order " + scientific(lower - (0.25 - epsilon / 2 - e2 / 8)) + ", " +
+                       scientific(upper - (0.25 + epsilon / 2 - e2 / 8)));
   }
 }
 
@@ -234,8 +239,8 @@ TEST(Mathieu, StabilityLimitInP2AtThePrincipalTongueIsDampingTimesSpeed) {
   RecordProperty("critical_P2", scientific(*limit) + " at Omega " + scientific(tongue) + ", first order d*Omega " +
                                     scientific(g.d * tongue));
 
-  EXPECT_EQ(critical_P2(rotor, pd(1.0, 0.045), 1.0), 0.0);        // k < 0: unstable without modulation
-  EXPECT_FALSE(critical_P2(rotor, g, 0.5, 0.02).has_value());      // far from any tongue, small P2
+  EXPECT_EQ(critical_P2(rotor, pd(1.0, 0.045), 1.0), 0.0);     // k < 0: unstable without modulation
+  EXPECT_FALSE(critical_P2(rotor, g, 0.5, 0.02).has_value());  // far from any tongue, small P2
 }
 
 TEST(Mathieu, SweepMergesAndRefinesUnstableRanges) {

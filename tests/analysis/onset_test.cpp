@@ -90,14 +90,17 @@ TEST(Onset, BisectionKeepsTheBracketInvariantAtEveryKnownOnset) {
   for (const double known : {0.42001, 0.42314, 0.425, 0.42999}) {
     for (const double tol : {1e-3, 1e-4, 1e-6}) {
       int steps = 0;
-      const double onset = bisect_onset(0.42, 0.43, tol, [&](double Omega) { return Omega < known; }, &steps);
+      const double onset = bisect_onset(
+          0.42, 0.43, tol, [&](double Omega) { return Omega < known; }, &steps);
       EXPECT_GE(onset, known) << known << " " << tol;
       EXPECT_LE(onset - known, tol) << known << " " << tol;
       EXPECT_EQ(steps, static_cast<int>(std::ceil(std::log2(0.01 / tol) - 1e-12))) << tol;
     }
   }
   int steps = -1;
-  EXPECT_DOUBLE_EQ(bisect_onset(0.42, 0.4205, 1e-3, [](double) { return true; }, &steps), 0.4205);
+  EXPECT_DOUBLE_EQ(bisect_onset(
+                       0.42, 0.4205, 1e-3, [](double) { return true; }, &steps),
+                   0.4205);
   EXPECT_EQ(steps, 0) << "a bracket already narrower than tol is not bisected";
 }
 
@@ -152,7 +155,8 @@ TEST(Onset, TvsOnsetIsBisectedToItsNeimarkSackerPointWithinTheTolerance) {
   settings.classify.lyapunov.periods = 60;
   ControllerGains tvs;
   tvs.kind = ControllerKind::tvs;
-  const auto chains = run_sweeps(RotorParams{}, {{"tvs", tvs, Direction::up, {0.50, 0.60, 0.66, 0.70, 0.72, 0.73}}}, settings, 1);
+  const auto chains =
+      run_sweeps(RotorParams{}, {{"tvs", tvs, Direction::up, {0.50, 0.60, 0.66, 0.70, 0.72, 0.73}}}, settings, 1);
   const Onset onset = find_onset(RotorParams{}, chains[0], settings, tol);
   ASSERT_TRUE(onset.found);
   ASSERT_DOUBLE_EQ(onset.first_grid, 0.73);

@@ -67,7 +67,12 @@ TEST(Pending, WaitRethrowsTheTasksException) {
 TEST(Pending, AnAbandonedTaskNoWorkerStartedNeverRuns) {
   WorkQueue queue;
   bool ran = false;
-  queue.submit([&]() { Pending<int> pending(queue, [&]() { ran = true; return 1; }); });
+  queue.submit([&]() {
+    Pending<int> pending(queue, [&]() {
+      ran = true;
+      return 1;
+    });
+  });
   queue.run(1);
   EXPECT_FALSE(ran);
 }

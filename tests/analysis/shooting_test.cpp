@@ -27,9 +27,7 @@ struct LinearOscillator {
     a << 0.0, 1.0, -omega0 * omega0, -2.0 * zeta * omega0;
     return a;
   }
-  Vector derivative(double t, const Vector& y, Mode) const {
-    return A() * y + Vector(0.0, F * std::cos(Omega * t));
-  }
+  Vector derivative(double t, const Vector& y, Mode) const { return A() * y + Vector(0.0, F * std::cos(Omega * t)); }
   Eigen::Matrix2d jacobian(double, const Vector&, Mode) const { return A(); }
   void guards(double, const Vector&, Guards&) const {}
   Mode mode_at(double, const Vector&) const { return 0; }
@@ -54,9 +52,8 @@ TEST(Shooting, LinearOscillatorConvergesInOneIterationWithExactMultipliers) {
   // The section map is affine: one Newton update lands on its fixed point.
   EXPECT_EQ(orbit.iterations, 1);
   // The steady response x = Re(F e^{iΩt} H), H = 1/(ω0² − Ω² + 2iζω0Ω), at t = 0.
-  const std::complex<double> H =
-      1.0 / std::complex<double>(system.omega0 * system.omega0 - system.Omega * system.Omega,
-                                 2.0 * system.zeta * system.omega0 * system.Omega);
+  const std::complex<double> H = 1.0 / std::complex<double>(system.omega0 * system.omega0 - system.Omega * system.Omega,
+                                                            2.0 * system.zeta * system.omega0 * system.Omega);
   EXPECT_NEAR(orbit.points[0][0], system.F * H.real(), 1e-10);
   EXPECT_NEAR(orbit.points[0][1], (std::complex<double>(0.0, system.Omega) * H).real() * system.F, 1e-10);
   // Multipliers exp(λT), λ = −ζω0 ± iω0√(1 − ζ²): a conjugate pair, matched in either order.

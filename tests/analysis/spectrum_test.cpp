@@ -36,8 +36,9 @@ double hann(std::size_t j, std::size_t n) { return 0.5 - 0.5 * std::cos(2.0 * pi
 TEST(Spectrum, KnownTonesGiveFrequencyToTheBinAndMeanSquareToATenthDb) {
   const double Omega = 0.55;
   const int periods = 200;
-  const auto x = sample([&](double t) { return 0.1 + 0.3 * std::cos(Omega * t + 0.4) + 0.05 * std::cos(0.4 * Omega * t + 1.1); },
-                        Omega, 64, periods);
+  const auto x =
+      sample([&](double t) { return 0.1 + 0.3 * std::cos(Omega * t + 0.4) + 0.05 * std::cos(0.4 * Omega * t + 1.1); },
+             Omega, 64, periods);
   const Spectrum s = power_spectrum(x, Omega, periods);
   EXPECT_DOUBLE_EQ(s.bin_width, Omega / periods);
   EXPECT_NEAR(s.mean_x, 0.1, 1e-12);
@@ -84,7 +85,8 @@ TEST(Spectrum, ParsevalHoldsForTheWindowedTransform) {
 TEST(Spectrum, HannToneSpreadsOverThreeBinsWithNoiseBandwidthOneAndAHalf) {
   const double Omega = 1.1, A = 0.7;
   const int periods = 20;
-  const Spectrum s = power_spectrum(sample([&](double t) { return A * std::cos(3 * Omega * t); }, Omega, 16, periods), Omega, periods);
+  const Spectrum s =
+      power_spectrum(sample([&](double t) { return A * std::cos(3 * Omega * t); }, Omega, 16, periods), Omega, periods);
   const std::size_t k = bin_of(s, 3 * Omega);
   EXPECT_NEAR(s.power[k], A * A / 2, 1e-12);
   EXPECT_NEAR(s.power[k - 1], A * A / 8, 1e-12);  // −6.02 dB neighbours
@@ -97,7 +99,8 @@ TEST(Spectrum, OffBinToneIsRefinedByTheParabola) {
   const double Omega = 0.8;
   const int periods = 100;
   const double f = (37.3 / periods) * Omega;  // 0.3 bin off bin 37
-  const Spectrum s = power_spectrum(sample([&](double t) { return 0.2 * std::cos(f * t); }, Omega, 32, periods), Omega, periods);
+  const Spectrum s =
+      power_spectrum(sample([&](double t) { return 0.2 * std::cos(f * t); }, Omega, 32, periods), Omega, periods);
   const std::vector<Peak> peaks = find_peaks(s);
   ASSERT_FALSE(peaks.empty());
   EXPECT_NEAR(peaks[0].frequency, f, 0.02 * s.bin_width);
@@ -191,12 +194,20 @@ TEST(Spectrum, PlanCacheSharedAcrossThreadsGivesBitwiseIdenticalSpectra) {
   // A size no other test uses, so both threads race to create its plans.
   const double Omega = 0.47;
   const int periods = 77, per_period = 48;
-  const auto x = sample([&](double t) { return 0.3 * std::cos(Omega * t) + 0.1 * std::sin(0.52 * t); }, Omega, per_period, periods);
-  const auto y = sample([&](double t) { return 0.3 * std::sin(Omega * t) - 0.2 * std::cos(1.7 * t); }, Omega, per_period, periods);
+  const auto x = sample([&](double t) { return 0.3 * std::cos(Omega * t) + 0.1 * std::sin(0.52 * t); }, Omega,
+                        per_period, periods);
+  const auto y =
+      sample([&](double t) { return 0.3 * std::sin(Omega * t) - 0.2 * std::cos(1.7 * t); }, Omega, per_period, periods);
   Spectrum one[2], full[2];
   {
-    std::jthread a([&] { one[0] = power_spectrum(x, Omega, periods); full[0] = full_spectrum(x, y, Omega, periods); });
-    std::jthread b([&] { full[1] = full_spectrum(x, y, Omega, periods); one[1] = power_spectrum(x, Omega, periods); });
+    std::jthread a([&] {
+      one[0] = power_spectrum(x, Omega, periods);
+      full[0] = full_spectrum(x, y, Omega, periods);
+    });
+    std::jthread b([&] {
+      full[1] = full_spectrum(x, y, Omega, periods);
+      one[1] = power_spectrum(x, Omega, periods);
+    });
   }
   const Spectrum one_main = power_spectrum(x, Omega, periods);
   const Spectrum full_main = full_spectrum(x, y, Omega, periods);

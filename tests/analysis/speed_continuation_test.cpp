@@ -37,13 +37,14 @@ TEST(SpeedContinuation, AcceptedOrbitEqualsTheSimulatedAttractorToOneInAMillion)
     const double step = 0.0019;
     const SweepSettings simulate = settings_with(false), shortcut = settings_with(true);
     const SpeedResult first = analyse_speed(RotorParams{}, ControllerGains{}, base, State::Zero(), simulate);
-    const SpeedResult second = analyse_speed(RotorParams{}, ControllerGains{}, base + step, first.final_state, simulate);
+    const SpeedResult second =
+        analyse_speed(RotorParams{}, ControllerGains{}, base + step, first.final_state, simulate);
     ASSERT_TRUE(anchor_of(first) && anchor_of(second)) << second.classification.evidence;
     const std::vector<PeriodicAnchor> anchors{*anchor_of(first), *anchor_of(second)};
     const double Omega = base + 2 * step;
     IntegrationStats spent;
-    const auto accepted = continue_periodic_speed(RotorParams{}, ControllerGains{}, Omega, second.final_state,
-                                                  anchors, shortcut, spent);
+    const auto accepted =
+        continue_periodic_speed(RotorParams{}, ControllerGains{}, Omega, second.final_state, anchors, shortcut, spent);
     ASSERT_TRUE(accepted.has_value()) << "Ω = " << Omega;
     const SpeedResult simulated = analyse_speed(RotorParams{}, ControllerGains{}, Omega, second.final_state, simulate);
     EXPECT_EQ(accepted->classification.response, simulated.classification.response);
@@ -63,7 +64,8 @@ TEST(SpeedContinuation, AcceptedOrbitEqualsTheSimulatedAttractorToOneInAMillion)
 // unstable: the shortcut must refuse it and leave the speed to the simulation.
 TEST(SpeedContinuation, RefusesAnOrbitThatHasLostStability) {
   const SweepSettings settings = settings_with(true);
-  const SpeedResult below = analyse_speed(RotorParams{}, ControllerGains{}, 0.42, State::Zero(), settings_with(false, 128));
+  const SpeedResult below =
+      analyse_speed(RotorParams{}, ControllerGains{}, 0.42, State::Zero(), settings_with(false, 128));
   ASSERT_TRUE(anchor_of(below).has_value()) << below.classification.evidence;
   IntegrationStats spent;
   const auto refused = continue_periodic_speed(RotorParams{}, ControllerGains{}, 0.44, below.final_state,

@@ -109,8 +109,8 @@ TEST(Stability, TypesCrossingsFromTheMultipliersThatLeaveTheCircle) {
   EXPECT_NEAR(std::abs(ns.multiplier), 1.0, 1e-12);
   EXPECT_EQ(ns.note.find("strong resonance"), std::string::npos);
   // A pair just off −1 is Neimark–Sacker next to the 1:2 resonance, not period doubling.
-  const Bifurcation r2 = type_crossing(0.0, {C(-0.99, 0.006), C(-0.99, -0.006)}, 1.0,
-                                       {C(-1.01, 0.006), C(-1.01, -0.006)}, true);
+  const Bifurcation r2 =
+      type_crossing(0.0, {C(-0.99, 0.006), C(-0.99, -0.006)}, 1.0, {C(-1.01, 0.006), C(-1.01, -0.006)}, true);
   EXPECT_EQ(r2.type, "neimark-sacker");
   EXPECT_NE(r2.note.find("1:2"), std::string::npos);
 }
@@ -127,8 +127,8 @@ BranchPoint synchronous_point(const ControllerGains& gains, double Omega, const 
 }
 
 // A chain as the sweep reports it: synchronous speeds with their Newton orbits, then non-synchronous ones.
-ChainResult chain_with_onset(const ControllerGains& gains, const std::vector<double>& synchronous,
-                             const State& guess, const std::vector<double>& after) {
+ChainResult chain_with_onset(const ControllerGains& gains, const std::vector<double>& synchronous, const State& guess,
+                             const std::vector<double>& after) {
   ChainResult chain;
   chain.spec.gains = gains;
   State g = guess;

@@ -33,7 +33,8 @@ TEST(Sweep, SectionPointsAreBitwiseIdenticalForOneAndTwoThreads) {
       const SpeedResult& b = two[c].speeds[i];
       EXPECT_EQ(a.classification.response, b.classification.response);
       ASSERT_EQ(a.section.size(), b.section.size());
-      for (std::size_t k = 0; k < a.section.size(); ++k) EXPECT_TRUE((a.section[k].array() == b.section[k].array()).all());
+      for (std::size_t k = 0; k < a.section.size(); ++k)
+        EXPECT_TRUE((a.section[k].array() == b.section[k].array()).all());
       const double la = a.classification.lyapunov, lb = b.classification.lyapunov;
       EXPECT_TRUE(la == lb || (std::isnan(la) && std::isnan(lb))) << "Ω = " << a.Omega;
     }
@@ -80,8 +81,8 @@ TEST(Sweep, ATinyStepBudgetMakesASpeedUnresolvedWithItsReason) {
   Classification estimated;
   IntegrationStats spent;
   spent.steps = tight_budget.step_budget - 10;
-  classify_by_lyapunov(system, run.section_tau.back(), run.section.back(), tight_budget, settings.classify,
-                       estimated, spent);
+  classify_by_lyapunov(system, run.section_tau.back(), run.section.back(), tight_budget, settings.classify, estimated,
+                       spent);
   EXPECT_EQ(estimated.response.kind, ResponseKind::unresolved);
   EXPECT_NE(estimated.evidence.find("during the Lyapunov estimate"), std::string::npos) << estimated.evidence;
   EXPECT_EQ(estimated.stats.attempts(), 10);

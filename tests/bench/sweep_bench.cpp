@@ -137,8 +137,7 @@ void BM_PeerOdeintRkf78(benchmark::State& state) {
         };
         try {
           for (int k = 0; k < periods_per_speed; ++k)
-            odeint::integrate_adaptive(stepper, system, x, k * period, (k + 1) * period, period / 100.0,
-                                       on_pole_face);
+            odeint::integrate_adaptive(stepper, system, x, k * period, (k + 1) * period, period / 100.0, on_pole_face);
         } catch (const Struck&) {
           x = {0.0, 0.0, 0.0, 0.0};
           ++struck;
@@ -200,8 +199,8 @@ void print_speedups() {
   for (const auto& [name, s] : seconds)
     if (name.rfind("whirl", 0) == 0 && (best == 0.0 || s < best)) best = s, best_name = name;
   if (best == 0.0) return;
-  std::printf("\nBoth paper sweeps (2 x 1,000 speeds), seconds and whirl's speed-up (%s: %.2f s):\n",
-              best_name.c_str(), best);
+  std::printf("\nBoth paper sweeps (2 x 1,000 speeds), seconds and whirl's speed-up (%s: %.2f s):\n", best_name.c_str(),
+              best);
   for (const auto& [name, s] : seconds)
     std::printf("  %-48s %8.2f s   whirl is %6.1fx faster\n", name.c_str(), s, s / best);
   std::printf("\nSpeed-up of each whirl configuration over the baselines:\n");
@@ -209,7 +208,8 @@ void print_speedups() {
     if (name.rfind("whirl", 0) != 0) continue;
     std::printf("  %-32s", name.c_str());
     for (const auto& [baseline, b] : seconds)
-      if (baseline.rfind("whirl", 0) != 0) std::printf("   %6.1fx over %s", b / s, baseline.substr(0, baseline.find(':')).c_str());
+      if (baseline.rfind("whirl", 0) != 0)
+        std::printf("   %6.1fx over %s", b / s, baseline.substr(0, baseline.find(':')).c_str());
     std::printf("\n");
   }
 }

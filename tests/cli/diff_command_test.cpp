@@ -30,7 +30,8 @@ const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
 // Each test renders only the reports it needs: CTest runs every test in a process of its own.
 struct Reports {
   fs::path root;
-  explicit Reports(const std::string& name) : root(fs::temp_directory_path() / ("whirl-ci-" + name + "-" + std::to_string(getpid()))) {
+  explicit Reports(const std::string& name)
+      : root(fs::temp_directory_path() / ("whirl-ci-" + name + "-" + std::to_string(getpid()))) {
     fs::remove_all(root);
     fs::create_directories(root);
   }
@@ -38,7 +39,9 @@ struct Reports {
   Invocation report(const std::string& args, const std::string& out) const {
     return whirl("report " + quick + " " + args + " --out " + (root / out).string());
   }
-  nlohmann::json summary(const std::string& name) const { return nlohmann::json::parse(slurp(root / name / "summary.json")); }
+  nlohmann::json summary(const std::string& name) const {
+    return nlohmann::json::parse(slurp(root / name / "summary.json"));
+  }
   std::string path(const std::string& name) const { return (root / name).string(); }
 };
 
@@ -61,8 +64,8 @@ TEST(ReportCheck, ExitsThreeOnAFailedClaimZeroWhenEveryClaimHoldsAndOnlyWithChec
       << far.err;
   EXPECT_EQ(r.report("--set paper.onset.pd=0.9", "unchecked").status, 0);
 
-  const Invocation relaxed =
-      r.report("--check --set paper.intervals=[] --set paper.onset_tolerance=0.05 --set paper.delay_tolerance=0.1", "relaxed");
+  const Invocation relaxed = r.report(
+      "--check --set paper.intervals=[] --set paper.onset_tolerance=0.05 --set paper.delay_tolerance=0.1", "relaxed");
   EXPECT_EQ(relaxed.status, 0) << relaxed.err;
   const auto s = r.summary("relaxed");
   EXPECT_EQ(s["status"]["overall"], "pass");
@@ -77,7 +80,9 @@ TEST(ReportCheck, ExitsThreeOnAFailedClaimZeroWhenEveryClaimHoldsAndOnlyWithChec
 
 TEST(CiFiles, JunitHasOneWellFormedCasePerCheckAndTheDigestIsAShortTable) {
   const Reports r("files");
-  ASSERT_EQ(r.report("--set sweep.count=16 --set stability.mathieu_grid=[8,4] --set figures.cascade_speeds=4", "q").status, 0);
+  ASSERT_EQ(
+      r.report("--set sweep.count=16 --set stability.mathieu_grid=[8,4] --set figures.cascade_speeds=4", "q").status,
+      0);
   const auto s = r.summary("q");
   const std::string xml = slurp(r.root / "q" / "junit.xml");
   int cases = 0;
@@ -85,12 +90,14 @@ TEST(CiFiles, JunitHasOneWellFormedCasePerCheckAndTheDigestIsAShortTable) {
   // 2 paper onsets + the delay + one per [[paper.intervals]].
   EXPECT_EQ(cases, 3 + static_cast<int>(s["comparison"]["claims"].size()));
   EXPECT_EQ(static_cast<std::size_t>(cases), s["status"]["checks"].size());
-  EXPECT_NE(xml.find("failures=\"" + std::to_string(s["status"]["counts"]["fail"].get<int>()) + "\""), std::string::npos);
+  EXPECT_NE(xml.find("failures=\"" + std::to_string(s["status"]["counts"]["fail"].get<int>()) + "\""),
+            std::string::npos);
 
   const std::string md = slurp(r.root / "q" / "summary.md");
   EXPECT_TRUE(md.starts_with("# whirl report: ")) << md;
   EXPECT_NE(md.find("**Status: "), std::string::npos);
-  EXPECT_NE(md.find("| status | check | ours | paper | difference | detail |\n|---|---|---|---|---|---|\n"), std::string::npos);
+  EXPECT_NE(md.find("| status | check | ours | paper | difference | detail |\n|---|---|---|---|---|---|\n"),
+            std::string::npos);
   EXPECT_NE(md.find("PD onset within 0.0100 of the paper's 0.42 |"), std::string::npos) << md;
   EXPECT_LT(std::count(md.begin(), md.end(), '\n'), 60);
 
@@ -117,7 +124,8 @@ TEST(Diff, OfOneAndTwoThreadsIsEmptyAndTheCommittedReferenceHolds) {
   const std::string reference = std::string(WHIRL_SOURCE_DIR) + "/tests/golden/quick-summary.json";
   const Invocation ci = whirl("diff " + reference + " " + r.path("two"));
   EXPECT_EQ(ci.status, 0) << "the quick study drifted from the committed reference; if that is intended, run "
-                             "scripts/update-reference\n" << ci.out << ci.err;
+                             "scripts/update-reference\n"
+                          << ci.out << ci.err;
 }
 
 TEST(Diff, OfAChangedImbalanceNamesTheOnsetDriftAndExitsFour) {
@@ -136,7 +144,8 @@ TEST(Diff, OfAChangedImbalanceNamesTheOnsetDriftAndExitsFour) {
   for (const auto& o : j["onsets"])
     if (o["controller"] == "tvs") tvs = o["beyond_tolerance"].get<bool>() && std::abs(o["drift"].get<double>()) > 0.01;
   EXPECT_TRUE(tvs) << j.dump(2);
-  for (const char* f : {"diff.md", "pd-diff-bifurcation-x.svg", "pd-diff-bifurcation-x.png", "tvs-diff-bifurcation-x.png"})
+  for (const char* f :
+       {"diff.md", "pd-diff-bifurcation-x.svg", "pd-diff-bifurcation-x.png", "tvs-diff-bifurcation-x.png"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   // A looser tolerance lets the same drift pass.
   EXPECT_EQ(whirl("diff " + r.path("base") + " " + r.path("u25") + " --tolerance 0.5").status, 0);

@@ -4,8 +4,8 @@
 #include <sys/mount.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <csignal>
 #include <unistd.h>
+#include <csignal>
 
 #include <algorithm>
 #include <cerrno>
@@ -44,8 +44,8 @@ std::string binary() {
 Invocation whirl(const std::string& arguments, const fs::path& cwd = fs::temp_directory_path(),
                  const std::string& environment = "") {
   // A tiny run that has not finished in a minute hangs: `timeout` ends it with status 124.
-  return whirl_test::run_captured("cd '" + cwd.string() + "' && " + environment + "timeout 60 " + binary() + " " + arguments,
-                                  "whirl-hostile-io");
+  return whirl_test::run_captured(
+      "cd '" + cwd.string() + "' && " + environment + "timeout 60 " + binary() + " " + arguments, "whirl-hostile-io");
 }
 
 // A study small enough to report in about a second: one controller, three sweep speeds, two figures.
@@ -88,9 +88,8 @@ floquet = false
 class Hostile : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("whirl-hostile-" + std::to_string(getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ = fs::temp_directory_path() / ("whirl-hostile-" + std::to_string(getpid()) + "-" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_ / "s");
     study_ = root_ / "s" / "tiny.toml";
@@ -165,7 +164,7 @@ TEST_F(Hostile, OutOntoAFileIsRefused) {
 TEST_F(Hostile, OutOntoRootDotDotDotParentOrCacheIsRefused) {
   fs::create_directories(root_ / "s" / ".whirl-cache");
   for (const std::string& out : {std::string("/"), std::string("."), std::string(".."), root_.string(),
-                                (root_ / "s" / ".whirl-cache").string(), (root_ / "s" / ".").string()}) {
+                                 (root_ / "s" / ".whirl-cache").string(), (root_ / "s" / ".").string()}) {
     const Invocation run = whirl("report " + study_.string() + " --out " + out, root_ / "s");
     EXPECT_EQ(run.status, 2) << out << "\n" << run.err;
     EXPECT_NE(run.err.find("--out"), std::string::npos) << out << "\n" << run.err;
@@ -296,8 +295,8 @@ TEST_F(Hostile, AKillAtAnyPublishingStepLeavesACompleteReportAndTheNextRunCleans
   for (const std::string& environment : {std::string(), std::string("WHIRL_TEST_NO_RENAME_EXCHANGE=1 ")}) {
     const bool fallback = !environment.empty();  // two renames instead of one atomic exchange
     for (const char* step : {"staged", fallback ? "between-renames" : "set-aside", "exchanged", "published"}) {
-      const Invocation killed = report(root_ / "r", "--set title=\\\"new\\\"",
-                                       environment + "WHIRL_TEST_KILL_AT=" + step + " ");
+      const Invocation killed =
+          report(root_ / "r", "--set title=\\\"new\\\"", environment + "WHIRL_TEST_KILL_AT=" + step + " ");
       EXPECT_EQ(killed.status, 128 + SIGKILL) << environment << step << " did not stop the run: " << killed.err;
       // Only between the two renames of the fallback is the target missing; the next run restores it.
       if (fallback && std::string(step) == "between-renames") {
@@ -382,7 +381,9 @@ TEST_F(Hostile, ARunThatCannotFinishIsRefusedWithItsEstimate) {
   EXPECT_NE(run.err.find("forcing periods"), std::string::npos) << run.err;
   expect_nothing_computed(root_);
   const Invocation sweep =
-      whirl("sweep " + study_.string() + " --controller pd --omega 0.001:0.002:100000 --set simulation.transient_periods=1000000", root_);
+      whirl("sweep " + study_.string() +
+                " --controller pd --omega 0.001:0.002:100000 --set simulation.transient_periods=1000000",
+            root_);
   EXPECT_EQ(sweep.status, 2) << sweep.err;
   EXPECT_NE(sweep.err.find("estimate"), std::string::npos) << sweep.err;
 }
@@ -407,7 +408,8 @@ TEST_F(Hostile, DeeplyNestedOrOverlongTomlIsRefusedBeforeParsing) {
 }
 
 TEST_F(Hostile, ImpossiblePixelSizesAndOverlongNamesAreRefusedUpFront) {
-  Invocation run = report(root_ / "r", "--set figures.dpi=1200 --set figures.size=[2000,2000] --set 'figures.formats=[\"png\"]'");
+  Invocation run =
+      report(root_ / "r", "--set figures.dpi=1200 --set figures.size=[2000,2000] --set 'figures.formats=[\"png\"]'");
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_NE(run.err.find("pixels"), std::string::npos) << run.err;
   expect_nothing_computed(root_);
@@ -429,8 +431,8 @@ TEST_F(Hostile, BrokenTemplatesAreExitTwoWithFileAndLineBeforeComputing) {
   const struct {
     std::string broken, message;
   } cases[] = {
-      {"\n\n<p>{{title</p>\n", "report.html.mustache:"},          // an unclosed tag
-      {"\n\n{{#nothing}}\n", "report.html.mustache:"},            // an unclosed section
+      {"\n\n<p>{{title</p>\n", "report.html.mustache:"},           // an unclosed tag
+      {"\n\n{{#nothing}}\n", "report.html.mustache:"},             // an unclosed section
       {"\n\n{{> missing}}\n", "a partial named partials/<stem>"},  // a partial that is not there
   };
   for (const auto& c : cases) {
@@ -449,17 +451,20 @@ TEST_F(Hostile, BrokenTemplatesAreExitTwoWithFileAndLineBeforeComputing) {
 // A speed the integrator cannot finish within its step budget is a classified result, quickly, with the
 // reason; orbit and sweep exit 0 and print the class.
 TEST_F(Hostile, AnExhaustedStepBudgetIsAnUnresolvedResultNotAHang) {
-  const Invocation orbit = whirl("orbit " + study_.string() + " --controller pd --omega 0.45 --set simulation.step_budget=50", root_);
+  const Invocation orbit =
+      whirl("orbit " + study_.string() + " --controller pd --omega 0.45 --set simulation.step_budget=50", root_);
   ASSERT_EQ(orbit.status, 0) << orbit.err;
   const auto j = nlohmann::json::parse(orbit.out);
   EXPECT_EQ(j["class"], "unresolved") << orbit.out;
   EXPECT_NE(j["evidence"].get<std::string>().find("step budget of 50 steps exhausted at τ = "), std::string::npos)
       << j["evidence"];
   EXPECT_LE(j["stats"]["steps"].get<long>() + j["stats"]["rejected"].get<long>(), 50);
-  const Invocation sweep = whirl("sweep " + study_.string() + " --controller pd --format csv --set simulation.step_budget=50", root_);
+  const Invocation sweep =
+      whirl("sweep " + study_.string() + " --controller pd --format csv --set simulation.step_budget=50", root_);
   ASSERT_EQ(sweep.status, 0) << sweep.err;
   EXPECT_NE(sweep.out.find(",up,unresolved,,"), std::string::npos) << sweep.out;
-  const Invocation refused = whirl("orbit " + study_.string() + " --controller pd --omega 0.45 --set simulation.step_budget=0", root_);
+  const Invocation refused =
+      whirl("orbit " + study_.string() + " --controller pd --omega 0.45 --set simulation.step_budget=0", root_);
   EXPECT_EQ(refused.status, 2) << refused.err;
   EXPECT_NE(refused.err.find("simulation.step_budget"), std::string::npos) << refused.err;
 }

@@ -106,7 +106,8 @@ TEST(HelpText, EverySubcommandHasAnExampleAndPointsNowhereOutsideTheRepository) 
     for (const char* outside : {"DESIGN", "../shared", "shared/"})
       EXPECT_EQ(h.out.find(outside), std::string::npos) << "whirl " << name << " --help names " << outside;
   }
-  for (const char* outside : {"DESIGN", "../shared", "shared/"}) EXPECT_EQ(help("").out.find(outside), std::string::npos);
+  for (const char* outside : {"DESIGN", "../shared", "shared/"})
+    EXPECT_EQ(help("").out.find(outside), std::string::npos);
 }
 
 TEST(HelpText, EveryOptionIsDocumentedInTheManPageAndInInterfaces) {
@@ -116,12 +117,14 @@ TEST(HelpText, EveryOptionIsDocumentedInTheManPageAndInInterfaces) {
   ASSERT_FALSE(interfaces.empty());
   for (const std::string& name : subcommands()) {
     EXPECT_NE(man.find(".B whirl " + name), std::string::npos) << "docs/whirl.1 has no synopsis for whirl " << name;
-    EXPECT_NE(interfaces.find("### `whirl " + name), std::string::npos) << "docs/interfaces.md has no section for whirl " << name;
+    EXPECT_NE(interfaces.find("### `whirl " + name), std::string::npos)
+        << "docs/interfaces.md has no section for whirl " << name;
     const auto options = listed_options(help(name).out);
     EXPECT_FALSE(options.empty()) << name;
     for (const std::string& option : options) {
       if (option == "--help") continue;
-      EXPECT_NE(man.find(roff(option)), std::string::npos) << "docs/whirl.1 does not document whirl " << name << " " << option;
+      EXPECT_NE(man.find(roff(option)), std::string::npos)
+          << "docs/whirl.1 does not document whirl " << name << " " << option;
       EXPECT_NE(interfaces.find("`" + option), std::string::npos)
           << "docs/interfaces.md does not document whirl " << name << " " << option;
     }

@@ -28,7 +28,9 @@ TEST(MapCommand, ARowEqualsTheSweepWithItsValueSet) {
   const nlohmann::json m = nlohmann::json::parse(map.out);
   const auto csv = whirl("map " + quick + small_map + " --direction both");
   ASSERT_EQ(csv.status, 0) << csv.err;
-  const auto sweep = whirl("sweep " + quick + " --controller tvs --set controller.tvs.P2=0.05 --omega 0.6:0.8:5 --direction both --format json");
+  const auto sweep =
+      whirl("sweep " + quick +
+            " --controller tvs --set controller.tvs.P2=0.05 --omega 0.6:0.8:5 --direction both --format json");
   ASSERT_EQ(sweep.status, 0) << sweep.err;
   const nlohmann::json s = nlohmann::json::parse(sweep.out);
   ASSERT_EQ(s["chains"].size(), 2u);
@@ -41,8 +43,8 @@ TEST(MapCommand, ARowEqualsTheSweepWithItsValueSet) {
     for (const nlohmann::json& speed : chain["speeds"]) {
       std::ostringstream row;
       row.precision(10);
-      row << "\n0.05," << speed["omega"].get<double>() << ',' << direction << ',' << speed["class"].get<std::string>() << ','
-          << (speed["period"].is_null() ? std::string() : std::to_string(speed["period"].get<int>())) << ','
+      row << "\n0.05," << speed["omega"].get<double>() << ',' << direction << ',' << speed["class"].get<std::string>()
+          << ',' << (speed["period"].is_null() ? std::string() : std::to_string(speed["period"].get<int>())) << ','
           << speed["max_radius"].get<double>() << '\n';
       EXPECT_NE(csv.out.find(row.str()), std::string::npos) << "missing map row:" << row.str();
     }
@@ -93,9 +95,8 @@ TEST(MapCommand, OutputIsBitwiseTheSameOnTwoMpiRanks) {
 TEST(MapCommand, ShowsProgressWithAnEtaOnATerminal) {
   // script(1) gives the command a terminal; without one the progress line stays silent.
   if (whirl_test::run_captured("command -v script", "whirl-map-script").status != 0) GTEST_SKIP() << "no script(1)";
-  const auto tty = whirl_test::run_captured("script -qec '" + binary + " map " + quick + small_map +
-                                                " --jobs 1 >/dev/null' /dev/null",
-                                            "whirl-map-tty");
+  const auto tty = whirl_test::run_captured(
+      "script -qec '" + binary + " map " + quick + small_map + " --jobs 1 >/dev/null' /dev/null", "whirl-map-tty");
   EXPECT_EQ(tty.status, 0) << tty.err;
   EXPECT_NE(tty.out.find("ETA"), std::string::npos) << tty.out;
   EXPECT_NE(tty.out.find("3/3"), std::string::npos) << tty.out;
@@ -124,7 +125,8 @@ TEST(MapCommand, AReportUnderMpirunIsTheSameAsOneProcess) {
   const auto one = whirl_test::run_captured(binary + args + (base / "one").string(), "whirl-report-one");
   ASSERT_EQ(one.status, 0) << one.err;
   const auto ranks = whirl_test::run_captured(
-      "mpirun --allow-run-as-root --oversubscribe -np 2 " + binary + args + (base / "ranks").string(), "whirl-report-mpi");
+      "mpirun --allow-run-as-root --oversubscribe -np 2 " + binary + args + (base / "ranks").string(),
+      "whirl-report-mpi");
   ASSERT_EQ(ranks.status, 0) << ranks.err;
   auto results_of = [](const fs::path& dir) {
     nlohmann::json s = nlohmann::json::parse(whirl_test::slurp(dir / "summary.json"));

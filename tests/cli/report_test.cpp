@@ -75,8 +75,10 @@ TEST_F(ReportRun, EveryDataFileHasAHeaderAndRowsOfData) {
     int rows = 0;
     while (std::getline(in, line)) {
       if (line.starts_with("#")) continue;
-      if (header.empty()) header = line;
-      else ++rows;
+      if (header.empty())
+        header = line;
+      else
+        ++rows;
       EXPECT_FALSE(line.starts_with("line-") || line.starts_with("scatter-")) << entry.path() << ": " << line;
     }
     EXPECT_NE(header.find(','), std::string::npos) << entry.path() << ": " << header;
@@ -84,7 +86,8 @@ TEST_F(ReportRun, EveryDataFileHasAHeaderAndRowsOfData) {
   }
   std::istringstream mathieu(slurp(root_ / "quick" / "data" / "tvs-mathieu.csv"));
   std::string line;
-  while (std::getline(mathieu, line) && line.starts_with("#")) {}
+  while (std::getline(mathieu, line) && line.starts_with("#")) {
+  }
   EXPECT_EQ(line, "omega,P2,max_multiplier_modulus,unstable");
 }
 
@@ -183,7 +186,8 @@ TEST(ReportInput, FailedRunLeavesThePreviousReportUntouched) {
   fs::remove_all(root);
   fs::create_directories(root / "r");
   std::ofstream(root / "r" / "index.html") << "previous report";
-  const Invocation run = whirl("report " + quick + " --templates " + (root / "none").string() + " --out " + (root / "r").string());
+  const Invocation run =
+      whirl("report " + quick + " --templates " + (root / "none").string() + " --out " + (root / "r").string());
   EXPECT_EQ(run.status, 2) << run.err;
   EXPECT_EQ(slurp(root / "r" / "index.html"), "previous report");
   fs::remove_all(root);
@@ -202,7 +206,8 @@ TEST(OrbitCommand, PrintsTheDesignObject) {
 }
 
 TEST(SweepCommand, CsvHasOneRowPerSectionPoint) {
-  const Invocation run = whirl("sweep " + quick + " --controller tvs --omega 0.3:0.6:3 --direction up --set sweep.section_points=4");
+  const Invocation run =
+      whirl("sweep " + quick + " --controller tvs --omega 0.3:0.6:3 --direction up --set sweep.section_points=4");
   ASSERT_EQ(run.status, 0) << run.err;
   std::istringstream lines(run.out);
   std::string line;

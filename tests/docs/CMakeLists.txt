@@ -10,3 +10,8 @@ if(Python3_Interpreter_FOUND)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(Docs.SummaryJsonValidatesAgainstTheSchema PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# The C++ layout is the checked-in .clang-format's (skipped without clang-format 14).
+add_test(NAME Docs.SourcesAreLaidOutByClangFormat
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Docs.SourcesAreLaidOutByClangFormat PROPERTIES SKIP_RETURN_CODE 77)

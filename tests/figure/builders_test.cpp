@@ -21,8 +21,10 @@ BifurcationInput small_bifurcation() {
   BifurcationInput in;
   in.controller = controller_look(0, "PD");
   in.onset = 0.42;
-  for (double w : {0.30, 0.35, 0.40}) in.omega.push_back(w), in.value.push_back(0.2), in.response_class.push_back("period-1");
-  for (int k = 0; k < 5; ++k) in.omega.push_back(0.475), in.value.push_back(0.1 * k), in.response_class.push_back("period-5");
+  for (double w : {0.30, 0.35, 0.40})
+    in.omega.push_back(w), in.value.push_back(0.2), in.response_class.push_back("period-1");
+  for (int k = 0; k < 5; ++k)
+    in.omega.push_back(0.475), in.value.push_back(0.1 * k), in.response_class.push_back("period-5");
   in.omega.push_back(0.55), in.value.push_back(NAN), in.response_class.push_back("struck-stator");
   return in;
 }
@@ -93,7 +95,7 @@ TEST(FigureBuilders, ZoomWindowsAddPanelsWithTheirOwnValueRange) {
   EXPECT_EQ(f.axes[0].title, "(a)");
   EXPECT_EQ(f.axes[1].title.substr(0, 3), "(b)");
   EXPECT_EQ(f.axes[1].legend.position, LegendPosition::none);  // one legend per figure
-  EXPECT_TRUE(f.title.empty());                                 // journal: the caption carries it
+  EXPECT_TRUE(f.title.empty());                                // journal: the caption carries it
 }
 
 TEST(FigureBuilders, BifurcationZoomKeepsOnlyTheRangeAndDrawsUnstableBranchDashed) {
@@ -115,7 +117,7 @@ TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {
   auto a = small_bifurcation(), b = small_bifurcation();
   b.controller = controller_look(1, "TVS");
   b.omega.push_back(0.8), b.value.push_back(0.1), b.response_class.push_back("period-1");
-  b.value[0] = 0.9;  // a larger excursion in the second panel only
+  b.value[0] = 0.9;                        // a larger excursion in the second panel only
   b.response_class[3] = "quasi-periodic";  // a class the top panel lacks
   Figure f = comparison_bifurcation_figure({a, b});
   ASSERT_EQ(f.axes.size(), 2u);
@@ -137,7 +139,11 @@ TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {
 }
 
 TEST(FigureBuilders, OrbitIsEqualAspectWithClearanceAndPoleFace) {
-  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .x = {0.52, 0, -0.52}, .y = {0, 0.52, 0}, .clearance = 0.5};
+  OrbitInput in{.controller = controller_look(0, "PD"),
+                .omega = 0.55,
+                .x = {0.52, 0, -0.52},
+                .y = {0, 0.52, 0},
+                .clearance = 0.5};
   Figure f = orbit_figure(in);
   const Axes& ax = f.axes[0];
   EXPECT_TRUE(ax.aspect_equal);
@@ -191,8 +197,12 @@ TEST(FigureBuilders, FullSpectrumIsSymmetricAboutZero) {
 }
 
 TEST(FigureBuilders, PoincareVelocityPlaneIsNotEqualAspect) {
-  PoincareInput in{.controller = controller_look(0, "PD"), .omega = 0.44, .x = {0.1, 0.2}, .y = {0.3, 0.4},
-                   .xdot = {-0.5, 0.7}, .plane = PoincarePlane::x_xdot};
+  PoincareInput in{.controller = controller_look(0, "PD"),
+                   .omega = 0.44,
+                   .x = {0.1, 0.2},
+                   .y = {0.3, 0.4},
+                   .xdot = {-0.5, 0.7},
+                   .plane = PoincarePlane::x_xdot};
   Figure f = poincare_figure(in);
   ASSERT_EQ(f.axes.size(), 1u);
   EXPECT_FALSE(f.axes[0].aspect_equal);
@@ -224,10 +234,11 @@ TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
 
 TEST(FigureBuilders, RegimeStripKeepsSingleSpeedRegimesVisibleAndDrawsThePaperIntervals) {
   RegimeStripInput in;
-  in.rows.push_back({controller_look(0, "PD"), "up",
-                     {{0.2, 0.4745, "period-1"}, {0.4745, 0.4750, "period-5"}, {0.475, 1.0, "chaotic"},
-                      {1.5, 1.8, "diverged"}},
-                     std::nullopt});
+  in.rows.push_back(
+      {controller_look(0, "PD"),
+       "up",
+       {{0.2, 0.4745, "period-1"}, {0.4745, 0.4750, "period-5"}, {0.475, 1.0, "chaotic"}, {1.5, 1.8, "diverged"}},
+       std::nullopt});
   in.paper = {{{0.42, 0.46, "period-2"}}};
   in.omega_range = Extent{0.2, 1.0};
   Figure f = regime_strip_figure(in);
@@ -239,8 +250,8 @@ TEST(FigureBuilders, RegimeStripKeepsSingleSpeedRegimesVisibleAndDrawsThePaperIn
     if (r->label == "period-5") p5_width = r->rects[0].x1 - r->rects[0].x0;
     for (const auto& rect : r->rects) paper_bar |= rect.colour == class_colour("period-2") && rect.x0 == 0.42;
   }
-  EXPECT_GE(p5_width, 0.008 * 0.8 - 1e-12);        // widened from 0.0005 to stay visible
-  EXPECT_FALSE(legend.count("diverged"));           // outside the range: not drawn, not listed
+  EXPECT_GE(p5_width, 0.008 * 0.8 - 1e-12);  // widened from 0.0005 to stay visible
+  EXPECT_FALSE(legend.count("diverged"));    // outside the range: not drawn, not listed
   EXPECT_TRUE(legend.count("period-5"));
   EXPECT_TRUE(paper_bar);
 }

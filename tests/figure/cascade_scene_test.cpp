@@ -78,7 +78,8 @@ TEST(CascadeScene, CameraProjectsTargetToTheImageCentre) {
 
 TEST(CascadeScene, OrbitUnrolledAlongTauWithClearanceCircles) {
   Orbit3DInput in{.controller = controller_look(0, "PD"), .omega = 0.55};
-  for (int i = 0; i < 100; ++i) in.tau.push_back(i * 0.1), in.x.push_back(0.5 * std::cos(i * 0.055)), in.y.push_back(0.5 * std::sin(i * 0.055));
+  for (int i = 0; i < 100; ++i)
+    in.tau.push_back(i * 0.1), in.x.push_back(0.5 * std::cos(i * 0.055)), in.y.push_back(0.5 * std::sin(i * 0.055));
   Scene3D s = orbit_3d_scene(in);
   EXPECT_EQ(s.axes[0].label, "τ");
   EXPECT_EQ(s.lines.back().points.size(), 100u);

@@ -10,7 +10,9 @@ namespace whirl {
 namespace {
 
 TEST(FigureCsv, TablesNameColumnsFromAxisKeys) {
-  BifurcationInput in{.controller = controller_look(0, "PD"), .omega = {0.3, 0.4}, .value = {0.1, 0.2},
+  BifurcationInput in{.controller = controller_look(0, "PD"),
+                      .omega = {0.3, 0.4},
+                      .value = {0.1, 0.2},
                       .response_class = {"period-1", "period-1"}};
   auto tables = figure_tables(bifurcation_figure(in));
   ASSERT_EQ(tables.size(), 1u);
@@ -34,8 +36,11 @@ std::vector<std::string> data_lines(const std::string& csv) {
 }
 
 TEST(FigureCsv, TidyTableHasOneHeaderWithUnitsAndParametersInComments) {
-  BifurcationInput in{.controller = controller_look(0, "PD"), .omega = {0.3, 0.4}, .value = {0.1, 0.2},
-                      .response_class = {"period-1", "quasi-periodic"}, .onset = 0.35};
+  BifurcationInput in{.controller = controller_look(0, "PD"),
+                      .omega = {0.3, 0.4},
+                      .value = {0.1, 0.2},
+                      .response_class = {"period-1", "quasi-periodic"},
+                      .onset = 0.35};
   const std::string csv = figure_csv(bifurcation_figure(in), {"U = 0.2, Kc = 0.2"});
   EXPECT_TRUE(csv.starts_with("# "));
   EXPECT_NE(csv.find("# U = 0.2, Kc = 0.2\n"), std::string::npos);
@@ -60,15 +65,21 @@ TEST(FigureCsv, PlotGeometryIsNotData) {
 }
 
 TEST(FigureCsv, AnnotationsAreNotData) {
-  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .frequency = {0.5, 0.55}, .power_db = {-50, -3},
+  SpectrumInput in{.controller = controller_look(0, "PD"),
+                   .omega = 0.55,
+                   .frequency = {0.5, 0.55},
+                   .power_db = {-50, -3},
                    .peaks = {{0.55, -3, "Ω"}}};
   for (const auto& t : figure_tables(spectrum_figure(in))) EXPECT_NE(t.series, "Ω");
 }
 
 TEST(FigureCsv, UnlabelledSeriesKeepTheirDataNameAndDrawingOnlyLinesAreLeftOut) {
   // A spectrum whose peak label is raised far above it gets a leader line: drawing, not data.
-  SpectrumInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .frequency = {0.5, 0.55, 0.56, 1.1},
-                   .power_db = {-60, -3, -4, -5}, .peaks = {{0.55, -3, "Ω"}, {0.56, -4, "1.02Ω"}, {1.1, -5, "2Ω"}}};
+  SpectrumInput in{.controller = controller_look(0, "PD"),
+                   .omega = 0.55,
+                   .frequency = {0.5, 0.55, 0.56, 1.1},
+                   .power_db = {-60, -3, -4, -5},
+                   .peaks = {{0.55, -3, "Ω"}, {0.56, -4, "1.02Ω"}, {1.1, -5, "2Ω"}}};
   const Figure fig = spectrum_figure(in);
   std::size_t leaders = 0;
   for (const Series& s : fig.axes[0].series)
@@ -76,10 +87,12 @@ TEST(FigureCsv, UnlabelledSeriesKeepTheirDataNameAndDrawingOnlyLinesAreLeftOut) 
   EXPECT_GE(leaders, 1u) << "the crowded labels need at least one leader";
   const auto tables = figure_tables(fig);
   for (const auto& t : tables) EXPECT_FALSE(t.series.starts_with("line-")) << t.series;
-  const auto spectrum = std::find_if(tables.begin(), tables.end(), [](const SeriesTable& t) { return t.series.starts_with("spectrum"); });
+  const auto spectrum =
+      std::find_if(tables.begin(), tables.end(), [](const SeriesTable& t) { return t.series.starts_with("spectrum"); });
   ASSERT_NE(spectrum, tables.end());
   EXPECT_EQ(spectrum->rows.size(), 4u);
-  const auto peaks = std::find_if(tables.begin(), tables.end(), [](const SeriesTable& t) { return t.series == "labelled peaks"; });
+  const auto peaks =
+      std::find_if(tables.begin(), tables.end(), [](const SeriesTable& t) { return t.series == "labelled peaks"; });
   ASSERT_NE(peaks, tables.end());
   EXPECT_EQ(peaks->rows.size(), 3u);
 }

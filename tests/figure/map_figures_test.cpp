@@ -13,7 +13,7 @@ RegimeMapInput two_rows() {
   in.param_key = "controller.tvs.P2";
   in.values = {0.0, 0.1};
   in.omega = {0.5, 0.6, 0.7, 0.8};
-  in.response_class = {"period-1", "period-1", "struck-stator", "struck-stator",
+  in.response_class = {"period-1", "period-1",       "struck-stator",  "struck-stator",
                        "period-1", "quasi-periodic", "quasi-periodic", "period-1"};
   in.onsets = {{"up", {0.0, 0.1}, {0.65, 0.55}}, {"down", {0.0, 0.1}, {0.62, std::nan("")}}};
   in.mathieu_unstable = {false, false, false, false, false, false, true, true};

@@ -55,8 +55,9 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
     const std::string_view name = kind_name(k);
     EXPECT_TRUE(seen.insert(name).second) << name;
     const std::string_view last = name.substr(name.rfind('-') == std::string_view::npos ? 0 : name.rfind('-') + 1);
-    EXPECT_FALSE(std::all_of(last.begin(), last.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
-        << name;
+    EXPECT_FALSE(std::all_of(last.begin(), last.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c));
+    })) << name;
   }
   EXPECT_EQ(all_figure_kinds().size(), 14u);
 }

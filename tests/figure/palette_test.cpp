@@ -27,7 +27,8 @@ TEST(Palette, NeighbouringControllersDifferInDashAndMarkerToo) {
   // The second channel survives grey-scale printing: the first four controllers differ in both.
   std::set<LineStyle> lines;
   std::set<MarkerShape> markers;
-  for (std::size_t i = 0; i < 4; ++i) lines.insert(controller_look(i, "c").line), markers.insert(controller_look(i, "c").marker);
+  for (std::size_t i = 0; i < 4; ++i)
+    lines.insert(controller_look(i, "c").line), markers.insert(controller_look(i, "c").marker);
   EXPECT_EQ(lines.size(), 4u);
   EXPECT_EQ(markers.size(), 4u);
   EXPECT_EQ(controller_look(0, "c").line, LineStyle::solid);

@@ -17,8 +17,8 @@ WaterfallInput synthetic_waterfall() {
       for (int i = -300; i <= 300; ++i) {
         const double f = 3.0 * i / 300;
         s.frequency.push_back(f);
-        s.power_db.push_back(std::max({-100.0, -5 - 4000 * (f - s.omega) * (f - s.omega),
-                                       -30 - 4000 * (f + s.omega) * (f + s.omega)}));
+        s.power_db.push_back(
+            std::max({-100.0, -5 - 4000 * (f - s.omega) * (f - s.omega), -30 - 4000 * (f + s.omega) * (f + s.omega)}));
       }
     in.slices.push_back(s);
   }

@@ -147,7 +147,7 @@ TEST(Dop853, LocatesAnAnalyticCrossingOnItsDenseOutput) {
   settings.rtol = 1e-12;
   settings.atol = 1e-14;
   HybridIntegrator<SpringThenFlight, Dop853<SpringThenFlight>> integrator(system, 0.0, Eigen::Vector2d(1.0, 0.0),
-                                                                           settings, 2.0 * std::numbers::pi);
+                                                                          settings, 2.0 * std::numbers::pi);
   SwitchTime log;
   ASSERT_EQ(integrator.advance_to(2.0, log), Outcome::running);
   const double crossing = std::numbers::pi / 3.0, speed = -std::sin(crossing);
@@ -176,7 +176,7 @@ TEST(Dop853, GlobalErrorFollowsTheTolerance) {
     settings.atol = tol;
     settings.max_step_periods = 1.0;
     HybridIntegrator<SmoothOscillator, Dop853<SmoothOscillator>> integrator(system, 0.0, Eigen::Vector2d(1.0, 0.0),
-                                                                             settings, 2.0 * std::numbers::pi);
+                                                                            settings, 2.0 * std::numbers::pi);
     ASSERT_EQ(integrator.advance_to(span), Outcome::running);
     const double error = (integrator.y() - Eigen::Vector2d(std::cos(span), -std::sin(span))).norm();
     EXPECT_LT(error, 100.0 * tol) << "tol " << tol;

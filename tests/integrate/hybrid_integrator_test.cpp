@@ -80,8 +80,7 @@ TEST(HybridIntegrator, StepsOnTheBranchItStartedOn) {
   ControllerGains pd;
   const double Omega = 0.45, period = 2 * std::numbers::pi / Omega;
   const RotorSystem system(rotor, pd, Omega);
-  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(), SolverSettings{},
-                                                                 period);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(), SolverSettings{}, period);
   MidpointCheck check{rotor};
   integrator.advance_to(30 * period, check);
   EXPECT_GT(check.steps, 100);
@@ -92,17 +91,16 @@ TEST(HybridIntegrator, ClassifiesStrikesAndNonFiniteStarts) {
   RotorParams rotor;
   ControllerGains pd;
   const RotorSystem system(rotor, pd, 0.5);
-  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> on_face(system, 0.0, State(0.99, 0, 0, 0),
-                                                              SolverSettings{}, 12.0);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> on_face(system, 0.0, State(0.99, 0, 0, 0), SolverSettings{}, 12.0);
   EXPECT_EQ(on_face.outcome(), Outcome::struck_stator);
   EXPECT_EQ(on_face.end_tau(), 0.0);
-  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> nan_start(system, 0.0, State(NAN, 0, 0, 0),
-                                                                SolverSettings{}, 12.0);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> nan_start(system, 0.0, State(NAN, 0, 0, 0), SolverSettings{},
+                                                               12.0);
   EXPECT_EQ(nan_start.outcome(), Outcome::diverged);
   EXPECT_EQ(nan_start.advance_to(10.0), Outcome::diverged);
   // Thrown outward fast: the pole-face guard ends the run on |x| = 0.98, no NaN ever appears.
-  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> thrown(system, 0.0, State(0.0, 0.0, 3.0, 0.0),
-                                                             SolverSettings{}, 12.0);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> thrown(system, 0.0, State(0.0, 0.0, 3.0, 0.0), SolverSettings{},
+                                                            12.0);
   EXPECT_EQ(thrown.advance_to(50.0), Outcome::struck_stator);
   EXPECT_NEAR(thrown.y()[0], pole_face_limit, 1e-12);
   EXPECT_TRUE(thrown.y().allFinite());
@@ -139,8 +137,7 @@ TEST(HybridIntegrator, LocatesAmplifierClipPoints) {
   ControllerGains pd;
   const double Omega = 0.35, period = 2 * std::numbers::pi / Omega;
   const RotorSystem system(rotor, pd, Omega);
-  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(),
-                                                                 SolverSettings{}, period);
+  HybridIntegrator<RotorSystem, Dopri5<RotorSystem>> integrator(system, 0.0, State::Zero(), SolverSettings{}, period);
   ClipLog log{system, {}, {}, {}};
   ASSERT_EQ(integrator.advance_to(20 * period, log), Outcome::running);
   int clip_switches = 0;

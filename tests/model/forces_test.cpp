@@ -42,7 +42,7 @@ TEST(ContactForce, JacobianMatchesFiniteDifferences) {
 }
 
 TEST(MagnetForce, VanishesAtTheCentreAndHasTheLinearisedStiffness) {
-  RotorParams rotor;  // α = 0.15
+  RotorParams rotor;   // α = 0.15
   ControllerGains pd;  // p = 1.255, d = 0.045
   const State centre = State::Zero();
   const auto at_centre = control_currents(pd, 0.5, 0.0, centre);

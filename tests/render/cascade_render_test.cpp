@@ -4,8 +4,8 @@
 
 #include "figure/camera.hpp"
 #include "figure/scene3d.hpp"
-#include "render/renderer3d.hpp"
 #include "image_probe.hpp"
+#include "render/renderer3d.hpp"
 
 namespace whirl {
 namespace {
@@ -96,7 +96,9 @@ TEST(CascadeRender, NullRendererReportsWhyInsteadOfThrowing) {
 TEST(CascadeRender, OrbitAlongTauRenders) {
   auto gl = make_osmesa_renderer();
   Orbit3DInput in{.controller = controller_look(0, "PD"), .omega = 0.55};
-  for (int i = 0; i < 500; ++i) in.tau.push_back(i * 0.05), in.x.push_back(0.5 * std::cos(0.55 * i * 0.05)), in.y.push_back(0.5 * std::sin(0.55 * i * 0.05));
+  for (int i = 0; i < 500; ++i)
+    in.tau.push_back(i * 0.05), in.x.push_back(0.5 * std::cos(0.55 * i * 0.05)),
+        in.y.push_back(0.5 * std::sin(0.55 * i * 0.05));
   ScenePng out = render_scene_png(orbit_3d_scene(in), *gl, 72);
   ASSERT_TRUE(out.ok()) << out.reason;
   DecodedPng png(out.png);

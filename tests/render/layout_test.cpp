@@ -26,16 +26,23 @@ void expect_no_overlaps(const Figure& f, const std::string& what) {
 
 BifurcationInput wide_range() {
   BifurcationInput in{.controller = controller_look(0, "PD")};
-  for (int i = 0; i <= 100; ++i) in.omega.push_back(0.2 + 0.016 * i), in.value.push_back(-0.55 + 0.011 * i), in.response_class.push_back("period-1");
+  for (int i = 0; i <= 100; ++i)
+    in.omega.push_back(0.2 + 0.016 * i), in.value.push_back(-0.55 + 0.011 * i), in.response_class.push_back("period-1");
   return in;
 }
 
 TEST(TickLayout, MeasuredLabelsNeverOverlapInAnyPreset) {
   for (Preset p : {Preset::screen, Preset::journal_column, Preset::journal_page}) {
     expect_no_overlaps(bifurcation_figure(wide_range(), p), "bifurcation");
-    SpectrumInput s{.controller = controller_look(0, "PD"), .omega = 0.55, .frequency = {0, 1, 2, 3}, .power_db = {-123.4, -50, -3, -80}};
+    SpectrumInput s{.controller = controller_look(0, "PD"),
+                    .omega = 0.55,
+                    .frequency = {0, 1, 2, 3},
+                    .power_db = {-123.4, -50, -3, -80}};
     expect_no_overlaps(spectrum_figure(s, p), "spectrum");
-    MathieuInput m{.controller = controller_look(1, "TVS"), .omega = {0.2, 2.2}, .p2 = {0, 0.3}, .max_multiplier = {0.5, 0.5, 0.5, 0.5}};
+    MathieuInput m{.controller = controller_look(1, "TVS"),
+                   .omega = {0.2, 2.2},
+                   .p2 = {0, 0.3},
+                   .max_multiplier = {0.5, 0.5, 0.5, 0.5}};
     expect_no_overlaps(mathieu_figure(m, p), "mathieu");
   }
 }
@@ -97,8 +104,10 @@ TEST(Layout, AboveLegendBoxesAreMeasuredPerEntry) {
 }
 
 TEST(Layout, JournalFiguresHaveTheJournalWidthExactly) {
-  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_column)) EXPECT_DOUBLE_EQ(fig.width_pt, 252) << kind;
-  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_page)) EXPECT_NEAR(fig.width_pt, 515.52, 1e-9) << kind;
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_column))
+    EXPECT_DOUBLE_EQ(fig.width_pt, 252) << kind;
+  for (const auto& [kind, fig] : test::every_2d_figure(Preset::journal_page))
+    EXPECT_NEAR(fig.width_pt, 515.52, 1e-9) << kind;
 }
 
 }  // namespace

@@ -37,9 +37,10 @@ TEST(PngResolution, PhysChunkCarriesAValidCrc) {
   const std::string path = ::testing::TempDir() + "whirl-phys.png";
   write_file(path, png);
   // zlib's crc32 (python3) as the independent check of every chunk's CRC.
-  const std::string cmd = "python3 -c \"import sys,zlib,struct;d=open('" + path +
-                          "','rb').read();i=8\nwhile i<len(d):\n n=struct.unpack('>I',d[i:i+4])[0];t=d[i+4:i+8];"
-                          "c=struct.unpack('>I',d[i+8+n:i+12+n])[0]\n if zlib.crc32(t+d[i+8:i+8+n])!=c: sys.exit(1)\n i+=12+n\"";
+  const std::string cmd =
+      "python3 -c \"import sys,zlib,struct;d=open('" + path +
+      "','rb').read();i=8\nwhile i<len(d):\n n=struct.unpack('>I',d[i:i+4])[0];t=d[i+4:i+8];"
+      "c=struct.unpack('>I',d[i+8+n:i+12+n])[0]\n if zlib.crc32(t+d[i+8:i+8+n])!=c: sys.exit(1)\n i+=12+n\"";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 

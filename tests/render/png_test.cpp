@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "figure/builders.hpp"
+#include "image_probe.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/layout.hpp"
-#include "image_probe.hpp"
 
 namespace whirl {
 namespace {
@@ -48,8 +48,10 @@ TEST(RenderPng, BackgroundIsWhiteAndTheFrameIsBlack) {
 TEST(RenderPng, KnownLineLandsOnTheExpectedPixels) {
   Figure f = plain_figure();
   f.style.line_width = 2;
-  f.axes[0].series.push_back(LineSeries{.label = "", .x = {0, 10}, .y = {5, 5}, .colour = palette::vermillion, .data_label = "", .in_data = true});
-  f.axes[0].series.push_back(LineSeries{.label = "", .x = {2.5, 2.5}, .y = {0, 10}, .colour = palette::blue, .data_label = "", .in_data = true});
+  f.axes[0].series.push_back(LineSeries{
+      .label = "", .x = {0, 10}, .y = {5, 5}, .colour = palette::vermillion, .data_label = "", .in_data = true});
+  f.axes[0].series.push_back(LineSeries{
+      .label = "", .x = {2.5, 2.5}, .y = {0, 10}, .colour = palette::blue, .data_label = "", .in_data = true});
   const double dpi = 144, s = dpi / 72;
   DecodedPng png(render_png(f, dpi));
   FigureLayout layout = layout_figure(f);
@@ -99,7 +101,8 @@ TEST(RenderPng, DenseScatterIsRasterisedWhereThePointsAre) {
 }
 
 TEST(RenderPng, SameFigureSameBytes) {
-  OrbitInput in{.controller = controller_look(0, "PD"), .omega = 0.55, .x = {0.5, 0, -0.5, 0, 0.5}, .y = {0, 0.5, 0, -0.5, 0}};
+  OrbitInput in{
+      .controller = controller_look(0, "PD"), .omega = 0.55, .x = {0.5, 0, -0.5, 0, 0.5}, .y = {0, 0.5, 0, -0.5, 0}};
   EXPECT_EQ(render_png(orbit_figure(in)), render_png(orbit_figure(in)));
 }
 

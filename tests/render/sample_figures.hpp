@@ -29,11 +29,13 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   bif2.controller = tvs;
   out.emplace_back("compare-bifurcation-x", comparison_bifurcation_figure({bif, bif2}, preset));
   OrbitInput orbit{.controller = pd, .omega = 0.475, .clearance = 0.5};
-  for (int i = 0; i < 400; ++i) orbit.x.push_back(0.49 * std::cos(i * 0.05)), orbit.y.push_back(0.49 * std::sin(i * 0.05));
+  for (int i = 0; i < 400; ++i)
+    orbit.x.push_back(0.49 * std::cos(i * 0.05)), orbit.y.push_back(0.49 * std::sin(i * 0.05));
   orbit.section_x = {0.49}, orbit.section_y = {0};
   out.emplace_back("orbit", orbit_figure(orbit, preset));
   SpectrumInput spec{.controller = pd, .omega = 0.475};
-  for (int i = 0; i <= 600; ++i) spec.frequency.push_back(3.0 * i / 600), spec.power_db.push_back(-90 + 5 * std::sin(i));
+  for (int i = 0; i <= 600; ++i)
+    spec.frequency.push_back(3.0 * i / 600), spec.power_db.push_back(-90 + 5 * std::sin(i));
   spec.peaks = {{0.475, -4, "Ω"}, {0.19, -30, "2Ω/5"}, {2.375, -60, "5Ω"}};
   out.emplace_back("spectrum", spectrum_figure(spec, preset));
   SpectrumInput full = spec;
@@ -43,7 +45,8 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   out.emplace_back("full-spectrum", full_spectrum_figure(full, preset));
   PoincareInput poincare{.controller = pd, .omega = 0.475, .plane = PoincarePlane::both, .clearance = 0.5};
   for (int k = 0; k < 300; ++k)
-    poincare.x.push_back(0.3 * std::cos(k)), poincare.y.push_back(0.3 * std::sin(k)), poincare.xdot.push_back(0.2 * std::sin(k));
+    poincare.x.push_back(0.3 * std::cos(k)), poincare.y.push_back(0.3 * std::sin(k)),
+        poincare.xdot.push_back(0.2 * std::sin(k));
   out.emplace_back("poincare", poincare_figure(poincare, preset));
   RegimeStripInput regimes{.rows = {{pd, "up", {{0.1, 0.42, "period-1"}, {0.42, 2.0, "quasi-periodic"}}, 0.42},
                                     {tvs, "up", {{0.1, 0.7, "period-1"}, {0.7, 2.0, "chaotic"}}, 0.7}},
@@ -54,8 +57,11 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
                                   {tvs, {0.2, 0.5, 0.8}, {0.2, 0.4, 0.55}, {0, 0, 0.2}}},
                        .clearance = 0.5};
   out.emplace_back("contact", contact_figure(contact, preset));
-  MathieuInput mathieu{.controller = tvs, .omega = {1.0, 1.5, 2.0}, .p2 = {0, 0.1},
-                       .max_multiplier = {0.9, 1.1, 0.9, 0.9, 1.2, 0.9}, .study_p2 = 0.05};
+  MathieuInput mathieu{.controller = tvs,
+                       .omega = {1.0, 1.5, 2.0},
+                       .p2 = {0, 0.1},
+                       .max_multiplier = {0.9, 1.1, 0.9, 0.9, 1.2, 0.9},
+                       .study_p2 = 0.05};
   out.emplace_back("mathieu", mathieu_figure(mathieu, preset));
   MultipliersInput multipliers{.curves = {{pd, false, {0.2, 0.3, 0.4}, {0.5, 0.7, 0.95}},
                                           {pd, true, {0.2, 0.3, 0.4, 0.5}, {0.5, 0.7, 0.95, 1.2}}}};

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -56,7 +56,8 @@ TEST(RenderSvg, CarriesLabelsAsText) {
   EXPECT_NE(svg.find("font-family=\"DejaVu Sans"), std::string::npos);
   // ω/ω_n: the subscript is its own smaller tspan.
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(>ω/ω</tspan><tspan x="[-0-9.]+" y="([-0-9.]+)" font-size="([0-9.]+)">n<)re")));
+  ASSERT_TRUE(std::regex_search(
+      svg, m, std::regex(R"re(>ω/ω</tspan><tspan x="[-0-9.]+" y="([-0-9.]+)" font-size="([0-9.]+)">n<)re")));
   EXPECT_GT(std::stod(m[1]), 0) << "lowered";
   EXPECT_LT(std::stod(m[2]), 10) << "smaller than the 10 pt label";
 }
@@ -64,7 +65,8 @@ TEST(RenderSvg, CarriesLabelsAsText) {
 TEST(RenderSvg, DenseLayersAreEmbeddedImages) {
   BifurcationInput in{.controller = controller_look(0, "PD")};
   for (int i = 0; i < 20000; ++i)
-    in.omega.push_back(0.2 + (i % 200) * 0.005), in.value.push_back(std::sin(i)), in.response_class.push_back("chaotic");
+    in.omega.push_back(0.2 + (i % 200) * 0.005), in.value.push_back(std::sin(i)),
+        in.response_class.push_back("chaotic");
   std::string svg = render_svg(bifurcation_figure(in));
   EXPECT_NE(svg.find("<image"), std::string::npos);
   EXPECT_LT(svg.size(), 3'000'000u);
@@ -82,7 +84,8 @@ TEST(RenderPdf, DocumentHasOnePagePerFigurePlusTitle) {
   fs::path p = scratch("handout.pdf");
   {
     PdfDocument doc(p);
-    doc.add_title_page({.title = "whirl report", .subtitle = "paper", .table = {{"controller", "onset"}, {"PD", "0.42"}}});
+    doc.add_title_page(
+        {.title = "whirl report", .subtitle = "paper", .table = {{"controller", "onset"}, {"PD", "0.42"}}});
     doc.add_page(spectrum_with_labels());
     doc.add_page(spectrum_with_labels());
     doc.add_png_page(render_png(spectrum_with_labels(), 72), 480, 320);
@@ -118,7 +121,8 @@ std::pair<double, double> media_box(const std::string& pdf) {
 }
 
 TEST(RenderJournal, PdfPageIsThePresetWidthExactly) {
-  for (const auto& [preset, width] : {std::pair{Preset::journal_column, 252.0}, std::pair{Preset::journal_page, 515.52}})
+  for (const auto& [preset, width] :
+       {std::pair{Preset::journal_column, 252.0}, std::pair{Preset::journal_page, 515.52}})
     for (const auto& [kind, fig] : test::every_2d_figure(preset)) {
       const auto [w, h] = media_box(render_pdf(fig));
       EXPECT_NEAR(w, width, 0.01) << kind;
@@ -133,7 +137,10 @@ TEST(RenderJournal, PdfEmbedsItsFonts) {
   const fs::path p = scratch("fonts.pdf");
   write_file(p, pdf);
   // pdffonts lists "emb" yes/no per font: every one must be embedded.
-  EXPECT_EQ(std::system(("pdffonts " + p.string() + " | tail -n +3 | awk '{ if ($(NF-4) != \"yes\") bad = 1 } END { exit bad }'").c_str()), 0);
+  EXPECT_EQ(std::system(("pdffonts " + p.string() +
+                         " | tail -n +3 | awk '{ if ($(NF-4) != \"yes\") bad = 1 } END { exit bad }'")
+                            .c_str()),
+            0);
 }
 
 TEST(RenderJournal, CustomControllerLabelAppearsInTheSvgText) {

@@ -17,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string key_for(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings, double Omega) {
+std::string key_for(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings,
+                    double Omega) {
   return ResultCache::key_of({{"inputs", inputs_json(rotor, gains, settings)}, {"omega", Omega}});
 }
 
@@ -61,10 +62,14 @@ void visit_leaves(T& value, const std::string& path, OnLeaf& on_leaf) {
 // The smallest change of a leaf: the next double, the other flag, the next integer or enumerator.
 template <class T>
 void nudge(T& v) {
-  if constexpr (std::is_same_v<T, bool>) v = !v;
-  else if constexpr (std::is_enum_v<T>) v = static_cast<T>(static_cast<int>(v) + 1);
-  else if constexpr (std::is_floating_point_v<T>) v = std::nextafter(v, std::numeric_limits<T>::infinity());
-  else v += 1;
+  if constexpr (std::is_same_v<T, bool>)
+    v = !v;
+  else if constexpr (std::is_enum_v<T>)
+    v = static_cast<T>(static_cast<int>(v) + 1);
+  else if constexpr (std::is_floating_point_v<T>)
+    v = std::nextafter(v, std::numeric_limits<T>::infinity());
+  else
+    v += 1;
 }
 
 struct KeyInputs {
@@ -144,7 +149,8 @@ TEST(ResultCache, RoundTripsASpeedExactly) {
   const SpeedResult& back = *loaded;
   EXPECT_EQ(back.classification.response, speed.classification.response);
   ASSERT_EQ(back.section.size(), speed.section.size());
-  for (std::size_t k = 0; k < speed.section.size(); ++k) EXPECT_TRUE((back.section[k].array() == speed.section[k].array()).all());
+  for (std::size_t k = 0; k < speed.section.size(); ++k)
+    EXPECT_TRUE((back.section[k].array() == speed.section[k].array()).all());
   ASSERT_EQ(back.series.size(), speed.series.size());
   EXPECT_TRUE((back.series.back().array() == speed.series.back().array()).all());
   EXPECT_EQ(back.classification.orbit.multipliers, speed.classification.orbit.multipliers);

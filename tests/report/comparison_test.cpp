@@ -39,9 +39,10 @@ TEST(Comparison, OnsetsAreTheRefinedOnesAndTheirDifferenceIsOursMinusThePapers) 
   EXPECT_NEAR(*onset_of(c, "tvs").difference, 0.7051 - 0.70, 1e-15);
   EXPECT_FALSE(onset_of(c, "pd-mean").paper.has_value());
   EXPECT_FALSE(onset_of(c, "pd-mean").difference.has_value());
-  EXPECT_TRUE(has_sentence(c, "PD: the response stops being synchronous at Ω = 0.4253 (upward sweep, refined to 0.0001), "
-                              "becoming period-2; the downward sweep keeps the period-1 response only up to 0.4101 "
-                              "(hysteresis); the paper states 0.42 (difference +0.0053)"));
+  EXPECT_TRUE(has_sentence(c,
+                           "PD: the response stops being synchronous at Ω = 0.4253 (upward sweep, refined to 0.0001), "
+                           "becoming period-2; the downward sweep keeps the period-1 response only up to 0.4101 "
+                           "(hysteresis); the paper states 0.42 (difference +0.0053)"));
 }
 
 TEST(Comparison, DelayIsTvsMinusPdBetweenTheControllersThePaperGivesOnsetsFor) {
@@ -110,8 +111,9 @@ TEST(Comparison, ClaimVerdictsCountGridSpeedsInsideTheClaimedRangeWithItsEnds) {
   EXPECT_EQ(c.claims[5].speeds, 0);
   EXPECT_EQ(c.claims[5].verdict, "not found");
   EXPECT_EQ(c.claims[5].found, "no sweep speed in this range");
-  EXPECT_TRUE(has_sentence(c, "Paper (Fig. 3a): PD period-2 for 0.42 < Ω < 0.46 — partly reproduced (our upward sweep: "
-                              "period-2 40%, quasi-periodic 40%, period-1 20%)."));
+  EXPECT_TRUE(has_sentence(c,
+                           "Paper (Fig. 3a): PD period-2 for 0.42 < Ω < 0.46 — partly reproduced (our upward sweep: "
+                           "period-2 40%, quasi-periodic 40%, period-1 20%)."));
 }
 
 TEST(Comparison, ClaimsAreJudgedOnTheUpwardSweepAndARareClaimedClassIsStillNamed) {
@@ -124,7 +126,8 @@ TEST(Comparison, ClaimsAreJudgedOnTheUpwardSweepAndARareClaimedClassIsStillNamed
   ASSERT_EQ(c.claims.size(), 1u);
   // 13 speeds: 3 period-1, 2 period-2, 5 quasi-periodic, 3 struck — period-2 ranks fourth but is named.
   EXPECT_EQ(c.claims[0].speeds, 13);
-  EXPECT_EQ(c.claims[0].found, "quasi-periodic 38%, period-1 23%, struck-stator 23%; period-2 at 2 speeds from Ω = 0.4300");
+  EXPECT_EQ(c.claims[0].found,
+            "quasi-periodic 38%, period-1 23%, struck-stator 23%; period-2 at 2 speeds from Ω = 0.4300");
   EXPECT_EQ(c.claims[0].verdict, "not found");  // 2 of 13 = 15 %
 }
 
@@ -161,7 +164,8 @@ TEST(Comparison, NoOnsetMeansNoDelayAndSaysSynchronousOverTheSweep) {
   const Comparison c = compare_with_paper(s.study, s.results);
   EXPECT_FALSE(c.delay.has_value());
   EXPECT_FALSE(c.split.has_value());
-  EXPECT_TRUE(has_sentence(c, "TVS: synchronous over the whole sweep 0.40–0.80, whereas the paper states an onset at 0.70."));
+  EXPECT_TRUE(
+      has_sentence(c, "TVS: synchronous over the whole sweep 0.40–0.80, whereas the paper states an onset at 0.70."));
 }
 
 TEST(Comparison, FixedAndSignedFixedRoundToTheGivenDecimals) {

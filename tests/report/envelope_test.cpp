@@ -23,9 +23,10 @@ ChainResult chain(Direction d, const std::vector<ResponseClass>& classes) {
 }
 
 TEST(Envelope, BandsFollowTheGridRunsOfEachRegime) {
-  // 0.1–0.3 synchronous, 0.4 period-2 and 0.5 quasi-periodic (one non-synchronous band), 0.6–0.8 struck, 0.9 synchronous.
-  const auto e = direction_envelope(chain(Direction::up, {periodic(1), periodic(1), periodic(1), periodic(2), quasi,
-                                                          struck, struck, struck, periodic(1)}));
+  // 0.1–0.3 synchronous, 0.4 period-2 and 0.5 quasi-periodic (one non-synchronous band), 0.6–0.8 struck, 0.9
+  // synchronous.
+  const auto e = direction_envelope(chain(
+      Direction::up, {periodic(1), periodic(1), periodic(1), periodic(2), quasi, struck, struck, struck, periodic(1)}));
   ASSERT_EQ(e.synchronous.size(), 2u);
   EXPECT_DOUBLE_EQ(e.synchronous[0].from, 0.1);
   EXPECT_DOUBLE_EQ(e.synchronous[0].to, 0.30000000000000004);

@@ -15,9 +15,11 @@ FindingFacts full_facts() {
   f.delay = DelayFact{"PD", "TVS", 0.425, 0.705, 0.28, 0.42, 0.70, 0.28, 0.0102};
   f.mean_gain = MeanGainFact{"PD-mean", 1.8, 0.7040, 0.9946, 0.001};
   StrikeFact s;
-  s.entries = {{"TVS", {0.73, 1.51, 411}, 0.78, 1}, {"PD-mean", {0.73, 1.51, 411}, 0.78, 1}, {"PD", {0.50, 0.68, 95}, 0.18, 2}};
+  s.entries = {
+      {"TVS", {0.73, 1.51, 411}, 0.78, 1}, {"PD-mean", {0.73, 1.51, 411}, 0.78, 1}, {"PD", {0.50, 0.68, 95}, 0.18, 2}};
   f.strike = s;
-  f.detail = DetailFact{0.55, {"4", "5", "6", "8", "9"},
+  f.detail = DetailFact{0.55,
+                        {"4", "5", "6", "8", "9"},
                         {{"PD", "period-5", "struck-stator", 25.6}, {"TVS", "period-1", "period-1", std::nullopt}}};
   f.claims = ClaimTally{2, 1, 3};
   f.hysteresis = HysteresisFact{"PD", {0.50, 0.68, Regime::struck, Regime::synchronous}, 1};
@@ -29,7 +31,8 @@ TEST(Findings, RankTheDelayFirstAndKeepAtMostSix) {
   ASSERT_EQ(findings.size(), 6u);
   std::vector<std::string> ids;
   for (const auto& f : findings) ids.push_back(f.id);
-  EXPECT_EQ(ids, (std::vector<std::string>{"onset-delay", "mean-gain", "strike-band", "detail-speed", "claims", "hysteresis"}));
+  EXPECT_EQ(ids, (std::vector<std::string>{"onset-delay", "mean-gain", "strike-band", "detail-speed", "claims",
+                                           "hysteresis"}));
   EXPECT_EQ(word_findings(full_facts(), 3).size(), 3u);
 }
 
@@ -58,7 +61,8 @@ TEST(Findings, SentencesCarryTheNumbersTheyAreBuiltFrom) {
   EXPECT_NE(mean.sentence.find("99%"), std::string::npos) << mean.sentence;
   const Finding& strike = findings[2];
   // TVS and PD-mean share their band and are named together; 0.78 / 0.18 = 4.3 times PD's.
-  EXPECT_NE(strike.sentence.find("TVS and PD-mean strike the stator over Ω ≈ 0.73–1.51"), std::string::npos) << strike.sentence;
+  EXPECT_NE(strike.sentence.find("TVS and PD-mean strike the stator over Ω ≈ 0.73–1.51"), std::string::npos)
+      << strike.sentence;
   EXPECT_NE(strike.sentence.find("4.3 times as wide as PD's 0.50–0.68"), std::string::npos) << strike.sentence;
   EXPECT_NEAR(strike.numbers["width_ratio"].get<double>(), 0.78 / 0.18, 1e-12);
   const Finding& detail = findings[3];
@@ -98,8 +102,9 @@ TEST(Findings, DelaySentenceNamesTheModulatedControllerFirstWithBothOnsets) {
   FindingFacts f;
   f.delay = DelayFact{"PD", "TVS", 0.425, 0.7051, 0.2801, 0.42, 0.70, 0.28, 0.02};
   const Finding d = word_findings(f)[0];
-  EXPECT_EQ(d.sentence, "TVS keeps the response synchronous up to Ω = 0.705, PD only up to 0.425: an onset delay of 0.280 "
-                        "against the paper's 0.28 (0.42 to 0.70).");
+  EXPECT_EQ(d.sentence,
+            "TVS keeps the response synchronous up to Ω = 0.705, PD only up to 0.425: an onset delay of 0.280 "
+            "against the paper's 0.28 (0.42 to 0.70).");
   EXPECT_DOUBLE_EQ(d.numbers["baseline_onset"].get<double>(), 0.425);
   EXPECT_DOUBLE_EQ(d.numbers["modulated_onset"].get<double>(), 0.7051);
 }
@@ -107,12 +112,15 @@ TEST(Findings, DelaySentenceNamesTheModulatedControllerFirstWithBothOnsets) {
 TEST(Findings, ModulationShiftIsWordedBySignAndSize) {
   FindingFacts f;
   f.mean_gain = MeanGainFact{"PD-mean", 1.8, 0.70, 0.75, 0.02};
-  EXPECT_NE(word_findings(f)[0].sentence.find("explains 75% of the delay"), std::string::npos) << word_findings(f)[0].sentence;
-  EXPECT_NE(word_findings(f)[0].sentence.find("the modulation P2 cos Ωτ adds 0.020."), std::string::npos) << word_findings(f)[0].sentence;
+  EXPECT_NE(word_findings(f)[0].sentence.find("explains 75% of the delay"), std::string::npos)
+      << word_findings(f)[0].sentence;
+  EXPECT_NE(word_findings(f)[0].sentence.find("the modulation P2 cos Ωτ adds 0.020."), std::string::npos)
+      << word_findings(f)[0].sentence;
   f.mean_gain->modulation_shift = -0.02;
   EXPECT_NE(word_findings(f)[0].sentence.find("takes away 0.020."), std::string::npos) << word_findings(f)[0].sentence;
   f.mean_gain->modulation_shift = 0.0004;
-  EXPECT_NE(word_findings(f)[0].sentence.find("adds almost nothing (+0.0004)."), std::string::npos) << word_findings(f)[0].sentence;
+  EXPECT_NE(word_findings(f)[0].sentence.find("adds almost nothing (+0.0004)."), std::string::npos)
+      << word_findings(f)[0].sentence;
 }
 
 TEST(Findings, StrikeFactTakesTheWidestBandOfEachControllerAndRanksControllersByWidth) {
@@ -128,8 +136,8 @@ TEST(Findings, StrikeFactTakesTheWidestBandOfEachControllerAndRanksControllersBy
     return chain;
   };
   const ResponseKind p = ResponseKind::periodic, st = ResponseKind::struck_stator;
-  c.envelope = {controller_envelope("pd", "PD", {chain_of({p, st, p, st, st, st, p})}),   // widest 0.4–0.6, 2 bands
-                controller_envelope("tvs", "TVS", {chain_of({p, p, p, p, p, p, p})}),     // never strikes
+  c.envelope = {controller_envelope("pd", "PD", {chain_of({p, st, p, st, st, st, p})}),  // widest 0.4–0.6, 2 bands
+                controller_envelope("tvs", "TVS", {chain_of({p, p, p, p, p, p, p})}),    // never strikes
                 controller_envelope("m", "PD-mean", {chain_of({st, st, st, st, p, p, p})})};  // 0.1–0.4
   const FindingFacts facts = gather_facts(Study{}, c);
   ASSERT_TRUE(facts.strike.has_value());
@@ -142,12 +150,15 @@ TEST(Findings, StrikeFactTakesTheWidestBandOfEachControllerAndRanksControllersBy
   EXPECT_EQ(facts.strike->entries[1].bands, 2);
   EXPECT_EQ(facts.strike->never_struck, std::vector<std::string>{"TVS"});
   const auto findings = word_findings(facts);
-  const auto strike = std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.id == "strike-band"; });
+  const auto strike =
+      std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.id == "strike-band"; });
   ASSERT_NE(strike, findings.end());
-  EXPECT_NE(strike->sentence.find("PD-mean strikes the stator over Ω ≈ 0.10–0.40, a band 1.3 times as wide as PD's 0.40–0.60"),
+  EXPECT_NE(strike->sentence.find(
+                "PD-mean strikes the stator over Ω ≈ 0.10–0.40, a band 1.3 times as wide as PD's 0.40–0.60"),
             std::string::npos)
       << strike->sentence;
-  EXPECT_NE(strike->sentence.find("(widest bands; 1 narrower struck band elsewhere)"), std::string::npos) << strike->sentence;
+  EXPECT_NE(strike->sentence.find("(widest bands; 1 narrower struck band elsewhere)"), std::string::npos)
+      << strike->sentence;
 }
 
 TEST(Findings, HysteresisFactIsTheWidestBandOverAllControllers) {
@@ -164,8 +175,10 @@ TEST(Findings, HysteresisFactIsTheWidestBandOverAllControllers) {
     return chain;
   };
   const ResponseKind p = ResponseKind::periodic, q = ResponseKind::quasi_periodic;
-  c.envelope = {controller_envelope("pd", "PD", {chain_of(Direction::up, {p, q, p, p}), chain_of(Direction::down, {p, p, p, p})}),
-                controller_envelope("tvs", "TVS", {chain_of(Direction::up, {p, q, q, q}), chain_of(Direction::down, {p, p, p, q})})};
+  c.envelope = {
+      controller_envelope("pd", "PD", {chain_of(Direction::up, {p, q, p, p}), chain_of(Direction::down, {p, p, p, p})}),
+      controller_envelope("tvs", "TVS",
+                          {chain_of(Direction::up, {p, q, q, q}), chain_of(Direction::down, {p, p, p, q})})};
   const FindingFacts facts = gather_facts(Study{}, c);
   ASSERT_TRUE(facts.hysteresis.has_value());
   EXPECT_EQ(facts.hysteresis->label, "TVS");

@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 class QuickStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    study_ = new Study(load_study(std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml", {"sweep.directions=[\"up\", \"down\"]"}));
+    study_ = new Study(
+        load_study(std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml", {"sweep.directions=[\"up\", \"down\"]"}));
     RunOptions options;
     options.threads = 2;
     // ctest runs each test in its own process: share the computed speeds through a cache in the test's
@@ -71,7 +72,8 @@ TEST_F(QuickStudy, FindingsAreRankedSentencesWithTheDelayFirst) {
     EXPECT_FALSE(f.sentence.empty()) << f.id;
     EXPECT_EQ(f.sentence.back(), '.') << f.sentence;
   }
-  const auto mean = std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.id == "mean-gain"; });
+  const auto mean =
+      std::find_if(findings.begin(), findings.end(), [](const Finding& f) { return f.id == "mean-gain"; });
   ASSERT_NE(mean, findings.end());
   ASSERT_TRUE(mean->numbers["share_mean_gain"].is_number());
   EXPECT_TRUE(std::isfinite(mean->numbers["share_mean_gain"].get<double>()));
@@ -191,7 +193,7 @@ ReportFigure figure_of(const std::string& id, double aspect) {
 
 TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
   const std::vector<ReportFigure> figures{figure_of("a", 0.45), figure_of("b", 0.45), figure_of("c", 1.6),
-                                          figure_of("d", 0.6), figure_of("e", 0.6), figure_of("f", 0.45),
+                                          figure_of("d", 0.6),  figure_of("e", 0.6),  figure_of("f", 0.45),
                                           figure_of("g", 0.45)};
   std::vector<const ReportFigure*> in;
   for (const ReportFigure& f : figures) in.push_back(&f);
@@ -210,7 +212,8 @@ TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
 TEST(HandoutPages, OverBudgetTheLowestPriorityFiguresLeaveFirst) {
   // Each 1.6-tall figure fills a page: six figures, six pages, a budget of four.
   std::vector<ReportFigure> figures;
-  for (const char* id : {"compare", "asked", "other-1", "map", "other-2", "asked-2"}) figures.push_back(figure_of(id, 1.6));
+  for (const char* id : {"compare", "asked", "other-1", "map", "other-2", "asked-2"})
+    figures.push_back(figure_of(id, 1.6));
   std::vector<const ReportFigure*> in;
   for (const ReportFigure& f : figures) in.push_back(&f);
   const std::vector<int> priority{0, 0, 2, 1, 2, 0};

@@ -22,7 +22,8 @@ const fs::path kTemplates = fs::path(WHIRL_SOURCE_DIR) / "templates";
 
 // A 1×1 transparent PNG.
 const char* kPngDataUri =
-    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNkYPhfDwAChwGA60e6kgAAAABJRU5ErkJggg==";
+    "data:image/"
+    "png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNkYPhfDwAChwGA60e6kgAAAABJRU5ErkJggg==";
 
 // Like Cairo's output: an XML declaration and ids (clip1, surface1) that every file repeats.
 std::string tiny_svg() {
@@ -45,30 +46,32 @@ json figure(const std::string& id, bool svg) {
 }
 
 json sample_context() {
-  json pd = {{"name", "pd"},
-             {"label", "PD"},
-             {"kind", "PD"},
-             {"gains", "p = 1.255, d = 0.045"},
-             {"calibrated", true},
-             {"onset_text", "Period-1 is lost at Ω = 0.4250 sweeping up."},
-             {"figures", {figure("pd-bifurcation-x", true), figure("pd-cascade", false)}},
-             {"details",
-              {{{"omega", "0.55"},
-                {"class", "struck-stator"},
-                {"evidence", "the rotor reaches the pole face"},
-                {"figures", {figure("pd-orbit-0.55", true)}}}}},
-             {"mathieu", nullptr},
-             {"bifurcations", {{{"omega", "0.4250"}, {"type", "Neimark–Sacker"}, {"note", "a pair leaves the unit circle"}}}}};
-  json tvs = {{"name", "tvs"},
-              {"label", "TVS"},
-              {"kind", "TVS"},
-              {"gains", "P1 = 1.6, P2 = 0.3, d = 0.045"},
-              {"calibrated", false},
-              {"onset_text", "Period-1 is lost at Ω = 0.7280."},
-              {"figures", {figure("tvs-mathieu", true)}},
-              {"details", json::array()},
-              {"mathieu", {{"verdict", "stable over the sweep"}, {"max_multiplier", "0.971"}, {"unstable_ranges", "none"}}},
-              {"bifurcations", json::array()}};
+  json pd = {
+      {"name", "pd"},
+      {"label", "PD"},
+      {"kind", "PD"},
+      {"gains", "p = 1.255, d = 0.045"},
+      {"calibrated", true},
+      {"onset_text", "Period-1 is lost at Ω = 0.4250 sweeping up."},
+      {"figures", {figure("pd-bifurcation-x", true), figure("pd-cascade", false)}},
+      {"details",
+       {{{"omega", "0.55"},
+         {"class", "struck-stator"},
+         {"evidence", "the rotor reaches the pole face"},
+         {"figures", {figure("pd-orbit-0.55", true)}}}}},
+      {"mathieu", nullptr},
+      {"bifurcations", {{{"omega", "0.4250"}, {"type", "Neimark–Sacker"}, {"note", "a pair leaves the unit circle"}}}}};
+  json tvs = {
+      {"name", "tvs"},
+      {"label", "TVS"},
+      {"kind", "TVS"},
+      {"gains", "P1 = 1.6, P2 = 0.3, d = 0.045"},
+      {"calibrated", false},
+      {"onset_text", "Period-1 is lost at Ω = 0.7280."},
+      {"figures", {figure("tvs-mathieu", true)}},
+      {"details", json::array()},
+      {"mathieu", {{"verdict", "stable over the sweep"}, {"max_multiplier", "0.971"}, {"unstable_ranges", "none"}}},
+      {"bifurcations", json::array()}};
   return {
       {"title", "PD against TVS"},
       {"description", "The paper's study at full resolution."},
@@ -76,20 +79,35 @@ json sample_context() {
       {"generated", "2024-05-01"},
       {"summary",
        {{"rows",
-         {{{"label", "PD"}, {"name", "pd"}, {"onset_up", "0.4250"}, {"onset_down", "0.4250"}, {"paper_onset", "0.42"},
-           {"difference", "+0.0050"}, {"class_after", "quasi-periodic"}},
-          {{"label", "TVS"}, {"name", "tvs"}, {"onset_up", "0.7280"}, {"onset_down", "—"}, {"paper_onset", "0.70"},
-           {"difference", "+0.0280"}, {"class_after", "period-2"}}}},
+         {{{"label", "PD"},
+           {"name", "pd"},
+           {"onset_up", "0.4250"},
+           {"onset_down", "0.4250"},
+           {"paper_onset", "0.42"},
+           {"difference", "+0.0050"},
+           {"class_after", "quasi-periodic"}},
+          {{"label", "TVS"},
+           {"name", "tvs"},
+           {"onset_up", "0.7280"},
+           {"onset_down", "—"},
+           {"paper_onset", "0.70"},
+           {"difference", "+0.0280"},
+           {"class_after", "period-2"}}}},
         {"delay", {{"ours", "0.303"}, {"paper", "0.28"}, {"difference", "+0.023"}}},
         {"sentences", {"TVS delays the onset by 0.303 (paper: 0.28)."}},
         {"mean_gain", "The higher mean gain alone (pd-mean) explains 84% of the delay; the modulation adds 16%."}}},
       {"claims",
-       {{{"controller", "PD"}, {"claim", "period-2 for 0.42 < Ω < 0.46"}, {"source", "Fig. 3"}, {"verdict", "not found"},
-         {"verdict_class", "not-found"}, {"found", "quasi-periodic over 0.425–0.473"}}}},
+       {{{"controller", "PD"},
+         {"claim", "period-2 for 0.42 < Ω < 0.46"},
+         {"source", "Fig. 3"},
+         {"verdict", "not found"},
+         {"verdict_class", "not-found"},
+         {"found", "quasi-periodic over 0.425–0.473"}}}},
       {"controllers", {pd, tvs}},
       {"comparison",
        {{"figures", {figure("compare-bifurcation-x", true)}},
-        {"intervals", {{{"controller", "PD"}, {"direction", "up"}, {"from", "0.100"}, {"to", "0.423"}, {"class", "period-1"}}}}}},
+        {"intervals",
+         {{{"controller", "PD"}, {"direction", "up"}, {"from", "0.100"}, {"to", "0.423"}, {"class", "period-1"}}}}}},
       {"missing_3d", json::array()},
       {"notes", {"PD at Ω = 0.60: struck-stator; no steady orbit to draw."}},
       {"parameters",
@@ -97,8 +115,13 @@ json sample_context() {
         {{"symbol", "p"}, {"key", "controller.pd.p"}, {"value", "1.255"}, {"source", "calibrated (ours)"}}}},
       {"solver", {{{"name", "method"}, {"value", "dopri5"}}}},
       {"events",
-       {{{"controller", "PD"}, {"direction", "up"}, {"speeds", "1000"}, {"steps", "12345"}, {"rhs", "74070"},
-         {"events", "311"}, {"seconds", "10.0"}}}},
+       {{{"controller", "PD"},
+         {"direction", "up"},
+         {"speeds", "1000"},
+         {"steps", "12345"},
+         {"rhs", "74070"},
+         {"events", "311"},
+         {"seconds", "10.0"}}}},
       {"study_text", "title = \"PD against TVS\"\n[model]\nU = 0.2\n"},
       {"overrides", {"model.U=0.25"}},
       {"provenance", {{{"name", "whirl version"}, {"value", "0.1.0"}}}},
@@ -142,8 +165,9 @@ TEST(RenderReportHtml, ShowsTitleSummaryRowsAndEverySection) {
   EXPECT_NE(html.find(">0.303</dd>"), std::string::npos);
   EXPECT_NE(html.find("explains 84% of the delay"), std::string::npos);
   EXPECT_NE(html.find("badge badge-not-found\">not found<"), std::string::npos);
-  for (const char* anchor : {"summary", "onsets", "claims", "controllers", "controller-pd", "controller-tvs", "comparison",
-                             "mathieu", "bifurcations", "parameters", "solver", "study-file", "provenance", "downloads"}) {
+  for (const char* anchor :
+       {"summary", "onsets", "claims", "controllers", "controller-pd", "controller-tvs", "comparison", "mathieu",
+        "bifurcations", "parameters", "solver", "study-file", "provenance", "downloads"}) {
     EXPECT_EQ(count(html, std::string("id=\"") + anchor + "\""), 1u) << anchor;
     EXPECT_NE(html.find(std::string("href=\"#") + anchor + "\""), std::string::npos) << "contents link to " << anchor;
   }
@@ -159,7 +183,8 @@ TEST(RenderReportHtml, NumbersFiguresInDocumentOrder) {
   const std::regex caption(R"re(Figure ([0-9]+)\.</span> Bifurcation diagram of ([a-z0-9.-]+))re");
   std::vector<std::string> order;
   int expected = 1;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), caption); it != std::sregex_iterator(); ++it, ++expected) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), caption); it != std::sregex_iterator();
+       ++it, ++expected) {
     EXPECT_EQ(std::stoi((*it)[1]), expected);
     order.push_back((*it)[2]);
   }
@@ -178,8 +203,9 @@ TEST(RenderReportHtml, InlinesSvgRawWithItsIdsScopedPerFigure) {
   EXPECT_NE(html.find("xlink:href=\"#f1-clip1\""), std::string::npos);
   EXPECT_NE(html.find("<clipPath id=\"f4-clip1\">"), std::string::npos);
   EXPECT_NE(html.find("<svg role=\"img\" aria-label=\"diagram pd-bifurcation-x\""), std::string::npos);
-  EXPECT_NE(html.find(std::string("<img class=\"figure-media\" src=\"") + kPngDataUri + "\" alt=\"diagram pd-cascade\">"),
-            std::string::npos);
+  EXPECT_NE(
+      html.find(std::string("<img class=\"figure-media\" src=\"") + kPngDataUri + "\" alt=\"diagram pd-cascade\">"),
+      std::string::npos);
 }
 
 TEST(RenderReportHtml, EscapesEveryValue) {
@@ -272,14 +298,16 @@ TEST(ExternalReferences, RenderedPageHasNone) {
 
 TEST(ExternalReferences, FindsPlantedReferences) {
   const std::string html = render_report_html(sample_context(), kTemplates);
-  const std::string planted = "<img src=\"http://x\">\n<link rel=\"stylesheet\" href=\"//cdn\">\n"
-                              "<style>body { background: url(https://example.org/bg.png) } @import 'http://y/a.css';</style>\n"
-                              "<IMG SRC='figures/a.png' alt=\"a\">\n<img alt=\"none\">\n"
-                              "<p data-src=\"http://not-a-resource\">see https://doi.org/10.1 in text</p>\n";
+  const std::string planted =
+      "<img src=\"http://x\">\n<link rel=\"stylesheet\" href=\"//cdn\">\n"
+      "<style>body { background: url(https://example.org/bg.png) } @import 'http://y/a.css';</style>\n"
+      "<IMG SRC='figures/a.png' alt=\"a\">\n<img alt=\"none\">\n"
+      "<p data-src=\"http://not-a-resource\">see https://doi.org/10.1 in text</p>\n";
   std::string page = html;
   page.insert(page.find("</main>"), planted);
-  EXPECT_EQ(external_references(page), (std::vector<std::string>{"http://x", "//cdn", "https://example.org/bg.png",
-                                                                  "http://y/a.css", "figures/a.png", "<img> without src"}));
+  EXPECT_EQ(external_references(page),
+            (std::vector<std::string>{"http://x", "//cdn", "https://example.org/bg.png", "http://y/a.css",
+                                      "figures/a.png", "<img> without src"}));
 }
 
 TEST(ExternalReferences, AcceptsDataUrisAndAnchors) {

@@ -36,9 +36,12 @@ int occurrences(const std::string& text, const std::string& what) {
 TEST(Junit, OneTestCasePerCheckWithFailuresCarryingTheNumbers) {
   const std::string xml = junit_xml(summary());
   EXPECT_EQ(occurrences(xml, "<testcase "), 3);
-  EXPECT_NE(xml.find("<testsuite name=\"whirl.quick\" tests=\"3\" failures=\"1\" errors=\"0\" skipped=\"1\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testsuite name=\"whirl.quick\" tests=\"3\" failures=\"1\" errors=\"0\" skipped=\"1\""),
+            std::string::npos)
+      << xml;
   EXPECT_EQ(occurrences(xml, "<failure "), 1);
-  EXPECT_NE(xml.find("message=\"ours 0.7280, paper 0.7000, difference +0.0280 beyond the tolerance 0.0100\""), std::string::npos);
+  EXPECT_NE(xml.find("message=\"ours 0.7280, paper 0.7000, difference +0.0280 beyond the tolerance 0.0100\""),
+            std::string::npos);
   EXPECT_NE(xml.find("name=\"TVS onset &lt;0.70&gt; &amp; &quot;more&quot;\""), std::string::npos);
   EXPECT_EQ(occurrences(xml, "<skipped "), 1);
   EXPECT_NE(xml.find("classname=\"whirl.quick.regime\""), std::string::npos);

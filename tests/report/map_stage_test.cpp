@@ -27,15 +27,16 @@ TEST(MapStage, ChainsAreCachedAndReadBackBitForBit) {
   for (std::size_t m = 0; m < maps.size(); ++m)
     for (std::size_t i = 0; i < computed[m].chains.size(); ++i)
       EXPECT_EQ(encode_map_chain(computed[m].chains[i]), encode_map_chain(cached[m].chains[i]));
-  EXPECT_FALSE(computed[0].mathieu_unstable.empty());  // a TVS map carries its Mathieu cells
-  EXPECT_EQ(computed[1].natural_frequency.size(), 3u);   // a P1 map its natural frequency
+  EXPECT_FALSE(computed[0].mathieu_unstable.empty());   // a TVS map carries its Mathieu cells
+  EXPECT_EQ(computed[1].natural_frequency.size(), 3u);  // a P1 map its natural frequency
   ASSERT_TRUE(computed[0].study_value);
   EXPECT_EQ(*computed[0].study_value, 0.05);
 }
 
 TEST(MapStage, AttributionPairsTheP2MapWithTheP1MapStepFromPdToTvs) {
   const Study study = load_study(quick);
-  const auto results = run_map_stage(study, study_maps(study), 2, ResultCache(std::nullopt), *std::make_unique<MapStageCount>());
+  const auto results =
+      run_map_stage(study, study_maps(study), 2, ResultCache(std::nullopt), *std::make_unique<MapStageCount>());
   const auto a = attribute_from_maps(study, results);
   ASSERT_TRUE(a);
   EXPECT_EQ(a->modulation_map, 0u);

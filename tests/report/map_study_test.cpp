@@ -51,14 +51,16 @@ TEST(MapStudy, ModelAndIntegerSimulationKeysApplyToEveryRow) {
 TEST(MapStudy, RefusesAGainOfAnotherControllerNamingBoth) {
   const Study study = load_study(quick);
   const std::string why = refusal(study, request("pd", "controller.tvs.P2=0:0.1:3"));
-  EXPECT_NE(why.find("controller.tvs.P2 is a key of controller tvs, not of the mapped controller pd"), std::string::npos) << why;
+  EXPECT_NE(why.find("controller.tvs.P2 is a key of controller tvs, not of the mapped controller pd"),
+            std::string::npos)
+      << why;
   EXPECT_NE(why.find("quick.toml"), std::string::npos) << why;
 }
 
 TEST(MapStudy, RefusesNonNumericAndUnknownKeys) {
   const Study study = load_study(quick);
-  for (const char* bad : {"controller.pd.label=0:1:3", "figures.dpi=50:100:3", "title=0:1:3", "model.saturation.enabled=0:1:2",
-                          "controller.pd.P2=0:0.1:3"}) {
+  for (const char* bad : {"controller.pd.label=0:1:3", "figures.dpi=50:100:3", "title=0:1:3",
+                          "model.saturation.enabled=0:1:2", "controller.pd.P2=0:0.1:3"}) {
     const std::string why = refusal(study, request("pd", bad));
     EXPECT_FALSE(why.empty()) << bad;
   }

@@ -85,8 +85,9 @@ TEST(MethodFacts, DocsNumericsTableMatchesWhatThePaperStudyReportPrints) {
 
 TEST(MethodFacts, FollowTheStudyNotFixedText) {
   const Study paper = load_study(source_dir + "/reports/paper.toml");
-  const Study tighter = load_study(source_dir + "/reports/paper.toml",
-                                   {"simulation.tolerance=1e-10", "sweep.onset_tol=0.002", "simulation.method=\"rk4\""});
+  const Study tighter =
+      load_study(source_dir + "/reports/paper.toml",
+                 {"simulation.tolerance=1e-10", "sweep.onset_tol=0.002", "simulation.method=\"rk4\""});
   auto value = [](const Study& s, const std::string& id) {
     for (const MethodFact& f : method_facts(s))
       if (f.id == id) return f.value;

@@ -40,15 +40,19 @@ DetailResult detail(double Omega, const std::string& cls, bool struck) {
 TEST(PaperFigures, ABifurcationFigureIsAnsweredByTheClaimsReadOffIt) {
   synthetic::Synthetic s = synthetic::synthetic();
   s.study.paper.figures = {figure("3a", PaperFigureShows::bifurcation, "pd", std::nullopt, "")};
-  const auto answer = [&](std::vector<ClaimVerdict> claims) { return answer_paper_figures(s.study, s.results, claims).at(0); };
-  EXPECT_EQ(answer({verdict("pd", "reproduced"), verdict("pd", "reproduced"), verdict("tvs", "not found")}).verdict, "reproduced");
+  const auto answer = [&](std::vector<ClaimVerdict> claims) {
+    return answer_paper_figures(s.study, s.results, claims).at(0);
+  };
+  EXPECT_EQ(answer({verdict("pd", "reproduced"), verdict("pd", "reproduced"), verdict("tvs", "not found")}).verdict,
+            "reproduced");
   const PaperFigureAnswer partly = answer({verdict("pd", "reproduced"), verdict("pd", "not found")});
   EXPECT_EQ(partly.verdict, "partly reproduced");
   EXPECT_EQ(partly.found, "1 of the 2 regimes the paper reads off it reproduced");
   EXPECT_EQ(answer({verdict("pd", "partly reproduced"), verdict("pd", "not found")}).verdict, "partly reproduced");
   EXPECT_EQ(answer({verdict("pd", "not found")}).verdict, "not found");
   EXPECT_EQ(answer({verdict("tvs", "reproduced")}).verdict, "shown") << "no claim of this controller";
-  EXPECT_EQ(answer({}).figure_ids, (std::vector<std::string>{"pd-bifurcation-x", "pd-bifurcation-y", "compare-regimes"}));
+  EXPECT_EQ(answer({}).figure_ids,
+            (std::vector<std::string>{"pd-bifurcation-x", "pd-bifurcation-y", "compare-regimes"}));
 }
 
 TEST(PaperFigures, ADetailFigureIsJudgedByOurClassAtItsSpeed) {

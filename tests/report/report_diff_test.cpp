@@ -18,10 +18,13 @@ nlohmann::json summary(double pd_up, std::optional<double> tvs_up, double delay,
   return {{"status", {{"onset_tolerance", 0.01}}},
           {"controllers",
            {{"pd", {{"label", "PD"}, {"onset", {{"up", pd_up}, {"down", nullptr}}}}},
-            {"tvs", {{"label", "TVS"}, {"onset", {{"up", tvs_up ? nlohmann::json(*tvs_up) : nlohmann::json()}, {"down", nullptr}}}}}}},
+            {"tvs",
+             {{"label", "TVS"},
+              {"onset", {{"up", tvs_up ? nlohmann::json(*tvs_up) : nlohmann::json()}, {"down", nullptr}}}}}}},
           {"comparison",
            {{"delay", delay},
-            {"claims", {{{"controller", "pd"}, {"from", 0.42}, {"to", 0.46}, {"class", "period-2"}, {"verdict", verdict}}}}}}};
+            {"claims",
+             {{{"controller", "pd"}, {"from", 0.42}, {"to", 0.46}, {"class", "period-2"}, {"verdict", verdict}}}}}}};
 }
 
 ReportSide side(const std::string& name, nlohmann::json s, std::vector<SweepTable> sweeps = {}) {
@@ -84,7 +87,8 @@ TEST(ReportDiff, OnsetThatVanishesIsDriftAndAChangedVerdictIsListed) {
 
 TEST(ReportDiff, ClassChangesAreRangesAndPointDriftIsMeasuredAmongEqualClasses) {
   const auto s = summary(0.4251, 0.728, 0.3029, "not found");
-  const ReportDiff d = diff_reports(side("a", s, {pd_sweep(0, "period-2")}), side("b", s, {pd_sweep(0.02, "quasi-periodic")}), 0.01);
+  const ReportDiff d =
+      diff_reports(side("a", s, {pd_sweep(0, "period-2")}), side("b", s, {pd_sweep(0.02, "quasi-periodic")}), 0.01);
   ASSERT_EQ(d.classes.size(), 1u);
   EXPECT_DOUBLE_EQ(d.classes[0].from, 0.3);
   EXPECT_DOUBLE_EQ(d.classes[0].to, 0.4);
@@ -120,8 +124,10 @@ TEST(ReportDiff, BareSummarySaysItHasNoSweepData) {
 }
 
 TEST(ReportDiff, ParsesTheSweepCsvAndNamesTheLineOfABadRow) {
-  const SweepTable t = parse_sweep_csv(std::string(header) + "0.1,up,period-1,1,0.01,0.02\n0.1,up,period-1,1,0.011,0.021\n"
-                                       "0.5,up,struck-stator,,,\n", "t.csv");
+  const SweepTable t = parse_sweep_csv(std::string(header) +
+                                           "0.1,up,period-1,1,0.01,0.02\n0.1,up,period-1,1,0.011,0.021\n"
+                                           "0.5,up,struck-stator,,,\n",
+                                       "t.csv");
   ASSERT_EQ(t.speeds.size(), 2u);
   EXPECT_EQ(t.speeds[0].points.size(), 2u);
   EXPECT_TRUE(t.speeds[1].points.empty());
@@ -134,12 +140,14 @@ TEST(ReportDiff, ParsesTheSweepCsvAndNamesTheLineOfABadRow) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error_of("omega,x\n"), "t.csv:1: not a sweep table (the header must read omega,direction,class,period,x,y)");
+  EXPECT_EQ(error_of("omega,x\n"),
+            "t.csv:1: not a sweep table (the header must read omega,direction,class,period,x,y)");
   EXPECT_EQ(error_of(std::string(header) + "0.1,up,period-1,1,0.01,0.02\nabc,up,period-1,1,0,0\n"),
             "t.csv:3: omega must be a number > 0 (got abc)");
   EXPECT_EQ(error_of(std::string(header) + "0.1,up,period-1,1,0.01\n"),
             "t.csv:2: expected 6 fields (omega,direction,class,period,x,y), got 5");
-  EXPECT_EQ(error_of(std::string(header) + "0.1,up,period-1,1,0.01,nan\n"), "t.csv:2: x and y must be numbers (got 0.01, nan)");
+  EXPECT_EQ(error_of(std::string(header) + "0.1,up,period-1,1,0.01,nan\n"),
+            "t.csv:2: x and y must be numbers (got 0.01, nan)");
 }
 
 TEST(ReportDiff, LoadsAFolderOrASummaryAndRejectsWhatIsNotAReport) {

@@ -269,7 +269,8 @@ TEST(ReportFigures, MultipliersPlotTheRefinedOrbitsLargestModulusOnlyWherePeriod
 
 TEST(ReportFigures, RegimeStripTilesTheSweepWithHalfWayBandsAndMarksTheRefinedOnset) {
   const Made m = make(synthetic());
-  const auto it = std::find_if(m.set.figures.begin(), m.set.figures.end(), [](const ReportFigure& f) { return f.id == "compare-regimes"; });
+  const auto it = std::find_if(m.set.figures.begin(), m.set.figures.end(),
+                               [](const ReportFigure& f) { return f.id == "compare-regimes"; });
   ASSERT_NE(it, m.set.figures.end());
   // Each grid speed owns the half-way interval to its neighbours.
   EXPECT_NE(it->csv.find("pd,up,0.4,0.425,period-1\npd,up,0.425,0.475,period-2\npd,up,0.475,0.5,struck-stator\n"),
@@ -277,7 +278,8 @@ TEST(ReportFigures, RegimeStripTilesTheSweepWithHalfWayBandsAndMarksTheRefinedOn
       << it->csv;
   bool onset_line = false;
   for (const Series& series : it->figure->axes[0].series)
-    if (const auto* l = std::get_if<LineSeries>(&series); l && l->x.size() == 2 && l->x[0] == 0.4321 && l->x[1] == 0.4321)
+    if (const auto* l = std::get_if<LineSeries>(&series);
+        l && l->x.size() == 2 && l->x[0] == 0.4321 && l->x[1] == 0.4321)
       onset_line = true;
   EXPECT_TRUE(onset_line) << "the PD row's onset mark at the refined 0.4321";
 }
@@ -324,8 +326,8 @@ TEST(ReportFigures, MathieuChartShadesTheUnstableCellAtItsOmegaAndP2) {
   StabilityChart chart;
   chart.Omega = {0.4, 0.5, 0.6};
   chart.P2 = {0.0, 0.05, 0.1};
-  chart.max_abs = {0.9, 0.9, 0.9,  //
-                   0.9, 0.9, 0.9,  //
+  chart.max_abs = {0.9, 0.9, 0.9,   //
+                   0.9, 0.9, 0.9,   //
                    0.9, 0.9, 1.2};  // unstable only at P2 = 0.1, Ω = 0.6
   tvs.chart = chart;
   const Made m = make(s);

@@ -32,8 +32,10 @@ std::vector<std::string> table_rows(const std::string& md, const std::string& he
   std::vector<std::string> rows;
   bool in_table = false;
   while (std::getline(in, line)) {
-    if (line.starts_with("|")) in_table = true;
-    else if (in_table) break;
+    if (line.starts_with("|"))
+      in_table = true;
+    else if (in_table)
+      break;
     if (in_table) rows.push_back(line);
   }
   if (rows.size() >= 2) rows.erase(rows.begin(), rows.begin() + 2);
@@ -43,7 +45,9 @@ std::vector<std::string> table_rows(const std::string& md, const std::string& he
 TEST(SummaryMarkdown, OpensWithTheStatusAndTabulatesEveryCheckWithItsNumbers) {
   const std::string md = summary_markdown(summary_with_checks());
   EXPECT_TRUE(md.starts_with("# whirl report: Quick \\| CI\n")) << md;  // the pipe cannot break a table
-  EXPECT_NE(md.find("**Status: ❌ fail** — 1 passed, 1 failed, 1 not compared (onset tolerance 0.0100"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Status: ❌ fail** — 1 passed, 1 failed, 1 not compared (onset tolerance 0.0100"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("`--set model.U=0.25`"), std::string::npos);
   const auto checks = table_rows(md, "## Checks");
   ASSERT_EQ(checks.size(), 3u) << md;
@@ -69,8 +73,10 @@ TEST(SummaryMarkdown, RendersFindingsWhenTheSummaryHasThemAndStaysShort) {
   s["findings"] = nlohmann::json::array();
   for (int i = 0; i < 40; ++i) {
     const std::string n = std::to_string(i);  // (append, not "…" + n: GCC 12's -Wrestrict misfires on that)
-    s["findings"].push_back({{"id", std::string("f").append(n)}, {"status", i == 0 ? "fail" : "pass"},
-                             {"sentence", std::string("Finding number ").append(n)}, {"numbers", {}}});
+    s["findings"].push_back({{"id", std::string("f").append(n)},
+                             {"status", i == 0 ? "fail" : "pass"},
+                             {"sentence", std::string("Finding number ").append(n)},
+                             {"numbers", {}}});
   }
   const std::string md = summary_markdown(s);
   const auto findings = table_rows(md, "## Findings");

@@ -61,13 +61,16 @@ inline ControllerSpec tvs_spec() {
 }
 
 // PD: synchronous below 0.43, period-2 at 0.43–0.44, quasi-periodic 0.45–0.49, struck from 0.50.
-inline std::string pd_up(double w) { return w < 0.425 ? "period-1" : w < 0.445 ? "period-2" : w < 0.495 ? "quasi-periodic" : "struck-stator"; }
+inline std::string pd_up(double w) {
+  return w < 0.425 ? "period-1" : w < 0.445 ? "period-2" : w < 0.495 ? "quasi-periodic" : "struck-stator";
+}
 // Sweeping down PD keeps the quasi-periodic response down to 0.41 (hysteresis at 0.41–0.42).
 inline std::string pd_down(double w) { return w < 0.405 ? "period-1" : w < 0.425 ? "quasi-periodic" : pd_up(w); }
 inline std::string tvs_up(double w) { return w < 0.705 ? "period-1" : "quasi-periodic"; }
 inline std::string mean_up(double w) { return w < 0.695 ? "period-1" : "quasi-periodic"; }
 
-inline ControllerResults results_of(const ControllerSpec& spec, std::vector<ChainResult> chains, std::vector<Onset> onsets) {
+inline ControllerResults results_of(const ControllerSpec& spec, std::vector<ChainResult> chains,
+                                    std::vector<Onset> onsets) {
   ControllerResults r;
   r.spec = spec;
   r.chains = std::move(chains);
@@ -92,18 +95,20 @@ inline Synthetic synthetic() {
   s.study.paper.onset = {{"pd", 0.42}, {"tvs", 0.70}};
   s.study.paper.delay = 0.28;
   s.study.paper.intervals = {
-      {"pd", 0.42, 0.46, "period-2", 2, "Fig. 3a"},     // p1 p2 p2 qp qp: 40% → partly
-      {"pd", 0.42, 0.46, "period-1", 1, ""},            // 1 of 5 = 20%: partly, exactly at the threshold
-      {"tvs", 0.67, 0.71, "period-1", 1, "Fig. 7"},     // 4 of 5 = 80%: reproduced, exactly at the threshold
-      {"tvs", 0.72, 0.76, "quasi-periodic", 0, ""},     // 5 of 5
-      {"pd", 0.60, 0.65, "chaotic", 0, ""},             // all struck: not found
-      {"pd", 0.90, 0.95, "period-1", 1, ""},            // outside the sweep
+      {"pd", 0.42, 0.46, "period-2", 2, "Fig. 3a"},  // p1 p2 p2 qp qp: 40% → partly
+      {"pd", 0.42, 0.46, "period-1", 1, ""},         // 1 of 5 = 20%: partly, exactly at the threshold
+      {"tvs", 0.67, 0.71, "period-1", 1, "Fig. 7"},  // 4 of 5 = 80%: reproduced, exactly at the threshold
+      {"tvs", 0.72, 0.76, "quasi-periodic", 0, ""},  // 5 of 5
+      {"pd", 0.60, 0.65, "chaotic", 0, ""},          // all struck: not found
+      {"pd", 0.90, 0.95, "period-1", 1, ""},         // outside the sweep
   };
   s.results.controllers = {
-      results_of(s.study.controllers[0], {chain(Direction::up, mean_up)}, {onset_at(0.69, 0.70, 0.6952, "quasi-periodic")}),
+      results_of(s.study.controllers[0], {chain(Direction::up, mean_up)},
+                 {onset_at(0.69, 0.70, 0.6952, "quasi-periodic")}),
       results_of(s.study.controllers[1], {chain(Direction::up, pd_up), chain(Direction::down, pd_down)},
                  {onset_at(0.42, 0.43, 0.4253, "period-2"), onset_at(0.40, 0.41, 0.4101, "quasi-periodic")}),
-      results_of(s.study.controllers[2], {chain(Direction::up, tvs_up)}, {onset_at(0.70, 0.71, 0.7051, "quasi-periodic")})};
+      results_of(s.study.controllers[2], {chain(Direction::up, tvs_up)},
+                 {onset_at(0.70, 0.71, 0.7051, "quasi-periodic")})};
   return s;
 }
 

@@ -32,7 +32,8 @@ TEST(Overrides, SetValuesCreatingTablesAndKeepTheOverrideAsTheirSource) {
 TEST(Overrides, BadOverridesNameTheOverride) {
   toml::table root = toml::parse("[model]\nU = 0.2\n");
   EXPECT_EQ(error_of(root, "model.U"), "--set model.U: an override must read KEY=VALUE (e.g. model.U=0.25)");
-  EXPECT_EQ(error_of(root, "model..U=1"), "--set model..U=1: KEY must be a dotted study key such as model.U (got \"model..U\")");
+  EXPECT_EQ(error_of(root, "model..U=1"),
+            "--set model..U=1: KEY must be a dotted study key such as model.U (got \"model..U\")");
   EXPECT_EQ(error_of(root, "model.U="), "--set model.U=: model.U must be given a TOML value (got nothing)");
   EXPECT_EQ(error_of(root, "model.U.x=1"), "--set model.U.x=1: model.U must be a table to set model.U.x (got 0.2)");
 }

@@ -251,7 +251,8 @@ TEST_F(StudyFile, ArrayElementsAreReportedAtTheirOwnColumn) {
             "FILE:6:19: figures.formats[1] must be one of \"png\", \"svg\", \"pdf\" (got \"jpg\")");
   EXPECT_EQ(error_of(minimal + "[sweep]\ndirections = [\"up\", \"up\"]\n"),
             "FILE:6:21: sweep.directions[1] must be distinct from the items before it (got \"up\")");
-  EXPECT_EQ(error_of(minimal + "[detail]\nspeeds = [0.55, 0]\n"), "FILE:6:17: detail.speeds[1] must be in [0.001, 1000] (got 0)");
+  EXPECT_EQ(error_of(minimal + "[detail]\nspeeds = [0.55, 0]\n"),
+            "FILE:6:17: detail.speeds[1] must be in [0.001, 1000] (got 0)");
 }
 
 TEST_F(StudyFile, UnknownKeysAreErrorsWherever) {
@@ -280,7 +281,8 @@ TEST_F(StudyFile, WrongTypesAreErrors) {
   EXPECT_EQ(error_of("title = 3\n" + minimal), "FILE:1:9: title must be a string (got 3)");
   EXPECT_EQ(error_of(minimal + "[simulation]\nmethod = \"rk45\"\n"),
             "FILE:6:10: simulation.method must be one of \"dopri5\", \"dop853\", \"rk4\" (got \"rk45\")");
-  EXPECT_EQ(load_study(write(minimal + "[simulation]\nmethod = \"dop853\"\n")).simulation.solver.method, Method::dop853);
+  EXPECT_EQ(load_study(write(minimal + "[simulation]\nmethod = \"dop853\"\n")).simulation.solver.method,
+            Method::dop853);
 }
 
 TEST_F(StudyFile, CrossKeyChecksPointAtTheKeyGiven) {

@@ -36,7 +36,10 @@ TEST(TomlReader, UnknownKeysSuggestTheNearestKnownOne) {
   const toml::table root = toml::parse("[model]\nU = 0.2\nKcc = 3\n", std::string_view(file));
   const Section model = Section(file, &root, &root, "").sub("model");
   EXPECT_EQ(error_of([&] { model.allow({"U", "Kc"}); }), "s.toml:3:1: unknown key model.Kcc (did you mean model.Kc?)");
-  EXPECT_EQ(error_of([&] { model.allow({"U", "alpha"}); }), "s.toml:3:1: unknown key model.Kcc ([model] takes U, alpha)");
+  EXPECT_EQ(error_of([&] {
+              model.allow({"U", "alpha"});
+            }),
+            "s.toml:3:1: unknown key model.Kcc ([model] takes U, alpha)");
   EXPECT_EQ(error_of([&] { model.allow({"U", "Kcc"}); }), "no error");
 }
 
@@ -57,9 +60,13 @@ TEST(TomlReader, ArraysOfTablesAreReadInOrderAndNamedByIndex) {
 TEST(TomlReader, ChoicesMustBeDistinctOptions) {
   const toml::table root = toml::parse("d = [\"up\", \"up\"]\ne = [\"up\", \"left\"]\n", std::string_view(file));
   const Section top(file, &root, &root, "");
-  EXPECT_EQ(error_of([&] { top.choices("d", {}, {"up", "down"}, true); }),
+  EXPECT_EQ(error_of([&] {
+              top.choices("d", {}, {"up", "down"}, true);
+            }),
             "s.toml:1:12: d[1] must be distinct from the items before it (got \"up\")");
-  EXPECT_EQ(error_of([&] { top.choices("e", {}, {"up", "down"}, true); }),
+  EXPECT_EQ(error_of([&] {
+              top.choices("e", {}, {"up", "down"}, true);
+            }),
             "s.toml:2:12: e[1] must be one of \"up\", \"down\" (got \"left\")");
 }
 
