@@ -4,6 +4,7 @@
 
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
+#include "figure/rotor_circles.hpp"
 
 namespace whirl {
 namespace {
@@ -34,19 +35,8 @@ Figure orbit_figure(const OrbitInput& in, Preset preset) {
   ax.y = make_axis("y/g₀", "y");
   ax.aspect_equal = true;
   ax.legend.position = LegendPosition::above;
-  if (in.pole_face > 0)
-    ax.series.push_back(CircleSeries{.label = "pole face",
-                                     .r = in.pole_face,
-                                     .colour = palette::dark_grey,
-                                     .width_scale = 0.8,
-                                     .style = LineStyle::solid,
-                                     .fill = std::nullopt});
-  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance),
-                                   .r = in.clearance,
-                                   .colour = palette::black,
-                                   .width_scale = 0.8,
-                                   .style = LineStyle::dashed,
-                                   .fill = std::nullopt});
+  if (in.pole_face > 0) ax.series.push_back(pole_face_circle(in.pole_face));
+  ax.series.push_back(clearance_circle(in.clearance));
   ax.series.push_back(LineSeries{.label = "orbit",
                                  .x = in.x,
                                  .y = in.y,
@@ -84,12 +74,7 @@ Axes poincare_axes(const PoincareInput& in, bool velocity_plane) {
   const bool circle = in.clearance && !velocity_plane;
   if (circle) {
     ax.legend.position = LegendPosition::above;
-    ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(*in.clearance),
-                                     .r = *in.clearance,
-                                     .colour = palette::grey,
-                                     .width_scale = 0.8,
-                                     .style = LineStyle::dashed,
-                                     .fill = std::nullopt});
+    ax.series.push_back(clearance_circle(*in.clearance, palette::grey));
   }
   ax.series.push_back(ScatterSeries{.label = circle ? "section points" : "",
                                     .x = in.x,

@@ -5,6 +5,7 @@
 
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
+#include "figure/rotor_circles.hpp"
 
 namespace whirl {
 namespace {
@@ -25,18 +26,8 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
   ax.y = make_axis("y/g₀", "y");
   ax.aspect_equal = true;
   ax.legend.position = LegendPosition::above;  // the orbit fills the disc: a legend inside would cover it
-  ax.series.push_back(CircleSeries{.label = "pole face",
-                                   .r = in.pole_face,
-                                   .colour = palette::dark_grey,
-                                   .width_scale = 0.8,
-                                   .style = LineStyle::solid,
-                                   .fill = std::nullopt});
-  ax.series.push_back(CircleSeries{.label = "clearance c/g₀ = " + format_omega(in.clearance),
-                                   .r = in.clearance,
-                                   .colour = palette::black,
-                                   .width_scale = 0.8,
-                                   .style = LineStyle::dashed,
-                                   .fill = std::nullopt});
+  ax.series.push_back(pole_face_circle(in.pole_face));
+  ax.series.push_back(clearance_circle(in.clearance));
   ax.series.push_back(LineSeries{.label = "orbit from the initial state",
                                  .x = in.x,
                                  .y = in.y,
