@@ -126,14 +126,8 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
                      .style = LineStyle::dashed,
                      .data_label = "",
                      .in_data = false};
-  LineSeries backward{.label = "",
-                      .x = {},
-                      .y = {},
-                      .colour = palette::white,
-                      .width_scale = 0.8,
-                      .style = LineStyle::dashed,
-                      .data_label = "",
-                      .in_data = false};
+  LineSeries backward = forward;  // the same line, once in the legend
+  backward.label = "";
   for (const auto& sl : in.slices) forward.x.push_back(sl.omega), forward.y.push_back(sl.omega);
   for (const auto& sl : in.slices) backward.x.push_back(sl.omega), backward.y.push_back(-sl.omega);
   forward.colour = palette::black, backward.colour = palette::black;
