@@ -194,8 +194,8 @@ IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, con
                                       const SolverSettings& solver, const ClassifySettings& settings,
                                       Classification& result, const IntegrationStats& spent) {
   // No attracting periodic orbit: the largest Lyapunov exponent decides.
-  const LyapunovEstimate lyapunov =
-      largest_lyapunov(system, tau, start, with_budget_left(solver, spent), settings.lyapunov);
+  const LyapunovEstimate lyapunov = largest_lyapunov(system, tau, start, with_budget_left(solver, spent),
+                                                     settings.lyapunov, settings.chaos_threshold);
   result.stats += lyapunov.stats;
   if (unresolved(lyapunov.outcome)) {
     result.response = {ResponseKind::unresolved, 0};

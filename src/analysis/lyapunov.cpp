@@ -7,7 +7,7 @@
 namespace whirl {
 
 LyapunovEstimate largest_lyapunov(const RotorSystem& system, double tau0, const State& start,
-                                  const SolverSettings& solver, const LyapunovSettings& settings) {
+                                  const SolverSettings& solver, const LyapunovSettings& settings, double threshold) {
   const double period = forcing_period(system.Omega());
   IntegrationStats stats;
   Outcome stop = Outcome::running;
@@ -23,7 +23,7 @@ LyapunovEstimate largest_lyapunov(const RotorSystem& system, double tau0, const 
     return step.outcome == Outcome::running;
   };
   // A fixed, generic direction: deterministic, with a component along every state coordinate.
-  LyapunovEstimate estimate = benettin(advance, start, State(0.5, -0.3, 0.7, 0.4), period, settings);
+  LyapunovEstimate estimate = benettin(advance, start, State(0.5, -0.3, 0.7, 0.4), period, settings, threshold);
   estimate.stats = stats;
   estimate.outcome = stop;
   estimate.end_tau = stop_tau;

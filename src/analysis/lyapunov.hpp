@@ -3,7 +3,9 @@
 // across the non-smooth force), the separation renormalised every forcing period.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "integrate/solver.hpp"
 #include "model/rotor_system.hpp"
@@ -14,6 +16,10 @@ struct LyapunovSettings {
   int periods = 200;         // forcing periods averaged over
   int discard_periods = 10;  // let the separation align with the leading direction first
   double separation = 1e-8;  // renormalised separation (∞-norm of the state)
+  // An estimate still undecided against the threshold it is compared with (within a factor 2 of it) goes on
+  // averaging, doubling its periods up to this many: on a torus the finite-time estimate decays like C/N
+  // (the stretching along the torus stays bounded), and at N = 200 that bias alone can reach the threshold.
+  int max_periods = 1600;
 };
 
 struct LyapunovEstimate {              // filled by analysis/lyapunov.cpp
@@ -25,18 +31,28 @@ struct LyapunovEstimate {              // filled by analysis/lyapunov.cpp
   IntegrationStats stats;
 };
 
+// The band around a threshold in which an estimate per period is undecided: within a factor 2 of it.
+// A threshold that is not positive and finite decides nothing (the estimate is never extended).
+inline bool undecided_against(double per_period, double threshold) {
+  return threshold > 0.0 && std::isfinite(threshold) && per_period > 0.5 * threshold && per_period < 2.0 * threshold;
+}
+
 // Benettin's estimate for any map: `advance(k, state, next)` moves a state over forcing period k and returns
 // false if the trajectory stopped (struck the stator). The rotor's version below and tests of other
-// systems (the forced Duffing oscillator) share this one estimator.
+// systems (the forced Duffing oscillator) share this one estimator. Averaged over settings.periods; while
+// the estimate is undecided against `threshold` the same run goes on, doubling the periods averaged, up to
+// settings.max_periods (so an estimate decided at settings.periods is the plain one).
 template <class Vector, class Advance>
 LyapunovEstimate benettin(Advance&& advance, const Vector& start, const Vector& direction, double period,
-                          const LyapunovSettings& settings) {
+                          const LyapunovSettings& settings,
+                          double threshold = std::numeric_limits<double>::quiet_NaN()) {
   LyapunovEstimate estimate;
   Vector reference = start;
   Vector neighbour = start + (settings.separation / direction.cwiseAbs().maxCoeff()) * direction;
   Vector a, b;
   double sum = 0.0;
-  const int total = settings.discard_periods + settings.periods;
+  int averaged = settings.periods;
+  int total = settings.discard_periods + averaged;
   for (int k = 0; k < total; ++k) {
     if (!advance(k, reference, a) || !advance(k, neighbour, b)) break;
     const Vector separation = b - a;
@@ -48,6 +64,11 @@ LyapunovEstimate benettin(Advance&& advance, const Vector& start, const Vector& 
     }
     reference = a;
     neighbour = a + (settings.separation / size) * separation;
+    if (k + 1 == total && estimate.periods > 0 && averaged < settings.max_periods &&
+        undecided_against(sum / estimate.periods, threshold)) {
+      averaged = std::min(2 * averaged, settings.max_periods);
+      total = settings.discard_periods + averaged;
+    }
   }
   if (estimate.periods > 0) {
     estimate.per_period = sum / estimate.periods;
@@ -56,7 +77,9 @@ LyapunovEstimate benettin(Advance&& advance, const Vector& start, const Vector& 
   return estimate;
 }
 
+// `threshold`: the chaos threshold per period the estimate will be compared with (see benettin); NaN: none.
 LyapunovEstimate largest_lyapunov(const RotorSystem& system, double tau0, const State& start,
-                                  const SolverSettings& solver, const LyapunovSettings& settings = {});
+                                  const SolverSettings& solver, const LyapunovSettings& settings = {},
+                                  double threshold = std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace whirl

@@ -108,10 +108,11 @@ void for_each_field(S& s, Visit&& visit) {
 template <class S, class Visit>
 requires std::is_same_v<std::remove_const_t<S>, LyapunovSettings>
 void for_each_field(S& s, Visit&& visit) {
-  static_assert(field_count<LyapunovSettings> == 3, "a new LyapunovSettings field must be visited (and so keyed) here");
+  static_assert(field_count<LyapunovSettings> == 4, "a new LyapunovSettings field must be visited (and so keyed) here");
   visit("periods", s.periods);
   visit("discard_periods", s.discard_periods);
   visit("separation", s.separation);
+  visit("max_periods", s.max_periods);
 }
 
 template <class S, class Visit>

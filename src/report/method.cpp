@@ -113,7 +113,8 @@ std::vector<MethodFact> method_facts(const Study& study) {
   add("lyapunov", "classification", "otherwise: largest Lyapunov exponent (Benettin)",
       std::to_string(classify.lyapunov.periods) + " periods after " +
           std::to_string(classify.lyapunov.discard_periods) + " discarded, separation " +
-          tolerance_text(classify.lyapunov.separation));
+          tolerance_text(classify.lyapunov.separation) + "; within a factor 2 of the threshold, doubled up to " +
+          std::to_string(classify.lyapunov.max_periods) + " periods");
   add("chaos_threshold", "classification", "chaotic above",
       tolerance_text(classify.chaos_threshold) + " per forcing period");
 
