@@ -15,7 +15,7 @@ enum class Method { dopri5, dop853, rk4 };
 inline constexpr std::int64_t default_step_budget = 10'000'000;
 
 struct SolverSettings {
-  Method method = Method::dopri5;  // adaptive Dormand–Prince 5(4) or 8(5,3), or the fixed-step RK4 baseline
+  Method method = Method::dop853;  // adaptive Dormand–Prince 8(5,3) or 5(4), or the fixed-step RK4 baseline
   double rtol = 1e-9;              // adaptive: relative tolerance per step (section points to ~1e-8)
   double atol = 1e-11;             // adaptive: absolute tolerance per step
   int steps_per_period = 800;      // fixed step: 2π/(Ω N); adaptive: the first trial step

@@ -191,7 +191,7 @@ void BM_BaselineRk4FixedStep(benchmark::State& state) {
 BENCHMARK(BM_BaselineRk4FixedStep)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // whirl's best time against each baseline, all measured in this run; then each whirl configuration's
-// speed-up over the two baselines (the default stepper is dopri5).
+// speed-up over the two baselines (the default stepper is dop853).
 void print_speedups() {
   const auto& seconds = seconds_for_both_sweeps();
   double best = 0.0;

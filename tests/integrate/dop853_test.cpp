@@ -196,6 +196,7 @@ TEST(Dop853, AgreesWithDopri5OnAContactOrbit) {
   settings.samples_per_period = 0;
   settings.solver.rtol = 1e-11;
   settings.solver.atol = 1e-13;
+  settings.solver.method = Method::dopri5;
   const OrbitRun reference = run_orbit(RotorParams{}, ControllerGains{}, 0.475, settings);
   settings.solver.method = Method::dop853;
   const OrbitRun run = run_orbit(RotorParams{}, ControllerGains{}, 0.475, settings);

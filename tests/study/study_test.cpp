@@ -94,7 +94,7 @@ TEST(StudyFiles, PaperStudyHasTheCalibratedParametersAndTheClaims) {
   EXPECT_EQ(s.simulation.section_points, 256);
   EXPECT_DOUBLE_EQ(s.simulation.solver.rtol, 1e-9);
   EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-11);
-  EXPECT_EQ(s.simulation.solver.method, Method::dopri5);
+  EXPECT_EQ(s.simulation.solver.method, Method::dop853);
 
   EXPECT_DOUBLE_EQ(s.sweep.from, 0.1);
   EXPECT_DOUBLE_EQ(s.sweep.to, 2.0);
