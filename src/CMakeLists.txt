@@ -1,5 +1,6 @@
 # One static library per pipeline stage; data flows model → integrate → analysis → figure → render → report;
-# the study (src/study) is read once and configures the stages.
+# the study (src/study) is read once and configures the stages; src/base is what they all may use.
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(integrate)
 add_subdirectory(analysis)

@@ -10,6 +10,7 @@ function(whirl_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(integrate)
 add_subdirectory(analysis)

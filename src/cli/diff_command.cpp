@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "figure/diff_figure.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 #include "report/report_diff.hpp"
 
 namespace whirl::cli {
@@ -46,8 +47,8 @@ void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw std::runtime_error("--out " + dir.string() + ": cannot create (" + error.message() + ")");
-  write_file(dir / "diff.md", diff_markdown(diff));
-  write_file(dir / "diff.json", diff_json(diff).dump(2) + "\n");
+  write_output_file(dir / "diff.md", diff_markdown(diff));
+  write_output_file(dir / "diff.json", diff_json(diff).dump(2) + "\n");
   for (const SweepTable& t : new_side.sweeps) {
     if (t.direction != overlay_sweep(new_side, t.controller)->direction) continue;
     const SweepTable* old_table = overlay_sweep(old_side, t.controller);
@@ -61,8 +62,8 @@ void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide
     in.new_layer = layer_of(new_side, t);
     const Figure fig = bifurcation_overlay_figure(in);
     const std::string stem = t.controller + "-diff-bifurcation-x";
-    write_file(dir / (stem + ".svg"), render_svg(fig));
-    write_file(dir / (stem + ".png"), render_png(fig, 150));
+    write_output_file(dir / (stem + ".svg"), render_svg(fig));
+    write_output_file(dir / (stem + ".png"), render_png(fig, 150));
   }
 }
 

@@ -11,6 +11,7 @@
 #include "figure/map_figures.hpp"
 #include "figure/palette.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 #include "report/map_output.hpp"
 #include "report/map_ranks.hpp"
 #include "report/map_stage.hpp"
@@ -38,9 +39,9 @@ void write_map_files(const std::filesystem::path& dir, const Study& study, const
   RenderOptions options;
   options.dpi = study.figures.dpi;
   for (const std::string& format : study.figures.formats) save_figure(figure, dir / (stem + "." + format), options);
-  write_file(dir / (stem + ".csv"), map_csv(map));
-  write_file(dir / (stem + ".json"), map_json(map).dump(2) + "\n");
-  write_file(dir / report_marker, report_marker_text(study.name));
+  write_output_file(dir / (stem + ".csv"), map_csv(map));
+  write_output_file(dir / (stem + ".json"), map_json(map).dump(2) + "\n");
+  write_output_file(dir / report_marker, report_marker_text(study.name));
 }
 
 }  // namespace

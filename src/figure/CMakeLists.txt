@@ -18,4 +18,4 @@ add_library(whirl_figure STATIC
   strike_figures.cpp
   map_figures.cpp)
 target_include_directories(whirl_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(whirl_figure PUBLIC Eigen3::Eigen PRIVATE whirl_warnings)
+target_link_libraries(whirl_figure PUBLIC Eigen3::Eigen whirl_base PRIVATE whirl_warnings)

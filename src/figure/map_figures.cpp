@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "base/number_text.hpp"
 #include "figure/builders.hpp"
-#include "figure/naming.hpp"
 
 namespace whirl {
 
@@ -100,7 +100,7 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
                                    .colour = palette::black,
                                    .width_scale = 1.3,
                                    .style = LineStyle::dash_dot,
-                                   .tag = "study " + in.param_label + " = " + format_omega(*in.study_value)});
+                                   .tag = "study " + in.param_label + " = " + decimal_text(*in.study_value)});
   }
   if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();
   if (!ye.empty()) ax.y.min = ye.front(), ax.y.max = ye.back();

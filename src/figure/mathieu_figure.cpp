@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/number_text.hpp"
 #include "figure/builders.hpp"
-#include "figure/naming.hpp"
 
 namespace whirl {
 
@@ -45,7 +45,7 @@ Figure mathieu_figure(const MathieuInput& in, Preset preset) {
                                    .colour = in.controller.colour,
                                    .width_scale = 1.3,
                                    .style = LineStyle::solid,
-                                   .tag = "study P_2 = " + format_omega(*in.study_p2)});
+                                   .tag = "study P_2 = " + decimal_text(*in.study_p2)});
   if (!xe.empty()) ax.x.min = xe.front(), ax.x.max = xe.back();
   if (!ye.empty()) ax.y.min = std::max(0.0, ye.front()), ax.y.max = ye.back();
   fig.axes.push_back(std::move(ax));

@@ -1,10 +1,9 @@
 #include "figure/naming.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
+
+#include "base/number_text.hpp"
 
 namespace whirl {
 
@@ -34,16 +33,7 @@ std::vector<FigureKind> all_figure_kinds() {
   return kinds;
 }
 
-std::string format_omega(double omega) {
-  char buf[64];
-  for (int decimals = 0; decimals <= 12; ++decimals) {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, omega);
-    if (std::fabs(std::strtod(buf, nullptr) - omega) <= 1e-9 * std::max(1.0, std::fabs(omega))) break;
-  }
-  std::string s = buf;
-  if (s == "-0") s = "0";
-  return s;
-}
+std::string format_omega(double omega) { return decimal_text(omega); }
 
 std::string figure_stem(std::string_view controller, FigureKind kind, std::optional<double> omega) {
   std::string name(controller);

@@ -31,8 +31,8 @@ std::vector<FigureKind> all_figure_kinds();
 
 std::string_view kind_name(FigureKind kind);  // "bifurcation-x", "full-spectrum", "orbit-3d", …
 
-// Ω in its shortest exact decimal form, no trailing zeros: 0.55 → "0.55", 0.475 → "0.475", 1.0 → "1";
-// values within 1e-9 of a shorter decimal take it (0.30000000000000004 → "0.3").
+// A speed Ω in figure names, labels and anchors: decimal_text (base/number_text.hpp), the shortest plain
+// decimal, so 0.55 → "0.55", 1.0 → "1", 0.30000000000000004 → "0.3". Other numbers use decimal_text.
 std::string format_omega(double omega);
 
 // "pd-orbit-0.55.svg", "tvs-cascade.png"; ext without the dot.

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "base/number_text.hpp"
 #include "figure/figure.hpp"
-#include "figure/naming.hpp"
 #include "figure/palette.hpp"
 
 namespace whirl {
@@ -21,7 +21,7 @@ inline CircleSeries pole_face_circle(double radius) {
 
 // Dashed, black by default (grey where the points drawn over it are the figure's subject).
 inline CircleSeries clearance_circle(double clearance, Colour colour = palette::black) {
-  return CircleSeries{.label = "clearance c/g₀ = " + format_omega(clearance),
+  return CircleSeries{.label = "clearance c/g₀ = " + decimal_text(clearance),
                       .r = clearance,
                       .colour = colour,
                       .width_scale = 0.8,

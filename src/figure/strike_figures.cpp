@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/number_text.hpp"
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
 #include "figure/rotor_circles.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 std::string strike_suffix(const StrikeInput& in) {
   return "Ω = " + format_omega(in.omega) +
-         ", struck-stator at τ = " + format_omega(std::round(in.strike_tau * 10) / 10);
+         ", struck-stator at τ = " + decimal_text(std::round(in.strike_tau * 10) / 10);
 }
 
 }  // namespace
@@ -65,14 +66,14 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
     r[i] = std::hypot(in.x[i], in.y[i]);
     m[i] = std::max(std::abs(in.x[i]), std::abs(in.y[i]));
   }
-  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + format_omega(in.clearance),
+  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + decimal_text(in.clearance),
                                  .vertical = false,
                                  .value = in.clearance,
                                  .colour = palette::black,
                                  .width_scale = 0.8,
                                  .style = LineStyle::dashed,
                                  .tag = ""});
-  ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + format_omega(in.strike_level),
+  ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + decimal_text(in.strike_level),
                                  .vertical = false,
                                  .value = in.strike_level,
                                  .colour = palette::dark_grey,
@@ -101,7 +102,7 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
                                  .colour = palette::black,
                                  .width_scale = 0.8,
                                  .style = LineStyle::dashed,
-                                 .tag = "strike τ = " + format_omega(std::round(in.strike_tau * 10) / 10)});
+                                 .tag = "strike τ = " + decimal_text(std::round(in.strike_tau * 10) / 10)});
   ax.x.min = 0.0;
   // The strike tag is drawn left of the line (Anchor via MarkerLine's tag side) so it never meets the frame.
   ax.x.max = std::max(in.strike_tau, in.tau.empty() ? 1.0 : in.tau.back()) * 1.05;

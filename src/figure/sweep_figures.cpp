@@ -3,8 +3,8 @@
 #include <cmath>
 #include <map>
 
+#include "base/number_text.hpp"
 #include "figure/builders.hpp"
-#include "figure/naming.hpp"
 
 namespace whirl {
 
@@ -152,7 +152,7 @@ Figure contact_figure(const ContactInput& in, Preset preset) {
                                      .colour = palette::dark_grey,
                                      .width_scale = 0.8,
                                      .style = LineStyle::dashed,
-                                     .tag = "c/g₀ = " + format_omega(in.clearance)});
+                                     .tag = "c/g₀ = " + decimal_text(in.clearance)});
   if (hi > lo) radius.x.min = fraction.x.min = lo, radius.x.max = fraction.x.max = hi;
   fig.axes.push_back(std::move(radius));
   fig.axes.push_back(std::move(fraction));

@@ -84,16 +84,14 @@ std::string render_pdf(const Figure& fig, const RenderOptions& options) {
   return pdf;
 }
 
-void write_file(const std::filesystem::path& path, const std::string& bytes) { write_output_file(path, bytes); }
-
 void save_figure(const Figure& fig, const std::filesystem::path& path, const RenderOptions& options) {
   std::string ext = path.extension().string();
   if (ext == ".png")
-    write_file(path, render_png(fig, options));
+    write_output_file(path, render_png(fig, options));
   else if (ext == ".svg")
-    write_file(path, render_svg(fig, options));
+    write_output_file(path, render_svg(fig, options));
   else if (ext == ".pdf")
-    write_file(path, render_pdf(fig, options));
+    write_output_file(path, render_pdf(fig, options));
   else
     throw std::runtime_error("unknown figure format '" + ext + "' for " + path.string() + " (png, svg, pdf)");
 }

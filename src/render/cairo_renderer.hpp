@@ -30,7 +30,4 @@ std::string render_pdf(const Figure& fig, const RenderOptions& options = {});
 // extension is unknown.
 void save_figure(const Figure& fig, const std::filesystem::path& path, const RenderOptions& options = {});
 
-// Writes bytes to a file through write_output_file (throws OutputError, naming the path and the OS reason).
-void write_file(const std::filesystem::path& path, const std::string& bytes);
-
 }  // namespace whirl

@@ -7,6 +7,7 @@
 
 #include "figure/camera.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 #include "render/png_resolution.hpp"
 #include "render/renderer3d.hpp"
 #include "render/text.hpp"
@@ -143,7 +144,7 @@ ScenePng render_scene_png(const Scene3D& scene, Renderer3D& renderer, double dpi
 std::string save_scene_png(const Scene3D& scene, Renderer3D& renderer, const std::string& path, double dpi) {
   ScenePng out = render_scene_png(scene, renderer, dpi);
   if (!out.ok()) return out.reason;
-  write_file(path, out.png);  // a failed write is an I/O failure (OutputError), not a missing figure
+  write_output_file(path, out.png);  // a failed write is an I/O failure (OutputError), not a missing figure
   return "";
 }
 

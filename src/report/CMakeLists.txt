@@ -28,7 +28,7 @@ add_library(whirl_report STATIC
   report.cpp)
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
-target_link_libraries(whirl_report PUBLIC whirl_study whirl::core whirl::render nlohmann_json::nlohmann_json
+target_link_libraries(whirl_report PUBLIC whirl_base whirl_study whirl::core whirl::render nlohmann_json::nlohmann_json
                       PRIVATE whirl_warnings)
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
                 OUTPUT_VARIABLE WHIRL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -5,19 +5,9 @@
 #include <cstdio>
 #include <map>
 
+#include "base/number_text.hpp"
+
 namespace whirl {
-
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
-
-std::string signed_fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%+.*f", decimals, value);
-  return text;
-}
 
 std::string bifurcation_type_name(const std::string& type) {
   if (type == "neimark-sacker") return "Neimark–Sacker";

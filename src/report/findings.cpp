@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/map_study.hpp"
 #include "study/study.hpp"
@@ -209,8 +210,8 @@ Finding map_finding(const MapFact& m) {
   f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) +
                " per unit of " + mean + " (" + std::to_string(m.mean_rows) + " map rows) and " +
                per_unit(m.modulation_slope) + " per unit of P2 (" + std::to_string(m.modulation_rows) +
-               " rows), so the mean-gain step from PD to TVS (" + format_omega(m.mean_step) + ") shifts it by " +
-               shift(m.mean_shift) + " and the modulation (P2 = " + format_omega(m.modulation_step) + ") by " +
+               " rows), so the mean-gain step from PD to TVS (" + decimal_text(m.mean_step) + ") shifts it by " +
+               shift(m.mean_shift) + " and the modulation (P2 = " + decimal_text(m.modulation_step) + ") by " +
                shift(m.modulation_shift) + ".";
   f.numbers = {{"mean_slope", m.mean_slope}, {"modulation_slope", m.modulation_slope},
                {"mean_shift", m.mean_shift}, {"modulation_shift", m.modulation_shift},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "render/pdf_document.hpp"
 #include "report/summary.hpp"

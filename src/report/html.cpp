@@ -111,7 +111,10 @@ std::map<std::string, TemplateFile> load_partials(const fs::path& template_dir) 
   return partials;
 }
 
-std::string format_number(const json& j) {
+// A number on the page as summary.json spells it (JSON's shortest round trip, 1.0 as "1.0"), with the symbols
+// NaN and ∞ for the values JSON cannot hold. Not base/number_text's round_trip_text, which writes "1" and "nan":
+// the page must show the JSON's own text.
+std::string page_number_text(const json& j) {
   if (j.is_number_integer() || j.is_number_unsigned()) return j.dump();
   const double v = j.get<double>();
   if (std::isnan(v)) return "NaN";
@@ -146,7 +149,7 @@ mustache::data to_data(const json& j, const std::string& where) {
     case json::value_t::boolean: return mustache::data{j.get<bool>()};
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: return mustache::data{format_number(j)};
+    case json::value_t::number_float: return mustache::data{page_number_text(j)};
     default:  // null, discarded, binary
       return mustache::data{false};
   }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "figure/naming.hpp"
+#include "base/number_text.hpp"
 #include "report/map_study.hpp"
 #include "report/results_json.hpp"
 
@@ -120,11 +120,11 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
   s << "The onset follows " << (a.verdict == "both" ? "both the mean gain and the modulation" : "the " + a.verdict)
     << ": across the maps it moves by " << shown(a.mean_slope) << " per unit of mean gain (" << mean.rows << " rows, "
-    << map_param_name(mean_map.spec.key) << " " << format_omega(mean.value_from) << "–" << format_omega(mean.value_to)
+    << map_param_name(mean_map.spec.key) << " " << decimal_text(mean.value_from) << "–" << decimal_text(mean.value_to)
     << ") and by " << shown(a.modulation_slope) << " per unit of P2 (" << modulation.rows << " rows, "
-    << format_omega(modulation.value_from) << "–" << format_omega(modulation.value_to)
-    << "), so the step in mean gain from PD to TVS (" << format_omega(mean_step) << ") shifts it by "
-    << shown(a.mean_shift) << " and the modulation (P2 = " << format_omega(modulation_step) << ") by "
+    << decimal_text(modulation.value_from) << "–" << decimal_text(modulation.value_to)
+    << "), so the step in mean gain from PD to TVS (" << decimal_text(mean_step) << ") shifts it by "
+    << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step) << ") by "
     << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
     << " % of the combined shift from the mean gain).";
   a.sentence = s.str();

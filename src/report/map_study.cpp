@@ -1,10 +1,10 @@
 #include "report/map_study.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
+#include "base/number_text.hpp"
 #include "study/run_settings.hpp"
 
 namespace whirl {
@@ -39,9 +39,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
 // (simulation.transient_periods) take them.
 std::string value_text(double v) {
   if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
+  return round_trip_text(v);
 }
 
 // Refuses a key no map can vary, naming it; `controller` is the map's controller.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
@@ -13,21 +14,6 @@
 namespace whirl {
 
 namespace {
-
-std::string size_text(std::size_t bytes) {
-  if (bytes < 1024) return std::to_string(bytes) + " B";
-  if (bytes < 1024 * 1024) return fixed(bytes / 1024.0, 0) + " kB";
-  return fixed(bytes / (1024.0 * 1024.0), 1) + " MB";
-}
-
-std::string count_text(long long n) {
-  std::string digits = std::to_string(n), out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return out;
-}
 
 // Larger series stay beside the page (data/<id>.csv) instead of inflating it.
 constexpr std::size_t max_embedded_csv = 256 << 10;
@@ -245,7 +231,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
           {{"controller", study.find_controller(map.spec.controller)->label},
            {"key", map.spec.key},
            {"direction", to_string(d)},
-           {"range", format_omega(map.spec.rows.front().value) + "–" + format_omega(map.spec.rows.back().value)},
+           {"range", decimal_text(map.spec.rows.front().value) + "–" + decimal_text(map.spec.rows.back().value)},
            {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},
            {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
     }
@@ -273,9 +259,9 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       events.push_back({{"controller", r.spec.label},
                         {"direction", to_string(chain.spec.direction)},
                         {"speeds", std::to_string(chain.speeds.size())},
-                        {"steps", count_text(total.steps)},
-                        {"rhs", count_text(total.rhs_evaluations)},
-                        {"events", count_text(total.events)},
+                        {"steps", digit_groups(total.steps)},
+                        {"rhs", digit_groups(total.rhs_evaluations)},
+                        {"events", digit_groups(total.events)},
                         {"seconds", fixed(chain.seconds, 2)}});
     }
   nlohmann::json prov =
@@ -302,13 +288,13 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   nlohmann::json downloads = nlohmann::json::array({{{"name", "summary.json"},
                                                      {"href", data_uri("application/json", summary_text)},
                                                      {"download", "summary.json"},
-                                                     {"size", size_text(summary_text.size())},
+                                                     {"size", byte_size_text(summary_text.size())},
                                                      {"what", "every number of this report"},
                                                      {"beside", false}},
                                                     {{"name", study.path.filename().string()},
                                                      {"href", data_uri("application/toml", study.text)},
                                                      {"download", study.path.filename().string()},
-                                                     {"size", size_text(study.text.size())},
+                                                     {"size", byte_size_text(study.text.size())},
                                                      {"what", "the study file"},
                                                      {"beside", false}}});
   // Every data file: embedded when small, else linked beside the page (and the link says so).
@@ -317,7 +303,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     downloads.push_back({{"name", "data/" + name},
                          {"href", embed ? data_uri("text/csv", text) : "data/" + name},
                          {"download", embed ? name : ""},
-                         {"size", size_text(text.size())},
+                         {"size", byte_size_text(text.size())},
                          {"what", what},
                          {"beside", !embed}});
   };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "report/comparison.hpp"
 

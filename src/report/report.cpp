@@ -1,11 +1,11 @@
 #include "report/report.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <thread>
 #include <vector>
 
+#include "base/stopwatch.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
 #include "render/renderer3d.hpp"
@@ -32,9 +32,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
 bool has_templates(const fs::path& dir) { return fs::is_regular_file(dir / "report.html.mustache"); }
 
 fs::path executable_directory() {
@@ -42,8 +39,6 @@ fs::path executable_directory() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
   return error ? fs::path() : exe.parent_path();
 }
-
-void write_text(const fs::path& path, const std::string& text) { write_output_file(path, text); }
 
 }  // namespace
 
@@ -62,7 +57,7 @@ fs::path find_templates(const std::optional<fs::path>& given) {
 }
 
 ReportOutcome write_report(const Study& study, const ReportOptions& options) {
-  const auto started = Clock::now();
+  const Stopwatch total;
   const fs::path target = resolve_output_folder(options.out ? *options.out : study.path.parent_path() / study.name);
   const std::string origin =
       options.out ? "--out " + options.out->string() : "the report folder " + target.string() + " (from report.name)";
@@ -85,34 +80,33 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   Provenance provenance = current_provenance(threads);
   provenance.seconds = results.seconds;
 
-  auto start = Clock::now();
+  Stopwatch stage;
   const Comparison comparison = compare_with_paper(study, results);
   auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
   const FigureSet figures = make_figures(study, results, staging.path(), *renderer);
-  provenance.seconds["figures"] = since(start);
+  provenance.seconds["figures"] = stage.lap();
 
-  start = Clock::now();
   const int pages =
       write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
-  provenance.seconds["handout"] = since(start);
+  provenance.seconds["handout"] = stage.seconds();
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
-  provenance.seconds["total"] = since(started);
+  provenance.seconds["total"] = total.seconds();
   const nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
   const std::string summary = summary_object.dump(2) + "\n";
-  write_text(staging.path() / "summary.json", summary);
-  write_text(staging.path() / "summary.md", summary_markdown(summary_object));
-  write_text(staging.path() / "junit.xml", junit_xml(summary_object));
-  write_text(staging.path() / "study.toml", study.text);
+  write_output_file(staging.path() / "summary.json", summary);
+  write_output_file(staging.path() / "summary.md", summary_markdown(summary_object));
+  write_output_file(staging.path() / "junit.xml", junit_xml(summary_object));
+  write_output_file(staging.path() / "study.toml", study.text);
   const std::string html =
       render_report_html(page_context(study, results, comparison, figures, provenance, summary), templates);
-  write_text(staging.path() / "index.html", html);
+  write_output_file(staging.path() / "index.html", html);
   // The marker goes last: a folder that has it is a complete report.
-  write_text(staging.path() / report_marker, report_marker_text(study.name));
+  write_output_file(staging.path() / report_marker, report_marker_text(study.name));
   staging.publish(target);
 
   ReportOutcome outcome;
   outcome.directory = target;
-  outcome.seconds = since(started);
+  outcome.seconds = total.seconds();
   outcome.threads = threads;
   outcome.cache_hits = results.cache_hits;
   outcome.cache_discarded = results.cache_discarded;

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/status.hpp"
 #include "report/summary_markdown.hpp"

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "base/number_text.hpp"
 #include "figure/builders.hpp"
 #include "figure/figure_csv.hpp"
 #include "figure/map_figures.hpp"
@@ -67,8 +68,8 @@ std::string waterfall_csv(const WaterfallInput& in, double max_frequency, const 
 
 std::string parameters_text(const Study& study) {
   const RotorParams& r = study.rotor;
-  return "U = " + format_omega(r.U) + ", Kc = " + format_omega(r.Kc) + ", μ = " + format_omega(r.mu) +
-         ", W = " + format_omega(r.W) + ", c = " + format_omega(r.clearance) + ", α = " + format_omega(r.alpha);
+  return "U = " + decimal_text(r.U) + ", Kc = " + decimal_text(r.Kc) + ", μ = " + decimal_text(r.mu) +
+         ", W = " + decimal_text(r.W) + ", c = " + decimal_text(r.clearance) + ", α = " + decimal_text(r.alpha);
 }
 
 // The located bifurcations of the continued branch, tagged on the diagram above the data.
@@ -182,10 +183,12 @@ class FigureWriter {
     f.caption = std::move(caption);
     f.svg = render_svg(fig, options_);
     f.csv = csv ? *csv : figure_csv(fig, {"figure " + f.id + ": " + f.caption});
-    if (study_.figures.wants_format("svg")) write_file(out_ / "figures" / (f.id + ".svg"), f.svg);
-    if (study_.figures.wants_format("png")) write_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));
-    if (study_.figures.wants_format("pdf")) write_file(out_ / "figures" / (f.id + ".pdf"), render_pdf(fig, options_));
-    write_file(out_ / "data" / (f.id + ".csv"), f.csv);
+    if (study_.figures.wants_format("svg")) write_output_file(out_ / "figures" / (f.id + ".svg"), f.svg);
+    if (study_.figures.wants_format("png"))
+      write_output_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));
+    if (study_.figures.wants_format("pdf"))
+      write_output_file(out_ / "figures" / (f.id + ".pdf"), render_pdf(fig, options_));
+    write_output_file(out_ / "data" / (f.id + ".csv"), f.csv);
     f.figure = std::move(fig);
     f.handout = handout;
     set.figures.push_back(std::move(f));
@@ -204,7 +207,7 @@ class FigureWriter {
     f.omega = omega;
     f.caption = std::move(caption);
     f.png = png.png;
-    write_file(out_ / "figures" / (f.id + ".png"), f.png);
+    write_output_file(out_ / "figures" / (f.id + ".png"), f.png);
     f.handout = handout;
     set.figures.push_back(std::move(f));
   }
@@ -336,9 +339,9 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
     const std::string caption =
         r.spec.label +
         ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
-        format_omega(r.spec.gains.P1) + ", d = " + format_omega(r.spec.gains.d) +
-        ", α = " + format_omega(study.rotor.alpha) +
-        "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " + format_omega(r.spec.gains.P2) + ".";
+        decimal_text(r.spec.gains.P1) + ", d = " + decimal_text(r.spec.gains.d) +
+        ", α = " + decimal_text(study.rotor.alpha) +
+        "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " + decimal_text(r.spec.gains.P2) + ".";
     writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(name, FigureKind::mathieu), name, std::nullopt,
                caption, true, mathieu_csv(in, caption));
   }
@@ -455,7 +458,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
       const std::string caption =
           r.spec.label + ": full spectra of x + i·y against Ω (" + std::to_string(in.slices.size()) +
           " speeds continued from the upward sweep), power in " + std::to_string(in.levels) + " levels of " +
-          format_omega(in.dynamic_range_db / in.levels) +
+          decimal_text(in.dynamic_range_db / in.levels) +
           " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck "
           "the stator. The vector companion of the 3D cascade. " +
           params + ".";
@@ -615,11 +618,11 @@ void write_sweep_tables(const StudyResults& results, const std::filesystem::path
 std::string map_caption(const MapResult& map, const ControllerSpec& c) {
   const MapSpec& s = map.spec;
   std::string text = c.label + ": the response class over Ω × " + s.key + " (" + std::to_string(s.rows.size()) +
-                     " values " + format_omega(s.rows.front().value) + "–" + format_omega(s.rows.back().value) + ", " +
+                     " values " + decimal_text(s.rows.front().value) + "–" + decimal_text(s.rows.back().value) + ", " +
                      std::to_string(s.omegas.size()) +
                      " speeds each, one continuation chain per value and direction); "
                      "black: the rotor struck the stator; lines: the onset of non-synchronous whirl, bisected to " +
-                     format_omega(s.onset_tol) + " (solid up, dashed down)";
+                     decimal_text(s.onset_tol) + " (solid up, dashed down)";
   if (!map.natural_frequency.empty()) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
   const bool any_unstable =
       std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();

@@ -1,11 +1,11 @@
 #include "report/runs.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <mutex>
 
 #include "analysis/parallel.hpp"
-#include "figure/naming.hpp"
+#include "base/number_text.hpp"
+#include "base/stopwatch.hpp"
 #include "report/map_stage.hpp"
 #include "study/run_settings.hpp"
 
@@ -23,8 +23,8 @@ const ChainResult* ControllerResults::main_chain() const {
 }
 
 std::string gains_text(const ControllerSpec& c) {
-  if (c.gains.kind == ControllerKind::pd) return "p = " + format_omega(c.gains.p) + ", d = " + format_omega(c.gains.d);
-  return "P1 = " + format_omega(c.gains.P1) + ", P2 = " + format_omega(c.gains.P2) + ", d = " + format_omega(c.gains.d);
+  if (c.gains.kind == ControllerKind::pd) return "p = " + decimal_text(c.gains.p) + ", d = " + decimal_text(c.gains.d);
+  return "P1 = " + decimal_text(c.gains.P1) + ", P2 = " + decimal_text(c.gains.P2) + ", d = " + decimal_text(c.gains.d);
 }
 
 const Onset* ControllerResults::onset(Direction d) const {
@@ -34,9 +34,6 @@ const Onset* ControllerResults::onset(Direction d) const {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // A speed with its time series, from the cache or computed (and then stored).
 SpeedResult cached_speed(const ResultCache& cache, const Study& study, const ControllerSpec& c, double Omega,
@@ -98,14 +95,13 @@ void run_sweep_stage(const Study& study, const RunOptions& options, const Result
       slots.push_back({i, r.chains.size() - 1, key});
     }
   }
-  auto start = Clock::now();
+  Stopwatch stage;
   int total = 0;
   for (const ChainSpec& c : missing) total += static_cast<int>(c.omegas.size());
   Progress sweep_progress(options, "sweeps", total);
   const std::vector<ChainResult> computed =
       run_sweeps(study.rotor, missing, settings, options.threads, [&](int, int) { sweep_progress.step(); });
-  seconds["sweeps"] = since(start);
-  start = Clock::now();
+  seconds["sweeps"] = stage.lap();
   Progress onset_progress(options, "onsets", static_cast<int>(computed.size()));
   parallel_for(static_cast<int>(computed.size()), options.threads, [&](int k) {
     const Slot& slot = slots[k];
@@ -115,7 +111,7 @@ void run_sweep_stage(const Study& study, const RunOptions& options, const Result
     cache.store(slot.key, chain_to_cache(computed[k], r.onsets[slot.chain]));
     onset_progress.step();
   });
-  seconds["onsets"] = since(start);
+  seconds["onsets"] = stage.seconds();
 }
 
 void run_detail_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
@@ -214,12 +210,12 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
   int hits = 0;
   // Maps first: under mpirun the other ranks wait for their share of the chains, not for the whole report.
   if (!study.maps.empty()) {
-    const auto maps_started = Clock::now();
+    const Stopwatch maps_watch;
     MapStageCount count;
     results.maps = run_map_stage(study, study_maps(study), options.threads, cache, count, [&](int done, int total) {
       if (options.progress) options.progress("maps", done, total);
     });
-    results.seconds["maps"] = since(maps_started);
+    results.seconds["maps"] = maps_watch.seconds();
     results.cached["maps"] = {count.cached, count.total};
     hits = cache.hits();
   }
@@ -228,24 +224,21 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
   for (const ControllerResults& r : results.controllers) chains += static_cast<int>(r.chains.size());
   results.cached["sweeps"] = {cache.hits() - hits, chains};
   hits = cache.hits();
-  auto start = Clock::now();
+  Stopwatch stage;
   run_detail_stage(study, options, cache, results.controllers);
-  results.seconds["details"] = since(start);
+  results.seconds["details"] = stage.lap();
   results.cached["details"] = {cache.hits() - hits,
                                static_cast<int>(study.detail.speeds.size() * results.controllers.size())};
   hits = cache.hits();
-  start = Clock::now();
   run_cascade_stage(study, options, cache, results.controllers);
-  results.seconds["cascade"] = since(start);
+  results.seconds["cascade"] = stage.lap();
   int slices = 0;
   for (const ControllerResults& r : results.controllers) slices += static_cast<int>(r.cascade.size());
   if (slices > 0) results.cached["cascade"] = {cache.hits() - hits, slices};
-  start = Clock::now();
   run_mathieu_stage(study, options, results.controllers);
-  results.seconds["mathieu"] = since(start);
-  start = Clock::now();
+  results.seconds["mathieu"] = stage.lap();
   run_stability_stage(study, options, results.controllers);
-  results.seconds["stability"] = since(start);
+  results.seconds["stability"] = stage.seconds();
   results.cache_hits = cache.hits();
   results.cache_discarded = cache.discarded();
   results.cache_discard_reason = cache.first_discard_reason();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "base/number_text.hpp"
+
 namespace whirl {
 
 const char* to_string(CheckStatus status) {

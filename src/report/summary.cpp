@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "figure/naming.hpp"
+#include "base/number_text.hpp"
 #include "report/map_study.hpp"
 #include "report/results_json.hpp"
 #include "report/status.hpp"
@@ -13,25 +13,25 @@ std::vector<ParameterRow> parameter_rows(const Study& study) {
   const RotorParams& r = study.rotor;
   // The paper states U, Kc, μ, W and c; α and the gains are never given (docs/model.md, docs/calibration.md).
   std::vector<ParameterRow> rows{
-      {"U", "model.U", format_omega(r.U), "paper"},
-      {"Kc", "model.Kc", format_omega(r.Kc), "paper"},
-      {"μ", "model.mu", format_omega(r.mu), "paper"},
-      {"W", "model.W", format_omega(r.W), "paper"},
-      {"c", "model.clearance", format_omega(r.clearance), "paper"},
-      {"α", "model.alpha", format_omega(r.alpha), "calibrated (ours)"},
-      {"saturation", "model.saturation", r.saturation.enabled ? "i_max = " + format_omega(r.saturation.i_max) : "off",
+      {"U", "model.U", decimal_text(r.U), "paper"},
+      {"Kc", "model.Kc", decimal_text(r.Kc), "paper"},
+      {"μ", "model.mu", decimal_text(r.mu), "paper"},
+      {"W", "model.W", decimal_text(r.W), "paper"},
+      {"c", "model.clearance", decimal_text(r.clearance), "paper"},
+      {"α", "model.alpha", decimal_text(r.alpha), "calibrated (ours)"},
+      {"saturation", "model.saturation", r.saturation.enabled ? "i_max = " + decimal_text(r.saturation.i_max) : "off",
        r.saturation.enabled ? "study option" : "paper (none)"},
   };
   for (const ControllerSpec& c : study.controllers) {
     const std::string source = c.calibrated ? "calibrated (ours)" : "paper";
     const std::string prefix = "controller." + c.name + ".";
     if (c.gains.kind == ControllerKind::pd) {
-      rows.push_back({c.label + " p", prefix + "p", format_omega(c.gains.p), source});
+      rows.push_back({c.label + " p", prefix + "p", decimal_text(c.gains.p), source});
     } else {
-      rows.push_back({c.label + " P1", prefix + "P1", format_omega(c.gains.P1), source});
-      rows.push_back({c.label + " P2", prefix + "P2", format_omega(c.gains.P2), source});
+      rows.push_back({c.label + " P1", prefix + "P1", decimal_text(c.gains.P1), source});
+      rows.push_back({c.label + " P2", prefix + "P2", decimal_text(c.gains.P2), source});
     }
-    rows.push_back({c.label + " d", prefix + "d", format_omega(c.gains.d), source});
+    rows.push_back({c.label + " d", prefix + "d", decimal_text(c.gains.d), source});
   }
   return rows;
 }

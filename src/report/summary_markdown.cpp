@@ -1,6 +1,6 @@
 #include "report/summary_markdown.hpp"
 
-#include <cstdio>
+#include "base/number_text.hpp"
 
 namespace whirl {
 
@@ -15,9 +15,7 @@ std::string text_of(const nlohmann::json& j, const char* key, const std::string&
 
 std::string number_text(const nlohmann::json& j, int decimals, bool sign = false) {
   if (!j.is_number()) return "—";
-  char text[64];
-  std::snprintf(text, sizeof text, sign ? "%+.*f" : "%.*f", decimals, j.get<double>());
-  return text;
+  return sign ? signed_fixed(j.get<double>(), decimals) : fixed(j.get<double>(), decimals);
 }
 
 std::string status_badge(const std::string& status) {

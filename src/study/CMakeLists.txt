@@ -7,4 +7,4 @@ add_library(whirl_study STATIC
   run_settings.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_study PUBLIC whirl_analysis whirl_integrate whirl_model
-                      PRIVATE whirl_figure tomlplusplus::tomlplusplus whirl_warnings)
+                      PRIVATE whirl_base whirl_figure tomlplusplus::tomlplusplus whirl_warnings)

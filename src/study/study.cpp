@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "analysis/classify.hpp"
+#include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "study/overrides.hpp"
 #include "study/toml_reader.hpp"
@@ -43,7 +44,7 @@ const Range speed_range{1e-3, 1e3, false, false};
                                       : what;
   const toml::node* n = find_path(*top.table(), key);
   top.fail(n ? n : fallback, key,
-           key + " must be " + requirement + " (got " + (n ? format_node(*n) : format_number(e.value())) + ")");
+           key + " must be " + requirement + " (got " + (n ? format_node(*n) : round_trip_text(e.value())) + ")");
 }
 
 bool is_controller_name(std::string_view s) {
@@ -213,8 +214,8 @@ void read_sweep(const Section& top, Study& study) {
   sw.from = s.number("from", sw.from, speed_range);
   sw.to = s.number("to", sw.to, speed_range);
   if (!(sw.to > sw.from)) {
-    if (s.has("to")) s.fail_value(s.node("to"), s.key("to"), "> sweep.from = " + format_number(sw.from));
-    s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + format_number(sw.to));
+    if (s.has("to")) s.fail_value(s.node("to"), s.key("to"), "> sweep.from = " + round_trip_text(sw.from));
+    s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + round_trip_text(sw.to));
   }
   sw.count = s.integer("count", sw.count, 2, max_sweep_speeds);
   sw.directions = s.choices("directions", sw.directions, {"up", "down"}, true);
@@ -263,9 +264,10 @@ void check_pixel_size(const Section& s, const Study& study) {
   const toml::node* at = s.has("dpi") ? s.node("dpi") : s.node("size");
   const std::string key = s.has("dpi") ? s.key("dpi") : s.key("size");
   s.fail(at, key,
-         "figures.dpi = " + std::to_string(f.dpi) + " at this size makes raster figures of up to " + format_number(w) +
-             " × " + format_number(h) + " pixels; at most " + format_number(max_side) + " pixels a side and " +
-             format_number(max_pixels) + " pixels in all (lower figures.dpi or figures.size)");
+         "figures.dpi = " + std::to_string(f.dpi) + " at this size makes raster figures of up to " +
+             round_trip_text(w) + " × " + round_trip_text(h) + " pixels; at most " + round_trip_text(max_side) +
+             " pixels a side and " + round_trip_text(max_pixels) +
+             " pixels in all (lower figures.dpi or figures.size)");
 }
 
 void read_figures(const Section& top, Study& study) {
@@ -294,7 +296,7 @@ void read_figures(const Section& top, Study& study) {
       if (!w || w->size() != 2) s.fail_value(a->get(i), key, "an array [from, to] of two speeds (Ω_from < Ω_to)");
       const double from = s.to_number(w->get(0), key + "[0]", in_sweep);
       const double to = s.to_number(w->get(1), key + "[1]", in_sweep);
-      if (!(to > from)) s.fail_value(w->get(1), key + "[1]", "> " + key + "[0] = " + format_number(from));
+      if (!(to > from)) s.fail_value(w->get(1), key + "[1]", "> " + key + "[0] = " + round_trip_text(from));
       f.windows.push_back({from, to});
     }
   }

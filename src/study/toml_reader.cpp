@@ -2,19 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
-namespace whirl::toml_reader {
+#include "base/number_text.hpp"
 
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
-}
+namespace whirl::toml_reader {
 
 namespace {
 
@@ -70,7 +63,7 @@ std::string format_node(const toml::node& n) {
   if (auto s = n.as_string()) return quote(s->get());
   if (auto i = n.as_integer()) return std::to_string(i->get());
   if (auto f = n.as_floating_point()) {
-    std::string text = format_number(f->get());
+    std::string text = round_trip_text(f->get());
     // Keep a float looking like one, so "must be an integer (got 20.0)" makes sense.
     if (text.find_first_of(".en") == std::string::npos) text += ".0";
     return text;
@@ -120,9 +113,9 @@ std::tuple<int, unsigned, unsigned> order_of(const toml::source_region& r) {
 }
 
 std::string Range::text() const {
-  if (hi == inf) return (lo_open ? "> " : "≥ ") + format_number(lo);
-  if (lo == -inf) return (hi_open ? "< " : "≤ ") + format_number(hi);
-  return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) +
+  if (hi == inf) return (lo_open ? "> " : "≥ ") + round_trip_text(lo);
+  if (lo == -inf) return (hi_open ? "< " : "≤ ") + round_trip_text(hi);
+  return std::string("in ") + (lo_open ? "(" : "[") + round_trip_text(lo) + ", " + round_trip_text(hi) +
          (hi_open ? ")" : "]");
 }
 

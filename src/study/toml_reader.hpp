@@ -21,8 +21,6 @@ inline constexpr std::string_view override_prefix = "--set ";
 
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 
-// Shortest text that reads back as the same double ("0.001", "1e-10", "2").
-std::string format_number(double v);
 std::string quote(std::string_view s);  // "abc" with " and \ escaped
 std::string join(const std::vector<std::string>& items, std::string_view separator);
 

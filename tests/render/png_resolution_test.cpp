@@ -4,6 +4,7 @@
 
 #include "figure/builders.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 #include "sample_figures.hpp"
 
 namespace whirl {
@@ -35,7 +36,7 @@ TEST(PngResolution, PhysChunkCarriesAValidCrc) {
     GTEST_SKIP() << "neither pngcheck nor python3 to decode the PNG";
   const std::string png = render_png(make_figure(Preset::journal_column), 300.0);
   const std::string path = ::testing::TempDir() + "whirl-phys.png";
-  write_file(path, png);
+  write_output_file(path, png);
   // zlib's crc32 (python3) as the independent check of every chunk's CRC.
   const std::string cmd =
       "python3 -c \"import sys,zlib,struct;d=open('" + path +

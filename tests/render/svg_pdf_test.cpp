@@ -10,6 +10,7 @@
 
 #include "figure/builders.hpp"
 #include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 #include "render/pdf_document.hpp"
 #include "sample_figures.hpp"
 
@@ -135,7 +136,7 @@ TEST(RenderJournal, PdfEmbedsItsFonts) {
   EXPECT_NE(pdf.find("/FontFile"), std::string::npos) << "no embedded font program";
   if (!have("pdffonts")) return;
   const fs::path p = scratch("fonts.pdf");
-  write_file(p, pdf);
+  write_output_file(p, pdf);
   // pdffonts lists "emb" yes/no per font: every one must be embedded.
   EXPECT_EQ(std::system(("pdffonts " + p.string() +
                          " | tail -n +3 | awk '{ if ($(NF-4) != \"yes\") bad = 1 } END { exit bad }'")

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "base/number_text.hpp"
 #include "synthetic_study.hpp"
 
 namespace whirl {

@@ -78,7 +78,6 @@ TEST(TomlReader, NodesAndRangesReadAsTheUserWroteThem) {
   EXPECT_EQ((Range{1e-3, 1e3, false, false}.text()), "in [0.001, 1000]");
   EXPECT_EQ(above(0.0).text(), "> 0");
   EXPECT_EQ(at_least(1.5).text(), "≥ 1.5");
-  EXPECT_EQ(format_number(1e-10), "1e-10");
 }
 
 TEST(TomlReader, DeepNestingIsRefusedBeforeParsing) {

@@ -1,0 +1,6 @@
+# whirl_base: what every layer may use and that belongs to none: how numbers are written into text, and a
+# stopwatch for stage times. No dependency.
+add_library(whirl_base STATIC
+  number_text.cpp)
+target_include_directories(whirl_base PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(whirl_base PRIVATE whirl_warnings)

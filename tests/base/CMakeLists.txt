@@ -1,0 +1,3 @@
+whirl_test(base_tests
+  SOURCES number_text_test.cpp stopwatch_test.cpp
+  LIBS whirl_base)
