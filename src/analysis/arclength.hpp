@@ -18,6 +18,7 @@
 
 #include <Eigen/Dense>
 
+#include "analysis/bifurcation.hpp"
 #include "analysis/shooting.hpp"
 #include "integrate/flow.hpp"
 #include "integrate/solver.hpp"
@@ -52,7 +53,7 @@ struct ArcPoint {  // filled by continue_arclength (analysis/arclength.hpp)
 template <int N>
 struct ArcEvent {  // a fold or period doubling found between two points
   using Vector = Eigen::Matrix<double, N, 1>;
-  std::string type;  // "fold" or "period-doubling"
+  BifurcationType type = BifurcationType::fold;  // fold or period_doubling
   double p = 0.0;
   Vector x = Vector::Zero();
   std::complex<double> multiplier;    // the one nearest +1 (fold) or −1 (period doubling)
@@ -249,7 +250,7 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
         at = std::move(c);
       }
       ArcEvent<N> event;
-      event.type = is_fold ? "fold" : "period-doubling";
+      event.type = is_fold ? BifurcationType::fold : BifurcationType::period_doubling;
       event.p = at.u[N];
       event.x = at.u.template head<N>();
       event.bracket = hi - lo;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <numbers>
-#include <sstream>
 
 #include "analysis/onset.hpp"
 
@@ -47,23 +46,13 @@ Bifurcation type_crossing(double a, const std::vector<std::complex<double>>& at_
   result.angle = std::arg(result.multiplier);
   result.bracket = std::abs(b - a);
   const bool complex_pair = std::abs(mu_u.imag()) > settings.imag_tol * std::abs(mu_u);
-  result.type = complex_pair ? "neimark-sacker" : (mu_u.real() < 0.0 ? "period-doubling" : "fold");
-
-  std::ostringstream note;
-  note.precision(4);
-  note << (losing_stability ? "loses" : "regains") << " stability";
-  if (complex_pair) {
-    note << "; rotation number " << result.angle / (2.0 * std::numbers::pi);
-    if (const int q = strong_resonance(result.angle, 0.1))
-      note << "; near the 1:" << q << " strong resonance (multiplier ≈ "
-           << (q == 2   ? "−1"
-               : q == 3 ? "e^{±2πi/3}"
-                        : "±i")
-           << ")";
-  } else if (std::abs(mu_s.imag()) > settings.imag_tol * std::abs(mu_s)) {
-    note << "; a complex pair met on the real axis just before crossing";
-  }
-  result.note = note.str();
+  result.type = complex_pair ? BifurcationType::neimark_sacker
+                             : (mu_u.real() < 0.0 ? BifurcationType::period_doubling : BifurcationType::fold);
+  result.losing_stability = losing_stability;
+  if (complex_pair)
+    result.strong_resonance = strong_resonance(result.angle, 0.1);
+  else
+    result.pair_met_on_axis = std::abs(mu_s.imag()) > settings.imag_tol * std::abs(mu_s);
   return result;
 }
 
@@ -132,11 +121,11 @@ StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& ga
         continue;
       Bifurcation fold;
       fold.Omega = last.Omega;
-      fold.type = "fold";
+      fold.type = BifurcationType::fold;
       fold.multiplier = m;
       fold.angle = 0.0;
       fold.bracket = std::abs(pass.branch.stop_Omega - last.Omega);
-      fold.note = "the branch turns back: natural continuation ends here, located to its last step";
+      fold.at_branch_end = true;
       pass.bifurcations.push_back(fold);
       break;
     }

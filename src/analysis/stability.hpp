@@ -12,20 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "analysis/bifurcation.hpp"
 #include "analysis/continuation.hpp"
 #include "analysis/sweep.hpp"
 
 namespace whirl {
-
-struct Bifurcation {                // filled by analysis/stability.cpp
-  double Omega = 0.0;               // the crossing (the bifurcation parameter, whatever it is)
-  std::string type;                 // "period-doubling" | "neimark-sacker" | "fold"
-  std::complex<double> multiplier;  // the crossing multiplier at Omega (Im ≥ 0 of a pair)
-  double angle = 0.0;               // arg of the crossing multiplier: for NS the rotation per period
-  std::string note;                 // direction (loss/gain of stability), strong resonance, bracket
-  double bracket = 0.0;             // width of the final bisection bracket
-  int bisection_steps = 0;
-};
 
 // One side of a crossing: a converged orbit at a parameter value.
 template <class Point>

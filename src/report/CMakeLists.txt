@@ -8,6 +8,7 @@ add_library(whirl_report STATIC
   envelope.cpp
   paper_figures.cpp
   findings.cpp
+  bifurcation_text.cpp
   comparison.cpp
   report_figures.cpp
   status.cpp

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 
+#include "report/bifurcation_text.hpp"
+
 namespace whirl {
 
 std::string fixed(double value, int decimals) {
@@ -17,12 +19,6 @@ std::string signed_fixed(double value, int decimals) {
   char text[64];
   std::snprintf(text, sizeof text, "%+.*f", decimals, value);
   return text;
-}
-
-std::string bifurcation_type_name(const std::string& type) {
-  if (type == "neimark-sacker") return "Neimark–Sacker";
-  if (type == "period-doubling") return "period doubling";
-  return type;
 }
 
 namespace {
@@ -206,9 +202,10 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
   for (const ControllerResults& r : results.controllers) {
     if (!r.stability || r.stability->bifurcations.empty()) continue;
     const Bifurcation& b = r.stability->bifurcations.front();
-    const std::string type = b.type == "fold" ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
+    const std::string type =
+        b.type == BifurcationType::fold ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
     cmp.sentences.push_back(
-        r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + b.note.substr(0, b.note.find(';')) +
+        r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + bifurcation_direction(b) +
         " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
         (b.multiplier.imag() < 0 ? " − " : " ± ") + fixed(std::abs(b.multiplier.imag()), 4) + "i).");
   }

@@ -57,9 +57,6 @@ struct Comparison {                     // filled by report/comparison.cpp
 
 Comparison compare_with_paper(const Study& study, const StudyResults& results);
 
-// "Neimark–Sacker", "period doubling", "fold": a Bifurcation::type for people.
-std::string bifurcation_type_name(const std::string& type);
-
 // "0.4250", "+0.0050": fixed decimals for tables.
 std::string fixed(double value, int decimals);
 std::string signed_fixed(double value, int decimals);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "figure/naming.hpp"
+#include "report/bifurcation_text.hpp"
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
 #include "report/method.hpp"
@@ -212,8 +213,8 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
               for (const Bifurcation& b : r.stability->bifurcations)
                 list.push_back({{"omega", fixed(b.Omega, 4)},
                                 {"type", bifurcation_type_name(b.type)},
-                                {"note", b.note + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
-                                             (b.multiplier.imag() < 0 ? " − " : " + ") +
+                                {"note", bifurcation_note(b) + " (crossing multiplier " +
+                                             fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " + ") +
                                              fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
             return list;
           }()}});

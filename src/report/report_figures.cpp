@@ -14,6 +14,7 @@
 #include "figure/strike_figures.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "report/bifurcation_text.hpp"
 #include "report/map_output.hpp"
 #include "report/map_study.hpp"
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "figure/naming.hpp"
+#include "report/bifurcation_text.hpp"
 #include "report/map_study.hpp"
 #include "report/results_json.hpp"
 #include "report/status.hpp"
@@ -75,8 +76,8 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
            nlohmann::json list = nlohmann::json::array();
            if (r.stability)
              for (const Bifurcation& b : r.stability->bifurcations)
-               list.push_back({{"omega", b.Omega}, {"type", b.type}, {"multiplier", {b.multiplier.real(), b.multiplier.imag()}},
-                               {"angle", b.angle}, {"note", b.note}, {"bracket", b.bracket}});
+               list.push_back({{"omega", b.Omega}, {"type", to_string(b.type)}, {"multiplier", {b.multiplier.real(), b.multiplier.imag()}},
+                               {"angle", b.angle}, {"note", bifurcation_note(b)}, {"bracket", b.bracket}});
            return list;
          }()},
         {"stability", r.stability && r.stability->ran

@@ -75,8 +75,8 @@ TEST(Arclength, FollowsTheHardeningDuffingSCurveThroughBothFolds) {
   ASSERT_EQ(branch.events.size(), 2u);
   const ArcEvent<2>& upper = branch.events[0];
   const ArcEvent<2>& lower = branch.events[1];
-  EXPECT_EQ(upper.type, "fold");
-  EXPECT_EQ(lower.type, "fold");
+  EXPECT_EQ(upper.type, BifurcationType::fold);
+  EXPECT_EQ(lower.type, BifurcationType::fold);
   EXPECT_LT(lower.p, upper.p);
   EXPECT_LT(upper.bracket, 1e-4);
   // A fold is where a real multiplier passes through +1.
@@ -118,7 +118,7 @@ TEST(Arclength, LocatesTheDuffingPeriodDoublingAndSwitchesOntoTheDoubledBranch) 
       continue_arclength(make, period, 0.20, Eigen::Vector2d(1.0, 0.0), 1, true, 0.15, 0.28, solver, settings);
   ASSERT_EQ(single.events.size(), 1u);
   const ArcEvent<2>& doubling = single.events.front();
-  EXPECT_EQ(doubling.type, "period-doubling");
+  EXPECT_EQ(doubling.type, BifurcationType::period_doubling);
   EXPECT_NEAR(doubling.p, reference, 1e-3);
   EXPECT_NEAR(doubling.multiplier.real(), -1.0, 1e-4);
   EXPECT_FALSE(single.points.back().stable);

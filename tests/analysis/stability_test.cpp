@@ -71,7 +71,7 @@ TEST(Stability, LocatesTheFirstPeriodDoublingOfTheForcedDuffingOscillator) {
   crossing.tol = 1e-6;
   const std::vector<Bifurcation> found = locate_bifurcations(branch, shoot, crossing);
   ASSERT_EQ(found.size(), 1u);
-  EXPECT_EQ(found[0].type, "period-doubling");
+  EXPECT_EQ(found[0].type, BifurcationType::period_doubling);
   EXPECT_NEAR(found[0].Omega, reference, 1e-3);
   EXPECT_NEAR(found[0].multiplier.real(), -1.0, 1e-4);
   EXPECT_NEAR(found[0].angle, std::numbers::pi, 1e-4);
@@ -93,26 +93,27 @@ TEST(Stability, TypesCrossingsFromTheMultipliersThatLeaveTheCircle) {
   using C = std::complex<double>;
   // A real multiplier through −1.
   const Bifurcation pd = type_crossing(1.0, {C(-0.98, 0), C(0.1, 0)}, 2.0, {C(-1.02, 0), C(0.1, 0)}, true);
-  EXPECT_EQ(pd.type, "period-doubling");
+  EXPECT_EQ(pd.type, BifurcationType::period_doubling);
   EXPECT_NEAR(pd.Omega, 1.5, 1e-12);
   EXPECT_NEAR(pd.multiplier.real(), -1.0, 1e-12);
   // Through +1, listed unstable side first: the crossing is still interpolated from the stable side.
   const Bifurcation fold = type_crossing(2.0, {C(1.03, 0), C(0.2, 0)}, 1.0, {C(0.99, 0), C(0.2, 0)}, false);
-  EXPECT_EQ(fold.type, "fold");
+  EXPECT_EQ(fold.type, BifurcationType::fold);
   EXPECT_NEAR(fold.Omega, 1.25, 1e-12);
-  EXPECT_NE(fold.note.find("regains"), std::string::npos);
+  EXPECT_FALSE(fold.losing_stability);
   // A complex pair at angle ±π/3: Neimark–Sacker with rotation number 1/6, no strong resonance.
   const C inside = std::polar(0.99, std::numbers::pi / 3), outside = std::polar(1.01, std::numbers::pi / 3);
   const Bifurcation ns = type_crossing(0.0, {std::conj(inside), inside}, 1.0, {std::conj(outside), outside}, true);
-  EXPECT_EQ(ns.type, "neimark-sacker");
+  EXPECT_EQ(ns.type, BifurcationType::neimark_sacker);
+  EXPECT_NEAR(ns.rotation_number(), 1.0 / 6.0, 1e-12);
   EXPECT_NEAR(ns.angle, std::numbers::pi / 3, 1e-12);
   EXPECT_NEAR(std::abs(ns.multiplier), 1.0, 1e-12);
-  EXPECT_EQ(ns.note.find("strong resonance"), std::string::npos);
+  EXPECT_EQ(ns.strong_resonance, 0);
   // A pair just off −1 is Neimark–Sacker next to the 1:2 resonance, not period doubling.
   const Bifurcation r2 =
       type_crossing(0.0, {C(-0.99, 0.006), C(-0.99, -0.006)}, 1.0, {C(-1.01, 0.006), C(-1.01, -0.006)}, true);
-  EXPECT_EQ(r2.type, "neimark-sacker");
-  EXPECT_NE(r2.note.find("1:2"), std::string::npos);
+  EXPECT_EQ(r2.type, BifurcationType::neimark_sacker);
+  EXPECT_EQ(r2.strong_resonance, 2);
 }
 
 ControllerGains tvs_gains() { return ControllerGains{ControllerKind::tvs, 0.0, 1.80, 0.05, 0.045}; }
@@ -165,14 +166,14 @@ TEST(Stability, PdPeriodOneLosesStabilityByNeimarkSackerNextToTheOneToTwoResonan
   EXPECT_EQ(pass.branch.stop, BranchStop::reached_end);
   ASSERT_EQ(pass.bifurcations.size(), 1u);
   const Bifurcation& b = pass.bifurcations.front();
-  EXPECT_EQ(b.type, "neimark-sacker");
+  EXPECT_EQ(b.type, BifurcationType::neimark_sacker);
   EXPECT_NEAR(b.Omega, 0.425, 0.005);
   EXPECT_LT(b.bracket, 1e-4);
   EXPECT_NEAR(std::abs(b.multiplier), 1.0, 1e-4);
   EXPECT_LT(b.multiplier.real(), -0.99);
   EXPECT_GT(b.multiplier.imag(), 0.0);
-  EXPECT_NE(b.note.find("1:2 strong resonance"), std::string::npos);
-  EXPECT_NE(b.note.find("loses"), std::string::npos);
+  EXPECT_EQ(b.strong_resonance, 2);
+  EXPECT_TRUE(b.losing_stability);
 }
 
 TEST(Stability, TvsPeriodOneLosesStabilityNearTheSweepOnset) {
@@ -182,7 +183,7 @@ TEST(Stability, TvsPeriodOneLosesStabilityNearTheSweepOnset) {
   ASSERT_TRUE(pass.ran);
   ASSERT_GE(pass.bifurcations.size(), 1u);
   const Bifurcation& b = pass.bifurcations.front();
-  EXPECT_EQ(b.type, "neimark-sacker");
+  EXPECT_EQ(b.type, BifurcationType::neimark_sacker);
   EXPECT_GT(b.Omega, 0.72);
   EXPECT_LT(b.Omega, 0.73);
   EXPECT_NEAR(std::abs(b.multiplier), 1.0, 1e-4);
@@ -222,7 +223,7 @@ TEST(Stability, ChainMultipliersCrossingOneAreLocatedToo) {
   chain.speeds.push_back(s);
   const auto found = chain_bifurcations(RotorParams{}, chain, ContinuationSettings{}, CrossingSettings{}, stats);
   ASSERT_EQ(found.size(), 1u);
-  EXPECT_EQ(found[0].type, "neimark-sacker");
+  EXPECT_EQ(found[0].type, BifurcationType::neimark_sacker);
   EXPECT_NEAR(found[0].Omega, 0.425, 0.005);
 }
 

@@ -7,7 +7,7 @@ whirl_test(report_run_tests
   LIBS whirl_report)
 
 whirl_test(findings_tests
-  SOURCES envelope_test.cpp findings_test.cpp comparison_test.cpp summary_test.cpp paper_figures_test.cpp
+  SOURCES envelope_test.cpp findings_test.cpp comparison_test.cpp bifurcation_text_test.cpp summary_test.cpp paper_figures_test.cpp
   LIBS whirl_report)
 
 whirl_test(handout_tests

@@ -173,9 +173,6 @@ TEST(Comparison, FixedAndSignedFixedRoundToTheGivenDecimals) {
   EXPECT_EQ(fixed(0.5, 0), "0");  // round half to even, as printf does
   EXPECT_EQ(signed_fixed(0.0053, 4), "+0.0053");
   EXPECT_EQ(signed_fixed(-0.0002, 3), "-0.000");
-  EXPECT_EQ(bifurcation_type_name("neimark-sacker"), "Neimark–Sacker");
-  EXPECT_EQ(bifurcation_type_name("period-doubling"), "period doubling");
-  EXPECT_EQ(bifurcation_type_name("fold"), "fold");
 }
 
 }  // namespace
