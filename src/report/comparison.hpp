@@ -57,7 +57,4 @@ struct Comparison {                     // filled by report/comparison.cpp
 
 Comparison compare_with_paper(const Study& study, const StudyResults& results);
 
-// "Neimark–Sacker", "period doubling", "fold": a Bifurcation::type for people.
-std::string bifurcation_type_name(const std::string& type);
-
 }  // namespace whirl

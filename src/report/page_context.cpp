@@ -4,6 +4,7 @@
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
+#include "report/bifurcation_text.hpp"
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
 #include "report/method.hpp"
@@ -198,8 +199,8 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
               for (const Bifurcation& b : r.stability->bifurcations)
                 list.push_back({{"omega", fixed(b.Omega, 4)},
                                 {"type", bifurcation_type_name(b.type)},
-                                {"note", b.note + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
-                                             (b.multiplier.imag() < 0 ? " − " : " + ") +
+                                {"note", bifurcation_note(b) + " (crossing multiplier " +
+                                             fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " + ") +
                                              fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
             return list;
           }()}});
