@@ -141,7 +141,11 @@ TEST_F(ReportRun, SummaryOnsetsAreNumbersInRangeAndPdfHasItsPages) {
 TEST_F(ReportRun, SecondRunReusesTheCacheAndGivesTheSameSummary) {
   ASSERT_EQ(first_->status, 0);
   ASSERT_EQ(second_->status, 0) << second_->err;
-  EXPECT_LT(second_->seconds, first_->seconds);
+  // The first run computes everything, the second takes every chain and speed from the cache (counted, not
+  // timed: a wall-time comparison fails on a loaded machine).
+  EXPECT_NE(first_->err.find("(0 cached results reused)"), std::string::npos) << first_->err;
+  EXPECT_EQ(second_->err.find("(0 cached results reused)"), std::string::npos) << second_->err;
+  EXPECT_NE(second_->err.find(" cached results reused)"), std::string::npos) << second_->err;
   auto a = nlohmann::json::parse(first_summary_);
   auto b = nlohmann::json::parse(slurp(root_ / "quick" / "summary.json"));
   for (auto* s : {&a, &b}) {
