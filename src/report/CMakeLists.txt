@@ -10,6 +10,7 @@ add_library(whirl_report STATIC
   findings.cpp
   bifurcation_text.cpp
   comparison.cpp
+  figure_captions.cpp
   report_figures.cpp
   status.cpp
   summary.cpp

@@ -16,6 +16,7 @@
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
 #include "report/bifurcation_text.hpp"
+#include "report/figure_captions.hpp"
 #include "report/map_output.hpp"
 #include "report/map_study.hpp"
 
@@ -220,43 +221,209 @@ class FigureWriter {
   RenderOptions options_;
 };
 
-// The paper's detail speed where our rotor strikes the stator: how it gets there, from the initial state.
-void strike_figures(const Study& study, const ControllerResults& r, const DetailResult& d, const std::string& params,
-                    FigureWriter& writer, FigureSet& set) {
+// What the figures of one controller share: its results, its main sweep and the parameters its captions name.
+struct ControllerContext {
+  const Study& study;
+  const ControllerResults& r;
+  const ChainResult* chain;  // the main sweep (the paper's diagrams are upward sweeps), or null
+  const Onset* onset;        // its onset, or null
+  std::string params;        // the rotor's parameters; the controller's label and gains
+
+  ControllerContext(const Study& s, const ControllerResults& results)
+      : study(s),
+        r(results),
+        chain(results.main_chain()),
+        onset(chain ? results.onset(chain->spec.direction) : nullptr),
+        params(parameters_text(s) + "; " + results.spec.label + " " + gains_text(results.spec)) {}
+
+  const std::string& name() const { return r.spec.name; }
+  ControllerLook look() const { return look_of(study, r.spec); }
+
+  SweepFacts sweep() const {
+    SweepFacts s;
+    s.label = r.spec.label;
+    s.direction = to_string(chain->spec.direction);
+    s.speeds = chain->speeds.size();
+    s.section_points = study.sweep.section_points;
+    if (onset && onset->found) s.onset = onset->refined;
+    s.continued = r.stability && r.stability->ran;
+    s.continued_points = s.continued && !r.stability->branch.points.empty();
+    s.params = params;
+    return s;
+  }
+
+  DetailFacts detail(const DetailResult& d) const {
+    return {r.spec.label, d.speed.Omega, d.speed.classification.response.label(), d.speed.transient_periods, params};
+  }
+
+  // The key detail speed's figures are candidates for the handout.
+  bool key_speed(double Omega) const { return Omega == study.detail.speeds.front(); }
+};
+
+// The largest multiplier modulus of the sweep's Newton-refined periodic orbits; NaN where there is none.
+MultiplierCurve sweep_multiplier_curve(const Study& study, const ControllerResults& r, const ChainResult& chain) {
+  MultiplierCurve curve;
+  curve.controller = look_of(study, r.spec);
+  for (const SpeedResult& s : chain.speeds) {
+    curve.omega.push_back(s.Omega);
+    const bool periodic = s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
+    curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
+  }
+  return curve;
+}
+
+// Its last `periods` forcing periods of a detail speed's time series: the index of the first sample kept.
+std::size_t tail_start(const DetailResult& d, std::size_t periods, int samples_per_period) {
+  const std::size_t keep = std::min<std::size_t>(d.speed.series.size(), periods * samples_per_period);
+  return d.speed.series.size() - keep;
+}
+
+void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  for (const std::string coordinate : {"x", "y"}) {
+    if (!c.chain || !c.study.figures.wants("bifurcation-" + coordinate)) continue;
+    const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
+    std::vector<Extent> windows;
+    for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
+    writer.add(set, bifurcation_figure(in, writer.preset(), windows),
+               figure_stem(c.name(), coordinate == "x" ? FigureKind::bifurcation_x : FigureKind::bifurcation_y),
+               c.name(), std::nullopt, bifurcation_caption(c.sweep(), coordinate),
+               false);  // the handout shows the comparison diagram instead
+  }
+}
+
+void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  if (!c.chain || !c.study.figures.wants("multipliers")) return;
+  MultipliersInput in;
+  in.curves.push_back(sweep_multiplier_curve(c.study, c.r, *c.chain));
+  const SweepFacts sweep = c.sweep();
+  // The continued period-1 branch carries the modulus on through 1 where the sweep has no stable orbit.
+  if (sweep.continued_points) {
+    MultiplierCurve continued;
+    continued.controller = c.look();
+    continued.continued = true;
+    for (const BranchPoint& p : c.r.stability->branch.points) {
+      continued.omega.push_back(p.Omega);
+      continued.max_modulus.push_back(p.max_multiplier);
+    }
+    in.curves.push_back(continued);
+  }
+  writer.add(set, multipliers_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::multipliers), c.name(),
+             std::nullopt, multipliers_caption(sweep), false);
+}
+
+void add_mathieu_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  if (!c.r.chart || !c.study.figures.wants("mathieu")) return;
+  MathieuInput in;
+  in.controller = c.look();
+  in.omega = c.r.chart->Omega;
+  in.p2 = c.r.chart->P2;
+  in.max_multiplier = c.r.chart->max_abs;
+  in.study_p2 = c.r.spec.gains.P2;
+  const ControllerGains& g = c.r.spec.gains;
+  const std::string caption = mathieu_caption(c.r.spec.label, g.P1, g.d, c.study.rotor.alpha, g.P2);
+  writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::mathieu), c.name(),
+             std::nullopt, caption, true, mathieu_csv(in, caption));
+}
+
+// A detail speed where the rotor strikes the stator: how it gets there, from the initial state.
+void add_strike_figures(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
   const StrikeTrace& trace = *d.strike;
   StrikeInput in;
-  in.controller = look_of(study, r.spec);
+  in.controller = c.look();
   in.omega = d.speed.Omega;
-  in.clearance = study.rotor.clearance;
+  in.clearance = c.study.rotor.clearance;
   in.strike_tau = trace.strike_tau;
   in.tau = trace.tau;
   for (const State& s : trace.states) {
     in.x.push_back(s[0]);
     in.y.push_back(s[1]);
   }
-  const std::string at = format_omega(d.speed.Omega);
-  const std::string from = trace.periods_skipped > 0
-                               ? "over the last forcing periods before the strike (" +
-                                     std::to_string(trace.periods_skipped) + " earlier periods not drawn)"
-                               : "from the initial state at τ = 0";
-  const std::string when = r.spec.label + " at Ω = " + at +
-                           ", started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the "
-                           "rotor on the pole face) at τ = " +
-                           fixed(trace.strike_tau, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " +
-                           params + ".";
-  const bool key = d.speed.Omega == study.detail.speeds.front();
-  writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::orbit, d.speed.Omega),
-             r.spec.name, d.speed.Omega,
-             "Whirl orbit y against x " + from +
-                 " up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: "
-                 "the last sample before the strike. " +
-                 when,
-             key);
-  writer.add(set, strike_radius_figure(in, writer.preset()),
-             figure_stem(r.spec.name, FigureKind::radius, d.speed.Omega), r.spec.name, d.speed.Omega,
-             "Orbit radius r(τ) and max(|x|, |y|) " + from +
-                 " against the clearance c and the strike level 0.98; dashed vertical: the strike time. " + when,
-             key);
+  const StrikeFacts facts{c.r.spec.label, d.speed.Omega, trace.strike_tau, trace.periods_skipped, c.params};
+  const bool key = c.key_speed(d.speed.Omega);
+  writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit, d.speed.Omega),
+             c.name(), d.speed.Omega, strike_orbit_caption(facts), key);
+  writer.add(set, strike_radius_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::radius, d.speed.Omega),
+             c.name(), d.speed.Omega, strike_radius_caption(facts), key);
+}
+
+void add_orbit_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  if (!c.study.figures.wants("orbit")) return;
+  const int samples = c.study.simulation.samples_per_period;
+  OrbitInput in;
+  in.controller = c.look();
+  in.omega = d.speed.Omega;
+  in.clearance = c.study.rotor.clearance;
+  in.response_class = d.speed.classification.response.label();
+  const std::size_t first = tail_start(d, 64, samples);
+  for (std::size_t i = first; i < d.speed.series.size(); ++i) {
+    in.x.push_back(d.speed.series[i][0]);
+    in.y.push_back(d.speed.series[i][1]);
+  }
+  for (const State& p : d.speed.section) {
+    in.section_x.push_back(p[0]);
+    in.section_y.push_back(p[1]);
+  }
+  writer.add(set, orbit_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit, d.speed.Omega), c.name(),
+             d.speed.Omega, orbit_caption(c.detail(d), (d.speed.series.size() - first) / samples),
+             c.key_speed(d.speed.Omega));
+}
+
+SpectrumInput spectrum_input(const ControllerContext& c, const DetailResult& d, const Spectrum& spectrum,
+                             const std::vector<Peak>& peaks) {
+  SpectrumInput in;
+  in.controller = c.look();
+  in.omega = d.speed.Omega;
+  in.frequency = spectrum.frequency;
+  in.power_db = spectrum.power_db;
+  for (const Peak& p : peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
+  return in;
+}
+
+void add_spectrum_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  if (!d.spectrum || !c.study.figures.wants("spectrum")) return;
+  const SpectrumInput in = spectrum_input(c, d, *d.spectrum, d.peaks);
+  writer.add(set, spectrum_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::spectrum, d.speed.Omega),
+             c.name(), d.speed.Omega, spectrum_caption(c.detail(d), d.spectrum->periods), c.key_speed(d.speed.Omega));
+}
+
+void add_full_spectrum_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  if (!d.full || !c.study.figures.wants("full-spectrum")) return;
+  const SpectrumInput in = spectrum_input(c, d, *d.full, d.full_peaks);
+  writer.add(set, full_spectrum_figure(in, writer.preset()),
+             figure_stem(c.name(), FigureKind::full_spectrum, d.speed.Omega), c.name(), d.speed.Omega,
+             full_spectrum_caption(c.detail(d)), false);
+}
+
+void add_poincare_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  if (!c.study.figures.wants("poincare")) return;
+  PoincareInput in;
+  in.controller = c.look();
+  in.omega = d.speed.Omega;
+  in.clearance = c.study.rotor.clearance;
+  in.response_class = d.speed.classification.response.label();
+  const std::string& plane = c.study.figures.poincare_plane;
+  in.plane = plane == "x-xdot" ? PoincarePlane::x_xdot : plane == "both" ? PoincarePlane::both : PoincarePlane::x_y;
+  for (const State& p : d.speed.section) {
+    in.x.push_back(p[0]);
+    in.y.push_back(p[1]);
+    in.xdot.push_back(p[2]);
+  }
+  writer.add(set, poincare_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::poincare, d.speed.Omega),
+             c.name(), d.speed.Omega, poincare_caption(c.detail(d), d.speed.section.size(), in.plane), false);
+}
+
+// One detail speed: its orbit, spectra and Poincaré map, or, with no steady orbit, a note (and the strike).
+void add_detail_figures(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  if (d.speed.series.empty()) {
+    set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response.label(),
+                                            d.speed.classification.evidence, d.strike.has_value()));
+    if (d.strike && c.study.figures.wants("orbit")) add_strike_figures(c, d, writer, set);
+    return;
+  }
+  add_orbit_figure(c, d, writer, set);
+  add_spectrum_figure(c, d, writer, set);
+  add_full_spectrum_figure(c, d, writer, set);
+  add_poincare_figure(c, d, writer, set);
 }
 
 // The cascades look alike: the handout shows one, of the first TVS controller (else the first controller).
@@ -266,325 +433,159 @@ std::string handout_cascade(const Study& study) {
   return study.controllers.empty() ? "" : study.controllers.front().name;
 }
 
+// One slice per cascade speed, of its power spectrum (&CascadeSpectrum::spectrum) or its full spectrum. A speed
+// where the rotor struck the stator has none: its empty slice sits on the floor, so the surface drops there
+// instead of bridging the gap between its neighbours.
+std::vector<CascadeSlice> cascade_slices(const ControllerResults& r, std::optional<Spectrum> CascadeSpectrum::*which) {
+  std::vector<CascadeSlice> slices;
+  for (const CascadeSpectrum& s : r.cascade) {
+    const std::optional<Spectrum>& spectrum = s.*which;
+    slices.push_back(spectrum ? CascadeSlice{s.Omega, spectrum->frequency, spectrum->power_db}
+                              : CascadeSlice{s.Omega, {}, {}});
+  }
+  return slices;
+}
+
+void add_cascade_figure(const ControllerContext& c, FigureWriter& writer, Renderer3D& renderer, FigureSet& set) {
+  if (c.r.cascade.empty() || !c.study.figures.wants("cascade")) return;
+  CascadeInput in;
+  in.controller = c.look();
+  in.slices = cascade_slices(c.r, &CascadeSpectrum::spectrum);
+  if (in.slices.size() < 2) return;
+  writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, figure_stem(c.name(), FigureKind::cascade),
+                   c.name(), std::nullopt, cascade_caption(c.r.spec.label, in.slices.size(), c.params),
+                   c.name() == handout_cascade(c.study));
+}
+
+void add_waterfall_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  if (c.r.cascade.empty() || !c.study.figures.wants("waterfall")) return;
+  WaterfallInput in;
+  in.controller = c.look();
+  in.slices = cascade_slices(c.r, &CascadeSpectrum::full);
+  if (in.slices.size() < 2) return;
+  const std::string caption =
+      waterfall_caption(c.r.spec.label, in.slices.size(), in.levels, in.dynamic_range_db, c.params);
+  Figure fig = waterfall_figure(in, writer.preset());
+  const double shown = fig.axes.front().y.max.value_or(INFINITY);
+  std::string csv = waterfall_csv(in, shown, caption);
+  writer.add(set, std::move(fig), figure_stem(c.name(), FigureKind::waterfall), c.name(), std::nullopt, caption, false,
+             std::move(csv));
+}
+
+// One 3D orbit per controller: the first detail speed with a steady orbit.
+void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, Renderer3D& renderer, FigureSet& set) {
+  if (!c.study.figures.wants("orbit")) return;
+  const auto d = std::find_if(c.r.details.begin(), c.r.details.end(),
+                              [](const DetailResult& detail) { return !detail.speed.series.empty(); });
+  if (d == c.r.details.end()) return;
+  const int samples = c.study.simulation.samples_per_period;
+  Orbit3DInput in;
+  in.controller = c.look();
+  in.omega = d->speed.Omega;
+  in.clearance = c.study.rotor.clearance;
+  const std::size_t first = tail_start(*d, 12, samples);
+  for (std::size_t i = first; i < d->speed.series.size(); ++i) {
+    in.tau.push_back(d->speed.series_tau[i]);
+    in.x.push_back(d->speed.series[i][0]);
+    in.y.push_back(d->speed.series[i][1]);
+  }
+  writer.add_scene(
+      set, orbit_3d_scene(in, writer.preset()), renderer, figure_stem(c.name(), FigureKind::orbit_3d, d->speed.Omega),
+      c.name(), d->speed.Omega,
+      orbit_3d_caption(c.r.spec.label, d->speed.Omega, (d->speed.series.size() - first) / samples, c.params), false);
+}
+
 void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, Renderer3D& renderer,
                         FigureSet& set) {
-  const std::string& name = r.spec.name;
-  const std::string params = parameters_text(study) + "; " + r.spec.label + " " + gains_text(r.spec);
-  const ChainResult* chain = r.main_chain();
-  const Onset* onset = chain ? r.onset(chain->spec.direction) : nullptr;
-  const std::string direction = chain ? std::string(to_string(chain->spec.direction)) : "";
-  const std::string sweep_text =
-      chain ? std::to_string(chain->speeds.size()) + " speeds, " + direction + "ward continuation sweep" : "";
-  for (const std::string coordinate : {"x", "y"}) {
-    const std::string kind = "bifurcation-" + coordinate;
-    if (!chain || !study.figures.wants(kind)) continue;
-    const BifurcationInput in = bifurcation_input(study, r, *chain, onset, coordinate);
-    std::vector<Extent> windows;
-    for (const auto& w : study.figures.windows) windows.push_back({w[0], w[1]});
-    Figure fig = bifurcation_figure(in, writer.preset(), windows);
-    writer.add(set, std::move(fig),
-               figure_stem(name, coordinate == "x" ? FigureKind::bifurcation_x : FigureKind::bifurcation_y), name,
-               std::nullopt,
-               r.spec.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" + sweep_text +
-                   ", " + std::to_string(study.sweep.section_points) +
-                   " section points per speed after the transient), coloured by response class" +
-                   (onset && onset->found
-                        ? "; dashed line: onset of non-synchronous response at Ω = " + fixed(onset->refined, 4)
-                        : std::string()) +
-                   (r.stability && r.stability->ran
-                        ? "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable"
-                        : "") +
-                   ". " + params + ".",
-               false);  // the handout shows the comparison diagram instead
-  }
-  if (chain && study.figures.wants("multipliers")) {
-    MultipliersInput in;
-    MultiplierCurve curve;
+  const ControllerContext c(study, r);
+  add_bifurcation_figures(c, writer, set);
+  add_multipliers_figure(c, writer, set);
+  add_mathieu_figure(c, writer, set);
+  for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
+  add_cascade_figure(c, writer, renderer, set);
+  add_waterfall_figure(c, writer, set);
+  add_orbit_3d_figure(c, writer, renderer, set);
+}
+
+void add_compare_bifurcation_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
+                                    FigureSet& set) {
+  if (!study.figures.wants("bifurcation-x")) return;
+  std::vector<BifurcationInput> ins;
+  for (const ControllerResults& r : results.controllers)
+    if (const ChainResult* chain = r.main_chain())
+      ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), "x"));
+  if (ins.size() < 2) return;
+  writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x),
+             "compare", std::nullopt, compare_bifurcation_caption(parameters_text(study)), true);
+}
+
+void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  if (!study.figures.wants("regimes")) return;
+  const std::string params = parameters_text(study);
+  RegimeStripInput in;
+  for (const ControllerResults& r : results.controllers)
+    for (std::size_t i = 0; i < r.chains.size(); ++i) {
+      RegimeRow row;
+      row.controller = look_of(study, r.spec);
+      row.direction = to_string(r.chains[i].spec.direction);
+      row.intervals = bands_of(r.chains[i]);
+      if (r.onsets[i].found) row.onset = r.onsets[i].refined;
+      in.rows.push_back(row);
+      in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
+    }
+  in.omega_range = Extent{study.sweep.from, study.sweep.to};
+  // The strip's data are its intervals, not the drawn rows: one row per regime run of each sweep.
+  std::string csv =
+      "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
+      "# Each grid speed owns the half-way interval to its neighbours. " +
+      params +
+      ".\n"
+      "controller,direction,omega_from,omega_to,class\n";
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains)
+      for (const RegimeBand& b : bands_of(chain))
+        csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," +
+               format_omega(b.to) + "," + b.response_class + "\n";
+  writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
+             regimes_caption(study.sweep.directions, !study.paper.intervals.empty(), params), true, csv);
+}
+
+void add_contact_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  if (!study.figures.wants("contact")) return;
+  ContactInput in;
+  in.clearance = study.rotor.clearance;
+  for (const ControllerResults& r : results.controllers) {
+    const ChainResult* chain = r.main_chain();
+    if (!chain) continue;
+    ContactCurve curve;
     curve.controller = look_of(study, r.spec);
     for (const SpeedResult& s : chain->speeds) {
+      const bool struck = s.section.empty();
       curve.omega.push_back(s.Omega);
-      const bool periodic =
-          s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
-      curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
+      curve.max_radius.push_back(struck ? nan_value : s.max_radius);
+      curve.contact_fraction.push_back(struck ? nan_value : s.contact_fraction);
     }
     in.curves.push_back(curve);
-    // The continued period-1 branch carries the modulus on through 1 where the sweep has no stable orbit.
-    const bool branch = r.stability && r.stability->ran && !r.stability->branch.points.empty();
-    if (branch) {
-      MultiplierCurve continued;
-      continued.controller = look_of(study, r.spec);
-      continued.continued = true;
-      for (const BranchPoint& p : r.stability->branch.points) {
-        continued.omega.push_back(p.Omega);
-        continued.max_modulus.push_back(p.max_multiplier);
-      }
-      in.curves.push_back(continued);
-    }
-    writer.add(
-        set, multipliers_figure(in, writer.preset()), figure_stem(name, FigureKind::multipliers), name, std::nullopt,
-        r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
-            direction + "ward sweep (gaps: no stable periodic orbit)" +
-            (branch ? "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the "
-                      "bifurcation"
-                    : "") +
-            ". " + params + ".",
-        false);
   }
-  if (r.chart && study.figures.wants("mathieu")) {
-    MathieuInput in;
-    in.controller = look_of(study, r.spec);
-    in.omega = r.chart->Omega;
-    in.p2 = r.chart->P2;
-    in.max_multiplier = r.chart->max_abs;
-    in.study_p2 = r.spec.gains.P2;
-    const std::string caption =
-        r.spec.label +
-        ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
-        decimal_text(r.spec.gains.P1) + ", d = " + decimal_text(r.spec.gains.d) +
-        ", α = " + decimal_text(study.rotor.alpha) +
-        "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " + decimal_text(r.spec.gains.P2) + ".";
-    writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(name, FigureKind::mathieu), name, std::nullopt,
-               caption, true, mathieu_csv(in, caption));
-  }
-  for (const DetailResult& d : r.details) {
-    const double Omega = d.speed.Omega;
-    const std::string at = format_omega(Omega);
-    const std::string cls = d.speed.classification.response.label();
-    if (d.speed.series.empty()) {
-      set.notes.push_back(r.spec.label + " at Ω = " + at + ": " + cls + " (" + d.speed.classification.evidence +
-                          "); no steady orbit, spectrum or Poincaré map to draw" +
-                          (d.strike ? ": the orbit up to the strike and r(τ) show what happens instead." : "."));
-      if (d.strike && study.figures.wants("orbit")) strike_figures(study, r, d, params, writer, set);
-      continue;
-    }
-    const std::string when = r.spec.label + " at Ω = " + at + " (" + cls + "), after " +
-                             std::to_string(d.speed.transient_periods) + " transient periods from the initial state; " +
-                             params + ".";
-    if (study.figures.wants("orbit")) {
-      OrbitInput in;
-      in.controller = look_of(study, r.spec);
-      in.omega = Omega;
-      in.clearance = study.rotor.clearance;
-      in.response_class = cls;
-      const std::size_t keep = std::min<std::size_t>(d.speed.series.size(), 64u * study.simulation.samples_per_period);
-      for (std::size_t i = d.speed.series.size() - keep; i < d.speed.series.size(); ++i) {
-        in.x.push_back(d.speed.series[i][0]);
-        in.y.push_back(d.speed.series[i][1]);
-      }
-      for (const State& p : d.speed.section) {
-        in.section_x.push_back(p[0]);
-        in.section_y.push_back(p[1]);
-      }
-      writer.add(set, orbit_figure(in, writer.preset()), figure_stem(name, FigureKind::orbit, Omega), name, Omega,
-                 "Whirl orbit y against x over the last " + std::to_string(keep / study.simulation.samples_per_period) +
-                     " forcing periods, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; "
-                     "dots: section points. " +
-                     when,
-                 Omega == study.detail.speeds.front());
-    }
-    if (d.spectrum && study.figures.wants("spectrum")) {
-      SpectrumInput in;
-      in.controller = look_of(study, r.spec);
-      in.omega = Omega;
-      in.frequency = d.spectrum->frequency;
-      in.power_db = d.spectrum->power_db;
-      for (const Peak& p : d.peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
-      writer.add(set, spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::spectrum, Omega), name, Omega,
-                 "Power spectrum of x(τ) (Hann window, " + std::to_string(d.spectrum->periods) +
-                     " forcing periods, one-sided power in dB of the mean square) against ω/ω_n; peaks labelled as "
-                     "multiples of Ω. " +
-                     when,
-                 Omega == study.detail.speeds.front());
-    }
-    if (d.full && study.figures.wants("full-spectrum")) {
-      SpectrumInput in;
-      in.controller = look_of(study, r.spec);
-      in.omega = Omega;
-      in.frequency = d.full->frequency;
-      in.power_db = d.full->power_db;
-      for (const Peak& p : d.full_peaks) in.peaks.push_back({p.frequency, p.power_db, p.label});
-      writer.add(set, full_spectrum_figure(in, writer.preset()), figure_stem(name, FigureKind::full_spectrum, Omega),
-                 name, Omega,
-                 "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + when,
-                 false);
-    }
-    if (study.figures.wants("poincare")) {
-      PoincareInput in;
-      in.controller = look_of(study, r.spec);
-      in.omega = Omega;
-      in.clearance = study.rotor.clearance;
-      in.response_class = cls;
-      in.plane = study.figures.poincare_plane == "x-xdot" ? PoincarePlane::x_xdot
-                 : study.figures.poincare_plane == "both" ? PoincarePlane::both
-                                                          : PoincarePlane::x_y;
-      for (const State& p : d.speed.section) {
-        in.x.push_back(p[0]);
-        in.y.push_back(p[1]);
-        in.xdot.push_back(p[2]);
-      }
-      const std::string plane = in.plane == PoincarePlane::x_y      ? "(x, y)"
-                                : in.plane == PoincarePlane::x_xdot ? "(x, x′), x′ = dx/dτ"
-                                                                    : "(a) (x, y) and (b) (x, x′), x′ = dx/dτ";
-      writer.add(set, poincare_figure(in, writer.preset()), figure_stem(name, FigureKind::poincare, Omega), name, Omega,
-                 "Poincaré map: " + std::to_string(d.speed.section.size()) + " stroboscopic section points " + plane +
-                     " at τ_k = 2πk/Ω. " + when,
-                 false);
-    }
-  }
-  if (!r.cascade.empty() && study.figures.wants("cascade")) {
-    CascadeInput in;
-    in.controller = look_of(study, r.spec);
-    // A speed where the rotor struck the stator has no spectrum: an empty slice sits on the floor, so the
-    // surface drops there instead of bridging the gap between its neighbours.
-    for (const CascadeSpectrum& c : r.cascade)
-      in.slices.push_back(c.spectrum ? CascadeSlice{c.Omega, c.spectrum->frequency, c.spectrum->power_db}
-                                     : CascadeSlice{c.Omega, {}, {}});
-    if (in.slices.size() >= 2)
-      writer.add_scene(
-          set, cascade_scene(in, writer.preset()), renderer, figure_stem(name, FigureKind::cascade), name, std::nullopt,
-          r.spec.label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" +
-              std::to_string(in.slices.size()) +
-              " speeds continued from the upward sweep; speeds where the rotor struck the stator are black strips on "
-              "the floor); the red line marks ω = Ω; the frequency axis ends past the highest content. " +
-              params + ".",
-          name == handout_cascade(study));
-  }
-  if (!r.cascade.empty() && study.figures.wants("waterfall")) {
-    WaterfallInput in;
-    in.controller = look_of(study, r.spec);
-    for (const CascadeSpectrum& c : r.cascade)
-      in.slices.push_back(c.full ? CascadeSlice{c.Omega, c.full->frequency, c.full->power_db}
-                                 : CascadeSlice{c.Omega, {}, {}});
-    if (in.slices.size() >= 2) {
-      const std::string caption =
-          r.spec.label + ": full spectra of x + i·y against Ω (" + std::to_string(in.slices.size()) +
-          " speeds continued from the upward sweep), power in " + std::to_string(in.levels) + " levels of " +
-          decimal_text(in.dynamic_range_db / in.levels) +
-          " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck "
-          "the stator. The vector companion of the 3D cascade. " +
-          params + ".";
-      Figure fig = waterfall_figure(in, writer.preset());
-      const double shown = fig.axes.front().y.max.value_or(INFINITY);
-      std::string csv = waterfall_csv(in, shown, caption);
-      writer.add(set, std::move(fig), figure_stem(name, FigureKind::waterfall), name, std::nullopt, caption, false,
-                 std::move(csv));
-    }
-  }
-  for (const DetailResult& d : r.details) {
-    if (d.speed.series.empty() || !study.figures.wants("orbit")) continue;
-    Orbit3DInput in;
-    in.controller = look_of(study, r.spec);
-    in.omega = d.speed.Omega;
-    in.clearance = study.rotor.clearance;
-    const std::size_t keep = std::min<std::size_t>(d.speed.series.size(), 12u * study.simulation.samples_per_period);
-    for (std::size_t i = d.speed.series.size() - keep; i < d.speed.series.size(); ++i) {
-      in.tau.push_back(d.speed.series_tau[i]);
-      in.x.push_back(d.speed.series[i][0]);
-      in.y.push_back(d.speed.series[i][1]);
-    }
-    writer.add_scene(set, orbit_3d_scene(in, writer.preset()), renderer,
-                     figure_stem(name, FigureKind::orbit_3d, d.speed.Omega), name, d.speed.Omega,
-                     r.spec.label + ": the whirl orbit unrolled along τ over the last " +
-                         std::to_string(keep / study.simulation.samples_per_period) +
-                         " forcing periods at Ω = " + format_omega(d.speed.Omega) + ". " + params + ".",
-                     false);
-    break;  // one 3D orbit per controller: the first detail speed with a steady orbit
-  }
+  writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
+             contact_caption(parameters_text(study)), true);
+}
+
+void add_compare_multipliers_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
+                                    FigureSet& set) {
+  if (!study.figures.wants("multipliers")) return;
+  MultipliersInput in;
+  for (const ControllerResults& r : results.controllers)
+    if (const ChainResult* chain = r.main_chain()) in.curves.push_back(sweep_multiplier_curve(study, r, *chain));
+  writer.add(set, multipliers_figure(in, writer.preset()), compare_stem(FigureKind::multipliers), "compare",
+             std::nullopt, compare_multipliers_caption(parameters_text(study)), false);
 }
 
 void comparison_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  const std::string params = parameters_text(study);
-  if (study.figures.wants("bifurcation-x")) {
-    std::vector<BifurcationInput> ins;
-    for (const ControllerResults& r : results.controllers)
-      if (const ChainResult* chain = r.main_chain())
-        ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), "x"));
-    if (ins.size() >= 2)
-      writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x),
-                 "compare", std::nullopt,
-                 "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, "
-                 "onsets dashed). " +
-                     params + ".",
-                 true);
-  }
-  if (study.figures.wants("regimes")) {
-    RegimeStripInput in;
-    for (const ControllerResults& r : results.controllers)
-      for (std::size_t i = 0; i < r.chains.size(); ++i) {
-        RegimeRow row;
-        row.controller = look_of(study, r.spec);
-        row.direction = to_string(r.chains[i].spec.direction);
-        row.intervals = bands_of(r.chains[i]);
-        if (r.onsets[i].found) row.onset = r.onsets[i].refined;
-        in.rows.push_back(row);
-        in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
-      }
-    in.omega_range = Extent{study.sweep.from, study.sweep.to};
-    // The strip's data are its intervals, not the drawn rows: one row per regime run of each sweep.
-    std::string csv =
-        "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
-        "# Each grid speed owns the half-way interval to its neighbours. " +
-        params +
-        ".\n"
-        "controller,direction,omega_from,omega_to,class\n";
-    for (const ControllerResults& r : results.controllers)
-      for (const ChainResult& chain : r.chains)
-        for (const RegimeBand& b : bands_of(chain))
-          csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," +
-                 format_omega(b.to) + "," + b.response_class + "\n";
-    writer.add(
-        set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
-        "Response class against Ω for every controller and sweep direction (rows in study order: " +
-            std::string(study.sweep.directions.size() > 1 ? "up then down" : study.sweep.directions.front()) +
-            " per controller, ↑ upward, ↓ downward sweep), onsets marked" +
-            (study.paper.intervals.empty() ? std::string() : "; the bar above a band: the paper's stated intervals") +
-            ". " + params + ".",
-        true, csv);
-  }
-  if (study.figures.wants("contact")) {
-    ContactInput in;
-    in.clearance = study.rotor.clearance;
-    for (const ControllerResults& r : results.controllers) {
-      const ChainResult* chain = r.main_chain();
-      if (!chain) continue;
-      ContactCurve curve;
-      curve.controller = look_of(study, r.spec);
-      for (const SpeedResult& s : chain->speeds) {
-        const bool struck = s.section.empty();
-        curve.omega.push_back(s.Omega);
-        curve.max_radius.push_back(struck ? nan_value : s.max_radius);
-        curve.contact_fraction.push_back(struck ? nan_value : s.contact_fraction);
-      }
-      in.curves.push_back(curve);
-    }
-    writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
-               "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the "
-               "clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor "
-               "struck the stator. " +
-                   params + ".",
-               true);
-  }
-  if (study.figures.wants("multipliers")) {
-    MultipliersInput in;
-    for (const ControllerResults& r : results.controllers) {
-      const ChainResult* chain = r.main_chain();
-      if (!chain) continue;
-      MultiplierCurve curve;
-      curve.controller = look_of(study, r.spec);
-      for (const SpeedResult& s : chain->speeds) {
-        curve.omega.push_back(s.Omega);
-        const bool periodic =
-            s.classification.response.kind == ResponseKind::periodic && s.classification.orbit.converged;
-        curve.max_modulus.push_back(periodic ? s.classification.orbit.max_multiplier : nan_value);
-      }
-      in.curves.push_back(curve);
-    }
-    writer.add(
-        set, multipliers_figure(in, writer.preset()), compare_stem(FigureKind::multipliers), "compare", std::nullopt,
-        "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward sweeps). " +
-            params + ".",
-        false);
-  }
+  add_compare_bifurcation_figure(study, results, writer, set);
+  add_regimes_figure(study, results, writer, set);
+  add_contact_figure(study, results, writer, set);
+  add_compare_multipliers_figure(study, results, writer, set);
 }
 
 }  // namespace
@@ -616,22 +617,22 @@ void write_sweep_tables(const StudyResults& results, const std::filesystem::path
                         sweep_table_csv(chain));
 }
 
-std::string map_caption(const MapResult& map, const ControllerSpec& c) {
+MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
   const MapSpec& s = map.spec;
-  std::string text = c.label + ": the response class over Ω × " + s.key + " (" + std::to_string(s.rows.size()) +
-                     " values " + decimal_text(s.rows.front().value) + "–" + decimal_text(s.rows.back().value) + ", " +
-                     std::to_string(s.omegas.size()) +
-                     " speeds each, one continuation chain per value and direction); "
-                     "black: the rotor struck the stator; lines: the onset of non-synchronous whirl, bisected to " +
-                     decimal_text(s.onset_tol) + " (solid up, dashed down)";
-  if (!map.natural_frequency.empty()) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
-  const bool any_unstable =
+  MapFacts m;
+  m.label = c.label;
+  m.key = s.key;
+  m.values = s.rows.size();
+  m.value_from = s.rows.front().value;
+  m.value_to = s.rows.back().value;
+  m.speeds = s.omegas.size();
+  m.onset_tol = s.onset_tol;
+  m.natural_frequency = !map.natural_frequency.empty();
+  m.mathieu_checked = !map.mathieu_unstable.empty();
+  m.mathieu_unstable =
       std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
-  if (any_unstable)
-    text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
-  else if (!map.mathieu_unstable.empty())
-    text += "; no cell is Mathieu-unstable (contact-free, linearised)";
-  return text + ". " + gains_text(c) + ".";
+  m.gains = gains_text(c);
+  return m;
 }
 
 }  // namespace
@@ -646,8 +647,8 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
-               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map, c), true,
-               map_csv(map));
+               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map_facts(map, c)),
+               true, map_csv(map));
   }
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
   std::vector<std::string> raster_only;

@@ -1,0 +1,172 @@
+#include "report/figure_captions.hpp"
+
+#include "base/number_text.hpp"
+#include "figure/naming.hpp"
+
+namespace whirl {
+
+namespace {
+
+// What every caption of a detail speed ends with: where the orbit was taken and at which parameters.
+std::string detail_tail(const DetailFacts& d) {
+  return d.label + " at Ω = " + format_omega(d.omega) + " (" + d.response_class + "), after " +
+         std::to_string(d.transient_periods) + " transient periods from the initial state; " + d.params + ".";
+}
+
+std::string strike_from(const StrikeFacts& s) {
+  return s.periods_skipped > 0 ? "over the last forcing periods before the strike (" +
+                                     std::to_string(s.periods_skipped) + " earlier periods not drawn)"
+                               : "from the initial state at τ = 0";
+}
+
+std::string strike_tail(const StrikeFacts& s) {
+  return s.label + " at Ω = " + format_omega(s.omega) +
+         ", started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the rotor on the "
+         "pole face) at τ = " +
+         fixed(s.strike_tau, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " + s.params + ".";
+}
+
+std::string plane_text(PoincarePlane plane) {
+  switch (plane) {
+    case PoincarePlane::x_y: return "(x, y)";
+    case PoincarePlane::x_xdot: return "(x, x′), x′ = dx/dτ";
+    case PoincarePlane::both: return "(a) (x, y) and (b) (x, x′), x′ = dx/dτ";
+  }
+  return "(x, y)";
+}
+
+}  // namespace
+
+std::string bifurcation_caption(const SweepFacts& s, const std::string& coordinate) {
+  std::string text = s.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
+                     std::to_string(s.speeds) + " speeds, " + s.direction + "ward continuation sweep, " +
+                     std::to_string(s.section_points) +
+                     " section points per speed after the transient), coloured by response class";
+  if (s.onset) text += "; dashed line: onset of non-synchronous response at Ω = " + fixed(*s.onset, 4);
+  if (s.continued) text += "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable";
+  return text + ". " + s.params + ".";
+}
+
+std::string multipliers_caption(const SweepFacts& s) {
+  std::string text = s.label +
+                     ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
+                     s.direction + "ward sweep (gaps: no stable periodic orbit)";
+  if (s.continued_points)
+    text +=
+        "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the "
+        "bifurcation";
+  return text + ". " + s.params + ".";
+}
+
+std::string mathieu_caption(const std::string& label, double P1, double d, double alpha, double P2) {
+  return label + ": stability of the linearised contact-free system (damped Mathieu equation) over Ω × P2 at P1 = " +
+         decimal_text(P1) + ", d = " + decimal_text(d) + ", α = " + decimal_text(alpha) +
+         "; shaded: largest |Floquet multiplier| > 1; line: the study's P2 = " + decimal_text(P2) + ".";
+}
+
+std::string orbit_caption(const DetailFacts& d, std::size_t periods) {
+  return "Whirl orbit y against x over the last " + std::to_string(periods) +
+         " forcing periods, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dots: section "
+         "points. " +
+         detail_tail(d);
+}
+
+std::string spectrum_caption(const DetailFacts& d, int periods) {
+  return "Power spectrum of x(τ) (Hann window, " + std::to_string(periods) +
+         " forcing periods, one-sided power in dB of the mean square) against ω/ω_n; peaks labelled as multiples of "
+         "Ω. " +
+         detail_tail(d);
+}
+
+std::string full_spectrum_caption(const DetailFacts& d) {
+  return "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + detail_tail(d);
+}
+
+std::string poincare_caption(const DetailFacts& d, std::size_t points, PoincarePlane plane) {
+  return "Poincaré map: " + std::to_string(points) + " stroboscopic section points " + plane_text(plane) +
+         " at τ_k = 2πk/Ω. " + detail_tail(d);
+}
+
+std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params) {
+  return label + ": the whirl orbit unrolled along τ over the last " + std::to_string(periods) +
+         " forcing periods at Ω = " + format_omega(omega) + ". " + params + ".";
+}
+
+std::string undrawn_detail_note(const std::string& label, double omega, const std::string& response_class,
+                                const std::string& evidence, bool strike) {
+  return label + " at Ω = " + format_omega(omega) + ": " + response_class + " (" + evidence +
+         "); no steady orbit, spectrum or Poincaré map to draw" +
+         (strike ? ": the orbit up to the strike and r(τ) show what happens instead." : ".");
+}
+
+std::string strike_orbit_caption(const StrikeFacts& s) {
+  return "Whirl orbit y against x " + strike_from(s) +
+         " up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: the last "
+         "sample before the strike. " +
+         strike_tail(s);
+}
+
+std::string strike_radius_caption(const StrikeFacts& s) {
+  return "Orbit radius r(τ) and max(|x|, |y|) " + strike_from(s) +
+         " against the clearance c and the strike level 0.98; dashed vertical: the strike time. " + strike_tail(s);
+}
+
+std::string cascade_caption(const std::string& label, std::size_t speeds, const std::string& params) {
+  return label + ": cascade of power spectra of x (dB) against ω/ω_n, one per speed (" + std::to_string(speeds) +
+         " speeds continued from the upward sweep; speeds where the rotor struck the stator are black strips on the "
+         "floor); the red line marks ω = Ω; the frequency axis ends past the highest content. " +
+         params + ".";
+}
+
+std::string waterfall_caption(const std::string& label, std::size_t speeds, int levels, double dynamic_range_db,
+                              const std::string& params) {
+  return label + ": full spectra of x + i·y against Ω (" + std::to_string(speeds) +
+         " speeds continued from the upward sweep), power in " + std::to_string(levels) + " levels of " +
+         decimal_text(dynamic_range_db / levels) +
+         " dB; forward whirl above, backward whirl below ω = 0; dashed: ω = ±Ω; hatched: the rotor struck the "
+         "stator. The vector companion of the 3D cascade. " +
+         params + ".";
+}
+
+std::string compare_bifurcation_caption(const std::string& params) {
+  return "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, onsets "
+         "dashed). " +
+         params + ".";
+}
+
+std::string regimes_caption(const std::vector<std::string>& directions, bool paper_intervals,
+                            const std::string& params) {
+  return "Response class against Ω for every controller and sweep direction (rows in study order: " +
+         (directions.size() > 1 ? std::string("up then down") : directions.front()) +
+         " per controller, ↑ upward, ↓ downward sweep), onsets marked" +
+         (paper_intervals ? "; the bar above a band: the paper's stated intervals" : "") + ". " + params + ".";
+}
+
+std::string contact_caption(const std::string& params) {
+  return "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the "
+         "clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor struck "
+         "the stator. " +
+         params + ".";
+}
+
+std::string compare_multipliers_caption(const std::string& params) {
+  return "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward "
+         "sweeps). " +
+         params + ".";
+}
+
+std::string map_caption(const MapFacts& m) {
+  std::string text = m.label + ": the response class over Ω × " + m.key + " (" + std::to_string(m.values) + " values " +
+                     decimal_text(m.value_from) + "–" + decimal_text(m.value_to) + ", " + std::to_string(m.speeds) +
+                     " speeds each, one continuation chain per value and direction); black: the rotor struck the "
+                     "stator; lines: the onset of non-synchronous whirl, bisected to " +
+                     decimal_text(m.onset_tol) + " (solid up, dashed down)";
+  if (m.natural_frequency) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
+  if (m.mathieu_unstable)
+    text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";
+  else if (m.mathieu_checked)
+    text += "; no cell is Mathieu-unstable (contact-free, linearised)";
+  return text + ". " + m.gains + ".";
+}
+
+}  // namespace whirl

@@ -1,0 +1,86 @@
+// Every caption of the report's figures, from plain facts: what is plotted, how it was computed, at which
+// parameters. The figures' code gathers the facts; the wording lives here and nowhere else, so two figures
+// that say the same thing say it the same way.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figure/builders.hpp"
+
+namespace whirl {
+
+// The sweep a controller's sweep figures show (its main chain).
+struct SweepFacts {
+  std::string label;              // "PD"
+  std::string direction;          // "up" or "down"
+  std::size_t speeds = 0;         // speeds in the chain
+  int section_points = 0;         // section points recorded per speed
+  std::optional<double> onset;    // the refined onset of non-synchronous response, when found
+  bool continued = false;         // the period-1 branch was continued by Newton shooting (stability pass ran)
+  bool continued_points = false;  // … and has points (the multiplier curve goes on past the onset)
+  std::string params;             // "U = 0.2, …, α = 0.1; PD p = 1.3, d = 0.05": the rotor and the gains
+};
+
+// One detail speed with a steady orbit: the tail every detail caption ends with.
+struct DetailFacts {
+  std::string label;           // "PD"
+  double omega = 0;            // Ω
+  std::string response_class;  // "period-1"
+  int transient_periods = 0;
+  std::string params;
+};
+
+std::string bifurcation_caption(const SweepFacts& s, const std::string& coordinate);
+std::string multipliers_caption(const SweepFacts& s);
+std::string mathieu_caption(const std::string& label, double P1, double d, double alpha, double P2);
+
+std::string orbit_caption(const DetailFacts& d, std::size_t periods);
+std::string spectrum_caption(const DetailFacts& d, int periods);
+std::string full_spectrum_caption(const DetailFacts& d);
+std::string poincare_caption(const DetailFacts& d, std::size_t points, PoincarePlane plane);
+std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params);
+
+// A detail speed with no steady orbit (it struck the stator, or diverged): the page's note.
+std::string undrawn_detail_note(const std::string& label, double omega, const std::string& response_class,
+                                const std::string& evidence, bool strike);
+// The two figures of a struck detail speed; `periods_skipped` earlier forcing periods are not drawn.
+struct StrikeFacts {
+  std::string label;
+  double omega = 0;
+  double strike_tau = 0;
+  int periods_skipped = 0;
+  std::string params;
+};
+std::string strike_orbit_caption(const StrikeFacts& s);
+std::string strike_radius_caption(const StrikeFacts& s);
+
+std::string cascade_caption(const std::string& label, std::size_t speeds, const std::string& params);
+std::string waterfall_caption(const std::string& label, std::size_t speeds, int levels, double dynamic_range_db,
+                              const std::string& params);
+
+// The comparison figures; `params` is the rotor's parameters only.
+std::string compare_bifurcation_caption(const std::string& params);
+std::string regimes_caption(const std::vector<std::string>& directions, bool paper_intervals,
+                            const std::string& params);
+std::string contact_caption(const std::string& params);
+std::string compare_multipliers_caption(const std::string& params);
+
+// A [[map]]'s regime chart.
+struct MapFacts {
+  std::string label;  // the controller's
+  std::string key;    // "controller.tvs.P2"
+  std::size_t values = 0;
+  double value_from = 0, value_to = 0;
+  std::size_t speeds = 0;
+  double onset_tol = 0;
+  bool natural_frequency = false;  // the dash-dotted curve is drawn
+  bool mathieu_checked = false;    // the Mathieu veil was computed
+  bool mathieu_unstable = false;   // … and some cell is unstable
+  std::string gains;               // gains_text
+};
+std::string map_caption(const MapFacts& m);
+
+}  // namespace whirl
