@@ -24,6 +24,9 @@ struct OnsetComparison {
   std::optional<double> difference;  // ours (up, else down) − paper
   std::string class_after;           // what the response becomes at the onset
   std::string beyond;                // the regimes that follow the onset, with their speed ranges
+
+  // The onset we compare: the upward sweep's, else the downward's (the paper's diagrams are upward sweeps).
+  std::optional<double> ours() const { return up ? up : down; }
 };
 
 struct ClaimVerdict {
@@ -36,10 +39,12 @@ struct ClaimVerdict {
 };
 
 struct DelaySplit {  // from the control case: PD with p = the TVS mean gain P1
-  std::string mean_gain_controller;
-  double mean_gain_onset = 0.0;
-  double share_mean_gain = 0.0;  // (onset_pd-mean − onset_pd) / (onset_tvs − onset_pd)
-  std::string sentence;          // the split in words (also among Comparison::sentences)
+  std::string mean_gain_controller, mean_gain_label;
+  double mean_gain = 0.0;         // its p (= the TVS P1)
+  double mean_gain_onset = 0.0;   // its onset (upward, else downward)
+  double share_mean_gain = 0.0;   // (onset_pd-mean − onset_pd) / (onset_tvs − onset_pd)
+  double modulation_shift = 0.0;  // onset_tvs − onset_pd-mean: what the modulation adds at the same mean gain
+  std::string sentence;           // the split in words (also among Comparison::sentences)
 };
 
 struct Comparison {                     // filled by report/comparison.cpp

@@ -28,8 +28,6 @@ const OnsetComparison* onset_of(const Comparison& c, const std::string& name) {
   return nullptr;
 }
 
-std::optional<double> ours(const OnsetComparison& o) { return o.up ? o.up : o.down; }
-
 std::string band_text(double from, double to) { return fixed(from, 2) + "–" + fixed(to, 2); }
 
 std::string join_labels(const std::vector<std::string>& labels) {
@@ -126,12 +124,12 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
   FindingFacts facts;
   const OnsetComparison* pd = onset_of(c, c.baseline);
   const OnsetComparison* tvs = onset_of(c, c.modulated);
-  if (pd && tvs && c.delay && ours(*pd) && ours(*tvs)) {
+  if (pd && tvs && c.delay && pd->ours() && tvs->ours()) {
     DelayFact d;
     d.baseline = pd->label;
     d.modulated = tvs->label;
-    d.baseline_onset = *ours(*pd);
-    d.modulated_onset = *ours(*tvs);
+    d.baseline_onset = *pd->ours();
+    d.modulated_onset = *tvs->ours();
     d.delay = *c.delay;
     d.paper_baseline = pd->paper;
     d.paper_modulated = tvs->paper;
@@ -140,13 +138,9 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
     d.tolerance = study.paper.delay_tolerance;
     facts.delay = d;
   }
-  if (c.split && pd && tvs && ours(*tvs)) {
-    const OnsetComparison* m = onset_of(c, c.split->mean_gain_controller);
-    const ControllerSpec* spec = study.find_controller(c.split->mean_gain_controller);
-    if (m && spec)
-      facts.mean_gain = MeanGainFact{m->label, spec->gains.p, c.split->mean_gain_onset, c.split->share_mean_gain,
-                                     *ours(*tvs) - c.split->mean_gain_onset};
-  }
+  if (c.split)
+    facts.mean_gain = MeanGainFact{c.split->mean_gain_label, c.split->mean_gain, c.split->mean_gain_onset,
+                                   c.split->share_mean_gain, c.split->modulation_shift};
   if (c.map_attribution) {
     const OnsetAttribution& a = c.map_attribution->result;
     facts.maps = MapFact{map_param_name(a.mean_key),

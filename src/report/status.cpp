@@ -59,7 +59,7 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
   report.delay_tolerance = study.paper.delay_tolerance;
   for (const OnsetComparison& o : comparison.onsets) {
     if (!o.paper) continue;
-    const std::optional<double> ours = o.up ? o.up : o.down;
+    const std::optional<double> ours = o.ours();
     report.checks.push_back(within_tolerance(
         "onset." + o.controller, "onset",
         o.label + " onset within " + fixed(report.onset_tolerance, 4) + " of the paper's " + fixed(*o.paper, 2), ours,

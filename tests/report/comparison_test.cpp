@@ -65,6 +65,8 @@ TEST(Comparison, DelayFallsBackToTheDownwardOnsetWhenThereIsNoUpwardSweep) {
   pd.onsets.erase(pd.onsets.begin());
   const Comparison c = compare_with_paper(s.study, s.results);
   EXPECT_FALSE(onset_of(c, "pd").up.has_value());
+  EXPECT_EQ(onset_of(c, "pd").ours(), onset_of(c, "pd").down);  // no upward onset: the downward one counts
+  EXPECT_EQ(onset_of(c, "tvs").ours(), onset_of(c, "tvs").up);  // both: the upward one counts
   EXPECT_NEAR(*onset_of(c, "pd").difference, 0.4101 - 0.42, 1e-15);
   EXPECT_NEAR(*c.delay, 0.7051 - 0.4101, 1e-15);
 }
@@ -74,8 +76,11 @@ TEST(Comparison, MeanGainShareIsTheMeanGainOnsetShiftOverTheDelay) {
   const Comparison c = compare_with_paper(s.study, s.results);
   ASSERT_TRUE(c.split.has_value());
   EXPECT_EQ(c.split->mean_gain_controller, "pd-mean");
+  EXPECT_EQ(c.split->mean_gain_label, "PD-mean");
   EXPECT_DOUBLE_EQ(c.split->mean_gain_onset, 0.6952);
   EXPECT_NEAR(c.split->share_mean_gain, (0.6952 - 0.4253) / (0.7051 - 0.4253), 1e-12);  // 96.46 %
+  EXPECT_EQ(c.split->mean_gain, 1.8);                                                   // pd-mean's p, the TVS P1
+  EXPECT_NEAR(c.split->modulation_shift, 0.7051 - 0.6952, 1e-15);                       // TVS onset − pd-mean onset
   EXPECT_NE(c.split->sentence.find("accounts for 96.5% of the delay"), std::string::npos) << c.split->sentence;
   EXPECT_NE(c.split->sentence.find("delays the onset by a further 0.0099 (+3.5% of the delay)"), std::string::npos)
       << c.split->sentence;
