@@ -9,6 +9,7 @@ const char* to_string(ArcStop stop) {
     case ArcStop::reached_end: return "reached-end";
     case ArcStop::step_too_small: return "step-too-small";
     case ArcStop::max_points: return "max-points";
+    case ArcStop::multiplier_limit: return "multiplier-limit";
   }
   return "?";
 }

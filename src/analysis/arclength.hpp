@@ -36,6 +36,9 @@ struct ArclengthSettings {
   double parameter_delta = 1e-5;  // central difference for ∂F/∂p
   double locate_tol = 1e-4;       // folds and period doublings bisected along the arc to this
   double switch_step = 0.01;      // first arclength step onto a doubled branch
+  double section_fraction = 0.0;  // the section at t ≡ fraction·T(p) (mod T): the rotor's φ/2π
+  double max_multiplier = 0.0;    // > 0: stop (multiplier-limit) after the first point with |μ|max above this —
+                                  // single shooting of so unstable an orbit is ill-conditioned, and slow
 };
 
 template <int N>
@@ -59,9 +62,10 @@ struct ArcEvent {  // a fold or period doubling found between two points
   std::complex<double> multiplier;    // the one nearest +1 (fold) or −1 (period doubling)
   Vector direction = Vector::Zero();  // period doubling: the eigenvector v₋₁ (unit ∞-norm)
   double bracket = 0.0;               // length of the final arc bracket
+  std::size_t segment = 0;            // found between points[segment − 1] and points[segment]
 };
 
-enum class ArcStop { reached_end, step_too_small, max_points };
+enum class ArcStop { reached_end, step_too_small, max_points, multiplier_limit };
 const char* to_string(ArcStop stop);
 
 template <int N>
@@ -94,16 +98,23 @@ class NFoldMap {
   using Matrix = Eigen::Matrix<double, dim, dim>;
 
   NFoldMap(const Make& make, const Period& period, int n, const SolverSettings& solver, double delta,
-           IntegrationStats& stats)
-      : make_(make), period_(period), n_(n), solver_(solver), delta_(delta), stats_(stats) {}
+           double section_fraction, IntegrationStats& stats)
+      : make_(make),
+        period_(period),
+        n_(n),
+        solver_(solver),
+        delta_(delta),
+        section_fraction_(section_fraction),
+        stats_(stats) {}
 
   std::optional<Vector> image(const Vector& x, double p, Matrix* jacobian) const {
     const System system = make_(p);
     const double T = period_(p);
+    const double t0 = section_fraction_ * T;
     Vector s = x;
     if (jacobian) jacobian->setIdentity();
     for (int k = 0; k < n_; ++k) {
-      const auto step = flow(system, k * T, s, T, with_budget_left(solver_, stats_), T, jacobian != nullptr);
+      const auto step = flow(system, t0 + k * T, s, T, with_budget_left(solver_, stats_), T, jacobian != nullptr);
       stats_ += step.stats;
       if (step.outcome != Outcome::running) return std::nullopt;
       if (jacobian) *jacobian = step.jacobian * *jacobian;
@@ -133,6 +144,7 @@ class NFoldMap {
   int n_;
   SolverSettings solver_;
   double delta_;
+  double section_fraction_;
   IntegrationStats& stats_;
 };
 
@@ -264,6 +276,7 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
         const Eigen::Matrix<double, N, 1> v = eigen.eigenvectors().col(best).real();
         event.direction = v / v.cwiseAbs().maxCoeff();
       }
+      event.segment = branch.points.size();
       branch.events.push_back(event);
     }
     if (next.u[N] < p_min || next.u[N] > p_max) {
@@ -271,6 +284,10 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
       return;
     }
     branch.points.push_back(make_point(next, t_next));
+    if (settings.max_multiplier > 0.0 && branch.points.back().max_multiplier > settings.max_multiplier) {
+      branch.stop = ArcStop::multiplier_limit;
+      return;
+    }
     if (next.iterations <= settings.easy_iterations) h = std::min(1.5 * h, settings.max_step);
     current = std::move(next);
     t = t_next;
@@ -292,7 +309,7 @@ auto continue_arclength(const Make& make, const Period& period, double p0,
   constexpr int N = Map::dim;
   ArcBranch<N> branch;
   branch.period = n;
-  const Map map(make, period, n, solver, settings.parameter_delta, branch.stats);
+  const Map map(make, period, n, solver, settings.parameter_delta, settings.section_fraction, branch.stats);
   Augmented<N> u;
   u << x0, p0;
   Augmented<N> fixed_p = Augmented<N>::Zero();
@@ -318,13 +335,13 @@ ArcBranch<N> switch_to_doubled(const Make& make, const Period& period, const Arc
   using Map = NFoldMap<Make, Period>;
   ArcBranch<N> branch;
   branch.period = 2 * n;
-  const Map map(make, period, 2 * n, solver, settings.parameter_delta, branch.stats);
+  const Map map(make, period, 2 * n, solver, settings.parameter_delta, settings.section_fraction, branch.stats);
   Augmented<N> start, along = Augmented<N>::Zero();
   start << doubling.x, doubling.p;
   along.template head<N>() = side * doubling.direction / doubling.direction.norm();
   Corrected<N> first = correct(map, Augmented<N>(start + settings.switch_step * along), along, settings);
   // It must have left the n-orbit: on the doubled orbit the n-fold image is the orbit's other point.
-  const Map single(make, period, n, solver, settings.parameter_delta, branch.stats);
+  const Map single(make, period, n, solver, settings.parameter_delta, settings.section_fraction, branch.stats);
   const auto image = first.converged ? single.image(first.u.template head<N>(), first.u[N], nullptr) : std::nullopt;
   if (!image || (*image - first.u.template head<N>()).cwiseAbs().maxCoeff() < 0.1 * settings.switch_step) {
     branch.stop = ArcStop::step_too_small;
@@ -334,9 +351,61 @@ ArcBranch<N> switch_to_doubled(const Make& make, const Period& period, const Arc
   return branch;
 }
 
+// A crossing of |μ|max = 1 between two consecutive points of a branch, bisected along the chord between
+// them: `before` and `after` are the bracket's ends in walking order, on opposite sides of the unit circle.
+template <int N>
+struct ArcCrossing {
+  ArcPoint<N> before, after;
+  int steps = 0;            // bisection corrections that converged
+  std::size_t segment = 0;  // between points[segment − 1] and points[segment]
+};
+
+// Every crossing of |μ|max = 1 along a branch (whatever multiplier crosses: a real one through ±1 or a
+// complex pair), each bracket halved along the chord — corrected on the hyperplane normal to it, the
+// bordered Newton of the arc — until shorter than `tol` (which bounds its length in p too). `stats` gets
+// the cost. A correction that does not converge ends that bisection early.
+template <class Make, class Period, int N>
+std::vector<ArcCrossing<N>> stability_crossings(const Make& make, const Period& period, const ArcBranch<N>& branch,
+                                                double tol, const SolverSettings& solver,
+                                                const ArclengthSettings& settings, IntegrationStats& stats) {
+  using namespace arclength_detail;
+  using Map = NFoldMap<Make, Period>;
+  static_assert(Map::dim == N);
+  const Map map(make, period, branch.period, solver, settings.parameter_delta, settings.section_fraction, stats);
+  std::vector<ArcCrossing<N>> found;
+  for (std::size_t i = 1; i < branch.points.size(); ++i) {
+    const ArcPoint<N>&a = branch.points[i - 1], &b = branch.points[i];
+    if (a.stable == b.stable) continue;
+    Augmented<N> ua, ub;
+    ua << a.x, a.p;
+    ub << b.x, b.p;
+    const double length = (ub - ua).norm();
+    const Augmented<N> chord = (ub - ua) / length;
+    ArcCrossing<N> crossing{a, b, 0, i};
+    double lo = 0.0, hi = length;
+    while (hi - lo > tol) {
+      const double mid = 0.5 * (lo + hi);
+      const Corrected<N> c = correct(map, Augmented<N>(ua + mid * chord), chord, settings);
+      if (!c.converged) break;
+      ++crossing.steps;
+      ArcPoint<N> point = make_point(c, chord);
+      point.tangent_p = 0.5 * (a.tangent_p + b.tangent_p);  // the chord's is not the tangent; keep the sign
+      if (point.stable == a.stable) {
+        lo = mid;
+        crossing.before = std::move(point);
+      } else {
+        hi = mid;
+        crossing.after = std::move(point);
+      }
+    }
+    found.push_back(std::move(crossing));
+  }
+  return found;
+}
+
 using RotorArcBranch = ArcBranch<4>;
 
-// The rotor's period-n orbits in Ω by arclength, from a guess at Ω0 (section phase 0).
+// The rotor's period-n orbits in Ω by arclength, from a guess at Ω0 on the section t ≡ section_fraction·T.
 RotorArcBranch continue_rotor_branch(const RotorParams& rotor, const ControllerGains& gains, double Omega0,
                                      const State& guess, int n, bool upward, double Omega_min, double Omega_max,
                                      const SolverSettings& solver, const ArclengthSettings& settings = {});

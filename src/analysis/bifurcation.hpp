@@ -29,7 +29,8 @@ struct Bifurcation {   // filled by analysis/stability.cpp
   bool losing_stability = true;     // walking the branch in its order, the orbit loses (not regains) stability
   int strong_resonance = 0;         // NS: q when the multiplier is near a q-th root of unity (q ≤ 4), else 0
   bool pair_met_on_axis = false;    // real crossing whose stable-side multiplier was still a complex pair
-  bool at_branch_end = false;       // fold where natural continuation stopped, located to its last step only
+  bool on_unstable_part = false;    // a fold or period doubling where the orbit is already unstable (|μ|max
+                                    // stays > 1 through it): no change of stability
   double bracket = 0.0;             // width of the final bisection bracket
   int bisection_steps = 0;
   double rotation_number() const { return angle / (2.0 * std::numbers::pi); }

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "analysis/onset.hpp"
+#include "model/rotor_system.hpp"
 
 namespace whirl {
 
@@ -93,6 +94,34 @@ std::vector<Bifurcation> chain_bifurcations(const RotorParams& rotor, const Chai
   return found;
 }
 
+namespace {
+
+BranchPoint branch_point(const ArcPoint<4>& p) {
+  return BranchPoint{p.p, p.x, p.multipliers, p.max_multiplier, p.stable, p.iterations};
+}
+
+ContinuedBranch continued(const RotorArcBranch& arc, double Omega_min, double Omega_max) {
+  ContinuedBranch branch;
+  branch.period = arc.period;
+  for (const ArcPoint<4>& p : arc.points) branch.points.push_back(branch_point(p));
+  branch.stop = arc.stop;
+  branch.stop_Omega = branch.points.empty() ? Omega_min : branch.points.back().Omega;
+  if (arc.stop == ArcStop::reached_end && !branch.points.empty())
+    branch.stop_Omega =
+        std::abs(branch.stop_Omega - Omega_max) <= std::abs(branch.stop_Omega - Omega_min) ? Omega_max : Omega_min;
+  return branch;
+}
+
+// A fold or period doubling the arc found: the stability crossing that is the same event, if any.
+bool is_a_crossing(const ArcEvent<4>& event, const std::vector<std::pair<std::size_t, Bifurcation>>& crossings,
+                   double tol) {
+  for (const auto& [segment, b] : crossings)
+    if (b.type == event.type && std::abs(b.Omega - event.p) <= tol) return true;
+  return false;
+}
+
+}  // namespace
+
 StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& gains, const ChainResult& chain,
                              const StabilitySettings& settings) {
   const auto started = std::chrono::steady_clock::now();
@@ -107,28 +136,56 @@ StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& ga
   if (!start) return pass;
   pass.ran = true;
   pass.start_Omega = start->Omega;
-  const double range_end = chain.speeds.back().Omega;
+  const double range_start = chain.speeds.front().Omega, range_end = chain.speeds.back().Omega;
   pass.end_Omega = onset.found ? std::min(range_end, onset.first_grid + settings.beyond_onset) : range_end;
-  pass.branch = continue_period_one(rotor, gains, start->Omega, start->classification.orbit.points.front(),
-                                    pass.end_Omega, settings.continuation);
-  pass.stats = pass.branch.stats;
-  pass.bifurcations =
-      branch_bifurcations(rotor, gains, pass.branch, settings.continuation, settings.crossing, pass.stats);
-  if (pass.branch.stop == BranchStop::not_converged && !pass.branch.points.empty()) {
-    const BranchPoint& last = pass.branch.points.back();
-    for (const auto& m : last.multipliers) {
-      if (std::abs(m.imag()) > settings.crossing.imag_tol * std::abs(m) || std::abs(m - 1.0) > settings.fold_tol)
-        continue;
-      Bifurcation fold;
-      fold.Omega = last.Omega;
-      fold.type = BifurcationType::fold;
-      fold.multiplier = m;
-      fold.angle = 0.0;
-      fold.bracket = std::abs(pass.branch.stop_Omega - last.Omega);
-      fold.at_branch_end = true;
-      pass.bifurcations.push_back(fold);
-      break;
-    }
+  // The arc may turn back at a fold: it runs until it leaves [range start, end] or its point budget.
+  const double Omega_min = std::min(range_start, pass.start_Omega), Omega_max = pass.end_Omega;
+
+  const auto make = [&](double Omega) { return RotorSystem(rotor, gains, Omega); };
+  const auto period = [](double Omega) { return forcing_period(Omega); };
+  const SolverSettings& solver = settings.continuation.solver;
+  ArclengthSettings arc = settings.arc;
+  arc.section_fraction = settings.continuation.section_phase / (2.0 * std::numbers::pi);
+  const RotorArcBranch one =
+      continue_arclength(make, period, pass.start_Omega, start->classification.orbit.points.front(), 1, true, Omega_min,
+                         Omega_max, solver, arc);
+  pass.stats = one.stats;
+  pass.branch = continued(one, Omega_min, Omega_max);
+
+  // Stability crossings (typed from the bracket's multipliers), then the folds and period doublings the
+  // arc found that are not one of them (they happen where the orbit is already unstable); in arc order.
+  std::vector<std::pair<std::size_t, Bifurcation>> found;
+  for (const ArcCrossing<4>& c :
+       stability_crossings(make, period, one, settings.crossing.tol, solver, arc, pass.stats)) {
+    Bifurcation b = type_crossing(c.before.p, c.before.multipliers, c.after.p, c.after.multipliers, c.before.stable,
+                                  settings.crossing);
+    b.bisection_steps = c.steps;
+    found.push_back({c.segment, b});
+  }
+  const double same = 10.0 * std::max(settings.crossing.tol, arc.locate_tol);
+  for (const ArcEvent<4>& e : one.events) {
+    if (is_a_crossing(e, found, same)) continue;
+    Bifurcation b;
+    b.Omega = e.p;
+    b.type = e.type;
+    b.multiplier = e.multiplier.imag() < 0.0 ? std::conj(e.multiplier) : e.multiplier;
+    b.angle = std::arg(b.multiplier);
+    b.losing_stability = false;
+    b.on_unstable_part = true;
+    b.bracket = e.bracket;
+    found.push_back({e.segment, b});
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
+  for (auto& [segment, b] : found) pass.bifurcations.push_back(b);
+
+  // The period-2 branch off each period doubling, from x + ε·v₋₁ on the 2T map.
+  ArclengthSettings doubled = arc;
+  doubled.max_points = settings.doubled_points;
+  for (const ArcEvent<4>& e : one.events) {
+    if (e.type != BifurcationType::period_doubling) continue;
+    const RotorArcBranch two = switch_to_doubled(make, period, e, 1, 1.0, Omega_min, Omega_max, solver, doubled);
+    pass.stats += two.stats;
+    if (!two.points.empty()) pass.doubled.push_back(continued(two, Omega_min, Omega_max));
   }
   pass.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return pass;

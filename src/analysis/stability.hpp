@@ -3,7 +3,7 @@
 // re-shooting, and typed from the multipliers that cross — period doubling (a real one through −1),
 // Neimark–Sacker (a complex pair; its angle is the rotation of the new torus), fold (a real one through +1).
 // The stability pass runs this for one controller: from a sweep chain's last stable synchronous speed below
-// the onset, continue the period-1 branch past the onset and locate its bifurcations.
+// the onset, continue the period-1 branch past the onset by pseudo-arclength and locate its bifurcations.
 #pragma once
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/arclength.hpp"
 #include "analysis/bifurcation.hpp"
 #include "analysis/continuation.hpp"
 #include "analysis/sweep.hpp"
@@ -83,26 +84,45 @@ std::vector<Bifurcation> chain_bifurcations(const RotorParams& rotor, const Chai
                                             IntegrationStats& stats);
 
 struct StabilitySettings {
-  ContinuationSettings continuation;
+  ContinuationSettings continuation;  // solver and section phase (the sweep's); natural continuation's steps
   CrossingSettings crossing;
+  ArclengthSettings arc = [] {
+    ArclengthSettings a;
+    a.initial_step = 0.004;
+    a.max_step = 0.02;  // in (x, Ω): the branch is drawn from these points
+    a.max_points = 150;
+    a.max_multiplier = 50.0;  // the unstable part is followed until |μ|max passes this
+    return a;
+  }();
   double beyond_onset = 0.1;  // continue to the sweep's first unsynchronous speed + this (or the range end)
-  double fold_tol = 0.05;     // a branch that stops unconverged with a real multiplier this close to +1
-                              // ends at a fold (natural continuation cannot turn round it)
+  int doubled_points = 40;    // at most this many points on each period-2 branch off a period doubling
+};
+
+struct ContinuedBranch {            // filled by analysis/stability.cpp: one branch of the pass
+  int period = 1;                   // n of the n-fold map: 1, or 2 off a period doubling
+  std::vector<BranchPoint> points;  // in the order walked along the arc (Ω may turn back at a fold)
+  ArcStop stop = ArcStop::reached_end;
+  double stop_Omega = 0.0;  // where the arc stopped: the end of the Ω range it left, else its last point
 };
 
 struct StabilityPass {                    // filled by analysis/stability.cpp, one per controller chain
   bool ran = false;                       // false: no stable synchronous speed to start from
   double start_Omega = 0.0;               // the chain speed the branch was continued from
   double end_Omega = 0.0;                 // the requested end of the continuation
-  PeriodOneBranch branch;                 // the period-1 branch, stable and unstable parts
-  std::vector<Bifurcation> bifurcations;  // along the branch, in branch order (a fold at its end last)
-  IntegrationStats stats;                 // continuation + bisection cost
+  ContinuedBranch branch;                 // the period-1 branch by arclength, stable and unstable parts
+  std::vector<ContinuedBranch> doubled;   // period-2 branches, one from each period doubling of `branch`
+  std::vector<Bifurcation> bifurcations;  // along the period-1 branch, in arc order
+  IntegrationStats stats;                 // continuation + bisection + doubled branches
   double seconds = 0.0;                   // wall time
 };
 
-// The whole pass for one controller, from an ascending-Ω chain (up or down sweep): continue from the last
-// stable synchronous speed below the grid onset to min(onset + beyond_onset, range end). The chain's orbit
-// points lie on its section, so settings.continuation.section_phase must be the sweep's section_phase.
+// The whole pass for one controller, from an ascending-Ω chain (up or down sweep): from the last stable
+// synchronous speed below the grid onset, continue the period-1 orbit by pseudo-arclength up to
+// min(onset + beyond_onset, range end) — through folds, along the unstable parts — and type every crossing
+// of |μ|max = 1 on it (bisected along the arc to settings.crossing.tol), every fold, and every period
+// doubling (a real multiplier through −1, also where the orbit is already unstable); from each period
+// doubling follow the period-2 branch (the 2T map from x + ε·v₋₁). The chain's orbit points lie on its
+// section, so settings.continuation.section_phase must be the sweep's section_phase.
 StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& gains, const ChainResult& chain,
                              const StabilitySettings& settings = {});
 

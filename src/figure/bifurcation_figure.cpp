@@ -27,6 +27,10 @@ int class_rank(const std::string& c) {
   return 200;
 }
 
+std::string branch_label(const BifurcationBranch& branch) {
+  return "period-" + std::to_string(branch.period) + " branch, " + (branch.stable ? "stable" : "unstable");
+}
+
 namespace {
 
 // Smallest positive gap between distinct speeds: the width of one sweep step.
@@ -51,7 +55,7 @@ Extent value_range(const BifurcationInput& in, const std::optional<Extent>& wind
   for (std::size_t i = 0; i < n; ++i)
     if (inside(window, in.omega[i]) && std::isfinite(in.value[i]))
       lo = std::min(lo, in.value[i]), hi = std::max(hi, in.value[i]);
-  for (const auto& branch : in.unstable)
+  for (const auto& branch : in.branches)
     for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
       if (inside(window, branch.omega[i]) && std::isfinite(branch.value[i]))
         lo = std::min(lo, branch.value[i]), hi = std::max(hi, branch.value[i]);
@@ -125,28 +129,34 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
     layer.shape = total > 5000 ? MarkerShape::square : MarkerShape::disc;
     ax.series.push_back(std::move(layer));
   }
-  for (const auto& branch : in.unstable) {
+  for (const auto& branch : in.branches) {
+    // Four looks that stay apart in greyscale: solid / dashed for the period-1 branch, dash-dot / dotted
+    // (and heavier) for a doubled one.
+    const bool doubled = branch.period > 1;
     LineSeries line{.label = "",
                     .x = {},
                     .y = {},
-                    .colour = palette::dark_grey,
-                    .width_scale = 0.9,
-                    .style = LineStyle::dashed,
+                    .colour = branch.stable ? palette::black : palette::dark_grey,
+                    .width_scale = doubled ? 1.2 : (branch.stable ? 0.7 : 0.9),
+                    .style = doubled ? (branch.stable ? LineStyle::dash_dot : LineStyle::dotted)
+                                     : (branch.stable ? LineStyle::solid : LineStyle::dashed),
                     .data_label = "",
                     .in_data = true};
     for (std::size_t i = 0; i < std::min(branch.omega.size(), branch.value.size()); ++i)
       if (inside(window, branch.omega[i])) line.x.push_back(branch.omega[i]), line.y.push_back(branch.value[i]);
     if (line.x.empty()) continue;
-    line.label = branch.label;
-    line.data_label = branch.label;  // kept when a later segment's legend entry is dropped
+    line.label = branch_label(branch);
+    line.data_label = line.label;  // kept when a later segment's legend entry is dropped
     ax.series.push_back(std::move(line));
   }
-  // One legend entry for the dashed branch however many segments it has.
-  bool branch_listed = false;
+  // One legend entry per kind of branch however many segments it has.
+  std::vector<std::string> listed;
   for (auto& s : ax.series)
     if (auto* l = std::get_if<LineSeries>(&s)) {
-      if (branch_listed) l->label.clear();
-      branch_listed = true;
+      if (std::find(listed.begin(), listed.end(), l->label) != listed.end())
+        l->label.clear();
+      else
+        listed.push_back(l->label);
     }
 
   // The label band: rows of tags above the data, staggered where neighbours would touch.

@@ -15,10 +15,13 @@
 namespace whirl {
 
 // --- bifurcation diagram (paper figs. 3, 7) -------------------------------------------------------
-struct BifurcationBranch {  // e.g. an unstable period-1 branch from continuation
+struct BifurcationBranch {  // a run of one stability along a continued branch, in arc order
   std::vector<double> omega, value;
-  std::string label = "unstable period-1";
+  bool stable = false;  // solid (stable) or dashed (unstable); a period-2 branch dash-dotted or dotted
+  int period = 1;       // 1: the period-1 branch; 2: a branch off a period doubling
 };
+// "period-1 branch, unstable", …: its legend entry and its name in the figure's data file.
+std::string branch_label(const BifurcationBranch& branch);
 struct BifurcationMark {  // a located bifurcation of the continued branch
   double omega = 0;
   std::string name;  // "Neimark–Sacker", "period-doubling", …
@@ -31,7 +34,7 @@ struct BifurcationInput {
   std::vector<std::string> response_class;    // one per point
   std::optional<double> onset;                // drawn as a dashed vertical line
   std::optional<Extent> zoom;                 // Ω range to show; unset: all
-  std::vector<BifurcationBranch> unstable;    // dashed overlays
+  std::vector<BifurcationBranch> branches;    // continued branches drawn over the section points
   std::vector<BifurcationMark> bifurcations;  // tagged above the data, merged with the onset tag when close
   std::string title;
 };

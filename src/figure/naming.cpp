@@ -62,6 +62,8 @@ std::string sweep_table_stem(std::string_view controller, std::string_view direc
   return std::string(controller) + "-sweep-" + std::string(direction);
 }
 
+std::string branch_table_stem(std::string_view controller) { return std::string(controller) + "-branch"; }
+
 std::string figure_filename(std::string_view controller, FigureKind kind, std::optional<double> omega,
                             std::string_view ext) {
   return figure_stem(controller, kind, omega) + "." + std::string(ext);
@@ -82,7 +84,9 @@ std::optional<NameCollision> figure_name_collision(const std::vector<std::string
   for (const std::string& c : names) {
     std::vector<std::string> stems;
     for (FigureKind k : all_figure_kinds()) stems.push_back(c + "-" + std::string(kind_name(k)));
-    if (c != "compare") stems.push_back(sweep_table_stem(c, "up")), stems.push_back(sweep_table_stem(c, "down"));
+    if (c != "compare")
+      stems.push_back(sweep_table_stem(c, "up")), stems.push_back(sweep_table_stem(c, "down")),
+          stems.push_back(branch_table_stem(c));
     for (const std::string& stem : stems) {
       auto [it, fresh] = owner.emplace(stem, c);
       if (!fresh && it->second != c) return NameCollision{it->second, c, stem};

@@ -45,6 +45,8 @@ std::string figure_stem(std::string_view controller, FigureKind kind, std::optio
 std::string compare_stem(FigureKind kind);
 // The sweep table data/<controller>-sweep-<direction>.csv without the extension.
 std::string sweep_table_stem(std::string_view controller, std::string_view direction);
+// The continued branches of the stability pass, data/<controller>-branch.csv, without the extension.
+std::string branch_table_stem(std::string_view controller);
 
 // Two controller names whose figure or data names coincide: "pd" with full-spectrum and "pd-full" with
 // spectrum both give "pd-full-spectrum-<Ω>". The comparison prefix "compare" and the sweep tables

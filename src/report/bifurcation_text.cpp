@@ -14,7 +14,7 @@ std::string bifurcation_type_name(BifurcationType type) {
 }
 
 std::string bifurcation_direction(const Bifurcation& b) {
-  if (b.at_branch_end) return "the branch turns back: natural continuation ends here, located to its last step";
+  if (b.on_unstable_part) return "stays unstable";
   return b.losing_stability ? "loses stability" : "regains stability";
 }
 
@@ -22,7 +22,9 @@ std::string bifurcation_note(const Bifurcation& b) {
   std::ostringstream note;
   note.precision(4);
   note << bifurcation_direction(b);
-  if (b.at_branch_end) return note.str();
+  if (b.on_unstable_part)
+    return note.str() +
+           (b.type == BifurcationType::fold ? "; the branch turns back in Ω" : "; a further real multiplier passes −1");
   if (b.type == BifurcationType::neimark_sacker) {
     note << "; rotation number " << b.rotation_number();
     if (const int q = b.strong_resonance)

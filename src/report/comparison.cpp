@@ -205,7 +205,7 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
     const std::string type =
         b.type == BifurcationType::fold ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
     cmp.sentences.push_back(
-        r.spec.label + ": the period-1 orbit, continued by Newton shooting, " + bifurcation_direction(b) +
+        r.spec.label + ": the period-1 orbit, continued by pseudo-arclength, " + bifurcation_direction(b) +
         " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
         (b.multiplier.imag() < 0 ? " − " : " ± ") + fixed(std::abs(b.multiplier.imag()), 4) + "i).");
   }

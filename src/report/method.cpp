@@ -56,7 +56,6 @@ std::vector<MethodFact> method_facts(const Study& study) {
   const SolverSettings& solver = sim.solver;
   const ClassifySettings& classify = sweep.classify;
   const StabilitySettings stability = stability_settings(study);
-  const ContinuationSettings& continuation = stability.continuation;
   const PeakOptions peaks;
   std::vector<MethodFact> facts;
   auto add = [&](std::string id, std::string stage, std::string setting, std::string value) {
@@ -131,12 +130,14 @@ std::vector<MethodFact> method_facts(const Study& study) {
   // Stability
   if (study.stability.floquet) {
     add("continuation", "stability", "period-1 branch continued",
-        "from the last stable synchronous speed to the grid onset + " + tolerance_text(stability.beyond_onset) +
-            ", step in Ω " + tolerance_text(continuation.initial_step) + " (" + tolerance_text(continuation.min_step) +
-            " to " + tolerance_text(continuation.max_step) + ")");
+        "by pseudo-arclength in (x, Ω) from the last stable synchronous speed to the grid onset + " +
+            tolerance_text(stability.beyond_onset) + ", arclength step " + tolerance_text(stability.arc.initial_step) +
+            " (" + tolerance_text(stability.arc.min_step) + " to " + tolerance_text(stability.arc.max_step) +
+            "), at most " + std::to_string(stability.arc.max_points) + " points; a period-2 branch of at most " +
+            std::to_string(stability.doubled_points) + " points from each period doubling");
     add("crossing", "stability", "multiplier crossings",
-        "bisected to " + tolerance_text(stability.crossing.tol) + " in Ω; a fold when the branch stops within " +
-            tolerance_text(stability.fold_tol) + " of +1");
+        "bisected to " + tolerance_text(stability.crossing.tol) + " along the arc; folds and period doublings to " +
+            tolerance_text(stability.arc.locate_tol));
   } else {
     add("continuation", "stability", "period-1 branch continued", "not computed (stability.floquet = false)");
   }

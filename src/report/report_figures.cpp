@@ -123,19 +123,25 @@ BifurcationInput bifurcation_input(const Study& study, const ControllerResults& 
     }
   }
   if (onset && onset->found) in.onset = onset->refined;
-  // The continued period-1 branch where it is unstable: dashed, one segment per unstable run.
+  // The continued branches, one segment per run of one stability (neighbouring runs share their end point).
   if (r.stability && r.stability->ran) {
-    BifurcationBranch segment;
-    for (const BranchPoint& p : r.stability->branch.points) {
-      if (!p.stable) {
+    auto add = [&](const ContinuedBranch& branch) {
+      BifurcationBranch segment;
+      for (const BranchPoint& p : branch.points) {
+        if (!segment.omega.empty() && p.stable != segment.stable) {
+          segment.omega.push_back(p.Omega);
+          segment.value.push_back(p.point[index]);
+          in.branches.push_back(segment);
+          segment = BifurcationBranch{};
+        }
+        if (segment.omega.empty()) segment.stable = p.stable, segment.period = branch.period;
         segment.omega.push_back(p.Omega);
         segment.value.push_back(p.point[index]);
-      } else if (!segment.omega.empty()) {
-        in.unstable.push_back(segment);
-        segment = BifurcationBranch{};
       }
-    }
-    if (!segment.omega.empty()) in.unstable.push_back(segment);
+      if (segment.omega.size() > 1) in.branches.push_back(segment);
+    };
+    add(r.stability->branch);
+    for (const ContinuedBranch& doubled : r.stability->doubled) add(doubled);
   }
   return in;
 }
@@ -289,7 +295,12 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
                         ? "; dashed line: onset of non-synchronous response at Ω = " + fixed(onset->refined, 4)
                         : std::string()) +
                    (r.stability && r.stability->ran
-                        ? "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable"
+                        ? "; lines: the period-1 orbit continued by pseudo-arclength, solid where stable, dashed where "
+                          "unstable" +
+                              std::string(r.stability->doubled.empty()
+                                              ? ""
+                                              : ", and the period-2 branch off its period doubling (dash-dot "
+                                                "stable, dotted unstable)")
                         : "") +
                    ". " + params + ".",
                false);  // the handout shows the comparison diagram instead
@@ -321,9 +332,10 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
         set, multipliers_figure(in, writer.preset()), figure_stem(name, FigureKind::multipliers), name, std::nullopt,
         r.spec.label + ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
             direction + "ward sweep (gaps: no stable periodic orbit)" +
-            (branch ? "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the "
-                      "bifurcation"
-                    : "") +
+            (branch
+                 ? "; continued past the onset along the period-1 branch by pseudo-arclength, through |μ| = 1 at the "
+                   "bifurcation"
+                 : "") +
             ". " + params + ".",
         false);
   }
@@ -603,14 +615,31 @@ std::string sweep_table_csv(const ChainResult& chain, bool header) {
   return csv.str();
 }
 
+std::string branch_table_csv(const StabilityPass& pass) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "branch,period,omega,x,y,max_multiplier,stable\n";
+  auto rows = [&](const ContinuedBranch& branch, int index) {
+    for (const BranchPoint& p : branch.points)
+      csv << index << ',' << branch.period << ',' << p.Omega << ',' << p.point[0] << ',' << p.point[1] << ','
+          << p.max_multiplier << ',' << (p.stable ? 1 : 0) << '\n';
+  };
+  rows(pass.branch, 0);
+  for (std::size_t i = 0; i < pass.doubled.size(); ++i) rows(pass.doubled[i], static_cast<int>(i) + 1);
+  return csv.str();
+}
+
 namespace {
 
-// data/<controller>-sweep-<dir>.csv for every sweep.
+// data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
-  for (const ControllerResults& r : results.controllers)
+  for (const ControllerResults& r : results.controllers) {
     for (const ChainResult& chain : r.chains)
       write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"),
                         sweep_table_csv(chain));
+    if (r.stability && r.stability->ran)
+      write_output_file(out / "data" / (branch_table_stem(r.spec.name) + ".csv"), branch_table_csv(*r.stability));
+  }
 }
 
 std::string map_caption(const MapResult& map, const ControllerSpec& c) {

@@ -44,6 +44,12 @@ struct FigureSet {
 // the same rows, so the two never disagree. Ω and the points with 10 significant digits.
 std::string sweep_table_csv(const ChainResult& chain, bool header = true);
 
+// The stability pass's continued branches (data/<controller>-branch.csv): one row per arc point, in arc
+// order — branch (0 the period-1 branch, 1, 2, … the period-2 branches off its period doublings), period,
+// omega, x, y (the section point), max_multiplier (largest |Floquet multiplier| of the period-n map),
+// stable (1 or 0). 10 significant digits.
+std::string branch_table_csv(const StabilityPass& pass);
+
 // Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then the maps,
 // then each controller's sweep figures and its detail speeds in study order.
 void number_figures(FigureSet& set, const Study& study);

@@ -84,7 +84,9 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
                           ? nlohmann::json{{"from", r.stability->start_Omega}, {"to", r.stability->end_Omega},
                                            {"branch_points", r.stability->branch.points.size()},
                                            {"branch_stop", to_string(r.stability->branch.stop)},
-                                           {"branch_stop_omega", r.stability->branch.stop_Omega}}
+                                           {"branch_stop_omega", r.stability->branch.stop_Omega},
+                                           {"doubled_branches", r.stability->doubled.size()},
+                                           {"rhs_evaluations", r.stability->stats.rhs_evaluations}}
                           : nlohmann::json()},
         {"details", [&] {
            nlohmann::json list = nlohmann::json::array();

@@ -104,6 +104,33 @@ TEST(Arclength, FollowsTheHardeningDuffingSCurveThroughBothFolds) {
   EXPECT_GT(risen, 1.5 * low) << "ω = " << lower.p << ": " << risen << " vs " << low;
 }
 
+// |μ|max = 1 along the S-curve exactly at its folds: the crossings, bisected along the chords, bracket the
+// fold points the tangent test found, and the multiplier that crosses is real and through +1.
+TEST(Arclength, StabilityCrossingsOfTheHardeningDuffingAreItsFolds) {
+  const auto make = [](double omega) { return Hardening{hd_delta, hd_beta, hd_gamma, omega}; };
+  const auto period = [](double omega) { return 2.0 * std::numbers::pi / omega; };
+  const ArclengthSettings settings;
+  const ArcBranch<2> branch =
+      continue_arclength(make, period, 0.8, Eigen::Vector2d(0.8, 0.0), 1, true, 0.7, 1.6, tight_solver(), settings);
+  ASSERT_EQ(branch.events.size(), 2u);
+  IntegrationStats stats;
+  const auto crossings = stability_crossings(make, period, branch, 1e-6, tight_solver(), settings, stats);
+  ASSERT_EQ(crossings.size(), 2u);
+  EXPECT_GT(stats.rhs_evaluations, 0);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ArcCrossing<2>& c = crossings[k];
+    EXPECT_NE(c.before.stable, c.after.stable);
+    EXPECT_LT(std::abs(c.after.p - c.before.p), 1e-6);
+    EXPECT_NEAR(c.before.p, branch.events[k].p, 1e-4);  // the fold's own bracket
+    EXPECT_EQ(c.segment, branch.events[k].segment);
+    const auto& crossing = c.before.stable ? c.after.multipliers.front() : c.before.multipliers.front();
+    EXPECT_NEAR(crossing.real(), 1.0, 1e-3);
+    EXPECT_EQ(crossing.imag(), 0.0);
+  }
+  EXPECT_TRUE(crossings[0].before.stable);  // loses at the upper fold, regains at the lower
+  EXPECT_FALSE(crossings[1].before.stable);
+}
+
 // The double-well Duffing oscillator's first period doubling in γ (δ = 0.3, ω = 1.2): γc = 0.26558 and the
 // period-2 amplitude a² ≈ 8.30 (γ − γc) past it, both computed independently (tests/analysis/stability_test.cpp).
 TEST(Arclength, LocatesTheDuffingPeriodDoublingAndSwitchesOntoTheDoubledBranch) {
@@ -122,6 +149,12 @@ TEST(Arclength, LocatesTheDuffingPeriodDoublingAndSwitchesOntoTheDoubledBranch) 
   EXPECT_NEAR(doubling.p, reference, 1e-3);
   EXPECT_NEAR(doubling.multiplier.real(), -1.0, 1e-4);
   EXPECT_FALSE(single.points.back().stable);
+  // The loss of stability is the same point, a real multiplier through −1.
+  IntegrationStats stats;
+  const auto crossings = stability_crossings(make, period, single, 1e-7, solver, settings, stats);
+  ASSERT_EQ(crossings.size(), 1u);
+  EXPECT_NEAR(crossings[0].after.p, doubling.p, 2e-6);
+  EXPECT_NEAR(crossings[0].after.multipliers.front().real(), -1.0, 1e-4);
 
   settings.switch_step = 0.02;
   const ArcBranch<2> doubled = switch_to_doubled(make, period, doubling, 1, 1.0, 0.15, 0.28, solver, settings);

@@ -163,7 +163,7 @@ TEST(Stability, PdPeriodOneLosesStabilityByNeimarkSackerNextToTheOneToTwoResonan
   ASSERT_TRUE(pass.ran);
   EXPECT_DOUBLE_EQ(pass.start_Omega, 0.40);
   EXPECT_DOUBLE_EQ(pass.end_Omega, 0.45);  // onset 0.43 + 0.1, capped at the range end
-  EXPECT_EQ(pass.branch.stop, BranchStop::reached_end);
+  EXPECT_EQ(pass.branch.stop, ArcStop::reached_end);
   ASSERT_EQ(pass.bifurcations.size(), 1u);
   const Bifurcation& b = pass.bifurcations.front();
   EXPECT_EQ(b.type, BifurcationType::neimark_sacker);
@@ -174,6 +174,60 @@ TEST(Stability, PdPeriodOneLosesStabilityByNeimarkSackerNextToTheOneToTwoResonan
   EXPECT_GT(b.multiplier.imag(), 0.0);
   EXPECT_EQ(b.strong_resonance, 2);
   EXPECT_TRUE(b.losing_stability);
+}
+
+TEST(Stability, ArcPointsAreTheNewtonShotOrbitsAndTheLossAgreesWithNaturalContinuation) {
+  const ChainResult chain =
+      chain_with_onset(ControllerGains{}, {0.38, 0.39, 0.40}, State(0.45, -0.1, 0.0, 0.1), {0.43, 0.44, 0.45});
+  const StabilityPass pass = stability_pass(RotorParams{}, ControllerGains{}, chain);
+  ASSERT_TRUE(pass.ran);
+  ASSERT_GE(pass.branch.points.size(), 4u);
+  // Every few points, stable and unstable: Newton shooting at the same Ω from the arc's point stays on it.
+  IntegrationStats stats;
+  int unstable = 0;
+  for (std::size_t i = 0; i < pass.branch.points.size(); i += 3) {
+    const BranchPoint& p = pass.branch.points[i];
+    const BranchShot shot = shoot_branch_point(RotorParams{}, ControllerGains{}, p.Omega, p.point, {}, stats);
+    ASSERT_TRUE(shot.converged) << "Ω = " << p.Omega;
+    EXPECT_LT((shot.point.point - p.point).cwiseAbs().maxCoeff(), 1e-8) << "Ω = " << p.Omega;
+    EXPECT_NEAR(shot.point.max_multiplier, p.max_multiplier, 1e-6);
+    unstable += !p.stable;
+  }
+  EXPECT_GE(unstable, 1);
+  // The natural continuation in Ω over the same range crosses at the same place, to the bisection tolerance.
+  const PeriodOneBranch natural =
+      continue_period_one(RotorParams{}, ControllerGains{}, 0.40, chain.speeds[2].classification.orbit.points[0], 0.45);
+  const auto by_steps = branch_bifurcations(RotorParams{}, ControllerGains{}, natural, {}, {}, stats);
+  ASSERT_EQ(by_steps.size(), 1u);
+  ASSERT_EQ(pass.bifurcations.size(), 1u);
+  EXPECT_NEAR(pass.bifurcations[0].Omega, by_steps[0].Omega, 2 * CrossingSettings{}.tol);
+  EXPECT_EQ(pass.bifurcations[0].type, by_steps[0].type);
+}
+
+TEST(Stability, TvsBranchTurnsBackAtARealFoldPastItsNeimarkSacker) {
+  // Past the TVS Neimark–Sacker point (Ω ≈ 0.728) the unstable period-1 branch folds at Ω ≈ 0.73 and runs
+  // back down, ever more unstable: where natural continuation in Ω stops unconverged, the arc turns round.
+  const ChainResult chain =
+      chain_with_onset(tvs_gains(), {0.66, 0.68, 0.70}, State(0.35, -0.1, 0.0, 0.1), {0.73, 0.74});
+  const StabilityPass pass = stability_pass(RotorParams{}, tvs_gains(), chain);
+  ASSERT_TRUE(pass.ran);
+  ASSERT_EQ(pass.bifurcations.size(), 2u);
+  EXPECT_EQ(pass.bifurcations[0].type, BifurcationType::neimark_sacker);
+  const Bifurcation& fold = pass.bifurcations[1];
+  EXPECT_EQ(fold.type, BifurcationType::fold);
+  EXPECT_TRUE(fold.on_unstable_part);
+  EXPECT_LT(std::abs(fold.multiplier - 1.0), 0.02);
+  double highest = 0.0;
+  for (const BranchPoint& p : pass.branch.points) highest = std::max(highest, p.Omega);
+  EXPECT_GT(fold.Omega, pass.bifurcations[0].Omega);
+  EXPECT_NEAR(fold.Omega, highest, 1e-3);
+  EXPECT_LT(pass.branch.points.back().Omega, fold.Omega - 0.02);  // it came back down
+  EXPECT_FALSE(pass.branch.points.back().stable);
+  // Natural continuation cannot pass it: its shooting fails (strikes, from the predictions past the fold).
+  const PeriodOneBranch natural =
+      continue_period_one(RotorParams{}, tvs_gains(), 0.70, chain.speeds[2].classification.orbit.points[0], 0.80);
+  EXPECT_NE(natural.stop, BranchStop::reached_end);
+  EXPECT_NEAR(natural.stop_Omega, fold.Omega, 5e-3);
 }
 
 TEST(Stability, TvsPeriodOneLosesStabilityNearTheSweepOnset) {

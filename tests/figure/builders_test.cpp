@@ -101,7 +101,7 @@ TEST(FigureBuilders, ZoomWindowsAddPanelsWithTheirOwnValueRange) {
 TEST(FigureBuilders, BifurcationZoomKeepsOnlyTheRangeAndDrawsUnstableBranchDashed) {
   auto in = small_bifurcation();
   in.zoom = Extent{0.44, 0.5};
-  in.unstable.push_back({{0.42, 0.5}, {0.2, 0.3}, "unstable period-1"});
+  in.branches.push_back({{0.42, 0.5}, {0.2, 0.3}, false, 1});
   Figure f = bifurcation_figure(in);
   EXPECT_DOUBLE_EQ(*f.axes[0].x.min, 0.44);
   auto layers = all_of<ScatterSeries>(f.axes[0]);
@@ -111,6 +111,35 @@ TEST(FigureBuilders, BifurcationZoomKeepsOnlyTheRangeAndDrawsUnstableBranchDashe
   auto lines = all_of<LineSeries>(f.axes[0]);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0]->style, LineStyle::dashed);
+  EXPECT_EQ(lines[0]->label, "period-1 branch, unstable");
+}
+
+TEST(FigureBuilders, BifurcationBranchesAreSolidWhereStableDashedWhereUnstableAndTheDoubledOneApart) {
+  auto in = small_bifurcation();
+  // A period-1 branch: stable, unstable past a fold, and a stable then unstable period-2 branch off it.
+  in.branches.push_back({{0.40, 0.42}, {0.10, 0.12}, true, 1});
+  in.branches.push_back({{0.42, 0.46, 0.44}, {0.12, 0.15, 0.90}, false, 1});
+  in.branches.push_back({{0.41, 0.415}, {0.09, 0.08}, false, 1});  // a second unstable run: no second entry
+  in.branches.push_back({{0.44, 0.47}, {0.05, 0.02}, true, 2});
+  in.branches.push_back({{0.47, 0.49}, {0.02, 0.01}, false, 2});
+  Figure f = bifurcation_figure(in);
+  auto lines = all_of<LineSeries>(f.axes[0]);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0]->style, LineStyle::solid);
+  EXPECT_EQ(lines[1]->style, LineStyle::dashed);
+  EXPECT_EQ(lines[2]->style, LineStyle::dashed);
+  EXPECT_EQ(lines[3]->style, LineStyle::dash_dot);
+  EXPECT_EQ(lines[4]->style, LineStyle::dotted);
+  EXPECT_EQ(lines[0]->label, "period-1 branch, stable");
+  EXPECT_EQ(lines[1]->label, "period-1 branch, unstable");
+  EXPECT_TRUE(lines[2]->label.empty());
+  EXPECT_EQ(lines[2]->data_label, "period-1 branch, unstable");
+  EXPECT_EQ(lines[3]->label, "period-2 branch, stable");
+  EXPECT_EQ(lines[4]->label, "period-2 branch, unstable");
+  // The dashed run turns back in Ω (a fold): drawn in arc order, not sorted.
+  EXPECT_EQ(lines[1]->x, (std::vector<double>{0.42, 0.46, 0.44}));
+  // The value range takes the branches in.
+  EXPECT_GE(*f.axes[0].y.max, 0.90);
 }
 
 TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {

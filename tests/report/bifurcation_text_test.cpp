@@ -40,10 +40,12 @@ TEST(BifurcationText, RealCrossingsSayOnlyTheDirectionUnlessAPairJustReachedTheA
   EXPECT_EQ(bifurcation_note(b), "loses stability");
   b.pair_met_on_axis = true;
   EXPECT_EQ(bifurcation_note(b), "loses stability; a complex pair met on the real axis just before crossing");
-  Bifurcation end;
-  end.at_branch_end = true;
-  EXPECT_EQ(bifurcation_note(end), bifurcation_direction(end));
-  EXPECT_NE(bifurcation_note(end).find("natural continuation ends here"), std::string::npos);
+  Bifurcation fold;
+  fold.on_unstable_part = true;
+  EXPECT_EQ(bifurcation_direction(fold), "stays unstable");
+  EXPECT_EQ(bifurcation_note(fold), "stays unstable; the branch turns back in Ω");
+  b.on_unstable_part = true;
+  EXPECT_EQ(bifurcation_note(b), "stays unstable; a further real multiplier passes −1");
 }
 
 }  // namespace
