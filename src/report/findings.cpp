@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/map_study.hpp"
 #include "study/study.hpp"
@@ -26,8 +27,6 @@ const OnsetComparison* onset_of(const Comparison& c, const std::string& name) {
     if (o.controller == name) return &o;
   return nullptr;
 }
-
-std::optional<double> ours(const OnsetComparison& o) { return o.up ? o.up : o.down; }
 
 std::string band_text(double from, double to) { return fixed(from, 2) + "–" + fixed(to, 2); }
 
@@ -125,12 +124,12 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
   FindingFacts facts;
   const OnsetComparison* pd = onset_of(c, c.baseline);
   const OnsetComparison* tvs = onset_of(c, c.modulated);
-  if (pd && tvs && c.delay && ours(*pd) && ours(*tvs)) {
+  if (pd && tvs && c.delay && pd->ours() && tvs->ours()) {
     DelayFact d;
     d.baseline = pd->label;
     d.modulated = tvs->label;
-    d.baseline_onset = *ours(*pd);
-    d.modulated_onset = *ours(*tvs);
+    d.baseline_onset = *pd->ours();
+    d.modulated_onset = *tvs->ours();
     d.delay = *c.delay;
     d.paper_baseline = pd->paper;
     d.paper_modulated = tvs->paper;
@@ -139,13 +138,9 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
     d.tolerance = study.paper.delay_tolerance;
     facts.delay = d;
   }
-  if (c.split && pd && tvs && ours(*tvs)) {
-    const OnsetComparison* m = onset_of(c, c.split->mean_gain_controller);
-    const ControllerSpec* spec = study.find_controller(c.split->mean_gain_controller);
-    if (m && spec)
-      facts.mean_gain = MeanGainFact{m->label, spec->gains.p, c.split->mean_gain_onset, c.split->share_mean_gain,
-                                     *ours(*tvs) - c.split->mean_gain_onset};
-  }
+  if (c.split)
+    facts.mean_gain = MeanGainFact{c.split->mean_gain_label, c.split->mean_gain, c.split->mean_gain_onset,
+                                   c.split->share_mean_gain, c.split->modulation_shift};
   if (c.map_attribution) {
     const OnsetAttribution& a = c.map_attribution->result;
     facts.maps = MapFact{map_param_name(a.mean_key),
@@ -209,8 +204,8 @@ Finding map_finding(const MapFact& m) {
   f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) +
                " per unit of " + mean + " (" + std::to_string(m.mean_rows) + " map rows) and " +
                per_unit(m.modulation_slope) + " per unit of P2 (" + std::to_string(m.modulation_rows) +
-               " rows), so the mean-gain step from PD to TVS (" + format_omega(m.mean_step) + ") shifts it by " +
-               shift(m.mean_shift) + " and the modulation (P2 = " + format_omega(m.modulation_step) + ") by " +
+               " rows), so the mean-gain step from PD to TVS (" + decimal_text(m.mean_step) + ") shifts it by " +
+               shift(m.mean_shift) + " and the modulation (P2 = " + decimal_text(m.modulation_step) + ") by " +
                shift(m.modulation_shift) + ".";
   f.numbers = {{"mean_slope", m.mean_slope}, {"modulation_slope", m.modulation_slope},
                {"mean_shift", m.mean_shift}, {"modulation_shift", m.modulation_shift},
