@@ -215,7 +215,7 @@ std::string detail_sentence(const Study& study, const StudyResults& results, std
 std::string bifurcation_sentence(const std::string& label, const Bifurcation& b) {
   const std::string type =
       b.type == BifurcationType::fold ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
-  return label + ": the period-1 orbit, continued by Newton shooting, " + bifurcation_direction(b) +
+  return label + ": the period-1 orbit, continued by pseudo-arclength, " + bifurcation_direction(b) +
          " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
          (b.multiplier.imag() < 0 ? " − " : " ± ") + fixed(std::abs(b.multiplier.imag()), 4) + "i).";
 }

@@ -42,8 +42,10 @@ std::string bifurcation_caption(const SweepFacts& s, const std::string& coordina
                      std::to_string(s.speeds) + " speeds, " + s.direction + "ward continuation sweep, " +
                      std::to_string(s.section_points) +
                      " section points per speed after the transient), coloured by response class";
-  if (s.onset) text += "; dashed line: onset of non-synchronous response at Ω = " + fixed(*s.onset, 4);
-  if (s.continued) text += "; dashed curve: the period-1 orbit continued by Newton shooting where it is unstable";
+  if (s.onset) text += "; dotted line: onset of non-synchronous response at Ω = " + fixed(*s.onset, 4);
+  if (s.continued)
+    text += "; lines: the period-1 orbit continued by pseudo-arclength, solid where stable, dashed where unstable";
+  if (s.doubled) text += ", and the period-2 branch off its period doubling (dash-dot stable, dotted unstable)";
   return text + ". " + s.params + ".";
 }
 
@@ -53,7 +55,7 @@ std::string multipliers_caption(const SweepFacts& s) {
                      s.direction + "ward sweep (gaps: no stable periodic orbit)";
   if (s.continued_points)
     text +=
-        "; continued past the onset along the period-1 branch by Newton shooting, through |μ| = 1 at the "
+        "; continued past the onset along the period-1 branch by pseudo-arclength, through |μ| = 1 at the "
         "bifurcation";
   return text + ". " + s.params + ".";
 }

@@ -19,7 +19,8 @@ struct SweepFacts {
   std::size_t speeds = 0;         // speeds in the chain
   int section_points = 0;         // section points recorded per speed
   std::optional<double> onset;    // the refined onset of non-synchronous response, when found
-  bool continued = false;         // the period-1 branch was continued by Newton shooting (stability pass ran)
+  bool continued = false;         // the period-1 branch was continued by pseudo-arclength (stability pass ran)
+  bool doubled = false;           // … and a period-2 branch followed off a period doubling
   bool continued_points = false;  // … and has points (the multiplier curve goes on past the onset)
   std::string params;             // "U = 0.2, …, α = 0.1; PD p = 1.3, d = 0.05": the rotor and the gains
 };

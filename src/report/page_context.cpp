@@ -308,10 +308,14 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                          {"what", what},
                          {"beside", !embed}});
   };
-  for (const ControllerResults& r : results.controllers)
+  for (const ControllerResults& r : results.controllers) {
     for (const ChainResult& chain : r.chains)
       data_file(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv", sweep_table_csv(chain),
                 r.spec.label + " " + to_string(chain.spec.direction) + "ward sweep: every section point");
+    if (r.stability && r.stability->ran)
+      data_file(branch_table_stem(r.spec.name) + ".csv", branch_table_csv(*r.stability),
+                r.spec.label + " continued branches: every arc point, its largest |multiplier| and stability");
+  }
   for (const ReportFigure& f : figures.figures)
     if (!f.csv.empty()) data_file(f.id + ".csv", f.csv, "the data of Figure " + f.number);
   nlohmann::json figure_list = nlohmann::json::array();

@@ -125,19 +125,25 @@ BifurcationInput bifurcation_input(const Study& study, const ControllerResults& 
     }
   }
   if (onset && onset->found) in.onset = onset->refined;
-  // The continued period-1 branch where it is unstable: dashed, one segment per unstable run.
+  // The continued branches, one segment per run of one stability (neighbouring runs share their end point).
   if (r.stability && r.stability->ran) {
-    BifurcationBranch segment;
-    for (const BranchPoint& p : r.stability->branch.points) {
-      if (!p.stable) {
+    auto add = [&](const ContinuedBranch& branch) {
+      BifurcationBranch segment;
+      for (const BranchPoint& p : branch.points) {
+        if (!segment.omega.empty() && p.stable != segment.stable) {
+          segment.omega.push_back(p.Omega);
+          segment.value.push_back(p.point[index]);
+          in.branches.push_back(segment);
+          segment = BifurcationBranch{};
+        }
+        if (segment.omega.empty()) segment.stable = p.stable, segment.period = branch.period;
         segment.omega.push_back(p.Omega);
         segment.value.push_back(p.point[index]);
-      } else if (!segment.omega.empty()) {
-        in.unstable.push_back(segment);
-        segment = BifurcationBranch{};
       }
-    }
-    if (!segment.omega.empty()) in.unstable.push_back(segment);
+      if (segment.omega.size() > 1) in.branches.push_back(segment);
+    };
+    add(r.stability->branch);
+    for (const ContinuedBranch& doubled : r.stability->doubled) add(doubled);
   }
   return in;
 }
@@ -247,6 +253,7 @@ struct ControllerContext {
     s.section_points = study.sweep.section_points;
     if (onset && onset->found) s.onset = onset->refined;
     s.continued = r.stability && r.stability->ran;
+    s.doubled = s.continued && !r.stability->doubled.empty();
     s.continued_points = s.continued && !r.stability->branch.points.empty();
     s.params = params;
     return s;
@@ -607,14 +614,31 @@ std::string sweep_table_csv(const ChainResult& chain, bool header) {
   return csv.str();
 }
 
+std::string branch_table_csv(const StabilityPass& pass) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "branch,period,omega,x,y,max_multiplier,stable\n";
+  auto rows = [&](const ContinuedBranch& branch, int index) {
+    for (const BranchPoint& p : branch.points)
+      csv << index << ',' << branch.period << ',' << p.Omega << ',' << p.point[0] << ',' << p.point[1] << ','
+          << p.max_multiplier << ',' << (p.stable ? 1 : 0) << '\n';
+  };
+  rows(pass.branch, 0);
+  for (std::size_t i = 0; i < pass.doubled.size(); ++i) rows(pass.doubled[i], static_cast<int>(i) + 1);
+  return csv.str();
+}
+
 namespace {
 
-// data/<controller>-sweep-<dir>.csv for every sweep.
+// data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
 void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
-  for (const ControllerResults& r : results.controllers)
+  for (const ControllerResults& r : results.controllers) {
     for (const ChainResult& chain : r.chains)
       write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"),
                         sweep_table_csv(chain));
+    if (r.stability && r.stability->ran)
+      write_output_file(out / "data" / (branch_table_stem(r.spec.name) + ".csv"), branch_table_csv(*r.stability));
+  }
 }
 
 MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
