@@ -17,3 +17,8 @@ if(Boost_FOUND)
 else()
   message(STATUS "Boost not found: sweep_bench runs without the Boost.odeint peer baseline")
 endif()
+
+# The stability pass by arclength against natural continuation on a study (not a google benchmark: one run).
+add_executable(stability_bench stability_bench.cpp)
+target_link_libraries(stability_bench PRIVATE whirl_report whirl_warnings)
+target_compile_definitions(stability_bench PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
