@@ -64,15 +64,12 @@ int run_sweep_command(const SweepOptions& options) {
     std::cerr << error << '\n';
     return 2;
   }
-  std::vector<std::string> directions = sweep.directions;
-  if (options.direction == "both")
-    directions = {"up", "down"};
-  else if (options.direction == "up" || options.direction == "down")
-    directions = {options.direction};
-  else if (!options.direction.empty()) {
+  const std::optional<std::vector<Direction>> requested = requested_directions(options.direction, sweep.directions);
+  if (!requested) {
     std::cerr << "--direction must be up, down or both (got " << options.direction << ")\n";
     return 2;
   }
+  const std::vector<Direction>& directions = *requested;
   if (options.jobs < 0) {
     std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
     return 2;

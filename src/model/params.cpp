@@ -25,8 +25,11 @@ void require_non_negative(const char* key, double value) {
 
 }  // namespace
 
-ParameterError::ParameterError(std::string key, double value, const std::string& requirement)
-    : std::invalid_argument(describe(key, value, requirement)), key_(std::move(key)), value_(value) {}
+ParameterError::ParameterError(std::string key, double value, std::string requirement)
+    : std::invalid_argument(describe(key, value, requirement)),
+      key_(std::move(key)),
+      value_(value),
+      requirement_(std::move(requirement)) {}
 
 void validate(const RotorParams& rotor) {
   require_non_negative("model.U", rotor.U);

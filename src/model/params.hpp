@@ -40,16 +40,19 @@ struct ControllerGains {
 // Nondimensional stiffness left after the magnets' negative stiffness: k = Kp − 1 − α/2 (linearised, docs/model.md).
 inline double linear_stiffness(const RotorParams& rotor, double Kp) { return Kp - 1.0 - rotor.alpha / 2.0; }
 
-// A parameter that makes no physical sense; the message names the parameter and its value.
+// A parameter that makes no physical sense; the message names the parameter and its value. The parts are kept
+// apart, so that the study loader can point at the key in the file and quote the value as the user wrote it.
 class ParameterError : public std::invalid_argument {
  public:
-  ParameterError(std::string key, double value, const std::string& requirement);
-  const std::string& key() const { return key_; }
+  ParameterError(std::string key, double value, std::string requirement);
+  const std::string& key() const { return key_; }  // "model.clearance", "controller.P1"
   double value() const { return value_; }
+  const std::string& requirement() const { return requirement_; }  // "in (0, 1)", "≥ 0", "finite"
 
  private:
   std::string key_;
   double value_;
+  std::string requirement_;
 };
 
 // Throw ParameterError for the first parameter that is non-finite or out of range. Keys use the study

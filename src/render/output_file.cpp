@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "base/check.hpp"
+
 namespace whirl {
 
 namespace {
@@ -26,7 +28,7 @@ OutputFile::~OutputFile() {
 }
 
 void OutputFile::append(std::string_view bytes) {
-  if (fd_ < 0) throw std::logic_error("OutputFile: append after close: " + path_.string());
+  WHIRL_ASSERT(fd_ >= 0, "OutputFile: append after close: " + path_.string());
   if (buffer_.size() + bytes.size() < buffer_limit) {
     buffer_.append(bytes);
     return;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/check.hpp"
 #include "render/painter.hpp"
 #include "render/text.hpp"
 
@@ -62,7 +63,7 @@ PdfDocument::~PdfDocument() {
 }
 
 void PdfDocument::begin_page(double width_pt, double height_pt) {
-  if (!surface_) throw std::logic_error("PdfDocument: page added after close()");
+  WHIRL_ASSERT(surface_, "PdfDocument: page added after close()");
   cairo_pdf_surface_set_size(surface_, width_pt, height_pt);
   current_w_ = width_pt, current_h_ = height_pt;
 }

@@ -6,6 +6,7 @@ add_library(whirl_report STATIC
   strike_trace.cpp
   runs.cpp
   envelope.cpp
+  verdict.cpp
   paper_figures.cpp
   findings.cpp
   bifurcation_text.cpp

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <stdexcept>
 
+#include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "report/bifurcation_text.hpp"
 
@@ -35,10 +35,10 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
     }
   }
   v.fraction = v.speeds > 0 ? static_cast<double>(matching) / v.speeds : 0.0;
-  v.verdict = v.speeds == 0       ? "not found"
-              : v.fraction >= 0.8 ? "reproduced"
-              : v.fraction >= 0.2 ? "partly reproduced"
-                                  : "not found";
+  v.verdict = v.speeds == 0       ? Verdict::not_found
+              : v.fraction >= 0.8 ? Verdict::reproduced
+              : v.fraction >= 0.2 ? Verdict::partly_reproduced
+                                  : Verdict::not_found;
   std::vector<std::pair<int, std::string>> ranked;
   for (const auto& [label, n] : counts) ranked.push_back({-n, label});
   std::sort(ranked.begin(), ranked.end());
@@ -89,10 +89,12 @@ OnsetComparison compare_onset(const Study& study, const ControllerResults& r) {
   return o;
 }
 
+// The comparison names only the study's own controllers, each of which has results.
 const ControllerResults& results_of(const StudyResults& results, const std::string& controller) {
-  for (const ControllerResults& r : results.controllers)
-    if (r.spec.name == controller) return r;
-  throw std::logic_error("no results for controller " + controller);  // the comparison only names its own
+  const auto r = std::find_if(results.controllers.begin(), results.controllers.end(),
+                              [&](const ControllerResults& c) { return c.spec.name == controller; });
+  WHIRL_ASSERT(r != results.controllers.end(), "no results for controller " + controller);
+  return *r;
 }
 
 // The control case: the first PD controller at the TVS mean gain P1 (and the same d) splits the delay into
@@ -142,9 +144,10 @@ void compare_delay(const Study& study, const StudyResults& results, Comparison& 
 std::string range_text(const PaperInterval& c) { return fixed(c.from, 2) + " < Ω < " + fixed(c.to, 2); }
 
 const OnsetComparison& onset_of(const Comparison& cmp, const std::string& controller) {
-  for (const OnsetComparison& o : cmp.onsets)
-    if (o.controller == controller) return o;
-  throw std::logic_error("no onset comparison for controller " + controller);
+  const auto o = std::find_if(cmp.onsets.begin(), cmp.onsets.end(),
+                              [&](const OnsetComparison& c) { return c.controller == controller; });
+  WHIRL_ASSERT(o != cmp.onsets.end(), "no onset comparison for controller " + controller);
+  return *o;
 }
 
 std::string onset_sentence(const OnsetComparison& o, const SweepSpec& sweep) {
@@ -235,7 +238,7 @@ std::string mathieu_sentence(const std::string& label, const MathieuSweep& m) {
 std::string claim_sentence(const ClaimVerdict& v) {
   const PaperInterval& claim = v.claim;
   return "Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label + " " + claim.cls +
-         " for " + range_text(claim) + " — " + v.verdict + " (our upward sweep: " + v.found + ").";
+         " for " + range_text(claim) + " — " + to_string(v.verdict) + " (our upward sweep: " + v.found + ").";
 }
 
 // The comparison's sentences, in the order the summary lists them.

@@ -13,6 +13,7 @@
 #include "report/map_stage.hpp"
 #include "report/paper_figures.hpp"
 #include "report/runs.hpp"
+#include "report/verdict.hpp"
 #include "study/study.hpp"
 
 namespace whirl {
@@ -31,11 +32,11 @@ struct OnsetComparison {
 
 struct ClaimVerdict {
   PaperInterval claim;
-  std::string label;      // the controller's display label
-  std::string verdict;    // "reproduced" | "partly reproduced" | "not found"
-  double fraction = 0.0;  // share of our grid speeds in the claimed range with the claimed class
-  int speeds = 0;         // grid speeds inside the claimed range
-  std::string found;      // what we found there instead, e.g. "quasi-periodic 92%, period-5 4%"
+  std::string label;                     // the controller's display label
+  Verdict verdict = Verdict::not_found;  // reproduced, partly_reproduced or not_found
+  double fraction = 0.0;                 // share of our grid speeds in the claimed range with the claimed class
+  int speeds = 0;                        // grid speeds inside the claimed range
+  std::string found;                     // what we found there instead, e.g. "quasi-periodic 92%, period-5 4%"
 };
 
 struct DelaySplit {  // from the control case: PD with p = the TVS mean gain P1

@@ -134,10 +134,9 @@ std::string compare_bifurcation_caption(const std::string& params) {
          params + ".";
 }
 
-std::string regimes_caption(const std::vector<std::string>& directions, bool paper_intervals,
-                            const std::string& params) {
+std::string regimes_caption(const std::vector<Direction>& directions, bool paper_intervals, const std::string& params) {
   return "Response class against Ω for every controller and sweep direction (rows in study order: " +
-         (directions.size() > 1 ? std::string("up then down") : directions.front()) +
+         (directions.size() > 1 ? std::string("up then down") : std::string(to_string(directions.front()))) +
          " per controller, ↑ upward, ↓ downward sweep), onsets marked" +
          (paper_intervals ? "; the bar above a band: the paper's stated intervals" : "") + ". " + params + ".";
 }

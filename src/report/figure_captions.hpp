@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/sweep.hpp"
 #include "figure/builders.hpp"
 
 namespace whirl {
@@ -63,8 +64,7 @@ std::string waterfall_caption(const std::string& label, std::size_t speeds, int 
 
 // The comparison figures; `params` is the rotor's parameters only.
 std::string compare_bifurcation_caption(const std::string& params);
-std::string regimes_caption(const std::vector<std::string>& directions, bool paper_intervals,
-                            const std::string& params);
+std::string regimes_caption(const std::vector<Direction>& directions, bool paper_intervals, const std::string& params);
 std::string contact_caption(const std::string& params);
 std::string compare_multipliers_caption(const std::string& params);
 

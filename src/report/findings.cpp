@@ -160,7 +160,9 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
   if (!c.claims.empty()) {
     ClaimTally t;
     for (const ClaimVerdict& v : c.claims)
-      (v.verdict == "reproduced" ? t.reproduced : v.verdict == "partly reproduced" ? t.partly : t.not_found)++;
+      (v.verdict == Verdict::reproduced          ? t.reproduced
+       : v.verdict == Verdict::partly_reproduced ? t.partly
+                                                 : t.not_found)++;
     facts.claims = t;
   }
   facts.hysteresis = hysteresis_fact(c);

@@ -122,8 +122,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
                                  {0.12, 0.30, 0.20, 0.38});
     for (const ClaimVerdict& v : cmp.claims) {
       const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
-      add_verdict_row(
-          c, {v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict, v.found});
+      add_verdict_row(c, {v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2),
+                          to_string(v.verdict), v.found});
     }
     claims.table = c;
     sheet.blocks.push_back(claims);
@@ -132,7 +132,7 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
     SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
     SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
     for (const PaperFigureAnswer& a : cmp.paper_figures)
-      add_verdict_row(f, {"Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found});
+      add_verdict_row(f, {"Fig. " + a.figure.number, a.figure.caption, to_string(a.verdict), a.found});
     figs.table = f;
     sheet.blocks.push_back(figs);
   }

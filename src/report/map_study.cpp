@@ -121,14 +121,10 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
     sweep.from = omega.from, sweep.to = omega.to, sweep.count = omega.count;
   }
   spec.omegas = sweep.omegas();
-  std::vector<std::string> directions = sweep.directions;
-  if (request.direction == "both")
-    directions = {"up", "down"};
-  else if (request.direction == "up" || request.direction == "down")
-    directions = {request.direction};
-  else if (!request.direction.empty())
+  const std::optional<std::vector<Direction>> directions = requested_directions(request.direction, sweep.directions);
+  if (!directions)
     throw StudyError(where, "direction", "--direction must be up, down or both (got " + request.direction + ")");
-  for (const std::string& d : directions) spec.directions.push_back(parse_direction(d));
+  spec.directions = *directions;
   spec.onset_tol = study.sweep.onset_tol;
 
   // Each value as an override on top of the study's own: validated exactly as `--set KEY=VALUE` is.

@@ -120,7 +120,7 @@ std::vector<MethodFact> method_facts(const Study& study) {
   // Sweep and onset
   add("sweep", "sweep", "speeds",
       std::to_string(study.sweep.count) + " from Ω = " + format_omega(study.sweep.from) + " to " +
-          format_omega(study.sweep.to) + ", directions " + join(study.sweep.directions, ", "));
+          format_omega(study.sweep.to) + ", directions " + join(direction_names(study.sweep.directions), ", "));
   add("restart", "sweep", "each speed starts",
       sweep.start == ChainStart::continuation
           ? std::string("from the previous speed's attractor (the initial state after a strike)")

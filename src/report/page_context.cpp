@@ -44,13 +44,6 @@ const char* status_class(FindingStatus s) {
   return "beyond";
 }
 
-std::string verdict_class(const std::string& verdict) {
-  return verdict == "reproduced"          ? "reproduced"
-         : verdict == "partly reproduced" ? "partial"
-         : verdict == "shown"             ? "beyond"
-                                          : "not-found";
-}
-
 std::string bands_text(const std::vector<SpeedBand>& bands) {
   if (bands.empty()) return "—";
   std::string out;
@@ -99,10 +92,8 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     claims.push_back({{"controller", v.label},
                       {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
                       {"source", v.claim.source},
-                      {"verdict", v.verdict},
-                      {"verdict_class", v.verdict == "reproduced"          ? "reproduced"
-                                        : v.verdict == "partly reproduced" ? "partial"
-                                                                           : "not-found"},
+                      {"verdict", to_string(v.verdict)},
+                      {"verdict_class", css_class(v.verdict)},
                       {"found", v.found + " of " + std::to_string(v.speeds) + " speeds"}});
   }
 
@@ -142,8 +133,8 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                              {"controller", a.label},
                              {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
                              {"paper_class", a.figure.cls.empty() ? "—" : a.figure.cls},
-                             {"verdict", a.verdict},
-                             {"verdict_class", verdict_class(a.verdict)},
+                             {"verdict", to_string(a.verdict)},
+                             {"verdict_class", css_class(a.verdict)},
                              {"found", a.found},
                              {"reason", a.reason},
                              {"ours", ours}});

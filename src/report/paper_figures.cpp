@@ -34,15 +34,17 @@ void answer_bifurcation(PaperFigureAnswer& a, const std::vector<ClaimVerdict>& c
   for (const ClaimVerdict& v : claims) {
     if (v.claim.controller != c) continue;
     ++total;
-    if (v.verdict == "reproduced") ++reproduced;
-    if (v.verdict == "partly reproduced") ++partly;
+    if (v.verdict == Verdict::reproduced) ++reproduced;
+    if (v.verdict == Verdict::partly_reproduced) ++partly;
   }
   if (total == 0) {
-    a.verdict = "shown";
+    a.verdict = Verdict::shown;
     a.found = "the study states no regime of this figure";
     return;
   }
-  a.verdict = reproduced == total ? "reproduced" : reproduced + partly > 0 ? "partly reproduced" : "not found";
+  a.verdict = reproduced == total       ? Verdict::reproduced
+              : reproduced + partly > 0 ? Verdict::partly_reproduced
+                                        : Verdict::not_found;
   a.found = std::to_string(reproduced) + " of the " + std::to_string(total) +
             " regimes the paper reads off it reproduced" +
             (partly ? ", " + std::to_string(partly) + " partly" : std::string());
@@ -54,7 +56,7 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
   a.reason = reason_at(study, omega);
   const DetailResult* d = detail_at(r, omega);
   if (!d) {
-    a.verdict = "not found";
+    a.verdict = Verdict::not_found;
     a.found = "no detail run at this speed";
     return;
   }
@@ -90,9 +92,9 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
     }
   }
   if (a.figure.cls.empty())
-    a.verdict = "shown";
+    a.verdict = Verdict::shown;
   else
-    a.verdict = a.our_class == a.figure.cls ? "reproduced" : "not found";
+    a.verdict = a.our_class == a.figure.cls ? Verdict::reproduced : Verdict::not_found;
 }
 
 }  // namespace

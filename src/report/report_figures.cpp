@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "figure/builders.hpp"
 #include "figure/figure_csv.hpp"
@@ -163,7 +164,9 @@ class FigureWriter {
   FigureWriter(const Study& study, const std::filesystem::path& out) : study_(study), out_(out) {
     std::filesystem::create_directories(out / "figures");
     std::filesystem::create_directories(out / "data");
-    preset_ = preset_from_name(study.figures.preset).value_or(Preset::screen);
+    const std::optional<Preset> preset = preset_from_name(study.figures.preset);
+    WHIRL_ASSERT(preset, "figures.preset is one of the names the study loader admits");
+    preset_ = *preset;
     // Journals ask for rasters of at least 300 dpi; a study's finer resolution is kept.
     options_.dpi = is_journal(preset_) ? std::max<double>(study.figures.dpi, journal_min_dpi) : study.figures.dpi;
   }

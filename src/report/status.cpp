@@ -81,11 +81,11 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
     c.kind = "regime";
     c.name = v.label + " " + v.claim.cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2) +
              (v.claim.source.empty() ? "" : " (" + v.claim.source + ")");
-    c.status = v.speeds == 0               ? CheckStatus::not_compared
-               : v.verdict == "reproduced" ? CheckStatus::pass
-                                           : CheckStatus::fail;
-    c.detail = v.verdict + ": " + fixed(100.0 * v.fraction, 0) + "% of " + std::to_string(v.speeds) +
-               " sweep speeds in the range are " + v.claim.cls + " (found: " + v.found + ")";
+    c.status = v.speeds == 0                      ? CheckStatus::not_compared
+               : v.verdict == Verdict::reproduced ? CheckStatus::pass
+                                                  : CheckStatus::fail;
+    c.detail = to_string(v.verdict) + std::string(": ") + fixed(100.0 * v.fraction, 0) + "% of " +
+               std::to_string(v.speeds) + " sweep speeds in the range are " + v.claim.cls + " (found: " + v.found + ")";
     if (v.speeds == 0) c.detail = "not compared: " + v.found;
     report.checks.push_back(std::move(c));
   }

@@ -7,6 +7,7 @@
 #include "report/map_study.hpp"
 #include "report/results_json.hpp"
 #include "report/status.hpp"
+#include "study/run_settings.hpp"
 
 namespace whirl {
 
@@ -117,7 +118,7 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
                       {"to", v.claim.to},
                       {"class", v.claim.cls},
                       {"source", v.claim.source},
-                      {"verdict", v.verdict},
+                      {"verdict", to_string(v.verdict)},
                       {"fraction", v.fraction},
                       {"speeds", v.speeds},
                       {"found", v.found},
@@ -170,7 +171,7 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
                              {"omega", a.figure.omega ? nlohmann::json(*a.figure.omega) : nlohmann::json()},
                              {"paper_class", a.figure.cls},
                              {"our_class", a.our_class},
-                             {"verdict", a.verdict},
+                             {"verdict", to_string(a.verdict)},
                              {"found", a.found},
                              {"figures", ids},
                              {"strike_tau", a.strike_tau ? nlohmann::json(*a.strike_tau) : nlohmann::json()}});
@@ -231,7 +232,7 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
            {{"from", study.sweep.from},
             {"to", study.sweep.to},
             {"count", study.sweep.count},
-            {"directions", study.sweep.directions},
+            {"directions", direction_names(study.sweep.directions)},
             {"section_points", study.sweep.section_points},
             {"onset_tol", study.sweep.onset_tol}}},
           {"figures", figure_list},

@@ -26,17 +26,30 @@ StabilitySettings stability_settings(const Study& study) {
   return settings;
 }
 
-Direction parse_direction(const std::string& text) {
-  if (text == "up") return Direction::up;
-  if (text == "down") return Direction::down;
-  throw std::invalid_argument("direction must be up or down (got " + text + ")");
+std::optional<Direction> direction_named(std::string_view name) {
+  if (name == "up") return Direction::up;
+  if (name == "down") return Direction::down;
+  return std::nullopt;
 }
 
-std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<std::string>& directions,
+std::vector<std::string> direction_names(const std::vector<Direction>& directions) {
+  std::vector<std::string> names;
+  for (Direction d : directions) names.push_back(to_string(d));
+  return names;
+}
+
+std::optional<std::vector<Direction>> requested_directions(std::string_view option,
+                                                           const std::vector<Direction>& study_directions) {
+  if (option.empty()) return study_directions;
+  if (option == "both") return std::vector<Direction>{Direction::up, Direction::down};
+  if (const std::optional<Direction> d = direction_named(option)) return std::vector<Direction>{*d};
+  return std::nullopt;
+}
+
+std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<Direction>& directions,
                                   const std::vector<double>& omegas) {
   std::vector<ChainSpec> chains;
-  for (const std::string& d : directions)
-    chains.push_back({controller.name, controller.gains, parse_direction(d), omegas});
+  for (Direction d : directions) chains.push_back({controller.name, controller.gains, d, omegas});
   return chains;
 }
 

@@ -1,7 +1,9 @@
 // From a validated study to the analysis stage's inputs: the sweep settings and the continuation chains.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/spectrum.hpp"
@@ -25,10 +27,15 @@ inline constexpr int cascade_periods = 64;
 StabilitySettings stability_settings(const Study& study);
 
 // One chain per requested direction for a controller, over `omegas` (ascending).
-std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<std::string>& directions,
+std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<Direction>& directions,
                                   const std::vector<double>& omegas);
 
-Direction parse_direction(const std::string& text);  // "up" | "down"; throws std::invalid_argument
+std::optional<Direction> direction_named(std::string_view name);  // "up" | "down"; nullopt for anything else
+std::vector<std::string> direction_names(const std::vector<Direction>& directions);  // {"up", "down"}
+// The directions a --direction option asks for: "up", "down", "both" (up then down), or, empty, the study's
+// own; nullopt for anything else (the caller names the option in its error).
+std::optional<std::vector<Direction>> requested_directions(std::string_view option,
+                                                           const std::vector<Direction>& study_directions);
 
 // x and y of the last `periods` whole forcing periods of a speed's time series (`per_period` samples each);
 // false when fewer than 2 periods were recorded (the rotor struck the stator, or no series was kept).

@@ -9,9 +9,11 @@
 #include <tuple>
 
 #include "analysis/classify.hpp"
+#include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "study/overrides.hpp"
+#include "study/run_settings.hpp"
 #include "study/toml_reader.hpp"
 
 namespace whirl {
@@ -36,15 +38,9 @@ const Range speed_range{1e-3, 1e3, false, false};
   std::string key = e.key();
   const std::string generic = "controller.";
   if (key.starts_with(generic)) key = "controller." + controller + "." + key.substr(generic.size());
-  const std::string what = e.what();
-  const std::string prefix = e.key() + " must be ";
-  const std::size_t got = what.rfind(" (got ");
-  const std::string requirement = what.starts_with(prefix) && got != std::string::npos && got > prefix.size()
-                                      ? what.substr(prefix.size(), got - prefix.size())
-                                      : what;
   const toml::node* n = find_path(*top.table(), key);
   top.fail(n ? n : fallback, key,
-           key + " must be " + requirement + " (got " + (n ? format_node(*n) : round_trip_text(e.value())) + ")");
+           key + " must be " + e.requirement() + " (got " + (n ? format_node(*n) : round_trip_text(e.value())) + ")");
 }
 
 bool is_controller_name(std::string_view s) {
@@ -218,7 +214,13 @@ void read_sweep(const Section& top, Study& study) {
     s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + round_trip_text(sw.to));
   }
   sw.count = s.integer("count", sw.count, 2, max_sweep_speeds);
-  sw.directions = s.choices("directions", sw.directions, {"up", "down"}, true);
+  const std::vector<std::string> names = s.choices("directions", direction_names(sw.directions), {"up", "down"}, true);
+  sw.directions.clear();
+  for (const std::string& name : names) {
+    const std::optional<Direction> d = direction_named(name);
+    WHIRL_ASSERT(d, "choices() admits only up and down");
+    sw.directions.push_back(*d);
+  }
   sw.section_points = s.integer("section_points", study.simulation.section_points, 1, max_points);
   sw.onset_tol = s.number("onset_tol", sw.onset_tol, above(0.0));
 }

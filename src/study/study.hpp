@@ -29,9 +29,9 @@ struct SweepSpec {
   double from = 0.1;
   double to = 2.0;
   int count = 200;
-  std::vector<std::string> directions{"up"};  // "up" and/or "down", distinct, file order
-  int section_points = 256;                   // per sweep speed (default: simulation.section_points)
-  double onset_tol = 1e-4;                    // bisection tolerance on Ω
+  std::vector<Direction> directions{Direction::up};  // up and/or down, distinct, file order
+  int section_points = 256;                          // per sweep speed (default: simulation.section_points)
+  double onset_tol = 1e-4;                           // bisection tolerance on Ω
 
   // The count speeds from..to, evenly spaced, ascending; the ends are exactly from and to.
   std::vector<double> omegas() const;

@@ -37,6 +37,20 @@ TEST(Params, RejectsClearanceOutsideTheGap) {
   expect_rejected([&] { validate(rotor); }, "model.clearance", "got 0");
 }
 
+TEST(Params, ErrorKeepsKeyValueAndRequirementApart) {
+  RotorParams rotor;
+  rotor.clearance = 1.5;
+  try {
+    validate(rotor);
+    FAIL() << "expected ParameterError";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.key(), "model.clearance");
+    EXPECT_EQ(e.value(), 1.5);
+    EXPECT_EQ(e.requirement(), "in (0, 1)");
+    EXPECT_STREQ(e.what(), "model.clearance must be in (0, 1) (got 1.5)");
+  }
+}
+
 TEST(Params, RejectsNegativeAndNonFiniteValues) {
   RotorParams rotor;
   rotor.Kc = -3;

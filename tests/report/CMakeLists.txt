@@ -8,6 +8,7 @@ whirl_test(report_run_tests
 
 whirl_test(findings_tests
   SOURCES envelope_test.cpp findings_test.cpp comparison_test.cpp bifurcation_text_test.cpp summary_test.cpp paper_figures_test.cpp
+          verdict_test.cpp
   LIBS whirl_report)
 
 whirl_test(handout_tests

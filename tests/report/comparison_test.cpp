@@ -102,20 +102,20 @@ TEST(Comparison, ClaimVerdictsCountGridSpeedsInsideTheClaimedRangeWithItsEnds) {
   const ClaimVerdict& p2 = c.claims[0];
   EXPECT_EQ(p2.speeds, 5);  // 0.42, 0.43, 0.44, 0.45, 0.46: both ends inside
   EXPECT_DOUBLE_EQ(p2.fraction, 0.4);
-  EXPECT_EQ(p2.verdict, "partly reproduced");
+  EXPECT_EQ(p2.verdict, Verdict::partly_reproduced);
   EXPECT_EQ(p2.found, "period-2 40%, quasi-periodic 40%, period-1 20%");
   EXPECT_EQ(p2.label, "PD");
   EXPECT_DOUBLE_EQ(c.claims[1].fraction, 0.2);
-  EXPECT_EQ(c.claims[1].verdict, "partly reproduced");
+  EXPECT_EQ(c.claims[1].verdict, Verdict::partly_reproduced);
   EXPECT_DOUBLE_EQ(c.claims[2].fraction, 0.8);
-  EXPECT_EQ(c.claims[2].verdict, "reproduced");
+  EXPECT_EQ(c.claims[2].verdict, Verdict::reproduced);
   EXPECT_EQ(c.claims[3].found, "quasi-periodic 100%");
-  EXPECT_EQ(c.claims[3].verdict, "reproduced");
-  EXPECT_EQ(c.claims[4].verdict, "not found");
+  EXPECT_EQ(c.claims[3].verdict, Verdict::reproduced);
+  EXPECT_EQ(c.claims[4].verdict, Verdict::not_found);
   EXPECT_EQ(c.claims[4].speeds, 6);
   EXPECT_EQ(c.claims[4].found, "struck-stator 100%");
   EXPECT_EQ(c.claims[5].speeds, 0);
-  EXPECT_EQ(c.claims[5].verdict, "not found");
+  EXPECT_EQ(c.claims[5].verdict, Verdict::not_found);
   EXPECT_EQ(c.claims[5].found, "no sweep speed in this range");
   EXPECT_TRUE(has_sentence(c,
                            "Paper (Fig. 3a): PD period-2 for 0.42 < Ω < 0.46 — partly reproduced (our upward sweep: "
@@ -134,7 +134,7 @@ TEST(Comparison, ClaimsAreJudgedOnTheUpwardSweepAndARareClaimedClassIsStillNamed
   EXPECT_EQ(c.claims[0].speeds, 13);
   EXPECT_EQ(c.claims[0].found,
             "quasi-periodic 38%, period-1 23%, struck-stator 23%; period-2 at 2 speeds from Ω = 0.4300");
-  EXPECT_EQ(c.claims[0].verdict, "not found");  // 2 of 13 = 15 %
+  EXPECT_EQ(c.claims[0].verdict, Verdict::not_found);  // 2 of 13 = 15 %
 }
 
 TEST(Comparison, EnvelopeAndFindingsComeFromTheSameRun) {

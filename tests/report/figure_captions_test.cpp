@@ -106,13 +106,15 @@ TEST(FigureCaptions, NumbersInCaptionsUseTheirSpelling) {
 }
 
 TEST(FigureCaptions, RegimeCaptionFollowsTheStudysDirections) {
-  EXPECT_NE(regimes_caption({"up", "down"}, true, "P").find("(rows in study order: up then down per controller"),
+  EXPECT_NE(regimes_caption({Direction::up, Direction::down}, true, "P")
+                .find("(rows in study order: up then down per controller"),
             std::string::npos);
-  const std::string up_only = regimes_caption({"up"}, false, "P");
+  const std::string up_only = regimes_caption({Direction::up}, false, "P");
   EXPECT_NE(up_only.find("(rows in study order: up per controller"), std::string::npos);
   EXPECT_EQ(up_only.find("the paper's stated intervals"), std::string::npos);
-  EXPECT_NE(regimes_caption({"up"}, true, "P").find("; the bar above a band: the paper's stated intervals. P."),
-            std::string::npos);
+  EXPECT_NE(
+      regimes_caption({Direction::up}, true, "P").find("; the bar above a band: the paper's stated intervals. P."),
+      std::string::npos);
 }
 
 TEST(FigureCaptions, MapCaptionSaysWhatTheMathieuCheckFound) {

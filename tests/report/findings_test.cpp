@@ -191,7 +191,8 @@ TEST(Findings, HysteresisFactIsTheWidestBandOverAllControllers) {
 
 TEST(Findings, ClaimsTallyCountsEachVerdictAndItsStatusFollowsTheWorst) {
   Comparison c;
-  for (const char* v : {"reproduced", "partly reproduced", "not found", "not found", "reproduced"}) {
+  for (Verdict v :
+       {Verdict::reproduced, Verdict::partly_reproduced, Verdict::not_found, Verdict::not_found, Verdict::reproduced}) {
     ClaimVerdict verdict;
     verdict.verdict = v;
     c.claims.push_back(verdict);

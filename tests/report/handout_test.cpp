@@ -109,7 +109,6 @@ TEST_F(QuickStudy, EnvelopeHasBandsForEveryControllerAndDirection) {
 TEST_F(QuickStudy, EveryPaperFigureHasARowAnsweredByOurFigures) {
   ASSERT_EQ(comparison_->paper_figures.size(), study_->paper.figures.size());
   for (const PaperFigureAnswer& a : comparison_->paper_figures) {
-    EXPECT_FALSE(a.verdict.empty()) << a.figure.number;
     int drawn = 0;
     for (const std::string& id : a.figure_ids) drawn += figure(id) != nullptr;
     EXPECT_GE(drawn, 1) << "paper Fig. " << a.figure.number << " has no figure of ours";

@@ -19,7 +19,7 @@ PaperFigure figure(const std::string& number, PaperFigureShows shows, const std:
   return f;
 }
 
-ClaimVerdict verdict(const std::string& controller, const std::string& v) {
+ClaimVerdict verdict(const std::string& controller, Verdict v) {
   ClaimVerdict c;
   c.claim.controller = controller;
   c.verdict = v;
@@ -43,14 +43,17 @@ TEST(PaperFigures, ABifurcationFigureIsAnsweredByTheClaimsReadOffIt) {
   const auto answer = [&](std::vector<ClaimVerdict> claims) {
     return answer_paper_figures(s.study, s.results, claims).at(0);
   };
-  EXPECT_EQ(answer({verdict("pd", "reproduced"), verdict("pd", "reproduced"), verdict("tvs", "not found")}).verdict,
-            "reproduced");
-  const PaperFigureAnswer partly = answer({verdict("pd", "reproduced"), verdict("pd", "not found")});
-  EXPECT_EQ(partly.verdict, "partly reproduced");
+  EXPECT_EQ(answer({verdict("pd", Verdict::reproduced), verdict("pd", Verdict::reproduced),
+                    verdict("tvs", Verdict::not_found)})
+                .verdict,
+            Verdict::reproduced);
+  const PaperFigureAnswer partly = answer({verdict("pd", Verdict::reproduced), verdict("pd", Verdict::not_found)});
+  EXPECT_EQ(partly.verdict, Verdict::partly_reproduced);
   EXPECT_EQ(partly.found, "1 of the 2 regimes the paper reads off it reproduced");
-  EXPECT_EQ(answer({verdict("pd", "partly reproduced"), verdict("pd", "not found")}).verdict, "partly reproduced");
-  EXPECT_EQ(answer({verdict("pd", "not found")}).verdict, "not found");
-  EXPECT_EQ(answer({verdict("tvs", "reproduced")}).verdict, "shown") << "no claim of this controller";
+  EXPECT_EQ(answer({verdict("pd", Verdict::partly_reproduced), verdict("pd", Verdict::not_found)}).verdict,
+            Verdict::partly_reproduced);
+  EXPECT_EQ(answer({verdict("pd", Verdict::not_found)}).verdict, Verdict::not_found);
+  EXPECT_EQ(answer({verdict("tvs", Verdict::reproduced)}).verdict, Verdict::shown) << "no claim of this controller";
   EXPECT_EQ(answer({}).figure_ids,
             (std::vector<std::string>{"pd-bifurcation-x", "pd-bifurcation-y", "compare-regimes"}));
 }
@@ -68,24 +71,24 @@ TEST(PaperFigures, ADetailFigureIsJudgedByOurClassAtItsSpeed) {
                            figure("10", PaperFigureShows::orbit, "nobody", 0.55, "period-1")};
   const auto answers = answer_paper_figures(s.study, s.results, {});
   ASSERT_EQ(answers.size(), 5u) << "a figure of a controller the study does not have is skipped";
-  EXPECT_EQ(answers[0].verdict, "reproduced");
+  EXPECT_EQ(answers[0].verdict, Verdict::reproduced);
   EXPECT_EQ(answers[0].our_class, "period-5");
   EXPECT_EQ(answers[0].found, "period-5, 3 spectral lines within 20 dB of the strongest");
   EXPECT_EQ(answers[0].figure_ids, (std::vector<std::string>{"pd-orbit-0.55", "pd-orbit-3d-0.55"}));
   EXPECT_EQ(answers[0].reason, "PD's only period-5 window");
   EXPECT_EQ(answers[0].label, "PD");
-  EXPECT_EQ(answers[1].verdict, "not found");
+  EXPECT_EQ(answers[1].verdict, Verdict::not_found);
   EXPECT_EQ(answers[1].figure_ids, (std::vector<std::string>{"pd-spectrum-0.55", "pd-full-spectrum-0.55"}));
-  EXPECT_EQ(answers[2].verdict, "shown") << "the paper claims no class for it";
+  EXPECT_EQ(answers[2].verdict, Verdict::shown) << "the paper claims no class for it";
   EXPECT_EQ(answers[2].figure_ids, std::vector<std::string>{"pd-poincare-0.55"});
   const PaperFigureAnswer& struck = answers[3];
-  EXPECT_EQ(struck.verdict, "not found");
+  EXPECT_EQ(struck.verdict, Verdict::not_found);
   ASSERT_TRUE(struck.strike_tau.has_value());
   EXPECT_DOUBLE_EQ(*struck.strike_tau, 25.61);
   EXPECT_EQ(struck.figure_ids, (std::vector<std::string>{"pd-orbit-0.6", "pd-radius-0.6"}));
   EXPECT_EQ(struck.found.substr(0, 26), "struck-stator at τ = 25.6");
   EXPECT_EQ(struck.reason, "beyond the strike band");
-  EXPECT_EQ(answers[4].verdict, "not found");
+  EXPECT_EQ(answers[4].verdict, Verdict::not_found);
   EXPECT_EQ(answers[4].found, "no detail run at this speed");
 }
 

@@ -26,7 +26,7 @@ OnsetComparison onset(const std::string& name, std::optional<double> ours, std::
   return o;
 }
 
-ClaimVerdict verdict(const std::string& verdict, double fraction, int speeds) {
+ClaimVerdict verdict(Verdict verdict, double fraction, int speeds) {
   ClaimVerdict v;
   v.claim.controller = "pd";
   v.claim.from = 0.42;
@@ -87,14 +87,14 @@ TEST(Status, DelayUsesItsOwnTolerance) {
 
 TEST(Status, RegimeClaimPassesOnlyWhenReproducedAndIsNotComparedWithoutSpeeds) {
   Comparison cmp;
-  cmp.claims = {verdict("reproduced", 0.9, 10)};
+  cmp.claims = {verdict(Verdict::reproduced, 0.9, 10)};
   EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::pass);
-  cmp.claims = {verdict("partly reproduced", 0.5, 10)};
+  cmp.claims = {verdict(Verdict::partly_reproduced, 0.5, 10)};
   const StatusReport partly = assess_claims(study_with_tolerances(0.01, 0.02), cmp);
   EXPECT_EQ(partly.overall, CheckStatus::fail);
   EXPECT_EQ(partly.checks[0].id, "regime.pd.period-2.0.420-0.460");
   EXPECT_NE(partly.checks[0].detail.find("50% of 10"), std::string::npos) << partly.checks[0].detail;
-  cmp.claims = {verdict("not found", 0.0, 0)};
+  cmp.claims = {verdict(Verdict::not_found, 0.0, 0)};
   EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::not_compared);
 }
 

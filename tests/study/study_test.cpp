@@ -99,7 +99,7 @@ TEST(StudyFiles, PaperStudyHasTheCalibratedParametersAndTheClaims) {
   EXPECT_DOUBLE_EQ(s.sweep.from, 0.1);
   EXPECT_DOUBLE_EQ(s.sweep.to, 2.0);
   EXPECT_EQ(s.sweep.count, 1000);
-  EXPECT_EQ(s.sweep.directions, (std::vector<std::string>{"up", "down"}));
+  EXPECT_EQ(s.sweep.directions, (std::vector<Direction>{Direction::up, Direction::down}));
   EXPECT_EQ(s.sweep.section_points, 128);
   EXPECT_EQ(s.detail.speeds, (std::vector<double>{0.55, 0.44, 0.475}));
   EXPECT_EQ(s.figures.include.size(), figure_kinds.size());
@@ -132,7 +132,7 @@ TEST(StudyFiles, QuickStudyIsThePaperStudyAtCoarseResolution) {
   }
   EXPECT_EQ(quick.paper.intervals.size(), paper.paper.intervals.size());
   EXPECT_EQ(quick.sweep.count, 60);
-  EXPECT_EQ(quick.sweep.directions, std::vector<std::string>{"up"});
+  EXPECT_EQ(quick.sweep.directions, std::vector<Direction>{Direction::up});
   EXPECT_EQ(quick.simulation.transient_periods, 300);
   EXPECT_EQ(quick.sweep.section_points, 32);
   EXPECT_EQ(quick.detail.speeds, std::vector<double>{0.55});
@@ -202,7 +202,7 @@ floquet = false
   EXPECT_EQ(s.restart, ChainStart::initial_state);
   EXPECT_DOUBLE_EQ(s.simulation.solver.atol, 1e-8);
   EXPECT_EQ(s.sweep.omegas(), (std::vector<double>{0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
-  EXPECT_EQ(s.sweep.directions, (std::vector<std::string>{"down", "up"}));
+  EXPECT_EQ(s.sweep.directions, (std::vector<Direction>{Direction::down, Direction::up}));
   EXPECT_TRUE(s.figures.wants_format("pdf"));
   EXPECT_FALSE(s.figures.wants("cascade"));
   EXPECT_EQ(s.stability.mathieu_omega_count, 20);
