@@ -27,10 +27,14 @@ TEST(FigureCaptions, BifurcationCaptionNamesTheOnsetAndTheContinuedBranchOnlyWhe
   s.continued = true;
   EXPECT_EQ(bifurcation_caption(s, "y"),
             "PD: stroboscopic section y(τ_k), τ_k = 2πk/Ω, against Ω (60 speeds, upward continuation sweep, 64 "
-            "section points per speed after the transient), coloured by response class; dashed line: onset of "
-            "non-synchronous response at Ω = 0.4313; dashed curve: the period-1 orbit continued by Newton shooting "
-            "where it is unstable. " +
+            "section points per speed after the transient), coloured by response class; dotted line: onset of "
+            "non-synchronous response at Ω = 0.4313; lines: the period-1 orbit continued by pseudo-arclength, solid "
+            "where stable, dashed where unstable. " +
                 params + ".");
+  s.doubled = true;
+  EXPECT_NE(bifurcation_caption(s, "x").find(", and the period-2 branch off its period doubling (dash-dot stable, "
+                                             "dotted unstable). "),
+            std::string::npos);
 }
 
 TEST(FigureCaptions, MultipliersCaptionSaysWhetherTheBranchGoesOnPastTheOnset) {
@@ -44,7 +48,7 @@ TEST(FigureCaptions, MultipliersCaptionSaysWhetherTheBranchGoesOnPastTheOnset) {
   s.continued = true;  // the pass ran but found no branch points: nothing to continue
   EXPECT_EQ(multipliers_caption(s), plain);
   s.continued_points = true;
-  EXPECT_NE(multipliers_caption(s).find("; continued past the onset along the period-1 branch by Newton shooting, "
+  EXPECT_NE(multipliers_caption(s).find("; continued past the onset along the period-1 branch by pseudo-arclength, "
                                         "through |μ| = 1 at the bifurcation. "),
             std::string::npos);
 }
