@@ -30,13 +30,7 @@ Figure orbit_figure(const OrbitInput& in, Preset preset) {
   fig.height_pt = fig.width_pt * (preset == Preset::journal_page ? 0.6 : 0.8);
   fig.title = resolve_title(
       in.title, in.controller.label + ": whirl orbit, " + speed_suffix(in.omega, in.response_class), preset);
-  Axes ax;
-  ax.x = make_axis("x/g₀", "x");
-  ax.y = make_axis("y/g₀", "y");
-  ax.aspect_equal = true;
-  ax.legend.position = LegendPosition::above;
-  if (in.pole_face > 0) ax.series.push_back(pole_face_circle(in.pole_face));
-  ax.series.push_back(clearance_circle(in.clearance));
+  Axes ax = orbit_plane_axes(in.pole_face, in.clearance);
   ax.series.push_back(LineSeries{.label = "orbit",
                                  .x = in.x,
                                  .y = in.y,

@@ -1,4 +1,5 @@
-// The two circles every orbit plane of the rotor shows, drawn alike in every figure: the magnet pole face
+// The orbit plane (x, y) of the rotor, set up alike in every figure: equal scales, the legend above (the orbit
+// fills the disc: a legend inside would cover it), and the two circles it shows: the magnet pole face
 // (radius 1 air gap, where the rotor strikes the stator) and the auxiliary-bearing clearance c/g₀.
 #pragma once
 
@@ -27,6 +28,18 @@ inline CircleSeries clearance_circle(double clearance, Colour colour = palette::
                       .width_scale = 0.8,
                       .style = LineStyle::dashed,
                       .fill = std::nullopt};
+}
+
+// The plane's axes with the pole face (when its radius is positive) and the clearance already drawn.
+inline Axes orbit_plane_axes(double pole_face, double clearance) {
+  Axes ax;
+  ax.x = make_axis("x/g₀", "x");
+  ax.y = make_axis("y/g₀", "y");
+  ax.aspect_equal = true;
+  ax.legend.position = LegendPosition::above;
+  if (pole_face > 0) ax.series.push_back(pole_face_circle(pole_face));
+  ax.series.push_back(clearance_circle(clearance));
+  return ax;
 }
 
 }  // namespace whirl

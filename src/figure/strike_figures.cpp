@@ -22,13 +22,7 @@ Figure strike_orbit_figure(const StrikeInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   fig.height_pt = fig.width_pt * (preset == Preset::journal_page ? 0.6 : 0.8);
   fig.title = resolve_title(in.title, in.controller.label + ": orbit up to the strike, " + strike_suffix(in), preset);
-  Axes ax;
-  ax.x = make_axis("x/g₀", "x");
-  ax.y = make_axis("y/g₀", "y");
-  ax.aspect_equal = true;
-  ax.legend.position = LegendPosition::above;  // the orbit fills the disc: a legend inside would cover it
-  ax.series.push_back(pole_face_circle(in.pole_face));
-  ax.series.push_back(clearance_circle(in.clearance));
+  Axes ax = orbit_plane_axes(in.pole_face, in.clearance);
   ax.series.push_back(LineSeries{.label = "orbit from the initial state",
                                  .x = in.x,
                                  .y = in.y,
