@@ -125,15 +125,15 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
   std::vector<PeriodicAnchor> anchors;
   Speculation ahead;
   SpeculativeRun ahead_run;
-  // A simulated speed. When its run did not settle (quasi-periodic or chaotic, most likely) the periodic
-  // trials go to the queue while the chain simulates the next speed from the run's last section point —
-  // its start if no trial finds a stable orbit, which the trials then confirm.
+  // A simulated speed. When its run did not settle on a repeating period (quasi-periodic or chaotic, most likely) the
+  // periodic trials go to the queue while the chain simulates the next speed from the run's last section point — its
+  // start if no trial finds a stable orbit, which the trials then confirm.
   auto simulate = [&](int step, double Omega, const State& start, const IntegrationStats& spent) {
     OrbitRun run = ahead_run.step == step ? std::move(ahead_run.run)
                                           : simulate_run(rotor, spec.gains, Omega, start, settings, spent);
     ahead_run = SpeculativeRun{};
-    const bool speculate =
-        continuing && step + 1 < count && run.outcome == Outcome::running && !run.settled && !run.section.empty();
+    const bool speculate = continuing && step + 1 < count && run.outcome == Outcome::running &&
+                           run.settled_period == 0 && !run.section.empty();
     if (!speculate) return classify_run(rotor, spec.gains, Omega, settings, std::move(run));
     const State next_start = run.section.back();
     Pending<SpeedDraft> classified(queue, [&rotor, &settings, &spec, Omega, run = std::move(run)]() {

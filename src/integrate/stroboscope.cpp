@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "integrate/flow.hpp"
 #include "integrate/observers.hpp"
@@ -31,6 +32,45 @@ int repeating_period(const std::vector<State>& recent, double tol, int max_perio
 
 namespace {
 
+// The bump weights of a window of `count` points, normalised to sum 1 (computed once per thread and size).
+const std::vector<double>& bump_weights(int count) {
+  thread_local std::vector<double> weights;
+  if (static_cast<int>(weights.size()) == count) return weights;
+  weights.resize(count);
+  double total = 0.0;
+  for (int j = 0; j < count; ++j) {
+    const double t = static_cast<double>(j + 1) / static_cast<double>(count + 1);
+    weights[j] = std::exp(-1.0 / (t * (1.0 - t)));
+    total += weights[j];
+  }
+  for (double& w : weights) w /= total;
+  return weights;
+}
+
+}  // namespace
+
+CloudStatistics cloud_statistics(const State* points, int count) {
+  const std::vector<double>& weights = bump_weights(count);
+  CloudStatistics stats;
+  for (int j = 0; j < count; ++j) stats.mean += weights[j] * points[j];
+  State square = State::Zero();
+  for (int j = 0; j < count; ++j) square += weights[j] * (points[j] - stats.mean).cwiseAbs2();
+  stats.spread = square.cwiseSqrt();
+  return stats;
+}
+
+bool cloud_settled(const std::vector<State>& recent, double tol, int window) {
+  const int size = static_cast<int>(recent.size());
+  if (window < 1 || size < 2 * window) return false;
+  const CloudStatistics older = cloud_statistics(recent.data() + size - 2 * window, window);
+  const CloudStatistics newer = cloud_statistics(recent.data() + size - window, window);
+  const double allowed = tol * newer.spread.norm();
+  return (older.mean - newer.mean).cwiseAbs().maxCoeff() <= allowed &&
+         (older.spread - newer.spread).cwiseAbs().maxCoeff() <= allowed;
+}
+
+namespace {
+
 template <class Integrator>
 OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& settings) {
   const double phase = settings.section_phase;
@@ -54,9 +94,12 @@ OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& set
   };
   if (integrator.outcome() != Outcome::running) return stopped();
 
-  // Transient: one period at a time, testing the settle criterion on a short history of section points.
+  // Transient: one period at a time, testing the settle criteria on a history of section points (the
+  // repeating test looks at the newest 48 of them at most, the cloud test at 2 windows).
   const long first = phase > 0.0 ? 0 : 1;  // the first section time after τ = 0
-  constexpr int history_size = 48;
+  const bool cloud = settings.settle_cloud_tol > 0.0;
+  const int history_size = cloud ? 2 * cloud_window : 48;
+  int cloud_passes = 0;
   std::vector<State> recent;
   recent.reserve(history_size + 1);
   long k = first;
@@ -72,6 +115,12 @@ OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& set
       if (n > 0) {
         result.settled = true;
         result.settled_period = n;
+        ++k;
+        break;
+      }
+      cloud_passes = cloud && cloud_settled(recent, settings.settle_cloud_tol) ? cloud_passes + 1 : 0;
+      if (cloud_passes >= cloud_hold) {
+        result.settled = true;
         ++k;
         break;
       }

@@ -84,13 +84,14 @@ void for_each_field(S& s, Visit&& visit) {
 template <class S, class Visit>
 requires std::is_same_v<std::remove_const_t<S>, SimulationSettings>
 void for_each_field(S& s, Visit&& visit) {
-  static_assert(field_count<SimulationSettings> == 8,
+  static_assert(field_count<SimulationSettings> == 9,
                 "a new SimulationSettings field must be visited (and so keyed) here");
   visit("initial_state", s.initial_state);
   visit("section_phase", s.section_phase);
   visit("transient_periods", s.transient_periods);
   visit("min_transient_periods", s.min_transient_periods);
   visit("settle_tol", s.settle_tol);
+  visit("settle_cloud_tol", s.settle_cloud_tol);
   visit("section_points", s.section_points);
   visit("samples_per_period", s.samples_per_period);
   visit("solver", s.solver);

@@ -92,6 +92,11 @@ std::vector<MethodFact> method_facts(const Study& study) {
       "τ_k = (2πk + φ)/Ω with φ = " + tolerance_text(sim.section_phase) + ", landed on exactly");
   add("settle_tol", "section", "transient ends when the section points repeat to",
       tolerance_text(sim.settle_tol) + " (∞-norm, period n ≤ 16, two repetitions)");
+  add("settle_cloud_tol", "section", "transient of a non-repeating attractor ends when two windows agree to",
+      sim.settle_cloud_tol > 0.0
+          ? tolerance_text(sim.settle_cloud_tol) + " of the spread (weighted mean and spread of " +
+                std::to_string(cloud_window) + "-period windows, for " + std::to_string(cloud_hold) + " periods)"
+          : std::string("off (simulation.settle_cloud_tol = 0)"));
   add("transient_periods", "section", "transient length",
       "at least " + std::to_string(sim.min_transient_periods) + ", at most " + std::to_string(sim.transient_periods) +
           " forcing periods");

@@ -164,8 +164,8 @@ void read_controllers(const Section& top, Study& study) {
 void read_simulation(const Section& top, Study& study) {
   const Section s = top.sub("simulation");
   s.allow({"initial_state", "section_phase", "transient_periods", "min_transient_periods", "settle_tol",
-           "section_points", "samples_per_period", "tolerance", "method", "steps_per_period", "step_budget",
-           "restart"});
+           "settle_cloud_tol", "section_points", "samples_per_period", "tolerance", "method", "steps_per_period",
+           "step_budget", "restart"});
   SimulationSettings& sim = study.simulation;
   if (const toml::array* a = s.array("initial_state", "an array of 4 numbers [x, y, x', y']")) {
     if (a->size() != 4)
@@ -189,6 +189,8 @@ void read_simulation(const Section& top, Study& study) {
     s.fail_value(s.node(cap_given ? "transient_periods" : "min_transient_periods"), key, requirement);
   }
   sim.settle_tol = s.number("settle_tol", sim.settle_tol, above(0.0));
+  // 0 turns the cloud settle test off; at 0.1 and above the two windows' statistics would pass on noise.
+  sim.settle_cloud_tol = s.number("settle_cloud_tol", sim.settle_cloud_tol, Range{0.0, 0.1, false, true});
   sim.section_points = s.integer("section_points", sim.section_points, 1, max_points);
   sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, 8, 4096);
   // Below 1e-13 the error target is under double rounding of the state: the step size collapses.

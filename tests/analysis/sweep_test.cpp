@@ -1,5 +1,7 @@
 #include "analysis/sweep.hpp"
 
+#include <cstdint>
+
 #include <gtest/gtest.h>
 
 namespace whirl {
@@ -145,6 +147,45 @@ TEST(Sweep, OneChainIsBitwiseIdenticalOnOneTwoAndFourThreads) {
       for (std::size_t k = 0; k < a.section.size(); ++k) EXPECT_TRUE(same(a.section[k], b.section[k]));
     }
   }
+}
+
+TEST(Sweep, TheCloudSettleTestEndsQuasiPeriodicTransientsWithoutChangingAClass) {
+  // PD from Ω = 0.44 to 0.49, upward: the paper's quasi-periodic band (docs/numerics.md). With the cloud
+  // test the transients end well before the 1,000-period cap; every class is the same as without it, and
+  // the results are bitwise the same on one and two threads (the chain speculates on unsettled runs).
+  // The Lyapunov estimate is the study's (200 periods, extended near the threshold): a 40-period one is
+  // biased up to the threshold on a torus and would decide by the torus phase it starts from.
+  std::vector<double> omegas;
+  for (int i = 0; i < 6; ++i) omegas.push_back(0.44 + 0.01 * i);
+  const std::vector<ChainSpec> chain{{"pd", ControllerGains{}, Direction::up, omegas}};
+  SweepSettings settings = small_settings();
+  settings.classify.lyapunov = LyapunovSettings{};
+  settings.simulation.transient_periods = 1000;
+  const ChainResult capped = run_sweeps(RotorParams{}, chain, settings, 1).front();
+  settings.simulation.settle_cloud_tol = 1e-3;
+  const ChainResult early = run_sweeps(RotorParams{}, chain, settings, 1).front();
+  const ChainResult early_two = run_sweeps(RotorParams{}, chain, settings, 2).front();
+  std::int64_t capped_cost = 0, early_cost = 0;
+  int ended_early = 0;
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const SpeedResult& a = capped.speeds[i];
+    const SpeedResult& b = early.speeds[i];
+    SCOPED_TRACE("Ω = " + std::to_string(a.Omega));
+    EXPECT_EQ(a.classification.response.kind, ResponseKind::quasi_periodic);
+    EXPECT_EQ(a.classification.response, b.classification.response);
+    EXPECT_EQ(a.transient_periods, 1000);
+    ended_early += b.settled && b.transient_periods < 600;
+    capped_cost += a.stats.rhs_evaluations;
+    early_cost += b.stats.rhs_evaluations;
+    const SpeedResult& c = early_two.speeds[i];
+    EXPECT_EQ(b.classification.response, c.classification.response);
+    EXPECT_EQ(b.transient_periods, c.transient_periods);
+    EXPECT_EQ(b.stats.rhs_evaluations, c.stats.rhs_evaluations);
+    ASSERT_EQ(b.section.size(), c.section.size());
+    for (std::size_t k = 0; k < b.section.size(); ++k) EXPECT_TRUE(same(b.section[k], c.section[k]));
+  }
+  EXPECT_GE(ended_early, 5);
+  EXPECT_LT(static_cast<double>(early_cost), 0.7 * static_cast<double>(capped_cost));
 }
 
 TEST(Sweep, ProgressCountsEverySpeed) {

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -204,6 +205,143 @@ TEST(Stroboscope, StrikeTimeMatchesTheGoldenCase) {
   EXPECT_LE(run.end_tau, 6.23083 + 1e-5);
   EXPECT_GT(run.end_tau, 6.23083 - h);
   EXPECT_TRUE(run.section.empty());
+}
+
+// The cloud settle test as run() applies it: the first k (1-based count of points) after which
+// cloud_settled() has held for cloud_hold consecutive points, or 0.
+template <class Next>
+int cloud_settle_count(Next next, int count, double tol) {
+  std::vector<State> recent;
+  int passes = 0;
+  for (int k = 1; k <= count; ++k) {
+    if (static_cast<int>(recent.size()) == 2 * cloud_window) recent.erase(recent.begin());
+    recent.push_back(next());
+    passes = cloud_settled(recent, tol) ? passes + 1 : 0;
+    if (passes >= cloud_hold) return k;
+  }
+  return 0;
+}
+
+// Stroboscopic samples of a two-frequency motion, the forcing at Ω and a free whirl at ω: the section points
+// P_k = C + R (cos 2πρk, sin 2πρk, …) with ρ = ω/Ω irrational lie on an invariant circle (a torus of the flow).
+State torus_point(long k, double radius_scale) {
+  const double rho = (std::sqrt(5.0) - 1.0) / 2.0;  // golden mean: the most irrational rotation
+  const double a = 2.0 * std::numbers::pi * rho * static_cast<double>(k);
+  const double R = 0.3 * radius_scale;
+  // A second harmonic so that the circle is not a plain ellipse.
+  return State(0.1 + R * std::cos(a) + 0.05 * std::cos(2 * a), -0.2 + R * std::sin(a), -R * std::sin(a),
+               R * std::cos(a) - 0.1 * std::sin(2 * a));
+}
+
+TEST(CloudSettle, WeightedStatisticsOfATorusAreItsExactMeanAndSpread) {
+  // Over the circle the mean is C and the spread of x is √(R²/2 + 0.05²/2) exactly; the bump-weighted
+  // average of 128 points reaches the mean to 1e-9 and the spread to 1e-7, where the plain mean is off by 5e-4.
+  std::vector<State> points;
+  for (long k = 0; k < cloud_window; ++k) points.push_back(torus_point(k, 1.0));
+  const CloudStatistics stats = cloud_statistics(points.data(), cloud_window);
+  EXPECT_NEAR(stats.mean[0], 0.1, 1e-9);
+  EXPECT_NEAR(stats.mean[1], -0.2, 1e-9);
+  EXPECT_NEAR(stats.mean[2], 0.0, 1e-9);
+  EXPECT_NEAR(stats.spread[0], std::sqrt(0.3 * 0.3 / 2 + 0.05 * 0.05 / 2), 1e-7);
+  EXPECT_NEAR(stats.spread[1], 0.3 / std::sqrt(2.0), 1e-7);
+  State plain = State::Zero();
+  for (const State& p : points) plain += p / cloud_window;
+  EXPECT_GT(std::abs(plain[0] - 0.1), 1e-5) << "the bump weight is what makes 128 points enough";
+}
+
+TEST(CloudSettle, ATorusPassesOnceItsRadialTransientHasDecayed) {
+  // The radius approaches the circle as 1 + 0.5·0.97^k. The windows' weights centre on k − 192 and k − 64,
+  // so their spreads differ by about 0.5·0.97^(k−192)·(R/√2) against a spread norm of about √2·R: below
+  // tol = 1e-3 from k ≈ 373 on, and the test passes 32 periods later, at k ≈ 405.
+  long k = 0;
+  const int settled = cloud_settle_count(
+      [&]() {
+        ++k;
+        return torus_point(k, 1.0 + 0.5 * std::pow(0.97, k));
+      },
+      2000, 1e-3);
+  EXPECT_GT(settled, 380);
+  EXPECT_LT(settled, 440);
+  // An exact torus passes at the first possible point, 2 windows plus the hold.
+  k = 0;
+  EXPECT_EQ(cloud_settle_count([&]() { return torus_point(++k, 1.0); }, 2000, 1e-6), 2 * cloud_window + cloud_hold - 1);
+}
+
+TEST(CloudSettle, AWeaklyDampedSpiralOntoAFixedPointDoesNotPass) {
+  // The linear map P → r·R(θ)·P: the spread shrinks by r^128 per window. Even at r = 0.9999 (the
+  // amplitude falls by only 10% in 1,000 periods) that is 1.3%, far above tol = 1e-3.
+  for (double r : {0.99, 0.999, 0.9999}) {
+    State p(0.3, 0.0, 0.0, 0.2);
+    const double c = std::cos(0.7), s = std::sin(0.7), c2 = std::cos(2.1), s2 = std::sin(2.1);
+    auto next = [&]() {
+      p = r * State(c * p[0] - s * p[1], s * p[0] + c * p[1], c2 * p[2] - s2 * p[3], s2 * p[2] + c2 * p[3]);
+      return State(p + State(0.05, 0.1, 0.0, 0.0));
+    };
+    EXPECT_EQ(cloud_settle_count(next, 1000, 1e-3), 0) << "r = " << r;
+  }
+}
+
+TEST(CloudSettle, AChaoticAttractorDoesNotPass) {
+  // The Hénon map (a = 1.4, b = 0.3) and the logistic map at r = 4: the windows' statistics fluctuate as
+  // 1/√W. A single comparison does dip below tol = 1e-3 by chance (to 8e-5 for Hénon within these 20,000
+  // iterations); the hold is what keeps chaos out: the largest of 32 consecutive comparisons never falls
+  // below 4.5e-3 (Hénon) or 1.3e-2 (logistic).
+  State henon(0.1, 0.1, 0.0, 0.0);
+  auto next_henon = [&]() {
+    henon = State(1.0 - 1.4 * henon[0] * henon[0] + henon[1], 0.3 * henon[0], 0.0, 0.0);
+    return henon;
+  };
+  EXPECT_EQ(cloud_settle_count(next_henon, 20000, 1e-3), 0);
+  double x = 0.1234;
+  auto next_logistic = [&]() {
+    x = 4.0 * x * (1.0 - x);
+    return State(x, 0.0, 0.0, 0.0);
+  };
+  EXPECT_EQ(cloud_settle_count(next_logistic, 20000, 1e-3), 0);
+}
+
+TEST(CloudSettle, AChaoticTransientDoesNotPassBeforeItEnds) {
+  // The logistic map at r = 3.8285, just inside its period-3 window: from most starts it wanders
+  // chaotically for 150–500 iterations before it is caught by the stable period-3 orbit. The test may
+  // pass only on the caught orbit: every point of the two windows then repeats after 3.
+  for (int start = 1; start < 20; ++start) {
+    double x = start / 20.0 + 0.0123;
+    std::vector<double> history;
+    auto next = [&]() {
+      x = 3.8285 * x * (1.0 - x);
+      history.push_back(x);
+      return State(x, 0.0, 0.0, 0.0);
+    };
+    const int settled = cloud_settle_count(next, 5000, 1e-3);
+    ASSERT_GT(settled, 0) << "start " << start;
+    const int size = static_cast<int>(history.size());
+    for (int i = size - 2 * cloud_window; i < size; ++i)
+      ASSERT_LT(std::abs(history[i] - history[i - 3]), 1e-2) << "start " << start << ", point " << i;
+  }
+}
+
+TEST(CloudSettle, TheRotorAtAQuasiPeriodicSpeedSettlesOnItsTorus) {
+  // The paper's PD rotor at Ω = 0.46 is quasi-periodic (docs/numerics.md). From rest the cloud test ends
+  // the transient well before the 1,000-period cap, and the recorded cloud has the statistics of the one
+  // recorded after a 2,000-period transient, to 1e-2 of its spread.
+  SimulationSettings settings;
+  settings.section_points = 2 * cloud_window;
+  settings.samples_per_period = 0;
+  settings.settle_cloud_tol = 1e-3;
+  const OrbitRun early = run_orbit(RotorParams{}, ControllerGains{}, 0.46, settings);
+  ASSERT_EQ(early.outcome, Outcome::running);
+  EXPECT_TRUE(early.settled);
+  EXPECT_EQ(early.settled_period, 0);
+  EXPECT_LT(early.transient_periods, 700);
+  settings.settle_cloud_tol = 0.0;
+  settings.transient_periods = 2000;
+  const OrbitRun late = run_orbit(RotorParams{}, ControllerGains{}, 0.46, settings);
+  ASSERT_FALSE(late.settled);
+  const CloudStatistics a = cloud_statistics(early.section.data(), 2 * cloud_window);
+  const CloudStatistics b = cloud_statistics(late.section.data(), 2 * cloud_window);
+  EXPECT_LT((a.mean - b.mean).cwiseAbs().maxCoeff(), 1e-2 * b.spread.norm());
+  EXPECT_LT((a.spread - b.spread).cwiseAbs().maxCoeff(), 1e-2 * b.spread.norm());
+  EXPECT_GT(b.spread.norm(), 0.05) << "a torus, not a fixed point";
 }
 
 }  // namespace

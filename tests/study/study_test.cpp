@@ -237,6 +237,10 @@ TEST_F(StudyFile, OutOfRangeValueNamesFileLineAndColumn) {
   EXPECT_EQ(error_of(minimal + "[figures]\ndpi = 20\n"), "FILE:6:7: figures.dpi must be in [50, 1200] (got 20)");
   EXPECT_EQ(error_of(minimal + "[simulation]\nsettle_tol = -1e-9\n"),
             "FILE:6:14: simulation.settle_tol must be > 0 (got -1e-09)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\nsettle_cloud_tol = 0.1\n"),
+            "FILE:6:20: simulation.settle_cloud_tol must be in [0, 0.1) (got 0.1)");
+  EXPECT_EQ(error_of(minimal + "[simulation]\nsettle_cloud_tol = -1e-3\n"),
+            "FILE:6:20: simulation.settle_cloud_tol must be in [0, 0.1) (got -0.001)");
   EXPECT_EQ(error_of(minimal + "[simulation]\nsamples_per_period = 4\n"),
             "FILE:6:22: simulation.samples_per_period must be in [8, 4096] (got 4)");
   EXPECT_EQ(error_of(minimal + "[model]\nU = nan\n"), "FILE:6:5: model.U must be finite (got nan)");
