@@ -9,7 +9,7 @@
 #include "analysis/onset.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
-#include "report/report_figures.hpp"
+#include "report/report_csv.hpp"
 #include "report/results_json.hpp"
 #include "report/work_estimate.hpp"
 #include "study/run_settings.hpp"

@@ -12,6 +12,8 @@ add_library(whirl_report STATIC
   bifurcation_text.cpp
   comparison.cpp
   figure_captions.cpp
+  figure_writer.cpp
+  report_csv.cpp
   report_figures.cpp
   status.cpp
   summary.cpp

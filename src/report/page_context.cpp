@@ -8,6 +8,7 @@
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
 #include "report/method.hpp"
+#include "report/report_csv.hpp"
 #include "report/summary.hpp"
 
 #include <algorithm>

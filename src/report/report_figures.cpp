@@ -2,72 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <sstream>
 
-#include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "figure/builders.hpp"
-#include "figure/figure_csv.hpp"
 #include "figure/map_figures.hpp"
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
 #include "figure/strike_figures.hpp"
-#include "render/cairo_renderer.hpp"
-#include "render/output_file.hpp"
 #include "report/bifurcation_text.hpp"
 #include "report/figure_captions.hpp"
+#include "report/figure_writer.hpp"
 #include "report/map_output.hpp"
 #include "report/map_study.hpp"
+#include "report/report_csv.hpp"
 
 namespace whirl {
 
 namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
-
-std::string csv_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-// The chart's data are its grid, not the shaded cells: one row per (Ω, P2) with the largest multiplier.
-std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {
-  std::string csv =
-      "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; P2 the modulation depth of the stiffness\n";
-  if (in.study_p2) csv += "# study P2 = " + csv_number(*in.study_p2) + "\n";
-  csv += "omega,P2,max_multiplier_modulus,unstable\n";
-  const std::size_t nx = in.omega.size();
-  for (std::size_t j = 0; j < in.p2.size(); ++j)
-    for (std::size_t i = 0; i < nx && j * nx + i < in.max_multiplier.size(); ++i) {
-      const double m = in.max_multiplier[j * nx + i];
-      const bool unstable = j * nx + i < in.unstable.size() ? in.unstable[j * nx + i] : m > 1.0;
-      csv += csv_number(in.omega[i]) + "," + csv_number(in.p2[j]) + "," + csv_number(m) + "," + (unstable ? "1" : "0") +
-             "\n";
-    }
-  return csv;
-}
-
-// The waterfall's data are the spectra it colours, inside its frequency window; a struck speed has one row
-// with empty frequency and power.
-std::string waterfall_csv(const WaterfallInput& in, double max_frequency, const std::string& caption) {
-  std::string csv = "# " + caption +
-                    "\n# omega is the speed ratio Ω = ω/ω_n; frequency in units of ω_n, signed "
-                    "(forward whirl > 0); power in dB re g0²; rows only for |frequency| <= " +
-                    csv_number(max_frequency) + " (the plotted window)\nomega,frequency_over_omega_n,power_db\n";
-  for (const CascadeSlice& s : in.slices) {
-    if (s.frequency.empty()) {
-      csv += csv_number(s.omega) + ",,\n";
-      continue;
-    }
-    for (std::size_t k = 0; k < std::min(s.frequency.size(), s.power_db.size()); ++k)
-      if (std::fabs(s.frequency[k]) <= max_frequency && std::isfinite(s.power_db[k]))
-        csv += csv_number(s.omega) + "," + csv_number(s.frequency[k]) + "," + csv_number(s.power_db[k]) + "\n";
-  }
-  return csv;
-}
 
 std::string parameters_text(const Study& study) {
   const RotorParams& r = study.rotor;
@@ -148,87 +102,6 @@ BifurcationInput bifurcation_input(const Study& study, const ControllerResults& 
   }
   return in;
 }
-
-std::vector<RegimeBand> bands_of(const ChainResult& chain) {
-  std::vector<RegimeBand> bands;
-  const auto& speeds = chain.speeds;
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    // Each speed owns the half-way interval to its neighbours, so bands tile the swept range.
-    const double lo = i == 0 ? speeds[i].Omega : 0.5 * (speeds[i - 1].Omega + speeds[i].Omega);
-    const double hi = i + 1 == speeds.size() ? speeds[i].Omega : 0.5 * (speeds[i].Omega + speeds[i + 1].Omega);
-    const std::string label = speeds[i].classification.response.label();
-    if (!bands.empty() && bands.back().response_class == label)
-      bands.back().to = hi;
-    else
-      bands.push_back({lo, hi, label});
-  }
-  return bands;
-}
-
-class FigureWriter {
- public:
-  FigureWriter(const Study& study, const std::filesystem::path& out) : study_(study), out_(out) {
-    std::filesystem::create_directories(out / "figures");
-    std::filesystem::create_directories(out / "data");
-    const std::optional<Preset> preset = preset_from_name(study.figures.preset);
-    WHIRL_ASSERT(preset, "figures.preset is one of the names the study loader admits");
-    preset_ = *preset;
-    // Journals ask for rasters of at least 300 dpi; a study's finer resolution is kept.
-    options_.dpi = is_journal(preset_) ? std::max<double>(study.figures.dpi, journal_min_dpi) : study.figures.dpi;
-  }
-  Preset preset() const { return preset_; }
-
-  // Render a 2D figure in the requested formats, keep its SVG for the page and its series as CSV.
-  void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
-           std::string caption, bool handout, std::optional<std::string> csv = std::nullopt) {
-    fig.style.font_family = study_.figures.font;
-    // A study's own size applies to single-panel figures; stacked comparisons keep their proportions.
-    if (study_.figures.width_pt > 0 && fig.rows * fig.cols == 1) {
-      fig.width_pt = study_.figures.width_pt;
-      fig.height_pt = study_.figures.height_pt;
-    }
-    ReportFigure f;
-    f.id = std::move(id);
-    f.section = std::move(section);
-    f.omega = omega;
-    f.caption = std::move(caption);
-    f.svg = render_svg(fig, options_);
-    f.csv = csv ? *csv : figure_csv(fig, {"figure " + f.id + ": " + f.caption});
-    if (study_.figures.wants_format("svg")) write_output_file(out_ / "figures" / (f.id + ".svg"), f.svg);
-    if (study_.figures.wants_format("png"))
-      write_output_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));
-    if (study_.figures.wants_format("pdf"))
-      write_output_file(out_ / "figures" / (f.id + ".pdf"), render_pdf(fig, options_));
-    write_output_file(out_ / "data" / (f.id + ".csv"), f.csv);
-    f.figure = std::move(fig);
-    f.handout = handout;
-    set.figures.push_back(std::move(f));
-  }
-
-  void add_scene(FigureSet& set, const Scene3D& scene, Renderer3D& renderer, std::string id, std::string section,
-                 std::optional<double> omega, std::string caption, bool handout) {
-    const ScenePng png = render_scene_png(scene, renderer, options_.dpi);
-    if (!png.ok()) {
-      set.missing.push_back({id + ".png", png.reason});
-      return;
-    }
-    ReportFigure f;
-    f.id = std::move(id);
-    f.section = std::move(section);
-    f.omega = omega;
-    f.caption = std::move(caption);
-    f.png = png.png;
-    write_output_file(out_ / "figures" / (f.id + ".png"), f.png);
-    f.handout = handout;
-    set.figures.push_back(std::move(f));
-  }
-
- private:
-  const Study& study_;
-  std::filesystem::path out_;
-  Preset preset_ = Preset::screen;
-  RenderOptions options_;
-};
 
 // What the figures of one controller share: its results, its main sweep and the parameters its captions name.
 struct ControllerContext {
@@ -544,20 +417,9 @@ void add_regimes_figure(const Study& study, const StudyResults& results, FigureW
       in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
     }
   in.omega_range = Extent{study.sweep.from, study.sweep.to};
-  // The strip's data are its intervals, not the drawn rows: one row per regime run of each sweep.
-  std::string csv =
-      "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
-      "# Each grid speed owns the half-way interval to its neighbours. " +
-      params +
-      ".\n"
-      "controller,direction,omega_from,omega_to,class\n";
-  for (const ControllerResults& r : results.controllers)
-    for (const ChainResult& chain : r.chains)
-      for (const RegimeBand& b : bands_of(chain))
-        csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," +
-               format_omega(b.to) + "," + b.response_class + "\n";
   writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
-             regimes_caption(study.sweep.directions, !study.paper.intervals.empty(), params), true, csv);
+             regimes_caption(study.sweep.directions, !study.paper.intervals.empty(), params), true,
+             regimes_csv(results, params));
 }
 
 void add_contact_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
@@ -596,52 +458,6 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
   add_regimes_figure(study, results, writer, set);
   add_contact_figure(study, results, writer, set);
   add_compare_multipliers_figure(study, results, writer, set);
-}
-
-}  // namespace
-
-// Every section point of one sweep, in `whirl sweep --format csv` form.
-std::string sweep_table_csv(const ChainResult& chain, bool header) {
-  std::ostringstream csv;
-  csv.precision(10);  // Ω and the section points alike: 10 significant digits
-  if (header) csv << "omega,direction,class,period,x,y\n";
-  for (const SpeedResult& s : chain.speeds) {
-    const ResponseClass& c = s.classification.response;
-    std::ostringstream head;
-    head.precision(10);
-    head << s.Omega << ',' << to_string(chain.spec.direction) << ',' << c.label() << ','
-         << (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
-    if (s.section.empty()) csv << head.str() << ",,\n";  // struck the stator: no section points
-    for (const State& p : s.section) csv << head.str() << ',' << p[0] << ',' << p[1] << '\n';
-  }
-  return csv.str();
-}
-
-std::string branch_table_csv(const StabilityPass& pass) {
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "branch,period,omega,x,y,max_multiplier,stable\n";
-  auto rows = [&](const ContinuedBranch& branch, int index) {
-    for (const BranchPoint& p : branch.points)
-      csv << index << ',' << branch.period << ',' << p.Omega << ',' << p.point[0] << ',' << p.point[1] << ','
-          << p.max_multiplier << ',' << (p.stable ? 1 : 0) << '\n';
-  };
-  rows(pass.branch, 0);
-  for (std::size_t i = 0; i < pass.doubled.size(); ++i) rows(pass.doubled[i], static_cast<int>(i) + 1);
-  return csv.str();
-}
-
-namespace {
-
-// data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
-void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
-  for (const ControllerResults& r : results.controllers) {
-    for (const ChainResult& chain : r.chains)
-      write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"),
-                        sweep_table_csv(chain));
-    if (r.stability && r.stability->ran)
-      write_output_file(out / "data" / (branch_table_stem(r.spec.name) + ".csv"), branch_table_csv(*r.stability));
-  }
 }
 
 MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {

@@ -28,5 +28,5 @@ whirl_test(map_tests
   LIBS whirl_report)
 
 whirl_test(report_figures_tests
-  SOURCES report_figures_test.cpp figure_captions_test.cpp
+  SOURCES report_figures_test.cpp figure_captions_test.cpp figure_writer_test.cpp report_csv_test.cpp
   LIBS whirl_report)

@@ -166,30 +166,6 @@ Points expected_section(double shift, int coordinate) {
   return points;
 }
 
-TEST(ReportFigures, BranchTableListsEveryArcPointOfEveryBranchInArcOrder) {
-  StabilityPass pass;
-  pass.ran = true;
-  auto point = [](double Omega, double x, double max, bool stable) {
-    BranchPoint p;
-    p.Omega = Omega;
-    p.point = State(x, -x, 0.0, 0.0);
-    p.max_multiplier = max;
-    p.stable = stable;
-    return p;
-  };
-  pass.branch.points = {point(0.5, 0.1, 0.9, true), point(0.6, 0.2, 1.5, false), point(0.55, 0.3, 3.0, false)};
-  ContinuedBranch two;
-  two.period = 2;
-  two.points = {point(0.58, 0.25, 0.95, true)};
-  pass.doubled.push_back(two);
-  EXPECT_EQ(branch_table_csv(pass),
-            "branch,period,omega,x,y,max_multiplier,stable\n"
-            "0,1,0.5,0.1,-0.1,0.9,1\n"
-            "0,1,0.6,0.2,-0.2,1.5,0\n"
-            "0,1,0.55,0.3,-0.3,3,0\n"
-            "1,2,0.58,0.25,-0.25,0.95,1\n");
-}
-
 TEST(ReportFigures, BifurcationXPlotsTheSectionXAndBifurcationYTheSectionY) {
   const Made m = make(synthetic());
   const Figure& x = m.figure("pd-bifurcation-x");

@@ -1,0 +1,128 @@
+#include "report/report_csv.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "base/number_text.hpp"
+#include "figure/naming.hpp"
+#include "render/output_file.hpp"
+
+namespace whirl {
+
+namespace {
+
+std::string csv_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string sweep_table_csv(const ChainResult& chain, bool header) {
+  std::ostringstream csv;
+  csv.precision(10);  // Ω and the section points alike: 10 significant digits
+  if (header) csv << "omega,direction,class,period,x,y\n";
+  for (const SpeedResult& s : chain.speeds) {
+    const ResponseClass& c = s.classification.response;
+    std::ostringstream head;
+    head.precision(10);
+    head << s.Omega << ',' << to_string(chain.spec.direction) << ',' << c.label() << ','
+         << (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
+    if (s.section.empty()) csv << head.str() << ",,\n";  // struck the stator: no section points
+    for (const State& p : s.section) csv << head.str() << ',' << p[0] << ',' << p[1] << '\n';
+  }
+  return csv.str();
+}
+
+std::string branch_table_csv(const StabilityPass& pass) {
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "branch,period,omega,x,y,max_multiplier,stable\n";
+  auto rows = [&](const ContinuedBranch& branch, int index) {
+    for (const BranchPoint& p : branch.points)
+      csv << index << ',' << branch.period << ',' << p.Omega << ',' << p.point[0] << ',' << p.point[1] << ','
+          << p.max_multiplier << ',' << (p.stable ? 1 : 0) << '\n';
+  };
+  rows(pass.branch, 0);
+  for (std::size_t i = 0; i < pass.doubled.size(); ++i) rows(pass.doubled[i], static_cast<int>(i) + 1);
+  return csv.str();
+}
+
+void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
+  for (const ControllerResults& r : results.controllers) {
+    for (const ChainResult& chain : r.chains)
+      write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"),
+                        sweep_table_csv(chain));
+    if (r.stability && r.stability->ran)
+      write_output_file(out / "data" / (branch_table_stem(r.spec.name) + ".csv"), branch_table_csv(*r.stability));
+  }
+}
+
+std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {
+  std::string csv =
+      "# " + caption + "\n# omega is the speed ratio Ω = ω/ω_n; P2 the modulation depth of the stiffness\n";
+  if (in.study_p2) csv += "# study P2 = " + csv_number(*in.study_p2) + "\n";
+  csv += "omega,P2,max_multiplier_modulus,unstable\n";
+  const std::size_t nx = in.omega.size();
+  for (std::size_t j = 0; j < in.p2.size(); ++j)
+    for (std::size_t i = 0; i < nx && j * nx + i < in.max_multiplier.size(); ++i) {
+      const double m = in.max_multiplier[j * nx + i];
+      const bool unstable = j * nx + i < in.unstable.size() ? in.unstable[j * nx + i] : m > 1.0;
+      csv += csv_number(in.omega[i]) + "," + csv_number(in.p2[j]) + "," + csv_number(m) + "," + (unstable ? "1" : "0") +
+             "\n";
+    }
+  return csv;
+}
+
+std::string waterfall_csv(const WaterfallInput& in, double max_frequency, const std::string& caption) {
+  std::string csv = "# " + caption +
+                    "\n# omega is the speed ratio Ω = ω/ω_n; frequency in units of ω_n, signed "
+                    "(forward whirl > 0); power in dB re g0²; rows only for |frequency| <= " +
+                    csv_number(max_frequency) + " (the plotted window)\nomega,frequency_over_omega_n,power_db\n";
+  for (const CascadeSlice& s : in.slices) {
+    if (s.frequency.empty()) {
+      csv += csv_number(s.omega) + ",,\n";
+      continue;
+    }
+    for (std::size_t k = 0; k < std::min(s.frequency.size(), s.power_db.size()); ++k)
+      if (std::fabs(s.frequency[k]) <= max_frequency && std::isfinite(s.power_db[k]))
+        csv += csv_number(s.omega) + "," + csv_number(s.frequency[k]) + "," + csv_number(s.power_db[k]) + "\n";
+  }
+  return csv;
+}
+
+std::vector<RegimeBand> bands_of(const ChainResult& chain) {
+  std::vector<RegimeBand> bands;
+  const auto& speeds = chain.speeds;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    // Each speed owns the half-way interval to its neighbours, so bands tile the swept range.
+    const double lo = i == 0 ? speeds[i].Omega : 0.5 * (speeds[i - 1].Omega + speeds[i].Omega);
+    const double hi = i + 1 == speeds.size() ? speeds[i].Omega : 0.5 * (speeds[i].Omega + speeds[i + 1].Omega);
+    const std::string label = speeds[i].classification.response.label();
+    if (!bands.empty() && bands.back().response_class == label)
+      bands.back().to = hi;
+    else
+      bands.push_back({lo, hi, label});
+  }
+  return bands;
+}
+
+std::string regimes_csv(const StudyResults& results, const std::string& params) {
+  std::string csv =
+      "# Response class against the speed ratio omega = Ω = ω/ω_n, per controller and sweep direction.\n"
+      "# Each grid speed owns the half-way interval to its neighbours. " +
+      params +
+      ".\n"
+      "controller,direction,omega_from,omega_to,class\n";
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains)
+      for (const RegimeBand& b : bands_of(chain))
+        csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," +
+               format_omega(b.to) + "," + b.response_class + "\n";
+  return csv;
+}
+
+}  // namespace whirl
