@@ -102,10 +102,10 @@ TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
   int leaves = 0;
   KeyInputs probe;
   nudge_leaf(probe, -1, leaves);
-  // 8 rotor (6 + saturation's 2), 5 gains, 32 settings: simulation 17 (a 4-component initial state, 6 numbers,
+  // 8 rotor (6 + saturation's 2), 5 gains, 33 settings: simulation 18 (a 4-component initial state, 7 numbers,
   // the solver's 7), classify 11 (4, shooting 3, Lyapunov 4), and start, keep_series, continue_periodic,
   // continuation_pairs. A struct that gains a field fails to compile in cache_fields.hpp until it is visited.
-  ASSERT_EQ(leaves, 45);
+  ASSERT_EQ(leaves, 46);
   std::set<std::string> keys{base_key}, paths;
   for (int target = 0; target < leaves; ++target) {
     KeyInputs in;
@@ -116,7 +116,7 @@ TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
     EXPECT_NE(key, base_key) << path << " does not enter the cache key";
     EXPECT_TRUE(keys.insert(key).second) << path << " collides with another field's key";
   }
-  EXPECT_EQ(paths.size(), 45u) << "every leaf has its own name";
+  EXPECT_EQ(paths.size(), 46u) << "every leaf has its own name";
   EXPECT_TRUE(paths.count("settings.classify.lyapunov.max_periods")) << "a longer average can change a class";
   EXPECT_TRUE(paths.count("settings.simulation.solver.step_budget")) << "a smaller budget can make a speed unresolved";
   EXPECT_TRUE(paths.count("settings.continue_periodic")) << "the periodic-continuation shortcut changes results";
