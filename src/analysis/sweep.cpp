@@ -10,8 +10,6 @@
 
 namespace whirl {
 
-const char* to_string(Direction d) { return d == Direction::up ? "up" : "down"; }
-
 std::optional<PeriodicAnchor> anchor_of(const SpeedResult& speed) {
   const Classification& c = speed.classification;
   if (c.response.kind != ResponseKind::periodic || !c.orbit.stable()) return std::nullopt;

@@ -13,13 +13,11 @@
 #include <vector>
 
 #include "analysis/classify.hpp"
+#include "analysis/direction.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
 
 namespace whirl {
-
-enum class Direction { up, down };
-const char* to_string(Direction d);
 
 // Where each speed of a chain starts: from the previous speed's attractor (restarting from the initial
 // state after a strike, docs/model.md), or from the initial state at every speed.

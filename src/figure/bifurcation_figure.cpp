@@ -27,6 +27,10 @@ int class_rank(const std::string& c) {
   return 200;
 }
 
+const char* to_string(SectionCoordinate coordinate) { return coordinate == SectionCoordinate::x ? "x" : "y"; }
+
+int state_index(SectionCoordinate coordinate) { return coordinate == SectionCoordinate::x ? 0 : 1; }
+
 std::string branch_label(const BifurcationBranch& branch) {
   return "period-" + std::to_string(branch.period) + " branch, " + (branch.stable ? "stable" : "unstable");
 }
@@ -99,8 +103,8 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
                       const PanelGeometry& geometry, double plot_width_pt) {
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
-  bool is_y = in.coordinate == "y";
-  ax.y = make_axis(is_y ? "y/g₀" : "x/g₀", is_y ? "y" : "x");
+  const std::string name = to_string(in.coordinate);
+  ax.y = make_axis(name + "/g₀", name);
   ax.legend.position = LegendPosition::above;
   ax.legend.reversed = true;
 
@@ -260,8 +264,7 @@ Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::
   apply_preset(fig, preset);
   if (fig.rows > 1) fig.height_pt *= 0.75;
   fig.title = resolve_title(
-      in.title,
-      in.controller.label + ": bifurcation diagram (" + (in.coordinate == "y" ? "y" : "x") + " at the section)",
+      in.title, in.controller.label + ": bifurcation diagram (" + to_string(in.coordinate) + " at the section)",
       preset);
   const PanelGeometry geometry = geometry_of(fig, fig.rows);
   Axes full = bifurcation_axes(in, in.zoom, value_range(in, in.zoom), geometry, plot_width(fig));

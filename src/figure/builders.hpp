@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "analysis/direction.hpp"
 #include "figure/figure.hpp"
+#include "figure/poincare_plane.hpp"
 #include "figure/scene3d.hpp"  // CascadeSlice
 
 namespace whirl {
@@ -26,11 +28,16 @@ struct BifurcationMark {  // a located bifurcation of the continued branch
   double omega = 0;
   std::string name;  // "Neimark–Sacker", "period-doubling", …
 };
+// Which coordinate of the section points a bifurcation diagram plots.
+enum class SectionCoordinate { x, y };
+const char* to_string(SectionCoordinate coordinate);  // "x", "y"
+int state_index(SectionCoordinate coordinate);        // its index in the state (x, y, x′, y′): 0, 1
+
 struct BifurcationInput {
   ControllerLook controller;
-  std::string coordinate = "x";               // "x" or "y": which section coordinate is plotted
+  SectionCoordinate coordinate = SectionCoordinate::x;
   std::vector<double> omega;                  // one entry per section point
-  std::vector<double> value;                  // the point's x (or y); NaN for speeds without points (struck-stator)
+  std::vector<double> value;                  // the point's coordinate; NaN for speeds without points (struck-stator)
   std::vector<std::string> response_class;    // one per point
   std::optional<double> onset;                // drawn as a dashed vertical line
   std::optional<Extent> zoom;                 // Ω range to show; unset: all
@@ -91,7 +98,6 @@ struct WaterfallInput {
 Figure waterfall_figure(const WaterfallInput& in, Preset preset = Preset::screen);
 
 // --- Poincaré map (fig. 6) ---------------------------------------------------------------------------
-enum class PoincarePlane { x_y, x_xdot, both };  // both: (x, y) and (x, x′) side by side
 struct PoincareInput {
   ControllerLook controller;
   double omega = 0;
@@ -110,7 +116,7 @@ struct RegimeBand {
 };
 struct RegimeRow {
   ControllerLook controller;
-  std::string direction;  // "up" or "down": the row reads "PD ↑" / "PD ↓"; empty: just the label
+  std::optional<Direction> direction;  // the row reads "PD ↑" / "PD ↓"; unset: just the label
   std::vector<RegimeBand> intervals;
   std::optional<double> onset;
 };

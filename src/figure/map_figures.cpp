@@ -13,7 +13,7 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   fig.title = resolve_title(in.title,
                             in.controller.label + ": regimes over Ω × " + in.param_label +
-                                (in.direction.empty() ? "" : " (" + in.direction + " sweeps)"),
+                                (in.direction ? std::string(" (") + to_string(*in.direction) + " sweeps)" : ""),
                             preset);
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
@@ -66,7 +66,6 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   }
   for (const MapOnsetCurve& curve : in.onsets) {
     // A white casing under the black line keeps it readable over any class colour.
-    const bool up = curve.direction != "down";
     ax.series.push_back(LineSeries{.label = "",
                                    .x = curve.onset,
                                    .y = curve.value,
@@ -75,13 +74,13 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
                                    .style = LineStyle::solid,
                                    .data_label = "",
                                    .in_data = false});
-    ax.series.push_back(LineSeries{.label = std::string("onset, ") + (up ? "up" : "down") + " sweep",
+    ax.series.push_back(LineSeries{.label = std::string("onset, ") + to_string(curve.direction) + " sweep",
                                    .x = curve.onset,
                                    .y = curve.value,
                                    .colour = palette::black,
                                    .width_scale = 1.6,
-                                   .style = up ? LineStyle::solid : LineStyle::dashed,
-                                   .data_label = std::string("onset_") + (up ? "up" : "down"),
+                                   .style = curve.direction == Direction::up ? LineStyle::solid : LineStyle::dashed,
+                                   .data_label = std::string("onset_") + to_string(curve.direction),
                                    .in_data = true});
   }
   if (in.study_value) {

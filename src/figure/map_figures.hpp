@@ -7,12 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "analysis/direction.hpp"
 #include "figure/figure.hpp"
 
 namespace whirl {
 
 struct MapOnsetCurve {
-  std::string direction;             // "up" or "down"
+  Direction direction = Direction::up;
   std::vector<double> value, onset;  // one per row; onset NaN where the row stays synchronous
 };
 
@@ -23,7 +24,7 @@ struct RegimeMapInput {
   std::vector<double> values;               // rows, ascending
   std::vector<double> omega;                // columns, ascending
   std::vector<std::string> response_class;  // rows × omega, row-major: one direction's classes
-  std::string direction;                    // which direction the cells show
+  std::optional<Direction> direction;       // which direction the cells show, named when the map has both
   std::vector<MapOnsetCurve> onsets;        // drawn over the cells
   std::vector<bool> mathieu_unstable;       // optional rows × omega: shaded hatch-grey over the cells
   std::vector<double> natural_frequency;    // optional, one per row: √(gain − 1 − α/2), a dotted line

@@ -11,9 +11,8 @@ namespace whirl {
 namespace {
 
 std::string row_name(const RegimeRow& row) {
-  if (row.direction == "up") return row.controller.label + " ↑";
-  if (row.direction == "down") return row.controller.label + " ↓";
-  return row.controller.label;
+  if (!row.direction) return row.controller.label;
+  return row.controller.label + (*row.direction == Direction::up ? " ↑" : " ↓");
 }
 
 }  // namespace

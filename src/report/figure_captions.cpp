@@ -37,9 +37,9 @@ std::string plane_text(PoincarePlane plane) {
 
 }  // namespace
 
-std::string bifurcation_caption(const SweepFacts& s, const std::string& coordinate) {
-  std::string text = s.label + ": stroboscopic section " + coordinate + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
-                     std::to_string(s.speeds) + " speeds, " + s.direction + "ward continuation sweep, " +
+std::string bifurcation_caption(const SweepFacts& s, SectionCoordinate coordinate) {
+  std::string text = s.label + ": stroboscopic section " + to_string(coordinate) + "(τ_k), τ_k = 2πk/Ω, against Ω (" +
+                     std::to_string(s.speeds) + " speeds, " + to_string(s.direction) + "ward continuation sweep, " +
                      std::to_string(s.section_points) +
                      " section points per speed after the transient), coloured by response class";
   if (s.onset) text += "; dotted line: onset of non-synchronous response at Ω = " + fixed(*s.onset, 4);
@@ -52,7 +52,7 @@ std::string bifurcation_caption(const SweepFacts& s, const std::string& coordina
 std::string multipliers_caption(const SweepFacts& s) {
   std::string text = s.label +
                      ": largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the " +
-                     s.direction + "ward sweep (gaps: no stable periodic orbit)";
+                     to_string(s.direction) + "ward sweep (gaps: no stable periodic orbit)";
   if (s.continued_points)
     text +=
         "; continued past the onset along the period-1 branch by pseudo-arclength, through |μ| = 1 at the "

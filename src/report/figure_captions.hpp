@@ -15,8 +15,8 @@ namespace whirl {
 
 // The sweep a controller's sweep figures show (its main chain).
 struct SweepFacts {
-  std::string label;              // "PD"
-  std::string direction;          // "up" or "down"
+  std::string label;  // "PD"
+  Direction direction = Direction::up;
   std::size_t speeds = 0;         // speeds in the chain
   int section_points = 0;         // section points recorded per speed
   std::optional<double> onset;    // the refined onset of non-synchronous response, when found
@@ -35,7 +35,7 @@ struct DetailFacts {
   std::string params;
 };
 
-std::string bifurcation_caption(const SweepFacts& s, const std::string& coordinate);
+std::string bifurcation_caption(const SweepFacts& s, SectionCoordinate coordinate);
 std::string multipliers_caption(const SweepFacts& s);
 std::string mathieu_caption(const std::string& label, double P1, double d, double alpha, double P2);
 

@@ -19,11 +19,38 @@ SheetBlock block(std::string heading, double text_size, bool numbered = false) {
   return b;
 }
 
-Badge badge_for(const std::string& word) {
-  if (word == "reproduced") return {word, rgb_hex(0xe3f2e6), rgb_hex(0x17542a)};
-  if (word == "partly reproduced") return {word, rgb_hex(0xfff3d6), rgb_hex(0x6b4a00)};
-  if (word == "beyond the paper" || word == "shown") return {word, rgb_hex(0xe8eef8), rgb_hex(0x1f3f70)};
-  return {word, rgb_hex(0xfbe4e2), rgb_hex(0x8a1f17)};
+// The four badge colours, the page's badge styles (css_class in verdict.hpp) drawn in the PDF.
+enum class BadgeTone { agrees, partly, neutral, differs };
+
+BadgeTone tone_of(Verdict v) {
+  switch (v) {
+    case Verdict::reproduced: return BadgeTone::agrees;
+    case Verdict::partly_reproduced: return BadgeTone::partly;
+    case Verdict::shown: return BadgeTone::neutral;
+    case Verdict::not_found: break;
+  }
+  return BadgeTone::differs;
+}
+
+BadgeTone tone_of(FindingStatus status) {
+  switch (status) {
+    case FindingStatus::reproduced: return BadgeTone::agrees;
+    case FindingStatus::partly: return BadgeTone::partly;
+    case FindingStatus::beyond_paper: return BadgeTone::neutral;
+    case FindingStatus::differs: break;
+  }
+  return BadgeTone::differs;
+}
+
+// A verdict's or a finding's words on its tone's colours.
+Badge badge(std::string word, BadgeTone tone) {
+  switch (tone) {
+    case BadgeTone::agrees: return {std::move(word), rgb_hex(0xe3f2e6), rgb_hex(0x17542a)};
+    case BadgeTone::partly: return {std::move(word), rgb_hex(0xfff3d6), rgb_hex(0x6b4a00)};
+    case BadgeTone::neutral: return {std::move(word), rgb_hex(0xe8eef8), rgb_hex(0x1f3f70)};
+    case BadgeTone::differs: break;
+  }
+  return {std::move(word), rgb_hex(0xfbe4e2), rgb_hex(0x8a1f17)};
 }
 
 // A table whose third column is a verdict drawn as a badge (the claims, the paper's figures).
@@ -34,9 +61,10 @@ SheetTable verdict_table(std::vector<std::string> header, std::vector<double> wi
   t.badge_column = 2;
   return t;
 }
-void add_verdict_row(SheetTable& t, std::vector<std::string> cells) {
-  t.badges.push_back(badge_for(cells[2]));
-  t.rows.push_back(std::move(cells));
+// A row of a verdict table: the first two cells, the verdict (its words in the badge column), the last cell.
+void add_verdict_row(SheetTable& t, std::string first, std::string second, Verdict verdict, std::string found) {
+  t.rows.push_back({std::move(first), std::move(second), to_string(verdict), std::move(found)});
+  t.badges.push_back(badge(to_string(verdict), tone_of(verdict)));
 }
 
 // "0.61–0.68", or "0.73" for a band of one grid speed.
@@ -72,7 +100,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
   sheet.notice = study.notice;
 
   SheetBlock findings = block("Findings, ranked", 9.5, true);
-  for (const Finding& f : cmp.findings) findings.items.push_back({badge_for(to_string(f.status)), f.sentence});
+  for (const Finding& f : cmp.findings)
+    findings.items.push_back({badge(to_string(f.status), tone_of(f.status)), f.sentence});
   if (!findings.items.empty()) sheet.blocks.push_back(findings);
 
   SheetBlock envelope = block("Operating envelope (grid speeds Ω)", 8);
@@ -122,8 +151,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
                                  {0.12, 0.30, 0.20, 0.38});
     for (const ClaimVerdict& v : cmp.claims) {
       const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
-      add_verdict_row(c, {v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2),
-                          to_string(v.verdict), v.found});
+      add_verdict_row(c, v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict,
+                      v.found);
     }
     claims.table = c;
     sheet.blocks.push_back(claims);
@@ -132,7 +161,7 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
     SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
     SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
     for (const PaperFigureAnswer& a : cmp.paper_figures)
-      add_verdict_row(f, {"Fig. " + a.figure.number, a.figure.caption, to_string(a.verdict), a.found});
+      add_verdict_row(f, "Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found);
     figs.table = f;
     sheet.blocks.push_back(figs);
   }

@@ -74,13 +74,13 @@ RegimeMapInput regime_map_input(const MapResult& map, const ControllerLook& look
   in.param_key = spec.key;
   in.omega = spec.omegas;
   for (const MapRow& row : spec.rows) in.values.push_back(row.value);
-  in.direction = spec.directions.size() > 1 ? to_string(spec.directions.front()) : "";
+  if (spec.directions.size() > 1) in.direction = spec.directions.front();
   for (const MapChain& c : map.chains) {
     if (c.direction != spec.directions.front()) continue;
     for (const MapSpeed& s : c.speeds) in.response_class.push_back(s.response.label());
   }
   for (Direction d : spec.directions) {
-    MapOnsetCurve curve{to_string(d), {}, {}};
+    MapOnsetCurve curve{d, {}, {}};
     for (const MapChain& c : map.chains) {
       if (c.direction != d) continue;
       curve.value.push_back(c.value);

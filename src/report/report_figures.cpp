@@ -100,12 +100,12 @@ std::vector<RegimeBand> paper_bands(const Study& study, const std::string& contr
 }
 
 BifurcationInput bifurcation_input(const Study& study, const ControllerResults& r, const ChainResult& chain,
-                                   const Onset* onset, const std::string& coordinate) {
+                                   const Onset* onset, SectionCoordinate coordinate) {
   BifurcationInput in;
   in.controller = look_of(study, r.spec);
   in.bifurcations = bifurcation_marks(r);
   in.coordinate = coordinate;
-  const int index = coordinate == "x" ? 0 : 1;
+  const int index = state_index(coordinate);
   for (const SpeedResult& s : chain.speeds) {
     const std::string label = s.classification.response.label();
     if (s.section.empty()) {
@@ -251,7 +251,7 @@ struct ControllerContext {
   SweepFacts sweep() const {
     SweepFacts s;
     s.label = r.spec.label;
-    s.direction = to_string(chain->spec.direction);
+    s.direction = chain->spec.direction;
     s.speeds = chain->speeds.size();
     s.section_points = study.sweep.section_points;
     if (onset && onset->found) s.onset = onset->refined;
@@ -289,14 +289,14 @@ std::size_t tail_start(const DetailResult& d, std::size_t periods, int samples_p
 }
 
 void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  for (const std::string coordinate : {"x", "y"}) {
-    if (!c.chain || !c.study.figures.wants("bifurcation-" + coordinate)) continue;
+  for (const SectionCoordinate coordinate : {SectionCoordinate::x, SectionCoordinate::y}) {
+    const FigureKind kind = coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
+    if (!c.chain || !c.study.figures.wants(kind_name(kind))) continue;
     const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
     std::vector<Extent> windows;
     for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
-    writer.add(set, bifurcation_figure(in, writer.preset(), windows),
-               figure_stem(c.name(), coordinate == "x" ? FigureKind::bifurcation_x : FigureKind::bifurcation_y),
-               c.name(), std::nullopt, bifurcation_caption(c.sweep(), coordinate),
+    writer.add(set, bifurcation_figure(in, writer.preset(), windows), figure_stem(c.name(), kind), c.name(),
+               std::nullopt, bifurcation_caption(c.sweep(), coordinate),
                false);  // the handout shows the comparison diagram instead
   }
 }
@@ -411,8 +411,7 @@ void add_poincare_figure(const ControllerContext& c, const DetailResult& d, Figu
   in.omega = d.speed.Omega;
   in.clearance = c.study.rotor.clearance;
   in.response_class = d.speed.classification.response.label();
-  const std::string& plane = c.study.figures.poincare_plane;
-  in.plane = plane == "x-xdot" ? PoincarePlane::x_xdot : plane == "both" ? PoincarePlane::both : PoincarePlane::x_y;
+  in.plane = c.study.figures.poincare_plane;
   for (const State& p : d.speed.section) {
     in.x.push_back(p[0]);
     in.y.push_back(p[1]);
@@ -523,7 +522,7 @@ void add_compare_bifurcation_figure(const Study& study, const StudyResults& resu
   std::vector<BifurcationInput> ins;
   for (const ControllerResults& r : results.controllers)
     if (const ChainResult* chain = r.main_chain())
-      ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), "x"));
+      ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), SectionCoordinate::x));
   if (ins.size() < 2) return;
   writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x),
              "compare", std::nullopt, compare_bifurcation_caption(parameters_text(study)), true);
@@ -537,7 +536,7 @@ void add_regimes_figure(const Study& study, const StudyResults& results, FigureW
     for (std::size_t i = 0; i < r.chains.size(); ++i) {
       RegimeRow row;
       row.controller = look_of(study, r.spec);
-      row.direction = to_string(r.chains[i].spec.direction);
+      row.direction = r.chains[i].spec.direction;
       row.intervals = bands_of(r.chains[i]);
       if (r.onsets[i].found) row.onset = r.onsets[i].refined;
       in.rows.push_back(row);

@@ -6,5 +6,5 @@ add_library(whirl_study STATIC
   study.cpp
   run_settings.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(whirl_study PUBLIC whirl_analysis whirl_integrate whirl_model
-                      PRIVATE whirl_base whirl_figure tomlplusplus::tomlplusplus whirl_warnings)
+target_link_libraries(whirl_study PUBLIC whirl_analysis whirl_integrate whirl_model whirl_figure
+                      PRIVATE whirl_base tomlplusplus::tomlplusplus whirl_warnings)

@@ -288,7 +288,10 @@ void read_figures(const Section& top, Study& study) {
   f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
   f.include = s.choices("include", f.include, {figure_kinds.begin(), figure_kinds.end()}, false);
   f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2, 1000);
-  f.poincare_plane = s.choice("poincare_plane", f.poincare_plane, {"x-y", "x-xdot", "both"});
+  const std::string plane = s.choice("poincare_plane", "x-y", {"x-y", "x-xdot", "both"});
+  f.poincare_plane = plane == "x-xdot" ? PoincarePlane::x_xdot
+                     : plane == "both" ? PoincarePlane::both
+                                       : PoincarePlane::x_y;
   const std::string window = "an array of windows [[from, to], …] inside the sweep";
   if (const toml::array* a = s.array("windows", window)) {
     const Range in_sweep{study.sweep.from, study.sweep.to, false, false};

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/sweep.hpp"
+#include "figure/poincare_plane.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
 #include "study/study_error.hpp"
@@ -58,7 +59,7 @@ struct FigureSpec {
   int cascade_speeds = 60;                                                     // spectra in a cascade
   // Zoom windows [Ω_from, Ω_to] inside the sweep: each adds a panel to every bifurcation diagram.
   std::vector<std::array<double, 2>> windows;
-  std::string poincare_plane = "x-y";  // "x-y", "x-xdot" (x against dx/dτ) or "both" (two panels)
+  PoincarePlane poincare_plane = PoincarePlane::x_y;  // "x-y", "x-xdot" (x against dx/dτ) or "both" (two panels)
 
   bool wants(std::string_view kind) const;
   bool wants_format(std::string_view format) const;

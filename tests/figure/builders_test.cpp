@@ -248,8 +248,9 @@ TEST(FigureBuilders, PoincareVelocityPlaneIsNotEqualAspect) {
 
 TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
   RegimeStripInput in;
-  in.rows.push_back({controller_look(0, "PD"), "up", {{0.2, 0.42, "period-1"}, {0.42, 0.5, "quasi-periodic"}}, 0.42});
-  in.rows.push_back({controller_look(1, "TVS"), "down", {{0.2, 0.7, "period-1"}}, 0.7});
+  in.rows.push_back(
+      {controller_look(0, "PD"), Direction::up, {{0.2, 0.42, "period-1"}, {0.42, 0.5, "quasi-periodic"}}, 0.42});
+  in.rows.push_back({controller_look(1, "TVS"), Direction::down, {{0.2, 0.7, "period-1"}}, 0.7});
   Figure f = regime_strip_figure(in);
   ASSERT_EQ(f.axes[0].y.ticks.size(), 2u);
   EXPECT_EQ(f.axes[0].y.ticks[0].label, "PD ↑");
@@ -265,7 +266,7 @@ TEST(FigureBuilders, RegimeStripKeepsSingleSpeedRegimesVisibleAndDrawsThePaperIn
   RegimeStripInput in;
   in.rows.push_back(
       {controller_look(0, "PD"),
-       "up",
+       Direction::up,
        {{0.2, 0.4745, "period-1"}, {0.4745, 0.4750, "period-5"}, {0.475, 1.0, "chaotic"}, {1.5, 1.8, "diverged"}},
        std::nullopt});
   in.paper = {{{0.42, 0.46, "period-2"}}};

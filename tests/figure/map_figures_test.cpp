@@ -15,7 +15,7 @@ RegimeMapInput two_rows() {
   in.omega = {0.5, 0.6, 0.7, 0.8};
   in.response_class = {"period-1", "period-1",       "struck-stator",  "struck-stator",
                        "period-1", "quasi-periodic", "quasi-periodic", "period-1"};
-  in.onsets = {{"up", {0.0, 0.1}, {0.65, 0.55}}, {"down", {0.0, 0.1}, {0.62, std::nan("")}}};
+  in.onsets = {{Direction::up, {0.0, 0.1}, {0.65, 0.55}}, {Direction::down, {0.0, 0.1}, {0.62, std::nan("")}}};
   in.mathieu_unstable = {false, false, false, false, false, false, true, true};
   in.natural_frequency = {0.85, 0.85};
   in.study_value = 0.05;

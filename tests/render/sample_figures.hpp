@@ -48,8 +48,8 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
     poincare.x.push_back(0.3 * std::cos(k)), poincare.y.push_back(0.3 * std::sin(k)),
         poincare.xdot.push_back(0.2 * std::sin(k));
   out.emplace_back("poincare", poincare_figure(poincare, preset));
-  RegimeStripInput regimes{.rows = {{pd, "up", {{0.1, 0.42, "period-1"}, {0.42, 2.0, "quasi-periodic"}}, 0.42},
-                                    {tvs, "up", {{0.1, 0.7, "period-1"}, {0.7, 2.0, "chaotic"}}, 0.7}},
+  RegimeStripInput regimes{.rows = {{pd, Direction::up, {{0.1, 0.42, "period-1"}, {0.42, 2.0, "quasi-periodic"}}, 0.42},
+                                    {tvs, Direction::up, {{0.1, 0.7, "period-1"}, {0.7, 2.0, "chaotic"}}, 0.7}},
                            .paper = {{{0.42, 0.46, "period-2"}}},
                            .omega_range = Extent{0.1, 2.0}};
   out.emplace_back("regimes", regime_strip_figure(regimes, preset));

@@ -10,7 +10,7 @@ const std::string params = "U = 0.2, Kc = 0.2, μ = 0.3, W = 0, c = 0.5, α = 0.
 SweepFacts pd_sweep() {
   SweepFacts s;
   s.label = "PD";
-  s.direction = "up";
+  s.direction = Direction::up;
   s.speeds = 60;
   s.section_points = 64;
   s.params = params;
@@ -19,27 +19,28 @@ SweepFacts pd_sweep() {
 
 TEST(FigureCaptions, BifurcationCaptionNamesTheOnsetAndTheContinuedBranchOnlyWhenThereAreSome) {
   SweepFacts s = pd_sweep();
-  EXPECT_EQ(bifurcation_caption(s, "x"),
+  EXPECT_EQ(bifurcation_caption(s, SectionCoordinate::x),
             "PD: stroboscopic section x(τ_k), τ_k = 2πk/Ω, against Ω (60 speeds, upward continuation sweep, 64 "
             "section points per speed after the transient), coloured by response class. " +
                 params + ".");
   s.onset = 0.43125;
   s.continued = true;
-  EXPECT_EQ(bifurcation_caption(s, "y"),
+  EXPECT_EQ(bifurcation_caption(s, SectionCoordinate::y),
             "PD: stroboscopic section y(τ_k), τ_k = 2πk/Ω, against Ω (60 speeds, upward continuation sweep, 64 "
             "section points per speed after the transient), coloured by response class; dotted line: onset of "
             "non-synchronous response at Ω = 0.4313; lines: the period-1 orbit continued by pseudo-arclength, solid "
             "where stable, dashed where unstable. " +
                 params + ".");
   s.doubled = true;
-  EXPECT_NE(bifurcation_caption(s, "x").find(", and the period-2 branch off its period doubling (dash-dot stable, "
-                                             "dotted unstable). "),
+  EXPECT_NE(bifurcation_caption(s, SectionCoordinate::x)
+                .find(", and the period-2 branch off its period doubling (dash-dot stable, "
+                      "dotted unstable). "),
             std::string::npos);
 }
 
 TEST(FigureCaptions, MultipliersCaptionSaysWhetherTheBranchGoesOnPastTheOnset) {
   SweepFacts s = pd_sweep();
-  s.direction = "down";
+  s.direction = Direction::down;
   const std::string plain = multipliers_caption(s);
   EXPECT_EQ(plain,
             "PD: largest |Floquet multiplier| of the Newton-refined period-n orbit at each speed of the downward "

@@ -76,7 +76,7 @@ struct Synthetic {
   StudyResults results;
 };
 
-Synthetic synthetic(const std::string& poincare_plane = "x-y") {
+Synthetic synthetic(PoincarePlane poincare_plane = PoincarePlane::x_y) {
   Synthetic s;
   ControllerSpec pd;
   pd.name = "pd";
@@ -229,9 +229,9 @@ TEST(ReportFigures, OrbitPlotsTheTimeSeriesYAgainstXAndTheSectionPointsOnIt) {
 TEST(ReportFigures, PoincarePlanesPlotYOrTheVelocityAgainstX) {
   Points xy, xxdot;
   for (double x : {0.40, 0.45, 0.50, 0.55, 0.60}) xy.insert({x, -1.0 - x}), xxdot.insert({x, 2.0 + x});
-  EXPECT_EQ(scatter_points(make(synthetic("x-y")).figure("pd-poincare-0.55").axes[0]), xy);
-  EXPECT_EQ(scatter_points(make(synthetic("x-xdot")).figure("pd-poincare-0.55").axes[0]), xxdot);
-  const Figure both = make(synthetic("both")).figure("pd-poincare-0.55");
+  EXPECT_EQ(scatter_points(make(synthetic(PoincarePlane::x_y)).figure("pd-poincare-0.55").axes[0]), xy);
+  EXPECT_EQ(scatter_points(make(synthetic(PoincarePlane::x_xdot)).figure("pd-poincare-0.55").axes[0]), xxdot);
+  const Figure both = make(synthetic(PoincarePlane::both)).figure("pd-poincare-0.55");
   ASSERT_EQ(both.axes.size(), 2u);
   EXPECT_EQ(scatter_points(both.axes[0]), xy);
   EXPECT_EQ(scatter_points(both.axes[1]), xxdot);

@@ -161,6 +161,7 @@ TEST_F(StudyFile, MinimalStudyTakesEveryDefault) {
   EXPECT_EQ(s.figures.preset, "screen");
   EXPECT_EQ(s.figures.dpi, 200);
   EXPECT_EQ(s.figures.formats, (std::vector<std::string>{"png", "svg"}));
+  EXPECT_EQ(s.figures.poincare_plane, PoincarePlane::x_y);
   EXPECT_TRUE(s.figures.wants("regimes"));
   EXPECT_FALSE(s.figures.wants("teapot"));
   EXPECT_EQ(s.stability.mathieu_omega_count, 160);
@@ -190,6 +191,7 @@ directions = ["down", "up"]
 [figures]
 formats = ["pdf"]
 include = ["orbit"]
+poincare_plane = "x-xdot"
 [stability]
 mathieu_grid = [20, 10]
 floquet = false
@@ -205,6 +207,7 @@ floquet = false
   EXPECT_EQ(s.sweep.directions, (std::vector<Direction>{Direction::down, Direction::up}));
   EXPECT_TRUE(s.figures.wants_format("pdf"));
   EXPECT_FALSE(s.figures.wants("cascade"));
+  EXPECT_EQ(s.figures.poincare_plane, PoincarePlane::x_xdot);
   EXPECT_EQ(s.stability.mathieu_omega_count, 20);
   EXPECT_EQ(s.stability.mathieu_P2_count, 10);
   EXPECT_FALSE(s.stability.floquet);
