@@ -5,6 +5,7 @@ add_library(whirl_render STATIC
   dense_layer.cpp
   painter.cpp
   svg_text.cpp
+  svg_ids.cpp
   output_file.cpp
   cairo_renderer.cpp
   png_resolution.cpp

@@ -10,6 +10,7 @@
 #include "render/output_file.hpp"
 #include "render/painter.hpp"
 #include "render/png_resolution.hpp"
+#include "render/svg_ids.hpp"
 #include "render/svg_text.hpp"
 #include "render/text.hpp"
 
@@ -66,7 +67,7 @@ std::string render_svg(const Figure& fig, const RenderOptions& options) {
   cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   check(status, "SVG output");
-  return insert_svg_text(std::move(svg), text.collected());
+  return insert_svg_text(number_svg_ids(svg), text.collected());
 }
 
 std::string render_pdf(const Figure& fig, const RenderOptions& options) {

@@ -22,6 +22,15 @@ void set_scalable_font_options(cairo_t* cr) {
   cairo_font_options_destroy(opts);
 }
 
+void prepare_font(const std::string& family) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  TextEngine text(cr, family, false);
+  text.measure("0123456789 Ωω", 10);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+}
+
 TextEngine::TextEngine(cairo_t* cr, std::string family, bool collect)
     : cr_(cr), family_(std::move(family)), collect_(collect) {
   set_scalable_font_options(cr_);

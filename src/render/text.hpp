@@ -56,6 +56,10 @@ class TextEngine {
   std::vector<CollectedText> collected_;
 };
 
+// Look the family up (fontconfig) and load its face into Cairo's font cache, so that threads rendering figures
+// afterwards only read what is already initialised.
+void prepare_font(const std::string& family);
+
 // Font options that make text layout independent of the output resolution (no hinting of metrics).
 void set_scalable_font_options(cairo_t* cr);
 

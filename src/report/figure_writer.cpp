@@ -2,13 +2,16 @@
 
 #include <algorithm>
 
+#include "analysis/parallel.hpp"
 #include "base/check.hpp"
 #include "figure/figure_csv.hpp"
 #include "render/output_file.hpp"
+#include "render/text.hpp"
 
 namespace whirl {
 
-FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out) : study_(study), out_(out) {
+FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out, Renderer3D& renderer)
+    : study_(study), out_(out), renderer_(renderer) {
   std::filesystem::create_directories(out / "figures");
   std::filesystem::create_directories(out / "data");
   const std::optional<Preset> preset = preset_from_name(study.figures.preset);
@@ -19,7 +22,7 @@ FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out)
 }
 
 void FigureWriter::add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
-                       std::string caption, bool handout, std::optional<std::string> csv) const {
+                       std::string caption, bool handout, std::optional<std::string> csv) {
   fig.style.font_family = study_.figures.font;
   // A study's own size applies to single-panel figures; stacked comparisons keep their proportions.
   if (study_.figures.width_pt > 0 && fig.rows * fig.cols == 1) {
@@ -31,36 +34,75 @@ void FigureWriter::add(FigureSet& set, Figure fig, std::string id, std::string s
   f.section = std::move(section);
   f.omega = omega;
   f.caption = std::move(caption);
+  f.figure = std::move(fig);
+  f.handout = handout;
+  pending_.push_back({set.figures.size(), std::move(csv), std::nullopt, {}});
+  set.figures.push_back(std::move(f));
+}
+
+void FigureWriter::add_scene(FigureSet& set, Scene3D scene, std::string id, std::string section,
+                             std::optional<double> omega, std::string caption, bool handout) {
+  ReportFigure f;
+  f.id = std::move(id);
+  f.section = std::move(section);
+  f.omega = omega;
+  f.caption = std::move(caption);
+  f.handout = handout;
+  pending_.push_back({set.figures.size(), std::nullopt, std::move(scene), {}});
+  set.figures.push_back(std::move(f));
+}
+
+void FigureWriter::draw(ReportFigure& f, Pending& job) const {
+  if (job.scene) {
+    ScenePng png = render_scene_png(*job.scene, renderer_, options_.dpi);
+    job.scene.reset();
+    if (!png.ok()) {
+      job.missing_reason = png.reason;
+      return;
+    }
+    f.png = std::move(png.png);
+    write_output_file(out_ / "figures" / (f.id + ".png"), f.png);
+    return;
+  }
+  const Figure& fig = *f.figure;
   f.svg = render_svg(fig, options_);
-  f.csv = csv ? *csv : figure_csv(fig, {"figure " + f.id + ": " + f.caption});
+  f.csv = job.csv ? std::move(*job.csv) : figure_csv(fig, {"figure " + f.id + ": " + f.caption});
   if (study_.figures.wants_format("svg")) write_output_file(out_ / "figures" / (f.id + ".svg"), f.svg);
   if (study_.figures.wants_format("png"))
     write_output_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));
   if (study_.figures.wants_format("pdf"))
     write_output_file(out_ / "figures" / (f.id + ".pdf"), render_pdf(fig, options_));
   write_output_file(out_ / "data" / (f.id + ".csv"), f.csv);
-  f.figure = std::move(fig);
-  f.handout = handout;
-  set.figures.push_back(std::move(f));
 }
 
-void FigureWriter::add_scene(FigureSet& set, const Scene3D& scene, Renderer3D& renderer, std::string id,
-                             std::string section, std::optional<double> omega, std::string caption,
-                             bool handout) const {
-  const ScenePng png = render_scene_png(scene, renderer, options_.dpi);
-  if (!png.ok()) {
-    set.missing.push_back({id + ".png", png.reason});
-    return;
-  }
-  ReportFigure f;
-  f.id = std::move(id);
-  f.section = std::move(section);
-  f.omega = omega;
-  f.caption = std::move(caption);
-  f.png = png.png;
-  write_output_file(out_ / "figures" / (f.id + ".png"), f.png);
-  f.handout = handout;
-  set.figures.push_back(std::move(f));
+void FigureWriter::render(FigureSet& set, int threads) {
+  // Font lookup (fontconfig) once, before the workers share Cairo's font cache.
+  prepare_font(study_.figures.font);
+  prepare_font(Style{}.font_family);  // the 3D scenes' labels
+  // The 3D scenes cost the most: drawn first, they do not leave one worker a long tail.
+  std::vector<std::size_t> order(pending_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return pending_[i].scene.has_value(); });
+  parallel_for(static_cast<int>(order.size()), threads, [&](int k) {
+    Pending& job = pending_[order[static_cast<std::size_t>(k)]];
+    WHIRL_ASSERT(job.index < set.figures.size(), "render() is given the set the figures were added to");
+    draw(set.figures[job.index], job);
+  });
+  // Scenes that could not be drawn leave the figures, in report order, and are listed with the reason.
+  std::vector<bool> drop(set.figures.size(), false);
+  for (const Pending& job : pending_)
+    if (!job.missing_reason.empty()) {
+      drop[job.index] = true;
+      set.missing.push_back({set.figures[job.index].id + ".png", job.missing_reason});
+    }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < set.figures.size(); ++i)
+    if (!drop[i]) {
+      if (kept != i) set.figures[kept] = std::move(set.figures[i]);
+      ++kept;
+    }
+  set.figures.resize(kept);
+  pending_.clear();
 }
 
 }  // namespace whirl

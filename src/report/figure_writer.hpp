@@ -41,27 +41,45 @@ struct FigureSet {
 };
 
 // Where a report's figures go and how they are drawn: the study's preset, font, size, resolution and formats.
+// Figures are described first (add, add_scene: appended to the set in report order) and drawn together by
+// render(), on the study's threads; each figure writes only its own files and its own ReportFigure, so the
+// bytes written never depend on the thread count.
 class FigureWriter {
  public:
-  // Creates out/figures and out/data.
-  FigureWriter(const Study& study, const std::filesystem::path& out);
+  // Creates out/figures and out/data. 3D scenes are drawn by `renderer`, which must outlive the writer.
+  FigureWriter(const Study& study, const std::filesystem::path& out, Renderer3D& renderer);
   Preset preset() const { return preset_; }
   const RenderOptions& options() const { return options_; }
 
-  // Render a 2D figure in the requested formats, keep its SVG for the page and its series as CSV (`csv`, or the
-  // figure's own series when none is given). Throws std::runtime_error if a file cannot be written.
+  // A 2D figure, to be rendered in the requested formats with its SVG kept for the page and its series as CSV
+  // (`csv`, or the figure's own series when none is given).
   void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
-           std::string caption, bool handout, std::optional<std::string> csv = std::nullopt) const;
+           std::string caption, bool handout, std::optional<std::string> csv = std::nullopt);
 
-  // Render a 3D scene as a PNG; a scene the renderer cannot draw is listed in set.missing with the reason.
-  void add_scene(FigureSet& set, const Scene3D& scene, Renderer3D& renderer, std::string id, std::string section,
-                 std::optional<double> omega, std::string caption, bool handout) const;
+  // A 3D scene, to be rendered as a PNG; one the renderer cannot draw leaves the set's figures and is listed in
+  // set.missing with the reason.
+  void add_scene(FigureSet& set, Scene3D scene, std::string id, std::string section, std::optional<double> omega,
+                 std::string caption, bool handout);
+
+  // Draw and write every figure added to `set` since the last call, on up to `threads` workers. Throws
+  // std::runtime_error if a file cannot be written.
+  void render(FigureSet& set, int threads);
 
  private:
+  struct Pending {                   // a figure described but not drawn yet
+    std::size_t index = 0;           // its place in set.figures
+    std::optional<std::string> csv;  // a 2D figure's own table, if given
+    std::optional<Scene3D> scene;    // a 3D figure's scene
+    std::string missing_reason;      // set by render() when the scene could not be drawn
+  };
+  void draw(ReportFigure& f, Pending& job) const;
+
   const Study& study_;
   std::filesystem::path out_;
+  Renderer3D& renderer_;
   Preset preset_ = Preset::screen;
   RenderOptions options_;
+  std::vector<Pending> pending_;
 };
 
 }  // namespace whirl

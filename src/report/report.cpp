@@ -83,7 +83,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   Stopwatch stage;
   const Comparison comparison = compare_with_paper(study, results);
   auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
-  const FigureSet figures = make_figures(study, results, staging.path(), *renderer);
+  const FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads);
   provenance.seconds["figures"] = stage.lap();
 
   const int pages =

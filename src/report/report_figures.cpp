@@ -329,14 +329,14 @@ std::vector<CascadeSlice> cascade_slices(const ControllerResults& r, std::option
   return slices;
 }
 
-void add_cascade_figure(const ControllerContext& c, FigureWriter& writer, Renderer3D& renderer, FigureSet& set) {
+void add_cascade_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
   if (c.r.cascade.empty() || !c.study.figures.wants("cascade")) return;
   CascadeInput in;
   in.controller = c.look();
   in.slices = cascade_slices(c.r, &CascadeSpectrum::spectrum);
   if (in.slices.size() < 2) return;
-  writer.add_scene(set, cascade_scene(in, writer.preset()), renderer, figure_stem(c.name(), FigureKind::cascade),
-                   c.name(), std::nullopt, cascade_caption(c.r.spec.label, in.slices.size(), c.params),
+  writer.add_scene(set, cascade_scene(in, writer.preset()), figure_stem(c.name(), FigureKind::cascade), c.name(),
+                   std::nullopt, cascade_caption(c.r.spec.label, in.slices.size(), c.params),
                    c.name() == handout_cascade(c.study));
 }
 
@@ -356,7 +356,7 @@ void add_waterfall_figure(const ControllerContext& c, FigureWriter& writer, Figu
 }
 
 // One 3D orbit per controller: the first detail speed with a steady orbit.
-void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, Renderer3D& renderer, FigureSet& set) {
+void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
   if (!c.study.figures.wants("orbit")) return;
   const auto d = std::find_if(c.r.details.begin(), c.r.details.end(),
                               [](const DetailResult& detail) { return !detail.speed.series.empty(); });
@@ -373,21 +373,20 @@ void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, Rende
     in.y.push_back(d->speed.series[i][1]);
   }
   writer.add_scene(
-      set, orbit_3d_scene(in, writer.preset()), renderer, figure_stem(c.name(), FigureKind::orbit_3d, d->speed.Omega),
-      c.name(), d->speed.Omega,
+      set, orbit_3d_scene(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit_3d, d->speed.Omega), c.name(),
+      d->speed.Omega,
       orbit_3d_caption(c.r.spec.label, d->speed.Omega, (d->speed.series.size() - first) / samples, c.params), false);
 }
 
-void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, Renderer3D& renderer,
-                        FigureSet& set) {
+void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, FigureSet& set) {
   const ControllerContext c(study, r);
   add_bifurcation_figures(c, writer, set);
   add_multipliers_figure(c, writer, set);
   add_mathieu_figure(c, writer, set);
   for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
-  add_cascade_figure(c, writer, renderer, set);
+  add_cascade_figure(c, writer, set);
   add_waterfall_figure(c, writer, set);
-  add_orbit_3d_figure(c, writer, renderer, set);
+  add_orbit_3d_figure(c, writer, set);
 }
 
 void add_compare_bifurcation_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
@@ -481,11 +480,11 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
 }  // namespace
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
-                       Renderer3D& renderer3d) {
+                       Renderer3D& renderer3d, int threads) {
   FigureSet set;
-  FigureWriter writer(study, out);
+  FigureWriter writer(study, out, renderer3d);
   write_sweep_tables(results, out);
-  for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, renderer3d, set);
+  for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, set);
   comparison_figures(study, results, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
@@ -493,6 +492,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
                c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map_facts(map, c)),
                true, map_csv(map));
   }
+  writer.render(set, threads);
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
   std::vector<std::string> raster_only;
   for (const ReportFigure& f : set.figures)

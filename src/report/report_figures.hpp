@@ -17,9 +17,10 @@ namespace whirl {
 // then each controller's sweep figures and its detail speeds in study order.
 void number_figures(FigureSet& set, const Study& study);
 
-// Build and render every figure the study asks for; writes figure files into out/figures and CSVs into
-// out/data (both created). Throws std::runtime_error if a file cannot be written.
+// Build and render every figure the study asks for, rendering on up to `threads` workers (the files are the
+// same for any count); writes figure files into out/figures and CSVs into out/data (both created). Throws
+// std::runtime_error if a file cannot be written.
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
-                       Renderer3D& renderer3d);
+                       Renderer3D& renderer3d, int threads = 1);
 
 }  // namespace whirl

@@ -240,6 +240,13 @@ TEST(ReportDeterminism, SameSummaryForOneAndTwoThreads) {
     for (const char* k : {"date", "seconds", "threads"}) (*s)["provenance"].erase(k);
   EXPECT_EQ(one.dump(), two.dump());
   EXPECT_EQ(slurp(root / "one" / "data" / "pd-sweep-up.csv"), slurp(root / "two" / "data" / "pd-sweep-up.csv"));
+  // The figures are drawn on the report's threads: every PNG and SVG the same bytes.
+  int figures = 0;
+  for (const auto& e : fs::directory_iterator(root / "one" / "figures")) {
+    ++figures;
+    EXPECT_TRUE(slurp(e.path()) == slurp(root / "two" / "figures" / e.path().filename())) << e.path().filename();
+  }
+  EXPECT_GT(figures, 40);
   fs::remove_all(root);
 }
 

@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -45,9 +48,12 @@ TEST(FigureWriter, WritesEveryRequestedFormatAndTheSeriesAndKeepsTheSvgForThePag
   TempDir dir;
   Study study;
   study.figures.formats = {"svg", "pdf"};
-  const FigureWriter writer(study, dir.path);
+  auto renderer = make_null_renderer();
+  FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
   writer.add(set, line_figure(), "pd-test", "pd", 0.55, "a caption", true);
+  EXPECT_FALSE(fs::exists(dir.path / "figures" / "pd-test.svg")) << "described, not drawn yet";
+  writer.render(set, 1);
   ASSERT_EQ(set.figures.size(), 1u);
   const ReportFigure& f = set.figures[0];
   EXPECT_EQ(f.id, "pd-test");
@@ -67,9 +73,11 @@ TEST(FigureWriter, AGivenTableReplacesTheFiguresOwnSeries) {
   TempDir dir;
   Study study;
   study.figures.formats = {"png"};
-  const FigureWriter writer(study, dir.path);
+  auto renderer = make_null_renderer();
+  FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
   writer.add(set, line_figure(), "compare-test", "compare", std::nullopt, "c", false, "omega,class\n0.5,period-1\n");
+  writer.render(set, 2);
   EXPECT_EQ(slurp(dir.path / "data" / "compare-test.csv"), "omega,class\n0.5,period-1\n");
   EXPECT_TRUE(slurp(dir.path / "figures" / "compare-test.png").starts_with("\x89PNG"));
 }
@@ -81,7 +89,8 @@ TEST(FigureWriter, TheStudysSizeAndFontApplyToSinglePanelFiguresOnly) {
   study.figures.width_pt = 300;
   study.figures.height_pt = 200;
   study.figures.font = "DejaVu Serif";
-  const FigureWriter writer(study, dir.path);
+  auto renderer = make_null_renderer();
+  FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
   writer.add(set, line_figure(1), "one", "pd", std::nullopt, "", false);
   const Figure stacked = line_figure(2);
@@ -98,28 +107,97 @@ TEST(FigureWriter, JournalPresetsRaiseTheRasterResolutionTo300DpiAndKeepAFinerOn
   TempDir dir;
   Study study;
   study.figures.dpi = 150;
-  EXPECT_EQ(FigureWriter(study, dir.path).options().dpi, 150) << "screen keeps the study's resolution";
+  auto renderer = make_null_renderer();
+  EXPECT_EQ(FigureWriter(study, dir.path, *renderer).options().dpi, 150) << "screen keeps the study's resolution";
   study.figures.preset = "journal-column";
-  const FigureWriter journal(study, dir.path);
+  const FigureWriter journal(study, dir.path, *renderer);
   EXPECT_EQ(journal.preset(), Preset::journal_column);
   EXPECT_EQ(journal.options().dpi, journal_min_dpi);
   study.figures.dpi = 600;
-  EXPECT_EQ(FigureWriter(study, dir.path).options().dpi, 600);
+  EXPECT_EQ(FigureWriter(study, dir.path, *renderer).options().dpi, 600);
 }
 
-TEST(FigureWriter, ASceneTheRendererCannotDrawIsListedMissingWithTheReason) {
+TEST(FigureWriter, ScenesTheRendererCannotDrawLeaveTheFiguresInOrderAndAreListedWithTheReason) {
   TempDir dir;
   Study study;
-  const FigureWriter writer(study, dir.path);
-  FigureSet set;
+  study.figures.formats = {"svg"};
   auto renderer = make_null_renderer();
+  FigureWriter writer(study, dir.path, *renderer);
+  FigureSet set;
+  writer.add(set, line_figure(), "pd-a", "pd", std::nullopt, "", false);
   const Scene3D scene;
-  writer.add_scene(set, scene, *renderer, "pd-cascade", "pd", std::nullopt, "c", true);
-  EXPECT_TRUE(set.figures.empty());
-  ASSERT_EQ(set.missing.size(), 1u);
+  writer.add_scene(set, scene, "pd-cascade", "pd", std::nullopt, "c", true);
+  writer.add(set, line_figure(), "pd-b", "pd", std::nullopt, "", false);
+  writer.add_scene(set, scene, "tvs-cascade", "tvs", std::nullopt, "c", true);
+  writer.render(set, 2);
+  ASSERT_EQ(set.figures.size(), 2u);
+  EXPECT_EQ(set.figures[0].id, "pd-a");
+  EXPECT_EQ(set.figures[1].id, "pd-b");
+  ASSERT_EQ(set.missing.size(), 2u);
   EXPECT_EQ(set.missing[0].file, "pd-cascade.png");
+  EXPECT_EQ(set.missing[1].file, "tvs-cascade.png");
   EXPECT_NE(set.missing[0].reason.find("null renderer"), std::string::npos) << set.missing[0].reason;
   EXPECT_FALSE(fs::exists(dir.path / "figures" / "pd-cascade.png"));
+  EXPECT_TRUE(fs::exists(dir.path / "figures" / "pd-b.svg"));
+}
+
+// Figures with text, markup, lines and a scatter dense enough to be rasterised inside the SVG and PDF.
+std::vector<Figure> varied_figures() {
+  std::vector<Figure> figures;
+  for (int k = 0; k < 6; ++k) {
+    Figure fig = line_figure(1 + k % 2);
+    fig.title = "Ω = 0." + std::to_string(40 + k) + ", x_{" + std::to_string(k) + "}";
+    ScatterSeries dense;
+    dense.label = "section";
+    for (int i = 0; i < 5000 + 100 * k; ++i) {
+      dense.x.push_back(std::sin(0.37 * i + k));
+      dense.y.push_back(std::cos(0.11 * i * (k + 1)));
+    }
+    fig.axes[0].series.push_back(dense);
+    fig.axes[0].x.label = "Ω";
+    fig.axes[0].y.label = "x/g_0";
+    figures.push_back(fig);
+  }
+  return figures;
+}
+
+// Every file the writer wrote, by name; a PDF without its /CreationDate (Cairo stamps the current second).
+std::map<std::string, std::string> written(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) {
+      std::string bytes = slurp(e.path());
+      if (e.path().extension() == ".pdf")
+        bytes = std::regex_replace(bytes, std::regex(R"(/CreationDate \(D:[0-9]+Z\))"), "");
+      files[fs::relative(e.path(), dir).string()] = bytes;
+    }
+  return files;
+}
+
+TEST(FigureWriter, WritesTheSameBytesOnOneAndTwoThreads) {
+  Study study;
+  study.figures.formats = {"png", "svg", "pdf"};
+  auto renderer = make_null_renderer();
+  std::map<std::string, std::string> files[2];
+  std::vector<std::string> svgs[2];
+  for (int threads : {1, 2}) {
+    TempDir dir;
+    FigureWriter writer(study, dir.path, *renderer);
+    FigureSet set;
+    int k = 0;
+    for (Figure& fig : varied_figures()) {
+      std::string id = "f";
+      id += std::to_string(k++);
+      writer.add(set, fig, id, "pd", std::nullopt, "", false);
+    }
+    writer.render(set, threads);
+    files[threads - 1] = written(dir.path);
+    for (const ReportFigure& f : set.figures) svgs[threads - 1].push_back(f.svg);
+  }
+  EXPECT_EQ(files[0].size(), 6u * 4u) << "PNG, SVG, PDF and CSV of each";
+  ASSERT_EQ(files[0].size(), files[1].size());
+  for (const auto& [name, bytes] : files[0]) EXPECT_TRUE(files[1].at(name) == bytes) << name << " differs";
+  EXPECT_EQ(svgs[0], svgs[1]);
 }
 
 }  // namespace
