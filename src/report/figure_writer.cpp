@@ -75,19 +75,38 @@ void FigureWriter::draw(ReportFigure& f, Pending& job) const {
   write_output_file(out_ / "data" / (f.id + ".csv"), f.csv);
 }
 
+void FigureWriter::add_table(std::string file, std::function<std::string()> make) {
+  tables_.emplace_back(std::move(file), std::move(make));
+}
+
 void FigureWriter::render(FigureSet& set, int threads) {
   // Font lookup (fontconfig) once, before the workers share Cairo's font cache.
   prepare_font(study_.figures.font);
   prepare_font(Style{}.font_family);  // the 3D scenes' labels
-  // The 3D scenes cost the most: drawn first, they do not leave one worker a long tail.
-  std::vector<std::size_t> order(pending_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return pending_[i].scene.has_value(); });
+  // The 3D scenes and the tables (megabytes of sweep rows) cost the most: done first, they do not leave one
+  // worker a long tail. A job is a pending figure or a table, by its index in pending_ or tables_.
+  struct Job {
+    bool table;
+    std::size_t index;
+  };
+  std::vector<Job> order;
+  for (std::size_t i = 0; i < pending_.size(); ++i)
+    if (pending_[i].scene) order.push_back({false, i});
+  for (std::size_t i = 0; i < tables_.size(); ++i) order.push_back({true, i});
+  for (std::size_t i = 0; i < pending_.size(); ++i)
+    if (!pending_[i].scene) order.push_back({false, i});
   parallel_for(static_cast<int>(order.size()), threads, [&](int k) {
-    Pending& job = pending_[order[static_cast<std::size_t>(k)]];
-    WHIRL_ASSERT(job.index < set.figures.size(), "render() is given the set the figures were added to");
-    draw(set.figures[job.index], job);
+    const Job job = order[static_cast<std::size_t>(k)];
+    if (job.table) {
+      const auto& [file, make] = tables_[job.index];
+      write_output_file(out_ / "data" / file, make());
+      return;
+    }
+    Pending& figure = pending_[job.index];
+    WHIRL_ASSERT(figure.index < set.figures.size(), "render() is given the set the figures were added to");
+    draw(set.figures[figure.index], figure);
   });
+  tables_.clear();
   // Scenes that could not be drawn leave the figures, in report order, and are listed with the reason.
   std::vector<bool> drop(set.figures.size(), false);
   for (const Pending& job : pending_)

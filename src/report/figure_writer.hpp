@@ -4,8 +4,10 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "figure/figure.hpp"
@@ -61,8 +63,12 @@ class FigureWriter {
   void add_scene(FigureSet& set, Scene3D scene, std::string id, std::string section, std::optional<double> omega,
                  std::string caption, bool handout);
 
-  // Draw and write every figure added to `set` since the last call, on up to `threads` workers. Throws
-  // std::runtime_error if a file cannot be written.
+  // A table of data/ that is no figure's series (a sweep's section points): `make` runs on a worker in render(),
+  // and writes out/data/<file>. What it refers to must outlive render().
+  void add_table(std::string file, std::function<std::string()> make);
+
+  // Draw and write every figure added to `set` (and every table) since the last call, on up to `threads` workers.
+  // Throws std::runtime_error if a file cannot be written.
   void render(FigureSet& set, int threads);
 
  private:
@@ -80,6 +86,7 @@ class FigureWriter {
   Preset preset_ = Preset::screen;
   RenderOptions options_;
   std::vector<Pending> pending_;
+  std::vector<std::pair<std::string, std::function<std::string()>>> tables_;  // file name, its text
 };
 
 }  // namespace whirl

@@ -1,13 +1,12 @@
 #include "report/report_csv.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "base/number_text.hpp"
 #include "figure/naming.hpp"
-#include "render/output_file.hpp"
 
 namespace whirl {
 
@@ -19,22 +18,34 @@ std::string csv_number(double v) {
   return buf;
 }
 
+// Ω and the section points alike: 10 significant digits, as an ostream of precision 10 (printf's %.10g) writes
+// them, without the stream's cost on megabytes of rows.
+void append_g10(std::string& out, double v) {
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10).ptr);
+}
+
 }  // namespace
 
 std::string sweep_table_csv(const ChainResult& chain, bool header) {
-  std::ostringstream csv;
-  csv.precision(10);  // Ω and the section points alike: 10 significant digits
-  if (header) csv << "omega,direction,class,period,x,y\n";
+  std::string csv;
+  if (header) csv += "omega,direction,class,period,x,y\n";
   for (const SpeedResult& s : chain.speeds) {
     const ResponseClass& c = s.classification.response;
-    std::ostringstream head;
-    head.precision(10);
-    head << s.Omega << ',' << to_string(chain.spec.direction) << ',' << c.label() << ','
-         << (c.kind == ResponseKind::periodic ? std::to_string(c.period) : std::string());
-    if (s.section.empty()) csv << head.str() << ",,\n";  // struck the stator: no section points
-    for (const State& p : s.section) csv << head.str() << ',' << p[0] << ',' << p[1] << '\n';
+    std::string head;
+    append_g10(head, s.Omega);
+    head.append(",").append(to_string(chain.spec.direction)).append(",").append(c.label()).append(",");
+    if (c.kind == ResponseKind::periodic) head += std::to_string(c.period);
+    if (s.section.empty()) csv.append(head).append(",,\n");  // struck the stator: no section points
+    for (const State& p : s.section) {
+      csv.append(head).append(",");
+      append_g10(csv, p[0]);
+      csv += ',';
+      append_g10(csv, p[1]);
+      csv += '\n';
+    }
   }
-  return csv.str();
+  return csv;
 }
 
 std::string branch_table_csv(const StabilityPass& pass) {
@@ -49,16 +60,6 @@ std::string branch_table_csv(const StabilityPass& pass) {
   rows(pass.branch, 0);
   for (std::size_t i = 0; i < pass.doubled.size(); ++i) rows(pass.doubled[i], static_cast<int>(i) + 1);
   return csv.str();
-}
-
-void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out) {
-  for (const ControllerResults& r : results.controllers) {
-    for (const ChainResult& chain : r.chains)
-      write_output_file(out / "data" / (sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv"),
-                        sweep_table_csv(chain));
-    if (r.stability && r.stability->ran)
-      write_output_file(out / "data" / (branch_table_stem(r.spec.name) + ".csv"), branch_table_csv(*r.stability));
-  }
 }
 
 std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {

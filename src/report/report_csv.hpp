@@ -2,7 +2,6 @@
 // continued branches, and the grids behind the Mathieu chart, the waterfall and the regime strip.
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "figure/builders.hpp"
@@ -19,10 +18,6 @@ std::string sweep_table_csv(const ChainResult& chain, bool header = true);
 // omega, x, y (the section point), max_multiplier (largest |Floquet multiplier| of the period-n map),
 // stable (1 or 0). 10 significant digits.
 std::string branch_table_csv(const StabilityPass& pass);
-
-// data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
-// Throws std::runtime_error if a file cannot be written.
-void write_sweep_tables(const StudyResults& results, const std::filesystem::path& out);
 
 // The Mathieu chart's data are its grid, not the shaded cells: one row per (Ω, P2) with the largest multiplier
 // modulus and whether it exceeds 1.

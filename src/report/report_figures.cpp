@@ -458,6 +458,18 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
   add_compare_multipliers_figure(study, results, writer, set);
 }
 
+// data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
+void add_sweep_tables(const StudyResults& results, FigureWriter& writer) {
+  for (const ControllerResults& r : results.controllers) {
+    for (const ChainResult& chain : r.chains)
+      writer.add_table(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv",
+                       [&chain] { return sweep_table_csv(chain); });
+    if (r.stability && r.stability->ran)
+      writer.add_table(branch_table_stem(r.spec.name) + ".csv",
+                       [&pass = *r.stability] { return branch_table_csv(pass); });
+  }
+}
+
 MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
   const MapSpec& s = map.spec;
   MapFacts m;
@@ -482,7 +494,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
                        Renderer3D& renderer3d, int threads) {
   FigureSet set;
   FigureWriter writer(study, out, renderer3d);
-  write_sweep_tables(results, out);
+  add_sweep_tables(results, writer);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, set);
   comparison_figures(study, results, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md

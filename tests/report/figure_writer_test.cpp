@@ -82,6 +82,19 @@ TEST(FigureWriter, AGivenTableReplacesTheFiguresOwnSeries) {
   EXPECT_TRUE(slurp(dir.path / "figures" / "compare-test.png").starts_with("\x89PNG"));
 }
 
+TEST(FigureWriter, WritesATableIntoDataWhenItRenders) {
+  TempDir dir;
+  Study study;
+  auto renderer = make_null_renderer();
+  FigureWriter writer(study, dir.path, *renderer);
+  FigureSet set;
+  writer.add_table("pd-sweep-up.csv", [] { return std::string("omega,direction\n0.5,up\n"); });
+  EXPECT_FALSE(fs::exists(dir.path / "data" / "pd-sweep-up.csv"));
+  writer.render(set, 2);
+  EXPECT_EQ(slurp(dir.path / "data" / "pd-sweep-up.csv"), "omega,direction\n0.5,up\n");
+  EXPECT_TRUE(set.figures.empty()) << "a table is no figure";
+}
+
 TEST(FigureWriter, TheStudysSizeAndFontApplyToSinglePanelFiguresOnly) {
   TempDir dir;
   Study study;

@@ -26,13 +26,16 @@ ChainResult chain(Direction direction, std::vector<SpeedResult> speeds) {
 TEST(ReportCsv, SweepTableHasARowPerSectionPointAndAnEmptyOneWhereTheRotorStruck) {
   const ChainResult c = chain(
       Direction::up, {speed(0.4, "period-2", {State(0.1, -0.2, 0, 0), State(0.3, -0.4, 0, 0)}),
-                      speed(0.45, "struck-stator", {}), speed(1.0 / 3.0, "chaotic", {State(1.0 / 7.0, 2.0, 0, 0)})});
+                      speed(0.45, "struck-stator", {}), speed(1.0 / 3.0, "chaotic", {State(1.0 / 7.0, 2.0, 0, 0)}),
+                      speed(1.5, "period-1", {State(-1e-12, 2.5e-7, 0, 0)})});
   EXPECT_EQ(sweep_table_csv(c),
             "omega,direction,class,period,x,y\n"
             "0.4,up,period-2,2,0.1,-0.2\n"
             "0.4,up,period-2,2,0.3,-0.4\n"
             "0.45,up,struck-stator,,,\n"
-            "0.3333333333,up,chaotic,,0.1428571429,2\n");
+            "0.3333333333,up,chaotic,,0.1428571429,2\n"
+            "1.5,up,period-1,1,-1e-12,2.5e-07\n")
+      << "10 significant digits, as printf's %.10g";
   EXPECT_EQ(sweep_table_csv(c, false).find("omega,"), std::string::npos) << "no header for a second sweep";
 }
 
