@@ -103,8 +103,8 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
                       const PanelGeometry& geometry, double plot_width_pt) {
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
-  const std::string name = to_string(in.coordinate);
-  ax.y = make_axis(name + "/g₀", name);
+  const std::string coordinate = to_string(in.coordinate);
+  ax.y = make_axis(coordinate + "/g₀", coordinate);
   ax.legend.position = LegendPosition::above;
   ax.legend.reversed = true;
 
