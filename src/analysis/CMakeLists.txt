@@ -13,4 +13,4 @@ add_library(whirl_analysis STATIC
   arclength.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_analysis PUBLIC whirl_integrate whirl_model PkgConfig::FFTW3 Threads::Threads
-                      PRIVATE whirl_warnings)
+                      PRIVATE whirl_base whirl_warnings)

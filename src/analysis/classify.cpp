@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/check.hpp"
+
 namespace whirl {
 
 std::string ResponseClass::label() const {
@@ -133,7 +135,7 @@ bool classify_periodic(const RotorSystem& system, const OrbitRun& run, const Sol
     return true;
   }
   const std::vector<State>& points = run.section;
-  if (points.empty()) throw std::invalid_argument("classify: a running orbit needs section points");
+  WHIRL_ASSERT(!points.empty(), "classify: a running orbit needs section points");
   const double scale = orbit_size(points);
   result.candidate_period = candidate_period(points, settings.candidate_tol * scale, settings.max_period);
 

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
-#include <stdexcept>
 #include <thread>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+
+#include "base/check.hpp"
 
 namespace whirl {
 namespace {
@@ -49,7 +50,8 @@ const GaussLegendre4& tableau() {
 }
 
 void check_Omega(double Omega) {
-  if (!(Omega > 0.0) || !std::isfinite(Omega)) throw std::invalid_argument("mathieu: Omega must be > 0 and finite");
+  // The study validates every speed that reaches here (exit 2 before any run).
+  WHIRL_ASSERT(Omega > 0.0 && std::isfinite(Omega), "mathieu: Omega must be > 0 and finite");
 }
 
 // One magnet pair, F1 = ¼(c1/(1 + u))² with c1 = 1 − i and F2 = ¼(c2/(1 − u))² with c2 = 1 + i, differentiated

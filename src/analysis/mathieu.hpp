@@ -41,7 +41,7 @@ struct MathieuResult {  // filled by mathieu_check, one forcing speed
   bool stable = false;                              // max_abs < 1 (undamped, d = 0: marginal, decided by roundoff)
 };
 
-// Throws std::invalid_argument unless Omega > 0 and finite.
+// Omega > 0 and finite (asserted: WHIRL_ASSERT).
 MathieuResult mathieu_check(const RotorParams& rotor, const ControllerGains& gains, double Omega);
 
 struct OmegaRange {

@@ -14,6 +14,8 @@
 
 #include <fftw3.h>
 
+#include "base/check.hpp"
+
 namespace whirl {
 namespace {
 
@@ -96,13 +98,14 @@ ThreadBuffers& thread_buffers() {
 }
 
 void check_sampling(std::size_t size, double Omega, int periods) {
-  if (!(Omega > 0.0) || !std::isfinite(Omega)) throw std::invalid_argument("spectrum: Omega must be > 0");
-  if (periods < 1) throw std::invalid_argument("spectrum: periods must be >= 1");
-  if (size < 4 || size % static_cast<std::size_t>(periods) != 0)
-    throw std::invalid_argument("spectrum: need >= 4 samples, a whole number per forcing period (got " +
-                                std::to_string(size) + " over " + std::to_string(periods) + " periods)");
-  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::invalid_argument("spectrum: series too long for FFTW's int sizes");
+  // The study validates the speeds, periods and samples per period that reach here (exit 2 before any run).
+  WHIRL_ASSERT(Omega > 0.0 && std::isfinite(Omega), "spectrum: Omega must be > 0 and finite");
+  WHIRL_ASSERT(periods >= 1, "spectrum: periods must be >= 1");
+  WHIRL_ASSERT(size >= 4 && size % static_cast<std::size_t>(periods) == 0,
+               "spectrum: need >= 4 samples, a whole number per forcing period (got " + std::to_string(size) +
+                   " over " + std::to_string(periods) + " periods)");
+  WHIRL_ASSERT(size <= static_cast<std::size_t>(std::numeric_limits<int>::max()),
+               "spectrum: series too long for FFTW's int sizes");
 }
 
 // Periodic Hann: for a series over whole periods, a bin-centred tone leaks only into its two neighbours.
@@ -185,7 +188,7 @@ Spectrum power_spectrum(const Eigen::Ref<const Eigen::VectorXd>& signal, double 
 }
 
 Spectrum full_spectrum(std::span<const double> x, std::span<const double> y, double Omega, int periods) {
-  if (x.size() != y.size()) throw std::invalid_argument("full_spectrum: x and y differ in length");
+  WHIRL_ASSERT(x.size() == y.size(), "full_spectrum: x and y differ in length");
   check_sampling(x.size(), Omega, periods);
   const std::size_t n = x.size();
 

@@ -41,8 +41,8 @@ struct Spectrum {                 // filled by power_spectrum / full_spectrum
 // Powers of exactly zero (or below 1e-30) show as this, so a figure's autoscale is never −∞.
 inline constexpr double min_power_db = -300.0;
 
-// One-sided spectrum of a real signal (x or y): bins k = 0 … ⌊M/2⌋. Throws std::invalid_argument unless
-// Omega > 0, periods ≥ 1, the size is a positive multiple of periods and at least 4 samples.
+// One-sided spectrum of a real signal (x or y): bins k = 0 … ⌊M/2⌋. Asserts (WHIRL_ASSERT) Omega > 0,
+// periods ≥ 1, the size a positive multiple of periods and at least 4 samples.
 Spectrum power_spectrum(std::span<const double> signal, double Omega, int periods);
 Spectrum power_spectrum(const Eigen::Ref<const Eigen::VectorXd>& signal, double Omega, int periods);
 

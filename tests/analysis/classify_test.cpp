@@ -148,6 +148,16 @@ TEST(Classify, StruckAndDivergedRunsAreClassifiedWithoutShooting) {
   EXPECT_EQ(c.response.label(), "diverged");
 }
 
+// A running orbit always carries section points (the stroboscope records them); one without is a bug.
+TEST(ClassifyDeathTest, ARunningOrbitWithoutSectionPointsIsABrokenInvariant) {
+  const RotorSystem system(RotorParams{}, ControllerGains{}, 0.55);
+  OrbitRun run;
+  run.outcome = Outcome::running;
+  Classification c;
+  EXPECT_DEATH(classify_periodic(system, run, SolverSettings{}, ClassifySettings{}, c),
+               "internal error .*a running orbit needs section points");
+}
+
 TEST(ResponseClass, LabelsRoundTrip) {
   for (const char* label :
        {"period-1", "period-16", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"})

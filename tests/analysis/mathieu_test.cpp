@@ -295,9 +295,10 @@ TEST(Mathieu, StabilityChartShadesThePrincipalTongueAndIgnoresThreadCount) {
   EXPECT_LT(serial.at(10, 12), 1.0);
 }
 
-TEST(Mathieu, RejectsNonPositiveSpeed) {
-  EXPECT_THROW(mathieu_check(RotorParams{}, ControllerGains{}, 0.0), std::invalid_argument);
-  EXPECT_THROW(mathieu_check(RotorParams{}, ControllerGains{}, std::nan("")), std::invalid_argument);
+// The study validates every speed that reaches the check; a speed ≤ 0 or NaN here is a bug, and aborts.
+TEST(MathieuDeathTest, ANonPositiveSpeedIsABrokenInvariant) {
+  EXPECT_DEATH(mathieu_check(RotorParams{}, ControllerGains{}, 0.0), "internal error .*Omega must be > 0 and finite");
+  EXPECT_DEATH(mathieu_check(RotorParams{}, ControllerGains{}, std::nan("")), "internal error .*Omega must be > 0");
 }
 
 }  // namespace

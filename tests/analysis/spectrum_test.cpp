@@ -225,11 +225,12 @@ TEST(Spectrum, AcceptsEigenVectorsLikeStdVectors) {
   EXPECT_EQ(full_spectrum(ex, ex, 2.0, 5).power, full_spectrum(x, x, 2.0, 5).power);
 }
 
-TEST(Spectrum, RejectsSeriesThatAreNotWholePeriods) {
+// The study validates what reaches a spectrum; a caller that breaks the contract is a bug, and aborts.
+TEST(SpectrumDeathTest, ASeriesOfPartPeriodsOrNoSpeedIsABrokenInvariant) {
   const std::vector<double> x(101, 0.0);
-  EXPECT_THROW(power_spectrum(x, 1.0, 10), std::invalid_argument);
-  EXPECT_THROW(power_spectrum(x, 0.0, 1), std::invalid_argument);
-  EXPECT_THROW(full_spectrum(x, std::vector<double>(100, 0.0), 1.0, 1), std::invalid_argument);
+  EXPECT_DEATH(power_spectrum(x, 1.0, 10), "internal error .*a whole number per forcing period \\(got 101 over 10");
+  EXPECT_DEATH(power_spectrum(x, 0.0, 1), "internal error .*Omega must be > 0");
+  EXPECT_DEATH(full_spectrum(x, std::vector<double>(100, 0.0), 1.0, 1), "internal error .*x and y differ in length");
 }
 
 }  // namespace
