@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "analysis/parallel.hpp"
+#include "base/stopwatch.hpp"
 
 namespace whirl {
 
@@ -34,13 +34,13 @@ MapChain summarise_chain(const ChainResult& chain, const Onset& onset, std::size
 }
 
 MapChain run_map_chain(const MapSpec& spec, std::size_t index) {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const MapRow& row = spec.rows.at(spec.row_of(index));
   const ChainSpec chain{spec.controller, row.gains, spec.direction_of(index), spec.omegas};
   const std::vector<ChainResult> swept = run_sweeps(row.rotor, {chain}, row.settings, 1);
   const Onset onset = find_onset(row.rotor, swept.front(), row.settings, spec.onset_tol);
   MapChain out = summarise_chain(swept.front(), onset, index, row.value);
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.seconds = clock.seconds();
   return out;
 }
 

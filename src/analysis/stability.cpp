@@ -1,10 +1,10 @@
 #include "analysis/stability.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <numbers>
 
 #include "analysis/onset.hpp"
+#include "base/stopwatch.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {
@@ -124,7 +124,7 @@ bool is_a_crossing(const ArcEvent<4>& event, const std::vector<std::pair<std::si
 
 StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& gains, const ChainResult& chain,
                              const StabilitySettings& settings) {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   StabilityPass pass;
   if (chain.speeds.empty()) return pass;
   const Onset onset = onset_on_grid(chain);
@@ -187,7 +187,7 @@ StabilityPass stability_pass(const RotorParams& rotor, const ControllerGains& ga
     pass.stats += two.stats;
     if (!two.points.empty()) pass.doubled.push_back(continued(two, Omega_min, Omega_max));
   }
-  pass.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  pass.seconds = clock.seconds();
   return pass;
 }
 

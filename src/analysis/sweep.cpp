@@ -1,11 +1,11 @@
 #include "analysis/sweep.hpp"
 
-#include <chrono>
 #include <limits>
 #include <mutex>
 
 #include "analysis/parallel.hpp"
 #include "analysis/speed_continuation.hpp"
+#include "base/stopwatch.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {
@@ -114,7 +114,7 @@ struct SpeculativeRun {
 // would give it. Each non-periodic speed's Lyapunov exponent goes to the queue and writes only its slot.
 void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainResult& chain, WorkQueue& queue,
                const std::function<void()>& speed_done) {
-  const auto started = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   const ChainSpec& spec = chain.spec;
   const int count = static_cast<int>(spec.omegas.size());
   const bool continuing = settings.start == ChainStart::continuation;
@@ -189,7 +189,7 @@ void run_chain(const RotorParams& rotor, const SweepSettings& settings, ChainRes
       if (speed_done) speed_done();
     });
   }
-  chain.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  chain.seconds = clock.seconds();
 }
 
 }  // namespace

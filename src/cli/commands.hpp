@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/stopwatch.hpp"
+
 namespace whirl::cli {
 
 struct OrbitOptions {
@@ -71,7 +73,8 @@ class ProgressLine {
  private:
   std::string label_;
   bool enabled_;
-  double start_;
+  Stopwatch clock_;     // the line's own time: seconds since it was made
+  double start_ = 0.0;  // of the current stage, on clock_
   double last_print_ = -1.0;
   std::string stage_;
 };

@@ -1,18 +1,12 @@
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 
 #include "cli/commands.hpp"
 
 namespace whirl::cli {
 
-namespace {
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-}  // namespace
-
-ProgressLine::ProgressLine(std::string label)
-    : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) != 0), start_(now()) {}
+ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) != 0) {}
 
 ProgressLine::~ProgressLine() {
   if (enabled_ && last_print_ >= 0.0) std::fputc('\n', stderr);
@@ -20,7 +14,7 @@ ProgressLine::~ProgressLine() {
 
 void ProgressLine::update(int done, int total, const std::string& stage) {
   if (!enabled_) return;
-  const double t = now();
+  const double t = clock_.seconds();
   if (stage != stage_) {  // a new stage restarts the rate
     stage_ = stage;
     start_ = t;
