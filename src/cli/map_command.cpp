@@ -9,6 +9,7 @@
 #include "analysis/param_map.hpp"
 #include "cli/commands.hpp"
 #include "figure/map_figures.hpp"
+#include "figure/naming.hpp"
 #include "figure/palette.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
@@ -32,7 +33,7 @@ std::size_t controller_index(const Study& study, const std::string& name) {
 
 // The map's files into the staging folder `dir`, the marker last (it then publishes as one folder).
 void write_map_files(const std::filesystem::path& dir, const Study& study, const MapResult& map) {
-  const std::string stem = map.spec.controller + "-map-" + map_param_name(map.spec.key);
+  const std::string stem = map_stem(map.spec.controller, map_param_name(map.spec.key));
   const ControllerLook look =
       controller_look(controller_index(study, map.spec.controller), study.find_controller(map.spec.controller)->label);
   const Figure figure = regime_map_figure(regime_map_input(map, look));

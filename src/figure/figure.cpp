@@ -58,8 +58,6 @@ struct Accumulator {
   }
 };
 
-}  // namespace
-
 std::optional<Extent> data_extent(const Axes& axes, bool along_x) {
   Accumulator acc;
   acc.log = (along_x ? axes.x.scale : axes.y.scale) == AxisScale::log;
@@ -89,6 +87,8 @@ std::optional<Extent> data_extent(const Axes& axes, bool along_x) {
   if (!(acc.hi >= acc.lo)) return std::nullopt;
   return Extent{acc.lo, acc.hi};
 }
+
+}  // namespace
 
 Extent resolved_limits(const Axes& axes, bool along_x) {
   const Axis& axis = along_x ? axes.x : axes.y;

@@ -182,7 +182,6 @@ std::optional<Preset> preset_from_name(const std::string& name);  // "screen", "
 struct Extent {
   double lo, hi;
 };
-std::optional<Extent> data_extent(const Axes& axes, bool along_x);
 
 // Edges of the cells centred on increasing grid values: half-way between neighbours, the outer cells
 // mirrored (a single value gets a cell of width 1). For charts coloured cell by cell (Mathieu, maps).

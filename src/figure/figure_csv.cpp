@@ -77,6 +77,8 @@ std::vector<SeriesTable> figure_tables(const Figure& fig) {
   return tables;
 }
 
+namespace {
+
 std::string column_name(const std::string& key) {
   // Lengths are in units of the air gap g0, frequencies of ω_n, time τ = ω_n t: say so in the name.
   static const std::vector<std::pair<std::string, std::string>> units{{"x", "x_over_g0"},
@@ -90,6 +92,8 @@ std::string column_name(const std::string& key) {
     if (k == key) return name;
   return key;
 }
+
+}  // namespace
 
 std::string figure_csv(const Figure& fig, const std::vector<std::string>& comments) {
   std::string out;

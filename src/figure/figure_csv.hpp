@@ -25,7 +25,4 @@ std::vector<SeriesTable> figure_tables(const Figure& fig);
 // (clearance circles, filled cells) is not data and is left out. Values with 17 significant digits.
 std::string figure_csv(const Figure& fig, const std::vector<std::string>& comments = {});
 
-// An axis key as a CSV column name with its unit: "x" → "x_over_g0", "frequency" → "frequency_over_omega_n".
-std::string column_name(const std::string& key);
-
 }  // namespace whirl

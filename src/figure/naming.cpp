@@ -48,22 +48,15 @@ std::string figure_stem(std::string_view controller, FigureKind kind, std::optio
 
 std::string compare_stem(FigureKind kind) { return "compare-" + std::string(kind_name(kind)); }
 
+std::string map_stem(std::string_view controller, std::string_view param) {
+  return std::string(controller) + "-map-" + std::string(param);
+}
+
 std::string sweep_table_stem(std::string_view controller, std::string_view direction) {
   return std::string(controller) + "-sweep-" + std::string(direction);
 }
 
 std::string branch_table_stem(std::string_view controller) { return std::string(controller) + "-branch"; }
-
-std::string figure_filename(std::string_view controller, FigureKind kind, std::optional<double> omega,
-                            std::string_view ext) {
-  return figure_stem(controller, kind, omega) + "." + std::string(ext);
-}
-
-std::string compare_filename(std::string_view kind, std::string_view ext) {
-  return "compare-" + std::string(kind) + "." + std::string(ext);
-}
-
-std::string compare_filename(FigureKind kind, std::string_view ext) { return compare_filename(kind_name(kind), ext); }
 
 std::optional<NameCollision> figure_name_collision(const std::vector<std::string>& controllers) {
   // Comparing the stems without Ω is enough: Ω (> 0) is a number without '-', and no kind ends in a

@@ -35,14 +35,12 @@ std::string_view kind_name(FigureKind kind);  // "bifurcation-x", "full-spectrum
 // decimal, so 0.55 → "0.55", 1.0 → "1", 0.30000000000000004 → "0.3". Other numbers use decimal_text.
 std::string format_omega(double omega);
 
-// "pd-orbit-0.55.svg", "tvs-cascade.png"; ext without the dot.
-std::string figure_filename(std::string_view controller, FigureKind kind, std::optional<double> omega,
-                            std::string_view ext);
-std::string compare_filename(std::string_view kind, std::string_view ext);
-std::string compare_filename(FigureKind kind, std::string_view ext);
-// The same without the extension: the figure's id (HTML anchor, data/<id>.csv).
+// A figure's id: "pd-orbit-0.55", "tvs-cascade", "compare-regimes". It names the HTML anchor and every file of
+// the figure: figures/<id>.<ext> in each format, data/<id>.csv.
 std::string figure_stem(std::string_view controller, FigureKind kind, std::optional<double> omega = std::nullopt);
 std::string compare_stem(FigureKind kind);
+// A two-parameter map's id, "tvs-map-P2": param is the mapped key's last part (map_param_name).
+std::string map_stem(std::string_view controller, std::string_view param);
 // The sweep table data/<controller>-sweep-<direction>.csv without the extension.
 std::string sweep_table_stem(std::string_view controller, std::string_view direction);
 // The continued branches of the stability pass, data/<controller>-branch.csv, without the extension.

@@ -28,6 +28,8 @@ std::string format_tick(double value, int decimals) {
   return s;
 }
 
+namespace {
+
 std::vector<Tick> ticks_with_step(double lo, double hi, double step) {
   std::vector<Tick> ticks;
   if (!(step > 0) || !(hi >= lo)) return ticks;
@@ -40,6 +42,8 @@ std::vector<Tick> ticks_with_step(double lo, double hi, double step) {
   }
   return ticks;
 }
+
+}  // namespace
 
 std::vector<Tick> nice_ticks(double lo, double hi, int max_ticks) {
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return {{lo, format_tick(lo, 2)}};

@@ -13,9 +13,6 @@ namespace whirl {
 // The nice number (1, 2, 5 or 10 × 10^k) nearest to x (round) or not below x (ceiling). x > 0.
 double nice_number(double x, bool round);
 
-// Ticks at multiples of step inside [lo, hi], labelled with as many decimals as step needs.
-std::vector<Tick> ticks_with_step(double lo, double hi, double step);
-
 // At most max_ticks nice ticks inside [lo, hi] (at least two when the range allows).
 std::vector<Tick> nice_ticks(double lo, double hi, int max_ticks);
 

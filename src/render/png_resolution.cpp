@@ -73,13 +73,4 @@ std::string with_png_resolution(std::string png, double dpi) {
   return png;
 }
 
-std::optional<double> png_resolution_dpi(const std::string& png) {
-  for (const Chunk& c : chunks_of(png)) {
-    if (c.type != "pHYs" || c.length != 9) continue;
-    if (static_cast<unsigned char>(png[c.at + 16]) != 1) return std::nullopt;  // unit unknown: aspect only
-    return get_u32(png, c.at + 8) * 0.0254;
-  }
-  return std::nullopt;
-}
-
 }  // namespace whirl

@@ -2,7 +2,6 @@
 // at its true size: Cairo writes PNGs without one.
 #pragma once
 
-#include <optional>
 #include <string>
 
 namespace whirl {
@@ -10,8 +9,5 @@ namespace whirl {
 // The PNG bytes with a pHYs chunk for dpi (any existing pHYs replaced), placed right after IHDR as the
 // PNG specification requires. Bytes that are not a PNG are returned unchanged.
 std::string with_png_resolution(std::string png, double dpi);
-
-// The resolution a PNG's pHYs chunk states, in dots per inch (x direction); nullopt without one.
-std::optional<double> png_resolution_dpi(const std::string& png);
 
 }  // namespace whirl

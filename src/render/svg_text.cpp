@@ -22,8 +22,6 @@ std::string hex(const Colour& c) {
   return buf;
 }
 
-}  // namespace
-
 std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -53,6 +51,8 @@ std::string svg_text_elements(const std::vector<CollectedText>& texts) {
   }
   return out + "</g>\n";
 }
+
+}  // namespace
 
 std::string insert_svg_text(std::string svg, const std::vector<CollectedText>& texts) {
   auto pos = svg.rfind("</svg>");

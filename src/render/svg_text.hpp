@@ -8,8 +8,6 @@
 
 namespace whirl {
 
-std::string xml_escape(const std::string& s);
-std::string svg_text_elements(const std::vector<CollectedText>& texts);
 // Inserts the elements just before the closing </svg> of a Cairo-written document.
 std::string insert_svg_text(std::string svg, const std::vector<CollectedText>& texts);
 

@@ -11,8 +11,7 @@ constexpr double sub_shift = 0.22;    // em, downward
 constexpr double super_shift = -0.4;  // em, upward
 constexpr double visual_height = 0.73;
 
-}  // namespace
-
+// Font options that make text layout independent of the output resolution (no hinting of metrics).
 void set_scalable_font_options(cairo_t* cr) {
   cairo_font_options_t* opts = cairo_font_options_create();
   cairo_font_options_set_hint_metrics(opts, CAIRO_HINT_METRICS_OFF);
@@ -21,6 +20,8 @@ void set_scalable_font_options(cairo_t* cr) {
   cairo_set_font_options(cr, opts);
   cairo_font_options_destroy(opts);
 }
+
+}  // namespace
 
 TextEngine::TextEngine(cairo_t* cr, std::string family, bool collect)
     : cr_(cr), family_(std::move(family)), collect_(collect) {

@@ -56,7 +56,4 @@ class TextEngine {
   std::vector<CollectedText> collected_;
 };
 
-// Font options that make text layout independent of the output resolution (no hinting of metrics).
-void set_scalable_font_options(cairo_t* cr);
-
 }  // namespace whirl

@@ -37,8 +37,7 @@ std::string hex(std::uint64_t v) {
   return out;
 }
 
-}  // namespace
-
+// FNV-1a, 64 bit: the cache's key hash and payload checksum (corruption, not adversaries).
 std::uint64_t fnv1a64(const std::uint8_t* bytes, std::size_t size) {
   std::uint64_t hash = 14695981039346656037ull;
   for (std::size_t i = 0; i < size; ++i) {
@@ -47,6 +46,8 @@ std::uint64_t fnv1a64(const std::uint8_t* bytes, std::size_t size) {
   }
   return hash;
 }
+
+}  // namespace
 
 ResultCache::ResultCache(std::optional<std::filesystem::path> directory) : directory_(std::move(directory)) {
   if (!directory_) return;

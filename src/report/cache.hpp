@@ -68,9 +68,6 @@ class ResultCache {
   mutable std::string first_reason_;
 };
 
-// FNV-1a, 64 bit: the cache's key hash and payload checksum (corruption, not adversaries).
-std::uint64_t fnv1a64(const std::uint8_t* bytes, std::size_t size);
-
 // Everything that determines a speed's result, as cache-key JSON: every field of the three structs, by name,
 // as report/cache_fields.hpp visits them (a new field cannot be left out of the key).
 nlohmann::json inputs_json(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings);

@@ -13,10 +13,14 @@ const char* to_string(Regime regime) {
   return "struck-stator";
 }
 
+namespace {
+
 Regime regime_of(const ResponseClass& response) {
   if (response.kind == ResponseKind::struck_stator || response.kind == ResponseKind::diverged) return Regime::struck;
   return response.synchronous() ? Regime::synchronous : Regime::non_synchronous;
 }
+
+}  // namespace
 
 const std::vector<SpeedBand>& DirectionEnvelope::bands(Regime regime) const {
   return regime == Regime::synchronous ? synchronous : regime == Regime::non_synchronous ? non_synchronous : struck;

@@ -14,7 +14,6 @@ namespace whirl {
 // The three regimes a machine cares about; "struck" includes a diverged run (the rotor left the gap).
 enum class Regime { synchronous, non_synchronous, struck };
 const char* to_string(Regime regime);  // "synchronous", "non-synchronous", "struck-stator"
-Regime regime_of(const ResponseClass& response);
 
 struct SpeedBand {              // a run of consecutive grid speeds in one regime
   double from = 0.0, to = 0.0;  // first and last grid speed of the run

@@ -323,6 +323,11 @@ std::string render_report_html(const nlohmann::json& context, const std::filesys
   mustache::mustache tmpl{main.text};
   std::string html = tmpl.render(data);
   if (!tmpl.is_valid()) throw std::runtime_error(main.path.string() + ": rendering failed: " + tmpl.error_message());
+  // The page is read offline and alone: a template that makes it refer outside itself is bad input.
+  const std::vector<std::string> outside = external_references(html);
+  if (!outside.empty())
+    throw TemplateError(main.path.string() + ": the rendered page refers outside itself (" + outside.front() +
+                        "); index.html must be self-contained (inline, or data: URIs)");
   return html;
 }
 

@@ -55,7 +55,9 @@ void check_templates(const std::filesystem::path& template_dir);
 // Renders template_dir/report.html.mustache with every template_dir/partials/*.mustache and
 // template_dir/report.css. Throws TemplateError naming the file for a missing or unreadable file, a
 // malformed template (e.g. an unclosed section), or a partial that a template includes but that does not
-// exist. The output depends only on the context and the template files (no time, no environment).
+// exist, and when the rendered page has an external reference (external_references below: a template may not
+// make index.html depend on the network or a file beside it). The output depends only on the context and the
+// template files (no time, no environment).
 std::string render_report_html(const nlohmann::json& context, const std::filesystem::path& template_dir);
 
 // Every reference a self-contained page must not have, in document order: each `http:`, `https:` or

@@ -67,6 +67,9 @@ std::vector<double> GridRange::values() const {
   return out;
 }
 
+namespace {
+
+// "FROM:TO:COUNT"; throws StudyError naming `option` (e.g. "--omega", "map[0].omega") and the text.
 GridRange parse_grid_range(const std::string& text, const std::string& where, const std::string& option,
                            int max_count) {
   const std::vector<std::string> parts = split(text, ':');
@@ -91,6 +94,8 @@ GridRange parse_grid_range(const std::string& text, const std::string& where, co
   if (range.count < 2 || range.count > max_count) refuse(" with COUNT in [2, " + std::to_string(max_count) + "]");
   return range;
 }
+
+}  // namespace
 
 std::string map_param_name(const std::string& key) {
   const std::size_t dot = key.rfind('.');

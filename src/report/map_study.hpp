@@ -17,9 +17,6 @@ struct GridRange {  // FROM:TO:COUNT, count values evenly spaced with exact ends
   std::vector<double> values() const;
 };
 
-// "FROM:TO:COUNT"; throws StudyError naming `option` (e.g. "--omega", "map[0].omega") and the text.
-GridRange parse_grid_range(const std::string& text, const std::string& where, const std::string& option, int max_count);
-
 // The mapped key's last part ("controller.tvs.P2" → "P2"): names figures and CSV files.
 std::string map_param_name(const std::string& key);
 

@@ -8,10 +8,6 @@
 
 namespace whirl {
 
-std::string detail_figure_id(const std::string& controller, FigureKind kind, double omega) {
-  return figure_stem(controller, kind, omega);
-}
-
 namespace {
 
 const DetailResult* detail_at(const ControllerResults& r, double omega) {
@@ -65,21 +61,19 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
   if (struck) {
     a.strike_tau = d->speed.end_tau;
     // No steady orbit: the orbit up to the strike and r(τ) answer every detail figure.
-    a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega), detail_figure_id(c, FigureKind::radius, omega)};
+    a.figure_ids = {figure_stem(c, FigureKind::orbit, omega), figure_stem(c, FigureKind::radius, omega)};
     a.found = a.our_class + " at τ = " + fixed(d->speed.end_tau, 1) +
               ": no steady orbit, spectrum or Poincaré map; "
               "the orbit up to the strike and r(τ) instead";
   } else {
     switch (a.figure.shows) {
       case PaperFigureShows::orbit:
-        a.figure_ids = {detail_figure_id(c, FigureKind::orbit, omega),
-                        detail_figure_id(c, FigureKind::orbit_3d, omega)};
+        a.figure_ids = {figure_stem(c, FigureKind::orbit, omega), figure_stem(c, FigureKind::orbit_3d, omega)};
         break;
       case PaperFigureShows::spectrum:
-        a.figure_ids = {detail_figure_id(c, FigureKind::spectrum, omega),
-                        detail_figure_id(c, FigureKind::full_spectrum, omega)};
+        a.figure_ids = {figure_stem(c, FigureKind::spectrum, omega), figure_stem(c, FigureKind::full_spectrum, omega)};
         break;
-      case PaperFigureShows::poincare: a.figure_ids = {detail_figure_id(c, FigureKind::poincare, omega)}; break;
+      case PaperFigureShows::poincare: a.figure_ids = {figure_stem(c, FigureKind::poincare, omega)}; break;
       case PaperFigureShows::bifurcation: break;
     }
     a.found = a.our_class;

@@ -31,7 +31,4 @@ struct PaperFigureAnswer {  // filled by report/paper_figures.cpp, one per paper
 std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const StudyResults& results,
                                                     const std::vector<ClaimVerdict>& claims);
 
-// The report's figure ids for a controller's figures at a detail speed, as report_figures.cpp names them.
-std::string detail_figure_id(const std::string& controller, FigureKind kind, double omega);
-
 }  // namespace whirl

@@ -477,6 +477,25 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
   return m;
 }
 
+// Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then the maps,
+// then each controller's sweep figures and its detail speeds in study order.
+void number_figures(FigureSet& set, const Study& study) {
+  int next = 0;
+  auto give = [&](auto&& belongs) {
+    for (ReportFigure& f : set.figures)
+      if (f.number.empty() && belongs(f))
+        f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
+  };
+  give([](const ReportFigure& f) { return f.section == "compare"; });
+  give([](const ReportFigure& f) { return f.section == "maps"; });  // they answer the comparison's question
+  for (const ControllerSpec& c : study.controllers) {
+    give([&](const ReportFigure& f) { return f.section == c.name && !f.omega; });
+    for (double omega : study.detail.speeds)
+      give([&](const ReportFigure& f) { return f.section == c.name && f.omega && *f.omega == omega; });
+  }
+  give([](const ReportFigure&) { return true; });
+}
+
 }  // namespace
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
@@ -489,7 +508,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
-               c.name + "-map-" + map_param_name(map.spec.key), "maps", std::nullopt, map_caption(map_facts(map, c)),
+               map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, map_caption(map_facts(map, c)),
                true, map_csv(map));
   }
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.
@@ -513,23 +532,6 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   }
   number_figures(set, study);
   return set;
-}
-
-void number_figures(FigureSet& set, const Study& study) {
-  int next = 0;
-  auto give = [&](auto&& belongs) {
-    for (ReportFigure& f : set.figures)
-      if (f.number.empty() && belongs(f))
-        f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
-  };
-  give([](const ReportFigure& f) { return f.section == "compare"; });
-  give([](const ReportFigure& f) { return f.section == "maps"; });  // they answer the comparison's question
-  for (const ControllerSpec& c : study.controllers) {
-    give([&](const ReportFigure& f) { return f.section == c.name && !f.omega; });
-    for (double omega : study.detail.speeds)
-      give([&](const ReportFigure& f) { return f.section == c.name && f.omega && *f.omega == omega; });
-  }
-  give([](const ReportFigure&) { return true; });
 }
 
 }  // namespace whirl

@@ -13,10 +13,6 @@
 
 namespace whirl {
 
-// Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then the maps,
-// then each controller's sweep figures and its detail speeds in study order.
-void number_figures(FigureSet& set, const Study& study);
-
 // Build and render every figure the study asks for; writes figure files into out/figures and CSVs into
 // out/data (both created). Throws std::runtime_error if a file cannot be written.
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,

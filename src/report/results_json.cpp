@@ -6,8 +6,11 @@ namespace whirl {
 
 nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
-nlohmann::json to_json(const State& s) { return {s[0], s[1], s[2], s[3]}; }
+namespace {
 
+nlohmann::json to_json(const State& s) { return {s[0], s[1], s[2], s[3]}; }  // [x, y, x', y']
+
+// [[re, im], …], largest modulus first
 nlohmann::json multipliers_json(const PeriodicOrbit& orbit) {
   nlohmann::json list = nlohmann::json::array();
   if (!orbit.converged) return list;
@@ -22,6 +25,8 @@ nlohmann::json stats_json(const IntegrationStats& s) {
           {"events", s.events},
           {"event_polish_steps", s.event_polish_steps}};
 }
+
+}  // namespace
 
 nlohmann::json peaks_json(const std::vector<Peak>& peaks) {
   nlohmann::json list = nlohmann::json::array();

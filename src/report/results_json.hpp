@@ -10,9 +10,6 @@
 
 namespace whirl {
 
-nlohmann::json to_json(const State& s);                       // [x, y, x', y']
-nlohmann::json multipliers_json(const PeriodicOrbit& orbit);  // [[re, im], …], largest modulus first
-nlohmann::json stats_json(const IntegrationStats& stats);
 nlohmann::json peaks_json(const std::vector<Peak>& peaks);  // [{frequency, power_db, label}, …]
 
 // The `whirl orbit --format json` object, for one speed with its time series and peaks.

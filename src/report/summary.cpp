@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "base/number_text.hpp"
+#include "figure/naming.hpp"
 #include "report/bifurcation_text.hpp"
 #include "report/map_study.hpp"
 #include "report/results_json.hpp"
@@ -183,7 +184,7 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
   nlohmann::json maps = nlohmann::json::array();
   for (const MapResult& m : results.maps) {
     nlohmann::json entry = map_json(m);
-    const std::string id = m.spec.controller + "-map-" + map_param_name(m.spec.key);
+    const std::string id = map_stem(m.spec.controller, map_param_name(m.spec.key));
     const bool drawn =
         std::any_of(figures.figures.begin(), figures.figures.end(), [&](const ReportFigure& f) { return f.id == id; });
     entry["figure"] = drawn ? nlohmann::json(id) : nlohmann::json();

@@ -21,13 +21,14 @@ TEST(FigureNaming, OmegaInShortestExactForm) {
   EXPECT_EQ(format_omega(0.0), "0");
 }
 
-TEST(FigureNaming, FilesFollowTheDesign) {
-  EXPECT_EQ(figure_filename("pd", FigureKind::orbit, 0.55, "svg"), "pd-orbit-0.55.svg");
-  EXPECT_EQ(figure_filename("tvs", FigureKind::cascade, std::nullopt, "png"), "tvs-cascade.png");
-  EXPECT_EQ(figure_filename("pd-mean", FigureKind::bifurcation_x, std::nullopt, "png"), "pd-mean-bifurcation-x.png");
-  EXPECT_EQ(figure_filename("pd", FigureKind::full_spectrum, 0.475, "png"), "pd-full-spectrum-0.475.png");
-  EXPECT_EQ(compare_filename(FigureKind::bifurcation_x, "svg"), "compare-bifurcation-x.svg");
-  EXPECT_EQ(compare_filename("regimes", "png"), "compare-regimes.png");
+TEST(FigureNaming, IdsFollowTheDesign) {
+  EXPECT_EQ(figure_stem("pd", FigureKind::orbit, 0.55), "pd-orbit-0.55");
+  EXPECT_EQ(figure_stem("tvs", FigureKind::cascade), "tvs-cascade");
+  EXPECT_EQ(figure_stem("pd-mean", FigureKind::bifurcation_x), "pd-mean-bifurcation-x");
+  EXPECT_EQ(figure_stem("pd", FigureKind::full_spectrum, 0.475), "pd-full-spectrum-0.475");
+  EXPECT_EQ(compare_stem(FigureKind::bifurcation_x), "compare-bifurcation-x");
+  EXPECT_EQ(compare_stem(FigureKind::regimes), "compare-regimes");
+  EXPECT_EQ(map_stem("tvs", "P2"), "tvs-map-P2");
 }
 
 TEST(FigureNaming, EveryKindHasItsDesignName) {
@@ -40,12 +41,11 @@ TEST(FigureNaming, EveryKindHasItsDesignName) {
   EXPECT_EQ(kind_name(FigureKind::radius), "radius");
 }
 
-TEST(FigureNaming, StemIsTheFileNameWithoutExtension) {
+TEST(FigureNaming, IdIsControllerKindAndSpeed) {
   EXPECT_EQ(figure_stem("tvs", FigureKind::orbit_3d, 0.55), "tvs-orbit-3d-0.55");
   EXPECT_EQ(figure_stem("pd", FigureKind::bifurcation_x), "pd-bifurcation-x");
-  EXPECT_EQ(compare_stem(FigureKind::regimes), "compare-regimes");
   for (FigureKind k : all_figure_kinds())
-    EXPECT_EQ(figure_stem("pd", k, 0.3) + ".svg", figure_filename("pd", k, 0.3, "svg")) << kind_name(k);
+    EXPECT_EQ(figure_stem("pd", k, 0.3), "pd-" + std::string(kind_name(k)) + "-0.3") << kind_name(k);
 }
 
 TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
@@ -68,9 +68,8 @@ TEST(FigureNaming, PdAndPdFullCollideOnTheFullSpectrum) {
   EXPECT_EQ(clash->first, "pd");
   EXPECT_EQ(clash->second, "pd-full");
   EXPECT_EQ(clash->stem, "pd-full-spectrum");
-  // Both really produce that file name.
-  EXPECT_EQ(figure_filename("pd", FigureKind::full_spectrum, 0.3, "png"),
-            figure_filename("pd-full", FigureKind::spectrum, 0.3, "png"));
+  // Both really produce that id, so the same files.
+  EXPECT_EQ(figure_stem("pd", FigureKind::full_spectrum, 0.3), figure_stem("pd-full", FigureKind::spectrum, 0.3));
 }
 
 TEST(FigureNaming, ComparisonPrefixCountsAsAName) {

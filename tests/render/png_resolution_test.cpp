@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "figure/builders.hpp"
+#include "png_phys.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
 #include "sample_figures.hpp"
@@ -20,11 +21,11 @@ std::uint32_t png_width(const std::string& png) {
 TEST(PngResolution, RoundTripsThroughThePhysChunk) {
   const std::string plain = render_png(make_figure(), 72.0);
   const std::string tagged = with_png_resolution(plain, 600);
-  ASSERT_TRUE(png_resolution_dpi(tagged));
-  EXPECT_NEAR(*png_resolution_dpi(tagged), 600, 0.02);  // 23622 px/m
+  ASSERT_TRUE(test::png_dpi(tagged));
+  EXPECT_NEAR(*test::png_dpi(tagged), 600, 0.02);  // 23622 px/m
   // Replacing, not adding: one pHYs however often it is written.
   const std::string again = with_png_resolution(tagged, 300);
-  EXPECT_NEAR(*png_resolution_dpi(again), 300, 0.02);
+  EXPECT_NEAR(*test::png_dpi(again), 300, 0.02);
   EXPECT_EQ(again.size(), tagged.size());
   // Placed right after IHDR (offset 8 + 25).
   EXPECT_EQ(tagged.substr(8 + 25 + 4, 4), "pHYs");
@@ -50,8 +51,8 @@ TEST(PngResolution, RenderedPngsStateTheirDpiAndJournalSizes) {
     RenderOptions options;
     options.dpi = journal_min_dpi;
     const std::string png = render_png(fig, options);
-    ASSERT_TRUE(png_resolution_dpi(png)) << kind;
-    EXPECT_GE(*png_resolution_dpi(png), journal_min_dpi - 0.05) << kind;
+    ASSERT_TRUE(test::png_dpi(png)) << kind;
+    EXPECT_GE(*test::png_dpi(png), journal_min_dpi - 0.05) << kind;
     EXPECT_EQ(png_width(png), 1050u) << kind;  // 3.5 in × 300 dpi
   }
 }

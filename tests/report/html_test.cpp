@@ -310,6 +310,19 @@ TEST(ExternalReferences, FindsPlantedReferences) {
                                       "figures/a.png", "<img> without src"}));
 }
 
+TEST(ExternalReferences, ATemplateThatRefersOutsideThePageIsATemplateError) {
+  ScratchTemplates t;
+  t.write("report.css", "@import 'https://cdn.example/site.css';\nbody { margin: 0 }\n");
+  try {
+    render_report_html(sample_context(), t.dir);
+    FAIL() << "a stylesheet importing from the network must be refused";
+  } catch (const TemplateError& e) {
+    const std::string error = e.what();
+    EXPECT_NE(error.find((t.dir / "report.html.mustache").string()), std::string::npos) << error;
+    EXPECT_NE(error.find("https://cdn.example/site.css"), std::string::npos) << error;
+  }
+}
+
 TEST(ExternalReferences, AcceptsDataUrisAndAnchors) {
   EXPECT_EQ(external_references("<img src=\"data:image/png;base64,AAAA\"><a href=\"#x\">x</a>"
                                 "<div style=\"background:url('data:image/png;base64,AA')\"></div>"

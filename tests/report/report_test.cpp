@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "render/png_resolution.hpp"
+#include "../render/png_phys.hpp"
 
 namespace whirl {
 namespace {
@@ -102,8 +102,8 @@ TEST(Report, JournalColumnRunHasEveryKindInEveryFormatOrAReason) {
     const std::string bytes = slurp(root / "r" / "figures" / f);
     if (f.ends_with(".png")) {
       ++pngs;
-      ASSERT_TRUE(png_resolution_dpi(bytes)) << f;
-      EXPECT_GE(*png_resolution_dpi(bytes), 299.9) << f;
+      ASSERT_TRUE(test::png_dpi(bytes)) << f;
+      EXPECT_GE(*test::png_dpi(bytes), 299.9) << f;
     } else if (f.ends_with(".pdf")) {
       ++pdfs;
       EXPECT_NEAR(pdf_width(bytes), 252.0, 0.01) << f;
