@@ -56,4 +56,8 @@ class TextEngine {
   std::vector<CollectedText> collected_;
 };
 
+// Look the family up (fontconfig) and load its face into Cairo's font cache, so that threads rendering figures
+// afterwards only read what is already initialised.
+void prepare_font(const std::string& family);
+
 }  // namespace whirl
