@@ -60,7 +60,4 @@ class TextEngine {
 // afterwards only read what is already initialised.
 void prepare_font(const std::string& family);
 
-// Font options that make text layout independent of the output resolution (no hinting of metrics).
-void set_scalable_font_options(cairo_t* cr);
-
 }  // namespace whirl
