@@ -1,5 +1,6 @@
 #include "analysis/param_map.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
@@ -52,6 +53,33 @@ std::vector<MapChain> run_map_chains(const MapSpec& spec, const std::vector<std:
   const int total = static_cast<int>(indices.size());
   parallel_for(total, threads, [&](int k) {
     out[static_cast<std::size_t>(k)] = run_map_chain(spec, indices[static_cast<std::size_t>(k)]);
+    if (!progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(++done, total);
+  });
+  return out;
+}
+
+std::vector<std::vector<MapChain>> run_maps_chains(const std::vector<MapSpec>& maps,
+                                                   const std::vector<std::vector<std::size_t>>& indices, int threads,
+                                                   const MapProgress& progress) {
+  struct Job {
+    std::size_t map, slot;
+  };
+  std::vector<Job> jobs;
+  std::vector<std::vector<MapChain>> out(maps.size());
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    out[m].resize(indices[m].size());
+    for (std::size_t k = 0; k < indices[m].size(); ++k) jobs.push_back({m, k});
+  }
+  std::stable_sort(jobs.begin(), jobs.end(),
+                   [&](const Job& a, const Job& b) { return maps[a.map].omegas.size() > maps[b.map].omegas.size(); });
+  std::mutex progress_mutex;
+  int done = 0;
+  const int total = static_cast<int>(jobs.size());
+  parallel_for(total, threads, [&](int j) {
+    const Job& job = jobs[static_cast<std::size_t>(j)];
+    out[job.map][job.slot] = run_map_chain(maps[job.map], indices[job.map][job.slot]);
     if (!progress) return;
     std::lock_guard<std::mutex> lock(progress_mutex);
     progress(++done, total);

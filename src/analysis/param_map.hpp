@@ -64,6 +64,14 @@ using MapProgress = std::function<void(int done, int total)>;
 std::vector<MapChain> run_map_chains(const MapSpec& spec, const std::vector<std::size_t>& indices, int threads,
                                      const MapProgress& progress = {});
 
+// The chains indices[m] of every map maps[m] on one pool of `threads` workers, so that one map's last chain
+// does not hold the next map back; chains with more speeds start first, so that no worker is left alone with a
+// long one at the end. out[m] is in the order of indices[m]: the chains run_map_chains gives, for any thread
+// count.
+std::vector<std::vector<MapChain>> run_maps_chains(const std::vector<MapSpec>& maps,
+                                                   const std::vector<std::vector<std::size_t>>& indices, int threads,
+                                                   const MapProgress& progress = {});
+
 // Every chain of the map, on threads.
 std::vector<MapChain> run_map(const MapSpec& spec, int threads, const MapProgress& progress = {});
 

@@ -32,6 +32,13 @@ std::vector<MapChain> run_map_on_ranks(const MapSpec& spec, int threads, const M
 std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::size_t> indices, int threads,
                                           const MapProgress& progress = {});
 
+// The chains indices[m] of every map maps[m] (rank 0's lists count), out[m] on rank 0 in the order of
+// indices[m]. With one rank, every map's chains share one pool of threads (run_maps_chains); across ranks, map by
+// map as run_chains_on_ranks. `progress` counts the chains of all maps.
+std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>& maps,
+                                                     const std::vector<std::vector<std::size_t>>& indices, int threads,
+                                                     const MapProgress& progress = {});
+
 // The chains rank `rank` of `ranks` computes: rank, rank + ranks, …
 std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks);
 

@@ -22,6 +22,12 @@ std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::
   return run_map_chains(spec, indices, threads, progress);
 }
 
+std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>& maps,
+                                                     const std::vector<std::vector<std::size_t>>& indices, int threads,
+                                                     const MapProgress& progress) {
+  return run_maps_chains(maps, indices, threads, progress);
+}
+
 std::vector<MapChain> run_map_on_ranks(const MapSpec& spec, int threads, const MapProgress& progress) {
   return run_map(spec, threads, progress);
 }

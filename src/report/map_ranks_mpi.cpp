@@ -72,6 +72,24 @@ std::vector<MapChain> run_map_on_ranks(const MapSpec& spec, int threads, const M
   return run_chains_on_ranks(spec, std::move(all), threads, progress);
 }
 
+std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>& maps,
+                                                     const std::vector<std::vector<std::size_t>>& indices, int threads,
+                                                     const MapProgress& progress) {
+  if (rank_count() == 1) return run_maps_chains(maps, indices, threads, progress);
+  // Every map goes through the ranks, even with nothing missing: all ranks make the same calls.
+  int total = 0, before = 0;
+  for (const std::vector<std::size_t>& list : indices) total += static_cast<int>(list.size());
+  std::vector<std::vector<MapChain>> out;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    out.push_back(run_chains_on_ranks(maps[m], m < indices.size() ? indices[m] : std::vector<std::size_t>{}, threads,
+                                      [&](int done, int) {
+                                        if (progress) progress(before + done, total);
+                                      }));
+    before += m < indices.size() ? static_cast<int>(indices[m].size()) : 0;
+  }
+  return out;
+}
+
 std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::size_t> indices, int threads,
                                           const MapProgress& progress) {
   const int ranks = rank_count(), rank = rank_index();

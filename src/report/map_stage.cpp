@@ -58,7 +58,8 @@ std::vector<MapResult> run_map_stage(const Study& study, const std::vector<MapSp
                                      const ResultCache& cache, MapStageCount& count,
                                      const std::function<void(int, int)>& progress) {
   std::vector<MapResult> results(maps.size());
-  int total = 0, done = 0;
+  std::vector<std::vector<std::size_t>> missing(maps.size());
+  int total = 0;
   for (const MapSpec& spec : maps) total += static_cast<int>(spec.chain_count());
   count.total = total;
   for (std::size_t m = 0; m < maps.size(); ++m) {
@@ -66,7 +67,6 @@ std::vector<MapResult> run_map_stage(const Study& study, const std::vector<MapSp
     MapResult& result = results[m];
     result.spec = spec;
     result.chains.resize(spec.chain_count());
-    std::vector<std::size_t> missing;
     for (std::size_t i = 0; i < spec.chain_count(); ++i) {
       if (auto hit = cache.load_as(chain_key(spec, i), map_chain_from_cache)) {
         hit->index = i;  // an entry is the chain's inputs, wherever it sits in a map
@@ -74,17 +74,18 @@ std::vector<MapResult> run_map_stage(const Study& study, const std::vector<MapSp
         result.chains[i] = std::move(*hit);
         ++count.cached;
       } else {
-        missing.push_back(i);
+        missing[m].push_back(i);
       }
     }
-    done += static_cast<int>(spec.chain_count() - missing.size());
-    const int before = done;
-    // Every map goes through the ranks, even with nothing missing: all ranks make the same calls.
-    std::vector<MapChain> computed = run_chains_on_ranks(spec, missing, threads, [&](int d, int) {
-      if (progress) progress(before + d, total);
-    });
-    done += static_cast<int>(missing.size());
-    for (MapChain& c : computed) {
+  }
+  const int cached = count.cached;
+  std::vector<std::vector<MapChain>> computed = run_maps_on_ranks(maps, missing, threads, [&](int d, int) {
+    if (progress) progress(cached + d, total);
+  });
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const MapSpec& spec = maps[m];
+    MapResult& result = results[m];
+    for (MapChain& c : computed[m]) {
       cache.store(chain_key(spec, c.index), map_chain_to_cache(c));
       const std::size_t i = c.index;
       result.chains[i] = std::move(c);
@@ -93,8 +94,8 @@ std::vector<MapResult> run_map_stage(const Study& study, const std::vector<MapSp
       result.mathieu_unstable = map_mathieu_unstable(spec, threads);
     result.natural_frequency = map_natural_frequency(spec);
     result.study_value = study_value_of(study, spec);
-    if (progress) progress(done, total);
   }
+  if (progress) progress(total, total);
   return results;
 }
 

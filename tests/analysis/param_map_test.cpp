@@ -41,6 +41,35 @@ TEST(ParamMap, ChainsAreBitwiseIdenticalForOneAndTwoThreads) {
   for (std::size_t i = 0; i < one.size(); ++i) expect_identical(one[i], two[i]);
 }
 
+// Several maps on one pool: each map's chains in the order asked for, bitwise what each map gives alone.
+TEST(ParamMap, MapsSharingOnePoolGiveEachMapsChainsInTheOrderAskedFor) {
+  MapSpec wide = small_map();
+  wide.omegas.push_back(0.50);  // more speeds: its chains start first
+  const MapSpec narrow = small_map();
+  const std::vector<std::vector<std::size_t>> indices{{5, 0, 3}, {2, 4}};
+  const auto alone = run_map(narrow, 1);
+  const auto wide_alone = run_map_chains(wide, indices[0], 1);
+  int calls = 0, last = 0;
+  const auto pooled = run_maps_chains({wide, narrow}, indices, 2, [&](int done, int total) {
+    ++calls;
+    last = done;
+    EXPECT_EQ(total, 5);
+  });
+  ASSERT_EQ(pooled.size(), 2u);
+  ASSERT_EQ(pooled[0].size(), 3u);
+  ASSERT_EQ(pooled[1].size(), 2u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(pooled[0][k].index, indices[0][k]);
+    expect_identical(pooled[0][k], wide_alone[k]);
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(pooled[1][k].index, indices[1][k]);
+    expect_identical(pooled[1][k], alone[indices[1][k]]);
+  }
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(last, 5);
+}
+
 TEST(ParamMap, ChainIsTheSweepOfItsRowWithItsOnset) {
   const MapSpec spec = small_map();
   const std::size_t index = 2 * 2 + 0;  // row 2 (P2 = 0.1), up
