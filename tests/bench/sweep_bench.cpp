@@ -56,6 +56,7 @@ void BM_PaperSweepsBothControllers(benchmark::State& state) {
   const Method method = state.range(1) == 1 ? Method::dop853 : Method::dopri5;
   SweepSettings settings;
   settings.simulation.section_points = 128;
+  settings.simulation.settle_cloud_tol = 1e-3;  // as reports/paper.toml
   settings.simulation.solver.method = method;
   const std::vector<ChainSpec> chains{{"pd", ControllerGains{}, Direction::up, paper_speeds()},
                                       {"tvs", tvs_gains, Direction::up, paper_speeds()}};
