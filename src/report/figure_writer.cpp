@@ -14,9 +14,7 @@ FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out,
     : study_(study), out_(out), renderer_(renderer) {
   std::filesystem::create_directories(out / "figures");
   std::filesystem::create_directories(out / "data");
-  const std::optional<Preset> preset = preset_from_name(study.figures.preset);
-  WHIRL_ASSERT(preset, "figures.preset is one of the names the study loader admits");
-  preset_ = *preset;
+  preset_ = study.figures.preset;
   // Journals ask for rasters of at least 300 dpi; a study's finer resolution is kept.
   options_.dpi = is_journal(preset_) ? std::max<double>(study.figures.dpi, journal_min_dpi) : study.figures.dpi;
 }

@@ -255,8 +255,8 @@ void read_detail(const Section& top, Study& study) {
 // per controller.
 void check_pixel_size(const Section& s, const Study& study) {
   const FigureSpec& f = study.figures;
-  const double preset_w = f.preset == "screen" ? 480 : f.preset == "journal-column" ? 3.5 * 72 : 7.16 * 72;
-  const double preset_h = f.preset == "screen" ? 320 : f.preset == "journal-column" ? 2.5 * 72 : 3.0 * 72;
+  const Figure sized = make_figure(f.preset);  // one panel: the preset's own size
+  const double preset_w = sized.width_pt, preset_h = sized.height_pt;
   const double rows = std::max<double>(2, static_cast<double>(study.controllers.size()));
   const double scale = f.dpi / 72.0;
   const double w = std::ceil((f.width_pt > 0 ? f.width_pt : preset_w) * scale);
@@ -282,7 +282,10 @@ void read_figures(const Section& top, Study& study) {
     f.width_pt = s.to_integer(a->get(0), s.key("size") + "[0]", 100, 2000);
     f.height_pt = s.to_integer(a->get(1), s.key("size") + "[1]", 80, 2000);
   }
-  f.preset = s.choice("preset", f.preset, {"screen", "journal-column", "journal-page"});
+  const std::optional<Preset> preset =
+      preset_from_name(s.choice("preset", "screen", {"screen", "journal-column", "journal-page"}));
+  WHIRL_ASSERT(preset, "choice() admits only the preset names");
+  f.preset = *preset;
   f.dpi = s.integer("dpi", f.dpi, 50, 1200);
   f.font = s.string("font", f.font, true);
   f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/sweep.hpp"
+#include "figure/figure.hpp"  // Preset
 #include "figure/poincare_plane.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
@@ -50,7 +51,7 @@ inline constexpr std::array<std::string_view, 12> figure_kinds{
     "cascade",       "waterfall",     "contact", "mathieu",  "multipliers",   "regimes"};
 
 struct FigureSpec {
-  std::string preset = "screen";    // "screen" | "journal-column" | "journal-page"
+  Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"
   int width_pt = 0, height_pt = 0;  // size = [w, h] in points: overrides the preset's size (0: the preset's)
   int dpi = 200;                    // 50 … 1200
   std::string font = "DejaVu Sans";

@@ -122,7 +122,7 @@ TEST(FigureWriter, JournalPresetsRaiseTheRasterResolutionTo300DpiAndKeepAFinerOn
   study.figures.dpi = 150;
   auto renderer = make_null_renderer();
   EXPECT_EQ(FigureWriter(study, dir.path, *renderer).options().dpi, 150) << "screen keeps the study's resolution";
-  study.figures.preset = "journal-column";
+  study.figures.preset = Preset::journal_column;
   const FigureWriter journal(study, dir.path, *renderer);
   EXPECT_EQ(journal.preset(), Preset::journal_column);
   EXPECT_EQ(journal.options().dpi, journal_min_dpi);

@@ -158,7 +158,7 @@ TEST_F(StudyFile, MinimalStudyTakesEveryDefault) {
   EXPECT_DOUBLE_EQ(s.sweep.onset_tol, 1e-4);
   EXPECT_EQ(s.detail.speeds, std::vector<double>{0.55});
   EXPECT_EQ(s.detail.spectrum_periods, 128);
-  EXPECT_EQ(s.figures.preset, "screen");
+  EXPECT_EQ(s.figures.preset, Preset::screen);
   EXPECT_EQ(s.figures.dpi, 200);
   EXPECT_EQ(s.figures.formats, (std::vector<std::string>{"png", "svg"}));
   EXPECT_EQ(s.figures.poincare_plane, PoincarePlane::x_y);
@@ -384,7 +384,7 @@ TEST_F(StudyFile, OverridesApplyBeforeValidation) {
   EXPECT_EQ(s.figures.formats, std::vector<std::string>{"png"});
   EXPECT_EQ(s.sweep.count, 20);  // [sweep] present, count absent
   EXPECT_DOUBLE_EQ(s.sweep.from, 0.2);
-  EXPECT_EQ(s.figures.preset, "journal-page");  // a bare word is a string
+  EXPECT_EQ(s.figures.preset, Preset::journal_page);  // a bare word is a string
   EXPECT_EQ(s.overrides, overrides);
   EXPECT_EQ(s.text.find("0.25"), std::string::npos);  // the verbatim text is the file's
 }
