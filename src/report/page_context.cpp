@@ -1,6 +1,7 @@
 #include "report/page_context.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
@@ -66,10 +67,8 @@ std::string ranges_text(const std::vector<OmegaRange>& ranges) {
   return out;
 }
 
-}  // namespace
-
-nlohmann::json page_context(const Study& study, const StudyResults& results, const Comparison& cmp,
-                            const FigureSet& figures, const Provenance& provenance, const std::string& summary_text) {
+// The onset table of the summary and the delay it measures.
+nlohmann::json summary_section(const Comparison& cmp) {
   nlohmann::json rows = nlohmann::json::array();
   for (const OnsetComparison& o : cmp.onsets)
     rows.push_back({{"label", o.label},
@@ -84,9 +83,13 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     delay = {{"ours", fixed(*cmp.delay, 4)},
              {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
              {"difference", cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"}};
-  nlohmann::json mean_gain = nullptr;
   // The split sentence is already among the summary sentences; the template's separate slot stays empty.
+  const nlohmann::json mean_gain = nullptr;
+  const nlohmann::json sentences = cmp.sentences;
+  return {{"rows", rows}, {"delay", delay}, {"sentences", sentences}, {"mean_gain", mean_gain}};
+}
 
+nlohmann::json claims_rows(const Comparison& cmp) {
   nlohmann::json claims = nlohmann::json::array();
   for (const ClaimVerdict& v : cmp.claims) {
     const std::string cls = v.claim.cls == "period-1" ? "synchronous (period-1)" : v.claim.cls;
@@ -97,7 +100,10 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                       {"verdict_class", css_class(v.verdict)},
                       {"found", v.found + " of " + std::to_string(v.speeds) + " speeds"}});
   }
+  return claims;
+}
 
+nlohmann::json finding_rows(const Comparison& cmp) {
   nlohmann::json findings = nlohmann::json::array();
   for (std::size_t i = 0; i < cmp.findings.size(); ++i) {
     const Finding& f = cmp.findings[i];
@@ -107,9 +113,12 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                         {"status_class", status_class(f.status)},
                         {"sentence", f.sentence}});
   }
+  return findings;
+}
+
+nlohmann::json envelope_rows(const Comparison& cmp) {
   nlohmann::json envelope = nlohmann::json::array();
-  nlohmann::json hysteresis = nlohmann::json::array();
-  for (const ControllerEnvelope& e : cmp.envelope) {
+  for (const ControllerEnvelope& e : cmp.envelope)
     for (const DirectionEnvelope& d : e.directions)
       envelope.push_back({{"controller", e.label},
                           {"name", e.controller},
@@ -118,12 +127,21 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                           {"non_synchronous", bands_text(d.non_synchronous)},
                           {"struck", bands_text(d.struck)},
                           {"struck_width", fixed(d.width(Regime::struck), 2)}});
+  return envelope;
+}
+
+nlohmann::json hysteresis_rows(const Comparison& cmp) {
+  nlohmann::json hysteresis = nlohmann::json::array();
+  for (const ControllerEnvelope& e : cmp.envelope)
     for (const HysteresisBand& h : e.hysteresis)
       hysteresis.push_back({{"controller", e.label},
                             {"band", h.from == h.to ? fixed(h.from, 3) : fixed(h.from, 3) + "–" + fixed(h.to, 3)},
                             {"up", to_string(h.up)},
                             {"down", to_string(h.down)}});
-  }
+  return hysteresis;
+}
+
+nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures) {
   nlohmann::json paper_figures = nlohmann::json::array();
   for (const PaperFigureAnswer& a : cmp.paper_figures) {
     nlohmann::json ours = nlohmann::json::array();
@@ -140,64 +158,77 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                              {"reason", a.reason},
                              {"ours", ours}});
   }
+  return paper_figures;
+}
 
-  nlohmann::json controllers = nlohmann::json::array();
-  for (const ControllerResults& r : results.controllers) {
-    nlohmann::json figs = nlohmann::json::array();
-    for (const ReportFigure& f : figures.figures)
-      if (f.section == r.spec.name && !f.omega) figs.push_back(figure_entry(f));
-    nlohmann::json details = nlohmann::json::array();
-    for (const DetailResult& d : r.details) {
-      nlohmann::json dfigs = nlohmann::json::array();
-      for (const ReportFigure& f : figures.figures)
-        if (f.section == r.spec.name && f.omega && *f.omega == d.speed.Omega) dfigs.push_back(figure_entry(f));
-      std::string reason;
-      for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
-        if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
-      details.push_back({{"omega", format_omega(d.speed.Omega)},
-                         {"class", d.speed.classification.response.label()},
-                         {"reason", reason},
-                         {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
-                         {"evidence", d.speed.classification.evidence},
-                         {"figures", dfigs}});
-    }
-    std::string onset_text;
-    for (std::size_t i = 0; i < r.chains.size(); ++i) {
-      const Onset& o = r.onsets[i];
-      onset_text += std::string(onset_text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) +
-                    "ward sweep: " +
-                    (o.found ? "synchronous up to Ω = " + fixed(o.last_synchronous, 4) + ", onset refined to " +
-                                   fixed(o.refined, 4) + " (" + o.after.label() + " beyond)."
-                             : "synchronous over the whole sweep.");
-    }
-    nlohmann::json mathieu = nullptr;
-    if (!r.mathieu.points.empty())
-      mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
-                 {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
-                 {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
-    controllers.push_back(
-        {{"name", r.spec.name},
-         {"label", r.spec.label},
-         {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
-         {"gains", gains_text(r.spec)},
-         {"calibrated", r.spec.calibrated},
-         {"onset_text", onset_text},
-         {"figures", figs},
-         {"details", details},
-         {"mathieu", mathieu},
-         {"bifurcations", [&] {
-            nlohmann::json list = nlohmann::json::array();
-            if (r.stability)
-              for (const Bifurcation& b : r.stability->bifurcations)
-                list.push_back({{"omega", fixed(b.Omega, 4)},
-                                {"type", bifurcation_type_name(b.type)},
-                                {"note", bifurcation_note(b) + " (crossing multiplier " +
-                                             fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " + ") +
-                                             fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
-            return list;
-          }()}});
+// The figures of one section of the page; `omega`: only those of that detail speed (none: the sweep-level ones).
+nlohmann::json section_figures(const FigureSet& figures, const std::string& section,
+                               std::optional<double> omega = std::nullopt) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures)
+    if (f.section == section && (omega ? f.omega && *f.omega == *omega : !f.omega)) list.push_back(figure_entry(f));
+  return list;
+}
+
+nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const FigureSet& figures) {
+  nlohmann::json details = nlohmann::json::array();
+  for (const DetailResult& d : r.details) {
+    std::string reason;
+    for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
+      if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
+    details.push_back({{"omega", format_omega(d.speed.Omega)},
+                       {"class", d.speed.classification.response.label()},
+                       {"reason", reason},
+                       {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
+                       {"evidence", d.speed.classification.evidence},
+                       {"figures", section_figures(figures, r.spec.name, d.speed.Omega)}});
   }
+  return details;
+}
 
+std::string onset_text(const ControllerResults& r) {
+  std::string text;
+  for (std::size_t i = 0; i < r.chains.size(); ++i) {
+    const Onset& o = r.onsets[i];
+    text += std::string(text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) + "ward sweep: " +
+            (o.found ? "synchronous up to Ω = " + fixed(o.last_synchronous, 4) + ", onset refined to " +
+                           fixed(o.refined, 4) + " (" + o.after.label() + " beyond)."
+                     : "synchronous over the whole sweep.");
+  }
+  return text;
+}
+
+nlohmann::json bifurcation_rows(const ControllerResults& r) {
+  nlohmann::json list = nlohmann::json::array();
+  if (r.stability)
+    for (const Bifurcation& b : r.stability->bifurcations)
+      list.push_back(
+          {{"omega", fixed(b.Omega, 4)},
+           {"type", bifurcation_type_name(b.type)},
+           {"note", bifurcation_note(b) + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
+                        (b.multiplier.imag() < 0 ? " − " : " + ") + fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
+  return list;
+}
+
+nlohmann::json controller_section(const Study& study, const ControllerResults& r, const FigureSet& figures) {
+  nlohmann::json mathieu = nullptr;
+  if (!r.mathieu.points.empty())
+    mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
+               {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
+               {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
+  return {{"name", r.spec.name},
+          {"label", r.spec.label},
+          {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
+          {"gains", gains_text(r.spec)},
+          {"calibrated", r.spec.calibrated},
+          {"onset_text", onset_text(r)},
+          {"figures", section_figures(figures, r.spec.name)},
+          {"details", detail_rows(study, r, figures)},
+          {"mathieu", mathieu},
+          {"bifurcations", bifurcation_rows(r)}};
+}
+
+nlohmann::json comparison_section(const StudyResults& results, const FigureSet& figures) {
   nlohmann::json comparison_figures = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
     if (f.section == "compare") comparison_figures.push_back(figure_entry(f));
@@ -210,8 +241,12 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                              {"from", fixed(iv.from, 4)},
                              {"to", fixed(iv.to, 4)},
                              {"class", iv.response.label()}});
+  return {{"figures", comparison_figures}, {"intervals", intervals}};
+}
 
-  // Maps (docs/maps.md): their figures, and what moves the onset, computed from them.
+// Maps (docs/maps.md): their figures, and what moves the onset, computed from them.
+nlohmann::json maps_section(const Study& study, const StudyResults& results, const Comparison& cmp,
+                            const FigureSet& figures) {
   nlohmann::json map_figures = nlohmann::json::array(), map_rows = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
     if (f.section == "maps") map_figures.push_back(figure_entry(f));
@@ -229,21 +264,14 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
            {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
     }
   const auto& attribution = cmp.map_attribution;
-  nlohmann::json maps = {{"has_maps", !results.maps.empty()},
-                         {"figures", map_figures},
-                         {"rows", map_rows},
-                         {"attribution", attribution ? attribution->result.sentence : ""}};
+  return {{"has_maps", !results.maps.empty()},
+          {"figures", map_figures},
+          {"rows", map_rows},
+          {"attribution", attribution ? attribution->result.sentence : ""}};
+}
 
-  nlohmann::json missing = nlohmann::json::array();
-  for (const MissingFigure& m : figures.missing) missing.push_back({{"figure", m.file}, {"reason", m.reason}});
-  nlohmann::json parameters = nlohmann::json::array();
-  for (const ParameterRow& p : parameter_rows(study))
-    parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
-
-  // The Method section: the same facts docs/numerics.md tabulates (tests/report/method_test.cpp).
-  nlohmann::json solver = nlohmann::json::array();
-  for (const MethodFact& f : method_facts(study))
-    solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
+// The integration work of each chain, beside the Method section's settings.
+nlohmann::json event_rows(const StudyResults& results) {
   nlohmann::json events = nlohmann::json::array();
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains) {
@@ -257,6 +285,10 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
                         {"events", digit_groups(total.events)},
                         {"seconds", fixed(chain.seconds, 2)}});
     }
+  return events;
+}
+
+nlohmann::json provenance_rows(const StudyResults& results, const Provenance& provenance) {
   nlohmann::json prov =
       nlohmann::json::array({{{"name", "whirl version"}, {"value", provenance.version}},
                              {{"name", "git commit"}, {"value", provenance.commit}},
@@ -278,6 +310,11 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
     }
     prov.push_back({{"name", "wall time: " + stage}, {"value", value}});
   }
+  return prov;
+}
+
+nlohmann::json download_rows(const Study& study, const StudyResults& results, const FigureSet& figures,
+                             const std::string& summary_text) {
   nlohmann::json downloads = nlohmann::json::array({{{"name", "summary.json"},
                                                      {"href", data_uri("application/json", summary_text)},
                                                      {"download", "summary.json"},
@@ -310,6 +347,11 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   }
   for (const ReportFigure& f : figures.figures)
     if (!f.csv.empty()) data_file(f.id + ".csv", f.csv, "the data of Figure " + f.number);
+  return downloads;
+}
+
+// Every figure by number, the comparison's first: the page's list of figures.
+nlohmann::json figure_list_rows(const FigureSet& figures) {
   nlohmann::json figure_list = nlohmann::json::array();
   for (const char* section : {"compare", ""})
     for (const ReportFigure& f : figures.figures) {
@@ -319,31 +361,48 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   std::sort(figure_list.begin(), figure_list.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return std::stoi(a["number"].get<std::string>().substr(1)) < std::stoi(b["number"].get<std::string>().substr(1));
   });
-  nlohmann::json summary_sentences = cmp.sentences;
+  return figure_list;
+}
+
+}  // namespace
+
+nlohmann::json page_context(const Study& study, const StudyResults& results, const Comparison& cmp,
+                            const FigureSet& figures, const Provenance& provenance, const std::string& summary_text) {
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers) controllers.push_back(controller_section(study, r, figures));
+  nlohmann::json missing = nlohmann::json::array();
+  for (const MissingFigure& m : figures.missing) missing.push_back({{"figure", m.file}, {"reason", m.reason}});
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const ParameterRow& p : parameter_rows(study))
+    parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
+  // The Method section: the same facts docs/numerics.md tabulates (tests/report/method_test.cpp).
+  nlohmann::json solver = nlohmann::json::array();
+  for (const MethodFact& f : method_facts(study))
+    solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
   return {{"title", study.title},
           {"description", study.description},
           {"study_name", study.name},
           {"notice", study.notice},
-          {"findings", findings},
-          {"envelope", envelope},
-          {"hysteresis", hysteresis},
-          {"paper_figures", paper_figures},
-          {"figure_list", figure_list},
+          {"findings", finding_rows(cmp)},
+          {"envelope", envelope_rows(cmp)},
+          {"hysteresis", hysteresis_rows(cmp)},
+          {"paper_figures", paper_figure_rows(cmp, figures)},
+          {"figure_list", figure_list_rows(figures)},
           {"generated", provenance.date},
-          {"summary", {{"rows", rows}, {"delay", delay}, {"sentences", summary_sentences}, {"mean_gain", mean_gain}}},
-          {"claims", claims},
+          {"summary", summary_section(cmp)},
+          {"claims", claims_rows(cmp)},
           {"controllers", controllers},
-          {"comparison", {{"figures", comparison_figures}, {"intervals", intervals}}},
-          {"maps", maps},
+          {"comparison", comparison_section(results, figures)},
+          {"maps", maps_section(study, results, cmp, figures)},
           {"missing_3d", missing},
           {"notes", figures.notes},
           {"parameters", parameters},
           {"solver", solver},
-          {"events", events},
+          {"events", event_rows(results)},
           {"study_text", study.text},
           {"overrides", study.overrides},
-          {"provenance", prov},
-          {"downloads", downloads}};
+          {"provenance", provenance_rows(results, provenance)},
+          {"downloads", download_rows(study, results, figures, summary_text)}};
 }
 
 }  // namespace whirl
