@@ -95,10 +95,10 @@ OrbitRun run(Integrator& integrator, double Omega, const SimulationSettings& set
   if (integrator.outcome() != Outcome::running) return stopped();
 
   // Transient: one period at a time, testing the settle criteria on a history of section points (the
-  // repeating test looks at the newest 48 of them at most, the cloud test at 2 windows).
+  // repeating test looks at the newest 3 · max_settle_period of them at most, the cloud test at 2 windows).
   const long first = phase > 0.0 ? 0 : 1;  // the first section time after τ = 0
   const bool cloud = settings.settle_cloud_tol > 0.0;
-  const int history_size = cloud ? 2 * cloud_window : 48;
+  const int history_size = cloud ? 2 * cloud_window : 3 * max_settle_period;
   int cloud_passes = 0;
   std::vector<State> recent;
   recent.reserve(history_size + 1);

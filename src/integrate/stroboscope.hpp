@@ -44,9 +44,12 @@ struct OrbitRun {  // filled by integrate/stroboscope.cpp
 OrbitRun run_orbit(const RotorParams& rotor, const ControllerGains& gains, double Omega,
                    const SimulationSettings& settings);
 
+// The longest period the settle test looks for; its two repetitions need the newest 3·n section points.
+constexpr int max_settle_period = 16;
+
 // The smallest n ≤ max_period with |P_{k−j} − P_{k−j−n}|∞ < tol for j = 0 … 2n−1 over the most recent
 // points (newest last), or 0. Two full repetitions guard against a coincidental near-return.
-int repeating_period(const std::vector<State>& recent, double tol, int max_period = 16);
+int repeating_period(const std::vector<State>& recent, double tol, int max_period = max_settle_period);
 
 // The window of the cloud settle test, in periods, and for how many consecutive periods it must pass.
 constexpr int cloud_window = 128;

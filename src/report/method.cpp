@@ -91,7 +91,8 @@ std::vector<MethodFact> method_facts(const Study& study) {
   add("section", "section", "section times",
       "τ_k = (2πk + φ)/Ω with φ = " + tolerance_text(sim.section_phase) + ", landed on exactly");
   add("settle_tol", "section", "transient ends when the section points repeat to",
-      tolerance_text(sim.settle_tol) + " (∞-norm, period n ≤ 16, two repetitions)");
+      tolerance_text(sim.settle_tol) + " (∞-norm, period n ≤ " + std::to_string(max_settle_period) +
+          ", two repetitions)");
   add("settle_cloud_tol", "section", "transient of a non-repeating attractor ends when two windows agree to",
       sim.settle_cloud_tol > 0.0
           ? tolerance_text(sim.settle_cloud_tol) + " of the spread (weighted mean and spread of " +
