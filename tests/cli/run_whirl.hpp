@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "../file_text.hpp"
+
 namespace whirl_test {
 
 struct Invocation {
@@ -19,13 +21,6 @@ struct Invocation {
   std::string out, err;
   double seconds;
 };
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs `command` (a shell command line) with its output captured in temporary files named after `stem` and
 // this process, removed afterwards.

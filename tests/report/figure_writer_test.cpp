@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../file_text.hpp"
+
 #include "figure/figure_csv.hpp"
 
 namespace whirl {
@@ -18,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using whirl_test::slurp;
 
 // A one-panel line figure with a known series: y = 2x at x = 0, 1, 2.
 Figure line_figure(int rows = 1) {

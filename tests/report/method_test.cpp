@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include "../file_text.hpp"
 
 #include "report/html.hpp"
 
@@ -18,12 +20,7 @@ namespace {
 
 const std::string source_dir = WHIRL_SOURCE_DIR;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using whirl_test::slurp;
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t");

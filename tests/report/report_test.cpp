@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
+#include "../file_text.hpp"
 
 #include "../render/png_phys.hpp"
 
@@ -16,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using whirl_test::slurp;
 
 // Without an OpenGL context (the null renderer) every 2D figure is still drawn, and the report says which
 // 3D figures are missing and why.
