@@ -163,6 +163,7 @@ class Dop853 {
     return std::abs(h) * err5 / std::sqrt(static_cast<double>(y0_.size()) * denominator);
   }
 
+  const Vector& y0() const { return y0_; }  // the start of the last attempted step
   const Vector& y1() const { return y1_; }
   double h() const { return h_; }
   double t0() const { return t0_; }

@@ -59,6 +59,7 @@ class Dopri5 {
     return std::sqrt((error.array() / scale.array()).square().mean());
   }
 
+  const Vector& y0() const { return y0_; }  // the start of the last attempted step
   const Vector& y1() const { return y1_; }
   double h() const { return h_; }
   double t0() const { return t0_; }

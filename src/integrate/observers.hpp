@@ -40,21 +40,34 @@ class TimeSeriesRecorder {
 };
 
 // Time in contact (exact: the contact branch is constant between located events) and the largest radius.
+// The radius is taken at every step's end, and inside a step (θ = ¼, ½, ¾ of the dense output) only where
+// it has a maximum there: the radial rate r·r' goes from positive at the start to negative at the end.
+// A step is one smooth branch resolved to the tolerance, so its radius has at most one extremum; looking
+// inside every step would cost DOP853 three more stages per step for points below its ends.
 class ContactStatistics {
  public:
   template <class Stepper>
   void on_step(const Stepper& stepper, double t0, double t1, RotorSystem::Mode mode) {
     total_ += t1 - t0;
     if (RotorSystem::in_contact(mode)) in_contact_ += t1 - t0;
-    for (double theta : {0.25, 0.5, 0.75, 1.0}) {
-      const auto y = stepper.dense(theta);
-      max_radius_ = std::max(max_radius_, std::sqrt(y[0] * y[0] + y[1] * y[1]));
-    }
+    const auto& start = stepper.y0();
+    const auto& end = stepper.y1();
+    max_radius_ = std::max(max_radius_, std::sqrt(end[0] * end[0] + end[1] * end[1]));
+    if (radial_rate(start) > 0.0 && radial_rate(end) < 0.0)
+      for (double theta : {0.25, 0.5, 0.75}) {
+        const auto y = stepper.dense(theta);
+        max_radius_ = std::max(max_radius_, std::sqrt(y[0] * y[0] + y[1] * y[1]));
+      }
   }
   double contact_fraction() const { return total_ > 0.0 ? in_contact_ / total_ : 0.0; }
   double max_radius() const { return max_radius_; }
 
  private:
+  template <class Vector>
+  static double radial_rate(const Vector& y) {  // r r' = x x' + y y'
+    return y[0] * y[2] + y[1] * y[3];
+  }
+
   double total_ = 0.0, in_contact_ = 0.0, max_radius_ = 0.0;
 };
 

@@ -39,6 +39,7 @@ class Rk4 {
     return 0.0;
   }
 
+  const Vector& y0() const { return y0_; }  // the start of the last attempted step
   const Vector& y1() const { return y1_; }
   double h() const { return h_; }
   double t0() const { return t0_; }

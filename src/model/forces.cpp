@@ -6,27 +6,11 @@ namespace whirl {
 
 namespace {
 
-// Clip a coil current according to its branch; the `none` branch is the unclipped smooth extension.
-double clipped(double current, CoilClip clip, double i_max) {
-  switch (clip) {
-    case CoilClip::low: return 0.0;
-    case CoilClip::high: return i_max;
-    case CoilClip::none: break;
-  }
-  return current;
-}
-
 CoilClip clip_of(double current, const Saturation& saturation) {
   if (!saturation.enabled) return CoilClip::none;
   if (current <= 0.0) return CoilClip::low;
   if (current >= saturation.i_max) return CoilClip::high;
   return CoilClip::none;
-}
-
-// One magnet: F = ¼ (a/g)², the attraction of a coil carrying current a across gap g.
-double magnet(double current, double gap) {
-  const double ratio = current / gap;
-  return 0.25 * ratio * ratio;
 }
 
 }  // namespace
@@ -36,16 +20,8 @@ double proportional_gain(const ControllerGains& gains, double Omega, double tau)
   return proportional_gain_at(gains, std::cos(Omega * tau));
 }
 
-ControlCurrents control_currents(const ControllerGains& gains, double Kp, const State& s) {
-  return {Kp, -(Kp * s[0] + gains.d * s[2]), -(Kp * s[1] + gains.d * s[3])};
-}
-
 ControlCurrents control_currents(const ControllerGains& gains, double Omega, double tau, const State& s) {
   return control_currents(gains, proportional_gain(gains, Omega, tau), s);
-}
-
-std::array<double, 4> coil_currents(const ControlCurrents& c) {
-  return {1.0 - c.i_x, 1.0 + c.i_x, 1.0 - c.i_y, 1.0 + c.i_y};
 }
 
 ForceMode force_mode_at(const RotorParams& rotor, const ControlCurrents& currents, const State& s) {
@@ -54,16 +30,6 @@ ForceMode force_mode_at(const RotorParams& rotor, const ControlCurrents& current
   const auto coils = coil_currents(currents);
   for (int k = 0; k < 4; ++k) mode.coil[k] = clip_of(coils[k], rotor.saturation);
   return mode;
-}
-
-Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents, const State& s, const ForceMode& mode) {
-  const auto raw = coil_currents(currents);
-  std::array<double, 4> a;
-  for (int k = 0; k < 4; ++k) a[k] = clipped(raw[k], mode.coil[k], rotor.saturation.i_max);
-  const double x = s[0], y = s[1];
-  const double F1x = magnet(a[coil_x1], 1.0 + x), F2x = magnet(a[coil_x2], 1.0 - x);
-  const double F1y = magnet(a[coil_y1], 1.0 + y), F2y = magnet(a[coil_y2], 1.0 - y);
-  return {F2x - F1x + rotor.alpha * x * (F1y + F2y), F2y - F1y + rotor.alpha * y * (F1x + F2x)};
 }
 
 Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, const ControllerGains& gains,
@@ -78,7 +44,7 @@ Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, cons
   };
   auto coil = [&](int k, double q) -> CoilDerivative {
     const double sign = (k % 2 == 0) ? 1.0 : -1.0;  // x1/y1: +, x2/y2: −
-    const double a = clipped(raw[k], mode.coil[k], rotor.saturation.i_max);
+    const double a = detail::clipped(raw[k], mode.coil[k], rotor.saturation.i_max);
     const double g = 1.0 + sign * q;
     const bool linear = mode.coil[k] == CoilClip::none;
     const double da_dq = linear ? sign * currents.Kp : 0.0;
@@ -102,15 +68,6 @@ Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, cons
   J(1, 2) = alpha * y * (x1.dv + x2.dv);
   J(1, 3) = y2.dv - y1.dv;
   return J;
-}
-
-Vec2 contact_force(const RotorParams& rotor, const State& s, bool engaged) {
-  if (!engaged) return Vec2::Zero();
-  const double x = s[0], y = s[1];
-  const double r = std::sqrt(x * x + y * y);
-  // Kc ε / r (−x + μy, −y − μx): −Fn r̂ − Ft t̂ with r̂ = (x, y)/r, t̂ = (−y, x)/r.
-  const double scale = rotor.Kc * (r - rotor.clearance) / r;
-  return {scale * (-x + rotor.mu * y), scale * (-y - rotor.mu * x)};
 }
 
 Vec2 contact_force(const RotorParams& rotor, const State& s) {

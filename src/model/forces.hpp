@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -35,16 +36,50 @@ struct ControlCurrents {
   double i_y;  // −(Kp y + d y')
 };
 ControlCurrents control_currents(const ControllerGains& gains, double Omega, double tau, const State& s);
-ControlCurrents control_currents(const ControllerGains& gains, double Kp, const State& s);
+inline ControlCurrents control_currents(const ControllerGains& gains, double Kp, const State& s) {
+  return {Kp, -(Kp * s[0] + gains.d * s[2]), -(Kp * s[1] + gains.d * s[3])};
+}
 
 // The four coil currents 1 − i_x, 1 + i_x, 1 − i_y, 1 + i_y before any clipping.
-std::array<double, 4> coil_currents(const ControlCurrents& currents);
+inline std::array<double, 4> coil_currents(const ControlCurrents& c) {
+  return {1.0 - c.i_x, 1.0 + c.i_x, 1.0 - c.i_y, 1.0 + c.i_y};
+}
 
 // The branch the actual values select (used to start a trajectory, and by the mode-free rhs).
 ForceMode force_mode_at(const RotorParams& rotor, const ControlCurrents& currents, const State& s);
 
-// Net magnet force (Fx, Fy) with geometric coupling, coil currents clipped according to `mode`.
-Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents, const State& s, const ForceMode& mode);
+namespace detail {
+
+// Clip a coil current according to its branch; the `none` branch is the unclipped smooth extension.
+inline double clipped(double current, CoilClip clip, double i_max) {
+  switch (clip) {
+    case CoilClip::low: return 0.0;
+    case CoilClip::high: return i_max;
+    case CoilClip::none: break;
+  }
+  return current;
+}
+
+// One magnet: F = ¼ (a/g)², the attraction of a coil carrying current a across gap g.
+inline double magnet(double current, double gap) {
+  const double ratio = current / gap;
+  return 0.25 * ratio * ratio;
+}
+
+}  // namespace detail
+
+// Net magnet force (Fx, Fy) with geometric coupling, coil currents clipped according to `mode`. Inline, as
+// the rest of the right-hand side: an integrator evaluates it at every stage.
+[[gnu::always_inline]] inline Vec2 magnet_force(const RotorParams& rotor, const ControlCurrents& currents,
+                                                const State& s, const ForceMode& mode) {
+  const auto raw = coil_currents(currents);
+  std::array<double, 4> a;
+  for (int k = 0; k < 4; ++k) a[k] = detail::clipped(raw[k], mode.coil[k], rotor.saturation.i_max);
+  const double x = s[0], y = s[1];
+  const double F1x = detail::magnet(a[coil_x1], 1.0 + x), F2x = detail::magnet(a[coil_x2], 1.0 - x);
+  const double F1y = detail::magnet(a[coil_y1], 1.0 + y), F2y = detail::magnet(a[coil_y2], 1.0 - y);
+  return {F2x - F1x + rotor.alpha * x * (F1y + F2y), F2y - F1y + rotor.alpha * y * (F1x + F2x)};
+}
 
 // d(Fx, Fy)/d(x, y, x', y') of magnet_force at fixed τ (Kp held), for the variational equations.
 Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, const ControllerGains& gains,
@@ -54,7 +89,14 @@ Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, cons
 // Auxiliary-bearing force: penalty normal force Kc·ε along −r̂ and Coulomb friction μKc·ε along −t̂
 // (t̂ counter-clockwise), for ε = r − c > 0. With `engaged` the penalty branch is used whatever ε is
 // (its smooth extension: an integrator stepping on the contact branch); without it the force is zero.
-Vec2 contact_force(const RotorParams& rotor, const State& s, bool engaged);
+[[gnu::always_inline]] inline Vec2 contact_force(const RotorParams& rotor, const State& s, bool engaged) {
+  if (!engaged) return Vec2::Zero();
+  const double x = s[0], y = s[1];
+  const double r = std::sqrt(x * x + y * y);
+  // Kc ε / r (−x + μy, −y − μx): −Fn r̂ − Ft t̂ with r̂ = (x, y)/r, t̂ = (−y, x)/r.
+  const double scale = rotor.Kc * (r - rotor.clearance) / r;
+  return {scale * (-x + rotor.mu * y), scale * (-y - rotor.mu * x)};
+}
 // The physical force: engaged exactly when ε > 0.
 Vec2 contact_force(const RotorParams& rotor, const State& s);
 

@@ -39,29 +39,30 @@ inline int series_terms(double abs_x) {
   return m;
 }
 
+// 1/(2j+1)! and 1/(2j)! for j = 11 … 1, highest first.
+inline constexpr double small_angle_sin_terms[max_series_terms] = {
+    3.868170170630684e-23, 1.9572941063391263e-20, 8.22063524662433e-18,  2.8114572543455206e-15,
+    7.647163731819816e-13, 1.6059043836821613e-10, 2.505210838544172e-08, 2.7557319223985893e-06,
+    0.0001984126984126984, 0.008333333333333333,   0.16666666666666666};
+inline constexpr double small_angle_cos_terms[max_series_terms] = {8.896791392450574e-22,
+                                                                   4.110317623312165e-19,
+                                                                   1.5619206968586225e-16,
+                                                                   4.779477332387385e-14,
+                                                                   1.1470745597729725e-11,
+                                                                   2.08767569878681e-09,
+                                                                   2.755731922398589e-07,
+                                                                   2.48015873015873e-05,
+                                                                   0.001388888888888889,
+                                                                   0.041666666666666664,
+                                                                   0.5};
+
 inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x) {
-  // 1/(2j+1)! and 1/(2j)! for j = 11 … 1, highest first.
-  static constexpr double sin_terms[max_series_terms] = {
-      3.868170170630684e-23, 1.9572941063391263e-20, 8.22063524662433e-18,  2.8114572543455206e-15,
-      7.647163731819816e-13, 1.6059043836821613e-10, 2.505210838544172e-08, 2.7557319223985893e-06,
-      0.0001984126984126984, 0.008333333333333333,   0.16666666666666666};
-  static constexpr double cos_terms[max_series_terms] = {8.896791392450574e-22,
-                                                         4.110317623312165e-19,
-                                                         1.5619206968586225e-16,
-                                                         4.779477332387385e-14,
-                                                         1.1470745597729725e-11,
-                                                         2.08767569878681e-09,
-                                                         2.755731922398589e-07,
-                                                         2.48015873015873e-05,
-                                                         0.001388888888888889,
-                                                         0.041666666666666664,
-                                                         0.5};
   const double z = -x * x;
   const int first = max_series_terms - terms;
-  double s = sin_terms[first], c = cos_terms[first];
+  double s = small_angle_sin_terms[first], c = small_angle_cos_terms[first];
   for (int j = first + 1; j < max_series_terms; ++j) {
-    s = s * z + sin_terms[j];
-    c = c * z + cos_terms[j];
+    s = s * z + small_angle_sin_terms[j];
+    c = c * z + small_angle_cos_terms[j];
   }
   sin_x = x + x * (z * s);
   cos_x = 1.0 + z * c;
@@ -70,7 +71,9 @@ inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x
 // Largest |Ω h| (Ω times a step) for which stage_phases rotates rather than calls the library per stage.
 inline constexpr double max_rotated_angle = std::numbers::pi / 2.0;
 
-// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step.
+// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step. The series run over all
+// nodes at once (term by term, node by node inside), so that the compiler can vectorise across nodes; each
+// node sees the same operations in the same order as small_angle_sincos.
 template <std::size_t N>
 std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
   std::array<ForcingPhase, N> phases;
@@ -79,11 +82,22 @@ std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, cons
     return phases;
   }
   const ForcingPhase start = forcing_phase(Omega, t0);
-  const int terms = series_terms(std::abs(Omega * h));  // the nodes lie in [0, 1]
+  const int first = max_series_terms - series_terms(std::abs(Omega * h));  // the nodes lie in [0, 1]
+  std::array<double, N> x, z, s, c;
   for (std::size_t i = 0; i < N; ++i) {
-    double s, c;
-    small_angle_sincos(Omega * (nodes[i] * h), terms, s, c);
-    phases[i] = {t0 + nodes[i] * h, start.cos * c - start.sin * s, start.sin * c + start.cos * s};
+    x[i] = Omega * (nodes[i] * h);
+    z[i] = -x[i] * x[i];
+    s[i] = small_angle_sin_terms[first];
+    c[i] = small_angle_cos_terms[first];
+  }
+  for (int j = first + 1; j < max_series_terms; ++j)
+    for (std::size_t i = 0; i < N; ++i) {
+      s[i] = s[i] * z[i] + small_angle_sin_terms[j];
+      c[i] = c[i] * z[i] + small_angle_cos_terms[j];
+    }
+  for (std::size_t i = 0; i < N; ++i) {
+    const double sin_x = x[i] + x[i] * (z[i] * s[i]), cos_x = 1.0 + z[i] * c[i];
+    phases[i] = {t0 + nodes[i] * h, start.cos * cos_x - start.sin * sin_x, start.sin * cos_x + start.cos * sin_x};
   }
   return phases;
 }

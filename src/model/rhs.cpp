@@ -4,27 +4,6 @@
 
 namespace whirl {
 
-State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau, const State& s,
-                 const ForceMode& mode) {
-  // One phase for the imbalance and the TVS gain: cos and sin of the same argument fuse into one sincos.
-  return derivative(rotor, gains, Omega, forcing_phase(Omega, tau), s, mode);
-}
-
-State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, const ForcingPhase& phase,
-                 const State& s, const ForceMode& mode) {
-  const double cos_phase = phase.cos, sin_phase = phase.sin;
-  const ControlCurrents currents = control_currents(gains, proportional_gain_at(gains, cos_phase), s);
-  const Vec2 magnet = magnet_force(rotor, currents, s, mode);
-  const Vec2 contact = contact_force(rotor, s, mode.contact);
-  const double imbalance = rotor.U * Omega * Omega;
-  State ds;
-  ds[0] = s[2];
-  ds[1] = s[3];
-  ds[2] = magnet[0] + contact[0] + imbalance * cos_phase;
-  ds[3] = magnet[1] + contact[1] + imbalance * sin_phase - rotor.W;
-  return ds;
-}
-
 State derivative(const RotorParams& rotor, const ControllerGains& gains, double Omega, double tau, const State& s) {
   const ForceMode mode = force_mode_at(rotor, control_currents(gains, Omega, tau, s), s);
   return derivative(rotor, gains, Omega, tau, s, mode);

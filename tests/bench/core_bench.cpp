@@ -4,10 +4,15 @@
 // for the adaptive Dormand–Prince pairs (5(4) and 8(5,3)) and the fixed-step RK4 baseline (800 steps per
 // period, 1,000 transient + 200 section periods, located contact events). Each speed run also reports
 // the stepper's overhead: its time per step over (stages per step × the bare right-hand side), the bare
-// cost measured in the same benchmark on the same system (the target: ≤ 1.5).
+// cost measured in the same benchmark on the same system, interleaved with the runs (the target: ≤ 1.5).
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <numbers>
 
 #include "analysis/sweep.hpp"
 #include "integrate/dop853.hpp"
@@ -46,24 +51,39 @@ void BM_Jacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_Jacobian);
 
-// Nanoseconds per RotorSystem::derivative at Ω (PD, a rubbing state, τ advancing): the bare right-hand side,
-// forcing sin/cos included, as a caller outside an integrator pays it.
-double bare_rhs_nanoseconds(double Omega) {
-  const RotorSystem system(RotorParams{}, ControllerGains{}, Omega);
-  const State s(0.45, -0.2, 0.1, 0.2);
-  const auto mode = system.mode_at(0.0, s);
-  constexpr int evaluations = 2'000'000;
-  State sum = State::Zero();
-  double tau = 0.0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < evaluations; ++i) {
-    sum += system.derivative(tau, s, mode);
-    tau += 1e-3;
+// The bare right-hand side as a caller outside an integrator pays it (forcing sin/cos included): PD at Ω on
+// states that change from call to call — 1,024 points of a whirl of radius 0.3–0.6 about the centre, a
+// quarter of them in contact, each on its own branch — so that nothing can be hoisted out of the loop.
+class BareRightHandSide {
+ public:
+  explicit BareRightHandSide(double Omega) : system_(RotorParams{}, ControllerGains{}, Omega) {
+    for (int i = 0; i < count; ++i) {
+      const double angle = 2.0 * std::numbers::pi * i / count, r = 0.45 + 0.15 * std::sin(3.0 * angle);
+      states_[i] = State(r * std::cos(angle), r * std::sin(angle), -0.3 * std::sin(angle), 0.3 * std::cos(angle));
+      modes_[i] = system_.mode_at(0.0, states_[i]);
+    }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  benchmark::DoNotOptimize(sum);
-  return seconds * 1e9 / evaluations;
-}
+  // Seconds for `evaluations` calls.
+  double seconds(std::int64_t evaluations) const {
+    State sum = State::Zero();
+    double tau = 0.0;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::int64_t i = 0; i < evaluations; ++i) {
+      const int j = static_cast<int>(i & (count - 1));
+      sum += system_.derivative(tau, states_[j], modes_[j]);
+      tau += 1e-3;
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    benchmark::DoNotOptimize(sum);
+    return elapsed;
+  }
+
+ private:
+  static constexpr int count = 1024;
+  RotorSystem system_;
+  std::array<State, count> states_;
+  std::array<RotorSystem::Mode, count> modes_;
+};
 
 int stages_per_step(Method method) {
   switch (method) {
@@ -87,29 +107,37 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
     settings.settle_tol = 0.0;  // the baseline runs its whole transient
     settings.section_points = 200;
   }
+  // The bare cost is measured after every run, for as many evaluations as the run made: run and baseline
+  // see the same machine load, so their ratio holds on a busy machine too.
+  const BareRightHandSide bare(Omega);
   OrbitRun run;
-  double seconds = 0.0;
+  double seconds = 0.0, bare_seconds = 0.0;
+  std::int64_t evaluations = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     run = run_orbit(rotor, pd, Omega, settings);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(run.section.data());
+    state.PauseTiming();
+    if (!std::getenv("NO_BARE")) bare_seconds += bare.seconds(run.stats.rhs_evaluations);
+    evaluations += run.stats.rhs_evaluations;
+    state.ResumeTiming();
   }
   const double periods = run.transient_periods + static_cast<double>(run.section.size());
-  const double ns_per_step = seconds * 1e9 / static_cast<double>(state.iterations()) / run.stats.steps;
-  const double bare = bare_rhs_nanoseconds(Omega);
+  const double steps = static_cast<double>(run.stats.steps) * static_cast<double>(state.iterations());
+  const double bare_ns = bare_seconds * 1e9 / static_cast<double>(evaluations);
   state.counters["periods"] = periods;
   state.counters["steps_per_period"] = run.stats.steps / periods;
+  state.counters["rejected_per_period"] = run.stats.rejected / periods;
   state.counters["rhs_per_period"] = run.stats.rhs_evaluations / periods;
   state.counters["events"] = static_cast<double>(run.stats.events);
   state.counters["rhs_total"] = static_cast<double>(run.stats.rhs_evaluations);
-  state.counters["ns_per_step"] = ns_per_step;
-  state.counters["bare_rhs_ns"] = bare;
-  // Time per step over the stages it needs at the bare cost; and per evaluation actually made (rejected
-  // steps, event landings and dense-output stages included).
-  state.counters["overhead"] = ns_per_step / (stages_per_step(method) * bare);
-  state.counters["overhead_per_rhs"] =
-      seconds * 1e9 / static_cast<double>(state.iterations()) / run.stats.rhs_evaluations / bare;
+  state.counters["ns_per_step"] = seconds * 1e9 / steps;
+  state.counters["bare_rhs_ns"] = bare_ns;
+  // Time per accepted step over the stages it needs at the bare cost; and time over the bare cost of the
+  // evaluations actually made (rejected steps, event landings and dense-output stages included).
+  state.counters["overhead"] = seconds * 1e9 / steps / (stages_per_step(method) * bare_ns);
+  state.counters["overhead_per_rhs"] = seconds / bare_seconds;
 }
 
 void BM_Speed_Dopri5_Omega035(benchmark::State& s) { run_speed(s, 0.35, Method::dopri5); }

@@ -1,12 +1,15 @@
 #include "integrate/hybrid_integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "integrate/dop853.hpp"
 #include "integrate/dopri5.hpp"
+#include "integrate/observers.hpp"
 #include "integrate/rk4.hpp"
 #include "model/rotor_system.hpp"
 
@@ -85,6 +88,50 @@ TEST(HybridIntegrator, StepsOnTheBranchItStartedOn) {
   integrator.advance_to(30 * period, check);
   EXPECT_GT(check.steps, 100);
   EXPECT_EQ(check.mismatches, 0);
+}
+
+// Samples every accepted step at 15 interior points and counts those whose side of the contact surface
+// disagrees with the step's branch (a missed graze); keeps the largest radius at θ = ¼, ½, ¾, 1 of every
+// step (what the contact statistics once sampled at every step).
+struct FineSampler {
+  const RotorParams& rotor;
+  int mismatches = 0, steps = 0;
+  double quarter_max_radius = 0.0;
+  template <class Stepper>
+  void on_step(const Stepper& stepper, double, double, RotorSystem::Mode m) {
+    ++steps;
+    for (int i = 1; i <= 16; ++i) {
+      const State y = stepper.dense(i / 16.0);
+      if (i % 4 == 0) quarter_max_radius = std::max(quarter_max_radius, radius(y));
+      if (i < 16 && std::abs(penetration(rotor, y)) > 1e-9 && (penetration(rotor, y) > 0) != RotorSystem::in_contact(m))
+        ++mismatches;
+    }
+  }
+};
+
+// DOP853 takes 20–40 steps per forcing period, so a step can carry the rotor through a brief touch of the
+// auxiliary bearing and out again; the integrator looks inside only the steps whose radius turns towards
+// the surface within reach of it. On PD's intermittent-contact speeds (period-1 with contact, quasi-
+// periodic and period-5) no step may hide a touch. The contact statistics look inside only the steps whose
+// radius turns (a maximum): their largest radius is the one of sampling every step at θ = ¼, ½, ¾, 1.
+TEST(HybridIntegrator, Dop853MissesNoGrazeAndNoRadiusMaximum) {
+  RotorParams rotor;
+  ControllerGains pd;
+  SolverSettings settings;
+  settings.method = Method::dop853;
+  for (const double Omega : {0.35, 0.40, 0.44, 0.46, 0.475}) {
+    const double period = 2 * std::numbers::pi / Omega;
+    const RotorSystem system(rotor, pd, Omega);
+    HybridIntegrator<RotorSystem, Dop853<RotorSystem>> integrator(system, 0.0, State::Zero(), settings, period);
+    FineSampler fine{rotor};
+    ContactStatistics contact;
+    ObserverSet both(fine, contact);
+    ASSERT_EQ(integrator.advance_to(150 * period, both), Outcome::running) << "Ω = " << Omega;
+    EXPECT_GT(fine.steps, 150 * 15) << "Ω = " << Omega;
+    EXPECT_EQ(fine.mismatches, 0) << "Ω = " << Omega;
+    EXPECT_NEAR(contact.max_radius(), fine.quarter_max_radius, 1e-12) << "Ω = " << Omega;
+    if (Omega > 0.42) EXPECT_GT(integrator.stats().events, 20) << "Ω = " << Omega;
+  }
 }
 
 TEST(HybridIntegrator, ClassifiesStrikesAndNonFiniteStarts) {

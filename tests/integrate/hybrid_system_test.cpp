@@ -65,5 +65,29 @@ TEST(RotorGuards, NamedIndicesFollowTheDocumentedLayout) {
   EXPECT_EQ(RotorSystem::pole_guard(3), RotorSystem::guard_count - 1);
 }
 
+// A step may have grazed the contact surface only where its radius turns towards it inside the step and
+// it ends within reach: r r' ≥ 0 → ≤ 0 (a maximum) out of contact, ≤ 0 → ≥ 0 (a minimum) in contact.
+TEST(RotorGuards, AGrazeNeedsTheRadiusToTurnTowardsTheSurface) {
+  const RotorSystem system(RotorParams{}, ControllerGains{}, 0.45);  // c = 0.5
+  RotorSystem::Guards g0, g1;
+  const double h = 0.5;
+  // Out of contact at r = 0.48, moving tangentially at speed 0.3 (reach 0.3 > 0.02 from the surface).
+  const State outward(0.48, 0.0, 0.05, 0.3), tangential(0.0, 0.48, -0.3, 0.0), inward(0.48, 0.0, -0.05, 0.3);
+  const State after_max(0.0, 0.48, -0.3, -0.05);  // r r' < 0: past a maximum
+  system.guards(0.0, outward, g0);
+  system.guards(h, after_max, g1);
+  EXPECT_TRUE(RotorSystem::may_graze(g0, g1, outward, after_max, h));      // + → −: a maximum inside
+  EXPECT_TRUE(RotorSystem::may_graze(g0, g1, tangential, after_max, h));   // 0 → −
+  EXPECT_FALSE(RotorSystem::may_graze(g0, g1, inward, after_max, h));      // − → −: moving away
+  EXPECT_FALSE(RotorSystem::may_graze(g0, g1, outward, outward, h));       // + → +: still rising
+  EXPECT_FALSE(RotorSystem::may_graze(g0, g1, outward, after_max, 1e-3));  // out of reach in one step
+  // In contact at r = 0.52: a minimum inside (− → +) may have left the surface; a maximum may not.
+  const State in_rising(0.52, 0.0, 0.05, 0.3), in_falling(0.0, 0.52, -0.3, -0.05);
+  system.guards(0.0, in_falling, g0);
+  system.guards(h, in_rising, g1);
+  EXPECT_TRUE(RotorSystem::may_graze(g0, g1, in_falling, in_rising, h));
+  EXPECT_FALSE(RotorSystem::may_graze(g0, g1, in_rising, in_falling, h));
+}
+
 }  // namespace
 }  // namespace whirl
