@@ -168,9 +168,6 @@ class Dop853 {
   double h() const { return h_; }
   double t0() const { return t0_; }
 
-  // The interpolant needs three more stages; they are evaluated at the first dense() call of the step.
-  void prepare_dense() {}
-
   // y(t0 + θh), θ ∈ [0, 1], on the last attempted step.
   Vector dense(double theta) const {
     if (!dense_ready_) build_dense();

@@ -45,6 +45,7 @@ class Dopri5 {
                             e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
     static constexpr std::array<double, 5> nodes{1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0};
     h_ = h;
+    dense_ready_ = false;
     const auto t = stage_times(system, t0_, h, nodes);  // stages 6 and 7 both sit at the step's end
     k2_ = system.derivative(t[0], y0_ + h * (a21 * k1_), mode);
     k3_ = system.derivative(t[1], y0_ + h * (a31 * k1_ + a32 * k2_), mode);
@@ -64,18 +65,10 @@ class Dopri5 {
   double h() const { return h_; }
   double t0() const { return t0_; }
 
-  // Prepare the continuous extension of the last attempted step.
-  void prepare_dense() {
-    static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
-                            d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
-                            d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
-    r2_ = y1_ - y0_;
-    r3_ = h_ * k1_ - r2_;
-    r4_ = r2_ - h_ * k7_ - r3_;
-    r5_ = h_ * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
-  }
-  // y(t0 + θh), θ ∈ [0, 1], after prepare_dense().
+  // y(t0 + θh), θ ∈ [0, 1], on the last attempted step. The interpolant's coefficients are formed at the
+  // first call of the step: most steps are never asked for a point inside.
   Vector dense(double theta) const {
+    if (!dense_ready_) build_dense();
     const double eta = 1.0 - theta;
     return y0_ + theta * (r2_ + eta * (r3_ + theta * (r4_ + eta * r5_)));
   }
@@ -88,9 +81,22 @@ class Dopri5 {
   }
 
  private:
+  void build_dense() const {
+    static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                            d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                            d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    r2_ = y1_ - y0_;
+    r3_ = h_ * k1_ - r2_;
+    r4_ = r2_ - h_ * k7_ - r3_;
+    r5_ = h_ * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    dense_ready_ = true;
+  }
+
   double t0_ = 0.0, h_ = 0.0;
   Vector y0_, y1_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
-  Vector r2_, r3_, r4_, r5_;
+  // Built lazily by a const query, so the cache is mutable; a stepper is never shared.
+  mutable Vector r2_ = Vector::Zero(), r3_ = Vector::Zero(), r4_ = Vector::Zero(), r5_ = Vector::Zero();
+  mutable bool dense_ready_ = false;
 };
 
 }  // namespace whirl

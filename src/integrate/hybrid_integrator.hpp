@@ -102,7 +102,6 @@ class HybridIntegrator {
           break;
         }
       }
-      stepper_.prepare_dense();
       int guard = -1;
       double theta = first_crossing(guard);
       if (guard >= 0) {
@@ -260,7 +259,6 @@ class HybridIntegrator {
       attempt(h_event);
       ++stats_.event_polish_steps;
     }
-    stepper_.prepare_dense();
   }
 
   void finish(Outcome outcome, double tau) {

@@ -44,7 +44,6 @@ class Rk4 {
   double h() const { return h_; }
   double t0() const { return t0_; }
 
-  void prepare_dense() {}
   Vector dense(double theta) const {
     const double t2 = theta * theta, t3 = t2 * theta;
     const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;

@@ -8,7 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -52,8 +52,16 @@ void BM_Jacobian(benchmark::State& state) {
 BENCHMARK(BM_Jacobian);
 
 // The bare right-hand side as a caller outside an integrator pays it (forcing sin/cos included): PD at Ω on
-// states that change from call to call — 1,024 points of a whirl of radius 0.3–0.6 about the centre, a
+// states that change from call to call — 256 points of a whirl of radius 0.3–0.6 about the centre, a
 // quarter of them in contact, each on its own branch — so that nothing can be hoisted out of the loop.
+// CPU time of this thread: the ratios below compare two loops on a machine that other jobs share, and
+// wall time would charge either loop for the time it was not running.
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 class BareRightHandSide {
  public:
   explicit BareRightHandSide(double Omega) : system_(RotorParams{}, ControllerGains{}, Omega) {
@@ -67,19 +75,19 @@ class BareRightHandSide {
   double seconds(std::int64_t evaluations) const {
     State sum = State::Zero();
     double tau = 0.0;
-    const auto start = std::chrono::steady_clock::now();
+    const double start = thread_seconds();
     for (std::int64_t i = 0; i < evaluations; ++i) {
       const int j = static_cast<int>(i & (count - 1));
       sum += system_.derivative(tau, states_[j], modes_[j]);
       tau += 1e-3;
     }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed = thread_seconds() - start;
     benchmark::DoNotOptimize(sum);
     return elapsed;
   }
 
  private:
-  static constexpr int count = 1024;
+  static constexpr int count = 256;
   RotorSystem system_;
   std::array<State, count> states_;
   std::array<RotorSystem::Mode, count> modes_;
@@ -114,9 +122,9 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
   double seconds = 0.0, bare_seconds = 0.0;
   std::int64_t evaluations = 0;
   for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
+    const double start = thread_seconds();
     run = run_orbit(rotor, pd, Omega, settings);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    seconds += thread_seconds() - start;
     benchmark::DoNotOptimize(run.section.data());
     state.PauseTiming();
     if (!std::getenv("NO_BARE")) bare_seconds += bare.seconds(run.stats.rhs_evaluations);
@@ -153,6 +161,31 @@ BENCHMARK(BM_Speed_Dop853_Omega045)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Rk4Baseline_Omega035)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Rk4Baseline_Omega045)->Unit(benchmark::kMillisecond);
 
+void BM_TmpAttempt(benchmark::State& state) {
+  const RotorSystem system(RotorParams{}, ControllerGains{}, 0.35);
+  Dop853<RotorSystem> stepper;
+  const State y0(0.3, -0.1, 0.05, 0.1);
+  stepper.begin(system, 1.0, y0, 0u);
+  double e = 0;
+  for (auto _ : state) {
+    e += stepper.attempt(system, 0.7, 0u, 1e-9, 1e-12);
+    benchmark::DoNotOptimize(stepper.y1());
+  }
+  benchmark::DoNotOptimize(e);
+  const BareRightHandSide bare(0.35);
+  state.counters["bare12"] = bare.seconds(12'000'000) * 1e9 / 1e6;
+}
+BENCHMARK(BM_TmpAttempt);
+void BM_TmpPhases(benchmark::State& state) {
+  static constexpr std::array<double, 11> nodes{0.05, 0.07, 0.1, 0.28, 0.33, 0.25, 0.3, 0.65, 0.6, 0.85, 1.0};
+  double t = 1.0;
+  for (auto _ : state) {
+    auto p = stage_phases(0.35, t, 0.7, nodes);
+    benchmark::DoNotOptimize(p);
+    t += 0.01;
+  }
+}
+BENCHMARK(BM_TmpPhases);
 // One speed with classification (Newton shooting, Lyapunov when needed), as a sweep point costs.
 void BM_AnalyseSpeed(benchmark::State& state) {
   const double Omega = state.range(0) / 1000.0;

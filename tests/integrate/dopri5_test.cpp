@@ -48,7 +48,6 @@ TEST(Dopri5, DenseOutputIsFourthOrderInsideTheStep) {
     Dopri5<Oscillator> stepper;
     stepper.begin(system, 0.0, Eigen::Vector2d(1.0, 0.0), 0u);
     stepper.attempt(system, h, 0u, 0.0, 0.0);
-    stepper.prepare_dense();
     double worst = 0.0;
     for (double theta : {0.1, 0.3, 0.5, 0.7, 0.9}) {
       const double t = theta * h;
@@ -61,7 +60,6 @@ TEST(Dopri5, DenseOutputIsFourthOrderInsideTheStep) {
   Dopri5<Oscillator> stepper;
   stepper.begin(system, 0.0, Eigen::Vector2d(1.0, 0.0), 0u);
   stepper.attempt(system, 0.3, 0u, 0.0, 0.0);
-  stepper.prepare_dense();
   EXPECT_EQ(stepper.dense(1.0), stepper.y1());
   EXPECT_EQ(stepper.dense(0.0), Eigen::Vector2d(1.0, 0.0));
 }
