@@ -8,10 +8,9 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <ctime>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
+#include <ctime>
 #include <numbers>
 
 #include "analysis/sweep.hpp"
@@ -51,9 +50,6 @@ void BM_Jacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_Jacobian);
 
-// The bare right-hand side as a caller outside an integrator pays it (forcing sin/cos included): PD at Ω on
-// states that change from call to call — 256 points of a whirl of radius 0.3–0.6 about the centre, a
-// quarter of them in contact, each on its own branch — so that nothing can be hoisted out of the loop.
 // CPU time of this thread: the ratios below compare two loops on a machine that other jobs share, and
 // wall time would charge either loop for the time it was not running.
 double thread_seconds() {
@@ -62,6 +58,10 @@ double thread_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// The bare right-hand side as a caller outside an integrator pays it (forcing sin/cos included): PD at Ω on
+// states that change from call to call — 256 points (8 kB, in L1) of a whirl of radius 0.3–0.6 about the
+// centre, two fifths of them in contact, each on its own branch. A constant state would let the compiler
+// hoist the inlined force out of the loop and leave little but the sin/cos to time.
 class BareRightHandSide {
  public:
   explicit BareRightHandSide(double Omega) : system_(RotorParams{}, ControllerGains{}, Omega) {
@@ -127,7 +127,7 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
     seconds += thread_seconds() - start;
     benchmark::DoNotOptimize(run.section.data());
     state.PauseTiming();
-    if (!std::getenv("NO_BARE")) bare_seconds += bare.seconds(run.stats.rhs_evaluations);
+    bare_seconds += bare.seconds(run.stats.rhs_evaluations);
     evaluations += run.stats.rhs_evaluations;
     state.ResumeTiming();
   }
@@ -161,31 +161,6 @@ BENCHMARK(BM_Speed_Dop853_Omega045)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Rk4Baseline_Omega035)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Speed_Rk4Baseline_Omega045)->Unit(benchmark::kMillisecond);
 
-void BM_TmpAttempt(benchmark::State& state) {
-  const RotorSystem system(RotorParams{}, ControllerGains{}, 0.35);
-  Dop853<RotorSystem> stepper;
-  const State y0(0.3, -0.1, 0.05, 0.1);
-  stepper.begin(system, 1.0, y0, 0u);
-  double e = 0;
-  for (auto _ : state) {
-    e += stepper.attempt(system, 0.7, 0u, 1e-9, 1e-12);
-    benchmark::DoNotOptimize(stepper.y1());
-  }
-  benchmark::DoNotOptimize(e);
-  const BareRightHandSide bare(0.35);
-  state.counters["bare12"] = bare.seconds(12'000'000) * 1e9 / 1e6;
-}
-BENCHMARK(BM_TmpAttempt);
-void BM_TmpPhases(benchmark::State& state) {
-  static constexpr std::array<double, 11> nodes{0.05, 0.07, 0.1, 0.28, 0.33, 0.25, 0.3, 0.65, 0.6, 0.85, 1.0};
-  double t = 1.0;
-  for (auto _ : state) {
-    auto p = stage_phases(0.35, t, 0.7, nodes);
-    benchmark::DoNotOptimize(p);
-    t += 0.01;
-  }
-}
-BENCHMARK(BM_TmpPhases);
 // One speed with classification (Newton shooting, Lyapunov when needed), as a sweep point costs.
 void BM_AnalyseSpeed(benchmark::State& state) {
   const double Omega = state.range(0) / 1000.0;

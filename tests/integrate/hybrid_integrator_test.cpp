@@ -130,7 +130,9 @@ TEST(HybridIntegrator, Dop853MissesNoGrazeAndNoRadiusMaximum) {
     EXPECT_GT(fine.steps, 150 * 15) << "Ω = " << Omega;
     EXPECT_EQ(fine.mismatches, 0) << "Ω = " << Omega;
     EXPECT_NEAR(contact.max_radius(), fine.quarter_max_radius, 1e-12) << "Ω = " << Omega;
-    if (Omega > 0.42) EXPECT_GT(integrator.stats().events, 20) << "Ω = " << Omega;
+    if (Omega > 0.42) {
+      EXPECT_GT(integrator.stats().events, 20) << "Ω = " << Omega;
+    }
   }
 }
 
