@@ -1,6 +1,7 @@
 #include "report/handout.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
@@ -88,22 +89,16 @@ std::string hysteresis_text(const std::vector<HysteresisBand>& bands) {
   return out;
 }
 
-FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
-                       const std::vector<std::string>& left_out) {
-  FrontSheet sheet;
-  sheet.font_family = study.figures.font;
-  sheet.title = study.title;
-  sheet.facts = {
-      "whirl design-review handout · study " + study.name + " (" + study.path.filename().string() + ")",
-      "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
-      "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
-  sheet.notice = study.notice;
-
+std::optional<SheetBlock> findings_block(const Comparison& cmp) {
+  if (cmp.findings.empty()) return std::nullopt;
   SheetBlock findings = block("Findings, ranked", 9.5, true);
   for (const Finding& f : cmp.findings)
     findings.items.push_back({badge(to_string(f.status), tone_of(f.status)), f.sentence});
-  if (!findings.items.empty()) sheet.blocks.push_back(findings);
+  return findings;
+}
 
+std::optional<SheetBlock> envelope_block(const Comparison& cmp) {
+  if (cmp.envelope.empty()) return std::nullopt;
   SheetBlock envelope = block("Operating envelope (grid speeds Ω)", 8);
   SheetTable t;
   t.rows.push_back({"controller", "sweep", "synchronous", "non-synchronous", "struck-stator"});
@@ -114,16 +109,22 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
                         bands_text(d.struck)});
   }
   envelope.table = t;
-  if (!cmp.envelope.empty()) sheet.blocks.push_back(envelope);
+  return envelope;
+}
+
+std::optional<SheetBlock> hysteresis_block(const Comparison& cmp) {
   SheetBlock hysteresis = block("Hysteresis: speeds where the upward (↑) and downward (↓) sweeps differ", 8);
   SheetTable h;
   h.rows.push_back({"controller", "Ω band: regime ↑, regime ↓"});
   h.widths = {0.12, 0.88};
   for (const ControllerEnvelope& e : cmp.envelope)
     if (!e.hysteresis.empty()) h.rows.push_back({e.label, hysteresis_text(e.hysteresis)});
+  if (h.rows.size() == 1) return std::nullopt;
   hysteresis.table = h;
-  if (h.rows.size() > 1) sheet.blocks.push_back(hysteresis);
+  return hysteresis;
+}
 
+SheetBlock onsets_block(const Study& study, const Comparison& cmp) {
   auto label_of = [&](const std::string& name) {
     const ControllerSpec* c = study.find_controller(name);
     return c ? c->label : name;
@@ -143,36 +144,58 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
                       cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—",
                       cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"});
   onsets.table = o;
-  sheet.blocks.push_back(onsets);
+  return onsets;
+}
 
-  if (!cmp.claims.empty()) {
-    SheetBlock claims = block("The paper's claims", 8);
-    SheetTable c = verdict_table({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"},
-                                 {0.12, 0.30, 0.20, 0.38});
-    for (const ClaimVerdict& v : cmp.claims) {
-      const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
-      add_verdict_row(c, v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict,
-                      v.found);
-    }
-    claims.table = c;
-    sheet.blocks.push_back(claims);
+std::optional<SheetBlock> claims_block(const Comparison& cmp) {
+  if (cmp.claims.empty()) return std::nullopt;
+  SheetBlock claims = block("The paper's claims", 8);
+  SheetTable c = verdict_table({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"},
+                               {0.12, 0.30, 0.20, 0.38});
+  for (const ClaimVerdict& v : cmp.claims) {
+    const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
+    add_verdict_row(c, v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict,
+                    v.found);
   }
-  if (!cmp.paper_figures.empty()) {
-    SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
-    SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
-    for (const PaperFigureAnswer& a : cmp.paper_figures)
-      add_verdict_row(f, "Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found);
-    figs.table = f;
-    sheet.blocks.push_back(figs);
-  }
-  if (!left_out.empty()) {
-    std::string ids;
-    for (const std::string& id : left_out) ids += (ids.empty() ? "" : ", ") + id;
-    SheetBlock omitted = block("Not in this handout", 8);
-    omitted.items.push_back({std::nullopt, "To stay within " + std::to_string(study.handout.max_pages) +
-                                               " pages these figures are only in index.html: " + ids + "."});
-    sheet.blocks.push_back(omitted);
-  }
+  claims.table = c;
+  return claims;
+}
+
+std::optional<SheetBlock> paper_figures_block(const Comparison& cmp) {
+  if (cmp.paper_figures.empty()) return std::nullopt;
+  SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
+  SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
+  for (const PaperFigureAnswer& a : cmp.paper_figures)
+    add_verdict_row(f, "Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found);
+  figs.table = f;
+  return figs;
+}
+
+std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<std::string>& left_out) {
+  if (left_out.empty()) return std::nullopt;
+  std::string ids;
+  for (const std::string& id : left_out) ids += (ids.empty() ? "" : ", ") + id;
+  SheetBlock omitted = block("Not in this handout", 8);
+  omitted.items.push_back({std::nullopt, "To stay within " + std::to_string(study.handout.max_pages) +
+                                             " pages these figures are only in index.html: " + ids + "."});
+  return omitted;
+}
+
+FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
+                       const std::vector<std::string>& left_out) {
+  FrontSheet sheet;
+  sheet.font_family = study.figures.font;
+  sheet.title = study.title;
+  sheet.facts = {
+      "whirl design-review handout · study " + study.name + " (" + study.path.filename().string() + ")",
+      "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
+      "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
+  sheet.notice = study.notice;
+  std::optional<SheetBlock> blocks[] = {
+      findings_block(cmp), envelope_block(cmp),      hysteresis_block(cmp),          onsets_block(study, cmp),
+      claims_block(cmp),   paper_figures_block(cmp), left_out_block(study, left_out)};
+  for (std::optional<SheetBlock>& b : blocks)
+    if (b) sheet.blocks.push_back(std::move(*b));
   return sheet;
 }
 

@@ -48,123 +48,142 @@ bool has_tvs(const Study& study) {
   return false;
 }
 
-}  // namespace
+// The Method table's rows, added in order.
+class FactList {
+ public:
+  void add(std::string id, std::string stage, std::string setting, std::string value) {
+    facts_.push_back({std::move(id), std::move(stage), std::move(setting), std::move(value)});
+  }
+  std::vector<MethodFact> take() { return std::move(facts_); }
 
-std::vector<MethodFact> method_facts(const Study& study) {
-  const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
-  const SimulationSettings& sim = sweep.simulation;
-  const SolverSettings& solver = sim.solver;
-  const ClassifySettings& classify = sweep.classify;
-  const StabilitySettings stability = stability_settings(study);
-  const PeakOptions peaks;
-  std::vector<MethodFact> facts;
-  auto add = [&](std::string id, std::string stage, std::string setting, std::string value) {
-    facts.push_back({std::move(id), std::move(stage), std::move(setting), std::move(value)});
-  };
+ private:
+  std::vector<MethodFact> facts_;
+};
 
-  // Integration
+void integration_facts(FactList& f, const Study& study, const SolverSettings& solver) {
   if (solver.method != Method::rk4) {
-    add("integrator", "integration", "stepper",
-        solver.method == Method::dopri5 ? "dopri5: adaptive Dormand–Prince 5(4) with 4th-order dense output"
-                                        : "dop853: adaptive Dormand–Prince 8(5,3) with 7th-order dense output");
-    add("tolerance", "integration", "step tolerance (simulation.tolerance)",
-        "relative " + tolerance_text(solver.rtol) + ", absolute " + tolerance_text(solver.atol));
-    add("max_step", "integration", "longest step", tolerance_text(solver.max_step_periods) + " forcing periods");
+    f.add("integrator", "integration", "stepper",
+          solver.method == Method::dopri5 ? "dopri5: adaptive Dormand–Prince 5(4) with 4th-order dense output"
+                                          : "dop853: adaptive Dormand–Prince 8(5,3) with 7th-order dense output");
+    f.add("tolerance", "integration", "step tolerance (simulation.tolerance)",
+          "relative " + tolerance_text(solver.rtol) + ", absolute " + tolerance_text(solver.atol));
+    f.add("max_step", "integration", "longest step", tolerance_text(solver.max_step_periods) + " forcing periods");
   } else {
-    add("integrator", "integration", "stepper",
-        "rk4: fixed-step Runge–Kutta 4, " + std::to_string(solver.steps_per_period) + " steps per forcing period");
+    f.add("integrator", "integration", "stepper",
+          "rk4: fixed-step Runge–Kutta 4, " + std::to_string(solver.steps_per_period) + " steps per forcing period");
   }
   std::vector<std::string> events{"contact onset and release"};
   if (study.rotor.saturation.enabled) events.push_back("coil clip points");
   events.push_back("pole faces");
-  add("events", "integration", "located events",
-      join(events, ", ") +
-          (solver.locate_events ? ": roots on the dense output, the step ends there" : ": not located"));
-  add("strike", "integration", "struck-stator when", "x or y reaches ±" + tolerance_text(pole_face_limit));
-  add("step_budget", "integration", "step budget per speed (simulation.step_budget)",
-      std::to_string(solver.step_budget) +
-          " steps, shooting and Lyapunov runs included; past it the speed is unresolved");
+  f.add("events", "integration", "located events",
+        join(events, ", ") +
+            (solver.locate_events ? ": roots on the dense output, the step ends there" : ": not located"));
+  f.add("strike", "integration", "struck-stator when", "x or y reaches ±" + tolerance_text(pole_face_limit));
+  f.add("step_budget", "integration", "step budget per speed (simulation.step_budget)",
+        std::to_string(solver.step_budget) +
+            " steps, shooting and Lyapunov runs included; past it the speed is unresolved");
+}
 
-  // Section and transient
-  add("start", "section", "every run starts",
-      "at τ = 0 from " + state_text(sim.initial_state) + " (simulation.initial_state)");
-  add("section", "section", "section times",
-      "τ_k = (2πk + φ)/Ω with φ = " + tolerance_text(sim.section_phase) + ", landed on exactly");
-  add("settle_tol", "section", "transient ends when the section points repeat to",
-      tolerance_text(sim.settle_tol) + " (∞-norm, period n ≤ " + std::to_string(max_settle_period) +
-          ", two repetitions)");
-  add("settle_cloud_tol", "section", "transient of a non-repeating attractor ends when two windows agree to",
-      sim.settle_cloud_tol > 0.0
-          ? tolerance_text(sim.settle_cloud_tol) + " of the spread (weighted mean and spread of " +
-                std::to_string(cloud_window) + "-period windows, for " + std::to_string(cloud_hold) + " periods)"
-          : std::string("off (simulation.settle_cloud_tol = 0)"));
-  add("transient_periods", "section", "transient length",
-      "at least " + std::to_string(sim.min_transient_periods) + ", at most " + std::to_string(sim.transient_periods) +
-          " forcing periods");
-  add("section_points", "section", "recorded section points",
-      std::to_string(sim.section_points) + " per sweep speed, " + std::to_string(detail_section_points(study)) +
-          " per detail speed");
+void section_facts(FactList& f, const Study& study, const SimulationSettings& sim) {
+  f.add("start", "section", "every run starts",
+        "at τ = 0 from " + state_text(sim.initial_state) + " (simulation.initial_state)");
+  f.add("section", "section", "section times",
+        "τ_k = (2πk + φ)/Ω with φ = " + tolerance_text(sim.section_phase) + ", landed on exactly");
+  f.add("settle_tol", "section", "transient ends when the section points repeat to",
+        tolerance_text(sim.settle_tol) + " (∞-norm, period n ≤ " + std::to_string(max_settle_period) +
+            ", two repetitions)");
+  f.add("settle_cloud_tol", "section", "transient of a non-repeating attractor ends when two windows agree to",
+        sim.settle_cloud_tol > 0.0
+            ? tolerance_text(sim.settle_cloud_tol) + " of the spread (weighted mean and spread of " +
+                  std::to_string(cloud_window) + "-period windows, for " + std::to_string(cloud_hold) + " periods)"
+            : std::string("off (simulation.settle_cloud_tol = 0)"));
+  f.add("transient_periods", "section", "transient length",
+        "at least " + std::to_string(sim.min_transient_periods) + ", at most " + std::to_string(sim.transient_periods) +
+            " forcing periods");
+  f.add("section_points", "section", "recorded section points",
+        std::to_string(sim.section_points) + " per sweep speed, " + std::to_string(detail_section_points(study)) +
+            " per detail speed");
+}
 
-  // Classification
-  add("candidate_tol", "classification", "period-n candidates repeat to",
-      tolerance_text(classify.candidate_tol) + " × orbit size (loose: " + tolerance_text(classify.loose_candidate_tol) +
-          "), n ≤ " + std::to_string(classify.max_period));
-  add("newton", "classification", "Newton shooting on the n-fold map",
-      "residual below " + tolerance_text(classify.shooting.residual_tol) + " (∞-norm) within " +
-          std::to_string(classify.shooting.max_iterations) + " updates, each at most " +
-          tolerance_text(classify.shooting.max_step));
-  add("accepted", "classification", "a period-n orbit is accepted when",
-      "its largest Floquet multiplier modulus is below 1 and the section points approach it");
-  add("lyapunov", "classification", "otherwise: largest Lyapunov exponent (Benettin)",
-      std::to_string(classify.lyapunov.periods) + " periods after " +
-          std::to_string(classify.lyapunov.discard_periods) + " discarded, separation " +
-          tolerance_text(classify.lyapunov.separation) + "; within a factor 2 of the threshold, doubled up to " +
-          std::to_string(classify.lyapunov.max_periods) + " periods");
-  add("chaos_threshold", "classification", "chaotic above",
-      tolerance_text(classify.chaos_threshold) + " per forcing period");
+void classification_facts(FactList& f, const ClassifySettings& classify) {
+  f.add("candidate_tol", "classification", "period-n candidates repeat to",
+        tolerance_text(classify.candidate_tol) + " × orbit size (loose: " +
+            tolerance_text(classify.loose_candidate_tol) + "), n ≤ " + std::to_string(classify.max_period));
+  f.add("newton", "classification", "Newton shooting on the n-fold map",
+        "residual below " + tolerance_text(classify.shooting.residual_tol) + " (∞-norm) within " +
+            std::to_string(classify.shooting.max_iterations) + " updates, each at most " +
+            tolerance_text(classify.shooting.max_step));
+  f.add("accepted", "classification", "a period-n orbit is accepted when",
+        "its largest Floquet multiplier modulus is below 1 and the section points approach it");
+  f.add("lyapunov", "classification", "otherwise: largest Lyapunov exponent (Benettin)",
+        std::to_string(classify.lyapunov.periods) + " periods after " +
+            std::to_string(classify.lyapunov.discard_periods) + " discarded, separation " +
+            tolerance_text(classify.lyapunov.separation) + "; within a factor 2 of the threshold, doubled up to " +
+            std::to_string(classify.lyapunov.max_periods) + " periods");
+  f.add("chaos_threshold", "classification", "chaotic above",
+        tolerance_text(classify.chaos_threshold) + " per forcing period");
+}
 
-  // Sweep and onset
-  add("sweep", "sweep", "speeds",
-      std::to_string(study.sweep.count) + " from Ω = " + format_omega(study.sweep.from) + " to " +
-          format_omega(study.sweep.to) + ", directions " + join(direction_names(study.sweep.directions), ", "));
-  add("restart", "sweep", "each speed starts",
-      sweep.start == ChainStart::continuation
-          ? std::string("from the previous speed's attractor (the initial state after a strike)")
-          : std::string("from the initial state"));
-  add("onset_tol", "sweep", "onset",
-      "first non-synchronous grid speed, bisected to " + tolerance_text(study.sweep.onset_tol) + " in Ω");
+void sweep_facts(FactList& f, const Study& study, const SweepSettings& sweep) {
+  f.add("sweep", "sweep", "speeds",
+        std::to_string(study.sweep.count) + " from Ω = " + format_omega(study.sweep.from) + " to " +
+            format_omega(study.sweep.to) + ", directions " + join(direction_names(study.sweep.directions), ", "));
+  f.add("restart", "sweep", "each speed starts",
+        sweep.start == ChainStart::continuation
+            ? std::string("from the previous speed's attractor (the initial state after a strike)")
+            : std::string("from the initial state"));
+  f.add("onset_tol", "sweep", "onset",
+        "first non-synchronous grid speed, bisected to " + tolerance_text(study.sweep.onset_tol) + " in Ω");
+}
 
-  // Stability
+void stability_facts(FactList& f, const Study& study, const StabilitySettings& stability) {
   if (study.stability.floquet) {
-    add("continuation", "stability", "period-1 branch continued",
-        "by pseudo-arclength in (x, Ω) from the last stable synchronous speed to the grid onset + " +
-            tolerance_text(stability.beyond_onset) + ", arclength step " + tolerance_text(stability.arc.initial_step) +
-            " (" + tolerance_text(stability.arc.min_step) + " to " + tolerance_text(stability.arc.max_step) +
-            "), at most " + std::to_string(stability.arc.max_points) + " points; a period-2 branch of at most " +
-            std::to_string(stability.doubled_points) + " points from each period doubling");
-    add("crossing", "stability", "multiplier crossings",
-        "bisected to " + tolerance_text(stability.crossing.tol) + " along the arc; folds and period doublings to " +
-            tolerance_text(stability.arc.locate_tol));
+    f.add("continuation", "stability", "period-1 branch continued",
+          "by pseudo-arclength in (x, Ω) from the last stable synchronous speed to the grid onset + " +
+              tolerance_text(stability.beyond_onset) + ", arclength step " +
+              tolerance_text(stability.arc.initial_step) + " (" + tolerance_text(stability.arc.min_step) + " to " +
+              tolerance_text(stability.arc.max_step) + "), at most " + std::to_string(stability.arc.max_points) +
+              " points; a period-2 branch of at most " + std::to_string(stability.doubled_points) +
+              " points from each period doubling");
+    f.add("crossing", "stability", "multiplier crossings",
+          "bisected to " + tolerance_text(stability.crossing.tol) + " along the arc; folds and period doublings to " +
+              tolerance_text(stability.arc.locate_tol));
   } else {
-    add("continuation", "stability", "period-1 branch continued", "not computed (stability.floquet = false)");
+    f.add("continuation", "stability", "period-1 branch continued", "not computed (stability.floquet = false)");
   }
-  add("mathieu", "stability", "Mathieu check",
-      "contact-free linearisation at every sweep speed, Gauss–Legendre order 8");
+  f.add("mathieu", "stability", "Mathieu check",
+        "contact-free linearisation at every sweep speed, Gauss–Legendre order 8");
   if (has_tvs(study) && study.figures.wants("mathieu"))
-    add("mathieu_chart", "stability", "Mathieu chart (TVS)",
-        std::to_string(study.stability.mathieu_omega_count) + " × " + std::to_string(study.stability.mathieu_P2_count) +
-            " grid in Ω × P2, P2 from 0 to " + tolerance_text(study.stability.mathieu_P2_max));
+    f.add("mathieu_chart", "stability", "Mathieu chart (TVS)",
+          std::to_string(study.stability.mathieu_omega_count) + " × " +
+              std::to_string(study.stability.mathieu_P2_count) + " grid in Ω × P2, P2 from 0 to " +
+              tolerance_text(study.stability.mathieu_P2_max));
+}
 
-  // Spectra
-  add("spectrum", "spectrum", "spectra",
-      "Hann window, " + std::to_string(study.detail.spectrum_periods) + " forcing periods at the detail speeds" +
-          (study.figures.wants("cascade") ? ", " + std::to_string(cascade_periods) + " in the cascade"
-                                          : std::string()) +
-          ", " + std::to_string(sim.samples_per_period) + " samples per period");
-  add("peaks", "spectrum", "labelled peaks",
-      "the " + std::to_string(peaks.max_peaks) + " strongest within " + tolerance_text(peaks.floor_db) +
-          " dB of the largest");
-  return facts;
+void spectrum_facts(FactList& f, const Study& study, const SimulationSettings& sim) {
+  const PeakOptions peaks;
+  f.add("spectrum", "spectrum", "spectra",
+        "Hann window, " + std::to_string(study.detail.spectrum_periods) + " forcing periods at the detail speeds" +
+            (study.figures.wants("cascade") ? ", " + std::to_string(cascade_periods) + " in the cascade"
+                                            : std::string()) +
+            ", " + std::to_string(sim.samples_per_period) + " samples per period");
+  f.add("peaks", "spectrum", "labelled peaks",
+        "the " + std::to_string(peaks.max_peaks) + " strongest within " + tolerance_text(peaks.floor_db) +
+            " dB of the largest");
+}
+
+}  // namespace
+
+std::vector<MethodFact> method_facts(const Study& study) {
+  const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
+  FactList facts;
+  integration_facts(facts, study, sweep.simulation.solver);
+  section_facts(facts, study, sweep.simulation);
+  classification_facts(facts, sweep.classify);
+  sweep_facts(facts, study, sweep);
+  stability_facts(facts, study, stability_settings(study));
+  spectrum_facts(facts, study, sweep.simulation);
+  return facts.take();
 }
 
 }  // namespace whirl

@@ -39,79 +39,130 @@ std::vector<ParameterRow> parameter_rows(const Study& study) {
   return rows;
 }
 
-nlohmann::json summary_json(const Study& study, const StudyResults& results, const Comparison& comparison,
-                            const FigureSet& figures, const Provenance& provenance, int handout_pages) {
-  nlohmann::json controllers = nlohmann::json::object();
-  for (const ControllerResults& r : results.controllers) {
-    nlohmann::json onset = nlohmann::json::object();
-    nlohmann::json by_direction = nlohmann::json::object();
-    nlohmann::json intervals = nlohmann::json::array();
-    for (std::size_t i = 0; i < r.chains.size(); ++i) {
-      const std::string d = to_string(r.chains[i].spec.direction);
-      onset[d] = r.onsets[i].found ? nlohmann::json(r.onsets[i].refined) : nlohmann::json();
-      by_direction[d] = intervals_json(regime_intervals(r.chains[i]));
-      if (i == 0 || r.chains[i].spec.direction == Direction::up) intervals = by_direction[d];
-    }
-    for (const char* d : {"up", "down"})
-      if (!onset.contains(d)) onset[d] = nullptr;
-    nlohmann::json unstable = nlohmann::json::array();
-    for (const OmegaRange& u : r.mathieu.unstable_ranges) unstable.push_back({{"from", u.lo}, {"to", u.hi}});
-    controllers[r.spec.name] = {
-        {"kind", to_string(r.spec.gains.kind)},
-        {"label", r.spec.label},
-        {"gains", r.spec.gains.kind == ControllerKind::pd
-                      ? nlohmann::json{{"p", r.spec.gains.p}, {"d", r.spec.gains.d}}
-                      : nlohmann::json{{"P1", r.spec.gains.P1}, {"P2", r.spec.gains.P2}, {"d", r.spec.gains.d}}},
-        {"calibrated", r.spec.calibrated},
-        {"onset", onset},
-        {"onset_grid", [&] {
-           nlohmann::json g = nlohmann::json::object();
-           for (std::size_t i = 0; i < r.chains.size(); ++i)
-             g[to_string(r.chains[i].spec.direction)] = onset_json(r.onsets[i]);
-           return g;
-         }()},
-        {"intervals", intervals},
-        {"intervals_by_direction", by_direction},
-        {"mathieu", {{"stable", r.mathieu.stable}, {"max_multiplier", r.mathieu.max_multiplier},
-                     {"omega_at_max", r.mathieu.Omega_at_max}, {"unstable_ranges", unstable}}},
-        {"bifurcations", [&] {
-           nlohmann::json list = nlohmann::json::array();
-           if (r.stability)
-             for (const Bifurcation& b : r.stability->bifurcations)
-               list.push_back({{"omega", b.Omega}, {"type", to_string(b.type)}, {"multiplier", {b.multiplier.real(), b.multiplier.imag()}},
-                               {"angle", b.angle}, {"note", bifurcation_note(b)}, {"bracket", b.bracket}});
-           return list;
-         }()},
-        {"stability", r.stability && r.stability->ran
-                          ? nlohmann::json{{"from", r.stability->start_Omega}, {"to", r.stability->end_Omega},
-                                           {"branch_points", r.stability->branch.points.size()},
-                                           {"branch_stop", to_string(r.stability->branch.stop)},
-                                           {"branch_stop_omega", r.stability->branch.stop_Omega},
-                                           {"doubled_branches", r.stability->doubled.size()},
-                                           {"rhs_evaluations", r.stability->stats.rhs_evaluations}}
-                          : nlohmann::json()},
-        {"details", [&] {
-           nlohmann::json list = nlohmann::json::array();
-           for (const DetailResult& d : r.details)
-             list.push_back({{"omega", d.speed.Omega}, {"class", d.speed.classification.response.label()},
-                             {"evidence", d.speed.classification.evidence},
-                             {"peaks", peaks_json(d.peaks)}});
-           return list;
-         }()}};
-  }
-  nlohmann::json paper = nlohmann::json::object();
-  nlohmann::json differences = nlohmann::json::object();
-  nlohmann::json paper_onsets = nlohmann::json::object();
-  for (const auto& [name, value] : study.paper.onset) paper_onsets[name] = value;
-  paper["onset"] = paper_onsets;
-  paper["delay"] = study.paper.delay ? nlohmann::json(*study.paper.delay) : nlohmann::json();
-  nlohmann::json onset_differences = nlohmann::json::object();
+namespace {
+
+using nlohmann::json;
+
+json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(); }
+
+// Onset per direction (null when none was found, "up" and "down" always present).
+json onsets_json(const ControllerResults& r) {
+  json onset = json::object();
+  for (std::size_t i = 0; i < r.chains.size(); ++i)
+    onset[to_string(r.chains[i].spec.direction)] = r.onsets[i].found ? json(r.onsets[i].refined) : json();
+  for (const char* d : {"up", "down"})
+    if (!onset.contains(d)) onset[d] = nullptr;
+  return onset;
+}
+
+json onset_grid_json(const ControllerResults& r) {
+  json g = json::object();
+  for (std::size_t i = 0; i < r.chains.size(); ++i) g[to_string(r.chains[i].spec.direction)] = onset_json(r.onsets[i]);
+  return g;
+}
+
+json intervals_by_direction_json(const ControllerResults& r) {
+  json by_direction = json::object();
+  for (const ChainResult& chain : r.chains)
+    by_direction[to_string(chain.spec.direction)] = intervals_json(regime_intervals(chain));
+  return by_direction;
+}
+
+// The intervals of the upward chain, else of the first one.
+json intervals_first_json(const ControllerResults& r, const json& by_direction) {
+  json intervals = json::array();
+  for (std::size_t i = 0; i < r.chains.size(); ++i)
+    if (i == 0 || r.chains[i].spec.direction == Direction::up)
+      intervals = by_direction[to_string(r.chains[i].spec.direction)];
+  return intervals;
+}
+
+json gains_json(const ControllerGains& g) {
+  return g.kind == ControllerKind::pd ? json{{"p", g.p}, {"d", g.d}} : json{{"P1", g.P1}, {"P2", g.P2}, {"d", g.d}};
+}
+
+json mathieu_json(const MathieuSweep& m) {
+  json unstable = json::array();
+  for (const OmegaRange& u : m.unstable_ranges) unstable.push_back({{"from", u.lo}, {"to", u.hi}});
+  return {{"stable", m.stable},
+          {"max_multiplier", m.max_multiplier},
+          {"omega_at_max", m.Omega_at_max},
+          {"unstable_ranges", unstable}};
+}
+
+json bifurcations_json(const ControllerResults& r) {
+  json list = json::array();
+  if (r.stability)
+    for (const Bifurcation& b : r.stability->bifurcations)
+      list.push_back({{"omega", b.Omega},
+                      {"type", to_string(b.type)},
+                      {"multiplier", {b.multiplier.real(), b.multiplier.imag()}},
+                      {"angle", b.angle},
+                      {"note", bifurcation_note(b)},
+                      {"bracket", b.bracket}});
+  return list;
+}
+
+json stability_json(const ControllerResults& r) {
+  if (!r.stability || !r.stability->ran) return json();
+  const StabilityPass& s = *r.stability;
+  return {{"from", s.start_Omega},
+          {"to", s.end_Omega},
+          {"branch_points", s.branch.points.size()},
+          {"branch_stop", to_string(s.branch.stop)},
+          {"branch_stop_omega", s.branch.stop_Omega},
+          {"doubled_branches", s.doubled.size()},
+          {"rhs_evaluations", s.stats.rhs_evaluations}};
+}
+
+json details_json(const ControllerResults& r) {
+  json list = json::array();
+  for (const DetailResult& d : r.details)
+    list.push_back({{"omega", d.speed.Omega},
+                    {"class", d.speed.classification.response.label()},
+                    {"evidence", d.speed.classification.evidence},
+                    {"peaks", peaks_json(d.peaks)}});
+  return list;
+}
+
+json controller_json(const ControllerResults& r) {
+  const json by_direction = intervals_by_direction_json(r);
+  return {{"kind", to_string(r.spec.gains.kind)},
+          {"label", r.spec.label},
+          {"gains", gains_json(r.spec.gains)},
+          {"calibrated", r.spec.calibrated},
+          {"onset", onsets_json(r)},
+          {"onset_grid", onset_grid_json(r)},
+          {"intervals", intervals_first_json(r, by_direction)},
+          {"intervals_by_direction", by_direction},
+          {"mathieu", mathieu_json(r.mathieu)},
+          {"bifurcations", bifurcations_json(r)},
+          {"stability", stability_json(r)},
+          {"details", details_json(r)}};
+}
+
+json controllers_json(const StudyResults& results) {
+  json controllers = json::object();
+  for (const ControllerResults& r : results.controllers) controllers[r.spec.name] = controller_json(r);
+  return controllers;
+}
+
+// What the paper states: its onsets and delay.
+json paper_json(const Study& study) {
+  json onsets = json::object();
+  for (const auto& [name, value] : study.paper.onset) onsets[name] = value;
+  return {{"onset", onsets}, {"delay", optional_json(study.paper.delay)}};
+}
+
+json differences_json(const Comparison& comparison) {
+  json onsets = json::object();
   for (const OnsetComparison& o : comparison.onsets)
-    if (o.difference) onset_differences[o.controller] = *o.difference;
-  differences["onset"] = onset_differences;
-  differences["delay"] = comparison.delay_difference ? nlohmann::json(*comparison.delay_difference) : nlohmann::json();
-  const StatusReport status = assess_claims(study, comparison);
-  nlohmann::json claims = nlohmann::json::array();
+    if (o.difference) onsets[o.controller] = *o.difference;
+  return {{"onset", onsets}, {"delay", optional_json(comparison.delay_difference)}};
+}
+
+json claims_json(const Comparison& comparison, const StatusReport& status) {
+  json claims = json::array();
   for (const ClaimVerdict& v : comparison.claims) {
     std::string claim_status = to_string(CheckStatus::not_compared);
     for (const Check& c : status.checks)
@@ -127,127 +178,177 @@ nlohmann::json summary_json(const Study& study, const StudyResults& results, con
                       {"found", v.found},
                       {"status", claim_status}});
   }
-  nlohmann::json split = nullptr;
-  if (comparison.split)
-    split = {{"controller", comparison.split->mean_gain_controller},
-             {"onset", comparison.split->mean_gain_onset},
-             {"share_mean_gain", comparison.split->share_mean_gain},
-             {"share_modulation", 1.0 - comparison.split->share_mean_gain}};
-  nlohmann::json parameters = nlohmann::json::array();
+  return claims;
+}
+
+json split_json(const Comparison& comparison) {
+  if (!comparison.split) return nullptr;
+  return {{"controller", comparison.split->mean_gain_controller},
+          {"onset", comparison.split->mean_gain_onset},
+          {"share_mean_gain", comparison.split->share_mean_gain},
+          {"share_modulation", 1.0 - comparison.split->share_mean_gain}};
+}
+
+json comparison_json(const Study& study, const Comparison& comparison, const StatusReport& status) {
+  return {{"baseline", comparison.baseline},
+          {"modulated", comparison.modulated},
+          {"delay", optional_json(comparison.delay)},
+          {"paper", paper_json(study)},
+          {"differences", differences_json(comparison)},
+          {"claims", claims_json(comparison, status)},
+          {"mean_gain_split", split_json(comparison)},
+          {"sentences", comparison.sentences}};
+}
+
+json parameters_json(const Study& study) {
+  json parameters = json::array();
   for (const ParameterRow& p : parameter_rows(study))
     parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
-  nlohmann::json figure_list = nlohmann::json::array();
-  for (const ReportFigure& f : figures.figures) figure_list.push_back(f.id);
-  nlohmann::json missing = nlohmann::json::array();
+  return parameters;
+}
+
+json figures_json(const FigureSet& figures) {
+  json list = json::array();
+  for (const ReportFigure& f : figures.figures) list.push_back(f.id);
+  return list;
+}
+
+json missing_figures_json(const FigureSet& figures) {
+  json missing = json::array();
   for (const MissingFigure& m : figures.missing) missing.push_back({{"file", m.file}, {"reason", m.reason}});
-  nlohmann::json findings = nlohmann::json::array();
+  return missing;
+}
+
+json findings_json(const Comparison& comparison) {
+  json findings = json::array();
   for (const Finding& f : comparison.findings)
     findings.push_back(
         {{"id", f.id}, {"status", to_string(f.status)}, {"sentence", f.sentence}, {"numbers", f.numbers}});
-  nlohmann::json envelope = nlohmann::json::object();
+  return findings;
+}
+
+// Per regime, the speed bands a direction's sweep found in it.
+json direction_envelope_json(const DirectionEnvelope& d) {
+  json regimes = json::object();
+  for (Regime regime : {Regime::synchronous, Regime::non_synchronous, Regime::struck}) {
+    json bands = json::array();
+    for (const SpeedBand& b : d.bands(regime)) bands.push_back({{"from", b.from}, {"to", b.to}, {"speeds", b.speeds}});
+    regimes[to_string(regime)] = bands;
+  }
+  return regimes;
+}
+
+json envelope_json(const Comparison& comparison) {
+  json envelope = json::object();
   for (const ControllerEnvelope& e : comparison.envelope) {
-    nlohmann::json by_direction = nlohmann::json::object();
-    for (const DirectionEnvelope& d : e.directions) {
-      nlohmann::json regimes = nlohmann::json::object();
-      for (Regime regime : {Regime::synchronous, Regime::non_synchronous, Regime::struck}) {
-        nlohmann::json bands = nlohmann::json::array();
-        for (const SpeedBand& b : d.bands(regime))
-          bands.push_back({{"from", b.from}, {"to", b.to}, {"speeds", b.speeds}});
-        regimes[to_string(regime)] = bands;
-      }
-      by_direction[to_string(d.direction)] = regimes;
-    }
-    nlohmann::json hysteresis = nlohmann::json::array();
+    json by_direction = json::object();
+    for (const DirectionEnvelope& d : e.directions) by_direction[to_string(d.direction)] = direction_envelope_json(d);
+    json hysteresis = json::array();
     for (const HysteresisBand& h : e.hysteresis)
       hysteresis.push_back({{"from", h.from}, {"to", h.to}, {"up", to_string(h.up)}, {"down", to_string(h.down)}});
     envelope[e.controller] = {{"directions", by_direction}, {"hysteresis", hysteresis}};
   }
-  nlohmann::json paper_figures = nlohmann::json::array();
+  return envelope;
+}
+
+bool drawn(const FigureSet& figures, const std::string& id) {
+  return std::any_of(figures.figures.begin(), figures.figures.end(), [&](const ReportFigure& f) { return f.id == id; });
+}
+
+json paper_figures_json(const Comparison& comparison, const FigureSet& figures) {
+  json list = json::array();
   for (const PaperFigureAnswer& a : comparison.paper_figures) {
-    nlohmann::json ids = nlohmann::json::array();
+    json ids = json::array();
     for (const std::string& id : a.figure_ids)
-      for (const ReportFigure& f : figures.figures)
-        if (f.id == id) ids.push_back(id);
-    paper_figures.push_back({{"number", a.figure.number},
-                             {"shows", to_string(a.figure.shows)},
-                             {"controller", a.figure.controller},
-                             {"omega", a.figure.omega ? nlohmann::json(*a.figure.omega) : nlohmann::json()},
-                             {"paper_class", a.figure.cls},
-                             {"our_class", a.our_class},
-                             {"verdict", to_string(a.verdict)},
-                             {"found", a.found},
-                             {"figures", ids},
-                             {"strike_tau", a.strike_tau ? nlohmann::json(*a.strike_tau) : nlohmann::json()}});
+      if (drawn(figures, id)) ids.push_back(id);
+    list.push_back({{"number", a.figure.number},
+                    {"shows", to_string(a.figure.shows)},
+                    {"controller", a.figure.controller},
+                    {"omega", optional_json(a.figure.omega)},
+                    {"paper_class", a.figure.cls},
+                    {"our_class", a.our_class},
+                    {"verdict", to_string(a.verdict)},
+                    {"found", a.found},
+                    {"figures", ids},
+                    {"strike_tau", optional_json(a.strike_tau)}});
   }
-  // The study's [[map]]s (docs/maps.md): each as `whirl map --format json` prints it, with its figure's id,
-  // and what moves the onset, computed from them.
-  nlohmann::json maps = nlohmann::json::array();
+  return list;
+}
+
+// The study's [[map]]s (docs/maps.md): each as `whirl map --format json` prints it, with its figure's id.
+json maps_json(const StudyResults& results, const FigureSet& figures) {
+  json maps = json::array();
   for (const MapResult& m : results.maps) {
-    nlohmann::json entry = map_json(m);
+    json entry = map_json(m);
     const std::string id = map_stem(m.spec.controller, map_param_name(m.spec.key));
-    const bool drawn =
-        std::any_of(figures.figures.begin(), figures.figures.end(), [&](const ReportFigure& f) { return f.id == id; });
-    entry["figure"] = drawn ? nlohmann::json(id) : nlohmann::json();
-    entry["study_value"] = m.study_value ? nlohmann::json(*m.study_value) : nlohmann::json();
+    entry["figure"] = drawn(figures, id) ? json(id) : json();
+    entry["study_value"] = optional_json(m.study_value);
     maps.push_back(entry);
   }
-  nlohmann::json attribution = nullptr;
-  if (comparison.map_attribution) {
-    const MapAttribution& a = *comparison.map_attribution;
-    attribution = {{"mean_map", a.mean_map},
-                   {"modulation_map", a.modulation_map},
-                   {"verdict", a.result.verdict},
-                   {"mean_slope", a.result.mean_slope},
-                   {"modulation_slope", a.result.modulation_slope},
-                   {"mean_step", a.result.mean_step},
-                   {"modulation_step", a.result.modulation_step},
-                   {"mean_shift", a.result.mean_shift},
-                   {"modulation_shift", a.result.modulation_shift},
-                   {"mean_share", a.result.mean_share},
-                   {"sentence", a.result.sentence}};
-  }
-  nlohmann::json seconds = nlohmann::json::object();
+  return maps;
+}
+
+// What moves the onset, computed from the maps.
+json attribution_json(const Comparison& comparison) {
+  if (!comparison.map_attribution) return nullptr;
+  const MapAttribution& a = *comparison.map_attribution;
+  return {{"mean_map", a.mean_map},
+          {"modulation_map", a.modulation_map},
+          {"verdict", a.result.verdict},
+          {"mean_slope", a.result.mean_slope},
+          {"modulation_slope", a.result.modulation_slope},
+          {"mean_step", a.result.mean_step},
+          {"modulation_step", a.result.modulation_step},
+          {"mean_shift", a.result.mean_shift},
+          {"modulation_shift", a.result.modulation_shift},
+          {"mean_share", a.result.mean_share},
+          {"sentence", a.result.sentence}};
+}
+
+json study_json(const Study& study) {
+  return {{"name", study.name},
+          {"title", study.title},
+          {"file", study.path.filename().string()},
+          {"overrides", study.overrides}};
+}
+
+json sweep_json(const SweepSpec& sweep) {
+  return {{"from", sweep.from},
+          {"to", sweep.to},
+          {"count", sweep.count},
+          {"directions", direction_names(sweep.directions)},
+          {"section_points", sweep.section_points},
+          {"onset_tol", sweep.onset_tol}};
+}
+
+json provenance_json(const Provenance& provenance) {
+  json seconds = json::object();
   for (const auto& [stage, s] : provenance.seconds) seconds[stage] = s;
-  return {{"findings", findings},
+  return {{"version", provenance.version}, {"commit", provenance.commit},   {"date", provenance.date},
+          {"machine", provenance.machine}, {"threads", provenance.threads}, {"seconds", seconds}};
+}
+
+}  // namespace
+
+json summary_json(const Study& study, const StudyResults& results, const Comparison& comparison,
+                  const FigureSet& figures, const Provenance& provenance, int handout_pages) {
+  const StatusReport status = assess_claims(study, comparison);
+  return {{"findings", findings_json(comparison)},
           {"schema_version", summary_schema_version},
           {"status", status_json(status)},
-          {"study",
-           {{"name", study.name},
-            {"title", study.title},
-            {"file", study.path.filename().string()},
-            {"overrides", study.overrides}}},
-          {"controllers", controllers},
-          {"comparison",
-           {{"baseline", comparison.baseline},
-            {"modulated", comparison.modulated},
-            {"delay", comparison.delay ? nlohmann::json(*comparison.delay) : nlohmann::json()},
-            {"paper", paper},
-            {"differences", differences},
-            {"claims", claims},
-            {"mean_gain_split", split},
-            {"sentences", comparison.sentences}}},
-          {"envelope", envelope},
-          {"paper_figures", paper_figures},
-          {"maps", maps},
-          {"onset_attribution", attribution},
-          {"parameters", parameters},
-          {"sweep",
-           {{"from", study.sweep.from},
-            {"to", study.sweep.to},
-            {"count", study.sweep.count},
-            {"directions", direction_names(study.sweep.directions)},
-            {"section_points", study.sweep.section_points},
-            {"onset_tol", study.sweep.onset_tol}}},
-          {"figures", figure_list},
-          {"missing_figures", missing},
+          {"study", study_json(study)},
+          {"controllers", controllers_json(results)},
+          {"comparison", comparison_json(study, comparison, status)},
+          {"envelope", envelope_json(comparison)},
+          {"paper_figures", paper_figures_json(comparison, figures)},
+          {"maps", maps_json(results, figures)},
+          {"onset_attribution", attribution_json(comparison)},
+          {"parameters", parameters_json(study)},
+          {"sweep", sweep_json(study.sweep)},
+          {"figures", figures_json(figures)},
+          {"missing_figures", missing_figures_json(figures)},
           {"handout_pages", handout_pages},
-          {"provenance",
-           {{"version", provenance.version},
-            {"commit", provenance.commit},
-            {"date", provenance.date},
-            {"machine", provenance.machine},
-            {"threads", provenance.threads},
-            {"seconds", seconds}}}};
+          {"provenance", provenance_json(provenance)}};
 }
 
 }  // namespace whirl
