@@ -1,43 +1,12 @@
 #include "analysis/classify.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 #include "base/check.hpp"
 
 namespace whirl {
-
-std::string ResponseClass::label() const {
-  switch (kind) {
-    case ResponseKind::periodic: return "period-" + std::to_string(period);
-    case ResponseKind::quasi_periodic: return "quasi-periodic";
-    case ResponseKind::chaotic: return "chaotic";
-    case ResponseKind::struck_stator: return "struck-stator";
-    case ResponseKind::diverged: return "diverged";
-    case ResponseKind::unresolved: return "unresolved";
-  }
-  return "?";
-}
-
-ResponseClass parse_response_class(const std::string& label) {
-  if (label == "synchronous") return {ResponseKind::periodic, 1};
-  if (label == "quasi-periodic") return {ResponseKind::quasi_periodic, 0};
-  if (label == "chaotic") return {ResponseKind::chaotic, 0};
-  if (label == "struck-stator") return {ResponseKind::struck_stator, 0};
-  if (label == "diverged") return {ResponseKind::diverged, 0};
-  if (label == "unresolved") return {ResponseKind::unresolved, 0};
-  if (label.starts_with("period-")) {  // n ≥ 1 in plain digits: not "period-03", "period-+3" or "period- 3"
-    const std::string_view digits = std::string_view(label).substr(7);
-    int n = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (ec == std::errc() && end == digits.data() + digits.size() && n >= 1 && digits[0] != '0')
-      return {ResponseKind::periodic, n};
-  }
-  throw std::invalid_argument("unknown response class '" + label + "'");
-}
 
 int candidate_period(const std::vector<State>& points, double tol, int max_period) {
   const int size = static_cast<int>(points.size());

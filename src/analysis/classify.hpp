@@ -8,25 +8,11 @@
 #include <vector>
 
 #include "analysis/lyapunov.hpp"
+#include "analysis/response_class.hpp"
 #include "analysis/shooting.hpp"
 #include "integrate/stroboscope.hpp"
 
 namespace whirl {
-
-// `unresolved`: the integrator could not finish this speed within its step budget (or its step size fell to
-// the rounding floor). A result with its reason, never an onset; the chain goes on from the initial state.
-enum class ResponseKind { periodic, quasi_periodic, chaotic, struck_stator, diverged, unresolved };
-
-struct ResponseClass {
-  ResponseKind kind = ResponseKind::periodic;
-  int period = 0;             // n for period-n, else 0
-  std::string label() const;  // "period-3", "quasi-periodic", "chaotic", "struck-stator", "diverged", "unresolved"
-  bool synchronous() const { return kind == ResponseKind::periodic && period == 1; }
-  bool operator==(const ResponseClass&) const = default;
-};
-
-// Parse a label back ("synchronous" is period-1); throws std::invalid_argument for anything else.
-ResponseClass parse_response_class(const std::string& label);
 
 struct ClassifySettings {
   double candidate_tol = 1e-4;        // a period-n candidate: |P_{k+n} − P_k|∞ < candidate_tol · (orbit size)

@@ -15,15 +15,15 @@ std::string resolve_title(const std::string& given, const std::string& fallback,
   return is_journal(preset) ? "" : fallback;
 }
 
-int class_rank(const std::string& c) {
-  if (c.rfind("period-", 0) == 0) {
-    int n = std::atoi(c.c_str() + 7);
-    return n > 0 ? n : 99;
+int class_rank(const ResponseClass& c) {
+  switch (c.kind) {
+    case ResponseKind::periodic: return c.period > 0 ? c.period : 99;
+    case ResponseKind::quasi_periodic: return 100;
+    case ResponseKind::chaotic: return 101;
+    case ResponseKind::struck_stator: return 102;
+    case ResponseKind::diverged: return 103;
+    case ResponseKind::unresolved: break;
   }
-  if (c == "quasi-periodic") return 100;
-  if (c == "chaotic") return 101;
-  if (c == "struck-stator") return 102;
-  if (c == "diverged") return 103;
   return 200;
 }
 
@@ -99,8 +99,10 @@ std::vector<Tag> tags_of(const BifurcationInput& in, Extent range) {
   return tags;
 }
 
+// `layer_classes`, when given, receives the class of each scatter layer in the order of ax.series.
 Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& window, Extent values,
-                      const PanelGeometry& geometry, double plot_width_pt) {
+                      const PanelGeometry& geometry, double plot_width_pt,
+                      std::vector<ResponseClass>* layer_classes = nullptr) {
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
   const std::string coordinate = to_string(in.coordinate);
@@ -108,27 +110,29 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   ax.legend.position = LegendPosition::above;
   ax.legend.reversed = true;
 
-  std::map<std::pair<int, std::string>, ScatterSeries> layers;
+  std::map<int, std::pair<ResponseClass, ScatterSeries>> layers;  // by class_rank
   std::size_t n = std::min({in.omega.size(), in.value.size(), in.response_class.size()});
   double wlo = INFINITY, whi = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
     if (!inside(window, in.omega[i])) continue;
     wlo = std::min(wlo, in.omega[i]), whi = std::max(whi, in.omega[i]);
     if (!std::isfinite(in.value[i])) continue;
-    const std::string& c = in.response_class[i];
-    auto& layer = layers[{class_rank(c), c}];
+    const ResponseClass& c = in.response_class[i];
+    auto& [cls, layer] = layers[class_rank(c)];
+    cls = c;
     layer.x.push_back(in.omega[i]);
     layer.y.push_back(in.value[i]);
   }
   const Extent range = window ? *window : Extent{wlo, whi > wlo ? whi : wlo + 1};
   std::size_t total = 0;
-  for (auto& [key, layer] : layers) total += layer.x.size();
+  for (auto& [rank, layer] : layers) total += layer.second.x.size();
   double size = total > 50000 ? 0.7 : total > 5000 ? 0.9 : 1.2;
   // Drawn in reverse rank: a period-5 window lies on top of the quasi-periodic cloud around it.
   for (auto it = layers.rbegin(); it != layers.rend(); ++it) {
-    ScatterSeries& layer = it->second;
-    layer.label = it->first.second;
-    layer.colour = class_colour(it->first.second);
+    auto& [cls, layer] = it->second;
+    if (layer_classes) layer_classes->push_back(cls);
+    layer.label = cls.label();
+    layer.colour = class_colour(cls);
     layer.size_scale = size;
     layer.shape = total > 5000 ? MarkerShape::square : MarkerShape::disc;
     ax.series.push_back(std::move(layer));
@@ -224,12 +228,12 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
 
   // Runs that struck the stator (or diverged) leave no section points: mark them as a rug along the bottom.
   const double step = grid_step(in.omega);
-  std::map<std::string, RectSeries> rugs;
+  std::map<int, RectSeries> rugs;  // by class_rank
   const double y0 = *ax.y.min, y1 = *ax.y.min + 0.035 * (*ax.y.max - *ax.y.min);
   for (std::size_t i = 0; i < n; ++i) {
     if (std::isfinite(in.value[i]) || !inside(window, in.omega[i])) continue;
-    auto& rug = rugs[in.response_class[i]];
-    rug.label = in.response_class[i];
+    auto& rug = rugs[class_rank(in.response_class[i])];
+    rug.label = in.response_class[i].label();
     Colour col = class_colour(in.response_class[i]);
     if (!rug.rects.empty() && std::fabs(rug.rects.back().x1 - (in.omega[i] - 0.5 * step)) < 1e-9) {
       rug.rects.back().x1 = in.omega[i] + 0.5 * step;
@@ -239,7 +243,7 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   }
   // Listed after the periodic layers (the legend is read in reverse): rugs go first.
   std::vector<Series> ordered;
-  for (auto& [name, rug] : rugs) ordered.push_back(std::move(rug));
+  for (auto& [rank, rug] : rugs) ordered.push_back(std::move(rug));
   for (auto& s : ax.series) ordered.push_back(std::move(s));
   ax.series = std::move(ordered);
   if (window) ax.x.min = window->lo, ax.x.max = window->hi;
@@ -301,16 +305,23 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
   const PanelGeometry geometry = geometry_of(fig, fig.rows);
   // The label band's height depends on the tags; the tallest band sets everyone's y range.
   std::vector<Axes> panels;
+  std::vector<std::vector<ResponseClass>> panel_classes(ins.size());  // per panel, its scatter layers' classes
   double ymax = -INFINITY;
-  for (const auto& in : ins) {
-    panels.push_back(bifurcation_axes(in, in.zoom ? in.zoom : common, {vlo, vhi}, geometry, plot_width(fig)));
+  for (std::size_t i = 0; i < ins.size(); ++i) {
+    const BifurcationInput& in = ins[i];
+    panels.push_back(
+        bifurcation_axes(in, in.zoom ? in.zoom : common, {vlo, vhi}, geometry, plot_width(fig), &panel_classes[i]));
     ymax = std::max(ymax, *panels.back().y.max);
   }
-  std::map<std::pair<int, std::string>, const ScatterSeries*> classes;
-  for (const auto& ax : panels)
-    for (const auto& s : ax.series)
-      if (const auto* sc = std::get_if<ScatterSeries>(&s))
-        classes.emplace(std::pair{class_rank(sc->label), sc->label}, sc);
+  std::map<int, std::pair<ResponseClass, const ScatterSeries*>> classes;  // every panel's, by class_rank
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    std::size_t k = 0;
+    for (const auto& s : panels[i].series)
+      if (const auto* sc = std::get_if<ScatterSeries>(&s)) {
+        const ResponseClass& cls = panel_classes[i][k++];
+        classes.emplace(class_rank(cls), std::pair{cls, sc});
+      }
+  }
   for (std::size_t i = 0; i < panels.size(); ++i) {
     Axes& ax = panels[i];
     ax.y.max = ymax;
@@ -321,34 +332,33 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
   // One legend, on the top panel, listing every class of every panel: classes the top panel lacks get an
   // empty layer of their own (drawn as nothing).
   if (!panels.empty()) {
-    std::vector<Series> missing;
+    std::vector<ResponseClass>& top = panel_classes[0];  // in step with panels[0]'s scatter layers
+    std::vector<std::pair<ResponseClass, Series>> missing;
     for (auto it = classes.rbegin(); it != classes.rend(); ++it) {
-      bool present = false;
-      for (const auto& s : panels[0].series)
-        if (const auto* sc = std::get_if<ScatterSeries>(&s); sc && sc->label == it->first.second) present = true;
-      if (!present)
-        missing.push_back(ScatterSeries{.label = it->first.second,
-                                        .x = {},
-                                        .y = {},
-                                        .colour = it->second->colour,
-                                        .size_scale = it->second->size_scale,
-                                        .shape = it->second->shape,
-                                        .data_label = "",
-                                        .in_data = true});
+      const auto& [cls, sc] = it->second;
+      if (std::find(top.begin(), top.end(), cls) == top.end())
+        missing.push_back({cls, ScatterSeries{.label = cls.label(),
+                                              .x = {},
+                                              .y = {},
+                                              .colour = sc->colour,
+                                              .size_scale = sc->size_scale,
+                                              .shape = sc->shape,
+                                              .data_label = "",
+                                              .in_data = true}});
     }
     // Keep the reversed-legend order: insert each at its rank position among the scatter layers.
-    for (auto& m : missing) {
-      const int rank = class_rank(std::get<ScatterSeries>(m).label);
+    for (auto& [cls, m] : missing) {
+      const int rank = class_rank(cls);
       auto& series = panels[0].series;
-      std::size_t pos = 0, after_last = 0;
+      std::size_t pos = 0, after_last = 0, layer = 0;  // layer: the scatter layers before pos
       for (; pos < series.size(); ++pos) {
-        const auto* sc = std::get_if<ScatterSeries>(&series[pos]);
-        if (!sc) continue;
-        if (class_rank(sc->label) < rank) break;
-        after_last = pos + 1;
+        if (!std::holds_alternative<ScatterSeries>(series[pos])) continue;
+        if (class_rank(top[layer]) < rank) break;
+        after_last = pos + 1, ++layer;
       }
       if (pos == series.size()) pos = after_last;
       series.insert(series.begin() + static_cast<std::ptrdiff_t>(pos), std::move(m));
+      top.insert(top.begin() + static_cast<std::ptrdiff_t>(layer), cls);
     }
   }
   for (auto& ax : panels) fig.axes.push_back(std::move(ax));

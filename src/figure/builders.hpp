@@ -1,8 +1,7 @@
 // One builder per figure kind: plain input structs (filled by the report from analysis results) in,
-// a Figure out. Class labels are strings ("period-1", "period-5", "quasi-periodic", "chaotic",
-// "struck-stator", "diverged"); a controller comes as its ControllerLook (the study's label, colour, dash
-// and marker by study order). An empty title asks the builder for its default title — none under a
-// journal preset, whose caption carries it; "-" asks for none.
+// a Figure out. Response classes come typed (ResponseClass); their labels are only the legend text. A
+// controller comes as its ControllerLook (the study's label, colour, dash and marker by study order). An empty title
+// asks the builder for its default title — none under a journal preset, whose caption carries it; "-" asks for none.
 #pragma once
 
 #include <optional>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "analysis/direction.hpp"
+#include "analysis/response_class.hpp"
 #include "figure/figure.hpp"
 #include "figure/poincare_plane.hpp"
 #include "figure/scene3d.hpp"  // CascadeSlice
@@ -38,7 +38,7 @@ struct BifurcationInput {
   SectionCoordinate coordinate = SectionCoordinate::x;
   std::vector<double> omega;                  // one entry per section point
   std::vector<double> value;                  // the point's coordinate; NaN for speeds without points (struck-stator)
-  std::vector<std::string> response_class;    // one per point
+  std::vector<ResponseClass> response_class;  // one per point
   std::optional<double> onset;                // drawn as a dashed vertical line
   std::optional<Extent> zoom;                 // Ω range to show; unset: all
   std::vector<BifurcationBranch> branches;    // continued branches drawn over the section points
@@ -112,7 +112,7 @@ Figure poincare_figure(const PoincareInput& in, Preset preset = Preset::screen);
 // --- regime strip: one band per controller against Ω --------------------------------------------------
 struct RegimeBand {
   double from = 0, to = 0;
-  std::string response_class;
+  ResponseClass response_class;
 };
 struct RegimeRow {
   ControllerLook controller;
@@ -168,6 +168,6 @@ Figure multipliers_figure(const MultipliersInput& in, Preset preset = Preset::sc
 // The title to use: the input's, none for "-", else the default — which journal presets leave out.
 std::string resolve_title(const std::string& given, const std::string& fallback, Preset preset);
 // Canonical order of response classes for legends (period-1, period-2, …, quasi-periodic, chaotic, …).
-int class_rank(const std::string& response_class);
+int class_rank(const ResponseClass& response_class);
 
 }  // namespace whirl

@@ -124,7 +124,7 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
   for (std::size_t j = 0; j < in.slices.size(); ++j)
     for (std::size_t b = 0; b < bins; ++b) {
       mesh.vertices.push_back({bx(b), by(j), bz(grid[j][b])});
-      mesh.colours.push_back(struck[j] ? class_colour("struck-stator")
+      mesh.colours.push_back(struck[j] ? class_colour({ResponseKind::struck_stator})
                                        : sequential_colour((grid[j][b] - floor) / (top - floor)));
     }
   for (std::size_t j = 0; j + 1 < in.slices.size(); ++j)
@@ -147,7 +147,7 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
     if (!struck[j]) continue;
     any_struck = true;
     s.lines.push_back(Polyline3D{.points = {{0, by(j), 0.003}, {s.size.x, by(j), 0.003}},
-                                 .colour = class_colour("struck-stator"),
+                                 .colour = class_colour({ResponseKind::struck_stator}),
                                  .width_pt = 1.8 * s.style.line_width,
                                  .on_top = false});
   }

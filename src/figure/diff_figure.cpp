@@ -37,19 +37,21 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
 
   // The new side is drawn smaller on top: an unchanged point is a coloured dot in a grey ring, a moved one
   // leaves its grey disc bare.
-  std::map<std::pair<int, std::string>, ScatterSeries> layers;
+  std::map<int, std::pair<ResponseClass, ScatterSeries>> layers;  // by class_rank
   const OverlayLayer& n = in.new_layer;
   const std::size_t count = std::min({n.omega.size(), n.value.size(), n.response_class.size()});
   for (std::size_t i = 0; i < count; ++i) {
     if (!std::isfinite(n.value[i])) continue;
-    ScatterSeries& layer = layers[{class_rank(n.response_class[i]), n.response_class[i]}];
+    auto& [cls, layer] = layers[class_rank(n.response_class[i])];
+    cls = n.response_class[i];
     layer.x.push_back(n.omega[i]);
     layer.y.push_back(n.value[i]);
     lo = std::min(lo, n.value[i]), hi = std::max(hi, n.value[i]);
   }
-  for (auto& [key, layer] : layers) {
-    layer.label = in.new_name + ": " + key.second;
-    layer.colour = class_colour(key.second);
+  for (auto& [rank, entry] : layers) {
+    auto& [cls, layer] = entry;
+    layer.label = in.new_name + ": " + cls.label();
+    layer.colour = class_colour(cls);
     layer.size_scale = 1.5;
     ax.series.push_back(std::move(layer));
   }
@@ -65,15 +67,15 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
   for (std::size_t i = 1; i < speeds.size(); ++i)
     if (const double d = speeds[i] - speeds[i - 1]; d > 1e-12 && (step == 0.0 || d < step)) step = d;
   if (step == 0.0) step = 0.01;
-  std::map<std::string, RectSeries> rugs;
+  std::map<int, RectSeries> rugs;  // by class_rank
   const double y0 = *ax.y.min, y1 = *ax.y.min + 0.035 * (*ax.y.max - *ax.y.min);
   for (std::size_t i = 0; i < count; ++i) {
     if (std::isfinite(n.value[i])) continue;
-    RectSeries& rug = rugs[n.response_class[i]];
-    rug.label = in.new_name + ": " + n.response_class[i] + " (no section points)";
+    RectSeries& rug = rugs[class_rank(n.response_class[i])];
+    rug.label = in.new_name + ": " + n.response_class[i].label() + " (no section points)";
     rug.rects.push_back({n.omega[i] - 0.5 * step, n.omega[i] + 0.5 * step, y0, y1, class_colour(n.response_class[i])});
   }
-  for (auto& [name, rug] : rugs) ax.series.push_back(std::move(rug));
+  for (auto& [rank, rug] : rugs) ax.series.push_back(std::move(rug));
   if (o.onset)
     ax.series.push_back(MarkerLine{.label = "old onset " + format_omega(std::round(*o.onset * 1000) / 1000),
                                    .vertical = true,

@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "analysis/response_class.hpp"
 #include "figure/figure.hpp"
 
 namespace whirl {
 
-struct OverlayLayer {                       // one side's section points, as a bifurcation diagram's
-  std::vector<double> omega, value;         // one entry per section point (value: x at the section);
-                                            // NaN: a speed without points (struck the stator)
-  std::vector<std::string> response_class;  // one per point
+struct OverlayLayer {                         // one side's section points, as a bifurcation diagram's
+  std::vector<double> omega, value;           // one entry per section point (value: x at the section);
+                                              // NaN: a speed without points (struck the stator)
+  std::vector<ResponseClass> response_class;  // one per point
   std::optional<double> onset;
 };
 

@@ -23,15 +23,15 @@ Figure regime_map_figure(const RegimeMapInput& in, Preset preset) {
   const std::vector<double> xe = cell_edges(in.omega), ye = cell_edges(in.values);
 
   // One series per class, in the canonical legend order; equal neighbours along Ω merge into one rectangle.
-  std::map<std::pair<int, std::string>, RectSeries> by_class;
+  std::map<int, RectSeries> by_class;  // by class_rank
   for (std::size_t j = 0; j < ny; ++j) {
     std::size_t i = 0;
     while (i < nx) {
-      const std::string& cls = in.response_class[j * nx + i];
+      const ResponseClass& cls = in.response_class[j * nx + i];
       const std::size_t start = i;
       while (i < nx && in.response_class[j * nx + i] == cls) ++i;
-      RectSeries& series = by_class[{class_rank(cls), cls}];
-      series.label = cls == "struck-stator" ? "struck the stator" : cls;
+      RectSeries& series = by_class[class_rank(cls)];
+      series.label = cls.kind == ResponseKind::struck_stator ? "struck the stator" : cls.label();
       series.rects.push_back({xe[start], xe[i], ye[j], ye[j + 1], class_colour(cls)});
     }
   }

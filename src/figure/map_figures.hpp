@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/direction.hpp"
+#include "analysis/response_class.hpp"
 #include "figure/figure.hpp"
 
 namespace whirl {
@@ -19,16 +20,16 @@ struct MapOnsetCurve {
 
 struct RegimeMapInput {
   ControllerLook controller;
-  std::string param_label;                  // axis label (markup): "P_2", "p", "U"
-  std::string param_key;                    // CSV column: the study key
-  std::vector<double> values;               // rows, ascending
-  std::vector<double> omega;                // columns, ascending
-  std::vector<std::string> response_class;  // rows × omega, row-major: one direction's classes
-  std::optional<Direction> direction;       // which direction the cells show, named when the map has both
-  std::vector<MapOnsetCurve> onsets;        // drawn over the cells
-  std::vector<bool> mathieu_unstable;       // optional rows × omega: shaded hatch-grey over the cells
-  std::vector<double> natural_frequency;    // optional, one per row: √(gain − 1 − α/2), a dotted line
-  std::optional<double> study_value;        // the study's own value, a horizontal tag
+  std::string param_label;                    // axis label (markup): "P_2", "p", "U"
+  std::string param_key;                      // CSV column: the study key
+  std::vector<double> values;                 // rows, ascending
+  std::vector<double> omega;                  // columns, ascending
+  std::vector<ResponseClass> response_class;  // rows × omega, row-major: one direction's classes
+  std::optional<Direction> direction;         // which direction the cells show, named when the map has both
+  std::vector<MapOnsetCurve> onsets;          // drawn over the cells
+  std::vector<bool> mathieu_unstable;         // optional rows × omega: shaded hatch-grey over the cells
+  std::vector<double> natural_frequency;      // optional, one per row: √(gain − 1 − α/2), a dotted line
+  std::optional<double> study_value;          // the study's own value, a horizontal tag
   std::string title;
 };
 Figure regime_map_figure(const RegimeMapInput& in, Preset preset = Preset::screen);

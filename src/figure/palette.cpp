@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 
 namespace whirl {
@@ -19,22 +18,19 @@ constexpr std::array<Colour, 5> period_n = {palette::sky_blue, palette::bluish_g
 
 Colour controller_colour(std::size_t index) { return controller_cycle[index % controller_cycle.size()]; }
 
-Colour class_colour(std::string_view response_class) {
-  if (response_class == "quasi-periodic") return palette::reddish_purple;
-  if (response_class == "chaotic") return palette::vermillion;
-  if (response_class == "struck-stator") return palette::black;
-  if (response_class == "diverged") return palette::grey;
-  constexpr std::string_view prefix = "period-";
-  if (response_class.substr(0, prefix.size()) == prefix) {
-    auto digits = response_class.substr(prefix.size());
-    int n = 0;
-    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (ec == std::errc{} && end == digits.data() + digits.size() && n >= 1) {
-      if (n == 1) return palette::blue;
-      return period_n[std::min<std::size_t>(static_cast<std::size_t>(n - 2), period_n.size() - 1)];
-    }
+Colour class_colour(const ResponseClass& response_class) {
+  switch (response_class.kind) {
+    case ResponseKind::quasi_periodic: return palette::reddish_purple;
+    case ResponseKind::chaotic: return palette::vermillion;
+    case ResponseKind::struck_stator: return palette::black;
+    case ResponseKind::diverged: return palette::grey;
+    case ResponseKind::unresolved: return palette::dark_grey;
+    case ResponseKind::periodic: break;
   }
-  return palette::dark_grey;
+  const int n = response_class.period;
+  if (n < 1) return palette::dark_grey;
+  if (n == 1) return palette::blue;
+  return period_n[std::min<std::size_t>(static_cast<std::size_t>(n - 2), period_n.size() - 1)];
 }
 
 Colour sequential_colour(double t) {

@@ -3,7 +3,8 @@
 #pragma once
 
 #include <cstddef>
-#include <string_view>
+
+#include "analysis/response_class.hpp"
 
 namespace whirl {
 
@@ -36,9 +37,9 @@ inline constexpr Colour white = rgb_hex(0xFFFFFF);
 // name: a study's own controllers get the same distinct colours as the paper's.
 Colour controller_colour(std::size_t index);
 
-// Fixed colours per response class: "period-1", "period-n" (by n), "quasi-periodic", "chaotic",
-// "struck-stator", "diverged"; anything else is grey.
-Colour class_colour(std::string_view response_class);
+// Fixed colours per response class: period-1, period-n (by n), quasi-periodic, chaotic, struck-stator,
+// diverged; unresolved is dark grey.
+Colour class_colour(const ResponseClass& response_class);
 
 // Sequential colour-blind-safe map (viridis-like) for heights in [0, 1], used by 3D surfaces.
 Colour sequential_colour(double t);

@@ -40,22 +40,22 @@ Figure regime_strip_figure(const RegimeStripInput& in, Preset preset) {
   };
   const bool any_paper = std::any_of(in.paper.begin(), in.paper.end(), [](const auto& p) { return !p.empty(); });
   const double band_top = any_paper ? 0.18 : 0.3;  // room above the band for the paper's bar
-  std::map<std::pair<int, std::string>, RectSeries> by_class;
+  std::map<int, RectSeries> by_class;              // by class_rank
   for (std::size_t r = 0; r < in.rows.size(); ++r) {
     double centre = rows - 1 - static_cast<double>(r);  // first row on top
     ax.y.ticks.push_back({centre, row_name(in.rows[r])});
     for (const auto& iv : in.rows[r].intervals) {
       if (iv.to < lo || iv.from > hi) continue;  // not drawn, so not in the legend either
-      auto& s = by_class[{class_rank(iv.response_class), iv.response_class}];
-      s.label = iv.response_class;
+      auto& s = by_class[class_rank(iv.response_class)];
+      s.label = iv.response_class.label();
       auto [from, to] = widened(iv.from, iv.to);
       s.rects.push_back({from, to, centre - 0.3, centre + band_top, class_colour(iv.response_class)});
     }
   }
-  for (auto& [key, s] : by_class) ax.series.push_back(std::move(s));
+  for (auto& [rank, s] : by_class) ax.series.push_back(std::move(s));
   // The paper's intervals: a black-edged bar in the class colour just above the band.
   RectSeries edges{.label = "", .rects = {}}, fills{.label = "", .rects = {}};
-  std::map<std::pair<int, std::string>, RectSeries> by_class_paper;
+  std::map<int, RectSeries> by_class_paper;  // by class_rank
   for (std::size_t r = 0; r < std::min(in.paper.size(), in.rows.size()); ++r) {
     double centre = rows - 1 - static_cast<double>(r);
     for (const auto& iv : in.paper[r]) {
@@ -65,18 +65,13 @@ Figure regime_strip_figure(const RegimeStripInput& in, Preset preset) {
       edges.rects.push_back({from - pad, to + pad, centre + band_top + 0.03, centre + 0.42, palette::dark_grey});
       fills.rects.push_back({from, to, centre + band_top + 0.055, centre + 0.395, class_colour(iv.response_class)});
       // A class only the paper states still gets its legend entry (a rectangle of no area keeps the colour).
-      auto& listed = by_class_paper[{class_rank(iv.response_class), iv.response_class}];
-      listed.label = iv.response_class;
+      auto& listed = by_class_paper[class_rank(iv.response_class)];
+      listed.label = iv.response_class.label();
       if (listed.rects.empty()) listed.rects.push_back({lo, lo, centre, centre, class_colour(iv.response_class)});
     }
   }
-  for (auto& [key, s] : by_class_paper) {
-    const bool drawn = std::any_of(ax.series.begin(), ax.series.end(), [&](const Series& any) {
-      const auto* r = std::get_if<RectSeries>(&any);
-      return r && r->label == key.second;
-    });
-    if (!drawn) ax.series.push_back(std::move(s));
-  }
+  for (auto& [rank, s] : by_class_paper)
+    if (!by_class.contains(rank)) ax.series.push_back(std::move(s));
   if (!edges.rects.empty()) {
     ax.series.push_back(std::move(edges));
     ax.series.push_back(std::move(fills));

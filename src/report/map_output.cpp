@@ -77,7 +77,7 @@ RegimeMapInput regime_map_input(const MapResult& map, const ControllerLook& look
   if (spec.directions.size() > 1) in.direction = spec.directions.front();
   for (const MapChain& c : map.chains) {
     if (c.direction != spec.directions.front()) continue;
-    for (const MapSpeed& s : c.speeds) in.response_class.push_back(s.response.label());
+    for (const MapSpeed& s : c.speeds) in.response_class.push_back(s.response);
   }
   for (Direction d : spec.directions) {
     MapOnsetCurve curve{d, {}, {}};

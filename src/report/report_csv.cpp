@@ -102,11 +102,11 @@ std::vector<RegimeBand> bands_of(const ChainResult& chain) {
     // Each speed owns the half-way interval to its neighbours, so bands tile the swept range.
     const double lo = i == 0 ? speeds[i].Omega : 0.5 * (speeds[i - 1].Omega + speeds[i].Omega);
     const double hi = i + 1 == speeds.size() ? speeds[i].Omega : 0.5 * (speeds[i].Omega + speeds[i + 1].Omega);
-    const std::string label = speeds[i].classification.response.label();
-    if (!bands.empty() && bands.back().response_class == label)
+    const ResponseClass& cls = speeds[i].classification.response;
+    if (!bands.empty() && bands.back().response_class == cls)
       bands.back().to = hi;
     else
-      bands.push_back({lo, hi, label});
+      bands.push_back({lo, hi, cls});
   }
   return bands;
 }
@@ -122,7 +122,7 @@ std::string regimes_csv(const StudyResults& results, const std::string& params) 
     for (const ChainResult& chain : r.chains)
       for (const RegimeBand& b : bands_of(chain))
         csv += r.spec.name + "," + to_string(chain.spec.direction) + "," + format_omega(b.from) + "," +
-               format_omega(b.to) + "," + b.response_class + "\n";
+               format_omega(b.to) + "," + b.response_class.label() + "\n";
   return csv;
 }
 

@@ -65,7 +65,7 @@ std::string string_at(const nlohmann::json& j, const char* key, const std::strin
 
 std::string onset_text(const std::optional<double>& v) { return v ? fixed(*v, 4) : "none"; }
 
-bool is_periodic(const std::string& response_class) { return response_class.rfind("period-", 0) == 0; }
+bool is_periodic(const ResponseClass& response_class) { return response_class.kind == ResponseKind::periodic; }
 
 double hausdorff(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
   const auto directed = [](const auto& from, const auto& to) {
@@ -180,12 +180,19 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
     const std::optional<double> omega = parse_number(f[0]);
     if (!omega || *omega <= 0.0) throw DiffInputError(where + "omega must be a number > 0 (got " + f[0] + ")");
     if (f[2].empty()) throw DiffInputError(where + "class is empty");
+    ResponseClass cls;
+    try {
+      cls = parse_response_class(f[2]);
+    } catch (const std::invalid_argument&) {
+      throw DiffInputError(where + "class " + f[2] + " is not a response class (period-n, quasi-periodic, chaotic, " +
+                           "struck-stator, diverged, unresolved)");
+    }
     if (table.direction.empty()) table.direction = f[1];
     if (f[1] != table.direction)
       throw DiffInputError(where + "direction " + f[1] + " differs from the table's " + table.direction);
-    if (table.speeds.empty() || table.speeds.back().omega != *omega) table.speeds.push_back({*omega, f[2], {}});
+    if (table.speeds.empty() || table.speeds.back().omega != *omega) table.speeds.push_back({*omega, cls, {}});
     SweepSpeed& speed = table.speeds.back();
-    if (speed.response_class != f[2])
+    if (speed.response_class != cls)
       throw DiffInputError(where + "class " + f[2] + " differs from the class of the rows before it at the same speed");
     if (f[4].empty() && f[5].empty()) continue;  // a speed without section points (struck the stator)
     const std::optional<double> x = parse_number(f[4]), y = parse_number(f[5]);
@@ -317,7 +324,7 @@ std::string diff_markdown(const ReportDiff& d) {
       md += " onset delay " + onset_text(d.delay->old_delay) + " → " + onset_text(d.delay->new_delay) + ";";
     for (const PointDrift& p : d.points)
       if (p.beyond)
-        md += " " + p.controller + " " + p.response_class + " section points moved by " + fixed(p.distance, 4) +
+        md += " " + p.controller + " " + p.response_class.label() + " section points moved by " + fixed(p.distance, 4) +
               " at Ω = " + fixed(p.omega, 4) + ";";
     md.back() = '.';
     md += "\n";
@@ -356,15 +363,15 @@ std::string diff_markdown(const ReportDiff& d) {
     for (const ClassChange& c : d.classes)
       md += "| " + c.controller + " | " + c.direction + " | " +
             (c.speeds > 1 ? fixed(c.from, 4) + "–" + fixed(c.to, 4) : fixed(c.from, 4)) + " | " +
-            std::to_string(c.speeds) + " | " + c.old_class + " | " + c.new_class + " |\n";
+            std::to_string(c.speeds) + " | " + c.old_class.label() + " | " + c.new_class.label() + " |\n";
   }
   if (!d.points.empty()) {
     md +=
         "\n### Largest section-point drift among speeds of equal class\n\n"
         "| controller | direction | Ω | class | drift | |\n|---|---|---|---|---|---|\n";
     for (const PointDrift& p : d.points)
-      md += "| " + p.controller + " | " + p.direction + " | " + fixed(p.omega, 4) + " | " + p.response_class + " | " +
-            fixed(p.distance, 6) + " | " +
+      md += "| " + p.controller + " | " + p.direction + " | " + fixed(p.omega, 4) + " | " + p.response_class.label() +
+            " | " + fixed(p.distance, 6) + " | " +
             (p.periodic ? (p.beyond ? "❌ beyond " : "within ") + tol
                         : std::string("not gated (a non-periodic attractor is sampled, not fixed)")) +
             " |\n";
@@ -396,13 +403,13 @@ nlohmann::json diff_json(const ReportDiff& d) {
                        {"from", c.from},
                        {"to", c.to},
                        {"speeds", c.speeds},
-                       {"old", c.old_class},
-                       {"new", c.new_class}});
+                       {"old", c.old_class.label()},
+                       {"new", c.new_class.label()}});
   for (const PointDrift& p : d.points)
     points.push_back({{"controller", p.controller},
                       {"direction", p.direction},
                       {"omega", p.omega},
-                      {"class", p.response_class},
+                      {"class", p.response_class.label()},
                       {"distance", p.distance},
                       {"periodic", p.periodic},
                       {"beyond_tolerance", p.beyond}});

@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/response_class.hpp"
+
 namespace whirl {
 
 // A side that cannot be read or is not a whirl report (exit status 2); what() names the path.
@@ -26,7 +28,7 @@ class DiffInputError : public std::runtime_error {
 
 struct SweepSpeed {  // one speed of a sweep table, its section points in file order
   double omega = 0.0;
-  std::string response_class;                 // "period-1", "quasi-periodic", "struck-stator", …
+  ResponseClass response_class;
   std::vector<std::array<double, 2>> points;  // (x, y); none for a speed that struck the stator
 };
 
@@ -67,11 +69,12 @@ struct ClassChange {  // consecutive compared speeds with the same change of cla
   std::string controller, direction;
   double from = 0.0, to = 0.0;
   int speeds = 0;
-  std::string old_class, new_class;
+  ResponseClass old_class, new_class;
 };
 
 struct PointDrift {  // the largest section-point drift of one sweep, equal classes only
-  std::string controller, direction, response_class;
+  std::string controller, direction;
+  ResponseClass response_class;
   double omega = 0.0;
   double distance = 0.0;  // Hausdorff distance between the two speeds' (x, y) point sets
   bool periodic = false;  // only a periodic response has points that must not move

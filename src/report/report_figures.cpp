@@ -48,8 +48,7 @@ ControllerLook look_of(const Study& study, const ControllerSpec& spec) {
 std::vector<RegimeBand> paper_bands(const Study& study, const std::string& controller) {
   std::vector<RegimeBand> bands;
   for (const PaperInterval& p : study.paper.intervals)
-    if (p.controller == controller)
-      bands.push_back({p.from, p.to, p.cls == "period-n" ? "period-" + std::to_string(p.period) : p.cls});
+    if (p.controller == controller) bands.push_back({p.from, p.to, parse_response_class(p.cls)});
   return bands;
 }
 
@@ -61,11 +60,11 @@ BifurcationInput bifurcation_input(const Study& study, const ControllerResults& 
   in.coordinate = coordinate;
   const int index = state_index(coordinate);
   for (const SpeedResult& s : chain.speeds) {
-    const std::string label = s.classification.response.label();
+    const ResponseClass& cls = s.classification.response;
     if (s.section.empty()) {
       in.omega.push_back(s.Omega);
       in.value.push_back(nan_value);
-      in.response_class.push_back(label);
+      in.response_class.push_back(cls);
     }
     // A settled period-n response repeats its n points: plot (and export) each distinct point once, where
     // distinct means more than 1e-6 apart — far below a pixel, far above the settle tolerance.
@@ -76,7 +75,7 @@ BifurcationInput bifurcation_input(const Study& study, const ControllerResults& 
       plotted.push_back(v);
       in.omega.push_back(s.Omega);
       in.value.push_back(v);
-      in.response_class.push_back(label);
+      in.response_class.push_back(cls);
     }
   }
   if (onset && onset->found) in.onset = onset->refined;

@@ -18,7 +18,9 @@ whirl::Figure dense_bifurcation() {
       bool synchronous = w < 0.42 || w > 1.3;
       in.omega.push_back(w);
       in.value.push_back(synchronous ? 0.2 * w : 0.5 * std::sin(0.618 * k * 6.283 + w));
-      in.response_class.push_back(synchronous ? "period-1" : w < 0.9 ? "quasi-periodic" : "chaotic");
+      in.response_class.push_back(synchronous ? whirl::ResponseClass{whirl::ResponseKind::periodic, 1}
+                                              : whirl::ResponseClass{w < 0.9 ? whirl::ResponseKind::quasi_periodic
+                                                                             : whirl::ResponseKind::chaotic});
     }
   }
   in.onset = 0.42;

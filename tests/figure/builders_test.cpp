@@ -22,10 +22,11 @@ BifurcationInput small_bifurcation() {
   in.controller = controller_look(0, "PD");
   in.onset = 0.42;
   for (double w : {0.30, 0.35, 0.40})
-    in.omega.push_back(w), in.value.push_back(0.2), in.response_class.push_back("period-1");
+    in.omega.push_back(w), in.value.push_back(0.2), in.response_class.push_back(parse_response_class("period-1"));
   for (int k = 0; k < 5; ++k)
-    in.omega.push_back(0.475), in.value.push_back(0.1 * k), in.response_class.push_back("period-5");
-  in.omega.push_back(0.55), in.value.push_back(NAN), in.response_class.push_back("struck-stator");
+    in.omega.push_back(0.475), in.value.push_back(0.1 * k),
+        in.response_class.push_back(parse_response_class("period-5"));
+  in.omega.push_back(0.55), in.value.push_back(NAN), in.response_class.push_back(parse_response_class("struck-stator"));
   return in;
 }
 
@@ -38,7 +39,7 @@ TEST(FigureBuilders, BifurcationDrawsPeriodicWindowsOnTopAndListsThemInCanonical
   EXPECT_EQ(layers[1]->label, "period-1");
   EXPECT_EQ(layers[1]->x.size(), 3u);
   EXPECT_EQ(layers[0]->label, "period-5");
-  EXPECT_EQ(layers[0]->colour, class_colour("period-5"));
+  EXPECT_EQ(layers[0]->colour, class_colour(parse_response_class("period-5")));
   EXPECT_TRUE(f.axes[0].legend.reversed);
   auto markers = all_of<MarkerLine>(f.axes[0]);
   ASSERT_EQ(markers.size(), 1u);
@@ -145,9 +146,9 @@ TEST(FigureBuilders, BifurcationBranchesAreSolidWhereStableDashedWhereUnstableAn
 TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {
   auto a = small_bifurcation(), b = small_bifurcation();
   b.controller = controller_look(1, "TVS");
-  b.omega.push_back(0.8), b.value.push_back(0.1), b.response_class.push_back("period-1");
-  b.value[0] = 0.9;                        // a larger excursion in the second panel only
-  b.response_class[3] = "quasi-periodic";  // a class the top panel lacks
+  b.omega.push_back(0.8), b.value.push_back(0.1), b.response_class.push_back(parse_response_class("period-1"));
+  b.value[0] = 0.9;                                              // a larger excursion in the second panel only
+  b.response_class[3] = parse_response_class("quasi-periodic");  // a class the top panel lacks
   Figure f = comparison_bifurcation_figure({a, b});
   ASSERT_EQ(f.axes.size(), 2u);
   EXPECT_EQ(f.rows, 2);
@@ -249,8 +250,11 @@ TEST(FigureBuilders, PoincareVelocityPlaneIsNotEqualAspect) {
 TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
   RegimeStripInput in;
   in.rows.push_back(
-      {controller_look(0, "PD"), Direction::up, {{0.2, 0.42, "period-1"}, {0.42, 0.5, "quasi-periodic"}}, 0.42});
-  in.rows.push_back({controller_look(1, "TVS"), Direction::down, {{0.2, 0.7, "period-1"}}, 0.7});
+      {controller_look(0, "PD"),
+       Direction::up,
+       {{0.2, 0.42, parse_response_class("period-1")}, {0.42, 0.5, parse_response_class("quasi-periodic")}},
+       0.42});
+  in.rows.push_back({controller_look(1, "TVS"), Direction::down, {{0.2, 0.7, parse_response_class("period-1")}}, 0.7});
   Figure f = regime_strip_figure(in);
   ASSERT_EQ(f.axes[0].y.ticks.size(), 2u);
   EXPECT_EQ(f.axes[0].y.ticks[0].label, "PD ↑");
@@ -259,17 +263,19 @@ TEST(FigureBuilders, RegimeStripHasOneRowPerControllerColouredByClass) {
   auto bands = all_of<RectSeries>(f.axes[0]);
   ASSERT_EQ(bands.size(), 2u);
   EXPECT_EQ(bands[0]->rects.size(), 2u);  // period-1 in both rows
-  EXPECT_EQ(bands[0]->rects[0].colour, class_colour("period-1"));
+  EXPECT_EQ(bands[0]->rects[0].colour, class_colour(parse_response_class("period-1")));
 }
 
 TEST(FigureBuilders, RegimeStripKeepsSingleSpeedRegimesVisibleAndDrawsThePaperIntervals) {
   RegimeStripInput in;
-  in.rows.push_back(
-      {controller_look(0, "PD"),
-       Direction::up,
-       {{0.2, 0.4745, "period-1"}, {0.4745, 0.4750, "period-5"}, {0.475, 1.0, "chaotic"}, {1.5, 1.8, "diverged"}},
-       std::nullopt});
-  in.paper = {{{0.42, 0.46, "period-2"}}};
+  in.rows.push_back({controller_look(0, "PD"),
+                     Direction::up,
+                     {{0.2, 0.4745, parse_response_class("period-1")},
+                      {0.4745, 0.4750, parse_response_class("period-5")},
+                      {0.475, 1.0, parse_response_class("chaotic")},
+                      {1.5, 1.8, parse_response_class("diverged")}},
+                     std::nullopt});
+  in.paper = {{{0.42, 0.46, parse_response_class("period-2")}}};
   in.omega_range = Extent{0.2, 1.0};
   Figure f = regime_strip_figure(in);
   std::set<std::string> legend;
@@ -278,7 +284,8 @@ TEST(FigureBuilders, RegimeStripKeepsSingleSpeedRegimesVisibleAndDrawsThePaperIn
   for (const auto* r : all_of<RectSeries>(f.axes[0])) {
     if (!r->label.empty()) legend.insert(r->label);
     if (r->label == "period-5") p5_width = r->rects[0].x1 - r->rects[0].x0;
-    for (const auto& rect : r->rects) paper_bar |= rect.colour == class_colour("period-2") && rect.x0 == 0.42;
+    for (const auto& rect : r->rects)
+      paper_bar |= rect.colour == class_colour(parse_response_class("period-2")) && rect.x0 == 0.42;
   }
   EXPECT_GE(p5_width, 0.008 * 0.8 - 1e-12);  // widened from 0.0005 to stay visible
   EXPECT_FALSE(legend.count("diverged"));    // outside the range: not drawn, not listed

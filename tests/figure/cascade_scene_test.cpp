@@ -56,11 +56,11 @@ TEST(CascadeScene, StruckSpeedsAreBlackStripsNotLowAmplitude) {
   in.slices[5].frequency.clear(), in.slices[5].power_db.clear();
   Scene3D s = cascade_scene(in);
   const std::size_t bins = s.meshes[0].vertices.size() / in.slices.size();
-  EXPECT_EQ(s.meshes[0].colours[5 * bins + 3], class_colour("struck-stator"));
-  EXPECT_NE(s.meshes[0].colours[4 * bins + 3], class_colour("struck-stator"));
+  EXPECT_EQ(s.meshes[0].colours[5 * bins + 3], class_colour(parse_response_class("struck-stator")));
+  EXPECT_NE(s.meshes[0].colours[4 * bins + 3], class_colour(parse_response_class("struck-stator")));
   bool strip = false;
   for (const auto& l : s.lines)
-    strip |= l.colour == class_colour("struck-stator") && l.points.size() == 2 &&
+    strip |= l.colour == class_colour(parse_response_class("struck-stator")) && l.points.size() == 2 &&
              std::fabs(l.points[0].y - to_box(s.axes[1], s.size.y, in.slices[5].omega)) < 1e-12;
   EXPECT_TRUE(strip);
   EXPECT_FALSE(s.note.empty());

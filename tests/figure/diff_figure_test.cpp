@@ -7,13 +7,20 @@
 namespace whirl {
 namespace {
 
+std::vector<ResponseClass> classes(std::initializer_list<const char*> labels) {
+  std::vector<ResponseClass> out;
+  for (const char* l : labels) out.push_back(parse_response_class(l));
+  return out;
+}
+
 BifurcationOverlayInput overlay() {
   BifurcationOverlayInput in;
   in.label = "PD";
-  in.old_layer = {{0.1, 0.2, 0.3, 0.3}, {0.01, 0.05, 0.2, 0.3}, {"period-1", "period-1", "period-2", "period-2"}, 0.25};
+  in.old_layer = {
+      {0.1, 0.2, 0.3, 0.3}, {0.01, 0.05, 0.2, 0.3}, classes({"period-1", "period-1", "period-2", "period-2"}), 0.25};
   in.new_layer = {{0.1, 0.2, 0.3, 0.4},
                   {0.02, 0.06, 0.25, std::nan("")},
-                  {"period-1", "period-1", "quasi-periodic", "struck-stator"},
+                  classes({"period-1", "period-1", "quasi-periodic", "struck-stator"}),
                   0.22};
   return in;
 }
@@ -30,8 +37,9 @@ TEST(DiffFigure, OldPointsAreOneGreyLayerBeneathTheNewOnesInTheirClassColours) {
   for (const Series& s : series)
     if (const auto* p = std::get_if<ScatterSeries>(&s); p && p != old_points) {
       new_labels.push_back(p->label);
-      EXPECT_EQ(p->colour, class_colour(p->label.substr(5)));  // "new: period-1" → period-1's colour
-      EXPECT_LT(p->size_scale, old_points->size_scale);        // drawn inside the grey disc
+      EXPECT_EQ(p->colour,
+                class_colour(parse_response_class(p->label.substr(5))));  // "new: period-1" → period-1's colour
+      EXPECT_LT(p->size_scale, old_points->size_scale);                   // drawn inside the grey disc
     }
   EXPECT_EQ(new_labels, (std::vector<std::string>{"new: period-1", "new: quasi-periodic"}));
   EXPECT_EQ(fig.title, "PD: bifurcation diagram, old (grey) and new");

@@ -7,13 +7,20 @@
 #include "figure/builders.hpp"
 
 namespace whirl {
+
 namespace {
+
+std::vector<ResponseClass> classes(std::initializer_list<const char*> labels) {
+  std::vector<ResponseClass> out;
+  for (const char* l : labels) out.push_back(parse_response_class(l));
+  return out;
+}
 
 TEST(FigureCsv, TablesNameColumnsFromAxisKeys) {
   BifurcationInput in{.controller = controller_look(0, "PD"),
                       .omega = {0.3, 0.4},
                       .value = {0.1, 0.2},
-                      .response_class = {"period-1", "period-1"}};
+                      .response_class = classes({"period-1", "period-1"})};
   auto tables = figure_tables(bifurcation_figure(in));
   ASSERT_EQ(tables.size(), 1u);
   EXPECT_EQ(tables[0].series, "period-1");
@@ -39,7 +46,7 @@ TEST(FigureCsv, TidyTableHasOneHeaderWithUnitsAndParametersInComments) {
   BifurcationInput in{.controller = controller_look(0, "PD"),
                       .omega = {0.3, 0.4},
                       .value = {0.1, 0.2},
-                      .response_class = {"period-1", "quasi-periodic"},
+                      .response_class = classes({"period-1", "quasi-periodic"}),
                       .onset = 0.35};
   const std::string csv = figure_csv(bifurcation_figure(in), {"U = 0.2, Kc = 0.2"});
   EXPECT_TRUE(csv.starts_with("# "));

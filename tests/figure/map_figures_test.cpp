@@ -5,7 +5,14 @@
 #include <cmath>
 
 namespace whirl {
+
 namespace {
+
+std::vector<ResponseClass> classes(std::initializer_list<const char*> labels) {
+  std::vector<ResponseClass> out;
+  for (const char* l : labels) out.push_back(parse_response_class(l));
+  return out;
+}
 
 RegimeMapInput two_rows() {
   RegimeMapInput in;
@@ -13,8 +20,8 @@ RegimeMapInput two_rows() {
   in.param_key = "controller.tvs.P2";
   in.values = {0.0, 0.1};
   in.omega = {0.5, 0.6, 0.7, 0.8};
-  in.response_class = {"period-1", "period-1",       "struck-stator",  "struck-stator",
-                       "period-1", "quasi-periodic", "quasi-periodic", "period-1"};
+  in.response_class = classes({"period-1", "period-1", "struck-stator", "struck-stator", "period-1", "quasi-periodic",
+                               "quasi-periodic", "period-1"});
   in.onsets = {{Direction::up, {0.0, 0.1}, {0.65, 0.55}}, {Direction::down, {0.0, 0.1}, {0.62, std::nan("")}}};
   in.mathieu_unstable = {false, false, false, false, false, false, true, true};
   in.natural_frequency = {0.85, 0.85};

@@ -54,14 +54,14 @@ TEST(Palette, ControllerLookIsTheSameInEveryBuilder) {
 TEST(Palette, ResponseClassesHaveFixedDistinctColours) {
   std::set<std::tuple<double, double, double>> seen;
   for (std::string c : {"period-1", "period-2", "period-3", "period-4", "period-5", "period-6", "quasi-periodic",
-                        "chaotic", "struck-stator", "diverged"})
-    seen.insert(key(class_colour(c)));
-  EXPECT_EQ(seen.size(), 10u);
-  EXPECT_EQ(class_colour("period-1"), palette::blue);
-  EXPECT_EQ(class_colour("period-5"), palette::orange);
-  EXPECT_EQ(class_colour("period-16"), class_colour("period-7"));
-  EXPECT_EQ(class_colour("nonsense"), palette::dark_grey);
-  EXPECT_EQ(class_colour("period-x"), palette::dark_grey);
+                        "chaotic", "struck-stator", "diverged", "unresolved"})
+    seen.insert(key(class_colour(parse_response_class(c))));
+  EXPECT_EQ(seen.size(), 11u);
+  EXPECT_EQ(class_colour(parse_response_class("period-1")), palette::blue);
+  EXPECT_EQ(class_colour(parse_response_class("period-5")), palette::orange);
+  EXPECT_EQ(class_colour(parse_response_class("period-16")), class_colour(parse_response_class("period-7")));
+  EXPECT_EQ(class_colour({ResponseKind::unresolved}), palette::dark_grey);
+  EXPECT_EQ(class_colour({ResponseKind::periodic, 0}), palette::dark_grey);  // no period: not a period-n colour
 }
 
 TEST(Palette, SequentialMapRunsDarkToLight) {

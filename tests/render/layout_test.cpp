@@ -27,7 +27,8 @@ void expect_no_overlaps(const Figure& f, const std::string& what) {
 BifurcationInput wide_range() {
   BifurcationInput in{.controller = controller_look(0, "PD")};
   for (int i = 0; i <= 100; ++i)
-    in.omega.push_back(0.2 + 0.016 * i), in.value.push_back(-0.55 + 0.011 * i), in.response_class.push_back("period-1");
+    in.omega.push_back(0.2 + 0.016 * i), in.value.push_back(-0.55 + 0.011 * i),
+        in.response_class.push_back(parse_response_class("period-1"));
   return in;
 }
 

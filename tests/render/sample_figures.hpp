@@ -20,7 +20,7 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
     for (int k = 0; k < points; ++k) {
       bif.omega.push_back(w);
       bif.value.push_back(w < 0.42 ? 0.1 + 0.2 * w : 0.3 * std::sin(1.7 * k + 3 * w));
-      bif.response_class.push_back(w < 0.42 ? "period-1" : "quasi-periodic");
+      bif.response_class.push_back(parse_response_class(w < 0.42 ? "period-1" : "quasi-periodic"));
     }
   }
   bif.bifurcations = {{0.4203, "Neimark–Sacker"}};
@@ -48,10 +48,17 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
     poincare.x.push_back(0.3 * std::cos(k)), poincare.y.push_back(0.3 * std::sin(k)),
         poincare.xdot.push_back(0.2 * std::sin(k));
   out.emplace_back("poincare", poincare_figure(poincare, preset));
-  RegimeStripInput regimes{.rows = {{pd, Direction::up, {{0.1, 0.42, "period-1"}, {0.42, 2.0, "quasi-periodic"}}, 0.42},
-                                    {tvs, Direction::up, {{0.1, 0.7, "period-1"}, {0.7, 2.0, "chaotic"}}, 0.7}},
-                           .paper = {{{0.42, 0.46, "period-2"}}},
-                           .omega_range = Extent{0.1, 2.0}};
+  RegimeStripInput regimes{
+      .rows = {{pd,
+                Direction::up,
+                {{0.1, 0.42, parse_response_class("period-1")}, {0.42, 2.0, parse_response_class("quasi-periodic")}},
+                0.42},
+               {tvs,
+                Direction::up,
+                {{0.1, 0.7, parse_response_class("period-1")}, {0.7, 2.0, parse_response_class("chaotic")}},
+                0.7}},
+      .paper = {{{0.42, 0.46, parse_response_class("period-2")}}},
+      .omega_range = Extent{0.1, 2.0}};
   out.emplace_back("regimes", regime_strip_figure(regimes, preset));
   ContactInput contact{.curves = {{pd, {0.2, 0.5, 0.8}, {0.3, 0.52, 0.6}, {0, 0.3, 0.5}},
                                   {tvs, {0.2, 0.5, 0.8}, {0.2, 0.4, 0.55}, {0, 0, 0.2}}},

@@ -67,7 +67,7 @@ TEST(RenderSvg, DenseLayersAreEmbeddedImages) {
   BifurcationInput in{.controller = controller_look(0, "PD")};
   for (int i = 0; i < 20000; ++i)
     in.omega.push_back(0.2 + (i % 200) * 0.005), in.value.push_back(std::sin(i)),
-        in.response_class.push_back("chaotic");
+        in.response_class.push_back(parse_response_class("chaotic"));
   std::string svg = render_svg(bifurcation_figure(in));
   EXPECT_NE(svg.find("<image"), std::string::npos);
   EXPECT_LT(svg.size(), 3'000'000u);

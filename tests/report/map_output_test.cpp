@@ -67,7 +67,7 @@ TEST(MapOutput, AttributionSaysModulationOrBothFromTheShifts) {
 TEST(MapOutput, RegimeMapInputHoldsRowsTimesSpeedsCells) {
   const RegimeMapInput in = regime_map_input(linear_map("model.U", {0.1, 0.2, 0.3}, 0.7, 0.0), {});
   EXPECT_EQ(in.response_class.size(), 6u);
-  EXPECT_EQ(in.response_class[1], "struck-stator");
+  EXPECT_EQ(in.response_class[1].label(), "struck-stator");
   EXPECT_EQ(in.param_label, "U");
   ASSERT_EQ(in.onsets.size(), 1u);
   EXPECT_EQ(in.onsets[0].onset.size(), 3u);

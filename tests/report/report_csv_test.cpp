@@ -102,7 +102,7 @@ TEST(ReportCsv, RegimeBandsTileTheSweepFromHalfWayBetweenSpeeds) {
   EXPECT_DOUBLE_EQ(bands[0].to, 0.55);
   EXPECT_DOUBLE_EQ(bands[1].from, 0.55);
   EXPECT_DOUBLE_EQ(bands[1].to, 0.7);
-  EXPECT_EQ(bands[1].response_class, "period-2");
+  EXPECT_EQ(bands[1].response_class.label(), "period-2");
   EXPECT_DOUBLE_EQ(bands[2].to, 0.8);
   StudyResults results;
   ControllerResults r;

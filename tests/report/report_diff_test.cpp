@@ -38,11 +38,11 @@ ReportSide side(const std::string& name, nlohmann::json s, std::vector<SweepTabl
 
 SweepTable pd_sweep(double shift, const std::string& class_at_3) {
   SweepTable t{"pd", "up", {}};
-  t.speeds.push_back({0.1, "period-1", {{0.01 + shift, 0.0}}});
-  t.speeds.push_back({0.2, "period-1", {{0.05 + shift, 0.01}}});
-  t.speeds.push_back({0.3, class_at_3, {{0.2, 0.1}, {0.3, 0.1}}});
-  t.speeds.push_back({0.4, class_at_3, {{0.25, 0.1}, {0.35, 0.1}}});
-  t.speeds.push_back({0.5, "struck-stator", {}});
+  t.speeds.push_back({0.1, parse_response_class("period-1"), {{0.01 + shift, 0.0}}});
+  t.speeds.push_back({0.2, parse_response_class("period-1"), {{0.05 + shift, 0.01}}});
+  t.speeds.push_back({0.3, parse_response_class(class_at_3), {{0.2, 0.1}, {0.3, 0.1}}});
+  t.speeds.push_back({0.4, parse_response_class(class_at_3), {{0.25, 0.1}, {0.35, 0.1}}});
+  t.speeds.push_back({0.5, parse_response_class("struck-stator"), {}});
   return t;
 }
 
@@ -93,7 +93,7 @@ TEST(ReportDiff, ClassChangesAreRangesAndPointDriftIsMeasuredAmongEqualClasses) 
   EXPECT_DOUBLE_EQ(d.classes[0].from, 0.3);
   EXPECT_DOUBLE_EQ(d.classes[0].to, 0.4);
   EXPECT_EQ(d.classes[0].speeds, 2);
-  EXPECT_EQ(d.classes[0].old_class, "period-2");
+  EXPECT_EQ(d.classes[0].old_class.label(), "period-2");
   ASSERT_EQ(d.points.size(), 1u);  // only the period-1 speeds had equal classes and points
   EXPECT_NEAR(d.points[0].distance, 0.02, 1e-12);
   EXPECT_TRUE(d.points[0].periodic);
@@ -131,6 +131,7 @@ TEST(ReportDiff, ParsesTheSweepCsvAndNamesTheLineOfABadRow) {
   ASSERT_EQ(t.speeds.size(), 2u);
   EXPECT_EQ(t.speeds[0].points.size(), 2u);
   EXPECT_TRUE(t.speeds[1].points.empty());
+  EXPECT_EQ(t.speeds[1].response_class, (ResponseClass{ResponseKind::struck_stator}));
   EXPECT_EQ(t.direction, "up");
   const auto error_of = [](const std::string& text) {
     try {
@@ -148,6 +149,9 @@ TEST(ReportDiff, ParsesTheSweepCsvAndNamesTheLineOfABadRow) {
             "t.csv:2: expected 6 fields (omega,direction,class,period,x,y), got 5");
   EXPECT_EQ(error_of(std::string(header) + "0.1,up,period-1,1,0.01,nan\n"),
             "t.csv:2: x and y must be numbers (got 0.01, nan)");
+  EXPECT_EQ(error_of(std::string(header) + "0.1,up,period-1,1,0.01,0.02\n0.2,up,period-0,1,0.01,0.02\n"),
+            "t.csv:3: class period-0 is not a response class (period-n, quasi-periodic, chaotic, struck-stator, "
+            "diverged, unresolved)");
 }
 
 TEST(ReportDiff, LoadsAFolderOrASummaryAndRejectsWhatIsNotAReport) {
