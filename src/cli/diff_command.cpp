@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 const SweepTable* overlay_sweep(const ReportSide& side, const std::string& controller) {
   const SweepTable* found = nullptr;
   for (const SweepTable& t : side.sweeps)
-    if (t.controller == controller && (!found || t.direction == "up")) found = &t;
+    if (t.controller == controller && (!found || t.direction == Direction::up)) found = &t;
   return found;
 }
 
@@ -36,8 +36,8 @@ OverlayLayer layer_of(const ReportSide& side, const SweepTable& table) {
     }
   }
   const nlohmann::json& onset = side.summary["controllers"][table.controller]["onset"];
-  if (onset.contains(table.direction) && onset[table.direction].is_number())
-    layer.onset = onset[table.direction].get<double>();
+  const char* direction = to_string(table.direction);
+  if (onset.contains(direction) && onset[direction].is_number()) layer.onset = onset[direction].get<double>();
   return layer;
 }
 

@@ -19,6 +19,7 @@
 #include "report/map_study.hpp"
 #include "report/publish.hpp"
 #include "report/work_estimate.hpp"
+#include "study/run_settings.hpp"
 #include "study/study.hpp"
 
 namespace whirl::cli {
@@ -53,7 +54,14 @@ int run_map_command(const MapOptions& options) {
     std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
     return 2;
   }
-  const MapRequest request{options.controller, options.param, options.omega, options.direction, options.study};
+  MapRequest request{options.controller, options.param, options.omega, std::nullopt, options.study};
+  if (!options.direction.empty()) {
+    request.directions = requested_directions(options.direction, {});
+    if (!request.directions) {
+      std::cerr << "--direction must be up, down or both (got " << options.direction << ")\n";
+      return 2;
+    }
+  }
   MapResult map;
   map.spec = build_map(study, request);  // StudyError: exit 2 before any computation
   const int jobs = options.jobs > 0

@@ -33,6 +33,12 @@ std::vector<FigureKind> all_figure_kinds() {
   return kinds;
 }
 
+std::optional<FigureKind> figure_kind_named(std::string_view name) {
+  for (FigureKind k : all_figure_kinds())
+    if (kind_name(k) == name) return k;
+  return std::nullopt;
+}
+
 std::string format_omega(double omega) { return decimal_text(omega); }
 
 std::string figure_stem(std::string_view controller, FigureKind kind, std::optional<double> omega) {

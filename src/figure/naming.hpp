@@ -30,6 +30,8 @@ enum class FigureKind {
 std::vector<FigureKind> all_figure_kinds();
 
 std::string_view kind_name(FigureKind kind);  // "bifurcation-x", "full-spectrum", "orbit-3d", …
+// The kind kind_name gives this name, if any.
+std::optional<FigureKind> figure_kind_named(std::string_view name);
 
 // A speed Ω in figure names, labels and anchors: decimal_text (base/number_text.hpp), the shortest plain
 // decimal, so 0.55 → "0.55", 1.0 → "1", 0.30000000000000004 → "0.3". Other numbers use decimal_text.

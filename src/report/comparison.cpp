@@ -29,9 +29,8 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
     for (const SpeedResult& s : chain->speeds) {
       if (s.Omega < claim.from || s.Omega > claim.to) continue;
       ++v.speeds;
-      const std::string label = s.classification.response.label();
-      ++counts[label];
-      if (label == claim.cls) ++matching;
+      ++counts[s.classification.response.label()];
+      if (s.classification.response == claim.cls) ++matching;
     }
   }
   v.fraction = v.speeds > 0 ? static_cast<double>(matching) / v.speeds : 0.0;
@@ -48,14 +47,14 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
   }
   // The claimed class may be there at a few speeds without ranking among the commonest.
   if (matching > 0 && std::none_of(ranked.begin(), ranked.begin() + std::min<std::size_t>(3, ranked.size()),
-                                   [&](const auto& entry) { return entry.second == claim.cls; })) {
+                                   [&](const auto& entry) { return entry.second == claim.cls.label(); })) {
     double first = 0.0;
     for (const SpeedResult& s : chain->speeds)
-      if (s.Omega >= claim.from && s.Omega <= claim.to && s.classification.response.label() == claim.cls) {
+      if (s.Omega >= claim.from && s.Omega <= claim.to && s.classification.response == claim.cls) {
         first = s.Omega;
         break;
       }
-    v.found += "; " + claim.cls + " at " + std::to_string(matching) + " speed" + (matching > 1 ? "s" : "") +
+    v.found += "; " + claim.cls.label() + " at " + std::to_string(matching) + " speed" + (matching > 1 ? "s" : "") +
                " from Ω = " + fixed(first, 4);
   }
   if (v.speeds == 0) v.found = "no sweep speed in this range";
@@ -237,8 +236,9 @@ std::string mathieu_sentence(const std::string& label, const MathieuSweep& m) {
 
 std::string claim_sentence(const ClaimVerdict& v) {
   const PaperInterval& claim = v.claim;
-  return "Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label + " " + claim.cls +
-         " for " + range_text(claim) + " — " + to_string(v.verdict) + " (our upward sweep: " + v.found + ").";
+  return "Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label + " " +
+         claim.cls.label() + " for " + range_text(claim) + " — " + to_string(v.verdict) +
+         " (our upward sweep: " + v.found + ").";
 }
 
 // The comparison's sentences, in the order the summary lists them.

@@ -109,10 +109,10 @@ std::optional<DetailFact> detail_fact(const Comparison& c) {
     }
     if (*a.figure.omega != fact->omega) continue;
     fact->paper_figures.push_back(a.figure.number);
-    if (a.figure.cls.empty()) continue;
+    if (!a.figure.cls) continue;
     const bool seen = std::any_of(fact->entries.begin(), fact->entries.end(),
                                   [&](const DetailFact::Entry& e) { return e.label == a.label; });
-    if (!seen) fact->entries.push_back({a.label, a.figure.cls, a.our_class, a.strike_tau});
+    if (!seen) fact->entries.push_back({a.label, a.figure.cls->label(), a.our_class, a.strike_tau});
   }
   if (fact && fact->entries.empty()) return std::nullopt;
   return fact;
@@ -201,7 +201,7 @@ Finding map_finding(const MapFact& m) {
   f.status = FindingStatus::beyond_paper;  // the paper maps neither gain
   const auto per_unit = [](double slope) { return signed_fixed(std::abs(slope) < 5e-4 ? 0.0 : slope, 3); };
   const auto shift = [](double v) { return signed_fixed(std::abs(v) < 5e-4 ? 0.0 : v, 3); };
-  const std::string follows = m.verdict == "both" ? "both the mean gain and the modulation" : "the " + m.verdict;
+  const std::string follows = follows_text(m.verdict);
   const std::string mean = m.mean_name == "P1" ? "P1" : "PD's p";
   f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) +
                " per unit of " + mean + " (" + std::to_string(m.mean_rows) + " map rows) and " +
@@ -211,7 +211,7 @@ Finding map_finding(const MapFact& m) {
                shift(m.modulation_shift) + ".";
   f.numbers = {{"mean_slope", m.mean_slope}, {"modulation_slope", m.modulation_slope},
                {"mean_shift", m.mean_shift}, {"modulation_shift", m.modulation_shift},
-               {"mean_share", m.mean_share}, {"verdict", m.verdict},
+               {"mean_share", m.mean_share}, {"verdict", to_string(m.verdict)},
                {"mean_key", m.mean_name}};
   return f;
 }

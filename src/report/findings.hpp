@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/envelope.hpp"
+#include "report/map_output.hpp"  // OnsetDriver
 
 namespace whirl {
 
@@ -81,7 +82,7 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
   double mean_share = 0.0;                          // of the combined shift, from the mean gain
   int mean_rows = 0, modulation_rows = 0;           // map rows with an onset, used by the fits
-  std::string verdict;                              // "mean gain", "modulation" or "both" (report/map_output.hpp)
+  OnsetDriver verdict = OnsetDriver::both;
 };
 
 struct FindingFacts {  // filled by gather_facts; any may be absent for a study that lacks it

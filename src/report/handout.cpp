@@ -153,7 +153,7 @@ std::optional<SheetBlock> claims_block(const Comparison& cmp) {
   SheetTable c = verdict_table({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"},
                                {0.12, 0.30, 0.20, 0.38});
   for (const ClaimVerdict& v : cmp.claims) {
-    const std::string cls = v.claim.cls == "period-1" ? "synchronous" : v.claim.cls;
+    const std::string cls = v.claim.cls.synchronous() ? "synchronous" : v.claim.cls.label();
     add_verdict_row(c, v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict,
                     v.found);
   }

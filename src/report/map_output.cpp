@@ -94,6 +94,20 @@ RegimeMapInput regime_map_input(const MapResult& map, const ControllerLook& look
   return in;
 }
 
+const char* to_string(OnsetDriver driver) {
+  switch (driver) {
+    case OnsetDriver::mean_gain: return "mean gain";
+    case OnsetDriver::modulation: return "modulation";
+    case OnsetDriver::both: break;
+  }
+  return "both";
+}
+
+std::string follows_text(OnsetDriver driver) {
+  return driver == OnsetDriver::both ? "both the mean gain and the modulation"
+                                     : std::string("the ") + to_string(driver);
+}
+
 std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const MapResult& modulation_map,
                                                 double mean_step, double modulation_step) {
   const OnsetSlope mean = onset_slope(mean_map.chains, mean_map.spec.directions.front());
@@ -113,19 +127,20 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   const double total = std::abs(a.mean_shift) + std::abs(a.modulation_shift);
   const double mean_share = total > 0 ? std::abs(a.mean_shift) / total : 0.0;
   a.mean_share = mean_share;
-  a.verdict = mean_share >= 0.8 ? "mean gain" : mean_share <= 0.2 ? "modulation" : "both";
+  a.verdict = mean_share >= 0.8   ? OnsetDriver::mean_gain
+              : mean_share <= 0.2 ? OnsetDriver::modulation
+                                  : OnsetDriver::both;
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(3);
   const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
-  s << "The onset follows " << (a.verdict == "both" ? "both the mean gain and the modulation" : "the " + a.verdict)
-    << ": across the maps it moves by " << shown(a.mean_slope) << " per unit of mean gain (" << mean.rows << " rows, "
-    << map_param_name(mean_map.spec.key) << " " << decimal_text(mean.value_from) << "–" << decimal_text(mean.value_to)
-    << ") and by " << shown(a.modulation_slope) << " per unit of P2 (" << modulation.rows << " rows, "
-    << decimal_text(modulation.value_from) << "–" << decimal_text(modulation.value_to)
-    << "), so the step in mean gain from PD to TVS (" << decimal_text(mean_step) << ") shifts it by "
-    << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step) << ") by "
-    << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
+  s << "The onset follows " << follows_text(a.verdict) << ": across the maps it moves by " << shown(a.mean_slope)
+    << " per unit of mean gain (" << mean.rows << " rows, " << map_param_name(mean_map.spec.key) << " "
+    << decimal_text(mean.value_from) << "–" << decimal_text(mean.value_to) << ") and by " << shown(a.modulation_slope)
+    << " per unit of P2 (" << modulation.rows << " rows, " << decimal_text(modulation.value_from) << "–"
+    << decimal_text(modulation.value_to) << "), so the step in mean gain from PD to TVS (" << decimal_text(mean_step)
+    << ") shifts it by " << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step)
+    << ") by " << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
     << " % of the combined shift from the mean gain).";
   a.sentence = s.str();
   return a;

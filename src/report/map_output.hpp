@@ -33,6 +33,14 @@ RegimeMapInput regime_map_input(const MapResult& map, const ControllerLook& look
 // Markup label of a key's last part: P2 → "P_2", alpha → "α", mu → "μ".
 std::string param_label(const std::string& key);
 
+// What the onset follows: the mean gain (at least 80 % of the combined shift), the modulation (at most 20 %),
+// or both.
+enum class OnsetDriver { mean_gain, modulation, both };
+const char* to_string(OnsetDriver driver);  // "mean gain", "modulation", "both"
+// In a sentence, after "the onset follows": "the mean gain", "the modulation", "both the mean gain and the
+// modulation".
+std::string follows_text(OnsetDriver driver);
+
 // What moves the onset, from a map over the mean gain (p or P1) and one over the modulation P2 of the same
 // controller family: the onset shift each buys over the step from PD's p to the TVS gains (mean_step =
 // P1 − p, modulation_step = P2). Both shifts are slopes × steps from the maps' least-squares fits.
@@ -43,8 +51,8 @@ struct OnsetAttribution {
   double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
   double mean_share = 0.0;                          // |mean shift| / (|mean shift| + |modulation shift|)
   OnsetSlope mean_fit, modulation_fit;              // rows and value ranges the slopes come from
-  std::string verdict;                              // "mean gain", "modulation" or "both"
-  std::string sentence;                             // for the report
+  OnsetDriver verdict = OnsetDriver::both;
+  std::string sentence;  // for the report
 };
 // A share below 20 % of the total shift counts as not moving the onset. nullopt when a slope is missing.
 std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const MapResult& modulation_map,

@@ -126,10 +126,7 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
     sweep.from = omega.from, sweep.to = omega.to, sweep.count = omega.count;
   }
   spec.omegas = sweep.omegas();
-  const std::optional<std::vector<Direction>> directions = requested_directions(request.direction, sweep.directions);
-  if (!directions)
-    throw StudyError(where, "direction", "--direction must be up, down or both (got " + request.direction + ")");
-  spec.directions = *directions;
+  spec.directions = request.directions.value_or(sweep.directions);
   spec.onset_tol = study.sweep.onset_tol;
 
   // Each value as an override on top of the study's own: validated exactly as `--set KEY=VALUE` is.

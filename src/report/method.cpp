@@ -153,7 +153,7 @@ void stability_facts(FactList& f, const Study& study, const StabilitySettings& s
   }
   f.add("mathieu", "stability", "Mathieu check",
         "contact-free linearisation at every sweep speed, Gauss–Legendre order 8");
-  if (has_tvs(study) && study.figures.wants("mathieu"))
+  if (has_tvs(study) && study.figures.wants(FigureKind::mathieu))
     f.add("mathieu_chart", "stability", "Mathieu chart (TVS)",
           std::to_string(study.stability.mathieu_omega_count) + " × " +
               std::to_string(study.stability.mathieu_P2_count) + " grid in Ω × P2, P2 from 0 to " +
@@ -164,8 +164,8 @@ void spectrum_facts(FactList& f, const Study& study, const SimulationSettings& s
   const PeakOptions peaks;
   f.add("spectrum", "spectrum", "spectra",
         "Hann window, " + std::to_string(study.detail.spectrum_periods) + " forcing periods at the detail speeds" +
-            (study.figures.wants("cascade") ? ", " + std::to_string(cascade_periods) + " in the cascade"
-                                            : std::string()) +
+            (study.figures.wants(FigureKind::cascade) ? ", " + std::to_string(cascade_periods) + " in the cascade"
+                                                      : std::string()) +
             ", " + std::to_string(sim.samples_per_period) + " samples per period");
   f.add("peaks", "spectrum", "labelled peaks",
         "the " + std::to_string(peaks.max_peaks) + " strongest within " + tolerance_text(peaks.floor_db) +

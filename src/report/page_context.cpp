@@ -92,7 +92,7 @@ nlohmann::json summary_section(const Comparison& cmp) {
 nlohmann::json claims_rows(const Comparison& cmp) {
   nlohmann::json claims = nlohmann::json::array();
   for (const ClaimVerdict& v : cmp.claims) {
-    const std::string cls = v.claim.cls == "period-1" ? "synchronous (period-1)" : v.claim.cls;
+    const std::string cls = v.claim.cls.synchronous() ? "synchronous (period-1)" : v.claim.cls.label();
     claims.push_back({{"controller", v.label},
                       {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
                       {"source", v.claim.source},
@@ -151,7 +151,7 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
                              {"caption", a.figure.caption},
                              {"controller", a.label},
                              {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
-                             {"paper_class", a.figure.cls.empty() ? "—" : a.figure.cls},
+                             {"paper_class", a.figure.cls ? a.figure.cls->label() : "—"},
                              {"verdict", to_string(a.verdict)},
                              {"verdict_class", css_class(a.verdict)},
                              {"found", a.found},

@@ -85,10 +85,10 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
                  " within 20 dB of the strongest";
     }
   }
-  if (a.figure.cls.empty())
+  if (!a.figure.cls)
     a.verdict = Verdict::shown;
   else
-    a.verdict = a.our_class == a.figure.cls ? Verdict::reproduced : Verdict::not_found;
+    a.verdict = d->speed.classification.response == *a.figure.cls ? Verdict::reproduced : Verdict::not_found;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "report/comparison.hpp"
 #include "report/status.hpp"
 #include "report/summary_markdown.hpp"
+#include "study/run_settings.hpp"
 
 namespace whirl {
 
@@ -87,17 +88,13 @@ std::map<std::string, nlohmann::json> claims_by_id(const nlohmann::json& summary
   const nlohmann::json& claims = summary["comparison"].value("claims", nlohmann::json::array());
   if (!claims.is_array()) return out;
   for (const nlohmann::json& c : claims) {
-    PaperInterval claim;
-    claim.controller = string_at(c, "controller");
-    claim.cls = string_at(c, "class");
-    claim.from = number_at(c, {"from"}).value_or(0.0);
-    claim.to = number_at(c, {"to"}).value_or(0.0);
-    out[regime_check_id(claim)] = c;
+    out[regime_check_id(string_at(c, "controller"), string_at(c, "class"), number_at(c, {"from"}).value_or(0.0),
+                        number_at(c, {"to"}).value_or(0.0))] = c;
   }
   return out;
 }
 
-const SweepTable* find_sweep(const ReportSide& side, const std::string& controller, const std::string& direction) {
+const SweepTable* find_sweep(const ReportSide& side, const std::string& controller, Direction direction) {
   for (const SweepTable& t : side.sweeps)
     if (t.controller == controller && t.direction == direction) return &t;
   return nullptr;
@@ -157,8 +154,8 @@ void compare_sweeps(const SweepTable& old_table, const SweepTable& new_table, do
   for (const auto& w : {periodic, other})
     if (w) diff.points.push_back(*w);
   if (only_one_side > 0)
-    diff.notes.push_back(old_table.controller + " " + old_table.direction + " sweep: " + std::to_string(only_one_side) +
-                         " speeds are on one side's grid only and were not compared");
+    diff.notes.push_back(old_table.controller + " " + to_string(old_table.direction) + " sweep: " +
+                         std::to_string(only_one_side) + " speeds are on one side's grid only and were not compared");
 }
 
 }  // namespace
@@ -187,9 +184,11 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
       throw DiffInputError(where + "class " + f[2] + " is not a response class (period-n, quasi-periodic, chaotic, " +
                            "struck-stator, diverged, unresolved)");
     }
-    if (table.direction.empty()) table.direction = f[1];
-    if (f[1] != table.direction)
-      throw DiffInputError(where + "direction " + f[1] + " differs from the table's " + table.direction);
+    const std::optional<Direction> direction = direction_named(f[1]);
+    if (!direction) throw DiffInputError(where + "direction must be up or down (got " + f[1] + ")");
+    if (table.speeds.empty()) table.direction = *direction;
+    if (*direction != table.direction)
+      throw DiffInputError(where + "direction " + f[1] + " differs from the table's " + to_string(table.direction));
     if (table.speeds.empty() || table.speeds.back().omega != *omega) table.speeds.push_back({*omega, cls, {}});
     SweepSpeed& speed = table.speeds.back();
     if (speed.response_class != cls)
@@ -226,12 +225,13 @@ ReportSide load_report_side(const fs::path& path) {
       throw DiffInputError(summary_path.string() + ": controllers." + name + ".onset must be an object");
   if (!folder) return side;
   for (const auto& [name, c] : side.summary["controllers"].items())
-    for (const char* direction : {"up", "down"}) {
-      const fs::path csv = path / "data" / (name + "-sweep-" + direction + ".csv");
+    for (const Direction direction : {Direction::up, Direction::down}) {
+      const fs::path csv = path / "data" / (name + "-sweep-" + to_string(direction) + ".csv");
       if (!fs::is_regular_file(csv, error)) continue;
       SweepTable table = parse_sweep_csv(read_text(csv), csv.string());
       if (table.direction != direction && !table.speeds.empty())
-        throw DiffInputError(csv.string() + ": rows say direction " + table.direction + ", the file name " + direction);
+        throw DiffInputError(csv.string() + ": rows say direction " + to_string(table.direction) + ", the file name " +
+                             to_string(direction));
       table.controller = name;
       table.direction = direction;
       side.sweeps.push_back(std::move(table));
@@ -269,8 +269,9 @@ ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, 
       continue;
     }
     const nlohmann::json& o = old_controllers[name];
-    for (const char* direction : {"up", "down"}) {
-      const std::optional<double> a = number_at(o, {"onset", direction}), b = number_at(n, {"onset", direction});
+    for (const Direction direction : {Direction::up, Direction::down}) {
+      const std::optional<double> a = number_at(o, {"onset", to_string(direction)}),
+                                  b = number_at(n, {"onset", to_string(direction)});
       if (a == b) continue;
       const bool beyond = !a || !b || std::abs(*b - *a) > tolerance;
       diff.onsets.push_back({name, string_at(n, "label", name), direction, a, b, beyond});
@@ -317,7 +318,7 @@ std::string diff_markdown(const ReportDiff& d) {
     md += "**❌ Drift beyond the tolerance " + tol + ":**";
     for (const OnsetDrift& o : d.onsets)
       if (o.beyond)
-        md += " " + o.label + " onset (" + o.direction + ") " + onset_text(o.old_onset) + " → " +
+        md += " " + o.label + " onset (" + to_string(o.direction) + ") " + onset_text(o.old_onset) + " → " +
               onset_text(o.new_onset) +
               (o.old_onset && o.new_onset ? " (" + signed_fixed(*o.new_onset - *o.old_onset, 4) + ")" : "") + ";";
     if (d.delay && d.delay->beyond)
@@ -340,7 +341,7 @@ std::string diff_markdown(const ReportDiff& d) {
   if (!d.onsets.empty()) {
     md += "\n### Onsets\n\n| controller | direction | old | new | drift | |\n|---|---|---|---|---|---|\n";
     for (const OnsetDrift& o : d.onsets)
-      md += "| " + markdown_cell(o.label) + " | " + o.direction + " | " + onset_text(o.old_onset) + " | " +
+      md += "| " + markdown_cell(o.label) + " | " + to_string(o.direction) + " | " + onset_text(o.old_onset) + " | " +
             onset_text(o.new_onset) + " | " +
             (o.old_onset && o.new_onset ? signed_fixed(*o.new_onset - *o.old_onset, 4) : std::string("—")) + " | " +
             (o.beyond ? "❌ beyond " : "within ") + tol + " |\n";
@@ -361,7 +362,7 @@ std::string diff_markdown(const ReportDiff& d) {
         "\n### Speeds whose class changed\n\n| controller | direction | Ω | speeds | old | new "
         "|\n|---|---|---|---|---|---|\n";
     for (const ClassChange& c : d.classes)
-      md += "| " + c.controller + " | " + c.direction + " | " +
+      md += "| " + c.controller + " | " + to_string(c.direction) + " | " +
             (c.speeds > 1 ? fixed(c.from, 4) + "–" + fixed(c.to, 4) : fixed(c.from, 4)) + " | " +
             std::to_string(c.speeds) + " | " + c.old_class.label() + " | " + c.new_class.label() + " |\n";
   }
@@ -370,8 +371,8 @@ std::string diff_markdown(const ReportDiff& d) {
         "\n### Largest section-point drift among speeds of equal class\n\n"
         "| controller | direction | Ω | class | drift | |\n|---|---|---|---|---|---|\n";
     for (const PointDrift& p : d.points)
-      md += "| " + p.controller + " | " + p.direction + " | " + fixed(p.omega, 4) + " | " + p.response_class.label() +
-            " | " + fixed(p.distance, 6) + " | " +
+      md += "| " + p.controller + " | " + to_string(p.direction) + " | " + fixed(p.omega, 4) + " | " +
+            p.response_class.label() + " | " + fixed(p.distance, 6) + " | " +
             (p.periodic ? (p.beyond ? "❌ beyond " : "within ") + tol
                         : std::string("not gated (a non-periodic attractor is sampled, not fixed)")) +
             " |\n";
@@ -390,7 +391,7 @@ nlohmann::json diff_json(const ReportDiff& d) {
   for (const OnsetDrift& o : d.onsets)
     onsets.push_back(
         {{"controller", o.controller},
-         {"direction", o.direction},
+         {"direction", to_string(o.direction)},
          {"old", number(o.old_onset)},
          {"new", number(o.new_onset)},
          {"drift", o.old_onset && o.new_onset ? nlohmann::json(*o.new_onset - *o.old_onset) : nlohmann::json()},
@@ -399,7 +400,7 @@ nlohmann::json diff_json(const ReportDiff& d) {
     verdicts.push_back({{"id", v.id}, {"claim", v.name}, {"old", v.old_verdict}, {"new", v.new_verdict}});
   for (const ClassChange& c : d.classes)
     classes.push_back({{"controller", c.controller},
-                       {"direction", c.direction},
+                       {"direction", to_string(c.direction)},
                        {"from", c.from},
                        {"to", c.to},
                        {"speeds", c.speeds},
@@ -407,7 +408,7 @@ nlohmann::json diff_json(const ReportDiff& d) {
                        {"new", c.new_class.label()}});
   for (const PointDrift& p : d.points)
     points.push_back({{"controller", p.controller},
-                      {"direction", p.direction},
+                      {"direction", to_string(p.direction)},
                       {"omega", p.omega},
                       {"class", p.response_class.label()},
                       {"distance", p.distance},

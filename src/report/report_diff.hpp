@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/direction.hpp"
 #include "analysis/response_class.hpp"
 
 namespace whirl {
@@ -33,7 +34,8 @@ struct SweepSpeed {  // one speed of a sweep table, its section points in file o
 };
 
 struct SweepTable {  // read from data/<controller>-sweep-<direction>.csv
-  std::string controller, direction;
+  std::string controller;
+  Direction direction = Direction::up;
   std::vector<SweepSpeed> speeds;  // file order (an upward sweep ascends, a downward one descends)
 };
 
@@ -51,7 +53,8 @@ ReportSide load_report_side(const std::filesystem::path& path);
 SweepTable parse_sweep_csv(const std::string& text, const std::string& name);
 
 struct OnsetDrift {
-  std::string controller, label, direction;
+  std::string controller, label;
+  Direction direction = Direction::up;
   std::optional<double> old_onset, new_onset;  // none: synchronous over that side's whole sweep
   bool beyond = false;                         // moved by more than the tolerance, appeared or vanished
 };
@@ -66,14 +69,16 @@ struct VerdictChange {  // a paper claim judged differently
 };
 
 struct ClassChange {  // consecutive compared speeds with the same change of class
-  std::string controller, direction;
+  std::string controller;
+  Direction direction = Direction::up;
   double from = 0.0, to = 0.0;
   int speeds = 0;
   ResponseClass old_class, new_class;
 };
 
 struct PointDrift {  // the largest section-point drift of one sweep, equal classes only
-  std::string controller, direction;
+  std::string controller;
+  Direction direction = Direction::up;
   ResponseClass response_class;
   double omega = 0.0;
   double distance = 0.0;  // Hausdorff distance between the two speeds' (x, y) point sets

@@ -48,7 +48,7 @@ ControllerLook look_of(const Study& study, const ControllerSpec& spec) {
 std::vector<RegimeBand> paper_bands(const Study& study, const std::string& controller) {
   std::vector<RegimeBand> bands;
   for (const PaperInterval& p : study.paper.intervals)
-    if (p.controller == controller) bands.push_back({p.from, p.to, parse_response_class(p.cls)});
+    if (p.controller == controller) bands.push_back({p.from, p.to, p.cls});
   return bands;
 }
 
@@ -163,7 +163,7 @@ std::size_t tail_start(const DetailResult& d, std::size_t periods, int samples_p
 void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
   for (const SectionCoordinate coordinate : {SectionCoordinate::x, SectionCoordinate::y}) {
     const FigureKind kind = coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
-    if (!c.chain || !c.study.figures.wants(kind_name(kind))) continue;
+    if (!c.chain || !c.study.figures.wants(kind)) continue;
     const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
     std::vector<Extent> windows;
     for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
@@ -174,7 +174,7 @@ void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, F
 }
 
 void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.chain || !c.study.figures.wants("multipliers")) return;
+  if (!c.chain || !c.study.figures.wants(FigureKind::multipliers)) return;
   MultipliersInput in;
   in.curves.push_back(sweep_multiplier_curve(c.study, c.r, *c.chain));
   const SweepFacts sweep = c.sweep();
@@ -194,7 +194,7 @@ void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, Fi
 }
 
 void add_mathieu_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.r.chart || !c.study.figures.wants("mathieu")) return;
+  if (!c.r.chart || !c.study.figures.wants(FigureKind::mathieu)) return;
   MathieuInput in;
   in.controller = c.look();
   in.omega = c.r.chart->Omega;
@@ -229,7 +229,7 @@ void add_strike_figures(const ControllerContext& c, const DetailResult& d, Figur
 }
 
 void add_orbit_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants("orbit")) return;
+  if (!c.study.figures.wants(FigureKind::orbit)) return;
   const int samples = c.study.simulation.samples_per_period;
   OrbitInput in;
   in.controller = c.look();
@@ -262,14 +262,14 @@ SpectrumInput spectrum_input(const ControllerContext& c, const DetailResult& d, 
 }
 
 void add_spectrum_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!d.spectrum || !c.study.figures.wants("spectrum")) return;
+  if (!d.spectrum || !c.study.figures.wants(FigureKind::spectrum)) return;
   const SpectrumInput in = spectrum_input(c, d, *d.spectrum, d.peaks);
   writer.add(set, spectrum_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::spectrum, d.speed.Omega),
              c.name(), d.speed.Omega, spectrum_caption(c.detail(d), d.spectrum->periods), c.key_speed(d.speed.Omega));
 }
 
 void add_full_spectrum_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!d.full || !c.study.figures.wants("full-spectrum")) return;
+  if (!d.full || !c.study.figures.wants(FigureKind::full_spectrum)) return;
   const SpectrumInput in = spectrum_input(c, d, *d.full, d.full_peaks);
   writer.add(set, full_spectrum_figure(in, writer.preset()),
              figure_stem(c.name(), FigureKind::full_spectrum, d.speed.Omega), c.name(), d.speed.Omega,
@@ -277,7 +277,7 @@ void add_full_spectrum_figure(const ControllerContext& c, const DetailResult& d,
 }
 
 void add_poincare_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants("poincare")) return;
+  if (!c.study.figures.wants(FigureKind::poincare)) return;
   PoincareInput in;
   in.controller = c.look();
   in.omega = d.speed.Omega;
@@ -298,7 +298,7 @@ void add_detail_figures(const ControllerContext& c, const DetailResult& d, Figur
   if (d.speed.series.empty()) {
     set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response.label(),
                                             d.speed.classification.evidence, d.strike.has_value()));
-    if (d.strike && c.study.figures.wants("orbit")) add_strike_figures(c, d, writer, set);
+    if (d.strike && c.study.figures.wants(FigureKind::orbit)) add_strike_figures(c, d, writer, set);
     return;
   }
   add_orbit_figure(c, d, writer, set);
@@ -328,7 +328,7 @@ std::vector<CascadeSlice> cascade_slices(const ControllerResults& r, std::option
 }
 
 void add_cascade_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (c.r.cascade.empty() || !c.study.figures.wants("cascade")) return;
+  if (c.r.cascade.empty() || !c.study.figures.wants(FigureKind::cascade)) return;
   CascadeInput in;
   in.controller = c.look();
   in.slices = cascade_slices(c.r, &CascadeSpectrum::spectrum);
@@ -339,7 +339,7 @@ void add_cascade_figure(const ControllerContext& c, FigureWriter& writer, Figure
 }
 
 void add_waterfall_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (c.r.cascade.empty() || !c.study.figures.wants("waterfall")) return;
+  if (c.r.cascade.empty() || !c.study.figures.wants(FigureKind::waterfall)) return;
   WaterfallInput in;
   in.controller = c.look();
   in.slices = cascade_slices(c.r, &CascadeSpectrum::full);
@@ -355,7 +355,7 @@ void add_waterfall_figure(const ControllerContext& c, FigureWriter& writer, Figu
 
 // One 3D orbit per controller: the first detail speed with a steady orbit.
 void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants("orbit")) return;
+  if (!c.study.figures.wants(FigureKind::orbit)) return;
   const auto d = std::find_if(c.r.details.begin(), c.r.details.end(),
                               [](const DetailResult& detail) { return !detail.speed.series.empty(); });
   if (d == c.r.details.end()) return;
@@ -389,7 +389,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
 
 void add_compare_bifurcation_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
                                     FigureSet& set) {
-  if (!study.figures.wants("bifurcation-x")) return;
+  if (!study.figures.wants(FigureKind::bifurcation_x)) return;
   std::vector<BifurcationInput> ins;
   for (const ControllerResults& r : results.controllers)
     if (const ChainResult* chain = r.main_chain())
@@ -400,7 +400,7 @@ void add_compare_bifurcation_figure(const Study& study, const StudyResults& resu
 }
 
 void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  if (!study.figures.wants("regimes")) return;
+  if (!study.figures.wants(FigureKind::regimes)) return;
   const std::string params = parameters_text(study);
   RegimeStripInput in;
   for (const ControllerResults& r : results.controllers)
@@ -420,7 +420,7 @@ void add_regimes_figure(const Study& study, const StudyResults& results, FigureW
 }
 
 void add_contact_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  if (!study.figures.wants("contact")) return;
+  if (!study.figures.wants(FigureKind::contact)) return;
   ContactInput in;
   in.clearance = study.rotor.clearance;
   for (const ControllerResults& r : results.controllers) {
@@ -442,7 +442,7 @@ void add_contact_figure(const Study& study, const StudyResults& results, FigureW
 
 void add_compare_multipliers_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
                                     FigureSet& set) {
-  if (!study.figures.wants("multipliers")) return;
+  if (!study.figures.wants(FigureKind::multipliers)) return;
   MultipliersInput in;
   for (const ControllerResults& r : results.controllers)
     if (const ChainResult* chain = r.main_chain()) in.curves.push_back(sweep_multiplier_curve(study, r, *chain));
@@ -534,12 +534,13 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   if (!raster_only.empty() && !vector_formats.empty()) {
     std::string ids;
     for (const std::string& id : raster_only) ids += (ids.empty() ? "" : ", ") + id;
-    set.notes.push_back(
-        "3D figures (" + ids + ") are OSMesa rasters: PNG only, not " +
-        (vector_formats.size() == 2        ? std::string("SVG or PDF")
-         : vector_formats.front() == "svg" ? "SVG"
-                                           : "PDF") +
-        (study.figures.wants("waterfall") ? "; each cascade's vector companion is <controller>-waterfall." : "."));
+    set.notes.push_back("3D figures (" + ids + ") are OSMesa rasters: PNG only, not " +
+                        (vector_formats.size() == 2        ? std::string("SVG or PDF")
+                         : vector_formats.front() == "svg" ? "SVG"
+                                                           : "PDF") +
+                        (study.figures.wants(FigureKind::waterfall)
+                             ? "; each cascade's vector companion is <controller>-waterfall."
+                             : "."));
   }
   number_figures(set, study);
   return set;

@@ -144,7 +144,7 @@ void run_detail_stage(const Study& study, const RunOptions& options, const Resul
 // Cascade spectra at evenly spread sweep speeds, each continued from the up sweep's attractor just below.
 void run_cascade_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
                        std::vector<ControllerResults>& results) {
-  if (!study.figures.wants("cascade") && !study.figures.wants("waterfall")) return;
+  if (!study.figures.wants(FigureKind::cascade) && !study.figures.wants(FigureKind::waterfall)) return;
   SweepSettings settings = sweep_settings(study, cascade_periods);
   settings.keep_series = true;
   const std::vector<double> omegas = study.sweep.omegas();
@@ -176,7 +176,7 @@ void run_mathieu_stage(const Study& study, const RunOptions& options, std::vecto
   const std::vector<double> omegas = study.sweep.omegas();
   for (ControllerResults& r : results) {
     r.mathieu = mathieu_sweep(study.rotor, r.spec.gains, omegas);
-    if (r.spec.gains.kind != ControllerKind::tvs || !study.figures.wants("mathieu")) continue;
+    if (r.spec.gains.kind != ControllerKind::tvs || !study.figures.wants(FigureKind::mathieu)) continue;
     std::vector<double> chart_omega, chart_P2;
     const int nO = study.stability.mathieu_omega_count, nP = study.stability.mathieu_P2_count;
     for (int i = 0; i < nO; ++i)

@@ -21,8 +21,12 @@ int StatusReport::count(CheckStatus status) const {
   return n;
 }
 
+std::string regime_check_id(const std::string& controller, const std::string& cls, double from, double to) {
+  return "regime." + controller + "." + cls + "." + fixed(from, 3) + "-" + fixed(to, 3);
+}
+
 std::string regime_check_id(const PaperInterval& claim) {
-  return "regime." + claim.controller + "." + claim.cls + "." + fixed(claim.from, 3) + "-" + fixed(claim.to, 3);
+  return regime_check_id(claim.controller, claim.cls.label(), claim.from, claim.to);
 }
 
 namespace {
@@ -79,13 +83,14 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
     Check c;
     c.id = regime_check_id(v.claim);
     c.kind = "regime";
-    c.name = v.label + " " + v.claim.cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2) +
+    c.name = v.label + " " + v.claim.cls.label() + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2) +
              (v.claim.source.empty() ? "" : " (" + v.claim.source + ")");
     c.status = v.speeds == 0                      ? CheckStatus::not_compared
                : v.verdict == Verdict::reproduced ? CheckStatus::pass
                                                   : CheckStatus::fail;
     c.detail = to_string(v.verdict) + std::string(": ") + fixed(100.0 * v.fraction, 0) + "% of " +
-               std::to_string(v.speeds) + " sweep speeds in the range are " + v.claim.cls + " (found: " + v.found + ")";
+               std::to_string(v.speeds) + " sweep speeds in the range are " + v.claim.cls.label() +
+               " (found: " + v.found + ")";
     if (v.speeds == 0) c.detail = "not compared: " + v.found;
     report.checks.push_back(std::move(c));
   }

@@ -42,7 +42,9 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison);
 // summary.json's "status": {"overall", "onset_tolerance", "delay_tolerance", "counts", "checks": [...]}.
 nlohmann::json status_json(const StatusReport& report);
 
-// The id a regime claim's check carries (also used by `whirl diff` to pair claims of two reports).
+// The id a regime claim's check carries (also used by `whirl diff` to pair claims of two reports):
+// "regime.pd.period-2.0.420-0.460". The second form takes the parts as a summary.json lists them.
 std::string regime_check_id(const PaperInterval& claim);
+std::string regime_check_id(const std::string& controller, const std::string& cls, double from, double to);
 
 }  // namespace whirl

@@ -84,7 +84,7 @@ WorkEstimate estimate_report(const Study& study) {
   const int detail = std::max(study.simulation.section_points, study.detail.spectrum_periods);
   for (int c = 0; c < controllers; ++c) {
     for (double omega : study.detail.speeds) add_speed(e, study, omega, detail, true);
-    if (study.figures.wants("cascade"))
+    if (study.figures.wants(FigureKind::cascade))
       for (int i = 0; i < study.figures.cascade_speeds; ++i) add_speed(e, study, omegas.front(), 64, true);
   }
   e.core_seconds = e.work * seconds_per_period * tolerance_factor(study);

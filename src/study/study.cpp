@@ -274,6 +274,27 @@ void check_pixel_size(const Section& s, const Study& study) {
              " pixels in all (lower figures.dpi or figures.size)");
 }
 
+template <typename Kinds>
+std::vector<std::string> kind_names(const Kinds& kinds) {
+  std::vector<std::string> names;
+  for (FigureKind k : kinds) names.emplace_back(kind_name(k));
+  return names;
+}
+
+std::vector<std::string_view> kind_name_views(const std::vector<std::string>& names) {
+  return {names.begin(), names.end()};
+}
+
+std::vector<FigureKind> figure_kinds_named(const std::vector<std::string>& names) {
+  std::vector<FigureKind> kinds;
+  for (const std::string& name : names) {
+    const std::optional<FigureKind> k = figure_kind_named(name);
+    WHIRL_ASSERT(k, "choices() admits only the names of figure_kinds");
+    kinds.push_back(*k);
+  }
+  return kinds;
+}
+
 void read_figures(const Section& top, Study& study) {
   const Section s = top.sub("figures");
   s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds", "windows", "poincare_plane"});
@@ -291,7 +312,8 @@ void read_figures(const Section& top, Study& study) {
   f.dpi = s.integer("dpi", f.dpi, 50, 1200);
   f.font = s.string("font", f.font, true);
   f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
-  f.include = s.choices("include", f.include, {figure_kinds.begin(), figure_kinds.end()}, false);
+  const std::vector<std::string> includable = kind_names(figure_kinds);
+  f.include = figure_kinds_named(s.choices("include", kind_names(f.include), kind_name_views(includable), false));
   f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2, 1000);
   const std::string plane = s.choice("poincare_plane", "x-y", {"x-y", "x-xdot", "both"});
   f.poincare_plane = plane == "x-xdot" ? PoincarePlane::x_xdot
@@ -341,15 +363,14 @@ std::optional<ResponseClass> paper_class(const toml::node* n) {
   return c;
 }
 
-// The class of a [[paper.intervals]] or [[paper.figures]] entry, into cls and period.
-void read_paper_class(const Section& t, std::string& cls, int& period) {
+// The class of a [[paper.intervals]] or [[paper.figures]] entry.
+ResponseClass read_paper_class(const Section& t) {
   const toml::node* n = t.node("class");
   const std::optional<ResponseClass> c = paper_class(n);
   if (!c)
     t.fail_value(n, t.key("class"),
                  "one of \"period-n\" (n ≥ 1), \"synchronous\", \"quasi-periodic\", \"chaotic\", \"struck-stator\"");
-  cls = c->label();
-  period = c->kind == ResponseKind::periodic ? c->period : 0;
+  return *c;
 }
 
 // The `controller` key of a [[paper.*]] or [[map]] entry: required, and one of the study's.
@@ -386,7 +407,7 @@ PaperFigure read_paper_figure(const Section& t, const Study& study, const std::s
     t.fail(t.node("omega"), t.key("omega"),
            t.key("omega") + " does not belong to a bifurcation figure (it spans the sweep)");
   }
-  if (t.has("class")) read_paper_class(t, figure.cls, figure.period);
+  if (t.has("class")) figure.cls = read_paper_class(t);
   figure.caption = t.string("caption", "");
   return figure;
 }
@@ -399,7 +420,7 @@ PaperInterval read_paper_interval(const Section& t, const Study& study, const st
   interval.from = t.required_number("from", why, at_least(0.0));
   interval.to = t.required_number("to", why, above(interval.from));
   if (!t.has("class")) t.fail_missing("class", why);
-  read_paper_class(t, interval.cls, interval.period);
+  interval.cls = read_paper_class(t);
   interval.source = t.string("source", "");
   return interval;
 }
@@ -437,7 +458,10 @@ void read_maps(const Section& top, Study& study) {
     map.controller = read_controller_name(t, study, why, "a controller of the study");
     map.param = t.required_string("param", why);
     map.omega = t.string("omega", "");
-    map.direction = t.choice("direction", "", {"up", "down", "both"});
+    if (const std::string d = t.choice("direction", "", {"up", "down", "both"}); !d.empty()) {
+      map.directions = requested_directions(d, {});
+      WHIRL_ASSERT(map.directions, "choice() admits only up, down and both");
+    }
     const toml::node* at = sourced(t.node("param"));
     map.where = at ? where(at->source(), top.file()) : top.file();
     study.maps.push_back(std::move(map));
@@ -463,7 +487,7 @@ std::vector<double> SweepSpec::omegas() const {
   return out;
 }
 
-bool FigureSpec::wants(std::string_view kind) const {
+bool FigureSpec::wants(FigureKind kind) const {
   return std::find(include.begin(), include.end(), kind) != include.end();
 }
 

@@ -11,8 +11,10 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/response_class.hpp"
 #include "analysis/sweep.hpp"
 #include "figure/figure.hpp"  // Preset
+#include "figure/naming.hpp"  // FigureKind
 #include "figure/poincare_plane.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
@@ -45,24 +47,26 @@ struct DetailSpec {
   int spectrum_periods = 128;        // forcing periods in each spectrum
 };
 
-// Every figure kind a study may ask for ([figures] include), in report order.
-inline constexpr std::array<std::string_view, 12> figure_kinds{
-    "bifurcation-x", "bifurcation-y", "orbit",   "spectrum", "full-spectrum", "poincare",
-    "cascade",       "waterfall",     "contact", "mathieu",  "multipliers",   "regimes"};
+// Every figure kind a study may ask for ([figures] include, by kind_name), in report order. The 3D orbit and
+// r(τ) come with the orbit.
+inline constexpr std::array<FigureKind, 12> figure_kinds{
+    FigureKind::bifurcation_x, FigureKind::bifurcation_y, FigureKind::orbit,       FigureKind::spectrum,
+    FigureKind::full_spectrum, FigureKind::poincare,      FigureKind::cascade,     FigureKind::waterfall,
+    FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes};
 
 struct FigureSpec {
   Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"
   int width_pt = 0, height_pt = 0;  // size = [w, h] in points: overrides the preset's size (0: the preset's)
   int dpi = 200;                    // 50 … 1200
   std::string font = "DejaVu Sans";
-  std::vector<std::string> formats{"png", "svg"};                              // of "png", "svg", "pdf"; distinct
-  std::vector<std::string> include{figure_kinds.begin(), figure_kinds.end()};  // of figure_kinds
-  int cascade_speeds = 60;                                                     // spectra in a cascade
+  std::vector<std::string> formats{"png", "svg"};                             // of "png", "svg", "pdf"; distinct
+  std::vector<FigureKind> include{figure_kinds.begin(), figure_kinds.end()};  // of figure_kinds
+  int cascade_speeds = 60;                                                    // spectra in a cascade
   // Zoom windows [Ω_from, Ω_to] inside the sweep: each adds a panel to every bifurcation diagram.
   std::vector<std::array<double, 2>> windows;
   PoincarePlane poincare_plane = PoincarePlane::x_y;  // "x-y", "x-xdot" (x against dx/dτ) or "both" (two panels)
 
-  bool wants(std::string_view kind) const;
+  bool wants(FigureKind kind) const;
   bool wants_format(std::string_view format) const;
 };
 
@@ -78,8 +82,7 @@ struct PaperInterval {
   std::string controller;  // a controller name of the study
   double from = 0.0;
   double to = 0.0;
-  std::string cls;     // "period-n", "quasi-periodic", "chaotic", "struck-stator"; "synchronous" → "period-1"
-  int period = 0;      // n for "period-n", else 0
+  ResponseClass cls;   // period-n, quasi-periodic, chaotic or struck-stator ("synchronous" in the file: period-1)
   std::string source;  // where the paper says it ("Fig. 3"), may be empty
 };
 
@@ -90,11 +93,10 @@ const char* to_string(PaperFigureShows shows);
 struct PaperFigure {
   std::string number;  // the paper's numbering: "3a", "4", …
   PaperFigureShows shows = PaperFigureShows::bifurcation;
-  std::string controller;       // a controller name of the study
-  std::optional<double> omega;  // the speed of an orbit, spectrum or Poincaré figure: one of detail.speeds
-  std::string cls;              // what the paper reads off it ("period-5", "period-1"), may be empty
-  int period = 0;               // n for "period-n", else 0
-  std::string caption;          // what the paper's figure shows, in a few words
+  std::string controller;            // a controller name of the study
+  std::optional<double> omega;       // the speed of an orbit, spectrum or Poincaré figure: one of detail.speeds
+  std::optional<ResponseClass> cls;  // what the paper reads off it (period-5, period-1), if it says
+  std::string caption;               // what the paper's figure shows, in a few words
 };
 
 struct PaperClaims {
@@ -109,11 +111,11 @@ struct PaperClaims {
 // A two-parameter map ([[map]], the fields of `whirl map`): the sweep over Ω repeated for each value of a
 // numeric study key. Validated against the study by report/map_study.cpp.
 struct MapRequest {
-  std::string controller;  // a controller of the study
-  std::string param;       // "KEY=FROM:TO:COUNT"
-  std::string omega;       // "FROM:TO:COUNT", empty: the study's [sweep]
-  std::string direction;   // "up", "down" or "both", empty: the study's sweep.directions
-  std::string where;       // file:line:column of the [[map]] (or the command line), for errors
+  std::string controller;                            // a controller of the study
+  std::string param;                                 // "KEY=FROM:TO:COUNT"
+  std::string omega;                                 // "FROM:TO:COUNT", empty: the study's [sweep]
+  std::optional<std::vector<Direction>> directions;  // up, down or both (up then down); unset: sweep.directions
+  std::string where;  // file:line:column of the [[map]] (or the command line), for errors
 };
 
 enum class PaperSize { a4, letter };

@@ -61,6 +61,13 @@ TEST(MapCommand, RefusesAKeyOfAnotherControllerWithStatusTwo) {
   EXPECT_TRUE(r.out.empty());
 }
 
+TEST(MapCommand, RefusesAnUnknownDirectionWithStatusTwo) {
+  const auto r = whirl("map " + quick + " --controller tvs --param controller.tvs.P2=0:0.1:3 --direction sideways");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "--direction must be up, down or both (got sideways)\n");
+  EXPECT_TRUE(r.out.empty());
+}
+
 TEST(MapCommand, RefusesNonNumericKeysAndBadValuesWithStatusTwo) {
   for (const std::string param : {"controller.tvs.label=0:1:3", "figures.preset=0:1:3", "report.name=1:2:3",
                                   "controller.tvs.P1=0.5:2:3", "controller.tvs.P2=0:0.1:1", "model.nothing=0:1:3"}) {

@@ -62,6 +62,12 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
   EXPECT_EQ(all_figure_kinds().size(), 14u);
 }
 
+TEST(FigureNaming, EveryKindIsFoundByItsName) {
+  for (FigureKind k : all_figure_kinds()) EXPECT_EQ(figure_kind_named(kind_name(k)), k) << kind_name(k);
+  EXPECT_EQ(figure_kind_named("full_spectrum"), std::nullopt);  // the file name's dash, not the enum's underscore
+  EXPECT_EQ(figure_kind_named("teapot"), std::nullopt);
+}
+
 TEST(FigureNaming, PdAndPdFullCollideOnTheFullSpectrum) {
   const auto clash = figure_name_collision({"pd", "pd-full"});
   ASSERT_TRUE(clash);

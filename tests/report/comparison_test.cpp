@@ -127,7 +127,7 @@ TEST(Comparison, ClaimsAreJudgedOnTheUpwardSweepAndARareClaimedClassIsStillNamed
   // Sweeping down PD is quasi-periodic at 0.41–0.42; judged on the down chain the period-1 claim would be 0%.
   std::swap(s.results.controllers[1].chains[0], s.results.controllers[1].chains[1]);
   std::swap(s.results.controllers[1].onsets[0], s.results.controllers[1].onsets[1]);
-  s.study.paper.intervals = {{"pd", 0.40, 0.52, "period-2", 2, ""}};
+  s.study.paper.intervals = {{"pd", 0.40, 0.52, parse_response_class("period-2"), ""}};
   const Comparison c = compare_with_paper(s.study, s.results);
   ASSERT_EQ(c.claims.size(), 1u);
   // 13 speeds: 3 period-1, 2 period-2, 5 quasi-periodic, 3 struck — period-2 ranks fourth but is named.

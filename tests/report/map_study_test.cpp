@@ -10,7 +10,7 @@ namespace {
 const std::filesystem::path quick = std::filesystem::path(WHIRL_SOURCE_DIR) / "reports" / "quick.toml";
 
 MapRequest request(std::string controller, std::string param) {
-  return {std::move(controller), std::move(param), "0.5:0.9:5", "", quick.string()};
+  return {std::move(controller), std::move(param), "0.5:0.9:5", std::nullopt, quick.string()};
 }
 
 // The StudyError message of build_map, or "" when it succeeds.
@@ -83,9 +83,6 @@ TEST(MapStudy, RefusesMalformedRanges) {
   MapRequest bad_omega = request("tvs", "controller.tvs.P2=0:0.1:3");
   bad_omega.omega = "0:1:5";
   EXPECT_NE(refusal(study, bad_omega).find("--omega"), std::string::npos);
-  MapRequest bad_direction = request("tvs", "controller.tvs.P2=0:0.1:3");
-  bad_direction.direction = "sideways";
-  EXPECT_NE(refusal(study, bad_direction).find("--direction"), std::string::npos);
 }
 
 TEST(MapStudy, NaturalFrequencyIsDrawnForStiffnessGainsOnly) {

@@ -15,7 +15,7 @@ PaperFigure figure(const std::string& number, PaperFigureShows shows, const std:
   f.shows = shows;
   f.controller = controller;
   f.omega = omega;
-  f.cls = cls;
+  if (!cls.empty()) f.cls = parse_response_class(cls);
   return f;
 }
 

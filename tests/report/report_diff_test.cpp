@@ -37,7 +37,7 @@ ReportSide side(const std::string& name, nlohmann::json s, std::vector<SweepTabl
 }
 
 SweepTable pd_sweep(double shift, const std::string& class_at_3) {
-  SweepTable t{"pd", "up", {}};
+  SweepTable t{"pd", Direction::up, {}};
   t.speeds.push_back({0.1, parse_response_class("period-1"), {{0.01 + shift, 0.0}}});
   t.speeds.push_back({0.2, parse_response_class("period-1"), {{0.05 + shift, 0.01}}});
   t.speeds.push_back({0.3, parse_response_class(class_at_3), {{0.2, 0.1}, {0.3, 0.1}}});
@@ -132,7 +132,7 @@ TEST(ReportDiff, ParsesTheSweepCsvAndNamesTheLineOfABadRow) {
   EXPECT_EQ(t.speeds[0].points.size(), 2u);
   EXPECT_TRUE(t.speeds[1].points.empty());
   EXPECT_EQ(t.speeds[1].response_class, (ResponseClass{ResponseKind::struck_stator}));
-  EXPECT_EQ(t.direction, "up");
+  EXPECT_EQ(t.direction, Direction::up);
   const auto error_of = [](const std::string& text) {
     try {
       parse_sweep_csv(text, "t.csv");

@@ -76,7 +76,8 @@ TEST(Report, JournalColumnRunHasEveryKindInEveryFormatOrAReason) {
   const std::string html = slurp(root / "r" / "index.html");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(root / "r" / "figures")) files.push_back(e.path().filename().string());
-  for (std::string_view kind_view : figure_kinds) {
+  for (FigureKind kind : figure_kinds) {
+    const std::string_view kind_view = kind_name(kind);
     const std::string dash_kind = "-" + std::string(kind_view);
     for (const std::string format : {"pdf", "png", "svg"}) {
       const std::string dot_format = "." + format;

@@ -31,7 +31,7 @@ ClaimVerdict verdict(Verdict verdict, double fraction, int speeds) {
   v.claim.controller = "pd";
   v.claim.from = 0.42;
   v.claim.to = 0.46;
-  v.claim.cls = "period-2";
+  v.claim.cls = {ResponseKind::periodic, 2};
   v.label = "PD";
   v.verdict = verdict;
   v.fraction = fraction;

@@ -95,12 +95,13 @@ inline Synthetic synthetic() {
   s.study.paper.onset = {{"pd", 0.42}, {"tvs", 0.70}};
   s.study.paper.delay = 0.28;
   s.study.paper.intervals = {
-      {"pd", 0.42, 0.46, "period-2", 2, "Fig. 3a"},  // p1 p2 p2 qp qp: 40% → partly
-      {"pd", 0.42, 0.46, "period-1", 1, ""},         // 1 of 5 = 20%: partly, exactly at the threshold
-      {"tvs", 0.67, 0.71, "period-1", 1, "Fig. 7"},  // 4 of 5 = 80%: reproduced, exactly at the threshold
-      {"tvs", 0.72, 0.76, "quasi-periodic", 0, ""},  // 5 of 5
-      {"pd", 0.60, 0.65, "chaotic", 0, ""},          // all struck: not found
-      {"pd", 0.90, 0.95, "period-1", 1, ""},         // outside the sweep
+      {"pd", 0.42, 0.46, parse_response_class("period-2"), "Fig. 3a"},  // p1 p2 p2 qp qp: 40% → partly
+      {"pd", 0.42, 0.46, parse_response_class("period-1"), ""},  // 1 of 5 = 20%: partly, exactly at the threshold
+      {"tvs", 0.67, 0.71, parse_response_class("period-1"),
+       "Fig. 7"},  // 4 of 5 = 80%: reproduced, exactly at the threshold
+      {"tvs", 0.72, 0.76, parse_response_class("quasi-periodic"), ""},  // 5 of 5
+      {"pd", 0.60, 0.65, parse_response_class("chaotic"), ""},          // all struck: not found
+      {"pd", 0.90, 0.95, parse_response_class("period-1"), ""},         // outside the sweep
   };
   s.results.controllers = {
       results_of(s.study.controllers[0], {chain(Direction::up, mean_up)},

@@ -109,12 +109,12 @@ TEST(StudyFiles, PaperStudyHasTheCalibratedParametersAndTheClaims) {
   ASSERT_TRUE(s.paper.delay.has_value());
   EXPECT_DOUBLE_EQ(*s.paper.delay, 0.28);
   ASSERT_EQ(s.paper.intervals.size(), 6u);
-  EXPECT_EQ(s.paper.intervals[0].cls, "period-1");  // "synchronous"
-  EXPECT_EQ(s.paper.intervals[1].cls, "period-2");
+  EXPECT_EQ(s.paper.intervals[0].cls, (ResponseClass{ResponseKind::periodic, 1}));  // "synchronous"
+  EXPECT_EQ(s.paper.intervals[1].cls, (ResponseClass{ResponseKind::periodic, 2}));
   EXPECT_DOUBLE_EQ(s.paper.intervals[2].from, 0.46);  // the paper's printed 0.41, corrected
-  EXPECT_EQ(s.paper.intervals[2].period, 5);
+  EXPECT_EQ(s.paper.intervals[2].cls.period, 5);
   EXPECT_EQ(s.paper.intervals[5].controller, "tvs");
-  EXPECT_EQ(s.paper.intervals[5].cls, "period-3");
+  EXPECT_EQ(s.paper.intervals[5].cls.label(), "period-3");
   EXPECT_DOUBLE_EQ(s.paper.intervals[5].to, 2.0);
   EXPECT_NE(s.text.find("[controller.pd-mean]"), std::string::npos);  // verbatim
 }
@@ -162,8 +162,7 @@ TEST_F(StudyFile, MinimalStudyTakesEveryDefault) {
   EXPECT_EQ(s.figures.dpi, 200);
   EXPECT_EQ(s.figures.formats, (std::vector<std::string>{"png", "svg"}));
   EXPECT_EQ(s.figures.poincare_plane, PoincarePlane::x_y);
-  EXPECT_TRUE(s.figures.wants("regimes"));
-  EXPECT_FALSE(s.figures.wants("teapot"));
+  EXPECT_TRUE(s.figures.wants(FigureKind::regimes));
   EXPECT_EQ(s.stability.mathieu_omega_count, 160);
   EXPECT_EQ(s.stability.mathieu_P2_count, 60);
   EXPECT_TRUE(s.paper.onset.empty());
@@ -206,7 +205,7 @@ floquet = false
   EXPECT_EQ(s.sweep.omegas(), (std::vector<double>{0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
   EXPECT_EQ(s.sweep.directions, (std::vector<Direction>{Direction::down, Direction::up}));
   EXPECT_TRUE(s.figures.wants_format("pdf"));
-  EXPECT_FALSE(s.figures.wants("cascade"));
+  EXPECT_FALSE(s.figures.wants(FigureKind::cascade));
   EXPECT_EQ(s.figures.poincare_plane, PoincarePlane::x_xdot);
   EXPECT_EQ(s.stability.mathieu_omega_count, 20);
   EXPECT_EQ(s.stability.mathieu_P2_count, 10);
@@ -456,13 +455,23 @@ TEST(StudyFigures, SizeOverridesThePresetAndIsChecked) {
   }
 }
 
-TEST(StudyFigures, EveryKindAStudyMayIncludeIsAFigureKind) {
-  // [figures] include names must be the kinds the figure layer names files by, or ids drift apart.
-  for (std::string_view name : figure_kinds) {
-    bool known = false;
-    for (FigureKind k : all_figure_kinds()) known = known || kind_name(k) == name;
-    EXPECT_TRUE(known) << name;
-  }
+TEST_F(StudyFile, MapDirectionIsParsedOnceAndBothIsUpThenDown) {
+  const auto directions_of = [this](const std::string& direction) {
+    const std::string map = "[[map]]\ncontroller = \"pd\"\nparam = \"controller.pd.p=1.2:1.8:2\"\n" + direction;
+    return load_study(write(minimal + map, "map.toml")).maps.at(0).directions;
+  };
+  EXPECT_EQ(directions_of(""), std::nullopt);  // the study's sweep.directions
+  EXPECT_EQ(directions_of("direction = \"down\"\n"), (std::vector<Direction>{Direction::down}));
+  EXPECT_EQ(directions_of("direction = \"both\"\n"), (std::vector<Direction>{Direction::up, Direction::down}));
+}
+
+TEST_F(StudyFile, FiguresIncludeNamesTheKindsAsTheFigureFilesDo) {
+  // [figures] include = ["full-spectrum", "bifurcation-y"] asks for those two kinds, by their file names.
+  const Study s =
+      load_study(write(minimal + "[figures]\ninclude = [\"full-spectrum\", \"bifurcation-y\"]\n", "include.toml"));
+  EXPECT_EQ(s.figures.include, (std::vector<FigureKind>{FigureKind::full_spectrum, FigureKind::bifurcation_y}));
+  EXPECT_TRUE(s.figures.wants(FigureKind::full_spectrum));
+  EXPECT_FALSE(s.figures.wants(FigureKind::spectrum));
 }
 
 }  // namespace
