@@ -73,6 +73,12 @@ void FigureWriter::draw(ReportFigure& f, Pending& job) const {
   write_output_file(out_ / "data" / (f.id + ".csv"), f.csv);
 }
 
+const DataTable* FigureSet::find_table(const std::string& file) const {
+  for (const DataTable& t : tables)
+    if (t.file == file) return &t;
+  return nullptr;
+}
+
 void FigureWriter::add_table(std::string file, std::function<std::string()> make) {
   tables_.emplace_back(std::move(file), std::move(make));
 }
@@ -93,17 +99,24 @@ void FigureWriter::render(FigureSet& set, int threads) {
   for (std::size_t i = 0; i < tables_.size(); ++i) order.push_back({true, i});
   for (std::size_t i = 0; i < pending_.size(); ++i)
     if (!pending_[i].scene) order.push_back({false, i});
+  std::vector<DataTable> written(tables_.size());  // each worker fills its own table's entry
   parallel_for(static_cast<int>(order.size()), threads, [&](int k) {
     const Job job = order[static_cast<std::size_t>(k)];
     if (job.table) {
       const auto& [file, make] = tables_[job.index];
-      write_output_file(out_ / "data" / file, make());
+      std::string text = make();
+      write_output_file(out_ / "data" / file, text);
+      DataTable& t = written[job.index];
+      t.file = file;
+      t.bytes = text.size();
+      if (t.bytes <= max_embedded_csv) t.text = std::move(text);
       return;
     }
     Pending& figure = pending_[job.index];
     WHIRL_ASSERT(figure.index < set.figures.size(), "render() is given the set the figures were added to");
     draw(set.figures[figure.index], figure);
   });
+  for (DataTable& t : written) set.tables.push_back(std::move(t));
   tables_.clear();
   // Scenes that could not be drawn leave the figures, in report order, and are listed with the reason.
   std::vector<bool> drop(set.figures.size(), false);

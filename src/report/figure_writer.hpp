@@ -31,6 +31,15 @@ struct ReportFigure {            // filled by report/figure_writer.cpp
   std::string number;            // "R1", "R2", …: in page order, never to be confused with the paper's
 };
 
+// Data files up to this size are embedded in the page as data: URIs; larger ones stay beside it in data/.
+inline constexpr std::size_t max_embedded_csv = 256 << 10;
+
+struct DataTable {        // a table of data/ that is no figure's series, as FigureWriter::render wrote it
+  std::string file;       // "pd-sweep-up.csv"
+  std::size_t bytes = 0;  // its size
+  std::string text;       // its text when at most max_embedded_csv bytes (to embed), else empty
+};
+
 struct MissingFigure {
   std::string file;    // e.g. "pd-cascade.png"
   std::string reason;  // why it could not be drawn (no OSMesa context, …)
@@ -40,6 +49,9 @@ struct FigureSet {
   std::vector<ReportFigure> figures;  // report order
   std::vector<MissingFigure> missing;
   std::vector<std::string> notes;  // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
+  std::vector<DataTable> tables;   // in the order they were added (FigureWriter::add_table)
+
+  const DataTable* find_table(const std::string& file) const;
 };
 
 // Where a report's figures go and how they are drawn: the study's preset, font, size, resolution and formats.
@@ -64,7 +76,7 @@ class FigureWriter {
                  std::string caption, bool handout);
 
   // A table of data/ that is no figure's series (a sweep's section points): `make` runs on a worker in render(),
-  // and writes out/data/<file>. What it refers to must outlive render().
+  // which writes out/data/<file> and lists it in the set's tables. What it refers to must outlive render().
   void add_table(std::string file, std::function<std::string()> make);
 
   // Draw and write every figure added to `set` (and every table) since the last call, on up to `threads` workers.

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <optional>
 
+#include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "report/bifurcation_text.hpp"
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
 #include "report/method.hpp"
-#include "report/report_csv.hpp"
 #include "report/summary.hpp"
 
 #include <algorithm>
@@ -17,9 +17,6 @@
 namespace whirl {
 
 namespace {
-
-// Larger series stay beside the page (data/<id>.csv) instead of inflating it.
-constexpr std::size_t max_embedded_csv = 256 << 10;
 
 nlohmann::json figure_entry(const ReportFigure& f) {
   const bool embed = !f.csv.empty() && f.csv.size() <= max_embedded_csv;
@@ -328,25 +325,31 @@ nlohmann::json download_rows(const Study& study, const StudyResults& results, co
                                                      {"what", "the study file"},
                                                      {"beside", false}}});
   // Every data file: embedded when small, else linked beside the page (and the link says so).
-  auto data_file = [&](const std::string& name, const std::string& text, const std::string& what) {
-    const bool embed = text.size() <= max_embedded_csv;
+  auto data_file = [&](const std::string& name, std::size_t bytes, const std::string& text, const std::string& what) {
+    const bool embed = bytes <= max_embedded_csv;
     downloads.push_back({{"name", "data/" + name},
                          {"href", embed ? data_uri("text/csv", text) : "data/" + name},
                          {"download", embed ? name : ""},
-                         {"size", byte_size_text(text.size())},
+                         {"size", byte_size_text(bytes)},
                          {"what", what},
                          {"beside", !embed}});
   };
+  // The sweep and branch tables as the figure writer wrote them: their sizes (and, when small, their text).
+  auto table = [&](const std::string& file, const std::string& what) {
+    const DataTable* t = figures.find_table(file);
+    WHIRL_ASSERT(t, "the figure writer writes every sweep and branch table");
+    data_file(file, t->bytes, t->text, what);
+  };
   for (const ControllerResults& r : results.controllers) {
     for (const ChainResult& chain : r.chains)
-      data_file(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv", sweep_table_csv(chain),
-                r.spec.label + " " + to_string(chain.spec.direction) + "ward sweep: every section point");
+      table(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv",
+            r.spec.label + " " + to_string(chain.spec.direction) + "ward sweep: every section point");
     if (r.stability && r.stability->ran)
-      data_file(branch_table_stem(r.spec.name) + ".csv", branch_table_csv(*r.stability),
-                r.spec.label + " continued branches: every arc point, its largest |multiplier| and stability");
+      table(branch_table_stem(r.spec.name) + ".csv",
+            r.spec.label + " continued branches: every arc point, its largest |multiplier| and stability");
   }
   for (const ReportFigure& f : figures.figures)
-    if (!f.csv.empty()) data_file(f.id + ".csv", f.csv, "the data of Figure " + f.number);
+    if (!f.csv.empty()) data_file(f.id + ".csv", f.csv.size(), f.csv, "the data of Figure " + f.number);
   return downloads;
 }
 

@@ -92,6 +92,28 @@ TEST(FigureWriter, WritesATableIntoDataWhenItRenders) {
   EXPECT_TRUE(set.figures.empty()) << "a table is no figure";
 }
 
+TEST(FigureWriter, ListsEveryTableItWroteWithItsSizeAndTheTextOfSmallOnes) {
+  TempDir dir;
+  Study study;
+  auto renderer = make_null_renderer();
+  FigureWriter writer(study, dir.path, *renderer);
+  FigureSet set;
+  const std::string large(max_embedded_csv + 1, 'x');  // one byte too many to embed in the page
+  writer.add_table("pd-sweep-up.csv", [] { return std::string("omega\n0.5\n"); });
+  writer.add_table("pd-sweep-down.csv", [&large] { return large; });
+  writer.render(set, 2);
+  ASSERT_EQ(set.tables.size(), 2u);
+  EXPECT_EQ(set.tables[0].file, "pd-sweep-up.csv");  // in the order they were added
+  EXPECT_EQ(set.tables[0].bytes, 10u);
+  EXPECT_EQ(set.tables[0].text, "omega\n0.5\n");
+  const DataTable* down = set.find_table("pd-sweep-down.csv");
+  ASSERT_NE(down, nullptr);
+  EXPECT_EQ(down->bytes, fs::file_size(dir.path / "data" / "pd-sweep-down.csv"));
+  EXPECT_EQ(down->bytes, max_embedded_csv + 1);
+  EXPECT_TRUE(down->text.empty()) << "a table that stays beside the page is not kept in memory";
+  EXPECT_EQ(set.find_table("tvs-sweep-up.csv"), nullptr);
+}
+
 TEST(FigureWriter, TheStudysSizeAndFontApplyToSinglePanelFiguresOnly) {
   TempDir dir;
   Study study;
