@@ -112,7 +112,7 @@ std::optional<DetailFact> detail_fact(const Comparison& c) {
     if (!a.figure.cls) continue;
     const bool seen = std::any_of(fact->entries.begin(), fact->entries.end(),
                                   [&](const DetailFact::Entry& e) { return e.label == a.label; });
-    if (!seen) fact->entries.push_back({a.label, a.figure.cls->label(), a.our_class, a.strike_tau});
+    if (!seen) fact->entries.push_back({a.label, *a.figure.cls, a.our_class, a.strike_tau});
   }
   if (fact && fact->entries.empty()) return std::nullopt;
   return fact;
@@ -293,19 +293,20 @@ Finding detail_finding(const DetailFact& d) {
   std::vector<std::string> agree, disagree;
   nlohmann::json entries = nlohmann::json::array();
   for (const DetailFact::Entry& e : d.entries) {
-    const bool same = e.expected == e.ours;
+    const bool same = e.ours == e.expected;
+    const std::string ours = e.ours ? e.ours->label() : "";
     entries.push_back({{"controller", e.label},
-                       {"paper", e.expected},
-                       {"ours", e.ours},
+                       {"paper", e.expected.label()},
+                       {"ours", ours},
                        {"strike_tau", e.strike_tau ? nlohmann::json(*e.strike_tau) : nlohmann::json()}});
     if (same) {
       agree.push_back(e.label);
       continue;
     }
     std::string what =
-        e.label + (e.strike_tau ? " strikes the stator at τ = " + fixed(*e.strike_tau, 1) : " is " + e.ours) +
+        e.label + (e.strike_tau ? " strikes the stator at τ = " + fixed(*e.strike_tau, 1) : " is " + ours) +
         " where the paper shows " +
-        (e.expected == "period-1" ? std::string("a synchronous response") : "a " + e.expected + " response");
+        (e.expected.synchronous() ? std::string("a synchronous response") : "a " + e.expected.label() + " response");
     disagree.push_back(what);
   }
   f.status = disagree.empty() ? FindingStatus::reproduced

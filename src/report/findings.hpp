@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/response_class.hpp"
 #include "report/envelope.hpp"
 #include "report/map_output.hpp"  // OnsetDriver
 
@@ -67,7 +68,9 @@ struct ClaimTally {
 
 struct DetailFact {  // the paper's detail speed, per controller it shows there
   struct Entry {
-    std::string label, expected, ours;
+    std::string label;                  // the controller's
+    ResponseClass expected;             // the paper's class there
+    std::optional<ResponseClass> ours;  // none: no detail run at that speed
     std::optional<double> strike_tau;
   };
   double omega = 0.0;

@@ -56,13 +56,13 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
     a.found = "no detail run at this speed";
     return;
   }
-  a.our_class = d->speed.classification.response.label();
+  a.our_class = d->speed.classification.response;
   const bool struck = d->speed.section.empty();
   if (struck) {
     a.strike_tau = d->speed.end_tau;
     // No steady orbit: the orbit up to the strike and r(τ) answer every detail figure.
     a.figure_ids = {figure_stem(c, FigureKind::orbit, omega), figure_stem(c, FigureKind::radius, omega)};
-    a.found = a.our_class + " at τ = " + fixed(d->speed.end_tau, 1) +
+    a.found = a.our_class->label() + " at τ = " + fixed(d->speed.end_tau, 1) +
               ": no steady orbit, spectrum or Poincaré map; "
               "the orbit up to the strike and r(τ) instead";
   } else {
@@ -76,7 +76,7 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
       case PaperFigureShows::poincare: a.figure_ids = {figure_stem(c, FigureKind::poincare, omega)}; break;
       case PaperFigureShows::bifurcation: break;
     }
-    a.found = a.our_class;
+    a.found = a.our_class->label();
     if (!d->peaks.empty()) {
       int strong = 0;
       for (const Peak& p : d->peaks)

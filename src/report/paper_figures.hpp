@@ -19,13 +19,13 @@ struct ClaimVerdict;
 
 struct PaperFigureAnswer {  // filled by report/paper_figures.cpp, one per paper figure
   PaperFigure figure;
-  std::string label;                     // the controller's display label
-  Verdict verdict = Verdict::not_found;  // shown: the figure claims no class
-  std::string found;                     // what our run shows there, in words
-  std::string our_class;                 // our class at the figure's speed (empty for a bifurcation figure)
-  std::optional<double> strike_tau;      // when our rotor strikes the stator at the figure's speed
-  std::vector<std::string> figure_ids;   // our figures that answer it, in showing order (some may be absent)
-  std::string reason;                    // the study's reason for this detail speed, if given
+  std::string label;                       // the controller's display label
+  Verdict verdict = Verdict::not_found;    // shown: the figure claims no class
+  std::string found;                       // what our run shows there, in words
+  std::optional<ResponseClass> our_class;  // our class at the figure's speed (none for a bifurcation figure)
+  std::optional<double> strike_tau;        // when our rotor strikes the stator at the figure's speed
+  std::vector<std::string> figure_ids;     // our figures that answer it, in showing order (some may be absent)
+  std::string reason;                      // the study's reason for this detail speed, if given
 };
 
 std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const StudyResults& results,

@@ -266,7 +266,7 @@ json paper_figures_json(const Comparison& comparison, const FigureSet& figures) 
                     {"controller", a.figure.controller},
                     {"omega", optional_json(a.figure.omega)},
                     {"paper_class", a.figure.cls ? a.figure.cls->label() : ""},
-                    {"our_class", a.our_class},
+                    {"our_class", a.our_class ? a.our_class->label() : ""},
                     {"verdict", to_string(a.verdict)},
                     {"found", a.found},
                     {"figures", ids},

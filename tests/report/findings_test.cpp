@@ -20,7 +20,8 @@ FindingFacts full_facts() {
   f.strike = s;
   f.detail = DetailFact{0.55,
                         {"4", "5", "6", "8", "9"},
-                        {{"PD", "period-5", "struck-stator", 25.6}, {"TVS", "period-1", "period-1", std::nullopt}}};
+                        {{"PD", parse_response_class("period-5"), parse_response_class("struck-stator"), 25.6},
+                         {"TVS", parse_response_class("period-1"), parse_response_class("period-1"), std::nullopt}}};
   f.claims = ClaimTally{2, 1, 3};
   f.hysteresis = HysteresisFact{"PD", {0.50, 0.68, Regime::struck, Regime::synchronous}, 1};
   return f;

@@ -72,7 +72,7 @@ TEST(PaperFigures, ADetailFigureIsJudgedByOurClassAtItsSpeed) {
   const auto answers = answer_paper_figures(s.study, s.results, {});
   ASSERT_EQ(answers.size(), 5u) << "a figure of a controller the study does not have is skipped";
   EXPECT_EQ(answers[0].verdict, Verdict::reproduced);
-  EXPECT_EQ(answers[0].our_class, "period-5");
+  EXPECT_EQ(answers[0].our_class, (ResponseClass{ResponseKind::periodic, 5}));
   EXPECT_EQ(answers[0].found, "period-5, 3 spectral lines within 20 dB of the strongest");
   EXPECT_EQ(answers[0].figure_ids, (std::vector<std::string>{"pd-orbit-0.55", "pd-orbit-3d-0.55"}));
   EXPECT_EQ(answers[0].reason, "PD's only period-5 window");
