@@ -1,9 +1,7 @@
 // whirl sweep STUDY.toml --controller NAME [--omega FROM:TO:COUNT] [--direction up|down|both]
 //             [--format csv|json] [--jobs N] [--set KEY=VALUE]...
-#include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <sstream>
 #include <thread>
 
 #include "analysis/onset.hpp"
@@ -17,40 +15,6 @@
 
 namespace whirl::cli {
 
-namespace {
-
-// "FROM:TO:COUNT" → count speeds, or an error message naming the option.
-bool parse_omega_range(const std::string& text, SweepSpec& sweep, std::string& error) {
-  std::stringstream in(text);
-  std::string from, to, count;
-  if (!std::getline(in, from, ':') || !std::getline(in, to, ':') || !std::getline(in, count)) {
-    error = "--omega must be FROM:TO:COUNT (got " + text + ")";
-    return false;
-  }
-  try {
-    std::size_t used_from = 0, used_to = 0, used_count = 0;
-    sweep.from = std::stod(from, &used_from);
-    sweep.to = std::stod(to, &used_to);
-    const long long n = std::stoll(count, &used_count);
-    sweep.count = static_cast<int>(std::clamp<long long>(n, -1, 100001));  // beyond the range: refused below
-    if (used_from != from.size() || used_to != to.size() || used_count != count.size()) throw std::invalid_argument("");
-  } catch (const std::exception&) {
-    error = "--omega must be FROM:TO:COUNT with numbers (got " + text + ")";
-    return false;
-  }
-  if (!(sweep.from >= 1e-3 && sweep.to > sweep.from && sweep.to <= 1e3)) {
-    error = "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " + text + ")";
-    return false;
-  }
-  if (sweep.count < 2 || sweep.count > 100000) {
-    error = "--omega COUNT must be in [2, 100000] (got " + count + ")";
-    return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 int run_sweep_command(const SweepOptions& options) {
   const Study study = load_study(options.study, options.overrides);
   const ControllerSpec* controller = study.find_controller(options.controller);
@@ -59,10 +23,14 @@ int run_sweep_command(const SweepOptions& options) {
     return 2;
   }
   SweepSpec sweep = study.sweep;
-  std::string error;
-  if (!options.omega.empty() && !parse_omega_range(options.omega, sweep, error)) {
-    std::cerr << error << '\n';
-    return 2;
+  if (!options.omega.empty()) {
+    std::string error;
+    const std::optional<GridRange> omega = parse_omega_range(options.omega, error);
+    if (!omega) {
+      std::cerr << error << '\n';
+      return 2;
+    }
+    sweep.from = omega->from, sweep.to = omega->to, sweep.count = omega->count;
   }
   const std::optional<std::vector<Direction>> requested = requested_directions(options.direction, sweep.directions);
   if (!requested) {

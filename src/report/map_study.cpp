@@ -58,41 +58,12 @@ void check_key(const std::string& key, const std::string& controller, const std:
   refuse("--param KEY must be " + std::string(key_rule) + " (got " + key + ")");
 }
 
-}  // namespace
-
-std::vector<double> GridRange::values() const {
-  std::vector<double> out(static_cast<std::size_t>(std::max(count, 0)));
-  for (int i = 0; i < count; ++i)
-    out[static_cast<std::size_t>(i)] = i == count - 1 ? to : from + (to - from) * i / (count - 1);
-  return out;
-}
-
-namespace {
-
-// "FROM:TO:COUNT"; throws StudyError naming `option` (e.g. "--omega", "map[0].omega") and the text.
-GridRange parse_grid_range(const std::string& text, const std::string& where, const std::string& option,
-                           int max_count) {
-  const std::vector<std::string> parts = split(text, ':');
-  const auto refuse = [&](const std::string& why) {
-    throw StudyError(where, option, option + " must be FROM:TO:COUNT" + why + " (got " + text + ")");
-  };
-  if (parts.size() != 3) refuse("");
-  GridRange range;
-  try {
-    std::size_t used_from = 0, used_to = 0, used_count = 0;
-    range.from = std::stod(parts[0], &used_from);
-    range.to = std::stod(parts[1], &used_to);
-    const long long n = std::stoll(parts[2], &used_count);
-    range.count = static_cast<int>(std::clamp<long long>(n, -1, 1LL << 30));
-    if (used_from != parts[0].size() || used_to != parts[1].size() || used_count != parts[2].size())
-      throw std::invalid_argument("");
-  } catch (const std::exception&) {
-    refuse(" with numbers");
-  }
-  if (!std::isfinite(range.from) || !std::isfinite(range.to) || !(range.to > range.from))
-    refuse(" with FROM < TO, finite");
-  if (range.count < 2 || range.count > max_count) refuse(" with COUNT in [2, " + std::to_string(max_count) + "]");
-  return range;
+// A grid range of the map, or a StudyError naming `option` (e.g. "--omega", "--param controller.tvs.P2").
+GridRange grid_range(const std::string& text, const std::string& where, const std::string& option, int max_count) {
+  std::string error;
+  const std::optional<GridRange> range = parse_grid_range(text, option, max_count, error);
+  if (!range) throw StudyError(where, option, error);
+  return *range;
 }
 
 }  // namespace
@@ -114,15 +85,14 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
   spec.controller = controller->name;
   spec.key = request.param.substr(0, eq);
   check_key(spec.key, spec.controller, where);
-  const GridRange values = parse_grid_range(request.param.substr(eq + 1), where, "--param " + spec.key, 10000);
+  const GridRange values = grid_range(request.param.substr(eq + 1), where, "--param " + spec.key, 10000);
 
   SweepSpec sweep = study.sweep;
   if (!request.omega.empty()) {
-    const GridRange omega = parse_grid_range(request.omega, where, "--omega", 100000);
-    if (!(omega.from >= 1e-3 && omega.to <= 1e3))
-      throw StudyError(
-          where, "omega",
-          "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " + request.omega + ")");
+    std::string error;
+    const std::optional<GridRange> range = parse_omega_range(request.omega, error);
+    if (!range) throw StudyError(where, "omega", error);
+    const GridRange& omega = *range;
     sweep.from = omega.from, sweep.to = omega.to, sweep.count = omega.count;
   }
   spec.omegas = sweep.omegas();

@@ -11,12 +11,6 @@
 
 namespace whirl {
 
-struct GridRange {  // FROM:TO:COUNT, count values evenly spaced with exact ends
-  double from = 0.0, to = 0.0;
-  int count = 0;
-  std::vector<double> values() const;
-};
-
 // The mapped key's last part ("controller.tvs.P2" → "P2"): names figures and CSV files.
 std::string map_param_name(const std::string& key);
 

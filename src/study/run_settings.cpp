@@ -46,6 +46,51 @@ std::optional<std::vector<Direction>> requested_directions(std::string_view opti
   return std::nullopt;
 }
 
+std::vector<double> GridRange::values() const {
+  std::vector<double> out(static_cast<std::size_t>(std::max(count, 0)));
+  for (int i = 0; i < count; ++i)
+    out[static_cast<std::size_t>(i)] = i == count - 1 ? to : from + (to - from) * i / (count - 1);
+  return out;
+}
+
+std::optional<GridRange> parse_grid_range(const std::string& text, const std::string& option, int max_count,
+                                          std::string& error) {
+  const auto refuse = [&](const std::string& why) {
+    error = option + " must be FROM:TO:COUNT" + why + " (got " + text + ")";
+    return std::nullopt;
+  };
+  const std::size_t first = text.find(':'), second = first == std::string::npos ? first : text.find(':', first + 1);
+  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos) return refuse("");
+  const std::string parts[3] = {text.substr(0, first), text.substr(first + 1, second - first - 1),
+                                text.substr(second + 1)};
+  GridRange range;
+  try {
+    std::size_t used_from = 0, used_to = 0, used_count = 0;
+    range.from = std::stod(parts[0], &used_from);
+    range.to = std::stod(parts[1], &used_to);
+    const long long n = std::stoll(parts[2], &used_count);
+    range.count = static_cast<int>(std::clamp<long long>(n, -1, 1LL << 30));
+    if (used_from != parts[0].size() || used_to != parts[1].size() || used_count != parts[2].size())
+      return refuse(" with numbers");
+  } catch (const std::exception&) {  // std::stod / std::stoll: no number, or out of range
+    return refuse(" with numbers");
+  }
+  if (!std::isfinite(range.from) || !std::isfinite(range.to) || !(range.to > range.from))
+    return refuse(" with FROM < TO, finite");
+  if (range.count < 2 || range.count > max_count)
+    return refuse(" with COUNT in [2, " + std::to_string(max_count) + "]");
+  return range;
+}
+
+std::optional<GridRange> parse_omega_range(const std::string& text, std::string& error) {
+  const std::optional<GridRange> omega = parse_grid_range(text, "--omega", 100000, error);
+  if (omega && !(omega->from >= 1e-3 && omega->to <= 1e3)) {
+    error = "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " + text + ")";
+    return std::nullopt;
+  }
+  return omega;
+}
+
 std::vector<ChainSpec> chains_for(const ControllerSpec& controller, const std::vector<Direction>& directions,
                                   const std::vector<double>& omegas) {
   std::vector<ChainSpec> chains;

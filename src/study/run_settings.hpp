@@ -37,6 +37,18 @@ std::vector<std::string> direction_names(const std::vector<Direction>& direction
 std::optional<std::vector<Direction>> requested_directions(std::string_view option,
                                                            const std::vector<Direction>& study_directions);
 
+struct GridRange {  // FROM:TO:COUNT, count values evenly spaced with exact ends
+  double from = 0.0, to = 0.0;
+  int count = 0;
+  std::vector<double> values() const;
+};
+// "FROM:TO:COUNT" with finite FROM < TO and COUNT in [2, max_count]: the one parser of whirl sweep's and whirl
+// map's --omega, --param and a [[map]]'s ranges. nullopt when it is not, with `error` naming `option` and the text.
+std::optional<GridRange> parse_grid_range(const std::string& text, const std::string& option, int max_count,
+                                          std::string& error);
+// An --omega range: a grid range of at most 100000 speeds within [0.001, 1000], the speed ratios a run resolves.
+std::optional<GridRange> parse_omega_range(const std::string& text, std::string& error);
+
 // x and y of the last `periods` whole forcing periods of a speed's time series (`per_period` samples each);
 // false when fewer than 2 periods were recorded (the rotor struck the stator, or no series was kept).
 bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x,

@@ -349,7 +349,6 @@ void read_stability(const Section& top, Study& study) {
   st.floquet = s.boolean("floquet", st.floquet);
 }
 
-// "period-n" (n ≥ 1) and the named classes; "synchronous" is period-1.
 // The classes a paper states: "period-n" (n ≥ 1, "synchronous" is period-1) and the named classes.
 std::optional<ResponseClass> paper_class(const toml::node* n) {
   if (!n->is_string()) return std::nullopt;
