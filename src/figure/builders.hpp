@@ -58,11 +58,11 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
 struct OrbitInput {
   ControllerLook controller;
   double omega = 0;
-  std::vector<double> x, y;                  // trajectory after the transient
-  double clearance = 0.5;                    // auxiliary bearing clearance c (units of g0)
-  double pole_face = 1.0;                    // the magnet pole face (|r| = 1); ≤ 0 hides it
-  std::vector<double> section_x, section_y;  // optional Poincaré points drawn on the orbit
-  std::string response_class;                // shown in the default title
+  std::vector<double> x, y;                     // trajectory after the transient
+  double clearance = 0.5;                       // auxiliary bearing clearance c (units of g0)
+  double pole_face = 1.0;                       // the magnet pole face (|r| = 1); ≤ 0 hides it
+  std::vector<double> section_x, section_y;     // optional Poincaré points drawn on the orbit
+  std::optional<ResponseClass> response_class;  // shown in the default title
   std::string title;
 };
 Figure orbit_figure(const OrbitInput& in, Preset preset = Preset::screen);
@@ -103,8 +103,8 @@ struct PoincareInput {
   double omega = 0;
   std::vector<double> x, y, xdot;  // section points; xdot = dx/dτ, needed for the x–x′ plane
   PoincarePlane plane = PoincarePlane::x_y;
-  std::optional<double> clearance;  // drawn in the x–y plane
-  std::string response_class;
+  std::optional<double> clearance;              // drawn in the x–y plane
+  std::optional<ResponseClass> response_class;  // shown in the default title
   std::string title;
 };
 Figure poincare_figure(const PoincareInput& in, Preset preset = Preset::screen);

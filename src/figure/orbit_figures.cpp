@@ -9,9 +9,9 @@
 namespace whirl {
 namespace {
 
-std::string speed_suffix(double omega, const std::string& response_class) {
+std::string speed_suffix(double omega, const std::optional<ResponseClass>& response_class) {
   std::string s = "Ω = " + format_omega(omega);
-  if (!response_class.empty()) s += ", " + response_class;
+  if (response_class) s += ", " + response_class->label();
   return s;
 }
 

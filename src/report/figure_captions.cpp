@@ -9,7 +9,7 @@ namespace {
 
 // What every caption of a detail speed ends with: where the orbit was taken and at which parameters.
 std::string detail_tail(const DetailFacts& d) {
-  return d.label + " at Ω = " + format_omega(d.omega) + " (" + d.response_class + "), after " +
+  return d.label + " at Ω = " + format_omega(d.omega) + " (" + d.response_class.label() + "), after " +
          std::to_string(d.transient_periods) + " transient periods from the initial state; " + d.params + ".";
 }
 
@@ -94,9 +94,9 @@ std::string orbit_3d_caption(const std::string& label, double omega, std::size_t
          " forcing periods at Ω = " + format_omega(omega) + ". " + params + ".";
 }
 
-std::string undrawn_detail_note(const std::string& label, double omega, const std::string& response_class,
+std::string undrawn_detail_note(const std::string& label, double omega, const ResponseClass& response_class,
                                 const std::string& evidence, bool strike) {
-  return label + " at Ω = " + format_omega(omega) + ": " + response_class + " (" + evidence +
+  return label + " at Ω = " + format_omega(omega) + ": " + response_class.label() + " (" + evidence +
          "); no steady orbit, spectrum or Poincaré map to draw" +
          (strike ? ": the orbit up to the strike and r(τ) show what happens instead." : ".");
 }

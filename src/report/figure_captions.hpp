@@ -28,9 +28,9 @@ struct SweepFacts {
 
 // One detail speed with a steady orbit: the tail every detail caption ends with.
 struct DetailFacts {
-  std::string label;           // "PD"
-  double omega = 0;            // Ω
-  std::string response_class;  // "period-1"
+  std::string label;  // "PD"
+  double omega = 0;   // Ω
+  ResponseClass response_class;
   int transient_periods = 0;
   std::string params;
 };
@@ -46,7 +46,7 @@ std::string poincare_caption(const DetailFacts& d, std::size_t points, PoincareP
 std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params);
 
 // A detail speed with no steady orbit (it struck the stator, or diverged): the page's note.
-std::string undrawn_detail_note(const std::string& label, double omega, const std::string& response_class,
+std::string undrawn_detail_note(const std::string& label, double omega, const ResponseClass& response_class,
                                 const std::string& evidence, bool strike);
 // The two figures of a struck detail speed; `periods_skipped` earlier forcing periods are not drawn.
 struct StrikeFacts {

@@ -135,7 +135,7 @@ struct ControllerContext {
   }
 
   DetailFacts detail(const DetailResult& d) const {
-    return {r.spec.label, d.speed.Omega, d.speed.classification.response.label(), d.speed.transient_periods, params};
+    return {r.spec.label, d.speed.Omega, d.speed.classification.response, d.speed.transient_periods, params};
   }
 
   // The key detail speed's figures are candidates for the handout.
@@ -235,7 +235,7 @@ void add_orbit_figure(const ControllerContext& c, const DetailResult& d, FigureW
   in.controller = c.look();
   in.omega = d.speed.Omega;
   in.clearance = c.study.rotor.clearance;
-  in.response_class = d.speed.classification.response.label();
+  in.response_class = d.speed.classification.response;
   const std::size_t first = tail_start(d, 64, samples);
   for (std::size_t i = first; i < d.speed.series.size(); ++i) {
     in.x.push_back(d.speed.series[i][0]);
@@ -282,7 +282,7 @@ void add_poincare_figure(const ControllerContext& c, const DetailResult& d, Figu
   in.controller = c.look();
   in.omega = d.speed.Omega;
   in.clearance = c.study.rotor.clearance;
-  in.response_class = d.speed.classification.response.label();
+  in.response_class = d.speed.classification.response;
   in.plane = c.study.figures.poincare_plane;
   for (const State& p : d.speed.section) {
     in.x.push_back(p[0]);
@@ -296,7 +296,7 @@ void add_poincare_figure(const ControllerContext& c, const DetailResult& d, Figu
 // One detail speed: its orbit, spectra and Poincaré map, or, with no steady orbit, a note (and the strike).
 void add_detail_figures(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
   if (d.speed.series.empty()) {
-    set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response.label(),
+    set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response,
                                             d.speed.classification.evidence, d.strike.has_value()));
     if (d.strike && c.study.figures.wants(FigureKind::orbit)) add_strike_figures(c, d, writer, set);
     return;

@@ -55,7 +55,7 @@ TEST(FigureCaptions, MultipliersCaptionSaysWhetherTheBranchGoesOnPastTheOnset) {
 }
 
 TEST(FigureCaptions, DetailCaptionsEndWithTheSpeedClassAndTransient) {
-  const DetailFacts d{"PD", 0.44, "quasi-periodic", 1000, params};
+  const DetailFacts d{"PD", 0.44, {ResponseKind::quasi_periodic}, 1000, params};
   const std::string tail =
       "PD at Ω = 0.44 (quasi-periodic), after 1000 transient periods from the initial state; " + params + ".";
   EXPECT_EQ(poincare_caption(d, 256, PoincarePlane::x_y),
@@ -90,10 +90,11 @@ TEST(FigureCaptions, StrikeCaptionsSayFromWhereTheOrbitIsDrawn) {
             "up to the strike, with the auxiliary-bearing clearance circle r = c and the pole face r = 1; dot: the "
             "last sample before the strike. " +
                 tail);
-  EXPECT_EQ(undrawn_detail_note("TVS", 0.7, "struck", "|x| reached 0.98", true),
-            "TVS at Ω = 0.7: struck (|x| reached 0.98); no steady orbit, spectrum or Poincaré map to draw: the orbit "
-            "up to the strike and r(τ) show what happens instead.");
-  EXPECT_EQ(undrawn_detail_note("TVS", 0.7, "diverged", "non-finite state", false),
+  EXPECT_EQ(
+      undrawn_detail_note("TVS", 0.7, {ResponseKind::struck_stator}, "|x| reached 0.98", true),
+      "TVS at Ω = 0.7: struck-stator (|x| reached 0.98); no steady orbit, spectrum or Poincaré map to draw: the orbit "
+      "up to the strike and r(τ) show what happens instead.");
+  EXPECT_EQ(undrawn_detail_note("TVS", 0.7, {ResponseKind::diverged}, "non-finite state", false),
             "TVS at Ω = 0.7: diverged (non-finite state); no steady orbit, spectrum or Poincaré map to draw.");
 }
 
