@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/response_class.hpp"
 #include "report/envelope.hpp"
+#include "report/map_output.hpp"  // OnsetDriver
 
 namespace whirl {
 
@@ -66,7 +68,9 @@ struct ClaimTally {
 
 struct DetailFact {  // the paper's detail speed, per controller it shows there
   struct Entry {
-    std::string label, expected, ours;
+    std::string label;                  // the controller's
+    ResponseClass expected;             // the paper's class there
+    std::optional<ResponseClass> ours;  // none: no detail run at that speed
     std::optional<double> strike_tau;
   };
   double omega = 0.0;
@@ -81,7 +85,7 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
   double mean_share = 0.0;                          // of the combined shift, from the mean gain
   int mean_rows = 0, modulation_rows = 0;           // map rows with an onset, used by the fits
-  std::string verdict;                              // "mean gain", "modulation" or "both" (report/map_output.hpp)
+  OnsetDriver verdict = OnsetDriver::both;
 };
 
 struct FindingFacts {  // filled by gather_facts; any may be absent for a study that lacks it
