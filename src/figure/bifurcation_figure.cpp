@@ -99,17 +99,10 @@ std::vector<Tag> tags_of(const BifurcationInput& in, Extent range) {
   return tags;
 }
 
-// `layer_classes`, when given, receives the class of each scatter layer in the order of ax.series.
-Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& window, Extent values,
-                      const PanelGeometry& geometry, double plot_width_pt,
-                      std::vector<ResponseClass>* layer_classes = nullptr) {
-  Axes ax;
-  ax.x = make_axis("Ω = ω/ω_n", "omega");
-  const std::string coordinate = to_string(in.coordinate);
-  ax.y = make_axis(coordinate + "/g₀", coordinate);
-  ax.legend.position = LegendPosition::above;
-  ax.legend.reversed = true;
-
+// The section points, one scatter layer per class, drawn in reverse rank; `layer_classes`, when given,
+// receives each layer's class in the order of ax.series. Returns the Ω range shown.
+Extent add_class_layers(Axes& ax, const BifurcationInput& in, const std::optional<Extent>& window,
+                        std::vector<ResponseClass>* layer_classes) {
   std::map<int, std::pair<ResponseClass, ScatterSeries>> layers;  // by class_rank
   std::size_t n = std::min({in.omega.size(), in.value.size(), in.response_class.size()});
   double wlo = INFINITY, whi = -INFINITY;
@@ -137,6 +130,11 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
     layer.shape = total > 5000 ? MarkerShape::square : MarkerShape::disc;
     ax.series.push_back(std::move(layer));
   }
+  return range;
+}
+
+// The continued branches over the points, one legend entry per kind of branch.
+void add_branches(Axes& ax, const BifurcationInput& in, const std::optional<Extent>& window) {
   for (const auto& branch : in.branches) {
     // Four looks that stay apart in greyscale: solid / dashed for the period-1 branch, dash-dot / dotted
     // (and heavier) for a doubled one.
@@ -166,7 +164,11 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
       else
         listed.push_back(l->label);
     }
+}
 
+// The onset and bifurcation tags in a band above the data; sets the y range to make room for it.
+void add_label_band(Axes& ax, const BifurcationInput& in, Extent range, Extent values, const PanelGeometry& geometry,
+                    double plot_width_pt) {
   // The label band: rows of tags above the data, staggered where neighbours would touch.
   const std::vector<Tag> tags = tags_of(in, range);
   const double tag_fs = 0.85 * geometry.font_size;
@@ -208,6 +210,10 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
                                        .colour = palette::black,
                                        .size_scale = 0.85});
   }
+}
+
+// The onset (dotted, black) and the bifurcations away from it (grey) as vertical lines.
+void add_marker_lines(Axes& ax, const BifurcationInput& in, const std::optional<Extent>& window, Extent range) {
   if (in.onset && inside(window, *in.onset))
     ax.series.push_back(MarkerLine{.label = "onset",
                                    .vertical = true,
@@ -225,8 +231,11 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
                                      .width_scale = 0.6,
                                      .style = LineStyle::dotted,
                                      .tag = ""});
+}
 
-  // Runs that struck the stator (or diverged) leave no section points: mark them as a rug along the bottom.
+// Runs that struck the stator (or diverged) leave no section points: mark them as a rug along the bottom.
+void add_rugs(Axes& ax, const BifurcationInput& in, const std::optional<Extent>& window) {
+  const std::size_t n = std::min({in.omega.size(), in.value.size(), in.response_class.size()});
   const double step = grid_step(in.omega);
   std::map<int, RectSeries> rugs;  // by class_rank
   const double y0 = *ax.y.min, y1 = *ax.y.min + 0.035 * (*ax.y.max - *ax.y.min);
@@ -246,6 +255,24 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   for (auto& [rank, rug] : rugs) ordered.push_back(std::move(rug));
   for (auto& s : ax.series) ordered.push_back(std::move(s));
   ax.series = std::move(ordered);
+}
+
+// `layer_classes`, when given, receives the class of each scatter layer in the order of ax.series.
+Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& window, Extent values,
+                      const PanelGeometry& geometry, double plot_width_pt,
+                      std::vector<ResponseClass>* layer_classes = nullptr) {
+  Axes ax;
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
+  const std::string coordinate = to_string(in.coordinate);
+  ax.y = make_axis(coordinate + "/g₀", coordinate);
+  ax.legend.position = LegendPosition::above;
+  ax.legend.reversed = true;
+
+  const Extent range = add_class_layers(ax, in, window, layer_classes);
+  add_branches(ax, in, window);
+  add_label_band(ax, in, range, values, geometry, plot_width_pt);
+  add_marker_lines(ax, in, window, range);
+  add_rugs(ax, in, window);
   if (window) ax.x.min = window->lo, ax.x.max = window->hi;
   return ax;
 }
