@@ -40,24 +40,21 @@ class TimeSeriesRecorder {
 };
 
 // Time in contact (exact: the contact branch is constant between located events) and the largest radius.
-// The radius is taken at every step's end, and inside a step (θ = ¼, ½, ¾ of the dense output) only where
-// it has a maximum there: the radial rate r·r' goes from positive at the start to negative at the end.
-// A step is one smooth branch resolved to the tolerance, so its radius has at most one extremum; looking
-// inside every step would cost DOP853 three more stages per step for points below its ends.
+// The radius is taken at every step's end, and inside a step only where it has a maximum there: the
+// radial rate r r' goes from positive at the start to negative at the end. A step is one smooth branch
+// resolved to the tolerance, so its radius has at most one extremum; there the maximum is located as the
+// root of r r' on the dense output, and no other step needs its dense output (DOP853 would pay three more
+// stages per step for points below the step's ends).
 class ContactStatistics {
  public:
   template <class Stepper>
   void on_step(const Stepper& stepper, double t0, double t1, RotorSystem::Mode mode) {
     total_ += t1 - t0;
     if (RotorSystem::in_contact(mode)) in_contact_ += t1 - t0;
-    const auto& start = stepper.y0();
     const auto& end = stepper.y1();
     max_radius_ = std::max(max_radius_, std::sqrt(end[0] * end[0] + end[1] * end[1]));
-    if (radial_rate(start) > 0.0 && radial_rate(end) < 0.0)
-      for (double theta : {0.25, 0.5, 0.75}) {
-        const auto y = stepper.dense(theta);
-        max_radius_ = std::max(max_radius_, std::sqrt(y[0] * y[0] + y[1] * y[1]));
-      }
+    const double rate0 = radial_rate(stepper.y0()), rate1 = radial_rate(end);
+    if (rate0 > 0.0 && rate1 < 0.0) max_radius_ = std::max(max_radius_, turning_radius(stepper, rate0, rate1));
   }
   double contact_fraction() const { return total_ > 0.0 ? in_contact_ / total_ : 0.0; }
   double max_radius() const { return max_radius_; }
@@ -66,6 +63,32 @@ class ContactStatistics {
   template <class Vector>
   static double radial_rate(const Vector& y) {  // r r' = x x' + y y'
     return y[0] * y[2] + y[1] * y[3];
+  }
+
+  // The radius where r r' = 0 inside the step (rate a > 0 at θ = 0, b < 0 at θ = 1): Illinois regula falsi
+  // to 1e-9 in θ. The radius is stationary there, so its error is of the order of the square of that.
+  template <class Stepper>
+  static double turning_radius(const Stepper& stepper, double a, double b) {
+    double lo = 0.0, hi = 1.0, theta = 0.5;
+    int side = 0;
+    for (int iteration = 0; iteration < 60 && hi - lo > 1e-9; ++iteration) {
+      theta = lo - a * (hi - lo) / (b - a);
+      if (!(theta > lo && theta < hi)) theta = 0.5 * (lo + hi);
+      const double rate = radial_rate(stepper.dense(theta));
+      if (rate > 0.0) {
+        lo = theta;
+        a = rate;
+        if (side == -1) b *= 0.5;
+        side = -1;
+      } else {
+        hi = theta;
+        b = rate;
+        if (side == 1) a *= 0.5;
+        side = 1;
+      }
+    }
+    const auto y = stepper.dense(theta);
+    return std::sqrt(y[0] * y[0] + y[1] * y[1]);
   }
 
   double total_ = 0.0, in_contact_ = 0.0, max_radius_ = 0.0;

@@ -90,20 +90,21 @@ TEST(HybridIntegrator, StepsOnTheBranchItStartedOn) {
   EXPECT_EQ(check.mismatches, 0);
 }
 
-// Samples every accepted step at 15 interior points and counts those whose side of the contact surface
-// disagrees with the step's branch (a missed graze); keeps the largest radius at θ = ¼, ½, ¾, 1 of every
-// step (what the contact statistics once sampled at every step).
+// Samples every accepted step at 63 interior points and counts those whose side of the contact surface
+// disagrees with the step's branch (a missed graze); keeps the largest radius of the samples and of the
+// quarter points alone (what the contact statistics once sampled at every step).
 struct FineSampler {
   const RotorParams& rotor;
   int mismatches = 0, steps = 0;
-  double quarter_max_radius = 0.0;
+  double max_radius = 0.0, quarter_max_radius = 0.0;
   template <class Stepper>
   void on_step(const Stepper& stepper, double, double, RotorSystem::Mode m) {
     ++steps;
-    for (int i = 1; i <= 16; ++i) {
-      const State y = stepper.dense(i / 16.0);
-      if (i % 4 == 0) quarter_max_radius = std::max(quarter_max_radius, radius(y));
-      if (i < 16 && std::abs(penetration(rotor, y)) > 1e-9 && (penetration(rotor, y) > 0) != RotorSystem::in_contact(m))
+    for (int i = 1; i <= 64; ++i) {
+      const State y = stepper.dense(i / 64.0);
+      max_radius = std::max(max_radius, radius(y));
+      if (i % 16 == 0) quarter_max_radius = std::max(quarter_max_radius, radius(y));
+      if (i < 64 && std::abs(penetration(rotor, y)) > 1e-9 && (penetration(rotor, y) > 0) != RotorSystem::in_contact(m))
         ++mismatches;
     }
   }
@@ -113,7 +114,8 @@ struct FineSampler {
 // auxiliary bearing and out again; the integrator looks inside only the steps whose radius turns towards
 // the surface within reach of it. On PD's intermittent-contact speeds (period-1 with contact, quasi-
 // periodic and period-5) no step may hide a touch. The contact statistics look inside only the steps whose
-// radius turns (a maximum): their largest radius is the one of sampling every step at θ = ¼, ½, ¾, 1.
+// radius turns (a maximum) and locate it there: at or above 64 samples per step, by no more than such a
+// sampling can miss (≈ (1/128)² of a step's curvature), and well above the quarter points.
 TEST(HybridIntegrator, Dop853MissesNoGrazeAndNoRadiusMaximum) {
   RotorParams rotor;
   ControllerGains pd;
@@ -129,7 +131,9 @@ TEST(HybridIntegrator, Dop853MissesNoGrazeAndNoRadiusMaximum) {
     ASSERT_EQ(integrator.advance_to(150 * period, both), Outcome::running) << "Ω = " << Omega;
     EXPECT_GT(fine.steps, 150 * 15) << "Ω = " << Omega;
     EXPECT_EQ(fine.mismatches, 0) << "Ω = " << Omega;
-    EXPECT_NEAR(contact.max_radius(), fine.quarter_max_radius, 1e-12) << "Ω = " << Omega;
+    EXPECT_GE(contact.max_radius(), fine.max_radius - 1e-12) << "Ω = " << Omega;
+    EXPECT_LT(contact.max_radius(), fine.max_radius + 5e-7) << "Ω = " << Omega;
+    EXPECT_GE(contact.max_radius(), fine.quarter_max_radius) << "Ω = " << Omega;
     if (Omega > 0.42) {
       EXPECT_GT(integrator.stats().events, 20) << "Ω = " << Omega;
     }
