@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "integrate/hybrid_system.hpp"
+#include "integrate/illinois.hpp"
 #include "integrate/solver.hpp"
 
 namespace whirl {
@@ -217,28 +218,12 @@ class HybridIntegrator {
     return g[j];
   }
 
-  // Root of guard j on the dense output between θa (not crossed) and θb (crossed): Illinois regula falsi.
+  // Root of guard j on the dense output between θa (not crossed) and θb (crossed), to about 1e-15 in τ.
   double find_root(int j, double a, double b) const {
-    double ga = guard_at(j, a), gb = guard_at(j, b);
     const double tol = 1e-15 / std::max(std::abs(stepper_.h()), 1e-300);
-    int side = 0;
-    for (int iteration = 0; iteration < 100 && b - a > tol; ++iteration) {
-      double m = (ga != gb) ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
-      if (!(m > a && m < b)) m = 0.5 * (a + b);
-      const double gm = guard_at(j, m);
-      if (!crossed(j, gm)) {
-        a = m;
-        ga = gm;
-        if (side == -1) gb *= 0.5;
-        side = -1;
-      } else {
-        b = m;
-        gb = gm;
-        if (side == 1) ga *= 0.5;
-        side = 1;
-      }
-    }
-    return b;  // the first point known to be across
+    return illinois_root(
+        a, b, guard_at(j, a), guard_at(j, b), tol, 100, [&](double theta) { return guard_at(j, theta); },
+        [&](double g) { return crossed(j, g); });
   }
 
   // Redo the step so that it ends on the root of guard j: step to the interpolant's root, then correct with

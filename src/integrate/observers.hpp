@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "integrate/illinois.hpp"
 #include "model/rotor_system.hpp"
 #include "model/state.hpp"
 
@@ -43,8 +44,8 @@ class TimeSeriesRecorder {
 // The radius is taken at every step's end, and inside a step only where it has a maximum there: the
 // radial rate r r' goes from positive at the start to negative at the end. A step is one smooth branch
 // resolved to the tolerance, so its radius has at most one extremum; there the maximum is located as the
-// root of r r' on the dense output, and no other step needs its dense output (DOP853 would pay three more
-// stages per step for points below the step's ends).
+// root of r r' on the dense output (illinois.hpp), and no other step needs its dense output (DOP853 would pay three
+// more stages per step for points below the step's ends).
 class ContactStatistics {
  public:
   template <class Stepper>
@@ -65,28 +66,13 @@ class ContactStatistics {
     return y[0] * y[2] + y[1] * y[3];
   }
 
-  // The radius where r r' = 0 inside the step (rate a > 0 at θ = 0, b < 0 at θ = 1): Illinois regula falsi
-  // to 1e-9 in θ. The radius is stationary there, so its error is of the order of the square of that.
+  // The radius where r r' = 0 inside the step (r r' = a > 0 at θ = 0, b < 0 at θ = 1), to 1e-9 in θ. The
+  // radius is stationary there, so its error is of the order of the square of that.
   template <class Stepper>
   static double turning_radius(const Stepper& stepper, double a, double b) {
-    double lo = 0.0, hi = 1.0, theta = 0.5;
-    int side = 0;
-    for (int iteration = 0; iteration < 60 && hi - lo > 1e-9; ++iteration) {
-      theta = lo - a * (hi - lo) / (b - a);
-      if (!(theta > lo && theta < hi)) theta = 0.5 * (lo + hi);
-      const double rate = radial_rate(stepper.dense(theta));
-      if (rate > 0.0) {
-        lo = theta;
-        a = rate;
-        if (side == -1) b *= 0.5;
-        side = -1;
-      } else {
-        hi = theta;
-        b = rate;
-        if (side == 1) a *= 0.5;
-        side = 1;
-      }
-    }
+    const double theta = illinois_root(
+        0.0, 1.0, a, b, 1e-9, 60, [&](double t) { return radial_rate(stepper.dense(t)); },
+        [](double rate) { return !(rate > 0.0); });
     const auto y = stepper.dense(theta);
     return std::sqrt(y[0] * y[0] + y[1] * y[1]);
   }
