@@ -56,36 +56,14 @@ inline constexpr double small_angle_cos_terms[max_series_terms] = {8.89679139245
                                                                    0.041666666666666664,
                                                                    0.5};
 
-inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x) {
-  const double z = -x * x;
-  const int first = max_series_terms - terms;
-  double s = small_angle_sin_terms[first], c = small_angle_cos_terms[first];
-  for (int j = first + 1; j < max_series_terms; ++j) {
-    s = s * z + small_angle_sin_terms[j];
-    c = c * z + small_angle_cos_terms[j];
-  }
-  sin_x = x + x * (z * s);
-  cos_x = 1.0 + z * c;
-}
-
-// Largest |Ω h| (Ω times a step) for which stage_phases rotates rather than calls the library per stage.
-inline constexpr double max_rotated_angle = std::numbers::pi / 2.0;
-
-// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step. The series run over all
-// nodes at once (term by term, node by node inside), so that the compiler can vectorise across nodes; each
-// node sees the same operations in the same order as small_angle_sincos.
+// The series for N angles at once, term by term and angle by angle inside, so that the compiler can
+// vectorise across angles (a step's stages); every angle sees the same operations in the same order.
 template <std::size_t N>
-std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
-  std::array<ForcingPhase, N> phases;
-  if (!(std::abs(Omega * h) <= max_rotated_angle)) {
-    for (std::size_t i = 0; i < N; ++i) phases[i] = forcing_phase(Omega, t0 + nodes[i] * h);
-    return phases;
-  }
-  const ForcingPhase start = forcing_phase(Omega, t0);
-  const int first = max_series_terms - series_terms(std::abs(Omega * h));  // the nodes lie in [0, 1]
-  std::array<double, N> x, z, s, c;
+void small_angle_sincos(const std::array<double, N>& x, int terms, std::array<double, N>& sin_x,
+                        std::array<double, N>& cos_x) {
+  const int first = max_series_terms - terms;
+  std::array<double, N> z, s, c;
   for (std::size_t i = 0; i < N; ++i) {
-    x[i] = Omega * (nodes[i] * h);
     z[i] = -x[i] * x[i];
     s[i] = small_angle_sin_terms[first];
     c[i] = small_angle_cos_terms[first];
@@ -96,9 +74,36 @@ std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, cons
       c[i] = c[i] * z[i] + small_angle_cos_terms[j];
     }
   for (std::size_t i = 0; i < N; ++i) {
-    const double sin_x = x[i] + x[i] * (z[i] * s[i]), cos_x = 1.0 + z[i] * c[i];
-    phases[i] = {t0 + nodes[i] * h, start.cos * cos_x - start.sin * sin_x, start.sin * cos_x + start.cos * sin_x};
+    sin_x[i] = x[i] + x[i] * (z[i] * s[i]);
+    cos_x[i] = 1.0 + z[i] * c[i];
   }
+}
+
+inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x) {
+  std::array<double, 1> s, c;
+  small_angle_sincos(std::array<double, 1>{x}, terms, s, c);
+  sin_x = s[0];
+  cos_x = c[0];
+}
+
+// Largest |Ω h| (Ω times a step) for which stage_phases rotates rather than calls the library per stage.
+inline constexpr double max_rotated_angle = std::numbers::pi / 2.0;
+
+// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step, the series over all nodes at once.
+template <std::size_t N>
+std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
+  std::array<ForcingPhase, N> phases;
+  if (!(std::abs(Omega * h) <= max_rotated_angle)) {
+    for (std::size_t i = 0; i < N; ++i) phases[i] = forcing_phase(Omega, t0 + nodes[i] * h);
+    return phases;
+  }
+  const ForcingPhase start = forcing_phase(Omega, t0);
+  std::array<double, N> x, sin_x, cos_x;
+  for (std::size_t i = 0; i < N; ++i) x[i] = Omega * (nodes[i] * h);
+  small_angle_sincos(x, series_terms(std::abs(Omega * h)), sin_x, cos_x);  // the nodes lie in [0, 1]
+  for (std::size_t i = 0; i < N; ++i)
+    phases[i] = {t0 + nodes[i] * h, start.cos * cos_x[i] - start.sin * sin_x[i],
+                 start.sin * cos_x[i] + start.cos * sin_x[i]};
   return phases;
 }
 
