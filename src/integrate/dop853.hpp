@@ -122,7 +122,7 @@ class Dop853 {
 
   // Try a step of size h on branch `mode`: fills y1() and returns the scaled error norm (≤ 1: within
   // tolerance), Hairer's blend err5² / sqrt(err5² + 0.01 err3²) of the two embedded estimates.
-  double attempt(const System& system, double h, Mode mode, double rtol, double atol) {
+  [[gnu::flatten]] double attempt(const System& system, double h, Mode mode, double rtol, double atol) {
     using T = Dop853Tableau;
     system_ = &system;
     mode_ = mode;
@@ -187,7 +187,7 @@ class Dop853 {
 
  private:
   // Evaluate stages 14–16 on the last attempt and form the interpolant's coefficients.
-  void build_dense() const {
+  [[gnu::flatten]] void build_dense() const {
     using T = Dop853Tableau;
     static constexpr std::array<double, 3> nodes{T::c14, T::c15, T::c16};
     const Vector* k = k_;

@@ -31,7 +31,7 @@ class Dopri5 {
 
   // Try a step of size h (h may be negative) on the branch `mode`. Fills the proposal y1() and returns the
   // scaled error norm (≤ 1 means within tolerance). Does not move the start point.
-  double attempt(const System& system, double h, Mode mode, double rtol, double atol) {
+  [[gnu::flatten]] double attempt(const System& system, double h, Mode mode, double rtol, double atol) {
     static constexpr double a21 = 1.0 / 5.0;
     static constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
     static constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
@@ -81,7 +81,7 @@ class Dopri5 {
   }
 
  private:
-  void build_dense() const {
+  [[gnu::flatten]] void build_dense() const {
     static constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                             d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                             d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;

@@ -26,9 +26,9 @@ ControlCurrents control_currents(const ControllerGains& gains, double Omega, dou
 
 ForceMode force_mode_at(const RotorParams& rotor, const ControlCurrents& currents, const State& s) {
   ForceMode mode;
-  mode.contact = penetration(rotor, s) > 0.0;
+  mode.set_contact(penetration(rotor, s) > 0.0);
   const auto coils = coil_currents(currents);
-  for (int k = 0; k < 4; ++k) mode.coil[k] = clip_of(coils[k], rotor.saturation);
+  for (int k = 0; k < 4; ++k) mode.set_coil(k, clip_of(coils[k], rotor.saturation));
   return mode;
 }
 
@@ -44,9 +44,9 @@ Eigen::Matrix<double, 2, 4> magnet_force_jacobian(const RotorParams& rotor, cons
   };
   auto coil = [&](int k, double q) -> CoilDerivative {
     const double sign = (k % 2 == 0) ? 1.0 : -1.0;  // x1/y1: +, x2/y2: −
-    const double a = detail::clipped(raw[k], mode.coil[k], rotor.saturation.i_max);
+    const double a = detail::clipped(raw[k], mode.coil(k), rotor.saturation.i_max);
     const double g = 1.0 + sign * q;
-    const bool linear = mode.coil[k] == CoilClip::none;
+    const bool linear = mode.coil(k) == CoilClip::none;
     const double da_dq = linear ? sign * currents.Kp : 0.0;
     const double da_dv = linear ? sign * gains.d : 0.0;
     const double ratio = a / g;

@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <numbers>
 
+#include <Eigen/Core>
+
 namespace whirl {
 
 struct ForcingPhase {
@@ -56,26 +58,30 @@ inline constexpr double small_angle_cos_terms[max_series_terms] = {8.89679139245
                                                                    0.041666666666666664,
                                                                    0.5};
 
-// The series for N angles at once, term by term and angle by angle inside, so that the compiler can
-// vectorise across angles (a step's stages); every angle sees the same operations in the same order.
+// The series for N angles (a step's stages), two angles at a time in one SIMD register pair: one angle at
+// a time leaves the adds waiting on each other, and all angles term by term spilled them to the stack.
+// Every angle sees the same operations in the same order, whichever lane it is in.
 template <std::size_t N>
 void small_angle_sincos(const std::array<double, N>& x, int terms, std::array<double, N>& sin_x,
                         std::array<double, N>& cos_x) {
   const int first = max_series_terms - terms;
-  std::array<double, N> z, s, c;
-  for (std::size_t i = 0; i < N; ++i) {
-    z[i] = -x[i] * x[i];
-    s[i] = small_angle_sin_terms[first];
-    c[i] = small_angle_cos_terms[first];
-  }
-  for (int j = first + 1; j < max_series_terms; ++j)
-    for (std::size_t i = 0; i < N; ++i) {
-      s[i] = s[i] * z[i] + small_angle_sin_terms[j];
-      c[i] = c[i] * z[i] + small_angle_cos_terms[j];
+  for (std::size_t i = 0; i < N; i += 2) {
+    const bool pair = i + 1 < N;
+    const Eigen::Array2d xi(x[i], pair ? x[i + 1] : 0.0);
+    const Eigen::Array2d z = -xi * xi;
+    Eigen::Array2d s = Eigen::Array2d::Constant(small_angle_sin_terms[first]);
+    Eigen::Array2d c = Eigen::Array2d::Constant(small_angle_cos_terms[first]);
+    for (int j = first + 1; j < max_series_terms; ++j) {
+      s = s * z + small_angle_sin_terms[j];
+      c = c * z + small_angle_cos_terms[j];
     }
-  for (std::size_t i = 0; i < N; ++i) {
-    sin_x[i] = x[i] + x[i] * (z[i] * s[i]);
-    cos_x[i] = 1.0 + z[i] * c[i];
+    const Eigen::Array2d sine = xi + xi * (z * s), cosine = 1.0 + z * c;
+    sin_x[i] = sine[0];
+    cos_x[i] = cosine[0];
+    if (pair) {
+      sin_x[i + 1] = sine[1];
+      cos_x[i + 1] = cosine[1];
+    }
   }
 }
 

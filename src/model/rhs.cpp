@@ -17,7 +17,7 @@ Eigen::Matrix4d jacobian_of(const RotorParams& rotor, const ControllerGains& gai
   J(0, 2) = 1.0;
   J(1, 3) = 1.0;
   J.bottomRows<2>() = magnet_force_jacobian(rotor, gains, currents, s, mode);
-  J.block<2, 2>(2, 0) += contact_force_jacobian(rotor, s, mode.contact);
+  J.block<2, 2>(2, 0) += contact_force_jacobian(rotor, s, mode.contact());
   return J;
 }
 

@@ -17,7 +17,7 @@ namespace whirl {
   const double cos_phase = phase.cos, sin_phase = phase.sin;
   const ControlCurrents currents = control_currents(gains, proportional_gain_at(gains, cos_phase), s);
   const Vec2 magnet = magnet_force(rotor, currents, s, mode);
-  const Vec2 contact = contact_force(rotor, s, mode.contact);
+  const Vec2 contact = contact_force(rotor, s, mode.contact());
   const double imbalance = rotor.U * Omega * Omega;
   State ds;
   ds[0] = s[2];

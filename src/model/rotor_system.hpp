@@ -108,12 +108,12 @@ inline void RotorSystem::guards(double tau, const Vector& s, Guards& g) const {
 
 [[gnu::always_inline]] inline ForceMode RotorSystem::force_mode(Mode mode) const {
   ForceMode m;
-  m.contact = in_contact(mode);
+  m.set_contact(in_contact(mode));
   if (!rotor_.saturation.enabled) return m;  // the coil guards are never crossed: no coil is clipped
   for (int k = 0; k < 4; ++k) {
     const bool above_low = positive_side(mode, coil_low_guard(k));
     const bool below_high = positive_side(mode, coil_high_guard(k));
-    m.coil[k] = !above_low ? CoilClip::low : (!below_high ? CoilClip::high : CoilClip::none);
+    m.set_coil(k, !above_low ? CoilClip::low : (!below_high ? CoilClip::high : CoilClip::none));
   }
   return m;
 }

@@ -55,8 +55,8 @@ TEST(RotorGuards, NamedIndicesFollowTheDocumentedLayout) {
   EXPECT_FALSE(positive_side(mode, RotorSystem::coil_high_guard(coil_x1)));
   EXPECT_TRUE(positive_side(mode, RotorSystem::coil_low_guard(coil_x2)));
   EXPECT_TRUE(positive_side(mode, RotorSystem::coil_high_guard(coil_x2)));
-  EXPECT_EQ(system.force_mode(mode).coil[coil_x1], CoilClip::high);
-  EXPECT_EQ(system.force_mode(mode).coil[coil_x2], CoilClip::none);
+  EXPECT_EQ(system.force_mode(mode).coil(coil_x1), CoilClip::high);
+  EXPECT_EQ(system.force_mode(mode).coil(coil_x2), CoilClip::none);
   for (int face = 0; face < 4; ++face) {
     EXPECT_TRUE(positive_side(mode, RotorSystem::pole_guard(face)));
     EXPECT_TRUE(RotorSystem::is_terminal(RotorSystem::pole_guard(face)));

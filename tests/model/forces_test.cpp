@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -64,8 +65,8 @@ TEST(MagnetForce, JacobianMatchesFiniteDifferencesOnEveryBranch) {
   const State s(0.31, -0.42, 0.07, -0.12);
   const double tau = 1.3, Omega = 0.6;
   ForceMode modes[3];
-  modes[1].coil = {CoilClip::low, CoilClip::none, CoilClip::high, CoilClip::none};
-  modes[2].coil = {CoilClip::none, CoilClip::high, CoilClip::none, CoilClip::low};
+  modes[1] = ForceMode(false, {CoilClip::low, CoilClip::none, CoilClip::high, CoilClip::none});
+  modes[2] = ForceMode(false, {CoilClip::none, CoilClip::high, CoilClip::none, CoilClip::low});
   for (const ForceMode& mode : modes) {
     const auto currents = control_currents(tvs, Omega, tau, s);
     const auto J = magnet_force_jacobian(rotor, tvs, currents, s, mode);
@@ -89,11 +90,32 @@ TEST(MagnetForce, SaturationClipsCoilCurrents) {
   const State s(0.6, 0.0, 0.0, 0.0);  // a1 = 1 + 1.255·0.6 = 1.753 > 1.5, a2 = 0.247
   const auto currents = control_currents(pd, 0.5, 0.0, s);
   const ForceMode mode = force_mode_at(rotor, currents, s);
-  EXPECT_EQ(mode.coil[coil_x1], CoilClip::high);
-  EXPECT_EQ(mode.coil[coil_x2], CoilClip::none);
+  EXPECT_EQ(mode.coil(coil_x1), CoilClip::high);
+  EXPECT_EQ(mode.coil(coil_x2), CoilClip::none);
   const Vec2 F = magnet_force(rotor, currents, s, mode);
   const double F1x = 0.25 * std::pow(1.5 / 1.6, 2), F2x = 0.25 * std::pow(0.247 / 0.4, 2);
   EXPECT_NEAR(F[0], F2x - F1x + rotor.alpha * 0.6 * 0.5, 1e-12);
+}
+
+TEST(MagnetForce, ForceModeKeepsEveryBranchApart) {
+  // All 2 × 3^4 branches pack into distinct values and read back as they were set.
+  const CoilClip clips[3] = {CoilClip::none, CoilClip::low, CoilClip::high};
+  std::vector<ForceMode> seen;
+  for (int contact = 0; contact < 2; ++contact)
+    for (int code = 0; code < 81; ++code) {
+      std::array<CoilClip, 4> coil;
+      for (int k = 0, rest = code; k < 4; ++k, rest /= 3) coil[k] = clips[rest % 3];
+      ForceMode mode(contact == 1, coil);
+      EXPECT_EQ(mode.contact(), contact == 1);
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(mode.coil(k), coil[k]);
+      mode.set_coil(2, CoilClip::high);  // one coil changed leaves the others alone
+      EXPECT_EQ(mode.coil(2), CoilClip::high);
+      for (int k : {0, 1, 3}) EXPECT_EQ(mode.coil(k), coil[k]);
+      mode.set_coil(2, coil[2]);
+      for (const ForceMode& other : seen) EXPECT_FALSE(other == mode);
+      seen.push_back(mode);
+    }
+  EXPECT_EQ(ForceMode{}, ForceMode(false));
 }
 
 TEST(Controller, TimeVaryingStiffnessFollowsTheCosine) {
