@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -116,8 +117,9 @@ class Dop853 {
 
   void begin(const System& system, double t, const Vector& y, Mode mode) {
     t0_ = t;
+    start_ = time_at(system, t);
     y0_ = y;
-    k_[0] = system.derivative(t, y, mode);
+    k_[0] = system.derivative(start_, y, mode);
   }
 
   // Try a step of size h on branch `mode`: fills y1() and returns the scaled error norm (≤ 1: within
@@ -130,30 +132,38 @@ class Dop853 {
     dense_ready_ = false;
     static constexpr std::array<double, 11> nodes{T::c2, T::c3, T::c4,  T::c5,  T::c6, T::c7,
                                                   T::c8, T::c9, T::c10, T::c11, 1.0};
-    const auto t = stage_times(system, t0_, h, nodes);  // stage i + 2 at t[i]; stages 12 and 13 at t[10]
+    const auto t = stage_times(system, start_, h, nodes);  // stage i + 2 at t[i]; stages 12 and 13 at t[10]
     const Vector* k = k_;
     auto f = [&](int i, const Vector& y) { k_[i] = system.derivative(t[i - 1], y, mode); };
-    f(1, y0_ + h * (T::a21 * k[0]));
-    f(2, y0_ + h * (T::a31 * k[0] + T::a32 * k[1]));
-    f(3, y0_ + h * (T::a41 * k[0] + T::a43 * k[2]));
-    f(4, y0_ + h * (T::a51 * k[0] + T::a53 * k[2] + T::a54 * k[3]));
-    f(5, y0_ + h * (T::a61 * k[0] + T::a64 * k[3] + T::a65 * k[4]));
-    f(6, y0_ + h * (T::a71 * k[0] + T::a74 * k[3] + T::a75 * k[4] + T::a76 * k[5]));
-    f(7, y0_ + h * (T::a81 * k[0] + T::a84 * k[3] + T::a85 * k[4] + T::a86 * k[5] + T::a87 * k[6]));
-    f(8, y0_ + h * (T::a91 * k[0] + T::a94 * k[3] + T::a95 * k[4] + T::a96 * k[5] + T::a97 * k[6] + T::a98 * k[7]));
-    f(9, y0_ + h * (T::a101 * k[0] + T::a104 * k[3] + T::a105 * k[4] + T::a106 * k[5] + T::a107 * k[6] +
-                    T::a108 * k[7] + T::a109 * k[8]));
-    f(10, y0_ + h * (T::a111 * k[0] + T::a114 * k[3] + T::a115 * k[4] + T::a116 * k[5] + T::a117 * k[6] +
-                     T::a118 * k[7] + T::a119 * k[8] + T::a1110 * k[9]));
-    f(11, y0_ + h * (T::a121 * k[0] + T::a124 * k[3] + T::a125 * k[4] + T::a126 * k[5] + T::a127 * k[6] +
-                     T::a128 * k[7] + T::a129 * k[8] + T::a1210 * k[9] + T::a1211 * k[10]));
-    const Vector slope = T::b1 * k[0] + T::b6 * k[5] + T::b7 * k[6] + T::b8 * k[7] + T::b9 * k[8] + T::b10 * k[9] +
-                         T::b11 * k[10] + T::b12 * k[11];
-    y1_ = y0_ + h * slope;
+    // Each stage's input as (the part known before the last stage) + (h a) × the last stage: the step is a
+    // chain of dependent stages, and this leaves one multiply and one add between a stage and the next.
+    const Vector& y0 = y0_;
+    f(1, y0 + (h * T::a21) * k[0]);
+    f(2, (y0 + h * (T::a31 * k[0])) + (h * T::a32) * k[1]);
+    f(3, (y0 + h * (T::a41 * k[0])) + (h * T::a43) * k[2]);
+    f(4, (y0 + h * (T::a51 * k[0] + T::a53 * k[2])) + (h * T::a54) * k[3]);
+    f(5, (y0 + h * (T::a61 * k[0] + T::a64 * k[3])) + (h * T::a65) * k[4]);
+    f(6, (y0 + h * (T::a71 * k[0] + T::a74 * k[3] + T::a75 * k[4])) + (h * T::a76) * k[5]);
+    f(7, (y0 + h * (T::a81 * k[0] + T::a84 * k[3] + T::a85 * k[4] + T::a86 * k[5])) + (h * T::a87) * k[6]);
+    f(8,
+      (y0 + h * (T::a91 * k[0] + T::a94 * k[3] + T::a95 * k[4] + T::a96 * k[5] + T::a97 * k[6])) + (h * T::a98) * k[7]);
+    f(9,
+      (y0 + h * (T::a101 * k[0] + T::a104 * k[3] + T::a105 * k[4] + T::a106 * k[5] + T::a107 * k[6] + T::a108 * k[7])) +
+          (h * T::a109) * k[8]);
+    f(10, (y0 + h * (T::a111 * k[0] + T::a114 * k[3] + T::a115 * k[4] + T::a116 * k[5] + T::a117 * k[6] +
+                     T::a118 * k[7] + T::a119 * k[8])) +
+              (h * T::a1110) * k[9]);
+    f(11, (y0 + h * (T::a121 * k[0] + T::a124 * k[3] + T::a125 * k[4] + T::a126 * k[5] + T::a127 * k[6] +
+                     T::a128 * k[7] + T::a129 * k[8] + T::a1210 * k[9])) +
+              (h * T::a1211) * k[10]);
+    const Vector slope_before_last =
+        T::b1 * k[0] + T::b6 * k[5] + T::b7 * k[6] + T::b8 * k[7] + T::b9 * k[8] + T::b10 * k[9] + T::b11 * k[10];
+    y1_ = (y0 + h * slope_before_last) + (h * T::b12) * k[11];
     k_[12] = system.derivative(t[10], y1_, mode);
     if (rtol <= 0.0) return 0.0;  // fixed-step use
     const Vector error5 = T::e5_1 * k[0] + T::e5_6 * k[5] + T::e5_7 * k[6] + T::e5_8 * k[7] + T::e5_9 * k[8] +
                           T::e5_10 * k[9] + T::e5_11 * k[10] + T::e5_12 * k[11];
+    const Vector slope = slope_before_last + T::b12 * k[11];
     const Vector error3 = slope - T::b3_1 * k[0] - T::b3_9 * k[8] - T::b3_12 * k[11];
     const auto scale = atol + rtol * y0_.cwiseAbs().cwiseMax(y1_.cwiseAbs()).array();
     const double err5 = (error5.array() / scale).square().sum();
@@ -181,6 +191,10 @@ class Dop853 {
 
   void accept() {
     t0_ += h_;
+    // The next start's time, taken once for all its attempts and its dense output. (Carrying the last
+    // stage's rotated phase forward instead would save the sincos, but make a trajectory depend on where
+    // the runs before it restarted the stepper.)
+    start_ = time_at(*system_, t0_);
     y0_ = y1_;
     k_[0] = k_[12];
   }
@@ -192,7 +206,7 @@ class Dop853 {
     static constexpr std::array<double, 3> nodes{T::c14, T::c15, T::c16};
     const Vector* k = k_;
     const double h = h_;
-    const auto t = stage_times(*system_, t0_, h, nodes);
+    const auto t = stage_times(*system_, start_, h, nodes);
     const Vector k14 =
         system_->derivative(t[0],
                             y0_ + h * (T::a141 * k[0] + T::a147 * k[6] + T::a148 * k[7] + T::a149 * k[8] +
@@ -223,9 +237,11 @@ class Dop853 {
     dense_ready_ = true;
   }
 
+  using Time = decltype(time_at(std::declval<const System&>(), 0.0));
   const System* system_ = nullptr;
   Mode mode_{};
   double t0_ = 0.0, h_ = 0.0;
+  Time start_{};  // the time t0 in the system's form
   Vector y0_, y1_;
   Vector k_[13];  // stages 1–13 of the last attempt (k_[12] = f at its end, the next k_[0])
   // The interpolant is built lazily by a const query, so its cache is mutable; a stepper is never shared.

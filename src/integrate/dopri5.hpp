@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -25,8 +26,9 @@ class Dopri5 {
   // Start a step at (t, y) on branch `mode`; the derivative there is computed unless reused.
   void begin(const System& system, double t, const Vector& y, Mode mode) {
     t0_ = t;
+    start_ = time_at(system, t);
     y0_ = y;
-    k1_ = system.derivative(t, y, mode);
+    k1_ = system.derivative(start_, y, mode);
   }
 
   // Try a step of size h (h may be negative) on the branch `mode`. Fills the proposal y1() and returns the
@@ -46,17 +48,31 @@ class Dopri5 {
     static constexpr std::array<double, 5> nodes{1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0};
     h_ = h;
     dense_ready_ = false;
-    const auto t = stage_times(system, t0_, h, nodes);  // stages 6 and 7 both sit at the step's end
-    k2_ = system.derivative(t[0], y0_ + h * (a21 * k1_), mode);
-    k3_ = system.derivative(t[1], y0_ + h * (a31 * k1_ + a32 * k2_), mode);
-    k4_ = system.derivative(t[2], y0_ + h * (a41 * k1_ + a42 * k2_ + a43 * k3_), mode);
-    k5_ = system.derivative(t[3], y0_ + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_), mode);
-    k6_ = system.derivative(t[4], y0_ + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_), mode);
-    y1_ = y0_ + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
-    k7_ = system.derivative(t[4], y1_, mode);
+    // Stages in locals, stored into the members at the end: a store into a member could alias the system's
+    // parameters for all the compiler knows, and it would reload them and rebuild the branch at every stage.
+    const Vector y0 = y0_, k1 = k1_;
+    const auto t = stage_times(system, start_, h, nodes);  // stages 6 and 7 both sit at the step's end
+    system_ = &system;
+    // Each stage's input as (the part known before the last stage) + (h a) × the last stage: the step is a
+    // chain of dependent stages, and this leaves one multiply and one add between a stage and the next.
+    const Vector k2 = system.derivative(t[0], y0 + (h * a21) * k1, mode);
+    const Vector k3 = system.derivative(t[1], (y0 + h * (a31 * k1)) + (h * a32) * k2, mode);
+    const Vector k4 = system.derivative(t[2], (y0 + h * (a41 * k1 + a42 * k2)) + (h * a43) * k3, mode);
+    const Vector k5 = system.derivative(t[3], (y0 + h * (a51 * k1 + a52 * k2 + a53 * k3)) + (h * a54) * k4, mode);
+    const Vector k6 =
+        system.derivative(t[4], (y0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4)) + (h * a65) * k5, mode);
+    const Vector y1 = (y0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5)) + (h * b6) * k6;
+    const Vector k7 = system.derivative(t[4], y1, mode);
+    k2_ = k2;
+    k3_ = k3;
+    k4_ = k4;
+    k5_ = k5;
+    k6_ = k6;
+    k7_ = k7;
+    y1_ = y1;
     if (rtol <= 0.0) return 0.0;  // fixed-step use
-    const Vector error = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
-    const Vector scale = atol + rtol * y0_.cwiseAbs().cwiseMax(y1_.cwiseAbs()).array();
+    const Vector error = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    const Vector scale = atol + rtol * y0.cwiseAbs().cwiseMax(y1.cwiseAbs()).array();
     return std::sqrt((error.array() / scale.array()).square().mean());
   }
 
@@ -76,6 +92,10 @@ class Dopri5 {
   // Accept the last attempt: its end becomes the next start (FSAL: k7 is the next k1).
   void accept() {
     t0_ += h_;
+    // The next start's time, taken once for all its attempts and its dense output. (Carrying the last
+    // stage's rotated phase forward instead would save the sincos, but make a trajectory depend on where
+    // the runs before it restarted the stepper.)
+    start_ = time_at(*system_, t0_);
     y0_ = y1_;
     k1_ = k7_;
   }
@@ -92,7 +112,10 @@ class Dopri5 {
     dense_ready_ = true;
   }
 
+  using Time = decltype(time_at(std::declval<const System&>(), 0.0));
+  const System* system_ = nullptr;
   double t0_ = 0.0, h_ = 0.0;
+  Time start_{};  // the time t0 in the system's form
   Vector y0_, y1_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
   // Built lazily by a const query, so the cache is mutable; a stepper is never shared.
   mutable Vector r2_ = Vector::Zero(), r3_ = Vector::Zero(), r4_ = Vector::Zero(), r5_ = Vector::Zero();

@@ -49,16 +49,25 @@ concept DifferentiableHybridSystem = HybridSystem<S> &&
 // provides its own tau_of).
 inline double tau_of(double t) { return t; }
 
-// The times t0 + c_i h of a step's stages (nodes c_i), in the form the system evaluates fastest: plain
-// times, or — for a system with its own stage_times, the forced rotor — times that carry what would
-// otherwise be recomputed at every stage (its forcing phase).
-template <class System, std::size_t N>
-auto stage_times(const System& system, double t0, double h, const std::array<double, N>& nodes) {
-  if constexpr (requires { system.stage_times(t0, h, nodes); }) {
-    return system.stage_times(t0, h, nodes);
+// The time t in the form the system evaluates fastest: a plain double, or — for a system with its own
+// time_at, the forced rotor — a time that carries what would otherwise be recomputed at every stage (its
+// forcing phase).
+template <class System>
+auto time_at(const System& system, double t) {
+  if constexpr (requires { system.time_at(t); })
+    return system.time_at(t);
+  else
+    return t;
+}
+
+// The times t0 + c_i h of a step's stages (nodes c_i) from the step's start, in the same form.
+template <class System, class Time, std::size_t N>
+auto stage_times(const System& system, const Time& start, double h, const std::array<double, N>& nodes) {
+  if constexpr (requires { system.stage_times(start, h, nodes); }) {
+    return system.stage_times(start, h, nodes);
   } else {
     std::array<double, N> times;
-    for (std::size_t i = 0; i < N; ++i) times[i] = t0 + nodes[i] * h;
+    for (std::size_t i = 0; i < N; ++i) times[i] = start + nodes[i] * h;
     return times;
   }
 }

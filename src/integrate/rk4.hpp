@@ -29,7 +29,7 @@ class Rk4 {
   double attempt(const System& system, double h, Mode mode, double, double) {
     static constexpr std::array<double, 2> nodes{0.5, 1.0};
     h_ = h;
-    const auto t = stage_times(system, t0_, h, nodes);
+    const auto t = stage_times(system, time_at(system, t0_), h, nodes);
     const Vector k2 = system.derivative(t[0], y0_ + (h / 2.0) * k1_, mode);
     const Vector k3 = system.derivative(t[0], y0_ + (h / 2.0) * k2, mode);
     const Vector k4 = system.derivative(t[1], y0_ + h * k3, mode);

@@ -37,9 +37,10 @@ class Variational {
   static Matrix matrix(const Vector& y) { return Eigen::Map<const Matrix>(y.template tail<n * n>().data()); }
 
   // Stage times are the underlying system's (its forcing phase serves both parts).
-  template <std::size_t N>
-  auto stage_times(double t0, double h, const std::array<double, N>& nodes) const {
-    return whirl::stage_times(system_, t0, h, nodes);
+  auto time_at(double t) const { return whirl::time_at(system_, t); }
+  template <class Time, std::size_t N>
+  auto stage_times(const Time& start, double h, const std::array<double, N>& nodes) const {
+    return whirl::stage_times(system_, start, h, nodes);
   }
   template <class Time>
   Vector derivative(const Time& t, const Vector& y, Mode mode) const {

@@ -1,8 +1,8 @@
 // The forcing's phase Ωτ, shared by the imbalance (cos, sin) and the TVS gain (cos), as a point in time that
-// carries its cosine and sine. An integrator step asks for all its stage times at once (stage_phases):
-// one library sincos at the step's start, and each stage rotated from it by its offset Ω c h — an angle
-// of at most a quarter turn, whose sine and cosine a short series gives to rounding without any range
-// reduction. Results agree with a per-stage std::sin/std::cos to a few ulps.
+// carries its cosine and sine. An integrator step asks for all its stage times at once (stage_phases): each
+// stage rotated from the step's start by its offset Ω c h — an angle of at most a quarter turn, whose sine
+// and cosine a short series gives to rounding without any range reduction. The start is the library's
+// sincos, taken once per step. Results agree with a per-stage std::sin/std::cos to a few ulps.
 #pragma once
 
 #include <array>
@@ -95,15 +95,17 @@ inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x
 // Largest |Ω h| (Ω times a step) for which stage_phases rotates rather than calls the library per stage.
 inline constexpr double max_rotated_angle = std::numbers::pi / 2.0;
 
-// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step, the series over all nodes at once.
+// The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step from the phase at t0, the
+// series over all nodes at once; the second form takes the start from the library.
 template <std::size_t N>
-std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
+std::array<ForcingPhase, N> stage_phases(double Omega, const ForcingPhase& start, double h,
+                                         const std::array<double, N>& nodes) {
   std::array<ForcingPhase, N> phases;
+  const double t0 = start.tau;
   if (!(std::abs(Omega * h) <= max_rotated_angle)) {
     for (std::size_t i = 0; i < N; ++i) phases[i] = forcing_phase(Omega, t0 + nodes[i] * h);
     return phases;
   }
-  const ForcingPhase start = forcing_phase(Omega, t0);
   std::array<double, N> x, sin_x, cos_x;
   for (std::size_t i = 0; i < N; ++i) x[i] = Omega * (nodes[i] * h);
   small_angle_sincos(x, series_terms(std::abs(Omega * h)), sin_x, cos_x);  // the nodes lie in [0, 1]
@@ -111,6 +113,10 @@ std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, cons
     phases[i] = {t0 + nodes[i] * h, start.cos * cos_x[i] - start.sin * sin_x[i],
                  start.sin * cos_x[i] + start.cos * sin_x[i]};
   return phases;
+}
+template <std::size_t N>
+std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
+  return stage_phases(Omega, forcing_phase(Omega, t0), h, nodes);
 }
 
 }  // namespace whirl

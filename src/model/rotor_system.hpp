@@ -52,10 +52,12 @@ class RotorSystem {
   Eigen::Matrix4d jacobian(double tau, const Vector& s, Mode mode) const {
     return whirl::jacobian(rotor_, gains_, Omega_, tau, s, force_mode(mode));
   }
-  // A stepper's stages come as forcing phases: one sincos per step instead of one per stage.
+  // A stepper's times are forcing phases: its stages rotated from the step's start, no sincos per stage.
+  ForcingPhase time_at(double tau) const { return forcing_phase(Omega_, tau); }
   template <std::size_t N>
-  std::array<ForcingPhase, N> stage_times(double t0, double h, const std::array<double, N>& nodes) const {
-    return stage_phases(Omega_, t0, h, nodes);
+  std::array<ForcingPhase, N> stage_times(const ForcingPhase& start, double h,
+                                          const std::array<double, N>& nodes) const {
+    return stage_phases(Omega_, start, h, nodes);
   }
   [[gnu::always_inline]] Vector derivative(const ForcingPhase& phase, const Vector& s, Mode mode) const {
     return whirl::derivative(rotor_, gains_, Omega_, phase, s, force_mode(mode));
