@@ -4,7 +4,8 @@
 // for the adaptive Dormand–Prince pairs (5(4) and 8(5,3)) and the fixed-step RK4 baseline (800 steps per
 // period, 1,000 transient + 200 section periods, located contact events). Each speed run also reports
 // the stepper's overhead: its time per step over (stages per step × the bare right-hand side), the bare
-// cost measured in the same benchmark on the same system, interleaved with the runs (the target: ≤ 1.5).
+// cost measured in the same benchmark on the same system, interleaved with the runs (the target: ≤ 1.5),
+// and for reference the same over right-hand-side calls chained one on the next.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -85,6 +86,30 @@ class BareRightHandSide {
     benchmark::DoNotOptimize(sum);
     return elapsed;
   }
+  // The same calls as a chain, each input waiting on the call before (an Euler step of 1e-4 from each of the
+  // 256 states in turn, 256 calls long): what a call costs when nothing overlaps it, as inside a
+  // Runge–Kutta step, where every stage waits on the one before. For reference next to seconds(), which is
+  // the yardstick of the overhead target.
+  double chained_seconds(std::int64_t evaluations) const {
+    State x = states_[0], sum = State::Zero();
+    RotorSystem::Mode mode = modes_[0];
+    double tau = 0.0;
+    const double start = thread_seconds();
+    for (std::int64_t i = 0; i < evaluations; ++i) {
+      if ((i & (count - 1)) == 0) {
+        const int j = static_cast<int>((i / count) & (count - 1));
+        sum += x;
+        x = states_[j];
+        mode = modes_[j];
+      }
+      x += 1e-4 * system_.derivative(tau, x, mode);
+      tau += 1e-3;
+    }
+    const double elapsed = thread_seconds() - start;
+    sum += x;
+    benchmark::DoNotOptimize(sum);
+    return elapsed;
+  }
 
  private:
   static constexpr int count = 256;
@@ -119,7 +144,7 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
   // see the same machine load, so their ratio holds on a busy machine too.
   const BareRightHandSide bare(Omega);
   OrbitRun run;
-  double seconds = 0.0, bare_seconds = 0.0;
+  double seconds = 0.0, bare_seconds = 0.0, chained_seconds = 0.0;
   std::int64_t evaluations = 0;
   for (auto _ : state) {
     const double start = thread_seconds();
@@ -128,6 +153,7 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
     benchmark::DoNotOptimize(run.section.data());
     state.PauseTiming();
     bare_seconds += bare.seconds(run.stats.rhs_evaluations);
+    chained_seconds += bare.chained_seconds(run.stats.rhs_evaluations);
     evaluations += run.stats.rhs_evaluations;
     state.ResumeTiming();
   }
@@ -146,6 +172,10 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
   // evaluations actually made (rejected steps, event landings and dense-output stages included).
   state.counters["overhead"] = seconds * 1e9 / steps / (stages_per_step(method) * bare_ns);
   state.counters["overhead_per_rhs"] = seconds / bare_seconds;
+  // The same over chained calls (see BareRightHandSide::chained_seconds): what the stepper adds to a chain of
+  // right-hand sides that could not overlap anyway.
+  state.counters["chained_rhs_ns"] = chained_seconds * 1e9 / static_cast<double>(evaluations);
+  state.counters["overhead_per_chained_rhs"] = seconds / chained_seconds;
 }
 
 void BM_Speed_Dopri5_Omega035(benchmark::State& s) { run_speed(s, 0.35, Method::dopri5); }
