@@ -96,7 +96,7 @@ inline void small_angle_sincos(double x, int terms, double& sin_x, double& cos_x
 inline constexpr double max_rotated_angle = std::numbers::pi / 2.0;
 
 // The phases at t0 + c_i h for the nodes c_i ∈ [0, 1] of a Runge–Kutta step from the phase at t0, the
-// series over all nodes at once; the second form takes the start from the library.
+// series over all nodes at once.
 template <std::size_t N>
 std::array<ForcingPhase, N> stage_phases(double Omega, const ForcingPhase& start, double h,
                                          const std::array<double, N>& nodes) {
@@ -113,10 +113,6 @@ std::array<ForcingPhase, N> stage_phases(double Omega, const ForcingPhase& start
     phases[i] = {t0 + nodes[i] * h, start.cos * cos_x[i] - start.sin * sin_x[i],
                  start.sin * cos_x[i] + start.cos * sin_x[i]};
   return phases;
-}
-template <std::size_t N>
-std::array<ForcingPhase, N> stage_phases(double Omega, double t0, double h, const std::array<double, N>& nodes) {
-  return stage_phases(Omega, forcing_phase(Omega, t0), h, nodes);
 }
 
 }  // namespace whirl

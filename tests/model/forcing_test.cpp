@@ -42,7 +42,7 @@ TEST(StagePhases, RotatedPhasesMatchTheLibraryAtEveryStageFarFromTheOrigin) {
   // Late in a long run (Ωτ ≈ 3,500 rad): the rotation from the step's start loses nothing to the size of τ.
   const double Omega = 0.35, t0 = 1.0e4, h = 0.12;
   const std::array<double, 5> nodes{0.2, 0.3, 0.8, 8.0 / 9.0, 1.0};
-  const auto phases = stage_phases(Omega, t0, h, nodes);
+  const auto phases = stage_phases(Omega, forcing_phase(Omega, t0), h, nodes);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const ForcingPhase expected = forcing_phase(Omega, t0 + nodes[i] * h);
     EXPECT_EQ(phases[i].tau, expected.tau);
@@ -56,14 +56,14 @@ TEST(StagePhases, RotatedPhasesMatchTheLibraryAtEveryStageFarFromTheOrigin) {
 TEST(StagePhases, NearTheOriginTheyAgreeToRounding) {
   const double Omega = 1.3, t0 = 0.7, h = -0.9;  // a backward step, Ω|h| close to the rotation limit
   const std::array<double, 3> nodes{0.1, 0.5, 1.0};
-  const auto phases = stage_phases(Omega, t0, h, nodes);
+  const auto phases = stage_phases(Omega, forcing_phase(Omega, t0), h, nodes);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const ForcingPhase expected = forcing_phase(Omega, t0 + nodes[i] * h);
     EXPECT_NEAR(phases[i].cos, expected.cos, 4.0 * ulp_at_one);
     EXPECT_NEAR(phases[i].sin, expected.sin, 4.0 * ulp_at_one);
   }
   // A step longer than a quarter turn falls back to the library at every stage: identical values.
-  const auto far = stage_phases(Omega, t0, 2.0, nodes);
+  const auto far = stage_phases(Omega, forcing_phase(Omega, t0), 2.0, nodes);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const ForcingPhase expected = forcing_phase(Omega, t0 + nodes[i] * 2.0);
     EXPECT_EQ(far[i].cos, expected.cos);
