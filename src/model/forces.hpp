@@ -78,11 +78,10 @@ inline double clipped(double current, CoilClip clip, double i_max) {
   return current;
 }
 
-// One magnet: F = ¼ (a/g)², the attraction of a coil carrying current a across gap g.
-inline double magnet(double current, double gap) {
-  const double ratio = current / gap;
-  return 0.25 * ratio * ratio;
-}
+// ¼ / g² for a gap g: a magnet's force per squared current, F = ¼ (a/g)² = a² · (¼ / g²). It depends on the
+// position alone, so its division runs alongside the control law that yields the current a instead of
+// after it: the right-hand side is on the critical path of every Runge–Kutta stage.
+inline double magnet_weight(double gap) { return 0.25 / (gap * gap); }
 
 }  // namespace detail
 
@@ -94,8 +93,10 @@ inline double magnet(double current, double gap) {
   std::array<double, 4> a;
   for (int k = 0; k < 4; ++k) a[k] = detail::clipped(raw[k], mode.coil(k), rotor.saturation.i_max);
   const double x = s[0], y = s[1];
-  const double F1x = detail::magnet(a[coil_x1], 1.0 + x), F2x = detail::magnet(a[coil_x2], 1.0 - x);
-  const double F1y = detail::magnet(a[coil_y1], 1.0 + y), F2y = detail::magnet(a[coil_y2], 1.0 - y);
+  const double w1x = detail::magnet_weight(1.0 + x), w2x = detail::magnet_weight(1.0 - x);
+  const double w1y = detail::magnet_weight(1.0 + y), w2y = detail::magnet_weight(1.0 - y);
+  const double F1x = a[coil_x1] * a[coil_x1] * w1x, F2x = a[coil_x2] * a[coil_x2] * w2x;
+  const double F1y = a[coil_y1] * a[coil_y1] * w1y, F2y = a[coil_y2] * a[coil_y2] * w2y;
   return {F2x - F1x + rotor.alpha * x * (F1y + F2y), F2y - F1y + rotor.alpha * y * (F1x + F2x)};
 }
 
