@@ -90,7 +90,7 @@ class HybridIntegrator {
           if (!std::isfinite(error) || !stepper_.y1().allFinite())
             h_ = h / 8.0;
           else
-            h_ = h * std::max(0.2, 0.9 * std::pow(error, -Stepper::error_exponent));
+            h_ = h * std::max(0.2, 0.9 * step_factor(error));
           ++stats_.rejected;
           continue;
         }
@@ -121,8 +121,7 @@ class HybridIntegrator {
       else
         guards_start_ = guards_end_;
       if (Stepper::adaptive && guard < 0 && !lands_on_end)
-        h_ =
-            std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * std::pow(error, -Stepper::error_exponent) : 5.0));
+        h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * step_factor(error) : 5.0));
       if (guard >= 0) {
         ++stats_.events;
         mode_ = crossed_mode(mode_, guard);
@@ -147,6 +146,14 @@ class HybridIntegrator {
 
  private:
   static constexpr double guard_zero = 1e-14;  // |g| below this counts as on the surface, not across it
+
+  // error^(−1/q): by three square roots when q = 8 (a shorter chain than pow, between a step and the next).
+  static double step_factor(double error) {
+    if constexpr (Stepper::error_exponent == 0.125)
+      return 1.0 / std::sqrt(std::sqrt(std::sqrt(error)));
+    else
+      return std::pow(error, -Stepper::error_exponent);
+  }
 
   double min_step() const { return 1e-13 * std::max(1.0, std::abs(t_)); }
 
@@ -219,11 +226,17 @@ class HybridIntegrator {
   }
 
   // Root of guard j on the dense output between θa (not crossed) and θb (crossed), to about 1e-15 in τ.
+  // The root sought is where crossed() switches, a hair across the surface, so the values are measured
+  // from there. With the surface itself as zero, the secant steps converge just short of the switch and
+  // only the Illinois halvings close the bracket: 10–30 evaluations per root where the guard moves slowly,
+  // instead of 4–11.
   double find_root(int j, double a, double b) const {
     const double tol = 1e-15 / std::max(std::abs(stepper_.h()), 1e-300);
-    return illinois_root(
-        a, b, guard_at(j, a), guard_at(j, b), tol, 100, [&](double theta) { return guard_at(j, theta); },
-        [&](double g) { return crossed(j, g); });
+    const bool positive = positive_side(mode_, j);
+    const double switch_at = positive ? -guard_zero : guard_zero;
+    const auto value = [&](double theta) { return guard_at(j, theta) - switch_at; };
+    return illinois_root(a, b, value(a), value(b), tol, 100, value,
+                         [&](double v) { return positive ? v < 0.0 : v > 0.0; });
   }
 
   // Redo the step so that it ends on the root of guard j: step to the interpolant's root, then correct with

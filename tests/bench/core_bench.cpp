@@ -165,6 +165,8 @@ void run_speed(benchmark::State& state, double Omega, Method method) {
   state.counters["rejected_per_period"] = run.stats.rejected / periods;
   state.counters["rhs_per_period"] = run.stats.rhs_evaluations / periods;
   state.counters["events"] = static_cast<double>(run.stats.events);
+  state.counters["polish_per_event"] =
+      run.stats.events > 0 ? static_cast<double>(run.stats.event_polish_steps) / run.stats.events : 0.0;
   state.counters["rhs_total"] = static_cast<double>(run.stats.rhs_evaluations);
   state.counters["ns_per_step"] = seconds * 1e9 / steps;
   state.counters["bare_rhs_ns"] = bare_ns;
