@@ -173,6 +173,10 @@ class Dop853 {
     return std::abs(h) * err5 / std::sqrt(static_cast<double>(y0_.size()) * denominator);
   }
 
+  // error^(−1/8) for step control, by three square roots: a shorter chain than pow, and it lies between one
+  // step and the next.
+  static double step_factor(double error) { return 1.0 / std::sqrt(std::sqrt(std::sqrt(error))); }
+
   const Vector& y0() const { return y0_; }  // the start of the last attempted step
   const Vector& y1() const { return y1_; }
   double h() const { return h_; }

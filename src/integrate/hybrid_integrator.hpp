@@ -147,10 +147,10 @@ class HybridIntegrator {
  private:
   static constexpr double guard_zero = 1e-14;  // |g| below this counts as on the surface, not across it
 
-  // error^(−1/q): by three square roots when q = 8 (a shorter chain than pow, between a step and the next).
+  // error^(−1/q): the stepper's own form when it has one (see Dop853::step_factor), else pow.
   static double step_factor(double error) {
-    if constexpr (Stepper::error_exponent == 0.125)
-      return 1.0 / std::sqrt(std::sqrt(std::sqrt(error)));
+    if constexpr (requires { Stepper::step_factor(error); })
+      return Stepper::step_factor(error);
     else
       return std::pow(error, -Stepper::error_exponent);
   }
@@ -228,8 +228,8 @@ class HybridIntegrator {
   // Root of guard j on the dense output between θa (not crossed) and θb (crossed), to about 1e-15 in τ.
   // The root sought is where crossed() switches, a hair across the surface, so the values are measured
   // from there. With the surface itself as zero, the secant steps converge just short of the switch and
-  // only the Illinois halvings close the bracket: 10–30 evaluations per root where the guard moves slowly,
-  // instead of 4–11.
+  // only the Illinois halvings close the bracket (core_bench at Ω = 0.45: the roots that need more than 11
+  // evaluations went from half to a sixth, the mean from 14 to 9).
   double find_root(int j, double a, double b) const {
     const double tol = 1e-15 / std::max(std::abs(stepper_.h()), 1e-300);
     const bool positive = positive_side(mode_, j);
