@@ -228,8 +228,8 @@ class HybridIntegrator {
   // Root of guard j on the dense output between θa (not crossed) and θb (crossed), to about 1e-15 in τ.
   // The root sought is where crossed() switches, a hair across the surface, so the values are measured
   // from there. With the surface itself as zero, the secant steps converge just short of the switch and
-  // only the Illinois halvings close the bracket (core_bench at Ω = 0.45: the roots that need more than 11
-  // evaluations went from half to a sixth, the mean from 14 to 9).
+  // only the Illinois halvings close the bracket (core_bench at Ω = 0.45, with the contact statistics' roots:
+  // the roots that need more than 11 evaluations went from 55% to 17%, the mean from 20 to 9).
   double find_root(int j, double a, double b) const {
     const double tol = 1e-15 / std::max(std::abs(stepper_.h()), 1e-300);
     const bool positive = positive_side(mode_, j);
