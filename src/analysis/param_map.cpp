@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "analysis/byte_record.hpp"
 #include "analysis/parallel.hpp"
 #include "base/stopwatch.hpp"
 
@@ -98,56 +99,10 @@ namespace {
 constexpr std::uint32_t chain_tag = 0x3150414dU;  // "MAP1"
 constexpr std::uint64_t max_items = 1u << 24;     // no map chain has 16 million speeds or bands
 
-class Writer {
- public:
-  void u64(std::uint64_t v) {
-    for (int b = 0; b < 8; ++b) bytes_.push_back(static_cast<char>((v >> (8 * b)) & 0xffU));
-  }
-  void i64(std::int64_t v) { u64(static_cast<std::uint64_t>(v)); }
-  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
-  void response(const ResponseClass& r) {
-    i64(static_cast<std::int64_t>(r.kind));
-    i64(r.period);
-  }
-  std::string take() { return std::move(bytes_); }
-
- private:
-  std::string bytes_;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::string& bytes) : bytes_(bytes) {}
-  std::uint64_t u64() {
-    if (bytes_.size() - at_ < 8) throw std::runtime_error("map chain: truncated");
-    std::uint64_t v = 0;
-    for (int b = 0; b < 8; ++b) v |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes_[at_++])) << (8 * b);
-    return v;
-  }
-  std::int64_t i64() { return static_cast<std::int64_t>(u64()); }
-  double f64() { return std::bit_cast<double>(u64()); }
-  std::uint64_t count() {
-    const std::uint64_t n = u64();
-    if (n > max_items) throw std::runtime_error("map chain: impossible count");
-    return n;
-  }
-  ResponseClass response() {
-    const std::int64_t kind = i64(), period = i64();
-    if (kind < 0 || kind > static_cast<std::int64_t>(ResponseKind::unresolved) || period < 0 || period > 1000)
-      throw std::runtime_error("map chain: bad response class");
-    return {static_cast<ResponseKind>(kind), static_cast<int>(period)};
-  }
-  bool done() const { return at_ == bytes_.size(); }
-
- private:
-  const std::string& bytes_;
-  std::size_t at_ = 0;
-};
-
 }  // namespace
 
 std::string encode_map_chain(const MapChain& c) {
-  Writer w;
+  ByteWriter w;
   w.u64(chain_tag);
   w.u64(c.index);
   w.f64(c.value);
@@ -174,7 +129,7 @@ std::string encode_map_chain(const MapChain& c) {
 }
 
 MapChain decode_map_chain(const std::string& bytes) {
-  Reader r(bytes);
+  ByteReader r(bytes, "map chain", max_items);
   if (r.u64() != chain_tag) throw std::runtime_error("map chain: wrong tag");
   MapChain c;
   c.index = r.u64();

@@ -40,6 +40,17 @@ struct MapOptions {
   std::vector<std::string> overrides;
 };
 
+struct AttractorsOptions {
+  std::string study;
+  std::string controller;
+  std::string omega;          // W or FROM:TO:COUNT
+  std::optional<int> starts;  // unset: the study's attractors.starts
+  std::string format = "csv";
+  std::string out;  // empty: no files, only standard output
+  int jobs = 0;
+  std::vector<std::string> overrides;
+};
+
 struct ReportCommandOptions {
   std::string study;
   std::string out;        // empty: reports/<name>/ beside the study
@@ -57,6 +68,7 @@ struct DiffOptions {
   std::string out;                     // empty: no files, only standard output
 };
 
+int run_attractors_command(const AttractorsOptions& options);
 int run_diff_command(const DiffOptions& options);
 int run_map_command(const MapOptions& options);
 int run_orbit_command(const OrbitOptions& options);

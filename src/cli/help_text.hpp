@@ -34,6 +34,16 @@ inline constexpr const char* map_format_option =
 inline constexpr const char* map_out_option =
     "Also write DIR/<controller>-map-<key>.{png,svg,csv,json}: the regime map with onset curve(s).\n"
     "DIR is new, empty or one whirl wrote (.whirl-report); it is replaced whole, never written into";
+inline constexpr const char* census_omega_option =
+    "A speed W, or FROM:TO:COUNT (COUNT ≥ 2 evenly spaced speeds, both ends included)";
+inline constexpr const char* census_starts_option =
+    "Sampled starts per speed, 1 … 4096 (default: the study's attractors.starts, else 64)";
+inline constexpr const char* census_format_option =
+    "csv (default: omega,attractor,class,period,basin_fraction,basin_low,basin_high,max_radius,\n"
+    "contact_fraction,starts) or json (adds orbits, multipliers, the start table, verdicts, branches)";
+inline constexpr const char* census_out_option =
+    "Also write DIR/<controller>-attractors.{csv,json}.\n"
+    "DIR is new, empty or one whirl wrote (.whirl-report); it is replaced whole, never written into";
 
 inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
@@ -97,5 +107,19 @@ inline constexpr const char* map =
     "\n"
     "Example:\n"
     "  whirl map reports/quick.toml --controller tvs --param controller.tvs.P2=0:0.1:6 --omega 0.5:0.9:9";
+
+inline constexpr const char* attractors =
+    "For each speed: starts from a Halton set (positions r ≤ attractors.position_radius, velocities\n"
+    "|v| ≤ attractors.velocity_bound) plus the initial state and the linear synchronous orbit, each run\n"
+    "on the stroboscopic map until it enters a known attractor's verified neighbourhood, strikes the\n"
+    "stator, or settles and is classified (Newton-verified periodic orbits, Lyapunov exponents).\n"
+    "Periodic attractors are one when their refined orbits coincide (cyclic shift); clouds when they\n"
+    "occupy the same cells. Basin fractions count the sampled starts only, with Wilson 95% intervals.\n"
+    "Each speed is safe (every start reaches a safe attractor), safe-if-reached (a safe attractor\n"
+    "exists, some starts strike) or no-safe-attractor. Bitwise the same for any --jobs and under\n"
+    "`mpirun -np N` (speeds dealt over the ranks; rank 0 prints and writes).\n"
+    "\n"
+    "Example:\n"
+    "  whirl attractors reports/paper.toml --controller pd --omega 1.9 --starts 32 --format json";
 
 }  // namespace whirl::cli::help

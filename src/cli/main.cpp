@@ -52,6 +52,19 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--out", map.out, help::map_out_option);
   map_cmd->add_option("--set", map.overrides, help::set_option);
 
+  AttractorsOptions attractors;
+  CLI::App* attractors_cmd = app.add_subcommand(
+      "attractors", "Attractor census: every attractor at a speed, its basin fraction and the starts that reach it");
+  attractors_cmd->add_option("study", attractors.study, help::study_option)->required();
+  attractors_cmd->add_option("--controller", attractors.controller, help::controller_option)->required();
+  attractors_cmd->add_option("--omega", attractors.omega, help::census_omega_option)->required();
+  attractors_cmd->add_option("--starts", attractors.starts, help::census_starts_option);
+  attractors_cmd->add_option("--format", attractors.format, help::census_format_option)
+      ->check(CLI::IsMember({"json", "csv"}));
+  attractors_cmd->add_option("--jobs", attractors.jobs, help::jobs_option);
+  attractors_cmd->add_option("--out", attractors.out, help::census_out_option);
+  attractors_cmd->add_option("--set", attractors.overrides, help::set_option);
+
   ReportCommandOptions report;
   CLI::App* report_cmd =
       app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
@@ -89,6 +102,7 @@ int main(int argc, char** argv) {
   report_cmd->footer(help::report);
   diff_cmd->footer(help::diff);
   map_cmd->footer(help::map);
+  attractors_cmd->footer(help::attractors);
 
   try {
     app.parse(argc, argv);
@@ -96,8 +110,8 @@ int main(int argc, char** argv) {
     const int status = app.exit(e);
     return status == 0 ? 0 : 2;
   }
-  // Only map chains are dealt over ranks; the other commands run once, on rank 0.
-  if (whirl::rank_index() != 0 && !*map_cmd && !*report_cmd) return 0;
+  // Only map chains and census speeds are dealt over ranks; the other commands run once, on rank 0.
+  if (whirl::rank_index() != 0 && !*map_cmd && !*report_cmd && !*attractors_cmd) return 0;
   const int status = [&]() -> int {
     try {
       if (*orbit_cmd) return run_orbit_command(orbit);
@@ -105,6 +119,7 @@ int main(int argc, char** argv) {
       if (*report_cmd) return run_report_command(report);
       if (*diff_cmd) return run_diff_command(diff);
       if (*map_cmd) return run_map_command(map);
+      if (*attractors_cmd) return run_attractors_command(attractors);
     } catch (const whirl::StudyError& e) {
       std::cerr << e.what() << '\n';
       return 2;

@@ -166,6 +166,23 @@ void add_branches(Axes& ax, const BifurcationInput& in, const std::optional<Exte
     }
 }
 
+// The census's attractors over the sweep's points: one marker for all of them, drawn small and hollow-looking
+// (a white diamond under a smaller black one would hide the classes beneath), in the legend once.
+void add_census_points(Axes& ax, const BifurcationInput& in, const std::optional<Extent>& window) {
+  ScatterSeries points{.label = "attractors found by the census",
+                       .x = {},
+                       .y = {},
+                       .colour = palette::black,
+                       .size_scale = 2.2,
+                       .shape = MarkerShape::diamond,
+                       .data_label = "census",
+                       .in_data = true};
+  for (std::size_t i = 0; i < std::min(in.census_omega.size(), in.census_value.size()); ++i)
+    if (inside(window, in.census_omega[i]) && std::isfinite(in.census_value[i]))
+      points.x.push_back(in.census_omega[i]), points.y.push_back(in.census_value[i]);
+  if (!points.x.empty()) ax.series.push_back(std::move(points));
+}
+
 // The onset and bifurcation tags in a band above the data; sets the y range to make room for it.
 void add_label_band(Axes& ax, const BifurcationInput& in, Extent range, Extent values, const PanelGeometry& geometry,
                     double plot_width_pt) {
@@ -270,6 +287,7 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
 
   const Extent range = add_class_layers(ax, in, window, layer_classes);
   add_branches(ax, in, window);
+  add_census_points(ax, in, window);
   add_label_band(ax, in, range, values, geometry, plot_width_pt);
   add_marker_lines(ax, in, window, range);
   add_rugs(ax, in, window);

@@ -43,6 +43,9 @@ struct BifurcationInput {
   std::optional<Extent> zoom;                 // Ω range to show; unset: all
   std::vector<BifurcationBranch> branches;    // continued branches drawn over the section points
   std::vector<BifurcationMark> bifurcations;  // tagged above the data, merged with the onset tag when close
+  // The attractor census's attractors (every one found at a census speed, whichever start reached it): their
+  // section points, drawn as open diamonds over the sweep's points, so coexisting attractors show.
+  std::vector<double> census_omega, census_value;
   std::string title;
 };
 // Periodic windows are drawn over the quasi-periodic and chaotic clouds; the legend still reads period-1

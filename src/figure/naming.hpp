@@ -20,10 +20,12 @@ enum class FigureKind {
   contact,
   mathieu,
   multipliers,
-  regimes,    // regime strip (a comparison figure: compare-regimes)
-  orbit_3d,   // the whirl orbit unrolled along τ (3D)
-  waterfall,  // the full-spectrum cascade as a 2D colour map (vector formats)
-  radius,     // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  regimes,      // regime strip (a comparison figure: compare-regimes)
+  orbit_3d,     // the whirl orbit unrolled along τ (3D)
+  waterfall,    // the full-spectrum cascade as a 2D colour map (vector formats)
+  radius,       // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  basins,       // the attractor census's basin fractions against Ω (needs [attractors])
+  basin_slice,  // the basins in the (x, y) plane of starts at a detail speed (needs [attractors])
 };
 
 // Every kind, in declaration order.

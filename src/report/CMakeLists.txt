@@ -28,6 +28,7 @@ add_library(whirl_report STATIC
   work_estimate.cpp
   map_study.cpp
   map_output.cpp
+  census_output.cpp
   map_stage.cpp
   publish.cpp
   report.cpp)

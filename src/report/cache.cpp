@@ -204,6 +204,12 @@ nlohmann::json inputs_json(const RotorParams& rotor, const ControllerGains& gain
   return {{"rotor", key_json(rotor)}, {"gains", key_json(gains)}, {"settings", key_json(settings)}};
 }
 
+nlohmann::json census_key_json(const CensusSettings& settings) {
+  nlohmann::json key = key_json(settings);
+  key["batch"] = CensusSettings::batch;
+  return key;
+}
+
 nlohmann::json speed_to_cache(const SpeedResult& s) {
   const Classification& c = s.classification;
   nlohmann::json multipliers = nlohmann::json::array();

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/attractor_census.hpp"
 #include "analysis/onset.hpp"
 #include "analysis/sweep.hpp"
 
@@ -74,6 +75,8 @@ class ResultCache {
 // Everything that determines a speed's result, as cache-key JSON: every field of the three structs, by name,
 // as report/cache_fields.hpp visits them (a new field cannot be left out of the key).
 nlohmann::json inputs_json(const RotorParams& rotor, const ControllerGains& gains, const SweepSettings& settings);
+// Every field of the census settings (cache_fields.hpp), with the batch size the results depend on.
+nlohmann::json census_key_json(const CensusSettings& settings);
 
 // Exact round trips (doubles as binary CBOR) of what the report needs from the analysis.
 nlohmann::json speed_to_cache(const SpeedResult& speed);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "analysis/attractor_census.hpp"
 #include "analysis/sweep.hpp"
 #include "model/params.hpp"
 
@@ -141,6 +142,21 @@ void for_each_field(S& s, Visit&& visit) {
 }
 
 // A struct that has a for_each_field visitor (the recursion's test for "visit my fields too").
+template <class S, class Visit>
+requires std::is_same_v<std::remove_const_t<S>, CensusSettings>
+void for_each_field(S& c, Visit&& visit) {
+  static_assert(field_count<CensusSettings> == 9, "a new CensusSettings field must be visited (and so keyed) here");
+  visit("starts", c.starts);
+  visit("position_radius", c.position_radius);
+  visit("velocity_bound", c.velocity_bound);
+  visit("match_tol", c.match_tol);
+  visit("capture_radius", c.capture_radius);
+  visit("capture_periods", c.capture_periods);
+  visit("cell_size", c.cell_size);
+  visit("cloud_match", c.cloud_match);
+  visit("branch_tol", c.branch_tol);
+}
+
 template <class T>
 concept visited_struct = requires(T& t) {
   for_each_field(t, [](const char*, auto&) {});

@@ -1,6 +1,9 @@
 #include "report/envelope.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "base/number_text.hpp"
 
 namespace whirl {
 
@@ -105,6 +108,64 @@ ControllerEnvelope controller_envelope(const std::string& controller, const std:
     (c.spec.direction == Direction::up ? up : down) = &c;
   }
   if (up && down) e.hysteresis = hysteresis_bands(*up, *down);
+  return e;
+}
+
+std::vector<EnvelopeBand> CensusEnvelope::safe_within(double from, double to) const {
+  std::vector<EnvelopeBand> out;
+  for (const EnvelopeBand& b : bands)
+    if (b.verdict != EnvelopeVerdict::no_safe_attractor && b.to >= from && b.from <= to) out.push_back(b);
+  return out;
+}
+
+namespace {
+
+std::string span(double from, double to) {
+  if (from == to) return fixed(from, 2);
+  const int digits = fixed(from, 2) == fixed(to, 2) ? 3 : 2;
+  return fixed(from, digits) + "–" + fixed(to, digits);
+}
+
+}  // namespace
+
+std::string basin_text(const BasinInterval& b) {
+  auto percent = [](double fraction) { return fixed(100.0 * fraction, 0); };
+  return percent(b.fraction) + "% [" + percent(b.low) + "–" + percent(b.high) + "%]";
+}
+
+std::string census_bands_text(const CensusEnvelope& census, EnvelopeVerdict verdict) {
+  std::string out;
+  for (const EnvelopeBand& b : census.bands)
+    if (b.verdict == verdict) out += (out.empty() ? "" : ", ") + span(b.from, b.to);
+  return out.empty() ? "—" : out;
+}
+
+std::string worst_unsafe_text(const CensusEnvelope& census) {
+  const EnvelopeBand* worst = nullptr;
+  for (const EnvelopeBand& b : census.bands)
+    if (b.verdict == EnvelopeVerdict::safe_if_reached &&
+        (!worst || b.worst_unsafe.fraction > worst->worst_unsafe.fraction))
+      worst = &b;
+  if (!worst) return "—";
+  return basin_text(worst->worst_unsafe) + " at Ω = " + fixed(worst->worst_unsafe_omega, 3);
+}
+
+std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck) {
+  std::string out;
+  for (const SpeedBand& s : struck)
+    for (const EnvelopeBand& b : census.safe_within(s.from, s.to))
+      out += (out.empty() ? "" : ", ") + span(std::max(b.from, s.from), std::min(b.to, s.to));
+  return out.empty() ? out : "safe attractor coexists at " + out;
+}
+
+CensusEnvelope census_envelope(const std::vector<EnvelopeBand>& bands, const CensusSettings& settings,
+                               const SafetyLimits& limits) {
+  CensusEnvelope e;
+  e.bands = bands;
+  e.starts = settings.starts;
+  e.position_radius = settings.position_radius;
+  e.velocity_bound = settings.velocity_bound;
+  e.limits = limits;
   return e;
 }
 

@@ -1,12 +1,15 @@
 // The operating envelope: for each controller and sweep direction, the speed bands where the rotor runs
 // synchronously, where it whirls non-synchronously, and where it strikes the stator — what a designer
 // reads off a bifurcation study — and the bands where the two sweep directions disagree (hysteresis).
-// Computed from the sweep grid alone; no band is stated that the run did not produce.
+// Computed from the sweep grid alone; no band is stated that the run did not produce. With an attractor census the
+// envelope also says what the machine does at each census speed, whatever the sweep's start rule.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/attractor_continuation.hpp"
 #include "analysis/sweep.hpp"
 
 namespace whirl {
@@ -35,10 +38,22 @@ struct HysteresisBand {  // consecutive grid speeds where the up and down sweeps
   Regime up = Regime::synchronous, down = Regime::synchronous;
 };
 
+// What the machine does, from the attractor census (docs/numerics.md): the census speeds grouped by verdict.
+// Unlike the sweep's bands it does not depend on how a chain started.
+struct CensusEnvelope {
+  std::vector<EnvelopeBand> bands;  // ascending Ω, consecutive census speeds of one verdict
+  int starts = 0;                   // sampled starts per speed
+  double position_radius = 0.0, velocity_bound = 0.0;
+  SafetyLimits limits;
+  // The census bands that overlap [from, to] with a safe attractor (safe or safe-if-reached).
+  std::vector<EnvelopeBand> safe_within(double from, double to) const;
+};
+
 struct ControllerEnvelope {  // filled by report/envelope.cpp, one per controller
   std::string controller, label;
   std::vector<DirectionEnvelope> directions;  // in the study's sweep order
   std::vector<HysteresisBand> hysteresis;     // empty unless both directions were swept
+  std::optional<CensusEnvelope> census;       // when the study has [attractors]
   const DirectionEnvelope* direction(Direction d) const;
 };
 
@@ -47,5 +62,18 @@ DirectionEnvelope direction_envelope(const ChainResult& chain);
 std::vector<HysteresisBand> hysteresis_bands(const ChainResult& up, const ChainResult& down);
 ControllerEnvelope controller_envelope(const std::string& controller, const std::string& label,
                                        const std::vector<ChainResult>& chains);
+// The census bands of one verdict as text, "0.50–0.66, 1.52–2.00" ("—" when there are none; 2 decimals, 3 where
+// 2 would make a band read X–X).
+std::string census_bands_text(const CensusEnvelope& census, EnvelopeVerdict verdict);
+// A basin fraction with its interval in percent: "25% [16–37%]".
+std::string basin_text(const BasinInterval& basin);
+// The worst unsafe basin fraction over the safe-if-reached bands: "41% [29–54%] at Ω = 1.900", or "—".
+std::string worst_unsafe_text(const CensusEnvelope& census);
+// For a sweep's struck bands: where the census finds a safe attractor inside them, "safe attractor coexists at
+// 1.76–2.00" (empty when it finds none).
+std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck);
+
+CensusEnvelope census_envelope(const std::vector<EnvelopeBand>& bands, const CensusSettings& settings,
+                               const SafetyLimits& limits);
 
 }  // namespace whirl

@@ -150,6 +150,26 @@ std::string contact_caption(const std::string& params) {
          params + ".";
 }
 
+std::string basins_caption(const std::string& label, int starts, double position_radius, double velocity_bound,
+                           bool onset, bool paper_onset, const std::string& params) {
+  std::string marks;
+  if (onset) marks = "our onset (upward sweep) dotted";
+  if (paper_onset) marks += std::string(marks.empty() ? "" : ", ") + "the paper's onset dashed";
+  return label + ": the fraction of " + std::to_string(starts) + " starts per speed (positions r ≤ " +
+         fixed(position_radius, 2) + ", velocities |v| ≤ " + fixed(velocity_bound, 2) +
+         ") that reach each attractor, stacked; the strikes at the bottom. Attractors of one class at one speed are "
+         "told apart by radius, the larger lighter. Where a safe layer is present the machine can run there, however "
+         "the sweep arrived" +
+         (marks.empty() ? std::string() : "; " + marks) + ". " + params + ".";
+}
+
+std::string basin_slice_caption(const std::string& label, double omega, int starts, double position_radius,
+                                const std::string& params) {
+  return label + " at Ω = " + fixed(omega, 3) + ": each of " + std::to_string(starts) +
+         " starts at rest in the disc r ≤ " + fixed(position_radius, 2) +
+         " coloured by the attractor it reaches (the clearance circle dashed). " + params + ".";
+}
+
 std::string compare_multipliers_caption(const std::string& params) {
   return "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward "
          "sweeps). " +

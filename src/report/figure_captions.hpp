@@ -67,6 +67,11 @@ std::string waterfall_caption(const std::string& label, std::size_t speeds, int 
 std::string compare_bifurcation_caption(const std::string& params);
 std::string regimes_caption(const std::vector<Direction>& directions, bool paper_intervals, const std::string& params);
 std::string contact_caption(const std::string& params);
+// The attractor census's basin-fraction chart of one controller, and its basin slice at a detail speed.
+std::string basins_caption(const std::string& label, int starts, double position_radius, double velocity_bound,
+                           bool onset, bool paper_onset, const std::string& params);
+std::string basin_slice_caption(const std::string& label, double omega, int starts, double position_radius,
+                                const std::string& params);
 std::string compare_multipliers_caption(const std::string& params);
 
 // A [[map]]'s regime chart.

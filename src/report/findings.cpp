@@ -87,7 +87,12 @@ std::optional<HysteresisFact> hysteresis_fact(const Comparison& c) {
     if (!e.direction(Direction::up) || !e.direction(Direction::down)) continue;
     if (!e.hysteresis.empty()) ++with;
     for (const HysteresisBand& b : e.hysteresis)
-      if (!best || b.to - b.from > best->band.to - best->band.from) best = HysteresisFact{e.label, b, 0};
+      if (!best || b.to - b.from > best->band.to - best->band.from) {
+        best = HysteresisFact{e.label, b, 0, std::nullopt};
+        const bool struck = b.up == Regime::struck || b.down == Regime::struck;
+        if (struck && e.census)
+          if (const auto safe = e.census->safe_within(b.from, b.to); !safe.empty()) best->safe_census = safe.front();
+      }
   }
   const bool both = std::any_of(c.envelope.begin(), c.envelope.end(), [](const ControllerEnvelope& e) {
     return e.direction(Direction::up) && e.direction(Direction::down);
@@ -96,6 +101,23 @@ std::optional<HysteresisFact> hysteresis_fact(const Comparison& c) {
   if (!best) best = HysteresisFact{};
   best->controllers = with;
   return best;
+}
+
+std::optional<EnvelopeFact> envelope_fact(const Comparison& c) {
+  std::optional<EnvelopeFact> fact;
+  for (const ControllerEnvelope& e : c.envelope) {
+    if (!e.census || e.census->bands.empty()) continue;
+    if (!fact) {
+      fact = EnvelopeFact{};
+      fact->starts = e.census->starts;
+      fact->position_radius = e.census->position_radius;
+      fact->velocity_bound = e.census->velocity_bound;
+      fact->from = e.census->bands.front().from;
+      fact->to = e.census->bands.back().to;
+    }
+    fact->entries.push_back({e.label, e.census->bands});
+  }
+  return fact;
 }
 
 std::optional<DetailFact> detail_fact(const Comparison& c) {
@@ -155,7 +177,8 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
                          a.modulation_fit.rows,
                          a.verdict};
   }
-  facts.strike = strike_fact(c);
+  facts.envelope = envelope_fact(c);
+  if (!facts.envelope) facts.strike = strike_fact(c);
   facts.detail = detail_fact(c);
   if (!c.claims.empty()) {
     ClaimTally t;
@@ -339,6 +362,66 @@ Finding claims_finding(const ClaimTally& t) {
   return f;
 }
 
+// "0.50–0.66, 0.70 and 2 more": at most three bands, the rest counted.
+std::string bands_list(const std::vector<const EnvelopeBand*>& bands) {
+  std::vector<std::string> parts;
+  for (std::size_t i = 0; i < bands.size() && i < 3; ++i)
+    parts.push_back(bands[i]->from == bands[i]->to ? fixed(bands[i]->from, 2)
+                                                   : band_text(bands[i]->from, bands[i]->to));
+  if (bands.size() > 3) parts.push_back(std::to_string(bands.size() - 3) + " more");
+  return join_labels(parts);
+}
+
+Finding envelope_finding(const EnvelopeFact& e) {
+  Finding f;
+  f.id = "operating-envelope";
+  f.status = FindingStatus::beyond_paper;  // the paper sweeps; it never asks which attractors coexist
+  std::vector<std::string> parts;
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const EnvelopeFact::Entry& entry : e.entries) {
+    std::vector<const EnvelopeBand*> none, partly;
+    const EnvelopeBand* worst = nullptr;
+    for (const EnvelopeBand& b : entry.bands) {
+      if (b.verdict == EnvelopeVerdict::no_safe_attractor) none.push_back(&b);
+      if (b.verdict == EnvelopeVerdict::safe_if_reached) {
+        partly.push_back(&b);
+        if (!worst || b.worst_unsafe.fraction > worst->worst_unsafe.fraction) worst = &b;
+      }
+    }
+    std::string text = entry.label;
+    if (none.empty())
+      text += " has a safe attractor at every census speed";
+    else
+      text += " has no safe attractor at Ω ≈ " + bands_list(none);
+    if (worst)
+      text += std::string(none.empty() ? ", " : "; ") + "over " + bands_list(partly) +
+              " a safe one coexists with strikes (at worst " + basin_text(worst->worst_unsafe) +
+              " of starts strike, at Ω = " + fixed(worst->worst_unsafe_omega, 3) + ")";
+    else if (!none.empty())
+      text += " and is safe elsewhere";
+    parts.push_back(text);
+    nlohmann::json bands = nlohmann::json::array();
+    for (const EnvelopeBand& b : entry.bands)
+      bands.push_back({{"from", b.from},
+                       {"to", b.to},
+                       {"verdict", to_string(b.verdict)},
+                       {"unsafe_fraction", b.worst_unsafe.fraction}});
+    controllers.push_back({{"controller", entry.label}, {"bands", bands}});
+  }
+  f.sentence = "Where the machine may run, from " + std::to_string(e.starts) + " starts per speed (r ≤ " +
+               fixed(e.position_radius, 2) + ", |v| ≤ " + fixed(e.velocity_bound, 2) +
+               ") over Ω = " + fixed(e.from, 2) + "–" + fixed(e.to, 2) + ": ";
+  for (std::size_t i = 0; i < parts.size(); ++i) f.sentence += (i ? "; " : "") + parts[i];
+  f.sentence += ".";
+  f.numbers = {{"starts", e.starts},
+               {"position_radius", e.position_radius},
+               {"velocity_bound", e.velocity_bound},
+               {"from", e.from},
+               {"to", e.to},
+               {"controllers", controllers}};
+  return f;
+}
+
 Finding hysteresis_finding(const HysteresisFact& h) {
   Finding f;
   f.id = "hysteresis";
@@ -352,8 +435,13 @@ Finding hysteresis_finding(const HysteresisFact& h) {
                band_text(h.band.from, h.band.to) + " is " + to_string(h.band.up) + " sweeping up and " +
                to_string(h.band.down) + " sweeping down" +
                (h.controllers > 1 ? " (the widest of " + std::to_string(h.controllers) + " controllers with hysteresis)"
-                                  : std::string()) +
-               ".";
+                                  : std::string());
+  if (h.safe_census)
+    f.sentence +=
+        "; the strike there is the sweep's start rule, not the machine: the census finds a safe attractor "
+        "at Ω ≈ " +
+        band_text(std::max(h.safe_census->from, h.band.from), std::min(h.safe_census->to, h.band.to));
+  f.sentence += ".";
   f.numbers = {
       {"controller", h.label},          {"from", h.band.from},         {"to", h.band.to}, {"up", to_string(h.band.up)},
       {"down", to_string(h.band.down)}, {"controllers", h.controllers}};
@@ -364,6 +452,7 @@ Finding hysteresis_finding(const HysteresisFact& h) {
 
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings) {
   std::vector<Finding> in_order;  // kind order: the review's reading order when nothing contradicts the paper
+  if (facts.envelope) in_order.push_back(envelope_finding(*facts.envelope));
   if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
   if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
   if (facts.maps) in_order.push_back(map_finding(*facts.maps));
@@ -379,6 +468,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
         f.id.clear();
       }
   };
+  take([](const Finding& f) { return f.id == "operating-envelope"; });
   take([](const Finding& f) { return f.id == "onset-delay"; });
   take([](const Finding& f) { return f.status == FindingStatus::differs; });
   take([](const Finding&) { return true; });

@@ -22,8 +22,9 @@ enum class FindingStatus { reproduced, partly, differs, beyond_paper };
 const char* to_string(FindingStatus status);  // "reproduced", "partly reproduced", "not reproduced", "beyond the paper"
 
 struct Finding {
-  std::string
-      id;  // stable: "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed", "claims", "hysteresis"
+  // stable: "operating-envelope", "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed",
+  // "claims", "hysteresis"
+  std::string id;
   FindingStatus status = FindingStatus::beyond_paper;
   std::string sentence;
   nlohmann::json numbers;  // the numbers in the sentence, by name
@@ -60,6 +61,19 @@ struct HysteresisFact {  // the widest band where up and down sweeps differ, ove
   std::string label;
   HysteresisBand band;
   int controllers = 0;  // controllers with any hysteresis
+  // The census found a safe attractor in the band (so a struck sweep there is the start rule, not the machine).
+  std::optional<EnvelopeBand> safe_census;
+};
+
+struct EnvelopeFact {  // where each controller may run, from the attractor census (the machine, not the sweep)
+  struct Entry {
+    std::string label;
+    std::vector<EnvelopeBand> bands;  // ascending Ω
+  };
+  int starts = 0;
+  double position_radius = 0.0, velocity_bound = 0.0;
+  double from = 0.0, to = 0.0;  // the census speeds' range
+  std::vector<Entry> entries;   // study order
 };
 
 struct ClaimTally {
@@ -88,7 +102,8 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   OnsetDriver verdict = OnsetDriver::both;
 };
 
-struct FindingFacts {  // filled by gather_facts; any may be absent for a study that lacks it
+struct FindingFacts {                    // filled by gather_facts; any may be absent for a study that lacks it
+  std::optional<EnvelopeFact> envelope;  // with it, the sweep's strike band is not a finding (it is the start rule's)
   std::optional<DelayFact> delay;
   std::optional<MeanGainFact> mean_gain;
   std::optional<MapFact> maps;
@@ -100,7 +115,8 @@ struct FindingFacts {  // filled by gather_facts; any may be absent for a study 
 
 FindingFacts gather_facts(const Study& study, const Comparison& comparison);
 
-// Ranked: the headline (the onset delay) first; then whatever contradicts the paper, because a review
+// Ranked: where the machine may not run (the census envelope) first, because a design decision hinges on it;
+// then the headline (the onset delay); then whatever contradicts the paper, because a review
 // must see disagreements before agreements; then the mean-gain split, what the maps say moves the onset,
 // the strike band, the detail speed, the claims and the hysteresis, in that order. At most max_findings.
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings = 6);

@@ -106,10 +106,28 @@ std::optional<SheetBlock> envelope_block(const Comparison& cmp) {
   for (const ControllerEnvelope& e : cmp.envelope) {
     for (const DirectionEnvelope& d : e.directions)
       t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous),
-                        bands_text(d.struck)});
+                        bands_text(d.struck) + (e.census && !coexisting_safe_text(*e.census, d.struck).empty()
+                                                    ? " (" + coexisting_safe_text(*e.census, d.struck) + ")"
+                                                    : std::string())});
   }
   envelope.table = t;
   return envelope;
+}
+
+// What the machine does at each census speed (the attractor census), before what the sweeps found.
+std::optional<SheetBlock> census_block(const Comparison& cmp) {
+  SheetBlock census = block("What the machine does: attractor census (Ω)", 8);
+  SheetTable t;
+  t.rows.push_back({"controller", "safe", "safe if reached", "starts that strike, at worst", "no safe attractor"});
+  t.widths = {0.12, 0.22, 0.22, 0.22, 0.22};
+  for (const ControllerEnvelope& e : cmp.envelope)
+    if (e.census)
+      t.rows.push_back({e.label, census_bands_text(*e.census, EnvelopeVerdict::safe),
+                        census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached), worst_unsafe_text(*e.census),
+                        census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor)});
+  if (t.rows.size() == 1) return std::nullopt;
+  census.table = t;
+  return census;
 }
 
 std::optional<SheetBlock> hysteresis_block(const Comparison& cmp) {
@@ -192,8 +210,8 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
       "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
   std::optional<SheetBlock> blocks[] = {
-      findings_block(cmp), envelope_block(cmp),      hysteresis_block(cmp),          onsets_block(study, cmp),
-      claims_block(cmp),   paper_figures_block(cmp), left_out_block(study, left_out)};
+      findings_block(cmp),      census_block(cmp), envelope_block(cmp),      hysteresis_block(cmp),
+      onsets_block(study, cmp), claims_block(cmp), paper_figures_block(cmp), left_out_block(study, left_out)};
   for (std::optional<SheetBlock>& b : blocks)
     if (b) sheet.blocks.push_back(std::move(*b));
   return sheet;

@@ -4,6 +4,8 @@
 // with one thread computes. Without MPI (or outside mpirun) there is one rank.
 #pragma once
 
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "analysis/param_map.hpp"
@@ -38,6 +40,13 @@ std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::
 std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>& maps,
                                                      const std::vector<std::vector<std::size_t>>& indices, int threads,
                                                      const MapProgress& progress = {});
+
+// Tasks 0 … count − 1 dealt over the ranks as map chains are (task i to rank i mod N): `compute` computes the
+// tasks it is given on this rank's threads and returns each one's bytes, in the order given. Rank 0 returns
+// all `count` byte strings in task order, the other ranks an empty list; every rank must call it alike. The
+// attractor census runs its speeds this way.
+using RankTasks = std::function<std::vector<std::string>(const std::vector<std::size_t>& tasks)>;
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute);
 
 // The chains rank `rank` of `ranks` computes: rank, rank + ranks, …
 std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks);

@@ -24,6 +24,40 @@ bool launched_by_mpirun() {
 void check(int status, const char* what) {
   if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
+
+// Every rank's records on rank 0, rank by rank and in each rank's order; the other ranks get none. Each record
+// travels as [8-byte length][bytes].
+std::vector<std::string> gather_records(const std::vector<std::string>& mine) {
+  const int ranks = rank_count(), rank = rank_index();
+  std::string blob;
+  for (const std::string& bytes : mine) {
+    const std::uint64_t n = bytes.size();
+    blob.append(reinterpret_cast<const char*>(&n), sizeof n);
+    blob += bytes;
+  }
+  int size = static_cast<int>(blob.size());
+  std::vector<int> sizes(rank == 0 ? ranks : 0), offsets(rank == 0 ? ranks : 0);
+  check(MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gathering record sizes");
+  std::string all;
+  if (rank == 0) {
+    long long at = 0;
+    for (int r = 0; r < ranks; ++r) offsets[r] = static_cast<int>(at), at += sizes[r];
+    all.resize(static_cast<std::size_t>(at));
+  }
+  check(MPI_Gatherv(blob.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD),
+        "gathering records");
+  std::vector<std::string> records;
+  for (std::size_t at = 0; at < all.size();) {
+    std::uint64_t n = 0;
+    if (all.size() - at < sizeof n) throw std::runtime_error("MPI: truncated record");
+    std::memcpy(&n, all.data() + at, sizeof n);
+    at += sizeof n;
+    if (all.size() - at < n) throw std::runtime_error("MPI: truncated record");
+    records.push_back(all.substr(at, n));
+    at += n;
+  }
+  return records;
+}
 }  // namespace
 
 void start_ranks(int& argc, char**& argv) {
@@ -63,6 +97,28 @@ std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int r
   std::vector<std::size_t> out;
   for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks))
     out.push_back(i);
+  return out;
+}
+
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute) {
+  const int ranks = rank_count(), rank = rank_index();
+  std::vector<std::size_t> all(count);
+  for (std::size_t i = 0; i < count; ++i) all[i] = i;
+  if (ranks == 1) return compute(all);
+  const std::vector<std::size_t> mine = chains_of_rank(count, rank, ranks);
+  std::vector<std::string> records = compute(mine);
+  if (records.size() != mine.size()) throw std::runtime_error("MPI: a task returned no record");
+  const std::vector<std::string> gathered = gather_records(records);
+  if (rank != 0) return {};
+  // Rank r's records are its tasks r, r + N, …, in that order.
+  std::vector<std::string> out(count);
+  std::size_t at = 0;
+  for (int r = 0; r < ranks; ++r)
+    for (std::size_t task : chains_of_rank(count, r, ranks)) {
+      if (at >= gathered.size()) throw std::runtime_error("MPI: a task is missing from the gathered results");
+      out[task] = gathered[at++];
+    }
+  if (at != gathered.size()) throw std::runtime_error("MPI: more records than tasks");
   return out;
 }
 
@@ -113,35 +169,13 @@ std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::
   };
   const std::vector<MapChain> computed = run_map_chains(spec, mine, threads, scaled);
 
-  // Each chain as [8-byte length][bytes], concatenated; rank 0 gathers the blobs and decodes them.
-  std::string blob;
-  for (const MapChain& c : computed) {
-    const std::string bytes = encode_map_chain(c);
-    const std::uint64_t n = bytes.size();
-    blob.append(reinterpret_cast<const char*>(&n), sizeof n);
-    blob += bytes;
-  }
-  int size = static_cast<int>(blob.size());
-  std::vector<int> sizes(rank == 0 ? ranks : 0), offsets(rank == 0 ? ranks : 0);
-  check(MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gathering chain sizes");
-  std::string all;
-  if (rank == 0) {
-    long long at = 0;
-    for (int r = 0; r < ranks; ++r) offsets[r] = static_cast<int>(at), at += sizes[r];
-    all.resize(static_cast<std::size_t>(at));
-  }
-  check(MPI_Gatherv(blob.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD),
-        "gathering chains");
+  std::vector<std::string> records;
+  for (const MapChain& c : computed) records.push_back(encode_map_chain(c));
+  const std::vector<std::string> gathered = gather_records(records);
   if (rank != 0) return {};
   std::vector<std::optional<MapChain>> by_index(spec.chain_count());
-  for (std::size_t at = 0; at < all.size();) {
-    std::uint64_t n = 0;
-    if (all.size() - at < sizeof n) throw std::runtime_error("MPI: truncated chain record");
-    std::memcpy(&n, all.data() + at, sizeof n);
-    at += sizeof n;
-    if (all.size() - at < n) throw std::runtime_error("MPI: truncated chain record");
-    MapChain c = decode_map_chain(all.substr(at, n));
-    at += n;
+  for (const std::string& record : gathered) {
+    MapChain c = decode_map_chain(record);
     if (c.index >= by_index.size() || by_index[c.index]) throw std::runtime_error("MPI: chain index out of place");
     by_index[c.index] = std::move(c);
   }

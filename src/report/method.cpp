@@ -136,6 +136,24 @@ void sweep_facts(FactList& f, const Study& study, const SweepSettings& sweep) {
         "first non-synchronous grid speed, bisected to " + tolerance_text(study.sweep.onset_tol) + " in Ω");
 }
 
+void census_facts(FactList& f, const Study& study) {
+  if (!study.attractors.enabled) return;
+  const AttractorSpec& a = study.attractors;
+  const CensusSettings& c = a.census;
+  f.add("census", "census", "attractor census",
+        std::to_string(a.speeds.size()) + " speeds from Ω = " + format_omega(a.speeds.front()) + " to " +
+            format_omega(a.speeds.back()) + ", " + std::to_string(c.starts) + " Halton starts each (r ≤ " +
+            tolerance_text(c.position_radius) + ", |v| ≤ " + tolerance_text(c.velocity_bound) +
+            ") plus the initial state, the linear orbit and the sweeps' states");
+  f.add("census_match", "census", "starts reach one attractor when",
+        "captured within " + tolerance_text(c.capture_radius) + " of a stable orbit obeying its linearised map, or " +
+            std::to_string(c.capture_periods) + " periods in a cloud's cells (" + tolerance_text(c.cell_size) +
+            "); refined orbits agree to " + tolerance_text(c.match_tol) + " (cyclic shift)");
+  f.add("census_safe", "census", "an attractor is safe when",
+        "no strike, largest radius ≤ " + tolerance_text(a.limits.radius_limit) + ", contact fraction ≤ " +
+            tolerance_text(a.limits.contact_limit) + "; basin fractions with Wilson 95% intervals");
+}
+
 void stability_facts(FactList& f, const Study& study, const StabilitySettings& stability) {
   if (study.stability.floquet) {
     f.add("continuation", "stability", "period-1 branch continued",
@@ -181,6 +199,7 @@ std::vector<MethodFact> method_facts(const Study& study) {
   section_facts(facts, study, sweep.simulation);
   classification_facts(facts, sweep.classify);
   sweep_facts(facts, study, sweep);
+  census_facts(facts, study);
   stability_facts(facts, study, stability_settings(study));
   spectrum_facts(facts, study, sweep.simulation);
   return facts.take();

@@ -123,8 +123,25 @@ nlohmann::json envelope_rows(const Comparison& cmp) {
                           {"synchronous", bands_text(d.synchronous)},
                           {"non_synchronous", bands_text(d.non_synchronous)},
                           {"struck", bands_text(d.struck)},
+                          {"coexisting", e.census ? coexisting_safe_text(*e.census, d.struck) : std::string()},
                           {"struck_width", fixed(d.width(Regime::struck), 2)}});
   return envelope;
+}
+
+nlohmann::json census_rows(const Comparison& cmp) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const ControllerEnvelope& e : cmp.envelope)
+    if (e.census)
+      rows.push_back({{"controller", e.label},
+                      {"name", e.controller},
+                      {"safe", census_bands_text(*e.census, EnvelopeVerdict::safe)},
+                      {"partly", census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached)},
+                      {"worst", worst_unsafe_text(*e.census)},
+                      {"none", census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor)},
+                      {"starts", e.census->starts},
+                      {"position_radius", fixed(e.census->position_radius, 2)},
+                      {"velocity_bound", fixed(e.census->velocity_bound, 2)}});
+  return rows;
 }
 
 nlohmann::json hysteresis_rows(const Comparison& cmp) {
@@ -388,6 +405,10 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
           {"notice", study.notice},
           {"findings", finding_rows(cmp)},
           {"envelope", envelope_rows(cmp)},
+          {"census", census_rows(cmp)},
+          {"census_starts", study.attractors.census.starts},
+          {"census_radius", fixed(study.attractors.census.position_radius, 2)},
+          {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
           {"hysteresis", hysteresis_rows(cmp)},
           {"paper_figures", paper_figure_rows(cmp, figures)},
           {"figure_list", figure_list_rows(figures)},

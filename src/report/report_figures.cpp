@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 #include "base/number_text.hpp"
 #include "figure/builders.hpp"
+#include "figure/census_figures.hpp"
 #include "figure/map_figures.hpp"
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
@@ -79,6 +82,17 @@ BifurcationInput bifurcation_input(const Study& study, const ControllerResults& 
     }
   }
   if (onset && onset->found) in.onset = onset->refined;
+  // The census's attractors at its speeds: a periodic one's refined points, a cloud's first 16 points. The census
+  // cuts at Ωτ ≡ 0: drawn only when the sweep's section is there too.
+  if (r.census && study.simulation.section_phase == 0.0)
+    for (const SpeedCensus& c : r.census->speeds)
+      for (const CensusAttractor& a : c.attractors) {
+        const std::vector<State>& points = a.orbit.empty() ? a.cloud : a.orbit;
+        for (std::size_t k = 0; k < points.size() && k < 16; ++k) {
+          in.census_omega.push_back(c.Omega);
+          in.census_value.push_back(points[k][index]);
+        }
+      }
   // The continued branches, one segment per run of one stability (neighbouring runs share their end point).
   if (r.stability && r.stability->ran) {
     auto add = [&](const ContinuedBranch& branch) {
@@ -376,12 +390,113 @@ void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, Figur
       orbit_3d_caption(c.r.spec.label, d->speed.Omega, (d->speed.series.size() - first) / samples, c.params), false);
 }
 
+// Layers of a census's attractors: absorbing outcomes first (bottom), then by class; attractors of one class at one
+// speed told apart by radius (smallest first), each (class, rank) one layer across the speeds.
+struct CensusLayers {
+  std::vector<BasinLayer> layers;
+  std::vector<std::vector<int>> layer_of;  // per census, per attractor
+};
+
+CensusLayers census_layers(const std::vector<const SpeedCensus*>& censuses) {
+  CensusLayers out;
+  std::map<std::tuple<int, int, int>, int> index;  // (absorbing first, class rank, radius rank) → layer
+  std::vector<std::tuple<int, int, int>> keys;
+  for (const SpeedCensus* c : censuses) {
+    std::vector<int> layer(c->attractors.size(), -1);
+    std::map<int, std::vector<std::size_t>> by_class;
+    for (std::size_t a = 0; a < c->attractors.size(); ++a) by_class[class_rank(c->attractors[a].response)].push_back(a);
+    for (auto& [rank, members] : by_class) {
+      std::stable_sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+        return c->attractors[a].max_radius < c->attractors[b].max_radius;
+      });
+      for (std::size_t k = 0; k < members.size(); ++k) {
+        const CensusAttractor& attractor = c->attractors[members[k]];
+        const auto key =
+            std::make_tuple(attractor.absorbing() ? 0 : 1, rank, static_cast<int>(std::min<std::size_t>(k, 2)));
+        if (!index.count(key)) {
+          index[key] = static_cast<int>(out.layers.size());
+          keys.push_back(key);
+          BasinLayer l;
+          l.response = attractor.response;
+          l.shade = std::get<2>(key);
+          l.label = attractor.response.label() + (l.shade == 0   ? std::string()
+                                                  : l.shade == 1 ? ", a second one"
+                                                                 : ", a third or more");
+          out.layers.push_back(l);
+        }
+        layer[members[k]] = index[key];
+      }
+    }
+    out.layer_of.push_back(std::move(layer));
+  }
+  // Bottom to top in key order.
+  std::vector<int> order(out.layers.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+  std::vector<int> position(order.size());
+  std::vector<BasinLayer> sorted;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    position[order[i]] = static_cast<int>(i);
+    sorted.push_back(out.layers[order[i]]);
+  }
+  out.layers = std::move(sorted);
+  for (auto& layer : out.layer_of)
+    for (int& l : layer) l = position[l];
+  return out;
+}
+
+void add_basins_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  if (!c.r.census || !c.study.figures.wants(FigureKind::basins)) return;
+  const CensusResult& census = *c.r.census;
+  std::vector<const SpeedCensus*> speeds;
+  for (const SpeedCensus& s : census.speeds) speeds.push_back(&s);
+  CensusLayers layers = census_layers(speeds);
+  BasinChartInput in;
+  in.controller = c.look();
+  for (BasinLayer& l : layers.layers) l.fraction.assign(census.speeds.size(), 0.0);
+  for (std::size_t i = 0; i < census.speeds.size(); ++i) {
+    in.omegas.push_back(census.speeds[i].Omega);
+    for (std::size_t a = 0; a < census.speeds[i].attractors.size(); ++a)
+      layers.layers[layers.layer_of[i][a]].fraction[i] += census.speeds[i].attractors[a].basin.fraction;
+  }
+  in.layers = std::move(layers.layers);
+  if (c.onset && c.onset->found) in.onset = c.onset->refined;
+  if (const auto paper = c.study.paper.onset.find(c.name()); paper != c.study.paper.onset.end())
+    in.paper_onset = paper->second;
+  writer.add(set, basin_chart_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basins), c.name(),
+             std::nullopt,
+             basins_caption(c.r.spec.label, census.settings.starts, census.settings.position_radius,
+                            census.settings.velocity_bound, in.onset.has_value(), in.paper_onset.has_value(), c.params),
+             true);
+}
+
+void add_basin_slice_figure(const ControllerContext& c, const BasinSlice& slice, FigureWriter& writer, FigureSet& set) {
+  if (!c.study.figures.wants(FigureKind::basin_slice) || slice.census.starts.empty()) return;
+  CensusLayers layers = census_layers({&slice.census});
+  BasinSliceInput in;
+  in.controller = c.look();
+  in.Omega = slice.Omega;
+  in.x = slice.x;
+  in.y = slice.y;
+  in.clearance = c.study.rotor.clearance;
+  for (int start : slice.start)
+    in.attractor.push_back(start < 0 ? -1 : layers.layer_of[0][slice.census.results[start].attractor]);
+  in.layers = std::move(layers.layers);
+  writer.add(set, basin_slice_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basin_slice, slice.Omega),
+             c.name(), slice.Omega,
+             basin_slice_caption(c.r.spec.label, slice.Omega, static_cast<int>(slice.census.starts.size()),
+                                 slice.x.back() + (slice.x[1] - slice.x[0]) / 2, c.params),
+             c.key_speed(slice.Omega));
+}
+
 void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, FigureSet& set) {
   const ControllerContext c(study, r);
   add_bifurcation_figures(c, writer, set);
   add_multipliers_figure(c, writer, set);
   add_mathieu_figure(c, writer, set);
+  add_basins_figure(c, writer, set);
   for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
+  for (const BasinSlice& slice : r.slices) add_basin_slice_figure(c, slice, writer, set);
   add_cascade_figure(c, writer, set);
   add_waterfall_figure(c, writer, set);
   add_orbit_3d_figure(c, writer, set);
@@ -466,6 +581,8 @@ void add_sweep_tables(const StudyResults& results, FigureWriter& writer) {
     if (r.stability && r.stability->ran)
       writer.add_table(branch_table_stem(r.spec.name) + ".csv",
                        [&pass = *r.stability] { return branch_table_csv(pass); });
+    if (r.census)
+      writer.add_table(r.spec.name + "-attractors.csv", [&census = *r.census] { return census_csv(census); });
   }
 }
 

@@ -14,6 +14,7 @@
 #include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
 #include "report/cache.hpp"
+#include "report/census_output.hpp"
 #include "report/map_output.hpp"
 #include "report/strike_trace.hpp"
 #include "study/study.hpp"
@@ -34,6 +35,13 @@ struct CascadeSpectrum {  // one spectrum of the cascade plot
   std::optional<Spectrum> full;      // of x + i·y (the waterfall figure), none when struck
 };
 
+struct BasinSlice {  // filled by report/runs.cpp: the census of a grid of starts at rest in the (x, y) plane
+  double Omega = 0.0;
+  std::vector<double> x, y;  // grid centres, ascending
+  std::vector<int> start;    // row-major (y outer): the census start of each cell, −1 outside the disc
+  SpeedCensus census;
+};
+
 struct ControllerResults {  // filled by report/runs.cpp, one per study controller
   ControllerSpec spec;
   std::vector<ChainResult> chains;         // one per sweep direction, in the study's order
@@ -43,6 +51,8 @@ struct ControllerResults {  // filled by report/runs.cpp, one per study controll
   MathieuSweep mathieu;                    // at every sweep speed (contact-free, linearised)
   std::optional<StabilityChart> chart;     // Ω × P2 tongues, TVS controllers only
   std::optional<StabilityPass> stability;  // period-1 branch continued past the onset, bifurcation types
+  std::optional<CensusResult> census;      // the attractor census, when the study has [attractors]
+  std::vector<BasinSlice> slices;          // one per detail speed, with the census and the basin-slice figure
   const ChainResult* chain(Direction d) const;
   // The chain figures, claims and the stability pass use: the upward sweep (the paper's), else the first.
   const ChainResult* main_chain() const;

@@ -238,6 +238,26 @@ json direction_envelope_json(const DirectionEnvelope& d) {
   return regimes;
 }
 
+// The attractor census's verdict bands, with the worst unsafe basin fraction of each and where it is.
+json census_envelope_json(const CensusEnvelope& c) {
+  json bands = json::array();
+  for (const EnvelopeBand& b : c.bands)
+    bands.push_back({{"from", b.from},
+                     {"to", b.to},
+                     {"verdict", to_string(b.verdict)},
+                     {"speeds", b.speeds},
+                     {"unsafe_fraction", b.worst_unsafe.fraction},
+                     {"unsafe_low", b.worst_unsafe.low},
+                     {"unsafe_high", b.worst_unsafe.high},
+                     {"unsafe_omega", b.worst_unsafe_omega}});
+  return {{"starts", c.starts},
+          {"position_radius", c.position_radius},
+          {"velocity_bound", c.velocity_bound},
+          {"radius_limit", c.limits.radius_limit},
+          {"contact_limit", c.limits.contact_limit},
+          {"bands", bands}};
+}
+
 json envelope_json(const Comparison& comparison) {
   json envelope = json::object();
   for (const ControllerEnvelope& e : comparison.envelope) {
@@ -247,6 +267,7 @@ json envelope_json(const Comparison& comparison) {
     for (const HysteresisBand& h : e.hysteresis)
       hysteresis.push_back({{"from", h.from}, {"to", h.to}, {"up", to_string(h.up)}, {"down", to_string(h.down)}});
     envelope[e.controller] = {{"directions", by_direction}, {"hysteresis", hysteresis}};
+    if (e.census) envelope[e.controller]["census"] = census_envelope_json(*e.census);
   }
   return envelope;
 }

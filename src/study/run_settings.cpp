@@ -46,6 +46,18 @@ std::optional<std::vector<Direction>> requested_directions(std::string_view opti
   return std::nullopt;
 }
 
+std::vector<std::vector<CensusStart>> census_extra_starts(const Study& study, const ControllerSpec& controller,
+                                                          const std::vector<double>& omegas) {
+  std::vector<std::vector<CensusStart>> extra;
+  for (double omega : omegas) {
+    CensusStart rest;
+    rest.state = study.simulation.initial_state;
+    rest.origin = "initial-state";
+    extra.push_back({rest, linear_orbit_start(study.rotor, controller.gains, omega, 1.0, "linear-orbit")});
+  }
+  return extra;
+}
+
 std::vector<double> GridRange::values() const {
   std::vector<double> out(static_cast<std::size_t>(std::max(count, 0)));
   for (int i = 0; i < count; ++i)

@@ -49,6 +49,11 @@ std::optional<GridRange> parse_grid_range(const std::string& text, const std::st
 // An --omega range: a grid range of at most 100000 speeds within [0.001, 1000], the speed ratios a run resolves.
 std::optional<GridRange> parse_omega_range(const std::string& text, std::string& error);
 
+// The extra starts of a census at each speed: the study's initial state ("initial-state") and the linear
+// synchronous orbit ("linear-orbit"). They are reported but not counted in basin fractions.
+std::vector<std::vector<CensusStart>> census_extra_starts(const Study& study, const ControllerSpec& controller,
+                                                          const std::vector<double>& omegas);
+
 // x and y of the last `periods` whole forcing periods of a speed's time series (`per_period` samples each);
 // false when fewer than 2 periods were recorded (the rotor struck the stator, or no series was kept).
 bool last_periods(const SpeedResult& speed, int per_period, int periods, std::vector<double>& x,

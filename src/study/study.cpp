@@ -12,6 +12,7 @@
 #include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
+#include "model/rotor_system.hpp"
 #include "study/overrides.hpp"
 #include "study/run_settings.hpp"
 #include "study/toml_reader.hpp"
@@ -468,6 +469,43 @@ void read_maps(const Section& top, Study& study) {
 }
 
 // A plain folder name whirl may create: not ".", "..", the cache's name or hidden, at most 100 characters.
+// [attractors] after [sweep] and [model]: its speeds lie within the sweep's range and its default position
+// radius is the clearance.
+void read_attractors(const Section& top, Study& study) {
+  const Section s = top.sub("attractors");
+  s.allow({"starts", "speeds", "from", "to", "count", "position_radius", "velocity_bound", "match_tol", "radius_limit",
+           "contact_limit"});
+  AttractorSpec& a = study.attractors;
+  a.enabled = s.table() != nullptr;
+  CensusSettings& c = a.census;
+  c.starts = s.integer("starts", c.starts, 1, CensusSettings::max_starts);
+  c.position_radius = s.number("position_radius", study.rotor.clearance, Range{0.0, pole_face_limit, true, true});
+  c.velocity_bound = s.number("velocity_bound", c.velocity_bound, Range{0.0, 10.0, true, false});
+  c.match_tol = s.number("match_tol", c.match_tol, Range{0.0, 0.1, true, false});
+  a.limits.radius_limit = s.number("radius_limit", a.limits.radius_limit, Range{0.0, pole_face_limit, true, false});
+  a.limits.contact_limit = s.number("contact_limit", a.limits.contact_limit, Range{0.0, 1.0, false, false});
+  const Range within{study.sweep.from, study.sweep.to, false, false};
+  if (const toml::array* list = s.array("speeds", "an array of speeds Ω within [sweep.from, sweep.to]")) {
+    if (s.has("from") || s.has("to") || s.has("count"))
+      s.fail_value(s.node("speeds"), s.key("speeds"), "given without attractors.from, to and count (one or the other)");
+    if (list->empty()) s.fail_value(s.node("speeds"), s.key("speeds"), "a non-empty array");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string key = s.key("speeds") + "[" + std::to_string(i) + "]";
+      const double omega = s.to_number(list->get(i), key, within);
+      if (!a.speeds.empty() && !(omega > a.speeds.back())) s.fail_value(list->get(i), key, "above the speed before it");
+      a.speeds.push_back(omega);
+    }
+    return;
+  }
+  const double from = s.number("from", study.sweep.from, within);
+  const double to = s.number("to", study.sweep.to, within);
+  if (!(to > from))
+    s.fail_value(s.node(s.has("to") ? "to" : "from"), s.key(s.has("to") ? "to" : "from"),
+                 "with attractors.from < attractors.to");
+  const int count = s.integer("count", std::min(study.sweep.count, 200), 2, 100000);
+  a.speeds = GridRange{from, to, count}.values();
+}
+
 bool is_report_name(std::string_view s) {
   return !s.empty() && s.size() <= 100 && s.front() != '.' && std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
@@ -528,7 +566,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
 
   const Section top(file, &root, &root, "");
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
-             "stability", "paper", "map"});
+             "stability", "paper", "map", "attractors"});
   const Section report = top.sub("report");
   report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
@@ -557,6 +595,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   read_stability(top, study);
   read_paper(top, study);
   read_maps(top, study);
+  read_attractors(top, study);
   return study;
 }
 

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/attractor_census.hpp"
 #include "analysis/response_class.hpp"
 #include "analysis/sweep.hpp"
 #include "figure/figure.hpp"  // Preset
@@ -49,10 +50,11 @@ struct DetailSpec {
 
 // Every figure kind a study may ask for ([figures] include, by kind_name), in report order. The 3D orbit and
 // r(τ) come with the orbit.
-inline constexpr std::array<FigureKind, 12> figure_kinds{
+inline constexpr std::array<FigureKind, 14> figure_kinds{
     FigureKind::bifurcation_x, FigureKind::bifurcation_y, FigureKind::orbit,       FigureKind::spectrum,
     FigureKind::full_spectrum, FigureKind::poincare,      FigureKind::cascade,     FigureKind::waterfall,
-    FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes};
+    FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes,
+    FigureKind::basins,        FigureKind::basin_slice};
 
 struct FigureSpec {
   Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"
@@ -120,6 +122,14 @@ struct MapRequest {
 
 enum class PaperSize { a4, letter };
 
+// [attractors]: the attractor census the report runs (docs/numerics.md, "Attractor census"). Absent: none.
+struct AttractorSpec {
+  bool enabled = false;        // the study has an [attractors] table
+  CensusSettings census;       // starts, position_radius, velocity_bound, match_tol
+  std::vector<double> speeds;  // ascending, within [sweep.from, sweep.to]: `speeds`, or the grid from/to/count
+  SafetyLimits limits;         // radius_limit, contact_limit: when an attractor counts as safe
+};
+
 struct HandoutSpec {
   PaperSize paper = PaperSize::a4;  // [report] handout_paper = "a4" | "letter"
   int max_pages = 8;                // [report] handout_pages: figures that do not fit are left out (and listed)
@@ -147,7 +157,8 @@ struct Study {
   PaperClaims paper;
   HandoutSpec handout;
   std::vector<MapRequest> maps;  // [[map]], file order
-  int jobs = 0;                  // worker threads, 0 = all cores
+  AttractorSpec attractors;
+  int jobs = 0;  // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };

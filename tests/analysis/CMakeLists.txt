@@ -13,4 +13,5 @@ whirl_test(analysis_tests
     param_map_test.cpp
     parallel_test.cpp
     arclength_test.cpp
+    attractor_census_test.cpp
   LIBS whirl::core)

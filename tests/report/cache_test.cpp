@@ -96,6 +96,28 @@ std::string nudge_leaf(KeyInputs& in, int target, int& leaves) {
   return hit;
 }
 
+// The census settings enter a census entry's key field by field (report/runs.cpp keys it with census_key_json).
+TEST(ResultCache, EveryCensusSettingChangesTheCensusKey) {
+  const CensusSettings base;
+  const std::string base_key = ResultCache::key_of(census_key_json(base));
+  int leaves = 0;
+  std::set<std::string> keys{base_key};
+  for (int target = 0;; ++target) {
+    CensusSettings probe;
+    int count = 0;
+    std::string hit;
+    auto on_leaf = [&](const std::string& path, auto& field) {
+      if (count++ == target) nudge(field), hit = path;
+    };
+    visit_leaves(probe, "census", on_leaf);
+    leaves = count;
+    if (target >= count) break;
+    EXPECT_TRUE(keys.insert(ResultCache::key_of(census_key_json(probe))).second) << hit << " does not enter the key";
+  }
+  EXPECT_EQ(leaves, 9);
+  EXPECT_EQ(census_key_json(base)["batch"], CensusSettings::batch);
+}
+
 TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
   const KeyInputs base;
   const std::string base_key = base.key();

@@ -67,5 +67,45 @@ TEST(Envelope, HysteresisIsWhereUpAndDownSweepsDiffer) {
   EXPECT_TRUE(controller_envelope("pd", "PD", {up}).hysteresis.empty()) << "one direction: nothing to compare";
 }
 
+// A census envelope over 0.1 … 2.0: safe to 0.49, nothing safe over 0.50–0.66, safe if reached (at worst 25%
+// of the starts strike, at 1.9) over 1.52–2.00, safe between.
+CensusEnvelope census_bands() {
+  CensusEnvelope c;
+  c.starts = 64;
+  c.bands = {{0.10, 0.49, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.10, 40},
+             {0.50, 0.66, EnvelopeVerdict::no_safe_attractor, {1.0, 0.943, 1.0}, 0.50, 17},
+             {0.67, 1.51, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.67, 85},
+             {1.52, 2.00, EnvelopeVerdict::safe_if_reached, {0.25, 0.16, 0.37}, 1.90, 49}};
+  return c;
+}
+
+TEST(Envelope, CensusBandsAreListedByVerdict) {
+  const CensusEnvelope c = census_bands();
+  EXPECT_EQ(census_bands_text(c, EnvelopeVerdict::safe), "0.10–0.49, 0.67–1.51");
+  EXPECT_EQ(census_bands_text(c, EnvelopeVerdict::no_safe_attractor), "0.50–0.66");
+  EXPECT_EQ(census_bands_text(c, EnvelopeVerdict::safe_if_reached), "1.52–2.00");
+  EXPECT_EQ(worst_unsafe_text(c), "25% [16–37%] at Ω = 1.900");
+  CensusEnvelope none = c;
+  none.bands.pop_back();
+  EXPECT_EQ(worst_unsafe_text(none), "—");
+  EXPECT_EQ(census_bands_text(none, EnvelopeVerdict::safe_if_reached), "—");
+  // A band that would read X–X at two decimals gets three.
+  CensusEnvelope narrow;
+  narrow.bands = {{0.731, 0.734, EnvelopeVerdict::no_safe_attractor, {1.0, 0.9, 1.0}, 0.731, 2}};
+  EXPECT_EQ(census_bands_text(narrow, EnvelopeVerdict::no_safe_attractor), "0.731–0.734");
+}
+
+// A sweep's struck band is only the machine's verdict where the census finds no safe attractor inside it.
+TEST(Envelope, CensusSaysWhereASafeAttractorCoexistsWithASweepsStrike) {
+  const CensusEnvelope c = census_bands();
+  const auto inside = c.safe_within(0.50, 0.70);  // touches the safe band from 0.67
+  ASSERT_EQ(inside.size(), 1u);
+  EXPECT_EQ(inside[0].from, 0.67);
+  EXPECT_TRUE(c.safe_within(0.50, 0.66).empty());
+  EXPECT_EQ(coexisting_safe_text(c, {{0.50, 0.66, 17}}), "");
+  EXPECT_EQ(coexisting_safe_text(c, {{0.73, 1.51, 79}, {1.76, 2.00, 25}}),
+            "safe attractor coexists at 0.73–1.51, 1.76–2.00");
+}
+
 }  // namespace
 }  // namespace whirl

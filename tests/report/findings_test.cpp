@@ -23,7 +23,7 @@ FindingFacts full_facts() {
                         {{"PD", parse_response_class("period-5"), parse_response_class("struck-stator"), 25.6},
                          {"TVS", parse_response_class("period-1"), parse_response_class("period-1"), std::nullopt}}};
   f.claims = ClaimTally{2, 1, 3};
-  f.hysteresis = HysteresisFact{"PD", {0.50, 0.68, Regime::struck, Regime::synchronous}, 1};
+  f.hysteresis = HysteresisFact{"PD", {0.50, 0.68, Regime::struck, Regime::synchronous}, 1, std::nullopt};
   return f;
 }
 
@@ -210,6 +210,58 @@ TEST(Findings, ClaimsTallyCountsEachVerdictAndItsStatusFollowsTheWorst) {
   EXPECT_EQ(word_findings(all)[0].status, FindingStatus::partly);
   all.claims = ClaimTally{0, 0, 2};
   EXPECT_EQ(word_findings(all)[0].status, FindingStatus::differs);
+}
+
+// With a census the envelope finding comes first (a design decision hinges on where the machine may not run),
+// states each controller's bands with the worst unsafe fraction and its interval, and the sweep's strike band is
+// no longer a finding of its own.
+TEST(Findings, TheCensusEnvelopeRanksFirstAndStatesWhereTheMachineMayNotRun) {
+  FindingFacts f = full_facts();
+  EnvelopeFact e;
+  e.starts = 64;
+  e.position_radius = 0.5;
+  e.velocity_bound = 0.5;
+  e.from = 0.1;
+  e.to = 2.0;
+  e.entries = {{"PD",
+                {{0.10, 0.49, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.10, 40},
+                 {0.50, 0.66, EnvelopeVerdict::no_safe_attractor, {1.0, 0.943, 1.0}, 0.50, 17},
+                 {0.67, 2.00, EnvelopeVerdict::safe_if_reached, {0.25, 0.16, 0.37}, 1.90, 134}}},
+               {"TVS",
+                {{0.10, 0.72, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.10, 63},
+                 {0.73, 1.51, EnvelopeVerdict::safe_if_reached, {0.906, 0.81, 0.956}, 1.2, 79},
+                 {1.52, 2.00, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 1.52, 49}}}};
+  f.envelope = e;
+  f.strike.reset();  // gather_facts leaves it out when the census is there
+  const auto findings = word_findings(f);
+  ASSERT_FALSE(findings.empty());
+  EXPECT_EQ(findings[0].id, "operating-envelope");
+  EXPECT_EQ(findings[1].id, "onset-delay");
+  const std::string& s = findings[0].sentence;
+  EXPECT_NE(s.find("64 starts per speed"), std::string::npos) << s;
+  EXPECT_NE(s.find("PD has no safe attractor at Ω ≈ 0.50–0.66"), std::string::npos) << s;
+  EXPECT_NE(s.find("25% [16–37%] of starts strike, at Ω = 1.900"), std::string::npos) << s;
+  EXPECT_NE(s.find("TVS has a safe attractor at every census speed"), std::string::npos) << s;
+  EXPECT_NE(s.find("over 0.73–1.51 a safe one coexists with strikes (at worst 91% [81–96%]"), std::string::npos) << s;
+  EXPECT_EQ(s.find("struck the stator over"), std::string::npos) << s;
+  for (const auto& g : findings) EXPECT_NE(g.id, "strike-band");
+  EXPECT_EQ(findings[0].numbers["controllers"][1]["bands"][1]["verdict"], "safe-if-reached");
+}
+
+// A hysteresis band whose strike the census contradicts says so: the strike is the start rule's.
+TEST(Findings, AHysteresisStrikeWithASafeCensusAttractorIsCalledTheStartRule) {
+  HysteresisFact h{"PD",
+                   {1.758, 2.0, Regime::synchronous, Regime::struck},
+                   1,
+                   EnvelopeBand{1.7, 2.0, EnvelopeVerdict::safe_if_reached, {0.4, 0.3, 0.5}, 1.9, 30}};
+  FindingFacts f;
+  f.hysteresis = h;
+  const auto findings = word_findings(f);
+  ASSERT_EQ(findings.size(), 1u);
+  EXPECT_NE(findings[0].sentence.find("the strike there is the sweep's start rule, not the machine: the census "
+                                      "finds a safe attractor at Ω ≈ 1.76–2.00"),
+            std::string::npos)
+      << findings[0].sentence;
 }
 
 }  // namespace

@@ -474,5 +474,41 @@ TEST_F(StudyFile, FiguresIncludeNamesTheKindsAsTheFigureFilesDo) {
   EXPECT_FALSE(s.figures.wants(FigureKind::spectrum));
 }
 
+// [attractors]: absent, no census; present, its defaults (the clearance as position radius, the sweep's range,
+// at most 200 speeds); each bound refused at file:line:column with key and value.
+TEST_F(StudyFile, AttractorsTableReadsItsDefaultsAndRefusesBadValues) {
+  EXPECT_FALSE(load_study(write(minimal)).attractors.enabled);
+  const Study s = load_study(write(minimal + "[model]\nclearance = 0.4\n[sweep]\ncount = 300\n[attractors]\n"));
+  EXPECT_TRUE(s.attractors.enabled);
+  EXPECT_EQ(s.attractors.census.starts, 64);
+  EXPECT_EQ(s.attractors.census.position_radius, 0.4);
+  EXPECT_EQ(s.attractors.census.velocity_bound, 0.5);
+  ASSERT_EQ(s.attractors.speeds.size(), 200u);
+  EXPECT_EQ(s.attractors.speeds.front(), 0.1);
+  EXPECT_EQ(s.attractors.speeds.back(), 2.0);
+  const Study listed = load_study(write(minimal + "[attractors]\nspeeds = [0.4, 1.9]\nstarts = 8\n"));
+  EXPECT_EQ(listed.attractors.speeds, (std::vector<double>{0.4, 1.9}));
+  EXPECT_EQ(listed.attractors.census.starts, 8);
+  EXPECT_EQ(error_of(minimal + "[attractors]\nstarts = 0\n"),
+            "FILE:6:10: attractors.starts must be in [1, 4096] (got 0)");
+  EXPECT_EQ(error_of(minimal + "[attractors]\nstarts = 4097\n"),
+            "FILE:6:10: attractors.starts must be in [1, 4096] (got 4097)");
+  EXPECT_NE(error_of(minimal + "[attractors]\nvelocity_bound = 0\n").find("attractors.velocity_bound must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\nmatch_tol = 0\n").find("attractors.match_tol must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\nposition_radius = 0.98\n").find("(got 0.98)"), std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\nspeeds = [0.4, 2.5]\n").find("attractors.speeds[1] must be in [0.1, 2]"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\nspeeds = [0.4, 0.3]\n").find("above the speed before it"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\nfrom = 0.05\n").find("attractors.from must be in [0.1, 2]"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\nspeeds = [0.4]\ncount = 3\n").find("one or the other"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal + "[attractors]\ncontact_limit = 1.5\n").find("attractors.contact_limit"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace whirl

@@ -1,0 +1,105 @@
+#include "figure/census_figures.hpp"
+
+#include <algorithm>
+
+#include "base/number_text.hpp"
+#include "figure/builders.hpp"
+#include "figure/naming.hpp"
+
+namespace whirl {
+
+Colour basin_colour(const ResponseClass& response, int shade) {
+  const Colour base = class_colour(response);
+  const double t = std::min(0.75, 0.3 * shade);  // mix towards white
+  return {base.r + (1.0 - base.r) * t, base.g + (1.0 - base.g) * t, base.b + (1.0 - base.b) * t, 1.0};
+}
+
+namespace {
+
+std::string legend_text(const BasinLayer& layer) {
+  return layer.response.kind == ResponseKind::struck_stator ? std::string("struck the stator") : layer.label;
+}
+
+}  // namespace
+
+Figure basin_chart_figure(const BasinChartInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.title = resolve_title(in.title, in.controller.label + ": basin fractions of the attractors against Ω", preset);
+  Axes ax;
+  ax.x = make_axis("Ω = ω/ω_n", "omega");
+  ax.y = make_axis("fraction of starts", "fraction");
+  ax.y.min = 0.0;
+  ax.y.max = 1.0;
+  ax.legend.position = LegendPosition::above;
+  const std::vector<double> edges = cell_edges(in.omegas);
+  std::vector<double> bottom(in.omegas.size(), 0.0);
+  for (const BasinLayer& layer : in.layers) {
+    RectSeries series{.label = legend_text(layer), .rects = {}};
+    const Colour colour = basin_colour(layer.response, layer.shade);
+    for (std::size_t i = 0; i < in.omegas.size() && i < layer.fraction.size(); ++i) {
+      if (layer.fraction[i] <= 0.0) continue;
+      series.rects.push_back({edges[i], edges[i + 1], bottom[i], bottom[i] + layer.fraction[i], colour});
+      bottom[i] += layer.fraction[i];
+    }
+    if (!series.rects.empty()) ax.series.push_back(std::move(series));
+  }
+  if (in.onset)
+    ax.series.push_back(MarkerLine{.label = "onset (upward sweep)",
+                                   .vertical = true,
+                                   .value = *in.onset,
+                                   .colour = palette::black,
+                                   .width_scale = 1.2,
+                                   .style = LineStyle::dotted,
+                                   .tag = ""});
+  if (in.paper_onset)
+    ax.series.push_back(MarkerLine{.label = "paper's onset",
+                                   .vertical = true,
+                                   .value = *in.paper_onset,
+                                   .colour = palette::dark_grey,
+                                   .width_scale = 1.2,
+                                   .style = LineStyle::dashed,
+                                   .tag = ""});
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+Figure basin_slice_figure(const BasinSliceInput& in, Preset preset) {
+  Figure fig = make_figure(preset);
+  fig.title =
+      resolve_title(in.title,
+                    in.controller.label + ": basins at Ω = " + format_omega(in.Omega) + ", starts with (x′, y′) = (" +
+                        decimal_text(in.velocity_x) + ", " + decimal_text(in.velocity_y) + ")",
+                    preset);
+  Axes ax;
+  ax.x = make_axis("x/g_0", "x");
+  ax.y = make_axis("y/g_0", "y");
+  ax.aspect_equal = true;
+  ax.legend.position = LegendPosition::above;
+  const std::vector<double> xe = cell_edges(in.x), ye = cell_edges(in.y);
+  const std::size_t nx = in.x.size(), ny = in.y.size();
+  std::vector<RectSeries> by_layer(in.layers.size());
+  for (std::size_t a = 0; a < in.layers.size(); ++a) by_layer[a].label = legend_text(in.layers[a]);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx;) {  // runs of one attractor along x merge into one rectangle
+      const int a = in.attractor[j * nx + i];
+      const std::size_t start = i;
+      while (i < nx && in.attractor[j * nx + i] == a) ++i;
+      if (a < 0 || a >= static_cast<int>(in.layers.size())) continue;
+      by_layer[a].rects.push_back(
+          {xe[start], xe[i], ye[j], ye[j + 1], basin_colour(in.layers[a].response, in.layers[a].shade)});
+    }
+  for (RectSeries& s : by_layer)
+    if (!s.rects.empty()) ax.series.push_back(std::move(s));
+  ax.series.push_back(CircleSeries{.label = "clearance c",
+                                   .cx = 0.0,
+                                   .cy = 0.0,
+                                   .r = in.clearance,
+                                   .colour = palette::black,
+                                   .width_scale = 1.4,
+                                   .style = LineStyle::dashed,
+                                   .fill = std::nullopt});
+  fig.axes.push_back(std::move(ax));
+  return fig;
+}
+
+}  // namespace whirl
