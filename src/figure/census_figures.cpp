@@ -43,22 +43,25 @@ Figure basin_chart_figure(const BasinChartInput& in, Preset preset) {
     }
     if (!series.rects.empty()) ax.series.push_back(std::move(series));
   }
-  if (in.onset)
-    ax.series.push_back(MarkerLine{.label = "onset (upward sweep)",
+  // A white casing under each line keeps it readable over any layer, the struck black included.
+  auto mark = [&](double at, const char* label, Colour colour, LineStyle style) {
+    ax.series.push_back(MarkerLine{.label = "",
                                    .vertical = true,
-                                   .value = *in.onset,
-                                   .colour = palette::black,
-                                   .width_scale = 1.2,
-                                   .style = LineStyle::dotted,
+                                   .value = at,
+                                   .colour = palette::white,
+                                   .width_scale = 3.4,
+                                   .style = LineStyle::solid,
                                    .tag = ""});
-  if (in.paper_onset)
-    ax.series.push_back(MarkerLine{.label = "paper's onset",
+    ax.series.push_back(MarkerLine{.label = label,
                                    .vertical = true,
-                                   .value = *in.paper_onset,
-                                   .colour = palette::dark_grey,
-                                   .width_scale = 1.2,
-                                   .style = LineStyle::dashed,
+                                   .value = at,
+                                   .colour = colour,
+                                   .width_scale = 1.4,
+                                   .style = style,
                                    .tag = ""});
+  };
+  if (in.onset) mark(*in.onset, "onset (upward sweep)", palette::black, LineStyle::dotted);
+  if (in.paper_onset) mark(*in.paper_onset, "paper's onset", palette::dark_grey, LineStyle::dashed);
   fig.axes.push_back(std::move(ax));
   return fig;
 }

@@ -111,10 +111,19 @@ ControllerEnvelope controller_envelope(const std::string& controller, const std:
   return e;
 }
 
-std::vector<EnvelopeBand> CensusEnvelope::safe_within(double from, double to) const {
-  std::vector<EnvelopeBand> out;
-  for (const EnvelopeBand& b : bands)
-    if (b.verdict != EnvelopeVerdict::no_safe_attractor && b.to >= from && b.from <= to) out.push_back(b);
+std::vector<SpeedBand> CensusEnvelope::safe_within(double from, double to) const {
+  std::vector<SpeedBand> out;
+  bool open = false;
+  for (std::size_t i = 0; i < speeds.size() && i < verdicts.size(); ++i) {
+    const bool safe = speeds[i] >= from && speeds[i] <= to && verdicts[i] != EnvelopeVerdict::no_safe_attractor;
+    if (safe && open) {
+      out.back().to = speeds[i];
+      ++out.back().speeds;
+    } else if (safe) {
+      out.push_back({speeds[i], speeds[i], 1});
+    }
+    open = safe;
+  }
   return out;
 }
 
@@ -153,14 +162,17 @@ std::string worst_unsafe_text(const CensusEnvelope& census) {
 std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck) {
   std::string out;
   for (const SpeedBand& s : struck)
-    for (const EnvelopeBand& b : census.safe_within(s.from, s.to))
-      out += (out.empty() ? "" : ", ") + span(std::max(b.from, s.from), std::min(b.to, s.to));
+    for (const SpeedBand& b : census.safe_within(s.from, s.to)) out += (out.empty() ? "" : ", ") + span(b.from, b.to);
   return out.empty() ? out : "safe attractor coexists at " + out;
 }
 
-CensusEnvelope census_envelope(const std::vector<EnvelopeBand>& bands, const CensusSettings& settings,
-                               const SafetyLimits& limits) {
+CensusEnvelope census_envelope(const std::vector<SpeedCensus>& speeds, const std::vector<EnvelopeBand>& bands,
+                               const CensusSettings& settings, const SafetyLimits& limits) {
   CensusEnvelope e;
+  for (const SpeedCensus& c : speeds) {
+    e.speeds.push_back(c.Omega);
+    e.verdicts.push_back(envelope_verdict(c, limits));
+  }
   e.bands = bands;
   e.starts = settings.starts;
   e.position_radius = settings.position_radius;

@@ -45,8 +45,11 @@ struct CensusEnvelope {
   int starts = 0;                   // sampled starts per speed
   double position_radius = 0.0, velocity_bound = 0.0;
   SafetyLimits limits;
-  // The census bands that overlap [from, to] with a safe attractor (safe or safe-if-reached).
-  std::vector<EnvelopeBand> safe_within(double from, double to) const;
+  std::vector<double> speeds;             // the census speeds, ascending
+  std::vector<EnvelopeVerdict> verdicts;  // one per speed
+  // Runs of consecutive census speeds inside [from, to] where a safe attractor exists (safe or safe-if-reached):
+  // only speeds the census ran, never the gaps between them.
+  std::vector<SpeedBand> safe_within(double from, double to) const;
 };
 
 struct ControllerEnvelope {  // filled by report/envelope.cpp, one per controller
@@ -73,7 +76,7 @@ std::string worst_unsafe_text(const CensusEnvelope& census);
 // 1.76–2.00" (empty when it finds none).
 std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck);
 
-CensusEnvelope census_envelope(const std::vector<EnvelopeBand>& bands, const CensusSettings& settings,
-                               const SafetyLimits& limits);
+CensusEnvelope census_envelope(const std::vector<SpeedCensus>& speeds, const std::vector<EnvelopeBand>& bands,
+                               const CensusSettings& settings, const SafetyLimits& limits);
 
 }  // namespace whirl

@@ -440,7 +440,8 @@ Finding hysteresis_finding(const HysteresisFact& h) {
     f.sentence +=
         "; the strike there is the sweep's start rule, not the machine: the census finds a safe attractor "
         "at Ω ≈ " +
-        band_text(std::max(h.safe_census->from, h.band.from), std::min(h.safe_census->to, h.band.to));
+        (h.safe_census->from == h.safe_census->to ? fixed(h.safe_census->from, 2)
+                                                  : band_text(h.safe_census->from, h.safe_census->to));
   f.sentence += ".";
   f.numbers = {
       {"controller", h.label},          {"from", h.band.from},         {"to", h.band.to}, {"up", to_string(h.band.up)},

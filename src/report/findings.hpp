@@ -62,7 +62,7 @@ struct HysteresisFact {  // the widest band where up and down sweeps differ, ove
   HysteresisBand band;
   int controllers = 0;  // controllers with any hysteresis
   // The census found a safe attractor in the band (so a struck sweep there is the start rule, not the machine).
-  std::optional<EnvelopeBand> safe_census;
+  std::optional<SpeedBand> safe_census;
 };
 
 struct EnvelopeFact {  // where each controller may run, from the attractor census (the machine, not the sweep)

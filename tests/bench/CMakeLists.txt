@@ -22,3 +22,7 @@ endif()
 add_executable(stability_bench stability_bench.cpp)
 target_link_libraries(stability_bench PRIVATE whirl_report whirl_warnings)
 target_compile_definitions(stability_bench PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The attractor census per speed against one full classification per start.
+add_executable(census_bench census_bench.cpp)
+target_link_libraries(census_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)

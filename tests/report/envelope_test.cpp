@@ -76,6 +76,16 @@ CensusEnvelope census_bands() {
              {0.50, 0.66, EnvelopeVerdict::no_safe_attractor, {1.0, 0.943, 1.0}, 0.50, 17},
              {0.67, 1.51, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.67, 85},
              {1.52, 2.00, EnvelopeVerdict::safe_if_reached, {0.25, 0.16, 0.37}, 1.90, 49}};
+  // Census speeds every 0.01 would be many; these few stand for the bands, two in each.
+  c.speeds = {0.10, 0.49, 0.50, 0.66, 0.67, 1.51, 1.52, 2.00};
+  c.verdicts = {EnvelopeVerdict::safe,
+                EnvelopeVerdict::safe,
+                EnvelopeVerdict::no_safe_attractor,
+                EnvelopeVerdict::no_safe_attractor,
+                EnvelopeVerdict::safe,
+                EnvelopeVerdict::safe,
+                EnvelopeVerdict::safe_if_reached,
+                EnvelopeVerdict::safe_if_reached};
   return c;
 }
 
@@ -95,16 +105,18 @@ TEST(Envelope, CensusBandsAreListedByVerdict) {
   EXPECT_EQ(census_bands_text(narrow, EnvelopeVerdict::no_safe_attractor), "0.731–0.734");
 }
 
-// A sweep's struck band is only the machine's verdict where the census finds no safe attractor inside it.
+// A sweep's struck band is only the machine's verdict where the census finds no safe attractor inside it; what
+// the census says there names the census speeds it ran, never the gaps between them.
 TEST(Envelope, CensusSaysWhereASafeAttractorCoexistsWithASweepsStrike) {
   const CensusEnvelope c = census_bands();
-  const auto inside = c.safe_within(0.50, 0.70);  // touches the safe band from 0.67
+  const auto inside = c.safe_within(0.50, 0.70);  // the census speed 0.67 is safe
   ASSERT_EQ(inside.size(), 1u);
   EXPECT_EQ(inside[0].from, 0.67);
+  EXPECT_EQ(inside[0].to, 0.67);
   EXPECT_TRUE(c.safe_within(0.50, 0.66).empty());
   EXPECT_EQ(coexisting_safe_text(c, {{0.50, 0.66, 17}}), "");
-  EXPECT_EQ(coexisting_safe_text(c, {{0.73, 1.51, 79}, {1.76, 2.00, 25}}),
-            "safe attractor coexists at 0.73–1.51, 1.76–2.00");
+  EXPECT_EQ(coexisting_safe_text(c, {{0.60, 1.60, 79}, {1.76, 2.00, 25}}),
+            "safe attractor coexists at 0.67–1.52, 2.00");
 }
 
 }  // namespace

@@ -253,7 +253,7 @@ TEST(Findings, AHysteresisStrikeWithASafeCensusAttractorIsCalledTheStartRule) {
   HysteresisFact h{"PD",
                    {1.758, 2.0, Regime::synchronous, Regime::struck},
                    1,
-                   EnvelopeBand{1.7, 2.0, EnvelopeVerdict::safe_if_reached, {0.4, 0.3, 0.5}, 1.9, 30}};
+                   SpeedBand{1.76, 2.0, 25}};
   FindingFacts f;
   f.hysteresis = h;
   const auto findings = word_findings(f);
