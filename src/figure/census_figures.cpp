@@ -68,40 +68,44 @@ Figure basin_chart_figure(const BasinChartInput& in, Preset preset) {
 
 Figure basin_slice_figure(const BasinSliceInput& in, Preset preset) {
   Figure fig = make_figure(preset);
-  fig.title =
-      resolve_title(in.title,
-                    in.controller.label + ": basins at Ω = " + format_omega(in.Omega) + ", starts with (x′, y′) = (" +
-                        decimal_text(in.velocity_x) + ", " + decimal_text(in.velocity_y) + ")",
-                    preset);
-  Axes ax;
-  ax.x = make_axis("x/g_0", "x");
-  ax.y = make_axis("y/g_0", "y");
-  ax.aspect_equal = true;
-  ax.legend.position = LegendPosition::above;
+  fig.title = resolve_title(in.title, in.controller.label + ": basins at Ω = " + format_omega(in.Omega), preset);
+  fig.cols = std::max<int>(1, static_cast<int>(in.panels.size()));
+  if (!is_journal(preset) && fig.cols > 1) fig.width_pt *= 1.5;  // a journal figure keeps its column
   const std::vector<double> xe = cell_edges(in.x), ye = cell_edges(in.y);
   const std::size_t nx = in.x.size(), ny = in.y.size();
-  std::vector<RectSeries> by_layer(in.layers.size());
-  for (std::size_t a = 0; a < in.layers.size(); ++a) by_layer[a].label = legend_text(in.layers[a]);
-  for (std::size_t j = 0; j < ny; ++j)
-    for (std::size_t i = 0; i < nx;) {  // runs of one attractor along x merge into one rectangle
-      const int a = in.attractor[j * nx + i];
-      const std::size_t start = i;
-      while (i < nx && in.attractor[j * nx + i] == a) ++i;
-      if (a < 0 || a >= static_cast<int>(in.layers.size())) continue;
-      by_layer[a].rects.push_back(
-          {xe[start], xe[i], ye[j], ye[j + 1], basin_colour(in.layers[a].response, in.layers[a].shade)});
-    }
-  for (RectSeries& s : by_layer)
-    if (!s.rects.empty()) ax.series.push_back(std::move(s));
-  ax.series.push_back(CircleSeries{.label = "clearance c",
-                                   .cx = 0.0,
-                                   .cy = 0.0,
-                                   .r = in.clearance,
-                                   .colour = palette::black,
-                                   .width_scale = 1.4,
-                                   .style = LineStyle::dashed,
-                                   .fill = std::nullopt});
-  fig.axes.push_back(std::move(ax));
+  for (std::size_t p = 0; p < in.panels.size(); ++p) {
+    const BasinSlicePanel& panel = in.panels[p];
+    Axes ax;
+    ax.title = (in.panels.size() > 1 ? std::string("(") + static_cast<char>('a' + p) + ") " : std::string()) +
+               "starts with (x′, y′) = (" + decimal_text(panel.velocity_x) + ", " + decimal_text(panel.velocity_y) +
+               ")";
+    ax.x = make_axis("x/g₀", "x");
+    ax.y = make_axis("y/g₀", "y", p == 0);
+    ax.aspect_equal = true;
+    ax.legend.position = p == 0 ? LegendPosition::above : LegendPosition::none;
+    std::vector<RectSeries> by_layer(in.layers.size());
+    for (std::size_t a = 0; a < in.layers.size(); ++a) by_layer[a].label = legend_text(in.layers[a]);
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx;) {  // runs of one attractor along x merge into one rectangle
+        const int a = panel.attractor[j * nx + i];
+        const std::size_t start = i;
+        while (i < nx && panel.attractor[j * nx + i] == a) ++i;
+        if (a < 0 || a >= static_cast<int>(in.layers.size())) continue;
+        by_layer[a].rects.push_back(
+            {xe[start], xe[i], ye[j], ye[j + 1], basin_colour(in.layers[a].response, in.layers[a].shade)});
+      }
+    for (RectSeries& s : by_layer)
+      if (!s.rects.empty()) ax.series.push_back(std::move(s));
+    ax.series.push_back(CircleSeries{.label = p == 0 ? "clearance c" : "",
+                                     .cx = 0.0,
+                                     .cy = 0.0,
+                                     .r = in.clearance,
+                                     .colour = palette::black,
+                                     .width_scale = 1.4,
+                                     .style = LineStyle::dashed,
+                                     .fill = std::nullopt});
+    fig.axes.push_back(std::move(ax));
+  }
   return fig;
 }
 

@@ -1,7 +1,7 @@
 // Figures of the attractor census (docs/numerics.md): the basin-fraction chart against Ω — stacked bands, one
 // per attractor branch, the struck-stator outcome at the bottom in its class colour, onsets marked — and the
-// basin slice, the (x, y) plane of starts at a fixed velocity coloured by the attractor each start reaches,
-// with the clearance circle. Plain inputs: the report builds them from its census results.
+// basin slice, the (x, y) plane of starts at a fixed velocity (one panel per velocity) coloured by the attractor
+// each start reaches, with the clearance circle. Plain inputs: the report builds them from its census results.
 #pragma once
 
 #include <optional>
@@ -33,13 +33,17 @@ Figure basin_chart_figure(const BasinChartInput& in, Preset preset);
 // A layer's fill: its class colour, lighter for each further branch of the same class.
 Colour basin_colour(const ResponseClass& response, int shade);
 
+struct BasinSlicePanel {
+  double velocity_x = 0.0, velocity_y = 0.0;  // every start's velocity
+  std::vector<int> attractor;                 // row-major (y outer): index into the input's layers, −1 for none
+};
+
 struct BasinSliceInput {
   ControllerLook controller;
   double Omega = 0.0;
-  double velocity_x = 0.0, velocity_y = 0.0;  // every start's velocity
-  std::vector<double> x, y;                   // grid centres, ascending
-  std::vector<int> attractor;                 // row-major (y outer): index into `layers`, −1 for none
-  std::vector<BasinLayer> layers;             // label, class and shade of each attractor (fraction unused)
+  std::vector<double> x, y;             // grid centres, ascending
+  std::vector<BasinSlicePanel> panels;  // side by side, (a), (b), …
+  std::vector<BasinLayer> layers;       // label, class and shade of each attractor (fraction unused)
   double clearance = 0.5;
   std::string title;
 };

@@ -274,7 +274,9 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
   cmp.sentences = comparison_sentences(study, results, cmp);
   for (const ControllerResults& r : results.controllers) {
     cmp.envelope.push_back(controller_envelope(r.spec.name, r.spec.label, r.chains));
-    if (r.census) cmp.envelope.back().census = census_envelope(r.census->speeds, r.census->bands, r.census->settings, r.census->limits);
+    if (r.census)
+      cmp.envelope.back().census =
+          census_envelope(r.census->speeds, r.census->bands, r.census->settings, r.census->limits);
   }
   cmp.paper_figures = answer_paper_figures(study, results, cmp.claims);
   cmp.map_attribution = attribute_from_maps(study, results.maps);

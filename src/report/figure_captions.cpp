@@ -163,11 +163,13 @@ std::string basins_caption(const std::string& label, int starts, double position
          (marks.empty() ? std::string() : "; " + marks) + ". " + params + ".";
 }
 
-std::string basin_slice_caption(const std::string& label, double omega, int starts, double position_radius,
+std::string basin_slice_caption(const std::string& label, double omega, int starts, double radius, double velocity,
                                 const std::string& params) {
-  return label + " at Ω = " + fixed(omega, 3) + ": each of " + std::to_string(starts) +
-         " starts at rest in the disc r ≤ " + fixed(position_radius, 2) +
-         " coloured by the attractor it reaches (the clearance circle dashed). " + params + ".";
+  const std::string panels =
+      velocity > 0.0 ? " (a) at rest and (b) with (x′, y′) = (0, " + decimal_text(velocity) + ")," : " at rest";
+  return label + " at Ω = " + fixed(omega, 3) + ": each of " + std::to_string(starts) + " starts in the disc r ≤ " +
+         fixed(radius, 2) + panels + " coloured by the attractor it reaches (the clearance circle dashed). " + params +
+         ".";
 }
 
 std::string compare_multipliers_caption(const std::string& params) {

@@ -70,7 +70,8 @@ std::string contact_caption(const std::string& params);
 // The attractor census's basin-fraction chart of one controller, and its basin slice at a detail speed.
 std::string basins_caption(const std::string& label, int starts, double position_radius, double velocity_bound,
                            bool onset, bool paper_onset, const std::string& params);
-std::string basin_slice_caption(const std::string& label, double omega, int starts, double position_radius,
+// `velocity`: the second panel's y′ (0: one panel, at rest).
+std::string basin_slice_caption(const std::string& label, double omega, int starts, double radius, double velocity,
                                 const std::string& params);
 std::string compare_multipliers_caption(const std::string& params);
 

@@ -143,7 +143,7 @@ void census_facts(FactList& f, const Study& study) {
   f.add("census", "census", "attractor census",
         std::to_string(a.speeds.size()) + " speeds from Ω = " + format_omega(a.speeds.front()) + " to " +
             format_omega(a.speeds.back()) + ", " + std::to_string(c.starts) + " Halton starts each (r ≤ " +
-            tolerance_text(c.position_radius) + ", |v| ≤ " + tolerance_text(c.velocity_bound) +
+            tolerance_text(c.position_radius) + ", speed ≤ " + tolerance_text(c.velocity_bound) +
             ") plus the initial state, the linear orbit and the sweeps' states");
   f.add("census_match", "census", "starts reach one attractor when",
         "captured within " + tolerance_text(c.capture_radius) + " of a stable orbit obeying its linearised map, or " +

@@ -420,8 +420,8 @@ CensusLayers census_layers(const std::vector<const SpeedCensus*>& censuses) {
           l.response = attractor.response;
           l.shade = std::get<2>(key);
           l.label = attractor.response.label() + (l.shade == 0   ? std::string()
-                                                  : l.shade == 1 ? ", a second one"
-                                                                 : ", a third or more");
+                                                  : l.shade == 1 ? " (a second one)"
+                                                                 : " (a third or more)");
           out.layers.push_back(l);
         }
         layer[members[k]] = index[key];
@@ -459,6 +459,16 @@ void add_basins_figure(const ControllerContext& c, FigureWriter& writer, FigureS
     for (std::size_t a = 0; a < census.speeds[i].attractors.size(); ++a)
       layers.layers[layers.layer_of[i][a]].fraction[i] += census.speeds[i].attractors[a].basin.fraction;
   }
+  // The figure's data: every layer's fraction at every census speed (the stacked rectangles' heights).
+  std::string csv = "# " + c.r.spec.label +
+                    ": the fraction of the census's sampled starts that reach each attractor layer, per census speed "
+                    "omega = Ω = ω/ω_n. " +
+                    c.params + ".\nomega,layer,class,fraction\n";
+  for (std::size_t i = 0; i < in.omegas.size(); ++i)
+    for (const BasinLayer& l : layers.layers)
+      if (l.fraction[i] > 0.0)
+        csv += round_trip_text(in.omegas[i]) + "," + l.label + "," + l.response.label() + "," +
+               round_trip_text(l.fraction[i]) + "\n";
   in.layers = std::move(layers.layers);
   if (c.onset && c.onset->found) in.onset = c.onset->refined;
   if (const auto paper = c.study.paper.onset.find(c.name()); paper != c.study.paper.onset.end())
@@ -467,26 +477,53 @@ void add_basins_figure(const ControllerContext& c, FigureWriter& writer, FigureS
              std::nullopt,
              basins_caption(c.r.spec.label, census.settings.starts, census.settings.position_radius,
                             census.settings.velocity_bound, in.onset.has_value(), in.paper_onset.has_value(), c.params),
-             true);
+             true, csv);
 }
 
-void add_basin_slice_figure(const ControllerContext& c, const BasinSlice& slice, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants(FigureKind::basin_slice) || slice.census.starts.empty()) return;
-  CensusLayers layers = census_layers({&slice.census});
+// The basin slices of one detail speed (at rest, and with the census's velocity bound) as one figure.
+void add_basin_slice_figure(const ControllerContext& c, double Omega, FigureWriter& writer, FigureSet& set) {
+  if (!c.study.figures.wants(FigureKind::basin_slice)) return;
+  std::vector<const BasinSlice*> slices;
+  std::vector<const SpeedCensus*> censuses;
+  for (const BasinSlice& s : c.r.slices)
+    if (s.Omega == Omega && !s.census.starts.empty()) slices.push_back(&s), censuses.push_back(&s.census);
+  if (slices.empty()) return;
+  CensusLayers layers = census_layers(censuses);
   BasinSliceInput in;
   in.controller = c.look();
-  in.Omega = slice.Omega;
-  in.x = slice.x;
-  in.y = slice.y;
+  in.Omega = Omega;
+  in.x = slices[0]->x;
+  in.y = slices[0]->y;
   in.clearance = c.study.rotor.clearance;
-  for (int start : slice.start)
-    in.attractor.push_back(start < 0 ? -1 : layers.layer_of[0][slice.census.results[start].attractor]);
+  for (std::size_t k = 0; k < slices.size(); ++k) {
+    BasinSlicePanel panel;
+    panel.velocity_x = slices[k]->velocity_x;
+    panel.velocity_y = slices[k]->velocity_y;
+    for (int start : slices[k]->start)
+      panel.attractor.push_back(start < 0 ? -1 : layers.layer_of[k][slices[k]->census.results[start].attractor]);
+    in.panels.push_back(std::move(panel));
+  }
+  // The figure's data: every start of every panel, with the attractor it reached.
+  std::string csv = "# " + c.r.spec.label + " at Ω = " + format_omega(Omega) +
+                    ": each start of the basin slice (x, y in units of g0, velocity x', y') and the attractor it "
+                    "reaches. " +
+                    c.params + ".\nx_over_g0,y_over_g0,vx,vy,attractor,class\n";
+  for (std::size_t k = 0; k < slices.size(); ++k)
+    for (std::size_t cell = 0; cell < slices[k]->start.size(); ++cell) {
+      const int start = slices[k]->start[cell];
+      if (start < 0) continue;
+      const State& s0 = slices[k]->census.starts[start].state;
+      const BasinLayer& l = layers.layers[layers.layer_of[k][slices[k]->census.results[start].attractor]];
+      csv += round_trip_text(s0[0]) + "," + round_trip_text(s0[1]) + "," + round_trip_text(s0[2]) + "," +
+             round_trip_text(s0[3]) + "," + l.label + "," + l.response.label() + "\n";
+    }
   in.layers = std::move(layers.layers);
-  writer.add(set, basin_slice_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basin_slice, slice.Omega),
-             c.name(), slice.Omega,
-             basin_slice_caption(c.r.spec.label, slice.Omega, static_cast<int>(slice.census.starts.size()),
-                                 slice.x.back() + (slice.x[1] - slice.x[0]) / 2, c.params),
-             c.key_speed(slice.Omega));
+  const double radius = slices[0]->x.back() + (slices[0]->x[1] - slices[0]->x[0]) / 2;
+  writer.add(set, basin_slice_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basin_slice, Omega),
+             c.name(), Omega,
+             basin_slice_caption(c.r.spec.label, Omega, static_cast<int>(slices[0]->census.starts.size()), radius,
+                                 slices.size() > 1 ? slices[1]->velocity_y : 0.0, c.params),
+             c.key_speed(Omega), csv);
 }
 
 void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, FigureSet& set) {
@@ -496,7 +533,7 @@ void controller_figures(const Study& study, const ControllerResults& r, FigureWr
   add_mathieu_figure(c, writer, set);
   add_basins_figure(c, writer, set);
   for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
-  for (const BasinSlice& slice : r.slices) add_basin_slice_figure(c, slice, writer, set);
+  for (double omega : study.detail.speeds) add_basin_slice_figure(c, omega, writer, set);
   add_cascade_figure(c, writer, set);
   add_waterfall_figure(c, writer, set);
   add_orbit_3d_figure(c, writer, set);

@@ -260,26 +260,28 @@ BasinSlice slice_grid(double Omega, double radius) {
   return slice;
 }
 
-// The basins at each detail speed in the (x, y) plane of starts at rest: every cell of the disc a start.
+// The basins at each detail speed in the (x, y) plane: every cell of the disc a start, once at rest and once with
+// the velocity (0, attractors.velocity_bound).
 void run_slice_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
                      std::vector<ControllerResults>& results) {
   if (!study.attractors.enabled || !study.figures.wants(FigureKind::basin_slice)) return;
   const SweepSettings settings = sweep_settings(study, study.sweep.section_points);
   const CensusSettings& census = study.attractors.census;
-  const int speeds = static_cast<int>(study.detail.speeds.size());
+  const int speeds = 2 * static_cast<int>(study.detail.speeds.size());  // two velocities a speed
   const int tasks = speeds * static_cast<int>(results.size());
   for (ControllerResults& r : results) r.slices.resize(speeds);
   Progress progress(options, "basin slices", tasks);
   const int inner = tasks >= options.threads ? 1 : options.threads;
   parallel_for(tasks, tasks >= options.threads ? options.threads : 1, [&](int task) {
     ControllerResults& r = results[task / speeds];
-    BasinSlice slice = slice_grid(study.detail.speeds[task % speeds], slice_radius);
+    BasinSlice slice = slice_grid(study.detail.speeds[task % speeds / 2], slice_radius);
+    if (task % 2 == 1) slice.velocity_y = census.velocity_bound;
     std::vector<CensusStart> starts;
     for (int j = 0; j < slice_cells; ++j)
       for (int i = 0; i < slice_cells; ++i) {
         if (std::hypot(slice.x[i], slice.y[j]) > slice_radius) continue;
         CensusStart s;
-        s.state << slice.x[i], slice.y[j], 0.0, 0.0;
+        s.state << slice.x[i], slice.y[j], slice.velocity_x, slice.velocity_y;
         s.origin = "slice";
         s.sampled = true;
         slice.start[j * slice_cells + i] = static_cast<int>(starts.size());
@@ -290,6 +292,7 @@ void run_slice_stage(const Study& study, const RunOptions& options, const Result
                                                  {"omega", slice.Omega},
                                                  {"cells", slice_cells},
                                                  {"radius", slice_radius},
+                                                 {"velocity", {slice.velocity_x, slice.velocity_y}},
                                                  {"census", census_key_json(census)}});
     if (auto hit = cache.load_as(key, census_from_cache)) {
       slice.census = std::move(*hit);

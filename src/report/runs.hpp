@@ -35,10 +35,11 @@ struct CascadeSpectrum {  // one spectrum of the cascade plot
   std::optional<Spectrum> full;      // of x + i·y (the waterfall figure), none when struck
 };
 
-struct BasinSlice {  // filled by report/runs.cpp: the census of a grid of starts at rest in the (x, y) plane
+struct BasinSlice {  // filled by report/runs.cpp: the census of a grid of starts in the (x, y) plane
   double Omega = 0.0;
-  std::vector<double> x, y;  // grid centres, ascending
-  std::vector<int> start;    // row-major (y outer): the census start of each cell, −1 outside the disc
+  double velocity_x = 0.0, velocity_y = 0.0;  // every start's velocity
+  std::vector<double> x, y;                   // grid centres, ascending
+  std::vector<int> start;  // row-major (y outer): the census start of each cell, −1 outside the disc
   SpeedCensus census;
 };
 
@@ -52,7 +53,7 @@ struct ControllerResults {  // filled by report/runs.cpp, one per study controll
   std::optional<StabilityChart> chart;     // Ω × P2 tongues, TVS controllers only
   std::optional<StabilityPass> stability;  // period-1 branch continued past the onset, bifurcation types
   std::optional<CensusResult> census;      // the attractor census, when the study has [attractors]
-  std::vector<BasinSlice> slices;          // one per detail speed, with the census and the basin-slice figure
+  std::vector<BasinSlice> slices;          // per detail speed: at rest, then at (0, attractors.velocity_bound)
   const ChainResult* chain(Direction d) const;
   // The chain figures, claims and the stability pass use: the upward sweep (the paper's), else the first.
   const ChainResult* main_chain() const;

@@ -39,6 +39,8 @@ TEST(FigureNaming, EveryKindHasItsDesignName) {
   EXPECT_EQ(kind_name(FigureKind::mathieu), "mathieu");
   EXPECT_EQ(kind_name(FigureKind::multipliers), "multipliers");
   EXPECT_EQ(kind_name(FigureKind::radius), "radius");
+  EXPECT_EQ(kind_name(FigureKind::basins), "basins");
+  EXPECT_EQ(kind_name(FigureKind::basin_slice), "basin-slice");
 }
 
 TEST(FigureNaming, IdIsControllerKindAndSpeed) {
@@ -59,7 +61,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
       return std::isdigit(static_cast<unsigned char>(c));
     })) << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 14u);
+  EXPECT_EQ(all_figure_kinds().size(), 16u);
 }
 
 TEST(FigureNaming, EveryKindIsFoundByItsName) {

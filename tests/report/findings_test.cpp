@@ -250,10 +250,7 @@ TEST(Findings, TheCensusEnvelopeRanksFirstAndStatesWhereTheMachineMayNotRun) {
 
 // A hysteresis band whose strike the census contradicts says so: the strike is the start rule's.
 TEST(Findings, AHysteresisStrikeWithASafeCensusAttractorIsCalledTheStartRule) {
-  HysteresisFact h{"PD",
-                   {1.758, 2.0, Regime::synchronous, Regime::struck},
-                   1,
-                   SpeedBand{1.76, 2.0, 25}};
+  HysteresisFact h{"PD", {1.758, 2.0, Regime::synchronous, Regime::struck}, 1, SpeedBand{1.76, 2.0, 25}};
   FindingFacts f;
   f.hysteresis = h;
   const auto findings = word_findings(f);

@@ -63,11 +63,13 @@ Comparison* QuickStudy::comparison_ = nullptr;
 FigureSet* QuickStudy::figures_ = nullptr;
 fs::path QuickStudy::dir_;
 
-TEST_F(QuickStudy, FindingsAreRankedSentencesWithTheDelayFirst) {
+// The census's operating envelope first (the quick study has [attractors]), then the delay.
+TEST_F(QuickStudy, FindingsAreRankedSentencesWithTheEnvelopeThenTheDelayFirst) {
   const auto& findings = comparison_->findings;
   ASSERT_GE(findings.size(), 4u);
   ASSERT_LE(findings.size(), 6u);
-  EXPECT_EQ(findings.front().id, "onset-delay");
+  EXPECT_EQ(findings[0].id, "operating-envelope");
+  EXPECT_EQ(findings[1].id, "onset-delay");
   for (const Finding& f : findings) {
     EXPECT_FALSE(f.sentence.empty()) << f.id;
     EXPECT_EQ(f.sentence.back(), '.') << f.sentence;
