@@ -43,7 +43,8 @@ inline constexpr const char* top =
     "\n"
     "Exit status: 0 done; 1 failure (I/O or internal; names the path and the reason); 2 bad input\n"
     "(file:line:column, key and value, before any computation); 3 `report --check` found a failed\n"
-    "check against the paper's claims; 4 `diff` found drift beyond its tolerance.\n"
+    "check against the paper's claims (or an expected failure passed); 4 `diff` found a change beyond\n"
+    "its tolerance.\n"
     "\n"
     "Example:\n"
     "  whirl report reports/quick.toml --out /tmp/quick";
@@ -54,7 +55,8 @@ inline constexpr const char* report =
     "data/<controller>-sweep-<direction>.csv as `whirl sweep --format csv`). Prints the path of\n"
     "index.html. Results are cached in .whirl-cache/ beside DIR; a failed run leaves the previous\n"
     "report untouched. Also summary.md (a Markdown digest) and junit.xml (one test case per check).\n"
-    "With --check the exit status is 3 when a check against the paper's claims fails.\n"
+    "With --check the exit status is 3 when a check against the paper's claims fails that the study\n"
+    "does not list in [[paper.expected_failures]], or when a listed one passes (strict, like xfail).\n"
     "\n"
     "Example:\n"
     "  whirl report reports/paper.toml --out /tmp/paper --jobs 4 --set 'figures.formats=[\"png\"]'";
@@ -78,14 +80,17 @@ inline constexpr const char* orbit =
     "  whirl orbit reports/paper.toml --controller pd --omega 0.475";
 
 inline constexpr const char* diff =
-    "Compares the onsets (per controller and direction), the onset delay and the claim verdicts of the\n"
-    "two summary.json files and, from data/<controller>-sweep-<direction>.csv, the speeds whose class\n"
-    "changed and the largest section-point drift among speeds of equal class. Prints Markdown (md) or\n"
-    "JSON. Exit status: 0 within --tolerance; 4 when an onset, the delay or a periodic response's section\n"
-    "points moved beyond it; 2 when OLD or NEW cannot be read or is not a whirl report.\n"
+    "Opens with what differs in the inputs (study keys, overrides, parameters, numerics revision, whirl\n"
+    "version, commit), then one row per verdict kind, also when it has no change: onsets, delay, envelope\n"
+    "(bands: edges, classes, every band field), classes (per speed of every sweep direction, from\n"
+    "data/*-sweep-*.csv, grouped into bands), section-points, claims (check statuses), maps (onset\n"
+    "curves), details (class, period, multipliers, largest radius) and findings (statuses). Two bare\n"
+    "summary.json files give all but classes and section points, which are then \"not compared\".\n"
+    "Prints Markdown (md) or JSON. Exit status: 0 no change beyond --tolerance; 4 when any kind changed;\n"
+    "2 when OLD or NEW cannot be read, is not a whirl report or has another schema_version.\n"
     "\n"
     "Example:\n"
-    "  whirl diff tests/golden/quick-summary.json reports/quick --out reports/quick-diff";
+    "  whirl diff tests/golden/quick reports/quick --out reports/quick-diff";
 
 inline constexpr const char* map =
     "For each value of KEY: the continuation chain(s) in Ω, the class at every speed, the onset bisected\n"

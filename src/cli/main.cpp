@@ -64,21 +64,23 @@ int main(int argc, char** argv) {
   report_cmd->add_flag("--check", report.check,
                        "Exit 3 when a check against the study's claims fails (paper onsets beyond "
                        "paper.onset_tolerance, the delay beyond paper.delay_tolerance, a stated regime not "
-                       "reproduced); the report is written either way. Without --check the exit status ignores them");
+                       "reproduced) unless [[paper.expected_failures]] lists it, and also when a listed one passes; "
+                       "the report is written either way. Without --check the exit status ignores them");
 
   DiffOptions diff;
   CLI::App* diff_cmd = app.add_subcommand(
       "diff",
-      "Compare two reports: onsets, delay, claim verdicts, and (from data/*-sweep-*.csv) class changes and "
-      "section-point drift. Exit 0 when within --tolerance, 4 when an onset, the delay or a periodic response's "
-      "section points moved beyond it, 2 when OLD or NEW cannot be read");
+      "Compare two reports: the inputs first, then every verdict kind (onsets, delay, envelope, per-speed classes, "
+      "section points, claims, maps, details, findings). Exit 0 when nothing changed beyond --tolerance, 4 when "
+      "some kind did, 2 when OLD or NEW cannot be read");
   diff_cmd->add_option("old", diff.old_report, "OLD: a report folder or its summary.json")->required();
   diff_cmd->add_option("new", diff.new_report, "NEW: a report folder or its summary.json")->required();
   diff_cmd->add_option("--format", diff.format, "md (Markdown, for a CI step summary) or json")
       ->check(CLI::IsMember({"md", "json"}));
   diff_cmd->add_option("--tolerance", diff.tolerance,
-                       "Largest drift that passes, in Ω for onsets and the delay and in units of the magnet gap for "
-                       "section points (default: NEW's paper.onset_tolerance, else 0.01)");
+                       "Largest drift that passes: in Ω for onsets, the delay, envelope edges and map onsets, in units "
+                       "of the magnet gap for section points and radii, absolute for multipliers and other envelope "
+                       "numbers (default: OLD's status.onset_tolerance, else 0.01; never NEW's)");
   diff_cmd->add_option("--out", diff.out,
                        "Also write DIR/diff.md, DIR/diff.json and DIR/<controller>-diff-bifurcation-x.{svg,png} "
                        "(old grey, new in colour)");

@@ -10,6 +10,7 @@
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
 #include "report/method.hpp"
+#include "report/status.hpp"
 #include "report/summary.hpp"
 
 #include <algorithm>
@@ -367,6 +368,26 @@ nlohmann::json figure_list_rows(const FigureSet& figures) {
   return figure_list;
 }
 
+// The checks the study lists in [[paper.expected_failures]], with their reason and what this run found.
+nlohmann::json expected_failure_rows(const Study& study, const Comparison& cmp) {
+  nlohmann::json rows = nlohmann::json::array();
+  if (study.paper.expected_failures.empty()) return rows;
+  const StatusReport status = assess_claims(study, cmp);
+  for (const Check& c : status.checks) {
+    if (c.expected_reason.empty()) continue;
+    const bool as_expected = c.status == CheckStatus::expected_fail;
+    rows.push_back({{"id", c.id},
+                    {"name", c.name},
+                    {"reason", c.expected_reason},
+                    {"status", as_expected                                ? "failed as expected"
+                               : c.status == CheckStatus::unexpected_pass ? "passed: remove it from expected_failures"
+                                                                          : "not compared"},
+                    {"status_class", as_expected ? "partial" : "not-found"},
+                    {"detail", c.detail}});
+  }
+  return rows;
+}
+
 }  // namespace
 
 nlohmann::json page_context(const Study& study, const StudyResults& results, const Comparison& cmp,
@@ -394,6 +415,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
           {"generated", provenance.date},
           {"summary", summary_section(cmp)},
           {"claims", claims_rows(cmp)},
+          {"expected_failures", expected_failure_rows(study, cmp)},
           {"controllers", controllers},
           {"comparison", comparison_section(results, figures)},
           {"maps", maps_section(study, results, cmp, figures)},

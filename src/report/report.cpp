@@ -113,7 +113,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   outcome.cache_discard_reason = results.cache_discard_reason;
   outcome.status = summary_object["status"]["overall"].get<std::string>();
   for (const nlohmann::json& c : summary_object["status"]["checks"])
-    if (c["status"] == "fail")
+    if (c["status"] == "fail" || c["status"] == "unexpected-pass")
       outcome.failed_checks.push_back(c["name"].get<std::string>() + ": " + c["detail"].get<std::string>());
   return outcome;
 }

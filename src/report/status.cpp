@@ -11,6 +11,8 @@ const char* to_string(CheckStatus status) {
     case CheckStatus::pass: return "pass";
     case CheckStatus::fail: return "fail";
     case CheckStatus::not_compared: return "not-compared";
+    case CheckStatus::expected_fail: return "expected-fail";
+    case CheckStatus::unexpected_pass: return "unexpected-pass";
   }
   return "not-compared";
 }
@@ -22,7 +24,7 @@ int StatusReport::count(CheckStatus status) const {
 }
 
 std::string regime_check_id(const std::string& controller, const std::string& cls, double from, double to) {
-  return "regime." + controller + "." + cls + "." + fixed(from, 3) + "-" + fixed(to, 3);
+  return regime_claim_id(controller, cls, from, to);
 }
 
 std::string regime_check_id(const PaperInterval& claim) {
@@ -94,9 +96,22 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
     if (v.speeds == 0) c.detail = "not compared: " + v.found;
     report.checks.push_back(std::move(c));
   }
-  report.overall = report.count(CheckStatus::fail) > 0   ? CheckStatus::fail
-                   : report.count(CheckStatus::pass) > 0 ? CheckStatus::pass
-                                                         : CheckStatus::not_compared;
+  for (Check& c : report.checks)
+    for (const ExpectedFailure& e : study.paper.expected_failures) {
+      if (e.id != c.id) continue;
+      c.expected_reason = e.reason;
+      if (c.status == CheckStatus::fail) {
+        c.status = CheckStatus::expected_fail;
+      } else if (c.status == CheckStatus::pass) {
+        c.status = CheckStatus::unexpected_pass;
+        c.detail = "fixed: remove it from expected_failures (" + c.detail + ")";
+      }
+    }
+  const bool failed = report.count(CheckStatus::fail) + report.count(CheckStatus::unexpected_pass) > 0;
+  report.overall = failed ? CheckStatus::fail
+                   : report.count(CheckStatus::pass) + report.count(CheckStatus::expected_fail) > 0
+                       ? CheckStatus::pass
+                       : CheckStatus::not_compared;
   return report;
 }
 
@@ -104,22 +119,26 @@ nlohmann::json status_json(const StatusReport& report) {
   const auto number = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   nlohmann::json checks = nlohmann::json::array();
   for (const Check& c : report.checks)
-    checks.push_back({{"id", c.id},
-                      {"kind", c.kind},
-                      {"name", c.name},
-                      {"status", to_string(c.status)},
-                      {"ours", number(c.ours)},
-                      {"paper", number(c.paper)},
-                      {"difference", number(c.difference)},
-                      {"tolerance", number(c.tolerance)},
-                      {"detail", c.detail}});
+    checks.push_back(
+        {{"id", c.id},
+         {"kind", c.kind},
+         {"name", c.name},
+         {"status", to_string(c.status)},
+         {"ours", number(c.ours)},
+         {"paper", number(c.paper)},
+         {"difference", number(c.difference)},
+         {"tolerance", number(c.tolerance)},
+         {"detail", c.detail},
+         {"expected_failure", c.expected_reason.empty() ? nlohmann::json() : nlohmann::json(c.expected_reason)}});
   return {{"overall", to_string(report.overall)},
           {"onset_tolerance", report.onset_tolerance},
           {"delay_tolerance", report.delay_tolerance},
           {"counts",
            {{"pass", report.count(CheckStatus::pass)},
             {"fail", report.count(CheckStatus::fail)},
-            {"not-compared", report.count(CheckStatus::not_compared)}}},
+            {"not-compared", report.count(CheckStatus::not_compared)},
+            {"expected-fail", report.count(CheckStatus::expected_fail)},
+            {"unexpected-pass", report.count(CheckStatus::unexpected_pass)}}},
           {"checks", checks}};
 }
 

@@ -1,6 +1,8 @@
 // Whether a report holds up against the claims its study states: one check per paper onset (against
 // paper.onset_tolerance), one for the onset delay (paper.delay_tolerance) and one per stated regime
-// (reproduced or not). `whirl report --check` exits 3 when the overall status is fail; summary.json,
+// (reproduced or not). A check the study lists in [[paper.expected_failures]] that fails is an expected
+// failure; one that passes is an unexpected pass ("fixed: remove it from expected_failures"), which fails the
+// report like a strict xfail. `whirl report --check` exits 3 when the overall status is fail; summary.json,
 // summary.md and junit.xml carry every check with its numbers.
 #pragma once
 
@@ -18,8 +20,9 @@ namespace whirl {
 // The version of summary.json's layout; raised when a key changes meaning or moves (not when one is added).
 inline constexpr int summary_schema_version = 1;
 
-enum class CheckStatus { pass, fail, not_compared };
-const char* to_string(CheckStatus status);  // "pass", "fail", "not-compared"
+enum class CheckStatus { pass, fail, not_compared, expected_fail, unexpected_pass };
+// "pass", "fail", "not-compared", "expected-fail", "unexpected-pass"
+const char* to_string(CheckStatus status);
 
 struct Check {       // filled by assess_claims(), one per claim the study states
   std::string id;    // stable across runs: "onset.pd", "delay", "regime.pd.period-2.0.42-0.46"
@@ -27,11 +30,13 @@ struct Check {       // filled by assess_claims(), one per claim the study state
   std::string name;  // for people: "PD onset within 0.01 of the paper's 0.42"
   CheckStatus status = CheckStatus::not_compared;
   std::optional<double> ours, paper, difference, tolerance;  // onset and delay checks
-  std::string detail;  // the numbers in words, e.g. "ours 0.4410, paper 0.42, difference +0.0210"
+  std::string detail;           // the numbers in words, e.g. "ours 0.4410, paper 0.42, difference +0.0210"
+  std::string expected_reason;  // the study's reason when it lists this check in expected_failures
 };
 
-struct StatusReport {                               // filled by assess_claims()
-  CheckStatus overall = CheckStatus::not_compared;  // fail if any check fails, else pass if any passes
+struct StatusReport {  // filled by assess_claims()
+  // fail if any check fails or passes unexpectedly, else pass if any passes or fails as expected
+  CheckStatus overall = CheckStatus::not_compared;
   double onset_tolerance = 0.0, delay_tolerance = 0.0;
   std::vector<Check> checks;  // onsets (study order), delay, regimes (file order)
   int count(CheckStatus status) const;

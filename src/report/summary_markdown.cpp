@@ -21,6 +21,8 @@ std::string number_text(const nlohmann::json& j, int decimals, bool sign = false
 std::string status_badge(const std::string& status) {
   if (status == "pass") return "✅ pass";
   if (status == "fail") return "❌ fail";
+  if (status == "expected-fail") return "⚠️ expected failure";
+  if (status == "unexpected-pass") return "❌ unexpected pass";
   return "➖ " + (status.empty() ? std::string("not-compared") : status);
 }
 
@@ -49,10 +51,14 @@ std::string summary_markdown(const nlohmann::json& summary) {
       "# whirl report: " + markdown_cell(text_of(study, "title", text_of(study, "name", "study"))) + "\n\n";
 
   const nlohmann::json& counts = status.contains("counts") ? status["counts"] : empty;
+  const int expected = counts.value("expected-fail", 0), unexpected = counts.value("unexpected-pass", 0);
   md += "**Status: " + status_badge(overall) + "** — " + std::to_string(counts.value("pass", 0)) + " passed, " +
-        std::to_string(counts.value("fail", 0)) + " failed, " + std::to_string(counts.value("not-compared", 0)) +
-        " not compared (onset tolerance " + number_text(status.value("onset_tolerance", nlohmann::json()), 4) +
-        ", delay tolerance " + number_text(status.value("delay_tolerance", nlohmann::json()), 4) + "). Study `" +
+        std::to_string(counts.value("fail", 0)) + " failed, " +
+        (expected > 0 ? std::to_string(expected) + " failed as expected, " : std::string()) +
+        (unexpected > 0 ? std::to_string(unexpected) + " expected to fail but passed, " : std::string()) +
+        std::to_string(counts.value("not-compared", 0)) + " not compared (onset tolerance " +
+        number_text(status.value("onset_tolerance", nlohmann::json()), 4) + ", delay tolerance " +
+        number_text(status.value("delay_tolerance", nlohmann::json()), 4) + "). Study `" +
         markdown_cell(text_of(study, "file", "?")) + "`";
   if (study.contains("overrides") && study["overrides"].is_array() && !study["overrides"].empty()) {
     md += " with";
@@ -83,7 +89,11 @@ std::string summary_markdown(const nlohmann::json& summary) {
             " | " + (numeric ? number_text(c.value("ours", nlohmann::json()), 4) : "—") + " | " +
             (numeric ? number_text(c.value("paper", nlohmann::json()), 2) : "—") + " | " +
             (numeric ? number_text(c.value("difference", nlohmann::json()), 4, true) : "—") + " | " +
-            markdown_cell(text_of(c, "detail")) + " |\n";
+            markdown_cell(text_of(c, "detail")) +
+            (text_of(c, "expected_failure").empty() ? ""
+                                                    : " — expected to fail (`" + markdown_cell(text_of(c, "id")) +
+                                                          "`): " + markdown_cell(text_of(c, "expected_failure"))) +
+            " |\n";
     }
   }
 

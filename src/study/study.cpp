@@ -424,9 +424,26 @@ PaperInterval read_paper_interval(const Section& t, const Study& study, const st
   return interval;
 }
 
+// [[paper.expected_failures]] (or `expected_failures = [{id = …, reason = …}, …]`), read after the claims.
+void read_expected_failures(const Section& s, Study& study) {
+  const std::vector<std::string> ids = paper_check_ids(study);
+  s.for_each_table("expected_failures", "an array of tables {id = \"…\", reason = \"…\"}", [&](const Section& t) {
+    t.allow({"id", "reason"});
+    const std::string why = "an expected failure needs id (a check of the study's claims) and reason";
+    ExpectedFailure expected;
+    expected.id = t.required_string("id", why);
+    if (std::find(ids.begin(), ids.end(), expected.id) == ids.end())
+      t.fail_value(t.node("id"), t.key("id"), "the id of a check of the study's claims (" + join(ids, ", ") + ")");
+    for (const ExpectedFailure& before : study.paper.expected_failures)
+      if (before.id == expected.id) t.fail_value(t.node("id"), t.key("id"), "distinct from the ids before it");
+    expected.reason = t.required_string("reason", why);
+    study.paper.expected_failures.push_back(std::move(expected));
+  });
+}
+
 void read_paper(const Section& top, Study& study) {
   const Section s = top.sub("paper");
-  s.allow({"onset", "delay", "intervals", "figures", "onset_tolerance", "delay_tolerance"});
+  s.allow({"onset", "delay", "intervals", "figures", "onset_tolerance", "delay_tolerance", "expected_failures"});
   study.paper.onset_tolerance = s.number("onset_tolerance", study.paper.onset_tolerance, above(0.0));
   study.paper.delay_tolerance = s.number("delay_tolerance", 2.0 * study.paper.onset_tolerance, above(0.0));
   std::vector<std::string> names;
@@ -446,6 +463,7 @@ void read_paper(const Section& top, Study& study) {
                    [&](const Section& t) { study.paper.figures.push_back(read_paper_figure(t, study, known)); });
   s.for_each_table("intervals", "an array of tables ([[paper.intervals]])",
                    [&](const Section& t) { study.paper.intervals.push_back(read_paper_interval(t, study, known)); });
+  read_expected_failures(s, study);
 }
 
 // [[map]] tables: their fields as strings; report/map_study.cpp checks them against the study.
@@ -500,6 +518,20 @@ const ControllerSpec* Study::find_controller(std::string_view wanted) const {
   return nullptr;
 }
 
+std::string regime_claim_id(const std::string& controller, const std::string& cls, double from, double to) {
+  return "regime." + controller + "." + cls + "." + fixed(from, 3) + "-" + fixed(to, 3);
+}
+
+std::vector<std::string> paper_check_ids(const Study& study) {
+  std::vector<std::string> ids;
+  for (const ControllerSpec& c : study.controllers)
+    if (study.paper.onset.count(c.name)) ids.push_back("onset." + c.name);
+  if (study.paper.delay) ids.push_back("delay");
+  for (const PaperInterval& i : study.paper.intervals)
+    ids.push_back(regime_claim_id(i.controller, i.cls.label(), i.from, i.to));
+  return ids;
+}
+
 const char* to_string(PaperFigureShows shows) {
   switch (shows) {
     case PaperFigureShows::orbit: return "orbit";
@@ -508,6 +540,33 @@ const char* to_string(PaperFigureShows shows) {
     case PaperFigureShows::bifurcation: break;
   }
   return "bifurcation";
+}
+
+namespace {
+
+void flatten_keys(const toml::node& n, const std::string& key, std::map<std::string, std::string>& out) {
+  if (const toml::table* t = n.as_table()) {
+    for (const auto& [k, v] : *t)
+      flatten_keys(v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
+  } else if (const toml::array* a = n.as_array(); a && a->is_array_of_tables()) {
+    for (std::size_t i = 0; i < a->size(); ++i) flatten_keys(*a->get(i), key + "[" + std::to_string(i) + "]", out);
+  } else {
+    out[key] = format_node(n);
+  }
+}
+
+}  // namespace
+
+std::map<std::string, std::string> study_file_keys(const std::string& text, const std::string& file) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(file));
+  } catch (const toml::parse_error& e) {
+    throw StudyError(where(e.source(), file), "", std::string(e.description()));
+  }
+  std::map<std::string, std::string> keys;
+  flatten_keys(root, "", keys);
+  return keys;
 }
 
 Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {

@@ -99,14 +99,25 @@ struct PaperFigure {
   std::string caption;               // what the paper's figure shows, in a few words
 };
 
-struct PaperClaims {
-  std::map<std::string, double> onset;   // controller name → claimed onset speed
-  std::optional<double> delay;           // claimed onset delay (TVS − PD)
-  std::vector<PaperInterval> intervals;  // file order
-  std::vector<PaperFigure> figures;      // file order
-  double onset_tolerance = 0.01;         // |ours − paper| an onset check passes within (report --check)
-  double delay_tolerance = 0.02;         // the same for the delay; default twice onset_tolerance
+// A claim the study expects to fail ([[paper.expected_failures]]): `whirl report --check` accepts its failure,
+// and refuses the report when it passes ("fixed: remove it from expected_failures"), like a strict xfail.
+struct ExpectedFailure {
+  std::string id;      // a check id: "onset.tvs", "delay", "regime.pd.period-2.0.420-0.460"
+  std::string reason;  // why it fails, for people (non-empty)
 };
+
+struct PaperClaims {
+  std::map<std::string, double> onset;             // controller name → claimed onset speed
+  std::optional<double> delay;                     // claimed onset delay (TVS − PD)
+  std::vector<PaperInterval> intervals;            // file order
+  std::vector<PaperFigure> figures;                // file order
+  double onset_tolerance = 0.01;                   // |ours − paper| an onset check passes within (report --check)
+  double delay_tolerance = 0.02;                   // the same for the delay; default twice onset_tolerance
+  std::vector<ExpectedFailure> expected_failures;  // file order, each id one of paper_check_ids()
+};
+
+// The stable id of a regime claim's check: "regime.pd.period-2.0.420-0.460" (class label, Ω to 3 decimals).
+std::string regime_claim_id(const std::string& controller, const std::string& cls, double from, double to);
 
 // A two-parameter map ([[map]], the fields of `whirl map`): the sweep over Ω repeated for each value of a
 // numeric study key. Validated against the study by report/map_study.cpp.
@@ -151,6 +162,15 @@ struct Study {
 
   const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };
+
+// The ids of the checks the study's [paper] claims give, in the order `report --check` lists them:
+// "onset.NAME" per paper onset (controller order), "delay" when a delay is claimed, one per interval.
+std::vector<std::string> paper_check_ids(const Study& study);
+
+// Every key a study file's text sets, dotted ("controller.pd.p"; tables of arrays indexed:
+// "paper.intervals[1].to"), each with its value as written (format_node). For `whirl diff`, which compares
+// the study.toml of two reports; throws StudyError naming `file` when the text is not TOML.
+std::map<std::string, std::string> study_file_keys(const std::string& text, const std::string& file);
 
 // Read, override, validate. Throws StudyError for any bad input (missing or malformed file, unknown key,
 // wrong type, out-of-range or physically invalid value, bad override). Each override is

@@ -47,6 +47,36 @@ TEST(Junit, OneTestCasePerCheckWithFailuresCarryingTheNumbers) {
   EXPECT_NE(xml.find("classname=\"whirl.quick.regime\""), std::string::npos);
 }
 
+TEST(Junit, ExpectedFailuresAreSkippedWithTheReasonAndAnUnexpectedPassFails) {
+  nlohmann::json s = summary();
+  s["status"]["checks"][1]["status"] = "expected-fail";
+  s["status"]["checks"][1]["expected_failure"] = "calibrated gains";
+  s["status"]["checks"].push_back({{"id", "delay"},
+                                   {"kind", "delay"},
+                                   {"name", "onset delay"},
+                                   {"status", "unexpected-pass"},
+                                   {"detail", "fixed: remove it from expected_failures (ours 0.28)"},
+                                   {"expected_failure", "the onsets"}});
+  const std::string xml = junit_xml(s);
+  EXPECT_NE(xml.find("tests=\"4\" failures=\"1\" errors=\"0\" skipped=\"2\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<skipped message=\"expected failure: calibrated gains (ours 0.7280"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<failure type=\"unexpected-pass\" message=\"fixed: remove it from expected_failures"),
+            std::string::npos)
+      << xml;
+}
+
+// Each case carries the wall time of the sweeps that decided it; the suite their sum.
+TEST(Junit, TestCasesCarryTheirRealTimes) {
+  nlohmann::json s = summary();
+  s["provenance"]["check_seconds"] = {{"onset.pd", 1.25}, {"onset.tvs", 0.5}};
+  const std::string xml = junit_xml(s);
+  EXPECT_NE(xml.find("name=\"PD onset within 0.01 of the paper&apos;s 0.42\" time=\"1.250\""), std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("time=\"0.500\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("name=\"TVS period-3\" time=\"0.000\""), std::string::npos) << xml;  // not recorded
+  EXPECT_NE(xml.find("skipped=\"1\" time=\"1.750\""), std::string::npos) << xml;
+}
+
 TEST(Junit, EscapesMarkupAndDropsControlCharacters) {
   EXPECT_EQ(junit_escape("a<b>&\"c'\x01\n"), "a&lt;b&gt;&amp;&quot;c&apos;&#10;");
 }

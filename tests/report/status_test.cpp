@@ -107,6 +107,41 @@ TEST(Status, NothingToCompareIsNotCompared) {
   EXPECT_EQ(j["counts"]["fail"], 0);
 }
 
+// A listed check that fails is expected; one that passes fails the status (strict, like pytest's xfail).
+TEST(Status, ExpectedFailuresAreAcceptedAndAnUnexpectedPassFails) {
+  Comparison cmp;
+  cmp.onsets = {onset("pd", 0.4290, 0.42), onset("tvs", 0.7280, 0.70)};
+  cmp.claims = {verdict(Verdict::not_found, 0.0, 2)};
+  Study study = study_with_tolerances(0.01, 0.02);
+  const std::string regime = "regime.pd.period-2.0.420-0.460";
+  study.paper.expected_failures = {{"onset.tvs", "the TVS onset is 0.728"}, {regime, "quasi-periodic there"}};
+  const StatusReport r = assess_claims(study, cmp);
+  EXPECT_EQ(find(r, "onset.pd")->status, CheckStatus::pass);
+  EXPECT_EQ(find(r, "onset.tvs")->status, CheckStatus::expected_fail);
+  EXPECT_EQ(find(r, "onset.tvs")->expected_reason, "the TVS onset is 0.728");
+  EXPECT_EQ(find(r, regime)->status, CheckStatus::expected_fail);
+  EXPECT_EQ(r.overall, CheckStatus::pass);  // exactly the expected ones fail
+  const nlohmann::json j = status_json(r);
+  EXPECT_EQ(j["counts"]["expected-fail"], 2);
+  EXPECT_EQ(j["counts"]["fail"], 0);
+  EXPECT_EQ(j["checks"][1]["status"], "expected-fail");
+  EXPECT_EQ(j["checks"][1]["expected_failure"], "the TVS onset is 0.728");
+  EXPECT_TRUE(j["checks"][0]["expected_failure"].is_null());
+
+  // The TVS onset now agrees with the paper: its listing is stale.
+  cmp.onsets[1] = onset("tvs", 0.7050, 0.70);
+  const StatusReport fixed = assess_claims(study, cmp);
+  EXPECT_EQ(find(fixed, "onset.tvs")->status, CheckStatus::unexpected_pass);
+  EXPECT_TRUE(find(fixed, "onset.tvs")->detail.starts_with("fixed: remove it from expected_failures"))
+      << find(fixed, "onset.tvs")->detail;
+  EXPECT_EQ(fixed.overall, CheckStatus::fail);
+  EXPECT_EQ(status_json(fixed)["counts"]["unexpected-pass"], 1);
+
+  // An unlisted failure fails whatever else is listed.
+  cmp.onsets[0] = onset("pd", 0.4500, 0.42);
+  EXPECT_EQ(assess_claims(study, cmp).overall, CheckStatus::fail);
+}
+
 TEST(Status, StudyStatesTheTolerancesAndDelayDefaultsToTwiceTheOnsetOne) {
   const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
   const Study defaults = load_study(quick);

@@ -67,6 +67,23 @@ TEST(SummaryMarkdown, OpensWithTheStatusAndTabulatesEveryCheckWithItsNumbers) {
     }
 }
 
+TEST(SummaryMarkdown, ShowsExpectedFailuresAsSuchWithTheReason) {
+  nlohmann::json s = summary_with_checks();
+  s["status"]["overall"] = "pass";
+  s["status"]["counts"] = {{"pass", 1}, {"fail", 0}, {"not-compared", 1}, {"expected-fail", 1}, {"unexpected-pass", 0}};
+  s["status"]["checks"][1]["status"] = "expected-fail";
+  s["status"]["checks"][1]["expected_failure"] = "calibrated gains";
+  const std::string md = summary_markdown(s);
+  EXPECT_NE(md.find("**Status: ✅ pass** — 1 passed, 0 failed, 1 failed as expected, 1 not compared"), std::string::npos)
+      << md;
+  const auto checks = table_rows(md, "## Checks");
+  ASSERT_EQ(checks.size(), 3u) << md;
+  EXPECT_EQ(
+      checks[1],
+      "| ⚠️ expected failure | TVS onset | 0.7280 | 0.70 | +0.0280 | beyond — expected to fail (`onset.tvs`): "
+      "calibrated gains |");
+}
+
 TEST(SummaryMarkdown, RendersFindingsWhenTheSummaryHasThemAndStaysShort) {
   nlohmann::json s = summary_with_checks();
   EXPECT_EQ(summary_markdown(s).find("## Findings"), std::string::npos);

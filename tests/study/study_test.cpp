@@ -140,6 +140,52 @@ TEST(StudyFiles, QuickStudyIsThePaperStudyAtCoarseResolution) {
             paper.stability.mathieu_omega_count * paper.stability.mathieu_P2_count);
 }
 
+// The five claims the calibrated model does not reproduce (docs/calibration.md), declared in both studies.
+TEST(StudyFiles, BothStudiesDeclareTheFiveExpectedFailuresWithReasons) {
+  for (const char* file : {"paper.toml", "quick.toml"}) {
+    const Study s = load_study(reports_dir / file);
+    std::vector<std::string> ids;
+    for (const ExpectedFailure& e : s.paper.expected_failures) {
+      ids.push_back(e.id);
+      EXPECT_GT(e.reason.size(), 20u) << file << " " << e.id;
+    }
+    EXPECT_EQ(ids, (std::vector<std::string>{"onset.tvs", "delay", "regime.pd.period-2.0.420-0.460",
+                                             "regime.pd.period-5.0.460-0.560", "regime.tvs.period-3.1.700-2.000"}))
+        << file;
+    EXPECT_EQ(paper_check_ids(s).size(), 9u) << file;  // 2 onsets, the delay, 6 regimes
+  }
+}
+
+TEST_F(StudyFile, ExpectedFailuresNameChecksOfTheStudyOnceWithAReason) {
+  const std::string claims = "[paper]\nonset = { pd = 0.42 }\ndelay = 0.28\n";
+  const Study tables = load_study(
+      write(minimal + claims + "[[paper.expected_failures]]\nid = \"onset.pd\"\nreason = \"ours\"\n", "t.toml"));
+  ASSERT_EQ(tables.paper.expected_failures.size(), 1u);
+  EXPECT_EQ(tables.paper.expected_failures[0].id, "onset.pd");
+  EXPECT_EQ(tables.paper.expected_failures[0].reason, "ours");
+  // The inline form in [paper] is the same array of tables.
+  const Study inline_form = load_study(write(
+      minimal + "[paper]\nonset = { pd = 0.42 }\nexpected_failures = [{ id = \"onset.pd\", reason = \"ours\" }]\n",
+      "i.toml"));
+  ASSERT_EQ(inline_form.paper.expected_failures.size(), 1u);
+  EXPECT_EQ(inline_form.paper.expected_failures[0].id, "onset.pd");
+
+  EXPECT_EQ(error_of(minimal + claims + "[[paper.expected_failures]]\nid = \"pd-period-2\"\nreason = \"x\"\n"),
+            "FILE:9:6: paper.expected_failures[0].id must be the id of a check of the study's claims (onset.pd, "
+            "delay) (got \"pd-period-2\")");
+  EXPECT_EQ(error_of(minimal + claims + "[[paper.expected_failures]]\nid = \"delay\"\n"),
+            "FILE:8:1: paper.expected_failures[0].reason must be set (an expected failure needs id (a check of the "
+            "study's claims) and reason)");
+  EXPECT_EQ(error_of(minimal + claims +
+                     "[[paper.expected_failures]]\nid = \"delay\"\nreason = \"x\"\n"
+                     "[[paper.expected_failures]]\nid = \"delay\"\nreason = \"y\"\n"),
+            "FILE:12:6: paper.expected_failures[1].id must be distinct from the ids before it (got \"delay\")");
+  // A study without claims has no check to expect a failure of.
+  EXPECT_NE(error_of(minimal + "[[paper.expected_failures]]\nid = \"delay\"\nreason = \"x\"\n")
+                .find("paper.expected_failures[0].id must be the id of a check"),
+            std::string::npos);
+}
+
 TEST_F(StudyFile, MinimalStudyTakesEveryDefault) {
   const Study s = load_study(write(minimal, "tiny.toml"));
   EXPECT_EQ(s.name, "tiny");
