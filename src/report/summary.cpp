@@ -5,6 +5,7 @@
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "report/bifurcation_text.hpp"
+#include "report/cache.hpp"
 #include "report/map_study.hpp"
 #include "report/results_json.hpp"
 #include "report/status.hpp"
@@ -117,11 +118,17 @@ json stability_json(const ControllerResults& r) {
 
 json details_json(const ControllerResults& r) {
   json list = json::array();
-  for (const DetailResult& d : r.details)
+  for (const DetailResult& d : r.details) {
+    const json speed = speed_json(d.speed);  // what `whirl orbit` prints for the same speed
     list.push_back({{"omega", d.speed.Omega},
                     {"class", d.speed.classification.response.label()},
+                    {"period", speed["period"]},
+                    {"multipliers", speed["multipliers"]},
+                    {"max_radius", speed["max_radius"]},
+                    {"struck_tau", speed["struck_tau"]},
                     {"evidence", d.speed.classification.evidence},
                     {"peaks", peaks_json(d.peaks)}});
+  }
   return list;
 }
 
@@ -321,11 +328,42 @@ json sweep_json(const SweepSpec& sweep) {
           {"onset_tol", sweep.onset_tol}};
 }
 
-json provenance_json(const Provenance& provenance) {
+// The wall time of the sweeps (chains and onset bisection) that decided each check: a controller's onset
+// and regimes its chains, the delay both controllers'. 0 for a chain reused from the cache is what it cost.
+json check_seconds_json(const StatusReport& status, const StudyResults& results, const Comparison& comparison) {
+  const auto chain_seconds = [&](const std::string& controller) {
+    double total = 0.0;
+    for (const ControllerResults& r : results.controllers)
+      if (r.spec.name == controller)
+        for (const ChainResult& chain : r.chains) total += chain.seconds;
+    return total;
+  };
+  json seconds = json::object();
+  for (const Check& c : status.checks) {
+    double s = 0.0;
+    if (c.kind == "delay") {
+      s = chain_seconds(comparison.baseline) + chain_seconds(comparison.modulated);
+    } else {
+      for (const ControllerResults& r : results.controllers)
+        if (c.id == "onset." + r.spec.name || c.id.rfind("regime." + r.spec.name + ".", 0) == 0)
+          s = chain_seconds(r.spec.name);
+    }
+    seconds[c.id] = s;
+  }
+  return seconds;
+}
+
+json provenance_json(const Provenance& provenance, json check_seconds) {
   json seconds = json::object();
   for (const auto& [stage, s] : provenance.seconds) seconds[stage] = s;
-  return {{"version", provenance.version}, {"commit", provenance.commit},   {"date", provenance.date},
-          {"machine", provenance.machine}, {"threads", provenance.threads}, {"seconds", seconds}};
+  return {{"version", provenance.version},
+          {"commit", provenance.commit},
+          {"numerics_revision", numerics_revision},
+          {"date", provenance.date},
+          {"machine", provenance.machine},
+          {"threads", provenance.threads},
+          {"seconds", seconds},
+          {"check_seconds", std::move(check_seconds)}};
 }
 
 }  // namespace
@@ -348,7 +386,7 @@ json summary_json(const Study& study, const StudyResults& results, const Compari
           {"figures", figures_json(figures)},
           {"missing_figures", missing_figures_json(figures)},
           {"handout_pages", handout_pages},
-          {"provenance", provenance_json(provenance)}};
+          {"provenance", provenance_json(provenance, check_seconds_json(status, results, comparison))}};
 }
 
 }  // namespace whirl
