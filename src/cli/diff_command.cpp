@@ -14,6 +14,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+bool number_in(const nlohmann::json& j, const char* table, const char* key) {
+  return j.contains(table) && j[table].is_object() && j[table].contains(key) && j[table][key].is_number();
+}
+
 const SweepTable* overlay_sweep(const ReportSide& side, const std::string& controller) {
   const SweepTable* found = nullptr;
   for (const SweepTable& t : side.sweeps)
@@ -82,14 +86,19 @@ int run_diff_command(const DiffOptions& options) {
     std::cerr << "whirl diff: " << e.what() << '\n';
     return 2;
   }
-  const double tolerance = options.tolerance ? *options.tolerance : default_tolerance(old_side, new_side);
-  const ReportDiff diff = diff_reports(old_side, new_side, tolerance);
+  // The tolerance is the command line's or OLD's (the reference), never NEW's: the side under test must not
+  // loosen its own gate.
+  const double tolerance = options.tolerance ? *options.tolerance : default_tolerance(old_side);
+  const std::string from = options.tolerance                                          ? "--tolerance"
+                           : number_in(old_side.summary, "status", "onset_tolerance") ? "OLD's status.onset_tolerance"
+                                                                                      : "the default";
+  const ReportDiff diff = diff_reports(old_side, new_side, tolerance, from);
   if (!options.out.empty()) write_outputs(options.out, diff, old_side, new_side);
   if (options.format == "json")
     std::cout << diff_json(diff).dump(2) << '\n';
   else
     std::cout << diff_markdown(diff);
-  return diff.beyond_tolerance() ? 4 : 0;
+  return diff.changed() ? 4 : 0;
 }
 
 }  // namespace whirl::cli

@@ -13,8 +13,8 @@ Figure bifurcation_overlay_figure(const BifurcationOverlayInput& in, Preset pres
   Figure fig = make_figure(preset);
   fig.title = resolve_title(in.title, in.label + ": bifurcation diagram, old (grey) and new", preset);
   Axes ax;
-  ax.x = make_axis("Ω", "omega");
-  ax.y = make_axis("x", "x");
+  ax.x = make_axis("Ω = ω/ω_n", "omega");  // the report's bifurcation axes (figure/bifurcation_figure.cpp)
+  ax.y = make_axis("x/g₀", "x");
   ax.legend.position = LegendPosition::above;
   double lo = INFINITY, hi = -INFINITY;
 

@@ -1,10 +1,23 @@
 // whirl diff OLD NEW: what changed between two reports (two report folders, or two summary.json files),
-// for a CI step that gates a commit. Compared: the onset per controller and direction, the onset delay,
-// the paper claims whose verdict changed and — from the data/<controller>-sweep-<direction>.csv tables of
-// both sides — the speeds whose response class changed (as ranges) and the largest section-point drift
-// among speeds of equal class. Drift beyond the tolerance is what makes `whirl diff` exit 4: an onset or
-// the delay moving by more than it (or appearing, or vanishing), or the section points of a periodic
-// response moving by more than it. Class and verdict changes are listed; they are consequences of those.
+// for a CI step that gates a commit. It opens with what differs in the inputs (study keys, overrides,
+// parameters, numerics revision, whirl version, commit) — the causes, listed, never gated — and then
+// compares every kind of verdict the report states, each with its stated tolerance:
+//   onsets          per controller and direction, within T in Ω (appearing or vanishing is a change)
+//   delay           the onset delay, within T in Ω
+//   envelope        the operating envelope's bands per controller, direction and regime, and its hysteresis
+//                   bands: edges within T in Ω, every other field generically (integers and text exactly,
+//                   other numbers within T), so fields added to a band later are compared too
+//   classes         per speed of every sweep direction (data/*-sweep-*.csv), class and period exactly; the
+//                   speeds whose class changed, grouped into bands of consecutive speeds
+//   section-points  the largest drift of a periodic response's section points, within T in units of g0
+//   claims          each check's status (pass, fail, expected-fail, …), exactly
+//   maps            each map's onset curve per direction and map value, within T in Ω
+//   details         each detail speed's class and period exactly, multipliers and largest radius within T
+//   findings        each finding's status, exactly
+// T is --tolerance, else OLD's status.onset_tolerance, else 0.01 — never NEW's, which is under test.
+// Every kind has a row, also when nothing differs ("envelope: no change"); a change beyond tolerance in
+// any kind is what makes `whirl diff` exit 4. Kinds a bare summary.json cannot give (classes, section
+// points) are "not compared", with the reason.
 #pragma once
 
 #include <array>
@@ -41,72 +54,68 @@ struct SweepTable {  // read from data/<controller>-sweep-<direction>.csv
 
 struct ReportSide {            // filled by load_report_side
   std::filesystem::path path;  // as given on the command line
-  nlohmann::json summary;      // summary.json, checked to be a whirl summary
+  nlohmann::json summary;      // summary.json, checked to be a whirl summary of this schema version
   bool has_sweeps = false;     // false: a bare summary.json, or a folder without data/
   std::vector<SweepTable> sweeps;
+  std::optional<std::string> study_text;  // the folder's study.toml, as the report ran it
 };
 
-// A report folder (its summary.json and data/*-sweep-*.csv) or a bare summary.json. Throws DiffInputError.
+// A report folder (its summary.json, data/*-sweep-*.csv and study.toml) or a bare summary.json.
+// Throws DiffInputError naming the file.
 ReportSide load_report_side(const std::filesystem::path& path);
 
 // One sweep table as `whirl sweep --format csv` prints it; `name` is used in error messages.
 SweepTable parse_sweep_csv(const std::string& text, const std::string& name);
 
-struct OnsetDrift {
-  std::string controller, label;
-  Direction direction = Direction::up;
-  std::optional<double> old_onset, new_onset;  // none: synchronous over that side's whole sweep
-  bool beyond = false;                         // moved by more than the tolerance, appeared or vanished
+enum class DiffState { same, within, changed, not_compared };
+const char* to_string(DiffState state);  // "no change", "within tolerance", "changed", "not compared"
+
+struct DiffRow {                   // one difference of a kind
+  std::vector<std::string> cells;  // the kind's columns, for the Markdown table
+  nlohmann::json json;             // the same for diff.json
+  bool beyond = false;             // beyond the kind's tolerance: a change
 };
 
-struct DelayDrift {
-  std::optional<double> old_delay, new_delay;
-  bool beyond = false;
+struct DiffKind {
+  std::string id;        // "onsets", "delay", "envelope", "classes", …
+  std::string compared;  // what is compared and how, in words: "per controller and direction, within 0.0100 in Ω"
+  std::vector<std::string> columns;
+  std::vector<DiffRow> rows;  // what differs (within tolerance or beyond)
+  std::string note;           // why it was not compared, or what it could not compare
+  bool compared_at_all = true;
+  DiffState state() const;
+  int changes() const;  // rows beyond the tolerance
 };
 
-struct VerdictChange {  // a paper claim judged differently
-  std::string id, name, old_verdict, new_verdict;
-};
-
-struct ClassChange {  // consecutive compared speeds with the same change of class
-  std::string controller;
-  Direction direction = Direction::up;
-  double from = 0.0, to = 0.0;
-  int speeds = 0;
-  ResponseClass old_class, new_class;
-};
-
-struct PointDrift {  // the largest section-point drift of one sweep, equal classes only
-  std::string controller;
-  Direction direction = Direction::up;
-  ResponseClass response_class;
-  double omega = 0.0;
-  double distance = 0.0;  // Hausdorff distance between the two speeds' (x, y) point sets
-  bool periodic = false;  // only a periodic response has points that must not move
-  bool beyond = false;
+struct InputChange {  // one input that differs: the cause, listed before the consequences
+  std::string input;  // "study key controller.pd.p", "override", "numerics revision", "commit", …
+  std::string old_value, new_value;
 };
 
 struct ReportDiff {  // filled by diff_reports
   std::string old_name, new_name;
   double tolerance = 0.0;
-  std::vector<OnsetDrift> onsets;   // only the onsets that differ
-  std::optional<DelayDrift> delay;  // set when the delay differs
-  std::vector<VerdictChange> verdicts;
-  std::vector<ClassChange> classes;
-  std::vector<PointDrift> points;  // per sweep of both sides, when the points moved at all
+  std::string tolerance_from;  // "--tolerance", "OLD's status.onset_tolerance" or "the default"
+  std::vector<InputChange> inputs;
+  std::vector<DiffKind> kinds;     // in the order of the header comment, every kind always present
   int compared_speeds = 0;         // speeds present in the sweep tables of both sides
   std::vector<std::string> notes;  // what could not be compared, and why
 
-  bool beyond_tolerance() const;
-  bool empty() const;  // nothing differs (notes aside)
+  bool changed() const;                               // some kind changed beyond its tolerance: exit 4
+  std::vector<std::string> changed_kinds() const;     // their ids, in order
+  const DiffKind* kind(const std::string& id) const;  // nullptr for an unknown id
 };
 
-ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, double tolerance);
+// The ids of every compared kind, in order.
+const std::vector<std::string>& diff_kind_ids();
 
-// --tolerance's default: NEW's status.onset_tolerance, else OLD's, else 0.01.
-double default_tolerance(const ReportSide& old_side, const ReportSide& new_side);
+ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, double tolerance,
+                        const std::string& tolerance_from = "--tolerance");
 
-std::string diff_markdown(const ReportDiff& diff);  // findings first, then one table per kind of change
+// --tolerance's default: OLD's status.onset_tolerance, else 0.01 (NEW, the side under test, never sets it).
+double default_tolerance(const ReportSide& old_side);
+
+std::string diff_markdown(const ReportDiff& diff);  // verdict, inputs, one row per kind, then the differences
 nlohmann::json diff_json(const ReportDiff& diff);
 
 }  // namespace whirl

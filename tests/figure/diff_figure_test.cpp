@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "figure/builders.hpp"
+
 namespace whirl {
 namespace {
 
@@ -43,6 +45,21 @@ TEST(DiffFigure, OldPointsAreOneGreyLayerBeneathTheNewOnesInTheirClassColours) {
     }
   EXPECT_EQ(new_labels, (std::vector<std::string>{"new: period-1", "new: quasi-periodic"}));
   EXPECT_EQ(fig.title, "PD: bifurcation diagram, old (grey) and new");
+}
+
+// The overlay reads like the report's own bifurcation diagram: the same axis labels ("x/g₀").
+TEST(DiffFigure, HasTheReportBifurcationDiagramsAxisLabels) {
+  const Figure overlay_fig = bifurcation_overlay_figure(overlay());
+  BifurcationInput in;
+  in.controller.label = "PD";
+  in.omega = {0.1, 0.2};
+  in.value = {0.01, 0.05};
+  in.response_class = classes({"period-1", "period-1"});
+  const Figure report_fig = bifurcation_figure(in);
+  ASSERT_FALSE(report_fig.axes.empty());
+  EXPECT_EQ(overlay_fig.axes[0].x.label, report_fig.axes[0].x.label);
+  EXPECT_EQ(overlay_fig.axes[0].y.label, report_fig.axes[0].y.label);
+  EXPECT_EQ(overlay_fig.axes[0].y.label, "x/g₀");
 }
 
 TEST(DiffFigure, MarksBothOnsetsAndTheNewStruckSpeedsAsARug) {
