@@ -15,3 +15,11 @@ endif()
 add_test(NAME Docs.SourcesAreLaidOutByClangFormat
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Docs.SourcesAreLaidOutByClangFormat PROPERTIES SKIP_RETURN_CODE 77)
+
+# The shipped CI workflows (docs/ci/*.yml): valid YAML, the documented gates, whirl commands that exist.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Docs.CiWorkflowsRunWhirlCommandsThatExist
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ci_workflows_test.py $<TARGET_FILE:whirl>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Docs.CiWorkflowsRunWhirlCommandsThatExist PROPERTIES SKIP_RETURN_CODE 77)
+endif()
