@@ -574,7 +574,12 @@ DiffKind claims_kind(const Context& x) {
 DiffKind maps_kind(const Context& x) {
   DiffKind k = make_kind("maps", "each map's onset curve per direction and map value, within " + x.tol + " in Ω",
                          {"map", "direction", "value", "old", "new", "drift", ""});
+  // Keyed by controller and key; shown with the controller's label ("TVS controller.tvs.P2").
   const auto map_id = [](const json& m) { return string_at(m, "controller") + " " + string_at(m, "key"); };
+  const auto shown = [&](const std::string& id) {
+    const std::size_t space = id.find(' ');
+    return x.label(id.substr(0, space)) + id.substr(space);
+  };
   std::map<std::string, const json*> a, b;
   for (const json& m : array_at(x.a(), {"maps"})) a[map_id(m)] = &m;
   for (const json& m : array_at(x.b(), {"maps"})) b[map_id(m)] = &m;
@@ -583,7 +588,7 @@ DiffKind maps_kind(const Context& x) {
     for (const auto& [id, v] : *m) ids.insert(id);
   for (const std::string& id : ids) {
     if (!a.count(id) || !b.count(id)) {
-      k.rows.push_back({{id, "—", "—", a.count(id) ? "map" : "—", b.count(id) ? "map" : "—", "—", "❌ changed"},
+      k.rows.push_back({{shown(id), "—", "—", a.count(id) ? "map" : "—", b.count(id) ? "map" : "—", "—", "❌ changed"},
                         {{"map", id}, {"only_in", a.count(id) ? "OLD" : "NEW"}},
                         true});
       continue;
@@ -610,7 +615,7 @@ DiffKind maps_kind(const Context& x) {
             break;
           }
         if (!found) {
-          k.rows.push_back({{id, direction, fixed(value, 4), omega_text(onset), "no such row", "—", "❌ changed"},
+          k.rows.push_back({{shown(id), direction, fixed(value, 4), omega_text(onset), "no such row", "—", "❌ changed"},
                             {{"map", id}, {"direction", direction}, {"value", value}, {"only_in", "OLD"}},
                             true});
           continue;
@@ -618,7 +623,7 @@ DiffKind maps_kind(const Context& x) {
         if (onset == other) continue;
         const bool out = !onset || !other || beyond(*other - *onset, x.tolerance);
         const json drift = onset && other ? json(*other - *onset) : json();
-        k.rows.push_back({{id, direction, fixed(value, 4), omega_text(onset), omega_text(other),
+        k.rows.push_back({{shown(id), direction, fixed(value, 4), omega_text(onset), omega_text(other),
                            onset && other ? signed_fixed(*other - *onset, 4) : "—", verdict_cell(out, x.tol)},
                           {{"map", id},
                            {"direction", direction},
@@ -632,7 +637,7 @@ DiffKind maps_kind(const Context& x) {
       for (std::size_t i = 0; i < cb.size(); ++i)
         if (!used.count(i))
           k.rows.push_back(
-              {{id, direction, fixed(cb[i].first, 4), "no such row", omega_text(cb[i].second), "—", "❌ changed"},
+              {{shown(id), direction, fixed(cb[i].first, 4), "no such row", omega_text(cb[i].second), "—", "❌ changed"},
                {{"map", id}, {"direction", direction}, {"value", cb[i].first}, {"only_in", "NEW"}},
                true});
     }

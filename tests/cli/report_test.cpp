@@ -237,7 +237,7 @@ TEST(ReportDeterminism, SameSummaryForOneAndTwoThreads) {
   EXPECT_EQ(one["provenance"]["threads"], 1);
   EXPECT_EQ(two["provenance"]["threads"], 2);
   for (auto* s : {&one, &two})
-    for (const char* k : {"date", "seconds", "threads"}) (*s)["provenance"].erase(k);
+    for (const char* k : {"date", "seconds", "check_seconds", "threads"}) (*s)["provenance"].erase(k);
   EXPECT_EQ(one.dump(), two.dump());
   EXPECT_EQ(slurp(root / "one" / "data" / "pd-sweep-up.csv"), slurp(root / "two" / "data" / "pd-sweep-up.csv"));
   // The figures are drawn on the report's threads: every PNG and SVG the same bytes.
