@@ -20,6 +20,8 @@ add_library(whirl_report STATIC
   summary_markdown.cpp
   junit.cpp
   report_diff.cpp
+  report_diff_text.cpp
+  report_side.cpp
   handout.cpp
   data_uri.cpp
   page_context.cpp
