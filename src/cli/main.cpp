@@ -71,8 +71,8 @@ int main(int argc, char** argv) {
   CLI::App* diff_cmd = app.add_subcommand(
       "diff",
       "Compare two reports: the inputs first, then every verdict kind (onsets, delay, envelope, per-speed classes, "
-      "section points, claims, maps, details, findings). Exit 0 when nothing changed beyond --tolerance, 4 when "
-      "some kind did, 2 when OLD or NEW cannot be read");
+      "section points, claims, maps, details, paper figures, findings). Exit 0 when nothing changed beyond "
+      "--tolerance, 4 when some kind did, 2 when OLD or NEW cannot be read");
   diff_cmd->add_option("old", diff.old_report, "OLD: a report folder or its summary.json")->required();
   diff_cmd->add_option("new", diff.new_report, "NEW: a report folder or its summary.json")->required();
   diff_cmd->add_option("--format", diff.format, "md (Markdown, for a CI step summary) or json")

@@ -600,6 +600,34 @@ DiffKind details_kind(const Context& x) {
   return k;
 }
 
+// summary.json's paper_figures: how each of the paper's figures is answered by ours, and the onset
+// attribution the maps give (what moves the onset: the mean gain or the modulation).
+DiffKind paper_figures_kind(const Context& x) {
+  DiffKind k = make_kind(
+      "paper-figures", "each paper figure's verdict and our class there, and the onset attribution's verdict, exactly",
+      {"paper figure", "what", "old", "new"});
+  const auto a = by_key(array_at(x.a(), {"paper_figures"}), "number");
+  const auto b = by_key(array_at(x.b(), {"paper_figures"}), "number");
+  std::set<std::string> numbers;
+  for (const auto* m : {&a, &b})
+    for (const auto& [number, f] : *m) numbers.insert(number);
+  for (const std::string& number : numbers)
+    for (const char* field : {"verdict", "our_class"}) {
+      const std::string o = a.count(number) ? string_at(*a.at(number), field) : "—";
+      const std::string n = b.count(number) ? string_at(*b.at(number), field) : "—";
+      if (o != n)
+        k.rows.push_back(
+            {{"Fig. " + number, field, o, n}, {{"number", number}, {"what", field}, {"old", o}, {"new", n}}, true});
+    }
+  const std::string o = string_at(object_at(x.a(), {"onset_attribution"}), "verdict", "none");
+  const std::string n = string_at(object_at(x.b(), {"onset_attribution"}), "verdict", "none");
+  if (o != n)
+    k.rows.push_back({{"onset attribution", "verdict", o, n},
+                      {{"number", nullptr}, {"what", "onset_attribution"}, {"old", o}, {"new", n}},
+                      true});
+  return k;
+}
+
 DiffKind findings_kind(const Context& x) {
   DiffKind k = make_kind("findings", "each finding's status, exactly", {"finding", "old", "new"});
   const auto a = by_key(array_at(x.a(), {"findings"}), "id");
@@ -709,8 +737,8 @@ DiffState DiffKind::state() const {
 }
 
 const std::vector<std::string>& diff_kind_ids() {
-  static const std::vector<std::string> ids{"onsets", "delay", "envelope", "classes", "section-points",
-                                            "claims", "maps",  "details",  "findings"};
+  static const std::vector<std::string> ids{"onsets", "delay", "envelope", "classes",       "section-points",
+                                            "claims", "maps",  "details",  "paper-figures", "findings"};
   return ids;
 }
 
@@ -745,8 +773,8 @@ ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, 
   diff.inputs = input_changes(x, diff.notes);
   DiffKind classes, points;
   sweep_kinds(x, classes, points, diff.compared_speeds);
-  diff.kinds = {onsets_kind(x), delay_kind(x), envelope_kind(x), std::move(classes), std::move(points),
-                claims_kind(x), maps_kind(x),  details_kind(x),  findings_kind(x)};
+  diff.kinds = {onsets_kind(x), delay_kind(x), envelope_kind(x), std::move(classes),    std::move(points),
+                claims_kind(x), maps_kind(x),  details_kind(x),  paper_figures_kind(x), findings_kind(x)};
   return diff;
 }
 

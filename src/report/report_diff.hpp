@@ -13,6 +13,7 @@
 //   claims          each check's status (pass, fail, expected-fail, …), exactly
 //   maps            each map's onset curve per direction and map value, within T in Ω
 //   details         each detail speed's class and period exactly, multipliers and largest radius within T
+//   paper-figures   each paper figure's verdict and our class there, and the onset attribution, exactly
 //   findings        each finding's status, exactly
 // T is --tolerance, else OLD's status.onset_tolerance, else 0.01 — never NEW's, which is under test.
 // Every kind has a row, also when nothing differs ("envelope: no change"); a change beyond tolerance in

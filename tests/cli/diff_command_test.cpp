@@ -145,10 +145,10 @@ TEST(Diff, OfOneAndTwoThreadsHasNoChangeAndTheCommittedReferenceHolds) {
   ASSERT_EQ(r.report("--jobs 2 --no-cache", "two").status, 0);
   const Invocation md = whirl("diff " + r.path("one") + " " + r.path("two"));
   EXPECT_EQ(md.status, 0) << md.out << md.err;
-  EXPECT_NE(md.out.find("**✅ No change** in the 9 compared kinds"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("**✅ No change** in the 10 compared kinds"), std::string::npos) << md.out;
   EXPECT_NE(md.out.find("No change in the inputs"), std::string::npos) << md.out;
-  for (const char* kind :
-       {"onsets", "delay", "envelope", "classes", "section-points", "claims", "maps", "details", "findings"})
+  for (const char* kind : {"onsets", "delay", "envelope", "classes", "section-points", "claims", "maps", "details",
+                           "paper-figures", "findings"})
     EXPECT_NE(md.out.find(std::string("| ") + kind + " | "), std::string::npos) << kind << "\n" << md.out;
   const Invocation json = whirl("diff " + r.path("one") + " " + r.path("two") + "/summary.json --format json");
   EXPECT_EQ(json.status, 0) << json.err;
@@ -233,6 +233,7 @@ TEST(Diff, EachVerdictKindChangedAloneExitsFourNamingOnlyThatKind) {
       {"claims", [](nlohmann::json& s) { s["status"]["checks"][0]["status"] = "fail"; }, nullptr},
       {"maps", [&](nlohmann::json& s) { plus(s["maps"][0]["onset"]["up"][0]["onset"]["omega"], 0.05); }, nullptr},
       {"details", [&](nlohmann::json& s) { plus(s["controllers"]["tvs"]["details"][0]["max_radius"], 0.05); }, nullptr},
+      {"paper-figures", [](nlohmann::json& s) { s["paper_figures"][1]["verdict"] = "reproduced"; }, nullptr},
       {"findings", [](nlohmann::json& s) { s["findings"][0]["status"] = "reproduced"; }, nullptr},
   };
   for (const auto& c : cases) {

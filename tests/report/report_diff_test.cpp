@@ -31,6 +31,8 @@ nlohmann::json summary(double pd_up, std::optional<double> tvs_up, double delay,
                         "hysteresis": []}},
     "maps": [{"controller": "tvs", "key": "controller.tvs.P2",
               "onset": {"up": [{"value": 0.0, "onset": {"omega": 0.7281}}, {"value": 0.05, "onset": null}]}}],
+    "paper_figures": [{"number": "4", "verdict": "not found", "our_class": "struck-stator"}],
+    "onset_attribution": {"verdict": "mean gain"},
     "findings": [{"id": "onset-delay", "status": "partly reproduced"}]
   })");
   s.update({{"controllers",
@@ -89,7 +91,7 @@ TEST(ReportDiff, SameReportHasARowPerKindAndNoChange) {
   ASSERT_EQ(d.kinds.size(), diff_kind_ids().size());
   for (const DiffKind& k : d.kinds) EXPECT_EQ(k.state(), DiffState::same) << k.id;
   const std::string md = diff_markdown(d);
-  EXPECT_NE(md.find("**✅ No change** in the 9 compared kinds (tolerance 0.0100, from OLD's status.onset_tolerance)"),
+  EXPECT_NE(md.find("**✅ No change** in the 10 compared kinds (tolerance 0.0100, from OLD's status.onset_tolerance)"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| envelope | "), std::string::npos) << md;
@@ -97,7 +99,7 @@ TEST(ReportDiff, SameReportHasARowPerKindAndNoChange) {
   EXPECT_NE(md.find("No change in the inputs"), std::string::npos) << md;
   const nlohmann::json j = diff_json(d);
   EXPECT_FALSE(j["changed"].get<bool>());
-  ASSERT_EQ(j["kinds"].size(), 9u);
+  ASSERT_EQ(j["kinds"].size(), 10u);
   EXPECT_EQ(j["kinds"][2]["kind"], "envelope");
   EXPECT_EQ(j["kinds"][2]["state"], "no change");
 }
@@ -115,6 +117,8 @@ TEST(ReportDiff, EachKindChangedAloneIsTheOnlyChangedKind) {
   EXPECT_EQ(changed_by([](auto& s) { s["controllers"]["pd"]["details"][0]["multipliers"][0][0] = 0.6; }),
             Kinds{"details"});
   EXPECT_EQ(changed_by([](auto& s) { s["controllers"]["pd"]["details"][0]["max_radius"] = 0.35; }), Kinds{"details"});
+  EXPECT_EQ(changed_by([](auto& s) { s["paper_figures"][0]["verdict"] = "reproduced"; }), Kinds{"paper-figures"});
+  EXPECT_EQ(changed_by([](auto& s) { s["onset_attribution"] = {{"verdict", "modulation"}}; }), Kinds{"paper-figures"});
   EXPECT_EQ(changed_by([](auto& s) { s["findings"][0]["status"] = "reproduced"; }), Kinds{"findings"});
   // Within the tolerance a difference is listed, not a change.
   nlohmann::json near = base;
@@ -200,7 +204,7 @@ TEST(ReportDiff, BareSummarySaysWhatItCouldNotCompare) {
   EXPECT_EQ(d.kind("envelope")->state(), DiffState::same);
   EXPECT_NE(d.kind("classes")->note.find("OLD (ref.json) has no sweep tables"), std::string::npos);
   const std::string md = diff_markdown(d);
-  EXPECT_NE(md.find("**✅ No change** in the 7 compared kinds"), std::string::npos) << md;
+  EXPECT_NE(md.find("**✅ No change** in the 8 compared kinds"), std::string::npos) << md;
   EXPECT_NE(md.find("| classes | "), std::string::npos);
   EXPECT_NE(md.find("➖ not compared: OLD (ref.json) has no sweep tables"), std::string::npos) << md;
 }
