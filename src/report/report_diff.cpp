@@ -78,6 +78,11 @@ std::string value_text(const json& v) {
     for (const json& item : v) text += (text.empty() ? "" : "; ") + value_text(item);
     return text;
   }
+  if (v.is_object()) {
+    std::string text;
+    for (const auto& [key, value] : v.items()) text += (text.empty() ? "" : ", ") + key + " " + value_text(value);
+    return "{" + text + "}";
+  }
   return v.dump();
 }
 

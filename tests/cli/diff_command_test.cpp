@@ -224,6 +224,9 @@ TEST(Diff, EachVerdictKindChangedAloneExitsFourNamingOnlyThatKind) {
       // The example: the TVS struck band's upper end 1.55 → 1.9.
       {"envelope", [](nlohmann::json& s) { s["envelope"]["tvs"]["directions"]["up"]["struck-stator"][0]["to"] = 1.9; },
        nullptr},
+      // The attractor census's basin fractions are band fields like any other.
+      {"envelope", [&](nlohmann::json& s) { plus(s["envelope"]["tvs"]["census"]["bands"][1]["unsafe_fraction"], 0.1); },
+       nullptr},
       {"classes", nullptr, first_speed([](std::vector<std::string>& f) {
          f[2] = std::string("period-2");
          f[3] = std::string("2");
@@ -237,6 +240,7 @@ TEST(Diff, EachVerdictKindChangedAloneExitsFourNamingOnlyThatKind) {
       {"findings", [](nlohmann::json& s) { s["findings"][0]["status"] = "reproduced"; }, nullptr},
   };
   for (const auto& c : cases) {
+    if (fs::exists(r.root / c.kind)) fs::remove_all(r.root / c.kind);  // a second case of the same kind
     copy_with(c.kind, c.edit, c.sweep);
     const Invocation run = whirl("diff " + r.path("base") + " " + r.path(c.kind) + " --format json");
     EXPECT_EQ(run.status, 4) << c.kind << "\n" << run.out << run.err;
