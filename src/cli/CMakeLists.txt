@@ -5,7 +5,10 @@ add_executable(whirl
   sweep_command.cpp
   report_command.cpp
   diff_command.cpp
-  map_command.cpp)
+  map_command.cpp
+  runup_command.cpp
+  drop_command.cpp
+  transient_output.cpp)
 target_include_directories(whirl PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl PRIVATE whirl_study whirl_report CLI11::CLI11 whirl_warnings)
 target_compile_definitions(whirl PRIVATE WHIRL_VERSION="${PROJECT_VERSION}")

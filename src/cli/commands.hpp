@@ -18,6 +18,25 @@ struct OrbitOptions {
   std::vector<std::string> overrides;
 };
 
+struct RunupOptions {
+  std::string study;
+  std::string controller;
+  std::string omega;  // FROM:TO
+  std::string rate;   // R[,R…]
+  std::string format = "json";
+  int samples_per_period = 16;
+  int branch_speeds = 0;
+  std::vector<std::string> overrides;
+};
+
+struct DropOptions {
+  std::string study;
+  std::string controller;
+  double omega = 0.0;
+  std::string format = "json";
+  std::vector<std::string> overrides;
+};
+
 struct SweepOptions {
   std::string study;
   std::string controller;
@@ -62,6 +81,8 @@ int run_map_command(const MapOptions& options);
 int run_orbit_command(const OrbitOptions& options);
 int run_report_command(const ReportCommandOptions& options);
 int run_sweep_command(const SweepOptions& options);
+int run_runup_command(const RunupOptions& options);
+int run_drop_command(const DropOptions& options);
 
 // A terminal progress line on stderr: speeds done / total, rate, ETA. Silent when stderr is not a tty.
 class ProgressLine {

@@ -35,6 +35,18 @@ inline constexpr const char* map_out_option =
     "Also write DIR/<controller>-map-<key>.{png,svg,csv,json}: the regime map with onset curve(s).\n"
     "DIR is new, empty or one whirl wrote (.whirl-report); it is replaced whole, never written into";
 
+inline constexpr const char* ramp_omega_option =
+    "FROM:TO: the ramp's start and end speed ratios in [0.001, 1000]; FROM > TO is a coast-down";
+inline constexpr const char* rate_option =
+    "R[,R…]: |dΩ/dτ| of each ramp, > 0 (one ramp per rate, each from the same attractor at FROM)";
+inline constexpr const char* runup_format_option =
+    "json (default: the outcome per rate, see below) or csv (the time history)";
+inline constexpr const char* drop_format_option = "json (default: the outcome, see below) or csv (the time history)";
+inline constexpr const char* samples_option = "History rows per forcing period in the csv (default 16)";
+inline constexpr const char* branch_option =
+    "Steady-state speeds (evenly spaced over the ramp, a continuation chain) to compare the ramp with\n"
+    "(default 0: no comparison; ≥ 2)";
+
 inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
     "figures, an HTML report, a PDF handout and data. All quantities are nondimensional: lengths in units\n"
@@ -97,5 +109,29 @@ inline constexpr const char* map =
     "\n"
     "Example:\n"
     "  whirl map reports/quick.toml --controller tvs --param controller.tvs.P2=0:0.1:6 --omega 0.5:0.9:9";
+
+inline constexpr const char* runup =
+    "Settles on the attractor at FROM (as `whirl orbit`), then drives Ω(τ) = FROM ± R·τ to TO with the\n"
+    "imbalance at the instantaneous phase (its tangential term U·dΩ/dτ included) and the TVS gain at the\n"
+    "same phase. json: {controller, ramps: [{rate, verdict (passes | contacts | strikes-stator | diverged |\n"
+    "unresolved | struck-at-start), strike_tau, strike_omega, first_contact_omega, max_radius,\n"
+    "max_radius_omega, contact_time, contacts, max_contact_force, left_branch_omega, branch, stats}]}.\n"
+    "csv: tau,omega,x,y,vx,vy,r,contact_force,rate — --samples-per-period rows per forcing period, each\n"
+    "ramp's rows in turn. A rate whose ramp would exceed simulation.step_budget is refused (exit 2).\n"
+    "\n"
+    "Example:\n"
+    "  whirl runup reports/quick.toml --controller pd --omega 0.1:2.0 --rate 1e-4,1e-3";
+
+inline constexpr const char* drop =
+    "Settles on the attractor at Ω under gravity model.W (which must be > 0), then at [drop] tau cuts the\n"
+    "control current (bias = \"off\": the bias too) and follows the fall onto the auxiliary bearing for\n"
+    "[drop] duration, spinning at Ω (or coasting down at [drop] deceleration). json: first_impact_tau,\n"
+    "first_impact_speed, first_impact_force, max_contact_force, bounces, sustained_contact_tau,\n"
+    "whirl_direction (angular momentum x·y' − y·x'), whirl_frequency (full spectrum of x + i·y; < 0\n"
+    "backward), settled_state (bouncing | rolling | full backward whirl | full forward whirl |\n"
+    "struck-stator). csv: tau,omega,x,y,vx,vy,r,contact_force, [drop] samples_per_period rows per period.\n"
+    "\n"
+    "Example:\n"
+    "  whirl drop reports/quick.toml --controller pd --omega 0.5 --set model.W=0.05 --set model.Kc=20";
 
 }  // namespace whirl::cli::help

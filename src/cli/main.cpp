@@ -40,6 +40,28 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option);
   sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
 
+  RunupOptions runup;
+  CLI::App* runup_cmd = app.add_subcommand(
+      "runup", "Run-up or coast-down at one or more rates from the attractor at FROM: passes, contacts or strikes");
+  runup_cmd->add_option("study", runup.study, help::study_option)->required();
+  runup_cmd->add_option("--controller", runup.controller, help::controller_option)->required();
+  runup_cmd->add_option("--omega", runup.omega, help::ramp_omega_option)->required();
+  runup_cmd->add_option("--rate", runup.rate, help::rate_option)->required();
+  runup_cmd->add_option("--format", runup.format, help::runup_format_option)->check(CLI::IsMember({"json", "csv"}));
+  runup_cmd->add_option("--samples-per-period", runup.samples_per_period, help::samples_option)
+      ->check(CLI::Range(1, 1024));
+  runup_cmd->add_option("--branch-speeds", runup.branch_speeds, help::branch_option)->check(CLI::Range(0, 1000));
+  runup_cmd->add_option("--set", runup.overrides, help::set_option);
+
+  DropOptions drop;
+  CLI::App* drop_cmd = app.add_subcommand(
+      "drop", "Drop onto the auxiliary bearing: cut the control (and bias) current at drop.tau, spinning at Ω");
+  drop_cmd->add_option("study", drop.study, help::study_option)->required();
+  drop_cmd->add_option("--controller", drop.controller, help::controller_option)->required();
+  drop_cmd->add_option("--omega", drop.omega, "Spin speed ratio Ω at the drop, in [0.001, 1000]")->required();
+  drop_cmd->add_option("--format", drop.format, help::drop_format_option)->check(CLI::IsMember({"json", "csv"}));
+  drop_cmd->add_option("--set", drop.overrides, help::set_option);
+
   MapOptions map;
   CLI::App* map_cmd = app.add_subcommand("map", "Two-parameter map: the sweep over Ω repeated over a study key");
   map_cmd->add_option("study", map.study, help::study_option)->required();
@@ -89,6 +111,8 @@ int main(int argc, char** argv) {
   report_cmd->footer(help::report);
   diff_cmd->footer(help::diff);
   map_cmd->footer(help::map);
+  runup_cmd->footer(help::runup);
+  drop_cmd->footer(help::drop);
 
   try {
     app.parse(argc, argv);
@@ -105,6 +129,8 @@ int main(int argc, char** argv) {
       if (*report_cmd) return run_report_command(report);
       if (*diff_cmd) return run_diff_command(diff);
       if (*map_cmd) return run_map_command(map);
+      if (*runup_cmd) return run_runup_command(runup);
+      if (*drop_cmd) return run_drop_command(drop);
     } catch (const whirl::StudyError& e) {
       std::cerr << e.what() << '\n';
       return 2;

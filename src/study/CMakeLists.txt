@@ -4,7 +4,9 @@ add_library(whirl_study STATIC
   toml_reader.cpp
   overrides.cpp
   study.cpp
-  run_settings.cpp)
+  run_settings.cpp
+  transient_spec.cpp
+  transient_study.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_study PUBLIC whirl_analysis whirl_integrate whirl_model whirl_figure
                       PRIVATE whirl_base tomlplusplus::tomlplusplus whirl_warnings)

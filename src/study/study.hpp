@@ -19,6 +19,7 @@
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
 #include "study/study_error.hpp"
+#include "study/transient_spec.hpp"
 
 namespace whirl {
 
@@ -146,8 +147,10 @@ struct Study {
   StabilitySpec stability;
   PaperClaims paper;
   HandoutSpec handout;
-  std::vector<MapRequest> maps;  // [[map]], file order
-  int jobs = 0;                  // worker threads, 0 = all cores
+  std::vector<MapRequest> maps;   // [[map]], file order
+  std::vector<RunupSpec> runups;  // [[runup]], file order
+  std::optional<DropSpec> drop;   // [drop]
+  int jobs = 0;                   // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };

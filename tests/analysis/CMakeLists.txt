@@ -13,4 +13,6 @@ whirl_test(analysis_tests
     param_map_test.cpp
     parallel_test.cpp
     arclength_test.cpp
+    runup_test.cpp
+    drop_test.cpp
   LIBS whirl::core)

@@ -1,0 +1,166 @@
+#include "analysis/runup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "base/stopwatch.hpp"
+#include "integrate/flow.hpp"
+#include "model/ramp_system.hpp"
+
+namespace whirl {
+
+namespace {
+
+constexpr double two_pi = 2.0 * std::numbers::pi;
+
+std::string verdict_of(const RampOutcome& o) {
+  switch (o.outcome) {
+    case Outcome::struck_stator: return "strikes-stator";
+    case Outcome::diverged: return "diverged";
+    case Outcome::step_budget_exhausted:
+    case Outcome::step_size_underflow: return "unresolved";
+    case Outcome::running: break;
+  }
+  return o.contacts > 0 ? "contacts" : "passes";
+}
+
+// The ramp's largest radius over the `span` forcing periods from the one in which it passes Omega (a period-n
+// steady state repeats over n periods).
+double ramp_radius_near(const RampOutcome& o, double Omega, int span) {
+  const std::size_t n = o.envelope_radius.size();
+  if (n == 0) return 0.0;
+  const bool up = o.to > o.from;
+  std::size_t at = 0;
+  while (at + 1 < n && (up ? o.envelope_Omega[at + 1] <= Omega : o.envelope_Omega[at + 1] >= Omega)) ++at;
+  const std::size_t hi = std::min(n - 1, at + static_cast<std::size_t>(std::max(1, span)) - 1);
+  return *std::max_element(o.envelope_radius.begin() + static_cast<long>(at),
+                           o.envelope_radius.begin() + static_cast<long>(hi) + 1);
+}
+
+// Whether Omega lies on the part of the ramp that was run (between from and where it ended).
+bool reached(const RampOutcome& o, double Omega) {
+  const double end = o.from + (o.to > o.from ? 1.0 : -1.0) * o.rate * o.end_tau;
+  return o.to > o.from ? Omega >= o.from && Omega <= end : Omega <= o.from && Omega >= end;
+}
+
+void compare_with_branch(RampOutcome& o, const ChainResult& chain, double tolerance) {
+  std::vector<const SpeedResult*> speeds;
+  for (const SpeedResult& s : chain.speeds) speeds.push_back(&s);
+  if (o.to < o.from) std::reverse(speeds.begin(), speeds.end());  // in the ramp's order
+  for (const SpeedResult* s : speeds) {
+    if (!reached(o, s->Omega)) continue;
+    RampBranchPoint p;
+    p.Omega = s->Omega;
+    p.steady = s->classification.response;
+    p.steady_radius = s->max_radius;
+    p.ramp_radius = ramp_radius_near(o, s->Omega, p.steady.kind == ResponseKind::periodic ? p.steady.period : 1);
+    if (p.steady.kind == ResponseKind::struck_stator || p.steady.kind == ResponseKind::diverged)
+      p.on_branch = false;  // the steady state strikes here and the ramp does not (yet): it rides through
+    else
+      p.on_branch = std::abs(p.ramp_radius - p.steady_radius) <= tolerance * p.steady_radius;
+    if (!p.on_branch && !o.left_branch_Omega) o.left_branch_Omega = p.Omega;
+    o.branch.push_back(p);
+  }
+}
+
+}  // namespace
+
+double ramp_periods(double from, double to, double rate) {
+  return std::abs(to * to - from * from) / (2.0 * rate) / two_pi;
+}
+
+SpeedResult settle_at(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                      const SweepSettings& settings) {
+  return analyse_speed(rotor, gains, Omega, settings.simulation.initial_state, settings);
+}
+
+RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, double from, double to, double rate,
+                     const State& start, double phase0, const RunupSettings& settings) {
+  Stopwatch clock;
+  RampOutcome o;
+  o.from = from;
+  o.to = to;
+  o.rate = rate;
+  o.duration = std::abs(to - from) / rate;
+  const SpeedRamp ramp{0.0, phase0, from, to > from ? rate : -rate};
+  const RampSystem system(rotor, gains, ramp);
+  const int per_period = std::max(1, settings.samples_per_period);
+  const long samples =
+      settings.keep_history ? static_cast<long>(std::floor(ramp_periods(from, to, rate) * per_period)) + 1 : 0;
+  TransientRecorder recorder(
+      rotor, [ramp](double tau) { return ramp.Omega_at(tau); },
+      [ramp](double tau) { return static_cast<long>(std::floor((ramp.phase_at(tau) - ramp.phase0) / two_pi)); },
+      [ramp, per_period](long j) { return ramp.tau_at_advance(two_pi * static_cast<double>(j) / per_period); },
+      samples);
+  with_integrator(system, 0.0, start, settings.sweep.simulation.solver, two_pi / std::max(from, to),
+                  [&](auto& integrator) {
+                    integrator.advance_to(o.duration, recorder);
+                    o.outcome = integrator.outcome();
+                    o.end_tau = o.outcome == Outcome::running ? o.duration : integrator.end_tau();
+                    o.stats = integrator.stats();
+                  });
+  if (o.outcome == Outcome::struck_stator) {
+    o.strike_tau = o.end_tau;
+    o.strike_Omega = ramp.Omega_at(o.end_tau);
+  }
+  o.max_radius = recorder.max_radius();
+  o.max_radius_tau = recorder.max_radius_tau();
+  o.max_radius_Omega = ramp.Omega_at(o.max_radius_tau);
+  o.contact_time = recorder.contact_time();
+  o.contacts = static_cast<int>(recorder.contacts().size());
+  if (o.contacts > 0) {
+    o.first_contact_tau = recorder.contacts().front().start;
+    o.first_contact_Omega = ramp.Omega_at(o.first_contact_tau);
+  }
+  o.max_contact_force = recorder.max_contact_force();
+  if (o.max_contact_force > 0.0) o.max_contact_force_Omega = ramp.Omega_at(recorder.max_contact_force_tau());
+  const std::vector<double>& envelope = recorder.envelope();
+  o.envelope_radius = envelope;
+  o.envelope_Omega.resize(envelope.size());
+  for (std::size_t k = 0; k < envelope.size(); ++k)
+    o.envelope_Omega[k] = ramp.Omega_at(ramp.tau_at_advance(two_pi * static_cast<double>(k)));
+  o.history = std::move(recorder.history());
+  o.verdict = verdict_of(o);
+  o.seconds = clock.seconds();
+  return o;
+}
+
+std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
+                                   const std::vector<double>& rates, const RunupSettings& settings) {
+  const SpeedResult settled = settle_at(rotor, gains, from, settings.sweep);
+  std::optional<ChainResult> chain;
+  if (settings.branch_speeds >= 2) {
+    ChainSpec spec;
+    spec.gains = gains;
+    spec.direction = to > from ? Direction::up : Direction::down;
+    const double lo = std::min(from, to), hi = std::max(from, to);
+    for (int i = 0; i < settings.branch_speeds; ++i)
+      spec.omegas.push_back(i == settings.branch_speeds - 1 ? hi : lo + (hi - lo) * i / (settings.branch_speeds - 1));
+    chain = run_sweeps(rotor, {spec}, settings.sweep, 1).front();
+  }
+  std::vector<RampOutcome> outcomes;
+  for (double rate : rates) {
+    RampOutcome o;
+    const ResponseKind kind = settled.classification.response.kind;
+    if (kind == ResponseKind::struck_stator || kind == ResponseKind::diverged || kind == ResponseKind::unresolved) {
+      o.from = from;
+      o.to = to;
+      o.rate = rate;
+      o.duration = std::abs(to - from) / rate;
+      o.verdict = "struck-at-start";
+      o.outcome = kind == ResponseKind::struck_stator ? Outcome::struck_stator : Outcome::diverged;
+      o.stats = settled.stats;
+    } else {
+      o = run_ramp(rotor, gains, from, to, rate, settled.final_state, settings.sweep.simulation.section_phase,
+                   settings);
+      if (chain) compare_with_branch(o, *chain, settings.branch_tolerance);
+    }
+    o.start_class = settled.classification.response;
+    o.start_radius = settled.max_radius;
+    outcomes.push_back(std::move(o));
+  }
+  return outcomes;
+}
+
+}  // namespace whirl

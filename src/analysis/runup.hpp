@@ -1,0 +1,83 @@
+// Run-up and coast-down (docs/numerics.md, "Run-up, coast-down and drop"): the rotor settled on its attractor
+// at Ω_a, then driven through Ω(τ) = Ω_a ± R τ to Ω_b with the forcing at the instantaneous phase
+// (model/ramp_system.hpp), events located as in every other run. One outcome per rate: did it get through,
+// did it touch the auxiliary bearing or strike the stator and where, how far out it went, how long it was in
+// contact and how hard, and whether it left the steady-state branch.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/sweep.hpp"
+#include "analysis/transient_record.hpp"
+#include "integrate/solver.hpp"
+#include "model/params.hpp"
+
+namespace whirl {
+
+// Integrator steps a ramp is expected to take per forcing period (DOP853 at tolerance 1e-9, contact included,
+// measured by `whirl runup … --format json` stats: 20–35); a ramp whose forcing periods times this exceed
+// simulation.step_budget is refused before it starts.
+inline constexpr double ramp_steps_per_period = 60.0;
+
+// Forcing periods a ramp from `from` to `to` at |dΩ/dτ| = rate spans: (φ(τ_end) − φ(0)) / 2π with
+// φ(τ_end) = |to² − from²| / (2 rate).
+double ramp_periods(double from, double to, double rate);
+
+struct RunupSettings {
+  SweepSettings sweep;             // the settle at Ω_a (analyse_speed) and the solver of the ramp itself
+  int samples_per_period = 16;     // history rows per forcing period (at the instantaneous phase)
+  int branch_speeds = 0;           // steady-state speeds the ramp is compared with (0: no comparison)
+  double branch_tolerance = 0.25;  // the ramp is off its branch where its radius differs by more than this fraction
+  bool keep_history = true;
+};
+
+// The steady state at one speed of the ramp, against the ramp's largest radius in the forcing period in which it
+// passes that speed (the n periods from it, for a period-n steady state).
+struct RampBranchPoint {
+  double Omega = 0.0;
+  ResponseClass steady;
+  double steady_radius = 0.0;
+  double ramp_radius = 0.0;
+  bool on_branch = true;
+};
+
+struct RampOutcome {
+  double from = 0.0, to = 0.0, rate = 0.0;  // rate = |dΩ/dτ| > 0; from > to is a coast-down
+  // passes (never touched the auxiliary bearing), contacts (touched it, got through), strikes-stator,
+  // diverged, unresolved (step budget), or struck-at-start (the steady state at Ω_a strikes the stator)
+  std::string verdict;
+  Outcome outcome = Outcome::running;
+  double duration = 0.0;  // τ of the whole ramp, |to − from| / rate
+  double end_tau = 0.0;   // where it ended (duration, or the strike)
+  double strike_tau = std::numeric_limits<double>::quiet_NaN(), strike_Omega = strike_tau;
+  double first_contact_tau = strike_tau, first_contact_Omega = strike_tau;
+  double max_radius = 0.0, max_radius_tau = strike_tau, max_radius_Omega = strike_tau;
+  double contact_time = 0.0;
+  int contacts = 0;
+  double max_contact_force = 0.0, max_contact_force_Omega = strike_tau;
+  ResponseClass start_class;  // the attractor at Ω_a
+  double start_radius = 0.0;  // its largest radius
+  std::vector<RampBranchPoint> branch;
+  std::optional<double> left_branch_Omega;  // the first speed where the ramp is off the steady branch
+  std::vector<double> envelope_Omega;       // Ω at the start of each forcing period
+  std::vector<double> envelope_radius;      // the largest radius in that period
+  std::vector<HistorySample> history;
+  IntegrationStats stats;
+  double seconds = 0.0;
+};
+
+// The settled attractor at Ω_a (analyse_speed from the study's initial state).
+SpeedResult settle_at(const RotorParams& rotor, const ControllerGains& gains, double Omega,
+                      const SweepSettings& settings);
+
+// One ramp from `start` (the state at τ = 0, forcing phase `phase0`) at |dΩ/dτ| = rate.
+RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, double from, double to, double rate,
+                     const State& start, double phase0, const RunupSettings& settings);
+
+// Settle at `from` once, then one ramp per rate (and, with branch_speeds, one steady chain to compare with).
+std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
+                                   const std::vector<double>& rates, const RunupSettings& settings);
+
+}  // namespace whirl

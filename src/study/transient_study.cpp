@@ -1,0 +1,79 @@
+#include "study/transient_study.hpp"
+
+#include <string>
+
+#include "base/number_text.hpp"
+
+namespace whirl {
+
+namespace {
+
+using namespace toml_reader;
+
+// Speed ratios a run can resolve (as the sweep's).
+const Range ramp_speed_range{1e-3, 1e3, false, false};
+
+std::string known_controllers(const Study& study) {
+  std::vector<std::string> names;
+  for (const auto& c : study.controllers) names.push_back(c.name);
+  return "a controller of the study (" + join(names, ", ") + ")";
+}
+
+std::string read_controller(const Section& t, const Study& study, const std::string& why) {
+  std::string name = t.required_string("controller", why);
+  if (!study.find_controller(name)) t.fail_value(t.node("controller"), t.key("controller"), known_controllers(study));
+  return name;
+}
+
+}  // namespace
+
+void read_runups(const Section& top, Study& study) {
+  top.for_each_table("runup", "an array of tables ([[runup]])", [&](const Section& t) {
+    t.allow({"controller", "from", "to", "rates", "samples_per_period", "branch_speeds"});
+    const std::string why = "a run-up needs controller, from, to and rates";
+    RunupSpec spec;
+    spec.controller = read_controller(t, study, why);
+    spec.from = t.required_number("from", why, ramp_speed_range);
+    spec.to = t.required_number("to", why, ramp_speed_range);
+    if (const auto problem = ramp_ends_problem(spec.from, spec.to)) t.fail_value(t.node("to"), t.key("to"), *problem);
+    const std::string list = "a non-empty array of rates |dΩ/dτ| > 0";
+    const toml::array* rates = t.array("rates", list);
+    if (!rates) t.fail_missing("rates", why);
+    if (rates->empty()) t.fail_value(t.node("rates"), t.key("rates"), list);
+    for (std::size_t i = 0; i < rates->size(); ++i) {
+      const std::string key = t.key("rates") + "[" + std::to_string(i) + "]";
+      const double rate = t.to_number(rates->get(i), key, any_real);
+      if (const auto problem = ramp_rate_problem(spec.from, spec.to, rate, study.simulation.solver.step_budget))
+        t.fail_value(rates->get(i), key, *problem);
+      spec.rates.push_back(rate);
+    }
+    spec.samples_per_period = t.integer("samples_per_period", spec.samples_per_period, 1, 1024);
+    spec.branch_speeds = t.integer("branch_speeds", spec.branch_speeds, 0, 1000);
+    if (spec.branch_speeds == 1) t.fail_value(t.node("branch_speeds"), t.key("branch_speeds"), "0 (off) or ≥ 2");
+    study.runups.push_back(std::move(spec));
+  });
+}
+
+void read_drop(const Section& top, Study& study) {
+  const Section d = top.sub("drop");
+  if (!d.table()) return;
+  d.allow({"controller", "omega", "tau", "duration", "bias", "deceleration", "samples_per_period"});
+  DropSpec spec;
+  spec.controller = read_controller(d, study, "a drop needs controller (and omega, else 0.5)");
+  spec.omega = d.number("omega", spec.omega, ramp_speed_range);
+  spec.tau = d.number("tau", spec.tau, at_least(0.0));
+  spec.duration = d.number("duration", spec.duration, above(0.0));
+  spec.bias_on = d.choice("bias", "off", {"off", "on"}) == "on";
+  spec.deceleration = d.number("deceleration", spec.deceleration, at_least(0.0));
+  if (const auto problem = drop_coast_problem(spec.omega, spec.deceleration, spec.duration))
+    d.fail_value(d.node("deceleration"), d.key("deceleration"), *problem);
+  spec.samples_per_period = d.integer("samples_per_period", spec.samples_per_period, 4, 1024);
+  if (const auto problem = drop_gravity_problem(study.rotor.W)) {
+    const toml::node* w = find_path(*top.table(), "model.W");
+    top.fail(w ? w : d.table(), "model.W",
+             "model.W must be " + *problem + " (got " + (w ? format_node(*w) : std::string("0, the default")) + ")");
+  }
+  study.drop = std::move(spec);
+}
+
+}  // namespace whirl
