@@ -90,7 +90,7 @@ DropOutcome run_drop(const RotorParams& rotor, const ControllerGains& gains, con
       [&](double tau) { return static_cast<long>(std::floor(tau * fastest / two_pi)); },
       [dtau](long j) { return dtau * static_cast<double>(j); }, samples);
   if (settled.classification.response.kind == ResponseKind::struck_stator) {
-    o.outcome = Outcome::struck_stator;
+    o.outcome = Outcome::struck_stator;  // before the drop: there is no levitated state to drop from
   } else {
     State state = settled.final_state;
     const SolverSettings& solver = settings.sweep.simulation.solver;
@@ -132,12 +132,13 @@ DropOutcome run_drop(const RotorParams& rotor, const ControllerGains& gains, con
   o.contacts = contacts;
   o.history = recorder.history();
   // The settled motion: the last part of what was run after the drop (up to a strike, when it struck).
-  o.end_tau = o.outcome == Outcome::running ? tau_end : o.history.empty() ? tau_d : o.history.back().tau;
+  o.end_tau = o.outcome == Outcome::running ? tau_end : o.history.empty() ? 0.0 : o.history.back().tau;
   const double window_start = o.end_tau - settings.settle_fraction * std::max(0.0, o.end_tau - tau_d);
   if (o.end_tau > window_start)
     o.contact_fraction = contact_time_in(contacts, window_start, o.end_tau) / (o.end_tau - window_start);
   std::size_t first = 0;
   while (first < o.history.size() && o.history[first].tau < window_start) ++first;
+  o.whirl_direction = "none";
   judge_whirl(o, first, per_period, dtau);
   switch (o.outcome) {
     case Outcome::struck_stator: o.settled_state = "struck-stator"; break;

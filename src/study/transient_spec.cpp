@@ -1,19 +1,29 @@
 #include "study/transient_spec.hpp"
 
+#include <cmath>
+
 #include "analysis/runup.hpp"
 #include "base/number_text.hpp"
 
 namespace whirl {
 
+namespace {
+
+// A count for a message: digit groups while it is an integer a long long holds, else the number itself.
+std::string count_text(double value) {
+  return value < 1e15 ? digit_groups(static_cast<long long>(std::ceil(value))) : round_trip_text(value);
+}
+
+}  // namespace
+
 std::optional<std::string> ramp_rate_problem(double from, double to, double rate, std::int64_t step_budget) {
   if (!(rate > 0.0)) return std::string("> 0 (a ramp needs a rate; the steady state at one speed is `whirl orbit`)");
   const double steps = ramp_periods(from, to, rate) * ramp_steps_per_period;
   if (steps > static_cast<double>(step_budget))
-    return "large enough that the ramp fits simulation.step_budget = " +
-           round_trip_text(static_cast<double>(step_budget)) + " steps (" +
-           round_trip_text(ramp_periods(from, to, rate)) + " forcing periods × " +
-           round_trip_text(ramp_steps_per_period) + " steps each ≈ " + round_trip_text(steps) +
-           "; raise the rate or simulation.step_budget)";
+    return "large enough that the ramp fits simulation.step_budget = " + count_text(static_cast<double>(step_budget)) +
+           " steps (" + count_text(ramp_periods(from, to, rate)) + " forcing periods × " +
+           round_trip_text(ramp_steps_per_period) + " steps each ≈ " + count_text(steps) +
+           " steps; raise the rate or simulation.step_budget)";
   return std::nullopt;
 }
 

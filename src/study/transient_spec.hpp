@@ -21,7 +21,7 @@ struct RunupSpec {
 
 // The [drop] table.
 struct DropSpec {
-  std::string controller;
+  std::string controller;     // default: the study's first
   double omega = 0.5;         // spin at the drop
   double tau = 50.0;          // τ_d, after the settled state
   double duration = 400.0;    // τ simulated after the drop

@@ -59,7 +59,9 @@ void read_drop(const Section& top, Study& study) {
   if (!d.table()) return;
   d.allow({"controller", "omega", "tau", "duration", "bias", "deceleration", "samples_per_period"});
   DropSpec spec;
-  spec.controller = read_controller(d, study, "a drop needs controller (and omega, else 0.5)");
+  spec.controller = d.string("controller", study.controllers.front().name);
+  if (!study.find_controller(spec.controller))
+    d.fail_value(d.node("controller"), d.key("controller"), known_controllers(study));
   spec.omega = d.number("omega", spec.omega, ramp_speed_range);
   spec.tau = d.number("tau", spec.tau, at_least(0.0));
   spec.duration = d.number("duration", spec.duration, above(0.0));
