@@ -16,9 +16,9 @@
 
 namespace whirl {
 
-// Integrator steps a ramp is expected to take per forcing period (DOP853 at tolerance 1e-9, contact included,
-// measured by `whirl runup … --format json` stats: 20–35); a ramp whose forcing periods times this exceed
-// simulation.step_budget is refused before it starts.
+// Integrator steps a ramp is taken to need per forcing period: about twice the most measured (DOP853 at
+// tolerance 1e-9, `whirl runup … --format json` stats: 11 contact-free, 28 with contact; docs/numerics.md).
+// A ramp whose forcing periods times this exceed simulation.step_budget is refused before it starts.
 inline constexpr double ramp_steps_per_period = 60.0;
 
 // Forcing periods a ramp from `from` to `to` at |dΩ/dτ| = rate spans: (φ(τ_end) − φ(0)) / 2π with
