@@ -22,3 +22,6 @@ endif()
 add_executable(stability_bench stability_bench.cpp)
 target_link_libraries(stability_bench PRIVATE whirl_report whirl_warnings)
 target_compile_definitions(stability_bench PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(runup_bench runup_bench.cpp)
+target_link_libraries(runup_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)
