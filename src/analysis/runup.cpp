@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "analysis/spectrum.hpp"
 #include "base/stopwatch.hpp"
 #include "integrate/flow.hpp"
 #include "model/ramp_system.hpp"
@@ -124,6 +125,30 @@ RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, dou
   o.verdict = verdict_of(o);
   o.seconds = clock.seconds();
   return o;
+}
+
+std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period, int window_periods) {
+  std::vector<ShortTimeSpectrum> out;
+  const std::size_t window =
+      static_cast<std::size_t>(std::max(1, samples_per_period)) * static_cast<std::size_t>(std::max(2, window_periods));
+  if (window < 4) return out;
+  std::vector<double> x(window), y(window);
+  for (std::size_t start = 0; start + window <= ramp.history.size(); start += window) {
+    for (std::size_t i = 0; i < window; ++i) {
+      x[i] = ramp.history[start + i].s[0];
+      y[i] = ramp.history[start + i].s[1];
+    }
+    ShortTimeSpectrum column;
+    column.omega_from = ramp.history[start].Omega;
+    column.omega_to = ramp.history[start + window - 1].Omega;
+    column.omega_mid = ramp.history[start + window / 2].Omega;
+    const Spectrum s = full_spectrum(x, y, column.omega_mid, std::max(2, window_periods));
+    column.bin_width = s.bin_width;
+    column.frequency = s.frequency;
+    column.power_db = s.power_db;
+    out.push_back(std::move(column));
+  }
+  return out;
 }
 
 std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,

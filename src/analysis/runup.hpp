@@ -76,6 +76,16 @@ SpeedResult settle_at(const RotorParams& rotor, const ControllerGains& gains, do
 RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, double from, double to, double rate,
                      const State& start, double phase0, const RunupSettings& settings);
 
+// Short-time full spectra of x + i·y over a ramp's history (samples_per_period rows a forcing period at
+// equal phase steps): windows of `window_periods` whole periods, each read at its middle speed as if
+// sampled at that constant speed (the ramp changes Ω by 2πR/Ω per period: little across a window).
+struct ShortTimeSpectrum {
+  double omega_from = 0.0, omega_to = 0.0, omega_mid = 0.0;
+  double bin_width = 0.0;
+  std::vector<double> frequency, power_db;
+};
+std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period, int window_periods);
+
 // Settle at `from` once, then one ramp per rate (and, with branch_speeds, one steady chain to compare with).
 std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
                                    const std::vector<double>& rates, const RunupSettings& settings);

@@ -26,6 +26,7 @@ struct RunupOptions {
   std::string format = "json";
   int samples_per_period = 16;
   int branch_speeds = 0;
+  std::string out;  // empty: no files
   std::vector<std::string> overrides;
 };
 
@@ -34,6 +35,7 @@ struct DropOptions {
   std::string controller;
   double omega = 0.0;
   std::string format = "json";
+  std::string out;  // empty: no files
   std::vector<std::string> overrides;
 };
 

@@ -47,6 +47,14 @@ inline constexpr const char* branch_option =
     "Steady-state speeds (evenly spaced over the ramp, a continuation chain) to compare the ramp with\n"
     "(default 0: no comparison; ≥ 2)";
 
+inline constexpr const char* runup_out_option =
+    "Also write DIR/<controller>-runup-radius.<fmt> (radius against Ω per rate over the steady largest\n"
+    "radius, both directions, at --branch-speeds or 40 speeds), DIR/<controller>-runup-spectrogram-<i>.<fmt>\n"
+    "per rate, and the json and csv. DIR is new, empty or one whirl wrote (.whirl-report); replaced whole";
+inline constexpr const char* drop_out_option =
+    "Also write DIR/<controller>-drop-orbit.<fmt> (the orbit coloured by time), DIR/<controller>-drop-time.<fmt>\n"
+    "(r and the contact force against τ), and the json and csv. DIR as for runup --out";
+
 inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
     "figures, an HTML report, a PDF handout and data. All quantities are nondimensional: lengths in units\n"

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   runup_cmd->add_option("--samples-per-period", runup.samples_per_period, help::samples_option)
       ->check(CLI::Range(1, 1024));
   runup_cmd->add_option("--branch-speeds", runup.branch_speeds, help::branch_option)->check(CLI::Range(0, 1000));
+  runup_cmd->add_option("--out", runup.out, help::runup_out_option);
   runup_cmd->add_option("--set", runup.overrides, help::set_option);
 
   DropOptions drop;
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   drop_cmd->add_option("--controller", drop.controller, help::controller_option)->required();
   drop_cmd->add_option("--omega", drop.omega, "Spin speed ratio Ω at the drop, in [0.001, 1000]")->required();
   drop_cmd->add_option("--format", drop.format, help::drop_format_option)->check(CLI::IsMember({"json", "csv"}));
+  drop_cmd->add_option("--out", drop.out, help::drop_out_option);
   drop_cmd->add_option("--set", drop.overrides, help::set_option);
 
   MapOptions map;

@@ -1,4 +1,5 @@
-// whirl runup STUDY.toml --controller NAME --omega FROM:TO --rate R[,R…] [--format csv|json] [--set KEY=VALUE]...
+// whirl runup STUDY.toml --controller NAME --omega FROM:TO --rate R[,R…] [--format csv|json] [--out DIR]
+//             [--samples-per-period N] [--branch-speeds N] [--set KEY=VALUE]...
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -6,6 +7,10 @@
 #include "analysis/runup.hpp"
 #include "cli/commands.hpp"
 #include "cli/transient_output.hpp"
+#include "figure/naming.hpp"
+#include "figure/transient_figures.hpp"
+#include "render/cairo_renderer.hpp"
+#include "render/output_file.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 
@@ -52,6 +57,64 @@ bool parse_rates(const std::string& text, std::vector<double>& rates) {
   return !rates.empty();
 }
 
+std::size_t controller_index(const Study& study, const std::string& name) {
+  for (std::size_t i = 0; i < study.controllers.size(); ++i)
+    if (study.controllers[i].name == name) return i;
+  return 0;
+}
+
+// The steady largest radius per speed in both directions over [lo, hi], for the radius figure.
+std::vector<SteadyRadius> steady_radii(const Study& study, const ControllerSpec& controller, double lo, double hi,
+                                       int count, const SweepSettings& settings) {
+  std::vector<double> omegas;
+  for (int i = 0; i < count; ++i) omegas.push_back(i == count - 1 ? hi : lo + (hi - lo) * i / (count - 1));
+  std::vector<SteadyRadius> out;
+  for (const ChainResult& chain :
+       run_sweeps(study.rotor, chains_for(controller, {Direction::up, Direction::down}, omegas), settings, 1)) {
+    SteadyRadius s;
+    s.direction = to_string(chain.spec.direction);
+    for (const SpeedResult& speed : chain.speeds) {
+      s.omega.push_back(speed.Omega);
+      s.radius.push_back(speed.classification.response.kind == ResponseKind::struck_stator ? std::nan("")
+                                                                                           : speed.max_radius);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void write_runup_files(const std::filesystem::path& dir, const Study& study, const ControllerSpec& controller,
+                       const std::vector<RampOutcome>& outcomes, const std::vector<SteadyRadius>& steady,
+                       int per_period, const std::string& json) {
+  const ControllerLook look = controller_look(controller_index(study, controller.name), controller.label);
+  RenderOptions render;
+  render.dpi = study.figures.dpi;
+  const auto save = [&](const Figure& figure, const std::string& stem) {
+    for (const std::string& format : study.figures.formats) save_figure(figure, dir / (stem + "." + format), render);
+  };
+  RunupRadiusInput radius;
+  radius.controller = look;
+  radius.clearance = study.rotor.clearance;
+  radius.steady = steady;
+  for (const RampOutcome& o : outcomes)
+    radius.ramps.push_back({o.rate, o.envelope_Omega, o.envelope_radius, o.strike_Omega});
+  save(runup_radius_figure(radius, study.figures.preset), controller.name + "-runup-radius");
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    SpectrogramInput spectrogram;
+    spectrogram.controller = look;
+    spectrogram.rate = outcomes[i].rate;
+    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], per_period, 16))
+      spectrogram.columns.push_back({c.omega_from, c.omega_to, c.bin_width, c.frequency, c.power_db});
+    save(runup_spectrogram_figure(spectrogram, study.figures.preset),
+         controller.name + "-runup-spectrogram-" + std::to_string(i + 1));
+  }
+  std::ostringstream csv;
+  write_history_header(csv, true);
+  for (const RampOutcome& o : outcomes) write_history(csv, o.history, o.rate);
+  write_output_file(dir / (controller.name + "-runup.csv"), csv.str());
+  write_output_file(dir / (controller.name + "-runup.json"), json);
+}
+
 }  // namespace
 
 int run_runup_command(const RunupOptions& options) {
@@ -77,20 +140,30 @@ int run_runup_command(const RunupOptions& options) {
       std::cerr << "--rate " << rate << " must be " << *problem << '\n';
       return 2;
     }
+  OutputFolder folder(options.out, study.path);  // refused before any computation when not whirl's to replace
   RunupSettings settings;
   settings.sweep = sweep_settings(study, study.simulation.section_points);
   settings.samples_per_period = options.samples_per_period;
   settings.branch_speeds = options.branch_speeds;
-  settings.keep_history = options.format == "csv";
+  settings.keep_history = options.format == "csv" || folder.wanted();
   const std::vector<RampOutcome> outcomes = run_runup(study.rotor, controller->gains, from, to, rates, settings);
+  nlohmann::json all = nlohmann::json::array();
+  for (const RampOutcome& o : outcomes) all.push_back(ramp_json(controller->name, o));
+  const std::string json = nlohmann::json{{"controller", controller->name}, {"ramps", all}}.dump(2) + "\n";
+  if (folder.wanted()) {
+    const std::vector<SteadyRadius> steady =
+        steady_radii(study, *controller, std::min(from, to), std::max(from, to),
+                     options.branch_speeds >= 2 ? options.branch_speeds : 40, settings.sweep);
+    folder.publish(study.name, [&](const std::filesystem::path& dir) {
+      write_runup_files(dir, study, *controller, outcomes, steady, settings.samples_per_period, json);
+    });
+  }
   if (options.format == "csv") {
     write_history_header(std::cout, true);
     for (const RampOutcome& o : outcomes) write_history(std::cout, o.history, o.rate);
     return 0;
   }
-  nlohmann::json all = nlohmann::json::array();
-  for (const RampOutcome& o : outcomes) all.push_back(ramp_json(controller->name, o));
-  std::cout << nlohmann::json{{"controller", controller->name}, {"ramps", all}}.dump(2) << '\n';
+  std::cout << json;
   return 0;
 }
 

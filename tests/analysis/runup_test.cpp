@@ -1,5 +1,7 @@
 #include "analysis/runup.hpp"
 
+#include "model/ramp_system.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -192,6 +194,44 @@ TEST(Runup, ContactIsReportedWithItsSpeedAndForce) {
 TEST(Runup, RampPeriodsCountTheForcingPhase) {
   EXPECT_NEAR(ramp_periods(0.1, 2.0, 1e-4), (4.0 - 0.01) / 2e-4 / two_pi, 1e-9);
   EXPECT_NEAR(ramp_periods(2.0, 0.1, 1e-4), ramp_periods(0.1, 2.0, 1e-4), 1e-9);
+}
+
+}  // namespace
+}  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// A forward circle of radius 0.1 at the forcing phase, sampled as a ramp's history: every short-time
+// spectrum's strongest line is +Ω at its window's middle speed, with r² = 0.01 of power (−20 dB), and the
+// backward side holds nothing comparable.
+TEST(RampSpectrogram, AForwardCircleIsALineAtPlusOmega) {
+  RampOutcome o;
+  o.from = 0.4;
+  o.to = 0.6;
+  o.rate = 1e-3;
+  const SpeedRamp ramp{0.0, 0.0, 0.4, 1e-3};
+  const int per = 16;
+  for (long j = 0; j < 16 * 64; ++j) {
+    const double tau = ramp.tau_at_advance(two_pi * static_cast<double>(j) / per);
+    const double phi = ramp.phase_at(tau);
+    o.history.push_back({tau, ramp.Omega_at(tau), State(0.1 * std::cos(phi), 0.1 * std::sin(phi), 0, 0), 0.0});
+  }
+  const std::vector<ShortTimeSpectrum> columns = ramp_spectrogram(o, per, 16);
+  ASSERT_EQ(columns.size(), 4u);
+  for (const ShortTimeSpectrum& c : columns) {
+    std::size_t best = 0;
+    double backward = -1e300;
+    for (std::size_t k = 0; k < c.power_db.size(); ++k) {
+      if (c.power_db[k] > c.power_db[best]) best = k;
+      if (c.frequency[k] < 0) backward = std::max(backward, c.power_db[k]);
+    }
+    EXPECT_NEAR(c.frequency[best], c.omega_mid, 1e-12);
+    EXPECT_NEAR(c.power_db[best], -20.0, 0.1);
+    EXPECT_LT(backward, c.power_db[best] - 60.0);
+    EXPECT_LT(c.omega_from, c.omega_mid);
+    EXPECT_LT(c.omega_mid, c.omega_to);
+  }
 }
 
 }  // namespace
