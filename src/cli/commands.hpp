@@ -21,7 +21,7 @@ struct OrbitOptions {
 struct RunupOptions {
   std::string study;
   std::string controller;
-  std::string omega;  // FROM:TO
+  std::string omega;  // FROM:TO; empty with rate empty: the study's [[runup]] tables of the controller
   std::string rate;   // R[,R…]
   std::string format = "json";
   int samples_per_period = 16;
@@ -33,7 +33,7 @@ struct RunupOptions {
 struct DropOptions {
   std::string study;
   std::string controller;
-  double omega = 0.0;
+  std::optional<double> omega;  // unset: the study's drop.omega
   std::string format = "json";
   std::string out;  // empty: no files
   std::vector<std::string> overrides;

@@ -58,8 +58,10 @@ int run_drop_command(const DropOptions& options) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
     return 2;
   }
-  if (!(std::isfinite(options.omega) && options.omega >= 1e-3 && options.omega <= 1e3)) {
-    std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << options.omega << ")\n";
+  const DropSpec spec = study.drop.value_or(DropSpec{});
+  const double omega = options.omega.value_or(spec.omega);
+  if (!(std::isfinite(omega) && omega >= 1e-3 && omega <= 1e3)) {
+    std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << omega << ")\n";
     return 2;
   }
   if (const auto problem = drop_gravity_problem(study.rotor.W)) {
@@ -67,16 +69,15 @@ int run_drop_command(const DropOptions& options) {
               << "); set [model] W or --set model.W=…\n";
     return 2;
   }
-  const DropSpec spec = study.drop.value_or(DropSpec{});
-  if (const auto problem = drop_coast_problem(options.omega, spec.deceleration, spec.duration)) {
-    std::cerr << options.study << ": drop.deceleration must be " << *problem << " at --omega " << options.omega
-              << " (got " << spec.deceleration << ")\n";
+  if (const auto problem = drop_coast_problem(omega, spec.deceleration, spec.duration)) {
+    std::cerr << options.study << ": drop.deceleration must be " << *problem << " at --omega " << omega << " (got "
+              << spec.deceleration << ")\n";
     return 2;
   }
   OutputFolder folder(options.out, study.path);  // refused before any computation when not whirl's to replace
   DropSettings settings;
   settings.sweep = sweep_settings(study, study.simulation.section_points);
-  settings.Omega = options.omega;
+  settings.Omega = omega;
   settings.tau_drop = spec.tau;
   settings.duration = spec.duration;
   settings.supply = spec.bias_on ? MagnetSupply::bias_only : MagnetSupply::off;

@@ -36,7 +36,8 @@ inline constexpr const char* map_out_option =
     "DIR is new, empty or one whirl wrote (.whirl-report); it is replaced whole, never written into";
 
 inline constexpr const char* ramp_omega_option =
-    "FROM:TO: the ramp's start and end speed ratios in [0.001, 1000]; FROM > TO is a coast-down";
+    "FROM:TO: the ramp's start and end speed ratios in [0.001, 1000]; FROM > TO is a coast-down.\n"
+    "Without --omega and --rate: the study's [[runup]] tables of the controller";
 inline constexpr const char* rate_option =
     "R[,R…]: |dΩ/dτ| of each ramp, > 0 (one ramp per rate, each from the same attractor at FROM)";
 inline constexpr const char* runup_format_option =

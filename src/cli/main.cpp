@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
       "runup", "Run-up or coast-down at one or more rates from the attractor at FROM: passes, contacts or strikes");
   runup_cmd->add_option("study", runup.study, help::study_option)->required();
   runup_cmd->add_option("--controller", runup.controller, help::controller_option)->required();
-  runup_cmd->add_option("--omega", runup.omega, help::ramp_omega_option)->required();
-  runup_cmd->add_option("--rate", runup.rate, help::rate_option)->required();
+  runup_cmd->add_option("--omega", runup.omega, help::ramp_omega_option);
+  runup_cmd->add_option("--rate", runup.rate, help::rate_option);
   runup_cmd->add_option("--format", runup.format, help::runup_format_option)->check(CLI::IsMember({"json", "csv"}));
   runup_cmd->add_option("--samples-per-period", runup.samples_per_period, help::samples_option)
       ->check(CLI::Range(1, 1024));
@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
       "drop", "Drop onto the auxiliary bearing: cut the control (and bias) current at drop.tau, spinning at Ω");
   drop_cmd->add_option("study", drop.study, help::study_option)->required();
   drop_cmd->add_option("--controller", drop.controller, help::controller_option)->required();
-  drop_cmd->add_option("--omega", drop.omega, "Spin speed ratio Ω at the drop, in [0.001, 1000]")->required();
+  drop_cmd->add_option("--omega", drop.omega,
+                       "Spin speed ratio Ω at the drop, in [0.001, 1000] (default: the study's drop.omega, else 0.5)");
   drop_cmd->add_option("--format", drop.format, help::drop_format_option)->check(CLI::IsMember({"json", "csv"}));
   drop_cmd->add_option("--out", drop.out, help::drop_out_option);
   drop_cmd->add_option("--set", drop.overrides, help::set_option);

@@ -85,7 +85,7 @@ std::vector<SteadyRadius> steady_radii(const Study& study, const ControllerSpec&
 
 void write_runup_files(const std::filesystem::path& dir, const Study& study, const ControllerSpec& controller,
                        const std::vector<RampOutcome>& outcomes, const std::vector<SteadyRadius>& steady,
-                       int per_period, const std::string& json) {
+                       const std::vector<int>& rows_per_period, const std::string& json) {
   const ControllerLook look = controller_look(controller_index(study, controller.name), controller.label);
   RenderOptions render;
   render.dpi = study.figures.dpi;
@@ -103,7 +103,7 @@ void write_runup_files(const std::filesystem::path& dir, const Study& study, con
     SpectrogramInput spectrogram;
     spectrogram.controller = look;
     spectrogram.rate = outcomes[i].rate;
-    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], per_period, 16))
+    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], rows_per_period[i], 16))
       spectrogram.columns.push_back({c.omega_from, c.omega_to, c.bin_width, c.frequency, c.power_db});
     save(runup_spectrogram_figure(spectrogram, study.figures.preset),
          controller.name + "-runup-spectrogram-" + std::to_string(i + 1));
@@ -124,38 +124,64 @@ int run_runup_command(const RunupOptions& options) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
     return 2;
   }
-  double from = 0.0, to = 0.0;
-  std::string error;
-  if (!parse_speeds(options.omega, from, to, error)) {
-    std::cerr << error << '\n';
-    return 2;
-  }
-  std::vector<double> rates;
-  if (!parse_rates(options.rate, rates)) {
-    std::cerr << "--rate must be one rate |dΩ/dτ| or a comma-separated list of them (got " << options.rate << ")\n";
-    return 2;
-  }
-  for (double rate : rates)
-    if (const auto problem = ramp_rate_problem(from, to, rate, study.simulation.solver.step_budget)) {
-      std::cerr << "--rate " << rate << " must be " << *problem << '\n';
+  // The ramps: --omega and --rate, or without both the study's [[runup]] tables of this controller.
+  std::vector<RunupSpec> plans;
+  if (options.omega.empty() && options.rate.empty()) {
+    for (const RunupSpec& spec : study.runups)
+      if (spec.controller == controller->name) plans.push_back(spec);
+    if (plans.empty()) {
+      std::cerr << options.study << ": --omega and --rate are required: the study has no [[runup]] for controller "
+                << controller->name << '\n';
       return 2;
     }
+  } else {
+    RunupSpec spec;
+    spec.controller = controller->name;
+    std::string error;
+    if (!parse_speeds(options.omega, spec.from, spec.to, error)) {
+      std::cerr << error << '\n';
+      return 2;
+    }
+    if (!parse_rates(options.rate, spec.rates)) {
+      std::cerr << "--rate must be one rate |dΩ/dτ| or a comma-separated list of them (got " << options.rate << ")\n";
+      return 2;
+    }
+    for (double rate : spec.rates)
+      if (const auto problem = ramp_rate_problem(spec.from, spec.to, rate, study.simulation.solver.step_budget)) {
+        std::cerr << "--rate " << rate << " must be " << *problem << '\n';
+        return 2;
+      }
+    spec.samples_per_period = options.samples_per_period;
+    spec.branch_speeds = options.branch_speeds;
+    plans.push_back(spec);
+  }
   OutputFolder folder(options.out, study.path);  // refused before any computation when not whirl's to replace
+  std::vector<RampOutcome> outcomes;
+  std::vector<int> rows_per_period;
   RunupSettings settings;
   settings.sweep = sweep_settings(study, study.simulation.section_points);
-  settings.samples_per_period = options.samples_per_period;
-  settings.branch_speeds = options.branch_speeds;
   settings.keep_history = options.format == "csv" || folder.wanted();
-  const std::vector<RampOutcome> outcomes = run_runup(study.rotor, controller->gains, from, to, rates, settings);
+  double lo = plans.front().from, hi = lo;
+  int branch_speeds = 0;
+  for (const RunupSpec& plan : plans) {
+    settings.samples_per_period = plan.samples_per_period;
+    settings.branch_speeds = plan.branch_speeds;
+    for (RampOutcome& o : run_runup(study.rotor, controller->gains, plan.from, plan.to, plan.rates, settings)) {
+      outcomes.push_back(std::move(o));
+      rows_per_period.push_back(plan.samples_per_period);
+    }
+    lo = std::min({lo, plan.from, plan.to});
+    hi = std::max({hi, plan.from, plan.to});
+    branch_speeds = std::max(branch_speeds, plan.branch_speeds);
+  }
   nlohmann::json all = nlohmann::json::array();
   for (const RampOutcome& o : outcomes) all.push_back(ramp_json(controller->name, o));
   const std::string json = nlohmann::json{{"controller", controller->name}, {"ramps", all}}.dump(2) + "\n";
   if (folder.wanted()) {
     const std::vector<SteadyRadius> steady =
-        steady_radii(study, *controller, std::min(from, to), std::max(from, to),
-                     options.branch_speeds >= 2 ? options.branch_speeds : 40, settings.sweep);
+        steady_radii(study, *controller, lo, hi, branch_speeds >= 2 ? branch_speeds : 40, settings.sweep);
     folder.publish(study.name, [&](const std::filesystem::path& dir) {
-      write_runup_files(dir, study, *controller, outcomes, steady, settings.samples_per_period, json);
+      write_runup_files(dir, study, *controller, outcomes, steady, rows_per_period, json);
     });
   }
   if (options.format == "csv") {

@@ -93,6 +93,24 @@ TEST(RunupStudy, RefusesARateOfZeroAtItsLine) {
   std::filesystem::remove(path);
 }
 
+TEST(RunupStudy, WithoutOmegaAndRateTheStudysTablesRun) {
+  const auto path = study_file("tables",
+                               "[model]\nU = 0.02\n[[runup]]\ncontroller = \"pd\"\nfrom = 0.3\nto = 0.2\n"
+                               "rates = [1e-3, 2e-3]\n[[runup]]\ncontroller = \"pd\"\nfrom = 0.2\nto = 0.25\n"
+                               "rates = [1e-3]\n");
+  const auto r = whirl("runup " + path.string() + " --controller pd");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["ramps"].size(), 3u);
+  EXPECT_EQ(j["ramps"][0]["direction"], "coast-down");
+  EXPECT_EQ(j["ramps"][1]["rate"].get<double>(), 2e-3);
+  EXPECT_EQ(j["ramps"][2]["direction"], "run-up");
+  const auto none = whirl("runup " + quick + " --controller pd");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("the study has no [[runup]] for controller pd"), std::string::npos) << none.err;
+  std::filesystem::remove(path);
+}
+
 TEST(DropCommand, RefusesADropWithoutGravity) {
   const auto r = whirl("drop " + quick + " --controller pd --omega 0.3");
   EXPECT_EQ(r.status, 2);
