@@ -1,5 +1,6 @@
 // whirl runup STUDY.toml --controller NAME --omega FROM:TO --rate R[,R…] [--format csv|json] [--out DIR]
 //             [--samples-per-period N] [--branch-speeds N] [--set KEY=VALUE]...
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -103,7 +104,10 @@ void write_runup_files(const std::filesystem::path& dir, const Study& study, con
     SpectrogramInput spectrogram;
     spectrogram.controller = look;
     spectrogram.rate = outcomes[i].rate;
-    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], rows_per_period[i], 16))
+    // 16 forcing periods a window, fewer on a short ramp (at least 4 windows, at least 4 periods each).
+    const int periods = static_cast<int>(outcomes[i].history.size()) / std::max(1, rows_per_period[i]);
+    const int window = std::clamp(periods / 4, 4, 16);
+    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], rows_per_period[i], window))
       spectrogram.columns.push_back({c.omega_from, c.omega_to, c.bin_width, c.frequency, c.power_db});
     save(runup_spectrogram_figure(spectrogram, study.figures.preset),
          controller.name + "-runup-spectrogram-" + std::to_string(i + 1));

@@ -139,6 +139,18 @@ Figure runup_spectrogram_figure(const SpectrogramInput& in, Preset preset) {
     ax.x.min = lo;
     ax.x.max = hi;
   }
+  if (in.columns.empty()) {
+    ax.x.min = 0.0;
+    ax.x.max = 1.0;
+    ax.series.push_back(TextAnnotation{.text = "the ramp spans too few forcing periods for a short-time spectrum",
+                                       .x = 0.5,
+                                       .y = 0.0,
+                                       .dx_pt = 0,
+                                       .dy_pt = 0,
+                                       .anchor = Anchor::centre,
+                                       .colour = palette::dark_grey,
+                                       .size_scale = 1.0});
+  }
   ax.y.min = -top;
   ax.y.max = top;
   fig.axes.push_back(std::move(ax));
