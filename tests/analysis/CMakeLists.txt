@@ -15,4 +15,5 @@ whirl_test(analysis_tests
     arclength_test.cpp
     runup_test.cpp
     drop_test.cpp
+    attractor_census_test.cpp
   LIBS whirl::core)
