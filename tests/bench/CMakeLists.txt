@@ -25,6 +25,7 @@ target_compile_definitions(stability_bench PRIVATE WHIRL_SOURCE_DIR="${PROJECT_S
 
 add_executable(runup_bench runup_bench.cpp)
 target_link_libraries(runup_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)
+
 # The attractor census per speed against one full classification per start.
 add_executable(census_bench census_bench.cpp)
 target_link_libraries(census_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)
