@@ -6,6 +6,9 @@ add_executable(whirl
   report_command.cpp
   diff_command.cpp
   map_command.cpp
+  runup_command.cpp
+  drop_command.cpp
+  transient_output.cpp
   attractors_command.cpp)
 target_include_directories(whirl PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl PRIVATE whirl_study whirl_report CLI11::CLI11 whirl_warnings)

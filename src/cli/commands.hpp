@@ -18,6 +18,27 @@ struct OrbitOptions {
   std::vector<std::string> overrides;
 };
 
+struct RunupOptions {
+  std::string study;
+  std::string controller;
+  std::string omega;  // FROM:TO; empty with rate empty: the study's [[runup]] tables of the controller
+  std::string rate;   // R[,R…]
+  std::string format = "json";
+  int samples_per_period = 16;
+  int branch_speeds = 0;
+  std::string out;  // empty: no files
+  std::vector<std::string> overrides;
+};
+
+struct DropOptions {
+  std::string study;
+  std::string controller;
+  std::optional<double> omega;  // unset: the study's drop.omega
+  std::string format = "json";
+  std::string out;  // empty: no files
+  std::vector<std::string> overrides;
+};
+
 struct SweepOptions {
   std::string study;
   std::string controller;
@@ -74,6 +95,8 @@ int run_map_command(const MapOptions& options);
 int run_orbit_command(const OrbitOptions& options);
 int run_report_command(const ReportCommandOptions& options);
 int run_sweep_command(const SweepOptions& options);
+int run_runup_command(const RunupOptions& options);
+int run_drop_command(const DropOptions& options);
 
 // A terminal progress line on stderr: speeds done / total, rate, ETA. Silent when stderr is not a tty.
 class ProgressLine {
