@@ -362,7 +362,8 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
   for (std::size_t i = 0; i < panels.size(); ++i) {
     std::size_t k = 0;
     for (const auto& s : panels[i].series)
-      if (const auto* sc = std::get_if<ScatterSeries>(&s)) {
+      if (const auto* sc = std::get_if<ScatterSeries>(&s); sc && k < panel_classes[i].size()) {
+        // The class layers come first; a later scatter (the census's attractors) is no class layer.
         const ResponseClass& cls = panel_classes[i][k++];
         classes.emplace(class_rank(cls), std::pair{cls, sc});
       }
@@ -398,6 +399,10 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
       std::size_t pos = 0, after_last = 0, layer = 0;  // layer: the scatter layers before pos
       for (; pos < series.size(); ++pos) {
         if (!std::holds_alternative<ScatterSeries>(series[pos])) continue;
+        if (layer >= top.size()) {  // past the class layers
+          pos = series.size();
+          break;
+        }
         if (class_rank(top[layer]) < rank) break;
         after_last = pos + 1, ++layer;
       }

@@ -168,6 +168,27 @@ TEST(FigureBuilders, ComparisonStacksPanelsOnOneSpeedAxis) {
   EXPECT_EQ(listed, (std::set<std::string>{"period-1", "period-5", "quasi-periodic"}));
 }
 
+// The census's attractors are drawn over the class layers as one more scatter, listed once, and never taken for
+// a class layer when the comparison gathers every panel's classes for its one legend (they once were: an
+// out-of-bounds read that made compare-bifurcation-x's legend depend on the run).
+TEST(FigureBuilders, CensusAttractorsAreOneScatterOverTheClassLayers) {
+  auto a = small_bifurcation(), b = small_bifurcation();
+  b.controller = controller_look(1, "TVS");
+  b.response_class[3] = parse_response_class("quasi-periodic");
+  for (BifurcationInput* in : {&a, &b}) in->census_omega = {0.35, 0.475}, in->census_value = {0.21, 0.3};
+  const Figure single = bifurcation_figure(a);
+  const auto layers = all_of<ScatterSeries>(single.axes[0]);
+  ASSERT_EQ(layers.size(), 3u);
+  EXPECT_EQ(layers.back()->label, "attractors found by the census");
+  EXPECT_EQ(layers.back()->x, (std::vector<double>{0.35, 0.475}));
+  EXPECT_EQ(layers.back()->shape, MarkerShape::diamond);
+  const Figure f = comparison_bifurcation_figure({a, b});
+  std::vector<std::string> listed;
+  for (const auto* l : all_of<ScatterSeries>(f.axes[0])) listed.push_back(l->label);
+  EXPECT_EQ(listed,
+            (std::vector<std::string>{"quasi-periodic", "period-5", "period-1", "attractors found by the census"}));
+}
+
 TEST(FigureBuilders, OrbitIsEqualAspectWithClearanceAndPoleFace) {
   OrbitInput in{.controller = controller_look(0, "PD"),
                 .omega = 0.55,
