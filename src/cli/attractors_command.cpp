@@ -78,19 +78,8 @@ int run_attractors_command(const AttractorsOptions& options) {
   refuse_unbounded(estimate_sweep(study, *omegas, settings.starts + 2), study, jobs * rank_count());
 
   const bool writer = rank_index() == 0;
-  std::filesystem::path target;
-  std::optional<StagingDirectory> staging;
-  if (!options.out.empty()) {
-    target = resolve_output_folder(options.out);
-    const std::string origin = "--out " + options.out;
-    const std::filesystem::path cache = target.parent_path() / ".whirl-cache";
-    check_output_folder(target, study.path, cache, origin);
-    if (writer) {
-      recover_interrupted_publish(target);
-      check_output_folder(target, study.path, cache, origin);
-      staging.emplace(target, origin);
-    }
-  }
+  CommandOutput output;
+  prepare_command_output(output, options.out, study.path, writer);
   const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
   const auto extra = census_extra_starts(study, *controller, *omegas);
   const std::vector<std::string> records =
@@ -110,11 +99,11 @@ int run_attractors_command(const AttractorsOptions& options) {
   const CensusResult census = finish_census(controller->name, settings, study.attractors.limits, std::move(speeds));
   const std::string csv = census_csv(census);
   const std::string json = census_json(census).dump(2) + "\n";
-  if (staging) {
-    write_output_file(staging->path() / (controller->name + "-attractors.csv"), csv);
-    write_output_file(staging->path() / (controller->name + "-attractors.json"), json);
-    write_output_file(staging->path() / report_marker, report_marker_text(study.name));
-    staging->publish(target);
+  if (output.staging) {
+    write_output_file(output.staging->path() / (controller->name + "-attractors.csv"), csv);
+    write_output_file(output.staging->path() / (controller->name + "-attractors.json"), json);
+    write_output_file(output.staging->path() / report_marker, report_marker_text(study.name));
+    output.staging->publish(output.target);
   }
   std::cout << (options.format == "json" ? json : csv);
   return 0;

@@ -77,19 +77,8 @@ int run_map_command(const MapOptions& options) {
   const bool writer = rank_index() == 0;
   // --out is whirl's own folder, replaced as a whole like a report's (report/publish.hpp): refused before
   // any computation when it is not whirl's to replace; staged beside it and moved into place when complete.
-  std::filesystem::path target;
-  std::optional<StagingDirectory> staging;
-  if (!options.out.empty()) {
-    target = resolve_output_folder(options.out);
-    const std::string origin = "--out " + options.out;
-    const std::filesystem::path cache = target.parent_path() / ".whirl-cache";
-    check_output_folder(target, study.path, cache, origin);
-    if (writer) {
-      recover_interrupted_publish(target);
-      check_output_folder(target, study.path, cache, origin);
-      staging.emplace(target, origin);
-    }
-  }
+  CommandOutput output;
+  prepare_command_output(output, options.out, study.path, writer);
   std::optional<ProgressLine> progress;
   if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.key + " (chains)");
   map.chains = run_map_on_ranks(map.spec, jobs, [&](int done, int total) {
@@ -101,9 +90,9 @@ int run_map_command(const MapOptions& options) {
     map.mathieu_unstable = map_mathieu_unstable(map.spec, jobs);
   map.natural_frequency = map_natural_frequency(map.spec);
   map.study_value = study_value_of(study, map.spec);
-  if (staging) {
-    write_map_files(staging->path(), study, map);
-    staging->publish(target);
+  if (output.staging) {
+    write_map_files(output.staging->path(), study, map);
+    output.staging->publish(output.target);
   }
   if (options.format == "json")
     std::cout << map_json(map).dump(2) << '\n';

@@ -194,4 +194,17 @@ void StagingDirectory::publish(const fs::path& target) {
   test_kill_point("published");
 }
 
+void prepare_command_output(CommandOutput& output, const std::string& out, const std::filesystem::path& study_path,
+                            bool writer) {
+  if (out.empty()) return;
+  output.target = resolve_output_folder(out);
+  const std::string origin = "--out " + out;
+  const std::filesystem::path cache = output.target.parent_path() / ".whirl-cache";
+  check_output_folder(output.target, study_path, cache, origin);
+  if (!writer) return;
+  recover_interrupted_publish(output.target);
+  check_output_folder(output.target, study_path, cache, origin);
+  output.staging.emplace(output.target, origin);
+}
+
 }  // namespace whirl

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -59,5 +60,15 @@ class StagingDirectory {
   std::filesystem::path path_;
   bool released_ = false;
 };
+
+// The --out DIR of a command that writes whirl's own folder beside no report (whirl map, whirl attractors):
+// resolved and checked before any computation (ReportInputError, exit 2) on every rank; on the writing rank an
+// interrupted publish is recovered, DIR checked again and a staging folder made beside it. Empty `out`: none.
+struct CommandOutput {
+  std::filesystem::path target;
+  std::optional<StagingDirectory> staging;  // on the writing rank, when there is an --out
+};
+void prepare_command_output(CommandOutput& output, const std::string& out, const std::filesystem::path& study_path,
+                            bool writer);
 
 }  // namespace whirl

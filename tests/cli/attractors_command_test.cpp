@@ -6,7 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "run_whirl.hpp"
 
@@ -112,6 +116,27 @@ TEST(AttractorsCommand, RefusesBadInputWithStatusTwoBeforeAnyWork) {
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(r.out, "") << c.args;
   }
+}
+
+// --out is whirl's own folder, as for whirl map: a user's folder is refused before any work and left as it was;
+// a new one gets the CSV and JSON the command prints, and whirl's marker.
+TEST(AttractorsCommand, OutWritesTheTablesAndNeverAUsersFolder) {
+  namespace fs = std::filesystem;
+  const fs::path user = fs::temp_directory_path() / ("whirl-attractors-user-" + std::to_string(getpid()));
+  fs::create_directories(user);
+  { std::ofstream(user / "notes.txt") << "mine\n"; }
+  const auto refused = whirl("attractors " + quick + " --controller pd --omega 1.9 --starts 8 --out " + user.string());
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_EQ(refused.out, "");
+  EXPECT_EQ(whirl_test::slurp(user / "notes.txt"), "mine\n");
+  fs::remove_all(user);
+  const fs::path out = fs::temp_directory_path() / ("whirl-attractors-out-" + std::to_string(getpid()));
+  const auto written = whirl("attractors " + quick + " --controller pd --omega 1.9 --starts 8 --out " + out.string());
+  ASSERT_EQ(written.status, 0) << written.err;
+  EXPECT_EQ(whirl_test::slurp(out / "pd-attractors.csv"), written.out);
+  EXPECT_TRUE(fs::exists(out / "pd-attractors.json"));
+  EXPECT_TRUE(fs::exists(out / ".whirl-report"));
+  fs::remove_all(out);
 }
 
 }  // namespace
