@@ -10,7 +10,9 @@ add_library(whirl_analysis STATIC
   spectrum.cpp
   mathieu.cpp
   param_map.cpp
-  arclength.cpp)
+  arclength.cpp
+  bearing_loads.cpp
+  sensitivity.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_analysis PUBLIC whirl_integrate whirl_model PkgConfig::FFTW3 Threads::Threads
                       PRIVATE whirl_base whirl_warnings)

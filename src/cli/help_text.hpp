@@ -64,6 +64,7 @@ inline constexpr const char* sweep =
     "csv: header omega,direction,class,period,x,y and one row per section point (a struck speed: one row\n"
     "with empty x, y). json: {controller, chains: [{direction, onset, intervals, seconds, speeds}]}.\n"
     "Classes: period-n (period-1 = synchronous), quasi-periodic, chaotic, struck-stator, diverged, unresolved.\n"
+    "A study with [units] adds omega_rpm,omega_hz,x_um,y_um to the csv and a physical object to each json speed.\n"
     "\n"
     "Example:\n"
     "  whirl sweep reports/paper.toml --controller pd --omega 0.40:0.50:21 --direction both";
@@ -73,6 +74,8 @@ inline constexpr const char* orbit =
     "[x, y, x', y']), orbit (the Newton-refined period-n points), multipliers (Floquet, [re, im], largest\n"
     "first), lyapunov, max_radius, contact_fraction, struck_tau, transient_periods, settled, peaks\n"
     "({frequency, power_db, label}) and stats. csv: the time series tau,x,y,vx,vy of the recorded periods.\n"
+    "A study with [units] adds t_s,x_um,y_um,vx_m_s,vy_m_s,i_x_A,i_y_A to the csv and to the json a physical\n"
+    "object (rpm, µm, N) with the bearing loads (coil currents, margin to i_max, contact force, penetration).\n"
     "\n"
     "Example:\n"
     "  whirl orbit reports/paper.toml --controller pd --omega 0.475";

@@ -6,6 +6,7 @@
 #include "analysis/spectrum.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
+#include "report/machine.hpp"
 #include "report/results_json.hpp"
 #include "report/work_estimate.hpp"
 #include "study/run_settings.hpp"
@@ -43,16 +44,25 @@ int run_orbit_command(const OrbitOptions& options) {
   settings.keep_series = options.format == "csv" || study.simulation.samples_per_period > 0;
   const SpeedResult speed =
       analyse_speed(study.rotor, controller->gains, options.omega, study.simulation.initial_state, settings);
+  const PhysicalUnits* units = study.units ? &*study.units : nullptr;
   if (options.format == "csv") {
-    std::cout << "tau,x,y,vx,vy\n";
+    std::cout << (units ? "tau,x,y,vx,vy," + physical_series_header + "\n" : "tau,x,y,vx,vy\n");
     std::cout.precision(10);
     for (std::size_t i = 0; i < speed.series.size(); ++i) {
       const State& s = speed.series[i];
-      std::cout << speed.series_tau[i] << ',' << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3] << '\n';
+      std::cout << speed.series_tau[i] << ',' << s[0] << ',' << s[1] << ',' << s[2] << ',' << s[3];
+      if (units) std::cout << physical_series_row(*units, controller->gains, options.omega, speed.series_tau[i], s);
+      std::cout << '\n';
     }
     return 0;
   }
-  std::cout << orbit_json(controller->name, speed, response_peaks(study, *controller, speed)).dump(2) << '\n';
+  nlohmann::json out = orbit_json(controller->name, speed, response_peaks(study, *controller, speed));
+  if (units) {
+    out["physical"] = physical_speed_json(*units, study.rotor, speed);
+    out["physical"]["loads"] = loads_json(
+        bearing_loads(study.rotor, controller->gains, speed.Omega, speed.series_tau, speed.series), study.rotor, units);
+  }
+  std::cout << out.dump(2) << '\n';
   return 0;
 }
 

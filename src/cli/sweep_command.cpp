@@ -7,6 +7,7 @@
 #include "analysis/onset.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
+#include "report/machine.hpp"
 #include "report/report_csv.hpp"
 #include "report/results_json.hpp"
 #include "report/work_estimate.hpp"
@@ -54,14 +55,19 @@ int run_sweep_command(const SweepOptions& options) {
 
   if (options.format == "csv") {
     // The same table as the report's data/<controller>-sweep-<direction>.csv, one header for all chains.
-    for (std::size_t i = 0; i < results.size(); ++i) std::cout << sweep_table_csv(results[i], i == 0);
+    // With [units], physical columns follow the nondimensional ones (omega_rpm, omega_hz, x_um, y_um).
+    const PhysicalUnits* units = study.units ? &*study.units : nullptr;
+    for (std::size_t i = 0; i < results.size(); ++i) std::cout << sweep_table_csv(results[i], i == 0, units);
     return 0;
   }
   nlohmann::json out = {{"controller", controller->name}, {"chains", nlohmann::json::array()}};
   for (const ChainResult& chain : results) {
     const Onset onset = find_onset(study.rotor, chain, settings, sweep.onset_tol);
     nlohmann::json speeds = nlohmann::json::array();
-    for (const SpeedResult& s : chain.speeds) speeds.push_back(speed_json(s));
+    for (const SpeedResult& s : chain.speeds) {
+      speeds.push_back(speed_json(s));
+      if (study.units) speeds.back()["physical"] = physical_speed_json(*study.units, study.rotor, s);
+    }
     out["chains"].push_back({{"direction", to_string(chain.spec.direction)},
                              {"onset", onset_json(onset)},
                              {"intervals", intervals_json(regime_intervals(chain))},

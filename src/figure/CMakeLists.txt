@@ -16,6 +16,7 @@ add_library(whirl_figure STATIC
   camera.cpp
   cascade_scene.cpp
   strike_figures.cpp
-  map_figures.cpp)
+  map_figures.cpp
+  machine_figures.cpp)
 target_include_directories(whirl_figure PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_figure PUBLIC Eigen3::Eigen whirl_base PRIVATE whirl_warnings)

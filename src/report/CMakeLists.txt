@@ -14,6 +14,8 @@ add_library(whirl_report STATIC
   figure_captions.cpp
   figure_writer.cpp
   report_csv.cpp
+  machine.cpp
+  machine_figures.cpp
   report_figures.cpp
   status.cpp
   summary.cpp

@@ -136,6 +136,7 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
     d.paper_delay = c.paper_delay;
     // The study's tolerance for the delay check (paper.delay_tolerance), as report --check uses it.
     d.tolerance = study.paper.delay_tolerance;
+    d.rpm_per_omega = study.units ? study.units->rpm_scale() : 0.0;
     facts.delay = d;
   }
   if (c.split)
@@ -176,6 +177,10 @@ Finding delay_finding(const DelayFact& d) {
   f.id = "onset-delay";
   f.sentence = d.modulated + " keeps the response synchronous up to Ω = " + fixed(d.modulated_onset, 3) + ", " +
                d.baseline + " only up to " + fixed(d.baseline_onset, 3) + ": an onset delay of " + fixed(d.delay, 3);
+  if (d.rpm_per_omega > 0)  // the machine of the study's [units]
+    f.sentence += " (" + digit_groups(std::llround(d.modulated_onset * d.rpm_per_omega)) + " rpm against " +
+                  digit_groups(std::llround(d.baseline_onset * d.rpm_per_omega)) + " rpm, " +
+                  digit_groups(std::llround(d.delay * d.rpm_per_omega)) + " rpm more)";
   f.numbers = {{"baseline_onset", d.baseline_onset}, {"modulated_onset", d.modulated_onset}, {"delay", d.delay}};
   if (d.paper_delay) {
     const double diff = d.delay - *d.paper_delay;

@@ -33,7 +33,8 @@ struct DelayFact {                  // TVS against PD onsets
   std::string baseline, modulated;  // display labels
   double baseline_onset = 0.0, modulated_onset = 0.0, delay = 0.0;
   std::optional<double> paper_baseline, paper_modulated, paper_delay;
-  double tolerance = 0.01;  // agreement with the paper's two-decimal delay
+  double tolerance = 0.01;     // agreement with the paper's two-decimal delay
+  double rpm_per_omega = 0.0;  // > 0 with the study's [units]: the sentence gives the onsets in rpm too
 };
 
 struct MeanGainFact {      // the pd-mean control case

@@ -13,6 +13,7 @@
 #include "report/handout.hpp"
 #include "report/html.hpp"
 #include "report/junit.hpp"
+#include "report/machine.hpp"
 #include "report/page_context.hpp"
 #include "report/provenance.hpp"
 #include "report/publish.hpp"
@@ -83,7 +84,12 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   Stopwatch stage;
   const Comparison comparison = compare_with_paper(study, results);
   auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
-  const FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads);
+  // Units, bearing loads and the AMB standards: read from the results above (report/machine.hpp).
+  const MachineReport machine = machine_report(study, results, threads);
+  provenance.seconds["machine"] = stage.lap();
+  const FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads, &machine);
+  const std::vector<MachineTable> machine_data = machine_tables(study, results, machine);
+  for (const MachineTable& t : machine_data) write_output_file(staging.path() / "data" / t.file, t.text);
   provenance.seconds["figures"] = stage.lap();
 
   const int pages =
@@ -91,14 +97,16 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds["handout"] = stage.seconds();
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = total.seconds();
-  const nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
+  nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
+  summary_object["bearing"] = machine_summary(study, machine);
   const std::string summary = summary_object.dump(2) + "\n";
   write_output_file(staging.path() / "summary.json", summary);
   write_output_file(staging.path() / "summary.md", summary_markdown(summary_object));
   write_output_file(staging.path() / "junit.xml", junit_xml(summary_object));
   write_output_file(staging.path() / "study.toml", study.text);
-  const std::string html =
-      render_report_html(page_context(study, results, comparison, figures, provenance, summary), templates);
+  nlohmann::json page = page_context(study, results, comparison, figures, provenance, summary);
+  page["machine"] = machine_context(study, machine, machine_data);
+  const std::string html = render_report_html(page, templates);
   write_output_file(staging.path() / "index.html", html);
   // The marker goes last: a folder that has it is a complete report.
   write_output_file(staging.path() / report_marker, report_marker_text(study.name));

@@ -27,21 +27,36 @@ void append_g10(std::string& out, double v) {
 
 }  // namespace
 
-std::string sweep_table_csv(const ChainResult& chain, bool header) {
+std::string sweep_table_csv(const ChainResult& chain, bool header, const PhysicalUnits* units) {
   std::string csv;
-  if (header) csv += "omega,direction,class,period,x,y\n";
+  if (header)
+    csv += units ? "omega,direction,class,period,x,y,omega_rpm,omega_hz,x_um,y_um\n"
+                 : "omega,direction,class,period,x,y\n";
   for (const SpeedResult& s : chain.speeds) {
     const ResponseClass& c = s.classification.response;
     std::string head;
     append_g10(head, s.Omega);
     head.append(",").append(to_string(chain.spec.direction)).append(",").append(c.label()).append(",");
     if (c.kind == ResponseKind::periodic) head += std::to_string(c.period);
-    if (s.section.empty()) csv.append(head).append(",,\n");  // struck the stator: no section points
+    std::string speed_units;  // ,rpm,Hz after x, y
+    if (units) {
+      speed_units += ',';
+      append_g10(speed_units, units->rpm(s.Omega));
+      speed_units += ',';
+      append_g10(speed_units, units->hz(s.Omega));
+    }
+    if (s.section.empty()) csv.append(head).append(",,").append(speed_units).append(units ? ",,\n" : "\n");  // struck
     for (const State& p : s.section) {
       csv.append(head).append(",");
       append_g10(csv, p[0]);
       csv += ',';
       append_g10(csv, p[1]);
+      if (units) {
+        csv.append(speed_units).append(",");
+        append_g10(csv, units->micrometres(p[0]));
+        csv += ',';
+        append_g10(csv, units->micrometres(p[1]));
+      }
       csv += '\n';
     }
   }

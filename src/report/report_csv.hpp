@@ -5,13 +5,15 @@
 #include <string>
 
 #include "figure/builders.hpp"
+#include "model/units.hpp"
 #include "report/runs.hpp"
 
 namespace whirl {
 
 // Every section point of one sweep (data/<controller>-sweep-<dir>.csv); `whirl sweep --format csv` prints
-// the same rows, so the two never disagree. Ω and the points with 10 significant digits.
-std::string sweep_table_csv(const ChainResult& chain, bool header = true);
+// the same rows, so the two never disagree. Ω and the points with 10 significant digits. With the machine's
+// units the rows go on with omega_rpm, omega_hz, x_um, y_um (each the nondimensional value times its scale).
+std::string sweep_table_csv(const ChainResult& chain, bool header = true, const PhysicalUnits* units = nullptr);
 
 // The stability pass's continued branches (data/<controller>-branch.csv): one row per arc point, in arc
 // order — branch (0 the period-1 branch, 1, 2, … the period-2 branches off its period doublings), period,

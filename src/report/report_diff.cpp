@@ -165,14 +165,15 @@ SweepTable parse_sweep_csv(const std::string& text, const std::string& name) {
   std::istringstream in(text);
   std::string line;
   int number = 1;
-  if (!std::getline(in, line) || line != sweep_header)
+  // A study with [units] appends physical columns (omega_rpm, …, docs/interfaces.md); the first six are the same.
+  if (!std::getline(in, line) || !(line == sweep_header || line.starts_with(std::string(sweep_header) + ",")))
     throw DiffInputError(name + ":1: not a sweep table (the header must read " + sweep_header + ")");
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
     const std::vector<std::string> f = split(line, ',');
     const std::string where = name + ":" + std::to_string(number) + ": ";
-    if (f.size() != 6)
+    if (f.size() < 6)
       throw DiffInputError(where + "expected 6 fields (" + sweep_header + "), got " + std::to_string(f.size()));
     const std::optional<double> omega = parse_number(f[0]);
     if (!omega || *omega <= 0.0) throw DiffInputError(where + "omega must be a number > 0 (got " + f[0] + ")");

@@ -13,6 +13,7 @@
 #include "report/bifurcation_text.hpp"
 #include "report/figure_captions.hpp"
 #include "report/figure_writer.hpp"
+#include "report/machine_figures.hpp"
 #include "report/map_output.hpp"
 #include "report/map_study.hpp"
 #include "report/report_csv.hpp"
@@ -458,11 +459,12 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 }
 
 // data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
-void add_sweep_tables(const StudyResults& results, FigureWriter& writer) {
+void add_sweep_tables(const Study& study, const StudyResults& results, FigureWriter& writer) {
+  const PhysicalUnits* units = study.units ? &*study.units : nullptr;  // physical columns beside the others
   for (const ControllerResults& r : results.controllers) {
     for (const ChainResult& chain : r.chains)
       writer.add_table(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv",
-                       [&chain] { return sweep_table_csv(chain); });
+                       [&chain, units] { return sweep_table_csv(chain, true, units); });
     if (r.stability && r.stability->ran)
       writer.add_table(branch_table_stem(r.spec.name) + ".csv",
                        [&pass = *r.stability] { return branch_table_csv(pass); });
@@ -509,12 +511,13 @@ void number_figures(FigureSet& set, const Study& study) {
 }  // namespace
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
-                       Renderer3D& renderer3d, int threads) {
+                       Renderer3D& renderer3d, int threads, const MachineReport* machine) {
   FigureSet set;
   FigureWriter writer(study, out, renderer3d);
-  add_sweep_tables(results, writer);
+  add_sweep_tables(study, results, writer);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, set);
   comparison_figures(study, results, writer, set);
+  if (machine) add_machine_figures(study, results, *machine, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),

@@ -13,10 +13,13 @@
 
 namespace whirl {
 
+struct MachineReport;
+
 // Build and render every figure the study asks for, rendering on up to `threads` workers (the files are the
 // same for any count); writes figure files into out/figures and CSVs into out/data (both created). Throws
 // std::runtime_error if a file cannot be written.
+// With `machine` (report/machine.hpp) the sensitivity, loads and coil-current figures are added too.
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
-                       Renderer3D& renderer3d, int threads = 1);
+                       Renderer3D& renderer3d, int threads = 1, const MachineReport* machine = nullptr);
 
 }  // namespace whirl

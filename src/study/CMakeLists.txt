@@ -4,6 +4,7 @@ add_library(whirl_study STATIC
   toml_reader.cpp
   overrides.cpp
   study.cpp
+  units_reader.cpp
   run_settings.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_study PUBLIC whirl_analysis whirl_integrate whirl_model whirl_figure

@@ -15,6 +15,7 @@
 #include "study/overrides.hpp"
 #include "study/run_settings.hpp"
 #include "study/toml_reader.hpp"
+#include "study/units_reader.hpp"
 
 namespace whirl {
 
@@ -528,7 +529,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
 
   const Section top(file, &root, &root, "");
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
-             "stability", "paper", "map"});
+             "stability", "paper", "map", "units", "standards"});
   const Section report = top.sub("report");
   report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
@@ -557,6 +558,8 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   read_stability(top, study);
   read_paper(top, study);
   read_maps(top, study);
+  read_units(top, study);
+  read_standards(top, study);
   return study;
 }
 

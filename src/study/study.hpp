@@ -18,6 +18,8 @@
 #include "figure/poincare_plane.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
+#include "model/units.hpp"
+#include "study/standards_spec.hpp"
 #include "study/study_error.hpp"
 
 namespace whirl {
@@ -146,8 +148,10 @@ struct Study {
   StabilitySpec stability;
   PaperClaims paper;
   HandoutSpec handout;
-  std::vector<MapRequest> maps;  // [[map]], file order
-  int jobs = 0;                  // worker threads, 0 = all cores
+  std::vector<MapRequest> maps;        // [[map]], file order
+  std::optional<PhysicalUnits> units;  // [units]: none, the report stays nondimensional
+  StandardsSpec standards;             // [standards]: ISO 14839-2/-3 zone limits
+  int jobs = 0;                        // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };

@@ -13,4 +13,6 @@ whirl_test(analysis_tests
     param_map_test.cpp
     parallel_test.cpp
     arclength_test.cpp
+    bearing_loads_test.cpp
+    sensitivity_test.cpp
   LIBS whirl::core)

@@ -28,3 +28,9 @@ whirl_test(map_command_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(map_command_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
 add_dependencies(map_command_tests whirl)
+
+whirl_test(units_command_tests
+  SOURCES units_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(units_command_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
+add_dependencies(units_command_tests whirl)

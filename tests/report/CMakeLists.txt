@@ -30,3 +30,7 @@ whirl_test(map_tests
 whirl_test(report_figures_tests
   SOURCES report_figures_test.cpp figure_captions_test.cpp figure_writer_test.cpp report_csv_test.cpp
   LIBS whirl_report)
+
+whirl_test(machine_tests
+  SOURCES machine_test.cpp
+  LIBS whirl_report)
