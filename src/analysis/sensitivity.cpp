@@ -1,11 +1,12 @@
 #include "analysis/sensitivity.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace whirl {
 
@@ -25,17 +26,22 @@ double scan_limit(const RotorParams& rotor, double Kp_max) {
   return 4.0 * std::sqrt(std::max(Kp_max - negative_stiffness(rotor), 0.0) + 1.0);
 }
 
-// Maximise f over [0, hi]: a uniform scan, then golden-section search in the best point's bracket.
-SensitivityPeak maximise(const std::function<double(double)>& f, double hi) {
-  constexpr int scan = 512;
-  const double h = hi / scan;
-  int best = 0;
+// Maximise f over [0, hi]: a uniform scan of `scan` intervals plus the given extra points, then a golden-section
+// search in the bracket of the best point.
+SensitivityPeak maximise(const std::function<double(double)>& f, double hi, int scan,
+                         const std::vector<double>& extra = {}) {
+  std::vector<double> at;
+  for (int i = 0; i <= scan; ++i) at.push_back(hi * i / scan);
+  for (double w : extra)
+    if (w > 0.0 && w < hi) at.push_back(w);
+  std::sort(at.begin(), at.end());
+  std::size_t best = 0;
   double best_value = -1.0;
-  for (int i = 0; i <= scan; ++i) {
-    const double v = f(i * h);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const double v = f(at[i]);
     if (v > best_value) best_value = v, best = i;
   }
-  double a = std::max(0.0, (best - 1) * h), b = std::min(hi, (best + 1) * h);
+  double a = at[best > 0 ? best - 1 : 0], b = at[std::min(best + 1, at.size() - 1)];
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = f(c), fd = f(d);
@@ -48,7 +54,7 @@ SensitivityPeak maximise(const std::function<double(double)>& f, double hi) {
   }
   const double mid = 0.5 * (a + b), fm = f(mid);
   if (fm >= best_value) return {fm, mid};
-  return {best_value, best * h};
+  return {best_value, at[best]};
 }
 
 }  // namespace
@@ -71,21 +77,30 @@ double harmonic_sensitivity_gain(const RotorParams& rotor, const ControllerGains
     if (row > 0) M(row, row - 1) += g * half_P2;
     if (row + 1 < n) M(row, row + 1) += g * half_P2;
   }
-  // ‖(I + GC)⁻¹‖₂ = 1 / σ_min(I + GC).
-  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(M);
-  const double smallest = svd.singularValues()(n - 1);
-  return smallest > 0.0 ? 1.0 / smallest : std::numeric_limits<double>::infinity();
+  // ‖(I + GC)⁻¹‖₂ = 1 / σ_min(I + GC), σ_min² the smallest eigenvalue of the Hermitian (I + GC)ᴴ(I + GC): an
+  // eigenvalue solver, a tenth of a complex SVD's cost; its error, ε λ_max / λ_min relative, stays below 1e-10 for
+  // any gain the zones can tell apart.
+  const Eigen::MatrixXcd H = M.adjoint() * M;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eigen(H, Eigen::EigenvaluesOnly);
+  const double smallest = eigen.eigenvalues()(0);
+  return smallest > 0.0 ? 1.0 / std::sqrt(smallest) : std::numeric_limits<double>::infinity();
 }
 
 SensitivityPeak sensitivity_peak(const RotorParams& rotor, double Kp, double d) {
-  return maximise([&](double w) { return std::abs(sensitivity(rotor, Kp, d, w)); }, scan_limit(rotor, Kp));
+  return maximise([&](double w) { return std::abs(sensitivity(rotor, Kp, d, w)); }, scan_limit(rotor, Kp), 512);
 }
 
 SensitivityPeak harmonic_sensitivity_peak(const RotorParams& rotor, const ControllerGains& gains, double Omega,
                                           int harmonics) {
   const double Kp_max = gains.mean_gain() + (gains.kind == ControllerKind::tvs ? std::fabs(gains.P2) : 0.0);
-  return maximise([&](double w) { return harmonic_sensitivity_gain(rotor, gains, Omega, w, harmonics); },
-                  scan_limit(rotor, Kp_max));
+  const double hi = scan_limit(rotor, Kp_max);
+  // The lifted gain peaks where a harmonic ω + nΩ meets a resonance of the mean-gain loop: scan coarsely, and at
+  // those frequencies too, so that a narrow peak between scan points is not missed.
+  const double resonance = sensitivity_peak(rotor, gains.mean_gain(), gains.d).omega;
+  std::vector<double> extra;
+  for (int n = -harmonics; n <= harmonics; ++n) extra.push_back(std::fabs(resonance + n * Omega));
+  return maximise([&](double w) { return harmonic_sensitivity_gain(rotor, gains, Omega, w, harmonics); }, hi, 128,
+                  extra);
 }
 
 char zone_of(double value, const std::array<double, 3>& limits) {

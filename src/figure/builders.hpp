@@ -137,6 +137,7 @@ struct ContactCurve {
 struct ContactInput {
   std::vector<ContactCurve> curves;
   double clearance = 0.5;
+  std::vector<double> zone_radii;  // ISO 14839-2 limits A/B, B/C, C/D as radii / g0, drawn dotted (none: not drawn)
   std::string title;
 };
 Figure contact_figure(const ContactInput& in, Preset preset = Preset::screen);

@@ -53,10 +53,10 @@ Figure sensitivity_figure(const SensitivityInput& in, Preset preset) {
   }
   const char* names[] = {"A/B", "B/C", "C/D"};
   for (int i = 0; i < 3; ++i)
-    ax.series.push_back(level(in.zones[i], i == 2 ? palette::vermillion : palette::dark_grey, LineStyle::dashed,
+    ax.series.push_back(level(in.zones[i], palette::dark_grey, i == 2 ? LineStyle::dash_dot : LineStyle::dashed,
                               std::string(names[i]) + " " + decimal_text(in.zones[i]) + " (" +
                                   fixed(20 * std::log10(in.zones[i]), 1) + " dB)"));
-  ax.y.min = 0.3;
+  ax.y.min = 0.5;
   ax.y.max = top * 1.3;
   ax.x.min = 0.0;
   if (right > 0) ax.x.max = right;
@@ -88,24 +88,24 @@ Figure loads_figure(const LoadsInput& in, Preset preset) {
   for (const LoadsCurve& c : in.curves) {
     const ControllerLook& look = c.controller;
     if (!c.sweep_coil_peak.empty()) {
-      current.series.push_back(LineSeries{.label = "",
+      current.series.push_back(LineSeries{.label = look.label,
                                           .x = c.sweep_omega,
                                           .y = c.sweep_coil_peak,
                                           .colour = look.colour,
                                           .width_scale = 1.0,
                                           .style = look.line,
-                                          .data_label = look.label + " sweep",
+                                          .data_label = "",
                                           .in_data = true});
       for (double v : c.sweep_coil_peak)
         if (std::isfinite(v)) top = std::max(top, v);
     }
-    current.series.push_back(ScatterSeries{.label = look.label,
+    current.series.push_back(ScatterSeries{.label = c.sweep_coil_peak.empty() ? look.label : "",
                                            .x = c.detail_omega,
                                            .y = c.detail_coil_peak,
                                            .colour = look.colour,
                                            .size_scale = 3.0,
                                            .shape = look.marker,
-                                           .data_label = "",
+                                           .data_label = look.label + " detail",
                                            .in_data = true});
     contact.series.push_back(LineSeries{.label = "",
                                         .x = c.sweep_omega,
@@ -128,8 +128,8 @@ Figure loads_figure(const LoadsInput& in, Preset preset) {
     for (double v : c.detail_coil_peak)
       if (std::isfinite(v)) top = std::max(top, v);
   }
-  current.series.push_back(level(in.i_max, palette::vermillion, LineStyle::dashed,
-                                 "i_max = " + decimal_text(in.i_max) +
+  current.series.push_back(level(in.i_max, palette::dark_grey, LineStyle::dash_dot,
+                                 "i_{max} = " + decimal_text(in.i_max) +
                                      (in.current_scale > 0 ? " (" + sig3(in.i_max * in.current_scale) + " A)" : "")));
   current.y.max = top * 1.15;
   if (hi > lo) current.x.min = contact.x.min = lo, current.x.max = contact.x.max = hi;
@@ -164,7 +164,7 @@ Figure current_history_figure(const CurrentHistoryInput& in, Preset preset) {
                                    .in_data = true});
     for (double v : in.coil[k]) lo = std::min(lo, v), top = std::max(top, v);
   }
-  ax.series.push_back(level(in.i_max, palette::vermillion, LineStyle::dashed, "i_max"));
+  ax.series.push_back(level(in.i_max, palette::dark_grey, LineStyle::dashed, "i_{max}"));
   ax.series.push_back(level(0.0, palette::dark_grey, LineStyle::dotted, "0"));
   ax.y.min = lo - 0.05 * (top - lo);
   ax.y.max = top + 0.1 * (top - lo);

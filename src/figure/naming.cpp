@@ -23,13 +23,16 @@ std::string_view kind_name(FigureKind kind) {
     case FigureKind::orbit_3d: return "orbit-3d";
     case FigureKind::waterfall: return "waterfall";
     case FigureKind::radius: return "radius";
+    case FigureKind::sensitivity: return "sensitivity";
+    case FigureKind::loads: return "loads";
+    case FigureKind::currents: return "currents";
   }
   return "figure";
 }
 
 std::vector<FigureKind> all_figure_kinds() {
   std::vector<FigureKind> kinds;
-  for (int k = 0; k <= static_cast<int>(FigureKind::radius); ++k) kinds.push_back(static_cast<FigureKind>(k));
+  for (int k = 0; k <= static_cast<int>(FigureKind::currents); ++k) kinds.push_back(static_cast<FigureKind>(k));
   return kinds;
 }
 

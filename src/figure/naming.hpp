@@ -20,10 +20,13 @@ enum class FigureKind {
   contact,
   mathieu,
   multipliers,
-  regimes,    // regime strip (a comparison figure: compare-regimes)
-  orbit_3d,   // the whirl orbit unrolled along τ (3D)
-  waterfall,  // the full-spectrum cascade as a 2D colour map (vector formats)
-  radius,     // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  regimes,      // regime strip (a comparison figure: compare-regimes)
+  orbit_3d,     // the whirl orbit unrolled along τ (3D)
+  waterfall,    // the full-spectrum cascade as a 2D colour map (vector formats)
+  radius,       // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  sensitivity,  // ISO 14839-3 sensitivity of each controller's loop (compare-sensitivity)
+  loads,        // bearing loads against Ω (compare-loads)
+  currents,     // demanded coil currents against τ at a detail speed
 };
 
 // Every kind, in declaration order.

@@ -147,6 +147,15 @@ Figure contact_figure(const ContactInput& in, Preset preset) {
                                      .width_scale = 0.8,
                                      .style = LineStyle::dashed,
                                      .tag = "c/g₀ = " + decimal_text(in.clearance)});
+  const char* zone_names[] = {"A/B", "B/C", "C/D"};
+  for (std::size_t i = 0; i < in.zone_radii.size() && i < 3; ++i)
+    radius.series.push_back(MarkerLine{.label = "",
+                                       .vertical = false,
+                                       .value = in.zone_radii[i],
+                                       .colour = palette::grey,
+                                       .width_scale = 0.6,
+                                       .style = LineStyle::dotted,
+                                       .tag = zone_names[i]});
   if (hi > lo) radius.x.min = fraction.x.min = lo, radius.x.max = fraction.x.max = hi;
   fig.axes.push_back(std::move(radius));
   fig.axes.push_back(std::move(fraction));

@@ -7,6 +7,7 @@
 #include "figure/figure_csv.hpp"
 #include "render/output_file.hpp"
 #include "render/text.hpp"
+#include "report/machine_figures.hpp"
 
 namespace whirl {
 
@@ -22,6 +23,7 @@ FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out,
 void FigureWriter::add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
                        std::string caption, bool handout, std::optional<std::string> csv) {
   fig.style.font_family = study_.figures.font;
+  if (study_.units) label_physical_axes(fig, *study_.units);  // "(1 = 3,020 rpm)" beside Ω, … (report/machine_figures)
   // A study's own size applies to single-panel figures; stacked comparisons keep their proportions.
   if (study_.figures.width_pt > 0 && fig.rows * fig.cols == 1) {
     fig.width_pt = study_.figures.width_pt;

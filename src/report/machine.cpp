@@ -286,30 +286,6 @@ std::string sweep_loads_csv(const Study& study, const ControllerResults& r, cons
   return csv;
 }
 
-std::string sensitivity_csv(const Study& study, const MachineReport& machine) {
-  const std::optional<PhysicalUnits>& u = machine.units;
-  std::string csv =
-      "# ISO 14839-3: |S(jω)| = |1/(1 + G C)| of each controller's loop linearised about the centre, "
-      "G = 1/(s² − (1 + α/2)), C = Kp + d s with Kp its mean gain; omega in units of ω_n.\n";
-  csv += "omega";
-  for (const ControllerSpec& c : study.controllers) csv.append(",").append(c.name + "_abs_S");
-  if (u) csv += ",frequency_hz";
-  csv += '\n';
-  double top = 0.0;
-  for (const ControllerSensitivity& s : machine.sensitivity) top = std::max(top, 3.0 * s.mean.omega);
-  top = std::max(top, 2.0);
-  constexpr int n = 400;
-  for (int k = 0; k <= n; ++k) {
-    const double w = top * k / n;
-    csv += g10(w);
-    for (const ControllerSpec& c : study.controllers)
-      csv.append(",").append(g10(std::abs(sensitivity(study.rotor, c.gains.mean_gain(), c.gains.d, w))));
-    if (u) csv.append(",").append(g10(u->hz(w)));
-    csv += '\n';
-  }
-  return csv;
-}
-
 nlohmann::json physical_speed_json(const PhysicalUnits& u, const RotorParams& rotor, const SpeedResult& s) {
   const bool hit = s.section.empty() || struck(s);
   return {{"omega_rpm", u.rpm(s.Omega)},
@@ -373,7 +349,6 @@ nlohmann::json loads_json(const BearingLoads& l, const RotorParams& rotor, const
 std::vector<MachineTable> machine_tables(const Study& study, const StudyResults& results, const MachineReport& m) {
   std::vector<MachineTable> out;
   out.push_back({"loads.csv", loads_csv(study, m), "bearing loads at each detail speed"});
-  out.push_back({"sensitivity.csv", sensitivity_csv(study, m), "|S(jω)| of each controller's linearised loop"});
   for (std::size_t i = 0; i < results.controllers.size() && i < m.zones.size(); ++i) {
     const ControllerResults& r = results.controllers[i];
     out.push_back({r.spec.name + "-sweep-loads.csv",
@@ -420,6 +395,11 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
                      {"D", ranges_in_zone(z, 'D', u)}});
   }
   ctx["headline"] = headline;
+  std::string headline_text;
+  for (const ControllerZones& z : m.zones)
+    headline_text += (headline_text.empty() ? "" : "; ") + z.label + " " +
+                     (z.widest_ab ? range_text(*z.widest_ab, u) : std::string("none"));
+  ctx["headline_text"] = headline_text;
   ctx["zones"] = zones;
 
   nlohmann::json sens = nlohmann::json::array();

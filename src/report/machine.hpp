@@ -83,10 +83,8 @@ std::string loads_csv(const Study& study, const MachineReport& machine);
 // and magnet force of the short run (SweepLoads).
 std::string sweep_loads_csv(const Study& study, const ControllerResults& r, const ControllerZones& zones,
                             const SweepLoads& loads = {});
-// data/sensitivity.csv: |S(jω)| of each controller's mean-gain loop on a frequency grid.
-std::string sensitivity_csv(const Study& study, const MachineReport& machine);
 
-// The report's data/ files of the machine: loads.csv, sensitivity.csv, <controller>-sweep-loads.csv.
+// The report's data/ files of the machine: loads.csv and <controller>-sweep-loads.csv.
 struct MachineTable {
   std::string file;  // "loads.csv"
   std::string text;

@@ -14,10 +14,24 @@ namespace whirl {
 namespace {
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
-constexpr int history_periods = 4;  // forcing periods shown in a coil-current history
+constexpr int history_periods = 2;  // forcing periods shown in a coil-current history
 
 ControllerLook look_at(const Study& study, std::size_t index) {
   return controller_look(index, study.controllers[index].label);
+}
+
+// ω/ω_n from 0 to `top`: uniform, plus a fine run around `peak` so that the drawn peak is the stated one.
+std::vector<double> frequency_grid(double top, double peak) {
+  constexpr int uniform = 200, fine = 40;
+  std::vector<double> w;
+  for (int k = 0; k <= uniform; ++k) w.push_back(top * k / uniform);
+  const double half = 2.0 * top / uniform;
+  for (int k = 0; k <= fine; ++k) {
+    const double v = peak - half + 2.0 * half * k / fine;
+    if (v > 0.0 && v < top) w.push_back(v);
+  }
+  std::sort(w.begin(), w.end());
+  return w;
 }
 
 void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWriter& writer, FigureSet& set) {
@@ -26,7 +40,6 @@ void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWr
   in.hz_per_omega = m.units ? m.units->hz_scale() : 0.0;
   double top = 2.0;
   for (const ControllerSensitivity& s : m.sensitivity) top = std::max(top, 3.0 * s.mean.omega);
-  constexpr int n = 600;
   std::string lifted_note;
   for (std::size_t i = 0; i < study.controllers.size() && i < m.sensitivity.size(); ++i) {
     const ControllerSpec& c = study.controllers[i];
@@ -34,29 +47,27 @@ void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWr
     SensitivityCurve curve;
     curve.controller = look_at(study, i);
     curve.label = c.label + (s.periodic ? ", mean gain" : "");
-    for (int k = 0; k <= n; ++k) {
-      const double w = top * k / n;
-      curve.omega.push_back(w);
+    curve.omega = frequency_grid(top, s.mean.omega);
+    for (double w : curve.omega)
       curve.gain.push_back(std::abs(sensitivity(study.rotor, c.gains.mean_gain(), c.gains.d, w)));
-    }
     in.curves.push_back(curve);
     if (s.periodic && !s.omega.empty() && std::isfinite(s.lifted_max)) {
       SensitivityCurve lifted;
       lifted.controller = curve.controller;
       lifted.style = LineStyle::dotted;
       lifted.label = c.label + ", harmonic at Ω = " + fixed(s.lifted_at, 3);
-      for (int k = 0; k <= n; ++k) {
-        const double w = top * k / n;
-        lifted.omega.push_back(w);
+      const double peak = harmonic_sensitivity_peak(study.rotor, c.gains, s.lifted_at, m.harmonics).omega;
+      lifted.omega = frequency_grid(top, peak);
+      for (double w : lifted.omega)
         lifted.gain.push_back(harmonic_sensitivity_gain(study.rotor, c.gains, s.lifted_at, w, m.harmonics));
-      }
       in.curves.push_back(lifted);
       lifted_note += " The dotted curve is " + c.label +
                      "'s harmonic (lifted) sensitivity, its largest singular value over ±" +
                      std::to_string(m.harmonics) + " harmonics, at the sweep speed where its peak is largest.";
     }
   }
-  writer.add(set, sensitivity_figure(in, writer.preset()), "compare-sensitivity", "compare", std::nullopt,
+  writer.add(set, sensitivity_figure(in, writer.preset()), compare_stem(FigureKind::sensitivity), "compare",
+             std::nullopt,
              "Sensitivity |S(jω)| = |1/(1 + G C)| of each controller's loop linearised about the centre (plant "
              "1/(s² − (1 + α/2)), law Kp + d s with the mean gain), against the ISO 14839-3 zone limits." +
                  lifted_note,
@@ -92,7 +103,7 @@ void add_loads_figure(const Study& study, const StudyResults& results, const Mac
     in.curves.push_back(c);
   }
   writer.add(
-      set, loads_figure(in, writer.preset()), "compare-loads", "compare", std::nullopt,
+      set, loads_figure(in, writer.preset()), compare_stem(FigureKind::loads), "compare", std::nullopt,
       "Bearing loads against speed: the peak demanded coil current along the main sweep (lines, over a short run "
       "from each speed's first section point) and at each detail speed (markers), with the amplifier's limit "
       "model.saturation.i_max dashed; and the peak auxiliary-bearing contact force Kc (r − c) "
@@ -123,8 +134,8 @@ void add_current_histories(const Study& study, const StudyResults& results, cons
         in.tau.push_back(s.series_tau[k]);
         for (int j = 0; j < 4; ++j) in.coil[j].push_back(coil[j]);
       }
-      writer.add(set, current_history_figure(in, writer.preset()), r.spec.name + "-currents-" + format_omega(s.Omega),
-                 r.spec.name, s.Omega,
+      writer.add(set, current_history_figure(in, writer.preset()),
+                 figure_stem(r.spec.name, FigureKind::currents, s.Omega), r.spec.name, s.Omega,
                  "The demanded coil currents 1 ∓ i_x, 1 ∓ i_y of " + r.spec.label + " at Ω = " + decimal_text(s.Omega) +
                      " over the last " + std::to_string(history_periods) +
                      " recorded forcing periods (before any clipping), with 0 and i_max: a unipolar amplifier gives "
@@ -134,13 +145,40 @@ void add_current_histories(const Study& study, const StudyResults& results, cons
   }
 }
 
+std::string sig3(double v) {
+  const double a = std::fabs(v);
+  if (a == 0.0) return "0";
+  if (a >= 1000.0) return digit_groups(std::llround(v));
+  return fixed(v, std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 6));
+}
+
+void label_axis(Axis& axis, const PhysicalUnits& u) {
+  if (axis.label.empty() || axis.label.find("(1 = ") != std::string::npos) return;
+  const std::string& k = axis.key;
+  if (k == "omega" && axis.label.starts_with("Ω"))
+    axis.label += " (1 = " + digit_groups(std::llround(u.rpm(1.0))) + " rpm)";
+  else if (k == "frequency" && axis.label.starts_with("ω/ω_n"))
+    axis.label += " (1 = " + sig3(u.hz(1.0)) + " Hz)";
+  else if ((k == "x" || k == "y" || k == "r" || k == "max_radius") && axis.label.find("g₀") != std::string::npos)
+    axis.label += " (1 = " + sig3(u.micrometres(1.0)) + " µm)";
+  else if (k == "tau" && axis.label.starts_with("τ"))
+    axis.label += " (1 = " + sig3(u.seconds(1.0) * 1e3) + " ms)";
+}
+
 }  // namespace
+
+void label_physical_axes(Figure& fig, const PhysicalUnits& units) {
+  for (Axes& a : fig.axes) {
+    label_axis(a.x, units);
+    label_axis(a.y, units);
+  }
+}
 
 void add_machine_figures(const Study& study, const StudyResults& results, const MachineReport& machine,
                          FigureWriter& writer, FigureSet& set) {
-  add_sensitivity_figure(study, machine, writer, set);
-  add_loads_figure(study, results, machine, writer, set);
-  add_current_histories(study, results, machine, writer, set);
+  if (study.figures.wants(FigureKind::sensitivity)) add_sensitivity_figure(study, machine, writer, set);
+  if (study.figures.wants(FigureKind::loads)) add_loads_figure(study, results, machine, writer, set);
+  if (study.figures.wants(FigureKind::currents)) add_current_histories(study, results, machine, writer, set);
 }
 
 }  // namespace whirl

@@ -11,4 +11,8 @@ namespace whirl {
 void add_machine_figures(const Study& study, const StudyResults& results, const MachineReport& machine,
                          FigureWriter& writer, FigureSet& set);
 
+// With the study's units, every axis in Ω, ω/ω_n, a length / g0 or τ also says what 1 is in rpm, Hz, µm or ms:
+// "Ω = ω/ω_n (1 = 3,020 rpm)". Axes that already give it are left alone.
+void label_physical_axes(Figure& fig, const PhysicalUnits& units);
+
 }  // namespace whirl

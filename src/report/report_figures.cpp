@@ -437,8 +437,11 @@ void add_contact_figure(const Study& study, const StudyResults& results, FigureW
     }
     in.curves.push_back(curve);
   }
+  for (double z : study.standards.vibration_zones) in.zone_radii.push_back(z * study.rotor.clearance);
   writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
-             contact_caption(parameters_text(study)), true);
+             contact_caption(parameters_text(study)) +
+                 " Dotted: the ISO 14839-2 zone limits A/B, B/C, C/D (fractions of c, [standards]).",
+             true);
 }
 
 void add_compare_multipliers_figure(const Study& study, const StudyResults& results, FigureWriter& writer,

@@ -51,10 +51,11 @@ struct DetailSpec {
 
 // Every figure kind a study may ask for ([figures] include, by kind_name), in report order. The 3D orbit and
 // r(τ) come with the orbit.
-inline constexpr std::array<FigureKind, 12> figure_kinds{
+inline constexpr std::array<FigureKind, 15> figure_kinds{
     FigureKind::bifurcation_x, FigureKind::bifurcation_y, FigureKind::orbit,       FigureKind::spectrum,
     FigureKind::full_spectrum, FigureKind::poincare,      FigureKind::cascade,     FigureKind::waterfall,
-    FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes};
+    FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes,
+    FigureKind::sensitivity,   FigureKind::loads,         FigureKind::currents};
 
 struct FigureSpec {
   Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"

@@ -111,5 +111,25 @@ TEST(BearingLoads, SaturationMarginIsZeroExactlyWhenTheClipEventsFire) {
   }
 }
 
+// A sweep speed keeps only its section points; one period run from the first of them must give the loads of the
+// period-1 attractor the recorded series shows (the same samples, up to the integration's tolerance).
+TEST(BearingLoads, ShortRunFromASectionPointReproducesTheAttractorsLoads) {
+  const ControllerGains tvs{ControllerKind::tvs, 0.0, 1.8, 0.05, 0.045};
+  SweepSettings settings;
+  settings.keep_series = true;
+  settings.simulation.section_points = 8;
+  RotorParams rotor;
+  const double Omega = 0.55;
+  const SpeedResult speed = analyse_speed(rotor, tvs, Omega, State::Zero(), settings);
+  ASSERT_EQ(speed.classification.response.label(), "period-1");
+  const BearingLoads recorded = bearing_loads(rotor, tvs, Omega, speed.series_tau, speed.series);
+  const BearingLoads rerun = orbit_loads(rotor, tvs, Omega, speed.section.front(), 1, settings.simulation);
+  EXPECT_EQ(rerun.samples, settings.simulation.samples_per_period);
+  EXPECT_NEAR(rerun.coil_max, recorded.coil_max, 1e-6);
+  EXPECT_NEAR(rerun.coil_min, recorded.coil_min, 1e-6);
+  EXPECT_NEAR(rerun.coil_rms[0], recorded.coil_rms[0], 1e-6);
+  EXPECT_NEAR(rerun.magnet_force_peak, recorded.magnet_force_peak, 1e-6);
+}
+
 }  // namespace
 }  // namespace whirl

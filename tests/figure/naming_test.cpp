@@ -59,7 +59,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
       return std::isdigit(static_cast<unsigned char>(c));
     })) << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 14u);
+  EXPECT_EQ(all_figure_kinds().size(), 17u);
 }
 
 TEST(FigureNaming, EveryKindIsFoundByItsName) {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "report/findings.hpp"
 #include "report/report_csv.hpp"
 #include "report/report_diff.hpp"
 #include "synthetic_study.hpp"
@@ -183,6 +184,17 @@ TEST(Machine, LoadsTableCarriesPhysicalColumnsWithUnits) {
   EXPECT_NEAR(column("coil_max_A"), column("coil_max") * 2.0, 1e-9 * column("coil_max_A"));
   EXPECT_NEAR(column("omega_rpm"), 0.5 * example().rpm_scale(), 1e-9 * 1500);
   EXPECT_EQ(column("contact_fraction"), 1.0);
+}
+
+TEST(Machine, OnsetFindingGivesRpmWithUnitsOnly) {
+  FindingFacts facts;
+  facts.delay = DelayFact{"PD", "TVS", 0.425, 0.705, 0.28, 0.42, 0.70, 0.28, 0.0102};
+  const std::string plain = word_findings(facts).front().sentence;
+  EXPECT_EQ(plain.find("rpm"), std::string::npos) << plain;
+  facts.delay->rpm_per_omega = example().rpm_scale();  // 3,019.75 rpm per unit Ω
+  const std::string machine = word_findings(facts).front().sentence;
+  EXPECT_NE(machine.find("(2,129 rpm against 1,283 rpm, 846 rpm more)"), std::string::npos) << machine;
+  EXPECT_EQ(machine.substr(0, plain.find(" against")), plain.substr(0, plain.find(" against")));
 }
 
 }  // namespace

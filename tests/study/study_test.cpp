@@ -274,7 +274,7 @@ TEST_F(StudyFile, UnknownKeysAreErrorsWherever) {
   EXPECT_EQ(error_of("zzz = 1\naaa = 2\n" + minimal),
             "FILE:1:1: unknown key zzz (a study takes title, description, "
             "report, model, controller, simulation, sweep, detail, figures, "
-            "stability, paper, map)");
+            "stability, paper, map, units, standards)");
 }
 
 TEST_F(StudyFile, WrongTypesAreErrors) {
