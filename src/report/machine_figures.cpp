@@ -47,6 +47,7 @@ void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWr
     SensitivityCurve curve;
     curve.controller = look_at(study, i);
     curve.label = c.label + (s.periodic ? ", mean gain" : "");
+    curve.style = curve.controller.line;
     curve.omega = frequency_grid(top, s.mean.omega);
     for (double w : curve.omega)
       curve.gain.push_back(std::abs(sensitivity(study.rotor, c.gains.mean_gain(), c.gains.d, w)));
@@ -54,14 +55,14 @@ void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWr
     if (s.periodic && !s.omega.empty() && std::isfinite(s.lifted_max)) {
       SensitivityCurve lifted;
       lifted.controller = curve.controller;
-      lifted.style = LineStyle::dotted;
+      lifted.style = LineStyle::dash_dot;
       lifted.label = c.label + ", harmonic at Ω = " + fixed(s.lifted_at, 3);
       const double peak = harmonic_sensitivity_peak(study.rotor, c.gains, s.lifted_at, m.harmonics).omega;
       lifted.omega = frequency_grid(top, peak);
       for (double w : lifted.omega)
         lifted.gain.push_back(harmonic_sensitivity_gain(study.rotor, c.gains, s.lifted_at, w, m.harmonics));
       in.curves.push_back(lifted);
-      lifted_note += " The dotted curve is " + c.label +
+      lifted_note += " The dash-dotted curve is " + c.label +
                      "'s harmonic (lifted) sensitivity, its largest singular value over ±" +
                      std::to_string(m.harmonics) + " harmonics, at the sweep speed where its peak is largest.";
     }
