@@ -11,6 +11,8 @@ add_library(whirl_analysis STATIC
   mathieu.cpp
   param_map.cpp
   arclength.cpp
+  attractor_census.cpp
+  attractor_continuation.cpp
   bearing_loads.cpp
   sensitivity.cpp)
 target_include_directories(whirl_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

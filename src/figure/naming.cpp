@@ -23,6 +23,8 @@ std::string_view kind_name(FigureKind kind) {
     case FigureKind::orbit_3d: return "orbit-3d";
     case FigureKind::waterfall: return "waterfall";
     case FigureKind::radius: return "radius";
+    case FigureKind::basins: return "basins";
+    case FigureKind::basin_slice: return "basin-slice";
     case FigureKind::sensitivity: return "sensitivity";
     case FigureKind::loads: return "loads";
     case FigureKind::currents: return "currents";

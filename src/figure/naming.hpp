@@ -24,6 +24,8 @@ enum class FigureKind {
   orbit_3d,     // the whirl orbit unrolled along τ (3D)
   waterfall,    // the full-spectrum cascade as a 2D colour map (vector formats)
   radius,       // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  basins,       // the attractor census's basin fractions against Ω (needs [attractors])
+  basin_slice,  // the basins in the (x, y) plane of starts at a detail speed (needs [attractors])
   sensitivity,  // ISO 14839-3 sensitivity of each controller's loop (compare-sensitivity)
   loads,        // bearing loads against Ω (compare-loads)
   currents,     // demanded coil currents against τ at a detail speed
