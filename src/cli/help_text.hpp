@@ -45,6 +45,27 @@ inline constexpr const char* census_out_option =
     "Also write DIR/<controller>-attractors.{csv,json}.\n"
     "DIR is new, empty or one whirl wrote (.whirl-report); it is replaced whole, never written into";
 
+inline constexpr const char* ramp_omega_option =
+    "FROM:TO: the ramp's start and end speed ratios in [0.001, 1000]; FROM > TO is a coast-down.\n"
+    "Without --omega and --rate: the study's [[runup]] tables of the controller";
+inline constexpr const char* rate_option =
+    "R[,R…]: |dΩ/dτ| of each ramp, > 0 (one ramp per rate, each from the same attractor at FROM)";
+inline constexpr const char* runup_format_option =
+    "json (default: the outcome per rate, see below) or csv (the time history)";
+inline constexpr const char* drop_format_option = "json (default: the outcome, see below) or csv (the time history)";
+inline constexpr const char* samples_option = "History rows per forcing period in the csv (default 16)";
+inline constexpr const char* branch_option =
+    "Steady-state speeds (evenly spaced over the ramp, a continuation chain) to compare the ramp with\n"
+    "(default 0: no comparison; ≥ 2)";
+
+inline constexpr const char* runup_out_option =
+    "Also write DIR/<controller>-runup-radius.<fmt> (radius against Ω per rate over the steady largest\n"
+    "radius, both directions, at --branch-speeds or 40 speeds), DIR/<controller>-runup-spectrogram-<i>.<fmt>\n"
+    "per rate, and the json and csv. DIR is new, empty or one whirl wrote (.whirl-report); replaced whole";
+inline constexpr const char* drop_out_option =
+    "Also write DIR/<controller>-drop-orbit.<fmt> (the orbit coloured by time), DIR/<controller>-drop-time.<fmt>\n"
+    "(r and the contact force against τ), and the json and csv. DIR as for runup --out";
+
 inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
     "figures, an HTML report, a PDF handout and data. All quantities are nondimensional: lengths in units\n"
@@ -53,7 +74,8 @@ inline constexpr const char* top =
     "\n"
     "Exit status: 0 done; 1 failure (I/O or internal; names the path and the reason); 2 bad input\n"
     "(file:line:column, key and value, before any computation); 3 `report --check` found a failed\n"
-    "check against the paper's claims; 4 `diff` found drift beyond its tolerance.\n"
+    "check against the paper's claims (or an expected failure passed); 4 `diff` found a change beyond\n"
+    "its tolerance.\n"
     "\n"
     "Example:\n"
     "  whirl report reports/quick.toml --out /tmp/quick";
@@ -64,7 +86,8 @@ inline constexpr const char* report =
     "data/<controller>-sweep-<direction>.csv as `whirl sweep --format csv`). Prints the path of\n"
     "index.html. Results are cached in .whirl-cache/ beside DIR; a failed run leaves the previous\n"
     "report untouched. Also summary.md (a Markdown digest) and junit.xml (one test case per check).\n"
-    "With --check the exit status is 3 when a check against the paper's claims fails.\n"
+    "With --check the exit status is 3 when a check against the paper's claims fails that the study\n"
+    "does not list in [[paper.expected_failures]], or when a listed one passes (strict, like xfail).\n"
     "\n"
     "Example:\n"
     "  whirl report reports/paper.toml --out /tmp/paper --jobs 4 --set 'figures.formats=[\"png\"]'";
@@ -91,14 +114,18 @@ inline constexpr const char* orbit =
     "  whirl orbit reports/paper.toml --controller pd --omega 0.475";
 
 inline constexpr const char* diff =
-    "Compares the onsets (per controller and direction), the onset delay and the claim verdicts of the\n"
-    "two summary.json files and, from data/<controller>-sweep-<direction>.csv, the speeds whose class\n"
-    "changed and the largest section-point drift among speeds of equal class. Prints Markdown (md) or\n"
-    "JSON. Exit status: 0 within --tolerance; 4 when an onset, the delay or a periodic response's section\n"
-    "points moved beyond it; 2 when OLD or NEW cannot be read or is not a whirl report.\n"
+    "Opens with what differs in the inputs (study keys, overrides, parameters, numerics revision, whirl\n"
+    "version, commit), then one row per verdict kind, also when it has no change: onsets, delay, envelope\n"
+    "(bands: edges, classes, every band field), classes (per speed of every sweep direction, from\n"
+    "data/*-sweep-*.csv, grouped into bands), section-points, claims (check statuses), maps (onset\n"
+    "curves), details (class, period, multipliers, largest radius), paper-figures (verdicts) and\n"
+    "findings (statuses). Two bare summary.json files give all but classes and section points, which\n"
+    "are then \"not compared\".\n"
+    "Prints Markdown (md) or JSON. Exit status: 0 no change beyond --tolerance; 4 when any kind changed;\n"
+    "2 when OLD or NEW cannot be read, is not a whirl report or has another schema_version.\n"
     "\n"
     "Example:\n"
-    "  whirl diff tests/golden/quick-summary.json reports/quick --out reports/quick-diff";
+    "  whirl diff tests/golden/quick reports/quick --out reports/quick-diff";
 
 inline constexpr const char* map =
     "For each value of KEY: the continuation chain(s) in Ω, the class at every speed, the onset bisected\n"
@@ -110,6 +137,30 @@ inline constexpr const char* map =
     "\n"
     "Example:\n"
     "  whirl map reports/quick.toml --controller tvs --param controller.tvs.P2=0:0.1:6 --omega 0.5:0.9:9";
+
+inline constexpr const char* runup =
+    "Settles on the attractor at FROM (as `whirl orbit`), then drives Ω(τ) = FROM ± R·τ to TO with the\n"
+    "imbalance at the instantaneous phase (its tangential term U·dΩ/dτ included) and the TVS gain at the\n"
+    "same phase. json: {controller, ramps: [{rate, verdict (passes | contacts | strikes-stator | diverged |\n"
+    "unresolved | struck-at-start), strike_tau, strike_omega, first_contact_omega, max_radius,\n"
+    "max_radius_omega, contact_time, contacts, max_contact_force, left_branch_omega, branch, stats}]}.\n"
+    "csv: tau,omega,x,y,vx,vy,r,contact_force,rate — --samples-per-period rows per forcing period, each\n"
+    "ramp's rows in turn. A rate whose ramp would exceed simulation.step_budget is refused (exit 2).\n"
+    "\n"
+    "Example:\n"
+    "  whirl runup reports/quick.toml --controller pd --omega 0.1:2.0 --rate 1e-4,1e-3";
+
+inline constexpr const char* drop =
+    "Settles on the attractor at Ω under gravity model.W (which must be > 0), then at [drop] tau cuts the\n"
+    "control current (bias = \"off\": the bias too) and follows the fall onto the auxiliary bearing for\n"
+    "[drop] duration, spinning at Ω (or coasting down at [drop] deceleration). json: first_impact_tau,\n"
+    "first_impact_speed, first_impact_force, max_contact_force, bounces, sustained_contact_tau,\n"
+    "whirl_direction (angular momentum x·y' − y·x'), whirl_frequency (full spectrum of x + i·y; < 0\n"
+    "backward), settled_state (bouncing | rolling | full backward whirl | full forward whirl |\n"
+    "struck-stator). csv: tau,omega,x,y,vx,vy,r,contact_force, [drop] samples_per_period rows per period.\n"
+    "\n"
+    "Example:\n"
+    "  whirl drop reports/quick.toml --controller tvs --omega 0.5 --set model.W=0.05 --set model.Kc=20";
 
 inline constexpr const char* attractors =
     "For each speed: starts from a Halton set (positions r ≤ attractors.position_radius, velocities\n"

@@ -40,6 +40,31 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option);
   sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
 
+  RunupOptions runup;
+  CLI::App* runup_cmd = app.add_subcommand(
+      "runup", "Run-up or coast-down at one or more rates from the attractor at FROM: passes, contacts or strikes");
+  runup_cmd->add_option("study", runup.study, help::study_option)->required();
+  runup_cmd->add_option("--controller", runup.controller, help::controller_option)->required();
+  runup_cmd->add_option("--omega", runup.omega, help::ramp_omega_option);
+  runup_cmd->add_option("--rate", runup.rate, help::rate_option);
+  runup_cmd->add_option("--format", runup.format, help::runup_format_option)->check(CLI::IsMember({"json", "csv"}));
+  runup_cmd->add_option("--samples-per-period", runup.samples_per_period, help::samples_option)
+      ->check(CLI::Range(1, 1024));
+  runup_cmd->add_option("--branch-speeds", runup.branch_speeds, help::branch_option)->check(CLI::Range(0, 1000));
+  runup_cmd->add_option("--out", runup.out, help::runup_out_option);
+  runup_cmd->add_option("--set", runup.overrides, help::set_option);
+
+  DropOptions drop;
+  CLI::App* drop_cmd = app.add_subcommand(
+      "drop", "Drop onto the auxiliary bearing: cut the control (and bias) current at drop.tau, spinning at Ω");
+  drop_cmd->add_option("study", drop.study, help::study_option)->required();
+  drop_cmd->add_option("--controller", drop.controller, help::controller_option)->required();
+  drop_cmd->add_option("--omega", drop.omega,
+                       "Spin speed ratio Ω at the drop, in [0.001, 1000] (default: the study's drop.omega, else 0.5)");
+  drop_cmd->add_option("--format", drop.format, help::drop_format_option)->check(CLI::IsMember({"json", "csv"}));
+  drop_cmd->add_option("--out", drop.out, help::drop_out_option);
+  drop_cmd->add_option("--set", drop.overrides, help::set_option);
+
   MapOptions map;
   CLI::App* map_cmd = app.add_subcommand("map", "Two-parameter map: the sweep over Ω repeated over a study key");
   map_cmd->add_option("study", map.study, help::study_option)->required();
@@ -77,21 +102,23 @@ int main(int argc, char** argv) {
   report_cmd->add_flag("--check", report.check,
                        "Exit 3 when a check against the study's claims fails (paper onsets beyond "
                        "paper.onset_tolerance, the delay beyond paper.delay_tolerance, a stated regime not "
-                       "reproduced); the report is written either way. Without --check the exit status ignores them");
+                       "reproduced) unless [[paper.expected_failures]] lists it, and also when a listed one passes; "
+                       "the report is written either way. Without --check the exit status ignores them");
 
   DiffOptions diff;
   CLI::App* diff_cmd = app.add_subcommand(
       "diff",
-      "Compare two reports: onsets, delay, claim verdicts, and (from data/*-sweep-*.csv) class changes and "
-      "section-point drift. Exit 0 when within --tolerance, 4 when an onset, the delay or a periodic response's "
-      "section points moved beyond it, 2 when OLD or NEW cannot be read");
+      "Compare two reports: the inputs first, then every verdict kind (onsets, delay, envelope, per-speed classes, "
+      "section points, claims, maps, details, paper figures, findings). Exit 0 when nothing changed beyond "
+      "--tolerance, 4 when some kind did, 2 when OLD or NEW cannot be read");
   diff_cmd->add_option("old", diff.old_report, "OLD: a report folder or its summary.json")->required();
   diff_cmd->add_option("new", diff.new_report, "NEW: a report folder or its summary.json")->required();
   diff_cmd->add_option("--format", diff.format, "md (Markdown, for a CI step summary) or json")
       ->check(CLI::IsMember({"md", "json"}));
   diff_cmd->add_option("--tolerance", diff.tolerance,
-                       "Largest drift that passes, in Ω for onsets and the delay and in units of the magnet gap for "
-                       "section points (default: NEW's paper.onset_tolerance, else 0.01)");
+                       "Largest drift that passes: in Ω for onsets, the delay, envelope edges and map onsets, in units "
+                       "of the magnet gap for section points and radii, absolute for multipliers and other envelope "
+                       "numbers (default: OLD's status.onset_tolerance, else 0.01; never NEW's)");
   diff_cmd->add_option("--out", diff.out,
                        "Also write DIR/diff.md, DIR/diff.json and DIR/<controller>-diff-bifurcation-x.{svg,png} "
                        "(old grey, new in colour)");
@@ -102,6 +129,8 @@ int main(int argc, char** argv) {
   report_cmd->footer(help::report);
   diff_cmd->footer(help::diff);
   map_cmd->footer(help::map);
+  runup_cmd->footer(help::runup);
+  drop_cmd->footer(help::drop);
   attractors_cmd->footer(help::attractors);
 
   try {
@@ -119,6 +148,8 @@ int main(int argc, char** argv) {
       if (*report_cmd) return run_report_command(report);
       if (*diff_cmd) return run_diff_command(diff);
       if (*map_cmd) return run_map_command(map);
+      if (*runup_cmd) return run_runup_command(runup);
+      if (*drop_cmd) return run_drop_command(drop);
       if (*attractors_cmd) return run_attractors_command(attractors);
     } catch (const whirl::StudyError& e) {
       std::cerr << e.what() << '\n';

@@ -39,6 +39,8 @@ TEST(FigureNaming, EveryKindHasItsDesignName) {
   EXPECT_EQ(kind_name(FigureKind::mathieu), "mathieu");
   EXPECT_EQ(kind_name(FigureKind::multipliers), "multipliers");
   EXPECT_EQ(kind_name(FigureKind::radius), "radius");
+  EXPECT_EQ(kind_name(FigureKind::basins), "basins");
+  EXPECT_EQ(kind_name(FigureKind::basin_slice), "basin-slice");
 }
 
 TEST(FigureNaming, IdIsControllerKindAndSpeed) {
