@@ -25,13 +25,16 @@ std::string_view kind_name(FigureKind kind) {
     case FigureKind::radius: return "radius";
     case FigureKind::basins: return "basins";
     case FigureKind::basin_slice: return "basin-slice";
+    case FigureKind::sensitivity: return "sensitivity";
+    case FigureKind::loads: return "loads";
+    case FigureKind::currents: return "currents";
   }
   return "figure";
 }
 
 std::vector<FigureKind> all_figure_kinds() {
   std::vector<FigureKind> kinds;
-  for (int k = 0; k <= static_cast<int>(FigureKind::basin_slice); ++k) kinds.push_back(static_cast<FigureKind>(k));
+  for (int k = 0; k <= static_cast<int>(FigureKind::currents); ++k) kinds.push_back(static_cast<FigureKind>(k));
   return kinds;
 }
 

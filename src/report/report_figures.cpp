@@ -16,6 +16,7 @@
 #include "report/bifurcation_text.hpp"
 #include "report/figure_captions.hpp"
 #include "report/figure_writer.hpp"
+#include "report/machine_figures.hpp"
 #include "report/map_output.hpp"
 #include "report/map_study.hpp"
 #include "report/report_csv.hpp"
@@ -588,8 +589,11 @@ void add_contact_figure(const Study& study, const StudyResults& results, FigureW
     }
     in.curves.push_back(curve);
   }
+  for (double z : study.standards.vibration_zones) in.zone_radii.push_back(z * study.rotor.clearance);
   writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
-             contact_caption(parameters_text(study)), true);
+             contact_caption(parameters_text(study)) +
+                 " Dotted: the ISO 14839-2 zone limits A/B, B/C, C/D (fractions of c, [standards]).",
+             true);
 }
 
 void add_compare_multipliers_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
@@ -610,11 +614,12 @@ void comparison_figures(const Study& study, const StudyResults& results, FigureW
 }
 
 // data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
-void add_sweep_tables(const StudyResults& results, FigureWriter& writer) {
+void add_sweep_tables(const Study& study, const StudyResults& results, FigureWriter& writer) {
+  const PhysicalUnits* units = study.units ? &*study.units : nullptr;  // physical columns beside the others
   for (const ControllerResults& r : results.controllers) {
     for (const ChainResult& chain : r.chains)
       writer.add_table(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv",
-                       [&chain] { return sweep_table_csv(chain); });
+                       [&chain, units] { return sweep_table_csv(chain, true, units); });
     if (r.stability && r.stability->ran)
       writer.add_table(branch_table_stem(r.spec.name) + ".csv",
                        [&pass = *r.stability] { return branch_table_csv(pass); });
@@ -663,12 +668,13 @@ void number_figures(FigureSet& set, const Study& study) {
 }  // namespace
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
-                       Renderer3D& renderer3d, int threads) {
+                       Renderer3D& renderer3d, int threads, const MachineReport* machine) {
   FigureSet set;
   FigureWriter writer(study, out, renderer3d);
-  add_sweep_tables(results, writer);
+  add_sweep_tables(study, results, writer);
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, set);
   comparison_figures(study, results, writer, set);
+  if (machine) add_machine_figures(study, results, *machine, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),

@@ -17,6 +17,7 @@
 #include "study/run_settings.hpp"
 #include "study/toml_reader.hpp"
 #include "study/transient_study.hpp"
+#include "study/units_reader.hpp"
 
 namespace whirl {
 
@@ -626,7 +627,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
 
   const Section top(file, &root, &root, "");
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
-             "stability", "paper", "map", "attractors", "runup", "drop"});
+             "stability", "paper", "map", "attractors", "runup", "drop", "units", "standards"});
   const Section report = top.sub("report");
   report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
@@ -658,6 +659,8 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   read_attractors(top, study);
   read_runups(top, study);
   read_drop(top, study);
+  read_units(top, study);
+  read_standards(top, study);
   return study;
 }
 

@@ -19,6 +19,8 @@
 #include "figure/poincare_plane.hpp"
 #include "integrate/stroboscope.hpp"
 #include "model/params.hpp"
+#include "model/units.hpp"
+#include "study/standards_spec.hpp"
 #include "study/study_error.hpp"
 #include "study/transient_spec.hpp"
 
@@ -51,11 +53,12 @@ struct DetailSpec {
 
 // Every figure kind a study may ask for ([figures] include, by kind_name), in report order. The 3D orbit and
 // r(τ) come with the orbit.
-inline constexpr std::array<FigureKind, 14> figure_kinds{
+inline constexpr std::array<FigureKind, 17> figure_kinds{
     FigureKind::bifurcation_x, FigureKind::bifurcation_y, FigureKind::orbit,       FigureKind::spectrum,
     FigureKind::full_spectrum, FigureKind::poincare,      FigureKind::cascade,     FigureKind::waterfall,
     FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes,
-    FigureKind::basins,        FigureKind::basin_slice};
+    FigureKind::basins,        FigureKind::basin_slice,   FigureKind::sensitivity, FigureKind::loads,
+    FigureKind::currents};
 
 struct FigureSpec {
   Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"
@@ -170,9 +173,11 @@ struct Study {
   HandoutSpec handout;
   std::vector<MapRequest> maps;  // [[map]], file order
   AttractorSpec attractors;
-  std::vector<RunupSpec> runups;  // [[runup]], file order
-  std::optional<DropSpec> drop;   // [drop]
-  int jobs = 0;                   // worker threads, 0 = all cores
+  std::vector<RunupSpec> runups;       // [[runup]], file order
+  std::optional<DropSpec> drop;        // [drop]
+  std::optional<PhysicalUnits> units;  // [units]: none, the report stays nondimensional
+  StandardsSpec standards;             // [standards]: ISO 14839-2/-3 zone limits
+  int jobs = 0;                        // worker threads, 0 = all cores
 
   const ControllerSpec* find_controller(std::string_view wanted) const;  // nullptr when absent
 };

@@ -16,4 +16,6 @@ whirl_test(analysis_tests
     runup_test.cpp
     drop_test.cpp
     attractor_census_test.cpp
+    bearing_loads_test.cpp
+    sensitivity_test.cpp
   LIBS whirl::core)

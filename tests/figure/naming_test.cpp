@@ -61,7 +61,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
       return std::isdigit(static_cast<unsigned char>(c));
     })) << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 16u);
+  EXPECT_EQ(all_figure_kinds().size(), 19u);
 }
 
 TEST(FigureNaming, EveryKindIsFoundByItsName) {
