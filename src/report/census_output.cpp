@@ -114,6 +114,8 @@ nlohmann::json census_json(const CensusResult& census) {
             {"capture_radius", c.capture_radius},
             {"capture_periods", c.capture_periods},
             {"cell_size", c.cell_size},
+            {"cloud_match", c.cloud_match},
+            {"branch_tol", c.branch_tol},
             {"batch", CensusSettings::batch},
             {"radius_limit", census.limits.radius_limit},
             {"contact_limit", census.limits.contact_limit}}},

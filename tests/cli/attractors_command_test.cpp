@@ -37,6 +37,9 @@ TEST(AttractorsCommand, CsvRowsAreTheJsonAttractorsWithWilsonIntervals) {
   const nlohmann::json j = nlohmann::json::parse(json.out);
   ASSERT_EQ(j["speeds"].size(), 3u);
   EXPECT_EQ(j["settings"]["starts"], 24);
+  for (const char* key : {"position_radius", "velocity_bound", "match_tol", "capture_radius", "capture_periods",
+                          "cell_size", "cloud_match", "branch_tol", "batch", "radius_limit", "contact_limit"})
+    EXPECT_TRUE(j["settings"].contains(key)) << key;  // every setting the census result depends on
   std::size_t rows = 0;
   for (const nlohmann::json& speed : j["speeds"]) {
     EXPECT_EQ(speed["sampled"], 24);
