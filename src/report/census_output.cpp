@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/results_json.hpp"
+
 namespace whirl {
 
 namespace {
-
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json state_json(const State& s) { return nlohmann::json::array({s[0], s[1], s[2], s[3]}); }
 
@@ -30,8 +30,8 @@ nlohmann::json attractor_json(const CensusAttractor& a) {
                       {"starts", a.starts},
                       {"max_radius", a.max_radius},
                       {"contact_fraction", a.contact_fraction},
-                      {"lyapunov", finite_or_null(a.lyapunov)},
-                      {"first_struck_tau", finite_or_null(a.first_struck_tau)},
+                      {"lyapunov", number_or_null(a.lyapunov)},
+                      {"first_struck_tau", number_or_null(a.first_struck_tau)},
                       {"orbit", orbit},
                       {"multipliers", multipliers}};
   return j;
@@ -79,7 +79,7 @@ nlohmann::json census_json(const CensusResult& census) {
                         {"attractor", r.attractor},
                         {"captured", r.captured},
                         {"periods", r.periods},
-                        {"struck_tau", finite_or_null(r.struck_tau)}});
+                        {"struck_tau", number_or_null(r.struck_tau)}});
     }
     speeds.push_back({{"omega", s.Omega},
                       {"sampled", s.sampled},

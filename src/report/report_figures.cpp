@@ -399,11 +399,11 @@ struct CensusLayers {
 };
 
 CensusLayers census_layers(const std::vector<const SpeedCensus*>& censuses) {
-  CensusLayers out;
-  std::map<std::tuple<int, int, int>, int> index;  // (absorbing first, class rank, radius rank) → layer
-  std::vector<std::tuple<int, int, int>> keys;
+  using LayerKey = std::tuple<int, int, int>;  // (absorbing first, class rank, radius rank): bottom to top
+  std::map<LayerKey, BasinLayer> layers;       // each key's layer, as its first attractor describes it
+  std::vector<std::vector<LayerKey>> keys;     // per census, per attractor
   for (const SpeedCensus* c : censuses) {
-    std::vector<int> layer(c->attractors.size(), -1);
+    std::vector<LayerKey>& key = keys.emplace_back(c->attractors.size());
     std::map<int, std::vector<std::size_t>> by_class;
     for (std::size_t a = 0; a < c->attractors.size(); ++a) by_class[class_rank(c->attractors[a].response)].push_back(a);
     for (auto& [rank, members] : by_class) {
@@ -412,37 +412,28 @@ CensusLayers census_layers(const std::vector<const SpeedCensus*>& censuses) {
       });
       for (std::size_t k = 0; k < members.size(); ++k) {
         const CensusAttractor& attractor = c->attractors[members[k]];
-        const auto key =
-            std::make_tuple(attractor.absorbing() ? 0 : 1, rank, static_cast<int>(std::min<std::size_t>(k, 2)));
-        if (!index.count(key)) {
-          index[key] = static_cast<int>(out.layers.size());
-          keys.push_back(key);
-          BasinLayer l;
-          l.response = attractor.response;
-          l.shade = std::get<2>(key);
-          l.label = attractor.response.label() + (l.shade == 0   ? std::string()
-                                                  : l.shade == 1 ? " (a second one)"
-                                                                 : " (a third or more)");
-          out.layers.push_back(l);
-        }
-        layer[members[k]] = index[key];
+        const int shade = static_cast<int>(std::min<std::size_t>(k, 2));
+        key[members[k]] = {attractor.absorbing() ? 0 : 1, rank, shade};
+        BasinLayer l;
+        l.response = attractor.response;
+        l.shade = shade;
+        l.label = attractor.response.label() + (shade == 0   ? std::string()
+                                                : shade == 1 ? " (a second one)"
+                                                             : " (a third or more)");
+        layers.try_emplace(key[members[k]], std::move(l));
       }
     }
-    out.layer_of.push_back(std::move(layer));
   }
-  // Bottom to top in key order.
-  std::vector<int> order(out.layers.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-  std::vector<int> position(order.size());
-  std::vector<BasinLayer> sorted;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    position[order[i]] = static_cast<int>(i);
-    sorted.push_back(out.layers[order[i]]);
+  CensusLayers out;
+  std::map<LayerKey, int> position;
+  for (const auto& [key, layer] : layers) {
+    position[key] = static_cast<int>(out.layers.size());
+    out.layers.push_back(layer);
   }
-  out.layers = std::move(sorted);
-  for (auto& layer : out.layer_of)
-    for (int& l : layer) l = position[l];
+  for (const auto& census_keys : keys) {
+    std::vector<int>& layer_of = out.layer_of.emplace_back();
+    for (const LayerKey& key : census_keys) layer_of.push_back(position.at(key));
+  }
   return out;
 }
 

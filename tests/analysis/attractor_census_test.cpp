@@ -175,24 +175,10 @@ TEST(AttractorCensus, HaltonStartsFillTheirDiscsReproducibly) {
   EXPECT_EQ(sampled_starts(settings)[100].state, starts[100].state);
 }
 
-RotorParams paper_rotor() {
-  RotorParams rotor;
-  rotor.U = 0.2;
-  rotor.Kc = 0.2;
-  rotor.mu = 0.3;
-  rotor.clearance = 0.5;
-  rotor.alpha = 0.15;
-  rotor.W = 0.0;
-  return rotor;
-}
-
-ControllerGains paper_pd() {
-  ControllerGains gains;
-  gains.kind = ControllerKind::pd;
-  gains.p = 1.255;
-  gains.d = 0.045;
-  return gains;
-}
+// The model's defaults are the paper study's rotor and PD gains (model/params.hpp): U = 0.2, Kc = 0.2, μ = 0.3,
+// c = 0.5, α = 0.15, W = 0; p = 1.255, d = 0.045.
+RotorParams paper_rotor() { return RotorParams{}; }
+ControllerGains paper_pd() { return ControllerGains{}; }
 
 SweepSettings census_sweep() {
   SweepSettings sweep;

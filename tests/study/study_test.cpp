@@ -1,6 +1,7 @@
 #include "study/study.hpp"
 
 #include "figure/naming.hpp"
+#include "study_file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -24,38 +25,8 @@ p = 1.255
 d = 0.045
 )";
 
-// Writes small study files into a fresh temporary folder.
-class StudyFile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("whirl-study-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& text, const std::string& name = "x.toml") {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-
-  // The message load_study throws for this text, with the file path replaced by "FILE".
-  std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-    const fs::path path = write(text);
-    try {
-      load_study(path, overrides);
-    } catch (const StudyError& e) {
-      std::string message = e.what();
-      const std::string p = path.string();
-      if (message.starts_with(p)) message = "FILE" + message.substr(p.size());
-      return message;
-    }
-    return "no error";
-  }
-
-  fs::path dir_;
-};
+// Writes small study files into a fresh temporary folder (study_file.hpp).
+class StudyFile : public test::StudyFileTest {};
 
 TEST(StudyFiles, PaperStudyHasTheCalibratedParametersAndTheClaims) {
   const Study s = load_study(reports_dir / "paper.toml");

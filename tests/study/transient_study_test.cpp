@@ -6,6 +6,7 @@
 #include <string>
 
 #include "study/study.hpp"
+#include "study_file.hpp"
 
 namespace whirl {
 namespace {
@@ -14,32 +15,7 @@ namespace fs = std::filesystem;
 
 const std::string pd = "[controller.pd]\nkind = \"pd\"\np = 1.255\nd = 0.045\n";
 
-class TransientStudy : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("whirl-transient-study-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& text) {
-    const fs::path path = dir_ / "x.toml";
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-  std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-    const fs::path path = write(text);
-    try {
-      load_study(path, overrides);
-    } catch (const StudyError& e) {
-      std::string message = e.what();
-      if (message.starts_with(path.string())) message = "FILE" + message.substr(path.string().size());
-      return message;
-    }
-    return "no error";
-  }
-  fs::path dir_;
-};
+class TransientStudy : public test::StudyFileTest {};
 
 TEST_F(TransientStudy, RunupAndDropTablesReadIntoTheirFields) {
   const Study s = load_study(write(pd + R"([model]

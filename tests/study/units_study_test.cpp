@@ -8,6 +8,7 @@
 #include <string>
 
 #include "study/study.hpp"
+#include "study_file.hpp"
 
 namespace whirl {
 namespace {
@@ -16,31 +17,11 @@ namespace fs = std::filesystem;
 
 const std::string controller = "[controller.pd]\nkind = \"pd\"\np = 1.255\nd = 0.045\n";
 
-class UnitsStudy : public ::testing::Test {
+class UnitsStudy : public test::StudyFileTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("whirl-units-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  Study load(const std::string& text) {
-    const fs::path path = dir_ / "x.toml";
-    std::ofstream(path, std::ios::binary) << controller << text;
-    return load_study(path);
-  }
+  Study load(const std::string& text) { return load_study(write(controller + text)); }
   // The message (without the file path) of the StudyError the text raises.
-  std::string error_of(const std::string& text) {
-    try {
-      load(text);
-    } catch (const StudyError& e) {
-      std::string m = e.what();
-      const std::string p = (dir_ / "x.toml").string();
-      return m.starts_with(p) ? "FILE" + m.substr(p.size()) : m;
-    }
-    return "no error";
-  }
-  fs::path dir_;
+  std::string error_of(const std::string& text) { return StudyFileTest::error_of(controller + text); }
 };
 
 TEST_F(UnitsStudy, NoTableLeavesTheStudyNondimensional) {
