@@ -1,5 +1,6 @@
-# One static library per pipeline stage; data flows model → integrate → analysis → figure → render → report;
-# the study (src/study) is read once and configures the stages; src/base is what they all may use.
+# One static library per layer; data flows model → integrate → analysis → figure → render, then study →
+# pipeline (what runs) → report (what is said) → output (how it is written) → cli; src/base is what they
+# all may use. tests/docs/layering_test.py fails on an include that goes up or sideways.
 add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(integrate)
@@ -17,5 +18,7 @@ target_link_libraries(whirl_render_stack INTERFACE whirl_figure whirl_render)
 add_library(whirl::render ALIAS whirl_render_stack)
 
 add_subdirectory(study)
+add_subdirectory(pipeline)
 add_subdirectory(report)
+add_subdirectory(output)
 add_subdirectory(cli)

@@ -23,7 +23,7 @@ struct MapRow {  // one value of the mapped parameter, with the model it makes
   SweepSettings settings;  // a simulation key changes these per row
 };
 
-struct MapSpec {             // what a map computes; immutable once built (report/map_study.cpp)
+struct MapSpec {             // what a map computes; immutable once built (study/map_study.cpp)
   std::string controller;    // the study's controller name
   std::string key;           // the mapped study key, e.g. "controller.tvs.P2"
   std::vector<MapRow> rows;  // ascending value

@@ -11,6 +11,6 @@ add_executable(whirl
   transient_output.cpp
   attractors_command.cpp)
 target_include_directories(whirl PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(whirl PRIVATE whirl_study whirl_report CLI11::CLI11 whirl_warnings)
+target_link_libraries(whirl PRIVATE whirl_study whirl_output CLI11::CLI11 whirl_warnings)
 target_compile_definitions(whirl PRIVATE WHIRL_VERSION="${PROJECT_VERSION}")
 install(TARGETS whirl RUNTIME DESTINATION bin)

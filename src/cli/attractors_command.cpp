@@ -11,11 +11,11 @@
 
 #include "analysis/attractor_census.hpp"
 #include "cli/commands.hpp"
+#include "output/census_output.hpp"
+#include "output/publish.hpp"
+#include "pipeline/map_ranks.hpp"
+#include "pipeline/work_estimate.hpp"
 #include "render/output_file.hpp"
-#include "report/census_output.hpp"
-#include "report/map_ranks.hpp"
-#include "report/publish.hpp"
-#include "report/work_estimate.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 

@@ -4,9 +4,9 @@
 
 #include "cli/commands.hpp"
 #include "figure/diff_figure.hpp"
+#include "output/report_diff.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
-#include "report/report_diff.hpp"
 
 namespace whirl::cli {
 

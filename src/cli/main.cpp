@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/help_text.hpp"
-#include "report/map_ranks.hpp"
-#include "report/publish.hpp"
+#include "output/publish.hpp"
+#include "pipeline/map_ranks.hpp"
 #include "study/study.hpp"
 
 int main(int argc, char** argv) {

@@ -11,14 +11,14 @@
 #include "figure/map_figures.hpp"
 #include "figure/naming.hpp"
 #include "figure/palette.hpp"
+#include "output/map_output.hpp"
+#include "output/publish.hpp"
+#include "pipeline/map_ranks.hpp"
+#include "pipeline/map_stage.hpp"
+#include "pipeline/work_estimate.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
-#include "report/map_output.hpp"
-#include "report/map_ranks.hpp"
-#include "report/map_stage.hpp"
-#include "report/map_study.hpp"
-#include "report/publish.hpp"
-#include "report/work_estimate.hpp"
+#include "study/map_study.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 
@@ -75,7 +75,7 @@ int run_map_command(const MapOptions& options) {
   refuse_unbounded(estimate, study, jobs * rank_count());
 
   const bool writer = rank_index() == 0;
-  // --out is whirl's own folder, replaced as a whole like a report's (report/publish.hpp): refused before
+  // --out is whirl's own folder, replaced as a whole like a report's (output/publish.hpp): refused before
   // any computation when it is not whirl's to replace; staged beside it and moved into place when complete.
   CommandOutput output;
   prepare_command_output(output, options.out, study.path, writer);

@@ -6,9 +6,9 @@
 #include "analysis/spectrum.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
-#include "report/machine.hpp"
-#include "report/results_json.hpp"
-#include "report/work_estimate.hpp"
+#include "output/machine.hpp"
+#include "output/results_json.hpp"
+#include "pipeline/work_estimate.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 

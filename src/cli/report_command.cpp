@@ -4,10 +4,10 @@
 #include <thread>
 #include "cli/commands.hpp"
 
-#include "report/html.hpp"
-#include "report/map_ranks.hpp"
-#include "report/map_stage.hpp"
-#include "report/report.hpp"
+#include "output/html.hpp"
+#include "output/report.hpp"
+#include "pipeline/map_ranks.hpp"
+#include "pipeline/map_stage.hpp"
 #include "study/study.hpp"
 
 namespace whirl::cli {

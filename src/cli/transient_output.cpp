@@ -4,9 +4,9 @@
 
 #include <optional>
 
+#include "output/publish.hpp"
+#include "output/results_json.hpp"
 #include "render/output_file.hpp"
-#include "report/publish.hpp"
-#include "report/results_json.hpp"
 
 namespace whirl::cli {
 

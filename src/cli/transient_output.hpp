@@ -18,7 +18,7 @@ namespace whirl::cli {
 nlohmann::json ramp_json(const std::string& controller, const RampOutcome& outcome);
 nlohmann::json drop_json(const std::string& controller, const DropOutcome& outcome);
 
-// --out DIR, whirl's own folder as for `whirl map` (report/publish.hpp): checked before any computation, then
+// --out DIR, whirl's own folder as for `whirl map` (output/publish.hpp): checked before any computation, then
 // the files written into a staging folder by `write` and published whole. Empty `out`: nothing.
 class OutputFolder {
  public:

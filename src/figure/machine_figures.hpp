@@ -1,7 +1,7 @@
 // Figures of the machine's view (docs/interfaces.md, "Units, bearing loads and the AMB standards"): the
 // ISO 14839-3 sensitivity of each controller's linearised loop with the zone limits, the bearing loads against
 // the speed with the amplifier's limit, and a coil-current time history at one speed. Plain data, like every
-// builder (builders.hpp); the report fills the inputs (src/report/machine_figures.cpp).
+// builder (builders.hpp); the report fills the inputs (src/output/machine_figures.cpp).
 #pragma once
 
 #include <array>

@@ -8,11 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/map_stage.hpp"
+#include "pipeline/runs.hpp"
 #include "report/envelope.hpp"
 #include "report/findings.hpp"
-#include "report/map_stage.hpp"
+#include "report/onset_attribution.hpp"
 #include "report/paper_figures.hpp"
-#include "report/runs.hpp"
 #include "report/verdict.hpp"
 #include "study/study.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "base/number_text.hpp"
 #include "report/comparison.hpp"
-#include "report/map_study.hpp"
+#include "study/map_study.hpp"
 #include "study/study.hpp"
 
 namespace whirl {

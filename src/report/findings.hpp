@@ -11,7 +11,7 @@
 
 #include "analysis/response_class.hpp"
 #include "report/envelope.hpp"
-#include "report/map_output.hpp"  // OnsetDriver
+#include "report/onset_attribution.hpp"  // OnsetDriver, OnsetAttribution
 
 namespace whirl {
 

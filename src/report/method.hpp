@@ -18,7 +18,7 @@ struct MethodFact {
   std::string value;    // the value as printed, with its unit or study key where it has one
 };
 
-// In page order. Every value comes from the settings the report's runs use (report/run_settings.hpp).
+// In page order. Every value comes from the settings the report's runs use (study/run_settings.hpp).
 std::vector<MethodFact> method_facts(const Study& study);
 
 // A tolerance for people: "1e-9", "2.5e-4", "0.01", "0.2", "60" (12 significant digits; below 0.001 as m·1eN).

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "report/runs.hpp"
+#include "pipeline/runs.hpp"
 #include "report/verdict.hpp"
 #include "study/study.hpp"
 

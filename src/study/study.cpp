@@ -469,7 +469,7 @@ void read_paper(const Section& top, Study& study) {
   read_expected_failures(s, study);
 }
 
-// [[map]] tables: their fields as strings; report/map_study.cpp checks them against the study.
+// [[map]] tables: their fields as strings; study/map_study.cpp checks them against the study.
 void read_maps(const Section& top, Study& study) {
   top.for_each_table("map", "an array of tables ([[map]])", [&](const Section& t) {
     t.allow({"controller", "param", "omega", "direction"});

@@ -126,7 +126,7 @@ struct PaperClaims {
 std::string regime_claim_id(const std::string& controller, const std::string& cls, double from, double to);
 
 // A two-parameter map ([[map]], the fields of `whirl map`): the sweep over Ω repeated for each value of a
-// numeric study key. Validated against the study by report/map_study.cpp.
+// numeric study key. Validated against the study by study/map_study.cpp.
 struct MapRequest {
   std::string controller;                            // a controller of the study
   std::string param;                                 // "KEY=FROM:TO:COUNT"

@@ -20,7 +20,7 @@ endif()
 
 # The stability pass by arclength against natural continuation on a study (not a google benchmark: one run).
 add_executable(stability_bench stability_bench.cpp)
-target_link_libraries(stability_bench PRIVATE whirl_report whirl_warnings)
+target_link_libraries(stability_bench PRIVATE whirl_pipeline whirl_warnings)
 target_compile_definitions(stability_bench PRIVATE WHIRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(runup_bench runup_bench.cpp)

@@ -8,7 +8,7 @@
 
 #include "analysis/onset.hpp"
 #include "analysis/stability.hpp"
-#include "report/runs.hpp"
+#include "pipeline/runs.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 

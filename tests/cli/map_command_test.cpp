@@ -153,7 +153,7 @@ TEST(MapCommand, AReportUnderMpirunIsTheSameAsOneProcess) {
   fs::remove_all(base);
 }
 
-// --out is whirl's own folder (report/publish.hpp): a user's folder is refused before any computation and
+// --out is whirl's own folder (output/publish.hpp): a user's folder is refused before any computation and
 // left as it was; whirl's previous map folder is replaced as a whole, nothing of the old run left in it.
 TEST(MapCommand, OutReplacesOnlyAFolderWhirlWrote) {
   namespace fs = std::filesystem;

@@ -23,3 +23,9 @@ if(Python3_Interpreter_FOUND)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(Docs.CiWorkflowsRunWhirlCommandsThatExist PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The layers of docs/architecture.md: no #include goes up or sideways between src/ folders.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Docs.IncludesGoDownTheLayers
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../synthetic_study.hpp"
 #include "base/number_text.hpp"
-#include "synthetic_study.hpp"
 
 namespace whirl {
 namespace {

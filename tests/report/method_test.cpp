@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include "../file_text.hpp"
 
-#include "report/html.hpp"
+#include "output/html.hpp"
 
 namespace whirl {
 namespace {

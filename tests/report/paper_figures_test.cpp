@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../synthetic_study.hpp"
 #include "report/comparison.hpp"
-#include "synthetic_study.hpp"
 
 namespace whirl {
 namespace {

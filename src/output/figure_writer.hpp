@@ -1,0 +1,104 @@
+// The report's figure files: a 2D figure rendered in the study's formats (figures/<id>.svg|png|pdf) with the
+// series it plots (data/<id>.csv), or a 3D scene as a PNG; each kept as a ReportFigure for the page and the
+// handout.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "figure/figure.hpp"
+#include "figure/scene3d.hpp"
+#include "render/cairo_renderer.hpp"
+#include "render/renderer3d.hpp"
+#include "study/study.hpp"
+
+namespace whirl {
+
+struct ReportFigure {            // filled by output/figure_writer.cpp
+  std::string id;                // file stem: "pd-bifurcation-x", "tvs-orbit-0.55", "compare-regimes"
+  std::string section;           // a controller name, or "compare"
+  std::optional<double> omega;   // the detail speed, if any
+  std::string caption;           // what is plotted, at which parameters
+  std::string svg;               // inline markup for the page (2D figures)
+  std::string png;               // PNG bytes (3D figures; also 2D when PNG is a requested format)
+  std::string csv;               // the plotted series
+  std::optional<Figure> figure;  // the 2D description (for the handout's vector pages)
+  bool handout = false;          // a key figure: a candidate for the handout
+  std::string number;            // "R1", "R2", …: in page order, never to be confused with the paper's
+};
+
+// Data files up to this size are embedded in the page as data: URIs; larger ones stay beside it in data/.
+inline constexpr std::size_t max_embedded_csv = 256 << 10;
+
+struct DataTable {        // a table of data/ that is no figure's series, as FigureWriter::render wrote it
+  std::string file;       // "pd-sweep-up.csv"
+  std::size_t bytes = 0;  // its size
+  std::string text;       // its text when at most max_embedded_csv bytes (to embed), else empty
+};
+
+struct MissingFigure {
+  std::string file;    // e.g. "pd-cascade.png"
+  std::string reason;  // why it could not be drawn (no OSMesa context, …)
+};
+
+struct FigureSet {
+  std::vector<ReportFigure> figures;  // report order
+  std::vector<MissingFigure> missing;
+  std::vector<std::string> notes;  // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
+  std::vector<DataTable> tables;   // in the order they were added (FigureWriter::add_table)
+
+  const DataTable* find_table(const std::string& file) const;
+};
+
+// Where a report's figures go and how they are drawn: the study's preset, font, size, resolution and formats.
+// Figures are described first (add, add_scene: appended to the set in report order) and drawn together by
+// render(), on the study's threads; each figure writes only its own files and its own ReportFigure, so the
+// bytes written never depend on the thread count.
+class FigureWriter {
+ public:
+  // Creates out/figures and out/data. 3D scenes are drawn by `renderer`, which must outlive the writer.
+  FigureWriter(const Study& study, const std::filesystem::path& out, Renderer3D& renderer);
+  Preset preset() const { return preset_; }
+  const RenderOptions& options() const { return options_; }
+
+  // A 2D figure, to be rendered in the requested formats with its SVG kept for the page and its series as CSV
+  // (`csv`, or the figure's own series when none is given).
+  void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
+           std::string caption, bool handout, std::optional<std::string> csv = std::nullopt);
+
+  // A 3D scene, to be rendered as a PNG; one the renderer cannot draw leaves the set's figures and is listed in
+  // set.missing with the reason.
+  void add_scene(FigureSet& set, Scene3D scene, std::string id, std::string section, std::optional<double> omega,
+                 std::string caption, bool handout);
+
+  // A table of data/ that is no figure's series (a sweep's section points): `make` runs on a worker in render(),
+  // which writes out/data/<file> and lists it in the set's tables. What it refers to must outlive render().
+  void add_table(std::string file, std::function<std::string()> make);
+
+  // Draw and write every figure added to `set` (and every table) since the last call, on up to `threads` workers.
+  // Throws std::runtime_error if a file cannot be written.
+  void render(FigureSet& set, int threads);
+
+ private:
+  struct Pending {                   // a figure described but not drawn yet
+    std::size_t index = 0;           // its place in set.figures
+    std::optional<std::string> csv;  // a 2D figure's own table, if given
+    std::optional<Scene3D> scene;    // a 3D figure's scene
+    std::string missing_reason;      // set by render() when the scene could not be drawn
+  };
+  void draw(ReportFigure& f, Pending& job) const;
+
+  const Study& study_;
+  std::filesystem::path out_;
+  Renderer3D& renderer_;
+  Preset preset_ = Preset::screen;
+  RenderOptions options_;
+  std::vector<Pending> pending_;
+  std::vector<std::pair<std::string, std::function<std::string()>>> tables_;  // file name, its text
+};
+
+}  // namespace whirl

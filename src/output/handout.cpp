@@ -1,0 +1,351 @@
+#include "output/handout.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "base/number_text.hpp"
+#include "figure/naming.hpp"
+#include "output/summary.hpp"
+#include "render/pdf_document.hpp"
+
+namespace whirl {
+
+namespace {
+
+SheetBlock block(std::string heading, double text_size, bool numbered = false) {
+  SheetBlock b;
+  b.heading = std::move(heading);
+  b.text_size = text_size;
+  b.numbered = numbered;
+  return b;
+}
+
+// The four badge colours, the page's badge styles (css_class in verdict.hpp) drawn in the PDF.
+enum class BadgeTone { agrees, partly, neutral, differs };
+
+BadgeTone tone_of(Verdict v) {
+  switch (v) {
+    case Verdict::reproduced: return BadgeTone::agrees;
+    case Verdict::partly_reproduced: return BadgeTone::partly;
+    case Verdict::shown: return BadgeTone::neutral;
+    case Verdict::not_found: break;
+  }
+  return BadgeTone::differs;
+}
+
+BadgeTone tone_of(FindingStatus status) {
+  switch (status) {
+    case FindingStatus::reproduced: return BadgeTone::agrees;
+    case FindingStatus::partly: return BadgeTone::partly;
+    case FindingStatus::beyond_paper: return BadgeTone::neutral;
+    case FindingStatus::differs: break;
+  }
+  return BadgeTone::differs;
+}
+
+// A verdict's or a finding's words on its tone's colours.
+Badge badge(std::string word, BadgeTone tone) {
+  switch (tone) {
+    case BadgeTone::agrees: return {std::move(word), rgb_hex(0xe3f2e6), rgb_hex(0x17542a)};
+    case BadgeTone::partly: return {std::move(word), rgb_hex(0xfff3d6), rgb_hex(0x6b4a00)};
+    case BadgeTone::neutral: return {std::move(word), rgb_hex(0xe8eef8), rgb_hex(0x1f3f70)};
+    case BadgeTone::differs: break;
+  }
+  return {std::move(word), rgb_hex(0xfbe4e2), rgb_hex(0x8a1f17)};
+}
+
+// A table whose third column is a verdict drawn as a badge (the claims, the paper's figures).
+SheetTable verdict_table(std::vector<std::string> header, std::vector<double> widths) {
+  SheetTable t;
+  t.rows.push_back(std::move(header));
+  t.widths = std::move(widths);
+  t.badge_column = 2;
+  return t;
+}
+// A row of a verdict table: the first two cells, the verdict (its words in the badge column), the last cell.
+void add_verdict_row(SheetTable& t, std::string first, std::string second, Verdict verdict, std::string found) {
+  t.rows.push_back({std::move(first), std::move(second), to_string(verdict), std::move(found)});
+  t.badges.push_back(badge(to_string(verdict), tone_of(verdict)));
+}
+
+// "0.61–0.68", or "0.73" for a band of one grid speed.
+std::string span_text(double from, double to) {
+  return fixed(from, 2) == fixed(to, 2) ? fixed(from, 2) : fixed(from, 2) + "–" + fixed(to, 2);
+}
+
+std::string bands_text(const std::vector<SpeedBand>& bands) {
+  if (bands.empty()) return "—";
+  std::string out;
+  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + span_text(b.from, b.to);
+  return out;
+}
+
+// All of one controller's hysteresis bands in one cell: "0.61–0.68 synchronous ↑, struck-stator ↓; …".
+std::string hysteresis_text(const std::vector<HysteresisBand>& bands) {
+  std::string out;
+  for (const HysteresisBand& h : bands)
+    out +=
+        (out.empty() ? "" : "; ") + span_text(h.from, h.to) + " " + to_string(h.up) + " ↑, " + to_string(h.down) + " ↓";
+  return out;
+}
+
+std::optional<SheetBlock> findings_block(const Comparison& cmp) {
+  if (cmp.findings.empty()) return std::nullopt;
+  SheetBlock findings = block("Findings, ranked", 9.5, true);
+  for (const Finding& f : cmp.findings)
+    findings.items.push_back({badge(to_string(f.status), tone_of(f.status)), f.sentence});
+  return findings;
+}
+
+std::optional<SheetBlock> envelope_block(const Comparison& cmp) {
+  if (cmp.envelope.empty()) return std::nullopt;
+  SheetBlock envelope = block("Operating envelope (grid speeds Ω)", 8);
+  SheetTable t;
+  t.rows.push_back({"controller", "sweep", "synchronous", "non-synchronous", "struck-stator"});
+  t.widths = {0.12, 0.08, 0.30, 0.25, 0.25};
+  for (const ControllerEnvelope& e : cmp.envelope) {
+    for (const DirectionEnvelope& d : e.directions)
+      t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous),
+                        bands_text(d.struck) + (e.census && !coexisting_safe_text(*e.census, d.struck).empty()
+                                                    ? " (" + coexisting_safe_text(*e.census, d.struck) + ")"
+                                                    : std::string())});
+  }
+  envelope.table = t;
+  return envelope;
+}
+
+// What the machine does at each census speed (the attractor census), before what the sweeps found.
+std::optional<SheetBlock> census_block(const Comparison& cmp) {
+  SheetBlock census = block("What the machine does: attractor census (Ω)", 8);
+  SheetTable t;
+  t.rows.push_back({"controller", "safe", "safe if reached", "starts that strike, at worst", "no safe attractor"});
+  t.widths = {0.12, 0.22, 0.22, 0.22, 0.22};
+  for (const ControllerEnvelope& e : cmp.envelope)
+    if (e.census)
+      t.rows.push_back({e.label, census_bands_text(*e.census, EnvelopeVerdict::safe),
+                        census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached), worst_unsafe_text(*e.census),
+                        census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor)});
+  if (t.rows.size() == 1) return std::nullopt;
+  census.table = t;
+  return census;
+}
+
+std::optional<SheetBlock> hysteresis_block(const Comparison& cmp) {
+  SheetBlock hysteresis = block("Hysteresis: speeds where the upward (↑) and downward (↓) sweeps differ", 8);
+  SheetTable h;
+  h.rows.push_back({"controller", "Ω band: regime ↑, regime ↓"});
+  h.widths = {0.12, 0.88};
+  for (const ControllerEnvelope& e : cmp.envelope)
+    if (!e.hysteresis.empty()) h.rows.push_back({e.label, hysteresis_text(e.hysteresis)});
+  if (h.rows.size() == 1) return std::nullopt;
+  hysteresis.table = h;
+  return hysteresis;
+}
+
+SheetBlock onsets_block(const Study& study, const Comparison& cmp) {
+  auto label_of = [&](const std::string& name) {
+    const ControllerSpec* c = study.find_controller(name);
+    return c ? c->label : name;
+  };
+  SheetBlock onsets = block("Onsets of non-synchronous response", 8);
+  SheetTable o;
+  o.rows.push_back({"controller", "gains", "onset up", "onset down", "paper", "difference"});
+  o.widths = {0.12, 0.38, 0.12, 0.13, 0.10, 0.15};
+  for (const OnsetComparison& c : cmp.onsets) {
+    const ControllerSpec* spec = study.find_controller(c.controller);
+    o.rows.push_back({c.label, spec ? gains_text(*spec) + (spec->calibrated ? " (calibrated, ours)" : " (paper)") : "",
+                      c.up ? fixed(*c.up, 4) : "none", c.down ? fixed(*c.down, 4) : "—",
+                      c.paper ? fixed(*c.paper, 2) : "—", c.difference ? signed_fixed(*c.difference, 4) : "—"});
+  }
+  if (cmp.delay)
+    o.rows.push_back({"delay", label_of(cmp.modulated) + " − " + label_of(cmp.baseline), fixed(*cmp.delay, 4), "",
+                      cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—",
+                      cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"});
+  onsets.table = o;
+  return onsets;
+}
+
+std::optional<SheetBlock> claims_block(const Comparison& cmp) {
+  if (cmp.claims.empty()) return std::nullopt;
+  SheetBlock claims = block("The paper's claims", 8);
+  SheetTable c = verdict_table({"controller", "the paper's claim", "verdict", "what we found (upward sweep)"},
+                               {0.12, 0.30, 0.20, 0.38});
+  for (const ClaimVerdict& v : cmp.claims) {
+    const std::string cls = v.claim.cls.synchronous() ? "synchronous" : v.claim.cls.label();
+    add_verdict_row(c, v.label, cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2), v.verdict,
+                    v.found);
+  }
+  claims.table = c;
+  return claims;
+}
+
+std::optional<SheetBlock> paper_figures_block(const Comparison& cmp) {
+  if (cmp.paper_figures.empty()) return std::nullopt;
+  SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
+  SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
+  for (const PaperFigureAnswer& a : cmp.paper_figures)
+    add_verdict_row(f, "Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found);
+  figs.table = f;
+  return figs;
+}
+
+std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<std::string>& left_out) {
+  if (left_out.empty()) return std::nullopt;
+  std::string ids;
+  for (const std::string& id : left_out) ids += (ids.empty() ? "" : ", ") + id;
+  SheetBlock omitted = block("Not in this handout", 8);
+  omitted.items.push_back({std::nullopt, "To stay within " + std::to_string(study.handout.max_pages) +
+                                             " pages these figures are only in index.html: " + ids + "."});
+  return omitted;
+}
+
+FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
+                       const std::vector<std::string>& left_out) {
+  FrontSheet sheet;
+  sheet.font_family = study.figures.font;
+  sheet.title = study.title;
+  sheet.facts = {
+      "whirl design-review handout · study " + study.name + " (" + study.path.filename().string() + ")",
+      "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
+      "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
+  sheet.notice = study.notice;
+  std::optional<SheetBlock> blocks[] = {
+      findings_block(cmp),      census_block(cmp), envelope_block(cmp),      hysteresis_block(cmp),
+      onsets_block(study, cmp), claims_block(cmp), paper_figures_block(cmp), left_out_block(study, left_out)};
+  for (std::optional<SheetBlock>& b : blocks)
+    if (b) sheet.blocks.push_back(std::move(*b));
+  return sheet;
+}
+
+}  // namespace
+
+std::vector<const ReportFigure*> handout_figures(const Study& study, const Comparison& comparison,
+                                                 const FigureSet& figures) {
+  // Detail figures the paper's figures ask about: (controller, speed) pairs.
+  std::vector<std::pair<std::string, double>> asked;
+  for (const PaperFigureAnswer& a : comparison.paper_figures)
+    if (a.figure.omega) asked.push_back({a.figure.controller, *a.figure.omega});
+  auto wanted = [&](const ReportFigure& f) {
+    if (!f.handout) return false;
+    if (!f.omega || study.paper.figures.empty()) return true;
+    return std::find(asked.begin(), asked.end(), std::make_pair(f.section, *f.omega)) != asked.end();
+  };
+  std::vector<const ReportFigure*> out;
+  for (const bool compare : {true, false})
+    for (const ReportFigure& f : figures.figures)
+      if ((f.section == "compare") == compare && wanted(f) &&
+          std::none_of(out.begin(), out.end(), [&](const ReportFigure* g) { return g->id == f.id; }))
+        out.push_back(&f);
+  // In the page's numbering order (R1, R2, …): the comparison figures carry the lowest numbers.
+  auto number_of = [](const ReportFigure* f) { return f->number.size() > 1 ? std::stoi(f->number.substr(1)) : 0; };
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const ReportFigure* a, const ReportFigure* b) { return number_of(a) < number_of(b); });
+  return out;
+}
+
+std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
+                                                            double page_w, double page_h) {
+  const double margin = 56.0, text_w = page_w - 2 * margin, text_h = page_h - 2 * margin - 20;
+  auto height = [&](const ReportFigure* f) {
+    double aspect = 0.7;
+    if (f->figure && f->figure->width_pt > 0) aspect = f->figure->height_pt / f->figure->width_pt;
+    const double caption_lines = 1.0 + static_cast<double>(f->caption.size() + f->id.size()) / 130.0;
+    return aspect * text_w + 10.4 * caption_lines + 16;
+  };
+  std::vector<std::vector<const ReportFigure*>> pages;
+  double used = 0;
+  for (const ReportFigure* f : figures) {
+    const double h = height(f);
+    if (!pages.empty() && pages.back().size() < 3 && used + h <= text_h * 1.2) {
+      pages.back().push_back(f);
+      used += h;
+    } else {
+      pages.push_back({f});
+      used = h;
+    }
+  }
+  return pages;
+}
+
+std::vector<std::vector<const ReportFigure*>> fit_handout(std::vector<const ReportFigure*> figures,
+                                                          const std::vector<int>& priority, std::size_t max_pages,
+                                                          double page_w, double page_h,
+                                                          std::vector<const ReportFigure*>& left_out) {
+  std::vector<int> rank = priority;
+  rank.resize(figures.size(), 2);
+  auto pages = handout_pages(figures, page_w, page_h);
+  std::vector<std::pair<std::size_t, const ReportFigure*>> dropped;  // (original place, figure)
+  std::vector<std::size_t> place(figures.size());
+  for (std::size_t i = 0; i < place.size(); ++i) place[i] = i;
+  while (pages.size() > max_pages && !figures.empty()) {
+    // The last figure of the lowest priority present.
+    std::size_t victim = figures.size() - 1;
+    for (std::size_t i = figures.size(); i-- > 0;)
+      if (rank[i] > rank[victim]) victim = i;
+    dropped.emplace_back(place[victim], figures[victim]);
+    figures.erase(figures.begin() + static_cast<std::ptrdiff_t>(victim));
+    rank.erase(rank.begin() + static_cast<std::ptrdiff_t>(victim));
+    place.erase(place.begin() + static_cast<std::ptrdiff_t>(victim));
+    pages = handout_pages(figures, page_w, page_h);
+  }
+  std::sort(dropped.begin(), dropped.end());
+  left_out.clear();
+  for (const auto& d : dropped) left_out.push_back(d.second);
+  return pages;
+}
+
+int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
+                  const FigureSet& figures, const std::string& date, const std::string& commit,
+                  std::vector<PdfDocument::PageRecord>* pages_out) {
+  RenderOptions options;
+  options.dpi = study.figures.dpi;
+  PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
+  doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " +
+                 date);
+  // The front sheet is planned for at most two pages; the figure pages get the rest of the budget. Over
+  // budget, the figures that answer neither the comparison nor the paper's figures go first, then the maps.
+  const std::vector<const ReportFigure*> shown = handout_figures(study, comparison, figures);
+  std::vector<std::string> asked;
+  for (const PaperFigureAnswer& a : comparison.paper_figures)
+    asked.insert(asked.end(), a.figure_ids.begin(), a.figure_ids.end());
+  std::vector<int> priority;
+  for (const ReportFigure* f : shown)
+    priority.push_back(f->section == "compare" || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
+                       : f->section == "maps"                                                                 ? 1
+                                                                                                              : 2);
+  const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - 2));
+  std::vector<const ReportFigure*> dropped;
+  const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
+  std::vector<std::string> left_out;
+  for (const ReportFigure* f : dropped) left_out.push_back(f->number + " " + f->id);
+  doc.add_front_sheet(front_sheet(study, comparison, date, commit, left_out));
+  for (const auto& page : pages) {
+    std::vector<FigureSlot> slots;
+    for (const ReportFigure* f : page) {
+      FigureSlot slot;
+      slot.number = f->number;
+      slot.caption = f->caption + " [" + f->id + "]";
+      if (f->figure) {
+        slot.figure = &*f->figure;
+      } else if (f->png.size() > 24) {
+        // The image's pixel size is big-endian in the PNG's IHDR (bytes 16–23).
+        auto be32 = [&](std::size_t at) {
+          return (static_cast<unsigned char>(f->png[at]) << 24) | (static_cast<unsigned char>(f->png[at + 1]) << 16) |
+                 (static_cast<unsigned char>(f->png[at + 2]) << 8) | static_cast<unsigned char>(f->png[at + 3]);
+        };
+        slot.png = f->png;
+        slot.png_width = be32(16);
+        slot.png_height = be32(20);
+      } else {
+        continue;
+      }
+      slots.push_back(std::move(slot));
+    }
+    if (!slots.empty()) doc.add_figures_page(slots);
+  }
+  doc.close();
+  if (pages_out) *pages_out = doc.pages();
+  return doc.page_count();
+}
+
+}  // namespace whirl

@@ -1,0 +1,523 @@
+#include "output/machine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "analysis/parallel.hpp"
+#include "base/number_text.hpp"
+#include "figure/naming.hpp"
+#include "model/forces.hpp"
+#include "output/data_uri.hpp"
+#include "output/figure_writer.hpp"
+
+namespace whirl {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+std::string g10(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// Three significant digits for a table cell: 0.0123, 1.23, 123, 12,300.
+std::string sig3(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "∞" : "—";
+  const double a = std::fabs(v);
+  if (a == 0.0) return "0";
+  if (a >= 1000.0) return digit_groups(static_cast<long long>(std::llround(v)));
+  const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 8);
+  return fixed(v, decimals);
+}
+
+double decibels(double gain) { return 20.0 * std::log10(gain); }
+
+bool struck(const SpeedResult& s) {
+  return s.classification.response.kind == ResponseKind::struck_stator ||
+         s.classification.response.kind == ResponseKind::diverged;
+}
+
+std::vector<ZoneRange> runs_of(const std::vector<double>& omega, const std::vector<char>& zone) {
+  std::vector<ZoneRange> out;
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    if (!out.empty() && out.back().zone == zone[i])
+      out.back().to = omega[i];
+    else
+      out.push_back({zone[i], omega[i], omega[i]});
+  }
+  return out;
+}
+
+ControllerZones zones_of(const Study& study, const ControllerResults& r) {
+  ControllerZones z;
+  z.controller = r.spec.name, z.label = r.spec.label;
+  const ChainResult* chain = r.main_chain();
+  if (!chain) return z;
+  z.direction = to_string(chain->spec.direction);
+  for (const SpeedResult& s : chain->speeds) {
+    const double v = s.section.empty() || struck(s) ? inf : s.max_radius / study.rotor.clearance;
+    z.omega.push_back(s.Omega);
+    z.radius_over_clearance.push_back(v);
+    z.zone.push_back(zone_of(v, study.standards.vibration_zones));
+  }
+  z.ranges = runs_of(z.omega, z.zone);
+  // The widest run of consecutive speeds in zone A or B (continuous operation).
+  std::optional<ZoneRange> current;
+  for (std::size_t i = 0; i < z.omega.size(); ++i) {
+    if (z.zone[i] == 'A' || z.zone[i] == 'B') {
+      if (!current) current = ZoneRange{'B', z.omega[i], z.omega[i]};
+      current->to = z.omega[i];
+      if (!z.widest_ab || current->to - current->from > z.widest_ab->to - z.widest_ab->from) z.widest_ab = current;
+    } else {
+      current.reset();
+    }
+  }
+  return z;
+}
+
+ControllerSensitivity sensitivity_of(const Study& study, const ControllerResults& r, int threads) {
+  ControllerSensitivity s;
+  s.controller = r.spec.name, s.label = r.spec.label;
+  const ControllerGains& g = r.spec.gains;
+  s.periodic = g.kind == ControllerKind::tvs;
+  s.mean = sensitivity_peak(study.rotor, g.mean_gain(), g.d);
+  s.mean_zone = zone_of(s.mean.peak, study.standards.sensitivity_zones);
+  s.zone = s.mean_zone;
+  const std::vector<MathieuResult>& points = r.mathieu.points;
+  if (!s.periodic || points.empty()) return s;
+  // Up to max_lifted_speeds speeds, evenly picked, both ends included.
+  const std::size_t n = points.size(), picked = std::min<std::size_t>(n, max_lifted_speeds);
+  std::vector<std::size_t> at;
+  for (std::size_t k = 0; k < picked; ++k) at.push_back(picked == 1 ? 0 : k * (n - 1) / (picked - 1));
+  s.omega.resize(picked);
+  s.lifted_peak.resize(picked);
+  parallel_for(static_cast<int>(picked), threads, [&](int k) {
+    const MathieuResult& m = points[at[k]];
+    s.omega[k] = m.Omega;
+    s.lifted_peak[k] =
+        m.stable ? harmonic_sensitivity_peak(study.rotor, g, m.Omega, study.standards.sensitivity_harmonics).peak : inf;
+  });
+  for (std::size_t k = 0; k < picked; ++k)
+    if (k == 0 || s.lifted_peak[k] > s.lifted_max) s.lifted_max = s.lifted_peak[k], s.lifted_at = s.omega[k];
+  for (const MathieuResult& m : points)  // an unstable speed between the picked ones: no margin there
+    if (!m.stable && std::isfinite(s.lifted_max)) s.lifted_max = inf, s.lifted_at = m.Omega;
+  s.lifted_zone = zone_of(s.lifted_max, study.standards.sensitivity_zones);
+  s.zone = s.lifted_zone;
+  return s;
+}
+
+SweepLoads sweep_loads_of(const Study& study, const ControllerResults& r, int threads) {
+  SweepLoads out;
+  const ChainResult* chain = r.main_chain();
+  if (!chain || study.simulation.section_phase != 0.0) return out;
+  const std::size_t n = chain->speeds.size();
+  out.omega.resize(n);
+  out.loads.resize(n);
+  parallel_for(static_cast<int>(n), threads, [&](int i) {
+    const SpeedResult& s = chain->speeds[i];
+    out.omega[i] = s.Omega;
+    if (s.section.empty() || struck(s)) return;
+    const ResponseClass& c = s.classification.response;
+    const int periods = c.kind == ResponseKind::periodic ? c.period : sweep_load_periods;
+    const BearingLoads l =
+        orbit_loads(study.rotor, r.spec.gains, s.Omega, s.section.front(), periods, study.simulation);
+    if (l.samples > 0) out.loads[i] = l;
+  });
+  return out;
+}
+
+// "1.23" or, with units, "1.23 (2.46 A)".
+std::string with_unit(double v, const std::optional<PhysicalUnits>& u, double scale, const char* unit) {
+  if (!u || !std::isfinite(v)) return sig3(v);
+  return sig3(v) + " (" + sig3(v * scale) + " " + unit + ")";
+}
+
+std::string omega_text(double Omega, const std::optional<PhysicalUnits>& u) {
+  return u ? fixed(Omega, 3) + " (" + digit_groups(std::llround(u->rpm(Omega))) + " rpm)" : fixed(Omega, 3);
+}
+
+std::string range_text(const ZoneRange& z, const std::optional<PhysicalUnits>& u) {
+  std::string t = z.from == z.to ? fixed(z.from, 3) : fixed(z.from, 3) + "–" + fixed(z.to, 3);
+  if (u)
+    t += z.from == z.to ? " (" + digit_groups(std::llround(u->rpm(z.from))) + " rpm)"
+                        : " (" + digit_groups(std::llround(u->rpm(z.from))) + "–" +
+                              digit_groups(std::llround(u->rpm(z.to))) + " rpm)";
+  return t;
+}
+
+std::string ranges_in_zone(const ControllerZones& z, char zone, const std::optional<PhysicalUnits>& u) {
+  std::string out;
+  for (const ZoneRange& r : z.ranges)
+    if (r.zone == zone) out += (out.empty() ? "" : ", ") + range_text(r, u);
+  return out.empty() ? "—" : out;
+}
+
+std::string units_sentence(const PhysicalUnits& u) {
+  return "g0 = " + decimal_text(u.g0 * 1e3) + " mm, m = " + decimal_text(u.m) +
+         " kg per bearing plane, i_b = " + decimal_text(u.i_b) + " A, Km = " + sig3(u.Km() * 1e6) +
+         "e-6 N m²/A², so ω_n = " + fixed(u.omega_n, 1) + " rad/s (" + fixed(u.hz(1.0), 2) + " Hz): Ω = 1 is " +
+         digit_groups(std::llround(u.rpm(1.0))) + " rpm, x/g0 = 1 is " + decimal_text(u.micrometres(1.0)) +
+         " µm, a force of 1 is " + sig3(u.force_scale()) + " N (m ω_n² g0), a current of 1 is " + decimal_text(u.i_b) +
+         " A.";
+}
+
+}  // namespace
+
+MachineReport machine_report(const Study& study, const StudyResults& results, int threads) {
+  MachineReport m;
+  m.units = study.units;
+  m.harmonics = study.standards.sensitivity_harmonics;
+  for (const ControllerResults& r : results.controllers) {
+    for (std::size_t i = 0; i < r.details.size(); ++i) {
+      const SpeedResult& s = r.details[i].speed;
+      DetailLoads d;
+      d.controller = r.spec.name, d.label = r.spec.label;
+      d.Omega = s.Omega;
+      d.response = s.classification.response.label();
+      d.struck = struck(s);
+      d.loads = bearing_loads(study.rotor, r.spec.gains, s.Omega, s.series_tau, s.series);
+      m.loads.push_back(d);
+    }
+    m.zones.push_back(zones_of(study, r));
+    m.sweep_loads.push_back(sweep_loads_of(study, r, threads));
+    m.sensitivity.push_back(sensitivity_of(study, r, threads));
+  }
+  return m;
+}
+
+std::string loads_csv(const Study& study, const MachineReport& machine) {
+  const std::optional<PhysicalUnits>& u = machine.units;
+  std::string csv =
+      "# Bearing loads along each detail run's recorded time series (samples_per_period per forcing period).\n"
+      "# Nondimensional: currents / i_b, forces / (m ω_n² g0), lengths / g0, power / (m ω_n³ g0²); omega = Ω = ω/ω_n.\n"
+      "# Coil currents are the demand 1 ∓ i before any clipping; saturation_margin = max(0, min(i_max − coil_max, "
+      "coil_min)) is 0 exactly when a saturating amplifier clips.\n";
+  csv +=
+      "controller,omega,class,samples,i_x_peak,i_y_peak,i_x_rms,i_y_rms,coil_x1_peak,coil_x2_peak,coil_y1_peak,"
+      "coil_y2_peak,coil_x1_rms,coil_x2_rms,coil_y1_rms,coil_y2_rms,coil_max,coil_min,i_max,headroom,"
+      "saturation_margin,saturates,magnet_force_peak,contact_force_peak,contact_fraction,penetration_peak,"
+      "friction_power_mean,friction_power_peak";
+  if (u)
+    csv +=
+        ",omega_rpm,omega_hz,i_x_peak_A,i_y_peak_A,i_x_rms_A,i_y_rms_A,coil_max_A,coil_min_A,i_max_A,headroom_A,"
+        "magnet_force_peak_N,contact_force_peak_N,penetration_peak_um,friction_power_mean_W,friction_power_peak_W";
+  csv += '\n';
+  const double i_max = study.rotor.saturation.i_max;
+  for (const DetailLoads& d : machine.loads) {
+    const BearingLoads& l = d.loads;
+    std::string row = d.controller + "," + g10(d.Omega) + "," + d.response + "," + std::to_string(l.samples);
+    for (double v : {l.axis_peak[0], l.axis_peak[1], l.axis_rms[0], l.axis_rms[1], l.coil_peak[0], l.coil_peak[1],
+                     l.coil_peak[2], l.coil_peak[3], l.coil_rms[0], l.coil_rms[1], l.coil_rms[2], l.coil_rms[3],
+                     l.coil_max, l.coil_min, i_max, l.headroom, l.saturation_margin})
+      row.append(",").append((l.samples ? g10(v) : std::string()));
+    row += std::string(",") + (l.samples ? (l.saturates ? "1" : "0") : "");
+    for (double v : {l.magnet_force_peak, l.contact_force_peak, l.contact_fraction, l.penetration_peak,
+                     l.friction_power_mean, l.friction_power_peak})
+      row.append(",").append((l.samples ? g10(v) : std::string()));
+    if (u) {
+      row.append(",").append(g10(u->rpm(d.Omega)) + "," + g10(u->hz(d.Omega)));
+      for (double v :
+           {l.axis_peak[0], l.axis_peak[1], l.axis_rms[0], l.axis_rms[1], l.coil_max, l.coil_min, i_max, l.headroom})
+        row.append(",").append((l.samples ? g10(u->amperes(v)) : std::string()));
+      for (double v :
+           {u->newtons(l.magnet_force_peak), u->newtons(l.contact_force_peak), u->micrometres(l.penetration_peak),
+            u->watts(l.friction_power_mean), u->watts(l.friction_power_peak)})
+        row.append(",").append((l.samples ? g10(v) : std::string()));
+    }
+    csv += row + "\n";
+  }
+  return csv;
+}
+
+std::string sweep_loads_csv(const Study& study, const ControllerResults& r, const ControllerZones& zones,
+                            const SweepLoads& loads) {
+  const std::optional<PhysicalUnits>& u = study.units;
+  const ChainResult* chain = r.main_chain();
+  const bool demand = !loads.loads.empty();
+  std::string csv =
+      "# Per sweep speed: the largest radius r (/ g0), r / c against the ISO 14839-2 zone limits (A/B, B/C, C/D = " +
+      g10(study.standards.vibration_zones[0]) + ", " + g10(study.standards.vibration_zones[1]) + ", " +
+      g10(study.standards.vibration_zones[2]) +
+      " of the clearance c; a struck speed is zone D), the peak penetration max(0, r − c) and contact force "
+      "Kc (r − c) √(1 + μ²) it implies, and the fraction of the recorded time in contact.\n";
+  if (demand)
+    csv +=
+        "# coil_max, coil_min (demanded coil currents / i_b), headroom (i_max − coil_max) and magnet_force_peak: over "
+        "a short run from the speed's first section point (its period, or " +
+        std::to_string(sweep_load_periods) + " periods when not periodic).\n";
+  csv +=
+      "controller,direction,omega,class,max_radius,radius_over_clearance,zone,penetration_peak,contact_force_peak,"
+      "contact_fraction";
+  if (demand) csv += ",coil_max,coil_min,headroom,magnet_force_peak";
+  if (u) csv += ",omega_rpm,omega_hz,max_radius_um,penetration_peak_um,contact_force_peak_N";
+  if (u && demand) csv += ",coil_max_A,headroom_A,magnet_force_peak_N";
+  csv += '\n';
+  if (!chain) return csv;
+  for (std::size_t i = 0; i < chain->speeds.size(); ++i) {
+    const SpeedResult& s = chain->speeds[i];
+    const bool hit = s.section.empty() || struck(s);
+    const double pen = penetration_from_radius(study.rotor, s.max_radius);
+    const double fc = contact_force_from_radius(study.rotor, s.max_radius);
+    const std::optional<BearingLoads>* l = demand && i < loads.loads.size() ? &loads.loads[i] : nullptr;
+    auto of = [&](double BearingLoads::*field, double scale) {
+      return l && *l ? g10((**l).*field * scale) : std::string();
+    };
+    csv += r.spec.name + "," + zones.direction + "," + g10(s.Omega) + "," + s.classification.response.label() + "," +
+           (hit ? "" : g10(s.max_radius)) + "," + (hit ? "" : g10(zones.radius_over_clearance[i])) + "," +
+           zones.zone[i] + "," + (hit ? "" : g10(pen)) + "," + (hit ? "" : g10(fc)) + "," +
+           (hit ? "" : g10(s.contact_fraction));
+    if (demand)
+      csv += "," + of(&BearingLoads::coil_max, 1.0) + "," + of(&BearingLoads::coil_min, 1.0) + "," +
+             of(&BearingLoads::headroom, 1.0) + "," + of(&BearingLoads::magnet_force_peak, 1.0);
+    if (u)
+      csv += "," + g10(u->rpm(s.Omega)) + "," + g10(u->hz(s.Omega)) + "," +
+             (hit ? "" : g10(u->micrometres(s.max_radius))) + "," + (hit ? "" : g10(u->micrometres(pen))) + "," +
+             (hit ? "" : g10(u->newtons(fc)));
+    if (u && demand)
+      csv += "," + of(&BearingLoads::coil_max, u->i_b) + "," + of(&BearingLoads::headroom, u->i_b) + "," +
+             of(&BearingLoads::magnet_force_peak, u->force_scale());
+    csv += '\n';
+  }
+  return csv;
+}
+
+nlohmann::json physical_speed_json(const PhysicalUnits& u, const RotorParams& rotor, const SpeedResult& s) {
+  const bool hit = s.section.empty() || struck(s);
+  return {{"omega_rpm", u.rpm(s.Omega)},
+          {"omega_hz", u.hz(s.Omega)},
+          {"max_radius_um", hit ? nlohmann::json() : nlohmann::json(u.micrometres(s.max_radius))},
+          {"penetration_peak_um",
+           hit ? nlohmann::json() : nlohmann::json(u.micrometres(penetration_from_radius(rotor, s.max_radius)))},
+          {"contact_force_peak_N",
+           hit ? nlohmann::json() : nlohmann::json(u.newtons(contact_force_from_radius(rotor, s.max_radius)))},
+          {"struck_s", hit && std::isfinite(s.end_tau) ? nlohmann::json(u.seconds(s.end_tau)) : nlohmann::json()}};
+}
+
+std::string physical_series_row(const PhysicalUnits& u, const ControllerGains& gains, double Omega, double tau,
+                                const State& s) {
+  const ControlCurrents c = control_currents(gains, Omega, tau, s);
+  const double velocity = u.g0 * u.omega_n;  // dx/dτ → m/s
+  std::string row;
+  for (double v : {u.seconds(tau), u.micrometres(s[0]), u.micrometres(s[1]), s[2] * velocity, s[3] * velocity,
+                   u.amperes(c.i_x), u.amperes(c.i_y)})
+    row.append(",").append(g10(v));
+  return row;
+}
+
+nlohmann::json loads_json(const BearingLoads& l, const RotorParams& rotor, const PhysicalUnits* u) {
+  nlohmann::json j = {{"samples", l.samples},
+                      {"axis_peak", {l.axis_peak[0], l.axis_peak[1]}},
+                      {"axis_rms", {l.axis_rms[0], l.axis_rms[1]}},
+                      {"coil_peak", {l.coil_peak[0], l.coil_peak[1], l.coil_peak[2], l.coil_peak[3]}},
+                      {"coil_rms", {l.coil_rms[0], l.coil_rms[1], l.coil_rms[2], l.coil_rms[3]}},
+                      {"coil_max", l.coil_max},
+                      {"coil_min", l.coil_min},
+                      {"i_max", rotor.saturation.i_max},
+                      {"headroom", l.headroom},
+                      {"saturation_margin", l.saturation_margin},
+                      {"saturates", l.saturates},
+                      {"magnet_force_peak", l.magnet_force_peak},
+                      {"contact_force_peak", l.contact_force_peak},
+                      {"contact_fraction", l.contact_fraction},
+                      {"penetration_peak", l.penetration_peak},
+                      {"friction_power_mean", l.friction_power_mean},
+                      {"friction_power_peak", l.friction_power_peak}};
+  if (l.samples == 0) {
+    for (auto& [key, value] : j.items())
+      if (key != "samples" && key != "i_max") value = nullptr;
+  }
+  if (u && l.samples > 0)
+    j["physical"] = {{"axis_peak_A", {u->amperes(l.axis_peak[0]), u->amperes(l.axis_peak[1])}},
+                     {"axis_rms_A", {u->amperes(l.axis_rms[0]), u->amperes(l.axis_rms[1])}},
+                     {"coil_max_A", u->amperes(l.coil_max)},
+                     {"coil_min_A", u->amperes(l.coil_min)},
+                     {"i_max_A", u->amperes(rotor.saturation.i_max)},
+                     {"headroom_A", u->amperes(l.headroom)},
+                     {"magnet_force_peak_N", u->newtons(l.magnet_force_peak)},
+                     {"contact_force_peak_N", u->newtons(l.contact_force_peak)},
+                     {"penetration_peak_um", u->micrometres(l.penetration_peak)},
+                     {"friction_power_mean_W", u->watts(l.friction_power_mean)},
+                     {"friction_power_peak_W", u->watts(l.friction_power_peak)}};
+  return j;
+}
+
+std::vector<MachineTable> machine_tables(const Study& study, const StudyResults& results, const MachineReport& m) {
+  std::vector<MachineTable> out;
+  out.push_back({"loads.csv", loads_csv(study, m), "bearing loads at each detail speed"});
+  for (std::size_t i = 0; i < results.controllers.size() && i < m.zones.size(); ++i) {
+    const ControllerResults& r = results.controllers[i];
+    out.push_back({r.spec.name + "-sweep-loads.csv",
+                   sweep_loads_csv(study, r, m.zones[i], i < m.sweep_loads.size() ? m.sweep_loads[i] : SweepLoads{}),
+                   r.spec.label + " per sweep speed: largest radius, ISO 14839-2 zone, penetration, contact force"});
+  }
+  return out;
+}
+
+nlohmann::json machine_context(const Study& study, const MachineReport& m, const std::vector<MachineTable>& tables) {
+  const std::optional<PhysicalUnits>& u = m.units;
+  const StandardsSpec& st = study.standards;
+  const double c = study.rotor.clearance;
+  nlohmann::json ctx;
+  ctx["has_units"] = u.has_value();
+  ctx["units_text"] = u ? units_sentence(*u) : "";
+  // ISO 14839-2 limits in the machine's terms.
+  std::string limits;
+  const char* names[] = {"A/B", "B/C", "C/D"};
+  for (int i = 0; i < 3; ++i) {
+    limits += std::string(i ? ", " : "") + names[i] + " " + decimal_text(st.vibration_zones[i]) +
+              " c = " + sig3(st.vibration_zones[i] * c) + " g0";
+    if (u) limits += " (" + sig3(u->micrometres(st.vibration_zones[i] * c)) + " µm)";
+  }
+  ctx["vibration_limits"] = limits;
+  std::string s_limits;
+  for (int i = 0; i < 3; ++i)
+    s_limits += std::string(i ? ", " : "") + names[i] + " " + decimal_text(st.sensitivity_zones[i]) + " (" +
+                fixed(decibels(st.sensitivity_zones[i]), 1) + " dB)";
+  ctx["sensitivity_limits"] = s_limits;
+  ctx["harmonics"] = m.harmonics;
+
+  nlohmann::json headline = nlohmann::json::array(), zones = nlohmann::json::array();
+  for (const ControllerZones& z : m.zones) {
+    headline.push_back({{"label", z.label},
+                        {"range", z.widest_ab ? range_text(*z.widest_ab, u) : "none"},
+                        {"has_range", z.widest_ab.has_value()}});
+    zones.push_back({{"label", z.label},
+                     {"name", z.controller},
+                     {"direction", z.direction},
+                     {"A", ranges_in_zone(z, 'A', u)},
+                     {"B", ranges_in_zone(z, 'B', u)},
+                     {"C", ranges_in_zone(z, 'C', u)},
+                     {"D", ranges_in_zone(z, 'D', u)}});
+  }
+  ctx["headline"] = headline;
+  std::string headline_text;
+  for (const ControllerZones& z : m.zones)
+    headline_text += (headline_text.empty() ? "" : "; ") + z.label + " " +
+                     (z.widest_ab ? range_text(*z.widest_ab, u) : std::string("none"));
+  ctx["headline_text"] = headline_text;
+  ctx["zones"] = zones;
+
+  nlohmann::json sens = nlohmann::json::array();
+  for (const ControllerSensitivity& s : m.sensitivity) {
+    const std::string at =
+        fixed(s.mean.omega, 3) + " ω_n" + (u ? " (" + fixed(u->hz(s.mean.omega), 1) + " Hz)" : std::string());
+    nlohmann::json row = {{"label", s.label},
+                          {"name", s.controller},
+                          {"mean_peak", sig3(s.mean.peak)},
+                          {"mean_db", fixed(decibels(s.mean.peak), 1)},
+                          {"mean_at", at},
+                          {"mean_zone", std::string(1, s.mean_zone)},
+                          {"zone", std::string(1, s.zone)},
+                          {"periodic", s.periodic}};
+    if (s.periodic && !s.omega.empty()) {
+      row["lifted_peak"] = sig3(s.lifted_max);
+      row["lifted_db"] = std::isfinite(s.lifted_max) ? fixed(decibels(s.lifted_max), 1) : "∞";
+      row["lifted_at"] = omega_text(s.lifted_at, u);
+      row["lifted_zone"] = std::string(1, s.lifted_zone);
+      row["read_from"] = "harmonic (" + std::to_string(m.harmonics) + " harmonics, worst speed of the sweep)";
+    } else {
+      row["lifted_peak"] = "—";
+      row["lifted_db"] = "—";
+      row["lifted_at"] = "—";
+      row["lifted_zone"] = "—";
+      row["read_from"] = s.periodic ? "mean gain (no sweep speeds)" : "its own gain (time-invariant loop)";
+    }
+    sens.push_back(row);
+  }
+  ctx["sensitivity"] = sens;
+
+  nlohmann::json loads = nlohmann::json::array();
+  const double i_max = study.rotor.saturation.i_max;
+  for (const DetailLoads& d : m.loads) {
+    const BearingLoads& l = d.loads;
+    if (l.samples == 0) {
+      loads.push_back({{"label", d.label}, {"omega", omega_text(d.Omega, u)}, {"class", d.response}, {"empty", true}});
+      continue;
+    }
+    const double is = u ? u->i_b : 1.0, fs = u ? u->force_scale() : 1.0, ps = u ? u->power_scale() : 1.0;
+    loads.push_back({{"label", d.label},
+                     {"omega", omega_text(d.Omega, u)},
+                     {"class", d.response},
+                     {"empty", false},
+                     {"coil_peak", with_unit(l.coil_max, u, is, "A")},
+                     {"coil_rms", with_unit(*std::max_element(l.coil_rms.begin(), l.coil_rms.end()), u, is, "A")},
+                     {"coil_min", with_unit(l.coil_min, u, is, "A")},
+                     {"headroom", with_unit(l.headroom, u, is, "A")},
+                     {"i_max", with_unit(i_max, u, is, "A")},
+                     {"saturates", l.saturates ? (study.rotor.saturation.enabled ? "clips" : "would clip") : "no"},
+                     {"magnet_force", with_unit(l.magnet_force_peak, u, fs, "N")},
+                     {"contact_force", with_unit(l.contact_force_peak, u, fs, "N")},
+                     {"contact_percent", fixed(100.0 * l.contact_fraction, 1)},
+                     {"penetration", with_unit(l.penetration_peak, u, u ? u->micrometre_scale() : 1.0, "µm")},
+                     {"friction_power", with_unit(l.friction_power_mean, u, ps, "W")}});
+  }
+  ctx["loads"] = loads;
+  ctx["has_loads"] = !loads.empty();
+  nlohmann::json files = nlohmann::json::array();
+  for (const MachineTable& t : tables)
+    files.push_back({{"name", "data/" + t.file},
+                     {"href", t.text.size() <= max_embedded_csv ? data_uri("text/csv", t.text) : "data/" + t.file},
+                     {"download", t.text.size() <= max_embedded_csv ? t.file : ""},
+                     {"size", byte_size_text(t.text.size())},
+                     {"what", t.what}});
+  ctx["files"] = files;
+  return ctx;
+}
+
+nlohmann::json machine_summary(const Study& study, const MachineReport& m) {
+  nlohmann::json j;
+  const std::optional<PhysicalUnits>& u = m.units;
+  j["units"] = u ? nlohmann::json{{"g0", u->g0},
+                                  {"m", u->m},
+                                  {"i_b", u->i_b},
+                                  {"Km", u->Km()},
+                                  {"omega_n", u->omega_n},
+                                  {"rpm_per_omega", u->rpm_scale()},
+                                  {"force_scale_N", u->force_scale()}}
+                 : nlohmann::json();
+  const StandardsSpec& st = study.standards;
+  j["vibration_zones"] = st.vibration_zones;
+  j["sensitivity_zones"] = st.sensitivity_zones;
+  j["sensitivity_harmonics"] = m.harmonics;
+  nlohmann::json sens = nlohmann::json::array();
+  for (const ControllerSensitivity& s : m.sensitivity)
+    sens.push_back(
+        {{"controller", s.controller},
+         {"mean_peak", s.mean.peak},
+         {"mean_omega", s.mean.omega},
+         {"mean_zone", std::string(1, s.mean_zone)},
+         {"lifted_peak", s.periodic && !s.omega.empty() && std::isfinite(s.lifted_max) ? nlohmann::json(s.lifted_max)
+                                                                                       : nlohmann::json()},
+         {"lifted_at", s.periodic && !s.omega.empty() ? nlohmann::json(s.lifted_at) : nlohmann::json()},
+         {"zone", std::string(1, s.zone)},
+         {"zone_from", s.periodic && !s.omega.empty() ? "harmonic" : "mean-gain"}});
+  j["sensitivity"] = sens;
+  nlohmann::json zones = nlohmann::json::array();
+  for (const ControllerZones& z : m.zones) {
+    nlohmann::json ranges = nlohmann::json::array();
+    for (const ZoneRange& r : z.ranges)
+      ranges.push_back({{"zone", std::string(1, r.zone)}, {"from", r.from}, {"to", r.to}});
+    zones.push_back({{"controller", z.controller},
+                     {"direction", z.direction},
+                     {"ranges", ranges},
+                     {"widest_ab", z.widest_ab ? nlohmann::json{{"from", z.widest_ab->from}, {"to", z.widest_ab->to}}
+                                               : nlohmann::json()}});
+  }
+  j["vibration"] = zones;
+  nlohmann::json loads = nlohmann::json::array();
+  for (const DetailLoads& d : m.loads) {
+    nlohmann::json row = loads_json(d.loads, study.rotor, u ? &*u : nullptr);
+    row["controller"] = d.controller;
+    row["omega"] = d.Omega;
+    loads.push_back(row);
+  }
+  j["loads"] = loads;
+  return j;
+}
+
+}  // namespace whirl

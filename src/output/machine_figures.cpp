@@ -1,0 +1,185 @@
+#include "output/machine_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "base/number_text.hpp"
+#include "figure/machine_figures.hpp"
+#include "figure/naming.hpp"
+#include "model/forces.hpp"
+
+namespace whirl {
+
+namespace {
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+constexpr int history_periods = 2;  // forcing periods shown in a coil-current history
+
+ControllerLook look_at(const Study& study, std::size_t index) {
+  return controller_look(index, study.controllers[index].label);
+}
+
+// ω/ω_n from 0 to `top`: uniform, plus a fine run around `peak` so that the drawn peak is the stated one.
+std::vector<double> frequency_grid(double top, double peak) {
+  constexpr int uniform = 200, fine = 40;
+  std::vector<double> w;
+  for (int k = 0; k <= uniform; ++k) w.push_back(top * k / uniform);
+  const double half = 2.0 * top / uniform;
+  for (int k = 0; k <= fine; ++k) {
+    const double v = peak - half + 2.0 * half * k / fine;
+    if (v > 0.0 && v < top) w.push_back(v);
+  }
+  std::sort(w.begin(), w.end());
+  return w;
+}
+
+void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWriter& writer, FigureSet& set) {
+  SensitivityInput in;
+  in.zones = study.standards.sensitivity_zones;
+  in.hz_per_omega = m.units ? m.units->hz_scale() : 0.0;
+  double top = 2.0;
+  for (const ControllerSensitivity& s : m.sensitivity) top = std::max(top, 3.0 * s.mean.omega);
+  std::string lifted_note;
+  for (std::size_t i = 0; i < study.controllers.size() && i < m.sensitivity.size(); ++i) {
+    const ControllerSpec& c = study.controllers[i];
+    const ControllerSensitivity& s = m.sensitivity[i];
+    SensitivityCurve curve;
+    curve.controller = look_at(study, i);
+    curve.label = c.label + (s.periodic ? ", mean gain" : "");
+    curve.style = curve.controller.line;
+    curve.omega = frequency_grid(top, s.mean.omega);
+    for (double w : curve.omega)
+      curve.gain.push_back(std::abs(sensitivity(study.rotor, c.gains.mean_gain(), c.gains.d, w)));
+    in.curves.push_back(curve);
+    if (s.periodic && !s.omega.empty() && std::isfinite(s.lifted_max)) {
+      SensitivityCurve lifted;
+      lifted.controller = curve.controller;
+      lifted.style = LineStyle::dash_dot;
+      lifted.label = c.label + ", harmonic at Ω = " + fixed(s.lifted_at, 3);
+      const double peak = harmonic_sensitivity_peak(study.rotor, c.gains, s.lifted_at, m.harmonics).omega;
+      lifted.omega = frequency_grid(top, peak);
+      for (double w : lifted.omega)
+        lifted.gain.push_back(harmonic_sensitivity_gain(study.rotor, c.gains, s.lifted_at, w, m.harmonics));
+      in.curves.push_back(lifted);
+      lifted_note += " The dash-dotted curve is " + c.label +
+                     "'s harmonic (lifted) sensitivity, its largest singular value over ±" +
+                     std::to_string(m.harmonics) + " harmonics, at the sweep speed where its peak is largest.";
+    }
+  }
+  writer.add(set, sensitivity_figure(in, writer.preset()), compare_stem(FigureKind::sensitivity), "compare",
+             std::nullopt,
+             "Sensitivity |S(jω)| = |1/(1 + G C)| of each controller's loop linearised about the centre (plant "
+             "1/(s² − (1 + α/2)), law Kp + d s with the mean gain), against the ISO 14839-3 zone limits." +
+                 lifted_note,
+             false);
+}
+
+void add_loads_figure(const Study& study, const StudyResults& results, const MachineReport& m, FigureWriter& writer,
+                      FigureSet& set) {
+  LoadsInput in;
+  in.i_max = study.rotor.saturation.i_max;
+  if (m.units)
+    in.current_scale = m.units->i_b, in.force_scale = m.units->force_scale(), in.rpm_per_omega = m.units->rpm_scale();
+  for (std::size_t i = 0; i < results.controllers.size(); ++i) {
+    const ControllerResults& r = results.controllers[i];
+    LoadsCurve c;
+    c.controller = look_at(study, i);
+    if (const ChainResult* chain = r.main_chain())
+      for (const SpeedResult& s : chain->speeds) {
+        const bool hit = s.section.empty() || s.classification.response.kind == ResponseKind::struck_stator ||
+                         s.classification.response.kind == ResponseKind::diverged;
+        c.sweep_omega.push_back(s.Omega);
+        c.sweep_contact_force.push_back(hit ? nan_value : contact_force_from_radius(study.rotor, s.max_radius));
+      }
+    if (i < m.sweep_loads.size() && !m.sweep_loads[i].loads.empty())
+      for (const std::optional<BearingLoads>& l : m.sweep_loads[i].loads)
+        c.sweep_coil_peak.push_back(l ? l->coil_max : nan_value);
+    for (const DetailLoads& d : m.loads)
+      if (d.controller == r.spec.name && d.loads.samples > 0) {
+        c.detail_omega.push_back(d.Omega);
+        c.detail_coil_peak.push_back(d.loads.coil_max);
+        c.detail_contact_force.push_back(d.loads.contact_force_peak);
+      }
+    in.curves.push_back(c);
+  }
+  writer.add(
+      set, loads_figure(in, writer.preset()), compare_stem(FigureKind::loads), "compare", std::nullopt,
+      "Bearing loads against speed: the peak demanded coil current along the main sweep (lines, over a short run "
+      "from each speed's first section point) and at each detail speed (markers), with the amplifier's limit "
+      "model.saturation.i_max dashed; and the peak auxiliary-bearing contact force Kc (r − c) "
+      "√(1 + μ²) along the " +
+          std::string("main sweep (lines, from each speed's largest radius; gaps: struck the stator) and at the "
+                      "detail speeds (markers, from the time series)."),
+      false);
+}
+
+void add_current_histories(const Study& study, const StudyResults& results, const MachineReport& m,
+                           FigureWriter& writer, FigureSet& set) {
+  const int per_period = study.simulation.samples_per_period;
+  for (std::size_t i = 0; i < results.controllers.size(); ++i) {
+    const ControllerResults& r = results.controllers[i];
+    for (const DetailResult& d : r.details) {
+      const SpeedResult& s = d.speed;
+      if (s.series.empty() || per_period <= 0) continue;
+      CurrentHistoryInput in;
+      in.controller = look_at(study, i);
+      in.omega = s.Omega;
+      in.i_max = study.rotor.saturation.i_max;
+      if (m.units) in.current_scale = m.units->i_b, in.seconds_per_tau = m.units->time_scale();
+      const std::size_t n = std::min(s.series.size(), s.series_tau.size());
+      const std::size_t keep = std::min<std::size_t>(n, static_cast<std::size_t>(history_periods * per_period + 1));
+      for (std::size_t k = n - keep; k < n; ++k) {
+        const ControlCurrents cc = control_currents(r.spec.gains, s.Omega, s.series_tau[k], s.series[k]);
+        const auto coil = coil_currents(cc);
+        in.tau.push_back(s.series_tau[k]);
+        for (int j = 0; j < 4; ++j) in.coil[j].push_back(coil[j]);
+      }
+      writer.add(set, current_history_figure(in, writer.preset()),
+                 figure_stem(r.spec.name, FigureKind::currents, s.Omega), r.spec.name, s.Omega,
+                 "The demanded coil currents 1 ∓ i_x, 1 ∓ i_y of " + r.spec.label + " at Ω = " + decimal_text(s.Omega) +
+                     " over the last " + std::to_string(history_periods) +
+                     " recorded forcing periods (before any clipping), with 0 and i_max: a unipolar amplifier gives "
+                     "only currents in between.",
+                 false);
+    }
+  }
+}
+
+std::string sig3(double v) {
+  const double a = std::fabs(v);
+  if (a == 0.0) return "0";
+  if (a >= 1000.0) return digit_groups(std::llround(v));
+  return fixed(v, std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 6));
+}
+
+void label_axis(Axis& axis, const PhysicalUnits& u) {
+  if (axis.label.empty() || axis.label.find("(1 = ") != std::string::npos) return;
+  const std::string& k = axis.key;
+  if (k == "omega" && axis.label.starts_with("Ω"))
+    axis.label += " (1 = " + digit_groups(std::llround(u.rpm(1.0))) + " rpm)";
+  else if (k == "frequency" && axis.label.starts_with("ω/ω_n"))
+    axis.label += " (1 = " + sig3(u.hz(1.0)) + " Hz)";
+  else if ((k == "x" || k == "y" || k == "r" || k == "max_radius") && axis.label.find("g₀") != std::string::npos)
+    axis.label += " (1 = " + sig3(u.micrometres(1.0)) + " µm)";
+  else if (k == "tau" && axis.label.starts_with("τ"))
+    axis.label += " (1 = " + sig3(u.seconds(1.0) * 1e3) + " ms)";
+}
+
+}  // namespace
+
+void label_physical_axes(Figure& fig, const PhysicalUnits& units) {
+  for (Axes& a : fig.axes) {
+    label_axis(a.x, units);
+    label_axis(a.y, units);
+  }
+}
+
+void add_machine_figures(const Study& study, const StudyResults& results, const MachineReport& machine,
+                         FigureWriter& writer, FigureSet& set) {
+  if (study.figures.wants(FigureKind::sensitivity)) add_sensitivity_figure(study, machine, writer, set);
+  if (study.figures.wants(FigureKind::loads)) add_loads_figure(study, results, machine, writer, set);
+  if (study.figures.wants(FigureKind::currents)) add_current_histories(study, results, machine, writer, set);
+}
+
+}  // namespace whirl

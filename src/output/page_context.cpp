@@ -1,0 +1,454 @@
+#include "output/page_context.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "base/check.hpp"
+#include "base/number_text.hpp"
+#include "figure/naming.hpp"
+#include "output/data_uri.hpp"
+#include "output/summary.hpp"
+#include "pipeline/map_stage.hpp"
+#include "report/bifurcation_text.hpp"
+#include "report/method.hpp"
+#include "report/status.hpp"
+
+#include <algorithm>
+
+namespace whirl {
+
+namespace {
+
+nlohmann::json figure_entry(const ReportFigure& f) {
+  const bool embed = !f.csv.empty() && f.csv.size() <= max_embedded_csv;
+  return {
+      {"id", f.id},
+      {"number", f.number},
+      {"caption", f.caption},
+      {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
+      {"svg", f.svg},
+      {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", f.png) : ""},
+      {"csv_href", embed ? data_uri("text/csv", f.csv) : ""},
+      {"csv_name", embed ? f.id + ".csv" : ""},
+      {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
+      {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
+}
+
+const char* status_class(FindingStatus s) {
+  switch (s) {
+    case FindingStatus::reproduced: return "reproduced";
+    case FindingStatus::partly: return "partial";
+    case FindingStatus::differs: return "not-found";
+    case FindingStatus::beyond_paper: break;
+  }
+  return "beyond";
+}
+
+std::string bands_text(const std::vector<SpeedBand>& bands) {
+  if (bands.empty()) return "—";
+  std::string out;
+  for (const SpeedBand& b : bands)
+    out += (out.empty() ? "" : ", ") + (b.from == b.to ? fixed(b.from, 3) : fixed(b.from, 3) + "–" + fixed(b.to, 3));
+  return out;
+}
+
+const ReportFigure* find_figure(const FigureSet& figures, const std::string& id) {
+  for (const ReportFigure& f : figures.figures)
+    if (f.id == id) return &f;
+  return nullptr;
+}
+
+std::string ranges_text(const std::vector<OmegaRange>& ranges) {
+  if (ranges.empty()) return "none";
+  std::string out;
+  for (const OmegaRange& r : ranges) out += (out.empty() ? "" : ", ") + fixed(r.lo, 4) + "–" + fixed(r.hi, 4);
+  return out;
+}
+
+// The onset table of the summary and the delay it measures.
+nlohmann::json summary_section(const Comparison& cmp) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const OnsetComparison& o : cmp.onsets)
+    rows.push_back({{"label", o.label},
+                    {"name", o.controller},
+                    {"onset_up", o.up ? fixed(*o.up, 4) : "none"},
+                    {"onset_down", o.down ? fixed(*o.down, 4) : "—"},
+                    {"paper_onset", o.paper ? fixed(*o.paper, 2) : "—"},
+                    {"difference", o.difference ? signed_fixed(*o.difference, 4) : "—"},
+                    {"class_after", o.beyond.empty() ? (o.class_after.empty() ? "—" : o.class_after) : o.beyond}});
+  nlohmann::json delay = nullptr;
+  if (cmp.delay)
+    delay = {{"ours", fixed(*cmp.delay, 4)},
+             {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
+             {"difference", cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"}};
+  // The split sentence is already among the summary sentences; the template's separate slot stays empty.
+  const nlohmann::json mean_gain = nullptr;
+  const nlohmann::json sentences = cmp.sentences;
+  return {{"rows", rows}, {"delay", delay}, {"sentences", sentences}, {"mean_gain", mean_gain}};
+}
+
+nlohmann::json claims_rows(const Comparison& cmp) {
+  nlohmann::json claims = nlohmann::json::array();
+  for (const ClaimVerdict& v : cmp.claims) {
+    const std::string cls = v.claim.cls.synchronous() ? "synchronous (period-1)" : v.claim.cls.label();
+    claims.push_back({{"controller", v.label},
+                      {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
+                      {"source", v.claim.source},
+                      {"verdict", to_string(v.verdict)},
+                      {"verdict_class", css_class(v.verdict)},
+                      {"found", v.found + " of " + std::to_string(v.speeds) + " speeds"}});
+  }
+  return claims;
+}
+
+nlohmann::json finding_rows(const Comparison& cmp) {
+  nlohmann::json findings = nlohmann::json::array();
+  for (std::size_t i = 0; i < cmp.findings.size(); ++i) {
+    const Finding& f = cmp.findings[i];
+    findings.push_back({{"rank", i + 1},
+                        {"id", f.id},
+                        {"status", to_string(f.status)},
+                        {"status_class", status_class(f.status)},
+                        {"sentence", f.sentence}});
+  }
+  return findings;
+}
+
+nlohmann::json envelope_rows(const Comparison& cmp) {
+  nlohmann::json envelope = nlohmann::json::array();
+  for (const ControllerEnvelope& e : cmp.envelope)
+    for (const DirectionEnvelope& d : e.directions)
+      envelope.push_back({{"controller", e.label},
+                          {"name", e.controller},
+                          {"direction", to_string(d.direction)},
+                          {"synchronous", bands_text(d.synchronous)},
+                          {"non_synchronous", bands_text(d.non_synchronous)},
+                          {"struck", bands_text(d.struck)},
+                          {"coexisting", e.census ? coexisting_safe_text(*e.census, d.struck) : std::string()},
+                          {"struck_width", fixed(d.width(Regime::struck), 2)}});
+  return envelope;
+}
+
+nlohmann::json census_rows(const Comparison& cmp) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const ControllerEnvelope& e : cmp.envelope)
+    if (e.census)
+      rows.push_back({{"controller", e.label},
+                      {"name", e.controller},
+                      {"safe", census_bands_text(*e.census, EnvelopeVerdict::safe)},
+                      {"partly", census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached)},
+                      {"worst", worst_unsafe_text(*e.census)},
+                      {"none", census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor)},
+                      {"starts", e.census->starts},
+                      {"position_radius", fixed(e.census->position_radius, 2)},
+                      {"velocity_bound", fixed(e.census->velocity_bound, 2)}});
+  return rows;
+}
+
+nlohmann::json hysteresis_rows(const Comparison& cmp) {
+  nlohmann::json hysteresis = nlohmann::json::array();
+  for (const ControllerEnvelope& e : cmp.envelope)
+    for (const HysteresisBand& h : e.hysteresis)
+      hysteresis.push_back({{"controller", e.label},
+                            {"band", h.from == h.to ? fixed(h.from, 3) : fixed(h.from, 3) + "–" + fixed(h.to, 3)},
+                            {"up", to_string(h.up)},
+                            {"down", to_string(h.down)}});
+  return hysteresis;
+}
+
+nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures) {
+  nlohmann::json paper_figures = nlohmann::json::array();
+  for (const PaperFigureAnswer& a : cmp.paper_figures) {
+    nlohmann::json ours = nlohmann::json::array();
+    for (const std::string& id : a.figure_ids)
+      if (const ReportFigure* f = find_figure(figures, id)) ours.push_back({{"id", id}, {"number", f->number}});
+    paper_figures.push_back({{"number", a.figure.number},
+                             {"caption", a.figure.caption},
+                             {"controller", a.label},
+                             {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
+                             {"paper_class", a.figure.cls ? a.figure.cls->label() : "—"},
+                             {"verdict", to_string(a.verdict)},
+                             {"verdict_class", css_class(a.verdict)},
+                             {"found", a.found},
+                             {"reason", a.reason},
+                             {"ours", ours}});
+  }
+  return paper_figures;
+}
+
+// The figures of one section of the page; `omega`: only those of that detail speed (none: the sweep-level ones).
+nlohmann::json section_figures(const FigureSet& figures, const std::string& section,
+                               std::optional<double> omega = std::nullopt) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures)
+    if (f.section == section && (omega ? f.omega && *f.omega == *omega : !f.omega)) list.push_back(figure_entry(f));
+  return list;
+}
+
+nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const FigureSet& figures) {
+  nlohmann::json details = nlohmann::json::array();
+  for (const DetailResult& d : r.details) {
+    std::string reason;
+    for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
+      if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
+    details.push_back({{"omega", format_omega(d.speed.Omega)},
+                       {"class", d.speed.classification.response.label()},
+                       {"reason", reason},
+                       {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
+                       {"evidence", d.speed.classification.evidence},
+                       {"figures", section_figures(figures, r.spec.name, d.speed.Omega)}});
+  }
+  return details;
+}
+
+std::string onset_text(const ControllerResults& r) {
+  std::string text;
+  for (std::size_t i = 0; i < r.chains.size(); ++i) {
+    const Onset& o = r.onsets[i];
+    text += std::string(text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) + "ward sweep: " +
+            (o.found ? "synchronous up to Ω = " + fixed(o.last_synchronous, 4) + ", onset refined to " +
+                           fixed(o.refined, 4) + " (" + o.after.label() + " beyond)."
+                     : "synchronous over the whole sweep.");
+  }
+  return text;
+}
+
+nlohmann::json bifurcation_rows(const ControllerResults& r) {
+  nlohmann::json list = nlohmann::json::array();
+  if (r.stability)
+    for (const Bifurcation& b : r.stability->bifurcations)
+      list.push_back(
+          {{"omega", fixed(b.Omega, 4)},
+           {"type", bifurcation_type_name(b.type)},
+           {"note", bifurcation_note(b) + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
+                        (b.multiplier.imag() < 0 ? " − " : " + ") + fixed(std::abs(b.multiplier.imag()), 4) + "i)"}});
+  return list;
+}
+
+nlohmann::json controller_section(const Study& study, const ControllerResults& r, const FigureSet& figures) {
+  nlohmann::json mathieu = nullptr;
+  if (!r.mathieu.points.empty())
+    mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
+               {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
+               {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
+  return {{"name", r.spec.name},
+          {"label", r.spec.label},
+          {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
+          {"gains", gains_text(r.spec)},
+          {"calibrated", r.spec.calibrated},
+          {"onset_text", onset_text(r)},
+          {"figures", section_figures(figures, r.spec.name)},
+          {"details", detail_rows(study, r, figures)},
+          {"mathieu", mathieu},
+          {"bifurcations", bifurcation_rows(r)}};
+}
+
+nlohmann::json comparison_section(const StudyResults& results, const FigureSet& figures) {
+  nlohmann::json comparison_figures = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures)
+    if (f.section == "compare") comparison_figures.push_back(figure_entry(f));
+  nlohmann::json intervals = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains)
+      for (const RegimeInterval& iv : regime_intervals(chain))
+        intervals.push_back({{"controller", r.spec.label},
+                             {"direction", to_string(chain.spec.direction)},
+                             {"from", fixed(iv.from, 4)},
+                             {"to", fixed(iv.to, 4)},
+                             {"class", iv.response.label()}});
+  return {{"figures", comparison_figures}, {"intervals", intervals}};
+}
+
+// Maps (docs/maps.md): their figures, and what moves the onset, computed from them.
+nlohmann::json maps_section(const Study& study, const StudyResults& results, const Comparison& cmp,
+                            const FigureSet& figures) {
+  nlohmann::json map_figures = nlohmann::json::array(), map_rows = nlohmann::json::array();
+  for (const ReportFigure& f : figures.figures)
+    if (f.section == "maps") map_figures.push_back(figure_entry(f));
+  for (const MapResult& map : results.maps)
+    for (Direction d : map.spec.directions) {
+      const OnsetSlope fit = onset_slope(map.chains, d);
+      int found = 0;
+      for (const MapChain& c : map.chains) found += c.direction == d && c.onset.found ? 1 : 0;
+      map_rows.push_back(
+          {{"controller", study.find_controller(map.spec.controller)->label},
+           {"key", map.spec.key},
+           {"direction", to_string(d)},
+           {"range", decimal_text(map.spec.rows.front().value) + "–" + decimal_text(map.spec.rows.back().value)},
+           {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},
+           {"slope", std::isfinite(fit.slope) ? fixed(fit.slope, 4) : "—"}});
+    }
+  const auto& attribution = cmp.map_attribution;
+  return {{"has_maps", !results.maps.empty()},
+          {"figures", map_figures},
+          {"rows", map_rows},
+          {"attribution", attribution ? attribution->result.sentence : ""}};
+}
+
+// The integration work of each chain, beside the Method section's settings.
+nlohmann::json event_rows(const StudyResults& results) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers)
+    for (const ChainResult& chain : r.chains) {
+      IntegrationStats total;
+      for (const SpeedResult& s : chain.speeds) total += s.stats;
+      events.push_back({{"controller", r.spec.label},
+                        {"direction", to_string(chain.spec.direction)},
+                        {"speeds", std::to_string(chain.speeds.size())},
+                        {"steps", digit_groups(total.steps)},
+                        {"rhs", digit_groups(total.rhs_evaluations)},
+                        {"events", digit_groups(total.events)},
+                        {"seconds", fixed(chain.seconds, 2)}});
+    }
+  return events;
+}
+
+nlohmann::json provenance_rows(const StudyResults& results, const Provenance& provenance) {
+  nlohmann::json prov =
+      nlohmann::json::array({{{"name", "whirl version"}, {"value", provenance.version}},
+                             {{"name", "git commit"}, {"value", provenance.commit}},
+                             {{"name", "date (UTC)"}, {"value", provenance.date}},
+                             {{"name", "machine"}, {"value", provenance.machine}},
+                             {{"name", "threads"}, {"value", std::to_string(provenance.threads)}},
+                             {{"name", "cache hits"}, {"value", std::to_string(results.cache_hits)}}});
+  // Say which stages ran and which were read back from the cache: "sweeps 0.00 s" alone reads as a bug.
+  for (const auto& [stage, s] : provenance.seconds) {
+    std::string value = fixed(s, 2) + " s";
+    if (auto c = results.cached.find(stage); c != results.cached.end()) {
+      const auto [hits, total] = c->second;
+      value += hits == 0       ? ", computed"
+               : hits == total ? ", all " + std::to_string(total) + " from the cache"
+                               : ", " + std::to_string(hits) + " of " + std::to_string(total) +
+                                     " from the cache, the rest computed";
+    } else if (stage == "onsets" && results.cached.count("sweeps") && results.cached.at("sweeps").first > 0) {
+      value += ", cached with their sweeps";
+    }
+    prov.push_back({{"name", "wall time: " + stage}, {"value", value}});
+  }
+  return prov;
+}
+
+nlohmann::json download_rows(const Study& study, const StudyResults& results, const FigureSet& figures,
+                             const std::string& summary_text) {
+  nlohmann::json downloads = nlohmann::json::array({{{"name", "summary.json"},
+                                                     {"href", data_uri("application/json", summary_text)},
+                                                     {"download", "summary.json"},
+                                                     {"size", byte_size_text(summary_text.size())},
+                                                     {"what", "every number of this report"},
+                                                     {"beside", false}},
+                                                    {{"name", study.path.filename().string()},
+                                                     {"href", data_uri("application/toml", study.text)},
+                                                     {"download", study.path.filename().string()},
+                                                     {"size", byte_size_text(study.text.size())},
+                                                     {"what", "the study file"},
+                                                     {"beside", false}}});
+  // Every data file: embedded when small, else linked beside the page (and the link says so).
+  auto data_file = [&](const std::string& name, std::size_t bytes, const std::string& text, const std::string& what) {
+    const bool embed = bytes <= max_embedded_csv;
+    downloads.push_back({{"name", "data/" + name},
+                         {"href", embed ? data_uri("text/csv", text) : "data/" + name},
+                         {"download", embed ? name : ""},
+                         {"size", byte_size_text(bytes)},
+                         {"what", what},
+                         {"beside", !embed}});
+  };
+  // The sweep and branch tables as the figure writer wrote them: their sizes (and, when small, their text).
+  auto table = [&](const std::string& file, const std::string& what) {
+    const DataTable* t = figures.find_table(file);
+    WHIRL_ASSERT(t, "the figure writer writes every sweep and branch table");
+    data_file(file, t->bytes, t->text, what);
+  };
+  for (const ControllerResults& r : results.controllers) {
+    for (const ChainResult& chain : r.chains)
+      table(sweep_table_stem(r.spec.name, to_string(chain.spec.direction)) + ".csv",
+            r.spec.label + " " + to_string(chain.spec.direction) + "ward sweep: every section point");
+    if (r.stability && r.stability->ran)
+      table(branch_table_stem(r.spec.name) + ".csv",
+            r.spec.label + " continued branches: every arc point, its largest |multiplier| and stability");
+  }
+  for (const ReportFigure& f : figures.figures)
+    if (!f.csv.empty()) data_file(f.id + ".csv", f.csv.size(), f.csv, "the data of Figure " + f.number);
+  return downloads;
+}
+
+// Every figure by number, the comparison's first: the page's list of figures.
+nlohmann::json figure_list_rows(const FigureSet& figures) {
+  nlohmann::json figure_list = nlohmann::json::array();
+  for (const char* section : {"compare", ""})
+    for (const ReportFigure& f : figures.figures) {
+      if ((section[0] != 0) != (f.section == "compare")) continue;
+      figure_list.push_back({{"id", f.id}, {"number", f.number}});
+    }
+  std::sort(figure_list.begin(), figure_list.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return std::stoi(a["number"].get<std::string>().substr(1)) < std::stoi(b["number"].get<std::string>().substr(1));
+  });
+  return figure_list;
+}
+
+// The checks the study lists in [[paper.expected_failures]], with their reason and what this run found.
+nlohmann::json expected_failure_rows(const Study& study, const Comparison& cmp) {
+  nlohmann::json rows = nlohmann::json::array();
+  if (study.paper.expected_failures.empty()) return rows;
+  const StatusReport status = assess_claims(study, cmp);
+  for (const Check& c : status.checks) {
+    if (c.expected_reason.empty()) continue;
+    const bool as_expected = c.status == CheckStatus::expected_fail;
+    rows.push_back({{"id", c.id},
+                    {"name", c.name},
+                    {"reason", c.expected_reason},
+                    {"status", as_expected                                ? "failed as expected"
+                               : c.status == CheckStatus::unexpected_pass ? "passed: remove it from expected_failures"
+                                                                          : "not compared"},
+                    {"status_class", as_expected ? "partial" : "not-found"},
+                    {"detail", c.detail}});
+  }
+  return rows;
+}
+
+}  // namespace
+
+nlohmann::json page_context(const Study& study, const StudyResults& results, const Comparison& cmp,
+                            const FigureSet& figures, const Provenance& provenance, const std::string& summary_text) {
+  nlohmann::json controllers = nlohmann::json::array();
+  for (const ControllerResults& r : results.controllers) controllers.push_back(controller_section(study, r, figures));
+  nlohmann::json missing = nlohmann::json::array();
+  for (const MissingFigure& m : figures.missing) missing.push_back({{"figure", m.file}, {"reason", m.reason}});
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const ParameterRow& p : parameter_rows(study))
+    parameters.push_back({{"symbol", p.symbol}, {"key", p.key}, {"value", p.value}, {"source", p.source}});
+  // The Method section: the same facts docs/numerics.md tabulates (tests/report/method_test.cpp).
+  nlohmann::json solver = nlohmann::json::array();
+  for (const MethodFact& f : method_facts(study))
+    solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
+  return {{"title", study.title},
+          {"description", study.description},
+          {"study_name", study.name},
+          {"notice", study.notice},
+          {"findings", finding_rows(cmp)},
+          {"envelope", envelope_rows(cmp)},
+          {"census", census_rows(cmp)},
+          {"census_starts", study.attractors.census.starts},
+          {"census_radius", fixed(study.attractors.census.position_radius, 2)},
+          {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
+          {"hysteresis", hysteresis_rows(cmp)},
+          {"paper_figures", paper_figure_rows(cmp, figures)},
+          {"figure_list", figure_list_rows(figures)},
+          {"generated", provenance.date},
+          {"summary", summary_section(cmp)},
+          {"claims", claims_rows(cmp)},
+          {"expected_failures", expected_failure_rows(study, cmp)},
+          {"controllers", controllers},
+          {"comparison", comparison_section(results, figures)},
+          {"maps", maps_section(study, results, cmp, figures)},
+          {"missing_3d", missing},
+          {"notes", figures.notes},
+          {"parameters", parameters},
+          {"solver", solver},
+          {"events", event_rows(results)},
+          {"study_text", study.text},
+          {"overrides", study.overrides},
+          {"provenance", provenance_rows(results, provenance)},
+          {"downloads", download_rows(study, results, figures, summary_text)}};
+}
+
+}  // namespace whirl

@@ -1,0 +1,25 @@
+// The report's figures: analysis results into the figure layer's inputs, built, rendered and written as
+// docs/interfaces.md names them (figures/<controller>-<kind>[-<Ω>].<ext>, figures/compare-<kind>.<ext>), with the
+// series each plots as data/<id>.csv. Also what the HTML page and the handout embed.
+#pragma once
+
+#include <filesystem>
+
+#include "output/figure_writer.hpp"
+#include "pipeline/runs.hpp"
+#include "render/renderer3d.hpp"
+#include "report/comparison.hpp"
+#include "study/study.hpp"
+
+namespace whirl {
+
+struct MachineReport;
+
+// Build and render every figure the study asks for, rendering on up to `threads` workers (the files are the
+// same for any count); writes figure files into out/figures and CSVs into out/data (both created). Throws
+// std::runtime_error if a file cannot be written.
+// With `machine` (output/machine.hpp) the sensitivity, loads and coil-current figures are added too.
+FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
+                       Renderer3D& renderer3d, int threads = 1, const MachineReport* machine = nullptr);
+
+}  // namespace whirl

@@ -1,0 +1,190 @@
+// MPI ranks: map chains dealt round-robin, their bytes gathered on rank 0 (Open MPI, optional at build).
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "pipeline/map_ranks.hpp"
+
+namespace whirl {
+
+namespace {
+bool started = false;
+
+// mpirun (Open MPI, or any PMI/PMIx launcher) tells its children; a plain start stays a single process.
+bool launched_by_mpirun() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
+}
+
+void check(int status, const char* what) {
+  if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+// Every rank's records on rank 0, rank by rank and in each rank's order; the other ranks get none. Each record
+// travels as [8-byte length][bytes].
+std::vector<std::string> gather_records(const std::vector<std::string>& mine) {
+  const int ranks = rank_count(), rank = rank_index();
+  std::string blob;
+  for (const std::string& bytes : mine) {
+    const std::uint64_t n = bytes.size();
+    blob.append(reinterpret_cast<const char*>(&n), sizeof n);
+    blob += bytes;
+  }
+  int size = static_cast<int>(blob.size());
+  std::vector<int> sizes(rank == 0 ? ranks : 0), offsets(rank == 0 ? ranks : 0);
+  check(MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "gathering record sizes");
+  std::string all;
+  if (rank == 0) {
+    long long at = 0;
+    for (int r = 0; r < ranks; ++r) offsets[r] = static_cast<int>(at), at += sizes[r];
+    all.resize(static_cast<std::size_t>(at));
+  }
+  check(MPI_Gatherv(blob.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD),
+        "gathering records");
+  std::vector<std::string> records;
+  for (std::size_t at = 0; at < all.size();) {
+    std::uint64_t n = 0;
+    if (all.size() - at < sizeof n) throw std::runtime_error("MPI: truncated record");
+    std::memcpy(&n, all.data() + at, sizeof n);
+    at += sizeof n;
+    if (all.size() - at < n) throw std::runtime_error("MPI: truncated record");
+    records.push_back(all.substr(at, n));
+    at += n;
+  }
+  return records;
+}
+}  // namespace
+
+void start_ranks(int& argc, char**& argv) {
+  if (!launched_by_mpirun()) return;
+  int provided = 0;
+  // Threads compute; only the main thread calls MPI.
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  started = true;
+}
+
+void finish_ranks() {
+  if (started) MPI_Finalize();
+  started = false;
+}
+
+bool mpi_available() { return true; }
+
+void abort_ranks(int status) {
+  if (started && rank_count() > 1) MPI_Abort(MPI_COMM_WORLD, status);
+}
+
+int rank_index() {
+  if (!started) return 0;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+int rank_count() {
+  if (!started) return 1;
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks))
+    out.push_back(i);
+  return out;
+}
+
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute) {
+  const int ranks = rank_count(), rank = rank_index();
+  std::vector<std::size_t> all(count);
+  for (std::size_t i = 0; i < count; ++i) all[i] = i;
+  if (ranks == 1) return compute(all);
+  const std::vector<std::size_t> mine = chains_of_rank(count, rank, ranks);
+  std::vector<std::string> records = compute(mine);
+  if (records.size() != mine.size()) throw std::runtime_error("MPI: a task returned no record");
+  const std::vector<std::string> gathered = gather_records(records);
+  if (rank != 0) return {};
+  // Rank r's records are its tasks r, r + N, …, in that order.
+  std::vector<std::string> out(count);
+  std::size_t at = 0;
+  for (int r = 0; r < ranks; ++r)
+    for (std::size_t task : chains_of_rank(count, r, ranks)) {
+      if (at >= gathered.size()) throw std::runtime_error("MPI: a task is missing from the gathered results");
+      out[task] = gathered[at++];
+    }
+  if (at != gathered.size()) throw std::runtime_error("MPI: more records than tasks");
+  return out;
+}
+
+std::vector<MapChain> run_map_on_ranks(const MapSpec& spec, int threads, const MapProgress& progress) {
+  std::vector<std::size_t> all(spec.chain_count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return run_chains_on_ranks(spec, std::move(all), threads, progress);
+}
+
+std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>& maps,
+                                                     const std::vector<std::vector<std::size_t>>& indices, int threads,
+                                                     const MapProgress& progress) {
+  if (rank_count() == 1) return run_maps_chains(maps, indices, threads, progress);
+  // Every map goes through the ranks, even with nothing missing: all ranks make the same calls.
+  int total = 0, before = 0;
+  for (const std::vector<std::size_t>& list : indices) total += static_cast<int>(list.size());
+  std::vector<std::vector<MapChain>> out;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    out.push_back(run_chains_on_ranks(maps[m], m < indices.size() ? indices[m] : std::vector<std::size_t>{}, threads,
+                                      [&](int done, int) {
+                                        if (progress) progress(before + done, total);
+                                      }));
+    before += m < indices.size() ? static_cast<int>(indices[m].size()) : 0;
+  }
+  return out;
+}
+
+std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::size_t> indices, int threads,
+                                          const MapProgress& progress) {
+  const int ranks = rank_count(), rank = rank_index();
+  if (ranks == 1) return run_map_chains(spec, indices, threads, progress);
+  // Rank 0's list, to every rank.
+  unsigned long long count = indices.size();
+  check(MPI_Bcast(&count, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "sending the chain count");
+  std::vector<unsigned long long> list(indices.begin(), indices.end());
+  list.resize(count);
+  check(MPI_Bcast(list.data(), static_cast<int>(count), MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD),
+        "sending the chains");
+  indices.assign(list.begin(), list.end());
+  for (std::size_t i : indices)
+    if (i >= spec.chain_count()) throw std::runtime_error("MPI: chain index beyond the map");
+
+  const std::size_t total = indices.size();
+  std::vector<std::size_t> mine;
+  for (std::size_t k : chains_of_rank(total, rank, ranks)) mine.push_back(indices[k]);
+  const MapProgress scaled = [&](int done, int) {
+    if (progress) progress(std::min<int>(static_cast<int>(total), done * ranks), static_cast<int>(total));
+  };
+  const std::vector<MapChain> computed = run_map_chains(spec, mine, threads, scaled);
+
+  std::vector<std::string> records;
+  for (const MapChain& c : computed) records.push_back(encode_map_chain(c));
+  const std::vector<std::string> gathered = gather_records(records);
+  if (rank != 0) return {};
+  std::vector<std::optional<MapChain>> by_index(spec.chain_count());
+  for (const std::string& record : gathered) {
+    MapChain c = decode_map_chain(record);
+    if (c.index >= by_index.size() || by_index[c.index]) throw std::runtime_error("MPI: chain index out of place");
+    by_index[c.index] = std::move(c);
+  }
+  std::vector<MapChain> out;
+  for (std::size_t i : indices) {
+    if (!by_index[i]) throw std::runtime_error("MPI: a chain is missing from the gathered results");
+    out.push_back(*by_index[i]);
+  }
+  return out;
+}
+
+}  // namespace whirl

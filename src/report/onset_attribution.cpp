@@ -1,0 +1,85 @@
+#include "report/onset_attribution.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "base/number_text.hpp"
+#include "study/map_study.hpp"
+
+namespace whirl {
+
+const char* to_string(OnsetDriver driver) {
+  switch (driver) {
+    case OnsetDriver::mean_gain: return "mean gain";
+    case OnsetDriver::modulation: return "modulation";
+    case OnsetDriver::both: break;
+  }
+  return "both";
+}
+
+std::string follows_text(OnsetDriver driver) {
+  return driver == OnsetDriver::both ? "both the mean gain and the modulation"
+                                     : std::string("the ") + to_string(driver);
+}
+
+std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const MapResult& modulation_map,
+                                                double mean_step, double modulation_step) {
+  const OnsetSlope mean = onset_slope(mean_map.chains, mean_map.spec.directions.front());
+  const OnsetSlope modulation = onset_slope(modulation_map.chains, modulation_map.spec.directions.front());
+  if (mean.rows < 2 || modulation.rows < 2 || !std::isfinite(mean.slope) || !std::isfinite(modulation.slope))
+    return std::nullopt;
+  OnsetAttribution a;
+  a.mean_key = mean_map.spec.key;
+  a.mean_fit = mean;
+  a.modulation_fit = modulation;
+  a.mean_step = mean_step;
+  a.modulation_step = modulation_step;
+  a.mean_slope = mean.slope;
+  a.modulation_slope = modulation.slope;
+  a.mean_shift = mean.slope * mean_step;
+  a.modulation_shift = modulation.slope * modulation_step;
+  const double total = std::abs(a.mean_shift) + std::abs(a.modulation_shift);
+  const double mean_share = total > 0 ? std::abs(a.mean_shift) / total : 0.0;
+  a.mean_share = mean_share;
+  a.verdict = mean_share >= 0.8   ? OnsetDriver::mean_gain
+              : mean_share <= 0.2 ? OnsetDriver::modulation
+                                  : OnsetDriver::both;
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
+  s << "The onset follows " << follows_text(a.verdict) << ": across the maps it moves by " << shown(a.mean_slope)
+    << " per unit of mean gain (" << mean.rows << " rows, " << map_param_name(mean_map.spec.key) << " "
+    << decimal_text(mean.value_from) << "–" << decimal_text(mean.value_to) << ") and by " << shown(a.modulation_slope)
+    << " per unit of P2 (" << modulation.rows << " rows, " << decimal_text(modulation.value_from) << "–"
+    << decimal_text(modulation.value_to) << "), so the step in mean gain from PD to TVS (" << decimal_text(mean_step)
+    << ") shifts it by " << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step)
+    << ") by " << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
+    << " % of the combined shift from the mean gain).";
+  a.sentence = s.str();
+  return a;
+}
+
+std::optional<MapAttribution> attribute_from_maps(const Study& study, const std::vector<MapResult>& maps) {
+  // The baseline: the study's PD controller with the lowest p (the paper's PD, not the pd-mean control).
+  const ControllerSpec* pd = nullptr;
+  for (const ControllerSpec& c : study.controllers)
+    if (c.gains.kind == ControllerKind::pd && (!pd || c.gains.p < pd->gains.p)) pd = &c;
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const ControllerSpec* tvs = study.find_controller(maps[m].spec.controller);
+    if (!tvs || tvs->gains.kind != ControllerKind::tvs || map_param_name(maps[m].spec.key) != "P2" || !pd) continue;
+    std::optional<std::size_t> mean;
+    for (std::size_t k = 0; k < maps.size(); ++k)
+      if (maps[k].spec.controller == tvs->name && map_param_name(maps[k].spec.key) == "P1") mean = k;
+    if (!mean)
+      for (std::size_t k = 0; k < maps.size(); ++k)
+        if (maps[k].spec.controller == pd->name && map_param_name(maps[k].spec.key) == "p") mean = k;
+    if (!mean) continue;
+    const auto result = attribute_onset(maps[*mean], maps[m], tvs->gains.P1 - pd->gains.p, tvs->gains.P2);
+    if (!result) continue;
+    return MapAttribution{*mean, m, *result};
+  }
+  return std::nullopt;
+}
+
+}  // namespace whirl

@@ -1,0 +1,47 @@
+// What moves the onset — the mean gain, the modulation, or both — computed from two maps of one controller
+// family, and the sentence that says so.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/map_result.hpp"
+#include "study/study.hpp"
+
+namespace whirl {
+
+// What the onset follows: the mean gain (at least 80 % of the combined shift), the modulation (at most 20 %),
+// or both.
+enum class OnsetDriver { mean_gain, modulation, both };
+const char* to_string(OnsetDriver driver);  // "mean gain", "modulation", "both"
+// In a sentence, after "the onset follows": "the mean gain", "the modulation", "both the mean gain and the
+// modulation".
+std::string follows_text(OnsetDriver driver);
+
+// What moves the onset, from a map over the mean gain (p or P1) and one over the modulation P2 of the same
+// controller family: the onset shift each buys over the step from PD's p to the TVS gains (mean_step =
+// P1 − p, modulation_step = P2). Both shifts are slopes × steps from the maps' least-squares fits.
+struct OnsetAttribution {
+  std::string mean_key;                             // the mean-gain map's key: "controller.tvs.P1" (or PD's p)
+  double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset/dP1, dΩ_onset/dP2
+  double mean_step = 0.0, modulation_step = 0.0;    // P1 − p, P2
+  double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
+  double mean_share = 0.0;                          // |mean shift| / (|mean shift| + |modulation shift|)
+  OnsetSlope mean_fit, modulation_fit;              // rows and value ranges the slopes come from
+  OnsetDriver verdict = OnsetDriver::both;
+  std::string sentence;  // for the report
+};
+// A share below 20 % of the total shift counts as not moving the onset. nullopt when a slope is missing.
+std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const MapResult& modulation_map,
+                                                double mean_step, double modulation_step);
+
+// Which maps answer "mean gain, modulation, or both", and the answer: a TVS controller's P1 map (else a PD
+// controller's p map) against its P2 map, stepped from the study's PD gain to the TVS gains.
+struct MapAttribution {
+  std::size_t mean_map = 0, modulation_map = 0;  // indices into the maps
+  OnsetAttribution result;
+};
+std::optional<MapAttribution> attribute_from_maps(const Study& study, const std::vector<MapResult>& maps);
+
+}  // namespace whirl

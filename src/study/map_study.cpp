@@ -1,0 +1,129 @@
+#include "study/map_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "base/number_text.hpp"
+#include "study/run_settings.hpp"
+
+namespace whirl {
+
+namespace {
+
+// The keys a map may vary: every number that changes a chain's result.
+constexpr std::string_view model_keys[] = {"U", "Kc", "mu", "clearance", "alpha", "W"};
+constexpr std::string_view gain_keys[] = {"p", "d", "P1", "P2"};
+constexpr std::string_view simulation_keys[] = {"section_phase", "transient_periods", "min_transient_periods",
+                                                "settle_tol",    "tolerance",         "steps_per_period"};
+constexpr const char* key_rule =
+    "a numeric model, controller or simulation key: model.U, model.Kc, model.mu, model.clearance, model.alpha, "
+    "model.W, model.saturation.i_max, controller.NAME.p|d|P1|P2, simulation.section_phase|transient_periods|"
+    "min_transient_periods|settle_tol|tolerance|steps_per_period";
+
+template <std::size_t N>
+bool one_of(std::string_view s, const std::string_view (&options)[N]) {
+  return std::find(std::begin(options), std::end(options), s) != std::end(options);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, separator)) parts.push_back(part);
+  if (!text.empty() && text.back() == separator) parts.push_back("");
+  return parts;
+}
+
+// Shortest text that reads back as the same double; integral values as TOML integers, so that integer keys
+// (simulation.transient_periods) take them.
+std::string value_text(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  return round_trip_text(v);
+}
+
+// Refuses a key no map can vary, naming it; `controller` is the map's controller.
+void check_key(const std::string& key, const std::string& controller, const std::string& where) {
+  const std::vector<std::string> parts = split(key, '.');
+  const auto refuse = [&](const std::string& why) { throw StudyError(where, key, why); };
+  if (parts.size() == 2 && parts[0] == "model" && one_of(parts[1], model_keys)) return;
+  if (parts.size() == 3 && parts[0] == "model" && parts[1] == "saturation" && parts[2] == "i_max") return;
+  if (parts.size() == 2 && parts[0] == "simulation" && one_of(parts[1], simulation_keys)) return;
+  if (parts.size() == 3 && parts[0] == "controller") {
+    if (parts[1] != controller)
+      refuse("--param " + key + " is a key of controller " + parts[1] + ", not of the mapped controller " + controller +
+             " (use controller." + controller + "." + parts[2] + ")");
+    if (one_of(parts[2], gain_keys)) return;
+  }
+  refuse("--param KEY must be " + std::string(key_rule) + " (got " + key + ")");
+}
+
+// A grid range of the map, or a StudyError naming `option` (e.g. "--omega", "--param controller.tvs.P2").
+GridRange grid_range(const std::string& text, const std::string& where, const std::string& option, int max_count) {
+  std::string error;
+  const std::optional<GridRange> range = parse_grid_range(text, option, max_count, error);
+  if (!range) throw StudyError(where, option, error);
+  return *range;
+}
+
+}  // namespace
+
+std::string map_param_name(const std::string& key) {
+  const std::size_t dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+MapSpec build_map(const Study& study, const MapRequest& request) {
+  const std::string& where = request.where.empty() ? study.path.string() : request.where;
+  const ControllerSpec* controller = study.find_controller(request.controller);
+  if (!controller)
+    throw StudyError(where, "controller", "--controller " + request.controller + " is not a controller of the study");
+  const std::size_t eq = request.param.find('=');
+  if (eq == std::string::npos)
+    throw StudyError(where, "param", "--param must read KEY=FROM:TO:COUNT (got " + request.param + ")");
+  MapSpec spec;
+  spec.controller = controller->name;
+  spec.key = request.param.substr(0, eq);
+  check_key(spec.key, spec.controller, where);
+  const GridRange values = grid_range(request.param.substr(eq + 1), where, "--param " + spec.key, 10000);
+
+  SweepSpec sweep = study.sweep;
+  if (!request.omega.empty()) {
+    std::string error;
+    const std::optional<GridRange> range = parse_omega_range(request.omega, error);
+    if (!range) throw StudyError(where, "omega", error);
+    const GridRange& omega = *range;
+    sweep.from = omega.from, sweep.to = omega.to, sweep.count = omega.count;
+  }
+  spec.omegas = sweep.omegas();
+  spec.directions = request.directions.value_or(sweep.directions);
+  spec.onset_tol = study.sweep.onset_tol;
+
+  // Each value as an override on top of the study's own: validated exactly as `--set KEY=VALUE` is.
+  for (const double v : values.values()) {
+    std::vector<std::string> overrides = study.overrides;
+    overrides.push_back(spec.key + "=" + value_text(v));
+    Study row_study;
+    try {
+      row_study = load_study(study.path, overrides);
+    } catch (const StudyError& e) {
+      throw StudyError(where, spec.key, "map over " + spec.key + " at " + value_text(v) + ": " + e.what());
+    }
+    const ControllerSpec* row_controller = row_study.find_controller(spec.controller);
+    spec.rows.push_back({v, row_study.rotor, row_controller->gains, sweep_settings(row_study, sweep.section_points)});
+  }
+  return spec;
+}
+
+std::vector<double> map_natural_frequency(const MapSpec& spec) {
+  const std::string name = map_param_name(spec.key);
+  if (name != "p" && name != "P1" && name != "alpha") return {};
+  std::vector<double> out;
+  for (const MapRow& row : spec.rows) {
+    const double k = row.gains.mean_gain() - 1.0 - row.rotor.alpha / 2.0;
+    out.push_back(k > 0 ? std::sqrt(k) : std::nan(""));
+  }
+  return out;
+}
+
+}  // namespace whirl

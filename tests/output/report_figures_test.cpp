@@ -1,0 +1,369 @@
+#include "output/report_figures.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "render/renderer3d.hpp"
+
+namespace whirl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Synthetic results whose coordinates cannot be mistaken for one another: at every section point
+// x ∈ (0.3, 0.8), y = −1 − x, x′ = 2 + x, y′ = 3 + x; the TVS controller's points are shifted by +5. Each
+// figure must plot the coordinate its kind names, of the data its kind names.
+State point(double x) { return State(x, -1.0 - x, 2.0 + x, 3.0 + x); }
+
+SpeedResult speed(double Omega, const std::string& cls, std::vector<State> section, double shift) {
+  SpeedResult s;
+  s.Omega = Omega;
+  s.classification.response = parse_response_class(cls);
+  for (State& p : section) p.array() += State(shift, -shift, shift, shift).array();
+  s.section = std::move(section);
+  s.max_radius = 0.2 + Omega + shift;
+  s.contact_fraction = 0.1 * Omega + shift / 100;
+  if (s.classification.response.kind == ResponseKind::periodic) {
+    s.classification.orbit.converged = true;
+    s.classification.orbit.max_multiplier = 0.9 - Omega / 10 - shift / 100;
+  }
+  return s;
+}
+
+ChainResult chain_for(const ControllerSpec& spec, double shift) {
+  ChainResult c;
+  c.spec = {spec.name, spec.gains, Direction::up, {0.40, 0.45, 0.50}};
+  // A settled period-1 response repeats its point; a period-2 one alternates two; a struck speed has none.
+  c.speeds = {speed(0.40, "period-1", {point(0.31), point(0.31), point(0.31), point(0.31)}, shift),
+              speed(0.45, "period-2", {point(0.52), point(0.61), point(0.52), point(0.61)}, shift),
+              speed(0.50, "struck-stator", {}, shift)};
+  return c;
+}
+
+DetailResult detail_for(double shift) {
+  DetailResult d;
+  d.speed = speed(0.55, "quasi-periodic", {point(0.40), point(0.45), point(0.50), point(0.55), point(0.60)}, shift);
+  for (int i = 0; i < 10; ++i) {
+    d.speed.series_tau.push_back(0.1 * i);
+    d.speed.series.push_back(State(0.01 * i + shift, -0.5 - 0.01 * i, 7.0 + i, 8.0));
+  }
+  Spectrum one_sided;
+  for (int k = 0; k <= 20; ++k) {
+    one_sided.frequency.push_back(0.1 * k);
+    one_sided.power_db.push_back(-50.0 - k - shift);
+  }
+  one_sided.periods = 16;
+  Spectrum full;
+  for (int k = -10; k <= 10; ++k) {
+    full.frequency.push_back(0.1 * k);
+    full.power_db.push_back(-20.0 - 0.5 * k * k - shift);
+  }
+  full.periods = 16;
+  full.full = true;
+  d.spectrum = one_sided;
+  d.full = full;
+  return d;
+}
+
+struct Synthetic {
+  Study study;
+  StudyResults results;
+};
+
+Synthetic synthetic(PoincarePlane poincare_plane = PoincarePlane::x_y) {
+  Synthetic s;
+  ControllerSpec pd;
+  pd.name = "pd";
+  pd.label = "PD";
+  ControllerSpec tvs;
+  tvs.name = "tvs";
+  tvs.label = "TVS";
+  tvs.gains.kind = ControllerKind::tvs;
+  s.study.controllers = {pd, tvs};
+  s.study.sweep.from = 0.40;
+  s.study.sweep.to = 0.50;
+  s.study.detail.speeds = {0.55};
+  s.study.figures.formats = {"svg"};
+  s.study.figures.poincare_plane = poincare_plane;
+  for (const ControllerSpec& spec : s.study.controllers) {
+    const double shift = spec.name == "tvs" ? 5.0 : 0.0;
+    ControllerResults r;
+    r.spec = spec;
+    r.chains = {chain_for(spec, shift)};
+    Onset onset;
+    onset.found = true;
+    onset.last_synchronous = 0.40;
+    onset.first_grid = 0.45;
+    onset.refined = 0.4321 + shift / 100;
+    onset.after = parse_response_class("period-2");
+    r.onsets = {onset};
+    r.details = {detail_for(shift)};
+    s.results.controllers.push_back(r);
+  }
+  return s;
+}
+
+struct Made {
+  FigureSet set;
+  const Figure& figure(const std::string& id) const {
+    for (const ReportFigure& f : set.figures)
+      if (f.id == id && f.figure) return *f.figure;
+    throw std::out_of_range("no 2D figure " + id);
+  }
+};
+
+Made make(const Synthetic& s) {
+  const fs::path out = fs::temp_directory_path() / ("whirl-report-figures-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  auto renderer = make_null_renderer();
+  Made m{make_figures(s.study, s.results, out, *renderer)};
+  fs::remove_all(out);
+  return m;
+}
+
+using Points = std::multiset<std::pair<double, double>>;
+
+Points scatter_points(const Axes& axes) {
+  Points points;
+  for (const Series& series : axes.series)
+    if (const auto* s = std::get_if<ScatterSeries>(&series))
+      for (std::size_t i = 0; i < s->x.size(); ++i) points.insert({s->x[i], s->y[i]});
+  return points;
+}
+
+const LineSeries* line_labelled(const Axes& axes, const std::string& label) {
+  for (const Series& series : axes.series)
+    if (const auto* l = std::get_if<LineSeries>(&series))
+      if (l->label == label) return l;
+  return nullptr;
+}
+
+std::vector<double> marker_values(const Axes& axes) {
+  std::vector<double> values;
+  for (const Series& series : axes.series)
+    if (const auto* m = std::get_if<MarkerLine>(&series))
+      if (m->vertical) values.push_back(m->value);
+  return values;
+}
+
+// The distinct section points of the chain, in the given coordinate, against Ω.
+Points expected_section(double shift, int coordinate) {
+  Points points;
+  const auto add = [&](double Omega, double x) {
+    State p = point(x);
+    p.array() += State(shift, -shift, shift, shift).array();
+    points.insert({Omega, p[coordinate]});
+  };
+  add(0.40, 0.31);
+  add(0.45, 0.52);
+  add(0.45, 0.61);
+  return points;
+}
+
+TEST(ReportFigures, BifurcationXPlotsTheSectionXAndBifurcationYTheSectionY) {
+  const Made m = make(synthetic());
+  const Figure& x = m.figure("pd-bifurcation-x");
+  const Figure& y = m.figure("pd-bifurcation-y");
+  EXPECT_EQ(scatter_points(x.axes[0]), expected_section(0.0, 0));
+  EXPECT_EQ(scatter_points(y.axes[0]), expected_section(0.0, 1));
+  EXPECT_EQ(x.axes[0].y.key, "x");
+  EXPECT_EQ(y.axes[0].y.key, "y");
+  // The onset line is the refined onset, not the grid speed where the chain first left period-1.
+  EXPECT_EQ(marker_values(x.axes[0]), std::vector<double>{0.4321});
+  EXPECT_EQ(scatter_points(m.figure("tvs-bifurcation-x").axes[0]), expected_section(5.0, 0));
+}
+
+TEST(ReportFigures, ComparisonDiagramStacksEachControllersSectionX) {
+  const Made m = make(synthetic());
+  const Figure& c = m.figure("compare-bifurcation-x");
+  ASSERT_EQ(c.axes.size(), 2u);
+  EXPECT_EQ(scatter_points(c.axes[0]), expected_section(0.0, 0));
+  EXPECT_EQ(scatter_points(c.axes[1]), expected_section(5.0, 0));
+}
+
+TEST(ReportFigures, OrbitPlotsTheTimeSeriesYAgainstXAndTheSectionPointsOnIt) {
+  const Made m = make(synthetic());
+  const Axes& orbit = m.figure("pd-orbit-0.55").axes[0];
+  const LineSeries* path = line_labelled(orbit, "orbit");
+  ASSERT_NE(path, nullptr);
+  ASSERT_EQ(path->x.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_DOUBLE_EQ(path->x[i], 0.01 * i);
+    EXPECT_DOUBLE_EQ(path->y[i], -0.5 - 0.01 * i);
+  }
+  Points section;
+  for (double x : {0.40, 0.45, 0.50, 0.55, 0.60}) section.insert({x, -1.0 - x});
+  EXPECT_EQ(scatter_points(orbit), section);
+}
+
+TEST(ReportFigures, PoincarePlanesPlotYOrTheVelocityAgainstX) {
+  Points xy, xxdot;
+  for (double x : {0.40, 0.45, 0.50, 0.55, 0.60}) xy.insert({x, -1.0 - x}), xxdot.insert({x, 2.0 + x});
+  EXPECT_EQ(scatter_points(make(synthetic(PoincarePlane::x_y)).figure("pd-poincare-0.55").axes[0]), xy);
+  EXPECT_EQ(scatter_points(make(synthetic(PoincarePlane::x_xdot)).figure("pd-poincare-0.55").axes[0]), xxdot);
+  const Figure both = make(synthetic(PoincarePlane::both)).figure("pd-poincare-0.55");
+  ASSERT_EQ(both.axes.size(), 2u);
+  EXPECT_EQ(scatter_points(both.axes[0]), xy);
+  EXPECT_EQ(scatter_points(both.axes[1]), xxdot);
+}
+
+TEST(ReportFigures, SpectrumPlotsTheOneSidedSpectrumAndFullSpectrumTheFullOne) {
+  const Made m = make(synthetic());
+  const auto first_line = [](const Axes& axes) -> const LineSeries& {
+    for (const Series& series : axes.series)
+      if (const auto* l = std::get_if<LineSeries>(&series)) return *l;
+    throw std::out_of_range("no line");
+  };
+  const LineSeries& one = first_line(m.figure("pd-spectrum-0.55").axes[0]);
+  ASSERT_FALSE(one.x.empty());
+  for (std::size_t i = 0; i < one.x.size(); ++i) {
+    EXPECT_GE(one.x[i], 0.0);
+    EXPECT_NEAR(one.y[i], -50.0 - std::round(one.x[i] / 0.1), 1e-9) << "bin at " << one.x[i];
+  }
+  const LineSeries& full = first_line(m.figure("pd-full-spectrum-0.55").axes[0]);
+  ASSERT_FALSE(full.x.empty());
+  EXPECT_LT(full.x.front(), 0.0) << "the full spectrum has the backward-whirl half";
+  for (std::size_t i = 0; i < full.x.size(); ++i) {
+    const double k = std::round(full.x[i] / 0.1);
+    EXPECT_NEAR(full.y[i], -20.0 - 0.5 * k * k, 1e-9) << "bin at " << full.x[i];
+  }
+}
+
+TEST(ReportFigures, ContactPlotsRadiusAboveFractionWithGapsWhereTheRotorStruck) {
+  const Made m = make(synthetic());
+  const Figure& contact = m.figure("compare-contact");
+  ASSERT_EQ(contact.axes.size(), 2u);
+  const LineSeries* radius = line_labelled(contact.axes[0], "PD");
+  ASSERT_NE(radius, nullptr);
+  EXPECT_EQ(radius->x, (std::vector<double>{0.40, 0.45, 0.50}));
+  EXPECT_DOUBLE_EQ(radius->y[0], 0.2 + 0.40);
+  EXPECT_DOUBLE_EQ(radius->y[1], 0.2 + 0.45);
+  EXPECT_TRUE(std::isnan(radius->y[2])) << "struck: no radius over recorded periods";
+  const auto& fraction = contact.axes[1].series;
+  const LineSeries* pd_fraction = nullptr;
+  for (const Series& series : fraction)
+    if (const auto* l = std::get_if<LineSeries>(&series); l && !pd_fraction) pd_fraction = l;
+  ASSERT_NE(pd_fraction, nullptr);
+  EXPECT_DOUBLE_EQ(pd_fraction->y[0], 0.1 * 0.40);
+  EXPECT_DOUBLE_EQ(pd_fraction->y[1], 0.1 * 0.45);
+  EXPECT_TRUE(std::isnan(pd_fraction->y[2]));
+}
+
+TEST(ReportFigures, MultipliersPlotTheRefinedOrbitsLargestModulusOnlyWherePeriodic) {
+  const Made m = make(synthetic());
+  for (const char* id : {"pd-multipliers", "compare-multipliers"}) {
+    const LineSeries* pd = line_labelled(m.figure(id).axes[0], "PD");
+    ASSERT_NE(pd, nullptr) << id;
+    EXPECT_EQ(pd->x, (std::vector<double>{0.40, 0.45, 0.50})) << id;
+    EXPECT_DOUBLE_EQ(pd->y[0], 0.9 - 0.040) << id;
+    EXPECT_DOUBLE_EQ(pd->y[1], 0.9 - 0.045) << id;
+    EXPECT_TRUE(std::isnan(pd->y[2])) << id << ": no periodic orbit where the rotor struck";
+  }
+}
+
+TEST(ReportFigures, RegimeStripTilesTheSweepWithHalfWayBandsAndMarksTheRefinedOnset) {
+  const Made m = make(synthetic());
+  const auto it = std::find_if(m.set.figures.begin(), m.set.figures.end(),
+                               [](const ReportFigure& f) { return f.id == "compare-regimes"; });
+  ASSERT_NE(it, m.set.figures.end());
+  // Each grid speed owns the half-way interval to its neighbours.
+  EXPECT_NE(it->csv.find("pd,up,0.4,0.425,period-1\npd,up,0.425,0.475,period-2\npd,up,0.475,0.5,struck-stator\n"),
+            std::string::npos)
+      << it->csv;
+  bool onset_line = false;
+  for (const Series& series : it->figure->axes[0].series)
+    if (const auto* l = std::get_if<LineSeries>(&series);
+        l && l->x.size() == 2 && l->x[0] == 0.4321 && l->x[1] == 0.4321)
+      onset_line = true;
+  EXPECT_TRUE(onset_line) << "the PD row's onset mark at the refined 0.4321";
+}
+
+TEST(ReportFigures, StrikeFiguresPlotThePathToTheStrikeAndItsRadius) {
+  Synthetic s = synthetic();
+  DetailResult& d = s.results.controllers[0].details[0];
+  d.speed = speed(0.55, "struck-stator", {}, 0.0);
+  d.speed.end_tau = 12.5;
+  StrikeTrace trace;
+  for (int i = 0; i < 6; ++i) {
+    trace.tau.push_back(2.0 * i);
+    trace.states.push_back(State(0.1 * i, -0.15 * i, 9.0, 9.0));
+  }
+  trace.strike_tau = 12.5;
+  d.strike = trace;
+  d.spectrum.reset();
+  d.full.reset();
+  const Made m = make(s);
+  const Axes& orbit = m.figure("pd-orbit-0.55").axes[0];
+  const LineSeries* path = line_labelled(orbit, "orbit from the initial state");
+  ASSERT_NE(path, nullptr);
+  ASSERT_EQ(path->x.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(path->x[i], 0.1 * i);
+    EXPECT_DOUBLE_EQ(path->y[i], -0.15 * i);
+  }
+  EXPECT_EQ(scatter_points(orbit), (Points{{0.5, -0.75}})) << "the last sample before the strike";
+  const Axes& radius = m.figure("pd-radius-0.55").axes[0];
+  const LineSeries* r = line_labelled(radius, "r = √(x² + y²)");
+  ASSERT_NE(r, nullptr);
+  ASSERT_EQ(r->x.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(r->x[i], 2.0 * i);
+    EXPECT_NEAR(r->y[i], std::hypot(0.1 * i, 0.15 * i), 1e-15);
+  }
+  EXPECT_EQ(marker_values(radius), std::vector<double>{12.5}) << "the strike time";
+}
+
+TEST(ReportFigures, MathieuChartShadesTheUnstableCellAtItsOmegaAndP2) {
+  Synthetic s = synthetic();
+  ControllerResults& tvs = s.results.controllers[1];
+  tvs.spec.gains.P2 = 0.05;
+  StabilityChart chart;
+  chart.Omega = {0.4, 0.5, 0.6};
+  chart.P2 = {0.0, 0.05, 0.1};
+  chart.max_abs = {0.9, 0.9, 0.9,   //
+                   0.9, 0.9, 0.9,   //
+                   0.9, 0.9, 1.2};  // unstable only at P2 = 0.1, Ω = 0.6
+  tvs.chart = chart;
+  const Made m = make(s);
+  const Axes& ax = m.figure("tvs-mathieu").axes[0];
+  std::vector<Rect> shaded;
+  for (const Series& series : ax.series)
+    if (const auto* r = std::get_if<RectSeries>(&series)) shaded.insert(shaded.end(), r->rects.begin(), r->rects.end());
+  ASSERT_EQ(shaded.size(), 1u);
+  EXPECT_LT(shaded[0].x0, 0.6);
+  EXPECT_GT(shaded[0].x1, 0.6);
+  EXPECT_GT(shaded[0].x0, 0.5) << "the cell of Ω = 0.6 only";
+  EXPECT_LT(shaded[0].y0, 0.1);
+  EXPECT_GE(shaded[0].y1, 0.1);
+  EXPECT_GT(shaded[0].y0, 0.05) << "the cell of P2 = 0.1 only";
+  bool study_line = false;
+  for (const Series& series : ax.series)
+    if (const auto* l = std::get_if<MarkerLine>(&series); l && !l->vertical && l->value == 0.05) study_line = true;
+  EXPECT_TRUE(study_line) << "the study's P2 drawn as a line";
+}
+
+TEST(ReportFigures, WaterfallIsDrawnFromTheFullSpectraWithTheirBackwardWhirl) {
+  Synthetic s = synthetic();
+  for (ControllerResults& r : s.results.controllers) {
+    r.cascade.clear();
+    for (double Omega : {0.40, 0.45, 0.50}) {
+      DetailResult d = detail_for(0.0);
+      r.cascade.push_back({Omega, d.spectrum, d.full});
+    }
+  }
+  const Made m = make(s);
+  double lowest = 0.0;
+  for (const Series& series : m.figure("pd-waterfall").axes[0].series)
+    if (const auto* r = std::get_if<RectSeries>(&series))
+      for (const Rect& rect : r->rects) lowest = std::min(lowest, rect.y0);
+  EXPECT_LT(lowest, -0.5) << "cells below ω = 0: the backward whirl only the full spectrum has";
+}
+
+}  // namespace
+}  // namespace whirl

@@ -1,0 +1,52 @@
+#include "pipeline/map_stage.hpp"
+#include "report/onset_attribution.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <memory>
+
+namespace whirl {
+namespace {
+
+const std::filesystem::path quick = std::filesystem::path(WHIRL_SOURCE_DIR) / "reports" / "quick.toml";
+
+TEST(MapStage, ChainsAreCachedAndReadBackBitForBit) {
+  const Study study = load_study(quick);
+  const std::vector<MapSpec> maps = study_maps(study);
+  ASSERT_EQ(maps.size(), 2u);  // quick.toml: P2 and P1 of tvs
+  const auto dir = std::filesystem::temp_directory_path() / ("whirl-map-cache-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  MapStageCount first, second;
+  const auto computed = run_map_stage(study, maps, 2, ResultCache(dir), first);
+  const auto cached = run_map_stage(study, maps, 2, ResultCache(dir), second);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(first.cached, 0);
+  EXPECT_EQ(first.total, 6);
+  EXPECT_EQ(second.cached, 6);
+  for (std::size_t m = 0; m < maps.size(); ++m)
+    for (std::size_t i = 0; i < computed[m].chains.size(); ++i)
+      EXPECT_EQ(encode_map_chain(computed[m].chains[i]), encode_map_chain(cached[m].chains[i]));
+  EXPECT_FALSE(computed[0].mathieu_unstable.empty());   // a TVS map carries its Mathieu cells
+  EXPECT_EQ(computed[1].natural_frequency.size(), 3u);  // a P1 map its natural frequency
+  ASSERT_TRUE(computed[0].study_value);
+  EXPECT_EQ(*computed[0].study_value, 0.05);
+}
+
+TEST(MapStage, AttributionPairsTheP2MapWithTheP1MapStepFromPdToTvs) {
+  const Study study = load_study(quick);
+  const auto results =
+      run_map_stage(study, study_maps(study), 2, ResultCache(std::nullopt), *std::make_unique<MapStageCount>());
+  const auto a = attribute_from_maps(study, results);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->modulation_map, 0u);
+  EXPECT_EQ(a->mean_map, 1u);
+  // The steps: P1 − p = 1.8 − 1.255 from PD to TVS, and TVS's P2 = 0.05.
+  EXPECT_NEAR(a->result.mean_shift, a->result.mean_slope * 0.545, 1e-12);
+  EXPECT_NEAR(a->result.modulation_shift, a->result.modulation_slope * 0.05, 1e-12);
+  EXPECT_FALSE(a->result.sentence.empty());
+}
+
+}  // namespace
+}  // namespace whirl

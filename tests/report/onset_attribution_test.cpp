@@ -1,0 +1,38 @@
+#include "report/onset_attribution.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../synthetic_map.hpp"
+
+namespace whirl {
+namespace {
+
+TEST(OnsetAttribution, AttributionSaysMeanGainWhenOnlyTheMeanGainMovesTheOnset) {
+  const MapResult mean = linear_map("controller.tvs.P1", {1.3, 1.5, 1.8}, 0.1, 0.5);
+  const MapResult flat = linear_map("controller.tvs.P2", {0.0, 0.05, 0.1}, 0.7, 0.01);
+  const auto a = attribute_onset(mean, flat, 0.545, 0.05);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->verdict, OnsetDriver::mean_gain);
+  EXPECT_NEAR(a->mean_shift, 0.2725, 1e-12);
+  EXPECT_NEAR(a->modulation_shift, 0.0005, 1e-12);
+  EXPECT_NE(a->sentence.find("follows the mean gain"), std::string::npos) << a->sentence;
+}
+
+TEST(OnsetAttribution, AttributionSaysModulationOrBothFromTheShifts) {
+  const MapResult weak_mean = linear_map("controller.tvs.P1", {1.3, 1.8}, 0.6, 0.001);
+  const MapResult strong = linear_map("controller.tvs.P2", {0.0, 0.1}, 0.7, 3.0);
+  EXPECT_EQ(attribute_onset(weak_mean, strong, 0.5, 0.05)->verdict, OnsetDriver::modulation);
+  const MapResult mean = linear_map("controller.tvs.P1", {1.3, 1.8}, 0.1, 0.3);
+  const auto both = attribute_onset(mean, strong, 0.5, 0.05);
+  EXPECT_EQ(both->verdict, OnsetDriver::both);
+  EXPECT_NE(both->sentence.find("follows both the mean gain and the modulation:"), std::string::npos) << both->sentence;
+  // summary.json's words for the three (onset_attribution.verdict).
+  EXPECT_STREQ(to_string(OnsetDriver::mean_gain), "mean gain");
+  EXPECT_STREQ(to_string(OnsetDriver::modulation), "modulation");
+  EXPECT_STREQ(to_string(OnsetDriver::both), "both");
+  const MapResult one_row = linear_map("controller.tvs.P1", {1.3}, 0.1, 0.3);
+  EXPECT_FALSE(attribute_onset(one_row, strong, 0.5, 0.05));
+}
+
+}  // namespace
+}  // namespace whirl
