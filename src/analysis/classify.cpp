@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "analysis/shooting.hpp"
 #include "base/check.hpp"
 
 namespace whirl {

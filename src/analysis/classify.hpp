@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "analysis/lyapunov.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "analysis/response_class.hpp"
-#include "analysis/shooting.hpp"
 #include "integrate/stroboscope.hpp"
 
 namespace whirl {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/shooting.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/shooting.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "integrate/solver.hpp"
 #include "model/params.hpp"
 #include "model/state.hpp"

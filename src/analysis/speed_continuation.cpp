@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/classify.hpp"
+#include "analysis/shooting.hpp"
 #include "model/rotor_system.hpp"
 
 namespace whirl {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <numbers>
 
+#include "analysis/arclength.hpp"
 #include "analysis/onset.hpp"
+#include "analysis/shooting.hpp"
 #include "base/stopwatch.hpp"
 #include "model/rotor_system.hpp"
 

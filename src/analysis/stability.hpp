@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/arclength.hpp"
+#include "analysis/arclength_branch.hpp"
 #include "analysis/bifurcation.hpp"
 #include "analysis/continuation.hpp"
 #include "analysis/sweep.hpp"

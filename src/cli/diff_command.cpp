@@ -1,6 +1,7 @@
 // whirl diff OLD NEW [--format md|json] [--tolerance T] [--out DIR]
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
 #include "figure/diff_figure.hpp"

@@ -1,6 +1,7 @@
 // whirl drop STUDY.toml --controller NAME --omega W [--format csv|json] [--out DIR] [--set KEY=VALUE]...
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "analysis/drop.hpp"
 #include "cli/commands.hpp"

@@ -1,6 +1,7 @@
 // whirl: rotor studies to figures and reports. Exit status: 0 done, 1 failure, 2 bad input, 3 `report --check`
 // found a failed check, 4 `diff` found drift beyond tolerance.
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include <CLI/CLI.hpp>
 

@@ -3,6 +3,7 @@
 // (also under mpirun -np N: chains dealt over the ranks, rank 0 prints and writes)
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "analysis/spectrum.hpp"
 #include "analysis/sweep.hpp"

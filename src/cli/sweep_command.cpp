@@ -2,6 +2,7 @@
 //             [--format csv|json] [--jobs N] [--set KEY=VALUE]...
 #include <cmath>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "analysis/onset.hpp"

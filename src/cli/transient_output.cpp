@@ -1,6 +1,7 @@
 #include "cli/transient_output.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 

@@ -1,6 +1,7 @@
 #include "output/map_output.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "base/number_text.hpp"

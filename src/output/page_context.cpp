@@ -1,6 +1,7 @@
 #include "output/page_context.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "base/check.hpp"

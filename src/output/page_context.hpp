@@ -2,7 +2,7 @@
 // text; only figure SVG markup and data: URIs are inserted raw by the template.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "output/report_figures.hpp"
 #include "pipeline/provenance.hpp"

@@ -1,5 +1,7 @@
 // `whirl diff`'s two outputs: Markdown (the verdict, the inputs, one row per kind, then the differences) and
 // the same as JSON.
+#include <nlohmann/json.hpp>
+
 #include "output/report_diff.hpp"
 
 #include "base/number_text.hpp"

@@ -1,6 +1,7 @@
 #include "output/results_json.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace whirl {
 

@@ -1,7 +1,7 @@
 // Analysis results as JSON (docs/interfaces.md): the `whirl orbit` object and the per-speed rows of a sweep.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "analysis/classify.hpp"
 #include "analysis/onset.hpp"

@@ -1,6 +1,7 @@
 #include "output/summary.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"

@@ -3,7 +3,7 @@
 // provenance's date and seconds, the same study gives the same bytes.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "output/report_figures.hpp"
 #include "pipeline/provenance.hpp"

@@ -1,5 +1,7 @@
 #include "output/summary_markdown.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "base/number_text.hpp"
 
 namespace whirl {

@@ -1,6 +1,7 @@
 #include "pipeline/map_stage.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "pipeline/map_ranks.hpp"
 #include "study/map_study.hpp"

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <mutex>
+#include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
 #include "base/number_text.hpp"
 #include "base/stopwatch.hpp"
+#include "pipeline/cache.hpp"
 #include "pipeline/map_stage.hpp"
 #include "study/run_settings.hpp"
 

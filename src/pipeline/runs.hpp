@@ -13,7 +13,6 @@
 #include "analysis/spectrum.hpp"
 #include "analysis/stability.hpp"
 #include "analysis/sweep.hpp"
-#include "pipeline/cache.hpp"
 #include "pipeline/census_result.hpp"
 #include "pipeline/map_result.hpp"
 #include "pipeline/strike_trace.hpp"

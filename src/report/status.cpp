@@ -1,6 +1,7 @@
 #include "report/status.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "base/number_text.hpp"
 

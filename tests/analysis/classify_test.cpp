@@ -1,4 +1,5 @@
 #include "analysis/classify.hpp"
+#include "analysis/shooting.hpp"
 
 #include <cmath>
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "analysis/arclength.hpp"
+#include "analysis/shooting.hpp"
 #include "duffing.hpp"
 
 namespace whirl {

@@ -1,6 +1,7 @@
 #include "output/junit.hpp"
 
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>

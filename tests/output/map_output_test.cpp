@@ -1,6 +1,7 @@
 #include "output/map_output.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "../synthetic_map.hpp"
 

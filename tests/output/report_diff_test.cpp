@@ -1,6 +1,7 @@
 #include "output/report_diff.hpp"
 
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>

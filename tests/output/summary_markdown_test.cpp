@@ -1,5 +1,6 @@
 #include "output/summary_markdown.hpp"
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include <gtest/gtest.h>

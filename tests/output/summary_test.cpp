@@ -1,6 +1,7 @@
 #include "output/summary.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "../synthetic_study.hpp"
 

@@ -2,6 +2,7 @@
 #include "pipeline/cache_fields.hpp"
 
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>

@@ -1,6 +1,7 @@
 #include "report/status.hpp"
 
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
