@@ -34,6 +34,22 @@ message(STATUS "whirl: MPI map ranks ${WHIRL_WITH_MPI}")
 # Our own code compiles without warnings; third-party headers are included as SYSTEM by their targets.
 add_library(whirl_warnings INTERFACE)
 target_compile_options(whirl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wmissing-declarations)
+# .ci/run builds with warnings as errors (scripts/test passes WHIRL_WERROR through).
+option(WHIRL_WERROR "Treat compiler warnings as errors" OFF)
+if(WHIRL_WERROR)
+  target_compile_options(whirl_warnings INTERFACE -Werror)
+endif()
+# The hot core's per-step invariants (WHIRL_DEBUG_ASSERT, src/base/check.hpp); on in scripts/sanitize.
+option(WHIRL_DEBUG_ASSERTS "Check the hot core's per-step invariants" OFF)
+if(WHIRL_DEBUG_ASSERTS)
+  add_compile_definitions(WHIRL_DEBUG_ASSERTS=1)
+endif()
+# Sanitizers for every target, e.g. -DWHIRL_SANITIZE=address,undefined or =thread (scripts/sanitize).
+set(WHIRL_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+if(WHIRL_SANITIZE)
+  add_compile_options(-fsanitize=${WHIRL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${WHIRL_SANITIZE})
+endif()
 
 # Where the binary looks for templates when not told (--templates) and not installed.
 set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 #include <Eigen/LU>
 
 #include "analysis/periodic_orbit.hpp"
+#include "base/check.hpp"
 #include "integrate/flow.hpp"
 #include "integrate/solver.hpp"
 #include "model/rotor_system.hpp"
@@ -81,7 +82,10 @@ BasicPeriodicOrbit<System::dim> shoot_orbit(const System& system, double t0, dou
     const double size = update.cwiseAbs().maxCoeff();
     if (!std::isfinite(size)) break;
     if (size > settings.max_step) update *= settings.max_step / size;
+    WHIRL_DEBUG_ASSERT(update.cwiseAbs().maxCoeff() <= settings.max_step * (1 + 1e-12),
+                       "a Newton update beyond its bound");
     P += update;
+    WHIRL_DEBUG_ASSERT(P.allFinite(), "a non-finite Newton iterate");
   }
   orbit.points = points;
   orbit.monodromy = monodromy;

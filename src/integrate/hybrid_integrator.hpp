@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "base/check.hpp"
 #include "integrate/hybrid_system.hpp"
 #include "integrate/illinois.hpp"
 #include "integrate/solver.hpp"
@@ -106,11 +107,15 @@ class HybridIntegrator {
       int guard = -1;
       double theta = first_crossing(guard);
       if (guard >= 0) {
+        WHIRL_DEBUG_ASSERT(theta >= 0.0 && theta <= 1.0, "an event located outside its step");
         land_on_root(guard, theta, h);
+        WHIRL_DEBUG_ASSERT(stepper_.h() <= h, "the step ended at an event lies beyond the step it was found in");
         lands_on_end = false;
       }
       const double t_start = t_;
       const double t_stop = lands_on_end ? t_end : t_ + stepper_.h();
+      WHIRL_DEBUG_ASSERT(t_stop > t_start, "time does not advance");
+      WHIRL_DEBUG_ASSERT(stepper_.y1().allFinite(), "an accepted step with a non-finite state");
       observer.on_step(stepper_, t_start, t_stop, mode_);
       ++stats_.steps;
       stepper_.accept();
