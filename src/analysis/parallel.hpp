@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -34,7 +35,15 @@ void parallel_for(int count, int threads, Task&& task) {
   };
   const int workers = std::max(1, std::min(threads, count));
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  // A system that cannot make another thread (limits, memory) runs the tasks on those it made: the results
+  // do not depend on the number of workers.
+  for (int w = 1; w < workers; ++w) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
@@ -55,7 +64,13 @@ class WorkQueue {
 
   void run(int threads) {
     std::vector<std::thread> pool;
-    for (int w = 1; w < std::max(1, threads); ++w) pool.emplace_back([this] { work(); });
+    for (int w = 1; w < std::max(1, threads); ++w) {
+      try {
+        pool.emplace_back([this] { work(); });
+      } catch (const std::system_error&) {
+        break;  // fewer workers, the same results
+      }
+    }
     work();
     for (auto& t : pool) t.join();
     if (failure_) std::rethrow_exception(failure_);

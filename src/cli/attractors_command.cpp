@@ -78,8 +78,7 @@ int run_attractors_command(const AttractorsOptions& options) {
   refuse_unbounded(estimate_sweep(study, *omegas, settings.starts + 2), study, jobs * rank_count());
 
   const bool writer = rank_index() == 0;
-  CommandOutput output;
-  prepare_command_output(output, options.out, study.path, writer);
+  OutputFolder output(options.out, {study_folder(study.path)}, "--out " + options.out, options.force, writer);
   const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
   const auto extra = census_extra_starts(study, *controller, *omegas);
   const std::vector<std::string> records =
@@ -99,11 +98,10 @@ int run_attractors_command(const AttractorsOptions& options) {
   const CensusResult census = finish_census(controller->name, settings, study.attractors.limits, std::move(speeds));
   const std::string csv = census_csv(census);
   const std::string json = census_json(census).dump(2) + "\n";
-  if (output.staging) {
-    write_output_file(output.staging->path() / (controller->name + "-attractors.csv"), csv);
-    write_output_file(output.staging->path() / (controller->name + "-attractors.json"), json);
-    write_output_file(output.staging->path() / report_marker, report_marker_text(study.name));
-    output.staging->publish(output.target);
+  if (output.wanted()) {
+    write_output_file(output.staging() / (controller->name + "-attractors.csv"), csv);
+    write_output_file(output.staging() / (controller->name + "-attractors.json"), json);
+    output.publish(study.name);
   }
   std::cout << (options.format == "json" ? json : csv);
   return 0;

@@ -26,7 +26,8 @@ struct RunupOptions {
   std::string format = "json";
   int samples_per_period = 16;
   int branch_speeds = 0;
-  std::string out;  // empty: no files
+  std::string out;     // empty: no files
+  bool force = false;  // --force: replace an --out holding files whirl did not write
   std::vector<std::string> overrides;
 };
 
@@ -35,7 +36,8 @@ struct DropOptions {
   std::string controller;
   std::optional<double> omega;  // unset: the study's drop.omega
   std::string format = "json";
-  std::string out;  // empty: no files
+  std::string out;     // empty: no files
+  bool force = false;  // --force: replace an --out holding files whirl did not write
   std::vector<std::string> overrides;
 };
 
@@ -57,6 +59,7 @@ struct MapOptions {
   std::string direction;  // up | down | both, empty: the study's directions
   std::string format = "csv";
   std::string out;  // empty: no files, only standard output
+  bool force = false;
   int jobs = 0;
   std::vector<std::string> overrides;
 };
@@ -68,6 +71,7 @@ struct AttractorsOptions {
   std::optional<int> starts;  // unset: the study's attractors.starts
   std::string format = "csv";
   std::string out;  // empty: no files, only standard output
+  bool force = false;
   int jobs = 0;
   std::vector<std::string> overrides;
 };
@@ -79,6 +83,7 @@ struct ReportCommandOptions {
   int jobs = 0;
   bool no_cache = false;
   bool check = false;  // --check: exit 3 when the overall status is fail
+  bool force = false;  // --force: replace an --out holding files whirl did not write
   std::vector<std::string> overrides;
 };
 
@@ -87,6 +92,7 @@ struct DiffOptions {
   std::string format = "md";           // md | json
   std::optional<double> tolerance;     // unset: the study's paper.onset_tolerance (NEW's, else OLD's), else 0.01
   std::string out;                     // empty: no files, only standard output
+  bool force = false;
 };
 
 int run_attractors_command(const AttractorsOptions& options);

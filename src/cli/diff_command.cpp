@@ -6,6 +6,7 @@
 #include "figure/diff_figure.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "report/publish.hpp"
 #include "report/report_diff.hpp"
 
 namespace whirl::cli {
@@ -45,12 +46,10 @@ OverlayLayer layer_of(const ReportSide& side, const SweepTable& table) {
   return layer;
 }
 
-// DIR/diff.md, DIR/diff.json and one overlay per controller that both sides have sweep tables for.
+// DIR/diff.md, DIR/diff.json and one overlay per controller that both sides have sweep tables for, into
+// the staging folder `dir` (controller names validated as a study's when the sides were read).
 void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide& old_side,
                    const ReportSide& new_side) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw std::runtime_error("--out " + dir.string() + ": cannot create (" + error.message() + ")");
   write_output_file(dir / "diff.md", diff_markdown(diff));
   write_output_file(dir / "diff.json", diff_json(diff).dump(2) + "\n");
   for (const SweepTable& t : new_side.sweeps) {
@@ -86,6 +85,13 @@ int run_diff_command(const DiffOptions& options) {
     std::cerr << "whirl diff: " << e.what() << '\n';
     return 2;
   }
+  // --out is whirl's own folder, as every command's (report/publish.hpp); neither side may be inside it.
+  const auto folder_of = [](const std::string& side) {
+    std::error_code error;
+    return fs::is_directory(side, error) ? fs::path(side) : fs::absolute(side).parent_path();
+  };
+  OutputFolder output(options.out, {folder_of(options.old_report), folder_of(options.new_report)},
+                      "--out " + options.out, options.force);
   // The tolerance is the command line's or OLD's (the reference), never NEW's: the side under test must not
   // loosen its own gate.
   const double tolerance = options.tolerance ? *options.tolerance : default_tolerance(old_side);
@@ -93,12 +99,16 @@ int run_diff_command(const DiffOptions& options) {
                            : number_in(old_side.summary, "status", "onset_tolerance") ? "OLD's status.onset_tolerance"
                                                                                       : "the default";
   const ReportDiff diff = diff_reports(old_side, new_side, tolerance, from);
-  if (!options.out.empty()) write_outputs(options.out, diff, old_side, new_side);
+  if (output.wanted()) {
+    write_outputs(output.staging(), diff, old_side, new_side);
+    output.publish("diff");
+  }
   if (options.format == "json")
     std::cout << diff_json(diff).dump(2) << '\n';
   else
     std::cout << diff_markdown(diff);
-  return diff.changed() ? 4 : 0;
+  // What could not be compared is never "no differences": exit 4 with the reason in the output.
+  return diff.changed() || !diff.uncompared().empty() ? 4 : 0;
 }
 
 }  // namespace whirl::cli

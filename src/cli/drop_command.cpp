@@ -9,6 +9,7 @@
 #include "figure/transient_figures.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "report/publish.hpp"
 
 #include <sstream>
 #include "study/run_settings.hpp"
@@ -74,7 +75,8 @@ int run_drop_command(const DropOptions& options) {
               << spec.deceleration << ")\n";
     return 2;
   }
-  OutputFolder folder(options.out, study.path);  // refused before any computation when not whirl's to replace
+  OutputFolder folder(options.out, {study_folder(study.path)}, "--out " + options.out,
+                      options.force);  // refused before any computation when not whirl's to replace
   DropSettings settings;
   settings.sweep = sweep_settings(study, study.simulation.section_points);
   settings.Omega = omega;
@@ -86,8 +88,10 @@ int run_drop_command(const DropOptions& options) {
   settings.keep_history = options.format == "csv" || folder.wanted();
   const DropOutcome outcome = run_drop(study.rotor, controller->gains, settings);
   const std::string json = drop_json(controller->name, outcome).dump(2) + "\n";
-  folder.publish(study.name,
-                 [&](const std::filesystem::path& dir) { write_drop_files(dir, study, *controller, outcome, json); });
+  if (folder.wanted()) {
+    write_drop_files(folder.staging(), study, *controller, outcome, json);
+    folder.publish(study.name);
+  }
   if (options.format == "csv") {
     write_history_header(std::cout, false);
     write_history(std::cout, outcome.history, -1.0);

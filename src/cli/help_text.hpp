@@ -10,11 +10,13 @@ inline constexpr const char* study_option = "Study file (TOML): model, controlle
 inline constexpr const char* controller_option =
     "Controller NAME: a [controller.NAME] table of the study (pd, tvs, pd-mean)";
 inline constexpr const char* jobs_option =
-    "Worker threads (0: the study's [report] jobs, else all cores); results do not depend on it";
+    "Worker threads, 0 … 1024 (0: the study's [report] jobs, else all cores); results do not depend on it";
 inline constexpr const char* set_option =
     "Override a study key before validation, repeatable: KEY=VALUE with VALUE a TOML value (model.U=0.25)";
 inline constexpr const char* out_option =
     "Output folder (default: reports/<name>/ beside the study; name: [report] name, else the file stem)";
+inline constexpr const char* force_option =
+    "Replace the --out folder even though it holds files whirl did not write (without it, exit 2 naming them)";
 inline constexpr const char* templates_option =
     "Folder holding report.html.mustache (default: the installed templates, else the source tree's)";
 inline constexpr const char* omega_range_option =

@@ -1,6 +1,7 @@
 // whirl: rotor studies to figures and reports. Exit status: 0 done, 1 failure, 2 bad input, 3 `report --check`
 // found a failed check, 4 `diff` found drift beyond tolerance.
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--omega", sweep.omega, help::omega_range_option);
   sweep_cmd->add_option("--direction", sweep.direction, help::direction_option);
   sweep_cmd->add_option("--format", sweep.format, help::sweep_format_option)->check(CLI::IsMember({"json", "csv"}));
-  sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option);
+  sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
   sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
 
   RunupOptions runup;
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   runup_cmd->add_option("--branch-speeds", runup.branch_speeds, help::branch_option)->check(CLI::Range(0, 1000));
   runup_cmd->add_option("--out", runup.out, help::runup_out_option);
+  runup_cmd->add_flag("--force", runup.force, help::force_option);
   runup_cmd->add_option("--set", runup.overrides, help::set_option);
 
   DropOptions drop;
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
                        "Spin speed ratio Ω at the drop, in [0.001, 1000] (default: the study's drop.omega, else 0.5)");
   drop_cmd->add_option("--format", drop.format, help::drop_format_option)->check(CLI::IsMember({"json", "csv"}));
   drop_cmd->add_option("--out", drop.out, help::drop_out_option);
+  drop_cmd->add_flag("--force", drop.force, help::force_option);
   drop_cmd->add_option("--set", drop.overrides, help::set_option);
 
   MapOptions map;
@@ -73,8 +76,9 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--omega", map.omega, help::omega_range_option);
   map_cmd->add_option("--direction", map.direction, help::direction_option);
   map_cmd->add_option("--format", map.format, help::map_format_option)->check(CLI::IsMember({"json", "csv"}));
-  map_cmd->add_option("--jobs", map.jobs, help::jobs_option);
+  map_cmd->add_option("--jobs", map.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
   map_cmd->add_option("--out", map.out, help::map_out_option);
+  map_cmd->add_flag("--force", map.force, help::force_option);
   map_cmd->add_option("--set", map.overrides, help::set_option);
 
   AttractorsOptions attractors;
@@ -86,8 +90,9 @@ int main(int argc, char** argv) {
   attractors_cmd->add_option("--starts", attractors.starts, help::census_starts_option);
   attractors_cmd->add_option("--format", attractors.format, help::census_format_option)
       ->check(CLI::IsMember({"json", "csv"}));
-  attractors_cmd->add_option("--jobs", attractors.jobs, help::jobs_option);
+  attractors_cmd->add_option("--jobs", attractors.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
   attractors_cmd->add_option("--out", attractors.out, help::census_out_option);
+  attractors_cmd->add_flag("--force", attractors.force, help::force_option);
   attractors_cmd->add_option("--set", attractors.overrides, help::set_option);
 
   ReportCommandOptions report;
@@ -95,9 +100,10 @@ int main(int argc, char** argv) {
       app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
   report_cmd->add_option("study", report.study, help::study_option)->required();
   report_cmd->add_option("--out", report.out, help::out_option);
-  report_cmd->add_option("--jobs", report.jobs, help::jobs_option);
+  report_cmd->add_option("--jobs", report.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
   report_cmd->add_flag("--no-cache", report.no_cache, "Recompute every result instead of reusing the cache");
   report_cmd->add_option("--templates", report.templates, help::templates_option);
+  report_cmd->add_flag("--force", report.force, help::force_option);
   report_cmd->add_option("--set", report.overrides, help::set_option);
   report_cmd->add_flag("--check", report.check,
                        "Exit 3 when a check against the study's claims fails (paper onsets beyond "
@@ -121,7 +127,8 @@ int main(int argc, char** argv) {
                        "numbers (default: OLD's status.onset_tolerance, else 0.01; never NEW's)");
   diff_cmd->add_option("--out", diff.out,
                        "Also write DIR/diff.md, DIR/diff.json and DIR/<controller>-diff-bifurcation-x.{svg,png} "
-                       "(old grey, new in colour)");
+                       "(old grey, new in colour). DIR is new, empty or one whirl wrote, like a report's");
+  diff_cmd->add_flag("--force", diff.force, help::force_option);
 
   app.footer(help::top);
   orbit_cmd->footer(help::orbit);
@@ -157,6 +164,10 @@ int main(int argc, char** argv) {
     } catch (const whirl::ReportInputError& e) {  // an --out whirl must not replace, an unwritable folder
       std::cerr << e.what() << '\n';
       return 2;
+    } catch (const std::bad_alloc&) {
+      std::cerr << "whirl: out of memory (the run needed more than this process may allocate: its RAM or its "
+                   "address-space limit, ulimit -v); fewer sweep speeds, section points or census starts\n";
+      return 1;
     } catch (const std::exception& e) {
       std::cerr << "whirl: " << e.what() << '\n';
       return 1;

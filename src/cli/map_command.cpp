@@ -32,7 +32,7 @@ std::size_t controller_index(const Study& study, const std::string& name) {
   return 0;
 }
 
-// The map's files into the staging folder `dir`, the marker last (it then publishes as one folder).
+// The map's files into the staging folder `dir` (publishing adds the marker and moves it into place).
 void write_map_files(const std::filesystem::path& dir, const Study& study, const MapResult& map) {
   const std::string stem = map_stem(map.spec.controller, map_param_name(map.spec.key));
   const ControllerLook look =
@@ -43,15 +43,14 @@ void write_map_files(const std::filesystem::path& dir, const Study& study, const
   for (const std::string& format : study.figures.formats) save_figure(figure, dir / (stem + "." + format), options);
   write_output_file(dir / (stem + ".csv"), map_csv(map));
   write_output_file(dir / (stem + ".json"), map_json(map).dump(2) + "\n");
-  write_output_file(dir / report_marker, report_marker_text(study.name));
 }
 
 }  // namespace
 
 int run_map_command(const MapOptions& options) {
   const Study study = load_study(options.study, options.overrides);
-  if (options.jobs < 0) {
-    std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
+  if (options.jobs < 0 || options.jobs > 1024) {  // as the study's [report] jobs
+    std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
     return 2;
   }
   MapRequest request{options.controller, options.param, options.omega, std::nullopt, options.study};
@@ -77,8 +76,7 @@ int run_map_command(const MapOptions& options) {
   const bool writer = rank_index() == 0;
   // --out is whirl's own folder, replaced as a whole like a report's (report/publish.hpp): refused before
   // any computation when it is not whirl's to replace; staged beside it and moved into place when complete.
-  CommandOutput output;
-  prepare_command_output(output, options.out, study.path, writer);
+  OutputFolder output(options.out, {study_folder(study.path)}, "--out " + options.out, options.force, writer);
   std::optional<ProgressLine> progress;
   if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.key + " (chains)");
   map.chains = run_map_on_ranks(map.spec, jobs, [&](int done, int total) {
@@ -90,9 +88,9 @@ int run_map_command(const MapOptions& options) {
     map.mathieu_unstable = map_mathieu_unstable(map.spec, jobs);
   map.natural_frequency = map_natural_frequency(map.spec);
   map.study_value = study_value_of(study, map.spec);
-  if (output.staging) {
-    write_map_files(output.staging->path(), study, map);
-    output.staging->publish(output.target);
+  if (output.wanted()) {
+    write_map_files(output.staging(), study, map);
+    output.publish(study.name);
   }
   if (options.format == "json")
     std::cout << map_json(map).dump(2) << '\n';

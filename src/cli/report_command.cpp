@@ -13,8 +13,8 @@
 namespace whirl::cli {
 
 int run_report_command(const ReportCommandOptions& options) {
-  if (options.jobs < 0) {
-    std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
+  if (options.jobs < 0 || options.jobs > 1024) {  // as the study's [report] jobs
+    std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
     return 2;
   }
   const Study study = load_study(options.study, options.overrides);
@@ -31,6 +31,7 @@ int run_report_command(const ReportCommandOptions& options) {
   if (!options.templates.empty()) report.templates = options.templates;
   report.jobs = options.jobs;
   report.use_cache = !options.no_cache;
+  report.force = options.force;
   ProgressLine progress("report");
   report.progress = [&](const std::string& stage, int done, int total) { progress.update(done, total, stage); };
   try {

@@ -12,6 +12,7 @@
 #include "figure/transient_figures.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "report/publish.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 
@@ -159,7 +160,8 @@ int run_runup_command(const RunupOptions& options) {
     spec.branch_speeds = options.branch_speeds;
     plans.push_back(spec);
   }
-  OutputFolder folder(options.out, study.path);  // refused before any computation when not whirl's to replace
+  OutputFolder folder(options.out, {study_folder(study.path)}, "--out " + options.out,
+                      options.force);  // refused before any computation when not whirl's to replace
   std::vector<RampOutcome> outcomes;
   std::vector<int> rows_per_period;
   RunupSettings settings;
@@ -184,9 +186,8 @@ int run_runup_command(const RunupOptions& options) {
   if (folder.wanted()) {
     const std::vector<SteadyRadius> steady =
         steady_radii(study, *controller, lo, hi, branch_speeds >= 2 ? branch_speeds : 40, settings.sweep);
-    folder.publish(study.name, [&](const std::filesystem::path& dir) {
-      write_runup_files(dir, study, *controller, outcomes, steady, rows_per_period, json);
-    });
+    write_runup_files(folder.staging(), study, *controller, outcomes, steady, rows_per_period, json);
+    folder.publish(study.name);
   }
   if (options.format == "csv") {
     write_history_header(std::cout, true);

@@ -39,8 +39,8 @@ int run_sweep_command(const SweepOptions& options) {
     return 2;
   }
   const std::vector<Direction>& directions = *requested;
-  if (options.jobs < 0) {
-    std::cerr << "--jobs must be ≥ 0 (got " << options.jobs << ")\n";
+  if (options.jobs < 0 || options.jobs > 1024) {  // as the study's [report] jobs
+    std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
     return 2;
   }
   const int jobs = options.jobs > 0

@@ -4,8 +4,6 @@
 
 #include <optional>
 
-#include "render/output_file.hpp"
-#include "report/publish.hpp"
 #include "report/results_json.hpp"
 
 namespace whirl::cli {
@@ -82,24 +80,6 @@ nlohmann::json drop_json(const std::string& controller, const DropOutcome& o) {
           {"history_rows", o.history.size()},
           {"seconds", o.seconds},
           {"stats", stats_json(o.stats)}};
-}
-
-OutputFolder::OutputFolder(const std::string& out, const std::filesystem::path& study_path) {
-  if (out.empty()) return;
-  target_ = resolve_output_folder(out);
-  origin_ = "--out " + out;
-  check_output_folder(target_, study_path, target_.parent_path() / ".whirl-cache", origin_);
-  recover_interrupted_publish(target_);
-  check_output_folder(target_, study_path, target_.parent_path() / ".whirl-cache", origin_);
-}
-
-void OutputFolder::publish(const std::string& study_name,
-                           const std::function<void(const std::filesystem::path&)>& write) {
-  if (target_.empty()) return;
-  StagingDirectory staging(target_, origin_);
-  write(staging.path());
-  write_output_file(staging.path() / report_marker, report_marker_text(study_name));
-  staging.publish(target_);
 }
 
 void write_history_header(std::ostream& out, bool with_rate) {

@@ -2,8 +2,6 @@
 // `tau,omega,x,y,vx,vy,r,contact_force`, a run-up's rows with its rate appended).
 #pragma once
 
-#include <filesystem>
-#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -17,20 +15,6 @@ namespace whirl::cli {
 
 nlohmann::json ramp_json(const std::string& controller, const RampOutcome& outcome);
 nlohmann::json drop_json(const std::string& controller, const DropOutcome& outcome);
-
-// --out DIR, whirl's own folder as for `whirl map` (report/publish.hpp): checked before any computation, then
-// the files written into a staging folder by `write` and published whole. Empty `out`: nothing.
-class OutputFolder {
- public:
-  OutputFolder(const std::string& out, const std::filesystem::path& study_path);
-  bool wanted() const { return !target_.empty(); }
-  // Write the files into the staging folder (the marker is added) and move it into place.
-  void publish(const std::string& study_name, const std::function<void(const std::filesystem::path&)>& write);
-
- private:
-  std::filesystem::path target_;
-  std::string origin_;
-};
 
 // The header and rows; `rate` (when ≥ 0) is appended to every row as the column `rate`.
 void write_history_header(std::ostream& out, bool with_rate);

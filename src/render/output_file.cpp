@@ -19,7 +19,7 @@ OutputError::OutputError(const std::filesystem::path& path, const std::string& r
     : std::runtime_error("cannot write " + path.string() + ": " + reason), path_(path) {}
 
 OutputFile::OutputFile(const std::filesystem::path& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0) throw OutputError(path_, os_reason(errno));
 }
 

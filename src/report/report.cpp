@@ -59,20 +59,21 @@ fs::path find_templates(const std::optional<fs::path>& given) {
 
 ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   const Stopwatch total;
-  const fs::path target = resolve_output_folder(options.out ? *options.out : study.path.parent_path() / study.name);
-  const std::string origin =
-      options.out ? "--out " + options.out->string() : "the report folder " + target.string() + " (from report.name)";
-  const fs::path cache = target.parent_path() / ".whirl-cache";
-  check_output_folder(target, study.path, cache, origin);
+  const fs::path given = options.out ? *options.out : study.path.parent_path() / study.name;
+  const std::string origin = options.out
+                                 ? "--out " + options.out->string()
+                                 : "the report folder " + resolve_output_folder(given).string() + " (from report.name)";
   const fs::path templates = find_templates(options.templates);
   check_templates(templates);
-  recover_interrupted_publish(target);
-  check_output_folder(target, study.path, cache, origin);  // what recovery put back must be whirl's too
   const int threads = options.jobs > 0 ? options.jobs
                       : study.jobs > 0 ? study.jobs
                                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // DIR checked (and its staging folder made) before any computation; published whole at the end.
+  OutputFolder output(given, {study_folder(study.path)}, origin, options.force);
+  const fs::path& target = output.target();
+  const fs::path cache = target.parent_path() / ".whirl-cache";
   refuse_unbounded(estimate_report(study), study, threads);
-  StagingDirectory staging(target, origin);
+  const fs::path& staging = output.staging();
   RunOptions run;
   run.threads = threads;
   if (options.use_cache) run.cache_directory = cache;
@@ -87,30 +88,29 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   // Units, bearing loads and the AMB standards: read from the results above (report/machine.hpp).
   const MachineReport machine = machine_report(study, results, threads);
   provenance.seconds["machine"] = stage.lap();
-  const FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads, &machine);
+  const FigureSet figures = make_figures(study, results, staging, *renderer, threads, &machine);
   const std::vector<MachineTable> machine_data = machine_tables(study, results, machine);
-  for (const MachineTable& t : machine_data) write_output_file(staging.path() / "data" / t.file, t.text);
+  for (const MachineTable& t : machine_data) write_output_file(staging / "data" / t.file, t.text);
   provenance.seconds["figures"] = stage.lap();
 
   const int pages =
-      write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
+      write_handout(staging / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
   provenance.seconds["handout"] = stage.seconds();
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = total.seconds();
   nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
   summary_object["bearing"] = machine_summary(study, machine);
   const std::string summary = summary_object.dump(2) + "\n";
-  write_output_file(staging.path() / "summary.json", summary);
-  write_output_file(staging.path() / "summary.md", summary_markdown(summary_object));
-  write_output_file(staging.path() / "junit.xml", junit_xml(summary_object));
-  write_output_file(staging.path() / "study.toml", study.text);
+  write_output_file(staging / "summary.json", summary);
+  write_output_file(staging / "summary.md", summary_markdown(summary_object));
+  write_output_file(staging / "junit.xml", junit_xml(summary_object));
+  write_output_file(staging / "study.toml", study.text);
   nlohmann::json page = page_context(study, results, comparison, figures, provenance, summary);
   page["machine"] = machine_context(study, machine, machine_data);
   const std::string html = render_report_html(page, templates);
-  write_output_file(staging.path() / "index.html", html);
-  // The marker goes last: a folder that has it is a complete report.
-  write_output_file(staging.path() / report_marker, report_marker_text(study.name));
-  staging.publish(target);
+  write_output_file(staging / "index.html", html);
+  // The marker goes last (publish writes it): a folder that has it is a complete report.
+  output.publish(study.name);
 
   ReportOutcome outcome;
   outcome.directory = target;

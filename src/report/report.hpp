@@ -21,6 +21,7 @@ struct ReportOptions {
   bool use_cache = true;                           // --no-cache: recompute everything
   std::optional<std::filesystem::path> templates;  // --templates DIR
   bool render_3d = true;                           // false: the null 3D renderer (tests)
+  bool force = false;                              // --force: replace DIR with files whirl did not write
   std::function<void(const std::string& stage, int done, int total)> progress;
 };
 

@@ -174,17 +174,46 @@ const SweepTable* find_sweep(const ReportSide& side, const std::string& controll
   return nullptr;
 }
 
-double hausdorff(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
-  const auto directed = [](const auto& from, const auto& to) {
-    double worst = 0.0;
-    for (const auto& p : from) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const auto& q : to) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1]));
-      worst = std::max(worst, nearest);
-    }
-    return worst;
+// The largest distance from a point of `from` to its nearest point of `to`, in about linear time: `to`
+// (duplicates dropped) is bucketed into a square grid of about one point a cell, and each point of `from`
+// searches rings of cells outward until no nearer point can remain, or until it cannot raise the answer.
+double directed_hausdorff(const std::vector<std::array<double, 2>>& from, std::vector<std::array<double, 2>> to) {
+  if (from.empty() || to.empty()) return 0.0;
+  std::sort(to.begin(), to.end());
+  to.erase(std::unique(to.begin(), to.end()), to.end());
+  double lo_x = to[0][0], hi_x = lo_x, lo_y = to[0][1], hi_y = lo_y;
+  for (const auto& q : to)
+    lo_x = std::min(lo_x, q[0]), hi_x = std::max(hi_x, q[0]), lo_y = std::min(lo_y, q[1]), hi_y = std::max(hi_y, q[1]);
+  const long side = std::max(1L, static_cast<long>(std::ceil(std::sqrt(static_cast<double>(to.size())))));
+  const double cell = std::max(hi_x - lo_x, hi_y - lo_y) / static_cast<double>(side);
+  const auto index = [&](double v, double lo) {
+    if (!(cell > 0.0)) return 0L;
+    return std::clamp(static_cast<long>(std::floor((v - lo) / cell)), 0L, side - 1);
   };
-  return std::max(directed(a, b), directed(b, a));
+  std::vector<std::vector<std::size_t>> cells(static_cast<std::size_t>(side * side));
+  for (std::size_t i = 0; i < to.size(); ++i)
+    cells[static_cast<std::size_t>(index(to[i][1], lo_y) * side + index(to[i][0], lo_x))].push_back(i);
+  double worst = 0.0;
+  for (const auto& p : from) {
+    const long cx = index(p[0], lo_x), cy = index(p[1], lo_y);
+    double best = std::numeric_limits<double>::infinity();
+    for (long r = 0; r < side; ++r) {
+      for (long y = std::max(0L, cy - r); y <= std::min(side - 1, cy + r); ++y)
+        for (long x = std::max(0L, cx - r); x <= std::min(side - 1, cx + r); ++x) {
+          if (std::max(std::abs(x - cx), std::abs(y - cy)) != r) continue;  // only the ring's cells
+          for (std::size_t i : cells[static_cast<std::size_t>(y * side + x)])
+            best = std::min(best, std::hypot(p[0] - to[i][0], p[1] - to[i][1]));
+        }
+      // Cells beyond ring r are at least r cells away; and p cannot raise the answer once best ≤ worst.
+      if (best <= worst || best <= static_cast<double>(r) * cell) break;
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+double hausdorff(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
+  return std::max(directed_hausdorff(a, b), directed_hausdorff(b, a));
 }
 
 // What the diff holds while it is built: the two sides, the tolerance and its text, the labels.
@@ -531,9 +560,11 @@ DiffKind maps_kind(const Context& x) {
 
 // Each detail speed: class and period exactly, Floquet multipliers and the largest radius within T.
 DiffKind details_kind(const Context& x) {
-  DiffKind k = make_kind(
-      "details", "each detail speed's class and period exactly, Floquet multipliers and largest radius within " + x.tol,
-      {"controller", "Ω", "what", "old", "new", ""});
+  DiffKind k =
+      make_kind("details",
+                "each detail speed's class and period exactly, Floquet multipliers and largest radius within " + x.tol +
+                    "; each controller's Mathieu verdict exactly, its largest multiplier within " + x.tol,
+                {"controller", "Ω", "what", "old", "new", ""});
   const json& a = object_at(x.a(), {"controllers"});
   const json& b = object_at(x.b(), {"controllers"});
   std::set<std::string> missing_fields;
@@ -596,8 +627,31 @@ DiffKind details_kind(const Context& x) {
           row("Floquet multipliers", text(ma), text(mb), differ || beyond(worst, x.tolerance), {{"drift", worst}});
       }
     }
+    // The Mathieu verdict of the controller: stable exactly, the largest multiplier within T.
+    const json& ma = object_at(a[name], {"mathieu"});
+    const json& mb = object_at(b[name], {"mathieu"});
+    const auto mathieu_row = [&](const std::string& what, const std::string& o, const std::string& n, bool out) {
+      k.rows.push_back({{x.label(name), "—", what, o, n, verdict_cell(out, x.tol)},
+                        {{"controller", name},
+                         {"label", x.label(name)},
+                         {"omega", nullptr},
+                         {"what", what},
+                         {"old", o},
+                         {"new", n},
+                         {"beyond_tolerance", out}},
+                        out});
+    };
+    if (ma.contains("stable") != mb.contains("stable"))
+      missing_fields.insert(std::string("mathieu") + (ma.contains("stable") ? " (not in NEW)" : " (not in OLD)"));
+    if (ma.contains("stable") && mb.contains("stable") && ma["stable"] != mb["stable"])
+      mathieu_row("Mathieu stable", value_text(ma["stable"]), value_text(mb["stable"]), true);
+    const std::optional<double> oa = number_at(ma, {"max_multiplier"}), ob = number_at(mb, {"max_multiplier"});
+    if (oa != ob)
+      mathieu_row("Mathieu largest multiplier", oa ? value_text(*oa) : "—", ob ? value_text(*ob) : "—",
+                  !oa || !ob || beyond(*ob - *oa, x.tolerance));
   }
   if (!missing_fields.empty()) {
+    k.partial = true;
     std::string note = "not compared, an older summary.json:";
     for (const std::string& f : missing_fields) note += " " + f;
     k.note = note;
@@ -749,6 +803,13 @@ const std::vector<std::string>& diff_kind_ids() {
 
 bool ReportDiff::changed() const { return !changed_kinds().empty(); }
 
+std::vector<std::string> ReportDiff::uncompared() const {
+  std::vector<std::string> out;
+  for (const DiffKind& k : kinds)
+    if (k.state() == DiffState::not_compared || k.partial) out.push_back(k.id);
+  return out;
+}
+
 std::vector<std::string> ReportDiff::changed_kinds() const {
   std::vector<std::string> out;
   for (const DiffKind& k : kinds)
@@ -760,6 +821,11 @@ const DiffKind* ReportDiff::kind(const std::string& id) const {
   for (const DiffKind& k : kinds)
     if (k.id == id) return &k;
   return nullptr;
+}
+
+double section_point_distance(const std::vector<std::array<double, 2>>& a,
+                              const std::vector<std::array<double, 2>>& b) {
+  return hausdorff(a, b);
 }
 
 double default_tolerance(const ReportSide& old_side) {

@@ -18,7 +18,9 @@
 // T is --tolerance, else OLD's status.onset_tolerance, else 0.01 — never NEW's, which is under test.
 // Every kind has a row, also when nothing differs ("envelope: no change"); a change beyond tolerance in
 // any kind is what makes `whirl diff` exit 4. Kinds a bare summary.json cannot give (classes, section
-// points) are "not compared", with the reason.
+// points) are "not compared", with the reason — and a diff that could not compare everything exits 4 too:
+// what was not compared is never "no change".
+//   details also compares each controller's Mathieu verdict (stable exactly, largest multiplier within T).
 #pragma once
 
 #include <array>
@@ -84,6 +86,7 @@ struct DiffKind {
   std::vector<DiffRow> rows;  // what differs (within tolerance or beyond)
   std::string note;           // why it was not compared, or what it could not compare
   bool compared_at_all = true;
+  bool partial = false;  // compared, but some of it could not be (the note says what): the diff is incomplete
   DiffState state() const;
   int changes() const;  // rows beyond the tolerance
 };
@@ -103,6 +106,7 @@ struct ReportDiff {  // filled by diff_reports
   std::vector<std::string> notes;  // what could not be compared, and why
 
   bool changed() const;                               // some kind changed beyond its tolerance: exit 4
+  std::vector<std::string> uncompared() const;        // kinds not (wholly) compared: exit 4 too, never 0
   std::vector<std::string> changed_kinds() const;     // their ids, in order
   const DiffKind* kind(const std::string& id) const;  // nullptr for an unknown id
 };
@@ -112,6 +116,9 @@ const std::vector<std::string>& diff_kind_ids();
 
 ReportDiff diff_reports(const ReportSide& old_side, const ReportSide& new_side, double tolerance,
                         const std::string& tolerance_from = "--tolerance");
+
+// The section-point drift: the Hausdorff distance of two point sets, in about linear time in their sizes.
+double section_point_distance(const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b);
 
 // --tolerance's default: OLD's status.onset_tolerance, else 0.01 (NEW, the side under test, never sets it).
 double default_tolerance(const ReportSide& old_side);

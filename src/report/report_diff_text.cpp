@@ -34,6 +34,11 @@ std::string diff_markdown(const ReportDiff& d) {
     std::string kinds;
     for (const std::string& id : changed) kinds += (kinds.empty() ? "" : ", ") + id;
     md += "**❌ Changed: " + kinds + "** (tolerance " + tol + ").\n";
+  } else if (!d.uncompared().empty()) {
+    std::string kinds;
+    for (const std::string& id : d.uncompared()) kinds += (kinds.empty() ? "" : ", ") + id;
+    md += "**❌ Not compared: " + kinds +
+          "** (see below why); what could not be compared is not \"no change\" (tolerance " + tol + ").\n";
   } else {
     int compared = 0;
     for (const DiffKind& k : d.kinds) compared += k.state() != DiffState::not_compared;
@@ -107,6 +112,7 @@ json diff_json(const ReportDiff& d) {
           {"changed", d.changed()},
           {"beyond_tolerance", d.changed()},
           {"changed_kinds", d.changed_kinds()},
+          {"not_compared_kinds", d.uncompared()},
           {"empty", empty && d.inputs.empty()},
           {"inputs", inputs},
           {"kinds", kinds},

@@ -11,6 +11,7 @@
 
 #include "report/status.hpp"
 #include "study/run_settings.hpp"
+#include "study/study.hpp"
 
 namespace whirl {
 
@@ -117,9 +118,13 @@ ReportSide load_report_side(const fs::path& path) {
                          (version.is_null() ? "missing" : version.dump()) + "; this whirl reads schema_version " +
                          std::to_string(summary_schema_version) +
                          " (render both reports with the same whirl, or update the reference)");
-  for (const auto& [name, c] : side.summary["controllers"].items())
+  for (const auto& [name, c] : side.summary["controllers"].items()) {
+    // Controller names make file names (data/NAME-sweep-up.csv, NAME-diff-bifurcation-x.svg): the study's rule.
+    if (const auto problem = controller_name_problem(name))
+      throw DiffInputError(summary_path.string() + ": controllers: " + *problem);
     if (!c.is_object() || !c.contains("onset") || !c["onset"].is_object())
       throw DiffInputError(summary_path.string() + ": controllers." + name + ".onset must be an object");
+  }
   if (!folder) return side;
   if (fs::is_regular_file(path / "study.toml", error)) side.study_text = read_text(path / "study.toml");
   for (const auto& [name, c] : side.summary["controllers"].items())

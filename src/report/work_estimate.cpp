@@ -1,5 +1,6 @@
 #include "report/work_estimate.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,8 +15,15 @@ constexpr double state_bytes = 4 * sizeof(double);
 
 double weight(double omega) { return std::max(1.0, 1.0 / omega); }
 
-// DOPRI5 takes steps ∝ tolerance^(-1/5): relative to the 1e-9 the cost per period was measured at.
-double tolerance_factor(const Study& study) { return std::pow(1e-9 / study.simulation.solver.rtol, 0.2); }
+// DOPRI5 takes steps ∝ tolerance^(-1/5): relative to the 1e-9 the cost per period was measured at. RK4 takes
+// simulation.steps_per_period fixed steps, each about 4/6 of a DOPRI5 step's evaluations; the measured
+// DOPRI5 period at 1e-9 is taken as reference_steps steps.
+constexpr double reference_steps = 100.0;
+double tolerance_factor(const Study& study) {
+  if (study.simulation.solver.method == Method::rk4)
+    return study.simulation.solver.steps_per_period / reference_steps * (4.0 / 6.0);
+  return std::pow(1e-9 / study.simulation.solver.rtol, 0.2);
+}
 
 // One speed run to its transient cap and then `recorded` periods.
 void add_speed(WorkEstimate& e, const Study& study, double omega, int recorded, bool series) {
@@ -35,9 +43,18 @@ void add_bisection(WorkEstimate& e, const Study& study, const std::vector<double
       add_speed(e, study, omegas.front(), study.sweep.section_points, false);
 }
 
-double physical_memory() {
+// The memory this process may use: the machine's RAM, or less under an address-space limit (ulimit -v,
+// RLIMIT_AS), which is what a failed allocation would hit first. 0: unknown.
+double usable_memory(std::string& what) {
   const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+  double memory = pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+  what = "this machine's";
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    const double as = static_cast<double>(limit.rlim_cur);
+    if (memory <= 0.0 || as < memory) memory = as, what = "this process's address-space limit (RLIMIT_AS) of";
+  }
+  return memory;
 }
 
 std::string human(double v, const char* unit) {
@@ -86,7 +103,17 @@ WorkEstimate estimate_report(const Study& study) {
     for (double omega : study.detail.speeds) add_speed(e, study, omega, detail, true);
     if (study.figures.wants(FigureKind::cascade))
       for (int i = 0; i < study.figures.cascade_speeds; ++i) add_speed(e, study, omegas.front(), 64, true);
+    // The Mathieu chart: one period of the linearized system (4 states and their 4 × 4 variations) per cell.
+    const double cells = static_cast<double>(study.stability.mathieu_omega_count) * study.stability.mathieu_P2_count;
+    e.periods += cells;
+    e.work += cells * 5.0 * weight(study.sweep.from);
   }
+  // The attractor census: every start at every census speed runs to its transient cap, per controller.
+  if (study.attractors.enabled)
+    for (int c = 0; c < controllers; ++c)
+      for (double omega : study.attractors.speeds)
+        for (int start = 0; start < study.attractors.census.starts + 2; ++start)
+          add_speed(e, study, omega, study.sweep.section_points, false);
   e.core_seconds = e.work * seconds_per_period * tolerance_factor(study);
   return e;
 }
@@ -100,7 +127,8 @@ WorkEstimate estimate_orbit(const Study& study, double omega) {
 
 void refuse_unbounded(const WorkEstimate& e, const Study& study, int threads) {
   const double wall = e.core_seconds / std::max(1, threads);
-  const double memory = physical_memory();
+  std::string whose;
+  const double memory = usable_memory(whose);
   const std::string what = "this run's worst-case estimate is " + human(e.periods, "") + " forcing periods (" +
                            duration(wall) + " on " + std::to_string(std::max(1, threads)) + " cores) and " +
                            human(e.bytes, "B") + " of results";
@@ -111,7 +139,7 @@ void refuse_unbounded(const WorkEstimate& e, const Study& study, int threads) {
   if (memory > 0 && e.bytes > memory / 2)
     throw StudyError(
         study.path.string(), "",
-        what + "; more than half of this machine's " + human(memory, "B") + " (fewer sweep speeds or section points)");
+        what + "; more than half of " + whose + " " + human(memory, "B") + " (fewer sweep speeds or section points)");
 }
 
 }  // namespace whirl

@@ -34,6 +34,9 @@ constexpr std::size_t max_controller_name = 64;
 // Speed ratios Ω a run can resolve: below 1e-3 a forcing period spans thousands of natural periods, above 1e3
 // the rotor barely responds; either way the integrator's work per period explodes.
 const Range speed_range{1e-3, 1e3, false, false};
+const Range initial_velocity_range{-100.0, 100.0, false, false};
+const Range section_phase_range{-2.0 * 3.14159265358979323846, 2.0 * 3.14159265358979323846, false, false};
+const Range onset_tol_range{1e-9, 1.0, false, false};
 
 // validate() names keys as model.X / controller.X; point at the study key and its value.
 [[noreturn]] void report_parameter_error(const Section& top, const ParameterError& e, const std::string& controller,
@@ -100,15 +103,8 @@ void read_controllers(const Section& top, Study& study) {
   for (const auto& [k, v] : *all.table()) {
     const std::string name(k.str());
     const std::string key = "controller." + name;
-    if (name.size() > max_controller_name)
-      throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key,
-                       "controller name " + quote(name.substr(0, 20) + "…") + " is " + std::to_string(name.size()) +
-                           " characters long; at most " + std::to_string(max_controller_name) +
-                           " (it names figure files)");
-    if (!is_controller_name(name) || name == "compare")
-      throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key,
-                       "controller name " + quote(name) +
-                           " must be lowercase letters, digits and '-', starting with a letter, and not \"compare\"");
+    if (const auto problem = controller_name_problem(name))
+      throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key, *problem);
     if (!v.is_table()) all.fail_value(&v, key, "a table");
     const Section c(all.file(), v.as_table(), &v, key);
     c.allow({"kind", "label", "calibrated", "p", "d", "P1", "P2"});
@@ -174,13 +170,15 @@ void read_simulation(const Section& top, Study& study) {
     if (a->size() != 4)
       s.fail_value(s.node("initial_state"), s.key("initial_state"), "an array of 4 numbers [x, y, x', y']");
     for (std::size_t i = 0; i < 4; ++i) {
-      // x and y must start inside the magnet gap (|x|, |y| < 1).
-      const Range range = i < 2 ? Range{-1.0, 1.0, true, true} : any_real;
+      // x and y must start inside the magnet gap (|x|, |y| < 1); the velocities within |v| ≤ 100 (in units
+      // of g0·ω_n: a hundred gaps per radian of the natural frequency, far beyond any rotor's whirl).
+      const Range range = i < 2 ? Range{-1.0, 1.0, true, true} : initial_velocity_range;
       sim.initial_state[static_cast<Eigen::Index>(i)] =
           s.to_number(a->get(i), s.key("initial_state") + "[" + std::to_string(i) + "]", range);
     }
   }
-  sim.section_phase = s.number("section_phase", sim.section_phase);
+  // A phase of the forcing, in radians: one turn either way names every section.
+  sim.section_phase = s.number("section_phase", sim.section_phase, section_phase_range);
   sim.transient_periods = s.integer("transient_periods", sim.transient_periods, 1, max_periods);
   sim.min_transient_periods = s.integer("min_transient_periods", sim.min_transient_periods, 0, max_periods);
   if (sim.min_transient_periods > sim.transient_periods) {
@@ -227,7 +225,9 @@ void read_sweep(const Section& top, Study& study) {
     sw.directions.push_back(*d);
   }
   sw.section_points = s.integer("section_points", study.simulation.section_points, 1, max_points);
-  sw.onset_tol = s.number("onset_tol", sw.onset_tol, above(0.0));
+  // Below 1e-9 in Ω the bisection resolves nothing a sweep can tell apart (its classes change by the
+  // transient, not by 1e-9 of speed), and near 1e-16 its ends become adjacent doubles.
+  sw.onset_tol = s.number("onset_tol", sw.onset_tol, onset_tol_range);
 }
 
 void read_detail(const Section& top, Study& study) {
@@ -607,6 +607,16 @@ std::map<std::string, std::string> study_file_keys(const std::string& text, cons
   std::map<std::string, std::string> keys;
   flatten_keys(root, "", keys);
   return keys;
+}
+
+std::optional<std::string> controller_name_problem(const std::string& name) {
+  if (name.size() > max_controller_name)
+    return "controller name " + quote(name.substr(0, 20) + "…") + " is " + std::to_string(name.size()) +
+           " characters long; at most " + std::to_string(max_controller_name) + " (it names figure files)";
+  if (!is_controller_name(name) || name == "compare")
+    return "controller name " + quote(name) +
+           " must be lowercase letters, digits and '-', starting with a letter, and not \"compare\"";
+  return std::nullopt;
 }
 
 Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides) {

@@ -196,4 +196,9 @@ std::map<std::string, std::string> study_file_keys(const std::string& text, cons
 // `dotted.key=VALUE` with VALUE a TOML value (a bare word is taken as a string).
 Study load_study(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 
+// Why `name` is not a valid controller name (it names files: lowercase letters, digits and '-', starting with
+// a letter, at most 64 characters, not "compare"), or nothing. The one rule for a study's names and for names
+// read back from any whirl output (whirl diff's summary.json).
+std::optional<std::string> controller_name_problem(const std::string& name);
+
 }  // namespace whirl

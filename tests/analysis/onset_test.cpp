@@ -1,6 +1,7 @@
 #include "analysis/onset.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -167,3 +168,16 @@ TEST(Onset, TvsOnsetIsBisectedToItsNeimarkSackerPointWithinTheTolerance) {
 
 }  // namespace
 }  // namespace whirl
+
+// A tolerance below the spacing of doubles (1e-300 at Ω ≈ 0.43, where adjacent doubles are 5.6e-17 apart)
+// ends once the bracket's ends are adjacent doubles: the onset to the last bit, in about 50 halvings.
+TEST(Onset, BisectionBelowTheSpacingOfDoublesEndsAtAdjacentDoubles) {
+  const double truth = 0.4321;
+  int steps = 0;
+  const double onset = bisect_onset(
+      0.42, 0.44, 1e-300, [&](double omega) { return omega < truth; }, &steps);
+  EXPECT_LE(steps, 200);
+  EXPECT_GE(steps, 40);
+  EXPECT_LE(std::abs(onset - truth), 2.0 * std::numeric_limits<double>::epsilon());
+  EXPECT_GE(onset, truth);  // hi: the first non-synchronous speed
+}

@@ -150,10 +150,12 @@ TEST(Diff, OfOneAndTwoThreadsHasNoChangeAndTheCommittedReferenceHolds) {
   for (const char* kind : {"onsets", "delay", "envelope", "classes", "section-points", "claims", "maps", "details",
                            "paper-figures", "findings"})
     EXPECT_NE(md.out.find(std::string("| ") + kind + " | "), std::string::npos) << kind << "\n" << md.out;
+  // A bare summary.json has no sweep tables: what cannot be compared is never "no change" (exit 4, not 0).
   const Invocation json = whirl("diff " + r.path("one") + " " + r.path("two") + "/summary.json --format json");
-  EXPECT_EQ(json.status, 0) << json.err;
+  EXPECT_EQ(json.status, 4) << json.err;
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_FALSE(j["changed"].get<bool>());
+  EXPECT_EQ(j["not_compared_kinds"], nlohmann::json({"classes", "section-points"})) << j.dump();
   for (const auto& k : j["kinds"])
     EXPECT_EQ(k["state"], k["kind"] == "classes" || k["kind"] == "section-points" ? "not compared" : "no change")
         << k.dump();
@@ -263,9 +265,10 @@ TEST(Diff, EachVerdictKindChangedAloneExitsFourNamingOnlyThatKind) {
   nlohmann::json loose = base;
   loose["status"]["onset_tolerance"] = 0.1;
   loose["controllers"]["pd"]["onset"]["up"] = base["controllers"]["pd"]["onset"]["up"].get<double>() + 0.05;
-  std::ofstream(r.root / "loose.json") << loose.dump();
-  EXPECT_EQ(whirl("diff " + r.path("base") + "/summary.json " + r.path("loose.json")).status, 4);
-  EXPECT_EQ(whirl("diff " + r.path("loose.json") + " " + r.path("base") + "/summary.json").status, 0);
+  copy_with("loose", [&](nlohmann::json& s) { s = loose; });
+  // NEW's own onset_tolerance (0.1) does not widen its gate; OLD's does.
+  EXPECT_EQ(whirl("diff " + r.path("base") + " " + r.path("loose")).status, 4);
+  EXPECT_EQ(whirl("diff " + r.path("loose") + " " + r.path("base")).status, 0);
 }
 
 TEST(Diff, OfAnOverrideOpensWithTheCauseAndRefusesBadInput) {

@@ -1,6 +1,7 @@
 // Hostile and careless input, driven through the built whirl binary on a tiny study (about a second a
 // run): whirl never loses a user's files, never serves a wrong cached result, never hangs or runs
 // unbounded on valid input, and refuses bad input with exit 2 before any computation.
+#include <fcntl.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -315,15 +316,206 @@ TEST_F(Hostile, AKillAtAnyPublishingStepLeavesACompleteReportAndTheNextRunCleans
   }
 }
 
-TEST_F(Hostile, StaleStagingFoldersOfDeadProcessesAreRemovedAndLiveOnesKept) {
+// Only what carries whirl's own staging marker, naming this folder and a process that is gone, is cleaned up;
+// a look-alike sibling a user (or another program) made is left alone, whatever its number.
+TEST_F(Hostile, StaleStagingFoldersOfDeadProcessesAreRemovedAndForeignOrLiveOnesKept) {
   ASSERT_EQ(report(root_ / "r").status, 0);
-  for (const char* stale : {".r.tmp-99999999", ".r.old-99999998"}) fs::create_directories(root_ / stale);
+  // start: the process's start time as whirl records it (-1: unknown, then a live PID counts as the same run).
+  const auto mark = [&](const fs::path& dir, long pid, long long start = 1) {
+    fs::create_directories(dir);
+    spill(dir / ".whirl-staging",
+          nlohmann::json{{"target", "r"}, {"pid", pid}, {"start", start}, {"run", "earlier"}}.dump());
+  };
+  mark(root_ / ".r.tmp-99999999", 99999999);
+  mark(root_ / ".r.old-99999998", 99999998);
+  for (const char* foreign : {".r.old-1", ".r.old-99999997", ".r.tmp-99999996"}) {
+    fs::create_directories(root_ / foreign);
+    spill(root_ / foreign / "keep.txt", "mine");
+  }
+  mark(root_ / ".r.tmp-99999995", 12345);  // a marker naming another process: not this folder's
   const fs::path live = root_ / (".r.tmp-" + std::to_string(getpid()));
-  fs::create_directories(live);
+  mark(live, getpid(), -1);
+  const fs::path reused = root_ / ".r.tmp-1";  // PID 1 runs, but started at another time: a reused number
+  mark(reused, 1, 1234567890123LL);
   ASSERT_EQ(report(root_ / "r").status, 0);
   EXPECT_FALSE(fs::exists(root_ / ".r.tmp-99999999"));
   EXPECT_FALSE(fs::exists(root_ / ".r.old-99999998"));
+  for (const char* foreign : {".r.old-1", ".r.old-99999997", ".r.tmp-99999996"})
+    EXPECT_EQ(slurp(root_ / foreign / "keep.txt"), "mine") << foreign;
+  EXPECT_TRUE(fs::exists(root_ / ".r.tmp-99999995"));
   EXPECT_TRUE(fs::exists(live));
+  EXPECT_FALSE(fs::exists(reused));
+  // With the target missing, a foreign look-alike holding a marker-like file is not "restored" into place.
+  fs::remove_all(root_ / "r");
+  fs::create_directories(root_ / ".r.old-99999994");
+  spill(root_ / ".r.old-99999994" / ".whirl-report", "{}");
+  spill(root_ / ".r.old-99999994" / "keep.txt", "mine");
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  EXPECT_EQ(slurp(root_ / ".r.old-99999994" / "keep.txt"), "mine");
+  EXPECT_TRUE(complete_report(root_ / "r"));
+}
+
+// A folder that appears at DIR after the guard approved "nothing there" (while the report computes) is
+// never replaced: exit 2, the user's folder untouched, the new report kept in its staging folder, named.
+TEST_F(Hostile, AFolderCreatedAtDirWhileComputingIsKeptAndTheNewReportIsKeptAside) {
+  const fs::path err = root_ / "race.err";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    const std::string bin = binary(), study = study_.string(), out = (root_ / "r").string();
+    ::execl(bin.c_str(), bin.c_str(), "report", study.c_str(), "--out", out.c_str(), "--no-cache",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for the run to start computing (its staging folder exists), stop it, make the user's folder.
+  const fs::path staging = root_ / (".r.tmp-" + std::to_string(child));
+  bool started = false;
+  for (int i = 0; i < 20000 && !started; ++i) {
+    started = fs::exists(staging);
+    if (!started) ::usleep(200);
+  }
+  ::kill(child, SIGSTOP);
+  fs::create_directories(root_ / "r");
+  spill(root_ / "r" / "notes.txt", "my notes");
+  ::kill(child, SIGCONT);
+  int raw = 0;
+  ::waitpid(child, &raw, 0);
+  ASSERT_TRUE(started) << "the run never made its staging folder";
+  ASSERT_TRUE(WIFEXITED(raw));
+  const std::string message = slurp(err);
+  EXPECT_EQ(WEXITSTATUS(raw), 2) << message;
+  EXPECT_EQ(slurp(root_ / "r" / "notes.txt"), "my notes");
+  EXPECT_EQ(std::distance(fs::directory_iterator(root_ / "r"), fs::directory_iterator()), 1);
+  EXPECT_NE(message.find("appeared while whirl computed"), std::string::npos) << message;
+  EXPECT_NE(message.find(staging.string()), std::string::npos) << message;
+  EXPECT_TRUE(complete_report(staging)) << "the new report is not kept where the message says";
+  // Kept for the user: the next run's cleanup leaves it alone (it is no longer marked as staging).
+  fs::remove_all(root_ / "r");
+  ASSERT_EQ(report(root_ / "other").status, 0);
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  EXPECT_TRUE(complete_report(staging));
+}
+
+// Files a user added to a report folder are foreign: refused with exit 2 naming them, unless --force.
+TEST_F(Hostile, FilesAUserAddedToAReportFolderAreRefusedNamedUnlessForce) {
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  spill(root_ / "r" / "notes.txt", "my notes");
+  spill(root_ / "elsewhere.txt", "outside");
+  fs::create_symlink(root_ / "elsewhere.txt", root_ / "r" / "data" / "link.csv");
+  const Invocation refused = report(root_ / "r");
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("notes.txt"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("data/link.csv"), std::string::npos) << refused.err;
+  EXPECT_EQ(slurp(root_ / "r" / "notes.txt"), "my notes");
+  const Invocation forced = report(root_ / "r", "--force");
+  ASSERT_EQ(forced.status, 0) << forced.err;
+  EXPECT_FALSE(fs::exists(root_ / "r" / "notes.txt"));
+  EXPECT_EQ(slurp(root_ / "elsewhere.txt"), "outside");  // the link was removed, not followed
+  EXPECT_TRUE(complete_report(root_ / "r"));
+  // Every file whirl wrote is listed in the marker, so the next run replaces it without a word.
+  EXPECT_EQ(report(root_ / "r").status, 0);
+}
+
+// An --out that is a symbolic link (latest -> runs/r1) stays a link: the folder it names is replaced.
+TEST_F(Hostile, AnOutThatIsASymlinkIsPublishedThroughAndStaysALink) {
+  fs::create_directories(root_ / "runs");
+  ASSERT_EQ(report(root_ / "runs" / "r1").status, 0);
+  fs::create_directory_symlink(root_ / "runs" / "r1", root_ / "latest");
+  const Invocation run = report(root_ / "latest", "--set title=\\\"through\\\"");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(fs::is_symlink(root_ / "latest"));
+  EXPECT_NE(slurp(root_ / "runs" / "r1" / "index.html").find("through"), std::string::npos);
+}
+
+// A mount point cannot be renamed: refused up front, not after computing.
+TEST_F(Hostile, AnOutOnAMountPointIsRefusedUpFront) {
+  const Invocation run = report("/proc");
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_NE(run.err.find("mount point"), std::string::npos) << run.err;
+  expect_nothing_computed(root_);
+}
+
+// whirl diff --out is guarded like every writer: a symlinked diff.md is never written through.
+TEST_F(Hostile, DiffOutIsGuardedAndNeverWritesThroughASymlink) {
+  ASSERT_EQ(report(root_ / "a").status, 0);
+  ASSERT_EQ(report(root_ / "b").status, 0);
+  spill(root_ / "precious.txt", "precious");
+  fs::create_directories(root_ / "d");
+  fs::create_symlink(root_ / "precious.txt", root_ / "d" / "diff.md");
+  const std::string diff = "diff " + (root_ / "a").string() + " " + (root_ / "b").string() + " --out ";
+  const Invocation users = whirl(diff + (root_ / "d").string(), root_);
+  EXPECT_EQ(users.status, 2) << users.err;
+  EXPECT_EQ(slurp(root_ / "precious.txt"), "precious");
+  // A folder whirl diff wrote, with diff.md then replaced by a link: foreign, refused; with --force the
+  // folder is replaced and the file the link names is untouched.
+  ASSERT_EQ(whirl(diff + (root_ / "e").string(), root_).status, 0);
+  EXPECT_TRUE(fs::is_regular_file(root_ / "e" / ".whirl-report"));
+  fs::remove(root_ / "e" / "diff.md");
+  fs::create_symlink(root_ / "precious.txt", root_ / "e" / "diff.md");
+  EXPECT_EQ(whirl(diff + (root_ / "e").string(), root_).status, 2);
+  EXPECT_EQ(whirl(diff + (root_ / "e").string() + " --force", root_).status, 0);
+  EXPECT_EQ(slurp(root_ / "precious.txt"), "precious");
+  EXPECT_FALSE(fs::is_symlink(root_ / "e" / "diff.md"));
+  // Neither side may be inside --out.
+  EXPECT_EQ(whirl(diff + (root_ / "a").string(), root_).status, 2);
+  EXPECT_TRUE(complete_report(root_ / "a"));
+}
+
+// Controller names read back from a summary.json are validated exactly as a study's: a name with a path
+// never becomes a file name.
+TEST_F(Hostile, DiffRefusesControllerNamesThatAreNotPlainNames) {
+  ASSERT_EQ(report(root_ / "a").status, 0);
+  fs::copy(root_ / "a", root_ / "b", fs::copy_options::recursive);
+  const fs::path escape = root_ / "escaped";
+  for (const std::string& name : {escape.string(), std::string("../up"), std::string("PD")}) {
+    auto summary = nlohmann::json::parse(slurp(root_ / "a" / "summary.json"));
+    summary["controllers"][name] = summary["controllers"]["pd"];
+    summary["controllers"].erase("pd");
+    spill(root_ / "b" / "summary.json", summary.dump());
+    if (name == escape.string()) {
+      fs::create_directories(escape.parent_path());
+      fs::copy_file(root_ / "a" / "data" / "pd-sweep-up.csv", escape.string() + "-sweep-up.csv",
+                    fs::copy_options::overwrite_existing);
+    }
+    const Invocation run = whirl(
+        "diff " + (root_ / "a").string() + " " + (root_ / "b").string() + " --out " + (root_ / "d").string(), root_);
+    EXPECT_EQ(run.status, 2) << name << "\n" << run.err;
+    EXPECT_NE(run.err.find("controller name"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(escape.string() + "-diff-bifurcation-x.svg")) << name;
+    EXPECT_FALSE(fs::exists(root_ / "d")) << name;
+  }
+}
+
+// Absurd numbers are refused with the key and its range before any computation; a bisection never loops.
+TEST_F(Hostile, AbsurdStatesPhasesTolerancesAndJobsAreExitTwoUpFront) {
+  const struct {
+    std::string arguments, message;
+  } cases[] = {
+      {"--set sweep.onset_tol=1e-300", "sweep.onset_tol must be in [1e-09, 1]"},
+      {"--set simulation.initial_state=[0.1,0,1e30,0]", "simulation.initial_state[2] must be in [-100, 100]"},
+      {"--set simulation.initial_state=[0.1,0,0,1e150]", "simulation.initial_state[3] must be in [-100, 100]"},
+      {"--set simulation.section_phase=1e15", "simulation.section_phase must be in"},
+      {"--jobs 100000", "--jobs"},
+  };
+  for (const auto& c : cases) {
+    const Invocation run = report(root_ / "r", c.arguments);
+    EXPECT_EQ(run.status, 2) << c.arguments << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
+  }
+  for (const char* command : {"sweep", "map", "attractors"}) {
+    const std::string extra = std::string(command) == "map"          ? " --param model.U=0.1:0.2:2"
+                              : std::string(command) == "attractors" ? " --omega 0.4"
+                                                                     : "";
+    const Invocation run =
+        whirl(std::string(command) + " " + study_.string() + " --controller pd --jobs 100000" + extra, root_);
+    EXPECT_EQ(run.status, 2) << command << "\n" << run.err;
+  }
+  expect_nothing_computed(root_);
+  for (const auto& e : fs::directory_iterator(root_)) EXPECT_TRUE(e.path().filename() == "s") << "left " << e.path();
 }
 
 // ---- 3. a failed write is exit 1 naming the path and the OS reason; the previous report stays ----

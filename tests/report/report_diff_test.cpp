@@ -2,9 +2,13 @@
 
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -305,3 +309,48 @@ TEST(ReportDiff, LoadsAFolderOrASummaryAndRejectsWhatIsNotAReport) {
 
 }  // namespace
 }  // namespace whirl
+
+// The section-point drift is the Hausdorff distance, exactly as the pairwise definition gives it, on point
+// sets of every shape (duplicates, one point, a line, a cloud); 200000 points a side take well under a second.
+TEST(ReportDiff, SectionPointDistanceIsTheHausdorffDistance) {
+  const auto brute = [](const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
+    const auto directed = [](const auto& from, const auto& to) {
+      double worst = 0.0;
+      for (const auto& p : from) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const auto& q : to) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1]));
+        worst = std::max(worst, nearest);
+      }
+      return worst;
+    };
+    return std::max(directed(a, b), directed(b, a));
+  };
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int shape = 0; shape < 5; ++shape) {
+    std::vector<std::array<double, 2>> a, b;
+    for (int i = 0; i < 300; ++i) {
+      const double t = uniform();
+      switch (shape) {
+        case 0: a.push_back({0.3, -0.2}), b.push_back({0.3 + 1e-3 * (i % 3), -0.2}); break;  // period-1-like
+        case 1: a.push_back({t, 0.5}), b.push_back({uniform(), 0.5}); break;                 // on a line
+        case 2: a.push_back({std::cos(6.28 * t), std::sin(6.28 * t)}), b.push_back({uniform() - 0.5, uniform()}); break;
+        case 3: a.push_back({t, uniform()}), b.push_back({10.0 + t, uniform()}); break;  // far apart
+        default:
+          a.push_back({t * t, uniform()});
+          if (i == 0) b.push_back({0.5, 0.5});  // one point
+      }
+    }
+    EXPECT_DOUBLE_EQ(section_point_distance(a, b), brute(a, b)) << "shape " << shape;
+  }
+  std::vector<std::array<double, 2>> big_a, big_b;
+  for (int i = 0; i < 200000; ++i) {
+    const double t = 6.283185307179586 * i / 200000.0;
+    big_a.push_back({0.5 * std::cos(t), 0.5 * std::sin(t)});
+    big_b.push_back({0.5 * std::cos(t + 1e-6), 0.5 * std::sin(t + 1e-6) + 1e-4});
+  }
+  EXPECT_NEAR(section_point_distance(big_a, big_b), 1e-4, 2e-6);
+}
