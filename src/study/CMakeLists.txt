@@ -4,6 +4,7 @@ add_library(whirl_study STATIC
   toml_reader.cpp
   overrides.cpp
   study.cpp
+  key_ranges.cpp
   units_reader.cpp
   run_settings.cpp
   transient_spec.cpp

@@ -13,6 +13,7 @@
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
+#include "study/key_ranges.hpp"
 #include "study/overrides.hpp"
 #include "study/run_settings.hpp"
 #include "study/toml_reader.hpp"
@@ -34,9 +35,10 @@ constexpr std::size_t max_controller_name = 64;
 // Speed ratios Ω a run can resolve: below 1e-3 a forcing period spans thousands of natural periods, above 1e3
 // the rotor barely responds; either way the integrator's work per period explodes.
 const Range speed_range{1e-3, 1e3, false, false};
-const Range initial_velocity_range{-100.0, 100.0, false, false};
-const Range section_phase_range{-2.0 * 3.14159265358979323846, 2.0 * 3.14159265358979323846, false, false};
-const Range onset_tol_range{1e-9, 1.0, false, false};
+// A key's range from the one table (study/key_ranges.hpp), as a Range or as integer bounds.
+const Range& range_of(std::string_view key) { return key_range(key).range; }
+int low(std::string_view key) { return static_cast<int>(key_range(key).range.lo); }
+int high(std::string_view key) { return static_cast<int>(key_range(key).range.hi); }
 
 // validate() names keys as model.X / controller.X; point at the study key and its value.
 [[noreturn]] void report_parameter_error(const Section& top, const ParameterError& e, const std::string& controller,
@@ -172,15 +174,18 @@ void read_simulation(const Section& top, Study& study) {
     for (std::size_t i = 0; i < 4; ++i) {
       // x and y must start inside the magnet gap (|x|, |y| < 1); the velocities within |v| ≤ 100 (in units
       // of g0·ω_n: a hundred gaps per radian of the natural frequency, far beyond any rotor's whirl).
-      const Range range = i < 2 ? Range{-1.0, 1.0, true, true} : initial_velocity_range;
+      const Range range = i < 2 ? Range{-1.0, 1.0, true, true} : range_of("simulation.initial_state.velocity");
       sim.initial_state[static_cast<Eigen::Index>(i)] =
           s.to_number(a->get(i), s.key("initial_state") + "[" + std::to_string(i) + "]", range);
     }
   }
   // A phase of the forcing, in radians: one turn either way names every section.
-  sim.section_phase = s.number("section_phase", sim.section_phase, section_phase_range);
-  sim.transient_periods = s.integer("transient_periods", sim.transient_periods, 1, max_periods);
-  sim.min_transient_periods = s.integer("min_transient_periods", sim.min_transient_periods, 0, max_periods);
+  sim.section_phase = s.number("section_phase", sim.section_phase, range_of("simulation.section_phase"));
+  sim.transient_periods = s.integer("transient_periods", sim.transient_periods, low("simulation.transient_periods"),
+                                    high("simulation.transient_periods"));
+  sim.min_transient_periods =
+      s.integer("min_transient_periods", sim.min_transient_periods, low("simulation.min_transient_periods"),
+                high("simulation.min_transient_periods"));
   if (sim.min_transient_periods > sim.transient_periods) {
     const bool cap_given = s.has("transient_periods") && !s.has("min_transient_periods");
     const std::string key = s.key(cap_given ? "transient_periods" : "min_transient_periods");
@@ -189,19 +194,23 @@ void read_simulation(const Section& top, Study& study) {
                   : "≤ simulation.transient_periods = " + std::to_string(sim.transient_periods);
     s.fail_value(s.node(cap_given ? "transient_periods" : "min_transient_periods"), key, requirement);
   }
-  sim.settle_tol = s.number("settle_tol", sim.settle_tol, above(0.0));
+  sim.settle_tol = s.number("settle_tol", sim.settle_tol, range_of("simulation.settle_tol"));
   // 0 turns the cloud settle test off; at 0.1 and above the two windows' statistics would pass on noise.
-  sim.settle_cloud_tol = s.number("settle_cloud_tol", sim.settle_cloud_tol, Range{0.0, 0.1, false, true});
-  sim.section_points = s.integer("section_points", sim.section_points, 1, max_points);
-  sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, 8, 4096);
+  sim.settle_cloud_tol = s.number("settle_cloud_tol", sim.settle_cloud_tol, range_of("simulation.settle_cloud_tol"));
+  sim.section_points = s.integer("section_points", sim.section_points, low("simulation.section_points"),
+                                 high("simulation.section_points"));
+  sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, low("simulation.samples_per_period"),
+                                     high("simulation.samples_per_period"));
   // Below 1e-13 the error target is under double rounding of the state: the step size collapses.
-  const double tolerance = s.number("tolerance", sim.solver.rtol, Range{1e-13, 1e-3, false, false});
+  const double tolerance = s.number("tolerance", sim.solver.rtol, range_of("simulation.tolerance"));
   sim.solver.rtol = tolerance;
   sim.solver.atol = tolerance / 100.0;
   const std::string method = s.choice("method", to_string(sim.solver.method), {"dopri5", "dop853", "rk4"});
   sim.solver.method = method == "rk4" ? Method::rk4 : method == "dop853" ? Method::dop853 : Method::dopri5;
-  sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period, 16, 1000000);
-  sim.solver.step_budget = s.integer("step_budget", static_cast<int>(sim.solver.step_budget), 1, 2000000000);
+  sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period,
+                                          low("simulation.steps_per_period"), high("simulation.steps_per_period"));
+  sim.solver.step_budget = s.integer("step_budget", static_cast<int>(sim.solver.step_budget),
+                                     low("simulation.step_budget"), high("simulation.step_budget"));
   study.restart = s.choice("restart", "continue", {"continue", "rest"}) == "rest" ? ChainStart::initial_state
                                                                                   : ChainStart::continuation;
 }
@@ -210,13 +219,13 @@ void read_sweep(const Section& top, Study& study) {
   const Section s = top.sub("sweep");
   s.allow({"from", "to", "count", "directions", "section_points", "onset_tol"});
   SweepSpec& sw = study.sweep;
-  sw.from = s.number("from", sw.from, speed_range);
-  sw.to = s.number("to", sw.to, speed_range);
+  sw.from = s.number("from", sw.from, range_of("sweep.from"));
+  sw.to = s.number("to", sw.to, range_of("sweep.to"));
   if (!(sw.to > sw.from)) {
     if (s.has("to")) s.fail_value(s.node("to"), s.key("to"), "> sweep.from = " + round_trip_text(sw.from));
     s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + round_trip_text(sw.to));
   }
-  sw.count = s.integer("count", sw.count, 2, max_sweep_speeds);
+  sw.count = s.integer("count", sw.count, low("sweep.count"), high("sweep.count"));
   const std::vector<std::string> names = s.choices("directions", direction_names(sw.directions), {"up", "down"}, true);
   sw.directions.clear();
   for (const std::string& name : names) {
@@ -224,10 +233,11 @@ void read_sweep(const Section& top, Study& study) {
     WHIRL_ASSERT(d, "choices() admits only up and down");
     sw.directions.push_back(*d);
   }
-  sw.section_points = s.integer("section_points", study.simulation.section_points, 1, max_points);
+  sw.section_points = s.integer("section_points", study.simulation.section_points, low("sweep.section_points"),
+                                high("sweep.section_points"));
   // Below 1e-9 in Ω the bisection resolves nothing a sweep can tell apart (its classes change by the
   // transient, not by 1e-9 of speed), and near 1e-16 its ends become adjacent doubles.
-  sw.onset_tol = s.number("onset_tol", sw.onset_tol, onset_tol_range);
+  sw.onset_tol = s.number("onset_tol", sw.onset_tol, range_of("sweep.onset_tol"));
 }
 
 void read_detail(const Section& top, Study& study) {
@@ -252,7 +262,8 @@ void read_detail(const Section& top, Study& study) {
     for (std::size_t i = 0; i < a->size(); ++i)
       study.detail.reasons.push_back(s.to_string(a->get(i), s.key("reasons") + "[" + std::to_string(i) + "]", false));
   }
-  study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods, 8, 65536);
+  study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods,
+                                            low("detail.spectrum_periods"), high("detail.spectrum_periods"));
 }
 
 // Raster figures must fit Cairo's image surfaces (32767 pixels a side) and memory: checked before any
@@ -312,12 +323,13 @@ void read_figures(const Section& top, Study& study) {
       preset_from_name(s.choice("preset", "screen", {"screen", "journal-column", "journal-page"}));
   WHIRL_ASSERT(preset, "choice() admits only the preset names");
   f.preset = *preset;
-  f.dpi = s.integer("dpi", f.dpi, 50, 1200);
+  f.dpi = s.integer("dpi", f.dpi, low("figures.dpi"), high("figures.dpi"));
   f.font = s.string("font", f.font, true);
   f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
   const std::vector<std::string> includable = kind_names(figure_kinds);
   f.include = figure_kinds_named(s.choices("include", kind_names(f.include), kind_name_views(includable), false));
-  f.cascade_speeds = s.integer("cascade_speeds", f.cascade_speeds, 2, 1000);
+  f.cascade_speeds =
+      s.integer("cascade_speeds", f.cascade_speeds, low("figures.cascade_speeds"), high("figures.cascade_speeds"));
   const std::string plane = s.choice("poincare_plane", "x-y", {"x-y", "x-xdot", "both"});
   f.poincare_plane = plane == "x-xdot" ? PoincarePlane::x_xdot
                      : plane == "both" ? PoincarePlane::both
@@ -342,7 +354,7 @@ void read_stability(const Section& top, Study& study) {
   const Section s = top.sub("stability");
   s.allow({"mathieu_P2_max", "mathieu_grid", "floquet"});
   StabilitySpec& st = study.stability;
-  st.mathieu_P2_max = s.number("mathieu_P2_max", st.mathieu_P2_max, above(0.0));
+  st.mathieu_P2_max = s.number("mathieu_P2_max", st.mathieu_P2_max, range_of("stability.mathieu_P2_max"));
   const std::string grid = "an array of 2 integers [nOmega, nP2]";
   if (const toml::array* a = s.array("mathieu_grid", grid)) {
     if (a->size() != 2) s.fail_value(s.node("mathieu_grid"), s.key("mathieu_grid"), grid);
@@ -447,8 +459,10 @@ void read_expected_failures(const Section& s, Study& study) {
 void read_paper(const Section& top, Study& study) {
   const Section s = top.sub("paper");
   s.allow({"onset", "delay", "intervals", "figures", "onset_tolerance", "delay_tolerance", "expected_failures"});
-  study.paper.onset_tolerance = s.number("onset_tolerance", study.paper.onset_tolerance, above(0.0));
-  study.paper.delay_tolerance = s.number("delay_tolerance", 2.0 * study.paper.onset_tolerance, above(0.0));
+  study.paper.onset_tolerance =
+      s.number("onset_tolerance", study.paper.onset_tolerance, range_of("paper.onset_tolerance"));
+  study.paper.delay_tolerance =
+      s.number("delay_tolerance", 2.0 * study.paper.onset_tolerance, range_of("paper.delay_tolerance"));
   std::vector<std::string> names;
   for (const auto& c : study.controllers) names.push_back(c.name);
   const std::string known = "a controller of the study (" + join(names, ", ") + ")";
@@ -498,12 +512,12 @@ void read_attractors(const Section& top, Study& study) {
   AttractorSpec& a = study.attractors;
   a.enabled = s.table() != nullptr;
   CensusSettings& c = a.census;
-  c.starts = s.integer("starts", c.starts, 1, CensusSettings::max_starts);
-  c.position_radius = s.number("position_radius", study.rotor.clearance, Range{0.0, pole_face_limit, true, true});
-  c.velocity_bound = s.number("velocity_bound", c.velocity_bound, Range{0.0, 10.0, true, false});
-  c.match_tol = s.number("match_tol", c.match_tol, Range{0.0, 0.1, true, false});
-  a.limits.radius_limit = s.number("radius_limit", a.limits.radius_limit, Range{0.0, pole_face_limit, true, false});
-  a.limits.contact_limit = s.number("contact_limit", a.limits.contact_limit, Range{0.0, 1.0, false, false});
+  c.starts = s.integer("starts", c.starts, low("attractors.starts"), high("attractors.starts"));
+  c.position_radius = s.number("position_radius", study.rotor.clearance, range_of("attractors.position_radius"));
+  c.velocity_bound = s.number("velocity_bound", c.velocity_bound, range_of("attractors.velocity_bound"));
+  c.match_tol = s.number("match_tol", c.match_tol, range_of("attractors.match_tol"));
+  a.limits.radius_limit = s.number("radius_limit", a.limits.radius_limit, range_of("attractors.radius_limit"));
+  a.limits.contact_limit = s.number("contact_limit", a.limits.contact_limit, range_of("attractors.contact_limit"));
   const Range within{study.sweep.from, study.sweep.to, false, false};
   if (const toml::array* list = s.array("speeds", "an array of speeds Ω within [sweep.from, sweep.to]")) {
     if (s.has("from") || s.has("to") || s.has("count"))
@@ -649,11 +663,12 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
                      "report.name defaults to the file's stem " + quote(study.name) + ", which must be " +
                          report_name_rule + "; set [report] name");
   }
-  study.jobs = report.integer("jobs", 0, 0, 1024);
+  study.jobs = report.integer("jobs", 0, low("report.jobs"), high("report.jobs"));
   study.notice = report.string("notice", "");
   study.handout.paper =
       report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
-  study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, 2, 200);
+  study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, low("report.handout_pages"),
+                                           high("report.handout_pages"));
   study.title = top.string("title", study.name);
   study.description = top.string("description", "");
 

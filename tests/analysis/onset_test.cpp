@@ -174,7 +174,7 @@ TEST(Onset, TvsOnsetIsBisectedToItsNeimarkSackerPointWithinTheTolerance) {
 TEST(Onset, BisectionBelowTheSpacingOfDoublesEndsAtAdjacentDoubles) {
   const double truth = 0.4321;
   int steps = 0;
-  const double onset = bisect_onset(
+  const double onset = whirl::bisect_onset(
       0.42, 0.44, 1e-300, [&](double omega) { return omega < truth; }, &steps);
   EXPECT_LE(steps, 200);
   EXPECT_GE(steps, 40);

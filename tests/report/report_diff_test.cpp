@@ -344,7 +344,7 @@ TEST(ReportDiff, SectionPointDistanceIsTheHausdorffDistance) {
           if (i == 0) b.push_back({0.5, 0.5});  // one point
       }
     }
-    EXPECT_DOUBLE_EQ(section_point_distance(a, b), brute(a, b)) << "shape " << shape;
+    EXPECT_DOUBLE_EQ(whirl::section_point_distance(a, b), brute(a, b)) << "shape " << shape;
   }
   std::vector<std::array<double, 2>> big_a, big_b;
   for (int i = 0; i < 200000; ++i) {
@@ -352,5 +352,5 @@ TEST(ReportDiff, SectionPointDistanceIsTheHausdorffDistance) {
     big_a.push_back({0.5 * std::cos(t), 0.5 * std::sin(t)});
     big_b.push_back({0.5 * std::cos(t + 1e-6), 0.5 * std::sin(t + 1e-6) + 1e-4});
   }
-  EXPECT_NEAR(section_point_distance(big_a, big_b), 1e-4, 2e-6);
+  EXPECT_NEAR(whirl::section_point_distance(big_a, big_b), 1e-4, 2e-6);
 }
