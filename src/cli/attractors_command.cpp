@@ -78,7 +78,8 @@ int run_attractors_command(const AttractorsOptions& options) {
   refuse_unbounded(estimate_sweep(study, *omegas, settings.starts + 2), study, jobs * rank_count());
 
   const bool writer = rank_index() == 0;
-  OutputFolder output(options.out, {study_folder(study.path)}, "--out " + options.out, options.force, writer);
+  OutputFolder output("attractors", options.out, {study_folder(study.path)}, "--out " + options.out, options.force,
+                      writer);
   const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
   const auto extra = census_extra_starts(study, *controller, *omegas);
   const std::vector<std::string> records =

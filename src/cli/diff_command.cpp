@@ -90,7 +90,7 @@ int run_diff_command(const DiffOptions& options) {
     std::error_code error;
     return fs::is_directory(side, error) ? fs::path(side) : fs::absolute(side).parent_path();
   };
-  OutputFolder output(options.out, {folder_of(options.old_report), folder_of(options.new_report)},
+  OutputFolder output("diff", options.out, {folder_of(options.old_report), folder_of(options.new_report)},
                       "--out " + options.out, options.force);
   // The tolerance is the command line's or OLD's (the reference), never NEW's: the side under test must not
   // loosen its own gate.

@@ -75,7 +75,7 @@ int run_drop_command(const DropOptions& options) {
               << spec.deceleration << ")\n";
     return 2;
   }
-  OutputFolder folder(options.out, {study_folder(study.path)}, "--out " + options.out,
+  OutputFolder folder("drop", options.out, {study_folder(study.path)}, "--out " + options.out,
                       options.force);  // refused before any computation when not whirl's to replace
   DropSettings settings;
   settings.sweep = sweep_settings(study, study.simulation.section_points);

@@ -76,7 +76,7 @@ int run_map_command(const MapOptions& options) {
   const bool writer = rank_index() == 0;
   // --out is whirl's own folder, replaced as a whole like a report's (report/publish.hpp): refused before
   // any computation when it is not whirl's to replace; staged beside it and moved into place when complete.
-  OutputFolder output(options.out, {study_folder(study.path)}, "--out " + options.out, options.force, writer);
+  OutputFolder output("map", options.out, {study_folder(study.path)}, "--out " + options.out, options.force, writer);
   std::optional<ProgressLine> progress;
   if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.key + " (chains)");
   map.chains = run_map_on_ranks(map.spec, jobs, [&](int done, int total) {

@@ -160,7 +160,7 @@ int run_runup_command(const RunupOptions& options) {
     spec.branch_speeds = options.branch_speeds;
     plans.push_back(spec);
   }
-  OutputFolder folder(options.out, {study_folder(study.path)}, "--out " + options.out,
+  OutputFolder folder("runup", options.out, {study_folder(study.path)}, "--out " + options.out,
                       options.force);  // refused before any computation when not whirl's to replace
   std::vector<RampOutcome> outcomes;
   std::vector<int> rows_per_period;

@@ -204,8 +204,11 @@ std::string foreign_reason(const fs::path& dir, const std::vector<std::string>& 
 
 }  // namespace
 
-std::string report_marker_text(const std::string& study_name, const std::vector<std::string>& files) {
-  return nlohmann::json{{"schema_version", report_schema_version}, {"study", study_name}, {"files", files}}.dump() +
+std::string report_marker_text(const std::string& study_name, const std::string& command,
+                               const std::vector<std::string>& files) {
+  return nlohmann::json{
+             {"schema_version", report_schema_version}, {"study", study_name}, {"command", command}, {"files", files}}
+             .dump() +
          "\n";
 }
 
@@ -242,7 +245,7 @@ std::vector<std::string> foreign_entries(const fs::path& dir) {
 }
 
 void check_output_folder(const fs::path& target, const std::vector<fs::path>& inputs, const fs::path& cache,
-                         const std::string& origin, bool force) {
+                         const std::string& origin, const std::string& command, bool force) {
   std::error_code error;
   const fs::path real = fs::weakly_canonical(target, error);
   const fs::path cwd = fs::current_path(error);
@@ -273,6 +276,16 @@ void check_output_folder(const fs::path& target, const std::vector<fs::path>& in
                            "be. Choose a folder inside it, e.g. " +
                            (real / "report").string());
   if (is_report_folder(real)) {
+    const std::optional<nlohmann::json> mark = read_json_file(real / report_marker);
+    const std::string written_by =
+        mark && mark->is_object() && mark->contains("command") && (*mark)["command"].is_string()
+            ? (*mark)["command"].get<std::string>()
+            : std::string();
+    if (!force && !written_by.empty() && written_by != command)
+      throw ReportInputError(origin + ": " + real.string() + " holds the output of whirl " + written_by +
+                             ", not of whirl " + command +
+                             "; whirl replaces a folder only with the same command's output. Choose another "
+                             "folder, or pass --force");
     const std::vector<std::string> foreign = foreign_entries(real);
     if (!force && !foreign.empty()) throw ReportInputError(origin + ": " + foreign_reason(real, foreign));
     return;
@@ -309,20 +322,20 @@ void recover_interrupted_publish(const fs::path& target) {
   for (const auto& [path, old] : stale) fs::remove_all(path, error);
 }
 
-OutputFolder::OutputFolder(const fs::path& given, const std::vector<fs::path>& inputs, const std::string& origin,
-                           bool force, bool writer)
-    : origin_(origin), force_(force) {
+OutputFolder::OutputFolder(const std::string& command, const fs::path& given, const std::vector<fs::path>& inputs,
+                           const std::string& origin, bool force, bool writer)
+    : command_(command), origin_(origin), force_(force) {
   if (given.empty()) return;
   target_ = resolve_output_folder(given);
   const fs::path cache = target_.parent_path() / ".whirl-cache";
-  check_output_folder(target_, inputs, cache, origin_, force_);
+  check_output_folder(target_, inputs, cache, origin_, command_, force_);
   if (!writer) return;
   const fs::path parent = target_.parent_path();
   std::error_code error;
   fs::create_directories(parent, error);
   if (error) throw ReportInputError(origin_ + ": cannot create " + parent.string() + " (" + error.message() + ")");
   recover_interrupted_publish(target_);
-  check_output_folder(target_, inputs, cache, origin_, force_);  // what recovery put back must be whirl's too
+  check_output_folder(target_, inputs, cache, origin_, command_, force_);  // what recovery put back must be whirl's too
   parent_ = ::open(parent.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
   if (parent_ < 0)
     throw ReportInputError(origin_ + ": cannot open " + parent.string() + " (" + std::strerror(errno) + ")");
@@ -393,7 +406,7 @@ void OutputFolder::refuse(const std::string& reason) {
 
 void OutputFolder::publish(const std::string& study_name) {
   if (staging_.empty()) return;
-  write_output_file(staging_ / report_marker, report_marker_text(study_name, files_under(staging_)));
+  write_output_file(staging_ / report_marker, report_marker_text(study_name, command_, files_under(staging_)));
   test_kill_point("staged");
   const std::string name = target_.filename().string();
   const std::string tmp = staging_.filename().string();

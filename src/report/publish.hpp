@@ -2,10 +2,11 @@
 // folder of whirl output without ever losing a user's files (docs/interfaces.md, "Output folders").
 //
 // The rule, checked before any computation and again at the moment of publishing:
-//   - DIR is new, empty, or whirl's: it carries the marker `.whirl-report`, written last, which lists every
-//     file whirl wrote there. A file in DIR that the marker does not list (a user's notes.txt, a symlink) is
-//     foreign: DIR is refused, naming it, unless --force. Any other folder, a file, `/`, the current folder,
-//     the inputs' folders (the study's, diff's OLD and NEW) or a parent of them, the result cache and a mount
+//   - DIR is new, empty, or whirl's: it carries the marker `.whirl-report`, written last, which names the
+//     command that wrote it and lists every file written there; only the same command replaces it (a map
+//     never replaces a report) unless --force. A file in DIR that the marker does not list (a user's notes.txt, a
+//     symlink) is foreign: DIR is refused, naming it, unless --force. Any other folder, a file, `/`, the current
+//     folder, the inputs' folders (the study's, diff's OLD and NEW) or a parent of them, the result cache and a mount
 //     point are refused.
 //   - The output is assembled in a hidden sibling `.NAME.tmp-PID` that carries `.whirl-staging`, this run's
 //     identity, and is exchanged with DIR in one atomic step (renameat2). What was exchanged out is then
@@ -36,14 +37,16 @@ class ReportInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The file that marks a folder as whirl's, written last; it holds {"schema_version", "study", "files"}.
+// The file that marks a folder as whirl's, written last; it holds {"schema_version", "study", "command",
+// "files"}: the command that wrote it ("report", "map", …) and every file it wrote there.
 inline constexpr const char* report_marker = ".whirl-report";
 // The file that marks a staging folder as this run's: {"target", "pid", "start", "run"}.
 inline constexpr const char* staging_marker = ".whirl-staging";
 inline constexpr int report_schema_version = 2;  // 2: the marker lists its files
 
 // The marker's text for a folder written from the study `study_name` holding `files` (relative paths).
-std::string report_marker_text(const std::string& study_name, const std::vector<std::string>& files);
+std::string report_marker_text(const std::string& study_name, const std::string& command,
+                               const std::vector<std::string>& files);
 
 // Absolute and without a trailing "/" or "."; an --out that is a symbolic link resolves to the folder it
 // points to (which is what gets replaced).
@@ -55,8 +58,10 @@ std::vector<std::string> foreign_entries(const std::filesystem::path& dir);
 
 // Refuses, with ReportInputError naming `origin` (e.g. "--out DIR"), a target whirl must not replace (the rule
 // above). `inputs` are folders whose contents the command reads (the study's folder; diff's OLD and NEW).
+// `command` is the writing command ("report", "map", …): a whirl folder another command wrote is refused too.
 void check_output_folder(const std::filesystem::path& target, const std::vector<std::filesystem::path>& inputs,
-                         const std::filesystem::path& cache, const std::string& origin, bool force = false);
+                         const std::filesystem::path& cache, const std::string& origin, const std::string& command,
+                         bool force = false);
 
 // Siblings a dead whirl left beside the target (.NAME.tmp-PID while staging, .NAME.old-PID set aside), each
 // carrying its `.whirl-staging`, are removed; if the target itself is missing (killed between the two renames
@@ -81,8 +86,9 @@ class PublishRefused : public ReportInputError {
 class OutputFolder {
  public:
   OutputFolder() = default;
-  OutputFolder(const std::filesystem::path& given, const std::vector<std::filesystem::path>& inputs,
-               const std::string& origin, bool force, bool writer = true);
+  OutputFolder(const std::string& command, const std::filesystem::path& given,
+               const std::vector<std::filesystem::path>& inputs, const std::string& origin, bool force,
+               bool writer = true);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -104,7 +110,7 @@ class OutputFolder {
   [[noreturn]] void refuse(const std::string& reason);
 
   std::filesystem::path target_, staging_;
-  std::string origin_;
+  std::string command_, origin_;
   bool force_ = false;
   Approved approved_ = Approved::absent;
   dev_t device_ = 0;

@@ -69,7 +69,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
                       : study.jobs > 0 ? study.jobs
                                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   // DIR checked (and its staging folder made) before any computation; published whole at the end.
-  OutputFolder output(given, {study_folder(study.path)}, origin, options.force);
+  OutputFolder output("report", given, {study_folder(study.path)}, origin, options.force);
   const fs::path& target = output.target();
   const fs::path cache = target.parent_path() / ".whirl-cache";
   refuse_unbounded(estimate_report(study), study, threads);

@@ -420,6 +420,20 @@ TEST_F(Hostile, FilesAUserAddedToAReportFolderAreRefusedNamedUnlessForce) {
   EXPECT_EQ(report(root_ / "r").status, 0);
 }
 
+// A whirl folder is replaced only by the command that wrote it: a map never replaces a report.
+TEST_F(Hostile, AMapNeverReplacesAReportFolderUnlessForce) {
+  ASSERT_EQ(report(root_ / "r").status, 0);
+  const std::string map = "map " + study_.string() + " --controller pd --param model.U=0.1:0.2:2 --omega 0.3:0.4:2";
+  const Invocation refused = whirl(map + " --out " + (root_ / "r").string(), root_);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("holds the output of whirl report, not of whirl map"), std::string::npos) << refused.err;
+  EXPECT_TRUE(complete_report(root_ / "r"));
+  const Invocation forced = whirl(map + " --out " + (root_ / "r").string() + " --force", root_);
+  EXPECT_EQ(forced.status, 0) << forced.err;
+  EXPECT_FALSE(fs::exists(root_ / "r" / "index.html"));
+  EXPECT_TRUE(fs::is_regular_file(root_ / "r" / "pd-map-U.csv"));
+}
+
 // An --out that is a symbolic link (latest -> runs/r1) stays a link: the folder it names is replaced.
 TEST_F(Hostile, AnOutThatIsASymlinkIsPublishedThroughAndStaysALink) {
   fs::create_directories(root_ / "runs");
