@@ -16,12 +16,13 @@ constexpr double state_bytes = 4 * sizeof(double);
 double weight(double omega) { return std::max(1.0, 1.0 / omega); }
 
 // DOPRI5 takes steps ∝ tolerance^(-1/5): relative to the 1e-9 the cost per period was measured at. RK4 takes
-// simulation.steps_per_period fixed steps, each about 4/6 of a DOPRI5 step's evaluations; the measured
-// DOPRI5 period at 1e-9 is taken as reference_steps steps.
-constexpr double reference_steps = 100.0;
+// simulation.steps_per_period fixed steps of 4 evaluations each, against DOPRI5's about 35 steps (accepted
+// and rejected) of 6 evaluations per forcing period at 1e-9 (whirl orbit reports/quick.toml --controller pd
+// --omega 0.4 --set simulation.tolerance=1e-9: 2405 + 635 steps over 55 + 32 periods).
+constexpr double dopri5_evaluations_per_period = 35.0 * 6.0;
 double tolerance_factor(const Study& study) {
   if (study.simulation.solver.method == Method::rk4)
-    return study.simulation.solver.steps_per_period / reference_steps * (4.0 / 6.0);
+    return 4.0 * study.simulation.solver.steps_per_period / dopri5_evaluations_per_period;
   return std::pow(1e-9 / study.simulation.solver.rtol, 0.2);
 }
 

@@ -592,6 +592,19 @@ TEST_F(Hostile, ARunThatCannotFinishIsRefusedWithItsEstimate) {
             root_);
   EXPECT_EQ(sweep.status, 2) << sweep.err;
   EXPECT_NE(sweep.err.find("estimate"), std::string::npos) << sweep.err;
+  // RK4's fixed steps count: 2000 speeds of 1008 periods at a million steps each is weeks, not minutes.
+  const Invocation rk4 = report(root_ / "r",
+                                "--set sweep.count=2000 --set simulation.transient_periods=1000 "
+                                "--set simulation.method=rk4 --set simulation.steps_per_period=1000000");
+  EXPECT_EQ(rk4.status, 2) << rk4.err;
+  EXPECT_NE(rk4.err.find("estimate"), std::string::npos) << rk4.err;
+  // Under an address-space limit (ulimit -v) the memory check reads the limit, not the machine's RAM:
+  // 1000 speeds × 32000 section points × 32 bytes = 1.02 GB of results, over half of a 1.5 GB limit.
+  const Invocation limited =
+      report(root_ / "r", "--set sweep.count=1000 --set sweep.section_points=32000", "ulimit -v 1500000 && ");
+  EXPECT_EQ(limited.status, 2) << limited.err;
+  EXPECT_NE(limited.err.find("RLIMIT_AS"), std::string::npos) << limited.err;
+  expect_nothing_computed(root_);
 }
 
 // ---- 6. crashes and late failures on input ----

@@ -154,7 +154,8 @@ TEST(MapCommand, AReportUnderMpirunIsTheSameAsOneProcess) {
 }
 
 // --out is whirl's own folder (report/publish.hpp): a user's folder is refused before any computation and
-// left as it was; whirl's previous map folder is replaced as a whole, nothing of the old run left in it.
+// left as it was; whirl's previous map folder is replaced as a whole, nothing of the old run left in it; a file
+// a user added to it is refused unless --force.
 TEST(MapCommand, OutReplacesOnlyAFolderWhirlWrote) {
   namespace fs = std::filesystem;
   const fs::path user = fs::temp_directory_path() / ("whirl-map-user-" + std::to_string(getpid()));
@@ -173,8 +174,13 @@ TEST(MapCommand, OutReplacesOnlyAFolderWhirlWrote) {
   const std::string png = " --set 'figures.formats=[\"png\"]'";
   ASSERT_EQ(whirl("map " + quick + small_map + " --out " + out.string() + png).status, 0);
   EXPECT_TRUE(fs::exists(out / ".whirl-report"));
+  // A file left by hand in whirl's folder is not whirl's: refused, naming it, unless --force.
   write_text(out / "stale.txt", "left by hand in whirl's folder\n");
-  const auto again = whirl("map " + quick + small_map + " --out " + out.string() + png);
+  const auto refused_again = whirl("map " + quick + small_map + " --out " + out.string() + png);
+  EXPECT_EQ(refused_again.status, 2) << refused_again.err;
+  EXPECT_NE(refused_again.err.find("stale.txt"), std::string::npos) << refused_again.err;
+  EXPECT_TRUE(fs::exists(out / "stale.txt"));
+  const auto again = whirl("map " + quick + small_map + " --out " + out.string() + png + " --force");
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_FALSE(fs::exists(out / "stale.txt"));  // the folder was replaced, not written into
   EXPECT_TRUE(fs::exists(out / "tvs-map-P2.png"));

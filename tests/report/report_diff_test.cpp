@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -207,10 +208,29 @@ TEST(ReportDiff, BareSummarySaysWhatItCouldNotCompare) {
   EXPECT_EQ(d.kind("section-points")->state(), DiffState::not_compared);
   EXPECT_EQ(d.kind("envelope")->state(), DiffState::same);
   EXPECT_NE(d.kind("classes")->note.find("OLD (ref.json) has no sweep tables"), std::string::npos);
+  // Not "no change": what could not be compared makes the diff incomplete (whirl diff exits 4).
+  EXPECT_EQ(d.uncompared(), (std::vector<std::string>{"classes", "section-points"}));
   const std::string md = diff_markdown(d);
-  EXPECT_NE(md.find("**✅ No change** in the 8 compared kinds"), std::string::npos) << md;
+  EXPECT_EQ(md.find("No change**"), std::string::npos) << md;
+  EXPECT_NE(md.find("**❌ Not compared: classes, section-points**"), std::string::npos) << md;
+  EXPECT_EQ(diff_json(d)["not_compared_kinds"], nlohmann::json({"classes", "section-points"}));
   EXPECT_NE(md.find("| classes | "), std::string::npos);
   EXPECT_NE(md.find("➖ not compared: OLD (ref.json) has no sweep tables"), std::string::npos) << md;
+}
+
+// The Mathieu verdict is compared (it was not): stable exactly, the largest multiplier within T.
+TEST(ReportDiff, TheMathieuVerdictIsComparedInDetails) {
+  nlohmann::json a = base, b = base;
+  a["controllers"]["pd"]["mathieu"] = {{"stable", true}, {"max_multiplier", 0.95}};
+  b["controllers"]["pd"]["mathieu"] = {{"stable", true}, {"max_multiplier", 0.955}};
+  EXPECT_EQ(diff_reports(side("a", a), side("b", b), 0.01).kind("details")->state(), DiffState::within);
+  b["controllers"]["pd"]["mathieu"] = {{"stable", false}, {"max_multiplier", 1.2}};
+  const ReportDiff d = diff_reports(side("a", a), side("b", b), 0.01);
+  EXPECT_EQ(d.kind("details")->state(), DiffState::changed);
+  EXPECT_EQ(d.kind("details")->changes(), 2);
+  b["controllers"]["pd"].erase("mathieu");
+  const std::vector<std::string> uncompared = diff_reports(side("a", a), side("b", b), 0.01).uncompared();
+  EXPECT_NE(std::find(uncompared.begin(), uncompared.end(), "details"), uncompared.end());
 }
 
 // The causes first: an override, a study key, the numerics revision, the commit.
@@ -311,7 +331,8 @@ TEST(ReportDiff, LoadsAFolderOrASummaryAndRejectsWhatIsNotAReport) {
 }  // namespace whirl
 
 // The section-point drift is the Hausdorff distance, exactly as the pairwise definition gives it, on point
-// sets of every shape (duplicates, one point, a line, a cloud); 200000 points a side take well under a second.
+// sets of every shape (duplicates, one point, a line, a cloud); and 200000 points a side (4e10 pairs for the
+// pairwise loop) finish, with the drift the construction gives.
 TEST(ReportDiff, SectionPointDistanceIsTheHausdorffDistance) {
   const auto brute = [](const std::vector<std::array<double, 2>>& a, const std::vector<std::array<double, 2>>& b) {
     const auto directed = [](const auto& from, const auto& to) {
