@@ -45,10 +45,16 @@ bool reached(const RampOutcome& o, double Omega) {
   return o.to > o.from ? Omega >= o.from && Omega <= end : Omega <= o.from && Omega >= end;
 }
 
-void compare_with_branch(RampOutcome& o, const ChainResult& chain, double tolerance) {
+}  // namespace
+
+void compare_ramp_with_branch(RampOutcome& o, const ChainResult& chain, double tolerance) {
+  o.branch.clear();
+  o.left_branch_Omega.reset();
   std::vector<const SpeedResult*> speeds;
   for (const SpeedResult& s : chain.speeds) speeds.push_back(&s);
-  if (o.to < o.from) std::reverse(speeds.begin(), speeds.end());  // in the ramp's order
+  std::stable_sort(speeds.begin(), speeds.end(), [&](const SpeedResult* a, const SpeedResult* b) {
+    return o.to > o.from ? a->Omega < b->Omega : a->Omega > b->Omega;  // in the ramp's order
+  });
   for (const SpeedResult* s : speeds) {
     if (!reached(o, s->Omega)) continue;
     RampBranchPoint p;
@@ -64,8 +70,6 @@ void compare_with_branch(RampOutcome& o, const ChainResult& chain, double tolera
     o.branch.push_back(p);
   }
 }
-
-}  // namespace
 
 double ramp_periods(double from, double to, double rate) {
   return std::abs(to * to - from * from) / (2.0 * rate) / two_pi;
@@ -151,6 +155,26 @@ std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int sam
   return out;
 }
 
+RampOutcome ramp_from_settled(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
+                              double rate, const SpeedResult& settled, const RunupSettings& settings) {
+  RampOutcome o;
+  const ResponseKind kind = settled.classification.response.kind;
+  if (kind == ResponseKind::struck_stator || kind == ResponseKind::diverged || kind == ResponseKind::unresolved) {
+    o.from = from;
+    o.to = to;
+    o.rate = rate;
+    o.duration = std::abs(to - from) / rate;
+    o.verdict = "struck-at-start";
+    o.outcome = kind == ResponseKind::struck_stator ? Outcome::struck_stator : Outcome::diverged;
+    o.stats = settled.stats;
+  } else {
+    o = run_ramp(rotor, gains, from, to, rate, settled.final_state, settings.sweep.simulation.section_phase, settings);
+  }
+  o.start_class = settled.classification.response;
+  o.start_radius = settled.max_radius;
+  return o;
+}
+
 std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
                                    const std::vector<double>& rates, const RunupSettings& settings) {
   const SpeedResult settled = settle_at(rotor, gains, from, settings.sweep);
@@ -166,23 +190,8 @@ std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGai
   }
   std::vector<RampOutcome> outcomes;
   for (double rate : rates) {
-    RampOutcome o;
-    const ResponseKind kind = settled.classification.response.kind;
-    if (kind == ResponseKind::struck_stator || kind == ResponseKind::diverged || kind == ResponseKind::unresolved) {
-      o.from = from;
-      o.to = to;
-      o.rate = rate;
-      o.duration = std::abs(to - from) / rate;
-      o.verdict = "struck-at-start";
-      o.outcome = kind == ResponseKind::struck_stator ? Outcome::struck_stator : Outcome::diverged;
-      o.stats = settled.stats;
-    } else {
-      o = run_ramp(rotor, gains, from, to, rate, settled.final_state, settings.sweep.simulation.section_phase,
-                   settings);
-      if (chain) compare_with_branch(o, *chain, settings.branch_tolerance);
-    }
-    o.start_class = settled.classification.response;
-    o.start_radius = settled.max_radius;
+    RampOutcome o = ramp_from_settled(rotor, gains, from, to, rate, settled, settings);
+    if (chain && o.verdict != "struck-at-start") compare_ramp_with_branch(o, *chain, settings.branch_tolerance);
     outcomes.push_back(std::move(o));
   }
   return outcomes;

@@ -86,6 +86,16 @@ struct ShortTimeSpectrum {
 };
 std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period, int window_periods);
 
+// One ramp from the attractor `settled` at `from` (settle_at); "struck-at-start", nothing ramped, when that
+// strikes the stator, diverged or is unresolved.
+RampOutcome ramp_from_settled(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
+                              double rate, const SpeedResult& settled, const RunupSettings& settings);
+
+// Compare a ramp with a chain of steady states (`chain`, any direction): fills `branch` and `left_branch_Omega`
+// at the chain's speeds the ramp reached, in the ramp's order; off the branch where the radii differ by more than
+// `tolerance` of the steady one or where the steady state strikes the stator.
+void compare_ramp_with_branch(RampOutcome& ramp, const ChainResult& chain, double tolerance);
+
 // Settle at `from` once, then one ramp per rate (and, with branch_speeds, one steady chain to compare with).
 std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
                                    const std::vector<double>& rates, const RunupSettings& settings);

@@ -9,6 +9,7 @@
 #include "figure/transient_figures.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "report/transient_stage.hpp"
 
 #include <sstream>
 #include "study/run_settings.hpp"
@@ -64,9 +65,10 @@ int run_drop_command(const DropOptions& options) {
     std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << omega << ")\n";
     return 2;
   }
-  if (const auto problem = drop_gravity_problem(study.rotor.W)) {
+  const RotorParams rotor = drop_rotor(study, spec);  // under drop.W when the study sets it
+  if (const auto problem = drop_gravity_problem(rotor.W)) {
     std::cerr << options.study << ": model.W must be " << *problem << " (got " << study.rotor.W
-              << "); set [model] W or --set model.W=…\n";
+              << "); set [model] W, drop.W or --set model.W=…\n";
     return 2;
   }
   if (const auto problem = drop_coast_problem(omega, spec.deceleration, spec.duration)) {
@@ -84,7 +86,7 @@ int run_drop_command(const DropOptions& options) {
   settings.deceleration = spec.deceleration;
   settings.samples_per_period = spec.samples_per_period;
   settings.keep_history = options.format == "csv" || folder.wanted();
-  const DropOutcome outcome = run_drop(study.rotor, controller->gains, settings);
+  const DropOutcome outcome = run_drop(rotor, controller->gains, settings);
   const std::string json = drop_json(controller->name, outcome).dump(2) + "\n";
   folder.publish(study.name,
                  [&](const std::filesystem::path& dir) { write_drop_files(dir, study, *controller, outcome, json); });

@@ -179,7 +179,8 @@ int run_runup_command(const RunupOptions& options) {
     branch_speeds = std::max(branch_speeds, plan.branch_speeds);
   }
   nlohmann::json all = nlohmann::json::array();
-  for (const RampOutcome& o : outcomes) all.push_back(ramp_json(controller->name, o));
+  for (const RampOutcome& o : outcomes)
+    all.push_back(ramp_json(controller->name, o, study.units ? &*study.units : nullptr));
   const std::string json = nlohmann::json{{"controller", controller->name}, {"ramps", all}}.dump(2) + "\n";
   if (folder.wanted()) {
     const std::vector<SteadyRadius> steady =

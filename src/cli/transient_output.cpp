@@ -1,7 +1,6 @@
 #include "cli/transient_output.hpp"
 
 #include <cmath>
-
 #include <optional>
 
 #include "render/output_file.hpp"
@@ -18,7 +17,7 @@ nlohmann::json stats_json(const IntegrationStats& s) {
 
 }  // namespace
 
-nlohmann::json ramp_json(const std::string& controller, const RampOutcome& o) {
+nlohmann::json ramp_json(const std::string& controller, const RampOutcome& o, const PhysicalUnits* units) {
   nlohmann::json branch = nlohmann::json::array();
   for (const RampBranchPoint& p : o.branch)
     branch.push_back({{"omega", p.Omega},
@@ -26,32 +25,38 @@ nlohmann::json ramp_json(const std::string& controller, const RampOutcome& o) {
                       {"steady_max_radius", p.steady_radius},
                       {"ramp_max_radius", p.ramp_radius},
                       {"on_branch", p.on_branch}});
-  return {{"controller", controller},
-          {"from", o.from},
-          {"to", o.to},
-          {"rate", o.rate},
-          {"direction", o.to > o.from ? "run-up" : "coast-down"},
-          {"verdict", o.verdict},
-          {"duration", o.duration},
-          {"end_tau", o.end_tau},
-          {"strike_tau", number_or_null(o.strike_tau)},
-          {"strike_omega", number_or_null(o.strike_Omega)},
-          {"first_contact_tau", number_or_null(o.first_contact_tau)},
-          {"first_contact_omega", number_or_null(o.first_contact_Omega)},
-          {"max_radius", o.max_radius},
-          {"max_radius_tau", number_or_null(o.max_radius_tau)},
-          {"max_radius_omega", number_or_null(o.max_radius_Omega)},
-          {"contact_time", o.contact_time},
-          {"contacts", o.contacts},
-          {"max_contact_force", o.max_contact_force},
-          {"max_contact_force_omega", number_or_null(o.max_contact_force_Omega)},
-          {"start_class", o.start_class.label()},
-          {"start_max_radius", o.start_radius},
-          {"left_branch_omega", o.left_branch_Omega ? nlohmann::json(*o.left_branch_Omega) : nlohmann::json()},
-          {"branch", branch},
-          {"history_rows", o.history.size()},
-          {"seconds", o.seconds},
-          {"stats", stats_json(o.stats)}};
+  nlohmann::json j = {
+      {"controller", controller},
+      {"from", o.from},
+      {"to", o.to},
+      {"rate", o.rate},
+      {"direction", o.to > o.from ? "run-up" : "coast-down"},
+      {"verdict", o.verdict},
+      {"duration", o.duration},
+      {"end_tau", o.end_tau},
+      {"strike_tau", number_or_null(o.strike_tau)},
+      {"strike_omega", number_or_null(o.strike_Omega)},
+      {"first_contact_tau", number_or_null(o.first_contact_tau)},
+      {"first_contact_omega", number_or_null(o.first_contact_Omega)},
+      {"max_radius", o.max_radius},
+      {"max_radius_tau", number_or_null(o.max_radius_tau)},
+      {"max_radius_omega", number_or_null(o.max_radius_Omega)},
+      {"contact_time", o.contact_time},
+      {"contacts", o.contacts},
+      {"max_contact_force", o.max_contact_force},
+      {"max_contact_force_omega", number_or_null(o.max_contact_force_Omega)},
+      {"start_class", o.start_class.label()},
+      {"start_max_radius", o.start_radius},
+      {"left_branch_omega", o.left_branch_Omega ? nlohmann::json(*o.left_branch_Omega) : nlohmann::json()},
+      {"branch", branch},
+      {"history_rows", o.history.size()},
+      {"seconds", o.seconds},
+      {"stats", stats_json(o.stats)}};
+  if (units) {
+    j["rate_rpm_per_s"] = units->rpm_per_second(o.rate);
+    j["strike_rpm"] = number_or_null(std::isfinite(o.strike_Omega) ? units->rpm(o.strike_Omega) : o.strike_Omega);
+  }
+  return j;
 }
 
 nlohmann::json drop_json(const std::string& controller, const DropOutcome& o) {

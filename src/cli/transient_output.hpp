@@ -12,10 +12,13 @@
 
 #include "analysis/drop.hpp"
 #include "analysis/runup.hpp"
+#include "model/units.hpp"
 
 namespace whirl::cli {
 
-nlohmann::json ramp_json(const std::string& controller, const RampOutcome& outcome);
+// With `units`, the rate in rpm/s and the strike speed in rpm too (rate_rpm_per_s, strike_rpm).
+nlohmann::json ramp_json(const std::string& controller, const RampOutcome& outcome,
+                         const PhysicalUnits* units = nullptr);
 nlohmann::json drop_json(const std::string& controller, const DropOutcome& outcome);
 
 // --out DIR, whirl's own folder as for `whirl map` (report/publish.hpp): checked before any computation, then

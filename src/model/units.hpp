@@ -41,6 +41,10 @@ struct PhysicalUnits {
   double amperes(double i) const { return i * current_scale(); }
   double watts(double P) const { return P * power_scale(); }
 
+  // A speed ramp's rate: dΩ/dτ → rpm/s (dω/dt = R ω_n² rad/s², × 60/2π) and back.
+  double rpm_per_second(double rate) const { return rate * omega_n * rpm_scale(); }
+  double rate_from_rpm_per_second(double rpm_s) const { return rpm_s / (omega_n * rpm_scale()); }
+
   double Omega_from_rpm(double rpm_value) const { return rpm_value / rpm_scale(); }
   double x_from_micrometres(double um) const { return um / micrometre_scale(); }
   double tau_from_seconds(double s) const { return s / time_scale(); }

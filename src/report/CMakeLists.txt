@@ -5,6 +5,9 @@ add_library(whirl_report STATIC
   cache.cpp
   strike_trace.cpp
   runs.cpp
+  transient_stage.cpp
+  transients.cpp
+  units_text.cpp
   envelope.cpp
   verdict.cpp
   paper_figures.cpp

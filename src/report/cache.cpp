@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <type_traits>
 
 #include "render/output_file.hpp"
@@ -297,6 +298,127 @@ ChainResult chain_from_cache(const nlohmann::json& j, const ChainSpec& spec, Ons
   onset.after = {static_cast<ResponseKind>(o.at(4).get<int>()), o.at(5).get<int>()};
   onset.bisection_steps = o.at(6);
   return chain;
+}
+
+nlohmann::json transient_key_json(const RunupSettings& settings) { return key_json(settings); }
+nlohmann::json transient_key_json(const DropSettings& settings) { return key_json(settings); }
+
+namespace {
+
+nlohmann::json class_json(const ResponseClass& c) { return {static_cast<int>(c.kind), c.period}; }
+ResponseClass class_of(const nlohmann::json& j) {
+  return {static_cast<ResponseKind>(j.at(0).get<int>()), j.at(1).get<int>()};
+}
+
+nlohmann::json history_json(const std::vector<HistorySample>& history) {
+  std::vector<double> flat;
+  flat.reserve(history.size() * 7);
+  for (const HistorySample& h : history)
+    flat.insert(flat.end(), {h.tau, h.Omega, h.s[0], h.s[1], h.s[2], h.s[3], h.contact_force});
+  return flat;
+}
+std::vector<HistorySample> history_of(const nlohmann::json& j) {
+  const std::vector<double> flat = j.get<std::vector<double>>();
+  if (flat.size() % 7 != 0) throw std::runtime_error("history of " + std::to_string(flat.size()) + " numbers");
+  std::vector<HistorySample> out(flat.size() / 7);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double* v = &flat[7 * i];
+    out[i] = {v[0], v[1], State(v[2], v[3], v[4], v[5]), v[6]};
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json ramp_to_cache(const RampOutcome& o) {
+  return {{"ends", {o.from, o.to, o.rate}},
+          {"verdict", o.verdict},
+          {"outcome", static_cast<int>(o.outcome)},
+          {"times",
+           {o.duration, o.end_tau, real_json(o.strike_tau), real_json(o.strike_Omega), real_json(o.first_contact_tau),
+            real_json(o.first_contact_Omega)}},
+          {"radius", {o.max_radius, real_json(o.max_radius_tau), real_json(o.max_radius_Omega)}},
+          {"contact", {o.contact_time, o.contacts, o.max_contact_force, real_json(o.max_contact_force_Omega)}},
+          {"start", {class_json(o.start_class), o.start_radius}},
+          {"envelope_omega", o.envelope_Omega},
+          {"envelope_radius", o.envelope_radius},
+          {"stats", stats_cache(o.stats)},
+          {"seconds", o.seconds}};
+}
+
+RampOutcome ramp_from_cache(const nlohmann::json& j) {
+  RampOutcome o;
+  const auto& ends = j.at("ends");
+  o.from = ends.at(0), o.to = ends.at(1), o.rate = ends.at(2);
+  o.verdict = j.at("verdict");
+  o.outcome = static_cast<Outcome>(j.at("outcome").get<int>());
+  const auto& t = j.at("times");
+  o.duration = t.at(0), o.end_tau = t.at(1);
+  o.strike_tau = real_of(t.at(2)), o.strike_Omega = real_of(t.at(3));
+  o.first_contact_tau = real_of(t.at(4)), o.first_contact_Omega = real_of(t.at(5));
+  const auto& r = j.at("radius");
+  o.max_radius = r.at(0), o.max_radius_tau = real_of(r.at(1)), o.max_radius_Omega = real_of(r.at(2));
+  const auto& c = j.at("contact");
+  o.contact_time = c.at(0), o.contacts = c.at(1), o.max_contact_force = c.at(2);
+  o.max_contact_force_Omega = real_of(c.at(3));
+  o.start_class = class_of(j.at("start").at(0));
+  o.start_radius = j.at("start").at(1);
+  o.envelope_Omega = j.at("envelope_omega").get<std::vector<double>>();
+  o.envelope_radius = j.at("envelope_radius").get<std::vector<double>>();
+  if (o.envelope_Omega.size() != o.envelope_radius.size()) throw std::runtime_error("envelope lengths differ");
+  o.stats = stats_of(j.at("stats"));
+  o.seconds = j.at("seconds");
+  return o;
+}
+
+nlohmann::json drop_to_cache(const DropOutcome& o) {
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const ContactInterval& c : o.contacts) contacts.push_back({c.start, c.end, c.max_force, c.impact_speed});
+  return {{"settings", {o.Omega, o.tau_drop, o.duration, o.deceleration}},
+          {"supply", o.supply},
+          {"outcome", static_cast<int>(o.outcome)},
+          {"impact", {real_json(o.first_impact_tau), real_json(o.first_impact_speed), real_json(o.first_impact_force)}},
+          {"force", {o.max_contact_force, real_json(o.max_contact_force_tau)}},
+          {"bounces", o.bounces},
+          {"times", {real_json(o.sustained_contact_tau), real_json(o.end_tau)}},
+          {"settled",
+           {o.contact_fraction, o.angular_momentum, real_json(o.whirl_frequency), real_json(o.mean_whirl_rate),
+            o.window_turns}},
+          {"whirl_direction", o.whirl_direction},
+          {"settled_state", o.settled_state},
+          {"max_radius", o.max_radius},
+          {"contacts", contacts},
+          {"start_class", class_json(o.start_class)},
+          {"history", history_json(o.history)},
+          {"stats", stats_cache(o.stats)},
+          {"seconds", o.seconds}};
+}
+
+DropOutcome drop_from_cache(const nlohmann::json& j) {
+  DropOutcome o;
+  const auto& s = j.at("settings");
+  o.Omega = s.at(0), o.tau_drop = s.at(1), o.duration = s.at(2), o.deceleration = s.at(3);
+  o.supply = j.at("supply");
+  o.outcome = static_cast<Outcome>(j.at("outcome").get<int>());
+  const auto& i = j.at("impact");
+  o.first_impact_tau = real_of(i.at(0)), o.first_impact_speed = real_of(i.at(1)),
+  o.first_impact_force = real_of(i.at(2));
+  o.max_contact_force = j.at("force").at(0), o.max_contact_force_tau = real_of(j.at("force").at(1));
+  o.bounces = j.at("bounces");
+  o.sustained_contact_tau = real_of(j.at("times").at(0)), o.end_tau = real_of(j.at("times").at(1));
+  const auto& w = j.at("settled");
+  o.contact_fraction = w.at(0), o.angular_momentum = w.at(1), o.whirl_frequency = real_of(w.at(2));
+  o.mean_whirl_rate = real_of(w.at(3)), o.window_turns = w.at(4);
+  o.whirl_direction = j.at("whirl_direction");
+  o.settled_state = j.at("settled_state");
+  o.max_radius = j.at("max_radius");
+  for (const auto& c : j.at("contacts"))
+    o.contacts.push_back({c.at(0).get<double>(), c.at(1).get<double>(), c.at(2).get<double>(), c.at(3).get<double>()});
+  o.start_class = class_of(j.at("start_class"));
+  o.history = history_of(j.at("history"));
+  o.stats = stats_of(j.at("stats"));
+  o.seconds = j.at("seconds");
+  return o;
 }
 
 }  // namespace whirl

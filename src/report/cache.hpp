@@ -14,7 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/attractor_census.hpp"
+#include "analysis/drop.hpp"
 #include "analysis/onset.hpp"
+#include "analysis/runup.hpp"
 #include "analysis/sweep.hpp"
 
 namespace whirl {
@@ -78,10 +80,22 @@ nlohmann::json inputs_json(const RotorParams& rotor, const ControllerGains& gain
 // Every field of the census settings (cache_fields.hpp), with the batch size the results depend on.
 nlohmann::json census_key_json(const CensusSettings& settings);
 
+// Every field of a run-up's and a drop's settings (cache_fields.hpp), the sweep settings of their settle
+// included: with the model, the gains and the ramp's ends and rate they make a transient entry's key.
+nlohmann::json transient_key_json(const RunupSettings& settings);
+nlohmann::json transient_key_json(const DropSettings& settings);
+
 // Exact round trips (doubles as binary CBOR) of what the report needs from the analysis.
 nlohmann::json speed_to_cache(const SpeedResult& speed);
 SpeedResult speed_from_cache(const nlohmann::json& j);
 nlohmann::json chain_to_cache(const ChainResult& chain, const Onset& onset);
 ChainResult chain_from_cache(const nlohmann::json& j, const ChainSpec& spec, Onset& onset);
+// A ramp's outcome without its history (the report keeps the per-period envelope, not the rows) and without
+// the branch comparison (made afterwards against the report's own sweep); a drop's outcome with its history
+// (the drop figures draw it) and contacts.
+nlohmann::json ramp_to_cache(const RampOutcome& ramp);
+RampOutcome ramp_from_cache(const nlohmann::json& j);
+nlohmann::json drop_to_cache(const DropOutcome& drop);
+DropOutcome drop_from_cache(const nlohmann::json& j);
 
 }  // namespace whirl

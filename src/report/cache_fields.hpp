@@ -8,6 +8,8 @@
 #include <type_traits>
 
 #include "analysis/attractor_census.hpp"
+#include "analysis/drop.hpp"
+#include "analysis/runup.hpp"
 #include "analysis/sweep.hpp"
 #include "model/params.hpp"
 
@@ -139,6 +141,32 @@ void for_each_field(S& s, Visit&& visit) {
   visit("keep_series", s.keep_series);
   visit("continue_periodic", s.continue_periodic);
   visit("continuation_pairs", s.continuation_pairs);
+}
+
+template <class S, class Visit>
+requires std::is_same_v<std::remove_const_t<S>, RunupSettings>
+void for_each_field(S& s, Visit&& visit) {
+  static_assert(field_count<RunupSettings> == 5, "a new RunupSettings field must be visited (and so keyed) here");
+  visit("sweep", s.sweep);
+  visit("samples_per_period", s.samples_per_period);
+  visit("branch_speeds", s.branch_speeds);
+  visit("branch_tolerance", s.branch_tolerance);
+  visit("keep_history", s.keep_history);
+}
+
+template <class S, class Visit>
+requires std::is_same_v<std::remove_const_t<S>, DropSettings>
+void for_each_field(S& s, Visit&& visit) {
+  static_assert(field_count<DropSettings> == 9, "a new DropSettings field must be visited (and so keyed) here");
+  visit("sweep", s.sweep);
+  visit("Omega", s.Omega);
+  visit("tau_drop", s.tau_drop);
+  visit("duration", s.duration);
+  visit("supply", s.supply);
+  visit("deceleration", s.deceleration);
+  visit("samples_per_period", s.samples_per_period);
+  visit("settle_fraction", s.settle_fraction);
+  visit("keep_history", s.keep_history);
 }
 
 // A struct that has a for_each_field visitor (the recursion's test for "visit my fields too").

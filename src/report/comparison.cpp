@@ -280,6 +280,7 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
   }
   cmp.paper_figures = answer_paper_figures(study, results, cmp.claims);
   cmp.map_attribution = attribute_from_maps(study, results.maps);
+  cmp.transients = transient_report(study, results);
   cmp.findings = word_findings(gather_facts(study, cmp));
   return cmp;
 }

@@ -13,6 +13,7 @@
 #include "report/map_stage.hpp"
 #include "report/paper_figures.hpp"
 #include "report/runs.hpp"
+#include "report/transients.hpp"
 #include "report/verdict.hpp"
 #include "study/study.hpp"
 
@@ -58,6 +59,7 @@ struct Comparison {                     // filled by report/comparison.cpp
   std::vector<ControllerEnvelope> envelope;       // one per controller, study order
   std::vector<PaperFigureAnswer> paper_figures;   // one per [[paper.figures]] entry
   std::optional<MapAttribution> map_attribution;  // what moves the onset, from the study's [[map]]s
+  TransientReport transients;                     // the run-ups and the drop, in words (report/transients.cpp)
   std::vector<Finding> findings;                  // ranked, at most six
 };
 

@@ -190,6 +190,8 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
     facts.claims = t;
   }
   facts.hysteresis = hysteresis_fact(c);
+  if (!c.transients.empty())
+    facts.transients = TransientFact{c.transients.finding, c.transients.drop ? c.transients.drop->sentence : ""};
   return facts;
 }
 
@@ -460,10 +462,14 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   std::vector<Finding> in_order;  // kind order: the review's reading order when nothing contradicts the paper
   if (facts.envelope) in_order.push_back(envelope_finding(*facts.envelope));
   if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
+  if (facts.transients && !facts.transients->runup.empty())
+    in_order.push_back({"runup", FindingStatus::beyond_paper, facts.transients->runup, nlohmann::json::object()});
   if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
   if (facts.maps) in_order.push_back(map_finding(*facts.maps));
   if (facts.strike) in_order.push_back(strike_finding(*facts.strike));
   if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
+  if (facts.transients && !facts.transients->drop.empty())
+    in_order.push_back({"drop", FindingStatus::beyond_paper, facts.transients->drop, nlohmann::json::object()});
   if (facts.claims) in_order.push_back(claims_finding(*facts.claims));
   if (facts.hysteresis) in_order.push_back(hysteresis_finding(*facts.hysteresis));
   std::vector<Finding> ranked;
@@ -476,6 +482,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   };
   take([](const Finding& f) { return f.id == "operating-envelope"; });
   take([](const Finding& f) { return f.id == "onset-delay"; });
+  take([](const Finding& f) { return f.id == "runup"; });
   take([](const Finding& f) { return f.status == FindingStatus::differs; });
   take([](const Finding&) { return true; });
   if (ranked.size() > max_findings) ranked.resize(max_findings);

@@ -23,7 +23,7 @@ const char* to_string(FindingStatus status);  // "reproduced", "partly reproduce
 
 struct Finding {
   // stable: "operating-envelope", "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed",
-  // "claims", "hysteresis"
+  // "claims", "hysteresis", "runup", "drop"
   std::string id;
   FindingStatus status = FindingStatus::beyond_paper;
   std::string sentence;
@@ -103,6 +103,10 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   OnsetDriver verdict = OnsetDriver::both;
 };
 
+struct TransientFact {      // the run-ups' critical rates and the drop, worded once in report/transients.cpp
+  std::string runup, drop;  // empty: the study ran none
+};
+
 struct FindingFacts {                    // filled by gather_facts; any may be absent for a study that lacks it
   std::optional<EnvelopeFact> envelope;  // with it, the sweep's strike band is not a finding (it is the start rule's)
   std::optional<DelayFact> delay;
@@ -112,14 +116,16 @@ struct FindingFacts {                    // filled by gather_facts; any may be a
   std::optional<DetailFact> detail;
   std::optional<ClaimTally> claims;
   std::optional<HysteresisFact> hysteresis;
+  std::optional<TransientFact> transients;
 };
 
 FindingFacts gather_facts(const Study& study, const Comparison& comparison);
 
 // Ranked: where the machine may not run (the census envelope) first, because a design decision hinges on it;
-// then the headline (the onset delay); then whatever contradicts the paper, because a review
-// must see disagreements before agreements; then the mean-gain split, what the maps say moves the onset,
-// the strike band, the detail speed, the claims and the hysteresis, in that order. At most max_findings.
+// then the headline (the onset delay); then whether a run-up gets through (the critical rates); then whatever
+// contradicts the paper, because a review must see disagreements before agreements; then the mean-gain split, what the
+// maps say moves the onset, the strike band, the detail speed, the drop, the claims and the hysteresis, in that order.
+// At most max_findings.
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings = 6);
 
 }  // namespace whirl

@@ -210,8 +210,9 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
       "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
   std::optional<SheetBlock> blocks[] = {
-      findings_block(cmp),      census_block(cmp), envelope_block(cmp),      hysteresis_block(cmp),
-      onsets_block(study, cmp), claims_block(cmp), paper_figures_block(cmp), left_out_block(study, left_out)};
+      findings_block(cmp),   census_block(cmp),        envelope_block(cmp),
+      hysteresis_block(cmp), onsets_block(study, cmp), transient_sheet_block(cmp.transients),
+      claims_block(cmp),     paper_figures_block(cmp), left_out_block(study, left_out)};
   for (std::optional<SheetBlock>& b : blocks)
     if (b) sheet.blocks.push_back(std::move(*b));
   return sheet;

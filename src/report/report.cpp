@@ -99,6 +99,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds["total"] = total.seconds();
   nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
   summary_object["bearing"] = machine_summary(study, machine);
+  summary_object["transients"] = transient_summary(comparison.transients);
   const std::string summary = summary_object.dump(2) + "\n";
   write_output_file(staging.path() / "summary.json", summary);
   write_output_file(staging.path() / "summary.md", summary_markdown(summary_object));
@@ -106,6 +107,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   write_output_file(staging.path() / "study.toml", study.text);
   nlohmann::json page = page_context(study, results, comparison, figures, provenance, summary);
   page["machine"] = machine_context(study, machine, machine_data);
+  if (!comparison.transients.empty()) page["transients"] = transient_context(comparison.transients);
   const std::string html = render_report_html(page, templates);
   write_output_file(staging.path() / "index.html", html);
   // The marker goes last: a folder that has it is a complete report.

@@ -380,7 +380,14 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
   run_mathieu_stage(study, options, results.controllers);
   results.seconds["mathieu"] = stage.lap();
   run_stability_stage(study, options, results.controllers);
-  results.seconds["stability"] = stage.seconds();
+  results.seconds["stability"] = stage.lap();
+  if (!study.runups.empty() || study.drop) {
+    results.transients = run_transient_stage(study, options.threads, cache, [&](int done, int total) {
+      if (options.progress) options.progress("transients", done, total);
+    });
+    results.seconds["transients"] = stage.lap();
+    results.cached["transients"] = {results.transients.cached, results.transients.entries};
+  }
   results.cache_hits = cache.hits();
   results.cache_discarded = cache.discarded();
   results.cache_discard_reason = cache.first_discard_reason();

@@ -17,6 +17,7 @@
 #include "report/census_output.hpp"
 #include "report/map_output.hpp"
 #include "report/strike_trace.hpp"
+#include "report/transient_stage.hpp"
 #include "study/study.hpp"
 
 namespace whirl {
@@ -63,6 +64,7 @@ struct ControllerResults {  // filled by report/runs.cpp, one per study controll
 struct StudyResults {                          // filled by report/runs.cpp
   std::vector<ControllerResults> controllers;  // in the study's order
   std::vector<MapResult> maps;                 // the study's [[map]]s, in its order (report/map_stage.cpp)
+  TransientRuns transients;                    // the study's [[runup]]s and [drop] (report/transient_stage.cpp)
   std::map<std::string, double> seconds;       // wall time per stage
   int threads = 1;
   int cache_hits = 0;

@@ -657,9 +657,9 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   read_paper(top, study);
   read_maps(top, study);
   read_attractors(top, study);
+  read_units(top, study);  // before the run-ups: a rate may be given in rpm/s
   read_runups(top, study);
   read_drop(top, study);
-  read_units(top, study);
   read_standards(top, study);
   return study;
 }

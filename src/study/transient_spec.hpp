@@ -28,6 +28,9 @@ struct DropSpec {
   bool bias_on = false;       // bias = "on": only the control current is cut
   double deceleration = 0.0;  // −dΩ/dτ after the drop
   int samples_per_period = 16;
+  // Gravity during the drop (and the settle before it) when it differs from model.W: a study of a vertical
+  // shaft (W = 0) drops the same machine laid horizontal. None: model.W.
+  std::optional<double> W;
 };
 
 // What is wrong with a ramp from `from` to `to` at `rate` under `step_budget`, as the requirement the

@@ -83,9 +83,14 @@ TEST_F(TransientStudy, BadRampsAreRefusedAtTheirValue) {
 TEST_F(TransientStudy, BadDropsAreRefusedAtTheirValue) {
   EXPECT_EQ(error_of(pd + "[drop]\nomega = 0.3\n"),
             "FILE:5:1: model.W must be > 0 for a drop (the rotor falls onto the auxiliary bearing under gravity W) "
-            "(got 0, the default)");
+            "(got 0, the default; or set drop.W, the gravity of the drop alone)");
   EXPECT_EQ(error_of(pd + "[model]\nW = 0\n[drop]\nomega = 0.3\n"),
             "FILE:6:5: model.W must be > 0 for a drop (the rotor falls onto the auxiliary bearing under gravity W) "
+            "(got 0; or set drop.W, the gravity of the drop alone)");
+  // drop.W: the drop's own gravity (a vertical-shaft study dropping the machine laid horizontal), > 0 itself.
+  EXPECT_EQ(error_of(pd + "[model]\nW = 0\n[drop]\nomega = 0.3\nW = 0.1\n"), "no error");
+  EXPECT_EQ(error_of(pd + "[drop]\nW = 0\n"),
+            "FILE:6:5: drop.W must be > 0 for a drop (the rotor falls onto the auxiliary bearing under gravity W) "
             "(got 0)");
   const std::string grav = pd + "[model]\nW = 0.05\n[drop]\n";
   EXPECT_EQ(error_of(grav + "tau = -1\n"), "FILE:8:7: drop.tau must be ≥ 0 (got -1)");

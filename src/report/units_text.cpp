@@ -1,0 +1,58 @@
+#include "report/units_text.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "base/number_text.hpp"
+
+namespace whirl {
+
+std::string three_digits(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "∞" : "—";
+  const double a = std::fabs(v);
+  if (a == 0.0) return "0";
+  if (a >= 1000.0) return digit_groups(static_cast<long long>(std::llround(v)));
+  const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 8);
+  return fixed(v, decimals);
+}
+
+std::string speed_text(double Omega, const std::optional<PhysicalUnits>& u, int decimals) {
+  std::string t = fixed(Omega, decimals);
+  if (u) t += " (" + digit_groups(std::llround(u->rpm(Omega))) + " rpm)";
+  return t;
+}
+
+std::string speed_band_text(double from, double to, const std::optional<PhysicalUnits>& u, int decimals) {
+  const bool one = fixed(from, decimals) == fixed(to, decimals);
+  std::string t = one ? fixed(from, decimals) : fixed(from, decimals) + "–" + fixed(to, decimals);
+  if (u)
+    t += one ? " (" + digit_groups(std::llround(u->rpm(from))) + " rpm)"
+             : " (" + digit_groups(std::llround(u->rpm(from))) + "–" + digit_groups(std::llround(u->rpm(to))) + " rpm)";
+  return t;
+}
+
+std::string rate_text(double rate, const std::optional<PhysicalUnits>& u) {
+  std::string t = decimal_text(rate);
+  if (u) t += " (" + three_digits(u->rpm_per_second(rate)) + " rpm/s)";
+  return t;
+}
+
+std::string length_text(double x, const std::optional<PhysicalUnits>& u) {
+  std::string t = three_digits(x);
+  if (u) t += " (" + three_digits(u->micrometres(x)) + " µm)";
+  return t;
+}
+
+std::string force_text(double F, const std::optional<PhysicalUnits>& u) {
+  std::string t = three_digits(F);
+  if (u) t += " (" + three_digits(u->newtons(F)) + " N)";
+  return t;
+}
+
+std::string time_text(double tau, const std::optional<PhysicalUnits>& u) {
+  std::string t = three_digits(tau);
+  if (u) t += " (" + three_digits(u->seconds(tau)) + " s)";
+  return t;
+}
+
+}  // namespace whirl
