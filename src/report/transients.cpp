@@ -165,11 +165,48 @@ std::string critical_rate_clause(const CriticalRate& c, const std::optional<Phys
   return s;
 }
 
+void bracket_rates(CriticalRate& c) {
+  std::vector<std::size_t> order(c.rates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.rates[a] < c.rates[b]; });
+  std::vector<double> rates, omegas;
+  std::vector<RampFate> fates;
+  for (std::size_t i : order)
+    rates.push_back(c.rates[i]), fates.push_back(c.fates[i]), omegas.push_back(c.all_strike_omegas[i]);
+  c.rates = rates, c.fates = fates, c.all_strike_omegas = omegas;
+  c.strike_omegas.clear();
+  for (std::size_t i = 0; i < fates.size(); ++i)
+    if (fates[i] == RampFate::strikes) c.strike_omegas.push_back(omegas[i]);
+  c.strikes_to = c.through_from = c.follows_to = c.strikes_from = nan;
+  c.monotone = true;
+  std::optional<std::size_t> first, last;
+  for (std::size_t i = 0; i < fates.size(); ++i)
+    if (fates[i] == RampFate::strikes) {
+      if (!first) first = i;
+      last = i;
+    }
+  if (first) {
+    c.strikes_from = rates[*first], c.strikes_to = rates[*last];
+    for (std::size_t i = *first; i <= *last; ++i)
+      if (fates[i] != RampFate::strikes && fates[i] != RampFate::unresolved) c.monotone = false;
+    for (std::size_t i = *last + 1; i < fates.size(); ++i)
+      if (fates[i] != RampFate::unresolved) {
+        c.through_from = rates[i];
+        break;
+      }
+    for (std::size_t i = *first; i-- > 0;)
+      if (fates[i] != RampFate::unresolved) {
+        // Below every strike: a critical rate only if it followed its branch (else it too rode through).
+        if (fates[i] == RampFate::follows) c.follows_to = rates[i];
+        break;
+      }
+  }
+}
+
 TransientReport transient_report(const Study& study, const StudyResults& results) {
   TransientReport out;
   out.units = study.units;
   const TransientRuns& runs = results.transients;
-  std::map<std::pair<std::string, std::string>, std::optional<double>> steady_strikes;
   for (const RunupRun& run : runs.runups) {
     const ControllerResults* r = nullptr;
     for (const ControllerResults& c : results.controllers)
@@ -208,43 +245,11 @@ TransientReport transient_report(const Study& study, const StudyResults& results
     it->all_strike_omegas.push_back(row.ramp.strike_Omega);
   }
   for (CriticalRate& c : out.critical) {
-    std::vector<std::size_t> order(c.rates.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c.rates[a] < c.rates[b]; });
-    std::vector<double> rates, omegas;
-    std::vector<RampFate> fates;
-    for (std::size_t i : order)
-      rates.push_back(c.rates[i]), fates.push_back(c.fates[i]), omegas.push_back(c.all_strike_omegas[i]);
-    c.rates = rates, c.fates = fates, c.all_strike_omegas = omegas;
-    for (std::size_t i = 0; i < fates.size(); ++i)
-      if (fates[i] == RampFate::strikes) c.strike_omegas.push_back(omegas[i]);
-    c.strikes_to = c.through_from = c.follows_to = c.strikes_from = nan;
-    std::optional<std::size_t> first, last;
-    for (std::size_t i = 0; i < fates.size(); ++i)
-      if (fates[i] == RampFate::strikes) {
-        if (!first) first = i;
-        last = i;
-      }
-    if (first) {
-      c.strikes_from = rates[*first], c.strikes_to = rates[*last];
-      for (std::size_t i = *first; i <= *last; ++i)
-        if (fates[i] != RampFate::strikes && fates[i] != RampFate::unresolved) c.monotone = false;
-      for (std::size_t i = *last + 1; i < fates.size(); ++i)
-        if (fates[i] != RampFate::unresolved) {
-          c.through_from = rates[i];
-          break;
-        }
-      for (std::size_t i = *first; i-- > 0;)
-        if (fates[i] != RampFate::unresolved) {
-          // Below every strike: a critical rate only if it followed its branch (else it too rode through).
-          if (fates[i] == RampFate::follows) c.follows_to = rates[i];
-          break;
-        }
-    }
+    bracket_rates(c);
     c.sentence = critical_rate_sentence(c, out.units);
     c.clause = critical_rate_clause(c, out.units);
     // Why no rate follows a branch through: the steady state itself strikes there.
-    if (first && !std::isfinite(c.follows_to)) {
+    if (std::isfinite(c.strikes_from) && !std::isfinite(c.follows_to)) {
       const ControllerResults* r = nullptr;
       for (const ControllerResults& cr : results.controllers)
         if (cr.spec.name == c.controller) r = &cr;

@@ -66,6 +66,8 @@ struct TransientReport {
 
 TransientReport transient_report(const Study& study, const StudyResults& results);
 
+// Sorts c's rates (with their fates and strike speeds) and fills the bracket and `monotone` from them.
+void bracket_rates(CriticalRate& c);
 // The critical-rate sentence for a filled CriticalRate (everything but `sentence`), exposed for tests.
 std::string critical_rate_sentence(const CriticalRate& c, const std::optional<PhysicalUnits>& units);
 std::string critical_rate_clause(const CriticalRate& c, const std::optional<PhysicalUnits>& units);

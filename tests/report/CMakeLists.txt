@@ -32,5 +32,5 @@ whirl_test(report_figures_tests
   LIBS whirl_report)
 
 whirl_test(machine_tests
-  SOURCES machine_test.cpp
+  SOURCES machine_test.cpp transients_test.cpp
   LIBS whirl_report)

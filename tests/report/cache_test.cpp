@@ -118,6 +118,36 @@ TEST(ResultCache, EveryCensusSettingChangesTheCensusKey) {
   EXPECT_EQ(census_key_json(base)["batch"], CensusSettings::batch);
 }
 
+// A run-up's and a drop's settings enter their entries' keys field by field (report/transient_stage.cpp keys
+// them with transient_key_json), the settle's sweep settings included.
+template <class Settings>
+int transient_key_leaves() {
+  const std::string base_key = ResultCache::key_of(transient_key_json(Settings{}));
+  std::set<std::string> keys{base_key};
+  for (int target = 0;; ++target) {
+    Settings probe;
+    int count = 0;
+    std::string hit;
+    auto on_leaf = [&](const std::string& path, auto& field) {
+      if (count++ == target) nudge(field), hit = path;
+    };
+    visit_leaves(probe, "transient", on_leaf);
+    if (target >= count) return count;
+    EXPECT_TRUE(keys.insert(ResultCache::key_of(transient_key_json(probe))).second) << hit << " does not enter the key";
+  }
+}
+
+TEST(ResultCache, EveryRunupAndDropSettingChangesItsKey) {
+  int sweep_leaves = 0;
+  {
+    SweepSettings probe;
+    auto count = [&](const std::string&, auto&) { ++sweep_leaves; };
+    visit_leaves(probe, "sweep", count);
+  }
+  EXPECT_EQ(transient_key_leaves<RunupSettings>(), sweep_leaves + 4);
+  EXPECT_EQ(transient_key_leaves<DropSettings>(), sweep_leaves + 8);
+}
+
 TEST(ResultCache, TheKeyChangesWhenAnyOneInputFieldChangesByItsSmallestStep) {
   const KeyInputs base;
   const std::string base_key = base.key();

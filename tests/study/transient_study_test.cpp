@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "study/study.hpp"
@@ -48,6 +49,31 @@ deceleration = 1e-4
   EXPECT_EQ(s.drop->duration, 300.0);
   EXPECT_TRUE(s.drop->bias_on);
   EXPECT_EQ(s.drop->deceleration, 1e-4);
+}
+
+// With [units] a table may give its rates in rpm/s: converted with the machine's ω_n (dω/dt = R ω_n²), exactly
+// one of rates and rates_rpm_per_s, and never without units; drop.W is the drop's own gravity.
+TEST_F(TransientStudy, RatesInRpmPerSecondNeedUnitsAndConvertWithOmegaN) {
+  const std::string units = "[units]\ng0 = 0.5e-3\nm = 10.0\ni_b = 2.0\nomega_n = 316.22776601683796\n";
+  const std::string head = pd + units + "[[runup]]\ncontroller = \"pd\"\nfrom = 0.1\nto = 2.0\n";
+  const Study s = load_study(write(head + "rates_rpm_per_s = [955, 28648]\n[drop]\nW = 0.196\n"));
+  ASSERT_TRUE(s.units);
+  const double per = s.units->omega_n * s.units->omega_n * 60.0 / (2.0 * std::numbers::pi);  // rpm/s per unit rate
+  ASSERT_EQ(s.runups[0].rates.size(), 2u);
+  EXPECT_NEAR(s.runups[0].rates[0], 955.0 / per, 1e-15);
+  EXPECT_NEAR(s.runups[0].rates[1] * per, 28648.0, 1e-9);
+  EXPECT_NEAR(s.units->rpm_per_second(s.runups[0].rates[1]), 28648.0, 1e-9);
+  ASSERT_TRUE(s.drop && s.drop->W);
+  EXPECT_EQ(*s.drop->W, 0.196);
+  EXPECT_EQ(s.rotor.W, 0.0);  // the sweeps keep the study's gravity
+  EXPECT_NE(error_of(head + "rates = [1e-3]\nrates_rpm_per_s = [955]\n")
+                .find("runup[0].rates_rpm_per_s must be given without rates"),
+            std::string::npos);
+  EXPECT_NE(error_of(pd + "[[runup]]\ncontroller = \"pd\"\nfrom = 0.1\nto = 2.0\nrates_rpm_per_s = [955]\n")
+                .find("runup[0].rates_rpm_per_s must be given with a [units] table"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "rates_rpm_per_s = [0]\n").find("runup[0].rates_rpm_per_s[0] must be > 0"),
+            std::string::npos);
 }
 
 TEST_F(TransientStudy, NoTablesNoRunsAndNoGravityNeeded) {
