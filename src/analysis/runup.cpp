@@ -27,16 +27,19 @@ std::string verdict_of(const RampOutcome& o) {
 }
 
 // The ramp's largest radius over the `span` forcing periods from the one in which it passes Omega (a period-n
-// steady state repeats over n periods).
-double ramp_radius_near(const RampOutcome& o, double Omega, int span) {
+// steady state repeats over n periods), and the speeds those periods cover (`lo`, `hi`, in either order).
+double ramp_radius_near(const RampOutcome& o, double Omega, int span, double& lo, double& hi) {
   const std::size_t n = o.envelope_radius.size();
+  lo = hi = Omega;
   if (n == 0) return 0.0;
   const bool up = o.to > o.from;
   std::size_t at = 0;
   while (at + 1 < n && (up ? o.envelope_Omega[at + 1] <= Omega : o.envelope_Omega[at + 1] >= Omega)) ++at;
-  const std::size_t hi = std::min(n - 1, at + static_cast<std::size_t>(std::max(1, span)) - 1);
+  const std::size_t last = std::min(n - 1, at + static_cast<std::size_t>(std::max(1, span)) - 1);
+  lo = o.envelope_Omega[at];
+  hi = last + 1 < n ? o.envelope_Omega[last + 1] : o.from + (up ? 1.0 : -1.0) * o.rate * o.end_tau;
   return *std::max_element(o.envelope_radius.begin() + static_cast<long>(at),
-                           o.envelope_radius.begin() + static_cast<long>(hi) + 1);
+                           o.envelope_radius.begin() + static_cast<long>(last) + 1);
 }
 
 // Whether Omega lies on the part of the ramp that was run (between from and where it ended).
@@ -55,17 +58,31 @@ void compare_ramp_with_branch(RampOutcome& o, const ChainResult& chain, double t
   std::stable_sort(speeds.begin(), speeds.end(), [&](const SpeedResult* a, const SpeedResult* b) {
     return o.to > o.from ? a->Omega < b->Omega : a->Omega > b->Omega;  // in the ramp's order
   });
+  auto agrees = [&](double ramp, double steady) {
+    return std::abs(ramp - steady) <= std::max(tolerance * steady, ramp_branch_floor);
+  };
   for (const SpeedResult* s : speeds) {
     if (!reached(o, s->Omega)) continue;
     RampBranchPoint p;
     p.Omega = s->Omega;
     p.steady = s->classification.response;
     p.steady_radius = s->max_radius;
-    p.ramp_radius = ramp_radius_near(o, s->Omega, p.steady.kind == ResponseKind::periodic ? p.steady.period : 1);
-    if (p.steady.kind == ResponseKind::struck_stator || p.steady.kind == ResponseKind::diverged)
+    double lo = 0.0, hi = 0.0;
+    p.ramp_radius =
+        ramp_radius_near(o, s->Omega, p.steady.kind == ResponseKind::periodic ? p.steady.period : 1, lo, hi);
+    if (lo > hi) std::swap(lo, hi);
+    if (p.steady.kind == ResponseKind::struck_stator || p.steady.kind == ResponseKind::diverged) {
       p.on_branch = false;  // the steady state strikes here and the ramp does not (yet): it rides through
-    else
-      p.on_branch = std::abs(p.ramp_radius - p.steady_radius) <= tolerance * p.steady_radius;
+    } else {
+      // On the branch when it agrees with the steady state at this speed or at any chain speed the same forcing
+      // periods cover (a period spans ΔΩ = 2πR/Ω, over which a steep branch changes more than the tolerance).
+      p.on_branch = agrees(p.ramp_radius, p.steady_radius);
+      for (const SpeedResult* other : speeds)
+        if (!p.on_branch && other->Omega >= lo && other->Omega <= hi &&
+            other->classification.response.kind != ResponseKind::struck_stator &&
+            other->classification.response.kind != ResponseKind::diverged)
+          p.on_branch = agrees(p.ramp_radius, other->max_radius);
+    }
     if (!p.on_branch && !o.left_branch_Omega) o.left_branch_Omega = p.Omega;
     o.branch.push_back(p);
   }

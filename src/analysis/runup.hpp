@@ -93,7 +93,10 @@ RampOutcome ramp_from_settled(const RotorParams& rotor, const ControllerGains& g
 
 // Compare a ramp with a chain of steady states (`chain`, any direction): fills `branch` and `left_branch_Omega`
 // at the chain's speeds the ramp reached, in the ramp's order; off the branch where the radii differ by more than
-// `tolerance` of the steady one or where the steady state strikes the stator.
+// `tolerance` of the steady one and by more than ramp_branch_floor, or where the steady state strikes the stator.
+// The floor keeps a small orbit's start-up transient (the tangential forcing U dΩ/dτ switched on at τ = 0 rings
+// the lightly damped rotor: 0.006 against a steady 0.003 at Ω = 0.1, paper rotor at 1e-3) off the verdict.
+inline constexpr double ramp_branch_floor = 0.02;
 void compare_ramp_with_branch(RampOutcome& ramp, const ChainResult& chain, double tolerance);
 
 // Settle at `from` once, then one ramp per rate (and, with branch_speeds, one steady chain to compare with).
