@@ -60,6 +60,26 @@ Figure sensitivity_figure(const SensitivityInput& in, Preset preset) {
   ax.y.max = top * 1.3;
   ax.x.min = 0.0;
   if (right > 0) ax.x.max = right;
+  // The ISO 14839-3 zones as bands under the curves, A (green) to D (red), each named at the left edge.
+  const double x1 = right > 0 ? right : 1.0;
+  const double edges[] = {*ax.y.min, in.zones[0], in.zones[1], in.zones[2], *ax.y.max};
+  const Colour tints[] = {palette::bluish_green.with_alpha(0.10), palette::yellow.with_alpha(0.16),
+                          palette::orange.with_alpha(0.14), palette::vermillion.with_alpha(0.12)};
+  RectSeries zones{.label = "", .rects = {}};
+  for (int i = 0; i < 4; ++i)
+    if (edges[i + 1] > edges[i]) zones.rects.push_back({0.0, x1, edges[i], edges[i + 1], tints[i]});
+  ax.series.insert(ax.series.begin(), std::move(zones));
+  const char* zone_names[] = {"zone A", "zone B", "zone C", "zone D"};
+  for (int i = 0; i < 4; ++i)
+    if (edges[i + 1] > edges[i])
+      ax.series.push_back(TextAnnotation{.text = zone_names[i],
+                                         .x = 0.0,
+                                         .y = std::sqrt(edges[i] * edges[i + 1]),  // the band's middle on the log axis
+                                         .dx_pt = 3,
+                                         .dy_pt = 0,
+                                         .anchor = Anchor::centre_left,
+                                         .colour = palette::dark_grey,
+                                         .size_scale = 0.8});
   fig.axes.push_back(std::move(ax));
   return fig;
 }

@@ -8,6 +8,7 @@
 #include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "report/bifurcation_text.hpp"
+#include "report/machine.hpp"
 
 namespace whirl {
 
@@ -260,7 +261,7 @@ std::vector<std::string> comparison_sentences(const Study& study, const StudyRes
 
 }  // namespace
 
-Comparison compare_with_paper(const Study& study, const StudyResults& results) {
+Comparison compare_with_paper(const Study& study, const StudyResults& results, const MachineReport* machine) {
   Comparison cmp;
   for (const ControllerResults& r : results.controllers) cmp.onsets.push_back(compare_onset(study, r));
   compare_delay(study, results, cmp);
@@ -281,6 +282,14 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results) {
   cmp.paper_figures = answer_paper_figures(study, results, cmp.claims);
   cmp.map_attribution = attribute_from_maps(study, results.maps);
   cmp.transients = transient_report(study, results);
+  if (machine && !machine->sensitivity.empty()) {
+    MarginFact margin;
+    for (const ControllerSensitivity& s : machine->sensitivity) {
+      const bool harmonic = s.periodic && !s.omega.empty();
+      margin.entries.push_back({s.label, s.zone, harmonic ? s.lifted_max : s.mean.peak, harmonic});
+    }
+    cmp.margin = margin;
+  }
   cmp.findings = word_findings(gather_facts(study, cmp));
   return cmp;
 }

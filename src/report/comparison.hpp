@@ -59,10 +59,13 @@ struct Comparison {                     // filled by report/comparison.cpp
   std::vector<ControllerEnvelope> envelope;       // one per controller, study order
   std::vector<PaperFigureAnswer> paper_figures;   // one per [[paper.figures]] entry
   std::optional<MapAttribution> map_attribution;  // what moves the onset, from the study's [[map]]s
+  std::optional<MarginFact> margin;               // ISO 14839-3 per controller, from the machine view when given
   TransientReport transients;                     // the run-ups and the drop, in words (report/transients.cpp)
   std::vector<Finding> findings;                  // ranked, at most six
 };
 
-Comparison compare_with_paper(const Study& study, const StudyResults& results);
+struct MachineReport;
+// `machine` (report/machine.hpp), when given, supplies each controller's ISO 14839-3 zone to the findings.
+Comparison compare_with_paper(const Study& study, const StudyResults& results, const MachineReport* machine = nullptr);
 
 }  // namespace whirl

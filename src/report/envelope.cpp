@@ -129,10 +129,15 @@ std::vector<SpeedBand> CensusEnvelope::safe_within(double from, double to) const
 
 namespace {
 
-std::string span(double from, double to) {
-  if (from == to) return fixed(from, 2);
+std::string span(double from, double to, const std::optional<PhysicalUnits>& u = std::nullopt) {
+  std::string rpm;
+  if (u) {
+    const std::string a = digit_groups(std::llround(u->rpm(from))), b = digit_groups(std::llround(u->rpm(to)));
+    rpm = " (" + (a == b ? a : a + "–" + b) + " rpm)";
+  }
+  if (from == to) return fixed(from, 2) + rpm;
   const int digits = fixed(from, 2) == fixed(to, 2) ? 3 : 2;
-  return fixed(from, digits) + "–" + fixed(to, digits);
+  return fixed(from, digits) + "–" + fixed(to, digits) + rpm;
 }
 
 }  // namespace
@@ -142,27 +147,31 @@ std::string basin_text(const BasinInterval& b) {
   return percent(b.fraction) + "% [" + percent(b.low) + "–" + percent(b.high) + "%]";
 }
 
-std::string census_bands_text(const CensusEnvelope& census, EnvelopeVerdict verdict) {
+std::string census_bands_text(const CensusEnvelope& census, EnvelopeVerdict verdict,
+                              const std::optional<PhysicalUnits>& u) {
   std::string out;
   for (const EnvelopeBand& b : census.bands)
-    if (b.verdict == verdict) out += (out.empty() ? "" : ", ") + span(b.from, b.to);
+    if (b.verdict == verdict) out += (out.empty() ? "" : ", ") + span(b.from, b.to, u);
   return out.empty() ? "—" : out;
 }
 
-std::string worst_unsafe_text(const CensusEnvelope& census) {
+std::string worst_unsafe_text(const CensusEnvelope& census, const std::optional<PhysicalUnits>& u) {
   const EnvelopeBand* worst = nullptr;
   for (const EnvelopeBand& b : census.bands)
     if (b.verdict == EnvelopeVerdict::safe_if_reached &&
         (!worst || b.worst_unsafe.fraction > worst->worst_unsafe.fraction))
       worst = &b;
   if (!worst) return "—";
-  return basin_text(worst->worst_unsafe) + " at Ω = " + fixed(worst->worst_unsafe_omega, 3);
+  return basin_text(worst->worst_unsafe) + " at Ω = " + fixed(worst->worst_unsafe_omega, 3) +
+         (u ? " (" + digit_groups(std::llround(u->rpm(worst->worst_unsafe_omega))) + " rpm)" : std::string());
 }
 
-std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck) {
+std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck,
+                                 const std::optional<PhysicalUnits>& u) {
   std::string out;
   for (const SpeedBand& s : struck)
-    for (const SpeedBand& b : census.safe_within(s.from, s.to)) out += (out.empty() ? "" : ", ") + span(b.from, b.to);
+    for (const SpeedBand& b : census.safe_within(s.from, s.to))
+      out += (out.empty() ? "" : ", ") + span(b.from, b.to, u);
   return out.empty() ? out : "safe attractor coexists at " + out;
 }
 

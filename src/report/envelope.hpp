@@ -11,6 +11,7 @@
 
 #include "analysis/attractor_continuation.hpp"
 #include "analysis/sweep.hpp"
+#include "model/units.hpp"
 
 namespace whirl {
 
@@ -67,14 +68,17 @@ ControllerEnvelope controller_envelope(const std::string& controller, const std:
                                        const std::vector<ChainResult>& chains);
 // The census bands of one verdict as text, "0.50–0.66, 1.52–2.00" ("—" when there are none; 2 decimals, 3 where
 // 2 would make a band read X–X).
-std::string census_bands_text(const CensusEnvelope& census, EnvelopeVerdict verdict);
+// With `units` each band has its rpm beside it: "0.50–0.66 (1,510–1,993 rpm)" (report/units_text.hpp).
+std::string census_bands_text(const CensusEnvelope& census, EnvelopeVerdict verdict,
+                              const std::optional<PhysicalUnits>& units = std::nullopt);
 // A basin fraction with its interval in percent: "25% [16–37%]".
 std::string basin_text(const BasinInterval& basin);
 // The worst unsafe basin fraction over the safe-if-reached bands: "41% [29–54%] at Ω = 1.900", or "—".
-std::string worst_unsafe_text(const CensusEnvelope& census);
+std::string worst_unsafe_text(const CensusEnvelope& census, const std::optional<PhysicalUnits>& units = std::nullopt);
 // For a sweep's struck bands: where the census finds a safe attractor inside them, "safe attractor coexists at
 // 1.76–2.00" (empty when it finds none).
-std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck);
+std::string coexisting_safe_text(const CensusEnvelope& census, const std::vector<SpeedBand>& struck,
+                                 const std::optional<PhysicalUnits>& units = std::nullopt);
 
 CensusEnvelope census_envelope(const std::vector<SpeedCensus>& speeds, const std::vector<EnvelopeBand>& bands,
                                const CensusSettings& settings, const SafetyLimits& limits);

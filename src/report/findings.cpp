@@ -6,6 +6,7 @@
 #include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/map_study.hpp"
+#include "report/results_json.hpp"
 #include "study/study.hpp"
 
 namespace whirl {
@@ -28,7 +29,18 @@ const OnsetComparison* onset_of(const Comparison& c, const std::string& name) {
   return nullptr;
 }
 
-std::string band_text(double from, double to) { return fixed(from, 2) + "–" + fixed(to, 2); }
+// With the study's units the rpm follow: "0.73–1.51 (2,205–4,560 rpm)"; one speed when both ends print the same.
+std::string rpm_text(double from, double to, const PhysicalUnits* u) {
+  if (!u) return "";
+  const std::string a = digit_groups(std::llround(u->rpm(from))), b = digit_groups(std::llround(u->rpm(to)));
+  return " (" + (a == b ? a : a + "–" + b) + " rpm)";
+}
+std::string band_text(double from, double to, const PhysicalUnits* u = nullptr) {
+  return fixed(from, 2) + "–" + fixed(to, 2) + rpm_text(from, to, u);
+}
+std::string speed_or_band(double from, double to, const PhysicalUnits* u) {
+  return from == to ? fixed(from, 2) + rpm_text(from, to, u) : band_text(from, to, u);
+}
 
 std::string join_labels(const std::vector<std::string>& labels) {
   std::string out;
@@ -190,6 +202,8 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
     facts.claims = t;
   }
   facts.hysteresis = hysteresis_fact(c);
+  facts.units = study.units;
+  facts.margin = c.margin;
   if (!c.transients.empty())
     facts.transients = TransientFact{c.transients.finding, c.transients.drop ? c.transients.drop->sentence : ""};
   return facts;
@@ -267,7 +281,7 @@ Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>&
   return f;
 }
 
-Finding strike_finding(const StrikeFact& s) {
+Finding strike_finding(const StrikeFact& s, const PhysicalUnits* u) {
   Finding f;
   f.id = "strike-band";
   f.status = FindingStatus::beyond_paper;  // the paper never says where the rotor strikes the stator
@@ -294,16 +308,16 @@ Finding strike_finding(const StrikeFact& s) {
   }
   const auto& first = groups.front();
   f.sentence = sweep + join_labels(first.first) + (first.first.size() > 1 ? " strike" : " strikes") +
-               " the stator over Ω ≈ " + band_text(first.second->band.from, first.second->band.to);
+               " the stator over Ω ≈ " + band_text(first.second->band.from, first.second->band.to, u);
   if (groups.size() > 1) {
     const auto& last = groups.back();
     const double ratio = last.second->width > 0 ? first.second->width / last.second->width : 0.0;
     f.sentence += std::string(", a band ") + (ratio >= 1.05 ? fixed(ratio, 1) + " times as wide as " : "as wide as ") +
-                  join_labels(last.first) + "'s " + band_text(last.second->band.from, last.second->band.to);
+                  join_labels(last.first) + "'s " + band_text(last.second->band.from, last.second->band.to, u);
     f.numbers["width_ratio"] = ratio;
     for (std::size_t i = 1; i + 1 < groups.size(); ++i)
       f.sentence += "; " + join_labels(groups[i].first) + " over " +
-                    band_text(groups[i].second->band.from, groups[i].second->band.to);
+                    band_text(groups[i].second->band.from, groups[i].second->band.to, u);
   } else if (!s.never_struck.empty()) {
     f.sentence +=
         ", while " + join_labels(s.never_struck) + (s.never_struck.size() > 1 ? " never strike" : " never strikes");
@@ -369,17 +383,30 @@ Finding claims_finding(const ClaimTally& t) {
   return f;
 }
 
+// "Stability margin (ISO 14839-3): PD zone D (peak |S| 65.1, 36.3 dB), …": each controller's zone as the
+// machine view states it (report/machine.cpp), from the harmonic sensitivity for a periodic (TVS) loop.
+std::string margin_text(const MarginFact& m) {
+  std::string s = "Stability margin (ISO 14839-3): ";
+  for (std::size_t i = 0; i < m.entries.size(); ++i) {
+    const MarginFact::Entry& e = m.entries[i];
+    s += (i ? ", " : "") + e.label + " zone " + std::string(1, e.zone) + " (peak |S| " +
+         (std::isfinite(e.peak) ? fixed(e.peak, 1) + ", " + fixed(20.0 * std::log10(e.peak), 1) + " dB"
+                                : std::string("∞: the linearised loop is unstable at a sweep speed")) +
+         (e.harmonic ? ", harmonic" : "") + ")";
+  }
+  return s;
+}
+
 // "0.50–0.66, 0.70 and 2 more": at most three bands, the rest counted.
-std::string bands_list(const std::vector<const EnvelopeBand*>& bands) {
+std::string bands_list(const std::vector<const EnvelopeBand*>& bands, const PhysicalUnits* u) {
   std::vector<std::string> parts;
   for (std::size_t i = 0; i < bands.size() && i < 3; ++i)
-    parts.push_back(bands[i]->from == bands[i]->to ? fixed(bands[i]->from, 2)
-                                                   : band_text(bands[i]->from, bands[i]->to));
+    parts.push_back(speed_or_band(bands[i]->from, bands[i]->to, u));
   if (bands.size() > 3) parts.push_back(std::to_string(bands.size() - 3) + " more");
   return join_labels(parts);
 }
 
-Finding envelope_finding(const EnvelopeFact& e) {
+Finding envelope_finding(const EnvelopeFact& e, const PhysicalUnits* u, const std::optional<MarginFact>& margin) {
   Finding f;
   f.id = "operating-envelope";
   f.status = FindingStatus::beyond_paper;  // the paper sweeps; it never asks which attractors coexist
@@ -399,11 +426,12 @@ Finding envelope_finding(const EnvelopeFact& e) {
     if (none.empty())
       text += " has a safe attractor at every census speed";
     else
-      text += " has no safe attractor at Ω ≈ " + bands_list(none);
+      text += " has no safe attractor at Ω ≈ " + bands_list(none, u);
     if (worst)
-      text += std::string(none.empty() ? ", " : "; ") + "over " + bands_list(partly) +
+      text += std::string(none.empty() ? ", " : "; ") + "over " + bands_list(partly, u) +
               " a safe one coexists with strikes (at worst " + basin_text(worst->worst_unsafe) +
-              " of starts strike, at Ω = " + fixed(worst->worst_unsafe_omega, 3) + ")";
+              " of starts strike, at Ω = " + fixed(worst->worst_unsafe_omega, 3) +
+              rpm_text(worst->worst_unsafe_omega, worst->worst_unsafe_omega, u) + ")";
     else if (!none.empty())
       text += " and is safe elsewhere";
     parts.push_back(text);
@@ -417,8 +445,9 @@ Finding envelope_finding(const EnvelopeFact& e) {
   }
   f.sentence = "Where the machine may run, from " + std::to_string(e.starts) + " starts per speed (r ≤ " +
                fixed(e.position_radius, 2) + ", |v| ≤ " + fixed(e.velocity_bound, 2) +
-               ") over Ω = " + fixed(e.from, 2) + "–" + fixed(e.to, 2) + ": ";
+               ") over Ω = " + band_text(e.from, e.to, u) + ": ";
   for (std::size_t i = 0; i < parts.size(); ++i) f.sentence += (i ? "; " : "") + parts[i];
+  if (margin) f.sentence += ". " + margin_text(*margin);
   f.sentence += ".";
   f.numbers = {{"starts", e.starts},
                {"position_radius", e.position_radius},
@@ -429,7 +458,7 @@ Finding envelope_finding(const EnvelopeFact& e) {
   return f;
 }
 
-Finding hysteresis_finding(const HysteresisFact& h) {
+Finding hysteresis_finding(const HysteresisFact& h, const PhysicalUnits* u) {
   Finding f;
   f.id = "hysteresis";
   f.status = FindingStatus::beyond_paper;
@@ -439,7 +468,7 @@ Finding hysteresis_finding(const HysteresisFact& h) {
     return f;
   }
   f.sentence = "The regime depends on the sweep direction: " + h.label + " over Ω ≈ " +
-               band_text(h.band.from, h.band.to) + " is " + to_string(h.band.up) + " sweeping up and " +
+               band_text(h.band.from, h.band.to, u) + " is " + to_string(h.band.up) + " sweeping up and " +
                to_string(h.band.down) + " sweeping down" +
                (h.controllers > 1 ? " (the widest of " + std::to_string(h.controllers) + " controllers with hysteresis)"
                                   : std::string());
@@ -447,8 +476,7 @@ Finding hysteresis_finding(const HysteresisFact& h) {
     f.sentence +=
         "; the strike there is the sweep's start rule, not the machine: the census finds a safe attractor "
         "at Ω ≈ " +
-        (h.safe_census->from == h.safe_census->to ? fixed(h.safe_census->from, 2)
-                                                  : band_text(h.safe_census->from, h.safe_census->to));
+        speed_or_band(h.safe_census->from, h.safe_census->to, u);
   f.sentence += ".";
   f.numbers = {
       {"controller", h.label},          {"from", h.band.from},         {"to", h.band.to}, {"up", to_string(h.band.up)},
@@ -460,18 +488,26 @@ Finding hysteresis_finding(const HysteresisFact& h) {
 
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings) {
   std::vector<Finding> in_order;  // kind order: the review's reading order when nothing contradicts the paper
-  if (facts.envelope) in_order.push_back(envelope_finding(*facts.envelope));
+  const PhysicalUnits* units = facts.units ? &*facts.units : nullptr;
+  if (facts.envelope) in_order.push_back(envelope_finding(*facts.envelope, units, facts.margin));
   if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
   if (facts.transients && !facts.transients->runup.empty())
     in_order.push_back({"runup", FindingStatus::beyond_paper, facts.transients->runup, nlohmann::json::object()});
   if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
   if (facts.maps) in_order.push_back(map_finding(*facts.maps));
-  if (facts.strike) in_order.push_back(strike_finding(*facts.strike));
+  if (facts.strike) in_order.push_back(strike_finding(*facts.strike, units));
+  if (facts.margin && !facts.envelope) {  // without a census envelope the margin is a finding of its own
+    Finding margin{"stability-margin", FindingStatus::beyond_paper, margin_text(*facts.margin) + ".",
+                   nlohmann::json::object()};
+    for (const MarginFact::Entry& e : facts.margin->entries)
+      margin.numbers[e.label] = {{"zone", std::string(1, e.zone)}, {"peak", number_or_null(e.peak)}};
+    in_order.push_back(std::move(margin));
+  }
   if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
   if (facts.transients && !facts.transients->drop.empty())
     in_order.push_back({"drop", FindingStatus::beyond_paper, facts.transients->drop, nlohmann::json::object()});
   if (facts.claims) in_order.push_back(claims_finding(*facts.claims));
-  if (facts.hysteresis) in_order.push_back(hysteresis_finding(*facts.hysteresis));
+  if (facts.hysteresis) in_order.push_back(hysteresis_finding(*facts.hysteresis, units));
   std::vector<Finding> ranked;
   auto take = [&](auto&& which) {
     for (Finding& f : in_order)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/response_class.hpp"
+#include "model/units.hpp"
 #include "report/envelope.hpp"
 #include "report/map_output.hpp"  // OnsetDriver
 
@@ -103,6 +104,16 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   OnsetDriver verdict = OnsetDriver::both;
 };
 
+struct MarginFact {  // ISO 14839-3, per controller: the zone the machine view states (report/machine.cpp)
+  struct Entry {
+    std::string label;
+    char zone = 'A';
+    double peak = 0.0;      // the peak |S| the zone is read from (∞: unstable linearised loop)
+    bool harmonic = false;  // read from the harmonic (lifted) sensitivity of a periodic loop
+  };
+  std::vector<Entry> entries;
+};
+
 struct TransientFact {      // the run-ups' critical rates and the drop, worded once in report/transients.cpp
   std::string runup, drop;  // empty: the study ran none
 };
@@ -117,6 +128,8 @@ struct FindingFacts {                    // filled by gather_facts; any may be a
   std::optional<ClaimTally> claims;
   std::optional<HysteresisFact> hysteresis;
   std::optional<TransientFact> transients;
+  std::optional<MarginFact> margin;    // with it the envelope finding states each controller's ISO 14839-3 zone
+  std::optional<PhysicalUnits> units;  // with it every speed in a sentence has its rpm beside it
 };
 
 FindingFacts gather_facts(const Study& study, const Comparison& comparison);

@@ -1,12 +1,14 @@
 #include "report/handout.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <optional>
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "render/pdf_document.hpp"
 #include "report/summary.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -68,24 +70,23 @@ void add_verdict_row(SheetTable& t, std::string first, std::string second, Verdi
   t.badges.push_back(badge(to_string(verdict), tone_of(verdict)));
 }
 
-// "0.61–0.68", or "0.73" for a band of one grid speed.
-std::string span_text(double from, double to) {
-  return fixed(from, 2) == fixed(to, 2) ? fixed(from, 2) : fixed(from, 2) + "–" + fixed(to, 2);
-}
+// "0.61–0.68", or "0.73" for a band of one grid speed; with the study's units, the rpm beside it.
+using Units = std::optional<PhysicalUnits>;
+std::string span_text(double from, double to, const Units& u) { return speed_band_text(from, to, u, 2); }
 
-std::string bands_text(const std::vector<SpeedBand>& bands) {
+std::string bands_text(const std::vector<SpeedBand>& bands, const Units& u) {
   if (bands.empty()) return "—";
   std::string out;
-  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + span_text(b.from, b.to);
+  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + span_text(b.from, b.to, u);
   return out;
 }
 
 // All of one controller's hysteresis bands in one cell: "0.61–0.68 synchronous ↑, struck-stator ↓; …".
-std::string hysteresis_text(const std::vector<HysteresisBand>& bands) {
+std::string hysteresis_text(const std::vector<HysteresisBand>& bands, const Units& u) {
   std::string out;
   for (const HysteresisBand& h : bands)
-    out +=
-        (out.empty() ? "" : "; ") + span_text(h.from, h.to) + " " + to_string(h.up) + " ↑, " + to_string(h.down) + " ↓";
+    out += (out.empty() ? "" : "; ") + span_text(h.from, h.to, u) + " " + to_string(h.up) + " ↑, " + to_string(h.down) +
+           " ↓";
   return out;
 }
 
@@ -97,7 +98,7 @@ std::optional<SheetBlock> findings_block(const Comparison& cmp) {
   return findings;
 }
 
-std::optional<SheetBlock> envelope_block(const Comparison& cmp) {
+std::optional<SheetBlock> envelope_block(const Comparison& cmp, const Units& u) {
   if (cmp.envelope.empty()) return std::nullopt;
   SheetBlock envelope = block("Operating envelope (grid speeds Ω)", 8);
   SheetTable t;
@@ -105,38 +106,39 @@ std::optional<SheetBlock> envelope_block(const Comparison& cmp) {
   t.widths = {0.12, 0.08, 0.30, 0.25, 0.25};
   for (const ControllerEnvelope& e : cmp.envelope) {
     for (const DirectionEnvelope& d : e.directions)
-      t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous), bands_text(d.non_synchronous),
-                        bands_text(d.struck) + (e.census && !coexisting_safe_text(*e.census, d.struck).empty()
-                                                    ? " (" + coexisting_safe_text(*e.census, d.struck) + ")"
-                                                    : std::string())});
+      t.rows.push_back({e.label, to_string(d.direction), bands_text(d.synchronous, u), bands_text(d.non_synchronous, u),
+                        bands_text(d.struck, u) + (e.census && !coexisting_safe_text(*e.census, d.struck, u).empty()
+                                                       ? " (" + coexisting_safe_text(*e.census, d.struck, u) + ")"
+                                                       : std::string())});
   }
   envelope.table = t;
   return envelope;
 }
 
 // What the machine does at each census speed (the attractor census), before what the sweeps found.
-std::optional<SheetBlock> census_block(const Comparison& cmp) {
+std::optional<SheetBlock> census_block(const Comparison& cmp, const Units& u) {
   SheetBlock census = block("What the machine does: attractor census (Ω)", 8);
   SheetTable t;
   t.rows.push_back({"controller", "safe", "safe if reached", "starts that strike, at worst", "no safe attractor"});
   t.widths = {0.12, 0.22, 0.22, 0.22, 0.22};
   for (const ControllerEnvelope& e : cmp.envelope)
     if (e.census)
-      t.rows.push_back({e.label, census_bands_text(*e.census, EnvelopeVerdict::safe),
-                        census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached), worst_unsafe_text(*e.census),
-                        census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor)});
+      t.rows.push_back({e.label, census_bands_text(*e.census, EnvelopeVerdict::safe, u),
+                        census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached, u),
+                        worst_unsafe_text(*e.census, u),
+                        census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor, u)});
   if (t.rows.size() == 1) return std::nullopt;
   census.table = t;
   return census;
 }
 
-std::optional<SheetBlock> hysteresis_block(const Comparison& cmp) {
+std::optional<SheetBlock> hysteresis_block(const Comparison& cmp, const Units& u) {
   SheetBlock hysteresis = block("Hysteresis: speeds where the upward (↑) and downward (↓) sweeps differ", 8);
   SheetTable h;
   h.rows.push_back({"controller", "Ω band: regime ↑, regime ↓"});
   h.widths = {0.12, 0.88};
   for (const ControllerEnvelope& e : cmp.envelope)
-    if (!e.hysteresis.empty()) h.rows.push_back({e.label, hysteresis_text(e.hysteresis)});
+    if (!e.hysteresis.empty()) h.rows.push_back({e.label, hysteresis_text(e.hysteresis, u)});
   if (h.rows.size() == 1) return std::nullopt;
   hysteresis.table = h;
   return hysteresis;
@@ -154,8 +156,9 @@ SheetBlock onsets_block(const Study& study, const Comparison& cmp) {
   for (const OnsetComparison& c : cmp.onsets) {
     const ControllerSpec* spec = study.find_controller(c.controller);
     o.rows.push_back({c.label, spec ? gains_text(*spec) + (spec->calibrated ? " (calibrated, ours)" : " (paper)") : "",
-                      c.up ? fixed(*c.up, 4) : "none", c.down ? fixed(*c.down, 4) : "—",
-                      c.paper ? fixed(*c.paper, 2) : "—", c.difference ? signed_fixed(*c.difference, 4) : "—"});
+                      c.up ? speed_text(*c.up, study.units, 4) : "none",
+                      c.down ? speed_text(*c.down, study.units, 4) : "—", c.paper ? fixed(*c.paper, 2) : "—",
+                      c.difference ? signed_fixed(*c.difference, 4) : "—"});
   }
   if (cmp.delay)
     o.rows.push_back({"delay", label_of(cmp.modulated) + " − " + label_of(cmp.baseline), fixed(*cmp.delay, 4), "",
@@ -200,7 +203,7 @@ std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<s
 }
 
 FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
-                       const std::vector<std::string>& left_out) {
+                       const std::vector<std::string>& left_out, const std::vector<SheetBlock>& machine_blocks) {
   FrontSheet sheet;
   sheet.font_family = study.figures.font;
   sheet.title = study.title;
@@ -209,12 +212,20 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
       "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
       "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
-  std::optional<SheetBlock> blocks[] = {
-      findings_block(cmp),   census_block(cmp),        envelope_block(cmp),
-      hysteresis_block(cmp), onsets_block(study, cmp), transient_sheet_block(cmp.transients),
-      claims_block(cmp),     paper_figures_block(cmp), left_out_block(study, left_out)};
-  for (std::optional<SheetBlock>& b : blocks)
-    if (b) sheet.blocks.push_back(std::move(*b));
+  std::optional<SheetBlock> blocks[] = {findings_block(cmp),
+                                        census_block(cmp, study.units),
+                                        envelope_block(cmp, study.units),
+                                        hysteresis_block(cmp, study.units),
+                                        onsets_block(study, cmp),
+                                        transient_sheet_block(cmp.transients),
+                                        claims_block(cmp),
+                                        paper_figures_block(cmp),
+                                        left_out_block(study, left_out)};
+  for (std::size_t i = 0; i < std::size(blocks); ++i) {
+    if (blocks[i]) sheet.blocks.push_back(std::move(*blocks[i]));
+    if (i == 4)
+      sheet.blocks.insert(sheet.blocks.end(), machine_blocks.begin(), machine_blocks.end());  // after the onsets
+  }
   return sheet;
 }
 
@@ -297,7 +308,7 @@ std::vector<std::vector<const ReportFigure*>> fit_handout(std::vector<const Repo
 
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
                   const FigureSet& figures, const std::string& date, const std::string& commit,
-                  std::vector<PdfDocument::PageRecord>* pages_out) {
+                  std::vector<PdfDocument::PageRecord>* pages_out, const std::vector<SheetBlock>& machine_blocks) {
   RenderOptions options;
   options.dpi = study.figures.dpi;
   PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
@@ -319,7 +330,7 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
   std::vector<std::string> left_out;
   for (const ReportFigure* f : dropped) left_out.push_back(f->number + " " + f->id);
-  doc.add_front_sheet(front_sheet(study, comparison, date, commit, left_out));
+  doc.add_front_sheet(front_sheet(study, comparison, date, commit, left_out, machine_blocks));
   for (const auto& page : pages) {
     std::vector<FigureSlot> slots;
     for (const ReportFigure* f : page) {

@@ -37,8 +37,10 @@ std::vector<std::vector<const ReportFigure*>> fit_handout(std::vector<const Repo
 
 // Writes the handout; returns its page count. Throws std::runtime_error if it cannot be written.
 // `pages`, when given, receives each page's size and footer label.
+// `machine_blocks` (report/machine.hpp, machine_sheet_blocks) go on the front sheet after the onsets.
 int write_handout(const std::filesystem::path& path, const Study& study, const Comparison& comparison,
                   const FigureSet& figures, const std::string& date, const std::string& commit = "",
-                  std::vector<PdfDocument::PageRecord>* pages = nullptr);
+                  std::vector<PdfDocument::PageRecord>* pages = nullptr,
+                  const std::vector<SheetBlock>& machine_blocks = {});
 
 }  // namespace whirl

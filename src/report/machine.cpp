@@ -520,4 +520,55 @@ nlohmann::json machine_summary(const Study& study, const MachineReport& m) {
   return j;
 }
 
+std::vector<SheetBlock> machine_sheet_blocks(const Study& study, const MachineReport& m) {
+  const nlohmann::json ctx = machine_context(study, m);
+  std::vector<SheetBlock> out;
+  SheetBlock margin;
+  margin.heading = "The machine: stability margin (ISO 14839-3) and vibration zones (ISO 14839-2)";
+  margin.text_size = 8;
+  margin.items.push_back({std::nullopt, ctx["has_units"].get<bool>()
+                                            ? "Units: " + ctx["units_text"].get<std::string>()
+                                            : "This study has no [units] table: every value is nondimensional."});
+  SheetTable t;
+  t.rows.push_back({"controller", "peak |S|, mean gain", "peak |S|, harmonic", "ISO 14839-3 zone",
+                    "widest zone A/B speeds (ISO 14839-2)"});
+  t.widths = {0.12, 0.2, 0.24, 0.14, 0.30};
+  for (std::size_t i = 0; i < ctx["sensitivity"].size(); ++i) {
+    const nlohmann::json& s = ctx["sensitivity"][i];
+    const std::string harmonic = s["lifted_peak"] == "—"
+                                     ? "—"
+                                     : s["lifted_peak"].get<std::string>() + " (" + s["lifted_db"].get<std::string>() +
+                                           " dB) at Ω = " + s["lifted_at"].get<std::string>();
+    const std::string widest = i < ctx["headline"].size() ? ctx["headline"][i]["range"].get<std::string>() : "—";
+    t.rows.push_back({s["label"].get<std::string>(),
+                      s["mean_peak"].get<std::string>() + " (" + s["mean_db"].get<std::string>() + " dB)", harmonic,
+                      s["zone"].get<std::string>() + " (" + s["read_from"].get<std::string>() + ")", widest});
+  }
+  margin.table = t;
+  out.push_back(std::move(margin));
+  if (ctx["has_loads"].get<bool>()) {
+    SheetBlock loads;
+    loads.heading = "Bearing loads at the detail speeds";
+    loads.text_size = 8;
+    SheetTable l;
+    l.rows.push_back({"controller", "Ω", "response", "coil peak", "headroom to i_max", "contact force peak",
+                      "penetration peak", "in contact"});
+    l.widths = {0.1, 0.14, 0.12, 0.13, 0.14, 0.13, 0.13, 0.11};
+    for (const nlohmann::json& d : ctx["loads"]) {
+      if (d["empty"].get<bool>()) {
+        l.rows.push_back({d["label"].get<std::string>(), d["omega"].get<std::string>(), d["class"].get<std::string>(),
+                          "—", "—", "—", "—", "—"});
+        continue;
+      }
+      l.rows.push_back({d["label"].get<std::string>(), d["omega"].get<std::string>(), d["class"].get<std::string>(),
+                        d["coil_peak"].get<std::string>(), d["headroom"].get<std::string>(),
+                        d["contact_force"].get<std::string>(), d["penetration"].get<std::string>(),
+                        d["contact_percent"].get<std::string>() + "%"});
+    }
+    loads.table = l;
+    out.push_back(std::move(loads));
+  }
+  return out;
+}
+
 }  // namespace whirl

@@ -13,6 +13,7 @@
 
 #include "analysis/bearing_loads.hpp"
 #include "analysis/sensitivity.hpp"
+#include "render/pdf_document.hpp"
 #include "report/runs.hpp"
 
 namespace whirl {
@@ -97,6 +98,9 @@ std::vector<MachineTable> machine_tables(const Study& study, const StudyResults&
 nlohmann::json machine_context(const Study& study, const MachineReport& machine,
                                const std::vector<MachineTable>& tables = {});
 nlohmann::json machine_summary(const Study& study, const MachineReport& machine);
+// The handout's front-sheet blocks of the machine: the ISO 14839-3 margin and ISO 14839-2 zones per controller,
+// and the bearing loads at the detail speeds, with the same cells as the page (machine_context).
+std::vector<SheetBlock> machine_sheet_blocks(const Study& study, const MachineReport& machine);
 
 // A speed's physical values (`whirl sweep --format json` and `whirl orbit --format json` with [units], key
 // "physical"): omega_rpm, omega_hz, max_radius_um, penetration_peak_um and contact_force_peak_N (from the largest

@@ -12,6 +12,7 @@
 #include "report/method.hpp"
 #include "report/status.hpp"
 #include "report/summary.hpp"
+#include "report/units_text.hpp"
 
 #include <algorithm>
 
@@ -44,11 +45,11 @@ const char* status_class(FindingStatus s) {
   return "beyond";
 }
 
-std::string bands_text(const std::vector<SpeedBand>& bands) {
+// With the study's units each band has its rpm beside it (report/units_text.hpp).
+std::string bands_text(const std::vector<SpeedBand>& bands, const std::optional<PhysicalUnits>& u) {
   if (bands.empty()) return "—";
   std::string out;
-  for (const SpeedBand& b : bands)
-    out += (out.empty() ? "" : ", ") + (b.from == b.to ? fixed(b.from, 3) : fixed(b.from, 3) + "–" + fixed(b.to, 3));
+  for (const SpeedBand& b : bands) out += (out.empty() ? "" : ", ") + speed_band_text(b.from, b.to, u, 3);
   return out;
 }
 
@@ -66,19 +67,20 @@ std::string ranges_text(const std::vector<OmegaRange>& ranges) {
 }
 
 // The onset table of the summary and the delay it measures.
-nlohmann::json summary_section(const Comparison& cmp) {
+nlohmann::json summary_section(const Comparison& cmp, const std::optional<PhysicalUnits>& u) {
   nlohmann::json rows = nlohmann::json::array();
   for (const OnsetComparison& o : cmp.onsets)
     rows.push_back({{"label", o.label},
                     {"name", o.controller},
-                    {"onset_up", o.up ? fixed(*o.up, 4) : "none"},
-                    {"onset_down", o.down ? fixed(*o.down, 4) : "—"},
+                    {"onset_up", o.up ? speed_text(*o.up, u, 4) : "none"},
+                    {"onset_down", o.down ? speed_text(*o.down, u, 4) : "—"},
                     {"paper_onset", o.paper ? fixed(*o.paper, 2) : "—"},
                     {"difference", o.difference ? signed_fixed(*o.difference, 4) : "—"},
                     {"class_after", o.beyond.empty() ? (o.class_after.empty() ? "—" : o.class_after) : o.beyond}});
   nlohmann::json delay = nullptr;
   if (cmp.delay)
-    delay = {{"ours", fixed(*cmp.delay, 4)},
+    delay = {{"ours", fixed(*cmp.delay, 4) +
+                          (u ? " (" + digit_groups(std::llround(u->rpm(*cmp.delay))) + " rpm)" : std::string())},
              {"paper", cmp.paper_delay ? fixed(*cmp.paper_delay, 2) : "—"},
              {"difference", cmp.delay_difference ? signed_fixed(*cmp.delay_difference, 4) : "—"}};
   // The split sentence is already among the summary sentences; the template's separate slot stays empty.
@@ -114,43 +116,43 @@ nlohmann::json finding_rows(const Comparison& cmp) {
   return findings;
 }
 
-nlohmann::json envelope_rows(const Comparison& cmp) {
+nlohmann::json envelope_rows(const Comparison& cmp, const std::optional<PhysicalUnits>& u) {
   nlohmann::json envelope = nlohmann::json::array();
   for (const ControllerEnvelope& e : cmp.envelope)
     for (const DirectionEnvelope& d : e.directions)
       envelope.push_back({{"controller", e.label},
                           {"name", e.controller},
                           {"direction", to_string(d.direction)},
-                          {"synchronous", bands_text(d.synchronous)},
-                          {"non_synchronous", bands_text(d.non_synchronous)},
-                          {"struck", bands_text(d.struck)},
-                          {"coexisting", e.census ? coexisting_safe_text(*e.census, d.struck) : std::string()},
+                          {"synchronous", bands_text(d.synchronous, u)},
+                          {"non_synchronous", bands_text(d.non_synchronous, u)},
+                          {"struck", bands_text(d.struck, u)},
+                          {"coexisting", e.census ? coexisting_safe_text(*e.census, d.struck, u) : std::string()},
                           {"struck_width", fixed(d.width(Regime::struck), 2)}});
   return envelope;
 }
 
-nlohmann::json census_rows(const Comparison& cmp) {
+nlohmann::json census_rows(const Comparison& cmp, const std::optional<PhysicalUnits>& u) {
   nlohmann::json rows = nlohmann::json::array();
   for (const ControllerEnvelope& e : cmp.envelope)
     if (e.census)
       rows.push_back({{"controller", e.label},
                       {"name", e.controller},
-                      {"safe", census_bands_text(*e.census, EnvelopeVerdict::safe)},
-                      {"partly", census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached)},
-                      {"worst", worst_unsafe_text(*e.census)},
-                      {"none", census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor)},
+                      {"safe", census_bands_text(*e.census, EnvelopeVerdict::safe, u)},
+                      {"partly", census_bands_text(*e.census, EnvelopeVerdict::safe_if_reached, u)},
+                      {"worst", worst_unsafe_text(*e.census, u)},
+                      {"none", census_bands_text(*e.census, EnvelopeVerdict::no_safe_attractor, u)},
                       {"starts", e.census->starts},
                       {"position_radius", fixed(e.census->position_radius, 2)},
                       {"velocity_bound", fixed(e.census->velocity_bound, 2)}});
   return rows;
 }
 
-nlohmann::json hysteresis_rows(const Comparison& cmp) {
+nlohmann::json hysteresis_rows(const Comparison& cmp, const std::optional<PhysicalUnits>& u) {
   nlohmann::json hysteresis = nlohmann::json::array();
   for (const ControllerEnvelope& e : cmp.envelope)
     for (const HysteresisBand& h : e.hysteresis)
       hysteresis.push_back({{"controller", e.label},
-                            {"band", h.from == h.to ? fixed(h.from, 3) : fixed(h.from, 3) + "–" + fixed(h.to, 3)},
+                            {"band", speed_band_text(h.from, h.to, u, 3)},
                             {"up", to_string(h.up)},
                             {"down", to_string(h.down)}});
   return hysteresis;
@@ -425,16 +427,16 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
           {"study_name", study.name},
           {"notice", study.notice},
           {"findings", finding_rows(cmp)},
-          {"envelope", envelope_rows(cmp)},
-          {"census", census_rows(cmp)},
+          {"envelope", envelope_rows(cmp, study.units)},
+          {"census", census_rows(cmp, study.units)},
           {"census_starts", study.attractors.census.starts},
           {"census_radius", fixed(study.attractors.census.position_radius, 2)},
           {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
-          {"hysteresis", hysteresis_rows(cmp)},
+          {"hysteresis", hysteresis_rows(cmp, study.units)},
           {"paper_figures", paper_figure_rows(cmp, figures)},
           {"figure_list", figure_list_rows(figures)},
           {"generated", provenance.date},
-          {"summary", summary_section(cmp)},
+          {"summary", summary_section(cmp, study.units)},
           {"claims", claims_rows(cmp)},
           {"expected_failures", expected_failure_rows(study, cmp)},
           {"controllers", controllers},

@@ -82,18 +82,18 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds = results.seconds;
 
   Stopwatch stage;
-  const Comparison comparison = compare_with_paper(study, results);
-  auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
   // Units, bearing loads and the AMB standards: read from the results above (report/machine.hpp).
   const MachineReport machine = machine_report(study, results, threads);
   provenance.seconds["machine"] = stage.lap();
+  const Comparison comparison = compare_with_paper(study, results, &machine);
+  auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
   const FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads, &machine);
   const std::vector<MachineTable> machine_data = machine_tables(study, results, machine);
   for (const MachineTable& t : machine_data) write_output_file(staging.path() / "data" / t.file, t.text);
   provenance.seconds["figures"] = stage.lap();
 
-  const int pages =
-      write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
+  const int pages = write_handout(staging.path() / "handout.pdf", study, comparison, figures, provenance.date,
+                                  provenance.commit, nullptr, machine_sheet_blocks(study, machine));
   provenance.seconds["handout"] = stage.seconds();
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = total.seconds();
