@@ -27,16 +27,19 @@ std::string verdict_of(const RampOutcome& o) {
 }
 
 // The ramp's largest radius over the `span` forcing periods from the one in which it passes Omega (a period-n
-// steady state repeats over n periods).
-double ramp_radius_near(const RampOutcome& o, double Omega, int span) {
+// steady state repeats over n periods), and the speeds those periods cover (`lo`, `hi`, in either order).
+double ramp_radius_near(const RampOutcome& o, double Omega, int span, double& lo, double& hi) {
   const std::size_t n = o.envelope_radius.size();
+  lo = hi = Omega;
   if (n == 0) return 0.0;
   const bool up = o.to > o.from;
   std::size_t at = 0;
   while (at + 1 < n && (up ? o.envelope_Omega[at + 1] <= Omega : o.envelope_Omega[at + 1] >= Omega)) ++at;
-  const std::size_t hi = std::min(n - 1, at + static_cast<std::size_t>(std::max(1, span)) - 1);
+  const std::size_t last = std::min(n - 1, at + static_cast<std::size_t>(std::max(1, span)) - 1);
+  lo = o.envelope_Omega[at];
+  hi = last + 1 < n ? o.envelope_Omega[last + 1] : o.from + (up ? 1.0 : -1.0) * o.rate * o.end_tau;
   return *std::max_element(o.envelope_radius.begin() + static_cast<long>(at),
-                           o.envelope_radius.begin() + static_cast<long>(hi) + 1);
+                           o.envelope_radius.begin() + static_cast<long>(last) + 1);
 }
 
 // Whether Omega lies on the part of the ramp that was run (between from and where it ended).
@@ -45,27 +48,45 @@ bool reached(const RampOutcome& o, double Omega) {
   return o.to > o.from ? Omega >= o.from && Omega <= end : Omega <= o.from && Omega >= end;
 }
 
-void compare_with_branch(RampOutcome& o, const ChainResult& chain, double tolerance) {
+}  // namespace
+
+void compare_ramp_with_branch(RampOutcome& o, const ChainResult& chain, double tolerance) {
+  o.branch.clear();
+  o.left_branch_Omega.reset();
   std::vector<const SpeedResult*> speeds;
   for (const SpeedResult& s : chain.speeds) speeds.push_back(&s);
-  if (o.to < o.from) std::reverse(speeds.begin(), speeds.end());  // in the ramp's order
+  std::stable_sort(speeds.begin(), speeds.end(), [&](const SpeedResult* a, const SpeedResult* b) {
+    return o.to > o.from ? a->Omega < b->Omega : a->Omega > b->Omega;  // in the ramp's order
+  });
+  auto agrees = [&](double ramp, double steady) {
+    return std::abs(ramp - steady) <= std::max(tolerance * steady, ramp_branch_floor);
+  };
   for (const SpeedResult* s : speeds) {
     if (!reached(o, s->Omega)) continue;
     RampBranchPoint p;
     p.Omega = s->Omega;
     p.steady = s->classification.response;
     p.steady_radius = s->max_radius;
-    p.ramp_radius = ramp_radius_near(o, s->Omega, p.steady.kind == ResponseKind::periodic ? p.steady.period : 1);
-    if (p.steady.kind == ResponseKind::struck_stator || p.steady.kind == ResponseKind::diverged)
+    double lo = 0.0, hi = 0.0;
+    p.ramp_radius =
+        ramp_radius_near(o, s->Omega, p.steady.kind == ResponseKind::periodic ? p.steady.period : 1, lo, hi);
+    if (lo > hi) std::swap(lo, hi);
+    if (p.steady.kind == ResponseKind::struck_stator || p.steady.kind == ResponseKind::diverged) {
       p.on_branch = false;  // the steady state strikes here and the ramp does not (yet): it rides through
-    else
-      p.on_branch = std::abs(p.ramp_radius - p.steady_radius) <= tolerance * p.steady_radius;
+    } else {
+      // On the branch when it agrees with the steady state at this speed or at any chain speed the same forcing
+      // periods cover (a period spans ΔΩ = 2πR/Ω, over which a steep branch changes more than the tolerance).
+      p.on_branch = agrees(p.ramp_radius, p.steady_radius);
+      for (const SpeedResult* other : speeds)
+        if (!p.on_branch && other->Omega >= lo && other->Omega <= hi &&
+            other->classification.response.kind != ResponseKind::struck_stator &&
+            other->classification.response.kind != ResponseKind::diverged)
+          p.on_branch = agrees(p.ramp_radius, other->max_radius);
+    }
     if (!p.on_branch && !o.left_branch_Omega) o.left_branch_Omega = p.Omega;
     o.branch.push_back(p);
   }
 }
-
-}  // namespace
 
 double ramp_periods(double from, double to, double rate) {
   return std::abs(to * to - from * from) / (2.0 * rate) / two_pi;
@@ -151,6 +172,26 @@ std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int sam
   return out;
 }
 
+RampOutcome ramp_from_settled(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
+                              double rate, const SpeedResult& settled, const RunupSettings& settings) {
+  RampOutcome o;
+  const ResponseKind kind = settled.classification.response.kind;
+  if (kind == ResponseKind::struck_stator || kind == ResponseKind::diverged || kind == ResponseKind::unresolved) {
+    o.from = from;
+    o.to = to;
+    o.rate = rate;
+    o.duration = std::abs(to - from) / rate;
+    o.verdict = "struck-at-start";
+    o.outcome = kind == ResponseKind::struck_stator ? Outcome::struck_stator : Outcome::diverged;
+    o.stats = settled.stats;
+  } else {
+    o = run_ramp(rotor, gains, from, to, rate, settled.final_state, settings.sweep.simulation.section_phase, settings);
+  }
+  o.start_class = settled.classification.response;
+  o.start_radius = settled.max_radius;
+  return o;
+}
+
 std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGains& gains, double from, double to,
                                    const std::vector<double>& rates, const RunupSettings& settings) {
   const SpeedResult settled = settle_at(rotor, gains, from, settings.sweep);
@@ -166,23 +207,8 @@ std::vector<RampOutcome> run_runup(const RotorParams& rotor, const ControllerGai
   }
   std::vector<RampOutcome> outcomes;
   for (double rate : rates) {
-    RampOutcome o;
-    const ResponseKind kind = settled.classification.response.kind;
-    if (kind == ResponseKind::struck_stator || kind == ResponseKind::diverged || kind == ResponseKind::unresolved) {
-      o.from = from;
-      o.to = to;
-      o.rate = rate;
-      o.duration = std::abs(to - from) / rate;
-      o.verdict = "struck-at-start";
-      o.outcome = kind == ResponseKind::struck_stator ? Outcome::struck_stator : Outcome::diverged;
-      o.stats = settled.stats;
-    } else {
-      o = run_ramp(rotor, gains, from, to, rate, settled.final_state, settings.sweep.simulation.section_phase,
-                   settings);
-      if (chain) compare_with_branch(o, *chain, settings.branch_tolerance);
-    }
-    o.start_class = settled.classification.response;
-    o.start_radius = settled.max_radius;
+    RampOutcome o = ramp_from_settled(rotor, gains, from, to, rate, settled, settings);
+    if (chain && o.verdict != "struck-at-start") compare_ramp_with_branch(o, *chain, settings.branch_tolerance);
     outcomes.push_back(std::move(o));
   }
   return outcomes;

@@ -17,8 +17,6 @@ namespace whirl {
 
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
-
 std::string g10(double v) {
   if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
   char buf[32];
@@ -38,101 +36,6 @@ std::string sig3(double v) {
 
 double decibels(double gain) { return 20.0 * std::log10(gain); }
 
-bool struck(const SpeedResult& s) {
-  return s.classification.response.kind == ResponseKind::struck_stator ||
-         s.classification.response.kind == ResponseKind::diverged;
-}
-
-std::vector<ZoneRange> runs_of(const std::vector<double>& omega, const std::vector<char>& zone) {
-  std::vector<ZoneRange> out;
-  for (std::size_t i = 0; i < omega.size(); ++i) {
-    if (!out.empty() && out.back().zone == zone[i])
-      out.back().to = omega[i];
-    else
-      out.push_back({zone[i], omega[i], omega[i]});
-  }
-  return out;
-}
-
-ControllerZones zones_of(const Study& study, const ControllerResults& r) {
-  ControllerZones z;
-  z.controller = r.spec.name, z.label = r.spec.label;
-  const ChainResult* chain = r.main_chain();
-  if (!chain) return z;
-  z.direction = to_string(chain->spec.direction);
-  for (const SpeedResult& s : chain->speeds) {
-    const double v = s.section.empty() || struck(s) ? inf : s.max_radius / study.rotor.clearance;
-    z.omega.push_back(s.Omega);
-    z.radius_over_clearance.push_back(v);
-    z.zone.push_back(zone_of(v, study.standards.vibration_zones));
-  }
-  z.ranges = runs_of(z.omega, z.zone);
-  // The widest run of consecutive speeds in zone A or B (continuous operation).
-  std::optional<ZoneRange> current;
-  for (std::size_t i = 0; i < z.omega.size(); ++i) {
-    if (z.zone[i] == 'A' || z.zone[i] == 'B') {
-      if (!current) current = ZoneRange{'B', z.omega[i], z.omega[i]};
-      current->to = z.omega[i];
-      if (!z.widest_ab || current->to - current->from > z.widest_ab->to - z.widest_ab->from) z.widest_ab = current;
-    } else {
-      current.reset();
-    }
-  }
-  return z;
-}
-
-ControllerSensitivity sensitivity_of(const Study& study, const ControllerResults& r, int threads) {
-  ControllerSensitivity s;
-  s.controller = r.spec.name, s.label = r.spec.label;
-  const ControllerGains& g = r.spec.gains;
-  s.periodic = g.kind == ControllerKind::tvs;
-  s.mean = sensitivity_peak(study.rotor, g.mean_gain(), g.d);
-  s.mean_zone = zone_of(s.mean.peak, study.standards.sensitivity_zones);
-  s.zone = s.mean_zone;
-  const std::vector<MathieuResult>& points = r.mathieu.points;
-  if (!s.periodic || points.empty()) return s;
-  // Up to max_lifted_speeds speeds, evenly picked, both ends included.
-  const std::size_t n = points.size(), picked = std::min<std::size_t>(n, max_lifted_speeds);
-  std::vector<std::size_t> at;
-  for (std::size_t k = 0; k < picked; ++k) at.push_back(picked == 1 ? 0 : k * (n - 1) / (picked - 1));
-  s.omega.resize(picked);
-  s.lifted_peak.resize(picked);
-  parallel_for(static_cast<int>(picked), threads, [&](int k) {
-    const MathieuResult& m = points[at[k]];
-    s.omega[k] = m.Omega;
-    s.lifted_peak[k] =
-        m.stable ? harmonic_sensitivity_peak(study.rotor, g, m.Omega, study.standards.sensitivity_harmonics).peak : inf;
-  });
-  for (std::size_t k = 0; k < picked; ++k)
-    if (k == 0 || s.lifted_peak[k] > s.lifted_max) s.lifted_max = s.lifted_peak[k], s.lifted_at = s.omega[k];
-  for (const MathieuResult& m : points)  // an unstable speed between the picked ones: no margin there
-    if (!m.stable && std::isfinite(s.lifted_max)) s.lifted_max = inf, s.lifted_at = m.Omega;
-  s.lifted_zone = zone_of(s.lifted_max, study.standards.sensitivity_zones);
-  s.zone = s.lifted_zone;
-  return s;
-}
-
-SweepLoads sweep_loads_of(const Study& study, const ControllerResults& r, int threads) {
-  SweepLoads out;
-  const ChainResult* chain = r.main_chain();
-  if (!chain || study.simulation.section_phase != 0.0) return out;
-  const std::size_t n = chain->speeds.size();
-  out.omega.resize(n);
-  out.loads.resize(n);
-  parallel_for(static_cast<int>(n), threads, [&](int i) {
-    const SpeedResult& s = chain->speeds[i];
-    out.omega[i] = s.Omega;
-    if (s.section.empty() || struck(s)) return;
-    const ResponseClass& c = s.classification.response;
-    const int periods = c.kind == ResponseKind::periodic ? c.period : sweep_load_periods;
-    const BearingLoads l =
-        orbit_loads(study.rotor, r.spec.gains, s.Omega, s.section.front(), periods, study.simulation);
-    if (l.samples > 0) out.loads[i] = l;
-  });
-  return out;
-}
-
-// "1.23" or, with units, "1.23 (2.46 A)".
 std::string with_unit(double v, const std::optional<PhysicalUnits>& u, double scale, const char* unit) {
   if (!u || !std::isfinite(v)) return sig3(v);
   return sig3(v) + " (" + sig3(v * scale) + " " + unit + ")";
@@ -168,28 +71,6 @@ std::string units_sentence(const PhysicalUnits& u) {
 }
 
 }  // namespace
-
-MachineReport machine_report(const Study& study, const StudyResults& results, int threads) {
-  MachineReport m;
-  m.units = study.units;
-  m.harmonics = study.standards.sensitivity_harmonics;
-  for (const ControllerResults& r : results.controllers) {
-    for (std::size_t i = 0; i < r.details.size(); ++i) {
-      const SpeedResult& s = r.details[i].speed;
-      DetailLoads d;
-      d.controller = r.spec.name, d.label = r.spec.label;
-      d.Omega = s.Omega;
-      d.response = s.classification.response.label();
-      d.struck = struck(s);
-      d.loads = bearing_loads(study.rotor, r.spec.gains, s.Omega, s.series_tau, s.series);
-      m.loads.push_back(d);
-    }
-    m.zones.push_back(zones_of(study, r));
-    m.sweep_loads.push_back(sweep_loads_of(study, r, threads));
-    m.sensitivity.push_back(sensitivity_of(study, r, threads));
-  }
-  return m;
-}
 
 std::string loads_csv(const Study& study, const MachineReport& machine) {
   const std::optional<PhysicalUnits>& u = machine.units;
@@ -261,7 +142,7 @@ std::string sweep_loads_csv(const Study& study, const ControllerResults& r, cons
   if (!chain) return csv;
   for (std::size_t i = 0; i < chain->speeds.size(); ++i) {
     const SpeedResult& s = chain->speeds[i];
-    const bool hit = s.section.empty() || struck(s);
+    const bool hit = s.section.empty() || speed_struck(s);
     const double pen = penetration_from_radius(study.rotor, s.max_radius);
     const double fc = contact_force_from_radius(study.rotor, s.max_radius);
     const std::optional<BearingLoads>* l = demand && i < loads.loads.size() ? &loads.loads[i] : nullptr;
@@ -288,7 +169,7 @@ std::string sweep_loads_csv(const Study& study, const ControllerResults& r, cons
 }
 
 nlohmann::json physical_speed_json(const PhysicalUnits& u, const RotorParams& rotor, const SpeedResult& s) {
-  const bool hit = s.section.empty() || struck(s);
+  const bool hit = s.section.empty() || speed_struck(s);
   return {{"omega_rpm", u.rpm(s.Omega)},
           {"omega_hz", u.hz(s.Omega)},
           {"max_radius_um", hit ? nlohmann::json() : nlohmann::json(u.micrometres(s.max_radius))},
@@ -519,6 +400,57 @@ nlohmann::json machine_summary(const Study& study, const MachineReport& m) {
   }
   j["loads"] = loads;
   return j;
+}
+
+std::vector<SheetBlock> machine_sheet_blocks(const Study& study, const MachineReport& m) {
+  const nlohmann::json ctx = machine_context(study, m);
+  std::vector<SheetBlock> out;
+  SheetBlock margin;
+  margin.heading = "The machine: stability margin (ISO 14839-3) and vibration zones (ISO 14839-2)";
+  margin.text_size = 8;
+  margin.items.push_back({std::nullopt, ctx["has_units"].get<bool>()
+                                            ? "Units: " + ctx["units_text"].get<std::string>()
+                                            : "This study has no [units] table: every value is nondimensional."});
+  SheetTable t;
+  t.rows.push_back({"controller", "peak |S|, mean gain", "peak |S|, harmonic", "ISO 14839-3 zone",
+                    "widest zone A/B speeds (ISO 14839-2)"});
+  t.widths = {0.12, 0.2, 0.24, 0.14, 0.30};
+  for (std::size_t i = 0; i < ctx["sensitivity"].size(); ++i) {
+    const nlohmann::json& s = ctx["sensitivity"][i];
+    const std::string harmonic = s["lifted_peak"] == "—"
+                                     ? "—"
+                                     : s["lifted_peak"].get<std::string>() + " (" + s["lifted_db"].get<std::string>() +
+                                           " dB) at Ω = " + s["lifted_at"].get<std::string>();
+    const std::string widest = i < ctx["headline"].size() ? ctx["headline"][i]["range"].get<std::string>() : "—";
+    t.rows.push_back({s["label"].get<std::string>(),
+                      s["mean_peak"].get<std::string>() + " (" + s["mean_db"].get<std::string>() + " dB)", harmonic,
+                      s["zone"].get<std::string>() + " (" + s["read_from"].get<std::string>() + ")", widest});
+  }
+  margin.table = t;
+  out.push_back(std::move(margin));
+  if (ctx["has_loads"].get<bool>()) {
+    SheetBlock loads;
+    loads.heading = "Bearing loads at the detail speeds";
+    loads.text_size = 8;
+    SheetTable l;
+    l.rows.push_back({"controller", "Ω", "response", "coil peak", "headroom to i_max", "contact force peak",
+                      "penetration peak", "in contact"});
+    l.widths = {0.1, 0.14, 0.12, 0.13, 0.14, 0.13, 0.13, 0.11};
+    for (const nlohmann::json& d : ctx["loads"]) {
+      if (d["empty"].get<bool>()) {
+        l.rows.push_back({d["label"].get<std::string>(), d["omega"].get<std::string>(), d["class"].get<std::string>(),
+                          "—", "—", "—", "—", "—"});
+        continue;
+      }
+      l.rows.push_back({d["label"].get<std::string>(), d["omega"].get<std::string>(), d["class"].get<std::string>(),
+                        d["coil_peak"].get<std::string>(), d["headroom"].get<std::string>(),
+                        d["contact_force"].get<std::string>(), d["penetration"].get<std::string>(),
+                        d["contact_percent"].get<std::string>() + "%"});
+    }
+    loads.table = l;
+    out.push_back(std::move(loads));
+  }
+  return out;
 }
 
 }  // namespace whirl

@@ -84,23 +84,24 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds = results.seconds;
 
   Stopwatch stage;
-  const Comparison comparison = compare_with_paper(study, results);
-  auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
   // Units, bearing loads and the AMB standards: read from the results above (output/machine.hpp).
   const MachineReport machine = machine_report(study, results, threads);
   provenance.seconds["machine"] = stage.lap();
+  const Comparison comparison = compare_with_paper(study, results, &machine);
+  auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
   const FigureSet figures = make_figures(study, results, staging, *renderer, threads, &machine);
   const std::vector<MachineTable> machine_data = machine_tables(study, results, machine);
   for (const MachineTable& t : machine_data) write_output_file(staging / "data" / t.file, t.text);
   provenance.seconds["figures"] = stage.lap();
 
-  const int pages =
-      write_handout(staging / "handout.pdf", study, comparison, figures, provenance.date, provenance.commit);
+  const int pages = write_handout(staging / "handout.pdf", study, comparison, figures, provenance.date,
+                                  provenance.commit, nullptr, machine_sheet_blocks(study, machine));
   provenance.seconds["handout"] = stage.seconds();
   // The summary's stage times cannot include the summary and page themselves; the page shows the total.
   provenance.seconds["total"] = total.seconds();
   nlohmann::json summary_object = summary_json(study, results, comparison, figures, provenance, pages);
   summary_object["bearing"] = machine_summary(study, machine);
+  summary_object["transients"] = transient_summary(comparison.transients);
   const std::string summary = summary_object.dump(2) + "\n";
   write_output_file(staging / "summary.json", summary);
   write_output_file(staging / "summary.md", summary_markdown(summary_object));
@@ -108,6 +109,7 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   write_output_file(staging / "study.toml", study.text);
   nlohmann::json page = page_context(study, results, comparison, figures, provenance, summary);
   page["machine"] = machine_context(study, machine, machine_data);
+  if (!comparison.transients.empty()) page["transients"] = transient_context(comparison.transients);
   const std::string html = render_report_html(page, templates);
   write_output_file(staging / "index.html", html);
   // The marker goes last (publish writes it): a folder that has it is a complete report.

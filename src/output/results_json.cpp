@@ -5,8 +5,6 @@
 
 namespace whirl {
 
-nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
-
 namespace {
 
 nlohmann::json to_json(const State& s) { return {s[0], s[1], s[2], s[3]}; }  // [x, y, x', y']

@@ -7,6 +7,7 @@
 #include "analysis/onset.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/sweep.hpp"
+#include "report/json_number.hpp"  // number_or_null
 
 namespace whirl {
 
@@ -20,8 +21,5 @@ nlohmann::json speed_json(const SpeedResult& speed);
 
 nlohmann::json onset_json(const Onset& onset);  // null when not found
 nlohmann::json intervals_json(const std::vector<RegimeInterval>& intervals);
-
-// A number that may be NaN (not computed): JSON null then.
-nlohmann::json number_or_null(double value);
 
 }  // namespace whirl

@@ -8,6 +8,8 @@ add_library(whirl_pipeline STATIC
   census_result.cpp
   map_stage.cpp
   runs.cpp
+  transient_stage.cpp
+  machine_report.cpp
   work_estimate.cpp)
 target_include_directories(whirl_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_pipeline PUBLIC whirl_base whirl_study whirl::core whirl_render nlohmann_json::nlohmann_json

@@ -16,6 +16,7 @@
 #include "pipeline/census_result.hpp"
 #include "pipeline/map_result.hpp"
 #include "pipeline/strike_trace.hpp"
+#include "pipeline/transient_stage.hpp"
 #include "study/study.hpp"
 
 namespace whirl {
@@ -62,6 +63,7 @@ struct ControllerResults {  // filled by pipeline/runs.cpp, one per study contro
 struct StudyResults {                          // filled by pipeline/runs.cpp
   std::vector<ControllerResults> controllers;  // in the study's order
   std::vector<MapResult> maps;                 // the study's [[map]]s, in its order (pipeline/map_stage.cpp)
+  TransientRuns transients;                    // the study's [[runup]]s and [drop] (pipeline/transient_stage.cpp)
   std::map<std::string, double> seconds;       // wall time per stage
   int threads = 1;
   int cache_hits = 0;

@@ -3,6 +3,8 @@
 # the Method facts. No file format is written here.
 add_library(whirl_report STATIC
   method.cpp
+  transients.cpp
+  units_text.cpp
   envelope.cpp
   verdict.cpp
   paper_figures.cpp

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/response_class.hpp"
+#include "model/units.hpp"
 #include "report/envelope.hpp"
 #include "report/onset_attribution.hpp"  // OnsetDriver, OnsetAttribution
 
@@ -23,7 +24,7 @@ const char* to_string(FindingStatus status);  // "reproduced", "partly reproduce
 
 struct Finding {
   // stable: "operating-envelope", "onset-delay", "mean-gain", "onset-maps", "strike-band", "detail-speed",
-  // "claims", "hysteresis"
+  // "claims", "hysteresis", "runup", "drop"
   std::string id;
   FindingStatus status = FindingStatus::beyond_paper;
   std::string sentence;
@@ -103,6 +104,20 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   OnsetDriver verdict = OnsetDriver::both;
 };
 
+struct MarginFact {  // ISO 14839-3, per controller: the zone the machine view states (output/machine.cpp)
+  struct Entry {
+    std::string label;
+    char zone = 'A';
+    double peak = 0.0;      // the peak |S| the zone is read from (∞: unstable linearised loop)
+    bool harmonic = false;  // read from the harmonic (lifted) sensitivity of a periodic loop
+  };
+  std::vector<Entry> entries;
+};
+
+struct TransientFact {      // the run-ups' critical rates and the drop, worded once in report/transients.cpp
+  std::string runup, drop;  // empty: the study ran none
+};
+
 struct FindingFacts {                    // filled by gather_facts; any may be absent for a study that lacks it
   std::optional<EnvelopeFact> envelope;  // with it, the sweep's strike band is not a finding (it is the start rule's)
   std::optional<DelayFact> delay;
@@ -112,14 +127,18 @@ struct FindingFacts {                    // filled by gather_facts; any may be a
   std::optional<DetailFact> detail;
   std::optional<ClaimTally> claims;
   std::optional<HysteresisFact> hysteresis;
+  std::optional<TransientFact> transients;
+  std::optional<MarginFact> margin;    // with it the envelope finding states each controller's ISO 14839-3 zone
+  std::optional<PhysicalUnits> units;  // with it every speed in a sentence has its rpm beside it
 };
 
 FindingFacts gather_facts(const Study& study, const Comparison& comparison);
 
 // Ranked: where the machine may not run (the census envelope) first, because a design decision hinges on it;
-// then the headline (the onset delay); then whatever contradicts the paper, because a review
-// must see disagreements before agreements; then the mean-gain split, what the maps say moves the onset,
-// the strike band, the detail speed, the claims and the hysteresis, in that order. At most max_findings.
+// then the headline (the onset delay); then whether a run-up gets through (the critical rates); then whatever
+// contradicts the paper, because a review must see disagreements before agreements; then the mean-gain split, what the
+// maps say moves the onset, the strike band, the detail speed, the drop, the claims and the hysteresis, in that order.
+// At most max_findings.
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings = 6);
 
 }  // namespace whirl
