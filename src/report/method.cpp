@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/drop.hpp"
+#include "analysis/runup.hpp"
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
 #include "study/run_settings.hpp"
@@ -190,6 +192,28 @@ void spectrum_facts(FactList& f, const Study& study, const SimulationSettings& s
             " dB of the largest");
 }
 
+void transient_facts(FactList& f, const Study& study) {
+  if (!study.runups.empty()) {
+    const RunupSettings defaults;
+    const RunupSpec& first = study.runups.front();
+    f.add("runup", "run-up", "each ramp",
+          "Ω(τ) = Ω_a ± R τ from the settled attractor at Ω_a, forcing at the phase ∫Ω dτ with the tangential term; " +
+              std::to_string(first.samples_per_period) +
+              " history rows per forcing period; refused when its forcing periods × " +
+              tolerance_text(ramp_steps_per_period) +
+              " steps exceed the step budget; off its branch where its radius differs "
+              "from the sweep's by more than " +
+              tolerance_text(defaults.branch_tolerance) + " of it and " + tolerance_text(ramp_branch_floor));
+  }
+  if (study.drop) {
+    const DropSettings defaults;
+    f.add("drop", "drop", "the drop",
+          "settled at Ω, currents cut at τ_d, " + tolerance_text(study.drop->duration) +
+              " τ after it; the settled motion judged over the last " + tolerance_text(defaults.settle_fraction) +
+              " of it (whirl direction from x·y′ − y·x′, frequency from the spectrum of x + i·y)");
+  }
+}
+
 }  // namespace
 
 std::vector<MethodFact> method_facts(const Study& study) {
@@ -202,6 +226,7 @@ std::vector<MethodFact> method_facts(const Study& study) {
   census_facts(facts, study);
   stability_facts(facts, study, stability_settings(study));
   spectrum_facts(facts, study, sweep.simulation);
+  transient_facts(facts, study);
   return facts.take();
 }
 
