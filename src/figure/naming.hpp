@@ -29,6 +29,9 @@ enum class FigureKind {
   sensitivity,  // ISO 14839-3 sensitivity of each controller's loop (compare-sensitivity)
   loads,        // bearing loads against Ω (compare-loads)
   currents,     // demanded coil currents against τ at a detail speed
+  runup,        // a controller's [[runup]] ramps: largest radius against Ω(τ) over its sweeps (needs [[runup]])
+  drop_orbit,   // the [drop]'s orbit in the clearance circle, coloured by time (needs [drop])
+  drop_time,    // the [drop]'s r(τ) and contact force against τ (needs [drop])
 };
 
 // Every kind, in declaration order.

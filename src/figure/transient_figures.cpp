@@ -52,17 +52,23 @@ Figure runup_radius_figure(const RunupRadiusInput& in, Preset preset) {
                                       .shape = s.direction == "down" ? MarkerShape::triangle : MarkerShape::disc,
                                       .data_label = "steady-" + s.direction,
                                       .in_data = true});
-  const std::size_t n = in.ramps.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const RampCurve& c = in.ramps[i];
-    const double t = n > 1 ? 0.7 * static_cast<double>(i) / static_cast<double>(n - 1) : 0.35;
+  // Darker the slower: the shade follows the rate's rank among the distinct rates (a run-up and a coast-down at
+  // one rate share it and differ by the dash).
+  std::vector<double> rates;
+  for (const RampCurve& c : in.ramps) rates.push_back(c.rate);
+  std::sort(rates.begin(), rates.end());
+  rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
+  const std::size_t n = rates.size();
+  for (const RampCurve& c : in.ramps) {
+    const auto rank = static_cast<std::size_t>(std::lower_bound(rates.begin(), rates.end(), c.rate) - rates.begin());
+    const double t = n > 1 ? 0.7 * static_cast<double>(rank) / static_cast<double>(n - 1) : 0.35;
     const Colour colour = shade(in.controller.colour, t);
-    ax.series.push_back(LineSeries{.label = rate_text(c.rate),
+    ax.series.push_back(LineSeries{.label = rate_text(c.rate) + (c.coast_down ? " ↓" : ""),
                                    .x = c.omega,
                                    .y = c.radius,
                                    .colour = colour,
                                    .width_scale = 1.0,
-                                   .style = LineStyle::solid,
+                                   .style = c.coast_down ? LineStyle::dashed : LineStyle::solid,
                                    .data_label = "",
                                    .in_data = true});
     if (std::isfinite(c.strike_omega) && !c.radius.empty())
@@ -72,7 +78,7 @@ Figure runup_radius_figure(const RunupRadiusInput& in, Preset preset) {
                                         .colour = colour,
                                         .size_scale = 3.5,
                                         .shape = MarkerShape::square,
-                                        .data_label = "strike " + rate_text(c.rate),
+                                        .data_label = "strike " + rate_text(c.rate) + (c.coast_down ? " down" : ""),
                                         .in_data = true});
   }
   ax.y.min = 0.0;
@@ -233,7 +239,7 @@ Figure drop_time_figure(const DropInput& in, Preset preset) {
   radius.title = "(a) radius" + (settled_text(in).empty() ? std::string() : " — " + settled_text(in));
   radius.x = make_axis("τ", "tau");
   radius.y = make_axis("r/g₀", "r");
-  radius.legend.position = LegendPosition::lower_right;  // the radius stays near the clearance and above
+  radius.legend.position = LegendPosition::above;  // an in-plot legend would cover the settle before the drop
   radius.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + decimal_text(in.clearance),
                                      .vertical = false,
                                      .value = in.clearance,

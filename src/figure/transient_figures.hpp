@@ -14,6 +14,7 @@ struct RampCurve {  // one rate: the largest radius in each forcing period again
   double rate = 0.0;
   std::vector<double> omega, radius;
   double strike_omega = 0.0;  // NaN: no strike
+  bool coast_down = false;    // from > to: drawn dashed, "↓" in its label
 };
 struct SteadyRadius {     // a continuation chain's largest radius per speed (NaN where it struck)
   std::string direction;  // "up", "down"

@@ -172,6 +172,34 @@ std::string basin_slice_caption(const std::string& label, double omega, int star
          ".";
 }
 
+std::string runup_caption(const std::string& label, bool coast_down, const std::string& params) {
+  return label +
+         ": the largest radius in each forcing period of every ramp of the study's [[runup]] tables against "
+         "the speed Ω(τ) at its start (one line per rate, darker the slower" +
+         std::string(coast_down ? "; solid: run-up, dashed ↓: coast-down" : "") +
+         "; a square: the stator strike that ended it), over the largest radius of the report's own steady sweeps "
+         "(grey discs upward, dark triangles downward; gaps: struck the stator), the clearance c dashed. " +
+         params + ".";
+}
+
+std::string drop_orbit_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,
+                               bool bias_on, double W, const std::string& settled, const std::string& params) {
+  return label + " dropped at Ω = " + omega + ": at τ_d = " + tau_drop + " the " +
+         (bias_on ? "control current is cut (the bias stays on)" : "control and bias currents are cut") +
+         " and the rotor falls under W = " + decimal_text(W) +
+         " onto the auxiliary bearing; its orbit in the clearance circle (dashed) coloured from early (dark) to late "
+         "(light), the settled state " +
+         settled + ". " + params + ".";
+}
+
+std::string drop_time_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,
+                              const std::string& params) {
+  return label + " dropped at Ω = " + omega +
+         ": the radius r(τ) against the clearance c (dashed) and the normal "
+         "contact force against τ, the drop at τ_d = " +
+         tau_drop + " marked. " + params + ".";
+}
+
 std::string compare_multipliers_caption(const std::string& params) {
   return "Largest |Floquet multiplier| of the refined periodic orbit against Ω for every controller (upward "
          "sweeps). " +

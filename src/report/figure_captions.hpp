@@ -74,6 +74,13 @@ std::string basins_caption(const std::string& label, int starts, double position
 std::string basin_slice_caption(const std::string& label, double omega, int starts, double radius, double velocity,
                                 const std::string& params);
 std::string compare_multipliers_caption(const std::string& params);
+// A controller's [[runup]] ramps over its sweeps (`coast_down`: one of them runs from high to low speed), and the
+// [drop]'s orbit and time histories; `omega`, `tau_drop`, `W` as the drop ran, `bias_on` per drop.bias.
+std::string runup_caption(const std::string& label, bool coast_down, const std::string& params);
+std::string drop_orbit_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,
+                               bool bias_on, double W, const std::string& settled, const std::string& params);
+std::string drop_time_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,
+                              const std::string& params);
 
 // A [[map]]'s regime chart.
 struct MapFacts {

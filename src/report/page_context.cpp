@@ -442,6 +442,8 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
           {"controllers", controllers},
           {"comparison", comparison_section(results, figures)},
           {"maps", maps_section(study, results, cmp, figures)},
+          {"transient_figures", section_figures(figures, "transients")},
+          {"has_transient_figures", !section_figures(figures, "transients").empty()},
           {"missing_3d", missing},
           {"notes", figures.notes},
           {"parameters", parameters},

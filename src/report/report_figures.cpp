@@ -13,6 +13,7 @@
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
 #include "figure/strike_figures.hpp"
+#include "figure/transient_figures.hpp"
 #include "report/bifurcation_text.hpp"
 #include "report/figure_captions.hpp"
 #include "report/figure_writer.hpp"
@@ -20,6 +21,7 @@
 #include "report/map_output.hpp"
 #include "report/map_study.hpp"
 #include "report/report_csv.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -637,6 +639,72 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
   return m;
 }
 
+// The run-up figure of each controller with [[runup]] tables: every ramp of its tables over its own sweeps' largest
+// radius in both directions (section "transients", the page's Run-up section).
+void add_runup_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  if (!study.figures.wants(FigureKind::runup)) return;
+  for (const ControllerResults& r : results.controllers) {
+    RunupRadiusInput in;
+    in.controller = look_of(study, r.spec);
+    in.clearance = study.rotor.clearance;
+    bool coast_down = false;
+    for (const RunupRun& run : results.transients.runups) {
+      if (run.spec.controller != r.spec.name) continue;
+      for (const RampOutcome& o : run.ramps) {
+        in.ramps.push_back({o.rate, o.envelope_Omega, o.envelope_radius, o.strike_Omega, o.from > o.to});
+        coast_down = coast_down || o.from > o.to;
+      }
+    }
+    if (in.ramps.empty()) continue;
+    for (const ChainResult& chain : r.chains) {
+      SteadyRadius s;
+      s.direction = to_string(chain.spec.direction);
+      for (const SpeedResult& speed : chain.speeds) {
+        s.omega.push_back(speed.Omega);
+        s.radius.push_back(speed.classification.response.kind == ResponseKind::struck_stator ? nan_value
+                                                                                             : speed.max_radius);
+      }
+      in.steady.push_back(std::move(s));
+    }
+    writer.add(set, runup_radius_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::runup), "transients",
+               std::nullopt, runup_caption(r.spec.label, coast_down, parameters_text(study)), false);
+  }
+}
+
+// The [drop]'s orbit and its r(τ) and contact force (section "transients").
+void add_drop_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  const std::optional<DropOutcome>& drop = results.transients.drop;
+  if (!drop || !study.drop || drop->history.empty()) return;
+  const bool orbit = study.figures.wants(FigureKind::drop_orbit), time = study.figures.wants(FigureKind::drop_time);
+  if (!orbit && !time) return;
+  const ControllerSpec* spec = study.find_controller(study.drop->controller);
+  if (!spec) spec = &study.controllers.front();
+  DropInput in;
+  in.controller = look_of(study, *spec);
+  in.omega = drop->Omega;
+  in.clearance = study.rotor.clearance;
+  in.tau_drop = drop->tau_drop;
+  in.settled = drop->settled_state;
+  in.whirl_frequency = drop->whirl_frequency;
+  for (const HistorySample& h : drop->history) {
+    in.tau.push_back(h.tau);
+    in.x.push_back(h.s[0]);
+    in.y.push_back(h.s[1]);
+    in.contact_force.push_back(h.contact_force);
+  }
+  const std::string omega = speed_text(drop->Omega, study.units), tau = time_text(drop->tau_drop, study.units);
+  const std::string params = parameters_text(study);
+  if (orbit)
+    writer.add(set, drop_orbit_figure(in, writer.preset()), figure_stem(spec->name, FigureKind::drop_orbit),
+               "transients", std::nullopt,
+               drop_orbit_caption(spec->label, omega, tau, study.drop->bias_on, results.transients.drop_W,
+                                  drop->settled_state, params),
+               false);
+  if (time)
+    writer.add(set, drop_time_figure(in, writer.preset()), figure_stem(spec->name, FigureKind::drop_time), "transients",
+               std::nullopt, drop_time_caption(spec->label, omega, tau, params), false);
+}
+
 // Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then the maps,
 // then each controller's sweep figures and its detail speeds in study order.
 void number_figures(FigureSet& set, const Study& study) {
@@ -666,6 +734,8 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, set);
   comparison_figures(study, results, writer, set);
   if (machine) add_machine_figures(study, results, *machine, writer, set);
+  add_runup_figures(study, results, writer, set);
+  add_drop_figures(study, results, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),

@@ -41,6 +41,9 @@ TEST(FigureNaming, EveryKindHasItsDesignName) {
   EXPECT_EQ(kind_name(FigureKind::radius), "radius");
   EXPECT_EQ(kind_name(FigureKind::basins), "basins");
   EXPECT_EQ(kind_name(FigureKind::basin_slice), "basin-slice");
+  EXPECT_EQ(kind_name(FigureKind::runup), "runup");
+  EXPECT_EQ(kind_name(FigureKind::drop_orbit), "drop-orbit");
+  EXPECT_EQ(kind_name(FigureKind::drop_time), "drop-time");
 }
 
 TEST(FigureNaming, IdIsControllerKindAndSpeed) {
@@ -61,7 +64,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
       return std::isdigit(static_cast<unsigned char>(c));
     })) << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 19u);
+  EXPECT_EQ(all_figure_kinds().size(), 22u);
 }
 
 TEST(FigureNaming, EveryKindIsFoundByItsName) {

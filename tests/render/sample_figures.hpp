@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "figure/builders.hpp"
+#include "figure/transient_figures.hpp"
 
 namespace whirl::test {
 
@@ -73,6 +74,20 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   MultipliersInput multipliers{.curves = {{pd, false, {0.2, 0.3, 0.4}, {0.5, 0.7, 0.95}},
                                           {pd, true, {0.2, 0.3, 0.4, 0.5}, {0.5, 0.7, 0.95, 1.2}}}};
   out.emplace_back("multipliers", multipliers_figure(multipliers, preset));
+  RunupRadiusInput runup{.controller = pd};
+  runup.steady = {{"up", {0.2, 0.4, 0.6}, {0.05, 0.3, std::nan("")}}, {"down", {0.6, 0.4, 0.2}, {0.4, 0.3, 0.05}}};
+  runup.ramps = {{1e-3, {0.2, 0.4, 0.55}, {0.05, 0.35, 1.0}, 0.55, false},
+                 {1e-3, {0.6, 0.4}, {0.4, 0.2}, std::nan(""), true}};
+  out.emplace_back("runup", runup_radius_figure(runup, preset));
+  DropInput drop{.controller = pd, .omega = 0.55, .tau_drop = 5};
+  for (int i = 0; i < 200; ++i) {
+    const double t = 0.1 * i, r = t < 5 ? 0.1 : std::min(0.52, 0.1 + 0.1 * (t - 5));
+    drop.tau.push_back(t), drop.x.push_back(r * std::cos(t)), drop.y.push_back(r * std::sin(t));
+    drop.contact_force.push_back(r > 0.5 ? 0.2 * (r - 0.5) : 0.0);
+  }
+  drop.settled = "rolling";
+  out.emplace_back("drop-orbit", drop_orbit_figure(drop, preset));
+  out.emplace_back("drop-time", drop_time_figure(drop, preset));
   return out;
 }
 

@@ -235,6 +235,50 @@ TEST(ReportFigures, SpectrumPlotsTheOneSidedSpectrumAndFullSpectrumTheFullOne) {
   }
 }
 
+TEST(ReportFigures, RunupFigureDrawsEveryRampOfTheControllerOverItsOwnSweeps) {
+  Synthetic s = synthetic();
+  RunupRun up, down;
+  up.spec.controller = down.spec.controller = s.results.controllers.front().spec.name;
+  RampOutcome a;
+  a.from = 0.1, a.to = 2.0, a.rate = 1e-3, a.strike_Omega = 0.56;
+  a.envelope_Omega = {0.1, 0.3, 0.5}, a.envelope_radius = {0.01, 0.2, 0.9};
+  RampOutcome b = a;
+  b.from = 1.7, b.to = 0.1, b.rate = 0.2, b.strike_Omega = std::nan("");
+  b.envelope_Omega = {1.7, 1.0}, b.envelope_radius = {0.25, 0.24};
+  up.ramps = {a}, down.ramps = {b};
+  s.results.transients.runups = {up, down};
+  const Made m = make(s);
+  const Figure& fig = m.figure(s.results.controllers.front().spec.name + "-runup");
+  ASSERT_EQ(fig.axes.size(), 1u);
+  ASSERT_GT(s.results.controllers.size(), 1u);
+  const LineSeries* slow = line_labelled(fig.axes[0], "dΩ/dτ = 0.001");
+  const LineSeries* coast = line_labelled(fig.axes[0], "dΩ/dτ = 0.2 ↓");
+  ASSERT_NE(slow, nullptr);
+  ASSERT_NE(coast, nullptr);
+  EXPECT_EQ(slow->x, a.envelope_Omega);
+  EXPECT_EQ(slow->y, a.envelope_radius);
+  EXPECT_EQ(slow->style, LineStyle::solid);
+  EXPECT_EQ(coast->x, b.envelope_Omega);
+  EXPECT_EQ(coast->style, LineStyle::dashed) << "a coast-down is dashed";
+  // The steady largest radius is the report's own chain, NaN where it struck the stator.
+  const ChainResult& chain = s.results.controllers.front().chains.front();
+  Points expected;
+  for (const SpeedResult& speed : chain.speeds)
+    if (speed.classification.response.kind != ResponseKind::struck_stator)
+      expected.insert({speed.Omega, speed.max_radius});
+  Points drawn;
+  for (const Series& series : fig.axes[0].series)
+    if (const auto* sc = std::get_if<ScatterSeries>(&series); sc && sc->data_label.starts_with("steady-")) {
+      for (std::size_t i = 0; i < sc->x.size(); ++i)
+        if (!std::isnan(sc->y[i])) drawn.insert({sc->x[i], sc->y[i]});
+    }
+  EXPECT_EQ(drawn, expected);
+  for (const ReportFigure& f : m.set.figures) {
+    EXPECT_NE(f.id, s.results.controllers.back().spec.name + "-runup") << "a controller without ramps has none";
+    if (f.id.ends_with("-runup")) EXPECT_EQ(f.section, "transients");
+  }
+}
+
 TEST(ReportFigures, ContactPlotsRadiusAboveFractionWithGapsWhereTheRotorStruck) {
   const Made m = make(synthetic());
   const Figure& contact = m.figure("compare-contact");
