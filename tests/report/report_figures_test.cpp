@@ -275,7 +275,9 @@ TEST(ReportFigures, RunupFigureDrawsEveryRampOfTheControllerOverItsOwnSweeps) {
   EXPECT_EQ(drawn, expected);
   for (const ReportFigure& f : m.set.figures) {
     EXPECT_NE(f.id, s.results.controllers.back().spec.name + "-runup") << "a controller without ramps has none";
-    if (f.id.ends_with("-runup")) EXPECT_EQ(f.section, "transients");
+    if (f.id.ends_with("-runup")) {
+      EXPECT_EQ(f.section, "transients");
+    }
   }
 }
 
