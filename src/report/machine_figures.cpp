@@ -72,7 +72,7 @@ void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWr
              "Sensitivity |S(jω)| = |1/(1 + G C)| of each controller's loop linearised about the centre (plant "
              "1/(s² − (1 + α/2)), law Kp + d s with the mean gain), against the ISO 14839-3 zone limits." +
                  lifted_note,
-             false);
+             true);
 }
 
 void add_loads_figure(const Study& study, const StudyResults& results, const MachineReport& m, FigureWriter& writer,
@@ -111,7 +111,7 @@ void add_loads_figure(const Study& study, const StudyResults& results, const Mac
       "√(1 + μ²) along the " +
           std::string("main sweep (lines, from each speed's largest radius; gaps: struck the stator) and at the "
                       "detail speeds (markers, from the time series)."),
-      false);
+      true);
 }
 
 void add_current_histories(const Study& study, const StudyResults& results, const MachineReport& m,
