@@ -13,6 +13,7 @@
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
 #include "figure/strike_figures.hpp"
+#include "figure/transient_figures.hpp"
 #include "output/census_output.hpp"
 #include "output/figure_writer.hpp"
 #include "output/machine_figures.hpp"
@@ -20,9 +21,8 @@
 #include "output/report_csv.hpp"
 #include "report/bifurcation_text.hpp"
 #include "report/figure_captions.hpp"
-#include "study/map_study.hpp"
-#include "figure/transient_figures.hpp"
 #include "report/units_text.hpp"
+#include "study/map_study.hpp"
 
 namespace whirl {
 
