@@ -22,6 +22,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # the page's gzip-compressed table downloads
 find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 # MPI is optional: found → `mpirun -np N whirl map …` deals map chains over ranks; else threads only.
 find_package(MPI COMPONENTS CXX QUIET)
@@ -46,6 +47,9 @@ include(GNUInstallDirs)
 install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/templates)
 install(FILES reports/paper.toml reports/quick.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/studies)
 install(FILES docs/whirl.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The documentation the report and the help texts name (share/doc/whirl/).
+install(FILES README.md docs/model.md docs/numerics.md docs/calibration.md docs/interfaces.md docs/maps.md
+              docs/summary.schema.json DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(WHIRL_BUILD_TESTS)
   enable_testing()

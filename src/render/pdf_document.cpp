@@ -62,6 +62,29 @@ PdfDocument::~PdfDocument() {
   }
 }
 
+void PdfDocument::set_metadata(const std::string& title, const std::string& author, const std::string& subject,
+                               const std::string& date) {
+  WHIRL_ASSERT(surface_, "PdfDocument: metadata set after close()");
+  cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_AUTHOR, author.c_str());
+  cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_SUBJECT, subject.c_str());
+  cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATOR, "whirl");
+  // "2026-12-22 07:30:00 UTC" → "2026-12-22T07:30:00Z"; anything else that is not already ISO 8601 is left out.
+  const auto digits = [&](std::size_t from, std::size_t count) {
+    if (date.size() < from + count) return false;
+    for (std::size_t i = from; i < from + count; ++i)
+      if (date[i] < '0' || date[i] > '9') return false;
+    return true;
+  };
+  const bool iso = digits(0, 4) && date.size() >= 19 && date[4] == '-' && digits(5, 2) && date[7] == '-' &&
+                   digits(8, 2) && (date[10] == ' ' || date[10] == 'T') && digits(11, 2) && date[13] == ':' &&
+                   digits(14, 2) && date[16] == ':' && digits(17, 2);
+  if (iso) {
+    const std::string stamp = date.substr(0, 10) + "T" + date.substr(11, 8) + "Z";
+    cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, stamp.c_str());
+  }
+}
+
 void PdfDocument::begin_page(double width_pt, double height_pt) {
   WHIRL_ASSERT(surface_, "PdfDocument: page added after close()");
   cairo_pdf_surface_set_size(surface_, width_pt, height_pt);

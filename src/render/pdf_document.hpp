@@ -77,6 +77,10 @@ class PdfDocument {
   // Pages added with add_front_sheet and add_figures_page carry this footer on the left and
   // "page n" on the right.
   void set_footer(std::string footer) { footer_ = std::move(footer); }
+  // The document's Title, Author, Subject and creation date (cairo_pdf_surface_set_metadata). `date` as
+  // "YYYY-MM-DD hh:mm:ss[ UTC]" or ISO 8601; written as ISO 8601 (UTC); an unreadable one is left out.
+  void set_metadata(const std::string& title, const std::string& author, const std::string& subject,
+                    const std::string& date);
   void add_front_sheet(const FrontSheet& sheet);
   // Figures stacked on a page of the document's size, each with its caption below; each takes a share of
   // the page in proportion to its height at the text width, all shrunk alike if they do not fit.

@@ -26,6 +26,7 @@ add_library(whirl_report STATIC
   report_side.cpp
   handout.cpp
   data_uri.cpp
+  page_media.cpp
   page_context.cpp
   provenance.cpp
   html.cpp
@@ -39,7 +40,7 @@ add_library(whirl_report STATIC
 target_include_directories(whirl_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_report SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
 target_link_libraries(whirl_report PUBLIC whirl_base whirl_study whirl::core whirl::render nlohmann_json::nlohmann_json
-                      PRIVATE whirl_warnings)
+                      PRIVATE whirl_warnings ZLIB::ZLIB)
 execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
                 OUTPUT_VARIABLE WHIRL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT WHIRL_GIT_COMMIT)

@@ -130,10 +130,9 @@ std::string waterfall_caption(const std::string& label, std::size_t speeds, int 
          params + ".";
 }
 
-std::string compare_bifurcation_caption(const std::string& params) {
-  return "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps, onsets "
-         "dashed). " +
-         params + ".";
+std::string compare_bifurcation_caption(const std::string& params, std::optional<LineStyle> onset_style) {
+  return "Bifurcation diagrams of every controller on one speed axis (section x against Ω, upward sweeps" +
+         (onset_style ? std::string(", onsets ") + style_word(*onset_style) : std::string()) + "). " + params + ".";
 }
 
 std::string regimes_caption(const std::vector<Direction>& directions, bool paper_intervals, const std::string& params) {
@@ -178,12 +177,26 @@ std::string compare_multipliers_caption(const std::string& params) {
          params + ".";
 }
 
+const char* style_word(LineStyle style) {
+  switch (style) {
+    case LineStyle::solid: return "solid";
+    case LineStyle::dashed: return "dashed";
+    case LineStyle::dotted: return "dotted";
+    case LineStyle::dash_dot: break;
+  }
+  return "dash-dotted";
+}
+
 std::string map_caption(const MapFacts& m) {
   std::string text = m.label + ": the response class over Ω × " + m.key + " (" + std::to_string(m.values) + " values " +
                      decimal_text(m.value_from) + "–" + decimal_text(m.value_to) + ", " + std::to_string(m.speeds) +
                      " speeds each, one continuation chain per value and direction); black: the rotor struck the "
                      "stator; lines: the onset of non-synchronous whirl, bisected to " +
-                     decimal_text(m.onset_tol) + " (solid up, dashed down)";
+                     decimal_text(m.onset_tol);
+  std::string lines;
+  for (const auto& [direction, style] : m.onset_lines)
+    lines += (lines.empty() ? "" : ", ") + std::string(style_word(style)) + " " + to_string(direction);
+  if (!lines.empty()) text += " (" + lines + ")";
   if (m.natural_frequency) text += "; dash-dotted: the contact-free natural frequency √(gain − 1 − α/2)";
   if (m.mathieu_unstable)
     text += "; yellow veil: Mathieu-unstable cells (contact-free, linearised)";

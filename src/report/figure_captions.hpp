@@ -35,6 +35,10 @@ struct DetailFacts {
   std::string params;
 };
 
+// A line style in a caption: "solid", "dashed", "dotted", "dash-dotted". Captions that name a style take it from
+// the series the figure draws (report_figures.cpp), never from a word written beside the builder.
+const char* style_word(LineStyle style);
+
 std::string bifurcation_caption(const SweepFacts& s, SectionCoordinate coordinate);
 std::string multipliers_caption(const SweepFacts& s);
 std::string mathieu_caption(const std::string& label, double P1, double d, double alpha, double P2);
@@ -64,7 +68,8 @@ std::string waterfall_caption(const std::string& label, std::size_t speeds, int 
                               const std::string& params);
 
 // The comparison figures; `params` is the rotor's parameters only.
-std::string compare_bifurcation_caption(const std::string& params);
+// `onset_style`: the style of the onset lines the figure draws (none drawn: not mentioned).
+std::string compare_bifurcation_caption(const std::string& params, std::optional<LineStyle> onset_style);
 std::string regimes_caption(const std::vector<Direction>& directions, bool paper_intervals, const std::string& params);
 std::string contact_caption(const std::string& params);
 // The attractor census's basin-fraction chart of one controller, and its basin slice at a detail speed.
@@ -84,9 +89,11 @@ struct MapFacts {
   std::size_t speeds = 0;
   double onset_tol = 0;
   bool natural_frequency = false;  // the dash-dotted curve is drawn
-  bool mathieu_checked = false;    // the Mathieu veil was computed
-  bool mathieu_unstable = false;   // … and some cell is unstable
-  std::string gains;               // gains_text
+  // The onset curves the figure draws, each with its style (from the figure's series).
+  std::vector<std::pair<Direction, LineStyle>> onset_lines;
+  bool mathieu_checked = false;   // the Mathieu veil was computed
+  bool mathieu_unstable = false;  // … and some cell is unstable
+  std::string gains;              // gains_text
 };
 std::string map_caption(const MapFacts& m);
 

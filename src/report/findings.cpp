@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/check.hpp"
 #include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/map_study.hpp"
@@ -176,7 +177,12 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
                          a.mean_share,
                          a.mean_fit.rows,
                          a.modulation_fit.rows,
-                         a.verdict};
+                         a.verdict,
+                         a.mean_fit.value_from,
+                         a.mean_fit.value_to,
+                         a.modulation_fit.value_from,
+                         a.modulation_fit.value_to,
+                         a.steps_inside};
   }
   facts.envelope = envelope_fact(c);
   if (!facts.envelope) facts.strike = strike_fact(c);
@@ -205,6 +211,8 @@ Finding delay_finding(const DelayFact& d) {
                   digit_groups(std::llround(d.baseline_onset * d.rpm_per_omega)) + " rpm, " +
                   digit_groups(std::llround(d.delay * d.rpm_per_omega)) + " rpm more)";
   f.numbers = {{"baseline_onset", d.baseline_onset}, {"modulated_onset", d.modulated_onset}, {"delay", d.delay}};
+  f.quantities = {
+      {"onset." + d.baseline, d.baseline_onset}, {"onset." + d.modulated, d.modulated_onset}, {"delay", d.delay}};
   if (d.paper_delay) {
     const double diff = d.delay - *d.paper_delay;
     f.status = std::abs(diff) <= d.tolerance       ? FindingStatus::reproduced
@@ -223,24 +231,46 @@ Finding delay_finding(const DelayFact& d) {
   return f;
 }
 
-Finding map_finding(const MapFact& m) {
+// The slopes over the values their fits used; the shifts only for steps inside them, and only when no direct
+// comparison measures the same shifts (`direct`): one value per quantity.
+Finding map_finding(const MapFact& m, bool direct) {
   Finding f;
   f.id = "onset-maps";
   f.status = FindingStatus::beyond_paper;  // the paper maps neither gain
   const auto per_unit = [](double slope) { return signed_fixed(std::abs(slope) < 5e-4 ? 0.0 : slope, 3); };
   const auto shift = [](double v) { return signed_fixed(std::abs(v) < 5e-4 ? 0.0 : v, 3); };
-  const std::string follows = follows_text(m.verdict);
   const std::string mean = m.mean_name == "P1" ? "P1" : "PD's p";
-  f.sentence = "The gain maps say the onset follows " + follows + ": it moves " + per_unit(m.mean_slope) +
-               " per unit of " + mean + " (" + std::to_string(m.mean_rows) + " map rows) and " +
-               per_unit(m.modulation_slope) + " per unit of P2 (" + std::to_string(m.modulation_rows) +
-               " rows), so the mean-gain step from PD to TVS (" + decimal_text(m.mean_step) + ") shifts it by " +
-               shift(m.mean_shift) + " and the modulation (P2 = " + decimal_text(m.modulation_step) + ") by " +
-               shift(m.modulation_shift) + ".";
-  f.numbers = {{"mean_slope", m.mean_slope}, {"modulation_slope", m.modulation_slope},
-               {"mean_shift", m.mean_shift}, {"modulation_shift", m.modulation_shift},
-               {"mean_share", m.mean_share}, {"verdict", to_string(m.verdict)},
-               {"mean_key", m.mean_name}};
+  const std::string slopes = per_unit(m.mean_slope) + " per unit of " + mean + " over " + mean + " = " +
+                             decimal_text(m.mean_from) + "–" + decimal_text(m.mean_to) + " (" +
+                             std::to_string(m.mean_rows) + " map rows) and " + per_unit(m.modulation_slope) +
+                             " per unit of P2 over P2 = " + decimal_text(m.modulation_from) + "–" +
+                             decimal_text(m.modulation_to) + " (" + std::to_string(m.modulation_rows) + " rows)";
+  f.numbers = {{"mean_slope", m.mean_slope},
+               {"modulation_slope", m.modulation_slope},
+               {"mean_key", m.mean_name},
+               {"mean_range", {m.mean_from, m.mean_to}},
+               {"modulation_range", {m.modulation_from, m.modulation_to}},
+               {"steps_inside", m.steps_inside}};
+  f.quantities = {{"onset_slope." + m.mean_name, m.mean_slope}, {"onset_slope.P2", m.modulation_slope}};
+  if (m.steps_inside && !direct) {
+    f.sentence = "The gain maps say the onset follows " + follows_text(m.verdict) + ": it moves " + slopes +
+                 ", so the mean-gain step from PD to TVS (" + decimal_text(m.mean_step) + ") shifts it by " +
+                 shift(m.mean_shift) + " and the modulation (P2 = " + decimal_text(m.modulation_step) + ") by " +
+                 shift(m.modulation_shift) + ".";
+    f.numbers["mean_shift"] = m.mean_shift;
+    f.numbers["modulation_shift"] = m.modulation_shift;
+    f.numbers["mean_share"] = m.mean_share;
+    f.numbers["verdict"] = to_string(m.verdict);
+    f.quantities["onset_shift.mean_gain"] = m.mean_shift;
+    f.quantities["onset_shift.modulation"] = m.modulation_shift;
+    return f;
+  }
+  f.sentence = "Inside the gain maps the onset moves " + slopes + ".";
+  if (!m.steps_inside)
+    f.sentence +=
+        " The step from PD to TVS leaves these ranges and the onset is not linear in the gain, so the "
+        "maps do not measure it" +
+        std::string(direct ? "; the PD-mean control case does." : ".");
   return f;
 }
 
@@ -262,6 +292,11 @@ Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>&
                {"mean_gain_onset", m.onset},
                {"modulation_shift", m.modulation_shift},
                {"mean_gain", m.mean_gain}};
+  f.quantities = {{"onset." + m.label, m.onset}, {"onset_shift.modulation", m.modulation_shift}};
+  if (d) {
+    f.quantities["onset_shift.mean_gain"] = m.onset - d->baseline_onset;
+    f.quantities["onset." + d->modulated] = m.onset + m.modulation_shift;
+  }
   return f;
 }
 
@@ -400,8 +435,8 @@ Finding envelope_finding(const EnvelopeFact& e) {
       text += " has no safe attractor at Ω ≈ " + bands_list(none);
     if (worst)
       text += std::string(none.empty() ? ", " : "; ") + "over " + bands_list(partly) +
-              " a safe one coexists with strikes (at worst " + basin_text(worst->worst_unsafe) +
-              " of starts strike, at Ω = " + fixed(worst->worst_unsafe_omega, 3) + ")";
+              " some starts strike (at worst " + basin_text(worst->worst_unsafe) +
+              ", at Ω = " + fixed(worst->worst_unsafe_omega, 3) + ")";
     else if (!none.empty())
       text += " and is safe elsewhere";
     parts.push_back(text);
@@ -413,9 +448,9 @@ Finding envelope_finding(const EnvelopeFact& e) {
                        {"unsafe_fraction", b.worst_unsafe.fraction}});
     controllers.push_back({{"controller", entry.label}, {"bands", bands}});
   }
-  f.sentence = "Where the machine may run, from " + std::to_string(e.starts) + " starts per speed (r ≤ " +
-               fixed(e.position_radius, 2) + ", |v| ≤ " + fixed(e.velocity_bound, 2) +
-               ") over Ω = " + fixed(e.from, 2) + "–" + fixed(e.to, 2) + ": ";
+  f.sentence = "Where the machine may run (" + std::to_string(e.starts) + " starts per speed, r ≤ " +
+               fixed(e.position_radius, 2) + ", |v| ≤ " + fixed(e.velocity_bound, 2) + ", Ω = " + fixed(e.from, 2) +
+               "–" + fixed(e.to, 2) + "): ";
   for (std::size_t i = 0; i < parts.size(); ++i) f.sentence += (i ? "; " : "") + parts[i];
   f.sentence += ".";
   f.numbers = {{"starts", e.starts},
@@ -461,7 +496,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   if (facts.envelope) in_order.push_back(envelope_finding(*facts.envelope));
   if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
   if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
-  if (facts.maps) in_order.push_back(map_finding(*facts.maps));
+  if (facts.maps) in_order.push_back(map_finding(*facts.maps, facts.mean_gain.has_value()));
   if (facts.strike) in_order.push_back(strike_finding(*facts.strike));
   if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
   if (facts.claims) in_order.push_back(claims_finding(*facts.claims));
@@ -479,7 +514,24 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   take([](const Finding& f) { return f.status == FindingStatus::differs; });
   take([](const Finding&) { return true; });
   if (ranked.size() > max_findings) ranked.resize(max_findings);
+  const std::vector<std::string> conflicts = conflicting_quantities(ranked);
+  WHIRL_ASSERT(conflicts.empty(), "two findings state different values of one quantity: " + conflicts.front());
   return ranked;
+}
+
+std::vector<std::string> conflicting_quantities(const std::vector<Finding>& findings) {
+  std::map<std::string, std::pair<double, std::string>> first;  // quantity → (value, finding id)
+  std::vector<std::string> out;
+  for (const Finding& f : findings)
+    for (const auto& [name, value] : f.quantities) {
+      const auto [at, fresh] = first.try_emplace(name, value, f.id);
+      if (fresh) continue;
+      const double scale = std::max({1.0, std::abs(value), std::abs(at->second.first)});
+      if (std::abs(value - at->second.first) > 1e-9 * scale)
+        out.push_back(name + ": " + round_trip_text(at->second.first) + " (" + at->second.second + ") against " +
+                      round_trip_text(value) + " (" + f.id + ")");
+    }
+  return out;
 }
 
 }  // namespace whirl

@@ -3,6 +3,7 @@
 // (word_findings), so a test can feed known facts and read the sentences and the ranking.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,15 @@ struct Finding {
   FindingStatus status = FindingStatus::beyond_paper;
   std::string sentence;
   nlohmann::json numbers;  // the numbers in the sentence, by name
+  // The quantities the sentence states, under names shared by every finding ("onset.PD", "delay",
+  // "onset_shift.mean_gain", "onset_shift.modulation"): two findings that state one quantity state one value
+  // (conflicting_quantities finds those that do not; word_findings asserts there are none).
+  std::map<std::string, double> quantities;
 };
+
+// "onset_shift.mean_gain: 0.303 (mean-gain) against 0.205 (onset-maps)" for every quantity two findings state
+// with different values (beyond 1e-9); empty when the findings agree.
+std::vector<std::string> conflicting_quantities(const std::vector<Finding>& findings);
 
 struct DelayFact {                  // TVS against PD onsets
   std::string baseline, modulated;  // display labels
@@ -97,10 +106,14 @@ struct MapFact {          // what moves the onset, from a map over the mean gain
   std::string mean_name;  // the mean-gain key's last part: "P1" (TVS) or "p" (PD)
   double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset per unit of mean gain, of P2
   double mean_step = 0.0, modulation_step = 0.0;    // PD's p → TVS's P1, and P2
-  double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
+  double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step (only when steps_inside)
   double mean_share = 0.0;                          // of the combined shift, from the mean gain
   int mean_rows = 0, modulation_rows = 0;           // map rows with an onset, used by the fits
-  OnsetDriver verdict = OnsetDriver::both;
+  OnsetDriver verdict = OnsetDriver::both;          // only when steps_inside
+  // The values each fit used (its range of validity) and whether both steps lie inside them: a slope is
+  // stated only over its range, a shift only for a step inside it.
+  double mean_from = 0.0, mean_to = 0.0, modulation_from = 0.0, modulation_to = 0.0;
+  bool steps_inside = true;
 };
 
 struct FindingFacts {                    // filled by gather_facts; any may be absent for a study that lacks it
@@ -120,6 +133,8 @@ FindingFacts gather_facts(const Study& study, const Comparison& comparison);
 // then the headline (the onset delay); then whatever contradicts the paper, because a review
 // must see disagreements before agreements; then the mean-gain split, what the maps say moves the onset,
 // the strike band, the detail speed, the claims and the hysteresis, in that order. At most max_findings.
+// One source per quantity: with the direct comparison (the PD-mean control case) the map finding states its
+// slopes over their ranges only, never a second value of the shift the control case measures.
 std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_findings = 6);
 
 }  // namespace whirl

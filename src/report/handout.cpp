@@ -6,6 +6,7 @@
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "render/pdf_document.hpp"
+#include "report/status.hpp"
 #include "report/summary.hpp"
 
 namespace whirl {
@@ -68,9 +69,13 @@ void add_verdict_row(SheetTable& t, std::string first, std::string second, Verdi
   t.badges.push_back(badge(to_string(verdict), tone_of(verdict)));
 }
 
-// "0.61–0.68", or "0.73" for a band of one grid speed.
+// "0.61–0.68", or "0.73" for a band of one grid speed: with the decimals (2 to 4) that tell its ends apart, so
+// that no band reads "0.73–0.73".
 std::string span_text(double from, double to) {
-  return fixed(from, 2) == fixed(to, 2) ? fixed(from, 2) : fixed(from, 2) + "–" + fixed(to, 2);
+  if (from == to) return fixed(from, 2);
+  int digits = 2;
+  while (digits < 4 && fixed(from, digits) == fixed(to, digits)) ++digits;
+  return fixed(from, digits) + "–" + fixed(to, digits);
 }
 
 std::string bands_text(const std::vector<SpeedBand>& bands) {
@@ -189,18 +194,33 @@ std::optional<SheetBlock> paper_figures_block(const Comparison& cmp) {
   return figs;
 }
 
-std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<std::string>& left_out) {
+// What the handout leaves out of the page's figures: every one it does not draw, counted from what it draws.
+std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<std::string>& left_out,
+                                         std::size_t page_figures) {
   if (left_out.empty()) return std::nullopt;
   std::string ids;
   for (const std::string& id : left_out) ids += (ids.empty() ? "" : ", ") + id;
-  SheetBlock omitted = block("Not in this handout", 8);
-  omitted.items.push_back({std::nullopt, "To stay within " + std::to_string(study.handout.max_pages) +
-                                             " pages these figures are only in index.html: " + ids + "."});
+  SheetBlock omitted = block("Not in this handout", 7);
+  omitted.items.push_back(
+      {std::nullopt, std::to_string(left_out.size()) + " of the page's " + std::to_string(page_figures) +
+                         " figures are only in index.html and figures/ (the handout keeps the comparison and the "
+                         "figures that answer the paper's, within " +
+                         std::to_string(study.handout.max_pages) + " pages): " + ids + "."});
   return omitted;
 }
 
-FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit,
-                       const std::vector<std::string>& left_out) {
+// The report's status, as summary.md opens with it: the counts of checks and the one-line reason.
+SheetBlock status_block(const Study& study, const Comparison& cmp) {
+  const StatusLine status = status_line(assess_claims(study, cmp));
+  SheetBlock b = block("Status", 9.5);
+  const BadgeTone tone = status.word == "pass"   ? BadgeTone::agrees
+                         : status.word == "fail" ? BadgeTone::differs
+                                                 : BadgeTone::neutral;
+  b.items.push_back({badge(status.word, tone), status.counts + ". " + status.reason});
+  return b;
+}
+
+FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit) {
   FrontSheet sheet;
   sheet.font_family = study.figures.font;
   sheet.title = study.title;
@@ -209,9 +229,9 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
       "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
       "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
-  std::optional<SheetBlock> blocks[] = {
-      findings_block(cmp),      census_block(cmp), envelope_block(cmp),      hysteresis_block(cmp),
-      onsets_block(study, cmp), claims_block(cmp), paper_figures_block(cmp), left_out_block(study, left_out)};
+  std::optional<SheetBlock> blocks[] = {status_block(study, cmp), findings_block(cmp),     census_block(cmp),
+                                        envelope_block(cmp),      hysteresis_block(cmp),   onsets_block(study, cmp),
+                                        claims_block(cmp),        paper_figures_block(cmp)};
   for (std::optional<SheetBlock>& b : blocks)
     if (b) sheet.blocks.push_back(std::move(*b));
   return sheet;
@@ -243,19 +263,37 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
   return out;
 }
 
+namespace {
+
+// A figure's height on a page at the full text width, with its caption; the text height of a page.
+constexpr double handout_margin = 56.0;
+double text_height(double page_h) { return page_h - 2 * handout_margin - 20; }
+double slot_height(const ReportFigure* f, double page_w) {
+  const double text_w = page_w - 2 * handout_margin;
+  double aspect = 0.7;
+  if (f->figure && f->figure->width_pt > 0) aspect = f->figure->height_pt / f->figure->width_pt;
+  const double caption_lines = 1.0 + static_cast<double>(f->caption.size() + f->id.size()) / 130.0;
+  return aspect * text_w + 10.4 * caption_lines + 16;
+}
+double page_height_used(const std::vector<const ReportFigure*>& page, double page_w) {
+  double used = 0;
+  for (const ReportFigure* f : page) used += slot_height(f, page_w);
+  return used;
+}
+
+}  // namespace
+
+double handout_page_fill(const std::vector<const ReportFigure*>& page, double page_w, double page_h) {
+  return std::min(1.0, page_height_used(page, page_w) / text_height(page_h));
+}
+
 std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
                                                             double page_w, double page_h) {
-  const double margin = 56.0, text_w = page_w - 2 * margin, text_h = page_h - 2 * margin - 20;
-  auto height = [&](const ReportFigure* f) {
-    double aspect = 0.7;
-    if (f->figure && f->figure->width_pt > 0) aspect = f->figure->height_pt / f->figure->width_pt;
-    const double caption_lines = 1.0 + static_cast<double>(f->caption.size() + f->id.size()) / 130.0;
-    return aspect * text_w + 10.4 * caption_lines + 16;
-  };
+  const double text_h = text_height(page_h);
   std::vector<std::vector<const ReportFigure*>> pages;
   double used = 0;
   for (const ReportFigure* f : figures) {
-    const double h = height(f);
+    const double h = slot_height(f, page_w);
     if (!pages.empty() && pages.back().size() < 3 && used + h <= text_h * 1.2) {
       pages.back().push_back(f);
       used += h;
@@ -263,6 +301,20 @@ std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<co
       pages.push_back({f});
       used = h;
     }
+  }
+  // No page but the last more than a third empty: a page under two thirds full takes the next page's first
+  // figure while all of them still fit shrunk to 5/8 (the figures keep their order).
+  for (std::size_t i = 0; i + 1 < pages.size();) {
+    const bool under = handout_page_fill(pages[i], page_w, page_h) < 2.0 / 3.0;
+    const bool room = pages[i].size() < 3 &&
+                      page_height_used(pages[i], page_w) + slot_height(pages[i + 1].front(), page_w) <= text_h * 1.6;
+    if (!under || !room) {
+      ++i;
+      continue;
+    }
+    pages[i].push_back(pages[i + 1].front());
+    pages[i + 1].erase(pages[i + 1].begin());
+    if (pages[i + 1].empty()) pages.erase(pages.begin() + static_cast<std::ptrdiff_t>(i + 1));
   }
   return pages;
 }
@@ -302,7 +354,8 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   PdfDocument doc(path, options, study.handout.width_pt(), study.handout.height_pt());
   doc.set_footer("whirl · " + study.name + " · " + (commit.empty() ? std::string("unknown commit") : commit) + " · " +
                  date);
-  // The front sheet is planned for at most two pages; the figure pages get the rest of the budget. Over
+  // The front sheet is planned for at most two pages; the figure pages get the rest of the budget but the last
+  // page. Over
   // budget, the figures that answer neither the comparison nor the paper's figures go first, then the maps.
   const std::vector<const ReportFigure*> shown = handout_figures(study, comparison, figures);
   std::vector<std::string> asked;
@@ -313,12 +366,27 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
     priority.push_back(f->section == "compare" || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
                        : f->section == "maps"                                                                 ? 1
                                                                                                               : 2);
-  const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - 2));
+  // Two pages for the front sheet, and one for the list of what the handout leaves out of the page (always there
+  // when the handout does not choose every figure).
+  const int reserved = shown.size() < figures.figures.size() ? 3 : 2;
+  const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - reserved));
   std::vector<const ReportFigure*> dropped;
   const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
+  // Not in the handout: every figure of the page that no handout page draws (those not chosen, those dropped to
+  // fit, and any without a drawing), in the page's order.
   std::vector<std::string> left_out;
-  for (const ReportFigure* f : dropped) left_out.push_back(f->number + " " + f->id);
-  doc.add_front_sheet(front_sheet(study, comparison, date, commit, left_out));
+  for (const ReportFigure& f : figures.figures) {
+    const bool drawn = (f.figure || f.png.size() > 24) &&
+                       std::any_of(pages.begin(), pages.end(), [&](const std::vector<const ReportFigure*>& page) {
+                         return std::find(page.begin(), page.end(), &f) != page.end();
+                       });
+    if (!drawn) left_out.push_back(f.number + " " + f.id);
+  }
+  doc.set_metadata(study.title, study.author.empty() ? "whirl (study " + study.name + ")" : study.author,
+                   "whirl design-review handout of study " + study.name + " (" + study.path.filename().string() +
+                       "): bifurcation onset of PD and TVS control of an AMB rotor with auxiliary-bearing contact",
+                   date);
+  doc.add_front_sheet(front_sheet(study, comparison, date, commit));
   for (const auto& page : pages) {
     std::vector<FigureSlot> slots;
     for (const ReportFigure* f : page) {
@@ -342,6 +410,13 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
       slots.push_back(std::move(slot));
     }
     if (!slots.empty()) doc.add_figures_page(slots);
+  }
+  // The last page: what the handout leaves out (the only page that may be mostly empty).
+  if (auto omitted = left_out_block(study, left_out, figures.figures.size())) {
+    FrontSheet last;
+    last.font_family = study.figures.font;
+    last.blocks.push_back(std::move(*omitted));
+    doc.add_front_sheet(last);
   }
   doc.close();
   if (pages_out) *pages_out = doc.pages();

@@ -23,9 +23,14 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
                                                  const FigureSet& figures);
 
 // The figures split into pages in order: as many per page (at most three) as fit at the text width with
-// their captions, shrunk by at most a sixth to share a page; a figure taller than the page is alone.
+// their captions, shrunk by at most a sixth to share a page; a figure taller than the page is alone. Then no
+// page but the last is more than a third empty where the next figure fits shrunk to 5/8 beside it.
 std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
                                                             double page_width_pt, double page_height_pt);
+
+// How full a page of these figures is at the text width: their heights with captions over the text height, at
+// most 1 (then they are shrunk to fit).
+double handout_page_fill(const std::vector<const ReportFigure*>& page, double page_width_pt, double page_height_pt);
 
 // What the handout keeps when its figures need more than `max_pages` pages: figures leave lowest priority
 // first (priority: 0 the comparison and the figures that answer the paper's, 1 the maps, 2 the rest), the

@@ -459,12 +459,14 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
   ctx["loads"] = loads;
   ctx["has_loads"] = !loads.empty();
   nlohmann::json files = nlohmann::json::array();
-  for (const MachineTable& t : tables)
+  for (const MachineTable& t : tables) {
+    const TableLink link = table_link("data/" + t.file, t.text);
     files.push_back({{"name", "data/" + t.file},
-                     {"href", t.text.size() <= max_embedded_csv ? data_uri("text/csv", t.text) : "data/" + t.file},
-                     {"download", t.text.size() <= max_embedded_csv ? t.file : ""},
+                     {"href", link.href},
+                     {"download", link.download},
                      {"size", byte_size_text(t.text.size())},
                      {"what", t.what}});
+  }
   ctx["files"] = files;
   return ctx;
 }

@@ -109,7 +109,7 @@ std::string follows_text(OnsetDriver driver) {
 }
 
 std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const MapResult& modulation_map,
-                                                double mean_step, double modulation_step) {
+                                                double mean_from, double mean_to, double modulation_step) {
   const OnsetSlope mean = onset_slope(mean_map.chains, mean_map.spec.directions.front());
   const OnsetSlope modulation = onset_slope(modulation_map.chains, modulation_map.spec.directions.front());
   if (mean.rows < 2 || modulation.rows < 2 || !std::isfinite(mean.slope) || !std::isfinite(modulation.slope))
@@ -118,11 +118,43 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   a.mean_key = mean_map.spec.key;
   a.mean_fit = mean;
   a.modulation_fit = modulation;
-  a.mean_step = mean_step;
+  a.mean_from = mean_from;
+  a.mean_to = mean_to;
+  a.mean_step = mean_to - mean_from;
   a.modulation_step = modulation_step;
   a.mean_slope = mean.slope;
   a.modulation_slope = modulation.slope;
-  a.mean_shift = mean.slope * mean_step;
+  const auto within = [](double v, const OnsetSlope& fit) {
+    const double slack = 1e-9 * std::max(1.0, std::abs(fit.value_to - fit.value_from));
+    return v >= std::min(fit.value_from, fit.value_to) - slack && v <= std::max(fit.value_from, fit.value_to) + slack;
+  };
+  a.steps_inside = within(mean_from, mean) && within(mean_to, mean) && within(0.0, modulation) &&
+                   within(modulation_step, modulation);
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
+  const std::string mean_name = map_param_name(mean_map.spec.key);
+  const std::string slopes_text = [&] {
+    std::ostringstream t;
+    t.setf(std::ios::fixed);
+    t.precision(3);
+    t << shown(a.mean_slope) << " per unit of mean gain (" << mean.rows << " rows, " << mean_name << " "
+      << decimal_text(mean.value_from) << "–" << decimal_text(mean.value_to) << ") and by " << shown(a.modulation_slope)
+      << " per unit of P2 (" << modulation.rows << " rows, " << decimal_text(modulation.value_from) << "–"
+      << decimal_text(modulation.value_to) << ")";
+    return t.str();
+  }();
+  if (!a.steps_inside) {
+    a.mean_shift = a.modulation_shift = a.mean_share = std::nan("");
+    s << "Inside the maps the onset moves by " << slopes_text << ". The step from PD to TVS (" << mean_name << " "
+      << decimal_text(mean_from) << " to " << decimal_text(mean_to) << ", P2 0 to " << decimal_text(modulation_step)
+      << ") leaves the values the fits used, and the onset is not linear in the gain (it follows √(gain − 1 − α/2)), "
+         "so the maps do not say how much of the delay each step buys.";
+    a.sentence = s.str();
+    return a;
+  }
+  a.mean_shift = mean.slope * a.mean_step;
   a.modulation_shift = modulation.slope * modulation_step;
   const double total = std::abs(a.mean_shift) + std::abs(a.modulation_shift);
   const double mean_share = total > 0 ? std::abs(a.mean_shift) / total : 0.0;
@@ -130,17 +162,10 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   a.verdict = mean_share >= 0.8   ? OnsetDriver::mean_gain
               : mean_share <= 0.2 ? OnsetDriver::modulation
                                   : OnsetDriver::both;
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(3);
-  const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
-  s << "The onset follows " << follows_text(a.verdict) << ": across the maps it moves by " << shown(a.mean_slope)
-    << " per unit of mean gain (" << mean.rows << " rows, " << map_param_name(mean_map.spec.key) << " "
-    << decimal_text(mean.value_from) << "–" << decimal_text(mean.value_to) << ") and by " << shown(a.modulation_slope)
-    << " per unit of P2 (" << modulation.rows << " rows, " << decimal_text(modulation.value_from) << "–"
-    << decimal_text(modulation.value_to) << "), so the step in mean gain from PD to TVS (" << decimal_text(mean_step)
-    << ") shifts it by " << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step)
-    << ") by " << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
+  s << "The onset follows " << follows_text(a.verdict) << ": across the maps it moves by " << slopes_text
+    << ", so the step in mean gain from PD to TVS (" << decimal_text(a.mean_step) << ") shifts it by "
+    << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step) << ") by "
+    << shown(a.modulation_shift) << " (" << std::lround(100 * mean_share)
     << " % of the combined shift from the mean gain).";
   a.sentence = s.str();
   return a;

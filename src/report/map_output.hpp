@@ -43,19 +43,25 @@ std::string follows_text(OnsetDriver driver);
 
 // What moves the onset, from a map over the mean gain (p or P1) and one over the modulation P2 of the same
 // controller family: the onset shift each buys over the step from PD's p to the TVS gains (mean_step =
-// P1 − p, modulation_step = P2). Both shifts are slopes × steps from the maps' least-squares fits.
+// P1 − p, modulation_step = P2). Both shifts are slopes × steps from the maps' least-squares fits, and only
+// inside the values a fit used: the onset is not linear in the gain (it follows √(gain − 1 − α/2)), so a
+// step that leaves the map is not extrapolated. Then `steps_inside` is false, the shifts, share and verdict
+// are not stated (NaN shifts), and the sentence gives the slopes with their ranges only.
 struct OnsetAttribution {
   std::string mean_key;                             // the mean-gain map's key: "controller.tvs.P1" (or PD's p)
   double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset/dP1, dΩ_onset/dP2
+  double mean_from = 0.0, mean_to = 0.0;            // the mean-gain step on the map's axis: PD's p → TVS's P1
   double mean_step = 0.0, modulation_step = 0.0;    // P1 − p, P2
-  double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step
+  bool steps_inside = true;                         // both steps lie inside the values their fits used
+  double mean_shift = 0.0, modulation_shift = 0.0;  // slope × step (NaN when !steps_inside)
   double mean_share = 0.0;                          // |mean shift| / (|mean shift| + |modulation shift|)
   OnsetSlope mean_fit, modulation_fit;              // rows and value ranges the slopes come from
-  OnsetDriver verdict = OnsetDriver::both;
-  std::string sentence;  // for the report
+  OnsetDriver verdict = OnsetDriver::both;          // meaningful only when steps_inside
+  std::string sentence;                             // for the report
 };
 // A share below 20 % of the total shift counts as not moving the onset. nullopt when a slope is missing.
+// The mean-gain step runs from mean_from to mean_to on the mean map's axis; the modulation step from 0.
 std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const MapResult& modulation_map,
-                                                double mean_step, double modulation_step);
+                                                double mean_from, double mean_to, double modulation_step);
 
 }  // namespace whirl

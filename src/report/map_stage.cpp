@@ -111,14 +111,22 @@ std::optional<MapAttribution> attribute_from_maps(const Study& study, const std:
   for (std::size_t m = 0; m < maps.size(); ++m) {
     const ControllerSpec* tvs = study.find_controller(maps[m].spec.controller);
     if (!tvs || tvs->gains.kind != ControllerKind::tvs || map_param_name(maps[m].spec.key) != "P2" || !pd) continue;
+    // The mean-gain map: TVS's P1 (the step PD p → TVS P1 on its axis), else PD's p (the same step on PD's
+    // axis); of the two, the first whose fit contains the whole step, else the first there is.
     std::optional<std::size_t> mean;
-    for (std::size_t k = 0; k < maps.size(); ++k)
-      if (maps[k].spec.controller == tvs->name && map_param_name(maps[k].spec.key) == "P1") mean = k;
-    if (!mean)
-      for (std::size_t k = 0; k < maps.size(); ++k)
-        if (maps[k].spec.controller == pd->name && map_param_name(maps[k].spec.key) == "p") mean = k;
-    if (!mean) continue;
-    const auto result = attribute_onset(maps[*mean], maps[m], tvs->gains.P1 - pd->gains.p, tvs->gains.P2);
+    std::optional<OnsetAttribution> result;
+    for (const bool tvs_axis : {true, false})
+      for (std::size_t k = 0; k < maps.size(); ++k) {
+        const bool fits = tvs_axis ? maps[k].spec.controller == tvs->name && map_param_name(maps[k].spec.key) == "P1"
+                                   : maps[k].spec.controller == pd->name && map_param_name(maps[k].spec.key) == "p";
+        if (!fits) continue;
+        auto a = attribute_onset(maps[k], maps[m], pd->gains.p, tvs->gains.P1, tvs->gains.P2);
+        if (!a) continue;
+        if (!result || (!result->steps_inside && a->steps_inside)) {
+          result = a;
+          mean = k;
+        }
+      }
     if (!result) continue;
     return MapAttribution{*mean, m, *result};
   }

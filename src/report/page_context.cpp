@@ -10,6 +10,7 @@
 #include "report/data_uri.hpp"
 #include "report/map_stage.hpp"
 #include "report/method.hpp"
+#include "report/page_media.hpp"
 #include "report/status.hpp"
 #include "report/summary.hpp"
 
@@ -19,17 +20,36 @@ namespace whirl {
 
 namespace {
 
-nlohmann::json figure_entry(const ReportFigure& f) {
-  const bool embed = !f.csv.empty() && f.csv.size() <= max_embedded_csv;
+// The page's figure, lighter than its file (page_media.hpp): path data at 0.1 pt without repeated strokes,
+// raster layers at 2 pixels per point, a 3D image at most page_image_pixels wide.
+constexpr int page_image_pixels = 800;
+// What the page embeds of its data tables at most (base64 bytes).
+constexpr std::size_t page_table_budget = 384 << 10;
+
+std::string page_png(const std::string& png) {
+  if (png.size() < 24) return png;
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
+  };
+  const double width = be32(16);  // the IHDR's width
+  return width > page_image_pixels ? downscale_png(png, page_image_pixels / width) : png;
+}
+
+nlohmann::json figure_entry(const ReportFigure& f, TableEmbedder& tables) {
+  const TableLink link = tables.link("data/" + f.id + ".csv", f.csv);
+  const bool embed = !f.csv.empty() && !link.beside;
   return {
       {"id", f.id},
       {"number", f.number},
       {"caption", f.caption},
       {"alt", f.caption.substr(0, f.caption.find(". ") == std::string::npos ? f.caption.size() : f.caption.find(". "))},
-      {"svg", f.svg},
-      {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", f.png) : ""},
-      {"csv_href", embed ? data_uri("text/csv", f.csv) : ""},
-      {"csv_name", embed ? f.id + ".csv" : ""},
+      {"svg", f.svg.empty() ? std::string() : shrink_svg_images(compact_svg_paths(f.svg), 2.0)},
+      {"png", f.svg.empty() && !f.png.empty() ? data_uri("image/png", page_png(f.png)) : ""},
+      {"csv_href", embed ? link.href : ""},
+      {"csv_name", embed ? link.download : ""},
       {"csv_file", f.csv.empty() ? "" : "data/" + f.id + ".csv"},
       {"file", "figures/" + f.id + (f.svg.empty() ? ".png" : ".svg")}};
 }
@@ -177,15 +197,31 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
 }
 
 // The figures of one section of the page; `omega`: only those of that detail speed (none: the sweep-level ones).
-nlohmann::json section_figures(const FigureSet& figures, const std::string& section,
+nlohmann::json section_figures(const FigureSet& figures, TableEmbedder& tables, const std::string& section,
                                std::optional<double> omega = std::nullopt) {
   nlohmann::json list = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
-    if (f.section == section && (omega ? f.omega && *f.omega == *omega : !f.omega)) list.push_back(figure_entry(f));
+    if (f.section == section && (omega ? f.omega && *f.omega == *omega : !f.omega))
+      list.push_back(figure_entry(f, tables));
   return list;
 }
 
-nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const FigureSet& figures) {
+// A folded group's summary line: "9 figures — bifurcation-x, bifurcation-y, multipliers, …" (the kinds, from the
+// ids without the group's prefix and speed).
+std::string figures_summary(const nlohmann::json& entries, const std::string& prefix) {
+  std::string kinds;
+  for (const nlohmann::json& e : entries) {
+    std::string id = e["id"].get<std::string>();
+    if (id.starts_with(prefix + "-")) id = id.substr(prefix.size() + 1);
+    const std::size_t digit = id.find_first_of("0123456789");
+    if (digit != std::string::npos && digit > 0 && id[digit - 1] == '-') id = id.substr(0, digit - 1);
+    kinds += (kinds.empty() ? "" : ", ") + id;
+  }
+  return std::to_string(entries.size()) + (entries.size() == 1 ? " figure" : " figures") + " — " + kinds;
+}
+
+nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const FigureSet& figures,
+                           TableEmbedder& tables) {
   nlohmann::json details = nlohmann::json::array();
   for (const DetailResult& d : r.details) {
     std::string reason;
@@ -196,7 +232,8 @@ nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const
                        {"reason", reason},
                        {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
                        {"evidence", d.speed.classification.evidence},
-                       {"figures", section_figures(figures, r.spec.name, d.speed.Omega)}});
+                       {"figures", section_figures(figures, tables, r.spec.name, d.speed.Omega)}});
+    details.back()["figures_summary"] = figures_summary(details.back()["figures"], r.spec.name);
   }
   return details;
 }
@@ -225,28 +262,31 @@ nlohmann::json bifurcation_rows(const ControllerResults& r) {
   return list;
 }
 
-nlohmann::json controller_section(const Study& study, const ControllerResults& r, const FigureSet& figures) {
+nlohmann::json controller_section(const Study& study, const ControllerResults& r, const FigureSet& figures,
+                                  TableEmbedder& tables) {
   nlohmann::json mathieu = nullptr;
   if (!r.mathieu.points.empty())
     mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
                {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
                {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
+  const nlohmann::json sweep_figures = section_figures(figures, tables, r.spec.name);
   return {{"name", r.spec.name},
           {"label", r.spec.label},
           {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
           {"gains", gains_text(r.spec)},
           {"calibrated", r.spec.calibrated},
           {"onset_text", onset_text(r)},
-          {"figures", section_figures(figures, r.spec.name)},
-          {"details", detail_rows(study, r, figures)},
+          {"figures", sweep_figures},
+          {"figures_summary", figures_summary(sweep_figures, r.spec.name)},
+          {"details", detail_rows(study, r, figures, tables)},
           {"mathieu", mathieu},
           {"bifurcations", bifurcation_rows(r)}};
 }
 
-nlohmann::json comparison_section(const StudyResults& results, const FigureSet& figures) {
+nlohmann::json comparison_section(const StudyResults& results, const FigureSet& figures, TableEmbedder& tables) {
   nlohmann::json comparison_figures = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
-    if (f.section == "compare") comparison_figures.push_back(figure_entry(f));
+    if (f.section == "compare") comparison_figures.push_back(figure_entry(f, tables));
   nlohmann::json intervals = nlohmann::json::array();
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
@@ -256,15 +296,15 @@ nlohmann::json comparison_section(const StudyResults& results, const FigureSet& 
                              {"from", fixed(iv.from, 4)},
                              {"to", fixed(iv.to, 4)},
                              {"class", iv.response.label()}});
-  return {{"figures", comparison_figures}, {"intervals", intervals}};
+  return {{"figures", comparison_figures}, {"intervals", intervals}, {"intervals_count", intervals.size()}};
 }
 
 // Maps (docs/maps.md): their figures, and what moves the onset, computed from them.
 nlohmann::json maps_section(const Study& study, const StudyResults& results, const Comparison& cmp,
-                            const FigureSet& figures) {
+                            const FigureSet& figures, TableEmbedder& tables) {
   nlohmann::json map_figures = nlohmann::json::array(), map_rows = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
-    if (f.section == "maps") map_figures.push_back(figure_entry(f));
+    if (f.section == "maps") map_figures.push_back(figure_entry(f, tables));
   for (const MapResult& map : results.maps)
     for (Direction d : map.spec.directions) {
       const OnsetSlope fit = onset_slope(map.chains, d);
@@ -281,6 +321,7 @@ nlohmann::json maps_section(const Study& study, const StudyResults& results, con
   const auto& attribution = cmp.map_attribution;
   return {{"has_maps", !results.maps.empty()},
           {"figures", map_figures},
+          {"figures_summary", figures_summary(map_figures, "")},
           {"rows", map_rows},
           {"attribution", attribution ? attribution->result.sentence : ""}};
 }
@@ -329,28 +370,30 @@ nlohmann::json provenance_rows(const StudyResults& results, const Provenance& pr
 }
 
 nlohmann::json download_rows(const Study& study, const StudyResults& results, const FigureSet& figures,
-                             const std::string& summary_text) {
+                             const std::string& summary_text, TableEmbedder& tables) {
+  const TableLink summary = tables.link("summary.json", summary_text, "application/json");
   nlohmann::json downloads = nlohmann::json::array({{{"name", "summary.json"},
-                                                     {"href", data_uri("application/json", summary_text)},
-                                                     {"download", "summary.json"},
+                                                     {"href", summary.href},
+                                                     {"download", summary.download},
                                                      {"size", byte_size_text(summary_text.size())},
                                                      {"what", "every number of this report"},
-                                                     {"beside", false}},
+                                                     {"beside", summary.beside}},
                                                     {{"name", study.path.filename().string()},
                                                      {"href", data_uri("application/toml", study.text)},
                                                      {"download", study.path.filename().string()},
                                                      {"size", byte_size_text(study.text.size())},
                                                      {"what", "the study file"},
                                                      {"beside", false}}});
-  // Every data file: embedded when small, else linked beside the page (and the link says so).
+  // Every data file: embedded when small (compressed when larger), else linked beside the page (and the link
+  // says so). A table held only on disk (bytes beyond what the figure writer keeps) can only be beside.
   auto data_file = [&](const std::string& name, std::size_t bytes, const std::string& text, const std::string& what) {
-    const bool embed = bytes <= max_embedded_csv;
+    const TableLink link = tables.link("data/" + name, text.size() == bytes ? std::string_view(text) : "");
     downloads.push_back({{"name", "data/" + name},
-                         {"href", embed ? data_uri("text/csv", text) : "data/" + name},
-                         {"download", embed ? name : ""},
+                         {"href", link.href},
+                         {"download", link.download},
                          {"size", byte_size_text(bytes)},
                          {"what", what},
-                         {"beside", !embed}});
+                         {"beside", link.beside}});
   };
   // The sweep and branch tables as the figure writer wrote them: their sizes (and, when small, their text).
   auto table = [&](const std::string& file, const std::string& what) {
@@ -366,8 +409,18 @@ nlohmann::json download_rows(const Study& study, const StudyResults& results, co
       table(branch_table_stem(r.spec.name) + ".csv",
             r.spec.label + " continued branches: every arc point, its largest |multiplier| and stability");
   }
-  for (const ReportFigure& f : figures.figures)
-    if (!f.csv.empty()) data_file(f.id + ".csv", f.csv.size(), f.csv, "the data of Figure " + f.number);
+  // A figure's data is offered once, under the figure (the same link, not a second copy of its bytes).
+  for (const ReportFigure& f : figures.figures) {
+    if (f.csv.empty()) continue;
+    const TableLink link = tables.link("data/" + f.id + ".csv", f.csv);
+    downloads.push_back(
+        {{"name", "data/" + f.id + ".csv"},
+         {"href", link.beside ? link.href : "#fig-" + f.id},
+         {"download", ""},
+         {"size", byte_size_text(f.csv.size())},
+         {"what", "the data of Figure " + f.number + (link.beside ? "" : " (its download is under the figure)")},
+         {"beside", link.beside}});
+  }
   return downloads;
 }
 
@@ -405,12 +458,36 @@ nlohmann::json expected_failure_rows(const Study& study, const Comparison& cmp) 
   return rows;
 }
 
+// Which files beside the page hold what the page does not carry: the tables too large to embed.
+std::string data_beside_text(const nlohmann::json& downloads) {
+  int beside = 0;
+  std::string names;
+  for (const nlohmann::json& d : downloads)
+    if (d.value("beside", false)) {
+      if (beside < 3) names += (names.empty() ? "" : ", ") + d["name"].get<std::string>();
+      ++beside;
+    }
+  std::string text =
+      "the report folder holds every figure in figures/ (PNG, SVG, PDF) and every table in full in data/ (CSV). ";
+  if (beside == 0) return text + "This page embeds every table too (compressed ones download as .csv.gz).";
+  return text + std::to_string(beside) + " table" + (beside > 1 ? "s are" : " is") +
+         " only there, too large to embed (" + names + (beside > 3 ? ", …" : "") +
+         ": see Downloads); the others are embedded in this page (compressed ones download as .csv.gz).";
+}
+
 }  // namespace
 
 nlohmann::json page_context(const Study& study, const StudyResults& results, const Comparison& cmp,
                             const FigureSet& figures, const Provenance& provenance, const std::string& summary_text) {
+  // What the page embeds of its tables, within one budget: the comparison's first, then summary.json and the
+  // sweep tables, then each controller's, then the maps'; the rest stays beside the page, and the page says so.
+  TableEmbedder tables(page_table_budget);
+  const nlohmann::json comparison = comparison_section(results, figures, tables);
+  nlohmann::json downloads = download_rows(study, results, figures, summary_text, tables);
   nlohmann::json controllers = nlohmann::json::array();
-  for (const ControllerResults& r : results.controllers) controllers.push_back(controller_section(study, r, figures));
+  for (const ControllerResults& r : results.controllers)
+    controllers.push_back(controller_section(study, r, figures, tables));
+  const nlohmann::json maps = maps_section(study, results, cmp, figures, tables);
   nlohmann::json missing = nlohmann::json::array();
   for (const MissingFigure& m : figures.missing) missing.push_back({{"figure", m.file}, {"reason", m.reason}});
   nlohmann::json parameters = nlohmann::json::array();
@@ -420,35 +497,41 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   nlohmann::json solver = nlohmann::json::array();
   for (const MethodFact& f : method_facts(study))
     solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
-  return {{"title", study.title},
-          {"description", study.description},
-          {"study_name", study.name},
-          {"notice", study.notice},
-          {"findings", finding_rows(cmp)},
-          {"envelope", envelope_rows(cmp)},
-          {"census", census_rows(cmp)},
-          {"census_starts", study.attractors.census.starts},
-          {"census_radius", fixed(study.attractors.census.position_radius, 2)},
-          {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
-          {"hysteresis", hysteresis_rows(cmp)},
-          {"paper_figures", paper_figure_rows(cmp, figures)},
-          {"figure_list", figure_list_rows(figures)},
-          {"generated", provenance.date},
-          {"summary", summary_section(cmp)},
-          {"claims", claims_rows(cmp)},
-          {"expected_failures", expected_failure_rows(study, cmp)},
-          {"controllers", controllers},
-          {"comparison", comparison_section(results, figures)},
-          {"maps", maps_section(study, results, cmp, figures)},
-          {"missing_3d", missing},
-          {"notes", figures.notes},
-          {"parameters", parameters},
-          {"solver", solver},
-          {"events", event_rows(results)},
-          {"study_text", study.text},
-          {"overrides", study.overrides},
-          {"provenance", provenance_rows(results, provenance)},
-          {"downloads", download_rows(study, results, figures, summary_text)}};
+  const StatusLine status = status_line(assess_claims(study, cmp));
+  const std::string beside = data_beside_text(downloads);
+  return {
+      {"title", study.title},
+      {"status", {{"word", status.word}, {"counts", status.counts}, {"reason", status.reason}, {"css", status.css}}},
+      {"data_beside", beside},
+      {"description", study.description},
+      {"study_name", study.name},
+      {"notice", study.notice},
+      {"findings", finding_rows(cmp)},
+      {"envelope", envelope_rows(cmp)},
+      {"census", census_rows(cmp)},
+      {"census_starts", study.attractors.census.starts},
+      {"census_radius", fixed(study.attractors.census.position_radius, 2)},
+      {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
+      {"hysteresis", hysteresis_rows(cmp)},
+      {"paper_figures", paper_figure_rows(cmp, figures)},
+      {"figure_list", figure_list_rows(figures)},
+      {"generated", provenance.date},
+      {"summary", summary_section(cmp)},
+      {"claims", claims_rows(cmp)},
+      {"expected_failures", expected_failure_rows(study, cmp)},
+      {"controllers", controllers},
+      {"comparison", comparison},
+      {"maps", maps},
+      {"missing_3d", missing},
+      {"notes", figures.notes},
+      {"parameters", parameters},
+      {"solver", solver},
+      {"events", event_rows(results)},
+      {"study_text", study.text},
+      {"overrides", study.overrides},
+      {"provenance", provenance_rows(results, provenance)},
+      {"downloads", downloads},
+      {"downloads_count", downloads.size()}};
 }
 
 }  // namespace whirl

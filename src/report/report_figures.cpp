@@ -25,6 +25,16 @@ namespace whirl {
 
 namespace {
 
+// The style of the first line the figure draws under this legend label (a line with points, or a marker line).
+std::optional<LineStyle> line_style_of(const Figure& fig, const std::string& label) {
+  for (const Axes& axes : fig.axes)
+    for (const Series& series : axes.series) {
+      if (const auto* l = std::get_if<LineSeries>(&series); l && l->label == label && l->x.size() >= 2) return l->style;
+      if (const auto* m = std::get_if<MarkerLine>(&series); m && m->label == label) return m->style;
+    }
+  return std::nullopt;
+}
+
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
 std::string parameters_text(const Study& study) {
@@ -539,8 +549,10 @@ void add_compare_bifurcation_figure(const Study& study, const StudyResults& resu
     if (const ChainResult* chain = r.main_chain())
       ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), SectionCoordinate::x));
   if (ins.size() < 2) return;
-  writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x),
-             "compare", std::nullopt, compare_bifurcation_caption(parameters_text(study)), true);
+  Figure fig = comparison_bifurcation_figure(ins, writer.preset());
+  const std::optional<LineStyle> onset = line_style_of(fig, "onset");
+  writer.add(set, std::move(fig), compare_stem(FigureKind::bifurcation_x), "compare", std::nullopt,
+             compare_bifurcation_caption(parameters_text(study), onset), true);
 }
 
 void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
@@ -619,7 +631,7 @@ void add_sweep_tables(const Study& study, const StudyResults& results, FigureWri
   }
 }
 
-MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
+MapFacts map_facts(const MapResult& map, const ControllerSpec& c, const Figure& fig) {
   const MapSpec& s = map.spec;
   MapFacts m;
   m.label = c.label;
@@ -634,6 +646,9 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
   m.mathieu_unstable =
       std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
   m.gains = gains_text(c);
+  for (const Direction d : map.spec.directions)
+    if (const auto style = line_style_of(fig, std::string("onset, ") + to_string(d) + " sweep"))
+      m.onset_lines.push_back({d, *style});
   return m;
 }
 
@@ -668,9 +683,10 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   if (machine) add_machine_figures(study, results, *machine, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
-    writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
-               map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, map_caption(map_facts(map, c)),
-               true, map_csv(map));
+    Figure fig = regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset());
+    const std::string caption = map_caption(map_facts(map, c, fig));
+    writer.add(set, std::move(fig), map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, caption, true,
+               map_csv(map));
   }
   writer.render(set, threads);
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.

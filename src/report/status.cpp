@@ -115,6 +115,42 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
   return report;
 }
 
+StatusLine status_line(const StatusReport& report) {
+  StatusLine line;
+  line.word = report.overall == CheckStatus::not_compared ? "not compared" : to_string(report.overall);
+  line.css = report.overall == CheckStatus::pass   ? "reproduced"
+             : report.overall == CheckStatus::fail ? "not-found"
+                                                   : "beyond";
+  const auto part = [&](CheckStatus status, const std::string& words) {
+    const int n = report.count(status);
+    if (n > 0) line.counts += (line.counts.empty() ? "" : ", ") + std::to_string(n) + " " + words;
+  };
+  part(CheckStatus::pass, "passed");
+  part(CheckStatus::fail, "failed");
+  part(CheckStatus::expected_fail, "failed as expected");
+  part(CheckStatus::unexpected_pass, "expected to fail but passed");
+  part(CheckStatus::not_compared, "not compared");
+  if (line.counts.empty()) line.counts = "no checks";
+  for (const CheckStatus status : {CheckStatus::fail, CheckStatus::unexpected_pass})
+    for (const Check& c : report.checks)
+      if (c.status == status && line.reason.empty())
+        line.reason =
+            (status == CheckStatus::fail ? "Failed: " : "Passed unexpectedly: ") + c.name + " — " + c.detail + ".";
+  if (line.reason.empty()) {
+    std::vector<std::string> expected;
+    for (const Check& c : report.checks)
+      if (c.status == CheckStatus::expected_fail) expected.push_back(c.name);
+    if (!expected.empty())
+      line.reason = std::string(expected.size() == 1 ? "The failure is" : "The failures are") +
+                    " those the study expects, with its reasons (Expected failures, below).";
+    else if (report.overall == CheckStatus::pass)
+      line.reason = "Every onset, the delay and every stated regime agree with the paper within the tolerances.";
+    else
+      line.reason = "The study states no paper values to check against.";
+  }
+  return line;
+}
+
 nlohmann::json status_json(const StatusReport& report) {
   const auto number = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   nlohmann::json checks = nlohmann::json::array();

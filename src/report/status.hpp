@@ -44,6 +44,15 @@ struct StatusReport {  // filled by assess_claims()
 
 StatusReport assess_claims(const Study& study, const Comparison& comparison);
 
+// The status as the page and the handout open with it (summary.md's first line in other words):
+// word "pass" | "fail" | "not compared"; counts "4 passed, 5 failed as expected"; reason one sentence: the first
+// failing check (or unexpected pass) with its numbers, else what the expected failures are, else that every
+// check holds. `css` is the badge class of the word ("reproduced", "not-found", "beyond").
+struct StatusLine {
+  std::string word, counts, reason, css;
+};
+StatusLine status_line(const StatusReport& report);
+
 // summary.json's "status": {"overall", "onset_tolerance", "delay_tolerance", "counts", "checks": [...]}.
 nlohmann::json status_json(const StatusReport& report);
 

@@ -320,9 +320,13 @@ json maps_json(const StudyResults& results, const FigureSet& figures) {
 json attribution_json(const Comparison& comparison) {
   if (!comparison.map_attribution) return nullptr;
   const MapAttribution& a = *comparison.map_attribution;
+  // Shifts, share and verdict only for steps inside the fits' values (NaN is written as null).
   return {{"mean_map", a.mean_map},
           {"modulation_map", a.modulation_map},
-          {"verdict", to_string(a.result.verdict)},
+          {"verdict", a.result.steps_inside ? json(to_string(a.result.verdict)) : json()},
+          {"steps_inside", a.result.steps_inside},
+          {"mean_range", {a.result.mean_fit.value_from, a.result.mean_fit.value_to}},
+          {"modulation_range", {a.result.modulation_fit.value_from, a.result.modulation_fit.value_to}},
           {"mean_slope", a.result.mean_slope},
           {"modulation_slope", a.result.modulation_slope},
           {"mean_step", a.result.mean_step},

@@ -629,7 +629,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
              "stability", "paper", "map", "attractors", "runup", "drop", "units", "standards"});
   const Section report = top.sub("report");
-  report.allow({"name", "jobs", "notice", "handout_paper", "handout_pages"});
+  report.allow({"name", "jobs", "notice", "author", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
   if (const toml::node* n = report.node("name")) {
     study.name = report.to_string(n, report.key("name"), true);
@@ -641,6 +641,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   }
   study.jobs = report.integer("jobs", 0, 0, 1024);
   study.notice = report.string("notice", "");
+  study.author = report.string("author", "");
   study.handout.paper =
       report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
   study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, 2, 200);

@@ -158,6 +158,7 @@ struct Study {
   std::string title;           // default: name
   std::string description;
   std::string notice;                  // [report] notice: a caveat every reader must see first (a banner), may be empty
+  std::string author;                  // [report] author: the handout PDF's Author, may be empty
   std::string text;                    // the study file verbatim
   std::vector<std::string> overrides;  // the applied `KEY=VALUE` overrides, in order
 

@@ -133,6 +133,7 @@ TEST(FigureCaptions, MapCaptionSaysWhatTheMathieuCheckFound) {
   m.speeds = 40;
   m.onset_tol = 0.001;
   m.gains = "P1 = 1.5, P2 = 0.3, d = 0.05";
+  m.onset_lines = {{Direction::up, LineStyle::solid}, {Direction::down, LineStyle::dashed}};
   const std::string base =
       "TVS: the response class over Ω × controller.tvs.P2 (5 values 0.1–0.5, 40 speeds each, one continuation chain "
       "per value and direction); black: the rotor struck the stator; lines: the onset of non-synchronous whirl, "
@@ -149,9 +150,21 @@ TEST(FigureCaptions, MapCaptionSaysWhatTheMathieuCheckFound) {
 }
 
 TEST(FigureCaptions, ComparisonCaptionsEndWithTheRotorParameters) {
-  for (const std::string& caption : {compare_bifurcation_caption("P"), contact_caption("P"),
+  for (const std::string& caption : {compare_bifurcation_caption("P", LineStyle::dotted), contact_caption("P"),
                                      compare_multipliers_caption("P"), cascade_caption("PD", 3, "P")})
     EXPECT_EQ(caption.substr(caption.size() - 4), ". P.") << caption;
+}
+
+// The map's onset lines are named as the figure draws them: one direction mapped, one style named.
+TEST(FigureCaptions, MapCaptionNamesOnlyTheOnsetLinesDrawn) {
+  MapFacts m;
+  m.label = "TVS";
+  m.key = "controller.tvs.P2";
+  m.onset_lines = {{Direction::up, LineStyle::solid}};
+  EXPECT_NE(map_caption(m).find("bisected to 0 (solid up)"), std::string::npos) << map_caption(m);
+  EXPECT_EQ(map_caption(m).find("dashed"), std::string::npos) << map_caption(m);
+  EXPECT_NE(compare_bifurcation_caption("P", LineStyle::dotted).find("onsets dotted"), std::string::npos);
+  EXPECT_EQ(compare_bifurcation_caption("P", std::nullopt).find("onsets"), std::string::npos);
 }
 
 }  // namespace

@@ -240,9 +240,9 @@ TEST(Findings, TheCensusEnvelopeRanksFirstAndStatesWhereTheMachineMayNotRun) {
   const std::string& s = findings[0].sentence;
   EXPECT_NE(s.find("64 starts per speed"), std::string::npos) << s;
   EXPECT_NE(s.find("PD has no safe attractor at Ω ≈ 0.50–0.66"), std::string::npos) << s;
-  EXPECT_NE(s.find("25% [16–37%] of starts strike, at Ω = 1.900"), std::string::npos) << s;
+  EXPECT_NE(s.find("some starts strike (at worst 25% [16–37%], at Ω = 1.900)"), std::string::npos) << s;
   EXPECT_NE(s.find("TVS has a safe attractor at every census speed"), std::string::npos) << s;
-  EXPECT_NE(s.find("over 0.73–1.51 a safe one coexists with strikes (at worst 91% [81–96%]"), std::string::npos) << s;
+  EXPECT_NE(s.find("over 0.73–1.51 some starts strike (at worst 91% [81–96%]"), std::string::npos) << s;
   EXPECT_EQ(s.find("struck the stator over"), std::string::npos) << s;
   for (const auto& g : findings) EXPECT_NE(g.id, "strike-band");
   EXPECT_EQ(findings[0].numbers["controllers"][1]["bands"][1]["verdict"], "safe-if-reached");
@@ -259,6 +259,86 @@ TEST(Findings, AHysteresisStrikeWithASafeCensusAttractorIsCalledTheStartRule) {
                                       "finds a safe attractor at Ω ≈ 1.76–2.00"),
             std::string::npos)
       << findings[0].sentence;
+}
+
+}  // namespace
+}  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// The paper study's facts: PD-mean measures the mean-gain step directly (onset 0.728 against PD's 0.425:
+// +0.303, the whole delay), while a linear fit on the TVS P1 map over 1.4–2.0, extrapolated to PD's
+// p = 1.255, would say +0.205. Only the direct value may be stated.
+FindingFacts paper_like_facts(bool steps_inside) {
+  FindingFacts f;
+  f.delay = DelayFact{"PD", "TVS", 0.425, 0.728, 0.303, 0.42, 0.70, 0.28, 0.01};
+  f.mean_gain = MeanGainFact{"PD-mean", 1.8, 0.728, 1.0, 0.0};
+  MapFact m;
+  m.mean_name = "P1";
+  m.mean_slope = 0.376, m.modulation_slope = 0.0;
+  m.mean_step = 0.545, m.modulation_step = 0.05;
+  m.mean_shift = 0.376 * 0.545, m.modulation_shift = 0.0, m.mean_share = 1.0;
+  m.mean_rows = 13, m.modulation_rows = 13;
+  m.verdict = OnsetDriver::mean_gain;
+  m.mean_from = steps_inside ? 1.2 : 1.4, m.mean_to = 2.0, m.modulation_from = 0.0, m.modulation_to = 0.12;
+  m.steps_inside = steps_inside;
+  f.maps = m;
+  return f;
+}
+
+const Finding* find(const std::vector<Finding>& findings, const std::string& id) {
+  for (const Finding& f : findings)
+    if (f.id == id) return &f;
+  return nullptr;
+}
+
+TEST(Findings, NoTwoFindingsStateDifferentValuesOfOneQuantity) {
+  for (const bool inside : {false, true}) {
+    const auto findings = word_findings(paper_like_facts(inside));
+    EXPECT_TRUE(conflicting_quantities(findings).empty()) << conflicting_quantities(findings).front();
+    const Finding* mean = find(findings, "mean-gain");
+    const Finding* maps = find(findings, "onset-maps");
+    ASSERT_TRUE(mean && maps);
+    // The mean-gain shift is the direct comparison's +0.303, stated once; the maps give slopes over their ranges.
+    EXPECT_NEAR(mean->quantities.at("onset_shift.mean_gain"), 0.303, 1e-12);
+    EXPECT_EQ(maps->quantities.count("onset_shift.mean_gain"), 0u);
+    EXPECT_EQ(maps->sentence.find("0.205"), std::string::npos) << maps->sentence;
+    EXPECT_NE(maps->sentence.find("over P1 = " + std::string(inside ? "1.2" : "1.4") + "–2"), std::string::npos)
+        << maps->sentence;
+  }
+  const std::vector<Finding> outside = word_findings(paper_like_facts(false));
+  EXPECT_NE(find(outside, "onset-maps")->sentence.find("do not measure it"), std::string::npos);
+}
+
+TEST(Findings, WithoutTheControlCaseTheMapsStateTheShiftOnlyForAStepInsideThem) {
+  FindingFacts f = paper_like_facts(true);
+  f.mean_gain.reset();
+  std::vector<Finding> findings = word_findings(f);
+  const Finding* maps = find(findings, "onset-maps");
+  ASSERT_TRUE(maps);
+  EXPECT_NEAR(maps->quantities.at("onset_shift.mean_gain"), 0.376 * 0.545, 1e-12);
+  EXPECT_NE(maps->sentence.find("shifts it by +0.205"), std::string::npos) << maps->sentence;
+  f = paper_like_facts(false);
+  f.mean_gain.reset();
+  findings = word_findings(f);
+  maps = find(findings, "onset-maps");
+  ASSERT_TRUE(maps);
+  EXPECT_EQ(maps->quantities.count("onset_shift.mean_gain"), 0u);
+  EXPECT_EQ(maps->sentence.find("shifts it"), std::string::npos) << maps->sentence;
+}
+
+TEST(Findings, ConflictingQuantitiesNamesTheQuantityAndBothFindings) {
+  Finding a, b;
+  a.id = "mean-gain", b.id = "onset-maps";
+  a.quantities = {{"onset_shift.mean_gain", 0.303}};
+  b.quantities = {{"onset_shift.mean_gain", 0.205}};
+  const auto conflicts = conflicting_quantities({a, b});
+  ASSERT_EQ(conflicts.size(), 1u);
+  EXPECT_NE(conflicts[0].find("onset_shift.mean_gain"), std::string::npos);
+  EXPECT_NE(conflicts[0].find("(onset-maps)"), std::string::npos);
+  b.quantities = {{"onset_shift.mean_gain", 0.303}};
+  EXPECT_TRUE(conflicting_quantities({a, b}).empty());
 }
 
 }  // namespace

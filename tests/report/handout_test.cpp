@@ -210,6 +210,27 @@ TEST(HandoutPages, ShortFiguresShareAPageAndATallOneStandsAlone) {
   EXPECT_EQ(ids, expected);
 }
 
+// Issue 30: pages half empty. A landscape figure before a tall one used to stand alone on a page about half
+// full; now no page but the last is more than a third empty when the next figure fits beside it shrunk.
+TEST(HandoutPages, NoPageButTheLastIsMoreThanAThirdEmpty) {
+  const std::vector<ReportFigure> figures{figure_of("regimes", 0.72), figure_of("contact", 0.9),
+                                          figure_of("tall", 1.3),     figure_of("wide", 0.5),
+                                          figure_of("taller", 1.35),  figure_of("last", 0.5)};
+  std::vector<const ReportFigure*> in;
+  for (const ReportFigure& f : figures) in.push_back(&f);
+  const auto pages = handout_pages(in, 595.276, 841.89);
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < pages.size(); ++i) {
+    if (i + 1 < pages.size()) {
+      EXPECT_GE(handout_page_fill(pages[i], 595.276, 841.89), 2.0 / 3.0) << "page " << i + 1;
+    }
+    EXPECT_LE(pages[i].size(), 3u);
+    for (const ReportFigure* f : pages[i]) order.push_back(f->id);
+  }
+  EXPECT_EQ(order, (std::vector<std::string>{"regimes", "contact", "tall", "wide", "taller", "last"}));  // in order
+  EXPECT_EQ(pages.front().size(), 2u);  // regimes and contact share the first page
+}
+
 TEST(HandoutPages, OverBudgetTheLowestPriorityFiguresLeaveFirst) {
   // Each 1.6-tall figure fills a page: six figures, six pages, a budget of four.
   std::vector<ReportFigure> figures;

@@ -1,5 +1,7 @@
 #include "report/map_output.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace whirl {
@@ -46,10 +48,11 @@ TEST(MapOutput, JsonCarriesTheOnsetCurveAndStruckBandsPerDirection) {
 TEST(MapOutput, AttributionSaysMeanGainWhenOnlyTheMeanGainMovesTheOnset) {
   const MapResult mean = linear_map("controller.tvs.P1", {1.3, 1.5, 1.8}, 0.1, 0.5);
   const MapResult flat = linear_map("controller.tvs.P2", {0.0, 0.05, 0.1}, 0.7, 0.01);
-  const auto a = attribute_onset(mean, flat, 0.545, 0.05);
+  const auto a = attribute_onset(mean, flat, 1.3, 1.8, 0.05);
   ASSERT_TRUE(a);
+  EXPECT_TRUE(a->steps_inside);
   EXPECT_EQ(a->verdict, OnsetDriver::mean_gain);
-  EXPECT_NEAR(a->mean_shift, 0.2725, 1e-12);
+  EXPECT_NEAR(a->mean_shift, 0.25, 1e-12);
   EXPECT_NEAR(a->modulation_shift, 0.0005, 1e-12);
   EXPECT_NE(a->sentence.find("follows the mean gain"), std::string::npos) << a->sentence;
 }
@@ -57,9 +60,9 @@ TEST(MapOutput, AttributionSaysMeanGainWhenOnlyTheMeanGainMovesTheOnset) {
 TEST(MapOutput, AttributionSaysModulationOrBothFromTheShifts) {
   const MapResult weak_mean = linear_map("controller.tvs.P1", {1.3, 1.8}, 0.6, 0.001);
   const MapResult strong = linear_map("controller.tvs.P2", {0.0, 0.1}, 0.7, 3.0);
-  EXPECT_EQ(attribute_onset(weak_mean, strong, 0.5, 0.05)->verdict, OnsetDriver::modulation);
+  EXPECT_EQ(attribute_onset(weak_mean, strong, 1.3, 1.8, 0.05)->verdict, OnsetDriver::modulation);
   const MapResult mean = linear_map("controller.tvs.P1", {1.3, 1.8}, 0.1, 0.3);
-  const auto both = attribute_onset(mean, strong, 0.5, 0.05);
+  const auto both = attribute_onset(mean, strong, 1.3, 1.8, 0.05);
   EXPECT_EQ(both->verdict, OnsetDriver::both);
   EXPECT_NE(both->sentence.find("follows both the mean gain and the modulation:"), std::string::npos) << both->sentence;
   // summary.json's words for the three (onset_attribution.verdict).
@@ -67,7 +70,26 @@ TEST(MapOutput, AttributionSaysModulationOrBothFromTheShifts) {
   EXPECT_STREQ(to_string(OnsetDriver::modulation), "modulation");
   EXPECT_STREQ(to_string(OnsetDriver::both), "both");
   const MapResult one_row = linear_map("controller.tvs.P1", {1.3}, 0.1, 0.3);
-  EXPECT_FALSE(attribute_onset(one_row, strong, 0.5, 0.05));
+  EXPECT_FALSE(attribute_onset(one_row, strong, 1.3, 1.8, 0.05));
+}
+
+// The onset is not linear in the gain: a step that starts below the mapped values (PD's p = 1.255 under a P1 map
+// over 1.4–2.0) is not extrapolated. The slopes are stated with their ranges; no shift, share or verdict.
+TEST(MapOutput, AttributionDoesNotExtrapolateAStepThatLeavesTheMap) {
+  const MapResult mean = linear_map("controller.tvs.P1", {1.4, 1.7, 2.0}, 0.1, 0.35);
+  const MapResult modulation = linear_map("controller.tvs.P2", {0.0, 0.06, 0.12}, 0.7, 0.2);
+  const auto a = attribute_onset(mean, modulation, 1.255, 1.8, 0.05);
+  ASSERT_TRUE(a);
+  EXPECT_FALSE(a->steps_inside);
+  EXPECT_TRUE(std::isnan(a->mean_shift));
+  EXPECT_TRUE(std::isnan(a->modulation_shift));
+  EXPECT_NEAR(a->mean_slope, 0.35, 1e-12);
+  EXPECT_NE(a->sentence.find("P1 1.4–2"), std::string::npos) << a->sentence;
+  EXPECT_EQ(a->sentence.find("shifts it by"), std::string::npos) << a->sentence;
+  EXPECT_EQ(a->sentence.find("0.205"), std::string::npos) << a->sentence;  // 0.35 × 0.545 extrapolated
+  // A modulation step beyond the P2 map is refused alike.
+  EXPECT_FALSE(attribute_onset(mean, modulation, 1.5, 1.8, 0.2)->steps_inside);
+  EXPECT_TRUE(attribute_onset(mean, modulation, 1.5, 1.8, 0.05)->steps_inside);
 }
 
 TEST(MapOutput, RegimeMapInputHoldsRowsTimesSpeedsCells) {

@@ -1,5 +1,7 @@
 #include "report/map_stage.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -41,9 +43,12 @@ TEST(MapStage, AttributionPairsTheP2MapWithTheP1MapStepFromPdToTvs) {
   ASSERT_TRUE(a);
   EXPECT_EQ(a->modulation_map, 0u);
   EXPECT_EQ(a->mean_map, 1u);
-  // The steps: P1 − p = 1.8 − 1.255 from PD to TVS, and TVS's P2 = 0.05.
-  EXPECT_NEAR(a->result.mean_shift, a->result.mean_slope * 0.545, 1e-12);
-  EXPECT_NEAR(a->result.modulation_shift, a->result.modulation_slope * 0.05, 1e-12);
+  // The steps: P1 − p = 1.8 − 1.255 from PD to TVS, and TVS's P2 = 0.05. The quick study's P1 map covers
+  // 1.5–1.9 only, so PD's p lies outside it: the step is not extrapolated, no shift is stated.
+  EXPECT_NEAR(a->result.mean_step, 0.545, 1e-12);
+  EXPECT_DOUBLE_EQ(a->result.mean_from, 1.255);
+  EXPECT_FALSE(a->result.steps_inside);
+  EXPECT_TRUE(std::isnan(a->result.mean_shift));
   EXPECT_FALSE(a->result.sentence.empty());
 }
 

@@ -367,3 +367,95 @@ TEST(ReportFigures, WaterfallIsDrawnFromTheFullSpectraWithTheirBackwardWhirl) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// The line styles a figure draws: lines with at least two points, marker lines and circles.
+std::set<LineStyle> drawn_styles(const Figure& fig) {
+  std::set<LineStyle> styles;
+  for (const Axes& axes : fig.axes)
+    for (const Series& series : axes.series) {
+      if (const auto* l = std::get_if<LineSeries>(&series)) {
+        int finite = 0;
+        for (std::size_t i = 0; i < l->x.size() && i < l->y.size(); ++i)
+          finite += std::isfinite(l->x[i]) && std::isfinite(l->y[i]) ? 1 : 0;
+        if (finite >= 2) styles.insert(l->style);
+      } else if (const auto* m = std::get_if<MarkerLine>(&series)) {
+        styles.insert(m->style);
+      } else if (const auto* c = std::get_if<CircleSeries>(&series)) {
+        styles.insert(c->style);
+      }
+    }
+  return styles;
+}
+
+// The styles a caption names: "dash-dotted"/"dash-dot", then "dashed", "dotted" and "solid" in what is left.
+std::vector<std::pair<std::string, LineStyle>> named_styles(std::string caption) {
+  std::vector<std::pair<std::string, LineStyle>> named;
+  for (const std::string word : {"dash-dotted", "dash-dot"})
+    for (std::size_t at; (at = caption.find(word)) != std::string::npos;) {
+      named.push_back({word, LineStyle::dash_dot});
+      caption.erase(at, word.size());
+    }
+  const std::pair<const char*, LineStyle> words[] = {
+      {"dashed", LineStyle::dashed}, {"dotted", LineStyle::dotted}, {"solid", LineStyle::solid}};
+  for (const auto& [word, style] : words)
+    for (std::size_t at = caption.find(word); at != std::string::npos; at = caption.find(word, at + 1))
+      named.push_back({word, style});
+  return named;
+}
+
+MapResult synthetic_map(std::vector<Direction> directions) {
+  MapResult map;
+  map.spec.controller = "tvs";
+  map.spec.key = "controller.tvs.P2";
+  map.spec.directions = directions;
+  map.spec.omegas = {0.5, 0.6};
+  map.spec.onset_tol = 1e-3;
+  for (double value : {0.0, 0.05}) {
+    map.spec.rows.push_back({value, {}, {}, {}});
+    for (Direction d : directions) {
+      MapChain c;
+      c.index = map.chains.size();
+      c.value = value;
+      c.direction = d;
+      c.speeds = {{0.5, {ResponseKind::periodic, 1}, 0.25}, {0.6, {ResponseKind::struck_stator, 0}, 1.0}};
+      c.onset.found = true;
+      c.onset.refined = 0.55 + value;
+      map.chains.push_back(c);
+    }
+  }
+  return map;
+}
+
+// A caption's "dashed", "dotted", "solid" and "dash-dotted" come from the figure's own series: every style a
+// caption names is one the figure draws (issue 30: "onsets dashed" over dotted onsets, a dashed down-sweep
+// line that a map with one direction does not draw).
+TEST(ReportFigures, EveryLineStyleACaptionNamesIsDrawnInItsFigure) {
+  Synthetic s = synthetic();
+  s.results.maps = {synthetic_map({Direction::up})};
+  const Made made = make(s);
+  int checked = 0;
+  for (const ReportFigure& f : made.set.figures) {
+    if (!f.figure) continue;
+    const std::set<LineStyle> drawn = drawn_styles(*f.figure);
+    for (const auto& [word, style] : named_styles(f.caption)) {
+      ++checked;
+      EXPECT_TRUE(drawn.count(style)) << f.id << ": the caption says \"" << word
+                                      << "\", the figure draws no such line: " << f.caption;
+    }
+  }
+  EXPECT_GT(checked, 5);
+  // Both directions mapped: both styles are named, and both drawn.
+  s.results.maps = {synthetic_map({Direction::up, Direction::down})};
+  const Made both = make(s);
+  for (const ReportFigure& f : both.set.figures)
+    if (f.section == "maps") {
+      EXPECT_NE(f.caption.find("dashed"), std::string::npos) << f.caption;
+      EXPECT_TRUE(drawn_styles(*f.figure).count(LineStyle::dashed));
+    }
+}
+
+}  // namespace
+}  // namespace whirl
