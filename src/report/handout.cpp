@@ -184,12 +184,27 @@ std::optional<SheetBlock> claims_block(const Comparison& cmp) {
   return claims;
 }
 
-std::optional<SheetBlock> paper_figures_block(const Comparison& cmp) {
+// "R1, R2": the numbers of the figures with these ids that the report has.
+std::string numbers_of(const FigureSet& figures, const std::vector<std::string>& ids) {
+  std::string out;
+  for (const std::string& id : ids)
+    for (const ReportFigure& f : figures.figures)
+      if (f.id == id) out += (out.empty() ? "" : ", ") + f.number;
+  return out;
+}
+
+std::optional<SheetBlock> paper_figures_block(const Comparison& cmp, const FigureSet& figures) {
   if (cmp.paper_figures.empty()) return std::nullopt;
   SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
-  SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found"}, {0.10, 0.32, 0.20, 0.38});
-  for (const PaperFigureAnswer& a : cmp.paper_figures)
-    add_verdict_row(f, "Fig. " + a.figure.number, a.figure.caption, a.verdict, a.found);
+  SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found (our figures)"}, {0.10, 0.32, 0.20, 0.38});
+  for (const PaperFigureAnswer& a : cmp.paper_figures) {
+    std::string found = a.found;
+    if (const std::string ours = numbers_of(figures, a.figure_ids); !ours.empty()) found += " (" + ours + ")";
+    if (const std::string also = numbers_of(figures, a.also_ids); !also.empty())
+      found +=
+          "; the paper's " + a.figure.cls->label() + " is ours at Ω = " + format_omega(*a.also_omega) + ": " + also;
+    add_verdict_row(f, "Fig. " + a.figure.number, a.figure.caption, a.verdict, found);
+  }
   figs.table = f;
   return figs;
 }
@@ -220,7 +235,8 @@ SheetBlock status_block(const Study& study, const Comparison& cmp) {
   return b;
 }
 
-FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::string& date, const std::string& commit) {
+FrontSheet front_sheet(const Study& study, const Comparison& cmp, const FigureSet& figures, const std::string& date,
+                       const std::string& commit) {
   FrontSheet sheet;
   sheet.font_family = study.figures.font;
   sheet.title = study.title;
@@ -229,9 +245,9 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const std::str
       "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
       "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
-  std::optional<SheetBlock> blocks[] = {status_block(study, cmp), findings_block(cmp),     census_block(cmp),
-                                        envelope_block(cmp),      hysteresis_block(cmp),   onsets_block(study, cmp),
-                                        claims_block(cmp),        paper_figures_block(cmp)};
+  std::optional<SheetBlock> blocks[] = {
+      status_block(study, cmp), findings_block(cmp),      census_block(cmp), envelope_block(cmp),
+      hysteresis_block(cmp),    onsets_block(study, cmp), claims_block(cmp), paper_figures_block(cmp, figures)};
   for (std::optional<SheetBlock>& b : blocks)
     if (b) sheet.blocks.push_back(std::move(*b));
   return sheet;
@@ -374,8 +390,16 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
   const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
   // Not in the handout: every figure of the page that no handout page draws (those not chosen, those dropped to
   // fit, and any without a drawing), in the page's order.
+  std::vector<const ReportFigure*> in_order;
+  for (const ReportFigure& f : figures.figures) in_order.push_back(&f);
+  const auto number_of = [](const ReportFigure* f) {
+    return f->number.size() > 1 ? std::stoi(f->number.substr(1)) : 0;
+  };
+  std::stable_sort(in_order.begin(), in_order.end(),
+                   [&](const ReportFigure* a, const ReportFigure* b) { return number_of(a) < number_of(b); });
   std::vector<std::string> left_out;
-  for (const ReportFigure& f : figures.figures) {
+  for (const ReportFigure* figure : in_order) {
+    const ReportFigure& f = *figure;
     const bool drawn = (f.figure || f.png.size() > 24) &&
                        std::any_of(pages.begin(), pages.end(), [&](const std::vector<const ReportFigure*>& page) {
                          return std::find(page.begin(), page.end(), &f) != page.end();
@@ -386,7 +410,7 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
                    "whirl design-review handout of study " + study.name + " (" + study.path.filename().string() +
                        "): bifurcation onset of PD and TVS control of an AMB rotor with auxiliary-bearing contact",
                    date);
-  doc.add_front_sheet(front_sheet(study, comparison, date, commit));
+  doc.add_front_sheet(front_sheet(study, comparison, figures, date, commit));
   for (const auto& page : pages) {
     std::vector<FigureSlot> slots;
     for (const ReportFigure* f : page) {

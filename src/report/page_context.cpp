@@ -182,6 +182,9 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
     nlohmann::json ours = nlohmann::json::array();
     for (const std::string& id : a.figure_ids)
       if (const ReportFigure* f = find_figure(figures, id)) ours.push_back({{"id", id}, {"number", f->number}});
+    nlohmann::json also = nlohmann::json::array();
+    for (const std::string& id : a.also_ids)
+      if (const ReportFigure* f = find_figure(figures, id)) also.push_back({{"id", id}, {"number", f->number}});
     paper_figures.push_back({{"number", a.figure.number},
                              {"caption", a.figure.caption},
                              {"controller", a.label},
@@ -191,7 +194,9 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
                              {"verdict_class", css_class(a.verdict)},
                              {"found", a.found},
                              {"reason", a.reason},
-                             {"ours", ours}});
+                             {"ours", ours},
+                             {"also_omega", a.also_omega ? format_omega(*a.also_omega) : ""},
+                             {"also", also}});
   }
   return paper_figures;
 }

@@ -1,6 +1,7 @@
 #include "report/paper_figures.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
@@ -89,6 +90,24 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
     a.verdict = Verdict::shown;
   else
     a.verdict = d->speed.classification.response == *a.figure.cls ? Verdict::reproduced : Verdict::not_found;
+  if (a.verdict != Verdict::not_found || !a.figure.cls) return;
+  // Where ours shows what the paper shows here: the nearest detail speed with the paper's class.
+  const DetailResult* also = nullptr;
+  for (const DetailResult& other : r.details)
+    if (other.speed.classification.response == *a.figure.cls && !other.speed.section.empty() &&
+        (!also || std::abs(other.speed.Omega - omega) < std::abs(also->speed.Omega - omega)))
+      also = &other;
+  if (!also) return;
+  const double w = also->speed.Omega;
+  a.also_omega = w;
+  switch (a.figure.shows) {
+    case PaperFigureShows::orbit: a.also_ids = {figure_stem(c, FigureKind::orbit, w)}; break;
+    case PaperFigureShows::spectrum:
+      a.also_ids = {figure_stem(c, FigureKind::spectrum, w), figure_stem(c, FigureKind::full_spectrum, w)};
+      break;
+    case PaperFigureShows::poincare: a.also_ids = {figure_stem(c, FigureKind::poincare, w)}; break;
+    case PaperFigureShows::bifurcation: break;
+  }
 }
 
 }  // namespace

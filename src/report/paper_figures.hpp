@@ -26,6 +26,11 @@ struct PaperFigureAnswer {  // filled by report/paper_figures.cpp, one per paper
   std::optional<double> strike_tau;        // when our rotor strikes the stator at the figure's speed
   std::vector<std::string> figure_ids;     // our figures that answer it, in showing order (some may be absent)
   std::string reason;                      // the study's reason for this detail speed, if given
+  // When our class at the figure's speed is not the paper's: the nearest other detail speed of the same
+  // controller where ours is the paper's class (PD's period-5 at Ω = 0.475 for Figs 4–6), with its figures of
+  // the same kind. None when there is no such speed.
+  std::optional<double> also_omega;
+  std::vector<std::string> also_ids;
 };
 
 std::vector<PaperFigureAnswer> answer_paper_figures(const Study& study, const StudyResults& results,

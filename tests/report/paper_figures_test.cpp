@@ -94,3 +94,37 @@ TEST(PaperFigures, ADetailFigureIsJudgedByOurClassAtItsSpeed) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// Issue 30: Figs 4–6 show PD's period-5 at Ω = 0.55, where ours strikes the stator; PD's period-5 at 0.475 is
+// the real counterpart, and each of those figures is linked to the figure of its kind there.
+TEST(PaperFigures, AFigureOursDoesNotReproduceIsAlsoAnsweredWhereOursShowsThePapersClass) {
+  synthetic::Synthetic s = synthetic::synthetic();
+  ControllerResults* pd = nullptr;
+  for (ControllerResults& r : s.results.controllers)
+    if (r.spec.name == "pd") pd = &r;
+  ASSERT_TRUE(pd);
+  pd->details = {detail(0.55, "struck-stator", true), detail(0.44, "quasi-periodic", false),
+                 detail(0.475, "period-5", false), detail(0.9, "period-5", false)};
+  s.study.paper.figures = {figure("4", PaperFigureShows::orbit, "pd", 0.55, "period-5"),
+                           figure("5", PaperFigureShows::spectrum, "pd", 0.55, "period-5"),
+                           figure("6", PaperFigureShows::poincare, "pd", 0.55, "period-5")};
+  const auto answers = answer_paper_figures(s.study, s.results, {});
+  ASSERT_EQ(answers.size(), 3u);
+  for (const PaperFigureAnswer& a : answers) {
+    EXPECT_EQ(a.verdict, Verdict::not_found);
+    ASSERT_TRUE(a.also_omega);
+    EXPECT_DOUBLE_EQ(*a.also_omega, 0.475);  // the nearest period-5 speed, not 0.9
+  }
+  EXPECT_EQ(answers[0].also_ids, (std::vector<std::string>{"pd-orbit-0.475"}));
+  EXPECT_EQ(answers[1].also_ids, (std::vector<std::string>{"pd-spectrum-0.475", "pd-full-spectrum-0.475"}));
+  EXPECT_EQ(answers[2].also_ids, (std::vector<std::string>{"pd-poincare-0.475"}));
+  // Reproduced where the paper says: nothing else to link.
+  s.study.paper.figures = {figure("4", PaperFigureShows::orbit, "pd", 0.475, "period-5")};
+  EXPECT_FALSE(answer_paper_figures(s.study, s.results, {}).at(0).also_omega);
+}
+
+}  // namespace
+}  // namespace whirl
