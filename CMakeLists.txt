@@ -39,11 +39,11 @@ target_compile_options(whirl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 # Where the binary looks for templates when not told (--templates) and not installed.
 set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+include(GNUInstallDirs)  # before src/: the binary's help names the install folders
 add_subdirectory(src)
 
 # Installed: the binary, its templates (found at ../share/whirl/templates), the example studies and the
 # man page.
-include(GNUInstallDirs)
 install(DIRECTORY templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/templates)
 install(FILES reports/paper.toml reports/quick.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/whirl/studies)
 install(FILES docs/whirl.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -12,5 +12,7 @@ add_executable(whirl
   attractors_command.cpp)
 target_include_directories(whirl PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl PRIVATE whirl_study whirl_report CLI11::CLI11 whirl_warnings)
-target_compile_definitions(whirl PRIVATE WHIRL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(whirl PRIVATE WHIRL_VERSION="${PROJECT_VERSION}"
+                           WHIRL_STUDIES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/whirl/studies"
+                           WHIRL_DOC_DIR="${CMAKE_INSTALL_FULL_DOCDIR}")
 install(TARGETS whirl RUNTIME DESTINATION bin)

@@ -3,6 +3,14 @@
 // say the same at length.
 #pragma once
 
+// Where `cmake --install` puts the example studies and the documentation (src/cli/CMakeLists.txt sets both).
+#ifndef WHIRL_STUDIES_DIR
+#define WHIRL_STUDIES_DIR "/usr/local/share/whirl/studies"
+#endif
+#ifndef WHIRL_DOC_DIR
+#define WHIRL_DOC_DIR "/usr/local/share/doc/whirl"
+#endif
+
 namespace whirl::cli::help {
 
 // Option descriptions shared by several subcommands.
@@ -70,7 +78,9 @@ inline constexpr const char* top =
     "Turns a rotor study (TOML: the model, controllers, numerics, sweep and the paper's claims) into\n"
     "figures, an HTML report, a PDF handout and data. All quantities are nondimensional: lengths in units\n"
     "of the magnet air gap, time τ = ω_n t, speeds as the ratio Ω = ω/ω_n.\n"
-    "Run `whirl COMMAND --help` for a command's options, formats and an example.\n"
+    "Run `whirl COMMAND --help` for a command's options, formats and an example. The examples use the\n"
+    "studies installed with whirl, " WHIRL_STUDIES_DIR " (reports/ in a clone); `man whirl` and\n" WHIRL_DOC_DIR
+    " hold the documentation.\n"
     "\n"
     "Exit status: 0 done; 1 failure (I/O or internal; names the path and the reason); 2 bad input\n"
     "(file:line:column, key and value, before any computation); 3 `report --check` found a failed\n"
@@ -78,7 +88,7 @@ inline constexpr const char* top =
     "its tolerance.\n"
     "\n"
     "Example:\n"
-    "  whirl report reports/quick.toml --out /tmp/quick";
+    "  whirl report " WHIRL_STUDIES_DIR "/quick.toml --out /tmp/quick";
 
 inline constexpr const char* report =
     "Writes DIR/index.html (self-contained page), handout.pdf, summary.json (results for scripts),\n"
@@ -90,7 +100,7 @@ inline constexpr const char* report =
     "does not list in [[paper.expected_failures]], or when a listed one passes (strict, like xfail).\n"
     "\n"
     "Example:\n"
-    "  whirl report reports/paper.toml --out /tmp/paper --jobs 4 --set 'figures.formats=[\"png\"]'";
+    "  whirl report " WHIRL_STUDIES_DIR "/paper.toml --out /tmp/paper --jobs 4 --set 'figures.formats=[\"png\"]'";
 
 inline constexpr const char* sweep =
     "Each speed starts from the previous speed's attractor (from the initial state after a strike).\n"
@@ -100,7 +110,7 @@ inline constexpr const char* sweep =
     "A study with [units] adds omega_rpm,omega_hz,x_um,y_um to the csv and a physical object to each json speed.\n"
     "\n"
     "Example:\n"
-    "  whirl sweep reports/paper.toml --controller pd --omega 0.40:0.50:21 --direction both";
+    "  whirl sweep " WHIRL_STUDIES_DIR "/paper.toml --controller pd --omega 0.40:0.50:21 --direction both";
 
 inline constexpr const char* orbit =
     "json: one object with controller, omega, class, period, evidence, poincare (section points\n"
@@ -111,7 +121,7 @@ inline constexpr const char* orbit =
     "object (rpm, µm, N) with the bearing loads (coil currents, margin to i_max, contact force, penetration).\n"
     "\n"
     "Example:\n"
-    "  whirl orbit reports/paper.toml --controller pd --omega 0.475";
+    "  whirl orbit " WHIRL_STUDIES_DIR "/paper.toml --controller pd --omega 0.475";
 
 inline constexpr const char* diff =
     "Opens with what differs in the inputs (study keys, overrides, parameters, numerics revision, whirl\n"
@@ -125,7 +135,7 @@ inline constexpr const char* diff =
     "2 when OLD or NEW cannot be read, is not a whirl report or has another schema_version.\n"
     "\n"
     "Example:\n"
-    "  whirl diff tests/golden/quick reports/quick --out reports/quick-diff";
+    "  whirl diff /tmp/quick-before /tmp/quick --out /tmp/quick-diff";
 
 inline constexpr const char* map =
     "For each value of KEY: the continuation chain(s) in Ω, the class at every speed, the onset bisected\n"
@@ -136,7 +146,7 @@ inline constexpr const char* map =
     "bitwise the same numbers as one process.\n"
     "\n"
     "Example:\n"
-    "  whirl map reports/quick.toml --controller tvs --param controller.tvs.P2=0:0.1:6 --omega 0.5:0.9:9";
+    "  whirl map " WHIRL_STUDIES_DIR "/quick.toml --controller tvs --param controller.tvs.P2=0:0.1:6 --omega 0.5:0.9:9";
 
 inline constexpr const char* runup =
     "Settles on the attractor at FROM (as `whirl orbit`), then drives Ω(τ) = FROM ± R·τ to TO with the\n"
@@ -148,7 +158,7 @@ inline constexpr const char* runup =
     "ramp's rows in turn. A rate whose ramp would exceed simulation.step_budget is refused (exit 2).\n"
     "\n"
     "Example:\n"
-    "  whirl runup reports/quick.toml --controller pd --omega 0.1:2.0 --rate 1e-4,1e-3";
+    "  whirl runup " WHIRL_STUDIES_DIR "/quick.toml --controller pd --omega 0.1:2.0 --rate 1e-4,1e-3";
 
 inline constexpr const char* drop =
     "Settles on the attractor at Ω under gravity model.W (which must be > 0), then at [drop] tau cuts the\n"
@@ -160,7 +170,7 @@ inline constexpr const char* drop =
     "struck-stator). csv: tau,omega,x,y,vx,vy,r,contact_force, [drop] samples_per_period rows per period.\n"
     "\n"
     "Example:\n"
-    "  whirl drop reports/quick.toml --controller tvs --omega 0.5 --set model.W=0.05 --set model.Kc=20";
+    "  whirl drop " WHIRL_STUDIES_DIR "/quick.toml --controller tvs --omega 0.5 --set model.W=0.05 --set model.Kc=20";
 
 inline constexpr const char* attractors =
     "For each speed: starts from a Halton set (positions r ≤ attractors.position_radius, velocities\n"
@@ -174,6 +184,6 @@ inline constexpr const char* attractors =
     "`mpirun -np N` (speeds dealt over the ranks; rank 0 prints and writes).\n"
     "\n"
     "Example:\n"
-    "  whirl attractors reports/paper.toml --controller pd --omega 1.9 --starts 32 --format json";
+    "  whirl attractors " WHIRL_STUDIES_DIR "/paper.toml --controller pd --omega 1.9 --starts 32 --format json";
 
 }  // namespace whirl::cli::help

@@ -133,6 +133,22 @@ int main(int argc, char** argv) {
   drop_cmd->footer(help::drop);
   attractors_cmd->footer(help::attractors);
 
+  // An unknown command (or none) is named with the list of commands, not only "A subcommand is required".
+  std::string commands;
+  bool known = false;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    if (argc > 1 && sub->check_name(argv[1])) known = true;
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::cerr << "whirl: unknown command '" << argv[1] << "'; the commands are " << commands
+              << " (whirl --help, whirl COMMAND --help)\n";
+    return 2;
+  }
+  if (argc == 1) {
+    std::cerr << "whirl: a command is required: " << commands << " (whirl --help, whirl COMMAND --help)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include <thread>
+
+#include "base/number_text.hpp"
 #include "cli/commands.hpp"
 
 #include "report/html.hpp"
@@ -39,7 +41,7 @@ int run_report_command(const ReportCommandOptions& options) {
       std::cerr << "whirl: warning: discarded " << outcome.cache_discarded
                 << " result-cache entries that failed their check and recomputed them (first: "
                 << outcome.cache_discard_reason << ")\n";
-    std::cerr << "whirl report: " << study.name << " in " << outcome.seconds << " s on " << outcome.threads
+    std::cerr << "whirl report: " << study.name << " in " << fixed(outcome.seconds, 1) << " s on " << outcome.threads
               << " threads (" << outcome.cache_hits << " cached results reused)\n";
     std::cout << (outcome.directory / "index.html").string() << '\n';
     if (options.check && outcome.status == "fail") {

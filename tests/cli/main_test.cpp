@@ -110,6 +110,30 @@ TEST(HelpText, EverySubcommandHasAnExampleAndPointsNowhereOutsideTheRepository) 
     EXPECT_EQ(help("").out.find(outside), std::string::npos);
 }
 
+// An unknown command says so and lists the commands; so does a call with none (exit 2, bad input).
+TEST(HelpText, AnUnknownCommandIsNamedWithTheListOfCommands) {
+  const Shell unknown = shell(std::string(WHIRL_BINARY) + " reprot paper.toml");
+  EXPECT_EQ(unknown.status, 2) << unknown.out;
+  EXPECT_NE(unknown.out.find("unknown command 'reprot'"), std::string::npos) << unknown.out;
+  const Shell none = shell(std::string(WHIRL_BINARY));
+  EXPECT_EQ(none.status, 2) << none.out;
+  for (const std::string& name : subcommands()) {
+    EXPECT_NE(unknown.out.find(name), std::string::npos) << name << " not listed in: " << unknown.out;
+    EXPECT_NE(none.out.find(name), std::string::npos) << name << " not listed in: " << none.out;
+  }
+}
+
+// The examples name the studies where an installed whirl has them, not a clone's reports/.
+TEST(HelpText, ExamplesUseTheInstalledStudies) {
+  for (const std::string& name : subcommands()) {
+    const std::string out = help(name).out;
+    const std::size_t example = out.find("Example");
+    ASSERT_NE(example, std::string::npos) << name;
+    EXPECT_EQ(out.find(" reports/", example), std::string::npos) << "whirl " << name << " --help:\n" << out;
+  }
+  EXPECT_NE(help("").out.find("share/whirl/studies"), std::string::npos);
+}
+
 TEST(HelpText, EveryOptionIsDocumentedInTheManPageAndInInterfaces) {
   const std::string man = slurp(source_dir + "/docs/whirl.1");
   const std::string interfaces = slurp(source_dir + "/docs/interfaces.md");
