@@ -141,8 +141,10 @@ StatusLine status_line(const StatusReport& report) {
     for (const Check& c : report.checks)
       if (c.status == CheckStatus::expected_fail) expected.push_back(c.name);
     if (!expected.empty())
-      line.reason = std::string(expected.size() == 1 ? "The failure is" : "The failures are") +
-                    " those the study expects, with its reasons (Expected failures, below).";
+      line.reason = expected.size() == 1
+                        ? "The one failure is one the study expects, with its reason (Expected failures, below)."
+                        : "The " + std::to_string(expected.size()) +
+                              " failures are those the study expects, with its reasons (Expected failures, below).";
     else if (report.overall == CheckStatus::pass)
       line.reason = "Every onset, the delay and every stated regime agree with the paper within the tolerances.";
     else

@@ -1,5 +1,5 @@
 whirl_test(html_tests
-  SOURCES html_test.cpp
+  SOURCES html_test.cpp page_media_test.cpp
   LIBS whirl_report)
 
 whirl_test(report_run_tests

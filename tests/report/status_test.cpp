@@ -160,3 +160,36 @@ TEST(Status, StudyStatesTheTolerancesAndDelayDefaultsToTwiceTheOnsetOne) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+Check check_of(const std::string& name, CheckStatus status, const std::string& detail) {
+  Check c;
+  c.name = name;
+  c.status = status;
+  c.detail = detail;
+  return c;
+}
+
+// The page's and the handout's first line: the counts, and a reason that names the first failing check.
+TEST(StatusLine, CountsTheChecksAndNamesTheFirstFailure) {
+  StatusReport r;
+  r.checks = {check_of("PD onset", CheckStatus::pass, ""), check_of("TVS onset", CheckStatus::fail, "ours 0.7280"),
+              check_of("delay", CheckStatus::expected_fail, "")};
+  r.overall = CheckStatus::fail;
+  StatusLine line = status_line(r);
+  EXPECT_EQ(line.word, "fail");
+  EXPECT_EQ(line.counts, "1 passed, 1 failed, 1 failed as expected");
+  EXPECT_EQ(line.reason, "Failed: TVS onset — ours 0.7280.");
+  EXPECT_EQ(line.css, "not-found");
+  r.checks[1].status = CheckStatus::pass;
+  r.overall = CheckStatus::pass;
+  line = status_line(r);
+  EXPECT_EQ(line.counts, "2 passed, 1 failed as expected");
+  EXPECT_NE(line.reason.find("The one failure is one the study expects"), std::string::npos) << line.reason;
+  EXPECT_EQ(line.css, "reproduced");
+}
+
+}  // namespace
+}  // namespace whirl

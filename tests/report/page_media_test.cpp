@@ -1,0 +1,130 @@
+#include "report/page_media.hpp"
+
+#include <cairo.h>
+#include <zlib.h>
+
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "report/data_uri.hpp"
+
+namespace whirl {
+namespace {
+
+std::string gunzip(const std::string& packed) {
+  z_stream z{};
+  EXPECT_EQ(inflateInit2(&z, 15 + 16), Z_OK);
+  std::string out(1 << 20, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(packed.data()));
+  z.avail_in = static_cast<uInt>(packed.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  EXPECT_EQ(inflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(z.total_out);
+  inflateEnd(&z);
+  return out;
+}
+
+std::string unbase64_uri(const std::string& uri) {
+  const std::string b64 = uri.substr(uri.find(',') + 1);
+  static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned bits = 0;
+  int count = 0;
+  for (char c : b64) {
+    const auto v = alphabet.find(c);
+    if (v == std::string::npos) continue;
+    bits = (bits << 6) | static_cast<unsigned>(v);
+    count += 6;
+    if (count >= 8) {
+      count -= 8;
+      out += static_cast<char>((bits >> count) & 0xff);
+    }
+  }
+  return out;
+}
+
+TEST(PageMedia, AStrokedPathDrawsEachSegmentOnceAtATenthOfAPoint) {
+  // A closed triangle traced twice, as a periodic orbit recorded over two periods is.
+  const std::string svg =
+      "<path style=\"fill:none;stroke:rgb(0%,0%,0%);\" d=\"M 0 0 L 10.04 0 L 10.04 10 L 0 0 L 10.04 0 L 10.04 10 \"/>";
+  EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:none;stroke:rgb(0%,0%,0%);\" d=\"M0 0L10 0L10 10L0 0\"/>");
+  // Negative and fractional coordinates keep their sign and tenth; curves are kept, rounded.
+  EXPECT_EQ(compact_svg_paths("<path style=\"fill:none;\" d=\"M -0.46 2.25 C 1 1 2 2 3.333 -4.06 \"/>"),
+            "<path style=\"fill:none;\" d=\"M-0.5 2.3C1 1 2 2 3.3 -4.1\"/>");
+}
+
+TEST(PageMedia, AFilledPathKeepsItsSharedEdges) {
+  // Two cells sharing an edge: leaving the second copy of it out would open the second cell.
+  const std::string svg = "<path style=\"fill:rgb(10%,20%,30%);\" d=\"M 0 0 L 1 0 L 1 1 Z M 1 0 L 0 0 L 0 -1 Z \"/>";
+  EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:rgb(10%,20%,30%);\" d=\"M0 0L1 0L1 1ZM1 0L0 0L0 -1Z\"/>");
+}
+
+TEST(PageMedia, ADownscaledPngHasTheScaledSize) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 200, 100);
+  cairo_t* cr = cairo_create(s);
+  for (int i = 0; i < 200; i += 2) {  // fine detail, so the smaller image is also the smaller file
+    cairo_set_source_rgb(cr, (i % 7) / 7.0, (i % 5) / 5.0, (i % 3) / 3.0);
+    cairo_rectangle(cr, i, 0, 1, 100);
+    cairo_fill(cr);
+  }
+  cairo_destroy(cr);
+  std::string png;
+  cairo_surface_write_to_png_stream(
+      s,
+      [](void* closure, const unsigned char* data, unsigned int length) {
+        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &png);
+  cairo_surface_destroy(s);
+  const std::string small = downscale_png(png, 0.5);
+  ASSERT_GT(small.size(), 24u);
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(small[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(small[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(small[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(small[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 100u);
+  EXPECT_EQ(be32(20), 50u);
+  EXPECT_EQ(downscale_png(png, 1.0), png);                  // no upscaling
+  EXPECT_EQ(downscale_png("not a png", 0.5), "not a png");  // unreadable: unchanged
+}
+
+TEST(TableLink, SmallTablesPlainLargerOnesCompressedTheLargestBeside) {
+  const std::string small = "omega,x\n0.1,0.2\n";
+  const TableLink plain = table_link("data/a.csv", small);
+  EXPECT_EQ(plain.download, "a.csv");
+  EXPECT_FALSE(plain.beside);
+  EXPECT_EQ(unbase64_uri(plain.href), small);
+  std::string repetitive;
+  while (repetitive.size() < 200000) repetitive += "0.55,period-5,0.123456,-0.654321\n";
+  const TableLink packed = table_link("data/b.csv", repetitive);
+  EXPECT_EQ(packed.download, "b.csv.gz");
+  EXPECT_EQ(packed.href.rfind("data:application/gzip;base64,", 0), 0u);
+  EXPECT_EQ(gunzip(unbase64_uri(packed.href)), repetitive);  // the same bytes come back
+  std::mt19937 random(7);
+  std::string noise;
+  while (noise.size() < 200000) noise += std::to_string(random()) + ",";
+  const TableLink beside = table_link("data/c.csv", noise);
+  EXPECT_TRUE(beside.beside);
+  EXPECT_EQ(beside.href, "data/c.csv");
+  EXPECT_TRUE(table_link("data/d.csv", "").beside);  // not in memory: only beside
+}
+
+TEST(TableLink, TheEmbedderKeepsWithinItsBudgetAndAnswersAPathOnce) {
+  const std::string small(10000, 'x');
+  TableEmbedder tables(20000);
+  const TableLink first = tables.link("data/a.csv", small);
+  EXPECT_FALSE(first.beside);
+  EXPECT_EQ(tables.left(), 20000 - first.embedded_bytes);
+  EXPECT_EQ(tables.link("data/a.csv", small).href, first.href);  // asked again: the same, nothing spent
+  EXPECT_EQ(tables.left(), 20000 - first.embedded_bytes);
+  EXPECT_TRUE(tables.link("data/b.csv", small).beside);  // over what is left
+}
+
+}  // namespace
+}  // namespace whirl
