@@ -136,7 +136,7 @@ std::optional<SheetBlock> census_block(const Comparison& cmp) {
 }
 
 std::optional<SheetBlock> hysteresis_block(const Comparison& cmp) {
-  SheetBlock hysteresis = block("Hysteresis: speeds where the upward (↑) and downward (↓) sweeps differ", 8);
+  SheetBlock hysteresis = block("Hysteresis: speeds where the upward (↑) and downward (↓) sweeps differ", 7.5);
   SheetTable h;
   h.rows.push_back({"controller", "Ω band: regime ↑, regime ↓"});
   h.widths = {0.12, 0.88};
@@ -195,8 +195,8 @@ std::string numbers_of(const FigureSet& figures, const std::vector<std::string>&
 
 std::optional<SheetBlock> paper_figures_block(const Comparison& cmp, const FigureSet& figures) {
   if (cmp.paper_figures.empty()) return std::nullopt;
-  SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 8);
-  SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found (our figures)"}, {0.10, 0.32, 0.20, 0.38});
+  SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 7.5);
+  SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found (our figures)"}, {0.09, 0.22, 0.17, 0.52});
   for (const PaperFigureAnswer& a : cmp.paper_figures) {
     std::string found = a.found;
     if (const std::string ours = numbers_of(figures, a.figure_ids); !ours.empty()) found += " (" + ours + ")";

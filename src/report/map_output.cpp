@@ -145,6 +145,7 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
       << decimal_text(modulation.value_to) << ")";
     return t.str();
   }();
+  a.slopes_sentence = "Inside the maps the onset moves by " + slopes_text + ".";
   if (!a.steps_inside) {
     a.mean_shift = a.modulation_shift = a.mean_share = std::nan("");
     s << "Inside the maps the onset moves by " << slopes_text << ". The step from PD to TVS (" << mean_name << " "

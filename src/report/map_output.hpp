@@ -58,6 +58,7 @@ struct OnsetAttribution {
   OnsetSlope mean_fit, modulation_fit;              // rows and value ranges the slopes come from
   OnsetDriver verdict = OnsetDriver::both;          // meaningful only when steps_inside
   std::string sentence;                             // for the report
+  std::string slopes_sentence;  // the slopes over their ranges only: where a direct comparison measures the steps
 };
 // A share below 20 % of the total shift counts as not moving the onset. nullopt when a slope is missing.
 // The mean-gain step runs from mean_from to mean_to on the mean map's axis; the modulation step from 0.

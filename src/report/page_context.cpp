@@ -328,7 +328,12 @@ nlohmann::json maps_section(const Study& study, const StudyResults& results, con
           {"figures", map_figures},
           {"figures_summary", figures_summary(map_figures, "")},
           {"rows", map_rows},
-          {"attribution", attribution ? attribution->result.sentence : ""}};
+          // With the PD-mean control case the steps' shifts are its (the findings'): the maps give their slopes.
+          {"attribution", !attribution ? ""
+                          : cmp.split  ? attribution->result.slopes_sentence +
+                                            " What the step from PD to TVS buys is measured directly, by the " +
+                                            cmp.split->mean_gain_label + " control case (Findings)."
+                                      : attribution->result.sentence}};
 }
 
 // The integration work of each chain, beside the Method section's settings.
