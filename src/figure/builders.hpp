@@ -165,6 +165,9 @@ struct MultiplierCurve {
 };
 struct MultipliersInput {
   std::vector<MultiplierCurve> curves;
+  // The y axis's top, so that the unit circle (|μ_F| = 1) keeps its place: a continued branch above it is clipped,
+  // a triangle marks where it leaves the axis and a tag gives its largest modulus. Unset: up to the data (≤ 11.2).
+  std::optional<double> clip;
   std::string title;
 };
 Figure multipliers_figure(const MultipliersInput& in, Preset preset = Preset::screen);

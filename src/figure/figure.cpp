@@ -106,6 +106,66 @@ Extent resolved_limits(const Axes& axes, bool along_x) {
   return e;
 }
 
+namespace {
+
+bool inside(const Extent& e, double v) { return std::isfinite(v) && v >= e.lo && v <= e.hi; }
+
+bool any_point_inside(const std::vector<double>& x, const std::vector<double>& y, const Extent& ex, const Extent& ey) {
+  for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
+    if (inside(ex, x[i]) && inside(ey, y[i])) return true;
+  return false;
+}
+
+// Whether any of the series lies inside the limits (text and circles always count: they carry no legend entry
+// a zoom could hide).
+bool shows_inside(const Series& series, const Extent& ex, const Extent& ey) {
+  if (const auto* l = std::get_if<LineSeries>(&series)) return any_point_inside(l->x, l->y, ex, ey);
+  if (const auto* s = std::get_if<ScatterSeries>(&series)) return any_point_inside(s->x, s->y, ex, ey);
+  if (const auto* b = std::get_if<BandSeries>(&series)) {
+    for (std::size_t i = 0; i < b->x.size(); ++i)
+      if (inside(ex, b->x[i]) && b->y_high[i] >= ey.lo && b->y_low[i] <= ey.hi) return true;
+    return false;
+  }
+  if (const auto* r = std::get_if<RectSeries>(&series)) {
+    for (const Rect& rect : r->rects)
+      if (std::max(rect.x0, rect.x1) >= ex.lo && std::min(rect.x0, rect.x1) <= ex.hi &&
+          std::max(rect.y0, rect.y1) >= ey.lo && std::min(rect.y0, rect.y1) <= ey.hi)
+        return true;
+    return false;
+  }
+  if (const auto* m = std::get_if<MarkerLine>(&series)) return inside(m->vertical ? ex : ey, m->value);
+  return true;
+}
+
+}  // namespace
+
+void drop_hidden_legend_entries(Figure& fig) {
+  for (Axes& axes : fig.axes) {
+    const Extent ex = resolved_limits(axes, true), ey = resolved_limits(axes, false);
+    for (Series& series : axes.series) {
+      if (shows_inside(series, ex, ey)) continue;
+      std::visit(
+          [](auto& s) {
+            if constexpr (requires { s.data_label; }) {
+              if (s.data_label.empty()) s.data_label = s.label;
+            }
+            if constexpr (requires { s.label; }) s.label.clear();
+          },
+          series);
+    }
+  }
+}
+
+void label_panels(Figure& fig) {
+  if (fig.axes.size() < 2) return;
+  for (std::size_t i = 0; i < fig.axes.size(); ++i) {
+    std::string& title = fig.axes[i].title;
+    if (title.starts_with("(")) continue;
+    const std::string label = std::string("(") + static_cast<char>('a' + i % 26) + ")";
+    title = title.empty() ? label : label + " " + title;
+  }
+}
+
 std::vector<double> cell_edges(const std::vector<double>& v) {
   if (v.empty()) return {};
   if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};

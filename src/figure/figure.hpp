@@ -190,4 +190,13 @@ std::vector<double> cell_edges(const std::vector<double>& centres);
 // The limits a renderer uses: the set ones, else the data extent padded by 4 % (log: in decades).
 Extent resolved_limits(const Axes& axes, bool along_x);
 
+// A zoomed panel's legend lists only what it shows: clears the legend label of every line, scatter, band, rectangle
+// set and marker line of which nothing lies inside its Axes' limits (resolved_limits). The series stays, named in
+// the figure's data by its former label.
+void drop_hidden_legend_entries(Figure& fig);
+
+// Panel labels on a multi-panel figure: each panel's title starts with (a), (b), … in row-major order (a title that
+// already starts with "(" is kept). A single-panel figure is left alone.
+void label_panels(Figure& fig);
+
 }  // namespace whirl

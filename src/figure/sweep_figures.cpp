@@ -184,7 +184,39 @@ Figure multipliers_figure(const MultipliersInput& in, Preset preset) {
     for (double m : c.max_modulus)
       if (std::isfinite(m)) top = std::max(top, m);
   }
-  ax.y.max = std::min(top, 10.0) * 1.12;
+  ax.y.max = in.clip ? *in.clip : std::min(top, 10.0) * 1.12;
+  if (in.clip)
+    for (const auto& c : in.curves) {
+      // Where the curve leaves the axis upwards: a triangle on the top edge, and its largest modulus tagged once.
+      ScatterSeries leaves{.label = "",
+                           .x = {},
+                           .y = {},
+                           .colour = c.controller.colour,
+                           .size_scale = 2.2,
+                           .shape = MarkerShape::triangle,
+                           .data_label = "",
+                           .in_data = false};
+      double highest = -INFINITY, at = 0;
+      for (std::size_t i = 0; i < c.omega.size(); ++i) {
+        const double m = c.max_modulus[i];
+        if (!std::isfinite(m)) continue;
+        if (m > highest) highest = m, at = c.omega[i];
+        const bool up = m > *in.clip && (i == 0 || !(c.max_modulus[i - 1] > *in.clip));
+        if (up) leaves.x.push_back(c.omega[i]), leaves.y.push_back(*in.clip);
+      }
+      if (leaves.x.empty()) continue;
+      leaves.label = c.controller.label + (c.continued ? ", continued branch" : "") + " above " + fixed(*in.clip, 1) +
+                     " (clipped)";
+      ax.series.push_back(std::move(leaves));
+      ax.series.push_back(TextAnnotation{.text = "max |μ_F| = " + fixed(highest, 1),
+                                         .x = at,
+                                         .y = *in.clip,
+                                         .dx_pt = 0,
+                                         .dy_pt = -3,
+                                         .anchor = Anchor::top_centre,
+                                         .colour = c.controller.colour,
+                                         .size_scale = 0.85});
+    }
   ax.series.push_back(MarkerLine{.label = "",
                                  .vertical = false,
                                  .value = 1.0,

@@ -106,7 +106,7 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   for (int k = 0; k < levels; ++k) {
     RectSeries& s = by_level[static_cast<std::size_t>(k)];
     const double lo = floor + k * step;
-    s.label = k + 1 == levels ? "≥ " + format_tick(lo, 0) + " dB"
+    s.label = k + 1 == levels ? "≥ " + format_tick(lo, 0) + " dB re g₀²"  // the spectra's reference, once
                               : format_tick(lo, 0) + " … " + format_tick(lo + step, 0) + " dB";
     if (s.rects.empty())
       s.rects.push_back({edges.empty() ? 0 : edges[0], edges.empty() ? 0 : edges[0], 0, 0, colour_of(k)});

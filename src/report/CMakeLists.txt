@@ -17,6 +17,7 @@ add_library(whirl_report STATIC
   machine.cpp
   machine_figures.cpp
   report_figures.cpp
+  paper_figure_set.cpp
   status.cpp
   summary.cpp
   summary_markdown.cpp

@@ -45,11 +45,20 @@ struct MissingFigure {
   std::string reason;  // why it could not be drawn (no OSMesa context, …)
 };
 
+// One figure of the paper figure set (report/paper_figure_set.hpp): figures/paper/<stem>.pdf|png at the journal
+// column's width, figures/paper/<stem>-page.pdf|png at the journal page's.
+struct PaperSetFile {
+  std::string paper;  // the paper's figure number as the study gives it: "3a–c", "4"
+  std::string stem;   // "fig3a-pd-bifurcation-x"
+  std::string id;     // the report's figure it is the journal counterpart of: "pd-bifurcation-x"
+};
+
 struct FigureSet {
   std::vector<ReportFigure> figures;  // report order
   std::vector<MissingFigure> missing;
-  std::vector<std::string> notes;  // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
-  std::vector<DataTable> tables;   // in the order they were added (FigureWriter::add_table)
+  std::vector<std::string> notes;       // e.g. "PD at Ω = 0.55 struck the stator: no steady orbit to draw"
+  std::vector<DataTable> tables;        // in the order they were added (FigureWriter::add_table)
+  std::vector<PaperSetFile> paper_set;  // figures/paper/, when the study asks for it (figures.paper_set)
 
   const DataTable* find_table(const std::string& file) const;
 };

@@ -195,7 +195,12 @@ std::string numbers_of(const FigureSet& figures, const std::vector<std::string>&
 
 std::optional<SheetBlock> paper_figures_block(const Comparison& cmp, const FigureSet& figures) {
   if (cmp.paper_figures.empty()) return std::nullopt;
-  SheetBlock figs = block("The paper's figures and ours (R…: this report's numbering)", 7.5);
+  // The paper figure set (figures.paper_set): its files are named after the paper's figures, so one line finds them.
+  SheetBlock figs =
+      block(figures.paper_set.empty()
+                ? "The paper's figures and ours (R…: this report's numbering)"
+                : "The paper's figures and ours (R…: our numbering; journal files: figures/paper/fig<n>…)",
+            7.5);
   SheetTable f = verdict_table({"paper", "shows", "verdict", "what we found (our figures)"}, {0.09, 0.22, 0.17, 0.52});
   for (const PaperFigureAnswer& a : cmp.paper_figures) {
     std::string found = a.found;

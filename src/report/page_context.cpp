@@ -185,6 +185,9 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
     nlohmann::json also = nlohmann::json::array();
     for (const std::string& id : a.also_ids)
       if (const ReportFigure* f = find_figure(figures, id)) also.push_back({{"id", id}, {"number", f->number}});
+    nlohmann::json journal = nlohmann::json::array();  // the paper figure set's files (figures/paper/)
+    for (const PaperSetFile& p : figures.paper_set)
+      if (p.paper == a.figure.number) journal.push_back({{"stem", p.stem}});
     paper_figures.push_back({{"number", a.figure.number},
                              {"caption", a.figure.caption},
                              {"controller", a.label},
@@ -196,7 +199,8 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
                              {"reason", a.reason},
                              {"ours", ours},
                              {"also_omega", a.also_omega ? format_omega(*a.also_omega) : ""},
-                             {"also", also}});
+                             {"also", also},
+                             {"journal", journal}});
   }
   return paper_figures;
 }
@@ -524,6 +528,10 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
       {"hysteresis", hysteresis_rows(cmp)},
       {"paper_figures", paper_figure_rows(cmp, figures)},
+      {"has_paper_set", !figures.paper_set.empty()},
+      {"paper_set_window", study.figures.windows.empty() ? std::string()
+                                                         : format_omega(study.figures.windows.front()[0]) + " ≤ Ω ≤ " +
+                                                               format_omega(study.figures.windows.front()[1])},
       {"figure_list", figure_list_rows(figures)},
       {"generated", provenance.date},
       {"summary", summary_section(cmp)},

@@ -15,6 +15,7 @@
 #include "report/junit.hpp"
 #include "report/machine.hpp"
 #include "report/page_context.hpp"
+#include "report/paper_figure_set.hpp"
 #include "report/provenance.hpp"
 #include "report/publish.hpp"
 #include "report/report_figures.hpp"
@@ -87,7 +88,9 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   // Units, bearing loads and the AMB standards: read from the results above (report/machine.hpp).
   const MachineReport machine = machine_report(study, results, threads);
   provenance.seconds["machine"] = stage.lap();
-  const FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads, &machine);
+  FigureSet figures = make_figures(study, results, staging.path(), *renderer, threads, &machine);
+  figures.paper_set =
+      write_paper_figure_set(study, results, comparison.paper_figures, staging.path(), *renderer, threads);
   const std::vector<MachineTable> machine_data = machine_tables(study, results, machine);
   for (const MachineTable& t : machine_data) write_output_file(staging.path() / "data" / t.file, t.text);
   provenance.seconds["figures"] = stage.lap();

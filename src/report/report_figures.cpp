@@ -201,6 +201,7 @@ void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, F
 void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
   if (!c.chain || !c.study.figures.wants(FigureKind::multipliers)) return;
   MultipliersInput in;
+  if (is_journal(writer.preset())) in.clip = 1.5;  // the unit circle at two thirds of the height, whatever the branch
   in.curves.push_back(sweep_multiplier_curve(c.study, c.r, *c.chain));
   const SweepFacts sweep = c.sweep();
   // The continued period-1 branch carries the modulus on through 1 where the sweep has no stable orbit.
@@ -555,7 +556,8 @@ void add_compare_bifurcation_figure(const Study& study, const StudyResults& resu
              compare_bifurcation_caption(parameters_text(study), onset), true);
 }
 
-void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set,
+                        std::optional<Extent> zoom = std::nullopt) {
   if (!study.figures.wants(FigureKind::regimes)) return;
   const std::string params = parameters_text(study);
   RegimeStripInput in;
@@ -569,7 +571,7 @@ void add_regimes_figure(const Study& study, const StudyResults& results, FigureW
       in.rows.push_back(row);
       in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
     }
-  in.omega_range = Extent{study.sweep.from, study.sweep.to};
+  in.omega_range = zoom ? *zoom : Extent{study.sweep.from, study.sweep.to};
   writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
              regimes_caption(study.sweep.directions, !study.paper.intervals.empty(), params), true,
              regimes_csv(results, params));
@@ -672,6 +674,39 @@ void number_figures(FigureSet& set, const Study& study) {
 }
 
 }  // namespace
+
+FigureSet journal_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
+                          Renderer3D& renderer3d, Preset preset, Extent zoom) {
+  // The same builders at the journal preset: the study's size override and zoom panels left out, every kind wanted.
+  Study journal = study;
+  journal.figures.preset = preset;
+  journal.figures.width_pt = journal.figures.height_pt = 0;
+  journal.figures.windows.clear();
+  journal.figures.include.assign(figure_kinds.begin(), figure_kinds.end());
+  FigureWriter writer(journal, out, renderer3d);  // never rendered: the figures are only described
+  FigureSet set;
+  for (const ControllerResults& r : results.controllers) {
+    const ControllerContext c(journal, r);
+    if (c.chain)
+      for (const SectionCoordinate coordinate : {SectionCoordinate::x, SectionCoordinate::y}) {
+        BifurcationInput in = bifurcation_input(journal, r, *c.chain, c.onset, coordinate);
+        in.zoom = zoom;
+        // The paper's diagram is the sweep's: the census's diamonds would hide its narrow periodic windows (PD's
+        // period-5 at a single speed, Ω ≈ 0.4747), and the page keeps them.
+        in.census_omega.clear();
+        in.census_value.clear();
+        const FigureKind kind =
+            coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
+        writer.add(set, bifurcation_figure(in, preset), figure_stem(c.name(), kind), c.name(), std::nullopt,
+                   bifurcation_caption(c.sweep(), coordinate), false);
+      }
+    add_multipliers_figure(c, writer, set);
+    for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
+    add_waterfall_figure(c, writer, set);
+  }
+  add_regimes_figure(journal, results, writer, set, zoom);
+  return set;
+}
 
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d, int threads, const MachineReport* machine) {

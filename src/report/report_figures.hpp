@@ -22,4 +22,10 @@ struct MachineReport;
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d, int threads = 1, const MachineReport* machine = nullptr);
 
+// The figures the paper figure set draws (report/paper_figure_set.hpp), described by the same builders at a journal
+// preset and not rendered: each controller's bifurcation diagrams zoomed to `zoom` (one panel), its multipliers,
+// detail figures (2D) and waterfall, and the regime strip over `zoom`. Ids as make_figures gives them.
+FigureSet journal_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
+                          Renderer3D& renderer3d, Preset preset, Extent zoom);
+
 }  // namespace whirl

@@ -300,7 +300,8 @@ std::vector<FigureKind> figure_kinds_named(const std::vector<std::string>& names
 
 void read_figures(const Section& top, Study& study) {
   const Section s = top.sub("figures");
-  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds", "windows", "poincare_plane"});
+  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds", "windows", "poincare_plane",
+           "paper_set"});
   FigureSpec& f = study.figures;
   const std::string size = "an array of 2 integers [width, height] in points";
   if (const toml::array* a = s.array("size", size)) {
@@ -335,7 +336,24 @@ void read_figures(const Section& top, Study& study) {
       f.windows.push_back({from, to});
     }
   }
+  f.paper_set = s.boolean("paper_set", f.paper_set);
   check_pixel_size(s, study);
+}
+
+// A paper figure set (figures.paper_set) draws the paper's figures ([[paper.figures]]) with its bifurcation
+// diagrams zoomed to the first of figures.windows: both are needed, and checked before any computation.
+void check_paper_set(const Section& top, const Study& study) {
+  const Section s = top.sub("figures");
+  if (!study.figures.paper_set) return;
+  if (study.figures.windows.empty())
+    s.fail_missing("windows",
+                   "figures.paper_set = true zooms the paper's bifurcation diagrams to the first of figures.windows: "
+                   "give the onset region's speeds, e.g. windows = [[0.38, 0.80]]");
+  if (study.paper.figures.empty())
+    s.fail(s.node("paper_set"), "paper.figures",
+           "figures.paper_set = true draws the paper's figures, and paper.figures is missing: add [[paper.figures]] "
+           "entries (number, shows, controller, and omega, one of detail.speeds, for an orbit, spectrum or "
+           "Poincaré figure)");
 }
 
 void read_stability(const Section& top, Study& study) {
@@ -656,6 +674,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   read_figures(top, study);
   read_stability(top, study);
   read_paper(top, study);
+  check_paper_set(top, study);
   read_maps(top, study);
   read_attractors(top, study);
   read_runups(top, study);

@@ -71,6 +71,9 @@ struct FigureSpec {
   // Zoom windows [Ω_from, Ω_to] inside the sweep: each adds a panel to every bifurcation diagram.
   std::vector<std::array<double, 2>> windows;
   PoincarePlane poincare_plane = PoincarePlane::x_y;  // "x-y", "x-xdot" (x against dx/dτ) or "both" (two panels)
+  // The paper figure set: figures/paper/ with the journal-column and journal-page counterparts of [[paper.figures]]
+  // (PDF and PNG), the bifurcation diagrams zoomed to windows[0]. Needs both (checked on load).
+  bool paper_set = false;
 
   bool wants(FigureKind kind) const;
   bool wants_format(std::string_view format) const;
