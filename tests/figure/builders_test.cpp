@@ -377,6 +377,70 @@ TEST(FigureBuilders, MultipliersDrawTheUnitLine) {
   EXPECT_EQ(lines[1]->style, LineStyle::dotted);
 }
 
+TEST(FigureBuilders, ClippedMultipliersKeepTheUnitLineAndMarkWhereTheBranchLeaves) {
+  // A continued branch that runs from 0.5 up to 11 and back: with clip = 1.5 the axis stops at 1.5, one triangle
+  // sits on the top edge where the branch crosses it upwards (Ω = 0.5), and the tag gives the largest modulus.
+  MultipliersInput in{
+      .curves = {{controller_look(0, "TVS"), true, {0.3, 0.4, 0.5, 0.6, 0.7}, {0.5, 0.9, 4.0, 11.0, 0.8}}},
+      .clip = 1.5};
+  Figure f = multipliers_figure(in, Preset::journal_column);
+  EXPECT_DOUBLE_EQ(*f.axes[0].y.max, 1.5);
+  auto marks = all_of<ScatterSeries>(f.axes[0]);
+  ASSERT_EQ(marks.size(), 1u);
+  ASSERT_EQ(marks[0]->x.size(), 1u);
+  EXPECT_DOUBLE_EQ(marks[0]->x[0], 0.5);
+  EXPECT_DOUBLE_EQ(marks[0]->y[0], 1.5);
+  EXPECT_NE(marks[0]->label.find("clipped"), std::string::npos);
+  auto tags = all_of<TextAnnotation>(f.axes[0]);
+  ASSERT_EQ(tags.size(), 1u);
+  EXPECT_EQ(tags[0]->text, "max |μ_F| = 11.0");
+  EXPECT_DOUBLE_EQ(tags[0]->x, 0.6);
+  // Unclipped, the same branch stretches the axis past 11.
+  in.clip.reset();
+  EXPECT_GT(*multipliers_figure(in).axes[0].y.max, 11.0);
+}
+
+TEST(FigureLegends, AZoomedPanelListsOnlyTheSeriesItShows) {
+  Figure f;
+  Axes ax;
+  ax.x.min = 0.4, ax.x.max = 0.6;
+  ax.y.min = 0.0, ax.y.max = 1.0;
+  ax.series.push_back(ScatterSeries{.label = "period-5", .x = {0.4747}, .y = {0.5}});
+  ax.series.push_back(ScatterSeries{.label = "period-3", .x = {1.8, 1.9}, .y = {0.5, 0.5}});
+  ax.series.push_back(LineSeries{.label = "branch", .x = {0.3, 0.7}, .y = {2.0, 2.0}});  // above the panel
+  ax.series.push_back(MarkerLine{.label = "onset", .vertical = true, .value = 0.425});
+  ax.series.push_back(MarkerLine{.label = "paper onset", .vertical = true, .value = 0.70});
+  ax.series.push_back(RectSeries{.label = "struck", .rects = {{0.5, 0.68, 0.0, 0.1, palette::black}}});
+  f.axes.push_back(ax);
+  drop_hidden_legend_entries(f);
+  std::vector<std::string> labels;
+  for (const Series& s : f.axes[0].series)
+    std::visit(
+        [&](const auto& v) {
+          if constexpr (requires { v.label; })
+            if (!v.label.empty()) labels.push_back(v.label);
+        },
+        s);
+  EXPECT_EQ(labels, (std::vector<std::string>{"period-5", "onset", "struck"}));
+  // A hidden series keeps its name in the figure's data.
+  EXPECT_EQ(std::get<ScatterSeries>(f.axes[0].series[1]).data_label, "period-3");
+}
+
+TEST(FigureLegends, EveryPanelOfAMultiPanelFigureIsLettered) {
+  Figure f;
+  f.axes.resize(3);
+  f.axes[1].title = "(b) 0.38 ≤ Ω ≤ 0.80";
+  f.axes[2].title = "at rest";
+  label_panels(f);
+  EXPECT_EQ(f.axes[0].title, "(a)");
+  EXPECT_EQ(f.axes[1].title, "(b) 0.38 ≤ Ω ≤ 0.80");
+  EXPECT_EQ(f.axes[2].title, "(c) at rest");
+  Figure one;
+  one.axes.resize(1);
+  label_panels(one);
+  EXPECT_EQ(one.axes[0].title, "");
+}
+
 TEST(FigurePresets, SetSizeFontAndLinesTogether) {
   Figure col = make_figure(Preset::journal_column);
   EXPECT_DOUBLE_EQ(col.width_pt, 252);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "report/comparison.hpp"
+#include "report/paper_figure_set.hpp"
 #include "synthetic_study.hpp"
 
 namespace whirl {
@@ -124,6 +125,32 @@ TEST(PaperFigures, AFigureOursDoesNotReproduceIsAlsoAnsweredWhereOursShowsThePap
   // Reproduced where the paper says: nothing else to link.
   s.study.paper.figures = {figure("4", PaperFigureShows::orbit, "pd", 0.475, "period-5")};
   EXPECT_FALSE(answer_paper_figures(s.study, s.results, {}).at(0).also_omega);
+}
+
+TEST(PaperFigureSet, FilesAreNamedAfterThePaperFigureAndLetteredWhenSeveral) {
+  PaperFigureAnswer bifurcation;
+  bifurcation.figure = figure("3a–c", PaperFigureShows::bifurcation, "pd", std::nullopt, "");
+  bifurcation.figure_ids = {"pd-bifurcation-x", "pd-bifurcation-y", "compare-regimes"};
+  PaperFigureAnswer spectrum;
+  spectrum.figure = figure("5", PaperFigureShows::spectrum, "pd", 0.55, "period-5");
+  spectrum.figure_ids = {"pd-orbit-0.55", "pd-radius-0.55"};
+  spectrum.also_ids = {"pd-spectrum-0.475"};
+  PaperFigureAnswer orbit;
+  orbit.figure = figure("8", PaperFigureShows::orbit, "tvs", 0.55, "synchronous");
+  orbit.figure_ids = {"tvs-orbit-0.55", "tvs-orbit-3d-0.55"};  // the 3D orbit is a raster: not in the set
+  const std::vector<std::string> drawn = {"pd-bifurcation-x",  "pd-bifurcation-y", "compare-regimes",
+                                          "pd-multipliers",    "pd-orbit-0.55",    "pd-radius-0.55",
+                                          "pd-spectrum-0.475", "tvs-orbit-0.55"};
+  const std::vector<PaperSetFile> files = paper_set_files({bifurcation, spectrum, orbit}, drawn);
+  std::vector<std::string> stems;
+  for (const PaperSetFile& f : files) stems.push_back(f.stem);
+  // The multipliers follow a bifurcation figure; a waterfall would follow the spectrum, but none was drawn.
+  EXPECT_EQ(stems,
+            (std::vector<std::string>{"fig3a-pd-bifurcation-x", "fig3b-pd-bifurcation-y", "fig3c-compare-regimes",
+                                      "fig3d-pd-multipliers", "fig5a-pd-orbit-0.55", "fig5b-pd-radius-0.55",
+                                      "fig5c-pd-spectrum-0.475", "fig8-tvs-orbit-0.55"}));
+  EXPECT_EQ(files.front().paper, "3a–c");
+  EXPECT_EQ(files.back().id, "tvs-orbit-0.55");
 }
 
 }  // namespace

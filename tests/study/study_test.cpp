@@ -249,6 +249,19 @@ label = "Plain PD"
   EXPECT_EQ(s.controllers[1].label, "Plain PD");
 }
 
+TEST_F(StudyFile, APaperFigureSetWithoutItsZoomWindowOrThePaperFiguresIsRefused) {
+  const std::string figure = "[[paper.figures]]\nnumber = \"3\"\nshows = \"bifurcation\"\ncontroller = \"pd\"\n";
+  const std::string no_window = error_of(minimal + "[figures]\npaper_set = true\n" + figure);
+  EXPECT_TRUE(no_window.starts_with("FILE:")) << no_window;
+  EXPECT_NE(no_window.find("figures.windows must be set"), std::string::npos) << no_window;
+  const std::string no_figures = error_of(minimal + "[figures]\npaper_set = true\nwindows = [[0.38, 0.8]]\n");
+  EXPECT_TRUE(no_figures.starts_with("FILE:6:")) << no_figures;
+  EXPECT_NE(no_figures.find("paper.figures is missing"), std::string::npos) << no_figures;
+  const Study s = load_study(write(minimal + "[figures]\npaper_set = true\nwindows = [[0.38, 0.8]]\n" + figure));
+  EXPECT_TRUE(s.figures.paper_set);
+  EXPECT_TRUE(load_study(reports_dir / "paper.toml").figures.paper_set);
+}
+
 TEST_F(StudyFile, OutOfRangeValueNamesFileLineAndColumn) {
   EXPECT_EQ(error_of(minimal + "[sweep]\ncount = 0\n"), "FILE:6:9: sweep.count must be in [2, 100000] (got 0)");
   EXPECT_EQ(error_of(minimal + "[simulation]\ntolerance = 0.01\n"),
