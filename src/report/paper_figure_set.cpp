@@ -56,10 +56,6 @@ std::vector<PaperSetFile> write_paper_figure_set(const Study& study, const Study
                                                  int threads) {
   if (!study.figures.paper_set || study.figures.windows.empty()) return {};
   const Extent zoom{study.figures.windows.front()[0], study.figures.windows.front()[1]};
-  struct Job {
-    const Figure* figure;
-    std::filesystem::path file;  // without extension
-  };
   FigureSet column = journal_figures(study, results, out, renderer3d, Preset::journal_column, zoom);
   FigureSet page = journal_figures(study, results, out, renderer3d, Preset::journal_page, zoom);
   // For a journal: a legend lists only what its panel shows, and every multi-panel figure has (a), (b), ….
@@ -74,26 +70,36 @@ std::vector<PaperSetFile> write_paper_figure_set(const Study& study, const Study
   const std::vector<PaperSetFile> files = paper_set_files(answers, drawn);
   const std::filesystem::path folder = out / "figures" / "paper";
   std::filesystem::create_directories(folder);
-  std::vector<Job> jobs;
   auto find = [](const FigureSet& set, const std::string& id) -> const Figure* {
     for (const ReportFigure& f : set.figures)
       if (f.id == id && f.figure) return &*f.figure;
     return nullptr;
   };
-  for (const PaperSetFile& f : files) {
-    if (const Figure* fig = find(column, f.id)) jobs.push_back({fig, folder / f.stem});
-    if (const Figure* fig = find(page, f.id)) jobs.push_back({fig, folder / (f.stem + "-page")});
-  }
+  // Each of our figures is drawn once per preset and format, however many paper figures it answers (PD's struck
+  // orbit answers Figs 4, 5 and 6): a job is (figure, preset, format), its bytes written under every name.
+  std::vector<std::string> ids;
+  for (const PaperSetFile& f : files)
+    if (std::find(ids.begin(), ids.end(), f.id) == ids.end()) ids.push_back(f.id);
+  struct Job {
+    const Figure* figure;
+    bool page, pdf;
+    std::string bytes;
+  };
+  std::vector<Job> jobs;
+  for (const std::string& id : ids)
+    for (const bool on_page : {false, true})
+      if (const Figure* fig = find(on_page ? page : column, id))
+        for (const bool pdf : {true, false}) jobs.push_back({fig, on_page, pdf, {}});
   RenderOptions options;
   options.dpi = std::max<double>(study.figures.dpi, journal_min_dpi);  // journals ask for ≥ 300 dpi
-  parallel_for(static_cast<int>(2 * jobs.size()), threads, [&](int k) {
-    const Job& job = jobs[static_cast<std::size_t>(k / 2)];
-    std::filesystem::path file = job.file;
-    if (k % 2 == 0)
-      write_output_file(file.concat(".pdf"), render_pdf(*job.figure, options));
-    else
-      write_output_file(file.concat(".png"), render_png(*job.figure, options));
+  parallel_for(static_cast<int>(jobs.size()), threads, [&](int k) {
+    Job& job = jobs[static_cast<std::size_t>(k)];
+    job.bytes = job.pdf ? render_pdf(*job.figure, options) : render_png(*job.figure, options);
   });
+  for (const PaperSetFile& f : files)
+    for (const Job& job : jobs)
+      if (job.figure == find(job.page ? page : column, f.id))
+        write_output_file(folder / (f.stem + (job.page ? "-page" : "") + (job.pdf ? ".pdf" : ".png")), job.bytes);
   return files;
 }
 
