@@ -8,6 +8,7 @@ add_library(whirl_output STATIC
   machine.cpp
   machine_figures.cpp
   report_figures.cpp
+  paper_figure_set.cpp
   map_output.cpp
   census_output.cpp
   summary.cpp
@@ -18,12 +19,13 @@ add_library(whirl_output STATIC
   report_side.cpp
   handout.cpp
   data_uri.cpp
+  page_media.cpp
   page_context.cpp
   html.cpp
   publish.cpp
   report.cpp)
 target_include_directories(whirl_output PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(whirl_output SYSTEM PRIVATE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
-target_link_libraries(whirl_output PUBLIC whirl_report PRIVATE whirl_warnings)
+target_link_libraries(whirl_output PUBLIC whirl_report PRIVATE whirl_warnings ZLIB::ZLIB)
 set_source_files_properties(report.cpp PROPERTIES COMPILE_DEFINITIONS "WHIRL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_library(whirl::output ALIAS whirl_output)

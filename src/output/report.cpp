@@ -12,6 +12,7 @@
 #include "output/junit.hpp"
 #include "output/machine.hpp"
 #include "output/page_context.hpp"
+#include "output/paper_figure_set.hpp"
 #include "output/publish.hpp"
 #include "output/report_figures.hpp"
 #include "output/summary.hpp"
@@ -89,7 +90,8 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   provenance.seconds["machine"] = stage.lap();
   const Comparison comparison = compare_with_paper(study, results, &machine);
   auto renderer = options.render_3d ? make_osmesa_renderer() : make_null_renderer();
-  const FigureSet figures = make_figures(study, results, staging, *renderer, threads, &machine);
+  FigureSet figures = make_figures(study, results, staging, *renderer, threads, &machine);
+  figures.paper_set = write_paper_figure_set(study, results, comparison.paper_figures, staging, *renderer, threads);
   const std::vector<MachineTable> machine_data = machine_tables(study, results, machine);
   for (const MachineTable& t : machine_data) write_output_file(staging / "data" / t.file, t.text);
   provenance.seconds["figures"] = stage.lap();

@@ -28,6 +28,16 @@ namespace whirl {
 
 namespace {
 
+// The style of the first line the figure draws under this legend label (a line with points, or a marker line).
+std::optional<LineStyle> line_style_of(const Figure& fig, const std::string& label) {
+  for (const Axes& axes : fig.axes)
+    for (const Series& series : axes.series) {
+      if (const auto* l = std::get_if<LineSeries>(&series); l && l->label == label && l->x.size() >= 2) return l->style;
+      if (const auto* m = std::get_if<MarkerLine>(&series); m && m->label == label) return m->style;
+    }
+  return std::nullopt;
+}
+
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
 std::string parameters_text(const Study& study) {
@@ -194,6 +204,7 @@ void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, F
 void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
   if (!c.chain || !c.study.figures.wants(FigureKind::multipliers)) return;
   MultipliersInput in;
+  if (is_journal(writer.preset())) in.clip = 1.5;  // the unit circle at two thirds of the height, whatever the branch
   in.curves.push_back(sweep_multiplier_curve(c.study, c.r, *c.chain));
   const SweepFacts sweep = c.sweep();
   // The continued period-1 branch carries the modulus on through 1 where the sweep has no stable orbit.
@@ -542,11 +553,14 @@ void add_compare_bifurcation_figure(const Study& study, const StudyResults& resu
     if (const ChainResult* chain = r.main_chain())
       ins.push_back(bifurcation_input(study, r, *chain, r.onset(chain->spec.direction), SectionCoordinate::x));
   if (ins.size() < 2) return;
-  writer.add(set, comparison_bifurcation_figure(ins, writer.preset()), compare_stem(FigureKind::bifurcation_x),
-             "compare", std::nullopt, compare_bifurcation_caption(parameters_text(study)), true);
+  Figure fig = comparison_bifurcation_figure(ins, writer.preset());
+  const std::optional<LineStyle> onset = line_style_of(fig, "onset");
+  writer.add(set, std::move(fig), compare_stem(FigureKind::bifurcation_x), "compare", std::nullopt,
+             compare_bifurcation_caption(parameters_text(study), onset), true);
 }
 
-void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set,
+                        std::optional<Extent> zoom = std::nullopt) {
   if (!study.figures.wants(FigureKind::regimes)) return;
   const std::string params = parameters_text(study);
   RegimeStripInput in;
@@ -560,7 +574,7 @@ void add_regimes_figure(const Study& study, const StudyResults& results, FigureW
       in.rows.push_back(row);
       in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
     }
-  in.omega_range = Extent{study.sweep.from, study.sweep.to};
+  in.omega_range = zoom ? *zoom : Extent{study.sweep.from, study.sweep.to};
   writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
              regimes_caption(study.sweep.directions, !study.paper.intervals.empty(), params), true,
              regimes_csv(results, params));
@@ -622,7 +636,7 @@ void add_sweep_tables(const Study& study, const StudyResults& results, FigureWri
   }
 }
 
-MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
+MapFacts map_facts(const MapResult& map, const ControllerSpec& c, const Figure& fig) {
   const MapSpec& s = map.spec;
   MapFacts m;
   m.label = c.label;
@@ -637,6 +651,9 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c) {
   m.mathieu_unstable =
       std::find(map.mathieu_unstable.begin(), map.mathieu_unstable.end(), true) != map.mathieu_unstable.end();
   m.gains = gains_text(c);
+  for (const Direction d : map.spec.directions)
+    if (const auto style = line_style_of(fig, std::string("onset, ") + to_string(d) + " sweep"))
+      m.onset_lines.push_back({d, *style});
   return m;
 }
 
@@ -727,6 +744,39 @@ void number_figures(FigureSet& set, const Study& study) {
 
 }  // namespace
 
+FigureSet journal_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
+                          Renderer3D& renderer3d, Preset preset, Extent zoom) {
+  // The same builders at the journal preset: the study's size override and zoom panels left out, every kind wanted.
+  Study journal = study;
+  journal.figures.preset = preset;
+  journal.figures.width_pt = journal.figures.height_pt = 0;
+  journal.figures.windows.clear();
+  journal.figures.include.assign(figure_kinds.begin(), figure_kinds.end());
+  FigureWriter writer(journal, out, renderer3d);  // never rendered: the figures are only described
+  FigureSet set;
+  for (const ControllerResults& r : results.controllers) {
+    const ControllerContext c(journal, r);
+    if (c.chain)
+      for (const SectionCoordinate coordinate : {SectionCoordinate::x, SectionCoordinate::y}) {
+        BifurcationInput in = bifurcation_input(journal, r, *c.chain, c.onset, coordinate);
+        in.zoom = zoom;
+        // The paper's diagram is the sweep's: the census's diamonds would hide its narrow periodic windows (PD's
+        // period-5 at a single speed, Ω ≈ 0.4747), and the page keeps them.
+        in.census_omega.clear();
+        in.census_value.clear();
+        const FigureKind kind =
+            coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
+        writer.add(set, bifurcation_figure(in, preset), figure_stem(c.name(), kind), c.name(), std::nullopt,
+                   bifurcation_caption(c.sweep(), coordinate), false);
+      }
+    add_multipliers_figure(c, writer, set);
+    for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
+    add_waterfall_figure(c, writer, set);
+  }
+  add_regimes_figure(journal, results, writer, set, zoom);
+  return set;
+}
+
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d, int threads, const MachineReport* machine) {
   FigureSet set;
@@ -739,9 +789,10 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   add_drop_figures(study, results, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
-    writer.add(set, regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset()),
-               map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, map_caption(map_facts(map, c)),
-               true, map_csv(map));
+    Figure fig = regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset());
+    const std::string caption = map_caption(map_facts(map, c, fig));
+    writer.add(set, std::move(fig), map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, caption, true,
+               map_csv(map));
   }
   writer.render(set, threads);
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../synthetic_study.hpp"
+#include "output/paper_figure_set.hpp"
 #include "report/comparison.hpp"
 
 namespace whirl {
@@ -90,6 +91,66 @@ TEST(PaperFigures, ADetailFigureIsJudgedByOurClassAtItsSpeed) {
   EXPECT_EQ(struck.reason, "beyond the strike band");
   EXPECT_EQ(answers[4].verdict, Verdict::not_found);
   EXPECT_EQ(answers[4].found, "no detail run at this speed");
+}
+
+}  // namespace
+}  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// Issue 30: Figs 4–6 show PD's period-5 at Ω = 0.55, where ours strikes the stator; PD's period-5 at 0.475 is
+// the real counterpart, and each of those figures is linked to the figure of its kind there.
+TEST(PaperFigures, AFigureOursDoesNotReproduceIsAlsoAnsweredWhereOursShowsThePapersClass) {
+  synthetic::Synthetic s = synthetic::synthetic();
+  ControllerResults* pd = nullptr;
+  for (ControllerResults& r : s.results.controllers)
+    if (r.spec.name == "pd") pd = &r;
+  ASSERT_TRUE(pd);
+  pd->details = {detail(0.55, "struck-stator", true), detail(0.44, "quasi-periodic", false),
+                 detail(0.475, "period-5", false), detail(0.9, "period-5", false)};
+  s.study.paper.figures = {figure("4", PaperFigureShows::orbit, "pd", 0.55, "period-5"),
+                           figure("5", PaperFigureShows::spectrum, "pd", 0.55, "period-5"),
+                           figure("6", PaperFigureShows::poincare, "pd", 0.55, "period-5")};
+  const auto answers = answer_paper_figures(s.study, s.results, {});
+  ASSERT_EQ(answers.size(), 3u);
+  for (const PaperFigureAnswer& a : answers) {
+    EXPECT_EQ(a.verdict, Verdict::not_found);
+    ASSERT_TRUE(a.also_omega);
+    EXPECT_DOUBLE_EQ(*a.also_omega, 0.475);  // the nearest period-5 speed, not 0.9
+  }
+  EXPECT_EQ(answers[0].also_ids, (std::vector<std::string>{"pd-orbit-0.475"}));
+  EXPECT_EQ(answers[1].also_ids, (std::vector<std::string>{"pd-spectrum-0.475", "pd-full-spectrum-0.475"}));
+  EXPECT_EQ(answers[2].also_ids, (std::vector<std::string>{"pd-poincare-0.475"}));
+  // Reproduced where the paper says: nothing else to link.
+  s.study.paper.figures = {figure("4", PaperFigureShows::orbit, "pd", 0.475, "period-5")};
+  EXPECT_FALSE(answer_paper_figures(s.study, s.results, {}).at(0).also_omega);
+}
+
+TEST(PaperFigureSet, FilesAreNamedAfterThePaperFigureAndLetteredWhenSeveral) {
+  PaperFigureAnswer bifurcation;
+  bifurcation.figure = figure("3a–c", PaperFigureShows::bifurcation, "pd", std::nullopt, "");
+  bifurcation.figure_ids = {"pd-bifurcation-x", "pd-bifurcation-y", "compare-regimes"};
+  PaperFigureAnswer spectrum;
+  spectrum.figure = figure("5", PaperFigureShows::spectrum, "pd", 0.55, "period-5");
+  spectrum.figure_ids = {"pd-orbit-0.55", "pd-radius-0.55"};
+  spectrum.also_ids = {"pd-spectrum-0.475"};
+  PaperFigureAnswer orbit;
+  orbit.figure = figure("8", PaperFigureShows::orbit, "tvs", 0.55, "synchronous");
+  orbit.figure_ids = {"tvs-orbit-0.55", "tvs-orbit-3d-0.55"};  // the 3D orbit is a raster: not in the set
+  const std::vector<std::string> drawn = {"pd-bifurcation-x",  "pd-bifurcation-y", "compare-regimes",
+                                          "pd-multipliers",    "pd-orbit-0.55",    "pd-radius-0.55",
+                                          "pd-spectrum-0.475", "tvs-orbit-0.55"};
+  const std::vector<PaperSetFile> files = paper_set_files({bifurcation, spectrum, orbit}, drawn);
+  std::vector<std::string> stems;
+  for (const PaperSetFile& f : files) stems.push_back(f.stem);
+  // The multipliers follow a bifurcation figure; a waterfall would follow the spectrum, but none was drawn.
+  EXPECT_EQ(stems,
+            (std::vector<std::string>{"fig3a-pd-bifurcation-x", "fig3b-pd-bifurcation-y", "fig3c-compare-regimes",
+                                      "fig3d-pd-multipliers", "fig5a-pd-orbit-0.55", "fig5b-pd-radius-0.55",
+                                      "fig5c-pd-spectrum-0.475", "fig8-tvs-orbit-0.55"}));
+  EXPECT_EQ(files.front().paper, "3a–c");
+  EXPECT_EQ(files.back().id, "tvs-orbit-0.55");
 }
 
 }  // namespace
