@@ -1,6 +1,7 @@
 // The orbit plane (x, y) of the rotor, set up alike in every figure: equal scales, the legend above (the orbit
 // fills the disc: a legend inside would cover it), and the two circles it shows: the magnet pole face
-// (radius 1 air gap, where the rotor strikes the stator) and the auxiliary-bearing clearance c/g₀.
+// (radius 1 air gap, where the rotor strikes the stator) and the auxiliary-bearing clearance c/g₀ — also as the
+// level a radius plot draws.
 #pragma once
 
 #include <string>
@@ -28,6 +29,17 @@ inline CircleSeries clearance_circle(double clearance, Colour colour = palette::
                       .width_scale = 0.8,
                       .style = LineStyle::dashed,
                       .fill = std::nullopt};
+}
+
+// The same clearance as a horizontal level, on a radius-against-time or radius-against-Ω plot.
+inline MarkerLine clearance_level(double clearance) {
+  return MarkerLine{.label = "clearance c/g₀ = " + decimal_text(clearance),
+                    .vertical = false,
+                    .value = clearance,
+                    .colour = palette::black,
+                    .width_scale = 0.8,
+                    .style = LineStyle::dashed,
+                    .tag = ""};
 }
 
 // The plane's axes with the pole face (when its radius is positive) and the clearance already drawn.

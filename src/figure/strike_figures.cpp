@@ -60,13 +60,7 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
     r[i] = std::hypot(in.x[i], in.y[i]);
     m[i] = std::max(std::abs(in.x[i]), std::abs(in.y[i]));
   }
-  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + decimal_text(in.clearance),
-                                 .vertical = false,
-                                 .value = in.clearance,
-                                 .colour = palette::black,
-                                 .width_scale = 0.8,
-                                 .style = LineStyle::dashed,
-                                 .tag = ""});
+  ax.series.push_back(clearance_level(in.clearance));
   ax.series.push_back(MarkerLine{.label = "strike test |x| or |y| = " + decimal_text(in.strike_level),
                                  .vertical = false,
                                  .value = in.strike_level,

@@ -36,13 +36,7 @@ Figure runup_radius_figure(const RunupRadiusInput& in, Preset preset) {
   ax.x = make_axis("Ω", "omega");
   ax.y = make_axis("r_{max}/g₀", "r");
   ax.legend.position = LegendPosition::above;
-  ax.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + decimal_text(in.clearance),
-                                 .vertical = false,
-                                 .value = in.clearance,
-                                 .colour = palette::black,
-                                 .width_scale = 0.8,
-                                 .style = LineStyle::dashed,
-                                 .tag = ""});
+  ax.series.push_back(clearance_level(in.clearance));
   for (const SteadyRadius& s : in.steady)
     ax.series.push_back(ScatterSeries{.label = "steady state, sweep " + s.direction,
                                       .x = s.omega,
@@ -240,13 +234,7 @@ Figure drop_time_figure(const DropInput& in, Preset preset) {
   radius.x = make_axis("τ", "tau");
   radius.y = make_axis("r/g₀", "r");
   radius.legend.position = LegendPosition::above;  // an in-plot legend would cover the settle before the drop
-  radius.series.push_back(MarkerLine{.label = "clearance c/g₀ = " + decimal_text(in.clearance),
-                                     .vertical = false,
-                                     .value = in.clearance,
-                                     .colour = palette::black,
-                                     .width_scale = 0.8,
-                                     .style = LineStyle::dashed,
-                                     .tag = ""});
+  radius.series.push_back(clearance_level(in.clearance));
   radius.series.push_back(LineSeries{.label = "r = √(x² + y²)",
                                      .x = in.tau,
                                      .y = r,

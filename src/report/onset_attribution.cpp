@@ -63,8 +63,8 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   a.slopes_sentence = "Inside the maps the onset moves by " + slopes_text + ".";
   if (!a.steps_inside) {
     a.mean_shift = a.modulation_shift = a.mean_share = std::nan("");
-    s << "Inside the maps the onset moves by " << slopes_text << ". The step from PD to TVS (" << mean_name << " "
-      << decimal_text(mean_from) << " to " << decimal_text(mean_to) << ", P2 0 to " << decimal_text(modulation_step)
+    s << a.slopes_sentence << " The step from PD to TVS (" << mean_name << " " << decimal_text(mean_from) << " to "
+      << decimal_text(mean_to) << ", P2 0 to " << decimal_text(modulation_step)
       << ") leaves the values the fits used, and the onset is not linear in the gain (it follows √(gain − 1 − α/2)), "
          "so the maps do not say how much of the delay each step buys.";
     a.sentence = s.str();
