@@ -108,8 +108,8 @@ RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, dou
   const SpeedRamp ramp{0.0, phase0, from, to > from ? rate : -rate};
   const RampSystem system(rotor, gains, ramp);
   const int per_period = std::max(1, settings.samples_per_period);
-  const long samples =
-      settings.keep_history ? static_cast<long>(std::floor(ramp_periods(from, to, rate) * per_period)) + 1 : 0;
+  const bool record = settings.keep_history || settings.spectrogram;
+  const long samples = record ? static_cast<long>(std::floor(ramp_periods(from, to, rate) * per_period)) + 1 : 0;
   TransientRecorder recorder(
       rotor, [ramp](double tau) { return ramp.Omega_at(tau); },
       [ramp](double tau) { return static_cast<long>(std::floor((ramp.phase_at(tau) - ramp.phase0) / two_pi)); },
@@ -143,31 +143,65 @@ RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, dou
   for (std::size_t k = 0; k < envelope.size(); ++k)
     o.envelope_Omega[k] = ramp.Omega_at(ramp.tau_at_advance(two_pi * static_cast<double>(k)));
   o.history = std::move(recorder.history());
+  if (settings.spectrogram) o.spectrogram = ramp_spectrogram(o, per_period, SpectrogramSettings{});
+  if (!settings.keep_history) o.history = {};
   o.verdict = verdict_of(o);
   o.seconds = clock.seconds();
   return o;
 }
 
+namespace {
+
+// The short-time spectrum of the `periods` forcing periods of history from row `start`.
+ShortTimeSpectrum window_spectrum(const RampOutcome& ramp, std::size_t start, std::size_t per_period, int periods) {
+  const std::size_t window = per_period * static_cast<std::size_t>(periods);
+  std::vector<double> x(window), y(window);
+  for (std::size_t i = 0; i < window; ++i) {
+    x[i] = ramp.history[start + i].s[0];
+    y[i] = ramp.history[start + i].s[1];
+  }
+  ShortTimeSpectrum column;
+  column.omega_from = ramp.history[start].Omega;
+  column.omega_to = ramp.history[start + window - 1].Omega;
+  column.omega_mid = ramp.history[start + window / 2].Omega;
+  column.periods = periods;
+  const Spectrum s = full_spectrum(x, y, column.omega_mid, periods);
+  column.bin_width = s.bin_width;
+  column.frequency = s.frequency;
+  column.power_db = s.power_db;
+  return column;
+}
+
+}  // namespace
+
 std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period, int window_periods) {
   std::vector<ShortTimeSpectrum> out;
-  const std::size_t window =
-      static_cast<std::size_t>(std::max(1, samples_per_period)) * static_cast<std::size_t>(std::max(2, window_periods));
+  const auto per = static_cast<std::size_t>(std::max(1, samples_per_period));
+  const int periods = std::max(2, window_periods);
+  const std::size_t window = per * static_cast<std::size_t>(periods);
   if (window < 4) return out;
-  std::vector<double> x(window), y(window);
-  for (std::size_t start = 0; start + window <= ramp.history.size(); start += window) {
-    for (std::size_t i = 0; i < window; ++i) {
-      x[i] = ramp.history[start + i].s[0];
-      y[i] = ramp.history[start + i].s[1];
-    }
-    ShortTimeSpectrum column;
-    column.omega_from = ramp.history[start].Omega;
-    column.omega_to = ramp.history[start + window - 1].Omega;
-    column.omega_mid = ramp.history[start + window / 2].Omega;
-    const Spectrum s = full_spectrum(x, y, column.omega_mid, std::max(2, window_periods));
-    column.bin_width = s.bin_width;
-    column.frequency = s.frequency;
-    column.power_db = s.power_db;
-    out.push_back(std::move(column));
+  for (std::size_t start = 0; start + window <= ramp.history.size(); start += window)
+    out.push_back(window_spectrum(ramp, start, per, periods));
+  return out;
+}
+
+int spectrogram_window_periods(double Omega, double rate, const SpectrogramSettings& settings) {
+  const double balanced = std::abs(Omega) / std::sqrt(two_pi * std::abs(rate));
+  const double n = std::isfinite(balanced) ? std::round(balanced) : settings.max_periods;
+  return static_cast<int>(std::clamp(n, static_cast<double>(settings.min_periods),
+                                     static_cast<double>(std::max(settings.min_periods, settings.max_periods))));
+}
+
+std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period,
+                                                const SpectrogramSettings& settings) {
+  std::vector<ShortTimeSpectrum> out;
+  const auto per = static_cast<std::size_t>(std::max(1, samples_per_period));
+  if (per * static_cast<std::size_t>(std::max(2, settings.min_periods)) < 4) return out;
+  for (std::size_t start = 0; start < ramp.history.size();) {
+    const int periods = std::max(2, spectrogram_window_periods(ramp.history[start].Omega, ramp.rate, settings));
+    if (start + per * static_cast<std::size_t>(periods) > ramp.history.size()) break;
+    out.push_back(window_spectrum(ramp, start, per, periods));
+    start += per * static_cast<std::size_t>(std::max(1, periods / std::max(1, settings.hops_per_window)));
   }
   return out;
 }

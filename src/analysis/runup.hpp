@@ -31,6 +31,7 @@ struct RunupSettings {
   int branch_speeds = 0;           // steady-state speeds the ramp is compared with (0: no comparison)
   double branch_tolerance = 0.25;  // the ramp is off its branch where its radius differs by more than this fraction
   bool keep_history = true;
+  bool spectrogram = false;  // fill RampOutcome::spectrogram (SpectrogramSettings' defaults) from the history
 };
 
 // The steady state at one speed of the ramp, against the ramp's largest radius in the forcing period in which it
@@ -43,6 +44,15 @@ struct RampBranchPoint {
   bool on_branch = true;
 };
 
+// Short-time full spectra of x + i·y over a ramp's history (samples_per_period rows a forcing period at
+// equal phase steps): windows of whole forcing periods, each read at its middle speed as if sampled at that
+// constant speed (the ramp changes Ω by 2πR/Ω per period: little across a window).
+struct ShortTimeSpectrum {
+  double omega_from = 0.0, omega_to = 0.0, omega_mid = 0.0;  // the speeds its window spans, and its middle
+  int periods = 0;                                           // forcing periods in its window
+  double bin_width = 0.0;                                    // Ω_mid / periods
+  std::vector<double> frequency, power_db;                   // signed ω/ω_n (< 0 backward whirl), ascending
+};
 struct RampOutcome {
   double from = 0.0, to = 0.0, rate = 0.0;  // rate = |dΩ/dτ| > 0; from > to is a coast-down
   // passes (never touched the auxiliary bearing), contacts (touched it, got through), strikes-stator,
@@ -64,6 +74,7 @@ struct RampOutcome {
   std::vector<double> envelope_Omega;       // Ω at the start of each forcing period
   std::vector<double> envelope_radius;      // the largest radius in that period
   std::vector<HistorySample> history;
+  std::vector<ShortTimeSpectrum> spectrogram;  // RunupSettings::spectrogram: short-time spectra of x + i·y
   IntegrationStats stats;
   double seconds = 0.0;
 };
@@ -76,15 +87,20 @@ SpeedResult settle_at(const RotorParams& rotor, const ControllerGains& gains, do
 RampOutcome run_ramp(const RotorParams& rotor, const ControllerGains& gains, double from, double to, double rate,
                      const State& start, double phase0, const RunupSettings& settings);
 
-// Short-time full spectra of x + i·y over a ramp's history (samples_per_period rows a forcing period at
-// equal phase steps): windows of `window_periods` whole periods, each read at its middle speed as if
-// sampled at that constant speed (the ramp changes Ω by 2πR/Ω per period: little across a window).
-struct ShortTimeSpectrum {
-  double omega_from = 0.0, omega_to = 0.0, omega_mid = 0.0;
-  double bin_width = 0.0;
-  std::vector<double> frequency, power_db;
-};
+// Fixed windows of `window_periods` periods, end to end.
 std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period, int window_periods);
+
+// Windows sized per speed: N periods give a frequency resolution Ω/N while the speed changes by 2πRN/Ω across
+// them; N = Ω/√(2πR) makes the two equal (the spectrogram's uncertainty balance), clamped to
+// [min_periods, max_periods]. A window starts every max(1, N / hops_per_window) periods, so they overlap.
+struct SpectrogramSettings {
+  int min_periods = 4;
+  int max_periods = 32;
+  int hops_per_window = 4;
+};
+int spectrogram_window_periods(double Omega, double rate, const SpectrogramSettings& settings);
+std::vector<ShortTimeSpectrum> ramp_spectrogram(const RampOutcome& ramp, int samples_per_period,
+                                                const SpectrogramSettings& settings);
 
 // One ramp from the attractor `settled` at `from` (settle_at); "struck-at-start", nothing ramped, when that
 // strikes the stator, diverged or is unresolved.

@@ -106,11 +106,13 @@ void write_runup_files(const std::filesystem::path& dir, const Study& study, con
     SpectrogramInput spectrogram;
     spectrogram.controller = look;
     spectrogram.rate = outcomes[i].rate;
-    // 16 forcing periods a window, fewer on a short ramp (at least 4 windows, at least 4 periods each).
-    const int periods = static_cast<int>(outcomes[i].history.size()) / std::max(1, rows_per_period[i]);
-    const int window = std::clamp(periods / 4, 4, 16);
-    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], rows_per_period[i], window))
-      spectrogram.columns.push_back({c.omega_from, c.omega_to, c.bin_width, c.frequency, c.power_db});
+    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], rows_per_period[i], SpectrogramSettings{}))
+      spectrogram.columns.push_back({.omega_from = c.omega_from,
+                                     .omega_to = c.omega_to,
+                                     .omega_mid = c.omega_mid,
+                                     .bin_width = c.bin_width,
+                                     .frequency = c.frequency,
+                                     .power_db = c.power_db});
     save(runup_spectrogram_figure(spectrogram, study.figures.preset),
          controller.name + "-runup-spectrogram-" + std::to_string(i + 1));
   }

@@ -31,13 +31,15 @@ std::string_view kind_name(FigureKind kind) {
     case FigureKind::runup: return "runup";
     case FigureKind::drop_orbit: return "drop-orbit";
     case FigureKind::drop_time: return "drop-time";
+    case FigureKind::runup_spectrogram: return "runup-spectrogram";
   }
   return "figure";
 }
 
 std::vector<FigureKind> all_figure_kinds() {
   std::vector<FigureKind> kinds;
-  for (int k = 0; k <= static_cast<int>(FigureKind::drop_time); ++k) kinds.push_back(static_cast<FigureKind>(k));
+  for (int k = 0; k <= static_cast<int>(FigureKind::runup_spectrogram); ++k)
+    kinds.push_back(static_cast<FigureKind>(k));
   return kinds;
 }
 

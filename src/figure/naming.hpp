@@ -20,18 +20,19 @@ enum class FigureKind {
   contact,
   mathieu,
   multipliers,
-  regimes,      // regime strip (a comparison figure: compare-regimes)
-  orbit_3d,     // the whirl orbit unrolled along τ (3D)
-  waterfall,    // the full-spectrum cascade as a 2D colour map (vector formats)
-  radius,       // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
-  basins,       // the attractor census's basin fractions against Ω (needs [attractors])
-  basin_slice,  // the basins in the (x, y) plane of starts at a detail speed (needs [attractors])
-  sensitivity,  // ISO 14839-3 sensitivity of each controller's loop (compare-sensitivity)
-  loads,        // bearing loads against Ω (compare-loads)
-  currents,     // demanded coil currents against τ at a detail speed
-  runup,        // a controller's [[runup]] ramps: largest radius against Ω(τ) over its sweeps (needs [[runup]])
-  drop_orbit,   // the [drop]'s orbit in the clearance circle, coloured by time (needs [drop])
-  drop_time,    // the [drop]'s r(τ) and contact force against τ (needs [drop])
+  regimes,            // regime strip (a comparison figure: compare-regimes)
+  orbit_3d,           // the whirl orbit unrolled along τ (3D)
+  waterfall,          // the full-spectrum cascade as a 2D colour map (vector formats)
+  radius,             // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
+  basins,             // the attractor census's basin fractions against Ω (needs [attractors])
+  basin_slice,        // the basins in the (x, y) plane of starts at a detail speed (needs [attractors])
+  sensitivity,        // ISO 14839-3 sensitivity of each controller's loop (compare-sensitivity)
+  loads,              // bearing loads against Ω (compare-loads)
+  currents,           // demanded coil currents against τ at a detail speed
+  runup,              // a controller's [[runup]] ramps: largest radius against Ω(τ) over its sweeps (needs [[runup]])
+  drop_orbit,         // the [drop]'s orbit in the clearance circle, coloured by time (needs [drop])
+  drop_time,          // the [drop]'s r(τ) and contact force against τ (needs [drop])
+  runup_spectrogram,  // short-time full spectra along a controller's slowest run-up ramp (needs [[runup]])
 };
 
 // Every kind, in declaration order.

@@ -8,6 +8,7 @@
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
 #include "figure/rotor_circles.hpp"
+#include "figure/ticks.hpp"
 
 namespace whirl {
 
@@ -88,46 +89,64 @@ Figure runup_spectrogram_figure(const SpectrogramInput& in, Preset preset) {
   ax.x = make_axis("Ω", "omega");
   ax.y = make_axis("ω/ω_n (< 0: backward whirl)", "frequency");
   ax.legend.position = LegendPosition::above;
-  double top = in.max_frequency, lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const SpectrogramColumn& c : in.columns) {
-    lo = std::min({lo, c.omega_from, c.omega_to});
-    hi = std::max({hi, c.omega_from, c.omega_to});
+  // Each column is drawn over the speeds nearer its window's middle than its neighbours' (overlapping windows
+  // tile the axis), in the order the ramp passed them.
+  std::vector<double> left(in.columns.size()), right(in.columns.size());
+  for (std::size_t i = 0; i < in.columns.size(); ++i) {
+    const double mid = in.columns[i].omega_mid;
+    const double before = i > 0 ? 0.5 * (in.columns[i - 1].omega_mid + mid) : std::nan("");
+    const double after = i + 1 < in.columns.size() ? 0.5 * (mid + in.columns[i + 1].omega_mid) : std::nan("");
+    const double half = std::isfinite(before)  ? mid - before
+                        : std::isfinite(after) ? after - mid
+                                               : 0.5 * (in.columns[i].omega_to - in.columns[i].omega_from);
+    left[i] = std::isfinite(before) ? before : mid - half;
+    right[i] = std::isfinite(after) ? after : mid + half;
   }
-  if (!(top > 0.0)) top = 3.0 * (std::isfinite(hi) ? hi : 1.0);
+  double top = in.max_frequency, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < in.columns.size(); ++i) {
+    lo = std::min({lo, left[i], right[i]});
+    hi = std::max({hi, left[i], right[i]});
+  }
+  if (!(top > 0.0)) top = 3.0 * (std::isfinite(hi) ? std::max(std::abs(lo), std::abs(hi)) : 1.0);
   double strongest = -std::numeric_limits<double>::infinity();
   for (const SpectrogramColumn& c : in.columns)
     for (std::size_t k = 0; k < c.frequency.size(); ++k)
       if (std::abs(c.frequency[k]) <= top) strongest = std::max(strongest, c.power_db[k]);
-  struct Cell {
-    double x0, x1, f0, f1, db;
-  };
-  std::vector<Cell> cells;
-  for (const SpectrogramColumn& c : in.columns)
-    for (std::size_t k = 0; k < c.frequency.size(); ++k)
-      if (std::abs(c.frequency[k]) <= top)
-        cells.push_back({std::min(c.omega_from, c.omega_to), std::max(c.omega_from, c.omega_to),
-                         c.frequency[k] - c.bin_width / 2, c.frequency[k] + c.bin_width / 2, c.power_db[k]});
-  RectSeries rects;
-  rects.label = "";
-  for (const Cell& c : cells) {
-    const double t = (c.db - (strongest - in.range_db)) / in.range_db;
-    if (!(t > 0.0)) continue;  // below the range: left white
-    rects.rects.push_back({c.x0, c.x1, c.f0, c.f1, sequential_colour(std::min(1.0, t))});
+  // Levels of range_db / levels each down from the strongest cell, the legend reading from the loudest down;
+  // below the range is left white.
+  const int levels = std::max(1, in.levels);
+  const double step = in.range_db / levels, floor = strongest - in.range_db;
+  std::vector<RectSeries> by_level(static_cast<std::size_t>(levels));
+  const auto colour_of = [&](int k) { return sequential_colour(levels > 1 ? (k + 0.5) / levels : 1.0); };
+  for (std::size_t i = 0; i < in.columns.size(); ++i) {
+    const SpectrogramColumn& c = in.columns[i];
+    const double x0 = std::min(left[i], right[i]), x1 = std::max(left[i], right[i]);
+    for (std::size_t k = 0; k < c.frequency.size(); ++k) {
+      if (std::abs(c.frequency[k]) > top || !(c.power_db[k] > floor)) continue;
+      const int level = std::min(levels - 1, static_cast<int>((c.power_db[k] - floor) / step));
+      by_level[static_cast<std::size_t>(level)].rects.push_back(
+          {x0, x1, c.frequency[k] - c.bin_width / 2, c.frequency[k] + c.bin_width / 2, colour_of(level)});
+    }
   }
-  ax.series.push_back(std::move(rects));
+  if (std::isfinite(strongest)) {
+    for (int k = 0; k < levels; ++k) {
+      RectSeries& level = by_level[static_cast<std::size_t>(k)];
+      const double from = floor + k * step;
+      level.label = k + 1 == levels ? "≥ " + format_tick(from, 0) + " dB re g₀²"  // the spectra's reference, once
+                                    : format_tick(from, 0) + " … " + format_tick(from + step, 0) + " dB";
+      if (level.rects.empty()) level.rects.push_back({lo, lo, 0, 0, colour_of(k)});
+      ax.series.push_back(std::move(level));
+    }
+    ax.legend.reversed = true;
+  }
   if (std::isfinite(lo)) {
+    // Signed orders with a true minus: "nΩ (n = −3, −1, 1, 3)".
+    const auto order_text = [](int m) { return (m < 0 ? "−" : "") + std::to_string(std::abs(m)); };
+    std::string orders;
+    for (int m : in.orders) orders += (orders.empty() ? "" : ", ") + order_text(m);
     for (int n : in.orders) {
-      const std::string name = n == 1 ? "Ω" : n == -1 ? "−Ω" : std::to_string(n) + "Ω";
-      ax.series.push_back(LineSeries{.label = n == in.orders.front() ? "nΩ (n = " +
-                                                                           [&] {
-                                                                             std::string list;
-                                                                             for (int m : in.orders)
-                                                                               list += (list.empty() ? "" : ", ") +
-                                                                                       std::to_string(m);
-                                                                             return list;
-                                                                           }() +
-                                                                           ")"
-                                                                     : "",
+      const std::string name = n == 1 ? "Ω" : n == -1 ? "−Ω" : order_text(n) + "Ω";
+      ax.series.push_back(LineSeries{.label = n == in.orders.front() ? "nΩ (n = " + orders + ")" : "",
                                      .x = {lo, hi},
                                      .y = {n * lo, n * hi},
                                      .colour = palette::vermillion,

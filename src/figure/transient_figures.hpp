@@ -34,6 +34,7 @@ Figure runup_radius_figure(const RunupRadiusInput& in, Preset preset = Preset::s
 
 struct SpectrogramColumn {  // one short-time full spectrum of x + i·y (analysis/runup.hpp ramp_spectrogram)
   double omega_from = 0.0, omega_to = 0.0;  // the speeds its window spans
+  double omega_mid = 0.0;                   // the speed it is read at (columns in the ramp's order)
   double bin_width = 0.0;
   std::vector<double> frequency, power_db;  // signed frequency: < 0 backward whirl
 };
@@ -44,6 +45,7 @@ struct SpectrogramInput {
   std::vector<int> orders{-1, 1, 2};  // nΩ lines drawn
   double max_frequency = 0.0;         // |ω| shown (0: 3 × the largest Ω)
   double range_db = 60.0;             // colours span this far below the strongest cell
+  int levels = 6;                     // in this many levels, each a legend entry (dB re g₀²)
   std::string title;
 };
 // Short-time full spectra of x + i·y against Ω, a colour per cell: forward whirl above zero, backward below.

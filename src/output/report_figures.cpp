@@ -19,6 +19,7 @@
 #include "output/machine_figures.hpp"
 #include "output/map_output.hpp"
 #include "output/report_csv.hpp"
+#include "pipeline/transient_stage.hpp"
 #include "report/bifurcation_text.hpp"
 #include "report/figure_captions.hpp"
 #include "report/units_text.hpp"
@@ -689,6 +690,45 @@ void add_runup_figures(const Study& study, const StudyResults& results, FigureWr
   }
 }
 
+// The spectrogram of each controller's slowest ramp of its first run-up table (a coast-down table when it has no
+// run-up): the ramp the transient stage kept the short-time spectra of (section "transients").
+void add_runup_spectrogram_figures(const Study& study, const StudyResults& results, FigureWriter& writer,
+                                   FigureSet& set) {
+  if (!study.figures.wants(FigureKind::runup_spectrogram)) return;
+  for (const ControllerResults& r : results.controllers) {
+    const RunupRun* chosen = nullptr;
+    for (const RunupRun& run : results.transients.runups)
+      if (run.spec.controller == r.spec.name &&
+          (!chosen || (chosen->spec.from > chosen->spec.to && run.spec.from < run.spec.to)))
+        chosen = &run;
+    if (!chosen || chosen->ramps.empty()) continue;
+    const RampOutcome& ramp = chosen->ramps[slowest_ramp(chosen->spec)];
+    if (ramp.spectrogram.empty()) continue;  // struck at its start, or too short for one window
+    SpectrogramInput in;
+    in.controller = look_of(study, r.spec);
+    in.rate = ramp.rate;
+    // Magnets acting per axis give a circular orbit a backward third harmonic (cos³ and sin³ of Ωτ make
+    // e^{−3iΩτ}/4 in x + i·y); TVS's modulation at Ω adds 2Ω.
+    in.orders = {-3, -1, 1, 2};
+    for (const ShortTimeSpectrum& c : ramp.spectrogram)
+      in.max_frequency = std::max(in.max_frequency, 3.3 * c.omega_mid);
+    for (const ShortTimeSpectrum& c : ramp.spectrogram)
+      in.columns.push_back({.omega_from = c.omega_from,
+                            .omega_to = c.omega_to,
+                            .omega_mid = c.omega_mid,
+                            .bin_width = c.bin_width,
+                            .frequency = c.frequency,
+                            .power_db = c.power_db});
+    const SpectrogramSettings windows;
+    const std::string caption = runup_spectrogram_caption(
+        r.spec.label, ramp.from > ramp.to ? "coast-down" : "run-up", rate_text(ramp.rate, study.units),
+        speed_text(ramp.from, study.units), speed_text(ramp.to, study.units), windows.min_periods, windows.max_periods,
+        in.levels, in.range_db, parameters_text(study));
+    writer.add(set, runup_spectrogram_figure(in, writer.preset()),
+               figure_stem(r.spec.name, FigureKind::runup_spectrogram), "transients", std::nullopt, caption, false);
+  }
+}
+
 // The [drop]'s orbit and its r(τ) and contact force (section "transients").
 void add_drop_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
   const std::optional<DropOutcome>& drop = results.transients.drop;
@@ -786,6 +826,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   comparison_figures(study, results, writer, set);
   if (machine) add_machine_figures(study, results, *machine, writer, set);
   add_runup_figures(study, results, writer, set);
+  add_runup_spectrogram_figures(study, results, writer, set);
   add_drop_figures(study, results, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);

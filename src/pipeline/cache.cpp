@@ -331,6 +331,37 @@ std::vector<HistorySample> history_of(const nlohmann::json& j) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::json spectrogram_cache(const std::vector<ShortTimeSpectrum>& columns) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ShortTimeSpectrum& c : columns)
+    out.push_back({{"speeds", {c.omega_from, c.omega_to, c.omega_mid}},
+                   {"periods", c.periods},
+                   {"bin_width", c.bin_width},
+                   {"frequency", c.frequency},
+                   {"power_db", c.power_db}});
+  return out;
+}
+
+std::vector<ShortTimeSpectrum> spectrogram_of(const nlohmann::json& j) {
+  std::vector<ShortTimeSpectrum> out;
+  for (const nlohmann::json& c : j) {
+    ShortTimeSpectrum s;
+    const auto& speeds = c.at("speeds");
+    s.omega_from = speeds.at(0), s.omega_to = speeds.at(1), s.omega_mid = speeds.at(2);
+    s.periods = c.at("periods");
+    s.bin_width = c.at("bin_width");
+    s.frequency = c.at("frequency").get<std::vector<double>>();
+    s.power_db = c.at("power_db").get<std::vector<double>>();
+    if (s.frequency.size() != s.power_db.size()) throw std::runtime_error("spectrogram lengths differ");
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json ramp_to_cache(const RampOutcome& o) {
   return {{"ends", {o.from, o.to, o.rate}},
           {"verdict", o.verdict},
@@ -343,6 +374,7 @@ nlohmann::json ramp_to_cache(const RampOutcome& o) {
           {"start", {class_json(o.start_class), o.start_radius}},
           {"envelope_omega", o.envelope_Omega},
           {"envelope_radius", o.envelope_radius},
+          {"spectrogram", spectrogram_cache(o.spectrogram)},
           {"stats", stats_cache(o.stats)},
           {"seconds", o.seconds}};
 }
@@ -367,6 +399,7 @@ RampOutcome ramp_from_cache(const nlohmann::json& j) {
   o.envelope_Omega = j.at("envelope_omega").get<std::vector<double>>();
   o.envelope_radius = j.at("envelope_radius").get<std::vector<double>>();
   if (o.envelope_Omega.size() != o.envelope_radius.size()) throw std::runtime_error("envelope lengths differ");
+  o.spectrogram = spectrogram_of(j.at("spectrogram"));
   o.stats = stats_of(j.at("stats"));
   o.seconds = j.at("seconds");
   return o;

@@ -146,12 +146,13 @@ void for_each_field(S& s, Visit&& visit) {
 template <class S, class Visit>
 requires std::is_same_v<std::remove_const_t<S>, RunupSettings>
 void for_each_field(S& s, Visit&& visit) {
-  static_assert(field_count<RunupSettings> == 5, "a new RunupSettings field must be visited (and so keyed) here");
+  static_assert(field_count<RunupSettings> == 6, "a new RunupSettings field must be visited (and so keyed) here");
   visit("sweep", s.sweep);
   visit("samples_per_period", s.samples_per_period);
   visit("branch_speeds", s.branch_speeds);
   visit("branch_tolerance", s.branch_tolerance);
   visit("keep_history", s.keep_history);
+  visit("spectrogram", s.spectrogram);
 }
 
 template <class S, class Visit>

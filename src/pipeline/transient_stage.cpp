@@ -1,5 +1,6 @@
 #include "pipeline/transient_stage.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <mutex>
 
@@ -8,12 +9,17 @@
 
 namespace whirl {
 
-RunupSettings runup_settings(const Study& study, const RunupSpec& spec) {
+std::size_t slowest_ramp(const RunupSpec& spec) {
+  return static_cast<std::size_t>(std::min_element(spec.rates.begin(), spec.rates.end()) - spec.rates.begin());
+}
+
+RunupSettings runup_settings(const Study& study, const RunupSpec& spec, std::optional<std::size_t> ramp) {
   RunupSettings settings;
   settings.sweep = sweep_settings(study, study.simulation.section_points);
   settings.samples_per_period = spec.samples_per_period;
   settings.branch_speeds = 0;  // the report compares each ramp with its own sweep instead
   settings.keep_history = false;
+  settings.spectrogram = ramp && *ramp == slowest_ramp(spec) && study.figures.wants(FigureKind::runup_spectrogram);
   return settings;
 }
 
@@ -48,11 +54,11 @@ TransientRuns run_transient_stage(const Study& study, int threads, const ResultC
   for (std::size_t t = 0; t < study.runups.size(); ++t) {
     const RunupSpec& spec = study.runups[t];
     const ControllerSpec& c = *study.find_controller(spec.controller);
-    const RunupSettings settings = runup_settings(study, spec);
     RunupRun run;
     run.spec = spec;
     run.ramps.resize(spec.rates.size());
     for (std::size_t k = 0; k < spec.rates.size(); ++k) {
+      const RunupSettings settings = runup_settings(study, spec, k);
       const std::string key = ResultCache::key_of({{"purpose", "runup"},
                                                    {"inputs", inputs_json(study.rotor, c.gains, settings.sweep)},
                                                    {"runup", transient_key_json(settings)},
@@ -119,7 +125,7 @@ TransientRuns run_transient_stage(const Study& study, int threads, const ResultC
     const Task& task = missing[i];
     const RunupSpec& spec = study.runups[task.table];
     const ControllerGains& gains = study.find_controller(spec.controller)->gains;
-    const RunupSettings settings = runup_settings(study, spec);
+    const RunupSettings settings = runup_settings(study, spec, task.ramp);
     // As run_runup: one ramp from the settled attractor, or struck-at-start when that strikes.
     RampOutcome o =
         ramp_from_settled(study.rotor, gains, spec.from, spec.to, spec.rates[task.ramp], settled[task.table], settings);

@@ -25,8 +25,12 @@ struct TransientRuns {
   int entries = 0, cached = 0;
 };
 
-// The settings a [[runup]] table's ramps and the [drop] run with (shared with the CLI's defaults).
-RunupSettings runup_settings(const Study& study, const RunupSpec& spec);
+// The settings a [[runup]] table's ramps and the [drop] run with (shared with the CLI's defaults). Ramp `ramp` of
+// the table also keeps its short-time spectra when it is the table's slowest and the study draws the
+// runup-spectrogram figure.
+RunupSettings runup_settings(const Study& study, const RunupSpec& spec, std::optional<std::size_t> ramp = {});
+// The table's slowest rate (the first of equal ones): the ramp whose spectrogram the report draws.
+std::size_t slowest_ramp(const RunupSpec& spec);
 DropSettings drop_settings(const Study& study, const DropSpec& spec);
 // The rotor of the drop: the study's, under drop.W when the [drop] table sets it.
 RotorParams drop_rotor(const Study& study, const DropSpec& spec);

@@ -181,6 +181,22 @@ std::string runup_caption(const std::string& label, bool coast_down, const std::
          params + ".";
 }
 
+std::string runup_spectrogram_caption(const std::string& label, const std::string& ramp, const std::string& rate,
+                                      const std::string& from, const std::string& to, int min_periods, int max_periods,
+                                      int levels, double range_db, const std::string& params) {
+  return label + ": short-time full spectra of x + i·y along its slowest " + ramp + " (dΩ/dτ = " + rate +
+         ", Ω = " + from + " → " + to +
+         "), forward whirl above zero and backward below. Each column is a window of N forcing periods read at its "
+         "middle speed, N = Ω/√(2π dΩ/dτ) within " +
+         std::to_string(min_periods) + "–" + std::to_string(max_periods) +
+         " (the frequency resolution Ω/N equals the speed change across the window), a new window every quarter "
+         "window; colour in " +
+         std::to_string(levels) + " levels of " + decimal_text(range_db / levels) +
+         " dB down from the strongest line (dB re g₀², below that white); dotted: ω = nΩ for the orders the legend "
+         "lists (−3Ω: magnets that act on each axis alone give a circular orbit a backward third harmonic). " +
+         params + ".";
+}
+
 std::string drop_orbit_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,
                                bool bias_on, double W, const std::string& settled, const std::string& params) {
   return label + " dropped at Ω = " + omega + ": at τ_d = " + tau_drop + " the " +

@@ -82,6 +82,11 @@ std::string compare_multipliers_caption(const std::string& params);
 // A controller's [[runup]] ramps over its sweeps (`coast_down`: one of them runs from high to low speed), and the
 // [drop]'s orbit and time histories; `omega`, `tau_drop`, `W` as the drop ran, `bias_on` per drop.bias.
 std::string runup_caption(const std::string& label, bool coast_down, const std::string& params);
+// The spectrogram of one ramp: `ramp` is "run-up" or "coast-down", `rate` and the speeds already formatted
+// (with units when the study has them); the window rule of analysis/runup.hpp's SpectrogramSettings.
+std::string runup_spectrogram_caption(const std::string& label, const std::string& ramp, const std::string& rate,
+                                      const std::string& from, const std::string& to, int min_periods, int max_periods,
+                                      int levels, double range_db, const std::string& params);
 std::string drop_orbit_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,
                                bool bias_on, double W, const std::string& settled, const std::string& params);
 std::string drop_time_caption(const std::string& label, const std::string& omega, const std::string& tau_drop,

@@ -53,12 +53,27 @@ struct DetailSpec {
 
 // Every figure kind a study may ask for ([figures] include, by kind_name), in report order. The 3D orbit and
 // r(τ) come with the orbit.
-inline constexpr std::array<FigureKind, 20> figure_kinds{
-    FigureKind::bifurcation_x, FigureKind::bifurcation_y, FigureKind::orbit,       FigureKind::spectrum,
-    FigureKind::full_spectrum, FigureKind::poincare,      FigureKind::cascade,     FigureKind::waterfall,
-    FigureKind::contact,       FigureKind::mathieu,       FigureKind::multipliers, FigureKind::regimes,
-    FigureKind::basins,        FigureKind::basin_slice,   FigureKind::sensitivity, FigureKind::loads,
-    FigureKind::currents,      FigureKind::runup,         FigureKind::drop_orbit,  FigureKind::drop_time};
+inline constexpr std::array<FigureKind, 21> figure_kinds{FigureKind::bifurcation_x,
+                                                         FigureKind::bifurcation_y,
+                                                         FigureKind::orbit,
+                                                         FigureKind::spectrum,
+                                                         FigureKind::full_spectrum,
+                                                         FigureKind::poincare,
+                                                         FigureKind::cascade,
+                                                         FigureKind::waterfall,
+                                                         FigureKind::contact,
+                                                         FigureKind::mathieu,
+                                                         FigureKind::multipliers,
+                                                         FigureKind::regimes,
+                                                         FigureKind::basins,
+                                                         FigureKind::basin_slice,
+                                                         FigureKind::sensitivity,
+                                                         FigureKind::loads,
+                                                         FigureKind::currents,
+                                                         FigureKind::runup,
+                                                         FigureKind::runup_spectrogram,
+                                                         FigureKind::drop_orbit,
+                                                         FigureKind::drop_time};
 
 struct FigureSpec {
   Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"

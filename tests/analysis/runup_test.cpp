@@ -234,5 +234,47 @@ TEST(RampSpectrogram, AForwardCircleIsALineAtPlusOmega) {
   }
 }
 
+// N = Ω/√(2πR): at R = 1e-3 and Ω = 1 the resolution Ω/N and the speed change 2πRN/Ω across the window are both
+// 0.079; clamped to [4, 32].
+TEST(RampSpectrogram, WindowsBalanceResolutionAgainstTheSpeedChange) {
+  const SpectrogramSettings s;
+  EXPECT_EQ(spectrogram_window_periods(1.0, 1e-3, s), 13);  // 12.6
+  const double n = 1.0 / std::sqrt(2 * std::numbers::pi * 1e-3);
+  EXPECT_NEAR(1.0 / n, 2 * std::numbers::pi * 1e-3 * n / 1.0, 1e-12);
+  EXPECT_EQ(spectrogram_window_periods(0.1, 1e-3, s), 4);   // 1.3: the lower clamp
+  EXPECT_EQ(spectrogram_window_periods(2.0, 1e-5, s), 32);  // 252: the upper clamp
+}
+
+// Overlapping windows on the same forward circle: each window of N periods starts N/4 periods after the one
+// before, and every column still reads +Ω at −20 dB.
+TEST(RampSpectrogram, OverlappingWindowsStartEveryQuarterWindow) {
+  RampOutcome o;
+  o.from = 0.4;
+  o.to = 0.6;
+  o.rate = 1e-3;
+  const SpeedRamp ramp{0.0, 0.0, 0.4, 1e-3};
+  const int per = 16;
+  for (long j = 0; j < 16 * 64; ++j) {
+    const double tau = ramp.tau_at_advance(two_pi * static_cast<double>(j) / per);
+    o.history.push_back({tau, ramp.Omega_at(tau),
+                         State(0.1 * std::cos(ramp.phase_at(tau)), 0.1 * std::sin(ramp.phase_at(tau)), 0, 0), 0.0});
+  }
+  const std::vector<ShortTimeSpectrum> columns = ramp_spectrogram(o, per, SpectrogramSettings{});
+  ASSERT_GE(columns.size(), 10u);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const ShortTimeSpectrum& c = columns[i];
+    EXPECT_EQ(c.periods, spectrogram_window_periods(c.omega_from, 1e-3, SpectrogramSettings{}));
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < c.power_db.size(); ++k)
+      if (c.power_db[k] > c.power_db[best]) best = k;
+    EXPECT_NEAR(c.frequency[best], c.omega_mid, 1e-12);
+    EXPECT_NEAR(c.power_db[best], -20.0, 0.1);
+    if (i > 0) {
+      EXPECT_LT(columns[i - 1].omega_mid, c.omega_mid);
+      EXPECT_LT(c.omega_from, columns[i - 1].omega_to);  // they overlap
+    }
+  }
+}
+
 }  // namespace
 }  // namespace whirl

@@ -64,7 +64,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
       return std::isdigit(static_cast<unsigned char>(c));
     })) << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 22u);
+  EXPECT_EQ(all_figure_kinds().size(), 23u);
 }
 
 TEST(FigureNaming, EveryKindIsFoundByItsName) {

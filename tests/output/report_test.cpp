@@ -78,7 +78,7 @@ TEST(Report, JournalColumnRunHasEveryKindInEveryFormatOrAReason) {
   for (const auto& e : fs::directory_iterator(root / "r" / "figures")) files.push_back(e.path().filename().string());
   for (FigureKind kind : figure_kinds) {
     // The run-up and drop figures draw the study's [[runup]] and [drop] tables, which quick.toml has none of.
-    if (kind == FigureKind::runup && study.runups.empty()) continue;
+    if ((kind == FigureKind::runup || kind == FigureKind::runup_spectrogram) && study.runups.empty()) continue;
     if ((kind == FigureKind::drop_orbit || kind == FigureKind::drop_time) && !study.drop) continue;
     const std::string_view kind_view = kind_name(kind);
     const std::string dash_kind = "-" + std::string(kind_view);

@@ -145,7 +145,7 @@ TEST(ResultCache, EveryRunupAndDropSettingChangesItsKey) {
     auto count = [&](const std::string&, auto&) { ++sweep_leaves; };
     visit_leaves(probe, "sweep", count);
   }
-  EXPECT_EQ(transient_key_leaves<RunupSettings>(), sweep_leaves + 4);
+  EXPECT_EQ(transient_key_leaves<RunupSettings>(), sweep_leaves + 5);  // + samples, branch ×2, history, spectrogram
   EXPECT_EQ(transient_key_leaves<DropSettings>(), sweep_leaves + 8);
 }
 

@@ -79,6 +79,17 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   runup.ramps = {{1e-3, {0.2, 0.4, 0.55}, {0.05, 0.35, 1.0}, 0.55, false},
                  {1e-3, {0.6, 0.4}, {0.4, 0.2}, std::nan(""), true}};
   out.emplace_back("runup", runup_radius_figure(runup, preset));
+  SpectrogramInput spectrogram{.controller = pd, .rate = 1e-3};
+  for (int i = 0; i < 8; ++i) {
+    const double mid = 0.3 + 0.05 * i;
+    spectrogram.columns.push_back({.omega_from = mid - 0.04,
+                                   .omega_to = mid + 0.04,
+                                   .omega_mid = mid,
+                                   .bin_width = 0.05,
+                                   .frequency = {-mid, 0.0, 0.5, mid, 2 * mid},
+                                   .power_db = {-60.0, -75.0, -40.0, -20.0, -45.0}});
+  }
+  out.emplace_back("runup-spectrogram", runup_spectrogram_figure(spectrogram, preset));
   DropInput drop{.controller = pd, .omega = 0.55, .tau_drop = 5};
   for (int i = 0; i < 200; ++i) {
     const double t = 0.1 * i, r = t < 5 ? 0.1 : std::min(0.52, 0.1 + 0.1 * (t - 5));
