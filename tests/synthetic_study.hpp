@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pipeline/runs.hpp"
+#include "study/comparison_roles.hpp"
 #include "study/study.hpp"
 
 namespace whirl::synthetic {
@@ -83,11 +84,12 @@ struct Synthetic {
   StudyResults results;
 };
 
-// Controllers in the order pd-mean, pd, tvs: the PD-kind controller listed first has no paper onset, so the
-// delay must be measured from "pd", the first PD controller the paper gives an onset for.
+// Controllers in the order pd-mean, pd, tvs: the PD-kind controller listed first is the mean-gain control
+// (p = P1), so the inferred roles (study/comparison_roles.hpp) measure the delay from "pd", not from it.
 inline Synthetic synthetic() {
   Synthetic s;
   s.study.controllers = {pd_spec("pd-mean", 1.8), pd_spec("pd", 1.255), tvs_spec()};
+  s.study.roles = infer_roles(s.study.controllers);
   s.study.sweep.from = 0.40;
   s.study.sweep.to = 0.80;
   s.study.sweep.onset_tol = 1e-4;

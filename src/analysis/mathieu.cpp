@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 
 #include "base/check.hpp"
+#include "model/forces.hpp"
 
 namespace whirl {
 namespace {
@@ -70,10 +71,6 @@ PairAtCentre pair_at_centre(const RotorParams& rotor) {
   const double dF1_du = -2.0 * F1, dF2_du = 2.0 * F2;  // d/du of (1 ± u)^−2 at u = 0
   const double dF1_di = clipped ? 0.0 : -0.5 * coil, dF2_di = clipped ? 0.0 : 0.5 * coil;
   return {dF2_du - dF1_du, dF2_di - dF1_di, F1 + F2, dF1_du + dF2_du, dF1_di + dF2_di};
-}
-
-double proportional_gain(const ControllerGains& gains, double Omega, double tau) {
-  return gains.kind == ControllerKind::pd ? gains.p : gains.P1 + gains.P2 * std::cos(Omega * tau);
 }
 
 // The linear map of one Gauss–Legendre step, S = I + h·Σ b_i K_i with K_i = A_i (I + h Σ_j a_ij K_j).

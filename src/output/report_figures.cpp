@@ -337,10 +337,9 @@ void add_detail_figures(const ControllerContext& c, const DetailResult& d, Figur
   add_poincare_figure(c, d, writer, set);
 }
 
-// The cascades look alike: the handout shows one, of the first TVS controller (else the first controller).
+// The cascades look alike: the handout shows one, of the modulated controller (else the first controller).
 std::string handout_cascade(const Study& study) {
-  for (const ControllerSpec& c : study.controllers)
-    if (c.gains.kind == ControllerKind::tvs) return c.name;
+  if (!study.roles.modulated.empty()) return study.roles.modulated;
   return study.controllers.empty() ? "" : study.controllers.front().name;
 }
 

@@ -89,45 +89,34 @@ OnsetComparison compare_onset(const Study& study, const ControllerResults& r) {
   return o;
 }
 
-// The comparison names only the study's own controllers, each of which has results.
-const ControllerResults& results_of(const StudyResults& results, const std::string& controller) {
-  const auto r = std::find_if(results.controllers.begin(), results.controllers.end(),
-                              [&](const ControllerResults& c) { return c.spec.name == controller; });
-  WHIRL_ASSERT(r != results.controllers.end(), "no results for controller " + controller);
-  return *r;
-}
-
-// The control case: the first PD controller at the TVS mean gain P1 (and the same d) splits the delay into
-// what the higher mean gain explains and what the modulation adds.
-std::optional<DelaySplit> split_delay(const StudyResults& results, const Comparison& cmp, double baseline_onset,
+// The control case, the study's mean-gain controller (study.roles: PD at the TVS mean gain P1 and the same d),
+// splits the delay into what the higher mean gain explains and what the modulation adds.
+std::optional<DelaySplit> split_delay(const Study& study, const Comparison& cmp, double baseline_onset,
                                       double modulated_onset) {
-  const ControllerGains& modulated = results_of(results, cmp.modulated).spec.gains;
-  for (const OnsetComparison& o : cmp.onsets) {
-    const ControllerGains& g = results_of(results, o.controller).spec.gains;
-    if (g.kind != ControllerKind::pd || g.p != modulated.P1 || g.d != modulated.d) continue;
-    const std::optional<double> m = o.ours();
-    if (!m || std::abs(*cmp.delay) < 1e-12) return std::nullopt;
-    DelaySplit split;
-    split.mean_gain_controller = o.controller;
-    split.mean_gain_label = o.label;
-    split.mean_gain = g.p;
-    split.mean_gain_onset = *m;
-    split.share_mean_gain = (*m - baseline_onset) / *cmp.delay;
-    split.modulation_shift = modulated_onset - *m;
-    return split;
-  }
-  return std::nullopt;
+  const auto o = std::find_if(cmp.onsets.begin(), cmp.onsets.end(),
+                              [&](const OnsetComparison& c) { return c.controller == study.roles.mean_gain; });
+  if (study.roles.mean_gain.empty() || o == cmp.onsets.end()) return std::nullopt;
+  const std::optional<double> m = o->ours();
+  if (!m || std::abs(*cmp.delay) < 1e-12) return std::nullopt;
+  DelaySplit split;
+  split.mean_gain_controller = o->controller;
+  split.mean_gain_label = o->label;
+  split.mean_gain = study.find_controller(o->controller)->gains.p;
+  split.mean_gain_onset = *m;
+  split.share_mean_gain = (*m - baseline_onset) / *cmp.delay;
+  split.modulation_shift = modulated_onset - *m;
+  return split;
 }
 
-// The delay is measured between the first PD and the first TVS controller that the paper gives onsets for.
-void compare_delay(const Study& study, const StudyResults& results, Comparison& cmp) {
+// The delay is measured from the study's baseline to its modulated controller (study.roles), when the paper
+// gives onsets for both.
+void compare_delay(const Study& study, Comparison& cmp) {
   const OnsetComparison* pd = nullptr;
   const OnsetComparison* tvs = nullptr;
   for (const OnsetComparison& o : cmp.onsets) {
     if (!study.paper.onset.count(o.controller)) continue;
-    const ControllerKind kind = results_of(results, o.controller).spec.gains.kind;
-    if (!pd && kind == ControllerKind::pd) pd = &o;
-    if (!tvs && kind == ControllerKind::tvs) tvs = &o;
+    if (o.controller == study.roles.baseline) pd = &o;
+    if (o.controller == study.roles.modulated) tvs = &o;
   }
   cmp.paper_delay = study.paper.delay;
   if (!pd || !tvs) return;
@@ -136,7 +125,7 @@ void compare_delay(const Study& study, const StudyResults& results, Comparison& 
   if (!pd->ours() || !tvs->ours()) return;
   cmp.delay = *tvs->ours() - *pd->ours();
   if (cmp.paper_delay) cmp.delay_difference = *cmp.delay - *cmp.paper_delay;
-  cmp.split = split_delay(results, cmp, *pd->ours(), *tvs->ours());
+  cmp.split = split_delay(study, cmp, *pd->ours(), *tvs->ours());
 }
 
 // ---- The same in words: every sentence of the comparison is made here ----
@@ -264,7 +253,7 @@ std::vector<std::string> comparison_sentences(const Study& study, const StudyRes
 Comparison compare_with_paper(const Study& study, const StudyResults& results, const MachineReport* machine) {
   Comparison cmp;
   for (const ControllerResults& r : results.controllers) cmp.onsets.push_back(compare_onset(study, r));
-  compare_delay(study, results, cmp);
+  compare_delay(study, cmp);
   if (cmp.split) cmp.split->sentence = split_sentence(*cmp.split, study.sweep.onset_tol);
   for (const PaperInterval& claim : study.paper.intervals)
     for (const ControllerResults& r : results.controllers)

@@ -88,10 +88,8 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
 }
 
 std::optional<MapAttribution> attribute_from_maps(const Study& study, const std::vector<MapResult>& maps) {
-  // The baseline: the study's PD controller with the lowest p (the paper's PD, not the pd-mean control).
-  const ControllerSpec* pd = nullptr;
-  for (const ControllerSpec& c : study.controllers)
-    if (c.gains.kind == ControllerKind::pd && (!pd || c.gains.p < pd->gains.p)) pd = &c;
+  // The baseline: the study's baseline PD controller (study.roles), not the mean-gain control.
+  const ControllerSpec* pd = study.find_controller(study.roles.baseline);
   for (std::size_t m = 0; m < maps.size(); ++m) {
     const ControllerSpec* tvs = study.find_controller(maps[m].spec.controller);
     if (!tvs || tvs->gains.kind != ControllerKind::tvs || map_param_name(maps[m].spec.key) != "P2" || !pd) continue;

@@ -9,7 +9,8 @@ add_library(whirl_study STATIC
   run_settings.cpp
   transient_spec.cpp
   transient_study.cpp
-  map_study.cpp)
+  map_study.cpp
+  comparison_roles.cpp)
 target_include_directories(whirl_study PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(whirl_study PUBLIC whirl_analysis whirl_integrate whirl_model whirl_figure
                       PRIVATE whirl_base tomlplusplus::tomlplusplus whirl_warnings)

@@ -13,6 +13,7 @@
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
+#include "study/comparison_roles.hpp"
 #include "study/key_ranges.hpp"
 #include "study/overrides.hpp"
 #include "study/run_settings.hpp"
@@ -669,7 +670,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
 
   const Section top(file, &root, &root, "");
   top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
-             "stability", "paper", "map", "attractors", "runup", "drop", "units", "standards"});
+             "stability", "paper", "map", "attractors", "runup", "drop", "units", "standards", "comparison"});
   const Section report = top.sub("report");
   report.allow({"name", "jobs", "notice", "author", "handout_paper", "handout_pages"});
   study.name = path.stem().string();
@@ -693,6 +694,7 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
 
   read_model(top, study);
   read_controllers(top, study);
+  read_comparison(top, study);
   read_simulation(top, study);
   read_sweep(top, study);
   read_detail(top, study);

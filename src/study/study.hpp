@@ -33,6 +33,16 @@ struct ControllerSpec {
   bool calibrated = true;  // the gains are ours, not the paper's (docs/model.md, docs/calibration.md)
 };
 
+// [comparison]: which controller plays which part of the comparison, by [controller.NAME] name, resolved once
+// at load (study/comparison_roles.hpp gives the rule for a role the table leaves out). Empty: no controller plays
+// it, and what needs the role is not stated.
+struct ComparisonRoles {
+  std::string baseline;   // the constant-gain PD controller the onset delay is measured from
+  std::string modulated;  // the time-varying-stiffness (TVS) controller
+  std::string mean_gain;  // PD at the modulated controller's mean gain p = P1 (same d): the control case
+  bool declared = false;  // the study has a [comparison] table
+};
+
 struct SweepSpec {
   double from = 0.1;
   double to = 2.0;
@@ -182,6 +192,7 @@ struct Study {
 
   RotorParams rotor;
   std::vector<ControllerSpec> controllers;        // at least one, file order (override-created ones last)
+  ComparisonRoles roles;                          // [comparison], else inferred
   SimulationSettings simulation;                  // solver: rtol = tolerance, atol = tolerance / 100
   ChainStart restart = ChainStart::continuation;  // simulation.restart: "continue" or "rest" (initial_state)
   SweepSpec sweep;

@@ -1,4 +1,5 @@
 #include "output/report_figures.hpp"
+#include "study/comparison_roles.hpp"
 
 #include <unistd.h>
 
@@ -86,6 +87,7 @@ Synthetic synthetic(PoincarePlane poincare_plane = PoincarePlane::x_y) {
   tvs.label = "TVS";
   tvs.gains.kind = ControllerKind::tvs;
   s.study.controllers = {pd, tvs};
+  s.study.roles = infer_roles(s.study.controllers);
   s.study.sweep.from = 0.40;
   s.study.sweep.to = 0.50;
   s.study.detail.speeds = {0.55};

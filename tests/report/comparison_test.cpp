@@ -86,12 +86,19 @@ TEST(Comparison, MeanGainShareIsTheMeanGainOnsetShiftOverTheDelay) {
       << c.split->sentence;
 }
 
+// The split reads the study's mean-gain role (study/comparison_roles.hpp): a PD controller off the TVS mean
+// gain or damping plays no such role, so there is no split.
 TEST(Comparison, MeanGainCaseNeedsTheSameMeanGainAndDamping) {
   Synthetic s = synthetic();
-  s.results.controllers[0].spec.gains.p = 1.7;  // not the TVS mean gain P1 = 1.8
+  ASSERT_EQ(s.study.roles.mean_gain, "pd-mean");
+  EXPECT_TRUE(compare_with_paper(s.study, s.results).split.has_value());
+  s.study.controllers[0].gains.p = 1.7;  // not the TVS mean gain P1 = 1.8
+  s.study.roles = infer_roles(s.study.controllers);
+  EXPECT_EQ(s.study.roles.mean_gain, "");
   EXPECT_FALSE(compare_with_paper(s.study, s.results).split.has_value());
   s = synthetic();
-  s.results.controllers[0].spec.gains.d = 0.05;
+  s.study.controllers[0].gains.d = 0.05;
+  s.study.roles = infer_roles(s.study.controllers);
   EXPECT_FALSE(compare_with_paper(s.study, s.results).split.has_value());
 }
 

@@ -304,7 +304,7 @@ TEST_F(StudyFile, UnknownKeysAreErrorsWherever) {
   EXPECT_EQ(error_of("zzz = 1\naaa = 2\n" + minimal),
             "FILE:1:1: unknown key zzz (a study takes title, description, "
             "report, model, controller, simulation, sweep, detail, figures, "
-            "stability, paper, map, attractors, runup, drop, units, standards)");
+            "stability, paper, map, attractors, runup, drop, units, standards, comparison)");
 }
 
 TEST_F(StudyFile, WrongTypesAreErrors) {
