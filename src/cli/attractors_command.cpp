@@ -11,6 +11,7 @@
 
 #include "analysis/attractor_census.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "output/census_output.hpp"
 #include "output/publish.hpp"
 #include "pipeline/map_ranks.hpp"
@@ -51,25 +52,25 @@ int run_attractors_command(const AttractorsOptions& options) {
   const ControllerSpec* controller = study.find_controller(options.controller);
   if (!controller) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
-    return 2;
+    return exit_status::bad_input;
   }
   std::string error;
   const std::optional<std::vector<double>> omegas = census_speeds(options.omega, error);
   if (!omegas) {
     std::cerr << error << '\n';
-    return 2;
+    return exit_status::bad_input;
   }
   CensusSettings settings = study.attractors.census;
   if (options.starts) {
     if (*options.starts < 1 || *options.starts > CensusSettings::max_starts) {
       std::cerr << "--starts must be in [1, " << CensusSettings::max_starts << "] (got " << *options.starts << ")\n";
-      return 2;
+      return exit_status::bad_input;
     }
     settings.starts = *options.starts;
   }
   if (options.jobs < 0 || options.jobs > 1024) {
     std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   const int jobs = options.jobs > 0
                        ? options.jobs

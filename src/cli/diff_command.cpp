@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "figure/diff_figure.hpp"
 #include "output/publish.hpp"
 #include "output/report_diff.hpp"
@@ -76,7 +77,7 @@ void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide
 int run_diff_command(const DiffOptions& options) {
   if (options.tolerance && !(std::isfinite(*options.tolerance) && *options.tolerance > 0.0)) {
     std::cerr << "--tolerance must be a finite number > 0 (got " << *options.tolerance << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   ReportSide old_side, new_side;
   try {
@@ -84,7 +85,7 @@ int run_diff_command(const DiffOptions& options) {
     new_side = load_report_side(options.new_report);
   } catch (const DiffInputError& e) {
     std::cerr << "whirl diff: " << e.what() << '\n';
-    return 2;
+    return exit_status::bad_input;
   }
   // --out is whirl's own folder, as every command's (output/publish.hpp); neither side may be inside it.
   const auto folder_of = [](const std::string& side) {
@@ -109,7 +110,7 @@ int run_diff_command(const DiffOptions& options) {
   else
     std::cout << diff_markdown(diff);
   // What could not be compared is never "no differences": exit 4 with the reason in the output.
-  return diff.changed() || !diff.uncompared().empty() ? 4 : 0;
+  return diff.changed() || !diff.uncompared().empty() ? exit_status::changed : exit_status::done;
 }
 
 }  // namespace whirl::cli

@@ -14,6 +14,7 @@
 #include "render/output_file.hpp"
 
 #include <sstream>
+#include "cli/exit_status.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
 
@@ -59,24 +60,24 @@ int run_drop_command(const DropOptions& options) {
   const ControllerSpec* controller = study.find_controller(options.controller);
   if (!controller) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
-    return 2;
+    return exit_status::bad_input;
   }
   const DropSpec spec = study.drop.value_or(DropSpec{});
   const double omega = options.omega.value_or(spec.omega);
   if (!(std::isfinite(omega) && omega >= 1e-3 && omega <= 1e3)) {
     std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << omega << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   const RotorParams rotor = drop_rotor(study, spec);  // under drop.W when the study sets it
   if (const auto problem = drop_gravity_problem(rotor.W)) {
     std::cerr << options.study << ": model.W must be " << *problem << " (got " << study.rotor.W
               << "); set [model] W, drop.W or --set model.W=…\n";
-    return 2;
+    return exit_status::bad_input;
   }
   if (const auto problem = drop_coast_problem(omega, spec.deceleration, spec.duration)) {
     std::cerr << options.study << ": drop.deceleration must be " << *problem << " at --omega " << omega << " (got "
               << spec.deceleration << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   OutputFolder folder("drop", options.out, {study_folder(study.path)}, "--out " + options.out,
                       options.force);  // refused before any computation when not whirl's to replace

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/help_text.hpp"
 #include "output/publish.hpp"
 #include "pipeline/map_ranks.hpp"
@@ -151,11 +152,11 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-' && !known) {
     std::cerr << "whirl: unknown command '" << argv[1] << "'; the commands are " << commands
               << " (whirl --help, whirl COMMAND --help)\n";
-    return 2;
+    return whirl::exit_status::bad_input;
   }
   if (argc == 1) {
     std::cerr << "whirl: a command is required: " << commands << " (whirl --help, whirl COMMAND --help)\n";
-    return 2;
+    return whirl::exit_status::bad_input;
   }
   try {
     app.parse(argc, argv);
@@ -177,21 +178,21 @@ int main(int argc, char** argv) {
       if (*attractors_cmd) return run_attractors_command(attractors);
     } catch (const whirl::StudyError& e) {
       std::cerr << e.what() << '\n';
-      return 2;
+      return whirl::exit_status::bad_input;
     } catch (const whirl::ReportInputError& e) {  // an --out whirl must not replace, an unwritable folder
       std::cerr << e.what() << '\n';
-      return 2;
+      return whirl::exit_status::bad_input;
     } catch (const std::bad_alloc&) {
       std::cerr << "whirl: out of memory (the run needed more than this process may allocate: its RAM or its "
                    "address-space limit, ulimit -v); fewer sweep speeds, section points or census starts\n";
-      return 1;
+      return whirl::exit_status::failure;
     } catch (const std::exception& e) {
       std::cerr << "whirl: " << e.what() << '\n';
-      return 1;
+      return whirl::exit_status::failure;
     }
-    return 1;
+    return whirl::exit_status::failure;
   }();
   // Rank 0 failed (bad --out, I/O) while other ranks may wait for map chains: end them too.
-  if (status == 1 || status == 2) whirl::abort_ranks(status);
+  if (status == whirl::exit_status::failure || status == whirl::exit_status::bad_input) whirl::abort_ranks(status);
   return status;
 }

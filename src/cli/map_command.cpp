@@ -9,6 +9,7 @@
 
 #include "analysis/param_map.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "figure/map_figures.hpp"
 #include "figure/naming.hpp"
 #include "figure/palette.hpp"
@@ -52,14 +53,14 @@ int run_map_command(const MapOptions& options) {
   const Study study = load_study(options.study, options.overrides);
   if (options.jobs < 0 || options.jobs > 1024) {  // as the study's [report] jobs
     std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   MapRequest request{options.controller, options.param, options.omega, std::nullopt, options.study};
   if (!options.direction.empty()) {
     request.directions = requested_directions(options.direction, {});
     if (!request.directions) {
       std::cerr << "--direction must be up, down or both (got " << options.direction << ")\n";
-      return 2;
+      return exit_status::bad_input;
     }
   }
   MapResult map;

@@ -7,6 +7,7 @@
 #include "analysis/spectrum.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "output/machine.hpp"
 #include "output/results_json.hpp"
 #include "pipeline/work_estimate.hpp"
@@ -34,11 +35,11 @@ int run_orbit_command(const OrbitOptions& options) {
   const ControllerSpec* controller = study.find_controller(options.controller);
   if (!controller) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
-    return 2;
+    return exit_status::bad_input;
   }
   if (!(std::isfinite(options.omega) && options.omega >= 1e-3 && options.omega <= 1e3)) {
     std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << options.omega << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   refuse_unbounded(estimate_orbit(study, options.omega), study, 1);
   SweepSettings settings = sweep_settings(study, study.simulation.section_points);

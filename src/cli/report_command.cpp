@@ -6,6 +6,7 @@
 #include "base/number_text.hpp"
 #include "cli/commands.hpp"
 
+#include "cli/exit_status.hpp"
 #include "output/html.hpp"
 #include "output/report.hpp"
 #include "pipeline/map_ranks.hpp"
@@ -17,7 +18,7 @@ namespace whirl::cli {
 int run_report_command(const ReportCommandOptions& options) {
   if (options.jobs < 0 || options.jobs > 1024) {  // as the study's [report] jobs
     std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   const Study study = load_study(options.study, options.overrides);
   const std::vector<MapSpec> maps = study_maps(study);  // every [[map]] validated before anything runs
@@ -45,19 +46,19 @@ int run_report_command(const ReportCommandOptions& options) {
     std::cerr << "whirl report: " << study.name << " in " << fixed(outcome.seconds, 1) << " s on " << outcome.threads
               << " threads (" << outcome.cache_hits << " cached results reused)\n";
     std::cout << (outcome.directory / "index.html").string() << '\n';
-    if (options.check && outcome.status == "fail") {
+    if (options.check && outcome.status == CheckStatus::fail) {
       std::cerr << "whirl report --check: " << outcome.failed_checks.size() << " check"
                 << (outcome.failed_checks.size() == 1 ? "" : "s") << " failed (see "
                 << (outcome.directory / "summary.md").string() << "):\n";
       for (const std::string& f : outcome.failed_checks) std::cerr << "  " << f << '\n';
-      return 3;
+      return exit_status::check_failed;
     }
   } catch (const ReportInputError& e) {
     std::cerr << e.what() << '\n';
-    return 2;
+    return exit_status::bad_input;
   } catch (const TemplateError& e) {
     std::cerr << e.what() << '\n';
-    return 2;
+    return exit_status::bad_input;
   }
   return 0;
 }

@@ -8,6 +8,7 @@
 
 #include "analysis/runup.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/transient_output.hpp"
 #include "figure/naming.hpp"
 #include "figure/transient_figures.hpp"
@@ -130,7 +131,7 @@ int run_runup_command(const RunupOptions& options) {
   const ControllerSpec* controller = study.find_controller(options.controller);
   if (!controller) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
-    return 2;
+    return exit_status::bad_input;
   }
   // The ramps: --omega and --rate, or without both the study's [[runup]] tables of this controller.
   std::vector<RunupSpec> plans;
@@ -140,7 +141,7 @@ int run_runup_command(const RunupOptions& options) {
     if (plans.empty()) {
       std::cerr << options.study << ": --omega and --rate are required: the study has no [[runup]] for controller "
                 << controller->name << '\n';
-      return 2;
+      return exit_status::bad_input;
     }
   } else {
     RunupSpec spec;
@@ -148,16 +149,16 @@ int run_runup_command(const RunupOptions& options) {
     std::string error;
     if (!parse_speeds(options.omega, spec.from, spec.to, error)) {
       std::cerr << error << '\n';
-      return 2;
+      return exit_status::bad_input;
     }
     if (!parse_rates(options.rate, spec.rates)) {
       std::cerr << "--rate must be one rate |dΩ/dτ| or a comma-separated list of them (got " << options.rate << ")\n";
-      return 2;
+      return exit_status::bad_input;
     }
     for (double rate : spec.rates)
       if (const auto problem = ramp_rate_problem(spec.from, spec.to, rate, study.simulation.solver.step_budget)) {
         std::cerr << "--rate " << rate << " must be " << *problem << '\n';
-        return 2;
+        return exit_status::bad_input;
       }
     spec.samples_per_period = options.samples_per_period;
     spec.branch_speeds = options.branch_speeds;

@@ -8,6 +8,7 @@
 #include "analysis/onset.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "output/machine.hpp"
 #include "output/report_csv.hpp"
 #include "output/results_json.hpp"
@@ -22,7 +23,7 @@ int run_sweep_command(const SweepOptions& options) {
   const ControllerSpec* controller = study.find_controller(options.controller);
   if (!controller) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
-    return 2;
+    return exit_status::bad_input;
   }
   SweepSpec sweep = study.sweep;
   if (!options.omega.empty()) {
@@ -30,19 +31,19 @@ int run_sweep_command(const SweepOptions& options) {
     const std::optional<GridRange> omega = parse_omega_range(options.omega, error);
     if (!omega) {
       std::cerr << error << '\n';
-      return 2;
+      return exit_status::bad_input;
     }
     sweep.from = omega->from, sweep.to = omega->to, sweep.count = omega->count;
   }
   const std::optional<std::vector<Direction>> requested = requested_directions(options.direction, sweep.directions);
   if (!requested) {
     std::cerr << "--direction must be up, down or both (got " << options.direction << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   const std::vector<Direction>& directions = *requested;
   if (options.jobs < 0 || options.jobs > 1024) {  // as the study's [report] jobs
     std::cerr << "--jobs must be in [0, 1024] (got " << options.jobs << ")\n";
-    return 2;
+    return exit_status::bad_input;
   }
   const int jobs = options.jobs > 0
                        ? options.jobs

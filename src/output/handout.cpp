@@ -234,8 +234,8 @@ std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<s
 }
 
 // The report's status, as summary.md opens with it: the counts of checks and the one-line reason.
-SheetBlock status_block(const Study& study, const Comparison& cmp) {
-  const StatusLine status = status_line(assess_claims(study, cmp));
+SheetBlock status_block(const Comparison& cmp) {
+  const StatusLine status = status_line(cmp.status);
   SheetBlock b = block("Status", 9.5);
   const BadgeTone tone = status.word == "pass"   ? BadgeTone::agrees
                          : status.word == "fail" ? BadgeTone::differs
@@ -254,7 +254,7 @@ FrontSheet front_sheet(const Study& study, const Comparison& cmp, const FigureSe
       "commit " + (commit.empty() ? std::string("unknown") : commit) + " · generated " + date,
       "Paper: Bifurcation onset delay in magnetic bearing systems with auxiliary bearing and time varying stiffness"};
   sheet.notice = study.notice;
-  std::optional<SheetBlock> blocks[] = {status_block(study, cmp),
+  std::optional<SheetBlock> blocks[] = {status_block(cmp),
                                         findings_block(cmp),
                                         census_block(cmp, study.units),
                                         envelope_block(cmp, study.units),

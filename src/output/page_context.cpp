@@ -459,8 +459,7 @@ nlohmann::json figure_list_rows(const FigureSet& figures) {
 nlohmann::json expected_failure_rows(const Study& study, const Comparison& cmp) {
   nlohmann::json rows = nlohmann::json::array();
   if (study.paper.expected_failures.empty()) return rows;
-  const StatusReport status = assess_claims(study, cmp);
-  for (const Check& c : status.checks) {
+  for (const Check& c : cmp.status.checks) {
     if (c.expected_reason.empty()) continue;
     const bool as_expected = c.status == CheckStatus::expected_fail;
     rows.push_back({{"id", c.id},
@@ -514,7 +513,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
   nlohmann::json solver = nlohmann::json::array();
   for (const MethodFact& f : method_facts(study))
     solver.push_back({{"id", f.id}, {"stage", f.stage}, {"name", f.setting}, {"value", f.value}});
-  const StatusLine status = status_line(assess_claims(study, cmp));
+  const StatusLine status = status_line(cmp.status);
   const std::string beside = data_beside_text(downloads);
   return {
       {"title", study.title},

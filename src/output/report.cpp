@@ -124,10 +124,10 @@ ReportOutcome write_report(const Study& study, const ReportOptions& options) {
   outcome.cache_hits = results.cache_hits;
   outcome.cache_discarded = results.cache_discarded;
   outcome.cache_discard_reason = results.cache_discard_reason;
-  outcome.status = summary_object["status"]["overall"].get<std::string>();
-  for (const nlohmann::json& c : summary_object["status"]["checks"])
-    if (c["status"] == "fail" || c["status"] == "unexpected-pass")
-      outcome.failed_checks.push_back(c["name"].get<std::string>() + ": " + c["detail"].get<std::string>());
+  outcome.status = comparison.status.overall;
+  for (const Check& c : comparison.status.checks)
+    if (c.status == CheckStatus::fail || c.status == CheckStatus::unexpected_pass)
+      outcome.failed_checks.push_back(c.name + ": " + c.detail);
   return outcome;
 }
 

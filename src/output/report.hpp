@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "output/publish.hpp"
+#include "report/status_report.hpp"
 #include "study/study.hpp"
 
 namespace whirl {
@@ -30,10 +31,10 @@ struct ReportOutcome {
   double seconds = 0.0;
   int threads = 1;
   int cache_hits = 0;
-  int cache_discarded = 0;                 // cache entries that failed their check and were recomputed
-  std::string cache_discard_reason;        // the first of them and why
-  std::string status;                      // summary.json's overall status: "pass", "fail" or "not-compared"
-  std::vector<std::string> failed_checks;  // "name: detail" of each failed check, for `report --check`
+  int cache_discarded = 0;                         // cache entries that failed their check and were recomputed
+  std::string cache_discard_reason;                // the first of them and why
+  CheckStatus status = CheckStatus::not_compared;  // the comparison's overall status (as summary.json's)
+  std::vector<std::string> failed_checks;          // "name: detail" of each failed check, for `report --check`
 };
 
 ReportOutcome write_report(const Study& study, const ReportOptions& options);

@@ -368,7 +368,7 @@ json check_seconds_json(const StatusReport& status, const StudyResults& results,
   json seconds = json::object();
   for (const Check& c : status.checks) {
     double s = 0.0;
-    if (c.kind == "delay") {
+    if (c.kind == CheckKind::delay) {
       s = chain_seconds(comparison.baseline) + chain_seconds(comparison.modulated);
     } else {
       for (const ControllerResults& r : results.controllers)
@@ -397,7 +397,7 @@ json provenance_json(const Provenance& provenance, json check_seconds) {
 
 json summary_json(const Study& study, const StudyResults& results, const Comparison& comparison,
                   const FigureSet& figures, const Provenance& provenance, int handout_pages) {
-  const StatusReport status = assess_claims(study, comparison);
+  const StatusReport& status = comparison.status;
   return {{"findings", findings_json(comparison)},
           {"schema_version", summary_schema_version},
           {"status", status_json(status)},

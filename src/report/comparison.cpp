@@ -1,5 +1,7 @@
 #include "report/comparison.hpp"
 
+#include "report/status.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include "base/number_text.hpp"
 #include "pipeline/machine_report.hpp"
 #include "report/bifurcation_text.hpp"
+#include "report/status.hpp"
 
 namespace whirl {
 
@@ -280,6 +283,7 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results, c
     cmp.margin = margin;
   }
   cmp.findings = word_findings(gather_facts(study, cmp));
+  cmp.status = assess_claims(study, cmp);
   return cmp;
 }
 

@@ -14,6 +14,7 @@
 #include "report/findings.hpp"
 #include "report/onset_attribution.hpp"
 #include "report/paper_figures.hpp"
+#include "report/status_report.hpp"
 #include "report/transients.hpp"
 #include "report/verdict.hpp"
 #include "study/study.hpp"
@@ -63,6 +64,7 @@ struct Comparison {                     // filled by report/comparison.cpp
   std::optional<MarginFact> margin;               // ISO 14839-3 per controller, from the machine view when given
   TransientReport transients;                     // the run-ups and the drop, in words (report/transients.cpp)
   std::vector<Finding> findings;                  // ranked, at most six
+  StatusReport status;  // the checks against the study's claims (report/status.cpp), computed once, last
 };
 
 struct MachineReport;

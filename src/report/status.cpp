@@ -18,6 +18,15 @@ const char* to_string(CheckStatus status) {
   return "not-compared";
 }
 
+const char* to_string(CheckKind kind) {
+  switch (kind) {
+    case CheckKind::onset: return "onset";
+    case CheckKind::delay: return "delay";
+    case CheckKind::regime: return "regime";
+  }
+  return "onset";
+}
+
 int StatusReport::count(CheckStatus status) const {
   int n = 0;
   for (const Check& c : checks) n += c.status == status;
@@ -35,11 +44,11 @@ std::string regime_check_id(const PaperInterval& claim) {
 namespace {
 
 // Ours against the paper's within a tolerance; no value of ours (nothing happened in the sweep) fails.
-Check within_tolerance(std::string id, std::string kind, std::string name, std::optional<double> ours, double paper,
+Check within_tolerance(std::string id, CheckKind kind, std::string name, std::optional<double> ours, double paper,
                        double tolerance, const std::string& missing) {
   Check c;
   c.id = std::move(id);
-  c.kind = std::move(kind);
+  c.kind = kind;
   c.name = std::move(name);
   c.ours = ours;
   c.paper = paper;
@@ -68,13 +77,13 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
     if (!o.paper) continue;
     const std::optional<double> ours = o.ours();
     report.checks.push_back(within_tolerance(
-        "onset." + o.controller, "onset",
+        "onset." + o.controller, CheckKind::onset,
         o.label + " onset within " + fixed(report.onset_tolerance, 4) + " of the paper's " + fixed(*o.paper, 2), ours,
         *o.paper, report.onset_tolerance, "ours: synchronous over the whole sweep"));
   }
   if (comparison.paper_delay) {
     report.checks.push_back(within_tolerance(
-        "delay", "delay",
+        "delay", CheckKind::delay,
         "onset delay within " + fixed(report.delay_tolerance, 4) + " of the paper's " +
             fixed(*comparison.paper_delay, 2),
         comparison.delay, *comparison.paper_delay, report.delay_tolerance,
@@ -85,7 +94,7 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
   for (const ClaimVerdict& v : comparison.claims) {
     Check c;
     c.id = regime_check_id(v.claim);
-    c.kind = "regime";
+    c.kind = CheckKind::regime;
     c.name = v.label + " " + v.claim.cls.label() + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2) +
              (v.claim.source.empty() ? "" : " (" + v.claim.source + ")");
     c.status = v.speeds == 0                      ? CheckStatus::not_compared
@@ -160,7 +169,7 @@ nlohmann::json status_json(const StatusReport& report) {
   for (const Check& c : report.checks)
     checks.push_back(
         {{"id", c.id},
-         {"kind", c.kind},
+         {"kind", to_string(c.kind)},
          {"name", c.name},
          {"status", to_string(c.status)},
          {"ours", number(c.ours)},
