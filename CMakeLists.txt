@@ -52,6 +52,13 @@ if(WHIRL_SANITIZE)
   add_link_options(-fsanitize=${WHIRL_SANITIZE})
 endif()
 
+# gcov counters (scripts/coverage) for the listed src/ folders, e.g. "report;output", or "all": those folders
+# compile at -O1 --coverage, the rest as the build type says; every binary links the gcov runtime.
+set(WHIRL_COVERAGE "" CACHE STRING "src/ folders compiled with gcov counters (empty: none; all: every folder)")
+if(WHIRL_COVERAGE)
+  add_link_options(--coverage)
+endif()
+
 # Where the binary looks for templates when not told (--templates) and not installed.
 set(WHIRL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 

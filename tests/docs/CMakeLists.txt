@@ -29,3 +29,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME Docs.IncludesGoDownTheLayers
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.py ${PROJECT_SOURCE_DIR})
 endif()
+
+# scripts/mutate's --list mode on a fixture (tests/docs/mutate_fixture.cpp): every operator still finds its
+# mutants, the sample is deterministic and a src/ file maps to its folder's test binary. Builds nothing.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Docs.MutateListsTheMutantsOfAFixture
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutate_test.py ${PROJECT_SOURCE_DIR})
+endif()
