@@ -179,6 +179,74 @@ TEST(Transients, ADropTheRingCannotCarryIsStated) {
   EXPECT_EQ(transient_summary(t)["drop"]["sentence"], t.drop->sentence);
 }
 
+// A drop that settles whirling states the whirl's frequency in ω_n (Hz with units) and against the spin; one
+// that diverged says only that; the page's drop cells carry the same numbers with their units.
+TEST(Transients, ADropThatSettlesWhirlingStatesItsFrequencyAgainstTheSpin) {
+  synthetic::Synthetic s = synthetic::synthetic();
+  s.study.units = PhysicalUnits{0.5e-3, 10.0, 2.0, std::sqrt(1e5)};
+  s.study.drop = DropSpec{};
+  s.study.drop->controller = "tvs";
+  DropOutcome o;
+  o.Omega = 0.55, o.tau_drop = 50, o.supply = "bias-only";
+  o.max_contact_force = 0.05, o.bounces = 3, o.end_tau = 450, o.max_radius = 0.52;
+  o.settled_state = "full backward whirl", o.whirl_direction = "backward", o.whirl_frequency = -0.41;
+  s.results.transients.drop = o;
+  s.results.transients.drop_W = 0.05;
+  const TransientReport t = transient_report(s.study, s.results);
+  ASSERT_TRUE(t.drop);
+  const std::string& sentence = t.drop->sentence;
+  // −0.41 ω_n = −0.41 · √1e5 / 2π Hz = −20.6 Hz; −0.41 / 0.55 = −0.745 of the spin.
+  EXPECT_NE(sentence.find("the control current cut at τ = 50"), std::string::npos) << sentence;
+  EXPECT_NE(sentence.find("it never touched the auxiliary bearing"), std::string::npos) << sentence;
+  EXPECT_NE(sentence.find("; it settles full backward whirl, whirling backward at -0.410 ω_n (-20.6 Hz), -0.745× the "
+                          "spin."),
+            std::string::npos)
+      << sentence;
+  const nlohmann::json drop = transient_context(t)["drop"];
+  EXPECT_EQ(drop["sentence"], sentence);
+  EXPECT_EQ(drop["omega"], "0.550 (1,661 rpm)");  // 0.55 · √1e5 · 60 / 2π = 1,660.9 rpm
+  EXPECT_EQ(drop["first_impact_force"], "—");     // no impact
+  EXPECT_EQ(drop["bounces"], 3);
+  EXPECT_EQ(drop["settled"], "full backward whirl");
+  EXPECT_EQ(drop["max_radius"], "0.520 (260 µm)");  // 0.52 g0 with g0 = 500 µm
+
+  o.settled_state = "diverged", o.whirl_direction = "none", o.whirl_frequency = nan;
+  s.results.transients.drop = o;
+  s.study.units.reset();
+  const TransientReport diverged = transient_report(s.study, s.results);
+  ASSERT_TRUE(diverged.drop);
+  EXPECT_NE(diverged.drop->sentence.find("; the run ended diverged."), std::string::npos) << diverged.drop->sentence;
+  EXPECT_EQ(diverged.drop->sentence.find("whirling"), std::string::npos) << diverged.drop->sentence;
+}
+
+// The handout's block: the critical-rate sentences, then the drop's, then one table row per ramp with the strike
+// speed beside a strike; nothing at all without ramps or a drop.
+TEST(Transients, TheHandoutBlockListsTheRatesTheDropAndOneRowPerRamp) {
+  synthetic::Synthetic s = synthetic::synthetic();
+  EXPECT_FALSE(transient_sheet_block(transient_report(s.study, s.results)));
+  s.study.units = PhysicalUnits{0.5e-3, 10.0, 2.0, std::sqrt(1e5)};
+  s.results.transients.runups = {table("pd", {ramp(1e-3, 0.98, 0.55), ramp(0.03, 0.4, nan, 1)})};
+  const TransientReport t = transient_report(s.study, s.results);
+  const std::optional<SheetBlock> b = transient_sheet_block(t);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->heading, "Run-up, coast-down and drop");
+  ASSERT_EQ(b->items.size(), 1u);  // PD's critical rate; no drop
+  EXPECT_EQ(b->items[0].text, critical_of(t, "pd").sentence);
+  ASSERT_TRUE(b->table);
+  const auto& rows = b->table->rows;
+  ASSERT_EQ(rows.size(), 3u);  // the header and the two ramps
+  ASSERT_EQ(b->table->widths.size(), rows[0].size());
+  double share = 0.0;
+  for (const double w : b->table->widths) share += w;
+  EXPECT_NEAR(share, 1.0, 1e-12);
+  EXPECT_EQ(rows[1][0], t.ramps[0].label);
+  EXPECT_EQ(rows[1][1], t.ramps[0].direction + " 0.40–0.80 (1,208–2,416 rpm)");
+  EXPECT_EQ(rows[1][2], "0.001 (955 rpm/s)");
+  EXPECT_EQ(rows[1][3], "strikes-stator at 0.550 (1,661 rpm)");
+  EXPECT_EQ(rows[2][3], "contacts");  // got through: no strike speed
+  EXPECT_EQ(rows[2][4], "0.400 (200 µm)");
+}
+
 // The cache entries round-trip exactly (doubles as doubles, NaN kept), and a wrong shape throws (discarded).
 TEST(Transients, RampAndDropCacheEntriesRoundTripExactly) {
   RampOutcome r = ramp(1.0 / 3.0, 0.123456789012345, 0.7 + 1e-13, 3);
