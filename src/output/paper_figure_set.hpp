@@ -1,5 +1,5 @@
 // The paper figure set (figures.paper_set): figures/paper/ holds, for each of the paper's figures ([[paper.figures]]),
-// the journal-column (3.5 in) and journal-page (7 in) counterparts of the report's figures that answer it
+// the journal-column (3.5 in) and journal-page (7.16 in) counterparts of the report's figures that answer it
 // (report/paper_figures.hpp), as PDF (fonts embedded) and PNG (≥ 300 dpi), named after the paper's figure:
 // fig3a-pd-bifurcation-x.pdf (column), fig3a-pd-bifurcation-x-page.pdf (page). The bifurcation diagrams and the
 // regime strip show the study's first zoom window (figures.windows[0], the onset region).
