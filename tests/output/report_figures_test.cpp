@@ -5,10 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include "../file_text.hpp"
+#include "figure/naming.hpp"
+#include "output/report.hpp"
 #include "render/renderer3d.hpp"
 
 namespace whirl {
@@ -501,6 +506,43 @@ TEST(ReportFigures, EveryLineStyleACaptionNamesIsDrawnInItsFigure) {
       EXPECT_NE(f.caption.find("dashed"), std::string::npos) << f.caption;
       EXPECT_TRUE(drawn_styles(*f.figure).count(LineStyle::dashed));
     }
+}
+
+// A report of a study with a [[runup]] table and a [drop] draws the run-up's radius against Ω per controller and the
+// drop's orbit and r(τ) in the "transients" section, and states the drop in summary.json and on the page with
+// the same sentence.
+TEST(ReportFigures, ARunupTableAndADropGetTheirFiguresAndTheirSentence) {
+  const fs::path root = fs::temp_directory_path() / ("whirl-transient-report-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path study_file = root / "transients.toml";
+  std::ofstream(study_file) << whirl_test::slurp(fs::path(WHIRL_SOURCE_DIR) / "reports" / "quick.toml")
+                            << "\n[[runup]]\ncontroller = \"pd\"\nfrom = 0.30\nto = 0.34\nrates = [1e-2, 2e-2]\n"
+                               "samples_per_period = 4\n\n[drop]\ncontroller = \"tvs\"\nomega = 0.3\ntau = 5.0\n"
+                               "duration = 20.0\nW = 0.05\n";
+  const Study study =
+      load_study(study_file, {"sweep.count=12", "figures.cascade_speeds=4", "stability.mathieu_grid=[8, 4]",
+                              "figures.include=[\"bifurcation-x\", \"runup\", \"drop-orbit\", "
+                              "\"drop-time\"]"});
+  ReportOptions options;
+  options.out = root / "r";
+  options.use_cache = false;
+  options.render_3d = false;
+  write_report(study, options);
+  const fs::path figures = root / "r" / "figures";
+  for (const std::string& stem : {figure_stem("pd", FigureKind::runup), figure_stem("tvs", FigureKind::drop_orbit),
+                                  figure_stem("tvs", FigureKind::drop_time)})
+    for (const char* format : {".png", ".svg"}) EXPECT_TRUE(fs::exists(figures / (stem + format))) << stem << format;
+  // No [[runup]] for TVS: no TVS run-up figure.
+  EXPECT_FALSE(fs::exists(figures / (figure_stem("tvs", FigureKind::runup) + ".png")));
+  const auto summary = nlohmann::json::parse(whirl_test::slurp(root / "r" / "summary.json"));
+  ASSERT_TRUE(summary["transients"]["drop"].is_object()) << summary["transients"].dump();
+  const std::string sentence = summary["transients"]["drop"]["sentence"];
+  EXPECT_NE(sentence.find("under W = 0.05 (drop.W)"), std::string::npos) << sentence;
+  EXPECT_EQ(summary["transients"]["ramps"].size(), 2u);
+  const std::string html = whirl_test::slurp(root / "r" / "index.html");
+  EXPECT_NE(html.find(figure_stem("tvs", FigureKind::drop_orbit)), std::string::npos);
+  fs::remove_all(root);
 }
 
 }  // namespace
