@@ -62,12 +62,13 @@ TEST(PageMedia, AFilledPathKeepsItsSharedEdges) {
   EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:rgb(10%,20%,30%);\" d=\"M0 0L1 0L1 1ZM1 0L0 0L0 -1Z\"/>");
 }
 
-TEST(PageMedia, ADownscaledPngHasTheScaledSize) {
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 200, 100);
+// A PNG of `width` × `height` pixels with fine detail (stripes), so the smaller image is also the smaller file.
+std::string striped_png(int width, int height) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   cairo_t* cr = cairo_create(s);
-  for (int i = 0; i < 200; i += 2) {  // fine detail, so the smaller image is also the smaller file
+  for (int i = 0; i < width; i += 2) {
     cairo_set_source_rgb(cr, (i % 7) / 7.0, (i % 5) / 5.0, (i % 3) / 3.0);
-    cairo_rectangle(cr, i, 0, 1, 100);
+    cairo_rectangle(cr, i, 0, 1, height);
     cairo_fill(cr);
   }
   cairo_destroy(cr);
@@ -80,18 +81,54 @@ TEST(PageMedia, ADownscaledPngHasTheScaledSize) {
       },
       &png);
   cairo_surface_destroy(s);
-  const std::string small = downscale_png(png, 0.5);
-  ASSERT_GT(small.size(), 24u);
+  return png;
+}
+
+// A PNG's width and height from its IHDR chunk.
+std::pair<unsigned, unsigned> png_size(const std::string& png) {
+  if (png.size() < 24) return {0, 0};
   const auto be32 = [&](std::size_t at) {
-    return (static_cast<unsigned>(static_cast<unsigned char>(small[at])) << 24) |
-           (static_cast<unsigned>(static_cast<unsigned char>(small[at + 1])) << 16) |
-           (static_cast<unsigned>(static_cast<unsigned char>(small[at + 2])) << 8) |
-           static_cast<unsigned>(static_cast<unsigned char>(small[at + 3]));
+    return (static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
   };
-  EXPECT_EQ(be32(16), 100u);
-  EXPECT_EQ(be32(20), 50u);
+  return {be32(16), be32(20)};
+}
+
+TEST(PageMedia, ADownscaledPngHasTheScaledSize) {
+  const std::string png = striped_png(200, 100);
+  const std::string small = downscale_png(png, 0.5);
+  EXPECT_EQ(png_size(small), std::make_pair(100u, 50u));
   EXPECT_EQ(downscale_png(png, 1.0), png);                  // no upscaling
   EXPECT_EQ(downscale_png("not a png", 0.5), "not a png");  // unreadable: unchanged
+}
+
+// An embedded image placed at 0.5 pt per pixel holds 2 pixels per point; at 1 pixel per point the page needs half
+// of them each way. The <image>'s width and height (its size on the page) stay; an image drawn at no more than
+// 1/0.95 of the pixels it needs, one no <use> places, and malformed markup are left as they are.
+TEST(PageMedia, EmbeddedImagesAreReencodedAtThePagesPixelsPerPoint) {
+  const std::string png = striped_png(200, 100);
+  const auto svg = [&](const std::string& matrix) {
+    return "<svg><defs><image id=\"image7\" width=\"200\" height=\"100\" xlink:href=\"data:image/png;base64," +
+           base64(png) + "\"/></defs><use xlink:href=\"#image7\" transform=\"matrix(" + matrix + ")\"/></svg>";
+  };
+  const std::string shrunk = shrink_svg_images(svg("0.5,0,0,0.5,10,20"), 1.0);
+  const std::size_t at = shrunk.find("base64,") + 7;
+  const std::string embedded = unbase64_uri(shrunk.substr(at - 1, shrunk.find('"', at) - at + 1));  // from the ','
+
+  EXPECT_EQ(png_size(embedded), std::make_pair(100u, 50u));
+  EXPECT_NE(shrunk.find("<image id=\"image7\" width=\"200\" height=\"100\""), std::string::npos);
+  EXPECT_NE(shrunk.find("<use xlink:href=\"#image7\" transform=\"matrix(0.5,0,0,0.5,10,20)\"/></svg>"),
+            std::string::npos);
+  EXPECT_LT(shrunk.size(), svg("0.5,0,0,0.5,10,20").size());
+
+  EXPECT_EQ(shrink_svg_images(svg("0.5,0,0,0.5,10,20"), 1.9), svg("0.5,0,0,0.5,10,20"));  // scale 0.95: kept
+  EXPECT_EQ(shrink_svg_images(svg("1,0,0,1,0,0"), 2.0), svg("1,0,0,1,0,0"));              // needs more: kept
+  const std::string unplaced = "<image id=\"a\" xlink:href=\"data:image/png;base64," + base64(png) + "\"/>";
+  EXPECT_EQ(shrink_svg_images(unplaced, 0.25), unplaced);  // no <use>: its scale is unknown, taken as 1
+  const std::string cut = "<image id=\"a\" xlink:href=\"data:image/png;base64,AAAA";
+  EXPECT_EQ(shrink_svg_images(cut, 0.25), cut);
 }
 
 TEST(TableLink, SmallTablesPlainLargerOnesCompressedTheLargestBeside) {
