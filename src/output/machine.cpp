@@ -12,6 +12,7 @@
 #include "model/forces.hpp"
 #include "output/data_uri.hpp"
 #include "output/figure_writer.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -24,21 +25,11 @@ std::string g10(double v) {
   return buf;
 }
 
-// Three significant digits for a table cell: 0.0123, 1.23, 123, 12,300.
-std::string sig3(double v) {
-  if (!std::isfinite(v)) return v > 0 ? "∞" : "—";
-  const double a = std::fabs(v);
-  if (a == 0.0) return "0";
-  if (a >= 1000.0) return digit_groups(static_cast<long long>(std::llround(v)));
-  const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 8);
-  return fixed(v, decimals);
-}
-
 double decibels(double gain) { return 20.0 * std::log10(gain); }
 
 std::string with_unit(double v, const std::optional<PhysicalUnits>& u, double scale, const char* unit) {
-  if (!u || !std::isfinite(v)) return sig3(v);
-  return sig3(v) + " (" + sig3(v * scale) + " " + unit + ")";
+  if (!u || !std::isfinite(v)) return three_digits(v);
+  return three_digits(v) + " (" + three_digits(v * scale) + " " + unit + ")";
 }
 
 std::string omega_text(double Omega, const std::optional<PhysicalUnits>& u) {
@@ -63,11 +54,11 @@ std::string ranges_in_zone(const ControllerZones& z, char zone, const std::optio
 
 std::string units_sentence(const PhysicalUnits& u) {
   return "g0 = " + decimal_text(u.g0 * 1e3) + " mm, m = " + decimal_text(u.m) +
-         " kg per bearing plane, i_b = " + decimal_text(u.i_b) + " A, Km = " + sig3(u.Km() * 1e6) +
+         " kg per bearing plane, i_b = " + decimal_text(u.i_b) + " A, Km = " + three_digits(u.Km() * 1e6) +
          "e-6 N m²/A², so ω_n = " + fixed(u.omega_n, 1) + " rad/s (" + fixed(u.hz(1.0), 2) + " Hz): Ω = 1 is " +
          digit_groups(std::llround(u.rpm(1.0))) + " rpm, x/g0 = 1 is " + decimal_text(u.micrometres(1.0)) +
-         " µm, a force of 1 is " + sig3(u.force_scale()) + " N (m ω_n² g0), a current of 1 is " + decimal_text(u.i_b) +
-         " A.";
+         " µm, a force of 1 is " + three_digits(u.force_scale()) + " N (m ω_n² g0), a current of 1 is " +
+         decimal_text(u.i_b) + " A.";
 }
 
 }  // namespace
@@ -252,8 +243,8 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
   const char* names[] = {"A/B", "B/C", "C/D"};
   for (int i = 0; i < 3; ++i) {
     limits += std::string(i ? ", " : "") + names[i] + " " + decimal_text(st.vibration_zones[i]) +
-              " c = " + sig3(st.vibration_zones[i] * c) + " g0";
-    if (u) limits += " (" + sig3(u->micrometres(st.vibration_zones[i] * c)) + " µm)";
+              " c = " + three_digits(st.vibration_zones[i] * c) + " g0";
+    if (u) limits += " (" + three_digits(u->micrometres(st.vibration_zones[i] * c)) + " µm)";
   }
   ctx["vibration_limits"] = limits;
   std::string s_limits;
@@ -290,14 +281,14 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
         fixed(s.mean.omega, 3) + " ω_n" + (u ? " (" + fixed(u->hz(s.mean.omega), 1) + " Hz)" : std::string());
     nlohmann::json row = {{"label", s.label},
                           {"name", s.controller},
-                          {"mean_peak", sig3(s.mean.peak)},
+                          {"mean_peak", three_digits(s.mean.peak)},
                           {"mean_db", fixed(decibels(s.mean.peak), 1)},
                           {"mean_at", at},
                           {"mean_zone", std::string(1, s.mean_zone)},
                           {"zone", std::string(1, s.zone)},
                           {"periodic", s.periodic}};
     if (s.periodic && !s.omega.empty()) {
-      row["lifted_peak"] = sig3(s.lifted_max);
+      row["lifted_peak"] = three_digits(s.lifted_max);
       row["lifted_db"] = std::isfinite(s.lifted_max) ? fixed(decibels(s.lifted_max), 1) : "∞";
       row["lifted_at"] = omega_text(s.lifted_at, u);
       row["lifted_zone"] = std::string(1, s.lifted_zone);

@@ -8,6 +8,7 @@
 #include "figure/machine_figures.hpp"
 #include "figure/naming.hpp"
 #include "model/forces.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -146,24 +147,17 @@ void add_current_histories(const Study& study, const StudyResults& results, cons
   }
 }
 
-std::string sig3(double v) {
-  const double a = std::fabs(v);
-  if (a == 0.0) return "0";
-  if (a >= 1000.0) return digit_groups(std::llround(v));
-  return fixed(v, std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 6));
-}
-
 void label_axis(Axis& axis, const PhysicalUnits& u) {
   if (axis.label.empty() || axis.label.find("(1 = ") != std::string::npos) return;
   const std::string& k = axis.key;
   if (k == "omega" && axis.label.starts_with("Ω"))
     axis.label += " (1 = " + digit_groups(std::llround(u.rpm(1.0))) + " rpm)";
   else if (k == "frequency" && axis.label.starts_with("ω/ω_n"))
-    axis.label += " (1 = " + sig3(u.hz(1.0)) + " Hz)";
+    axis.label += " (1 = " + three_digits(u.hz(1.0)) + " Hz)";
   else if ((k == "x" || k == "y" || k == "r" || k == "max_radius") && axis.label.find("g₀") != std::string::npos)
-    axis.label += " (1 = " + sig3(u.micrometres(1.0)) + " µm)";
+    axis.label += " (1 = " + three_digits(u.micrometres(1.0)) + " µm)";
   else if (k == "tau" && axis.label.starts_with("τ"))
-    axis.label += " (1 = " + sig3(u.seconds(1.0) * 1e3) + " ms)";
+    axis.label += " (1 = " + three_digits(u.seconds(1.0) * 1e3) + " ms)";
 }
 
 }  // namespace
