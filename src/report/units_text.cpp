@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "base/number_text.hpp"
 
@@ -11,8 +12,11 @@ std::string three_digits(double v) {
   if (!std::isfinite(v)) return v > 0 ? "∞" : "—";
   const double a = std::fabs(v);
   if (a == 0.0) return "0";
-  if (a >= 1000.0) return digit_groups(static_cast<long long>(std::llround(v)));
-  const int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 8);
+  if (a >= 999.5) return digit_groups(static_cast<long long>(std::llround(v)));  // 999.6 → "1,000"
+  int decimals = std::clamp(2 - static_cast<int>(std::floor(std::log10(a))), 0, 8);
+  // Rounding that carries into the next decade (9.996 → "10.00") keeps three digits with one decimal fewer.
+  if (decimals > 0 && std::fabs(std::strtod(fixed(v, decimals).c_str(), nullptr)) >= std::pow(10.0, 3 - decimals))
+    --decimals;
   return fixed(v, decimals);
 }
 

@@ -11,7 +11,8 @@
 
 namespace whirl {
 
-// Three significant digits: 0.0123, 1.23, 123, 12,300.
+// Three significant digits: 0.0123, 1.23, 123, 10.0 (from 9.996); at 1,000 and above the whole number with
+// digit groups (12,345); 0 as "0", +∞ as "∞", −∞ and NaN as "—".
 std::string three_digits(double value);
 // "0.564" or "0.564 (1,703 rpm)": a speed ratio Ω with `decimals` decimals.
 std::string speed_text(double Omega, const std::optional<PhysicalUnits>& units, int decimals = 3);
