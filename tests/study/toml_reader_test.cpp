@@ -86,5 +86,26 @@ TEST(TomlReader, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_EQ(error_of([] { check_toml_shape("x = [[1], [2]]\n", file); }), "no error");
 }
 
+// A study is a few kilobytes: at most 4 MiB, and lines of at most 4096 characters (the last one too, without a
+// newline), each refusal naming the file, and for a line its number and first column.
+TEST(TomlReader, OversizedFilesAndLinesAreRefusedBeforeParsing) {
+  const std::size_t max_bytes = 4 << 20;
+  const std::string line(4000, '#');  // a comment: each line within the bound
+  std::string big;
+  while (big.size() <= max_bytes) big += line + "\n";
+  EXPECT_EQ(error_of([&] { check_toml_shape(big, file); }), "s.toml: the study file is " + std::to_string(big.size()) +
+                                                                " bytes; at most 4194304 (a study is a few kilobytes)");
+  EXPECT_EQ(error_of([&] { check_toml_shape(big.substr(0, max_bytes), file); }), "no error");  // exactly at it
+
+  const std::string at_limit = "x = \"" + std::string(4096 - 6, 'a') + "\"";  // 4096 characters
+  ASSERT_EQ(at_limit.size(), 4096u);
+  EXPECT_EQ(error_of([&] { check_toml_shape("a = 1\n" + at_limit + "\nb = 2\n", file); }), "no error");
+  EXPECT_EQ(error_of([&] { check_toml_shape("a = 1\n" + at_limit + "a\nb = 2\n", file); }),
+            "s.toml:2:1: line 2 is longer than 4096 characters");
+  EXPECT_EQ(error_of([&] { check_toml_shape("a = 1\nb = 2\n" + at_limit + "a", file); }),  // no final newline
+            "s.toml:3:1: line 3 is longer than 4096 characters");
+  EXPECT_EQ(error_of([&] { check_toml_shape("a = 1\n" + at_limit, file); }), "no error");
+}
+
 }  // namespace
 }  // namespace whirl::toml_reader
