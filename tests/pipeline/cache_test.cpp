@@ -4,12 +4,14 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <set>
 #include <type_traits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -251,6 +253,33 @@ TEST(ResultCache, DiscardsFlippedSwappedTruncatedAndMisshapenEntries) {
   EXPECT_EQ(cache.discarded(), 5);
   EXPECT_EQ(cache.hits(), 0);
   EXPECT_NE(cache.first_discard_reason().find("checksum"), std::string::npos) << cache.first_discard_reason();
+  fs::remove_all(dir);
+}
+
+// An entry whose envelope and checksum are right but whose payload is not CBOR (a writer's bug, not corruption)
+// is discarded too, saying so. The checksum is FNV-1a (64 bit) of the payload bytes, as lower-case hex.
+TEST(ResultCache, DiscardsAnEntryWhosePayloadIsNotCbor) {
+  const fs::path dir = fs::temp_directory_path() / ("whirl-cache-payload-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const ResultCache cache(dir);
+  const std::vector<std::uint8_t> payload = {0xff, 0xff, 0xff};  // three "break" bytes: no CBOR item
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const std::uint8_t b : payload) hash = (hash ^ b) * 1099511628211ull;
+  char sum[17];
+  std::snprintf(sum, sizeof sum, "%016llx", static_cast<unsigned long long>(hash));
+  const nlohmann::json envelope = {{"key", "k"}, {"checksum", sum}, {"payload", nlohmann::json::binary(payload)}};
+  const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(envelope);
+  std::ofstream(dir / "k.cbor", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  EXPECT_FALSE(cache.load("k").has_value());
+  EXPECT_EQ(cache.discarded(), 1);
+  EXPECT_NE(cache.first_discard_reason().find("payload is not CBOR"), std::string::npos)
+      << cache.first_discard_reason();
+  EXPECT_FALSE(fs::exists(dir / "k.cbor"));
+  // The same envelope around a CBOR payload loads.
+  cache.store("k", nlohmann::json(0.5));
+  EXPECT_EQ(cache.load("k"), nlohmann::json(0.5));
   fs::remove_all(dir);
 }
 
