@@ -149,4 +149,42 @@ TEST(DropCommand, PrintsTheImpactAndTheSettledMotion) {
   EXPECT_EQ(csv.out.rfind("tau,omega,x,y,vx,vy,r,contact_force\n", 0), 0u);
 }
 
+// --out writes the figures in the study's formats (quick.toml: PNG and SVG), the history CSV and the JSON the
+// command prints, into a folder marked as whirl's.
+TEST(RunupCommand, OutWritesTheRadiusAndOneSpectrogramPerRateWithTheCsvAndJson) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("whirl-runup-out-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto r = whirl("runup " + quick + " --controller pd --omega 0.3:0.34 --rate 1e-2,2e-2 --samples-per-period 4 " +
+                       "--out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* format : {".png", ".svg"})
+    for (const char* stem : {"pd-runup-radius", "pd-runup-spectrogram-1", "pd-runup-spectrogram-2"})
+      EXPECT_GT(std::filesystem::file_size(dir / (std::string(stem) + format)), 0u) << stem << format;
+  EXPECT_FALSE(std::filesystem::exists(dir / "pd-runup-spectrogram-3.png"));  // two rates, two spectrograms
+  EXPECT_EQ(nlohmann::json::parse(whirl_test::slurp(dir / "pd-runup.json")), nlohmann::json::parse(r.out));
+  const std::string csv = whirl_test::slurp(dir / "pd-runup.csv");
+  EXPECT_EQ(csv.rfind("tau,omega,x,y,vx,vy,r,contact_force,rate\n", 0), 0u);
+  // Rows of both rates, each row ending in its rate.
+  EXPECT_NE(csv.find(",0.01\n"), std::string::npos);
+  EXPECT_NE(csv.find(",0.02\n"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / ".whirl-report"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DropCommand, OutWritesTheOrbitAndTimeFiguresWithTheCsvAndJson) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("whirl-drop-out-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto r = whirl("drop " + quick + " --controller tvs --omega 0.3 --set model.W=0.05 --set drop.tau=5 " +
+                       "--set drop.duration=20 --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* format : {".png", ".svg"})
+    for (const char* stem : {"tvs-drop-orbit", "tvs-drop-time"})
+      EXPECT_GT(std::filesystem::file_size(dir / (std::string(stem) + format)), 0u) << stem << format;
+  EXPECT_EQ(nlohmann::json::parse(whirl_test::slurp(dir / "tvs-drop.json")), nlohmann::json::parse(r.out));
+  EXPECT_EQ(whirl_test::slurp(dir / "tvs-drop.csv").rfind("tau,omega,x,y,vx,vy,r,contact_force\n", 0), 0u);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
