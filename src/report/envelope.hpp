@@ -31,7 +31,7 @@ struct DirectionEnvelope {  // filled by report/envelope.cpp, one per sweep dire
   const std::vector<SpeedBand>& bands(Regime regime) const;
   // Total width of a regime's bands: each grid speed owns one grid step, so a single speed counts.
   double width(Regime regime) const;
-  const SpeedBand* widest(Regime regime) const;  // nullptr when the regime does not occur
+  const SpeedBand* widest(Regime regime) const;  // the first of the widest; nullptr when the regime does not occur
 };
 
 struct HysteresisBand {  // consecutive grid speeds where the up and down sweeps differ in regime

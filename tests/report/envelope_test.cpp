@@ -89,6 +89,31 @@ CensusEnvelope census_bands() {
   return c;
 }
 
+// Of equally wide bands the widest is the first (the lowest speeds), whatever follows.
+TEST(Envelope, TheWidestOfEquallyWideBandsIsTheFirst) {
+  const auto e = direction_envelope(
+      chain(Direction::up, {struck, struck, periodic(1), struck, struck, periodic(1), struck, struck}));
+  ASSERT_EQ(e.struck.size(), 3u);
+  const SpeedBand* widest = e.widest(Regime::struck);
+  ASSERT_NE(widest, nullptr);
+  EXPECT_DOUBLE_EQ(widest->from, 0.1);
+  EXPECT_DOUBLE_EQ(widest->to, 0.2);
+}
+
+// A speed where both sweeps agree closes a hysteresis band: the same disagreement after it is a band of its own.
+TEST(Envelope, AnAgreeingSpeedSplitsHysteresisBands) {
+  const ChainResult up = chain(Direction::up, {periodic(1), struck, periodic(1), struck, struck});
+  const ChainResult down = chain(Direction::down, {periodic(1), periodic(1), periodic(1), periodic(1), periodic(1)});
+  const std::vector<HysteresisBand> h = hysteresis_bands(up, down);
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_DOUBLE_EQ(h[0].from, 0.2);
+  EXPECT_DOUBLE_EQ(h[0].to, 0.2);
+  EXPECT_DOUBLE_EQ(h[1].from, 0.4);
+  EXPECT_DOUBLE_EQ(h[1].to, 0.5);
+  EXPECT_EQ(h[1].up, Regime::struck);
+  EXPECT_EQ(h[1].down, Regime::synchronous);
+}
+
 TEST(Envelope, CensusBandsAreListedByVerdict) {
   const CensusEnvelope c = census_bands();
   EXPECT_EQ(census_bands_text(c, EnvelopeVerdict::safe), "0.10–0.49, 0.67–1.51");
