@@ -132,7 +132,8 @@ nlohmann::json finding_rows(const Comparison& cmp) {
                         {"id", f.id},
                         {"status", to_string(f.status)},
                         {"status_class", status_class(f.status)},
-                        {"sentence", f.sentence}});
+                        {"sentence", f.sentence},
+                        {"lead", f.lead}});
   }
   return findings;
 }

@@ -21,22 +21,69 @@ struct Tenths {
 
 long long to_tenths(double v) { return std::llround(v * 10.0); }
 
-void append_tenths(std::string& out, long long v) {
-  if (v < 0) out += '-';
-  const long long a = v < 0 ? -v : v;
-  out += std::to_string(a / 10);
-  if (a % 10 != 0) {
-    out += '.';
-    out += static_cast<char>('0' + a % 10);
-  }
-}
+// Path data written relative to the current point, in tenths, as short as SVG's grammar allows: "m.4 0c0 1.3-1.9
+// 1.3-1.9 0" for a dot Cairo writes as "M49.4 391.8C49.4 393.1 47.5 393.1 47.5 391.8" (scatter plots are most of a
+// page's bytes). Every delta is between two rounded points, so the rounded absolute points come back exactly.
+class PathWriter {
+ public:
+  explicit PathWriter(std::size_t reserve) { out_.reserve(reserve); }
 
-void append_point(std::string& out, char command, Tenths p) {
-  out += command;
-  append_tenths(out, p.x);
-  out += ' ';
-  append_tenths(out, p.y);
-}
+  void move(Tenths p) {
+    if (!started_) {
+      command('M');
+      number(p.x), number(p.y);
+      started_ = true;
+    } else {
+      command('m');
+      number(p.x - at_.x), number(p.y - at_.y);
+    }
+    at_ = start_ = p;
+  }
+  void line(Tenths p) {
+    if (p.y == at_.y) {
+      command('h');
+      number(p.x - at_.x);
+    } else if (p.x == at_.x) {
+      command('v');
+      number(p.y - at_.y);
+    } else {
+      command('l');
+      number(p.x - at_.x), number(p.y - at_.y);
+    }
+    at_ = p;
+  }
+  void curve(Tenths a, Tenths b, Tenths p) {
+    command('c');
+    for (const Tenths& q : {a, b, p}) number(q.x - at_.x), number(q.y - at_.y);
+    at_ = p;
+  }
+  void close() {
+    command('Z');
+    at_ = start_;  // SVG: after a close the current point is the subpath's start
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  void command(char c) {
+    out_ += c;
+    after_number_ = false;
+  }
+  // A number needs no separator after a command, before a minus sign, or as ".5" after a number with a point.
+  void number(long long v) {
+    const long long a = v < 0 ? -v : v;
+    std::string text = a / 10 == 0 && a % 10 != 0 ? std::string() : std::to_string(a / 10);
+    if (a % 10 != 0) text += '.', text += static_cast<char>('0' + a % 10);
+    if (v < 0) text.insert(text.begin(), '-');
+    if (after_number_ && !(text[0] == '-' || (text[0] == '.' && last_had_point_))) out_ += ' ';
+    out_ += text;
+    after_number_ = true;
+    last_had_point_ = text.find('.') != std::string::npos;
+  }
+
+  std::string out_;
+  Tenths at_, start_;
+  bool started_ = false, after_number_ = false, last_had_point_ = false;
+};
 
 // An undirected segment between two points, as one key.
 struct SegmentHash {
@@ -56,8 +103,7 @@ struct SegmentEqual {
 // One path's data: tokens are the command letters M L C Z (Cairo writes no others) and numbers. `dedupe`: leave
 // out straight segments drawn before (only for a stroked path: in a filled one a shared edge closes a shape).
 std::string compact_path(std::string_view d, bool dedupe) {
-  std::string out;
-  out.reserve(d.size() / 2);
+  PathWriter out(d.size() / 2);
   std::unordered_set<std::pair<Tenths, Tenths>, SegmentHash, SegmentEqual> seen;
   Tenths current, start;
   bool pen = false;  // the output's current point is `current`
@@ -100,35 +146,27 @@ std::string compact_path(std::string_view d, bool dedupe) {
         pen = false;
         continue;
       }
-      if (!pen) append_point(out, 'M', current);
-      append_point(out, 'L', p);
+      if (!pen) out.move(current);
+      out.line(p);
       current = p;
       pen = true;
     } else if (c == 'C') {
       Tenths a, b, p;
       if (!point(a) || !point(b) || !point(p)) return std::string(d);
-      if (!pen) append_point(out, 'M', current);
-      append_point(out, 'C', a);
-      out += ' ';
-      append_tenths(out, b.x);
-      out += ' ';
-      append_tenths(out, b.y);
-      out += ' ';
-      append_tenths(out, p.x);
-      out += ' ';
-      append_tenths(out, p.y);
+      if (!pen) out.move(current);
+      out.curve(a, b, p);
       current = p;
       pen = true;
     } else if (c == 'Z' || c == 'z') {
-      if (!pen) append_point(out, 'M', current);
-      out += 'Z';
+      if (!pen) out.move(current);
+      out.close();
       current = start;
       pen = true;
     } else {
       return std::string(d);  // a command Cairo does not write: leave the path as it is
     }
   }
-  return out;
+  return out.take();
 }
 
 struct Reader {

@@ -11,7 +11,8 @@ namespace whirl {
 // An SVG's path data at 0.1 pt (a tenth of a point: under a pixel at any screen zoom up to 7×), with every
 // straight segment a stroked (fill:none) path drew before left out: a periodic orbit recorded over many periods
 // traces its one closed curve again and again, and only the first pass shows. Curves (C), moves and closes are
-// kept, filled paths only rounded; the rest of the markup is copied unchanged.
+// kept, filled paths only rounded; every point is written relative to the one before it (SVG's m, l, h, v, c), which
+// halves a scatter plot's bytes; the rest of the markup is copied unchanged.
 std::string compact_svg_paths(std::string_view svg);
 
 // The PNG scaled by `scale` (< 1) with a box filter, or the bytes unchanged when scale ≥ 1 or they are not a

@@ -8,6 +8,7 @@
 #include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/json_number.hpp"
+#include "report/units_text.hpp"
 #include "study/map_study.hpp"
 #include "study/study.hpp"
 
@@ -31,18 +32,15 @@ const OnsetComparison* onset_of(const Comparison& c, const std::string& name) {
   return nullptr;
 }
 
-// With the study's units the rpm follow: "0.73–1.51 (2,205–4,560 rpm)"; one speed when both ends print the same.
-std::string rpm_text(double from, double to, const PhysicalUnits* u) {
-  if (!u) return "";
-  const std::string a = digit_groups(std::llround(u->rpm(from))), b = digit_groups(std::llround(u->rpm(to)));
-  return " (" + (a == b ? a : a + "–" + b) + " rpm)";
+// With the study's units the rpm follow (report/units_text.hpp): "0.73–1.51 (2,205–4,560 rpm)"; one speed when both
+// ends print the same.
+std::optional<PhysicalUnits> units_of(const PhysicalUnits* u) {
+  return u ? std::optional<PhysicalUnits>(*u) : std::nullopt;
 }
 std::string band_text(double from, double to, const PhysicalUnits* u = nullptr) {
-  return fixed(from, 2) + "–" + fixed(to, 2) + rpm_text(from, to, u);
+  return speed_band_text(from, to, units_of(u), 2);
 }
-std::string speed_or_band(double from, double to, const PhysicalUnits* u) {
-  return from == to ? fixed(from, 2) + rpm_text(from, to, u) : band_text(from, to, u);
-}
+std::string speed_or_band(double from, double to, const PhysicalUnits* u) { return band_text(from, to, u); }
 
 std::string join_labels(const std::vector<std::string>& labels) {
   std::string out;
@@ -212,13 +210,14 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
   facts.units = study.units;
   facts.margin = c.margin;
   if (!c.transients.empty())
-    facts.transients = TransientFact{c.transients.finding, c.transients.drop ? c.transients.drop->sentence : ""};
+    facts.transients = TransientFact{c.transients.finding, c.transients.drop ? c.transients.drop->sentence : "",
+                                     c.transients.finding_lead};
   return facts;
 }
 
 namespace {
 
-Finding delay_finding(const DelayFact& d) {
+Finding delay_finding(const DelayFact& d, const std::optional<PhysicalUnits>& u) {
   Finding f;
   f.id = "onset-delay";
   f.sentence = d.modulated + " keeps the response synchronous up to Ω = " + fixed(d.modulated_onset, 3) + ", " +
@@ -245,6 +244,8 @@ Finding delay_finding(const DelayFact& d) {
     f.status = FindingStatus::beyond_paper;
   }
   f.sentence += ".";
+  f.lead = d.modulated + " delays the onset of non-synchronous whirl by " + speed_text(d.delay, u, 3) + " over " +
+           d.baseline + (d.paper_delay ? ", against the paper's " + fixed(*d.paper_delay, 2) : std::string()) + ".";
   return f;
 }
 
@@ -283,6 +284,8 @@ Finding map_finding(const MapFact& m, bool direct) {
     return f;
   }
   f.sentence = "Inside the gain maps the onset moves " + slopes + ".";
+  f.lead = "Inside the gain maps the onset moves " + per_unit(m.mean_slope) + " per unit of " + mean + " and " +
+           per_unit(m.modulation_slope) + " per unit of P2 (over the mapped ranges only).";
   if (!m.steps_inside)
     f.sentence +=
         " The step from PD to TVS leaves these ranges and the onset is not linear in the gain, so the "
@@ -310,6 +313,8 @@ Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>&
                {"modulation_shift", m.modulation_shift},
                {"mean_gain", m.mean_gain}};
   f.quantities = {{"onset." + m.label, m.onset}, {"onset_shift.modulation", m.modulation_shift}};
+  f.lead = "The higher mean gain alone explains " + fixed(share, 0) + "% of the delay (" + m.label + ": " + baseline +
+           " at the " + modulated + " mean gain).";
   if (d) {
     f.quantities["onset_shift.mean_gain"] = m.onset - d->baseline_onset;
     f.quantities["onset." + d->modulated] = m.onset + m.modulation_shift;
@@ -446,7 +451,7 @@ Finding envelope_finding(const EnvelopeFact& e, const PhysicalUnits* u, const st
   Finding f;
   f.id = "operating-envelope";
   f.status = FindingStatus::beyond_paper;  // the paper sweeps; it never asks which attractors coexist
-  std::vector<std::string> parts;
+  std::vector<std::string> parts, nowhere;
   nlohmann::json controllers = nlohmann::json::array();
   for (const EnvelopeFact::Entry& entry : e.entries) {
     std::vector<const EnvelopeBand*> none, partly;
@@ -458,6 +463,7 @@ Finding envelope_finding(const EnvelopeFact& e, const PhysicalUnits* u, const st
         if (!worst || b.worst_unsafe.fraction > worst->worst_unsafe.fraction) worst = &b;
       }
     }
+    if (!none.empty()) nowhere.push_back(entry.label + " at Ω ≈ " + bands_list(none, u));
     std::string text = entry.label;
     if (none.empty())
       text += " has a safe attractor at every census speed";
@@ -466,8 +472,7 @@ Finding envelope_finding(const EnvelopeFact& e, const PhysicalUnits* u, const st
     if (worst)
       text += std::string(none.empty() ? ", " : "; ") + "over " + bands_list(partly, u) +
               " some starts strike (at worst " + basin_text(worst->worst_unsafe) +
-              ", at Ω = " + fixed(worst->worst_unsafe_omega, 3) +
-              rpm_text(worst->worst_unsafe_omega, worst->worst_unsafe_omega, u) + ")";
+              ", at Ω = " + speed_text(worst->worst_unsafe_omega, units_of(u), 3) + ")";
     else if (!none.empty())
       text += " and is safe elsewhere";
     parts.push_back(text);
@@ -485,6 +490,10 @@ Finding envelope_finding(const EnvelopeFact& e, const PhysicalUnits* u, const st
   for (std::size_t i = 0; i < parts.size(); ++i) f.sentence += (i ? "; " : "") + parts[i];
   if (margin) f.sentence += ". " + margin_text(*margin);
   f.sentence += ".";
+  f.lead = nowhere.empty() ? "Every controller has a safe attractor at every census speed."
+                           : "The machine may not run where no start settles safely: " + join_labels(nowhere) + ".";
+  if (nowhere.size() < e.entries.size() && !nowhere.empty())
+    f.lead.insert(f.lead.size() - 1, "; the others have a safe attractor at every census speed");
   f.numbers = {{"starts", e.starts},
                {"position_radius", e.position_radius},
                {"velocity_bound", e.velocity_bound},
@@ -526,9 +535,14 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   std::vector<Finding> in_order;  // kind order: the review's reading order when nothing contradicts the paper
   const PhysicalUnits* units = facts.units ? &*facts.units : nullptr;
   if (facts.envelope) in_order.push_back(envelope_finding(*facts.envelope, units, facts.margin));
-  if (facts.delay) in_order.push_back(delay_finding(*facts.delay));
+  if (facts.delay) in_order.push_back(delay_finding(*facts.delay, facts.units));
   if (facts.transients && !facts.transients->runup.empty())
-    in_order.push_back({"runup", FindingStatus::beyond_paper, facts.transients->runup, nlohmann::json::object(), {}});
+    in_order.push_back({"runup",
+                        FindingStatus::beyond_paper,
+                        facts.transients->runup,
+                        nlohmann::json::object(),
+                        {},
+                        facts.transients->runup_lead});
   if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
   if (facts.maps) in_order.push_back(map_finding(*facts.maps, facts.mean_gain.has_value()));
   if (facts.strike) in_order.push_back(strike_finding(*facts.strike, units));
@@ -537,6 +551,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
                    FindingStatus::beyond_paper,
                    margin_text(*facts.margin) + ".",
                    nlohmann::json::object(),
+                   {},
                    {}};
     for (const MarginFact::Entry& e : facts.margin->entries)
       margin.numbers[e.label] = {{"zone", std::string(1, e.zone)}, {"peak", number_or_null(e.peak)}};
@@ -544,7 +559,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
   }
   if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
   if (facts.transients && !facts.transients->drop.empty())
-    in_order.push_back({"drop", FindingStatus::beyond_paper, facts.transients->drop, nlohmann::json::object(), {}});
+    in_order.push_back({"drop", FindingStatus::beyond_paper, facts.transients->drop, nlohmann::json::object(), {}, {}});
   if (facts.claims) in_order.push_back(claims_finding(*facts.claims));
   if (facts.hysteresis) in_order.push_back(hysteresis_finding(*facts.hysteresis, units));
   std::vector<Finding> ranked;

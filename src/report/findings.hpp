@@ -34,6 +34,9 @@ struct Finding {
   // "onset_shift.mean_gain", "onset_shift.modulation"): two findings that state one quantity state one value
   // (conflicting_quantities finds those that do not; word_findings asserts there are none).
   std::map<std::string, double> quantities;
+  // The finding in one short sentence, what the first screen shows of it (the whole sentence is below it, folded):
+  // empty when the sentence is short enough to be its own lead.
+  std::string lead;
 };
 
 // "onset_shift.mean_gain: 0.303 (mean-gain) against 0.205 (onset-maps)" for every quantity two findings state
@@ -129,6 +132,7 @@ struct MarginFact {  // ISO 14839-3, per controller: the zone the machine view s
 
 struct TransientFact {      // the run-ups' critical rates and the drop, worded once in report/transients.cpp
   std::string runup, drop;  // empty: the study ran none
+  std::string runup_lead;   // the run-up finding's lead (empty: the finding is its own lead)
 };
 
 struct FindingFacts {                    // filled by gather_facts; any may be absent for a study that lacks it

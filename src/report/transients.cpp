@@ -150,11 +150,7 @@ std::string critical_rate_clause(const CriticalRate& c, const std::optional<Phys
   if (!any_struck) return who + " gets through at every rate run";
   if (!any_through) return who + " strikes at every rate run, up to " + rate_text(c.strikes_to, u);
   if (!c.monotone) return who + " not monotone in the rate";
-  auto bracket = [&](double a, double b) {
-    return decimal_text(a) + "–" + decimal_text(b) +
-           (u ? " (" + three_digits(u->rpm_per_second(a)) + "–" + three_digits(u->rpm_per_second(b)) + " rpm/s)"
-              : std::string());
-  };
+  const auto bracket = [&](double a, double b) { return rate_band_text(a, b, u); };
   std::string s = who + " critical rate ";
   if (std::isfinite(c.through_from))
     s += bracket(c.strikes_to, c.through_from) + ", slower strikes, faster gets through on inertia";
@@ -269,6 +265,14 @@ TransientReport transient_report(const Study& study, const StudyResults& results
     }
     out.finding = "Run-up through the strike band (rates dΩ/dτ): " + clauses +
                   (any_follows ? "" : "; no rate run follows a stable branch through") + ".";
+    // The lead: the run-ups' critical rates alone, each controller's bracket (the coast-downs stay in the finding).
+    std::string rates;
+    for (const CriticalRate& c : out.critical)
+      if (c.direction == "run-up" && c.monotone && std::isfinite(c.through_from) && std::isfinite(c.strikes_to))
+        rates += (rates.empty() ? "" : ", ") + c.label + " " + rate_band_text(c.strikes_to, c.through_from, out.units);
+    if (!rates.empty())
+      out.finding_lead = "A run-up gets through the strike band only faster than its critical rate dΩ/dτ: " + rates +
+                         "; slower, the rotor strikes the stator.";
   }
   if (runs.drop && study.drop) {
     DropReport d;

@@ -60,7 +60,8 @@ struct TransientReport {
   std::vector<RampRow> ramps;  // table order, rate order within a table
   std::vector<CriticalRate> critical;
   std::optional<DropReport> drop;
-  std::string finding;  // the run-up finding: every controller's clause in one sentence (empty: no ramps)
+  std::string finding;       // the run-up finding: every controller's clause in one sentence (empty: no ramps)
+  std::string finding_lead;  // its short form for the first screen: the run-ups' critical rates (empty: none bracketed)
   bool empty() const { return ramps.empty() && !drop; }
 };
 

@@ -37,6 +37,12 @@ std::string rate_text(double rate, const std::optional<PhysicalUnits>& u) {
   return t;
 }
 
+std::string rate_band_text(double from, double to, const std::optional<PhysicalUnits>& u) {
+  std::string t = decimal_text(from) + "–" + decimal_text(to);
+  if (u) t += " (" + three_digits(u->rpm_per_second(from)) + "–" + three_digits(u->rpm_per_second(to)) + " rpm/s)";
+  return t;
+}
+
 std::string length_text(double x, const std::optional<PhysicalUnits>& u) {
   std::string t = three_digits(x);
   if (u) t += " (" + three_digits(u->micrometres(x)) + " µm)";

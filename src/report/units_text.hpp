@@ -19,6 +19,8 @@ std::string speed_text(double Omega, const std::optional<PhysicalUnits>& units, 
 std::string speed_band_text(double from, double to, const std::optional<PhysicalUnits>& units, int decimals = 2);
 // "0.001" or "0.001 (955 rpm/s)": a ramp rate |dΩ/dτ|.
 std::string rate_text(double rate, const std::optional<PhysicalUnits>& units);
+// "0.02–0.03" or "0.02–0.03 (19,100–28,600 rpm/s)": a bracket of ramp rates.
+std::string rate_band_text(double from, double to, const std::optional<PhysicalUnits>& units);
 // "0.98" or "0.98 (490 µm)": a length in g0.
 std::string length_text(double x, const std::optional<PhysicalUnits>& units);
 // "0.047" or "0.047 (23.5 N)": a force in m ω_n² g0.

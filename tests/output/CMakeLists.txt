@@ -6,3 +6,8 @@ whirl_test(output_tests
 whirl_test(report_run_tests
   SOURCES report_test.cpp
   LIBS whirl_output)
+
+# The page's first screens and weight, in headless Chromium (skipped without it).
+add_test(NAME Page.FirstScreenShowsTheStatusAndThreeFindings
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/first_screen_test.sh $<TARGET_FILE:whirl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Page.FirstScreenShowsTheStatusAndThreeFindings PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

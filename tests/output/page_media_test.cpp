@@ -50,16 +50,22 @@ TEST(PageMedia, AStrokedPathDrawsEachSegmentOnceAtATenthOfAPoint) {
   // A closed triangle traced twice, as a periodic orbit recorded over two periods is.
   const std::string svg =
       "<path style=\"fill:none;stroke:rgb(0%,0%,0%);\" d=\"M 0 0 L 10.04 0 L 10.04 10 L 0 0 L 10.04 0 L 10.04 10 \"/>";
-  EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:none;stroke:rgb(0%,0%,0%);\" d=\"M0 0L10 0L10 10L0 0\"/>");
-  // Negative and fractional coordinates keep their sign and tenth; curves are kept, rounded.
+  EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:none;stroke:rgb(0%,0%,0%);\" d=\"M0 0h10v10l-10-10\"/>");
+  // Negative and fractional coordinates keep their sign and tenth; curves are kept, rounded, and written relative to
+  // the point before them: (-0.5, 2.3) then (1, 1) − (-0.5, 2.3) = (1.5, -1.3), (2, 2) → (2.5, -0.3), (3.3, -4.1) →
+  // (3.8, -6.4).
   EXPECT_EQ(compact_svg_paths("<path style=\"fill:none;\" d=\"M -0.46 2.25 C 1 1 2 2 3.333 -4.06 \"/>"),
-            "<path style=\"fill:none;\" d=\"M-0.5 2.3C1 1 2 2 3.3 -4.1\"/>");
+            "<path style=\"fill:none;\" d=\"M-.5 2.3c1.5-1.3 2.5-.3 3.8-6.4\"/>");
+  // A dot as Cairo writes it, then the next one 0.4 pt to the right: the second is a relative move.
+  EXPECT_EQ(compact_svg_paths("<path style=\"fill:rgb(0%,0%,0%);\" d=\"M 49.4 391.8 C 49.4 393.1 47.5 393.1 47.5 391.8 "
+                              "Z M 49.8 391.8 C 49.8 393.1 47.9 393.1 47.9 391.8 Z\"/>"),
+            "<path style=\"fill:rgb(0%,0%,0%);\" d=\"M49.4 391.8c0 1.3-1.9 1.3-1.9 0Zm.4 0c0 1.3-1.9 1.3-1.9 0Z\"/>");
 }
 
 TEST(PageMedia, AFilledPathKeepsItsSharedEdges) {
   // Two cells sharing an edge: leaving the second copy of it out would open the second cell.
   const std::string svg = "<path style=\"fill:rgb(10%,20%,30%);\" d=\"M 0 0 L 1 0 L 1 1 Z M 1 0 L 0 0 L 0 -1 Z \"/>";
-  EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:rgb(10%,20%,30%);\" d=\"M0 0L1 0L1 1ZM1 0L0 0L0 -1Z\"/>");
+  EXPECT_EQ(compact_svg_paths(svg), "<path style=\"fill:rgb(10%,20%,30%);\" d=\"M0 0h1v1Zm1 0h-1v-1Z\"/>");
 }
 
 TEST(PageMedia, ADownscaledPngHasTheScaledSize) {

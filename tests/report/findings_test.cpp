@@ -343,3 +343,60 @@ TEST(Findings, ConflictingQuantitiesNamesTheQuantityAndBothFindings) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// Every number of a text, as written: "0.303", "1,513", "+0.529", "100".
+std::vector<std::string> numbers_in(const std::string& text) {
+  std::vector<std::string> out;
+  std::string current;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ' ';
+    const bool digit = c >= '0' && c <= '9';
+    const bool inner =
+        !current.empty() && (c == '.' || c == ',') && i + 1 < text.size() && text[i + 1] >= '0' && text[i + 1] <= '9';
+    if (digit || inner)
+      current += c;
+    else if (!current.empty())
+      out.push_back(current), current.clear();
+  }
+  return out;
+}
+
+// The first screen shows a finding's lead and folds the whole sentence under it: the lead is short and states no
+// number the sentence does not (it leaves facts out, never adds or changes one), with the study's units too.
+TEST(Findings, ALeadIsShortAndStatesOnlyNumbersOfItsSentence) {
+  FindingFacts f = full_facts();
+  EnvelopeFact e;
+  e.starts = 64, e.position_radius = 0.5, e.velocity_bound = 0.5, e.from = 0.1, e.to = 2.0;
+  e.entries = {{"PD",
+                {{0.10, 0.49, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.10, 40},
+                 {0.50, 0.66, EnvelopeVerdict::no_safe_attractor, {1.0, 0.943, 1.0}, 0.50, 17},
+                 {0.67, 2.00, EnvelopeVerdict::safe_if_reached, {0.25, 0.16, 0.37}, 1.90, 134}}},
+               {"TVS", {{0.10, 2.00, EnvelopeVerdict::safe, {0.0, 0.0, 0.057}, 0.10, 63}}}};
+  f.envelope = e;
+  f.strike.reset();
+  f.units = PhysicalUnits{0.5e-3, 10.0, 2.0, std::sqrt(1e5)};
+  f.delay->rpm_per_omega = f.units->rpm_scale();
+  int leads = 0;
+  for (const Finding& g : word_findings(f)) {
+    if (g.lead.empty()) continue;
+    ++leads;
+    EXPECT_LT(g.lead.size(), g.sentence.size()) << g.id;
+    EXPECT_LE(g.lead.size(), 240u) << g.id << ": " << g.lead;
+    const std::vector<std::string> whole = numbers_in(g.sentence);
+    for (const std::string& n : numbers_in(g.lead))
+      EXPECT_NE(std::find(whole.begin(), whole.end(), n), whole.end())
+          << g.id << ": the lead states " << n << ", the sentence does not: " << g.lead << " | " << g.sentence;
+  }
+  EXPECT_GE(leads, 3);
+  const auto findings = word_findings(f);
+  EXPECT_EQ(findings[0].lead,
+            "The machine may not run where no start settles safely: PD at Ω ≈ 0.50–0.66 (1,510–1,993 "
+            "rpm); the others have a safe attractor at every census speed.")
+      << findings[0].lead;
+}
+
+}  // namespace
+}  // namespace whirl
