@@ -53,7 +53,7 @@ Figure strike_radius_figure(const StrikeInput& in, Preset preset) {
   fig.title = resolve_title(in.title, in.controller.label + ": radius against time, " + strike_suffix(in), preset);
   Axes ax;
   ax.x = make_axis("τ", "tau");
-  ax.y = make_axis("r/g₀, max(|x|, |y|)/g₀", "r");
+  ax.y = make_axis("radius/g₀", "r");          // the legend tells r from max(|x|, |y|)
   ax.legend.position = LegendPosition::above;  // the curves rise through every corner of the plot
   std::vector<double> r(in.x.size()), m(in.x.size());
   for (std::size_t i = 0; i < in.x.size(); ++i) {

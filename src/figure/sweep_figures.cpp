@@ -159,6 +159,7 @@ Figure contact_figure(const ContactInput& in, Preset preset) {
   if (hi > lo) radius.x.min = fraction.x.min = lo, radius.x.max = fraction.x.max = hi;
   fig.axes.push_back(std::move(radius));
   fig.axes.push_back(std::move(fraction));
+  label_panels(fig);  // (a) the radius, (b) the contact fraction: the caption names them so
   return fig;
 }
 

@@ -30,7 +30,7 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   fig.title = resolve_title(in.title, in.controller.label + ": full-spectrum waterfall of x + iy", preset);
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
-  ax.y = make_axis("ω/ω_n  (backward < 0 < forward)", "frequency");
+  ax.y = make_axis("ω/ω_n, backward < 0 < forward", "frequency");
   ax.legend.position = LegendPosition::above;
 
   double top = -INFINITY, fdata = 0;

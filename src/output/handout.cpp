@@ -220,7 +220,7 @@ std::optional<SheetBlock> paper_figures_block(const Comparison& cmp, const Figur
 
 // What the handout leaves out of the page's figures: every one it does not draw, counted from what it draws.
 std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<std::string>& left_out,
-                                         std::size_t page_figures) {
+                                         std::size_t page_figures, int total_pages) {
   if (left_out.empty()) return std::nullopt;
   std::string ids;
   for (const std::string& id : left_out) ids += (ids.empty() ? "" : ", ") + id;
@@ -228,8 +228,9 @@ std::optional<SheetBlock> left_out_block(const Study& study, const std::vector<s
   omitted.items.push_back(
       {std::nullopt, std::to_string(left_out.size()) + " of the page's " + std::to_string(page_figures) +
                          " figures are only in index.html and figures/ (the handout keeps the comparison and the "
-                         "figures that answer the paper's, within " +
-                         std::to_string(study.handout.max_pages) + " pages): " + ids + "."});
+                         "figures that answer the paper's on its " +
+                         std::to_string(total_pages) + " pages, of the study's budget of " +
+                         std::to_string(study.handout.max_pages) + "): " + ids + "."});
   return omitted;
 }
 
@@ -317,6 +318,8 @@ double page_height_used(const std::vector<const ReportFigure*>& page, double pag
 
 }  // namespace
 
+double handout_slot_height(const ReportFigure* f, double page_w) { return slot_height(f, page_w); }
+
 double handout_page_fill(const std::vector<const ReportFigure*>& page, double page_w, double page_h) {
   return std::min(1.0, page_height_used(page, page_w) / text_height(page_h));
 }
@@ -400,12 +403,57 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
     priority.push_back(f->section == "compare" || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
                        : f->section == "maps"                                                                 ? 1
                                                                                                               : 2);
-  // Two pages for the front sheet, and one for the list of what the handout leaves out of the page (always there
-  // when the handout does not choose every figure).
-  const int reserved = shown.size() < figures.figures.size() ? 3 : 2;
-  const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - reserved));
+  // The front sheet's real length: laid out once in a scratch document (text only, cheap), with the height its
+  // last page has left, where the first figures go (no front-sheet page is left mostly empty).
+  const FrontSheet sheet = front_sheet(study, comparison, figures, date, commit, machine_blocks);
+  int front_pages = 0;
+  double front_room = 0.0;
+  {
+    const std::filesystem::path scratch = path.parent_path() / (".scratch-" + path.filename().string());
+    PdfDocument count(scratch, options, study.handout.width_pt(), study.handout.height_pt());
+    count.set_footer("whirl");
+    count.add_front_sheet(sheet, true);
+    front_room = count.front_sheet_room();
+    count.close();
+    front_pages = count.page_count();
+    std::error_code ignored;
+    std::filesystem::remove(scratch, ignored);
+  }
+  // The figure pages get what the budget leaves after the front sheet and, when the handout does not choose every
+  // figure, the last page's list of what it leaves out.
+  const auto fit = [&](bool list_page, std::vector<const ReportFigure*>& dropped) {
+    const int reserved = front_pages + (list_page ? 1 : 0);
+    const std::size_t budget = static_cast<std::size_t>(std::max(0, study.handout.max_pages - reserved));
+    auto planned = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
+    // Below the front sheet: the earliest figures that fit there shrunk to no less than 2/3 (a tall one waits for
+    // its own page), so the sheet's last page is not left mostly empty.
+    std::vector<const ReportFigure*> below;
+    double used = 0.0;
+    for (std::size_t p = 0; p < planned.size() && p < 2;) {
+      bool moved = false;
+      for (std::size_t k = 0; k < planned[p].size(); ++k) {
+        const double h = handout_slot_height(planned[p][k], study.handout.width_pt());
+        if ((used + h) * (2.0 / 3.0) > front_room) continue;
+        used += h;
+        below.push_back(planned[p][k]);
+        planned[p].erase(planned[p].begin() + static_cast<std::ptrdiff_t>(k));
+        moved = true;
+        break;
+      }
+      if (planned[p].empty())
+        planned.erase(planned.begin() + static_cast<std::ptrdiff_t>(p));
+      else if (!moved)
+        ++p;
+    }
+    if (!below.empty()) planned.insert(planned.begin(), below);
+    return std::make_pair(planned, !below.empty());
+  };
   std::vector<const ReportFigure*> dropped;
-  const auto pages = fit_handout(shown, priority, budget, study.handout.width_pt(), study.handout.height_pt(), dropped);
+  auto planned = fit(shown.size() < figures.figures.size(), dropped);
+  if (shown.size() == figures.figures.size() && !dropped.empty())
+    planned = fit(true, dropped);  // dropped to fit: the list needs its page too
+  const std::vector<std::vector<const ReportFigure*>> pages = std::move(planned.first);
+  const bool first_below_sheet = planned.second;
   // Not in the handout: every figure of the page that no handout page draws (those not chosen, those dropped to
   // fit, and any without a drawing), in the page's order.
   std::vector<const ReportFigure*> in_order;
@@ -428,7 +476,7 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
                    "whirl design-review handout of study " + study.name + " (" + study.path.filename().string() +
                        "): bifurcation onset of PD and TVS control of an AMB rotor with auxiliary-bearing contact",
                    date);
-  doc.add_front_sheet(front_sheet(study, comparison, figures, date, commit, machine_blocks));
+  doc.add_front_sheet(sheet, first_below_sheet);
   for (const auto& page : pages) {
     std::vector<FigureSlot> slots;
     for (const ReportFigure* f : page) {
@@ -454,7 +502,9 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
     if (!slots.empty()) doc.add_figures_page(slots);
   }
   // The last page: what the handout leaves out (the only page that may be mostly empty).
-  if (auto omitted = left_out_block(study, left_out, figures.figures.size())) {
+  const int total_pages =
+      front_pages + static_cast<int>(pages.size()) - (first_below_sheet ? 1 : 0) + (left_out.empty() ? 0 : 1);
+  if (auto omitted = left_out_block(study, left_out, figures.figures.size(), total_pages)) {
     FrontSheet last;
     last.font_family = study.figures.font;
     last.blocks.push_back(std::move(*omitted));

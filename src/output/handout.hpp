@@ -28,6 +28,8 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
 std::vector<std::vector<const ReportFigure*>> handout_pages(const std::vector<const ReportFigure*>& figures,
                                                             double page_width_pt, double page_height_pt);
 
+// A figure's height with its caption on a handout page at the full text width, in points.
+double handout_slot_height(const ReportFigure* f, double page_w);
 // How full a page of these figures is at the text width: their heights with captions over the text height, at
 // most 1 (then they are shrunk to fit).
 double handout_page_fill(const std::vector<const ReportFigure*>& page, double page_width_pt, double page_height_pt);

@@ -9,6 +9,7 @@
 #include "figure/naming.hpp"
 #include "output/data_uri.hpp"
 #include "output/page_media.hpp"
+#include "output/report_figures.hpp"
 #include "output/summary.hpp"
 #include "pipeline/map_stage.hpp"
 #include "report/bifurcation_text.hpp"
@@ -108,6 +109,21 @@ nlohmann::json summary_section(const Comparison& cmp, const std::optional<Physic
   const nlohmann::json mean_gain = nullptr;
   const nlohmann::json sentences = cmp.sentences;
   return {{"rows", rows}, {"delay", delay}, {"sentences", sentences}, {"mean_gain", mean_gain}};
+}
+
+// "the bifurcation diagrams zoomed to each controller's onset window (PD 0.38 ≤ Ω ≤ 0.8, TVS 0.62 ≤ Ω ≤ 0.84) and
+// the regime strip to 0.38 ≤ Ω ≤ 0.8": the windows the paper figure set drew (output/paper_figure_set.cpp).
+std::string paper_set_windows_text(const Study& study, const Comparison& cmp) {
+  if (study.figures.windows.empty()) return "";
+  const auto& first = study.figures.windows.front();
+  const auto window_text = [](double lo, double hi) { return format_omega(lo) + " ≤ Ω ≤ " + format_omega(hi); };
+  std::string each;
+  for (const OnsetComparison& o : cmp.onsets) {
+    const Extent w = onset_window(study.figures.windows, o.up).value_or(Extent{first[0], first[1]});
+    each += (each.empty() ? "" : ", ") + o.label + " " + window_text(w.lo, w.hi);
+  }
+  return "the bifurcation diagrams zoomed to each controller's onset window (" + each + ") and the regime strip to " +
+         window_text(first[0], first[1]);
 }
 
 nlohmann::json claims_rows(const Comparison& cmp) {
@@ -533,9 +549,7 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       {"hysteresis", hysteresis_rows(cmp, study.units)},
       {"paper_figures", paper_figure_rows(cmp, figures)},
       {"has_paper_set", !figures.paper_set.empty()},
-      {"paper_set_window", study.figures.windows.empty() ? std::string()
-                                                         : format_omega(study.figures.windows.front()[0]) + " ≤ Ω ≤ " +
-                                                               format_omega(study.figures.windows.front()[1])},
+      {"paper_set_window", paper_set_windows_text(study, cmp)},
       {"figure_list", figure_list_rows(figures)},
       {"generated", provenance.date},
       {"summary", summary_section(cmp, study.units)},

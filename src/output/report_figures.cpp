@@ -193,8 +193,13 @@ void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, F
     const FigureKind kind = coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
     if (!c.chain || !c.study.figures.wants(kind)) continue;
     const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
+    // Its own onset region when a window holds its onset, else every window of the study.
     std::vector<Extent> windows;
-    for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
+    const std::optional<double> onset = c.onset && c.onset->found ? std::optional(c.onset->refined) : std::nullopt;
+    if (const std::optional<Extent> own = onset_window(c.study.figures.windows, onset))
+      windows.push_back(*own);
+    else
+      for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
     writer.add(set, bifurcation_figure(in, writer.preset(), windows), figure_stem(c.name(), kind), c.name(),
                std::nullopt, bifurcation_caption(c.sweep(), coordinate),
                false);  // the handout shows the comparison diagram instead
@@ -744,6 +749,14 @@ void number_figures(FigureSet& set, const Study& study) {
 
 }  // namespace
 
+std::optional<Extent> onset_window(const std::vector<std::array<double, 2>>& windows, std::optional<double> onset) {
+  std::optional<Extent> best;
+  if (!onset) return best;
+  for (const auto& w : windows)
+    if (w[0] <= *onset && *onset <= w[1] && (!best || w[1] - w[0] < best->hi - best->lo)) best = Extent{w[0], w[1]};
+  return best;
+}
+
 FigureSet journal_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                           Renderer3D& renderer3d, Preset preset, Extent zoom) {
   // The same builders at the journal preset: the study's size override and zoom panels left out, every kind wanted.
@@ -759,7 +772,7 @@ FigureSet journal_figures(const Study& study, const StudyResults& results, const
     if (c.chain)
       for (const SectionCoordinate coordinate : {SectionCoordinate::x, SectionCoordinate::y}) {
         BifurcationInput in = bifurcation_input(journal, r, *c.chain, c.onset, coordinate);
-        in.zoom = zoom;
+        in.zoom = onset_window(study.figures.windows, in.onset).value_or(zoom);
         // The paper's diagram is the sweep's: the census's diamonds would hide its narrow periodic windows (PD's
         // period-5 at a single speed, Ω ≈ 0.4747), and the page keeps them.
         in.census_omega.clear();

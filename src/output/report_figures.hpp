@@ -3,6 +3,10 @@
 // series each plots as data/<id>.csv. Also what the HTML page and the handout embed.
 #pragma once
 
+#include <array>
+#include <optional>
+#include <vector>
+
 #include <filesystem>
 
 #include "output/figure_writer.hpp"
@@ -22,9 +26,14 @@ struct MachineReport;
 FigureSet make_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                        Renderer3D& renderer3d, int threads = 1, const MachineReport* machine = nullptr);
 
+// A controller's own zoom window: the narrowest of the study's figures.windows that holds its onset (each controller's
+// onset region gets its window: PD's 0.425 and TVS's 0.728 need not share one); none when no window holds it.
+std::optional<Extent> onset_window(const std::vector<std::array<double, 2>>& windows, std::optional<double> onset);
+
 // The figures the paper figure set draws (output/paper_figure_set.hpp), described by the same builders at a journal
-// preset and not rendered: each controller's bifurcation diagrams zoomed to `zoom` (one panel), its multipliers,
-// detail figures (2D) and waterfall, and the regime strip over `zoom`. Ids as make_figures gives them.
+// preset and not rendered: each controller's bifurcation diagrams zoomed to its onset window (onset_window, else
+// `zoom`; one panel), its multipliers, detail figures (2D) and waterfall, and the regime strip over `zoom`. Ids as
+// make_figures gives them.
 FigureSet journal_figures(const Study& study, const StudyResults& results, const std::filesystem::path& out,
                           Renderer3D& renderer3d, Preset preset, Extent zoom);
 

@@ -324,8 +324,21 @@ struct Painter {
       double w = 0;
       for (const auto& b : L.ytick_boxes) w = std::max(w, b.w);
       double x = p.x - m.tick - m.pad - w - 1.6 * m.pad;
+      // A label longer than the plot is tall (a short column figure, a label with its unit) is drawn up to a fifth
+      // smaller, then moved to stay inside the figure, then made smaller still: it is never cut off.
+      double fs = m.label_fs, length = text.measure(ax.y.label, fs).width;
+      if (length > p.h) {
+        fs = std::max(0.8 * fs, fs * p.h / length);
+        length = text.measure(ax.y.label, fs).width;
+      }
+      const double margin = 0.25 * m.fs, room = fig.height_pt - 2 * margin;
+      if (length > room) {
+        fs *= room / length;
+        length = room;
+      }
+      const double centre = std::clamp(p.y + p.h / 2, margin + length / 2, fig.height_pt - margin - length / 2);
       // Rotated −90°: the label's "bottom" faces right, towards the tick labels.
-      text.draw(ax.y.label, x, p.y + p.h / 2, m.label_fs, Anchor::bottom_centre, palette::black, -90);
+      text.draw(ax.y.label, x, centre, fs, Anchor::bottom_centre, palette::black, -90);
     }
     if (!ax.title.empty())
       text.draw(ax.title, p.x, p.y - (L.legend_rows.empty() ? 0 : (p.y - L.legend_top)) - 0.55 * m.fs,

@@ -86,6 +86,10 @@ void PdfDocument::set_metadata(const std::string& title, const std::string& auth
 }
 
 void PdfDocument::begin_page(double width_pt, double height_pt) {
+  if (page_open_) {
+    page_open_ = false;
+    finish_page();
+  }
   WHIRL_ASSERT(surface_, "PdfDocument: page added after close()");
   cairo_pdf_surface_set_size(surface_, width_pt, height_pt);
   current_w_ = width_pt, current_h_ = height_pt;
@@ -269,7 +273,7 @@ void PdfDocument::finish_page() {
   ++pages_;
 }
 
-void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
+void PdfDocument::add_front_sheet(const FrontSheet& sheet, bool leave_open) {
   begin_page(page_w_, page_h_);
   TextEngine text(cr_, sheet.font_family, false);
   const double left = sheet_margin, width = page_w_ - 2 * sheet_margin;
@@ -401,17 +405,26 @@ void PdfDocument::add_front_sheet(const FrontSheet& sheet) {
       }
     }
   }
-  finish_page();
+  front_room_ = std::max(0.0, bottom - y);
+  if (leave_open)
+    page_open_ = true;
+  else
+    finish_page();
 }
 
 void PdfDocument::add_figures_page(const std::vector<FigureSlot>& slots) {
-  begin_page(page_w_, page_h_);
+  const bool below_sheet = page_open_;  // on a front sheet's last page, under its text
+  page_open_ = false;
+  const double bottom = page_h_ - sheet_margin - 2 * footer_size;
+  const double top = below_sheet ? bottom - front_room_ + 14 : sheet_margin * 0.8;
+  if (!below_sheet) begin_page(page_w_, page_h_);
   cairo_save(cr_);
-  cairo_set_source_rgb(cr_, 1, 1, 1);
-  cairo_paint(cr_);
+  if (!below_sheet) {
+    cairo_set_source_rgb(cr_, 1, 1, 1);
+    cairo_paint(cr_);
+  }
   TextEngine text(cr_, "DejaVu Sans", false);
   const double left = sheet_margin, width = page_w_ - 2 * sheet_margin;
-  const double top = sheet_margin * 0.8, bottom = page_h_ - sheet_margin - 2 * footer_size;
   const double fs = 8, lh = 1.3 * fs;
   // Each slot gets a share of the page in proportion to its height at the full text width (figure and
   // caption), so a short figure beside a tall one is not shrunk to half the page.
@@ -468,6 +481,10 @@ void PdfDocument::add_figures_page(const std::vector<FigureSlot>& slots) {
 
 void PdfDocument::close() {
   if (!surface_) return;
+  if (page_open_) {  // a front sheet left open and no figures after it
+    page_open_ = false;
+    finish_page();
+  }
   cairo_destroy(cr_);
   cairo_surface_finish(surface_);
   cairo_status_t status = cairo_surface_status(surface_);

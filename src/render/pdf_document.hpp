@@ -81,9 +81,13 @@ class PdfDocument {
   // "YYYY-MM-DD hh:mm:ss[ UTC]" or ISO 8601; written as ISO 8601 (UTC); an unreadable one is left out.
   void set_metadata(const std::string& title, const std::string& author, const std::string& subject,
                     const std::string& date);
-  void add_front_sheet(const FrontSheet& sheet);
-  // Figures stacked on a page of the document's size, each with its caption below; each takes a share of
-  // the page in proportion to its height at the text width, all shrunk alike if they do not fit.
+  // `leave_open`: its last page stays open, and the next add_figures_page draws below the sheet on it (a short
+  // sheet's last page is not left mostly empty); front_sheet_room() says how much height is left there.
+  void add_front_sheet(const FrontSheet& sheet, bool leave_open = false);
+  double front_sheet_room() const { return front_room_; }
+  // Figures stacked on a page of the document's size (or below a front sheet left open), each with its caption
+  // below; each takes a share of the page in proportion to its height at the text width, all shrunk alike if they
+  // do not fit.
   void add_figures_page(const std::vector<FigureSlot>& slots);
   ~PdfDocument();  // closes if still open (errors are then swallowed; call close() to see them)
   PdfDocument(const PdfDocument&) = delete;
@@ -108,6 +112,8 @@ class PdfDocument {
   void finish_page();  // footer, show page, count it
   static cairo_status_t write_bytes(void* closure, const unsigned char* data, unsigned int length);
   std::filesystem::path path_;
+  double front_room_ = 0.0;  // height left below the last front sheet, in points
+  bool page_open_ = false;   // a front sheet's last page is open for the next figures
   double page_w_ = 595.276, page_h_ = 841.89;
   std::string footer_;
   double current_w_ = 0, current_h_ = 0;

@@ -143,9 +143,9 @@ std::string regimes_caption(const std::vector<Direction>& directions, bool paper
 }
 
 std::string contact_caption(const std::string& params) {
-  return "Contact metrics against Ω over the recorded periods of the upward sweeps: largest orbit radius (the "
-         "clearance c dashed) and the fraction of time in contact with the auxiliary bearing; gaps: the rotor struck "
-         "the stator. " +
+  return "Contact metrics against Ω over the recorded periods of the upward sweeps: (a) the largest orbit radius (the "
+         "clearance c dashed) and (b) the fraction of time in contact with the auxiliary bearing; gaps: the rotor "
+         "struck the stator. " +
          params + ".";
 }
 

@@ -72,7 +72,8 @@ struct FigureSpec {
   std::vector<std::array<double, 2>> windows;
   PoincarePlane poincare_plane = PoincarePlane::x_y;  // "x-y", "x-xdot" (x against dx/dτ) or "both" (two panels)
   // The paper figure set: figures/paper/ with the journal-column and journal-page counterparts of [[paper.figures]]
-  // (PDF and PNG), the bifurcation diagrams zoomed to windows[0]. Needs both (checked on load).
+  // (PDF and PNG), each controller's bifurcation diagrams zoomed to its onset's window (windows[0] if none holds it).
+  // Needs both (checked on load).
   bool paper_set = false;
 
   bool wants(FigureKind kind) const;
