@@ -126,12 +126,12 @@ std::string paper_set_windows_text(const Study& study, const Comparison& cmp) {
          window_text(first[0], first[1]);
 }
 
-nlohmann::json claims_rows(const Comparison& cmp) {
+nlohmann::json claims_rows(const Comparison& cmp, const std::optional<PhysicalUnits>& u) {
   nlohmann::json claims = nlohmann::json::array();
   for (const ClaimVerdict& v : cmp.claims) {
     const std::string cls = v.claim.cls.synchronous() ? "synchronous (period-1)" : v.claim.cls.label();
     claims.push_back({{"controller", v.label},
-                      {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
+                      {"claim", cls + " for " + speed_interval_text(v.claim.from, v.claim.to, u)},
                       {"source", v.claim.source},
                       {"verdict", to_string(v.verdict)},
                       {"verdict_class", css_class(v.verdict)},
@@ -196,7 +196,8 @@ nlohmann::json hysteresis_rows(const Comparison& cmp, const std::optional<Physic
   return hysteresis;
 }
 
-nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures) {
+nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures,
+                                 const std::optional<PhysicalUnits>& u) {
   nlohmann::json paper_figures = nlohmann::json::array();
   for (const PaperFigureAnswer& a : cmp.paper_figures) {
     nlohmann::json ours = nlohmann::json::array();
@@ -211,14 +212,14 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
     paper_figures.push_back({{"number", a.figure.number},
                              {"caption", a.figure.caption},
                              {"controller", a.label},
-                             {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
+                             {"omega", a.figure.omega ? omega_text(*a.figure.omega, u) : "sweep"},
                              {"paper_class", a.figure.cls ? a.figure.cls->label() : "—"},
                              {"verdict", to_string(a.verdict)},
                              {"verdict_class", css_class(a.verdict)},
                              {"found", a.found},
                              {"reason", a.reason},
                              {"ours", ours},
-                             {"also_omega", a.also_omega ? format_omega(*a.also_omega) : ""},
+                             {"also_omega", a.also_omega ? omega_text(*a.also_omega, u) : ""},
                              {"also", also},
                              {"journal", journal}});
   }
@@ -257,6 +258,7 @@ nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const
     for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
       if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
     details.push_back({{"omega", format_omega(d.speed.Omega)},
+                       {"omega_text", omega_text(d.speed.Omega, study.units)},
                        {"class", d.speed.classification.response.label()},
                        {"reason", reason},
                        {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
@@ -547,13 +549,13 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       {"census_radius", fixed(study.attractors.census.position_radius, 2)},
       {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
       {"hysteresis", hysteresis_rows(cmp, study.units)},
-      {"paper_figures", paper_figure_rows(cmp, figures)},
+      {"paper_figures", paper_figure_rows(cmp, figures, study.units)},
       {"has_paper_set", !figures.paper_set.empty()},
       {"paper_set_window", paper_set_windows_text(study, cmp)},
       {"figure_list", figure_list_rows(figures)},
       {"generated", provenance.date},
       {"summary", summary_section(cmp, study.units)},
-      {"claims", claims_rows(cmp)},
+      {"claims", claims_rows(cmp, study.units)},
       {"expected_failures", expected_failure_rows(study, cmp)},
       {"controllers", controllers},
       {"comparison", comparison},

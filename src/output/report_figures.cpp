@@ -163,7 +163,8 @@ struct ControllerContext {
   }
 
   DetailFacts detail(const DetailResult& d) const {
-    return {r.spec.label, d.speed.Omega, d.speed.classification.response, d.speed.transient_periods, params};
+    return {r.spec.label, d.speed.Omega, d.speed.classification.response, d.speed.transient_periods,
+            params,       study.units};
   }
 
   // The key detail speed's figures are candidates for the handout.
@@ -254,7 +255,8 @@ void add_strike_figures(const ControllerContext& c, const DetailResult& d, Figur
     in.x.push_back(s[0]);
     in.y.push_back(s[1]);
   }
-  const StrikeFacts facts{c.r.spec.label, d.speed.Omega, trace.strike_tau, trace.periods_skipped, c.params};
+  const StrikeFacts facts{c.r.spec.label,        d.speed.Omega, trace.strike_tau,
+                          trace.periods_skipped, c.params,      c.study.units};
   const bool key = c.key_speed(d.speed.Omega);
   writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit, d.speed.Omega),
              c.name(), d.speed.Omega, strike_orbit_caption(facts), key);

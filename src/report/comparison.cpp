@@ -9,6 +9,7 @@
 #include "base/number_text.hpp"
 #include "pipeline/machine_report.hpp"
 #include "report/bifurcation_text.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -141,7 +142,9 @@ void compare_delay(const Study& study, const StudyResults& results, Comparison& 
 
 // ---- The same in words: every sentence of the comparison is made here ----
 
-std::string range_text(const PaperInterval& c) { return fixed(c.from, 2) + " < Ω < " + fixed(c.to, 2); }
+std::string range_text(const PaperInterval& c, const std::optional<PhysicalUnits>& u) {
+  return speed_interval_text(c.from, c.to, u);
+}
 
 const OnsetComparison& onset_of(const Comparison& cmp, const std::string& controller) {
   const auto o = std::find_if(cmp.onsets.begin(), cmp.onsets.end(),
@@ -150,10 +153,10 @@ const OnsetComparison& onset_of(const Comparison& cmp, const std::string& contro
   return *o;
 }
 
-std::string onset_sentence(const OnsetComparison& o, const SweepSpec& sweep) {
+std::string onset_sentence(const OnsetComparison& o, const SweepSpec& sweep, const std::optional<PhysicalUnits>& u) {
   std::string sentence = o.label + ": ";
   if (const std::optional<double> ours = o.ours()) {
-    sentence += "the response stops being synchronous at Ω = " + fixed(*ours, 4) + " (" +
+    sentence += "the response stops being synchronous at Ω = " + speed_text(*ours, u, 4) + " (" +
                 (o.up ? "upward" : "downward") + " sweep, refined to " + fixed(sweep.onset_tol, 4) + "), becoming " +
                 o.class_after;
     if (o.up && o.down && std::abs(*o.up - *o.down) > sweep.onset_tol)
@@ -191,7 +194,7 @@ std::string split_sentence(const DelaySplit& split, double onset_tol) {
 // A detail speed, as the paper reads its orbit and spectrum figures: the class and how many spectral lines
 // stand within 20 dB of the strongest.
 std::string detail_sentence(const Study& study, const StudyResults& results, std::size_t k) {
-  std::string s = "At Ω = " + fixed(study.detail.speeds[k], 3) + ": ";
+  std::string s = "At Ω = " + speed_text(study.detail.speeds[k], study.units, 3) + ": ";
   for (std::size_t i = 0; i < results.controllers.size(); ++i) {
     const ControllerResults& r = results.controllers[i];
     if (k >= r.details.size()) continue;
@@ -235,17 +238,17 @@ std::string mathieu_sentence(const std::string& label, const MathieuSweep& m) {
   return s + " — the paper's stability claim fails there for these gains.";
 }
 
-std::string claim_sentence(const ClaimVerdict& v) {
+std::string claim_sentence(const ClaimVerdict& v, const std::optional<PhysicalUnits>& u) {
   const PaperInterval& claim = v.claim;
   return "Paper (" + (claim.source.empty() ? std::string("claim") : claim.source) + "): " + v.label + " " +
-         claim.cls.label() + " for " + range_text(claim) + " — " + to_string(v.verdict) +
+         claim.cls.label() + " for " + range_text(claim, u) + " — " + to_string(v.verdict) +
          " (our upward sweep: " + v.found + ").";
 }
 
 // The comparison's sentences, in the order the summary lists them.
 std::vector<std::string> comparison_sentences(const Study& study, const StudyResults& results, const Comparison& cmp) {
   std::vector<std::string> sentences;
-  for (const OnsetComparison& o : cmp.onsets) sentences.push_back(onset_sentence(o, study.sweep));
+  for (const OnsetComparison& o : cmp.onsets) sentences.push_back(onset_sentence(o, study.sweep, study.units));
   if (cmp.delay) sentences.push_back(delay_sentence(cmp));
   if (cmp.split) sentences.push_back(cmp.split->sentence);
   for (std::size_t k = 0; k < study.detail.speeds.size(); ++k) sentences.push_back(detail_sentence(study, results, k));
@@ -255,7 +258,7 @@ std::vector<std::string> comparison_sentences(const Study& study, const StudyRes
   for (const ControllerResults& r : results.controllers)
     if (r.spec.gains.kind == ControllerKind::tvs && !r.mathieu.points.empty())
       sentences.push_back(mathieu_sentence(r.spec.label, r.mathieu));
-  for (const ClaimVerdict& v : cmp.claims) sentences.push_back(claim_sentence(v));
+  for (const ClaimVerdict& v : cmp.claims) sentences.push_back(claim_sentence(v, study.units));
   return sentences;
 }
 

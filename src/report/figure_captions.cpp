@@ -2,6 +2,7 @@
 
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -9,7 +10,7 @@ namespace {
 
 // What every caption of a detail speed ends with: where the orbit was taken and at which parameters.
 std::string detail_tail(const DetailFacts& d) {
-  return d.label + " at Ω = " + format_omega(d.omega) + " (" + d.response_class.label() + "), after " +
+  return d.label + " at Ω = " + omega_text(d.omega, d.units) + " (" + d.response_class.label() + "), after " +
          std::to_string(d.transient_periods) + " transient periods from the initial state; " + d.params + ".";
 }
 
@@ -20,10 +21,11 @@ std::string strike_from(const StrikeFacts& s) {
 }
 
 std::string strike_tail(const StrikeFacts& s) {
-  return s.label + " at Ω = " + format_omega(s.omega) +
+  return s.label + " at Ω = " + omega_text(s.omega, s.units) +
          ", started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the rotor on the "
          "pole face) at τ = " +
-         fixed(s.strike_tau, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " + s.params + ".";
+         time_text(s.strike_tau, s.units, 2) + ", so there is no steady orbit, spectrum or Poincaré map. " + s.params +
+         ".";
 }
 
 std::string plane_text(PoincarePlane plane) {

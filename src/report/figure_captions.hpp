@@ -10,6 +10,7 @@
 
 #include "analysis/sweep.hpp"
 #include "figure/builders.hpp"
+#include "model/units.hpp"
 
 namespace whirl {
 
@@ -33,6 +34,7 @@ struct DetailFacts {
   ResponseClass response_class;
   int transient_periods = 0;
   std::string params;
+  std::optional<PhysicalUnits> units;  // with the study's [units]: the speed in rpm beside Ω
 };
 
 // A line style in a caption: "solid", "dashed", "dotted", "dash-dotted". Captions that name a style take it from
@@ -59,6 +61,7 @@ struct StrikeFacts {
   double strike_tau = 0;
   int periods_skipped = 0;
   std::string params;
+  std::optional<PhysicalUnits> units;  // with the study's [units]: rpm beside Ω, seconds beside τ
 };
 std::string strike_orbit_caption(const StrikeFacts& s);
 std::string strike_radius_caption(const StrikeFacts& s);

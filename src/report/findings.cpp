@@ -372,7 +372,7 @@ Finding strike_finding(const StrikeFact& s, const PhysicalUnits* u) {
   return f;
 }
 
-Finding detail_finding(const DetailFact& d) {
+Finding detail_finding(const DetailFact& d, const std::optional<PhysicalUnits>& u) {
   Finding f;
   f.id = "detail-speed";
   std::vector<std::string> agree, disagree;
@@ -389,7 +389,7 @@ Finding detail_finding(const DetailFact& d) {
       continue;
     }
     std::string what =
-        e.label + (e.strike_tau ? " strikes the stator at τ = " + fixed(*e.strike_tau, 1) : " is " + ours) +
+        e.label + (e.strike_tau ? " strikes the stator at τ = " + time_text(*e.strike_tau, u, 1) : " is " + ours) +
         " where the paper shows " +
         (e.expected.synchronous() ? std::string("a synchronous response") : "a " + e.expected.label() + " response");
     disagree.push_back(what);
@@ -397,7 +397,7 @@ Finding detail_finding(const DetailFact& d) {
   f.status = disagree.empty() ? FindingStatus::reproduced
              : agree.empty()  ? FindingStatus::differs
                               : FindingStatus::partly;
-  f.sentence = "At the paper's detail speed Ω = " + fixed(d.omega, 2);
+  f.sentence = "At the paper's detail speed Ω = " + speed_text(d.omega, u, 2);
   const std::string figs = figures_text(d.paper_figures);
   if (!figs.empty()) f.sentence += " (" + figs + ")";
   f.sentence += ", ";
@@ -557,7 +557,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
       margin.numbers[e.label] = {{"zone", std::string(1, e.zone)}, {"peak", number_or_null(e.peak)}};
     in_order.push_back(std::move(margin));
   }
-  if (facts.detail) in_order.push_back(detail_finding(*facts.detail));
+  if (facts.detail) in_order.push_back(detail_finding(*facts.detail, facts.units));
   if (facts.transients && !facts.transients->drop.empty())
     in_order.push_back({"drop", FindingStatus::beyond_paper, facts.transients->drop, nlohmann::json::object(), {}, {}});
   if (facts.claims) in_order.push_back(claims_finding(*facts.claims));

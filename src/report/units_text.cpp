@@ -22,12 +22,24 @@ std::string speed_text(double Omega, const std::optional<PhysicalUnits>& u, int 
   return t;
 }
 
+std::string omega_text(double Omega, const std::optional<PhysicalUnits>& u) {
+  std::string t = decimal_text(Omega);
+  if (u) t += " (" + digit_groups(std::llround(u->rpm(Omega))) + " rpm)";
+  return t;
+}
+
 std::string speed_band_text(double from, double to, const std::optional<PhysicalUnits>& u, int decimals) {
   const bool one = fixed(from, decimals) == fixed(to, decimals);
   std::string t = one ? fixed(from, decimals) : fixed(from, decimals) + "–" + fixed(to, decimals);
   if (u)
     t += one ? " (" + digit_groups(std::llround(u->rpm(from))) + " rpm)"
              : " (" + digit_groups(std::llround(u->rpm(from))) + "–" + digit_groups(std::llround(u->rpm(to))) + " rpm)";
+  return t;
+}
+
+std::string speed_interval_text(double from, double to, const std::optional<PhysicalUnits>& u) {
+  std::string t = fixed(from, 2) + " < Ω < " + fixed(to, 2);
+  if (u) t += " (" + digit_groups(std::llround(u->rpm(from))) + "–" + digit_groups(std::llround(u->rpm(to))) + " rpm)";
   return t;
 }
 
@@ -55,8 +67,8 @@ std::string force_text(double F, const std::optional<PhysicalUnits>& u) {
   return t;
 }
 
-std::string time_text(double tau, const std::optional<PhysicalUnits>& u) {
-  std::string t = three_digits(tau);
+std::string time_text(double tau, const std::optional<PhysicalUnits>& u, int decimals) {
+  std::string t = decimals >= 0 ? fixed(tau, decimals) : three_digits(tau);
   if (u) t += " (" + three_digits(u->seconds(tau)) + " s)";
   return t;
 }

@@ -1,5 +1,7 @@
 #include "report/figure_captions.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace whirl {
@@ -55,7 +57,7 @@ TEST(FigureCaptions, MultipliersCaptionSaysWhetherTheBranchGoesOnPastTheOnset) {
 }
 
 TEST(FigureCaptions, DetailCaptionsEndWithTheSpeedClassAndTransient) {
-  const DetailFacts d{"PD", 0.44, {ResponseKind::quasi_periodic}, 1000, params};
+  DetailFacts d{"PD", 0.44, {ResponseKind::quasi_periodic}, 1000, params, std::nullopt};
   const std::string tail =
       "PD at Ω = 0.44 (quasi-periodic), after 1000 transient periods from the initial state; " + params + ".";
   EXPECT_EQ(poincare_caption(d, 256, PoincarePlane::x_y),
@@ -73,10 +75,14 @@ TEST(FigureCaptions, DetailCaptionsEndWithTheSpeedClassAndTransient) {
                 tail);
   EXPECT_EQ(full_spectrum_caption(d),
             "Full spectrum of x + i·y: forward whirl at positive, backward whirl at negative ω/ω_n. " + tail);
+  // With the study's units the speed has its rpm beside it: Ω = 0.44 at ω_n = √1e5 rad/s is 1,329 rpm.
+  d.units = PhysicalUnits{0.5e-3, 10.0, 2.0, std::sqrt(1e5)};
+  EXPECT_NE(orbit_caption(d, 64).find("PD at Ω = 0.44 (1,329 rpm) (quasi-periodic)"), std::string::npos)
+      << orbit_caption(d, 64);
 }
 
 TEST(FigureCaptions, StrikeCaptionsSayFromWhereTheOrbitIsDrawn) {
-  StrikeFacts s{"TVS", 0.7, 123.456, 0, "P"};
+  StrikeFacts s{"TVS", 0.7, 123.456, 0, "P", std::nullopt};
   const std::string tail =
       "TVS at Ω = 0.7, started from the initial state; the run meets the strike test (|x| or |y| ≥ 0.98, the rotor "
       "on the pole face) at τ = 123.46, so there is no steady orbit, spectrum or Poincaré map. P.";
@@ -96,6 +102,12 @@ TEST(FigureCaptions, StrikeCaptionsSayFromWhereTheOrbitIsDrawn) {
       "up to the strike and r(τ) show what happens instead.");
   EXPECT_EQ(undrawn_detail_note("TVS", 0.7, {ResponseKind::diverged}, "non-finite state", false),
             "TVS at Ω = 0.7: diverged (non-finite state); no steady orbit, spectrum or Poincaré map to draw.");
+  // With units: rpm beside Ω, seconds beside the strike time (τ = 123.46 is 0.390 s at ω_n = √1e5 rad/s).
+  s.units = PhysicalUnits{0.5e-3, 10.0, 2.0, std::sqrt(1e5)};
+  EXPECT_NE(strike_radius_caption(s).find("TVS at Ω = 0.7 (2,114 rpm), started"), std::string::npos)
+      << strike_radius_caption(s);
+  EXPECT_NE(strike_radius_caption(s).find("at τ = 123.46 (0.390 s), so"), std::string::npos)
+      << strike_radius_caption(s);
 }
 
 TEST(FigureCaptions, NumbersInCaptionsUseTheirSpelling) {
