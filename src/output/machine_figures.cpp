@@ -8,6 +8,7 @@
 #include "figure/machine_figures.hpp"
 #include "figure/naming.hpp"
 #include "model/forces.hpp"
+#include "report/figure_captions.hpp"
 
 namespace whirl {
 
@@ -103,12 +104,21 @@ void add_loads_figure(const Study& study, const StudyResults& results, const Mac
       }
     in.curves.push_back(c);
   }
+  Figure fig = loads_figure(in, writer.preset());
+  // The caption names the limit's line style as the figure draws it.
+  std::string limit_style = "drawn";
+  for (const Axes& axes : fig.axes)
+    for (const Series& series : axes.series)
+      if (const auto* line = std::get_if<MarkerLine>(&series); line && line->tag.starts_with("i_{max}"))
+        limit_style = style_word(line->style);
   writer.add(
-      set, loads_figure(in, writer.preset()), compare_stem(FigureKind::loads), "compare", std::nullopt,
+      set, std::move(fig), compare_stem(FigureKind::loads), "compare", std::nullopt,
       "Bearing loads against speed: the peak demanded coil current along the main sweep (lines, over a short run "
       "from each speed's first section point) and at each detail speed (markers), with the amplifier's limit "
-      "model.saturation.i_max dashed; and the peak auxiliary-bearing contact force Kc (r − c) "
-      "√(1 + μ²) along the " +
+      "model.saturation.i_max " +
+          limit_style +
+          "; and the peak auxiliary-bearing contact force Kc (r − c) "
+          "√(1 + μ²) along the " +
           std::string("main sweep (lines, from each speed's largest radius; gaps: struck the stator) and at the "
                       "detail speeds (markers, from the time series)."),
       true);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <regex>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -417,41 +419,6 @@ TEST(ReportFigures, WaterfallIsDrawnFromTheFullSpectraWithTheirBackwardWhirl) {
 namespace whirl {
 namespace {
 
-// The line styles a figure draws: lines with at least two points, marker lines and circles.
-std::set<LineStyle> drawn_styles(const Figure& fig) {
-  std::set<LineStyle> styles;
-  for (const Axes& axes : fig.axes)
-    for (const Series& series : axes.series) {
-      if (const auto* l = std::get_if<LineSeries>(&series)) {
-        int finite = 0;
-        for (std::size_t i = 0; i < l->x.size() && i < l->y.size(); ++i)
-          finite += std::isfinite(l->x[i]) && std::isfinite(l->y[i]) ? 1 : 0;
-        if (finite >= 2) styles.insert(l->style);
-      } else if (const auto* m = std::get_if<MarkerLine>(&series)) {
-        styles.insert(m->style);
-      } else if (const auto* c = std::get_if<CircleSeries>(&series)) {
-        styles.insert(c->style);
-      }
-    }
-  return styles;
-}
-
-// The styles a caption names: "dash-dotted"/"dash-dot", then "dashed", "dotted" and "solid" in what is left.
-std::vector<std::pair<std::string, LineStyle>> named_styles(std::string caption) {
-  std::vector<std::pair<std::string, LineStyle>> named;
-  for (const std::string word : {"dash-dotted", "dash-dot"})
-    for (std::size_t at; (at = caption.find(word)) != std::string::npos;) {
-      named.push_back({word, LineStyle::dash_dot});
-      caption.erase(at, word.size());
-    }
-  const std::pair<const char*, LineStyle> words[] = {
-      {"dashed", LineStyle::dashed}, {"dotted", LineStyle::dotted}, {"solid", LineStyle::solid}};
-  for (const auto& [word, style] : words)
-    for (std::size_t at = caption.find(word); at != std::string::npos; at = caption.find(word, at + 1))
-      named.push_back({word, style});
-  return named;
-}
-
 MapResult synthetic_map(std::vector<Direction> directions) {
   MapResult map;
   map.spec.controller = "tvs";
@@ -475,31 +442,133 @@ MapResult synthetic_map(std::vector<Direction> directions) {
   return map;
 }
 
-// A caption's "dashed", "dotted", "solid" and "dash-dotted" come from the figure's own series: every style a
-// caption names is one the figure draws (issue 30: "onsets dashed" over dotted onsets, a dashed down-sweep
-// line that a map with one direction does not draw).
-TEST(ReportFigures, EveryLineStyleACaptionNamesIsDrawnInItsFigure) {
+// The series of a figure with a line style, each with what names it (legend label, data label, tag).
+struct NamedStyle {
+  std::string name;
+  LineStyle style;
+  bool line = false;  // a LineSeries (run-up ramps are lines named by their rate)
+};
+std::vector<NamedStyle> styled_series(const Figure& fig) {
+  std::vector<NamedStyle> out;
+  for (const Axes& axes : fig.axes)
+    for (const Series& series : axes.series) {
+      if (const auto* l = std::get_if<LineSeries>(&series))
+        out.push_back({l->label + " | " + l->data_label, l->style, true});
+      else if (const auto* m = std::get_if<MarkerLine>(&series))
+        out.push_back({m->label + " | " + m->tag, m->style, false});
+      else if (const auto* c = std::get_if<CircleSeries>(&series))
+        out.push_back({c->label, c->style, false});
+    }
+  return out;
+}
+
+LineStyle style_of(const std::string& word) {
+  if (word == "dashed") return LineStyle::dashed;
+  if (word == "dotted") return LineStyle::dotted;
+  if (word == "solid") return LineStyle::solid;
+  return LineStyle::dash_dot;
+}
+
+// How a caption names a series beside its style: the phrase (its first group the style word) and which series it
+// means. Every style word of every caption must be part of one of these phrases, so a new caption that names a style
+// needs its rule here.
+struct StyleRule {
+  std::string phrase;
+  std::function<bool(const NamedStyle&, const std::smatch&)> names;
+};
+bool has(const NamedStyle& s, const std::string& text) { return s.name.find(text) != std::string::npos; }
+const std::vector<StyleRule>& style_rules() {
+  static const std::vector<StyleRule> rules = {
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) line: onset",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "onset"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) where stable",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "period-1 branch, stable"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) where unstable",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "period-1 branch, unstable"); }},
+      {"\\((solid|dashed|dotted|dash-dotted|dash-dot) stable",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "period-2 branch, stable"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) unstable\\)",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "period-2 branch, unstable"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) vertical: the strike time",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "strike τ"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot): ω = ±Ω",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "±Ω"); }},
+      {"onsets (solid|dashed|dotted|dash-dotted)",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "onset"); }},
+      {"clearance c \\(?(solid|dashed|dotted|dash-dotted|dash-dot)",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "c/g₀") || has(s, "clearance"); }},
+      {"clearance circle \\(?(solid|dashed|dotted|dash-dotted|dash-dot)",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "c/g₀") || has(s, "clearance"); }},
+      {"our onset \\(upward sweep\\) (solid|dashed|dotted|dash-dotted|dash-dot)",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "onset (upward sweep)"); }},
+      {"the paper's onset (solid|dashed|dotted|dash-dotted|dash-dot)",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "paper's onset"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot): run-up",  // the ramps are lines named by their rate; a coast-down's
+                                                              // ends in ↓
+       [](const NamedStyle& s, const std::smatch&) {
+         return s.line && !s.name.empty() && std::isdigit(static_cast<unsigned char>(s.name[0])) && !has(s, "↓");
+       }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) ↓: coast-down",
+       [](const NamedStyle& s, const std::smatch&) { return s.line && has(s, " ↓ |"); }},
+      {"(solid|dashed|dotted|dash-dotted|dash-dot) (up|down)\\b",
+       [](const NamedStyle& s, const std::smatch& m) { return has(s, "onset, " + m[2].str() + " sweep"); }},
+      {"(dash-dotted): the contact-free natural frequency",
+       [](const NamedStyle& s, const std::smatch&) { return has(s, "natural_frequency"); }},
+  };
+  return rules;
+}
+
+// A caption's "dashed", "dotted", "solid" and "dash-dotted" come from the figure's own series: every style word of a
+// caption belongs to a phrase that names a series, and the series it names are drawn in that style (issue 30:
+// "onsets dashed" over dotted onsets, a dashed down-sweep line that a map with one direction does not draw).
+void expect_styles_match_named_series(const ReportFigure& f, int& checked) {
+  const std::vector<NamedStyle> series = styled_series(*f.figure);
+  const std::string& caption = f.caption;
+  std::vector<std::pair<std::size_t, std::size_t>> covered;  // caption spans of the style words a rule checked
+  for (const StyleRule& rule : style_rules()) {
+    const std::regex phrase(rule.phrase);
+    for (auto it = std::sregex_iterator(caption.begin(), caption.end(), phrase); it != std::sregex_iterator(); ++it) {
+      const std::smatch& m = *it;
+      const LineStyle style = style_of(m[1].str());
+      int named = 0;
+      for (const NamedStyle& s : series) {
+        if (!rule.names(s, m)) continue;
+        ++named;
+        EXPECT_EQ(s.style, style) << f.id << ": \"" << m.str() << "\" but the series \"" << s.name
+                                  << "\" is drawn in another style";
+      }
+      EXPECT_GT(named, 0) << f.id << ": \"" << m.str() << "\" names no series the figure draws: " << caption;
+      covered.push_back(
+          {static_cast<std::size_t>(m.position(1)), static_cast<std::size_t>(m.position(1) + m.length(1))});
+      ++checked;
+    }
+  }
+  // Every style word is inside a checked phrase.
+  const std::regex word("dash-dotted|dash-dot|dashed|dotted|solid");
+  for (auto it = std::sregex_iterator(caption.begin(), caption.end(), word); it != std::sregex_iterator(); ++it) {
+    const auto at = static_cast<std::size_t>(it->position());
+    const bool in_rule =
+        std::any_of(covered.begin(), covered.end(), [&](const auto& c) { return c.first <= at && at < c.second; });
+    EXPECT_TRUE(in_rule) << f.id << ": the caption names the style \"" << it->str()
+                         << "\" in a phrase no rule of this test knows: " << caption;
+  }
+}
+
+TEST(ReportFigures, EveryLineStyleACaptionNamesIsTheStyleOfTheSeriesItNames) {
   Synthetic s = synthetic();
   s.results.maps = {synthetic_map({Direction::up})};
   const Made made = make(s);
   int checked = 0;
-  for (const ReportFigure& f : made.set.figures) {
-    if (!f.figure) continue;
-    const std::set<LineStyle> drawn = drawn_styles(*f.figure);
-    for (const auto& [word, style] : named_styles(f.caption)) {
-      ++checked;
-      EXPECT_TRUE(drawn.count(style)) << f.id << ": the caption says \"" << word
-                                      << "\", the figure draws no such line: " << f.caption;
-    }
-  }
+  for (const ReportFigure& f : made.set.figures)
+    if (f.figure) expect_styles_match_named_series(f, checked);
   EXPECT_GT(checked, 5);
-  // Both directions mapped: both styles are named, and both drawn.
+  // Both directions mapped: both styles are named, and each drawn by its own direction's onset line.
   s.results.maps = {synthetic_map({Direction::up, Direction::down})};
   const Made both = make(s);
   for (const ReportFigure& f : both.set.figures)
     if (f.section == "maps") {
-      EXPECT_NE(f.caption.find("dashed"), std::string::npos) << f.caption;
-      EXPECT_TRUE(drawn_styles(*f.figure).count(LineStyle::dashed));
+      EXPECT_NE(f.caption.find("dashed down"), std::string::npos) << f.caption;
+      expect_styles_match_named_series(f, checked);
     }
 }
 
