@@ -250,6 +250,18 @@ std::string figures_summary(const nlohmann::json& entries, const std::string& pr
   return std::to_string(entries.size()) + (entries.size() == 1 ? " figure" : " figures") + " — " + kinds;
 }
 
+// With the study's units, a detail run's size in the machine's terms: "Largest radius 0.523 (262 µm) against the
+// clearance c = 0.5 (250 µm); in contact 34% of the recorded time." Empty without units (the page stays as it was).
+std::string orbit_size_text(const Study& study, const DetailResult& d) {
+  if (!study.units) return "";
+  const bool struck = d.speed.classification.response.kind == ResponseKind::struck_stator;
+  const std::string size = "Largest radius " + length_text(d.speed.max_radius, study.units) +
+                           (struck ? " up to the strike" : "") +
+                           " against the clearance c = " + length_text(study.rotor.clearance, study.units, 2);
+  if (struck) return size + ".";
+  return size + "; in contact " + fixed(100.0 * d.speed.contact_fraction, 0) + "% of the recorded time.";
+}
+
 nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const FigureSet& figures,
                            TableEmbedder& tables) {
   nlohmann::json details = nlohmann::json::array();
@@ -263,6 +275,7 @@ nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const
                        {"reason", reason},
                        {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
                        {"evidence", d.speed.classification.evidence},
+                       {"orbit_size", orbit_size_text(study, d)},
                        {"figures", section_figures(figures, tables, r.spec.name, d.speed.Omega)}});
     details.back()["figures_summary"] = figures_summary(details.back()["figures"], r.spec.name);
   }

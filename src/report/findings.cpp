@@ -485,7 +485,7 @@ Finding envelope_finding(const EnvelopeFact& e, const PhysicalUnits* u, const st
     controllers.push_back({{"controller", entry.label}, {"bands", bands}});
   }
   f.sentence = "Where the machine may run (" + std::to_string(e.starts) + " starts per speed, r ≤ " +
-               fixed(e.position_radius, 2) + ", |v| ≤ " + fixed(e.velocity_bound, 2) +
+               length_text(e.position_radius, units_of(u), 2) + ", |v| ≤ " + fixed(e.velocity_bound, 2) +
                ", Ω = " + band_text(e.from, e.to, u) + "): ";
   for (std::size_t i = 0; i < parts.size(); ++i) f.sentence += (i ? "; " : "") + parts[i];
   if (margin) f.sentence += ". " + margin_text(*margin);

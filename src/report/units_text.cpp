@@ -55,8 +55,8 @@ std::string rate_band_text(double from, double to, const std::optional<PhysicalU
   return t;
 }
 
-std::string length_text(double x, const std::optional<PhysicalUnits>& u) {
-  std::string t = three_digits(x);
+std::string length_text(double x, const std::optional<PhysicalUnits>& u, int decimals) {
+  std::string t = decimals >= 0 ? fixed(x, decimals) : three_digits(x);
   if (u) t += " (" + three_digits(u->micrometres(x)) + " µm)";
   return t;
 }

@@ -25,8 +25,8 @@ std::string speed_interval_text(double from, double to, const std::optional<Phys
 std::string rate_text(double rate, const std::optional<PhysicalUnits>& units);
 // "0.02–0.03" or "0.02–0.03 (19,100–28,600 rpm/s)": a bracket of ramp rates.
 std::string rate_band_text(double from, double to, const std::optional<PhysicalUnits>& units);
-// "0.98" or "0.98 (490 µm)": a length in g0.
-std::string length_text(double x, const std::optional<PhysicalUnits>& units);
+// "0.98" or "0.98 (490 µm)": a length in g0; with `decimals` ≥ 0 x has that many decimals ("0.50 (250 µm)").
+std::string length_text(double x, const std::optional<PhysicalUnits>& units, int decimals = -1);
 // "0.047" or "0.047 (23.5 N)": a force in m ω_n² g0.
 std::string force_text(double F, const std::optional<PhysicalUnits>& units);
 // "120" or "120 (0.379 s)": a time τ; with `decimals` ≥ 0 τ has that many decimals ("25.6 (0.0809 s)").
