@@ -22,8 +22,8 @@ std::string strike_from(const StrikeFacts& s) {
 
 std::string strike_tail(const StrikeFacts& s) {
   return s.label + " at Ω = " + omega_text(s.omega, s.units) +
-         ", started from the initial state; the run meets the strike test (|x| or |y| ≥ " + length_text(0.98, s.units, 2) +
-         ", the rotor on the pole face) at τ = " + time_text(s.strike_tau, s.units, 2) +
+         ", started from the initial state; the run meets the strike test (|x| or |y| ≥ " +
+         length_text(0.98, s.units, 2) + ", the rotor on the pole face) at τ = " + time_text(s.strike_tau, s.units, 2) +
          ", so there is no steady orbit, spectrum or Poincaré map. " + s.params + ".";
 }
 
