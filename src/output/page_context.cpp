@@ -9,6 +9,7 @@
 #include "figure/naming.hpp"
 #include "output/data_uri.hpp"
 #include "output/page_media.hpp"
+#include "output/report_figures.hpp"
 #include "output/summary.hpp"
 #include "pipeline/map_stage.hpp"
 #include "report/bifurcation_text.hpp"
@@ -110,12 +111,27 @@ nlohmann::json summary_section(const Comparison& cmp, const std::optional<Physic
   return {{"rows", rows}, {"delay", delay}, {"sentences", sentences}, {"mean_gain", mean_gain}};
 }
 
-nlohmann::json claims_rows(const Comparison& cmp) {
+// "the bifurcation diagrams zoomed to each controller's onset window (PD 0.38 ≤ Ω ≤ 0.8, TVS 0.62 ≤ Ω ≤ 0.84) and
+// the regime strip to 0.38 ≤ Ω ≤ 0.8": the windows the paper figure set drew (output/paper_figure_set.cpp).
+std::string paper_set_windows_text(const Study& study, const Comparison& cmp) {
+  if (study.figures.windows.empty()) return "";
+  const auto& first = study.figures.windows.front();
+  const auto window_text = [](double lo, double hi) { return format_omega(lo) + " ≤ Ω ≤ " + format_omega(hi); };
+  std::string each;
+  for (const OnsetComparison& o : cmp.onsets) {
+    const Extent w = onset_window(study.figures.windows, o.up).value_or(Extent{first[0], first[1]});
+    each += (each.empty() ? "" : ", ") + o.label + " " + window_text(w.lo, w.hi);
+  }
+  return "the bifurcation diagrams zoomed to each controller's onset window (" + each + ") and the regime strip to " +
+         window_text(first[0], first[1]);
+}
+
+nlohmann::json claims_rows(const Comparison& cmp, const std::optional<PhysicalUnits>& u) {
   nlohmann::json claims = nlohmann::json::array();
   for (const ClaimVerdict& v : cmp.claims) {
     const std::string cls = v.claim.cls.synchronous() ? "synchronous (period-1)" : v.claim.cls.label();
     claims.push_back({{"controller", v.label},
-                      {"claim", cls + " for " + fixed(v.claim.from, 2) + " < Ω < " + fixed(v.claim.to, 2)},
+                      {"claim", cls + " for " + speed_interval_text(v.claim.from, v.claim.to, u)},
                       {"source", v.claim.source},
                       {"verdict", to_string(v.verdict)},
                       {"verdict_class", css_class(v.verdict)},
@@ -132,7 +148,8 @@ nlohmann::json finding_rows(const Comparison& cmp) {
                         {"id", f.id},
                         {"status", to_string(f.status)},
                         {"status_class", status_class(f.status)},
-                        {"sentence", f.sentence}});
+                        {"sentence", f.sentence},
+                        {"lead", f.lead}});
   }
   return findings;
 }
@@ -179,7 +196,8 @@ nlohmann::json hysteresis_rows(const Comparison& cmp, const std::optional<Physic
   return hysteresis;
 }
 
-nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures) {
+nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures,
+                                 const std::optional<PhysicalUnits>& u) {
   nlohmann::json paper_figures = nlohmann::json::array();
   for (const PaperFigureAnswer& a : cmp.paper_figures) {
     nlohmann::json ours = nlohmann::json::array();
@@ -194,14 +212,14 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
     paper_figures.push_back({{"number", a.figure.number},
                              {"caption", a.figure.caption},
                              {"controller", a.label},
-                             {"omega", a.figure.omega ? format_omega(*a.figure.omega) : "sweep"},
+                             {"omega", a.figure.omega ? omega_text(*a.figure.omega, u) : "sweep"},
                              {"paper_class", a.figure.cls ? a.figure.cls->label() : "—"},
                              {"verdict", to_string(a.verdict)},
                              {"verdict_class", css_class(a.verdict)},
                              {"found", a.found},
                              {"reason", a.reason},
                              {"ours", ours},
-                             {"also_omega", a.also_omega ? format_omega(*a.also_omega) : ""},
+                             {"also_omega", a.also_omega ? omega_text(*a.also_omega, u) : ""},
                              {"also", also},
                              {"journal", journal}});
   }
@@ -232,6 +250,18 @@ std::string figures_summary(const nlohmann::json& entries, const std::string& pr
   return std::to_string(entries.size()) + (entries.size() == 1 ? " figure" : " figures") + " — " + kinds;
 }
 
+// With the study's units, a detail run's size in the machine's terms: "Largest radius 0.523 (262 µm) against the
+// clearance c = 0.5 (250 µm); in contact 34% of the recorded time." Empty without units (the page stays as it was).
+std::string orbit_size_text(const Study& study, const DetailResult& d) {
+  if (!study.units) return "";
+  const bool struck = d.speed.classification.response.kind == ResponseKind::struck_stator;
+  const std::string size = "Largest radius " + length_text(d.speed.max_radius, study.units) +
+                           (struck ? " up to the strike" : "") +
+                           " against the clearance c = " + length_text(study.rotor.clearance, study.units, 2);
+  if (struck) return size + ".";
+  return size + "; in contact " + fixed(100.0 * d.speed.contact_fraction, 0) + "% of the recorded time.";
+}
+
 nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const FigureSet& figures,
                            TableEmbedder& tables) {
   nlohmann::json details = nlohmann::json::array();
@@ -240,10 +270,12 @@ nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const
     for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
       if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
     details.push_back({{"omega", format_omega(d.speed.Omega)},
+                       {"omega_text", omega_text(d.speed.Omega, study.units)},
                        {"class", d.speed.classification.response.label()},
                        {"reason", reason},
                        {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
                        {"evidence", d.speed.classification.evidence},
+                       {"orbit_size", orbit_size_text(study, d)},
                        {"figures", section_figures(figures, tables, r.spec.name, d.speed.Omega)}});
     details.back()["figures_summary"] = figures_summary(details.back()["figures"], r.spec.name);
   }
@@ -529,15 +561,13 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       {"census_radius", fixed(study.attractors.census.position_radius, 2)},
       {"census_velocity", fixed(study.attractors.census.velocity_bound, 2)},
       {"hysteresis", hysteresis_rows(cmp, study.units)},
-      {"paper_figures", paper_figure_rows(cmp, figures)},
+      {"paper_figures", paper_figure_rows(cmp, figures, study.units)},
       {"has_paper_set", !figures.paper_set.empty()},
-      {"paper_set_window", study.figures.windows.empty() ? std::string()
-                                                         : format_omega(study.figures.windows.front()[0]) + " ≤ Ω ≤ " +
-                                                               format_omega(study.figures.windows.front()[1])},
+      {"paper_set_window", paper_set_windows_text(study, cmp)},
       {"figure_list", figure_list_rows(figures)},
       {"generated", provenance.date},
       {"summary", summary_section(cmp, study.units)},
-      {"claims", claims_rows(cmp)},
+      {"claims", claims_rows(cmp, study.units)},
       {"expected_failures", expected_failure_rows(study, cmp)},
       {"controllers", controllers},
       {"comparison", comparison},

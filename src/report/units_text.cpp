@@ -26,6 +26,12 @@ std::string speed_text(double Omega, const std::optional<PhysicalUnits>& u, int 
   return t;
 }
 
+std::string omega_text(double Omega, const std::optional<PhysicalUnits>& u) {
+  std::string t = decimal_text(Omega);
+  if (u) t += " (" + digit_groups(std::llround(u->rpm(Omega))) + " rpm)";
+  return t;
+}
+
 std::string speed_band_text(double from, double to, const std::optional<PhysicalUnits>& u, int decimals) {
   const bool one = fixed(from, decimals) == fixed(to, decimals);
   std::string t = one ? fixed(from, decimals) : fixed(from, decimals) + "–" + fixed(to, decimals);
@@ -35,14 +41,26 @@ std::string speed_band_text(double from, double to, const std::optional<Physical
   return t;
 }
 
+std::string speed_interval_text(double from, double to, const std::optional<PhysicalUnits>& u) {
+  std::string t = fixed(from, 2) + " < Ω < " + fixed(to, 2);
+  if (u) t += " (" + digit_groups(std::llround(u->rpm(from))) + "–" + digit_groups(std::llround(u->rpm(to))) + " rpm)";
+  return t;
+}
+
 std::string rate_text(double rate, const std::optional<PhysicalUnits>& u) {
   std::string t = decimal_text(rate);
   if (u) t += " (" + three_digits(u->rpm_per_second(rate)) + " rpm/s)";
   return t;
 }
 
-std::string length_text(double x, const std::optional<PhysicalUnits>& u) {
-  std::string t = three_digits(x);
+std::string rate_band_text(double from, double to, const std::optional<PhysicalUnits>& u) {
+  std::string t = decimal_text(from) + "–" + decimal_text(to);
+  if (u) t += " (" + three_digits(u->rpm_per_second(from)) + "–" + three_digits(u->rpm_per_second(to)) + " rpm/s)";
+  return t;
+}
+
+std::string length_text(double x, const std::optional<PhysicalUnits>& u, int decimals) {
+  std::string t = decimals >= 0 ? fixed(x, decimals) : three_digits(x);
   if (u) t += " (" + three_digits(u->micrometres(x)) + " µm)";
   return t;
 }
@@ -53,8 +71,8 @@ std::string force_text(double F, const std::optional<PhysicalUnits>& u) {
   return t;
 }
 
-std::string time_text(double tau, const std::optional<PhysicalUnits>& u) {
-  std::string t = three_digits(tau);
+std::string time_text(double tau, const std::optional<PhysicalUnits>& u, int decimals) {
+  std::string t = decimals >= 0 ? fixed(tau, decimals) : three_digits(tau);
   if (u) t += " (" + three_digits(u->seconds(tau)) + " s)";
   return t;
 }
