@@ -32,10 +32,6 @@ std::string with_unit(double v, const std::optional<PhysicalUnits>& u, double sc
   return three_digits(v) + " (" + three_digits(v * scale) + " " + unit + ")";
 }
 
-std::string omega_text(double Omega, const std::optional<PhysicalUnits>& u) {
-  return u ? fixed(Omega, 3) + " (" + digit_groups(std::llround(u->rpm(Omega))) + " rpm)" : fixed(Omega, 3);
-}
-
 std::string range_text(const ZoneRange& z, const std::optional<PhysicalUnits>& u) {
   std::string t = z.from == z.to ? fixed(z.from, 3) : fixed(z.from, 3) + "–" + fixed(z.to, 3);
   if (u)
@@ -290,7 +286,7 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
     if (s.periodic && !s.omega.empty()) {
       row["lifted_peak"] = three_digits(s.lifted_max);
       row["lifted_db"] = std::isfinite(s.lifted_max) ? fixed(decibels(s.lifted_max), 1) : "∞";
-      row["lifted_at"] = omega_text(s.lifted_at, u);
+      row["lifted_at"] = speed_text(s.lifted_at, u, 3);
       row["lifted_zone"] = std::string(1, s.lifted_zone);
       row["read_from"] = "harmonic (" + std::to_string(m.harmonics) + " harmonics, worst speed of the sweep)";
     } else {
@@ -309,12 +305,12 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
   for (const DetailLoads& d : m.loads) {
     const BearingLoads& l = d.loads;
     if (l.samples == 0) {
-      loads.push_back({{"label", d.label}, {"omega", omega_text(d.Omega, u)}, {"class", d.response}, {"empty", true}});
+      loads.push_back({{"label", d.label}, {"omega", speed_text(d.Omega, u, 3)}, {"class", d.response}, {"empty", true}});
       continue;
     }
     const double is = u ? u->i_b : 1.0, fs = u ? u->force_scale() : 1.0, ps = u ? u->power_scale() : 1.0;
     loads.push_back({{"label", d.label},
-                     {"omega", omega_text(d.Omega, u)},
+                     {"omega", speed_text(d.Omega, u, 3)},
                      {"class", d.response},
                      {"empty", false},
                      {"coil_peak", with_unit(l.coil_max, u, is, "A")},
