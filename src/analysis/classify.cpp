@@ -176,7 +176,7 @@ IntegrationStats classify_by_lyapunov(const RotorSystem& system, double tau, con
     return lyapunov.stats;
   }
   result.lyapunov = lyapunov.per_tau;
-  const bool chaotic = lyapunov.per_period > settings.chaos_threshold;
+  const bool chaotic = chaotic_exponent(lyapunov.per_period, settings.chaos_threshold);
   result.response = {chaotic ? ResponseKind::chaotic : ResponseKind::quasi_periodic, 0};
   std::ostringstream out;
   out.precision(4);

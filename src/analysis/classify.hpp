@@ -23,6 +23,10 @@ struct ClassifySettings {
   LyapunovSettings lyapunov;
 };
 
+// Quasi-periodic against chaotic (docs/numerics.md, Method table `chaos_threshold`): chaotic when the largest
+// Lyapunov exponent per forcing period is above the threshold; an exponent equal to it is quasi-periodic.
+inline bool chaotic_exponent(double per_period, double chaos_threshold) { return per_period > chaos_threshold; }
+
 struct Classification {  // filled by analysis/classify.cpp
   ResponseClass response;
   int candidate_period = 0;                                    // what the section points alone suggested (0: none)

@@ -89,9 +89,9 @@ class HybridIntegrator {
       if (!stepper_.y1().allFinite() || !(error <= 1.0)) {
         if (Stepper::adaptive && h > min_step()) {
           if (!std::isfinite(error) || !stepper_.y1().allFinite())
-            h_ = h / 8.0;
+            h_ = h * nonfinite_step_shrink;
           else
-            h_ = h * std::max(0.2, 0.9 * step_factor(error));
+            h_ = h * std::max(step_shrink_limit, step_safety * step_factor(error));
           ++stats_.rejected;
           continue;
         }
@@ -126,7 +126,8 @@ class HybridIntegrator {
       else
         guards_start_ = guards_end_;
       if (Stepper::adaptive && guard < 0 && !lands_on_end)
-        h_ = std::min(max_step_, h * std::min(5.0, error > 0.0 ? 0.9 * step_factor(error) : 5.0));
+        h_ = std::min(max_step_, h * std::min(step_growth_limit,
+                                              error > 0.0 ? step_safety * step_factor(error) : step_growth_limit));
       if (guard >= 0) {
         ++stats_.events;
         mode_ = crossed_mode(mode_, guard);

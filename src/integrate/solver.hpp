@@ -14,6 +14,15 @@ enum class Method { dopri5, dop853, rk4 };
 // that only a stiff or degenerate speed reaches it, and then becomes a result (unresolved), not a hang.
 inline constexpr std::int64_t default_step_budget = 10'000'000;
 
+// Step control of the adaptive pairs (docs/numerics.md, "Integration"): after a step with scaled error norm
+// err, the next h is h · min(step_growth_limit, step_safety · err^(−1/q)) when err ≤ 1 (accepted) and
+// h · max(step_shrink_limit, step_safety · err^(−1/q)) when err > 1 (rejected, retried); a non-finite trial
+// is retried at h · nonfinite_step_shrink. q is the stepper's order of its error estimate (Dopri5 5, Dop853 8).
+inline constexpr double step_safety = 0.9;
+inline constexpr double step_growth_limit = 5.0;
+inline constexpr double step_shrink_limit = 0.2;
+inline constexpr double nonfinite_step_shrink = 1.0 / 8.0;
+
 struct SolverSettings {
   Method method = Method::dop853;  // adaptive Dormand–Prince 8(5,3) or 5(4), or the fixed-step RK4 baseline
   double rtol = 1e-9;              // adaptive: relative tolerance per step (section points to ~1e-8)

@@ -56,8 +56,8 @@ std::string omega_text(const std::optional<double>& v) { return v ? fixed(*v, 4)
 
 json number_json(const std::optional<double>& v) { return v ? json(*v) : json(); }
 
-// A hair of slack: a drift printed as the tolerance must not fail on its last binary digit.
-bool beyond(double drift, double tolerance) { return std::abs(drift) > tolerance * (1.0 + 1e-9); }
+// The claims' rule (report/status.hpp): a drift equal to the tolerance, to its last binary digits, is within it.
+bool beyond(double drift, double tolerance) { return !within_tolerance(drift, tolerance); }
 
 // A value in a table cell: numbers to 4 decimals (integers as they are), a band {from, to, …} as its range,
 // a list item by item, text as it is.

@@ -35,10 +35,7 @@ ClaimVerdict judge(const PaperInterval& claim, const ControllerResults& r) {
     }
   }
   v.fraction = v.speeds > 0 ? static_cast<double>(matching) / v.speeds : 0.0;
-  v.verdict = v.speeds == 0       ? Verdict::not_found
-              : v.fraction >= 0.8 ? Verdict::reproduced
-              : v.fraction >= 0.2 ? Verdict::partly_reproduced
-                                  : Verdict::not_found;
+  v.verdict = claim_verdict(v.fraction, v.speeds);
   std::vector<std::pair<int, std::string>> ranked;
   for (const auto& [label, n] : counts) ranked.push_back({-n, label});
   std::sort(ranked.begin(), ranked.end());
@@ -260,6 +257,13 @@ std::vector<std::string> comparison_sentences(const Study& study, const StudyRes
 }
 
 }  // namespace
+
+Verdict claim_verdict(double fraction, int speeds) {
+  if (speeds == 0) return Verdict::not_found;
+  if (fraction >= reproduced_share) return Verdict::reproduced;
+  if (fraction >= partly_reproduced_share) return Verdict::partly_reproduced;
+  return Verdict::not_found;
+}
 
 Comparison compare_with_paper(const Study& study, const StudyResults& results, const MachineReport* machine) {
   Comparison cmp;

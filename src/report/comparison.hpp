@@ -32,6 +32,14 @@ struct OnsetComparison {
   std::optional<double> ours() const { return up ? up : down; }
 };
 
+// A stated regime's verdict from the share of our grid speeds in its range that have the claimed class
+// (docs/interfaces.md, summary.json `comparison.claims`): reproduced at a share ≥ reproduced_share, partly
+// reproduced at ≥ partly_reproduced_share, else (and with no grid speed in the range) not found. Both limits
+// are inclusive: 4 of 5 speeds is reproduced, 1 of 5 partly.
+inline constexpr double reproduced_share = 0.8;
+inline constexpr double partly_reproduced_share = 0.2;
+Verdict claim_verdict(double fraction, int speeds);
+
 struct ClaimVerdict {
   PaperInterval claim;
   std::string label;                     // the controller's display label

@@ -8,6 +8,7 @@
 #include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/json_number.hpp"
+#include "report/status.hpp"
 #include "study/map_study.hpp"
 #include "study/study.hpp"
 
@@ -232,9 +233,10 @@ Finding delay_finding(const DelayFact& d) {
       {"onset." + d.baseline, d.baseline_onset}, {"onset." + d.modulated, d.modulated_onset}, {"delay", d.delay}};
   if (d.paper_delay) {
     const double diff = d.delay - *d.paper_delay;
-    f.status = std::abs(diff) <= d.tolerance       ? FindingStatus::reproduced
-               : std::abs(diff) <= 3 * d.tolerance ? FindingStatus::partly
-                                                   : FindingStatus::differs;
+    // The check's rule (report/status.hpp), so that the finding and `--check` agree at the tolerance.
+    f.status = within_tolerance(diff, d.tolerance)         ? FindingStatus::reproduced
+               : within_tolerance(diff, 3.0 * d.tolerance) ? FindingStatus::partly
+                                                           : FindingStatus::differs;
     f.sentence += " against the paper's " + fixed(*d.paper_delay, 2);
     if (d.paper_baseline && d.paper_modulated)
       f.sentence += " (" + fixed(*d.paper_baseline, 2) + " to " + fixed(*d.paper_modulated, 2) + ")";

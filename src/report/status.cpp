@@ -32,11 +32,15 @@ std::string regime_check_id(const PaperInterval& claim) {
   return regime_check_id(claim.controller, claim.cls.label(), claim.from, claim.to);
 }
 
+bool within_tolerance(double difference, double tolerance) {
+  return std::abs(difference) <= tolerance * (1.0 + tolerance_slack);
+}
+
 namespace {
 
 // Ours against the paper's within a tolerance; no value of ours (nothing happened in the sweep) fails.
-Check within_tolerance(std::string id, std::string kind, std::string name, std::optional<double> ours, double paper,
-                       double tolerance, const std::string& missing) {
+Check tolerance_check(std::string id, std::string kind, std::string name, std::optional<double> ours, double paper,
+                      double tolerance, const std::string& missing) {
   Check c;
   c.id = std::move(id);
   c.kind = std::move(kind);
@@ -50,8 +54,7 @@ Check within_tolerance(std::string id, std::string kind, std::string name, std::
     return c;
   }
   c.difference = *ours - paper;
-  // A hair of slack: a difference printed as the tolerance must not fail on its last binary digit.
-  c.status = std::abs(*c.difference) <= tolerance * (1.0 + 1e-9) ? CheckStatus::pass : CheckStatus::fail;
+  c.status = within_tolerance(*c.difference, tolerance) ? CheckStatus::pass : CheckStatus::fail;
   c.detail = "ours " + fixed(*ours, 4) + ", paper " + fixed(paper, 4) + ", difference " +
              signed_fixed(*c.difference, 4) + (c.status == CheckStatus::pass ? " within" : " beyond") +
              " the tolerance " + fixed(tolerance, 4);
@@ -67,13 +70,13 @@ StatusReport assess_claims(const Study& study, const Comparison& comparison) {
   for (const OnsetComparison& o : comparison.onsets) {
     if (!o.paper) continue;
     const std::optional<double> ours = o.ours();
-    report.checks.push_back(within_tolerance(
+    report.checks.push_back(tolerance_check(
         "onset." + o.controller, "onset",
         o.label + " onset within " + fixed(report.onset_tolerance, 4) + " of the paper's " + fixed(*o.paper, 2), ours,
         *o.paper, report.onset_tolerance, "ours: synchronous over the whole sweep"));
   }
   if (comparison.paper_delay) {
-    report.checks.push_back(within_tolerance(
+    report.checks.push_back(tolerance_check(
         "delay", "delay",
         "onset delay within " + fixed(report.delay_tolerance, 4) + " of the paper's " +
             fixed(*comparison.paper_delay, 2),

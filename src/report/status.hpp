@@ -20,6 +20,12 @@ namespace whirl {
 // The version of summary.json's layout; raised when a key changes meaning or moves (not when one is added).
 inline constexpr int summary_schema_version = 1;
 
+// A difference is within a tolerance T when |difference| ≤ T·(1 + tolerance_slack): a difference equal to T
+// passes (inclusive), and so does one that is T as printed but not in its last binary digits (0.4353 − 0.4253
+// is 0.010000000000000009). The claims' checks and `whirl diff` both judge by it (docs/interfaces.md).
+inline constexpr double tolerance_slack = 1e-9;
+bool within_tolerance(double difference, double tolerance);
+
 enum class CheckStatus { pass, fail, not_compared, expected_fail, unexpected_pass };
 // "pass", "fail", "not-compared", "expected-fail", "unexpected-pass"
 const char* to_string(CheckStatus status);

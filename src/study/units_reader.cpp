@@ -35,11 +35,11 @@ void read_units(const Section& top, Study& study) {
   if (has_Km && has_omega) {
     // ω_n² = 4 Km i_b² / (m g0³), compared as ω_n² so that the tolerance is the one stated for the relation.
     const double relative = std::fabs(omega_n * omega_n - from_Km * from_Km) / (from_Km * from_Km);
-    if (!(relative <= 1e-6))
+    if (!(relative <= units_agreement))
       u.fail(u.node("omega_n"), u.key("omega_n"),
              u.key("omega_n") + " must agree with units.Km: omega_n² = 4 Km i_b²/(m g0³) gives omega_n = " +
                  round_trip_text(from_Km) + " (got " + format_node(*u.node("omega_n")) + ", relative difference " +
-                 round_trip_text(relative) + " in omega_n² > 1e-6)");
+                 round_trip_text(relative) + " in omega_n² > " + round_trip_text(units_agreement) + ")");
   }
   study.units = p;
 }

@@ -297,5 +297,31 @@ TEST(AttractorCensus, EnvelopeVerdictsFollowTheirDefinition) {
   EXPECT_EQ(to_string(EnvelopeVerdict::safe_if_reached), "safe-if-reached");
 }
 
+// Both limits of a safe attractor on both sides (docs/numerics.md, census): largest radius at most
+// radius_limit and contact fraction at most contact_limit, each inclusive; an absorbing one is never safe.
+TEST(AttractorCensus, SafetyLimitsAreInclusiveOnBothSides) {
+  CensusAttractor rub;
+  rub.response = {ResponseKind::periodic, 1};
+  rub.max_radius = 0.6;
+  rub.contact_fraction = 0.25;
+  const SafetyLimits defaults;
+  EXPECT_EQ(defaults.radius_limit, 0.98);
+  EXPECT_EQ(defaults.contact_limit, 1.0);
+  EXPECT_TRUE(safe_attractor(rub, defaults));  // rub allowed by default
+  SafetyLimits limits;
+  limits.contact_limit = 0.25;
+  EXPECT_TRUE(safe_attractor(rub, limits));  // at the limit: safe
+  limits.contact_limit = std::nextafter(0.25, 0.0);
+  EXPECT_FALSE(safe_attractor(rub, limits));
+  limits = SafetyLimits{};
+  rub.max_radius = 0.98;
+  EXPECT_TRUE(safe_attractor(rub, limits));
+  rub.max_radius = std::nextafter(0.98, 1.0);
+  EXPECT_FALSE(safe_attractor(rub, limits));
+  rub.max_radius = 0.5;
+  rub.response = {ResponseKind::struck_stator, 0};
+  EXPECT_FALSE(safe_attractor(rub, limits));
+}
+
 }  // namespace
 }  // namespace whirl

@@ -94,6 +94,47 @@ TEST(Classify, CandidatePeriodIsTheSmallestRepeat) {
   EXPECT_EQ(candidate_period(points, 1e-5), 3);
 }
 
+// The documented limits (docs/numerics.md, Method table), each on both sides: a candidate repeats when the
+// section points agree to strictly less than candidate_tol; an orbit is accepted when its largest multiplier
+// modulus is strictly below 1; the motion is chaotic strictly above chaos_threshold, and an estimate within a
+// factor 2 of the threshold (exclusive) is undecided and extended.
+TEST(Classify, CandidateRepeatsOnlyStrictlyWithinItsTolerance) {
+  std::vector<State> points;
+  for (int k = 0; k < 40; ++k) points.push_back(State(k % 2 ? 1.0 : 0.5, 0, 0, 0));
+  points[20][0] += 0.25;  // binary-exact: |P_{k+n} − P_k| is 0.25 exactly wherever point 20 is involved
+  EXPECT_EQ(candidate_period(points, 0.25), 0);                       // at the tolerance: no repeat
+  EXPECT_EQ(candidate_period(points, std::nextafter(0.25, 1.0)), 2);  // just beyond it: period 2
+  EXPECT_EQ(candidate_period(points, std::nextafter(0.25, 0.0)), 0);
+}
+
+TEST(Classify, AnOrbitIsStableOnlyWithItsLargestMultiplierStrictlyBelowOne) {
+  PeriodicOrbit orbit;
+  orbit.converged = true;
+  orbit.max_multiplier = std::nextafter(1.0, 0.0);
+  EXPECT_TRUE(orbit.stable());
+  orbit.max_multiplier = 1.0;  // on the unit circle: not stable
+  EXPECT_FALSE(orbit.stable());
+  orbit.max_multiplier = std::nextafter(1.0, 2.0);
+  EXPECT_FALSE(orbit.stable());
+  orbit.max_multiplier = 0.5;
+  orbit.converged = false;  // an orbit Newton did not converge on is never stable
+  EXPECT_FALSE(orbit.stable());
+}
+
+TEST(Classify, ChaoticStrictlyAboveTheThresholdAndUndecidedWithinAFactorTwo) {
+  const double threshold = ClassifySettings{}.chaos_threshold;
+  EXPECT_EQ(threshold, 0.01);
+  EXPECT_FALSE(chaotic_exponent(threshold, threshold));  // equal: quasi-periodic
+  EXPECT_TRUE(chaotic_exponent(std::nextafter(threshold, 1.0), threshold));
+  EXPECT_FALSE(chaotic_exponent(std::nextafter(threshold, 0.0), threshold));
+  EXPECT_FALSE(chaotic_exponent(0.0, threshold));  // a torus: zero exponent
+  EXPECT_FALSE(undecided_against(0.5 * threshold, threshold));
+  EXPECT_TRUE(undecided_against(std::nextafter(0.5 * threshold, 1.0), threshold));
+  EXPECT_TRUE(undecided_against(std::nextafter(2.0 * threshold, 0.0), threshold));
+  EXPECT_FALSE(undecided_against(2.0 * threshold, threshold));
+  EXPECT_FALSE(undecided_against(threshold, std::nan("")));  // no threshold decides nothing
+}
+
 // A record sitting exactly on a period-1 orbit: the strongest evidence a section can give that the orbit is
 // the attractor. Only the orbit's multipliers can tell that it is not (the record would leave it later).
 OrbitRun record_on(const State& point, double Omega, int count) {

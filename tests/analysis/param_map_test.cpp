@@ -88,6 +88,35 @@ TEST(ParamMap, ChainIsTheSweepOfItsRowWithItsOnset) {
   EXPECT_TRUE(same_bits(chain.onset.refined, onset.refined));
 }
 
+// Direction is asserted, not assumed: a row swept down is the plain downward sweep of its value (class,
+// radius and onset), and where the row has hysteresis it differs from the same row swept up.
+TEST(ParamMap, ADownwardRowIsTheDownwardSweepAndDiffersFromTheUpwardOneWhereThereIsHysteresis) {
+  const MapSpec spec = small_map();
+  int hysteretic_rows = 0;
+  for (std::size_t r = 0; r < spec.rows.size(); ++r) {
+    const MapChain up = run_map_chain(spec, 2 * r + 0);
+    const MapChain down = run_map_chain(spec, 2 * r + 1);
+    ASSERT_EQ(up.direction, Direction::up);
+    ASSERT_EQ(down.direction, Direction::down);
+    const MapRow& row = spec.rows[r];
+    const auto swept = run_sweeps(row.rotor, {{"tvs", row.gains, Direction::down, spec.omegas}}, row.settings, 1);
+    const Onset onset = find_onset(row.rotor, swept.front(), row.settings, spec.onset_tol);
+    ASSERT_EQ(down.speeds.size(), spec.omegas.size());
+    bool differs = up.onset.found != down.onset.found || !same_bits(up.onset.refined, down.onset.refined);
+    for (std::size_t i = 0; i < down.speeds.size(); ++i) {
+      const SpeedResult& s = swept.front().speeds[i];  // both in ascending Ω whatever the direction
+      ASSERT_EQ(s.Omega, down.speeds[i].Omega);
+      EXPECT_EQ(down.speeds[i].response, s.classification.response) << "P2 " << row.value << " Ω " << s.Omega;
+      EXPECT_TRUE(same_bits(down.speeds[i].max_radius, s.max_radius)) << "P2 " << row.value << " Ω " << s.Omega;
+      differs |= !(up.speeds[i].response == down.speeds[i].response);
+    }
+    EXPECT_EQ(down.onset.found, onset.found);
+    EXPECT_TRUE(same_bits(down.onset.refined, onset.refined));
+    if (differs) ++hysteretic_rows;
+  }
+  EXPECT_GT(hysteretic_rows, 0) << "the small map crosses the hysteresis band below the onset";
+}
+
 TEST(ParamMap, EncodingRoundTripsEveryBitAndRefusesDamagedBytes) {
   MapChain c;
   c.index = 7;

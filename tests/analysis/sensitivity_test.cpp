@@ -89,5 +89,20 @@ TEST(Sensitivity, ZonesAreReadAgainstIncreasingLimits) {
   EXPECT_EQ(zone_of(std::numeric_limits<double>::infinity(), iso), 'D');
 }
 
+// Each limit on both sides (docs/interfaces.md, [standards]): a value at a limit is in the zone above it.
+TEST(Sensitivity, EachZoneLimitBelongsToTheZoneAboveIt) {
+  const std::array<double, 3> iso{3.0, 4.0, 5.0};  // ISO 14839-3's |S| limits, the study default
+  const char below[] = {'A', 'B', 'C'}, at[] = {'B', 'C', 'D'};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(zone_of(std::nextafter(iso[i], 0.0), iso), below[i]) << iso[i];
+    EXPECT_EQ(zone_of(iso[i], iso), at[i]) << iso[i];
+    EXPECT_EQ(zone_of(std::nextafter(iso[i], 10.0), iso), at[i]) << iso[i];
+  }
+  const std::array<double, 3> vibration{0.3, 0.4, 0.5};  // ISO 14839-2's, in fractions of the clearance
+  EXPECT_EQ(zone_of(0.3, vibration), 'B');
+  EXPECT_EQ(zone_of(std::nextafter(0.3, 0.0), vibration), 'A');
+  EXPECT_EQ(zone_of(std::nan(""), iso), 'D');  // an unknown value is never a good zone
+}
+
 }  // namespace
 }  // namespace whirl

@@ -12,7 +12,7 @@ target_compile_definitions(hostile_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whi
 add_dependencies(hostile_tests whirl)
 
 whirl_test(cli_ci_tests
-  SOURCES diff_command_test.cpp
+  SOURCES diff_command_test.cpp status_agreement_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_ci_tests PRIVATE WHIRL_BINARY="$<TARGET_FILE:whirl>")
 add_dependencies(cli_ci_tests whirl)

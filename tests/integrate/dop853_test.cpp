@@ -1,9 +1,12 @@
 #include "integrate/dop853.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -113,6 +116,121 @@ TEST(Dop853, ErrorEstimateFallsAtEighthOrder) {
   EXPECT_GT(coarse, 1.0);
   EXPECT_LT(fine, coarse / 100.0);
   EXPECT_NEAR(std::log2(coarse / fine), 8.0, 1.0);
+}
+
+// Van der Pol's oscillator, μ = 2: its relaxation cycle makes the step size swing and some steps be rejected.
+struct VanDerPol : GuardFree<Eigen::Vector2d> {
+  static constexpr int dim = 2;
+  using Vector = Eigen::Vector2d;
+  Vector derivative(double, const Vector& y, Mode) const { return {y[1], 2.0 * (1.0 - y[0] * y[0]) * y[1] - y[0]}; }
+};
+
+struct StepLog {
+  std::vector<double> ends;  // τ at the end of each accepted step
+  template <class Stepper, class Mode>
+  void on_step(const Stepper&, double, double t1, Mode) {
+    ends.push_back(t1);
+  }
+};
+
+struct ReferenceRun {
+  std::vector<double> ends;
+  int rejected = 0;
+  int grown_at_limit = 0, shrunk_at_limit = 0;  // steps where the growth or shrink limit bound
+};
+
+// The documented controller (docs/numerics.md, "Integration"), written out here with pow and the published
+// constants: safety 0.9, growth ≤ 5, shrink ≥ 0.2, error exponent −1/8, first step period/steps_per_period,
+// no step beyond max_step_periods·period, the last step landing on t_end. Only the stepper's attempt is shared.
+ReferenceRun reference_controller(const VanDerPol& system, const SolverSettings& settings, double period,
+                                  double t_end) {
+  Dop853<VanDerPol> stepper;
+  ReferenceRun run;
+  double t = 0.0, h = period / settings.steps_per_period;
+  const double max_step = settings.max_step_periods * period;
+  stepper.begin(system, t, Eigen::Vector2d(2.0, 0.0), 0u);
+  while (t < t_end) {
+    const bool last = t + h >= t_end - 1e-9 * (period / settings.steps_per_period);
+    const double step = last ? t_end - t : h;
+    const double error = stepper.attempt(system, step, 0u, settings.rtol, settings.atol);
+    const double factor = 0.9 * std::pow(error, -1.0 / 8.0);
+    if (error > 1.0) {
+      run.shrunk_at_limit += factor < 0.2;
+      h = step * std::max(0.2, factor);
+      ++run.rejected;
+      continue;
+    }
+    stepper.accept();
+    t = last ? t_end : t + step;
+    run.ends.push_back(t);
+    if (last) break;
+    run.grown_at_limit += factor > 5.0 && 5.0 * step < max_step;
+    h = std::min(max_step, step * std::min(5.0, factor));
+  }
+  return run;
+}
+
+// The integrator's accepted steps against the reference's, to 6 digits: err^(−1/8) is three square roots in the
+// stepper and pow here, and their last-digit difference grows along the ~120 steps and ~38 rejections (measured:
+// 1.5e-8, 3.8e-7 and 3.7e-8 relative for the three runs below); another exponent or safety factor moves the
+// steps by percents.
+ReferenceRun expect_the_reference_steps(int steps_per_period) {
+  const VanDerPol system;
+  SolverSettings settings;
+  settings.rtol = 1e-8;
+  settings.atol = 1e-10;
+  settings.steps_per_period = steps_per_period;  // the first trial step is period / steps_per_period
+  const double period = 2.0, t_end = 16.0;
+  const ReferenceRun reference = reference_controller(system, settings, period, t_end);
+  HybridIntegrator<VanDerPol, Dop853<VanDerPol>> integrator(system, 0.0, Eigen::Vector2d(2.0, 0.0), settings, period);
+  StepLog log;
+  EXPECT_EQ(integrator.advance_to(t_end, log), Outcome::running);
+  EXPECT_GT(reference.ends.size(), 20u);
+  EXPECT_EQ(integrator.stats().rejected, reference.rejected);
+  EXPECT_EQ(log.ends.size(), reference.ends.size());
+  double previous = 0.0, reference_previous = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < std::min(log.ends.size(), reference.ends.size()); ++i) {
+    const double h = log.ends[i] - previous, h_reference = reference.ends[i] - reference_previous;
+    EXPECT_NEAR(h, h_reference, 1e-6 * h_reference) << "step " << i;
+    worst = std::max(worst, std::abs(h - h_reference) / h_reference);
+    previous = log.ends[i];
+    reference_previous = reference.ends[i];
+  }
+  std::printf(
+      "first step 1/%d of the period: %zu accepted steps, %d rejected (%d at the shrink limit), %d grown at "
+      "the limit, largest relative step difference %.2g\n",
+      steps_per_period, log.ends.size(), reference.rejected, reference.shrunk_at_limit, reference.grown_at_limit,
+      worst);
+  return reference;
+}
+
+TEST(Dop853, AcceptedStepsFollowTheDocumentedController) {
+  EXPECT_EQ(step_safety, 0.9);
+  EXPECT_EQ(step_growth_limit, 5.0);
+  EXPECT_EQ(step_shrink_limit, 0.2);
+  EXPECT_EQ(Dop853<VanDerPol>::error_exponent, 1.0 / 8.0);
+  // A first step of 1/50 period: the error controls the steps, with rejections on the relaxation cycle.
+  EXPECT_GT(expect_the_reference_steps(50).rejected, 0);
+  // A tiny first step: the growth limit binds; a first step of a whole period: the shrink limit binds.
+  EXPECT_GT(expect_the_reference_steps(100000).grown_at_limit, 0);
+  EXPECT_GT(expect_the_reference_steps(1).shrunk_at_limit, 0);
+}
+
+// The stepper's err^(−1/8) by square roots is pow(err, −error_exponent), and error_exponent is the inverse of
+// the measured order of the error estimate: halving the step divides the estimate by 2^8.
+TEST(Dop853, StepFactorIsTheInverseOfTheMeasuredOrderOfItsErrorEstimate) {
+  for (double error : {1e-12, 0.01, 0.5, 1.0, 3.0, 1e6})
+    EXPECT_NEAR(Dop853<Oscillator>::step_factor(error), std::pow(error, -1.0 / 8.0),
+                1e-14 * std::pow(error, -1.0 / 8.0))
+        << error;
+  Oscillator system;
+  Dop853<Oscillator> stepper;
+  stepper.begin(system, 0.0, Eigen::Vector2d(1.0, 0.0), 0u);
+  const double coarse = stepper.attempt(system, 0.4, 0u, 1e-16, 1e-6);
+  const double fine = stepper.attempt(system, 0.2, 0u, 1e-16, 1e-6);
+  const double order = std::log2(coarse / fine);
+  EXPECT_NEAR(order, 8.0, 0.25);
+  EXPECT_NEAR(Dop853<Oscillator>::error_exponent * order, 1.0, 0.04);
 }
 
 // A ball thrown along x'' = −x (x > 1/2) that flies free (x'' = 0) once it passes x = 1/2: from (1, 0) it

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "report/status.hpp"
+
 namespace whirl {
 namespace {
 
@@ -135,6 +137,37 @@ TEST(ReportDiff, EachKindChangedAloneIsTheOnlyChangedKind) {
   EXPECT_NE(diff_markdown(d).find("| PD | up | 0.4251 | 0.4301 | +0.0050 | within 0.0100 |"), std::string::npos)
       << diff_markdown(d);
   EXPECT_TRUE(changed_by([](auto& s) { s["controllers"]["pd"]["onset"]["up"] = 0.4130; }, 0.02).empty());
+}
+
+// The documented rule (docs/interfaces.md, --tolerance): T is the largest drift that passes, inclusive, to a
+// relative tolerance_slack. Onsets 0.4251 → 0.4351 differ by 0.01 as printed but by a hair more in binary;
+// a tolerance whose slackened bound is the drift exactly passes, the next smaller one fails.
+TEST(ReportDiff, ADriftEqualToTheTolerancePassesAndTheLeastMoreFails) {
+  nlohmann::json moved = base;
+  moved["controllers"]["pd"]["onset"]["up"] = 0.4351;
+  const double drift = 0.4351 - 0.4251;
+  ASSERT_GT(drift, 0.01);  // the binary drift exceeds the printed tolerance
+  const auto onsets_at = [&](double tolerance) {
+    return diff_reports(side("a", base), side("b", moved), tolerance).kind("onsets")->state();
+  };
+  EXPECT_EQ(onsets_at(0.01), DiffState::within);  // equal as printed: within
+  EXPECT_EQ(onsets_at(0.0099), DiffState::changed);
+  EXPECT_EQ(onsets_at(drift), DiffState::within);  // equal in binary: within
+  // The edge of the slack: the tolerance t with t·(1 + slack) == drift.
+  double edge = drift / (1.0 + tolerance_slack);
+  for (int k = 0; k < 8 && edge * (1.0 + tolerance_slack) != drift; ++k)
+    edge = std::nextafter(edge, edge * (1.0 + tolerance_slack) < drift ? 1.0 : 0.0);
+  ASSERT_EQ(edge * (1.0 + tolerance_slack), drift);
+  EXPECT_EQ(onsets_at(edge), DiffState::within) << "a drift exactly at the slackened tolerance is within";
+  double below = std::nextafter(edge, 0.0);
+  while (below * (1.0 + tolerance_slack) >= drift) below = std::nextafter(below, 0.0);
+  EXPECT_EQ(onsets_at(below), DiffState::changed) << "the least drift beyond it is a change";
+  EXPECT_EQ(onsets_at(0.01 * (1.0 - 1e-6)), DiffState::changed);
+  // The delay and a detail's largest radius are judged by the same rule.
+  nlohmann::json delayed = base;
+  delayed["comparison"]["delay"] = 0.3029 + 0.0100;
+  EXPECT_FALSE(diff_reports(side("a", base), side("b", delayed), 0.01).changed());
+  EXPECT_TRUE(diff_reports(side("a", base), side("b", delayed), 0.0099).changed());
 }
 
 // Fields a band gains later (basin fractions of an attractor census) are compared without new code.

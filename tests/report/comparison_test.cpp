@@ -174,6 +174,51 @@ TEST(Comparison, NoOnsetMeansNoDelayAndSaysSynchronousOverTheSweep) {
       has_sentence(c, "TVS: synchronous over the whole sweep 0.40–0.80, whereas the paper states an onset at 0.70."));
 }
 
+// The documented rule (docs/interfaces.md, comparison.claims): reproduced at ≥ 80% of the grid speeds in the
+// range, partly at ≥ 20%, else not found — both limits inclusive. A claim over 100 grid speeds of which the
+// first `matching` have the claimed class puts the share on each side of each limit.
+Verdict verdict_at(int matching) {
+  Synthetic s = synthetic();
+  ChainResult& up = s.results.controllers[2].chains[0];
+  up.speeds.clear();
+  up.spec.omegas.clear();
+  for (int i = 0; i < 100; ++i) {
+    SpeedResult speed;
+    speed.Omega = 0.40 + i / 250.0;
+    speed.classification.response = synthetic::cls(i < matching ? "period-1" : "quasi-periodic");
+    up.spec.omegas.push_back(speed.Omega);
+    up.speeds.push_back(speed);
+  }
+  s.study.paper.intervals = {{"tvs", 0.40, 0.80, parse_response_class("period-1"), ""}};
+  const Comparison c = compare_with_paper(s.study, s.results);
+  EXPECT_EQ(c.claims.at(0).speeds, 100);
+  EXPECT_DOUBLE_EQ(c.claims.at(0).fraction, matching / 100.0);
+  return c.claims.at(0).verdict;
+}
+
+TEST(Comparison, ClaimIsReproducedFromEightyPercentAndPartlyFromTwentyBothInclusive) {
+  EXPECT_EQ(reproduced_share, 0.8);
+  EXPECT_EQ(partly_reproduced_share, 0.2);
+  EXPECT_EQ(verdict_at(100), Verdict::reproduced);
+  EXPECT_EQ(verdict_at(81), Verdict::reproduced);         // just inside
+  EXPECT_EQ(verdict_at(80), Verdict::reproduced);         // at the limit: inclusive
+  EXPECT_EQ(verdict_at(79), Verdict::partly_reproduced);  // just outside
+  EXPECT_EQ(verdict_at(60), Verdict::partly_reproduced);  // between: a 50% rule would call this reproduced
+  EXPECT_EQ(verdict_at(50), Verdict::partly_reproduced);
+  EXPECT_EQ(verdict_at(21), Verdict::partly_reproduced);
+  EXPECT_EQ(verdict_at(20), Verdict::partly_reproduced);  // at the lower limit: inclusive
+  EXPECT_EQ(verdict_at(19), Verdict::not_found);          // just below it
+  EXPECT_EQ(verdict_at(0), Verdict::not_found);
+}
+
+TEST(Comparison, ClaimVerdictOfAShareIsTheDocumentedRule) {
+  EXPECT_EQ(claim_verdict(0.8, 5), Verdict::reproduced);
+  EXPECT_EQ(claim_verdict(std::nextafter(0.8, 0.0), 5), Verdict::partly_reproduced);
+  EXPECT_EQ(claim_verdict(0.2, 5), Verdict::partly_reproduced);
+  EXPECT_EQ(claim_verdict(std::nextafter(0.2, 0.0), 5), Verdict::not_found);
+  EXPECT_EQ(claim_verdict(1.0, 0), Verdict::not_found);  // no speed to judge
+}
+
 TEST(Comparison, FixedAndSignedFixedRoundToTheGivenDecimals) {
   EXPECT_EQ(fixed(0.42534, 4), "0.4253");
   EXPECT_EQ(fixed(0.5, 0), "0");  // round half to even, as printf does

@@ -99,6 +99,21 @@ TEST(Findings, DelayStatusBoundariesAreOneAndThreeTolerancesInclusive) {
   EXPECT_DOUBLE_EQ(word_findings(f)[0].numbers["difference"].get<double>(), 0.5);
 }
 
+// The finding judges the delay by the check's rule (report/status.hpp): 0.4353 − 0.4253 is 0.01 as printed
+// and a hair more in binary — reproduced, as `--check` passes it; the least bit beyond the slack is partly.
+TEST(Findings, DelayStatusAtTheToleranceAgreesWithTheCheck) {
+  FindingFacts f;
+  f.delay = DelayFact{"PD", "TVS", 0.25, 0.5, 0.4353, std::nullopt, std::nullopt, 0.4253, 0.01};
+  ASSERT_GT(0.4353 - 0.4253, 0.01);
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::reproduced);
+  f.delay->delay = 0.4253 + 0.01 * (1.0 + 1e-6);
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::partly);
+  f.delay->delay = 0.4253 + 0.03 * (1.0 + 1e-10);  // three tolerances, within the slack
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::partly);
+  f.delay->delay = 0.4253 + 0.03 * (1.0 + 1e-6);
+  EXPECT_EQ(word_findings(f)[0].status, FindingStatus::differs);
+}
+
 TEST(Findings, DelaySentenceNamesTheModulatedControllerFirstWithBothOnsets) {
   FindingFacts f;
   f.delay = DelayFact{"PD", "TVS", 0.425, 0.7051, 0.2801, 0.42, 0.70, 0.28, 0.02};

@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -63,6 +64,24 @@ TEST(Status, DifferenceEqualToTheToleranceStillPasses) {
   Comparison cmp;
   cmp.onsets = {onset("pd", 0.43, 0.42)};  // 0.43 − 0.42 is 0.01000000000000001 in binary
   EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::pass);
+}
+
+// The documented rule (docs/interfaces.md): |difference| ≤ T·(1 + tolerance_slack) is within, inclusive.
+TEST(Status, WithinToleranceIsInclusiveToItsSlackAndNotAHairBeyond) {
+  EXPECT_EQ(tolerance_slack, 1e-9);
+  for (double tolerance : {0.01, 0.02, 1e-4, 0.3}) {
+    EXPECT_TRUE(within_tolerance(tolerance, tolerance));
+    EXPECT_TRUE(within_tolerance(-tolerance, tolerance));  // a difference either way
+    const double edge = tolerance * (1.0 + tolerance_slack);
+    EXPECT_TRUE(within_tolerance(edge, tolerance)) << tolerance;
+    EXPECT_FALSE(within_tolerance(std::nextafter(edge, 1.0), tolerance)) << tolerance;
+    EXPECT_FALSE(within_tolerance(tolerance * (1.0 + 1e-6), tolerance));
+  }
+  Comparison cmp;
+  cmp.onsets = {onset("pd", 0.4351, 0.4251)};  // 0.010000000000000009 in binary: within 0.01
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::pass);
+  cmp.onsets = {onset("pd", 0.4352, 0.4251)};
+  EXPECT_EQ(assess_claims(study_with_tolerances(0.01, 0.02), cmp).overall, CheckStatus::fail);
 }
 
 TEST(Status, MissingOnsetOrDelayFailsAgainstAClaimedOne) {

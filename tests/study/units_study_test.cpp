@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "study/study.hpp"
+#include "study/units_reader.hpp"
 #include "study_file.hpp"
 
 namespace whirl {
@@ -55,6 +57,23 @@ TEST_F(UnitsStudy, InconsistentKmAndOmegaNAreRefused) {
   const std::string e = error_of("[units]\ng0 = 0.5e-3\nm = 10\ni_b = 2\nKm = 7.8125e-6\nomega_n = 317\n");
   EXPECT_NE(e.find("FILE:10:11: units.omega_n must agree with units.Km"), std::string::npos) << e;
   EXPECT_NE(e.find("316.22776601683"), std::string::npos) << e;
+}
+
+// The cross-check on each side of its limit (units_agreement, 1e-6 relative in omega_n², inclusive):
+// ω_n² = 1e5 from Km; an omega_n whose square is off by 0.9e-6 passes, by 1.1e-6 is refused.
+TEST_F(UnitsStudy, KmAndOmegaNAgreeToOnePartInAMillionOfOmegaNSquared) {
+  EXPECT_EQ(units_agreement, 1e-6);
+  const auto with_omega_n = [](double relative) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", std::sqrt(1e5 * (1.0 + relative)));
+    return std::string("[units]\ng0 = 0.5e-3\nm = 10\ni_b = 2\nKm = 7.8125e-6\nomega_n = ") + text + "\n";
+  };
+  for (double relative : {0.0, 0.9e-6, -0.9e-6}) EXPECT_NO_THROW(load(with_omega_n(relative))) << relative;
+  for (double relative : {1.1e-6, -1.1e-6}) {
+    const std::string e = error_of(with_omega_n(relative));
+    EXPECT_NE(e.find("units.omega_n must agree with units.Km"), std::string::npos) << relative << ": " << e;
+    EXPECT_NE(e.find("in omega_n² > 1e-06"), std::string::npos) << e;
+  }
 }
 
 TEST_F(UnitsStudy, PartialTableNamesTheMissingKeys) {
