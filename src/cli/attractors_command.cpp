@@ -18,6 +18,7 @@
 #include "render/output_file.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
+#include "study/study_schema.hpp"
 
 namespace whirl::cli {
 
@@ -37,7 +38,7 @@ std::optional<std::vector<double>> census_speeds(const std::string& text, std::s
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !(std::isfinite(omega) && omega >= 1e-3 && omega <= 1e3)) {
+  if (used != text.size() || option_problem("--omega", omega)) {
     error = "--omega must be a speed W in [0.001, 1000] or FROM:TO:COUNT (got " + text + ")";
     return std::nullopt;
   }
@@ -61,8 +62,8 @@ int run_attractors_command(const AttractorsOptions& options) {
   }
   CensusSettings settings = study.attractors.census;
   if (options.starts) {
-    if (*options.starts < 1 || *options.starts > CensusSettings::max_starts) {
-      std::cerr << "--starts must be in [1, " << CensusSettings::max_starts << "] (got " << *options.starts << ")\n";
+    if (const auto problem = option_problem("--starts", *options.starts)) {
+      std::cerr << *problem << '\n';
       return 2;
     }
     settings.starts = *options.starts;

@@ -9,6 +9,7 @@
 #include "output/report_diff.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/output_file.hpp"
+#include "study/study_schema.hpp"
 
 namespace whirl::cli {
 
@@ -74,7 +75,7 @@ void write_outputs(const fs::path& dir, const ReportDiff& diff, const ReportSide
 }  // namespace
 
 int run_diff_command(const DiffOptions& options) {
-  if (options.tolerance && !(std::isfinite(*options.tolerance) && *options.tolerance > 0.0)) {
+  if (options.tolerance && option_problem("--tolerance", *options.tolerance)) {
     std::cerr << "--tolerance must be a finite number > 0 (got " << *options.tolerance << ")\n";
     return 2;
   }

@@ -16,6 +16,7 @@
 #include <sstream>
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
+#include "study/study_schema.hpp"
 
 namespace whirl::cli {
 
@@ -63,7 +64,7 @@ int run_drop_command(const DropOptions& options) {
   }
   const DropSpec spec = study.drop.value_or(DropSpec{});
   const double omega = options.omega.value_or(spec.omega);
-  if (!(std::isfinite(omega) && omega >= 1e-3 && omega <= 1e3)) {
+  if (option_problem("--omega", omega)) {
     std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << omega << ")\n";
     return 2;
   }

@@ -11,6 +11,28 @@
 #include "output/publish.hpp"
 #include "pipeline/map_ranks.hpp"
 #include "study/study.hpp"
+#include "study/study_schema.hpp"
+
+namespace {
+
+// A numeric option checked against its range in the schema (docs/study.md, "Command-line options").
+CLI::Validator in_schema(const std::string& option) {
+  return CLI::Validator(
+      [option](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double value = 0.0;
+        try {
+          value = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size()) return option + " must be a number (got " + text + ")";
+        return whirl::option_problem(option, value).value_or("");
+      },
+      "", option);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace whirl::cli;
@@ -39,7 +61,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--omega", sweep.omega, help::omega_range_option);
   sweep_cmd->add_option("--direction", sweep.direction, help::direction_option);
   sweep_cmd->add_option("--format", sweep.format, help::sweep_format_option)->check(CLI::IsMember({"json", "csv"}));
-  sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
+  sweep_cmd->add_option("--jobs", sweep.jobs, help::jobs_option)->check(in_schema("--jobs"));
   sweep_cmd->add_option("--set", sweep.overrides, help::set_option);
 
   RunupOptions runup;
@@ -51,8 +73,9 @@ int main(int argc, char** argv) {
   runup_cmd->add_option("--rate", runup.rate, help::rate_option);
   runup_cmd->add_option("--format", runup.format, help::runup_format_option)->check(CLI::IsMember({"json", "csv"}));
   runup_cmd->add_option("--samples-per-period", runup.samples_per_period, help::samples_option)
-      ->check(CLI::Range(1, 1024));
-  runup_cmd->add_option("--branch-speeds", runup.branch_speeds, help::branch_option)->check(CLI::Range(0, 1000));
+      ->check(in_schema("--samples-per-period"));
+  runup_cmd->add_option("--branch-speeds", runup.branch_speeds, help::branch_option)
+      ->check(in_schema("--branch-speeds"));
   runup_cmd->add_option("--out", runup.out, help::runup_out_option);
   runup_cmd->add_flag("--force", runup.force, help::force_option);
   runup_cmd->add_option("--set", runup.overrides, help::set_option);
@@ -77,7 +100,7 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--omega", map.omega, help::omega_range_option);
   map_cmd->add_option("--direction", map.direction, help::direction_option);
   map_cmd->add_option("--format", map.format, help::map_format_option)->check(CLI::IsMember({"json", "csv"}));
-  map_cmd->add_option("--jobs", map.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
+  map_cmd->add_option("--jobs", map.jobs, help::jobs_option)->check(in_schema("--jobs"));
   map_cmd->add_option("--out", map.out, help::map_out_option);
   map_cmd->add_flag("--force", map.force, help::force_option);
   map_cmd->add_option("--set", map.overrides, help::set_option);
@@ -91,7 +114,7 @@ int main(int argc, char** argv) {
   attractors_cmd->add_option("--starts", attractors.starts, help::census_starts_option);
   attractors_cmd->add_option("--format", attractors.format, help::census_format_option)
       ->check(CLI::IsMember({"json", "csv"}));
-  attractors_cmd->add_option("--jobs", attractors.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
+  attractors_cmd->add_option("--jobs", attractors.jobs, help::jobs_option)->check(in_schema("--jobs"));
   attractors_cmd->add_option("--out", attractors.out, help::census_out_option);
   attractors_cmd->add_flag("--force", attractors.force, help::force_option);
   attractors_cmd->add_option("--set", attractors.overrides, help::set_option);
@@ -101,7 +124,7 @@ int main(int argc, char** argv) {
       app.add_subcommand("report", "Run a study and write its HTML report, handout, summary and data");
   report_cmd->add_option("study", report.study, help::study_option)->required();
   report_cmd->add_option("--out", report.out, help::out_option);
-  report_cmd->add_option("--jobs", report.jobs, help::jobs_option)->check(CLI::Range(0, 1024));
+  report_cmd->add_option("--jobs", report.jobs, help::jobs_option)->check(in_schema("--jobs"));
   report_cmd->add_flag("--no-cache", report.no_cache, "Recompute every result instead of reusing the cache");
   report_cmd->add_option("--templates", report.templates, help::templates_option);
   report_cmd->add_flag("--force", report.force, help::force_option);

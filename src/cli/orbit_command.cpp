@@ -12,6 +12,7 @@
 #include "pipeline/work_estimate.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
+#include "study/study_schema.hpp"
 
 namespace whirl::cli {
 
@@ -36,7 +37,7 @@ int run_orbit_command(const OrbitOptions& options) {
     std::cerr << options.study << ": --controller " << options.controller << " is not a controller of the study\n";
     return 2;
   }
-  if (!(std::isfinite(options.omega) && options.omega >= 1e-3 && options.omega <= 1e3)) {
+  if (option_problem("--omega", options.omega)) {
     std::cerr << "--omega must be in [0.001, 1000], the speed ratios a run can resolve (got " << options.omega << ")\n";
     return 2;
   }

@@ -16,6 +16,7 @@
 #include "render/output_file.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
+#include "study/study_schema.hpp"
 
 namespace whirl::cli {
 
@@ -36,7 +37,7 @@ bool parse_speeds(const std::string& text, double& from, double& to, std::string
   } catch (const std::exception&) {
     return false;
   }
-  if (!(from >= 1e-3 && from <= 1e3 && to >= 1e-3 && to <= 1e3)) return false;
+  if (option_problem("--omega", from) || option_problem("--omega", to)) return false;
   if (const auto problem = ramp_ends_problem(from, to)) {
     error = "--omega TO must be " + *problem + " (got " + text + ")";
     return false;

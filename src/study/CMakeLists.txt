@@ -4,7 +4,9 @@ add_library(whirl_study STATIC
   toml_reader.cpp
   overrides.cpp
   study.cpp
-  key_ranges.cpp
+  study_schema.cpp
+  schema_reader.cpp
+  study_reference.cpp
   units_reader.cpp
   run_settings.cpp
   transient_spec.cpp

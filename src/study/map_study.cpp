@@ -6,24 +6,18 @@
 
 #include "base/number_text.hpp"
 #include "study/run_settings.hpp"
+#include "study/study_schema.hpp"
 
 namespace whirl {
 
 namespace {
 
-// The keys a map may vary: every number that changes a chain's result.
-constexpr std::string_view model_keys[] = {"U", "Kc", "mu", "clearance", "alpha", "W"};
-constexpr std::string_view gain_keys[] = {"p", "d", "P1", "P2"};
-constexpr std::string_view simulation_keys[] = {"section_phase", "transient_periods", "min_transient_periods",
-                                                "settle_tol",    "tolerance",         "steps_per_period"};
-constexpr const char* key_rule =
-    "a numeric model, controller or simulation key: model.U, model.Kc, model.mu, model.clearance, model.alpha, "
-    "model.W, model.saturation.i_max, controller.NAME.p|d|P1|P2, simulation.section_phase|transient_periods|"
-    "min_transient_periods|settle_tol|tolerance|steps_per_period";
-
-template <std::size_t N>
-bool one_of(std::string_view s, const std::string_view (&options)[N]) {
-  return std::find(std::begin(options), std::end(options), s) != std::end(options);
+// The keys a map may vary (the schema's mappable keys: every number that changes a chain's result), in words.
+std::string key_rule() {
+  std::vector<std::string> names;
+  for (const StudyKey& k : study_keys())
+    if (k.mappable) names.emplace_back(k.key);
+  return "a numeric model, controller or simulation key: " + toml_reader::join(names, ", ");
 }
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -46,16 +40,11 @@ std::string value_text(double v) {
 void check_key(const std::string& key, const std::string& controller, const std::string& where) {
   const std::vector<std::string> parts = split(key, '.');
   const auto refuse = [&](const std::string& why) { throw StudyError(where, key, why); };
-  if (parts.size() == 2 && parts[0] == "model" && one_of(parts[1], model_keys)) return;
-  if (parts.size() == 3 && parts[0] == "model" && parts[1] == "saturation" && parts[2] == "i_max") return;
-  if (parts.size() == 2 && parts[0] == "simulation" && one_of(parts[1], simulation_keys)) return;
-  if (parts.size() == 3 && parts[0] == "controller") {
-    if (parts[1] != controller)
-      refuse("--param " + key + " is a key of controller " + parts[1] + ", not of the mapped controller " + controller +
-             " (use controller." + controller + "." + parts[2] + ")");
-    if (one_of(parts[2], gain_keys)) return;
-  }
-  refuse("--param KEY must be " + std::string(key_rule) + " (got " + key + ")");
+  if (parts.size() == 3 && parts[0] == "controller" && parts[1] != controller)
+    refuse("--param " + key + " is a key of controller " + parts[1] + ", not of the mapped controller " + controller +
+           " (use controller." + controller + "." + parts[2] + ")");
+  if (const StudyKey* k = find_study_key(key); k && k->mappable && key.find('[') == std::string::npos) return;
+  refuse("--param KEY must be " + key_rule() + " (got " + key + ")");
 }
 
 // A grid range of the map, or a StudyError naming `option` (e.g. "--omega", "--param controller.tvs.P2").

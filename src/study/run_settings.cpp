@@ -1,4 +1,5 @@
 #include "study/run_settings.hpp"
+#include "study/study_schema.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -96,7 +97,7 @@ std::optional<GridRange> parse_grid_range(const std::string& text, const std::st
 
 std::optional<GridRange> parse_omega_range(const std::string& text, std::string& error) {
   const std::optional<GridRange> omega = parse_grid_range(text, "--omega", 100000, error);
-  if (omega && !(omega->from >= 1e-3 && omega->to <= 1e3)) {
+  if (const auto& r = option_key("--omega").range; omega && !(r.contains(omega->from) && r.contains(omega->to))) {
     error = "--omega needs 0.001 ≤ FROM < TO ≤ 1000, the speed ratios a run can resolve (got " + text + ")";
     return std::nullopt;
   }

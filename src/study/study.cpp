@@ -13,9 +13,9 @@
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
-#include "study/key_ranges.hpp"
 #include "study/overrides.hpp"
 #include "study/run_settings.hpp"
+#include "study/schema_reader.hpp"
 #include "study/toml_reader.hpp"
 #include "study/transient_study.hpp"
 #include "study/units_reader.hpp"
@@ -31,14 +31,6 @@ constexpr int max_periods = 1000000;      // transient periods
 constexpr int max_points = 100000;        // section points per speed
 constexpr int max_sweep_speeds = 100000;  // sweep.count
 constexpr std::size_t max_controller_name = 64;
-
-// Speed ratios Ω a run can resolve: below 1e-3 a forcing period spans thousands of natural periods, above 1e3
-// the rotor barely responds; either way the integrator's work per period explodes.
-const Range speed_range{1e-3, 1e3, false, false};
-// A key's range from the one table (study/key_ranges.hpp), as a Range or as integer bounds.
-const Range& range_of(std::string_view key) { return key_range(key).range; }
-int low(std::string_view key) { return static_cast<int>(key_range(key).range.lo); }
-int high(std::string_view key) { return static_cast<int>(key_range(key).range.hi); }
 
 // validate() names keys as model.X / controller.X; point at the study key and its value.
 [[noreturn]] void report_parameter_error(const Section& top, const ParameterError& e, const std::string& controller,
@@ -76,19 +68,19 @@ std::string read_file(const std::filesystem::path& path) {
 
 void read_model(const Section& top, Study& study) {
   const Section m = top.sub("model");
-  m.allow({"U", "Kc", "mu", "clearance", "alpha", "W", "saturation"});
+  schema::allow(m);
   RotorParams& r = study.rotor;
   const RotorParams defaults;
-  r.U = m.number("U", defaults.U);
-  r.Kc = m.number("Kc", defaults.Kc);
-  r.mu = m.number("mu", defaults.mu);
-  r.clearance = m.number("clearance", defaults.clearance);
-  r.alpha = m.number("alpha", defaults.alpha);
-  r.W = m.number("W", defaults.W);
+  r.U = schema::number(m, "U", defaults.U);
+  r.Kc = schema::number(m, "Kc", defaults.Kc);
+  r.mu = schema::number(m, "mu", defaults.mu);
+  r.clearance = schema::number(m, "clearance", defaults.clearance);
+  r.alpha = schema::number(m, "alpha", defaults.alpha);
+  r.W = schema::number(m, "W", defaults.W);
   const Section s = m.sub("saturation");
-  s.allow({"enabled", "i_max"});
-  r.saturation.enabled = s.boolean("enabled", defaults.saturation.enabled);
-  r.saturation.i_max = s.number("i_max", defaults.saturation.i_max);
+  schema::allow(s);
+  r.saturation.enabled = schema::boolean(s, "enabled", defaults.saturation.enabled);
+  r.saturation.i_max = schema::number(s, "i_max", defaults.saturation.i_max);
   try {
     validate(r);
   } catch (const ParameterError& e) {
@@ -109,7 +101,7 @@ void read_controllers(const Section& top, Study& study) {
       throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), all.file()), key, *problem);
     if (!v.is_table()) all.fail_value(&v, key, "a table");
     const Section c(all.file(), v.as_table(), &v, key);
-    c.allow({"kind", "label", "calibrated", "p", "d", "P1", "P2"});
+    schema::allow(c);
     if (!c.has("kind")) c.fail_missing("kind", "\"pd\" or \"tvs\"");
     ControllerSpec spec;
     spec.name = name;
@@ -122,14 +114,14 @@ void read_controllers(const Section& top, Study& study) {
         c.fail(c.node(gain), c.key(gain), c.key(gain) + " does not belong to this controller (" + takes + ")");
     spec.gains.kind = pd ? ControllerKind::pd : ControllerKind::tvs;
     if (pd) {
-      spec.gains.p = c.required_number("p", takes);
+      spec.gains.p = schema::required_number(c, "p", takes);
     } else {
-      spec.gains.P1 = c.required_number("P1", takes);
-      spec.gains.P2 = c.required_number("P2", takes);
+      spec.gains.P1 = schema::required_number(c, "P1", takes);
+      spec.gains.P2 = schema::required_number(c, "P2", takes);
     }
-    spec.gains.d = c.required_number("d", takes);
+    spec.gains.d = schema::required_number(c, "d", takes);
     spec.label = c.string("label", upper(name), true);
-    spec.calibrated = c.boolean("calibrated", true);
+    spec.calibrated = schema::boolean(c, "calibrated", true);
     try {
       validate(study.rotor, spec.gains);
     } catch (const ParameterError& e) {
@@ -164,28 +156,20 @@ void read_controllers(const Section& top, Study& study) {
 
 void read_simulation(const Section& top, Study& study) {
   const Section s = top.sub("simulation");
-  s.allow({"initial_state", "section_phase", "transient_periods", "min_transient_periods", "settle_tol",
-           "settle_cloud_tol", "section_points", "samples_per_period", "tolerance", "method", "steps_per_period",
-           "step_budget", "restart"});
+  schema::allow(s);
   SimulationSettings& sim = study.simulation;
   if (const toml::array* a = s.array("initial_state", "an array of 4 numbers [x, y, x', y']")) {
     if (a->size() != 4)
       s.fail_value(s.node("initial_state"), s.key("initial_state"), "an array of 4 numbers [x, y, x', y']");
     for (std::size_t i = 0; i < 4; ++i) {
-      // x and y must start inside the magnet gap (|x|, |y| < 1); the velocities within |v| ≤ 100 (in units
-      // of g0·ω_n: a hundred gaps per radian of the natural frequency, far beyond any rotor's whirl).
-      const Range range = i < 2 ? Range{-1.0, 1.0, true, true} : range_of("simulation.initial_state.velocity");
+      // x and y inside the magnet gap, the velocities within the schema's bound.
       sim.initial_state[static_cast<Eigen::Index>(i)] =
-          s.to_number(a->get(i), s.key("initial_state") + "[" + std::to_string(i) + "]", range);
+          schema::to_number(s, a->get(i), s.key("initial_state") + "[" + std::to_string(i) + "]");
     }
   }
-  // A phase of the forcing, in radians: one turn either way names every section.
-  sim.section_phase = s.number("section_phase", sim.section_phase, range_of("simulation.section_phase"));
-  sim.transient_periods = s.integer("transient_periods", sim.transient_periods, low("simulation.transient_periods"),
-                                    high("simulation.transient_periods"));
-  sim.min_transient_periods =
-      s.integer("min_transient_periods", sim.min_transient_periods, low("simulation.min_transient_periods"),
-                high("simulation.min_transient_periods"));
+  sim.section_phase = schema::number(s, "section_phase", sim.section_phase);
+  sim.transient_periods = schema::integer(s, "transient_periods", sim.transient_periods);
+  sim.min_transient_periods = schema::integer(s, "min_transient_periods", sim.min_transient_periods);
   if (sim.min_transient_periods > sim.transient_periods) {
     const bool cap_given = s.has("transient_periods") && !s.has("min_transient_periods");
     const std::string key = s.key(cap_given ? "transient_periods" : "min_transient_periods");
@@ -194,60 +178,55 @@ void read_simulation(const Section& top, Study& study) {
                   : "≤ simulation.transient_periods = " + std::to_string(sim.transient_periods);
     s.fail_value(s.node(cap_given ? "transient_periods" : "min_transient_periods"), key, requirement);
   }
-  sim.settle_tol = s.number("settle_tol", sim.settle_tol, range_of("simulation.settle_tol"));
+  sim.settle_tol = schema::number(s, "settle_tol", sim.settle_tol);
   // 0 turns the cloud settle test off; at 0.1 and above the two windows' statistics would pass on noise.
-  sim.settle_cloud_tol = s.number("settle_cloud_tol", sim.settle_cloud_tol, range_of("simulation.settle_cloud_tol"));
-  sim.section_points = s.integer("section_points", sim.section_points, low("simulation.section_points"),
-                                 high("simulation.section_points"));
-  sim.samples_per_period = s.integer("samples_per_period", sim.samples_per_period, low("simulation.samples_per_period"),
-                                     high("simulation.samples_per_period"));
+  sim.settle_cloud_tol = schema::number(s, "settle_cloud_tol", sim.settle_cloud_tol);
+  sim.section_points = schema::integer(s, "section_points", sim.section_points);
+  sim.samples_per_period = schema::integer(s, "samples_per_period", sim.samples_per_period);
   // Below 1e-13 the error target is under double rounding of the state: the step size collapses.
-  const double tolerance = s.number("tolerance", sim.solver.rtol, range_of("simulation.tolerance"));
+  const double tolerance = schema::number(s, "tolerance", sim.solver.rtol);
   sim.solver.rtol = tolerance;
   sim.solver.atol = tolerance / 100.0;
-  const std::string method = s.choice("method", to_string(sim.solver.method), {"dopri5", "dop853", "rk4"});
+  const std::string method = schema::choice(s, "method", to_string(sim.solver.method));
   sim.solver.method = method == "rk4" ? Method::rk4 : method == "dop853" ? Method::dop853 : Method::dopri5;
-  sim.solver.steps_per_period = s.integer("steps_per_period", sim.solver.steps_per_period,
-                                          low("simulation.steps_per_period"), high("simulation.steps_per_period"));
-  sim.solver.step_budget = s.integer("step_budget", static_cast<int>(sim.solver.step_budget),
-                                     low("simulation.step_budget"), high("simulation.step_budget"));
-  study.restart = s.choice("restart", "continue", {"continue", "rest"}) == "rest" ? ChainStart::initial_state
-                                                                                  : ChainStart::continuation;
+  sim.solver.steps_per_period = schema::integer(s, "steps_per_period", sim.solver.steps_per_period);
+  sim.solver.step_budget = schema::integer(s, "step_budget", static_cast<int>(sim.solver.step_budget));
+  study.restart =
+      schema::choice(s, "restart", "continue") == "rest" ? ChainStart::initial_state : ChainStart::continuation;
 }
 
 void read_sweep(const Section& top, Study& study) {
   const Section s = top.sub("sweep");
-  s.allow({"from", "to", "count", "directions", "section_points", "onset_tol"});
+  schema::allow(s);
   SweepSpec& sw = study.sweep;
-  sw.from = s.number("from", sw.from, range_of("sweep.from"));
-  sw.to = s.number("to", sw.to, range_of("sweep.to"));
+  sw.from = schema::number(s, "from", sw.from);
+  sw.to = schema::number(s, "to", sw.to);
   if (!(sw.to > sw.from)) {
     if (s.has("to")) s.fail_value(s.node("to"), s.key("to"), "> sweep.from = " + round_trip_text(sw.from));
     s.fail_value(s.node("from"), s.key("from"), "< sweep.to = " + round_trip_text(sw.to));
   }
-  sw.count = s.integer("count", sw.count, low("sweep.count"), high("sweep.count"));
-  const std::vector<std::string> names = s.choices("directions", direction_names(sw.directions), {"up", "down"}, true);
+  sw.count = schema::integer(s, "count", sw.count);
+  const std::vector<std::string> names = schema::choices(s, "directions", direction_names(sw.directions), true);
   sw.directions.clear();
   for (const std::string& name : names) {
     const std::optional<Direction> d = direction_named(name);
     WHIRL_ASSERT(d, "choices() admits only up and down");
     sw.directions.push_back(*d);
   }
-  sw.section_points = s.integer("section_points", study.simulation.section_points, low("sweep.section_points"),
-                                high("sweep.section_points"));
+  sw.section_points = schema::integer(s, "section_points", study.simulation.section_points);
   // Below 1e-9 in Ω the bisection resolves nothing a sweep can tell apart (its classes change by the
   // transient, not by 1e-9 of speed), and near 1e-16 its ends become adjacent doubles.
-  sw.onset_tol = s.number("onset_tol", sw.onset_tol, range_of("sweep.onset_tol"));
+  sw.onset_tol = schema::number(s, "onset_tol", sw.onset_tol);
 }
 
 void read_detail(const Section& top, Study& study) {
   const Section s = top.sub("detail");
-  s.allow({"speeds", "reasons", "spectrum_periods"});
+  schema::allow(s);
   if (const toml::array* a = s.array("speeds", "an array of speeds Ω > 0")) {
     study.detail.speeds.clear();
     for (std::size_t i = 0; i < a->size(); ++i) {
       const std::string key = s.key("speeds") + "[" + std::to_string(i) + "]";
-      const double omega = s.to_number(a->get(i), key, speed_range);
+      const double omega = schema::to_number(s, a->get(i), key);
       if (std::find(study.detail.speeds.begin(), study.detail.speeds.end(), omega) != study.detail.speeds.end())
         s.fail_value(a->get(i), key, "distinct from the speeds before it");
       study.detail.speeds.push_back(omega);
@@ -262,8 +241,7 @@ void read_detail(const Section& top, Study& study) {
     for (std::size_t i = 0; i < a->size(); ++i)
       study.detail.reasons.push_back(s.to_string(a->get(i), s.key("reasons") + "[" + std::to_string(i) + "]", false));
   }
-  study.detail.spectrum_periods = s.integer("spectrum_periods", study.detail.spectrum_periods,
-                                            low("detail.spectrum_periods"), high("detail.spectrum_periods"));
+  study.detail.spectrum_periods = schema::integer(s, "spectrum_periods", study.detail.spectrum_periods);
 }
 
 // Raster figures must fit Cairo's image surfaces (32767 pixels a side) and memory: checked before any
@@ -311,27 +289,24 @@ std::vector<FigureKind> figure_kinds_named(const std::vector<std::string>& names
 
 void read_figures(const Section& top, Study& study) {
   const Section s = top.sub("figures");
-  s.allow({"preset", "size", "dpi", "font", "formats", "include", "cascade_speeds", "windows", "poincare_plane",
-           "paper_set"});
+  schema::allow(s);
   FigureSpec& f = study.figures;
   const std::string size = "an array of 2 integers [width, height] in points";
   if (const toml::array* a = s.array("size", size)) {
     if (a->size() != 2) s.fail_value(s.node("size"), s.key("size"), size);
-    f.width_pt = s.to_integer(a->get(0), s.key("size") + "[0]", 100, 2000);
-    f.height_pt = s.to_integer(a->get(1), s.key("size") + "[1]", 80, 2000);
+    f.width_pt = schema::to_integer(s, a->get(0), s.key("size") + "[0]");
+    f.height_pt = schema::to_integer(s, a->get(1), s.key("size") + "[1]");
   }
-  const std::optional<Preset> preset =
-      preset_from_name(s.choice("preset", "screen", {"screen", "journal-column", "journal-page"}));
+  const std::optional<Preset> preset = preset_from_name(schema::choice(s, "preset", "screen"));
   WHIRL_ASSERT(preset, "choice() admits only the preset names");
   f.preset = *preset;
-  f.dpi = s.integer("dpi", f.dpi, low("figures.dpi"), high("figures.dpi"));
+  f.dpi = schema::integer(s, "dpi", f.dpi);
   f.font = s.string("font", f.font, true);
-  f.formats = s.choices("formats", f.formats, {"png", "svg", "pdf"}, true);
+  f.formats = schema::choices(s, "formats", f.formats, true);
   const std::vector<std::string> includable = kind_names(figure_kinds);
   f.include = figure_kinds_named(s.choices("include", kind_names(f.include), kind_name_views(includable), false));
-  f.cascade_speeds =
-      s.integer("cascade_speeds", f.cascade_speeds, low("figures.cascade_speeds"), high("figures.cascade_speeds"));
-  const std::string plane = s.choice("poincare_plane", "x-y", {"x-y", "x-xdot", "both"});
+  f.cascade_speeds = schema::integer(s, "cascade_speeds", f.cascade_speeds);
+  const std::string plane = schema::choice(s, "poincare_plane", "x-y");
   f.poincare_plane = plane == "x-xdot" ? PoincarePlane::x_xdot
                      : plane == "both" ? PoincarePlane::both
                                        : PoincarePlane::x_y;
@@ -348,7 +323,7 @@ void read_figures(const Section& top, Study& study) {
       f.windows.push_back({from, to});
     }
   }
-  f.paper_set = s.boolean("paper_set", f.paper_set);
+  f.paper_set = schema::boolean(s, "paper_set", f.paper_set);
   check_pixel_size(s, study);
 }
 
@@ -370,16 +345,16 @@ void check_paper_set(const Section& top, const Study& study) {
 
 void read_stability(const Section& top, Study& study) {
   const Section s = top.sub("stability");
-  s.allow({"mathieu_P2_max", "mathieu_grid", "floquet"});
+  schema::allow(s);
   StabilitySpec& st = study.stability;
-  st.mathieu_P2_max = s.number("mathieu_P2_max", st.mathieu_P2_max, range_of("stability.mathieu_P2_max"));
+  st.mathieu_P2_max = schema::number(s, "mathieu_P2_max", st.mathieu_P2_max);
   const std::string grid = "an array of 2 integers [nOmega, nP2]";
   if (const toml::array* a = s.array("mathieu_grid", grid)) {
     if (a->size() != 2) s.fail_value(s.node("mathieu_grid"), s.key("mathieu_grid"), grid);
-    st.mathieu_omega_count = s.to_integer(a->get(0), s.key("mathieu_grid") + "[0]", 2, 2000);
-    st.mathieu_P2_count = s.to_integer(a->get(1), s.key("mathieu_grid") + "[1]", 2, 2000);
+    st.mathieu_omega_count = schema::to_integer(s, a->get(0), s.key("mathieu_grid") + "[0]");
+    st.mathieu_P2_count = schema::to_integer(s, a->get(1), s.key("mathieu_grid") + "[1]");
   }
-  st.floquet = s.boolean("floquet", st.floquet);
+  st.floquet = schema::boolean(s, "floquet", st.floquet);
 }
 
 // The classes a paper states: "period-n" (n ≥ 1, "synchronous" is period-1) and the named classes.
@@ -414,7 +389,7 @@ std::string read_controller_name(const Section& t, const Study& study, const std
 }
 
 PaperFigure read_paper_figure(const Section& t, const Study& study, const std::string& known) {
-  t.allow({"number", "shows", "controller", "omega", "class", "caption"});
+  schema::allow(t);
   const std::string why = "a paper figure needs number, shows and controller";
   PaperFigure figure;
   figure.number = t.required_string("number", why);
@@ -422,8 +397,7 @@ PaperFigure read_paper_figure(const Section& t, const Study& study, const std::s
     if (before.number == figure.number)
       t.fail_value(t.node("number"), t.key("number"), "distinct from the figures before it");
   if (!t.has("shows")) t.fail_missing("shows", why);
-  const std::string shows =
-      t.to_choice(t.node("shows"), t.key("shows"), {"bifurcation", "orbit", "spectrum", "poincare"});
+  const std::string shows = schema::to_choice(t, t.node("shows"), t.key("shows"));
   figure.shows = shows == "orbit"      ? PaperFigureShows::orbit
                  : shows == "spectrum" ? PaperFigureShows::spectrum
                  : shows == "poincare" ? PaperFigureShows::poincare
@@ -431,7 +405,7 @@ PaperFigure read_paper_figure(const Section& t, const Study& study, const std::s
   figure.controller = read_controller_name(t, study, why, known);
   if (figure.shows != PaperFigureShows::bifurcation) {
     if (!t.has("omega")) t.fail_missing("omega", "an " + shows + " figure is at one speed, one of detail.speeds");
-    const double omega = t.to_number(t.node("omega"), t.key("omega"), above(0.0));
+    const double omega = schema::to_number(t, t.node("omega"), t.key("omega"));
     if (std::find(study.detail.speeds.begin(), study.detail.speeds.end(), omega) == study.detail.speeds.end())
       t.fail_value(t.node("omega"), t.key("omega"), "one of detail.speeds");
     figure.omega = omega;
@@ -445,11 +419,11 @@ PaperFigure read_paper_figure(const Section& t, const Study& study, const std::s
 }
 
 PaperInterval read_paper_interval(const Section& t, const Study& study, const std::string& known) {
-  t.allow({"controller", "from", "to", "class", "source"});
+  schema::allow(t);
   const std::string why = "an interval needs controller, from, to and class";
   PaperInterval interval;
   interval.controller = read_controller_name(t, study, why, known);
-  interval.from = t.required_number("from", why, at_least(0.0));
+  interval.from = schema::required_number(t, "from", why);
   interval.to = t.required_number("to", why, above(interval.from));
   if (!t.has("class")) t.fail_missing("class", why);
   interval.cls = read_paper_class(t);
@@ -461,7 +435,7 @@ PaperInterval read_paper_interval(const Section& t, const Study& study, const st
 void read_expected_failures(const Section& s, Study& study) {
   const std::vector<std::string> ids = paper_check_ids(study);
   s.for_each_table("expected_failures", "an array of tables {id = \"…\", reason = \"…\"}", [&](const Section& t) {
-    t.allow({"id", "reason"});
+    schema::allow(t);
     const std::string why = "an expected failure needs id (a check of the study's claims) and reason";
     ExpectedFailure expected;
     expected.id = t.required_string("id", why);
@@ -476,11 +450,9 @@ void read_expected_failures(const Section& s, Study& study) {
 
 void read_paper(const Section& top, Study& study) {
   const Section s = top.sub("paper");
-  s.allow({"onset", "delay", "intervals", "figures", "onset_tolerance", "delay_tolerance", "expected_failures"});
-  study.paper.onset_tolerance =
-      s.number("onset_tolerance", study.paper.onset_tolerance, range_of("paper.onset_tolerance"));
-  study.paper.delay_tolerance =
-      s.number("delay_tolerance", 2.0 * study.paper.onset_tolerance, range_of("paper.delay_tolerance"));
+  schema::allow(s);
+  study.paper.onset_tolerance = schema::number(s, "onset_tolerance", study.paper.onset_tolerance);
+  study.paper.delay_tolerance = schema::number(s, "delay_tolerance", 2.0 * study.paper.onset_tolerance);
   std::vector<std::string> names;
   for (const auto& c : study.controllers) names.push_back(c.name);
   const std::string known = "a controller of the study (" + join(names, ", ") + ")";
@@ -491,9 +463,9 @@ void read_paper(const Section& top, Study& study) {
       if (!study.find_controller(k.str()))
         throw StudyError(where(has_position(k.source()) ? k.source() : sourced(&v)->source(), s.file()), key,
                          key + " must name " + known + " (got " + quote(k.str()) + ")");
-      study.paper.onset[std::string(k.str())] = onset.to_number(&v, key, above(0.0));
+      study.paper.onset[std::string(k.str())] = schema::to_number(onset, &v, key);
     }
-  if (s.has("delay")) study.paper.delay = s.number("delay", 0.0);
+  if (s.has("delay")) study.paper.delay = schema::number(s, "delay", 0.0);
   s.for_each_table("figures", "an array of tables ([[paper.figures]])",
                    [&](const Section& t) { study.paper.figures.push_back(read_paper_figure(t, study, known)); });
   s.for_each_table("intervals", "an array of tables ([[paper.intervals]])",
@@ -504,13 +476,13 @@ void read_paper(const Section& top, Study& study) {
 // [[map]] tables: their fields as strings; study/map_study.cpp checks them against the study.
 void read_maps(const Section& top, Study& study) {
   top.for_each_table("map", "an array of tables ([[map]])", [&](const Section& t) {
-    t.allow({"controller", "param", "omega", "direction"});
+    schema::allow(t);
     const std::string why = "a map needs controller and param = \"KEY=FROM:TO:COUNT\"";
     MapRequest map;
     map.controller = read_controller_name(t, study, why, "a controller of the study");
     map.param = t.required_string("param", why);
     map.omega = t.string("omega", "");
-    if (const std::string d = t.choice("direction", "", {"up", "down", "both"}); !d.empty()) {
+    if (const std::string d = schema::choice(t, "direction", ""); !d.empty()) {
       map.directions = requested_directions(d, {});
       WHIRL_ASSERT(map.directions, "choice() admits only up, down and both");
     }
@@ -525,17 +497,16 @@ void read_maps(const Section& top, Study& study) {
 // radius is the clearance.
 void read_attractors(const Section& top, Study& study) {
   const Section s = top.sub("attractors");
-  s.allow({"starts", "speeds", "from", "to", "count", "position_radius", "velocity_bound", "match_tol", "radius_limit",
-           "contact_limit"});
+  schema::allow(s);
   AttractorSpec& a = study.attractors;
   a.enabled = s.table() != nullptr;
   CensusSettings& c = a.census;
-  c.starts = s.integer("starts", c.starts, low("attractors.starts"), high("attractors.starts"));
-  c.position_radius = s.number("position_radius", study.rotor.clearance, range_of("attractors.position_radius"));
-  c.velocity_bound = s.number("velocity_bound", c.velocity_bound, range_of("attractors.velocity_bound"));
-  c.match_tol = s.number("match_tol", c.match_tol, range_of("attractors.match_tol"));
-  a.limits.radius_limit = s.number("radius_limit", a.limits.radius_limit, range_of("attractors.radius_limit"));
-  a.limits.contact_limit = s.number("contact_limit", a.limits.contact_limit, range_of("attractors.contact_limit"));
+  c.starts = schema::integer(s, "starts", c.starts);
+  c.position_radius = schema::number(s, "position_radius", study.rotor.clearance);
+  c.velocity_bound = schema::number(s, "velocity_bound", c.velocity_bound);
+  c.match_tol = schema::number(s, "match_tol", c.match_tol);
+  a.limits.radius_limit = schema::number(s, "radius_limit", a.limits.radius_limit);
+  a.limits.contact_limit = schema::number(s, "contact_limit", a.limits.contact_limit);
   const Range within{study.sweep.from, study.sweep.to, false, false};
   if (const toml::array* list = s.array("speeds", "an array of speeds Ω within [sweep.from, sweep.to]")) {
     if (s.has("from") || s.has("to") || s.has("count"))
@@ -554,7 +525,7 @@ void read_attractors(const Section& top, Study& study) {
   if (!(to > from))
     s.fail_value(s.node(s.has("to") ? "to" : "from"), s.key(s.has("to") ? "to" : "from"),
                  "with attractors.from < attractors.to");
-  const int count = s.integer("count", std::min(study.sweep.count, 200), 2, 100000);
+  const int count = schema::integer(s, "count", std::min(study.sweep.count, 200));
   a.speeds = GridRange{from, to, count}.values();
 }
 
@@ -668,10 +639,9 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
   study.overrides = overrides;
 
   const Section top(file, &root, &root, "");
-  top.allow({"title", "description", "report", "model", "controller", "simulation", "sweep", "detail", "figures",
-             "stability", "paper", "map", "attractors", "runup", "drop", "units", "standards"});
+  schema::allow(top);
   const Section report = top.sub("report");
-  report.allow({"name", "jobs", "notice", "author", "handout_paper", "handout_pages"});
+  schema::allow(report);
   study.name = path.stem().string();
   if (const toml::node* n = report.node("name")) {
     study.name = report.to_string(n, report.key("name"), true);
@@ -681,13 +651,11 @@ Study load_study(const std::filesystem::path& path, const std::vector<std::strin
                      "report.name defaults to the file's stem " + quote(study.name) + ", which must be " +
                          report_name_rule + "; set [report] name");
   }
-  study.jobs = report.integer("jobs", 0, low("report.jobs"), high("report.jobs"));
+  study.jobs = schema::integer(report, "jobs", 0);
   study.notice = report.string("notice", "");
   study.author = report.string("author", "");
-  study.handout.paper =
-      report.choice("handout_paper", "a4", {"a4", "letter"}) == "letter" ? PaperSize::letter : PaperSize::a4;
-  study.handout.max_pages = report.integer("handout_pages", study.handout.max_pages, low("report.handout_pages"),
-                                           high("report.handout_pages"));
+  study.handout.paper = schema::choice(report, "handout_paper", "a4") == "letter" ? PaperSize::letter : PaperSize::a4;
+  study.handout.max_pages = schema::integer(report, "handout_pages", study.handout.max_pages);
   study.title = top.string("title", study.name);
   study.description = top.string("description", "");
 

@@ -62,7 +62,8 @@ class Section {
 
   const toml::table* table() const { return table_; }
   const std::string& file() const { return file_; }
-  std::string key(std::string_view k) const;  // the dotted study key of k in this table
+  const std::string& prefix() const { return prefix_; }  // the dotted key of this table, "" at the top
+  std::string key(std::string_view k) const;             // the dotted study key of k in this table
   const toml::node* node(std::string_view k) const { return table_ ? table_->get(k) : nullptr; }
   bool has(std::string_view k) const { return node(k) != nullptr; }
 

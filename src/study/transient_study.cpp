@@ -3,15 +3,13 @@
 #include <string>
 
 #include "base/number_text.hpp"
+#include "study/schema_reader.hpp"
 
 namespace whirl {
 
 namespace {
 
 using namespace toml_reader;
-
-// Speed ratios a run can resolve (as the sweep's).
-const Range ramp_speed_range{1e-3, 1e3, false, false};
 
 std::string known_controllers(const Study& study) {
   std::vector<std::string> names;
@@ -29,12 +27,12 @@ std::string read_controller(const Section& t, const Study& study, const std::str
 
 void read_runups(const Section& top, Study& study) {
   top.for_each_table("runup", "an array of tables ([[runup]])", [&](const Section& t) {
-    t.allow({"controller", "from", "to", "rates", "rates_rpm_per_s", "samples_per_period", "branch_speeds"});
+    schema::allow(t);
     const std::string why = "a run-up needs controller, from, to and rates";
     RunupSpec spec;
     spec.controller = read_controller(t, study, why);
-    spec.from = t.required_number("from", why, ramp_speed_range);
-    spec.to = t.required_number("to", why, ramp_speed_range);
+    spec.from = schema::required_number(t, "from", why);
+    spec.to = schema::required_number(t, "to", why);
     if (const auto problem = ramp_ends_problem(spec.from, spec.to)) t.fail_value(t.node("to"), t.key("to"), *problem);
     // The rates as |dΩ/dτ| (rates) or, with [units], in rpm/s (rates_rpm_per_s): exactly one of the two.
     const bool physical = t.node("rates_rpm_per_s") != nullptr;
@@ -58,8 +56,8 @@ void read_runups(const Section& top, Study& study) {
         t.fail_value(rates->get(i), key, *problem);
       spec.rates.push_back(rate);
     }
-    spec.samples_per_period = t.integer("samples_per_period", spec.samples_per_period, 1, 1024);
-    spec.branch_speeds = t.integer("branch_speeds", spec.branch_speeds, 0, 1000);
+    spec.samples_per_period = schema::integer(t, "samples_per_period", spec.samples_per_period);
+    spec.branch_speeds = schema::integer(t, "branch_speeds", spec.branch_speeds);
     if (spec.branch_speeds == 1) t.fail_value(t.node("branch_speeds"), t.key("branch_speeds"), "0 (off) or ≥ 2");
     study.runups.push_back(std::move(spec));
   });
@@ -68,19 +66,19 @@ void read_runups(const Section& top, Study& study) {
 void read_drop(const Section& top, Study& study) {
   const Section d = top.sub("drop");
   if (!d.table()) return;
-  d.allow({"controller", "omega", "tau", "duration", "bias", "deceleration", "samples_per_period", "W"});
+  schema::allow(d);
   DropSpec spec;
   spec.controller = d.string("controller", study.controllers.front().name);
   if (!study.find_controller(spec.controller))
     d.fail_value(d.node("controller"), d.key("controller"), known_controllers(study));
-  spec.omega = d.number("omega", spec.omega, ramp_speed_range);
-  spec.tau = d.number("tau", spec.tau, at_least(0.0));
-  spec.duration = d.number("duration", spec.duration, above(0.0));
-  spec.bias_on = d.choice("bias", "off", {"off", "on"}) == "on";
-  spec.deceleration = d.number("deceleration", spec.deceleration, at_least(0.0));
+  spec.omega = schema::number(d, "omega", spec.omega);
+  spec.tau = schema::number(d, "tau", spec.tau);
+  spec.duration = schema::number(d, "duration", spec.duration);
+  spec.bias_on = schema::choice(d, "bias", "off") == "on";
+  spec.deceleration = schema::number(d, "deceleration", spec.deceleration);
   if (const auto problem = drop_coast_problem(spec.omega, spec.deceleration, spec.duration))
     d.fail_value(d.node("deceleration"), d.key("deceleration"), *problem);
-  spec.samples_per_period = d.integer("samples_per_period", spec.samples_per_period, 4, 1024);
+  spec.samples_per_period = schema::integer(d, "samples_per_period", spec.samples_per_period);
   if (d.node("W")) {
     spec.W = d.number("W", 0.0, any_real);
     if (const auto problem = drop_gravity_problem(*spec.W)) d.fail_value(d.node("W"), d.key("W"), *problem);

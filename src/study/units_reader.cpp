@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "base/number_text.hpp"
+#include "study/schema_reader.hpp"
 
 namespace whirl {
 
@@ -12,7 +13,7 @@ using namespace toml_reader;
 
 void read_units(const Section& top, Study& study) {
   const Section u = top.sub("units");
-  u.allow({"g0", "m", "i_b", "Km", "omega_n"});
+  schema::allow(u);
   if (!u.table() || u.table()->empty()) return;  // no [units]: the report stays nondimensional
   std::vector<std::string> missing;
   for (const char* k : {"g0", "m", "i_b"})
@@ -22,12 +23,12 @@ void read_units(const Section& top, Study& study) {
     u.fail(nullptr, missing.front(),
            "[units] needs g0, m, i_b and one of Km or omega_n; missing " + join(missing, ", "));
   PhysicalUnits p;
-  p.g0 = u.number("g0", 0.0, above(0.0));
-  p.m = u.number("m", 0.0, above(0.0));
-  p.i_b = u.number("i_b", 0.0, above(0.0));
+  p.g0 = schema::number(u, "g0", 0.0);
+  p.m = schema::number(u, "m", 0.0);
+  p.i_b = schema::number(u, "i_b", 0.0);
   const bool has_Km = u.has("Km"), has_omega = u.has("omega_n");
-  const double Km = has_Km ? u.number("Km", 0.0, above(0.0)) : 0.0;
-  const double omega_n = has_omega ? u.number("omega_n", 0.0, above(0.0)) : 0.0;
+  const double Km = has_Km ? schema::number(u, "Km", 0.0) : 0.0;
+  const double omega_n = has_omega ? schema::number(u, "omega_n", 0.0) : 0.0;
   const double from_Km = has_Km ? PhysicalUnits::omega_n_from_Km(Km, p.m, p.g0, p.i_b) : 0.0;
   if (has_Km && !std::isfinite(from_Km))
     u.fail(u.node("Km"), u.key("Km"), u.key("Km") + " gives a non-finite omega_n with these g0, m, i_b");
@@ -46,14 +47,13 @@ void read_units(const Section& top, Study& study) {
 
 namespace {
 
-std::array<double, 3> read_zones(const Section& s, std::string_view k, std::array<double, 3> zones,
-                                 const Range& range) {
+std::array<double, 3> read_zones(const Section& s, std::string_view k, std::array<double, 3> zones) {
   const std::string rule = "an array of 3 increasing numbers [A/B, B/C, C/D]";
   const toml::array* a = s.array(k, rule);
   if (!a) return zones;
   if (a->size() != 3) s.fail_value(s.node(k), s.key(k), rule);
   for (std::size_t i = 0; i < 3; ++i)
-    zones[i] = s.to_number(a->get(i), s.key(k) + "[" + std::to_string(i) + "]", range);
+    zones[i] = schema::to_number(s, a->get(i), s.key(k) + "[" + std::to_string(i) + "]");
   for (std::size_t i = 1; i < 3; ++i)
     if (!(zones[i] > zones[i - 1]))
       s.fail_value(a->get(i), s.key(k) + "[" + std::to_string(i) + "]",
@@ -66,11 +66,11 @@ std::array<double, 3> read_zones(const Section& s, std::string_view k, std::arra
 
 void read_standards(const Section& top, Study& study) {
   const Section s = top.sub("standards");
-  s.allow({"vibration_zones", "sensitivity_zones", "sensitivity_harmonics"});
+  schema::allow(s);
   StandardsSpec& st = study.standards;
-  st.vibration_zones = read_zones(s, "vibration_zones", st.vibration_zones, above(0.0));
-  st.sensitivity_zones = read_zones(s, "sensitivity_zones", st.sensitivity_zones, above(1.0));
-  st.sensitivity_harmonics = s.integer("sensitivity_harmonics", st.sensitivity_harmonics, 1, 64);
+  st.vibration_zones = read_zones(s, "vibration_zones", st.vibration_zones);
+  st.sensitivity_zones = read_zones(s, "sensitivity_zones", st.sensitivity_zones);
+  st.sensitivity_harmonics = schema::integer(s, "sensitivity_harmonics", st.sensitivity_harmonics);
 }
 
 }  // namespace whirl
