@@ -21,6 +21,7 @@
 #include "analysis/arclength_branch.hpp"
 #include "analysis/bifurcation.hpp"
 #include "analysis/shooting.hpp"
+#include "base/bisection.hpp"
 #include "integrate/flow.hpp"
 #include "integrate/solver.hpp"
 
@@ -187,7 +188,7 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
     // A correction longer than the step is taken as a jump to another branch.
     if (!next.converged || (next.u - predicted).norm() > h) {
       h *= 0.5;
-      if (h < settings.min_step) {
+      if (!(h >= settings.min_step) || h == 0.0) {  // a min_step of 0 still ends: h underflows to 0
         branch.stop = ArcStop::step_too_small;
         return;
       }
@@ -203,7 +204,7 @@ void follow(const Map& map, Corrected<N> current, const Augmented<N>& orient, do
       const double sign_lo = indicator(current) > 0.0 ? 1.0 : -1.0;
       double lo = 0.0, hi = h;
       Corrected<N> at = next;
-      while (hi - lo > settings.locate_tol) {
+      for (int halving = 0; keep_halving(lo, hi, settings.locate_tol, halving); ++halving) {
         const double mid = 0.5 * (lo + hi);
         Corrected<N> c = correct(map, current.u + mid * t, t, settings);
         if (!c.converged) break;
@@ -332,7 +333,7 @@ std::vector<ArcCrossing<N>> stability_crossings(const Make& make, const Period& 
     const Augmented<N> chord = (ub - ua) / length;
     ArcCrossing<N> crossing{a, b, 0, i};
     double lo = 0.0, hi = length;
-    while (hi - lo > tol) {
+    for (int halving = 0; keep_halving(lo, hi, tol, halving); ++halving) {
       const double mid = 0.5 * (lo + hi);
       const Corrected<N> c = correct(map, Augmented<N>(ua + mid * chord), chord, settings);
       if (!c.converged) break;

@@ -69,7 +69,8 @@ PeriodOneBranch continue_period_one(const RotorParams& rotor, const ControllerGa
     if (!accepted) {
       last_failure = shot.outcome;
       step *= 0.5;
-      if (step < settings.min_step) {
+      // A step that no longer moves Ω ends the branch as surely as min_step (which may be 0).
+      if (step < settings.min_step || last.Omega + direction * step == last.Omega) {
         branch.stop = last_failure == Outcome::struck_stator ? BranchStop::struck_stator
                       : last_failure == Outcome::diverged    ? BranchStop::diverged
                                                              : BranchStop::not_converged;

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
-#include <thread>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+
+#include "analysis/parallel.hpp"
+#include "base/bisection.hpp"
 
 #include "base/check.hpp"
 
@@ -236,14 +238,9 @@ StabilityChart stability_chart(const RotorParams& rotor, const ControllerGains& 
       chart.max_abs[cell] = mathieu_check(rotor, cell_gains, chart.Omega[cell % columns]).max_abs;
     }
   };
-  const std::size_t workers = static_cast<std::size_t>(std::clamp(threads, 1, 64));
-  if (workers == 1) {
-    work(0, 1);
-    return chart;
-  }
-  std::vector<std::jthread> pool;
-  for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work, w, workers);
-  pool.clear();  // joins
+  // parallel_for runs every stride on the workers it could make (a system that refuses a thread leaves fewer).
+  const int workers = std::clamp(threads, 1, 64);
+  parallel_for(workers, workers, [&](int w) { work(static_cast<std::size_t>(w), static_cast<std::size_t>(workers)); });
   return chart;
 }
 
@@ -259,7 +256,7 @@ std::optional<double> critical_P2(const RotorParams& rotor, const ControllerGain
       stable_P2 = unstable_P2;
       continue;
     }
-    while (unstable_P2 - stable_P2 > tolerance) {
+    for (int halving = 0; keep_halving(stable_P2, unstable_P2, tolerance, halving); ++halving) {
       const double middle = 0.5 * (stable_P2 + unstable_P2);
       (stable_at(middle) ? stable_P2 : unstable_P2) = middle;
     }

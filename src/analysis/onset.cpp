@@ -1,5 +1,7 @@
 #include "analysis/onset.hpp"
 
+#include "base/bisection.hpp"
+
 namespace whirl {
 
 Onset onset_on_grid(const ChainResult& chain) {
@@ -32,12 +34,9 @@ double bisect_onset(double synchronous_omega, double unsynchronous_omega, double
                     const std::function<bool(double)>& synchronous, int* steps) {
   double lo = synchronous_omega, hi = unsynchronous_omega;
   int count = 0;
-  // At most 200 halvings (from any bracket of doubles to adjacent ones takes fewer than 2100, from a grid
-  // spacing ≥ 1e-7 to 1e-16 about 30), and none once the midpoint is an end (adjacent doubles): a tolerance
-  // below the doubles' spacing ends, it never loops.
-  for (; hi - lo > tol && count < 200; ++count) {
+  // Bounded (base/bisection.hpp): a tolerance below the doubles' spacing ends, it never loops.
+  for (; keep_halving(lo, hi, tol, count); ++count) {
     const double mid = 0.5 * (lo + hi);
-    if (mid == lo || mid == hi) break;
     (synchronous(mid) ? lo : hi) = mid;
   }
   if (steps) *steps = count;

@@ -66,8 +66,8 @@ class TransientRecorder {
     const double rate0 = radial_rate(stepper.y0()), rate1 = radial_rate(stepper.y1());
     if (rate0 > 0.0 && rate1 < 0.0) {
       const double theta = illinois_root(
-          0.0, 1.0, rate0, rate1, 1e-9, 60, [&](double t) { return radial_rate(stepper.dense(t)); },
-          [](double rate) { return !(rate > 0.0); });
+          0.0, 1.0, rate0, rate1, 1e-9, turning_point_iterations,
+          [&](double t) { return radial_rate(stepper.dense(t)); }, [](double rate) { return !(rate > 0.0); });
       note_radius(stepper.dense(theta), t0 + theta * (t1 - t0), contact);
     }
     while (next_sample_ < max_samples_ && next_time_ <= t1 + 1e-12 * std::max(1.0, std::abs(t1))) {

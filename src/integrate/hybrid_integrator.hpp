@@ -240,7 +240,7 @@ class HybridIntegrator {
     const bool positive = positive_side(mode_, j);
     const double switch_at = positive ? -guard_zero : guard_zero;
     const auto value = [&](double theta) { return guard_at(j, theta) - switch_at; };
-    return illinois_root(a, b, value(a), value(b), tol, 100, value,
+    return illinois_root(a, b, value(a), value(b), tol, event_root_iterations, value,
                          [&](double v) { return positive ? v < 0.0 : v > 0.0; });
   }
 

@@ -5,9 +5,14 @@
 
 namespace whirl {
 
+// The iteration bounds of its callers: an event time on a step, and a turning point of the radius.
+inline constexpr int event_root_iterations = 100;
+inline constexpr int turning_point_iterations = 60;
+
 // The root of value(θ) in [a, b], where a is before it and b across it (across(value(b)) holds, across(value(a))
-// does not; fa, fb are the values there). Stops when b − a ≤ tol or after max_iterations, and returns b:
-// the first point known to be across.
+// does not; fa, fb are the values there). Stops when b − a ≤ tol, after max_iterations, or when a and b are
+// adjacent doubles (no point lies between them: a tol of 0 ends), and returns b: the first point known to be
+// across.
 template <class Value, class Across>
 double illinois_root(double a, double b, double fa, double fb, double tol, int max_iterations, Value value,
                      Across across) {
@@ -15,6 +20,7 @@ double illinois_root(double a, double b, double fa, double fb, double tol, int m
   for (int iteration = 0; iteration < max_iterations && b - a > tol; ++iteration) {
     double m = (fa != fb) ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
     if (!(m > a && m < b)) m = 0.5 * (a + b);
+    if (!(m > a && m < b)) break;  // adjacent doubles: the bracket cannot shrink
     const double fm = value(m);
     if (!across(fm)) {
       a = m;

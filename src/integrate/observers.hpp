@@ -71,7 +71,7 @@ class ContactStatistics {
   template <class Stepper>
   static double turning_radius(const Stepper& stepper, double a, double b) {
     const double theta = illinois_root(
-        0.0, 1.0, a, b, 1e-9, 60, [&](double t) { return radial_rate(stepper.dense(t)); },
+        0.0, 1.0, a, b, 1e-9, turning_point_iterations, [&](double t) { return radial_rate(stepper.dense(t)); },
         [](double rate) { return !(rate > 0.0); });
     const auto y = stepper.dense(theta);
     return std::sqrt(y[0] * y[0] + y[1] * y[1]);

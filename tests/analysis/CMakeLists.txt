@@ -18,4 +18,6 @@ whirl_test(analysis_tests
     attractor_census_test.cpp
     bearing_loads_test.cpp
     sensitivity_test.cpp
+    iteration_bounds_test.cpp
+    thread_failure_test.cpp
   LIBS whirl::core)
