@@ -13,8 +13,8 @@ namespace whirl {
 
 FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out, Renderer3D& renderer)
     : study_(study), out_(out), renderer_(renderer) {
-  std::filesystem::create_directories(out / "figures");
-  std::filesystem::create_directories(out / "data");
+  make_output_folders(out / "figures");
+  make_output_folders(out / "data");
   preset_ = study.figures.preset;
   // Journals ask for rasters of at least 300 dpi; a study's finer resolution is kept.
   options_.dpi = is_journal(preset_) ? std::max<double>(study.figures.dpi, journal_min_dpi) : study.figures.dpi;

@@ -69,7 +69,7 @@ std::vector<PaperSetFile> write_paper_figure_set(const Study& study, const Study
   for (const ReportFigure& f : column.figures) drawn.push_back(f.id);
   const std::vector<PaperSetFile> files = paper_set_files(answers, drawn);
   const std::filesystem::path folder = out / "figures" / "paper";
-  std::filesystem::create_directories(folder);
+  make_output_folders(folder);
   auto find = [](const FigureSet& set, const std::string& id) -> const Figure* {
     for (const ReportFigure& f : set.figures)
       if (f.id == id && f.figure) return &*f.figure;

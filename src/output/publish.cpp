@@ -345,6 +345,11 @@ OutputFolder::OutputFolder(const std::string& command, const fs::path& given, co
     throw ReportInputError(origin_ + ": cannot write in " + parent.string() + " (" + std::strerror(errno) +
                            (errno == EEXIST ? ": " + name + " is there and is not whirl's" : std::string()) + ")");
   staging_ = parent / name;
+  // Every file below the staging folder is opened through this descriptor, never through a planted symlink.
+  const int staging_fd = ::openat(parent_, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (staging_fd < 0)
+    throw ReportInputError(origin_ + ": cannot open " + staging_.string() + " (" + std::strerror(errno) + ")");
+  root_ = std::make_unique<WriteRoot>(staging_, staging_fd);
   // mkdir can succeed where files cannot be written (read-only mounts): the identity is the probe.
   try {
     write_output_file(staging_ / staging_marker, staging_identity(target_.filename().string()));
@@ -356,6 +361,7 @@ OutputFolder::OutputFolder(const std::string& command, const fs::path& given, co
 }
 
 OutputFolder::~OutputFolder() {
+  root_.reset();
   std::error_code ignored;
   if (!staging_.empty() && !released_) fs::remove_all(staging_, ignored);
   if (parent_ >= 0) ::close(parent_);
@@ -407,6 +413,7 @@ void OutputFolder::refuse(const std::string& reason) {
 void OutputFolder::publish(const std::string& study_name) {
   if (staging_.empty()) return;
   write_output_file(staging_ / report_marker, report_marker_text(study_name, command_, files_under(staging_)));
+  root_.reset();  // the staging folder is complete: it moves next
   test_kill_point("staged");
   const std::string name = target_.filename().string();
   const std::string tmp = staging_.filename().string();

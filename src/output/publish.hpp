@@ -23,12 +23,15 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace whirl {
+
+class WriteRoot;  // render/output_file.hpp
 
 // Bad input found while preparing the output, before any computation (an --out that is not whirl's to
 // replace, an unwritable folder, missing templates), or a publish the guard refused: exit status 2.
@@ -115,7 +118,8 @@ class OutputFolder {
   Approved approved_ = Approved::absent;
   dev_t device_ = 0;
   ino_t inode_ = 0;
-  int parent_ = -1;  // descriptor of the target's parent, held from the guard
+  int parent_ = -1;                  // descriptor of the target's parent, held from the guard
+  std::unique_ptr<WriteRoot> root_;  // the staging folder's descriptor, files opened below it (O_NOFOLLOW)
   bool released_ = false;
 };
 

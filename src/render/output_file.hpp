@@ -20,6 +20,26 @@ class OutputError : public std::runtime_error {
   std::filesystem::path path_;
 };
 
+// While a WriteRoot lives, every file whirl writes below its folder is opened relative to a descriptor of that
+// folder, held since whirl created it, one component at a time with O_NOFOLLOW (openat): a symbolic link planted
+// anywhere inside it, in place of a file or of a folder, is refused with OutputError ("… is a symbolic link …"),
+// never followed. OutputFolder (output/publish.hpp) holds one on its staging folder.
+class WriteRoot {
+ public:
+  WriteRoot(const std::filesystem::path& root, int fd);  // takes the descriptor (a folder opened O_NOFOLLOW)
+  ~WriteRoot();
+  WriteRoot(const WriteRoot&) = delete;
+  WriteRoot& operator=(const WriteRoot&) = delete;
+
+ private:
+  std::filesystem::path root_;
+  int fd_;
+};
+
+// create_directories for output: below a WriteRoot each folder is made with mkdirat and entered with
+// O_NOFOLLOW, so that a planted symlink is refused (OutputError) rather than followed.
+void make_output_folders(const std::filesystem::path& dir);
+
 // Creates or truncates `path` and writes `bytes` to it; throws OutputError on any failed open, write or
 // close.
 void write_output_file(const std::filesystem::path& path, std::string_view bytes);
