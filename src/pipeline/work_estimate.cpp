@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+
+#include "analysis/runup.hpp"
+#include "study/run_settings.hpp"
 
 namespace whirl {
 
@@ -15,15 +19,22 @@ constexpr double state_bytes = 4 * sizeof(double);
 
 double weight(double omega) { return std::max(1.0, 1.0 / omega); }
 
-// DOPRI5 takes steps ∝ tolerance^(-1/5): relative to the 1e-9 the cost per period was measured at. RK4 takes
-// simulation.steps_per_period fixed steps of 4 evaluations each, against DOPRI5's about 35 steps (accepted
-// and rejected) of 6 evaluations per forcing period at 1e-9 (whirl orbit reports/quick.toml --controller pd
-// --omega 0.4 --set simulation.tolerance=1e-9: 2405 + 635 steps over 55 + 32 periods).
-constexpr double dopri5_evaluations_per_period = 35.0 * 6.0;
-double tolerance_factor(const Study& study) {
-  if (study.simulation.solver.method == Method::rk4)
-    return 4.0 * study.simulation.solver.steps_per_period / dopri5_evaluations_per_period;
-  return std::pow(1e-9 / study.simulation.solver.rtol, 0.2);
+// The stepper's cost model (work_estimate.hpp, docs/numerics.md "Work estimate"): accepted and rejected steps
+// per forcing period near Ω = 1 at the reference tolerance, and the cost of a right-hand-side evaluation
+// with contact events.
+constexpr double reference_tolerance = 1e-9;
+constexpr double dopri5_steps_per_period = 93.0;
+constexpr double dop853_steps_per_period = 16.0;
+constexpr double seconds_per_evaluation = 0.24e-6;
+
+double evaluations_per_period(const SolverSettings& solver) {
+  const double tighter = reference_tolerance / solver.rtol;
+  switch (solver.method) {
+    case Method::rk4: return 4.0 * solver.steps_per_period;
+    case Method::dopri5: return 6.0 * dopri5_steps_per_period * std::pow(tighter, 1.0 / 5.0);
+    case Method::dop853: break;
+  }
+  return 12.0 * dop853_steps_per_period * std::pow(tighter, 1.0 / 8.0);
 }
 
 // One speed run to its transient cap and then `recorded` periods.
@@ -33,6 +44,38 @@ void add_speed(WorkEstimate& e, const Study& study, double omega, int recorded, 
   e.work += periods * weight(omega);
   e.bytes += recorded * state_bytes;
   if (series) e.bytes += static_cast<double>(recorded) * study.simulation.samples_per_period * (state_bytes + 8);
+}
+
+// A stage of the report: what `e` gained since `before`, at the study's cost per period.
+void close_stage(WorkEstimate& e, const WorkEstimate& before, const std::string& name, const Study& study) {
+  const double work = e.work - before.work;
+  if (work <= 0.0) return;
+  e.stages.push_back({name, e.periods - before.periods, work * seconds_per_period(study.simulation.solver)});
+}
+
+// A ramp from `from` to `to` at `rate`: the settle at `from`, the ramp's periods, and `branch_speeds` steady
+// states to compare it with.
+void add_ramp(WorkEstimate& e, const Study& study, double from, double to, double rate, int branch_speeds,
+              int samples_per_period) {
+  add_speed(e, study, from, study.sweep.section_points, false);
+  const double periods = ramp_periods(from, to, rate);
+  e.periods += periods;
+  e.work += periods * weight(std::min(from, to));
+  e.bytes += periods * samples_per_period * (state_bytes + 8);
+  for (int i = 0; i < branch_speeds; ++i) add_speed(e, study, std::min(from, to), study.sweep.section_points, false);
+}
+
+// A map's rows and speeds; no rows for a map that does not parse (refused later, with its own message).
+std::pair<int, std::vector<double>> map_grid(const Study& study, const MapRequest& map) {
+  std::string error;
+  const std::size_t eq = map.param.find('=');
+  if (eq == std::string::npos) return {0, {}};
+  const std::optional<GridRange> rows = parse_grid_range(map.param.substr(eq + 1), "--param", 10000, error);
+  if (!rows) return {0, {}};
+  if (map.omega.empty()) return {rows->count, study.sweep.omegas()};
+  const std::optional<GridRange> speeds = parse_omega_range(map.omega, error);
+  if (!speeds) return {0, {}};
+  return {rows->count, speeds->values()};
 }
 
 void add_bisection(WorkEstimate& e, const Study& study, const std::vector<double>& omegas, int chains) {
@@ -86,12 +129,16 @@ std::string duration(double seconds) {
 
 }  // namespace
 
+double seconds_per_period(const SolverSettings& solver) {
+  return evaluations_per_period(solver) * seconds_per_evaluation;
+}
+
 WorkEstimate estimate_sweep(const Study& study, const std::vector<double>& omegas, int chains) {
   WorkEstimate e;
   for (int c = 0; c < chains; ++c)
     for (double omega : omegas) add_speed(e, study, omega, study.sweep.section_points, false);
   add_bisection(e, study, omegas, chains);
-  e.core_seconds = e.work * seconds_per_period * tolerance_factor(study);
+  e.core_seconds = e.work * seconds_per_period(study.simulation.solver);
   return e;
 }
 
@@ -99,30 +146,62 @@ WorkEstimate estimate_report(const Study& study) {
   const std::vector<double> omegas = study.sweep.omegas();
   const int controllers = static_cast<int>(study.controllers.size());
   WorkEstimate e = estimate_sweep(study, omegas, controllers * static_cast<int>(study.sweep.directions.size()));
+  e.stages.push_back({"sweeps", e.periods, e.core_seconds});
+  WorkEstimate before = e;
   const int detail = std::max(study.simulation.section_points, study.detail.spectrum_periods);
   for (int c = 0; c < controllers; ++c) {
     for (double omega : study.detail.speeds) add_speed(e, study, omega, detail, true);
     if (study.figures.wants(FigureKind::cascade))
       for (int i = 0; i < study.figures.cascade_speeds; ++i) add_speed(e, study, omegas.front(), 64, true);
-    // The Mathieu chart: one period of the linearized system (4 states and their 4 × 4 variations) per cell.
+  }
+  close_stage(e, before, "details and cascade", study);
+  before = e;
+  // The Mathieu chart: one period of the linearized system (4 states and their 4 × 4 variations) per cell.
+  for (int c = 0; c < controllers; ++c) {
     const double cells = static_cast<double>(study.stability.mathieu_omega_count) * study.stability.mathieu_P2_count;
     e.periods += cells;
     e.work += cells * 5.0 * weight(study.sweep.from);
   }
+  close_stage(e, before, "Mathieu chart", study);
+  before = e;
+  // The maps: every row a sweep over the map's speeds in its directions.
+  for (const MapRequest& map : study.maps) {
+    const auto [rows, speeds] = map_grid(study, map);
+    if (rows == 0) continue;
+    const int directions = static_cast<int>(map.directions.value_or(study.sweep.directions).size());
+    const WorkEstimate row = estimate_sweep(study, speeds, directions);
+    e.periods += rows * row.periods, e.work += rows * row.work, e.bytes += rows * row.bytes;
+  }
+  close_stage(e, before, "maps", study);
+  before = e;
   // The attractor census: every start at every census speed runs to its transient cap, per controller.
   if (study.attractors.enabled)
     for (int c = 0; c < controllers; ++c)
       for (double omega : study.attractors.speeds)
         for (int start = 0; start < study.attractors.census.starts + 2; ++start)
           add_speed(e, study, omega, study.sweep.section_points, false);
-  e.core_seconds = e.work * seconds_per_period * tolerance_factor(study);
+  close_stage(e, before, "attractor census", study);
+  before = e;
+  for (const RunupSpec& r : study.runups)
+    for (double rate : r.rates) add_ramp(e, study, r.from, r.to, rate, r.branch_speeds, r.samples_per_period);
+  close_stage(e, before, "run-ups", study);
+  before = e;
+  if (study.drop) {
+    // The settle before the drop, then tau + duration of τ at the spin (forcing periods of 2π/Ω).
+    add_speed(e, study, study.drop->omega, study.sweep.section_points, false);
+    const double periods = (study.drop->tau + study.drop->duration) * study.drop->omega / (2.0 * std::numbers::pi);
+    e.periods += periods;
+    e.work += periods * weight(study.drop->omega);
+  }
+  close_stage(e, before, "drop", study);
+  e.core_seconds = e.work * seconds_per_period(study.simulation.solver);
   return e;
 }
 
 WorkEstimate estimate_orbit(const Study& study, double omega) {
   WorkEstimate e;
   add_speed(e, study, omega, study.simulation.section_points, true);
-  e.core_seconds = e.work * seconds_per_period * tolerance_factor(study);
+  e.core_seconds = e.work * seconds_per_period(study.simulation.solver);
   return e;
 }
 

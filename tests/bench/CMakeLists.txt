@@ -29,3 +29,7 @@ target_link_libraries(runup_bench PRIVATE whirl::core benchmark::benchmark whirl
 # The attractor census per speed against one full classification per start.
 add_executable(census_bench census_bench.cpp)
 target_link_libraries(census_bench PRIVATE whirl::core benchmark::benchmark whirl_warnings)
+
+# The work estimate of a report, per stage (tests/bench/estimate_bench.sh sets it beside measured time).
+add_executable(estimate_bench estimate_main.cpp)
+target_link_libraries(estimate_bench PRIVATE whirl_pipeline whirl_warnings)
