@@ -756,8 +756,8 @@ std::optional<std::string> option_problem(std::string_view option, double value)
   const StudyKey& k = option_key(option);
   const bool integral = k.type != KeyType::integer || value == std::floor(value);
   if (std::isfinite(value) && integral && k.range.contains(value)) return std::nullopt;
-  return std::string(option) + " must be " + (k.type == KeyType::integer ? "an integer " : "") + k.range.text() +
-         " (got " + round_trip_text(value) + ")";
+  return std::string(option) + " must be " + (integral ? "" : "an integer ") + k.range.text() + " (got " +
+         round_trip_text(value) + ")";
 }
 
 }  // namespace whirl
