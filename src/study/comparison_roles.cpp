@@ -5,6 +5,7 @@
 #include <string>
 
 #include "base/number_text.hpp"
+#include "study/schema_reader.hpp"
 
 namespace whirl {
 
@@ -59,7 +60,7 @@ void read_comparison(const toml_reader::Section& top, Study& study) {
   using toml_reader::quote;
   using toml_reader::Section;
   const Section s = top.sub("comparison");
-  s.allow({"baseline", "modulated", "mean_gain"});
+  schema::allow(s);
   ComparisonRoles roles;
   roles.declared = s.table() != nullptr;
   struct Role {
