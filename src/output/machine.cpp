@@ -305,7 +305,8 @@ nlohmann::json machine_context(const Study& study, const MachineReport& m, const
   for (const DetailLoads& d : m.loads) {
     const BearingLoads& l = d.loads;
     if (l.samples == 0) {
-      loads.push_back({{"label", d.label}, {"omega", speed_text(d.Omega, u, 3)}, {"class", d.response}, {"empty", true}});
+      loads.push_back(
+          {{"label", d.label}, {"omega", speed_text(d.Omega, u, 3)}, {"class", d.response}, {"empty", true}});
       continue;
     }
     const double is = u ? u->i_b : 1.0, fs = u ? u->force_scale() : 1.0, ps = u ? u->power_scale() : 1.0;

@@ -8,8 +8,8 @@
 #include "figure/machine_figures.hpp"
 #include "figure/naming.hpp"
 #include "model/forces.hpp"
-#include "report/units_text.hpp"
 #include "report/figure_captions.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 

@@ -8,8 +8,8 @@
 #include "base/number_text.hpp"
 #include "report/comparison.hpp"
 #include "report/json_number.hpp"
-#include "report/units_text.hpp"
 #include "report/status.hpp"
+#include "report/units_text.hpp"
 #include "study/map_study.hpp"
 #include "study/study.hpp"
 

@@ -19,7 +19,7 @@ const std::string quick = std::string(WHIRL_SOURCE_DIR) + "/reports/quick.toml";
 
 WorkEstimate needing(double core_seconds) {
   WorkEstimate e;
-  e.periods = core_seconds / seconds_per_period;
+  e.periods = core_seconds / seconds_per_period(SolverSettings{});
   e.work = e.periods;
   e.core_seconds = core_seconds;
   return e;
