@@ -303,8 +303,8 @@ TEST_F(StudyFile, UnknownKeysAreErrorsWherever) {
   // The first unknown key in the file is the one reported.
   EXPECT_EQ(error_of("zzz = 1\naaa = 2\n" + minimal),
             "FILE:1:1: unknown key zzz (a study takes title, description, "
-            "report, model, controller, simulation, sweep, detail, figures, "
-            "stability, paper, map, attractors, runup, drop, units, standards, comparison)");
+            "report, model, controller, comparison, simulation, sweep, detail, figures, "
+            "stability, paper, map, attractors, runup, drop, units, standards)");
 }
 
 TEST_F(StudyFile, WrongTypesAreErrors) {
