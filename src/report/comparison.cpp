@@ -1,6 +1,7 @@
 #include "report/comparison.hpp"
 
 #include "report/status.hpp"
+#include "study/comparison_roles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -97,12 +98,15 @@ std::optional<DelaySplit> split_delay(const Study& study, const Comparison& cmp,
   const auto o = std::find_if(cmp.onsets.begin(), cmp.onsets.end(),
                               [&](const OnsetComparison& c) { return c.controller == study.roles.mean_gain; });
   if (study.roles.mean_gain.empty() || o == cmp.onsets.end()) return std::nullopt;
+  const ControllerSpec* mean = study.find_controller(o->controller);
+  const ControllerSpec* modulated = study.find_controller(study.roles.modulated);
+  if (!mean || !modulated || !is_mean_gain_of(mean->gains, modulated->gains)) return std::nullopt;
   const std::optional<double> m = o->ours();
   if (!m || std::abs(*cmp.delay) < 1e-12) return std::nullopt;
   DelaySplit split;
   split.mean_gain_controller = o->controller;
   split.mean_gain_label = o->label;
-  split.mean_gain = study.find_controller(o->controller)->gains.p;
+  split.mean_gain = mean->gains.p;
   split.mean_gain_onset = *m;
   split.share_mean_gain = (*m - baseline_onset) / *cmp.delay;
   split.modulation_shift = modulated_onset - *m;

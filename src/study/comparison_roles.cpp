@@ -13,11 +13,6 @@ namespace {
 
 bool same_value(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b)); }
 
-bool is_mean_gain_of(const ControllerGains& pd, const ControllerGains& tvs) {
-  return pd.kind == ControllerKind::pd && tvs.kind == ControllerKind::tvs && same_value(pd.p, tvs.P1) &&
-         same_value(pd.d, tvs.d);
-}
-
 const ControllerSpec* named(const std::vector<ControllerSpec>& controllers, const std::string& name) {
   for (const ControllerSpec& c : controllers)
     if (c.name == name) return &c;
@@ -49,6 +44,11 @@ void fill_roles(const std::vector<ControllerSpec>& controllers, ComparisonRoles&
 }
 
 }  // namespace
+
+bool is_mean_gain_of(const ControllerGains& pd, const ControllerGains& tvs) {
+  return pd.kind == ControllerKind::pd && tvs.kind == ControllerKind::tvs && same_value(pd.p, tvs.P1) &&
+         same_value(pd.d, tvs.d);
+}
 
 ComparisonRoles infer_roles(const std::vector<ControllerSpec>& controllers) {
   ComparisonRoles roles;
@@ -88,19 +88,6 @@ void read_comparison(const toml_reader::Section& top, Study& study) {
     s.fail(s.node("mean_gain"), s.key("mean_gain"),
            "comparison.baseline and comparison.mean_gain name one controller, " + quote(roles.baseline) +
                "; the control case must be another PD controller");
-  if (s.has("mean_gain")) {
-    const ControllerSpec* pd = named(study.controllers, roles.mean_gain);
-    const ControllerSpec* tvs = named(study.controllers, roles.modulated);
-    if (!tvs)
-      s.fail(s.node("mean_gain"), s.key("mean_gain"),
-             "comparison.mean_gain needs a modulated (\"tvs\") controller to take the mean gain of; the study has "
-             "none");
-    if (!is_mean_gain_of(pd->gains, tvs->gains))
-      s.fail(s.node("mean_gain"), s.key("mean_gain"),
-             "comparison.mean_gain = " + quote(pd->name) + " has p = " + decimal_text(pd->gains.p) +
-                 ", d = " + decimal_text(pd->gains.d) + "; the mean gain of " + quote(tvs->name) +
-                 " is p = P1 = " + decimal_text(tvs->gains.P1) + " with d = " + decimal_text(tvs->gains.d));
-  }
   study.roles = std::move(roles);
 }
 

@@ -15,10 +15,14 @@ namespace whirl {
 // first "pd" controller that is not the mean-gain one (file order, override-created controllers last).
 ComparisonRoles infer_roles(const std::vector<ControllerSpec>& controllers);
 
+// Whether `pd` is a PD controller at the mean gain of the TVS controller `tvs`: p = P1 and the same d, to 1e-12
+// relative. The delay's split is stated only when the mean-gain role is (a map row that varies P1 keeps the
+// declared role but moves P1 away from it).
+bool is_mean_gain_of(const ControllerGains& pd, const ControllerGains& tvs);
+
 // Read [comparison] (baseline, modulated, mean_gain: controller names), then infer what it leaves out. Refused
 // with StudyError (file:line, key, value): an unknown name; a baseline or mean_gain that is not "pd", a
-// modulated that is not "tvs"; one controller in two roles; a mean_gain whose p or d differs from the
-// modulated controller's P1 or d by more than 1e-12 relative.
+// modulated that is not "tvs"; one controller as both baseline and mean_gain.
 void read_comparison(const toml_reader::Section& top, Study& study);
 
 }  // namespace whirl

@@ -47,6 +47,26 @@ TEST_F(ComparisonRolesTest, DeclaredRolesWin) {
   EXPECT_EQ(study.roles.mean_gain, "");
 }
 
+// A declared mean-gain controller off the TVS mean gain keeps its role (a map row varies P1 under the same
+// declaration); is_mean_gain_of says whether the delay's split may be stated.
+TEST_F(ComparisonRolesTest, ADeclaredMeanGainOffP1KeepsItsRoleButIsNotAtTheMeanGain) {
+  const Study study =
+      load_study(write(study_text("pd", "[comparison]\nmean_gain = \"pd-mean\"\n")), {"controller.tvs.P1=1.7"});
+  EXPECT_EQ(study.roles.mean_gain, "pd-mean");
+  EXPECT_FALSE(is_mean_gain_of(study.find_controller("pd-mean")->gains, study.find_controller("tvs")->gains));
+  EXPECT_TRUE(is_mean_gain_of(load_study(write(study_text("pd"))).find_controller("pd-mean")->gains,
+                              load_study(write(study_text("pd"))).find_controller("tvs")->gains));
+}
+
+// The paper study declares its roles and maps TVS's P1 over 1.4–2.0: each map row loads the study with that
+// override, which must not be refused.
+TEST_F(ComparisonRolesTest, TheShippedPaperStudyLoadsUnderItsMapOverrides) {
+  const std::string paper = std::string(WHIRL_SOURCE_DIR) + "/reports/paper.toml";
+  EXPECT_TRUE(load_study(paper).roles.declared);
+  for (const char* row : {"controller.tvs.P1=1.4", "controller.tvs.P2=0", "controller.pd.p=2.0"})
+    EXPECT_NO_THROW(load_study(paper, {row})) << row;
+}
+
 TEST_F(ComparisonRolesTest, AStudyWithoutTvsHasNoModulatedOrMeanGainRole) {
   const Study study = load_study(write("[controller.a]\nkind = \"pd\"\np = 1.3\nd = 0.05\n"));
   EXPECT_EQ(study.roles.baseline, "a");
@@ -61,9 +81,6 @@ TEST_F(ComparisonRolesTest, BadRolesAreRefusedWithTheKeyAndValue) {
             "FILE:15:13: comparison.modulated = \"pd\" is a \"pd\" controller; the role needs \"tvs\"");
   EXPECT_EQ(error_of(study_text("pd", "[comparison]\nbaseline = \"tvs\"\n")),
             "FILE:15:12: comparison.baseline = \"tvs\" is a \"tvs\" controller; the role needs \"pd\"");
-  EXPECT_EQ(error_of(study_text("pd", "[comparison]\nmean_gain = \"pd\"\n")),
-            "FILE:15:13: comparison.mean_gain = \"pd\" has p = 1.255, d = 0.045; the mean gain of \"tvs\" is p = P1 "
-            "= 1.8 with d = 0.045");
   EXPECT_EQ(error_of(study_text("pd", "[comparison]\nbaseline = \"pd-mean\"\nmean_gain = \"pd-mean\"\n")),
             "FILE:16:13: comparison.baseline and comparison.mean_gain name one controller, \"pd-mean\"; the control "
             "case must be another PD controller");
