@@ -160,6 +160,7 @@ struct ControllerContext {
     s.doubled = s.continued && !r.stability->doubled.empty();
     s.continued_points = s.continued && !r.stability->branch.points.empty();
     s.params = params;
+    s.units = study.units;
     return s;
   }
 
@@ -334,7 +335,7 @@ void add_poincare_figure(const ControllerContext& c, const DetailResult& d, Figu
 void add_detail_figures(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
   if (d.speed.series.empty()) {
     set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response,
-                                            d.speed.classification.evidence, d.strike.has_value()));
+                                            d.speed.classification.evidence, d.strike.has_value(), c.study.units));
     if (d.strike && c.study.figures.wants(FigureKind::orbit)) add_strike_figures(c, d, writer, set);
     return;
   }
@@ -406,10 +407,11 @@ void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, Figur
     in.x.push_back(d->speed.series[i][0]);
     in.y.push_back(d->speed.series[i][1]);
   }
-  writer.add_scene(
-      set, orbit_3d_scene(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit_3d, d->speed.Omega), c.name(),
-      d->speed.Omega,
-      orbit_3d_caption(c.r.spec.label, d->speed.Omega, (d->speed.series.size() - first) / samples, c.params), false);
+  writer.add_scene(set, orbit_3d_scene(in, writer.preset()),
+                   figure_stem(c.name(), FigureKind::orbit_3d, d->speed.Omega), c.name(), d->speed.Omega,
+                   orbit_3d_caption(c.r.spec.label, d->speed.Omega, (d->speed.series.size() - first) / samples,
+                                    c.params, c.study.units),
+                   false);
 }
 
 // Layers of a census's attractors: absorbing outcomes first (bottom), then by class; attractors of one class at one
@@ -535,7 +537,7 @@ void add_basin_slice_figure(const ControllerContext& c, double Omega, FigureWrit
   writer.add(set, basin_slice_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basin_slice, Omega),
              c.name(), Omega,
              basin_slice_caption(c.r.spec.label, Omega, static_cast<int>(slices[0]->census.starts.size()), radius,
-                                 slices.size() > 1 ? slices[1]->velocity_y : 0.0, c.params),
+                                 slices.size() > 1 ? slices[1]->velocity_y : 0.0, c.params, c.study.units),
              c.key_speed(Omega), csv);
 }
 

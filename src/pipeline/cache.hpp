@@ -21,11 +21,8 @@
 
 namespace whirl {
 
-// Bump when a change to the numerics changes results for the same inputs.
-// 8: the magnet force as a² · ¼/g², dop853's step factor by square roots and event roots measured from the
-// crossing switch (rounding). 7: the largest radius located on the dense output, not sampled (up to 1.6e-4);
-// the stage inputs summed with the last stage apart (rounding). 6: Lyapunov estimates near the threshold
-// averaged on; 5: the forcing phase rotated per step (rounding); 4: a step budget per speed.
+// Bump when a change to the numerics changes results for the same inputs (docs/architecture.md lists what
+// each revision changed).
 inline constexpr int numerics_revision = 8;
 
 // Never trust a byte read back: every entry (KEY.cbor) carries its own key and a checksum of its payload,

@@ -43,7 +43,7 @@ std::string bifurcation_caption(const SweepFacts& s, SectionCoordinate coordinat
                      std::to_string(s.speeds) + " speeds, " + to_string(s.direction) + "ward continuation sweep, " +
                      std::to_string(s.section_points) +
                      " section points per speed after the transient), coloured by response class";
-  if (s.onset) text += "; dotted line: onset of non-synchronous response at Ω = " + fixed(*s.onset, 4);
+  if (s.onset) text += "; dotted line: onset of non-synchronous response at Ω = " + speed_text(*s.onset, s.units, 4);
   if (s.continued)
     text += "; lines: the period-1 orbit continued by pseudo-arclength, solid where stable, dashed where unstable";
   if (s.doubled) text += ", and the period-2 branch off its period doubling (dash-dot stable, dotted unstable)";
@@ -90,14 +90,15 @@ std::string poincare_caption(const DetailFacts& d, std::size_t points, PoincareP
          " at τ_k = 2πk/Ω. " + detail_tail(d);
 }
 
-std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params) {
+std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params,
+                             const std::optional<PhysicalUnits>& units) {
   return label + ": the whirl orbit unrolled along τ over the last " + std::to_string(periods) +
-         " forcing periods at Ω = " + format_omega(omega) + ". " + params + ".";
+         " forcing periods at Ω = " + omega_text(omega, units) + ". " + params + ".";
 }
 
 std::string undrawn_detail_note(const std::string& label, double omega, const ResponseClass& response_class,
-                                const std::string& evidence, bool strike) {
-  return label + " at Ω = " + format_omega(omega) + ": " + response_class.label() + " (" + evidence +
+                                const std::string& evidence, bool strike, const std::optional<PhysicalUnits>& units) {
+  return label + " at Ω = " + omega_text(omega, units) + ": " + response_class.label() + " (" + evidence +
          "); no steady orbit, spectrum or Poincaré map to draw" +
          (strike ? ": the orbit up to the strike and r(τ) show what happens instead." : ".");
 }
@@ -164,12 +165,12 @@ std::string basins_caption(const std::string& label, int starts, double position
 }
 
 std::string basin_slice_caption(const std::string& label, double omega, int starts, double radius, double velocity,
-                                const std::string& params) {
+                                const std::string& params, const std::optional<PhysicalUnits>& units) {
   const std::string panels =
       velocity > 0.0 ? " (a) at rest and (b) with (x′, y′) = (0, " + decimal_text(velocity) + ")," : " at rest";
-  return label + " at Ω = " + fixed(omega, 3) + ": each of " + std::to_string(starts) + " starts in the disc r ≤ " +
-         fixed(radius, 2) + panels + " coloured by the attractor it reaches (the clearance circle dashed). " + params +
-         ".";
+  return label + " at Ω = " + speed_text(omega, units, 3) + ": each of " + std::to_string(starts) +
+         " starts in the disc r ≤ " + fixed(radius, 2) + panels +
+         " coloured by the attractor it reaches (the clearance circle dashed). " + params + ".";
 }
 
 std::string runup_caption(const std::string& label, bool coast_down, const std::string& params) {

@@ -18,13 +18,14 @@ namespace whirl {
 struct SweepFacts {
   std::string label;  // "PD"
   Direction direction = Direction::up;
-  std::size_t speeds = 0;         // speeds in the chain
-  int section_points = 0;         // section points recorded per speed
-  std::optional<double> onset;    // the refined onset of non-synchronous response, when found
-  bool continued = false;         // the period-1 branch was continued by pseudo-arclength (stability pass ran)
-  bool doubled = false;           // … and a period-2 branch followed off a period doubling
-  bool continued_points = false;  // … and has points (the multiplier curve goes on past the onset)
-  std::string params;             // "U = 0.2, …, α = 0.1; PD p = 1.3, d = 0.05": the rotor and the gains
+  std::size_t speeds = 0;              // speeds in the chain
+  int section_points = 0;              // section points recorded per speed
+  std::optional<double> onset;         // the refined onset of non-synchronous response, when found
+  bool continued = false;              // the period-1 branch was continued by pseudo-arclength (stability pass ran)
+  bool doubled = false;                // … and a period-2 branch followed off a period doubling
+  bool continued_points = false;       // … and has points (the multiplier curve goes on past the onset)
+  std::string params;                  // "U = 0.2, …, α = 0.1; PD p = 1.3, d = 0.05": the rotor and the gains
+  std::optional<PhysicalUnits> units;  // with the study's [units]: the onset in rpm beside Ω
 };
 
 // One detail speed with a steady orbit: the tail every detail caption ends with.
@@ -49,11 +50,13 @@ std::string orbit_caption(const DetailFacts& d, std::size_t periods);
 std::string spectrum_caption(const DetailFacts& d, int periods);
 std::string full_spectrum_caption(const DetailFacts& d);
 std::string poincare_caption(const DetailFacts& d, std::size_t points, PoincarePlane plane);
-std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params);
+std::string orbit_3d_caption(const std::string& label, double omega, std::size_t periods, const std::string& params,
+                             const std::optional<PhysicalUnits>& units = std::nullopt);
 
 // A detail speed with no steady orbit (it struck the stator, or diverged): the page's note.
 std::string undrawn_detail_note(const std::string& label, double omega, const ResponseClass& response_class,
-                                const std::string& evidence, bool strike);
+                                const std::string& evidence, bool strike,
+                                const std::optional<PhysicalUnits>& units = std::nullopt);
 // The two figures of a struck detail speed; `periods_skipped` earlier forcing periods are not drawn.
 struct StrikeFacts {
   std::string label;
@@ -80,7 +83,7 @@ std::string basins_caption(const std::string& label, int starts, double position
                            bool onset, bool paper_onset, const std::string& params);
 // `velocity`: the second panel's y′ (0: one panel, at rest).
 std::string basin_slice_caption(const std::string& label, double omega, int starts, double radius, double velocity,
-                                const std::string& params);
+                                const std::string& params, const std::optional<PhysicalUnits>& units = std::nullopt);
 std::string compare_multipliers_caption(const std::string& params);
 // A controller's [[runup]] ramps over its sweeps (`coast_down`: one of them runs from high to low speed), and the
 // [drop]'s orbit and time histories; `omega`, `tau_drop`, `W` as the drop ran, `bias_on` per drop.bias.

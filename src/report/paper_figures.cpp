@@ -6,6 +6,7 @@
 #include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "report/comparison.hpp"
+#include "report/units_text.hpp"
 
 namespace whirl {
 
@@ -63,7 +64,7 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
     a.strike_tau = d->speed.end_tau;
     // No steady orbit: the orbit up to the strike and r(τ) answer every detail figure.
     a.figure_ids = {figure_stem(c, FigureKind::orbit, omega), figure_stem(c, FigureKind::radius, omega)};
-    a.found = a.our_class->label() + " at τ = " + fixed(d->speed.end_tau, 1) +
+    a.found = a.our_class->label() + " at τ = " + time_text(d->speed.end_tau, study.units, 1) +
               ": no steady orbit, spectrum or Poincaré map; "
               "the orbit up to the strike and r(τ) instead";
   } else {
