@@ -148,8 +148,8 @@ void add_current_histories(const Study& study, const StudyResults& results, cons
       }
       writer.add(set, current_history_figure(in, writer.preset()),
                  figure_stem(r.spec.name, FigureKind::currents, s.Omega), r.spec.name, s.Omega,
-                 "The demanded coil currents 1 ∓ i_x, 1 ∓ i_y of " + r.spec.label + " at Ω = " + decimal_text(s.Omega) +
-                     " over the last " + std::to_string(history_periods) +
+                 "The demanded coil currents 1 ∓ i_x, 1 ∓ i_y of " + r.spec.label + " at Ω = " +
+                     omega_text(s.Omega, study.units) + " over the last " + std::to_string(history_periods) +
                      " recorded forcing periods (before any clipping), with 0 and i_max: a unipolar amplifier gives "
                      "only currents in between.",
                  false);

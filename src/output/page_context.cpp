@@ -282,13 +282,13 @@ nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const
   return details;
 }
 
-std::string onset_text(const ControllerResults& r) {
+std::string onset_text(const ControllerResults& r, const std::optional<PhysicalUnits>& units) {
   std::string text;
   for (std::size_t i = 0; i < r.chains.size(); ++i) {
     const Onset& o = r.onsets[i];
     text += std::string(text.empty() ? "" : " ") + to_string(r.chains[i].spec.direction) + "ward sweep: " +
             (o.found ? "synchronous up to Ω = " + fixed(o.last_synchronous, 4) + ", onset refined to " +
-                           fixed(o.refined, 4) + " (" + o.after.label() + " beyond)."
+                           speed_text(o.refined, units, 4) + " (" + o.after.label() + " beyond)."
                      : "synchronous over the whole sweep.");
   }
   return text;
@@ -311,7 +311,8 @@ nlohmann::json controller_section(const Study& study, const ControllerResults& r
   nlohmann::json mathieu = nullptr;
   if (!r.mathieu.points.empty())
     mathieu = {{"verdict", r.mathieu.stable ? "stable at every sweep speed" : "unstable over part of the sweep"},
-               {"max_multiplier", fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + fixed(r.mathieu.Omega_at_max, 4)},
+               {"max_multiplier",
+                fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + speed_text(r.mathieu.Omega_at_max, study.units, 4)},
                {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
   const nlohmann::json sweep_figures = section_figures(figures, tables, r.spec.name);
   return {{"name", r.spec.name},
@@ -319,7 +320,7 @@ nlohmann::json controller_section(const Study& study, const ControllerResults& r
           {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
           {"gains", gains_text(r.spec)},
           {"calibrated", r.spec.calibrated},
-          {"onset_text", onset_text(r)},
+          {"onset_text", onset_text(r, study.units)},
           {"figures", sweep_figures},
           {"figures_summary", figures_summary(sweep_figures, r.spec.name)},
           {"details", detail_rows(study, r, figures, tables)},

@@ -172,12 +172,12 @@ std::string delay_sentence(const Comparison& cmp) {
   return sentence + ".";
 }
 
-std::string split_sentence(const DelaySplit& split, double onset_tol) {
+std::string split_sentence(const DelaySplit& split, double onset_tol, const std::optional<PhysicalUnits>& u) {
   const double share = 100.0 * split.share_mean_gain;
   const double modulation = split.modulation_shift;
   return split.mean_gain_label + " (PD at the TVS mean gain p = P1 = " + fixed(split.mean_gain, 3) +
-         ") loses synchrony at Ω = " + fixed(split.mean_gain_onset, 4) + ": the higher mean gain alone accounts for " +
-         fixed(share, 1) + "% of the delay; the modulation P2 cos Ωτ " +
+         ") loses synchrony at Ω = " + speed_text(split.mean_gain_onset, u, 4) +
+         ": the higher mean gain alone accounts for " + fixed(share, 1) + "% of the delay; the modulation P2 cos Ωτ " +
          (std::abs(modulation) < onset_tol
               ? "changes the onset by less than the bisection tolerance (" + signed_fixed(modulation, 4) + ")."
               : std::string(modulation > 0 ? "delays the onset by a further " : "advances the onset by ") +
@@ -211,20 +211,22 @@ std::string detail_sentence(const Study& study, const StudyResults& results, std
 }
 
 // Why the onset happens: the type of the bifurcation the continued period-1 orbit goes through.
-std::string bifurcation_sentence(const std::string& label, const Bifurcation& b) {
+std::string bifurcation_sentence(const std::string& label, const Bifurcation& b,
+                                 const std::optional<PhysicalUnits>& u) {
   const std::string type =
       b.type == BifurcationType::fold ? "a fold" : "a " + bifurcation_type_name(b.type) + " bifurcation";
   return label + ": the period-1 orbit, continued by pseudo-arclength, " + bifurcation_direction(b) +
-         " at Ω = " + fixed(b.Omega, 4) + " by " + type + " (crossing multiplier " + fixed(b.multiplier.real(), 4) +
-         (b.multiplier.imag() < 0 ? " − " : " ± ") + fixed(std::abs(b.multiplier.imag()), 4) + "i).";
+         " at Ω = " + speed_text(b.Omega, u, 4) + " by " + type + " (crossing multiplier " +
+         fixed(b.multiplier.real(), 4) + (b.multiplier.imag() < 0 ? " − " : " ± ") +
+         fixed(std::abs(b.multiplier.imag()), 4) + "i).";
 }
 
 // The paper's claim that the TVS gains keep the linearised contact-free system (a Mathieu equation) stable.
-std::string mathieu_sentence(const std::string& label, const MathieuSweep& m) {
+std::string mathieu_sentence(const std::string& label, const MathieuSweep& m, const std::optional<PhysicalUnits>& u) {
   std::string s = label + " Mathieu check (linearised, contact-free): ";
   if (m.stable)
     return s + "stable at every sweep speed, largest |multiplier| " + fixed(m.max_multiplier, 4) +
-           " at Ω = " + fixed(m.Omega_at_max, 3) + " — the paper's stability claim holds for these gains.";
+           " at Ω = " + speed_text(m.Omega_at_max, u, 3) + " — the paper's stability claim holds for these gains.";
   s += "unstable over ";
   for (std::size_t i = 0; i < m.unstable_ranges.size(); ++i)
     s += (i ? ", " : "") + fixed(m.unstable_ranges[i].lo, 4) + "–" + fixed(m.unstable_ranges[i].hi, 4);
@@ -247,10 +249,10 @@ std::vector<std::string> comparison_sentences(const Study& study, const StudyRes
   for (std::size_t k = 0; k < study.detail.speeds.size(); ++k) sentences.push_back(detail_sentence(study, results, k));
   for (const ControllerResults& r : results.controllers)
     if (r.stability && !r.stability->bifurcations.empty())
-      sentences.push_back(bifurcation_sentence(r.spec.label, r.stability->bifurcations.front()));
+      sentences.push_back(bifurcation_sentence(r.spec.label, r.stability->bifurcations.front(), study.units));
   for (const ControllerResults& r : results.controllers)
     if (r.spec.gains.kind == ControllerKind::tvs && !r.mathieu.points.empty())
-      sentences.push_back(mathieu_sentence(r.spec.label, r.mathieu));
+      sentences.push_back(mathieu_sentence(r.spec.label, r.mathieu, study.units));
   for (const ClaimVerdict& v : cmp.claims) sentences.push_back(claim_sentence(v, study.units));
   return sentences;
 }
@@ -268,7 +270,7 @@ Comparison compare_with_paper(const Study& study, const StudyResults& results, c
   Comparison cmp;
   for (const ControllerResults& r : results.controllers) cmp.onsets.push_back(compare_onset(study, r));
   compare_delay(study, cmp);
-  if (cmp.split) cmp.split->sentence = split_sentence(*cmp.split, study.sweep.onset_tol);
+  if (cmp.split) cmp.split->sentence = split_sentence(*cmp.split, study.sweep.onset_tol, study.units);
   for (const PaperInterval& claim : study.paper.intervals)
     for (const ControllerResults& r : results.controllers)
       if (r.spec.name == claim.controller) {

@@ -296,7 +296,8 @@ Finding map_finding(const MapFact& m, bool direct) {
   return f;
 }
 
-Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>& d) {
+Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>& d,
+                          const std::optional<PhysicalUnits>& u) {
   Finding f;
   f.id = "mean-gain";
   f.status = FindingStatus::beyond_paper;  // the paper changes mean gain and modulation together
@@ -305,7 +306,7 @@ Finding mean_gain_finding(const MeanGainFact& m, const std::optional<DelayFact>&
   const double share = 100.0 * m.share;
   f.sentence = "The higher mean gain alone explains " + fixed(share, 0) + "% of the delay: " + m.label + " (" +
                baseline + " at the " + modulated + " mean gain p = P1 = " + fixed(m.mean_gain, 2) +
-               ") stays synchronous up to Ω = " + fixed(m.onset, 3) + "; the modulation P2 cos Ωτ " +
+               ") stays synchronous up to Ω = " + speed_text(m.onset, u, 3) + "; the modulation P2 cos Ωτ " +
                (std::abs(m.modulation_shift) < 5e-4
                     ? std::string("adds almost nothing (") + signed_fixed(m.modulation_shift, 4) + ")."
                     : std::string(m.modulation_shift > 0 ? "adds " : "takes away ") +
@@ -545,7 +546,7 @@ std::vector<Finding> word_findings(const FindingFacts& facts, std::size_t max_fi
                         nlohmann::json::object(),
                         {},
                         facts.transients->runup_lead});
-  if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay));
+  if (facts.mean_gain) in_order.push_back(mean_gain_finding(*facts.mean_gain, facts.delay, facts.units));
   if (facts.maps) in_order.push_back(map_finding(*facts.maps, facts.mean_gain.has_value()));
   if (facts.strike) in_order.push_back(strike_finding(*facts.strike, units));
   if (facts.margin && !facts.envelope) {  // without a census envelope the margin is a finding of its own
