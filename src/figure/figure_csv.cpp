@@ -93,13 +93,30 @@ std::string column_name(const std::string& key) {
   return key;
 }
 
+// The physical column a nondimensional one gains with the study's [units]: its name and the factor.
+struct PhysicalColumn {
+  std::string name;
+  double scale = 0.0;
+};
+std::optional<PhysicalColumn> physical_column(const std::string& column, const PhysicalUnits& u) {
+  if (column == "omega") return PhysicalColumn{"omega_rpm", u.rpm_scale()};
+  if (column == "tau") return PhysicalColumn{"t_s", u.time_scale()};
+  if (column == "frequency_over_omega_n") return PhysicalColumn{"frequency_hz", u.hz_scale()};
+  for (const char* length : {"x", "y", "r", "max_radius"})
+    if (column == std::string(length) + "_over_g0")
+      return PhysicalColumn{std::string(length) + "_um", u.micrometre_scale()};
+  return std::nullopt;
+}
+
 }  // namespace
 
-std::string figure_csv(const Figure& fig, const std::vector<std::string>& comments) {
+std::string figure_csv(const Figure& fig, const std::vector<std::string>& comments,
+                       const std::optional<PhysicalUnits>& units) {
   std::string out;
   if (!fig.title.empty()) out += "# " + markup_plain(fig.title) + "\n";
   for (const std::string& c : comments) out += "# " + c + "\n";
   out += "# omega is the speed ratio Ω = ω/ω_n; lengths are in units of the air gap g0; tau = ω_n t\n";
+  if (units) out += "# with the study's [units]: *_rpm, *_um, *_hz and t_s repeat those columns in rpm, µm, Hz and s\n";
   std::vector<SeriesTable> data;
   for (SeriesTable& t : figure_tables(fig)) {
     const bool marker = t.columns.size() == 1;
@@ -119,8 +136,15 @@ std::string figure_csv(const Figure& fig, const std::vector<std::string>& commen
     for (const std::string& c : t.columns)
       if (std::find(columns.begin(), columns.end(), column_name(c)) == columns.end()) columns.push_back(column_name(c));
   }
+  // With units, each column with a physical counterpart gains one after the nondimensional ones (the
+  // nondimensional columns keep their names and places).
+  std::vector<std::pair<std::size_t, PhysicalColumn>> physical;
+  if (units)
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      if (auto p = physical_column(columns[k], *units)) physical.emplace_back(k, *p);
   out += panels ? "panel,series" : "series";
   for (const std::string& c : columns) out += "," + c;
+  for (const auto& [k, p] : physical) out += "," + p.name;
   out += "\n";
   for (const SeriesTable& t : data) {
     std::vector<std::size_t> where;
@@ -128,8 +152,15 @@ std::string figure_csv(const Figure& fig, const std::vector<std::string>& commen
       where.push_back(
           static_cast<std::size_t>(std::find(columns.begin(), columns.end(), column_name(c)) - columns.begin()));
     for (const auto& r : t.rows) {
-      std::vector<std::string> cells(columns.size());
-      for (std::size_t k = 0; k < r.size(); ++k) cells[where[k]] = number(r[k]);
+      std::vector<std::string> cells(columns.size() + physical.size());
+      std::vector<std::optional<double>> values(columns.size());
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        cells[where[k]] = number(r[k]);
+        values[where[k]] = r[k];
+      }
+      for (std::size_t j = 0; j < physical.size(); ++j)
+        if (values[physical[j].first])
+          cells[columns.size() + j] = number(*values[physical[j].first] * physical[j].second.scale);
       out += panels ? csv_field(t.panel) + "," + csv_field(t.series) : csv_field(t.series);
       for (const std::string& c : cells) out += "," + c;
       out += "\n";

@@ -66,7 +66,7 @@ void FigureWriter::draw(ReportFigure& f, Pending& job) const {
   }
   const Figure& fig = *f.figure;
   f.svg = render_svg(fig, options_);
-  f.csv = job.csv ? std::move(*job.csv) : figure_csv(fig, {"figure " + f.id + ": " + f.caption});
+  f.csv = job.csv ? std::move(*job.csv) : figure_csv(fig, {"figure " + f.id + ": " + f.caption}, study_.units);
   if (study_.figures.wants_format("svg")) write_output_file(out_ / "figures" / (f.id + ".svg"), f.svg);
   if (study_.figures.wants_format("png"))
     write_output_file(out_ / "figures" / (f.id + ".png"), render_png(fig, options_));

@@ -42,6 +42,26 @@ std::vector<std::string> data_lines(const std::string& csv) {
   return lines;
 }
 
+// With a machine (g0 = 0.5 mm, ω_n = 100 rad/s: Ω = 1 is 954.93 rpm, x/g0 = 1 is 500 µm) the nondimensional
+// columns keep their names and places and each physical one follows, the value times its scale.
+TEST(FigureCsv, WithUnitsEachColumnGainsItsPhysicalCounterpart) {
+  BifurcationInput in{.controller = controller_look(0, "PD"),
+                      .omega = {0.3, 0.4},
+                      .value = {0.1, 0.2},
+                      .response_class = classes({"period-1", "period-1"})};
+  const Figure fig = bifurcation_figure(in);
+  const PhysicalUnits u{0.5e-3, 10.0, 2.0, 100.0};
+  const std::string plain = figure_csv(fig), physical = figure_csv(fig, {}, u);
+  EXPECT_NE(plain.find("series,omega,x_over_g0\nperiod-1,0.29999999999999999,0.10000000000000001\n"), std::string::npos)
+      << plain;
+  EXPECT_EQ(plain.find("_rpm"), std::string::npos);
+  EXPECT_NE(physical.find("series,omega,x_over_g0,omega_rpm,x_um\n"), std::string::npos) << physical;
+  // 0.4 × 100 · 60/(2π) = 381.97 rpm; 0.2 × 500 µm = 100 µm.
+  EXPECT_NE(physical.find("period-1,0.40000000000000002,0.20000000000000001,381.97186342054886,100\n"),
+            std::string::npos)
+      << physical;
+}
+
 TEST(FigureCsv, TidyTableHasOneHeaderWithUnitsAndParametersInComments) {
   BifurcationInput in{.controller = controller_look(0, "PD"),
                       .omega = {0.3, 0.4},
