@@ -108,13 +108,7 @@ void write_runup_files(const std::filesystem::path& dir, const Study& study, con
     SpectrogramInput spectrogram;
     spectrogram.controller = look;
     spectrogram.rate = outcomes[i].rate;
-    for (const ShortTimeSpectrum& c : ramp_spectrogram(outcomes[i], rows_per_period[i], SpectrogramSettings{}))
-      spectrogram.columns.push_back({.omega_from = c.omega_from,
-                                     .omega_to = c.omega_to,
-                                     .omega_mid = c.omega_mid,
-                                     .bin_width = c.bin_width,
-                                     .frequency = c.frequency,
-                                     .power_db = c.power_db});
+    spectrogram.columns = spectrogram_columns(ramp_spectrogram(outcomes[i], rows_per_period[i], SpectrogramSettings{}));
     save(runup_spectrogram_figure(spectrogram, study.figures.preset),
          controller.name + "-runup-spectrogram-" + std::to_string(i + 1));
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/runup.hpp"
 #include "base/number_text.hpp"
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
@@ -79,6 +80,18 @@ Figure runup_radius_figure(const RunupRadiusInput& in, Preset preset) {
   ax.y.min = 0.0;
   fig.axes.push_back(std::move(ax));
   return fig;
+}
+
+std::vector<SpectrogramColumn> spectrogram_columns(const std::vector<ShortTimeSpectrum>& spectra) {
+  std::vector<SpectrogramColumn> columns;
+  for (const ShortTimeSpectrum& c : spectra)
+    columns.push_back({.omega_from = c.omega_from,
+                       .omega_to = c.omega_to,
+                       .omega_mid = c.omega_mid,
+                       .bin_width = c.bin_width,
+                       .frequency = c.frequency,
+                       .power_db = c.power_db});
+  return columns;
 }
 
 Figure runup_spectrogram_figure(const SpectrogramInput& in, Preset preset) {

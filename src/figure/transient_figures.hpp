@@ -38,6 +38,10 @@ struct SpectrogramColumn {  // one short-time full spectrum of x + i·y (analysi
   double bin_width = 0.0;
   std::vector<double> frequency, power_db;  // signed frequency: < 0 backward whirl
 };
+struct ShortTimeSpectrum;  // analysis/runup.hpp
+// The columns of a ramp's short-time spectra (analysis/runup.hpp ramp_spectrogram), as the figure takes them.
+std::vector<SpectrogramColumn> spectrogram_columns(const std::vector<ShortTimeSpectrum>& spectra);
+
 struct SpectrogramInput {
   ControllerLook controller;
   double rate = 0.0;

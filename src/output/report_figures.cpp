@@ -720,13 +720,7 @@ void add_runup_spectrogram_figures(const Study& study, const StudyResults& resul
     in.orders = {-3, -1, 1, 2};
     for (const ShortTimeSpectrum& c : ramp.spectrogram)
       in.max_frequency = std::max(in.max_frequency, 3.3 * c.omega_mid);
-    for (const ShortTimeSpectrum& c : ramp.spectrogram)
-      in.columns.push_back({.omega_from = c.omega_from,
-                            .omega_to = c.omega_to,
-                            .omega_mid = c.omega_mid,
-                            .bin_width = c.bin_width,
-                            .frequency = c.frequency,
-                            .power_db = c.power_db});
+    in.columns = spectrogram_columns(ramp.spectrogram);
     const SpectrogramSettings windows;
     const std::string caption = runup_spectrogram_caption(
         r.spec.label, ramp.from > ramp.to ? "coast-down" : "run-up", rate_text(ramp.rate, study.units),
