@@ -202,21 +202,27 @@ TEST(Runup, RampPeriodsCountTheForcingPhase) {
 namespace whirl {
 namespace {
 
-// A forward circle of radius 0.1 at the forcing phase, sampled as a ramp's history: every short-time
-// spectrum's strongest line is +Ω at its window's middle speed, with r² = 0.01 of power (−20 dB), and the
-// backward side holds nothing comparable.
-TEST(RampSpectrogram, AForwardCircleIsALineAtPlusOmega) {
+// A forward circle of radius 0.1 at the forcing phase of a ramp 0.4 → 0.6 at 1e-3, sampled as a ramp's history:
+// 64 forcing periods of `per` rows each.
+RampOutcome forward_circle_ramp(int per) {
   RampOutcome o;
   o.from = 0.4;
   o.to = 0.6;
   o.rate = 1e-3;
   const SpeedRamp ramp{0.0, 0.0, 0.4, 1e-3};
-  const int per = 16;
-  for (long j = 0; j < 16 * 64; ++j) {
+  for (long j = 0; j < 64L * per; ++j) {
     const double tau = ramp.tau_at_advance(two_pi * static_cast<double>(j) / per);
     const double phi = ramp.phase_at(tau);
     o.history.push_back({tau, ramp.Omega_at(tau), State(0.1 * std::cos(phi), 0.1 * std::sin(phi), 0, 0), 0.0});
   }
+  return o;
+}
+
+// On the forward circle every short-time spectrum's strongest line is +Ω at its window's middle speed, with r² = 0.01
+// of power (−20 dB), and the backward side holds nothing comparable.
+TEST(RampSpectrogram, AForwardCircleIsALineAtPlusOmega) {
+  const int per = 16;
+  const RampOutcome o = forward_circle_ramp(per);
   const std::vector<ShortTimeSpectrum> columns = ramp_spectrogram(o, per, 16);
   ASSERT_EQ(columns.size(), 4u);
   for (const ShortTimeSpectrum& c : columns) {
@@ -239,8 +245,6 @@ TEST(RampSpectrogram, AForwardCircleIsALineAtPlusOmega) {
 TEST(RampSpectrogram, WindowsBalanceResolutionAgainstTheSpeedChange) {
   const SpectrogramSettings s;
   EXPECT_EQ(spectrogram_window_periods(1.0, 1e-3, s), 13);  // 12.6
-  const double n = 1.0 / std::sqrt(2 * std::numbers::pi * 1e-3);
-  EXPECT_NEAR(1.0 / n, 2 * std::numbers::pi * 1e-3 * n / 1.0, 1e-12);
   EXPECT_EQ(spectrogram_window_periods(0.1, 1e-3, s), 4);   // 1.3: the lower clamp
   EXPECT_EQ(spectrogram_window_periods(2.0, 1e-5, s), 32);  // 252: the upper clamp
 }
@@ -248,17 +252,8 @@ TEST(RampSpectrogram, WindowsBalanceResolutionAgainstTheSpeedChange) {
 // Overlapping windows on the same forward circle: each window of N periods starts N/4 periods after the one
 // before, and every column still reads +Ω at −20 dB.
 TEST(RampSpectrogram, OverlappingWindowsStartEveryQuarterWindow) {
-  RampOutcome o;
-  o.from = 0.4;
-  o.to = 0.6;
-  o.rate = 1e-3;
-  const SpeedRamp ramp{0.0, 0.0, 0.4, 1e-3};
   const int per = 16;
-  for (long j = 0; j < 16 * 64; ++j) {
-    const double tau = ramp.tau_at_advance(two_pi * static_cast<double>(j) / per);
-    o.history.push_back({tau, ramp.Omega_at(tau),
-                         State(0.1 * std::cos(ramp.phase_at(tau)), 0.1 * std::sin(ramp.phase_at(tau)), 0, 0), 0.0});
-  }
+  const RampOutcome o = forward_circle_ramp(per);
   const std::vector<ShortTimeSpectrum> columns = ramp_spectrogram(o, per, SpectrogramSettings{});
   ASSERT_GE(columns.size(), 10u);
   for (std::size_t i = 0; i < columns.size(); ++i) {
