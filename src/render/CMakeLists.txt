@@ -14,4 +14,12 @@ add_library(whirl_render STATIC
   osmesa_renderer.cpp
   scene_png.cpp)
 target_include_directories(whirl_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(whirl_render PUBLIC whirl_figure PkgConfig::CAIRO PRIVATE PkgConfig::OSMESA whirl_warnings)
+target_link_libraries(whirl_render PUBLIC whirl_figure PkgConfig::CAIRO PRIVATE whirl_warnings)
+# OSMesa is opened on the first 3D render (dlopen), not linked: linking it makes every whirl process load
+# libLLVM at start-up (docs/architecture.md). Its headers give the function types; the path found here is
+# the library opened.
+find_library(WHIRL_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBDIR} REQUIRED)
+target_include_directories(whirl_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(whirl_render PRIVATE ${CMAKE_DL_LIBS})
+set_source_files_properties(osmesa_renderer.cpp PROPERTIES COMPILE_DEFINITIONS
+  "WHIRL_OSMESA_LIBRARY=\"${WHIRL_OSMESA_LIBRARY}\"")

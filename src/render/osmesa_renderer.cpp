@@ -1,6 +1,10 @@
 // The one file that owns an OpenGL context: OSMesa, software (llvmpipe), legacy fixed-function GL.
+// libOSMesa is opened on the first 3D render, not linked: it brings libLLVM, whose loading and static
+// start-up cost every whirl process tens of milliseconds (docs/architecture.md), and most commands draw no
+// 3D scene. The headers give only the types of the functions looked up.
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +19,76 @@ namespace {
 constexpr int supersample = 2;  // OSMesa has no MSAA: draw at 2× and box-filter down
 
 std::mutex gl_mutex;  // one context current at a time; 3D figures are few
+
+// The OSMesa and GL entry points this renderer calls, looked up in the library once.
+struct GlApi {
+  decltype(&::OSMesaCreateContextExt) OSMesaCreateContextExt = nullptr;
+  decltype(&::OSMesaMakeCurrent) OSMesaMakeCurrent = nullptr;
+  decltype(&::OSMesaDestroyContext) OSMesaDestroyContext = nullptr;
+  decltype(&::glViewport) glViewport = nullptr;
+  decltype(&::glClearColor) glClearColor = nullptr;
+  decltype(&::glClear) glClear = nullptr;
+  decltype(&::glMatrixMode) glMatrixMode = nullptr;
+  decltype(&::glLoadMatrixd) glLoadMatrixd = nullptr;
+  decltype(&::glEnable) glEnable = nullptr;
+  decltype(&::glDisable) glDisable = nullptr;
+  decltype(&::glDepthFunc) glDepthFunc = nullptr;
+  decltype(&::glBlendFunc) glBlendFunc = nullptr;
+  decltype(&::glShadeModel) glShadeModel = nullptr;
+  decltype(&::glPolygonOffset) glPolygonOffset = nullptr;
+  decltype(&::glBegin) glBegin = nullptr;
+  decltype(&::glEnd) glEnd = nullptr;
+  decltype(&::glColor4d) glColor4d = nullptr;
+  decltype(&::glVertex3d) glVertex3d = nullptr;
+  decltype(&::glLineWidth) glLineWidth = nullptr;
+  decltype(&::glFinish) glFinish = nullptr;
+  std::string reason;  // why the library could not be used ("" when every entry point was found)
+};
+
+template <class F>
+void look_up(void* library, const char* name, F& entry, std::string& reason) {
+  entry = reinterpret_cast<F>(dlsym(library, name));
+  if (!entry && reason.empty()) reason = std::string("OSMesa: ") + name + " not found in " WHIRL_OSMESA_LIBRARY;
+}
+
+// Opened on first use and kept for the process (OSMesa is not meant to be unloaded). The configured
+// library first, then the soname, so a build folder moved to a machine with only the runtime package works.
+const GlApi& gl_api() {
+  static const GlApi api = [] {
+    GlApi a;
+    void* library = dlopen(WHIRL_OSMESA_LIBRARY, RTLD_NOW | RTLD_LOCAL);
+    if (!library) library = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+    if (!library) {
+      const char* error = dlerror();
+      a.reason = std::string("OSMesa: cannot load " WHIRL_OSMESA_LIBRARY) + (error ? std::string(": ") + error : "");
+      return a;
+    }
+#define WHIRL_GL_ENTRY(name) look_up(library, #name, a.name, a.reason)
+    WHIRL_GL_ENTRY(OSMesaCreateContextExt);
+    WHIRL_GL_ENTRY(OSMesaMakeCurrent);
+    WHIRL_GL_ENTRY(OSMesaDestroyContext);
+    WHIRL_GL_ENTRY(glViewport);
+    WHIRL_GL_ENTRY(glClearColor);
+    WHIRL_GL_ENTRY(glClear);
+    WHIRL_GL_ENTRY(glMatrixMode);
+    WHIRL_GL_ENTRY(glLoadMatrixd);
+    WHIRL_GL_ENTRY(glEnable);
+    WHIRL_GL_ENTRY(glDisable);
+    WHIRL_GL_ENTRY(glDepthFunc);
+    WHIRL_GL_ENTRY(glBlendFunc);
+    WHIRL_GL_ENTRY(glShadeModel);
+    WHIRL_GL_ENTRY(glPolygonOffset);
+    WHIRL_GL_ENTRY(glBegin);
+    WHIRL_GL_ENTRY(glEnd);
+    WHIRL_GL_ENTRY(glColor4d);
+    WHIRL_GL_ENTRY(glVertex3d);
+    WHIRL_GL_ENTRY(glLineWidth);
+    WHIRL_GL_ENTRY(glFinish);
+#undef WHIRL_GL_ENTRY
+    return a;
+  }();
+  return api;
+}
 
 struct Normal {
   double x = 0, y = 0, z = 0;
@@ -59,17 +133,19 @@ class OsmesaRenderer final : public Renderer3D {
     const int W = width_px * supersample, H = height_px * supersample;
     if (W > 16384 || H > 16384)
       return {{}, "OSMesa: image too large (" + std::to_string(W) + "×" + std::to_string(H) + ")"};
+    const GlApi& gl = gl_api();
+    if (!gl.reason.empty()) return {{}, gl.reason};
     std::lock_guard lock(gl_mutex);
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    OSMesaContext ctx = gl.OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (!ctx) return {{}, "OSMesa: cannot create an off-screen GL context"};
     std::vector<std::uint8_t> buffer(static_cast<std::size_t>(W) * H * 4);
-    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, W, H)) {
-      OSMesaDestroyContext(ctx);
+    if (!gl.OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, W, H)) {
+      gl.OSMesaDestroyContext(ctx);
       return {{}, "OSMesa: cannot make the context current"};
     }
-    draw(s, W, H, static_cast<double>(W) / s.width_pt);
-    glFinish();
-    OSMesaDestroyContext(ctx);
+    draw(gl, s, W, H, static_cast<double>(W) / s.width_pt);
+    gl.glFinish();
+    gl.OSMesaDestroyContext(ctx);
 
     Render3DResult result;
     result.image.width = width_px, result.image.height = height_px;
@@ -91,49 +167,49 @@ class OsmesaRenderer final : public Renderer3D {
   }
 
  private:
-  static void draw(const Scene3D& s, int W, int H, double px_per_pt) {
-    glViewport(0, 0, W, H);
-    glClearColor(static_cast<GLclampf>(s.background.r), static_cast<GLclampf>(s.background.g),
+  static void draw(const GlApi& gl, const Scene3D& s, int W, int H, double px_per_pt) {
+    gl.glViewport(0, 0, W, H);
+    gl.glClearColor(static_cast<GLclampf>(s.background.r), static_cast<GLclampf>(s.background.g),
                  static_cast<GLclampf>(s.background.b), 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.glMatrixMode(GL_PROJECTION);
     Eigen::Matrix4d proj = projection_matrix(s.camera, static_cast<double>(W) / H);
-    glLoadMatrixd(proj.data());  // Eigen is column-major, as GL expects
-    glMatrixMode(GL_MODELVIEW);
+    gl.glLoadMatrixd(proj.data());  // Eigen is column-major, as GL expects
+    gl.glMatrixMode(GL_MODELVIEW);
     Eigen::Matrix4d view = view_matrix(s.camera);
-    glLoadMatrixd(view.data());
-    glDisable(GL_LIGHTING);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glShadeModel(GL_SMOOTH);
+    gl.glLoadMatrixd(view.data());
+    gl.glDisable(GL_LIGHTING);
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LEQUAL);
+    gl.glEnable(GL_BLEND);
+    gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.glShadeModel(GL_SMOOTH);
 
     // Surfaces pushed back a little so that lines lying on them win the depth test.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 2.0f);
+    gl.glEnable(GL_POLYGON_OFFSET_FILL);
+    gl.glPolygonOffset(1.0f, 2.0f);
     for (const auto& m : s.meshes) {
       auto colours = shade(s, m);
-      glBegin(GL_TRIANGLES);
+      gl.glBegin(GL_TRIANGLES);
       for (const auto& t : m.triangles)
         for (unsigned i : t) {
           const Colour& c = colours[i];
-          glColor4d(c.r, c.g, c.b, c.a);
-          glVertex3d(m.vertices[i].x, m.vertices[i].y, m.vertices[i].z);
+          gl.glColor4d(c.r, c.g, c.b, c.a);
+          gl.glVertex3d(m.vertices[i].x, m.vertices[i].y, m.vertices[i].z);
         }
-      glEnd();
+      gl.glEnd();
     }
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    gl.glDisable(GL_POLYGON_OFFSET_FILL);
 
     for (int pass = 0; pass < 2; ++pass) {
-      if (pass == 1) glDisable(GL_DEPTH_TEST);
+      if (pass == 1) gl.glDisable(GL_DEPTH_TEST);
       for (const auto& l : s.lines) {
         if (l.on_top != (pass == 1) || l.points.size() < 2) continue;
-        glLineWidth(static_cast<GLfloat>(std::max(1.0, l.width_pt * px_per_pt)));
-        glColor4d(l.colour.r, l.colour.g, l.colour.b, l.colour.a);
-        glBegin(GL_LINE_STRIP);
-        for (const auto& p : l.points) glVertex3d(p.x, p.y, p.z);
-        glEnd();
+        gl.glLineWidth(static_cast<GLfloat>(std::max(1.0, l.width_pt * px_per_pt)));
+        gl.glColor4d(l.colour.r, l.colour.g, l.colour.b, l.colour.a);
+        gl.glBegin(GL_LINE_STRIP);
+        for (const auto& p : l.points) gl.glVertex3d(p.x, p.y, p.z);
+        gl.glEnd();
       }
     }
   }

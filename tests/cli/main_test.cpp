@@ -173,3 +173,13 @@ TEST(ManPage, IsInstalledIntoShareManMan1) {
 }
 
 }  // namespace
+
+// The 3D back end is opened when a 3D scene is drawn, not at start-up: libOSMesa brings libLLVM, and
+// loading it cost each whirl process more than all of a short sweep (docs/architecture.md). The loader's
+// trace (what ldd prints) lists what a plain start maps.
+TEST(StartUp, LoadsNoThreeDimensionalBackEndUntilASceneIsDrawn) {
+  const std::string loaded = shell("LD_TRACE_LOADED_OBJECTS=1 " + std::string(WHIRL_BINARY)).out;
+  EXPECT_NE(loaded.find("libcairo"), std::string::npos) << loaded;  // the trace is what it claims to be
+  EXPECT_EQ(loaded.find("libOSMesa"), std::string::npos) << loaded;
+  EXPECT_EQ(loaded.find("libLLVM"), std::string::npos) << loaded;
+}
