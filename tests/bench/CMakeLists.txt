@@ -14,6 +14,9 @@ target_link_libraries(sweep_bench PRIVATE whirl::core benchmark::benchmark whirl
 if(Boost_FOUND)
   target_link_libraries(sweep_bench PRIVATE Boost::headers)
   target_compile_definitions(sweep_bench PRIVATE WHIRL_HAVE_ODEINT=1)
+  # The same peer as a whole process, timed against `whirl sweep` (docs/numerics.md).
+  add_executable(odeint_peer odeint_peer.cpp)
+  target_link_libraries(odeint_peer PRIVATE whirl_model Boost::headers whirl_warnings)
 else()
   message(STATUS "Boost not found: sweep_bench runs without the Boost.odeint peer baseline")
 endif()
