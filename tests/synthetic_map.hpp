@@ -5,13 +5,14 @@
 #include <vector>
 
 #include "pipeline/map_result.hpp"
+#include "study/map_study.hpp"
 
 namespace whirl {
 
 inline MapResult linear_map(const std::string& key, std::vector<double> values, double base, double slope) {
   MapResult map;
   map.spec.controller = "tvs";
-  map.spec.key = key;
+  map.spec.param = parse_map_parameter(key);
   map.spec.directions = {Direction::up};
   map.spec.omegas = {0.5, 0.6};
   for (std::size_t i = 0; i < values.size(); ++i) {

@@ -23,9 +23,18 @@ struct MapRow {  // one value of the mapped parameter, with the model it makes
   SweepSettings settings;  // a simulation key changes these per row
 };
 
+// What part of the study a mapped key belongs to.
+enum class MapTarget { model, controller, simulation };
+
+struct MapParameter {  // the mapped study key, parsed once (study/map_study.cpp: parse_map_parameter)
+  std::string key;     // as the study writes it: "controller.tvs.P2", "model.saturation.i_max"
+  MapTarget target = MapTarget::model;
+  std::string field;  // the key's last part, "P2", "i_max": names the map's figures and CSV files
+};
+
 struct MapSpec {             // what a map computes; immutable once built (study/map_study.cpp)
   std::string controller;    // the study's controller name
-  std::string key;           // the mapped study key, e.g. "controller.tvs.P2"
+  MapParameter param;        // the mapped key
   std::vector<MapRow> rows;  // ascending value
   std::vector<Direction> directions;
   std::vector<double> omegas;  // ascending

@@ -36,7 +36,7 @@ std::size_t controller_index(const Study& study, const std::string& name) {
 
 // The map's files into the staging folder `dir` (publishing adds the marker and moves it into place).
 void write_map_files(const std::filesystem::path& dir, const Study& study, const MapResult& map) {
-  const std::string stem = map_stem(map.spec.controller, map_param_name(map.spec.key));
+  const std::string stem = map_stem(map.spec.controller, map.spec.param.field);
   const ControllerLook look =
       controller_look(controller_index(study, map.spec.controller), study.find_controller(map.spec.controller)->label);
   const Figure figure = regime_map_figure(regime_map_input(map, look));
@@ -80,7 +80,7 @@ int run_map_command(const MapOptions& options) {
   // any computation when it is not whirl's to replace; staged beside it and moved into place when complete.
   OutputFolder output("map", options.out, {study_folder(study.path)}, "--out " + options.out, options.force, writer);
   std::optional<ProgressLine> progress;
-  if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.key + " (chains)");
+  if (writer) progress.emplace("map " + map.spec.controller + " × " + map.spec.param.key + " (chains)");
   map.chains = run_map_on_ranks(map.spec, jobs, [&](int done, int total) {
     if (progress) progress->update(done, total);
   });

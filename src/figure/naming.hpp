@@ -50,7 +50,7 @@ std::string format_omega(double omega);
 // the figure: figures/<id>.<ext> in each format, data/<id>.csv.
 std::string figure_stem(std::string_view controller, FigureKind kind, std::optional<double> omega = std::nullopt);
 std::string compare_stem(FigureKind kind);
-// A two-parameter map's id, "tvs-map-P2": param is the mapped key's last part (map_param_name).
+// A two-parameter map's id, "tvs-map-P2": param is the mapped key's field (MapParameter::field).
 std::string map_stem(std::string_view controller, std::string_view param);
 // The sweep table data/<controller>-sweep-<direction>.csv without the extension.
 std::string sweep_table_stem(std::string_view controller, std::string_view direction);

@@ -10,8 +10,8 @@
 
 namespace whirl {
 
-std::string param_label(const std::string& key) {
-  const std::string name = map_param_name(key);
+std::string param_label(const MapParameter& param) {
+  const std::string& name = param.field;
   if (name == "P1") return "P_1";
   if (name == "P2") return "P_2";
   if (name == "alpha") return "α";
@@ -52,8 +52,9 @@ nlohmann::json map_json(const MapResult& map) {
     for (const OmegaRange& b : c.struck) bands.push_back({b.lo, b.hi});
     struck[to_string(c.direction)].push_back({{"value", c.value}, {"bands", bands}});
   }
-  nlohmann::json out = {{"controller", spec.controller}, {"key", spec.key}, {"values", values}, {"omegas", spec.omegas},
-                        {"directions", directions},      {"onset", onset},  {"struck", struck}, {"slope", slope}};
+  nlohmann::json out = {
+      {"controller", spec.controller}, {"key", spec.param.key}, {"values", values}, {"omegas", spec.omegas},
+      {"directions", directions},      {"onset", onset},        {"struck", struck}, {"slope", slope}};
   if (!map.natural_frequency.empty()) {
     nlohmann::json natural = nlohmann::json::array();
     for (double w : map.natural_frequency) natural.push_back(number_or_null(w));
@@ -71,8 +72,8 @@ RegimeMapInput regime_map_input(const MapResult& map, const ControllerLook& look
   const MapSpec& spec = map.spec;
   RegimeMapInput in;
   in.controller = look;
-  in.param_label = param_label(spec.key);
-  in.param_key = spec.key;
+  in.param_label = param_label(spec.param);
+  in.param_key = spec.param.key;
   in.omega = spec.omegas;
   for (const MapRow& row : spec.rows) in.values.push_back(row.value);
   if (spec.directions.size() > 1) in.direction = spec.directions.front();

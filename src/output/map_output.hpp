@@ -22,6 +22,6 @@ nlohmann::json map_json(const MapResult& map);
 RegimeMapInput regime_map_input(const MapResult& map, const ControllerLook& look);
 
 // Markup label of a key's last part: P2 → "P_2", alpha → "α", mu → "μ".
-std::string param_label(const std::string& key);
+std::string param_label(const MapParameter& param);
 
 }  // namespace whirl

@@ -357,7 +357,7 @@ nlohmann::json maps_section(const Study& study, const StudyResults& results, con
       for (const MapChain& c : map.chains) found += c.direction == d && c.onset.found ? 1 : 0;
       map_rows.push_back(
           {{"controller", study.find_controller(map.spec.controller)->label},
-           {"key", map.spec.key},
+           {"key", map.spec.param.key},
            {"direction", to_string(d)},
            {"range", decimal_text(map.spec.rows.front().value) + "–" + decimal_text(map.spec.rows.back().value)},
            {"rows", std::to_string(found) + " of " + std::to_string(map.spec.rows.size())},

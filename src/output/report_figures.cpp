@@ -649,7 +649,7 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c, const Figure& 
   const MapSpec& s = map.spec;
   MapFacts m;
   m.label = c.label;
-  m.key = s.key;
+  m.key = s.param.key;
   m.values = s.rows.size();
   m.value_from = s.rows.front().value;
   m.value_to = s.rows.back().value;
@@ -842,7 +842,7 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     Figure fig = regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset());
     const std::string caption = map_caption(map_facts(map, c, fig));
-    writer.add(set, std::move(fig), map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, caption, true,
+    writer.add(set, std::move(fig), map_stem(c.name, map.spec.param.field), "maps", std::nullopt, caption, true,
                map_csv(map));
   }
   writer.render(set, threads);

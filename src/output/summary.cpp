@@ -310,7 +310,7 @@ json maps_json(const StudyResults& results, const FigureSet& figures) {
   json maps = json::array();
   for (const MapResult& m : results.maps) {
     json entry = map_json(m);
-    const std::string id = map_stem(m.spec.controller, map_param_name(m.spec.key));
+    const std::string id = map_stem(m.spec.controller, m.spec.param.field);
     entry["figure"] = drawn(figures, id) ? json(id) : json();
     entry["study_value"] = optional_json(m.study_value);
     maps.push_back(entry);

@@ -38,20 +38,21 @@ std::vector<MapSpec> study_maps(const Study& study) {
 }
 
 std::optional<double> study_value_of(const Study& study, const MapSpec& spec) {
-  const std::string name = map_param_name(spec.key);
+  const std::string& field = spec.param.field;
   const ControllerSpec* c = study.find_controller(spec.controller);
-  if (spec.key.starts_with("controller.") && c) {
-    if (name == "p") return c->gains.p;
-    if (name == "P1") return c->gains.P1;
-    if (name == "P2") return c->gains.P2;
-    if (name == "d") return c->gains.d;
+  if (spec.param.target == MapTarget::controller && c) {
+    if (field == "p") return c->gains.p;
+    if (field == "P1") return c->gains.P1;
+    if (field == "P2") return c->gains.P2;
+    if (field == "d") return c->gains.d;
   }
-  if (spec.key == "model.U") return study.rotor.U;
-  if (spec.key == "model.Kc") return study.rotor.Kc;
-  if (spec.key == "model.mu") return study.rotor.mu;
-  if (spec.key == "model.alpha") return study.rotor.alpha;
-  if (spec.key == "model.clearance") return study.rotor.clearance;
-  if (spec.key == "model.W") return study.rotor.W;
+  if (spec.param.key == "model.U") return study.rotor.U;
+  if (spec.param.key == "model.Kc") return study.rotor.Kc;
+  if (spec.param.key == "model.mu") return study.rotor.mu;
+  if (spec.param.key == "model.alpha") return study.rotor.alpha;
+  if (spec.param.key == "model.clearance") return study.rotor.clearance;
+  if (spec.param.key == "model.W") return study.rotor.W;
+  if (spec.param.key == "model.saturation.i_max") return study.rotor.saturation.i_max;
   return std::nullopt;
 }
 

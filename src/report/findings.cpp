@@ -179,7 +179,7 @@ FindingFacts gather_facts(const Study& study, const Comparison& c) {
                                    c.split->share_mean_gain, c.split->modulation_shift};
   if (c.map_attribution) {
     const OnsetAttribution& a = c.map_attribution->result;
-    facts.maps = MapFact{map_param_name(a.mean_key),
+    facts.maps = MapFact{a.mean_param.field,
                          a.mean_slope,
                          a.modulation_slope,
                          a.mean_step,

@@ -30,7 +30,7 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   if (mean.rows < 2 || modulation.rows < 2 || !std::isfinite(mean.slope) || !std::isfinite(modulation.slope))
     return std::nullopt;
   OnsetAttribution a;
-  a.mean_key = mean_map.spec.key;
+  a.mean_param = mean_map.spec.param;
   a.mean_fit = mean;
   a.modulation_fit = modulation;
   a.mean_from = mean_from;
@@ -49,7 +49,7 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   s.setf(std::ios::fixed);
   s.precision(3);
   const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
-  const std::string mean_name = map_param_name(mean_map.spec.key);
+  const std::string& mean_name = mean_map.spec.param.field;
   const std::string slopes_text = [&] {
     std::ostringstream t;
     t.setf(std::ios::fixed);
@@ -92,15 +92,15 @@ std::optional<MapAttribution> attribute_from_maps(const Study& study, const std:
   const ControllerSpec* pd = study.find_controller(study.roles.baseline);
   for (std::size_t m = 0; m < maps.size(); ++m) {
     const ControllerSpec* tvs = study.find_controller(maps[m].spec.controller);
-    if (!tvs || tvs->gains.kind != ControllerKind::tvs || map_param_name(maps[m].spec.key) != "P2" || !pd) continue;
+    if (!tvs || tvs->gains.kind != ControllerKind::tvs || maps[m].spec.param.field != "P2" || !pd) continue;
     // The mean-gain map: TVS's P1 (the step PD p → TVS P1 on its axis), else PD's p (the same step on PD's
     // axis); of the two, the first whose fit contains the whole step, else the first there is.
     std::optional<std::size_t> mean;
     std::optional<OnsetAttribution> result;
     for (const bool tvs_axis : {true, false})
       for (std::size_t k = 0; k < maps.size(); ++k) {
-        const bool fits = tvs_axis ? maps[k].spec.controller == tvs->name && map_param_name(maps[k].spec.key) == "P1"
-                                   : maps[k].spec.controller == pd->name && map_param_name(maps[k].spec.key) == "p";
+        const bool fits = tvs_axis ? maps[k].spec.controller == tvs->name && maps[k].spec.param.field == "P1"
+                                   : maps[k].spec.controller == pd->name && maps[k].spec.param.field == "p";
         if (!fits) continue;
         auto a = attribute_onset(maps[k], maps[m], pd->gains.p, tvs->gains.P1, tvs->gains.P2);
         if (!a) continue;

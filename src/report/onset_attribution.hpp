@@ -26,7 +26,7 @@ std::string follows_text(OnsetDriver driver);
 // step that leaves the map is not extrapolated. Then `steps_inside` is false, the shifts, share and verdict
 // are not stated (NaN shifts), and the sentence gives the slopes with their ranges only.
 struct OnsetAttribution {
-  std::string mean_key;                             // the mean-gain map's key: "controller.tvs.P1" (or PD's p)
+  MapParameter mean_param;                          // the mean-gain map's key: controller.tvs.P1 (or PD's p)
   double mean_slope = 0.0, modulation_slope = 0.0;  // dΩ_onset/dP1, dΩ_onset/dP2
   double mean_from = 0.0, mean_to = 0.0;            // the mean-gain step on the map's axis: PD's p → TVS's P1
   double mean_step = 0.0, modulation_step = 0.0;    // P1 − p, P2

@@ -57,9 +57,15 @@ GridRange grid_range(const std::string& text, const std::string& where, const st
 
 }  // namespace
 
-std::string map_param_name(const std::string& key) {
+MapParameter parse_map_parameter(const std::string& key) {
+  MapParameter param;
+  param.key = key;
   const std::size_t dot = key.rfind('.');
-  return dot == std::string::npos ? key : key.substr(dot + 1);
+  param.field = dot == std::string::npos ? key : key.substr(dot + 1);
+  param.target = key.starts_with("controller.")   ? MapTarget::controller
+                 : key.starts_with("simulation.") ? MapTarget::simulation
+                                                  : MapTarget::model;
+  return param;
 }
 
 MapSpec build_map(const Study& study, const MapRequest& request) {
@@ -72,9 +78,10 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
     throw StudyError(where, "param", "--param must read KEY=FROM:TO:COUNT (got " + request.param + ")");
   MapSpec spec;
   spec.controller = controller->name;
-  spec.key = request.param.substr(0, eq);
-  check_key(spec.key, spec.controller, where);
-  const GridRange values = grid_range(request.param.substr(eq + 1), where, "--param " + spec.key, 10000);
+  const std::string key = request.param.substr(0, eq);
+  check_key(key, spec.controller, where);
+  spec.param = parse_map_parameter(key);
+  const GridRange values = grid_range(request.param.substr(eq + 1), where, "--param " + key, 10000);
 
   SweepSpec sweep = study.sweep;
   if (!request.omega.empty()) {
@@ -91,12 +98,12 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
   // Each value as an override on top of the study's own: validated exactly as `--set KEY=VALUE` is.
   for (const double v : values.values()) {
     std::vector<std::string> overrides = study.overrides;
-    overrides.push_back(spec.key + "=" + value_text(v));
+    overrides.push_back(key + "=" + value_text(v));
     Study row_study;
     try {
       row_study = load_study(study.path, overrides);
     } catch (const StudyError& e) {
-      throw StudyError(where, spec.key, "map over " + spec.key + " at " + value_text(v) + ": " + e.what());
+      throw StudyError(where, key, "map over " + key + " at " + value_text(v) + ": " + e.what());
     }
     const ControllerSpec* row_controller = row_study.find_controller(spec.controller);
     spec.rows.push_back({v, row_study.rotor, row_controller->gains, sweep_settings(row_study, sweep.section_points)});
@@ -105,8 +112,9 @@ MapSpec build_map(const Study& study, const MapRequest& request) {
 }
 
 std::vector<double> map_natural_frequency(const MapSpec& spec) {
-  const std::string name = map_param_name(spec.key);
-  if (name != "p" && name != "P1" && name != "alpha") return {};
+  const MapParameter& param = spec.param;
+  const bool stiffness = param.target == MapTarget::controller && (param.field == "p" || param.field == "P1");
+  if (!stiffness && param.key != "model.alpha") return {};
   std::vector<double> out;
   for (const MapRow& row : spec.rows) {
     const double k = row.gains.mean_gain() - 1.0 - row.rotor.alpha / 2.0;

@@ -11,8 +11,9 @@
 
 namespace whirl {
 
-// The mapped key's last part ("controller.tvs.P2" → "P2"): names figures and CSV files.
-std::string map_param_name(const std::string& key);
+// A mappable key split into its target and field ("controller.tvs.P2" → controller, "P2"); the key must
+// already be known to be mappable (build_map checks it against the schema first).
+MapParameter parse_map_parameter(const std::string& key);
 
 // The map's chains. Throws StudyError for a bad controller, key, range or value.
 MapSpec build_map(const Study& study, const MapRequest& request);

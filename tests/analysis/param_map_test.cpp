@@ -12,7 +12,7 @@ namespace {
 MapSpec small_map() {
   MapSpec spec;
   spec.controller = "tvs";
-  spec.key = "controller.tvs.P2";
+  spec.param = {"controller.tvs.P2", MapTarget::controller, "P2"};
   SweepSettings settings;
   settings.simulation.transient_periods = 150;
   settings.simulation.section_points = 16;

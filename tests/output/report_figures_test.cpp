@@ -1,5 +1,6 @@
 #include "output/report_figures.hpp"
 #include "study/comparison_roles.hpp"
+#include "study/map_study.hpp"
 
 #include <unistd.h>
 
@@ -429,7 +430,7 @@ namespace {
 MapResult synthetic_map(std::vector<Direction> directions) {
   MapResult map;
   map.spec.controller = "tvs";
-  map.spec.key = "controller.tvs.P2";
+  map.spec.param = parse_map_parameter("controller.tvs.P2");
   map.spec.directions = directions;
   map.spec.omegas = {0.5, 0.6};
   map.spec.onset_tol = 1e-3;

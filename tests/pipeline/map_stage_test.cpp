@@ -1,5 +1,6 @@
 #include "pipeline/map_stage.hpp"
 #include "report/onset_attribution.hpp"
+#include "study/map_study.hpp"
 
 #include <cmath>
 
@@ -51,6 +52,19 @@ TEST(MapStage, AttributionPairsTheP2MapWithTheP1MapStepFromPdToTvs) {
   EXPECT_FALSE(a->result.steps_inside);
   EXPECT_TRUE(std::isnan(a->result.mean_shift));
   EXPECT_FALSE(a->result.sentence.empty());
+}
+
+// The figure's reference line is the study's own value of the mapped key, for every key that has one.
+TEST(MapStage, TheStudysValueIsReadForGainsModelKeysAndTheSaturationCurrent) {
+  const Study study = load_study(quick);
+  const auto value = [&](const std::string& controller, const std::string& param) {
+    return study_value_of(study, build_map(study, {controller, param, "0.5:0.9:2", std::nullopt, quick.string()}));
+  };
+  EXPECT_EQ(value("tvs", "controller.tvs.P1=1.6:2.0:2"), study.find_controller("tvs")->gains.P1);
+  EXPECT_EQ(value("pd", "controller.pd.d=0.03:0.06:2"), study.find_controller("pd")->gains.d);
+  EXPECT_EQ(value("pd", "model.U=0.1:0.3:2"), study.rotor.U);
+  EXPECT_EQ(value("pd", "model.saturation.i_max=2:3:2"), study.rotor.saturation.i_max);
+  EXPECT_FALSE(value("pd", "simulation.transient_periods=100:300:2"));  // a numerical setting: no line
 }
 
 }  // namespace

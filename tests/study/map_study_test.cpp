@@ -94,5 +94,30 @@ TEST(MapStudy, NaturalFrequencyIsDrawnForStiffnessGainsOnly) {
   EXPECT_TRUE(map_natural_frequency(build_map(study, request("tvs", "controller.tvs.P2=0:0.1:2"))).empty());
 }
 
+// The key is parsed once, where the map is built: its target and field are what every later stage reads
+// (the figure's stem, the study's value, the attribution's pairing), never the key text again.
+TEST(MapStudy, TheKeyIsParsedOnceIntoTargetAndField) {
+  const Study study = load_study(quick);
+  const MapParameter gain = build_map(study, request("tvs", "controller.tvs.P2=0:0.1:2")).param;
+  EXPECT_EQ(gain.key, "controller.tvs.P2");
+  EXPECT_EQ(gain.target, MapTarget::controller);
+  EXPECT_EQ(gain.field, "P2");
+  const MapParameter nested = build_map(study, request("pd", "model.saturation.i_max=2:3:2")).param;
+  EXPECT_EQ(nested.target, MapTarget::model);
+  EXPECT_EQ(nested.field, "i_max");
+  const MapParameter numerics = build_map(study, request("pd", "simulation.transient_periods=100:300:2")).param;
+  EXPECT_EQ(numerics.target, MapTarget::simulation);
+  EXPECT_EQ(numerics.field, "transient_periods");
+}
+
+// model.alpha changes the natural frequency as the stiffness gains do; a controller's damping does not.
+TEST(MapStudy, NaturalFrequencyFollowsAlphaButNotTheDampingGain) {
+  const Study study = load_study(quick);
+  const std::vector<double> w = map_natural_frequency(build_map(study, request("pd", "model.alpha=0.1:0.2:2")));
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w[0], std::sqrt(study.find_controller("pd")->gains.p - 1 - 0.05), 1e-15);
+  EXPECT_TRUE(map_natural_frequency(build_map(study, request("pd", "controller.pd.d=0.03:0.06:2"))).empty());
+}
+
 }  // namespace
 }  // namespace whirl
