@@ -163,7 +163,7 @@ Eigen::Matrix4d linearised_matrix(const RotorParams& rotor, const ControllerGain
 // 8th-order error constant (~4e-11·(νh)⁹ per step) stays below roundoff.
 int monodromy_steps(const RotorParams& rotor, const ControllerGains& gains, double Omega) {
   check_Omega(Omega);
-  const double gain = gains.kind == ControllerKind::pd ? std::abs(gains.p) : std::abs(gains.P1) + std::abs(gains.P2);
+  const double gain = peak_gain_magnitude(gains);
   const double stiffness = gain + 1.0 + std::abs(rotor.alpha);
   const double rate = Omega + std::sqrt(stiffness) + std::abs(gains.d);
   const double period = 2.0 * std::numbers::pi / Omega;
@@ -177,7 +177,7 @@ Eigen::Matrix4d monodromy_matrix(const RotorParams& rotor, const ControllerGains
   const double h = period / steps;
   Eigen::Matrix4d Phi = Eigen::Matrix4d::Identity();
   // PD is autonomous: every step has the same map, so one solve serves the whole period.
-  const bool autonomous = gains.kind == ControllerKind::pd || gains.P2 == 0.0;
+  const bool autonomous = modulation_amplitude(gains) == 0.0;
   const Eigen::Matrix4d constant_map = autonomous ? step_map(rotor, gains, Omega, 0.0, h) : Eigen::Matrix4d::Identity();
   for (int n = 0; n < steps; ++n) Phi = (autonomous ? constant_map : step_map(rotor, gains, Omega, n * h, h)) * Phi;
   return Phi;

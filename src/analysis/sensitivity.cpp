@@ -68,7 +68,7 @@ double harmonic_sensitivity_gain(const RotorParams& rotor, const ControllerGains
                                  int harmonics) {
   const int n = 2 * harmonics + 1;
   const double P1 = gains.mean_gain();
-  const double half_P2 = gains.kind == ControllerKind::tvs ? gains.P2 / 2.0 : 0.0;
+  const double half_P2 = modulation_amplitude(gains) / 2.0;
   Eigen::MatrixXcd M = Eigen::MatrixXcd::Identity(n, n);  // I + G C
   for (int row = 0; row < n; ++row) {
     const double w = omega + (row - harmonics) * Omega;
@@ -92,7 +92,7 @@ SensitivityPeak sensitivity_peak(const RotorParams& rotor, double Kp, double d) 
 
 SensitivityPeak harmonic_sensitivity_peak(const RotorParams& rotor, const ControllerGains& gains, double Omega,
                                           int harmonics) {
-  const double Kp_max = gains.mean_gain() + (gains.kind == ControllerKind::tvs ? std::fabs(gains.P2) : 0.0);
+  const double Kp_max = gains.mean_gain() + std::fabs(modulation_amplitude(gains));
   const double hi = scan_limit(rotor, Kp_max);
   // The lifted gain peaks where a harmonic ω + nΩ meets a resonance of the mean-gain loop: scan coarsely, and at
   // those frequencies too, so that a narrow peak between scan points is not missed.

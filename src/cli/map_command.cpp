@@ -86,7 +86,7 @@ int run_map_command(const MapOptions& options) {
   });
   if (!writer) return 0;
   progress.reset();
-  if (study.find_controller(map.spec.controller)->gains.kind == ControllerKind::tvs)
+  if (time_varying(study.find_controller(map.spec.controller)->gains.kind))
     map.mathieu_unstable = map_mathieu_unstable(map.spec, jobs);
   map.natural_frequency = map_natural_frequency(map.spec);
   map.study_value = study_value_of(study, map.spec);

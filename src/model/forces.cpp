@@ -16,7 +16,7 @@ CoilClip clip_of(double current, const Saturation& saturation) {
 }  // namespace
 
 double proportional_gain(const ControllerGains& gains, double Omega, double tau) {
-  if (gains.kind == ControllerKind::pd) return gains.p;
+  if (!time_varying(gains.kind)) return proportional_gain_at(gains, 1.0);  // no cosine to compute
   return proportional_gain_at(gains, std::cos(Omega * tau));
 }
 

@@ -45,7 +45,11 @@ class ForceMode {
 // Kp(τ): p for PD, P1 + P2 cos Ωτ for TVS; the second form takes cos Ωτ when the caller has it.
 double proportional_gain(const ControllerGains& gains, double Omega, double tau);
 inline double proportional_gain_at(const ControllerGains& gains, double cos_phase) {
-  return gains.kind == ControllerKind::pd ? gains.p : gains.P1 + gains.P2 * cos_phase;
+  switch (gains.kind) {
+    case ControllerKind::pd: return gains.p;
+    case ControllerKind::tvs: return gains.P1 + gains.P2 * cos_phase;
+  }
+  return gains.P1 + gains.P2 * cos_phase;  // not reached: every kind is a case
 }
 
 struct ControlCurrents {

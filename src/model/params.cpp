@@ -55,19 +55,68 @@ void validate(const RotorParams& rotor, const ControllerGains& gains) {
   const std::string limit_text =
       "> 1 + alpha/2 = " + std::to_string(static_limit) + " (otherwise the centred rotor is statically unstable)";
   require_non_negative("controller.d", gains.d);
-  if (gains.kind == ControllerKind::pd) {
-    require_finite("controller.p", gains.p);
-    if (gains.p <= static_limit) throw ParameterError("controller.p", gains.p, limit_text);
-  } else {
-    require_finite("controller.P1", gains.P1);
-    require_finite("controller.P2", gains.P2);
-    if (gains.P1 <= static_limit) throw ParameterError("controller.P1", gains.P1, limit_text);
-    // P2 may be negative (a half-period phase shift), but the gain must stay positive all period.
-    if (gains.P1 - std::abs(gains.P2) <= 0.0)
-      throw ParameterError("controller.P2", gains.P2, "smaller in magnitude than P1 (Kp(τ) must stay > 0)");
+  switch (gains.kind) {
+    case ControllerKind::pd:
+      require_finite("controller.p", gains.p);
+      if (gains.p <= static_limit) throw ParameterError("controller.p", gains.p, limit_text);
+      break;
+    case ControllerKind::tvs:
+      require_finite("controller.P1", gains.P1);
+      require_finite("controller.P2", gains.P2);
+      if (gains.P1 <= static_limit) throw ParameterError("controller.P1", gains.P1, limit_text);
+      // P2 may be negative (a half-period phase shift), but the gain must stay positive all period.
+      if (gains.P1 - std::abs(gains.P2) <= 0.0)
+        throw ParameterError("controller.P2", gains.P2, "smaller in magnitude than P1 (Kp(τ) must stay > 0)");
+      break;
   }
 }
 
-const char* to_string(ControllerKind kind) { return kind == ControllerKind::pd ? "pd" : "tvs"; }
+const char* to_string(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::pd: return "pd";
+    case ControllerKind::tvs: return "tvs";
+  }
+  return "tvs";  // not reached: every kind is a case
+}
+
+const char* kind_description(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::pd: return "proportional-derivative";
+    case ControllerKind::tvs: return "time-varying stiffness";
+  }
+  return "time-varying stiffness";  // not reached
+}
+
+bool time_varying(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::pd: return false;
+    case ControllerKind::tvs: return true;
+  }
+  return true;  // not reached
+}
+
+double modulation_amplitude(const ControllerGains& gains) {
+  switch (gains.kind) {
+    case ControllerKind::pd: return 0.0;
+    case ControllerKind::tvs: return gains.P2;
+  }
+  return gains.P2;  // not reached
+}
+
+double peak_gain_magnitude(const ControllerGains& gains) {
+  switch (gains.kind) {
+    case ControllerKind::pd: return std::abs(gains.p);
+    case ControllerKind::tvs: return std::abs(gains.P1) + std::abs(gains.P2);
+  }
+  return std::abs(gains.P1) + std::abs(gains.P2);  // not reached
+}
+
+std::vector<StudyGain> study_gains(const ControllerGains& gains) {
+  switch (gains.kind) {
+    case ControllerKind::pd: return {{"p", gains.p}, {"d", gains.d}};
+    case ControllerKind::tvs: return {{"P1", gains.P1}, {"P2", gains.P2}, {"d", gains.d}};
+  }
+  return {};  // not reached
+}
 
 }  // namespace whirl

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace whirl {
 
@@ -23,6 +24,8 @@ struct RotorParams {
   Saturation saturation;
 };
 
+// Every `switch` on the kind lives in src/model, without a default: -Wswitch then lists each place a new
+// kind must be added. Other layers ask the functions below instead of comparing kinds.
 enum class ControllerKind { pd, tvs };
 
 // PD uses p; TVS uses Kp(τ) = P1 + P2 cos Ωτ. Both use the derivative gain d.
@@ -34,7 +37,13 @@ struct ControllerGains {
   double d = 0.045;
 
   // The time-average of Kp: p for PD, P1 for TVS.
-  double mean_gain() const { return kind == ControllerKind::pd ? p : P1; }
+  double mean_gain() const {
+    switch (kind) {
+      case ControllerKind::pd: return p;
+      case ControllerKind::tvs: return P1;
+    }
+    return P1;  // not reached: every kind is a case
+  }
 };
 
 // Nondimensional stiffness left after the magnets' negative stiffness: k = Kp − 1 − α/2 (linearised, docs/model.md).
@@ -60,6 +69,21 @@ class ParameterError : public std::invalid_argument {
 void validate(const RotorParams& rotor);
 void validate(const RotorParams& rotor, const ControllerGains& gains);
 
-const char* to_string(ControllerKind kind);
+const char* to_string(ControllerKind kind);  // the study's name: "pd", "tvs"
+// The kind in words, for a reader: "proportional-derivative", "time-varying stiffness".
+const char* kind_description(ControllerKind kind);
+// Whether Kp varies over a forcing period (TVS): the Mathieu check and the modulation's harmonics apply.
+bool time_varying(ControllerKind kind);
+// The amplitude of Kp's modulation: P2 for TVS, 0 for PD.
+double modulation_amplitude(const ControllerGains& gains);
+// The largest |Kp| over a period: |p| for PD, |P1| + |P2| for TVS.
+double peak_gain_magnitude(const ControllerGains& gains);
+
+struct StudyGain {   // one gain as the study names it
+  const char* name;  // "p", "P1", "P2", "d"
+  double value;
+};
+// The gains a study gives this kind, in the study's order: p, d for PD; P1, P2, d for TVS.
+std::vector<StudyGain> study_gains(const ControllerGains& gains);
 
 }  // namespace whirl

@@ -317,7 +317,7 @@ nlohmann::json controller_section(const Study& study, const ControllerResults& r
   const nlohmann::json sweep_figures = section_figures(figures, tables, r.spec.name);
   return {{"name", r.spec.name},
           {"label", r.spec.label},
-          {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
+          {"kind", kind_description(r.spec.gains.kind)},
           {"gains", gains_text(r.spec)},
           {"calibrated", r.spec.calibrated},
           {"onset_text", onset_text(r, study.units)},

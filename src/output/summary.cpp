@@ -31,13 +31,8 @@ std::vector<ParameterRow> parameter_rows(const Study& study) {
   for (const ControllerSpec& c : study.controllers) {
     const std::string source = c.calibrated ? "calibrated (ours)" : "paper";
     const std::string prefix = "controller." + c.name + ".";
-    if (c.gains.kind == ControllerKind::pd) {
-      rows.push_back({c.label + " p", prefix + "p", decimal_text(c.gains.p), source});
-    } else {
-      rows.push_back({c.label + " P1", prefix + "P1", decimal_text(c.gains.P1), source});
-      rows.push_back({c.label + " P2", prefix + "P2", decimal_text(c.gains.P2), source});
-    }
-    rows.push_back({c.label + " d", prefix + "d", decimal_text(c.gains.d), source});
+    for (const StudyGain& g : study_gains(c.gains))
+      rows.push_back({c.label + " " + g.name, prefix + g.name, decimal_text(g.value), source});
   }
   return rows;
 }
@@ -81,7 +76,9 @@ json intervals_first_json(const ControllerResults& r, const json& by_direction) 
 }
 
 json gains_json(const ControllerGains& g) {
-  return g.kind == ControllerKind::pd ? json{{"p", g.p}, {"d", g.d}} : json{{"P1", g.P1}, {"P2", g.P2}, {"d", g.d}};
+  json out = json::object();
+  for (const StudyGain& gain : study_gains(g)) out[gain.name] = gain.value;
+  return out;
 }
 
 json mathieu_json(const MathieuSweep& m) {

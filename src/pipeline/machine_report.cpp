@@ -55,7 +55,7 @@ ControllerSensitivity sensitivity_of(const Study& study, const ControllerResults
   ControllerSensitivity s;
   s.controller = r.spec.name, s.label = r.spec.label;
   const ControllerGains& g = r.spec.gains;
-  s.periodic = g.kind == ControllerKind::tvs;
+  s.periodic = time_varying(g.kind);
   s.mean = sensitivity_peak(study.rotor, g.mean_gain(), g.d);
   s.mean_zone = zone_of(s.mean.peak, study.standards.sensitivity_zones);
   s.zone = s.mean_zone;

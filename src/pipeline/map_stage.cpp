@@ -92,7 +92,7 @@ std::vector<MapResult> run_map_stage(const Study& study, const std::vector<MapSp
       const std::size_t i = c.index;
       result.chains[i] = std::move(c);
     }
-    if (study.find_controller(spec.controller)->gains.kind == ControllerKind::tvs)
+    if (time_varying(study.find_controller(spec.controller)->gains.kind))
       result.mathieu_unstable = map_mathieu_unstable(spec, threads);
     result.natural_frequency = map_natural_frequency(spec);
     result.study_value = study_value_of(study, spec);

@@ -25,8 +25,10 @@ const ChainResult* ControllerResults::main_chain() const {
 }
 
 std::string gains_text(const ControllerSpec& c) {
-  if (c.gains.kind == ControllerKind::pd) return "p = " + decimal_text(c.gains.p) + ", d = " + decimal_text(c.gains.d);
-  return "P1 = " + decimal_text(c.gains.P1) + ", P2 = " + decimal_text(c.gains.P2) + ", d = " + decimal_text(c.gains.d);
+  std::string text;
+  for (const StudyGain& g : study_gains(c.gains))
+    text += (text.empty() ? "" : ", ") + std::string(g.name) + " = " + decimal_text(g.value);
+  return text;
 }
 
 const Onset* ControllerResults::onset(Direction d) const {
@@ -311,7 +313,7 @@ void run_mathieu_stage(const Study& study, const RunOptions& options, std::vecto
   const std::vector<double> omegas = study.sweep.omegas();
   for (ControllerResults& r : results) {
     r.mathieu = mathieu_sweep(study.rotor, r.spec.gains, omegas);
-    if (r.spec.gains.kind != ControllerKind::tvs || !study.figures.wants(FigureKind::mathieu)) continue;
+    if (!time_varying(r.spec.gains.kind) || !study.figures.wants(FigureKind::mathieu)) continue;
     std::vector<double> chart_omega, chart_P2;
     const int nO = study.stability.mathieu_omega_count, nP = study.stability.mathieu_P2_count;
     for (int i = 0; i < nO; ++i)

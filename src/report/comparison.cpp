@@ -251,7 +251,7 @@ std::vector<std::string> comparison_sentences(const Study& study, const StudyRes
     if (r.stability && !r.stability->bifurcations.empty())
       sentences.push_back(bifurcation_sentence(r.spec.label, r.stability->bifurcations.front(), study.units));
   for (const ControllerResults& r : results.controllers)
-    if (r.spec.gains.kind == ControllerKind::tvs && !r.mathieu.points.empty())
+    if (time_varying(r.spec.gains.kind) && !r.mathieu.points.empty())
       sentences.push_back(mathieu_sentence(r.spec.label, r.mathieu, study.units));
   for (const ClaimVerdict& v : cmp.claims) sentences.push_back(claim_sentence(v, study.units));
   return sentences;

@@ -46,7 +46,7 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 
 bool has_tvs(const Study& study) {
   for (const ControllerSpec& c : study.controllers)
-    if (c.gains.kind == ControllerKind::tvs) return true;
+    if (time_varying(c.gains.kind)) return true;
   return false;
 }
 

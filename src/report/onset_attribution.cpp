@@ -92,7 +92,7 @@ std::optional<MapAttribution> attribute_from_maps(const Study& study, const std:
   const ControllerSpec* pd = study.find_controller(study.roles.baseline);
   for (std::size_t m = 0; m < maps.size(); ++m) {
     const ControllerSpec* tvs = study.find_controller(maps[m].spec.controller);
-    if (!tvs || tvs->gains.kind != ControllerKind::tvs || maps[m].spec.param.field != "P2" || !pd) continue;
+    if (!tvs || !time_varying(tvs->gains.kind) || maps[m].spec.param.field != "P2" || !pd) continue;
     // The mean-gain map: TVS's P1 (the step PD p → TVS P1 on its axis), else PD's p (the same step on PD's
     // axis); of the two, the first whose fit contains the whole step, else the first there is.
     std::optional<std::size_t> mean;

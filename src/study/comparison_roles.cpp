@@ -24,7 +24,7 @@ const ControllerSpec* named(const std::vector<ControllerSpec>& controllers, cons
 void fill_roles(const std::vector<ControllerSpec>& controllers, ComparisonRoles& roles) {
   if (roles.modulated.empty())
     for (const ControllerSpec& c : controllers)
-      if (c.gains.kind == ControllerKind::tvs) {
+      if (time_varying(c.gains.kind)) {
         roles.modulated = c.name;
         break;
       }
@@ -37,7 +37,7 @@ void fill_roles(const std::vector<ControllerSpec>& controllers, ComparisonRoles&
       }
   if (roles.baseline.empty())
     for (const ControllerSpec& c : controllers)
-      if (c.gains.kind == ControllerKind::pd && c.name != roles.mean_gain) {
+      if (!time_varying(c.gains.kind) && c.name != roles.mean_gain) {
         roles.baseline = c.name;
         break;
       }
@@ -78,9 +78,8 @@ void read_comparison(const toml_reader::Section& top, Study& study) {
     if (!c) s.fail(n, s.key(role.key), s.key(role.key) + " = " + quote(name) + " is not a [controller.NAME] table");
     if (c->gains.kind != role.kind)
       s.fail(n, s.key(role.key),
-             s.key(role.key) + " = " + quote(name) + " is a " +
-                 (c->gains.kind == ControllerKind::pd ? "\"pd\"" : "\"tvs\"") + " controller; the role needs " +
-                 (role.kind == ControllerKind::pd ? "\"pd\"" : "\"tvs\""));
+             s.key(role.key) + " = " + quote(name) + " is a " + quote(to_string(c->gains.kind)) +
+                 " controller; the role needs " + quote(to_string(role.kind)));
     roles.*role.slot = name;
   }
   fill_roles(study.controllers, roles);

@@ -93,4 +93,36 @@ TEST(Params, RejectsSaturationBelowTheBiasCurrent) {
 }
 
 }  // namespace
+// What each kind means, asked of the model (every other layer asks these instead of comparing kinds): PD's
+// Kp is the constant p; TVS's is P1 + P2 cos Ωτ, so its mean is P1, its modulation P2 and its peak |P1| + |P2|.
+TEST(Params, EachKindSaysWhatItsGainDoesOverAPeriod) {
+  const ControllerGains pd{ControllerKind::pd, 1.255, 9.0, 9.0, 0.045};  // P1, P2 unused by PD
+  const ControllerGains tvs{ControllerKind::tvs, 9.0, 1.8, -0.05, 0.045};
+  EXPECT_FALSE(time_varying(pd.kind));
+  EXPECT_TRUE(time_varying(tvs.kind));
+  EXPECT_EQ(pd.mean_gain(), 1.255);
+  EXPECT_EQ(tvs.mean_gain(), 1.8);
+  EXPECT_EQ(modulation_amplitude(pd), 0.0);
+  EXPECT_EQ(modulation_amplitude(tvs), -0.05);  // signed: a negative P2 is a half-period shift
+  EXPECT_EQ(peak_gain_magnitude(pd), 1.255);
+  EXPECT_DOUBLE_EQ(peak_gain_magnitude(tvs), 1.85);
+  EXPECT_STREQ(to_string(pd.kind), "pd");
+  EXPECT_STREQ(kind_description(tvs.kind), "time-varying stiffness");
+}
+
+TEST(Params, StudyGainsAreTheKeysTheStudyWritesInItsOrder) {
+  const std::vector<StudyGain> pd = study_gains({ControllerKind::pd, 1.255, 1.8, 0.05, 0.045});
+  ASSERT_EQ(pd.size(), 2u);
+  EXPECT_STREQ(pd[0].name, "p");
+  EXPECT_EQ(pd[0].value, 1.255);
+  EXPECT_STREQ(pd[1].name, "d");
+  const std::vector<StudyGain> tvs = study_gains({ControllerKind::tvs, 1.255, 1.8, 0.05, 0.045});
+  ASSERT_EQ(tvs.size(), 3u);
+  EXPECT_STREQ(tvs[0].name, "P1");
+  EXPECT_STREQ(tvs[1].name, "P2");
+  EXPECT_EQ(tvs[1].value, 0.05);
+  EXPECT_STREQ(tvs[2].name, "d");
+  EXPECT_EQ(tvs[2].value, 0.045);
+}
+
 }  // namespace whirl
