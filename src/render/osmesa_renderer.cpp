@@ -170,7 +170,7 @@ class OsmesaRenderer final : public Renderer3D {
   static void draw(const GlApi& gl, const Scene3D& s, int W, int H, double px_per_pt) {
     gl.glViewport(0, 0, W, H);
     gl.glClearColor(static_cast<GLclampf>(s.background.r), static_cast<GLclampf>(s.background.g),
-                 static_cast<GLclampf>(s.background.b), 1.0f);
+                    static_cast<GLclampf>(s.background.b), 1.0f);
     gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.glMatrixMode(GL_PROJECTION);
     Eigen::Matrix4d proj = projection_matrix(s.camera, static_cast<double>(W) / H);
