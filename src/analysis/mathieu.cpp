@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "analysis/parallel.hpp"
+#include "analysis/periodic_orbit.hpp"
 #include "base/bisection.hpp"
 
 #include "base/check.hpp"
@@ -100,12 +101,7 @@ MathieuResult from_monodromy(double Omega, const Eigen::Matrix4d& monodromy) {
   result.monodromy = monodromy;
   const Eigen::EigenSolver<Eigen::Matrix4d> solver(monodromy, false);
   for (int i = 0; i < 4; ++i) result.multipliers[i] = solver.eigenvalues()[i];
-  // Ties (conjugate pairs) ordered by argument, so the listing does not depend on the solver's order.
-  std::sort(result.multipliers.begin(), result.multipliers.end(),
-            [](const std::complex<double>& l, const std::complex<double>& r) {
-              if (std::abs(l) != std::abs(r)) return std::abs(l) > std::abs(r);
-              return std::arg(l) > std::arg(r);
-            });
+  sort_multipliers(result.multipliers);
   result.max_abs = std::abs(result.multipliers[0]);
   result.stable = result.max_abs < 1.0;
   return result;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <complex>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,8 +40,12 @@ struct BasicPeriodicOrbit {  // filled by shoot_orbit (analysis/shooting.hpp)
 
 using PeriodicOrbit = BasicPeriodicOrbit<4>;
 
-// Eigenvalues of a 4 × 4 matrix sorted by decreasing modulus (ties by real part, then imaginary): the order
-// every multiplier list of whirl is in.
+// The order every multiplier list of whirl is in (shooting, arclength branches, the Mathieu chart): decreasing
+// modulus; equal moduli (a conjugate pair, ±λ) by decreasing real part, then by decreasing imaginary part, so
+// that a listing never depends on the eigen-solver's order: λ = a ± ib lists a + ib first, and +λ before −λ.
+void sort_multipliers(std::span<std::complex<double>> multipliers);
+
+// Eigenvalues of a 4 × 4 matrix in that order.
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix4d& M);
 
 }  // namespace whirl

@@ -23,17 +23,12 @@
 
 namespace whirl {
 
-// Eigenvalues sorted by decreasing modulus (ties by real part, then imaginary) — a deterministic order.
+// Eigenvalues in the multipliers' order (sort_multipliers, analysis/periodic_orbit.hpp).
 template <int N>
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::Matrix<double, N, N>& M) {
   Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(M, false);
   std::vector<std::complex<double>> values(solver.eigenvalues().data(), solver.eigenvalues().data() + N);
-  std::sort(values.begin(), values.end(), [](const auto& a, const auto& b) {
-    const double ma = std::abs(a), mb = std::abs(b);
-    if (ma != mb) return ma > mb;
-    if (a.real() != b.real()) return a.real() > b.real();
-    return a.imag() > b.imag();
-  });
+  sort_multipliers(values);
   return values;
 }
 

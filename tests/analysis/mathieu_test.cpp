@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
+#include "analysis/periodic_orbit.hpp"
+
 namespace whirl {
 namespace {
 
@@ -126,6 +128,17 @@ TEST(Mathieu, PdMultipliersEqualExponentialsOfTheAnalyticEigenvalues) {
     EXPECT_EQ(result.stable, k > 0);
     EXPECT_DOUBLE_EQ(result.max_abs, std::abs(result.multipliers[0]));
   }
+}
+
+// One order for every multiplier list: the chart's are the shooting's order of the same monodromy's eigenvalues.
+TEST(Mathieu, MultipliersAreInTheShootingOrder) {
+  RotorParams rotor;
+  for (const ControllerGains& g : {pd(1.255, 0.045), tvs(1.80, 0.05, 0.045)})
+    for (double Omega : {0.55, 1.7}) {
+      const MathieuResult result = mathieu_check(rotor, g, Omega);
+      const std::vector<std::complex<double>> expected = sorted_eigenvalues(result.monodromy);
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(result.multipliers[i], expected[i]) << "Omega = " << Omega << ", i = " << i;
+    }
 }
 
 TEST(Mathieu, TvsMonodromyIsConvergedToRoundoffAtTheDefaultStepCount) {

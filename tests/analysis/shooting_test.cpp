@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -147,6 +148,25 @@ TEST(Shooting, VariationalMultipliersMatchFiniteDifferencesOnTheAnnularRubPeriod
   EXPECT_NEAR(c.orbit.multipliers[0].real(), -0.998, 2e-3);
   EXPECT_GT(std::abs(c.orbit.multipliers[0].imag()), 1e-4);
   EXPECT_LT((c.orbit.points.front() - golden::points("pd", 0.42).front()).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(Shooting, MultipliersListLargestModulusFirstThenRealThenImaginaryPart) {
+  using C = std::complex<double>;
+  // Shuffled: a conjugate pair of modulus 5, a real ±2 pair and a small real one.
+  std::vector<C> values = {C(0.5, 0), C(-2, 0), C(3, -4), C(2, 0), C(3, 4)};
+  sort_multipliers(values);
+  const std::vector<C> expected = {C(3, 4), C(3, -4), C(2, 0), C(-2, 0), C(0.5, 0)};
+  EXPECT_EQ(values, expected);
+  // sorted_eigenvalues lists a matrix's eigenvalues the same way: diag(−2, 0.5) ⊕ rotation-scaling [[3, −4], [4, 3]].
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  M(0, 0) = -2, M(1, 1) = 0.5, M(2, 2) = 3, M(2, 3) = -4, M(3, 2) = 4, M(3, 3) = 3;
+  const std::vector<C> eig = sorted_eigenvalues(M);
+  ASSERT_EQ(eig.size(), 4U);
+  EXPECT_NEAR(eig[0].real(), 3, 1e-12);
+  EXPECT_NEAR(eig[0].imag(), 4, 1e-12);
+  EXPECT_NEAR(eig[1].imag(), -4, 1e-12);
+  EXPECT_NEAR(eig[2].real(), -2, 1e-12);
+  EXPECT_NEAR(eig[3].real(), 0.5, 1e-12);
 }
 
 }  // namespace
