@@ -15,6 +15,7 @@
 #include <fftw3.h>
 
 #include "base/check.hpp"
+#include "base/number_text.hpp"
 
 namespace whirl {
 namespace {
@@ -235,9 +236,7 @@ std::string frequency_label(double frequency, double Omega, double tolerance, co
   }
   if (options.natural_frequency && std::abs(magnitude - *options.natural_frequency) <= tolerance)
     return frequency < 0.0 ? "-ω0" : "ω0";
-  char number[32];
-  std::snprintf(number, sizeof number, "%.3f", frequency);
-  return number;
+  return fixed(frequency, 3);
 }
 
 std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& options) {

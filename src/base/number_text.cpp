@@ -20,6 +20,32 @@ std::string signed_fixed(double value, int decimals) {
   return text;
 }
 
+std::string trimmed_fixed(double value, int decimals) {
+  std::string s = fixed(value, decimals);
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
+std::string significant_text(double value, int digits) {
+  std::string s;
+  append_significant(s, value, digits);
+  return s;
+}
+
+void append_significant(std::string& out, double value, int digits) {
+  char text[64];  // std::to_chars in the general format writes what printf's %.*g writes, without the locale
+  out.append(text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, digits).ptr);
+}
+
+std::string csv_number(double value) { return significant_text(value, 10); }
+
+void append_csv_number(std::string& out, double value) { append_significant(out, value, 10); }
+
+std::string full_precision_text(double value) { return significant_text(value, 17); }
+
 std::string decimal_text(double value) {
   char text[64];
   for (int decimals = 0; decimals <= 12; ++decimals) {

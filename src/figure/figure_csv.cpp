@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "base/number_text.hpp"
 #include "figure/markup.hpp"
 
 namespace whirl {
@@ -18,12 +18,7 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::string number(double v) {
-  if (std::isnan(v)) return "";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string number(double v) { return std::isnan(v) ? "" : full_precision_text(v); }
 
 }  // namespace
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "base/number_text.hpp"
 #include "figure/markup.hpp"
 
 namespace whirl {
@@ -20,9 +20,7 @@ double nice_number(double x, bool round) {
 }
 
 std::string format_tick(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", std::max(0, decimals), value);
-  std::string s = buf;
+  std::string s = fixed(value, std::max(0, decimals));
   if (s.find_first_not_of("-0.") == std::string::npos) return decimals > 0 ? s.substr(s[0] == '-') : "0";
   if (s[0] == '-') s = "\u2212" + s.substr(1);
   return s;

@@ -1,17 +1,15 @@
 #include "model/params.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "base/number_text.hpp"
 
 namespace whirl {
 
 namespace {
 
 std::string describe(const std::string& key, double value, const std::string& requirement) {
-  std::ostringstream out;
-  out.precision(17);
-  out << key << " must be " << requirement << " (got " << value << ")";
-  return out.str();
+  return key + " must be " + requirement + " (got " + full_precision_text(value) + ")";
 }
 
 void require_finite(const char* key, double value) {
@@ -53,7 +51,7 @@ void validate(const RotorParams& rotor, const ControllerGains& gains) {
   validate(rotor);
   const double static_limit = 1.0 + rotor.alpha / 2.0;
   const std::string limit_text =
-      "> 1 + alpha/2 = " + std::to_string(static_limit) + " (otherwise the centred rotor is statically unstable)";
+      "> 1 + alpha/2 = " + fixed(static_limit, 6) + " (otherwise the centred rotor is statically unstable)";
   require_non_negative("controller.d", gains.d);
   if (gains.kind == ControllerKind::pd) {
     require_finite("controller.p", gains.p);

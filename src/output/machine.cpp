@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -18,12 +17,8 @@ namespace whirl {
 
 namespace {
 
-std::string g10(double v) {
-  if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+// The CSV tables' number, with a NaN of either sign as "nan".
+std::string g10(double v) { return std::isnan(v) ? "nan" : csv_number(v); }
 
 double decibels(double gain) { return 20.0 * std::log10(gain); }
 

@@ -1,31 +1,12 @@
 #include "output/report_csv.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <sstream>
 
+#include "base/number_text.hpp"
 #include "figure/naming.hpp"
 
 namespace whirl {
-
-namespace {
-
-std::string csv_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-// Ω and the section points alike: 10 significant digits, as an ostream of precision 10 (printf's %.10g) writes
-// them, without the stream's cost on megabytes of rows.
-void append_g10(std::string& out, double v) {
-  char buf[32];
-  out.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10).ptr);
-}
-
-}  // namespace
 
 std::string sweep_table_csv(const ChainResult& chain, bool header, const PhysicalUnits* units) {
   std::string csv;
@@ -35,27 +16,27 @@ std::string sweep_table_csv(const ChainResult& chain, bool header, const Physica
   for (const SpeedResult& s : chain.speeds) {
     const ResponseClass& c = s.classification.response;
     std::string head;
-    append_g10(head, s.Omega);
+    append_csv_number(head, s.Omega);
     head.append(",").append(to_string(chain.spec.direction)).append(",").append(c.label()).append(",");
     if (c.kind == ResponseKind::periodic) head += std::to_string(c.period);
     std::string speed_units;  // ,rpm,Hz after x, y
     if (units) {
       speed_units += ',';
-      append_g10(speed_units, units->rpm(s.Omega));
+      append_csv_number(speed_units, units->rpm(s.Omega));
       speed_units += ',';
-      append_g10(speed_units, units->hz(s.Omega));
+      append_csv_number(speed_units, units->hz(s.Omega));
     }
     if (s.section.empty()) csv.append(head).append(",,").append(speed_units).append(units ? ",,\n" : "\n");  // struck
     for (const State& p : s.section) {
       csv.append(head).append(",");
-      append_g10(csv, p[0]);
+      append_csv_number(csv, p[0]);
       csv += ',';
-      append_g10(csv, p[1]);
+      append_csv_number(csv, p[1]);
       if (units) {
         csv.append(speed_units).append(",");
-        append_g10(csv, units->micrometres(p[0]));
+        append_csv_number(csv, units->micrometres(p[0]));
         csv += ',';
-        append_g10(csv, units->micrometres(p[1]));
+        append_csv_number(csv, units->micrometres(p[1]));
       }
       csv += '\n';
     }
@@ -64,17 +45,17 @@ std::string sweep_table_csv(const ChainResult& chain, bool header, const Physica
 }
 
 std::string branch_table_csv(const StabilityPass& pass) {
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "branch,period,omega,x,y,max_multiplier,stable\n";
+  std::string csv = "branch,period,omega,x,y,max_multiplier,stable\n";
   auto rows = [&](const ContinuedBranch& branch, int index) {
-    for (const BranchPoint& p : branch.points)
-      csv << index << ',' << branch.period << ',' << p.Omega << ',' << p.point[0] << ',' << p.point[1] << ','
-          << p.max_multiplier << ',' << (p.stable ? 1 : 0) << '\n';
+    for (const BranchPoint& p : branch.points) {
+      csv.append(std::to_string(index)).append(",").append(std::to_string(branch.period)).append(",");
+      for (const double v : {p.Omega, p.point[0], p.point[1], p.max_multiplier}) append_csv_number(csv, v), csv += ',';
+      csv.append(p.stable ? "1\n" : "0\n");
+    }
   };
   rows(pass.branch, 0);
   for (std::size_t i = 0; i < pass.doubled.size(); ++i) rows(pass.doubled[i], static_cast<int>(i) + 1);
-  return csv.str();
+  return csv;
 }
 
 std::string mathieu_csv(const MathieuInput& in, const std::string& caption) {

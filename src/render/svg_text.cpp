@@ -3,17 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "base/number_text.hpp"
+
 namespace whirl {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  std::string s = buf;
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s == "-0" ? "0" : s;
-}
+std::string num(double v) { return trimmed_fixed(v, 3); }
 
 std::string hex(const Colour& c) {
   char buf[8];

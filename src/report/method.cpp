@@ -1,10 +1,10 @@
 #include "report/method.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "analysis/drop.hpp"
 #include "analysis/runup.hpp"
+#include "base/number_text.hpp"
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
 #include "study/run_settings.hpp"
@@ -13,15 +13,10 @@ namespace whirl {
 
 std::string tolerance_text(double value) {
   // 12 significant digits hide binary noise (1e-9 / 100 prints as 1e-11); small values read as mantissa·1eN.
-  char buffer[64];
-  if (value == 0.0 || !std::isfinite(value)) return value == 0.0 ? "0" : std::to_string(value);
+  if (value == 0.0 || !std::isfinite(value)) return value == 0.0 ? "0" : round_trip_text(value);
   int exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
-  if (exponent >= -3) {
-    std::snprintf(buffer, sizeof buffer, "%.12g", value);
-    return buffer;
-  }
-  std::snprintf(buffer, sizeof buffer, "%.11g", value / std::pow(10.0, exponent));
-  std::string mantissa(buffer);
+  if (exponent >= -3) return significant_text(value, 12);
+  std::string mantissa = significant_text(value / std::pow(10.0, exponent), 11);
   if (mantissa == "10" || mantissa == "-10") {  // rounding carried into the next decade
     mantissa = mantissa == "10" ? "1" : "-1";
     ++exponent;

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
+#include <string>
 
 namespace whirl {
 namespace {
@@ -64,6 +66,38 @@ TEST(NumberText, ByteSizeTextPicksTheUnit) {
   EXPECT_EQ(byte_size_text(1024 * 1024 - 1), "1024 kB");  // still below 1 MB: whole kB, rounded
   EXPECT_EQ(byte_size_text(1024 * 1024), "1.0 MB");
   EXPECT_EQ(byte_size_text(3565158), "3.4 MB");  // 3.4 × 1024²
+}
+
+TEST(NumberText, TrimmedFixedDropsTrailingZerosAndTheNegativeZero) {
+  EXPECT_EQ(trimmed_fixed(1.25, 3), "1.25");
+  EXPECT_EQ(trimmed_fixed(2.0004, 3), "2");
+  EXPECT_EQ(trimmed_fixed(100.0, 3), "100");
+  EXPECT_EQ(trimmed_fixed(100.0, 0), "100");  // no point: the zeros are digits
+  EXPECT_EQ(trimmed_fixed(-0.0001, 3), "0");
+  EXPECT_EQ(trimmed_fixed(-12.3456, 3), "-12.346");
+}
+
+// The CSV tables' numbers and the figures' data files: what printf's %.10g and %.17g write, digit for digit.
+TEST(NumberText, SignificantTextWritesWhatPrintfWrites) {
+  EXPECT_EQ(significant_text(1234567.891, 4), "1.235e+06");
+  EXPECT_EQ(csv_number(0.5), "0.5");
+  EXPECT_EQ(csv_number(1.0 / 3.0), "0.3333333333");
+  EXPECT_EQ(csv_number(-2.5e-7), "-2.5e-07");
+  EXPECT_EQ(csv_number(12345678901.0), "1.23456789e+10");
+  EXPECT_EQ(full_precision_text(0.1), "0.10000000000000001");
+  EXPECT_EQ(full_precision_text(3.0), "3");
+  EXPECT_EQ(csv_number(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(csv_number(-std::numeric_limits<double>::infinity()), "-inf");
+  for (const double v : {0.0, 1e-300, 6.02214076e23, -0.7071067811865476, 1.7976931348623157e308, 123.456, 1e16}) {
+    for (const int digits : {3, 10, 12, 17}) {
+      char expected[64];
+      std::snprintf(expected, sizeof expected, "%.*g", digits, v);
+      EXPECT_EQ(significant_text(v, digits), expected) << v << " at " << digits << " digits";
+    }
+  }
+  std::string row = "x=";
+  append_csv_number(row, 0.25);
+  EXPECT_EQ(row, "x=0.25");
 }
 
 }  // namespace
