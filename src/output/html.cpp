@@ -12,6 +12,8 @@
 
 #include <kainjow/mustache.hpp>
 
+#include "base/strings.hpp"
+
 namespace whirl {
 namespace {
 
@@ -75,12 +77,6 @@ TemplateFile load_template(const fs::path& path) {
   const mustache::mustache parsed{t.text};
   if (!parsed.is_valid()) throw TemplateError(located_error(path, t.text, parsed.error_message()));
   return t;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
 // kainjow renders an unknown partial as nothing; a typo in a template should fail instead.

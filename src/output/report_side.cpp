@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "base/strings.hpp"
 #include "report/status.hpp"
 #include "study/run_settings.hpp"
 #include "study/study.hpp"
@@ -39,15 +40,6 @@ std::optional<double> parse_number(const std::string& field) {
   const double v = std::strtod(field.c_str(), &end);
   if (end != field.c_str() + field.size() || !std::isfinite(v)) return std::nullopt;
   return v;
-}
-
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, separator)) out.push_back(field);
-  if (!line.empty() && line.back() == separator) out.emplace_back();
-  return out;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "analysis/drop.hpp"
 #include "analysis/runup.hpp"
 #include "base/number_text.hpp"
+#include "base/strings.hpp"
 #include "figure/naming.hpp"
 #include "model/rotor_system.hpp"
 #include "study/run_settings.hpp"
@@ -31,12 +32,6 @@ std::string state_text(const State& s) {
   std::string text("[");
   for (int i = 0; i < 4; ++i) text.append(i ? ", " : "").append(tolerance_text(s[i]));
   return text.append("]");
-}
-
-std::string join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
-  return out;
 }
 
 bool has_tvs(const Study& study) {
