@@ -10,6 +10,7 @@ add_library(whirl_figure STATIC
   diff_figure.cpp
   orbit_figures.cpp
   spectrum_figures.cpp
+  spectrum_grid.cpp
   waterfall_figure.cpp
   sweep_figures.cpp
   mathieu_figure.cpp

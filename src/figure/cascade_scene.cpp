@@ -6,6 +6,7 @@
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
+#include "figure/spectrum_grid.hpp"
 #include "figure/ticks.hpp"
 
 namespace whirl {
@@ -63,49 +64,25 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
   Scene3D s = base_scene(preset);
   s.title = resolve_title(in.title, in.controller.label + ": cascade of spectra of x", preset);
   s.size = {1.6, 1.2, 0.55};
-  double fmax = 0, top = -INFINITY;
-  for (const auto& sl : in.slices)
-    for (std::size_t i = 0; i < sl.frequency.size() && i < sl.power_db.size(); ++i) {
-      fmax = std::max(fmax, sl.frequency[i]);
-      if (std::isfinite(sl.power_db[i])) top = std::max(top, sl.power_db[i]);
-    }
-  if (!std::isfinite(top)) top = 0;
-  double floor = top - in.dynamic_range_db;
-  if (in.max_frequency) {
-    fmax = *in.max_frequency;
-  } else if (fmax > 0) {
-    // Trim the empty floor: end just past the last frequency with content, and past the largest Ω.
-    const double content_level = floor + 0.35 * in.dynamic_range_db;
-    double content = 0;
-    for (const auto& sl : in.slices) {
-      content = std::max(content, sl.omega);
-      for (std::size_t i = 0; i < sl.frequency.size() && i < sl.power_db.size(); ++i)
-        if (std::isfinite(sl.power_db[i]) && sl.power_db[i] >= content_level)
-          content = std::max(content, sl.frequency[i]);
-    }
-    if (content > 0) fmax = std::min(fmax, 1.12 * content);
-  }
+  const SpectrumLevels levels = spectrum_levels(in.slices, in.dynamic_range_db);
+  const double top = levels.top, floor = levels.floor;
+  double fmax = in.max_frequency ? *in.max_frequency : trimmed_max_frequency(in.slices, levels, in.dynamic_range_db);
   if (!(fmax > 0)) fmax = 1;
   double wlo = in.slices.empty() ? 0 : in.slices.front().omega, whi = in.slices.empty() ? 1 : in.slices.back().omega;
   if (!(whi > wlo)) whi = wlo + 1;
 
-  // Columns: max-pool each spectrum into bins, so narrow peaks survive the resampling.
+  // Columns: the surface's vertices sit at bins nodes b·fmax/(bins − 1), each holding its spectrum max-pooled over
+  // the cell around it.
   std::size_t bins = 0;
   for (const auto& sl : in.slices) bins = std::max(bins, sl.frequency.size());
   bins = std::clamp<std::size_t>(bins, 2, 320);
-  std::vector<std::vector<double>> grid(in.slices.size(), std::vector<double>(bins, floor));
+  const double node_step = fmax / static_cast<double>(bins - 1);
+  const FrequencyCells cells{.lo = -0.5 * node_step, .width = node_step, .count = bins};
+  std::vector<std::vector<double>> grid(in.slices.size());
   for (std::size_t j = 0; j < in.slices.size(); ++j) {
-    const auto& sl = in.slices[j];
-    std::vector<bool> seen(bins, false);
-    for (std::size_t i = 0; i < sl.frequency.size() && i < sl.power_db.size(); ++i) {
-      double f = sl.frequency[i];
-      if (f < 0 || f > fmax || !std::isfinite(sl.power_db[i])) continue;
-      auto b = std::min(bins - 1, static_cast<std::size_t>(std::lround(f / fmax * static_cast<double>(bins - 1))));
-      grid[j][b] = seen[b] ? std::max(grid[j][b], sl.power_db[i]) : sl.power_db[i];
-      seen[b] = true;
-    }
-    for (std::size_t b = 1; b < bins; ++b)  // empty bins (coarse spectra) take their left neighbour
-      if (!seen[b] && seen[b - 1]) grid[j][b] = grid[j][b - 1], seen[b] = true;
+    grid[j] = max_pooled(in.slices[j], cells, 0, fmax);
+    for (std::size_t b = 1; b < bins; ++b)  // empty cells (coarse spectra) take their left neighbour
+      if (!std::isfinite(grid[j][b])) grid[j][b] = grid[j][b - 1];
     for (double& v : grid[j]) v = std::max(v, floor);
   }
 
@@ -156,8 +133,7 @@ Scene3D cascade_scene(const CascadeInput& in, Preset preset) {
   for (std::size_t j = 0; j < in.slices.size(); ++j) {
     double w = in.slices[j].omega;
     if (w < 0 || w > fmax) continue;
-    auto b = std::min(bins - 1, static_cast<std::size_t>(std::lround(w / fmax * static_cast<double>(bins - 1))));
-    sync.points.push_back({w / fmax * s.size.x, by(j), bz(grid[j][b]) + 0.006});
+    sync.points.push_back({w / fmax * s.size.x, by(j), bz(grid[j][cells.index(w)]) + 0.006});
   }
   if (sync.points.size() >= 2) s.lines.push_back(std::move(sync));
 

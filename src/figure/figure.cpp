@@ -168,7 +168,10 @@ void label_panels(Figure& fig) {
 
 std::vector<double> cell_edges(const std::vector<double>& v) {
   if (v.empty()) return {};
-  if (v.size() == 1) return {v[0] - 0.5, v[0] + 0.5};
+  if (v.size() == 1) {
+    const double half = 0.01 * std::max(std::fabs(v[0]), 1.0);
+    return {v[0] - half, v[0] + half};
+  }
   std::vector<double> e(v.size() + 1);
   for (std::size_t i = 1; i < v.size(); ++i) e[i] = 0.5 * (v[i - 1] + v[i]);
   e.front() = v.front() - (e[1] - v.front());

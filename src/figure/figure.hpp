@@ -183,8 +183,10 @@ struct Extent {
   double lo, hi;
 };
 
-// Edges of the cells centred on increasing grid values: half-way between neighbours, the outer cells
-// mirrored (a single value gets a cell of width 1). For charts coloured cell by cell (Mathieu, maps).
+// Edges of the cells centred on increasing grid values (a speed grid, a map's parameter values): half-way
+// between neighbours, the outer cells mirrored, so each value sits in the middle of its cell. A single value v
+// gets the cell v ± 0.01·max(|v|, 1): narrow enough to read as one value, wide enough for its axis to have
+// ticks. For every chart coloured cell by cell (waterfall, Mathieu chart, maps, basin charts).
 std::vector<double> cell_edges(const std::vector<double>& centres);
 
 // The limits a renderer uses: the set ones, else the data extent padded by 4 % (log: in decades).

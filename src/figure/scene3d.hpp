@@ -81,7 +81,7 @@ struct CascadeSlice {
 struct CascadeInput {
   ControllerLook controller;
   std::vector<CascadeSlice> slices;     // increasing Ω; a slice without points: the rotor struck the stator
-  std::optional<double> max_frequency;  // ω/ω_n shown; unset: trimmed to the content (see cascade_scene)
+  std::optional<double> max_frequency;  // ω/ω_n shown; unset: trimmed_max_frequency (spectrum_grid.hpp)
   double dynamic_range_db = 80;         // floor below the highest point
   std::string title;
 };

@@ -6,25 +6,10 @@
 
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
+#include "figure/spectrum_grid.hpp"
 #include "figure/ticks.hpp"
 
 namespace whirl {
-namespace {
-
-// Cell edges half-way between neighbouring speeds; the outer cells as wide as their neighbours.
-std::vector<double> speed_edges(const std::vector<CascadeSlice>& slices) {
-  std::vector<double> e;
-  const std::size_t n = slices.size();
-  if (n == 0) return e;
-  if (n == 1) return {slices[0].omega - 0.01, slices[0].omega + 0.01};
-  e.push_back(slices[0].omega - 0.5 * (slices[1].omega - slices[0].omega));
-  for (std::size_t j = 1; j < n; ++j) e.push_back(0.5 * (slices[j - 1].omega + slices[j].omega));
-  e.push_back(slices[n - 1].omega + 0.5 * (slices[n - 1].omega - slices[n - 2].omega));
-  return e;
-}
-
-}  // namespace
-
 Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   Figure fig = make_figure(preset);
   fig.title = resolve_title(in.title, in.controller.label + ": full-spectrum waterfall of x + iy", preset);
@@ -33,23 +18,9 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   ax.y = make_axis("ω/ω_n, backward < 0 < forward", "frequency");
   ax.legend.position = LegendPosition::above;
 
-  double top = -INFINITY, fdata = 0;
-  for (const auto& sl : in.slices)
-    for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i)
-      if (std::isfinite(sl.power_db[i]))
-        top = std::max(top, sl.power_db[i]), fdata = std::max(fdata, std::fabs(sl.frequency[i]));
-  if (!std::isfinite(top)) top = 0;
-  const double floor = top - in.dynamic_range_db;
-  // Trim to the content, as the cascade does: past the last frequency 35 % of the range above the floor.
-  double fmax = in.max_frequency.value_or(0);
-  if (!in.max_frequency) {
-    for (const auto& sl : in.slices) {
-      fmax = std::max(fmax, sl.omega);
-      for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i)
-        if (sl.power_db[i] >= floor + 0.35 * in.dynamic_range_db) fmax = std::max(fmax, std::fabs(sl.frequency[i]));
-    }
-    fmax = std::min(1.12 * fmax, fdata > 0 ? fdata : 1.12 * fmax);
-  }
+  const SpectrumLevels power = spectrum_levels(in.slices, in.dynamic_range_db);
+  const double floor = power.floor;
+  double fmax = in.max_frequency ? *in.max_frequency : trimmed_max_frequency(in.slices, power, in.dynamic_range_db);
   if (!(fmax > 0)) fmax = 1;
 
   // Levels: level k covers [floor + k·step, floor + (k+1)·step); one legend entry each, top level first.
@@ -60,8 +31,10 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
   };
   auto colour_of = [&](int k) { return sequential_colour((k + 0.5) / levels); };
   const std::size_t bins = std::clamp<std::size_t>(in.bins, 8, 600);
-  const double bin_h = 2 * fmax / static_cast<double>(bins);
-  const std::vector<double> edges = speed_edges(in.slices);
+  const FrequencyCells cells{.lo = -fmax, .width = 2 * fmax / static_cast<double>(bins), .count = bins};
+  std::vector<double> speeds;
+  for (const auto& sl : in.slices) speeds.push_back(sl.omega);
+  const std::vector<double> edges = cell_edges(speeds);
 
   std::vector<RectSeries> by_level(static_cast<std::size_t>(levels));
   RectSeries struck{.label = "", .rects = {}};
@@ -85,20 +58,15 @@ Figure waterfall_figure(const WaterfallInput& in, Preset preset) {
       }
       continue;
     }
-    std::vector<double> pooled(bins, -INFINITY);  // max-pooled: narrow peaks survive
-    for (std::size_t i = 0; i < std::min(sl.frequency.size(), sl.power_db.size()); ++i) {
-      const double f = sl.frequency[i];
-      if (f < -fmax || f > fmax || !std::isfinite(sl.power_db[i])) continue;
-      const auto b = std::min(bins - 1, static_cast<std::size_t>((f + fmax) / bin_h));
-      pooled[b] = std::max(pooled[b], sl.power_db[i]);
-    }
+    const std::vector<double> pooled = max_pooled(sl, cells, -fmax, fmax);
     // Runs of one level along ω are one rectangle: far fewer shapes in the PDF and SVG.
     for (std::size_t b = 0; b < bins;) {
       const int k = level_of(std::isfinite(pooled[b]) ? pooled[b] : floor);
       std::size_t e = b + 1;
       while (e < bins && level_of(std::isfinite(pooled[e]) ? pooled[e] : floor) == k) ++e;
-      by_level[static_cast<std::size_t>(k)].rects.push_back(
-          {x0, x1, -fmax + static_cast<double>(b) * bin_h, -fmax + static_cast<double>(e) * bin_h, colour_of(k)});
+      by_level[static_cast<std::size_t>(k)].rects.push_back({x0, x1, -fmax + static_cast<double>(b) * cells.width,
+                                                             -fmax + static_cast<double>(e) * cells.width,
+                                                             colour_of(k)});
       b = e;
     }
   }
