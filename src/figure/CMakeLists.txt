@@ -6,6 +6,7 @@ add_library(whirl_figure STATIC
   markup.cpp
   naming.cpp
   figure_csv.cpp
+  plot_layout.cpp
   bifurcation_figure.cpp
   diff_figure.cpp
   orbit_figures.cpp

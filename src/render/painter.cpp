@@ -45,7 +45,7 @@ struct Painter {
   const Figure& fig;
   TextEngine& text;
   const PaintOptions& opt;
-  Metrics m;
+  LayoutMetrics m;
 
   void polyline(const AxesLayout& L, const std::vector<double>& x, const std::vector<double>& y) {
     bool pen = false;
@@ -195,7 +195,7 @@ struct Painter {
   }
 
   void legend_key(const Series& any, double x, double y) {
-    double w = key_width_em() * m.fs;
+    const double w = m.key_width;
     std::visit(
         [&](const auto& s) {
           using T = std::decay_t<decltype(s)>;
@@ -225,11 +225,9 @@ struct Painter {
         any);
   }
 
-  static double key_width_em() { return 1.6; }
-
   void legend(const Axes& ax, const AxesLayout& L) {
     if (L.legend.empty()) return;
-    double kw = key_width_em() * m.fs, gap = 0.4 * m.fs, row_h = 1.35 * m.fs;
+    const double kw = m.key_width, gap = m.key_gap, row_h = m.legend_row;
     if (ax.legend.position == LegendPosition::above) {
       std::size_t box = 0;
       for (const auto& row : L.legend_rows)
@@ -315,15 +313,14 @@ struct Painter {
       text.draw(L.yticks[i].label, p.x - m.tick - m.pad, L.py(L.yticks[i].value), m.tick_fs, Anchor::centre_right,
                 palette::black);
 
-    double digit_h = 0.73 * m.tick_fs;
     if (!ax.x.label.empty()) {
-      double y = p.y + p.h + m.tick + m.pad + (ax.x.tick_labels ? digit_h : 0) + 1.6 * m.pad;
+      double y = p.y + p.h + m.tick + m.pad + (ax.x.tick_labels ? m.digit_h : 0) + m.label_gap;
       text.draw(ax.x.label, p.x + p.w / 2, y, m.label_fs, Anchor::top_centre, palette::black);
     }
     if (!ax.y.label.empty()) {
       double w = 0;
       for (const auto& b : L.ytick_boxes) w = std::max(w, b.w);
-      double x = p.x - m.tick - m.pad - w - 1.6 * m.pad;
+      double x = p.x - m.tick - m.pad - w - m.label_gap;
       // A label longer than the plot is tall (a short column figure, a label with its unit) is drawn up to a fifth
       // smaller, then moved to stay inside the figure, then made smaller still: it is never cut off.
       double fs = m.label_fs, length = text.measure(ax.y.label, fs).width;
@@ -354,7 +351,7 @@ void paint_figure(cairo_t* cr, const Figure& fig, TextEngine& text, const PaintO
   cairo_rectangle(cr, 0, 0, fig.width_pt, fig.height_pt);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_fill(cr);
-  Painter painter{cr, fig, text, options, Metrics(fig.style)};
+  Painter painter{cr, fig, text, options, LayoutMetrics(fig.style)};
   for (std::size_t i = 0; i < fig.axes.size(); ++i) painter.axes(fig.axes[i], layout.axes[i]);
   if (!fig.title.empty())
     text.draw(fig.title, fig.width_pt / 2, layout.title_baseline, painter.m.title_fs, Anchor::bottom_centre,
