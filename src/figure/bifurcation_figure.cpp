@@ -5,6 +5,7 @@
 
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
+#include "figure/plot_layout.hpp"
 #include "figure/ticks.hpp"
 
 namespace whirl {
@@ -67,9 +68,11 @@ Extent value_range(const BifurcationInput& in, const std::optional<Extent>& wind
   return {lo, hi};
 }
 
+// A panel's plot box as the layout gives it (figure/plot_layout.hpp): the label band's rows are placed in points.
 struct PanelGeometry {
-  double plot_height_pt = 200;  // estimated, for the label band's height in data units
+  double plot_width_pt = 400, plot_height_pt = 200;
   double font_size = 10;
+  bool operator==(const PanelGeometry&) const = default;
 };
 
 // One tag above the data: text starting at omega, on one of the label band's rows.
@@ -184,8 +187,8 @@ void add_census_points(Axes& ax, const BifurcationInput& in, const std::optional
 }
 
 // The onset and bifurcation tags in a band above the data; sets the y range to make room for it.
-void add_label_band(Axes& ax, const BifurcationInput& in, Extent range, Extent values, const PanelGeometry& geometry,
-                    double plot_width_pt) {
+void add_label_band(Axes& ax, const BifurcationInput& in, Extent range, Extent values, const PanelGeometry& geometry) {
+  const double plot_width_pt = geometry.plot_width_pt;
   // The label band: rows of tags above the data, staggered where neighbours would touch.
   const std::vector<Tag> tags = tags_of(in, range);
   const double tag_fs = 0.85 * geometry.font_size;
@@ -276,8 +279,7 @@ void add_rugs(Axes& ax, const BifurcationInput& in, const std::optional<Extent>&
 
 // `layer_classes`, when given, receives the class of each scatter layer in the order of ax.series.
 Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& window, Extent values,
-                      const PanelGeometry& geometry, double plot_width_pt,
-                      std::vector<ResponseClass>* layer_classes = nullptr) {
+                      const PanelGeometry& geometry, std::vector<ResponseClass>* layer_classes = nullptr) {
   Axes ax;
   ax.x = make_axis("Ω = ω/ω_n", "omega");
   const std::string coordinate = to_string(in.coordinate);
@@ -288,35 +290,38 @@ Axes bifurcation_axes(const BifurcationInput& in, const std::optional<Extent>& w
   const Extent range = add_class_layers(ax, in, window, layer_classes);
   add_branches(ax, in, window);
   add_census_points(ax, in, window);
-  add_label_band(ax, in, range, values, geometry, plot_width_pt);
+  add_label_band(ax, in, range, values, geometry);
   add_marker_lines(ax, in, window, range);
   add_rugs(ax, in, window);
   if (window) ax.x.min = window->lo, ax.x.max = window->hi;
   return ax;
 }
 
-PanelGeometry geometry_of(const Figure& fig, int rows) {
-  const double title = fig.title.empty() ? 0.3 : 1.9 * 1.12;
-  const double cell = (fig.height_pt - title * fig.style.font_size) / std::max(rows, 1);
-  return {cell - 6.5 * fig.style.font_size, fig.style.font_size};
+// Builds a figure whose panels place labels in points: first with each panel's whole grid cell as its plot box,
+// then again with the boxes the layout gives the figure just built, until the boxes stop changing (at most three
+// builds; the boxes depend on the tick labels, which depend on the limits the labels set).
+template <class Build>
+Figure built_in_its_layout(const Figure& blank, std::size_t panels, const Build& build) {
+  const int rows = std::max(blank.rows, 1), cols = std::max(blank.cols, 1);
+  std::vector<PanelGeometry> geometry(
+      panels, PanelGeometry{blank.width_pt / cols, blank.height_pt / rows, blank.style.font_size});
+  Figure fig = build(geometry);
+  for (int pass = 0; pass < 2; ++pass) {
+    const FigureLayout layout = estimated_layout(fig);
+    std::vector<PanelGeometry> laid_out;
+    for (const AxesLayout& a : layout.axes) laid_out.push_back({a.plot.w, a.plot.h, blank.style.font_size});
+    if (laid_out == geometry) break;
+    geometry = std::move(laid_out);
+    fig = build(geometry);
+  }
+  return fig;
 }
-
-double plot_width(const Figure& fig) { return fig.width_pt / std::max(fig.cols, 1) - 5.5 * fig.style.font_size; }
 
 std::string panel_letter(std::size_t i) { return std::string("(") + static_cast<char>('a' + i % 26) + ")"; }
 
-}  // namespace
-
-Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::vector<Extent>& windows) {
-  Figure fig;
-  fig.rows = 1 + static_cast<int>(windows.size());
-  apply_preset(fig, preset);
-  if (fig.rows > 1) fig.height_pt *= 0.75;
-  fig.title = resolve_title(
-      in.title, in.controller.label + ": bifurcation diagram (" + to_string(in.coordinate) + " at the section)",
-      preset);
-  const PanelGeometry geometry = geometry_of(fig, fig.rows);
-  Axes full = bifurcation_axes(in, in.zoom, value_range(in, in.zoom), geometry, plot_width(fig));
+Figure bifurcation_panels(Figure fig, const BifurcationInput& in, const std::vector<Extent>& windows,
+                          const std::vector<PanelGeometry>& geometry) {
+  Axes full = bifurcation_axes(in, in.zoom, value_range(in, in.zoom), geometry[0]);
   if (!windows.empty()) {
     full.title = panel_letter(0);
     RectSeries shade{.label = "", .rects = {}};
@@ -325,7 +330,7 @@ Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::
   }
   fig.axes.push_back(std::move(full));
   for (std::size_t i = 0; i < windows.size(); ++i) {
-    Axes zoom = bifurcation_axes(in, windows[i], value_range(in, windows[i]), geometry, plot_width(fig));
+    Axes zoom = bifurcation_axes(in, windows[i], value_range(in, windows[i]), geometry[i + 1]);
     zoom.title = panel_letter(i + 1) + " " + format_omega(windows[i].lo) + " ≤ Ω ≤ " + format_omega(windows[i].hi);
     zoom.legend.position = LegendPosition::none;  // the classes are listed once, on panel (a)
     fig.axes.push_back(std::move(zoom));
@@ -333,12 +338,8 @@ Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::
   return fig;
 }
 
-Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, Preset preset) {
-  Figure fig;
-  fig.rows = std::max<int>(1, static_cast<int>(ins.size()));
-  apply_preset(fig, preset);
-  if (fig.rows > 1) fig.height_pt *= 0.7;  // stacked panels need less height each
-  fig.title = resolve_title(ins.empty() ? "" : ins.front().title, "Bifurcation diagrams on one speed axis", preset);
+Figure comparison_panels(Figure fig, const std::vector<BifurcationInput>& ins,
+                         const std::vector<PanelGeometry>& geometry) {
   // Shared axes: one speed range and one value range for every panel.
   double lo = INFINITY, hi = -INFINITY, vlo = INFINITY, vhi = -INFINITY;
   for (const auto& in : ins) {
@@ -347,15 +348,13 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
     vlo = std::min(vlo, v.lo), vhi = std::max(vhi, v.hi);
   }
   const std::optional<Extent> common = hi > lo ? std::optional<Extent>(Extent{lo, hi}) : std::nullopt;
-  const PanelGeometry geometry = geometry_of(fig, fig.rows);
   // The label band's height depends on the tags; the tallest band sets everyone's y range.
   std::vector<Axes> panels;
   std::vector<std::vector<ResponseClass>> panel_classes(ins.size());  // per panel, its scatter layers' classes
   double ymax = -INFINITY;
   for (std::size_t i = 0; i < ins.size(); ++i) {
     const BifurcationInput& in = ins[i];
-    panels.push_back(
-        bifurcation_axes(in, in.zoom ? in.zoom : common, {vlo, vhi}, geometry, plot_width(fig), &panel_classes[i]));
+    panels.push_back(bifurcation_axes(in, in.zoom ? in.zoom : common, {vlo, vhi}, geometry[i], &panel_classes[i]));
     ymax = std::max(ymax, *panels.back().y.max);
   }
   std::map<int, std::pair<ResponseClass, const ScatterSeries*>> classes;  // every panel's, by class_rank
@@ -413,6 +412,32 @@ Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, P
   }
   for (auto& ax : panels) fig.axes.push_back(std::move(ax));
   return fig;
+}
+
+}  // namespace
+
+Figure bifurcation_figure(const BifurcationInput& in, Preset preset, const std::vector<Extent>& windows) {
+  Figure fig;
+  fig.rows = 1 + static_cast<int>(windows.size());
+  apply_preset(fig, preset);
+  if (fig.rows > 1) fig.height_pt *= 0.75;
+  fig.title = resolve_title(
+      in.title, in.controller.label + ": bifurcation diagram (" + to_string(in.coordinate) + " at the section)",
+      preset);
+  return built_in_its_layout(fig, 1 + windows.size(), [&](const std::vector<PanelGeometry>& geometry) {
+    return bifurcation_panels(fig, in, windows, geometry);
+  });
+}
+
+Figure comparison_bifurcation_figure(const std::vector<BifurcationInput>& ins, Preset preset) {
+  Figure fig;
+  fig.rows = std::max<int>(1, static_cast<int>(ins.size()));
+  apply_preset(fig, preset);
+  if (fig.rows > 1) fig.height_pt *= 0.7;  // stacked panels need less height each
+  fig.title = resolve_title(ins.empty() ? "" : ins.front().title, "Bifurcation diagrams on one speed axis", preset);
+  return built_in_its_layout(
+      fig, std::max<std::size_t>(1, ins.size()),
+      [&](const std::vector<PanelGeometry>& geometry) { return comparison_panels(fig, ins, geometry); });
 }
 
 }  // namespace whirl

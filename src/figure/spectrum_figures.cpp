@@ -4,6 +4,7 @@
 
 #include "figure/builders.hpp"
 #include "figure/naming.hpp"
+#include "figure/plot_layout.hpp"
 #include "figure/ticks.hpp"
 
 namespace whirl {
@@ -13,8 +14,19 @@ struct Window {
   double lo, hi;
 };
 
+// The plot box the layout (figure/plot_layout.hpp) gives the figure's one panel with these limits: the labels are
+// placed in its points.
+Box plot_box(const Figure& fig, const Axes& ax, Window w, double y_lo, double y_hi) {
+  Figure probe = fig;
+  Axes& frame = probe.axes.emplace_back();
+  frame.title = ax.title, frame.x = ax.x, frame.y = ax.y, frame.legend = ax.legend;
+  frame.x.min = w.lo, frame.x.max = w.hi, frame.y.min = y_lo, frame.y.max = y_hi;
+  return estimated_layout(probe).axes.front().plot;
+}
+
 // Adds the spectrum line, the peak markers and their labels, staggered upward where neighbours collide.
-void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size, double width_pt, double height_pt) {
+void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, const Figure& fig) {
+  const double font_size = fig.style.font_size;
   LineSeries line{.label = "",
                   .x = {},
                   .y = {},
@@ -40,9 +52,8 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
     if (!std::isfinite(v) || v < floor) v = floor;  // clamp so -inf (exact zeros) stays on the plot
   ax.series.push_back(std::move(line));
 
-  // Label placement in estimated plot points: tallest peaks first, each label as low as it can sit above
+  // Label placement in the plot's points: tallest peaks first, each label as low as it can sit above
   // its own peak without touching a placed label or another peak's spike; a raised label gets a leader.
-  const double plot_w = width_pt, plot_h = height_pt;
   const double span0 = top - floor;
   double y_hi = top + 0.12 * span0;  // provisional upper limit; refined below
   std::sort(peaks.begin(), peaks.end(), [](const auto& a, const auto& b) { return a.power_db > b.power_db; });
@@ -64,7 +75,8 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
   double label_top = top;
   for (int pass = 0; pass < 2; ++pass) {
     boxes.clear(), labels.clear(), leaders.clear(), dots.x.clear(), dots.y.clear();
-    double pt_per_db = plot_h / (y_hi - floor), pt_per_f = plot_w / (w.hi - w.lo);
+    const Box plot = plot_box(fig, ax, w, floor, y_hi);
+    double pt_per_db = plot.h / (y_hi - floor), pt_per_f = plot.w / (w.hi - w.lo);
     label_top = top;
     for (const auto& p : peaks) {
       double cx = (p.frequency - w.lo) * pt_per_f, py = (p.power_db - floor) * pt_per_db;
@@ -115,10 +127,6 @@ void add_spectrum(Axes& ax, const SpectrumInput& in, Window w, double font_size,
   ax.x.min = w.lo, ax.x.max = w.hi;
 }
 
-// The plot box a renderer will give this figure, estimated from the style (labels are placed in points).
-double plot_width(const Figure& f) { return f.width_pt - 6.2 * f.style.font_size; }
-double plot_height(const Figure& f) { return f.height_pt - (f.title.empty() ? 4.0 : 6.2) * f.style.font_size; }
-
 double default_max_frequency(const SpectrumInput& in) {
   double data_max = 0;
   for (double f : in.frequency) data_max = std::max(data_max, std::fabs(f));
@@ -138,7 +146,7 @@ Figure spectrum_figure(const SpectrumInput& in, Preset preset) {
   Axes ax;
   ax.x = make_axis("ω/ω_n", "frequency");
   ax.y = make_axis("power (dB re g₀²)", "power_db");
-  add_spectrum(ax, in, {0, default_max_frequency(in)}, fig.style.font_size, plot_width(fig), plot_height(fig));
+  add_spectrum(ax, in, {0, default_max_frequency(in)}, fig);
   fig.axes.push_back(std::move(ax));
   return fig;
 }
@@ -151,7 +159,7 @@ Figure full_spectrum_figure(const SpectrumInput& in, Preset preset) {
   ax.x = make_axis("ω/ω_n   (backward whirl < 0 < forward whirl)", "frequency");
   ax.y = make_axis("power (dB re g₀²)", "power_db");
   double fmax = default_max_frequency(in);
-  add_spectrum(ax, in, {-fmax, fmax}, fig.style.font_size, plot_width(fig), plot_height(fig));
+  add_spectrum(ax, in, {-fmax, fmax}, fig);
   ax.series.insert(ax.series.begin(), MarkerLine{.label = "",
                                                  .vertical = true,
                                                  .value = 0,

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "figure/builders.hpp"
 
@@ -120,6 +124,60 @@ namespace {
 TEST(Layout, EveryKindKeepsItsTickLabelsInsideTheFigure) {
   for (Preset preset : {Preset::screen, Preset::journal_column, Preset::journal_page})
     for (const auto& [kind, fig] : test::every_2d_figure(preset)) expect_no_overlaps(fig, kind);
+}
+
+// The figure layer's plot-box estimate (estimated_layout, the one layout computation with estimated text widths)
+// against the box the renderer draws (the same computation with Cairo's widths): heights and tops agree exactly,
+// the left edge and width up to the tick labels' measured widths.
+TEST(PlotBoxEstimate, IsTheDrawnBoxUpToTheMeasuredTickLabels) {
+  BifurcationInput tagged = wide_range();
+  tagged.onset = 1.1;
+  BifurcationInput wider = tagged;
+  for (double& v : wider.value) v *= 1000;
+  const SpectrumInput spectrum{.controller = controller_look(0, "PD"),
+                               .omega = 0.55,
+                               .frequency = {0, 0.5, 0.55, 0.6, 1.1, 1.65, 2},
+                               .power_db = {-80, -60, -3, -60, -40, -45, -80},
+                               .peaks = {{.frequency = 0.55, .power_db = -3, .label = "Ω"},
+                                         {.frequency = 1.1, .power_db = -40, .label = "2Ω"},
+                                         {.frequency = 1.65, .power_db = -45, .label = "3Ω"}}};
+  double worst = 0;
+  for (Preset p : {Preset::screen, Preset::journal_column}) {
+    for (const auto& [what, fig] : std::vector<std::pair<std::string, Figure>>{
+             {"spectrum", spectrum_figure(spectrum, p)},
+             {"full spectrum", full_spectrum_figure(spectrum, p)},
+             {"bifurcation", bifurcation_figure(tagged, p, {{0.6, 1.2}})},
+             {"comparison", comparison_bifurcation_figure({tagged, wider}, p)}}) {
+      const FigureLayout estimate = estimated_layout(fig), drawn = layout_figure(fig);
+      ASSERT_EQ(estimate.axes.size(), drawn.axes.size());
+      for (std::size_t i = 0; i < drawn.axes.size(); ++i) {
+        const Box &e = estimate.axes[i].plot, &d = drawn.axes[i].plot;
+        EXPECT_DOUBLE_EQ(e.y, d.y) << what << " panel " << i;
+        EXPECT_DOUBLE_EQ(e.h, d.h) << what << " panel " << i;
+        EXPECT_NEAR(e.x, d.x, 3.0) << what << " panel " << i;
+        EXPECT_NEAR(e.w, d.w, 3.0) << what << " panel " << i;
+        worst = std::max({worst, std::fabs(e.x - d.x), std::fabs(e.w - d.w)});
+      }
+    }
+  }
+  RecordProperty("worst_horizontal_difference_pt", std::to_string(worst));
+}
+
+// The bifurcation diagram's label band is sized in points in the box the figure is drawn in: one row of tags
+// takes 1.35 tag heights, so the onset tag's centre sits half of that below the drawn plot's top.
+TEST(PlotBoxEstimate, BifurcationTagsSitInTheirBandOfTheDrawnPlot) {
+  BifurcationInput in = wide_range();
+  in.onset = 1.1;
+  for (Preset p : {Preset::screen, Preset::journal_column}) {
+    const Figure fig = bifurcation_figure(in, p);
+    const FigureLayout drawn = layout_figure(fig);
+    const TextAnnotation* tag = nullptr;
+    for (const auto& s : fig.axes[0].series)
+      if (const auto* t = std::get_if<TextAnnotation>(&s); t && t->text.starts_with("onset")) tag = t;
+    ASSERT_NE(tag, nullptr);
+    const AxesLayout& L = drawn.axes[0];
+    EXPECT_NEAR(L.py(tag->y) - L.plot.y, 0.5 * 1.35 * 0.85 * fig.style.font_size, 1e-9);
+  }
 }
 
 }  // namespace
