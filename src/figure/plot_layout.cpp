@@ -19,7 +19,9 @@ LayoutMetrics::LayoutMetrics(const Style& s)
       key_width(1.6 * fs),
       key_gap(0.4 * fs),
       entry_gap(1.2 * fs),
-      legend_row(1.35 * fs) {}
+      legend_row(1.35 * fs),
+      frame_left(0.5 * fs),
+      frame_tb(0.35 * fs) {}
 
 namespace {
 
@@ -156,8 +158,8 @@ void layout_axes(const Figure& fig, const Axes& ax, Box cell, const TextWidth& t
     } else {
       double tw = 0;
       for (const auto& e : out.legend) tw = std::max(tw, text_width(e.label, m.tick_fs));
-      const double bw = 0.5 * m.fs + kw + gap + tw + 0.6 * m.fs;
-      const double bh = static_cast<double>(out.legend.size()) * row_h + 0.35 * m.fs;
+      const double bw = m.frame_left + kw + gap + tw + 0.6 * m.fs;
+      const double bh = static_cast<double>(out.legend.size()) * row_h + m.frame_tb;
       const double inset = 0.5 * m.fs;
       const LegendPosition p = ax.legend.position;
       const bool at_right = p == LegendPosition::upper_right || p == LegendPosition::lower_right;

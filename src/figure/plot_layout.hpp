@@ -61,6 +61,8 @@ struct LayoutMetrics {
   double key_gap;     // between a key and its text
   double entry_gap;   // between entries of an "above" legend's row
   double legend_row;  // a legend row's height
+  double frame_left;  // a framed legend: from its frame to the keys
+  double frame_tb;    // a framed legend: the padding above its first and below its last row, together
   explicit LayoutMetrics(const Style& s);
 };
 

@@ -248,10 +248,10 @@ struct Painter {
     set_colour(cr, palette::light_grey);
     set_line(cr, 0.5 * fig.style.axis_width, LineStyle::solid);
     cairo_stroke(cr);
-    double y = by + 0.175 * m.fs + 0.5 * row_h;
+    double y = by + 0.5 * m.frame_tb + 0.5 * row_h;
     for (const auto& e : L.legend) {
-      legend_key(ax.series[e.series], bx + 0.5 * m.fs, y);
-      text.draw(e.label, bx + 0.5 * m.fs + kw + gap, y, m.tick_fs, Anchor::centre_left, palette::black);
+      legend_key(ax.series[e.series], bx + m.frame_left, y);
+      text.draw(e.label, bx + m.frame_left + kw + gap, y, m.tick_fs, Anchor::centre_left, palette::black);
       y += row_h;
     }
   }
