@@ -36,8 +36,11 @@ std::string significant_text(double value, int digits) {
 }
 
 void append_significant(std::string& out, double value, int digits) {
-  char text[64];  // std::to_chars in the general format writes what printf's %.*g writes, without the locale
-  out.append(text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, digits).ptr);
+  // std::to_chars in the general format writes what printf's %.*g writes, without the locale; 64 characters hold
+  // a sign, 40 digits, the point and the exponent.
+  char text[64];
+  const int precision = std::clamp(digits, 1, 40);
+  out.append(text, std::to_chars(text, text + sizeof text, value, std::chars_format::general, precision).ptr);
 }
 
 std::string csv_number(double value) { return significant_text(value, 10); }
