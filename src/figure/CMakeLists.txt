@@ -6,10 +6,12 @@ add_library(whirl_figure STATIC
   markup.cpp
   naming.cpp
   figure_csv.cpp
+  plot_layout.cpp
   bifurcation_figure.cpp
   diff_figure.cpp
   orbit_figures.cpp
   spectrum_figures.cpp
+  spectrum_grid.cpp
   waterfall_figure.cpp
   sweep_figures.cpp
   mathieu_figure.cpp
