@@ -7,39 +7,11 @@
 
 namespace whirl {
 
-std::string_view kind_name(FigureKind kind) {
-  switch (kind) {
-    case FigureKind::bifurcation_x: return "bifurcation-x";
-    case FigureKind::bifurcation_y: return "bifurcation-y";
-    case FigureKind::orbit: return "orbit";
-    case FigureKind::spectrum: return "spectrum";
-    case FigureKind::full_spectrum: return "full-spectrum";
-    case FigureKind::poincare: return "poincare";
-    case FigureKind::cascade: return "cascade";
-    case FigureKind::contact: return "contact";
-    case FigureKind::mathieu: return "mathieu";
-    case FigureKind::multipliers: return "multipliers";
-    case FigureKind::regimes: return "regimes";
-    case FigureKind::orbit_3d: return "orbit-3d";
-    case FigureKind::waterfall: return "waterfall";
-    case FigureKind::radius: return "radius";
-    case FigureKind::basins: return "basins";
-    case FigureKind::basin_slice: return "basin-slice";
-    case FigureKind::sensitivity: return "sensitivity";
-    case FigureKind::loads: return "loads";
-    case FigureKind::currents: return "currents";
-    case FigureKind::runup: return "runup";
-    case FigureKind::drop_orbit: return "drop-orbit";
-    case FigureKind::drop_time: return "drop-time";
-    case FigureKind::runup_spectrogram: return "runup-spectrogram";
-  }
-  return "figure";
-}
+std::string_view kind_name(FigureKind kind) { return figure_kind_info(kind).name; }
 
 std::vector<FigureKind> all_figure_kinds() {
   std::vector<FigureKind> kinds;
-  for (int k = 0; k <= static_cast<int>(FigureKind::runup_spectrogram); ++k)
-    kinds.push_back(static_cast<FigureKind>(k));
+  for (const FigureKindInfo& row : figure_kind_table) kinds.push_back(row.kind);
   return kinds;
 }
 
@@ -62,7 +34,9 @@ std::string figure_stem(std::string_view controller, FigureKind kind, std::optio
   return name;
 }
 
-std::string compare_stem(FigureKind kind) { return "compare-" + std::string(kind_name(kind)); }
+std::string compare_stem(FigureKind kind) {
+  return std::string(section_name(FigureSection::compare)) + "-" + std::string(kind_name(kind));
+}
 
 std::string map_stem(std::string_view controller, std::string_view param) {
   return std::string(controller) + "-map-" + std::string(param);
@@ -79,11 +53,12 @@ std::optional<NameCollision> figure_name_collision(const std::vector<std::string
   // number, so two names agree with their Ω suffixes exactly when their stems agree.
   std::map<std::string, std::string> owner;  // stem → controller
   std::vector<std::string> names = controllers;
-  names.insert(names.begin(), "compare");
+  const std::string compare(section_name(FigureSection::compare));  // the comparison figures' prefix
+  names.insert(names.begin(), compare);
   for (const std::string& c : names) {
     std::vector<std::string> stems;
     for (FigureKind k : all_figure_kinds()) stems.push_back(c + "-" + std::string(kind_name(k)));
-    if (c != "compare")
+    if (c != compare)
       stems.push_back(sweep_table_stem(c, "up")), stems.push_back(sweep_table_stem(c, "down")),
           stems.push_back(branch_table_stem(c));
     for (const std::string& stem : stems) {

@@ -7,35 +7,11 @@
 #include <string_view>
 #include <vector>
 
+#include "figure/figure_kinds.hpp"  // FigureKind, FigureSection
+
 namespace whirl {
 
-enum class FigureKind {
-  bifurcation_x,
-  bifurcation_y,
-  orbit,
-  spectrum,
-  full_spectrum,
-  poincare,
-  cascade,
-  contact,
-  mathieu,
-  multipliers,
-  regimes,            // regime strip (a comparison figure: compare-regimes)
-  orbit_3d,           // the whirl orbit unrolled along τ (3D)
-  waterfall,          // the full-spectrum cascade as a 2D colour map (vector formats)
-  radius,             // r(τ) up to a strike, at a struck detail speed (drawn with the orbit up to the strike)
-  basins,             // the attractor census's basin fractions against Ω (needs [attractors])
-  basin_slice,        // the basins in the (x, y) plane of starts at a detail speed (needs [attractors])
-  sensitivity,        // ISO 14839-3 sensitivity of each controller's loop (compare-sensitivity)
-  loads,              // bearing loads against Ω (compare-loads)
-  currents,           // demanded coil currents against τ at a detail speed
-  runup,              // a controller's [[runup]] ramps: largest radius against Ω(τ) over its sweeps (needs [[runup]])
-  drop_orbit,         // the [drop]'s orbit in the clearance circle, coloured by time (needs [drop])
-  drop_time,          // the [drop]'s r(τ) and contact force against τ (needs [drop])
-  runup_spectrogram,  // short-time full spectra along a controller's slowest run-up ramp (needs [[runup]])
-};
-
-// Every kind, in declaration order.
+// Every kind, in the order of figure/figure_kinds.hpp's table.
 std::vector<FigureKind> all_figure_kinds();
 
 std::string_view kind_name(FigureKind kind);  // "bifurcation-x", "full-spectrum", "orbit-3d", …

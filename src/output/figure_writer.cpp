@@ -11,6 +11,34 @@
 
 namespace whirl {
 
+namespace {
+
+void place_figure(ReportFigure& f, FigurePlace place) {
+  WHIRL_ASSERT((place.section == FigureSection::controller) != place.controller.empty(),
+               "a figure names its controller exactly when it is filed in the controller's section");
+  f.id = std::move(place.id);
+  f.kind = place.kind;
+  f.section = place.section;
+  f.controller = std::move(place.controller);
+  f.omega = place.omega;
+}
+
+}  // namespace
+
+FigurePlace controller_place(const std::string& controller, FigureKind kind, std::optional<double> omega) {
+  return {figure_stem(controller, kind, omega), kind, FigureSection::controller, controller, omega};
+}
+
+FigurePlace compare_place(FigureKind kind) { return {compare_stem(kind), kind, FigureSection::compare, {}, {}}; }
+
+FigurePlace transient_place(const std::string& controller, FigureKind kind) {
+  return {figure_stem(controller, kind), kind, FigureSection::transients, {}, {}};
+}
+
+FigurePlace map_place(const std::string& controller, const std::string& param) {
+  return {map_stem(controller, param), std::nullopt, FigureSection::maps, {}, {}};
+}
+
 FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out, Renderer3D& renderer)
     : study_(study), out_(out), renderer_(renderer) {
   make_output_folders(out / "figures");
@@ -20,8 +48,8 @@ FigureWriter::FigureWriter(const Study& study, const std::filesystem::path& out,
   options_.dpi = is_journal(preset_) ? std::max<double>(study.figures.dpi, journal_min_dpi) : study.figures.dpi;
 }
 
-void FigureWriter::add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
-                       std::string caption, bool handout, std::optional<std::string> csv) {
+void FigureWriter::add(FigureSet& set, Figure fig, FigurePlace place, std::string caption, bool handout,
+                       std::optional<std::string> csv) {
   fig.style.font_family = study_.figures.font;
   if (study_.units) label_physical_axes(fig, *study_.units);  // "(1 = 3,020 rpm)" beside Ω, … (report/machine_figures)
   // A study's own size applies to single-panel figures; stacked comparisons keep their proportions.
@@ -30,9 +58,7 @@ void FigureWriter::add(FigureSet& set, Figure fig, std::string id, std::string s
     fig.height_pt = study_.figures.height_pt;
   }
   ReportFigure f;
-  f.id = std::move(id);
-  f.section = std::move(section);
-  f.omega = omega;
+  place_figure(f, std::move(place));
   f.caption = std::move(caption);
   f.figure = std::move(fig);
   f.handout = handout;
@@ -40,12 +66,9 @@ void FigureWriter::add(FigureSet& set, Figure fig, std::string id, std::string s
   set.figures.push_back(std::move(f));
 }
 
-void FigureWriter::add_scene(FigureSet& set, Scene3D scene, std::string id, std::string section,
-                             std::optional<double> omega, std::string caption, bool handout) {
+void FigureWriter::add_scene(FigureSet& set, Scene3D scene, FigurePlace place, std::string caption, bool handout) {
   ReportFigure f;
-  f.id = std::move(id);
-  f.section = std::move(section);
-  f.omega = omega;
+  place_figure(f, std::move(place));
   f.caption = std::move(caption);
   f.handout = handout;
   pending_.push_back({set.figures.size(), std::nullopt, std::move(scene), {}});

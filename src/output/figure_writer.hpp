@@ -7,10 +7,12 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "figure/figure.hpp"
+#include "figure/naming.hpp"
 #include "figure/scene3d.hpp"
 #include "render/cairo_renderer.hpp"
 #include "render/renderer3d.hpp"
@@ -18,17 +20,40 @@
 
 namespace whirl {
 
-struct ReportFigure {            // filled by output/figure_writer.cpp
-  std::string id;                // file stem: "pd-bifurcation-x", "tvs-orbit-0.55", "compare-regimes"
-  std::string section;           // a controller name, or "compare"
-  std::optional<double> omega;   // the detail speed, if any
-  std::string caption;           // what is plotted, at which parameters
-  std::string svg;               // inline markup for the page (2D figures)
-  std::string png;               // PNG bytes (3D figures; also 2D when PNG is a requested format)
-  std::string csv;               // the plotted series
-  std::optional<Figure> figure;  // the 2D description (for the handout's vector pages)
-  bool handout = false;          // a key figure: a candidate for the handout
-  std::string number;            // "R1", "R2", …: in page order, never to be confused with the paper's
+// Where a report's figure goes: its id (its files' stem and its HTML anchor), its kind, the page's section and the
+// detail speed it belongs to. Built by the functions below, so the id is always the one naming.hpp gives the kind.
+struct FigurePlace {
+  std::string id{};                  // "pd-bifurcation-x", "tvs-orbit-0.55", "compare-regimes", "tvs-map-P2"
+  std::optional<FigureKind> kind{};  // none for a [[map]]'s chart, which is no figure kind
+  FigureSection section = FigureSection::controller;
+  std::string controller{};       // whose own section it is in (section controller only); else empty
+  std::optional<double> omega{};  // the detail speed, if any
+};
+// A figure of `controller`'s own section: <controller>-<kind>[-<Ω>].
+FigurePlace controller_place(const std::string& controller, FigureKind kind,
+                             std::optional<double> omega = std::nullopt);
+// A figure of the comparison: compare-<kind>.
+FigurePlace compare_place(FigureKind kind);
+// A figure of the run-up and drop section, of one controller's transients: <controller>-<kind>.
+FigurePlace transient_place(const std::string& controller, FigureKind kind);
+// A [[map]]'s chart, in the maps section: <controller>-map-<param>.
+FigurePlace map_place(const std::string& controller, const std::string& param);
+
+struct ReportFigure {                                 // filled by output/figure_writer.cpp
+  std::string id;                                     // file stem: "pd-bifurcation-x", "tvs-orbit-0.55", …
+  std::optional<FigureKind> kind;                     // none for a map
+  FigureSection section = FigureSection::controller;  // the page's section
+  std::string controller;                             // the controller of its own section; empty in a shared one
+  std::optional<double> omega;                        // the detail speed, if any
+  std::string caption;                                // what is plotted, at which parameters
+  std::string svg;                                    // inline markup for the page (2D figures)
+  std::string png;                                    // PNG bytes (3D figures; also 2D when PNG is a requested format)
+  std::string csv;                                    // the plotted series
+  std::optional<Figure> figure;                       // the 2D description (for the handout's vector pages)
+  bool handout = false;                               // a key figure: a candidate for the handout
+  std::string number;  // "R1", "R2", …: in page order, never to be confused with the paper's
+
+  bool in_controller(std::string_view name) const { return section == FigureSection::controller && controller == name; }
 };
 
 // Data files up to this size are embedded in the page as data: URIs; larger ones stay beside it in data/.
@@ -76,13 +101,12 @@ class FigureWriter {
 
   // A 2D figure, to be rendered in the requested formats with its SVG kept for the page and its series as CSV
   // (`csv`, or the figure's own series when none is given).
-  void add(FigureSet& set, Figure fig, std::string id, std::string section, std::optional<double> omega,
-           std::string caption, bool handout, std::optional<std::string> csv = std::nullopt);
+  void add(FigureSet& set, Figure fig, FigurePlace place, std::string caption, bool handout,
+           std::optional<std::string> csv = std::nullopt);
 
   // A 3D scene, to be rendered as a PNG; one the renderer cannot draw leaves the set's figures and is listed in
   // set.missing with the reason.
-  void add_scene(FigureSet& set, Scene3D scene, std::string id, std::string section, std::optional<double> omega,
-                 std::string caption, bool handout);
+  void add_scene(FigureSet& set, Scene3D scene, FigurePlace place, std::string caption, bool handout);
 
   // A table of data/ that is no figure's series (a sweep's section points): `make` runs on a worker in render(),
   // which writes out/data/<file> and lists it in the set's tables. What it refers to must outlive render().

@@ -283,12 +283,12 @@ std::vector<const ReportFigure*> handout_figures(const Study& study, const Compa
   auto wanted = [&](const ReportFigure& f) {
     if (!f.handout) return false;
     if (!f.omega || study.paper.figures.empty()) return true;
-    return std::find(asked.begin(), asked.end(), std::make_pair(f.section, *f.omega)) != asked.end();
+    return std::find(asked.begin(), asked.end(), std::make_pair(f.controller, *f.omega)) != asked.end();
   };
   std::vector<const ReportFigure*> out;
   for (const bool compare : {true, false})
     for (const ReportFigure& f : figures.figures)
-      if ((f.section == "compare") == compare && wanted(f) &&
+      if ((f.section == FigureSection::compare) == compare && wanted(f) &&
           std::none_of(out.begin(), out.end(), [&](const ReportFigure* g) { return g->id == f.id; }))
         out.push_back(&f);
   // In the page's numbering order (R1, R2, …): the comparison figures carry the lowest numbers.
@@ -400,9 +400,10 @@ int write_handout(const std::filesystem::path& path, const Study& study, const C
     asked.insert(asked.end(), a.figure_ids.begin(), a.figure_ids.end());
   std::vector<int> priority;
   for (const ReportFigure* f : shown)
-    priority.push_back(f->section == "compare" || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
-                       : f->section == "maps"                                                                 ? 1
-                                                                                                              : 2);
+    priority.push_back(
+        f->section == FigureSection::compare || std::find(asked.begin(), asked.end(), f->id) != asked.end() ? 0
+        : f->section == FigureSection::maps                                                                 ? 1
+                                                                                                            : 2);
   // The front sheet's real length: laid out once in a scratch document (text only, cheap), with the height its
   // last page has left, where the first figures go (no front-sheet page is left mostly empty).
   const FrontSheet sheet = front_sheet(study, comparison, figures, date, commit, machine_blocks);

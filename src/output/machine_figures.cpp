@@ -36,13 +36,16 @@ std::vector<double> frequency_grid(double top, double peak) {
   return w;
 }
 
-void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWriter& writer, FigureSet& set) {
+}  // namespace
+
+void add_sensitivity_figure(const Study& study, const StudyResults&, const MachineReport& m, FigureWriter& writer,
+                            FigureSet& set) {
   SensitivityInput in;
   in.zones = study.standards.sensitivity_zones;
   in.hz_per_omega = m.units ? m.units->hz_scale() : 0.0;
   double top = 2.0;
   for (const ControllerSensitivity& s : m.sensitivity) top = std::max(top, 3.0 * s.mean.omega);
-  std::string lifted_note;
+  std::vector<std::string> lifted_labels;  // the controllers whose harmonic sensitivity is drawn
   for (std::size_t i = 0; i < study.controllers.size() && i < m.sensitivity.size(); ++i) {
     const ControllerSpec& c = study.controllers[i];
     const ControllerSensitivity& s = m.sensitivity[i];
@@ -64,17 +67,11 @@ void add_sensitivity_figure(const Study& study, const MachineReport& m, FigureWr
       for (double w : lifted.omega)
         lifted.gain.push_back(harmonic_sensitivity_gain(study.rotor, c.gains, s.lifted_at, w, m.harmonics));
       in.curves.push_back(lifted);
-      lifted_note += " The dash-dotted curve is " + c.label +
-                     "'s harmonic (lifted) sensitivity, its largest singular value over ±" +
-                     std::to_string(m.harmonics) + " harmonics, at the sweep speed where its peak is largest.";
+      lifted_labels.push_back(c.label);
     }
   }
-  writer.add(set, sensitivity_figure(in, writer.preset()), compare_stem(FigureKind::sensitivity), "compare",
-             std::nullopt,
-             "Sensitivity |S(jω)| = |1/(1 + G C)| of each controller's loop linearised about the centre (plant "
-             "1/(s² − (1 + α/2)), law Kp + d s with the mean gain), against the ISO 14839-3 zone limits." +
-                 lifted_note,
-             true);
+  writer.add(set, sensitivity_figure(in, writer.preset()), compare_place(FigureKind::sensitivity),
+             sensitivity_caption(lifted_labels, m.harmonics), true);
 }
 
 void add_loads_figure(const Study& study, const StudyResults& results, const MachineReport& m, FigureWriter& writer,
@@ -112,17 +109,7 @@ void add_loads_figure(const Study& study, const StudyResults& results, const Mac
     for (const Series& series : axes.series)
       if (const auto* line = std::get_if<MarkerLine>(&series); line && line->tag.starts_with("i_{max}"))
         limit_style = style_word(line->style);
-  writer.add(
-      set, std::move(fig), compare_stem(FigureKind::loads), "compare", std::nullopt,
-      "Bearing loads against speed: the peak demanded coil current along the main sweep (lines, over a short run "
-      "from each speed's first section point) and at each detail speed (markers), with the amplifier's limit "
-      "model.saturation.i_max " +
-          limit_style +
-          "; and the peak auxiliary-bearing contact force Kc (r − c) "
-          "√(1 + μ²) along the " +
-          std::string("main sweep (lines, from each speed's largest radius; gaps: struck the stator) and at the "
-                      "detail speeds (markers, from the time series)."),
-      true);
+  writer.add(set, std::move(fig), compare_place(FigureKind::loads), loads_caption(limit_style), true);
 }
 
 void add_current_histories(const Study& study, const StudyResults& results, const MachineReport& m,
@@ -147,15 +134,13 @@ void add_current_histories(const Study& study, const StudyResults& results, cons
         for (int j = 0; j < 4; ++j) in.coil[j].push_back(coil[j]);
       }
       writer.add(set, current_history_figure(in, writer.preset()),
-                 figure_stem(r.spec.name, FigureKind::currents, s.Omega), r.spec.name, s.Omega,
-                 "The demanded coil currents 1 ∓ i_x, 1 ∓ i_y of " + r.spec.label + " at Ω = " +
-                     omega_text(s.Omega, study.units) + " over the last " + std::to_string(history_periods) +
-                     " recorded forcing periods (before any clipping), with 0 and i_max: a unipolar amplifier gives "
-                     "only currents in between.",
-                 false);
+                 controller_place(r.spec.name, FigureKind::currents, s.Omega),
+                 currents_caption(r.spec.label, s.Omega, history_periods, study.units), false);
     }
   }
 }
+
+namespace {
 
 void label_axis(Axis& axis, const PhysicalUnits& u) {
   if (axis.label.empty() || axis.label.find("(1 = ") != std::string::npos) return;
@@ -177,13 +162,6 @@ void label_physical_axes(Figure& fig, const PhysicalUnits& units) {
     label_axis(a.x, units);
     label_axis(a.y, units);
   }
-}
-
-void add_machine_figures(const Study& study, const StudyResults& results, const MachineReport& machine,
-                         FigureWriter& writer, FigureSet& set) {
-  if (study.figures.wants(FigureKind::sensitivity)) add_sensitivity_figure(study, machine, writer, set);
-  if (study.figures.wants(FigureKind::loads)) add_loads_figure(study, results, machine, writer, set);
-  if (study.figures.wants(FigureKind::currents)) add_current_histories(study, results, machine, writer, set);
 }
 
 }  // namespace whirl

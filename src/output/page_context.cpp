@@ -227,11 +227,12 @@ nlohmann::json paper_figure_rows(const Comparison& cmp, const FigureSet& figures
 }
 
 // The figures of one section of the page; `omega`: only those of that detail speed (none: the sweep-level ones).
-nlohmann::json section_figures(const FigureSet& figures, TableEmbedder& tables, const std::string& section,
-                               std::optional<double> omega = std::nullopt) {
+// `controller`: a controller's own section (its name), else the shared `section`.
+nlohmann::json section_figures(const FigureSet& figures, TableEmbedder& tables, FigureSection section,
+                               const std::string& controller = {}, std::optional<double> omega = std::nullopt) {
   nlohmann::json list = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
-    if (f.section == section && (omega ? f.omega && *f.omega == *omega : !f.omega))
+    if (f.section == section && f.controller == controller && (omega ? f.omega && *f.omega == *omega : !f.omega))
       list.push_back(figure_entry(f, tables));
   return list;
 }
@@ -269,14 +270,15 @@ nlohmann::json detail_rows(const Study& study, const ControllerResults& r, const
     std::string reason;
     for (std::size_t k = 0; k < study.detail.speeds.size() && k < study.detail.reasons.size(); ++k)
       if (study.detail.speeds[k] == d.speed.Omega) reason = study.detail.reasons[k];
-    details.push_back({{"omega", format_omega(d.speed.Omega)},
-                       {"omega_text", omega_text(d.speed.Omega, study.units)},
-                       {"class", d.speed.classification.response.label()},
-                       {"reason", reason},
-                       {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
-                       {"evidence", d.speed.classification.evidence},
-                       {"orbit_size", orbit_size_text(study, d)},
-                       {"figures", section_figures(figures, tables, r.spec.name, d.speed.Omega)}});
+    details.push_back(
+        {{"omega", format_omega(d.speed.Omega)},
+         {"omega_text", omega_text(d.speed.Omega, study.units)},
+         {"class", d.speed.classification.response.label()},
+         {"reason", reason},
+         {"anchor", r.spec.name + "-" + format_omega(d.speed.Omega)},
+         {"evidence", d.speed.classification.evidence},
+         {"orbit_size", orbit_size_text(study, d)},
+         {"figures", section_figures(figures, tables, FigureSection::controller, r.spec.name, d.speed.Omega)}});
     details.back()["figures_summary"] = figures_summary(details.back()["figures"], r.spec.name);
   }
   return details;
@@ -314,7 +316,7 @@ nlohmann::json controller_section(const Study& study, const ControllerResults& r
                {"max_multiplier",
                 fixed(r.mathieu.max_multiplier, 4) + " at Ω = " + speed_text(r.mathieu.Omega_at_max, study.units, 4)},
                {"unstable_ranges", ranges_text(r.mathieu.unstable_ranges)}};
-  const nlohmann::json sweep_figures = section_figures(figures, tables, r.spec.name);
+  const nlohmann::json sweep_figures = section_figures(figures, tables, FigureSection::controller, r.spec.name);
   return {{"name", r.spec.name},
           {"label", r.spec.label},
           {"kind", r.spec.gains.kind == ControllerKind::pd ? "proportional-derivative" : "time-varying stiffness"},
@@ -331,7 +333,7 @@ nlohmann::json controller_section(const Study& study, const ControllerResults& r
 nlohmann::json comparison_section(const StudyResults& results, const FigureSet& figures, TableEmbedder& tables) {
   nlohmann::json comparison_figures = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
-    if (f.section == "compare") comparison_figures.push_back(figure_entry(f, tables));
+    if (f.section == FigureSection::compare) comparison_figures.push_back(figure_entry(f, tables));
   nlohmann::json intervals = nlohmann::json::array();
   for (const ControllerResults& r : results.controllers)
     for (const ChainResult& chain : r.chains)
@@ -349,7 +351,7 @@ nlohmann::json maps_section(const Study& study, const StudyResults& results, con
                             const FigureSet& figures, TableEmbedder& tables) {
   nlohmann::json map_figures = nlohmann::json::array(), map_rows = nlohmann::json::array();
   for (const ReportFigure& f : figures.figures)
-    if (f.section == "maps") map_figures.push_back(figure_entry(f, tables));
+    if (f.section == FigureSection::maps) map_figures.push_back(figure_entry(f, tables));
   for (const MapResult& map : results.maps)
     for (Direction d : map.spec.directions) {
       const OnsetSlope fit = onset_slope(map.chains, d);
@@ -477,9 +479,9 @@ nlohmann::json download_rows(const Study& study, const StudyResults& results, co
 // Every figure by number, the comparison's first: the page's list of figures.
 nlohmann::json figure_list_rows(const FigureSet& figures) {
   nlohmann::json figure_list = nlohmann::json::array();
-  for (const char* section : {"compare", ""})
+  for (const bool compare : {true, false})
     for (const ReportFigure& f : figures.figures) {
-      if ((section[0] != 0) != (f.section == "compare")) continue;
+      if (compare != (f.section == FigureSection::compare)) continue;
       figure_list.push_back({{"id", f.id}, {"number", f.number}});
     }
   std::sort(figure_list.begin(), figure_list.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
@@ -573,8 +575,8 @@ nlohmann::json page_context(const Study& study, const StudyResults& results, con
       {"controllers", controllers},
       {"comparison", comparison},
       {"maps", maps},
-      {"transient_figures", section_figures(figures, tables, "transients")},
-      {"has_transient_figures", !section_figures(figures, tables, "transients").empty()},
+      {"transient_figures", section_figures(figures, tables, FigureSection::transients)},
+      {"has_transient_figures", !section_figures(figures, tables, FigureSection::transients).empty()},
       {"missing_3d", missing},
       {"notes", figures.notes},
       {"parameters", parameters},

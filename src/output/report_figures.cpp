@@ -173,6 +173,21 @@ struct ControllerContext {
   bool key_speed(double Omega) const { return Omega == study.detail.speeds.front(); }
 };
 
+}  // namespace
+
+// What a builder draws from: the study and its results, and at the per-controller stages one controller (and one of
+// its detail results, or one of the study's detail speeds).
+struct FigureInputs {
+  const Study& study;
+  const StudyResults& results;
+  const MachineReport* machine = nullptr;         // stage machine
+  const ControllerContext* controller = nullptr;  // stages sweep, detail, detail_speed, after_details
+  const DetailResult* detail = nullptr;           // stage detail
+  double speed = 0;                               // stage detail_speed
+};
+
+namespace {
+
 // The largest multiplier modulus of the sweep's Newton-refined periodic orbits; NaN where there is none.
 MultiplierCurve sweep_multiplier_curve(const Study& study, const ControllerResults& r, const ChainResult& chain) {
   MultiplierCurve curve;
@@ -191,10 +206,11 @@ std::size_t tail_start(const DetailResult& d, std::size_t periods, int samples_p
   return d.speed.series.size() - keep;
 }
 
-void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  for (const SectionCoordinate coordinate : {SectionCoordinate::x, SectionCoordinate::y}) {
+void add_bifurcation_figure(const ControllerContext& c, SectionCoordinate coordinate, FigureWriter& writer,
+                            FigureSet& set) {
+  {
     const FigureKind kind = coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
-    if (!c.chain || !c.study.figures.wants(kind)) continue;
+    if (!c.chain) return;
     const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
     // Its own onset region when a window holds its onset, else every window of the study.
     std::vector<Extent> windows;
@@ -203,14 +219,22 @@ void add_bifurcation_figures(const ControllerContext& c, FigureWriter& writer, F
       windows.push_back(*own);
     else
       for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
-    writer.add(set, bifurcation_figure(in, writer.preset(), windows), figure_stem(c.name(), kind), c.name(),
-               std::nullopt, bifurcation_caption(c.sweep(), coordinate),
+    writer.add(set, bifurcation_figure(in, writer.preset(), windows), controller_place(c.name(), kind),
+               bifurcation_caption(c.sweep(), coordinate),
                false);  // the handout shows the comparison diagram instead
   }
 }
 
+void add_bifurcation_x_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  add_bifurcation_figure(c, SectionCoordinate::x, writer, set);
+}
+
+void add_bifurcation_y_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
+  add_bifurcation_figure(c, SectionCoordinate::y, writer, set);
+}
+
 void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.chain || !c.study.figures.wants(FigureKind::multipliers)) return;
+  if (!c.chain) return;
   MultipliersInput in;
   if (is_journal(writer.preset())) in.clip = 1.5;  // the unit circle at two thirds of the height, whatever the branch
   in.curves.push_back(sweep_multiplier_curve(c.study, c.r, *c.chain));
@@ -226,12 +250,12 @@ void add_multipliers_figure(const ControllerContext& c, FigureWriter& writer, Fi
     }
     in.curves.push_back(continued);
   }
-  writer.add(set, multipliers_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::multipliers), c.name(),
-             std::nullopt, multipliers_caption(sweep), false);
+  writer.add(set, multipliers_figure(in, writer.preset()), controller_place(c.name(), FigureKind::multipliers),
+             multipliers_caption(sweep), false);
 }
 
 void add_mathieu_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.r.chart || !c.study.figures.wants(FigureKind::mathieu)) return;
+  if (!c.r.chart) return;
   MathieuInput in;
   in.controller = c.look();
   in.omega = c.r.chart->Omega;
@@ -240,12 +264,13 @@ void add_mathieu_figure(const ControllerContext& c, FigureWriter& writer, Figure
   in.study_p2 = c.r.spec.gains.P2;
   const ControllerGains& g = c.r.spec.gains;
   const std::string caption = mathieu_caption(c.r.spec.label, g.P1, g.d, c.study.rotor.alpha, g.P2);
-  writer.add(set, mathieu_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::mathieu), c.name(),
-             std::nullopt, caption, true, mathieu_csv(in, caption));
+  writer.add(set, mathieu_figure(in, writer.preset()), controller_place(c.name(), FigureKind::mathieu), caption, true,
+             mathieu_csv(in, caption));
 }
 
-// A detail speed where the rotor strikes the stator: how it gets there, from the initial state.
-void add_strike_figures(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+// A detail speed where the rotor strikes the stator: how it gets there, from the initial state (its orbit, and its
+// r(τ) as kind radius).
+StrikeInput strike_input(const ControllerContext& c, const DetailResult& d) {
   const StrikeTrace& trace = *d.strike;
   StrikeInput in;
   in.controller = c.look();
@@ -257,17 +282,30 @@ void add_strike_figures(const ControllerContext& c, const DetailResult& d, Figur
     in.x.push_back(s[0]);
     in.y.push_back(s[1]);
   }
-  const StrikeFacts facts{c.r.spec.label,        d.speed.Omega, trace.strike_tau,
-                          trace.periods_skipped, c.params,      c.study.units};
-  const bool key = c.key_speed(d.speed.Omega);
-  writer.add(set, strike_orbit_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit, d.speed.Omega),
-             c.name(), d.speed.Omega, strike_orbit_caption(facts), key);
-  writer.add(set, strike_radius_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::radius, d.speed.Omega),
-             c.name(), d.speed.Omega, strike_radius_caption(facts), key);
+  return in;
 }
 
+StrikeFacts strike_facts(const ControllerContext& c, const DetailResult& d) {
+  return {c.r.spec.label, d.speed.Omega, d.strike->strike_tau, d.strike->periods_skipped, c.params, c.study.units};
+}
+
+// A struck detail speed's r(τ) up to the strike; a steady one has none.
+void add_radius_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  if (!d.speed.series.empty() || !d.strike) return;
+  writer.add(set, strike_radius_figure(strike_input(c, d), writer.preset()),
+             controller_place(c.name(), FigureKind::radius, d.speed.Omega), strike_radius_caption(strike_facts(c, d)),
+             c.key_speed(d.speed.Omega));
+}
+
+// A detail speed's steady orbit, or, when it struck the stator, its path to the strike.
 void add_orbit_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants(FigureKind::orbit)) return;
+  if (d.speed.series.empty()) {
+    if (d.strike)
+      writer.add(set, strike_orbit_figure(strike_input(c, d), writer.preset()),
+                 controller_place(c.name(), FigureKind::orbit, d.speed.Omega), strike_orbit_caption(strike_facts(c, d)),
+                 c.key_speed(d.speed.Omega));
+    return;
+  }
   const int samples = c.study.simulation.samples_per_period;
   OrbitInput in;
   in.controller = c.look();
@@ -283,9 +321,8 @@ void add_orbit_figure(const ControllerContext& c, const DetailResult& d, FigureW
     in.section_x.push_back(p[0]);
     in.section_y.push_back(p[1]);
   }
-  writer.add(set, orbit_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::orbit, d.speed.Omega), c.name(),
-             d.speed.Omega, orbit_caption(c.detail(d), (d.speed.series.size() - first) / samples),
-             c.key_speed(d.speed.Omega));
+  writer.add(set, orbit_figure(in, writer.preset()), controller_place(c.name(), FigureKind::orbit, d.speed.Omega),
+             orbit_caption(c.detail(d), (d.speed.series.size() - first) / samples), c.key_speed(d.speed.Omega));
 }
 
 SpectrumInput spectrum_input(const ControllerContext& c, const DetailResult& d, const Spectrum& spectrum,
@@ -300,22 +337,22 @@ SpectrumInput spectrum_input(const ControllerContext& c, const DetailResult& d, 
 }
 
 void add_spectrum_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!d.spectrum || !c.study.figures.wants(FigureKind::spectrum)) return;
+  if (d.speed.series.empty() || !d.spectrum) return;
   const SpectrumInput in = spectrum_input(c, d, *d.spectrum, d.peaks);
-  writer.add(set, spectrum_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::spectrum, d.speed.Omega),
-             c.name(), d.speed.Omega, spectrum_caption(c.detail(d), d.spectrum->periods), c.key_speed(d.speed.Omega));
+  writer.add(set, spectrum_figure(in, writer.preset()), controller_place(c.name(), FigureKind::spectrum, d.speed.Omega),
+             spectrum_caption(c.detail(d), d.spectrum->periods), c.key_speed(d.speed.Omega));
 }
 
 void add_full_spectrum_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!d.full || !c.study.figures.wants(FigureKind::full_spectrum)) return;
+  if (d.speed.series.empty() || !d.full) return;
   const SpectrumInput in = spectrum_input(c, d, *d.full, d.full_peaks);
   writer.add(set, full_spectrum_figure(in, writer.preset()),
-             figure_stem(c.name(), FigureKind::full_spectrum, d.speed.Omega), c.name(), d.speed.Omega,
-             full_spectrum_caption(c.detail(d)), false);
+             controller_place(c.name(), FigureKind::full_spectrum, d.speed.Omega), full_spectrum_caption(c.detail(d)),
+             false);
 }
 
 void add_poincare_figure(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants(FigureKind::poincare)) return;
+  if (d.speed.series.empty()) return;
   PoincareInput in;
   in.controller = c.look();
   in.omega = d.speed.Omega;
@@ -327,22 +364,8 @@ void add_poincare_figure(const ControllerContext& c, const DetailResult& d, Figu
     in.y.push_back(p[1]);
     in.xdot.push_back(p[2]);
   }
-  writer.add(set, poincare_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::poincare, d.speed.Omega),
-             c.name(), d.speed.Omega, poincare_caption(c.detail(d), d.speed.section.size(), in.plane), false);
-}
-
-// One detail speed: its orbit, spectra and Poincaré map, or, with no steady orbit, a note (and the strike).
-void add_detail_figures(const ControllerContext& c, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
-  if (d.speed.series.empty()) {
-    set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response,
-                                            d.speed.classification.evidence, d.strike.has_value(), c.study.units));
-    if (d.strike && c.study.figures.wants(FigureKind::orbit)) add_strike_figures(c, d, writer, set);
-    return;
-  }
-  add_orbit_figure(c, d, writer, set);
-  add_spectrum_figure(c, d, writer, set);
-  add_full_spectrum_figure(c, d, writer, set);
-  add_poincare_figure(c, d, writer, set);
+  writer.add(set, poincare_figure(in, writer.preset()), controller_place(c.name(), FigureKind::poincare, d.speed.Omega),
+             poincare_caption(c.detail(d), d.speed.section.size(), in.plane), false);
 }
 
 // The cascades look alike: the handout shows one, of the modulated controller (else the first controller).
@@ -365,18 +388,17 @@ std::vector<CascadeSlice> cascade_slices(const ControllerResults& r, std::option
 }
 
 void add_cascade_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (c.r.cascade.empty() || !c.study.figures.wants(FigureKind::cascade)) return;
+  if (c.r.cascade.empty()) return;
   CascadeInput in;
   in.controller = c.look();
   in.slices = cascade_slices(c.r, &CascadeSpectrum::spectrum);
   if (in.slices.size() < 2) return;
-  writer.add_scene(set, cascade_scene(in, writer.preset()), figure_stem(c.name(), FigureKind::cascade), c.name(),
-                   std::nullopt, cascade_caption(c.r.spec.label, in.slices.size(), c.params),
-                   c.name() == handout_cascade(c.study));
+  writer.add_scene(set, cascade_scene(in, writer.preset()), controller_place(c.name(), FigureKind::cascade),
+                   cascade_caption(c.r.spec.label, in.slices.size(), c.params), c.name() == handout_cascade(c.study));
 }
 
 void add_waterfall_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (c.r.cascade.empty() || !c.study.figures.wants(FigureKind::waterfall)) return;
+  if (c.r.cascade.empty()) return;
   WaterfallInput in;
   in.controller = c.look();
   in.slices = cascade_slices(c.r, &CascadeSpectrum::full);
@@ -386,13 +408,11 @@ void add_waterfall_figure(const ControllerContext& c, FigureWriter& writer, Figu
   Figure fig = waterfall_figure(in, writer.preset());
   const double shown = fig.axes.front().y.max.value_or(INFINITY);
   std::string csv = waterfall_csv(in, shown, caption);
-  writer.add(set, std::move(fig), figure_stem(c.name(), FigureKind::waterfall), c.name(), std::nullopt, caption, false,
-             std::move(csv));
+  writer.add(set, std::move(fig), controller_place(c.name(), FigureKind::waterfall), caption, false, std::move(csv));
 }
 
 // One 3D orbit per controller: the first detail speed with a steady orbit.
 void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants(FigureKind::orbit)) return;
   const auto d = std::find_if(c.r.details.begin(), c.r.details.end(),
                               [](const DetailResult& detail) { return !detail.speed.series.empty(); });
   if (d == c.r.details.end()) return;
@@ -408,7 +428,7 @@ void add_orbit_3d_figure(const ControllerContext& c, FigureWriter& writer, Figur
     in.y.push_back(d->speed.series[i][1]);
   }
   writer.add_scene(set, orbit_3d_scene(in, writer.preset()),
-                   figure_stem(c.name(), FigureKind::orbit_3d, d->speed.Omega), c.name(), d->speed.Omega,
+                   controller_place(c.name(), FigureKind::orbit_3d, d->speed.Omega),
                    orbit_3d_caption(c.r.spec.label, d->speed.Omega, (d->speed.series.size() - first) / samples,
                                     c.params, c.study.units),
                    false);
@@ -461,7 +481,7 @@ CensusLayers census_layers(const std::vector<const SpeedCensus*>& censuses) {
 }
 
 void add_basins_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
-  if (!c.r.census || !c.study.figures.wants(FigureKind::basins)) return;
+  if (!c.r.census) return;
   const CensusResult& census = *c.r.census;
   std::vector<const SpeedCensus*> speeds;
   for (const SpeedCensus& s : census.speeds) speeds.push_back(&s);
@@ -488,8 +508,7 @@ void add_basins_figure(const ControllerContext& c, FigureWriter& writer, FigureS
   if (c.onset && c.onset->found) in.onset = c.onset->refined;
   if (const auto paper = c.study.paper.onset.find(c.name()); paper != c.study.paper.onset.end())
     in.paper_onset = paper->second;
-  writer.add(set, basin_chart_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basins), c.name(),
-             std::nullopt,
+  writer.add(set, basin_chart_figure(in, writer.preset()), controller_place(c.name(), FigureKind::basins),
              basins_caption(c.r.spec.label, census.settings.starts, census.settings.position_radius,
                             census.settings.velocity_bound, in.onset.has_value(), in.paper_onset.has_value(), c.params),
              true, csv);
@@ -497,7 +516,6 @@ void add_basins_figure(const ControllerContext& c, FigureWriter& writer, FigureS
 
 // The basin slices of one detail speed (at rest, and with the census's velocity bound) as one figure.
 void add_basin_slice_figure(const ControllerContext& c, double Omega, FigureWriter& writer, FigureSet& set) {
-  if (!c.study.figures.wants(FigureKind::basin_slice)) return;
   std::vector<const BasinSlice*> slices;
   std::vector<const SpeedCensus*> censuses;
   for (const BasinSlice& s : c.r.slices)
@@ -534,29 +552,14 @@ void add_basin_slice_figure(const ControllerContext& c, double Omega, FigureWrit
     }
   in.layers = std::move(layers.layers);
   const double radius = slices[0]->x.back() + (slices[0]->x[1] - slices[0]->x[0]) / 2;
-  writer.add(set, basin_slice_figure(in, writer.preset()), figure_stem(c.name(), FigureKind::basin_slice, Omega),
-             c.name(), Omega,
+  writer.add(set, basin_slice_figure(in, writer.preset()), controller_place(c.name(), FigureKind::basin_slice, Omega),
              basin_slice_caption(c.r.spec.label, Omega, static_cast<int>(slices[0]->census.starts.size()), radius,
                                  slices.size() > 1 ? slices[1]->velocity_y : 0.0, c.params, c.study.units),
              c.key_speed(Omega), csv);
 }
 
-void controller_figures(const Study& study, const ControllerResults& r, FigureWriter& writer, FigureSet& set) {
-  const ControllerContext c(study, r);
-  add_bifurcation_figures(c, writer, set);
-  add_multipliers_figure(c, writer, set);
-  add_mathieu_figure(c, writer, set);
-  add_basins_figure(c, writer, set);
-  for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
-  for (double omega : study.detail.speeds) add_basin_slice_figure(c, omega, writer, set);
-  add_cascade_figure(c, writer, set);
-  add_waterfall_figure(c, writer, set);
-  add_orbit_3d_figure(c, writer, set);
-}
-
 void add_compare_bifurcation_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
                                     FigureSet& set) {
-  if (!study.figures.wants(FigureKind::bifurcation_x)) return;
   std::vector<BifurcationInput> ins;
   for (const ControllerResults& r : results.controllers)
     if (const ChainResult* chain = r.main_chain())
@@ -564,13 +567,12 @@ void add_compare_bifurcation_figure(const Study& study, const StudyResults& resu
   if (ins.size() < 2) return;
   Figure fig = comparison_bifurcation_figure(ins, writer.preset());
   const std::optional<LineStyle> onset = line_style_of(fig, "onset");
-  writer.add(set, std::move(fig), compare_stem(FigureKind::bifurcation_x), "compare", std::nullopt,
+  writer.add(set, std::move(fig), compare_place(FigureKind::bifurcation_x),
              compare_bifurcation_caption(parameters_text(study), onset), true);
 }
 
 void add_regimes_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set,
                         std::optional<Extent> zoom = std::nullopt) {
-  if (!study.figures.wants(FigureKind::regimes)) return;
   const std::string params = parameters_text(study);
   RegimeStripInput in;
   for (const ControllerResults& r : results.controllers)
@@ -584,13 +586,12 @@ void add_regimes_figure(const Study& study, const StudyResults& results, FigureW
       in.paper.push_back(i == 0 ? paper_bands(study, r.spec.name) : std::vector<RegimeBand>{});
     }
   in.omega_range = zoom ? *zoom : Extent{study.sweep.from, study.sweep.to};
-  writer.add(set, regime_strip_figure(in, writer.preset()), compare_stem(FigureKind::regimes), "compare", std::nullopt,
+  writer.add(set, regime_strip_figure(in, writer.preset()), compare_place(FigureKind::regimes),
              regimes_caption(study.sweep.directions, !study.paper.intervals.empty(), params), true,
              regimes_csv(results, params));
 }
 
 void add_contact_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  if (!study.figures.wants(FigureKind::contact)) return;
   ContactInput in;
   in.clearance = study.rotor.clearance;
   for (const ControllerResults& r : results.controllers) {
@@ -607,7 +608,7 @@ void add_contact_figure(const Study& study, const StudyResults& results, FigureW
     in.curves.push_back(curve);
   }
   for (double z : study.standards.vibration_zones) in.zone_radii.push_back(z * study.rotor.clearance);
-  writer.add(set, contact_figure(in, writer.preset()), compare_stem(FigureKind::contact), "compare", std::nullopt,
+  writer.add(set, contact_figure(in, writer.preset()), compare_place(FigureKind::contact),
              contact_caption(parameters_text(study)) +
                  " Dotted: the ISO 14839-2 zone limits A/B, B/C, C/D (fractions of c, [standards]).",
              true);
@@ -615,19 +616,11 @@ void add_contact_figure(const Study& study, const StudyResults& results, FigureW
 
 void add_compare_multipliers_figure(const Study& study, const StudyResults& results, FigureWriter& writer,
                                     FigureSet& set) {
-  if (!study.figures.wants(FigureKind::multipliers)) return;
   MultipliersInput in;
   for (const ControllerResults& r : results.controllers)
     if (const ChainResult* chain = r.main_chain()) in.curves.push_back(sweep_multiplier_curve(study, r, *chain));
-  writer.add(set, multipliers_figure(in, writer.preset()), compare_stem(FigureKind::multipliers), "compare",
-             std::nullopt, compare_multipliers_caption(parameters_text(study)), false);
-}
-
-void comparison_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  add_compare_bifurcation_figure(study, results, writer, set);
-  add_regimes_figure(study, results, writer, set);
-  add_contact_figure(study, results, writer, set);
-  add_compare_multipliers_figure(study, results, writer, set);
+  writer.add(set, multipliers_figure(in, writer.preset()), compare_place(FigureKind::multipliers),
+             compare_multipliers_caption(parameters_text(study)), false);
 }
 
 // data/<controller>-sweep-<dir>.csv for every sweep, data/<controller>-branch.csv for every stability pass.
@@ -669,7 +662,6 @@ MapFacts map_facts(const MapResult& map, const ControllerSpec& c, const Figure& 
 // The run-up figure of each controller with [[runup]] tables: every ramp of its tables over its own sweeps' largest
 // radius in both directions (section "transients", the page's Run-up section).
 void add_runup_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  if (!study.figures.wants(FigureKind::runup)) return;
   for (const ControllerResults& r : results.controllers) {
     RunupRadiusInput in;
     in.controller = look_of(study, r.spec);
@@ -693,8 +685,8 @@ void add_runup_figures(const Study& study, const StudyResults& results, FigureWr
       }
       in.steady.push_back(std::move(s));
     }
-    writer.add(set, runup_radius_figure(in, writer.preset()), figure_stem(r.spec.name, FigureKind::runup), "transients",
-               std::nullopt, runup_caption(r.spec.label, coast_down, parameters_text(study)), false);
+    writer.add(set, runup_radius_figure(in, writer.preset()), transient_place(r.spec.name, FigureKind::runup),
+               runup_caption(r.spec.label, coast_down, parameters_text(study)), false);
   }
 }
 
@@ -702,7 +694,6 @@ void add_runup_figures(const Study& study, const StudyResults& results, FigureWr
 // run-up): the ramp the transient stage kept the short-time spectra of (section "transients").
 void add_runup_spectrogram_figures(const Study& study, const StudyResults& results, FigureWriter& writer,
                                    FigureSet& set) {
-  if (!study.figures.wants(FigureKind::runup_spectrogram)) return;
   for (const ControllerResults& r : results.controllers) {
     const RunupRun* chosen = nullptr;
     for (const RunupRun& run : results.transients.runups)
@@ -727,20 +718,25 @@ void add_runup_spectrogram_figures(const Study& study, const StudyResults& resul
         speed_text(ramp.from, study.units), speed_text(ramp.to, study.units), windows.min_periods, windows.max_periods,
         in.levels, in.range_db, parameters_text(study));
     writer.add(set, runup_spectrogram_figure(in, writer.preset()),
-               figure_stem(r.spec.name, FigureKind::runup_spectrogram), "transients", std::nullopt, caption, false);
+               transient_place(r.spec.name, FigureKind::runup_spectrogram), caption, false);
   }
 }
 
-// The [drop]'s orbit and its r(τ) and contact force (section "transients").
-void add_drop_figures(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
-  const std::optional<DropOutcome>& drop = results.transients.drop;
-  if (!drop || !study.drop || drop->history.empty()) return;
-  const bool orbit = study.figures.wants(FigureKind::drop_orbit), time = study.figures.wants(FigureKind::drop_time);
-  if (!orbit && !time) return;
-  const ControllerSpec* spec = study.find_controller(study.drop->controller);
-  if (!spec) spec = &study.controllers.front();
+// The [drop]'s figures (section transients): its orbit (drop-orbit), and its r(τ) and contact force (drop-time).
+struct DropFigureInput {
+  const ControllerSpec* spec = nullptr;  // the dropped rotor's controller
   DropInput in;
-  in.controller = look_of(study, *spec);
+  std::string omega, tau, params;  // as the captions write them
+};
+
+std::optional<DropFigureInput> drop_figure_input(const Study& study, const StudyResults& results) {
+  const std::optional<DropOutcome>& drop = results.transients.drop;
+  if (!drop || !study.drop || drop->history.empty()) return std::nullopt;
+  DropFigureInput d;
+  d.spec = study.find_controller(study.drop->controller);
+  if (!d.spec) d.spec = &study.controllers.front();
+  DropInput& in = d.in;
+  in.controller = look_of(study, *d.spec);
   in.omega = drop->Omega;
   in.clearance = study.rotor.clearance;
   in.tau_drop = drop->tau_drop;
@@ -752,17 +748,102 @@ void add_drop_figures(const Study& study, const StudyResults& results, FigureWri
     in.y.push_back(h.s[1]);
     in.contact_force.push_back(h.contact_force);
   }
-  const std::string omega = speed_text(drop->Omega, study.units), tau = time_text(drop->tau_drop, study.units);
-  const std::string params = parameters_text(study);
-  if (orbit)
-    writer.add(set, drop_orbit_figure(in, writer.preset()), figure_stem(spec->name, FigureKind::drop_orbit),
-               "transients", std::nullopt,
-               drop_orbit_caption(spec->label, omega, tau, study.drop->bias_on, results.transients.drop_W,
-                                  drop->settled_state, params),
-               false);
-  if (time)
-    writer.add(set, drop_time_figure(in, writer.preset()), figure_stem(spec->name, FigureKind::drop_time), "transients",
-               std::nullopt, drop_time_caption(spec->label, omega, tau, params), false);
+  d.omega = speed_text(drop->Omega, study.units);
+  d.tau = time_text(drop->tau_drop, study.units);
+  d.params = parameters_text(study);
+  return d;
+}
+
+void add_drop_orbit_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  const std::optional<DropFigureInput> d = drop_figure_input(study, results);
+  if (!d) return;
+  writer.add(set, drop_orbit_figure(d->in, writer.preset()), transient_place(d->spec->name, FigureKind::drop_orbit),
+             drop_orbit_caption(d->spec->label, d->omega, d->tau, study.drop->bias_on, results.transients.drop_W,
+                                results.transients.drop->settled_state, d->params),
+             false);
+}
+
+void add_drop_time_figure(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  const std::optional<DropFigureInput> d = drop_figure_input(study, results);
+  if (!d) return;
+  writer.add(set, drop_time_figure(d->in, writer.preset()), transient_place(d->spec->name, FigureKind::drop_time),
+             drop_time_caption(d->spec->label, d->omega, d->tau, d->params), false);
+}
+
+// The builders' signatures by stage, each adapted to the one make_figures calls.
+template <void (*add)(const ControllerContext&, FigureWriter&, FigureSet&)>
+void per_controller(const FigureInputs& in, FigureWriter& writer, FigureSet& set) {
+  add(*in.controller, writer, set);
+}
+
+template <void (*add)(const ControllerContext&, const DetailResult&, FigureWriter&, FigureSet&)>
+void per_detail(const FigureInputs& in, FigureWriter& writer, FigureSet& set) {
+  add(*in.controller, *in.detail, writer, set);
+}
+
+template <void (*add)(const ControllerContext&, double, FigureWriter&, FigureSet&)>
+void per_detail_speed(const FigureInputs& in, FigureWriter& writer, FigureSet& set) {
+  add(*in.controller, in.speed, writer, set);
+}
+
+template <void (*add)(const Study&, const StudyResults&, FigureWriter&, FigureSet&)>
+void per_study(const FigureInputs& in, FigureWriter& writer, FigureSet& set) {
+  add(in.study, in.results, writer, set);
+}
+
+template <void (*add)(const Study&, const StudyResults&, const MachineReport&, FigureWriter&, FigureSet&)>
+void per_machine(const FigureInputs& in, FigureWriter& writer, FigureSet& set) {
+  add(in.study, in.results, *in.machine, writer, set);
+}
+
+void add_regimes_over_the_sweep(const Study& study, const StudyResults& results, FigureWriter& writer, FigureSet& set) {
+  add_regimes_figure(study, results, writer, set);
+}
+
+// Every kind's builders, in the order make_figures runs them within a stage (the order of the page and of
+// summary.json's figures). A new figure kind adds its builder here; FigureKinds.EveryKindHasABuilder checks the table.
+constexpr FigureBuilder builders[] = {
+    {FigureKind::bifurcation_x, FigureStage::sweep, per_controller<add_bifurcation_x_figure>},
+    {FigureKind::bifurcation_y, FigureStage::sweep, per_controller<add_bifurcation_y_figure>},
+    {FigureKind::multipliers, FigureStage::sweep, per_controller<add_multipliers_figure>},
+    {FigureKind::mathieu, FigureStage::sweep, per_controller<add_mathieu_figure>},
+    {FigureKind::basins, FigureStage::sweep, per_controller<add_basins_figure>},
+    {FigureKind::orbit, FigureStage::detail, per_detail<add_orbit_figure>},
+    {FigureKind::radius, FigureStage::detail, per_detail<add_radius_figure>},
+    {FigureKind::spectrum, FigureStage::detail, per_detail<add_spectrum_figure>},
+    {FigureKind::full_spectrum, FigureStage::detail, per_detail<add_full_spectrum_figure>},
+    {FigureKind::poincare, FigureStage::detail, per_detail<add_poincare_figure>},
+    {FigureKind::basin_slice, FigureStage::detail_speed, per_detail_speed<add_basin_slice_figure>},
+    {FigureKind::cascade, FigureStage::after_details, per_controller<add_cascade_figure>},
+    {FigureKind::waterfall, FigureStage::after_details, per_controller<add_waterfall_figure>},
+    {FigureKind::orbit_3d, FigureStage::after_details, per_controller<add_orbit_3d_figure>},
+    {FigureKind::bifurcation_x, FigureStage::comparison, per_study<add_compare_bifurcation_figure>},
+    {FigureKind::regimes, FigureStage::comparison, per_study<add_regimes_over_the_sweep>},
+    {FigureKind::contact, FigureStage::comparison, per_study<add_contact_figure>},
+    {FigureKind::multipliers, FigureStage::comparison, per_study<add_compare_multipliers_figure>},
+    {FigureKind::sensitivity, FigureStage::machine, per_machine<add_sensitivity_figure>},
+    {FigureKind::loads, FigureStage::machine, per_machine<add_loads_figure>},
+    {FigureKind::currents, FigureStage::machine, per_machine<add_current_histories>},
+    {FigureKind::runup, FigureStage::transients, per_study<add_runup_figures>},
+    {FigureKind::runup_spectrogram, FigureStage::transients, per_study<add_runup_spectrogram_figures>},
+    {FigureKind::drop_orbit, FigureStage::transients, per_study<add_drop_orbit_figure>},
+    {FigureKind::drop_time, FigureStage::transients, per_study<add_drop_time_figure>},
+};
+
+// Every builder of `stage` whose kind the study wants (figures.include names it or the kind it comes with).
+void run_stage(FigureStage stage, const FigureInputs& in, FigureWriter& writer, FigureSet& set) {
+  for (const FigureBuilder& b : builders)
+    if (b.stage == stage && in.study.figures.wants(b.kind)) b.add(in, writer, set);
+}
+
+// One detail speed: its orbit, spectra and Poincaré map, or, with no steady orbit, a note (and the strike).
+void add_detail_figures(FigureInputs in, const DetailResult& d, FigureWriter& writer, FigureSet& set) {
+  const ControllerContext& c = *in.controller;
+  if (d.speed.series.empty())
+    set.notes.push_back(undrawn_detail_note(c.r.spec.label, d.speed.Omega, d.speed.classification.response,
+                                            d.speed.classification.evidence, d.strike.has_value(), c.study.units));
+  in.detail = &d;
+  run_stage(FigureStage::detail, in, writer, set);
 }
 
 // Number the figures "R1", "R2", … in the order the page shows them: the comparison first, then the maps,
@@ -774,17 +855,20 @@ void number_figures(FigureSet& set, const Study& study) {
       if (f.number.empty() && belongs(f))
         f.number.append("R").append(std::to_string(++next));  // append: GCC 12 -Wrestrict
   };
-  give([](const ReportFigure& f) { return f.section == "compare"; });
-  give([](const ReportFigure& f) { return f.section == "maps"; });  // they answer the comparison's question
+  give([](const ReportFigure& f) { return f.section == FigureSection::compare; });
+  give(
+      [](const ReportFigure& f) { return f.section == FigureSection::maps; });  // they answer the comparison's question
   for (const ControllerSpec& c : study.controllers) {
-    give([&](const ReportFigure& f) { return f.section == c.name && !f.omega; });
+    give([&](const ReportFigure& f) { return f.in_controller(c.name) && !f.omega; });
     for (double omega : study.detail.speeds)
-      give([&](const ReportFigure& f) { return f.section == c.name && f.omega && *f.omega == omega; });
+      give([&](const ReportFigure& f) { return f.in_controller(c.name) && f.omega && *f.omega == omega; });
   }
   give([](const ReportFigure&) { return true; });
 }
 
 }  // namespace
+
+std::span<const FigureBuilder> figure_builders() { return builders; }
 
 std::optional<Extent> onset_window(const std::vector<std::array<double, 2>>& windows, std::optional<double> onset) {
   std::optional<Extent> best;
@@ -816,11 +900,11 @@ FigureSet journal_figures(const Study& study, const StudyResults& results, const
         in.census_value.clear();
         const FigureKind kind =
             coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
-        writer.add(set, bifurcation_figure(in, preset), figure_stem(c.name(), kind), c.name(), std::nullopt,
+        writer.add(set, bifurcation_figure(in, preset), controller_place(c.name(), kind),
                    bifurcation_caption(c.sweep(), coordinate), false);
       }
     add_multipliers_figure(c, writer, set);
-    for (const DetailResult& d : r.details) add_detail_figures(c, d, writer, set);
+    for (const DetailResult& d : r.details) add_detail_figures({journal, results, nullptr, &c}, d, writer, set);
     add_waterfall_figure(c, writer, set);
   }
   add_regimes_figure(journal, results, writer, set, zoom);
@@ -832,18 +916,26 @@ FigureSet make_figures(const Study& study, const StudyResults& results, const st
   FigureSet set;
   FigureWriter writer(study, out, renderer3d);
   add_sweep_tables(study, results, writer);
-  for (const ControllerResults& r : results.controllers) controller_figures(study, r, writer, set);
-  comparison_figures(study, results, writer, set);
-  if (machine) add_machine_figures(study, results, *machine, writer, set);
-  add_runup_figures(study, results, writer, set);
-  add_runup_spectrogram_figures(study, results, writer, set);
-  add_drop_figures(study, results, writer, set);
+  for (const ControllerResults& r : results.controllers) {
+    const ControllerContext c(study, r);
+    FigureInputs in{study, results, machine, &c};
+    run_stage(FigureStage::sweep, in, writer, set);
+    for (const DetailResult& d : r.details) add_detail_figures(in, d, writer, set);
+    for (double omega : study.detail.speeds) {
+      in.speed = omega;
+      run_stage(FigureStage::detail_speed, in, writer, set);
+    }
+    run_stage(FigureStage::after_details, in, writer, set);
+  }
+  const FigureInputs all{study, results, machine};
+  run_stage(FigureStage::comparison, all, writer, set);
+  if (machine) run_stage(FigureStage::machine, all, writer, set);
+  run_stage(FigureStage::transients, all, writer, set);
   for (const MapResult& map : results.maps) {  // docs/maps.md
     const ControllerSpec& c = *study.find_controller(map.spec.controller);
     Figure fig = regime_map_figure(regime_map_input(map, look_of(study, c)), writer.preset());
     const std::string caption = map_caption(map_facts(map, c, fig));
-    writer.add(set, std::move(fig), map_stem(c.name, map_param_name(map.spec.key)), "maps", std::nullopt, caption, true,
-               map_csv(map));
+    writer.add(set, std::move(fig), map_place(c.name, map_param_name(map.spec.key)), caption, true, map_csv(map));
   }
   writer.render(set, threads);
   // Every kind in every requested format, or the reason why not: 3D scenes are rasters.

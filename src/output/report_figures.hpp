@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <filesystem>
@@ -18,6 +19,27 @@
 namespace whirl {
 
 struct MachineReport;
+
+// The stages of make_figures, in the page's order; each builder of a figure kind runs at one of them.
+enum class FigureStage {
+  sweep,          // per controller, before its detail speeds: the figures of its sweep
+  detail,         // per controller and detail result: one speed's orbit, spectra, Poincaré map
+  detail_speed,   // per controller and [detail] speed, after its detail results (the basin slices)
+  after_details,  // per controller, after its detail speeds (cascade, waterfall, 3D orbit)
+  comparison,     // once: every controller in one figure
+  machine,        // once, with the machine report (output/machine.hpp)
+  transients,     // once: the run-ups and the drop
+};
+
+struct FigureInputs;  // what a builder draws from (output/report_figures.cpp)
+struct FigureBuilder {
+  FigureKind kind;  // the kind it draws; figures.include decides whether it runs
+  FigureStage stage;
+  void (*add)(const FigureInputs& in, FigureWriter& writer, FigureSet& set);
+};
+// Every builder make_figures runs, in its order. A kind may have more than one (bifurcation-x and multipliers also
+// draw the comparison's figure); every kind of figure/figure_kinds.hpp's table has at least one.
+std::span<const FigureBuilder> figure_builders();
 
 // Build and render every figure the study asks for, rendering on up to `threads` workers (the files are the
 // same for any count); writes figure files into out/figures and CSVs into out/data (both created). Throws

@@ -223,6 +223,34 @@ std::string compare_multipliers_caption(const std::string& params) {
          params + ".";
 }
 
+std::string sensitivity_caption(const std::vector<std::string>& lifted, int harmonics) {
+  std::string text =
+      "Sensitivity |S(jω)| = |1/(1 + G C)| of each controller's loop linearised about the centre (plant "
+      "1/(s² − (1 + α/2)), law Kp + d s with the mean gain), against the ISO 14839-3 zone limits.";
+  for (const std::string& label : lifted)
+    text += " The dash-dotted curve is " + label +
+            "'s harmonic (lifted) sensitivity, its largest singular value over ±" + std::to_string(harmonics) +
+            " harmonics, at the sweep speed where its peak is largest.";
+  return text;
+}
+
+std::string loads_caption(const std::string& limit_style) {
+  return "Bearing loads against speed: the peak demanded coil current along the main sweep (lines, over a short run "
+         "from each speed's first section point) and at each detail speed (markers), with the amplifier's limit "
+         "model.saturation.i_max " +
+         limit_style +
+         "; and the peak auxiliary-bearing contact force Kc (r − c) √(1 + μ²) along the main sweep (lines, from each "
+         "speed's largest radius; gaps: struck the stator) and at the detail speeds (markers, from the time series).";
+}
+
+std::string currents_caption(const std::string& label, double omega, int periods,
+                             const std::optional<PhysicalUnits>& units) {
+  return "The demanded coil currents 1 ∓ i_x, 1 ∓ i_y of " + label + " at Ω = " + omega_text(omega, units) +
+         " over the last " + std::to_string(periods) +
+         " recorded forcing periods (before any clipping), with 0 and i_max: a unipolar amplifier gives only currents "
+         "in between.";
+}
+
 const char* style_word(LineStyle style) {
   switch (style) {
     case LineStyle::solid: return "solid";

@@ -85,6 +85,13 @@ std::string basins_caption(const std::string& label, int starts, double position
 std::string basin_slice_caption(const std::string& label, double omega, int starts, double radius, double velocity,
                                 const std::string& params, const std::optional<PhysicalUnits>& units = std::nullopt);
 std::string compare_multipliers_caption(const std::string& params);
+// The machine's figures (output/machine_figures.cpp): the ISO 14839-3 sensitivity, with the harmonic (lifted)
+// sensitivity of the controllers labelled in `lifted` over ±`harmonics` harmonics; the bearing loads, the amplifier's
+// limit drawn `limit_style` ("dashed", …); a detail speed's coil currents over its last `periods` forcing periods.
+std::string sensitivity_caption(const std::vector<std::string>& lifted, int harmonics);
+std::string loads_caption(const std::string& limit_style);
+std::string currents_caption(const std::string& label, double omega, int periods,
+                             const std::optional<PhysicalUnits>& units = std::nullopt);
 // A controller's [[runup]] ramps over its sweeps (`coast_down`: one of them runs from high to low speed), and the
 // [drop]'s orbit and time histories; `omega`, `tau_drop`, `W` as the drop ran, `bias_on` per drop.bias.
 std::string runup_caption(const std::string& label, bool coast_down, const std::string& params);

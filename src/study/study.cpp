@@ -147,11 +147,11 @@ void read_controllers(const Section& top, Study& study) {
   if (const auto clash = figure_name_collision(names)) {
     const std::string key = "controller." + clash->second;
     const toml::node* at = find_path(*top.table(), key);
-    top.fail(
-        at, key,
-        "controller name " + quote(clash->second) + " must not make figure names ambiguous: it and " +
-            (clash->first == "compare" ? std::string("the comparison figures") : "controller " + quote(clash->first)) +
-            " would both write " + quote(clash->stem + "[-Ω].*") + "; rename one of them");
+    top.fail(at, key,
+             "controller name " + quote(clash->second) + " must not make figure names ambiguous: it and " +
+                 (clash->first == section_name(FigureSection::compare) ? std::string("the comparison figures")
+                                                                       : "controller " + quote(clash->first)) +
+                 " would both write " + quote(clash->stem + "[-Ω].*") + "; rename one of them");
   }
 }
 
@@ -549,7 +549,7 @@ std::vector<double> SweepSpec::omegas() const {
 }
 
 bool FigureSpec::wants(FigureKind kind) const {
-  return std::find(include.begin(), include.end(), kind) != include.end();
+  return std::find(include.begin(), include.end(), figure_kind_info(kind).requested_by) != include.end();
 }
 
 bool FigureSpec::wants_format(std::string_view format) const {
@@ -617,7 +617,7 @@ std::optional<std::string> controller_name_problem(const std::string& name) {
   if (name.size() > max_controller_name)
     return "controller name " + quote(name.substr(0, 20) + "…") + " is " + std::to_string(name.size()) +
            " characters long; at most " + std::to_string(max_controller_name) + " (it names figure files)";
-  if (!is_controller_name(name) || name == "compare")
+  if (!is_controller_name(name) || name == section_name(FigureSection::compare))
     return "controller name " + quote(name) +
            " must be lowercase letters, digits and '-', starting with a letter, and not \"compare\"";
   return std::nullopt;

@@ -61,29 +61,9 @@ struct DetailSpec {
   int spectrum_periods = 128;        // forcing periods in each spectrum
 };
 
-// Every figure kind a study may ask for ([figures] include, by kind_name), in report order. The 3D orbit and
-// r(τ) come with the orbit.
-inline constexpr std::array<FigureKind, 21> figure_kinds{FigureKind::bifurcation_x,
-                                                         FigureKind::bifurcation_y,
-                                                         FigureKind::orbit,
-                                                         FigureKind::spectrum,
-                                                         FigureKind::full_spectrum,
-                                                         FigureKind::poincare,
-                                                         FigureKind::cascade,
-                                                         FigureKind::waterfall,
-                                                         FigureKind::contact,
-                                                         FigureKind::mathieu,
-                                                         FigureKind::multipliers,
-                                                         FigureKind::regimes,
-                                                         FigureKind::basins,
-                                                         FigureKind::basin_slice,
-                                                         FigureKind::sensitivity,
-                                                         FigureKind::loads,
-                                                         FigureKind::currents,
-                                                         FigureKind::runup,
-                                                         FigureKind::runup_spectrogram,
-                                                         FigureKind::drop_orbit,
-                                                         FigureKind::drop_time};
+// Every figure kind a study may ask for ([figures] include, by kind_name), in report order: the requestable rows of
+// figure/figure_kinds.hpp's table. The 3D orbit and r(τ) come with the orbit.
+inline constexpr const auto& figure_kinds = requestable_figure_kinds;
 
 struct FigureSpec {
   Preset preset = Preset::screen;   // "screen" | "journal-column" | "journal-page"
@@ -101,7 +81,7 @@ struct FigureSpec {
   // Needs both (checked on load).
   bool paper_set = false;
 
-  bool wants(FigureKind kind) const;
+  bool wants(FigureKind kind) const;  // include names it, or the kind it comes with (its requested_by)
   bool wants_format(std::string_view format) const;
 };
 

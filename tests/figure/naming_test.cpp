@@ -64,7 +64,7 @@ TEST(FigureNaming, KindsAreDistinctAndNoneEndsInANumber) {
       return std::isdigit(static_cast<unsigned char>(c));
     })) << name;
   }
-  EXPECT_EQ(all_figure_kinds().size(), 23u);
+  EXPECT_EQ(all_figure_kinds().size(), figure_kind_count);  // every row of figure/figure_kinds.hpp
 }
 
 TEST(FigureNaming, EveryKindIsFoundByItsName) {

@@ -48,13 +48,14 @@ TEST(FigureWriter, WritesEveryRequestedFormatAndTheSeriesAndKeepsTheSvgForThePag
   auto renderer = make_null_renderer();
   FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
-  writer.add(set, line_figure(), "pd-test", "pd", 0.55, "a caption", true);
+  writer.add(set, line_figure(), {.id = "pd-test", .controller = "pd", .omega = 0.55}, "a caption", true);
   EXPECT_FALSE(fs::exists(dir.path / "figures" / "pd-test.svg")) << "described, not drawn yet";
   writer.render(set, 1);
   ASSERT_EQ(set.figures.size(), 1u);
   const ReportFigure& f = set.figures[0];
   EXPECT_EQ(f.id, "pd-test");
-  EXPECT_EQ(f.section, "pd");
+  EXPECT_EQ(f.section, FigureSection::controller);
+  EXPECT_EQ(f.controller, "pd");
   EXPECT_EQ(f.omega, 0.55);
   EXPECT_TRUE(f.handout);
   ASSERT_TRUE(f.figure);
@@ -73,7 +74,8 @@ TEST(FigureWriter, AGivenTableReplacesTheFiguresOwnSeries) {
   auto renderer = make_null_renderer();
   FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
-  writer.add(set, line_figure(), "compare-test", "compare", std::nullopt, "c", false, "omega,class\n0.5,period-1\n");
+  writer.add(set, line_figure(), {.id = "compare-test", .section = FigureSection::compare}, "c", false,
+             "omega,class\n0.5,period-1\n");
   writer.render(set, 2);
   EXPECT_EQ(slurp(dir.path / "data" / "compare-test.csv"), "omega,class\n0.5,period-1\n");
   EXPECT_TRUE(slurp(dir.path / "figures" / "compare-test.png").starts_with("\x89PNG"));
@@ -124,9 +126,9 @@ TEST(FigureWriter, TheStudysSizeAndFontApplyToSinglePanelFiguresOnly) {
   auto renderer = make_null_renderer();
   FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
-  writer.add(set, line_figure(1), "one", "pd", std::nullopt, "", false);
+  writer.add(set, line_figure(1), {.id = "one", .controller = "pd"}, "", false);
   const Figure stacked = line_figure(2);
-  writer.add(set, stacked, "two", "pd", std::nullopt, "", false);
+  writer.add(set, stacked, {.id = "two", .controller = "pd"}, "", false);
   EXPECT_EQ(set.figures[0].figure->width_pt, 300);
   EXPECT_EQ(set.figures[0].figure->height_pt, 200);
   EXPECT_EQ(set.figures[1].figure->width_pt, stacked.width_pt) << "a stacked comparison keeps its proportions";
@@ -156,11 +158,11 @@ TEST(FigureWriter, ScenesTheRendererCannotDrawLeaveTheFiguresInOrderAndAreListed
   auto renderer = make_null_renderer();
   FigureWriter writer(study, dir.path, *renderer);
   FigureSet set;
-  writer.add(set, line_figure(), "pd-a", "pd", std::nullopt, "", false);
+  writer.add(set, line_figure(), {.id = "pd-a", .controller = "pd"}, "", false);
   const Scene3D scene;
-  writer.add_scene(set, scene, "pd-cascade", "pd", std::nullopt, "c", true);
-  writer.add(set, line_figure(), "pd-b", "pd", std::nullopt, "", false);
-  writer.add_scene(set, scene, "tvs-cascade", "tvs", std::nullopt, "c", true);
+  writer.add_scene(set, scene, {.id = "pd-cascade", .controller = "pd"}, "c", true);
+  writer.add(set, line_figure(), {.id = "pd-b", .controller = "pd"}, "", false);
+  writer.add_scene(set, scene, {.id = "tvs-cascade", .controller = "tvs"}, "c", true);
   writer.render(set, 2);
   ASSERT_EQ(set.figures.size(), 2u);
   EXPECT_EQ(set.figures[0].id, "pd-a");
@@ -220,7 +222,7 @@ TEST(FigureWriter, WritesTheSameBytesOnOneAndTwoThreads) {
     for (Figure& fig : varied_figures()) {
       std::string id = "f";
       id += std::to_string(k++);
-      writer.add(set, fig, id, "pd", std::nullopt, "", false);
+      writer.add(set, fig, {.id = id, .controller = "pd"}, "", false);
     }
     writer.render(set, threads);
     files[threads - 1] = written(dir.path);

@@ -140,7 +140,7 @@ TEST_F(QuickStudy, FiguresAreNumberedRInPageOrderComparisonFirst) {
   std::vector<int> compare, others;
   for (const ReportFigure& f : figures_->figures) {
     ASSERT_EQ(f.number.front(), 'R') << f.id;
-    (f.section == "compare" ? compare : others).push_back(std::stoi(f.number.substr(1)));
+    (f.section == FigureSection::compare ? compare : others).push_back(std::stoi(f.number.substr(1)));
   }
   ASSERT_FALSE(compare.empty());
   EXPECT_LT(*std::max_element(compare.begin(), compare.end()), *std::min_element(others.begin(), others.end()));
@@ -172,7 +172,7 @@ TEST_F(QuickStudy, HandoutPagesAreOneSizeNumberedAndWithinTheLimit) {
   // Each handout figure once, the comparison first.
   const auto shown = handout_figures(*study_, *comparison_, *figures_);
   ASSERT_FALSE(shown.empty());
-  EXPECT_EQ(shown.front()->section, "compare");
+  EXPECT_EQ(shown.front()->section, FigureSection::compare);
   for (std::size_t i = 0; i < shown.size(); ++i)
     for (std::size_t j = i + 1; j < shown.size(); ++j) EXPECT_NE(shown[i]->id, shown[j]->id);
   // US Letter by a study key.

@@ -285,7 +285,7 @@ TEST(ReportFigures, RunupFigureDrawsEveryRampOfTheControllerOverItsOwnSweeps) {
   for (const ReportFigure& f : m.set.figures) {
     EXPECT_NE(f.id, s.results.controllers.back().spec.name + "-runup") << "a controller without ramps has none";
     if (f.id.ends_with("-runup")) {
-      EXPECT_EQ(f.section, "transients");
+      EXPECT_EQ(f.section, FigureSection::transients);
     }
   }
 }
@@ -573,7 +573,7 @@ TEST(ReportFigures, EveryLineStyleACaptionNamesIsTheStyleOfTheSeriesItNames) {
   s.results.maps = {synthetic_map({Direction::up, Direction::down})};
   const Made both = make(s);
   for (const ReportFigure& f : both.set.figures)
-    if (f.section == "maps") {
+    if (f.section == FigureSection::maps) {
       EXPECT_NE(f.caption.find("dashed down"), std::string::npos) << f.caption;
       expect_styles_match_named_series(f, checked);
     }
