@@ -17,6 +17,7 @@
 #include "../file_text.hpp"
 #include "figure/naming.hpp"
 #include "output/report.hpp"
+#include "pipeline/machine_report.hpp"
 #include "render/renderer3d.hpp"
 
 namespace whirl {
@@ -613,6 +614,173 @@ TEST(ReportFigures, ARunupTableAndADropGetTheirFiguresAndTheirSentence) {
   EXPECT_EQ(summary["transients"]["ramps"].size(), 2u);
   const std::string html = whirl_test::slurp(root / "r" / "index.html");
   EXPECT_NE(html.find(figure_stem("tvs", FigureKind::drop_orbit)), std::string::npos);
+  fs::remove_all(root);
+}
+
+TEST(FigureKinds, EveryKindHasABuilderAtAStageOfItsSections) {
+  for (const FigureKindInfo& row : figure_kind_table) {
+    int builders = 0;
+    for (const FigureBuilder& b : figure_builders()) {
+      if (b.kind != row.kind) continue;
+      ++builders;
+      EXPECT_NE(b.add, nullptr) << row.name;
+      // The stage says which section its figures go to (the machine stage draws both kinds of figure).
+      const FigureSection section = b.stage == FigureStage::comparison   ? FigureSection::compare
+                                    : b.stage == FigureStage::transients ? FigureSection::transients
+                                                                         : FigureSection::controller;
+      if (b.stage != FigureStage::machine) {
+        EXPECT_TRUE(row.filed_in(section)) << row.name;
+      }
+    }
+    EXPECT_GE(builders, 1) << "figure kind " << row.name << " has no builder in output/report_figures.cpp";
+  }
+}
+
+// Draws a blank image of the asked size: every 3D scene stays in the set, with its caption.
+class BlankRenderer final : public Renderer3D {
+ public:
+  std::string name() const override { return "blank"; }
+  Render3DResult render(const Scene3D&, int width, int height) override {
+    RgbaImage image{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4, 255)};
+    return {std::move(image), {}};
+  }
+};
+
+// The quick study (which draws every kind but the run-up and drop ones) with a [[runup]] table and a [drop], coarse.
+TEST(FigureKinds, EveryKindIsDrawnWithACaptionInItsSections) {
+  const fs::path root = fs::temp_directory_path() / ("whirl-figure-kinds-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path study_file = root / "every-kind.toml";
+  std::ofstream(study_file) << whirl_test::slurp(fs::path(WHIRL_SOURCE_DIR) / "reports" / "quick.toml")
+                            << "\n[[runup]]\ncontroller = \"pd\"\nfrom = 0.30\nto = 0.50\nrates = [1e-3]\n"
+                               "samples_per_period = 16\n\n[drop]\ncontroller = \"tvs\"\nomega = 0.3\ntau = 5.0\n"
+                               "duration = 20.0\nW = 0.05\n";
+  std::string every_kind;  // figures.include naming every kind a study may ask for
+  for (FigureKind k : figure_kinds)
+    every_kind.append(every_kind.empty() ? "\"" : ", \"").append(kind_name(k)).append("\"");
+  const Study study = load_study(study_file, {"sweep.count=12", "figures.cascade_speeds=4",
+                                              "stability.mathieu_grid=[8, 4]", "figures.include=[" + every_kind + "]"});
+  RunOptions run;
+  run.threads = 2;
+  const StudyResults results = run_study(study, run);
+  const MachineReport machine = machine_report(study, results, 2);
+  BlankRenderer renderer;
+  const FigureSet set = make_figures(study, results, root / "r", renderer, 2, &machine);
+  EXPECT_TRUE(set.missing.empty());
+  for (const FigureKindInfo& row : figure_kind_table) {
+    std::set<FigureSection> sections;
+    for (const ReportFigure& f : set.figures) {
+      if (f.kind != row.kind) continue;
+      sections.insert(f.section);
+      EXPECT_TRUE(row.filed_in(f.section)) << f.id << " in section " << section_name(f.section);
+      EXPECT_EQ(f.figure.has_value(), row.drawing == FigureDrawing::plot) << f.id;
+      EXPECT_TRUE(f.caption.size() > 20 && f.caption.ends_with(".")) << f.id << ": " << f.caption;
+      const std::string stem =
+          f.section == FigureSection::compare ? compare_stem(row.kind) : std::string("-").append(row.name);
+      EXPECT_NE(f.id.find(stem), std::string::npos) << f.id << " is named after its kind " << row.name;
+    }
+    // Every section its row names: bifurcation-x and multipliers draw a controller's figure and the comparison's.
+    for (const FigureSection s : {FigureSection::controller, FigureSection::compare, FigureSection::transients})
+      EXPECT_EQ(sections.count(s), row.filed_in(s) ? 1u : 0u)
+          << "figure kind " << row.name << " in section " << section_name(s);
+  }
+  fs::remove_all(root);
+}
+
+// A controller may be named like a shared section of the page ("compare" is refused: it prefixes the comparison's
+// figures): one named "maps" or "transients" keeps its figures in its own section, numbered with its own, not in the
+// maps or run-up section (both shown here: the study has a [[map]], and the run-up section lists what it holds).
+TEST(ReportFigures, AControllerNamedLikeASharedSectionKeepsItsFiguresInItsOwnSection) {
+  const fs::path root = fs::temp_directory_path() / ("whirl-section-names-" + std::to_string(getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path study_file = root / "sections.toml";
+  std::ofstream(study_file) << R"([report]
+name = "sections"
+
+[controller.maps]
+kind = "pd"
+label = "PD"
+p = 1.255
+d = 0.045
+
+[controller.transients]
+kind = "tvs"
+label = "TVS"
+P1 = 1.8
+P2 = 0.05
+d = 0.045
+
+[simulation]
+transient_periods = 40
+section_points = 8
+samples_per_period = 32
+tolerance = 1e-6
+
+[sweep]
+from = 0.3
+to = 0.5
+count = 3
+section_points = 8
+onset_tol = 0.05
+
+[detail]
+speeds = [0.4]
+spectrum_periods = 16
+
+[figures]
+dpi = 50
+formats = ["svg"]
+include = ["bifurcation-x", "orbit", "regimes"]
+
+[stability]
+mathieu_grid = [4, 4]
+floquet = false
+
+[[map]]
+controller = "transients"
+param = "controller.transients.P2=0:0.1:2"
+omega = "0.3:0.5:3"
+direction = "up"
+)";
+  const Study study = load_study(study_file);
+  ReportOptions options;
+  options.out = root / "r";
+  options.use_cache = false;
+  options.render_3d = false;
+  write_report(study, options);
+  const auto summary = nlohmann::json::parse(whirl_test::slurp(root / "r" / "summary.json"));
+  const std::string html = whirl_test::slurp(root / "r" / "index.html");
+  const std::vector<std::string> ids = summary["figures"];
+  for (const std::string& id :
+       {figure_stem("maps", FigureKind::bifurcation_x), figure_stem("maps", FigureKind::orbit, 0.4),
+        figure_stem("transients", FigureKind::bifurcation_x), figure_stem("transients", FigureKind::orbit, 0.4)}) {
+    ASSERT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
+    // Once on the page: under its controller, not again in the maps or run-up section.
+    const std::string anchor = "id=\"fig-" + id + "\"";
+    std::size_t shown = 0;
+    for (std::size_t at = html.find(anchor); at != std::string::npos; at = html.find(anchor, at + 1)) ++shown;
+    EXPECT_EQ(shown, 1u) << id;
+  }
+  // Numbered as the page shows them: the comparison's regime strip first, then each controller's in study order.
+  RunOptions run;
+  const StudyResults results = run_study(study, run);
+  auto renderer = make_null_renderer();
+  const FigureSet set = make_figures(study, results, root / "figures", *renderer);
+  std::vector<std::string> numbered(set.figures.size());
+  for (const ReportFigure& f : set.figures) {
+    EXPECT_EQ(f.section == FigureSection::compare, f.id.starts_with("compare-")) << f.id;
+    if (f.section == FigureSection::controller) {
+      EXPECT_TRUE(f.id.starts_with(f.controller + "-")) << f.id;
+    }
+    const std::size_t number = std::stoul(f.number.substr(1));
+    ASSERT_TRUE(number >= 1 && number <= numbered.size()) << f.number;
+    numbered[number - 1] = f.id;
+  }
+  EXPECT_EQ(numbered, (std::vector<std::string>{"compare-bifurcation-x", "compare-regimes", "transients-map-P2",
+                                                "maps-bifurcation-x", "maps-orbit-0.4", "transients-bifurcation-x",
+                                                "transients-orbit-0.4"}));
   fs::remove_all(root);
 }
 

@@ -1,4 +1,6 @@
-// One small figure of every 2D kind, for checks that must hold whatever the kind (journal presets, legends).
+// One small figure of every 2D kind, named by its kind_name (comparison figures compare-<kind>), for checks that must
+// hold whatever the kind (journal presets, legends). FigureKinds.Every2DKindHasASampleFigure checks that every 2D kind
+// of figure/figure_kinds.hpp's table is here.
 #pragma once
 
 #include <cmath>
@@ -7,6 +9,9 @@
 #include <vector>
 
 #include "figure/builders.hpp"
+#include "figure/census_figures.hpp"
+#include "figure/machine_figures.hpp"
+#include "figure/strike_figures.hpp"
 #include "figure/transient_figures.hpp"
 
 namespace whirl::test {
@@ -26,6 +31,10 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   }
   bif.bifurcations = {{0.4203, "Neimark–Sacker"}};
   out.emplace_back("bifurcation-x", bifurcation_figure(bif, preset, {{0.38, 0.8}}));
+  BifurcationInput bif_y = bif;
+  bif_y.coordinate = SectionCoordinate::y;
+  bif_y.branches = {{{0.1, 0.42}, {0.12, 0.184}, true, 1}, {{0.42, 0.8}, {0.184, 0.26}, false, 1}};
+  out.emplace_back("bifurcation-y", bifurcation_figure(bif_y, preset));
   BifurcationInput bif2 = bif;
   bif2.controller = tvs;
   out.emplace_back("compare-bifurcation-x", comparison_bifurcation_figure({bif, bif2}, preset));
@@ -34,6 +43,12 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
     orbit.x.push_back(0.49 * std::cos(i * 0.05)), orbit.y.push_back(0.49 * std::sin(i * 0.05));
   orbit.section_x = {0.49}, orbit.section_y = {0};
   out.emplace_back("orbit", orbit_figure(orbit, preset));
+  StrikeInput strike{.controller = pd, .omega = 0.55, .strike_tau = 40};
+  for (int i = 0; i <= 400; ++i) {
+    const double t = 0.1 * i, r = 0.02 + 0.96 * t / 40;
+    strike.tau.push_back(t), strike.x.push_back(r * std::cos(t)), strike.y.push_back(r * std::sin(t));
+  }
+  out.emplace_back("radius", strike_radius_figure(strike, preset));
   SpectrumInput spec{.controller = pd, .omega = 0.475};
   for (int i = 0; i <= 600; ++i)
     spec.frequency.push_back(3.0 * i / 600), spec.power_db.push_back(-90 + 5 * std::sin(i));
@@ -44,6 +59,12 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   for (int i = -600; i <= 600; ++i) full.frequency.push_back(3.0 * i / 600), full.power_db.push_back(-90);
   full.peaks = {{0.475, -4, "Ω"}, {-0.475, -40, "−Ω"}};
   out.emplace_back("full-spectrum", full_spectrum_figure(full, preset));
+  WaterfallInput waterfall{.controller = pd, .levels = 4, .bins = 60};
+  for (int i = 0; i < 6; ++i) {
+    const double w = 0.3 + 0.1 * i;
+    waterfall.slices.push_back({w, {-1.0, -w, 0.0, w, 1.0}, {-90.0, -40.0, -80.0, -5.0, -90.0}});
+  }
+  out.emplace_back("waterfall", waterfall_figure(waterfall, preset));
   PoincareInput poincare{.controller = pd, .omega = 0.475, .plane = PoincarePlane::both, .clearance = 0.5};
   for (int k = 0; k < 300; ++k)
     poincare.x.push_back(0.3 * std::cos(k)), poincare.y.push_back(0.3 * std::sin(k)),
@@ -74,6 +95,40 @@ inline std::vector<std::pair<std::string, Figure>> every_2d_figure(Preset preset
   MultipliersInput multipliers{.curves = {{pd, false, {0.2, 0.3, 0.4}, {0.5, 0.7, 0.95}},
                                           {pd, true, {0.2, 0.3, 0.4, 0.5}, {0.5, 0.7, 0.95, 1.2}}}};
   out.emplace_back("multipliers", multipliers_figure(multipliers, preset));
+  const ResponseClass p1 = parse_response_class("period-1"), qp = parse_response_class("quasi-periodic");
+  BasinChartInput basins{.controller = pd,
+                         .omegas = {0.3, 0.4, 0.5},
+                         .layers = {{"struck the stator", parse_response_class("struck-stator"), 0, {0, 0.25, 0.5}},
+                                    {"period-1", p1, 0, {1, 0.5, 0.25}},
+                                    {"quasi-periodic", qp, 0, {0, 0.25, 0.25}}},
+                         .onset = 0.42};
+  out.emplace_back("basins", basin_chart_figure(basins, preset));
+  BasinSliceInput slice{.controller = pd, .Omega = 0.55, .x = {-0.3, -0.1, 0.1, 0.3}, .y = {-0.3, -0.1, 0.1, 0.3}};
+  slice.layers = {basins.layers[1], basins.layers[2]};
+  slice.panels = {{0, 0, {0, 0, 1, 1, 0, 0, 1, 1, 0, 1, 1, -1, 0, 0, 0, 1}}};
+  out.emplace_back("basin-slice", basin_slice_figure(slice, preset));
+  SensitivityInput sensitivity;
+  for (const auto& [look, peak] : {std::pair{pd, 1.2}, std::pair{tvs, 1.5}}) {
+    SensitivityCurve curve{.controller = look, .label = look.label, .style = look.line};
+    for (int i = 1; i <= 100; ++i) {
+      const double w = 0.03 * i;
+      curve.omega.push_back(w), curve.gain.push_back(1.0 + 2.0 / (1.0 + 25 * (w - peak) * (w - peak)));
+    }
+    sensitivity.curves.push_back(curve);
+  }
+  out.emplace_back("sensitivity", sensitivity_figure(sensitivity, preset));
+  LoadsInput loads{
+      .curves = {{pd, {0.2, 0.4, 0.6}, {0, 0.02, std::nan("")}, {1.1, 1.8, std::nan("")}, {0.55}, {1.6}, {0.01}},
+                 {tvs, {0.2, 0.4, 0.6}, {0, 0, 0.01}, {1.2, 1.5, 2.1}, {0.55}, {1.4}, {0}}}};
+  out.emplace_back("loads", loads_figure(loads, preset));
+  CurrentHistoryInput currents{.controller = pd, .omega = 0.55};
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.1 * i, ix = 0.4 * std::cos(0.55 * t), iy = 0.4 * std::sin(0.55 * t);
+    currents.tau.push_back(t);
+    currents.coil[0].push_back(1 - ix), currents.coil[1].push_back(1 + ix);
+    currents.coil[2].push_back(1 - iy), currents.coil[3].push_back(1 + iy);
+  }
+  out.emplace_back("currents", current_history_figure(currents, preset));
   RunupRadiusInput runup{.controller = pd};
   runup.steady = {{"up", {0.2, 0.4, 0.6}, {0.05, 0.3, std::nan("")}}, {"down", {0.6, 0.4, 0.2}, {0.4, 0.3, 0.05}}};
   runup.ramps = {{1e-3, {0.2, 0.4, 0.55}, {0.05, 0.35, 1.0}, 0.55, false},
