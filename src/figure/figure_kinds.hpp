@@ -1,9 +1,9 @@
 // Every figure kind of the report, declared once. One row of WHIRL_FIGURE_KINDS gives a kind its enumerator, its
-// name (in file names and in a study's figures.include), the kind a study names to get it, where the page files it
-// and whether it is a 2D figure or a 3D scene. From the table come the FigureKind enum, kind_name and
-// figure_kind_named (figure/naming.hpp), the kinds a study may ask for (requestable_figure_kinds), the report's
-// builders (output/report_figures.cpp keeps one per kind, checked against this table) and the test that every kind
-// has a builder, a caption and a sample figure (tests/output/figure_kinds_test.cpp). docs/architecture.md, "Adding a
+// name (in file names and in a study's figures.include), the kind a study names to get it, the page sections it is
+// filed in and whether it is a 2D figure or a 3D scene. From the table come the FigureKind enum, kind_name and
+// figure_kind_named (figure/naming.hpp), the kinds a study may ask for (requestable_figure_kinds) and the checks that
+// every kind has a builder (output/report_figures.cpp), a caption and a sample figure (FigureKinds.* in
+// tests/output/report_figures_test.cpp and tests/figure/figure_kinds_test.cpp). docs/architecture.md, "Adding a
 // figure kind", says what else a new kind needs.
 #pragma once
 

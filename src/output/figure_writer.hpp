@@ -53,7 +53,8 @@ struct ReportFigure {                                 // filled by output/figure
   bool handout = false;                               // a key figure: a candidate for the handout
   std::string number;  // "R1", "R2", …: in page order, never to be confused with the paper's
 
-  bool in_controller(std::string_view name) const { return section == FigureSection::controller && controller == name; }
+  // In the controller `name`'s own section.
+  bool filed_under(std::string_view name) const { return section == FigureSection::controller && controller == name; }
 };
 
 // Data files up to this size are embedded in the page as data: URIs; larger ones stay beside it in data/.

@@ -208,21 +208,19 @@ std::size_t tail_start(const DetailResult& d, std::size_t periods, int samples_p
 
 void add_bifurcation_figure(const ControllerContext& c, SectionCoordinate coordinate, FigureWriter& writer,
                             FigureSet& set) {
-  {
-    const FigureKind kind = coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
-    if (!c.chain) return;
-    const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
-    // Its own onset region when a window holds its onset, else every window of the study.
-    std::vector<Extent> windows;
-    const std::optional<double> onset = c.onset && c.onset->found ? std::optional(c.onset->refined) : std::nullopt;
-    if (const std::optional<Extent> own = onset_window(c.study.figures.windows, onset))
-      windows.push_back(*own);
-    else
-      for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
-    writer.add(set, bifurcation_figure(in, writer.preset(), windows), controller_place(c.name(), kind),
-               bifurcation_caption(c.sweep(), coordinate),
-               false);  // the handout shows the comparison diagram instead
-  }
+  const FigureKind kind = coordinate == SectionCoordinate::x ? FigureKind::bifurcation_x : FigureKind::bifurcation_y;
+  if (!c.chain) return;
+  const BifurcationInput in = bifurcation_input(c.study, c.r, *c.chain, c.onset, coordinate);
+  // Its own onset region when a window holds its onset, else every window of the study.
+  std::vector<Extent> windows;
+  const std::optional<double> onset = c.onset && c.onset->found ? std::optional(c.onset->refined) : std::nullopt;
+  if (const std::optional<Extent> own = onset_window(c.study.figures.windows, onset))
+    windows.push_back(*own);
+  else
+    for (const auto& w : c.study.figures.windows) windows.push_back({w[0], w[1]});
+  writer.add(set, bifurcation_figure(in, writer.preset(), windows), controller_place(c.name(), kind),
+             bifurcation_caption(c.sweep(), coordinate),
+             false);  // the handout shows the comparison diagram instead
 }
 
 void add_bifurcation_x_figure(const ControllerContext& c, FigureWriter& writer, FigureSet& set) {
@@ -859,9 +857,9 @@ void number_figures(FigureSet& set, const Study& study) {
   give(
       [](const ReportFigure& f) { return f.section == FigureSection::maps; });  // they answer the comparison's question
   for (const ControllerSpec& c : study.controllers) {
-    give([&](const ReportFigure& f) { return f.in_controller(c.name) && !f.omega; });
+    give([&](const ReportFigure& f) { return f.filed_under(c.name) && !f.omega; });
     for (double omega : study.detail.speeds)
-      give([&](const ReportFigure& f) { return f.in_controller(c.name) && f.omega && *f.omega == omega; });
+      give([&](const ReportFigure& f) { return f.filed_under(c.name) && f.omega && *f.omega == omega; });
   }
   give([](const ReportFigure&) { return true; });
 }
