@@ -9,6 +9,7 @@
 #include "cli/exit_status.hpp"
 #include "output/html.hpp"
 #include "output/report.hpp"
+#include "pipeline/census_stage.hpp"
 #include "pipeline/map_ranks.hpp"
 #include "pipeline/map_stage.hpp"
 #include "study/study.hpp"
@@ -22,11 +23,13 @@ int run_report_command(const ReportCommandOptions& options) {
   }
   const Study study = load_study(options.study, options.overrides);
   const std::vector<MapSpec> maps = study_maps(study);  // every [[map]] validated before anything runs
-  if (rank_index() != 0) {                              // under mpirun: help rank 0 with the maps' chains, then stop
+  // Under mpirun: help rank 0 with the maps' chains and the census, in the order rank 0 runs them, then stop.
+  if (rank_index() != 0) {
     const int threads = options.jobs > 0 ? options.jobs
                         : study.jobs > 0 ? study.jobs
                                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     run_map_worker(maps, threads);
+    run_census_worker(study, threads);
     return 0;
   }
   ReportOptions report;

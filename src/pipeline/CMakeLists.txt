@@ -6,6 +6,7 @@ add_library(whirl_pipeline STATIC
   cache.cpp
   strike_trace.cpp
   census_result.cpp
+  census_stage.cpp
   map_stage.cpp
   runs.cpp
   transient_stage.cpp

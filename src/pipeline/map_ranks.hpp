@@ -48,6 +48,10 @@ std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>&
 using RankTasks = std::function<std::vector<std::string>(const std::vector<std::size_t>& tasks)>;
 std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute);
 
+// Rank 0's `bytes` on every rank (what the others pass is ignored); every rank must call it alike. The report's
+// census sends its task list this way: only rank 0 has the sweeps whose states are census starts.
+std::string broadcast_from_rank0(std::string bytes);
+
 // The chains rank `rank` of `ranks` computes: rank, rank + ranks, …
 std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks);
 

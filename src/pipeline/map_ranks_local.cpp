@@ -34,6 +34,8 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& 
   return compute(all);
 }
 
+std::string broadcast_from_rank0(std::string bytes) { return bytes; }
+
 std::vector<MapChain> run_map_on_ranks(const MapSpec& spec, int threads, const MapProgress& progress) {
   return run_map(spec, threads, progress);
 }

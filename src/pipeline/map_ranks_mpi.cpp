@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -98,6 +99,17 @@ std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int r
   for (std::size_t i = static_cast<std::size_t>(rank); i < chain_count; i += static_cast<std::size_t>(ranks))
     out.push_back(i);
   return out;
+}
+
+std::string broadcast_from_rank0(std::string bytes) {
+  if (rank_count() == 1) return bytes;
+  unsigned long long size = bytes.size();
+  check(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "sending a plan's size");
+  if (size > static_cast<unsigned long long>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("MPI: a plan beyond 2 GiB");
+  bytes.resize(size);
+  check(MPI_Bcast(bytes.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD), "sending a plan");
+  return bytes;
 }
 
 std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute) {

@@ -1,6 +1,6 @@
 // The report's map stage: every [[map]] of the study, each chain read from the result cache when it is
 // there and computed otherwise — over the MPI ranks when the report runs under mpirun (rank 0 runs the
-// report; the other ranks only help with the maps: run_map_worker).
+// report; the other ranks help with the maps, run_map_worker, and then with the census, pipeline/census_stage.hpp).
 #pragma once
 
 #include <functional>

@@ -8,6 +8,7 @@
 #include "base/number_text.hpp"
 #include "base/stopwatch.hpp"
 #include "pipeline/cache.hpp"
+#include "pipeline/census_stage.hpp"
 #include "pipeline/map_stage.hpp"
 #include "study/run_settings.hpp"
 
@@ -174,139 +175,6 @@ void run_cascade_stage(const Study& study, const RunOptions& options, const Resu
   });
 }
 
-// A census in the cache: its exact bytes (analysis/attractor_census.hpp) as a CBOR byte string.
-nlohmann::json census_to_cache(const SpeedCensus& census) {
-  const std::string bytes = encode_census(census);
-  return {{"census", nlohmann::json::binary(std::vector<std::uint8_t>(bytes.begin(), bytes.end()))}};
-}
-
-SpeedCensus census_from_cache(const nlohmann::json& j) {
-  const auto& bytes = j.at("census").get_binary();
-  return decode_census(std::string(bytes.begin(), bytes.end()));
-}
-
-// The census start a sweep chain hands over near Ω: the attractor state of its grid speed nearest Ω (the
-// chain's own start after a strike), named after the direction.
-std::optional<CensusStart> handed_over(const ChainResult& chain, double Omega) {
-  if (chain.speeds.empty()) return std::nullopt;
-  const SpeedResult* nearest = &chain.speeds.front();
-  for (const SpeedResult& s : chain.speeds)
-    if (std::abs(s.Omega - Omega) < std::abs(nearest->Omega - Omega)) nearest = &s;
-  CensusStart start;
-  start.state = nearest->final_state;
-  start.origin = std::string("sweep-") + to_string(chain.spec.direction);
-  return start;
-}
-
-// The attractor census of every controller at the [attractors] speeds, a cache entry per speed (its key: the
-// model, gains and settings, the census settings and every start it was given).
-void run_census_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
-                      std::vector<ControllerResults>& results) {
-  if (!study.attractors.enabled) return;
-  const SweepSettings settings = sweep_settings(study, study.sweep.section_points);
-  const CensusSettings& census = study.attractors.census;
-  const std::vector<double>& omegas = study.attractors.speeds;
-  const std::vector<CensusStart> sampled = sampled_starts(census);
-  Progress progress(options, "census", static_cast<int>(omegas.size() * results.size()));
-  for (ControllerResults& r : results) {
-    std::vector<std::vector<CensusStart>> extra = census_extra_starts(study, r.spec, omegas);
-    std::vector<SpeedCensus> speeds(omegas.size());
-    std::vector<std::string> keys(omegas.size());
-    std::vector<double> missing;
-    std::vector<std::vector<CensusStart>> missing_extra;
-    std::vector<std::size_t> missing_index;
-    for (std::size_t i = 0; i < omegas.size(); ++i) {
-      for (const ChainResult& chain : r.chains)
-        if (auto start = handed_over(chain, omegas[i])) extra[i].push_back(*start);
-      nlohmann::json starts = nlohmann::json::array();
-      for (const CensusStart& s : extra[i])
-        starts.push_back({s.origin, s.state[0], s.state[1], s.state[2], s.state[3]});
-      keys[i] = ResultCache::key_of({{"purpose", "census"},
-                                     {"inputs", inputs_json(study.rotor, r.spec.gains, settings)},
-                                     {"omega", omegas[i]},
-                                     {"census", census_key_json(census)},
-                                     {"extra", starts}});
-      if (auto hit = cache.load_as(keys[i], census_from_cache)) {
-        speeds[i] = std::move(*hit);
-        progress.step();
-        continue;
-      }
-      missing.push_back(omegas[i]);
-      missing_extra.push_back(extra[i]);
-      missing_index.push_back(i);
-    }
-    std::vector<SpeedCensus> computed = rotor_censuses(study.rotor, r.spec.gains, missing, missing_extra, settings,
-                                                       census, options.threads, [&](int, int) { progress.step(); });
-    for (std::size_t k = 0; k < computed.size(); ++k) {
-      cache.store(keys[missing_index[k]], census_to_cache(computed[k]));
-      speeds[missing_index[k]] = std::move(computed[k]);
-    }
-    r.census = finish_census(r.spec.name, census, study.attractors.limits, std::move(speeds));
-  }
-}
-
-// Cells a side of a basin slice, and its extent: the disc r ≤ 0.95 (inside the pole faces at ±0.98) on a
-// 32 × 32 grid, about 800 starts, so that the picture shows where starts beyond the clearance go too.
-constexpr int slice_cells = 32;
-constexpr double slice_radius = 0.95;
-
-BasinSlice slice_grid(double Omega, double radius) {
-  BasinSlice slice;
-  slice.Omega = Omega;
-  for (int i = 0; i < slice_cells; ++i) {
-    const double v = -radius + (2.0 * i + 1.0) * radius / slice_cells;
-    slice.x.push_back(v);
-    slice.y.push_back(v);
-  }
-  slice.start.assign(slice_cells * slice_cells, -1);
-  return slice;
-}
-
-// The basins at each detail speed in the (x, y) plane: every cell of the disc a start, once at rest and once with
-// the velocity (0, attractors.velocity_bound).
-void run_slice_stage(const Study& study, const RunOptions& options, const ResultCache& cache,
-                     std::vector<ControllerResults>& results) {
-  if (!study.attractors.enabled || !study.figures.wants(FigureKind::basin_slice)) return;
-  const SweepSettings settings = sweep_settings(study, study.sweep.section_points);
-  const CensusSettings& census = study.attractors.census;
-  const int speeds = 2 * static_cast<int>(study.detail.speeds.size());  // two velocities a speed
-  const int tasks = speeds * static_cast<int>(results.size());
-  for (ControllerResults& r : results) r.slices.resize(speeds);
-  Progress progress(options, "basin slices", tasks);
-  const int inner = tasks >= options.threads ? 1 : options.threads;
-  parallel_for(tasks, tasks >= options.threads ? options.threads : 1, [&](int task) {
-    ControllerResults& r = results[task / speeds];
-    BasinSlice slice = slice_grid(study.detail.speeds[task % speeds / 2], slice_radius);
-    if (task % 2 == 1) slice.velocity_y = census.velocity_bound;
-    std::vector<CensusStart> starts;
-    for (int j = 0; j < slice_cells; ++j)
-      for (int i = 0; i < slice_cells; ++i) {
-        if (std::hypot(slice.x[i], slice.y[j]) > slice_radius) continue;
-        CensusStart s;
-        s.state << slice.x[i], slice.y[j], slice.velocity_x, slice.velocity_y;
-        s.origin = "slice";
-        s.sampled = true;
-        slice.start[j * slice_cells + i] = static_cast<int>(starts.size());
-        starts.push_back(s);
-      }
-    const std::string key = ResultCache::key_of({{"purpose", "basin-slice"},
-                                                 {"inputs", inputs_json(study.rotor, r.spec.gains, settings)},
-                                                 {"omega", slice.Omega},
-                                                 {"cells", slice_cells},
-                                                 {"radius", slice_radius},
-                                                 {"velocity", {slice.velocity_x, slice.velocity_y}},
-                                                 {"census", census_key_json(census)}});
-    if (auto hit = cache.load_as(key, census_from_cache)) {
-      slice.census = std::move(*hit);
-    } else {
-      slice.census = rotor_census(study.rotor, r.spec.gains, slice.Omega, starts, settings, census, inner);
-      cache.store(key, census_to_cache(slice.census));
-    }
-    r.slices[task % speeds] = std::move(slice);
-    progress.step();
-  });
-}
-
 void run_mathieu_stage(const Study& study, const RunOptions& options, std::vector<ControllerResults>& results) {
   const std::vector<double> omegas = study.sweep.omegas();
   for (ControllerResults& r : results) {
@@ -372,9 +240,8 @@ StudyResults run_study(const Study& study, const RunOptions& options) {
   if (slices > 0) results.cached["cascade"] = {cache.hits() - hits, slices};
   if (study.attractors.enabled) {
     hits = cache.hits();
-    run_census_stage(study, options, cache, results.controllers);
+    run_census_stage(study, options.threads, cache, results.controllers, options.progress);
     int entries = static_cast<int>(study.attractors.speeds.size() * results.controllers.size());
-    run_slice_stage(study, options, cache, results.controllers);
     for (const ControllerResults& r : results.controllers) entries += static_cast<int>(r.slices.size());
     results.seconds["census"] = stage.lap();
     results.cached["census"] = {cache.hits() - hits, entries};

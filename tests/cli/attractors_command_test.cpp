@@ -96,6 +96,55 @@ TEST(AttractorsCommand, OutputIsBitwiseTheSameOnTwoMpiRanks) {
   EXPECT_EQ(ranks.out, one.out);
 }
 
+// The report's census and basin slices under mpirun: the ranks share the speeds rank 0 finds missing from the
+// cache (its list counts), and the census — summary.json's envelope, every data/<controller>-attractors.csv —
+// is the same bytes as one process on one thread: cold, and again from a cache holding only part of the entries
+// (every other one removed), two threads a rank.
+TEST(AttractorsCommand, AReportsCensusOverTwoMpiRanksIsTheSameAsOneProcess) {
+  namespace fs = std::filesystem;
+  if (whirl_test::run_captured("command -v mpirun", "whirl-report-census-mpirun").status != 0)
+    GTEST_SKIP() << "no mpirun";
+  const fs::path base = fs::temp_directory_path() / ("whirl-report-census-mpi-" + std::to_string(getpid()));
+  fs::remove_all(base);
+  fs::create_directories(base / "cached");
+  const std::string args = " report " + quick + " --set 'figures.formats=[\"png\"]' --out ";
+  const auto one = whirl_test::run_captured(binary + args + (base / "one").string() + " --no-cache --jobs 1",
+                                            "whirl-report-census-one");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe -np 2 ";
+  const auto cold = whirl_test::run_captured(mpirun + binary + args + (base / "cold").string() + " --jobs 1",
+                                             "whirl-report-census-cold");
+  ASSERT_EQ(cold.status, 0) << cold.err;
+  fs::rename(base / ".whirl-cache", base / "cached" / ".whirl-cache");
+  std::vector<fs::path> entries;
+  for (const auto& entry : fs::directory_iterator(base / "cached" / ".whirl-cache")) entries.push_back(entry.path());
+  std::sort(entries.begin(), entries.end());
+  ASSERT_GT(entries.size(), 4u);
+  for (std::size_t i = 0; i < entries.size(); i += 2) fs::remove(entries[i]);
+  const auto partial = whirl_test::run_captured(
+      mpirun + binary + args + (base / "cached" / "partial").string() + " --jobs 2", "whirl-report-census-partial");
+  ASSERT_EQ(partial.status, 0) << partial.err;
+  EXPECT_EQ(partial.err.find("(0 cached results reused)"), std::string::npos) << partial.err;
+
+  auto summary_of = [](const fs::path& dir) { return nlohmann::json::parse(whirl_test::slurp(dir / "summary.json")); };
+  const nlohmann::json reference = summary_of(base / "one");
+  ASSERT_TRUE(reference["envelope"]["pd"].contains("census")) << reference["envelope"].dump();
+  for (const fs::path& dir : {base / "cold", base / "cached" / "partial"}) {
+    nlohmann::json ranks = summary_of(dir);
+    EXPECT_EQ(ranks["envelope"], reference["envelope"]) << dir;
+    ranks.erase("provenance");  // date, machine, threads and stage times differ by design
+    nlohmann::json alone = reference;
+    alone.erase("provenance");
+    EXPECT_EQ(ranks, alone) << dir;
+    for (const char* controller : {"pd", "tvs", "pd-mean"}) {
+      const std::string csv = std::string("data/") + controller + "-attractors.csv";
+      EXPECT_FALSE(whirl_test::slurp(base / "one" / csv).empty()) << csv;
+      EXPECT_EQ(whirl_test::slurp(dir / csv), whirl_test::slurp(base / "one" / csv)) << dir / csv;
+    }
+  }
+  fs::remove_all(base);
+}
+
 TEST(AttractorsCommand, RefusesBadInputWithStatusTwoBeforeAnyWork) {
   struct Case {
     std::string args, says;
