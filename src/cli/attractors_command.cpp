@@ -85,7 +85,7 @@ int run_attractors_command(const AttractorsOptions& options) {
   const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
   const auto extra = census_extra_starts(study, *controller, *omegas);
   const std::vector<std::string> records =
-      run_tasks_on_ranks(omegas->size(), [&](const std::vector<std::size_t>& tasks) {
+      run_tasks_on_ranks(omegas->size(), jobs, [&](const std::vector<std::size_t>& tasks) {
         std::vector<double> mine;
         std::vector<std::vector<CensusStart>> mine_extra;
         for (std::size_t t : tasks) mine.push_back((*omegas)[t]), mine_extra.push_back(extra[t]);

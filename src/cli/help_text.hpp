@@ -100,6 +100,8 @@ inline constexpr const char* report =
     "report untouched. Also summary.md (a Markdown digest) and junit.xml (one test case per check).\n"
     "With --check the exit status is 3 when a check against the paper's claims fails that the study\n"
     "does not list in [[paper.expected_failures]], or when a listed one passes (strict, like xfail).\n"
+    "Under `mpirun -np N` the maps' chains and the [attractors] census are dealt over the ranks\n"
+    "(threads inside each); rank 0 runs the rest and writes, bitwise the same report.\n"
     "\n"
     "Example:\n"
     "  whirl report " WHIRL_STUDIES_DIR "/paper.toml --out /tmp/paper --jobs 4 --set 'figures.formats=[\"png\"]'";

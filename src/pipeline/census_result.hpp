@@ -10,7 +10,7 @@
 
 namespace whirl {
 
-struct CensusResult {  // filled by the census stage (cli/attractors_command.cpp, pipeline/runs.cpp)
+struct CensusResult {  // filled by the census stage (cli/attractors_command.cpp, pipeline/census_stage.cpp)
   std::string controller;
   CensusSettings settings;
   SafetyLimits limits;

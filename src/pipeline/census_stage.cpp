@@ -118,27 +118,28 @@ std::vector<SpeedCensus> run_census_tasks(const Study& study, const std::vector<
   const int total = static_cast<int>(all.size()), ranks = rank_count();
   std::mutex progress_mutex;
   int done = 0;
-  const std::vector<std::string> records = run_tasks_on_ranks(all.size(), [&](const std::vector<std::size_t>& mine) {
-    std::vector<std::string> out(mine.size());
-    auto one = [&](std::size_t k, int inner) {
-      const CensusTask& task = all[mine[k]];
-      std::vector<CensusStart> starts = task.starts;
-      if (task.with_sampled) starts.insert(starts.end(), sampled.begin(), sampled.end());
-      out[k] = encode_census(rotor_census(study.rotor, study.controllers[task.controller].gains, task.Omega, starts,
-                                          sweep, settings, inner));
-      if (progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        progress(std::min(total, ++done * ranks), total);
-      }
-    };
-    // A task a thread while there are enough; else each task's starts over the threads.
-    const int count = static_cast<int>(mine.size());
-    if (count >= threads)
-      parallel_for(count, threads, [&](int k) { one(static_cast<std::size_t>(k), 1); });
-    else
-      for (std::size_t k = 0; k < mine.size(); ++k) one(k, threads);
-    return out;
-  });
+  const std::vector<std::string> records =
+      run_tasks_on_ranks(all.size(), threads, [&](const std::vector<std::size_t>& mine) {
+        std::vector<std::string> out(mine.size());
+        auto one = [&](std::size_t k, int inner) {
+          const CensusTask& task = all[mine[k]];
+          std::vector<CensusStart> starts = task.starts;
+          if (task.with_sampled) starts.insert(starts.end(), sampled.begin(), sampled.end());
+          out[k] = encode_census(rotor_census(study.rotor, study.controllers[task.controller].gains, task.Omega, starts,
+                                              sweep, settings, inner));
+          if (progress) {
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            progress(std::min(total, ++done * ranks), total);
+          }
+        };
+        // A task a thread while there are enough; else each task's starts over the threads.
+        const int count = static_cast<int>(mine.size());
+        if (count >= threads)
+          parallel_for(count, threads, [&](int k) { one(static_cast<std::size_t>(k), 1); });
+        else
+          for (std::size_t k = 0; k < mine.size(); ++k) one(k, threads);
+        return out;
+      });
   std::vector<SpeedCensus> censuses;
   for (const std::string& record : records) censuses.push_back(decode_census(record));
   return censuses;

@@ -2,13 +2,18 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "pipeline/map_ranks.hpp"
 
@@ -112,25 +117,156 @@ std::string broadcast_from_rank0(std::string bytes) {
   return bytes;
 }
 
-std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute) {
+namespace {
+
+constexpr int ask_tag = 27, deal_tag = 28;
+
+// Waits for `request` without spinning: a rank with nothing to do leaves its core to those still computing
+// (on a shared or oversubscribed machine a busy wait steals it from them).
+void wait_quietly(MPI_Request& request, const char* what) {
+  for (int done = 0;;) {
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), what);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
+// The next tasks a rank is dealt, [first, first + count): guided self-scheduling — a quarter of what is left
+// over the ranks, at least `least` (a rank's threads), so that the last tasks go out one by one.
+struct Deal {
+  std::size_t first = 0, count = 0;
+};
+class Dealer {
+ public:
+  Dealer(std::size_t total, int ranks, int least) : total_(total), ranks_(ranks), least_(std::max(1, least)) {}
+  Deal next() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t left = total_ - next_;
+    const std::size_t n =
+        std::min(left, std::max<std::size_t>(least_, (left + 2 * ranks_ - 1) / (2 * static_cast<std::size_t>(ranks_))));
+    const Deal deal{next_, n};
+    next_ += n;
+    return deal;
+  }
+
+ private:
+  std::size_t total_, next_ = 0;
+  int ranks_, least_;
+  std::mutex mutex_;
+};
+
+std::vector<std::size_t> tasks_of(const Deal& deal) {
+  std::vector<std::size_t> tasks(deal.count);
+  for (std::size_t k = 0; k < deal.count; ++k) tasks[k] = deal.first + k;
+  return tasks;
+}
+
+// [8-byte first task][records as gather_records sends them]: a worker's finished tasks and its next request.
+std::string pack(std::size_t first, const std::vector<std::string>& records) {
+  std::string blob;
+  const std::uint64_t f = first;
+  blob.append(reinterpret_cast<const char*>(&f), sizeof f);
+  for (const std::string& bytes : records) {
+    const std::uint64_t n = bytes.size();
+    blob.append(reinterpret_cast<const char*>(&n), sizeof n);
+    blob += bytes;
+  }
+  return blob;
+}
+
+void unpack(const std::string& blob, std::vector<std::string>& out, std::vector<bool>& filled) {
+  std::uint64_t first = 0;
+  if (blob.size() < sizeof first) throw std::runtime_error("MPI: truncated results");
+  std::memcpy(&first, blob.data(), sizeof first);
+  for (std::size_t at = sizeof first, task = first; at < blob.size(); ++task) {
+    std::uint64_t n = 0;
+    if (blob.size() - at < sizeof n) throw std::runtime_error("MPI: truncated record");
+    std::memcpy(&n, blob.data() + at, sizeof n);
+    at += sizeof n;
+    if (blob.size() - at < n) throw std::runtime_error("MPI: truncated record");
+    if (task >= out.size() || filled[task]) throw std::runtime_error("MPI: a task's result out of place");
+    out[task] = blob.substr(at, n);
+    filled[task] = true;
+    at += n;
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, const RankTasks& compute) {
   const int ranks = rank_count(), rank = rank_index();
-  std::vector<std::size_t> all(count);
-  for (std::size_t i = 0; i < count; ++i) all[i] = i;
-  if (ranks == 1) return compute(all);
-  const std::vector<std::size_t> mine = chains_of_rank(count, rank, ranks);
-  std::vector<std::string> records = compute(mine);
-  if (records.size() != mine.size()) throw std::runtime_error("MPI: a task returned no record");
-  const std::vector<std::string> gathered = gather_records(records);
-  if (rank != 0) return {};
-  // Rank r's records are its tasks r, r + N, …, in that order.
-  std::vector<std::string> out(count);
-  std::size_t at = 0;
-  for (int r = 0; r < ranks; ++r)
-    for (std::size_t task : chains_of_rank(count, r, ranks)) {
-      if (at >= gathered.size()) throw std::runtime_error("MPI: a task is missing from the gathered results");
-      out[task] = gathered[at++];
+  if (ranks == 1) {
+    std::vector<std::size_t> all(count);
+    for (std::size_t i = 0; i < count; ++i) all[i] = i;
+    return compute(all);
+  }
+  if (rank != 0) {
+    // Ask rank 0 for tasks (sending the last ones' results with the request) until it deals none.
+    std::string results = pack(0, {});
+    for (;;) {
+      MPI_Request send = MPI_REQUEST_NULL, receive = MPI_REQUEST_NULL;
+      check(MPI_Isend(results.data(), static_cast<int>(results.size()), MPI_BYTE, 0, ask_tag, MPI_COMM_WORLD, &send),
+            "asking for tasks");
+      unsigned long long deal[2] = {0, 0};
+      check(MPI_Irecv(deal, 2, MPI_UNSIGNED_LONG_LONG, 0, deal_tag, MPI_COMM_WORLD, &receive), "receiving tasks");
+      wait_quietly(send, "asking for tasks");
+      wait_quietly(receive, "receiving tasks");
+      if (deal[1] == 0) return {};
+      const Deal mine{static_cast<std::size_t>(deal[0]), static_cast<std::size_t>(deal[1])};
+      const std::vector<std::string> records = compute(tasks_of(mine));
+      if (records.size() != mine.count) throw std::runtime_error("MPI: a task returned no record");
+      results = pack(mine.first, records);
     }
-  if (at != gathered.size()) throw std::runtime_error("MPI: more records than tasks");
+  }
+  // Rank 0: its threads compute what it deals itself while this (the only MPI) thread serves the other ranks.
+  Dealer dealer(count, ranks, threads);
+  std::vector<std::string> out(count);
+  std::vector<bool> filled(count, false);
+  std::mutex out_mutex;
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  std::thread own([&] {
+    try {
+      for (Deal deal = dealer.next(); deal.count > 0; deal = dealer.next()) {
+        std::vector<std::string> records = compute(tasks_of(deal));
+        if (records.size() != deal.count) throw std::runtime_error("MPI: a task returned no record");
+        std::lock_guard<std::mutex> lock(out_mutex);
+        for (std::size_t k = 0; k < deal.count; ++k)
+          out[deal.first + k] = std::move(records[k]), filled[deal.first + k] = true;
+      }
+    } catch (...) {
+      failure = std::current_exception();
+      failed = true;
+    }
+  });
+  int serving = ranks - 1;
+  while (serving > 0) {
+    int waiting = 0;
+    MPI_Status status;
+    check(MPI_Iprobe(MPI_ANY_SOURCE, ask_tag, MPI_COMM_WORLD, &waiting, &status), "waiting for a rank");
+    if (!waiting) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      continue;
+    }
+    int size = 0;
+    check(MPI_Get_count(&status, MPI_BYTE, &size), "sizing a rank's results");
+    std::string blob(static_cast<std::size_t>(size), '\0');
+    check(MPI_Recv(blob.data(), size, MPI_BYTE, status.MPI_SOURCE, ask_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+          "receiving a rank's results");
+    {
+      std::lock_guard<std::mutex> lock(out_mutex);
+      unpack(blob, out, filled);
+    }
+    // After a failure on this rank nothing more is dealt; the other ranks finish and stop.
+    const Deal deal = failed ? Deal{} : dealer.next();
+    unsigned long long next[2] = {deal.first, deal.count};
+    check(MPI_Send(next, 2, MPI_UNSIGNED_LONG_LONG, status.MPI_SOURCE, deal_tag, MPI_COMM_WORLD), "dealing tasks");
+    if (deal.count == 0) --serving;
+  }
+  own.join();
+  if (failure) std::rethrow_exception(failure);
+  for (std::size_t i = 0; i < count; ++i)
+    if (!filled[i]) throw std::runtime_error("MPI: a task is missing from the results");
   return out;
 }
 

@@ -35,7 +35,7 @@ struct CascadeSpectrum {  // one spectrum of the cascade plot
   std::optional<Spectrum> full;      // of x + i·y (the waterfall figure), none when struck
 };
 
-struct BasinSlice {  // filled by pipeline/runs.cpp: the census of a grid of starts in the (x, y) plane
+struct BasinSlice {  // filled by pipeline/census_stage.cpp: the census of a grid of starts in the (x, y) plane
   double Omega = 0.0;
   double velocity_x = 0.0, velocity_y = 0.0;  // every start's velocity
   std::vector<double> x, y;                   // grid centres, ascending

@@ -94,6 +94,17 @@ TEST(AttractorsCommand, OutputIsBitwiseTheSameOnTwoMpiRanks) {
                                               "whirl-attractors-mpi");
   ASSERT_EQ(ranks.status, 0) << ranks.err;
   EXPECT_EQ(ranks.out, one.out);
+  // Speeds are dealt as ranks ask (runs of at least --jobs speeds): who computes what changes, the bytes do not.
+  const std::string grid = " --controller tvs --omega 0.3:1.9:9 --starts 8 --format json";
+  const auto alone = whirl("attractors " + quick + grid + " --jobs 1");
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  for (const char* layout : {"-np 2 ", "-np 3 "}) {
+    const auto dealt = whirl_test::run_captured("mpirun --allow-run-as-root --oversubscribe " + std::string(layout) +
+                                                    binary + " attractors " + quick + grid + " --jobs 2",
+                                                "whirl-attractors-mpi-grid");
+    ASSERT_EQ(dealt.status, 0) << layout << dealt.err;
+    EXPECT_EQ(dealt.out, alone.out) << layout;
+  }
 }
 
 // The report's census and basin slices under mpirun: the ranks share the speeds rank 0 finds missing from the
