@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <initializer_list>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -27,6 +28,30 @@ bool launched_by_mpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
 }
 
+std::thread initialising;  // MPI_Init_thread, started by start_ranks
+bool ready = false;        // it has returned
+int provided = 0;
+int env_rank = -1, env_size = -1;  // from the launcher's environment, when it says
+
+int env_number(std::initializer_list<const char*> names) {
+  for (const char* name : names)
+    if (const char* text = std::getenv(name)) {
+      char* end = nullptr;
+      const long v = std::strtol(text, &end, 10);
+      if (end != text && *end == '\0' && v >= 0 && v < (1L << 24)) return static_cast<int>(v);
+    }
+  return -1;
+}
+
+// Before any MPI call: MPI_Init has returned.
+void ensure_ready() {
+  if (!started || ready) return;
+  initialising.join();
+  ready = true;
+  if (provided < MPI_THREAD_MULTIPLE)
+    throw std::runtime_error("MPI: the library does not give MPI_THREAD_MULTIPLE, which whirl's ranks need");
+}
+
 void check(int status, const char* what) {
   if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
 }
@@ -34,6 +59,7 @@ void check(int status, const char* what) {
 // Every rank's records on rank 0, rank by rank and in each rank's order; the other ranks get none. Each record
 // travels as [8-byte length][bytes].
 std::vector<std::string> gather_records(const std::vector<std::string>& mine) {
+  ensure_ready();
   const int ranks = rank_count(), rank = rank_index();
   std::string blob;
   for (const std::string& bytes : mine) {
@@ -66,27 +92,37 @@ std::vector<std::string> gather_records(const std::vector<std::string>& mine) {
 }
 }  // namespace
 
-void start_ranks(int& argc, char**& argv) {
+// MPI_Init takes about half a second (the launcher's wire-up); it runs on a thread of its own while whirl reads
+// the study and starts on the first tasks (run_tasks_on_ranks deals each rank its first run before any
+// message). Any thread may then call MPI (MPI_THREAD_MULTIPLE); only one does at a time.
+void start_ranks(int&, char**&) {
   if (!launched_by_mpirun()) return;
-  int provided = 0;
-  // Threads compute; only the main thread calls MPI.
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   started = true;
+  env_rank = env_number({"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"});
+  env_size = env_number({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"});
+  initialising = std::thread([] { MPI_Init_thread(nullptr, nullptr, MPI_THREAD_MULTIPLE, &provided); });
 }
 
 void finish_ranks() {
-  if (started) MPI_Finalize();
+  if (!started) return;
+  ensure_ready();
+  MPI_Finalize();
   started = false;
 }
 
 bool mpi_available() { return true; }
 
 void abort_ranks(int status) {
-  if (started && rank_count() > 1) MPI_Abort(MPI_COMM_WORLD, status);
+  if (started && rank_count() > 1) {
+    ensure_ready();
+    MPI_Abort(MPI_COMM_WORLD, status);
+  }
 }
 
 int rank_index() {
   if (!started) return 0;
+  if (env_rank >= 0) return env_rank;
+  ensure_ready();
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   return rank;
@@ -94,6 +130,8 @@ int rank_index() {
 
 int rank_count() {
   if (!started) return 1;
+  if (env_size >= 1) return env_size;
+  ensure_ready();
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
@@ -108,6 +146,7 @@ std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int r
 
 std::string broadcast_from_rank0(std::string bytes) {
   if (rank_count() == 1) return bytes;
+  ensure_ready();
   unsigned long long size = bytes.size();
   check(MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "sending a plan's size");
   if (size > static_cast<unsigned long long>(std::numeric_limits<int>::max()))
@@ -200,10 +239,18 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, cons
     for (std::size_t i = 0; i < count; ++i) all[i] = i;
     return compute(all);
   }
+  // Every rank's first run, dealt alike on every rank before any message: each starts computing at once, while
+  // MPI may still be starting (start_ranks).
+  Dealer dealer(count, ranks, threads);
+  std::vector<Deal> first(static_cast<std::size_t>(ranks));
+  for (Deal& deal : first) deal = dealer.next();
   if (rank != 0) {
-    // Ask rank 0 for tasks (sending the last ones' results with the request) until it deals none.
-    std::string results = pack(0, {});
-    for (;;) {
+    // Compute, then send the results with a request for more, until rank 0 deals none.
+    for (Deal mine = first[static_cast<std::size_t>(rank)];;) {
+      const std::vector<std::string> records = compute(tasks_of(mine));
+      if (records.size() != mine.count) throw std::runtime_error("MPI: a task returned no record");
+      const std::string results = pack(mine.first, records);
+      ensure_ready();
       MPI_Request send = MPI_REQUEST_NULL, receive = MPI_REQUEST_NULL;
       check(MPI_Isend(results.data(), static_cast<int>(results.size()), MPI_BYTE, 0, ask_tag, MPI_COMM_WORLD, &send),
             "asking for tasks");
@@ -212,14 +259,10 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, cons
       wait_quietly(send, "asking for tasks");
       wait_quietly(receive, "receiving tasks");
       if (deal[1] == 0) return {};
-      const Deal mine{static_cast<std::size_t>(deal[0]), static_cast<std::size_t>(deal[1])};
-      const std::vector<std::string> records = compute(tasks_of(mine));
-      if (records.size() != mine.count) throw std::runtime_error("MPI: a task returned no record");
-      results = pack(mine.first, records);
+      mine = {static_cast<std::size_t>(deal[0]), static_cast<std::size_t>(deal[1])};
     }
   }
-  // Rank 0: its threads compute what it deals itself while this (the only MPI) thread serves the other ranks.
-  Dealer dealer(count, ranks, threads);
+  // Rank 0: a thread computes what it deals itself while this thread serves the other ranks.
   std::vector<std::string> out(count);
   std::vector<bool> filled(count, false);
   std::mutex out_mutex;
@@ -227,7 +270,7 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, cons
   std::atomic<bool> failed{false};
   std::thread own([&] {
     try {
-      for (Deal deal = dealer.next(); deal.count > 0; deal = dealer.next()) {
+      for (Deal deal = first[0]; deal.count > 0; deal = failed ? Deal{} : dealer.next()) {
         std::vector<std::string> records = compute(tasks_of(deal));
         if (records.size() != deal.count) throw std::runtime_error("MPI: a task returned no record");
         std::lock_guard<std::mutex> lock(out_mutex);
@@ -239,31 +282,39 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, cons
       failed = true;
     }
   });
-  int serving = ranks - 1;
-  while (serving > 0) {
-    int waiting = 0;
-    MPI_Status status;
-    check(MPI_Iprobe(MPI_ANY_SOURCE, ask_tag, MPI_COMM_WORLD, &waiting, &status), "waiting for a rank");
-    if (!waiting) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-      continue;
+  std::exception_ptr serving_failure;
+  try {
+    ensure_ready();
+    int serving = ranks - 1;
+    while (serving > 0) {
+      int waiting = 0;
+      MPI_Status status;
+      check(MPI_Iprobe(MPI_ANY_SOURCE, ask_tag, MPI_COMM_WORLD, &waiting, &status), "waiting for a rank");
+      if (!waiting) {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        continue;
+      }
+      int size = 0;
+      check(MPI_Get_count(&status, MPI_BYTE, &size), "sizing a rank's results");
+      std::string blob(static_cast<std::size_t>(size), '\0');
+      check(MPI_Recv(blob.data(), size, MPI_BYTE, status.MPI_SOURCE, ask_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+            "receiving a rank's results");
+      {
+        std::lock_guard<std::mutex> lock(out_mutex);
+        unpack(blob, out, filled);
+      }
+      // After a failure on this rank nothing more is dealt; the other ranks finish and stop.
+      const Deal deal = failed ? Deal{} : dealer.next();
+      unsigned long long next[2] = {deal.first, deal.count};
+      check(MPI_Send(next, 2, MPI_UNSIGNED_LONG_LONG, status.MPI_SOURCE, deal_tag, MPI_COMM_WORLD), "dealing tasks");
+      if (deal.count == 0) --serving;
     }
-    int size = 0;
-    check(MPI_Get_count(&status, MPI_BYTE, &size), "sizing a rank's results");
-    std::string blob(static_cast<std::size_t>(size), '\0');
-    check(MPI_Recv(blob.data(), size, MPI_BYTE, status.MPI_SOURCE, ask_tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-          "receiving a rank's results");
-    {
-      std::lock_guard<std::mutex> lock(out_mutex);
-      unpack(blob, out, filled);
-    }
-    // After a failure on this rank nothing more is dealt; the other ranks finish and stop.
-    const Deal deal = failed ? Deal{} : dealer.next();
-    unsigned long long next[2] = {deal.first, deal.count};
-    check(MPI_Send(next, 2, MPI_UNSIGNED_LONG_LONG, status.MPI_SOURCE, deal_tag, MPI_COMM_WORLD), "dealing tasks");
-    if (deal.count == 0) --serving;
+  } catch (...) {
+    serving_failure = std::current_exception();
+    failed = true;  // the own thread still ends its run; the other ranks are ended by abort_ranks
   }
   own.join();
+  if (serving_failure) std::rethrow_exception(serving_failure);
   if (failure) std::rethrow_exception(failure);
   for (std::size_t i = 0; i < count; ++i)
     if (!filled[i]) throw std::runtime_error("MPI: a task is missing from the results");
@@ -298,6 +349,7 @@ std::vector<MapChain> run_chains_on_ranks(const MapSpec& spec, std::vector<std::
                                           const MapProgress& progress) {
   const int ranks = rank_count(), rank = rank_index();
   if (ranks == 1) return run_map_chains(spec, indices, threads, progress);
+  ensure_ready();
   // Rank 0's list, to every rank.
   unsigned long long count = indices.size();
   check(MPI_Bcast(&count, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD), "sending the chain count");
