@@ -1,7 +1,8 @@
-// Where map chains run: on this process's threads, or — when whirl was built with MPI and started under
-// mpirun — dealt over the MPI ranks (chain i to rank i mod N, threads inside each rank), gathered on rank 0
-// as the exact bytes of each chain (analysis/param_map.hpp), so the result is bitwise what one process
-// with one thread computes. Without MPI (or outside mpirun) there is one rank.
+// Where map chains and census speeds run: on this process's threads, or — when whirl was built with MPI and
+// started under mpirun — over the MPI ranks, threads inside each rank, gathered on rank 0 as the exact bytes of
+// each result (analysis/param_map.hpp, analysis/attractor_census.hpp), so the result is bitwise what one
+// process with one thread computes. Map chains are dealt round-robin (chain i to rank i mod N); census speeds
+// as ranks ask for them (run_tasks_on_ranks). Without MPI (or outside mpirun) there is one rank.
 #pragma once
 
 #include <functional>

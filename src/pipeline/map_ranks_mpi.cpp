@@ -1,4 +1,5 @@
-// MPI ranks: map chains dealt round-robin, their bytes gathered on rank 0 (Open MPI, optional at build).
+// MPI ranks: map chains dealt round-robin and census tasks dealt as ranks ask, their bytes gathered on rank 0
+// (Open MPI, optional at build).
 #include <mpi.h>
 
 #include <algorithm>
@@ -160,13 +161,28 @@ namespace {
 
 constexpr int ask_tag = 27, deal_tag = 28;
 
-// Waits for `request` without spinning: a rank with nothing to do leaves its core to those still computing
-// (on a shared or oversubscribed machine a busy wait steals it from them).
+// Pauses between polls while a rank waits: from 50 µs, doubling to 2 ms. A rank with nothing to do leaves its
+// core to those still computing (on a shared or oversubscribed machine a busy wait steals it from them), and
+// wakes at most 500 times a second.
+class Backoff {
+ public:
+  void pause() {
+    std::this_thread::sleep_for(std::chrono::microseconds(wait_));
+    wait_ = std::min(2000, 2 * wait_);
+  }
+  void reset() { wait_ = 50; }
+
+ private:
+  int wait_ = 50;
+};
+
+// Waits for `request` without spinning.
 void wait_quietly(MPI_Request& request, const char* what) {
+  Backoff backoff;
   for (int done = 0;;) {
     check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), what);
     if (done) return;
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    backoff.pause();
   }
 }
 
@@ -286,14 +302,16 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, cons
   try {
     ensure_ready();
     int serving = ranks - 1;
+    Backoff backoff;
     while (serving > 0) {
       int waiting = 0;
       MPI_Status status;
       check(MPI_Iprobe(MPI_ANY_SOURCE, ask_tag, MPI_COMM_WORLD, &waiting, &status), "waiting for a rank");
       if (!waiting) {
-        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        backoff.pause();
         continue;
       }
+      backoff.reset();
       int size = 0;
       check(MPI_Get_count(&status, MPI_BYTE, &size), "sizing a rank's results");
       std::string blob(static_cast<std::size_t>(size), '\0');
