@@ -115,11 +115,16 @@ std::vector<SpeedCensus> run_census_tasks(const Study& study, const std::vector<
   const SweepSettings sweep = sweep_settings(study, study.sweep.section_points);
   const CensusSettings& settings = study.attractors.census;
   const std::vector<CensusStart> sampled = sampled_starts(settings);
+  // A task's cost, as far as it is known before running it: its starts (a basin slice: a start a disc cell).
+  std::vector<double> weights;
+  for (const CensusTask& task : all)
+    weights.push_back(static_cast<double>(task.starts.size() + (task.with_sampled ? sampled.size() : 0)));
   const int total = static_cast<int>(all.size()), ranks = rank_count();
   std::mutex progress_mutex;
   int done = 0;
-  const std::vector<std::string> records =
-      run_tasks_on_ranks(all.size(), threads, [&](const std::vector<std::size_t>& mine) {
+  const std::vector<std::string> records = run_tasks_on_ranks(
+      all.size(), threads,
+      [&](const std::vector<std::size_t>& mine) {
         std::vector<std::string> out(mine.size());
         auto one = [&](std::size_t k, int inner) {
           const CensusTask& task = all[mine[k]];
@@ -139,7 +144,8 @@ std::vector<SpeedCensus> run_census_tasks(const Study& study, const std::vector<
         else
           for (std::size_t k = 0; k < mine.size(); ++k) one(k, threads);
         return out;
-      });
+      },
+      weights);
   std::vector<SpeedCensus> censuses;
   for (const std::string& record : records) censuses.push_back(decode_census(record));
   return censuses;

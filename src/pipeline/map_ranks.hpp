@@ -42,14 +42,17 @@ std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>&
                                                      const std::vector<std::vector<std::size_t>>& indices, int threads,
                                                      const MapProgress& progress = {});
 
-// Tasks 0 … count − 1 over the ranks, dealt as they go: rank 0 hands out runs of consecutive tasks, a quarter of
-// what is left over the ranks but at least `threads`, to whichever rank asks (its own threads among them), so a
-// rank that drew costly speeds (a struck or chaotic band) takes fewer. `compute` computes the tasks it is given
-// on this rank's threads and returns each one's bytes, in the order given; rank 0 places them by task index, so
-// the result never depends on who computed what. Rank 0 returns all `count` byte strings in task order, the
-// other ranks an empty list; every rank must call it alike. The attractor census runs its speeds this way.
+// Tasks 0 … count − 1 over the ranks, dealt as they go: rank 0 hands out runs of consecutive tasks weighing half
+// an even share of the weight left (`weights`: each task's cost as the caller estimates it; empty: all alike),
+// at least `threads` tasks, to whichever rank asks, its own threads among them; so a rank that drew costly
+// tasks (a struck or chaotic band of speeds) takes fewer. Each rank's first run is dealt before any message,
+// while MPI may still be starting. `compute` computes the tasks it is given on this rank's threads and returns
+// each one's bytes, in the order given; rank 0 places them by task index, so the result never depends on who
+// computed what. Rank 0 returns all `count` byte strings in task order, the other ranks an empty list; every
+// rank must call it alike (the same count and weights). The attractor census runs its speeds this way.
 using RankTasks = std::function<std::vector<std::string>(const std::vector<std::size_t>& tasks)>;
-std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, const RankTasks& compute);
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, const RankTasks& compute,
+                                            const std::vector<double>& weights = {});
 
 // Rank 0's `bytes` on every rank (what the others pass is ignored); every rank must call it alike. The report's
 // census sends its task list this way: only rank 0 has the sweeps whose states are census starts.

@@ -28,7 +28,8 @@ std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>&
   return run_maps_chains(maps, indices, threads, progress);
 }
 
-std::vector<std::string> run_tasks_on_ranks(std::size_t count, int, const RankTasks& compute) {
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, int, const RankTasks& compute,
+                                            const std::vector<double>&) {
   std::vector<std::size_t> all(count);
   for (std::size_t i = 0; i < count; ++i) all[i] = i;
   return compute(all);

@@ -186,27 +186,36 @@ void wait_quietly(MPI_Request& request, const char* what) {
   }
 }
 
-// The next tasks a rank is dealt, [first, first + count): guided self-scheduling — a quarter of what is left
-// over the ranks, at least `least` (a rank's threads), so that the last tasks go out one by one.
+// The next tasks a rank is dealt, [first, first + count): guided self-scheduling — consecutive tasks weighing
+// half an even share of the weight left (the weight of a task: its cost as the caller estimates it, 1 when it
+// does not say), at least `least` tasks (a rank's threads), so that the last tasks go out one by one.
 struct Deal {
   std::size_t first = 0, count = 0;
 };
 class Dealer {
  public:
-  Dealer(std::size_t total, int ranks, int least) : total_(total), ranks_(ranks), least_(std::max(1, least)) {}
+  Dealer(const std::vector<double>& weights, int ranks, int least)
+      : weights_(weights), ranks_(ranks), least_(static_cast<std::size_t>(std::max(1, least))) {
+    for (double w : weights_) left_ += w;
+  }
   Deal next() {
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::size_t left = total_ - next_;
-    const std::size_t n =
-        std::min(left, std::max<std::size_t>(least_, (left + 2 * ranks_ - 1) / (2 * static_cast<std::size_t>(ranks_))));
-    const Deal deal{next_, n};
-    next_ += n;
+    const double target = left_ / (2.0 * ranks_);
+    Deal deal{next_, 0};
+    double taken = 0.0;
+    while (next_ < weights_.size() && (deal.count < least_ || taken < target)) {
+      taken += weights_[next_++];
+      ++deal.count;
+    }
+    left_ -= taken;
     return deal;
   }
 
  private:
-  std::size_t total_, next_ = 0;
-  int ranks_, least_;
+  std::vector<double> weights_;
+  int ranks_;
+  std::size_t least_, next_ = 0;
+  double left_ = 0.0;
   std::mutex mutex_;
 };
 
@@ -248,7 +257,8 @@ void unpack(const std::string& blob, std::vector<std::string>& out, std::vector<
 
 }  // namespace
 
-std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, const RankTasks& compute) {
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, const RankTasks& compute,
+                                            const std::vector<double>& weights) {
   const int ranks = rank_count(), rank = rank_index();
   if (ranks == 1) {
     std::vector<std::size_t> all(count);
@@ -257,7 +267,8 @@ std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, cons
   }
   // Every rank's first run, dealt alike on every rank before any message: each starts computing at once, while
   // MPI may still be starting (start_ranks).
-  Dealer dealer(count, ranks, threads);
+  if (!weights.empty() && weights.size() != count) throw std::logic_error("run_tasks_on_ranks: a weight a task");
+  Dealer dealer(weights.empty() ? std::vector<double>(count, 1.0) : weights, ranks, threads);
   std::vector<Deal> first(static_cast<std::size_t>(ranks));
   for (Deal& deal : first) deal = dealer.next();
   if (rank != 0) {
