@@ -44,12 +44,16 @@ int env_number(std::initializer_list<const char*> names) {
   return -1;
 }
 
-// Before any MPI call: MPI_Init has returned.
-void ensure_ready() {
-  if (!started || ready) return;
-  initialising.join();
+// MPI_Init has returned.
+void join_init() {
+  if (started && !ready) initialising.join();
   ready = true;
-  if (provided < MPI_THREAD_MULTIPLE)
+}
+
+// Before any MPI call but MPI_Finalize and MPI_Abort: MPI_Init has returned, with threads allowed.
+void ensure_ready() {
+  join_init();
+  if (started && provided < MPI_THREAD_MULTIPLE)
     throw std::runtime_error("MPI: the library does not give MPI_THREAD_MULTIPLE, which whirl's ranks need");
 }
 
@@ -106,7 +110,7 @@ void start_ranks(int&, char**&) {
 
 void finish_ranks() {
   if (!started) return;
-  ensure_ready();
+  join_init();
   MPI_Finalize();
   started = false;
 }
@@ -115,7 +119,7 @@ bool mpi_available() { return true; }
 
 void abort_ranks(int status) {
   if (started && rank_count() > 1) {
-    ensure_ready();
+    join_init();
     MPI_Abort(MPI_COMM_WORLD, status);
   }
 }
