@@ -1,7 +1,8 @@
-// Where map chains run: on this process's threads, or — when whirl was built with MPI and started under
-// mpirun — dealt over the MPI ranks (chain i to rank i mod N, threads inside each rank), gathered on rank 0
-// as the exact bytes of each chain (analysis/param_map.hpp), so the result is bitwise what one process
-// with one thread computes. Without MPI (or outside mpirun) there is one rank.
+// Where map chains and census speeds run: on this process's threads, or — when whirl was built with MPI and
+// started under mpirun — over the MPI ranks, threads inside each rank, gathered on rank 0 as the exact bytes of
+// each result (analysis/param_map.hpp, analysis/attractor_census.hpp), so the result is bitwise what one
+// process with one thread computes. Map chains are dealt round-robin (chain i to rank i mod N); census speeds
+// as ranks ask for them (run_tasks_on_ranks). Without MPI (or outside mpirun) there is one rank.
 #pragma once
 
 #include <functional>
@@ -41,12 +42,21 @@ std::vector<std::vector<MapChain>> run_maps_on_ranks(const std::vector<MapSpec>&
                                                      const std::vector<std::vector<std::size_t>>& indices, int threads,
                                                      const MapProgress& progress = {});
 
-// Tasks 0 … count − 1 dealt over the ranks as map chains are (task i to rank i mod N): `compute` computes the
-// tasks it is given on this rank's threads and returns each one's bytes, in the order given. Rank 0 returns
-// all `count` byte strings in task order, the other ranks an empty list; every rank must call it alike. The
-// attractor census runs its speeds this way.
+// Tasks 0 … count − 1 over the ranks, dealt as they go: rank 0 hands out runs of consecutive tasks weighing half
+// an even share of the weight left (`weights`: each task's cost as the caller estimates it; empty: all alike),
+// at least `threads` tasks, to whichever rank asks, its own threads among them; so a rank that drew costly
+// tasks (a struck or chaotic band of speeds) takes fewer. Each rank's first run is dealt before any message,
+// while MPI may still be starting. `compute` computes the tasks it is given on this rank's threads and returns
+// each one's bytes, in the order given; rank 0 places them by task index, so the result never depends on who
+// computed what. Rank 0 returns all `count` byte strings in task order, the other ranks an empty list; every
+// rank must call it alike (the same count and weights). The attractor census runs its speeds this way.
 using RankTasks = std::function<std::vector<std::string>(const std::vector<std::size_t>& tasks)>;
-std::vector<std::string> run_tasks_on_ranks(std::size_t count, const RankTasks& compute);
+std::vector<std::string> run_tasks_on_ranks(std::size_t count, int threads, const RankTasks& compute,
+                                            const std::vector<double>& weights = {});
+
+// Rank 0's `bytes` on every rank (what the others pass is ignored); every rank must call it alike. The report's
+// census sends its task list this way: only rank 0 has the sweeps whose states are census starts.
+std::string broadcast_from_rank0(std::string bytes);
 
 // The chains rank `rank` of `ranks` computes: rank, rank + ranks, …
 std::vector<std::size_t> chains_of_rank(std::size_t chain_count, int rank, int ranks);
