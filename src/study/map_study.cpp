@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "base/number_text.hpp"
+#include "base/strings.hpp"
 #include "study/run_settings.hpp"
 #include "study/study_schema.hpp"
 
@@ -17,16 +18,7 @@ std::string key_rule() {
   std::vector<std::string> names;
   for (const StudyKey& k : study_keys())
     if (k.mappable) names.emplace_back(k.key);
-  return "a numeric model, controller or simulation key: " + toml_reader::join(names, ", ");
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, separator)) parts.push_back(part);
-  if (!text.empty() && text.back() == separator) parts.push_back("");
-  return parts;
+  return "a numeric model, controller or simulation key: " + join(names, ", ");
 }
 
 // Shortest text that reads back as the same double; integral values as TOML integers, so that integer keys

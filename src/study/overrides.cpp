@@ -4,6 +4,7 @@
 #include <cctype>
 #include <vector>
 
+#include "base/strings.hpp"
 #include "study/toml_reader.hpp"
 
 namespace whirl {
@@ -27,12 +28,6 @@ bool is_bare_word(std::string_view s) {
     return std::string_view("\"'[]{}\\=#,").find(c) != std::string_view::npos ||
            std::iscntrl(static_cast<unsigned char>(c));
   });
-}
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  return std::string(s.substr(b, s.find_last_not_of(" \t") - b + 1));
 }
 
 }  // namespace

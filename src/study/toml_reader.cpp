@@ -52,12 +52,6 @@ std::string quote(std::string_view s) {
   return out + "\"";
 }
 
-std::string join(const std::vector<std::string>& items, std::string_view separator) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? std::string(separator) : "") + items[i];
-  return out;
-}
-
 // A node as the user wrote it, compactly: 0, 0.0, "abc", [0.1, 0], true, a table.
 std::string format_node(const toml::node& n) {
   if (auto s = n.as_string()) return quote(s->get());

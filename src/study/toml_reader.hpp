@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "base/strings.hpp"
 #include "study/study_error.hpp"
 
 namespace whirl::toml_reader {
@@ -22,7 +23,6 @@ inline constexpr std::string_view override_prefix = "--set ";
 inline constexpr double inf = std::numeric_limits<double>::infinity();
 
 std::string quote(std::string_view s);  // "abc" with " and \ escaped
-std::string join(const std::vector<std::string>& items, std::string_view separator);
 
 // A node as the user wrote it, compactly: 0, 0.0, "abc", [0.1, 0], true, a table.
 std::string format_node(const toml::node& n);
