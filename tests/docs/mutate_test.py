@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """scripts/mutate --list finds the mutants a fixture's lines call for, leaves the fixture as it was, samples
-deterministically, and maps a src/ file to its folder's test binary. Usage: mutate_test.py SOURCE_DIR."""
-import hashlib, pathlib, re, subprocess, sys
+deterministically, maps a src/ file to its folder's test binary, takes FILE:LINE, and leaves a running
+mutant's backup alone (--list, and a second run on the same build tree). Usage: mutate_test.py SOURCE_DIR."""
+import fcntl, hashlib, pathlib, re, subprocess, sys, tempfile
 
 root = pathlib.Path(sys.argv[1]).resolve()
 script = root / "scripts" / "mutate"
@@ -68,6 +69,28 @@ mapping = listing("--count", "0", "src/report/comparison.cpp", "src/output/repor
 for expected in ("src/report/comparison.cpp: tests report_tests", "src/output/report_diff.cpp: tests output_tests"):
     if expected not in mapping:
         failures.append(f"missing '{expected}' in {mapping}")
+
+# FILE:LINE lists that line's mutants only.
+line = [x for x in listing("--count", "1000", f"{fixture}:9") if re.match(r"tests/docs/mutate_fixture\.cpp:\d", x)]
+if not line or any(not x.startswith("tests/docs/mutate_fixture.cpp:9: ") for x in line) or len(line) != len(found[9]):
+    failures.append(f"{fixture.name}:9 listed {line}, not line 9's {len(found[9])} mutants")
+
+# The suite runs this test while scripts/mutate holds a mutant in place with its backup in DIR/mutate-backup:
+# --list must not take that backup for a killed run's (it once restored the file mid-check), and a second run on
+# the same build tree is refused while the first holds DIR/mutate.lock.
+with tempfile.TemporaryDirectory() as tmp:
+    saved = pathlib.Path(tmp) / "mutate-backup" / "tests" / "docs" / "mutate_fixture.cpp"
+    saved.parent.mkdir(parents=True)
+    saved.write_bytes(fixture.read_bytes())
+    listing("--build", tmp, "--count", "0", str(fixture))
+    if not saved.exists():
+        failures.append("--list restored (and removed) a backup in its build tree")
+    with open(pathlib.Path(tmp) / "mutate.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        out = subprocess.run([sys.executable, str(script), "--build", tmp, str(fixture)], cwd=root,
+                             capture_output=True, text=True, timeout=60)
+    if out.returncode == 0 or "another run holds" not in out.stderr or not saved.exists():
+        failures.append(f"a run on a locked build tree was not refused ({out.returncode}: {out.stderr.strip()})")
 
 if failures:
     print("\n".join(failures))
