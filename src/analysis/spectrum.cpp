@@ -240,6 +240,13 @@ std::string frequency_label(double frequency, double Omega, double tolerance, co
   return number;
 }
 
+std::vector<Peak> strong_lines(const std::vector<Peak>& peaks) {
+  std::vector<Peak> out;
+  for (const Peak& p : peaks)
+    if (p.power_db > peaks.front().power_db - strong_line_db) out.push_back(p);
+  return out;
+}
+
 std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& options) {
   const std::vector<double>& p = spectrum.power;
   const std::vector<double>& db = spectrum.power_db;

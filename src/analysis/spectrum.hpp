@@ -68,6 +68,12 @@ struct PeakOptions {
 // The dominant local maxima of a spectrum (DC excluded), strongest first.
 std::vector<Peak> find_peaks(const Spectrum& spectrum, const PeakOptions& options = {});
 
+// The spectral lines a detail speed is read by (docs/numerics.md, "Spectra"): of `peaks`, strongest first as
+// find_peaks gives them, those less than strong_line_db below the strongest; a line exactly strong_line_db
+// below it is not one.
+inline constexpr double strong_line_db = 20.0;
+std::vector<Peak> strong_lines(const std::vector<Peak>& peaks);
+
 // The label of a frequency: the rational multiple n·Ω/m with the smallest m (then smallest n) within
 // `tolerance` of |frequency|, else "ω0" if within tolerance of the natural frequency, else the number with
 // three decimals. Negative frequencies (backward whirl) get a leading '-'.

@@ -184,8 +184,8 @@ std::string split_sentence(const DelaySplit& split, double onset_tol, const std:
                     fixed(std::abs(modulation), 4) + " (" + signed_fixed(100.0 - share, 1) + "% of the delay).");
 }
 
-// A detail speed, as the paper reads its orbit and spectrum figures: the class and how many spectral lines
-// stand within 20 dB of the strongest.
+// A detail speed, as the paper reads its orbit and spectrum figures: the class and its strong spectral lines
+// (analysis/spectrum.hpp strong_lines: less than strong_line_db below the strongest).
 std::string detail_sentence(const Study& study, const StudyResults& results, std::size_t k) {
   std::string s = "At Ω = " + speed_text(study.detail.speeds[k], study.units, 3) + ": ";
   for (std::size_t i = 0; i < results.controllers.size(); ++i) {
@@ -196,15 +196,11 @@ std::string detail_sentence(const Study& study, const StudyResults& results, std
     if (d.speed.classification.response.kind == ResponseKind::struck_stator) {
       s += " (τ = " + fixed(d.speed.end_tau, 1) + ")";
     } else if (!d.peaks.empty()) {
-      int strong = 0;
+      const std::vector<Peak> strong = strong_lines(d.peaks);
       std::string lines;
-      for (const Peak& p : d.peaks)
-        if (p.power_db > d.peaks.front().power_db - 20.0) {
-          ++strong;
-          lines += (lines.empty() ? "" : ", ") + p.label;
-        }
-      s += " with " + std::to_string(strong) + " spectral line" + (strong > 1 ? "s" : "") +
-           " within 20 dB of the strongest (" + lines + ")";
+      for (const Peak& p : strong) lines += (lines.empty() ? "" : ", ") + p.label;
+      s += " with " + std::to_string(strong.size()) + " spectral line" + (strong.size() > 1 ? "s" : "") + " within " +
+           fixed(strong_line_db, 0) + " dB of the strongest (" + lines + ")";
     }
   }
   return s + ".";

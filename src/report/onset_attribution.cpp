@@ -18,6 +18,12 @@ const char* to_string(OnsetDriver driver) {
   return "both";
 }
 
+OnsetDriver onset_driver(double mean_share) {
+  return mean_share >= mean_gain_driver_share    ? OnsetDriver::mean_gain
+         : mean_share <= modulation_driver_share ? OnsetDriver::modulation
+                                                 : OnsetDriver::both;
+}
+
 std::string follows_text(OnsetDriver driver) {
   return driver == OnsetDriver::both ? "both the mean gain and the modulation"
                                      : std::string("the ") + to_string(driver);
@@ -75,9 +81,7 @@ std::optional<OnsetAttribution> attribute_onset(const MapResult& mean_map, const
   const double total = std::abs(a.mean_shift) + std::abs(a.modulation_shift);
   const double mean_share = total > 0 ? std::abs(a.mean_shift) / total : 0.0;
   a.mean_share = mean_share;
-  a.verdict = mean_share >= 0.8   ? OnsetDriver::mean_gain
-              : mean_share <= 0.2 ? OnsetDriver::modulation
-                                  : OnsetDriver::both;
+  a.verdict = onset_driver(mean_share);
   s << "The onset follows " << follows_text(a.verdict) << ": across the maps it moves by " << slopes_text
     << ", so the step in mean gain from PD to TVS (" << decimal_text(a.mean_step) << ") shifts it by "
     << shown(a.mean_shift) << " and the modulation (P2 = " << decimal_text(modulation_step) << ") by "

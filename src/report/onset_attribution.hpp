@@ -11,9 +11,13 @@
 
 namespace whirl {
 
-// What the onset follows: the mean gain (at least 80 % of the combined shift), the modulation (at most 20 %),
-// or both.
+// What the onset follows, from the mean gain's share of the combined shift |mean| / (|mean| + |modulation|)
+// (docs/maps.md): the mean gain from mean_gain_driver_share on, the modulation up to modulation_driver_share,
+// both ends inclusive; both in between.
 enum class OnsetDriver { mean_gain, modulation, both };
+inline constexpr double mean_gain_driver_share = 0.8;
+inline constexpr double modulation_driver_share = 0.2;
+OnsetDriver onset_driver(double mean_share);
 const char* to_string(OnsetDriver driver);  // "mean gain", "modulation", "both"
 // In a sentence, after "the onset follows": "the mean gain", "the modulation", "both the mean gain and the
 // modulation".

@@ -80,11 +80,9 @@ void answer_detail(PaperFigureAnswer& a, const Study& study, const ControllerRes
     }
     a.found = a.our_class->label();
     if (!d->peaks.empty()) {
-      int strong = 0;
-      for (const Peak& p : d->peaks)
-        if (p.power_db > d->peaks.front().power_db - 20.0) ++strong;
-      a.found += ", " + std::to_string(strong) + " spectral line" + (strong == 1 ? "" : "s") +
-                 " within 20 dB of the strongest";
+      const std::size_t strong = strong_lines(d->peaks).size();
+      a.found += ", " + std::to_string(strong) + " spectral line" + (strong == 1 ? "" : "s") + " within " +
+                 fixed(strong_line_db, 0) + " dB of the strongest";
     }
   }
   if (!a.figure.cls)

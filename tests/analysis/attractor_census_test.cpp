@@ -187,6 +187,35 @@ SweepSettings census_sweep() {
   return sweep;
 }
 
+// docs/numerics.md ("Attractor census"): a refined stable orbit is one already found when its points are closer
+// than match_tol under some cyclic shift; exactly match_tol apart they are two attractors. The tolerance here is
+// 2⁻²⁰ so that the distances below are exact in binary.
+TEST(AttractorCensus, TwoRefinedOrbitsAreOneAttractorOnlyCloserThanMatchTol) {
+  using V = Eigen::Vector2d;
+  CensusSettings settings;
+  settings.match_tol = std::ldexp(1.0, -20);
+  BasicSpeedCensus<2> census;
+  census.attractors.resize(1);
+  census.attractors[0].response = ResponseClass{ResponseKind::periodic, 2};
+  census.attractors[0].orbit = {V(0.5, 0.25), V(-0.5, 0.125)};
+  const auto matched = [&](double dx) {
+    CensusCandidate<2> c;
+    c.response = ResponseClass{ResponseKind::periodic, 2};
+    c.stable_periodic = true;
+    c.orbit = {V(-0.5 + dx, 0.125), V(0.5, 0.25)};  // the same cycle from its other point
+    return census_detail::match<2>(c, census, {}, settings);
+  };
+  const double tol = settings.match_tol, ulp = std::ldexp(1.0, -54);  // ulp: of a coordinate just under 0.5
+  EXPECT_EQ(matched(0.0), 0);
+  EXPECT_EQ(matched(tol / 2), 0);     // inside
+  EXPECT_EQ(matched(tol - ulp), 0);   // just inside
+  EXPECT_EQ(matched(tol), -1);        // exactly at it: two
+  EXPECT_EQ(matched(tol + ulp), -1);  // just outside
+  EXPECT_EQ(census_detail::cyclic_distance(census.attractors[0].orbit,
+                                           std::vector<V>{V(-0.5 + settings.match_tol, 0.125), V(0.5, 0.25)}),
+            settings.match_tol);
+}
+
 // A period-3 orbit (PD's rub band near Ω = 1.58) reached from two starts on different points of its cycle is
 // one attractor, reached by all of them; a later start on the cycle is captured within the n periods it takes to
 // come round to the orbit's point 0.

@@ -273,3 +273,252 @@ TEST(RampSpectrogram, OverlappingWindowsStartEveryQuarterWindow) {
 
 }  // namespace
 }  // namespace whirl
+
+namespace whirl {
+namespace {
+
+// The branch comparison (docs/numerics.md, "Run-up, coast-down and drop"): at each chain speed the ramp reached,
+// the ramp's largest radius over the n forcing periods from the one in which it passes that speed (n the steady
+// period) against the steady largest radius; off the branch where they differ by more than 25% of the steady
+// radius and by more than 0.02, unless the ramp's radius agrees with a steady state at a chain speed those
+// periods cover (both ends included); `left_branch_Omega` the first speed off it in the ramp's order.
+
+// A ramp as the comparison reads it: Ω at the start of each forcing period, the largest radius in it, and where
+// it ended (`end`, the ramp's `to` unless it struck first).
+RampOutcome ramp_of(double from, double to, double end, std::vector<double> starts, std::vector<double> radii) {
+  RampOutcome o;
+  o.from = from;
+  o.to = to;
+  o.rate = 1e-3;
+  o.end_tau = std::abs(end - from) / o.rate;
+  o.envelope_Omega = std::move(starts);
+  o.envelope_radius = std::move(radii);
+  return o;
+}
+
+SpeedResult steady(double Omega, double radius, const std::string& cls = "period-1") {
+  SpeedResult s;
+  s.Omega = Omega;
+  s.classification.response = parse_response_class(cls);
+  s.max_radius = radius;
+  return s;
+}
+
+ChainResult chain_of(std::vector<SpeedResult> speeds) {  // ascending Ω, as run_sweeps returns it
+  ChainResult c;
+  c.speeds = std::move(speeds);
+  return c;
+}
+
+// Up 0.5 → 0.6 in five forcing periods starting at 0.50, 0.52, …, 0.58; `r1` the largest radius of the second.
+RampOutcome five_periods(double r1) {
+  return ramp_of(0.5, 0.6, 0.6, {0.50, 0.52, 0.54, 0.56, 0.58}, {0.1, r1, 0.1, 0.1, 0.1});
+}
+
+// The ramp's radius in the second period against one steady radius at Ω = 0.53, which it passes there.
+bool on_branch_at(double ramp_radius, double steady_radius) {
+  RampOutcome o = five_periods(ramp_radius);
+  compare_ramp_with_branch(o, chain_of({steady(0.53, steady_radius)}), 0.25);
+  EXPECT_EQ(o.branch.size(), 1u);
+  EXPECT_EQ(o.branch.at(0).ramp_radius, ramp_radius);
+  EXPECT_EQ(o.left_branch_Omega.has_value(), !o.branch.at(0).on_branch);
+  return o.branch.at(0).on_branch;
+}
+
+// The smallest ramp radius above `steady` whose difference from it is `limit` exactly in binary.
+double at_difference(double steady_radius, double limit) {
+  double r = steady_radius + limit;
+  while (r - steady_radius > limit) r = std::nextafter(r, 0.0);
+  while (r - steady_radius < limit) r = std::nextafter(r, 1.0);
+  return r;
+}
+
+TEST(RampBranch, OffTheBranchBeyondAQuarterOfTheSteadyRadiusInclusive) {
+  EXPECT_TRUE(on_branch_at(0.6, 0.5));                          // 20%: inside
+  EXPECT_TRUE(on_branch_at(0.625, 0.5));                        // 25% exactly (0.125 in binary): on it
+  EXPECT_FALSE(on_branch_at(std::nextafter(0.625, 1.0), 0.5));  // the least more: off
+  EXPECT_TRUE(on_branch_at(0.375, 0.5));                        // 25% below: on it
+  EXPECT_FALSE(on_branch_at(std::nextafter(0.375, 0.0), 0.5));  // the least more below: off
+  EXPECT_FALSE(on_branch_at(0.8, 0.5));
+}
+
+TEST(RampBranch, ASmallOrbitIsOffOnlyBeyondTheFloorInclusive) {
+  EXPECT_EQ(ramp_branch_floor, 0.02);
+  const double s = 0.03125;  // 25% of it is 0.0078: the floor decides
+  const double at = at_difference(s, ramp_branch_floor);
+  EXPECT_TRUE(on_branch_at(s + 0.015, s));  // 48%, but under the floor: inside
+  EXPECT_TRUE(on_branch_at(at, s));         // exactly the floor: on it
+  EXPECT_FALSE(on_branch_at(std::nextafter(at, 1.0), s));
+}
+
+TEST(RampBranch, APeriodNSteadyStateIsComparedOverNPeriodsFromThePassage) {
+  RampOutcome o = ramp_of(0.5, 0.6, 0.6, {0.50, 0.52, 0.54, 0.56, 0.58}, {0.1, 0.2, 0.7, 0.1, 0.1});
+  compare_ramp_with_branch(o, chain_of({steady(0.53, 0.7, "period-2")}), 0.25);
+  ASSERT_EQ(o.branch.size(), 1u);
+  EXPECT_EQ(o.branch[0].ramp_radius, 0.7);  // periods 2 and 3, from 0.52 to 0.56
+  EXPECT_TRUE(o.branch[0].on_branch);
+  // One forcing period only: the ramp's radius is that period's.
+  RampOutcome one = ramp_of(0.5, 0.6, 0.51, {0.50}, {0.3});
+  compare_ramp_with_branch(one, chain_of({steady(0.505, 0.3), steady(0.55, 0.3)}), 0.25);
+  ASSERT_EQ(one.branch.size(), 1u);  // 0.55 was not reached
+  EXPECT_EQ(one.branch[0].ramp_radius, 0.3);
+  EXPECT_TRUE(one.branch[0].on_branch);
+  // A ramp that struck before a whole period has no radius to compare: off wherever its steady orbit is not tiny.
+  RampOutcome none = ramp_of(0.5, 0.6, 0.5, {}, {});
+  compare_ramp_with_branch(none, chain_of({steady(0.5, 0.3)}), 0.25);
+  ASSERT_EQ(none.branch.size(), 1u);
+  EXPECT_EQ(none.branch[0].ramp_radius, 0.0);
+  EXPECT_FALSE(none.branch[0].on_branch);
+  EXPECT_EQ(none.left_branch_Omega, 0.5);
+}
+
+// A steep branch: the steady radius at 0.53 disagrees with the ramp's 0.5 in its period [0.52, 0.54], the one at
+// a chain speed on either end of that period agrees, so it is on the branch; a chain speed past the period's
+// end does not count.
+TEST(RampBranch, ASteadyStateAtEitherEndOfThePeriodCounts) {
+  const auto on_branch_at_053 = [](std::vector<SpeedResult> speeds) {
+    RampOutcome o = ramp_of(0.5, 0.6, 0.6, {0.50, 0.52, 0.54, 0.56, 0.58}, {0.5, 0.5, 0.5, 0.5, 0.5});
+    compare_ramp_with_branch(o, chain_of(std::move(speeds)), 0.25);
+    for (const RampBranchPoint& p : o.branch)
+      if (p.Omega == 0.53) return p.on_branch;
+    ADD_FAILURE() << "no point at 0.53";
+    return false;
+  };
+  EXPECT_FALSE(on_branch_at_053({steady(0.53, 0.3)}));
+  EXPECT_TRUE(on_branch_at_053({steady(0.52, 0.5), steady(0.53, 0.3)}));  // the period's start
+  EXPECT_TRUE(on_branch_at_053({steady(0.53, 0.3), steady(0.54, 0.5)}));  // its end, the next period's start
+  EXPECT_FALSE(on_branch_at_053({steady(0.53, 0.3), steady(0.5401, 0.5)}));
+  EXPECT_FALSE(on_branch_at_053({steady(0.5199, 0.5), steady(0.53, 0.3)}));
+}
+
+// The last period of a ramp that struck ends where it struck, Ω(τ_end) = from ± R τ_end: a chain speed a hair
+// past that is not covered, in either direction.
+TEST(RampBranch, TheLastPeriodEndsWhereTheRampEnded) {
+  RampOutcome up = ramp_of(0.5, 0.6, 0.59, {0.50, 0.52, 0.54, 0.56, 0.58}, {0.5, 0.5, 0.5, 0.5, 0.5});
+  const double up_end = up.from + up.rate * up.end_tau;
+  compare_ramp_with_branch(up, chain_of({steady(0.55, 0.5), steady(0.585, 0.3), steady(up_end + 5e-5, 0.5)}), 0.25);
+  ASSERT_EQ(up.branch.size(), 2u);
+  EXPECT_TRUE(up.branch[0].on_branch);
+  EXPECT_FALSE(up.branch[1].on_branch);  // 0.5 in [0.58, 0.59] against 0.3, and no agreeing chain speed in it
+  EXPECT_EQ(up.left_branch_Omega, 0.585);
+  compare_ramp_with_branch(up, chain_of({steady(0.55, 0.5), steady(0.585, 0.3), steady(up_end - 5e-5, 0.5)}), 0.25);
+  ASSERT_EQ(up.branch.size(), 3u);
+  EXPECT_TRUE(up.branch[1].on_branch);
+  // A coast-down 0.6 → 0.5 that struck at 0.51, compared with an ascending chain: points in the ramp's order.
+  RampOutcome down = ramp_of(0.6, 0.5, 0.51, {0.60, 0.58, 0.56, 0.54, 0.52}, {0.5, 0.3, 0.5, 0.3, 0.5});
+  const double down_end = down.from - down.rate * down.end_tau;
+  compare_ramp_with_branch(down,
+                           chain_of({steady(down_end - 5e-5, 0.5), steady(0.515, 0.3), steady(0.55, 0.5),
+                                     steady(0.57, 0.5), steady(0.59, 0.5)}),
+                           0.25);
+  ASSERT_EQ(down.branch.size(), 4u);
+  EXPECT_EQ(down.branch[0].Omega, 0.59);
+  EXPECT_EQ(down.branch[1].Omega, 0.57);
+  EXPECT_FALSE(down.branch[1].on_branch);  // 0.3 in [0.58, 0.56] against 0.5
+  EXPECT_EQ(down.branch[3].Omega, 0.515);
+  EXPECT_FALSE(down.branch[3].on_branch);
+  EXPECT_EQ(down.left_branch_Omega, 0.57);  // the first in the ramp's order, not the lowest
+}
+
+// A steady state that strikes the stator at its speed is where the ramp, which does not, has left it.
+TEST(RampBranch, AStruckSteadyStateIsOffTheBranch) {
+  RampOutcome o = five_periods(0.5);
+  compare_ramp_with_branch(o, chain_of({steady(0.53, 0.5, "struck-stator"), steady(0.55, 0.1)}), 0.25);
+  ASSERT_EQ(o.branch.size(), 2u);
+  EXPECT_FALSE(o.branch[0].on_branch);
+  EXPECT_TRUE(o.branch[1].on_branch);
+  EXPECT_EQ(o.left_branch_Omega, 0.53);
+}
+
+// Nothing is ramped from a settled state that strikes: the outcome keeps the start's class and radius.
+TEST(Runup, AStruckStartIsNotRampedAndKeepsItsClass) {
+  SpeedResult settled = steady(0.6, 0.55, "struck-stator");
+  settled.stats.steps = 17;
+  const RampOutcome o = ramp_from_settled(RotorParams{}, pd(), 0.6, 0.8, 1e-3, settled, settings());
+  EXPECT_EQ(o.verdict, "struck-at-start");
+  EXPECT_EQ(o.outcome, Outcome::struck_stator);
+  EXPECT_EQ(o.start_class, parse_response_class("struck-stator"));
+  EXPECT_EQ(o.start_radius, 0.55);
+  EXPECT_NEAR(o.duration, 200.0, 1e-9);
+  EXPECT_EQ(o.stats.steps, 17);
+  EXPECT_TRUE(o.envelope_radius.empty());
+}
+
+// Each envelope entry starts a forcing period: φ(τ_k) − φ0 = 2πk with φ = Ω_a τ + Rτ²/2, so Ω_k = √(Ω_a² + 4πRk).
+// A contact-free ramp has no strike and no contact force, and neither a speed for them.
+TEST(Runup, EnvelopePeriodsStartAtWholeTurnsAndAPassHasNoStrike) {
+  const RotorParams rotor = linear_rotor();
+  const ControllerGains gains = pd();
+  RunupSettings s = settings();
+  s.samples_per_period = 8;
+  const SpeedResult settled = settle_at(rotor, gains, 0.3, s.sweep);
+  const RampOutcome o = run_ramp(rotor, gains, 0.3, 0.4, 1e-3, settled.final_state, 0.0, s);
+  EXPECT_EQ(o.verdict, "passes");
+  ASSERT_GE(o.envelope_Omega.size(), 5u);  // 5.57 periods
+  ASSERT_EQ(o.envelope_Omega.size(), o.envelope_radius.size());
+  for (std::size_t k = 0; k < o.envelope_Omega.size(); ++k)
+    EXPECT_NEAR(o.envelope_Omega[k], std::sqrt(0.09 + 4.0 * std::numbers::pi * 1e-3 * static_cast<double>(k)), 1e-12)
+        << k;
+  EXPECT_TRUE(std::isnan(o.strike_tau));
+  EXPECT_TRUE(std::isnan(o.strike_Omega));
+  EXPECT_EQ(o.max_contact_force, 0.0);
+  EXPECT_TRUE(std::isnan(o.max_contact_force_Omega));
+}
+
+// The quick study's PD rotor run up 0.4 → 0.8 at 10⁻²: it strikes the stator (at Ω* = 0.665, τ = 26.5), after
+// touching the auxiliary bearing; the strike and the largest force are stated at the speeds where they happened.
+TEST(Runup, AStrikeIsStatedAtTheSpeedWhereTheRampEnded) {
+  const RotorParams rotor;  // the paper's, as reports/quick.toml
+  const RunupSettings s = settings();
+  const SpeedResult settled = settle_at(rotor, pd(), 0.4, s.sweep);
+  const RampOutcome o = run_ramp(rotor, pd(), 0.4, 0.8, 1e-2, settled.final_state, 0.0, s);
+  ASSERT_EQ(o.verdict, "strikes-stator");
+  EXPECT_LT(o.end_tau, o.duration);
+  EXPECT_EQ(o.strike_tau, o.end_tau);
+  EXPECT_NEAR(o.strike_Omega, 0.4 + 1e-2 * o.end_tau, 1e-12);
+  EXPECT_GT(o.max_contact_force, 0.0);
+  EXPECT_GE(o.max_contact_force_Omega, o.first_contact_Omega);
+  EXPECT_LE(o.max_contact_force_Omega, o.strike_Omega);
+}
+
+// Branch speeds: N ≥ 2 evenly spaced from FROM to TO compare the ramp with one steady chain; 0 (and 1, which
+// spaces nothing) compare nothing.
+TEST(Runup, TwoBranchSpeedsAreTheRampsEndsAndFewerCompareNothing) {
+  const RotorParams rotor = linear_rotor();
+  RunupSettings s = settings();
+  s.keep_history = false;
+  for (const int n : {0, 1, 2}) {
+    s.branch_speeds = n;
+    const std::vector<RampOutcome> out = run_runup(rotor, pd(), 0.3, 0.35, {1e-3}, s);
+    ASSERT_EQ(out.size(), 1u);
+    if (n < 2) {
+      EXPECT_TRUE(out[0].branch.empty()) << n;
+      continue;
+    }
+    ASSERT_GE(out[0].branch.size(), 1u);
+    EXPECT_EQ(out[0].branch.front().Omega, 0.3);
+    EXPECT_TRUE(out[0].branch.front().on_branch);
+    EXPECT_LE(out[0].branch.size(), 2u);
+  }
+}
+
+// A window is taken only when the history holds all its rows: a history that ends one row short of the last
+// window's end loses that window, and one ending exactly at it keeps it.
+TEST(RampSpectrogram, AWindowThatTheHistoryEndsInsideIsNotTaken) {
+  const int per = 16;
+  RampOutcome o = forward_circle_ramp(per);
+  const std::vector<ShortTimeSpectrum> all = ramp_spectrogram(o, per, SpectrogramSettings{});
+  ASSERT_GE(all.size(), 2u);
+  std::size_t last = 0;  // the last window's last row
+  while (last < o.history.size() && o.history[last].Omega != all.back().omega_to) ++last;
+  ASSERT_LT(last, o.history.size());
+  o.history.resize(last + 1);
+  EXPECT_EQ(ramp_spectrogram(o, per, SpectrogramSettings{}).size(), all.size());  // ends exactly at it
+  o.history.resize(last);
+  const std::vector<ShortTimeSpectrum> fewer = ramp_spectrogram(o, per, SpectrogramSettings{});
+  EXPECT_EQ(fewer.size(), all.size() - 1);  // ends one row inside it
+  for (const ShortTimeSpectrum& c : fewer) EXPECT_LE(c.omega_to, o.history.back().Omega);
+}
+
+}  // namespace
+}  // namespace whirl

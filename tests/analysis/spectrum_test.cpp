@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -188,6 +189,21 @@ TEST(Spectrum, PeakListHonoursTheFloorAndTheCount) {
   one.max_peaks = 1;
   ASSERT_EQ(find_peaks(s, one).size(), 1u);
   EXPECT_EQ(find_peaks(s, one)[0].label, "Ω");
+}
+
+// docs/numerics.md ("Spectra"): a detail speed is read by its lines less than 20 dB below the strongest; a line
+// exactly 20 dB below is not one of them.
+TEST(Spectrum, StrongLinesAreThoseLessThanTwentyDbBelowTheStrongest) {
+  EXPECT_EQ(strong_line_db, 20.0);
+  const std::vector<Peak> peaks = {{0.5, -10.0, "Ω"},
+                                   {0.1, -25.0, "Ω/5"},
+                                   {0.2, std::nextafter(-30.0, 0.0), "2Ω/5"},  // just inside
+                                   {0.3, -30.0, "3Ω/5"},                       // exactly 20 dB below: out
+                                   {0.4, std::nextafter(-30.0, -1e300), "4Ω/5"}};
+  std::vector<std::string> labels;
+  for (const Peak& p : strong_lines(peaks)) labels.push_back(p.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"Ω", "Ω/5", "2Ω/5"}));
+  EXPECT_EQ(strong_lines({{0.5, -10.0, "Ω"}}).size(), 1u);  // the strongest is always one
 }
 
 TEST(Spectrum, PlanCacheSharedAcrossThreadsGivesBitwiseIdenticalSpectra) {

@@ -195,6 +195,43 @@ TEST(ReportDiff, EnvelopeBandsAreComparedFieldByField) {
   EXPECT_EQ(more.kind("envelope")->rows[0].cells[0], "PD");  // the controller's label
 }
 
+// An envelope row says where in words ("directions.up.struck-stator[1].closed" reads "up, struck-stator band 1,
+// closed") and shows a value that is neither number nor text, a flag, as it is written in summary.json.
+TEST(ReportDiff, AnEnvelopeRowSaysWhereInWordsAndShowsAFlagAsWritten) {
+  nlohmann::json a = base, b = base;
+  a["envelope"]["pd"]["directions"]["up"]["struck-stator"][0]["closed"] = false;
+  b["envelope"]["pd"]["directions"]["up"]["struck-stator"][0]["closed"] = true;
+  const ReportDiff d = diff_reports(side("a", a), side("b", b), 0.01);
+  EXPECT_EQ(d.changed_kinds(), Kinds{"envelope"});
+  ASSERT_EQ(d.kind("envelope")->rows.size(), 1u);
+  EXPECT_EQ(d.kind("envelope")->rows[0].cells,
+            (std::vector<std::string>{"PD", "up, struck-stator band 1, closed", "false", "true", "—", "❌ changed"}));
+}
+
+// Speeds one sweep has and the other lacks are counted per side, also the last speed of either sweep (the
+// walk over both sorted speed lists ends only when both are used up).
+TEST(ReportDiff, ASpeedOnlyOneSweepHasIsCountedOnItsSideUpToTheLast) {
+  const auto only_in = [](const SweepTable& old_sweep, const SweepTable& new_sweep) {
+    const ReportDiff d = diff_reports(side("a", base, {old_sweep}), side("b", base, {new_sweep}), 0.01);
+    const DiffKind& classes = *d.kind("classes");
+    EXPECT_EQ(d.compared_speeds, 5);
+    EXPECT_EQ(classes.rows.size(), 1u);
+    return classes.rows.empty() ? std::pair{-1, -1}
+                                : std::pair{classes.rows.back().json["only_in_old"].get<int>(),
+                                            classes.rows.back().json["only_in_new"].get<int>()};
+  };
+  SweepTable longer = pd_sweep(0, "period-2");
+  longer.speeds.push_back({0.6, parse_response_class("struck-stator"), {}});
+  EXPECT_EQ(only_in(longer, pd_sweep(0, "period-2")), (std::pair{1, 0}));
+  EXPECT_EQ(only_in(pd_sweep(0, "period-2"), longer), (std::pair{0, 1}));
+  SweepTable first = pd_sweep(0, "period-2");
+  first.speeds.insert(first.speeds.begin(), {0.05, parse_response_class("period-1"), {{0.0, 0.0}}});
+  EXPECT_EQ(only_in(first, longer), (std::pair{1, 1}));
+  const ReportDiff same = diff_reports(side("a", base, {longer}), side("b", base, {longer}), 0.01);
+  EXPECT_EQ(same.compared_speeds, 6);
+  EXPECT_TRUE(same.kind("classes")->rows.empty());
+}
+
 TEST(ReportDiff, OnsetThatVanishesIsAChange) {
   const ReportDiff d =
       diff_reports(side("a", base), side("b", summary(0.4251, std::nullopt, 0.3029, "expected-fail")), 0.01);

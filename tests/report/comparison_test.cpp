@@ -1,6 +1,7 @@
 #include "report/comparison.hpp"
 
 #include <cmath>
+#include <complex>
 
 #include <gtest/gtest.h>
 
@@ -224,6 +225,30 @@ TEST(Comparison, ClaimVerdictOfAShareIsTheDocumentedRule) {
   EXPECT_EQ(claim_verdict(0.2, 5), Verdict::partly_reproduced);
   EXPECT_EQ(claim_verdict(std::nextafter(0.2, 0.0), 5), Verdict::not_found);
   EXPECT_EQ(claim_verdict(1.0, 0), Verdict::not_found);  // no speed to judge
+}
+
+// Each controller's first bifurcation on its continued branch, in words: a fold is "a fold", every other type
+// "a <type> bifurcation"; the crossing multiplier as re ± |im| i (the upper member of a pair, Im ≥ 0, and a
+// real multiplier both read ±; only a negative imaginary part reads −).
+TEST(Comparison, TheBifurcationSentenceNamesAFoldAndTheCrossingMultiplier) {
+  Synthetic s = synthetic();
+  const auto first_bifurcation = [&](std::size_t controller, BifurcationType type, std::complex<double> mu) {
+    Bifurcation b;
+    b.Omega = 0.7340;
+    b.type = type;
+    b.multiplier = mu;
+    s.results.controllers[controller].stability = StabilityPass{};
+    s.results.controllers[controller].stability->bifurcations = {b};
+  };
+  first_bifurcation(0, BifurcationType::neimark_sacker, {0.4875, 0.8731});
+  first_bifurcation(1, BifurcationType::fold, {1.0, 0.0});
+  first_bifurcation(2, BifurcationType::period_doubling, {-1.0, -0.05});
+  const Comparison c = compare_with_paper(s.study, s.results);
+  const std::string arc = ": the period-1 orbit, continued by pseudo-arclength, loses stability at Ω = 0.7340 by ";
+  EXPECT_TRUE(has_sentence(c, "PD" + arc + "a fold (crossing multiplier 1.0000 ± 0.0000i)."));
+  EXPECT_TRUE(
+      has_sentence(c, "PD-mean" + arc + "a Neimark–Sacker bifurcation (crossing multiplier 0.4875 ± 0.8731i)."));
+  EXPECT_TRUE(has_sentence(c, "TVS" + arc + "a period doubling bifurcation (crossing multiplier -1.0000 − 0.0500i)."));
 }
 
 TEST(Comparison, FixedAndSignedFixedRoundToTheGivenDecimals) {

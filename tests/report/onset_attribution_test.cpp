@@ -37,6 +37,21 @@ TEST(OnsetAttribution, AttributionSaysModulationOrBothFromTheShifts) {
   EXPECT_FALSE(attribute_onset(one_row, strong, 1.3, 1.8, 0.05));
 }
 
+// docs/maps.md: the mean gain from a share of 80 % on, the modulation up to 20 %, both limits inclusive.
+TEST(OnsetAttribution, TheVerdictTurnsAtEightyAndTwentyPercentBothInclusive) {
+  EXPECT_EQ(mean_gain_driver_share, 0.8);
+  EXPECT_EQ(modulation_driver_share, 0.2);
+  EXPECT_EQ(onset_driver(1.0), OnsetDriver::mean_gain);
+  EXPECT_EQ(onset_driver(0.81), OnsetDriver::mean_gain);                 // just inside
+  EXPECT_EQ(onset_driver(0.8), OnsetDriver::mean_gain);                  // at it: inclusive
+  EXPECT_EQ(onset_driver(std::nextafter(0.8, 0.0)), OnsetDriver::both);  // just outside
+  EXPECT_EQ(onset_driver(0.5), OnsetDriver::both);
+  EXPECT_EQ(onset_driver(std::nextafter(0.2, 1.0)), OnsetDriver::both);  // just outside
+  EXPECT_EQ(onset_driver(0.2), OnsetDriver::modulation);                 // at it: inclusive
+  EXPECT_EQ(onset_driver(0.19), OnsetDriver::modulation);                // just inside
+  EXPECT_EQ(onset_driver(0.0), OnsetDriver::modulation);
+}
+
 // The onset is not linear in the gain: a step that starts below the mapped values (PD's p = 1.255 under a P1 map
 // over 1.4–2.0) is not extrapolated. The slopes are stated with their ranges; no shift, share or verdict.
 TEST(OnsetAttribution, AttributionDoesNotExtrapolateAStepThatLeavesTheMap) {
