@@ -344,9 +344,9 @@ TEST(RampBranch, OffTheBranchBeyondAQuarterOfTheSteadyRadiusInclusive) {
 
 TEST(RampBranch, ASmallOrbitIsOffOnlyBeyondTheFloorInclusive) {
   EXPECT_EQ(ramp_branch_floor, 0.02);
-  const double s = 0.03125;  // 25% of it is 0.0078: the floor decides
+  const double s = 0.0078125;  // 2⁻⁷: 25% of it is 0.002, the floor decides; s + 0.02 − s is 0.02 in binary
   const double at = at_difference(s, ramp_branch_floor);
-  EXPECT_TRUE(on_branch_at(s + 0.015, s));  // 48%, but under the floor: inside
+  EXPECT_TRUE(on_branch_at(s + 0.015, s));  // 190%, but under the floor: inside
   EXPECT_TRUE(on_branch_at(at, s));         // exactly the floor: on it
   EXPECT_FALSE(on_branch_at(std::nextafter(at, 1.0), s));
 }
@@ -465,8 +465,9 @@ TEST(Runup, EnvelopePeriodsStartAtWholeTurnsAndAPassHasNoStrike) {
   EXPECT_TRUE(std::isnan(o.max_contact_force_Omega));
 }
 
-// The quick study's PD rotor run up 0.4 → 0.8 at 10⁻²: it strikes the stator (at Ω* = 0.665, τ = 26.5), after
-// touching the auxiliary bearing; the strike and the largest force are stated at the speeds where they happened.
+// The quick study's PD rotor run up 0.4 → 0.8 at 10⁻²: it strikes the stator (at Ω* = 0.6655, τ = 26.55, as
+// `whirl runup reports/quick.toml --controller pd --omega 0.4:0.8 --rate 1e-2`), after touching the auxiliary
+// bearing at 0.438; the strike and the largest force are stated at the speeds where they happened.
 TEST(Runup, AStrikeIsStatedAtTheSpeedWhereTheRampEnded) {
   const RotorParams rotor;  // the paper's, as reports/quick.toml
   const RunupSettings s = settings();
