@@ -105,6 +105,12 @@ void start_ranks(int&, char**&) {
   started = true;
   env_rank = env_number({"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"});
   env_size = env_number({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"});
+  // Every rank on this one machine: Open MPI's shared-memory point-to-point layer (ob1) is what carries the
+  // messages anyway, and probing for a network layer (UCX) first costs each start a fixed fraction of a
+  // second (docs/maps.md). A user's own choice (OMPI_MCA_pml, or mpirun --mca pml) is kept; ranks spread
+  // over machines are left to the library. Every rank sees the same sizes, so all choose alike.
+  const int local_size = env_number({"OMPI_COMM_WORLD_LOCAL_SIZE"});
+  if (env_size > 0 && local_size == env_size) setenv("OMPI_MCA_pml", "ob1", 0);
   initialising = std::thread([] { MPI_Init_thread(nullptr, nullptr, MPI_THREAD_MULTIPLE, &provided); });
 }
 
