@@ -92,7 +92,6 @@ TEST(Params, RejectsSaturationBelowTheBiasCurrent) {
   EXPECT_NO_THROW(validate(rotor));
 }
 
-}  // namespace
 // What each kind means, asked of the model (every other layer asks these instead of comparing kinds): PD's
 // Kp is the constant p; TVS's is P1 + P2 cos Ωτ, so its mean is P1, its modulation P2 and its peak |P1| + |P2|.
 TEST(Params, EachKindSaysWhatItsGainDoesOverAPeriod) {
@@ -125,4 +124,21 @@ TEST(Params, StudyGainsAreTheKeysTheStudyWritesInItsOrder) {
   EXPECT_EQ(tvs[2].value, 0.045);
 }
 
+// The bound is exclusive (docs/model.md): the bias current itself is refused, anything above it is taken.
+TEST(Params, SaturationTurnsAtTheBiasCurrentExclusive) {
+  RotorParams rotor;
+  rotor.saturation = {true, 1.0};
+  expect_rejected([&] { validate(rotor); }, "model.saturation.i_max", "got 1");
+  rotor.saturation = {true, 1.0005};
+  EXPECT_NO_THROW(validate(rotor));
+}
+
+// The controller's check includes the rotor's: a bad rotor is refused with any gains.
+TEST(Params, TheControllersCheckRefusesABadRotorToo) {
+  RotorParams rotor;
+  rotor.clearance = 1.5;
+  expect_rejected([&] { validate(rotor, ControllerGains{}); }, "model.clearance", "got 1.5");
+}
+
+}  // namespace
 }  // namespace whirl

@@ -67,5 +67,24 @@ TEST(MapStage, TheStudysValueIsReadForGainsModelKeysAndTheSaturationCurrent) {
   EXPECT_FALSE(value("pd", "simulation.transient_periods=100:300:2"));  // a numerical setting: no line
 }
 
+// A cache entry is a chain's inputs, not its place: a second map that holds the same rows at other places
+// reads them back under its own indices and values.
+TEST(MapStage, ACachedChainTakesItsPlaceInTheMapThatReadsIt) {
+  const Study study = load_study(quick);
+  const auto map = [&](const std::string& param) {
+    return build_map(study, {"tvs", param, "0.5:0.7:3", std::vector<Direction>{Direction::up}, quick.string()});
+  };
+  const auto dir = std::filesystem::temp_directory_path() / ("whirl-map-place-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  MapStageCount first, second;
+  run_map_stage(study, {map("controller.tvs.P2=0:0.1:3")}, 2, ResultCache(dir), first);
+  const auto later = run_map_stage(study, {map("controller.tvs.P2=0.05:0.1:2")}, 2, ResultCache(dir), second);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(second.cached, 2);  // rows 1 and 2 of the first map
+  ASSERT_EQ(later[0].chains.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(later[0].chains[i].index, i);
+  EXPECT_EQ(later[0].chains[0].value, 0.05);
+}
+
 }  // namespace
 }  // namespace whirl

@@ -67,6 +67,16 @@ TEST(MapStudy, RefusesNonNumericAndUnknownKeys) {
   EXPECT_NE(refusal(study, request("pd", "controller.pd.label=0:1:3")).find("numeric"), std::string::npos);
 }
 
+// The refusal lists the keys a map may vary, and only those (the schema's mappable keys).
+TEST(MapStudy, ARefusalListsTheMappableKeysAndNoOthers) {
+  const Study study = load_study(quick);
+  const std::string why = refusal(study, request("pd", "figures.dpi=50:100:3"));
+  EXPECT_NE(why.find("model.U"), std::string::npos) << why;
+  EXPECT_NE(why.find("controller.NAME.P2"), std::string::npos) << why;
+  EXPECT_EQ(why.find("figures.dpi,"), std::string::npos) << why;
+  EXPECT_EQ(why.find("report.name"), std::string::npos) << why;
+}
+
 TEST(MapStudy, RefusesAValueTheModelRejectsBeforeAnyComputation) {
   const Study study = load_study(quick);
   // p must exceed 1 + α/2 = 1.075: the row at 0.5 names the key and the value.
