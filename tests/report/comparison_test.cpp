@@ -258,5 +258,23 @@ TEST(Comparison, FixedAndSignedFixedRoundToTheGivenDecimals) {
   EXPECT_EQ(signed_fixed(-0.0002, 3), "-0.000");
 }
 
+// TVS's Mathieu check in words: every unstable range, in order, at 4 decimals; a stable check gives its
+// largest multiplier instead. PD's check is not stated (its gain does not vary).
+TEST(Comparison, TheMathieuSentenceNamesEveryUnstableRange) {
+  Synthetic s = synthetic();
+  MathieuSweep& m = s.results.controllers[2].mathieu;  // tvs
+  m.points.resize(3);
+  m.stable = false;
+  m.unstable_ranges = {{0.1, 0.2}, {0.55, 0.625}};
+  const Comparison c = compare_with_paper(s.study, s.results);
+  EXPECT_TRUE(has_sentence(c,
+                           "TVS Mathieu check (linearised, contact-free): unstable over 0.1000–0.2000, "
+                           "0.5500–0.6250 — the paper's stability claim fails there for these gains."));
+  m.unstable_ranges = {{0.3, 0.4}};
+  EXPECT_TRUE(has_sentence(compare_with_paper(s.study, s.results), "unstable over 0.3000–0.4000 — the paper's"));
+  s.results.controllers[1].mathieu = m;  // pd: never stated
+  EXPECT_FALSE(has_sentence(compare_with_paper(s.study, s.results), "PD Mathieu check"));
+}
+
 }  // namespace
 }  // namespace whirl
