@@ -19,6 +19,10 @@ TEST(OnsetAttribution, AttributionSaysMeanGainWhenOnlyTheMeanGainMovesTheOnset) 
   EXPECT_NEAR(a->mean_shift, 0.25, 1e-12);
   EXPECT_NEAR(a->modulation_shift, 0.0005, 1e-12);
   EXPECT_NE(a->sentence.find("follows the mean gain"), std::string::npos) << a->sentence;
+  // Slopes at three decimals, each with the rows and range it was fitted on.
+  EXPECT_EQ(a->slopes_sentence,
+            "Inside the maps the onset moves by 0.500 per unit of mean gain (3 rows, P1 1.3–1.8) and by 0.010 per unit "
+            "of P2 (3 rows, 0–0.1).");
 }
 
 TEST(OnsetAttribution, AttributionSaysModulationOrBothFromTheShifts) {
