@@ -16,8 +16,7 @@ CoilClip clip_of(double current, const Saturation& saturation) {
 }  // namespace
 
 double proportional_gain(const ControllerGains& gains, double Omega, double tau) {
-  if (!time_varying(gains.kind)) return proportional_gain_at(gains, 1.0);  // no cosine to compute
-  return proportional_gain_at(gains, std::cos(Omega * tau));
+  return proportional_gain_at(gains, time_varying(gains.kind) ? std::cos(Omega * tau) : 1.0);  // PD: no cosine
 }
 
 ControlCurrents control_currents(const ControllerGains& gains, double Omega, double tau, const State& s) {
